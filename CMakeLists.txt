@@ -1,0 +1,52 @@
+cmake_minimum_required(VERSION 3.25)
+project(mrs VERSION 0.1.0 DESCRIPTION "Self-reconfigurable modular robots: embedding, planning, clustering, decision" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(MRS_BUILD_TESTS "Build the unit and property tests" ON)
+option(MRS_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(MRS_BUILD_FUZZ "Build the fuzz targets with libFuzzer (clang); without it they build as corpus replay tests" OFF)
+option(MRS_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(MrsWarnings)   # mrs_warnings: a private, never exported interface target
+include(MrsLayer)      # mrs_add_layer(): one library per layer folder
+
+find_package(Boost 1.74 REQUIRED COMPONENTS graph)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+if(MRS_SANITIZE)
+  # Sanitizers must reach every object, the libraries' too, so this one flag is global on purpose.
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+add_subdirectory(core)
+add_subdirectory(graph)
+add_subdirectory(render)
+foreach(layer IN ITEMS proofs embedding decision planning clustering controller)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt")
+    add_subdirectory(${layer})
+  endif()
+endforeach()
+add_subdirectory(cli)
+
+if(MRS_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  find_package(rapidcheck REQUIRED)
+  add_subdirectory(tests)
+endif()
+
+add_subdirectory(fuzz)
+
+if(MRS_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

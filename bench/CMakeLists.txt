@@ -1,0 +1,21 @@
+# Google Benchmark programs, one per layer: bench/<layer>_bench.cpp -> mrs_<layer>_bench, built only with
+# MRS_BUILD_BENCH (the release preset). They are never part of the default test run; the `bench_smoke` CTest
+# label runs each for a tiny minimum time to catch bit-rot. Run them for real with scripts/bench.sh.
+
+# mrs_add_benchmark(<layer> LIBS ...)
+function(mrs_add_benchmark layer)
+  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  add_executable(mrs_${layer}_bench ${CMAKE_CURRENT_SOURCE_DIR}/${layer}_bench.cpp)
+  target_link_libraries(mrs_${layer}_bench PRIVATE ${ARG_LIBS} benchmark::benchmark mrs_warnings)
+  if(MRS_BUILD_TESTS)
+    add_test(NAME bench_smoke.${layer}
+             COMMAND mrs_${layer}_bench --benchmark_min_time=0.001 --benchmark_filter=${MRS_BENCH_SMOKE_FILTER_${layer}})
+    set_tests_properties(bench_smoke.${layer} PROPERTIES LABELS bench_smoke)
+  endif()
+endfunction()
+
+foreach(layer IN ITEMS graph embedding decision planning clustering controller)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${layer}_bench.cpp")
+    include(${CMAKE_CURRENT_SOURCE_DIR}/${layer}.cmake)
+  endif()
+endforeach()

@@ -1,0 +1,27 @@
+# One test executable per layer: tests/<layer>/*_test.cpp -> mrs_<layer>_tests, registered with CTest.
+# RC_PARAMS (rapidcheck) comes from the environment; scripts/test.sh sets a fixed max_success for CI.
+include(GoogleTest)
+
+# Shared test support: rapidcheck generators and brute-force helpers used by several layers' tests.
+file(GLOB support_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/support/src/*.cpp")
+add_library(mrs_test_support STATIC ${support_sources})
+target_include_directories(mrs_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support/include)
+target_link_libraries(mrs_test_support PUBLIC mrs::graph rapidcheck GTest::gtest PRIVATE mrs_warnings)
+
+# mrs_add_test_suite(<layer> LIBS ...): every *_test.cpp in tests/<layer>/ becomes one executable.
+function(mrs_add_test_suite layer)
+  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*_test.cpp")
+  add_executable(mrs_${layer}_tests ${sources})
+  target_link_libraries(mrs_${layer}_tests PRIVATE ${ARG_LIBS} mrs_test_support GTest::gtest_main rapidcheck mrs_warnings)
+  target_compile_definitions(mrs_${layer}_tests PRIVATE
+    MRS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MRS_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+  gtest_discover_tests(mrs_${layer}_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${layer})
+endfunction()
+
+# Each tests/<layer>/CMakeLists.txt calls mrs_add_test_suite; layers that do not exist yet are skipped.
+foreach(layer IN ITEMS core graph render proofs embedding decision planning clustering controller cli)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt")
+    add_subdirectory(${layer})
+  endif()
+endforeach()
