@@ -4,9 +4,15 @@ include(GoogleTest)
 
 # Shared test support: rapidcheck generators and brute-force helpers used by several layers' tests.
 file(GLOB support_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/support/src/*.cpp")
-add_library(mrs_test_support STATIC ${support_sources})
-target_include_directories(mrs_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support/include)
-target_link_libraries(mrs_test_support PUBLIC mrs::graph rapidcheck GTest::gtest PRIVATE mrs_warnings)
+if(support_sources)
+  add_library(mrs_test_support STATIC ${support_sources})
+  target_include_directories(mrs_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support/include)
+  target_link_libraries(mrs_test_support PUBLIC mrs::graph mrs::proofs rapidcheck GTest::gtest PRIVATE mrs_warnings)
+else()
+  add_library(mrs_test_support INTERFACE)
+  target_include_directories(mrs_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support/include)
+  target_link_libraries(mrs_test_support INTERFACE mrs::graph rapidcheck GTest::gtest)
+endif()
 
 # mrs_add_test_suite(<layer> LIBS ...): every *_test.cpp in tests/<layer>/ becomes one executable.
 function(mrs_add_test_suite layer)

@@ -1,0 +1,95 @@
+#include "mrs/graph/generators.hpp"
+
+#include <random>
+#include <unordered_map>
+#include <unordered_set>
+
+#include "mrs/core/assert.hpp"
+#include "mrs/graph/algorithms.hpp"
+
+namespace mrs::graph {
+namespace {
+
+std::vector<Module> numbered_modules(std::size_t n) {
+  std::vector<Module> modules(n);
+  for (std::size_t i = 0; i < n; ++i) modules[i].label = ModuleLabel(static_cast<std::uint64_t>(i));
+  return modules;
+}
+
+// A uniform integer in [0, bound): unbiased and identical on every platform (std::uniform_int_distribution is not
+// specified bit-for-bit, and generated designs must not depend on the standard library).
+std::size_t below(std::mt19937_64& rng, std::size_t bound) {
+  const std::uint64_t limit = UINT64_MAX - UINT64_MAX % bound;
+  std::uint64_t draw = rng();
+  while (draw >= limit) draw = rng();
+  return static_cast<std::size_t>(draw % bound);
+}
+
+}  // namespace
+
+Design chain(std::size_t modules) {
+  MRS_ASSERT(modules >= 1, "a chain needs at least one module");
+  auto list = numbered_modules(modules);
+  for (std::size_t i = 0; i < modules; ++i) list[i].cell = Cell{static_cast<int>(i), 0, 0};
+  return Design::with_face_links("chain", std::move(list));
+}
+
+Design random_tree(std::size_t modules, std::size_t max_degree, std::uint64_t seed) {
+  MRS_ASSERT(modules >= 1, "a tree needs at least one module");
+  MRS_ASSERT(max_degree >= 2 || modules <= 2, "a degree bound below 2 allows only two modules");
+  std::mt19937_64 rng(seed);
+  std::vector<std::size_t> degree(modules, 0);
+  std::vector<std::size_t> open{0};  // modules that may still take a child
+  std::vector<Link> links;
+  links.reserve(modules);
+  for (std::size_t i = 1; i < modules; ++i) {
+    const std::size_t pick = below(rng, open.size());
+    const std::size_t parent = open[pick];
+    links.push_back({ModuleId{static_cast<std::uint32_t>(parent)}, ModuleId{static_cast<std::uint32_t>(i)}});
+    if (++degree[parent] >= max_degree) {
+      open[pick] = open.back();
+      open.pop_back();
+    }
+    if (++degree[i] < max_degree) open.push_back(i);
+  }
+  return Design::with_links("tree", numbered_modules(modules), std::move(links));
+}
+
+Design random_polycube(std::size_t modules, std::uint64_t seed) {
+  MRS_ASSERT(modules >= 1, "a polycube needs at least one module");
+  std::mt19937_64 rng(seed);
+  std::unordered_set<Cell, CellHash> filled;
+  std::vector<Cell> frontier;                                 // empty cells next to the shape
+  std::unordered_map<Cell, std::size_t, CellHash> in_frontier;  // cell -> position in frontier
+  filled.reserve(modules * 2);
+  std::vector<Cell> cells;
+  cells.reserve(modules);
+  auto add = [&](Cell c) {
+    filled.insert(c);
+    cells.push_back(c);
+    for (Cell d : kDirections) {
+      const Cell next = c + d;
+      if (filled.count(next) == 0 && in_frontier.emplace(next, frontier.size()).second) frontier.push_back(next);
+    }
+  };
+  add(Cell{0, 0, 0});
+  in_frontier.erase(Cell{0, 0, 0});
+  while (cells.size() < modules) {
+    const std::size_t pick = below(rng, frontier.size());
+    const Cell chosen = frontier[pick];
+    frontier[pick] = frontier.back();
+    in_frontier[frontier[pick]] = pick;
+    frontier.pop_back();
+    in_frontier.erase(chosen);
+    add(chosen);
+  }
+  auto list = numbered_modules(modules);
+  for (std::size_t i = 0; i < modules; ++i) list[i].cell = cells[i];
+  return Design::with_face_links("polycube", std::move(list));
+}
+
+Design random_polycube_tree(std::size_t modules, std::uint64_t seed) {
+  return random_spanning_tree(random_polycube(modules, seed), seed).renamed("polycube-tree");
+}
+
+}  // namespace mrs::graph

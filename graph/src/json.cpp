@@ -1,0 +1,38 @@
+#include "mrs/graph/json.hpp"
+
+#include <limits>
+
+namespace mrs::graph {
+
+nlohmann::json to_json(const ModuleLabel& label) {
+  return label.is_number() ? nlohmann::json(label.number()) : nlohmann::json(label.text());
+}
+
+nlohmann::json to_json(Cell cell) { return nlohmann::json::array({cell.x, cell.y, cell.z}); }
+
+ModuleLabel label_from_json(const JsonCursor& cursor) {
+  const auto& v = cursor.value();
+  if (v.is_string()) {
+    auto text = v.get<std::string>();
+    if (text.empty()) cursor.fail("expected a non-empty string or a non-negative integer as module id");
+    return ModuleLabel(std::move(text));
+  }
+  if (v.is_number_unsigned()) return ModuleLabel(v.get<std::uint64_t>());
+  if (v.is_number_integer()) cursor.fail("expected a non-negative integer or a string as module id, found a negative number");
+  if (v.is_number_float()) {
+    const double d = v.get<double>();
+    if (d >= 0 && d <= 9007199254740992.0 && static_cast<double>(static_cast<std::uint64_t>(d)) == d)
+      return ModuleLabel(static_cast<std::uint64_t>(d));
+  }
+  cursor.fail("expected a non-negative integer or a string as module id");
+}
+
+Cell cell_from_json(const JsonCursor& cursor) {
+  cursor.expect_array(3);
+  constexpr std::int64_t kLimit = 1 << 28;  // far beyond any robot, and safe from overflow in cell arithmetic
+  return Cell{static_cast<int>(cursor.at(std::size_t{0}).as_integer(-kLimit, kLimit)),
+              static_cast<int>(cursor.at(std::size_t{1}).as_integer(-kLimit, kLimit)),
+              static_cast<int>(cursor.at(std::size_t{2}).as_integer(-kLimit, kLimit))};
+}
+
+}  // namespace mrs::graph
