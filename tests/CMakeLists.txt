@@ -17,7 +17,7 @@ endif()
 # mrs_add_test_suite(<layer> LIBS ...): every *_test.cpp in tests/<layer>/ becomes one executable.
 function(mrs_add_test_suite layer)
   cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
-  file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*_test.cpp")
+  file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp")  # called from tests/<layer>/
   add_executable(mrs_${layer}_tests ${sources})
   target_link_libraries(mrs_${layer}_tests PRIVATE ${ARG_LIBS} mrs_test_support GTest::gtest_main rapidcheck mrs_warnings)
   target_compile_definitions(mrs_${layer}_tests PRIVATE
@@ -27,7 +27,7 @@ endfunction()
 
 # Each tests/<layer>/CMakeLists.txt calls mrs_add_test_suite; layers that do not exist yet are skipped.
 foreach(layer IN ITEMS core graph render proofs embedding decision planning clustering controller cli)
-  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt")
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt" AND NOT layer IN_LIST MRS_SKIP_LAYERS)
     add_subdirectory(${layer})
   endif()
 endforeach()

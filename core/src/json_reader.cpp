@@ -48,6 +48,11 @@ nlohmann::json parse_json(std::string_view text, const std::string& source) {
     const auto colon = what.rfind(": ");
     const std::string detail = colon == std::string::npos ? what : what.substr(colon + 2);
     throw InputError(source, line_column(text, byte), "malformed JSON: " + detail);
+  } catch (const nlohmann::json::exception& e) {
+    // Raised while parsing for values JSON allows but a double cannot hold (e.g. 1e999).
+    std::string what = e.what();
+    const auto bracket = what.find("] ");
+    throw InputError(source, "", "unreadable JSON: " + (bracket == std::string::npos ? what : what.substr(bracket + 2)));
   }
 }
 

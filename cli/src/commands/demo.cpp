@@ -1,0 +1,61 @@
+// `mrs demo`: the main job. Runs every registered demo section in order (catalogue, sensing, embedding, planning,
+// clustering, ...), each printing progress and writing its figures, then writes the report folder's report.md.
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <fmt/format.h>
+
+#include "mrs/core/atomic_file.hpp"
+#include "mrs/core/error.hpp"
+#include "registry.hpp"
+
+namespace {
+
+struct DemoOptions {
+  std::string output = "mrs-report";
+  bool quick = false;
+  std::vector<std::string> only;
+};
+
+const mrs::cli::CommandRegistrar kDemo{"demo", 0, [](CLI::App& app) {
+  auto options = std::make_shared<DemoOptions>();
+  auto* sub = app.add_subcommand("demo", "The main job: run the thesis' missions on built-in data and write a report");
+  sub->add_option("-o,--output", options->output, "Report folder")->capture_default_str();
+  sub->add_flag("--quick", options->quick, "Smaller instances (seconds, for tests)");
+  sub->add_option("--only", options->only, "Run only these sections");
+  return mrs::cli::Handler{[options] {
+    auto sections = mrs::cli::demo_sections();
+    std::sort(sections.begin(), sections.end(), [](const auto& a, const auto& b) { return a.order < b.order; });
+    for (const auto& name : options->only) {
+      const bool known = std::any_of(sections.begin(), sections.end(), [&](const auto& s) { return s.name == name; });
+      if (!known) throw mrs::InputError("demo", "--only", "unknown section \"" + name + "\"");
+    }
+    std::error_code error;
+    std::filesystem::create_directories(options->output, error);
+    if (error) throw mrs::InputError(options->output, "", "cannot create the report folder: " + error.message());
+
+    mrs::cli::DemoContext context;
+    context.output_dir = options->output;
+    context.quick = options->quick;
+    context.report_markdown = "# mrs demo report\n\nWritten by `mrs demo`" +
+                              std::string(options->quick ? " --quick" : "") +
+                              ". Every figure is an SVG file beside this report.\n\n";
+    for (const auto& section : sections) {
+      if (!options->only.empty() &&
+          std::find(options->only.begin(), options->only.end(), section.name) == options->only.end())
+        continue;
+      fmt::print("== {} ==\n", section.name);
+      std::fflush(stdout);
+      const auto start = std::chrono::steady_clock::now();
+      section.run(context);
+      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      fmt::print("   {} done in {:.2f} s\n", section.name, seconds);
+    }
+    const auto report = (std::filesystem::path(options->output) / "report.md").string();
+    mrs::write_file_atomically(report, context.report_markdown);
+    fmt::print("report: {}\n", report);
+    return 0;
+  }};
+}};
+
+}  // namespace
