@@ -35,6 +35,9 @@ struct EmbedParams {
   std::optional<double> time_limit_seconds;  ///< none: no time limit
   std::uint64_t node_limit = 50'000'000;     ///< search nodes of the exact search before `undecided`
   std::size_t spanning_trees = 8;      ///< random spanning trees tried by `spanning` and `automatic`
+  /// Cheap necessary conditions (sizes, degree counts, leaf counts of trees, a cycle into a forest) may answer
+  /// no before any algorithm runs. Turn off to measure an algorithm's own work on such pairs.
+  bool necessary_conditions = true;
 };
 
 /// Work counters (SPEC §2 cost model): a message is one table value sent along one directed link of S2;

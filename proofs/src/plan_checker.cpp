@@ -1,0 +1,224 @@
+// The plan checker replays the moves on its own occupancy index. It deliberately re-derives everything
+// (move legality, articulation, connectivity) from the definitions in SPEC §5 with plain breadth-first search,
+// sharing nothing with planning/.
+#include "mrs/proofs/plan_checker.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cstdlib>
+#include <cstdint>
+#include <deque>
+#include <optional>
+#include <string>
+#include <unordered_map>
+#include <unordered_set>
+#include <vector>
+
+#include "mrs/graph/algorithms.hpp"
+
+namespace mrs::proofs {
+namespace {
+
+using graph::Cell;
+
+std::string show(Cell c) {
+  return "(" + std::to_string(c.x) + ", " + std::to_string(c.y) + ", " + std::to_string(c.z) + ")";
+}
+
+// Which module holds a cell. A dense box when the cells involved fit in a modest volume (the usual case),
+// a hash map otherwise, so that the checker stays linear per step on large plans.
+class Occupancy {
+public:
+  Occupancy(Cell low, Cell high) {
+    const auto span = [](int a, int b) { return static_cast<std::int64_t>(b) - a + 1; };
+    const std::int64_t volume = span(low.x, high.x) * span(low.y, high.y) * span(low.z, high.z);
+    if (volume <= kDenseLimit) {
+      low_ = low;
+      sx_ = span(low.x, high.x);
+      sy_ = span(low.y, high.y);
+      sz_ = span(low.z, high.z);
+      dense_.assign(static_cast<std::size_t>(volume), kEmpty);
+      use_dense_ = true;
+    }
+  }
+  [[nodiscard]] std::int64_t get(Cell c) const {
+    if (use_dense_) {
+      const auto i = index(c);
+      return i < 0 ? kEmpty : dense_[static_cast<std::size_t>(i)];
+    }
+    const auto it = sparse_.find(c);
+    return it == sparse_.end() ? kEmpty : it->second;
+  }
+  [[nodiscard]] bool occupied(Cell c) const { return get(c) != kEmpty; }
+  // Cells set here are always inside the box (the box covers every cell of the plan).
+  void set(Cell c, std::int64_t module) {
+    if (use_dense_) {
+      dense_[static_cast<std::size_t>(index(c))] = module;
+    } else if (module == kEmpty) {
+      sparse_.erase(c);
+    } else {
+      sparse_[c] = module;
+    }
+  }
+  static constexpr std::int64_t kEmpty = -1;
+
+private:
+  static constexpr std::int64_t kDenseLimit = 1 << 24;
+  [[nodiscard]] std::int64_t index(Cell c) const {
+    const std::int64_t x = static_cast<std::int64_t>(c.x) - low_.x;
+    const std::int64_t y = static_cast<std::int64_t>(c.y) - low_.y;
+    const std::int64_t z = static_cast<std::int64_t>(c.z) - low_.z;
+    if (x < 0 || y < 0 || z < 0 || x >= sx_ || y >= sy_ || z >= sz_) return -1;
+    return (z * sy_ + y) * sx_ + x;
+  }
+  bool use_dense_ = false;
+  Cell low_;
+  std::int64_t sx_ = 0, sy_ = 0, sz_ = 0;
+  std::vector<std::int64_t> dense_;
+  std::unordered_map<Cell, std::int64_t, graph::CellHash> sparse_;
+};
+
+constexpr std::array<Cell, 6> kUnit{{{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}}};
+
+bool is_unit(Cell v) { return std::abs(v.x) + std::abs(v.y) + std::abs(v.z) == 1; }
+bool perpendicular(Cell a, Cell b) { return a.x * b.x + a.y * b.y + a.z * b.z == 0; }
+
+// The module on `from` counts as absent: it cannot support itself.
+bool legal_slide(const Occupancy& occ, Cell from, Cell to) {
+  const Cell d = to - from;
+  if (!is_unit(d)) return false;
+  for (const Cell n : kUnit) {
+    if (perpendicular(d, n) && occ.occupied(from + n) && occ.occupied(to + n)) return true;
+  }
+  return false;
+}
+
+bool legal_convex(const Occupancy& occ, Cell from, Cell to) {
+  const Cell v = to - from;
+  for (const Cell d : kUnit) {
+    const Cell n = v - d;
+    if (!is_unit(n) || !perpendicular(d, n)) continue;
+    if (occ.occupied(from + n) && !occ.occupied(from + d)) return true;
+  }
+  return false;
+}
+
+// Breadth-first search over face-adjacent occupied cells from `seed`, never entering `skip`.
+std::size_t reachable_count(const Occupancy& occ, Cell seed, std::optional<Cell> skip) {
+  std::unordered_set<Cell, graph::CellHash> seen{seed};
+  std::deque<Cell> queue{seed};
+  while (!queue.empty()) {
+    const Cell c = queue.front();
+    queue.pop_front();
+    for (const Cell d : kUnit) {
+      const Cell next = c + d;
+      if (skip && next == *skip) continue;
+      if (occ.occupied(next) && seen.insert(next).second) queue.push_back(next);
+    }
+  }
+  return seen.size();
+}
+
+PlanCheckResult failure(std::optional<std::size_t> step, std::string reason) {
+  return PlanCheckResult{false, step, std::move(reason)};
+}
+
+}  // namespace
+
+PlanCheckResult check_plan(const graph::Configuration& start, const graph::Configuration& goal,
+                           const std::vector<PlanStep>& steps,
+                           const std::optional<std::vector<std::size_t>>& stated_actions) {
+  const std::size_t n = start.module_count();
+  if (n != goal.module_count()) {
+    return failure(std::nullopt, "start has " + std::to_string(n) + " modules but goal has " +
+                                     std::to_string(goal.module_count()));
+  }
+  if (n == 0) {
+    return steps.empty() ? PlanCheckResult{true, std::nullopt, ""} : failure(0, "no module can move in an empty start");
+  }
+  if (!graph::is_connected(start.design())) return failure(std::nullopt, "the start configuration is disconnected");
+  if (!graph::is_connected(goal.design())) return failure(std::nullopt, "the goal configuration is disconnected");
+
+  // A box around every cell the plan mentions, one cell wider so that support lookups stay inside.
+  Cell low = start.cell(graph::ModuleId{0});
+  Cell high = low;
+  const auto extend = [&](Cell c) {
+    low = {std::min(low.x, c.x - 1), std::min(low.y, c.y - 1), std::min(low.z, c.z - 1)};
+    high = {std::max(high.x, c.x + 1), std::max(high.y, c.y + 1), std::max(high.z, c.z + 1)};
+  };
+  for (const Cell c : start.cells()) extend(c);
+  for (const Cell c : goal.cells()) extend(c);
+  for (const PlanStep& s : steps) {
+    extend(s.from);
+    extend(s.to);
+  }
+  Occupancy occ(low, high);
+  std::vector<Cell> where = start.cells();
+  for (std::size_t i = 0; i < n; ++i) occ.set(where[i], static_cast<std::int64_t>(i));
+
+  std::vector<std::size_t> counted(n, 0);
+  for (std::size_t k = 0; k < steps.size(); ++k) {
+    const PlanStep& s = steps[k];
+    const std::string at = "step " + std::to_string(k) + ": ";
+    if (s.module.index() >= n) return failure(k, at + "module id " + std::to_string(s.module.value) + " does not exist");
+    const std::size_t m = s.module.index();
+    if (where[m] != s.from) {
+      return failure(k, at + "module is at " + show(where[m]) + ", not at the stated origin " + show(s.from));
+    }
+    if (occ.occupied(s.to)) return failure(k, at + "target " + show(s.to) + " is occupied");
+    const bool legal = s.kind == StepKind::slide ? legal_slide(occ, s.from, s.to) : legal_convex(occ, s.from, s.to);
+    if (!legal) {
+      return failure(k, at + "no legal " + std::string(s.kind == StepKind::slide ? "slide" : "convex transition") +
+                            " from " + show(s.from) + " to " + show(s.to));
+    }
+    if (n > 1) {
+      // The others must stay connected without the moving module (it is not an articulation point).
+      std::optional<Cell> other;
+      for (const Cell d : kUnit) {
+        if (occ.occupied(s.from + d)) {
+          other = s.from + d;
+          break;
+        }
+      }
+      if (!other || reachable_count(occ, *other, s.from) != n - 1) {
+        return failure(k, at + "the other modules are disconnected without the moving module at " + show(s.from));
+      }
+    }
+    occ.set(s.from, Occupancy::kEmpty);
+    occ.set(s.to, static_cast<std::int64_t>(m));
+    where[m] = s.to;
+    ++counted[m];
+    // The rest is connected, so the whole is connected exactly when the moved module touches it; checked by
+    // search anyway so that this does not rest on that argument.
+    if (reachable_count(occ, s.to, std::nullopt) != n) {
+      return failure(k, at + "the configuration is disconnected after the move to " + show(s.to));
+    }
+  }
+
+  std::vector<Cell> final_cells = where;
+  std::vector<Cell> goal_cells = goal.cells();
+  std::sort(final_cells.begin(), final_cells.end());
+  std::sort(goal_cells.begin(), goal_cells.end());
+  if (final_cells != goal_cells) {
+    std::size_t missing = 0;
+    for (const Cell c : goal_cells) missing += std::binary_search(final_cells.begin(), final_cells.end(), c) ? 0 : 1;
+    return failure(std::nullopt, "the final configuration misses " + std::to_string(missing) + " goal cells");
+  }
+  if (stated_actions) {
+    if (stated_actions->size() != n) {
+      return failure(std::nullopt, "action counts name " + std::to_string(stated_actions->size()) +
+                                       " modules, the start has " + std::to_string(n));
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      if ((*stated_actions)[i] != counted[i]) {
+        return failure(std::nullopt, "module " + start.design().module(graph::ModuleId{static_cast<std::uint32_t>(i)})
+                                                     .label.to_string() +
+                                         " is stated to make " + std::to_string((*stated_actions)[i]) +
+                                         " moves but makes " + std::to_string(counted[i]));
+      }
+    }
+  }
+  return PlanCheckResult{true, std::nullopt, ""};
+}
+
+}  // namespace mrs::proofs

@@ -1,0 +1,1 @@
+mrs_add_test_suite(embedding LIBS mrs::embedding mrs::proofs)
