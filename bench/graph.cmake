@@ -1,0 +1,2 @@
+set(MRS_BENCH_SMOKE_FILTER_graph "/100$")
+mrs_add_benchmark(graph LIBS mrs::graph)

@@ -1,0 +1,7 @@
+#!/usr/bin/env bash
+# The main job (README's demo command): installs missing Debian packages, builds the release preset and runs
+# `mrs demo`, which writes its report and figures into ./mrs-report (or the folder given with -o).
+set -euo pipefail
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+"$here/scripts/build.sh" release mrs
+exec "$here/build/release/cli/mrs" demo "$@"

@@ -1,0 +1,66 @@
+#pragma once
+// Runs the `mrs` tool with a shell command line and captures its exit code, standard output and standard error.
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <sys/wait.h>
+
+namespace mrs::testing {
+
+struct ToolRun {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+inline std::string slurp(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+/// Runs `MRS_TOOL <arguments>` through /bin/sh (so pipes and redirections in `arguments` work).
+inline ToolRun run_tool(const std::string& arguments, const std::string& before = "") {
+  const auto dir = std::filesystem::temp_directory_path();
+  const auto out_file = dir / ("mrs-test-out-" + std::to_string(::getpid()));
+  const auto err_file = dir / ("mrs-test-err-" + std::to_string(::getpid()));
+  const std::string command = before + std::string(MRS_TOOL) + " " + arguments + " >" + out_file.string() + " 2>" +
+                              err_file.string();
+  const int status = std::system(command.c_str());
+  ToolRun run;
+  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  run.out = slurp(out_file);
+  run.err = slurp(err_file);
+  std::filesystem::remove(out_file);
+  std::filesystem::remove(err_file);
+  return run;
+}
+
+/// A file in a fresh temporary folder, removed with the folder at the end of the test.
+class TempDir {
+public:
+  TempDir() : path_(std::filesystem::temp_directory_path() / ("mrs-test-" + std::to_string(::getpid()) + "-" +
+                                                               std::to_string(counter()++))) {
+    std::filesystem::create_directories(path_);
+  }
+  ~TempDir() { std::filesystem::remove_all(path_); }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+
+  [[nodiscard]] std::string write(const std::string& name, const std::string& contents) const {
+    std::ofstream(path_ / name) << contents;
+    return (path_ / name).string();
+  }
+  [[nodiscard]] std::string file(const std::string& name) const { return (path_ / name).string(); }
+  [[nodiscard]] const std::filesystem::path& path() const { return path_; }
+
+private:
+  static int& counter() {
+    static int n = 0;
+    return n;
+  }
+  std::filesystem::path path_;
+};
+
+}  // namespace mrs::testing
