@@ -12,6 +12,7 @@ function(mrs_add_fuzz_target target)
     target_compile_options(fuzz_${target} PRIVATE -fsanitize=fuzzer,address,undefined)
     target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer,address,undefined)
     target_link_libraries(fuzz_${target} PRIVATE ${ARG_LIBS})
+    add_dependencies(mrs_fuzz_targets fuzz_${target})
   elseif(MRS_BUILD_TESTS)
     add_executable(fuzz_${target}_replay ${dir}/${target}.cpp ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/replay_main.cpp)
     target_link_libraries(fuzz_${target}_replay PRIVATE ${ARG_LIBS})
@@ -21,6 +22,8 @@ function(mrs_add_fuzz_target target)
 endfunction()
 
 if(MRS_BUILD_FUZZ)
+  # `cmake --build --preset fuzz --target mrs_fuzz_targets` builds the fuzzers and only what they need.
+  add_custom_target(mrs_fuzz_targets)
   # The libraries must be instrumented for coverage too.
   foreach(lib IN ITEMS mrs_core mrs_graph mrs_proofs mrs_embedding mrs_decision mrs_planning mrs_clustering mrs_controller)
     if(TARGET ${lib})

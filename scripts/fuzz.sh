@@ -4,7 +4,7 @@
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 seconds=${1:-30}
-"$here/scripts/build.sh" fuzz
+"$here/scripts/build.sh" fuzz mrs_fuzz_targets
 cd "$here"
 status=0
 for binary in build/fuzz/fuzz/*/fuzz_*; do

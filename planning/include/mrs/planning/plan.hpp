@@ -61,6 +61,9 @@ struct PlanParams {
   std::optional<double> time_limit_seconds;   ///< none: astar/greedy unbounded, ompl 10 s
   std::size_t astar_max_modules = 10;         ///< automatic uses astar up to this many modules
   std::size_t astar_node_limit = 2'000'000;   ///< expanded states before astar gives up
+  /// OMPL planner for Planner::ompl: "LatticeAStar" (weighted A*, weight 2), "LatticeGreedy", or "auto"
+  /// (LatticeAStar up to astar_max_modules modules, else LatticeGreedy).
+  std::string ompl_planner = "auto";
 };
 
 /// Outcome of planning.

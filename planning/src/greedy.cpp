@@ -1,0 +1,282 @@
+// The scalable planner. Invariant: the structure is connected before and after every move. Each round picks a
+// module that is not on a goal cell and is not an articulation point, and moves it along the surface of the
+// others (breadth-first search over legal single-module moves with the others fixed) into the nearest empty
+// goal cell. While it travels the others do not move, so they stay connected, and every move's target touches
+// a support, so the whole stays connected too. Each such round fills one more goal cell, so there are at most
+// as many rounds as start modules off the goal.
+//
+// When no such module can reach an empty goal cell (an empty goal cell enclosed by the structure, or every
+// off-goal module holding the structure together), a module already on a goal cell that is not an articulation
+// point moves into an empty goal cell instead, which moves the hole; it is taken only if a normal round is
+// possible right after it, so the number of rounds stays bounded.
+#include <algorithm>
+#include <cstdint>
+#include <deque>
+#include <limits>
+#include <random>
+#include <unordered_map>
+
+#include "lattice.hpp"
+#include "search.hpp"
+
+namespace mrs::planning::detail {
+namespace {
+
+constexpr int kUnreached = std::numeric_limits<int>::max();
+
+struct Found {
+  std::size_t module = 0;
+  std::vector<CellMove> path;
+};
+
+class Greedy {
+public:
+  Greedy(const std::vector<Cell>& start, const std::vector<Cell>& goal, std::uint64_t seed) : pos_(start) {
+    Cell low = start.front();
+    Cell high = low;
+    for (const auto* cells : {&start, &goal}) {
+      for (const Cell c : *cells) {
+        low = {std::min(low.x, c.x), std::min(low.y, c.y), std::min(low.z, c.z)};
+        high = {std::max(high.x, c.x), std::max(high.y, c.y), std::max(high.z, c.z)};
+      }
+    }
+    // Modules at rest sit on start or goal cells; a travelling one stays within two cells of the others.
+    const Cell margin{3, 3, 3};
+    grid_ = Grid(low - margin, high + margin);
+    goal_ = Grid(low - margin, high + margin);
+    dist_ = Grid(low - margin, high + margin);
+    for (std::size_t i = 0; i < pos_.size(); ++i) grid_.set(pos_[i], static_cast<std::int32_t>(i));
+    for (const Cell c : goal) goal_.set(c, 1);
+    goal_cells_ = goal;
+    std::mt19937_64 rng(seed);
+    tie_.resize(pos_.size());
+    for (auto& t : tie_) t = rng();
+  }
+
+  [[nodiscard]] std::size_t off_goal() const {
+    std::size_t count = 0;
+    for (const Cell c : pos_) count += goal_.occupied(c) ? 0 : 1;
+    return count;
+  }
+
+  SearchOutcome run(const StopFn& stop) {
+    SearchOutcome out;
+    std::vector<CellMove> moves;
+    while (off_goal() > 0) {
+      if (stop && stop()) {
+        out.note = "greedy: time limit reached with " + std::to_string(off_goal()) + " modules off the goal";
+        out.expanded = searches_;
+        return out;
+      }
+      std::optional<Found> found = find_round(/*from_goal=*/false);
+      if (!found) found = unlock();
+      if (!found) {
+        out.note = "greedy: stuck with " + std::to_string(off_goal()) +
+                   " modules off the goal (no movable module reaches an empty goal cell)";
+        out.expanded = searches_;
+        return out;
+      }
+      apply(*found);
+      moves.insert(moves.end(), found->path.begin(), found->path.end());
+    }
+    out.moves = std::move(moves);
+    out.expanded = searches_;
+    return out;
+  }
+
+private:
+  void apply(const Found& f) {
+    const Cell from = pos_[f.module];
+    const Cell to = f.path.back().to;
+    grid_.set(from, -1);
+    grid_.set(to, static_cast<std::int32_t>(f.module));
+    pos_[f.module] = to;
+  }
+  void undo(const Found& f, Cell from) {
+    grid_.set(pos_[f.module], -1);
+    grid_.set(from, static_cast<std::int32_t>(f.module));
+    pos_[f.module] = from;
+  }
+
+  bool empty_goal(Cell c) const { return goal_.occupied(c) && !grid_.occupied(c); }
+
+  // Articulation points of the module graph (face adjacency), iterative Hopcroft–Tarjan.
+  std::vector<char> articulation() const {
+    const std::size_t n = pos_.size();
+    std::vector<int> disc(n, -1), low(n, 0);
+    std::vector<char> ap(n, 0);
+    struct Frame {
+      std::size_t v;
+      std::int64_t parent;
+      std::size_t dir;
+      int children;
+    };
+    int timer = 0;
+    std::vector<Frame> stack{{0, -1, 0, 0}};
+    disc[0] = low[0] = timer++;
+    while (!stack.empty()) {
+      Frame& f = stack.back();
+      if (f.dir < kUnit.size()) {
+        const std::int32_t w = grid_.at(pos_[f.v] + kUnit[f.dir++]);
+        if (w < 0 || w == f.parent) continue;
+        const auto wi = static_cast<std::size_t>(w);
+        if (disc[wi] < 0) {
+          disc[wi] = low[wi] = timer++;
+          ++f.children;
+          stack.push_back({wi, static_cast<std::int64_t>(f.v), 0, 0});
+        } else {
+          low[f.v] = std::min(low[f.v], disc[wi]);
+        }
+        continue;
+      }
+      const Frame done = f;
+      stack.pop_back();
+      if (stack.empty()) {
+        if (done.children > 1) ap[done.v] = 1;
+      } else {
+        Frame& p = stack.back();
+        low[p.v] = std::min(low[p.v], low[done.v]);
+        if (p.parent >= 0 && low[done.v] >= disc[p.v]) ap[p.v] = 1;
+      }
+    }
+    return ap;
+  }
+
+  // Move distance over the surface from every empty cell to the nearest empty goal cell, all modules in place
+  // (the moving module's own absence is ignored: this only ranks candidates; the exact search decides).
+  void flood() {
+    for (const Cell c : touched_) dist_.set(c, -1);
+    touched_.clear();
+    std::deque<Cell> queue;
+    for (const Cell c : goal_cells_) {
+      if (!grid_.occupied(c)) {
+        dist_.set(c, 0);
+        touched_.push_back(c);
+        queue.push_back(c);
+      }
+    }
+    const auto occ = [&](Cell c) { return grid_.occupied(c); };
+    while (!queue.empty()) {
+      const Cell c = queue.front();
+      queue.pop_front();
+      const int d = dist_.at(c);
+      for_each_move(c, occ, [&](Cell to, MoveKind) {
+        if (dist_.at(to) >= 0 || !dist_.inside(to)) return;
+        dist_.set(to, d + 1);
+        touched_.push_back(to);
+        queue.push_back(to);
+      });
+    }
+  }
+
+  int score(std::size_t m) const {
+    const Cell a = pos_[m];
+    const auto occ = [&](Cell c) { return c != a && grid_.occupied(c); };
+    int best = kUnreached;
+    for_each_move(a, occ, [&](Cell to, MoveKind) {
+      const int d = dist_.at(to);
+      if (d >= 0) best = std::min(best, d + 1);
+    });
+    return best;
+  }
+
+  // Breadth-first search of module m alone over the others to the nearest empty goal cell.
+  std::optional<std::vector<CellMove>> route(std::size_t m) {
+    ++searches_;
+    const Cell a = pos_[m];
+    const auto occ = [&](Cell c) { return c != a && grid_.occupied(c); };
+    std::unordered_map<Cell, CellMove, graph::CellHash> parent;
+    std::deque<Cell> queue{a};
+    parent.emplace(a, CellMove{a, a, MoveKind::slide});
+    while (!queue.empty()) {
+      const Cell c = queue.front();
+      queue.pop_front();
+      if (c != a && empty_goal(c)) {
+        std::vector<CellMove> path;
+        for (Cell x = c; x != a; x = parent.at(x).from) path.push_back(parent.at(x));
+        std::reverse(path.begin(), path.end());
+        return path;
+      }
+      for_each_move(c, occ, [&](Cell to, MoveKind kind) {
+        if (!grid_.inside(to) || parent.contains(to)) return;
+        parent.emplace(to, CellMove{c, to, kind});
+        queue.push_back(to);
+      });
+    }
+    return std::nullopt;
+  }
+
+  // One round: the best-ranked movable module (off the goal, or on it when `from_goal`) that reaches an empty
+  // goal cell.
+  std::optional<Found> find_round(bool from_goal) {
+    const std::vector<char> ap = articulation();
+    flood();
+    struct Candidate {
+      int score;
+      std::uint64_t tie;
+      std::size_t module;
+    };
+    std::vector<Candidate> candidates;
+    for (std::size_t m = 0; m < pos_.size(); ++m) {
+      if (ap[m] || goal_.occupied(pos_[m]) != from_goal) continue;
+      candidates.push_back({score(m), tie_[m], m});
+    }
+    std::sort(candidates.begin(), candidates.end(), [](const Candidate& x, const Candidate& y) {
+      return x.score != y.score ? x.score < y.score : x.tie < y.tie;
+    });
+    std::size_t tried_reached = 0;
+    std::size_t tried_unreached = 0;
+    for (const Candidate& c : candidates) {
+      if (c.score == kUnreached ? ++tried_unreached > kUnreachedTries : ++tried_reached > kReachedTries) continue;
+      if (auto path = route(c.module)) return Found{c.module, std::move(*path)};
+    }
+    return std::nullopt;
+  }
+
+  // A module on a goal cell moves into an empty goal cell, if a normal round is possible afterwards.
+  std::optional<Found> unlock() {
+    const std::vector<char> ap = articulation();
+    flood();
+    std::vector<std::pair<int, std::size_t>> order;
+    for (std::size_t m = 0; m < pos_.size(); ++m) {
+      if (!ap[m] && goal_.occupied(pos_[m])) order.emplace_back(score(m), m);
+    }
+    std::sort(order.begin(), order.end());
+    if (order.size() > kUnlockTries) order.resize(kUnlockTries);
+    for (const auto& [ignored, m] : order) {
+      auto path = route(m);
+      if (!path) continue;
+      const Found f{m, std::move(*path)};
+      const Cell from = pos_[m];
+      apply(f);
+      const bool unlocked = find_round(false).has_value();
+      undo(f, from);
+      if (unlocked) return f;
+    }
+    return std::nullopt;
+  }
+
+  static constexpr std::size_t kReachedTries = 8;
+  static constexpr std::size_t kUnreachedTries = 2;
+  static constexpr std::size_t kUnlockTries = 24;
+
+  std::vector<Cell> pos_;
+  std::vector<Cell> goal_cells_;
+  Grid grid_;
+  Grid goal_;
+  Grid dist_;
+  std::vector<Cell> touched_;
+  std::vector<std::uint64_t> tie_;
+  std::uint64_t searches_ = 0;
+};
+
+}  // namespace
+
+SearchOutcome greedy_search(const std::vector<Cell>& start, const std::vector<Cell>& goal, std::uint64_t seed,
+                            const StopFn& stop) {
+  if (start.empty()) return SearchOutcome{std::vector<CellMove>{}, 0, ""};
+  Greedy greedy(start, goal, seed);
+  return greedy.run(stop);
+}
+
+}  // namespace mrs::planning::detail

@@ -1,0 +1,63 @@
+#pragma once
+// Private: the Hungarian algorithm, shared by the goal assignment and the A* heuristic.
+
+#include <algorithm>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+namespace mrs::planning::detail {
+
+// Hungarian algorithm (Kuhn–Munkres with potentials, the O(k²·k) shortest-augmenting-path form) on a k×k cost
+// matrix given by a function; returns the column matched to each row.
+template <class Cost>
+inline std::vector<std::size_t> hungarian(std::size_t k, const Cost& cost) {
+  constexpr std::int64_t kInf = std::numeric_limits<std::int64_t>::max() / 4;
+  // 1-based, row 0 / column 0 are the virtual start of each augmenting search.
+  std::vector<std::int64_t> u(k + 1, 0), v(k + 1, 0), minv(k + 1);
+  std::vector<std::size_t> p(k + 1, 0), way(k + 1, 0);
+  std::vector<char> used(k + 1);
+  for (std::size_t i = 1; i <= k; ++i) {
+    p[0] = i;
+    std::size_t j0 = 0;
+    std::fill(minv.begin(), minv.end(), kInf);
+    std::fill(used.begin(), used.end(), 0);
+    do {
+      used[j0] = 1;
+      const std::size_t i0 = p[j0];
+      std::int64_t delta = kInf;
+      std::size_t j1 = 0;
+      for (std::size_t j = 1; j <= k; ++j) {
+        if (used[j]) continue;
+        const std::int64_t cur = cost(i0 - 1, j - 1) - u[i0] - v[j];
+        if (cur < minv[j]) {
+          minv[j] = cur;
+          way[j] = j0;
+        }
+        if (minv[j] < delta) {
+          delta = minv[j];
+          j1 = j;
+        }
+      }
+      for (std::size_t j = 0; j <= k; ++j) {
+        if (used[j]) {
+          u[p[j]] += delta;
+          v[j] -= delta;
+        } else {
+          minv[j] -= delta;
+        }
+      }
+      j0 = j1;
+    } while (p[j0] != 0);
+    do {
+      const std::size_t j1 = way[j0];
+      p[j0] = p[j1];
+      j0 = j1;
+    } while (j0 != 0);
+  }
+  std::vector<std::size_t> row_to_col(k);
+  for (std::size_t j = 1; j <= k; ++j) row_to_col[p[j] - 1] = j - 1;
+  return row_to_col;
+}
+
+}  // namespace mrs::planning::detail

@@ -1,0 +1,101 @@
+#pragma once
+// Private helpers of planning/: a dense occupancy grid and the single-module move generator of the
+// sliding-cube model (SPEC §5). The checker in proofs/ re-derives all of this on its own.
+
+#include <array>
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+#include "mrs/graph/cell.hpp"
+#include "mrs/planning/plan.hpp"
+
+namespace mrs::planning::detail {
+
+using graph::Cell;
+
+inline constexpr std::array<Cell, 6> kUnit{{{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}}};
+
+inline bool perpendicular(Cell a, Cell b) { return a.x * b.x + a.y * b.y + a.z * b.z == 0; }
+
+// Module index per cell (-1 empty) over a box; cells outside the box read as empty and are never written.
+// Large boxes fall back to a hash map.
+class Grid {
+public:
+  Grid() = default;
+  Grid(Cell low, Cell high) {
+    const auto span = [](int a, int b) { return static_cast<std::int64_t>(b) - a + 1; };
+    sx_ = span(low.x, high.x);
+    sy_ = span(low.y, high.y);
+    sz_ = span(low.z, high.z);
+    low_ = low;
+    const std::int64_t volume = sx_ * sy_ * sz_;
+    dense_ = volume <= kDenseLimit;
+    if (dense_) cells_.assign(static_cast<std::size_t>(volume), -1);
+  }
+  [[nodiscard]] std::int32_t at(Cell c) const {
+    if (dense_) {
+      const std::int64_t i = index(c);
+      return i < 0 ? -1 : cells_[static_cast<std::size_t>(i)];
+    }
+    const auto it = sparse_.find(c);
+    return it == sparse_.end() ? -1 : it->second;
+  }
+  [[nodiscard]] bool occupied(Cell c) const { return at(c) >= 0; }
+  void set(Cell c, std::int32_t module) {
+    if (dense_) {
+      const std::int64_t i = index(c);
+      if (i >= 0) cells_[static_cast<std::size_t>(i)] = module;
+    } else if (module < 0) {
+      sparse_.erase(c);
+    } else {
+      sparse_[c] = module;
+    }
+  }
+  [[nodiscard]] bool inside(Cell c) const { return !dense_ || index(c) >= 0; }
+
+private:
+  static constexpr std::int64_t kDenseLimit = std::int64_t{1} << 25;
+  [[nodiscard]] std::int64_t index(Cell c) const {
+    const std::int64_t x = static_cast<std::int64_t>(c.x) - low_.x;
+    const std::int64_t y = static_cast<std::int64_t>(c.y) - low_.y;
+    const std::int64_t z = static_cast<std::int64_t>(c.z) - low_.z;
+    if (x < 0 || y < 0 || z < 0 || x >= sx_ || y >= sy_ || z >= sz_) return -1;
+    return (z * sy_ + y) * sx_ + x;
+  }
+  bool dense_ = true;
+  Cell low_;
+  std::int64_t sx_ = 0, sy_ = 0, sz_ = 0;
+  std::vector<std::int32_t> cells_;
+  std::unordered_map<Cell, std::int32_t, graph::CellHash> sparse_;
+};
+
+// Calls f(to, kind) for every legal move of a module at `from`, where `occupied(c)` says whether c holds
+// another module (the caller makes the mover itself read as empty). Targets are distinct.
+template <class Occupied, class F>
+void for_each_move(Cell from, const Occupied& occupied, F&& f) {
+  for (const Cell d : kUnit) {
+    const Cell b = from + d;
+    if (occupied(b)) continue;
+    bool slide = false;
+    for (const Cell n : kUnit) {
+      if (perpendicular(d, n) && occupied(from + n) && occupied(b + n)) {
+        slide = true;
+        break;
+      }
+    }
+    if (slide) f(b, MoveKind::slide);
+  }
+  // A convex target a + d + n has two corners (d then n, or n then d), but their conditions exclude each other
+  // (one needs a + n occupied and a + d empty, the other the reverse), so every target is reported once.
+  for (const Cell d : kUnit) {
+    if (occupied(from + d)) continue;
+    for (const Cell n : kUnit) {
+      if (!perpendicular(d, n) || !occupied(from + n)) continue;
+      const Cell target = from + d + n;
+      if (!occupied(target)) f(target, MoveKind::convex);
+    }
+  }
+}
+
+}  // namespace mrs::planning::detail

@@ -1,0 +1,49 @@
+#pragma once
+// Private search routines of planning/, shared by the public planners and the OMPL planners (ompl_planner.cpp).
+
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "mrs/graph/cell.hpp"
+#include "mrs/planning/plan.hpp"
+
+namespace mrs::planning::detail {
+
+// A move of an unlabelled configuration: the module on `from` goes to `to`.
+struct CellMove {
+  graph::Cell from;
+  graph::Cell to;
+  MoveKind kind;
+};
+
+// Returns true when the search must stop (time limit, OMPL's termination condition).
+using StopFn = std::function<bool()>;
+
+struct SearchOutcome {
+  std::optional<std::vector<CellMove>> moves;  // none: failed
+  std::uint64_t expanded = 0;
+  std::string note;
+};
+
+// (Weighted) A* over unlabelled configurations, heuristic = minimum-cost assignment under move_distance
+// (admissible and consistent: one move changes it by at most one). weight 1 gives optimal plans.
+SearchOutcome astar_search(const std::vector<graph::Cell>& start, const std::vector<graph::Cell>& goal, double weight,
+                           std::uint64_t node_limit, const StopFn& stop);
+
+// The scalable surface-moving planner.
+SearchOutcome greedy_search(const std::vector<graph::Cell>& start, const std::vector<graph::Cell>& goal,
+                            std::uint64_t seed, const StopFn& stop);
+
+// Lower bound of an unlabelled configuration against the goal (exact Hungarian; small inputs).
+std::size_t assignment_bound(const std::vector<graph::Cell>& cells, const std::vector<graph::Cell>& goal);
+
+// Through OMPL (ompl_planner.cpp): SimpleSetup with our lattice state space and planner `name`
+// ("LatticeAStar" or "LatticeGreedy").
+SearchOutcome ompl_search(const std::vector<graph::Cell>& start, const std::vector<graph::Cell>& goal,
+                          const std::string& planner_name, double seconds, std::uint64_t seed);
+
+}  // namespace mrs::planning::detail
