@@ -12,6 +12,12 @@ option(MRS_BUILD_FUZZ "Build the fuzz targets with libFuzzer (clang); without it
 set(MRS_SKIP_LAYERS "" CACHE STRING "Layers to leave out of this build tree (a developer's partial build)")
 option(MRS_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
+# ccache, when installed (scripts/install-deps.sh installs it), makes rebuilds of the three CI presets cheap.
+find_program(MRS_CCACHE ccache)
+if(MRS_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${MRS_CCACHE})
+endif()
+
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(MrsWarnings)   # mrs_warnings: a private, never exported interface target
 include(MrsLayer)      # mrs_add_layer(): one library per layer folder
