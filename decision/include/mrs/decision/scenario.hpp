@@ -1,0 +1,46 @@
+#pragma once
+/// \file
+/// The thesis' sensing scenario (section 3.6): detectors temperature, humidity, salinity; morphologies boat,
+/// wheel, snake with events E1 = [1,2,1], E2 = [1,0,1], E3 = [0,0,1]; the Fig. 3.3 score table; τ = 100;
+/// the ε grid {0.2, 0.5, 0.75, 1} (one ε for all detectors per run, as in the thesis). Data come either from the
+/// built-in seeded generator or from the real extracts (Intel Berkeley Lab motes paired index by index with
+/// Argo profiles, as the thesis does; the two sources share no time base).
+
+#include <array>
+#include <cstdint>
+#include <string>
+
+#include "mrs/decision/pipeline.hpp"
+
+namespace mrs::decision {
+
+/// The thesis' ε grid.
+inline constexpr std::array<double, 4> kThesisEpsilons{0.2, 0.5, 0.75, 1.0};
+
+/// The thesis' scenario config with one ε for all detectors. Resolutions (LEC): 0.01 °C, 0.01 %RH,
+/// 0.001 PSU.
+[[nodiscard]] DecisionConfig thesis_config(double epsilon);
+
+/// Parameters of the built-in generator.
+struct GeneratorParams {
+  std::uint64_t seed = 1;    ///< same seed, same stream (no std:: distributions, whose output varies by library)
+  std::size_t slots = 1000;  ///< number of slots (10 periods of τ = 100 by default)
+};
+
+/// A three-detector stream (temperature, humidity, salinity) whose statistics resemble the real extracts:
+/// half-hourly slots with a daily cycle, humidity moving against temperature, heavy-tailed slot-to-slot changes
+/// (most below the sensor's step, a few jumps of a degree or more), readings rounded to 0.1 °C / 0.1 %RH like
+/// the Intel extract and to 0.001 PSU like Argo; salinity is smooth with a lag-1 spread of about 0.01 PSU.
+/// The environment switches, at seeded random times (every 1.5 to 4 periods), between flat land, water and a
+/// tunnel, which move the levels that the score table sees. One difference from the real data is deliberate:
+/// the Argo extracts' salinity (35.4–36.6 PSU) lies wholly above Fig. 3.3's top edge 34.9, where every reading
+/// scores 3 and the three events (which all expect salinity score 1) tie; the generator keeps Argo's variability
+/// but centres salinity near Fig. 3.3's bands (34.2–34.9). O(slots).
+[[nodiscard]] Readings generate_sensing_stream(const GeneratorParams& params);
+
+/// The real extracts from `data_dir` (the folder described by its README): Intel lab temperature and humidity
+/// (motes in file order, slots in order) paired index by index with Argo salinity (profile SD5903586_001 then
+/// SR2902204_131), as long as both last (883 slots). Throws mrs::InputError if a file is missing or malformed.
+[[nodiscard]] Readings load_shared_extracts(const std::string& data_dir);
+
+}  // namespace mrs::decision
