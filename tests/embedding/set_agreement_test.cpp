@@ -1,0 +1,183 @@
+// SET = naive SET = FSET = ranked FSET on random tree pairs (SPEC §9), against the brute-force oracle on tiny
+// pairs, invariance under relabelling, and every witness accepted by the independent checker.
+
+#include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
+
+#include <algorithm>
+#include <map>
+#include <random>
+#include <set>
+#include <sstream>
+
+#include "mrs/embedding/embed.hpp"
+#include "mrs/proofs/embedding_witness.hpp"
+#include "mrs/test_support/design_generators.hpp"
+#include "mrs/test_support/embedding_oracle.hpp"
+#include "set_test_helpers.hpp"
+
+namespace mrs::embedding {
+namespace {
+
+namespace ts = mrs::test_support;
+
+/// A tree that embeds in the tree `super` by construction: a random connected piece of it, with some degree-2
+/// modules suppressed and some functions dropped, in a random order. At most max_modules modules.
+graph::Design tree_minor(const graph::Design& super, std::mt19937_64& rng, std::size_t max_modules) {
+  const std::size_t n = super.module_count();
+  const std::size_t target = std::uniform_int_distribution<std::size_t>(1, std::min(n, max_modules))(rng);
+  std::vector<std::set<std::size_t>> adj(n);
+  std::vector<char> kept(n, 0);
+  std::vector<std::size_t> frontier{std::uniform_int_distribution<std::size_t>(0, n - 1)(rng)};
+  std::vector<std::size_t> order;
+  kept[frontier[0]] = 1;
+  order.push_back(frontier[0]);
+  std::vector<std::pair<std::size_t, std::size_t>> candidate_links;
+  const auto add_candidates = [&](std::size_t v) {
+    for (const graph::ModuleId w : super.neighbours(graph::ModuleId{static_cast<std::uint32_t>(v)})) {
+      if (kept[w.index()] == 0) candidate_links.emplace_back(v, w.index());
+    }
+  };
+  add_candidates(order[0]);
+  while (order.size() < target && !candidate_links.empty()) {
+    const std::size_t pick = std::uniform_int_distribution<std::size_t>(0, candidate_links.size() - 1)(rng);
+    const auto [from, to] = candidate_links[pick];
+    candidate_links.erase(candidate_links.begin() + static_cast<std::ptrdiff_t>(pick));
+    if (kept[to] != 0) continue;
+    kept[to] = 1;
+    order.push_back(to);
+    adj[from].insert(to);
+    adj[to].insert(from);
+    add_candidates(to);
+  }
+  // Suppress degree-2 modules: in a tree their two neighbours are never linked already.
+  for (const std::size_t v : order) {
+    if (kept[v] == 0 || adj[v].size() != 2 || !std::bernoulli_distribution(0.4)(rng)) continue;
+    const std::size_t a = *adj[v].begin();
+    const std::size_t b = *adj[v].rbegin();
+    adj[a].erase(v);
+    adj[b].erase(v);
+    adj[a].insert(b);
+    adj[b].insert(a);
+    adj[v].clear();
+    kept[v] = 0;
+  }
+  std::vector<std::size_t> alive;
+  for (const std::size_t v : order) {
+    if (kept[v] != 0) alive.push_back(v);
+  }
+  std::shuffle(alive.begin(), alive.end(), rng);
+  std::map<std::size_t, std::uint32_t> index;
+  std::vector<graph::Module> modules;
+  for (const std::size_t v : alive) {
+    index[v] = static_cast<std::uint32_t>(modules.size());
+    graph::Module m;
+    m.label = graph::ModuleLabel(std::uint64_t{modules.size()});
+    std::vector<std::string> functions;
+    for (const std::string& f : super.modules()[v].functions.names()) {
+      if (std::bernoulli_distribution(0.6)(rng)) functions.push_back(f);
+    }
+    m.functions = graph::FunctionSet(functions);
+    modules.push_back(m);
+  }
+  std::vector<graph::Link> links;
+  for (const std::size_t v : alive) {
+    for (const std::size_t w : adj[v]) {
+      if (index.at(v) < index.at(w)) links.push_back({graph::ModuleId{index.at(v)}, graph::ModuleId{index.at(w)}});
+    }
+  }
+  return graph::Design::with_links("tree-minor", std::move(modules), std::move(links));
+}
+
+/// A random tree pair: super a random tree with functions; sub a tree minor of it (a yes by construction) or an
+/// independent random tree (mostly no).
+std::pair<graph::Design, graph::Design> tree_pair(std::uint64_t seed, std::size_t max_sub, std::size_t max_super) {
+  std::mt19937_64 rng(seed);
+  const std::size_t n2 = std::uniform_int_distribution<std::size_t>(1, max_super)(rng);
+  graph::Design super = ts::with_random_functions(ts::random_tree_design(rng, n2), rng, 0.2);
+  if (std::bernoulli_distribution(0.5)(rng)) return {tree_minor(super, rng, max_sub), super};
+  const std::size_t n1 = std::uniform_int_distribution<std::size_t>(1, max_sub)(rng);
+  return {ts::with_random_functions(ts::random_tree_design(rng, n1), rng, 0.1), super};
+}
+
+std::string show(const graph::Design& sub, const graph::Design& super, std::uint64_t seed) {
+  std::ostringstream out;
+  out << "seed " << seed << ": sub " << ts::describe(sub) << "; super " << ts::describe(super);
+  return out.str();
+}
+
+constexpr std::array<Algorithm, 4> kTreeOnly{Algorithm::set, Algorithm::set_naive, Algorithm::fset,
+                                             Algorithm::fset_ranked};
+
+RC_GTEST_PROP(SetAgreement, SetNaiveSetFsetAndRankedFsetGiveOneAnswerOnEveryTreePair, ()) {
+  const auto seed = *rc::gen::arbitrary<std::uint64_t>();
+  const auto [sub, super] = tree_pair(seed, 14, 26);
+  RC_TAG(sub.module_count() <= super.module_count() ? "fits by size" : "too big");
+  std::optional<Answer> first;
+  for (const bool shortcuts : {false, true}) {
+    for (const Algorithm a : kTreeOnly) {
+      const EmbedResult r = testing::run(sub, super, a, shortcuts, seed);
+      RC_ASSERT(r.answer != Answer::undecided);
+      if (!first) first = r.answer;
+      if (r.answer != *first) RC_FAIL(to_string(a) + " disagrees; " + show(sub, super, seed));
+      if (r.answer == Answer::yes) {
+        RC_ASSERT(r.witness.has_value());
+        const proofs::CheckResult check = proofs::check_embedding(sub, super, *r.witness);
+        if (!check) RC_FAIL(to_string(a) + " witness rejected: " + check.reason + "; " + show(sub, super, seed));
+      }
+    }
+  }
+  RC_TAG(*first == Answer::yes ? "yes" : "no");
+}
+
+TEST(SetAgreement, TwoThousandFixedSeedTreePairsGiveOneAnswerAcrossAlgorithms) {
+  // A count that does not depend on RC_PARAMS; about half are yes by construction.
+  std::size_t yes = 0;
+  for (std::uint64_t seed = 0; seed < 2000; ++seed) {
+    const auto [sub, super] = tree_pair(seed * 7919 + 17, 10, 18);
+    const EmbedResult reference = testing::run(sub, super, Algorithm::set, false, seed);
+    for (const Algorithm a : {Algorithm::set_naive, Algorithm::fset, Algorithm::fset_ranked}) {
+      ASSERT_EQ(testing::run(sub, super, a, false, seed).answer, reference.answer)
+          << to_string(a) << " " << show(sub, super, seed);
+    }
+    if (reference.answer == Answer::yes) ++yes;
+  }
+  EXPECT_GT(yes, 600U) << "the generator should give plenty of yes-instances";
+  EXPECT_LT(yes, 1900U) << "and plenty of no-instances";
+}
+
+TEST(SetAgreement, SetAgreesWithTheBruteForceOracleOnTinyTreePairs) {
+  for (std::uint64_t seed = 0; seed < 1500; ++seed) {
+    const auto [sub, super] = tree_pair(seed * 104729 + 3, ts::kOracleMaxSub, ts::kOracleMaxSuper);
+    const bool oracle = ts::brute_force_embedding(sub, super).has_value();
+    const EmbedResult r = testing::run(sub, super, Algorithm::set, false, seed);
+    ASSERT_EQ(r.answer, oracle ? Answer::yes : Answer::no) << show(sub, super, seed);
+  }
+}
+
+RC_GTEST_PROP(SetAgreement, AnswersDoNotChangeWhenModulesAreRelabelled, ()) {
+  const auto seed = *rc::gen::arbitrary<std::uint64_t>();
+  const auto [sub, super] = tree_pair(seed, 12, 22);
+  std::mt19937_64 rng(seed ^ 0x5A5A);
+  const graph::Design sub2 = ts::permuted(sub, ts::random_permutation(rng, sub.module_count()));
+  const graph::Design super2 = ts::permuted(super, ts::random_permutation(rng, super.module_count()));
+  for (const Algorithm a : kTreeOnly) {
+    const Answer before = testing::run(sub, super, a, false, seed).answer;
+    const EmbedResult after = testing::run(sub2, super2, a, false, seed + 1);
+    if (after.answer != before) RC_FAIL(to_string(a) + " changed under relabelling; " + show(sub, super, seed));
+    if (after.answer == Answer::yes) RC_ASSERT(proofs::check_embedding(sub2, super2, *after.witness).ok);
+  }
+}
+
+RC_GTEST_PROP(SetAgreement, ATreeMinorOfATreeAlwaysEmbeds, ()) {
+  const auto seed = *rc::gen::arbitrary<std::uint64_t>();
+  std::mt19937_64 rng(seed);
+  const std::size_t n2 = *rc::gen::inRange<std::size_t>(1, 60);
+  const graph::Design super = ts::with_random_functions(ts::random_tree_design(rng, n2), rng, 0.3);
+  const graph::Design sub = tree_minor(super, rng, 40);
+  const EmbedResult r = testing::run(sub, super, Algorithm::set, true, seed);
+  if (r.answer != Answer::yes) RC_FAIL("a minor by construction was refused: " + r.note + "; " + show(sub, super, seed));
+}
+
+}  // namespace
+}  // namespace mrs::embedding
