@@ -64,7 +64,7 @@ TEST_P(ShowRejects, BadInputWithOneMessageAndExitCode2) {
 INSTANTIATE_TEST_SUITE_P(
     Tool, ShowRejects,
     ::testing::Values(
-        BadFile{"malformed JSON", "{\"format\": ", "line 1, column 12: malformed JSON: unexpected end of input; expected '[', '{', or a literal"},
+        BadFile{"malformed JSON", "{\"format\": ", "line 1, column 12: malformed JSON: syntax error while parsing value - unexpected end of input; expected '[', '{', or a literal"},
         BadFile{"unknown key", R"({"format": "mrs-design-1", "modules": [{"id": 0, "colour": 1}]})",
                 "modules[0].colour: unknown key \"colour\" (expected one of: id, functions, cell, energy)"},
         BadFile{"wrong type", R"({"format": "mrs-design-1", "modules": [{"id": 0, "cell": "here"}]})",
