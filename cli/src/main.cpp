@@ -36,6 +36,11 @@ int main(int argc, char** argv) {
   } catch (const std::bad_alloc&) {
     std::cerr << "mrs: out of memory\n";
     return static_cast<int>(mrs::ExitCode::input_error);
+  } catch (const std::exception& e) {
+    // Not bad input: a failed self-check (e.g. a demo mission whose certificate did not verify). Exit code 4 keeps it
+    // apart from the answers 0 / 1 / 3 and from input errors.
+    std::cerr << "mrs: internal failure: " << e.what() << '\n';
+    return 4;
   }
   return 0;
 }
