@@ -1,0 +1,231 @@
+// The whole pipeline: per-period bits of every method agree with the stand-alone baselines, streaming equals
+// batch, memory stays bounded over 10^7 slots, and the generator resembles the real extracts.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <numeric>
+#include <set>
+
+#include "mrs/decision/io.hpp"
+#include "mrs/decision/pipeline.hpp"
+#include "mrs/decision/scenario.hpp"
+
+namespace mrs::decision {
+namespace {
+
+std::vector<double> column(const Readings& r, std::size_t k, std::size_t first, std::size_t count) {
+  std::vector<double> out;
+  for (std::size_t t = first; t < first + count; ++t) out.push_back(r.slot(t)[k]);
+  return out;
+}
+
+TEST(Pipeline, BitsOfEveryMethodFollowTheDocumentedAccounting) {
+  const DecisionConfig c = thesis_config(0.5);
+  const Readings r = generate_sensing_stream({7, 1050});
+  const auto reports = run_pipeline(r, c);
+  ASSERT_EQ(reports.size(), 11U);  // ten full periods and a partial one of 50 slots
+  EXPECT_EQ(reports.back().readings, 50U);
+  for (const auto& p : reports) {
+    EXPECT_EQ(p.bits.raw, p.readings * 3 * 32);
+    EXPECT_EQ(p.bits.thesis, p.stored * (3 * 32 + 7));
+    std::uint64_t lec = 0;
+    std::uint64_t deadband_bits = 0;
+    std::uint64_t pmc_bits = 0;
+    for (std::size_t k = 0; k < 3; ++k) {
+      const auto values = column(r, k, p.first_slot, p.readings);
+      std::vector<std::int64_t> samples;
+      for (double x : values) samples.push_back(lec_quantise(x, c.detectors[k].resolution));
+      BitStream s;
+      lec_encode(samples, s);
+      EXPECT_EQ(lec_decode(s, samples.size()), samples);
+      lec += s.size();
+      const auto kept = deadband(values, c.detectors[k].epsilon);
+      EXPECT_EQ(p.deadband_kept[k], kept.size());
+      deadband_bits += kept.size() * (32 + 7);
+      const auto segments = pmc_mr(values, c.detectors[k].epsilon);
+      EXPECT_EQ(p.pmc_segments[k], segments.size());
+      pmc_bits += segments.size() * (32 + 7);
+    }
+    EXPECT_EQ(p.bits.lec, lec);
+    EXPECT_EQ(p.bits.deadband, deadband_bits);
+    EXPECT_EQ(p.bits.pmc_mr, pmc_bits);
+    // Votes and signed score counts cover every slot.
+    EXPECT_EQ(std::accumulate(p.event_votes.begin(), p.event_votes.end(), std::uint64_t{0}), p.readings);
+    for (const auto& s : p.signed_scores) EXPECT_EQ(std::accumulate(s.begin(), s.end(), std::uint64_t{0}), p.readings);
+  }
+}
+
+TEST(Pipeline, PeriodicDecisionUsesTheStoredVectorsOfItsPeriod) {
+  const DecisionConfig c = thesis_config(0.75);
+  const Readings r = generate_sensing_stream({3, 300});
+  const auto reports = run_pipeline(r, c);
+  ASSERT_EQ(reports.size(), 3U);
+  const ScoreTable table = score_table(c);
+  for (const auto& p : reports) {
+    const std::vector<double> rows(r.values.begin() + static_cast<std::ptrdiff_t>(p.first_slot * 3),
+                                   r.values.begin() + static_cast<std::ptrdiff_t>((p.first_slot + p.readings) * 3));
+    std::vector<double> eps;
+    for (const auto& d : c.detectors) eps.push_back(d.epsilon);
+    const Reduction red = reduce(rows, eps);
+    EXPECT_EQ(red.stored(), p.stored);
+    std::vector<ScoreCounts> counts(3);
+    count_scores(red, table, counts);
+    const auto m = memberships(counts);
+    EXPECT_EQ(m, p.memberships);
+    const auto d = decide_periodic(m, c.events);
+    EXPECT_EQ(d.event, p.decision.event);
+    EXPECT_EQ(d.strengths, p.decision.strengths);
+  }
+}
+
+TEST(Pipeline, StreamingOverTenMillionSlotsKeepsMemoryBoundedByOnePeriod) {
+  const DecisionConfig c = thesis_config(0.2);
+  SensingPipeline pipeline(c);
+  // A deterministic stream that changes every slot by more than ε, so that every reading is stored: the worst
+  // case for memory. A generated period is reused to keep the test fast.
+  std::vector<double> period;
+  for (std::size_t t = 0; t < c.period; ++t) {
+    const double step = static_cast<double>(t % 2);
+    period.insert(period.end(), {20.0 + step, 33.0 + step, 34.5 + step});
+  }
+  std::size_t capacity_after_first = 0;
+  std::size_t reports = 0;
+  std::uint64_t readings = 0;
+  std::uint64_t stored = 0;
+  constexpr std::size_t kSlots = 10'000'000;
+  for (std::size_t t = 0; t < kSlots; ++t) {
+    const std::size_t i = t % c.period;
+    if (auto report = pipeline.push(std::span<const double>(period).subspan(i * 3, 3))) {
+      ++reports;
+      readings += report->readings;
+      stored += report->stored;
+      if (reports == 1) capacity_after_first = pipeline.stored_capacity_bytes();
+      ASSERT_EQ(pipeline.stored_capacity_bytes(), capacity_after_first) << "period " << report->index;
+    }
+  }
+  EXPECT_EQ(reports, kSlots / c.period);
+  EXPECT_EQ(readings, kSlots);
+  EXPECT_EQ(stored, kSlots);  // every reading was stored, and still nothing grew
+  EXPECT_EQ(pipeline.peak_stored(), c.period);
+  EXPECT_LE(capacity_after_first, c.period * (3 + 1) * sizeof(double));
+}
+
+TEST(Pipeline, StreamingAndBatchGiveTheSameReports) {
+  const DecisionConfig c = thesis_config(1.0);
+  const Readings r = generate_sensing_stream({11, 420});
+  const auto batch = run_pipeline(r, c);
+  SensingPipeline pipeline(c);
+  std::vector<PeriodReport> streamed;
+  for (std::size_t t = 0; t < r.slots(); ++t)
+    if (auto p = pipeline.push(r.slot(t))) streamed.push_back(*p);
+  if (auto p = pipeline.finish()) streamed.push_back(*p);
+  ASSERT_EQ(streamed.size(), batch.size());
+  for (std::size_t i = 0; i < batch.size(); ++i) {
+    EXPECT_EQ(streamed[i].stored, batch[i].stored);
+    EXPECT_EQ(streamed[i].bits, batch[i].bits);
+    EXPECT_EQ(streamed[i].decision.strengths, batch[i].decision.strengths);
+  }
+  EXPECT_FALSE(pipeline.finish());
+}
+
+TEST(Pipeline, LargerEpsilonNeverStoresMoreOnTheSameStream) {
+  const Readings r = generate_sensing_stream({5, 1000});
+  std::size_t previous = SIZE_MAX;
+  for (double eps : kThesisEpsilons) {
+    std::size_t stored = 0;
+    for (const auto& p : run_pipeline(r, thesis_config(eps))) stored += p.stored;
+    EXPECT_LE(stored, previous) << "epsilon " << eps;
+    previous = stored;
+  }
+}
+
+struct Stats {
+  double mean = 0, sd = 0, diff_sd = 0, small_change_share = 0;
+};
+
+Stats stats(const Readings& r, std::size_t k, double small) {
+  Stats s;
+  const std::size_t n = r.slots();
+  for (std::size_t t = 0; t < n; ++t) s.mean += r.slot(t)[k] / static_cast<double>(n);
+  for (std::size_t t = 0; t < n; ++t) s.sd += std::pow(r.slot(t)[k] - s.mean, 2) / static_cast<double>(n);
+  s.sd = std::sqrt(s.sd);
+  for (std::size_t t = 1; t < n; ++t) {
+    const double d = r.slot(t)[k] - r.slot(t - 1)[k];
+    s.diff_sd += d * d / static_cast<double>(n - 1);
+    s.small_change_share += std::abs(d) <= small ? 1.0 / static_cast<double>(n - 1) : 0;
+  }
+  s.diff_sd = std::sqrt(s.diff_sd);
+  return s;
+}
+
+TEST(Generator, SameSeedSameStreamOtherSeedOtherStream) {
+  EXPECT_EQ(generate_sensing_stream({42, 500}), generate_sensing_stream({42, 500}));
+  EXPECT_NE(generate_sensing_stream({42, 500}).values, generate_sensing_stream({43, 500}).values);
+}
+
+TEST(Generator, SlotToSlotChangesResembleTheIntelMotesAndArgoProfiles) {
+  // Targets measured on the extracts (intel-lab: lag-1 change sd 0.99 °C and 1.6 %RH, 78 % / 65 % of changes
+  // within 0.5; argo: lag-1 salinity change sd 0.010–0.018 PSU). Checked on a long stream within loose factors.
+  const Readings r = generate_sensing_stream({1, 20000});
+  const Stats t = stats(r, 0, 0.5);
+  const Stats h = stats(r, 1, 0.5);
+  const Stats s = stats(r, 2, 0.01);
+  EXPECT_GT(t.diff_sd, 0.5);
+  EXPECT_LT(t.diff_sd, 2.0);
+  EXPECT_GT(t.small_change_share, 0.6);
+  EXPECT_LT(t.small_change_share, 0.9);
+  EXPECT_GT(h.diff_sd, 0.8);
+  EXPECT_LT(h.diff_sd, 3.2);
+  EXPECT_GT(h.small_change_share, 0.45);
+  EXPECT_LT(h.small_change_share, 0.85);
+  EXPECT_GT(s.diff_sd, 0.005);
+  EXPECT_LT(s.diff_sd, 0.036);
+  EXPECT_GT(t.sd, 1.0);
+  EXPECT_LT(t.sd, 7.0);
+  EXPECT_GT(h.sd, 2.0);
+  EXPECT_LT(h.sd, 14.0);
+}
+
+TEST(Generator, ThesisScenarioOnGeneratedDataChoosesMoreThanOneMorphology) {
+  const auto reports = run_pipeline(generate_sensing_stream({1, 1000}), thesis_config(0.5));
+  ASSERT_EQ(reports.size(), 10U);
+  std::set<std::size_t> chosen;
+  for (const auto& p : reports) chosen.insert(p.decision.event);
+  EXPECT_GE(chosen.size(), 2U);
+}
+
+std::filesystem::path shared_data() { return MRS_SHARED_DATA_DIR; }
+
+TEST(RealData, GeneratorStatisticsAreComparableToTheExtracts) {
+  if (!std::filesystem::exists(shared_data() / "intel-lab"))
+    GTEST_SKIP() << "real extracts not found at " << shared_data() << " (MRS_SHARED_DATA_DIR); skipping";
+  const Readings real = load_shared_extracts(shared_data().string());
+  const Readings generated = generate_sensing_stream({1, real.slots()});
+  for (std::size_t k = 0; k < 3; ++k) {
+    const double small = k == 2 ? 0.01 : 0.5;
+    const Stats a = stats(real, k, small);
+    const Stats b = stats(generated, k, small);
+    EXPECT_GT(b.diff_sd, a.diff_sd / 3) << real.detectors[k];
+    EXPECT_LT(b.diff_sd, a.diff_sd * 3) << real.detectors[k];
+    EXPECT_NEAR(b.small_change_share, a.small_change_share, 0.25) << real.detectors[k];
+  }
+}
+
+TEST(RealData, ThesisPipelineRunsOnTheExtractsAndSalinityAlwaysScoresThree) {
+  if (!std::filesystem::exists(shared_data() / "argo"))
+    GTEST_SKIP() << "real extracts not found at " << shared_data() << " (MRS_SHARED_DATA_DIR); skipping";
+  const Readings real = load_shared_extracts(shared_data().string());
+  EXPECT_EQ(real.slots(), 883U);  // 548 + 335 Argo levels, the shorter source
+  const auto reports = run_pipeline(real, thesis_config(0.5));
+  ASSERT_EQ(reports.size(), 9U);
+  for (const auto& p : reports) {
+    // The extracts' salinity (35.4–36.6 PSU) is above Fig. 3.3's top edge: every reading scores +3.
+    EXPECT_EQ(p.signed_scores[2][6], p.readings);
+    EXPECT_LE(p.stored, p.readings);
+    EXPECT_LT(p.bits.thesis, p.bits.raw);
+  }
+}
+
+}  // namespace
+}  // namespace mrs::decision
