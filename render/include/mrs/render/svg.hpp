@@ -1,0 +1,53 @@
+#pragma once
+/// \file
+/// SVG pictures of designs (issue 2, `mrs render`):
+/// - lattice configurations as isometric cubes, seen from (+x, +y, +z): drawn back to front (painter's order),
+///   top faces light, +y ("left") faces mid, +x ("right") faces dark, coloured by function set, with a legend;
+///   only faces whose neighbouring cell is empty are drawn, so a 4000-module robot stays a few hundred kB;
+/// - abstract designs (no cells) as a 2-D layered drawing: breadth-first layers from the first module of each
+///   component, links as lines;
+/// - plans as a strip (or an SMIL animation) of frames, the modules moved since the previous frame highlighted.
+/// Output is a complete, deterministic SVG document.
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "mrs/graph/design.hpp"
+
+namespace mrs::render {
+
+/// How to draw one design.
+struct RenderOptions {
+  std::string title;              ///< shown above the picture; empty: "<name> — <n> modules"
+  int max_pixels = 800;           ///< width/height attributes: the longer side of the picture, in pixels
+  bool legend = true;             ///< list each function set with its colour and count
+  /// Cube outlines: drawn when a cube edge is at least this many pixels long, so that small robots show their
+  /// modules and large ones do not turn into a mesh of lines.
+  double outline_min_pixels = 6.0;
+  std::vector<graph::ModuleId> highlight;  ///< modules drawn in the highlight colour (e.g. a moved module)
+};
+
+/// The picture of `design`: isometric cubes if every module has a cell, a layered node-link drawing otherwise.
+/// An empty design gives a picture with its title only. Complexity O(n log n).
+[[nodiscard]] std::string render_svg(const graph::Design& design, const RenderOptions& options = {});
+
+/// How to draw a sequence of configurations (a plan).
+struct FramesOptions {
+  RenderOptions frame;          ///< per-frame options (the title is the caption above the strip)
+  std::size_t max_frames = 24;  ///< more frames are sampled evenly, the first and the last always kept
+  std::size_t columns = 0;      ///< frames per row of the strip; 0: up to 6
+  bool animate = false;         ///< one SMIL-animated picture (frames shown in turn, looping) instead of a strip
+  double seconds_per_frame = 0.6;  ///< for `animate`
+};
+
+/// A strip of frames, or an animation: frame i highlights the modules whose cell differs from frame i - 1 and
+/// outlines (dashed) the cells they left. All frames share one view, so modules do not jump between frames.
+/// Preconditions: every frame has cells; frames with the same module count name modules by the same ids.
+/// Complexity O(total modules · log).
+[[nodiscard]] std::string render_frames_svg(const std::vector<graph::Design>& frames, const FramesOptions& options = {});
+
+/// The legend entry of a module: its functions joined with '+', or "plain" for a module without functions.
+[[nodiscard]] std::string function_key(const graph::Module& module);
+
+}  // namespace mrs::render
