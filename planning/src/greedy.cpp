@@ -71,6 +71,11 @@ public:
       std::optional<Found> found = find_round(/*from_goal=*/false);
       if (!found) found = unlock();
       if (!found) {
+        // Push an enclosed hole outwards, then go on with the normal rounds.
+        if (auto pushes = push_hole()) {
+          moves.insert(moves.end(), pushes->begin(), pushes->end());
+          continue;
+        }
         out.note = "greedy: stuck with " + std::to_string(off_goal()) +
                    " modules off the goal (no movable module reaches an empty goal cell)";
         out.expanded = searches_;
@@ -252,6 +257,66 @@ private:
       const bool unlocked = find_round(false).has_value();
       undo(f, from);
       if (unlocked) return f;
+    }
+    return std::nullopt;
+  }
+
+  // An empty goal cell that nothing reaches (typically enclosed): the modules on a shortest chain of goal cells
+  // from it to a goal cell with an empty neighbour each slide one cell back into the hole, which so travels to
+  // the surface. Kept only when every push is legal (mover not an articulation point) and a normal round is
+  // possible afterwards.
+  std::optional<std::vector<CellMove>> push_hole() {
+    for (const Cell q : goal_cells_) {
+      if (grid_.occupied(q)) continue;
+      std::unordered_map<Cell, Cell, graph::CellHash> parent{{q, q}};
+      std::deque<Cell> queue{q};
+      std::optional<Cell> exit;
+      while (!queue.empty() && !exit) {
+        const Cell c = queue.front();
+        queue.pop_front();
+        for (const Cell d : kUnit) {
+          const Cell next = c + d;
+          if (c != q && !grid_.occupied(next) && next != q) {
+            exit = c;
+            break;
+          }
+          if (grid_.occupied(next) && goal_.occupied(next) && !parent.contains(next)) {
+            parent.emplace(next, c);
+            queue.push_back(next);
+          }
+        }
+      }
+      if (!exit) continue;
+      std::vector<Cell> chain;  // q, c1, ..., exit
+      for (Cell c = *exit; c != q; c = parent.at(c)) chain.push_back(c);
+      chain.push_back(q);
+      std::reverse(chain.begin(), chain.end());
+      std::vector<std::pair<Found, Cell>> done;
+      bool ok = true;
+      for (std::size_t i = 1; i < chain.size() && ok; ++i) {
+        const Cell from = chain[i];
+        const Cell to = chain[i - 1];
+        const auto m = static_cast<std::size_t>(grid_.at(from));
+        const std::vector<char> ap = articulation();
+        std::optional<MoveKind> kind;
+        const auto occ = [&](Cell c) { return c != from && grid_.occupied(c); };
+        for_each_move(from, occ, [&](Cell t, MoveKind k) {
+          if (t == to) kind = k;
+        });
+        if (ap[m] || !kind) {
+          ok = false;
+          break;
+        }
+        Found f{m, {CellMove{from, to, *kind}}};
+        apply(f);
+        done.emplace_back(std::move(f), from);
+      }
+      if (ok && find_round(false)) {
+        std::vector<CellMove> moves;
+        for (const auto& [f, from] : done) moves.push_back(f.path.front());
+        return moves;
+      }
+      for (auto it = done.rbegin(); it != done.rend(); ++it) undo(it->first, it->second);
     }
     return std::nullopt;
   }

@@ -245,7 +245,7 @@ std::shared_ptr<og::SimpleSetup> make_setup(const std::vector<Cell>& start, cons
 
 std::vector<CellMove> moves_of(const og::PathGeometric& path) {
   std::vector<CellMove> moves;
-  for (std::size_t i = 1; i < path.getStateCount(); ++i) {
+  for (unsigned int i = 1; i < path.getStateCount(); ++i) {
     const auto m = single_move(cells_of(path.getState(i - 1)), cells_of(path.getState(i)));
     if (m) moves.push_back(*m);
   }

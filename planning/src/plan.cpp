@@ -4,6 +4,7 @@
 #include <chrono>
 #include <unordered_map>
 
+#include "mrs/core/assert.hpp"
 #include "mrs/core/error.hpp"
 #include "mrs/graph/algorithms.hpp"
 #include "mrs/proofs/plan_checker.hpp"

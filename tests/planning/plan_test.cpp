@@ -1,0 +1,234 @@
+#include "mrs/planning/plan.hpp"
+
+#include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
+
+#include <algorithm>
+#include <deque>
+#include <map>
+#include <set>
+
+#include "mrs/core/error.hpp"
+#include "mrs/graph/catalogue.hpp"
+#include "mrs/graph/generators.hpp"
+#include "mrs/planning/ompl_benchmark.hpp"
+#include "mrs/proofs/plan_checker.hpp"
+
+namespace {
+
+using mrs::graph::Cell;
+using mrs::graph::Configuration;
+namespace planning = mrs::planning;
+
+Configuration cells(const std::vector<Cell>& c) { return Configuration::from_cells("c", c); }
+
+Configuration polycube(std::size_t n, std::uint64_t seed) {
+  return Configuration::from_design(mrs::graph::random_polycube(n, seed));
+}
+
+// Checks a solved result with the independent checker, and the bound.
+void expect_valid(const Configuration& start, const Configuration& goal, const planning::PlanResult& r) {
+  ASSERT_EQ(r.status, planning::Status::solved) << r.note;
+  EXPECT_TRUE(r.plan.verified);
+  std::vector<mrs::proofs::PlanStep> steps;
+  for (const auto& m : r.plan.moves) {
+    steps.push_back({m.module, m.from, m.to,
+                     m.kind == planning::MoveKind::slide ? mrs::proofs::StepKind::slide : mrs::proofs::StepKind::convex});
+  }
+  const auto check = mrs::proofs::check_plan(start, goal, steps, r.plan.actions);
+  EXPECT_TRUE(check.ok) << check.reason;
+  EXPECT_LE(r.plan.lower_bound, r.plan.moves.size());
+}
+
+// Oracle: breadth-first search over unlabelled configurations with its own move generator written from the
+// SPEC's definitions (not planning/'s), returning the optimal number of moves.
+std::optional<std::size_t> bfs_moves(std::vector<Cell> start, std::vector<Cell> goal, std::size_t limit) {
+  std::sort(start.begin(), start.end());
+  std::sort(goal.begin(), goal.end());
+  const std::vector<Cell> dirs{{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  const auto has = [](const std::vector<Cell>& s, Cell c) { return std::binary_search(s.begin(), s.end(), c); };
+  const auto connected = [&](const std::vector<Cell>& s) {
+    std::set<Cell> seen{s.front()};
+    std::deque<Cell> q{s.front()};
+    while (!q.empty()) {
+      const Cell c = q.front();
+      q.pop_front();
+      for (const Cell d : dirs) {
+        if (has(s, c + d) && seen.insert(c + d).second) q.push_back(c + d);
+      }
+    }
+    return seen.size() == s.size();
+  };
+  std::map<std::vector<Cell>, std::size_t> dist{{start, 0}};
+  std::deque<std::vector<Cell>> q{start};
+  while (!q.empty()) {
+    const auto s = q.front();
+    q.pop_front();
+    const std::size_t d = dist[s];
+    if (s == goal) return d;
+    if (dist.size() > limit) return std::nullopt;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      std::vector<Cell> rest = s;
+      rest.erase(rest.begin() + static_cast<std::ptrdiff_t>(i));
+      if (!rest.empty() && !connected(rest)) continue;
+      const Cell a = s[i];
+      std::set<Cell> targets;
+      for (const Cell dd : dirs) {
+        for (const Cell n : dirs) {
+          if (dd.x * n.x + dd.y * n.y + dd.z * n.z != 0) continue;
+          if (!has(rest, a + dd) && has(rest, a + n) && has(rest, a + dd + n)) targets.insert(a + dd);
+          if (has(rest, a + n) && !has(rest, a + dd) && !has(rest, a + dd + n)) targets.insert(a + dd + n);
+        }
+      }
+      for (const Cell t : targets) {
+        std::vector<Cell> next = rest;
+        next.push_back(t);
+        std::sort(next.begin(), next.end());
+        if (dist.emplace(next, d + 1).second) q.push_back(next);
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+TEST(Planning, MoveDistanceCountsDiagonalStepsAsOneMove) {
+  EXPECT_EQ(planning::move_distance({0, 0, 0}, {0, 0, 0}), 0);
+  EXPECT_EQ(planning::move_distance({0, 0, 0}, {1, 1, 0}), 1);
+  EXPECT_EQ(planning::move_distance({0, 0, 0}, {3, 0, 0}), 3);
+  EXPECT_EQ(planning::move_distance({0, 0, 0}, {2, 2, 2}), 3);
+}
+
+TEST(Planning, MinCostAssignmentMatchesCommonCellsToThemselves) {
+  const auto start = cells({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}});
+  const auto goal = cells({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}});
+  const auto a = planning::min_cost_assignment(start, goal);
+  EXPECT_TRUE(a.exact);
+  EXPECT_EQ(a.cost, 1U);
+  EXPECT_EQ(a.assigned_cell[0], (Cell{0, 0, 0}));
+  EXPECT_EQ(a.assigned_cell[2], (Cell{1, 1, 0}));
+}
+
+TEST(Planning, AStarFindsTheOneMovePlanOfAnL) {
+  const auto start = cells({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}});
+  const auto goal = cells({{0, 1, 0}, {1, 0, 0}, {1, 1, 0}});
+  planning::PlanParams p;
+  p.planner = planning::Planner::astar;
+  const auto r = planning::plan(start, goal, p);
+  expect_valid(start, goal, r);
+  EXPECT_EQ(r.plan.moves.size(), 1U);
+  EXPECT_EQ(r.plan.actions[0], 1U);
+}
+
+TEST(Planning, RejectsDifferentModuleCountsAsInputError) {
+  EXPECT_THROW((void)planning::plan(cells({{0, 0, 0}, {1, 0, 0}}), cells({{0, 0, 0}})), mrs::InputError);
+}
+
+TEST(Planning, RejectsADisconnectedGoalAsInputError) {
+  EXPECT_THROW((void)planning::plan(cells({{0, 0, 0}, {1, 0, 0}}), cells({{0, 0, 0}, {2, 0, 0}})), mrs::InputError);
+}
+
+TEST(Planning, AStarEqualsBreadthFirstSearchOnTinyInstances) {
+  std::size_t compared = 0;
+  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+    const std::size_t n = 3 + seed % 3;
+    const auto start = polycube(n, seed);
+    const auto goal = planning::place_goal(start, polycube(n, seed + 1000), planning::Placement::overlap);
+    const auto oracle = bfs_moves(start.cells(), goal.cells(), 200'000);
+    if (!oracle) continue;
+    planning::PlanParams p;
+    p.planner = planning::Planner::astar;
+    const auto r = planning::plan(start, goal, p);
+    expect_valid(start, goal, r);
+    EXPECT_EQ(r.plan.moves.size(), *oracle) << "seed " << seed;
+    ++compared;
+  }
+  EXPECT_GE(compared, 30U);
+}
+
+RC_GTEST_PROP(Planning, EveryGreedyPlanOnRandomPolycubesPassesTheChecker, ()) {
+  const auto n = *rc::gen::inRange<std::size_t>(2, 120);
+  const auto seed = *rc::gen::inRange<std::uint64_t>(1, 1'000'000);
+  const auto start = polycube(n, seed);
+  const auto goal = planning::place_goal(start, polycube(n, seed + 7), planning::Placement::overlap);
+  planning::PlanParams p;
+  p.planner = planning::Planner::greedy;
+  const auto r = planning::plan(start, goal, p);
+  RC_ASSERT(r.status == planning::Status::solved);
+  RC_ASSERT(r.plan.verified);
+  RC_ASSERT(!planning::verify(start, goal, r.plan).has_value());
+  RC_ASSERT(r.plan.lower_bound <= r.plan.moves.size());
+}
+
+TEST(Planning, GreedySolvesRandomPairsUpTo200Modules) {
+  for (const std::size_t n : {10U, 50U, 100U, 200U}) {
+    for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+      const auto start = polycube(n, seed);
+      const auto goal = planning::place_goal(start, polycube(n, seed + 100), planning::Placement::overlap);
+      planning::PlanParams p;
+      p.planner = planning::Planner::greedy;
+      SCOPED_TRACE("n " + std::to_string(n) + ", seed " + std::to_string(seed));
+      expect_valid(start, goal, planning::plan(start, goal, p));
+    }
+  }
+}
+
+TEST(Planning, PlanJsonRoundTrips) {
+  const auto start = polycube(12, 3);
+  const auto goal = planning::place_goal(start, polycube(12, 4), planning::Placement::overlap);
+  const auto r = planning::plan(start, goal);
+  ASSERT_EQ(r.status, planning::Status::solved) << r.note;
+  const std::string text = planning::format_plan(r.plan, start);
+  EXPECT_EQ(planning::parse_plan(text, start), r.plan);
+}
+
+TEST(Planning, PlanJsonRejectsAnUnknownModule) {
+  const auto start = cells({{0, 0, 0}, {1, 0, 0}});
+  EXPECT_THROW((void)planning::parse_plan(
+                   R"({"moves": [{"module": 9, "from": [0,0,0], "to": [1,1,0], "kind": "convex"}]})", start),
+               mrs::InputError);
+  EXPECT_THROW((void)planning::parse_plan(R"({"moves": [], "extra": 1})", start), mrs::InputError);
+}
+
+TEST(Planning, FramesReplayThePlan) {
+  const auto start = cells({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}});
+  const auto goal = cells({{0, 1, 0}, {1, 0, 0}, {1, 1, 0}});
+  const auto r = planning::plan(start, goal);
+  const auto f = planning::frames(start, r.plan);
+  ASSERT_EQ(f.size(), r.plan.moves.size() + 1);
+  auto last = f.back().cells();
+  auto want = goal.cells();
+  std::sort(last.begin(), last.end());
+  std::sort(want.begin(), want.end());
+  EXPECT_EQ(last, want);
+}
+
+TEST(Planning, OmplPlannersSolveThroughOmplsPlannerApi) {
+  const auto start = polycube(8, 11);
+  const auto goal = planning::place_goal(start, polycube(8, 12), planning::Placement::overlap);
+  for (const std::string name : {"LatticeAStar", "LatticeGreedy"}) {
+    planning::PlanParams p;
+    p.planner = planning::Planner::ompl;
+    p.ompl_planner = name;
+    p.time_limit_seconds = 20.0;
+    expect_valid(start, goal, planning::plan(start, goal, p));
+  }
+}
+
+TEST(Planning, OmplBenchmarkLogReadsBack) {
+  const auto start = polycube(6, 5);
+  const auto goal = planning::place_goal(start, polycube(6, 6), planning::Placement::overlap);
+  planning::OmplBenchmarkParams p;
+  p.runs = 2;
+  p.max_seconds = 10.0;
+  const std::string log = planning::run_ompl_benchmark(start, goal, p);
+  const auto runs = planning::read_ompl_benchmark_log(log);
+  ASSERT_EQ(runs.size(), 2U);
+  for (const auto& r : runs) {
+    EXPECT_EQ(r.solved.size(), 2U);
+    EXPECT_DOUBLE_EQ(r.success_rate(), 1.0) << r.planner;
+    EXPECT_EQ(r.moves.size(), 2U);
+  }
+  EXPECT_THROW((void)planning::read_ompl_benchmark_log("not a log"), mrs::InputError);
+}
+
+}  // namespace
