@@ -11,6 +11,7 @@
 #include "mrs/core/assert.hpp"
 #include "mrs/core/error.hpp"
 #include "mrs/graph/algorithms.hpp"
+#include "mrs/proofs/cluster_checker.hpp"
 
 namespace mrs::clustering {
 
@@ -296,6 +297,25 @@ RunResult run(const graph::Design& design, const RunParams& params, const Module
   build_inter_tree(design, root, result.cliques, rank, result);
   build_intra_trees(design, params, state, rank, result);
   return result;
+}
+
+std::optional<std::string> verify(const graph::Design& design, const RunResult& result, const ModuleState& state) {
+  proofs::ClusterCertificate c;
+  c.cliques = result.cliques;
+  c.cluster_of.assign(result.cluster_of.begin(), result.cluster_of.end());
+  const auto to_certificate = [](const Tree& tree) {
+    proofs::TreeCertificate t;
+    t.root = tree.root;
+    for (std::size_t k = 1; k < tree.members.size(); ++k) t.child_parent.emplace_back(tree.members[k], tree.parent[k]);
+    return t;
+  };
+  c.inter_tree = to_certificate(result.inter_tree);
+  for (const Tree& tree : result.intra_trees) c.intra_trees.push_back(to_certificate(tree));
+  c.energies = state.residual_energy;
+  c.label_rank = label_ranks(design);
+  const auto check = proofs::check_clusters(design, c);
+  if (check.ok) return std::nullopt;
+  return check.reason;
 }
 
 }  // namespace mrs::clustering

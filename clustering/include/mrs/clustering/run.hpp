@@ -9,6 +9,7 @@
 /// therefore changes nothing but names (tested).
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -96,5 +97,11 @@ void validate(const graph::Design& design, const RunParams& params, const Module
 ///   spends nothing relays for free) and as +infinity when Er_i = 0 < Ep_i + Em_i. Ties: lower label of j, then
 ///   of i. Because W_ij depends on i only, this Prim-style growth is Dijkstra with arc cost 1/W_i.
 [[nodiscard]] RunResult run(const graph::Design& design, const RunParams& params, const ModuleState& state);
+
+/// Checks `result` with the independent cluster checker of proofs/ (partition; every module at a nearest clique,
+/// ties by energy then label; every tree spans its modules over existing links; inter-tree depths are hop
+/// distances). Returns the checker's reason on failure, nothing on success. O(K·(n + m)) for K cliques.
+[[nodiscard]] std::optional<std::string> verify(const graph::Design& design, const RunResult& result,
+                                                const ModuleState& state);
 
 }  // namespace mrs::clustering

@@ -1,0 +1,211 @@
+// The message-level simulation: hand-counted packets, the energy ledger, relabelling and the scenario runner.
+#include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
+
+#include <algorithm>
+#include <map>
+#include <numeric>
+#include <random>
+
+#include "instances.hpp"
+#include "mrs/clustering/scenario.hpp"
+#include "mrs/clustering/simulation.hpp"
+#include "mrs/graph/generators.hpp"
+
+namespace {
+
+using mrs::clustering::ModuleState;
+using mrs::clustering::Phase;
+using mrs::clustering::RunParams;
+using mrs::clustering::TransitionReport;
+using mrs::graph::ModuleId;
+
+std::uint64_t phase(const TransitionReport& r, Phase p) { return r.sent_by_phase[static_cast<std::size_t>(p)]; }
+
+TEST(Simulation, CentralisedUnicastsEveryMoveFromTheMedianAndBack) {
+  const auto chain = mrs::graph::chain(5);  // 0-1-2-3-4: the median is 2
+  ModuleState state{std::vector<double>(5, 10.0), {1, 0, 0, 0, 2}, {}};
+  const auto r = mrs::clustering::simulate_centralised(chain, {}, state);
+  EXPECT_EQ(r.sink, ModuleId{2});
+  // Module 0: one move, 2 hops each way; module 4: two moves, 2 hops each way.
+  EXPECT_EQ(phase(r, Phase::command), 6U);
+  EXPECT_EQ(phase(r, Phase::ack), 6U);
+  EXPECT_EQ(r.total_sent, 12U);
+  EXPECT_EQ(r.sent, (std::vector<std::uint64_t>{1, 2, 3, 4, 2}));
+  EXPECT_EQ(r.received, (std::vector<std::uint64_t>{1, 2, 3, 4, 2}));
+  EXPECT_EQ(r.consumed[2], 0.2 * 3);
+  EXPECT_EQ(r.consumed[4], 0.2 * 2 + 0.8 * 2);
+}
+
+TEST(Simulation, VpAddsTheGradientFloodAndOneRequestPerMovingModule) {
+  const auto chain = mrs::graph::chain(5);
+  ModuleState state{std::vector<double>(5, 10.0), {1, 0, 0, 0, 2}, {}};
+  const auto r = mrs::clustering::simulate_vp(chain, {}, state);
+  EXPECT_EQ(phase(r, Phase::gradient), 4U);  // every module forwards once, to all neighbours but its parent
+  EXPECT_EQ(phase(r, Phase::request), 4U);   // modules 0 and 4, 2 hops each
+  EXPECT_EQ(phase(r, Phase::command), 6U);
+  EXPECT_EQ(phase(r, Phase::ack), 6U);
+  EXPECT_EQ(r.total_sent, 20U);
+}
+
+TEST(Simulation, RunCountsEveryPhaseOnAChain) {
+  // Chain 0-1-2-3-4, n = 2 (|M_i| = degree), N = 2, T = 6: cliques 1, 2, 3 (A = 0 there).
+  const auto chain = mrs::graph::chain(5);
+  RunParams params;
+  params.hops = 2;
+  params.neighbour_threshold = 2;
+  ModuleState state{{10, 10, 12, 10, 10}, {3, 0, 0, 0, 1}, {}};
+  mrs::clustering::RunResult s;
+  const auto r = mrs::clustering::simulate_run(chain, params, state, &s);
+  ASSERT_EQ(s.cliques, (std::vector<ModuleId>{ModuleId{1}, ModuleId{2}, ModuleId{3}}));
+  EXPECT_EQ(r.sink, ModuleId{2});  // most energy
+  EXPECT_EQ(phase(r, Phase::neighbour_discovery), 8U);  // TTL 1: every module beacons its neighbours (sum of degrees)
+  EXPECT_EQ(phase(r, Phase::clique_announcement), 6U);  // cliques: 2+2+2; modules 0 and 4: degree 1 minus parent
+  // Root election: round 0, the cliques send 6 packets; 1 and 3 adopt 2 (better) and forward to 0 and 4 (not
+  // back to 2); 0 and 4 adopt 1 and 3 in round 0 and then 2 in round 1, forwarding nothing (no other neighbour).
+  EXPECT_EQ(phase(r, Phase::root_election), 8U);
+  EXPECT_EQ(phase(r, Phase::inter_join), 2U);
+  // Cliques 1 and 3 announce Et to 0 and 4, which attach back; clique 2 has no in-cluster neighbour.
+  EXPECT_EQ(phase(r, Phase::intra_tree), 4U);
+  EXPECT_EQ(phase(r, Phase::report), 2U);
+  EXPECT_EQ(phase(r, Phase::summary), 2U);
+  EXPECT_EQ(phase(r, Phase::schedule), 2U);
+  EXPECT_EQ(phase(r, Phase::command), 4U);  // 3 moves of 0 (1 hop from clique 1), 1 of 4
+  EXPECT_EQ(phase(r, Phase::ack), 4U);
+  EXPECT_EQ(phase(r, Phase::done), 2U);
+  EXPECT_EQ(r.total_sent, 44U);
+}
+
+void expect_ledger_exact(const TransitionReport& r, const ModuleState& state, const mrs::clustering::EnergyModel& m) {
+  std::uint64_t by_phase = 0;
+  for (auto count : r.sent_by_phase) by_phase += count;
+  RC_ASSERT(by_phase == r.total_sent);
+  RC_ASSERT(r.total_sent == r.total_received);  // every packet has one receiver
+  RC_ASSERT(std::accumulate(r.sent.begin(), r.sent.end(), std::uint64_t{0}) == r.total_sent);
+  for (std::size_t i = 0; i < r.sent.size(); ++i) {
+    RC_ASSERT(r.actions[i] == state.actions[i]);
+    RC_ASSERT(r.energy_before[i] == state.residual_energy[i]);
+    // Exactly the cost model, from integer counts:
+    RC_ASSERT(r.consumed[i] == m.packet_sent * static_cast<double>(r.sent[i]) +
+                                   m.packet_received * static_cast<double>(r.received[i]) +
+                                   m.action * static_cast<double>(r.actions[i]));
+    RC_ASSERT(r.energy_after[i] <= r.energy_before[i]);  // residual energy never rises
+    RC_ASSERT(r.energy_after[i] == std::max(0.0, r.energy_before[i] - r.consumed[i]));
+  }
+  RC_ASSERT(r.total_consumed == m.packet_sent * static_cast<double>(r.total_sent) +
+                                    m.packet_received * static_cast<double>(r.total_received) +
+                                    m.action * static_cast<double>(r.total_actions));
+}
+
+RC_GTEST_PROP(SimulationProperties, EnergyIsChargedExactlyByTheCostModelAndNeverRises, ()) {
+  const auto in = *mrs::clustering::testing::arbitrary_instance(40);
+  expect_ledger_exact(mrs::clustering::simulate_run(in.design, in.params, in.state), in.state, in.params.energy);
+  expect_ledger_exact(mrs::clustering::simulate_vp(in.design, in.params.energy, in.state), in.state, in.params.energy);
+  expect_ledger_exact(mrs::clustering::simulate_centralised(in.design, in.params.energy, in.state), in.state,
+                      in.params.energy);
+}
+
+RC_GTEST_PROP(SimulationProperties, VpSendsAtLeastWhatTheCentralisedPlannerSends, ()) {
+  const auto in = *mrs::clustering::testing::arbitrary_instance(40);
+  const auto vp = mrs::clustering::simulate_vp(in.design, in.params.energy, in.state);
+  const auto c = mrs::clustering::simulate_centralised(in.design, in.params.energy, in.state);
+  RC_ASSERT(vp.sink == c.sink);
+  RC_ASSERT(phase(vp, Phase::command) == phase(c, Phase::command));
+  RC_ASSERT(vp.total_sent >= c.total_sent);
+}
+
+// The same design with its modules stored in another order (same labels, cells and links).
+struct Shuffled {
+  mrs::graph::Design design;
+  std::vector<std::uint32_t> new_of_old;
+};
+
+Shuffled shuffle(const mrs::graph::Design& design, std::uint64_t seed) {
+  const std::size_t n = design.module_count();
+  std::vector<std::uint32_t> old_of_new(n);
+  std::iota(old_of_new.begin(), old_of_new.end(), 0U);
+  std::mt19937_64 rng(seed);
+  std::shuffle(old_of_new.begin(), old_of_new.end(), rng);
+  Shuffled s;
+  s.new_of_old.resize(n);
+  std::vector<mrs::graph::Module> modules;
+  for (std::uint32_t k = 0; k < n; ++k) {
+    s.new_of_old[old_of_new[k]] = k;
+    modules.push_back(design.module(ModuleId{old_of_new[k]}));
+  }
+  std::vector<mrs::graph::Link> links;
+  for (const auto& l : design.links()) {
+    auto a = ModuleId{s.new_of_old[l.a.index()]}, b = ModuleId{s.new_of_old[l.b.index()]};
+    links.push_back({std::min(a, b), std::max(a, b)});
+  }
+  s.design = mrs::graph::Design::with_links(design.name(), std::move(modules), std::move(links));
+  return s;
+}
+
+RC_GTEST_PROP(SimulationProperties, ReorderingModulesChangesNothingButNames, ()) {
+  const auto in = *mrs::clustering::testing::arbitrary_instance(40);
+  const auto s = shuffle(in.design, *rc::gen::arbitrary<std::uint64_t>());
+  const std::size_t n = in.design.module_count();
+  ModuleState state2 = in.state;
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto k = s.new_of_old[i];
+    state2.residual_energy[k] = in.state.residual_energy[i];
+    state2.actions[k] = in.state.actions[i];
+    if (!in.state.packet_energy.empty()) state2.packet_energy[k] = in.state.packet_energy[i];
+  }
+  mrs::clustering::RunResult a, b;
+  const auto ra = mrs::clustering::simulate_run(in.design, in.params, in.state, &a);
+  const auto rb = mrs::clustering::simulate_run(s.design, in.params, state2, &b);
+  const auto map = [&](ModuleId id) { return ModuleId{s.new_of_old[id.index()]}; };
+  std::vector<ModuleId> mapped;
+  for (const auto q : a.cliques) mapped.push_back(map(q));
+  std::sort(mapped.begin(), mapped.end());
+  RC_ASSERT(mapped == b.cliques);
+  RC_ASSERT(map(a.inter_tree.root) == b.inter_tree.root);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto k = s.new_of_old[i];
+    RC_ASSERT(map(a.cliques[a.cluster_of[i]]) == b.cliques[b.cluster_of[k]]);
+    RC_ASSERT(map(a.intra_parent[i]) == b.intra_parent[k]);
+    RC_ASSERT(a.on_inter_tree[i] == b.on_inter_tree[k]);
+    RC_ASSERT(ra.sent[i] == rb.sent[k]);
+    RC_ASSERT(ra.received[i] == rb.received[k]);
+  }
+  RC_ASSERT(ra.sent_by_phase == rb.sent_by_phase);
+  const auto va = mrs::clustering::simulate_vp(in.design, in.params.energy, in.state);
+  const auto vb = mrs::clustering::simulate_vp(s.design, in.params.energy, state2);
+  RC_ASSERT(map(va.sink) == vb.sink);
+  for (std::size_t i = 0; i < n; ++i) RC_ASSERT(va.received[i] == vb.received[s.new_of_old[i]]);
+}
+
+TEST(Scenario, CarriesEachProtocolsEnergyFromOneTransitionToTheNext) {
+  std::vector<mrs::clustering::ScenarioTransition> transitions;
+  for (std::uint64_t t = 0; t < 3; ++t) {
+    auto design = mrs::graph::random_polycube(20, t + 1);
+    std::vector<std::uint32_t> actions(20);
+    for (std::size_t i = 0; i < 20; ++i) actions[i] = static_cast<std::uint32_t>((i * 7 + t) % 5);
+    transitions.push_back({"a", "b", std::move(design), std::move(actions)});
+  }
+  mrs::clustering::ScenarioParams params;
+  params.module_energy = 20.0;
+  params.run.energy_threshold = 10.0;
+  const auto result = mrs::clustering::run_scenario(transitions, params);
+  ASSERT_EQ(result.rows.size(), 3U);
+  EXPECT_EQ(result.rows[0].run.energy_before, std::vector<double>(20, 20.0));
+  for (std::size_t t = 1; t < 3; ++t) {
+    EXPECT_EQ(result.rows[t].run.energy_before, result.rows[t - 1].run.energy_after);
+    EXPECT_EQ(result.rows[t].vp.energy_before, result.rows[t - 1].vp.energy_after);
+    EXPECT_EQ(result.rows[t].centralised.energy_before, result.rows[t - 1].centralised.energy_after);
+    EXPECT_EQ(result.rows[t].run.total_actions, result.rows[t].vp.total_actions);  // one plan for all
+  }
+}
+
+TEST(Scenario, UsesTheEnergyBudgetOfTable41) {
+  EXPECT_EQ(mrs::clustering::roombots_budget(30).total_energy, 600.0);
+  EXPECT_EQ(mrs::clustering::roombots_budget(50).module_energy, 24.0);
+  EXPECT_EQ(mrs::clustering::roombots_budget(100).energy_threshold, 14.0);
+  EXPECT_TRUE(mrs::clustering::roombots_budget(100).from_table);
+  EXPECT_FALSE(mrs::clustering::roombots_budget(40).from_table);
+  EXPECT_EQ(mrs::clustering::roombots_budget(40).module_energy, 22.0);
+}
+
+}  // namespace
