@@ -34,6 +34,10 @@
 //  - Forward check: after each placement and its routings, every unplaced vertex must keep a candidate; the
 //    next vertex is the frontier vertex (one with a placed neighbour) with the fewest candidates, ties to the
 //    higher degree (connected order, most constrained first); a new component of S1 starts at its highest degree.
+//  - Leaf rule (dominance): a leaf of S1 whose neighbour is placed only tries the compatible free vertices that
+//    a breadth-first search from the neighbour's image reaches through incompatible free vertices (moving the leaf
+//    to the first compatible vertex of its path, and cutting the path there, frees vertices and breaks nothing).
+//    Leaves are placed after the other frontier vertices.
 //  - Chordless paths (dominance): a path with a chord p_i p_j (j > i + 1) can be shortened to one using a subset
 //    of its vertices, and every solution stays a solution with the shorter path (all constraints only forbid
 //    vertices). So the routing only extends by a vertex w adjacent to no path vertex except the tip, and when the
@@ -267,7 +271,7 @@ private:
     // Frontier vertices (with a placed neighbour) come first, fewest candidates first, ties to the higher degree;
     // without a frontier (the start, or a new component of S1) the highest degree starts, ties to fewer candidates.
     int best = -1;
-    bool best_frontier = false;
+    int best_rank = -1;
     std::size_t best_count = 0;
     int fallback = -1;  // highest-degree unplaced vertex, used when the frontier-only check counted nothing
     for (std::size_t u = 0; u < n1_; ++u) {
@@ -281,21 +285,18 @@ private:
       std::size_t count = 0;
       for (std::size_t v = 0; v < n2_; ++v) count += viable(u, v) ? 1 : 0;
       if (count == 0) return -2;
-      bool better = best < 0;
-      if (!better) {
+      // Leaves go last: they constrain nobody, and their images are cut down by the leaf rule in place().
+      const int rank = frontier ? (adj1_[u].size() == 1 ? 1 : 2) : 0;
+      bool better = best < 0 || rank > best_rank;
+      if (!better && rank == best_rank) {
         const std::size_t du = adj1_[u].size();
         const std::size_t db = adj1_[static_cast<std::size_t>(best)].size();
-        if (frontier != best_frontier) {
-          better = frontier;
-        } else if (frontier) {
-          better = count < best_count || (count == best_count && du > db);
-        } else {
-          better = du > db || (du == db && count < best_count);
-        }
+        better = frontier ? (count < best_count || (count == best_count && du > db))
+                          : (du > db || (du == db && count < best_count));
       }
       if (better) {
         best = static_cast<int>(u);
-        best_frontier = frontier;
+        best_rank = rank;
         best_count = count;
       }
     }
@@ -318,6 +319,29 @@ private:
     }
   }
 
+  // Leaf rule (dominance): a leaf u hangs on one path from the image of its neighbour. If an embedding puts u at
+  // the end of a path whose interior holds a vertex compatible with u, moving u to the first such vertex and
+  // cutting the path there uses a subset of the vertices, so it is an embedding too. Hence a leaf only needs the
+  // compatible free vertices that a breadth-first search from `anchor` reaches through incompatible free ones.
+  void leaf_images(std::size_t u, int anchor, std::vector<std::pair<int, int>>& out) {
+    std::vector<int> dist(n2_, kUnreached);
+    dist[static_cast<std::size_t>(anchor)] = 0;
+    queue_.assign(1, anchor);
+    for (std::size_t head = 0; head < queue_.size(); ++head) {
+      const int x = queue_[head];
+      for (const int w : adj2_[static_cast<std::size_t>(x)]) {
+        const auto wi = static_cast<std::size_t>(w);
+        if (!is_free(w) || dist[wi] != kUnreached) continue;
+        dist[wi] = dist[static_cast<std::size_t>(x)] + 1;
+        if (compatible(u, wi)) {
+          if (viable(u, wi)) out.emplace_back(dist[wi], w);
+        } else {
+          queue_.push_back(w);
+        }
+      }
+    }
+  }
+
   bool place(int u) {
     // Candidate images, nearest to the image of a placed neighbour first (direct links first); a vertex that
     // starts a new component of S1 tries the roomiest images first. choose_next() labelled the components.
@@ -330,11 +354,15 @@ private:
     }
     std::vector<std::pair<int, int>> candidates;  // (order key, v)
     std::vector<int> dist;
-    if (anchor >= 0) free_distances(anchor, dist);
-    for (std::size_t v = 0; v < n2_; ++v) {
-      if (!viable(static_cast<std::size_t>(u), v)) continue;
-      const int key = anchor >= 0 ? dist[v] : -static_cast<int>(adj2_[v].size());
-      candidates.emplace_back(key, static_cast<int>(v));
+    if (anchor >= 0 && adj1_[static_cast<std::size_t>(u)].size() == 1) {
+      leaf_images(static_cast<std::size_t>(u), anchor, candidates);
+    } else {
+      if (anchor >= 0) free_distances(anchor, dist);
+      for (std::size_t v = 0; v < n2_; ++v) {
+        if (!viable(static_cast<std::size_t>(u), v)) continue;
+        const int key = anchor >= 0 ? dist[v] : -static_cast<int>(adj2_[v].size());
+        candidates.emplace_back(key, static_cast<int>(v));
+      }
     }
     std::sort(candidates.begin(), candidates.end());
 

@@ -1,0 +1,6 @@
+# The complete search beside Boost.Graph's vf2_subgraph_mono (issue 3, item 5). Needs the shared test support
+# (generators), which exists when tests are built (the release preset builds both).
+if(TARGET mrs_test_support)
+  set(MRS_BENCH_SMOKE_FILTER_embedding_peer "/10$")
+  mrs_add_benchmark(embedding_peer LIBS mrs::embedding mrs_test_support Boost::graph)
+endif()
