@@ -1,0 +1,136 @@
+// `mrs embed SUB SUPER [--algorithm ...] [--ts PCT] [--seed N] [--time-limit S] [--json]` (SPEC §8): does SUB
+// embed in SUPER? Exit code 0 yes, 1 no, 2 input error, 3 undecided. Every yes printed here has been accepted
+// by proofs::check_embedding inside embedding::decide().
+#if defined(MRS_HAVE_EMBEDDING)
+
+#include <fmt/format.h>
+
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+
+#include "mrs/core/error.hpp"
+#include "mrs/embedding/embed.hpp"
+#include "mrs/graph/io.hpp"
+#include "registry.hpp"
+
+namespace {
+
+using mrs::embedding::Answer;
+
+struct EmbedOptions {
+  std::string sub;
+  std::string super;
+  std::string algorithm = "auto";
+  double ts = 10.0;
+  std::uint64_t seed = 1;
+  std::optional<double> time_limit;
+  bool json = false;
+};
+
+// Ids as given in the files: a number stays a number, a string a string.
+nlohmann::ordered_json to_json(const mrs::graph::ModuleLabel& label) {
+  return label.is_number() ? nlohmann::ordered_json(label.number()) : nlohmann::ordered_json(label.text());
+}
+
+nlohmann::ordered_json to_json(const mrs::graph::Design& sub, const mrs::graph::Design& super,
+                               const mrs::embedding::EmbedResult& r) {
+  nlohmann::ordered_json out;
+  out["embeds"] = r.answer == Answer::yes ? nlohmann::ordered_json(true)
+                  : r.answer == Answer::no ? nlohmann::ordered_json(false)
+                                           : nlohmann::ordered_json(nullptr);
+  out["algorithm"] = mrs::embedding::to_string(r.algorithm);
+  nlohmann::ordered_json mapping = nlohmann::ordered_json::array();
+  nlohmann::ordered_json paths = nlohmann::ordered_json::array();
+  if (r.witness) {
+    for (std::size_t i = 0; i < r.witness->image.size(); ++i) {
+      mapping.push_back({to_json(sub.modules()[i].label), to_json(super.module(r.witness->image[i]).label)});
+    }
+    for (const auto& lp : r.witness->paths) {
+      nlohmann::ordered_json along = nlohmann::ordered_json::array();
+      for (const auto v : lp.path) along.push_back(to_json(super.module(v).label));
+      paths.push_back({to_json(sub.module(lp.sub_a).label), to_json(sub.module(lp.sub_b).label), along});
+    }
+  }
+  out["mapping"] = mapping;
+  out["paths"] = paths;
+  out["verified"] = r.witness.has_value();  // decide() returns a witness only after the checker accepted it
+  out["stats"] = {{"iterations", r.stats.iterations},
+                  {"messages", r.stats.messages},
+                  {"energy", r.stats.energy},
+                  {"seconds", r.stats.seconds}};
+  out["note"] = r.note;
+  return out;
+}
+
+void print_text(const mrs::graph::Design& sub, const mrs::graph::Design& super, const mrs::embedding::EmbedResult& r) {
+  const std::string verdict = r.answer == Answer::yes ? "yes" : r.answer == Answer::no ? "no" : "undecided";
+  fmt::print("{}: '{}' ({} modules) {} '{}' ({} modules)\n", verdict, sub.name(), sub.module_count(),
+             r.answer == Answer::yes ? "embeds in" : r.answer == Answer::no ? "does not embed in" : "may or may not embed in",
+             super.name(), super.module_count());
+  fmt::print("algorithm   {}\n", mrs::embedding::to_string(r.algorithm));
+  if (!r.note.empty()) fmt::print("note        {}\n", r.note);
+  fmt::print("work        {} iterations, {} messages, energy {:.1f}, {:.4f} s\n", r.stats.iterations,
+             r.stats.messages, r.stats.energy, r.stats.seconds);
+  if (!r.witness) return;
+  fmt::print("verified    yes (proofs::check_embedding on the input designs)\n");
+  fmt::print("mapping     sub -> super\n");
+  for (std::size_t i = 0; i < r.witness->image.size(); ++i) {
+    fmt::print("  {} -> {}\n", sub.modules()[i].label.to_string(), super.module(r.witness->image[i]).label.to_string());
+  }
+  fmt::print("paths       sub link: super modules along it\n");
+  for (const auto& lp : r.witness->paths) {
+    std::string along;
+    for (const auto v : lp.path) along += (along.empty() ? "" : " ") + super.module(v).label.to_string();
+    fmt::print("  {} - {}: {}\n", sub.module(lp.sub_a).label.to_string(), sub.module(lp.sub_b).label.to_string(),
+               along);
+  }
+}
+
+const mrs::cli::CommandRegistrar kEmbed{"embed", 30, [](CLI::App& app) {
+  auto options = std::make_shared<EmbedOptions>();
+  auto* sub = app.add_subcommand("embed",
+                                 "Decide whether SUB embeds in SUPER (labelled topological minor, thesis ch. 5); "
+                                 "exit 0 yes, 1 no, 3 undecided");
+  sub->add_option("sub", options->sub, "the sub-design (mrs-design-1 file, - for standard input)")->required();
+  sub->add_option("super", options->super, "the super-design (mrs-design-1 file)")->required();
+  sub->add_option("--algorithm", options->algorithm,
+                  "auto (default), set, set-naive, fset, fset-ranked (trees only), exact, spanning")
+      ->check(CLI::IsMember({"auto", "set", "set-naive", "fset", "fset-ranked", "exact", "spanning"}));
+  sub->add_option("--ts", options->ts, "FSET training sample, percent of the super-design's modules (default 10)")
+      ->check(CLI::Range(0.001, 100.0));
+  sub->add_option("--seed", options->seed, "seed of root orders, samples and spanning trees (default 1)");
+  sub->add_option("--time-limit", options->time_limit, "seconds before answering undecided (default: none)")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_flag("--json", options->json, "machine-readable output");
+  return mrs::cli::Handler{[options] {
+    if (options->sub == "-" && options->super == "-") {
+      throw mrs::InputError("-", "", "standard input can be read only once: give at most one design as -");
+    }
+    const mrs::graph::Design sub_design = mrs::graph::read_design(options->sub);
+    const mrs::graph::Design super_design = mrs::graph::read_design(options->super);
+    mrs::embedding::EmbedParams params;
+    params.algorithm = *mrs::embedding::algorithm_from_string(options->algorithm);
+    params.ts_percent = options->ts;
+    params.seed = options->seed;
+    params.time_limit_seconds = options->time_limit;
+    const mrs::embedding::EmbedResult result = mrs::embedding::decide(sub_design, super_design, params);
+    if (options->json) {
+      std::cout << to_json(sub_design, super_design, result).dump(2) << '\n';
+    } else {
+      print_text(sub_design, super_design, result);
+    }
+    switch (result.answer) {
+      case Answer::yes: return static_cast<int>(mrs::ExitCode::success);
+      case Answer::no: return static_cast<int>(mrs::ExitCode::no);
+      case Answer::undecided: return static_cast<int>(mrs::ExitCode::undecided);
+    }
+    return static_cast<int>(mrs::ExitCode::undecided);
+  }};
+}};
+
+}  // namespace
+
+#endif  // MRS_HAVE_EMBEDDING
