@@ -30,7 +30,7 @@ TEST(PlanChecker, AcceptsALegalSlide) {
 TEST(PlanChecker, RejectsASlideWithoutSupport) {
   // A line of two: the end cannot slide sideways, no face to slide along.
   const auto start = cells({{0, 0, 0}, {1, 0, 0}});
-  const auto goal = cells({{0, 1, 0}, {1, 0, 0}});
+  const auto goal = cells({{1, 1, 0}, {1, 0, 0}});
   const std::vector<PlanStep> steps{{ModuleId{0}, {0, 0, 0}, {0, 1, 0}, StepKind::slide}};
   const auto r = check_plan(start, goal, steps);
   EXPECT_FALSE(r.ok);

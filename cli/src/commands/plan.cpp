@@ -1,0 +1,98 @@
+// `mrs plan FROM TO [--planner auto|astar|greedy|ompl] [--assignment mincost|embedding] [--place as-given|overlap]
+//  [--json] [-o PLAN]`: a checked reconfiguration plan from one configuration to another (SPEC §5).
+#include <fmt/format.h>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "mrs/core/atomic_file.hpp"
+#include "mrs/core/error.hpp"
+#include "mrs/graph/io.hpp"
+#include "mrs/planning/plan.hpp"
+#include "registry.hpp"
+
+namespace {
+
+namespace planning = mrs::planning;
+
+struct PlanOptions {
+  std::string from;
+  std::string to;
+  std::string planner = "auto";
+  std::string assignment = "mincost";
+  std::string place = "as-given";
+  std::string ompl_planner = "auto";
+  std::uint64_t seed = 1;
+  double time_limit = 0.0;
+  bool json = false;
+  std::string output;
+};
+
+mrs::graph::Configuration load(const std::string& path) {
+  return mrs::graph::Configuration::from_design(mrs::graph::read_design(path), path);
+}
+
+const mrs::cli::CommandRegistrar kPlan{"plan", 50, [](CLI::App& app) {
+  auto o = std::make_shared<PlanOptions>();
+  auto* sub = app.add_subcommand("plan", "Plan a checked reconfiguration FROM -> TO by sliding-cube moves");
+  sub->add_option("from", o->from, "start configuration (mrs-design-1, cells required; - for standard input)")->required();
+  sub->add_option("to", o->to, "goal configuration (same module count)")->required();
+  sub->add_option("--planner", o->planner, "auto (A* up to 10 modules, else greedy), astar, greedy or ompl")
+      ->check(CLI::IsMember({"auto", "astar", "greedy", "ompl"}));
+  sub->add_option("--assignment", o->assignment, "mincost, or embedding (falls back to mincost when none)")
+      ->check(CLI::IsMember({"mincost", "embedding"}));
+  sub->add_option("--place", o->place, "as-given: goal cells as in the file; overlap: translate the goal onto the start")
+      ->check(CLI::IsMember({"as-given", "overlap"}));
+  sub->add_option("--ompl-planner", o->ompl_planner, "with --planner ompl: auto, LatticeAStar or LatticeGreedy")
+      ->check(CLI::IsMember({"auto", "LatticeAStar", "LatticeGreedy"}));
+  sub->add_option("--seed", o->seed, "tie breaking of the greedy planner");
+  sub->add_option("--time-limit", o->time_limit, "seconds (0: none; ompl defaults to 10)")->check(CLI::NonNegativeNumber);
+  sub->add_flag("--json", o->json, "Machine-readable output: the plan JSON of SPEC §5 plus ratio, planner, seconds");
+  sub->add_option("-o,--output", o->output, "also write the plan JSON to this file");
+  return mrs::cli::Handler{[o] {
+    const auto start = load(o->from);
+    auto goal = load(o->to);
+    if (start.module_count() != goal.module_count()) {
+      throw mrs::InputError(o->to, "", fmt::format("expected {} modules like {}, found {}", start.module_count(),
+                                                   o->from, goal.module_count()));
+    }
+    goal = planning::place_goal(start, goal, o->place == "overlap" ? planning::Placement::overlap
+                                                                     : planning::Placement::as_given);
+    planning::PlanParams params;
+    params.planner = *planning::planner_from_string(o->planner);
+    params.assignment = *planning::assignment_from_string(o->assignment);
+    params.ompl_planner = o->ompl_planner;
+    params.seed = o->seed;
+    if (o->time_limit > 0) params.time_limit_seconds = o->time_limit;
+    const planning::PlanResult r = planning::plan(start, goal, params);
+    const double ratio = r.plan.lower_bound == 0
+                             ? (r.plan.moves.empty() ? 1.0 : 0.0)
+                             : static_cast<double>(r.plan.moves.size()) / static_cast<double>(r.plan.lower_bound);
+    const bool solved = r.status == planning::Status::solved;
+    nlohmann::ordered_json out = nlohmann::ordered_json::parse(planning::format_plan(r.plan, start));
+    out["ratio"] = ratio;
+    out["status"] = solved ? "solved" : "failed";
+    out["planner"] = planning::to_string(r.planner);
+    out["assignment"] = planning::to_string(r.assignment);
+    out["seconds"] = r.stats.seconds;
+    out["note"] = r.note;
+    if (!o->output.empty() && solved) mrs::write_file_atomically(o->output, out.dump(2) + "\n");
+    if (o->json) {
+      std::cout << out.dump(2) << '\n';
+    } else {
+      fmt::print("plan        {} -> {} ({} modules)\n", o->from, o->to, start.module_count());
+      fmt::print("status      {}\n", solved ? "solved, verified by the plan checker" : "failed");
+      fmt::print("planner     {}, assignment {}\n", planning::to_string(r.planner), planning::to_string(r.assignment));
+      if (solved) {
+        std::size_t moving = 0;
+        for (const std::size_t a : r.plan.actions) moving += a > 0 ? 1 : 0;
+        fmt::print("moves       {} (lower bound {}, ratio {:.2f})\n", r.plan.moves.size(), r.plan.lower_bound, ratio);
+        fmt::print("modules     {} of {} move\n", moving, start.module_count());
+      }
+      fmt::print("time        {:.3f} s\n", r.stats.seconds);
+      if (!r.note.empty()) fmt::print("note        {}\n", r.note);
+    }
+    return solved ? 0 : static_cast<int>(mrs::ExitCode::undecided);
+  }};
+}};
+
+}  // namespace
