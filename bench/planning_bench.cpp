@@ -1,0 +1,108 @@
+// Planning benchmarks (SPEC §5): moves, moves / lower bound, time and success per planner, on the catalogue
+// transitions (goal translated onto the start for the best overlap) and on random polycube pairs.
+// Counters: moves, lower_bound, ratio, success (1 solved, 0 failed). Every solved plan is verified by plan().
+#include <benchmark/benchmark.h>
+
+#include <string>
+#include <vector>
+
+#include "mrs/graph/catalogue.hpp"
+#include "mrs/graph/generators.hpp"
+#include "mrs/planning/ompl_benchmark.hpp"
+#include "mrs/planning/plan.hpp"
+
+namespace {
+
+using mrs::graph::Configuration;
+namespace planning = mrs::planning;
+
+void run(benchmark::State& state, const Configuration& start, const Configuration& goal_shape, planning::Planner planner) {
+  const Configuration goal = planning::place_goal(start, goal_shape, planning::Placement::overlap);
+  planning::PlanParams params;
+  params.planner = planner;
+  params.time_limit_seconds = 60.0;
+  planning::PlanResult r;
+  for (auto _ : state) {
+    r = planning::plan(start, goal, params);
+    benchmark::DoNotOptimize(r.plan.moves.data());
+  }
+  const bool solved = r.status == planning::Status::solved;
+  state.counters["success"] = solved ? 1.0 : 0.0;
+  state.counters["moves"] = static_cast<double>(r.plan.moves.size());
+  state.counters["lower_bound"] = static_cast<double>(planning::min_cost_assignment(start, goal).lower_bound);
+  state.counters["ratio"] = solved && r.plan.lower_bound > 0
+                                ? static_cast<double>(r.plan.moves.size()) / static_cast<double>(r.plan.lower_bound)
+                                : 0.0;
+  state.counters["modules"] = static_cast<double>(start.module_count());
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * r.plan.moves.size()));
+}
+
+Configuration polycube(std::size_t n, std::uint64_t seed) {
+  return Configuration::from_design(mrs::graph::random_polycube(n, seed));
+}
+Configuration shape(const std::string& name, std::size_t n) {
+  return Configuration::from_design(mrs::graph::make_design(name, n));
+}
+
+void random_pair(benchmark::State& state, planning::Planner planner) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  run(state, polycube(n, 1), polycube(n, 2), planner);
+}
+
+void catalogue(benchmark::State& state, const std::string& from, const std::string& to, planning::Planner planner) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  run(state, shape(from, n), shape(to, n), planner);
+}
+
+// The OMPL route: ompl::tools::Benchmark runs the lattice planners, and the log it writes is read back.
+void ompl_tools_benchmark(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const Configuration start = polycube(n, 1);
+  const Configuration goal = planning::place_goal(start, polycube(n, 2), planning::Placement::overlap);
+  planning::OmplBenchmarkParams params;
+  params.runs = 3;
+  params.planners = {"LatticeGreedy"};
+  std::vector<planning::OmplPlannerRuns> runs;
+  for (auto _ : state) runs = planning::read_ompl_benchmark_log(planning::run_ompl_benchmark(start, goal, params));
+  if (!runs.empty()) {
+    state.counters["success"] = runs.front().success_rate();
+    state.counters["median_time"] = runs.front().median_time();
+    state.counters["moves"] = runs.front().moves.empty() ? 0.0 : runs.front().moves.front();
+  }
+}
+
+void register_all() {
+  const std::vector<std::pair<std::string, planning::Planner>> planners{
+      {"greedy", planning::Planner::greedy}, {"ompl", planning::Planner::ompl}};
+  for (const auto& [name, p] : planners) {
+    auto* b = benchmark::RegisterBenchmark(("random/" + name).c_str(),
+                                           [p = p](benchmark::State& s) { random_pair(s, p); });
+    for (const int n : {10, 30, 100, 200, 500, 1000}) b->Arg(n);
+    b->Unit(benchmark::kMillisecond)->Iterations(1);
+  }
+  benchmark::RegisterBenchmark("random/astar", [](benchmark::State& s) { random_pair(s, planning::Planner::astar); })
+      ->Arg(6)->Arg(8)->Arg(10)->Unit(benchmark::kMillisecond)->Iterations(1);
+  const std::vector<std::pair<std::string, std::string>> transitions{
+      {"chair", "table"}, {"table", "chair"}, {"chair", "cane"}, {"cane", "chair"},
+      {"table", "cane"},  {"cane", "table"},  {"mtran-chair", "stroller"}, {"wall", "stroller"}};
+  for (const auto& [from, to] : transitions) {
+    auto* b = benchmark::RegisterBenchmark(("catalogue/" + from + "-" + to).c_str(),
+                                           [from = from, to = to](benchmark::State& s) {
+                                             catalogue(s, from, to, planning::Planner::greedy);
+                                           });
+    for (const int n : {30, 50, 100}) b->Arg(n);
+    b->Unit(benchmark::kMillisecond);
+  }
+  benchmark::RegisterBenchmark("ompl_tools_benchmark/greedy", ompl_tools_benchmark)
+      ->Arg(30)->Unit(benchmark::kMillisecond)->Iterations(1);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  register_all();
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

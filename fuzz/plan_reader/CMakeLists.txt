@@ -1,0 +1,1 @@
+mrs_add_fuzz_target(plan_reader LIBS mrs::planning mrs::core)
