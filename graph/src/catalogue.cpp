@@ -383,7 +383,9 @@ Design make_stroller(std::size_t n) {
       "stroller", n, estimate, {{3, 1.0}, {2, 0.6}, {0, 0.2}, {0, 0.9}},
       [](double s, const Values& v) { return stroller_shape(s, v); },
       [](double s, const Values& v, const Shape&) -> GrowthRule {
-        const auto [r, p] = stroller_parts(s);
+        // Plain variables, not a structured binding: clang 14 cannot capture bindings in the lambda below.
+        const StrollerParts parts = stroller_parts(s);
+        const int r = parts.radius, p = parts.wall;
         const int lx = v[0] + 4 * r - 1, wy = v[1] + 2 * p - 2, base = 2 * r + 1;
         // Higher basket walls, lowest row first.
         return [=](Cell c) -> std::optional<GrowthKey> {
