@@ -221,45 +221,72 @@ std::string default_title(const Design& design) {
                      design.module_count(), design.module_count() == 1 ? "" : "s");
 }
 
-// ---- Abstract designs: breadth-first layers. -----------------------------------------------------------------
+// ---- Abstract designs: breadth-first trees drawn tidily. ------------------------------------------------------
 
+// Positions from a breadth-first spanning tree of each component (rooted at its first module): depth gives the
+// row; leaves take consecutive columns in depth-first order and a parent sits above the middle of its children,
+// so tree designs are drawn without crossings. Links outside the spanning tree are drawn too.
 std::string render_abstract(const Design& design, const RenderOptions& options) {
   const std::size_t n = design.module_count();
-  constexpr double kSpacing = 16.0, kLayerGap = 34.0, kRadius = 5.0;
+  constexpr double kSpacing = 16.0, kLayerGap = 34.0;
+  double radius = 5.0;
   std::vector<Point> position(n);
   std::vector<bool> seen(n, false);
-  double offset = 0.0;  // components side by side
-  for (const ModuleId start : design.ids()) {
-    if (seen[start.index()]) continue;
-    std::vector<std::vector<ModuleId>> layers{{start}};
-    seen[start.index()] = true;
-    while (true) {
-      std::vector<ModuleId> next;
-      for (const ModuleId u : layers.back())
-        for (const ModuleId v : design.neighbours(u))
-          if (!seen[v.index()]) {
-            seen[v.index()] = true;
-            next.push_back(v);
-          }
-      if (next.empty()) break;
-      layers.push_back(std::move(next));
+  std::vector<std::vector<ModuleId>> children(n);
+  std::vector<std::size_t> depth(n, 0);
+  double column = 0.0;  // next free leaf column, across components
+  for (const ModuleId root : design.ids()) {
+    if (seen[root.index()]) continue;
+    std::vector<ModuleId> queue{root};
+    seen[root.index()] = true;
+    for (std::size_t head = 0; head < queue.size(); ++head) {
+      const ModuleId u = queue[head];
+      for (const ModuleId v : design.neighbours(u))
+        if (!seen[v.index()]) {
+          seen[v.index()] = true;
+          depth[v.index()] = depth[u.index()] + 1;
+          children[u.index()].push_back(v);
+          queue.push_back(v);
+        }
     }
-    std::size_t widest = 1;
-    for (const auto& layer : layers) widest = std::max(widest, layer.size());
-    const double centre = offset + (static_cast<double>(widest) - 1.0) * kSpacing / 2.0;
-    for (std::size_t depth = 0; depth < layers.size(); ++depth) {
-      const auto& layer = layers[depth];
-      for (std::size_t i = 0; i < layer.size(); ++i) {
-        position[layer[i].index()] = {centre + (static_cast<double>(i) - (static_cast<double>(layer.size()) - 1) / 2.0) * kSpacing,
-                                      static_cast<double>(depth) * kLayerGap};
+    // Reverse breadth-first order visits children before parents; leaf columns need depth-first order, so an
+    // explicit stack assigns them first.
+    std::vector<std::pair<ModuleId, std::size_t>> stack{{root, 0}};
+    while (!stack.empty()) {
+      auto& [u, next] = stack.back();
+      const auto& kids = children[u.index()];
+      if (kids.empty()) {
+        position[u.index()] = {column * kSpacing, static_cast<double>(depth[u.index()]) * kLayerGap};
+        column += 1.0;
+        stack.pop_back();
+      } else if (next < kids.size()) {
+        const ModuleId child = kids[next++];
+        stack.emplace_back(child, 0);
+      } else {
+        const double mid = (position[kids.front().index()].x + position[kids.back().index()].x) / 2.0;
+        position[u.index()] = {mid, static_cast<double>(depth[u.index()]) * kLayerGap};
+        stack.pop_back();
       }
     }
-    offset += static_cast<double>(widest) * kSpacing + kSpacing;
+    column += 1.0;  // a gap between components
+  }
+  // Large designs would make a very wide strip: bend it into a disc (column -> angle, depth -> radius), with
+  // nodes small enough to stay apart on the outer ring.
+  if (n > 60) {
+    std::size_t deepest = 1;
+    for (const std::size_t d : depth) deepest = std::max(deepest, d);
+    constexpr double kTwoPi = 6.283185307179586;
+    for (auto& p : position) {
+      const double angle = kTwoPi * p.x / (column * kSpacing);
+      const double r = p.y;
+      p = {r * std::cos(angle), r * std::sin(angle)};
+    }
+    radius = std::clamp(0.35 * kTwoPi * static_cast<double>(deepest) * kLayerGap / column, 0.8, 5.0);
   }
   Box box;
   for (const Point p : position) {
-    box.include(Point{p.x - kRadius, p.y - kRadius});
-    box.include(Point{p.x + kRadius, p.y + kRadius});
+    box.include(Point{p.x - radius, p.y - radius});
+    box.include(Point{p.x + radius, p.y + radius});
   }
   if (box.empty()) box.include(Point{0, 0});
   const double scale = std::min(3.0, options.max_pixels / std::max({box.width(), box.height(), 1.0}));
@@ -282,17 +309,18 @@ std::string render_abstract(const Design& design, const RenderOptions& options) 
       const Point a = position[link.a.index()], b = position[link.b.index()];
       path += fmt::format("M{} {}L{} {}", num(a.x, 1), num(a.y, 1), num(b.x, 1), num(b.y, 1));
     }
-    out += fmt::format("<path d=\"{}\" stroke=\"#666\" stroke-width=\"1\" fill=\"none\"/>\n", path);
+    out += fmt::format("<path d=\"{}\" stroke=\"#666\" stroke-width=\"{}\" fill=\"none\"/>\n", path,
+                       num(radius / 5.0, 2));
   }
   const bool labels = n <= 60;
   for (const ModuleId id : design.ids()) {
     const Point p = position[id.index()];
     const auto& colour = colours.colours().at(function_key(design.module(id)));
-    out += fmt::format("<circle cx=\"{}\" cy=\"{}\" r=\"{}\" fill=\"{}\" stroke=\"#333\" stroke-width=\"0.6\"/>\n",
-                       num(p.x, 1), num(p.y, 1), num(kRadius), colour);
+    out += fmt::format("<circle cx=\"{}\" cy=\"{}\" r=\"{}\" fill=\"{}\" stroke=\"#333\" stroke-width=\"{}\"/>\n",
+                       num(p.x, 1), num(p.y, 1), num(radius), colour, num(radius / 8.0, 2));
     if (labels) {
       out += fmt::format("<text x=\"{}\" y=\"{}\" font-size=\"6\" text-anchor=\"middle\">{}</text>\n", num(p.x, 1),
-                         num(p.y - kRadius - 1.5, 1), escape(design.module(id).label.to_string()));
+                         num(p.y - radius - 1.5, 1), escape(design.module(id).label.to_string()));
     }
   }
   if (options.legend) legend(out, colours, box.right + 2 * font, box.top, font, false);
