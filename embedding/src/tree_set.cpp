@@ -38,6 +38,10 @@ public:
   void clear_row(std::size_t r) {
     std::fill_n(words_.begin() + static_cast<std::ptrdiff_t>(r * stride_), stride_, std::uint64_t{0});
   }
+  /// Sets every bit of row r (bits past the last column too; nobody reads them).
+  void fill_row(std::size_t r) {
+    std::fill_n(words_.begin() + static_cast<std::ptrdiff_t>(r * stride_), stride_, ~std::uint64_t{0});
+  }
 
 private:
   std::size_t stride_;
@@ -185,19 +189,25 @@ public:
       std::sort(super_sets[w].begin(), super_sets[w].end());
     }
     table_ = BitTable(class_sets.size(), n2_);
+    everywhere_.assign(class_sets.size(), 1);
     for (std::size_t c = 0; c < class_sets.size(); ++c) {
       for (std::size_t w = 0; w < n2_; ++w) {
         if (std::includes(super_sets[w].begin(), super_sets[w].end(), class_sets[c].begin(), class_sets[c].end())) {
           table_.set(c, w);
+        } else {
+          everywhere_[c] = 0;
         }
       }
     }
   }
   [[nodiscard]] bool ok(std::uint32_t u, std::uint32_t w) const { return table_.get(class_of_[u], w); }
+  /// True when functions(u) ⊆ functions(w) for every w (e.g. a plain structural module).
+  [[nodiscard]] bool everywhere(std::uint32_t u) const { return everywhere_[class_of_[u]] != 0; }
 
 private:
   std::size_t n2_;
   std::vector<std::uint32_t> class_of_;
+  std::vector<char> everywhere_;
   BitTable table_;
 };
 
@@ -296,7 +306,8 @@ public:
         s2_(make_super(super)),
         compat_(sub, super),
         r_(sub.module_count(), s2_.off[s2_.n] + s2_.n),
-        d_(sub.module_count(), s2_.off[s2_.n]) {}
+        d_(sub.module_count(), s2_.off[s2_.n]),
+        full_(sub.module_count(), 0) {}
 
   [[nodiscard]] const RootedSub& sub_tree() const { return s1_; }
   [[nodiscard]] const SuperTree& super_tree() const { return s2_; }
@@ -305,9 +316,14 @@ public:
 
   /// R(u, y | x) for every state; true when any state holds. Needs D of u's children.
   bool fill_r_all_states(std::uint32_t u) {
-    r_.clear_row(u);
     const auto kids = s1_.children(u);
     const auto k = static_cast<std::uint32_t>(kids.size());
+    full_[u] = k == 0 && compat_.everywhere(u);
+    if (full_[u]) {  // a plain leaf fits in every state: fill whole words
+      r_.fill_row(u);
+      return s2_.n > 0;
+    }
+    r_.clear_row(u);
     bool any = false;
     for (std::uint32_t y = 0; y < s2_.n; ++y) {
       if (!compat_.ok(u, y)) continue;
@@ -319,6 +335,17 @@ public:
         continue;
       }
       if (k > deg) continue;
+      if (k == 1) {  // one child (most modules of a lattice tree): a matching is just a true D, no search
+        std::uint32_t count = 0;
+        for (std::uint32_t j = 0; j < deg; ++j) count += d_.get(kids[0], s2_.off[y] + j) ? 1 : 0;
+        if (count == 0) continue;
+        r_.set(u, base);
+        any = true;
+        for (std::uint32_t j = 0; j < deg; ++j) {
+          if (count > (d_.get(kids[0], s2_.off[y] + j) ? 1U : 0U)) r_.set(u, base + 1 + j);
+        }
+        continue;
+      }
       if (!load_matching(kids, y, kNone)) continue;
       r_.set(u, base);
       any = true;
@@ -333,6 +360,11 @@ public:
   /// D(c, · | ·) on every directed link: bottom-up over S2 rooted at 0 for links towards the leaves, then
   /// top-down for links towards the root. Both directions count as messages.
   void fill_d_both_directions(std::uint32_t c, const SuperRooting& rooting) {
+    messages_ += 2ULL * (s2_.n - 1);
+    if (full_[c]) {  // R true everywhere makes D true on every directed link
+      d_.fill_row(c);
+      return;
+    }
     d_.clear_row(c);
     for (std::size_t i = rooting.order.size(); i-- > 1;) {
       const std::uint32_t y = rooting.order[i];
@@ -350,7 +382,6 @@ public:
         if (r_.get(c, s2_.base(y) + 1 + j) || count - (own ? 1 : 0) > 0) d_.set(c, s2_.rev[s2_.off[y] + j]);
       }
     }
-    messages_ += 2ULL * (s2_.n - 1);
   }
 
   /// R(u, y | parent(y)) for S2 rooted as given; true when any holds.
@@ -472,6 +503,7 @@ private:
   Compatibility compat_;
   BitTable r_;
   BitTable d_;
+  std::vector<char> full_;  // R row of u set in every state (two-pass only)
   SmallMatcher matcher_;
   std::vector<char> avoidable_;
   std::uint64_t messages_ = 0;
