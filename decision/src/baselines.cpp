@@ -77,8 +77,8 @@ std::vector<std::int64_t> lec_decode(const BitStream& in, std::size_t count) {
         unsigned ones = 3;
         while (read(1) == 1) {
           ++ones;
-          // Samples within ±2^52 have residuals of at most 54 bits.
-          if (ones + 3 > 54) throw InputError("<lec>", fmt::format("bit {}", start), "prefix longer than any group");
+          // Samples within ±2^50 have residuals of at most kLecMaxGroup bits.
+          if (ones + 3 > kLecMaxGroup) throw InputError("<lec>", fmt::format("bit {}", start), "prefix longer than any group");
         }
         group = ones + 3;
       }
@@ -101,8 +101,7 @@ std::vector<std::int64_t> lec_decode(const BitStream& in, std::size_t count) {
 
 bool lec_fits(double x, double resolution) noexcept {
   if (!std::isfinite(x) || !(resolution > 0)) return false;
-  const double q = std::nearbyint(x / resolution);
-  return std::abs(q) <= static_cast<double>(kLecMaxMagnitude);
+  return std::abs(x / resolution) <= static_cast<double>(kLecMaxMagnitude);
 }
 
 std::vector<std::size_t> deadband(std::span<const double> readings, double epsilon) {

@@ -1,15 +1,36 @@
 #include "mrs/decision/pipeline.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <fmt/format.h>
 #include <set>
+#include <type_traits>
 
 #include "mrs/core/assert.hpp"
 #include "mrs/core/error.hpp"
 
 namespace mrs::decision {
 namespace {
+
+// c ? a : b without a branch: the deadband and PMC-MR decisions follow noisy data, where a branch would be
+// mispredicted often, and baseline x86-64 has no blend instruction the compiler could use on its own.
+double select(bool c, double a, double b) {
+  const std::uint64_t mask = std::uint64_t{0} - std::uint64_t{c};
+  return std::bit_cast<double>((std::bit_cast<std::uint64_t>(a) & mask) | (std::bit_cast<std::uint64_t>(b) & ~mask));
+}
+
+// LEC bits (prefix + index) by group, and the group of a residual without a branch on zero.
+constexpr std::array<std::uint8_t, 65> kLecBitsByGroup = [] {
+  std::array<std::uint8_t, 65> bits{};
+  for (unsigned n = 0; n <= 64; ++n) bits[n] = static_cast<std::uint8_t>(lec_prefix_length(n) + n);
+  return bits;
+}();
+
+unsigned group_of(std::int64_t residual) {
+  const auto m = static_cast<std::uint64_t>(residual < 0 ? -residual : residual);
+  return static_cast<unsigned>(63 - std::countl_zero(m | 1U)) + (m != 0 ? 1U : 0U);
+}
 
 // Algorithm 2's answers are tabulated per magnitude code Σ |s_k|·4^k when the table stays small.
 constexpr std::size_t kMaxTabulatedDetectors = 8;
@@ -58,8 +79,9 @@ std::vector<double> epsilons(const DecisionConfig& config) {
 }
 }  // namespace
 
-SensingPipeline::SensingPipeline(DecisionConfig config)
+SensingPipeline::SensingPipeline(DecisionConfig config, bool baselines)
     : config_(validated(std::move(config))),
+      baselines_(baselines),
       table_(score_table(config_)),
       reducer_(epsilons(config_)) {
   const std::size_t beta = config_.detectors.size();
@@ -68,13 +90,13 @@ SensingPipeline::SensingPipeline(DecisionConfig config)
     resolution_.push_back(d.resolution);
   }
   lec_previous_.assign(beta, 0);
-  deadband_last_.assign(beta, 0);
+  deadband_last_.assign(beta, NAN);
   deadband_kept_.assign(beta, 0);
-  pmc_min_.assign(beta, 0);
-  pmc_max_.assign(beta, 0);
+  pmc_min_.assign(beta, NAN);
+  pmc_max_.assign(beta, NAN);
   pmc_segments_.assign(beta, 0);
   event_votes_.assign(config_.events.size(), 0);
-  signed_scores_.assign(beta, {});
+  reached_.assign(beta, {});
   scratch_.resize(beta);
   if (beta <= kMaxTabulatedDetectors && config_.events.size() <= 255) {
     nearest_.resize(std::size_t{1} << (2 * beta));
@@ -86,46 +108,107 @@ SensingPipeline::SensingPipeline(DecisionConfig config)
   }
   // One period never stores more than τ vectors: reserve that once, so a stream allocates nothing later.
   reducer_.reserve(config_.period);
+  if (!nearest_.empty()) codes_.resize(config_.period);
 }
 
 std::optional<PeriodReport> SensingPipeline::push(std::span<const double> reading) {
-  const std::size_t beta = config_.detectors.size();
-  MRS_ASSERT(reading.size() == beta, "one reading per detector");
-  reducer_.push(reading);
-  const bool first = in_period_ == 0;
-  std::size_t code = 0;
-  for (std::size_t k = 0; k < beta; ++k) {
-    const double x = reading[k];
-    const Score s = table_.score(k, x);
-    ++signed_scores_[k][static_cast<std::size_t>(s.value + 3)];
-    if (nearest_.empty()) scratch_[k] = s;
-    else code |= static_cast<std::size_t>(s.magnitude()) << (2 * k);
-    // LEC: residual against the previous sample of this detector (0 at the start of a period).
-    const std::int64_t q = lec_quantise(x, resolution_[k]);
-    lec_bits_ += lec_residual_bits(q - (first ? 0 : lec_previous_[k]));
-    lec_previous_[k] = q;
-    // Deadband: keep when the change since the last kept value exceeds ε.
-    if (first || !(std::abs(x - deadband_last_[k]) <= epsilon_[k])) {
-      ++deadband_kept_[k];
-      deadband_last_[k] = x;
-    }
-    // PMC-MR: extend the segment while max − min stays within 2ε.
-    const double lo = std::min(pmc_min_[k], x);
-    const double hi = std::max(pmc_max_[k], x);
-    if (!first && hi - lo <= 2 * epsilon_[k]) {
-      pmc_min_[k] = lo;
-      pmc_max_[k] = hi;
-    } else {
-      ++pmc_segments_[k];
-      pmc_min_[k] = pmc_max_[k] = x;
-    }
-  }
-  ++event_votes_[nearest_.empty() ? decide_event(scratch_, config_.events).event : nearest_[code]];
-  ++in_period_;
-  ++slot_;
-  peak_stored_ = std::max(peak_stored_, reducer_.stored());
+  MRS_ASSERT(reading.size() == config_.detectors.size(), "one reading per detector");
+  process(reading.data(), 1);
   if (in_period_ == config_.period) return close_period();
   return std::nullopt;
+}
+
+std::vector<PeriodReport> SensingPipeline::push_rows(std::span<const double> rows) {
+  const std::size_t beta = config_.detectors.size();
+  MRS_ASSERT(rows.size() % beta == 0, "whole reading vectors only");
+  std::vector<PeriodReport> out;
+  std::size_t t = 0;
+  const std::size_t slots = rows.size() / beta;
+  while (t < slots) {
+    const std::size_t block = std::min(slots - t, config_.period - in_period_);
+    process(rows.data() + t * beta, block);
+    t += block;
+    if (in_period_ == config_.period) out.push_back(close_period());
+  }
+  return out;
+}
+
+void SensingPipeline::process(const double* rows, std::size_t slots) {
+  const std::size_t beta = config_.detectors.size();
+  reducer_.push_rows({rows, slots * beta});
+  const bool tabulated = !nearest_.empty();
+  if (tabulated) std::fill_n(codes_.begin(), slots, std::uint16_t{0});
+  // Passes per detector, so that the state of each stays in registers across the slots. First the thesis'
+  // method: the score of every reading (the six threshold tests), counted for Fig. 3.8 and coded for Algorithm 2.
+  for (std::size_t k = 0; k < beta; ++k) {
+    const BandEdges th = table_.thresholds(k);
+    std::array<std::uint64_t, 6> reached = reached_[k];
+    const auto shift = static_cast<unsigned>(2 * k);
+    // Two copies of the loop, so that the test for a tabulated Algorithm 2 stays out of it.
+    auto score_all = [&](auto with_codes) {
+      for (std::size_t t = 0; t < slots; ++t) {
+        const double x = rows[t * beta + k];
+        const unsigned b3 = x <= th[0], b2 = x <= th[1], b1 = x <= th[2];
+        const unsigned a1 = x >= th[3], a2 = x >= th[4], a3 = x >= th[5];
+        reached[0] += b3, reached[1] += b2, reached[2] += b1, reached[3] += a1, reached[4] += a2, reached[5] += a3;
+        if constexpr (decltype(with_codes)::value)
+          codes_[t] = static_cast<std::uint16_t>(codes_[t] | ((a1 + a2 + a3 + b1 + b2 + b3) << shift));
+      }
+    };
+    if (tabulated) score_all(std::true_type{});
+    else score_all(std::false_type{});
+    reached_[k] = reached;
+  }
+  // Then the baselines it is compared with.
+  for (std::size_t k = 0; k < beta && baselines_; ++k) {
+    const double resolution = resolution_[k];
+    const double eps = epsilon_[k];
+    const double width = 2 * epsilon_[k];
+    std::uint64_t lec_bits = 0;
+    std::int64_t previous = lec_previous_[k];
+    double kept_value = deadband_last_[k];
+    std::uint64_t kept = 0;
+    double lo = pmc_min_[k];
+    double hi = pmc_max_[k];
+    std::uint64_t segments = 0;
+    for (std::size_t t = 0; t < slots; ++t) {
+      const double x = rows[t * beta + k];
+      // LEC: residual against the previous sample of this detector (0 at the start of a period).
+      const std::int64_t q = lec_quantise(x, resolution);
+      lec_bits += kLecBitsByGroup[group_of(q - previous)];
+      previous = q;
+      // Deadband: keep when the change since the last kept value exceeds ε. The last kept value starts a period
+      // as NaN, so the first reading is always kept.
+      const bool keep = !(std::abs(x - kept_value) <= eps);
+      kept += keep ? 1 : 0;
+      kept_value = select(keep, x, kept_value);
+      // PMC-MR: extend the segment while max − min stays within 2ε (NaN bounds start a period with a segment).
+      const double new_lo = std::min(lo, x);
+      const double new_hi = std::max(hi, x);
+      const bool extend = new_hi - new_lo <= width;
+      segments += extend ? 0 : 1;
+      lo = select(extend, new_lo, x);
+      hi = select(extend, new_hi, x);
+    }
+    lec_bits_ += lec_bits;
+    lec_previous_[k] = previous;
+    deadband_last_[k] = kept_value;
+    deadband_kept_[k] += kept;
+    pmc_min_[k] = lo;
+    pmc_max_[k] = hi;
+    pmc_segments_[k] += segments;
+  }
+  if (tabulated) {
+    for (std::size_t t = 0; t < slots; ++t) ++event_votes_[nearest_[codes_[t]]];
+  } else {
+    for (std::size_t t = 0; t < slots; ++t) {
+      table_.score({rows + t * beta, beta}, scratch_);
+      ++event_votes_[decide_event(scratch_, config_.events).event];
+    }
+  }
+  in_period_ += slots;
+  slot_ += slots;
+  peak_stored_ = std::max(peak_stored_, reducer_.stored());
 }
 
 std::optional<PeriodReport> SensingPipeline::finish() {
@@ -143,6 +226,7 @@ PeriodReport SensingPipeline::close_period() {
   r.deadband_kept = deadband_kept_;
   r.pmc_segments = pmc_segments_;
   const std::uint64_t value_bits = kValueBits + index_bits(config_.period);
+  r.baselines = baselines_;
   r.bits.raw = std::uint64_t{in_period_} * beta * kValueBits;
   r.bits.thesis = std::uint64_t{r.stored} * (beta * kValueBits + weight_bits(config_.period));
   r.bits.lec = lec_bits_;
@@ -150,20 +234,46 @@ PeriodReport SensingPipeline::close_period() {
     r.bits.deadband += deadband_kept_[k] * value_bits;
     r.bits.pmc_mr += pmc_segments_[k] * value_bits;
   }
+  // Memberships count raw readings: each stored vector's score, times its weight.
   std::vector<ScoreCounts> counts(beta);
-  count_scores(reducer_, table_, counts);
+  for (std::size_t k = 0; k < beta; ++k) {
+    const BandEdges th = table_.thresholds(k);
+    const double* v = reducer_.stored() > 0 ? reducer_.vector(0).data() + k : nullptr;
+    const std::uint64_t* w = reducer_.weights().data();
+    for (std::size_t i = 0; i < reducer_.stored(); ++i, v += beta) {
+      const double x = *v;
+      const unsigned magnitude = unsigned{x <= th[0]} + unsigned{x <= th[1]} + unsigned{x <= th[2]} +
+                                 unsigned{x >= th[3]} + unsigned{x >= th[4]} + unsigned{x >= th[5]};
+      counts[k][magnitude] += w[i];
+    }
+  }
   r.memberships = memberships(counts);
   r.decision = decide_periodic(r.memberships, config_.events);
   r.event_votes = event_votes_;
-  r.signed_scores = signed_scores_;
+  r.signed_scores.resize(beta);
+  for (std::size_t k = 0; k < beta; ++k) {
+    const auto& n = reached_[k];  // reached edges: 0..2 below (outermost first), 3..5 above (innermost first)
+    auto& s = r.signed_scores[k];
+    s[0] = n[0];                                 // −3
+    s[1] = n[1] - n[0];                          // −2
+    s[2] = n[2] - n[1];                          // −1
+    s[4] = n[3] - n[4];                          // +1
+    s[5] = n[4] - n[5];                          // +2
+    s[6] = n[5];                                 // +3
+    s[3] = in_period_ - n[2] - n[3];             // 0
+  }
 
   reducer_.clear();
   in_period_ = 0;
   lec_bits_ = 0;
+  std::fill(lec_previous_.begin(), lec_previous_.end(), 0);
+  std::fill(deadband_last_.begin(), deadband_last_.end(), NAN);
+  std::fill(pmc_min_.begin(), pmc_min_.end(), NAN);
+  std::fill(pmc_max_.begin(), pmc_max_.end(), NAN);
   std::fill(deadband_kept_.begin(), deadband_kept_.end(), 0);
   std::fill(pmc_segments_.begin(), pmc_segments_.end(), 0);
   std::fill(event_votes_.begin(), event_votes_.end(), 0);
-  std::fill(signed_scores_.begin(), signed_scores_.end(), std::array<std::uint64_t, 7>{});
+  std::fill(reached_.begin(), reached_.end(), std::array<std::uint64_t, 6>{});
   return r;
 }
 
@@ -218,9 +328,7 @@ std::vector<PeriodReport> run_pipeline(const Readings& readings, const DecisionC
     }
   }
   SensingPipeline pipeline(config);
-  std::vector<PeriodReport> out;
-  for (std::size_t t = 0; t < readings.slots(); ++t)
-    if (auto report = pipeline.push(readings.slot(t))) out.push_back(std::move(*report));
+  std::vector<PeriodReport> out = pipeline.push_rows(readings.values);
   if (auto report = pipeline.finish()) out.push_back(std::move(*report));
   return out;
 }

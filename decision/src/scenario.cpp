@@ -135,4 +135,24 @@ Readings load_shared_extracts(const std::string& data_dir) {
   return out;
 }
 
+SensingScenario run_sensing_scenario(const SensingScenarioParams& params) {
+  SensingScenario out;
+  if (params.data_dir.empty()) {
+    out.readings = generate_sensing_stream({params.seed, params.periods * 100});
+    out.data = fmt::format("built-in generator, seed {}, {} slots", params.seed, out.readings.slots());
+  } else {
+    out.readings = load_shared_extracts(params.data_dir);
+    out.data = fmt::format("real extracts in {} (Intel lab motes paired index by index with Argo profiles), {} slots",
+                           params.data_dir, out.readings.slots());
+  }
+  for (double epsilon : kThesisEpsilons) {
+    SensingRun run;
+    run.epsilon = epsilon;
+    run.config = thesis_config(epsilon);
+    run.reports = run_pipeline(out.readings, run.config);
+    out.runs.push_back(std::move(run));
+  }
+  return out;
+}
+
 }  // namespace mrs::decision

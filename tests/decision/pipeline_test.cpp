@@ -94,19 +94,29 @@ TEST(Pipeline, StreamingOverTenMillionSlotsKeepsMemoryBoundedByOnePeriod) {
   std::uint64_t readings = 0;
   std::uint64_t stored = 0;
   constexpr std::size_t kSlots = 10'000'000;
-  for (std::size_t t = 0; t < kSlots; ++t) {
-    const std::size_t i = t % c.period;
-    if (auto report = pipeline.push(std::span<const double>(period).subspan(i * 3, 3))) {
+  // Blocks of 64 slots, which cut across period boundaries (push_rows, the fast streaming entry).
+  std::vector<double> block;
+  for (std::size_t t = 0; t < 64; ++t) block.insert(block.end(), period.begin() + static_cast<std::ptrdiff_t>((t % c.period) * 3),
+                                                    period.begin() + static_cast<std::ptrdiff_t>((t % c.period) * 3 + 3));
+  std::size_t pushed = 0;
+  while (pushed < kSlots) {
+    for (const auto& report : pipeline.push_rows(block)) {
       ++reports;
-      readings += report->readings;
-      stored += report->stored;
+      readings += report.readings;
+      stored += report.stored;
       if (reports == 1) capacity_after_first = pipeline.stored_capacity_bytes();
-      ASSERT_EQ(pipeline.stored_capacity_bytes(), capacity_after_first) << "period " << report->index;
+      ASSERT_EQ(pipeline.stored_capacity_bytes(), capacity_after_first) << "period " << report.index;
     }
+    pushed += 64;
   }
-  EXPECT_EQ(reports, kSlots / c.period);
-  EXPECT_EQ(readings, kSlots);
-  EXPECT_EQ(stored, kSlots);  // every reading was stored, and still nothing grew
+  if (auto last = pipeline.finish()) {
+    readings += last->readings;
+    stored += last->stored;
+  }
+  EXPECT_EQ(reports, pushed / c.period);
+  EXPECT_GE(pushed, kSlots);
+  EXPECT_EQ(readings, pushed);
+  EXPECT_EQ(stored, pushed);  // every reading was stored, and still nothing grew
   EXPECT_EQ(pipeline.peak_stored(), c.period);
   EXPECT_LE(capacity_after_first, c.period * (3 + 1) * sizeof(double));
 }

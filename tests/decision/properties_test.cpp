@@ -153,8 +153,9 @@ RC_GTEST_PROP(DecisionProperty, PermutingDetectorsConsistentlyChangesNoDecision,
   }
 }
 
-RC_GTEST_PROP(DecisionProperty, TabulatedEventDecisionsEqualDirectAlgorithm2, ()) {
-  // The pipeline tabulates Algorithm 2 per magnitude code; its votes must equal decide_event slot by slot.
+RC_GTEST_PROP(DecisionProperty, PipelineVotesAndScoreCountsEqualDirectAlgorithm2, ()) {
+  // The pipeline tabulates Algorithm 2 per magnitude code and counts scores from threshold tests; both must
+  // equal decide_event and ScoreTable::score slot by slot.
   const auto beta = *rc::gen::inRange<std::size_t>(1, 4);
   const auto slots = *rc::gen::inRange<std::size_t>(1, 100);
   DecisionConfig config;
@@ -173,12 +174,15 @@ RC_GTEST_PROP(DecisionProperty, TabulatedEventDecisionsEqualDirectAlgorithm2, ()
   RC_ASSERT(reports.size() == 1U);
   const ScoreTable table = score_table(config);
   std::vector<std::uint64_t> votes(gamma, 0);
+  std::vector<std::array<std::uint64_t, 7>> signed_scores(beta);
   std::vector<Score> s(beta);
   for (std::size_t t = 0; t < slots; ++t) {
     table.score(readings.slot(t), s);
     ++votes[decide_event(s, config.events).event];
+    for (std::size_t k = 0; k < beta; ++k) ++signed_scores[k][static_cast<std::size_t>(s[k].value + 3)];
   }
   RC_ASSERT(reports[0].event_votes == votes);
+  RC_ASSERT(reports[0].signed_scores == signed_scores);
 }
 
 }  // namespace

@@ -16,7 +16,6 @@
 /// S-LEC (Liang & Li 2014), which the thesis compares with, has no public encoder and is not invented here.
 
 #include <bit>
-#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -27,8 +26,10 @@ namespace mrs::decision {
 /// Bits of one 32-bit float per stored value.
 inline constexpr std::uint64_t kValueBits = 32;
 
-/// Largest |sample| that LEC accepts (so that every residual fits the extended prefix table): 2^52.
-inline constexpr std::int64_t kLecMaxMagnitude = std::int64_t{1} << 52;
+/// Largest |sample| that LEC accepts: 2^50 (residuals then need at most 52 index bits).
+inline constexpr std::int64_t kLecMaxMagnitude = std::int64_t{1} << 50;
+/// The widest group a residual of samples within ±kLecMaxMagnitude can have.
+inline constexpr unsigned kLecMaxGroup = 52;
 
 /// Bit length of |residual| (0 for 0): LEC's group n.
 [[nodiscard]] constexpr unsigned lec_group(std::int64_t residual) noexcept {
@@ -78,7 +79,11 @@ void lec_encode(std::span<const std::int64_t> samples, BitStream& out);
 /// Quantises a reading at a resolution: round(x / resolution), halves to even. Precondition: the result fits
 /// kLecMaxMagnitude (lec_fits). O(1).
 [[nodiscard]] inline std::int64_t lec_quantise(double x, double resolution) noexcept {
-  return static_cast<std::int64_t>(std::nearbyint(x / resolution));
+  // Adding and removing 1.5·2^52 rounds any |v| < 2^51 to the nearest integer, halves to even, without a call
+  // into libm: this sits in the pipeline's per-reading loop.
+  constexpr double kRound = 0x1.8p52;
+  const double v = x / resolution;
+  return static_cast<std::int64_t>((v + kRound) - kRound);
 }
 /// Whether x is finite and quantises within ±kLecMaxMagnitude at `resolution`.
 [[nodiscard]] bool lec_fits(double x, double resolution) noexcept;

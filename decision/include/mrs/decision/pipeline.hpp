@@ -53,6 +53,7 @@ struct PeriodReport {
   std::size_t stored = 0;      ///< vectors kept by Algorithm 1
   std::vector<std::size_t> deadband_kept;  ///< values kept by the deadband filter, per detector
   std::vector<std::size_t> pmc_segments;   ///< PMC-MR segments, per detector
+  bool baselines = true;                   ///< whether LEC, deadband and PMC-MR ran (else their bits are 0)
   MethodBits bits;                         ///< storage of every method
   std::vector<Memberships> memberships;    ///< per detector, from the stored vectors and their weights
   PeriodicDecision decision;               ///< Algorithm 3: strongest event and every strength
@@ -64,12 +65,16 @@ struct PeriodReport {
 /// The streaming pipeline. Memory: one period's stored vectors plus O(β + γ + 4^β) fixed state, allocated once.
 class SensingPipeline {
 public:
-  /// Precondition: check_config(config) passes.
-  explicit SensingPipeline(DecisionConfig config);
+  /// Precondition: check_config(config) passes. With `baselines` false only the thesis' method runs (reduction,
+  /// scores, both decisions): LEC, deadband and PMC-MR are neither run nor reported (their bits stay 0).
+  explicit SensingPipeline(DecisionConfig config, bool baselines = true);
 
   /// Processes the reading vector of the next slot. Returns the period's report when this slot completes it.
   /// Precondition: reading.size() == β, every value finite and lec_fits at its detector's resolution.
   std::optional<PeriodReport> push(std::span<const double> reading);
+  /// Processes the reading vectors of the next slots at once (row-major, β values per slot): the same as
+  /// pushing them one by one, faster. Returns the reports of the periods they complete. Same preconditions.
+  std::vector<PeriodReport> push_rows(std::span<const double> rows);
   /// Reports the partial period in progress, if it has any reading, and starts a new one.
   std::optional<PeriodReport> finish();
 
@@ -82,14 +87,18 @@ public:
 
 private:
   PeriodReport close_period();
+  // Runs `slots` slots that stay within the current period.
+  void process(const double* rows, std::size_t slots);
 
   DecisionConfig config_;
+  bool baselines_ = true;
   ScoreTable table_;
   Reducer reducer_;
   std::vector<double> epsilon_;         // widened, for the baselines
   std::vector<double> resolution_;
   std::vector<std::uint8_t> nearest_;   // Algorithm 2's answer for every magnitude code Σ |s_k|·4^k (β ≤ 8)
   std::vector<Score> scratch_;          // scores of one slot, when Algorithm 2 is not tabulated
+  std::vector<std::uint16_t> codes_;    // magnitude code of every slot of the block being processed
   std::size_t period_index_ = 0;
   std::size_t slot_ = 0;                // slots seen in total
   std::size_t in_period_ = 0;           // slots of the current period
@@ -103,7 +112,9 @@ private:
   std::vector<double> pmc_max_;
   std::vector<std::size_t> pmc_segments_;
   std::vector<std::uint64_t> event_votes_;
-  std::vector<std::array<std::uint64_t, 7>> signed_scores_;
+  // Per detector, how many readings reached each of the six thresholds this period (the signed score counts
+  // follow from them, since reaching an outer edge implies reaching the inner ones).
+  std::vector<std::array<std::uint64_t, 6>> reached_;
 };
 
 /// A table of readings: detector names and one row of β values per slot, as read from CSV.

@@ -6,6 +6,8 @@
 /// the weights sum to the number of readings offered, and every merged reading lies within ε (up to the
 /// relative tolerance) of the vector that represents it.
 
+#include <algorithm>
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -29,30 +31,27 @@ public:
   explicit Reducer(std::vector<double> epsilon);
 
   /// Offers the reading vector of the next slot. Returns true if it was stored (weight 1), false if it was
-  /// merged into the last stored vector. Precondition: reading.size() == detectors(). O(β).
-  bool push(std::span<const double> reading) {
-    const std::size_t beta = epsilon_.size();
-    if (!weights_.empty()) {
-      const double* last = values_.data() + values_.size() - beta;
-      bool same = true;
-      for (std::size_t k = 0; k < beta; ++k) {
-        const double d = reading[k] - last[k];
-        same &= (d <= epsilon_[k]) & (-d <= epsilon_[k]);
-      }
-      if (same) {
-        ++weights_.back();
-        return false;
-      }
+  /// merged into the last stored vector. Precondition: reading.size() == detectors(). Amortised O(β).
+  bool push(std::span<const double> reading) { return push_rows(reading) == 1; }
+
+  /// Offers the reading vectors of the next slots at once (row-major, β values per slot): the same as pushing
+  /// them one by one, faster. Returns how many were stored. Precondition: rows.size() is a multiple of β.
+  /// O(rows.size()).
+  std::size_t push_rows(std::span<const double> rows) {
+    // The hot loop of the pipeline: one copy compiled for each common small β.
+    switch (epsilon_.size()) {
+      case 1: return push_fixed<1>(rows.data(), rows.size());
+      case 2: return push_fixed<2>(rows.data(), rows.size() / 2);
+      case 3: return push_fixed<3>(rows.data(), rows.size() / 3);
+      case 4: return push_fixed<4>(rows.data(), rows.size() / 4);
+      default: return push_fixed<0>(rows.data(), rows.size() / epsilon_.size());
     }
-    values_.insert(values_.end(), reading.begin(), reading.end());
-    weights_.push_back(1);
-    return true;
   }
 
   /// β.
   [[nodiscard]] std::size_t detectors() const noexcept { return epsilon_.size(); }
   /// Number of stored vectors.
-  [[nodiscard]] std::size_t stored() const noexcept { return weights_.size(); }
+  [[nodiscard]] std::size_t stored() const noexcept { return stored_; }
   /// The i-th stored vector (β values). Precondition: i < stored().
   [[nodiscard]] std::span<const double> vector(std::size_t i) const {
     return {values_.data() + i * epsilon_.size(), epsilon_.size()};
@@ -60,17 +59,14 @@ public:
   /// Weight of the i-th stored vector: how many readings it stands for. Precondition: i < stored().
   [[nodiscard]] std::uint64_t weight(std::size_t i) const { return weights_[i]; }
   /// All weights, in storage order.
-  [[nodiscard]] std::span<const std::uint64_t> weights() const noexcept { return weights_; }
-  /// Allocates room for `vectors` stored vectors up front (e.g. τ), so that pushing allocates nothing more.
+  [[nodiscard]] std::span<const std::uint64_t> weights() const noexcept { return {weights_.data(), stored_}; }
+  /// Makes room for `vectors` stored vectors up front (e.g. τ), so that a period of at most that many readings
+  /// allocates nothing.
   void reserve(std::size_t vectors) {
-    values_.reserve(vectors * epsilon_.size());
-    weights_.reserve(vectors);
+    if (vectors > capacity_) grow(vectors);
   }
   /// Forgets the stored vectors (a new period starts) but keeps the memory.
-  void clear() noexcept {
-    values_.clear();
-    weights_.clear();
-  }
+  void clear() noexcept { stored_ = 0; }
   /// Bytes allocated for stored vectors and weights (what a memory bound is checked against).
   [[nodiscard]] std::size_t capacity_bytes() const noexcept {
     return values_.capacity() * sizeof(double) + weights_.capacity() * sizeof(std::uint64_t);
@@ -78,8 +74,75 @@ public:
 
 private:
   std::vector<double> epsilon_;  // widened
-  std::vector<double> values_;   // stored vectors, row-major
+  std::vector<double> values_;   // capacity_ rows of β values; the first stored_ rows are the stored vectors
   std::vector<std::uint64_t> weights_;
+  std::size_t stored_ = 0;
+  std::size_t capacity_ = 0;
+
+  // push_rows for β = B (B = 0: any β). Each reading is written into the next free row and Sim's answer only
+  // decides whether that row is kept, so there is no branch on it to mispredict; for a fixed B the last stored
+  // vector also stays in registers.
+  template <std::size_t B>
+  std::size_t push_fixed(const double* rows, std::size_t slots) {
+    const std::size_t beta = B == 0 ? epsilon_.size() : B;
+    if (slots == 0) return 0;
+    std::size_t n = stored_;  // a local: stores through weights_ could otherwise alias it
+    if (n + slots > capacity_) grow(std::max({n + slots, 2 * capacity_, std::size_t{16}}));
+    double* values = values_.data();
+    std::uint64_t* weights = weights_.data();
+    const double* eps = epsilon_.data();
+    std::size_t t = 0;
+    if (n == 0) {
+      for (std::size_t k = 0; k < beta; ++k) values[k] = rows[k];
+      weights[0] = 1;
+      n = 1;
+      t = 1;
+    }
+    const std::size_t before = n;
+    if constexpr (B > 0) {
+      std::array<double, B> last{};
+      std::array<double, B> e{};
+      for (std::size_t k = 0; k < B; ++k) last[k] = values[(n - 1) * B + k], e[k] = eps[k];
+      for (; t < slots; ++t) {
+        const double* x = rows + t * B;
+        double* candidate = values + n * B;
+        bool same = true;
+        for (std::size_t k = 0; k < B; ++k) {
+          candidate[k] = x[k];
+          const double d = x[k] - last[k];
+          same &= (d <= e[k]) & (-d <= e[k]);
+        }
+        for (std::size_t k = 0; k < B; ++k) last[k] = same ? last[k] : x[k];
+        weights[n] = 1;
+        weights[n - 1] += same ? 1 : 0;
+        n += same ? 0 : 1;
+      }
+    } else {
+      for (; t < slots; ++t) {
+        const double* x = rows + t * beta;
+        double* candidate = values + n * beta;
+        const double* last = candidate - beta;
+        bool same = true;
+        for (std::size_t k = 0; k < beta; ++k) {
+          const double d = x[k] - last[k];
+          same &= (d <= eps[k]) & (-d <= eps[k]);
+        }
+        for (std::size_t k = 0; k < beta; ++k) candidate[k] = x[k];
+        weights[n] = 1;
+        weights[n - 1] += same ? 1 : 0;
+        n += same ? 0 : 1;
+      }
+    }
+    const std::size_t added = n - before + (stored_ == 0 ? 1 : 0);
+    stored_ = n;
+    return added;
+  }
+
+  void grow(std::size_t rows) {
+    values_.resize(rows * epsilon_.size());
+    weights_.resize(rows);
+    capacity_ = rows;
+  }
 };
 
 /// The result of batch reduction: the stored vectors and their weights.

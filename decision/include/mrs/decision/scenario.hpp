@@ -9,6 +9,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "mrs/decision/pipeline.hpp"
 
@@ -42,5 +43,30 @@ struct GeneratorParams {
 /// (motes in file order, slots in order) paired index by index with Argo salinity (profile SD5903586_001 then
 /// SR2902204_131), as long as both last (883 slots). Throws mrs::InputError if a file is missing or malformed.
 [[nodiscard]] Readings load_shared_extracts(const std::string& data_dir);
+
+/// What to run the thesis' scenario on.
+struct SensingScenarioParams {
+  std::uint64_t seed = 1;            ///< generator seed
+  std::size_t periods = 10;          ///< periods of τ = 100 slots to generate
+  std::string data_dir;              ///< if not empty: the real extracts from this folder instead of the generator
+};
+
+/// One run of the pipeline at one ε of the grid.
+struct SensingRun {
+  double epsilon = 0;
+  DecisionConfig config;
+  std::vector<PeriodReport> reports;
+};
+
+/// The scenario over the whole ε grid, on one stream.
+struct SensingScenario {
+  std::string data;               ///< where the readings came from, for reports
+  Readings readings;              ///< the stream (temperature, humidity, salinity)
+  std::vector<SensingRun> runs;   ///< one per ε of kThesisEpsilons, in that order
+};
+
+/// Runs the thesis' scenario at every ε of the grid. Throws mrs::InputError if data_dir is given but unreadable.
+/// O(|grid| · slots).
+[[nodiscard]] SensingScenario run_sensing_scenario(const SensingScenarioParams& params);
 
 }  // namespace mrs::decision

@@ -66,6 +66,10 @@ public:
   /// The edges of detector k as given.
   [[nodiscard]] const BandEdges& edges(std::size_t k) const { return edges_[k]; }
 
+  /// The edges of detector k with the tolerance applied (lower three raised, upper three lowered by
+  /// 1e-9·|edge|): x scores (x >= t[3]) + (x >= t[4]) + (x >= t[5]) − (x <= t[0]) − (x <= t[1]) − (x <= t[2]).
+  [[nodiscard]] const BandEdges& thresholds(std::size_t k) const { return thresholds_[k]; }
+
   /// The score of reading x of detector k. O(1), branch-free.
   [[nodiscard]] Score score(std::size_t k, double x) const noexcept {
     const auto& t = thresholds_[k];

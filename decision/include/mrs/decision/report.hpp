@@ -1,0 +1,38 @@
+#pragma once
+/// \file
+/// Period reports as JSON (the shape of issue 6, used by `mrs decide` and `mrs scenario sensing`) and as a
+/// readable table, plus totals over a run.
+
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "mrs/decision/pipeline.hpp"
+
+namespace mrs::decision {
+
+/// Sums over the periods of a run.
+struct RunTotals {
+  std::uint64_t readings = 0;
+  std::uint64_t stored = 0;
+  MethodBits bits;
+  std::vector<std::uint64_t> decisions;  ///< periods won by each event
+};
+
+/// Totals of `reports` (made with `config`).
+[[nodiscard]] RunTotals totals(const std::vector<PeriodReport>& reports, const DecisionConfig& config);
+
+/// One period as JSON: `{"index", "first_slot", "readings", "stored", "bits": {"raw", "thesis", "lec",
+/// "deadband", "pmc_mr"}, "decision", "strengths": [[morphology, G], …], "event_votes": [[morphology, slots], …],
+/// "memberships": [[m0, m1, m2, m3] per detector], "signed_scores": [[count of −3 … +3] per detector]}`.
+[[nodiscard]] nlohmann::json period_json(const PeriodReport& report, const DecisionConfig& config);
+
+/// `{"readings", "stored", "bits": {…}, "decisions": [[morphology, periods], …]}`.
+[[nodiscard]] nlohmann::json totals_json(const RunTotals& totals, const DecisionConfig& config);
+
+/// A fixed-width table: one line per period (slots, stored vectors, bits of every method, decision, strengths)
+/// and a total line.
+[[nodiscard]] std::string periods_table(const std::vector<PeriodReport>& reports, const DecisionConfig& config);
+
+}  // namespace mrs::decision

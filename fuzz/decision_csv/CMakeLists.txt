@@ -1,0 +1,1 @@
+mrs_add_fuzz_target(decision_csv LIBS mrs::decision)
