@@ -1,0 +1,403 @@
+// The system controller's loop (SPEC §6). Every step calls the layer that owns it; this file only sequences
+// them, checks every certificate with proofs/ and keeps the energy ledger.
+#include "mrs/controller/mission.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+#include "mrs/clustering/scenario.hpp"
+#include "mrs/clustering/simulation.hpp"
+#include "mrs/core/error.hpp"
+#include "mrs/decision/io.hpp"
+#include "mrs/decision/scenario.hpp"
+#include "mrs/graph/catalogue.hpp"
+#include "mrs/proofs/embedding_witness.hpp"
+#include "mrs/proofs/plan_checker.hpp"
+
+namespace mrs::controller {
+
+namespace {
+
+using graph::Configuration;
+using graph::ModuleId;
+
+Configuration shape(const std::string& name, std::size_t modules) {
+  return Configuration::from_design(graph::make_design(name, modules));
+}
+
+void require_morphology(const std::string& name, std::size_t modules, const std::string& where) {
+  const auto kind = graph::find_kind(name);
+  if (!kind) throw InputError("mission", where, "\"" + name + "\" is not a catalogue morphology");
+  if (modules < kind->min_modules || modules > kind->max_modules) {
+    throw InputError("mission", "modules",
+                     "\"" + name + "\" is built with " + std::to_string(kind->min_modules) + " to " +
+                         std::to_string(kind->max_modules) + " modules, not " + std::to_string(modules));
+  }
+}
+
+std::vector<proofs::PlanStep> to_steps(const planning::Plan& plan) {
+  std::vector<proofs::PlanStep> steps;
+  steps.reserve(plan.moves.size());
+  for (const planning::Move& m : plan.moves) {
+    steps.push_back({m.module, m.from, m.to,
+                     m.kind == planning::MoveKind::slide ? proofs::StepKind::slide : proofs::StepKind::convex});
+  }
+  return steps;
+}
+
+void validate_mission(const Mission& mission, const MissionParams& params) {
+  if (mission.initial_morphology.empty()) throw InputError("mission", "initial_morphology", "a morphology name");
+  require_morphology(mission.initial_morphology, mission.modules, "initial_morphology");
+  if (mission.sensing) {
+    const SensingSource& s = *mission.sensing;
+    if (const auto bad = decision::check_config(s.config)) throw InputError("mission", "sensing.config", *bad);
+    std::vector<std::string> names;
+    for (const auto& d : s.config.detectors) names.push_back(d.name);
+    if (s.readings.detectors != names) {
+      throw InputError(s.readings.source.empty() ? "mission" : s.readings.source, "line 1",
+                       "the readings' columns must be the config's detectors in order (align_to_config)");
+    }
+    if (s.readings.slots() == 0) throw InputError("mission", "sensing.readings", "at least one reading");
+    for (std::size_t i = 0; i < s.config.events.size(); ++i) {
+      require_morphology(s.config.events[i].morphology, mission.modules,
+                         "sensing.config.events[" + std::to_string(i) + "].morphology");
+    }
+  } else {
+    if (mission.script.empty()) throw InputError("mission", "script", "a sensing source or a non-empty script");
+    for (std::size_t i = 0; i < mission.script.size(); ++i) {
+      require_morphology(mission.script[i], mission.modules, "script[" + std::to_string(i) + "]");
+    }
+  }
+  if (!std::isfinite(params.module_energy) || params.module_energy < 0) {
+    throw InputError("mission", "module_energy", "a finite energy >= 0");
+  }
+  for (const auto& [label, energy] : params.energy_overrides) {
+    if (!std::isfinite(energy) || energy < 0) {
+      throw InputError("mission", "energy_overrides." + label, "a finite energy >= 0");
+    }
+  }
+}
+
+// The energy ledger keeps integer event counts per module and derives every energy from them in one expression
+// (initial − cost(counts so far)), never by subtracting step by step, so that rounding cannot accumulate.
+struct Ledger {
+  std::vector<double> initial;
+  std::vector<std::uint64_t> sent, received, actions;  // totals over the executed transitions
+  std::vector<double> residual;
+  std::vector<double> packet_energy;  // Ep_i of the previous transition
+};
+
+// Demands within this relative tolerance of the residual count as affordable (decimal budgets such as 20 units
+// spent as 0.2·s + 0.8·a land a few ulps off in binary); the residual is then exactly 0, never below.
+constexpr double kEnergyTolerance = 1e-9;
+
+bool affordable(double initial, double total_cost) {
+  return total_cost <= initial + kEnergyTolerance * std::max(1.0, initial);
+}
+
+double residual_after(double initial, double total_cost) { return std::max(0.0, initial - total_cost); }
+
+}  // namespace
+
+embedding::EmbedParams default_embed_params() {
+  embedding::EmbedParams p;
+  p.time_limit_seconds = 0.5;
+  p.node_limit = 200'000;
+  return p;
+}
+
+std::string to_string(MissionStatus status) {
+  switch (status) {
+    case MissionStatus::completed: return "completed";
+    case MissionStatus::energy_exhausted: return "energy-exhausted";
+    case MissionStatus::failed: return "failed";
+  }
+  return "failed";
+}
+
+MissionResult run_mission(const Mission& mission, const MissionParams& params) {
+  validate_mission(mission, params);
+
+  MissionResult result;
+  result.mission = mission.name;
+  result.modules = mission.modules;
+
+  Configuration current = shape(mission.initial_morphology, mission.modules);
+  std::string morphology = mission.initial_morphology;
+  const std::size_t n = current.module_count();
+  for (const graph::Module& m : current.design().modules()) result.labels.push_back(m.label.to_string());
+
+  Ledger ledger;
+  ledger.residual.assign(n, params.module_energy);
+  ledger.packet_energy.assign(n, 0.0);
+  ledger.sent.assign(n, 0);
+  ledger.received.assign(n, 0);
+  ledger.actions.assign(n, 0);
+  for (const auto& [label, energy] : params.energy_overrides) {
+    const auto it = std::find(result.labels.begin(), result.labels.end(), label);
+    if (it == result.labels.end()) {
+      throw InputError("mission", "energy_overrides." + label, "a module label of the " + morphology);
+    }
+    ledger.residual[static_cast<std::size_t>(it - result.labels.begin())] = energy;
+  }
+  result.initial_energy = ledger.residual;
+  ledger.initial = ledger.residual;
+
+  // The sensing side: one batch run of the decision pipeline (it validates every reading first, so a bad
+  // reading is an InputError before the robot moves at all).
+  std::vector<decision::PeriodReport> reports;
+  std::vector<double> epsilon;
+  if (mission.sensing) {
+    reports = decision::run_pipeline(mission.sensing->readings, mission.sensing->config);
+    for (const auto& d : mission.sensing->config.detectors) epsilon.push_back(d.epsilon);
+  }
+  const std::size_t periods = mission.sensing ? reports.size() : mission.script.size();
+
+  const auto fail = [&](std::string why) {
+    result.failures.push_back(std::move(why));
+    result.status = MissionStatus::failed;
+  };
+
+  bool stop = false;
+  for (std::size_t p = 0; p < periods && !stop; ++p) {
+    PeriodRecord record;
+    record.index = p;
+    std::string wanted;
+    if (mission.sensing) {
+      const decision::PeriodReport& report = reports[p];
+      const decision::Readings& readings = mission.sensing->readings;
+      record.readings = report.readings;
+      record.stored = report.stored;
+      record.bits = report.bits;
+      record.decision = report.decision.event;
+      record.strengths = report.decision.strengths;
+      record.event_votes = report.event_votes;
+      // Storage invariants, checked on an independent batch reduction of the same slots: the weights sum to the
+      // readings, and the batch and streaming reducers keep the same number of vectors.
+      const std::size_t beta = readings.detectors.size();
+      const std::span<const double> rows(readings.values.data() + report.first_slot * beta, report.readings * beta);
+      const decision::Reduction reduction = decision::reduce(rows, epsilon);
+      record.weight_sum = std::accumulate(reduction.weights.begin(), reduction.weights.end(), std::uint64_t{0});
+      if (record.weight_sum != record.readings) {
+        fail("period " + std::to_string(p) + ": stored weights sum to " + std::to_string(record.weight_sum) +
+             ", not to the " + std::to_string(record.readings) + " readings");
+      }
+      if (reduction.stored() != report.stored) {
+        fail("period " + std::to_string(p) + ": the pipeline stored " + std::to_string(report.stored) +
+             " vectors, the batch reduction " + std::to_string(reduction.stored()));
+      }
+      wanted = mission.sensing->config.events[report.decision.event].morphology;
+    } else {
+      wanted = mission.script[p];
+    }
+
+    if (wanted != morphology && result.status != MissionStatus::failed) {
+      TransitionRecord t;
+      t.from = morphology;
+      t.to = wanted;
+      t.start = current;
+      const Configuration goal = planning::place_goal(current, shape(wanted, mission.modules),
+                                                      planning::Placement::overlap);
+
+      if (params.embed_on_transition) {
+        t.embedding_asked = true;
+        const embedding::EmbedResult er = embedding::decide(goal.design(), current.design(), params.embed);
+        t.embedding_answer = er.answer;
+        t.embedding_algorithm = embedding::to_string(er.algorithm);
+        t.embedding_note = er.note;
+        t.embedding_stats = er.stats;
+        if (er.answer == embedding::Answer::yes) {
+          ++result.certificates_checked;
+          const proofs::CheckResult check =
+              er.witness ? proofs::check_embedding(goal.design(), current.design(), *er.witness)
+                         : proofs::CheckResult{false, "a yes without a witness"};
+          t.embedding_checked = check.ok;
+          if (!check.ok) fail("period " + std::to_string(p) + ": embedding witness rejected: " + check.reason);
+        }
+      }
+
+      const planning::PlanResult pr = planning::plan(current, goal, params.plan);
+      t.assignment = planning::to_string(pr.assignment);
+      t.planner = planning::to_string(pr.planner);
+      if (pr.status != planning::Status::solved) {
+        fail("period " + std::to_string(p) + ": no plan " + t.from + " -> " + t.to + ": " + pr.note);
+        record.transition = std::move(t);
+        record.morphology = morphology;
+        stop = true;
+      } else {
+        t.moves = pr.plan.moves.size();
+        t.lower_bound = pr.plan.lower_bound;
+        ++result.certificates_checked;
+        const proofs::PlanCheckResult check = proofs::check_plan(current, goal, to_steps(pr.plan), pr.plan.actions);
+        t.plan_checked = check.ok;
+        if (!check.ok) fail("period " + std::to_string(p) + ": plan rejected: " + check.reason);
+
+        clustering::ModuleState state;
+        state.residual_energy = ledger.residual;
+        state.actions.resize(n);
+        for (std::size_t i = 0; i < n; ++i) state.actions[i] = static_cast<std::uint32_t>(pr.plan.actions[i]);
+        state.packet_energy = ledger.packet_energy;
+        clustering::RunResult structure;
+        const clustering::TransitionReport report =
+            clustering::simulate_run(current.design(), params.run, state, &structure);
+        t.cliques = structure.cliques.size();
+        t.clique_fallback = structure.fallback;
+        ++result.certificates_checked;
+        const auto cluster_failure = clustering::verify(current.design(), structure, state);
+        t.clusters_checked = !cluster_failure.has_value();
+        if (cluster_failure) fail("period " + std::to_string(p) + ": clusters rejected: " + *cluster_failure);
+
+        // The ledger: recompute every module's demand from its counts, check it against the simulation's, and
+        // charge nothing unless every module can pay.
+        t.module_sent = report.sent;
+        t.module_actions = report.actions;
+        t.module_consumed.resize(n);
+        std::vector<std::size_t> deficit;
+        for (std::size_t i = 0; i < n; ++i) {
+          if (report.actions[i] != pr.plan.actions[i]) {
+            fail("period " + std::to_string(p) + ": module " + result.labels[i] + " acted " +
+                 std::to_string(report.actions[i]) + " times, the plan says " + std::to_string(pr.plan.actions[i]));
+          }
+          const double demand = params.run.energy.cost(report.sent[i], report.received[i], report.actions[i]);
+          if (demand != report.consumed[i]) {
+            fail("period " + std::to_string(p) + ": module " + result.labels[i] + " consumed " +
+                 std::to_string(report.consumed[i]) + ", the cost model says " + std::to_string(demand));
+          }
+          t.module_consumed[i] = demand;
+          t.packets += report.sent[i];
+          t.actions += report.actions[i];
+          const double total = params.run.energy.cost(ledger.sent[i] + report.sent[i],
+                                                      ledger.received[i] + report.received[i],
+                                                      ledger.actions[i] + report.actions[i]);
+          if (!affordable(ledger.initial[i], total)) deficit.push_back(i);
+        }
+        if (!deficit.empty()) {
+          const auto& mods = current.design().modules();
+          const std::size_t first = *std::min_element(deficit.begin(), deficit.end(), [&](std::size_t a, std::size_t b) {
+            return mods[a].label < mods[b].label;
+          });
+          result.status = MissionStatus::energy_exhausted;
+          result.stopped_module = result.labels[first];
+          result.stopped_period = p;
+          result.modules_in_deficit = deficit.size();
+          result.note = "period " + std::to_string(p) + ": module " + result.labels[first] + " needs " +
+                        std::to_string(t.module_consumed[first]) + " units for " + t.from + " -> " + t.to +
+                        " but has " + std::to_string(ledger.residual[first]) + " (" + std::to_string(deficit.size()) +
+                        " module(s) short); the mission stops before charging";
+          record.morphology = morphology;
+          stop = true;
+        } else {
+          for (std::size_t i = 0; i < n; ++i) {
+            ledger.sent[i] += report.sent[i];
+            ledger.received[i] += report.received[i];
+            ledger.actions[i] += report.actions[i];
+            ledger.residual[i] = residual_after(
+                ledger.initial[i], params.run.energy.cost(ledger.sent[i], ledger.received[i], ledger.actions[i]));
+            ledger.packet_energy[i] = params.run.energy.packet_sent * static_cast<double>(report.sent[i]) +
+                                      params.run.energy.packet_received * static_cast<double>(report.received[i]);
+            t.energy_consumed += t.module_consumed[i];
+          }
+          t.executed = true;
+          t.end = pr.final_configuration;
+          for (std::size_t i = 0; i < n; ++i) {
+            if (t.end.design().module(ModuleId{static_cast<std::uint32_t>(i)}).label.to_string() != result.labels[i]) {
+              fail("period " + std::to_string(p) + ": the planner's final configuration renumbered the modules");
+              break;
+            }
+          }
+          current = pr.final_configuration;
+          morphology = wanted;
+          record.morphology = morphology;
+        }
+        record.transition = std::move(t);
+      }
+    } else {
+      record.morphology = morphology;
+    }
+
+    record.residual_total = std::accumulate(ledger.residual.begin(), ledger.residual.end(), 0.0);
+    record.residual_min = n == 0 ? 0.0 : *std::min_element(ledger.residual.begin(), ledger.residual.end());
+    if (params.on_period) params.on_period(record);
+    result.periods.push_back(std::move(record));
+    if (result.status == MissionStatus::failed) stop = true;
+  }
+
+  result.residual_energy = ledger.residual;
+  result.final_configuration = current;
+  result.verified = result.failures.empty();
+  if (result.status == MissionStatus::completed) {
+    result.note = "completed " + std::to_string(result.periods.size()) + " periods";
+  } else if (result.status == MissionStatus::failed) {
+    result.note = result.failures.front();
+  }
+  return result;
+}
+
+std::span<const std::string_view> builtin_mission_names() {
+  static constexpr std::array<std::string_view, 3> kNames{"sensing", "roombots", "mtran"};
+  return kNames;
+}
+
+BuiltinMission builtin_mission(std::string_view name, std::size_t modules, std::uint64_t seed) {
+  const std::size_t mu = modules == 0 ? 30 : modules;
+  BuiltinMission b;
+  b.mission.name = std::string(name);
+  b.mission.modules = mu;
+
+  // Table 4.1: the energy budget for μ, and (N, T) paired with μ = 30 / 50 / 100; other μ take the pair of the
+  // nearest tabulated μ.
+  const clustering::RoombotsBudget budget = clustering::roombots_budget(mu);
+  std::size_t row = 0;
+  for (std::size_t i = 1; i < clustering::kRoombotsModules.size(); ++i) {
+    const auto d = [&](std::size_t k) {
+      return mu > clustering::kRoombotsModules[k] ? mu - clustering::kRoombotsModules[k]
+                                                  : clustering::kRoombotsModules[k] - mu;
+    };
+    if (d(i) < d(row)) row = i;
+  }
+  b.params.run.hops = clustering::kRoombotsHops;
+  b.params.run.neighbour_threshold = clustering::kRoombotsNeighbourThresholds[row];
+  b.params.run.action_threshold = clustering::kRoombotsActionThresholds[row];
+  b.params.run.energy_threshold = budget.energy_threshold;
+  b.params.module_energy = budget.module_energy;
+  b.params.plan.seed = seed;
+  b.params.embed.seed = seed;
+
+  if (name == "sensing") {
+    b.mission.description =
+        "thesis sensing scenario (ch. 3): temperature, humidity, salinity; boat / wheel / snake; 10 periods of "
+        "tau = 100 from the decision layer's seeded generator";
+    SensingSource s;
+    s.config = decision::thesis_config(0.5);
+    s.readings = decision::align_to_config(decision::generate_sensing_stream({seed, 10 * s.config.period}), s.config);
+    b.mission.sensing = std::move(s);
+    b.mission.initial_morphology = "boat";
+  } else if (name == "roombots") {
+    b.mission.description =
+        "Roombots (ch. 4): chair -> table -> chair -> cane -> chair -> table -> cane -> table, scripted (the thesis "
+        "gives this scenario no sensing)";
+    for (const std::string_view m : clustering::kRoombotsSequence) b.mission.script.emplace_back(m);
+    b.mission.initial_morphology = b.mission.script.front();
+  } else if (name == "mtran") {
+    b.mission.description =
+        "M-TRAN (ch. 5): the chair becomes a stroller, then a wall, which becomes a stroller again; scripted (no "
+        "sensing in the thesis' M-TRAN scenario)";
+    b.mission.script = {"mtran-chair", "stroller", "wall", "stroller"};
+    b.mission.initial_morphology = b.mission.script.front();
+  } else {
+    throw InputError("mission", "", "unknown mission \"" + std::string(name) + "\"; known: sensing, roombots, mtran");
+  }
+  return b;
+}
+
+SensingSource sensing_from_csv(std::string_view csv, const std::string& source, decision::DecisionConfig config) {
+  SensingSource s;
+  s.readings = decision::align_to_config(decision::read_readings_csv(csv, source), config);
+  s.config = std::move(config);
+  return s;
+}
+
+}  // namespace mrs::controller
