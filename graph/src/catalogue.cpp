@@ -33,7 +33,7 @@ namespace {
 
 constexpr std::size_t kMorphologyMin = 10;
 constexpr std::size_t kMorphologyMax = 10'000;
-constexpr std::size_t kGeneratorMax = 1'000'000;
+constexpr std::size_t kGeneratorMax = 100'000;
 
 // Distinct cells in insertion order, with the functions given to some of them.
 class Shape {
@@ -145,8 +145,10 @@ Values fit_dimensions(std::size_t target, const std::vector<Dimension>& dims,
   Values v = scaled(low);
   // Then one dimension at a time, the most lagging first.
   for (;;) {
+    // How far the most lagging dimension has come, counting its next step (so that a dimension still at 0
+    // does not freeze all the others).
     double lag = 1e300;
-    for (std::size_t i = 0; i < dims.size(); ++i) lag = std::min(lag, v[i] / dims[i].weight);
+    for (std::size_t i = 0; i < dims.size(); ++i) lag = std::min(lag, (v[i] + 1) / dims[i].weight);
     std::vector<std::size_t> order(dims.size());
     for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
     std::stable_sort(order.begin(), order.end(),
@@ -170,16 +172,28 @@ Values fit_dimensions(std::size_t target, const std::vector<Dimension>& dims,
 
 // Steps 1-3 for one shape: `build(thickness_scale, values)` makes the shape, `rule(values, shape)` ranks the
 // remainder cells. The thickness scale starts at `estimate` and shrinks until the smallest shape fits.
-Design fitted(std::string name, std::size_t target, double estimate, const std::vector<Dimension>& dims,
+using DimensionsAt = std::function<std::vector<Dimension>(double)>;
+
+// Free dimensions that do not depend on the thickness scale.
+DimensionsAt fixed(std::vector<Dimension> dims) {
+  return [dims = std::move(dims)](double) { return dims; };
+}
+
+Design fitted(std::string name, std::size_t target, double estimate, const DimensionsAt& dims_at,
               const std::function<Shape(double, const Values&)>& build,
               const std::function<GrowthRule(double, const Values&, const Shape&)>& rule,
               const std::vector<std::string>& remainder_functions = {}) {
-  Values mins(dims.size());
-  for (std::size_t i = 0; i < dims.size(); ++i) mins[i] = dims[i].min;
+  const auto mins = [&](double scale) {
+    const auto dims = dims_at(scale);
+    Values v(dims.size());
+    for (std::size_t i = 0; i < dims.size(); ++i) v[i] = dims[i].min;
+    return v;
+  };
   double scale = estimate;
-  while (scale > 0.5 && build(scale, mins).size() > target) scale *= 0.85;
+  while (scale > 0.5 && build(scale, mins(scale)).size() > target) scale *= 0.85;
   if (scale <= 0.5) scale = 0.0;
-  const Values values = fit_dimensions(target, dims, [&](const Values& v) { return build(scale, v).size(); });
+  const Values values =
+      fit_dimensions(target, dims_at(scale), [&](const Values& v) { return build(scale, v).size(); });
   Shape shape = build(scale, values);
   grow(shape, target - shape.size(), rule(scale, values, shape), remainder_functions);
   MRS_ASSERT(shape.size() == target, "a catalogue shape missed its module count");
@@ -236,7 +250,7 @@ GrowthRule chair_rule(double s, const Values& v) {
 Design make_chair(std::string name, std::size_t n, bool mtran) {
   const double estimate = std::cbrt(static_cast<double>(n) / 0.378);
   return fitted(
-      std::move(name), n, estimate, {{2, 1.0}, {2, 1.0}, {1, 0.8}, {1, 1.0}},
+      std::move(name), n, estimate, fixed({{2, 1.0}, {2, 1.0}, {1, 0.8}, {1, 1.0}}),
       [=](double s, const Values& v) { return chair_shape(s, v, mtran); },
       [](double s, const Values& v, const Shape&) { return chair_rule(s, v); });
 }
@@ -273,7 +287,7 @@ GrowthRule table_rule(const Values& v) {
 Design make_table(std::size_t n) {
   const double estimate = std::cbrt(static_cast<double>(n) / 0.072);
   return fitted(
-      "table", n, estimate, {{2, 1.0}, {2, 0.6}, {1, 0.55}}, [](double s, const Values& v) { return table_shape(s, v); },
+      "table", n, estimate, fixed({{2, 1.0}, {2, 0.6}, {1, 0.55}}), [](double s, const Values& v) { return table_shape(s, v); },
       [](double, const Values& v, const Shape&) { return table_rule(v); });
 }
 
@@ -294,11 +308,12 @@ Shape cane_shape(double s, const Values& v) {
   return shape;
 }
 
-GrowthRule cane_rule(double s) {
+GrowthRule cane_rule(double s, const Values& v) {
   const int l = cane_side(s);
-  // A ferrule below the tip: whole layers under the shaft.
+  const int shaft = v[0], arm = v[1] + 3 * l - 2, crook = std::min(v[2], shaft - 1);
+  // A longer crook: whole layers below its end.
   return [=](Cell c) -> std::optional<GrowthKey> {
-    if (c.x < 0 || c.x >= l || c.y < 0 || c.y >= l || c.z >= 0) return std::nullopt;
+    if (c.x < arm - l || c.x >= arm || c.y < 0 || c.y >= l || c.z >= shaft - crook || c.z < 1) return std::nullopt;
     return GrowthKey{-c.z, c.y, c.x, 0};
   };
 }
@@ -306,8 +321,8 @@ GrowthRule cane_rule(double s) {
 Design make_cane(std::size_t n) {
   const double estimate = std::cbrt(static_cast<double>(n) / 16.0);
   return fitted(
-      "cane", n, estimate, {{2, 10.0}, {2, 1.2}, {1, 1.5}}, [](double s, const Values& v) { return cane_shape(s, v); },
-      [](double s, const Values&, const Shape&) { return cane_rule(s); });
+      "cane", n, estimate, fixed({{2, 10.0}, {2, 1.2}, {1, 1.5}}), [](double s, const Values& v) { return cane_shape(s, v); },
+      [](double s, const Values& v, const Shape&) { return cane_rule(s, v); });
 }
 
 // ---- Wall (M-TRAN): a vertical slab with two sensing top corners. ----------------------------------------------
@@ -328,7 +343,7 @@ Shape wall_shape(double s, const Values& v) {
 Design make_wall(std::size_t n) {
   const double estimate = std::sqrt(static_cast<double>(n) / 0.6);
   return fitted(
-      "wall", n, estimate, {{2, 1.0}, {1, 0.6}}, [](double s, const Values& v) { return wall_shape(s, v); },
+      "wall", n, estimate, fixed({{2, 1.0}, {1, 0.6}}), [](double s, const Values& v) { return wall_shape(s, v); },
       [](double s, const Values& v, const Shape&) -> GrowthRule {
         const int t = wall_thickness(s), w = v[0], h = v[1];
         return [=](Cell c) -> std::optional<GrowthKey> {  // the next rows on top
@@ -349,12 +364,11 @@ StrollerParts stroller_parts(double s) {
 
 bool in_disc(int dx, int dz, int r) { return dx * dx + dz * dz <= r * r + 0.8 * r; }
 
-// v = {length Lx (x), width Wy (y), basket height Hb, handle height Hh}; the front faces +x.
+// v = {length Lx (x), width Wy (y), basket height Hb, handle height Hh}; the front faces +x. Lx >= 4r + 3 and
+// Wy >= 2p (see make_stroller).
 Shape stroller_shape(double s, const Values& v) {
   const auto [r, p] = stroller_parts(s);
-  // Length and width count from the smallest chassis that holds two wheels a side (4r + 2 by 2p), so that every
-  // step of a dimension adds modules.
-  const int lx = v[0] + 4 * r - 1, wy = v[1] + 2 * p - 2, hb = v[2], hh = v[3];
+  const int lx = v[0], wy = v[1], hb = v[2], hh = v[3];
   const int base = 2 * r + 1;  // chassis layer, just above the wheels
   Shape shape;
   for (const int cx : {r, lx - 1 - r})
@@ -380,13 +394,19 @@ Shape stroller_shape(double s, const Values& v) {
 Design make_stroller(std::size_t n) {
   const double estimate = std::cbrt(static_cast<double>(n) / 0.13);
   return fitted(
-      "stroller", n, estimate, {{3, 1.0}, {2, 0.6}, {0, 0.2}, {0, 0.9}},
+      "stroller", n, estimate,
+      [](double s) {
+        // The smallest chassis holds two wheels a side with a gap between them (4r + 3 by 2p + 1); the tiniest
+        // strollers (one-cell wheels) may close the gap across.
+        const auto [r, p] = stroller_parts(s);
+        return std::vector<Dimension>{{4 * r + 3, 1.0}, {r == 0 ? 2 * p : 2 * p + 1, 0.6}, {0, 0.2}, {0, 0.9}};
+      },
       [](double s, const Values& v) { return stroller_shape(s, v); },
       [](double s, const Values& v, const Shape&) -> GrowthRule {
         // Plain variables, not a structured binding: clang 14 cannot capture bindings in the lambda below.
         const StrollerParts parts = stroller_parts(s);
         const int r = parts.radius, p = parts.wall;
-        const int lx = v[0] + 4 * r - 1, wy = v[1] + 2 * p - 2, base = 2 * r + 1;
+        const int lx = v[0], wy = v[1], base = 2 * r + 1;
         // Higher basket walls, lowest row first.
         return [=](Cell c) -> std::optional<GrowthKey> {
           if (c.x < 0 || c.x >= lx || c.y < 0 || c.y >= wy || c.z <= base) return std::nullopt;
@@ -450,7 +470,7 @@ Shape boat_shape(const Values& v) {
 
 Design make_boat(std::size_t n) {
   return fitted(
-      "boat", n, 0.0, {{3, 1.0}, {1, 0.4}, {1, 0.2}, {0, 0.6}}, [](double, const Values& v) { return boat_shape(v); },
+      "boat", n, 0.0, fixed({{3, 1.0}, {1, 0.4}, {1, 0.2}, {0, 0.6}}), [](double, const Values& v) { return boat_shape(v); },
       [](double, const Values& v, const Shape&) -> GrowthRule {
         const BoatGeometry g{v[0], v[1], v[2]};
         const int cy = (g.beam - 1) / 2;
@@ -512,7 +532,7 @@ Shape wheel_shape(double s, const Values& v) {
 Design make_wheel(std::size_t n) {
   const double estimate = std::cbrt(static_cast<double>(n) / 0.217);
   return fitted(
-      "wheel", n, estimate, {{1, 1.0}, {1, 0.18}, {0, 0.2}}, [](double s, const Values& v) { return wheel_shape(s, v); },
+      "wheel", n, estimate, fixed({{1, 1.0}, {1, 0.18}, {0, 0.2}}), [](double s, const Values& v) { return wheel_shape(s, v); },
       [](double s, const Values& v, const Shape&) -> GrowthRule {
         const int t = wheel_thickness(s), outer = v[0];
         // A tread around the rim, laid around the circle from the bottom.
@@ -561,7 +581,7 @@ Design make_snake(std::size_t n) {
   const double estimate = std::cbrt(static_cast<double>(n) / 40.0);
   const bool big_head = n >= 30;
   return fitted(
-      "snake", n, estimate, {{1, 1.0}, {0, 0.08}},
+      "snake", n, estimate, fixed({{1, 1.0}, {0, 0.08}}),
       [=](double s, const Values& v) { return snake_shape(s, v, big_head); },
       [](double s, const Values&, const Shape&) -> GrowthRule {
         const int p = snake_side(s);
