@@ -113,7 +113,7 @@ private:
 
 // <defs>: per colour key i, the top (t<i>), left (l<i>) and right (r<i>) faces of a cube whose top-back corner
 // (the projection of (x, y, z + 1)) is at the origin; and the dashed outline of an empty cell (ghost).
-std::string cube_defs(const Colours& colours, bool outlines) {
+std::string cube_defs(const Colours& colours, bool outlines, bool ghost) {
   const double c = kCos30 * kEdge, h = kEdge / 2.0;
   const std::string stroke =
       outlines ? fmt::format(" stroke=\"#000\" stroke-opacity=\"0.35\" stroke-width=\"{}\" stroke-linejoin=\"round\"",
@@ -131,7 +131,8 @@ std::string cube_defs(const Colours& colours, bool outlines) {
     out += fmt::format("<path id=\"r{}\" d=\"M0 {}v{}l{}-{}v-{}z\" fill=\"{}\"{}/>\n", i, num(kEdge), num(kEdge), num(c),
                        num(h), num(kEdge), mix(colour, 0, 0.3), stroke);
   }
-  out += fmt::format(
+  if (ghost)
+    out += fmt::format(
       "<path id=\"ghost\" d=\"M0 0l{0} {1}v{2}l-{0} {1}-{0}-{1}v-{2}z\" fill=\"none\" stroke=\"{3}\" "
       "stroke-width=\"{4}\" stroke-dasharray=\"{5}\"/>\n",
       num(c), num(h), num(kEdge), kHighlightColour, num(kEdge / 10.0), num(kEdge / 5.0));
@@ -189,13 +190,14 @@ std::string header(double left, double top, double width, double height, double 
 
 // Legend rows (swatch, key, count) starting at (x, y) in user units, for text `font` units high. Returns the
 // legend's height.
-double legend(std::string& out, const Colours& colours, double x, double y, double font, bool highlight_used) {
+double legend(std::string& out, const Colours& colours, double x, double y, double font, bool highlight_used,
+              const std::string& highlight_text = "highlighted") {
   double row = y;
   for (const auto& [key, colour] : colours.colours()) {
     const bool is_highlight = key == kHighlightKey;
     if (is_highlight && !highlight_used) continue;
     const auto count = colours.counts().find(key);
-    const std::string text = is_highlight ? std::string("moved since the previous frame")
+    const std::string text = is_highlight ? highlight_text
                                           : fmt::format("{} ({})", key, count == colours.counts().end() ? 0 : count->second);
     out += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"{}\" stroke=\"#555\" "
                        "stroke-width=\"{}\"/>\n",
@@ -355,7 +357,7 @@ std::string render_svg(const Design& design, const RenderOptions& options) {
   const double height = std::max(box.height() + title_h + font, title_h + font * 1.5 * static_cast<double>(colours.colours().size()) + font);
 
   std::string out = header(left, top, width, height, scale);
-  out += cube_defs(colours, kEdge * scale >= options.outline_min_pixels);
+  out += cube_defs(colours, kEdge * scale >= options.outline_min_pixels, false);
   out += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"#ffffff\"/>\n", num(left, 1), num(top, 1),
                      num(width, 1), num(height, 1));
   out += fmt::format("<text x=\"{}\" y=\"{}\" font-size=\"{}\" font-weight=\"bold\">{}</text>\n", num(left + font, 1),
@@ -427,7 +429,7 @@ std::string render_frames_svg(const std::vector<Design>& frames, const FramesOpt
                                  title_h + font * 1.5 * static_cast<double>(colours.colours().size()) + font);
 
   std::string out = header(0, 0, width, height, scale);
-  out += cube_defs(colours, kEdge * scale >= options.frame.outline_min_pixels);
+  out += cube_defs(colours, kEdge * scale >= options.frame.outline_min_pixels, true);
   out += fmt::format("<rect x=\"0\" y=\"0\" width=\"{}\" height=\"{}\" fill=\"#ffffff\"/>\n", num(width, 1),
                      num(height, 1));
   out += fmt::format("<text x=\"{}\" y=\"{}\" font-size=\"{}\" font-weight=\"bold\">{}</text>\n", num(font, 1),
@@ -454,7 +456,8 @@ std::string render_frames_svg(const std::vector<Design>& frames, const FramesOpt
     out += "</g>\n";
   }
   if (options.frame.legend) {
-    legend(out, colours, font + cell_w * static_cast<double>(columns) + font, title_h, font, any_moved);
+    legend(out, colours, font + cell_w * static_cast<double>(columns) + font, title_h, font, any_moved,
+           "moved since the previous frame");
   }
   out += "</svg>\n";
   return out;
