@@ -168,8 +168,9 @@ void build_intra_trees(const graph::Design& design, const RunParams& params, con
   result.intra_depth.assign(n, 0);
   std::vector<bool> in_tree(n, false);
   std::vector<double> et(n, 0.0);
-  // (Ec, rank of j, rank of i, j, i): the least Ec wins, then the lower label of j, then of i.
-  using Entry = std::tuple<double, std::uint32_t, std::uint32_t, std::uint32_t, std::uint32_t>;
+  // (Ec, depth of j, rank of j, rank of i, j, i): the least Ec wins; among equal costs the link that puts j
+  // fewer hops from the clique (fewer relays for every later packet), then the lower label of j, then of i.
+  using Entry = std::tuple<double, std::uint32_t, std::uint32_t, std::uint32_t, std::uint32_t, std::uint32_t>;
   result.intra_trees.assign(result.cliques.size(), Tree{});
   for (std::uint32_t k = 0; k < result.cliques.size(); ++k) {
     const ModuleId q = result.cliques[k];
@@ -187,12 +188,13 @@ void build_intra_trees(const graph::Design& design, const RunParams& params, con
       tree.cost.push_back(cost);
       for (const ModuleId v : design.neighbours(j)) {
         if (in_tree[v.index()] || result.cluster_of[v.index()] != k) continue;
-        frontier.emplace(cost + inv_w[j.index()], rank[v.index()], rank[j.index()], v.value, j.value);
+        frontier.emplace(cost + inv_w[j.index()], result.intra_depth[j.index()] + 1, rank[v.index()], rank[j.index()],
+                         v.value, j.value);
       }
     };
     add(q, q, 0.0);
     while (!frontier.empty()) {
-      const auto [cost, rj, ri, j, i] = frontier.top();
+      const auto [cost, depth, rj, ri, j, i] = frontier.top();
       frontier.pop();
       if (in_tree[j]) continue;
       add(ModuleId{j}, ModuleId{i}, cost);

@@ -100,13 +100,14 @@ void finish(const graph::Design& design, const EnergyModel& model, const ModuleS
   r.total_consumed = model.cost(r.total_sent, r.total_received, r.total_actions);
 }
 
-// Commands from `head` down a tree path to `v` and acks back, once per action of v.
+// Commands from `head` down a tree path to `v` and acks back: once, or once per action of v.
 void command_and_ack(Ledger& ledger, ModuleId v, ModuleId head, const std::vector<ModuleId>& parent,
-                     std::uint64_t actions) {
+                     std::uint64_t actions, Commands commands) {
   if (actions == 0) return;
+  const std::uint64_t copies = commands == Commands::per_action ? actions : 1;
   for (ModuleId x = v; x != head; x = parent[x.index()]) {
-    ledger.send(parent[x.index()], x, Phase::command, actions);
-    ledger.send(x, parent[x.index()], Phase::ack, actions);
+    ledger.send(parent[x.index()], x, Phase::command, copies);
+    ledger.send(x, parent[x.index()], Phase::ack, copies);
   }
 }
 
@@ -182,7 +183,7 @@ ModuleId median_module(const graph::Design& design) {
 }
 
 TransitionReport simulate_run(const graph::Design& design, const RunParams& params, const ModuleState& state,
-                              RunResult* structure) {
+                              RunResult* structure, Commands commands) {
   RunResult result = run(design, params, state);  // validates
   const auto rank = label_ranks(design);
   const std::size_t n = design.module_count();
@@ -304,7 +305,7 @@ TransitionReport simulate_run(const graph::Design& design, const RunParams& para
   }
   for (const ModuleId v : design.ids()) {
     const ModuleId head = result.cliques[result.cluster_of[v.index()]];
-    command_and_ack(ledger, v, head, result.intra_parent, state.actions[v.index()]);
+    command_and_ack(ledger, v, head, result.intra_parent, state.actions[v.index()], commands);
   }
   for (const ModuleId v : design.ids()) {
     if (result.on_inter_tree[v.index()] && v != result.inter_tree.root) {
@@ -320,7 +321,7 @@ TransitionReport simulate_run(const graph::Design& design, const RunParams& para
 namespace {
 
 TransitionReport simulate_sink_protocol(const graph::Design& design, const EnergyModel& model,
-                                        const ModuleState& state, Protocol protocol) {
+                                        const ModuleState& state, Protocol protocol, Commands commands) {
   RunParams params;
   params.energy = model;
   validate(design, params, state);
@@ -340,20 +341,21 @@ TransitionReport simulate_sink_protocol(const graph::Design& design, const Energ
       for (ModuleId x = v; x != sink; x = t.parent[x.index()]) ledger.send(x, t.parent[x.index()], Phase::request);
     }
   }
-  for (const ModuleId v : design.ids()) command_and_ack(ledger, v, sink, t.parent, state.actions[v.index()]);
+  for (const ModuleId v : design.ids()) command_and_ack(ledger, v, sink, t.parent, state.actions[v.index()], commands);
   finish(design, model, state, report);
   return report;
 }
 
 }  // namespace
 
-TransitionReport simulate_vp(const graph::Design& design, const EnergyModel& model, const ModuleState& state) {
-  return simulate_sink_protocol(design, model, state, Protocol::vp);
+TransitionReport simulate_vp(const graph::Design& design, const EnergyModel& model, const ModuleState& state,
+                             Commands commands) {
+  return simulate_sink_protocol(design, model, state, Protocol::vp, commands);
 }
 
 TransitionReport simulate_centralised(const graph::Design& design, const EnergyModel& model,
-                                      const ModuleState& state) {
-  return simulate_sink_protocol(design, model, state, Protocol::centralised);
+                                      const ModuleState& state, Commands commands) {
+  return simulate_sink_protocol(design, model, state, Protocol::centralised, commands);
 }
 
 }  // namespace mrs::clustering

@@ -25,7 +25,7 @@ std::uint64_t phase(const TransitionReport& r, Phase p) { return r.sent_by_phase
 TEST(Simulation, CentralisedUnicastsEveryMoveFromTheMedianAndBack) {
   const auto chain = mrs::graph::chain(5);  // 0-1-2-3-4: the median is 2
   ModuleState state{std::vector<double>(5, 10.0), {1, 0, 0, 0, 2}, {}};
-  const auto r = mrs::clustering::simulate_centralised(chain, {}, state);
+  const auto r = mrs::clustering::simulate_centralised(chain, {}, state, mrs::clustering::Commands::per_action);
   EXPECT_EQ(r.sink, ModuleId{2});
   // Module 0: one move, 2 hops each way; module 4: two moves, 2 hops each way.
   EXPECT_EQ(phase(r, Phase::command), 6U);
@@ -40,12 +40,17 @@ TEST(Simulation, CentralisedUnicastsEveryMoveFromTheMedianAndBack) {
 TEST(Simulation, VpAddsTheGradientFloodAndOneRequestPerMovingModule) {
   const auto chain = mrs::graph::chain(5);
   ModuleState state{std::vector<double>(5, 10.0), {1, 0, 0, 0, 2}, {}};
-  const auto r = mrs::clustering::simulate_vp(chain, {}, state);
+  const auto r = mrs::clustering::simulate_vp(chain, {}, state, mrs::clustering::Commands::per_action);
   EXPECT_EQ(phase(r, Phase::gradient), 4U);  // every module forwards once, to all neighbours but its parent
   EXPECT_EQ(phase(r, Phase::request), 4U);   // modules 0 and 4, 2 hops each
   EXPECT_EQ(phase(r, Phase::command), 6U);
   EXPECT_EQ(phase(r, Phase::ack), 6U);
   EXPECT_EQ(r.total_sent, 20U);
+  // One command with the whole move list and one ack per moving module instead: modules 0 and 4, 2 hops each.
+  const auto batched = mrs::clustering::simulate_vp(chain, {}, state, mrs::clustering::Commands::per_module);
+  EXPECT_EQ(phase(batched, Phase::command), 4U);
+  EXPECT_EQ(phase(batched, Phase::ack), 4U);
+  EXPECT_EQ(batched.total_sent, 16U);
 }
 
 TEST(Simulation, RunCountsEveryPhaseOnAChain) {
@@ -56,7 +61,7 @@ TEST(Simulation, RunCountsEveryPhaseOnAChain) {
   params.neighbour_threshold = 2;
   ModuleState state{{10, 10, 12, 10, 10}, {3, 0, 0, 0, 1}, {}};
   mrs::clustering::RunResult s;
-  const auto r = mrs::clustering::simulate_run(chain, params, state, &s);
+  const auto r = mrs::clustering::simulate_run(chain, params, state, &s, mrs::clustering::Commands::per_action);
   ASSERT_EQ(s.cliques, (std::vector<ModuleId>{ModuleId{1}, ModuleId{2}, ModuleId{3}}));
   EXPECT_EQ(r.sink, ModuleId{2});  // most energy
   EXPECT_EQ(phase(r, Phase::neighbour_discovery), 8U);  // TTL 1: every module beacons its neighbours (sum of degrees)

@@ -94,8 +94,8 @@ void validate(const graph::Design& design, const RunParams& params, const Module
 /// - Intra-cluster tree (Algorithm 5): from the clique, repeatedly add the out-of-tree cluster module j reached
 ///   by the in-cluster link (i, j) of least Ec_ij = Et_i + 1/W_ij, W_ij = Er_i / (Ep_i + Em_i),
 ///   Em_i = energy.action · A_i; then Et_j = Ec_ij. 1/W_ij is taken as 0 when Ep_i + Em_i = 0 (a module that
-///   spends nothing relays for free) and as +infinity when Er_i = 0 < Ep_i + Em_i. Ties: lower label of j, then
-///   of i. Because W_ij depends on i only, this Prim-style growth is Dijkstra with arc cost 1/W_i.
+///   spends nothing relays for free) and as +infinity when Er_i = 0 < Ep_i + Em_i. Ties (the thesis is silent):
+///   the link putting j fewer hops from the clique, then the lower label of j, then of i. Because W_ij depends on i only, this Prim-style growth is Dijkstra with arc cost 1/W_i.
 [[nodiscard]] RunResult run(const graph::Design& design, const RunParams& params, const ModuleState& state);
 
 /// Checks `result` with the independent cluster checker of proofs/ (partition; every module at a nearest clique,

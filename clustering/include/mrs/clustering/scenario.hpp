@@ -30,6 +30,7 @@ struct ScenarioTransition {
 struct ScenarioParams {
   RunParams run;               ///< n, N, T, I and the energy model
   double module_energy = 0.0;  ///< E_Mi: every module's energy before the first transition (finite, >= 0)
+  Commands commands = Commands::per_module;  ///< how moves reach the modules, for all three protocols
 };
 
 /// One transition as simulated by the three protocols.

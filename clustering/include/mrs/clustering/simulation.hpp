@@ -20,13 +20,15 @@
 /// - report: every non-clique sends one (aggregated) state report to its intra-tree parent.
 /// - summary / schedule / done: every non-root inter-tree member sends one summary up, receives one schedule
 ///   packet from its parent, and sends one done up.
-/// - command / ack: per action of a non-clique module, one command from its clique down the intra tree and one
-///   ack back up (depth packets each way).
-/// Centralised: the sink knows the configuration and the plan (like OPF, offline); per action of a module other
-/// than the sink, one command unicast along a shortest path and one ack back (command / ack).
+/// - command / ack: for each non-clique module with actions, commands from its clique down the intra tree and
+///   acks back up (depth packets each; see Commands for how many).
+/// Centralised: the sink knows the configuration and the plan (like OPF, offline); for each module other than
+/// the sink with actions, commands unicast along a shortest path and acks back (command / ack).
 /// VP: gradient (the sink floods a hop count: each module sends it once to all neighbours but its parent);
 /// request (each module with actions, other than the sink, sends one request climbing the gradient); command
-/// (per action, along the reverse path of the request); ack (per action, climbing the gradient).
+/// (along the reverse path of the request); ack (climbing the gradient).
+/// Commands::per_module (default) sends one command carrying a module's whole move list and one ack when it is
+/// done; Commands::per_action one command and one ack per action.
 /// The sink of VP and of the centralised planner is the 1-median of the module graph (least total hop distance,
 /// ties to the lower label), the best single place for a central controller.
 
@@ -69,6 +71,12 @@ inline constexpr std::size_t kPhaseCount = 13;
 /// True for the phases that build structure (RUN's first five and VP's gradient) rather than move modules.
 [[nodiscard]] bool is_setup_phase(Phase phase);
 
+/// How moves reach the modules; the thesis does not say, so both are offered and reported.
+enum class Commands : std::uint8_t {
+  per_module,  ///< one command with the module's whole move list, one ack when it has finished
+  per_action,  ///< one command and one ack per action: the coordinator sequences every single move
+};
+
 /// Everything one protocol did in one transition. Per-module vectors are indexed by ModuleId.
 struct TransitionReport {
   Protocol protocol = Protocol::run;
@@ -95,16 +103,18 @@ struct TransitionReport {
 /// the energy before. Throws what run() throws. The RunResult is returned through `structure` when not null.
 /// O(RUN + (n-1)-hop neighbourhoods · degree + sum_i A_i · depth_i).
 [[nodiscard]] TransitionReport simulate_run(const graph::Design& design, const RunParams& params,
-                                            const ModuleState& state, RunResult* structure = nullptr);
+                                            const ModuleState& state, RunResult* structure = nullptr,
+                                            Commands commands = Commands::per_module);
 
 /// VP on one transition (uses state.residual_energy and state.actions only; params.energy for costs).
 /// Throws what validate() throws. O(n·(n + m) for the 1-median + sum_i A_i · dist_i).
 [[nodiscard]] TransitionReport simulate_vp(const graph::Design& design, const EnergyModel& model,
-                                           const ModuleState& state);
+                                           const ModuleState& state, Commands commands = Commands::per_module);
 
 /// The centralised planner baseline on one transition. Same preconditions and cost as simulate_vp.
 [[nodiscard]] TransitionReport simulate_centralised(const graph::Design& design, const EnergyModel& model,
-                                                    const ModuleState& state);
+                                                    const ModuleState& state,
+                                                    Commands commands = Commands::per_module);
 
 /// The 1-median of a connected design: the module of least total hop distance to all others, ties to the
 /// lower label. O(n·(n + m)).

@@ -1,0 +1,93 @@
+// RUN (selection, clusters, both trees) and one simulated transition of RUN, VP and the centralised baseline, on
+// the Roombots chair and on random polycubes of 30 to 4000 modules (issue 5). Target: RUN on 4000 modules within
+// 100 ms. Run in Release on one core:
+//   build/release/bench/mrs_clustering_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
+//     --benchmark_format=json
+// scripts/clustering_figures.sh fits the exponent of time and packets against μ (log-log least squares).
+//
+// The action counts A_i here are synthetic (uniform in 0..12, seeded): planning a 4000-module transition is the
+// planning benchmark's job, and RUN's cost does not depend on where A_i comes from. Energies: E_Mi = 28 (Table
+// 4.1 at μ = 100), I = 14, n = 3, N = 3, T = 6.
+#include <benchmark/benchmark.h>
+
+#include <random>
+
+#include "mrs/clustering/run.hpp"
+#include "mrs/clustering/simulation.hpp"
+#include "mrs/graph/catalogue.hpp"
+#include "mrs/graph/generators.hpp"
+
+namespace {
+
+namespace cl = mrs::clustering;
+
+struct Instance {
+  mrs::graph::Design design;
+  cl::ModuleState state;
+  cl::RunParams params;
+};
+
+Instance make_instance(bool chair, std::size_t modules) {
+  Instance in;
+  in.design = chair ? mrs::graph::make_design("chair", modules) : mrs::graph::random_polycube(modules, 7);
+  std::mt19937_64 rng(modules);
+  std::uniform_int_distribution<std::uint32_t> actions(0, 12);
+  std::uniform_int_distribution<int> energy(0, 20);
+  for (std::size_t i = 0; i < modules; ++i) {
+    in.state.actions.push_back(actions(rng));
+    in.state.residual_energy.push_back(18.0 + energy(rng) * 0.5);  // 18..28, around I = 14 and above
+  }
+  in.params.energy_threshold = 14.0;
+  return in;
+}
+
+void run_structure(benchmark::State& state, bool chair) {
+  const auto in = make_instance(chair, static_cast<std::size_t>(state.range(0)));
+  std::size_t cliques = 0;
+  for (auto _ : state) {
+    auto result = cl::run(in.design, in.params, in.state);
+    cliques = result.cliques.size();
+    benchmark::DoNotOptimize(result);
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+  state.SetComplexityN(state.range(0));
+  state.counters["cliques"] = static_cast<double>(cliques);
+  state.counters["modules"] = static_cast<double>(state.range(0));
+}
+void RunChair(benchmark::State& state) { run_structure(state, true); }
+void RunPolycube(benchmark::State& state) { run_structure(state, false); }
+BENCHMARK(RunChair)->Arg(30)->Arg(50)->Arg(100)->Arg(250)->Arg(500)->Arg(1000)->Arg(2000)->Arg(4000)
+    ->Unit(benchmark::kMillisecond)->Complexity();
+BENCHMARK(RunPolycube)->Arg(30)->Arg(100)->Arg(500)->Arg(1000)->Arg(2000)->Arg(4000)
+    ->Unit(benchmark::kMillisecond)->Complexity();
+
+void simulate(benchmark::State& state, cl::Protocol protocol) {
+  const auto in = make_instance(true, static_cast<std::size_t>(state.range(0)));
+  cl::TransitionReport report;
+  for (auto _ : state) {
+    switch (protocol) {
+      case cl::Protocol::run: report = cl::simulate_run(in.design, in.params, in.state); break;
+      case cl::Protocol::vp: report = cl::simulate_vp(in.design, in.params.energy, in.state); break;
+      case cl::Protocol::centralised: report = cl::simulate_centralised(in.design, in.params.energy, in.state); break;
+    }
+    benchmark::DoNotOptimize(report);
+  }
+  const double n = static_cast<double>(state.range(0));
+  state.SetComplexityN(state.range(0));
+  state.counters["packets"] = static_cast<double>(report.total_sent);
+  state.counters["packets_per_module"] = static_cast<double>(report.total_sent) / n;
+  state.counters["modules"] = n;
+}
+void SimulateRun(benchmark::State& state) { simulate(state, cl::Protocol::run); }
+void SimulateVp(benchmark::State& state) { simulate(state, cl::Protocol::vp); }
+void SimulateCentralised(benchmark::State& state) { simulate(state, cl::Protocol::centralised); }
+BENCHMARK(SimulateRun)->Arg(30)->Arg(50)->Arg(100)->Arg(250)->Arg(500)->Arg(1000)->Arg(2000)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(SimulateVp)->Arg(30)->Arg(50)->Arg(100)->Arg(250)->Arg(500)->Arg(1000)->Arg(2000)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(SimulateCentralised)->Arg(30)->Arg(50)->Arg(100)->Arg(250)->Arg(500)->Arg(1000)->Arg(2000)
+    ->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

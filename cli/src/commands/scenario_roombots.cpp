@@ -1,0 +1,484 @@
+// The Roombots scenario of thesis §4.5 (`mrs scenario roombots [--modules N] [--json]`, and the "clustering" demo
+// section): chair→table→chair→cane→chair→table→cane→table for μ = 30, 50, 100 with the energy budget and the N, T
+// grids of Table 4.1. Each transition is planned by planning::plan (the verified plan gives A_i and the next
+// configuration); RUN, VP and the centralised baseline are then simulated by clustering::run_scenario. This file
+// only wires the layers together and formats the results; no algorithm lives here.
+#if defined(MRS_HAVE_CLUSTERING) && defined(MRS_HAVE_PLANNING)
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <numeric>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "mrs/clustering/scenario.hpp"
+#include "mrs/core/atomic_file.hpp"
+#include "mrs/core/error.hpp"
+#include "mrs/graph/catalogue.hpp"
+#include "mrs/graph/configuration.hpp"
+#include "mrs/planning/plan.hpp"
+#include "mrs/render/chart.hpp"
+#include "registry.hpp"
+
+namespace mrs::cli {
+
+namespace {
+
+namespace cl = mrs::clustering;
+
+/// One planned transition and where its action counts came from.
+struct PlannedTransition {
+  cl::ScenarioTransition transition;
+  bool planned = false;        ///< true: A_i from a verified planning::plan; false: the documented stand-in
+  std::string planner;         ///< the planner that produced the plan, or "stand-in"
+  std::size_t moves = 0;       ///< sum of A_i
+  std::size_t lower_bound = 0; ///< planning's lower bound on the moves of any plan
+  double seconds = 0.0;
+  std::string note;
+};
+
+/// Everything the scenario computes for one μ.
+struct RoombotsRun {
+  std::size_t modules = 0;
+  cl::RoombotsBudget budget;
+  std::vector<PlannedTransition> plans;
+  cl::ScenarioResult main;  ///< N = 3, T = 6 (the setting of the thesis' Fig. 4.4–4.6)
+  cl::ScenarioResult per_action;  ///< the same with one command and one ack per action
+  /// Mean cliques per transition for every (N, T) of Table 4.1.
+  std::map<std::pair<int, long long>, double> mean_cliques;
+  double seconds = 0.0;
+};
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// When planning fails on a transition, A_i falls back to each module's single-module move distance to its
+// min-cost-assigned goal cell (planning's own lower-bound assignment), and the modules are placed on those cells.
+// This is a lower bound, not a plan, and every output says so.
+PlannedTransition stand_in(const graph::Configuration& current, const graph::Configuration& goal,
+                           graph::Configuration& next, std::string why) {
+  PlannedTransition p;
+  const auto assignment = planning::min_cost_assignment(current, goal);
+  std::vector<graph::Module> modules(current.design().modules().begin(), current.design().modules().end());
+  p.transition.actions.resize(modules.size());
+  for (std::size_t i = 0; i < modules.size(); ++i) {
+    const int d = planning::move_distance(*modules[i].cell, assignment.assigned_cell[i]);
+    p.transition.actions[i] = static_cast<std::uint32_t>(d);
+    p.moves += static_cast<std::size_t>(d);
+    modules[i].cell = assignment.assigned_cell[i];
+  }
+  next = graph::Configuration::from_design(graph::Design::with_face_links(goal.design().name(), std::move(modules)));
+  p.planner = "stand-in";
+  p.lower_bound = assignment.lower_bound;
+  p.note = "planning failed (" + why + "): A_i = move distance to the min-cost-assigned goal cell, not a plan";
+  return p;
+}
+
+std::vector<PlannedTransition> plan_transitions(std::size_t modules) {
+  std::vector<PlannedTransition> out;
+  auto current = graph::Configuration::from_design(graph::make_design(cl::kRoombotsSequence[0], modules));
+  for (std::size_t k = 1; k < cl::kRoombotsSequence.size(); ++k) {
+    const auto raw = graph::Configuration::from_design(graph::make_design(cl::kRoombotsSequence[k], modules));
+    // The robot reshapes in place: the goal is translated onto the start (most shared cells).
+    const auto goal = planning::place_goal(current, raw, planning::Placement::overlap);
+    const auto start = std::chrono::steady_clock::now();
+    const planning::PlanResult r = planning::plan(current, goal);
+    graph::Configuration next;
+    PlannedTransition p;
+    if (r.status == planning::Status::solved && r.plan.verified) {
+      p.planned = true;
+      p.planner = planning::to_string(r.planner);
+      p.transition.actions.resize(modules);
+      for (std::size_t i = 0; i < modules; ++i) p.transition.actions[i] = static_cast<std::uint32_t>(r.plan.actions[i]);
+      p.moves = r.plan.moves.size();
+      p.lower_bound = r.plan.lower_bound;
+      p.note = r.note;
+      next = r.final_configuration;
+    } else {
+      p = stand_in(current, goal, next, r.note.empty() ? "no verified plan" : r.note);
+    }
+    p.seconds = seconds_since(start);
+    p.transition.from = std::string(cl::kRoombotsSequence[k - 1]);
+    p.transition.to = std::string(cl::kRoombotsSequence[k]);
+    p.transition.start = current.design();
+    out.push_back(std::move(p));
+    current = std::move(next);
+  }
+  return out;
+}
+
+RoombotsRun run_roombots(std::size_t modules) {
+  const auto start = std::chrono::steady_clock::now();
+  RoombotsRun run;
+  run.modules = modules;
+  run.budget = cl::roombots_budget(modules);
+  run.plans = plan_transitions(modules);
+  std::vector<cl::ScenarioTransition> transitions;
+  for (const auto& p : run.plans) transitions.push_back(p.transition);
+  for (const int n_threshold : cl::kRoombotsNeighbourThresholds) {
+    for (const long long t_threshold : cl::kRoombotsActionThresholds) {
+      cl::ScenarioParams params;
+      params.run.hops = cl::kRoombotsHops;
+      params.run.neighbour_threshold = n_threshold;
+      params.run.action_threshold = t_threshold;
+      params.run.energy_threshold = run.budget.energy_threshold;
+      params.module_energy = run.budget.module_energy;
+      auto result = cl::run_scenario(transitions, params);
+      double cliques = 0;
+      for (const auto& row : result.rows) cliques += static_cast<double>(row.cliques);
+      run.mean_cliques[{n_threshold, t_threshold}] = cliques / static_cast<double>(result.rows.size());
+      if (n_threshold == 3 && t_threshold == 6) {
+        run.main = std::move(result);
+        params.commands = cl::Commands::per_action;
+        run.per_action = cl::run_scenario(transitions, params);
+      }
+    }
+  }
+  run.seconds = seconds_since(start);
+  return run;
+}
+
+struct Summary {
+  std::uint64_t total = 0;
+  std::uint64_t setup = 0;
+};
+Summary packets(const cl::TransitionReport& r) {
+  Summary s;
+  s.total = r.total_sent;
+  for (std::size_t p = 0; p < cl::kPhaseCount; ++p) {
+    if (cl::is_setup_phase(static_cast<cl::Phase>(p))) s.setup += r.sent_by_phase[p];
+  }
+  return s;
+}
+double total(const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0); }
+double per_module(std::uint64_t count, std::size_t modules) {
+  return static_cast<double>(count) / static_cast<double>(modules);
+}
+
+// Means over the transitions of one protocol.
+struct Means {
+  double packets = 0, coordination = 0, actions = 0, overdraft = 0;
+};
+Means means(const RoombotsRun& run, const cl::TransitionReport cl::ScenarioRow::*member, bool per_action = false) {
+  Means m;
+  for (const auto& row : (per_action ? run.per_action : run.main).rows) {
+    const auto& r = row.*member;
+    const auto s = packets(r);
+    m.packets += per_module(s.total, run.modules);
+    m.coordination += per_module(s.total - s.setup, run.modules);
+    m.actions += static_cast<double>(r.total_actions);
+    m.overdraft += r.overdraft;
+  }
+  const double k = static_cast<double>(run.main.rows.size());
+  m.packets /= k;
+  m.coordination /= k;
+  m.actions /= k;
+  return m;
+}
+
+nlohmann::ordered_json protocol_json(const cl::TransitionReport& r, std::size_t modules) {
+  const auto s = packets(r);
+  nlohmann::ordered_json phases = nlohmann::ordered_json::object();
+  for (std::size_t p = 0; p < cl::kPhaseCount; ++p) {
+    if (r.sent_by_phase[p] > 0) phases[std::string(cl::phase_name(static_cast<cl::Phase>(p)))] = r.sent_by_phase[p];
+  }
+  return {{"packets_sent", r.total_sent},
+          {"packets_per_module", per_module(s.total, modules)},
+          {"setup_packets", s.setup},
+          {"coordination_packets_per_module", per_module(s.total - s.setup, modules)},
+          {"packets_by_phase", phases},
+          {"actions", r.total_actions},
+          {"energy_consumed", r.total_consumed},
+          {"residual_energy_after", total(r.energy_after)},
+          {"overdraft", r.overdraft},
+          {"depleted_modules", r.depleted_modules}};
+}
+
+nlohmann::ordered_json run_json(const RoombotsRun& run) {
+  nlohmann::ordered_json out;
+  out["modules"] = run.modules;
+  out["budget"] = {{"E", run.budget.total_energy}, {"E_Mi", run.budget.module_energy},
+                   {"I", run.budget.energy_threshold}, {"from_table_4_1", run.budget.from_table}};
+  out["params"] = {{"n", cl::kRoombotsHops}, {"N", 3}, {"T", 6}, {"packet_cost", 0.2}, {"receive_cost", 0.0},
+                   {"action_cost", 0.8}};
+  auto rows = nlohmann::ordered_json::array();
+  for (std::size_t t = 0; t < run.main.rows.size(); ++t) {
+    const auto& row = run.main.rows[t];
+    const auto& p = run.plans[t];
+    rows.push_back({{"transition", row.index},
+                    {"from", row.from},
+                    {"to", row.to},
+                    {"actions_source", p.planned ? "planning::plan (verified)" : "stand-in (not a plan)"},
+                    {"planner", p.planner},
+                    {"moves", p.moves},
+                    {"lower_bound", p.lower_bound},
+                    {"cliques", row.cliques},
+                    {"clique_share", static_cast<double>(row.cliques) / static_cast<double>(run.modules)},
+                    {"fallback", row.fallback},
+                    {"RUN", protocol_json(row.run, run.modules)},
+                    {"VP", protocol_json(row.vp, run.modules)},
+                    {"centralised", protocol_json(row.centralised, run.modules)}});
+  }
+  out["transitions"] = rows;
+  auto grid = nlohmann::ordered_json::array();
+  for (const auto& [key, value] : run.mean_cliques) grid.push_back({{"N", key.first}, {"T", key.second}, {"mean_cliques", value}});
+  out["clique_grid"] = grid;
+  out["seconds"] = run.seconds;
+  return out;
+}
+
+void print_text(const RoombotsRun& run) {
+  fmt::print("Roombots, μ = {}: E = {}, E_Mi = {}, I = {}{}; n = 3, N = 3, T = 6\n", run.modules,
+             run.budget.total_energy, run.budget.module_energy, run.budget.energy_threshold,
+             run.budget.from_table ? "" : " (E_Mi interpolated: μ is not in Table 4.1)");
+  fmt::print("  {:<3} {:<14} {:>7} {:>8} {:>14} {:>8} {:>12} {:>7}  {:>20}\n", "#", "transition", "actions", "cliques",
+             "RUN pkt/mod", "(coord)", "VP pkt/mod", "central", "residual RUN/VP/c");
+  for (std::size_t t = 0; t < run.main.rows.size(); ++t) {
+    const auto& row = run.main.rows[t];
+    const auto r = packets(row.run);
+    fmt::print("  {:<3} {:<14} {:>7} {:>8} {:>14.2f} {:>8.2f} {:>12.2f} {:>7.2f}  {:>6.0f}/{:>6.0f}/{:>6.0f}{}\n",
+               row.index, row.from + "→" + row.to, row.run.total_actions,
+               fmt::format("{} ({:.0f}%)", row.cliques, 100.0 * static_cast<double>(row.cliques) / static_cast<double>(run.modules)),
+               per_module(r.total, run.modules), per_module(r.total - r.setup, run.modules),
+               per_module(row.vp.total_sent, run.modules), per_module(row.centralised.total_sent, run.modules),
+               total(row.run.energy_after), total(row.vp.energy_after), total(row.centralised.energy_after),
+               run.plans[t].planned ? "" : "  [stand-in A_i]");
+  }
+  fmt::print("  mean cliques per transition over (N, T):");
+  for (const auto& [key, value] : run.mean_cliques) fmt::print(" ({},{})={:.1f}", key.first, key.second, value);
+  fmt::print("\n");
+}
+
+std::string markdown(const std::vector<RoombotsRun>& runs) {
+  std::string md = "## Clustering and communication: RUN on the Roombots scenario (thesis ch. 4)\n\n";
+  md += "Transitions chair→table→chair→cane→chair→table→cane→table, n = 3, energy budget of Table 4.1 "
+        "(E_Mi = E/μ, I = E_Mi/2), 0.2 per packet sent (receiving not charged), 0.8 per action. Packets, actions and "
+        "residual energy at N = 3, T = 6 (as in Fig. 4.4–4.6). A_i comes from the verified plan of each transition "
+        "(`planning::plan`, goal translated onto the start); the same plan serves all three protocols.\n\n";
+  bool any_stand_in = false;
+  for (const auto& run : runs) {
+    for (const auto& p : run.plans) any_stand_in = any_stand_in || !p.planned;
+  }
+  if (any_stand_in) {
+    md += "**Some transitions could not be planned; their A_i is a stand-in** (each module's move distance to its "
+          "min-cost-assigned goal cell, a lower bound, not a plan). They are marked in the tables.\n\n";
+  }
+  md += "| μ | cliques (% of modules, min–max over transitions) | thesis | RUN packets / module / transition (all; "
+        "coordination only) | VP | centralised | thesis (RUN) | actions / transition | thesis (RUN) |\n";
+  md += "|---|---|---|---|---|---|---|---|---|\n";
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    const auto& run = runs[k];
+    double lo = 1.0, hi = 0.0;
+    for (const auto& row : run.main.rows) {
+      const double share = static_cast<double>(row.cliques) / static_cast<double>(run.modules);
+      lo = std::min(lo, share);
+      hi = std::max(hi, share);
+    }
+    const auto r = means(run, &cl::ScenarioRow::run);
+    const auto v = means(run, &cl::ScenarioRow::vp);
+    const auto c = means(run, &cl::ScenarioRow::centralised);
+    std::string thesis_packets = "–", thesis_actions = "–";
+    for (std::size_t j = 0; j < cl::kRoombotsModules.size(); ++j) {
+      if (cl::kRoombotsModules[j] == run.modules) {
+        thesis_packets = fmt::format("{}", cl::kThesisNumbers.packets_per_module[j]);
+        thesis_actions = fmt::format("{}", cl::kThesisNumbers.actions_per_transition[j]);
+      }
+    }
+    md += fmt::format("| {} | {:.0f}–{:.0f} % | 13–36 % | {:.1f}; {:.1f} | {:.1f}; {:.1f} | {:.1f} | {} | {:.0f} | {} |\n",
+                      run.modules, 100 * lo, 100 * hi, r.packets, r.coordination, v.packets, v.coordination,
+                      c.packets, thesis_packets, r.actions, thesis_actions);
+  }
+  md += "\nActions are identical for RUN, VP and centralised (thesis: RUN 33 % fewer than VP, 15 % fewer than OPF).\n\n";
+  md += "With one command and one ack per action (a coordinator sequencing every move) instead of one move list per "
+        "module, packets per module per transition become:\n\n| μ | RUN (all; coordination) | VP | centralised |\n"
+        "|---|---|---|---|\n";
+  for (const auto& run : runs) {
+    const auto r = means(run, &cl::ScenarioRow::run, true);
+    const auto v = means(run, &cl::ScenarioRow::vp, true);
+    const auto c = means(run, &cl::ScenarioRow::centralised, true);
+    md += fmt::format("| {} | {:.1f}; {:.1f} | {:.1f} | {:.1f} |\n", run.modules, r.packets, r.coordination, v.packets,
+                      c.packets);
+  }
+  md += "\n";
+  for (const auto& run : runs) {
+    md += fmt::format("### μ = {} (E = {}, E_Mi = {}, I = {})\n\n", run.modules, run.budget.total_energy,
+                      run.budget.module_energy, run.budget.energy_threshold);
+    md += "| # | transition | A (plan) | lower bound | cliques | RUN pkt/module (setup + coordination) | VP | centralised | "
+          "residual RUN / VP / centralised |\n|---|---|---|---|---|---|---|---|---|\n";
+    for (std::size_t t = 0; t < run.main.rows.size(); ++t) {
+      const auto& row = run.main.rows[t];
+      const auto s = packets(row.run);
+      md += fmt::format("| {} | {}→{} | {}{} | {} | {}{} | {:.1f} ({:.1f} + {:.1f}) | {:.1f} | {:.1f} | {:.0f} / {:.0f} / {:.0f} |\n",
+                        row.index, row.from, row.to, row.run.total_actions, run.plans[t].planned ? "" : " (stand-in)",
+                        run.plans[t].lower_bound, row.cliques, row.fallback ? " (fallback)" : "",
+                        per_module(s.total, run.modules), per_module(s.setup, run.modules),
+                        per_module(s.total - s.setup, run.modules), per_module(row.vp.total_sent, run.modules),
+                        per_module(row.centralised.total_sent, run.modules), total(row.run.energy_after),
+                        total(row.vp.energy_after), total(row.centralised.energy_after));
+    }
+    md += "\nMean cliques per transition: ";
+    for (const auto& [key, value] : run.mean_cliques) md += fmt::format("N={}, T={}: {:.1f}; ", key.first, key.second, value);
+    md += "\n\n";
+  }
+  return md;
+}
+
+std::vector<std::string> write_figures(const std::vector<RoombotsRun>& runs, const std::filesystem::path& dir) {
+  std::vector<std::string> written;
+  const auto write = [&](const std::string& name, const std::string& svg) {
+    const auto path = (dir / name).string();
+    write_file_atomically(path, svg);
+    written.push_back(path);
+  };
+  std::vector<std::string> transitions;
+  if (!runs.empty()) {
+    for (const auto& row : runs.front().main.rows) transitions.push_back(fmt::format("{}: {}→{}", row.index, row.from, row.to));
+  }
+  // Fig. 4.3 (a): cliques per transition; (b) against μ; (c) against N; (d) against T.
+  {
+    render::BarChart chart;
+    chart.title = "Cliques per transition (N = 3, T = 6)";
+    chart.x_label = "transition";
+    chart.y_label = "cliques";
+    chart.categories = transitions;
+    for (const auto& run : runs) {
+      render::BarSeries s{fmt::format("μ = {}", run.modules), {}};
+      for (const auto& row : run.main.rows) s.values.push_back(static_cast<double>(row.cliques));
+      chart.series.push_back(s);
+    }
+    write("roombots_cliques_per_transition.svg", render::bar_chart_svg(chart));
+  }
+  {
+    render::LineChart chart;
+    chart.title = "Mean cliques per transition against μ";
+    chart.x_label = "modules μ";
+    chart.y_label = "cliques";
+    for (const long long t : cl::kRoombotsActionThresholds) {
+      render::LineSeries s{fmt::format("N = 3, T = {}", t), {}};
+      for (const auto& run : runs) s.points.emplace_back(static_cast<double>(run.modules), run.mean_cliques.at({3, t}));
+      chart.series.push_back(s);
+    }
+    write("roombots_cliques_vs_modules.svg", render::line_chart_svg(chart));
+  }
+  for (const bool vary_n : {true, false}) {
+    render::LineChart chart;
+    chart.title = vary_n ? "Mean cliques against the neighbour threshold N (T = 6)"
+                         : "Mean cliques against the action threshold T (N = 3)";
+    chart.x_label = vary_n ? "N" : "T";
+    chart.y_label = "cliques";
+    for (const auto& run : runs) {
+      render::LineSeries s{fmt::format("μ = {}", run.modules), {}};
+      if (vary_n) {
+        for (const int n : cl::kRoombotsNeighbourThresholds) s.points.emplace_back(n, run.mean_cliques.at({n, 6}));
+      } else {
+        for (const long long t : cl::kRoombotsActionThresholds) {
+          s.points.emplace_back(static_cast<double>(t), run.mean_cliques.at({3, t}));
+        }
+      }
+      chart.series.push_back(s);
+    }
+    write(vary_n ? "roombots_cliques_vs_N.svg" : "roombots_cliques_vs_T.svg", render::line_chart_svg(chart));
+  }
+  // Fig. 4.4–4.6 per μ: packets per module, actions, residual energy, for the three protocols.
+  using Member = const cl::TransitionReport cl::ScenarioRow::*;
+  const std::vector<std::pair<std::string, Member>> protocols{
+      {"RUN", &cl::ScenarioRow::run}, {"VP", &cl::ScenarioRow::vp}, {"centralised", &cl::ScenarioRow::centralised}};
+  for (const auto& run : runs) {
+    render::BarChart pk, ac;
+    pk.title = fmt::format("Packets sent per module per transition, μ = {} (N = 3, T = 6)", run.modules);
+    ac.title = fmt::format("Actions per transition, μ = {} (one plan for every protocol)", run.modules);
+    pk.x_label = ac.x_label = "transition";
+    pk.y_label = "packets per module";
+    ac.y_label = "actions";
+    pk.categories = ac.categories = transitions;
+    render::LineChart en;
+    en.title = fmt::format("Residual energy of the robot after each transition, μ = {}", run.modules);
+    en.x_label = "transition";
+    en.y_label = "residual energy (units)";
+    for (const auto& [name, member] : protocols) {
+      render::BarSeries p{name, {}}, a{name, {}};
+      render::LineSeries e{name, {{0.0, run.budget.module_energy * static_cast<double>(run.modules)}}};
+      for (const auto& row : run.main.rows) {
+        const auto& r = row.*member;
+        p.values.push_back(per_module(r.total_sent, run.modules));
+        a.values.push_back(static_cast<double>(r.total_actions));
+        e.points.emplace_back(static_cast<double>(row.index), total(r.energy_after));
+      }
+      pk.series.push_back(p);
+      ac.series.push_back(a);
+      en.series.push_back(e);
+    }
+    write(fmt::format("roombots_packets_mu{}.svg", run.modules), render::bar_chart_svg(pk));
+    write(fmt::format("roombots_actions_mu{}.svg", run.modules), render::bar_chart_svg(ac));
+    write(fmt::format("roombots_energy_mu{}.svg", run.modules), render::line_chart_svg(en));
+  }
+  return written;
+}
+
+std::vector<RoombotsRun> run_all(const std::vector<std::size_t>& sizes) {
+  std::vector<RoombotsRun> runs;
+  for (const std::size_t mu : sizes) runs.push_back(run_roombots(mu));
+  return runs;
+}
+
+}  // namespace
+
+/// `mrs scenario roombots`: runs μ = `modules` (or 30, 50 and 100), prints text or JSON, and writes the figures
+/// and a markdown report into `output` when it is not empty. Returns the exit code.
+int run_roombots_scenario(std::optional<std::size_t> modules, bool json, const std::string& output) {
+  if (modules && *modules < 10) {
+    throw InputError("parameters", "--modules", fmt::format("the Roombots morphologies need at least 10 modules, got {}", *modules));
+  }
+  std::vector<std::size_t> sizes;
+  if (modules) {
+    sizes.push_back(*modules);
+  } else {
+    sizes.assign(cl::kRoombotsModules.begin(), cl::kRoombotsModules.end());
+  }
+  const auto runs = run_all(sizes);
+  if (json) {
+    nlohmann::ordered_json out;
+    out["scenario"] = "roombots";
+    out["sequence"] = cl::kRoombotsSequence;
+    auto all = nlohmann::ordered_json::array();
+    for (const auto& run : runs) all.push_back(run_json(run));
+    out["runs"] = all;
+    std::cout << out.dump(2) << '\n';
+  } else {
+    for (const auto& run : runs) print_text(run);
+  }
+  if (!output.empty()) {
+    std::error_code error;
+    std::filesystem::create_directories(output, error);
+    if (error) throw InputError(output, "", "cannot create the output folder: " + error.message());
+    const auto files = write_figures(runs, output);
+    write_file_atomically((std::filesystem::path(output) / "roombots.md").string(), markdown(runs));
+    if (!json) fmt::print("wrote {} figures and roombots.md into {}\n", files.size(), output);
+  }
+  return 0;
+}
+
+/// The "clustering" demo section's Roombots part: μ = 30 only when quick.
+void run_roombots_demo(DemoContext& context) {
+  std::vector<std::size_t> sizes{30};
+  if (!context.quick) sizes = {cl::kRoombotsModules.begin(), cl::kRoombotsModules.end()};
+  const auto runs = run_all(sizes);
+  for (const auto& run : runs) {
+    fmt::print("   roombots μ = {}: {} transitions in {:.2f} s\n", run.modules, run.main.rows.size(), run.seconds);
+  }
+  const auto files = write_figures(runs, context.output_dir);
+  fmt::print("   wrote {} figures\n", files.size());
+  context.report_markdown += markdown(runs);
+}
+
+}  // namespace mrs::cli
+
+#endif
