@@ -2,7 +2,27 @@
 /// \file
 /// The built-in morphologies (SPEC §7): Roombots (chair, table, cane), M-TRAN (mtran-chair, wall, stroller) and
 /// sensing (boat, wheel, snake) scenarios, plus the generator kinds (chain, tree, polycube, polycube-tree).
-/// Every morphology is a connected lattice configuration with exactly the asked module count, deterministic.
+/// Every morphology is a connected lattice configuration with exactly the asked module count, deterministic
+/// (the seed is ignored), for every count in 10..10000; modules are labelled 0..n-1, the design is named after the
+/// kind, cells start at (0, 0, 0), z is up and the front faces +x / +y (the direction `mrs render` looks from).
+///
+/// | kind        | shape                                                    | functions                              |
+/// |-------------|----------------------------------------------------------|----------------------------------------|
+/// | chair       | four legs, a seat slab, a backrest on the y = 0 edge     | `sense`: the seat's centre              |
+/// | table       | a top slab on four legs                                  | `sense`: the top's centre               |
+/// | cane        | a shaft, a handle arm with a crook hanging from its end  | `grip`: the handle arm; `sense`: the tip|
+/// | mtran-chair | the chair's geometry                                     | `wheel`: the feet; `sense`: top of the backrest |
+/// | wall        | a vertical slab in the x-z plane                         | `sense`: its two top corners            |
+/// | stroller    | a chassis on four wheel discs, a basket, a handle        | `wheel`: the wheels; `grip`: the bar on the handle; `sense`: two front corners |
+/// | boat        | an open hull tapering to a bow at +x, a mast with a sail | `propel`: the stern; `sense`: the bow   |
+/// | wheel       | a rim, four spokes and a hub in the x-z plane            | `wheel`: the rim; `sense`: the hub's centre |
+/// | snake       | a body winding along +x, a head at the front             | `sense`: the head's front face          |
+///
+/// The M-TRAN functions are chosen for the embedding questions of thesis ch. 5: every function of mtran-chair and
+/// wall occurs in stroller (so they may embed in it), while stroller's `grip` is in neither, wall has no `wheel`,
+/// and wall has more `sense` modules than the chair (so those directions are ruled out by labels alone).
+/// Shapes are recognisable from about 30 modules (stroller and wheel from about 50); thickness (legs, slabs,
+/// walls, wheel width) grows with the count, so large robots are solid rather than one module thin.
 
 #include <cstdint>
 #include <optional>
@@ -29,8 +49,11 @@ struct CatalogueEntry {
 /// The entry for `name`, if it exists.
 [[nodiscard]] std::optional<CatalogueEntry> find_kind(std::string_view name);
 
-/// Builds kind `name` with exactly `modules` modules. Throws mrs::InputError (source "generate") for an unknown
-/// kind or a count outside the kind's range; the message lists what is accepted.
+/// Builds kind `name` with exactly `modules` modules. Throws mrs::InputError (source "generate", empty position)
+/// for an unknown kind or a count outside the kind's range; the message lists every kind with its range.
+/// Generator kinds: "chain" (cells along +x), "tree" (random_tree with max degree 4, no cells), "polycube",
+/// "polycube-tree", 1..100000 modules, seeded. Complexity: O(n log n) for the morphologies (a few dozen trial
+/// shapes of at most n cells are built while fitting the dimensions).
 [[nodiscard]] Design make_design(std::string_view name, std::size_t modules, std::uint64_t seed = 1);
 
 }  // namespace mrs::graph
