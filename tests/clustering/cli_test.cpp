@@ -1,0 +1,90 @@
+// `mrs cluster` as a user runs it: exit code 0 with checked output, 2 with one clear message for bad parameters.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <string>
+#include <sys/wait.h>
+
+namespace {
+
+struct Outcome {
+  int code = -1;
+  std::string output;  // standard output and standard error together
+};
+
+Outcome run(const std::string& arguments) {
+  const std::string command = std::string(MRS_CLI_BINARY) + " " + arguments + " 2>&1";
+  Outcome outcome;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return outcome;
+  std::array<char, 4096> buffer{};
+  while (std::fgets(buffer.data(), buffer.size(), pipe) != nullptr) outcome.output += buffer.data();
+  const int status = pclose(pipe);
+  outcome.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return outcome;
+}
+
+// A 2x3 plate with energies, and the same plate with one negative energy.
+std::string write_plate(const std::string& name, double energy_of_4) {
+  const std::string path = ::testing::TempDir() + name;
+  std::ofstream out(path);
+  out << R"({"format": "mrs-design-1", "name": "plate", "modules": [)";
+  for (int i = 0; i < 6; ++i) {
+    out << (i ? "," : "") << R"({"id": )" << i << R"(, "cell": [)" << i % 3 << ", " << i / 3 << R"(, 0], "energy": )"
+        << (i == 4 ? energy_of_4 : 10.0 + i) << "}";
+  }
+  out << "]}";
+  return path;
+}
+
+TEST(ClusterCommand, PrintsCheckedClustersAsJson) {
+  const auto plate = write_plate("plate.json", 14.0);
+  const auto out = run("cluster " + plate + " --n 2 --N 3 --T 1 --actions 1 --json");
+  ASSERT_EQ(out.code, 0) << out.output;
+  EXPECT_NE(out.output.find("\"verified\": true"), std::string::npos) << out.output;
+  // Modules 1 and 4 have three neighbours; 4 has more energy, so it roots the inter-cluster tree.
+  EXPECT_NE(out.output.find("\"root\": 4"), std::string::npos) << out.output;
+  EXPECT_NE(out.output.find("\"protocol\": \"centralised\""), std::string::npos) << out.output;
+}
+
+TEST(ClusterCommand, SaysSoWhenItFallsBack) {
+  const auto plate = write_plate("plate_fallback.json", 14.0);
+  const auto out = run("cluster " + plate + " --N 6");
+  ASSERT_EQ(out.code, 0) << out.output;
+  EXPECT_NE(out.output.find("fell back to module 5"), std::string::npos) << out.output;
+}
+
+TEST(ClusterCommand, RejectsBadParametersWithExitCode2) {
+  const auto plate = write_plate("plate_bad.json", 14.0);
+  const std::array<std::pair<const char*, const char*>, 6> cases{{
+      {"--N 0", "N must be at least 1"},
+      {"--n 0", "n must be at least 1"},
+      {"--T -1", "T must be non-negative"},
+      {"--I -2", "I must be finite and non-negative"},
+      {"--packet-cost -1", "packet-cost"},
+      {"--actions -3", "--actions"},
+  }};
+  for (const auto& [flag, needle] : cases) {
+    const auto out = run("cluster " + plate + " " + flag);
+    EXPECT_EQ(out.code, 2) << flag << ": " << out.output;
+    EXPECT_NE(out.output.find(needle), std::string::npos) << flag << ": " << out.output;
+  }
+}
+
+TEST(ClusterCommand, RejectsNegativeOrMissingEnergiesWithExitCode2) {
+  const auto negative = run("cluster " + write_plate("plate_negative.json", -1.0));
+  EXPECT_EQ(negative.code, 2) << negative.output;
+  EXPECT_NE(negative.output.find("modules[4].energy"), std::string::npos) << negative.output;
+  const std::string bare = ::testing::TempDir() + "bare.json";
+  std::ofstream(bare) << R"({"format": "mrs-design-1", "name": "pair", "modules": [{"id": 0, "cell": [0,0,0]},
+                           {"id": 1, "cell": [1,0,0]}]})";
+  const auto missing = run("cluster " + bare);
+  EXPECT_EQ(missing.code, 2) << missing.output;
+  EXPECT_NE(missing.output.find("--energy"), std::string::npos) << missing.output;
+  EXPECT_EQ(run("cluster " + bare + " --energy -4").code, 2);
+  EXPECT_EQ(run("cluster " + bare + " --energy 4").code, 0);
+}
+
+}  // namespace
