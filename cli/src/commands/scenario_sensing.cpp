@@ -1,0 +1,101 @@
+// `mrs scenario sensing [--epsilon E] [--seed S] [--periods P] [--data DIR] [--json]`: the thesis' sensing
+// mission (section 3.6): temperature, humidity and salinity; boat, wheel and snake; Fig. 3.3; τ = 100; the ε grid
+// {0.2, 0.5, 0.75, 1}. Reports the run at --epsilon period by period (stored vectors, bits of every method,
+// decision, strengths) and the totals at every ε of the grid. Data: the built-in generator, or with --data the
+// real extracts (Intel lab + Argo, paired index by index as the thesis does).
+#if defined(MRS_HAVE_DECISION)
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <iostream>
+#include <memory>
+
+#include "mrs/core/error.hpp"
+#include "mrs/decision/report.hpp"
+#include "mrs/decision/scenario.hpp"
+#include "scenario_registry.hpp"
+
+namespace {
+
+namespace dc = mrs::decision;
+
+struct SensingOptions {
+  double epsilon = 0.5;
+  std::uint64_t seed = 1;
+  std::size_t periods = 10;
+  std::string data;
+  bool json = false;
+};
+
+const dc::SensingRun& chosen_run(const dc::SensingScenario& s, double epsilon) {
+  for (const auto& run : s.runs)
+    if (run.epsilon == epsilon) return run;
+  throw mrs::InputError("scenario sensing", "--epsilon", "expected one of the thesis' grid: 0.2, 0.5, 0.75, 1");
+}
+
+const mrs::cli::ScenarioRegistrar kSensing{
+    "sensing", 30, "Sensing mission (thesis ch. 3): reduction, score table, event and periodic decisions vs LEC, "
+                   "deadband and PMC-MR",
+    [](CLI::App& mission) {
+      auto options = std::make_shared<SensingOptions>();
+      mission.add_option("--epsilon", options->epsilon, "The ε of the detailed run (one of 0.2, 0.5, 0.75, 1)")
+          ->capture_default_str();
+      mission.add_option("--seed", options->seed, "Seed of the built-in generator")->capture_default_str();
+      mission.add_option("--periods", options->periods, "Periods of 100 slots to generate")
+          ->check(CLI::Range(1, 1'000'000))
+          ->capture_default_str();
+      mission.add_option("--data", options->data,
+                         "Use the real extracts in this folder (intel-lab/, argo/) instead of the generator");
+      mission.add_flag("--json", options->json, "Machine-readable output");
+      return mrs::cli::Handler{[options] {
+        if (std::find(dc::kThesisEpsilons.begin(), dc::kThesisEpsilons.end(), options->epsilon) ==
+            dc::kThesisEpsilons.end())
+          throw mrs::InputError("scenario sensing", "--epsilon", "expected one of the thesis' grid: 0.2, 0.5, 0.75, 1");
+        const dc::SensingScenario s = dc::run_sensing_scenario({options->seed, options->periods, options->data});
+        const dc::SensingRun& main = chosen_run(s, options->epsilon);
+        if (options->json) {
+          nlohmann::json out;
+          out["scenario"] = "sensing";
+          out["data"] = s.data;
+          out["detectors"] = s.readings.detectors;
+          nlohmann::json morphologies = nlohmann::json::array();
+          for (const auto& e : main.config.events) morphologies.push_back(e.morphology);
+          out["morphologies"] = morphologies;
+          out["period"] = main.config.period;
+          out["epsilon"] = main.epsilon;
+          out["periods"] = nlohmann::json::array();
+          for (const auto& p : main.reports) out["periods"].push_back(dc::period_json(p, main.config));
+          out["totals"] = dc::totals_json(dc::totals(main.reports, main.config), main.config);
+          out["epsilon_grid"] = nlohmann::json::array();
+          for (const auto& run : s.runs) {
+            nlohmann::json decisions = nlohmann::json::array();
+            for (const auto& p : run.reports) decisions.push_back(run.config.events[p.decision.event].morphology);
+            out["epsilon_grid"].push_back({{"epsilon", run.epsilon},
+                                           {"totals", dc::totals_json(dc::totals(run.reports, run.config), run.config)},
+                                           {"decisions", decisions}});
+          }
+          std::cout << out.dump(2) << '\n';
+          return 0;
+        }
+        fmt::print("sensing mission (thesis ch. 3) on {}\n", s.data);
+        fmt::print("detectors temperature, humidity, salinity; events boat [1,2,1], wheel [1,0,1], snake [0,0,1]; "
+                   "Fig. 3.3 score table; period 100 slots\n\n");
+        fmt::print("epsilon = {}:\n{}\n", main.epsilon, dc::periods_table(main.reports, main.config));
+        fmt::print("{:>8} {:>8} {:>8} {:>9} {:>9} {:>9} {:>9}  decisions per period\n", "epsilon", "readings",
+                   "stored", "thesis %", "LEC %", "deadband %", "PMC-MR %");
+        for (const auto& run : s.runs) {
+          const auto t = dc::totals(run.reports, run.config);
+          auto share = [&](std::uint64_t bits) { return 100.0 * static_cast<double>(bits) / static_cast<double>(t.bits.raw); };
+          std::string decisions;
+          for (const auto& p : run.reports) decisions += (decisions.empty() ? "" : " ") + run.config.events[p.decision.event].morphology;
+          fmt::print("{:>8} {:>8} {:>8} {:>9.1f} {:>9.1f} {:>9.1f} {:>9.1f}  {}\n", run.epsilon, t.readings, t.stored,
+                     share(t.bits.thesis), share(t.bits.lec), share(t.bits.deadband), share(t.bits.pmc_mr), decisions);
+        }
+        return 0;
+      }};
+    }};
+
+}  // namespace
+
+#endif
