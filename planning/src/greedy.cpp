@@ -10,6 +10,8 @@
 // point moves into an empty goal cell instead, which moves the hole; it is taken only if a normal round is
 // possible right after it, so the number of rounds stays bounded.
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstdint>
 #include <deque>
 #include <limits>
@@ -48,6 +50,12 @@ public:
     for (std::size_t i = 0; i < pos_.size(); ++i) grid_.set(pos_[i], static_cast<std::int32_t>(i));
     for (const Cell c : goal) goal_.set(c, 1);
     goal_cells_ = goal;
+    for (const Cell c : goal) {
+      centre_[0] += c.x;
+      centre_[1] += c.y;
+      centre_[2] += c.z;
+    }
+    for (double& v : centre_) v /= static_cast<double>(goal.size());
     std::mt19937_64 rng(seed);
     tie_.resize(pos_.size());
     for (auto& t : tie_) t = rng();
@@ -174,6 +182,15 @@ private:
     }
   }
 
+  // Among equally near candidates the one farthest (L1) from the goal's centre goes first, so that the outskirts
+  // of the start are pulled in while the modules near the goal still have short trips left; then seeded order.
+  std::uint64_t tie_key(std::size_t m) const {
+    const Cell p = pos_[m];
+    const double d = std::abs(p.x - centre_[0]) + std::abs(p.y - centre_[1]) + std::abs(p.z - centre_[2]);
+    const auto key = static_cast<std::uint64_t>(d * 16.0);
+    return (((std::uint64_t{1} << 30) - key) << 32) | (tie_[m] & 0xffffffffULL);
+  }
+
   int score(std::size_t m) const {
     const Cell a = pos_[m];
     const auto occ = [&](Cell c) { return c != a && grid_.occupied(c); };
@@ -224,7 +241,7 @@ private:
     std::vector<Candidate> candidates;
     for (std::size_t m = 0; m < pos_.size(); ++m) {
       if (ap[m] || goal_.occupied(pos_[m]) != from_goal) continue;
-      candidates.push_back({score(m), tie_[m], m});
+      candidates.push_back({score(m), tie_key(m), m});
     }
     std::sort(candidates.begin(), candidates.end(), [](const Candidate& x, const Candidate& y) {
       return x.score != y.score ? x.score < y.score : x.tie < y.tie;
@@ -332,6 +349,7 @@ private:
   Grid dist_;
   std::vector<Cell> touched_;
   std::vector<std::uint64_t> tie_;
+  std::array<double, 3> centre_{0.0, 0.0, 0.0};
   std::uint64_t searches_ = 0;
 };
 

@@ -55,6 +55,26 @@ graph::Configuration final_of(const graph::Configuration& start, const Plan& pla
   return graph::Configuration::from_design(graph::Design::with_face_links(name, std::move(modules)));
 }
 
+// The greedy planner's result depends on its tie breaking; on instances up to kGreedyRestartLimit modules it
+// runs with kGreedyRestarts seeds (seed, seed + 1, ...) and keeps the plan with the fewest moves.
+constexpr std::size_t kGreedyRestarts = 4;
+constexpr std::size_t kGreedyRestartLimit = 1000;
+
+detail::SearchOutcome run_greedy(const std::vector<Cell>& s, const std::vector<Cell>& g, std::uint64_t seed,
+                                 const detail::StopFn& stop) {
+  const std::size_t runs = s.size() <= kGreedyRestartLimit ? kGreedyRestarts : 1;
+  detail::SearchOutcome best = detail::greedy_search(s, g, seed, stop);
+  for (std::size_t k = 1; k < runs && !(stop && stop()); ++k) {
+    detail::SearchOutcome next = detail::greedy_search(s, g, seed + k, stop);
+    best.expanded += next.expanded;
+    if (next.moves && (!best.moves || next.moves->size() < best.moves->size())) {
+      next.expanded = best.expanded;
+      best = std::move(next);
+    }
+  }
+  return best;
+}
+
 }  // namespace
 
 std::optional<std::string> verify(const graph::Configuration& start, const graph::Configuration& goal,
@@ -136,16 +156,16 @@ PlanResult plan(const graph::Configuration& start, const graph::Configuration& g
       if (!outcome.moves) {
         note(outcome.note + ", greedy used instead");
         used = Planner::greedy;
-        outcome = detail::greedy_search(s, g, params.seed, stop);
+        outcome = run_greedy(s, g, params.seed, stop);
       }
     } else {
       used = Planner::greedy;
-      outcome = detail::greedy_search(s, g, params.seed, stop);
+      outcome = run_greedy(s, g, params.seed, stop);
     }
   } else if (used == Planner::astar) {
     outcome = detail::astar_search(s, g, 1.0, params.astar_node_limit, stop);
   } else if (used == Planner::greedy) {
-    outcome = detail::greedy_search(s, g, params.seed, stop);
+    outcome = run_greedy(s, g, params.seed, stop);
   } else {
     std::string name = params.ompl_planner;
     if (name == "auto") name = start.module_count() <= params.astar_max_modules ? "LatticeAStar" : "LatticeGreedy";
