@@ -268,8 +268,9 @@ private:
     if (unplaced > free_count) return -2;
     label_free_components();
 
-    // Frontier vertices (with a placed neighbour) come first, fewest candidates first, ties to the higher degree;
-    // without a frontier (the start, or a new component of S1) the highest degree starts, ties to fewer candidates.
+    // Frontier vertices (with a placed neighbour) come first, then frontier leaves, fewest candidates first, ties
+    // to the higher degree; without a frontier (the start, or a new component of S1) the highest degree starts,
+    // ties to fewer candidates (measured: starting at the rarest vertex instead is slower on lattice designs).
     int best = -1;
     int best_rank = -1;
     std::size_t best_count = 0;
