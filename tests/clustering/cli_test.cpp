@@ -88,3 +88,21 @@ TEST(ClusterCommand, RejectsNegativeOrMissingEnergiesWithExitCode2) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(ScenarioRoombots, RunsTheThirtyModuleScenarioAsJson) {
+  const auto out = run("scenario roombots --modules 30 --json");
+  ASSERT_EQ(out.code, 0) << out.output;
+  EXPECT_NE(out.output.find("\"to\": \"table\""), std::string::npos);
+  EXPECT_NE(out.output.find("\"centralised\""), std::string::npos);
+  EXPECT_NE(out.output.find("\"clique_grid\""), std::string::npos);
+}
+
+TEST(ScenarioRoombots, RejectsTooFewModulesWithExitCode2) {
+  const auto out = run("scenario roombots --modules 5");
+  EXPECT_EQ(out.code, 2) << out.output;
+  EXPECT_NE(out.output.find("at least 10 modules"), std::string::npos) << out.output;
+}
+
+}  // namespace

@@ -26,6 +26,7 @@
 #include "mrs/planning/plan.hpp"
 #include "mrs/render/chart.hpp"
 #include "registry.hpp"
+#include "scenario_registry.hpp"
 
 namespace mrs::cli {
 
@@ -480,5 +481,26 @@ void run_roombots_demo(DemoContext& context) {
 }
 
 }  // namespace mrs::cli
+
+namespace {
+
+struct RoombotsOptions {
+  std::optional<std::size_t> modules;
+  bool json = false;
+  std::string output;
+};
+
+const mrs::cli::ScenarioRegistrar kRoombots{
+    "roombots", 40,
+    "Roombots (thesis ch. 4): chair→table→chair→cane→chair→table→cane→table; RUN vs VP vs centralised",
+    [](CLI::App& mission) {
+      auto o = std::make_shared<RoombotsOptions>();
+      mission.add_option("--modules", o->modules, "μ, modules per morphology (>= 10; default: 30, 50 and 100)");
+      mission.add_flag("--json", o->json, "Machine-readable output");
+      mission.add_option("-o,--output", o->output, "Also write the figures (SVG) and roombots.md into this folder");
+      return mrs::cli::Handler{[o] { return mrs::cli::run_roombots_scenario(o->modules, o->json, o->output); }};
+    }};
+
+}  // namespace
 
 #endif
