@@ -36,10 +36,10 @@ const mrs::cli::DemoRegistrar kSensingDemo{"sensing", 10, [](mrs::cli::DemoConte
 
   // Fig. 3.4: share of the raw bits that each method keeps, per ε.
   rd::BarChart fig34;
-  fig34.title = "Data stored (Fig. 3.4): bits kept, % of raw 32-bit readings";
+  fig34.title = "Bits kept, % of raw (Fig. 3.4)";
   fig34.x_label = "threshold ε (all detectors)";
   fig34.y_label = "% of raw bits";
-  fig34.value_labels = true;
+  fig34.value_labels = false;  // the four bars of a group are too narrow for labels
   std::vector<double> thesis, lec, deadband, pmc;
   for (const auto& run : s.runs) {
     const auto t = dc::totals(run.reports, run.config);
@@ -53,7 +53,7 @@ const mrs::cli::DemoRegistrar kSensingDemo{"sensing", 10, [](mrs::cli::DemoConte
 
   // Fig. 3.5: bits kept per period, thesis at every ε against LEC (which does not depend on ε).
   rd::LineChart fig35;
-  fig35.title = "Data stored per period (Fig. 3.5)";
+  fig35.title = "Bits kept per period (Fig. 3.5)";
   fig35.x_label = "period";
   fig35.y_label = "% of raw bits";
   for (const auto& run : s.runs) {
@@ -69,9 +69,9 @@ const mrs::cli::DemoRegistrar kSensingDemo{"sensing", 10, [](mrs::cli::DemoConte
 
   // Fig. 3.6: the morphology chosen each period (Algorithm 3), per ε.
   rd::LineChart fig36;
-  fig36.title = "Morphology per period (Fig. 3.6): 0 = boat, 1 = wheel, 2 = snake";
+  fig36.title = "Morphology per period (Fig. 3.6)";
   fig36.x_label = "period";
-  fig36.y_label = "morphology (event index)";
+  fig36.y_label = "0 = boat, 1 = wheel, 2 = snake";
   for (const auto& run : s.runs) {
     rd::LineSeries line{eps_label(run.epsilon), {}};
     for (const auto& p : run.reports)
@@ -82,7 +82,7 @@ const mrs::cli::DemoRegistrar kSensingDemo{"sensing", 10, [](mrs::cli::DemoConte
   // Fig. 3.7 and 3.8 at ε = 0.5: every strength G per period; the criticality (score magnitudes) per period.
   const dc::SensingRun& main = s.runs[1];
   rd::LineChart fig37;
-  fig37.title = "Decision strength per period (Fig. 3.7), ε = 0.5";
+  fig37.title = "Strength G per period (Fig. 3.7), ε = 0.5";
   fig37.x_label = "period";
   fig37.y_label = "strength G";
   for (std::size_t i = 0; i < events.size(); ++i) {
@@ -92,9 +92,9 @@ const mrs::cli::DemoRegistrar kSensingDemo{"sensing", 10, [](mrs::cli::DemoConte
     fig37.series.push_back(line);
   }
   rd::BarChart fig38;
-  fig38.title = "Surrounding criticality per period (Fig. 3.8), ε = 0.5, all detectors";
+  fig38.title = "Criticality per period (Fig. 3.8), ε = 0.5";
   fig38.x_label = "period";
-  fig38.y_label = "% of readings";
+  fig38.y_label = "% of readings (all detectors)";
   std::array<std::vector<double>, 4> by_score;
   for (const auto& p : main.reports) {
     fig38.categories.push_back(std::to_string(p.index + 1));
@@ -128,9 +128,14 @@ const mrs::cli::DemoRegistrar kSensingDemo{"sensing", 10, [](mrs::cli::DemoConte
     fmt::print("   ε = {}: {} of {} vectors stored, {:.1f} % of raw bits (LEC {:.1f} %), decisions {}\n", run.epsilon,
                t.stored, t.readings, thesis[r], lec[r], decisions);
   }
+  std::string below_lec;
+  for (std::size_t r = 0; r < s.runs.size(); ++r)
+    if (thesis[r] < lec[r]) below_lec += (below_lec.empty() ? "" : ", ") + fmt::format("{}", s.runs[r].epsilon);
   ctx.report_markdown +=
       "\nThe thesis reports that its reduction keeps less than S-LEC except at ε = 0.2, and wheel for the first three "
-      "periods, then boat, then wheel again (Fig. 3.6). On the real extracts (`mrs scenario sensing --data DIR`) "
+      "periods, then boat, then wheel again (Fig. 3.6). Here, against lossless LEC, the thesis' method keeps fewer "
+      "bits " + (below_lec.empty() ? std::string("at no ε of the grid") : "at ε = " + below_lec) +
+      " (it stores whole 32-bit vectors, while LEC codes small integer residuals). On the real extracts (`mrs scenario sensing --data DIR`) "
       "salinity (35.4–36.6 PSU) lies above Fig. 3.3's top edge, so every salinity reading scores 3 and the three "
       "events, which all expect salinity 1, tie in strength; the generator therefore centres salinity on Fig. 3.3's "
       "bands while keeping the extracts' variability.\n\n";
