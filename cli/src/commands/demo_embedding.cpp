@@ -64,7 +64,7 @@ const mrs::cli::DemoRegistrar kEmbedding{"embedding", 30, [](mrs::cli::DemoConte
       "means the limit was hit, never a guess). *Tree*: the row design's breadth-first spanning tree, as in the "
       "thesis, decided by SET on random spanning trees of the column design and then exact search. Every yes is "
       "checked by `proofs::check_embedding` against the original designs.\n\n"
-      "| sub \\\\ super | {} | {} | {} |\n|---|---|---|---|\n",
+      "| sub ↓ in super → | {} | {} | {} |\n|---|---|---|---|\n",
       sub_modules, super_modules, limit, kinds[0], kinds[1], kinds[2]);
 
   std::optional<std::pair<std::size_t, std::size_t>> shown;
@@ -106,15 +106,25 @@ const mrs::cli::DemoRegistrar kEmbedding{"embedding", 30, [](mrs::cli::DemoConte
                       title, file, stretched, shown_result.witness->paths.size(), kinds[b]);
   }
 
-  // SET, naive SET, FSET (Ts 5..20 %) and ranked FSET on one tree pair: the chair's spanning tree into a random
-  // spanning tree of the large stroller.
-  const Design sub_tree = mrs::graph::bfs_spanning_tree(small[0], mrs::graph::ModuleId{0});
-  const Design super_tree = mrs::graph::random_spanning_tree(large[2], 7);
+  // SET, naive SET, FSET (Ts 5..20 %) and ranked FSET on one tree pair: the wall's spanning tree into a random
+  // spanning tree of the large stroller (the first of a few seeds on which it embeds, so that the rooted variants
+  // show how soon they find a good root).
+  const Design sub_tree = mrs::graph::bfs_spanning_tree(small[1], mrs::graph::ModuleId{0});
+  Design super_tree = mrs::graph::random_spanning_tree(large[2], 1);
+  for (std::uint64_t seed = 1; seed <= 16; ++seed) {
+    Design candidate = mrs::graph::random_spanning_tree(large[2], seed);
+    EmbedParams p;
+    p.algorithm = Algorithm::set;
+    if (mrs::embedding::decide(sub_tree, candidate, p).answer == Answer::yes) {
+      super_tree = std::move(candidate);
+      break;
+    }
+  }
   md += fmt::format("Tree algorithms on one pair: {}'s spanning tree ({} modules) into a random spanning tree of "
                     "the {} ({} modules); the SPEC cost model (a message is one table value on one directed "
                     "link; energy = 0.2 per message + 0.8 per embedded module).\n\n"
                     "| algorithm | answer | rootings | messages | energy | seconds |\n|---|---|---|---|---|---|\n",
-                    kinds[0], sub_tree.module_count(), kinds[2], super_tree.module_count());
+                    kinds[1], sub_tree.module_count(), kinds[2], super_tree.module_count());
   struct Row {
     Algorithm algorithm;
     double ts;
