@@ -6,6 +6,8 @@ preset=${1:?usage: scripts/build.sh PRESET [TARGET...]}
 shift
 "$here/scripts/install-deps.sh"
 cd "$here"
+# Paths relative to the checkout, so that ccache serves a fresh clone in another folder from the same cache.
+export CCACHE_BASEDIR="$here" CCACHE_NOHASHDIR=true
 if [ ! -f "build/$preset/build.ninja" ]; then
   cmake --preset "$preset" >/dev/null
 fi
