@@ -33,7 +33,8 @@ struct Found {
 
 class Greedy {
 public:
-  Greedy(const std::vector<Cell>& start, const std::vector<Cell>& goal, std::uint64_t seed) : pos_(start) {
+  Greedy(const std::vector<Cell>& start, const std::vector<Cell>& goal, std::uint64_t seed, bool outskirts_first)
+      : pos_(start), outskirts_first_(outskirts_first) {
     Cell low = start.front();
     Cell high = low;
     for (const auto* cells : {&start, &goal}) {
@@ -185,6 +186,7 @@ private:
   // Among equally near candidates the one farthest (L1) from the goal's centre goes first, so that the outskirts
   // of the start are pulled in while the modules near the goal still have short trips left; then seeded order.
   std::uint64_t tie_key(std::size_t m) const {
+    if (!outskirts_first_) return tie_[m];
     const Cell p = pos_[m];
     const double d = std::abs(p.x - centre_[0]) + std::abs(p.y - centre_[1]) + std::abs(p.z - centre_[2]);
     const auto key = static_cast<std::uint64_t>(d * 16.0);
@@ -349,6 +351,7 @@ private:
   Grid dist_;
   std::vector<Cell> touched_;
   std::vector<std::uint64_t> tie_;
+  bool outskirts_first_ = true;
   std::array<double, 3> centre_{0.0, 0.0, 0.0};
   std::uint64_t searches_ = 0;
 };
@@ -356,9 +359,9 @@ private:
 }  // namespace
 
 SearchOutcome greedy_search(const std::vector<Cell>& start, const std::vector<Cell>& goal, std::uint64_t seed,
-                            const StopFn& stop) {
+                            const StopFn& stop, bool outskirts_first) {
   if (start.empty()) return SearchOutcome{std::vector<CellMove>{}, 0, ""};
-  Greedy greedy(start, goal, seed);
+  Greedy greedy(start, goal, seed, outskirts_first);
   return greedy.run(stop);
 }
 

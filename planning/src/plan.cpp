@@ -56,7 +56,8 @@ graph::Configuration final_of(const graph::Configuration& start, const Plan& pla
 }
 
 // The greedy planner's result depends on its tie breaking; on instances up to kGreedyRestartLimit modules it
-// runs with kGreedyRestarts seeds (seed, seed + 1, ...) and keeps the plan with the fewest moves.
+// runs with kGreedyRestarts seeds (seed, seed + 1, ...) and keeps the plan with the fewest moves. If no run with
+// the outskirts-first ties succeeds, the same seeds are tried with random ties (which can avoid a dead end).
 constexpr std::size_t kGreedyRestarts = 4;
 constexpr std::size_t kGreedyRestartLimit = 1000;
 
@@ -71,6 +72,11 @@ detail::SearchOutcome run_greedy(const std::vector<Cell>& s, const std::vector<C
       next.expanded = best.expanded;
       best = std::move(next);
     }
+  }
+  for (std::size_t k = 0; k < kGreedyRestarts && !best.moves && !(stop && stop()); ++k) {
+    detail::SearchOutcome next = detail::greedy_search(s, g, seed + k, stop, /*outskirts_first=*/false);
+    next.expanded += best.expanded;
+    best = std::move(next);
   }
   return best;
 }

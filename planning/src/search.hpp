@@ -34,9 +34,10 @@ struct SearchOutcome {
 SearchOutcome astar_search(const std::vector<graph::Cell>& start, const std::vector<graph::Cell>& goal, double weight,
                            std::uint64_t node_limit, const StopFn& stop);
 
-// The scalable surface-moving planner.
+// The scalable surface-moving planner. Ties between equally near movers: with `outskirts_first` the one farthest
+// from the goal's centre first, else a seeded random order.
 SearchOutcome greedy_search(const std::vector<graph::Cell>& start, const std::vector<graph::Cell>& goal,
-                            std::uint64_t seed, const StopFn& stop);
+                            std::uint64_t seed, const StopFn& stop, bool outskirts_first = true);
 
 // Lower bound of an unlabelled configuration against the goal (exact Hungarian; small inputs).
 std::size_t assignment_bound(const std::vector<graph::Cell>& cells, const std::vector<graph::Cell>& goal);

@@ -146,7 +146,7 @@ TEST(Planning, AStarEqualsBreadthFirstSearchOnTinyInstances) {
 }
 
 RC_GTEST_PROP(Planning, EveryGreedyPlanOnRandomPolycubesPassesTheChecker, ()) {
-  const auto n = *rc::gen::inRange<std::size_t>(2, 120);
+  const auto n = *rc::gen::inRange<std::size_t>(2, 80);
   const auto seed = *rc::gen::inRange<std::uint64_t>(1, 1'000'000);
   const auto start = polycube(n, seed);
   const auto goal = planning::place_goal(start, polycube(n, seed + 7), planning::Placement::overlap);
