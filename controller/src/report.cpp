@@ -2,31 +2,37 @@
 #include <fmt/format.h>
 
 #include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
 
 #include "mrs/controller/mission.hpp"
 
 namespace mrs::controller {
 
 std::string format_period(const PeriodRecord& period) {
-  std::string line = fmt::format("period {}:", period.index);
+  std::vector<std::string> parts;
   if (period.readings > 0) {
-    line += fmt::format(" {} readings, {} stored ({} of {} bits)", period.readings, period.stored,
-                        period.bits.thesis, period.bits.raw);
+    parts.push_back(fmt::format("{} readings, {} stored ({} of {} bits)", period.readings, period.stored,
+                                period.bits.thesis, period.bits.raw));
   }
   if (period.decision) {
-    line += fmt::format(", decision E{} (G", *period.decision + 1);
-    for (const double g : period.strengths) line += fmt::format(" {:.3f}", g);
-    line += ")";
+    std::string d = fmt::format("decision E{} (G", *period.decision + 1);
+    for (const double g : period.strengths) d += fmt::format(" {:.3f}", g);
+    parts.push_back(d + ")");
   }
-  line += fmt::format(", {}", period.morphology);
+  std::string shape = period.morphology;
   if (period.transition) {
     const TransitionRecord& t = *period.transition;
-    line += fmt::format(" [{} -> {}: embed {}, {} moves (lb {}), {} cliques, {} packets, {} actions, {:.1f} units{}]",
-                        t.from, t.to, t.embedding_asked ? embedding::to_string(t.embedding_answer) : "not asked",
-                        t.moves, t.lower_bound, t.cliques, t.packets, t.actions, t.energy_consumed,
-                        t.executed ? "" : ", NOT EXECUTED");
+    shape += fmt::format(" [{} -> {}: embedding {}, {} moves (lower bound {}), {} cliques, {} packets, {} actions, "
+                         "{:.1f} units{}]",
+                         t.from, t.to, t.embedding_asked ? embedding::to_string(t.embedding_answer) : "not asked",
+                         t.moves, t.lower_bound, t.cliques, t.packets, t.actions, t.energy_consumed,
+                         t.executed ? "" : ", NOT EXECUTED");
   }
-  line += fmt::format(", residual {:.1f} (min {:.2f})", period.residual_total, period.residual_min);
+  parts.push_back(shape);
+  parts.push_back(fmt::format("residual {:.1f} (min {:.2f})", period.residual_total, period.residual_min));
+  std::string line = fmt::format("period {}: ", period.index);
+  for (std::size_t i = 0; i < parts.size(); ++i) line += (i == 0 ? "" : ", ") + parts[i];
   return line;
 }
 

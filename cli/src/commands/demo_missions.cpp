@@ -1,0 +1,363 @@
+// Demo section "missions" (order 60, SPEC §6): the thesis' whole loop run by the system controller on its three
+// missions (sensing; Roombots at μ = 30, 50, 100, or 30 with --quick; M-TRAN), a progress line per period, SVG
+// figures (residual energy over periods, packets and actions per transition, decisions per period) and the table
+// "thesis reported vs ours". Every number comes from mrs::controller, mrs::clustering or mrs::embedding; this
+// file only sequences the runs, draws and writes.
+#if defined(MRS_HAVE_CONTROLLER)
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <numeric>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "mrs/clustering/scenario.hpp"
+#include "mrs/controller/mission.hpp"
+#include "mrs/core/atomic_file.hpp"
+#include "mrs/embedding/embed.hpp"
+#include "mrs/graph/algorithms.hpp"
+#include "mrs/graph/generators.hpp"
+#include "mrs/render/chart.hpp"
+#include "registry.hpp"
+
+namespace {
+
+namespace ctl = mrs::controller;
+namespace cl = mrs::clustering;
+
+// When the Table 4.1 budget runs out, the mission is run again with this much energy per module so that every
+// transition can be measured; the report says which budget each number comes from.
+constexpr double kAmpleEnergy = 1000.0;
+
+struct MissionRun {
+  std::string key;    // file-name part, e.g. "roombots-30"
+  std::string title;  // e.g. "roombots, μ = 30"
+  ctl::BuiltinMission builtin;
+  ctl::MissionResult thesis_budget;       // with Table 4.1's E/μ
+  std::optional<ctl::MissionResult> ample;  // rerun with kAmpleEnergy if the thesis budget ran out
+  [[nodiscard]] const ctl::MissionResult& shown() const { return ample ? *ample : thesis_budget; }
+};
+
+ctl::MissionResult run_with_progress(ctl::BuiltinMission b, const std::string& tag) {
+  b.params.on_period = [tag](const ctl::PeriodRecord& p) { fmt::print("   {} {}\n", tag, ctl::format_period(p)); };
+  ctl::MissionResult r = ctl::run_mission(b.mission, b.params);
+  fmt::print("   {} {}: {} ({} certificates checked, {})\n", tag, ctl::to_string(r.status), r.note,
+             r.certificates_checked, r.verified ? "all accepted" : "SOME REJECTED");
+  std::fflush(stdout);
+  return r;
+}
+
+MissionRun run_one(const std::string& name, std::size_t modules) {
+  MissionRun run;
+  run.key = name + "-" + std::to_string(modules);
+  run.title = fmt::format("{}, μ = {}", name, modules);
+  run.builtin = ctl::builtin_mission(name, modules);
+  fmt::print("   mission {} ({} modules): {}\n", name, modules, run.builtin.mission.description);
+  run.thesis_budget = run_with_progress(run.builtin, fmt::format("[E/μ = {:.0f}]", run.builtin.params.module_energy));
+  if (run.thesis_budget.status == ctl::MissionStatus::energy_exhausted) {
+    ctl::BuiltinMission ample = run.builtin;
+    ample.params.module_energy = kAmpleEnergy;
+    run.ample = run_with_progress(ample, fmt::format("[E/μ = {:.0f}]", kAmpleEnergy));
+  }
+  return run;
+}
+
+std::vector<const ctl::TransitionRecord*> executed(const ctl::MissionResult& r) {
+  std::vector<const ctl::TransitionRecord*> out;
+  for (const auto& p : r.periods) {
+    if (p.transition && p.transition->executed) out.push_back(&*p.transition);
+  }
+  return out;
+}
+
+std::string pct(double x) { return fmt::format("{:.0f} %", 100.0 * x); }
+
+void write_figure(mrs::cli::DemoContext& ctx, const std::string& file, const std::string& svg) {
+  mrs::write_file_atomically((ctx.output_dir / file).string(), svg);
+  fmt::print("   wrote {}\n", (ctx.output_dir / file).string());
+}
+
+std::string period_table(const MissionRun& run) {
+  const ctl::MissionResult& r = run.shown();
+  std::string md =
+      "| period | readings | stored | decision | morphology | transition | embedding | moves (lower bound) | cliques "
+      "| packets | actions | energy | residual total / min |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& p : r.periods) {
+    std::string decision = p.decision ? fmt::format("E{}", *p.decision + 1) : "script";
+    std::string t = "–", e = "–", moves = "–", cliques = "–", packets = "–", actions = "–", energy = "–";
+    if (p.transition) {
+      const auto& tr = *p.transition;
+      t = tr.from + " → " + tr.to + (tr.executed ? "" : " (not executed)");
+      e = tr.embedding_asked ? mrs::embedding::to_string(tr.embedding_answer) : "not asked";
+      moves = fmt::format("{} ({})", tr.moves, tr.lower_bound);
+      cliques = std::to_string(tr.cliques);
+      packets = std::to_string(tr.packets);
+      actions = std::to_string(tr.actions);
+      energy = fmt::format("{:.1f}", tr.energy_consumed);
+    }
+    md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {:.1f} / {:.2f} |\n", p.index,
+                      p.readings == 0 ? "–" : std::to_string(p.readings),
+                      p.readings == 0 ? "–" : std::to_string(p.stored), decision, p.morphology, t, e, moves, cliques,
+                      packets, actions, energy, p.residual_total, p.residual_min);
+  }
+  return md;
+}
+
+// FSET against the thesis' SET (naive SET: re-rooting in random order) on yes-instances built by construction:
+// the sub-tree is the first |M1| modules of a spanning tree of a random polycube in breadth-first order (a
+// connected part of a tree is a subtree, so it embeds).
+struct FsetMeasure {
+  std::size_t pairs = 0, sub = 0, super = 0;
+  double naive_seconds = 0, fset_seconds = 0;
+  std::uint64_t naive_iterations = 0, fset_iterations = 0;
+  double naive_energy = 0, fset_energy = 0;
+  std::size_t disagreements = 0;
+};
+
+FsetMeasure measure_fset(bool quick) {
+  FsetMeasure m;
+  m.pairs = quick ? 2 : 6;
+  m.super = quick ? 300 : 950;
+  m.sub = quick ? 60 : 200;
+  for (std::size_t s = 1; s <= m.pairs; ++s) {
+    const mrs::graph::Design super = mrs::graph::random_polycube_tree(m.super, s);
+    const std::vector<int> dist = mrs::graph::hop_distances(super, mrs::graph::ModuleId{0});
+    std::vector<mrs::graph::ModuleId> order = super.ids();
+    std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) { return dist[a.index()] < dist[b.index()]; });
+    order.resize(m.sub);
+    std::sort(order.begin(), order.end());
+    const mrs::graph::Design sub = mrs::graph::induced_subdesign(super, order);
+    mrs::embedding::EmbedParams p;
+    p.seed = s;
+    p.time_limit_seconds = quick ? 1.0 : 10.0;
+    p.necessary_conditions = false;  // measure the algorithms' own work
+    p.algorithm = mrs::embedding::Algorithm::set_naive;
+    const auto naive = mrs::embedding::decide(sub, super, p);
+    p.algorithm = mrs::embedding::Algorithm::fset;
+    p.ts_percent = 10;
+    const auto fset = mrs::embedding::decide(sub, super, p);
+    if (naive.answer != fset.answer) ++m.disagreements;
+    m.naive_seconds += naive.stats.seconds;
+    m.fset_seconds += fset.stats.seconds;
+    m.naive_iterations += naive.stats.iterations;
+    m.fset_iterations += fset.stats.iterations;
+    m.naive_energy += naive.stats.energy;
+    m.fset_energy += fset.stats.energy;
+  }
+  return m;
+}
+
+std::string less_by(double ours_new, double ours_old) {
+  if (ours_old <= 0) return "–";
+  const double d = 1.0 - ours_new / ours_old;
+  return d >= 0 ? fmt::format("{:.0f} % less", 100 * d) : fmt::format("{:.0f} % more", -100 * d);
+}
+
+void run_missions(mrs::cli::DemoContext& ctx) {
+  std::vector<MissionRun> runs;
+  runs.push_back(run_one("sensing", 30));
+  const std::vector<std::size_t> mus = ctx.quick ? std::vector<std::size_t>{30} : std::vector<std::size_t>{30, 50, 100};
+  for (const std::size_t mu : mus) runs.push_back(run_one("roombots", mu));
+  runs.push_back(run_one("mtran", 30));
+
+  // Figure 1: residual energy over periods, as a share of the initial total (comparable across μ).
+  mrs::render::LineChart energy;
+  energy.title = "Residual energy over the periods of each mission";
+  energy.x_label = "period";
+  energy.y_label = "residual energy, % of the initial total";
+  for (const MissionRun& run : runs) {
+    const ctl::MissionResult& r = run.shown();
+    const double initial = std::accumulate(r.initial_energy.begin(), r.initial_energy.end(), 0.0);
+    mrs::render::LineSeries s{run.title + (run.ample ? " (E/μ = 1000)" : ""), {}};
+    for (const auto& p : r.periods) s.points.emplace_back(static_cast<double>(p.index), 100.0 * p.residual_total / initial);
+    energy.series.push_back(std::move(s));
+  }
+  write_figure(ctx, "missions_residual_energy.svg", mrs::render::line_chart_svg(energy));
+
+  // Figure 2 (one per run): packets and actions per transition.
+  for (const MissionRun& run : runs) {
+    const auto ts = executed(run.shown());
+    if (ts.empty()) continue;
+    mrs::render::BarChart bars;
+    bars.title = "Packets and actions per transition: " + run.title;
+    bars.x_label = "transition";
+    bars.y_label = "count";
+    bars.value_labels = true;
+    bars.series = {{"packets sent", {}}, {"actions", {}}};
+    for (std::size_t k = 0; k < ts.size(); ++k) {
+      bars.categories.push_back(fmt::format("{} {}→{}", k + 1, ts[k]->from, ts[k]->to));
+      bars.series[0].values.push_back(static_cast<double>(ts[k]->packets));
+      bars.series[1].values.push_back(static_cast<double>(ts[k]->actions));
+    }
+    bars.width = 160 + 110 * static_cast<int>(ts.size());
+    write_figure(ctx, "missions_transitions_" + run.key + ".svg", mrs::render::bar_chart_svg(bars));
+  }
+
+  // Figure 3: the sensing mission's decisions per period (Fig. 3.7: every event's strength G).
+  const MissionRun& sensing = runs.front();
+  {
+    mrs::render::BarChart g;
+    g.title = "Periodic decision per period: strength G of each event (sensing mission)";
+    g.x_label = "period (decided morphology)";
+    g.y_label = "G(E_i)";
+    const auto& events = sensing.builtin.mission.sensing->config.events;
+    for (std::size_t i = 0; i < events.size(); ++i) g.series.push_back({fmt::format("E{} {}", i + 1, events[i].morphology), {}});
+    for (const auto& p : sensing.shown().periods) {
+      g.categories.push_back(fmt::format("{} ({})", p.index, events[p.decision.value_or(0)].morphology));
+      for (std::size_t i = 0; i < events.size(); ++i) g.series[i].values.push_back(p.strengths.at(i));
+    }
+    g.width = 900;
+    write_figure(ctx, "missions_sensing_decisions.svg", mrs::render::bar_chart_svg(g));
+  }
+
+  // The report.
+  std::string& md = ctx.report_markdown;
+  md += "## Missions: the whole loop (system controller)\n\n"
+        "Each period: readings → storage reduction (Algorithm 1) → event decisions per slot (Algorithm 2) and the "
+        "periodic decision (Algorithm 3) → on a morphology change: the embedding question (the new morphology's "
+        "design into the current configuration, witness checked by `proofs`), the goal assignment and a plan "
+        "checked step by step by the proofs plan checker → RUN's clusters and trees, checked by the cluster checker "
+        "→ packets and actions simulated and charged per module (0.2 per packet sent, 0.8 per action) → next "
+        "period. Roombots and M-TRAN have no sensing in the thesis, so a script drives their transitions. A "
+        "module that cannot afford a transition stops the mission before anything is charged. Each mission is first "
+        "run with Table 4.1's budget E/μ; when that runs out it is run again with E/μ = 1000 so every transition "
+        "can be measured, and the tables below show that second run.\n\n";
+  md += "| mission | μ | drive | periods | transitions | with Table 4.1's E/μ | certificates checked | verified |\n"
+        "|---|---|---|---|---|---|---|---|\n";
+  for (const MissionRun& run : runs) {
+    const ctl::MissionResult& r = run.shown();
+    std::string budget = ctl::to_string(run.thesis_budget.status);
+    if (run.thesis_budget.stopped_module) {
+      budget += fmt::format(" at period {} (module {}, {} module(s) short)", *run.thesis_budget.stopped_period,
+                            *run.thesis_budget.stopped_module, run.thesis_budget.modules_in_deficit);
+    }
+    md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} |\n", run.builtin.mission.name, r.modules,
+                      run.builtin.mission.sensing ? "sensing" : "script", r.periods.size(), executed(r).size(), budget,
+                      r.certificates_checked + run.thesis_budget.certificates_checked,
+                      (r.verified && run.thesis_budget.verified) ? "yes" : "**no**");
+  }
+  md += "\n![Residual energy over periods](missions_residual_energy.svg)\n\n";
+  md += "![Decisions per period](missions_sensing_decisions.svg)\n\n";
+  for (const MissionRun& run : runs) {
+    md += fmt::format("### {}{}\n\n", run.title, run.ample ? " (E/μ = 1000)" : "");
+    md += run.builtin.mission.description + ".\n\n" + period_table(run) + "\n";
+    if (!executed(run.shown()).empty()) {
+      md += fmt::format("![Packets and actions per transition](missions_transitions_{}.svg)\n\n", run.key);
+    }
+  }
+
+  // Numbers for the comparison with the thesis.
+  const ctl::MissionResult& sr = sensing.shown();
+  std::uint64_t readings = 0, stored = 0;
+  mrs::decision::MethodBits bits;
+  for (const auto& p : sr.periods) readings += p.readings, stored += p.stored, bits += p.bits;
+
+  double clique_low = 1, clique_high = 0;
+  std::vector<std::string> packets_ours, actions_ours, vs_baselines;
+  for (const MissionRun& run : runs) {
+    if (run.builtin.mission.name != "roombots") continue;
+    const auto ts = executed(run.shown());
+    if (ts.empty()) continue;
+    double packets = 0, actions = 0, least = 1e300, most = 0;
+    std::vector<cl::ScenarioTransition> scenario;
+    for (const auto* t : ts) {
+      const double share = static_cast<double>(t->cliques) / static_cast<double>(run.shown().modules);
+      clique_low = std::min(clique_low, share);
+      clique_high = std::max(clique_high, share);
+      packets += static_cast<double>(t->packets) / static_cast<double>(run.shown().modules);
+      actions += static_cast<double>(t->actions);
+      least = std::min(least, static_cast<double>(t->actions));
+      most = std::max(most, static_cast<double>(t->actions));
+      std::vector<std::uint32_t> a(t->module_actions.begin(), t->module_actions.end());
+      scenario.push_back({t->from, t->to, t->start.design(), std::move(a)});
+    }
+    const double k = static_cast<double>(ts.size());
+    packets_ours.push_back(fmt::format("{:.1f} (μ = {})", packets / k, run.shown().modules));
+    actions_ours.push_back(fmt::format("{:.0f} (μ = {}; {:.0f}–{:.0f})", actions / k, run.shown().modules, least, most));
+    cl::ScenarioParams sp;
+    sp.run = run.builtin.params.run;
+    sp.module_energy = run.ample ? kAmpleEnergy : run.builtin.params.module_energy;
+    const cl::ScenarioResult baselines = cl::run_scenario(scenario, sp);
+    std::uint64_t run_packets = 0, vp_packets = 0, c_packets = 0, run_actions = 0, vp_actions = 0;
+    for (const auto& row : baselines.rows) {
+      run_packets += row.run.total_sent, vp_packets += row.vp.total_sent, c_packets += row.centralised.total_sent;
+      run_actions += row.run.total_actions, vp_actions += row.vp.total_actions;
+    }
+    vs_baselines.push_back(fmt::format("μ = {}: actions RUN {} = VP {}; packets RUN {} vs VP {} ({}), centralised {} ({})",
+                                       run.shown().modules, run_actions, vp_actions, run_packets, vp_packets,
+                                       less_by(static_cast<double>(run_packets), static_cast<double>(vp_packets)),
+                                       c_packets, less_by(static_cast<double>(run_packets), static_cast<double>(c_packets))));
+  }
+  const auto join = [](const std::vector<std::string>& v) {
+    std::string s;
+    for (std::size_t i = 0; i < v.size(); ++i) s += (i ? "; " : "") + v[i];
+    return s.empty() ? std::string("–") : s;
+  };
+
+  fmt::print("   measuring naive SET vs FSET on tree pairs...\n");
+  std::fflush(stdout);
+  const FsetMeasure f = measure_fset(ctx.quick);
+
+  md += "### Thesis reported vs ours\n\n| claim (thesis) | thesis reported | ours | why they differ |\n|---|---|---|---|\n";
+  md += fmt::format(
+      "| storage reduction (Fig. 3.4) | 85–90 % less stored data than S-LEC | Algorithm 1 keeps {} of {} reading "
+      "vectors ({}); {} of raw bits, LEC {} of raw (ε = 0.5, generated stream, {} periods) | S-LEC has no public "
+      "encoder, so we compare with raw storage and with LEC, and our stream is the decision layer's generator, "
+      "not the thesis' data. |\n",
+      stored, readings, pct(static_cast<double>(stored) / static_cast<double>(std::max<std::uint64_t>(readings, 1))),
+      pct(static_cast<double>(bits.thesis) / static_cast<double>(std::max<std::uint64_t>(bits.raw, 1))),
+      pct(static_cast<double>(bits.lec) / static_cast<double>(std::max<std::uint64_t>(bits.raw, 1))), sr.periods.size());
+  md += fmt::format(
+      "| cliques (Eq. 4.1–4.3) | 13–36 % of modules | {}–{} of modules over the Roombots transitions | {} |\n",
+      pct(clique_low), pct(clique_high),
+      clique_high > 0.36 ? "our catalogue shapes are compact polycubes where most modules have N neighbours within "
+                           "n − 1 hops, and the planner leaves most modules with few actions, so more of them pass "
+                           "Eq. 4.1 and 4.2 than in the thesis' shapes (which are not published)."
+                         : "within or below the thesis' range; the share depends on the shapes, which the thesis "
+                           "does not publish.");
+  md += fmt::format(
+      "| packets per module per transition | ≈ 3 / 4.5 / 5.2 (μ = 30 / 50 / 100) | {} | we count every packet RUN "
+      "sends, setup floods (neighbour discovery, clique announcements, root election) included, every transition; "
+      "the thesis counts packets relayed for coordination only. |\n",
+      join(packets_ours));
+  md += fmt::format(
+      "| actions per transition | 75 / 155 / 327 (μ = 30 / 50 / 100) | {} | our actions are the moves of a "
+      "plan checked step by step in the sliding-cube model between our catalogue shapes; the thesis' shapes and "
+      "move model are not published; chair ↔ table transitions are near the thesis' numbers, those to and from the "
+      "cane (a long thin shape) need several times more moves and raise our mean. |\n",
+      join(actions_ours));
+  md += fmt::format(
+      "| RUN vs VP / OPF | 33 % / 15 % fewer actions | {} | every protocol executes the same checked plan here, so "
+      "actions are equal by construction; the protocols differ only in packets (the centralised planner stands in "
+      "for OPF, whose public code is limited to about 8 modules). |\n",
+      join(vs_baselines));
+  const double iters_less = f.naive_iterations == 0 ? 0 : 1.0 - static_cast<double>(f.fset_iterations) / static_cast<double>(f.naive_iterations);
+  md += fmt::format(
+      "| FSET vs SET: iterations | ≥ 30 % fewer | naive SET {} vs FSET {} rootings over {} yes-pairs ({}, {} → {} "
+      "modules){} | {} |\n",
+      f.naive_iterations, f.fset_iterations, f.pairs, less_by(static_cast<double>(f.fset_iterations), static_cast<double>(f.naive_iterations)),
+      f.sub, f.super, f.disagreements == 0 ? "" : fmt::format(", {} answers differ", f.disagreements),
+      iters_less >= 0.3 ? "consistent with the thesis on these pairs."
+                        : "FSET's training sample is drawn uniformly, as the thesis describes it, so it is only another "
+                          "random order of roots: it saves rootings only when the sample happens to hold a good "
+                          "root early, which on our polycube trees is less often than the thesis reports.");
+  md += fmt::format(
+      "| FSET vs SET: time | 10–37 % faster | naive SET {:.3f} s vs FSET {:.3f} s ({}) | measured once per pair "
+      "in this demo (see the embedding benchmarks for medians); the time follows the rootings tried. |\n",
+      f.naive_seconds, f.fset_seconds, less_by(f.fset_seconds, f.naive_seconds));
+  md += fmt::format(
+      "| FSET vs SET: energy | up to 68 % less | naive SET {:.0f} vs FSET {:.0f} units ({}) | energy is the SPEC "
+      "§2 cost model (0.2 per message, 0.8 per embedded module), so it follows the messages, i.e. the rootings "
+      "tried. |\n\n",
+      f.naive_energy, f.fset_energy, less_by(f.fset_energy, f.naive_energy));
+}
+
+const mrs::cli::DemoRegistrar kMissions{"missions", 60, [](mrs::cli::DemoContext& ctx) { run_missions(ctx); }};
+
+}  // namespace
+
+#endif

@@ -1,0 +1,69 @@
+// `mrs mission NAME [--modules N] [--energy E] [--readings CSV [--config FILE]] [--json]`: runs a built-in
+// mission of the system controller (sensing, roombots, mtran) and prints one line per period, or the whole
+// result as JSON. With --readings (sensing only) the periods come from a readings CSV instead of the generator,
+// decided with the thesis config or --config. Exit code 0 when every certificate was checked and accepted.
+#if defined(MRS_HAVE_CONTROLLER)
+
+#include <fmt/format.h>
+
+#include <memory>
+
+#include "mrs/controller/mission.hpp"
+#include "mrs/core/atomic_file.hpp"
+#include "mrs/core/error.hpp"
+#include "mrs/decision/io.hpp"
+#include "registry.hpp"
+
+namespace {
+
+struct MissionOptions {
+  std::string name;
+  std::size_t modules = 30;
+  double energy = -1;
+  std::string readings;
+  std::string config;
+  std::uint64_t seed = 1;
+  bool json = false;
+};
+
+const mrs::cli::CommandRegistrar kMission{"mission", 75, [](CLI::App& app) {
+  auto o = std::make_shared<MissionOptions>();
+  auto* sub = app.add_subcommand("mission", "Run a whole mission of the system controller (the thesis' loop)");
+  sub->add_option("name", o->name, "sensing | roombots | mtran")->required();
+  sub->add_option("--modules", o->modules, "Modules per morphology (>= 10)")->capture_default_str();
+  sub->add_option("--energy", o->energy, "Every module's initial energy (default: Table 4.1's E/mu)");
+  sub->add_option("--readings", o->readings, "Readings CSV for the sensing mission (header of detector names)");
+  sub->add_option("--config", o->config, "Decision config (mrs-decision-1) for --readings");
+  sub->add_option("--seed", o->seed, "Seed of the generator, planner and embedding")->capture_default_str();
+  sub->add_flag("--json", o->json, "Machine-readable output");
+  return mrs::cli::Handler{[o] {
+    mrs::controller::BuiltinMission b = mrs::controller::builtin_mission(o->name, o->modules, o->seed);
+    if (o->energy >= 0) b.params.module_energy = o->energy;
+    if (!o->config.empty() && o->readings.empty()) throw mrs::InputError("mission", "--config", "needs --readings");
+    if (!o->readings.empty()) {
+      if (!b.mission.sensing) throw mrs::InputError("mission", "--readings", "only the sensing mission reads readings");
+      mrs::decision::DecisionConfig config = b.mission.sensing->config;
+      if (!o->config.empty()) config = mrs::decision::read_decision_config(mrs::read_file(o->config), o->config);
+      b.mission.sensing = mrs::controller::sensing_from_csv(mrs::read_file(o->readings), o->readings, config);
+    }
+    if (!o->json) {
+      fmt::print("mission {} ({} modules): {}\n", b.mission.name, b.mission.modules, b.mission.description);
+      b.params.on_period = [](const mrs::controller::PeriodRecord& p) {
+        fmt::print("  {}\n", mrs::controller::format_period(p));
+      };
+    }
+    const mrs::controller::MissionResult r = mrs::controller::run_mission(b.mission, b.params);
+    if (o->json) {
+      fmt::print("{}", mrs::controller::mission_json(r));
+    } else {
+      fmt::print("{}: {}; {} certificates checked, {}\n", mrs::controller::to_string(r.status), r.note,
+                 r.certificates_checked, r.verified ? "all accepted" : "SOME REJECTED");
+      for (const std::string& f : r.failures) fmt::print("  failure: {}\n", f);
+    }
+    return r.verified ? 0 : 4;
+  }};
+}};
+
+}  // namespace
+
+#endif
