@@ -143,6 +143,28 @@ public:
   ob::StateSamplerPtr allocDefaultStateSampler() const override {
     return std::make_shared<LatticeSampler>(this, anchor_);
   }
+  // Three ints per module, so that OMPL's serialization round trip (checked in SpaceInformation) holds.
+  unsigned int getSerializationLength() const override {
+    return static_cast<unsigned int>(3 * modules_ * sizeof(int));
+  }
+  void serialize(void* serialization, const ob::State* state) const override {
+    auto* out = static_cast<int*>(serialization);
+    for (const Cell c : cells_of(state)) {
+      *out++ = c.x;
+      *out++ = c.y;
+      *out++ = c.z;
+    }
+  }
+  void deserialize(ob::State* state, const void* serialization) const override {
+    const auto* in = static_cast<const int*>(serialization);
+    std::vector<Cell>& cells = cells_of(state);
+    cells.assign(modules_, Cell{});
+    for (Cell& c : cells) {
+      c.x = *in++;
+      c.y = *in++;
+      c.z = *in++;
+    }
+  }
   ob::State* allocState() const override { return new LatticeState; }
   void freeState(ob::State* state) const override { delete static_cast<LatticeState*>(state); }
 

@@ -59,7 +59,7 @@ graph::Configuration final_of(const graph::Configuration& start, const Plan& pla
 // runs with kGreedyRestarts seeds (seed, seed + 1, ...) and keeps the plan with the fewest moves. If no run with
 // the outskirts-first ties succeeds, the same seeds are tried with random ties (which can avoid a dead end).
 constexpr std::size_t kGreedyRestarts = 4;
-constexpr std::size_t kGreedyRestartLimit = 1000;
+constexpr std::size_t kGreedyRestartLimit = 200;
 
 detail::SearchOutcome run_greedy(const std::vector<Cell>& s, const std::vector<Cell>& g, std::uint64_t seed,
                                  const detail::StopFn& stop) {
