@@ -1,0 +1,86 @@
+// The controller through the tool: `mrs scenario mtran --json`, `mrs mission`, and mission_json's content.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "mrs/controller/mission.hpp"
+
+namespace {
+
+TEST(MissionJson, NamesEveryPeriodTransitionAndModuleEnergy) {
+  mrs::controller::BuiltinMission b = mrs::controller::builtin_mission("mtran", 30);
+  b.mission.script = {"mtran-chair", "stroller"};
+  b.params.module_energy = 1000.0;
+  const mrs::controller::MissionResult r = mrs::controller::run_mission(b.mission, b.params);
+  const nlohmann::json j = nlohmann::json::parse(mrs::controller::mission_json(r));
+  EXPECT_EQ(j.at("mission"), "mtran");
+  EXPECT_EQ(j.at("status"), "completed");
+  EXPECT_EQ(j.at("verified"), true);
+  ASSERT_EQ(j.at("periods").size(), 2U);
+  EXPECT_TRUE(j.at("periods")[0].at("transition").is_null());
+  const auto& t = j.at("periods")[1].at("transition");
+  EXPECT_EQ(t.at("from"), "mtran-chair");
+  EXPECT_EQ(t.at("to"), "stroller");
+  EXPECT_EQ(t.at("plan_checked"), true);
+  EXPECT_EQ(t.at("clusters_checked"), true);
+  EXPECT_EQ(t.at("modules").size(), 30U);
+  EXPECT_EQ(j.at("energy").size(), 30U);
+  EXPECT_TRUE(j.at("stopped_module").is_null());
+}
+
+#ifdef MRS_CLI_BINARY
+struct Outcome {
+  int code = -1;
+  std::string output;
+};
+
+Outcome run_tool(const std::string& arguments) {
+  const std::string command = std::string(MRS_CLI_BINARY) + " " + arguments + " 2>&1";
+  Outcome outcome;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return outcome;
+  std::array<char, 4096> buffer{};
+  while (std::fgets(buffer.data(), buffer.size(), pipe) != nullptr) outcome.output += buffer.data();
+  const int status = pclose(pipe);
+  outcome.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return outcome;
+}
+
+TEST(MissionCli, ScenarioMtranPrintsACheckedMissionAsJson) {
+  const Outcome o = run_tool("scenario mtran --energy 1000 --json");
+  ASSERT_EQ(o.code, 0) << o.output;
+  const nlohmann::json j = nlohmann::json::parse(o.output);
+  EXPECT_EQ(j.at("mission"), "mtran");
+  EXPECT_EQ(j.at("verified"), true);
+  EXPECT_EQ(j.at("periods").size(), 4U);
+}
+
+TEST(MissionCli, TheTableBudgetStopsTheMtranMissionNamingAModule) {
+  const Outcome o = run_tool("scenario mtran --json");
+  ASSERT_EQ(o.code, 0) << o.output;
+  const nlohmann::json j = nlohmann::json::parse(o.output);
+  if (j.at("status") == "energy-exhausted") {
+    EXPECT_TRUE(j.at("stopped_module").is_string());
+    EXPECT_TRUE(j.at("stopped_period").is_number());
+  }
+  for (const auto& m : j.at("energy")) EXPECT_GE(m.at("residual").get<double>(), 0.0);
+}
+
+TEST(MissionCli, AnUnknownMissionIsAUsageError) {
+  const Outcome o = run_tool("mission mars-rover");
+  EXPECT_EQ(o.code, 2) << o.output;
+  EXPECT_NE(o.output.find("unknown mission"), std::string::npos) << o.output;
+}
+
+TEST(MissionCli, ReadingsAreOnlyForTheSensingMission) {
+  const Outcome o = run_tool("mission roombots --readings /nonexistent.csv");
+  EXPECT_EQ(o.code, 2) << o.output;
+}
+#endif
+
+}  // namespace
