@@ -1,5 +1,6 @@
 #include "mrs/decision/io.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <fmt/format.h>
@@ -37,8 +38,13 @@ std::vector<Field> split_fields(std::string_view line) {
   return out;
 }
 
+// A field as quoted in a message: at most 24 characters, control characters escaped.
 std::string shown(std::string_view text) {
-  std::string out(text.substr(0, 24));
+  std::string out;
+  for (const char c : text.substr(0, 24)) {
+    const auto byte = static_cast<unsigned char>(c);
+    out += byte < 0x20 || byte == 0x7f ? fmt::format("\\x{:02x}", static_cast<unsigned>(byte)) : std::string(1, c);
+  }
   if (text.size() > 24) out += "…";
   return out;
 }
@@ -88,9 +94,19 @@ Readings read_readings_csv(std::string_view text, const std::string& source) {
       std::set<std::string, std::less<>> seen;
       for (const auto& f : fields) {
         std::string_view name = f.text;
-        if (name.size() >= 2 && name.front() == '"' && name.back() == '"') name = name.substr(1, name.size() - 2);
+        if (name.size() >= 2 && name.front() == '"' && name.back() == '"') {
+          // Blanks at the edges mean nothing inside quotes either (and the writer does not quote).
+          name = name.substr(1, name.size() - 2);
+          while (!name.empty() && is_blank(name.front())) name.remove_prefix(1);
+          while (!name.empty() && is_blank(name.back())) name.remove_suffix(1);
+        }
         if (name.empty())
           throw InputError(source, at(line_number, f.column), "empty detector name in the header");
+        for (const char c : name)
+          if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+            throw InputError(source, at(line_number, f.column),
+                             fmt::format("detector name '{}' holds a control character (byte 0x{:02x})", shown(name),
+                                         static_cast<unsigned>(static_cast<unsigned char>(c))));
         if (name.find('"') != std::string_view::npos)
           throw InputError(source, at(line_number, f.column),
                            fmt::format("detector name '{}' has a stray double quote", shown(name)));
@@ -162,8 +178,13 @@ DecisionConfig read_decision_config(std::string_view text, const std::string& so
     const JsonCursor name = d.at("name");
     detector.name = name.as_string();
     if (detector.name.empty()) name.fail("expected a non-empty detector name");
-    if (detector.name.find_first_of(",\"\n\r") != std::string::npos)
-      name.fail("a detector name cannot hold a comma, a double quote or a line break (it names a CSV column)");
+    const bool control = std::any_of(detector.name.begin(), detector.name.end(), [](char c) {
+      return static_cast<unsigned char>(c) < 0x20 || c == 0x7f;
+    });
+    if (control || detector.name.find_first_of(",\"") != std::string::npos)
+      name.fail("a detector name cannot hold a comma, a double quote or a control character (it names a CSV column)");
+    if (detector.name.front() == ' ' || detector.name.back() == ' ')
+      name.fail("a detector name cannot start or end with a blank (CSV fields are trimmed)");
     if (!names.insert(detector.name).second) name.fail("detector name '" + detector.name + "' appears twice");
     if (auto e = d.find("epsilon")) {
       detector.epsilon = e->as_number();

@@ -40,7 +40,7 @@ TEST(ReadingsCsv, ReadsAHeaderOfNamesAndOneRowPerSlot) {
 }
 
 TEST(ReadingsCsv, QuotedHeaderNamesAndPlusSignsAreAccepted) {
-  const Readings r = read_readings_csv("\"a\",b\n+1,-2e1\n", "r.csv");
+  const Readings r = read_readings_csv("\"a \",b\n+1,-2e1\n", "r.csv");
   EXPECT_EQ(r.detectors, (std::vector<std::string>{"a", "b"}));
   EXPECT_EQ(r.values, (std::vector<double>{1, -20}));
 }
@@ -62,6 +62,8 @@ TEST(ReadingsCsv, EveryBadInputNamesItsLineAndColumn) {
   EXPECT_EQ(csv_error("a,a\n1,2\n"), "r.csv: line 1, column 3: detector 'a' appears twice in the header");
   EXPECT_EQ(csv_error("1,2\n1,2\n"), "r.csv: line 1, column 1: expected a header of detector names, found the number '1'");
   EXPECT_EQ(csv_error("a\"b\n1\n"), "r.csv: line 1, column 1: detector name 'a\"b' has a stray double quote");
+  EXPECT_EQ(csv_error("a\rb\n1\n"),
+            "r.csv: line 1, column 1: detector name 'a\\x0db' holds a control character (byte 0x0d)");
 }
 
 RC_GTEST_PROP(ReadingsCsvProperty, WrittenReadingsReadBackEqual, ()) {

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -106,11 +107,10 @@ private:
       for (; t < slots; ++t) {
         const double* x = rows + t * B;
         double* candidate = values + n * B;
-        bool same = true;
+        unsigned same = 1;  // an unsigned, combined with &, so that Sim compiles without branches
         for (std::size_t k = 0; k < B; ++k) {
           candidate[k] = x[k];
-          const double d = x[k] - last[k];
-          same &= (d <= e[k]) & (-d <= e[k]);
+          same &= unsigned{std::abs(x[k] - last[k]) <= e[k]};
         }
         for (std::size_t k = 0; k < B; ++k) last[k] = same ? last[k] : x[k];
         weights[n] = 1;
@@ -122,11 +122,8 @@ private:
         const double* x = rows + t * beta;
         double* candidate = values + n * beta;
         const double* last = candidate - beta;
-        bool same = true;
-        for (std::size_t k = 0; k < beta; ++k) {
-          const double d = x[k] - last[k];
-          same &= (d <= eps[k]) & (-d <= eps[k]);
-        }
+        unsigned same = 1;
+        for (std::size_t k = 0; k < beta; ++k) same &= unsigned{std::abs(x[k] - last[k]) <= eps[k]};
         for (std::size_t k = 0; k < beta; ++k) candidate[k] = x[k];
         weights[n] = 1;
         weights[n - 1] += same ? 1 : 0;
