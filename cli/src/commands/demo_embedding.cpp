@@ -107,24 +107,29 @@ const mrs::cli::DemoRegistrar kEmbedding{"embedding", 30, [](mrs::cli::DemoConte
   }
 
   // SET, naive SET, FSET (Ts 5..20 %) and ranked FSET on one tree pair: the wall's spanning tree into a random
-  // spanning tree of the large stroller (the first of a few seeds on which it embeds, so that the rooted variants
-  // show how soon they find a good root).
+  // spanning tree of the large stroller, or else of the large wall (the first of a few seeds on which it embeds, so
+  // that the rooted variants show how soon they find a good root).
   const Design sub_tree = mrs::graph::bfs_spanning_tree(small[1], mrs::graph::ModuleId{0});
+  std::size_t super_kind = 2;
   Design super_tree = mrs::graph::random_spanning_tree(large[2], 1);
-  for (std::uint64_t seed = 1; seed <= 16; ++seed) {
-    Design candidate = mrs::graph::random_spanning_tree(large[2], seed);
-    EmbedParams p;
-    p.algorithm = Algorithm::set;
-    if (mrs::embedding::decide(sub_tree, candidate, p).answer == Answer::yes) {
-      super_tree = std::move(candidate);
-      break;
+  bool found = false;
+  for (const std::size_t b : {std::size_t{2}, std::size_t{1}}) {
+    for (std::uint64_t seed = 1; seed <= 16 && !found; ++seed) {
+      Design candidate = mrs::graph::random_spanning_tree(large[b], seed);
+      EmbedParams p;
+      p.algorithm = Algorithm::set;
+      if (mrs::embedding::decide(sub_tree, candidate, p).answer == Answer::yes) {
+        super_tree = std::move(candidate);
+        super_kind = b;
+        found = true;
+      }
     }
   }
   md += fmt::format("Tree algorithms on one pair: {}'s spanning tree ({} modules) into a random spanning tree of "
                     "the {} ({} modules); the SPEC cost model (a message is one table value on one directed "
                     "link; energy = 0.2 per message + 0.8 per embedded module).\n\n"
                     "| algorithm | answer | rootings | messages | energy | seconds |\n|---|---|---|---|---|---|\n",
-                    kinds[1], sub_tree.module_count(), kinds[2], super_tree.module_count());
+                    kinds[1], sub_tree.module_count(), kinds[super_kind], super_tree.module_count());
   struct Row {
     Algorithm algorithm;
     double ts;
