@@ -11,7 +11,7 @@
 //   mrs_embedding_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
 //     --benchmark_format=json > embedding.json
 // The rooted variants (naive SET, FSET) can need up to |M2| passes; each decision has a time limit
-// (MRS_EMBED_BENCH_LIMIT seconds, default 20) after which it counts as undecided rather than running for hours.
+// (MRS_EMBED_BENCH_LIMIT wall-clock seconds, default 20) after which it counts as undecided rather than running for hours.
 
 #include <benchmark/benchmark.h>
 
@@ -159,6 +159,7 @@ void run_decision(benchmark::State& state, Algorithm algorithm, bool yes, std::s
   state.counters["energy"] = result.stats.energy;
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
+  state.SetLabel(mrs::embedding::to_string(result.answer));
   state.counters["peak_rss_mb"] = static_cast<double>(usage.ru_maxrss) / 1024.0;  // process-wide high-water mark
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(m1 * m2));
 }
