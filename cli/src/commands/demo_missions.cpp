@@ -115,14 +115,15 @@ struct FsetMeasure {
   double naive_seconds = 0, fset_seconds = 0;
   std::uint64_t naive_iterations = 0, fset_iterations = 0;
   double naive_energy = 0, fset_energy = 0;
-  std::size_t disagreements = 0;
+  std::size_t disagreements = 0;  // both decided, different answers (a bug if ever non-zero)
+  std::size_t undecided = 0;      // pairs where either method hit the time limit (left out of the sums)
 };
 
 FsetMeasure measure_fset(bool quick) {
   FsetMeasure m;
-  m.pairs = quick ? 2 : 6;
-  m.super = quick ? 300 : 950;
-  m.sub = quick ? 60 : 200;
+  m.pairs = quick ? 2 : 4;
+  m.super = quick ? 300 : 500;
+  m.sub = quick ? 60 : 100;
   for (std::size_t s = 1; s <= m.pairs; ++s) {
     const mrs::graph::Design super = mrs::graph::random_polycube_tree(m.super, s);
     const std::vector<int> dist = mrs::graph::hop_distances(super, mrs::graph::ModuleId{0});
@@ -133,13 +134,17 @@ FsetMeasure measure_fset(bool quick) {
     const mrs::graph::Design sub = mrs::graph::induced_subdesign(super, order);
     mrs::embedding::EmbedParams p;
     p.seed = s;
-    p.time_limit_seconds = quick ? 1.0 : 10.0;
+    p.time_limit_seconds = quick ? 1.0 : 5.0;
     p.necessary_conditions = false;  // measure the algorithms' own work
     p.algorithm = mrs::embedding::Algorithm::set_naive;
     const auto naive = mrs::embedding::decide(sub, super, p);
     p.algorithm = mrs::embedding::Algorithm::fset;
     p.ts_percent = 10;
     const auto fset = mrs::embedding::decide(sub, super, p);
+    if (naive.answer == mrs::embedding::Answer::undecided || fset.answer == mrs::embedding::Answer::undecided) {
+      ++m.undecided;
+      continue;
+    }
     if (naive.answer != fset.answer) ++m.disagreements;
     m.naive_seconds += naive.stats.seconds;
     m.fset_seconds += fset.stats.seconds;
@@ -169,13 +174,19 @@ void run_missions(mrs::cli::DemoContext& ctx) {
   energy.title = "Residual energy over the periods of each mission";
   energy.x_label = "period";
   energy.y_label = "residual energy, % of the initial total";
-  for (const MissionRun& run : runs) {
-    const ctl::MissionResult& r = run.shown();
+  const auto add_series = [&energy](const ctl::MissionResult& r, const std::string& name) {
     const double initial = std::accumulate(r.initial_energy.begin(), r.initial_energy.end(), 0.0);
-    mrs::render::LineSeries s{run.title + (run.ample ? " (E/μ = 1000)" : ""), {}};
+    mrs::render::LineSeries s{name, {}};
     for (const auto& p : r.periods) s.points.emplace_back(static_cast<double>(p.index), 100.0 * p.residual_total / initial);
     energy.series.push_back(std::move(s));
+  };
+  for (const MissionRun& run : runs) {
+    std::string name = fmt::format("{}, E/μ = {:.0f}", run.title, run.builtin.params.module_energy);
+    if (run.thesis_budget.stopped_period) name += fmt::format(" (stops at {})", *run.thesis_budget.stopped_period);
+    add_series(run.thesis_budget, name);
+    if (run.ample) add_series(*run.ample, fmt::format("{}, E/μ = {:.0f}", run.title, kAmpleEnergy));
   }
+  energy.width = 900;
   write_figure(ctx, "missions_residual_energy.svg", mrs::render::line_chart_svg(energy));
 
   // Figure 2 (one per run): packets and actions per transition.
@@ -314,11 +325,9 @@ void run_missions(mrs::cli::DemoContext& ctx) {
   md += fmt::format(
       "| cliques (Eq. 4.1–4.3) | 13–36 % of modules | {}–{} of modules over the Roombots transitions | {} |\n",
       pct(clique_low), pct(clique_high),
-      clique_high > 0.36 ? "our catalogue shapes are compact polycubes where most modules have N neighbours within "
-                           "n − 1 hops, and the planner leaves most modules with few actions, so more of them pass "
-                           "Eq. 4.1 and 4.2 than in the thesis' shapes (which are not published)."
-                         : "within or below the thesis' range; the share depends on the shapes, which the thesis "
-                           "does not publish.");
+      "the share follows our catalogue shapes (compact polycubes, where most modules have N neighbours within "
+      "n − 1 hops) and the per-module action counts of each plan (Eq. 4.2: A_i ≤ T), so it varies much more from "
+      "transition to transition than the thesis reports; the thesis' shapes and plans are not published.");
   md += fmt::format(
       "| packets per module per transition | ≈ 3 / 4.5 / 5.2 (μ = 30 / 50 / 100) | {} | we count every packet RUN "
       "sends, setup floods (neighbour discovery, clique announcements, root election) included, every transition; "
@@ -338,9 +347,10 @@ void run_missions(mrs::cli::DemoContext& ctx) {
   const double iters_less = f.naive_iterations == 0 ? 0 : 1.0 - static_cast<double>(f.fset_iterations) / static_cast<double>(f.naive_iterations);
   md += fmt::format(
       "| FSET vs SET: iterations | ≥ 30 % fewer | naive SET {} vs FSET {} rootings over {} yes-pairs ({}, {} → {} "
-      "modules){} | {} |\n",
-      f.naive_iterations, f.fset_iterations, f.pairs, less_by(static_cast<double>(f.fset_iterations), static_cast<double>(f.naive_iterations)),
+      "modules){}{} | {} |\n",
+      f.naive_iterations, f.fset_iterations, f.pairs - f.undecided, less_by(static_cast<double>(f.fset_iterations), static_cast<double>(f.naive_iterations)),
       f.sub, f.super, f.disagreements == 0 ? "" : fmt::format(", {} answers differ", f.disagreements),
+      f.undecided == 0 ? "" : fmt::format("; {} pair(s) hit the time limit and are left out", f.undecided),
       iters_less >= 0.3 ? "consistent with the thesis on these pairs."
                         : "FSET's training sample is drawn uniformly, as the thesis describes it, so it is only another "
                           "random order of roots: it saves rootings only when the sample happens to hold a good "
