@@ -317,11 +317,14 @@ void run_missions(mrs::cli::DemoContext& ctx) {
   md += fmt::format(
       "| storage reduction (Fig. 3.4) | 85–90 % less stored data than S-LEC | Algorithm 1 keeps {} of {} reading "
       "vectors ({}); {} of raw bits, LEC {} of raw (ε = 0.5, generated stream, {} periods) | S-LEC has no public "
-      "encoder, so we compare with raw storage and with LEC, and our stream is the decision layer's generator, "
-      "not the thesis' data. |\n",
+      "encoder, so we compare with raw storage and with LEC, on the decision layer's generated stream rather than "
+      "the thesis' data{}. |\n",
       stored, readings, pct(static_cast<double>(stored) / static_cast<double>(std::max<std::uint64_t>(readings, 1))),
       pct(static_cast<double>(bits.thesis) / static_cast<double>(std::max<std::uint64_t>(bits.raw, 1))),
-      pct(static_cast<double>(bits.lec) / static_cast<double>(std::max<std::uint64_t>(bits.raw, 1))), sr.periods.size());
+      pct(static_cast<double>(bits.lec) / static_cast<double>(std::max<std::uint64_t>(bits.raw, 1))), sr.periods.size(),
+      bits.thesis > bits.lec ? "; here lossless LEC needs fewer bits than Algorithm 1, because each stored vector "
+                               "costs β full 32-bit floats while LEC codes small integer residuals"
+                             : "");
   md += fmt::format(
       "| cliques (Eq. 4.1–4.3) | 13–36 % of modules | {}–{} of modules over the Roombots transitions | {} |\n",
       pct(clique_low), pct(clique_high),
@@ -341,8 +344,9 @@ void run_missions(mrs::cli::DemoContext& ctx) {
       join(actions_ours));
   md += fmt::format(
       "| RUN vs VP / OPF | 33 % / 15 % fewer actions | {} | every protocol executes the same checked plan here, so "
-      "actions are equal by construction; the protocols differ only in packets (the centralised planner stands in "
-      "for OPF, whose public code is limited to about 8 modules). |\n",
+      "actions are equal by construction; the protocols differ only in packets, where RUN's setup floods "
+      "(rebuilt every transition) cost more than VP's single gradient or the centralised planner's unicasts (which "
+      "stands in for OPF, whose public code is limited to about 8 modules). |\n",
       join(vs_baselines));
   const double iters_less = f.naive_iterations == 0 ? 0 : 1.0 - static_cast<double>(f.fset_iterations) / static_cast<double>(f.naive_iterations);
   md += fmt::format(
