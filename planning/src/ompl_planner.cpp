@@ -90,13 +90,19 @@ public:
   LatticeSampler(const ob::StateSpace* space, std::vector<Cell> anchor) : ob::StateSampler(space), anchor_(std::move(anchor)) {}
   void sampleUniform(ob::State* state) override { walk(anchor_, 8, state); }
   void sampleUniformNear(ob::State* state, const ob::State* near, double distance) override {
-    walk(cells_of(near), static_cast<std::size_t>(std::max(1.0, distance)), state);
+    walk(cells_of(near), steps_for(distance), state);
   }
   void sampleGaussian(ob::State* state, const ob::State* mean, double std_dev) override {
-    walk(cells_of(mean), static_cast<std::size_t>(std::max(1.0, std_dev)), state);
+    walk(cells_of(mean), steps_for(std_dev), state);
   }
 
 private:
+  // One move changes the distance by at most one, so `distance` moves stay within it; capped because OMPL's
+  // sanity checks ask for samples near the (huge) maximum extent.
+  static std::size_t steps_for(double distance) {
+    return static_cast<std::size_t>(std::clamp(distance, 1.0, static_cast<double>(kMaxWalk)));
+  }
+  static constexpr std::size_t kMaxWalk = 16;
   void walk(std::vector<Cell> cells, std::size_t steps, ob::State* out) {
     for (std::size_t k = 0; k < steps; ++k) {
       std::vector<std::pair<std::size_t, Cell>> options;
