@@ -104,9 +104,12 @@ void expect_ledger_exact(const TransitionReport& r, const ModuleState& state, co
 
 RC_GTEST_PROP(SimulationProperties, EnergyIsChargedExactlyByTheCostModelAndNeverRises, ()) {
   const auto in = *mrs::clustering::testing::arbitrary_instance(40);
-  expect_ledger_exact(mrs::clustering::simulate_run(in.design, in.params, in.state), in.state, in.params.energy);
-  expect_ledger_exact(mrs::clustering::simulate_vp(in.design, in.params.energy, in.state), in.state, in.params.energy);
-  expect_ledger_exact(mrs::clustering::simulate_centralised(in.design, in.params.energy, in.state), in.state,
+  const auto commands = *rc::gen::element(mrs::clustering::Commands::per_module, mrs::clustering::Commands::per_action);
+  expect_ledger_exact(mrs::clustering::simulate_run(in.design, in.params, in.state, nullptr, commands), in.state,
+                      in.params.energy);
+  expect_ledger_exact(mrs::clustering::simulate_vp(in.design, in.params.energy, in.state, commands), in.state,
+                      in.params.energy);
+  expect_ledger_exact(mrs::clustering::simulate_centralised(in.design, in.params.energy, in.state, commands), in.state,
                       in.params.energy);
 }
 

@@ -25,6 +25,7 @@
 #include "mrs/graph/configuration.hpp"
 #include "mrs/planning/plan.hpp"
 #include "mrs/render/chart.hpp"
+#include "mrs/render/svg.hpp"
 #include "registry.hpp"
 #include "scenario_registry.hpp"
 
@@ -387,6 +388,27 @@ std::vector<std::string> write_figures(const std::vector<RoombotsRun>& runs, con
       chart.series.push_back(s);
     }
     write(vary_n ? "roombots_cliques_vs_N.svg" : "roombots_cliques_vs_T.svg", render::line_chart_svg(chart));
+  }
+  // The clusters of the first transition of the smallest μ, on the robot itself: one colour per cluster
+  // (encoded as a function name so that the picture's legend names the clique), cliques highlighted.
+  if (!runs.empty() && !runs.front().plans.empty()) {
+    const auto& run = runs.front();
+    const auto& start = run.plans.front().transition;
+    cl::RunParams params;
+    params.energy_threshold = run.budget.energy_threshold;
+    const cl::ModuleState state{std::vector<double>(run.modules, run.budget.module_energy), start.actions, {}};
+    const auto result = cl::run(start.start, params, state);
+    std::vector<graph::Module> modules(start.start.modules().begin(), start.start.modules().end());
+    for (std::size_t i = 0; i < modules.size(); ++i) {
+      const auto clique = result.cliques[result.cluster_of[i]];
+      modules[i].functions = graph::FunctionSet({"cluster of " + start.start.module(clique).label.to_string()});
+    }
+    const auto coloured = graph::Design::with_face_links(start.start.name(), std::move(modules));
+    render::RenderOptions options;
+    options.title = fmt::format("RUN clusters before transition 1 ({}→{}), μ = {}: {} cliques (highlighted)",
+                                start.from, start.to, run.modules, result.cliques.size());
+    options.highlight = result.cliques;
+    write(fmt::format("roombots_clusters_mu{}.svg", run.modules), render::render_svg(coloured, options));
   }
   // Fig. 4.4–4.6 per μ: packets per module, actions, residual energy, for the three protocols.
   using Member = const cl::TransitionReport cl::ScenarioRow::*;
