@@ -16,7 +16,7 @@ rows = {}
 for b in data["benchmarks"]:
     if b.get("aggregate_name") != "median" or not b["run_name"].startswith("random/"):
         continue
-    _, planner, n = b["run_name"].split("/")[:3]
+    parts = b["run_name"].split("/"); planner, n = parts[1], parts[2]
     rows.setdefault(planner, []).append((int(n), b["real_time"] / 1000.0, b.get("ratio", 0.0), b.get("success", 0.0)))
 with open(sys.argv[2], "w") as f:
     for planner in sorted(rows):
