@@ -1,0 +1,2 @@
+set(MRS_BENCH_SMOKE_FILTER_controller "Roombots/30$")
+mrs_add_benchmark(controller LIBS mrs::controller)
