@@ -6,6 +6,7 @@
 
 #include "mrs/core/atomic_file.hpp"
 #include "mrs/core/error.hpp"
+#include "mrs/graph/algorithms.hpp"
 #include "mrs/graph/io.hpp"
 #include "mrs/planning/plan.hpp"
 #include "registry.hpp"
@@ -28,7 +29,14 @@ struct PlanOptions {
 };
 
 mrs::graph::Configuration load(const std::string& path) {
-  return mrs::graph::Configuration::from_design(mrs::graph::read_design(path), path);
+  auto c = mrs::graph::Configuration::from_design(mrs::graph::read_design(path), path);
+  // Plans move modules by face contact, so connectivity is judged on face adjacency.
+  const auto faces = mrs::graph::Configuration::from_cells("faces", c.cells());
+  if (c.module_count() > 0 && !mrs::graph::is_connected(faces.design())) {
+    throw mrs::InputError(path, "modules", fmt::format("expected a face-connected configuration, found {} components",
+                                                       mrs::graph::component_count(faces.design())));
+  }
+  return c;
 }
 
 const mrs::cli::CommandRegistrar kPlan{"plan", 50, [](CLI::App& app) {
