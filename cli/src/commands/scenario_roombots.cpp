@@ -342,13 +342,15 @@ std::vector<std::string> write_figures(const std::vector<RoombotsRun>& runs, con
   };
   std::vector<std::string> transitions;
   if (!runs.empty()) {
-    for (const auto& row : runs.front().main.rows) transitions.push_back(fmt::format("{}: {}→{}", row.index, row.from, row.to));
+    for (const auto& row : runs.front().main.rows) transitions.push_back(fmt::format("{}", row.index));
   }
+  // Short category labels (the full names overlap); the axis label spells the sequence out.
+  const std::string transition_axis = "transition (1 chair→table, 2 →chair, 3 →cane, 4 →chair, 5 →table, 6 →cane, 7 →table)";
   // Fig. 4.3 (a): cliques per transition; (b) against μ; (c) against N; (d) against T.
   {
     render::BarChart chart;
     chart.title = "Cliques per transition (N = 3, T = 6)";
-    chart.x_label = "transition";
+    chart.x_label = transition_axis;
     chart.y_label = "cliques";
     chart.categories = transitions;
     for (const auto& run : runs) {
@@ -390,7 +392,7 @@ std::vector<std::string> write_figures(const std::vector<RoombotsRun>& runs, con
     write(vary_n ? "roombots_cliques_vs_N.svg" : "roombots_cliques_vs_T.svg", render::line_chart_svg(chart));
   }
   // The clusters of the first transition of the smallest μ, on the robot itself: one colour per cluster
-  // (encoded as a function name so that the picture's legend names the clique), cliques highlighted.
+  // (encoded as a function name so that the picture's legend names the clique).
   if (!runs.empty() && !runs.front().plans.empty()) {
     const auto& run = runs.front();
     const auto& start = run.plans.front().transition;
@@ -405,9 +407,8 @@ std::vector<std::string> write_figures(const std::vector<RoombotsRun>& runs, con
     }
     const auto coloured = graph::Design::with_face_links(start.start.name(), std::move(modules));
     render::RenderOptions options;
-    options.title = fmt::format("RUN clusters before transition 1 ({}→{}), μ = {}: {} cliques (highlighted)",
-                                start.from, start.to, run.modules, result.cliques.size());
-    options.highlight = result.cliques;
+    options.title = fmt::format("RUN clusters before transition 1 ({}→{}), μ = {}: {} cliques", start.from, start.to,
+                                run.modules, result.cliques.size());
     write(fmt::format("roombots_clusters_mu{}.svg", run.modules), render::render_svg(coloured, options));
   }
   // Fig. 4.4–4.6 per μ: packets per module, actions, residual energy, for the three protocols.
@@ -418,13 +419,13 @@ std::vector<std::string> write_figures(const std::vector<RoombotsRun>& runs, con
     render::BarChart pk, ac;
     pk.title = fmt::format("Packets sent per module per transition, μ = {} (N = 3, T = 6)", run.modules);
     ac.title = fmt::format("Actions per transition, μ = {} (one plan for every protocol)", run.modules);
-    pk.x_label = ac.x_label = "transition";
+    pk.x_label = ac.x_label = transition_axis;
     pk.y_label = "packets per module";
     ac.y_label = "actions";
     pk.categories = ac.categories = transitions;
     render::LineChart en;
     en.title = fmt::format("Residual energy of the robot after each transition, μ = {}", run.modules);
-    en.x_label = "transition";
+    en.x_label = transition_axis;
     en.y_label = "residual energy (units)";
     for (const auto& [name, member] : protocols) {
       render::BarSeries p{name, {}}, a{name, {}};
