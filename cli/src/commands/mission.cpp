@@ -12,6 +12,7 @@
 #include "mrs/core/atomic_file.hpp"
 #include "mrs/core/error.hpp"
 #include "mrs/decision/io.hpp"
+#include "mission_output.hpp"
 #include "registry.hpp"
 
 namespace {
@@ -46,21 +47,9 @@ const mrs::cli::CommandRegistrar kMission{"mission", 75, [](CLI::App& app) {
       if (!o->config.empty()) config = mrs::decision::read_decision_config(mrs::read_file(o->config), o->config);
       b.mission.sensing = mrs::controller::sensing_from_csv(mrs::read_file(o->readings), o->readings, config);
     }
-    if (!o->json) {
-      fmt::print("mission {} ({} modules): {}\n", b.mission.name, b.mission.modules, b.mission.description);
-      b.params.on_period = [](const mrs::controller::PeriodRecord& p) {
-        fmt::print("  {}\n", mrs::controller::format_period(p));
-      };
-    }
-    const mrs::controller::MissionResult r = mrs::controller::run_mission(b.mission, b.params);
-    if (o->json) {
-      fmt::print("{}", mrs::controller::mission_json(r));
-    } else {
-      fmt::print("{}: {}; {} certificates checked, {}\n", mrs::controller::to_string(r.status), r.note,
-                 r.certificates_checked, r.verified ? "all accepted" : "SOME REJECTED");
-      for (const std::string& f : r.failures) fmt::print("  failure: {}\n", f);
-    }
-    return r.verified ? 0 : 4;
+    const std::string heading =
+        fmt::format("mission {} ({} modules): {}", b.mission.name, b.mission.modules, b.mission.description);
+    return mrs::cli::run_and_print_mission(b, heading, o->json);
   }};
 }};
 

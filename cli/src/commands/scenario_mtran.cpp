@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "mrs/controller/mission.hpp"
+#include "mission_output.hpp"
 #include "scenario_registry.hpp"
 
 namespace {
@@ -30,21 +31,8 @@ const mrs::cli::ScenarioRegistrar kMtran{
       return mrs::cli::Handler{[o] {
         mrs::controller::BuiltinMission b = mrs::controller::builtin_mission("mtran", o->modules);
         if (o->energy >= 0) b.params.module_energy = o->energy;
-        if (!o->json) {
-          fmt::print("mission mtran ({} modules): {}\n", b.mission.modules, b.mission.description);
-          b.params.on_period = [](const mrs::controller::PeriodRecord& p) {
-            fmt::print("  {}\n", mrs::controller::format_period(p));
-          };
-        }
-        const mrs::controller::MissionResult r = mrs::controller::run_mission(b.mission, b.params);
-        if (o->json) {
-          fmt::print("{}", mrs::controller::mission_json(r));
-        } else {
-          fmt::print("{}: {}; {} certificates checked, {}\n", mrs::controller::to_string(r.status), r.note,
-                     r.certificates_checked, r.verified ? "all accepted" : "SOME REJECTED");
-          for (const std::string& f : r.failures) fmt::print("  failure: {}\n", f);
-        }
-        return r.verified ? 0 : 4;
+        const std::string heading = fmt::format("mission mtran ({} modules): {}", b.mission.modules, b.mission.description);
+        return mrs::cli::run_and_print_mission(b, heading, o->json);
       }};
     }};
 
