@@ -101,13 +101,15 @@ struct Frame {
 };
 
 // Title, axis labels and the legend; returns the plot area left for the data.
+// `label_room`: extra pixels below the plot for x tick labels that are drawn slanted because they do not fit.
 Frame begin_chart(std::string& out, int width, int height, const std::string& title, const std::string& x_label,
-                  const std::string& y_label, const std::vector<std::string>& legend, double y_tick_width) {
+                  const std::string& y_label, const std::vector<std::string>& legend, double y_tick_width,
+                  double label_room = 0.0) {
   double legend_width = 0.0;
   for (const auto& name : legend) legend_width = std::max(legend_width, text_width(name, kFont));
   const Frame frame{22.0 + y_tick_width + (y_label.empty() ? 0.0 : 18.0), title.empty() ? 16.0 : 40.0,
                     static_cast<double>(width) - (legend.empty() ? 20.0 : legend_width + 50.0),
-                    static_cast<double>(height) - (x_label.empty() ? 34.0 : 52.0)};
+                    static_cast<double>(height) - (x_label.empty() ? 34.0 : 52.0) - label_room};
   out += fmt::format(
       "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0}\" height=\"{1}\" viewBox=\"0 0 {0} {1}\" "
       "font-family=\"DejaVu Sans, Arial, sans-serif\" font-size=\"{2}\">\n",
@@ -256,9 +258,21 @@ std::string bar_chart_svg(const BarChart& chart) {
   const auto y_ticks = linear_ticks(y_low, y_high);
   std::vector<std::string> names;
   for (const auto& s : chart.series) names.push_back(s.name);
+  // Category labels wider than their group are slanted (and the plot made shorter to keep them inside), so that
+  // long labels such as "3: chair→cane" never overlap their neighbours.
+  const std::size_t categories = std::max<std::size_t>(chart.categories.size(), 1);
+  double widest_category = 0.0;
+  for (const auto& category : chart.categories) widest_category = std::max(widest_category, text_width(category, kFont));
+  double legend_width = 0.0;
+  for (const auto& name : names) legend_width = std::max(legend_width, text_width(name, kFont));
+  const double approximate_group = (chart.width - 120.0 - (names.empty() ? 0.0 : legend_width + 50.0)) /
+                                   static_cast<double>(categories);
+  const bool slanted = widest_category > 0.95 * approximate_group;
+  constexpr double kSlant = 0.6;  // the sine of the 37° slant: a label of width w drops 0.6·w below the axis
+  const double label_room = slanted ? std::min(widest_category * kSlant, chart.height * 0.35) : 0.0;
   std::string out;
-  const Frame frame =
-      begin_chart(out, chart.width, chart.height, chart.title, chart.x_label, chart.y_label, names, widest(y_ticks));
+  const Frame frame = begin_chart(out, chart.width, chart.height, chart.title, chart.x_label, chart.y_label, names,
+                                  widest(y_ticks), label_room);
   const Axis y{y_low, y_high, false, frame.bottom, frame.top};
   draw_y_axis(out, frame, y, y_ticks);
 
@@ -282,9 +296,14 @@ std::string bar_chart_svg(const BarChart& chart) {
                            num(left + bar_width / 2, 1), num(top - 3, 1), escape(fmt::format("{:.4g}", value)));
       }
     }
-    out += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{}</text>\n",
-                       num(frame.left + group_width * (static_cast<double>(c) + 0.5)), num(frame.bottom + 18),
-                       escape(chart.categories[c]));
+    const double label_x = frame.left + group_width * (static_cast<double>(c) + 0.5);
+    if (slanted) {
+      out += fmt::format("<text x=\"{0}\" y=\"{1}\" text-anchor=\"end\" transform=\"rotate(-37 {0} {1})\">{2}</text>\n",
+                         num(label_x + 4), num(frame.bottom + 14), escape(chart.categories[c]));
+    } else {
+      out += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{}</text>\n", num(label_x),
+                         num(frame.bottom + 18), escape(chart.categories[c]));
+    }
   }
   out += fmt::format("<line x1=\"{0}\" y1=\"{1}\" x2=\"{2}\" y2=\"{1}\" stroke=\"#333333\"/>\n", num(frame.left),
                      num(zero), num(frame.right));
