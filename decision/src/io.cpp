@@ -148,7 +148,14 @@ Readings read_readings_csv(std::string_view text, const std::string& source) {
 
 std::string write_readings_csv(const Readings& readings) {
   std::string out;
-  for (std::size_t k = 0; k < readings.detectors.size(); ++k) out += (k ? "," : "") + readings.detectors[k];
+  for (std::size_t k = 0; k < readings.detectors.size(); ++k) {
+    // A name that reads as a number is quoted, or the header would read back as a data row (found by fuzzing).
+    const std::string& name = readings.detectors[k];
+    double ignored = 0;
+    const auto parsed = std::from_chars(name.data(), name.data() + name.size(), ignored);
+    const bool numeric = parsed.ec != std::errc::invalid_argument && parsed.ptr == name.data() + name.size();
+    out += (k ? "," : "") + (numeric ? "\"" + name + "\"" : name);
+  }
   out += '\n';
   for (std::size_t t = 0; t < readings.slots(); ++t) {
     const auto row = readings.slot(t);
