@@ -1,29 +1,15 @@
 // `mrs cluster` as a user runs it: exit code 0 with checked output, 2 with one clear message for bad parameters.
 #include <gtest/gtest.h>
 
-#include <array>
-#include <cstdio>
 #include <fstream>
 #include <string>
-#include <sys/wait.h>
+
+#include "mrs/test_support/run_tool.hpp"
 
 namespace {
 
-struct Outcome {
-  int code = -1;
-  std::string output;  // standard output and standard error together
-};
-
-Outcome run(const std::string& arguments) {
-  const std::string command = std::string(MRS_CLI_BINARY) + " " + arguments + " 2>&1";
-  Outcome outcome;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return outcome;
-  std::array<char, 4096> buffer{};
-  while (std::fgets(buffer.data(), buffer.size(), pipe) != nullptr) outcome.output += buffer.data();
-  const int status = pclose(pipe);
-  outcome.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return outcome;
+mrs::test_support::ToolOutcome run(const std::string& arguments) {
+  return mrs::test_support::run_tool(MRS_CLI_BINARY, arguments);
 }
 
 // A 2x3 plate with energies, and the same plate with one negative energy.

@@ -1,14 +1,11 @@
 // The controller through the tool: `mrs scenario mtran --json`, `mrs mission`, and mission_json's content.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-
-#include <array>
-#include <cstdio>
 #include <nlohmann/json.hpp>
 #include <string>
 
 #include "mrs/controller/mission.hpp"
+#include "mrs/test_support/run_tool.hpp"
 
 namespace {
 
@@ -34,22 +31,9 @@ TEST(MissionJson, NamesEveryPeriodTransitionAndModuleEnergy) {
 }
 
 #ifdef MRS_CLI_BINARY
-struct Outcome {
-  int code = -1;
-  std::string output;
-};
+using Outcome = mrs::test_support::ToolOutcome;
 
-Outcome run_tool(const std::string& arguments) {
-  const std::string command = std::string(MRS_CLI_BINARY) + " " + arguments + " 2>&1";
-  Outcome outcome;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return outcome;
-  std::array<char, 4096> buffer{};
-  while (std::fgets(buffer.data(), buffer.size(), pipe) != nullptr) outcome.output += buffer.data();
-  const int status = pclose(pipe);
-  outcome.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return outcome;
-}
+Outcome run_tool(const std::string& arguments) { return mrs::test_support::run_tool(MRS_CLI_BINARY, arguments); }
 
 TEST(MissionCli, ScenarioMtranPrintsACheckedMissionAsJson) {
   const Outcome o = run_tool("scenario mtran --energy 1000 --json");
