@@ -9,12 +9,19 @@
 // off-goal module holding the structure together), a module already on a goal cell that is not an articulation
 // point moves into an empty goal cell instead, which moves the hole; it is taken only if a normal round is
 // possible right after it, so the number of rounds stays bounded.
+//
+// Pair travel: one module alone crosses a flat face by slides only (a convex transition needs a pivot beside
+// it), two moves per diagonal step. Two off-goal modules side by side can roll over each other instead, each
+// convex transition using the partner as pivot, one move per diagonal step. After a round has picked its module,
+// an off-goal neighbour is tried as partner: an A* over the pair's joint moves (the others fixed) to two empty
+// goal cells, kept only when it needs fewer moves than the two modules' single trips.
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
 #include <deque>
 #include <limits>
+#include <queue>
 #include <random>
 #include <unordered_map>
 
@@ -33,8 +40,11 @@ struct Found {
 
 class Greedy {
 public:
-  Greedy(const std::vector<Cell>& start, const std::vector<Cell>& goal, std::uint64_t seed, bool outskirts_first)
-      : pos_(start), outskirts_first_(outskirts_first) {
+  Greedy(const std::vector<Cell>& start, const std::vector<Cell>& goal, std::uint64_t seed, const GreedyOptions& options)
+      : pos_(start),
+        outskirts_first_(options.outskirts_first),
+        pairs_(options.pairs),
+        farthest_first_(options.farthest_first) {
     Cell low = start.front();
     Cell high = low;
     for (const auto* cells : {&start, &goal}) {
@@ -48,6 +58,8 @@ public:
     grid_ = Grid(low - margin, high + margin);
     goal_ = Grid(low - margin, high + margin);
     dist_ = Grid(low - margin, high + margin);
+    box_low_ = low - margin;
+    box_high_ = high + margin;
     for (std::size_t i = 0; i < pos_.size(); ++i) grid_.set(pos_[i], static_cast<std::int32_t>(i));
     for (const Cell c : goal) goal_.set(c, 1);
     goal_cells_ = goal;
@@ -89,6 +101,12 @@ public:
                    " modules off the goal (no movable module reaches an empty goal cell)";
         out.expanded = searches_;
         return out;
+      }
+      if (pairs_) {
+        if (auto pair = pair_round(*found)) {
+          moves.insert(moves.end(), pair->begin(), pair->end());
+          continue;
+        }
       }
       apply(*found);
       moves.insert(moves.end(), found->path.begin(), found->path.end());
@@ -245,7 +263,10 @@ private:
       if (ap[m] || goal_.occupied(pos_[m]) != from_goal) continue;
       candidates.push_back({score(m), tie_key(m), m});
     }
-    std::sort(candidates.begin(), candidates.end(), [](const Candidate& x, const Candidate& y) {
+    std::sort(candidates.begin(), candidates.end(), [this](const Candidate& x, const Candidate& y) {
+      if (x.score != y.score && farthest_first_ && x.score != kUnreached && y.score != kUnreached) {
+        return x.score > y.score;
+      }
       return x.score != y.score ? x.score < y.score : x.tie < y.tie;
     });
     std::size_t tried_reached = 0;
@@ -340,9 +361,218 @@ private:
     return std::nullopt;
   }
 
+  // --- Pair travel -------------------------------------------------------------------------------------------
+
+  // Is the configuration without modules a and b connected (and not empty)?
+  bool connected_without(std::size_t a, std::size_t b) const {
+    std::size_t first = pos_.size();
+    for (std::size_t m = 0; m < pos_.size() && first == pos_.size(); ++m) {
+      if (m != a && m != b) first = m;
+    }
+    if (first == pos_.size()) return false;
+    std::vector<char> seen(pos_.size(), 0);
+    std::vector<std::size_t> stack{first};
+    seen[first] = 1;
+    std::size_t count = 1;
+    while (!stack.empty()) {
+      const Cell c = pos_[stack.back()];
+      stack.pop_back();
+      for (const Cell d : kUnit) {
+        const std::int32_t w = grid_.at(c + d);
+        if (w < 0) continue;
+        const auto wi = static_cast<std::size_t>(w);
+        if (wi == a || wi == b || seen[wi]) continue;
+        seen[wi] = 1;
+        ++count;
+        stack.push_back(wi);
+      }
+    }
+    return count + 2 == pos_.size();
+  }
+
+  // Free-space move distance (6 slides and 12 diagonal steps, obstacles ignored) from every cell of the box to
+  // the nearest empty goal cell: an admissible, consistent heuristic for each module of a pair.
+  void free_flood() {
+    free_ = Grid(box_low_, box_high_);
+    std::deque<Cell> queue;
+    for (const Cell c : goal_cells_) {
+      if (!grid_.occupied(c)) {
+        free_.set(c, 0);
+        queue.push_back(c);
+      }
+    }
+    while (!queue.empty()) {
+      const Cell c = queue.front();
+      queue.pop_front();
+      const int d = free_.at(c);
+      const auto visit = [&](Cell to) {
+        if (!free_.inside(to) || free_.at(to) >= 0) return;
+        free_.set(to, d + 1);
+        queue.push_back(to);
+      };
+      for (const Cell u : kUnit) {
+        visit(c + u);
+        for (const Cell v : kUnit) {
+          if (perpendicular(u, v)) visit(c + u + v);
+        }
+      }
+    }
+  }
+
+  [[nodiscard]] std::uint64_t box_index(Cell c) const {
+    const auto sx = static_cast<std::uint64_t>(box_high_.x - box_low_.x + 1);
+    const auto sy = static_cast<std::uint64_t>(box_high_.y - box_low_.y + 1);
+    return (static_cast<std::uint64_t>(c.z - box_low_.z) * sy + static_cast<std::uint64_t>(c.y - box_low_.y)) * sx +
+           static_cast<std::uint64_t>(c.x - box_low_.x);
+  }
+  [[nodiscard]] bool in_box(Cell c) const {
+    return c.x >= box_low_.x && c.y >= box_low_.y && c.z >= box_low_.z && c.x <= box_high_.x &&
+           c.y <= box_high_.y && c.z <= box_high_.z;
+  }
+  // The partner stays in the 26-neighbourhood of the first module: (a, b) packs as a's box index and b - a.
+  [[nodiscard]] std::uint64_t pair_key(Cell a, Cell b) const {
+    const Cell o = b - a;
+    return box_index(a) * 27 + static_cast<std::uint64_t>((o.z + 1) * 9 + (o.y + 1) * 3 + (o.x + 1));
+  }
+
+  // A* over the joint moves of modules a and b (all others fixed) until both stand on distinct empty goal cells,
+  // with fewer than `budget` moves. The others R are connected without a and b (checked by the caller). A step
+  // moves one module X of the pair, its partner Y staying: the move must be legal among R and Y; Y must touch R
+  // (so R + Y, the configuration without X, is connected); X's target must touch R or Y (so all is connected).
+  std::optional<std::vector<CellMove>> pair_route(std::size_t a, std::size_t b, std::size_t budget) {
+    ++searches_;
+    const Cell a0 = pos_[a];
+    const Cell b0 = pos_[b];
+    const auto in_rest = [&](Cell c) { return c != a0 && c != b0 && grid_.occupied(c); };
+    const auto touches_rest = [&](Cell c) {
+      for (const Cell d : kUnit) {
+        if (in_rest(c + d)) return true;
+      }
+      return false;
+    };
+    const auto h = [&](Cell c) {
+      const int v = free_.at(c);
+      return v < 0 ? 1'000'000 : v;
+    };
+    struct Node {
+      std::uint64_t parent;
+      CellMove move;
+      int g;
+      Cell a;
+      Cell b;
+    };
+    struct Open {
+      int f;
+      int g;
+      std::uint64_t key;
+      bool operator>(const Open& o) const { return f != o.f ? f > o.f : g < o.g; }
+    };
+    std::unordered_map<std::uint64_t, Node> nodes;
+    std::priority_queue<Open, std::vector<Open>, std::greater<>> open;
+    const std::uint64_t root = pair_key(a0, b0);
+    nodes.emplace(root, Node{root, CellMove{a0, a0, MoveKind::slide}, 0, a0, b0});
+    open.push({h(a0) + h(b0), 0, root});
+    std::size_t expanded = 0;
+    while (!open.empty()) {
+      const Open top = open.top();
+      open.pop();
+      if (static_cast<std::size_t>(top.f) >= budget) return std::nullopt;
+      const Node node = nodes.at(top.key);
+      if (node.g != top.g) continue;  // a stale entry
+      if (node.a != node.b && empty_goal(node.a) && empty_goal(node.b)) {
+        std::vector<CellMove> path;
+        for (std::uint64_t k = top.key; k != root;) {
+          const Node& n = nodes.at(k);
+          path.push_back(n.move);
+          k = n.parent;
+        }
+        std::reverse(path.begin(), path.end());
+        return path;
+      }
+      if (++expanded > kPairExpansions) return std::nullopt;
+      for (int which = 0; which < 2; ++which) {
+        const Cell x = which == 0 ? node.a : node.b;
+        const Cell y = which == 0 ? node.b : node.a;
+        if (!touches_rest(y)) continue;
+        const auto occ = [&](Cell c) { return c == y || in_rest(c); };
+        for_each_move(x, occ, [&](Cell to, MoveKind kind) {
+          if (!in_box(to)) return;
+          const Cell o = to - y;
+          if (std::max({std::abs(o.x), std::abs(o.y), std::abs(o.z)}) > 1) return;
+          if (!touches_rest(to) && std::abs(o.x) + std::abs(o.y) + std::abs(o.z) != 1) return;
+          const Cell na = which == 0 ? to : node.a;
+          const Cell nb = which == 0 ? node.b : to;
+          const std::uint64_t key = pair_key(na, nb);
+          const int g = node.g + 1;
+          const auto it = nodes.find(key);
+          if (it != nodes.end() && it->second.g <= g) return;
+          nodes.insert_or_assign(key, Node{top.key, CellMove{x, to, kind}, g, na, nb});
+          open.push({g + h(na) + h(nb), g, key});
+        });
+      }
+    }
+    return std::nullopt;
+  }
+
+  // After a round picked `single` (module and path), tries its off-goal neighbours as travel partners: a pair
+  // plan is taken when it fills two goal cells in fewer moves than `single` followed by the partner's own trip.
+  std::optional<std::vector<CellMove>> pair_round(const Found& single) {
+    const std::size_t a = single.module;
+    const Cell a0 = pos_[a];
+    std::vector<std::pair<int, std::size_t>> partners;
+    for (int dz = -1; dz <= 1; ++dz) {
+      for (int dy = -1; dy <= 1; ++dy) {
+        for (int dx = -1; dx <= 1; ++dx) {
+          const std::int32_t w = grid_.at(a0 + Cell{dx, dy, dz});
+          if (w < 0 || static_cast<std::size_t>(w) == a) continue;
+          const auto b = static_cast<std::size_t>(w);
+          if (goal_.occupied(pos_[b])) continue;
+          partners.emplace_back(dist_.at(pos_[b]) < 0 ? kUnreached : dist_.at(pos_[b]), b);
+        }
+      }
+    }
+    if (partners.empty()) return std::nullopt;
+    std::sort(partners.begin(), partners.end());
+    bool flooded = false;
+    std::size_t tried = 0;
+    for (const auto& [ignored, b] : partners) {
+      if (tried >= kPairPartners) break;
+      if (!connected_without(a, b)) continue;
+      ++tried;
+      // The two single trips: a's, then b's with a in place (b must then be movable).
+      const Cell from = pos_[a];
+      apply(single);
+      std::optional<std::vector<CellMove>> second;
+      if (!articulation()[b]) second = route(b);
+      undo(single, from);
+      const std::size_t budget = single.path.size() + (second ? second->size() : single.path.size() * 2 + 8);
+      if (!flooded) {
+        free_flood();
+        flooded = true;
+      }
+      auto path = pair_route(a, b, budget);
+      if (!path) continue;
+      const Cell fa = pos_[a];
+      const Cell fb = pos_[b];
+      Cell ea = fa;
+      Cell eb = fb;
+      for (const CellMove& m : *path) (m.from == ea ? ea : eb) = m.to;
+      grid_.set(fa, -1);
+      grid_.set(fb, -1);
+      grid_.set(ea, static_cast<std::int32_t>(a));
+      grid_.set(eb, static_cast<std::int32_t>(b));
+      pos_[a] = ea;
+      pos_[b] = eb;
+      return path;
+    }
+    return std::nullopt;
+  }
+
   static constexpr std::size_t kReachedTries = 8;
   static constexpr std::size_t kUnreachedTries = 2;
   static constexpr std::size_t kUnlockTries = 24;
+  static constexpr std::size_t kPairPartners = 4;
+  static constexpr std::size_t kPairExpansions = 50'000;
 
   std::vector<Cell> pos_;
   std::vector<Cell> goal_cells_;
@@ -352,6 +582,11 @@ private:
   std::vector<Cell> touched_;
   std::vector<std::uint64_t> tie_;
   bool outskirts_first_ = true;
+  bool pairs_ = false;
+  bool farthest_first_ = false;
+  Grid free_;
+  Cell box_low_;
+  Cell box_high_;
   std::array<double, 3> centre_{0.0, 0.0, 0.0};
   std::uint64_t searches_ = 0;
 };
@@ -359,9 +594,9 @@ private:
 }  // namespace
 
 SearchOutcome greedy_search(const std::vector<Cell>& start, const std::vector<Cell>& goal, std::uint64_t seed,
-                            const StopFn& stop, bool outskirts_first) {
+                            const StopFn& stop, const GreedyOptions& options) {
   if (start.empty()) return SearchOutcome{std::vector<CellMove>{}, 0, ""};
-  Greedy greedy(start, goal, seed, outskirts_first);
+  Greedy greedy(start, goal, seed, options);
   return greedy.run(stop);
 }
 

@@ -55,26 +55,36 @@ graph::Configuration final_of(const graph::Configuration& start, const Plan& pla
   return graph::Configuration::from_design(graph::Design::with_face_links(name, std::move(modules)));
 }
 
-// The greedy planner's result depends on its tie breaking; on instances up to kGreedyRestartLimit modules it
-// runs with kGreedyRestarts seeds (seed, seed + 1, ...) and keeps the plan with the fewest moves. If no run with
-// the outskirts-first ties succeeds, the same seeds are tried with random ties (which can avoid a dead end).
+// The greedy planner's result depends on its move order and tie breaking. Up to kGreedyRestartLimit modules it
+// runs kGreedyRestarts times, alternating farthest-first and nearest-first order over seeds seed, seed + 1, ...,
+// and keeps the plan with the fewest moves; above, it runs once, farthest first. Up to kPairTravelLimit modules
+// neighbouring modules may travel as pairs. If no run succeeds, the same seeds are tried nearest first with
+// random ties (which can avoid a dead end).
 constexpr std::size_t kGreedyRestarts = 4;
 constexpr std::size_t kGreedyRestartLimit = 200;
+constexpr std::size_t kPairTravelLimit = 1000;
 
 detail::SearchOutcome run_greedy(const std::vector<Cell>& s, const std::vector<Cell>& g, std::uint64_t seed,
                                  const detail::StopFn& stop) {
   const std::size_t runs = s.size() <= kGreedyRestartLimit ? kGreedyRestarts : 1;
-  detail::SearchOutcome best = detail::greedy_search(s, g, seed, stop);
-  for (std::size_t k = 1; k < runs && !(stop && stop()); ++k) {
-    detail::SearchOutcome next = detail::greedy_search(s, g, seed + k, stop);
-    best.expanded += next.expanded;
+  detail::GreedyOptions options;
+  options.pairs = s.size() <= kPairTravelLimit;
+  detail::SearchOutcome best;
+  for (std::size_t k = 0; k < runs && !(stop && stop()); ++k) {
+    options.farthest_first = k % 2 == 0;
+    detail::SearchOutcome next = detail::greedy_search(s, g, seed + k / 2, stop, options);
+    next.expanded += best.expanded;
     if (next.moves && (!best.moves || next.moves->size() < best.moves->size())) {
-      next.expanded = best.expanded;
       best = std::move(next);
+    } else {
+      best.expanded = next.expanded;
+      if (!best.moves) best.note = next.note;
     }
   }
+  options.outskirts_first = false;
+  options.farthest_first = false;
   for (std::size_t k = 0; k < kGreedyRestarts && !best.moves && !(stop && stop()); ++k) {
-    detail::SearchOutcome next = detail::greedy_search(s, g, seed + k, stop, /*outskirts_first=*/false);
+    detail::SearchOutcome next = detail::greedy_search(s, g, seed + k, stop, options);
     next.expanded += best.expanded;
     best = std::move(next);
   }

@@ -34,10 +34,21 @@ struct SearchOutcome {
 SearchOutcome astar_search(const std::vector<graph::Cell>& start, const std::vector<graph::Cell>& goal, double weight,
                            std::uint64_t node_limit, const StopFn& stop);
 
-// The scalable surface-moving planner. Ties between equally near movers: with `outskirts_first` the one farthest
-// from the goal's centre first, else a seeded random order.
+// Variants of the scalable planner (greedy.cpp).
+struct GreedyOptions {
+  // Ties between equally near movers: the one farthest from the goal's centre first, else a seeded random order.
+  bool outskirts_first = true;
+  // Two neighbouring modules may travel together, rolling over each other: fewer moves across flat faces,
+  // more search per round.
+  bool pairs = false;
+  // The mover whose trip is longest goes first (the shortest trip first when false). With pairs, long trips
+  // first leave the long crossings to pairs while the structure is still large.
+  bool farthest_first = false;
+};
+
+// The scalable surface-moving planner.
 SearchOutcome greedy_search(const std::vector<graph::Cell>& start, const std::vector<graph::Cell>& goal,
-                            std::uint64_t seed, const StopFn& stop, bool outskirts_first = true);
+                            std::uint64_t seed, const StopFn& stop, const GreedyOptions& options = {});
 
 // Lower bound of an unlabelled configuration against the goal (exact Hungarian; small inputs).
 std::size_t assignment_bound(const std::vector<graph::Cell>& cells, const std::vector<graph::Cell>& goal);

@@ -26,9 +26,9 @@ void expect_transition(const Configuration& start, const Configuration& goal_sha
   EXPECT_TRUE(r.plan.verified);
   EXPECT_FALSE(planning::verify(start, goal, r.plan).has_value());
   EXPECT_LE(r.plan.lower_bound, r.plan.moves.size());
-  // The target is 2x the lower bound; the greedy planner reaches it on 25 of the 27 transitions (worst
-  // measured 2.16x, table -> cane at 100 modules, see planning/README.md), so this guards regressions at 2.5x.
-  EXPECT_LE(2 * r.plan.moves.size(), 5 * r.plan.lower_bound) << "moves " << r.plan.moves.size() << ", bound "
+  // The target: at most twice the lower bound on every catalogue transition (worst measured 1.76,
+  // chair -> cane at 100 modules; planning/README.md).
+  EXPECT_LE(r.plan.moves.size(), 2 * r.plan.lower_bound) << "moves " << r.plan.moves.size() << ", bound "
                                                          << r.plan.lower_bound;
   if (final_out != nullptr) *final_out = r.final_configuration;
 }
