@@ -301,63 +301,102 @@ private:
     return std::nullopt;
   }
 
+  // The empty cells connected to the box's corner through empty cells (the box has a margin of empty cells
+  // around everything): the outside, as opposed to cavities enclosed by the structure.
+  Grid outside_cells() const {
+    Grid outside(box_low_, box_high_);
+    std::deque<Cell> queue{box_low_};
+    outside.set(box_low_, 1);
+    while (!queue.empty()) {
+      const Cell c = queue.front();
+      queue.pop_front();
+      for (const Cell d : kUnit) {
+        const Cell next = c + d;
+        if (!in_box(next) || grid_.occupied(next) || outside.occupied(next)) continue;
+        outside.set(next, 1);
+        queue.push_back(next);
+      }
+    }
+    return outside;
+  }
+
   // An empty goal cell that nothing reaches (typically enclosed): the modules on a shortest chain of goal cells
   // from it to a goal cell with an empty neighbour each slide one cell back into the hole, which so travels to
   // the surface. Kept only when every push is legal (mover not an articulation point) and a normal round is
   // possible afterwards.
   std::optional<std::vector<CellMove>> push_hole() {
+    const Grid outside = outside_cells();
     for (const Cell q : goal_cells_) {
       if (grid_.occupied(q)) continue;
+      // Cells reachable from q through occupied goal cells, nearest first. A drain is an off-goal module met on
+      // the way: pushing the chain up to it fills q and empties its cell, one goal cell more. An exit is a goal
+      // cell touching the outside: pushing the hole there lets others reach it.
       std::unordered_map<Cell, Cell, graph::CellHash> parent{{q, q}};
       std::deque<Cell> queue{q};
-      std::optional<Cell> exit;
-      while (!queue.empty() && !exit) {
+      std::vector<Cell> drains;
+      std::vector<Cell> exits;
+      while (!queue.empty() && drains.size() < kHoleExits && parent.size() < kHoleSearch) {
         const Cell c = queue.front();
         queue.pop_front();
+        bool exit = false;
         for (const Cell d : kUnit) {
           const Cell next = c + d;
-          if (c != q && !grid_.occupied(next) && next != q) {
-            exit = c;
-            break;
-          }
-          if (grid_.occupied(next) && goal_.occupied(next) && !parent.contains(next)) {
-            parent.emplace(next, c);
+          if (c != q && next != q && outside.occupied(next)) exit = true;
+          if (!grid_.occupied(next) || parent.contains(next)) continue;
+          parent.emplace(next, c);
+          if (goal_.occupied(next)) {
             queue.push_back(next);
+          } else {
+            drains.push_back(next);
           }
         }
+        if (exit && exits.size() < kHoleExits) exits.push_back(c);
       }
-      if (!exit) continue;
-      std::vector<Cell> chain;  // q, c1, ..., exit
-      for (Cell c = *exit; c != q; c = parent.at(c)) chain.push_back(c);
-      chain.push_back(q);
-      std::reverse(chain.begin(), chain.end());
-      std::vector<std::pair<Found, Cell>> done;
-      bool ok = true;
-      for (std::size_t i = 1; i < chain.size() && ok; ++i) {
-        const Cell from = chain[i];
-        const Cell to = chain[i - 1];
-        const auto m = static_cast<std::size_t>(grid_.at(from));
-        const std::vector<char> ap = articulation();
-        std::optional<MoveKind> kind;
-        const auto occ = [&](Cell c) { return c != from && grid_.occupied(c); };
-        for_each_move(from, occ, [&](Cell t, MoveKind k) {
-          if (t == to) kind = k;
-        });
-        if (ap[m] || !kind) {
-          ok = false;
-          break;
-        }
-        Found f{m, {CellMove{from, to, *kind}}};
-        apply(f);
-        done.emplace_back(std::move(f), from);
+      for (const Cell drain : drains) {
+        if (auto moves = push_along(q, drain, parent, /*need_round=*/false)) return moves;
       }
-      if (ok && find_round(false)) {
-        std::vector<CellMove> moves;
-        for (const auto& [f, from] : done) moves.push_back(f.path.front());
-        return moves;
+      for (const Cell exit : exits) {
+        if (auto moves = push_along(q, exit, parent, /*need_round=*/true)) return moves;
       }
-      for (auto it = done.rbegin(); it != done.rend(); ++it) undo(it->first, it->second);
     }
+    return std::nullopt;
+  }
+
+  // Pushes the hole q to `exit` along the parent chain, each module one cell back; kept when every push is legal
+  // and (if `need_round`) a normal round is possible afterwards, else undone.
+  std::optional<std::vector<CellMove>> push_along(Cell q, Cell exit,
+                                                  const std::unordered_map<Cell, Cell, graph::CellHash>& parent,
+                                                  bool need_round) {
+    std::vector<Cell> chain;  // q, c1, ..., exit
+    for (Cell c = exit; c != q; c = parent.at(c)) chain.push_back(c);
+    chain.push_back(q);
+    std::reverse(chain.begin(), chain.end());
+    std::vector<std::pair<Found, Cell>> done;
+    bool ok = true;
+    for (std::size_t i = 1; i < chain.size() && ok; ++i) {
+      const Cell from = chain[i];
+      const Cell to = chain[i - 1];
+      const auto m = static_cast<std::size_t>(grid_.at(from));
+      const std::vector<char> ap = articulation();
+      std::optional<MoveKind> kind;
+      const auto occ = [&](Cell c) { return c != from && grid_.occupied(c); };
+      for_each_move(from, occ, [&](Cell t, MoveKind k) {
+        if (t == to) kind = k;
+      });
+      if (ap[m] || !kind) {
+        ok = false;
+        break;
+      }
+      Found f{m, {CellMove{from, to, *kind}}};
+      apply(f);
+      done.emplace_back(std::move(f), from);
+    }
+    if (ok && (!need_round || find_round(false))) {
+      std::vector<CellMove> moves;
+      for (const auto& [f, from] : done) moves.push_back(f.path.front());
+      return moves;
+    }
+    for (auto it = done.rbegin(); it != done.rend(); ++it) undo(it->first, it->second);
     return std::nullopt;
   }
 
@@ -571,6 +610,8 @@ private:
   static constexpr std::size_t kReachedTries = 8;
   static constexpr std::size_t kUnreachedTries = 2;
   static constexpr std::size_t kUnlockTries = 24;
+  static constexpr std::size_t kHoleExits = 16;
+  static constexpr std::size_t kHoleSearch = 4096;
   static constexpr std::size_t kPairPartners = 4;
   static constexpr std::size_t kPairExpansions = 50'000;
 

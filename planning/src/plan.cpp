@@ -57,7 +57,9 @@ graph::Configuration final_of(const graph::Configuration& start, const Plan& pla
 
 // The greedy planner's result depends on its move order and tie breaking. Up to kGreedyRestartLimit modules it
 // runs kGreedyRestarts times, alternating farthest-first and nearest-first order over seeds seed, seed + 1, ...,
-// and keeps the plan with the fewest moves; above, it runs once, farthest first. Up to kPairTravelLimit modules
+// and keeps the plan with the fewest moves; above, it runs once, nearest first (farthest first helps the
+// catalogue's furniture shapes, where long trips cross flat faces, and costs moves on random polycubes). Up to
+// kPairTravelLimit modules
 // neighbouring modules may travel as pairs. If no run succeeds, the same seeds are tried nearest first with
 // random ties (which can avoid a dead end).
 constexpr std::size_t kGreedyRestarts = 4;
@@ -71,7 +73,7 @@ detail::SearchOutcome run_greedy(const std::vector<Cell>& s, const std::vector<C
   options.pairs = s.size() <= kPairTravelLimit;
   detail::SearchOutcome best;
   for (std::size_t k = 0; k < runs && !(stop && stop()); ++k) {
-    options.farthest_first = k % 2 == 0;
+    options.farthest_first = runs > 1 && k % 2 == 0;
     detail::SearchOutcome next = detail::greedy_search(s, g, seed + k / 2, stop, options);
     next.expanded += best.expanded;
     if (next.moves && (!best.moves || next.moves->size() < best.moves->size())) {

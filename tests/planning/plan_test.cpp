@@ -172,6 +172,55 @@ TEST(Planning, GreedySolvesRandomPairsUpTo200Modules) {
   }
 }
 
+// Two modules on an 8 x 8 plate cross it diagonally to the far corner. Alone, each module slides (a convex
+// transition needs a pivot beside it): 12 moves each, 24 in all. Rolling over each other they need about one
+// move per diagonal step, close to the bound of 6 each.
+TEST(Planning, PairTravelCrossesAFlatFaceDiagonally) {
+  std::vector<Cell> plate;
+  for (int x = 0; x < 8; ++x) {
+    for (int y = 0; y < 8; ++y) plate.push_back({x, y, 0});
+  }
+  std::vector<Cell> s = plate;
+  s.insert(s.end(), {{0, 0, 1}, {1, 0, 1}});
+  std::vector<Cell> g = plate;
+  g.insert(g.end(), {{6, 7, 1}, {7, 7, 1}});
+  const Configuration start = cells(s);
+  const Configuration goal = cells(g);
+  planning::PlanParams p;
+  p.planner = planning::Planner::greedy;
+  const auto r = planning::plan(start, goal, p);
+  expect_valid(start, goal, r);
+  EXPECT_EQ(r.plan.lower_bound, 14U);
+  EXPECT_LE(r.plan.moves.size(), 18U);
+  const auto convex = std::count_if(r.plan.moves.begin(), r.plan.moves.end(),
+                                    [](const planning::Move& m) { return m.kind == planning::MoveKind::convex; });
+  EXPECT_GE(convex, 8);
+}
+
+// A 5 x 5 x 5 cube whose goal moves the top face's centre module into the enclosed centre: nothing can reach
+// the enclosed empty goal cell, so the planner pushes the chain between them, one cell each: two moves, the bound.
+TEST(Planning, AnEnclosedGoalCellIsFilledByPushingTheChainToAnOffGoalModule) {
+  std::vector<Cell> s;
+  std::vector<Cell> g;
+  for (int x = 0; x < 5; ++x) {
+    for (int y = 0; y < 5; ++y) {
+      for (int z = 0; z < 5; ++z) {
+        const Cell c{x, y, z};
+        if (c != Cell{2, 2, 2}) s.push_back(c);
+        if (c != Cell{2, 2, 4}) g.push_back(c);
+      }
+    }
+  }
+  const Configuration start = cells(s);
+  const Configuration goal = cells(g);
+  planning::PlanParams p;
+  p.planner = planning::Planner::greedy;
+  const auto r = planning::plan(start, goal, p);
+  expect_valid(start, goal, r);
+  EXPECT_EQ(r.plan.lower_bound, 2U);
+  EXPECT_EQ(r.plan.moves.size(), 2U);
+}
+
 TEST(Planning, PlanJsonRoundTrips) {
   const auto start = polycube(12, 3);
   const auto goal = planning::place_goal(start, polycube(12, 4), planning::Placement::overlap);
