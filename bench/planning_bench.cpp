@@ -78,6 +78,7 @@ void register_all() {
     auto* b = benchmark::RegisterBenchmark(("random/" + name).c_str(),
                                            [p = p](benchmark::State& s) { random_pair(s, p); });
     for (const int n : {10, 30, 100, 200, 500, 1000}) b->Arg(n);
+    if (p == planning::Planner::greedy) b->Arg(2000)->Arg(4000);  // the scalable planner's whole range
     b->Unit(benchmark::kMillisecond)->Iterations(1);
   }
   benchmark::RegisterBenchmark("random/astar", [](benchmark::State& s) { random_pair(s, planning::Planner::astar); })
