@@ -40,6 +40,15 @@ void expect_valid(const Configuration& start, const Configuration& goal, const p
   EXPECT_LE(r.plan.lower_bound, r.plan.moves.size());
 }
 
+// Plans start -> goal with the greedy planner and checks the result (expect_valid).
+planning::PlanResult plan_greedy_and_check(const Configuration& start, const Configuration& goal) {
+  planning::PlanParams p;
+  p.planner = planning::Planner::greedy;
+  planning::PlanResult r = planning::plan(start, goal, p);
+  expect_valid(start, goal, r);
+  return r;
+}
+
 // Oracle: breadth-first search over unlabelled configurations with its own move generator written from the
 // SPEC's definitions (not planning/'s), returning the optimal number of moves.
 std::optional<std::size_t> bfs_moves(std::vector<Cell> start, std::vector<Cell> goal, std::size_t limit) {
@@ -184,12 +193,7 @@ TEST(Planning, PairTravelCrossesAFlatFaceDiagonally) {
   s.insert(s.end(), {{0, 0, 1}, {1, 0, 1}});
   std::vector<Cell> g = plate;
   g.insert(g.end(), {{6, 7, 1}, {7, 7, 1}});
-  const Configuration start = cells(s);
-  const Configuration goal = cells(g);
-  planning::PlanParams p;
-  p.planner = planning::Planner::greedy;
-  const auto r = planning::plan(start, goal, p);
-  expect_valid(start, goal, r);
+  const auto r = plan_greedy_and_check(cells(s), cells(g));
   EXPECT_EQ(r.plan.lower_bound, 14U);
   EXPECT_LE(r.plan.moves.size(), 18U);
   const auto convex = std::count_if(r.plan.moves.begin(), r.plan.moves.end(),
@@ -211,12 +215,7 @@ TEST(Planning, AnEnclosedGoalCellIsFilledByPushingTheChainToAnOffGoalModule) {
       }
     }
   }
-  const Configuration start = cells(s);
-  const Configuration goal = cells(g);
-  planning::PlanParams p;
-  p.planner = planning::Planner::greedy;
-  const auto r = planning::plan(start, goal, p);
-  expect_valid(start, goal, r);
+  const auto r = plan_greedy_and_check(cells(s), cells(g));
   EXPECT_EQ(r.plan.lower_bound, 2U);
   EXPECT_EQ(r.plan.moves.size(), 2U);
 }
