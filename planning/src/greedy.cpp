@@ -60,6 +60,7 @@ public:
     dist_ = Grid(low - margin, high + margin);
     box_low_ = low - margin;
     box_high_ = high + margin;
+    if (pairs_) free_ = Grid(box_low_, box_high_);
     for (std::size_t i = 0; i < pos_.size(); ++i) grid_.set(pos_[i], static_cast<std::int32_t>(i));
     for (const Cell c : goal) goal_.set(c, 1);
     goal_cells_ = goal;
@@ -312,7 +313,7 @@ private:
       queue.pop_front();
       for (const Cell d : kUnit) {
         const Cell next = c + d;
-        if (!in_box(next) || grid_.occupied(next) || outside.occupied(next)) continue;
+        if (grid_.index(next) < 0 || grid_.occupied(next) || outside.occupied(next)) continue;
         outside.set(next, 1);
         queue.push_back(next);
       }
@@ -432,11 +433,13 @@ private:
   // Free-space move distance (6 slides and 12 diagonal steps, obstacles ignored) from every cell of the box to
   // the nearest empty goal cell: an admissible, consistent heuristic for each module of a pair.
   void free_flood() {
-    free_ = Grid(box_low_, box_high_);
+    for (const Cell c : free_touched_) free_.set(c, -1);
+    free_touched_.clear();
     std::deque<Cell> queue;
     for (const Cell c : goal_cells_) {
       if (!grid_.occupied(c)) {
         free_.set(c, 0);
+        free_touched_.push_back(c);
         queue.push_back(c);
       }
     }
@@ -445,8 +448,9 @@ private:
       queue.pop_front();
       const int d = free_.at(c);
       const auto visit = [&](Cell to) {
-        if (!free_.inside(to) || free_.at(to) >= 0) return;
+        if (free_.index(to) < 0 || free_.at(to) >= 0) return;
         free_.set(to, d + 1);
+        free_touched_.push_back(to);
         queue.push_back(to);
       };
       for (const Cell u : kUnit) {
@@ -458,20 +462,11 @@ private:
     }
   }
 
-  [[nodiscard]] std::uint64_t box_index(Cell c) const {
-    const auto sx = static_cast<std::uint64_t>(box_high_.x - box_low_.x + 1);
-    const auto sy = static_cast<std::uint64_t>(box_high_.y - box_low_.y + 1);
-    return (static_cast<std::uint64_t>(c.z - box_low_.z) * sy + static_cast<std::uint64_t>(c.y - box_low_.y)) * sx +
-           static_cast<std::uint64_t>(c.x - box_low_.x);
-  }
-  [[nodiscard]] bool in_box(Cell c) const {
-    return c.x >= box_low_.x && c.y >= box_low_.y && c.z >= box_low_.z && c.x <= box_high_.x &&
-           c.y <= box_high_.y && c.z <= box_high_.z;
-  }
   // The partner stays in the 26-neighbourhood of the first module: (a, b) packs as a's box index and b - a.
   [[nodiscard]] std::uint64_t pair_key(Cell a, Cell b) const {
     const Cell o = b - a;
-    return box_index(a) * 27 + static_cast<std::uint64_t>((o.z + 1) * 9 + (o.y + 1) * 3 + (o.x + 1));
+    return static_cast<std::uint64_t>(grid_.index(a)) * 27 +
+           static_cast<std::uint64_t>((o.z + 1) * 9 + (o.y + 1) * 3 + (o.x + 1));
   }
 
   // A* over the joint moves of modules a and b (all others fixed) until both stand on distinct empty goal cells,
@@ -535,7 +530,7 @@ private:
         if (!touches_rest(y)) continue;
         const auto occ = [&](Cell c) { return c == y || in_rest(c); };
         for_each_move(x, occ, [&](Cell to, MoveKind kind) {
-          if (!in_box(to)) return;
+          if (grid_.index(to) < 0) return;
           const Cell o = to - y;
           if (std::max({std::abs(o.x), std::abs(o.y), std::abs(o.z)}) > 1) return;
           if (!touches_rest(to) && std::abs(o.x) + std::abs(o.y) + std::abs(o.z) != 1) return;
@@ -625,7 +620,8 @@ private:
   bool outskirts_first_ = true;
   bool pairs_ = false;
   bool farthest_first_ = false;
-  Grid free_;
+  Grid free_;  // free_flood()'s distances (pair travel only)
+  std::vector<Cell> free_touched_;
   Cell box_low_;
   Cell box_high_;
   std::array<double, 3> centre_{0.0, 0.0, 0.0};

@@ -53,9 +53,7 @@ public:
     }
   }
   [[nodiscard]] bool inside(Cell c) const { return !dense_ || index(c) >= 0; }
-
-private:
-  static constexpr std::int64_t kDenseLimit = std::int64_t{1} << 25;
+  /// The cell's index in the box (x fastest), -1 outside it; dense or not.
   [[nodiscard]] std::int64_t index(Cell c) const {
     const std::int64_t x = static_cast<std::int64_t>(c.x) - low_.x;
     const std::int64_t y = static_cast<std::int64_t>(c.y) - low_.y;
@@ -63,6 +61,9 @@ private:
     if (x < 0 || y < 0 || z < 0 || x >= sx_ || y >= sy_ || z >= sz_) return -1;
     return (z * sy_ + y) * sx_ + x;
   }
+
+private:
+  static constexpr std::int64_t kDenseLimit = std::int64_t{1} << 25;
   bool dense_ = true;
   Cell low_;
   std::int64_t sx_ = 0, sy_ = 0, sz_ = 0;
