@@ -26,7 +26,8 @@ int move_distance(Cell a, Cell b) {
   return std::max(linf, (l1 + 1) / 2);
 }
 
-AssignmentResult min_cost_assignment(const graph::Configuration& start, const graph::Configuration& goal) {
+AssignmentResult min_cost_assignment(const graph::Configuration& start, const graph::Configuration& goal,
+                                     std::size_t exact_limit) {
   MRS_ASSERT(start.module_count() == goal.module_count(), "assignment needs equal module counts");
   const std::size_t n = start.module_count();
   AssignmentResult result;
@@ -56,7 +57,7 @@ AssignmentResult min_cost_assignment(const graph::Configuration& start, const gr
   const auto cost = [&](std::size_t r, std::size_t c) -> std::int64_t {
     return move_distance(start_cells[rows[r]], cols[c]);
   };
-  if (k <= kExactAssignmentLimit) {
+  if (k <= exact_limit) {
     const std::vector<std::size_t> match = detail::hungarian(k, cost);
     for (std::size_t r = 0; r < k; ++r) {
       result.assigned_cell[rows[r]] = cols[match[r]];

@@ -223,7 +223,10 @@ public:
     const std::vector<Cell>& s = cells_of(start);
     const std::vector<Cell>& g = cells_of(goal->getState());
     const StopFn stop = [&ptc] { return static_cast<bool>(ptc); };
-    SearchOutcome out = kind_ == Kind::astar ? astar_search(s, g, kWeight, 5'000'000, stop) : greedy_search(s, g, seed_, stop);
+    GreedyOptions greedy;
+    greedy.pairs = s.size() <= kPairTravelLimit;
+    SearchOutcome out = kind_ == Kind::astar ? astar_search(s, g, kWeight, 5'000'000, stop)
+                                             : greedy_search(s, g, seed_, stop, greedy);
     expanded_ = out.expanded;
     if (!out.moves) return ptc ? ob::PlannerStatus::TIMEOUT : ob::PlannerStatus::ABORT;
     auto path = std::make_shared<og::PathGeometric>(si_);

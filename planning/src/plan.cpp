@@ -64,13 +64,12 @@ graph::Configuration final_of(const graph::Configuration& start, const Plan& pla
 // random ties (which can avoid a dead end).
 constexpr std::size_t kGreedyRestarts = 4;
 constexpr std::size_t kGreedyRestartLimit = 200;
-constexpr std::size_t kPairTravelLimit = 1000;
 
 detail::SearchOutcome run_greedy(const std::vector<Cell>& s, const std::vector<Cell>& g, std::uint64_t seed,
                                  const detail::StopFn& stop) {
   const std::size_t runs = s.size() <= kGreedyRestartLimit ? kGreedyRestarts : 1;
   detail::GreedyOptions options;
-  options.pairs = s.size() <= kPairTravelLimit;
+  options.pairs = s.size() <= detail::kPairTravelLimit;
   detail::SearchOutcome best;
   for (std::size_t k = 0; k < runs && !(stop && stop()); ++k) {
     options.farthest_first = runs > 1 && k % 2 == 0;

@@ -46,6 +46,9 @@ struct GreedyOptions {
   bool farthest_first = false;
 };
 
+// Pair travel costs search per round; up to this many modules it is switched on (plan(), LatticeGreedy).
+inline constexpr std::size_t kPairTravelLimit = 1000;
+
 // The scalable surface-moving planner.
 SearchOutcome greedy_search(const std::vector<graph::Cell>& start, const std::vector<graph::Cell>& goal,
                             std::uint64_t seed, const StopFn& stop, const GreedyOptions& options = {});

@@ -117,6 +117,23 @@ TEST(Planning, MinCostAssignmentMatchesCommonCellsToThemselves) {
   EXPECT_EQ(a.assigned_cell[2], (Cell{1, 1, 0}));
 }
 
+// The approximation used above the exact limit: its assignment costs at least the optimum and its bound is at
+// most the optimum (forced here with a limit of 0 on pairs the exact solver also handles).
+TEST(Planning, ApproximateAssignmentBracketsTheExactOptimum) {
+  for (const std::size_t n : {20U, 100U, 300U}) {
+    const auto start = polycube(n, 5);
+    const auto goal = planning::place_goal(start, polycube(n, 6), planning::Placement::overlap);
+    const auto exact = planning::min_cost_assignment(start, goal);
+    const auto approx = planning::min_cost_assignment(start, goal, 0);
+    ASSERT_TRUE(exact.exact);
+    EXPECT_FALSE(approx.exact);
+    EXPECT_EQ(exact.lower_bound, exact.cost);
+    EXPECT_GE(approx.cost, exact.cost) << "n " << n;
+    EXPECT_LE(approx.lower_bound, exact.cost) << "n " << n;
+    EXPECT_GT(approx.lower_bound, 0U);
+  }
+}
+
 TEST(Planning, AStarFindsTheOneMovePlanOfAnL) {
   const auto start = cells({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}});
   const auto goal = cells({{0, 1, 0}, {1, 0, 0}, {1, 1, 0}});

@@ -109,13 +109,17 @@ struct AssignmentResult {
   bool exact = false;                      ///< true when the matching is a proven minimum
 };
 
+/// Largest number of differing cells the assignment solves exactly by default: every instance of up to 4000
+/// modules (measured: 1646 differing cells of a random 4000-module pair in 1.1 s; O(k³) beyond).
+inline constexpr std::size_t kExactAssignmentLimit = 4000;
+
 /// Minimum-cost matching of start cells to goal cells under move_distance. Cells common to both are matched to
 /// themselves (optimal for a metric cost); the rest is solved exactly (Hungarian algorithm, O(k³) for k
-/// differing cells) when k <= kExactAssignmentLimit, else approximately (nearest free goal cell in order) with
+/// differing cells) when k <= exact_limit, else approximately (nearest free goal cell in order) with
 /// lower_bound = max(Σ row minima, Σ column minima).
 [[nodiscard]] AssignmentResult min_cost_assignment(const graph::Configuration& start,
-                                                   const graph::Configuration& goal);
-inline constexpr std::size_t kExactAssignmentLimit = 1500;
+                                                   const graph::Configuration& goal,
+                                                   std::size_t exact_limit = kExactAssignmentLimit);
 
 /// How to place a goal shape relative to the start.
 enum class Placement {
