@@ -58,6 +58,7 @@ public:
     grid_ = Grid(low - margin, high + margin);
     goal_ = Grid(low - margin, high + margin);
     dist_ = Grid(low - margin, high + margin);
+    route_ = Grid(low - margin, high + margin);
     box_low_ = low - margin;
     box_high_ = high + margin;
     if (pairs_) free_ = Grid(box_low_, box_high_);
@@ -228,26 +229,41 @@ private:
     ++searches_;
     const Cell a = pos_[m];
     const auto occ = [&](Cell c) { return c != a && grid_.occupied(c); };
-    std::unordered_map<Cell, CellMove, graph::CellHash> parent;
+    // Search tree in a grid reused across searches: each reached cell stores the move that reached it.
+    for (const Cell c : route_touched_) route_.set(c, -1);
+    route_touched_.clear();
+    const auto reach = [&](Cell to, std::int32_t code) {
+      route_.set(to, code);
+      route_touched_.push_back(to);
+    };
+    reach(a, kRouteRoot);
     std::deque<Cell> queue{a};
-    parent.emplace(a, CellMove{a, a, MoveKind::slide});
     while (!queue.empty()) {
       const Cell c = queue.front();
       queue.pop_front();
       if (c != a && empty_goal(c)) {
         std::vector<CellMove> path;
-        for (Cell x = c; x != a; x = parent.at(x).from) path.push_back(parent.at(x));
+        for (Cell x = c; x != a;) {
+          const std::int32_t code = route_.at(x);
+          const Cell from = x - decode_step(code / 2);
+          path.push_back({from, x, code % 2 == 0 ? MoveKind::slide : MoveKind::convex});
+          x = from;
+        }
         std::reverse(path.begin(), path.end());
         return path;
       }
       for_each_move(c, occ, [&](Cell to, MoveKind kind) {
-        if (!grid_.inside(to) || parent.contains(to)) return;
-        parent.emplace(to, CellMove{c, to, kind});
+        if (!grid_.inside(to) || route_.at(to) >= 0) return;
+        reach(to, encode_step(to - c) * 2 + (kind == MoveKind::slide ? 0 : 1));
         queue.push_back(to);
       });
     }
     return std::nullopt;
   }
+  // A step of at most one in each coordinate as 0..26, and back.
+  static std::int32_t encode_step(Cell d) { return (d.z + 1) * 9 + (d.y + 1) * 3 + (d.x + 1); }
+  static Cell decode_step(std::int32_t code) { return {code % 3 - 1, code / 3 % 3 - 1, code / 9 - 1}; }
+  static constexpr std::int32_t kRouteRoot = 2 * 27;
 
   // One round: the best-ranked movable module (off the goal, or on it when `from_goal`) that reaches an empty
   // goal cell.
@@ -465,8 +481,7 @@ private:
   // The partner stays in the 26-neighbourhood of the first module: (a, b) packs as a's box index and b - a.
   [[nodiscard]] std::uint64_t pair_key(Cell a, Cell b) const {
     const Cell o = b - a;
-    return static_cast<std::uint64_t>(grid_.index(a)) * 27 +
-           static_cast<std::uint64_t>((o.z + 1) * 9 + (o.y + 1) * 3 + (o.x + 1));
+    return static_cast<std::uint64_t>(grid_.index(a)) * 27 + static_cast<std::uint64_t>(encode_step(o));
   }
 
   // A* over the joint moves of modules a and b (all others fixed) until both stand on distinct empty goal cells,
@@ -620,6 +635,8 @@ private:
   bool outskirts_first_ = true;
   bool pairs_ = false;
   bool farthest_first_ = false;
+  Grid route_;  // route()'s search tree
+  std::vector<Cell> route_touched_;
   Grid free_;  // free_flood()'s distances (pair travel only)
   std::vector<Cell> free_touched_;
   Cell box_low_;

@@ -11,7 +11,6 @@
 #include <optional>
 #include <string>
 #include <unordered_map>
-#include <unordered_set>
 #include <vector>
 
 #include "mrs/graph/algorithms.hpp"
@@ -103,9 +102,11 @@ bool legal_convex(const Occupancy& occ, Cell from, Cell to) {
   return false;
 }
 
-// Breadth-first search over face-adjacent occupied cells from `seed`, never entering `skip`.
-std::size_t reachable_count(const Occupancy& occ, Cell seed, std::optional<Cell> skip) {
-  std::unordered_set<Cell, graph::CellHash> seen{seed};
+// Breadth-first search over face-adjacent occupied cells from `seed`, never entering `skip`; `seen` (one flag per
+// module, all clear on entry and on return) marks the modules reached.
+std::size_t reachable_count(const Occupancy& occ, Cell seed, std::optional<Cell> skip, std::vector<char>& seen) {
+  std::vector<std::size_t> reached{static_cast<std::size_t>(occ.get(seed))};
+  seen[reached.front()] = 1;
   std::deque<Cell> queue{seed};
   while (!queue.empty()) {
     const Cell c = queue.front();
@@ -113,10 +114,15 @@ std::size_t reachable_count(const Occupancy& occ, Cell seed, std::optional<Cell>
     for (const Cell d : kUnit) {
       const Cell next = c + d;
       if (skip && next == *skip) continue;
-      if (occ.occupied(next) && seen.insert(next).second) queue.push_back(next);
+      const std::int64_t m = occ.get(next);
+      if (m == Occupancy::kEmpty || seen[static_cast<std::size_t>(m)]) continue;
+      seen[static_cast<std::size_t>(m)] = 1;
+      reached.push_back(static_cast<std::size_t>(m));
+      queue.push_back(next);
     }
   }
-  return seen.size();
+  for (const std::size_t m : reached) seen[m] = 0;
+  return reached.size();
 }
 
 PlanCheckResult failure(std::optional<std::size_t> step, std::string reason) {
@@ -157,6 +163,7 @@ PlanCheckResult check_plan(const graph::Configuration& start, const graph::Confi
   for (std::size_t i = 0; i < n; ++i) occ.set(where[i], static_cast<std::int64_t>(i));
 
   std::vector<std::size_t> counted(n, 0);
+  std::vector<char> seen(n, 0);  // scratch of reachable_count
   for (std::size_t k = 0; k < steps.size(); ++k) {
     const PlanStep& s = steps[k];
     const std::string at = "step " + std::to_string(k) + ": ";
@@ -180,7 +187,7 @@ PlanCheckResult check_plan(const graph::Configuration& start, const graph::Confi
           break;
         }
       }
-      if (!other || reachable_count(occ, *other, s.from) != n - 1) {
+      if (!other || reachable_count(occ, *other, s.from, seen) != n - 1) {
         return failure(k, at + "the other modules are disconnected without the moving module at " + show(s.from));
       }
     }
@@ -190,7 +197,7 @@ PlanCheckResult check_plan(const graph::Configuration& start, const graph::Confi
     ++counted[m];
     // The rest is connected, so the whole is connected exactly when the moved module touches it; checked by
     // search anyway so that this does not rest on that argument.
-    if (reachable_count(occ, s.to, std::nullopt) != n) {
+    if (reachable_count(occ, s.to, std::nullopt, seen) != n) {
       return failure(k, at + "the configuration is disconnected after the move to " + show(s.to));
     }
   }
