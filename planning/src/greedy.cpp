@@ -57,11 +57,11 @@ public:
     const Cell margin{3, 3, 3};
     grid_ = Grid(low - margin, high + margin);
     goal_ = Grid(low - margin, high + margin);
-    dist_ = Grid(low - margin, high + margin);
-    route_ = Grid(low - margin, high + margin);
+    dist_ = ScratchGrid(low - margin, high + margin);
+    route_ = ScratchGrid(low - margin, high + margin);
     box_low_ = low - margin;
     box_high_ = high + margin;
-    if (pairs_) free_ = Grid(box_low_, box_high_);
+    if (pairs_) free_ = ScratchGrid(box_low_, box_high_);
     for (std::size_t i = 0; i < pos_.size(); ++i) grid_.set(pos_[i], static_cast<std::int32_t>(i));
     for (const Cell c : goal) goal_.set(c, 1);
     goal_cells_ = goal;
@@ -176,19 +176,22 @@ private:
     return ap;
   }
 
+  // Clears `dist` and sets 0 on every empty goal cell: the sources of a multi-source search, returned as its queue.
+  std::deque<Cell> seed_empty_goals(ScratchGrid& dist) const {
+    dist.clear();
+    std::deque<Cell> queue;
+    for (const Cell c : goal_cells_) {
+      if (grid_.occupied(c)) continue;
+      dist.set(c, 0);
+      queue.push_back(c);
+    }
+    return queue;
+  }
+
   // Move distance over the surface from every empty cell to the nearest empty goal cell, all modules in place
   // (the moving module's own absence is ignored: this only ranks candidates; the exact search decides).
   void flood() {
-    for (const Cell c : touched_) dist_.set(c, -1);
-    touched_.clear();
-    std::deque<Cell> queue;
-    for (const Cell c : goal_cells_) {
-      if (!grid_.occupied(c)) {
-        dist_.set(c, 0);
-        touched_.push_back(c);
-        queue.push_back(c);
-      }
-    }
+    std::deque<Cell> queue = seed_empty_goals(dist_);
     const auto occ = [&](Cell c) { return grid_.occupied(c); };
     while (!queue.empty()) {
       const Cell c = queue.front();
@@ -197,7 +200,6 @@ private:
       for_each_move(c, occ, [&](Cell to, MoveKind) {
         if (dist_.at(to) >= 0 || !dist_.inside(to)) return;
         dist_.set(to, d + 1);
-        touched_.push_back(to);
         queue.push_back(to);
       });
     }
@@ -230,13 +232,8 @@ private:
     const Cell a = pos_[m];
     const auto occ = [&](Cell c) { return c != a && grid_.occupied(c); };
     // Search tree in a grid reused across searches: each reached cell stores the move that reached it.
-    for (const Cell c : route_touched_) route_.set(c, -1);
-    route_touched_.clear();
-    const auto reach = [&](Cell to, std::int32_t code) {
-      route_.set(to, code);
-      route_touched_.push_back(to);
-    };
-    reach(a, kRouteRoot);
+    route_.clear();
+    route_.set(a, kRouteRoot);
     std::deque<Cell> queue{a};
     while (!queue.empty()) {
       const Cell c = queue.front();
@@ -254,7 +251,7 @@ private:
       }
       for_each_move(c, occ, [&](Cell to, MoveKind kind) {
         if (!grid_.inside(to) || route_.at(to) >= 0) return;
-        reach(to, encode_step(to - c) * 2 + (kind == MoveKind::slide ? 0 : 1));
+        route_.set(to, encode_step(to - c) * 2 + (kind == MoveKind::slide ? 0 : 1));
         queue.push_back(to);
       });
     }
@@ -449,16 +446,7 @@ private:
   // Free-space move distance (6 slides and 12 diagonal steps, obstacles ignored) from every cell of the box to
   // the nearest empty goal cell: an admissible, consistent heuristic for each module of a pair.
   void free_flood() {
-    for (const Cell c : free_touched_) free_.set(c, -1);
-    free_touched_.clear();
-    std::deque<Cell> queue;
-    for (const Cell c : goal_cells_) {
-      if (!grid_.occupied(c)) {
-        free_.set(c, 0);
-        free_touched_.push_back(c);
-        queue.push_back(c);
-      }
-    }
+    std::deque<Cell> queue = seed_empty_goals(free_);
     while (!queue.empty()) {
       const Cell c = queue.front();
       queue.pop_front();
@@ -466,7 +454,6 @@ private:
       const auto visit = [&](Cell to) {
         if (free_.index(to) < 0 || free_.at(to) >= 0) return;
         free_.set(to, d + 1);
-        free_touched_.push_back(to);
         queue.push_back(to);
       };
       for (const Cell u : kUnit) {
@@ -629,16 +616,13 @@ private:
   std::vector<Cell> goal_cells_;
   Grid grid_;
   Grid goal_;
-  Grid dist_;
-  std::vector<Cell> touched_;
+  ScratchGrid dist_;
   std::vector<std::uint64_t> tie_;
   bool outskirts_first_ = true;
   bool pairs_ = false;
   bool farthest_first_ = false;
-  Grid route_;  // route()'s search tree
-  std::vector<Cell> route_touched_;
-  Grid free_;  // free_flood()'s distances (pair travel only)
-  std::vector<Cell> free_touched_;
+  ScratchGrid route_;  // route()'s search tree
+  ScratchGrid free_;   // free_flood()'s distances (pair travel only)
   Cell box_low_;
   Cell box_high_;
   std::array<double, 3> centre_{0.0, 0.0, 0.0};

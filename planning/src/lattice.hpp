@@ -71,6 +71,29 @@ private:
   std::unordered_map<Cell, std::int32_t, graph::CellHash> sparse_;
 };
 
+// A Grid of per-search values (distances, search trees) that remembers the cells it wrote, so that the next
+// search clears only those instead of the whole box.
+class ScratchGrid {
+public:
+  ScratchGrid() = default;
+  ScratchGrid(Cell low, Cell high) : grid_(low, high) {}
+  [[nodiscard]] std::int32_t at(Cell c) const { return grid_.at(c); }
+  [[nodiscard]] bool inside(Cell c) const { return grid_.inside(c); }
+  [[nodiscard]] std::int64_t index(Cell c) const { return grid_.index(c); }
+  void set(Cell c, std::int32_t value) {
+    grid_.set(c, value);
+    written_.push_back(c);
+  }
+  void clear() {
+    for (const Cell c : written_) grid_.set(c, -1);
+    written_.clear();
+  }
+
+private:
+  Grid grid_;
+  std::vector<Cell> written_;
+};
+
 // Calls f(to, kind) for every legal move of a module at `from`, where `occupied(c)` says whether c holds
 // another module (the caller makes the mover itself read as empty). Targets are distinct.
 template <class Occupied, class F>
