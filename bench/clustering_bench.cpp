@@ -1,7 +1,7 @@
 // RUN (selection, clusters, both trees) and one simulated transition of RUN, VP and the centralised baseline, on
 // the Roombots chair and on random polycubes of 30 to 4000 modules (issue 5). Target: RUN on 4000 modules within
 // 100 ms. Run in Release on one core:
-//   build/release/bench/mrs_clustering_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
+//   build/release/bench/mrs_clustering_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 //     --benchmark_format=json
 // scripts/clustering_figures.sh fits the exponent of time and packets against μ (log-log least squares).
 //

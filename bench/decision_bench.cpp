@@ -98,7 +98,7 @@ BENCHMARK(BM_PipelinePerSlot)->Arg(100)->Arg(1000);
 // Batch reduction alone, per period of 100 slots.
 void BM_Reduce(benchmark::State& state) {
   const Readings& r = stream(100'000);
-  const std::vector<double> eps(3, state.range(0) / 100.0);
+  const std::vector<double> eps(3, static_cast<double>(state.range(0)) / 100.0);
   for (auto _ : state) {
     std::size_t stored = 0;
     for (std::size_t p = 0; p < 1000; ++p)

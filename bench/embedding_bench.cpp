@@ -8,7 +8,7 @@
 // scripts/embedding_figures.sh can build the table and the figures like Fig. 5.8–5.10 from the JSON output.
 //
 // Run (Release, one core):
-//   mrs_embedding_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
+//   mrs_embedding_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 //     --benchmark_format=json > embedding.json
 // The rooted variants (naive SET, FSET) can need up to |M2| passes; each decision has a time limit
 // (MRS_EMBED_BENCH_LIMIT wall-clock seconds, default 20) after which it counts as undecided rather than running for hours.

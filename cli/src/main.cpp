@@ -7,8 +7,33 @@
 #include <iostream>
 #include <map>
 
+#include "mrs/core/atomic_file.hpp"
 #include "mrs/core/error.hpp"
+#include "options.hpp"
 #include "registry.hpp"
+
+namespace {
+
+// Every message is one line of bounded length: control characters (a module id with a newline) are escaped and a
+// runaway quote is cut.
+std::string one_line(std::string_view text) {
+  constexpr std::size_t kLongest = 1000;
+  std::string out;
+  for (const char c : text) {
+    if (out.size() >= kLongest) {
+      out += "...";
+      break;
+    }
+    if (c == '\n') out += "\\n";
+    else if (c == '\r') out += "\\r";
+    else if (c == '\t') out += ' ';
+    else if (static_cast<unsigned char>(c) < 0x20) out += fmt::format("\\x{:02x}", static_cast<unsigned char>(c));
+    else out += c;
+  }
+  return out;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"mrs: self-reconfigurable modular robots — embedding, planning, clustering and decision "
@@ -21,25 +46,55 @@ int main(int argc, char** argv) {
   std::map<std::string, mrs::cli::Handler> handlers;
   for (const auto& command : registered) handlers[command.name] = command.setup(app);
 
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : static_cast<int>(mrs::ExitCode::input_error);
+  // A missing or unknown subcommand is named plainly, not with CLI11's "A subcommand is required".
+  std::string known;
+  for (const auto& command : registered) known += (known.empty() ? "" : ", ") + command.name;
+  if (argc < 2) {
+    std::cerr << "mrs: expected a subcommand (" << known << "); `mrs --help` lists them\n";
+    return static_cast<int>(mrs::ExitCode::input_error);
+  }
+  if (const std::string first = argv[1]; !first.empty() && first[0] != '-' && !handlers.contains(first)) {
+    std::cerr << "mrs: unknown subcommand '" << mrs::cli::shown(first) << "'; expected one of " << known << '\n';
+    return static_cast<int>(mrs::ExitCode::input_error);
   }
 
   try {
-    for (auto* sub : app.get_subcommands()) return handlers.at(sub->get_name())();
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    // One line, prefixed like every other message of the tool; CLI11's own text may span lines.
+    std::string message = e.what();
+    for (char& c : message)
+      if (c == '\n' || c == '\r') c = ' ';
+    while (!message.empty() && message.back() == ' ') message.pop_back();
+    std::cerr << "mrs: " << one_line(message) << '\n';
+    return static_cast<int>(mrs::ExitCode::input_error);
+  }
+
+  try {
+    for (auto* sub : app.get_subcommands()) {
+      const int code = handlers.at(sub->get_name())();
+      // Output lost on a full disk or a closed pipe is an error, not a success.
+      mrs::flush_standard_output();
+      return code;
+    }
   } catch (const mrs::InputError& e) {
-    std::cerr << "mrs: " << e.what() << '\n';
+    std::cerr << "mrs: " << one_line(e.what()) << '\n';
     return static_cast<int>(mrs::ExitCode::input_error);
   } catch (const std::bad_alloc&) {
-    std::cerr << "mrs: out of memory\n";
+    const std::string input = mrs::last_input_name();
+    std::cerr << "mrs: " << (input.empty() ? std::string("the parameters") : one_line(input))
+              << ": out of memory (the input or the parameters ask for more memory than this machine has)\n";
     return static_cast<int>(mrs::ExitCode::input_error);
   } catch (const std::exception& e) {
     // Not bad input: a failed self-check (e.g. a demo mission whose certificate did not verify). Exit code 4 keeps it
     // apart from the answers 0 / 1 / 3 and from input errors.
-    std::cerr << "mrs: internal failure: " << e.what() << '\n';
+    std::cerr << "mrs: internal failure: " << one_line(e.what()) << '\n';
     return 4;
   }
   return 0;

@@ -13,6 +13,7 @@
 namespace mrs::cli {
 
 inline int run_and_print_mission(mrs::controller::BuiltinMission& built, const std::string& heading, bool json) {
+  mrs::controller::validate_mission(built.mission, built.params);  // nothing is printed for a mission that cannot run
   if (!json) {
     fmt::print("{}\n", heading);
     built.params.on_period = [](const mrs::controller::PeriodRecord& p) {

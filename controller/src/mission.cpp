@@ -48,6 +48,8 @@ std::vector<proofs::PlanStep> to_steps(const planning::Plan& plan) {
   return steps;
 }
 
+}  // namespace
+
 void validate_mission(const Mission& mission, const MissionParams& params) {
   if (mission.initial_morphology.empty()) throw InputError("mission", "initial_morphology", "a morphology name");
   require_morphology(mission.initial_morphology, mission.modules, "initial_morphology");
@@ -81,6 +83,7 @@ void validate_mission(const Mission& mission, const MissionParams& params) {
   }
 }
 
+namespace {
 // The energy ledger keeps integer event counts per module and derives every energy from them in one expression
 // (initial − cost(counts so far)), never by subtracting step by step, so that rounding cannot accumulate.
 struct Ledger {

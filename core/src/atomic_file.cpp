@@ -1,60 +1,211 @@
 #include "mrs/core/atomic_file.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
+#include <mutex>
 #include <random>
-#include <sstream>
+#include <set>
+#include <utility>
 
 #include "mrs/core/error.hpp"
 
 namespace mrs {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The regular files read in this process, by (device, inode), so that no output can replace one of them.
+struct InputFiles {
+  std::mutex mutex;
+  std::set<std::pair<dev_t, ino_t>> files;
+  std::string last_name;
+};
+InputFiles& input_files() {
+  static InputFiles inputs;
+  return inputs;
+}
+
+std::string errno_text(int error) { return error == 0 ? std::string("unknown error") : std::strerror(error); }
+
+// Writes all of `contents` to the open descriptor, retrying short writes; returns 0 or the errno of the failure.
+int write_all(int fd, std::string_view contents) {
+  std::size_t done = 0;
+  while (done < contents.size()) {
+    const ssize_t n = ::write(fd, contents.data() + done, contents.size() - done);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      return errno;
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  return 0;
+}
+
+// A device, FIFO or socket is written in place: replacing it by a regular file would destroy it (/dev/null as root).
+void write_in_place(const std::string& path, std::string_view contents) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
+  if (fd < 0) throw InputError(path, "", "cannot open the output for writing: " + errno_text(errno));
+  const int error = write_all(fd, contents);
+  const int closed = ::close(fd);
+  if (error != 0) throw InputError(path, "", "cannot write the output: " + errno_text(error));
+  if (closed != 0) throw InputError(path, "", "cannot write the output: " + errno_text(errno));
+}
+
+void refuse_if_input(const std::string& path, const struct stat& info) {
+  auto& inputs = input_files();
+  const std::lock_guard lock(inputs.mutex);
+  if (inputs.files.contains({info.st_dev, info.st_ino})) {
+    throw InputError(path, "", "refusing to overwrite a file this command reads as input; choose another output file");
+  }
+}
+
+}  // namespace
+
+std::string source_name(const std::string& path) { return path == "-" ? std::string("<stdin>") : path; }
+
+void flush_standard_output() {
+  std::cout.flush();
+  errno = 0;
+  const bool flushed = std::fflush(stdout) == 0;
+  const int error = errno;
+  if (!flushed || std::ferror(stdout) != 0 || !std::cout) {
+    std::clearerr(stdout);
+    std::cout.clear();
+    throw InputError("<stdout>", "", "cannot write the output: " + errno_text(flushed ? 0 : error));
+  }
+}
 
 void write_file_atomically(const std::string& path, std::string_view contents) {
   if (path == "-") {
     std::cout.write(contents.data(), static_cast<std::streamsize>(contents.size()));
-    std::cout.flush();
+    flush_standard_output();
     return;
   }
-  namespace fs = std::filesystem;
-  const fs::path target(path);
-  std::random_device entropy;
-  const fs::path temporary = target.parent_path() / (target.filename().string() + ".tmp-" + std::to_string(entropy()));
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(path, "", std::string("cannot create the output file: ") + std::strerror(errno));
-    out.write(contents.data(), static_cast<std::streamsize>(contents.size()));
-    out.flush();
-    if (!out) {
-      std::error_code ignored;
-      fs::remove(temporary, ignored);
-      throw InputError(path, "", "cannot write the output file");
+  if (path.empty()) throw InputError("<output>", "", "expected an output file name, found an empty one");
+  struct stat info {};
+  fs::path target(path);
+  if (::stat(path.c_str(), &info) == 0) {
+    if (S_ISDIR(info.st_mode)) throw InputError(path, "", "expected a file to write, found a directory");
+    if (!S_ISREG(info.st_mode)) {
+      write_in_place(path, contents);
+      return;
     }
-  }
-  std::error_code error;
-  fs::rename(temporary, target, error);
-  if (error) {
+    refuse_if_input(path, info);
+    // Through a symbolic link, replace the file it points to and keep the link.
     std::error_code ignored;
-    fs::remove(temporary, ignored);
-    throw InputError(path, "", "cannot move the output file into place: " + error.message());
+    if (fs::is_symlink(fs::symlink_status(target, ignored))) target = fs::canonical(target, ignored);
+  }
+  std::random_device entropy;
+  const fs::path temporary = target.parent_path() / ("." + target.filename().string() + ".tmp-" + std::to_string(entropy()));
+  const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+  if (fd < 0) throw InputError(path, "", "cannot create the output file: " + errno_text(errno));
+  int error = write_all(fd, contents);
+  if (error == 0 && ::fsync(fd) != 0 && errno != EINVAL) error = errno;
+  if (::close(fd) != 0 && error == 0) error = errno;
+  if (error != 0) {
+    ::unlink(temporary.c_str());
+    throw InputError(path, "", "cannot write the output file: " + errno_text(error));
+  }
+  if (::rename(temporary.c_str(), target.c_str()) != 0) {
+    error = errno;
+    ::unlink(temporary.c_str());
+    throw InputError(path, "", "cannot move the output file into place: " + errno_text(error));
   }
 }
 
-std::string read_file(const std::string& path) {
-  if (path == "-") {
-    std::ostringstream buffer;
-    buffer << std::cin.rdbuf();
-    return buffer.str();
+void refuse_output_onto_input(const std::string& output, std::initializer_list<std::string> inputs) {
+  struct stat out {};
+  if (output.empty() || output == "-" || ::stat(output.c_str(), &out) != 0 || !S_ISREG(out.st_mode)) return;
+  for (const std::string& input : inputs) {
+    struct stat in {};
+    if (input.empty() || input == "-" || ::stat(input.c_str(), &in) != 0) continue;
+    if (in.st_dev == out.st_dev && in.st_ino == out.st_ino) {
+      throw InputError(output, "", "refusing to overwrite the input " + input + "; choose another output file");
+    }
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", std::string("cannot open the file: ") + std::strerror(errno));
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  if (in.bad()) throw InputError(path, "", "cannot read the file");
-  return buffer.str();
+}
+
+std::string last_input_name() {
+  auto& inputs = input_files();
+  const std::lock_guard lock(inputs.mutex);
+  return inputs.last_name;
+}
+
+std::string read_file(const std::string& path) {
+  const std::string name = source_name(path);
+  {
+    auto& inputs = input_files();
+    const std::lock_guard lock(inputs.mutex);
+    inputs.last_name = name;
+  }
+  int fd = STDIN_FILENO;
+  if (path == "-") {
+    static std::atomic<bool> stdin_read{false};
+    if (stdin_read.exchange(true)) {
+      throw InputError(name, "", "standard input can be read only once; give a file for the other input");
+    }
+  } else {
+    fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) throw InputError(name, "", "cannot open the file: " + errno_text(errno));
+  }
+  struct stat info {};
+  if (::fstat(fd, &info) == 0) {
+    if (S_ISDIR(info.st_mode)) {
+      if (fd != STDIN_FILENO) ::close(fd);
+      throw InputError(name, "", "expected a file to read, found a directory");
+    }
+    if (S_ISREG(info.st_mode) && fd != STDIN_FILENO) {
+      auto& inputs = input_files();
+      const std::lock_guard lock(inputs.mutex);
+      inputs.files.insert({info.st_dev, info.st_ino});
+    }
+  }
+  std::string text;
+  std::size_t line = 1;
+  std::size_t line_start = 0;
+  char buffer[1 << 16];
+  for (;;) {
+    const ssize_t n = ::read(fd, buffer, sizeof buffer);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      const int error = errno;
+      if (fd != STDIN_FILENO) ::close(fd);
+      throw InputError(name, "", "cannot read the file: " + errno_text(error));
+    }
+    if (n == 0) break;
+    const std::string_view chunk(buffer, static_cast<std::size_t>(n));
+    // Our formats are text: a NUL byte means binary data (an executable, /dev/zero), reported where it is.
+    if (const auto nul = chunk.find('\0'); nul != std::string_view::npos) {
+      const std::string_view before = chunk.substr(0, nul);
+      const auto newlines = static_cast<std::size_t>(std::count(before.begin(), before.end(), '\n'));
+      const std::size_t last_newline = before.rfind('\n');
+      const std::size_t column = last_newline == std::string_view::npos ? text.size() + nul - line_start + 1 : nul - last_newline;
+      if (fd != STDIN_FILENO) ::close(fd);
+      throw InputError(name, "line " + std::to_string(line + newlines) + ", column " + std::to_string(column),
+                       "expected text, found a NUL byte (binary data)");
+    }
+    for (std::size_t i = 0; i < chunk.size(); ++i)
+      if (chunk[i] == '\n') {
+        ++line;
+        line_start = text.size() + i + 1;
+      }
+    if (text.size() + chunk.size() > kMaxInputBytes) {
+      if (fd != STDIN_FILENO) ::close(fd);
+      throw InputError(name, "", "larger than the input limit of 1 GiB");
+    }
+    text.append(chunk);
+  }
+  if (fd != STDIN_FILENO) ::close(fd);
+  return text;
 }
 
 }  // namespace mrs

@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <fmt/format.h>
+#include <set>
+#include <vector>
 
 #include "mrs/core/error.hpp"
 
@@ -36,23 +38,101 @@ std::string line_column(std::string_view text, std::size_t byte) {
   return fmt::format("line {}, column {}", line, column);
 }
 
+
+// Cuts what a message quotes from the input, so that a 10^6-digit number cannot echo itself into the message.
+std::string shortened(std::string text) {
+  constexpr std::size_t kLongest = 160;
+  if (text.size() > kLongest) text = text.substr(0, kLongest) + "...";
+  return text;
+}
+
+// Tracks the JSON path while nlohmann parses, so that a duplicate key is reported at its path (the last one would
+// silently win otherwise).
+class DuplicateKeyGuard {
+public:
+  explicit DuplicateKeyGuard(const std::string& source) : source_(&source) {}
+
+  bool operator()(int /*depth*/, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
+    using Event = nlohmann::json::parse_event_t;
+    switch (event) {
+      case Event::object_start:
+      case Event::array_start:
+        enter_element();
+        frames_.push_back({event == Event::object_start, {}, {}, 0});
+        break;
+      case Event::object_end:
+      case Event::array_end:
+        frames_.pop_back();
+        break;
+      case Event::key: {
+        Frame& frame = frames_.back();
+        frame.key = parsed.get<std::string>();
+        if (!frame.keys.insert(frame.key).second) {
+          throw InputError(*source_, path(), "duplicate key \"" + shortened(frame.key) + "\" (each key once per object)");
+        }
+        break;
+      }
+      case Event::value:
+        enter_element();
+        break;
+    }
+    return true;
+  }
+
+private:
+  struct Frame {
+    bool object;
+    std::set<std::string> keys;
+    std::string key;
+    std::size_t next_index;  // arrays: the index of the next element
+  };
+  // A value starts inside an array: count it, so that paths name the element.
+  void enter_element() {
+    if (!frames_.empty() && !frames_.back().object) ++frames_.back().next_index;
+  }
+  [[nodiscard]] std::string path() const {
+    std::string out;
+    for (const Frame& f : frames_) {
+      if (f.object) {
+        out += (out.empty() ? "" : ".") + shortened(f.key);
+      } else {
+        out += "[" + std::to_string(f.next_index == 0 ? 0 : f.next_index - 1) + "]";
+      }
+    }
+    return out;
+  }
+  const std::string* source_;
+  std::vector<Frame> frames_;
+};
+
 }  // namespace
 
 nlohmann::json parse_json(std::string_view text, const std::string& source) {
+  // A UTF-8 byte order mark is accepted, as in the CSV reader.
+  if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
   try {
-    return nlohmann::json::parse(text.begin(), text.end());
+    return nlohmann::json::parse(text.begin(), text.end(), DuplicateKeyGuard(source));
   } catch (const nlohmann::json::parse_error& e) {
     // nlohmann's byte is 1-based and points just past the offending character.
     const std::size_t byte = e.byte > 0 ? e.byte - 1 : 0;
     std::string what = e.what();
     const auto colon = what.rfind(": ");
     const std::string detail = colon == std::string::npos ? what : what.substr(colon + 2);
-    throw InputError(source, line_column(text, byte), "malformed JSON: " + detail);
+    throw InputError(source, line_column(text, byte), "malformed JSON: " + shortened(detail));
   } catch (const nlohmann::json::exception& e) {
-    // Raised while parsing for values JSON allows but a double cannot hold (e.g. 1e999).
+    // Raised while parsing for values JSON allows but a double cannot hold (e.g. 1e400): nlohmann names the number
+    // but not where it is, so the first place that number stands in the text is given.
     std::string what = e.what();
     const auto bracket = what.find("] ");
-    throw InputError(source, "", "unreadable JSON: " + (bracket == std::string::npos ? what : what.substr(bracket + 2)));
+    std::string detail = bracket == std::string::npos ? what : what.substr(bracket + 2);
+    std::string position;
+    if (const auto open = detail.find('\''); open != std::string::npos) {
+      const auto close = detail.find('\'', open + 1);
+      const std::string number = detail.substr(open + 1, close == std::string::npos ? std::string::npos : close - open - 1);
+      if (const auto at = text.find(number); !number.empty() && at != std::string_view::npos) position = line_column(text, at);
+      detail = detail.substr(0, open) + "'" + shortened(number) + "'";
+    }
+    throw InputError(source, position, "unreadable JSON: " + detail + " (a number beyond the range of a double)");
   }
 }
 

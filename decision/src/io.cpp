@@ -78,6 +78,8 @@ double parse_reading(const Field& field, std::size_t line, const std::string& de
 Readings read_readings_csv(std::string_view text, const std::string& source) {
   Readings out;
   out.source = source;
+  // A UTF-8 byte order mark (spreadsheets write one) is accepted, as in the JSON readers.
+  if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
   std::size_t line_number = 0;
   std::size_t position = 0;
   bool have_header = false;

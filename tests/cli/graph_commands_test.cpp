@@ -87,7 +87,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadFile{"negative energy", R"({"format": "mrs-design-1", "modules": [{"id": 0, "energy": -0.5}]})",
                 "modules[0].energy: expected a non-negative energy, found -0.5"},
         BadFile{"non-finite energy", R"({"format": "mrs-design-1", "modules": [{"id": 0, "energy": -1e400}]})",
-                "unreadable JSON: number overflow parsing '-1e400'"}));
+                "line 1, column 60: unreadable JSON: number overflow parsing '-1e400' (a number beyond the range of a double)"},
+        BadFile{"duplicate key", R"({"format": "mrs-design-1", "modules": [{"id": 0, "id": 1}]})",
+                "modules[0].id: duplicate key \"id\" (each key once per object)"}));
 
 TEST(Tool, MissingFileIsAnInputError) {
   const auto run = run_tool("show /nonexistent/design.json");

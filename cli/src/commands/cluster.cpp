@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <memory>
@@ -15,15 +16,18 @@
 #include <string>
 
 #include "mrs/clustering/run.hpp"
+#include "mrs/clustering/scenario.hpp"
 #include "mrs/clustering/simulation.hpp"
 #include "mrs/core/error.hpp"
 #include "mrs/graph/io.hpp"
 #include "mrs/graph/json.hpp"
+#include "options.hpp"
 #include "registry.hpp"
 #if defined(MRS_HAVE_PLANNING)
 #include "mrs/core/atomic_file.hpp"
 #include "mrs/graph/configuration.hpp"
 #include "mrs/planning/plan.hpp"
+#include "plan_input.hpp"
 #endif
 
 namespace {
@@ -45,8 +49,12 @@ struct ClusterOptions {
   bool json = false;
 };
 
-cl::ModuleState read_state(const mrs::graph::Design& design, const ClusterOptions& o) {
+// Residual energy per module: the file's, else --energy, else Table 4.1's E/μ for this μ (said in `note`, so that
+// a generated design, which carries no energy, clusters as the README shows).
+cl::ModuleState read_state(const mrs::graph::Design& design, const ClusterOptions& o, std::string& note) {
   cl::ModuleState state;
+  const double table_energy = cl::roombots_budget(std::max<std::size_t>(design.module_count(), 1)).module_energy;
+  std::size_t defaulted = 0;
   for (std::size_t i = 0; i < design.module_count(); ++i) {
     const auto& module = design.modules()[i];
     if (module.energy) {
@@ -54,17 +62,20 @@ cl::ModuleState read_state(const mrs::graph::Design& design, const ClusterOption
     } else if (o.energy) {
       state.residual_energy.push_back(*o.energy);
     } else {
-      throw mrs::InputError(o.config, fmt::format("modules[{}].energy", i),
-                            fmt::format("module {} has no energy: give every module an \"energy\" or pass --energy",
-                                        module.label.to_string()));
+      state.residual_energy.push_back(table_energy);
+      ++defaulted;
     }
   }
-  if (o.actions < 0) throw mrs::InputError("parameters", "--actions", fmt::format("expected a count >= 0, got {}", o.actions));
+  if (defaulted > 0) {
+    note = fmt::format("{} module{} without energy start with {:g} units (Table 4.1's E/mu for mu = {}); pass --energy "
+                       "to choose",
+                       defaulted, defaulted == 1 ? "" : "s", table_energy, design.module_count());
+  }
   state.actions.assign(design.module_count(), static_cast<std::uint32_t>(o.actions));
   if (!o.plan.empty()) {
 #if defined(MRS_HAVE_PLANNING)
     const auto start = mrs::graph::Configuration::from_design(design, o.config);
-    const auto plan = mrs::planning::parse_plan(mrs::read_file(o.plan), start, o.plan);
+    const auto plan = mrs::cli::read_checked_plan(o.plan, start);
     for (std::size_t i = 0; i < plan.actions.size() && i < state.actions.size(); ++i) {
       state.actions[i] = static_cast<std::uint32_t>(plan.actions[i]);
     }
@@ -121,16 +132,17 @@ const mrs::cli::CommandRegistrar kCluster{"cluster", 60, [](CLI::App& app) {
                                  "configuration, and one simulated transition for RUN, VP and a centralised planner");
   sub->add_option("config", o->config, "the configuration (mrs-design-1 file, - for standard input)")->required();
   sub->add_option("--n", o->hops, "spatial correlation: modules within fewer than n hops are neighbours (>= 1)")
-      ->capture_default_str();
-  sub->add_option("--N", o->neighbours, "neighbour threshold: a clique has |M_i| >= N (>= 1)")->capture_default_str();
-  sub->add_option("--T", o->actions_threshold, "action threshold: a clique has A_i <= T (>= 0)")->capture_default_str();
-  sub->add_option("--I", o->energy_threshold, "energy threshold: a clique has Er_i >= I (>= 0)")->capture_default_str();
-  sub->add_option("--energy", o->energy, "residual energy of modules whose file entry has none");
-  sub->add_option("--actions", o->actions, "A_i of every module when no --plan is given")->capture_default_str();
+      ->capture_default_str()
+      ->check(mrs::cli::integer_in(1, 1'000'000));
+  sub->add_option("--N", o->neighbours, "neighbour threshold: a clique has |M_i| >= N (>= 1)")->capture_default_str()->check(mrs::cli::integer_in(1, 1'000'000'000));
+  sub->add_option("--T", o->actions_threshold, "action threshold: a clique has A_i <= T (>= 0)")->capture_default_str()->check(mrs::cli::integer_in(0, 4'294'967'295));
+  sub->add_option("--I", o->energy_threshold, "energy threshold: a clique has Er_i >= I (>= 0)")->capture_default_str()->check(mrs::cli::real_in(0, mrs::cli::kLargeReal));
+  sub->add_option("--energy", o->energy, "residual energy of modules whose file entry has none")->check(mrs::cli::real_in(0, mrs::cli::kLargeReal));
+  sub->add_option("--actions", o->actions, "A_i of every module when no --plan is given")->capture_default_str()->check(mrs::cli::integer_in(0, 4'294'967'295));
   sub->add_option("--plan", o->plan, "a plan JSON file for CONFIG (SPEC §5) whose per-module actions give A_i");
-  sub->add_option("--packet-cost", o->packet_cost, "energy per packet sent")->capture_default_str();
-  sub->add_option("--receive-cost", o->receive_cost, "energy per packet received")->capture_default_str();
-  sub->add_option("--action-cost", o->action_cost, "energy per action")->capture_default_str();
+  sub->add_option("--packet-cost", o->packet_cost, "energy per packet sent")->capture_default_str()->check(mrs::cli::real_in(0, 1e6));
+  sub->add_option("--receive-cost", o->receive_cost, "energy per packet received")->capture_default_str()->check(mrs::cli::real_in(0, 1e6));
+  sub->add_option("--action-cost", o->action_cost, "energy per action")->capture_default_str()->check(mrs::cli::real_in(0, 1e6));
   sub->add_flag("--json", o->json, "machine-readable output");
   return mrs::cli::Handler{[o] {
     const mrs::graph::Design design = mrs::graph::read_design(o->config);
@@ -141,12 +153,10 @@ const mrs::cli::CommandRegistrar kCluster{"cluster", 60, [](CLI::App& app) {
     params.energy_threshold = o->energy_threshold;
     params.energy = {o->packet_cost, o->receive_cost, o->action_cost};
     cl::validate(design, params, {std::vector<double>(design.module_count(), 0.0),
-                                  std::vector<std::uint32_t>(design.module_count(), 0), {}}, "parameters");
-    if (o->energy && (!std::isfinite(*o->energy) || *o->energy < 0)) {
-      throw mrs::InputError("parameters", "--energy", fmt::format("expected a finite energy >= 0, got {}", *o->energy));
-    }
-    const cl::ModuleState state = read_state(design, *o);
-    cl::validate(design, params, state, o->config);
+                                  std::vector<std::uint32_t>(design.module_count(), 0), {}}, mrs::source_name(o->config));
+    std::string energy_note;
+    const cl::ModuleState state = read_state(design, *o, energy_note);
+    cl::validate(design, params, state, mrs::source_name(o->config));
     cl::RunResult result;
     const auto run_report = cl::simulate_run(design, params, state, &result);
     const auto problem = cl::verify(design, result, state);
@@ -167,6 +177,7 @@ const mrs::cli::CommandRegistrar kCluster{"cluster", 60, [](CLI::App& app) {
       out["cliques"] = cliques;
       out["fallback"] = result.fallback;
       out["note"] = result.note;
+      out["energy_note"] = energy_note;
       auto clusters = nlohmann::ordered_json::array();
       for (std::size_t k = 0; k < result.cliques.size(); ++k) {
         auto members = nlohmann::ordered_json::array();
@@ -187,6 +198,7 @@ const mrs::cli::CommandRegistrar kCluster{"cluster", 60, [](CLI::App& app) {
     fmt::print("RUN on '{}' ({} modules, {} links): n = {}, N = {}, T = {}, I = {}\n", design.name(), n,
                design.link_count(), params.hops, params.neighbour_threshold, params.action_threshold,
                params.energy_threshold);
+    if (!energy_note.empty()) fmt::print("energy      {}\n", energy_note);
     if (result.fallback) fmt::print("note        {}\n", result.note);
     fmt::print("cliques     {} ({:.1f} % of the modules)\n", result.cliques.size(),
                100.0 * static_cast<double>(result.cliques.size()) / static_cast<double>(n));

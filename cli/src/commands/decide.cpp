@@ -15,6 +15,7 @@
 #include "mrs/decision/io.hpp"
 #include "mrs/decision/report.hpp"
 #include "mrs/decision/scenario.hpp"
+#include "options.hpp"
 #include "registry.hpp"
 
 namespace {
@@ -39,7 +40,7 @@ const mrs::cli::CommandRegistrar kDecide{"decide", 40, [](CLI::App& app) {
                   "Decision config JSON (mrs-decision-1: detectors with epsilon, resolution and score bands; events "
                   "and their morphologies; period). Default: the thesis' scenario");
   sub->add_option("--epsilon", options->epsilon, "Without --config: the thesis' epsilon for all detectors (default 0.5)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(mrs::cli::real_in(0, 1e300, true));
   sub->add_flag("--json", options->json, "Machine-readable output");
   sub->footer("Exit codes: 0 success, 2 bad input (the message names the file, line and column or JSON path).");
   return mrs::cli::Handler{[options] {

@@ -14,6 +14,7 @@
 #include "mrs/core/error.hpp"
 #include "mrs/embedding/embed.hpp"
 #include "mrs/graph/io.hpp"
+#include "options.hpp"
 #include "registry.hpp"
 
 namespace {
@@ -100,14 +101,15 @@ const mrs::cli::CommandRegistrar kEmbed{"embed", 30, [](CLI::App& app) {
                   "auto (default), set, set-naive, fset, fset-ranked (trees only), exact, spanning")
       ->check(CLI::IsMember({"auto", "set", "set-naive", "fset", "fset-ranked", "exact", "spanning"}));
   sub->add_option("--ts", options->ts, "FSET training sample, percent of the super-design's modules (default 10)")
-      ->check(CLI::Range(0.001, 100.0));
-  sub->add_option("--seed", options->seed, "seed of root orders, samples and spanning trees (default 1)");
+      ->check(mrs::cli::real_in(0, 100, true));
+  sub->add_option("--seed", options->seed, "seed of root orders, samples and spanning trees (default 1)")
+      ->check(mrs::cli::integer_in(0, mrs::cli::kMaxSeed));
   sub->add_option("--time-limit", options->time_limit, "seconds before answering undecided (default: none)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(mrs::cli::real_in(0, 1e9));
   sub->add_flag("--json", options->json, "machine-readable output");
   return mrs::cli::Handler{[options] {
     if (options->sub == "-" && options->super == "-") {
-      throw mrs::InputError("-", "", "standard input can be read only once: give at most one design as -");
+      throw mrs::InputError("<stdin>", "", "standard input can be read only once; give a file for the other input");
     }
     const mrs::graph::Design sub_design = mrs::graph::read_design(options->sub);
     const mrs::graph::Design super_design = mrs::graph::read_design(options->super);

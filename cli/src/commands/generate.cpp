@@ -5,6 +5,7 @@
 #include "mrs/core/atomic_file.hpp"
 #include "mrs/graph/catalogue.hpp"
 #include "mrs/graph/io.hpp"
+#include "options.hpp"
 #include "registry.hpp"
 
 namespace {
@@ -28,8 +29,8 @@ const mrs::cli::CommandRegistrar kGenerate{"generate", 10, [](CLI::App& app) {
   auto options = std::make_shared<GenerateOptions>();
   auto* sub = app.add_subcommand("generate", "Write a built-in morphology or a generated design (mrs-design-1)");
   sub->add_option("kind", options->kind, "Morphology or generator kind (see below)")->required();
-  sub->add_option("--modules,-n", options->modules, "Exact number of modules")->required();
-  sub->add_option("--seed", options->seed, "Seed of the seeded kinds")->capture_default_str();
+  sub->add_option("--modules,-n", options->modules, "Exact number of modules")->required()->check(mrs::cli::integer_in(1, 10'000'000));
+  sub->add_option("--seed", options->seed, "Seed of the seeded kinds")->capture_default_str()->check(mrs::cli::integer_in(0, mrs::cli::kMaxSeed));
   sub->add_option("-o,--output", options->output, "Output file (default: standard output)");
   sub->footer(kinds_help());
   return mrs::cli::Handler{[options] {

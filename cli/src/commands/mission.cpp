@@ -13,6 +13,7 @@
 #include "mrs/core/error.hpp"
 #include "mrs/decision/io.hpp"
 #include "mission_output.hpp"
+#include "options.hpp"
 #include "registry.hpp"
 
 namespace {
@@ -31,11 +32,12 @@ const mrs::cli::CommandRegistrar kMission{"mission", 75, [](CLI::App& app) {
   auto o = std::make_shared<MissionOptions>();
   auto* sub = app.add_subcommand("mission", "Run a whole mission of the system controller (the thesis' loop)");
   sub->add_option("name", o->name, "sensing | roombots | mtran")->required();
-  sub->add_option("--modules", o->modules, "Modules per morphology (>= 10)")->capture_default_str();
-  sub->add_option("--energy", o->energy, "Every module's initial energy (default: Table 4.1's E/mu)");
+  sub->add_option("--modules", o->modules, "Modules per morphology (>= 10)")->capture_default_str()->check(mrs::cli::integer_in(1, 10'000'000));
+  sub->add_option("--energy", o->energy, "Every module's initial energy (default: Table 4.1's E/mu)")
+      ->check(mrs::cli::real_in(0, mrs::cli::kLargeReal));
   sub->add_option("--readings", o->readings, "Readings CSV for the sensing mission (header of detector names)");
   sub->add_option("--config", o->config, "Decision config (mrs-decision-1) for --readings");
-  sub->add_option("--seed", o->seed, "Seed of the generator, planner and embedding")->capture_default_str();
+  sub->add_option("--seed", o->seed, "Seed of the generator, planner and embedding")->capture_default_str()->check(mrs::cli::integer_in(0, mrs::cli::kMaxSeed));
   sub->add_flag("--json", o->json, "Machine-readable output");
   return mrs::cli::Handler{[o] {
     mrs::controller::BuiltinMission b = mrs::controller::builtin_mission(o->name, o->modules, o->seed);

@@ -9,6 +9,7 @@
 #include "mrs/graph/algorithms.hpp"
 #include "mrs/graph/io.hpp"
 #include "mrs/planning/plan.hpp"
+#include "options.hpp"
 #include "registry.hpp"
 
 namespace {
@@ -52,11 +53,12 @@ const mrs::cli::CommandRegistrar kPlan{"plan", 50, [](CLI::App& app) {
       ->check(CLI::IsMember({"as-given", "overlap"}));
   sub->add_option("--ompl-planner", o->ompl_planner, "with --planner ompl: auto, LatticeAStar or LatticeGreedy")
       ->check(CLI::IsMember({"auto", "LatticeAStar", "LatticeGreedy"}));
-  sub->add_option("--seed", o->seed, "tie breaking of the greedy planner");
-  sub->add_option("--time-limit", o->time_limit, "seconds (0: none; ompl defaults to 10)")->check(CLI::NonNegativeNumber);
+  sub->add_option("--seed", o->seed, "tie breaking of the greedy planner")->check(mrs::cli::integer_in(0, mrs::cli::kMaxSeed));
+  sub->add_option("--time-limit", o->time_limit, "seconds (0: none; ompl defaults to 10)")->check(mrs::cli::real_in(0, 1e9));
   sub->add_flag("--json", o->json, "Machine-readable output: the plan JSON of SPEC §5 plus ratio, planner, seconds");
   sub->add_option("-o,--output", o->output, "also write the plan JSON to this file");
   return mrs::cli::Handler{[o] {
+    mrs::refuse_output_onto_input(o->output, {o->from, o->to});
     const auto start = load(o->from);
     auto goal = load(o->to);
     if (start.module_count() != goal.module_count()) {

@@ -12,11 +12,13 @@
 #include "mrs/core/error.hpp"
 #include "mrs/graph/io.hpp"
 #include "mrs/render/svg.hpp"
+#include "options.hpp"
 #include "registry.hpp"
 
 #if MRS_HAVE_PLANNING
 #include "mrs/graph/configuration.hpp"
 #include "mrs/planning/plan.hpp"
+#include "plan_input.hpp"
 #endif
 
 namespace {
@@ -32,33 +34,6 @@ struct RenderCommandOptions {
   bool no_legend = false;
 };
 
-#if MRS_HAVE_PLANNING
-// The plan must apply to the start as written: each move starts where its module is and ends on an empty cell.
-// planning::frames() takes that as a precondition, so a bad plan file is reported here as bad input.
-void check_applicable(const mrs::graph::Configuration& start, const mrs::planning::Plan& plan,
-                      const std::string& source) {
-  std::vector<mrs::graph::Cell> where = start.cells();
-  std::unordered_map<mrs::graph::Cell, std::size_t, mrs::graph::CellHash> occupant;
-  for (std::size_t i = 0; i < where.size(); ++i) occupant[where[i]] = i;
-  const auto text = [](mrs::graph::Cell c) { return fmt::format("[{}, {}, {}]", c.x, c.y, c.z); };
-  for (std::size_t k = 0; k < plan.moves.size(); ++k) {
-    const auto& move = plan.moves[k];
-    const std::size_t i = move.module.index();
-    if (where[i] != move.from) {
-      throw mrs::InputError(source, fmt::format("moves[{}].from", k),
-                            fmt::format("expected {}, where module {} is at that step, found {}", text(where[i]),
-                                        start.design().module(move.module).label.to_string(), text(move.from)));
-    }
-    if (occupant.count(move.to) != 0) {
-      throw mrs::InputError(source, fmt::format("moves[{}].to", k),
-                            fmt::format("expected an empty cell, but {} is occupied at that step", text(move.to)));
-    }
-    occupant.erase(where[i]);
-    where[i] = move.to;
-    occupant[move.to] = i;
-  }
-}
-#endif
 
 const mrs::cli::CommandRegistrar kRender{"render", 25, [](CLI::App& app) {
   auto options = std::make_shared<RenderCommandOptions>();
@@ -71,15 +46,17 @@ const mrs::cli::CommandRegistrar kRender{"render", 25, [](CLI::App& app) {
                   "Plan JSON (as written by `mrs plan --json`) to apply to FILE: draws the frames, moved modules "
                   "highlighted");
   sub->add_option("--max-frames", options->max_frames, "With --plan: at most this many frames, sampled evenly")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(mrs::cli::integer_in(1, 100'000));
   sub->add_flag("--animate", options->animate, "With --plan: one SMIL-animated picture instead of a strip");
 #endif
   sub->add_option("--size", options->pixels, "Longer side of the picture in pixels")
       ->capture_default_str()
-      ->check(CLI::Range(50, 20000));
+      ->check(mrs::cli::integer_in(50, 20000));
   sub->add_option("--title", options->title, "Title above the picture (default: name and module count)");
   sub->add_flag("--no-legend", options->no_legend, "Leave out the colour legend");
   return mrs::cli::Handler{[options] {
+    mrs::refuse_output_onto_input(options->output, {options->file, options->plan});
     const auto design = mrs::graph::read_design(options->file);
     mrs::render::RenderOptions render;
     render.title = options->title;
@@ -91,12 +68,10 @@ const mrs::cli::CommandRegistrar kRender{"render", 25, [](CLI::App& app) {
     } else {
 #if MRS_HAVE_PLANNING
       if (options->file == "-" && options->plan == "-") {
-        throw mrs::InputError("-", "", "FILE and --plan cannot both read standard input");
+        throw mrs::InputError("<stdin>", "", "standard input can be read only once; give a file for the other input");
       }
       const auto start = mrs::graph::Configuration::from_design(design, options->file);
-      const auto plan =
-          mrs::planning::parse_plan(mrs::read_file(options->plan), start, options->plan == "-" ? "<stdin>" : options->plan);
-      check_applicable(start, plan, options->plan);
+      const auto plan = mrs::cli::read_checked_plan(options->plan, start);
       std::vector<mrs::graph::Design> frames;
       for (const auto& frame : mrs::planning::frames(start, plan)) frames.push_back(frame.design());
       mrs::render::FramesOptions strip;

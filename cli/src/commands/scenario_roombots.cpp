@@ -26,6 +26,7 @@
 #include "mrs/planning/plan.hpp"
 #include "mrs/render/chart.hpp"
 #include "mrs/render/svg.hpp"
+#include "options.hpp"
 #include "registry.hpp"
 #include "scenario_registry.hpp"
 
@@ -467,6 +468,16 @@ int run_roombots_scenario(std::optional<std::size_t> modules, bool json, const s
   } else {
     sizes.assign(cl::kRoombotsModules.begin(), cl::kRoombotsModules.end());
   }
+  // Everything is checked before any output: the folder is made (or found) first, so that a bad -o never comes
+  // after a printed report.
+  if (!output.empty()) {
+    std::error_code error;
+    std::filesystem::create_directories(output, error);
+    if (error || !std::filesystem::is_directory(output)) {
+      throw InputError(output, "", "expected a folder for the figures: " +
+                                       (error ? error.message() : std::string("a file of that name exists")));
+    }
+  }
   const auto runs = run_all(sizes);
   if (json) {
     nlohmann::ordered_json out;
@@ -480,9 +491,6 @@ int run_roombots_scenario(std::optional<std::size_t> modules, bool json, const s
     for (const auto& run : runs) print_text(run);
   }
   if (!output.empty()) {
-    std::error_code error;
-    std::filesystem::create_directories(output, error);
-    if (error) throw InputError(output, "", "cannot create the output folder: " + error.message());
     const auto files = write_figures(runs, output);
     write_file_atomically((std::filesystem::path(output) / "roombots.md").string(), markdown(runs));
     if (!json) fmt::print("wrote {} figures and roombots.md into {}\n", files.size(), output);
@@ -518,7 +526,8 @@ const mrs::cli::ScenarioRegistrar kRoombots{
     "Roombots (thesis ch. 4): chair→table→chair→cane→chair→table→cane→table; RUN vs VP vs centralised",
     [](CLI::App& mission) {
       auto o = std::make_shared<RoombotsOptions>();
-      mission.add_option("--modules", o->modules, "μ, modules per morphology (>= 10; default: 30, 50 and 100)");
+      mission.add_option("--modules", o->modules, "μ, modules per morphology (>= 10; default: 30, 50 and 100)")
+          ->check(mrs::cli::integer_in(1, 10'000'000));
       mission.add_flag("--json", o->json, "Machine-readable output");
       mission.add_option("-o,--output", o->output, "Also write the figures (SVG) and roombots.md into this folder");
       return mrs::cli::Handler{[o] { return mrs::cli::run_roombots_scenario(o->modules, o->json, o->output); }};

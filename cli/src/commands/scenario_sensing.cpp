@@ -14,6 +14,7 @@
 #include "mrs/core/error.hpp"
 #include "mrs/decision/report.hpp"
 #include "mrs/decision/scenario.hpp"
+#include "options.hpp"
 #include "scenario_registry.hpp"
 
 namespace {
@@ -40,10 +41,11 @@ const mrs::cli::ScenarioRegistrar kSensing{
     [](CLI::App& mission) {
       auto options = std::make_shared<SensingOptions>();
       mission.add_option("--epsilon", options->epsilon, "The ε of the detailed run (one of 0.2, 0.5, 0.75, 1)")
-          ->capture_default_str();
-      mission.add_option("--seed", options->seed, "Seed of the built-in generator")->capture_default_str();
+          ->capture_default_str()
+          ->check(mrs::cli::real_in(0, 1e9, true));
+      mission.add_option("--seed", options->seed, "Seed of the built-in generator")->capture_default_str()->check(mrs::cli::integer_in(0, mrs::cli::kMaxSeed));
       mission.add_option("--periods", options->periods, "Periods of 100 slots to generate")
-          ->check(CLI::Range(1, 1'000'000))
+          ->check(mrs::cli::integer_in(1, 1'000'000))
           ->capture_default_str();
       mission.add_option("--data", options->data,
                          "Use the real extracts in this folder (intel-lab/, argo/) instead of the generator");

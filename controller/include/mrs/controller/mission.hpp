@@ -169,6 +169,10 @@ struct MissionResult {
 /// and the checks.
 [[nodiscard]] MissionResult run_mission(const Mission& mission, const MissionParams& params);
 
+/// Throws mrs::InputError for everything run_mission() would reject, before any work: a caller that prints
+/// progress calls it first, so that nothing is printed for a mission that cannot run.
+void validate_mission(const Mission& mission, const MissionParams& params);
+
 /// A built-in mission with the parameters the thesis gives it.
 struct BuiltinMission {
   Mission mission;

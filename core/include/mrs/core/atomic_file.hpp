@@ -1,18 +1,47 @@
 #pragma once
 /// \file
-/// Writing output files atomically: nothing half-written is ever left under the final name.
+/// Reading input files and writing output files safely: nothing half-written is ever left under the final name,
+/// a device or FIFO is written in place (never replaced), a directory is refused, and no command overwrites a file
+/// it read as input.
 
+#include <cstddef>
 #include <string>
 #include <string_view>
+#include <initializer_list>
 
 namespace mrs {
 
-/// Writes `contents` to a temporary file beside `path`, flushes it, then renames it over `path`.
-/// On any failure the temporary file is removed and mrs::InputError is thrown naming `path`;
-/// `path` itself is either untouched or complete. `-` writes to standard output instead.
+/// The largest input mrs reads (1 GiB); a larger file or stream is refused with an InputError.
+inline constexpr std::size_t kMaxInputBytes = std::size_t{1} << 30;
+
+/// Writes `contents` to `path`:
+/// - a regular file (or a new name) is replaced atomically: written to a temporary file beside it, flushed, then
+///   renamed over it (through a symbolic link, the file it points to is replaced and the link kept);
+/// - an existing device, FIFO or socket (e.g. /dev/null, /dev/stdout) is written in place, never replaced;
+/// - a directory is refused; a regular file that this process read as input (see read_file) is refused;
+/// - `-` writes to standard output and flushes it.
+/// Every failure (including a full disk or a closed pipe) throws mrs::InputError naming `path` (`<stdout>` for `-`);
+/// `path` is then either untouched or complete.
 void write_file_atomically(const std::string& path, std::string_view contents);
 
-/// Reads a whole file (`-` reads standard input). Throws mrs::InputError naming `path` if it cannot be read.
+/// Reads a whole text file (`-` reads standard input, named `<stdin>` in messages). Throws mrs::InputError naming
+/// the file when it cannot be read, is a directory, holds a NUL byte (binary data: the position is given) or is
+/// larger than kMaxInputBytes. Remembers a regular file so that write_file_atomically will not overwrite it.
 [[nodiscard]] std::string read_file(const std::string& path);
+
+/// The name of `path` in messages: `<stdin>` for `-`, else the path as given.
+[[nodiscard]] std::string source_name(const std::string& path);
+
+/// Throws mrs::InputError when `output` names the same existing regular file as any of `inputs` (compared by
+/// device and inode, so other spellings and hard links count). Commands call it before any work so that a clash is
+/// reported before anything is printed; `-` and paths that do not exist yet never clash.
+void refuse_output_onto_input(const std::string& output, std::initializer_list<std::string> inputs);
+
+/// The name of the last input read_file() opened (`<stdin>` for `-`), empty before the first: the tool names it
+/// when it runs out of memory.
+[[nodiscard]] std::string last_input_name();
+
+/// Flushes standard output and throws mrs::InputError (`<stdout>`) if anything written to it was lost.
+void flush_standard_output();
 
 }  // namespace mrs

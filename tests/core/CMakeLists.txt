@@ -1,0 +1,1 @@
+mrs_add_test_suite(core LIBS mrs::core)
