@@ -6,6 +6,12 @@ here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 seconds=${1:-30}
 "$here/scripts/build.sh" fuzz mrs_fuzz_targets
 cd "$here"
+# The CLI-level target drives a built tool: the sanitizer build's when there is one (CI builds it first), else the
+# release build's (built here when missing).
+if [ -z "${MRS_FUZZ_TOOL:-}" ]; then
+  if [ -x build/asan-ubsan/cli/mrs ]; then export MRS_FUZZ_TOOL=$here/build/asan-ubsan/cli/mrs
+  else "$here/scripts/build.sh" release mrs >/dev/null; export MRS_FUZZ_TOOL=$here/build/release/cli/mrs; fi
+fi
 status=0
 for binary in build/fuzz/fuzz/*/fuzz_*; do
   [ -x "$binary" ] || continue

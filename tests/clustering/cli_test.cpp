@@ -45,12 +45,12 @@ TEST(ClusterCommand, SaysSoWhenItFallsBack) {
 TEST(ClusterCommand, RejectsBadParametersWithExitCode2) {
   const auto plate = write_plate("plate_bad.json", 14.0);
   const std::array<std::pair<const char*, const char*>, 6> cases{{
-      {"--N 0", "N must be at least 1"},
-      {"--n 0", "n must be at least 1"},
-      {"--T -1", "T must be non-negative"},
-      {"--I -2", "I must be finite and non-negative"},
-      {"--packet-cost -1", "packet-cost"},
-      {"--actions -3", "--actions"},
+      {"--N 0", "mrs: --N: expected an integer from 1 to 1000000000, got 0"},
+      {"--n 0", "mrs: --n: expected an integer from 1 to 1000000, got 0"},
+      {"--T -1", "mrs: --T: expected an integer from 0 to 4294967295, got -1"},
+      {"--I -2", "mrs: --I: expected a number from 0 to 1e+300, got -2"},
+      {"--packet-cost -1", "mrs: --packet-cost: expected a number from 0 to 1e+06, got -1"},
+      {"--actions -3", "mrs: --actions: expected an integer from 0 to 4294967295, got -3"},
   }};
   for (const auto& [flag, needle] : cases) {
     const auto out = run("cluster " + plate + " " + flag);
@@ -59,16 +59,17 @@ TEST(ClusterCommand, RejectsBadParametersWithExitCode2) {
   }
 }
 
-TEST(ClusterCommand, RejectsNegativeOrMissingEnergiesWithExitCode2) {
+TEST(ClusterCommand, RejectsNegativeEnergiesAndDefaultsMissingOnesSayingSo) {
   const auto negative = run("cluster " + write_plate("plate_negative.json", -1.0));
   EXPECT_EQ(negative.code, 2) << negative.output;
   EXPECT_NE(negative.output.find("modules[4].energy"), std::string::npos) << negative.output;
   const std::string bare = ::testing::TempDir() + "bare.json";
   std::ofstream(bare) << R"({"format": "mrs-design-1", "name": "pair", "modules": [{"id": 0, "cell": [0,0,0]},
                            {"id": 1, "cell": [1,0,0]}]})";
+  // A design without energies (as `mrs generate` writes them) clusters with Table 4.1's E/mu, and says so.
   const auto missing = run("cluster " + bare);
-  EXPECT_EQ(missing.code, 2) << missing.output;
-  EXPECT_NE(missing.output.find("--energy"), std::string::npos) << missing.output;
+  EXPECT_EQ(missing.code, 0) << missing.output;
+  EXPECT_NE(missing.output.find("2 modules without energy start with 20 units"), std::string::npos) << missing.output;
   EXPECT_EQ(run("cluster " + bare + " --energy -4").code, 2);
   EXPECT_EQ(run("cluster " + bare + " --energy 4").code, 0);
 }
