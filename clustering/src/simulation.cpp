@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <limits>
+#include <optional>
+#include <utility>
 
 #include "mrs/core/assert.hpp"
 
@@ -38,37 +40,58 @@ private:
   TransitionReport& report_;
 };
 
-// BFS from `source`; parent = the lowest-rank neighbour one hop closer (the first copy in a synchronous round
-// when equally early copies are ordered by label). Stops expanding at depth `limit`.
-struct BfsTree {
-  std::vector<std::uint32_t> dist;
-  std::vector<ModuleId> parent;
-  std::vector<ModuleId> order;
-};
+// BFS from a source; parent = the lowest-rank neighbour one hop closer (the first copy in a synchronous round
+// when equally early copies are ordered by label). Stops expanding at depth `limit`. The per-module arrays are
+// allocated once and reused across sources: a search stamps the modules it reaches with its own number and
+// writes nothing else, so a search costs the size of the ball it explores, never O(n) (neighbour discovery runs
+// one per module).
+class LocalBfs {
+public:
+  explicit LocalBfs(std::size_t n) : stamp_(n, 0), dist_(n, 0), parent_(n) {}
 
-BfsTree bfs_tree(const graph::Design& design, ModuleId source, const std::vector<std::uint32_t>& rank,
-                 std::uint32_t limit = kUnreached) {
-  BfsTree t;
-  t.dist.assign(design.module_count(), kUnreached);
-  t.parent.assign(design.module_count(), source);
-  t.dist[source.index()] = 0;
-  t.order.push_back(source);
-  for (std::size_t head = 0; head < t.order.size(); ++head) {
-    const ModuleId u = t.order[head];
-    if (t.dist[u.index()] == limit) continue;
-    for (const ModuleId v : design.neighbours(u)) {
-      const auto vi = v.index();
-      if (t.dist[vi] == kUnreached) {
-        t.dist[vi] = t.dist[u.index()] + 1;
-        t.parent[vi] = u;
-        t.order.push_back(v);
-      } else if (t.dist[vi] == t.dist[u.index()] + 1 && rank[u.index()] < rank[t.parent[vi].index()]) {
-        t.parent[vi] = u;
+  void run(const graph::Design& design, ModuleId source, const std::vector<std::uint32_t>& rank,
+           std::uint32_t limit = kUnreached) {
+    if (++current_ == 0) {  // 2^32 searches: start the stamps again
+      std::fill(stamp_.begin(), stamp_.end(), 0);
+      current_ = 1;
+    }
+    order_.assign(1, source);
+    reach(source, 0, source);
+    for (std::size_t head = 0; head < order_.size(); ++head) {
+      const ModuleId u = order_[head];
+      const std::uint32_t du = dist_[u.index()];
+      if (du == limit) continue;
+      for (const ModuleId v : design.neighbours(u)) {
+        const auto vi = v.index();
+        if (stamp_[vi] != current_) {
+          reach(v, du + 1, u);
+          order_.push_back(v);
+        } else if (dist_[vi] == du + 1 && rank[u.index()] < rank[parent_[vi].index()]) {
+          parent_[vi] = u;
+        }
       }
     }
   }
-  return t;
-}
+  /// The modules reached by the last search, in BFS order (parents before children).
+  [[nodiscard]] const std::vector<ModuleId>& order() const { return order_; }
+  /// Hop distance and parent of a module reached by the last search.
+  [[nodiscard]] std::uint32_t dist(ModuleId v) const { return dist_[v.index()]; }
+  [[nodiscard]] ModuleId parent(ModuleId v) const { return parent_[v.index()]; }
+  /// Parents indexed by module, meaningful for the modules reached by the last search.
+  [[nodiscard]] const std::vector<ModuleId>& parents() const { return parent_; }
+
+private:
+  void reach(ModuleId v, std::uint32_t d, ModuleId parent) {
+    stamp_[v.index()] = current_;
+    dist_[v.index()] = d;
+    parent_[v.index()] = parent;
+  }
+  std::vector<std::uint32_t> stamp_;
+  std::vector<std::uint32_t> dist_;
+  std::vector<ModuleId> parent_;
+  std::vector<ModuleId> order_;
+  std::uint32_t current_ = 0;
+};
 
 bool better_candidate(ModuleId a, ModuleId b, const std::vector<double>& energy,
                       const std::vector<std::uint32_t>& rank) {
@@ -100,15 +123,36 @@ void finish(const graph::Design& design, const EnergyModel& model, const ModuleS
   r.total_consumed = model.cost(r.total_sent, r.total_received, r.total_actions);
 }
 
-// Commands from `head` down a tree path to `v` and acks back: once, or once per action of v.
-void command_and_ack(Ledger& ledger, ModuleId v, ModuleId head, const std::vector<ModuleId>& parent,
-                     std::uint64_t actions, Commands commands) {
-  if (actions == 0) return;
-  const std::uint64_t copies = commands == Commands::per_action ? actions : 1;
-  for (ModuleId x = v; x != head; x = parent[x.index()]) {
-    ledger.send(parent[x.index()], x, Phase::command, copies);
-    ledger.send(x, parent[x.index()], Phase::ack, copies);
+// Packets that every module v of a tree sends (or receives) along its tree path to the head, weight(v) of them:
+// the link (parent(x), x) carries the total weight of x's subtree. Calls link(x, load) for every link with a
+// positive load, so the cost is the tree's size, not the sum of its path lengths. `order` lists the tree's
+// modules, parents before children (the head first; the head's own weight is not used); `load` is a per-module
+// scratch of zeros, left zero.
+template <class Weight, class Link>
+void path_loads(const std::vector<ModuleId>& order, const std::vector<ModuleId>& parent,
+                std::vector<std::uint64_t>& load, Weight weight, Link link) {
+  for (std::size_t k = order.size(); k-- > 1;) {
+    const ModuleId x = order[k];
+    const std::uint64_t total = load[x.index()] + weight(x);
+    load[x.index()] = 0;
+    if (total == 0) continue;
+    link(x, total);
+    load[parent[x.index()].index()] += total;
   }
+  if (!order.empty()) load[order.front().index()] = 0;
+}
+
+// Commands from the head down each moving module's tree path and acks back: once per module, or once per action.
+void commands_and_acks(Ledger& ledger, const std::vector<ModuleId>& order, const std::vector<ModuleId>& parent,
+                       const ModuleState& state, Commands commands, std::vector<std::uint64_t>& load) {
+  const auto copies = [&](ModuleId v) -> std::uint64_t {
+    const std::uint64_t actions = state.actions[v.index()];
+    return commands == Commands::per_action || actions == 0 ? actions : 1;
+  };
+  path_loads(order, parent, load, copies, [&](ModuleId x, std::uint64_t packets) {
+    ledger.send(parent[x.index()], x, Phase::command, packets);
+    ledger.send(x, parent[x.index()], Phase::ack, packets);
+  });
 }
 
 }  // namespace
@@ -153,27 +197,125 @@ bool is_setup_phase(Phase phase) {
   }
 }
 
+namespace {
+
+// Lower bounds on every module's total hop distance to all others in a connected design, from the triangle
+// inequality: d(v, w) >= |d(L, w) - d(L, v)| for a few landmarks L (each next one farthest from the previous), and,
+// when every module has a cell, d(v, w) >= the Manhattan distance of their cells (a link joins face-adjacent
+// cells). Returns no bounds when the design is not connected.
+std::optional<std::vector<std::uint64_t>> total_distance_bounds(const graph::Design& design,
+                                                                const std::vector<std::uint32_t>& rank) {
+  constexpr int kLandmarks = 4;
+  const std::size_t n = design.module_count();
+  std::vector<std::uint64_t> bound(n, 0);
+  LocalBfs bfs(n);
+  ModuleId landmark{0};
+  for (int l = 0; l < kLandmarks; ++l) {
+    bfs.run(design, landmark, rank);
+    if (bfs.order().size() != n) return std::nullopt;
+    // Σ_w |d(L, w) - k| for every level k, from the level histogram.
+    const std::uint32_t depth = bfs.dist(bfs.order().back());
+    std::vector<std::uint64_t> count(depth + 1, 0);
+    for (const ModuleId v : bfs.order()) ++count[bfs.dist(v)];
+    std::vector<std::uint64_t> at_level(depth + 1, 0);
+    std::uint64_t below = 0, below_sum = 0, above_sum = 0;
+    for (std::uint32_t k = 0; k <= depth; ++k) above_sum += count[k] * k;
+    for (std::uint32_t k = 0; k <= depth; ++k) {
+      // below: modules at levels < k; above_sum: Σ levels of modules at levels >= k
+      const std::uint64_t above = n - below;
+      at_level[k] = (k * below - below_sum) + (above_sum - k * above);
+      below += count[k];
+      below_sum += count[k] * k;
+      above_sum -= count[k] * k;
+    }
+    for (const ModuleId v : bfs.order()) bound[v.index()] = std::max(bound[v.index()], at_level[bfs.dist(v)]);
+    landmark = bfs.order().back();
+  }
+  if (design.has_cells()) {
+    std::vector<std::uint64_t> manhattan(n, 0);
+    std::vector<std::pair<long long, std::uint32_t>> axis(n);
+    for (int a = 0; a < 3; ++a) {
+      for (std::uint32_t i = 0; i < n; ++i) {
+        const graph::Cell c = *design.module(ModuleId{i}).cell;
+        axis[i] = {a == 0 ? c.x : a == 1 ? c.y : c.z, i};
+      }
+      std::sort(axis.begin(), axis.end());
+      long long total = 0;
+      for (const auto& [x, i] : axis) total += x;
+      long long before = 0;  // Σ coordinates of the modules sorted before
+      for (std::size_t r = 0; r < n; ++r) {
+        const auto [x, i] = axis[r];
+        const auto lower = static_cast<long long>(r), upper = static_cast<long long>(n - r - 1);
+        const long long after = total - before - x;
+        manhattan[i] += static_cast<std::uint64_t>((x * lower - before) + (after - x * upper));
+        before += x;
+      }
+    }
+    for (std::size_t i = 0; i < n; ++i) bound[i] = std::max(bound[i], manhattan[i]);
+  }
+  return bound;
+}
+
+}  // namespace
+
+// Every module's total distance, but searched in increasing order of a lower bound and each search abandoned once
+// its own running bound (the distances found so far, plus one more level for every module not yet settled)
+// cannot beat the best so far; the search stops when the next bound cannot. Exact: the same module as trying all.
 ModuleId median_module(const graph::Design& design) {
   MRS_ASSERT(!design.empty(), "a median needs modules");
   const auto rank = label_ranks(design);
+  const std::size_t n = design.module_count();
+  const auto bounds = total_distance_bounds(design, rank);
+  const bool prune = bounds.has_value();
+  std::vector<ModuleId> candidates = design.ids();
+  if (prune) {
+    std::sort(candidates.begin(), candidates.end(), [&](ModuleId a, ModuleId b) {
+      const auto ba = (*bounds)[a.index()], bb = (*bounds)[b.index()];
+      return ba != bb ? ba < bb : rank[a.index()] < rank[b.index()];
+    });
+  }
   ModuleId best{0};
   std::uint64_t best_total = std::numeric_limits<std::uint64_t>::max();
-  std::vector<std::uint32_t> dist(design.module_count());
+  // A total of at least `lower` for module s cannot beat the best (ties go to the lower label).
+  const auto hopeless = [&](std::uint64_t lower, ModuleId s) {
+    return lower > best_total || (lower == best_total && rank[s.index()] > rank[best.index()]);
+  };
+  std::vector<std::uint32_t> stamp(n, 0);
+  std::vector<std::uint32_t> dist(n, 0);
   std::vector<ModuleId> queue;
-  for (const ModuleId s : design.ids()) {
-    std::fill(dist.begin(), dist.end(), kUnreached);
+  queue.reserve(n);
+  std::uint32_t search = 0;
+  for (const ModuleId s : candidates) {
+    if (prune && hopeless((*bounds)[s.index()], s)) break;  // the candidates' bounds only grow from here
+    ++search;
     queue.assign(1, s);
+    stamp[s.index()] = search;
     dist[s.index()] = 0;
     std::uint64_t total = 0;
+    bool abandoned = false;
+    std::size_t level_end = 1;
     for (std::size_t head = 0; head < queue.size(); ++head) {
       const ModuleId u = queue[head];
       total += dist[u.index()];
       for (const ModuleId v : design.neighbours(u)) {
-        if (dist[v.index()] != kUnreached) continue;
+        if (stamp[v.index()] == search) continue;
+        stamp[v.index()] = search;
         dist[v.index()] = dist[u.index()] + 1;
         queue.push_back(v);
       }
+      if (prune && head + 1 == level_end) {
+        // Levels 0..d are settled; the modules found at d + 1 are there, all others at least at d + 2.
+        const std::uint64_t d = dist[u.index()];
+        const std::uint64_t next = queue.size() - level_end;
+        const std::uint64_t lower = total + next * (d + 1) + (n - queue.size()) * (d + 2);
+        if (hopeless(lower, s)) {
+          abandoned = true;
+          break;
+        }
+        level_end = queue.size();
+      }
     }
+    if (abandoned) continue;
     if (total < best_total || (total == best_total && rank[s.index()] < rank[best.index()])) {
       best = s;
       best_total = total;
@@ -195,11 +337,12 @@ TransitionReport simulate_run(const graph::Design& design, const RunParams& para
   // neighbour_discovery: a beacon with TTL n-1 per origin.
   if (params.hops >= 2) {
     const auto forward_limit = static_cast<std::uint32_t>(params.hops - 2);
+    LocalBfs bfs(n);
     for (const ModuleId origin : design.ids()) {
-      const BfsTree t = bfs_tree(design, origin, rank, forward_limit + 1);
-      for (const ModuleId u : t.order) {
-        if (t.dist[u.index()] > forward_limit) continue;
-        ledger.broadcast(u, u == origin ? origin : t.parent[u.index()], Phase::neighbour_discovery);
+      bfs.run(design, origin, rank, forward_limit + 1);
+      for (const ModuleId u : bfs.order()) {
+        if (bfs.dist(u) > forward_limit) continue;
+        ledger.broadcast(u, u == origin ? origin : bfs.parent(u), Phase::neighbour_discovery);
       }
     }
   }
@@ -303,9 +446,11 @@ TransitionReport simulate_run(const graph::Design& design, const RunParams& para
     ledger.send(v, parent, Phase::summary);
     ledger.send(parent, v, Phase::schedule);
   }
-  for (const ModuleId v : design.ids()) {
-    const ModuleId head = result.cliques[result.cluster_of[v.index()]];
-    command_and_ack(ledger, v, head, result.intra_parent, state.actions[v.index()], commands);
+  {
+    std::vector<std::uint64_t> load(n, 0);
+    for (const Tree& tree : result.intra_trees) {
+      commands_and_acks(ledger, tree.members, result.intra_parent, state, commands, load);
+    }
   }
   for (const ModuleId v : design.ids()) {
     if (result.on_inter_tree[v.index()] && v != result.inter_tree.root) {
@@ -333,15 +478,18 @@ TransitionReport simulate_sink_protocol(const graph::Design& design, const Energ
   const ModuleId sink = report.sink;
   // The shortest-path tree from the sink: the centralised planner's unicast routes, and VP's gradient (a
   // module's next hop up the gradient is its lowest-label neighbour one hop closer to the sink).
-  const BfsTree t = bfs_tree(design, sink, rank);
+  LocalBfs t(design.module_count());
+  t.run(design, sink, rank);
+  const std::vector<ModuleId>& parent = t.parents();
+  std::vector<std::uint64_t> load(design.module_count(), 0);
   if (protocol == Protocol::vp) {
-    for (const ModuleId v : t.order) ledger.broadcast(v, v == sink ? sink : t.parent[v.index()], Phase::gradient);
-    for (const ModuleId v : design.ids()) {
-      if (v == sink || state.actions[v.index()] == 0) continue;
-      for (ModuleId x = v; x != sink; x = t.parent[x.index()]) ledger.send(x, t.parent[x.index()], Phase::request);
-    }
+    for (const ModuleId v : t.order()) ledger.broadcast(v, v == sink ? sink : parent[v.index()], Phase::gradient);
+    // Each moving module's request climbs the gradient to the sink.
+    const auto moving = [&](ModuleId v) -> std::uint64_t { return state.actions[v.index()] == 0 ? 0 : 1; };
+    path_loads(t.order(), parent, load, moving,
+               [&](ModuleId x, std::uint64_t packets) { ledger.send(x, parent[x.index()], Phase::request, packets); });
   }
-  for (const ModuleId v : design.ids()) command_and_ack(ledger, v, sink, t.parent, state.actions[v.index()], commands);
+  commands_and_acks(ledger, t.order(), parent, state, commands, load);
   finish(design, model, state, report);
   return report;
 }

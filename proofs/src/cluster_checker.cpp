@@ -1,9 +1,10 @@
 // The cluster checker: plain breadth-first searches over the design, written without looking at clustering/.
 #include "mrs/proofs/cluster_checker.hpp"
 
+#include <algorithm>
 #include <deque>
-#include <sstream>
 #include <limits>
+#include <sstream>
 
 namespace mrs::proofs {
 
@@ -38,15 +39,32 @@ std::string name(const graph::Design& design, graph::ModuleId id) { return desig
 
 CheckResult fail(std::string reason) { return CheckResult{false, std::move(reason)}; }
 
-// Checks that `tree` is a tree rooted at tree.root over existing links; fills the depth of every member
-// (-1 for non-members). `what` names the tree in messages.
+// Per-module scratch shared by the tree checks: parent (-2: not a member, -1: the root) and depth (-1: not a
+// member) of the tree checked last. Each check resets only the modules the previous one touched, so checking K
+// trees costs the sum of their sizes, not K·n.
+struct TreeScratch {
+  explicit TreeScratch(std::size_t n) : parent(n, -2), depth(n, -1) {}
+  std::vector<long> parent;
+  std::vector<long> depth;
+  std::vector<std::size_t> touched;  // the modules whose parent is set
+  std::vector<std::size_t> path;
+};
+
+// Checks that `tree` is a tree rooted at tree.root over existing links; leaves in s.depth the depth of every
+// member (-1 for non-members). `what` names the tree in messages.
 CheckResult check_tree(const graph::Design& design, const TreeCertificate& tree, const std::string& what,
-                       std::vector<long>& depth) {
+                       TreeScratch& s) {
   const std::size_t n = design.module_count();
-  depth.assign(n, -1);
+  for (const std::size_t v : s.touched) {
+    s.parent[v] = -2;
+    s.depth[v] = -1;
+  }
+  s.touched.clear();
   if (tree.root.index() >= n) return fail(what + ": root is not a module");
-  std::vector<long> parent(n, -2);  // -2: not a member
+  std::vector<long>& parent = s.parent;
+  std::vector<long>& depth = s.depth;
   parent[tree.root.index()] = -1;
+  s.touched.push_back(tree.root.index());
   for (const auto& [child, par] : tree.child_parent) {
     if (child.index() >= n || par.index() >= n) return fail(what + ": a link names a module that does not exist");
     if (child == tree.root) return fail(cat(what, ": the root ", name(design, child), " has a parent"));
@@ -57,12 +75,16 @@ CheckResult check_tree(const graph::Design& design, const TreeCertificate& tree,
       return fail(cat(what, ": ", name(design, child), " - ", name(design, par), " is not a link of the design"));
     }
     parent[child.index()] = static_cast<long>(par.index());
+    s.touched.push_back(child.index());
   }
   depth[tree.root.index()] = 0;
-  // Resolve depths by walking up; a walk longer than n steps, or one that leaves the members, is a defect.
-  for (std::size_t v = 0; v < n; ++v) {
-    if (parent[v] == -2 || depth[v] >= 0) continue;
-    std::vector<std::size_t> path;
+  // Resolve depths by walking up, members in increasing index; a walk longer than n steps, or one that leaves
+  // the members, is a defect.
+  std::sort(s.touched.begin(), s.touched.end());
+  for (const std::size_t v : s.touched) {
+    if (depth[v] >= 0) continue;
+    std::vector<std::size_t>& path = s.path;
+    path.clear();
     std::size_t x = v;
     while (depth[x] < 0) {
       if (path.size() > n) return fail(cat(what, ": a cycle through module ", name(design, graph::ModuleId{static_cast<std::uint32_t>(v)})));
@@ -77,6 +99,32 @@ CheckResult check_tree(const graph::Design& design, const TreeCertificate& tree,
     for (auto it = path.rbegin(); it != path.rend(); ++it) depth[*it] = depth[static_cast<std::size_t>(parent[*it])] + 1;
   }
   return CheckResult{true, ""};
+}
+
+// True when clique q beats clique mine under the tie rule (more energy, then lower label rank).
+bool wins_tie(const ClusterCertificate& c, graph::ModuleId q, graph::ModuleId mine) {
+  const double eq = (*c.energies)[q.index()];
+  const double em = (*c.energies)[mine.index()];
+  return eq > em || (eq == em && (*c.label_rank)[q.index()] < (*c.label_rank)[mine.index()]);
+}
+
+// The message for a module whose clique is not a nearest one, or loses a tie: full distances from every clique,
+// one at a time (only on failure, so the O(K·(n + m)) time is spent on rejected certificates only).
+std::string nearest_clique_failure(const graph::Design& design, const ClusterCertificate& c, std::size_t v) {
+  const auto vid = graph::ModuleId{static_cast<std::uint32_t>(v)};
+  const std::size_t mine = c.cluster_of[v];
+  const long dm = distances_from(design, c.cliques[mine])[v];
+  if (dm == kFar) return cat("module ", name(design, vid), " cannot reach its clique");
+  for (std::size_t q = 0; q < c.cliques.size(); ++q) {
+    const long dq = distances_from(design, c.cliques[q])[v];
+    if (dq < dm) {
+      return cat("module ", name(design, vid), " is ", dm, " hops from its clique ", name(design, c.cliques[mine]), " but ", dq, " from clique ", name(design, c.cliques[q]));
+    }
+    if (c.energies.has_value() && q != mine && dq == dm && wins_tie(c, c.cliques[q], c.cliques[mine])) {
+      return cat("module ", name(design, vid), " is as near to clique ", name(design, c.cliques[q]), " as to ", name(design, c.cliques[mine]), ", which wins the tie rule");
+    }
+  }
+  return cat("module ", name(design, vid), ": inconsistent nearest-clique distances");  // unreachable
 }
 
 }  // namespace
@@ -101,40 +149,74 @@ CheckResult check_clusters(const graph::Design& design, const ClusterCertificate
     if (c.cluster_of[v] >= k) return fail(cat("module ", name(design, graph::ModuleId{static_cast<std::uint32_t>(v)}), " is in no cluster"));
   }
 
-  // Nearest clique, by one independent BFS per clique.
-  std::vector<std::vector<long>> dist(k);
-  for (std::size_t q = 0; q < k; ++q) dist[q] = distances_from(design, c.cliques[q]);
   const bool tie_rule = c.energies.has_value();
   if (tie_rule && (c.energies->size() != n || !c.label_rank.has_value() || c.label_rank->size() != n)) {
     return fail("the tie rule needs one energy and one label rank per module");
   }
-  for (std::size_t v = 0; v < n; ++v) {
-    const auto vid = graph::ModuleId{static_cast<std::uint32_t>(v)};
-    const std::size_t mine = c.cluster_of[v];
-    if (dist[mine][v] == kFar) return fail(cat("module ", name(design, vid), " cannot reach its clique"));
-    for (std::size_t q = 0; q < k; ++q) {
-      if (dist[q][v] < dist[mine][v]) {
-        return fail(cat("module ", name(design, vid), " is ", dist[mine][v], " hops from its clique ", name(design, c.cliques[mine]), " but ", dist[q][v], " from clique ", name(design, c.cliques[q])));
+
+  // Nearest clique. One BFS from all cliques at once gives every module's distance to its nearest clique,
+  // nearest[v]. Then one BFS per clique q that enters a module v only at distance nearest[v]: every module on a
+  // shortest path from q to a module q is nearest to has q as a nearest clique too, so this BFS reaches exactly
+  // the modules q is nearest to, at their distance from q, and the work is the number of (module, nearest clique)
+  // pairs times the degree instead of K·(n + m).
+  std::vector<long> nearest(n, kFar);
+  std::vector<graph::ModuleId> queue;
+  for (const auto q : c.cliques) {
+    nearest[q.index()] = 0;
+    queue.push_back(q);
+  }
+  for (std::size_t head = 0; head < queue.size(); ++head) {
+    const graph::ModuleId u = queue[head];
+    for (const graph::ModuleId v : design.neighbours(u)) {
+      if (nearest[v.index()] != kFar) continue;
+      nearest[v.index()] = nearest[u.index()] + 1;
+      queue.push_back(v);
+    }
+  }
+  std::vector<bool> mine_is_nearest(n, false);  // v's clique is at distance nearest[v]
+  std::vector<bool> beaten(n, false);           // an equally near clique wins the tie rule against v's clique
+  std::vector<std::size_t> reached_by(n, k);    // the clique whose BFS reached v last (k: none yet)
+  std::vector<long> dist(n, 0);                 // distance from that clique
+  for (std::size_t q = 0; q < k; ++q) {
+    const auto source = c.cliques[q];
+    queue.assign(1, source);
+    reached_by[source.index()] = q;
+    dist[source.index()] = 0;
+    for (std::size_t head = 0; head < queue.size(); ++head) {
+      const graph::ModuleId u = queue[head];
+      const std::size_t ui = u.index();
+      if (c.cluster_of[ui] == q) {
+        mine_is_nearest[ui] = true;
+      } else if (tie_rule && wins_tie(c, source, c.cliques[c.cluster_of[ui]])) {
+        beaten[ui] = true;
       }
-      if (tie_rule && q != mine && dist[q][v] == dist[mine][v]) {
-        const double eq = (*c.energies)[c.cliques[q].index()];
-        const double em = (*c.energies)[c.cliques[mine].index()];
-        const bool other_wins = eq > em || (eq == em && (*c.label_rank)[c.cliques[q].index()] <
-                                                             (*c.label_rank)[c.cliques[mine].index()]);
-        if (other_wins) {
-          return fail(cat("module ", name(design, vid), " is as near to clique ", name(design, c.cliques[q]), " as to ", name(design, c.cliques[mine]), ", which wins the tie rule"));
-        }
+      for (const graph::ModuleId v : design.neighbours(u)) {
+        const std::size_t vi = v.index();
+        if (reached_by[vi] == q || dist[ui] + 1 != nearest[vi]) continue;
+        reached_by[vi] = q;
+        dist[vi] = dist[ui] + 1;
+        queue.push_back(v);
       }
     }
   }
+  for (std::size_t v = 0; v < n; ++v) {
+    if (!mine_is_nearest[v] || beaten[v]) return fail(nearest_clique_failure(design, c, v));
+  }
 
-  // Intra-cluster trees span exactly their clusters.
-  std::vector<long> depth;
+  // Intra-cluster trees span exactly their clusters: every member is in the cluster, and the tree has as many
+  // (distinct) members as the cluster has modules.
+  std::vector<std::size_t> cluster_size(k, 0);
+  for (std::size_t v = 0; v < n; ++v) ++cluster_size[c.cluster_of[v]];
+  TreeScratch scratch(n);
+  const std::vector<long>& depth = scratch.depth;
   for (std::size_t q = 0; q < k; ++q) {
     const std::string what = cat("intra-cluster tree of clique ", name(design, c.cliques[q]));
     if (c.intra_trees[q].root != c.cliques[q]) return fail(what + ": not rooted at its clique");
-    if (auto r = check_tree(design, c.intra_trees[q], what, depth); !r) return r;
-    for (std::size_t v = 0; v < n; ++v) {
+    if (auto r = check_tree(design, c.intra_trees[q], what, scratch); !r) return r;
+    bool same = scratch.touched.size() == cluster_size[q];
+    for (const std::size_t v : scratch.touched) same = same && c.cluster_of[v] == q;
+    if (same) continue;
+    for (std::size_t v = 0; v < n; ++v) {  // name the first module in one but not the other
       const bool member = depth[v] >= 0;
       if (member != (c.cluster_of[v] == q)) {
         return fail(cat(what, ": module ", name(design, graph::ModuleId{static_cast<std::uint32_t>(v)}), " is ", member ? "in" : "not in", " the tree but ", member ? "not in" : "in", " the cluster"));
@@ -145,7 +227,7 @@ CheckResult check_clusters(const graph::Design& design, const ClusterCertificate
   // Inter-cluster tree: rooted at a clique, reaches every clique, depths are hop distances from the root.
   const std::string what = "inter-cluster tree";
   if (c.inter_tree.root.index() >= n || !is_clique[c.inter_tree.root.index()]) return fail(what + ": root is not a clique");
-  if (auto r = check_tree(design, c.inter_tree, what, depth); !r) return r;
+  if (auto r = check_tree(design, c.inter_tree, what, scratch); !r) return r;
   const auto root_dist = distances_from(design, c.inter_tree.root);
   for (std::size_t v = 0; v < n; ++v) {
     const auto vid = graph::ModuleId{static_cast<std::uint32_t>(v)};
