@@ -35,6 +35,13 @@ unsigned group_of(std::int64_t residual) {
 // Algorithm 2's answers are tabulated per magnitude code Σ |s_k|·4^k when the table stays small.
 constexpr std::size_t kMaxTabulatedDetectors = 8;
 
+// What is sized by the period τ is sized by it only up to these bounds, so that a period far longer than the
+// stream (τ up to 10^9 is accepted) costs memory by the readings, not by τ: the slots of one pass of process()
+// (their magnitude codes are scratch), and the stored vectors reserved up front (beyond them the reducer grows
+// with the readings, at most doubling).
+constexpr std::size_t kChunkSlots = 4096;
+constexpr std::size_t kReservedVectors = std::size_t{1} << 16;
+
 std::string detector_list(const DecisionConfig& config) {
   std::string out;
   for (const auto& d : config.detectors) out += (out.empty() ? "" : ", ") + d.name;
@@ -106,9 +113,10 @@ SensingPipeline::SensingPipeline(DecisionConfig config, bool baselines)
       nearest_[code] = static_cast<std::uint8_t>(decide_event(scores, config_.events).event);
     }
   }
-  // One period never stores more than τ vectors: reserve that once, so a stream allocates nothing later.
-  reducer_.reserve(config_.period);
-  if (!nearest_.empty()) codes_.resize(config_.period);
+  // One period never stores more than τ vectors: reserve that once (up to kReservedVectors), so a stream with
+  // periods of normal length allocates nothing later.
+  reducer_.reserve(std::min(config_.period, kReservedVectors));
+  if (!nearest_.empty()) codes_.resize(std::min(config_.period, kChunkSlots));
 }
 
 std::optional<PeriodReport> SensingPipeline::push(std::span<const double> reading) {
@@ -133,82 +141,88 @@ std::vector<PeriodReport> SensingPipeline::push_rows(std::span<const double> row
   return out;
 }
 
-void SensingPipeline::process(const double* rows, std::size_t slots) {
+void SensingPipeline::process(const double* all_rows, std::size_t all_slots) {
   const std::size_t beta = config_.detectors.size();
-  reducer_.push_rows({rows, slots * beta});
-  const bool tabulated = !nearest_.empty();
-  if (tabulated) std::fill_n(codes_.begin(), slots, std::uint16_t{0});
-  // Passes per detector, so that the state of each stays in registers across the slots. First the thesis'
-  // method: the score of every reading (the six threshold tests), counted for Fig. 3.8 and coded for Algorithm 2.
-  for (std::size_t k = 0; k < beta; ++k) {
-    const BandEdges th = table_.thresholds(k);
-    std::array<std::uint64_t, 6> reached = reached_[k];
-    const auto shift = static_cast<unsigned>(2 * k);
-    // Two copies of the loop, so that the test for a tabulated Algorithm 2 stays out of it.
-    auto score_all = [&](auto with_codes) {
+  // In chunks of at most kChunkSlots slots, which bounds the scratch of magnitude codes whatever the period;
+  // all state carries over between chunks, so this is the same as one pass.
+  for (std::size_t begin = 0; begin < all_slots; begin += kChunkSlots) {
+    const double* rows = all_rows + begin * beta;
+    const std::size_t slots = std::min(kChunkSlots, all_slots - begin);
+    reducer_.push_rows({rows, slots * beta});
+    const bool tabulated = !nearest_.empty();
+    if (tabulated) std::fill_n(codes_.begin(), slots, std::uint16_t{0});
+    // Passes per detector, so that the state of each stays in registers across the slots. First the thesis'
+    // method: the score of every reading (the six threshold tests), counted for Fig. 3.8 and coded for Algorithm 2.
+    for (std::size_t k = 0; k < beta; ++k) {
+      const BandEdges th = table_.thresholds(k);
+      std::array<std::uint64_t, 6> reached = reached_[k];
+      const auto shift = static_cast<unsigned>(2 * k);
+      // Two copies of the loop, so that the test for a tabulated Algorithm 2 stays out of it.
+      auto score_all = [&](auto with_codes) {
+        for (std::size_t t = 0; t < slots; ++t) {
+          const double x = rows[t * beta + k];
+          const unsigned b3 = x <= th[0], b2 = x <= th[1], b1 = x <= th[2];
+          const unsigned a1 = x >= th[3], a2 = x >= th[4], a3 = x >= th[5];
+          reached[0] += b3, reached[1] += b2, reached[2] += b1, reached[3] += a1, reached[4] += a2, reached[5] += a3;
+          if constexpr (decltype(with_codes)::value)
+            codes_[t] = static_cast<std::uint16_t>(codes_[t] | ((a1 + a2 + a3 + b1 + b2 + b3) << shift));
+        }
+      };
+      if (tabulated) score_all(std::true_type{});
+      else score_all(std::false_type{});
+      reached_[k] = reached;
+    }
+    // Then the baselines it is compared with.
+    for (std::size_t k = 0; k < beta && baselines_; ++k) {
+      const double resolution = resolution_[k];
+      const double eps = epsilon_[k];
+      const double width = 2 * epsilon_[k];
+      std::uint64_t lec_bits = 0;
+      std::int64_t previous = lec_previous_[k];
+      double kept_value = deadband_last_[k];
+      std::uint64_t kept = 0;
+      double lo = pmc_min_[k];
+      double hi = pmc_max_[k];
+      std::uint64_t segments = 0;
       for (std::size_t t = 0; t < slots; ++t) {
         const double x = rows[t * beta + k];
-        const unsigned b3 = x <= th[0], b2 = x <= th[1], b1 = x <= th[2];
-        const unsigned a1 = x >= th[3], a2 = x >= th[4], a3 = x >= th[5];
-        reached[0] += b3, reached[1] += b2, reached[2] += b1, reached[3] += a1, reached[4] += a2, reached[5] += a3;
-        if constexpr (decltype(with_codes)::value)
-          codes_[t] = static_cast<std::uint16_t>(codes_[t] | ((a1 + a2 + a3 + b1 + b2 + b3) << shift));
+        // LEC: residual against the previous sample of this detector (0 at the start of a period).
+        const std::int64_t q = lec_quantise(x, resolution);
+        lec_bits += kLecBitsByGroup[group_of(q - previous)];
+        previous = q;
+        // Deadband: keep when the change since the last kept value exceeds ε. The last kept value starts a period
+        // as NaN, so the first reading is always kept.
+        const bool keep = !(std::abs(x - kept_value) <= eps);
+        kept += keep ? 1 : 0;
+        kept_value = select(keep, x, kept_value);
+        // PMC-MR: extend the segment while max − min stays within 2ε (NaN bounds start a period with a segment).
+        const double new_lo = std::min(lo, x);
+        const double new_hi = std::max(hi, x);
+        const bool extend = new_hi - new_lo <= width;
+        segments += extend ? 0 : 1;
+        lo = select(extend, new_lo, x);
+        hi = select(extend, new_hi, x);
       }
-    };
-    if (tabulated) score_all(std::true_type{});
-    else score_all(std::false_type{});
-    reached_[k] = reached;
-  }
-  // Then the baselines it is compared with.
-  for (std::size_t k = 0; k < beta && baselines_; ++k) {
-    const double resolution = resolution_[k];
-    const double eps = epsilon_[k];
-    const double width = 2 * epsilon_[k];
-    std::uint64_t lec_bits = 0;
-    std::int64_t previous = lec_previous_[k];
-    double kept_value = deadband_last_[k];
-    std::uint64_t kept = 0;
-    double lo = pmc_min_[k];
-    double hi = pmc_max_[k];
-    std::uint64_t segments = 0;
-    for (std::size_t t = 0; t < slots; ++t) {
-      const double x = rows[t * beta + k];
-      // LEC: residual against the previous sample of this detector (0 at the start of a period).
-      const std::int64_t q = lec_quantise(x, resolution);
-      lec_bits += kLecBitsByGroup[group_of(q - previous)];
-      previous = q;
-      // Deadband: keep when the change since the last kept value exceeds ε. The last kept value starts a period
-      // as NaN, so the first reading is always kept.
-      const bool keep = !(std::abs(x - kept_value) <= eps);
-      kept += keep ? 1 : 0;
-      kept_value = select(keep, x, kept_value);
-      // PMC-MR: extend the segment while max − min stays within 2ε (NaN bounds start a period with a segment).
-      const double new_lo = std::min(lo, x);
-      const double new_hi = std::max(hi, x);
-      const bool extend = new_hi - new_lo <= width;
-      segments += extend ? 0 : 1;
-      lo = select(extend, new_lo, x);
-      hi = select(extend, new_hi, x);
+      lec_bits_ += lec_bits;
+      lec_previous_[k] = previous;
+      deadband_last_[k] = kept_value;
+      deadband_kept_[k] += kept;
+      pmc_min_[k] = lo;
+      pmc_max_[k] = hi;
+      pmc_segments_[k] += segments;
     }
-    lec_bits_ += lec_bits;
-    lec_previous_[k] = previous;
-    deadband_last_[k] = kept_value;
-    deadband_kept_[k] += kept;
-    pmc_min_[k] = lo;
-    pmc_max_[k] = hi;
-    pmc_segments_[k] += segments;
-  }
-  if (tabulated) {
-    for (std::size_t t = 0; t < slots; ++t) ++event_votes_[nearest_[codes_[t]]];
-  } else {
-    for (std::size_t t = 0; t < slots; ++t) {
-      table_.score({rows + t * beta, beta}, scratch_);
-      ++event_votes_[decide_event(scratch_, config_.events).event];
+    if (tabulated) {
+      for (std::size_t t = 0; t < slots; ++t) ++event_votes_[nearest_[codes_[t]]];
+    } else {
+      for (std::size_t t = 0; t < slots; ++t) {
+        table_.score({rows + t * beta, beta}, scratch_);
+        ++event_votes_[decide_event(scratch_, config_.events).event];
+      }
     }
+    in_period_ += slots;
+    slot_ += slots;
+    peak_stored_ = std::max(peak_stored_, reducer_.stored());
   }
-  in_period_ += slots;
-  slot_ += slots;
-  peak_stored_ = std::max(peak_stored_, reducer_.stored());
 }
 
 std::optional<PeriodReport> SensingPipeline::finish() {
