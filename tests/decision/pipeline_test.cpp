@@ -2,6 +2,7 @@
 // batch, memory stays bounded over 10^7 slots, and the generator resembles the real extracts.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <numeric>
@@ -137,6 +138,71 @@ TEST(Pipeline, StreamingAndBatchGiveTheSameReports) {
     EXPECT_EQ(streamed[i].decision.strengths, batch[i].decision.strengths);
   }
   EXPECT_FALSE(pipeline.finish());
+}
+
+// Issue 14, item 11: memory follows the readings, not the config's period. With τ = 10^9 (the largest accepted)
+// the pipeline used to reserve τ stored vectors up front (tens of GB; 10^8 took 2.5 GB for 250 rows).
+TEST(Pipeline, APeriodLongerThanTheStreamHoldsOnlyWhatWasRead) {
+  DecisionConfig c = thesis_config(0.2);
+  c.period = 1'000'000'000;
+  const Readings r = generate_sensing_stream({5, 250});
+  SensingPipeline pipeline(c);
+  EXPECT_TRUE(pipeline.push_rows(r.values).empty());
+  EXPECT_LE(pipeline.stored_capacity_bytes(), std::size_t{4} << 20);  // bounded whatever τ is
+  const auto last = pipeline.finish();
+  ASSERT_TRUE(last);
+  EXPECT_EQ(last->readings, 250U);
+  // The same stream with a period of exactly its length decides the same; only the bits that code a slot index
+  // or a weight (their width follows τ) differ.
+  DecisionConfig exact = c;
+  exact.period = 250;
+  const auto reference = run_pipeline(r, exact);
+  ASSERT_EQ(reference.size(), 1U);
+  const PeriodReport& e = reference.front();
+  EXPECT_EQ(last->stored, e.stored);
+  EXPECT_EQ(last->memberships, e.memberships);
+  EXPECT_EQ(last->decision.event, e.decision.event);
+  EXPECT_EQ(last->decision.strengths, e.decision.strengths);
+  EXPECT_EQ(last->event_votes, e.event_votes);
+  EXPECT_EQ(last->signed_scores, e.signed_scores);
+  EXPECT_EQ(last->deadband_kept, e.deadband_kept);
+  EXPECT_EQ(last->pmc_segments, e.pmc_segments);
+  EXPECT_EQ(last->bits.raw, e.bits.raw);
+  EXPECT_EQ(last->bits.lec, e.bits.lec);
+  EXPECT_EQ(last->bits.thesis, e.stored * (3 * 32 + 30));  // a weight of up to 10^9 takes 30 bits
+  // The batch entry point (what `mrs decide` runs) gives the same single report.
+  const auto batch = run_pipeline(r, c);
+  ASSERT_EQ(batch.size(), 1U);
+  EXPECT_EQ(batch.front().bits, last->bits);
+  EXPECT_EQ(batch.front().memberships, last->memberships);
+}
+
+// Long periods are processed in chunks of slots; one batch of 30,000 slots in periods of 10,007 (across chunk
+// boundaries) reports the same as pushing slot by slot.
+TEST(Pipeline, PeriodsLongerThanAChunkGiveTheSameReportsInBatchAndSlotBySlot) {
+  DecisionConfig c = thesis_config(0.5);
+  c.period = 10'007;
+  const Readings r = generate_sensing_stream({9, 30'000});
+  const auto batch = run_pipeline(r, c);
+  SensingPipeline pipeline(c);
+  std::vector<PeriodReport> streamed;
+  for (std::size_t t = 0; t < r.slots(); ++t)
+    if (auto p = pipeline.push(r.slot(t))) streamed.push_back(*p);
+  if (auto p = pipeline.finish()) streamed.push_back(*p);
+  ASSERT_EQ(batch.size(), 3U);
+  ASSERT_EQ(streamed.size(), batch.size());
+  for (std::size_t i = 0; i < batch.size(); ++i) {
+    EXPECT_EQ(streamed[i].readings, batch[i].readings);
+    EXPECT_EQ(streamed[i].stored, batch[i].stored);
+    EXPECT_EQ(streamed[i].bits, batch[i].bits);
+    EXPECT_EQ(streamed[i].memberships, batch[i].memberships);
+    EXPECT_EQ(streamed[i].event_votes, batch[i].event_votes);
+    EXPECT_EQ(streamed[i].signed_scores, batch[i].signed_scores);
+    EXPECT_EQ(streamed[i].decision.strengths, batch[i].decision.strengths);
+  }
+  std::size_t most = 0;
+  for (const auto& p : batch) most = std::max(most, p.stored);
+  EXPECT_EQ(pipeline.peak_stored(), most);
 }
 
 TEST(Pipeline, LargerEpsilonNeverStoresMoreOnTheSameStream) {
