@@ -1,0 +1,69 @@
+// Issue 14, items 10 and 11, through the built tool: `mrs cluster` on 16,000 modules and `mrs decide` with a
+// period of 10^9 run within 1 GiB of address space (before: 2 GB for the first, an allocation of tens of GB for
+// the second). The limit is `ulimit -v`, which sanitizer builds cannot run under (their shadow memory alone
+// is larger), so there the commands run without it and only their results are checked.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "tool_runner.hpp"
+
+#if defined(__SANITIZE_ADDRESS__)
+#define MRS_TEST_SANITIZED 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(memory_sanitizer) || __has_feature(thread_sanitizer)
+#define MRS_TEST_SANITIZED 1
+#endif
+#endif
+
+namespace mrs::testing {
+namespace {
+
+// The shell prefix that caps the tool's address space at 1 GiB.
+std::string one_gib() {
+#if defined(MRS_TEST_SANITIZED)
+  return "";
+#else
+  return "ulimit -v 1048576; ";
+#endif
+}
+
+TEST(BoundedMemory, ClusterOnSixteenThousandModulesRunsInOneGib) {
+  TempDir dir;
+  const auto design = dir.file("pc16000.json");
+  ASSERT_EQ(run_tool("generate polycube --modules 16000 --seed 1 -o " + design).exit_code, 0);
+  const auto run = run_tool("cluster " + design + " --energy 20 --json", one_gib());
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto out = nlohmann::json::parse(run.out);
+  EXPECT_EQ(out["modules"], 16000);
+  EXPECT_EQ(out["verified"], true);
+  std::size_t members = 0;
+  for (const auto& cluster : out["clusters"]) members += cluster["modules"].size();
+  EXPECT_EQ(members, 16000U);  // a partition of the modules
+  ASSERT_EQ(out["transition"].size(), 3U);
+  EXPECT_GT(out["transition"][0]["packets_by_phase"]["neighbour_discovery"].get<std::uint64_t>(), 0U);
+}
+
+TEST(BoundedMemory, DecideWithAPeriodOfOneBillionHoldsOnlyTheReadings) {
+  TempDir dir;
+  const auto config = dir.write("period.json", R"({
+  "format": "mrs-decision-1", "period": 1000000000,
+  "detectors": [
+    {"name": "temperature", "epsilon": 0.2, "resolution": 0.1, "normal": [19.6, 21.2], "delta": 1.6},
+    {"name": "salinity", "bands": [34.1, 34.3, 34.5, 34.6, 34.8, 34.9]}
+  ],
+  "events": [{"morphology": "boat", "scores": [1, 1]}, {"morphology": "wheel", "scores": [0, 3]}]
+})");
+  const auto readings = dir.write("readings.csv", "temperature,salinity\n20.0,34.5\n20.1,34.5\n23.0,34.95\n23.1,35.0\n");
+  const auto run = run_tool("decide " + readings + " --config " + config + " --json", one_gib());
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto out = nlohmann::json::parse(run.out);
+  EXPECT_EQ(out["period"], 1000000000);
+  ASSERT_EQ(out["periods"].size(), 1U);
+  const auto& period = out["periods"][0];
+  EXPECT_EQ(period["readings"], 4);
+  EXPECT_EQ(period["stored"], 2);  // (20.0, 34.5) stands for two readings, (23.0, 34.95) for two
+}
+
+}  // namespace
+}  // namespace mrs::testing
