@@ -1,7 +1,8 @@
 // RUN (selection, clusters, both trees) and one simulated transition of RUN, VP and the centralised baseline, on
-// the Roombots chair and on random polycubes of 30 to 4000 modules (issue 5). Target: RUN on 4000 modules within
-// 100 ms. Run in Release on one core:
-//   build/release/bench/mrs_clustering_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
+// the Roombots chair and on random polycubes of 30 to 4000 modules (issue 5), and RUN with its simulation (and
+// the rest of `mrs cluster`) on polycubes of 4000 to 64,000 modules (issue 14). Target: RUN on 4000 modules
+// within 100 ms. Run in Release on one core:
+//   build/release/bench/mrs_clustering_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 //     --benchmark_format=json
 // scripts/clustering_figures.sh fits the exponent of time and packets against μ (log-log least squares).
 //
@@ -87,6 +88,38 @@ BENCHMARK(SimulateVp)->Arg(30)->Arg(50)->Arg(100)->Arg(250)->Arg(500)->Arg(1000)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(SimulateCentralised)->Arg(30)->Arg(50)->Arg(100)->Arg(250)->Arg(500)->Arg(1000)->Arg(2000)
     ->Unit(benchmark::kMillisecond);
+
+// What `mrs cluster` computes, on random polycubes of 4000 to 64,000 modules (issue 14, item 10): RUN and its
+// packet simulation, then the checker, VP and the centralised baseline. Each part is near-linear for bounded
+// degree and bounded n; the sink's 1-median is exact, with pruned searches (see simulation.cpp).
+void simulate_large(benchmark::State& state, bool whole_command) {
+  const auto in = make_instance(false, static_cast<std::size_t>(state.range(0)));
+  cl::TransitionReport report;
+  std::uint64_t packets = 0;
+  for (auto _ : state) {
+    cl::RunResult structure;
+    report = cl::simulate_run(in.design, in.params, in.state, &structure);
+    packets = report.total_sent;
+    if (whole_command) {
+      if (cl::verify(in.design, structure, in.state)) state.SkipWithError("the checker rejects RUN's clusters");
+      packets += cl::simulate_vp(in.design, in.params.energy, in.state).total_sent;
+      packets += cl::simulate_centralised(in.design, in.params.energy, in.state).total_sent;
+    }
+    benchmark::DoNotOptimize(structure);
+  }
+  const double n = static_cast<double>(state.range(0));
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+  state.SetComplexityN(state.range(0));
+  state.counters["packets"] = static_cast<double>(packets);
+  state.counters["packets_per_module"] = static_cast<double>(packets) / n;
+  state.counters["modules"] = n;
+}
+void SimulateRunPolycube(benchmark::State& state) { simulate_large(state, false); }
+void ClusterCommandPolycube(benchmark::State& state) { simulate_large(state, true); }
+BENCHMARK(SimulateRunPolycube)->Arg(4000)->Arg(16000)->Arg(64000)->Unit(benchmark::kMillisecond)
+    ->Complexity(benchmark::oN);
+BENCHMARK(ClusterCommandPolycube)->Arg(4000)->Arg(16000)->Arg(64000)->Unit(benchmark::kMillisecond)
+    ->Complexity(benchmark::oN);
 
 }  // namespace
 
