@@ -10,7 +10,7 @@ packages=(
   libompl-dev libode-dev libeigen3-dev
   nlohmann-json3-dev libcli11-dev libfmt-dev
   libgtest-dev libgmock-dev librapidcheck-dev libbenchmark-dev
-  gnuplot-nox ccache
+  gnuplot-nox ccache time
 )
 
 missing=()

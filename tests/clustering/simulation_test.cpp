@@ -122,6 +122,72 @@ RC_GTEST_PROP(SimulationProperties, VpSendsAtLeastWhatTheCentralisedPlannerSends
   RC_ASSERT(vp.total_sent >= c.total_sent);
 }
 
+// Hop distances from one module by a plain BFS: the oracle of the two properties below.
+std::vector<std::uint32_t> hops_from(const mrs::graph::Design& d, ModuleId source) {
+  std::vector<std::uint32_t> dist(d.module_count(), UINT32_MAX);
+  std::vector<ModuleId> queue{source};
+  dist[source.index()] = 0;
+  for (std::size_t head = 0; head < queue.size(); ++head) {
+    for (const ModuleId v : d.neighbours(queue[head])) {
+      if (dist[v.index()] != UINT32_MAX) continue;
+      dist[v.index()] = dist[queue[head].index()] + 1;
+      queue.push_back(v);
+    }
+  }
+  return dist;
+}
+
+// The pruned 1-median (lower bounds from landmarks and cells, abandoned searches) against trying every module:
+// lattice shapes (Manhattan bounds), lattice trees (cells, but distances far above Manhattan) and abstract trees.
+RC_GTEST_PROP(SimulationProperties, TheMedianIsTheModuleOfLeastTotalDistanceTiesToTheLowerLabel, ()) {
+  const auto n = *rc::gen::inRange<std::size_t>(1, 250);
+  const auto seed = static_cast<std::uint64_t>(*rc::gen::inRange(0, 1 << 20));
+  const auto kind = *rc::gen::inRange(0, 4);
+  const auto design = kind == 0   ? mrs::graph::random_polycube(n, seed)
+                      : kind == 1 ? mrs::graph::random_polycube_tree(n, seed)
+                      : kind == 2 ? mrs::graph::random_tree(n, 4, seed)
+                                  : mrs::graph::chain(n);
+  const auto rank = mrs::clustering::label_ranks(design);
+  ModuleId best{0};
+  std::uint64_t best_total = UINT64_MAX;
+  for (const ModuleId s : design.ids()) {
+    const auto dist = hops_from(design, s);
+    const std::uint64_t total = std::accumulate(dist.begin(), dist.end(), std::uint64_t{0});
+    if (total < best_total || (total == best_total && rank[s.index()] < rank[best.index()])) {
+      best = s;
+      best_total = total;
+    }
+  }
+  RC_ASSERT(mrs::clustering::median_module(design) == best);
+}
+
+// Commands, acks and requests are counted per tree link from subtree loads; the totals equal walking every moving
+// module's path (intra-tree depth for RUN, hop distance to the sink for VP), once or once per action.
+RC_GTEST_PROP(SimulationProperties, CommandsAcksAndRequestsCrossEveryLinkOfTheirPath, ()) {
+  const auto in = *mrs::clustering::testing::arbitrary_instance(60);
+  const auto commands = *rc::gen::element(mrs::clustering::Commands::per_module, mrs::clustering::Commands::per_action);
+  const auto copies = [&](std::size_t i) -> std::uint64_t {
+    const std::uint64_t a = in.state.actions[i];
+    return commands == mrs::clustering::Commands::per_action || a == 0 ? a : 1;
+  };
+  mrs::clustering::RunResult structure;
+  const auto run = mrs::clustering::simulate_run(in.design, in.params, in.state, &structure, commands);
+  std::uint64_t expected = 0;
+  for (std::size_t i = 0; i < in.design.module_count(); ++i) expected += copies(i) * structure.intra_depth[i];
+  RC_ASSERT(phase(run, Phase::command) == expected);
+  RC_ASSERT(phase(run, Phase::ack) == expected);
+  const auto vp = mrs::clustering::simulate_vp(in.design, in.params.energy, in.state, commands);
+  const auto dist = hops_from(in.design, vp.sink);
+  std::uint64_t command_hops = 0, request_hops = 0;
+  for (std::size_t i = 0; i < in.design.module_count(); ++i) {
+    command_hops += copies(i) * dist[i];
+    request_hops += in.state.actions[i] == 0 ? 0 : dist[i];
+  }
+  RC_ASSERT(phase(vp, Phase::command) == command_hops);
+  RC_ASSERT(phase(vp, Phase::ack) == command_hops);
+  RC_ASSERT(phase(vp, Phase::request) == request_hops);
+}
+
 // The same design with its modules stored in another order (same labels, cells and links).
 struct Shuffled {
   mrs::graph::Design design;
@@ -135,7 +201,7 @@ Shuffled shuffle(const mrs::graph::Design& design, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::shuffle(old_of_new.begin(), old_of_new.end(), rng);
   Shuffled s;
-  s.new_of_old.resize(n);
+  s.new_of_old.assign(n, 0);
   std::vector<mrs::graph::Module> modules;
   for (std::uint32_t k = 0; k < n; ++k) {
     s.new_of_old[old_of_new[k]] = k;

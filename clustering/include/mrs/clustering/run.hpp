@@ -100,7 +100,8 @@ void validate(const graph::Design& design, const RunParams& params, const Module
 
 /// Checks `result` with the independent cluster checker of proofs/ (partition; every module at a nearest clique,
 /// ties by energy then label; every tree spans its modules over existing links; inter-tree depths are hop
-/// distances). Returns the checker's reason on failure, nothing on success. O(K·(n + m)) for K cliques.
+/// distances). Returns the checker's reason on failure, nothing on success. O(n log n + m + P·degree) for P
+/// (module, nearest clique) pairs (at most K·n for K cliques, about n on lattice shapes); memory O(n + m).
 [[nodiscard]] std::optional<std::string> verify(const graph::Design& design, const RunResult& result,
                                                 const ModuleState& state);
 

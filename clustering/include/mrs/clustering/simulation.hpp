@@ -101,13 +101,14 @@ struct TransitionReport {
 
 /// RUN on one transition: run(design, params, state) and then every packet above. `state.residual_energy` is
 /// the energy before. Throws what run() throws. The RunResult is returned through `structure` when not null.
-/// O(RUN + (n-1)-hop neighbourhoods · degree + sum_i A_i · depth_i).
+/// O(RUN + (n-1)-hop neighbourhoods · degree + root-election packets + n + m); memory O(n + m) (per-origin
+/// searches reuse one stamped array, and commands and acks are counted per tree link, not walked per module).
 [[nodiscard]] TransitionReport simulate_run(const graph::Design& design, const RunParams& params,
                                             const ModuleState& state, RunResult* structure = nullptr,
                                             Commands commands = Commands::per_module);
 
 /// VP on one transition (uses state.residual_energy and state.actions only; params.energy for costs).
-/// Throws what validate() throws. O(n·(n + m) for the 1-median + sum_i A_i · dist_i).
+/// Throws what validate() throws. O(the 1-median + n + m).
 [[nodiscard]] TransitionReport simulate_vp(const graph::Design& design, const EnergyModel& model,
                                            const ModuleState& state, Commands commands = Commands::per_module);
 
@@ -117,7 +118,10 @@ struct TransitionReport {
                                                     Commands commands = Commands::per_module);
 
 /// The 1-median of a connected design: the module of least total hop distance to all others, ties to the
-/// lower label. O(n·(n + m)).
+/// lower label. Exact. The searches run in increasing order of a lower bound on the total (distances from a few
+/// landmark modules; the Manhattan distance of cells when every module has one), each abandoned once it cannot
+/// win, and stop when the next bound cannot: about a dozen whole searches on polycubes of 4000 to 64,000 modules.
+/// Worst case O(n·(n + m)) time; memory O(n).
 [[nodiscard]] ModuleId median_module(const graph::Design& design);
 
 }  // namespace mrs::clustering

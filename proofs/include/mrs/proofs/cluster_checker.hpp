@@ -32,10 +32,12 @@ struct ClusterCertificate {
 
 /// Checks, against `design`: cliques distinct and existing, each clique in its own cluster; cluster_of covers
 /// every module exactly once (a partition); every module's clique is at the least hop distance of any clique
-/// (one BFS per clique) and, if energies are given, wins the tie rule; every intra tree is rooted at its clique,
+/// (one BFS from all cliques, then per clique a BFS that enters only the modules it is nearest to) and, if
+/// energies are given, wins the tie rule; every intra tree is rooted at its clique,
 /// uses only existing links, has no cycle and spans exactly its cluster; the inter tree is rooted at a clique,
 /// uses existing links, has no cycle, contains every clique, and every member's depth equals its hop distance
-/// from the root. O(K·(n + m) + n log n) for K cliques.
+/// from the root. O(n log n + m + P·degree) for P (module, nearest clique) pairs (at most K·n for K cliques);
+/// memory O(n + m). Naming the module of a rejected nearest-clique claim costs one BFS per clique.
 [[nodiscard]] CheckResult check_clusters(const graph::Design& design, const ClusterCertificate& certificate);
 
 }  // namespace mrs::proofs
