@@ -62,7 +62,9 @@ struct PeriodReport {
   std::vector<std::array<std::uint64_t, 7>> signed_scores;
 };
 
-/// The streaming pipeline. Memory: one period's stored vectors plus O(β + γ + 4^β) fixed state, allocated once.
+/// The streaming pipeline. Memory: one period's stored vectors plus O(β + γ + 4^β) fixed state. Room for
+/// min(τ, 65,536) stored vectors is allocated once; a longer period grows it with the vectors actually stored
+/// (amortised doubling), so memory follows the readings, never τ alone (τ may be 10^9).
 class SensingPipeline {
 public:
   /// Precondition: check_config(config) passes. With `baselines` false only the thesis' method runs (reduction,
@@ -82,7 +84,8 @@ public:
   [[nodiscard]] const DecisionConfig& config() const noexcept { return config_; }
   /// Largest number of vectors stored at once so far (never above τ).
   [[nodiscard]] std::size_t peak_stored() const noexcept { return peak_stored_; }
-  /// Bytes currently allocated for stored vectors (bounded by τ · (β + 1) · 8 after the first period).
+  /// Bytes currently allocated for stored vectors: τ · (β + 1) · 8 when τ ≤ 65,536; for longer periods at most
+  /// about twice the most vectors a period stored so far, times (β + 1) · 8.
   [[nodiscard]] std::size_t stored_capacity_bytes() const noexcept { return reducer_.capacity_bytes(); }
 
 private:
