@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <utility>
+
 namespace mrs::decision {
 
 RunTotals totals(const std::vector<PeriodReport>& reports, const DecisionConfig& config) {
@@ -29,10 +31,18 @@ nlohmann::json period_json(const PeriodReport& p, const DecisionConfig& config) 
     strengths.push_back({config.events[i].morphology, p.decision.strengths[i]});
     votes.push_back({config.events[i].morphology, p.event_votes[i]});
   }
-  nlohmann::json memberships = nlohmann::json::array();
-  for (const auto& m : p.memberships) memberships.push_back(m);
-  nlohmann::json scores = nlohmann::json::array();
-  for (const auto& s : p.signed_scores) scores.push_back(s);
+  // Rows element by element: nlohmann's conversion of a whole std::array trips GCC 12's -Wnull-dereference.
+  const auto rows = [](const auto& table) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const auto& row : table) {
+      nlohmann::json values = nlohmann::json::array();
+      for (const auto x : row) values.push_back(x);
+      out.push_back(std::move(values));
+    }
+    return out;
+  };
+  const nlohmann::json memberships = rows(p.memberships);
+  const nlohmann::json scores = rows(p.signed_scores);
   return {{"index", p.index},
           {"first_slot", p.first_slot},
           {"readings", p.readings},

@@ -12,6 +12,13 @@
 namespace mrs::decision {
 namespace {
 
+// "d0", "d1", ...: appended, because GCC 12 warns on "d" + std::to_string(k) (-Wrestrict, a false positive).
+std::string numbered(const char* prefix, std::size_t k) {
+  std::string out = prefix;
+  out += std::to_string(k);
+  return out;
+}
+
 // The InputError message of reading `text`, or "" if it parsed.
 std::string csv_error(const std::string& text) {
   try {
@@ -71,7 +78,7 @@ RC_GTEST_PROP(ReadingsCsvProperty, WrittenReadingsReadBackEqual, ()) {
   const auto slots = *rc::gen::inRange<std::size_t>(1, 40);
   Readings r;
   r.source = "x.csv";
-  for (std::size_t k = 0; k < beta; ++k) r.detectors.push_back("d" + std::to_string(k));
+  for (std::size_t k = 0; k < beta; ++k) r.detectors.push_back(numbered("d", k));
   r.values = *rc::gen::container<std::vector<double>>(
       beta * slots, rc::gen::suchThat(rc::gen::arbitrary<double>(), [](double x) { return std::isfinite(x); }));
   for (std::size_t t = 0; t < slots; ++t) r.lines.push_back(t + 2);

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <string>
 #include <vector>
 
 #include "mrs/decision/decisions.hpp"
@@ -16,6 +17,13 @@
 
 namespace mrs::decision {
 namespace {
+
+// "d0", "d1", ...: appended, because GCC 12 warns on "d" + std::to_string(k) (-Wrestrict, a false positive).
+std::string numbered(const char* prefix, std::size_t k) {
+  std::string out = prefix;
+  out += std::to_string(k);
+  return out;
+}
 
 // Readings on a coarse decimal grid, so that merges and edge hits are frequent.
 rc::Gen<double> reading() {
@@ -121,9 +129,9 @@ RC_GTEST_PROP(DecisionProperty, PermutingDetectorsConsistentlyChangesNoDecision,
   config.period = *rc::gen::inRange<std::size_t>(1, 120);
   const auto eps = *epsilons(beta);
   for (std::size_t k = 0; k < beta; ++k)
-    config.detectors.push_back({"d" + std::to_string(k), eps[k], 0.1, *band_edges()});
+    config.detectors.push_back({numbered("d", k), eps[k], 0.1, *band_edges()});
   for (std::size_t i = 0; i < gamma; ++i) {
-    Event e{"m" + std::to_string(i), {}};
+    Event e{numbered("m", i), {}};
     for (std::size_t k = 0; k < beta; ++k) e.scores.push_back(static_cast<std::uint8_t>(*rc::gen::inRange(0, 4)));
     config.events.push_back(e);
   }
@@ -160,10 +168,10 @@ RC_GTEST_PROP(DecisionProperty, PipelineVotesAndScoreCountsEqualDirectAlgorithm2
   const auto slots = *rc::gen::inRange<std::size_t>(1, 100);
   DecisionConfig config;
   config.period = slots;
-  for (std::size_t k = 0; k < beta; ++k) config.detectors.push_back({"d" + std::to_string(k), 0.3, 0.1, *band_edges()});
+  for (std::size_t k = 0; k < beta; ++k) config.detectors.push_back({numbered("d", k), 0.3, 0.1, *band_edges()});
   const auto gamma = *rc::gen::inRange<std::size_t>(1, 6);
   for (std::size_t i = 0; i < gamma; ++i) {
-    Event e{"m" + std::to_string(i), {}};
+    Event e{numbered("m", i), {}};
     for (std::size_t k = 0; k < beta; ++k) e.scores.push_back(static_cast<std::uint8_t>(*rc::gen::inRange(0, 4)));
     config.events.push_back(e);
   }
