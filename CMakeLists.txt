@@ -6,7 +6,8 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
-option(MRS_BUILD_TESTS "Build the unit and property tests" ON)
+option(MRS_BUILD_TOOL "Build the mrs command-line tool" ON)
+option(MRS_BUILD_TESTS "Build the unit and property tests (needs the tool, GoogleTest and rapidcheck)" ON)
 option(MRS_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(MRS_BUILD_FUZZ "Build the fuzz targets with libFuzzer (clang); without it they build as corpus replay tests" OFF)
 set(MRS_SKIP_LAYERS "" CACHE STRING "Layers to leave out of this build tree (a developer's partial build)")
@@ -20,12 +21,17 @@ endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(MrsWarnings)   # mrs_warnings: a private, never exported interface target
-include(MrsLayer)      # mrs_add_layer(): one library per layer folder
+include(MrsLayer)      # mrs_add_layer(): one library per layer folder, installed and exported
 
 find_package(Boost 1.74 REQUIRED COMPONENTS graph)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(fmt REQUIRED)
-find_package(CLI11 REQUIRED)
+if(MRS_BUILD_TOOL)
+  find_package(CLI11 REQUIRED)
+endif()
+if(MRS_BUILD_TESTS AND NOT MRS_BUILD_TOOL)
+  message(FATAL_ERROR "MRS_BUILD_TESTS needs MRS_BUILD_TOOL (the CLI tests run the tool)")
+endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 if(MRS_SANITIZE)
@@ -42,7 +48,10 @@ foreach(layer IN ITEMS proofs embedding decision planning clustering controller)
     add_subdirectory(${layer})
   endif()
 endforeach()
-add_subdirectory(cli)
+if(MRS_BUILD_TOOL)
+  add_subdirectory(cli)
+endif()
+include(MrsInstall)
 
 if(MRS_BUILD_TESTS)
   enable_testing()

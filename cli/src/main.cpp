@@ -9,6 +9,7 @@
 
 #include "mrs/core/atomic_file.hpp"
 #include "mrs/core/error.hpp"
+#include "mrs/version.hpp"
 #include "options.hpp"
 #include "registry.hpp"
 
@@ -39,7 +40,7 @@ int main(int argc, char** argv) {
   CLI::App app{"mrs: self-reconfigurable modular robots — embedding, planning, clustering and decision "
                "(methods of Majed 2022, checked)"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "mrs 0.1.0");
+  app.set_version_flag("--version", std::string("mrs ") + mrs::kVersion);
 
   auto& registered = mrs::cli::commands();
   std::sort(registered.begin(), registered.end(), [](const auto& a, const auto& b) { return a.order < b.order; });
