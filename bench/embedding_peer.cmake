@@ -4,3 +4,8 @@ if(TARGET mrs_test_support)
   set(MRS_BENCH_SMOKE_FILTER_embedding_peer "/10$")
   mrs_add_benchmark(embedding_peer LIBS mrs::embedding mrs_test_support Boost::graph)
 endif()
+# The lattice families of issue 11 beside vf2 (needs the shared test support for the family generator).
+if(TARGET mrs_test_support)
+  set(MRS_BENCH_SMOKE_FILTER_embedding_lattice "embed_lattice/planted-100-placed")
+  mrs_add_benchmark(embedding_lattice LIBS mrs::embedding mrs_test_support Boost::graph)
+endif()

@@ -5,11 +5,15 @@
 #include "mrs/embedding/embed.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <map>
+#include <vector>
 #include <string>
 #include <utility>
 
 #include "exact_search.hpp"
+#include "monomorphism.hpp"
+#include "placement.hpp"
 #include "mrs/core/assert.hpp"
 #include "mrs/core/error.hpp"
 #include "mrs/graph/algorithms.hpp"
@@ -29,10 +33,128 @@ bool tree_only(Algorithm a) {
 
 bool is_forest(const graph::Design& d) { return d.link_count() + graph::component_count(d) == d.module_count(); }
 
-/// The first failed necessary condition, or an empty string. Each is implied by Def. 3: h is injective, every
-/// path leaves h(m) through its own link (so deg(h(m)) ≥ deg(m)), paths are edge-disjoint (|L1| ≤ |L2|), a
-/// subdivision of a cycle is a cycle, and the union of the paths in a tree S2 is a subtree with as many leaves as
-/// S1, each of which extends to its own leaf of S2.
+/// Modules grouped by (functions, degree), with their counts: the classes of the capacity matching below.
+struct ModuleClass {
+  const graph::FunctionSet* functions;
+  std::size_t degree;
+  std::size_t count;
+};
+
+std::vector<ModuleClass> module_classes(const graph::Design& d) {
+  std::map<std::pair<std::vector<std::string>, std::size_t>, std::size_t> index;
+  std::vector<ModuleClass> classes;
+  for (const graph::ModuleId m : d.ids()) {
+    const auto key = std::make_pair(d.module(m).functions.names(), d.degree(m));
+    const auto [it, fresh] = index.try_emplace(key, classes.size());
+    if (fresh) classes.push_back({&d.module(m).functions, d.degree(m), 0});
+    ++classes[it->second].count;
+  }
+  return classes;
+}
+
+/// The largest number of sub modules that can be given distinct super modules with functions(u) ⊆ functions(v)
+/// and deg(v) ≥ deg(u): a maximum flow from sub classes to super classes (augmenting paths on the class graph,
+/// which has a few dozen nodes on robot designs however many modules they have).
+std::size_t compatible_matching_size(const graph::Design& sub, const graph::Design& super) {
+  const std::vector<ModuleClass> left = module_classes(sub);
+  const std::vector<ModuleClass> right = module_classes(super);
+  const std::size_t nl = left.size();
+  const std::size_t nr = right.size();
+  std::vector<std::vector<std::size_t>> edges(nl);
+  for (std::size_t i = 0; i < nl; ++i) {
+    for (std::size_t j = 0; j < nr; ++j) {
+      if (right[j].degree >= left[i].degree && left[i].functions->subset_of(*right[j].functions)) edges[i].push_back(j);
+    }
+  }
+  std::vector<std::size_t> left_free(nl);
+  std::vector<std::size_t> right_free(nr);
+  for (std::size_t i = 0; i < nl; ++i) left_free[i] = left[i].count;
+  for (std::size_t j = 0; j < nr; ++j) right_free[j] = right[j].count;
+  std::vector<std::vector<std::size_t>> flow(nl, std::vector<std::size_t>(nr, 0));
+  std::size_t total = 0;
+  // Breadth-first augmenting paths: source -> left class (spare count) -> right class -> (back along flow) ...
+  // -> right class with spare count -> sink. Nodes: left 0..nl-1, right nl..nl+nr-1.
+  for (;;) {
+    std::vector<std::size_t> parent(nl + nr, std::numeric_limits<std::size_t>::max());
+    std::vector<std::size_t> queue;
+    for (std::size_t i = 0; i < nl; ++i) {
+      if (left_free[i] > 0) {
+        parent[i] = i;
+        queue.push_back(i);
+      }
+    }
+    std::size_t end = std::numeric_limits<std::size_t>::max();
+    for (std::size_t head = 0; head < queue.size() && end == std::numeric_limits<std::size_t>::max(); ++head) {
+      const std::size_t node = queue[head];
+      if (node < nl) {
+        for (const std::size_t j : edges[node]) {
+          if (parent[nl + j] != std::numeric_limits<std::size_t>::max()) continue;
+          parent[nl + j] = node;
+          if (right_free[j] > 0) {
+            end = nl + j;
+            break;
+          }
+          queue.push_back(nl + j);
+        }
+      } else {
+        const std::size_t j = node - nl;
+        for (std::size_t i = 0; i < nl; ++i) {
+          if (flow[i][j] > 0 && parent[i] == std::numeric_limits<std::size_t>::max()) {
+            parent[i] = node;
+            queue.push_back(i);
+          }
+        }
+      }
+    }
+    if (end == std::numeric_limits<std::size_t>::max()) return total;
+    // Bottleneck along the path, then push.
+    std::size_t amount = right_free[end - nl];
+    for (std::size_t node = end; ;) {
+      const std::size_t prev = parent[node];
+      if (node >= nl) {
+        // prev is a left class, forward edge of unbounded capacity
+      } else if (prev == node) {
+        amount = std::min(amount, left_free[node]);
+        break;
+      } else {
+        amount = std::min(amount, flow[node][prev - nl]);  // backward along flow
+      }
+      node = prev;
+    }
+    right_free[end - nl] -= amount;
+    for (std::size_t node = end; ;) {
+      const std::size_t prev = parent[node];
+      if (node >= nl) {
+        flow[prev][node - nl] += amount;
+      } else if (prev == node) {
+        left_free[node] -= amount;
+        break;
+      } else {
+        flow[node][prev - nl] -= amount;
+      }
+      node = prev;
+    }
+    total += amount;
+  }
+}
+
+/// Cycle rank |L| − |M| + components: the number of independent cycles.
+std::size_t cycle_rank(const graph::Design& d) { return d.link_count() + graph::component_count(d) - d.module_count(); }
+
+std::size_t largest_component(const graph::Design& d) {
+  std::vector<std::size_t> sizes(graph::component_count(d), 0);
+  for (const std::uint32_t c : graph::component_labels(d)) ++sizes[c];
+  return sizes.empty() ? 0 : *std::max_element(sizes.begin(), sizes.end());
+}
+
+/// The first failed necessary condition, or an empty string. Each is implied by Def. 3, so a failure is a
+/// complete no: h is injective, functions(m) ⊆ functions(h(m)) and every path leaves h(m) through its own link
+/// (so deg(h(m)) ≥ deg(m)): a matching of sub modules to distinct such super modules saturates M1 (this implies
+/// the function counts and, for every k, the counts of modules of degree ≥ k, branch vertices included); paths
+/// are edge-disjoint (|L1| ≤ |L2|); the union of the paths is a subdivision of S1 inside S2, and subdividing keeps
+/// the cycle rank while a subgraph cannot have more, so rank(S1) ≤ rank(S2) (a cycle into a forest is the case
+/// rank 0); a connected component of S1 lies in one component of S2; and the union of the paths in a tree S2 is a
+/// subtree with as many leaves as S1, each of which extends to its own leaf of S2.
 std::string failed_necessary_condition(const graph::Design& sub, const graph::Design& super, bool both_trees) {
   if (sub.module_count() > super.module_count()) return "the sub-design has more modules than the super-design";
   if (sub.link_count() > super.link_count()) return "the sub-design has more links than the super-design";
@@ -54,6 +176,17 @@ std::string failed_necessary_condition(const graph::Design& sub, const graph::De
     }
   }
   if (is_forest(super) && !is_forest(sub)) return "the sub-design has a cycle and the super-design has none";
+  if (const std::size_t r1 = cycle_rank(sub), r2 = cycle_rank(super); r1 > r2) {
+    return "the sub-design has cycle rank " + std::to_string(r1) + ", the super-design only " + std::to_string(r2);
+  }
+  if (const std::size_t c1 = largest_component(sub), c2 = largest_component(super); c1 > c2) {
+    return "a connected part of the sub-design has " + std::to_string(c1) +
+           " modules, the largest of the super-design only " + std::to_string(c2);
+  }
+  if (const std::size_t matched = compatible_matching_size(sub, super); matched < sub.module_count()) {
+    return "only " + std::to_string(matched) + " of the " + std::to_string(sub.module_count()) +
+           " sub modules can be given distinct super modules with their functions and at least their degree";
+  }
   if (both_trees && sub.module_count() >= 2) {
     const std::size_t leaves_sub = graph::degree_stats(sub).leaves;
     const std::size_t leaves_super = graph::degree_stats(super).leaves;
@@ -73,10 +206,13 @@ struct Route {
   std::uint64_t messages = 0;
   std::uint64_t nodes = 0;
   std::string note;
+  Stage stage = Stage::empty;
+  std::uint64_t placement_trials = 0;
 };
 
 Route from_tree(detail::TreeOutcome&& t, Algorithm algorithm) {
-  return Route{t.answer, algorithm, std::move(t.witness), t.iterations, t.messages, 0, std::move(t.note)};
+  return Route{t.answer,   algorithm, std::move(t.witness), t.iterations, t.messages, 0, std::move(t.note),
+               algorithm == Algorithm::set ? Stage::set : Stage::set_rootings};
 }
 
 Route run_tree(const graph::Design& sub, const graph::Design& super, Algorithm algorithm, const EmbedParams& p,
@@ -99,7 +235,44 @@ Route run_tree(const graph::Design& sub, const graph::Design& super, Algorithm a
 Route run_exact(const graph::Design& sub, const graph::Design& super, const EmbedParams& p,
                 std::optional<Clock::time_point> deadline) {
   detail::ExactOutcome e = detail::exact_search(sub, super, detail::ExactLimits{deadline, p.node_limit});
-  return Route{e.answer, Algorithm::exact, std::move(e.witness), 0, 0, e.nodes, std::move(e.note)};
+  return Route{e.answer, Algorithm::exact, std::move(e.witness), 0, 0, e.nodes, std::move(e.note), Stage::exact};
+}
+
+/// The placement stage: yes with a witness, or undecided (no placement is not a no).
+Route run_placement(const graph::Design& sub, const graph::Design& super, std::optional<Clock::time_point> deadline) {
+  Route route;
+  route.algorithm = Algorithm::placement;
+  route.stage = Stage::placement;
+  if (!detail::placement_applies(sub, super)) {
+    route.note = "placement needs a cell on every module of both designs";
+    return route;
+  }
+  detail::PlacementOutcome out = detail::find_placement(sub, super, deadline);
+  route.placement_trials = out.trials;
+  route.note = std::move(out.note);
+  if (out.witness) {
+    route.answer = Answer::yes;
+    route.witness = std::move(out.witness);
+  }
+  return route;
+}
+
+/// The monomorphism stage: yes with a witness, or undecided ("no monomorphism" is not a no for embedding).
+Route run_monomorphism(const graph::Design& sub, const graph::Design& super, std::uint64_t node_limit,
+                       std::uint64_t seed, std::optional<Clock::time_point> deadline) {
+  Route route;
+  route.algorithm = Algorithm::monomorphism;
+  route.stage = Stage::monomorphism;
+  detail::MonomorphismOutcome out = detail::find_monomorphism(sub, super, {deadline, node_limit, seed});
+  route.nodes = out.nodes;
+  route.note = std::move(out.note);
+  if (out.result == detail::MonomorphismResult::found) {
+    route.answer = Answer::yes;
+    route.witness = std::move(out.witness);
+  } else if (out.result == detail::MonomorphismResult::none) {
+    route.note += "; a link may still map to a longer path, so this is not a no";
+  }
+  return route;
 }
 
 /// SET on up to `spanning_trees` random spanning trees of a connected, cyclic S2. Only a yes is kept; otherwise
@@ -108,6 +281,7 @@ Route run_spanning(const graph::Design& sub, const graph::Design& super, const E
                    std::optional<Clock::time_point> deadline) {
   Route route;
   route.algorithm = Algorithm::spanning;
+  route.stage = Stage::spanning;
   for (std::size_t i = 0; i < p.spanning_trees; ++i) {
     if (deadline && Clock::now() >= *deadline) {
       route.note = "time limit reached after " + std::to_string(i) + " spanning trees";
@@ -128,6 +302,55 @@ Route run_spanning(const graph::Design& sub, const graph::Design& super, const E
   route.note = "no embedding into " + std::to_string(p.spanning_trees) +
                " random spanning trees; a no on a spanning tree is not a no for the super-design";
   return route;
+}
+
+
+/// `automatic` on a pair that is not two trees (SPEC §2, "Lattice designs"): the cheap complete stages first, each
+/// yes a certificate, then the topological search; one deadline for all. The note lists what each stage said.
+Route run_pipeline(const graph::Design& sub, const graph::Design& super, bool sub_tree, const EmbedParams& p,
+                   std::optional<Clock::time_point> deadline) {
+  std::string notes;
+  std::uint64_t iterations = 0;
+  std::uint64_t messages = 0;
+  std::uint64_t nodes = 0;
+  std::uint64_t trials = 0;
+  const auto finish = [&](Route&& r) {
+    r.iterations += iterations;
+    r.messages += messages;
+    r.nodes += nodes;
+    r.placement_trials += trials;
+    r.note = notes + r.note;
+    return std::move(r);
+  };
+  const auto remember = [&](const Route& r, const char* what) {
+    iterations += r.iterations;
+    messages += r.messages;
+    nodes += r.nodes;
+    trials += r.placement_trials;
+    notes += std::string(what) + ": " + r.note + "; ";
+  };
+  if (detail::placement_applies(sub, super)) {
+    Route placed = run_placement(sub, super, deadline);
+    if (placed.answer == Answer::yes) return finish(std::move(placed));
+    remember(placed, "placement");
+  }
+  if (sub_tree && graph::is_connected(super)) {
+    Route spanning = run_spanning(sub, super, p, deadline);
+    if (spanning.answer == Answer::yes) return finish(std::move(spanning));
+    remember(spanning, "spanning");
+  }
+  {
+    // Half of the remaining time at most, so that the topological search keeps its share.
+    std::optional<Clock::time_point> mono_deadline = deadline;
+    if (deadline) {
+      const Clock::time_point now = Clock::now();
+      mono_deadline = *deadline > now ? now + (*deadline - now) / 2 : now;
+    }
+    Route mono = run_monomorphism(sub, super, p.monomorphism_node_limit, p.seed, mono_deadline);
+    if (mono.answer == Answer::yes) return finish(std::move(mono));
+    remember(mono, "monomorphism");
+  }
+  return finish(run_exact(sub, super, p, deadline));
 }
 
 }  // namespace
@@ -169,6 +392,7 @@ EmbedResult decide(const graph::Design& sub, const graph::Design& super, const E
   } else if (params.necessary_conditions &&
              !(condition = failed_necessary_condition(sub, super, sub_tree && super_tree)).empty()) {
     route.answer = Answer::no;
+    route.stage = Stage::necessary;
     route.note = "necessary condition failed: " + condition;
   } else {
     switch (params.algorithm) {
@@ -179,9 +403,23 @@ EmbedResult decide(const graph::Design& sub, const graph::Design& super, const E
         route = run_tree(sub, super, params.algorithm, params, detail::TreeLimits{deadline});
         break;
       case Algorithm::exact:
-        route = run_exact(sub, super, params, deadline);
+        if (sub_tree && super_tree) {
+          // The general search is exponential where SET is polynomial and exact on trees: same question, so SET.
+          route = run_tree(sub, super, Algorithm::set, params, detail::TreeLimits{deadline});
+          route.note = "--algorithm exact on two trees: routed to exact SET (same answer, polynomial)" +
+                       (route.note.empty() ? "" : "; " + route.note);
+        } else {
+          route = run_exact(sub, super, params, deadline);
+        }
+        break;
+      case Algorithm::placement:
+        route = run_placement(sub, super, deadline);
+        break;
+      case Algorithm::monomorphism:
+        route = run_monomorphism(sub, super, params.node_limit, params.seed, deadline);
         break;
       case Algorithm::spanning:
+        route.stage = Stage::spanning;
         if (!sub_tree) {
           route.algorithm = Algorithm::spanning;
           route.note = "the sub-design is not a tree, so no answer on spanning trees of the super-design is sound";
@@ -200,18 +438,8 @@ EmbedResult decide(const graph::Design& sub, const graph::Design& super, const E
         if (sub_tree && super_tree) {
           route = run_tree(sub, super, Algorithm::set, params, detail::TreeLimits{deadline});
           route.note = "both designs are trees: exact SET" + (route.note.empty() ? "" : "; " + route.note);
-        } else if (sub_tree && graph::is_connected(super)) {
-          Route spanning = run_spanning(sub, super, params, deadline);
-          if (spanning.answer == Answer::yes) {
-            route = std::move(spanning);
-          } else {
-            route = run_exact(sub, super, params, deadline);
-            route.iterations += spanning.iterations;
-            route.messages += spanning.messages;
-            route.note = "SET on spanning trees found nothing, so exact search: " + route.note;
-          }
         } else {
-          route = run_exact(sub, super, params, deadline);
+          route = run_pipeline(sub, super, sub_tree, params, deadline);
         }
         break;
     }
@@ -220,7 +448,9 @@ EmbedResult decide(const graph::Design& sub, const graph::Design& super, const E
   EmbedResult result;
   result.answer = route.answer;
   result.algorithm = route.algorithm;
+  result.stage = route.stage;
   result.note = std::move(route.note);
+  result.stats.placement_trials = route.placement_trials;
   result.stats.iterations = route.iterations;
   result.stats.messages = route.messages;
   result.stats.nodes = route.nodes;
@@ -254,13 +484,16 @@ std::string to_string(Algorithm algorithm) {
     case Algorithm::fset_ranked: return "fset-ranked";
     case Algorithm::exact: return "exact";
     case Algorithm::spanning: return "spanning";
+    case Algorithm::placement: return "placement";
+    case Algorithm::monomorphism: return "monomorphism";
   }
   return "auto";
 }
 
 std::optional<Algorithm> algorithm_from_string(const std::string& name) {
   for (const Algorithm a : {Algorithm::automatic, Algorithm::set, Algorithm::set_naive, Algorithm::fset,
-                            Algorithm::fset_ranked, Algorithm::exact, Algorithm::spanning}) {
+                            Algorithm::fset_ranked, Algorithm::exact, Algorithm::spanning, Algorithm::placement,
+                            Algorithm::monomorphism}) {
     if (to_string(a) == name) return a;
   }
   return std::nullopt;
@@ -273,6 +506,20 @@ std::string to_string(Answer answer) {
     case Answer::undecided: return "undecided";
   }
   return "undecided";
+}
+
+std::string to_string(Stage stage) {
+  switch (stage) {
+    case Stage::empty: return "empty";
+    case Stage::necessary: return "necessary";
+    case Stage::set: return "set";
+    case Stage::set_rootings: return "set-rootings";
+    case Stage::spanning: return "spanning";
+    case Stage::placement: return "placement";
+    case Stage::monomorphism: return "monomorphism";
+    case Stage::exact: return "exact";
+  }
+  return "empty";
 }
 
 }  // namespace mrs::embedding

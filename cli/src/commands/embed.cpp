@@ -42,6 +42,7 @@ nlohmann::ordered_json to_json(const mrs::graph::Design& sub, const mrs::graph::
                   : r.answer == Answer::no ? nlohmann::ordered_json(false)
                                            : nlohmann::ordered_json(nullptr);
   out["algorithm"] = mrs::embedding::to_string(r.algorithm);
+  out["stage"] = mrs::embedding::to_string(r.stage);
   nlohmann::ordered_json mapping = nlohmann::ordered_json::array();
   nlohmann::ordered_json paths = nlohmann::ordered_json::array();
   if (r.witness) {
@@ -60,7 +61,10 @@ nlohmann::ordered_json to_json(const mrs::graph::Design& sub, const mrs::graph::
   out["stats"] = {{"iterations", r.stats.iterations},
                   {"messages", r.stats.messages},
                   {"energy", r.stats.energy},
-                  {"seconds", r.stats.seconds}};
+                  {"seconds", r.stats.seconds},
+                  {"nodes", r.stats.nodes},
+                  {"placement_trials", r.stats.placement_trials},
+                  {"stage", mrs::embedding::to_string(r.stage)}};
   out["note"] = r.note;
   return out;
 }
@@ -71,6 +75,7 @@ void print_text(const mrs::graph::Design& sub, const mrs::graph::Design& super, 
              r.answer == Answer::yes ? "embeds in" : r.answer == Answer::no ? "does not embed in" : "may or may not embed in",
              super.name(), super.module_count());
   fmt::print("algorithm   {}\n", mrs::embedding::to_string(r.algorithm));
+  fmt::print("stage       {}\n", mrs::embedding::to_string(r.stage));
   if (!r.note.empty()) fmt::print("note        {}\n", r.note);
   fmt::print("work        {} iterations, {} messages, energy {:.1f}, {:.4f} s\n", r.stats.iterations,
              r.stats.messages, r.stats.energy, r.stats.seconds);
@@ -97,8 +102,10 @@ const mrs::cli::CommandRegistrar kEmbed{"embed", 30, [](CLI::App& app) {
   sub->add_option("sub", options->sub, "the sub-design (mrs-design-1 file, - for standard input)")->required();
   sub->add_option("super", options->super, "the super-design (mrs-design-1 file)")->required();
   sub->add_option("--algorithm", options->algorithm,
-                  "auto (default), set, set-naive, fset, fset-ranked (trees only), exact, spanning")
-      ->check(CLI::IsMember({"auto", "set", "set-naive", "fset", "fset-ranked", "exact", "spanning"}));
+                  "auto (default), set, set-naive, fset, fset-ranked (trees only), exact, spanning, placement, "
+                  "monomorphism")
+      ->check(CLI::IsMember({"auto", "set", "set-naive", "fset", "fset-ranked", "exact", "spanning", "placement",
+                             "monomorphism"}));
   sub->add_option("--ts", options->ts, "FSET training sample, percent of the super-design's modules (default 10)")
       ->check(CLI::Range(0.001, 100.0));
   sub->add_option("--seed", options->seed, "seed of root orders, samples and spanning trees (default 1)");

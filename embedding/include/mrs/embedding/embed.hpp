@@ -18,13 +18,28 @@ enum class Answer { yes, no, undecided };
 
 /// Which method decides.
 enum class Algorithm {
-  automatic,    ///< trees: SET; sub a tree: SET on spanning trees of super, then exact; otherwise exact
+  automatic,    ///< trees: SET; otherwise necessary conditions, placement (lattice designs), spanning trees (a
+                ///< tree sub), monomorphism, then exact, sharing one deadline (see Stage)
   set,          ///< exact two-pass SET (trees only)
   set_naive,    ///< the thesis' baseline: bottom-up pass per rooting of super, random order (trees only)
   fset,         ///< the thesis' FSET: a Ts% training sample of roots first, then the rest (trees only)
   fset_ranked,  ///< FSET with roots ranked by necessary conditions (trees only)
   exact,        ///< complete search for general graphs under limits
   spanning,     ///< the thesis' method: SET on spanning trees of super; sound only for yes with a tree sub
+  placement,    ///< lattice designs: one of the 24 rotations and a translation; yes or undecided, never no
+  monomorphism, ///< labelled subgraph monomorphism (paths of length 1); yes or undecided, never no
+};
+
+/// The stage of a decision that gave the answer (for an undecided answer: the last stage that ran).
+enum class Stage {
+  empty,         ///< the sub-design is empty
+  necessary,     ///< a necessary condition failed: a complete no
+  set,           ///< two-pass SET on two trees
+  set_rootings,  ///< naive SET or an FSET variant
+  spanning,      ///< SET on a spanning tree of the super-design
+  placement,     ///< a rigid lattice placement
+  monomorphism,  ///< a labelled subgraph monomorphism
+  exact,         ///< the complete topological search
 };
 
 /// Parameters; every field has a default.
@@ -35,6 +50,9 @@ struct EmbedParams {
   std::optional<double> time_limit_seconds;  ///< none: no time limit
   std::uint64_t node_limit = 50'000'000;     ///< search nodes of the exact search before `undecided`
   std::size_t spanning_trees = 8;      ///< random spanning trees tried by `spanning` and `automatic`
+  /// Search nodes the monomorphism stage may use inside `automatic` before the topological search takes over
+  /// (it also gets at most half of the remaining time when there is a time limit).
+  std::uint64_t monomorphism_node_limit = 2'000'000;
   /// Cheap necessary conditions (sizes, degree counts, leaf counts of trees, a cycle into a forest) may answer
   /// no before any algorithm runs. Turn off to measure an algorithm's own work on such pairs.
   bool necessary_conditions = true;
@@ -47,12 +65,14 @@ struct EmbedStats {
   std::uint64_t messages = 0;
   double energy = 0.0;
   double seconds = 0.0;
-  std::uint64_t nodes = 0;       ///< search nodes (exact search)
+  std::uint64_t nodes = 0;       ///< search nodes (exact search and monomorphism stage, summed)
+  std::uint64_t placement_trials = 0;  ///< (rotation, anchor target) pairs the placement stage tried
 };
 
 struct EmbedResult {
   Answer answer = Answer::undecided;
   Algorithm algorithm = Algorithm::automatic;      ///< the method that gave the answer
+  Stage stage = Stage::empty;                      ///< the stage that gave the answer (or ran last)
   std::optional<proofs::EmbeddingWitness> witness; ///< present exactly when answer == yes, already checked
   EmbedStats stats;
   std::string note;                                ///< why undecided, or which route `automatic` took
@@ -62,9 +82,12 @@ struct EmbedResult {
 /// throws mrs::InputError (source "embed"). Never returns an unchecked yes.
 [[nodiscard]] EmbedResult decide(const graph::Design& sub, const graph::Design& super, const EmbedParams& params = {});
 
-/// Names for the command line and JSON: "auto", "set", "set-naive", "fset", "fset-ranked", "exact", "spanning".
+/// Names for the command line and JSON: "auto", "set", "set-naive", "fset", "fset-ranked", "exact", "spanning",
+/// "placement", "monomorphism".
 [[nodiscard]] std::string to_string(Algorithm algorithm);
 [[nodiscard]] std::optional<Algorithm> algorithm_from_string(const std::string& name);
 [[nodiscard]] std::string to_string(Answer answer);
+/// "empty", "necessary", "set", "set-rootings", "spanning", "placement", "monomorphism", "exact".
+[[nodiscard]] std::string to_string(Stage stage);
 
 }  // namespace mrs::embedding

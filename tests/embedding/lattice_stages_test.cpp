@@ -1,0 +1,330 @@
+// The lattice stages of decide() (SPEC §2, "Lattice designs"; issue 11): rigid placement, labelled subgraph
+// monomorphism, the complete necessary conditions, and the routes `auto` takes.
+#include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <random>
+#include <set>
+#include <vector>
+
+// The stages are private to embedding/; the tests reach them through their headers on purpose.
+#include "../../embedding/src/monomorphism.hpp"
+#include "../../embedding/src/placement.hpp"
+#include "mrs/embedding/embed.hpp"
+#include "mrs/graph/catalogue.hpp"
+#include "mrs/graph/generators.hpp"
+#include "mrs/graph/rotation.hpp"
+#include "mrs/proofs/embedding_witness.hpp"
+#include "mrs/test_support/design_generators.hpp"
+#include "mrs/test_support/embedding_oracle.hpp"
+
+namespace mrs::embedding {
+namespace {
+
+using graph::Cell;
+using graph::Design;
+using graph::ModuleId;
+namespace ts = mrs::test_support;
+
+ts::OracleEmbedding plain(const proofs::EmbeddingWitness& w) {
+  ts::OracleEmbedding e;
+  e.image = w.image;
+  for (const auto& p : w.paths) e.paths.push_back(p.path);
+  return e;
+}
+
+/// A connected piece of `shape` of `k` modules grown from a random module, with random functions taken from
+/// the modules it sits on (a subset of each), rotated by `rotation` and shifted by `shift`.
+Design planted_piece(const Design& shape, std::size_t k, const graph::Rotation& rotation, Cell shift,
+                     std::mt19937_64& rng) {
+  std::vector<ModuleId> piece{ModuleId{static_cast<std::uint32_t>(rng() % shape.module_count())}};
+  std::set<ModuleId> in{piece.front()};
+  while (piece.size() < k) {
+    const ModuleId from = piece[rng() % piece.size()];
+    const auto nb = shape.neighbours(from);
+    if (nb.empty()) break;
+    const ModuleId to = nb[rng() % nb.size()];
+    if (in.insert(to).second) piece.push_back(to);
+  }
+  std::vector<graph::Module> modules;
+  for (const ModuleId m : piece) {
+    graph::Module module;
+    module.label = graph::ModuleLabel(std::uint64_t{modules.size()});
+    module.cell = rotation.apply(*shape.module(m).cell) + shift;
+    std::vector<std::string> kept;
+    for (const auto& f : shape.module(m).functions.names()) {
+      if (rng() % 2 == 0) kept.push_back(f);
+    }
+    module.functions = graph::FunctionSet(kept);
+    modules.push_back(module);
+  }
+  return Design::with_face_links("piece", std::move(modules));
+}
+
+EmbedResult run(const Design& sub, const Design& super, Algorithm a, double limit = 10.0) {
+  EmbedParams p;
+  p.algorithm = a;
+  p.time_limit_seconds = limit;
+  EmbedResult r = decide(sub, super, p);
+  EXPECT_EQ(r.answer == Answer::yes, r.witness.has_value()) << r.note;
+  if (r.witness) {
+    EXPECT_TRUE(proofs::check_embedding(sub, super, *r.witness).ok);
+    // The stages of issue 11 list the paths in the order of sub.links(), as the test-support validator wants.
+    if (r.stage == Stage::placement || r.stage == Stage::monomorphism) {
+      EXPECT_EQ(ts::embedding_violation(sub, super, plain(*r.witness)), "");
+    }
+  }
+  return r;
+}
+
+TEST(Placement, FindsEveryRotatedAndTranslatedCopy) {
+  std::mt19937_64 rng(11);
+  const Design super = ts::with_random_functions(graph::random_polycube(200, 3), rng, 0.2);
+  for (std::size_t i = 0; i < graph::lattice_rotations().size(); ++i) {
+    const Design piece = planted_piece(super, 40, graph::lattice_rotations()[i], Cell{17, -5, 9}, rng);
+    const EmbedResult r = run(piece, super, Algorithm::placement);
+    ASSERT_EQ(r.answer, Answer::yes) << "rotation " << i << ": " << r.note;
+    EXPECT_EQ(r.stage, Stage::placement);
+    // Every path has length 1 and the images keep the piece's geometry up to the rigid motion.
+    for (const auto& lp : r.witness->paths) EXPECT_EQ(lp.path.size(), 2U);
+  }
+}
+
+TEST(Placement, ReturnsThePlacementThatMapsTheCells) {
+  std::mt19937_64 rng(5);
+  const Design super = graph::random_polycube(150, 8);
+  const graph::Rotation turn = graph::lattice_rotations()[13];
+  const Design piece = planted_piece(super, 30, turn, Cell{-3, 4, 40}, rng);
+  const auto out = detail::find_placement(piece, super, std::nullopt);
+  ASSERT_TRUE(out.placement);
+  for (std::size_t i = 0; i < piece.module_count(); ++i) {
+    EXPECT_EQ(out.placement->apply(*piece.modules()[i].cell), *super.module(out.witness->image[i]).cell);
+  }
+}
+
+TEST(Placement, SaysNothingWhenNoRigidCopyExists) {
+  // An L of three cells does not fit rigidly in a straight line of five, and functions must be subsumed.
+  std::vector<graph::Module> l(3);
+  l[0].cell = Cell{0, 0, 0};
+  l[1].cell = Cell{1, 0, 0};
+  l[2].cell = Cell{1, 1, 0};
+  for (std::size_t i = 0; i < 3; ++i) l[i].label = graph::ModuleLabel(std::uint64_t{i});
+  const Design corner = Design::with_face_links("corner", l);
+  const EmbedResult r = run(corner, graph::chain(5), Algorithm::placement);
+  EXPECT_EQ(r.answer, Answer::undecided);
+  EXPECT_EQ(r.stage, Stage::placement);
+
+  std::vector<graph::Module> two(2);
+  two[0].cell = Cell{0, 0, 0};
+  two[1].cell = Cell{1, 0, 0};
+  two[0].label = graph::ModuleLabel(std::uint64_t{0});
+  two[1].label = graph::ModuleLabel(std::uint64_t{1});
+  two[0].functions = graph::FunctionSet({"grip"});
+  const Design gripper = Design::with_face_links("gripper", two);
+  const Design chain4 = graph::chain(4);
+  std::vector<graph::Module> line(chain4.modules().begin(), chain4.modules().end());
+  line[3].functions = graph::FunctionSet({"grip"});
+  const Design host = Design::with_face_links("host", line);
+  const auto out = detail::find_placement(gripper, host, std::nullopt);
+  ASSERT_TRUE(out.witness);
+  EXPECT_EQ(out.witness->image[0], ModuleId{3});
+  EXPECT_EQ(out.witness->image[1], ModuleId{2});
+}
+
+TEST(Placement, RespectsAnExplicitLinkSubset) {
+  // A 2x2 square into a spanning tree of a 2x2 square: the cells fit, but a link does not.
+  const Design square = graph::random_polycube(4, 1);  // any 4-cell polycube
+  std::vector<graph::Module> sq(4);
+  const Cell cells[4] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}};
+  for (std::size_t i = 0; i < 4; ++i) {
+    sq[i].cell = cells[i];
+    sq[i].label = graph::ModuleLabel(std::uint64_t{i});
+  }
+  const Design full = Design::with_face_links("square", sq);
+  const Design tree = Design::with_links("u", sq, {{ModuleId{0}, ModuleId{1}}, {ModuleId{0}, ModuleId{2}},
+                                                   {ModuleId{2}, ModuleId{3}}});
+  EXPECT_FALSE(detail::find_placement(full, tree, std::nullopt).witness);
+  EXPECT_TRUE(detail::find_placement(tree, full, std::nullopt).witness);
+  (void)square;
+}
+
+/// A labelled subgraph monomorphism by enumeration, from the definition: every injective map, then the test.
+bool brute_force_monomorphism(const Design& sub, const Design& super) {
+  const std::size_t n = sub.module_count();
+  const std::size_t big = super.module_count();
+  if (n > big) return false;
+  std::vector<std::size_t> image(n, 0);
+  std::vector<char> used(big, 0);
+  const auto ok = [&] {
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!sub.modules()[i].functions.subset_of(super.modules()[image[i]].functions)) return false;
+    }
+    for (const auto& l : sub.links()) {
+      if (!super.has_link(ModuleId{static_cast<std::uint32_t>(image[l.a.index()])},
+                          ModuleId{static_cast<std::uint32_t>(image[l.b.index()])})) {
+        return false;
+      }
+    }
+    return true;
+  };
+  const auto rec = [&](const auto& self, std::size_t i) -> bool {
+    if (i == n) return ok();
+    for (std::size_t v = 0; v < big; ++v) {
+      if (used[v] != 0) continue;
+      used[v] = 1;
+      image[i] = v;
+      const bool found = self(self, i + 1);
+      used[v] = 0;
+      if (found) return true;
+    }
+    return false;
+  };
+  return rec(rec, 0);
+}
+
+TEST(Monomorphism, AgreesWithBruteForceOnSmallPairs) {
+  std::mt19937_64 rng(2024);
+  int found = 0;
+  int none = 0;
+  for (int i = 0; i < 3000; ++i) {
+    const ts::DesignPair pair = ts::random_design_pair(rng, 6, 8);
+    const bool expected = brute_force_monomorphism(pair.sub, pair.super);
+    const auto out = detail::find_monomorphism(pair.sub, pair.super, {std::nullopt, 10'000'000, 1});
+    ASSERT_NE(out.result, detail::MonomorphismResult::limit) << pair;
+    ASSERT_EQ(out.result == detail::MonomorphismResult::found, expected) << pair;
+    if (out.witness) {
+      ASSERT_TRUE(proofs::check_embedding(pair.sub, pair.super, *out.witness).ok) << pair;
+      for (const auto& lp : out.witness->paths) ASSERT_EQ(lp.path.size(), 2U);
+    }
+    (expected ? found : none) += 1;
+  }
+  std::printf("monomorphism vs brute force: %d found, %d none\n", found, none);
+  EXPECT_GT(found, 300);
+  EXPECT_GT(none, 300);
+}
+
+RC_GTEST_PROP(Monomorphism, RelabellingChangesNothing, ()) {
+  const auto seed = *rc::gen::inRange<std::uint64_t>(0, 1'000'000);
+  std::mt19937_64 rng(seed);
+  const ts::DesignPair pair = ts::random_design_pair(rng, 7, 10);
+  const Design moved = ts::permuted(pair.super, ts::random_permutation(rng, pair.super.module_count()));
+  const auto a = detail::find_monomorphism(pair.sub, pair.super, {std::nullopt, 10'000'000, seed});
+  const auto b = detail::find_monomorphism(pair.sub, moved, {std::nullopt, 10'000'000, seed + 1});
+  RC_ASSERT(a.result == b.result);
+}
+
+TEST(Monomorphism, FindsCatalogueShapesInLargerOnes) {
+  // (wall is not here: its sense corners are farther apart in the larger wall, so it has no monomorphism.)
+  for (const char* kind : {"chair", "table"}) {
+    const Design small = graph::make_design(kind, 30);
+    const Design large = graph::make_design(kind, 100);
+    const EmbedResult r = run(small, large, Algorithm::monomorphism, 20.0);
+    EXPECT_EQ(r.answer, Answer::yes) << kind << ": " << r.note;
+    EXPECT_EQ(r.stage, Stage::monomorphism);
+  }
+}
+
+TEST(Monomorphism, ItsNoIsNotANo) {
+  // A triangle has no monomorphism into a square's ... a 4-cycle into a 5-cycle: no monomorphism, but embeds.
+  const auto cycle = [](std::size_t n) {
+    std::vector<graph::Module> m(n);
+    std::vector<graph::Link> l;
+    for (std::size_t i = 0; i < n; ++i) {
+      m[i].label = graph::ModuleLabel(std::uint64_t{i});
+      l.push_back({ModuleId{static_cast<std::uint32_t>(std::min(i, (i + 1) % n))},
+                   ModuleId{static_cast<std::uint32_t>(std::max(i, (i + 1) % n))}});
+    }
+    return Design::with_links("cycle", m, l);
+  };
+  const EmbedResult mono = run(cycle(4), cycle(5), Algorithm::monomorphism);
+  EXPECT_EQ(mono.answer, Answer::undecided);
+  const EmbedResult full = run(cycle(4), cycle(5), Algorithm::automatic);
+  EXPECT_EQ(full.answer, Answer::yes);
+  EXPECT_EQ(full.stage, Stage::exact);
+}
+
+TEST(NecessaryConditions, EveryNoIsTrueAgainstTheTopologicalMinorOracle) {
+  // Placement never says no itself, so every no below comes from the necessary conditions.
+  std::mt19937_64 rng(77);
+  int noes = 0;
+  for (int i = 0; i < 3000; ++i) {
+    const ts::DesignPair pair = ts::random_design_pair(rng, ts::kOracleMaxSub, ts::kOracleMaxSuper);
+    EmbedParams p;
+    p.algorithm = Algorithm::placement;
+    const EmbedResult r = decide(pair.sub, pair.super, p);
+    if (r.answer != Answer::no) continue;
+    ++noes;
+    ASSERT_EQ(r.stage, Stage::necessary);
+    ASSERT_FALSE(ts::brute_force_embedding(pair.sub, pair.super)) << r.note << "\n" << pair;
+  }
+  std::printf("necessary-condition noes: %d of 3000\n", noes);
+  EXPECT_GT(noes, 200);
+}
+
+TEST(NecessaryConditions, OneFunctionTooManyIsANo) {
+  const Design super = graph::make_design("chair", 100);
+  const Design chair = graph::make_design("chair", 30);
+  std::vector<graph::Module> modules(chair.modules().begin(), chair.modules().end());
+  std::size_t sensing = 0;
+  for (const auto& m : super.modules()) sensing += m.functions.contains("sense") ? 1 : 0;
+  for (std::size_t i = 0; i <= sensing && i < modules.size(); ++i) modules[i].functions = graph::FunctionSet({"sense"});
+  const Design sub = Design::with_face_links("chair-sensing", modules);
+  const EmbedResult r = run(sub, super, Algorithm::automatic, 5.0);
+  EXPECT_EQ(r.answer, Answer::no) << r.note;
+  EXPECT_EQ(r.stage, Stage::necessary);
+}
+
+TEST(NecessaryConditions, ABranchVertexOfTooHighDegreeIsANo) {
+  // A wall is a slab (degree <= 4); a star with a hub of degree 5 cannot embed however small it is.
+  std::vector<graph::Module> m(6);
+  std::vector<graph::Link> l;
+  for (std::uint32_t i = 0; i < 6; ++i) m[i].label = graph::ModuleLabel(std::uint64_t{i});
+  for (std::uint32_t i = 1; i < 6; ++i) l.push_back({ModuleId{0}, ModuleId{i}});
+  const Design star = Design::with_links("star5", m, l);
+  const EmbedResult r = run(star, graph::make_design("wall", 120), Algorithm::automatic, 5.0);
+  EXPECT_EQ(r.answer, Answer::no) << r.note;
+  EXPECT_EQ(r.stage, Stage::necessary);
+}
+
+TEST(Auto, RoutesTreePairsToSet) {
+  const Design small = graph::random_tree(100, 4, 3);
+  const Design large = graph::random_tree(500, 4, 4);
+  const EmbedResult r = run(small, large, Algorithm::automatic);
+  EXPECT_EQ(r.stage, Stage::set);
+  EXPECT_EQ(r.algorithm, Algorithm::set);
+  EXPECT_NE(r.answer, Answer::undecided);
+  const EmbedResult e = run(small, large, Algorithm::exact);
+  EXPECT_EQ(e.stage, Stage::set);
+  EXPECT_EQ(e.algorithm, Algorithm::set);
+  EXPECT_EQ(e.answer, r.answer);
+  EXPECT_NE(e.note.find("routed to exact SET"), std::string::npos) << e.note;
+}
+
+TEST(Auto, DecidesLatticePairsByTheCheapStagesFirst) {
+  std::mt19937_64 rng(9);
+  const Design super = graph::random_polycube(300, 21);
+  const Design piece = planted_piece(super, 100, graph::lattice_rotations()[7], Cell{2, 2, 2}, rng);
+  const EmbedResult placed = run(piece, super, Algorithm::automatic);
+  EXPECT_EQ(placed.answer, Answer::yes);
+  EXPECT_EQ(placed.stage, Stage::placement);
+  EXPECT_EQ(placed.algorithm, Algorithm::placement);
+
+  const EmbedResult chair = run(graph::make_design("chair", 30), graph::make_design("chair", 100),
+                                Algorithm::automatic, 5.0);
+  EXPECT_EQ(chair.answer, Answer::yes) << chair.note;
+  EXPECT_TRUE(chair.stage == Stage::placement || chair.stage == Stage::monomorphism) << to_string(chair.stage);
+}
+
+TEST(Auto, StageNamesAreDistinct) {
+  std::set<std::string> names;
+  for (const Stage s : {Stage::empty, Stage::necessary, Stage::set, Stage::set_rootings, Stage::spanning,
+                        Stage::placement, Stage::monomorphism, Stage::exact}) {
+    names.insert(to_string(s));
+  }
+  EXPECT_EQ(names.size(), 8U);
+}
+
+}  // namespace
+}  // namespace mrs::embedding

@@ -1,0 +1,210 @@
+// The lattice families of issue 11: see lattice_families.hpp for what each contains and why its answer is known.
+#include "mrs/test_support/lattice_families.hpp"
+
+#include <algorithm>
+#include <map>
+#include <random>
+#include <set>
+#include <stdexcept>
+
+#include "mrs/graph/catalogue.hpp"
+#include "mrs/graph/generators.hpp"
+#include "mrs/graph/rotation.hpp"
+#include "mrs/test_support/design_generators.hpp"
+
+namespace mrs::test_support {
+namespace {
+
+using graph::Cell;
+using graph::Design;
+using graph::ModuleId;
+
+constexpr std::size_t kPlantedPerFamily = 6;
+constexpr std::size_t kNoPerFamily = 3;
+
+/// The super-design of size n: a random polycube with functions on about 5 % of its modules per function.
+Design planted_super(std::size_t n, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  return with_random_functions(graph::random_polycube(n, seed), rng, 0.05).renamed("polycube-" + std::to_string(n));
+}
+
+/// The modules of a random connected piece of `shape` with `k` modules (random growth from a random module).
+std::vector<ModuleId> random_piece(const Design& shape, std::size_t k, std::mt19937_64& rng) {
+  std::vector<ModuleId> piece{ModuleId{static_cast<std::uint32_t>(rng() % shape.module_count())}};
+  std::set<ModuleId> in{piece.front()};
+  std::vector<std::pair<ModuleId, ModuleId>> frontier;
+  const auto open = [&](ModuleId m) {
+    for (const ModuleId w : shape.neighbours(m)) frontier.emplace_back(m, w);
+  };
+  open(piece.front());
+  while (piece.size() < k && !frontier.empty()) {
+    const std::size_t pick = rng() % frontier.size();
+    const ModuleId to = frontier[pick].second;
+    frontier[pick] = frontier.back();
+    frontier.pop_back();
+    if (!in.insert(to).second) continue;
+    piece.push_back(to);
+    open(to);
+  }
+  return piece;
+}
+
+/// The piece as a lattice design: cells moved by `placement`, functions a random subset of the super module's,
+/// ids shuffled (so that no solver is helped by the order of the super's ids).
+Design piece_design(const Design& super, std::vector<ModuleId> piece, const graph::Placement& placement,
+                    std::mt19937_64& rng) {
+  std::shuffle(piece.begin(), piece.end(), rng);
+  std::vector<graph::Module> modules;
+  for (const ModuleId m : piece) {
+    graph::Module module;
+    module.label = graph::ModuleLabel(std::uint64_t{modules.size()});
+    module.cell = placement.apply(*super.module(m).cell);
+    std::vector<std::string> kept;
+    for (const auto& f : super.module(m).functions.names()) {
+      if (rng() % 4 != 0) kept.push_back(f);
+    }
+    module.functions = graph::FunctionSet(kept);
+    modules.push_back(std::move(module));
+  }
+  return Design::with_face_links("piece", std::move(modules));
+}
+
+graph::Placement random_placement(std::mt19937_64& rng) {
+  const auto rotations = graph::lattice_rotations();
+  const int span = 50;
+  return graph::Placement{rotations[1 + rng() % (rotations.size() - 1)],
+                          Cell{static_cast<int>(rng() % span) - span / 2, static_cast<int>(rng() % span) - span / 2,
+                               static_cast<int>(rng() % span) - span / 2}};
+}
+
+std::size_t piece_size(std::size_t n, std::mt19937_64& rng) {
+  return n / 5 + rng() % (2 * n / 5 + 1);  // 20 % .. 60 %
+}
+
+std::vector<LatticePair> planted(std::size_t n, bool rotated) {
+  std::vector<LatticePair> pairs;
+  for (std::size_t i = 0; i < kPlantedPerFamily; ++i) {
+    const std::uint64_t seed = 1000 * n + i + (rotated ? 500 : 0);
+    std::mt19937_64 rng(seed);
+    Design super = planted_super(n, seed);
+    const auto piece = random_piece(super, piece_size(n, rng), rng);
+    const graph::Placement placement = rotated ? random_placement(rng) : graph::Placement{};
+    Design sub = piece_design(super, piece, placement, rng);
+    pairs.push_back({"", "seed " + std::to_string(seed), std::move(sub), std::move(super), "yes"});
+  }
+  return pairs;
+}
+
+/// A planted piece in which the rarest function of the super occurs once more than in the whole super.
+std::vector<LatticePair> no_function(std::size_t n) {
+  std::vector<LatticePair> pairs;
+  for (std::size_t i = 0; i < kNoPerFamily; ++i) {
+    const std::uint64_t seed = 7000 * n + i;
+    std::mt19937_64 rng(seed);
+    Design super = planted_super(n, seed);
+    std::map<std::string, std::size_t> count;
+    for (const auto& m : super.modules())
+      for (const auto& f : m.functions.names()) ++count[f];
+    std::string rare = "sense";
+    std::size_t c = 0;
+    if (!count.empty()) {
+      const auto it = std::min_element(count.begin(), count.end(),
+                                       [](const auto& a, const auto& b) { return a.second < b.second; });
+      rare = it->first;
+      c = it->second;
+    }
+    const auto piece = random_piece(super, std::max(piece_size(n, rng), c + 1), rng);
+    const Design base = piece_design(super, piece, random_placement(rng), rng);
+    std::vector<graph::Module> modules(base.modules().begin(), base.modules().end());
+    for (std::size_t k = 0; k < modules.size() && k <= c; ++k) {
+      std::vector<std::string> names = modules[k].functions.names();
+      names.push_back(rare);
+      modules[k].functions = graph::FunctionSet(names);
+    }
+    Design sub = Design::with_face_links("piece-" + rare + "-too-many", std::move(modules));
+    pairs.push_back({"", "seed " + std::to_string(seed), std::move(sub), std::move(super), "no"});
+  }
+  return pairs;
+}
+
+/// A planted piece (abstract links) whose module of largest degree gets new leaves (without cells) until its
+/// degree is one more than the largest degree of the super.
+std::vector<LatticePair> no_degree(std::size_t n) {
+  std::vector<LatticePair> pairs;
+  for (std::size_t i = 0; i < kNoPerFamily; ++i) {
+    const std::uint64_t seed = 9000 * n + i;
+    std::mt19937_64 rng(seed);
+    Design super = planted_super(n, seed);
+    std::size_t max_degree = 0;
+    for (const ModuleId m : super.ids()) max_degree = std::max(max_degree, super.degree(m));
+    const Design base = piece_design(super, random_piece(super, piece_size(n, rng), rng), graph::Placement{}, rng);
+    ModuleId hub{0};
+    for (const ModuleId m : base.ids()) {
+      if (base.degree(m) > base.degree(hub)) hub = m;
+    }
+    std::vector<graph::Module> modules(base.modules().begin(), base.modules().end());
+    std::vector<graph::Link> links(base.links().begin(), base.links().end());
+    for (std::size_t d = base.degree(hub); d <= max_degree; ++d) {
+      graph::Module leaf;
+      leaf.label = graph::ModuleLabel(std::uint64_t{modules.size()});
+      links.push_back({hub, ModuleId{static_cast<std::uint32_t>(modules.size())}});
+      modules.push_back(std::move(leaf));
+    }
+    Design sub = Design::with_links("piece-hub-too-high", std::move(modules), std::move(links));
+    pairs.push_back({"", "seed " + std::to_string(seed), std::move(sub), std::move(super), "no"});
+  }
+  return pairs;
+}
+
+std::vector<LatticePair> catalogue_pairs() {
+  std::vector<LatticePair> pairs;
+  for (const char* kind : {"chair", "table", "cane", "mtran-chair", "wall", "stroller"}) {
+    for (const std::size_t small : {30, 40}) {
+      for (const std::size_t large : {100, 120}) {
+        pairs.push_back({"", std::string(kind) + " " + std::to_string(small) + " in " + std::to_string(large),
+                         graph::make_design(kind, small), graph::make_design(kind, large), ""});
+      }
+    }
+  }
+  return pairs;
+}
+
+}  // namespace
+
+std::vector<std::string> lattice_family_names() {
+  std::vector<std::string> names{"catalogue"};
+  for (const std::size_t n : {100, 300, 1000}) {
+    const std::string s = std::to_string(n);
+    names.push_back("planted-" + s + "-placed");
+    names.push_back("planted-" + s + "-rotated");
+    names.push_back("no-function-" + s);
+    names.push_back("no-degree-" + s);
+  }
+  return names;
+}
+
+std::vector<LatticePair> lattice_family(const std::string& name) {
+  std::vector<LatticePair> pairs;
+  if (name == "catalogue") {
+    pairs = catalogue_pairs();
+  } else {
+    const std::size_t dash = name.rfind('-');
+    const auto number = [&](const std::string& text) { return static_cast<std::size_t>(std::stoul(text)); };
+    if (name.starts_with("planted-")) {
+      const std::string rest = name.substr(8);  // "N-placed" / "N-rotated"
+      const std::size_t cut = rest.find('-');
+      if (cut == std::string::npos) throw std::invalid_argument("unknown lattice family " + name);
+      pairs = planted(number(rest.substr(0, cut)), rest.substr(cut + 1) == "rotated");
+    } else if (name.starts_with("no-function-")) {
+      pairs = no_function(number(name.substr(dash + 1)));
+    } else if (name.starts_with("no-degree-")) {
+      pairs = no_degree(number(name.substr(dash + 1)));
+    } else {
+      throw std::invalid_argument("unknown lattice family " + name);
+    }
+  }
+  for (auto& p : pairs) p.family = name;
+  return pairs;
+}
+
+}  // namespace mrs::test_support
