@@ -14,6 +14,7 @@
 #include "exact_search.hpp"
 #include "monomorphism.hpp"
 #include "placement.hpp"
+#include "stretch.hpp"
 #include "mrs/core/assert.hpp"
 #include "mrs/core/error.hpp"
 #include "mrs/graph/algorithms.hpp"
@@ -257,6 +258,30 @@ Route run_placement(const graph::Design& sub, const graph::Design& super, std::o
   return route;
 }
 
+/// The stretched-placement stage: yes with a witness, or undecided.
+Route run_stretch(const graph::Design& sub, const graph::Design& super, std::uint64_t node_limit,
+                  std::optional<Clock::time_point> deadline) {
+  Route route;
+  route.algorithm = Algorithm::stretch;
+  route.stage = Stage::stretch;
+  detail::StretchOutcome out = detail::find_stretched_placement(sub, super, deadline, node_limit);
+  route.nodes = out.nodes;
+  route.note = std::move(out.note);
+  if (out.witness) {
+    route.answer = Answer::yes;
+    route.witness = std::move(out.witness);
+  }
+  return route;
+}
+
+/// A deadline `fraction` of the way from now to `deadline` (none stays none).
+std::optional<Clock::time_point> share_of(std::optional<Clock::time_point> deadline, double fraction) {
+  if (!deadline) return deadline;
+  const Clock::time_point now = Clock::now();
+  if (*deadline <= now) return now;
+  return now + std::chrono::duration_cast<Clock::duration>((*deadline - now) * fraction);
+}
+
 /// The monomorphism stage: yes with a witness, or undecided ("no monomorphism" is not a no for embedding).
 Route run_monomorphism(const graph::Design& sub, const graph::Design& super, std::uint64_t node_limit,
                        std::uint64_t seed, std::optional<Clock::time_point> deadline) {
@@ -340,15 +365,15 @@ Route run_pipeline(const graph::Design& sub, const graph::Design& super, bool su
     remember(spanning, "spanning");
   }
   {
-    // Half of the remaining time at most, so that the topological search keeps its share.
-    std::optional<Clock::time_point> mono_deadline = deadline;
-    if (deadline) {
-      const Clock::time_point now = Clock::now();
-      mono_deadline = *deadline > now ? now + (*deadline - now) / 2 : now;
-    }
-    Route mono = run_monomorphism(sub, super, p.monomorphism_node_limit, p.seed, mono_deadline);
+    // A third of the remaining time at most, so that the later stages keep their share.
+    Route mono = run_monomorphism(sub, super, p.monomorphism_node_limit, p.seed, share_of(deadline, 1.0 / 3.0));
     if (mono.answer == Answer::yes) return finish(std::move(mono));
     remember(mono, "monomorphism");
+  }
+  if (detail::placement_applies(sub, super)) {
+    Route stretched = run_stretch(sub, super, p.stretch_node_limit, share_of(deadline, 0.5));
+    if (stretched.answer == Answer::yes) return finish(std::move(stretched));
+    remember(stretched, "stretch");
   }
   return finish(run_exact(sub, super, p, deadline));
 }
@@ -418,6 +443,9 @@ EmbedResult decide(const graph::Design& sub, const graph::Design& super, const E
       case Algorithm::monomorphism:
         route = run_monomorphism(sub, super, params.node_limit, params.seed, deadline);
         break;
+      case Algorithm::stretch:
+        route = run_stretch(sub, super, params.node_limit, deadline);
+        break;
       case Algorithm::spanning:
         route.stage = Stage::spanning;
         if (!sub_tree) {
@@ -486,6 +514,7 @@ std::string to_string(Algorithm algorithm) {
     case Algorithm::spanning: return "spanning";
     case Algorithm::placement: return "placement";
     case Algorithm::monomorphism: return "monomorphism";
+    case Algorithm::stretch: return "stretch";
   }
   return "auto";
 }
@@ -493,7 +522,7 @@ std::string to_string(Algorithm algorithm) {
 std::optional<Algorithm> algorithm_from_string(const std::string& name) {
   for (const Algorithm a : {Algorithm::automatic, Algorithm::set, Algorithm::set_naive, Algorithm::fset,
                             Algorithm::fset_ranked, Algorithm::exact, Algorithm::spanning, Algorithm::placement,
-                            Algorithm::monomorphism}) {
+                            Algorithm::monomorphism, Algorithm::stretch}) {
     if (to_string(a) == name) return a;
   }
   return std::nullopt;
@@ -517,6 +546,7 @@ std::string to_string(Stage stage) {
     case Stage::spanning: return "spanning";
     case Stage::placement: return "placement";
     case Stage::monomorphism: return "monomorphism";
+    case Stage::stretch: return "stretch";
     case Stage::exact: return "exact";
   }
   return "empty";

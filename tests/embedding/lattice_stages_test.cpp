@@ -4,6 +4,7 @@
 #include <rapidcheck/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <random>
 #include <set>
@@ -12,6 +13,7 @@
 // The stages are private to embedding/; the tests reach them through their headers on purpose.
 #include "../../embedding/src/monomorphism.hpp"
 #include "../../embedding/src/placement.hpp"
+#include "../../embedding/src/stretch.hpp"
 #include "mrs/embedding/embed.hpp"
 #include "mrs/graph/catalogue.hpp"
 #include "mrs/graph/generators.hpp"
@@ -72,7 +74,7 @@ EmbedResult run(const Design& sub, const Design& super, Algorithm a, double limi
   if (r.witness) {
     EXPECT_TRUE(proofs::check_embedding(sub, super, *r.witness).ok);
     // The stages of issue 11 list the paths in the order of sub.links(), as the test-support validator wants.
-    if (r.stage == Stage::placement || r.stage == Stage::monomorphism) {
+    if (r.stage == Stage::placement || r.stage == Stage::monomorphism || r.stage == Stage::stretch) {
       EXPECT_EQ(ts::embedding_violation(sub, super, plain(*r.witness)), "");
     }
   }
@@ -245,6 +247,69 @@ TEST(Monomorphism, ItsNoIsNotANo) {
   EXPECT_EQ(full.stage, Stage::exact);
 }
 
+TEST(Stretch, FindsASmallWallInALargerOneWithItsCornersOnTheCorners) {
+  const Design small = graph::make_design("wall", 30);
+  const Design large = graph::make_design("wall", 100);
+  EXPECT_EQ(run(small, large, Algorithm::monomorphism).answer, Answer::undecided);
+  const EmbedResult r = run(small, large, Algorithm::stretch);
+  ASSERT_EQ(r.answer, Answer::yes) << r.note;
+  EXPECT_EQ(r.stage, Stage::stretch);
+  const EmbedResult a = run(small, large, Algorithm::automatic, 1.0);
+  EXPECT_EQ(a.answer, Answer::yes) << a.note;
+}
+
+TEST(Stretch, FindsEveryStretchedAndTurnedCopyOfASmallPolycube) {
+  // The super-design is the sub stretched by random gaps along each axis (segments filled in), then turned.
+  std::mt19937_64 rng(31);
+  for (int round = 0; round < 40; ++round) {
+    const Design sub = ts::random_polycube_design(rng, 3 + rng() % 10, round % 2 == 0);
+    std::array<std::vector<int>, 3> offset;
+    for (auto& axis : offset) {
+      axis.assign(40, 0);
+      for (std::size_t i = 1; i < axis.size(); ++i) axis[i] = axis[i - 1] + 1 + static_cast<int>(rng() % 3);
+    }
+    const graph::Rotation turn = graph::lattice_rotations()[rng() % 24];
+    const auto stretched = [&](Cell c) { return Cell{offset[0][c.x + 15], offset[1][c.y + 15], offset[2][c.z + 15]}; };
+    std::set<Cell> cells;
+    for (const auto& m : sub.modules()) cells.insert(stretched(*m.cell));
+    for (const auto& l : sub.links()) {
+      Cell a = stretched(*sub.module(l.a).cell);
+      const Cell b = stretched(*sub.module(l.b).cell);
+      while (a != b) {
+        a = a + Cell{(b.x > a.x) - (b.x < a.x), (b.y > a.y) - (b.y < a.y), (b.z > a.z) - (b.z < a.z)};
+        cells.insert(a);
+      }
+    }
+    std::vector<graph::Module> modules;
+    for (const Cell c : cells) {
+      graph::Module m;
+      m.label = graph::ModuleLabel(std::uint64_t{modules.size()});
+      m.cell = turn.apply(c);
+      modules.push_back(m);
+    }
+    const Design super = Design::with_face_links("stretched", modules);
+    const auto out = detail::find_stretched_placement(sub, super, std::nullopt, 10'000'000);
+    ASSERT_TRUE(out.witness) << out.note << "\n" << ts::describe(sub);
+    ASSERT_TRUE(proofs::check_embedding(sub, super, *out.witness).ok);
+    ASSERT_EQ(ts::embedding_violation(sub, super, plain(*out.witness)), "");
+  }
+}
+
+TEST(Stretch, NeverFindsWhatTheOracleRejects) {
+  std::mt19937_64 rng(404);
+  int found = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const Design sub = ts::random_polycube_design(rng, 2 + rng() % 5, rng() % 2 == 0);
+    const Design super = ts::random_polycube_design(rng, 2 + rng() % 7, rng() % 2 == 0);
+    const auto out = detail::find_stretched_placement(sub, super, std::nullopt, 10'000'000);
+    if (!out.witness) continue;
+    ++found;
+    ASSERT_TRUE(ts::brute_force_embedding(sub, super)) << ts::describe(sub) << "\n" << ts::describe(super);
+    ASSERT_TRUE(proofs::check_embedding(sub, super, *out.witness).ok);
+  }
+  EXPECT_GT(found, 100);
+}
+
 TEST(NecessaryConditions, EveryNoIsTrueAgainstTheTopologicalMinorOracle) {
   // Placement never says no itself, so every no below comes from the necessary conditions.
   std::mt19937_64 rng(77);
@@ -320,10 +385,10 @@ TEST(Auto, DecidesLatticePairsByTheCheapStagesFirst) {
 TEST(Auto, StageNamesAreDistinct) {
   std::set<std::string> names;
   for (const Stage s : {Stage::empty, Stage::necessary, Stage::set, Stage::set_rootings, Stage::spanning,
-                        Stage::placement, Stage::monomorphism, Stage::exact}) {
+                        Stage::placement, Stage::monomorphism, Stage::stretch, Stage::exact}) {
     names.insert(to_string(s));
   }
-  EXPECT_EQ(names.size(), 8U);
+  EXPECT_EQ(names.size(), 9U);
 }
 
 }  // namespace

@@ -124,7 +124,7 @@ TEST(Traps, TheEmptyDesignEmbedsEverywhere) {
 TEST(Traps, AlgorithmNamesRoundTrip) {
   for (const Algorithm a : {Algorithm::automatic, Algorithm::set, Algorithm::set_naive, Algorithm::fset,
                             Algorithm::fset_ranked, Algorithm::exact, Algorithm::spanning, Algorithm::placement,
-                            Algorithm::monomorphism}) {
+                            Algorithm::monomorphism, Algorithm::stretch}) {
     EXPECT_EQ(algorithm_from_string(to_string(a)), a);
   }
   EXPECT_FALSE(algorithm_from_string("vf2"));

@@ -103,9 +103,9 @@ const mrs::cli::CommandRegistrar kEmbed{"embed", 30, [](CLI::App& app) {
   sub->add_option("super", options->super, "the super-design (mrs-design-1 file)")->required();
   sub->add_option("--algorithm", options->algorithm,
                   "auto (default), set, set-naive, fset, fset-ranked (trees only), exact, spanning, placement, "
-                  "monomorphism")
+                  "monomorphism, stretch")
       ->check(CLI::IsMember({"auto", "set", "set-naive", "fset", "fset-ranked", "exact", "spanning", "placement",
-                             "monomorphism"}));
+                             "monomorphism", "stretch"}));
   sub->add_option("--ts", options->ts, "FSET training sample, percent of the super-design's modules (default 10)")
       ->check(CLI::Range(0.001, 100.0));
   sub->add_option("--seed", options->seed, "seed of root orders, samples and spanning trees (default 1)");

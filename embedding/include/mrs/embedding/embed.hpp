@@ -19,7 +19,7 @@ enum class Answer { yes, no, undecided };
 /// Which method decides.
 enum class Algorithm {
   automatic,    ///< trees: SET; otherwise necessary conditions, placement (lattice designs), spanning trees (a
-                ///< tree sub), monomorphism, then exact, sharing one deadline (see Stage)
+                ///< tree sub), monomorphism, stretched placement, then exact, sharing one deadline (see Stage)
   set,          ///< exact two-pass SET (trees only)
   set_naive,    ///< the thesis' baseline: bottom-up pass per rooting of super, random order (trees only)
   fset,         ///< the thesis' FSET: a Ts% training sample of roots first, then the rest (trees only)
@@ -28,6 +28,7 @@ enum class Algorithm {
   spanning,     ///< the thesis' method: SET on spanning trees of super; sound only for yes with a tree sub
   placement,    ///< lattice designs: one of the 24 rotations and a translation; yes or undecided, never no
   monomorphism, ///< labelled subgraph monomorphism (paths of length 1); yes or undecided, never no
+  stretch,      ///< lattice designs: a placement with each axis stretched, links as straight segments; yes or undecided
 };
 
 /// The stage of a decision that gave the answer (for an undecided answer: the last stage that ran).
@@ -39,6 +40,7 @@ enum class Stage {
   spanning,      ///< SET on a spanning tree of the super-design
   placement,     ///< a rigid lattice placement
   monomorphism,  ///< a labelled subgraph monomorphism
+  stretch,       ///< a stretched lattice placement (links as straight segments)
   exact,         ///< the complete topological search
 };
 
@@ -53,6 +55,8 @@ struct EmbedParams {
   /// Search nodes the monomorphism stage may use inside `automatic` before the topological search takes over
   /// (it also gets at most half of the remaining time when there is a time limit).
   std::uint64_t monomorphism_node_limit = 2'000'000;
+  /// Coordinate values the stretched-placement stage may try inside `automatic` (at most half of the time left).
+  std::uint64_t stretch_node_limit = 2'000'000;
   /// Cheap necessary conditions (sizes, degree counts, leaf counts of trees, a cycle into a forest) may answer
   /// no before any algorithm runs. Turn off to measure an algorithm's own work on such pairs.
   bool necessary_conditions = true;
@@ -83,11 +87,11 @@ struct EmbedResult {
 [[nodiscard]] EmbedResult decide(const graph::Design& sub, const graph::Design& super, const EmbedParams& params = {});
 
 /// Names for the command line and JSON: "auto", "set", "set-naive", "fset", "fset-ranked", "exact", "spanning",
-/// "placement", "monomorphism".
+/// "placement", "monomorphism", "stretch".
 [[nodiscard]] std::string to_string(Algorithm algorithm);
 [[nodiscard]] std::optional<Algorithm> algorithm_from_string(const std::string& name);
 [[nodiscard]] std::string to_string(Answer answer);
-/// "empty", "necessary", "set", "set-rootings", "spanning", "placement", "monomorphism", "exact".
+/// "empty", "necessary", "set", "set-rootings", "spanning", "placement", "monomorphism", "stretch", "exact".
 [[nodiscard]] std::string to_string(Stage stage);
 
 }  // namespace mrs::embedding
