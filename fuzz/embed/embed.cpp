@@ -13,6 +13,8 @@
 #include <vector>
 
 #include "../../embedding/src/exact_search.hpp"
+#include "../../embedding/src/monomorphism.hpp"
+#include "mrs/embedding/embed.hpp"
 #include "mrs/graph/design.hpp"
 #include "mrs/proofs/embedding_witness.hpp"
 #include "mrs/test_support/embedding_oracle.hpp"
@@ -104,6 +106,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (oracle) {
     const auto check = mrs::proofs::check_embedding(sub, super, as_witness(sub, *oracle));
     if (!check.ok) fail("checker rejects the oracle's witness: " + check.reason);
+  }
+  // The whole pipeline of `auto` (necessary conditions, monomorphism, exact search) answers as the oracle, and a
+  // monomorphism is always an embedding.
+  const auto full = mrs::embedding::decide(sub, super, {});
+  if (full.answer == mrs::embedding::Answer::undecided) fail("auto undecided without limits: " + full.note);
+  if ((full.answer == mrs::embedding::Answer::yes) != oracle.has_value())
+    fail(std::string("auto and oracle disagree; oracle says ") + (oracle ? "yes" : "no") + "; " + full.note);
+  const auto mono = mrs::embedding::detail::find_monomorphism(sub, super, {});
+  if (mono.result == mrs::embedding::detail::MonomorphismResult::found) {
+    if (!oracle) fail("a monomorphism where the oracle finds no embedding");
+    if (!mrs::proofs::check_embedding(sub, super, *mono.witness).ok) fail("checker rejects a monomorphism");
   }
   return 0;
 }

@@ -26,10 +26,12 @@ using mrs::embedding::EmbedResult;
 using mrs::graph::Design;
 
 std::string cell(const EmbedResult& r) {
+  // The stage that decided (placement, monomorphism, stretch, spanning, exact, necessary, ...) follows the answer.
+  const std::string stage = " (" + mrs::embedding::to_string(r.stage) + ")";
   switch (r.answer) {
-    case Answer::yes: return "**yes**";
-    case Answer::no: return "no";
-    case Answer::undecided: return "undecided";
+    case Answer::yes: return "**yes**" + stage;
+    case Answer::no: return "no" + stage;
+    case Answer::undecided: return "undecided" + stage;
   }
   return "undecided";
 }
@@ -60,9 +62,10 @@ const mrs::cli::DemoRegistrar kEmbedding{"embedding", 30, [](mrs::cli::DemoConte
   std::string md = fmt::format(
       "## Embedding (thesis chapter 5, M-TRAN scenario)\n\n"
       "Does the {}-module design in the row embed in the {}-module design in the column (functions kept, links "
-      "as disjoint paths)? *Full*: the lattice designs themselves, `auto` (exact search, {} s limit; undecided "
-      "means the limit was hit, never a guess). *Tree*: the row design's breadth-first spanning tree, as in the "
-      "thesis, decided by SET on random spanning trees of the column design and then exact search. Every yes is "
+      "as disjoint paths)? *Full*: the lattice designs themselves, `auto` (necessary conditions, rigid placement, "
+      "monomorphism, stretched placement, then exact search, one {} s limit; the stage that decided is in brackets; "
+      "undecided means the limit was hit, never a guess). *Tree*: the row design's breadth-first spanning tree, as "
+      "in the thesis, decided by SET on random spanning trees of the column design and then exact search. Every yes is "
       "checked by `proofs::check_embedding` against the original designs.\n\n"
       "| sub ↓ in super → | {} | {} | {} |\n|---|---|---|---|\n",
       sub_modules, super_modules, limit, kinds[0], kinds[1], kinds[2]);
