@@ -21,6 +21,7 @@
 #include "mrs/proofs/embedding_witness.hpp"
 #include "mrs/test_support/design_generators.hpp"
 #include "mrs/test_support/embedding_oracle.hpp"
+#include "mrs/test_support/lattice_families.hpp"
 
 namespace mrs::embedding {
 namespace {
@@ -389,6 +390,29 @@ TEST(Auto, StageNamesAreDistinct) {
     names.insert(to_string(s));
   }
   EXPECT_EQ(names.size(), 9U);
+}
+
+}  // namespace
+}  // namespace mrs::embedding
+
+namespace mrs::embedding {
+namespace {
+
+TEST(Families, EveryPairBuiltWithAKnownAnswerGetsIt) {
+  int decided = 0;
+  for (const std::string& family : test_support::lattice_family_names()) {
+    if (family == "catalogue" || family.ends_with("-1000") || family.find("-1000-") != std::string::npos) continue;
+    for (const auto& pair : test_support::lattice_family(family)) {
+      ASSERT_FALSE(pair.expected.empty()) << family;
+      EmbedParams p;
+      p.time_limit_seconds = 10.0;
+      const EmbedResult r = decide(pair.sub, pair.super, p);
+      EXPECT_EQ(to_string(r.answer), pair.expected) << family << " " << pair.name << ": " << r.note;
+      EXPECT_TRUE(r.stage == Stage::placement || r.stage == Stage::necessary) << to_string(r.stage);
+      ++decided;
+    }
+  }
+  EXPECT_EQ(decided, 36);
 }
 
 }  // namespace
