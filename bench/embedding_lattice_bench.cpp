@@ -7,7 +7,8 @@
 // median. After the run a markdown table (the one in embedding/README.md) is printed to stderr.
 //
 //   build/release/bench/mrs_embedding_lattice_bench --benchmark_counters_tabular=true
-//   MRS_EMBED_LIMIT=1 (our time limit per pair, default 1 s), MRS_VF2_LIMIT=2
+//   MRS_EMBED_LIMIT=1 (our time limit per pair, default 1 s), MRS_VF2_LIMIT=2,
+//   MRS_EMBED_ALGORITHM=auto (any --algorithm name: e.g. monomorphism to time that stage alone), MRS_VF2=0 (skip vf2)
 #include <benchmark/benchmark.h>
 
 #include <boost/graph/adjacency_list.hpp>
@@ -118,6 +119,13 @@ void Family(benchmark::State& state, const std::string& name) {
   const std::vector<ts::LatticePair> pairs = ts::lattice_family(name);
   const double limit = env_seconds("MRS_EMBED_LIMIT", 1.0);
   const double vf2_limit = env_seconds("MRS_VF2_LIMIT", 2.0);
+  const char* algorithm_name = std::getenv("MRS_EMBED_ALGORITHM");
+  const auto algorithm = mrs::embedding::algorithm_from_string(algorithm_name != nullptr ? algorithm_name : "auto");
+  const bool run_vf2 = env_seconds("MRS_VF2", 1.0) != 0.0;
+  if (!algorithm) {
+    state.SkipWithError("unknown MRS_EMBED_ALGORITHM");
+    return;
+  }
   Row row;
   for (auto _ : state) {
     row = Row{};
@@ -128,6 +136,7 @@ void Family(benchmark::State& state, const std::string& name) {
     for (const auto& p : pairs) {
       mrs::embedding::EmbedParams params;
       params.time_limit_seconds = limit;
+      params.algorithm = *algorithm;
       const auto r = mrs::embedding::decide(p.sub, p.super, params);
       ours.push_back(r.stats.seconds);
       row.max_s = std::max(row.max_s, r.stats.seconds);
@@ -138,9 +147,11 @@ void Family(benchmark::State& state, const std::string& name) {
       if (!p.expected.empty() && r.answer != Answer::undecided && mrs::embedding::to_string(r.answer) != p.expected) {
         ++row.wrong;
       }
-      const Vf2Run v = vf2_capped(p.sub, p.super, vf2_limit);
-      theirs.push_back(v.seconds);
-      (v.answer == 1 ? row.vf2_yes : v.answer == 0 ? row.vf2_no : row.vf2_timeout) += 1;
+      if (run_vf2) {
+        const Vf2Run v = vf2_capped(p.sub, p.super, vf2_limit);
+        theirs.push_back(v.seconds);
+        (v.answer == 1 ? row.vf2_yes : v.answer == 0 ? row.vf2_no : row.vf2_timeout) += 1;
+      }
     }
     row.median_s = median(ours);
     row.vf2_median_s = median(theirs);
