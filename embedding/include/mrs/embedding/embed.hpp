@@ -56,7 +56,7 @@ struct EmbedParams {
   /// (it also gets at most half of the remaining time when there is a time limit).
   std::uint64_t monomorphism_node_limit = 2'000'000;
   /// Coordinate values the stretched-placement stage may try inside `automatic` (at most half of the time left).
-  std::uint64_t stretch_node_limit = 2'000'000;
+  std::uint64_t stretch_node_limit = 500'000;
   /// Cheap necessary conditions (sizes, degree counts, leaf counts of trees, a cycle into a forest) may answer
   /// no before any algorithm runs. Turn off to measure an algorithm's own work on such pairs.
   bool necessary_conditions = true;
