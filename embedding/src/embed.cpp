@@ -282,7 +282,8 @@ std::optional<Clock::time_point> share_of(std::optional<Clock::time_point> deadl
   return now + std::chrono::duration_cast<Clock::duration>((*deadline - now) * fraction);
 }
 
-/// The monomorphism stage: yes with a witness, or undecided ("no monomorphism" is not a no for embedding).
+/// The monomorphism stage: yes with a witness, or undecided ("no monomorphism" is not a no for embedding, except
+/// when both designs have as many modules).
 Route run_monomorphism(const graph::Design& sub, const graph::Design& super, std::uint64_t node_limit,
                        std::uint64_t seed, std::optional<Clock::time_point> deadline) {
   Route route;
@@ -295,7 +296,14 @@ Route run_monomorphism(const graph::Design& sub, const graph::Design& super, std
     route.answer = Answer::yes;
     route.witness = std::move(out.witness);
   } else if (out.result == detail::MonomorphismResult::none) {
-    route.note += "; a link may still map to a longer path, so this is not a no";
+    if (sub.module_count() == super.module_count()) {
+      // h is then a bijection: every super module is an image, no path has an interior, so every link maps to
+      // one link and an embedding is exactly a monomorphism. Its absence is a complete no.
+      route.answer = Answer::no;
+      route.note += "; with as many sub as super modules every path has length 1, so this is a no";
+    } else {
+      route.note += "; a link may still map to a longer path, so this is not a no";
+    }
   }
   return route;
 }
@@ -367,7 +375,7 @@ Route run_pipeline(const graph::Design& sub, const graph::Design& super, bool su
   {
     // A third of the remaining time at most, so that the later stages keep their share.
     Route mono = run_monomorphism(sub, super, p.monomorphism_node_limit, p.seed, share_of(deadline, 1.0 / 3.0));
-    if (mono.answer == Answer::yes) return finish(std::move(mono));
+    if (mono.answer != Answer::undecided) return finish(std::move(mono));
     remember(mono, "monomorphism");
   }
   if (detail::placement_applies(sub, super)) {

@@ -248,6 +248,35 @@ TEST(Monomorphism, ItsNoIsNotANo) {
   EXPECT_EQ(full.stage, Stage::exact);
 }
 
+TEST(Monomorphism, WithEqualSizesItsNoIsANo) {
+  // |M1| = |M2| makes h a bijection, so no path has an interior: embedding = monomorphism. Checked against the
+  // topological-minor oracle on small equal-size pairs, and on the catalogue's table 100 into chair 100.
+  std::mt19937_64 rng(8);
+  int noes = 0;
+  int yeses = 0;
+  for (int i = 0; i < 3000; ++i) {
+    const std::size_t n = 2 + rng() % 6;
+    const Design super = ts::with_random_functions(
+        rng() % 2 == 0 ? ts::random_polycube_design(rng, n) : ts::random_sparse_design(rng, n, rng() % 4), rng, 0.2);
+    const Design sub = rng() % 2 == 0 ? ts::random_minor_of(super, rng, n)
+                                      : ts::with_random_functions(ts::random_sparse_design(rng, n, rng() % 3), rng, 0.1);
+    if (sub.module_count() != super.module_count()) continue;
+    EmbedParams p;
+    p.algorithm = Algorithm::monomorphism;
+    const EmbedResult r = decide(sub, super, p);
+    const bool oracle = ts::brute_force_embedding(sub, super).has_value();
+    ASSERT_NE(r.answer, Answer::undecided) << r.note;
+    ASSERT_EQ(r.answer == Answer::yes, oracle) << r.note << "\n" << ts::describe(sub) << "\n" << ts::describe(super);
+    (oracle ? yeses : noes) += 1;
+  }
+  std::printf("equal sizes: %d yes, %d no\n", yeses, noes);
+  EXPECT_GT(noes, 100);
+  EXPECT_GT(yeses, 20);
+  const EmbedResult table = run(graph::make_design("table", 100), graph::make_design("chair", 100), Algorithm::automatic, 3.0);
+  EXPECT_EQ(table.answer, Answer::no) << table.note;
+  EXPECT_EQ(table.stage, Stage::monomorphism);
+}
+
 TEST(Stretch, FindsASmallWallInALargerOneWithItsCornersOnTheCorners) {
   const Design small = graph::make_design("wall", 30);
   const Design large = graph::make_design("wall", 100);
