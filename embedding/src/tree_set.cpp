@@ -646,6 +646,13 @@ TreeOutcome set_rootings(const graph::Design& sub, const graph::Design& super, R
     const SuperRooting rooting = root_super(t.super_tree(), r2);
     bool alive = true;
     for (const std::uint32_t u : t.sub_tree().post_order) {
+      // One rooting of a large pair can take seconds: the limit is checked per sub module, not per rooting.
+      if (past(limits)) {
+        out.answer = Answer::undecided;
+        out.note = "time limit reached during rooting " + std::to_string(out.iterations);
+        out.messages = t.messages();
+        return out;
+      }
       if (!t.fill_r_rooted(u, rooting)) {
         alive = false;  // this subtree fits nowhere under this rooting: try the next root
         break;
