@@ -2,6 +2,8 @@
 #include <rapidcheck/gtest.h>
 
 #include <algorithm>
+#include <array>
+#include <map>
 #include <set>
 #include <string>
 #include <vector>
@@ -232,7 +234,7 @@ TEST(Catalogue, WheelIsARingWithAHole) {
     for (int x = 0; x <= box.high.x; ++x)
       for (int z = 0; z <= box.high.z; ++z) empty += wheel.module_at({x, 0, z}) ? 0 : 1;
     EXPECT_GT(empty, 4U) << n;
-    EXPECT_GT(count_with(wheel, "wheel"), n / 3) << n;
+    EXPECT_GE(count_with(wheel, "wheel"), n / 5) << n;
     EXPECT_NEAR(box.high.x, box.high.z, 2) << n;
   }
 }
@@ -263,19 +265,55 @@ TEST(Catalogue, StrollerRollsOnFourWheelsAndHasAGrip) {
   }
 }
 
-// The embedding demo asks which M-TRAN designs embed in which: the functions make some questions possible and
-// rule others out by labels alone.
-TEST(Catalogue, MtranFunctionsMakeSomeEmbeddingsPossibleAndRuleOthersOut) {
+// One robot: every M-TRAN morphology has the stroller's functions, with the same counts.
+TEST(Catalogue, MtranMorphologiesShareOneRobotsFunctions) {
   const Design chair = make_design("mtran-chair", 52);
   const Design wall = make_design("wall", 52);
   const Design stroller = make_design("stroller", 52);
-  const auto chair_f = functions_of(chair), wall_f = functions_of(wall), stroller_f = functions_of(stroller);
-  EXPECT_TRUE(std::includes(stroller_f.begin(), stroller_f.end(), chair_f.begin(), chair_f.end()));
-  EXPECT_TRUE(std::includes(stroller_f.begin(), stroller_f.end(), wall_f.begin(), wall_f.end()));
-  EXPECT_EQ(chair_f.count("grip"), 0U);  // a stroller never embeds in a chair: no grip
-  EXPECT_EQ(wall_f.count("wheel"), 0U);  // nor in a wall: no wheels
-  EXPECT_GE(count_with(stroller, "wheel"), count_with(chair, "wheel"));
-  EXPECT_GT(count_with(wall, "sense"), count_with(chair, "sense"));  // a wall never embeds in a chair
+  EXPECT_EQ(functions_of(chair), functions_of(stroller));
+  EXPECT_EQ(functions_of(wall), functions_of(stroller));
+  for (const auto* f : {"wheel", "grip", "sense"}) {
+    EXPECT_GT(count_with(stroller, f), 0U) << f;
+    EXPECT_EQ(count_with(chair, f), count_with(stroller, f)) << f;
+    EXPECT_EQ(count_with(wall, f), count_with(stroller, f)) << f;
+  }
+}
+
+// SPEC §1, §7: functions are hardware, so the morphologies of one scenario at one count are the same robot's
+// modules (the same multiset of functions), and a morphology keeps its proportions as the count grows: the ratio
+// of its two longest bounding-box sides stays within a factor 3 over 10..1000 modules (a cane that turns into a
+// 6 x 1 x 39 pole at one count fails it).
+TEST(Catalogue, ScenarioMorphologiesCarryTheSameFunctionsAndKeepTheirProportionsFromTenToAThousand) {
+  const std::vector<std::vector<std::string>> scenarios{
+      {"chair", "table", "cane"}, {"mtran-chair", "wall", "stroller"}, {"boat", "wheel", "snake"}};
+  std::map<std::string, std::pair<double, double>> band;  // kind -> (lowest, highest) long/middle side ratio
+  for (std::size_t n = 10; n <= 1000; ++n) {
+    for (const auto& kinds : scenarios) {
+      std::map<std::string, std::size_t> first;
+      for (const auto& kind : kinds) {
+        const Design d = make_design(kind, n);
+        std::map<std::string, std::size_t> functions;
+        for (const auto& m : d.modules())
+          for (const auto& f : m.functions.names()) ++functions[f];
+        if (kind == kinds.front()) {
+          first = functions;
+        } else {
+          ASSERT_EQ(functions, first) << kind << " vs " << kinds.front() << " at " << n << " modules";
+        }
+        const auto box = *bounding_box(d);
+        std::array<double, 3> sides{box.high.x + 1.0, box.high.y + 1.0, box.high.z + 1.0};
+        std::sort(sides.begin(), sides.end());
+        const double ratio = sides[2] / sides[1];
+        auto& [low, high] = band.try_emplace(kind, ratio, ratio).first->second;
+        low = std::min(low, ratio);
+        high = std::max(high, ratio);
+      }
+    }
+  }
+  for (const auto& [kind, range] : band) {
+    EXPECT_LE(range.second, 3.0 * range.first) << kind << ": long/middle side " << range.first << ".." << range.second;
+  }
+  EXPECT_LE(band.at("cane").second, 4.0);  // a cane, not a pole
 }
 
 RC_GTEST_PROP(Catalogue, EveryMorphologyHasExactlyTheAskedCountAndIsConnected, ()) {
