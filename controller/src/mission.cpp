@@ -231,7 +231,8 @@ MissionResult run_mission(const Mission& mission, const MissionParams& params) {
         t.moves = pr.plan.moves.size();
         t.lower_bound = pr.plan.lower_bound;
         ++result.certificates_checked;
-        const proofs::PlanCheckResult check = proofs::check_plan(current, goal, to_steps(pr.plan), pr.plan.actions);
+        const proofs::PlanCheckResult check = proofs::check_plan(current, goal, pr.plan.placement, pr.plan.assignment,
+                                                                   to_steps(pr.plan), pr.plan.actions);
         t.plan_checked = check.ok;
         if (!check.ok) fail("period " + std::to_string(p) + ": plan rejected: " + check.reason);
 

@@ -1,13 +1,19 @@
 // Goal assignment: which start module is matched with which goal cell, and the lower bound on moves it gives.
 #include <algorithm>
 #include <cstdint>
+#include <cmath>
 #include <limits>
+#include <map>
+#include <optional>
+#include <string>
+#include <unordered_map>
 #include <tuple>
 #include <unordered_set>
 #include <vector>
 
 #include "mrs/core/assert.hpp"
 #include "hungarian.hpp"
+#include "mrs/graph/rotation.hpp"
 #include "mrs/planning/plan.hpp"
 
 namespace mrs::planning {
@@ -26,58 +32,130 @@ int move_distance(Cell a, Cell b) {
   return std::max(linf, (l1 + 1) / 2);
 }
 
+namespace {
+
+// Which function the goal needs more of than the start has, and by how many; or, when every function count
+// suffices but the modules cannot be matched (a module with {a, b} cannot serve both an `a` and a `b` goal
+// module), the goal function set that cannot be served.
+std::string describe_shortage(const graph::Configuration& start, const graph::Configuration& goal,
+                              const std::optional<graph::FunctionSet>& unserved) {
+  std::map<std::string, std::size_t> need;
+  std::map<std::string, std::size_t> have;
+  for (const graph::Module& m : goal.design().modules())
+    for (const std::string& f : m.functions.names()) ++need[f];
+  for (const graph::Module& m : start.design().modules())
+    for (const std::string& f : m.functions.names()) ++have[f];
+  std::string text;
+  for (const auto& [f, count] : need) {
+    const std::size_t got = have.contains(f) ? have.at(f) : 0;
+    if (got >= count) continue;
+    text += (text.empty() ? "" : "; ") + std::string("function '") + f + "' is short by " + std::to_string(count - got) +
+            " (the goal needs " + std::to_string(count) + " modules with it, the start has " + std::to_string(got) + ")";
+  }
+  if (!text.empty() || !unserved) return text;
+  std::string set;
+  for (const std::string& f : unserved->names()) set += (set.empty() ? "" : ", ") + f;
+  return "no function-compatible assignment: the start's modules cannot serve every goal module with functions [" +
+         set + "] at once";
+}
+
+}  // namespace
+
 AssignmentResult min_cost_assignment(const graph::Configuration& start, const graph::Configuration& goal,
                                      std::size_t exact_limit) {
   MRS_ASSERT(start.module_count() == goal.module_count(), "assignment needs equal module counts");
   const std::size_t n = start.module_count();
   AssignmentResult result;
   result.assigned_cell.resize(n);
+  result.goal_of.assign(n, 0);
+  if (const std::string s = describe_shortage(start, goal, std::nullopt); !s.empty()) {
+    result.shortage = s;
+    return result;
+  }
   const std::vector<Cell> start_cells = start.cells();
-  const std::unordered_set<Cell, graph::CellHash> start_set(start_cells.begin(), start_cells.end());
-  // Common cells match themselves: with a metric cost some optimal matching does so (exchange argument:
-  // s→g', s'→s costs at least d(s', g') by the triangle inequality).
-  std::vector<std::size_t> rows;  // start modules not on a goal cell
-  std::vector<Cell> cols;         // goal cells not holding a start module
-  {
-    const std::vector<Cell> goal_cells = goal.cells();
-    const std::unordered_set<Cell, graph::CellHash> goal_set(goal_cells.begin(), goal_cells.end());
-    for (std::size_t i = 0; i < n; ++i) {
-      if (goal_set.contains(start_cells[i])) {
-        result.assigned_cell[i] = start_cells[i];
-      } else {
-        rows.push_back(i);
-      }
-    }
-    for (const Cell c : goal_cells) {
-      if (!start_set.contains(c)) cols.push_back(c);
+  const std::vector<Cell> goal_cells = goal.cells();
+  const auto& smods = start.design().modules();
+  const auto& gmods = goal.design().modules();
+  std::unordered_map<Cell, std::size_t, graph::CellHash> goal_at;
+  for (std::size_t j = 0; j < n; ++j) goal_at.emplace(goal_cells[j], j);
+  // A module on a goal cell whose goal module has exactly its functions stays matched there: with a metric cost
+  // some optimal compatible matching does so (exchange: if s -> g' and s' -> g, then s' can serve g' because
+  // functions(g') ⊆ functions(s) = functions(g) ⊆ functions(s'), and d(s', g') <= d(s', g) + d(s, g')).
+  std::vector<std::size_t> rows;  // start modules not so matched
+  std::vector<char> goal_taken(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto it = goal_at.find(start_cells[i]);
+    if (it != goal_at.end() && gmods[it->second].functions == smods[i].functions) {
+      result.assigned_cell[i] = start_cells[i];
+      result.goal_of[i] = it->second;
+      goal_taken[it->second] = 1;
+    } else {
+      rows.push_back(i);
     }
   }
-  MRS_ASSERT(rows.size() == cols.size(), "equal counts leave equally many unmatched cells");
+  std::vector<std::size_t> cols;  // goal modules not taken
+  for (std::size_t j = 0; j < n; ++j) {
+    if (!goal_taken[j]) cols.push_back(j);
+  }
+  MRS_ASSERT(rows.size() == cols.size(), "equal counts leave equally many unmatched modules");
   const std::size_t k = rows.size();
+  // Compatibility per (row, column) through the distinct function sets (few), so that the cost is cheap.
+  std::vector<graph::FunctionSet> kinds;
+  const auto kind_of = [&](const graph::FunctionSet& f) {
+    const auto it = std::find(kinds.begin(), kinds.end(), f);
+    if (it != kinds.end()) return static_cast<std::size_t>(it - kinds.begin());
+    kinds.push_back(f);
+    return kinds.size() - 1;
+  };
+  std::vector<std::size_t> row_kind(k), col_kind(k);
+  for (std::size_t r = 0; r < k; ++r) row_kind[r] = kind_of(smods[rows[r]].functions);
+  for (std::size_t c = 0; c < k; ++c) col_kind[c] = kind_of(gmods[cols[c]].functions);
+  std::vector<char> compatible(kinds.size() * kinds.size(), 0);
+  for (std::size_t a = 0; a < kinds.size(); ++a)
+    for (std::size_t b = 0; b < kinds.size(); ++b) compatible[a * kinds.size() + b] = kinds[b].subset_of(kinds[a]) ? 1 : 0;
+  const auto ok = [&](std::size_t r, std::size_t c) { return compatible[row_kind[r] * kinds.size() + col_kind[c]] != 0; };
+  // A forbidden pair costs more than any compatible matching can, so the optimum uses one only when no
+  // compatible perfect matching exists.
+  const std::int64_t forbidden = static_cast<std::int64_t>(k + 1) * (1 << 22);
   const auto cost = [&](std::size_t r, std::size_t c) -> std::int64_t {
-    return move_distance(start_cells[rows[r]], cols[c]);
+    return ok(r, c) ? move_distance(start_cells[rows[r]], goal_cells[cols[c]]) : forbidden;
+  };
+  const auto take = [&](std::size_t r, std::size_t c) {
+    result.assigned_cell[rows[r]] = goal_cells[cols[c]];
+    result.goal_of[rows[r]] = cols[c];
+    result.cost += static_cast<std::size_t>(cost(r, c));
   };
   if (k <= exact_limit) {
     const std::vector<std::size_t> match = detail::hungarian(k, cost);
     for (std::size_t r = 0; r < k; ++r) {
-      result.assigned_cell[rows[r]] = cols[match[r]];
-      result.cost += static_cast<std::size_t>(cost(r, match[r]));
+      if (!ok(r, match[r])) {
+        result.shortage = describe_shortage(start, goal, gmods[cols[match[r]]].functions);
+        return result;
+      }
     }
+    for (std::size_t r = 0; r < k; ++r) take(r, match[r]);
     result.lower_bound = result.cost;
     result.exact = true;
     return result;
   }
-  // Approximation for large differences: each unmatched start cell (in id order) takes its nearest free goal
-  // cell. The bound is then the larger of the two relaxations "every start cell to its nearest goal cell" and
-  // "every goal cell from its nearest start cell", each a true lower bound of the optimum.
+  // Approximation for large differences: each unmatched start module (most constrained first: more functions,
+  // then id order) takes its nearest free compatible goal cell. The bound is then the larger of the two
+  // relaxations "every start module to its nearest compatible goal cell" and "every goal cell from its nearest
+  // compatible start module", each a true lower bound of the optimum.
+  std::vector<std::size_t> order(k);
+  for (std::size_t r = 0; r < k; ++r) order[r] = r;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return kinds[row_kind[a]].size() > kinds[row_kind[b]].size();
+  });
   std::vector<char> taken(k, 0);
   std::vector<std::int64_t> col_min(k, std::numeric_limits<std::int64_t>::max());
   std::int64_t row_min_sum = 0;
-  for (std::size_t r = 0; r < k; ++r) {
+  for (const std::size_t r : order) {
     std::int64_t best = std::numeric_limits<std::int64_t>::max();
     std::int64_t row_min = best;
-    std::size_t best_c = 0;
+    std::size_t best_c = k;
     for (std::size_t c = 0; c < k; ++c) {
+      if (!ok(r, c)) continue;
       const std::int64_t d = cost(r, c);
       row_min = std::min(row_min, d);
       col_min[c] = std::min(col_min[c], d);
@@ -86,9 +164,12 @@ AssignmentResult min_cost_assignment(const graph::Configuration& start, const gr
         best_c = c;
       }
     }
+    if (best_c == k) {
+      result.shortage = describe_shortage(start, goal, smods[rows[r]].functions);
+      return result;
+    }
     taken[best_c] = 1;
-    result.assigned_cell[rows[r]] = cols[best_c];
-    result.cost += static_cast<std::size_t>(best);
+    take(r, best_c);
     row_min_sum += row_min;
   }
   std::int64_t col_min_sum = 0;
@@ -98,57 +179,137 @@ AssignmentResult min_cost_assignment(const graph::Configuration& start, const gr
   return result;
 }
 
-graph::Configuration place_goal(const graph::Configuration& start, const graph::Configuration& goal,
-                                Placement placement) {
-  if (placement == Placement::as_given || start.module_count() == 0 || goal.module_count() == 0) return goal;
-  // Vote for every translation that puts some goal cell on some start cell; packed into one integer so that a
-  // sort counts the votes (O(n² log n), no hashing of n² entries).
-  const std::vector<Cell> s = start.cells();
-  const std::vector<Cell> g = goal.cells();
-  const auto pack = [](Cell t) {
-    constexpr std::int64_t kOff = 1 << 20;
-    return ((static_cast<std::int64_t>(t.x) + kOff) << 42) | ((static_cast<std::int64_t>(t.y) + kOff) << 21) |
-           (static_cast<std::int64_t>(t.z) + kOff);
-  };
-  const auto unpack = [](std::int64_t p) {
-    constexpr std::int64_t kOff = 1 << 20;
-    constexpr std::int64_t kMask = (std::int64_t{1} << 21) - 1;
-    return Cell{static_cast<int>(((p >> 42) & kMask) - kOff), static_cast<int>(((p >> 21) & kMask) - kOff),
-                static_cast<int>((p & kMask) - kOff)};
-  };
+namespace {
+
+std::int64_t pack(Cell t) {
+  constexpr std::int64_t kOff = 1 << 20;
+  return ((static_cast<std::int64_t>(t.x) + kOff) << 42) | ((static_cast<std::int64_t>(t.y) + kOff) << 21) |
+         (static_cast<std::int64_t>(t.z) + kOff);
+}
+Cell unpack(std::int64_t p) {
+  constexpr std::int64_t kOff = 1 << 20;
+  constexpr std::int64_t kMask = (std::int64_t{1} << 21) - 1;
+  return Cell{static_cast<int>(((p >> 42) & kMask) - kOff), static_cast<int>(((p >> 21) & kMask) - kOff),
+              static_cast<int>((p & kMask) - kOff)};
+}
+
+// At most `limit` cells, evenly strided (deterministic), for the translation votes of large shapes.
+std::vector<Cell> thin(const std::vector<Cell>& cells, std::size_t limit) {
+  if (cells.size() <= limit) return cells;
+  std::vector<Cell> out;
+  for (std::size_t i = 0; i < limit; ++i) out.push_back(cells[i * cells.size() / limit]);
+  return out;
+}
+
+// The translations that put the most goal cells on start cells, best first (ties: the smallest translation, then
+// lexicographic), with their overlap counts. Every translation putting some goal cell on some start cell gets a
+// vote; packed into one integer so that a sort counts the votes (O(n² log n), no hashing of n² entries).
+std::vector<std::pair<Cell, std::size_t>> best_translations(const std::vector<Cell>& s, const std::vector<Cell>& g,
+                                                             std::size_t keep) {
   std::vector<std::int64_t> votes;
   votes.reserve(s.size() * g.size());
   for (const Cell a : s) {
     for (const Cell b : g) votes.push_back(pack(a - b));
   }
   std::sort(votes.begin(), votes.end());
-  Cell best{};
-  std::size_t best_count = 0;
-  const auto better = [](Cell t, std::size_t count, Cell old, std::size_t old_count) {
-    if (count != old_count) return count > old_count;
-    const int lt = std::abs(t.x) + std::abs(t.y) + std::abs(t.z);
-    const int lo = std::abs(old.x) + std::abs(old.y) + std::abs(old.z);
-    if (lt != lo) return lt < lo;
-    return std::tie(t.x, t.y, t.z) < std::tie(old.x, old.y, old.z);
-  };
+  std::vector<std::pair<Cell, std::size_t>> all;
   for (std::size_t i = 0; i < votes.size();) {
     std::size_t j = i;
     while (j < votes.size() && votes[j] == votes[i]) ++j;
-    const Cell t = unpack(votes[i]);
-    if (better(t, j - i, best, best_count)) {
-      best = t;
-      best_count = j - i;
-    }
+    all.emplace_back(unpack(votes[i]), j - i);
     i = j;
   }
+  const auto better = [](const std::pair<Cell, std::size_t>& a, const std::pair<Cell, std::size_t>& b) {
+    if (a.second != b.second) return a.second > b.second;
+    const Cell t = a.first;
+    const Cell o = b.first;
+    const int lt = std::abs(t.x) + std::abs(t.y) + std::abs(t.z);
+    const int lo = std::abs(o.x) + std::abs(o.y) + std::abs(o.z);
+    if (lt != lo) return lt < lo;
+    return std::tie(t.x, t.y, t.z) < std::tie(o.x, o.y, o.z);
+  };
+  keep = std::min(keep, all.size());
+  std::partial_sort(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(keep), all.end(), better);
+  all.resize(keep);
+  return all;
+}
+
+}  // namespace
+
+graph::Configuration apply_placement(const graph::Configuration& goal, const graph::Placement& placement) {
   std::vector<graph::Module> modules(goal.design().modules().begin(), goal.design().modules().end());
-  for (graph::Module& m : modules) m.cell = *m.cell + best;
+  for (graph::Module& m : modules) m.cell = placement.apply(*m.cell);
   if (goal.design().links_are_face_adjacency()) {
     return graph::Configuration::from_design(graph::Design::with_face_links(goal.design().name(), std::move(modules)));
   }
   std::vector<graph::Link> links(goal.design().links().begin(), goal.design().links().end());
   return graph::Configuration::from_design(
       graph::Design::with_links(goal.design().name(), std::move(modules), std::move(links)));
+}
+
+graph::Placement choose_placement(const graph::Configuration& start, const graph::Configuration& goal,
+                                  Placement placement) {
+  if (placement == Placement::as_given || start.module_count() == 0 || goal.module_count() == 0) return {};
+  const std::vector<Cell> s = start.cells();
+  const std::vector<Cell> g = goal.cells();
+  if (placement == Placement::overlap) {
+    return graph::Placement{graph::Rotation{}, best_translations(s, g, 1).front().first};
+  }
+  // Best: per rotation, the few translations with the most overlap (votes on at most kVoteCells cells of each
+  // shape) and the one that matches the centroids, each scored by the exact compatible lower bound.
+  constexpr std::size_t kVoteCells = 400;
+  constexpr std::size_t kPerRotation = 3;
+  const std::vector<Cell> s_votes = thin(s, kVoteCells);
+  double cx = 0, cy = 0, cz = 0;
+  for (const Cell c : s) {
+    cx += c.x;
+    cy += c.y;
+    cz += c.z;
+  }
+  const double n = static_cast<double>(s.size());
+  graph::Placement best;
+  std::size_t best_bound = std::numeric_limits<std::size_t>::max();
+  std::size_t best_overlap = 0;
+  const std::unordered_set<Cell, graph::CellHash> start_set(s.begin(), s.end());
+  for (const graph::Rotation& r : graph::lattice_rotations()) {
+    std::vector<Cell> rotated;
+    rotated.reserve(g.size());
+    double gx = 0, gy = 0, gz = 0;
+    for (const Cell c : g) {
+      const Cell q = r.apply(c);
+      rotated.push_back(q);
+      gx += q.x;
+      gy += q.y;
+      gz += q.z;
+    }
+    std::vector<Cell> candidates;
+    for (const auto& [t, votes] : best_translations(s_votes, thin(rotated, kVoteCells), kPerRotation)) {
+      candidates.push_back(t);
+    }
+    const Cell centroid{static_cast<int>(std::lround((cx - gx) / n)), static_cast<int>(std::lround((cy - gy) / n)),
+                        static_cast<int>(std::lround((cz - gz) / n))};
+    if (std::find(candidates.begin(), candidates.end(), centroid) == candidates.end()) candidates.push_back(centroid);
+    for (const Cell t : candidates) {
+      const graph::Placement p{r, t};
+      const graph::Configuration placed = apply_placement(goal, p);
+      const AssignmentResult a = min_cost_assignment(start, placed);
+      if (a.shortage) continue;
+      std::size_t overlap = 0;
+      for (const Cell c : rotated) overlap += start_set.contains(c + t) ? 1 : 0;
+      if (a.lower_bound < best_bound || (a.lower_bound == best_bound && overlap > best_overlap)) {
+        best = p;
+        best_bound = a.lower_bound;
+        best_overlap = overlap;
+      }
+    }
+  }
+  return best;
+}
+
+graph::Configuration place_goal(const graph::Configuration& start, const graph::Configuration& goal,
+                                Placement placement) {
+  if (placement == Placement::as_given) return goal;
+  return apply_placement(goal, choose_placement(start, goal, placement));
 }
 
 }  // namespace mrs::planning

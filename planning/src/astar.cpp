@@ -68,13 +68,47 @@ std::size_t assignment_bound(const std::vector<Cell>& cells, const std::vector<C
   return total;
 }
 
-SearchOutcome astar_search(const std::vector<Cell>& start, const std::vector<Cell>& goal, double weight,
-                           std::uint64_t node_limit, const StopFn& stop) {
+SearchOutcome astar_search(const std::vector<Cell>& start, const std::vector<Cell>& goal, const Colours& colours,
+                           double weight, std::uint64_t node_limit, const StopFn& stop) {
   SearchOutcome out;
-  State s0 = start;
-  State target = goal;
-  std::sort(s0.begin(), s0.end());
-  std::sort(target.begin(), target.end());
+  const std::size_t n = start.size();
+  // A state lists the cells colour block by colour block, each block sorted (modules of one colour are
+  // interchangeable, modules of different colours are not).
+  const std::vector<std::int32_t> sc = colours.start.empty() ? std::vector<std::int32_t>(n, 0) : colours.start;
+  const std::vector<std::int32_t> gc = colours.goal.empty() ? std::vector<std::int32_t>(n, 0) : colours.goal;
+  std::int32_t kinds = 0;
+  for (const std::int32_t c : sc) kinds = std::max(kinds, c + 1);
+  std::vector<std::size_t> offset(static_cast<std::size_t>(kinds) + 1, 0);
+  for (const std::int32_t c : sc) ++offset[static_cast<std::size_t>(c) + 1];
+  for (std::size_t k = 1; k < offset.size(); ++k) offset[k] += offset[k - 1];
+  std::vector<std::size_t> block_of(n);
+  for (std::size_t k = 0; k + 1 < offset.size(); ++k)
+    for (std::size_t i = offset[k]; i < offset[k + 1]; ++i) block_of[i] = k;
+  const auto layout = [&](const std::vector<Cell>& cells, const std::vector<std::int32_t>& colour) {
+    State st(n);
+    std::vector<std::size_t> fill(offset.begin(), offset.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) st[fill[static_cast<std::size_t>(colour[i])]++] = cells[i];
+    return st;
+  };
+  const auto normalise_block = [&](State& st, std::size_t k) {
+    std::sort(st.begin() + static_cast<std::ptrdiff_t>(offset[k]), st.begin() + static_cast<std::ptrdiff_t>(offset[k + 1]));
+  };
+  State s0 = layout(start, sc);
+  State target = layout(goal, gc);
+  for (std::size_t k = 0; k + 1 < offset.size(); ++k) {
+    normalise_block(s0, k);
+    normalise_block(target, k);
+  }
+  const auto heuristic = [&](const State& st) {
+    std::size_t total = 0;
+    for (std::size_t k = 0; k + 1 < offset.size(); ++k) {
+      const auto b = static_cast<std::ptrdiff_t>(offset[k]);
+      const auto e = static_cast<std::ptrdiff_t>(offset[k + 1]);
+      total += assignment_bound(std::vector<Cell>(st.begin() + b, st.begin() + e),
+                                std::vector<Cell>(target.begin() + b, target.begin() + e));
+    }
+    return total;
+  };
   struct Node {
     State state;
     std::uint32_t g;
@@ -94,7 +128,7 @@ SearchOutcome astar_search(const std::vector<Cell>& start, const std::vector<Cel
   nodes.push_back({s0, 0, -1, {}});
   closed.push_back(0);
   index.emplace(s0, 0);
-  open.push({weight * static_cast<double>(assignment_bound(s0, target)), 0, 0});
+  open.push({weight * static_cast<double>(heuristic(s0)), 0, 0});
   while (!open.empty()) {
     const Entry e = open.top();
     open.pop();
@@ -119,15 +153,18 @@ SearchOutcome astar_search(const std::vector<Cell>& start, const std::vector<Cel
       return out;
     }
     const State state = nodes[e.node].state;  // copied: nodes grows below
+    State all = state;                        // every occupied cell, sorted
+    std::sort(all.begin(), all.end());
     const std::uint32_t g = nodes[e.node].g + 1;
     for (std::size_t i = 0; i < state.size(); ++i) {
-      if (!connected_without(state, i)) continue;
       const Cell from = state[i];
-      const auto occ = [&](Cell c) { return c != from && contains(state, c); };
+      const auto at = static_cast<std::size_t>(std::lower_bound(all.begin(), all.end(), from) - all.begin());
+      if (!connected_without(all, at)) continue;
+      const auto occ = [&](Cell c) { return c != from && contains(all, c); };
       for_each_move(from, occ, [&](Cell to, MoveKind kind) {
         State next = state;
         next[i] = to;
-        std::sort(next.begin(), next.end());
+        normalise_block(next, block_of[i]);
         const auto it = index.find(next);
         if (it != index.end()) {
           Node& old = nodes[it->second];
@@ -135,10 +172,10 @@ SearchOutcome astar_search(const std::vector<Cell>& start, const std::vector<Cel
           old.g = g;
           old.parent = static_cast<std::int64_t>(e.node);
           old.move = {from, to, kind};
-          open.push({g + weight * static_cast<double>(assignment_bound(next, target)), g, it->second});
+          open.push({g + weight * static_cast<double>(heuristic(next)), g, it->second});
           return;
         }
-        const double f = g + weight * static_cast<double>(assignment_bound(next, target));
+        const double f = g + weight * static_cast<double>(heuristic(next));
         nodes.push_back({next, g, static_cast<std::int64_t>(e.node), {from, to, kind}});
         closed.push_back(0);
         index.emplace(std::move(next), nodes.size() - 1);

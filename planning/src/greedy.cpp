@@ -15,6 +15,12 @@
 // convex transition using the partner as pivot, one move per diagonal step. After a round has picked its module,
 // an off-goal neighbour is tried as partner: an A* over the pair's joint moves (the others fixed) to two empty
 // goal cells, kept only when it needs fewer moves than the two modules' single trips.
+//
+// Labelled modules: every module has a colour (the function set of the goal module it is assigned to) and so does
+// every goal cell (its goal module's function set). A module is on the goal only on a goal cell of its own colour
+// and travels only to empty goal cells of its colour; since every module of a colour subsumes that colour's
+// functions, any module of the colour may take any cell of the colour, and the final re-assignment stays
+// function-compatible.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -40,7 +46,8 @@ struct Found {
 
 class Greedy {
 public:
-  Greedy(const std::vector<Cell>& start, const std::vector<Cell>& goal, std::uint64_t seed, const GreedyOptions& options)
+  Greedy(const std::vector<Cell>& start, const std::vector<Cell>& goal, const Colours& colours, std::uint64_t seed,
+         const GreedyOptions& options)
       : pos_(start),
         outskirts_first_(options.outskirts_first),
         pairs_(options.pairs),
@@ -63,8 +70,15 @@ public:
     box_high_ = high + margin;
     if (pairs_) free_ = ScratchGrid(box_low_, box_high_);
     for (std::size_t i = 0; i < pos_.size(); ++i) grid_.set(pos_[i], static_cast<std::int32_t>(i));
-    for (const Cell c : goal) goal_.set(c, 1);
+    colour_.assign(start.size(), 0);
+    if (!colours.start.empty()) colour_ = colours.start;
+    for (std::size_t j = 0; j < goal.size(); ++j) goal_.set(goal[j], colours.goal.empty() ? 0 : colours.goal[j]);
     goal_cells_ = goal;
+    for (const std::int32_t c : colour_) {
+      if (colour_count_.size() <= static_cast<std::size_t>(c)) colour_count_.resize(static_cast<std::size_t>(c) + 1, 0);
+      ++colour_count_[static_cast<std::size_t>(c)];
+    }
+    for (const std::size_t k : colour_count_) majority_ = std::max(majority_, k);
     for (const Cell c : goal) {
       centre_[0] += c.x;
       centre_[1] += c.y;
@@ -78,7 +92,7 @@ public:
 
   [[nodiscard]] std::size_t off_goal() const {
     std::size_t count = 0;
-    for (const Cell c : pos_) count += goal_.occupied(c) ? 0 : 1;
+    for (std::size_t m = 0; m < pos_.size(); ++m) count += on_goal(m) ? 0 : 1;
     return count;
   }
 
@@ -98,6 +112,16 @@ public:
         if (auto pushes = push_hole()) {
           moves.insert(moves.end(), pushes->begin(), pushes->end());
           continue;
+        }
+        // Labelled deadlock (a plain module on the sense cell, the sense module on a plain cell): the blocker
+        // steps off the goal onto the surface, which frees its cell for the module of that cell's colour.
+        if (evictions_ < kMaxEvictions * pos_.size()) {
+          if (auto out_of_way = evict()) {
+            ++evictions_;
+            apply(*out_of_way);
+            moves.insert(moves.end(), out_of_way->path.begin(), out_of_way->path.end());
+            continue;
+          }
         }
         out.note = "greedy: stuck with " + std::to_string(off_goal()) +
                    " modules off the goal (no movable module reaches an empty goal cell)";
@@ -132,7 +156,10 @@ private:
     pos_[f.module] = from;
   }
 
-  bool empty_goal(Cell c) const { return goal_.occupied(c) && !grid_.occupied(c); }
+  // Module m stands on a goal cell of its own colour.
+  bool on_goal(std::size_t m) const { return goal_.at(pos_[m]) == colour_[m]; }
+  // c is an empty goal cell that a module of `colour` may take.
+  bool empty_goal_for(Cell c, std::int32_t colour) const { return goal_.at(c) == colour && !grid_.occupied(c); }
 
   // Articulation points of the module graph (face adjacency), iterative Hopcroft–Tarjan.
   std::vector<char> articulation() const {
@@ -226,8 +253,46 @@ private:
     return best;
   }
 
-  // Breadth-first search of module m alone over the others to the nearest empty goal cell.
+  // Labelled rounds go in three classes: first the blockers (modules on a goal cell of another colour, whose
+  // cell another module needs), then the modules of the rarer colours (the functional modules, placed while
+  // the structure is still open, before their cells can be enclosed), then the rest.
+  int klass(std::size_t m) const {
+    if (goal_.occupied(pos_[m]) && !on_goal(m)) return 0;
+    return colour_count_[static_cast<std::size_t>(colour_[m])] < majority_ ? 1 : 2;
+  }
+
+  // A module on a goal cell of another colour that is not an articulation point moves to the nearest empty cell
+  // off the goal (and then travels on normally), preferring blockers of cells whose colour has an off-goal
+  // module waiting.
+  std::optional<Found> evict() {
+    const std::vector<char> ap = articulation();
+    std::vector<char> waiting;  // per colour: some module of it is off the goal
+    for (std::size_t m = 0; m < pos_.size(); ++m) {
+      const auto c = static_cast<std::size_t>(colour_[m]);
+      if (waiting.size() <= c) waiting.resize(c + 1, 0);
+      if (!on_goal(m)) waiting[c] = 1;
+    }
+    std::vector<std::pair<int, std::size_t>> blockers;
+    for (std::size_t m = 0; m < pos_.size(); ++m) {
+      if (ap[m] || on_goal(m) || !goal_.occupied(pos_[m])) continue;
+      const auto cell_colour = static_cast<std::size_t>(goal_.at(pos_[m]));
+      blockers.emplace_back(cell_colour < waiting.size() && waiting[cell_colour] ? 0 : 1, m);
+    }
+    std::sort(blockers.begin(), blockers.end());
+    for (const auto& [ignored, m] : blockers) {
+      auto path = route(m, [this](Cell c) { return !goal_.occupied(c) && !grid_.occupied(c); });
+      if (path) return Found{m, std::move(*path)};
+    }
+    return std::nullopt;
+  }
+
+  // Breadth-first search of module m alone over the others to the nearest empty goal cell of its colour.
   std::optional<std::vector<CellMove>> route(std::size_t m) {
+    return route(m, [this, m](Cell c) { return empty_goal_for(c, colour_[m]); });
+  }
+  // The same to the nearest cell with target(c).
+  template <class Target>
+  std::optional<std::vector<CellMove>> route(std::size_t m, const Target& target) {
     ++searches_;
     const Cell a = pos_[m];
     const auto occ = [&](Cell c) { return c != a && grid_.occupied(c); };
@@ -238,7 +303,7 @@ private:
     while (!queue.empty()) {
       const Cell c = queue.front();
       queue.pop_front();
-      if (c != a && empty_goal(c)) {
+      if (c != a && target(c)) {
         std::vector<CellMove> path;
         for (Cell x = c; x != a;) {
           const std::int32_t code = route_.at(x);
@@ -268,16 +333,18 @@ private:
     const std::vector<char> ap = articulation();
     flood();
     struct Candidate {
+      int klass;
       int score;
       std::uint64_t tie;
       std::size_t module;
     };
     std::vector<Candidate> candidates;
     for (std::size_t m = 0; m < pos_.size(); ++m) {
-      if (ap[m] || goal_.occupied(pos_[m]) != from_goal) continue;
-      candidates.push_back({score(m), tie_key(m), m});
+      if (ap[m] || on_goal(m) != from_goal) continue;
+      candidates.push_back({klass(m), score(m), tie_key(m), m});
     }
     std::sort(candidates.begin(), candidates.end(), [this](const Candidate& x, const Candidate& y) {
+      if (x.klass != y.klass) return x.klass < y.klass;
       if (x.score != y.score && farthest_first_ && x.score != kUnreached && y.score != kUnreached) {
         return x.score > y.score;
       }
@@ -298,7 +365,7 @@ private:
     flood();
     std::vector<std::pair<int, std::size_t>> order;
     for (std::size_t m = 0; m < pos_.size(); ++m) {
-      if (!ap[m] && goal_.occupied(pos_[m])) order.emplace_back(score(m), m);
+      if (!ap[m] && on_goal(m)) order.emplace_back(score(m), m);
     }
     std::sort(order.begin(), order.end());
     if (order.size() > kUnlockTries) order.resize(kUnlockTries);
@@ -345,6 +412,8 @@ private:
       // Cells reachable from q through occupied goal cells, nearest first. A drain is an off-goal module met on
       // the way: pushing the chain up to it fills q and empties its cell, one goal cell more. An exit is a goal
       // cell touching the outside: pushing the hole there lets others reach it.
+      // Only modules of q's colour take part: each moves onto a goal cell of that colour.
+      const std::int32_t colour = goal_.at(q);
       std::unordered_map<Cell, Cell, graph::CellHash> parent{{q, q}};
       std::deque<Cell> queue{q};
       std::vector<Cell> drains;
@@ -357,8 +426,10 @@ private:
           const Cell next = c + d;
           if (c != q && next != q && outside.occupied(next)) exit = true;
           if (!grid_.occupied(next) || parent.contains(next)) continue;
+          const auto w = static_cast<std::size_t>(grid_.at(next));
+          if (colour_[w] != colour) continue;
           parent.emplace(next, c);
-          if (goal_.occupied(next)) {
+          if (on_goal(w)) {
             queue.push_back(next);
           } else {
             drains.push_back(next);
@@ -515,7 +586,7 @@ private:
       if (static_cast<std::size_t>(top.f) >= budget) return std::nullopt;
       const Node node = nodes.at(top.key);
       if (node.g != top.g) continue;  // a stale entry
-      if (node.a != node.b && empty_goal(node.a) && empty_goal(node.b)) {
+      if (node.a != node.b && empty_goal_for(node.a, colour_[a]) && empty_goal_for(node.b, colour_[b])) {
         std::vector<CellMove> path;
         for (std::uint64_t k = top.key; k != root;) {
           const Node& n = nodes.at(k);
@@ -562,7 +633,7 @@ private:
           const std::int32_t w = grid_.at(a0 + Cell{dx, dy, dz});
           if (w < 0 || static_cast<std::size_t>(w) == a) continue;
           const auto b = static_cast<std::size_t>(w);
-          if (goal_.occupied(pos_[b])) continue;
+          if (on_goal(b)) continue;
           partners.emplace_back(dist_.at(pos_[b]) < 0 ? kUnreached : dist_.at(pos_[b]), b);
         }
       }
@@ -604,6 +675,7 @@ private:
     return std::nullopt;
   }
 
+  static constexpr std::size_t kMaxEvictions = 4;  // per module, over the whole run
   static constexpr std::size_t kReachedTries = 8;
   static constexpr std::size_t kUnreachedTries = 2;
   static constexpr std::size_t kUnlockTries = 24;
@@ -613,6 +685,9 @@ private:
   static constexpr std::size_t kPairExpansions = 50'000;
 
   std::vector<Cell> pos_;
+  std::vector<std::int32_t> colour_;  // per module
+  std::vector<std::size_t> colour_count_;  // modules per colour
+  std::size_t majority_ = 0;               // the largest colour's count
   std::vector<Cell> goal_cells_;
   Grid grid_;
   Grid goal_;
@@ -627,14 +702,15 @@ private:
   Cell box_high_;
   std::array<double, 3> centre_{0.0, 0.0, 0.0};
   std::uint64_t searches_ = 0;
+  std::size_t evictions_ = 0;
 };
 
 }  // namespace
 
-SearchOutcome greedy_search(const std::vector<Cell>& start, const std::vector<Cell>& goal, std::uint64_t seed,
-                            const StopFn& stop, const GreedyOptions& options) {
+SearchOutcome greedy_search(const std::vector<Cell>& start, const std::vector<Cell>& goal, const Colours& colours,
+                            std::uint64_t seed, const StopFn& stop, const GreedyOptions& options) {
   if (start.empty()) return SearchOutcome{std::vector<CellMove>{}, 0, ""};
-  Greedy greedy(start, goal, seed, options);
+  Greedy greedy(start, goal, colours, seed, options);
   return greedy.run(stop);
 }
 

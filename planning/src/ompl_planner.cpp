@@ -19,6 +19,7 @@
 
 #include "lattice.hpp"
 #include "mrs/planning/ompl_benchmark.hpp"
+#include "mrs/core/assert.hpp"
 #include "search.hpp"
 
 namespace ob = ompl::base;
@@ -63,7 +64,7 @@ bool connected_without(const std::vector<Cell>& s, std::optional<Cell> skip) {
   if (rest.size() <= 1) return true;
   std::vector<char> seen(rest.size(), 0);
   std::vector<std::size_t> stack{0};
-  seen[0] = 1;
+  seen.at(0) = 1;
   std::size_t count = 1;
   while (!stack.empty()) {
     const std::size_t i = stack.back();
@@ -209,8 +210,16 @@ private:
 class LatticePlanner : public ob::Planner {
 public:
   enum class Kind { astar, greedy };
-  LatticePlanner(const ob::SpaceInformationPtr& si, Kind kind, std::uint64_t seed)
-      : ob::Planner(si, kind == Kind::astar ? "LatticeAStar" : "LatticeGreedy"), kind_(kind), seed_(seed) {
+  // `start` and `colours` label the modules (colours.start follows `start`'s order, colours.goal the goal's
+  // order as given to make_setup).
+  LatticePlanner(const ob::SpaceInformationPtr& si, Kind kind, std::uint64_t seed, std::vector<Cell> start,
+                 std::vector<Cell> goal, Colours colours)
+      : ob::Planner(si, kind == Kind::astar ? "LatticeAStar" : "LatticeGreedy"),
+        kind_(kind),
+        seed_(seed),
+        start_(std::move(start)),
+        goal_(std::move(goal)),
+        colours_(std::move(colours)) {
     specs_.approximateSolutions = false;
     specs_.optimizingPaths = kind == Kind::astar;
     specs_.directed = true;
@@ -221,12 +230,14 @@ public:
     const auto* goal = dynamic_cast<const ob::GoalState*>(pdef_->getGoal().get());
     if (start == nullptr || goal == nullptr) return ob::PlannerStatus::INVALID_GOAL;
     const std::vector<Cell>& s = cells_of(start);
-    const std::vector<Cell>& g = cells_of(goal->getState());
+    // The problem's states are unlabelled cell sets; the labels come with the planner (same cell sets).
+    MRS_ASSERT(std::is_permutation(s.begin(), s.end(), start_.begin(), start_.end()), "planner labels for another start");
+    (void)goal;
     const StopFn stop = [&ptc] { return static_cast<bool>(ptc); };
     GreedyOptions greedy;
     greedy.pairs = s.size() <= kPairTravelLimit;
-    SearchOutcome out = kind_ == Kind::astar ? astar_search(s, g, kWeight, 5'000'000, stop)
-                                             : greedy_search(s, g, seed_, stop, greedy);
+    SearchOutcome out = kind_ == Kind::astar ? astar_search(start_, goal_, colours_, kWeight, 5'000'000, stop)
+                                             : greedy_search(start_, goal_, colours_, seed_, stop, greedy);
     expanded_ = out.expanded;
     if (!out.moves) return ptc ? ob::PlannerStatus::TIMEOUT : ob::PlannerStatus::ABORT;
     auto path = std::make_shared<og::PathGeometric>(si_);
@@ -249,6 +260,9 @@ public:
 private:
   Kind kind_;
   std::uint64_t seed_;
+  std::vector<Cell> start_;
+  std::vector<Cell> goal_;
+  Colours colours_;
   std::uint64_t expanded_ = 0;
 };
 
@@ -285,8 +299,8 @@ std::vector<CellMove> moves_of(const og::PathGeometric& path) {
 
 }  // namespace
 
-SearchOutcome ompl_search(const std::vector<Cell>& start, const std::vector<Cell>& goal, const std::string& planner_name,
-                          double seconds, std::uint64_t seed) {
+SearchOutcome ompl_search(const std::vector<Cell>& start, const std::vector<Cell>& goal, const Colours& colours,
+                          const std::string& planner_name, double seconds, std::uint64_t seed) {
   SearchOutcome out;
   if (planner_name != "LatticeAStar" && planner_name != "LatticeGreedy") {
     out.note = "ompl: unknown planner " + planner_name + " (expected LatticeAStar or LatticeGreedy)";
@@ -295,7 +309,7 @@ SearchOutcome ompl_search(const std::vector<Cell>& start, const std::vector<Cell
   auto ss = make_setup(start, goal);
   auto planner = std::make_shared<LatticePlanner>(
       ss->getSpaceInformation(), planner_name == "LatticeAStar" ? LatticePlanner::Kind::astar : LatticePlanner::Kind::greedy,
-      seed);
+      seed, start, goal, colours);
   ss->setPlanner(planner);
   const ob::PlannerStatus status = ss->solve(seconds);
   out.expanded = planner->expanded();
@@ -317,9 +331,11 @@ std::string run_ompl_benchmark(const graph::Configuration& start, const graph::C
   using detail::LatticePlanner;
   auto ss = detail::make_setup(start.cells(), goal.cells());
   ompl::tools::Benchmark bench(*ss, params.experiment);
+  const detail::Colours colours = detail::colours_of(start, goal);
   for (const std::string& name : params.planners) {
     const auto kind = name == "LatticeAStar" ? LatticePlanner::Kind::astar : LatticePlanner::Kind::greedy;
-    bench.addPlanner(std::make_shared<LatticePlanner>(ss->getSpaceInformation(), kind, params.seed));
+    bench.addPlanner(std::make_shared<LatticePlanner>(ss->getSpaceInformation(), kind, params.seed, start.cells(),
+                                                      goal.cells(), colours));
   }
   // Our own counter in the log: the number of moves of the solution, read back by read_ompl_benchmark_log.
   bench.setPostRunEvent([ss](const ob::PlannerPtr&, ompl::tools::Benchmark::RunProperties& run) {

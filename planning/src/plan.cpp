@@ -1,6 +1,7 @@
 // plan(): input checks, goal assignment, planner dispatch, and the independent check of every plan.
 #include "mrs/planning/plan.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <unordered_map>
 
@@ -65,15 +66,15 @@ graph::Configuration final_of(const graph::Configuration& start, const Plan& pla
 constexpr std::size_t kGreedyRestarts = 4;
 constexpr std::size_t kGreedyRestartLimit = 200;
 
-detail::SearchOutcome run_greedy(const std::vector<Cell>& s, const std::vector<Cell>& g, std::uint64_t seed,
-                                 const detail::StopFn& stop) {
+detail::SearchOutcome run_greedy(const std::vector<Cell>& s, const std::vector<Cell>& g, const detail::Colours& colours,
+                                 std::uint64_t seed, const detail::StopFn& stop) {
   const std::size_t runs = s.size() <= kGreedyRestartLimit ? kGreedyRestarts : 1;
   detail::GreedyOptions options;
   options.pairs = s.size() <= detail::kPairTravelLimit;
   detail::SearchOutcome best;
   for (std::size_t k = 0; k < runs && !(stop && stop()); ++k) {
     options.farthest_first = runs > 1 && k % 2 == 0;
-    detail::SearchOutcome next = detail::greedy_search(s, g, seed + k / 2, stop, options);
+    detail::SearchOutcome next = detail::greedy_search(s, g, colours, seed + k / 2, stop, options);
     next.expanded += best.expanded;
     if (next.moves && (!best.moves || next.moves->size() < best.moves->size())) {
       best = std::move(next);
@@ -85,7 +86,7 @@ detail::SearchOutcome run_greedy(const std::vector<Cell>& s, const std::vector<C
   options.outskirts_first = false;
   options.farthest_first = false;
   for (std::size_t k = 0; k < kGreedyRestarts && !best.moves && !(stop && stop()); ++k) {
-    detail::SearchOutcome next = detail::greedy_search(s, g, seed + k, stop, options);
+    detail::SearchOutcome next = detail::greedy_search(s, g, colours, seed + k, stop, options);
     next.expanded += best.expanded;
     best = std::move(next);
   }
@@ -97,6 +98,14 @@ detail::SearchOutcome run_greedy(const std::vector<Cell>& s, const std::vector<C
 std::optional<std::string> verify(const graph::Configuration& start, const graph::Configuration& goal,
                                   const Plan& plan) {
   const proofs::PlanCheckResult r = proofs::check_plan(start, goal, to_steps(plan), plan.actions);
+  if (r.ok) return std::nullopt;
+  return r.reason;
+}
+
+std::optional<std::string> verify_labelled(const graph::Configuration& start, const graph::Configuration& goal,
+                                           const Plan& plan) {
+  const proofs::PlanCheckResult r =
+      proofs::check_plan(start, goal, plan.placement, plan.assignment, to_steps(plan), plan.actions);
   if (r.ok) return std::nullopt;
   return r.reason;
 }
@@ -115,42 +124,110 @@ std::vector<graph::Configuration> frames(const graph::Configuration& start, cons
   return out;
 }
 
-PlanResult plan(const graph::Configuration& start, const graph::Configuration& goal, const PlanParams& params) {
+namespace detail {
+
+Colours colours_of(const graph::Configuration& goal, const std::vector<std::size_t>& goal_of) {
+  Colours colours;
+  std::vector<graph::FunctionSet> kinds;
+  const auto kind_of = [&](const graph::FunctionSet& f) {
+    const auto it = std::find(kinds.begin(), kinds.end(), f);
+    if (it != kinds.end()) return static_cast<std::int32_t>(it - kinds.begin());
+    kinds.push_back(f);
+    return static_cast<std::int32_t>(kinds.size() - 1);
+  };
+  const auto& gmods = goal.design().modules();
+  for (const graph::Module& m : gmods) colours.goal.push_back(kind_of(m.functions));
+  for (const std::size_t j : goal_of) colours.start.push_back(colours.goal[j]);
+  return colours;
+}
+
+Colours colours_of(const graph::Configuration& start, const graph::Configuration& goal) {
+  const AssignmentResult a = min_cost_assignment(start, goal);
+  if (a.shortage) return {};
+  return colours_of(goal, a.goal_of);
+}
+
+}  // namespace detail
+
+namespace {
+
+void refuse_explicit_links(const graph::Configuration& c, const std::string& which) {
+  if (c.design().links_are_face_adjacency()) return;
+  throw InputError("plan", which,
+                   "the " + which + " design states links that are not exactly its face adjacencies; the sliding-cube "
+                   "planner keeps every face contact as a link (SPEC §1), so it cannot honour a strict subset of "
+                   "them: drop the links (face adjacency) or plan another way");
+}
+
+}  // namespace
+
+PlanResult plan(const graph::Configuration& start, const graph::Configuration& goal_as_given, const PlanParams& params) {
   const auto t0 = Clock::now();
-  if (start.module_count() != goal.module_count()) {
+  if (start.module_count() != goal_as_given.module_count()) {
     throw InputError("plan", "", "start has " + std::to_string(start.module_count()) + " modules but goal has " +
-                                     std::to_string(goal.module_count()) + "; a plan needs equal module counts");
+                                     std::to_string(goal_as_given.module_count()) + "; a plan needs equal module counts");
   }
   if (start.module_count() == 0) throw InputError("plan", "", "start and goal have no modules");
   if (!face_connected(start)) throw InputError("plan", "start", "the start configuration is not face-connected");
-  if (!face_connected(goal)) throw InputError("plan", "goal", "the goal configuration is not face-connected");
+  if (!face_connected(goal_as_given)) throw InputError("plan", "goal", "the goal configuration is not face-connected");
+  refuse_explicit_links(start, "start");
+  refuse_explicit_links(goal_as_given, "goal");
+  if (params.planner == Planner::ompl) {
+    const auto& names = ompl_planner_names();
+    if (std::find(names.begin(), names.end(), params.ompl_planner) == names.end()) {
+      std::string list;
+      for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+      throw InputError("plan", "ompl_planner", "unknown OMPL planner '" + params.ompl_planner + "'; expected one of " + list);
+    }
+  }
 
   PlanResult result;
+  const auto finish = [&](Status status) {
+    result.status = status;
+    result.stats.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    return result;
+  };
+  const auto note = [&](const std::string& text) {
+    if (text.empty()) return;
+    result.note += (result.note.empty() ? "" : "; ") + text;
+  };
+  const graph::Placement placement = choose_placement(start, goal_as_given, params.placement);
+  const graph::Configuration goal =
+      params.placement == Placement::as_given ? goal_as_given : apply_placement(goal_as_given, placement);
+  result.plan.placement = placement;
   const AssignmentResult mincost = min_cost_assignment(start, goal);
-  result.assigned_cell = mincost.assigned_cell;
   result.assignment = Assignment::mincost;
+  if (mincost.shortage) {
+    note(*mincost.shortage);
+    return finish(Status::infeasible);
+  }
+  result.lower_bound = mincost.lower_bound;
+  result.assigned_cell = mincost.assigned_cell;
+  std::vector<std::size_t> goal_of = mincost.goal_of;
   if (params.assignment == Assignment::embedding) {
 #if MRS_PLANNING_HAVE_EMBEDDING
     embedding::EmbedParams ep;
     ep.seed = params.seed;
     ep.time_limit_seconds = params.time_limit_seconds.value_or(10.0);
     const embedding::EmbedResult er = embedding::decide(goal.design(), start.design(), ep);
-    if (er.answer == embedding::Answer::yes && er.witness) {
-      // Goal module i is played by start module image[i], which is therefore sent to goal module i's cell.
+    if (er.answer == embedding::Answer::yes && er.witness && er.witness->image.size() == goal.module_count()) {
+      // Goal module i is played by start module image[i] (an injection between equal counts: a bijection).
       for (std::size_t i = 0; i < er.witness->image.size(); ++i) {
+        goal_of[er.witness->image[i].index()] = i;
         result.assigned_cell[er.witness->image[i].index()] = goal.cell(graph::ModuleId{static_cast<std::uint32_t>(i)});
       }
       result.assignment = Assignment::embedding;
-      result.note = "assignment: the goal's design embeds in the start's (" + embedding::to_string(er.algorithm) +
-                    "); modules keep their roles";
+      note("assignment: the goal's design embeds in the start's (" + embedding::to_string(er.algorithm) +
+           "); modules keep the roles of the witness");
     } else {
-      result.note = "assignment: the goal does not embed in the start (answer " + embedding::to_string(er.answer) +
-                    "), minimum-cost assignment used instead";
+      note("assignment: the goal does not embed in the start (answer " + embedding::to_string(er.answer) +
+           "), minimum-cost assignment used instead");
     }
 #else
-    result.note = "assignment: the embedding layer is not built, minimum-cost assignment used instead";
+    note("assignment: the embedding layer is not built, minimum-cost assignment used instead");
 #endif
   }
+  const detail::Colours colours = detail::colours_of(goal, goal_of);
 
   const std::vector<Cell> s = start.cells();
   const std::vector<Cell> g = goal.cells();
@@ -159,64 +236,69 @@ PlanResult plan(const graph::Configuration& start, const graph::Configuration& g
           ? std::optional{t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(*params.time_limit_seconds))}
           : std::nullopt;
   const detail::StopFn stop = [deadline] { return deadline && Clock::now() > *deadline; };
-  const auto note = [&](const std::string& text) {
-    if (text.empty()) return;
-    result.note += (result.note.empty() ? "" : "; ") + text;
-  };
 
   detail::SearchOutcome outcome;
   Planner used = params.planner;
   if (used == Planner::automatic) {
     if (start.module_count() <= params.astar_max_modules) {
-      outcome = detail::astar_search(s, g, 1.0, params.astar_node_limit, stop);
+      outcome = detail::astar_search(s, g, colours, 1.0, params.astar_node_limit, stop);
       used = Planner::astar;
       if (!outcome.moves) {
         note(outcome.note + ", greedy used instead");
         used = Planner::greedy;
-        outcome = run_greedy(s, g, params.seed, stop);
+        outcome = run_greedy(s, g, colours, params.seed, stop);
       }
     } else {
       used = Planner::greedy;
-      outcome = run_greedy(s, g, params.seed, stop);
+      outcome = run_greedy(s, g, colours, params.seed, stop);
     }
   } else if (used == Planner::astar) {
-    outcome = detail::astar_search(s, g, 1.0, params.astar_node_limit, stop);
+    outcome = detail::astar_search(s, g, colours, 1.0, params.astar_node_limit, stop);
   } else if (used == Planner::greedy) {
-    outcome = run_greedy(s, g, params.seed, stop);
+    outcome = run_greedy(s, g, colours, params.seed, stop);
   } else {
     std::string name = params.ompl_planner;
     if (name == "auto") name = start.module_count() <= params.astar_max_modules ? "LatticeAStar" : "LatticeGreedy";
-    outcome = detail::ompl_search(s, g, name, params.time_limit_seconds.value_or(10.0), params.seed);
+    outcome = detail::ompl_search(s, g, colours, name, params.time_limit_seconds.value_or(10.0), params.seed);
   }
   result.planner = used;
   result.stats.expanded = outcome.expanded;
   if (!outcome.moves) {
     note(outcome.note);
-    result.status = Status::failed;
-    result.stats.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-    return result;
+    return finish(Status::failed);
   }
-  if (outcome.moves && used != Planner::automatic) note(outcome.note);
+  if (used != Planner::automatic) note(outcome.note);
 
-  Plan p;
+  Plan& p = result.plan;
   p.moves = label_moves(start, *outcome.moves);
   p.actions.assign(start.module_count(), 0);
   for (const Move& m : p.moves) ++p.actions[m.module.index()];
   p.lower_bound = mincost.lower_bound;
-  const std::optional<std::string> problem = verify(start, goal, p);
+  // The final assignment: who stands on each goal module's placed cell (the planners may swap equally
+  // compatible modules; the checker verifies subsumption).
+  {
+    std::unordered_map<Cell, graph::ModuleId, graph::CellHash> at;
+    std::vector<Cell> where = s;
+    for (const Move& m : p.moves) where[m.module.index()] = m.to;
+    for (std::size_t i = 0; i < where.size(); ++i) at.emplace(where[i], graph::ModuleId{static_cast<std::uint32_t>(i)});
+    p.assignment.clear();
+    for (std::size_t j = 0; j < g.size(); ++j) {
+      const auto it = at.find(g[j]);
+      p.assignment.push_back(it == at.end() ? graph::ModuleId{static_cast<std::uint32_t>(start.module_count())}
+                                            : it->second);
+    }
+  }
+  const std::optional<std::string> problem = verify_labelled(start, goal_as_given, p);
   if (problem) {
     // A planner bug: never hand out an unchecked plan.
     note("internal error: the plan checker rejected the plan: " + *problem);
-    result.status = Status::failed;
-    result.stats.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-    return result;
+    result.plan = Plan{};
+    result.plan.placement = placement;
+    return finish(Status::failed);
   }
   p.verified = true;
   result.final_configuration = final_of(start, p, goal.design().name());
-  result.plan = std::move(p);
-  result.status = Status::solved;
-  result.stats.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-  return result;
+  return finish(Status::solved);
 }
 
 std::string to_string(Planner planner) {
@@ -247,5 +329,35 @@ std::optional<Assignment> assignment_from_string(const std::string& name) {
 }
 
 std::string to_string(MoveKind kind) { return kind == MoveKind::slide ? "slide" : "convex"; }
+
+std::string to_string(Placement placement) {
+  switch (placement) {
+    case Placement::as_given: return "as-given";
+    case Placement::overlap: return "overlap";
+    case Placement::best: return "best";
+  }
+  return "as-given";
+}
+
+std::optional<Placement> placement_from_string(const std::string& name) {
+  for (const Placement p : {Placement::as_given, Placement::overlap, Placement::best}) {
+    if (to_string(p) == name) return p;
+  }
+  return std::nullopt;
+}
+
+std::string to_string(Status status) {
+  switch (status) {
+    case Status::solved: return "solved";
+    case Status::failed: return "failed";
+    case Status::infeasible: return "infeasible";
+  }
+  return "failed";
+}
+
+const std::vector<std::string>& ompl_planner_names() {
+  static const std::vector<std::string> names{"auto", "LatticeAStar", "LatticeGreedy"};
+  return names;
+}
 
 }  // namespace mrs::planning

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "mrs/graph/cell.hpp"
+#include "mrs/graph/configuration.hpp"
 #include "mrs/planning/plan.hpp"
 
 namespace mrs::planning::detail {
@@ -20,6 +21,20 @@ struct CellMove {
   MoveKind kind;
 };
 
+// Labelled modules as colours: start[i] is the colour of start module i, goal[j] that of goal cell j (a colour is
+// the function set of a goal module, numbered). A module may end only on a goal cell of its colour; modules of one
+// colour are interchangeable. Empty vectors: one colour (unlabelled).
+struct Colours {
+  std::vector<std::int32_t> start;
+  std::vector<std::int32_t> goal;
+};
+
+// The colours of the minimum-cost compatible assignment of start to goal (one colour per distinct goal function
+// set); unlabelled (empty) when no compatible assignment exists. plan.cpp.
+Colours colours_of(const graph::Configuration& start, const graph::Configuration& goal);
+// The colours of a given assignment: goal_of[i] is the goal module (index) start module i plays.
+Colours colours_of(const graph::Configuration& goal, const std::vector<std::size_t>& goal_of);
+
 // Returns true when the search must stop (time limit, OMPL's termination condition).
 using StopFn = std::function<bool()>;
 
@@ -29,10 +44,11 @@ struct SearchOutcome {
   std::string note;
 };
 
-// (Weighted) A* over unlabelled configurations, heuristic = minimum-cost assignment under move_distance
-// (admissible and consistent: one move changes it by at most one). weight 1 gives optimal plans.
-SearchOutcome astar_search(const std::vector<graph::Cell>& start, const std::vector<graph::Cell>& goal, double weight,
-                           std::uint64_t node_limit, const StopFn& stop);
+// (Weighted) A* over coloured configurations (a state: per colour, the sorted cells of its modules), heuristic =
+// per colour the minimum-cost assignment under move_distance (admissible and consistent: one move changes it by
+// at most one). weight 1 gives plans optimal for the colouring.
+SearchOutcome astar_search(const std::vector<graph::Cell>& start, const std::vector<graph::Cell>& goal,
+                           const Colours& colours, double weight, std::uint64_t node_limit, const StopFn& stop);
 
 // Variants of the scalable planner (greedy.cpp).
 struct GreedyOptions {
@@ -51,7 +67,8 @@ inline constexpr std::size_t kPairTravelLimit = 1000;
 
 // The scalable surface-moving planner.
 SearchOutcome greedy_search(const std::vector<graph::Cell>& start, const std::vector<graph::Cell>& goal,
-                            std::uint64_t seed, const StopFn& stop, const GreedyOptions& options = {});
+                            const Colours& colours, std::uint64_t seed, const StopFn& stop,
+                            const GreedyOptions& options = {});
 
 // Lower bound of an unlabelled configuration against the goal (exact Hungarian; small inputs).
 std::size_t assignment_bound(const std::vector<graph::Cell>& cells, const std::vector<graph::Cell>& goal);
@@ -59,6 +76,6 @@ std::size_t assignment_bound(const std::vector<graph::Cell>& cells, const std::v
 // Through OMPL (ompl_planner.cpp): SimpleSetup with our lattice state space and planner `name`
 // ("LatticeAStar" or "LatticeGreedy").
 SearchOutcome ompl_search(const std::vector<graph::Cell>& start, const std::vector<graph::Cell>& goal,
-                          const std::string& planner_name, double seconds, std::uint64_t seed);
+                          const Colours& colours, const std::string& planner_name, double seconds, std::uint64_t seed);
 
 }  // namespace mrs::planning::detail

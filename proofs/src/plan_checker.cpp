@@ -129,11 +129,11 @@ PlanCheckResult failure(std::optional<std::size_t> step, std::string reason) {
   return PlanCheckResult{false, step, std::move(reason)};
 }
 
-}  // namespace
-
-PlanCheckResult check_plan(const graph::Configuration& start, const graph::Configuration& goal,
-                           const std::vector<PlanStep>& steps,
-                           const std::optional<std::vector<std::size_t>>& stated_actions) {
+// Replays the steps on the start and checks each one against the goal's cells `goal_cells` (which must be where
+// the goal is built); on success, `where` holds every start module's final cell.
+PlanCheckResult replay(const graph::Configuration& start, const graph::Configuration& goal,
+                       const std::vector<Cell>& goal_cells_placed, const std::vector<PlanStep>& steps,
+                       const std::optional<std::vector<std::size_t>>& stated_actions, std::vector<Cell>& where) {
   const std::size_t n = start.module_count();
   if (n != goal.module_count()) {
     return failure(std::nullopt, "start has " + std::to_string(n) + " modules but goal has " +
@@ -153,13 +153,13 @@ PlanCheckResult check_plan(const graph::Configuration& start, const graph::Confi
     high = {std::max(high.x, c.x + 1), std::max(high.y, c.y + 1), std::max(high.z, c.z + 1)};
   };
   for (const Cell c : start.cells()) extend(c);
-  for (const Cell c : goal.cells()) extend(c);
+  for (const Cell c : goal_cells_placed) extend(c);
   for (const PlanStep& s : steps) {
     extend(s.from);
     extend(s.to);
   }
   Occupancy occ(low, high);
-  std::vector<Cell> where = start.cells();
+  where = start.cells();
   for (std::size_t i = 0; i < n; ++i) occ.set(where[i], static_cast<std::int64_t>(i));
 
   std::vector<std::size_t> counted(n, 0);
@@ -203,7 +203,7 @@ PlanCheckResult check_plan(const graph::Configuration& start, const graph::Confi
   }
 
   std::vector<Cell> final_cells = where;
-  std::vector<Cell> goal_cells = goal.cells();
+  std::vector<Cell> goal_cells = goal_cells_placed;
   std::sort(final_cells.begin(), final_cells.end());
   std::sort(goal_cells.begin(), goal_cells.end());
   if (final_cells != goal_cells) {
@@ -226,6 +226,90 @@ PlanCheckResult check_plan(const graph::Configuration& start, const graph::Confi
     }
   }
   return PlanCheckResult{true, std::nullopt, ""};
+}
+
+// A proper lattice rotation: one ±1 per row and column, determinant +1.
+bool proper_rotation(const graph::Rotation& r) {
+  for (int i = 0; i < 3; ++i) {
+    int row = 0;
+    int column = 0;
+    for (int j = 0; j < 3; ++j) {
+      const int a = r.m[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)];
+      const int b = r.m[static_cast<std::size_t>(j)][static_cast<std::size_t>(i)];
+      if (a < -1 || a > 1) return false;
+      row += std::abs(a);
+      column += std::abs(b);
+    }
+    if (row != 1 || column != 1) return false;
+  }
+  const auto& m = r.m;
+  const int det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+                  m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+  return det == 1;
+}
+
+}  // namespace
+
+PlanCheckResult check_plan(const graph::Configuration& start, const graph::Configuration& goal,
+                           const std::vector<PlanStep>& steps,
+                           const std::optional<std::vector<std::size_t>>& stated_actions) {
+  std::vector<Cell> where;
+  return replay(start, goal, goal.cells(), steps, stated_actions, where);
+}
+
+PlanCheckResult check_plan(const graph::Configuration& start, const graph::Configuration& goal,
+                           const graph::Placement& placement, const std::vector<graph::ModuleId>& assignment,
+                           const std::vector<PlanStep>& steps,
+                           const std::optional<std::vector<std::size_t>>& stated_actions) {
+  if (!proper_rotation(placement.rotation)) {
+    return failure(std::nullopt, "the placement's rotation is not a proper lattice rotation");
+  }
+  const std::size_t n = goal.module_count();
+  if (assignment.size() != n) {
+    return failure(std::nullopt, "the assignment names " + std::to_string(assignment.size()) +
+                                     " goal modules, the goal has " + std::to_string(n));
+  }
+  std::vector<char> used(start.module_count(), 0);
+  for (std::size_t g = 0; g < n; ++g) {
+    const std::size_t m = assignment[g].index();
+    if (m >= start.module_count()) {
+      return failure(std::nullopt, "the assignment names start module id " + std::to_string(assignment[g].value) +
+                                       ", which does not exist");
+    }
+    if (used[m]) {
+      return failure(std::nullopt, "the assignment gives start module " +
+                                       start.design().module(assignment[g]).label.to_string() + " two goal modules");
+    }
+    used[m] = 1;
+  }
+  std::vector<Cell> placed;
+  placed.reserve(n);
+  for (std::size_t g = 0; g < n; ++g) {
+    placed.push_back(placement.apply(*goal.design().modules()[g].cell));
+  }
+  std::vector<Cell> where;
+  PlanCheckResult r = replay(start, goal, placed, steps, stated_actions, where);
+  if (!r.ok) return r;
+  for (std::size_t g = 0; g < n; ++g) {
+    const graph::Module& wanted = goal.design().modules()[g];
+    const graph::Module& given = start.design().module(assignment[g]);
+    const std::size_t m = assignment[g].index();
+    if (where[m] != placed[g]) {
+      return failure(std::nullopt, "goal module " + wanted.label.to_string() + " is assigned module " +
+                                       given.label.to_string() + ", which ends on " + show(where[m]) +
+                                       ", not on the goal module's placed cell " + show(placed[g]));
+    }
+    if (!wanted.functions.subset_of(given.functions)) {
+      std::string need;
+      for (const std::string& f : wanted.functions.names()) need += (need.empty() ? "" : ", ") + f;
+      std::string has;
+      for (const std::string& f : given.functions.names()) has += (has.empty() ? "" : ", ") + f;
+      return failure(std::nullopt, "goal module " + wanted.label.to_string() + " needs functions [" + need +
+                                       "] but module " + given.label.to_string() + " with [" + has +
+                                       "] ends on its cell " + show(placed[g]));
+    }
+  }
+  return r;
 }
 
 }  // namespace mrs::proofs

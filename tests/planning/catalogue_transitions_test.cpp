@@ -4,7 +4,9 @@
 // starts from the checked final configuration of the previous one.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "mrs/graph/catalogue.hpp"
@@ -19,21 +21,36 @@ Configuration shape(const std::string& name, std::size_t n) {
   return Configuration::from_design(mrs::graph::make_design(name, n));
 }
 
+// Plans start -> goal shape (placed for the best overlap by plan() itself), labelled: the checker verifies that
+// every goal module's placed cell ends with its assigned module, whose functions subsume the goal module's.
 void expect_transition(const Configuration& start, const Configuration& goal_shape, Configuration* final_out) {
-  const Configuration goal = planning::place_goal(start, goal_shape, planning::Placement::overlap);
-  const planning::PlanResult r = planning::plan(start, goal);
+  planning::PlanParams params;
+  params.placement = planning::Placement::overlap;
+  const planning::PlanResult r = planning::plan(start, goal_shape, params);
   ASSERT_EQ(r.status, planning::Status::solved) << r.note;
   EXPECT_TRUE(r.plan.verified);
-  EXPECT_FALSE(planning::verify(start, goal, r.plan).has_value());
+  EXPECT_FALSE(planning::verify_labelled(start, goal_shape, r.plan).has_value());
+  // The goal's functions are where the goal says: each goal module's placed cell holds a module with them.
+  for (std::size_t j = 0; j < goal_shape.module_count(); ++j) {
+    const auto& wanted = goal_shape.design().modules()[j];
+    const auto& given = start.design().module(r.plan.assignment[j]);
+    EXPECT_TRUE(wanted.functions.subset_of(given.functions));
+    EXPECT_EQ(r.final_configuration.cell(r.plan.assignment[j]), r.plan.placement.apply(*wanted.cell));
+  }
   EXPECT_LE(r.plan.lower_bound, r.plan.moves.size());
-  // The target: at most twice the lower bound on every catalogue transition (worst measured 1.76,
-  // chair -> cane at 100 modules; planning/README.md).
+  // The target: at most twice the labelled lower bound on every catalogue transition.
   EXPECT_LE(r.plan.moves.size(), 2 * r.plan.lower_bound) << "moves " << r.plan.moves.size() << ", bound "
                                                          << r.plan.lower_bound;
+  std::printf("  %-28s %5zu moves, bound %5zu, ratio %.2f, %.2f s\n",
+              (start.design().name() + " -> " + goal_shape.design().name() + " " +
+               std::to_string(start.module_count())).c_str(),
+              r.plan.moves.size(), r.plan.lower_bound,
+              r.plan.lower_bound == 0 ? 1.0 : static_cast<double>(r.plan.moves.size()) / static_cast<double>(r.plan.lower_bound),
+              r.stats.seconds);
   if (final_out != nullptr) *final_out = r.final_configuration;
 }
 
-TEST(CatalogueTransitions, RoombotsSequenceIsPlannedAndCheckedAt30And50And100Modules) {
+TEST(CatalogueTransitions, RoombotsSequenceIsPlannedLabelledAndCheckedAt30And50And100Modules) {
   const std::vector<std::string> order{"chair", "table", "chair", "cane", "chair", "table", "cane", "table"};
   for (const std::size_t n : {30U, 50U, 100U}) {
     Configuration current = shape(order.front(), n);
@@ -41,17 +58,19 @@ TEST(CatalogueTransitions, RoombotsSequenceIsPlannedAndCheckedAt30And50And100Mod
       SCOPED_TRACE(order[i - 1] + " -> " + order[i] + " at " + std::to_string(n));
       Configuration next;
       expect_transition(current, shape(order[i], n), &next);
-      if (next.module_count() == 0) return;
-      current = next;
+      // After a failure the sequence goes on from a fresh shape, so that every transition is tried.
+      current = next.module_count() == 0 ? shape(order[i], n) : next;
     }
   }
 }
 
-TEST(CatalogueTransitions, MtranChairAndWallBecomeAStroller) {
+TEST(CatalogueTransitions, MtranTransitionsArePlannedLabelled) {
   for (const std::size_t n : {30U, 50U, 100U}) {
-    for (const std::string from : {"mtran-chair", "wall"}) {
-      SCOPED_TRACE(from + " -> stroller at " + std::to_string(n));
-      expect_transition(shape(from, n), shape("stroller", n), nullptr);
+    for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{
+             {"mtran-chair", "stroller"}, {"wall", "stroller"}, {"stroller", "mtran-chair"}, {"stroller", "wall"},
+             {"mtran-chair", "wall"}, {"wall", "mtran-chair"}}) {
+      SCOPED_TRACE(from + " -> " + to + " at " + std::to_string(n));
+      expect_transition(shape(from, n), shape(to, n), nullptr);
     }
   }
 }

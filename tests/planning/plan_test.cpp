@@ -242,8 +242,10 @@ TEST(Planning, PlanJsonRoundTrips) {
   const auto goal = planning::place_goal(start, polycube(12, 4), planning::Placement::overlap);
   const auto r = planning::plan(start, goal);
   ASSERT_EQ(r.status, planning::Status::solved) << r.note;
-  const std::string text = planning::format_plan(r.plan, start);
-  EXPECT_EQ(planning::parse_plan(text, start), r.plan);
+  const std::string text = planning::format_plan(r.plan, start, &goal);
+  EXPECT_EQ(planning::parse_plan(text, start, "<string>", &goal), r.plan);
+  EXPECT_NE(text.find("\"placement\""), std::string::npos);
+  EXPECT_NE(text.find("\"assignment\""), std::string::npos);
 }
 
 TEST(Planning, PlanJsonRejectsAnUnknownModule) {

@@ -1,5 +1,7 @@
-// `mrs plan FROM TO [--planner auto|astar|greedy|ompl] [--assignment mincost|embedding] [--place as-given|overlap]
-//  [--json] [-o PLAN]`: a checked reconfiguration plan from one configuration to another (SPEC §5).
+// `mrs plan FROM TO [--planner auto|astar|greedy|ompl] [--ompl-planner NAME] [--assignment mincost|embedding]
+//  [--place as-given|overlap|best] [--json] [-o PLAN]`: a checked, labelled reconfiguration plan from one
+//  configuration to another (SPEC §5). Exit 0 solved, 1 no function-compatible assignment, 2 bad input,
+//  3 the planner failed or hit its limit.
 #include <fmt/format.h>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -48,10 +50,15 @@ const mrs::cli::CommandRegistrar kPlan{"plan", 50, [](CLI::App& app) {
       ->check(CLI::IsMember({"auto", "astar", "greedy", "ompl"}));
   sub->add_option("--assignment", o->assignment, "mincost, or embedding (falls back to mincost when none)")
       ->check(CLI::IsMember({"mincost", "embedding"}));
-  sub->add_option("--place", o->place, "as-given: goal cells as in the file; overlap: translate the goal onto the start")
-      ->check(CLI::IsMember({"as-given", "overlap"}));
-  sub->add_option("--ompl-planner", o->ompl_planner, "with --planner ompl: auto, LatticeAStar or LatticeGreedy")
-      ->check(CLI::IsMember({"auto", "LatticeAStar", "LatticeGreedy"}));
+  sub->add_option("--place", o->place,
+                  "as-given: goal cells as in the file; overlap: translate the goal onto the start; best: the rotation "
+                  "(of 24) and translation with the smallest lower bound")
+      ->check(CLI::IsMember({"as-given", "overlap", "best"}));
+  sub->add_option("--ompl-planner", o->ompl_planner, "with --planner ompl: " + [] {
+    std::string list;
+    for (const std::string& n : planning::ompl_planner_names()) list += (list.empty() ? "" : ", ") + n;
+    return list;
+  }());
   sub->add_option("--seed", o->seed, "tie breaking of the greedy planner");
   sub->add_option("--time-limit", o->time_limit, "seconds (0: none; ompl defaults to 10)")->check(CLI::NonNegativeNumber);
   sub->add_flag("--json", o->json, "Machine-readable output: the plan JSON of SPEC §5 plus ratio, planner, seconds");
@@ -63,24 +70,30 @@ const mrs::cli::CommandRegistrar kPlan{"plan", 50, [](CLI::App& app) {
       throw mrs::InputError(o->to, "", fmt::format("expected {} modules like {}, found {}", start.module_count(),
                                                    o->from, goal.module_count()));
     }
-    goal = planning::place_goal(start, goal, o->place == "overlap" ? planning::Placement::overlap
-                                                                     : planning::Placement::as_given);
     planning::PlanParams params;
+    params.placement = *planning::placement_from_string(o->place);
     params.planner = *planning::planner_from_string(o->planner);
     params.assignment = *planning::assignment_from_string(o->assignment);
     params.ompl_planner = o->ompl_planner;
     params.seed = o->seed;
     if (o->time_limit > 0) params.time_limit_seconds = o->time_limit;
     const planning::PlanResult r = planning::plan(start, goal, params);
-    const double ratio = r.plan.lower_bound == 0
-                             ? (r.plan.moves.empty() ? 1.0 : 0.0)
-                             : static_cast<double>(r.plan.moves.size()) / static_cast<double>(r.plan.lower_bound);
     const bool solved = r.status == planning::Status::solved;
-    nlohmann::ordered_json out = nlohmann::ordered_json::parse(planning::format_plan(r.plan, start));
-    out["ratio"] = ratio;
-    out["status"] = solved ? "solved" : "failed";
+    // A failed plan states no ratio, and a bound only when it was computed.
+    const std::optional<double> ratio =
+        !solved ? std::nullopt
+        : r.plan.lower_bound == 0
+            ? std::optional<double>{r.plan.moves.empty() ? 1.0 : 0.0}
+            : std::optional<double>{static_cast<double>(r.plan.moves.size()) / static_cast<double>(r.plan.lower_bound)};
+    planning::Plan shown = r.plan;
+    if (r.lower_bound) shown.lower_bound = *r.lower_bound;
+    nlohmann::ordered_json out =
+        nlohmann::ordered_json::parse(planning::format_plan(shown, start, &goal, r.lower_bound.has_value()));
+    if (ratio) out["ratio"] = *ratio;
+    out["status"] = planning::to_string(r.status);
     out["planner"] = planning::to_string(r.planner);
-    out["assignment"] = planning::to_string(r.assignment);
+    out["assignment_method"] = planning::to_string(r.assignment);
+    out["placement_method"] = o->place;
     out["seconds"] = r.stats.seconds;
     out["note"] = r.note;
     if (!o->output.empty() && solved) mrs::write_file_atomically(o->output, out.dump(2) + "\n");
@@ -88,18 +101,23 @@ const mrs::cli::CommandRegistrar kPlan{"plan", 50, [](CLI::App& app) {
       std::cout << out.dump(2) << '\n';
     } else {
       fmt::print("plan        {} -> {} ({} modules)\n", o->from, o->to, start.module_count());
-      fmt::print("status      {}\n", solved ? "solved, verified by the plan checker" : "failed");
+      fmt::print("status      {}\n", solved ? "solved, verified by the plan checker (labelled)" : planning::to_string(r.status));
       fmt::print("planner     {}, assignment {}\n", planning::to_string(r.planner), planning::to_string(r.assignment));
       if (solved) {
         std::size_t moving = 0;
         for (const std::size_t a : r.plan.actions) moving += a > 0 ? 1 : 0;
-        fmt::print("moves       {} (lower bound {}, ratio {:.2f})\n", r.plan.moves.size(), r.plan.lower_bound, ratio);
+        fmt::print("moves       {} (lower bound {}, ratio {:.2f})\n", r.plan.moves.size(), r.plan.lower_bound, *ratio);
+        const auto& rot = r.plan.placement.rotation.m;
+        const auto t = r.plan.placement.translation;
+        fmt::print("placement   rotation [[{},{},{}],[{},{},{}],[{},{},{}]], translation ({}, {}, {})\n", rot[0][0],
+                   rot[0][1], rot[0][2], rot[1][0], rot[1][1], rot[1][2], rot[2][0], rot[2][1], rot[2][2], t.x, t.y, t.z);
         fmt::print("modules     {} of {} move\n", moving, start.module_count());
       }
       fmt::print("time        {:.3f} s\n", r.stats.seconds);
       if (!r.note.empty()) fmt::print("note        {}\n", r.note);
     }
-    return solved ? 0 : static_cast<int>(mrs::ExitCode::undecided);
+    if (solved) return 0;
+    return r.status == planning::Status::infeasible ? 1 : static_cast<int>(mrs::ExitCode::undecided);
   }};
 }};
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "mrs/graph/configuration.hpp"
+#include "mrs/graph/rotation.hpp"
 
 namespace mrs::planning {
 
@@ -32,8 +33,12 @@ struct Plan {
   std::vector<Move> moves;
   /// Per module id of the start configuration: how many moves it makes (A_i, the input of clustering, SPEC §4).
   std::vector<std::size_t> actions;
-  /// A true lower bound on the number of moves of any plan (see lower_bound()).
+  /// A true lower bound on the number of moves of any plan: the minimum-cost function-compatible assignment.
   std::size_t lower_bound = 0;
+  /// Where the goal is built: goal cell c is placed at placement.apply(c) (identity when the goal is as given).
+  graph::Placement placement;
+  /// Per goal module id: the start module id that ends on its placed cell (functions subsume the goal's).
+  std::vector<graph::ModuleId> assignment;
   /// True when proofs::check_plan accepted the plan.
   bool verified = false;
   friend bool operator==(const Plan&, const Plan&) = default;
@@ -47,29 +52,41 @@ enum class Planner {
   ompl,       ///< the lattice planner run through OMPL's Planner API (ompl::base::Planner subclass)
 };
 
-/// How start modules are matched with goal cells (for the lower bound and the reported assignment).
+/// How start modules are matched with goal modules (which module takes which role). Either way only
+/// function-compatible pairs are matched (functions(goal module) ⊆ functions(start module)), and the planners
+/// keep every module within the roles of its matched goal module's functions.
 enum class Assignment {
-  mincost,    ///< minimum-cost bipartite matching under the single-module move distance
-  embedding,  ///< an embedding of the goal's design into the start's (SPEC §2); falls back to mincost when none
+  mincost,    ///< minimum-cost compatible matching under the single-module move distance
+  embedding,  ///< the mapping of an embedding of the goal's design into the start's (SPEC §2): roles kept;
+              ///< falls back to mincost when there is none
+};
+
+/// How to place a goal shape relative to the start.
+enum class Placement {
+  as_given,  ///< use the goal's cells unchanged
+  overlap,   ///< translate the goal so that it shares the most cells with the start (ties: the smallest
+             ///< translation, then lexicographic); always overlaps by at least one cell
+  best,      ///< the proper rotation (of 24) and translation with the smallest lower bound on moves
 };
 
 /// Parameters; every field has a default.
 struct PlanParams {
   Planner planner = Planner::automatic;
   Assignment assignment = Assignment::mincost;
+  Placement placement = Placement::as_given;  ///< where the goal is built (see choose_placement())
   std::uint64_t seed = 1;                     ///< tie breaking of the greedy planner, OMPL's RNG
   std::optional<double> time_limit_seconds;   ///< none: astar/greedy unbounded, ompl 10 s
   std::size_t astar_max_modules = 10;         ///< automatic uses astar up to this many modules
   std::size_t astar_node_limit = 2'000'000;   ///< expanded states before astar gives up
-  /// OMPL planner for Planner::ompl: "LatticeAStar" (weighted A*, weight 2), "LatticeGreedy", or "auto"
-  /// (LatticeAStar up to astar_max_modules modules, else LatticeGreedy).
+  /// OMPL planner for Planner::ompl: one of ompl_planner_names(). Unknown names throw mrs::InputError.
   std::string ompl_planner = "auto";
 };
 
 /// Outcome of planning.
 enum class Status {
-  solved,   ///< a verified plan reaching the goal
-  failed,   ///< a limit was hit or the planner got stuck; `plan` is empty then
+  solved,      ///< a verified plan reaching the goal
+  failed,      ///< a limit was hit or the planner got stuck; `plan` is empty then
+  infeasible,  ///< no function-compatible assignment exists (the note says which function is short, by how many)
 };
 
 struct PlanStats {
@@ -82,8 +99,10 @@ struct PlanResult {
   Planner planner = Planner::automatic;   ///< the planner that produced the answer
   Assignment assignment = Assignment::mincost;  ///< the assignment actually used (embedding may fall back)
   Plan plan;
-  /// assigned_cell[i]: the goal cell matched with start module i by the assignment (not necessarily where the
-  /// plan puts it: modules are identical for the planners, the final cells equal the goal's as a set).
+  /// The lower bound, when it was computed (not when the assignment is infeasible).
+  std::optional<std::size_t> lower_bound;
+  /// assigned_cell[i]: the placed goal cell matched with start module i by the initial assignment. The plan may
+  /// end with a consistent re-assignment among equally compatible modules: plan.assignment is the final one.
   std::vector<graph::Cell> assigned_cell;
   /// The checked final configuration: the start's modules (labels, functions, energies) on their final cells.
   graph::Configuration final_configuration;
@@ -91,8 +110,11 @@ struct PlanResult {
   std::string note;  ///< why it failed, or which route automatic/embedding took
 };
 
-/// Plans start -> goal (goal cells used as they are; see place_goal()). Throws mrs::InputError (source "plan")
-/// when the module counts differ or start or goal is disconnected. Never returns an unverified solved plan.
+/// Plans start -> goal, the goal placed by params.placement. Modules are labelled: every goal module's placed cell
+/// ends holding a start module whose functions subsume the goal module's (Status::infeasible when no such
+/// assignment exists). Throws mrs::InputError (source "plan") when the module counts differ, start or goal is
+/// disconnected, or a design's explicit links are not its face adjacencies (the move model keeps face contact,
+/// not given links). Never returns an unverified solved plan.
 [[nodiscard]] PlanResult plan(const graph::Configuration& start, const graph::Configuration& goal,
                               const PlanParams& params = {});
 
@@ -104,31 +126,37 @@ struct PlanResult {
 /// Result of the goal assignment.
 struct AssignmentResult {
   std::vector<graph::Cell> assigned_cell;  ///< per start module id
+  std::vector<std::size_t> goal_of;        ///< per start module id: the goal module (index) it is matched with
   std::size_t cost = 0;                    ///< total move distance of the assignment
   std::size_t lower_bound = 0;             ///< a true lower bound on the moves of any plan (== cost when exact)
   bool exact = false;                      ///< true when the matching is a proven minimum
+  /// Set when no function-compatible assignment exists: which function is short and by how many.
+  std::optional<std::string> shortage;
 };
 
 /// Largest number of differing cells the assignment solves exactly by default: every instance of up to 4000
 /// modules (measured: 1646 differing cells of a random 4000-module pair in 1.1 s; O(k³) beyond).
 inline constexpr std::size_t kExactAssignmentLimit = 4000;
 
-/// Minimum-cost matching of start cells to goal cells under move_distance. Cells common to both are matched to
-/// themselves (optimal for a metric cost); the rest is solved exactly (Hungarian algorithm, O(k³) for k
-/// differing cells) when k <= exact_limit, else approximately (nearest free goal cell in order) with
-/// lower_bound = max(Σ row minima, Σ column minima).
+/// Minimum-cost function-compatible matching of start modules to goal modules under move_distance (a start
+/// module may take a goal module's place only when functions(goal) ⊆ functions(start)). A module standing on a
+/// goal cell whose goal module has exactly its functions is matched there (optimal by an exchange argument); the
+/// rest is solved exactly (Hungarian algorithm with forbidden pairs, O(k³) for k others) when k <= exact_limit,
+/// else approximately (nearest free compatible goal cell in order) with lower_bound = max(Σ row minima,
+/// Σ column minima) over compatible pairs. `shortage` is set when no compatible assignment exists.
 [[nodiscard]] AssignmentResult min_cost_assignment(const graph::Configuration& start,
                                                    const graph::Configuration& goal,
                                                    std::size_t exact_limit = kExactAssignmentLimit);
 
-/// How to place a goal shape relative to the start.
-enum class Placement {
-  as_given,  ///< use the goal's cells unchanged
-  overlap,   ///< translate the goal so that it shares the most cells with the start (ties: the smallest
-             ///< translation, then lexicographic); always overlaps by at least one cell
-};
-
-/// The goal translated according to `placement`. O(n²) for overlap.
+/// The rigid placement (rotation, then translation) of the goal chosen by `placement`: the identity for as_given;
+/// the best-overlap translation for overlap (O(n² log n)); for best, each of the 24 rotations with its few
+/// best-overlap translations and the translation matching the centroids are scored by the exact compatible
+/// lower bound, and the smallest bound wins (ties: more overlap, then the rotation order).
+[[nodiscard]] graph::Placement choose_placement(const graph::Configuration& start, const graph::Configuration& goal,
+                                                Placement placement);
+/// The goal with every cell c moved to placement.apply(c) (links kept).
+[[nodiscard]] graph::Configuration apply_placement(const graph::Configuration& goal, const graph::Placement& placement);
+/// apply_placement(goal, choose_placement(start, goal, placement)).
 [[nodiscard]] graph::Configuration place_goal(const graph::Configuration& start, const graph::Configuration& goal,
                                               Placement placement);
 
@@ -137,23 +165,38 @@ enum class Placement {
 [[nodiscard]] std::vector<graph::Configuration> frames(const graph::Configuration& start, const Plan& plan);
 
 /// The plan JSON of SPEC §5: {"moves": [{"module": id, "from": [x,y,z], "to": [x,y,z], "kind": ...}, ...],
-/// "actions": [[id, count], ...], "lower_bound": n, "verified": bool}, modules named by the start's labels.
-[[nodiscard]] std::string format_plan(const Plan& plan, const graph::Configuration& start);
+/// "actions": [[id, count], ...], "placement": {"rotation": 3x3, "translation": [x,y,z]},
+/// "assignment": [[goal_id, module_id], ...] (only when `goal` is given and the plan has an assignment),
+/// "lower_bound": n (only when `with_bound`), "verified": bool}, modules named by the start's (and goal's) labels.
+[[nodiscard]] std::string format_plan(const Plan& plan, const graph::Configuration& start,
+                                      const graph::Configuration* goal = nullptr, bool with_bound = true);
 /// Parses plan JSON against the start configuration (labels resolved to ids). Unknown keys, unknown module
 /// labels, bad cells or kinds throw mrs::InputError naming `source` and the JSON path. `verified` is read as
 /// stated; re-check with verify().
+/// With `goal`, "assignment" pairs (goal label, start label) are read too.
 [[nodiscard]] Plan parse_plan(std::string_view text, const graph::Configuration& start,
-                              const std::string& source = "<string>");
+                              const std::string& source = "<string>", const graph::Configuration* goal = nullptr);
 
-/// Runs proofs::check_plan; returns its reason on failure, nothing on success.
+/// Runs proofs::check_plan on the unlabelled goal (cells only); returns its reason on failure, nothing on success.
 [[nodiscard]] std::optional<std::string> verify(const graph::Configuration& start, const graph::Configuration& goal,
                                                 const Plan& plan);
+/// Runs the labelled proofs::check_plan: `goal` as given (unplaced), with plan.placement and plan.assignment.
+[[nodiscard]] std::optional<std::string> verify_labelled(const graph::Configuration& start,
+                                                         const graph::Configuration& goal, const Plan& plan);
 
-/// "auto", "astar", "greedy", "ompl" / "mincost", "embedding" / "slide", "convex".
+/// The names accepted by PlanParams::ompl_planner: "auto", ours ("LatticeAStar", "LatticeGreedy") and OMPL's
+/// control-based planners ("RRT", "KPIECE1", "EST", "SST", "PDST").
+[[nodiscard]] const std::vector<std::string>& ompl_planner_names();
+
+/// "auto", "astar", "greedy", "ompl" / "mincost", "embedding" / "slide", "convex" / "as-given", "overlap", "best".
 [[nodiscard]] std::string to_string(Planner planner);
 [[nodiscard]] std::optional<Planner> planner_from_string(const std::string& name);
 [[nodiscard]] std::string to_string(Assignment assignment);
 [[nodiscard]] std::optional<Assignment> assignment_from_string(const std::string& name);
 [[nodiscard]] std::string to_string(MoveKind kind);
+[[nodiscard]] std::string to_string(Placement placement);
+[[nodiscard]] std::optional<Placement> placement_from_string(const std::string& name);
+/// "solved", "failed", "infeasible".
+[[nodiscard]] std::string to_string(Status status);
 
 }  // namespace mrs::planning

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "mrs/graph/configuration.hpp"
+#include "mrs/graph/rotation.hpp"
 
 namespace mrs::proofs {
 
@@ -46,6 +47,20 @@ struct PlanCheckResult {
 /// - `stated_actions`, when given, has one entry per start module, equal to the number of its steps.
 /// Complexity O(n + steps · n) with hashing (one connectivity test per step).
 [[nodiscard]] PlanCheckResult check_plan(const graph::Configuration& start, const graph::Configuration& goal,
+                                         const std::vector<PlanStep>& steps,
+                                         const std::optional<std::vector<std::size_t>>& stated_actions = std::nullopt);
+
+/// The labelled check (SPEC §5): as above, with the goal given as designed (unplaced) and where it is built:
+/// - `placement` maps every goal cell c to placement.apply(c); its rotation must be one of the 24 proper lattice
+///   rotations (checked: a signed permutation matrix of determinant +1);
+/// - `assignment` names, per goal module id, the start module that takes its place: a bijection onto the start's
+///   modules;
+/// - at the end, every goal module's placed cell holds exactly the module assigned to it, and that module's
+///   functions subsume the goal module's (functions are hardware: a plain module on a `sense` cell is rejected).
+/// The step checks are those of the unlabelled check. Complexity O(n + steps · n).
+[[nodiscard]] PlanCheckResult check_plan(const graph::Configuration& start, const graph::Configuration& goal,
+                                         const graph::Placement& placement,
+                                         const std::vector<graph::ModuleId>& assignment,
                                          const std::vector<PlanStep>& steps,
                                          const std::optional<std::vector<std::size_t>>& stated_actions = std::nullopt);
 
