@@ -13,6 +13,7 @@
 
 #include "mrs/core/assert.hpp"
 #include "hungarian.hpp"
+#include "search.hpp"
 #include "mrs/graph/rotation.hpp"
 #include "mrs/planning/plan.hpp"
 
@@ -305,6 +306,19 @@ graph::Placement choose_placement(const graph::Configuration& start, const graph
   }
   return best;
 }
+
+namespace detail {
+
+std::vector<graph::Placement> overlap_placements(const graph::Configuration& start, const graph::Configuration& goal,
+                                                 std::size_t count) {
+  std::vector<graph::Placement> out;
+  for (const auto& [t, votes] : best_translations(start.cells(), goal.cells(), count)) {
+    out.push_back(graph::Placement{graph::Rotation{}, t});
+  }
+  return out;
+}
+
+}  // namespace detail
 
 graph::Configuration place_goal(const graph::Configuration& start, const graph::Configuration& goal,
                                 Placement placement) {

@@ -51,7 +51,8 @@ public:
       : pos_(start),
         outskirts_first_(options.outskirts_first),
         pairs_(options.pairs),
-        farthest_first_(options.farthest_first) {
+        farthest_first_(options.farthest_first),
+        functional_first_(options.functional_first) {
     Cell low = start.front();
     Cell high = low;
     for (const auto* cells : {&start, &goal}) {
@@ -120,6 +121,11 @@ public:
             ++evictions_;
             apply(*out_of_way);
             moves.insert(moves.end(), out_of_way->path.begin(), out_of_way->path.end());
+            continue;
+          }
+          if (auto freed = rescue()) {
+            ++evictions_;
+            moves.insert(moves.end(), freed->path.begin(), freed->path.end());
             continue;
           }
         }
@@ -257,6 +263,7 @@ private:
   // cell another module needs), then the modules of the rarer colours (the functional modules, placed while
   // the structure is still open, before their cells can be enclosed), then the rest.
   int klass(std::size_t m) const {
+    if (!functional_first_) return 0;
     if (goal_.occupied(pos_[m]) && !on_goal(m)) return 0;
     return colour_count_[static_cast<std::size_t>(colour_[m])] < majority_ ? 1 : 2;
   }
@@ -282,6 +289,45 @@ private:
     for (const auto& [ignored, m] : blockers) {
       auto path = route(m, [this](Cell c) { return !goal_.occupied(c) && !grid_.occupied(c); });
       if (path) return Found{m, std::move(*path)};
+    }
+    return std::nullopt;
+  }
+
+  // A blocker that is an articulation point cannot step aside. Another movable module steps off the goal to a
+  // cell touching some third module, when that makes a blocker movable (kept applied; the caller records it).
+  std::optional<Found> rescue() {
+    std::vector<char> ap = articulation();
+    std::vector<std::size_t> blockers;
+    for (std::size_t m = 0; m < pos_.size(); ++m) {
+      if (ap[m] && !on_goal(m) && goal_.occupied(pos_[m])) blockers.push_back(m);
+    }
+    if (blockers.empty()) return std::nullopt;
+    for (const std::size_t x : blockers) {
+      // Movers: the modules next to the blocker first (what hangs on it), off-goal ones first.
+      std::vector<std::pair<int, std::size_t>> movers;
+      for (const Cell d : kUnit) {
+        const std::int32_t w = grid_.at(pos_[x] + d);
+        if (w < 0 || ap[static_cast<std::size_t>(w)]) continue;
+        movers.emplace_back(on_goal(static_cast<std::size_t>(w)) ? 1 : 0, static_cast<std::size_t>(w));
+      }
+      std::sort(movers.begin(), movers.end());
+      for (const auto& [ignored, y] : movers) {
+        const auto target = [&](Cell c) {
+          if (goal_.occupied(c) || grid_.occupied(c)) return false;
+          for (const Cell d : kUnit) {
+            const std::int32_t w = grid_.at(c + d);
+            if (w >= 0 && static_cast<std::size_t>(w) != x && static_cast<std::size_t>(w) != y) return true;
+          }
+          return false;
+        };
+        auto path = route(y, target);
+        if (!path) continue;
+        Found f{y, std::move(*path)};
+        const Cell from = pos_[y];
+        apply(f);
+        if (!articulation()[x]) return f;
+        undo(f, from);
+      }
     }
     return std::nullopt;
   }
@@ -696,6 +742,7 @@ private:
   bool outskirts_first_ = true;
   bool pairs_ = false;
   bool farthest_first_ = false;
+  bool functional_first_ = true;
   ScratchGrid route_;  // route()'s search tree
   ScratchGrid free_;   // free_flood()'s distances (pair travel only)
   Cell box_low_;

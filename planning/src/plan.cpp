@@ -85,8 +85,9 @@ detail::SearchOutcome run_greedy(const std::vector<Cell>& s, const std::vector<C
   }
   options.outskirts_first = false;
   options.farthest_first = false;
-  for (std::size_t k = 0; k < kGreedyRestarts && !best.moves && !(stop && stop()); ++k) {
-    detail::SearchOutcome next = detail::greedy_search(s, g, colours, seed + k, stop, options);
+  for (std::size_t k = 0; k < 2 * kGreedyRestarts && !best.moves && !(stop && stop()); ++k) {
+    options.functional_first = k % 2 == 1;
+    detail::SearchOutcome next = detail::greedy_search(s, g, colours, seed + k / 2, stop, options);
     next.expanded += best.expanded;
     best = std::move(next);
   }
@@ -161,6 +162,13 @@ void refuse_explicit_links(const graph::Configuration& c, const std::string& whi
 
 }  // namespace
 
+namespace {
+
+PlanResult plan_placed(const graph::Configuration& start, const graph::Configuration& goal_as_given,
+                       const PlanParams& params, const graph::Placement& placement, Clock::time_point t0);
+
+}  // namespace
+
 PlanResult plan(const graph::Configuration& start, const graph::Configuration& goal_as_given, const PlanParams& params) {
   const auto t0 = Clock::now();
   if (start.module_count() != goal_as_given.module_count()) {
@@ -181,6 +189,31 @@ PlanResult plan(const graph::Configuration& start, const graph::Configuration& g
     }
   }
 
+  const graph::Placement placement = choose_placement(start, goal_as_given, params.placement);
+  PlanResult result = plan_placed(start, goal_as_given, params, placement, t0);
+  if (result.status != Status::failed || params.placement == Placement::as_given) return result;
+  // A labelled greedy run can dead-end on one placement and not on another equally good one: the next best
+  // overlap translations are tried (each plan is still checked against the placement it states).
+  for (const graph::Placement& other : detail::overlap_placements(start, goal_as_given, 10)) {
+    if (other == placement) continue;
+    if (params.time_limit_seconds &&
+        std::chrono::duration<double>(Clock::now() - t0).count() > *params.time_limit_seconds) {
+      break;
+    }
+    PlanResult again = plan_placed(start, goal_as_given, params, other, t0);
+    if (again.status == Status::solved) {
+      again.note += std::string(again.note.empty() ? "" : "; ") + "placed at another overlap translation (" +
+                    result.note + " at the first)";
+      return again;
+    }
+  }
+  return result;
+}
+
+namespace {
+
+PlanResult plan_placed(const graph::Configuration& start, const graph::Configuration& goal_as_given,
+                       const PlanParams& params, const graph::Placement& placement, Clock::time_point t0) {
   PlanResult result;
   const auto finish = [&](Status status) {
     result.status = status;
@@ -191,9 +224,8 @@ PlanResult plan(const graph::Configuration& start, const graph::Configuration& g
     if (text.empty()) return;
     result.note += (result.note.empty() ? "" : "; ") + text;
   };
-  const graph::Placement placement = choose_placement(start, goal_as_given, params.placement);
   const graph::Configuration goal =
-      params.placement == Placement::as_given ? goal_as_given : apply_placement(goal_as_given, placement);
+      placement == graph::Placement{} ? goal_as_given : apply_placement(goal_as_given, placement);
   result.plan.placement = placement;
   const AssignmentResult mincost = min_cost_assignment(start, goal);
   result.assignment = Assignment::mincost;
@@ -300,6 +332,8 @@ PlanResult plan(const graph::Configuration& start, const graph::Configuration& g
   result.final_configuration = final_of(start, p, goal.design().name());
   return finish(Status::solved);
 }
+
+}  // namespace
 
 std::string to_string(Planner planner) {
   switch (planner) {

@@ -10,6 +10,7 @@
 
 #include "mrs/graph/cell.hpp"
 #include "mrs/graph/configuration.hpp"
+#include "mrs/graph/rotation.hpp"
 #include "mrs/planning/plan.hpp"
 
 namespace mrs::planning::detail {
@@ -34,6 +35,10 @@ struct Colours {
 Colours colours_of(const graph::Configuration& start, const graph::Configuration& goal);
 // The colours of a given assignment: goal_of[i] is the goal module (index) start module i plays.
 Colours colours_of(const graph::Configuration& goal, const std::vector<std::size_t>& goal_of);
+
+// The `count` best-overlap translations of the goal onto the start (identity rotation), best first.
+std::vector<graph::Placement> overlap_placements(const graph::Configuration& start, const graph::Configuration& goal,
+                                                 std::size_t count);
 
 // Returns true when the search must stop (time limit, OMPL's termination condition).
 using StopFn = std::function<bool()>;
@@ -60,6 +65,8 @@ struct GreedyOptions {
   // The mover whose trip is longest goes first (the shortest trip first when false). With pairs, long trips
   // first leave the long crossings to pairs while the structure is still large.
   bool farthest_first = false;
+  // Labelled rounds: blockers first, then the rarer colours (functional modules), then the rest; off: one class.
+  bool functional_first = true;
 };
 
 // Pair travel costs search per round; up to this many modules it is switched on (plan(), LatticeGreedy).

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
 #include <vector>
 
 namespace {
@@ -14,6 +15,17 @@ using mrs::proofs::PlanStep;
 using mrs::proofs::StepKind;
 
 Configuration cells(const std::vector<Cell>& c) { return Configuration::from_cells("c", c); }
+
+// Cells with functions per module (face links).
+Configuration labelled(const std::vector<Cell>& c, const std::vector<std::vector<std::string>>& functions) {
+  std::vector<mrs::graph::Module> modules(c.size());
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    modules[i].label = mrs::graph::ModuleLabel(static_cast<std::uint64_t>(i));
+    modules[i].cell = c[i];
+    if (i < functions.size()) modules[i].functions = mrs::graph::FunctionSet(functions[i]);
+  }
+  return Configuration::from_design(mrs::graph::Design::with_face_links("l", std::move(modules)));
+}
 
 // An L of three: (0,0,0) (1,0,0) (1,1,0).
 const std::vector<Cell> kL{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}};
@@ -112,6 +124,57 @@ TEST(PlanChecker, RejectsAStatedKindThatDoesNotMatchTheMove) {
 
 TEST(PlanChecker, RejectsDifferentModuleCounts) {
   EXPECT_FALSE(check_plan(cells(kL), cells({{0, 0, 0}, {1, 0, 0}}), {}).ok);
+}
+
+// The labelled check (SPEC §5): an L whose corner module 0 has `sense`; the goal wants `sense` at (0,1,0).
+// Module 0 slides there: accepted. A plain module on the sense cell instead: rejected with the reason.
+TEST(PlanChecker, LabelledAcceptsTheSenseModuleOnTheSenseCell) {
+  const auto start = labelled(kL, {{"sense"}, {}, {}});
+  const auto goal = labelled({{0, 1, 0}, {1, 0, 0}, {1, 1, 0}}, {{"sense"}, {}, {}});
+  const std::vector<PlanStep> steps{{ModuleId{0}, {0, 0, 0}, {0, 1, 0}, StepKind::slide}};
+  const auto r = check_plan(start, goal, mrs::graph::Placement{}, {ModuleId{0}, ModuleId{1}, ModuleId{2}}, steps,
+                            std::vector<std::size_t>{1, 0, 0});
+  EXPECT_TRUE(r.ok) << r.reason;
+}
+
+TEST(PlanChecker, LabelledRejectsAPlainModuleEndingOnASenseCell) {
+  // Same cells, but the sense module is module 2 (at (1,1,0)); module 0 (plain) ends on the sense cell.
+  const auto start = labelled(kL, {{}, {}, {"sense"}});
+  const auto goal = labelled({{0, 1, 0}, {1, 0, 0}, {1, 1, 0}}, {{"sense"}, {}, {}});
+  const std::vector<PlanStep> steps{{ModuleId{0}, {0, 0, 0}, {0, 1, 0}, StepKind::slide}};
+  // The honest assignment (goal 0 <- module 0) fails the function check.
+  const auto r = check_plan(start, goal, mrs::graph::Placement{}, {ModuleId{0}, ModuleId{1}, ModuleId{2}}, steps);
+  EXPECT_FALSE(r.ok);
+  EXPECT_FALSE(r.failed_step.has_value());
+  EXPECT_NE(r.reason.find("goal module 0 needs functions [sense] but module 0 with [] ends on its cell"),
+            std::string::npos)
+      << r.reason;
+  // Claiming the sense module took the sense cell fails the cell check: module 2 ends on (1,1,0).
+  const auto lie = check_plan(start, goal, mrs::graph::Placement{}, {ModuleId{2}, ModuleId{1}, ModuleId{0}}, steps);
+  EXPECT_FALSE(lie.ok);
+  EXPECT_NE(lie.reason.find("is assigned module 2, which ends on (1, 1, 0)"), std::string::npos) << lie.reason;
+  // The unlabelled check cannot see either problem.
+  EXPECT_TRUE(check_plan(start, goal, steps).ok);
+}
+
+TEST(PlanChecker, LabelledChecksThePlacementAndTheAssignment) {
+  const auto start = labelled(kL, {{"sense"}, {}, {}});
+  // The goal as designed sits elsewhere, rotated by a quarter turn about z and translated back onto the start.
+  mrs::graph::Placement quarter;
+  quarter.rotation.m = {{{0, -1, 0}, {1, 0, 0}, {0, 0, 1}}};
+  quarter.translation = {0, 0, 0};
+  // Goal cells g with quarter.apply(g) = the start's cells: (0,0,0) <- (0,0,0), (1,0,0) <- (0,-1,0),
+  // (1,1,0) <- (1,-1,0).
+  const auto goal = labelled({{0, 0, 0}, {0, -1, 0}, {1, -1, 0}}, {{"sense"}, {}, {}});
+  const std::vector<ModuleId> same{ModuleId{0}, ModuleId{1}, ModuleId{2}};
+  EXPECT_TRUE(check_plan(start, goal, quarter, same, {}).ok);
+  EXPECT_FALSE(check_plan(start, goal, mrs::graph::Placement{}, same, {}).ok);  // not placed: cells differ
+  mrs::graph::Placement mirror;
+  mirror.rotation.m = {{{-1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};  // determinant -1: not a rotation
+  EXPECT_NE(check_plan(start, goal, mirror, same, {}).reason.find("not a proper lattice rotation"), std::string::npos);
+  EXPECT_NE(check_plan(start, goal, quarter, {ModuleId{0}, ModuleId{0}, ModuleId{2}}, {}).reason.find("two goal modules"),
+            std::string::npos);
+  EXPECT_FALSE(check_plan(start, goal, quarter, {ModuleId{0}, ModuleId{1}}, {}).ok);
 }
 
 }  // namespace
