@@ -80,16 +80,16 @@ const mrs::cli::CommandRegistrar kPlan{"plan", 50, [](CLI::App& app) {
     const planning::PlanResult r = planning::plan(start, goal, params);
     const bool solved = r.status == planning::Status::solved;
     // A failed plan states no ratio, and a bound only when it was computed.
-    const std::optional<double> ratio =
-        !solved ? std::nullopt
-        : r.plan.lower_bound == 0
-            ? std::optional<double>{r.plan.moves.empty() ? 1.0 : 0.0}
-            : std::optional<double>{static_cast<double>(r.plan.moves.size()) / static_cast<double>(r.plan.lower_bound)};
+    double ratio = 0.0;
+    if (solved) {
+      ratio = r.plan.lower_bound == 0 ? (r.plan.moves.empty() ? 1.0 : 0.0)
+                                      : static_cast<double>(r.plan.moves.size()) / static_cast<double>(r.plan.lower_bound);
+    }
     planning::Plan shown = r.plan;
     if (r.lower_bound) shown.lower_bound = *r.lower_bound;
     nlohmann::ordered_json out =
         nlohmann::ordered_json::parse(planning::format_plan(shown, start, &goal, r.lower_bound.has_value()));
-    if (ratio) out["ratio"] = *ratio;
+    if (solved) out["ratio"] = ratio;
     out["status"] = planning::to_string(r.status);
     out["planner"] = planning::to_string(r.planner);
     out["assignment_method"] = planning::to_string(r.assignment);
@@ -106,7 +106,7 @@ const mrs::cli::CommandRegistrar kPlan{"plan", 50, [](CLI::App& app) {
       if (solved) {
         std::size_t moving = 0;
         for (const std::size_t a : r.plan.actions) moving += a > 0 ? 1 : 0;
-        fmt::print("moves       {} (lower bound {}, ratio {:.2f})\n", r.plan.moves.size(), r.plan.lower_bound, *ratio);
+        fmt::print("moves       {} (lower bound {}, ratio {:.2f})\n", r.plan.moves.size(), r.plan.lower_bound, ratio);
         const auto& rot = r.plan.placement.rotation.m;
         const auto t = r.plan.placement.translation;
         fmt::print("placement   rotation [[{},{},{}],[{},{},{}],[{},{},{}]], translation ({}, {}, {})\n", rot[0][0],

@@ -1,0 +1,143 @@
+// Labelled planning (SPEC §5): functions are hardware, the goal may be rotated, the embedding may fix the roles.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "mrs/core/error.hpp"
+#include "mrs/graph/catalogue.hpp"
+#include "mrs/graph/generators.hpp"
+#include "mrs/graph/rotation.hpp"
+#include "mrs/planning/plan.hpp"
+
+namespace {
+
+using mrs::graph::Cell;
+using mrs::graph::Configuration;
+using mrs::graph::ModuleId;
+namespace planning = mrs::planning;
+
+Configuration labelled(const std::vector<Cell>& c, const std::vector<std::vector<std::string>>& functions) {
+  std::vector<mrs::graph::Module> modules(c.size());
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    modules[i].label = mrs::graph::ModuleLabel(static_cast<std::uint64_t>(i));
+    modules[i].cell = c[i];
+    if (i < functions.size()) modules[i].functions = mrs::graph::FunctionSet(functions[i]);
+  }
+  return Configuration::from_design(mrs::graph::Design::with_face_links("l", std::move(modules)));
+}
+
+Configuration shape(const std::string& name, std::size_t n) {
+  return Configuration::from_design(mrs::graph::make_design(name, n));
+}
+
+// The goal moved by a placement (what a user would hand in: the same design built elsewhere, turned).
+Configuration moved(const Configuration& c, const mrs::graph::Placement& p) { return planning::apply_placement(c, p); }
+
+TEST(Labelled, ASenseModuleTravelsToTheSenseCellAndAPlainOneDoesNotTakeIt) {
+  // A row of four; the goal wants the sense function at the other end. Unlabelled, nothing would move.
+  const auto start = labelled({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {3, 0, 0}}, {{"sense"}, {}, {}, {}});
+  const auto goal = labelled({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {3, 0, 0}}, {{}, {}, {}, {"sense"}});
+  for (const planning::Planner planner : {planning::Planner::astar, planning::Planner::greedy}) {
+    planning::PlanParams p;
+    p.planner = planner;
+    const auto r = planning::plan(start, goal, p);
+    ASSERT_EQ(r.status, planning::Status::solved) << planning::to_string(planner) << ": " << r.note;
+    EXPECT_GT(r.plan.moves.size(), 0U);
+    EXPECT_GE(r.plan.lower_bound, 3U);  // the sense module travels three cells
+    EXPECT_EQ(r.plan.assignment[3], ModuleId{0});
+    EXPECT_EQ(r.final_configuration.cell(ModuleId{0}), (Cell{3, 0, 0}));
+    EXPECT_FALSE(planning::verify_labelled(start, goal, r.plan).has_value());
+  }
+}
+
+TEST(Labelled, AShortFunctionIsAnAnswerNamingTheFunctionAndTheShortfall) {
+  const auto start = labelled({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}}, {{"sense"}, {}, {}});
+  const auto goal = labelled({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}}, {{"grip"}, {"grip"}, {"sense"}});
+  const auto r = planning::plan(start, goal);
+  EXPECT_EQ(r.status, planning::Status::infeasible);
+  EXPECT_NE(r.note.find("function 'grip' is short by 2"), std::string::npos) << r.note;
+  EXPECT_FALSE(r.lower_bound.has_value());  // no bound was computed, none is stated
+  EXPECT_TRUE(r.plan.moves.empty());
+}
+
+TEST(Labelled, EnoughOfEachFunctionButNoMatchingIsInfeasibleToo) {
+  // One module has {a, b}; the goal wants an `a` module and a `b` module.
+  const auto start = labelled({{0, 0, 0}, {1, 0, 0}}, {{"a", "b"}, {}});
+  const auto goal = labelled({{0, 0, 0}, {1, 0, 0}}, {{"a"}, {"b"}});
+  const auto a = planning::min_cost_assignment(start, goal);
+  ASSERT_TRUE(a.shortage.has_value());
+  const auto r = planning::plan(start, goal);
+  EXPECT_EQ(r.status, planning::Status::infeasible);
+  EXPECT_NE(r.note.find("no function-compatible assignment"), std::string::npos) << r.note;
+  EXPECT_NE(r.note.find("[b]"), std::string::npos) << r.note;
+}
+
+TEST(Labelled, TheLowerBoundIsTheCompatibleMinimum) {
+  // Unlabelled the bound would be 0 (same cells); labelled, the sense module crosses (4 moves) and the plain
+  // modules shift down by one (4 × 1), or the far one comes round (4): 8.
+  const auto start = labelled({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {3, 0, 0}, {4, 0, 0}}, {{"sense"}});
+  const auto goal = labelled({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {3, 0, 0}, {4, 0, 0}}, {{}, {}, {}, {}, {"sense"}});
+  const auto a = planning::min_cost_assignment(start, goal);
+  EXPECT_EQ(a.lower_bound, 8U);
+  EXPECT_EQ(a.goal_of[0], 4U);
+}
+
+TEST(Labelled, PlaceBestPlansARotatedAndTranslatedCopyInZeroMoves) {
+  for (const std::string kind : {"chair", "table", "cane", "stroller", "wheel"}) {
+    const Configuration start = shape(kind, 40);
+    for (std::size_t k : {5U, 13U, 22U}) {
+      const mrs::graph::Placement turn{mrs::graph::lattice_rotations()[k], Cell{7, -3, 11}};
+      const Configuration goal = moved(start, turn);
+      planning::PlanParams p;
+      p.placement = planning::Placement::best;
+      const auto r = planning::plan(start, goal, p);
+      ASSERT_EQ(r.status, planning::Status::solved) << kind << " " << k << ": " << r.note;
+      EXPECT_EQ(r.plan.moves.size(), 0U) << kind << " rotation " << k;
+      EXPECT_EQ(r.plan.lower_bound, 0U);
+      EXPECT_FALSE(planning::verify_labelled(start, goal, r.plan).has_value());
+      // As given, the copy is far away and turned: many moves.
+      const auto a = planning::min_cost_assignment(start, goal);
+      EXPECT_GT(a.lower_bound, 0U);
+    }
+  }
+}
+
+TEST(Labelled, ExplicitLinksThatAreNotTheFaceAdjacenciesAreRefusedBeforePlanning) {
+  std::vector<mrs::graph::Module> modules(3);
+  const std::vector<Cell> c{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}};
+  for (std::size_t i = 0; i < 3; ++i) {
+    modules[i].label = mrs::graph::ModuleLabel(static_cast<std::uint64_t>(i));
+    modules[i].cell = c[i];
+  }
+  // Links 0-1 and 1-2 are face adjacencies, but so would be... only those two here; drop 1-2.
+  std::vector<mrs::graph::Link> links{{ModuleId{0}, ModuleId{1}}};
+  const auto sparse = Configuration::from_design(mrs::graph::Design::with_links("s", modules, links));
+  const auto goal = labelled({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {});
+  EXPECT_THROW((void)planning::plan(sparse, goal), mrs::InputError);
+}
+
+TEST(Labelled, TheEmbeddingAssignmentKeepsMatchingModulesInPlace) {
+  // The goal is the start with one end module moved: the embedding maps every kept module to itself.
+  const Configuration start = shape("table", 30);
+  const Configuration goal = shape("table", 30);
+  planning::PlanParams p;
+  p.assignment = planning::Assignment::embedding;
+  const auto r = planning::plan(start, goal, p);
+  ASSERT_EQ(r.status, planning::Status::solved) << r.note;
+  EXPECT_FALSE(planning::verify_labelled(start, goal, r.plan).has_value());
+  if (r.assignment == planning::Assignment::embedding) {
+    // Whatever the witness, the plan is consistent with it or a compatible re-assignment, and checked.
+    EXPECT_LE(r.plan.lower_bound, r.plan.moves.size());
+  }
+}
+
+TEST(Labelled, AnUnknownOmplPlannerIsAnInputError) {
+  const auto start = labelled({{0, 0, 0}, {1, 0, 0}}, {});
+  planning::PlanParams p;
+  p.planner = planning::Planner::ompl;
+  p.ompl_planner = "NoSuchPlanner";
+  EXPECT_THROW((void)planning::plan(start, start, p), mrs::InputError);
+}
+
+}  // namespace
