@@ -199,8 +199,8 @@ MissionResult run_mission(const Mission& mission, const MissionParams& params) {
       t.from = morphology;
       t.to = wanted;
       t.start = current;
-      const Configuration goal = planning::place_goal(current, shape(wanted, mission.modules),
-                                                      planning::Placement::overlap);
+      const Configuration raw_goal = shape(wanted, mission.modules);
+      const Configuration goal = planning::place_goal(current, raw_goal, planning::Placement::overlap);
 
       if (params.embed_on_transition) {
         t.embedding_asked = true;
@@ -219,7 +219,11 @@ MissionResult run_mission(const Mission& mission, const MissionParams& params) {
         }
       }
 
-      const planning::PlanResult pr = planning::plan(current, goal, params.plan);
+      // The planner places the goal itself (best overlap unless asked otherwise), so that it may try the next
+      // translations when one dead-ends; the check below uses the placement it states.
+      planning::PlanParams plan_params = params.plan;
+      if (plan_params.placement == planning::Placement::as_given) plan_params.placement = planning::Placement::overlap;
+      const planning::PlanResult pr = planning::plan(current, raw_goal, plan_params);
       t.assignment = planning::to_string(pr.assignment);
       t.planner = planning::to_string(pr.planner);
       if (pr.status != planning::Status::solved) {
@@ -231,7 +235,7 @@ MissionResult run_mission(const Mission& mission, const MissionParams& params) {
         t.moves = pr.plan.moves.size();
         t.lower_bound = pr.plan.lower_bound;
         ++result.certificates_checked;
-        const proofs::PlanCheckResult check = proofs::check_plan(current, goal, pr.plan.placement, pr.plan.assignment,
+        const proofs::PlanCheckResult check = proofs::check_plan(current, raw_goal, pr.plan.placement, pr.plan.assignment,
                                                                    to_steps(pr.plan), pr.plan.actions);
         t.plan_checked = check.ok;
         if (!check.ok) fail("period " + std::to_string(p) + ": plan rejected: " + check.reason);
