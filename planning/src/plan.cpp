@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <unordered_map>
 
 #include "mrs/core/assert.hpp"
@@ -167,6 +168,63 @@ namespace {
 PlanResult plan_placed(const graph::Configuration& start, const graph::Configuration& goal_as_given,
                        const PlanParams& params, const graph::Placement& placement, Clock::time_point t0);
 
+// A goal as given that the greedy cannot reach from the start (typically shapes that do not touch): the robot
+// first reshapes in place (the goal translated for the best overlap), then marches the shape towards the goal in
+// legs of at most half its extent per axis, each leg a plan from the previous leg's final configuration to the
+// goal translated a little less; the last leg ends on the goal as given. The concatenated plan is checked as one
+// against the goal as given. `failed` is the as-given attempt's result (its bound is the true one).
+std::optional<PlanResult> march(const graph::Configuration& start, const graph::Configuration& goal,
+                                const PlanParams& params, const PlanResult& failed, Clock::time_point t0) {
+  if (!failed.lower_bound) return std::nullopt;
+  const std::vector<graph::Placement> first = detail::overlap_placements(start, goal, 1);
+  if (first.empty()) return std::nullopt;
+  const Cell t1 = first.front().translation;
+  Cell low = goal.cells().front();
+  Cell high = low;
+  for (const Cell c : goal.cells()) {
+    low = {std::min(low.x, c.x), std::min(low.y, c.y), std::min(low.z, c.z)};
+    high = {std::max(high.x, c.x), std::max(high.y, c.y), std::max(high.z, c.z)};
+  }
+  const auto legs_for = [](int shift, int extent) { return (2 * std::abs(shift) + extent) / std::max(1, extent); };
+  const int legs = std::max({1, legs_for(t1.x, high.x - low.x + 1), legs_for(t1.y, high.y - low.y + 1),
+                             legs_for(t1.z, high.z - low.z + 1)});
+  graph::Configuration current = start;
+  std::vector<Move> moves;
+  PlanResult last;
+  for (int i = 0; i <= legs; ++i) {
+    if (params.time_limit_seconds &&
+        std::chrono::duration<double>(Clock::now() - t0).count() > *params.time_limit_seconds) {
+      return std::nullopt;
+    }
+    const auto part = [&](int v) { return static_cast<int>(std::lround(v * static_cast<double>(legs - i) / legs)); };
+    const graph::Placement leg{graph::Rotation{}, Cell{part(t1.x), part(t1.y), part(t1.z)}};
+    last = plan_placed(current, goal, params, leg, t0);
+    if (last.status != Status::solved) return std::nullopt;
+    moves.insert(moves.end(), last.plan.moves.begin(), last.plan.moves.end());
+    current = last.final_configuration;
+  }
+  PlanResult result = last;
+  Plan& p = result.plan;
+  p.moves = std::move(moves);
+  p.actions.assign(start.module_count(), 0);
+  for (const Move& m : p.moves) ++p.actions[m.module.index()];
+  p.lower_bound = *failed.lower_bound;
+  p.placement = graph::Placement{};
+  p.verified = false;
+  result.lower_bound = failed.lower_bound;
+  result.assigned_cell = failed.assigned_cell;
+  if (const std::optional<std::string> problem = verify_labelled(start, goal, p)) {
+    result = failed;
+    result.note += "; marching the shape to the goal failed the check: " + *problem;
+    return result;
+  }
+  p.verified = true;
+  result.note = "the goal as given was out of reach (" + failed.note + "): reshaped in place, then marched in " +
+                std::to_string(legs) + " legs";
+  result.stats.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  return result;
+}
+
 }  // namespace
 
 PlanResult plan(const graph::Configuration& start, const graph::Configuration& goal_as_given, const PlanParams& params) {
@@ -191,7 +249,11 @@ PlanResult plan(const graph::Configuration& start, const graph::Configuration& g
 
   const graph::Placement placement = choose_placement(start, goal_as_given, params.placement);
   PlanResult result = plan_placed(start, goal_as_given, params, placement, t0);
-  if (result.status != Status::failed || params.placement == Placement::as_given) return result;
+  if (result.status != Status::failed) return result;
+  if (params.placement == Placement::as_given) {
+    if (std::optional<PlanResult> marched = march(start, goal_as_given, params, result, t0)) return *marched;
+    return result;
+  }
   // A labelled greedy run can dead-end on one placement and not on another equally good one: the next best
   // overlap translations are tried (each plan is still checked against the placement it states).
   for (const graph::Placement& other : detail::overlap_placements(start, goal_as_given, 10)) {

@@ -140,4 +140,15 @@ TEST(Labelled, AnUnknownOmplPlannerIsAnInputError) {
   EXPECT_THROW((void)planning::plan(start, start, p), mrs::InputError);
 }
 
+TEST(Labelled, AGoalThatDoesNotTouchTheStartIsReachedByMarchingTheShape) {
+  const Configuration start = shape("table", 30);
+  const Configuration goal = moved(start, mrs::graph::Placement{mrs::graph::Rotation{}, Cell{20, 0, 0}});
+  const auto r = planning::plan(start, goal);  // as given: 20 cells away, no contact
+  ASSERT_EQ(r.status, planning::Status::solved) << r.note;
+  EXPECT_FALSE(planning::verify_labelled(start, goal, r.plan).has_value());
+  EXPECT_EQ(r.plan.lower_bound, 600U);  // 30 modules, 20 cells each
+  EXPECT_LE(r.plan.moves.size(), 2 * r.plan.lower_bound);
+  EXPECT_NE(r.note.find("marched"), std::string::npos) << r.note;
+}
+
 }  // namespace
