@@ -6,21 +6,24 @@
 /// (the seed is ignored), for every count in 10..10000; modules are labelled 0..n-1, the design is named after the
 /// kind, cells start at (0, 0, 0), z is up and the front faces +x / +y (the direction `mrs render` looks from).
 ///
-/// | kind        | shape                                                    | functions                              |
+/// | kind        | shape                                                    | where its functions go                 |
 /// |-------------|----------------------------------------------------------|----------------------------------------|
-/// | chair       | four legs, a seat slab, a backrest on the y = 0 edge     | `sense`: the seat's centre              |
-/// | table       | a top slab on four legs                                  | `sense`: the top's centre               |
-/// | cane        | a shaft, a handle arm with a crook hanging from its end  | `grip`: the handle arm; `sense`: the tip|
-/// | mtran-chair | the chair's geometry                                     | `wheel`: the feet; `sense`: top of the backrest |
-/// | wall        | a vertical slab in the x-z plane                         | `sense`: its two top corners            |
-/// | stroller    | a chassis on four wheel discs, a basket, a handle        | `wheel`: the wheels; `grip`: the bar on the handle; `sense`: two front corners |
-/// | boat        | an open hull tapering to a bow at +x, a mast with a sail | `propel`: the stern; `sense`: the bow   |
-/// | wheel       | a rim, four spokes and a hub in the x-z plane            | `wheel`: the rim; `sense`: the hub's centre |
-/// | snake       | a body winding along +x, a head at the front             | `sense`: the head's front face          |
+/// | chair       | four legs, a seat slab, a backrest on the y = 0 edge     | `sense`: the seat; `grip`: the backrest's top |
+/// | table       | a top slab on four legs                                  | `sense`: the top's centre; `grip`: its long edges |
+/// | cane        | a shaft, a handle arm with a crook hanging from its end  | `sense`: the tip; `grip`: the handle    |
+/// | mtran-chair | the chair's geometry                                     | `wheel`: the feet; `sense`: top of the backrest; `grip`: its top edge |
+/// | wall        | a vertical slab in the x-z plane                         | `wheel`: the bottom row; `sense`: the top corners; `grip`: the top edge |
+/// | stroller    | a chassis on four wheel discs, a basket, a handle        | `wheel`: the wheels; `grip`: the handle; `sense`: two front corners |
+/// | boat        | an open hull tapering to a bow at +x, a mast with a sail | `sense`: the bow; `propel`: the stern; `wheel`: the bottom |
+/// | wheel       | a rim, four spokes and a hub in the x-z plane            | `sense`/`propel`: the hub; `wheel`: the rim |
+/// | snake       | a body winding along +x, a head at the front             | `sense`: the head's front; `propel`: the tail; `wheel`: the belly |
 ///
-/// The M-TRAN functions are chosen for the embedding questions of thesis ch. 5: every function of mtran-chair and
-/// wall occurs in stroller (so they may embed in it), while stroller's `grip` is in neither, wall has no `wheel`,
-/// and wall has more `sense` modules than the chair (so those directions are ruled out by labels alone).
+/// Functions are hardware (SPEC §1, §7): the morphologies of one scenario at one count carry the same multiset of
+/// functions, a budget that depends only on the scenario and the count (Roombots: sense 1, grip max(2, n/15);
+/// M-TRAN: wheel 4·max(1, n/40), sense 2, grip max(2, n/25); sensing: sense max(1, n/100), propel max(1, n/50),
+/// wheel max(4, n/5)), handed out to the cells each shape prefers, one function per module. Every morphology keeps
+/// its proportions as the count grows (the ratio of its two longest sides stays within a factor 3 from 10 to 1000
+/// modules; the cane's shaft : arm is 3 : 1 at every count).
 /// Shapes are recognisable from about 30 modules (stroller and wheel from about 50); thickness (legs, slabs,
 /// walls, wheel width) grows with the count, so large robots are solid rather than one module thin.
 
