@@ -33,8 +33,10 @@ const mrs::cli::DemoRegistrar kPlanningDemo{"planning", 40, [](mrs::cli::DemoCon
     Configuration current = Configuration::from_design(mrs::graph::make_design(order.front(), n));
     for (std::size_t i = 1; i < order.size(); ++i) {
       const Configuration shape = Configuration::from_design(mrs::graph::make_design(order[i], n));
-      const Configuration goal = planning::place_goal(current, shape, planning::Placement::overlap);
-      const planning::PlanResult r = planning::plan(current, goal);
+      // plan() places the goal (best overlap) itself, so that it can try the next translations on a dead end.
+      planning::PlanParams params;
+      params.placement = planning::Placement::overlap;
+      const planning::PlanResult r = planning::plan(current, shape, params);
       const std::string name = order[i - 1] + "→" + order[i];
       if (r.status != planning::Status::solved) {
         ++failures;
