@@ -68,6 +68,9 @@ std::size_t assignment_bound(const std::vector<Cell>& cells, const std::vector<C
   return total;
 }
 
+/// The memory A*'s stored states may take.
+constexpr std::size_t kAstarMemoryBytes = std::size_t{192} << 20;
+
 SearchOutcome astar_search(const std::vector<Cell>& start, const std::vector<Cell>& goal, const Colours& colours,
                            double weight, std::uint64_t node_limit, const StopFn& stop) {
   SearchOutcome out;
@@ -125,6 +128,12 @@ SearchOutcome astar_search(const std::vector<Cell>& start, const std::vector<Cel
   };
   std::priority_queue<Entry> open;
   std::vector<char> closed;
+  // The open list generates many more states than it expands: the stored states are bounded by a memory budget
+  // (each is held twice, in `nodes` and as the key of `index`), so that A* answers undecided instead of growing
+  // until the machine runs out of memory (issue 14: 60 MB/s on a 30-module chair -> table).
+  const std::size_t bytes_per_state = 2 * n * sizeof(Cell) + 128;
+  const std::size_t state_limit = std::max<std::size_t>(1024, kAstarMemoryBytes / bytes_per_state);
+  bool out_of_memory = false;
   nodes.push_back({s0, 0, -1, {}});
   closed.push_back(0);
   index.emplace(s0, 0);
@@ -152,6 +161,12 @@ SearchOutcome astar_search(const std::vector<Cell>& start, const std::vector<Cel
       out.note = "astar: time limit reached after " + std::to_string(out.expanded) + " expanded states";
       return out;
     }
+    if (out_of_memory) {
+      out.note = "astar: memory budget of " + std::to_string(kAstarMemoryBytes >> 20) + " MiB (" +
+                 std::to_string(state_limit) + " stored states) reached after " + std::to_string(out.expanded) +
+                 " expanded states";
+      return out;
+    }
     const State state = nodes[e.node].state;  // copied: nodes grows below
     State all = state;                        // every occupied cell, sorted
     std::sort(all.begin(), all.end());
@@ -173,6 +188,10 @@ SearchOutcome astar_search(const std::vector<Cell>& start, const std::vector<Cel
           old.parent = static_cast<std::int64_t>(e.node);
           old.move = {from, to, kind};
           open.push({g + weight * static_cast<double>(heuristic(next)), g, it->second});
+          return;
+        }
+        if (nodes.size() >= state_limit) {
+          out_of_memory = true;
           return;
         }
         const double f = g + weight * static_cast<double>(heuristic(next));

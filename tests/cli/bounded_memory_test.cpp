@@ -65,5 +65,17 @@ TEST(BoundedMemory, DecideWithAPeriodOfOneBillionHoldsOnlyTheReadings) {
   EXPECT_EQ(period["stored"], 2);  // (20.0, 34.5) stands for two readings, (23.0, 34.95) for two
 }
 
+// Item 9: A* stops at its memory budget (192 MiB of stored states) and answers undecided, instead of growing until
+// the machine runs out of memory.
+TEST(BoundedMemory, AStarOnThirtyModulesAnswersUndecidedAtItsMemoryBudget) {
+  TempDir dir;
+  const auto chair = dir.file("chair.json"), table = dir.file("table.json");
+  ASSERT_EQ(run_tool("generate chair --modules 30 -o " + chair).exit_code, 0);
+  ASSERT_EQ(run_tool("generate table --modules 30 -o " + table).exit_code, 0);
+  const auto run = run_tool("plan " + chair + " " + table + " --planner astar --place overlap --json", one_gib());
+  EXPECT_EQ(run.exit_code, 3) << run.err;
+  EXPECT_NE(run.out.find("memory budget"), std::string::npos) << run.out.substr(0, 600) << run.err;
+}
+
 }  // namespace
 }  // namespace mrs::testing
