@@ -17,7 +17,8 @@ constexpr std::uint32_t kUnreached = std::numeric_limits<std::uint32_t>::max();
 // missing link is caught in debug builds.
 class Ledger {
 public:
-  Ledger(const graph::Design& design, TransitionReport& report) : design_(design), report_(report) {
+  Ledger(const graph::Design& design, TransitionReport& report, Medium medium)
+      : design_(design), report_(report), medium_(medium) {
     const std::size_t n = design.module_count();
     report_.sent.assign(n, 0);
     report_.received.assign(n, 0);
@@ -30,14 +31,33 @@ public:
   }
   // One packet to every neighbour of `from` except `skip` (pass `from` itself to skip nobody).
   void broadcast(ModuleId from, ModuleId skip, Phase phase) {
-    for (const ModuleId to : design_.neighbours(from)) {
-      if (to != skip) send(from, to, phase);
+    multicast(from, phase, [&](ModuleId to) { return to != skip; });
+  }
+  // One packet to every neighbour `to` of `from` with wanted(to): one packet per link on Medium::links, one
+  // transmission in all (each recipient still receives one) on Medium::broadcast.
+  template <class Wanted>
+  void multicast(ModuleId from, Phase phase, Wanted wanted) {
+    if (medium_ == Medium::links) {
+      for (const ModuleId to : design_.neighbours(from)) {
+        if (wanted(to)) send(from, to, phase);
+      }
+      return;
     }
+    bool any = false;
+    for (const ModuleId to : design_.neighbours(from)) {
+      if (!wanted(to)) continue;
+      ++report_.received[to.index()];
+      any = true;
+    }
+    if (!any) return;
+    ++report_.sent[from.index()];
+    ++report_.sent_by_phase[static_cast<std::size_t>(phase)];
   }
 
 private:
   const graph::Design& design_;
   TransitionReport& report_;
+  Medium medium_;
 };
 
 // BFS from a source; parent = the lowest-rank neighbour one hop closer (the first copy in a synchronous round
@@ -181,9 +201,16 @@ std::string_view phase_name(Phase phase) {
     case Phase::done: return "done";
     case Phase::gradient: return "gradient";
     case Phase::request: return "request";
+    case Phase::root_flood: return "root_flood";
   }
   return "?";
 }
+
+std::string_view accounting_name(Accounting accounting) {
+  return accounting == Accounting::thesis ? "thesis" : "protocol";
+}
+
+std::string_view medium_name(Medium medium) { return medium == Medium::broadcast ? "broadcast" : "links"; }
 
 bool is_setup_phase(Phase phase) {
   switch (phase) {
@@ -192,6 +219,7 @@ bool is_setup_phase(Phase phase) {
     case Phase::root_election:
     case Phase::inter_join:
     case Phase::intra_tree:
+    case Phase::root_flood:
     case Phase::gradient: return true;
     default: return false;
   }
@@ -332,89 +360,100 @@ TransitionReport simulate_run(const graph::Design& design, const RunParams& para
   TransitionReport report;
   report.protocol = Protocol::run;
   report.sink = result.inter_tree.root;
-  Ledger ledger(design, report);
-
-  // neighbour_discovery: a beacon with TTL n-1 per origin.
-  if (params.hops >= 2) {
-    const auto forward_limit = static_cast<std::uint32_t>(params.hops - 2);
-    LocalBfs bfs(n);
-    for (const ModuleId origin : design.ids()) {
-      bfs.run(design, origin, rank, forward_limit + 1);
-      for (const ModuleId u : bfs.order()) {
-        if (bfs.dist(u) > forward_limit) continue;
-        ledger.broadcast(u, u == origin ? origin : bfs.parent(u), Phase::neighbour_discovery);
-      }
-    }
-  }
-
-  // clique_announcement: cliques announce; others forward their nearest clique's announcement once.
+  Ledger ledger(design, report, params.energy.medium);
+  const bool protocol = params.energy.accounting == Accounting::protocol;
   std::vector<bool> is_clique(n, false);
   for (const ModuleId q : result.cliques) is_clique[q.index()] = true;
-  for (const ModuleId v : design.ids()) {
-    if (is_clique[v.index()]) {
-      ledger.broadcast(v, v, Phase::clique_announcement);
-      continue;
+
+  if (protocol) {
+    // neighbour_discovery: a beacon with TTL n-1 per origin.
+    if (params.hops >= 2) {
+      const auto forward_limit = static_cast<std::uint32_t>(params.hops - 2);
+      LocalBfs bfs(n);
+      for (const ModuleId origin : design.ids()) {
+        bfs.run(design, origin, rank, forward_limit + 1);
+        for (const ModuleId u : bfs.order()) {
+          if (bfs.dist(u) > forward_limit) continue;
+          ledger.broadcast(u, u == origin ? origin : bfs.parent(u), Phase::neighbour_discovery);
+        }
+      }
     }
-    ModuleId parent = v;
-    for (const ModuleId u : design.neighbours(v)) {
-      if (result.hops_to_clique[u.index()] + 1 != result.hops_to_clique[v.index()] ||
-          result.cluster_of[u.index()] != result.cluster_of[v.index()]) {
+
+    // clique_announcement: cliques announce; others forward their nearest clique's announcement once.
+    for (const ModuleId v : design.ids()) {
+      if (is_clique[v.index()]) {
+        ledger.broadcast(v, v, Phase::clique_announcement);
         continue;
       }
-      if (parent == v || rank[u.index()] < rank[parent.index()]) parent = u;
+      ModuleId parent = v;
+      for (const ModuleId u : design.neighbours(v)) {
+        if (result.hops_to_clique[u.index()] + 1 != result.hops_to_clique[v.index()] ||
+            result.cluster_of[u.index()] != result.cluster_of[v.index()]) {
+          continue;
+        }
+        if (parent == v || rank[u.index()] < rank[parent.index()]) parent = u;
+      }
+      MRS_ASSERT(parent != v, "a module's nearest clique is reached through a neighbour of the same cluster");
+      ledger.broadcast(v, parent, Phase::clique_announcement);
     }
-    MRS_ASSERT(parent != v, "a module's nearest clique is reached through a neighbour of the same cluster");
-    ledger.broadcast(v, parent, Phase::clique_announcement);
-  }
 
-  // root_election: synchronous flooding of the best (energy, label) candidate seen so far.
-  {
-    constexpr std::uint32_t kNone = kUnreached;
-    std::vector<std::uint32_t> best(n, kNone);
-    std::vector<ModuleId> from(n);
-    std::vector<std::uint32_t> changed_in_round(n, kNone);
-    std::vector<ModuleId> active;
-    for (const ModuleId q : result.cliques) {
-      best[q.index()] = q.value;
-      from[q.index()] = q;
-      active.push_back(q);
-    }
-    struct Delivery {
-      ModuleId to;
-      std::uint32_t candidate;
-      ModuleId sender;
-    };
-    std::vector<Delivery> inbox;
-    for (std::uint32_t round = 0; !active.empty(); ++round) {
-      inbox.clear();
-      for (const ModuleId u : active) {
-        for (const ModuleId w : design.neighbours(u)) {
-          if (w == from[u.index()]) continue;
-          ledger.send(u, w, Phase::root_election);
-          inbox.push_back({w, best[u.index()], u});
+    // root_election: synchronous flooding of the best (energy, label) candidate seen so far.
+    {
+      constexpr std::uint32_t kNone = kUnreached;
+      std::vector<std::uint32_t> best(n, kNone);
+      std::vector<ModuleId> from(n);
+      std::vector<std::uint32_t> changed_in_round(n, kNone);
+      std::vector<ModuleId> active;
+      for (const ModuleId q : result.cliques) {
+        best[q.index()] = q.value;
+        from[q.index()] = q;
+        active.push_back(q);
+      }
+      struct Delivery {
+        ModuleId to;
+        std::uint32_t candidate;
+        ModuleId sender;
+      };
+      std::vector<Delivery> inbox;
+      for (std::uint32_t round = 0; !active.empty(); ++round) {
+        inbox.clear();
+        for (const ModuleId u : active) {
+          ledger.broadcast(u, from[u.index()], Phase::root_election);
+          for (const ModuleId w : design.neighbours(u)) {
+            if (w != from[u.index()]) inbox.push_back({w, best[u.index()], u});
+          }
+        }
+        active.clear();
+        for (const Delivery& d : inbox) {
+          const auto wi = d.to.index();
+          const ModuleId cand{d.candidate};
+          const bool improves =
+              best[wi] == kNone || better_candidate(cand, ModuleId{best[wi]}, state.residual_energy, rank);
+          const bool earlier_sender = best[wi] == d.candidate && changed_in_round[wi] == round &&
+                                      rank[d.sender.index()] < rank[from[wi].index()];
+          if (improves || earlier_sender) {
+            if (changed_in_round[wi] != round) active.push_back(d.to);
+            best[wi] = d.candidate;
+            from[wi] = d.sender;
+            changed_in_round[wi] = round;
+          }
         }
       }
-      active.clear();
-      for (const Delivery& d : inbox) {
-        const auto wi = d.to.index();
-        const ModuleId cand{d.candidate};
-        const bool improves =
-            best[wi] == kNone || better_candidate(cand, ModuleId{best[wi]}, state.residual_energy, rank);
-        const bool earlier_sender = best[wi] == d.candidate && changed_in_round[wi] == round &&
-                                    rank[d.sender.index()] < rank[from[wi].index()];
-        if (improves || earlier_sender) {
-          if (changed_in_round[wi] != round) active.push_back(d.to);
-          best[wi] = d.candidate;
-          from[wi] = d.sender;
-          changed_in_round[wi] = round;
-        }
+      for (const ModuleId v : design.ids()) {
+        MRS_ASSERT(best[v.index()] == result.inter_tree.root.value, "the flood elects the inter-tree root");
+        MRS_ASSERT(!result.on_inter_tree[v.index()] || v == result.inter_tree.root ||
+                       from[v.index()] == result.inter_parent[v.index()],
+                   "the root's flood is the unit-cost Dijkstra tree");
       }
     }
-    for (const ModuleId v : design.ids()) {
-      MRS_ASSERT(best[v.index()] == result.inter_tree.root.value, "the flood elects the inter-tree root");
-      MRS_ASSERT(!result.on_inter_tree[v.index()] || v == result.inter_tree.root ||
-                     from[v.index()] == result.inter_parent[v.index()],
-                 "the root's flood is the unit-cost Dijkstra tree");
+
+  } else {
+    // root_flood (thesis accounting): the structure is computed from the configuration; the inter-cluster root
+    // floods once so that every module learns the transition has begun (each sends it once, to all but its parent).
+    LocalBfs bfs(n);
+    bfs.run(design, result.inter_tree.root, rank);
+    for (const ModuleId u : bfs.order()) {
+      ledger.broadcast(u, u == result.inter_tree.root ? u : bfs.parent(u), Phase::root_flood);
     }
   }
 
@@ -426,12 +465,13 @@ TransitionReport simulate_run(const graph::Design& design, const RunParams& para
   }
 
   // intra_tree: each module announces its final Et to in-cluster neighbours but its parent; non-cliques attach.
+  // Thesis accounting: the attaches only (Et comes from the configuration and the energies).
   for (const ModuleId v : design.ids()) {
     const ModuleId parent = result.intra_parent[v.index()];
-    for (const ModuleId w : design.neighbours(v)) {
-      if (w != parent && result.cluster_of[w.index()] == result.cluster_of[v.index()]) {
-        ledger.send(v, w, Phase::intra_tree);
-      }
+    if (protocol) {
+      ledger.multicast(v, Phase::intra_tree, [&](ModuleId w) {
+        return w != parent && result.cluster_of[w.index()] == result.cluster_of[v.index()];
+      });
     }
     if (!is_clique[v.index()]) ledger.send(v, parent, Phase::intra_tree);
   }
@@ -474,8 +514,12 @@ TransitionReport simulate_sink_protocol(const graph::Design& design, const Energ
   TransitionReport report;
   report.protocol = protocol;
   report.sink = median_module(design);
-  Ledger ledger(design, report);
+  Ledger ledger(design, report, model.medium);
   const ModuleId sink = report.sink;
+  // VP's neighbour discovery (protocol accounting): one hello from every module to its neighbours.
+  if (protocol == Protocol::vp && model.accounting == Accounting::protocol) {
+    for (const ModuleId v : design.ids()) ledger.broadcast(v, v, Phase::neighbour_discovery);
+  }
   // The shortest-path tree from the sink: the centralised planner's unicast routes, and VP's gradient (a
   // module's next hop up the gradient is its lowest-label neighbour one hop closer to the sink).
   LocalBfs t(design.module_count());

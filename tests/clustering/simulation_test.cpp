@@ -41,16 +41,17 @@ TEST(Simulation, VpAddsTheGradientFloodAndOneRequestPerMovingModule) {
   const auto chain = mrs::graph::chain(5);
   ModuleState state{std::vector<double>(5, 10.0), {1, 0, 0, 0, 2}, {}};
   const auto r = mrs::clustering::simulate_vp(chain, {}, state, mrs::clustering::Commands::per_action);
+  EXPECT_EQ(phase(r, Phase::neighbour_discovery), 8U);  // protocol accounting: one hello per module per neighbour
   EXPECT_EQ(phase(r, Phase::gradient), 4U);  // every module forwards once, to all neighbours but its parent
   EXPECT_EQ(phase(r, Phase::request), 4U);   // modules 0 and 4, 2 hops each
   EXPECT_EQ(phase(r, Phase::command), 6U);
   EXPECT_EQ(phase(r, Phase::ack), 6U);
-  EXPECT_EQ(r.total_sent, 20U);
+  EXPECT_EQ(r.total_sent, 28U);
   // One command with the whole move list and one ack per moving module instead: modules 0 and 4, 2 hops each.
   const auto batched = mrs::clustering::simulate_vp(chain, {}, state, mrs::clustering::Commands::per_module);
   EXPECT_EQ(phase(batched, Phase::command), 4U);
   EXPECT_EQ(phase(batched, Phase::ack), 4U);
-  EXPECT_EQ(batched.total_sent, 16U);
+  EXPECT_EQ(batched.total_sent, 24U);
 }
 
 TEST(Simulation, RunCountsEveryPhaseOnAChain) {
@@ -79,6 +80,149 @@ TEST(Simulation, RunCountsEveryPhaseOnAChain) {
   EXPECT_EQ(phase(r, Phase::ack), 4U);
   EXPECT_EQ(phase(r, Phase::done), 2U);
   EXPECT_EQ(r.total_sent, 44U);
+}
+
+mrs::clustering::EnergyModel model_of(mrs::clustering::Accounting a, mrs::clustering::Medium m) {
+  mrs::clustering::EnergyModel model;
+  model.accounting = a;
+  model.medium = m;
+  return model;
+}
+using mrs::clustering::Accounting;
+using mrs::clustering::Medium;
+
+TEST(PacketAccounting, RunOnAChainUnderEachAccountingAndMedium) {
+  // The chain of RunCountsEveryPhaseOnAChain: 0-1-2-3-4, n = 2, N = 2, cliques 1, 2, 3, inter root 2, clusters
+  // {0,1}, {2}, {3,4}; modules 0 and 4 move (3 and 1 actions), one command and one ack per action.
+  const auto chain = mrs::graph::chain(5);
+  RunParams params;
+  params.hops = 2;
+  params.neighbour_threshold = 2;
+  ModuleState state{{10, 10, 12, 10, 10}, {3, 0, 0, 0, 1}, {}};
+  const auto sim = [&](Accounting a, Medium m) {
+    params.energy = model_of(a, m);
+    return mrs::clustering::simulate_run(chain, params, state, nullptr, mrs::clustering::Commands::per_action);
+  };
+  // Traffic common to every mode (all unicasts): joins 2, reports 2, summaries 2, schedules 2, commands 4, acks 4,
+  // dones 2 = 18.
+  const auto expect_traffic = [](const TransitionReport& r) {
+    EXPECT_EQ(phase(r, Phase::inter_join), 2U);
+    EXPECT_EQ(phase(r, Phase::report), 2U);
+    EXPECT_EQ(phase(r, Phase::summary), 2U);
+    EXPECT_EQ(phase(r, Phase::schedule), 2U);
+    EXPECT_EQ(phase(r, Phase::command), 4U);
+    EXPECT_EQ(phase(r, Phase::ack), 4U);
+    EXPECT_EQ(phase(r, Phase::done), 2U);
+  };
+  {
+    // Thesis accounting, links: root 2 floods to 1 and 3, which forward to 0 and 4 (2 + 1 + 1 = 4); attaches of 0
+    // and 4 (2); no discovery, announcement, election or Et announcement.
+    const auto r = sim(Accounting::thesis, Medium::links);
+    expect_traffic(r);
+    EXPECT_EQ(phase(r, Phase::root_flood), 4U);
+    EXPECT_EQ(phase(r, Phase::intra_tree), 2U);
+    EXPECT_EQ(phase(r, Phase::neighbour_discovery), 0U);
+    EXPECT_EQ(phase(r, Phase::clique_announcement), 0U);
+    EXPECT_EQ(phase(r, Phase::root_election), 0U);
+    EXPECT_EQ(r.total_sent, 4U + 2U + 18U);
+    // 0: attach, report, 3 acks; 1: flood, join, summary, done, 3 commands; 2: flood ×2, schedule ×2;
+    // 3: flood, join, summary, done, 1 command; 4: attach, report, 1 ack.
+    EXPECT_EQ(r.sent, (std::vector<std::uint64_t>{5, 7, 4, 5, 3}));
+  }
+  {
+    // Thesis accounting, broadcast: the flood is three transmissions (by 2, 1 and 3).
+    const auto r = sim(Accounting::thesis, Medium::broadcast);
+    expect_traffic(r);
+    EXPECT_EQ(phase(r, Phase::root_flood), 3U);
+    EXPECT_EQ(r.total_sent, 3U + 2U + 18U);
+    EXPECT_EQ(r.total_received, 4U + 2U + 18U);  // each neighbour still hears the flood once
+  }
+  {
+    // Protocol accounting, broadcast: discovery 5 (one beacon per module); announcements 3 (the cliques; 0 and 4
+    // have no neighbour but their parent); election: round 0 three cliques, round 1 modules 1 and 3 forward 2's
+    // candidate (5); Et announcements 1→0 and 3→4 plus two attaches (4).
+    const auto r = sim(Accounting::protocol, Medium::broadcast);
+    expect_traffic(r);
+    EXPECT_EQ(phase(r, Phase::neighbour_discovery), 5U);
+    EXPECT_EQ(phase(r, Phase::clique_announcement), 3U);
+    EXPECT_EQ(phase(r, Phase::root_election), 5U);
+    EXPECT_EQ(phase(r, Phase::intra_tree), 4U);
+    EXPECT_EQ(phase(r, Phase::root_flood), 0U);
+    EXPECT_EQ(r.total_sent, 5U + 3U + 5U + 4U + 18U);
+  }
+  // Protocol accounting, links: today's numbers (RunCountsEveryPhaseOnAChain).
+  EXPECT_EQ(sim(Accounting::protocol, Medium::links).total_sent, 44U);
+}
+
+TEST(PacketAccounting, VpAndCentralisedOnAChainUnderEachAccountingAndMedium) {
+  const auto chain = mrs::graph::chain(5);  // sink 2; modules 0 (1 action) and 4 (2 actions) move
+  ModuleState state{std::vector<double>(5, 10.0), {1, 0, 0, 0, 2}, {}};
+  const auto vp = [&](Accounting a, Medium m) {
+    return mrs::clustering::simulate_vp(chain, model_of(a, m), state, mrs::clustering::Commands::per_action);
+  };
+  // requests 4, commands 6, acks 6 = 16 in every mode; gradient 4 on links, 3 transmissions on broadcast
+  // (by 2, 1 and 3); neighbour discovery in protocol accounting only: 8 on links, 5 on broadcast.
+  EXPECT_EQ(vp(Accounting::protocol, Medium::links).total_sent, 8U + 4U + 16U);
+  EXPECT_EQ(vp(Accounting::protocol, Medium::broadcast).total_sent, 5U + 3U + 16U);
+  EXPECT_EQ(vp(Accounting::thesis, Medium::links).total_sent, 4U + 16U);
+  EXPECT_EQ(vp(Accounting::thesis, Medium::broadcast).total_sent, 3U + 16U);
+  EXPECT_EQ(phase(vp(Accounting::thesis, Medium::links), Phase::neighbour_discovery), 0U);
+  // The centralised planner has no setup and only unicasts: 12 in every mode.
+  for (const auto a : {Accounting::protocol, Accounting::thesis}) {
+    for (const auto m : {Medium::links, Medium::broadcast}) {
+      EXPECT_EQ(mrs::clustering::simulate_centralised(chain, model_of(a, m), state,
+                                                      mrs::clustering::Commands::per_action).total_sent, 12U);
+    }
+  }
+}
+
+// Every mode: consumed = 0.2·packets sent + 0.8·actions exactly, and each packet sent reaches at least one module
+// (exactly one on links).
+void expect_mode_ledger(const TransitionReport& r, const ModuleState& state, const mrs::clustering::EnergyModel& m) {
+  std::uint64_t by_phase = 0;
+  for (auto count : r.sent_by_phase) by_phase += count;
+  RC_ASSERT(by_phase == r.total_sent);
+  if (m.medium == Medium::links) RC_ASSERT(r.total_sent == r.total_received);
+  RC_ASSERT(r.total_received >= r.total_sent);
+  for (std::size_t i = 0; i < r.sent.size(); ++i) {
+    RC_ASSERT(r.consumed[i] == 0.2 * static_cast<double>(r.sent[i]) + 0.8 * static_cast<double>(state.actions[i]));
+    RC_ASSERT(r.energy_after[i] <= r.energy_before[i]);
+  }
+  RC_ASSERT(r.total_consumed ==
+            0.2 * static_cast<double>(r.total_sent) + 0.8 * static_cast<double>(r.total_actions));
+}
+
+RC_GTEST_PROP(PacketAccountingProperties, ThesisSendsNoMoreThanProtocolAndBroadcastNoMoreThanLinks, ()) {
+  const auto in = *mrs::clustering::testing::arbitrary_instance(40);
+  const auto commands = *rc::gen::element(mrs::clustering::Commands::per_module, mrs::clustering::Commands::per_action);
+  std::map<std::pair<int, int>, std::array<TransitionReport, 3>> by_mode;
+  for (const auto a : {Accounting::protocol, Accounting::thesis}) {
+    for (const auto m : {Medium::links, Medium::broadcast}) {
+      RunParams params = in.params;
+      params.energy = model_of(a, m);
+      auto run = mrs::clustering::simulate_run(in.design, params, in.state, nullptr, commands);
+      auto vp = mrs::clustering::simulate_vp(in.design, params.energy, in.state, commands);
+      auto c = mrs::clustering::simulate_centralised(in.design, params.energy, in.state, commands);
+      for (const auto* r : {&run, &vp, &c}) expect_mode_ledger(*r, in.state, params.energy);
+      by_mode[{static_cast<int>(a), static_cast<int>(m)}] = {run, vp, c};
+    }
+  }
+  const auto total = [&](Accounting a, Medium m, std::size_t p) {
+    return by_mode.at({static_cast<int>(a), static_cast<int>(m)})[p].total_sent;
+  };
+  for (std::size_t p = 0; p < 3; ++p) {
+    for (const auto m : {Medium::links, Medium::broadcast}) {
+      RC_ASSERT(total(Accounting::thesis, m, p) <= total(Accounting::protocol, m, p));
+    }
+    for (const auto a : {Accounting::protocol, Accounting::thesis}) {
+      RC_ASSERT(total(a, Medium::broadcast, p) <= total(a, Medium::links, p));
+    }
+    // Only the setup differs between the modes: the coordination traffic is the same.
+    RC_ASSERT(by_mode.at({0, 0})[p].sent_by_phase[static_cast<std::size_t>(Phase::command)] ==
+              by_mode.at({1, 1})[p].sent_by_phase[static_cast<std::size_t>(Phase::command)]);
+  }
+  // The centralised planner has no setup: every mode sends the same.
+  RC_ASSERT(total(Accounting::thesis, Medium::broadcast, 2) == total(Accounting::protocol, Medium::links, 2));
 }
 
 void expect_ledger_exact(const TransitionReport& r, const ModuleState& state, const mrs::clustering::EnergyModel& m) {

@@ -46,6 +46,8 @@ struct ClusterOptions {
   double packet_cost = 0.2;
   double receive_cost = 0.0;
   double action_cost = 0.8;
+  std::string accounting = "protocol";
+  std::string medium = "links";
   bool json = false;
 };
 
@@ -143,6 +145,15 @@ const mrs::cli::CommandRegistrar kCluster{"cluster", 60, [](CLI::App& app) {
   sub->add_option("--packet-cost", o->packet_cost, "energy per packet sent")->capture_default_str()->check(mrs::cli::real_in(0, 1e6));
   sub->add_option("--receive-cost", o->receive_cost, "energy per packet received")->capture_default_str()->check(mrs::cli::real_in(0, 1e6));
   sub->add_option("--action-cost", o->action_cost, "energy per action")->capture_default_str()->check(mrs::cli::real_in(0, 1e6));
+  sub->add_option("--accounting", o->accounting,
+                  "which packets are charged: protocol (every packet of a distributed implementation) or thesis "
+                  "(cliques and clusters from the configuration: one root flood, joins, attaches, then the traffic)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"protocol", "thesis"}));
+  sub->add_option("--medium", o->medium,
+                  "links (a broadcast to k neighbours is k packets) or broadcast (one transmission)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"links", "broadcast"}));
   sub->add_flag("--json", o->json, "machine-readable output");
   return mrs::cli::Handler{[o] {
     const mrs::graph::Design design = mrs::graph::read_design(o->config);
@@ -151,7 +162,11 @@ const mrs::cli::CommandRegistrar kCluster{"cluster", 60, [](CLI::App& app) {
     params.neighbour_threshold = o->neighbours;
     params.action_threshold = o->actions_threshold;
     params.energy_threshold = o->energy_threshold;
-    params.energy = {o->packet_cost, o->receive_cost, o->action_cost};
+    params.energy.packet_sent = o->packet_cost;
+    params.energy.packet_received = o->receive_cost;
+    params.energy.action = o->action_cost;
+    params.energy.accounting = o->accounting == "thesis" ? cl::Accounting::thesis : cl::Accounting::protocol;
+    params.energy.medium = o->medium == "broadcast" ? cl::Medium::broadcast : cl::Medium::links;
     cl::validate(design, params, {std::vector<double>(design.module_count(), 0.0),
                                   std::vector<std::uint32_t>(design.module_count(), 0), {}}, mrs::source_name(o->config));
     std::string energy_note;
@@ -171,7 +186,9 @@ const mrs::cli::CommandRegistrar kCluster{"cluster", 60, [](CLI::App& app) {
       out["modules"] = n;
       out["params"] = {{"n", params.hops}, {"N", params.neighbour_threshold}, {"T", params.action_threshold},
                        {"I", params.energy_threshold}, {"packet_cost", params.energy.packet_sent},
-                       {"receive_cost", params.energy.packet_received}, {"action_cost", params.energy.action}};
+                       {"receive_cost", params.energy.packet_received}, {"action_cost", params.energy.action},
+                       {"accounting", cl::accounting_name(params.energy.accounting)},
+                       {"medium", cl::medium_name(params.energy.medium)}};
       auto cliques = nlohmann::ordered_json::array();
       for (const auto q : result.cliques) cliques.push_back(label(design, q));
       out["cliques"] = cliques;
@@ -213,7 +230,8 @@ const mrs::cli::CommandRegistrar kCluster{"cluster", 60, [](CLI::App& app) {
     fmt::print("inter tree  root {}, {} members (cliques and relays)\n",
                design.module(result.inter_tree.root).label.to_string(), result.inter_tree.members.size());
     fmt::print("verified    yes (proofs::check_clusters: partition, nearest clique, spanning trees, hop depths)\n");
-    fmt::print("one transition ({} actions in total):\n", run_report.total_actions);
+    fmt::print("one transition ({} actions in total; accounting {}, medium {}):\n", run_report.total_actions,
+               cl::accounting_name(params.energy.accounting), cl::medium_name(params.energy.medium));
     fmt::print("  {:<12} {:>9} {:>10} {:>9} {:>12} {:>12}\n", "protocol", "packets", "per module", "setup", "consumed",
                "residual");
     for (const auto* r : {&run_report, &vp, &central}) {

@@ -7,6 +7,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -47,8 +49,28 @@ struct PlannedTransition {
   std::string note;
 };
 
+/// A packet accounting and a medium (SPEC §4).
+struct Mode {
+  cl::Accounting accounting = cl::Accounting::protocol;
+  cl::Medium medium = cl::Medium::links;
+};
+std::string mode_name(const Mode& m) {
+  return std::string(cl::accounting_name(m.accounting)) + " / " + std::string(cl::medium_name(m.medium));
+}
+constexpr std::array<Mode, 4> kModes{{{cl::Accounting::protocol, cl::Medium::links},
+                                      {cl::Accounting::protocol, cl::Medium::broadcast},
+                                      {cl::Accounting::thesis, cl::Medium::links},
+                                      {cl::Accounting::thesis, cl::Medium::broadcast}}};
+
+/// The main setting (N = 3, T = 6) under one mode: its own energy trajectory, so its own cliques.
+struct ModeRun {
+  Mode mode;
+  cl::ScenarioResult result;
+};
+
 /// Everything the scenario computes for one μ.
 struct RoombotsRun {
+  Mode mode;  ///< the mode of `main`, `per_action` and the clique grid (--accounting, --medium)
   std::size_t modules = 0;
   cl::RoombotsBudget budget;
   std::vector<PlannedTransition> plans;
@@ -56,6 +78,8 @@ struct RoombotsRun {
   cl::ScenarioResult per_action;  ///< the same with one command and one ack per action
   /// Mean cliques per transition for every (N, T) of Table 4.1.
   std::map<std::pair<int, long long>, double> mean_cliques;
+  /// N = 3, T = 6 under each of kModes.
+  std::vector<ModeRun> modes;
   double seconds = 0.0;
 };
 
@@ -118,9 +142,22 @@ std::vector<PlannedTransition> plan_transitions(std::size_t modules) {
   return out;
 }
 
-RoombotsRun run_roombots(std::size_t modules) {
+cl::ScenarioParams scenario_params(const RoombotsRun& run, int n_threshold, long long t_threshold, Mode mode) {
+  cl::ScenarioParams params;
+  params.run.hops = cl::kRoombotsHops;
+  params.run.neighbour_threshold = n_threshold;
+  params.run.action_threshold = t_threshold;
+  params.run.energy_threshold = run.budget.energy_threshold;
+  params.run.energy.accounting = mode.accounting;
+  params.run.energy.medium = mode.medium;
+  params.module_energy = run.budget.module_energy;
+  return params;
+}
+
+RoombotsRun run_roombots(std::size_t modules, Mode mode) {
   const auto start = std::chrono::steady_clock::now();
   RoombotsRun run;
+  run.mode = mode;
   run.modules = modules;
   run.budget = cl::roombots_budget(modules);
   run.plans = plan_transitions(modules);
@@ -128,12 +165,7 @@ RoombotsRun run_roombots(std::size_t modules) {
   for (const auto& p : run.plans) transitions.push_back(p.transition);
   for (const int n_threshold : cl::kRoombotsNeighbourThresholds) {
     for (const long long t_threshold : cl::kRoombotsActionThresholds) {
-      cl::ScenarioParams params;
-      params.run.hops = cl::kRoombotsHops;
-      params.run.neighbour_threshold = n_threshold;
-      params.run.action_threshold = t_threshold;
-      params.run.energy_threshold = run.budget.energy_threshold;
-      params.module_energy = run.budget.module_energy;
+      cl::ScenarioParams params = scenario_params(run, n_threshold, t_threshold, mode);
       auto result = cl::run_scenario(transitions, params);
       double cliques = 0;
       for (const auto& row : result.rows) cliques += static_cast<double>(row.cliques);
@@ -145,6 +177,7 @@ RoombotsRun run_roombots(std::size_t modules) {
       }
     }
   }
+  for (const Mode& m : kModes) run.modes.push_back({m, cl::run_scenario(transitions, scenario_params(run, 3, 6, m))});
   run.seconds = seconds_since(start);
   return run;
 }
@@ -187,6 +220,90 @@ Means means(const RoombotsRun& run, const cl::TransitionReport cl::ScenarioRow::
   return m;
 }
 
+// Packets per module per transition of one protocol, means over the transitions: in all and per phase.
+struct ModePackets {
+  double total = 0.0;
+  std::array<double, cl::kPhaseCount> by_phase{};
+};
+ModePackets mode_packets(const cl::ScenarioResult& result, const cl::TransitionReport cl::ScenarioRow::*member,
+                         std::size_t modules) {
+  ModePackets m;
+  if (result.rows.empty()) return m;
+  for (const auto& row : result.rows) {
+    const auto& r = row.*member;
+    m.total += per_module(r.total_sent, modules);
+    for (std::size_t p = 0; p < cl::kPhaseCount; ++p) m.by_phase[p] += per_module(r.sent_by_phase[p], modules);
+  }
+  const double k = static_cast<double>(result.rows.size());
+  m.total /= k;
+  for (double& v : m.by_phase) v /= k;
+  return m;
+}
+
+// The thesis' packets per module per transition for this μ (§4.5), if μ is one of Table 4.1's.
+std::optional<double> thesis_packets(std::size_t modules) {
+  for (std::size_t j = 0; j < cl::kRoombotsModules.size(); ++j) {
+    if (cl::kRoombotsModules[j] == modules) return cl::kThesisNumbers.packets_per_module[j];
+  }
+  return std::nullopt;
+}
+
+// Fig. 4.3's statistic: the share of cliques per transition, averaged over the transitions; and, separately,
+// the least and the largest share of any single transition.
+struct CliqueShare {
+  double mean = 0.0, min = 0.0, max = 0.0;
+};
+CliqueShare clique_share(const cl::ScenarioResult& result, std::size_t modules) {
+  CliqueShare c;
+  if (result.rows.empty()) return c;
+  c.min = 1.0;
+  for (const auto& row : result.rows) {
+    const double share = static_cast<double>(row.cliques) / static_cast<double>(modules);
+    c.mean += share;
+    c.min = std::min(c.min, share);
+    c.max = std::max(c.max, share);
+  }
+  c.mean /= static_cast<double>(result.rows.size());
+  return c;
+}
+// The range of the mean clique share over the N × T grid of one μ.
+std::pair<double, double> grid_share_range(const RoombotsRun& run) {
+  double lo = 1.0, hi = 0.0;
+  for (const auto& [key, value] : run.mean_cliques) {
+    const double share = value / static_cast<double>(run.modules);
+    lo = std::min(lo, share);
+    hi = std::max(hi, share);
+  }
+  return {lo, hi};
+}
+double relative_change(double from, double to) { return from == 0.0 ? std::nan("") : (to - from) / from; }
+std::string percent(double x) { return std::isnan(x) ? std::string("n/a") : fmt::format("{:+.0f} %", 100.0 * x); }
+
+// Fig. 4.3's trends as relative changes of the mean clique share (the mean over the transitions): N from 3 to 7
+// (T = 6) and T from 6 to 12 (N = 3) per μ; μ from 30 to 100 at N = 3, T = 6, of the share and of the count.
+struct CliqueTrends {
+  std::vector<std::pair<std::size_t, double>> neighbours, actions;  ///< per μ
+  std::optional<double> modules_share, modules_count;                ///< when μ = 30 and μ = 100 were both run
+};
+CliqueTrends clique_trends(const std::vector<RoombotsRun>& runs) {
+  CliqueTrends t;
+  const RoombotsRun* small = nullptr;
+  const RoombotsRun* large = nullptr;
+  for (const auto& run : runs) {
+    const double base = run.mean_cliques.at({3, 6});
+    t.neighbours.emplace_back(run.modules, relative_change(base, run.mean_cliques.at({7, 6})));
+    t.actions.emplace_back(run.modules, relative_change(base, run.mean_cliques.at({3, 12})));
+    if (run.modules == 30) small = &run;
+    if (run.modules == 100) large = &run;
+  }
+  if (small != nullptr && large != nullptr) {
+    const double c30 = small->mean_cliques.at({3, 6}), c100 = large->mean_cliques.at({3, 6});
+    t.modules_count = relative_change(c30, c100);
+    t.modules_share = relative_change(c30 / 30.0, c100 / 100.0);
+  }
+  return t;
+}
+
 nlohmann::ordered_json protocol_json(const cl::TransitionReport& r, std::size_t modules) {
   const auto s = packets(r);
   nlohmann::ordered_json phases = nlohmann::ordered_json::object();
@@ -211,7 +328,8 @@ nlohmann::ordered_json run_json(const RoombotsRun& run) {
   out["budget"] = {{"E", run.budget.total_energy}, {"E_Mi", run.budget.module_energy},
                    {"I", run.budget.energy_threshold}, {"from_table_4_1", run.budget.from_table}};
   out["params"] = {{"n", cl::kRoombotsHops}, {"N", 3}, {"T", 6}, {"packet_cost", 0.2}, {"receive_cost", 0.0},
-                   {"action_cost", 0.8}};
+                   {"action_cost", 0.8}, {"accounting", cl::accounting_name(run.mode.accounting)},
+                   {"medium", cl::medium_name(run.mode.medium)}};
   auto rows = nlohmann::ordered_json::array();
   for (std::size_t t = 0; t < run.main.rows.size(); ++t) {
     const auto& row = run.main.rows[t];
@@ -234,6 +352,43 @@ nlohmann::ordered_json run_json(const RoombotsRun& run) {
   auto grid = nlohmann::ordered_json::array();
   for (const auto& [key, value] : run.mean_cliques) grid.push_back({{"N", key.first}, {"T", key.second}, {"mean_cliques", value}});
   out["clique_grid"] = grid;
+  {
+    const auto share = clique_share(run.main, run.modules);
+    const auto [lo, hi] = grid_share_range(run);
+    out["clique_share"] = {{"statistic", "mean over the transitions of cliques / modules (thesis Fig. 4.3)"},
+                           {"mean", share.mean},
+                           {"min_transition", share.min},
+                           {"max_transition", share.max},
+                           {"grid_mean_low", lo},
+                           {"grid_mean_high", hi},
+                           {"thesis_low", cl::kThesisNumbers.clique_share_low},
+                           {"thesis_high", cl::kThesisNumbers.clique_share_high}};
+  }
+  auto modes = nlohmann::ordered_json::array();
+  using Member = const cl::TransitionReport cl::ScenarioRow::*;
+  const std::array<std::pair<const char*, Member>, 3> protocols{
+      {{"RUN", &cl::ScenarioRow::run}, {"VP", &cl::ScenarioRow::vp}, {"centralised", &cl::ScenarioRow::centralised}}};
+  for (const auto& m : run.modes) {
+    nlohmann::ordered_json entry;
+    entry["accounting"] = cl::accounting_name(m.mode.accounting);
+    entry["medium"] = cl::medium_name(m.mode.medium);
+    const auto thesis = thesis_packets(run.modules);
+    entry["thesis_packets_per_module"] = thesis ? nlohmann::ordered_json(*thesis) : nlohmann::ordered_json(nullptr);
+    entry["mean_clique_share"] = clique_share(m.result, run.modules).mean;
+    for (const auto& [name, member] : protocols) {
+      const auto pk = mode_packets(m.result, member, run.modules);
+      nlohmann::ordered_json phases = nlohmann::ordered_json::object();
+      for (std::size_t p = 0; p < cl::kPhaseCount; ++p) {
+        if (pk.by_phase[p] > 0) phases[std::string(cl::phase_name(static_cast<cl::Phase>(p)))] = pk.by_phase[p];
+      }
+      double residual = 0.0;
+      if (!m.result.rows.empty()) residual = total((m.result.rows.back().*member).energy_after);
+      entry[name] = {{"packets_per_module", pk.total}, {"packets_per_module_by_phase", phases},
+                     {"residual_energy_after_last", residual}};
+    }
+    modes.push_back(entry);
+  }
+  out["packets_per_module_per_transition"] = modes;
   out["seconds"] = run.seconds;
   return out;
 }
@@ -258,6 +413,54 @@ void print_text(const RoombotsRun& run) {
   fmt::print("  mean cliques per transition over (N, T):");
   for (const auto& [key, value] : run.mean_cliques) fmt::print(" ({},{})={:.1f}", key.first, key.second, value);
   fmt::print("\n");
+  const auto share = clique_share(run.main, run.modules);
+  const auto [lo, hi] = grid_share_range(run);
+  fmt::print("  clique share (Fig. 4.3: mean over transitions of cliques/μ): {:.1f} % at N = 3, T = 6; {:.1f}–{:.1f} % "
+             "over the N × T grid; thesis 13–36 %. Single transitions (N = 3, T = 6): min {:.1f} %, max {:.1f} %\n",
+             100 * share.mean, 100 * lo, 100 * hi, 100 * share.min, 100 * share.max);
+  const auto thesis = thesis_packets(run.modules);
+  fmt::print("  packets per module per transition, means over the transitions (N = 3, T = 6; thesis RUN: {}):\n",
+             thesis ? fmt::format("{}", *thesis) : std::string("– (μ not in Table 4.1)"));
+  fmt::print("    {:<22} {:>7} {:>7} {:>8} {:>9}  {}\n", "accounting / medium", "RUN", "VP", "central", "cliques", "RUN residual after the last");
+  for (const auto& m : run.modes) {
+    const auto r = mode_packets(m.result, &cl::ScenarioRow::run, run.modules);
+    const auto v = mode_packets(m.result, &cl::ScenarioRow::vp, run.modules);
+    const auto c = mode_packets(m.result, &cl::ScenarioRow::centralised, run.modules);
+    const double residual = m.result.rows.empty() ? 0.0 : total(m.result.rows.back().run.energy_after);
+    fmt::print("    {:<22} {:>7.2f} {:>7.2f} {:>8.2f} {:>8.1f}%  {:.0f}\n", mode_name(m.mode), r.total, v.total, c.total,
+               100 * clique_share(m.result, run.modules).mean, residual);
+  }
+  using Member = const cl::TransitionReport cl::ScenarioRow::*;
+  const std::array<std::pair<const char*, Member>, 3> protocols{
+      {{"RUN", &cl::ScenarioRow::run}, {"VP", &cl::ScenarioRow::vp}, {"centralised", &cl::ScenarioRow::centralised}}};
+  fmt::print("    per phase (packets per module per transition):\n");
+  for (const auto& m : run.modes) {
+    for (const auto& [name, member] : protocols) {
+      const auto pk = mode_packets(m.result, member, run.modules);
+      std::string line;
+      for (std::size_t p = 0; p < cl::kPhaseCount; ++p) {
+        if (pk.by_phase[p] > 0) line += fmt::format(" {} {:.2f};", cl::phase_name(static_cast<cl::Phase>(p)), pk.by_phase[p]);
+      }
+      fmt::print("      {:<22} {:<12}{}\n", mode_name(m.mode), name, line);
+    }
+  }
+}
+
+void print_trends(const std::vector<RoombotsRun>& runs) {
+  const auto t = clique_trends(runs);
+  fmt::print("Fig. 4.3 trends (relative change of the mean clique share):\n");
+  fmt::print("  N 3 → 7 (T = 6):  ");
+  for (const auto& [mu, x] : t.neighbours) fmt::print(" μ = {}: {};", mu, percent(x));
+  fmt::print("  thesis {}\n", percent(cl::kThesisNumbers.clique_trend_neighbours));
+  fmt::print("  T 6 → 12 (N = 3): ");
+  for (const auto& [mu, x] : t.actions) fmt::print(" μ = {}: {};", mu, percent(x));
+  fmt::print("  thesis {}\n", percent(cl::kThesisNumbers.clique_trend_actions));
+  if (t.modules_share) {
+    fmt::print("  μ 30 → 100 (N = 3, T = 6): share {}, clique count {}; thesis {}\n", percent(*t.modules_share),
+               percent(*t.modules_count), percent(cl::kThesisNumbers.clique_trend_modules));
+  } else {
+    fmt::print("  μ 30 → 100: needs both μ = 30 and μ = 100 (run without --modules)\n");
+  }
 }
 
 std::string markdown(const std::vector<RoombotsRun>& runs) {
@@ -298,6 +501,21 @@ std::string markdown(const std::vector<RoombotsRun>& runs) {
     md += fmt::format("| {} | {:.0f}–{:.0f} % | 13–36 % | {:.1f}; {:.1f} | {:.1f}; {:.1f} | {:.1f} | {} | {:.0f} | {} |\n",
                       run.modules, 100 * lo, 100 * hi, r.packets, r.coordination, v.packets, v.coordination,
                       c.packets, thesis_packets, r.actions, thesis_actions);
+  }
+  md += "\nPackets per module per transition under each packet accounting and medium (SPEC §4; N = 3, T = 6, each "
+        "mode with its own energy trajectory), beside the thesis' RUN figure; the clique share is Fig. 4.3's "
+        "statistic (mean over the transitions):\n\n| μ | accounting / medium | RUN | VP | centralised | thesis (RUN) | "
+        "mean clique share |\n|---|---|---|---|---|---|---|\n";
+  for (const auto& run : runs) {
+    const auto thesis = thesis_packets(run.modules);
+    for (const auto& m : run.modes) {
+      md += fmt::format("| {} | {} | {:.2f} | {:.2f} | {:.2f} | {} | {:.1f} % |\n", run.modules, mode_name(m.mode),
+                        mode_packets(m.result, &cl::ScenarioRow::run, run.modules).total,
+                        mode_packets(m.result, &cl::ScenarioRow::vp, run.modules).total,
+                        mode_packets(m.result, &cl::ScenarioRow::centralised, run.modules).total,
+                        thesis ? fmt::format("{}", *thesis) : std::string("–"),
+                        100 * clique_share(m.result, run.modules).mean);
+    }
   }
   md += "\nActions are identical for RUN, VP and centralised (thesis: RUN 33 % fewer than VP, 15 % fewer than OPF).\n\n";
   md += "With one command and one ack per action (a coordinator sequencing every move) instead of one move list per "
@@ -448,17 +666,35 @@ std::vector<std::string> write_figures(const std::vector<RoombotsRun>& runs, con
   return written;
 }
 
-std::vector<RoombotsRun> run_all(const std::vector<std::size_t>& sizes) {
+std::vector<RoombotsRun> run_all(const std::vector<std::size_t>& sizes, Mode mode = {}) {
   std::vector<RoombotsRun> runs;
-  for (const std::size_t mu : sizes) runs.push_back(run_roombots(mu));
+  for (const std::size_t mu : sizes) runs.push_back(run_roombots(mu, mode));
   return runs;
+}
+
+nlohmann::ordered_json trends_json(const std::vector<RoombotsRun>& runs) {
+  const auto t = clique_trends(runs);
+  const auto number = [](double x) { return std::isnan(x) ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(x); };
+  auto n = nlohmann::ordered_json::array(), a = nlohmann::ordered_json::array();
+  for (const auto& [mu, x] : t.neighbours) n.push_back({{"modules", mu}, {"change", number(x)}});
+  for (const auto& [mu, x] : t.actions) a.push_back({{"modules", mu}, {"change", number(x)}});
+  nlohmann::ordered_json out;
+  out["statistic"] = "relative change of the mean clique share (mean over the transitions)";
+  out["N_3_to_7"] = {{"at", "T = 6"}, {"ours", n}, {"thesis", cl::kThesisNumbers.clique_trend_neighbours}};
+  out["T_6_to_12"] = {{"at", "N = 3"}, {"ours", a}, {"thesis", cl::kThesisNumbers.clique_trend_actions}};
+  out["mu_30_to_100"] = {{"at", "N = 3, T = 6"},
+                         {"share", t.modules_share ? number(*t.modules_share) : nlohmann::ordered_json(nullptr)},
+                         {"count", t.modules_count ? number(*t.modules_count) : nlohmann::ordered_json(nullptr)},
+                         {"thesis", cl::kThesisNumbers.clique_trend_modules}};
+  return out;
 }
 
 }  // namespace
 
 /// `mrs scenario roombots`: runs μ = `modules` (or 30, 50 and 100), prints text or JSON, and writes the figures
 /// and a markdown report into `output` when it is not empty. Returns the exit code.
-int run_roombots_scenario(std::optional<std::size_t> modules, bool json, const std::string& output) {
+int run_roombots_scenario(std::optional<std::size_t> modules, bool json, const std::string& output,
+                          const std::string& accounting, const std::string& medium) {
   if (modules && *modules < 10) {
     throw InputError("parameters", "--modules", fmt::format("the Roombots morphologies need at least 10 modules, got {}", *modules));
   }
@@ -478,7 +714,10 @@ int run_roombots_scenario(std::optional<std::size_t> modules, bool json, const s
                                        (error ? error.message() : std::string("a file of that name exists")));
     }
   }
-  const auto runs = run_all(sizes);
+  Mode mode;
+  mode.accounting = accounting == "thesis" ? cl::Accounting::thesis : cl::Accounting::protocol;
+  mode.medium = medium == "broadcast" ? cl::Medium::broadcast : cl::Medium::links;
+  const auto runs = run_all(sizes, mode);
   if (json) {
     nlohmann::ordered_json out;
     out["scenario"] = "roombots";
@@ -486,9 +725,11 @@ int run_roombots_scenario(std::optional<std::size_t> modules, bool json, const s
     auto all = nlohmann::ordered_json::array();
     for (const auto& run : runs) all.push_back(run_json(run));
     out["runs"] = all;
+    out["clique_trends"] = trends_json(runs);
     std::cout << out.dump(2) << '\n';
   } else {
     for (const auto& run : runs) print_text(run);
+    print_trends(runs);
   }
   if (!output.empty()) {
     const auto files = write_figures(runs, output);
@@ -519,6 +760,8 @@ struct RoombotsOptions {
   std::optional<std::size_t> modules;
   bool json = false;
   std::string output;
+  std::string accounting = "protocol";
+  std::string medium = "links";
 };
 
 const mrs::cli::ScenarioRegistrar kRoombots{
@@ -529,8 +772,18 @@ const mrs::cli::ScenarioRegistrar kRoombots{
       mission.add_option("--modules", o->modules, "μ, modules per morphology (>= 10; default: 30, 50 and 100)")
           ->check(mrs::cli::integer_in(1, 10'000'000));
       mission.add_flag("--json", o->json, "Machine-readable output");
+      mission.add_option("--accounting", o->accounting,
+                         "packets charged: protocol (every packet of a distributed implementation) or thesis (one "
+                         "root flood, joins, attaches, then the traffic); the table shows all four modes")
+          ->capture_default_str()
+          ->check(CLI::IsMember({"protocol", "thesis"}));
+      mission.add_option("--medium", o->medium, "links (a broadcast to k neighbours is k packets) or broadcast (one)")
+          ->capture_default_str()
+          ->check(CLI::IsMember({"links", "broadcast"}));
       mission.add_option("-o,--output", o->output, "Also write the figures (SVG) and roombots.md into this folder");
-      return mrs::cli::Handler{[o] { return mrs::cli::run_roombots_scenario(o->modules, o->json, o->output); }};
+      return mrs::cli::Handler{[o] {
+        return mrs::cli::run_roombots_scenario(o->modules, o->json, o->output, o->accounting, o->medium);
+      }};
     }};
 
 }  // namespace

@@ -28,7 +28,7 @@ struct ScenarioTransition {
 
 /// The parameters of a scenario run.
 struct ScenarioParams {
-  RunParams run;               ///< n, N, T, I and the energy model
+  RunParams run;               ///< n, N, T, I and the energy model (with its packet accounting and medium)
   double module_energy = 0.0;  ///< E_Mi: every module's energy before the first transition (finite, >= 0)
   Commands commands = Commands::per_module;  ///< how moves reach the modules, for all three protocols
 };
@@ -87,6 +87,10 @@ struct ThesisNumbers {
   std::array<double, 3> actions_per_transition{75, 155, 327};  ///< μ = 30/50/100
   double fewer_actions_than_vp = 0.33;
   double fewer_actions_than_opf = 0.15;
+  /// Fig. 4.3 trends of the cliques: N from 3 to 7, T from 6 to 12, μ from 30 to 100 (relative changes).
+  double clique_trend_neighbours = -0.33;
+  double clique_trend_actions = 0.83;
+  double clique_trend_modules = 2.0;
 };
 inline constexpr ThesisNumbers kThesisNumbers{};
 

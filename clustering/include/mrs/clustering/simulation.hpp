@@ -31,6 +31,18 @@
 /// done; Commands::per_action one command and one ack per action.
 /// The sink of VP and of the centralised planner is the 1-median of the module graph (least total hop distance,
 /// ties to the lower label), the best single place for a central controller.
+///
+/// The lists above are Accounting::protocol with Medium::links (the defaults; EnergyModel carries both).
+/// VP in protocol mode also sends neighbour_discovery: every module one hello to each neighbour (VP's source
+/// paper discovers neighbours before the gradient; it needs only one hop).
+/// Accounting::thesis (SPEC §4): RUN sends no neighbour_discovery, clique_announcement or root_election and no Et
+/// announcements; instead root_flood (the inter-cluster root floods once: every module sends it once to all
+/// neighbours but its parent), then inter_join, the attaches (intra_tree: one per non-clique), then the same
+/// coordination. VP sends no neighbour_discovery. The centralised planner has no setup in either mode.
+/// Medium::broadcast: every "to all neighbours (but ...)" above, including the Et announcement to in-cluster
+/// neighbours, is one transmission when it reaches k >= 1 modules (each still receives one packet); unicasts
+/// (joins, attaches, reports, commands, acks, ...) are unchanged. So thesis <= protocol and broadcast <= links
+/// packets on the same input (tested).
 
 #include <array>
 #include <cstdint>
@@ -64,12 +76,17 @@ enum class Phase : std::uint8_t {
   done,
   gradient,
   request,
+  root_flood,  ///< thesis accounting: the one flood from the inter-cluster root
 };
-inline constexpr std::size_t kPhaseCount = 13;
+inline constexpr std::size_t kPhaseCount = 14;
 /// snake_case name of a phase, as in JSON output.
 [[nodiscard]] std::string_view phase_name(Phase phase);
-/// True for the phases that build structure (RUN's first five and VP's gradient) rather than move modules.
+/// True for the phases that build structure (RUN's first five, root_flood, VP's gradient) rather than move modules.
 [[nodiscard]] bool is_setup_phase(Phase phase);
+
+/// "protocol", "thesis"; "links", "broadcast" (as on the command line and in JSON).
+[[nodiscard]] std::string_view accounting_name(Accounting accounting);
+[[nodiscard]] std::string_view medium_name(Medium medium);
 
 /// How moves reach the modules; the thesis does not say, so both are offered and reported.
 enum class Commands : std::uint8_t {
