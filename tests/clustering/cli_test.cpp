@@ -59,6 +59,26 @@ TEST(ClusterCommand, RejectsBadParametersWithExitCode2) {
   }
 }
 
+TEST(ClusterCommand, ChargesPacketsUnderTheChosenAccountingAndMedium) {
+  const auto plate = write_plate("plate_modes.json", 14.0);
+  const auto protocol = run("cluster " + plate + " --n 2 --N 3 --T 1 --actions 1 --json");
+  const auto thesis = run("cluster " + plate + " --n 2 --N 3 --T 1 --actions 1 --accounting thesis --medium broadcast --json");
+  ASSERT_EQ(protocol.code, 0) << protocol.output;
+  ASSERT_EQ(thesis.code, 0) << thesis.output;
+  EXPECT_NE(protocol.output.find("\"accounting\": \"protocol\""), std::string::npos) << protocol.output;
+  EXPECT_NE(thesis.output.find("\"accounting\": \"thesis\""), std::string::npos) << thesis.output;
+  EXPECT_NE(thesis.output.find("\"medium\": \"broadcast\""), std::string::npos) << thesis.output;
+  EXPECT_NE(thesis.output.find("\"root_flood\""), std::string::npos) << thesis.output;
+  EXPECT_EQ(thesis.output.find("\"neighbour_discovery\""), std::string::npos) << thesis.output;
+  EXPECT_NE(protocol.output.find("\"neighbour_discovery\""), std::string::npos) << protocol.output;
+  for (const char* bad : {"--accounting exact", "--medium radio", "--accounting"}) {
+    const auto out = run("cluster " + plate + " " + bad);
+    EXPECT_EQ(out.code, 2) << bad << ": " << out.output;
+  }
+  EXPECT_EQ(run("scenario roombots --modules 30 --medium radio").code, 2);
+  EXPECT_EQ(run("mission roombots --accounting exact").code, 2);
+}
+
 TEST(ClusterCommand, RejectsNegativeEnergiesAndDefaultsMissingOnesSayingSo) {
   const auto negative = run("cluster " + write_plate("plate_negative.json", -1.0));
   EXPECT_EQ(negative.code, 2) << negative.output;
@@ -84,6 +104,13 @@ TEST(ScenarioRoombots, RunsTheThirtyModuleScenarioAsJson) {
   EXPECT_NE(out.output.find("\"to\": \"table\""), std::string::npos);
   EXPECT_NE(out.output.find("\"centralised\""), std::string::npos);
   EXPECT_NE(out.output.find("\"clique_grid\""), std::string::npos);
+  // Packets per module per transition under each mode beside the thesis' 3, and Fig. 4.3's statistic and trends.
+  EXPECT_NE(out.output.find("\"packets_per_module_per_transition\""), std::string::npos);
+  EXPECT_NE(out.output.find("\"thesis_packets_per_module\": 3.0"), std::string::npos) << out.output.substr(0, 400);
+  EXPECT_NE(out.output.find("\"accounting\": \"thesis\""), std::string::npos);
+  EXPECT_NE(out.output.find("\"medium\": \"broadcast\""), std::string::npos);
+  EXPECT_NE(out.output.find("\"clique_share\""), std::string::npos);
+  EXPECT_NE(out.output.find("\"clique_trends\""), std::string::npos);
 }
 
 TEST(ScenarioRoombots, RejectsTooFewModulesWithExitCode2) {

@@ -417,6 +417,33 @@ TEST(Scenario, CarriesEachProtocolsEnergyFromOneTransitionToTheNext) {
   }
 }
 
+TEST(Scenario, EachAccountingRunsItsOwnEnergyTrajectory) {
+  std::vector<mrs::clustering::ScenarioTransition> transitions;
+  for (std::uint64_t t = 0; t < 3; ++t) {
+    auto design = mrs::graph::random_polycube(20, t + 1);
+    std::vector<std::uint32_t> actions(20);
+    for (std::size_t i = 0; i < 20; ++i) actions[i] = static_cast<std::uint32_t>((i * 7 + t) % 5);
+    transitions.push_back({"a", "b", std::move(design), std::move(actions)});
+  }
+  mrs::clustering::ScenarioParams params;
+  params.module_energy = 20.0;
+  params.run.energy_threshold = 10.0;
+  const auto protocol = mrs::clustering::run_scenario(transitions, params);
+  params.run.energy.accounting = Accounting::thesis;
+  params.run.energy.medium = Medium::broadcast;
+  const auto thesis = mrs::clustering::run_scenario(transitions, params);
+  ASSERT_EQ(thesis.rows.size(), 3U);
+  // Same start, same cliques; fewer packets, so more energy left, which the next transition starts from.
+  EXPECT_EQ(thesis.rows[0].cliques, protocol.rows[0].cliques);
+  EXPECT_LT(thesis.rows[0].run.total_sent, protocol.rows[0].run.total_sent);
+  EXPECT_LT(thesis.rows[0].vp.total_sent, protocol.rows[0].vp.total_sent);
+  EXPECT_EQ(thesis.rows[0].centralised.total_sent, protocol.rows[0].centralised.total_sent);
+  EXPECT_EQ(thesis.rows[1].run.energy_before, thesis.rows[0].run.energy_after);
+  EXPECT_NE(thesis.rows[1].run.energy_before, protocol.rows[1].run.energy_before);
+  EXPECT_EQ(thesis.rows[0].run.total_consumed, 0.2 * static_cast<double>(thesis.rows[0].run.total_sent) +
+                                                   0.8 * static_cast<double>(thesis.rows[0].run.total_actions));
+}
+
 TEST(Scenario, UsesTheEnergyBudgetOfTable41) {
   EXPECT_EQ(mrs::clustering::roombots_budget(30).total_energy, 600.0);
   EXPECT_EQ(mrs::clustering::roombots_budget(50).module_energy, 24.0);

@@ -1,4 +1,4 @@
-// `mrs mission NAME [--modules N] [--energy E] [--readings CSV [--config FILE]] [--json]`: runs a built-in
+// `mrs mission NAME [--modules N] [--energy E] [--accounting protocol|thesis] [--medium links|broadcast] [--readings CSV [--config FILE]] [--json]`: runs a built-in
 // mission of the system controller (sensing, roombots, mtran) and prints one line per period, or the whole
 // result as JSON. With --readings (sensing only) the periods come from a readings CSV instead of the generator,
 // decided with the thesis config or --config. Exit code 0 when every certificate was checked and accepted.
@@ -25,6 +25,8 @@ struct MissionOptions {
   std::string readings;
   std::string config;
   std::uint64_t seed = 1;
+  std::string accounting = "protocol";
+  std::string medium = "links";
   bool json = false;
 };
 
@@ -38,10 +40,19 @@ const mrs::cli::CommandRegistrar kMission{"mission", 75, [](CLI::App& app) {
   sub->add_option("--readings", o->readings, "Readings CSV for the sensing mission (header of detector names)");
   sub->add_option("--config", o->config, "Decision config (mrs-decision-1) for --readings");
   sub->add_option("--seed", o->seed, "Seed of the generator, planner and embedding")->capture_default_str()->check(mrs::cli::integer_in(0, mrs::cli::kMaxSeed));
+  sub->add_option("--accounting", o->accounting, "RUN packets charged: protocol or thesis (SPEC §4)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"protocol", "thesis"}));
+  sub->add_option("--medium", o->medium, "links (a broadcast to k neighbours is k packets) or broadcast (one)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"links", "broadcast"}));
   sub->add_flag("--json", o->json, "Machine-readable output");
   return mrs::cli::Handler{[o] {
     mrs::controller::BuiltinMission b = mrs::controller::builtin_mission(o->name, o->modules, o->seed);
     if (o->energy >= 0) b.params.module_energy = o->energy;
+    b.params.run.energy.accounting =
+        o->accounting == "thesis" ? mrs::clustering::Accounting::thesis : mrs::clustering::Accounting::protocol;
+    b.params.run.energy.medium = o->medium == "broadcast" ? mrs::clustering::Medium::broadcast : mrs::clustering::Medium::links;
     if (!o->config.empty() && o->readings.empty()) throw mrs::InputError("mission", "--config", "needs --readings");
     if (!o->readings.empty()) {
       if (!b.mission.sensing) throw mrs::InputError("mission", "--readings", "only the sensing mission reads readings");

@@ -62,7 +62,8 @@ struct PeriodRecord;
 
 /// How a mission is run; every field has a default.
 struct MissionParams {
-  /// RUN's thresholds n, N, T, I and the energy model (0.2 per packet sent, 0.8 per action).
+  /// RUN's thresholds n, N, T, I and the energy model (0.2 per packet sent, 0.8 per action; its packet
+  /// accounting, protocol or thesis, and medium, links or broadcast: `mrs mission --accounting/--medium`).
   clustering::RunParams run{};
   /// Every module's residual energy before period 0 (E_Mi), finite and >= 0.
   double module_energy = 20.0;
