@@ -17,9 +17,11 @@ DecisionConfig thesis_config(double epsilon) {
   const ScoreTable fig = fig_3_3_score_table();
   DecisionConfig c;
   c.period = 100;
+  // §3.6's detector order 𝒟 = {temperature, salinity, humidity}: the event matrix's columns follow it, so boat =
+  // (T1, S2, H1). Fig. 3.3 lists its rows as temperature, humidity, salinity.
   c.detectors = {{"temperature", epsilon, 0.01, fig.edges(0)},
-                 {"humidity", epsilon, 0.01, fig.edges(1)},
-                 {"salinity", epsilon, 0.001, fig.edges(2)}};
+                 {"salinity", epsilon, 0.001, fig.edges(2)},
+                 {"humidity", epsilon, 0.01, fig.edges(1)}};
   c.events = {{"boat", {1, 2, 1}}, {"wheel", {1, 0, 1}}, {"snake", {0, 0, 1}}};
   return c;
 }
@@ -51,7 +53,9 @@ struct Environment {
 };
 
 // Levels of the three environments the robot meets (flat land, water, tunnel), in the units of Fig. 3.3.
-constexpr std::array<Environment, 3> kEnvironments{{{22.2, 33.5, 34.40}, {22.0, 40.0, 34.70}, {20.4, 33.4, 34.42}}};
+// With §3.6's detector order the events read boat = (T1, S2, H1), wheel = (T1, S0, H1), snake = (T0, S0, H1):
+// flat land sits in wheel's bands, water in boat's (salinity score 2), the tunnel in snake's.
+constexpr std::array<Environment, 3> kEnvironments{{{22.2, 36.6, 34.55}, {22.0, 36.8, 34.85}, {20.4, 36.6, 34.55}}};
 
 double round_to(double x, double step) { return std::nearbyint(x / step) * step; }
 
@@ -61,7 +65,7 @@ Readings generate_sensing_stream(const GeneratorParams& params) {
   Random random(params.seed);
   Readings out;
   out.source = fmt::format("<generated, seed {}>", params.seed);
-  out.detectors = {"temperature", "humidity", "salinity"};
+  out.detectors = {"temperature", "salinity", "humidity"};
   out.values.reserve(params.slots * 3);
 
   std::size_t environment = 0;  // the robot starts on flat land
@@ -91,8 +95,8 @@ Readings generate_sensing_stream(const GeneratorParams& params) {
     const double daily = 1.0 * std::sin(2 * std::numbers::pi * static_cast<double>(t) / 48 + phase);
     const double warm = daily + temperature_noise;
     out.values.push_back(round_to(level.temperature + warm, 0.1));
-    out.values.push_back(round_to(level.humidity - 1.4 * warm + humidity_noise, 0.1));
     out.values.push_back(round_to(level.salinity + salinity_noise, 0.001));
+    out.values.push_back(round_to(level.humidity - 1.4 * warm + humidity_noise, 0.1));
   }
   return out;
 }
@@ -125,12 +129,12 @@ Readings load_shared_extracts(const std::string& data_dir) {
   const std::size_t humidity = column(intel, "humidity");
   Readings out;
   out.source = (dir / "intel-lab+argo").string();
-  out.detectors = {"temperature", "humidity", "salinity"};
+  out.detectors = {"temperature", "salinity", "humidity"};
   const std::size_t slots = std::min(intel.slots(), salinity.size());
   for (std::size_t t = 0; t < slots; ++t) {
     out.values.push_back(intel.slot(t)[temperature]);
-    out.values.push_back(intel.slot(t)[humidity]);
     out.values.push_back(salinity[t]);
+    out.values.push_back(intel.slot(t)[humidity]);
   }
   return out;
 }

@@ -165,19 +165,19 @@ TEST(AlignToConfig, ReordersColumnsAndRejectsMissingOrExtraOnes) {
   const DecisionConfig c = thesis_config(0.5);
   const Readings r = read_readings_csv("salinity,temperature,humidity\n34.5,20,33\n", "r.csv");
   const Readings a = align_to_config(r, c);
-  EXPECT_EQ(a.detectors, (std::vector<std::string>{"temperature", "humidity", "salinity"}));
-  EXPECT_EQ(a.values, (std::vector<double>{20, 33, 34.5}));
+  EXPECT_EQ(a.detectors, (std::vector<std::string>{"temperature", "salinity", "humidity"}));  // §3.6's order
+  EXPECT_EQ(a.values, (std::vector<double>{20, 34.5, 33}));
   try {
     (void)align_to_config(read_readings_csv("temperature,humidity\n1,2\n", "r.csv"), c);
     FAIL() << "a missing column must be an input error";
   } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(), "r.csv: line 1: missing column 'salinity' (the config's detectors are temperature, humidity, salinity)");
+    EXPECT_STREQ(e.what(), "r.csv: line 1: missing column 'salinity' (the config's detectors are temperature, salinity, humidity)");
   }
   try {
     (void)align_to_config(read_readings_csv("temperature,humidity,salinity,wind\n1,2,3,4\n", "r.csv"), c);
     FAIL() << "an extra column must be an input error";
   } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(), "r.csv: line 1: column 'wind' names no detector of the config (expected temperature, humidity, salinity)");
+    EXPECT_STREQ(e.what(), "r.csv: line 1: column 'wind' names no detector of the config (expected temperature, salinity, humidity)");
   }
 }
 

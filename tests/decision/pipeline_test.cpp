@@ -244,9 +244,10 @@ TEST(Generator, SlotToSlotChangesResembleTheIntelMotesAndArgoProfiles) {
   // Targets measured on the extracts (intel-lab: lag-1 change sd 0.99 °C and 1.6 %RH, 78 % / 65 % of changes
   // within 0.5; argo: lag-1 salinity change sd 0.010–0.018 PSU). Checked on a long stream within loose factors.
   const Readings r = generate_sensing_stream({1, 20000});
+  // Columns in §3.6's order: temperature, salinity, humidity.
   const Stats t = stats(r, 0, 0.5);
-  const Stats h = stats(r, 1, 0.5);
-  const Stats s = stats(r, 2, 0.01);
+  const Stats s = stats(r, 1, 0.01);
+  const Stats h = stats(r, 2, 0.5);
   EXPECT_GT(t.diff_sd, 0.5);
   EXPECT_LT(t.diff_sd, 2.0);
   EXPECT_GT(t.small_change_share, 0.6);
@@ -279,7 +280,7 @@ TEST(RealData, GeneratorStatisticsAreComparableToTheExtracts) {
   const Readings real = load_shared_extracts(shared_data().string());
   const Readings generated = generate_sensing_stream({1, real.slots()});
   for (std::size_t k = 0; k < 3; ++k) {
-    const double small = k == 2 ? 0.01 : 0.5;
+    const double small = real.detectors[k] == "salinity" ? 0.01 : 0.5;
     const Stats a = stats(real, k, small);
     const Stats b = stats(generated, k, small);
     EXPECT_GT(b.diff_sd, a.diff_sd / 3) << real.detectors[k];
@@ -297,7 +298,7 @@ TEST(RealData, ThesisPipelineRunsOnTheExtractsAndSalinityAlwaysScoresThree) {
   ASSERT_EQ(reports.size(), 9U);
   for (const auto& p : reports) {
     // The extracts' salinity (35.4–36.6 PSU) is above Fig. 3.3's top edge: every reading scores +3.
-    EXPECT_EQ(p.signed_scores[2][6], p.readings);
+    EXPECT_EQ(p.signed_scores[1][6], p.readings);  // salinity is the second detector (§3.6's order)
     EXPECT_LE(p.stored, p.readings);
     EXPECT_LT(p.bits.thesis, p.bits.raw);
   }

@@ -162,14 +162,18 @@ TEST(ThesisScenario, UsesThePrintedEventsMorphologiesAndFig33) {
   const DecisionConfig c = thesis_config(0.75);
   ASSERT_EQ(c.detectors.size(), 3U);
   EXPECT_EQ(c.detectors[0].name, "temperature");
-  EXPECT_EQ(c.detectors[1].name, "humidity");
-  EXPECT_EQ(c.detectors[2].name, "salinity");
+  EXPECT_EQ(c.detectors[1].name, "salinity");  // §3.6's order, so that boat = (T1, S2, H1)
+  EXPECT_EQ(c.detectors[2].name, "humidity");
   EXPECT_EQ(c.period, 100U);
   ASSERT_EQ(c.events.size(), 3U);
   EXPECT_EQ(c.events[0], (Event{"boat", {1, 2, 1}}));
   EXPECT_EQ(c.events[1], (Event{"wheel", {1, 0, 1}}));
   EXPECT_EQ(c.events[2], (Event{"snake", {0, 0, 1}}));
-  EXPECT_EQ(score_table(c), fig_3_3_score_table());
+  // Fig. 3.3's rows (temperature, humidity, salinity) in the config's order.
+  const ScoreTable fig = fig_3_3_score_table();
+  EXPECT_EQ(score_table(c).edges(0), fig.edges(0));
+  EXPECT_EQ(score_table(c).edges(1), fig.edges(2));
+  EXPECT_EQ(score_table(c).edges(2), fig.edges(1));
   for (const auto& d : c.detectors) EXPECT_EQ(d.epsilon, 0.75);
 }
 

@@ -1,7 +1,8 @@
 #pragma once
 /// \file
-/// The thesis' sensing scenario (section 3.6): detectors temperature, humidity, salinity; morphologies boat,
-/// wheel, snake with events E1 = [1,2,1], E2 = [1,0,1], E3 = [0,0,1]; the Fig. 3.3 score table; τ = 100;
+/// The thesis' sensing scenario (section 3.6): detectors in §3.6's order temperature, salinity, humidity (the
+/// event matrix's columns); morphologies boat, wheel, snake with events E1 = [1,2,1] (boat = T1, S2, H1),
+/// E2 = [1,0,1], E3 = [0,0,1]; the Fig. 3.3 score table; τ = 100;
 /// the ε grid {0.2, 0.5, 0.75, 1} (one ε for all detectors per run, as in the thesis). Data come either from the
 /// built-in seeded generator or from the real extracts (Intel Berkeley Lab motes paired index by index with
 /// Argo profiles, as the thesis does; the two sources share no time base).
@@ -18,8 +19,8 @@ namespace mrs::decision {
 /// The thesis' ε grid.
 inline constexpr std::array<double, 4> kThesisEpsilons{0.2, 0.5, 0.75, 1.0};
 
-/// The thesis' scenario config with one ε for all detectors. Resolutions (LEC): 0.01 °C, 0.01 %RH,
-/// 0.001 PSU.
+/// The thesis' scenario config with one ε for all detectors, detectors temperature, salinity, humidity (§3.6).
+/// Resolutions (LEC): 0.01 °C, 0.001 PSU, 0.01 %RH.
 [[nodiscard]] DecisionConfig thesis_config(double epsilon);
 
 /// Parameters of the built-in generator.
@@ -28,7 +29,7 @@ struct GeneratorParams {
   std::size_t slots = 1000;  ///< number of slots (10 periods of τ = 100 by default)
 };
 
-/// A three-detector stream (temperature, humidity, salinity) whose statistics resemble the real extracts:
+/// A three-detector stream (columns temperature, salinity, humidity, as thesis_config) whose statistics resemble the real extracts:
 /// half-hourly slots with a daily cycle, humidity moving against temperature, heavy-tailed slot-to-slot changes
 /// (most below the sensor's step, a few jumps of a degree or more), readings rounded to 0.1 °C / 0.1 %RH like
 /// the Intel extract and to 0.001 PSU like Argo; salinity is smooth with a lag-1 spread of about 0.01 PSU.
@@ -39,7 +40,8 @@ struct GeneratorParams {
 /// but centres salinity near Fig. 3.3's bands (34.2–34.9). O(slots).
 [[nodiscard]] Readings generate_sensing_stream(const GeneratorParams& params);
 
-/// The real extracts from `data_dir` (the folder described by its README): Intel lab temperature and humidity
+/// The real extracts from `data_dir` (the folder described by its README), columns temperature, salinity,
+/// humidity: Intel lab temperature and humidity
 /// (motes in file order, slots in order) paired index by index with Argo salinity (profile SD5903586_001 then
 /// SR2902204_131), as long as both last (883 slots). Throws mrs::InputError if a file is missing or malformed.
 [[nodiscard]] Readings load_shared_extracts(const std::string& data_dir);
@@ -61,7 +63,7 @@ struct SensingRun {
 /// The scenario over the whole ε grid, on one stream.
 struct SensingScenario {
   std::string data;               ///< where the readings came from, for reports
-  Readings readings;              ///< the stream (temperature, humidity, salinity)
+  Readings readings;              ///< the stream (temperature, salinity, humidity)
   std::vector<SensingRun> runs;   ///< one per ε of kThesisEpsilons, in that order
 };
 
