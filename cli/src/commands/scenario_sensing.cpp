@@ -7,6 +7,8 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+
 #include <algorithm>
 #include <iostream>
 #include <memory>
@@ -81,9 +83,40 @@ const mrs::cli::ScenarioRegistrar kSensing{
           return 0;
         }
         fmt::print("sensing mission (thesis ch. 3) on {}\n", s.data);
-        fmt::print("detectors temperature, humidity, salinity; events boat [1,2,1], wheel [1,0,1], snake [0,0,1]; "
-                   "Fig. 3.3 score table; period 100 slots\n\n");
+        std::string names;
+        for (const auto& d : main.config.detectors) names += (names.empty() ? "" : ", ") + d.name;
+        fmt::print("detectors {} (§3.6's order); events boat [1,2,1], wheel [1,0,1], snake [0,0,1]; "
+                   "Fig. 3.3 score table; period 100 slots\n\n", names);
         fmt::print("epsilon = {}:\n{}\n", main.epsilon, dc::periods_table(main.reports, main.config));
+        // Why each period decided as it did: per detector the memberships m_k0..m_k3 and the event's expected score;
+        // the detector that attains the minimum of Eq. 3.4 limits the winner's strength.
+        fmt::print("why (epsilon = {}): memberships m_k0..m_k3 per detector, the winner's expected score s_k in brackets; "
+                   "'limits' marks the detector where G attains its minimum\n", main.epsilon);
+        for (const auto& p : main.reports) {
+          const auto& winner = main.config.events[p.decision.event];
+          std::string line;
+          std::size_t limiting = 0;
+          double least = 2.0;
+          for (std::size_t k = 0; k < p.memberships.size(); ++k) {
+            double best = 0.0;
+            for (std::size_t j = 0; j < 4; ++j) {
+              const double d = static_cast<double>(j) - static_cast<double>(winner.scores[k]);
+              best = std::max(best, p.memberships[k][j] * std::exp(-d * d));
+            }
+            if (best < least) {
+              least = best;
+              limiting = k;
+            }
+          }
+          for (std::size_t k = 0; k < p.memberships.size(); ++k) {
+            const auto& m = p.memberships[k];
+            line += fmt::format("  {} {:.2f}/{:.2f}/{:.2f}/{:.2f} [{}]{}", main.config.detectors[k].name, m[0], m[1], m[2],
+                                m[3], winner.scores[k], k == limiting ? " limits" : "");
+          }
+          fmt::print("  period {} → {} (G = {:.4f}):{}\n", p.index, winner.morphology,
+                     p.decision.strengths[p.decision.event], line);
+        }
+        fmt::print("\n");
         fmt::print("{:>8} {:>8} {:>8} {:>9} {:>9} {:>9} {:>9}  decisions per period\n", "epsilon", "readings",
                    "stored", "thesis %", "LEC %", "deadband %", "PMC-MR %");
         for (const auto& run : s.runs) {

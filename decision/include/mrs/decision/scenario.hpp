@@ -34,10 +34,10 @@ struct GeneratorParams {
 /// (most below the sensor's step, a few jumps of a degree or more), readings rounded to 0.1 °C / 0.1 %RH like
 /// the Intel extract and to 0.001 PSU like Argo; salinity is smooth with a lag-1 spread of about 0.01 PSU.
 /// The environment switches, at seeded random times (every 1.5 to 4 periods), between flat land, water and a
-/// tunnel, which move the levels that the score table sees. One difference from the real data is deliberate:
-/// the Argo extracts' salinity (35.4–36.6 PSU) lies wholly above Fig. 3.3's top edge 34.9, where every reading
-/// scores 3 and the three events (which all expect salinity score 1) tie; the generator keeps Argo's variability
-/// but centres salinity near Fig. 3.3's bands (34.2–34.9). O(slots).
+/// tunnel, whose levels sit in the bands of wheel (T1, S0, H1), boat (T1, S2, H1) and snake (T0, S0, H1). One
+/// difference from the real data is deliberate: the Argo extracts' salinity (35.4–36.6 PSU) lies wholly above
+/// Fig. 3.3's top edge 34.9, where every reading scores 3, which makes boat (salinity 2, the nearest) win every
+/// period; the generator keeps Argo's variability but centres salinity on Fig. 3.3's bands (34.5–34.9). O(slots).
 [[nodiscard]] Readings generate_sensing_stream(const GeneratorParams& params);
 
 /// The real extracts from `data_dir` (the folder described by its README), columns temperature, salinity,
