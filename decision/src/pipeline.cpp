@@ -276,6 +276,14 @@ PeriodReport SensingPipeline::close_period() {
     s[6] = n[5];                                 // +3
     s[3] = in_period_ - n[2] - n[3];             // 0
   }
+  // Algorithm 3 from every raw reading: the magnitudes of the signed scores counted above.
+  std::vector<ScoreCounts> raw(beta);
+  for (std::size_t k = 0; k < beta; ++k) {
+    const auto& s = r.signed_scores[k];
+    raw[k] = {s[3], s[2] + s[4], s[1] + s[5], s[0] + s[6]};
+  }
+  r.raw_memberships = memberships(raw);
+  r.raw_decision = decide_periodic(r.raw_memberships, config_.events);
 
   reducer_.clear();
   in_period_ = 0;

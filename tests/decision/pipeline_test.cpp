@@ -80,6 +80,33 @@ TEST(Pipeline, PeriodicDecisionUsesTheStoredVectorsOfItsPeriod) {
   }
 }
 
+TEST(Pipeline, RawReadingMembershipsScoreEveryReadingNotItsRepresentative) {
+  // One detector on Fig. 3.3's temperature row (normal ]19.6, 21.2[, score 1 from 21.2 to 22.8), ε = 1, τ = 3:
+  // 21.3 and 21.4 merge into the representative 21.1 (score 0), but score 1 themselves.
+  DecisionConfig c;
+  c.period = 3;
+  c.detectors = {{"temperature", 1.0, 0.01, fig_3_3_score_table().edges(0)}};
+  c.events = {{"calm", {0}}, {"warm", {1}}};
+  Readings r;
+  r.source = "hand";
+  r.detectors = {"temperature"};
+  r.values = {21.1, 21.3, 21.4};
+  const auto reports = run_pipeline(r, c);
+  ASSERT_EQ(reports.size(), 1U);
+  const PeriodReport& p = reports.front();
+  EXPECT_EQ(p.stored, 1U);
+  EXPECT_EQ(p.memberships[0], (Memberships{1.0, 0.0, 0.0, 0.0}));  // weighted representatives
+  EXPECT_EQ(p.decision.event, 0U);
+  EXPECT_DOUBLE_EQ(p.raw_memberships[0][0], 1.0 / 3);  // every raw reading (Algorithm 3 lines 2–6)
+  EXPECT_DOUBLE_EQ(p.raw_memberships[0][1], 2.0 / 3);
+  EXPECT_EQ(p.raw_decision.event, 1U);
+  // With ε = 0 nothing merges across bands: the two modes agree.
+  c.detectors[0].epsilon = 0.0;
+  const auto exact = run_pipeline(r, c).front();
+  EXPECT_EQ(exact.memberships, exact.raw_memberships);
+  EXPECT_EQ(exact.decision.event, exact.raw_decision.event);
+}
+
 TEST(Pipeline, StreamingOverTenMillionSlotsKeepsMemoryBoundedByOnePeriod) {
   const DecisionConfig c = thesis_config(0.2);
   SensingPipeline pipeline(c);

@@ -113,8 +113,9 @@ const mrs::cli::ScenarioRegistrar kSensing{
             line += fmt::format("  {} {:.2f}/{:.2f}/{:.2f}/{:.2f} [{}]{}", main.config.detectors[k].name, m[0], m[1], m[2],
                                 m[3], winner.scores[k], k == limiting ? " limits" : "");
           }
-          fmt::print("  period {} → {} (G = {:.4f}):{}\n", p.index, winner.morphology,
-                     p.decision.strengths[p.decision.event], line);
+          fmt::print("  period {} → {} (G = {:.4f}):{}; from every raw reading (Algorithm 3 lines 2–6): {}\n", p.index,
+                     winner.morphology, p.decision.strengths[p.decision.event], line,
+                     main.config.events[p.raw_decision.event].morphology);
         }
         fmt::print("\n");
         fmt::print("{:>8} {:>8} {:>8} {:>9} {:>9} {:>9} {:>9}  decisions per period\n", "epsilon", "readings",

@@ -57,6 +57,11 @@ struct PeriodReport {
   MethodBits bits;                         ///< storage of every method
   std::vector<Memberships> memberships;    ///< per detector, from the stored vectors and their weights
   PeriodicDecision decision;               ///< Algorithm 3: strongest event and every strength
+  /// Algorithm 3 lines 2–6 as the thesis writes them: memberships from the score of every raw reading of the
+  /// period (not of its stored representative), per detector; equal to `memberships` when ε is small against
+  /// the band widths (no reading merged into a representative of another band).
+  std::vector<Memberships> raw_memberships;
+  PeriodicDecision raw_decision;           ///< Algorithm 3 on raw_memberships
   std::vector<std::uint64_t> event_votes;  ///< Algorithm 2 per slot: how many slots chose each event
   /// Per detector, how many readings got each signed score −3..3 (index score + 3), for Fig. 3.8.
   std::vector<std::array<std::uint64_t, 7>> signed_scores;
