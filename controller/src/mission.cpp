@@ -371,7 +371,7 @@ BuiltinMission builtin_mission(std::string_view name, std::size_t modules, std::
 
   if (name == "sensing") {
     b.mission.description =
-        "thesis sensing scenario (ch. 3): temperature, humidity, salinity; boat / wheel / snake; 10 periods of "
+        "thesis sensing scenario (ch. 3): temperature, salinity, humidity; boat / wheel / snake; 10 periods of "
         "tau = 100 from the decision layer's seeded generator";
     SensingSource s;
     s.config = decision::thesis_config(0.5);

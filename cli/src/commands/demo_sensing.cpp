@@ -110,7 +110,7 @@ const mrs::cli::DemoRegistrar kSensingDemo{"sensing", 10, [](mrs::cli::DemoConte
   ctx.report_markdown +=
       "## Sensing: storage reduction and morphology decisions (thesis chapter 3)\n\n"
       "Data: " + s.data +
-      ". Detectors temperature, humidity, salinity; events boat [1,2,1], wheel [1,0,1], snake [0,0,1] "
+      ". Detectors temperature, salinity, humidity (§3.6); events boat [1,2,1], wheel [1,0,1], snake [0,0,1] "
       "(the thesis' printed matrix); the Fig. 3.3 score table; periods of 100 slots; one ε for all detectors. "
       "Bits: raw = 32 per reading; thesis = 32 per stored value plus a 7-bit weight per stored vector; LEC = "
       "Marcelloni & Vecchio's prefix + index code of each residual at 0.01 °C / 0.01 %RH / 0.001 PSU (lossless); "
