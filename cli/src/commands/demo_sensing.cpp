@@ -136,9 +136,9 @@ const mrs::cli::DemoRegistrar kSensingDemo{"sensing", 10, [](mrs::cli::DemoConte
       "periods, then boat, then wheel again (Fig. 3.6). Here, against lossless LEC, the thesis' method keeps fewer "
       "bits " + (below_lec.empty() ? std::string("at no ε of the grid") : "at ε = " + below_lec) +
       " (it stores whole 32-bit vectors, while LEC codes small integer residuals). On the real extracts (`mrs scenario sensing --data DIR`) "
-      "salinity (35.4–36.6 PSU) lies above Fig. 3.3's top edge, so every salinity reading scores 3 and the three "
-      "events, which all expect salinity 1, tie in strength; the generator therefore centres salinity on Fig. 3.3's "
-      "bands while keeping the extracts' variability.\n\n";
+      "salinity (35.4–36.6 PSU) lies above Fig. 3.3's top edge, so every salinity reading scores 3; in §3.6's "
+      "detector order boat expects salinity 2 and wheel and snake 0, so boat wins every period; the generator "
+      "therefore centres salinity on Fig. 3.3's bands while keeping the extracts' variability.\n\n";
   write_figure(ctx, "sensing_fig3_4_storage.svg", rd::bar_chart_svg(fig34), "Fig. 3.4: bits kept by each method, per ε");
   write_figure(ctx, "sensing_fig3_5_storage_per_period.svg", rd::line_chart_svg(fig35),
                "Fig. 3.5: bits kept per period, thesis at each ε against LEC");
