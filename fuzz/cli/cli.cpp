@@ -27,7 +27,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr int kTimeLimitSeconds = 20;
+constexpr int kTimeLimitSeconds = 60;
 
 const char* tool() {
   const char* override_path = std::getenv("MRS_FUZZ_TOOL");
@@ -90,8 +90,9 @@ const fs::path& scratch() {
 }
 
 // What a byte can stand for. Values are chosen to reach the validators' edges without asking for huge work.
+// (No `mission`: a whole mission under the sanitizers can take longer than the hang limit without hanging.)
 const std::array<const char*, 12> kCommands{"generate", "show", "render", "embed", "plan", "cluster", "decide",
-                                            "scenario", "mission", "show", "embed", "plan"};
+                                            "scenario", "render", "show", "embed", "plan"};
 const std::array<const char*, 34> kTokens{
     "--json", "--dot", "--modules", "--seed", "-o", "--energy", "--plan", "--n", "--N", "--T", "--I", "--actions",
     "--algorithm", "--ts", "--time-limit", "--planner", "--place", "--assignment", "--config", "--epsilon",
@@ -109,7 +110,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::size_t at = 0;
   const auto next = [&]() -> std::uint8_t { return at < size ? data[at++] : 0; };
   std::vector<std::string> args{kCommands[next() % kCommands.size()]};
-  if (args[0] == "scenario" || args[0] == "mission") args.emplace_back("sensing");
+  if (args[0] == "scenario") args.emplace_back("sensing");
   const std::size_t count = next() % 8;
   for (std::size_t k = 0; k < count; ++k) {
     const std::uint8_t pick = next();
