@@ -642,7 +642,9 @@ Design assign_functions(const Design& design, std::string_view scenario, const s
   }
   std::vector<char> taken(modules.size(), 0);
   for (const auto& [function, count] : function_budget(scenario, modules.size())) {
-    const auto rule = std::find_if(rules.begin(), rules.end(), [&](const FunctionRule& r) { return r.function == function; });
+    // A named copy: clang 14 cannot capture a structured binding in a lambda.
+    const auto& wanted = function;
+    const auto rule = std::find_if(rules.begin(), rules.end(), [&](const FunctionRule& r) { return r.function == wanted; });
     MRS_ASSERT(rule != rules.end(), "a morphology without a rule for a function of its scenario");
     std::map<int, std::vector<std::pair<double, std::size_t>>> groups;
     for (std::size_t i = 0; i < modules.size(); ++i) {
