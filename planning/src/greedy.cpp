@@ -311,7 +311,8 @@ private:
         movers.emplace_back(on_goal(static_cast<std::size_t>(w)) ? 1 : 0, static_cast<std::size_t>(w));
       }
       std::sort(movers.begin(), movers.end());
-      for (const auto& [ignored, y] : movers) {
+      for (const auto& mover : movers) {
+        const auto y = mover.second;  // not a structured binding: clang 14 cannot capture one in the lambda below
         const auto target = [&](Cell c) {
           if (goal_.occupied(c) || grid_.occupied(c)) return false;
           for (const Cell d : kUnit) {
