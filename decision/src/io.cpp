@@ -156,7 +156,10 @@ std::string write_readings_csv(const Readings& readings) {
     double ignored = 0;
     const auto parsed = std::from_chars(name.data(), name.data() + name.size(), ignored);
     const bool numeric = parsed.ec != std::errc::invalid_argument && parsed.ptr == name.data() + name.size();
-    out += (k ? "," : "") + (numeric ? "\"" + name + "\"" : name);
+    // A first name that begins with a byte order mark is quoted too, or the reader would take the mark for the
+    // file's own and drop it (found by fuzzing once the reader accepted a BOM).
+    const bool leading_bom = k == 0 && name.rfind("\xEF\xBB\xBF", 0) == 0;
+    out += (k ? "," : "") + (numeric || leading_bom ? "\"" + name + "\"" : name);
   }
   out += '\n';
   for (std::size_t t = 0; t < readings.slots(); ++t) {
