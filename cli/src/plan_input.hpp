@@ -25,15 +25,9 @@ inline planning::Plan read_checked_plan(const std::string& path, const graph::Co
   if (!plan.verified) throw InputError(source, "verified", "expected a plan the checker accepted (\"verified\": true)");
   // The plan's own end state is its goal: the checker then judges every step and the stated action counts.
   std::vector<graph::Cell> cells = start.cells();
-  std::vector<proofs::PlanStep> steps;
-  steps.reserve(plan.moves.size());
-  for (const planning::Move& m : plan.moves) {
-    cells[m.module.index()] = m.to;
-    steps.push_back({m.module, m.from, m.to,
-                     m.kind == planning::MoveKind::slide ? proofs::StepKind::slide : proofs::StepKind::convex});
-  }
+  for (const planning::Move& m : plan.moves) cells[m.module.index()] = m.to;
   const auto end = graph::Configuration::from_cells("end of plan", cells);
-  const proofs::PlanCheckResult verdict = proofs::check_plan(start, end, steps, plan.actions);
+  const proofs::PlanCheckResult verdict = proofs::check_plan(start, end, planning::to_steps(plan), plan.actions);
   if (!verdict.ok) {
     throw InputError(source, verdict.failed_step ? fmt::format("moves[{}]", *verdict.failed_step) : std::string("actions"),
                      "the plan checker rejects it: " + verdict.reason);

@@ -38,15 +38,6 @@ void require_morphology(const std::string& name, std::size_t modules, const std:
   }
 }
 
-std::vector<proofs::PlanStep> to_steps(const planning::Plan& plan) {
-  std::vector<proofs::PlanStep> steps;
-  steps.reserve(plan.moves.size());
-  for (const planning::Move& m : plan.moves) {
-    steps.push_back({m.module, m.from, m.to,
-                     m.kind == planning::MoveKind::slide ? proofs::StepKind::slide : proofs::StepKind::convex});
-  }
-  return steps;
-}
 
 }  // namespace
 
@@ -239,7 +230,7 @@ MissionResult run_mission(const Mission& mission, const MissionParams& params) {
         t.lower_bound = pr.plan.lower_bound;
         ++result.certificates_checked;
         const proofs::PlanCheckResult check = proofs::check_plan(current, raw_goal, pr.plan.placement, pr.plan.assignment,
-                                                                   to_steps(pr.plan), pr.plan.actions);
+                                                                   planning::to_steps(pr.plan), pr.plan.actions);
         t.plan_checked = check.ok;
         if (!check.ok) fail("period " + std::to_string(p) + ": plan rejected: " + check.reason);
 

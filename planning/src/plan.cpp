@@ -25,15 +25,6 @@ bool face_connected(const graph::Configuration& c) {
   return graph::is_connected(graph::Configuration::from_cells("check", c.cells()).design());
 }
 
-std::vector<proofs::PlanStep> to_steps(const Plan& plan) {
-  std::vector<proofs::PlanStep> steps;
-  steps.reserve(plan.moves.size());
-  for (const Move& m : plan.moves) {
-    steps.push_back({m.module, m.from, m.to, m.kind == MoveKind::slide ? proofs::StepKind::slide : proofs::StepKind::convex});
-  }
-  return steps;
-}
-
 // Names the moving module of each unlabelled move by replaying the moves on the start.
 std::vector<Move> label_moves(const graph::Configuration& start, const std::vector<detail::CellMove>& cell_moves) {
   std::unordered_map<Cell, graph::ModuleId, graph::CellHash> at;
@@ -96,6 +87,15 @@ detail::SearchOutcome run_greedy(const std::vector<Cell>& s, const std::vector<C
 }
 
 }  // namespace
+
+std::vector<proofs::PlanStep> to_steps(const Plan& plan) {
+  std::vector<proofs::PlanStep> steps;
+  steps.reserve(plan.moves.size());
+  for (const Move& m : plan.moves) {
+    steps.push_back({m.module, m.from, m.to, m.kind == MoveKind::slide ? proofs::StepKind::slide : proofs::StepKind::convex});
+  }
+  return steps;
+}
 
 std::optional<std::string> verify(const graph::Configuration& start, const graph::Configuration& goal,
                                   const Plan& plan) {

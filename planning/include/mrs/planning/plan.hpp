@@ -12,6 +12,7 @@
 
 #include "mrs/graph/configuration.hpp"
 #include "mrs/graph/rotation.hpp"
+#include "mrs/proofs/plan_checker.hpp"
 
 namespace mrs::planning {
 
@@ -178,6 +179,10 @@ inline constexpr std::size_t kExactAssignmentLimit = 4000;
                               const std::string& source = "<string>", const graph::Configuration* goal = nullptr);
 
 /// Runs proofs::check_plan on the unlabelled goal (cells only); returns its reason on failure, nothing on success.
+/// The plan's moves as the independent checker's steps (module, from, to, kind), for callers that run
+/// proofs::check_plan themselves and need its failed step. O(moves).
+[[nodiscard]] std::vector<proofs::PlanStep> to_steps(const Plan& plan);
+
 [[nodiscard]] std::optional<std::string> verify(const graph::Configuration& start, const graph::Configuration& goal,
                                                 const Plan& plan);
 /// Runs the labelled proofs::check_plan: `goal` as given (unplaced), with plan.placement and plan.assignment.
