@@ -46,37 +46,36 @@ std::string shortened(std::string text) {
   return text;
 }
 
-// Tracks the JSON path while nlohmann parses, so that a duplicate key is reported at its path (the last one would
-// silently win otherwise).
-class DuplicateKeyGuard {
+// A first, DOM-free pass over the text that tracks the JSON path, so that a duplicate key is reported at its path
+// (the last one would silently win otherwise). It is a SAX handler rather than a parser callback: nlohmann's callback
+// parser rescans the enclosing array at every object end, which made a 10^6-element array take minutes.
+// Syntax errors stop this pass quietly; the DOM pass that follows reports them with their position.
+class DuplicateKeyCheck : public nlohmann::json_sax<nlohmann::json> {
 public:
-  explicit DuplicateKeyGuard(const std::string& source) : source_(&source) {}
+  explicit DuplicateKeyCheck(const std::string& source) : source_(&source) {}
 
-  bool operator()(int /*depth*/, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
-    using Event = nlohmann::json::parse_event_t;
-    switch (event) {
-      case Event::object_start:
-      case Event::array_start:
-        enter_element();
-        frames_.push_back({event == Event::object_start, {}, {}, 0});
-        break;
-      case Event::object_end:
-      case Event::array_end:
-        frames_.pop_back();
-        break;
-      case Event::key: {
-        Frame& frame = frames_.back();
-        frame.key = parsed.get<std::string>();
-        if (!frame.keys.insert(frame.key).second) {
-          throw InputError(*source_, path(), "duplicate key \"" + shortened(frame.key) + "\" (each key once per object)");
-        }
-        break;
-      }
-      case Event::value:
-        enter_element();
-        break;
+  bool null() override { return value(); }
+  bool boolean(bool /*unused*/) override { return value(); }
+  bool number_integer(number_integer_t /*unused*/) override { return value(); }
+  bool number_unsigned(number_unsigned_t /*unused*/) override { return value(); }
+  bool number_float(number_float_t /*unused*/, const string_t& /*unused*/) override { return value(); }
+  bool string(string_t& /*unused*/) override { return value(); }
+  bool binary(binary_t& /*unused*/) override { return value(); }
+  bool start_object(std::size_t /*unused*/) override { return open(true); }
+  bool start_array(std::size_t /*unused*/) override { return open(false); }
+  bool end_object() override { return close(); }
+  bool end_array() override { return close(); }
+  bool key(string_t& name) override {
+    Frame& frame = frames_.back();
+    frame.key = name;
+    if (!frame.keys.insert(name).second) {
+      throw InputError(*source_, path(), "duplicate key \"" + shortened(name) + "\" (each key once per object)");
     }
     return true;
+  }
+  bool parse_error(std::size_t /*unused*/, const std::string& /*unused*/,
+                   const nlohmann::detail::exception& /*unused*/) override {
+    return false;
   }
 
 private:
@@ -86,6 +85,19 @@ private:
     std::string key;
     std::size_t next_index;  // arrays: the index of the next element
   };
+  bool value() {
+    enter_element();
+    return true;
+  }
+  bool open(bool object) {
+    enter_element();
+    frames_.push_back({object, {}, {}, 0});
+    return true;
+  }
+  bool close() {
+    frames_.pop_back();
+    return true;
+  }
   // A value starts inside an array: count it, so that paths name the element.
   void enter_element() {
     if (!frames_.empty() && !frames_.back().object) ++frames_.back().next_index;
@@ -111,7 +123,9 @@ nlohmann::json parse_json(std::string_view text, const std::string& source) {
   // A UTF-8 byte order mark is accepted, as in the CSV reader.
   if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
   try {
-    return nlohmann::json::parse(text.begin(), text.end(), DuplicateKeyGuard(source));
+    DuplicateKeyCheck check(source);
+    nlohmann::json::sax_parse(text.begin(), text.end(), &check);
+    return nlohmann::json::parse(text.begin(), text.end());
   } catch (const nlohmann::json::parse_error& e) {
     // nlohmann's byte is 1-based and points just past the offending character.
     const std::size_t byte = e.byte > 0 ? e.byte - 1 : 0;
