@@ -4,6 +4,8 @@
 // accept only what they promise, so that no value is ever wrapped, clamped or replaced by a default. Their
 // messages read `--modules: expected an integer from 1 to 10000000, got -1` (CLI11 puts the option's name first).
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <fmt/format.h>
@@ -67,5 +69,15 @@ inline CLI::Validator real_in(double lo, double hi, bool exclude_lo = false) {
 
 /// The largest finite value a "no upper limit" real option accepts, printed short.
 inline constexpr double kLargeReal = 1e300;
+
+/// When the process started (dynamic initialisation, before main): a `--time-limit` is a limit on the whole
+/// command, reading and checking included, so commands pass the library what is left of it.
+inline const std::chrono::steady_clock::time_point kProcessStart = std::chrono::steady_clock::now();
+
+/// What is left of a command's time limit of `seconds` (never negative).
+inline double left_of_time_limit(double seconds) {
+  const std::chrono::duration<double> spent = std::chrono::steady_clock::now() - kProcessStart;
+  return std::max(0.0, seconds - spent.count());
+}
 
 }  // namespace mrs::cli

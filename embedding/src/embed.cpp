@@ -321,7 +321,7 @@ Route run_spanning(const graph::Design& sub, const graph::Design& super, const E
       return route;
     }
     const graph::Design tree = graph::random_spanning_tree(super, p.seed + i);
-    detail::TreeOutcome t = detail::set_two_pass(sub, tree, detail::TreeLimits{deadline});
+    detail::TreeOutcome t = detail::set_two_pass(sub, tree, detail::TreeLimits{deadline, p.table_memory_limit_bytes});
     route.iterations += t.iterations;
     route.messages += t.messages;
     if (t.answer == Answer::yes) {
@@ -433,12 +433,12 @@ EmbedResult decide(const graph::Design& sub, const graph::Design& super, const E
       case Algorithm::set_naive:
       case Algorithm::fset:
       case Algorithm::fset_ranked:
-        route = run_tree(sub, super, params.algorithm, params, detail::TreeLimits{deadline});
+        route = run_tree(sub, super, params.algorithm, params, detail::TreeLimits{deadline, params.table_memory_limit_bytes});
         break;
       case Algorithm::exact:
         if (sub_tree && super_tree) {
           // The general search is exponential where SET is polynomial and exact on trees: same question, so SET.
-          route = run_tree(sub, super, Algorithm::set, params, detail::TreeLimits{deadline});
+          route = run_tree(sub, super, Algorithm::set, params, detail::TreeLimits{deadline, params.table_memory_limit_bytes});
           route.note = "--algorithm exact on two trees: routed to exact SET (same answer, polynomial)" +
                        (route.note.empty() ? "" : "; " + route.note);
         } else {
@@ -460,7 +460,7 @@ EmbedResult decide(const graph::Design& sub, const graph::Design& super, const E
           route.algorithm = Algorithm::spanning;
           route.note = "the sub-design is not a tree, so no answer on spanning trees of the super-design is sound";
         } else if (super_tree) {
-          route = run_tree(sub, super, Algorithm::set, params, detail::TreeLimits{deadline});
+          route = run_tree(sub, super, Algorithm::set, params, detail::TreeLimits{deadline, params.table_memory_limit_bytes});
           route.algorithm = Algorithm::spanning;
           route.note = "the super-design is its own spanning tree, so SET's answer is exact";
         } else if (!graph::is_connected(super)) {
@@ -472,7 +472,7 @@ EmbedResult decide(const graph::Design& sub, const graph::Design& super, const E
         break;
       case Algorithm::automatic:
         if (sub_tree && super_tree) {
-          route = run_tree(sub, super, Algorithm::set, params, detail::TreeLimits{deadline});
+          route = run_tree(sub, super, Algorithm::set, params, detail::TreeLimits{deadline, params.table_memory_limit_bytes});
           route.note = "both designs are trees: exact SET" + (route.note.empty() ? "" : "; " + route.note);
         } else {
           route = run_pipeline(sub, super, sub_tree, params, deadline);

@@ -11,6 +11,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <memory>
+#include <new>
 #include <map>
 #include <numeric>
 #include <random>
@@ -27,28 +30,40 @@ constexpr std::uint32_t kNone = UINT32_MAX;
 
 bool past(const TreeLimits& limits) { return limits.deadline && Clock::now() >= *limits.deadline; }
 
-/// A dense bit matrix, one row per sub module.
+std::string mebibytes(std::uint64_t bytes) {
+  return std::to_string((bytes + (1U << 20) - 1) >> 20) + " MiB";
+}
+
+/// A dense bit matrix, one row per sub module. The words come from calloc, whose large blocks are fresh zero
+/// pages: nothing is touched before a row is written, so allocating 300 MB costs no time up front and a time
+/// limit is kept from the first row on (a zeroing std::vector spent seconds in page faults before the first
+/// deadline check).
 class BitTable {
 public:
-  BitTable(std::size_t rows, std::size_t cols) : stride_((cols + 63) / 64), words_(rows * stride_, 0) {}
+  BitTable(std::size_t rows, std::size_t cols)
+      : stride_((cols + 63) / 64),
+        words_(static_cast<std::uint64_t*>(std::calloc(std::max<std::size_t>(rows * stride_, 1), sizeof(std::uint64_t)))) {
+    if (!words_) throw std::bad_alloc();
+  }
   [[nodiscard]] bool get(std::size_t r, std::size_t c) const {
     return ((words_[r * stride_ + c / 64] >> (c % 64)) & 1U) != 0;
   }
   void set(std::size_t r, std::size_t c) { words_[r * stride_ + c / 64] |= std::uint64_t{1} << (c % 64); }
-  void clear_row(std::size_t r) {
-    std::fill_n(words_.begin() + static_cast<std::ptrdiff_t>(r * stride_), stride_, std::uint64_t{0});
-  }
+  void clear_row(std::size_t r) { std::fill_n(words_.get() + r * stride_, stride_, std::uint64_t{0}); }
   /// Sets every bit of row r (bits past the last column too; nobody reads them).
-  void fill_row(std::size_t r) {
-    std::fill_n(words_.begin() + static_cast<std::ptrdiff_t>(r * stride_), stride_, ~std::uint64_t{0});
+  void fill_row(std::size_t r) { std::fill_n(words_.get() + r * stride_, stride_, ~std::uint64_t{0}); }
+  [[nodiscard]] static std::uint64_t bytes(std::size_t rows, std::size_t cols) {
+    return static_cast<std::uint64_t>(rows) * ((cols + 63) / 64) * sizeof(std::uint64_t);
   }
 
 private:
+  struct Free {
+    void operator()(std::uint64_t* p) const { std::free(p); }
+  };
   std::size_t stride_;
-  std::vector<std::uint64_t> words_;
+  std::unique_ptr<std::uint64_t[], Free> words_;
 };
 
-/// S1 rooted at r1: parents, children (CSR) and a post-order (children before parents).
 struct RootedSub {
   std::uint32_t root = 0;
   std::vector<std::uint32_t> parent;
@@ -301,6 +316,13 @@ private:
 /// The tables R and D with the passes that fill them and the witness recovery that reads them.
 class SetTables {
 public:
+  /// Bytes of R and D for these designs, known before anything is allocated.
+  [[nodiscard]] static std::uint64_t table_bytes(const graph::Design& sub, const graph::Design& super) {
+    const std::uint64_t n2 = super.module_count();
+    const std::uint64_t directed = 2 * super.link_count();
+    return BitTable::bytes(sub.module_count(), directed + n2) + BitTable::bytes(sub.module_count(), directed);
+  }
+
   SetTables(const graph::Design& sub, const graph::Design& super, std::uint32_t r1)
       : s1_(root_sub(sub, r1)),
         s2_(make_super(super)),
@@ -592,9 +614,22 @@ std::vector<std::uint32_t> root_order(const SetTables& t, RootOrder order, doubl
   return roots;
 }
 
+/// Undecided, before anything is allocated, when the tables would exceed the memory limit.
+std::optional<TreeOutcome> over_memory_limit(const graph::Design& sub, const graph::Design& super,
+                                             const TreeLimits& limits) {
+  const std::uint64_t need = SetTables::table_bytes(sub, super);
+  if (need <= limits.table_bytes_limit) return std::nullopt;
+  TreeOutcome out;
+  out.answer = Answer::undecided;
+  out.note = "the SET tables would need " + mebibytes(need) + ", above the memory limit of " +
+             mebibytes(limits.table_bytes_limit) + " (EmbedParams::table_memory_limit_bytes, --memory-limit)";
+  return out;
+}
+
 }  // namespace
 
 TreeOutcome set_two_pass(const graph::Design& sub, const graph::Design& super, const TreeLimits& limits) {
+  if (auto refused = over_memory_limit(sub, super, limits)) return *refused;
   SetTables t(sub, super, 0);
   const SuperRooting rooting = root_super(t.super_tree(), 0);
   TreeOutcome out;
@@ -631,6 +666,7 @@ TreeOutcome set_two_pass(const graph::Design& sub, const graph::Design& super, c
 
 TreeOutcome set_rootings(const graph::Design& sub, const graph::Design& super, RootOrder order, double ts_percent,
                          std::uint64_t seed, const TreeLimits& limits) {
+  if (auto refused = over_memory_limit(sub, super, limits)) return *refused;
   const std::uint32_t r1 = order == RootOrder::ranked ? ranked_sub_root(sub) : 0;
   SetTables t(sub, super, r1);
   const std::vector<std::uint32_t> roots = root_order(t, order, ts_percent, seed);

@@ -24,6 +24,7 @@ enum class RootOrder {
 /// Limits shared by the tree algorithms.
 struct TreeLimits {
   std::optional<std::chrono::steady_clock::time_point> deadline;  ///< undecided once passed
+  std::uint64_t table_bytes_limit = UINT64_MAX;                   ///< undecided, before allocating, above it
 };
 
 /// What a tree algorithm found. `witness` is set exactly when answer == yes (not yet checked by proofs/).

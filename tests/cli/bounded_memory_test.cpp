@@ -44,6 +44,35 @@ TEST(BoundedMemory, ClusterOnSixteenThousandModulesRunsInOneGib) {
   EXPECT_GT(out["transition"][0]["packets_by_phase"]["neighbour_discovery"].get<std::uint64_t>(), 0U);
 }
 
+// Issue 14 item 12: SET's tables are |M1|·(5|M2| - 4) bits, 3 GB for a 5·10^4-module chain into a 10^5-module
+// one. Above --memory-limit (1024 MiB by default) every tree algorithm answers undecided before allocating.
+TEST(BoundedMemory, EmbedOfLongChainsAnswersUndecidedAtItsTableMemoryLimit) {
+  TempDir dir;
+  const auto small = dir.file("chain50000.json");
+  const auto large = dir.file("chain100000.json");
+  ASSERT_EQ(run_tool("generate chain --modules 50000 -o " + small).exit_code, 0);
+  ASSERT_EQ(run_tool("generate chain --modules 100000 -o " + large).exit_code, 0);
+  for (const std::string algorithm : {"auto", "set", "set-naive", "fset", "fset-ranked"}) {
+    const auto run = run_tool("embed " + small + " " + large + " --algorithm " + algorithm, one_gib());
+    EXPECT_EQ(run.exit_code, 3) << algorithm << ": " << run.err;
+    EXPECT_NE(run.out.find("above the memory limit of 1024 MiB"), std::string::npos) << algorithm << ": " << run.out;
+  }
+}
+
+TEST(BoundedMemory, TheTableMemoryLimitIsTheOneGiven) {
+  TempDir dir;
+  const auto small = dir.file("chain2000.json");
+  const auto large = dir.file("chain4000.json");
+  ASSERT_EQ(run_tool("generate chain --modules 2000 -o " + small).exit_code, 0);
+  ASSERT_EQ(run_tool("generate chain --modules 4000 -o " + large).exit_code, 0);
+  // 2000 · (5 · 4000 - 4) bits ≈ 4.8 MiB of tables: refused at 1 MiB, decided at the default.
+  const auto tight = run_tool("embed " + small + " " + large + " --memory-limit 1");
+  EXPECT_EQ(tight.exit_code, 3) << tight.err;
+  EXPECT_NE(tight.out.find("the SET tables would need 5 MiB, above the memory limit of 1 MiB"), std::string::npos)
+      << tight.out;
+  EXPECT_EQ(run_tool("embed " + small + " " + large).exit_code, 0);
+}
+
 TEST(BoundedMemory, DecideWithAPeriodOfOneBillionHoldsOnlyTheReadings) {
   TempDir dir;
   const auto config = dir.write("period.json", R"({

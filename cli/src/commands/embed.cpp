@@ -28,6 +28,7 @@ struct EmbedOptions {
   double ts = 10.0;
   std::uint64_t seed = 1;
   std::optional<double> time_limit;
+  std::uint64_t memory_limit_mib = 1024;
   bool json = false;
 };
 
@@ -113,6 +114,9 @@ const mrs::cli::CommandRegistrar kEmbed{"embed", 30, [](CLI::App& app) {
       ->check(mrs::cli::integer_in(0, mrs::cli::kMaxSeed));
   sub->add_option("--time-limit", options->time_limit, "seconds before answering undecided (default: none)")
       ->check(mrs::cli::real_in(0, 1e9));
+  sub->add_option("--memory-limit", options->memory_limit_mib,
+                  "MiB the tree algorithms' tables may take before answering undecided (default 1024)")
+      ->check(mrs::cli::integer_in(1, 1 << 24));
   sub->add_flag("--json", options->json, "machine-readable output");
   return mrs::cli::Handler{[options] {
     if (options->sub == "-" && options->super == "-") {
@@ -124,7 +128,9 @@ const mrs::cli::CommandRegistrar kEmbed{"embed", 30, [](CLI::App& app) {
     params.algorithm = *mrs::embedding::algorithm_from_string(options->algorithm);
     params.ts_percent = options->ts;
     params.seed = options->seed;
-    params.time_limit_seconds = options->time_limit;
+    // The limit covers the whole command: what reading the designs took is spent.
+    if (options->time_limit) params.time_limit_seconds = mrs::cli::left_of_time_limit(*options->time_limit);
+    params.table_memory_limit_bytes = options->memory_limit_mib << 20;
     const mrs::embedding::EmbedResult result = mrs::embedding::decide(sub_design, super_design, params);
     if (options->json) {
       std::cout << to_json(sub_design, super_design, result).dump(2) << '\n';

@@ -57,6 +57,9 @@ struct EmbedParams {
   std::uint64_t monomorphism_node_limit = 2'000'000;
   /// Coordinate values the stretched-placement stage may try inside `automatic` (at most half of the time left).
   std::uint64_t stretch_node_limit = 500'000;
+  /// Bytes the tree algorithms' tables R and D may take (|M1|·(5|M2| - 4) bits): above it they answer undecided
+  /// before allocating anything. 1 GiB holds 10^4 sub modules against 1.7·10^5 super modules.
+  std::uint64_t table_memory_limit_bytes = std::uint64_t{1} << 30;
   /// Cheap necessary conditions (sizes, degree counts, leaf counts of trees, a cycle into a forest) may answer
   /// no before any algorithm runs. Turn off to measure an algorithm's own work on such pairs.
   bool necessary_conditions = true;
