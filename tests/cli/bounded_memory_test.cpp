@@ -8,14 +8,7 @@
 
 #include "tool_runner.hpp"
 
-#if defined(__SANITIZE_ADDRESS__)
-#define MRS_TEST_SANITIZED 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(memory_sanitizer) || __has_feature(thread_sanitizer)
-#define MRS_TEST_SANITIZED 1
-#endif
-#endif
-
+#include "mrs/test_support/sanitized.hpp"
 namespace mrs::testing {
 namespace {
 
@@ -97,6 +90,7 @@ TEST(BoundedMemory, DecideWithAPeriodOfOneBillionHoldsOnlyTheReadings) {
 // Item 9: A* stops at its memory budget (192 MiB of stored states) and answers undecided, instead of growing until
 // the machine runs out of memory.
 TEST(BoundedMemory, AStarOnThirtyModulesAnswersUndecidedAtItsMemoryBudget) {
+  if (kSanitized) GTEST_SKIP() << "filling A*'s 192 MiB budget takes six minutes under ASan; the release run checks it";
   TempDir dir;
   const auto chair = dir.file("chair.json"), table = dir.file("table.json");
   ASSERT_EQ(run_tool("generate chair --modules 30 -o " + chair).exit_code, 0);

@@ -11,6 +11,7 @@
 #include "mrs/core/error.hpp"
 #include "mrs/graph/algorithms.hpp"
 #include "mrs/graph/catalogue.hpp"
+#include "mrs/test_support/sanitized.hpp"
 
 namespace mrs::graph {
 namespace {
@@ -287,7 +288,9 @@ TEST(Catalogue, ScenarioMorphologiesCarryTheSameFunctionsAndKeepTheirProportions
   const std::vector<std::vector<std::string>> scenarios{
       {"chair", "table", "cane"}, {"mtran-chair", "wall", "stroller"}, {"boat", "wheel", "snake"}};
   std::map<std::string, std::pair<double, double>> band;  // kind -> (lowest, highest) long/middle side ratio
-  for (std::size_t n = 10; n <= 1000; ++n) {
+  // Every μ in release; every 7th under the sanitizers (seven minutes otherwise), the ends included.
+  const std::size_t stride = mrs::testing::kSanitized ? 7 : 1;
+  for (std::size_t n = 10; n <= 1000; n = (n < 1000 && n + stride > 1000) ? 1000 : n + stride) {
     for (const auto& kinds : scenarios) {
       std::map<std::string, std::size_t> first;
       for (const auto& kind : kinds) {
