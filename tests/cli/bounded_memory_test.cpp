@@ -52,6 +52,25 @@ TEST(BoundedMemory, EmbedOfLongChainsAnswersUndecidedAtItsTableMemoryLimit) {
   }
 }
 
+// Issue 14 item 12: a --time-limit covers the whole command. Before, 300 MB of zeroed tables cost 5-6 s of page
+// faults before SET's first deadline check, so `--time-limit 1` took 6 s on this pair. The bound of 3 s for a
+// 0.5 s limit leaves room for reading the 6·10^4 modules (0.3 s) on a loaded CI machine and still catches that.
+TEST(BoundedMemory, EmbedKeepsItsTimeLimitOnLongChains) {
+  TempDir dir;
+  const auto small = dir.file("chain10000.json");
+  const auto large = dir.file("chain50000.json");
+  ASSERT_EQ(run_tool("generate chain --modules 10000 -o " + small).exit_code, 0);
+  ASSERT_EQ(run_tool("generate chain --modules 50000 -o " + large).exit_code, 0);
+  for (const std::string algorithm : {"auto", "set", "set-naive", "fset", "fset-ranked"}) {
+    const auto run = run_tool("embed " + small + " " + large + " --time-limit 0.5 --algorithm " + algorithm);
+    EXPECT_EQ(run.exit_code, 3) << algorithm << ": " << run.err;
+    EXPECT_NE(run.out.find("time limit reached"), std::string::npos) << algorithm << ": " << run.out;
+    if (!kSanitized) {
+      EXPECT_LT(run.seconds, 3.0) << algorithm;
+    }
+  }
+}
+
 TEST(BoundedMemory, TheTableMemoryLimitIsTheOneGiven) {
   TempDir dir;
   const auto small = dir.file("chain2000.json");

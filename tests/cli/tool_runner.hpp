@@ -1,6 +1,7 @@
 #pragma once
 // Runs the `mrs` tool with a shell command line and captures its exit code, standard output and standard error.
 #include <array>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -13,6 +14,7 @@ struct ToolRun {
   int exit_code = -1;
   std::string out;
   std::string err;
+  double seconds = 0.0;  ///< wall time of the whole command
 };
 
 inline std::string slurp(const std::filesystem::path& path) {
@@ -27,8 +29,10 @@ inline ToolRun run_tool(const std::string& arguments, const std::string& before 
   const auto err_file = dir / ("mrs-test-err-" + std::to_string(::getpid()));
   const std::string command = before + std::string(MRS_TOOL) + " " + arguments + " >" + out_file.string() + " 2>" +
                               err_file.string();
+  const auto start = std::chrono::steady_clock::now();
   const int status = std::system(command.c_str());
   ToolRun run;
+  run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   run.out = slurp(out_file);
   run.err = slurp(err_file);
