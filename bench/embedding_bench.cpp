@@ -157,6 +157,15 @@ void run_decision(benchmark::State& state, Algorithm algorithm, bool yes, std::s
   state.counters["rootings"] = static_cast<double>(result.stats.iterations);
   state.counters["messages"] = static_cast<double>(result.stats.messages);
   state.counters["energy"] = result.stats.energy;
+  if (const auto& f = result.stats.fset) {  // FSET's two stages, separately (SPEC §2)
+    state.counters["stage1_messages"] = static_cast<double>(f->training_messages);
+    state.counters["stage1_seconds"] = f->training_seconds;
+    state.counters["stage1_candidates"] = static_cast<double>(f->candidates);
+    state.counters["stage2_rootings"] = static_cast<double>(f->formation_iterations);
+    state.counters["stage2_messages"] = static_cast<double>(f->formation_messages);
+    state.counters["stage2_seconds"] = f->formation_seconds;
+    state.counters["first_candidate_succeeded"] = f->first_candidate_succeeded ? 1.0 : 0.0;
+  }
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   state.SetLabel(mrs::embedding::to_string(result.answer));
@@ -185,7 +194,8 @@ int register_grid() {
         };
         add(Algorithm::set, 0);
         add(Algorithm::set_naive, 0);
-        for (const double ts : kTs) add(Algorithm::fset, ts);
+        for (const double ts : kTs) add(Algorithm::fset, ts);          // Algorithm 6
+        for (const double ts : kTs) add(Algorithm::fset_uniform, ts);  // the earlier reading
         add(Algorithm::fset_ranked, 0);
       }
     }

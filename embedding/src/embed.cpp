@@ -29,7 +29,8 @@ constexpr double kEnergyPerMessage = 0.2;
 constexpr double kEnergyPerEmbeddedModule = 0.8;
 
 bool tree_only(Algorithm a) {
-  return a == Algorithm::set || a == Algorithm::set_naive || a == Algorithm::fset || a == Algorithm::fset_ranked;
+  return a == Algorithm::set || a == Algorithm::set_naive || a == Algorithm::fset || a == Algorithm::fset_uniform ||
+         a == Algorithm::fset_ranked;
 }
 
 bool is_forest(const graph::Design& d) { return d.link_count() + graph::component_count(d) == d.module_count(); }
@@ -209,11 +210,16 @@ struct Route {
   std::string note;
   Stage stage = Stage::empty;
   std::uint64_t placement_trials = 0;
+  std::optional<FsetStageStats> fset = std::nullopt;
+  bool exact = true;
 };
 
 Route from_tree(detail::TreeOutcome&& t, Algorithm algorithm) {
-  return Route{t.answer,   algorithm, std::move(t.witness), t.iterations, t.messages, 0, std::move(t.note),
-               algorithm == Algorithm::set ? Stage::set : Stage::set_rootings};
+  Route route{t.answer,   algorithm, std::move(t.witness), t.iterations, t.messages, 0, std::move(t.note),
+              algorithm == Algorithm::set ? Stage::set : Stage::set_rootings};
+  route.fset = t.fset;
+  route.exact = t.exact;
+  return route;
 }
 
 Route run_tree(const graph::Design& sub, const graph::Design& super, Algorithm algorithm, const EmbedParams& p,
@@ -223,6 +229,9 @@ Route run_tree(const graph::Design& sub, const graph::Design& super, Algorithm a
       return from_tree(detail::set_rootings(sub, super, detail::RootOrder::random, p.ts_percent, p.seed, limits),
                        algorithm);
     case Algorithm::fset:
+      return from_tree(
+          detail::fset_two_stage(sub, super, p.ts_percent, p.seed, p.fset_stop_after_candidates, limits), algorithm);
+    case Algorithm::fset_uniform:
       return from_tree(
           detail::set_rootings(sub, super, detail::RootOrder::fset_sample, p.ts_percent, p.seed, limits), algorithm);
     case Algorithm::fset_ranked:
@@ -432,6 +441,7 @@ EmbedResult decide(const graph::Design& sub, const graph::Design& super, const E
       case Algorithm::set:
       case Algorithm::set_naive:
       case Algorithm::fset:
+      case Algorithm::fset_uniform:
       case Algorithm::fset_ranked:
         route = run_tree(sub, super, params.algorithm, params, detail::TreeLimits{deadline, params.table_memory_limit_bytes});
         break;
@@ -490,6 +500,8 @@ EmbedResult decide(const graph::Design& sub, const graph::Design& super, const E
   result.stats.iterations = route.iterations;
   result.stats.messages = route.messages;
   result.stats.nodes = route.nodes;
+  result.stats.fset = route.fset;
+  result.exact = route.exact;
   if (route.answer == Answer::yes) {
     // The gate: no yes leaves the library unless the independent checker accepts it on the original designs.
     MRS_ASSERT(route.witness.has_value(), "a yes must carry a witness");
@@ -517,6 +529,7 @@ std::string to_string(Algorithm algorithm) {
     case Algorithm::set: return "set";
     case Algorithm::set_naive: return "set-naive";
     case Algorithm::fset: return "fset";
+    case Algorithm::fset_uniform: return "fset-uniform";
     case Algorithm::fset_ranked: return "fset-ranked";
     case Algorithm::exact: return "exact";
     case Algorithm::spanning: return "spanning";
@@ -528,7 +541,7 @@ std::string to_string(Algorithm algorithm) {
 }
 
 std::optional<Algorithm> algorithm_from_string(const std::string& name) {
-  for (const Algorithm a : {Algorithm::automatic, Algorithm::set, Algorithm::set_naive, Algorithm::fset,
+  for (const Algorithm a : {Algorithm::automatic, Algorithm::set, Algorithm::set_naive, Algorithm::fset, Algorithm::fset_uniform,
                             Algorithm::fset_ranked, Algorithm::exact, Algorithm::spanning, Algorithm::placement,
                             Algorithm::monomorphism, Algorithm::stretch}) {
     if (to_string(a) == name) return a;

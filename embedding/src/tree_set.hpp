@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "mrs/embedding/embed.hpp"
 #include "mrs/graph/design.hpp"
@@ -34,12 +35,35 @@ struct TreeOutcome {
   std::uint64_t iterations = 0;  ///< rootings of S2 tried (two-pass SET: 1)
   std::uint64_t messages = 0;    ///< table values sent along directed links of S2
   std::string note;
+  std::optional<FsetStageStats> fset;  ///< the two stages of Algorithm 6 (fset only)
+  bool exact = true;                   ///< false only for fset's no after the candidates alone
 };
 
 /// Exact two-pass SET. Preconditions: both designs are trees (connected, n - 1 links), sub non-empty.
 /// Time O(|M1|·|M2|·d³) with d the maximum degree (one small bipartite matching per state); memory
 /// (|M1|·(5|M2| - 4)) bits for the tables R and D.
 [[nodiscard]] TreeOutcome set_two_pass(const graph::Design& sub, const graph::Design& super, const TreeLimits& limits);
+
+/// A training tree (Algorithm 6, stage 1): the subtree of `tree` spanning `sample` (the union of the paths
+/// between sampled modules), with its unsampled modules of degree 2 suppressed, so that it is a topological
+/// minor of `tree` (its unsampled modules have degree ≥ 3; its leaves are sampled). Module 0 is sample[0];
+/// `original[i]` is module i's id in `tree`. No cells (suppressing joins modules that are not face-adjacent).
+/// Preconditions: `tree` is a tree, `sample` non-empty with distinct ids. O(|tree|).
+struct TrainingTree {
+  graph::Design design;
+  std::vector<std::uint32_t> original;
+};
+[[nodiscard]] TrainingTree training_tree(const graph::Design& tree, const std::vector<std::uint32_t>& sample);
+
+/// FSET as the thesis' Algorithm 6 (SPEC §2), in our reading. Stage 1 (root selection): seeded samples of
+/// N_s = ⌈Ts·|M1|/100⌉ modules of each tree, the training trees spanning them (unsampled degree-2 modules
+/// suppressed), two-pass SET of the training sub-tree into the training super-tree; its candidates are the super
+/// modules w with R(r1', w | ⊥) true, ranked by how many states R(r1', w | x) hold. Stage 2 (morphology formation):
+/// naive-SET rootings of the full trees with S1 rooted at r1', S2 at the candidates first, then every other module
+/// in seeded random order: exact. With `stop_after_candidates` (the thesis' speed/error trade-off, §5.3.3) stage 2
+/// ends after the candidates, and a no is then not exact (`exact = false`).
+[[nodiscard]] TreeOutcome fset_two_stage(const graph::Design& sub, const graph::Design& super, double ts_percent,
+                                         std::uint64_t seed, bool stop_after_candidates, const TreeLimits& limits);
 
 /// The rooted variants: naive SET, FSET and ranked FSET. Same preconditions. Worst case O(|M1|·|M2|²·d³).
 /// `ts_percent` is used by RootOrder::fset_sample only; `seed` fixes every random choice.

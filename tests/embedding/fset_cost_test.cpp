@@ -55,7 +55,7 @@ TEST(CostModel, RankedFsetSkipsRootsThatFailANecessaryCondition) {
 
 TEST(CostModel, EveryRootedVariantStopsAtTheFirstSuccessfulRooting) {
   const graph::Design super = graph::random_polycube_tree(120, 4);
-  for (const Algorithm a : {Algorithm::set_naive, Algorithm::fset, Algorithm::fset_ranked}) {
+  for (const Algorithm a : {Algorithm::set_naive, Algorithm::fset, Algorithm::fset_uniform, Algorithm::fset_ranked}) {
     const EmbedResult r = run(super, super, a);
     ASSERT_EQ(r.answer, Answer::yes) << to_string(a);
     EXPECT_GE(r.stats.iterations, 1U);
@@ -91,7 +91,8 @@ TEST(Fset, TrainingSampleSizeMustBeAPercentage) {
 TEST(Limits, AZeroTimeLimitGivesUndecidedNeverAGuess) {
   const graph::Design sub = graph::random_polycube_tree(50, 5);
   const graph::Design super = graph::random_polycube_tree(200, 6);
-  for (const Algorithm a : {Algorithm::set, Algorithm::set_naive, Algorithm::fset, Algorithm::fset_ranked}) {
+  for (const Algorithm a : {Algorithm::set, Algorithm::set_naive, Algorithm::fset, Algorithm::fset_uniform,
+                            Algorithm::fset_ranked}) {
     EmbedParams p;
     p.algorithm = a;
     p.necessary_conditions = false;

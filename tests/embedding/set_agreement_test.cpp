@@ -106,8 +106,8 @@ std::string show(const graph::Design& sub, const graph::Design& super, std::uint
   return out.str();
 }
 
-constexpr std::array<Algorithm, 4> kTreeOnly{Algorithm::set, Algorithm::set_naive, Algorithm::fset,
-                                             Algorithm::fset_ranked};
+constexpr std::array<Algorithm, 5> kTreeOnly{Algorithm::set, Algorithm::set_naive, Algorithm::fset,
+                                             Algorithm::fset_uniform, Algorithm::fset_ranked};
 
 RC_GTEST_PROP(SetAgreement, SetNaiveSetFsetAndRankedFsetGiveOneAnswerOnEveryTreePair, ()) {
   const auto seed = *rc::gen::arbitrary<std::uint64_t>();
@@ -136,7 +136,7 @@ TEST(SetAgreement, TwoThousandFixedSeedTreePairsGiveOneAnswerAcrossAlgorithms) {
   for (std::uint64_t seed = 0; seed < 2000; ++seed) {
     const auto [sub, super] = tree_pair(seed * 7919 + 17, 10, 18);
     const EmbedResult reference = testing::run(sub, super, Algorithm::set, false, seed);
-    for (const Algorithm a : {Algorithm::set_naive, Algorithm::fset, Algorithm::fset_ranked}) {
+    for (const Algorithm a : {Algorithm::set_naive, Algorithm::fset, Algorithm::fset_uniform, Algorithm::fset_ranked}) {
       ASSERT_EQ(testing::run(sub, super, a, false, seed).answer, reference.answer)
           << to_string(a) << " " << show(sub, super, seed);
     }

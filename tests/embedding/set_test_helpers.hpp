@@ -30,8 +30,9 @@ inline graph::Design spider(const std::vector<std::size_t>& legs) {
 }
 
 /// Every algorithm that works on trees.
-inline constexpr std::array<Algorithm, 6> kTreeAlgorithms{Algorithm::set, Algorithm::set_naive, Algorithm::fset,
-                                                         Algorithm::fset_ranked, Algorithm::automatic,
+inline constexpr std::array<Algorithm, 7> kTreeAlgorithms{Algorithm::set, Algorithm::set_naive, Algorithm::fset,
+                                                         Algorithm::fset_uniform, Algorithm::fset_ranked,
+                                                         Algorithm::automatic,
                                                          Algorithm::spanning};
 
 /// decide() with one algorithm and, optionally, the necessary-condition short cuts off.

@@ -29,6 +29,7 @@ struct EmbedOptions {
   std::uint64_t seed = 1;
   std::optional<double> time_limit;
   std::uint64_t memory_limit_mib = 1024;
+  bool stop_after_candidates = false;
   bool json = false;
 };
 
@@ -67,6 +68,19 @@ nlohmann::ordered_json to_json(const mrs::graph::Design& sub, const mrs::graph::
                   {"nodes", r.stats.nodes},
                   {"placement_trials", r.stats.placement_trials},
                   {"stage", mrs::embedding::to_string(r.stage)}};
+  if (const auto& f = r.stats.fset) {
+    out["stats"]["fset"] = {{"sample", f->sample},
+                            {"training_sub_modules", f->training_sub_modules},
+                            {"training_super_modules", f->training_super_modules},
+                            {"training_messages", f->training_messages},
+                            {"training_seconds", f->training_seconds},
+                            {"candidates", f->candidates},
+                            {"first_candidate_succeeded", f->first_candidate_succeeded},
+                            {"formation_iterations", f->formation_iterations},
+                            {"formation_messages", f->formation_messages},
+                            {"formation_seconds", f->formation_seconds}};
+  }
+  out["exact"] = r.exact;
   out["note"] = r.note;
   return out;
 }
@@ -81,6 +95,15 @@ void print_text(const mrs::graph::Design& sub, const mrs::graph::Design& super, 
   if (!r.note.empty()) fmt::print("note        {}\n", r.note);
   fmt::print("work        {} iterations, {} messages, energy {:.1f}, {:.4f} s\n", r.stats.iterations,
              r.stats.messages, r.stats.energy, r.stats.seconds);
+  if (const auto& f = r.stats.fset) {
+    fmt::print("stage 1     samples of {} modules, training trees of {} and {} modules, {} messages, {:.4f} s: "
+               "{} candidate roots\n",
+               f->sample, f->training_sub_modules, f->training_super_modules, f->training_messages,
+               f->training_seconds, f->candidates);
+    fmt::print("stage 2     {} rootings, {} messages, {:.4f} s; first candidate {}\n", f->formation_iterations,
+               f->formation_messages, f->formation_seconds, f->first_candidate_succeeded ? "succeeded" : "did not succeed");
+  }
+  if (!r.exact) fmt::print("exact       no (stopped after stage 1's candidates)\n");
   if (!r.witness) return;
   fmt::print("verified    yes (proofs::check_embedding on the input designs)\n");
   fmt::print("mapping     sub -> super\n");
@@ -104,11 +127,13 @@ const mrs::cli::CommandRegistrar kEmbed{"embed", 30, [](CLI::App& app) {
   sub->add_option("sub", options->sub, "the sub-design (mrs-design-1 file, - for standard input)")->required();
   sub->add_option("super", options->super, "the super-design (mrs-design-1 file)")->required();
   sub->add_option("--algorithm", options->algorithm,
-                  "auto (default), set, set-naive, fset, fset-ranked (trees only), exact, spanning, placement, "
-                  "monomorphism, stretch")
-      ->check(CLI::IsMember({"auto", "set", "set-naive", "fset", "fset-ranked", "exact", "spanning", "placement",
+                  "auto (default), set, set-naive, fset (Algorithm 6), fset-uniform, fset-ranked (trees only), exact, "
+                  "spanning, placement, monomorphism, stretch")
+      ->check(CLI::IsMember({"auto", "set", "set-naive", "fset", "fset-uniform", "fset-ranked", "exact", "spanning", "placement",
                              "monomorphism", "stretch"}));
-  sub->add_option("--ts", options->ts, "FSET training sample, percent of the super-design's modules (default 10)")
+  sub->add_option("--ts", options->ts,
+                  "FSET's Ts: percent of the sub-design's modules sampled from each tree (fset), of the "
+                  "super-design's roots tried first (fset-uniform); default 10")
       ->check(mrs::cli::real_in(0, 100, true));
   sub->add_option("--seed", options->seed, "seed of root orders, samples and spanning trees (default 1)")
       ->check(mrs::cli::integer_in(0, mrs::cli::kMaxSeed));
@@ -117,6 +142,8 @@ const mrs::cli::CommandRegistrar kEmbed{"embed", 30, [](CLI::App& app) {
   sub->add_option("--memory-limit", options->memory_limit_mib,
                   "MiB the tree algorithms' tables may take before answering undecided (default 1024)")
       ->check(mrs::cli::integer_in(1, 1 << 24));
+  sub->add_flag("--stop-after-candidates", options->stop_after_candidates,
+               "fset: stop after stage 1's candidate roots (the thesis' speed/error trade-off; a no is then not exact)");
   sub->add_flag("--json", options->json, "machine-readable output");
   return mrs::cli::Handler{[options] {
     if (options->sub == "-" && options->super == "-") {
@@ -131,6 +158,7 @@ const mrs::cli::CommandRegistrar kEmbed{"embed", 30, [](CLI::App& app) {
     // The limit covers the whole command: what reading the designs took is spent.
     if (options->time_limit) params.time_limit_seconds = mrs::cli::left_of_time_limit(*options->time_limit);
     params.table_memory_limit_bytes = options->memory_limit_mib << 20;
+    params.fset_stop_after_candidates = options->stop_after_candidates;
     const mrs::embedding::EmbedResult result = mrs::embedding::decide(sub_design, super_design, params);
     if (options->json) {
       std::cout << to_json(sub_design, super_design, result).dump(2) << '\n';

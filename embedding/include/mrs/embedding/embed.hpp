@@ -22,7 +22,8 @@ enum class Algorithm {
                 ///< tree sub), monomorphism, stretched placement, then exact, sharing one deadline (see Stage)
   set,          ///< exact two-pass SET (trees only)
   set_naive,    ///< the thesis' baseline: bottom-up pass per rooting of super, random order (trees only)
-  fset,         ///< the thesis' FSET: a Ts% training sample of roots first, then the rest (trees only)
+  fset,         ///< the thesis' FSET, Algorithm 6: training trees pick root candidates, then rootings (trees only)
+  fset_uniform, ///< the earlier reading of FSET: a uniform Ts% sample of S2 roots first, then the rest (trees only)
   fset_ranked,  ///< FSET with roots ranked by necessary conditions (trees only)
   exact,        ///< complete search for general graphs under limits
   spanning,     ///< the thesis' method: SET on spanning trees of super; sound only for yes with a tree sub
@@ -47,7 +48,10 @@ enum class Stage {
 /// Parameters; every field has a default.
 struct EmbedParams {
   Algorithm algorithm = Algorithm::automatic;
-  double ts_percent = 10.0;            ///< FSET training sample size Ts, percent of |M2|
+  double ts_percent = 10.0;            ///< FSET's Ts: percent of |M1| sampled (fset), of |M2| (fset-uniform)
+  /// fset only: stop after stage 1's candidates (the thesis' speed/error trade-off, §5.3.3); a no is then not
+  /// exact and EmbedResult::exact says so.
+  bool fset_stop_after_candidates = false;
   std::uint64_t seed = 1;              ///< random root order, samples, spanning trees
   std::optional<double> time_limit_seconds;  ///< none: no time limit
   std::uint64_t node_limit = 50'000'000;     ///< search nodes of the exact search before `undecided`
@@ -65,6 +69,20 @@ struct EmbedParams {
   bool necessary_conditions = true;
 };
 
+/// The two stages of FSET (Algorithm 6), reported separately (SPEC §2).
+struct FsetStageStats {
+  std::size_t sample = 0;                 ///< N_s modules sampled from each tree
+  std::size_t training_sub_modules = 0;   ///< modules of the training trees S1' and S2'
+  std::size_t training_super_modules = 0;
+  std::uint64_t training_messages = 0;    ///< stage 1: the two-pass table on the training trees (one iteration)
+  double training_seconds = 0.0;
+  std::size_t candidates = 0;             ///< candidate roots r2 from stage 1
+  bool first_candidate_succeeded = false;
+  std::uint64_t formation_iterations = 0; ///< stage 2: rootings of the full S2 tried
+  std::uint64_t formation_messages = 0;
+  double formation_seconds = 0.0;
+};
+
 /// Work counters (SPEC §2 cost model): a message is one table value sent along one directed link of S2;
 /// energy = 0.2 per message + 0.8 per module of S1 when it embeds.
 struct EmbedStats {
@@ -74,6 +92,7 @@ struct EmbedStats {
   double seconds = 0.0;
   std::uint64_t nodes = 0;       ///< search nodes (exact search and monomorphism stage, summed)
   std::uint64_t placement_trials = 0;  ///< (rotation, anchor target) pairs the placement stage tried
+  std::optional<FsetStageStats> fset;  ///< fset only: stage 1 and stage 2 separately
 };
 
 struct EmbedResult {
@@ -83,13 +102,14 @@ struct EmbedResult {
   std::optional<proofs::EmbeddingWitness> witness; ///< present exactly when answer == yes, already checked
   EmbedStats stats;
   std::string note;                                ///< why undecided, or which route `automatic` took
+  bool exact = true;  ///< false only for a no of fset with fset_stop_after_candidates (the thesis' trade-off)
 };
 
 /// Decides whether `sub` embeds in `super`. Preconditions: none on shapes; a tree-only algorithm on a non-tree
 /// throws mrs::InputError (source "embed"). Never returns an unchecked yes.
 [[nodiscard]] EmbedResult decide(const graph::Design& sub, const graph::Design& super, const EmbedParams& params = {});
 
-/// Names for the command line and JSON: "auto", "set", "set-naive", "fset", "fset-ranked", "exact", "spanning",
+/// Names for the command line and JSON: "auto", "set", "set-naive", "fset", "fset-uniform", "fset-ranked", "exact", "spanning",
 /// "placement", "monomorphism", "stretch".
 [[nodiscard]] std::string to_string(Algorithm algorithm);
 [[nodiscard]] std::optional<Algorithm> algorithm_from_string(const std::string& name);
