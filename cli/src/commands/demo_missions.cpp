@@ -109,17 +109,27 @@ std::string period_table(const MissionRun& run) {
 
 // FSET against the thesis' SET (naive SET: re-rooting in random order) on yes-instances built by construction:
 // the sub-tree is the first |M1| modules of a spanning tree of a random polycube in breadth-first order (a
-// connected part of a tree is a subtree, so it embeds).
+// connected part of a tree is a subtree, so it embeds). FSET is measured in both readings (Algorithm 6 and a
+// uniform sample of roots), ranked FSET beside them, and Algorithm 6 stopped after its candidates (the thesis'
+// speed/error trade-off) for its false-no rate.
+struct FsetWork {
+  double seconds = 0;
+  std::uint64_t iterations = 0;
+  double energy = 0;
+};
+
 struct FsetMeasure {
   std::size_t pairs = 0, sub = 0, super = 0;
-  double naive_seconds = 0, fset_seconds = 0;
-  std::uint64_t naive_iterations = 0, fset_iterations = 0;
-  double naive_energy = 0, fset_energy = 0;
+  FsetWork naive, fset, uniform, ranked;
   std::size_t disagreements = 0;  // both decided, different answers (a bug if ever non-zero)
-  std::size_t undecided = 0;      // pairs where either method hit the time limit (left out of the sums)
+  std::size_t undecided = 0;      // pairs where any method hit the time limit (left out of the sums)
+  std::size_t first_candidate = 0;  // Algorithm 6: the first candidate root succeeded
+  std::size_t stopped_false_no = 0;  // Algorithm 6 stopped after the candidates said no on a yes-pair
 };
 
 FsetMeasure measure_fset(bool quick) {
+  using mrs::embedding::Algorithm;
+  using mrs::embedding::Answer;
   FsetMeasure m;
   m.pairs = quick ? 2 : 4;
   m.super = quick ? 300 : 500;
@@ -136,22 +146,35 @@ FsetMeasure measure_fset(bool quick) {
     p.seed = s;
     p.time_limit_seconds = quick ? 1.0 : 5.0;
     p.necessary_conditions = false;  // measure the algorithms' own work
-    p.algorithm = mrs::embedding::Algorithm::set_naive;
-    const auto naive = mrs::embedding::decide(sub, super, p);
-    p.algorithm = mrs::embedding::Algorithm::fset;
     p.ts_percent = 10;
-    const auto fset = mrs::embedding::decide(sub, super, p);
-    if (naive.answer == mrs::embedding::Answer::undecided || fset.answer == mrs::embedding::Answer::undecided) {
+    const auto run = [&](Algorithm a) {
+      p.algorithm = a;
+      return mrs::embedding::decide(sub, super, p);
+    };
+    const auto naive = run(Algorithm::set_naive);
+    const auto fset = run(Algorithm::fset);
+    const auto uniform = run(Algorithm::fset_uniform);
+    const auto ranked = run(Algorithm::fset_ranked);
+    p.fset_stop_after_candidates = true;
+    const auto stopped = run(Algorithm::fset);
+    bool any_undecided = false;
+    for (const auto* r : {&naive, &fset, &uniform, &ranked}) any_undecided = any_undecided || r->answer == Answer::undecided;
+    if (any_undecided) {
       ++m.undecided;
       continue;
     }
-    if (naive.answer != fset.answer) ++m.disagreements;
-    m.naive_seconds += naive.stats.seconds;
-    m.fset_seconds += fset.stats.seconds;
-    m.naive_iterations += naive.stats.iterations;
-    m.fset_iterations += fset.stats.iterations;
-    m.naive_energy += naive.stats.energy;
-    m.fset_energy += fset.stats.energy;
+    for (const auto* r : {&fset, &uniform, &ranked}) m.disagreements += r->answer != naive.answer ? 1 : 0;
+    const auto add = [](FsetWork& w, const mrs::embedding::EmbedResult& r) {
+      w.seconds += r.stats.seconds;
+      w.iterations += r.stats.iterations;
+      w.energy += r.stats.energy;
+    };
+    add(m.naive, naive);
+    add(m.fset, fset);
+    add(m.uniform, uniform);
+    add(m.ranked, ranked);
+    if (fset.stats.fset && fset.stats.fset->first_candidate_succeeded) ++m.first_candidate;
+    if (naive.answer == Answer::yes && stopped.answer == Answer::no) ++m.stopped_false_no;
   }
   return m;
 }
@@ -348,26 +371,34 @@ void run_missions(mrs::cli::DemoContext& ctx) {
       "(rebuilt every transition) cost more than VP's single gradient or the centralised planner's unicasts (which "
       "stands in for OPF, whose public code is limited to about 8 modules). |\n",
       join(vs_baselines));
-  const double iters_less = f.naive_iterations == 0 ? 0 : 1.0 - static_cast<double>(f.fset_iterations) / static_cast<double>(f.naive_iterations);
+  const std::size_t decided = f.pairs - f.undecided;
   md += fmt::format(
-      "| FSET vs SET: iterations | ≥ 30 % fewer | naive SET {} vs FSET {} rootings over {} yes-pairs ({}, {} → {} "
-      "modules){}{} | {} |\n",
-      f.naive_iterations, f.fset_iterations, f.pairs - f.undecided, less_by(static_cast<double>(f.fset_iterations), static_cast<double>(f.naive_iterations)),
-      f.sub, f.super, f.disagreements == 0 ? "" : fmt::format(", {} answers differ", f.disagreements),
+      "| FSET vs SET: iterations (Fig. 5.9) | ≥ 30 % fewer | naive SET {} rootings; FSET (Algorithm 6) {} ({}); "
+      "FSET, uniform root sample {} ({}); ranked FSET {} ({}); over {} yes-pairs ({} → {} modules){}{} | Algorithm 6 "
+      "as we read it (SPEC §2: training trees on Ts = 10 % of |M1| sampled modules choose candidate roots); its "
+      "first candidate succeeded on {} of {} pairs. Stopped after the candidates (the thesis' trade-off), it "
+      "wrongly said no on {} of {} yes-pairs: the two samples are drawn independently, so the training super-tree rarely "
+      "holds the images of the training sub-tree and its candidates are weak; ranked FSET (ours) prunes roots by "
+      "necessary conditions instead. |\n",
+      f.naive.iterations, f.fset.iterations, less_by(static_cast<double>(f.fset.iterations), static_cast<double>(f.naive.iterations)),
+      f.uniform.iterations, less_by(static_cast<double>(f.uniform.iterations), static_cast<double>(f.naive.iterations)),
+      f.ranked.iterations, less_by(static_cast<double>(f.ranked.iterations), static_cast<double>(f.naive.iterations)),
+      decided, f.sub, f.super, f.disagreements == 0 ? "" : fmt::format(", {} answers differ", f.disagreements),
       f.undecided == 0 ? "" : fmt::format("; {} pair(s) hit the time limit and are left out", f.undecided),
-      iters_less >= 0.3 ? "consistent with the thesis on these pairs."
-                        : "FSET's training sample is drawn uniformly, as the thesis describes it, so it is only another "
-                          "random order of roots: it saves rootings only when the sample happens to hold a good "
-                          "root early, which on our polycube trees is less often than the thesis reports.");
+      f.first_candidate, decided, f.stopped_false_no, decided);
   md += fmt::format(
-      "| FSET vs SET: time | 10–37 % faster | naive SET {:.3f} s vs FSET {:.3f} s ({}) | measured once per pair "
-      "in this demo (see the embedding benchmarks for medians); the time follows the rootings tried. |\n",
-      f.naive_seconds, f.fset_seconds, less_by(f.fset_seconds, f.naive_seconds));
+      "| FSET vs SET: time (Fig. 5.8) | 10–37 % faster | naive SET {:.3f} s; FSET (Algorithm 6) {:.3f} s ({}); "
+      "uniform sample {:.3f} s ({}); ranked {:.3f} s ({}) | measured once per pair in this demo (the embedding "
+      "benchmark `mrs_embedding_bench` has medians on the thesis' grid); the time follows the rootings tried. |\n",
+      f.naive.seconds, f.fset.seconds, less_by(f.fset.seconds, f.naive.seconds), f.uniform.seconds,
+      less_by(f.uniform.seconds, f.naive.seconds), f.ranked.seconds, less_by(f.ranked.seconds, f.naive.seconds));
   md += fmt::format(
-      "| FSET vs SET: energy | up to 68 % less | naive SET {:.0f} vs FSET {:.0f} units ({}) | energy is the SPEC "
-      "§2 cost model (0.2 per message, 0.8 per embedded module), so it follows the messages, i.e. the rootings "
-      "tried. |\n\n",
-      f.naive_energy, f.fset_energy, less_by(f.fset_energy, f.naive_energy));
+      "| FSET vs SET: energy (Fig. 5.10) | up to 68 % less | naive SET {:.0f}; FSET (Algorithm 6) {:.0f} ({}); "
+      "uniform sample {:.0f} ({}); ranked {:.0f} ({}) units | energy is the SPEC §2 cost model (0.2 per message, "
+      "0.8 per embedded module), so it follows the messages, i.e. the rootings tried (Algorithm 6's stage 1 "
+      "included). |\n\n",
+      f.naive.energy, f.fset.energy, less_by(f.fset.energy, f.naive.energy), f.uniform.energy,
+      less_by(f.uniform.energy, f.naive.energy), f.ranked.energy, less_by(f.ranked.energy, f.naive.energy));
 }
 
 const mrs::cli::DemoRegistrar kMissions{"missions", 60, [](mrs::cli::DemoContext& ctx) { run_missions(ctx); }};
