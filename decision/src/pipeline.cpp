@@ -211,12 +211,18 @@ void SensingPipeline::process(const double* all_rows, std::size_t all_slots) {
       pmc_max_[k] = hi;
       pmc_segments_[k] += segments;
     }
+    // Algorithm 2 per slot: its vote, and in the event-driven mode a reconfiguration whenever it changes.
+    const auto slot_decision = [&](std::size_t event) {
+      ++event_votes_[event];
+      if (current_event_ && *current_event_ != event) ++event_switches_;
+      current_event_ = event;
+    };
     if (tabulated) {
-      for (std::size_t t = 0; t < slots; ++t) ++event_votes_[nearest_[codes_[t]]];
+      for (std::size_t t = 0; t < slots; ++t) slot_decision(nearest_[codes_[t]]);
     } else {
       for (std::size_t t = 0; t < slots; ++t) {
         table_.score({rows + t * beta, beta}, scratch_);
-        ++event_votes_[decide_event(scratch_, config_.events).event];
+        slot_decision(decide_event(scratch_, config_.events).event);
       }
     }
     in_period_ += slots;
@@ -264,6 +270,11 @@ PeriodReport SensingPipeline::close_period() {
   r.memberships = memberships(counts);
   r.decision = decide_periodic(r.memberships, config_.events);
   r.event_votes = event_votes_;
+  r.event_driven_reconfigurations = event_switches_;
+  r.event_driven_before_correction = current_event_.value_or(r.decision.event);
+  r.event_driven_corrected = current_event_ && *current_event_ != r.decision.event;
+  current_event_ = r.decision.event;  // Algorithm 3 corrects at the period's end
+  event_switches_ = 0;
   r.signed_scores.resize(beta);
   for (std::size_t k = 0; k < beta; ++k) {
     const auto& n = reached_[k];  // reached edges: 0..2 below (outermost first), 3..5 above (innermost first)

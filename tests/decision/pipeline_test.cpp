@@ -10,6 +10,7 @@
 
 #include "mrs/decision/io.hpp"
 #include "mrs/decision/pipeline.hpp"
+#include "mrs/decision/report.hpp"
 #include "mrs/decision/scenario.hpp"
 
 namespace mrs::decision {
@@ -105,6 +106,42 @@ TEST(Pipeline, RawReadingMembershipsScoreEveryReadingNotItsRepresentative) {
   const auto exact = run_pipeline(r, c).front();
   EXPECT_EQ(exact.memberships, exact.raw_memberships);
   EXPECT_EQ(exact.decision.event, exact.raw_decision.event);
+}
+
+// The event-driven mode (§3.5.2–3.5.3), by hand: per-slot events calm, calm, hot, calm | hot, hot, hot, calm.
+TEST(Pipeline, EventDrivenModeReconfiguresPerSlotAndAlgorithmThreeCorrectsAtThePeriodsEnd) {
+  DecisionConfig c;
+  c.period = 4;
+  c.detectors = {{"temperature", 0.01, 0.01, fig_3_3_score_table().edges(0)}};
+  c.events = {{"calm", {0}}, {"hot", {2}}};  // 20.0 scores 0, 23.0 scores 2 (22.8 ≤ 23 < 24.4)
+  Readings r;
+  r.source = "hand";
+  r.detectors = {"temperature"};
+  r.values = {20.0, 20.0, 23.0, 20.0, 23.0, 23.0, 23.0, 20.0};
+  const auto reports = run_pipeline(r, c);
+  ASSERT_EQ(reports.size(), 2U);
+  // Period 0: calm → hot → calm is two reconfigurations; Algorithm 3 (3/4 of the readings score 0) says calm,
+  // which the robot already is.
+  EXPECT_EQ(reports[0].event_driven_reconfigurations, 2U);
+  EXPECT_EQ(reports[0].event_driven_before_correction, 0U);
+  EXPECT_FALSE(reports[0].event_driven_corrected);
+  EXPECT_EQ(reports[0].decision.event, 0U);
+  // Period 1 starts in calm: → hot, then → calm at the last slot; Algorithm 3 says hot and corrects.
+  EXPECT_EQ(reports[1].event_driven_reconfigurations, 2U);
+  EXPECT_EQ(reports[1].event_driven_before_correction, 0U);
+  EXPECT_TRUE(reports[1].event_driven_corrected);
+  EXPECT_EQ(reports[1].decision.event, 1U);
+  const RunTotals t = totals(reports, c);
+  EXPECT_EQ(t.period_only_reconfigurations, 1U);
+  EXPECT_EQ(t.event_driven_reconfigurations, 5U);  // 2 + 2 per slot, and one correction
+  EXPECT_EQ(t.event_driven_corrections, 1U);
+  // The JSON carries both modes and the raw-reading decision.
+  const auto json = period_json(reports[1], c);
+  EXPECT_EQ(json["event_driven"]["reconfigurations"], 2);
+  EXPECT_EQ(json["event_driven"]["before_correction"], "calm");
+  EXPECT_EQ(json["event_driven"]["corrected"], true);
+  EXPECT_EQ(json["raw_readings"]["decision"], "hot");
+  EXPECT_EQ(json["raw_readings"]["memberships"][0][2], 0.75);
 }
 
 TEST(Pipeline, StreamingOverTenMillionSlotsKeepsMemoryBoundedByOnePeriod) {

@@ -63,6 +63,13 @@ struct PeriodReport {
   std::vector<Memberships> raw_memberships;
   PeriodicDecision raw_decision;           ///< Algorithm 3 on raw_memberships
   std::vector<std::uint64_t> event_votes;  ///< Algorithm 2 per slot: how many slots chose each event
+  /// Event-driven mode (thesis §3.5.2–3.5.3): Algorithm 2's per-slot decision reconfigures the robot at once and
+  /// Algorithm 3 corrects at the period's end. The robot's event carries over from period to period (the first
+  /// slot of the run only sets it). Reconfigurations within the period, the event before the correction, and
+  /// whether Algorithm 3 (on the stored vectors, `decision`) changed it.
+  std::uint64_t event_driven_reconfigurations = 0;
+  std::size_t event_driven_before_correction = 0;
+  bool event_driven_corrected = false;
   /// Per detector, how many readings got each signed score −3..3 (index score + 3), for Fig. 3.8.
   std::vector<std::array<std::uint64_t, 7>> signed_scores;
 };
@@ -112,6 +119,9 @@ private:
   std::size_t in_period_ = 0;           // slots of the current period
   std::size_t peak_stored_ = 0;
   std::uint64_t lec_bits_ = 0;
+  // Event-driven mode: the robot's current event (none before the first slot) and this period's switches.
+  std::optional<std::size_t> current_event_;
+  std::uint64_t event_switches_ = 0;
   // Per detector state of the baselines within the current period.
   std::vector<std::int64_t> lec_previous_;
   std::vector<double> deadband_last_;

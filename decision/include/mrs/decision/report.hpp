@@ -18,6 +18,11 @@ struct RunTotals {
   std::uint64_t stored = 0;
   MethodBits bits;
   std::vector<std::uint64_t> decisions;  ///< periods won by each event
+  /// Reconfigurations of the two modes: period-only (Algorithm 3's decision changes between consecutive periods)
+  /// and event-driven (Algorithm 2 per slot, plus Algorithm 3's corrections at the periods' ends).
+  std::uint64_t period_only_reconfigurations = 0;
+  std::uint64_t event_driven_reconfigurations = 0;
+  std::uint64_t event_driven_corrections = 0;
 };
 
 /// Totals of `reports` (made with `config`).
@@ -25,7 +30,9 @@ struct RunTotals {
 
 /// One period as JSON: `{"index", "first_slot", "readings", "stored", "bits": {"raw", "thesis", "lec",
 /// "deadband", "pmc_mr"}, "decision", "strengths": [[morphology, G], …], "event_votes": [[morphology, slots], …],
-/// "memberships": [[m0, m1, m2, m3] per detector], "signed_scores": [[count of −3 … +3] per detector]}`.
+/// "memberships": [[m0, m1, m2, m3] per detector], "signed_scores": [[count of −3 … +3] per detector],
+/// "raw_readings": {"decision", "strengths", "memberships"} (Algorithm 3 on every raw reading),
+/// "event_driven": {"reconfigurations", "before_correction", "corrected"}}`.
 [[nodiscard]] nlohmann::json period_json(const PeriodReport& report, const DecisionConfig& config);
 
 /// `{"readings", "stored", "bits": {…}, "decisions": [[morphology, periods], …]}`.
