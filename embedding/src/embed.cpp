@@ -15,6 +15,7 @@
 #include "monomorphism.hpp"
 #include "placement.hpp"
 #include "stretch.hpp"
+#include "topological.hpp"
 #include "mrs/core/assert.hpp"
 #include "mrs/core/error.hpp"
 #include "mrs/graph/algorithms.hpp"
@@ -274,6 +275,22 @@ Route run_stretch(const graph::Design& sub, const graph::Design& super, std::uin
   return route;
 }
 
+/// The topological search: yes with a witness, or undecided (it is incomplete, so it never says no).
+Route run_topological(const graph::Design& sub, const graph::Design& super, std::uint64_t node_limit,
+                      std::uint64_t seed, std::optional<Clock::time_point> deadline) {
+  Route route;
+  route.algorithm = Algorithm::automatic;
+  route.stage = Stage::topological;
+  detail::TopologicalOutcome out = detail::find_topological_embedding(sub, super, {deadline, node_limit, seed});
+  route.nodes = out.nodes;
+  route.note = std::move(out.note);
+  if (out.witness) {
+    route.answer = Answer::yes;
+    route.witness = std::move(out.witness);
+  }
+  return route;
+}
+
 /// A deadline `fraction` of the way from now to `deadline` (none stays none).
 std::optional<Clock::time_point> share_of(std::optional<Clock::time_point> deadline, double fraction) {
   if (!deadline) return deadline;
@@ -382,6 +399,12 @@ Route run_pipeline(const graph::Design& sub, const graph::Design& super, bool su
     Route stretched = run_stretch(sub, super, p.stretch_node_limit, share_of(deadline, 0.5));
     if (stretched.answer == Answer::yes) return finish(std::move(stretched));
     remember(stretched, "stretch");
+  }
+  {
+    // Three quarters of the time left: the complete search after it mainly refutes small pairs quickly.
+    Route topo = run_topological(sub, super, p.topological_node_limit, p.seed, share_of(deadline, 0.75));
+    if (topo.answer == Answer::yes) return finish(std::move(topo));
+    remember(topo, "topological");
   }
   return finish(run_exact(sub, super, p, deadline));
 }
@@ -555,6 +578,7 @@ std::string to_string(Stage stage) {
     case Stage::placement: return "placement";
     case Stage::monomorphism: return "monomorphism";
     case Stage::stretch: return "stretch";
+    case Stage::topological: return "topological";
     case Stage::exact: return "exact";
   }
   return "empty";

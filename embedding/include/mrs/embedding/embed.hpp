@@ -19,7 +19,8 @@ enum class Answer { yes, no, undecided };
 /// Which method decides.
 enum class Algorithm {
   automatic,    ///< trees: SET; otherwise necessary conditions, placement (lattice designs), spanning trees (a
-                ///< tree sub), monomorphism, stretched placement, then exact, sharing one deadline (see Stage)
+                ///< tree sub), monomorphism, stretched placement, the topological search, then exact, sharing one
+                ///< deadline (see Stage)
   set,          ///< exact two-pass SET (trees only)
   set_naive,    ///< the thesis' baseline: bottom-up pass per rooting of super, random order (trees only)
   fset,         ///< the thesis' FSET: a Ts% training sample of roots first, then the rest (trees only)
@@ -41,6 +42,7 @@ enum class Stage {
   placement,     ///< a rigid lattice placement
   monomorphism,  ///< a labelled subgraph monomorphism
   stretch,       ///< a stretched lattice placement (links as straight segments)
+  topological,   ///< the topological search: every module placed, links direct where possible, else detours
   exact,         ///< the complete topological search
 };
 
@@ -57,6 +59,9 @@ struct EmbedParams {
   std::uint64_t monomorphism_node_limit = 2'000'000;
   /// Coordinate values the stretched-placement stage may try inside `automatic` (at most half of the time left).
   std::uint64_t stretch_node_limit = 500'000;
+  /// Placements the topological search may try inside `automatic` (over all its restarts; with a time limit it
+  /// also gets at most three quarters of the time left) before the complete search takes over.
+  std::uint64_t topological_node_limit = 2'000'000;
   /// Cheap necessary conditions (sizes, degree counts, leaf counts of trees, a cycle into a forest) may answer
   /// no before any algorithm runs. Turn off to measure an algorithm's own work on such pairs.
   bool necessary_conditions = true;
@@ -91,7 +96,8 @@ struct EmbedResult {
 [[nodiscard]] std::string to_string(Algorithm algorithm);
 [[nodiscard]] std::optional<Algorithm> algorithm_from_string(const std::string& name);
 [[nodiscard]] std::string to_string(Answer answer);
-/// "empty", "necessary", "set", "set-rootings", "spanning", "placement", "monomorphism", "stretch", "exact".
+/// "empty", "necessary", "set", "set-rootings", "spanning", "placement", "monomorphism", "stretch", "topological",
+/// "exact".
 [[nodiscard]] std::string to_string(Stage stage);
 
 }  // namespace mrs::embedding

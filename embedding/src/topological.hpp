@@ -1,0 +1,39 @@
+// embedding/src/topological.hpp  (private to embedding/)
+// The topological search of `auto` (SPEC §2 "Lattice designs", issue 11 item 3): an incomplete, randomised,
+// restarting search that maps every sub module and lets a link become a path when no direct link is free.
+// Its yes is a witness like any other; it never says no.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "mrs/graph/design.hpp"
+#include "mrs/proofs/embedding_witness.hpp"
+
+namespace mrs::embedding::detail {
+
+struct TopologicalLimits {
+  std::optional<std::chrono::steady_clock::time_point> deadline;
+  std::uint64_t node_limit = 2'000'000;  ///< placements tried, over all restarts
+  std::uint64_t seed = 1;                ///< value order of the randomised restarts
+};
+
+struct TopologicalOutcome {
+  std::optional<proofs::EmbeddingWitness> witness;  ///< present on success: a mapping and one path per link
+  std::uint64_t nodes = 0;                          ///< placements tried
+  std::uint64_t restarts = 0;
+  std::string note;
+};
+
+/// Searches for an embedding of `sub` in `super` (Def. 3) by placing sub modules one at a time in connected
+/// order (the module with most placed neighbours next, rare functions first), each on a free compatible super
+/// module, direct links preferred, then the nearest (sum of free distances to the placed neighbours' images);
+/// every link to a placed neighbour is routed at once as a shortest path through free modules. Backtracking with
+/// Luby restarts and a seeded random order of equally good values. Incomplete (one path per link, not all): no
+/// result is not a no. Worst case exponential, bounded by the node limit and the deadline.
+[[nodiscard]] TopologicalOutcome find_topological_embedding(const graph::Design& sub, const graph::Design& super,
+                                                            const TopologicalLimits& limits);
+
+}  // namespace mrs::embedding::detail
