@@ -12,6 +12,7 @@
 #include <utility>
 
 #include "exact_search.hpp"
+#include "exit_condition.hpp"
 #include "monomorphism.hpp"
 #include "placement.hpp"
 #include "stretch.hpp"
@@ -188,6 +189,11 @@ std::string failed_necessary_condition(const graph::Design& sub, const graph::De
   if (const std::size_t matched = compatible_matching_size(sub, super); matched < sub.module_count()) {
     return "only " + std::to_string(matched) + " of the " + std::to_string(sub.module_count()) +
            " sub modules can be given distinct super modules with their functions and at least their degree";
+  }
+  // Forced images and exit matchings (exit_condition.cpp proves it): a module whose every candidate image lacks
+  // room to send each link towards a possible image of its neighbour. Small pairs only (its cost is cubic).
+  if (!both_trees) {
+    if (std::string why = detail::failed_exit_condition(sub, super); !why.empty()) return why;
   }
   if (both_trees && sub.module_count() >= 2) {
     const std::size_t leaves_sub = graph::degree_stats(sub).leaves;

@@ -34,7 +34,11 @@
 
 #include "topological.hpp"
 
+#include "mrs/graph/rotation.hpp"
+
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <limits>
 #include <map>
 #include <random>
@@ -89,9 +93,9 @@ public:
     }
     prepare();
     for (std::uint64_t r = 1;; ++r) {
+      run_index_ = r - 1;
       reset();
       const std::uint64_t nodes_before = nodes_;
-      run_index_ = r - 1;
       failure_limit_ = luby(r) * kLubyUnit;
       failures_ = 0;
       const Run result = search();
@@ -151,6 +155,7 @@ private:
       link_index_[link.a.index()].emplace_back(static_cast<int>(link.b.value), static_cast<int>(i));
       link_index_[link.b.index()].emplace_back(static_cast<int>(link.a.value), static_cast<int>(i));
     }
+    build_arcs();
     geometric_ = sub_.has_cells() && super_.has_cells();
     if (geometric_) {
       for (std::size_t u = 0; u < n1_; ++u) cell1_.push_back(*sub_.modules()[u].cell);
@@ -161,11 +166,63 @@ private:
     parent_.assign(n2_, -1);
   }
 
+  // Plain modules of degree 2 are chain modules: a maximal chain a - c1 - ... - ck - b between two branch modules
+  // (every other module) becomes one arc, routed as one path with at least k interior modules (c1..ck take the
+  // first k of them; the rest of the path is interior of the last link). A chain that would close on its own
+  // start (a == b, or a cycle of chain modules only) keeps its first module as a branch module, so every arc joins
+  // two distinct branch modules.
+  void build_arcs() {
+    chain_.assign(n1_, 0);
+    for (std::size_t u = 0; u < n1_; ++u)
+      chain_[u] = sub_.modules()[u].functions.empty() && adj1_[u].size() == 2 ? 1 : 0;
+    for (;;) {
+      arcs_.clear();
+      arcs_of_.assign(n1_, {});
+      std::vector<char> link_done(sub_.links().size(), 0);
+      std::vector<char> covered(n1_, 0);
+      int demote = -1;
+      for (std::size_t a = 0; a < n1_ && demote < 0; ++a) {
+        if (chain_[a]) continue;
+        for (const auto& [first, first_link] : link_index_[a]) {
+          if (link_done[static_cast<std::size_t>(first_link)]) continue;
+          Arc arc;
+          arc.a = static_cast<int>(a);
+          arc.links.push_back(first_link);
+          int prev = static_cast<int>(a);
+          int cur = first;
+          while (chain_[static_cast<std::size_t>(cur)]) {
+            arc.inner.push_back(cur);
+            covered[static_cast<std::size_t>(cur)] = 1;
+            const auto& nb = link_index_[static_cast<std::size_t>(cur)];
+            const auto& step = nb[0].first != prev ? nb[0] : nb[1];
+            arc.links.push_back(step.second);
+            prev = cur;
+            cur = step.first;
+          }
+          arc.b = cur;
+          if (arc.b == arc.a) {
+            demote = arc.inner.front();
+            break;
+          }
+          for (const int l : arc.links) link_done[static_cast<std::size_t>(l)] = 1;
+          arcs_of_[a].emplace_back(arc.b, static_cast<int>(arcs_.size()));
+          arcs_of_[static_cast<std::size_t>(arc.b)].emplace_back(arc.a, static_cast<int>(arcs_.size()));
+          arcs_.push_back(std::move(arc));
+        }
+      }
+      for (std::size_t u = 0; u < n1_ && demote < 0; ++u) {
+        if (chain_[u] && !covered[u]) demote = static_cast<int>(u);  // a cycle of chain modules only
+      }
+      if (demote < 0) return;
+      chain_[static_cast<std::size_t>(demote)] = 0;
+    }
+  }
+
   void reset() {
     image_.assign(n1_, kFree);
     owner_.assign(n2_, kFree);
     placed_neighbours_.assign(n1_, 0);
-    paths_.assign(sub_.links().size(), {});
+    paths_.assign(arcs_.size(), {});
     unplaced_of_class_.assign(class_functions_.size(), 0);
     free_of_class_.assign(class_functions_.size(), 0);
     for (std::size_t u = 0; u < n1_; ++u)
@@ -173,6 +230,55 @@ private:
     for (std::size_t v = 0; v < n2_; ++v)
       for (const int c : classes_of_super_[v]) ++free_of_class_[static_cast<std::size_t>(c)];
     placed_ = 0;
+    set_targets();
+  }
+
+  // Even runs of a lattice pair aim every sub module at a target cell: the sub turned by one of the 24 rotations
+  // (the identity first) and its bounding box stretched onto the super's, axis by axis. A module whose functions
+  // sit at other relative places then still lands near where the shape says it belongs. Odd runs use no targets.
+  void set_targets() {
+    targets_.clear();
+#ifdef TOPO_DEBUG
+    target_weight_ = std::getenv("TW") ? std::atoi(std::getenv("TW")) : 2;
+#endif
+    if (!geometric_ || run_index_ % 2 == 1) return;
+    const graph::Rotation& rotation = graph::lattice_rotations()[(run_index_ / 2) % 24];
+    std::array<double, 3> lo1{1e18, 1e18, 1e18}, hi1{-1e18, -1e18, -1e18};
+    std::array<double, 3> lo2{1e18, 1e18, 1e18}, hi2{-1e18, -1e18, -1e18};
+    const auto coords = [](graph::Cell c) {
+      return std::array<double, 3>{static_cast<double>(c.x), static_cast<double>(c.y), static_cast<double>(c.z)};
+    };
+    std::vector<std::array<double, 3>> turned;
+    for (const graph::Cell c : cell1_) turned.push_back(coords(rotation.apply(c)));
+    for (const auto& t : turned)
+      for (std::size_t i = 0; i < 3; ++i) lo1[i] = std::min(lo1[i], t[i]), hi1[i] = std::max(hi1[i], t[i]);
+    for (const graph::Cell c : cell2_) {
+      const auto t = coords(c);
+      for (std::size_t i = 0; i < 3; ++i) lo2[i] = std::min(lo2[i], t[i]), hi2[i] = std::max(hi2[i], t[i]);
+    }
+    reserved_.assign(n2_, 0);
+    target_cell_.assign(n1_, -1);
+    for (std::size_t u = 0; u < n1_; ++u) {
+      const auto& t = turned[u];
+      std::array<double, 3> target{};
+      for (std::size_t i = 0; i < 3; ++i) {
+        const double span1 = hi1[i] - lo1[i];
+        target[i] = span1 > 0 ? lo2[i] + (t[i] - lo1[i]) * (hi2[i] - lo2[i]) / span1 : lo2[i];
+      }
+      targets_.push_back(target);
+      const graph::Cell near{static_cast<int>(std::lround(target[0])), static_cast<int>(std::lround(target[1])),
+                             static_cast<int>(std::lround(target[2]))};
+      if (const auto m = super_.module_at(near)) {
+        target_cell_[u] = static_cast<int>(m->value);
+        ++reserved_[m->index()];
+      }
+    }
+  }
+
+  long target_distance(std::size_t u, std::size_t v) const {
+    if (targets_.empty()) return 0;
+    const graph::Cell c = cell2_[v];
+    return std::lround(std::abs(c.x - targets_[u][0]) + std::abs(c.y - targets_[u][1]) + std::abs(c.z - targets_[u][2]));
   }
 
   bool tick() {
@@ -204,7 +310,7 @@ private:
   int choose() const {
     int best = -1;
     for (std::size_t u = 0; u < n1_; ++u) {
-      if (image_[u] != kFree) continue;
+      if (image_[u] != kFree || chain_[u]) continue;
       if (best < 0) {
         best = static_cast<int>(u);
         continue;
@@ -266,12 +372,13 @@ private:
   void candidates(std::size_t u, std::vector<Candidate>& out) {
     out.clear();
     std::vector<int> anchors;
-    for (const int x : adj1_[u]) {
+    for (const auto& [x, arc] : arcs_of_[u]) {
+      (void)arc;
       if (image_[static_cast<std::size_t>(x)] >= 0) anchors.push_back(image_[static_cast<std::size_t>(x)]);
     }
     std::vector<std::vector<int>> dists(anchors.size());
     for (std::size_t k = 0; k < anchors.size(); ++k) free_bfs(anchors[k], dists[k]);
-    const long noise = run_index_ == 0 ? 0 : 3;
+    const long noise = run_index_ % 2 == 0 ? 0 : 3;
     std::uniform_int_distribution<long> jitter(0, 1023);
     for (std::size_t v = 0; v < n2_; ++v) {
       if (owner_[v] != kFree || !compatible(u, v)) continue;
@@ -287,7 +394,7 @@ private:
         if (is_free(w) || std::find(anchors.begin(), anchors.end(), w) != anchors.end()) ++exits;
       }
       if (exits < adj1_[u].size()) continue;
-      long key = total * 4 - resemblance(u, v) * 2;
+      long key = total * 4 - resemblance(u, v) * 2 + target_distance(u, v) * target_weight_;
       if (noise > 0) key += std::uniform_int_distribution<long>(0, noise * 4)(rng_);
       out.push_back({key * 1024 + jitter(rng_), static_cast<int>(v)});
     }
@@ -295,7 +402,9 @@ private:
   }
 
   // A shortest path from `from` to `to` through free modules (both ends taken), or empty.
-  std::vector<int> shortest_path(int from, int to) {
+  // With `avoid_reserved`, the target cells of unplaced modules are not entered (so that a detour does not take
+  // the place a later module aims at).
+  std::vector<int> shortest_path(int from, int to, bool avoid_reserved = false) {
     for (const int w : adj2_[static_cast<std::size_t>(from)]) {
       if (w == to) return {from, to};
     }
@@ -314,7 +423,7 @@ private:
           std::reverse(path.begin(), path.end());
           return path;
         }
-        if (owner_[wi] != kFree) continue;
+        if (owner_[wi] != kFree || (avoid_reserved && reserved_[wi] > 0)) continue;
         stamp_[wi] = generation_;
         parent_[wi] = x;
         queue_.push_back(w);
@@ -323,18 +432,57 @@ private:
     return {};
   }
 
+  // A path from `from` to `to` through free modules with at least `min_edges` links: the shortest path through
+  // an intermediate free module m, nearest sufficient detours first (a few tries), or empty.
+  std::vector<int> long_path(int from, int to, std::size_t min_edges) {
+    std::vector<int> ds;
+    std::vector<int> dt;
+    free_bfs(from, ds);
+    free_bfs(to, dt);
+    std::vector<std::pair<long, int>> via;
+    for (std::size_t m = 0; m < n2_; ++m) {
+      if (owner_[m] != kFree || ds[m] == kUnreached || dt[m] == kUnreached) continue;
+      const long total = static_cast<long>(ds[m]) + dt[m];
+      if (total >= static_cast<long>(min_edges)) via.emplace_back(total, static_cast<int>(m));
+    }
+    std::sort(via.begin(), via.end());
+    for (std::size_t i = 0; i < via.size() && i < 6; ++i) {
+      const int m = via[i].second;
+      owner_[static_cast<std::size_t>(m)] = kInterior;
+      std::vector<int> first = shortest_path(from, m);
+      owner_[static_cast<std::size_t>(m)] = kFree;
+      if (first.empty()) continue;
+      for (std::size_t k = 1; k < first.size(); ++k) owner_[static_cast<std::size_t>(first[k])] = kInterior;
+      owner_[static_cast<std::size_t>(m)] = kFree;
+      std::vector<int> second = shortest_path(m, to);
+      for (std::size_t k = 1; k < first.size(); ++k) owner_[static_cast<std::size_t>(first[k])] = kFree;
+      if (second.empty()) continue;
+      first.insert(first.end(), second.begin() + 1, second.end());
+      if (first.size() >= min_edges + 1) return first;
+    }
+    return {};
+  }
+
   void assign(std::size_t u, int v) {
     image_[u] = v;
     take(v, static_cast<int>(u));
-    for (const int x : adj1_[u]) ++placed_neighbours_[static_cast<std::size_t>(x)];
+    for (const auto& [x, arc] : arcs_of_[u]) {
+      (void)arc;
+      ++placed_neighbours_[static_cast<std::size_t>(x)];
+    }
     if (class_of_[u] >= 0) --unplaced_of_class_[static_cast<std::size_t>(class_of_[u])];
+    if (!targets_.empty() && target_cell_[u] >= 0) --reserved_[static_cast<std::size_t>(target_cell_[u])];
     ++placed_;
   }
   void unassign(std::size_t u) {
     release(image_[u]);
     image_[u] = kFree;
-    for (const int x : adj1_[u]) --placed_neighbours_[static_cast<std::size_t>(x)];
+    for (const auto& [x, arc] : arcs_of_[u]) {
+      (void)arc;
+      --placed_neighbours_[static_cast<std::size_t>(x)];
+    }
     if (class_of_[u] >= 0) ++unplaced_of_class_[static_cast<std::size_t>(class_of_[u])];
+    if (!targets_.empty() && target_cell_[u] >= 0) ++reserved_[static_cast<std::size_t>(target_cell_[u])];
     --placed_;
   }
 
@@ -342,19 +490,19 @@ private:
   bool route_links(std::size_t u, std::vector<int>& routed) {
     routed.clear();
     // Direct links first, so that a detour does not take a module a direct link needs.
-    std::vector<std::pair<int, int>> todo;  // (0 direct / 1 detour, link)
-    for (const auto& [x, link] : link_index_[u]) {
+    std::vector<std::tuple<int, std::size_t, int, int>> todo;  // (0 direct / 1 detour, interior needed, arc, end)
+    for (const auto& [x, arc] : arcs_of_[u]) {
       const int hx = image_[static_cast<std::size_t>(x)];
       if (hx < 0) continue;
       const auto& n = adj2_[static_cast<std::size_t>(image_[u])];
-      todo.emplace_back(std::find(n.begin(), n.end(), hx) != n.end() ? 0 : 1, link);
+      const std::size_t need = arcs_[static_cast<std::size_t>(arc)].inner.size();
+      todo.emplace_back(need == 0 && std::find(n.begin(), n.end(), hx) != n.end() ? 0 : 1, need, arc, hx);
     }
     std::sort(todo.begin(), todo.end());
-    for (const auto& [kind, link] : todo) {
+    for (const auto& [kind, need, link, target] : todo) {
       (void)kind;
-      const auto& l = sub_.links()[static_cast<std::size_t>(link)];
-      const int other = static_cast<int>(l.a.index() == u ? l.b.value : l.a.value);
-      std::vector<int> path = shortest_path(image_[u], image_[static_cast<std::size_t>(other)]);
+      std::vector<int> path = shortest_path(image_[u], target);
+      if (!path.empty() && path.size() < need + 2) path = long_path(image_[u], target, need + 1);
       if (path.empty()) {
         unroute(routed);
         return false;
@@ -413,18 +561,40 @@ private:
       }
       unassign(u);
     }
+#ifdef TOPO_DEBUG
+    ++fail_count_[u];
+    if (placed_ > max_placed_) max_placed_ = placed_;
+#endif
     if (++failures_ > failure_limit_) return Run::restart;
     return Run::failed;
   }
 
   proofs::EmbeddingWitness witness() const {
+    // Chain modules take the first interior modules of their arc's path; each link gets its piece of the path.
+    std::vector<int> image = image_;
+    std::vector<std::vector<int>> pieces(sub_.links().size());
+    for (std::size_t i = 0; i < arcs_.size(); ++i) {
+      const Arc& arc = arcs_[i];
+      std::vector<int> p = paths_[i];
+      if (p.front() != image_[static_cast<std::size_t>(arc.a)]) std::reverse(p.begin(), p.end());
+      for (std::size_t k = 0; k < arc.inner.size(); ++k) image[static_cast<std::size_t>(arc.inner[k])] = p[k + 1];
+      const std::size_t k = arc.inner.size();
+      for (std::size_t j = 0; j < arc.links.size(); ++j) {
+        auto& piece = pieces[static_cast<std::size_t>(arc.links[j])];
+        if (j < k) {
+          piece = {p[j], p[j + 1]};
+        } else {
+          piece.assign(p.begin() + static_cast<std::ptrdiff_t>(k), p.end());
+        }
+      }
+    }
     proofs::EmbeddingWitness w;
-    for (std::size_t u = 0; u < n1_; ++u) w.image.push_back(graph::ModuleId{static_cast<std::uint32_t>(image_[u])});
+    for (std::size_t u = 0; u < n1_; ++u) w.image.push_back(graph::ModuleId{static_cast<std::uint32_t>(image[u])});
     for (std::size_t i = 0; i < sub_.links().size(); ++i) {
       const auto& link = sub_.links()[i];
       std::vector<graph::ModuleId> path;
-      for (const int v : paths_[i]) path.push_back(graph::ModuleId{static_cast<std::uint32_t>(v)});
-      if (!path.empty() && path.front().index() != static_cast<std::size_t>(image_[link.a.index()]))
+      for (const int v : pieces[i]) path.push_back(graph::ModuleId{static_cast<std::uint32_t>(v)});
+      if (!path.empty() && path.front().index() != static_cast<std::size_t>(image[link.a.index()]))
         std::reverse(path.begin(), path.end());
       w.paths.push_back(proofs::LinkPath{link.a, link.b, std::move(path)});
     }
@@ -444,14 +614,27 @@ private:
   std::vector<int> class_of_;
   std::vector<const graph::FunctionSet*> class_functions_;
   std::vector<std::vector<int>> classes_of_super_;
-  std::vector<std::vector<std::pair<int, int>>> link_index_;
+  std::vector<std::vector<std::pair<int, int>>> link_index_;  // per sub module: (neighbour, link)
+  struct Arc {
+    int a = -1;
+    int b = -1;
+    std::vector<int> inner;  // chain modules from a to b
+    std::vector<int> links;  // the links from a to b, in order
+  };
+  std::vector<char> chain_;
+  std::vector<Arc> arcs_;
+  std::vector<std::vector<std::pair<int, int>>> arcs_of_;  // per branch module: (other end, arc)
   bool geometric_ = false;
   std::vector<graph::Cell> cell1_;
   std::vector<graph::Cell> cell2_;
+  long target_weight_ = 2;
+  std::vector<int> reserved_;     // per super module: unplaced sub modules whose target cell it is
+  std::vector<int> target_cell_;  // per sub module: the super module on its rounded target cell, or -1
+  std::vector<std::array<double, 3>> targets_;  // per sub module, this run's target cell (empty: none)
   std::vector<int> image_;
   std::vector<int> owner_;
   std::vector<int> placed_neighbours_;
-  std::vector<std::vector<int>> paths_;
+  std::vector<std::vector<int>> paths_;  // per arc, from the later-placed end
   std::vector<int> unplaced_of_class_;
   std::vector<int> free_of_class_;
   std::vector<std::uint32_t> stamp_;
@@ -465,6 +648,16 @@ private:
   std::uint64_t failures_ = 0;
   std::uint64_t failure_limit_ = 0;
   std::string stop_reason_;
+#ifdef TOPO_DEBUG
+public:
+  std::map<std::size_t, int> fail_count_;
+  std::size_t max_placed_ = 0;
+  ~Topological() {
+    std::fprintf(stderr, "max placed %zu of %zu branch; fails:", max_placed_, n1_);
+    for (auto [u, c] : fail_count_) if (c > 20) std::fprintf(stderr, " %zu(%d,%d,%d)x%d", u, cell1_.empty()?0:cell1_[u].x, cell1_.empty()?0:cell1_[u].y, cell1_.empty()?0:cell1_[u].z, c);
+    std::fprintf(stderr, "\n");
+  }
+#endif
 };
 
 }  // namespace

@@ -1,0 +1,182 @@
+// The exit condition: a complete no for pairs where a module has nowhere to send its links.
+//
+// Domains. D(u) ⊇ {h(u) : h an embedding} for every sub module u, starting from functions(u) ⊆ functions(v) and
+// deg(v) ≥ deg(u), and only ever shrunk by the rules below, each of which removes a value that no embedding uses.
+//
+// Forced images. For a set U of sub modules, if |∪_{u∈U} D(u)| = |U|, then in every embedding h(U) = ∪ D(u)
+// (h is injective and h(U) ⊆ ∪ D(u)): each of those super modules is an image of a module of U, so (a) it leaves
+// the domain of every module outside U, and (b) it is never the interior of a path. We use U = the sub modules
+// with one non-empty function set, and U = {u} when D(u) is a single module. F is the union of these forced sets.
+//
+// Exits. Let h(u) = v in an embedding. The deg(u) paths from v to the images of u's neighbours x are internally
+// disjoint and share only v, so their second modules w_x are distinct neighbours of v (if w_x were the second
+// module of two paths it would be inside one of them or the end of both, which the definition forbids). Either
+// w_x = h(x), so w_x ∈ D(x); or w_x is interior, so w_x ∉ F, and the rest of the path runs from w_x through
+// interior modules — none in F, none equal to v — to h(x) ∈ D(x) \ {v}. So with the components of S2 − F − v:
+// w_x ∉ F lies in a component that contains a module of D(x), or is adjacent to a module of D(x) ∩ F. Hence
+// there is a matching of N(u) into N(v) along "w usable for x"; if none saturates N(u), v leaves D(u).
+//
+// If a domain becomes empty, no embedding exists. The rules are applied in passes until nothing changes (at most
+// kPasses). The tests check every no against the brute-force topological-minor oracle.
+
+#include "exit_condition.hpp"
+
+#include <algorithm>
+#include <map>
+#include <vector>
+
+namespace mrs::embedding::detail {
+namespace {
+
+constexpr int kPasses = 4;
+
+using Adjacency = std::vector<std::vector<int>>;
+
+Adjacency adjacency_of(const graph::Design& design) {
+  Adjacency adj(design.module_count());
+  for (std::size_t i = 0; i < design.module_count(); ++i) {
+    for (const graph::ModuleId n : design.neighbours(graph::ModuleId{static_cast<std::uint32_t>(i)}))
+      adj[i].push_back(static_cast<int>(n.value));
+  }
+  return adj;
+}
+
+// Kuhn's augmenting paths: can every left vertex get its own right vertex along `allowed[l][r]`?
+bool saturating_matching(const std::vector<std::vector<char>>& allowed, std::size_t right) {
+  std::vector<int> match(right, -1);
+  for (std::size_t l = 0; l < allowed.size(); ++l) {
+    std::vector<char> seen(right, 0);
+    const auto augment = [&](auto&& self, std::size_t left) -> bool {
+      for (std::size_t r = 0; r < right; ++r) {
+        if (!allowed[left][r] || seen[r]) continue;
+        seen[r] = 1;
+        if (match[r] < 0 || self(self, static_cast<std::size_t>(match[r]))) {
+          match[r] = static_cast<int>(left);
+          return true;
+        }
+      }
+      return false;
+    };
+    if (!augment(augment, l)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::string failed_exit_condition(const graph::Design& sub, const graph::Design& super) {
+  const std::size_t n1 = sub.module_count();
+  const std::size_t n2 = super.module_count();
+  if (n1 == 0 || n1 > n2 || n1 * n2 > kExitConditionMaxPairs) return {};
+  const Adjacency adj1 = adjacency_of(sub);
+  const Adjacency adj2 = adjacency_of(super);
+  std::vector<std::vector<char>> domain(n1, std::vector<char>(n2, 0));
+  for (std::size_t u = 0; u < n1; ++u) {
+    for (std::size_t v = 0; v < n2; ++v) {
+      domain[u][v] = adj2[v].size() >= adj1[u].size() &&
+                     sub.modules()[u].functions.subset_of(super.modules()[v].functions);
+    }
+  }
+  std::map<std::vector<std::string>, std::vector<std::size_t>> classes;
+  for (std::size_t u = 0; u < n1; ++u) {
+    if (!sub.modules()[u].functions.empty()) classes[sub.modules()[u].functions.names()].push_back(u);
+  }
+  const auto empty_domain = [&]() -> std::string {
+    for (std::size_t u = 0; u < n1; ++u) {
+      if (std::find(domain[u].begin(), domain[u].end(), 1) == domain[u].end()) {
+        return "sub module " + sub.modules()[u].label.to_string() +
+               " has no super module left that can hold it and route all its links (forced images and exits)";
+      }
+    }
+    return {};
+  };
+  for (int pass = 0; pass < kPasses; ++pass) {
+    bool changed = false;
+    // Forced images: function classes and single-value domains.
+    std::vector<char> forced(n2, 0);
+    std::vector<std::vector<std::size_t>> groups;
+    for (const auto& [names, members] : classes) groups.push_back(members);
+    for (std::size_t u = 0; u < n1; ++u) groups.push_back({u});
+    for (const auto& group : groups) {
+      std::vector<char> in_group(n1, 0);
+      for (const std::size_t u : group) in_group[u] = 1;
+      std::vector<std::size_t> union_values;
+      for (std::size_t v = 0; v < n2; ++v) {
+        for (const std::size_t u : group) {
+          if (domain[u][v]) {
+            union_values.push_back(v);
+            break;
+          }
+        }
+      }
+      if (union_values.size() < group.size()) return "a set of sub modules has fewer candidate images than members";
+      if (union_values.size() != group.size()) continue;
+      for (const std::size_t v : union_values) {
+        forced[v] = 1;
+        for (std::size_t u = 0; u < n1; ++u) {
+          if (!in_group[u] && domain[u][v]) {
+            domain[u][v] = 0;
+            changed = true;
+          }
+        }
+      }
+    }
+    if (std::string why = empty_domain(); !why.empty()) return why;
+    // Exits.
+    std::vector<int> comp(n2, -1);
+    std::vector<int> queue;
+    for (std::size_t v = 0; v < n2; ++v) {
+      bool wanted = false;
+      for (std::size_t u = 0; u < n1 && !wanted; ++u) wanted = domain[u][v] != 0;
+      if (!wanted) continue;
+      // Components of S2 − F − v.
+      std::fill(comp.begin(), comp.end(), -1);
+      int label = 0;
+      for (std::size_t s = 0; s < n2; ++s) {
+        if (s == v || forced[s] || comp[s] >= 0) continue;
+        comp[s] = label;
+        queue.assign(1, static_cast<int>(s));
+        for (std::size_t head = 0; head < queue.size(); ++head) {
+          for (const int w : adj2[static_cast<std::size_t>(queue[head])]) {
+            const auto wi = static_cast<std::size_t>(w);
+            if (wi == v || forced[wi] || comp[wi] >= 0) continue;
+            comp[wi] = label;
+            queue.push_back(w);
+          }
+        }
+        ++label;
+      }
+      for (std::size_t u = 0; u < n1; ++u) {
+        if (!domain[u][v]) continue;
+        const auto& exits = adj2[v];
+        std::vector<std::vector<char>> allowed(adj1[u].size(), std::vector<char>(exits.size(), 0));
+        for (std::size_t i = 0; i < adj1[u].size(); ++i) {
+          const auto x = static_cast<std::size_t>(adj1[u][i]);
+          std::vector<char> touched(static_cast<std::size_t>(label), 0);
+          for (std::size_t t = 0; t < n2; ++t) {
+            if (!domain[x][t] || t == v) continue;
+            if (comp[t] >= 0) {
+              touched[static_cast<std::size_t>(comp[t])] = 1;
+            } else {
+              for (const int w : adj2[t])
+                if (comp[static_cast<std::size_t>(w)] >= 0) touched[static_cast<std::size_t>(comp[static_cast<std::size_t>(w)])] = 1;
+            }
+          }
+          for (std::size_t j = 0; j < exits.size(); ++j) {
+            const auto w = static_cast<std::size_t>(exits[j]);
+            allowed[i][j] = domain[x][w] || (comp[w] >= 0 && touched[static_cast<std::size_t>(comp[w])]);
+          }
+        }
+        if (!saturating_matching(allowed, exits.size())) {
+          domain[u][v] = 0;
+          changed = true;
+        }
+      }
+    }
+    if (std::string why = empty_domain(); !why.empty()) return why;
+    if (!changed) break;
+  }
+  return {};
+}
+
+}  // namespace mrs::embedding::detail

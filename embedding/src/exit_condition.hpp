@@ -1,0 +1,20 @@
+// embedding/src/exit_condition.hpp  (private to embedding/)
+// A necessary condition of embedding with forced images and exit matchings (see exit_condition.cpp for the
+// proof). It only ever proves no.
+#pragma once
+
+#include <cstddef>
+#include <string>
+
+#include "mrs/graph/design.hpp"
+
+namespace mrs::embedding::detail {
+
+/// Largest |M1|·|M2| the condition is evaluated for (its cost is about |M2|·|M1|·d·|M2|·d per pass).
+inline constexpr std::size_t kExitConditionMaxPairs = 20'000;
+
+/// Empty when the condition holds (or the pair is too large to check); otherwise why no embedding exists.
+/// O(passes · |M2| · (|M2| + |L2| + |M1|·d²·|M2|)).
+[[nodiscard]] std::string failed_exit_condition(const graph::Design& sub, const graph::Design& super);
+
+}  // namespace mrs::embedding::detail
