@@ -238,9 +238,6 @@ private:
   // sit at other relative places then still lands near where the shape says it belongs. Odd runs use no targets.
   void set_targets() {
     targets_.clear();
-#ifdef TOPO_DEBUG
-    target_weight_ = std::getenv("TW") ? std::atoi(std::getenv("TW")) : 2;
-#endif
     if (!geometric_ || run_index_ % 2 == 1) return;
     const graph::Rotation& rotation = graph::lattice_rotations()[(run_index_ / 2) % 24];
     std::array<double, 3> lo1{1e18, 1e18, 1e18}, hi1{-1e18, -1e18, -1e18};
@@ -256,8 +253,6 @@ private:
       const auto t = coords(c);
       for (std::size_t i = 0; i < 3; ++i) lo2[i] = std::min(lo2[i], t[i]), hi2[i] = std::max(hi2[i], t[i]);
     }
-    reserved_.assign(n2_, 0);
-    target_cell_.assign(n1_, -1);
     for (std::size_t u = 0; u < n1_; ++u) {
       const auto& t = turned[u];
       std::array<double, 3> target{};
@@ -266,12 +261,6 @@ private:
         target[i] = span1 > 0 ? lo2[i] + (t[i] - lo1[i]) * (hi2[i] - lo2[i]) / span1 : lo2[i];
       }
       targets_.push_back(target);
-      const graph::Cell near{static_cast<int>(std::lround(target[0])), static_cast<int>(std::lround(target[1])),
-                             static_cast<int>(std::lround(target[2]))};
-      if (const auto m = super_.module_at(near)) {
-        target_cell_[u] = static_cast<int>(m->value);
-        ++reserved_[m->index()];
-      }
     }
   }
 
@@ -394,7 +383,7 @@ private:
         if (is_free(w) || std::find(anchors.begin(), anchors.end(), w) != anchors.end()) ++exits;
       }
       if (exits < adj1_[u].size()) continue;
-      long key = total * 4 - resemblance(u, v) * 2 + target_distance(u, v) * target_weight_;
+      long key = total * 4 - resemblance(u, v) * 2 + target_distance(u, v) * kTargetWeight;
       if (noise > 0) key += std::uniform_int_distribution<long>(0, noise * 4)(rng_);
       out.push_back({key * 1024 + jitter(rng_), static_cast<int>(v)});
     }
@@ -402,9 +391,7 @@ private:
   }
 
   // A shortest path from `from` to `to` through free modules (both ends taken), or empty.
-  // With `avoid_reserved`, the target cells of unplaced modules are not entered (so that a detour does not take
-  // the place a later module aims at).
-  std::vector<int> shortest_path(int from, int to, bool avoid_reserved = false) {
+  std::vector<int> shortest_path(int from, int to) {
     for (const int w : adj2_[static_cast<std::size_t>(from)]) {
       if (w == to) return {from, to};
     }
@@ -423,7 +410,7 @@ private:
           std::reverse(path.begin(), path.end());
           return path;
         }
-        if (owner_[wi] != kFree || (avoid_reserved && reserved_[wi] > 0)) continue;
+        if (owner_[wi] != kFree) continue;
         stamp_[wi] = generation_;
         parent_[wi] = x;
         queue_.push_back(w);
@@ -471,7 +458,6 @@ private:
       ++placed_neighbours_[static_cast<std::size_t>(x)];
     }
     if (class_of_[u] >= 0) --unplaced_of_class_[static_cast<std::size_t>(class_of_[u])];
-    if (!targets_.empty() && target_cell_[u] >= 0) --reserved_[static_cast<std::size_t>(target_cell_[u])];
     ++placed_;
   }
   void unassign(std::size_t u) {
@@ -482,7 +468,6 @@ private:
       --placed_neighbours_[static_cast<std::size_t>(x)];
     }
     if (class_of_[u] >= 0) ++unplaced_of_class_[static_cast<std::size_t>(class_of_[u])];
-    if (!targets_.empty() && target_cell_[u] >= 0) ++reserved_[static_cast<std::size_t>(target_cell_[u])];
     --placed_;
   }
 
@@ -561,10 +546,6 @@ private:
       }
       unassign(u);
     }
-#ifdef TOPO_DEBUG
-    ++fail_count_[u];
-    if (placed_ > max_placed_) max_placed_ = placed_;
-#endif
     if (++failures_ > failure_limit_) return Run::restart;
     return Run::failed;
   }
@@ -627,9 +608,7 @@ private:
   bool geometric_ = false;
   std::vector<graph::Cell> cell1_;
   std::vector<graph::Cell> cell2_;
-  long target_weight_ = 2;
-  std::vector<int> reserved_;     // per super module: unplaced sub modules whose target cell it is
-  std::vector<int> target_cell_;  // per sub module: the super module on its rounded target cell, or -1
+  static constexpr long kTargetWeight = 2;  // per lattice step off target; a free-distance step counts 4
   std::vector<std::array<double, 3>> targets_;  // per sub module, this run's target cell (empty: none)
   std::vector<int> image_;
   std::vector<int> owner_;
@@ -648,16 +627,6 @@ private:
   std::uint64_t failures_ = 0;
   std::uint64_t failure_limit_ = 0;
   std::string stop_reason_;
-#ifdef TOPO_DEBUG
-public:
-  std::map<std::size_t, int> fail_count_;
-  std::size_t max_placed_ = 0;
-  ~Topological() {
-    std::fprintf(stderr, "max placed %zu of %zu branch; fails:", max_placed_, n1_);
-    for (auto [u, c] : fail_count_) if (c > 20) std::fprintf(stderr, " %zu(%d,%d,%d)x%d", u, cell1_.empty()?0:cell1_[u].x, cell1_.empty()?0:cell1_[u].y, cell1_.empty()?0:cell1_[u].z, c);
-    std::fprintf(stderr, "\n");
-  }
-#endif
 };
 
 }  // namespace

@@ -420,10 +420,10 @@ TEST(Auto, DecidesLatticePairsByTheCheapStagesFirst) {
 TEST(Auto, StageNamesAreDistinct) {
   std::set<std::string> names;
   for (const Stage s : {Stage::empty, Stage::necessary, Stage::set, Stage::set_rootings, Stage::spanning,
-                        Stage::placement, Stage::monomorphism, Stage::stretch, Stage::exact}) {
+                        Stage::placement, Stage::monomorphism, Stage::stretch, Stage::topological, Stage::exact}) {
     names.insert(to_string(s));
   }
-  EXPECT_EQ(names.size(), 9U);
+  EXPECT_EQ(names.size(), 10U);
 }
 
 }  // namespace
