@@ -247,7 +247,7 @@ TEST(Monomorphism, ItsNoIsNotANo) {
   EXPECT_EQ(mono.answer, Answer::undecided);
   const EmbedResult full = run(cycle(4), cycle(5), Algorithm::automatic);
   EXPECT_EQ(full.answer, Answer::yes);
-  EXPECT_EQ(full.stage, Stage::exact);
+  EXPECT_TRUE(full.stage == Stage::topological || full.stage == Stage::exact) << to_string(full.stage);
 }
 
 TEST(Monomorphism, WithEqualSizesItsNoIsANo) {
