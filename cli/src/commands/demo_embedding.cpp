@@ -63,7 +63,8 @@ const mrs::cli::DemoRegistrar kEmbedding{"embedding", 30, [](mrs::cli::DemoConte
       "## Embedding (thesis chapter 5, M-TRAN scenario)\n\n"
       "Does the {}-module design in the row embed in the {}-module design in the column (functions kept, links "
       "as disjoint paths)? *Full*: the lattice designs themselves, `auto` (necessary conditions, rigid placement, "
-      "monomorphism, stretched placement, then exact search, one {} s limit; the stage that decided is in brackets; "
+      "monomorphism, stretched placement, topological search, then exact search, one {} s limit; the stage that "
+      "decided is in brackets; "
       "undecided means the limit was hit, never a guess). *Tree*: the row design's breadth-first spanning tree, as "
       "in the thesis, decided by SET on random spanning trees of the column design and then exact search. Every yes is "
       "checked by `proofs::check_embedding` against the original designs.\n\n"
@@ -155,6 +156,13 @@ const mrs::cli::DemoRegistrar kEmbedding{"embedding", 30, [](mrs::cli::DemoConte
                       r.stats.iterations, r.stats.messages, r.stats.energy, r.stats.seconds);
   }
   md += "\n";
+  // The lattice family table of issue 11 (catalogue, planted and no-by-construction pairs beside Boost VF2) needs
+  // the test-support generators and about a minute with VF2, so the demo points to the benchmark instead of
+  // computing it or printing a cached copy.
+  md += "The lattice family table (per family: yes / no / undecided counts, median time per stage, Boost VF2 "
+        "beside ours) is printed by the benchmark, not by the demo (it takes about a minute): "
+        "`build/release/bench/mrs_embedding_lattice_bench` (the table goes to standard error; "
+        "`embedding/README.md` shows the last measurement).\n\n";
   context.report_markdown += md;
 }};
 
