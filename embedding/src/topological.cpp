@@ -17,10 +17,14 @@
 //    plus images of the module's placed neighbours ≥ its degree), reachable through free modules from the image
 //    of every placed neighbour. Ordered by the sum of those free distances (a direct link counts 1: edge-first),
 //    then, for lattice designs, by geometric resemblance (a sub link that continues a straight line of the sub
-//    should continue the straight line of the images), then by a seeded random key; from the second run on a
-//    little random noise is added to the distances so that runs explore detours.
-//  - Routing: right after u ↦ v, every link to a placed neighbour x is routed by breadth-first search from v to
-//    h(x) through free modules (direct links first); the interior modules are taken.
+//    should continue the straight line of the images) and, on even runs, by the distance to a target cell (the
+//    sub turned by one of the 24 rotations and its bounding box stretched onto the super's), then by a seeded
+//    random key; odd runs add a little random noise to the distances instead, so that runs explore detours.
+//  - Chains: plain degree-2 sub modules are not placed; each maximal chain between two branch modules is one arc
+//    (see build_arcs), routed as one path with at least as many interior modules as the chain has.
+//  - Routing: right after u ↦ v, every arc to a placed neighbour x is routed by breadth-first search from v to
+//    h(x) through free modules (direct links first; a detour through an intermediate module when a chain needs
+//    a longer path); the interior modules are taken.
 //  - Forward checks (necessary for any completion, used here only as pruning): a placed module with p unplaced
 //    neighbours keeps p free neighbours; for every function set of the sub, the unplaced modules needing it are
 //    at most the free super modules that have it.

@@ -27,12 +27,14 @@ struct TopologicalOutcome {
   std::string note;
 };
 
-/// Searches for an embedding of `sub` in `super` (Def. 3) by placing sub modules one at a time in connected
-/// order (the module with most placed neighbours next, rare functions first), each on a free compatible super
-/// module, direct links preferred, then the nearest (sum of free distances to the placed neighbours' images);
-/// every link to a placed neighbour is routed at once as a shortest path through free modules. Backtracking with
-/// Luby restarts and a seeded random order of equally good values. Incomplete (one path per link, not all): no
-/// result is not a no. Worst case exponential, bounded by the node limit and the deadline.
+/// Searches for an embedding of `sub` in `super` (Def. 3). Plain degree-2 sub modules form chains, each routed
+/// as one path between its two branch modules; branch modules are placed one at a time in connected order (the
+/// one with most placed neighbours next, rare functions first), each on a free compatible super module, direct
+/// links preferred, then the nearest (sum of free distances to the placed neighbours' images), then, on even runs
+/// of lattice pairs, the nearest to a bounding-box-stretched target cell; every arc to a placed neighbour is
+/// routed at once as a shortest path through free modules. Backtracking with Luby restarts and seeded random
+/// tie-breaks. Incomplete (one path per arc, not all): no result is not a no. Worst case exponential, bounded by
+/// the node limit and the deadline. Declines pairs with |M1|·|M2| above 64 M.
 [[nodiscard]] TopologicalOutcome find_topological_embedding(const graph::Design& sub, const graph::Design& super,
                                                             const TopologicalLimits& limits);
 
