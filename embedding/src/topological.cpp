@@ -29,6 +29,7 @@
 //    neighbours keeps p free neighbours; for every function set of the sub, the unplaced modules needing it are
 //    at most the free super modules that have it.
 //  - Restarts: a run is cut after a Luby sequence of failures (× kLubyUnit); the next run draws new random keys.
+//    Runs 0, 1 (mod 4) start at the rarest module, runs 2, 3 at the next function module in turn.
 //
 // Incomplete by design (one path per link, not every path): an exhausted or cut search is not a no, so the stage
 // answers yes (a witness that decide() still sends through proofs::check_embedding) or nothing.
@@ -314,6 +315,16 @@ private:
                                static_cast<long>(adj1_[w].size()));
       };
       if (key(u) > key(b)) best = static_cast<int>(u);
+    }
+    if (best >= 0 && placed_ == 0 && run_index_ % 4 >= 2) {
+      // Runs 2, 3 (mod 4) start at another function module each time: the k-th, k = run / 4 (mod their count).
+      // A start far from the hard part lets the shape stretch before it reaches it; measured, this is what
+      // decides the walls and mtran-chairs of the catalogue (the rarest module alone leaves them undecided).
+      std::vector<int> starts;
+      for (std::size_t u = 0; u < n1_; ++u) {
+        if (!chain_[u] && !sub_.modules()[u].functions.empty()) starts.push_back(static_cast<int>(u));
+      }
+      if (!starts.empty()) best = starts[(run_index_ / 4) % starts.size()];
     }
     return best;
   }

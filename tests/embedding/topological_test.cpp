@@ -105,19 +105,10 @@ TEST(ExitCondition, RefutesTheSmallMtranChairInTheLargerOne) {
   EXPECT_EQ(r.stage, Stage::necessary);
 }
 
-// Catalogue pairs the pipeline does not decide yet (see embedding/README.md, "Still undecided"); every other
-// catalogue pair must be decided. Not a timing test: a generous limit, only the answer is asserted.
-bool known_undecided(const std::string& name) {
-  for (const char* n : {"mtran-chair 30 in 120", "mtran-chair 40 in 120", "wall 30 in 100", "wall 30 in 120"}) {
-    if (name == n) return true;
-  }
-  return false;
-}
-
+// Every catalogue pair must be decided. Not a timing test: a generous limit, only the answer is asserted.
 TEST(Catalogue, EveryPairIsDecided) {
   int decided = 0;
   for (const auto& pair : ts::lattice_family("catalogue")) {
-    if (known_undecided(pair.name)) continue;
     EmbedParams p;
     p.time_limit_seconds = 30.0;
     const EmbedResult r = decide(pair.sub, pair.super, p);
@@ -128,7 +119,7 @@ TEST(Catalogue, EveryPairIsDecided) {
     }
     decided += r.answer != Answer::undecided ? 1 : 0;
   }
-  EXPECT_EQ(decided, 20);
+  EXPECT_EQ(decided, 24);
 }
 
 }  // namespace
