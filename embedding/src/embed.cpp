@@ -190,11 +190,6 @@ std::string failed_necessary_condition(const graph::Design& sub, const graph::De
     return "only " + std::to_string(matched) + " of the " + std::to_string(sub.module_count()) +
            " sub modules can be given distinct super modules with their functions and at least their degree";
   }
-  // Forced images and exit matchings (exit_condition.cpp proves it): a module whose every candidate image lacks
-  // room to send each link towards a possible image of its neighbour. Small pairs only (its cost is cubic).
-  if (!both_trees) {
-    if (std::string why = detail::failed_exit_condition(sub, super); !why.empty()) return why;
-  }
   if (both_trees && sub.module_count() >= 2) {
     const std::size_t leaves_sub = graph::degree_stats(sub).leaves;
     const std::size_t leaves_super = graph::degree_stats(super).leaves;
@@ -407,8 +402,21 @@ Route run_pipeline(const graph::Design& sub, const graph::Design& super, bool su
     remember(stretched, "stretch");
   }
   {
-    // Three quarters of the time left: the complete search after it mainly refutes small pairs quickly.
-    Route topo = run_topological(sub, super, p.topological_node_limit, p.seed, share_of(deadline, 0.75));
+    // Forced images and exit matchings (exit_condition.cpp proves it), a complete no: a module whose every
+    // candidate image lacks room to send each link towards a possible image of its neighbour. Small pairs only
+    // (its cost is cubic), and only here, after the cheap stages: it costs milliseconds that a yes need not pay.
+    if (std::string why = detail::failed_exit_condition(sub, super); !why.empty()) {
+      Route no;
+      no.answer = Answer::no;
+      no.algorithm = Algorithm::automatic;
+      no.stage = Stage::necessary;
+      no.note = "necessary condition failed: " + why;
+      return finish(std::move(no));
+    }
+  }
+  {
+    // Nine tenths of the time left: the complete search after it mainly refutes small pairs quickly.
+    Route topo = run_topological(sub, super, p.topological_node_limit, p.seed, share_of(deadline, 0.9));
     if (topo.answer == Answer::yes) return finish(std::move(topo));
     remember(topo, "topological");
   }

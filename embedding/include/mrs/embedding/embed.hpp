@@ -60,7 +60,7 @@ struct EmbedParams {
   /// Coordinate values the stretched-placement stage may try inside `automatic` (at most half of the time left).
   std::uint64_t stretch_node_limit = 500'000;
   /// Placements the topological search may try inside `automatic` (over all its restarts; with a time limit it
-  /// also gets at most three quarters of the time left) before the complete search takes over.
+  /// also gets at most nine tenths of the time left) before the complete search takes over.
   std::uint64_t topological_node_limit = 2'000'000;
   /// Cheap necessary conditions (sizes, degree counts, leaf counts of trees, a cycle into a forest) may answer
   /// no before any algorithm runs. Turn off to measure an algorithm's own work on such pairs.
