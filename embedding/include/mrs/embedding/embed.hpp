@@ -19,7 +19,8 @@ enum class Answer { yes, no, undecided };
 /// Which method decides.
 enum class Algorithm {
   automatic,    ///< trees: SET; otherwise necessary conditions, placement (lattice designs), spanning trees (a
-                ///< tree sub), monomorphism, stretched placement, then exact, sharing one deadline (see Stage)
+                ///< tree sub), monomorphism, stretched placement, the topological search, then exact, sharing one
+                ///< deadline (see Stage)
   set,          ///< exact two-pass SET (trees only)
   set_naive,    ///< the thesis' baseline: bottom-up pass per rooting of super, random order (trees only)
   fset,         ///< the thesis' FSET, Algorithm 6: training trees pick root candidates, then rootings (trees only)
@@ -42,6 +43,7 @@ enum class Stage {
   placement,     ///< a rigid lattice placement
   monomorphism,  ///< a labelled subgraph monomorphism
   stretch,       ///< a stretched lattice placement (links as straight segments)
+  topological,   ///< the topological search: every module placed, links direct where possible, else detours
   exact,         ///< the complete topological search
 };
 
@@ -64,6 +66,9 @@ struct EmbedParams {
   /// Bytes the tree algorithms' tables R and D may take (|M1|·(5|M2| - 4) bits): above it they answer undecided
   /// before allocating anything. 1 GiB holds 10^4 sub modules against 1.7·10^5 super modules.
   std::uint64_t table_memory_limit_bytes = std::uint64_t{1} << 30;
+  /// Placements the topological search may try inside `automatic` (over all its restarts; with a time limit it
+  /// also gets at most nine tenths of the time left) before the complete search takes over.
+  std::uint64_t topological_node_limit = 2'000'000;
   /// Cheap necessary conditions (sizes, degree counts, leaf counts of trees, a cycle into a forest) may answer
   /// no before any algorithm runs. Turn off to measure an algorithm's own work on such pairs.
   bool necessary_conditions = true;
@@ -114,7 +119,8 @@ struct EmbedResult {
 [[nodiscard]] std::string to_string(Algorithm algorithm);
 [[nodiscard]] std::optional<Algorithm> algorithm_from_string(const std::string& name);
 [[nodiscard]] std::string to_string(Answer answer);
-/// "empty", "necessary", "set", "set-rootings", "spanning", "placement", "monomorphism", "stretch", "exact".
+/// "empty", "necessary", "set", "set-rootings", "spanning", "placement", "monomorphism", "stretch", "topological",
+/// "exact".
 [[nodiscard]] std::string to_string(Stage stage);
 
 }  // namespace mrs::embedding

@@ -1,0 +1,654 @@
+// The topological search of `auto` (issue 11 item 3): place every sub module on a super module, link by link
+// prefer a direct super link, and fall back to a detour (a shortest path through free super modules) when no
+// direct link is free. It is the monomorphism search with links allowed to stretch, which is what the catalogue
+// pairs need: a small chair's function modules sit at other relative places than a large chair's, so a rigid or
+// axis-stretched copy does not exist, but the small chair folds into the large one with a few rows stretched.
+//
+// Why not only branch vertices. The catalogue designs are thick polycubes: most modules have degree ≥ 3, so the
+// branch vertices are nearly all the modules, and the degree-2 chains are short (legs, rims). Mapping every
+// module with a detour fallback treats a chain like any other module and costs nothing extra: a degree-2 module
+// whose two links both become paths is the same as routing its chain as one path.
+//
+// Search. State: image h(u) or none per sub module; per super module free, an image, or the interior of a path.
+//  - Variable order: the unplaced module with the most placed neighbours (closes 4-cycles of the lattice as soon
+//    as possible, so a wrong value fails early), ties to the fewest compatible super modules (rare functions
+//    first), then higher degree; a new component starts at its rarest module.
+//  - Values: free, compatible (functions ⊆, degree ≥) super modules v with enough usable exits (free neighbours
+//    plus images of the module's placed neighbours ≥ its degree), reachable through free modules from the image
+//    of every placed neighbour. Ordered by the sum of those free distances (a direct link counts 1: edge-first),
+//    then, for lattice designs, by geometric resemblance (a sub link that continues a straight line of the sub
+//    should continue the straight line of the images) and, on even runs, by the distance to a target cell (the
+//    sub turned by one of the 24 rotations and its bounding box stretched onto the super's), then by a seeded
+//    random key; odd runs add a little random noise to the distances instead, so that runs explore detours.
+//  - Chains: plain degree-2 sub modules are not placed; each maximal chain between two branch modules is one arc
+//    (see build_arcs), routed as one path with at least as many interior modules as the chain has.
+//  - Routing: right after u ↦ v, every arc to a placed neighbour x is routed by breadth-first search from v to
+//    h(x) through free modules (direct links first; a detour through an intermediate module when a chain needs
+//    a longer path); the interior modules are taken.
+//  - Forward checks (necessary for any completion, used here only as pruning): a placed module with p unplaced
+//    neighbours keeps p free neighbours; for every function set of the sub, the unplaced modules needing it are
+//    at most the free super modules that have it.
+//  - Restarts: a run is cut after a Luby sequence of failures (× kLubyUnit); the next run draws new random keys.
+//    Runs 0, 1 (mod 4) start at the rarest module, runs 2, 3 at the next function module in turn.
+//
+// Incomplete by design (one path per link, not every path): an exhausted or cut search is not a no, so the stage
+// answers yes (a witness that decide() still sends through proofs::check_embedding) or nothing.
+//
+// Cost per search node: one breadth-first search of the free modules per placed neighbour, O(d·(|M2| + |L2|)),
+// plus O(|M1|) for the variable choice. Memory O(|M1|·|M2|) bytes for the compatibility table.
+
+#include "topological.hpp"
+
+#include "mrs/graph/rotation.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <random>
+#include <string>
+#include <tuple>
+#include <vector>
+
+namespace mrs::embedding::detail {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+constexpr int kFree = -1;
+constexpr int kInterior = -2;
+constexpr int kUnreached = std::numeric_limits<int>::max();
+constexpr std::uint64_t kLubyUnit = 64;
+// Above this many (sub, super) pairs the stage declines (its table would be large and its searches slow).
+constexpr std::size_t kMaxPairs = 64'000'000;
+
+std::uint64_t luby(std::uint64_t i) {
+  for (std::uint64_t k = 1;; ++k) {
+    const std::uint64_t full = (std::uint64_t{1} << k) - 1;
+    if (i == full) return std::uint64_t{1} << (k - 1);
+    if (i < full) return luby(i - ((std::uint64_t{1} << (k - 1)) - 1));
+  }
+}
+
+using Adjacency = std::vector<std::vector<int>>;
+
+Adjacency adjacency_of(const graph::Design& design) {
+  Adjacency adj(design.module_count());
+  for (std::size_t i = 0; i < design.module_count(); ++i) {
+    for (const graph::ModuleId n : design.neighbours(graph::ModuleId{static_cast<std::uint32_t>(i)}))
+      adj[i].push_back(static_cast<int>(n.value));
+  }
+  return adj;
+}
+
+enum class Run { found, failed, restart, limit };
+
+class Topological {
+public:
+  Topological(const graph::Design& sub, const graph::Design& super, const TopologicalLimits& limits)
+      : sub_(sub), super_(super), limits_(limits), adj1_(adjacency_of(sub)), adj2_(adjacency_of(super)),
+        n1_(sub.module_count()), n2_(super.module_count()), rng_(limits.seed) {}
+
+  TopologicalOutcome run() {
+    TopologicalOutcome out;
+    if (n1_ == 0 || n1_ > n2_ || n1_ * n2_ > kMaxPairs) {
+      out.note = n1_ == 0 ? "nothing to place" : "outside the stage's size range";
+      return out;
+    }
+    prepare();
+    for (std::uint64_t r = 1;; ++r) {
+      run_index_ = r - 1;
+      reset();
+      const std::uint64_t nodes_before = nodes_;
+      failure_limit_ = luby(r) * kLubyUnit;
+      failures_ = 0;
+      const Run result = search();
+      out.nodes = nodes_;
+      out.restarts = r - 1;
+      if (result == Run::found) {
+        out.witness = witness();
+        out.note = "found by the topological search after " + std::to_string(r - 1) + " restarts";
+        return out;
+      }
+      if (result == Run::limit) {
+        out.note = stop_reason_ + " (topological search, " + std::to_string(nodes_) + " placements, " +
+                   std::to_string(r - 1) + " restarts)";
+        return out;
+      }
+      if (result == Run::failed && nodes_ == nodes_before) {
+        out.note = "no compatible start for the topological search";
+        return out;
+      }
+      // A failed run (cut or exhausted) says nothing, since the search is incomplete: the next run differs by
+      // its random keys.
+    }
+  }
+
+private:
+  void prepare() {
+    compatible_.assign(n1_ * n2_, 0);
+    domain_size_.assign(n1_, 0);
+    for (std::size_t u = 0; u < n1_; ++u) {
+      const auto& fu = sub_.modules()[u].functions;
+      for (std::size_t v = 0; v < n2_; ++v) {
+        const bool ok = adj2_[v].size() >= adj1_[u].size() && fu.subset_of(super_.modules()[v].functions);
+        compatible_[u * n2_ + v] = ok ? 1 : 0;
+        domain_size_[u] += ok ? 1 : 0;
+      }
+    }
+    // Function classes of the sub (distinct non-empty function sets) and which super modules have each.
+    std::map<std::vector<std::string>, int> index;
+    class_of_.assign(n1_, -1);
+    for (std::size_t u = 0; u < n1_; ++u) {
+      const auto& f = sub_.modules()[u].functions;
+      if (f.empty()) continue;
+      const auto [it, fresh] = index.try_emplace(f.names(), static_cast<int>(class_functions_.size()));
+      if (fresh) class_functions_.push_back(&f);
+      class_of_[u] = it->second;
+    }
+    classes_of_super_.assign(n2_, {});
+    for (std::size_t v = 0; v < n2_; ++v) {
+      for (std::size_t c = 0; c < class_functions_.size(); ++c) {
+        if (class_functions_[c]->subset_of(super_.modules()[v].functions))
+          classes_of_super_[v].push_back(static_cast<int>(c));
+      }
+    }
+    link_index_.assign(n1_, {});
+    for (std::size_t i = 0; i < sub_.links().size(); ++i) {
+      const auto& link = sub_.links()[i];
+      link_index_[link.a.index()].emplace_back(static_cast<int>(link.b.value), static_cast<int>(i));
+      link_index_[link.b.index()].emplace_back(static_cast<int>(link.a.value), static_cast<int>(i));
+    }
+    build_arcs();
+    geometric_ = sub_.has_cells() && super_.has_cells();
+    if (geometric_) {
+      for (std::size_t u = 0; u < n1_; ++u) cell1_.push_back(*sub_.modules()[u].cell);
+      for (std::size_t v = 0; v < n2_; ++v) cell2_.push_back(*super_.modules()[v].cell);
+    }
+    stamp_.assign(n2_, 0);
+    dist_.assign(n2_, kUnreached);
+    parent_.assign(n2_, -1);
+  }
+
+  // Plain modules of degree 2 are chain modules: a maximal chain a - c1 - ... - ck - b between two branch modules
+  // (every other module) becomes one arc, routed as one path with at least k interior modules (c1..ck take the
+  // first k of them; the rest of the path is interior of the last link). A chain that would close on its own
+  // start (a == b, or a cycle of chain modules only) keeps its first module as a branch module, so every arc joins
+  // two distinct branch modules.
+  void build_arcs() {
+    chain_.assign(n1_, 0);
+    for (std::size_t u = 0; u < n1_; ++u)
+      chain_[u] = sub_.modules()[u].functions.empty() && adj1_[u].size() == 2 ? 1 : 0;
+    for (;;) {
+      arcs_.clear();
+      arcs_of_.assign(n1_, {});
+      std::vector<char> link_done(sub_.links().size(), 0);
+      std::vector<char> covered(n1_, 0);
+      int demote = -1;
+      for (std::size_t a = 0; a < n1_ && demote < 0; ++a) {
+        if (chain_[a]) continue;
+        for (const auto& [first, first_link] : link_index_[a]) {
+          if (link_done[static_cast<std::size_t>(first_link)]) continue;
+          Arc arc;
+          arc.a = static_cast<int>(a);
+          arc.links.push_back(first_link);
+          int prev = static_cast<int>(a);
+          int cur = first;
+          while (chain_[static_cast<std::size_t>(cur)]) {
+            arc.inner.push_back(cur);
+            covered[static_cast<std::size_t>(cur)] = 1;
+            const auto& nb = link_index_[static_cast<std::size_t>(cur)];
+            const auto& step = nb[0].first != prev ? nb[0] : nb[1];
+            arc.links.push_back(step.second);
+            prev = cur;
+            cur = step.first;
+          }
+          arc.b = cur;
+          if (arc.b == arc.a) {
+            demote = arc.inner.front();
+            break;
+          }
+          for (const int l : arc.links) link_done[static_cast<std::size_t>(l)] = 1;
+          arcs_of_[a].emplace_back(arc.b, static_cast<int>(arcs_.size()));
+          arcs_of_[static_cast<std::size_t>(arc.b)].emplace_back(arc.a, static_cast<int>(arcs_.size()));
+          arcs_.push_back(std::move(arc));
+        }
+      }
+      for (std::size_t u = 0; u < n1_ && demote < 0; ++u) {
+        if (chain_[u] && !covered[u]) demote = static_cast<int>(u);  // a cycle of chain modules only
+      }
+      if (demote < 0) return;
+      chain_[static_cast<std::size_t>(demote)] = 0;
+    }
+  }
+
+  void reset() {
+    image_.assign(n1_, kFree);
+    owner_.assign(n2_, kFree);
+    placed_neighbours_.assign(n1_, 0);
+    paths_.assign(arcs_.size(), {});
+    unplaced_of_class_.assign(class_functions_.size(), 0);
+    free_of_class_.assign(class_functions_.size(), 0);
+    for (std::size_t u = 0; u < n1_; ++u)
+      if (class_of_[u] >= 0) ++unplaced_of_class_[static_cast<std::size_t>(class_of_[u])];
+    for (std::size_t v = 0; v < n2_; ++v)
+      for (const int c : classes_of_super_[v]) ++free_of_class_[static_cast<std::size_t>(c)];
+    placed_ = 0;
+    set_targets();
+  }
+
+  // Even runs of a lattice pair aim every sub module at a target cell: the sub turned by one of the 24 rotations
+  // (the identity first) and its bounding box stretched onto the super's, axis by axis. A module whose functions
+  // sit at other relative places then still lands near where the shape says it belongs. Odd runs use no targets.
+  void set_targets() {
+    targets_.clear();
+    if (!geometric_ || run_index_ % 2 == 1) return;
+    const graph::Rotation& rotation = graph::lattice_rotations()[(run_index_ / 2) % 24];
+    std::array<double, 3> lo1{1e18, 1e18, 1e18}, hi1{-1e18, -1e18, -1e18};
+    std::array<double, 3> lo2{1e18, 1e18, 1e18}, hi2{-1e18, -1e18, -1e18};
+    const auto coords = [](graph::Cell c) {
+      return std::array<double, 3>{static_cast<double>(c.x), static_cast<double>(c.y), static_cast<double>(c.z)};
+    };
+    std::vector<std::array<double, 3>> turned;
+    for (const graph::Cell c : cell1_) turned.push_back(coords(rotation.apply(c)));
+    for (const auto& t : turned)
+      for (std::size_t i = 0; i < 3; ++i) lo1[i] = std::min(lo1[i], t[i]), hi1[i] = std::max(hi1[i], t[i]);
+    for (const graph::Cell c : cell2_) {
+      const auto t = coords(c);
+      for (std::size_t i = 0; i < 3; ++i) lo2[i] = std::min(lo2[i], t[i]), hi2[i] = std::max(hi2[i], t[i]);
+    }
+    for (std::size_t u = 0; u < n1_; ++u) {
+      const auto& t = turned[u];
+      std::array<double, 3> target{};
+      for (std::size_t i = 0; i < 3; ++i) {
+        const double span1 = hi1[i] - lo1[i];
+        target[i] = span1 > 0 ? lo2[i] + (t[i] - lo1[i]) * (hi2[i] - lo2[i]) / span1 : lo2[i];
+      }
+      targets_.push_back(target);
+    }
+  }
+
+  long target_distance(std::size_t u, std::size_t v) const {
+    if (targets_.empty()) return 0;
+    const graph::Cell c = cell2_[v];
+    return std::lround(std::abs(c.x - targets_[u][0]) + std::abs(c.y - targets_[u][1]) + std::abs(c.z - targets_[u][2]));
+  }
+
+  bool tick() {
+    ++nodes_;
+    if (nodes_ > limits_.node_limit) {
+      stop_reason_ = "node limit reached";
+      return false;
+    }
+    if (limits_.deadline && (nodes_ & 63U) == 1 && Clock::now() >= *limits_.deadline) {
+      stop_reason_ = "time limit reached";
+      return false;
+    }
+    return true;
+  }
+
+  bool compatible(std::size_t u, std::size_t v) const { return compatible_[u * n2_ + v] != 0; }
+  bool is_free(int v) const { return owner_[static_cast<std::size_t>(v)] == kFree; }
+
+  void take(int v, int what) {
+    owner_[static_cast<std::size_t>(v)] = what;
+    for (const int c : classes_of_super_[static_cast<std::size_t>(v)]) --free_of_class_[static_cast<std::size_t>(c)];
+  }
+  void release(int v) {
+    owner_[static_cast<std::size_t>(v)] = kFree;
+    for (const int c : classes_of_super_[static_cast<std::size_t>(v)]) ++free_of_class_[static_cast<std::size_t>(c)];
+  }
+
+  // The next module to place, or -1 when all are placed.
+  int choose() const {
+    int best = -1;
+    for (std::size_t u = 0; u < n1_; ++u) {
+      if (image_[u] != kFree || chain_[u]) continue;
+      if (best < 0) {
+        best = static_cast<int>(u);
+        continue;
+      }
+      const auto b = static_cast<std::size_t>(best);
+      const auto key = [&](std::size_t w) {
+        return std::make_tuple(placed_neighbours_[w], -static_cast<long>(domain_size_[w]),
+                               static_cast<long>(adj1_[w].size()));
+      };
+      if (key(u) > key(b)) best = static_cast<int>(u);
+    }
+    if (best >= 0 && placed_ == 0 && run_index_ % 4 >= 2) {
+      // Runs 2, 3 (mod 4) start at another function module each time: the k-th, k = run / 4 (mod their count).
+      // A start far from the hard part lets the shape stretch before it reaches it; measured, this is what
+      // decides the walls and mtran-chairs of the catalogue (the rarest module alone leaves them undecided).
+      std::vector<int> starts;
+      for (std::size_t u = 0; u < n1_; ++u) {
+        if (!chain_[u] && !sub_.modules()[u].functions.empty()) starts.push_back(static_cast<int>(u));
+      }
+      if (!starts.empty()) best = starts[(run_index_ / 4) % starts.size()];
+    }
+    return best;
+  }
+
+  // Breadth-first distances from `source` through free modules into dist (stamped: only valid where stamp_ ==
+  // current). The source itself may be taken.
+  void free_bfs(int source, std::vector<int>& dist) {
+    dist.assign(n2_, kUnreached);
+    dist[static_cast<std::size_t>(source)] = 0;
+    queue_.assign(1, source);
+    for (std::size_t head = 0; head < queue_.size(); ++head) {
+      const int x = queue_[head];
+      for (const int w : adj2_[static_cast<std::size_t>(x)]) {
+        const auto wi = static_cast<std::size_t>(w);
+        if (owner_[wi] == kFree && dist[wi] == kUnreached) {
+          dist[wi] = dist[static_cast<std::size_t>(x)] + 1;
+          queue_.push_back(w);
+        }
+      }
+    }
+  }
+
+  // Geometric resemblance of u ↦ v: for each placed neighbour x of u and each placed neighbour y of x with u, x,
+  // y on a straight line of the sub, a point when v, h(x), h(y) are on a straight line of the super too.
+  int resemblance(std::size_t u, std::size_t v) const {
+    if (!geometric_) return 0;
+    int score = 0;
+    for (const int x : adj1_[u]) {
+      const int hx = image_[static_cast<std::size_t>(x)];
+      if (hx < 0) continue;
+      const graph::Cell dx = cell1_[u] - cell1_[static_cast<std::size_t>(x)];
+      const graph::Cell ex = cell2_[v] - cell2_[static_cast<std::size_t>(hx)];
+      for (const int y : adj1_[static_cast<std::size_t>(x)]) {
+        const int hy = image_[static_cast<std::size_t>(y)];
+        if (hy < 0 || static_cast<std::size_t>(y) == u) continue;
+        if (cell1_[static_cast<std::size_t>(x)] - cell1_[static_cast<std::size_t>(y)] == dx &&
+            cell2_[static_cast<std::size_t>(hx)] - cell2_[static_cast<std::size_t>(hy)] == ex)
+          ++score;
+      }
+    }
+    return score;
+  }
+
+  struct Candidate {
+    long key;
+    int v;
+  };
+
+  void candidates(std::size_t u, std::vector<Candidate>& out) {
+    out.clear();
+    std::vector<int> anchors;
+    for (const auto& [x, arc] : arcs_of_[u]) {
+      (void)arc;
+      if (image_[static_cast<std::size_t>(x)] >= 0) anchors.push_back(image_[static_cast<std::size_t>(x)]);
+    }
+    std::vector<std::vector<int>> dists(anchors.size());
+    for (std::size_t k = 0; k < anchors.size(); ++k) free_bfs(anchors[k], dists[k]);
+    const long noise = run_index_ % 2 == 0 ? 0 : 3;
+    std::uniform_int_distribution<long> jitter(0, 1023);
+    for (std::size_t v = 0; v < n2_; ++v) {
+      if (owner_[v] != kFree || !compatible(u, v)) continue;
+      long total = 0;
+      bool reachable = true;
+      for (std::size_t k = 0; k < anchors.size() && reachable; ++k) {
+        if (dists[k][v] == kUnreached) reachable = false;
+        total += dists[k][v];
+      }
+      if (!reachable) continue;
+      std::size_t exits = 0;
+      for (const int w : adj2_[v]) {
+        if (is_free(w) || std::find(anchors.begin(), anchors.end(), w) != anchors.end()) ++exits;
+      }
+      if (exits < adj1_[u].size()) continue;
+      long key = total * 4 - resemblance(u, v) * 2 + target_distance(u, v) * kTargetWeight;
+      if (noise > 0) key += std::uniform_int_distribution<long>(0, noise * 4)(rng_);
+      out.push_back({key * 1024 + jitter(rng_), static_cast<int>(v)});
+    }
+    std::sort(out.begin(), out.end(), [](const Candidate& a, const Candidate& b) { return a.key < b.key; });
+  }
+
+  // A shortest path from `from` to `to` through free modules (both ends taken), or empty.
+  std::vector<int> shortest_path(int from, int to) {
+    for (const int w : adj2_[static_cast<std::size_t>(from)]) {
+      if (w == to) return {from, to};
+    }
+    ++generation_;
+    queue_.assign(1, from);
+    stamp_[static_cast<std::size_t>(from)] = generation_;
+    parent_[static_cast<std::size_t>(from)] = -1;
+    for (std::size_t head = 0; head < queue_.size(); ++head) {
+      const int x = queue_[head];
+      for (const int w : adj2_[static_cast<std::size_t>(x)]) {
+        const auto wi = static_cast<std::size_t>(w);
+        if (stamp_[wi] == generation_) continue;
+        if (w == to && x != from) {
+          std::vector<int> path{to};
+          for (int p = x; p >= 0; p = parent_[static_cast<std::size_t>(p)]) path.push_back(p);
+          std::reverse(path.begin(), path.end());
+          return path;
+        }
+        if (owner_[wi] != kFree) continue;
+        stamp_[wi] = generation_;
+        parent_[wi] = x;
+        queue_.push_back(w);
+      }
+    }
+    return {};
+  }
+
+  // A path from `from` to `to` through free modules with at least `min_edges` links: the shortest path through
+  // an intermediate free module m, nearest sufficient detours first (a few tries), or empty.
+  std::vector<int> long_path(int from, int to, std::size_t min_edges) {
+    std::vector<int> ds;
+    std::vector<int> dt;
+    free_bfs(from, ds);
+    free_bfs(to, dt);
+    std::vector<std::pair<long, int>> via;
+    for (std::size_t m = 0; m < n2_; ++m) {
+      if (owner_[m] != kFree || ds[m] == kUnreached || dt[m] == kUnreached) continue;
+      const long total = static_cast<long>(ds[m]) + dt[m];
+      if (total >= static_cast<long>(min_edges)) via.emplace_back(total, static_cast<int>(m));
+    }
+    std::sort(via.begin(), via.end());
+    for (std::size_t i = 0; i < via.size() && i < 6; ++i) {
+      const int m = via[i].second;
+      owner_[static_cast<std::size_t>(m)] = kInterior;
+      std::vector<int> first = shortest_path(from, m);
+      owner_[static_cast<std::size_t>(m)] = kFree;
+      if (first.empty()) continue;
+      for (std::size_t k = 1; k < first.size(); ++k) owner_[static_cast<std::size_t>(first[k])] = kInterior;
+      owner_[static_cast<std::size_t>(m)] = kFree;
+      std::vector<int> second = shortest_path(m, to);
+      for (std::size_t k = 1; k < first.size(); ++k) owner_[static_cast<std::size_t>(first[k])] = kFree;
+      if (second.empty()) continue;
+      first.insert(first.end(), second.begin() + 1, second.end());
+      if (first.size() >= min_edges + 1) return first;
+    }
+    return {};
+  }
+
+  void assign(std::size_t u, int v) {
+    image_[u] = v;
+    take(v, static_cast<int>(u));
+    for (const auto& [x, arc] : arcs_of_[u]) {
+      (void)arc;
+      ++placed_neighbours_[static_cast<std::size_t>(x)];
+    }
+    if (class_of_[u] >= 0) --unplaced_of_class_[static_cast<std::size_t>(class_of_[u])];
+    ++placed_;
+  }
+  void unassign(std::size_t u) {
+    release(image_[u]);
+    image_[u] = kFree;
+    for (const auto& [x, arc] : arcs_of_[u]) {
+      (void)arc;
+      --placed_neighbours_[static_cast<std::size_t>(x)];
+    }
+    if (class_of_[u] >= 0) ++unplaced_of_class_[static_cast<std::size_t>(class_of_[u])];
+    --placed_;
+  }
+
+  // Routes every link of u to a placed neighbour; on failure undoes what it routed.
+  bool route_links(std::size_t u, std::vector<int>& routed) {
+    routed.clear();
+    // Direct links first, so that a detour does not take a module a direct link needs.
+    std::vector<std::tuple<int, std::size_t, int, int>> todo;  // (0 direct / 1 detour, interior needed, arc, end)
+    for (const auto& [x, arc] : arcs_of_[u]) {
+      const int hx = image_[static_cast<std::size_t>(x)];
+      if (hx < 0) continue;
+      const auto& n = adj2_[static_cast<std::size_t>(image_[u])];
+      const std::size_t need = arcs_[static_cast<std::size_t>(arc)].inner.size();
+      todo.emplace_back(need == 0 && std::find(n.begin(), n.end(), hx) != n.end() ? 0 : 1, need, arc, hx);
+    }
+    std::sort(todo.begin(), todo.end());
+    for (const auto& [kind, need, link, target] : todo) {
+      (void)kind;
+      std::vector<int> path = shortest_path(image_[u], target);
+      if (!path.empty() && path.size() < need + 2) path = long_path(image_[u], target, need + 1);
+      if (path.empty()) {
+        unroute(routed);
+        return false;
+      }
+      for (std::size_t k = 1; k + 1 < path.size(); ++k) take(path[k], kInterior);
+      paths_[static_cast<std::size_t>(link)] = std::move(path);
+      routed.push_back(link);
+    }
+    return true;
+  }
+
+  void unroute(const std::vector<int>& routed) {
+    for (const int link : routed) {
+      auto& path = paths_[static_cast<std::size_t>(link)];
+      for (std::size_t k = 1; k + 1 < path.size(); ++k) release(path[k]);
+      path.clear();
+    }
+  }
+
+  bool forward_ok() const {
+    for (std::size_t c = 0; c < unplaced_of_class_.size(); ++c) {
+      if (unplaced_of_class_[c] > free_of_class_[c]) return false;
+    }
+    for (std::size_t y = 0; y < n1_; ++y) {
+      if (image_[y] < 0) continue;
+      const int need = static_cast<int>(adj1_[y].size()) - placed_neighbours_[y];
+      if (need <= 0) continue;
+      int free = 0;
+      for (const int w : adj2_[static_cast<std::size_t>(image_[y])]) free += is_free(w) ? 1 : 0;
+      if (free < need) return false;
+    }
+    return true;
+  }
+
+  Run search() {
+    const int next = choose();
+    if (next < 0) return Run::found;
+    const auto u = static_cast<std::size_t>(next);
+    std::vector<Candidate> values;
+    candidates(u, values);
+    std::vector<int> routed;
+    for (const Candidate& c : values) {
+      if (!tick()) return Run::limit;
+      assign(u, c.v);
+      if (route_links(u, routed)) {
+        if (forward_ok()) {
+          const Run r = search();
+          if (r == Run::found) return r;
+          if (r != Run::failed) {
+            unroute(routed);
+            unassign(u);
+            return r;
+          }
+        }
+        unroute(routed);
+      }
+      unassign(u);
+    }
+    if (++failures_ > failure_limit_) return Run::restart;
+    return Run::failed;
+  }
+
+  proofs::EmbeddingWitness witness() const {
+    // Chain modules take the first interior modules of their arc's path; each link gets its piece of the path.
+    std::vector<int> image = image_;
+    std::vector<std::vector<int>> pieces(sub_.links().size());
+    for (std::size_t i = 0; i < arcs_.size(); ++i) {
+      const Arc& arc = arcs_[i];
+      std::vector<int> p = paths_[i];
+      if (p.front() != image_[static_cast<std::size_t>(arc.a)]) std::reverse(p.begin(), p.end());
+      for (std::size_t k = 0; k < arc.inner.size(); ++k) image[static_cast<std::size_t>(arc.inner[k])] = p[k + 1];
+      const std::size_t k = arc.inner.size();
+      for (std::size_t j = 0; j < arc.links.size(); ++j) {
+        auto& piece = pieces[static_cast<std::size_t>(arc.links[j])];
+        if (j < k) {
+          piece = {p[j], p[j + 1]};
+        } else {
+          piece.assign(p.begin() + static_cast<std::ptrdiff_t>(k), p.end());
+        }
+      }
+    }
+    proofs::EmbeddingWitness w;
+    for (std::size_t u = 0; u < n1_; ++u) w.image.push_back(graph::ModuleId{static_cast<std::uint32_t>(image[u])});
+    for (std::size_t i = 0; i < sub_.links().size(); ++i) {
+      const auto& link = sub_.links()[i];
+      std::vector<graph::ModuleId> path;
+      for (const int v : pieces[i]) path.push_back(graph::ModuleId{static_cast<std::uint32_t>(v)});
+      if (!path.empty() && path.front().index() != static_cast<std::size_t>(image[link.a.index()]))
+        std::reverse(path.begin(), path.end());
+      w.paths.push_back(proofs::LinkPath{link.a, link.b, std::move(path)});
+    }
+    return w;
+  }
+
+  const graph::Design& sub_;
+  const graph::Design& super_;
+  const TopologicalLimits& limits_;
+  Adjacency adj1_;
+  Adjacency adj2_;
+  std::size_t n1_;
+  std::size_t n2_;
+  std::mt19937_64 rng_;
+  std::vector<char> compatible_;
+  std::vector<std::size_t> domain_size_;
+  std::vector<int> class_of_;
+  std::vector<const graph::FunctionSet*> class_functions_;
+  std::vector<std::vector<int>> classes_of_super_;
+  std::vector<std::vector<std::pair<int, int>>> link_index_;  // per sub module: (neighbour, link)
+  struct Arc {
+    int a = -1;
+    int b = -1;
+    std::vector<int> inner;  // chain modules from a to b
+    std::vector<int> links;  // the links from a to b, in order
+  };
+  std::vector<char> chain_;
+  std::vector<Arc> arcs_;
+  std::vector<std::vector<std::pair<int, int>>> arcs_of_;  // per branch module: (other end, arc)
+  bool geometric_ = false;
+  std::vector<graph::Cell> cell1_;
+  std::vector<graph::Cell> cell2_;
+  static constexpr long kTargetWeight = 2;  // per lattice step off target; a free-distance step counts 4
+  std::vector<std::array<double, 3>> targets_;  // per sub module, this run's target cell (empty: none)
+  std::vector<int> image_;
+  std::vector<int> owner_;
+  std::vector<int> placed_neighbours_;
+  std::vector<std::vector<int>> paths_;  // per arc, from the later-placed end
+  std::vector<int> unplaced_of_class_;
+  std::vector<int> free_of_class_;
+  std::vector<std::uint32_t> stamp_;
+  std::uint32_t generation_ = 0;
+  std::vector<int> dist_;
+  std::vector<int> parent_;
+  std::vector<int> queue_;
+  std::size_t placed_ = 0;
+  std::uint64_t nodes_ = 0;
+  std::uint64_t run_index_ = 0;
+  std::uint64_t failures_ = 0;
+  std::uint64_t failure_limit_ = 0;
+  std::string stop_reason_;
+};
+
+}  // namespace
+
+TopologicalOutcome find_topological_embedding(const graph::Design& sub, const graph::Design& super,
+                                              const TopologicalLimits& limits) {
+  return Topological(sub, super, limits).run();
+}
+
+}  // namespace mrs::embedding::detail
