@@ -85,6 +85,13 @@ double OmplPlannerRuns::success_rate() const {
   return static_cast<double>(std::count(solved.begin(), solved.end(), true)) / static_cast<double>(solved.size());
 }
 
+double OmplPlannerRuns::checked_rate() const {
+  if (solved.empty()) return 0.0;
+  std::size_t ok = 0;
+  for (std::size_t i = 0; i < solved.size(); ++i) ok += solved[i] && (checked.size() != solved.size() || checked[i]) ? 1 : 0;
+  return static_cast<double>(ok) / static_cast<double>(solved.size());
+}
+
 double OmplPlannerRuns::median_time() const { return median(times); }
 
 std::vector<OmplPlannerRuns> read_ompl_benchmark_log(std::string_view text, const std::string& source) {
@@ -109,6 +116,8 @@ std::vector<OmplPlannerRuns> read_ompl_benchmark_log(std::string_view text, cons
     const std::size_t solved_col = column("solved BOOLEAN");
     std::size_t moves_col = column("moves INTEGER");
     if (moves_col == std::string::npos) moves_col = column("solution segments INTEGER");
+    const std::size_t checked_col = column("checked BOOLEAN");
+    const std::size_t bound_col = column("bound INTEGER");
     if (time_col == std::string::npos || solved_col == std::string::npos) {
       lines.fail("expected the run properties \"time REAL\" and \"solved BOOLEAN\"");
     }
@@ -126,6 +135,8 @@ std::vector<OmplPlannerRuns> read_ompl_benchmark_log(std::string_view text, cons
         if (solved && moves_col != std::string::npos && !values[moves_col].empty()) {
           r.moves.push_back(std::stod(values[moves_col]));
         }
+        if (checked_col != std::string::npos) r.checked.push_back(values[checked_col] == "1" || values[checked_col] == "true");
+        if (bound_col != std::string::npos && !values[bound_col].empty()) r.bound = std::stod(values[bound_col]);
       } catch (const std::exception&) {
         lines.fail("expected numbers in the time and moves columns", at);
       }

@@ -1,70 +1,108 @@
-// OMPL integration (SPEC §5): unlabelled lattice configurations as an OMPL state space, legal single-module
-// moves as OMPL's motion validator, and our searches behind ompl::base::Planner so that OMPL's SimpleSetup and
-// ompl::tools::Benchmark can run and compare them. OMPL types stay in this file.
+// OMPL's own planners on lattice module moves (SPEC §5, issue 12 item 5). OMPL types stay in this file.
+//
+// The problem is an oc::SimpleSetup:
+// - state space: labelled configurations (where each start module is), distance Σ_i move_distance(a_i, b_i);
+// - control space: an oc::DiscreteControlSpace of (module, offset) pairs, 18 offsets per module (ompl_lattice.hpp);
+// - propagator: applies a control only when it is a legal move (SPEC §5: target empty, sliding-cube support or
+//   pivot, not an articulation point, connected after); otherwise the result is marked invalid, so that
+//   propagateWhileValid stops and no planner ever stores it;
+// - control sampler: state-aware, draws among the legal moves only (half of the time among those that lower the
+//   goal distance most), so OMPL's planners do not waste their samples on illegal controls;
+// - goal: an ob::GoalSampleableRegion whose distance is the labelled lower bound (per colour, the minimum-cost
+//   assignment under move_distance), zero exactly on the goal; its sample is the goal under the initial
+//   assignment;
+// - projection (KPIECE1, EST, PDST): (labelled lower bound to the goal, modules off a goal cell of their colour).
+// OMPL's control-based planners (oc::RRT, oc::KPIECE1, oc::EST, oc::SST, oc::PDST) plan on it as they are. OMPL's
+// geometric planners (og::RRTConnect, og::PRM) route one module at a time over the surface of the others (a state
+// space of surface cells, motion validator = one legal move) inside a sequence planner. Our A* and greedy run
+// behind the same ob::Planner API, so that ompl::tools::Benchmark compares them all on one setup.
 #include <algorithm>
+#include <cmath>
 #include <memory>
-#include <random>
+#include <mutex>
 #include <sstream>
 
+#include <ompl/base/Goal.h>
 #include <ompl/base/Planner.h>
+#include <ompl/base/ProjectionEvaluator.h>
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/StateSampler.h>
 #include <ompl/base/StateSpace.h>
+#include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/base/goals/GoalState.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/control/ControlSampler.h>
+#include <ompl/control/PathControl.h>
+#include <ompl/control/SimpleDirectedControlSampler.h>
+#include <ompl/control/SimpleSetup.h>
+#include <ompl/control/SpaceInformation.h>
+#include <ompl/control/StatePropagator.h>
+#include <ompl/control/planners/est/EST.h>
+#include <ompl/control/planners/kpiece/KPIECE1.h>
+#include <ompl/control/planners/pdst/PDST.h>
+#include <ompl/control/planners/rrt/RRT.h>
+#include <ompl/control/planners/sst/SST.h>
+#include <ompl/control/spaces/DiscreteControlSpace.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/SimpleSetup.h>
+#include <ompl/geometric/planners/prm/PRM.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/tools/benchmark/Benchmark.h>
 #include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
 
+#include "hungarian.hpp"
 #include "lattice.hpp"
-#include "mrs/planning/ompl_benchmark.hpp"
 #include "mrs/core/assert.hpp"
+#include "mrs/core/error.hpp"
+#include "mrs/planning/ompl_benchmark.hpp"
+#include "ompl_lattice.hpp"
 #include "search.hpp"
 
 namespace ob = ompl::base;
+namespace oc = ompl::control;
 namespace og = ompl::geometric;
 
 namespace mrs::planning::detail {
+
+// ---------------------------------------------------------------------------------------------------------------
+// The control model (no OMPL types).
+
 namespace {
 
-// A state: the sorted occupied cells (modules are identical for the planner).
-class LatticeState : public ob::State {
-public:
-  std::vector<Cell> cells;
-};
-
-const std::vector<Cell>& cells_of(const ob::State* s) { return static_cast<const LatticeState*>(s)->cells; }
-std::vector<Cell>& cells_of(ob::State* s) { return static_cast<LatticeState*>(s)->cells; }
-
-bool contains(const std::vector<Cell>& s, Cell c) { return std::binary_search(s.begin(), s.end(), c); }
-
-// The unique single move turning a into b, if b differs from a by one module moved legally.
-std::optional<CellMove> single_move(const std::vector<Cell>& a, const std::vector<Cell>& b) {
-  if (a.size() != b.size()) return std::nullopt;
-  std::vector<Cell> gone;
-  std::vector<Cell> came;
-  std::set_difference(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(gone));
-  std::set_difference(b.begin(), b.end(), a.begin(), a.end(), std::back_inserter(came));
-  if (gone.size() != 1 || came.size() != 1) return std::nullopt;
-  const Cell from = gone.front();
-  std::optional<CellMove> found;
-  const auto occ = [&](Cell c) { return c != from && contains(a, c); };
-  for_each_move(from, occ, [&](Cell to, MoveKind kind) {
-    if (to == came.front()) found = CellMove{from, to, kind};
-  });
-  return found;
+const std::vector<Cell>& offsets() {
+  static const std::vector<Cell> all = [] {
+    std::vector<Cell> out(kUnit.begin(), kUnit.end());
+    for (std::size_t a = 0; a < kUnit.size(); ++a) {
+      for (std::size_t b = a + 1; b < kUnit.size(); ++b) {
+        if (perpendicular(kUnit[a], kUnit[b])) out.push_back(kUnit[a] + kUnit[b]);
+      }
+    }
+    return out;
+  }();
+  return all;
 }
 
-bool connected_without(const std::vector<Cell>& s, std::optional<Cell> skip) {
+int offset_index(Cell d) {
+  const auto& all = offsets();
+  const auto it = std::find(all.begin(), all.end(), d);
+  return it == all.end() ? -1 : static_cast<int>(it - all.begin());
+}
+
+bool contains(const std::vector<Cell>& sorted, Cell c) { return std::binary_search(sorted.begin(), sorted.end(), c); }
+
+// Is the sorted cell set connected once `skip` (if any) is removed?
+bool connected_without(const std::vector<Cell>& sorted, std::optional<Cell> skip) {
   std::vector<Cell> rest;
-  for (const Cell c : s) {
+  rest.reserve(sorted.size());
+  for (const Cell c : sorted) {
     if (!skip || c != *skip) rest.push_back(c);
   }
   if (rest.size() <= 1) return true;
   std::vector<char> seen(rest.size(), 0);
   std::vector<std::size_t> stack{0};
-  seen.at(0) = 1;
+  seen[0] = 1;
   std::size_t count = 1;
   while (!stack.empty()) {
     const std::size_t i = stack.back();
@@ -73,7 +111,7 @@ bool connected_without(const std::vector<Cell>& s, std::optional<Cell> skip) {
       const auto it = std::lower_bound(rest.begin(), rest.end(), rest[i] + d);
       if (it == rest.end() || *it != rest[i] + d) continue;
       const auto j = static_cast<std::size_t>(it - rest.begin());
-      if (!seen[j]) {
+      if (seen[j] == 0) {
         seen[j] = 1;
         ++count;
         stack.push_back(j);
@@ -83,74 +121,235 @@ bool connected_without(const std::vector<Cell>& s, std::optional<Cell> skip) {
   return count == rest.size();
 }
 
-class LatticeSpace;
+std::vector<Cell> sorted_copy(const std::vector<Cell>& cells) {
+  std::vector<Cell> s = cells;
+  std::sort(s.begin(), s.end());
+  return s;
+}
 
-// Samples by random walks of legal moves: from the anchor configuration (uniform) or from `near`.
-class LatticeSampler : public ob::StateSampler {
+// The move kind of from -> to when legal for the module at `from` among `sorted` (which holds it).
+std::optional<MoveKind> move_kind(const std::vector<Cell>& sorted, Cell from, Cell to) {
+  std::optional<MoveKind> found;
+  const auto occ = [&](Cell c) { return c != from && contains(sorted, c); };
+  for_each_move(from, occ, [&](Cell target, MoveKind kind) {
+    if (target == to) found = kind;
+  });
+  return found;
+}
+
+bool connected_after(const std::vector<Cell>& sorted, Cell from, Cell to) {
+  std::vector<Cell> after = sorted;
+  *std::lower_bound(after.begin(), after.end(), from) = to;
+  std::sort(after.begin(), after.end());
+  return connected_without(after, std::nullopt);
+}
+
+}  // namespace
+
+Cell move_offset(int k) {
+  MRS_ASSERT(k >= 0 && k < kMoveOffsets, "move offset out of range");
+  return offsets()[static_cast<std::size_t>(k)];
+}
+
+std::optional<CellMove> legal_control(const std::vector<Cell>& cells, std::size_t module, int k) {
+  if (module >= cells.size() || k < 0 || k >= kMoveOffsets) return std::nullopt;
+  const std::vector<Cell> sorted = sorted_copy(cells);
+  const Cell from = cells[module];
+  const Cell to = from + move_offset(k);
+  const std::optional<MoveKind> kind = move_kind(sorted, from, to);
+  if (!kind || !connected_without(sorted, from) || !connected_after(sorted, from, to)) return std::nullopt;
+  return CellMove{from, to, *kind};
+}
+
+std::vector<int> legal_controls(const std::vector<Cell>& cells) {
+  const std::vector<Cell> sorted = sorted_copy(cells);
+  std::vector<int> out;
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    const Cell from = cells[i];
+    if (!connected_without(sorted, from)) continue;
+    const auto occ = [&](Cell c) { return c != from && contains(sorted, c); };
+    std::vector<int> mine;
+    for_each_move(from, occ, [&](Cell to, MoveKind) {
+      if (connected_after(sorted, from, to)) mine.push_back(offset_index(to - from));
+    });
+    std::sort(mine.begin(), mine.end());
+    for (const int k : mine) out.push_back(static_cast<int>(i) * kMoveOffsets + k);
+  }
+  return out;
+}
+
+const std::vector<std::string>& ompl_search_planner_names() {
+  static const std::vector<std::string> names{"LatticeAStar", "LatticeGreedy", "RRT",        "KPIECE1", "EST",
+                                              "SST",          "PDST",          "RRTConnect", "PRM"};
+  return names;
+}
+
+namespace {
+
+// ---------------------------------------------------------------------------------------------------------------
+// The goal and its distance.
+
+struct Problem {
+  std::vector<Cell> start;                       // by start module
+  std::vector<Cell> goal;                        // by goal module
+  std::vector<std::int32_t> colour;              // by start module
+  std::vector<std::vector<Cell>> goal_by_colour; // sorted
+  std::vector<Cell> target;                      // by start module: its goal cell under the initial assignment
+  Colours colours;
+
+  Problem(std::vector<Cell> s, std::vector<Cell> g, Colours c)
+      : start(std::move(s)), goal(std::move(g)), colours(std::move(c)) {
+    const std::size_t n = start.size();
+    colour = colours.start.empty() ? std::vector<std::int32_t>(n, 0) : colours.start;
+    const std::vector<std::int32_t> gc = colours.goal.empty() ? std::vector<std::int32_t>(n, 0) : colours.goal;
+    std::int32_t kinds = 0;
+    for (const std::int32_t k : gc) kinds = std::max(kinds, k + 1);
+    goal_by_colour.assign(static_cast<std::size_t>(kinds), {});
+    for (std::size_t j = 0; j < n; ++j) goal_by_colour[static_cast<std::size_t>(gc[j])].push_back(goal[j]);
+    for (auto& v : goal_by_colour) std::sort(v.begin(), v.end());
+    target.assign(n, Cell{});
+    for (std::size_t k = 0; k < goal_by_colour.size(); ++k) {
+      std::vector<std::size_t> rows;
+      for (std::size_t i = 0; i < n; ++i) {
+        if (colour[i] == static_cast<std::int32_t>(k)) rows.push_back(i);
+      }
+      const auto& cols = goal_by_colour[k];
+      MRS_ASSERT(rows.size() == cols.size(), "colour counts of start and goal differ");
+      const auto cost = [&](std::size_t r, std::size_t col) -> std::int64_t {
+        return move_distance(start[rows[r]], cols[col]);
+      };
+      const std::vector<std::size_t> match = hungarian(rows.size(), cost);
+      for (std::size_t r = 0; r < rows.size(); ++r) target[rows[r]] = cols[match[r]];
+    }
+  }
+
+  // The labelled lower bound on the moves from `cells` to the goal: zero exactly when every goal cell holds a
+  // module of its colour.
+  [[nodiscard]] std::size_t bound(const std::vector<Cell>& cells) const {
+    std::size_t total = 0;
+    std::vector<Cell> mine;
+    for (std::size_t k = 0; k < goal_by_colour.size(); ++k) {
+      mine.clear();
+      for (std::size_t i = 0; i < cells.size(); ++i) {
+        if (colour[i] == static_cast<std::int32_t>(k)) mine.push_back(cells[i]);
+      }
+      total += assignment_bound(mine, goal_by_colour[k]);
+    }
+    return total;
+  }
+  [[nodiscard]] bool settled(const std::vector<Cell>& cells, std::size_t i) const {
+    return contains(goal_by_colour[static_cast<std::size_t>(colour[i])], cells[i]);
+  }
+  [[nodiscard]] std::size_t off_goal(const std::vector<Cell>& cells) const {
+    std::size_t off = 0;
+    for (std::size_t i = 0; i < cells.size(); ++i) off += settled(cells, i) ? 0 : 1;
+    return off;
+  }
+};
+
+// ---------------------------------------------------------------------------------------------------------------
+// The configuration state space.
+
+class ConfigState : public ob::State {
 public:
-  LatticeSampler(const ob::StateSpace* space, std::vector<Cell> anchor) : ob::StateSampler(space), anchor_(std::move(anchor)) {}
-  void sampleUniform(ob::State* state) override { walk(anchor_, 8, state); }
+  std::vector<Cell> cells;  // by start module
+  bool valid = true;        // false: the result of an illegal control (never stored by a planner)
+};
+
+const std::vector<Cell>& cells_of(const ob::State* s) { return s->as<ConfigState>()->cells; }
+std::vector<Cell>& cells_of(ob::State* s) { return s->as<ConfigState>()->cells; }
+
+// A random walk of legal moves.
+std::vector<Cell> walk(std::vector<Cell> cells, std::size_t steps, ompl::RNG& rng) {
+  for (std::size_t s = 0; s < steps; ++s) {
+    const std::vector<int> legal = legal_controls(cells);
+    if (legal.empty()) break;
+    const int c = legal[static_cast<std::size_t>(rng.uniformInt(0, static_cast<int>(legal.size()) - 1))];
+    {
+      const auto i = static_cast<std::size_t>(c / kMoveOffsets);
+      cells[i] = cells[i] + move_offset(c % kMoveOffsets);
+    }
+  }
+  return cells;
+}
+
+class ConfigSampler : public ob::StateSampler {
+public:
+  ConfigSampler(const ob::StateSpace* space, std::shared_ptr<const Problem> problem)
+      : ob::StateSampler(space), problem_(std::move(problem)) {}
+  // Uniform over the walks of up to kWalk moves from the start or from the goal (under the initial assignment).
+  void sampleUniform(ob::State* state) override {
+    const std::vector<Cell>& from = rng_.uniformBool() ? problem_->start : problem_->target;
+    set(state, walk(from, static_cast<std::size_t>(rng_.uniformInt(0, kWalk)), rng_));
+  }
+  // One move changes the distance by one, so `distance` moves stay within it.
   void sampleUniformNear(ob::State* state, const ob::State* near, double distance) override {
-    walk(cells_of(near), steps_for(distance), state);
+    const auto steps = static_cast<std::size_t>(std::clamp(std::floor(distance), 0.0, static_cast<double>(kWalk)));
+    set(state, walk(cells_of(near), static_cast<std::size_t>(rng_.uniformInt(0, static_cast<int>(steps))), rng_));
   }
   void sampleGaussian(ob::State* state, const ob::State* mean, double std_dev) override {
-    walk(cells_of(mean), steps_for(std_dev), state);
+    sampleUniformNear(state, mean, std_dev);
   }
 
 private:
-  // One move changes the distance by at most one, so `distance` moves stay within it; capped because OMPL's
-  // sanity checks ask for samples near the (huge) maximum extent.
-  static std::size_t steps_for(double distance) {
-    return static_cast<std::size_t>(std::clamp(distance, 1.0, static_cast<double>(kMaxWalk)));
+  static constexpr int kWalk = 12;
+  static void set(ob::State* state, std::vector<Cell> cells) {
+    cells_of(state) = std::move(cells);
+    state->as<ConfigState>()->valid = true;
   }
-  static constexpr std::size_t kMaxWalk = 16;
-  void walk(std::vector<Cell> cells, std::size_t steps, ob::State* out) {
-    for (std::size_t k = 0; k < steps; ++k) {
-      std::vector<std::pair<std::size_t, Cell>> options;
-      for (std::size_t i = 0; i < cells.size(); ++i) {
-        if (!connected_without(cells, cells[i])) continue;
-        const Cell from = cells[i];
-        const auto occ = [&](Cell c) { return c != from && contains(cells, c); };
-        for_each_move(from, occ, [&](Cell to, MoveKind) { options.emplace_back(i, to); });
-      }
-      if (options.empty()) break;
-      const auto& [i, to] = options[rng_.uniformInt(0, static_cast<int>(options.size()) - 1)];
-      cells[i] = to;
-      std::sort(cells.begin(), cells.end());
-    }
-    cells_of(out) = std::move(cells);
-  }
-  std::vector<Cell> anchor_;
+  std::shared_ptr<const Problem> problem_;
 };
 
-// Unlabelled lattice configurations of a fixed module count. Distance: the minimum-cost assignment under
-// move_distance (a metric, and a lower bound on the moves between two states).
-class LatticeSpace : public ob::StateSpace {
+// (labelled lower bound to the goal, modules off a goal cell of their colour): KPIECE1's and PDST's grid.
+class ConfigProjection : public ob::ProjectionEvaluator {
 public:
-  LatticeSpace(std::size_t modules, std::vector<Cell> anchor) : modules_(modules), anchor_(std::move(anchor)) {
-    setName("LatticeConfigurations");
+  ConfigProjection(const ob::StateSpace* space, std::shared_ptr<const Problem> problem)
+      : ob::ProjectionEvaluator(space), problem_(std::move(problem)) {}
+  unsigned int getDimension() const override { return 2; }
+  void defaultCellSizes() override { cellSizes_ = {1.0, 1.0}; }
+  void project(const ob::State* state, Eigen::Ref<Eigen::VectorXd> projection) const override {
+    projection[0] = static_cast<double>(problem_->bound(cells_of(state)));
+    projection[1] = static_cast<double>(problem_->off_goal(cells_of(state)));
+  }
+
+private:
+  std::shared_ptr<const Problem> problem_;
+};
+
+class ConfigSpace : public ob::StateSpace {
+public:
+  explicit ConfigSpace(std::shared_ptr<const Problem> problem)
+      : modules_(problem->start.size()), problem_(std::move(problem)) {
+    setName("LabelledLatticeConfigurations");
   }
   bool isDiscrete() const override { return true; }
   unsigned int getDimension() const override { return static_cast<unsigned int>(3 * modules_); }
-  double getMaximumExtent() const override { return static_cast<double>(4 * modules_ * modules_ + 1); }
+  double getMaximumExtent() const override { return static_cast<double>(modules_ * (4 * modules_ + 64)); }
   double getMeasure() const override { return getMaximumExtent(); }
   void enforceBounds(ob::State*) const override {}
   bool satisfiesBounds(const ob::State* s) const override { return cells_of(s).size() == modules_; }
   void copyState(ob::State* destination, const ob::State* source) const override {
-    cells_of(destination) = cells_of(source);
+    destination->as<ConfigState>()->cells = cells_of(source);
+    destination->as<ConfigState>()->valid = source->as<ConfigState>()->valid;
   }
   double distance(const ob::State* a, const ob::State* b) const override {
-    return static_cast<double>(assignment_bound(cells_of(a), cells_of(b)));
+    const auto& x = cells_of(a);
+    const auto& y = cells_of(b);
+    std::size_t d = 0;
+    for (std::size_t i = 0; i < x.size() && i < y.size(); ++i) d += static_cast<std::size_t>(move_distance(x[i], y[i]));
+    return static_cast<double>(d);
   }
   bool equalStates(const ob::State* a, const ob::State* b) const override { return cells_of(a) == cells_of(b); }
   // Discrete states: the first half of a motion is its origin, the second its end.
   void interpolate(const ob::State* from, const ob::State* to, double t, ob::State* state) const override {
-    cells_of(state) = t < 0.5 ? cells_of(from) : cells_of(to);
+    copyState(state, t < 0.5 ? from : to);
   }
   ob::StateSamplerPtr allocDefaultStateSampler() const override {
-    return std::make_shared<LatticeSampler>(this, anchor_);
+    return std::make_shared<ConfigSampler>(this, problem_);
   }
-  // Three ints per module, so that OMPL's serialization round trip (checked in SpaceInformation) holds.
+  void registerProjections() override {
+    registerDefaultProjection(std::make_shared<ConfigProjection>(this, problem_));
+  }
   unsigned int getSerializationLength() const override {
     return static_cast<unsigned int>(3 * modules_ * sizeof(int));
   }
@@ -171,21 +370,334 @@ public:
       c.y = *in++;
       c.z = *in++;
     }
+    state->as<ConfigState>()->valid = true;
   }
-  ob::State* allocState() const override { return new LatticeState; }
-  void freeState(ob::State* state) const override { delete static_cast<LatticeState*>(state); }
+  ob::State* allocState() const override { return new ConfigState; }
+  void freeState(ob::State* state) const override { delete state->as<ConfigState>(); }
 
 private:
   std::size_t modules_;
-  std::vector<Cell> anchor_;
+  std::shared_ptr<const Problem> problem_;
 };
 
-// A motion is valid when it is one legal move of a module that is not an articulation point.
-class LatticeMotionValidator : public ob::MotionValidator {
+class ConfigGoal : public ob::GoalSampleableRegion {
 public:
-  explicit LatticeMotionValidator(const ob::SpaceInformationPtr& si) : ob::MotionValidator(si) {}
+  ConfigGoal(const ob::SpaceInformationPtr& si, std::shared_ptr<const Problem> problem)
+      : ob::GoalSampleableRegion(si), problem_(std::move(problem)) {
+    setThreshold(0.0);
+  }
+  double distanceGoal(const ob::State* st) const override {
+    return static_cast<double>(problem_->bound(cells_of(st)));
+  }
+  bool isSatisfied(const ob::State* st) const override { return problem_->bound(cells_of(st)) == 0; }
+  void sampleGoal(ob::State* st) const override {
+    cells_of(st) = problem_->target;
+    st->as<ConfigState>()->valid = true;
+  }
+  unsigned int maxSampleCount() const override { return 1; }
+
+private:
+  std::shared_ptr<const Problem> problem_;
+};
+
+int control_value(const oc::Control* c) { return c->as<oc::DiscreteControlSpace::ControlType>()->value; }
+void set_control(oc::Control* c, int value) { c->as<oc::DiscreteControlSpace::ControlType>()->value = value; }
+
+// Draws legal moves only: half of the time among those that lower the goal distance most, else uniformly.
+class MoveSampler : public oc::ControlSampler {
+public:
+  MoveSampler(const oc::ControlSpace* space, std::shared_ptr<const Problem> problem)
+      : oc::ControlSampler(space), problem_(std::move(problem)) {}
+  void sample(oc::Control* control) override {
+    set_control(control, rng_.uniformInt(0, static_cast<int>(problem_->start.size()) * kMoveOffsets - 1));
+  }
+  void sample(oc::Control* control, const ob::State* state) override {
+    const std::vector<Cell>& cells = cells_of(state);
+    const std::vector<int> legal = legal_controls(cells);
+    if (legal.empty()) {
+      sample(control);
+      return;
+    }
+    if (rng_.uniformBool()) {
+      set_control(control, legal[static_cast<std::size_t>(rng_.uniformInt(0, static_cast<int>(legal.size()) - 1))]);
+      return;
+    }
+    std::vector<int> best;
+    std::size_t best_bound = std::numeric_limits<std::size_t>::max();
+    std::vector<Cell> next = cells;
+    for (const int c : legal) {
+      const auto i = static_cast<std::size_t>(c / kMoveOffsets);
+      next[i] = cells[i] + move_offset(c % kMoveOffsets);
+      const std::size_t b = problem_->bound(next);
+      next[i] = cells[i];
+      if (b < best_bound) best.clear(), best_bound = b;
+      if (b == best_bound) best.push_back(c);
+    }
+    set_control(control, best[static_cast<std::size_t>(rng_.uniformInt(0, static_cast<int>(best.size()) - 1))]);
+  }
+  void sampleNext(oc::Control* control, const oc::Control*) override { sample(control); }
+  void sampleNext(oc::Control* control, const oc::Control*, const ob::State* state) override { sample(control, state); }
+
+private:
+  std::shared_ptr<const Problem> problem_;
+};
+
+// Applies a control when it is a legal move; an illegal control leaves an invalid state.
+class MovePropagator : public oc::StatePropagator {
+public:
+  explicit MovePropagator(oc::SpaceInformation* si) : oc::StatePropagator(si) {}
+  void propagate(const ob::State* state, const oc::Control* control, double, ob::State* result) const override {
+    const int c = control_value(control);
+    std::vector<Cell> cells = cells_of(state);
+    bool ok = state->as<ConfigState>()->valid;
+    if (ok) {
+      const auto i = static_cast<std::size_t>(c / kMoveOffsets);
+      const std::optional<CellMove> m = legal_control(cells, i, c % kMoveOffsets);
+      if (m) {
+        cells[i] = m->to;
+      } else {
+        ok = false;
+      }
+    }
+    cells_of(result) = std::move(cells);
+    result->as<ConfigState>()->valid = ok;
+    ++propagations_;
+  }
+  bool canPropagateBackward() const override { return false; }
+  [[nodiscard]] std::uint64_t propagations() const { return propagations_; }
+
+private:
+  mutable std::uint64_t propagations_ = 0;
+};
+
+struct ControlSetup {
+  std::shared_ptr<const Problem> problem;
+  std::shared_ptr<oc::SimpleSetup> ss;
+  std::shared_ptr<MovePropagator> propagator;
+};
+
+void quiet_ompl() {
+  static std::once_flag once;
+  std::call_once(once, [] { ompl::msg::setLogLevel(ompl::msg::LOG_WARN); });
+}
+
+// ompl::RNG's seed generator: reseeded before each planning problem so that the RNGs created after it (planners,
+// samplers) draw the same numbers for the same seed. OMPL logs an error when seeds were drawn before (it still
+// reseeds), which is expected here: silenced.
+void seed_ompl(std::uint64_t seed) {
+  quiet_ompl();
+  auto s = static_cast<std::uint32_t>(seed ^ (seed >> 32));
+  if (s == 0) s = 0x9e3779b9U;
+  const ompl::msg::LogLevel level = ompl::msg::getLogLevel();
+  ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+  ompl::RNG::setSeed(s);
+  ompl::msg::setLogLevel(level);
+}
+
+ControlSetup make_control_setup(const std::vector<Cell>& start, const std::vector<Cell>& goal, const Colours& colours) {
+  ControlSetup out;
+  out.problem = std::make_shared<Problem>(start, goal, colours);
+  auto space = std::make_shared<ConfigSpace>(out.problem);
+  const int controls = static_cast<int>(start.size()) * kMoveOffsets;
+  auto cspace = std::make_shared<oc::DiscreteControlSpace>(space, 0, controls - 1);
+  auto problem = out.problem;
+  cspace->setControlSamplerAllocator([problem](const oc::ControlSpace* cs) -> oc::ControlSamplerPtr {
+    return std::make_shared<MoveSampler>(cs, problem);
+  });
+  out.ss = std::make_shared<oc::SimpleSetup>(cspace);
+  const oc::SpaceInformationPtr& si = out.ss->getSpaceInformation();
+  out.propagator = std::make_shared<MovePropagator>(si.get());
+  out.ss->setStatePropagator(out.propagator);
+  out.ss->setStateValidityChecker([](const ob::State* st) { return st->as<ConfigState>()->valid; });
+  si->setPropagationStepSize(1.0);
+  si->setMinMaxControlDuration(1, 1);
+  // RRT steers with the best of a few sampled legal moves towards its random target.
+  si->setDirectedControlSamplerAllocator([](const oc::SpaceInformation* s) -> oc::DirectedControlSamplerPtr {
+    return std::make_shared<oc::SimpleDirectedControlSampler>(s, 4);
+  });
+  ob::ScopedState<> a(space);
+  cells_of(a.get()) = start;
+  out.ss->setStartState(a);
+  out.ss->setGoal(std::make_shared<ConfigGoal>(si, out.problem));
+  // Any solution will do (SST, an optimizing planner, stops at its first one instead of running to the limit).
+  auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
+  objective->setCostThreshold(objective->infiniteCost());
+  out.ss->getProblemDefinition()->setOptimizationObjective(objective);
+  return out;
+}
+
+// The labelled cell moves of a control path, replayed from its first state; nothing when a control is illegal
+// (a planner bug: plan() would reject the plan anyway).
+std::optional<std::vector<CellMove>> moves_of(const oc::PathControl& path, double step) {
+  std::vector<CellMove> moves;
+  if (path.getStateCount() == 0) return moves;
+  std::vector<Cell> cells = cells_of(path.getState(0));
+  for (std::size_t j = 0; j < path.getControlCount(); ++j) {
+    const int c = control_value(path.getControl(static_cast<unsigned int>(j)));
+    const auto steps = std::max<long>(1, std::lround(path.getControlDuration(static_cast<unsigned int>(j)) / step));
+    for (long s = 0; s < steps; ++s) {
+      const auto i = static_cast<std::size_t>(c / kMoveOffsets);
+      const std::optional<CellMove> m = legal_control(cells, i, c % kMoveOffsets);
+      if (!m) return std::nullopt;
+      cells[i] = m->to;
+      moves.push_back(*m);
+    }
+  }
+  return moves;
+}
+
+// A control path of labelled moves (module, to) from `start`.
+std::shared_ptr<oc::PathControl> path_of(const oc::SpaceInformationPtr& si, const std::vector<Cell>& start,
+                                         const std::vector<std::pair<std::size_t, Cell>>& moves) {
+  auto path = std::make_shared<oc::PathControl>(si);
+  ob::State* cur = si->allocState();
+  oc::Control* control = si->allocControl();
+  cells_of(cur) = start;
+  path->append(cur);
+  for (const auto& [i, to] : moves) {
+    set_control(control, static_cast<int>(i) * kMoveOffsets + offset_index(to - cells_of(cur)[i]));
+    cells_of(cur)[i] = to;
+    path->append(cur, control, si->getPropagationStepSize());
+  }
+  si->freeControl(control);
+  si->freeState(cur);
+  return path;
+}
+
+// ---------------------------------------------------------------------------------------------------------------
+// Our searches behind OMPL's Planner API (the problem's labels come with the planner).
+
+class LatticePlanner : public ob::Planner {
+public:
+  enum class Kind { astar, greedy };
+  LatticePlanner(const oc::SpaceInformationPtr& si, Kind kind, std::uint64_t seed, std::shared_ptr<const Problem> problem)
+      : ob::Planner(si, kind == Kind::astar ? "LatticeAStar" : "LatticeGreedy"),
+        siC_(si),
+        kind_(kind),
+        seed_(seed),
+        problem_(std::move(problem)) {
+    specs_.approximateSolutions = false;
+    specs_.directed = true;
+  }
+  ob::PlannerStatus solve(const ob::PlannerTerminationCondition& ptc) override {
+    checkValidity();
+    const ob::State* start = pis_.nextStart();
+    if (start == nullptr) return ob::PlannerStatus::INVALID_START;
+    MRS_ASSERT(cells_of(start) == problem_->start, "planner labels for another start");
+    const StopFn stop = [&ptc] { return static_cast<bool>(ptc); };
+    GreedyOptions greedy;
+    greedy.pairs = problem_->start.size() <= kPairTravelLimit;
+    const SearchOutcome out =
+        kind_ == Kind::astar ? astar_search(problem_->start, problem_->goal, problem_->colours, kWeight, 5'000'000, stop)
+                             : greedy_search(problem_->start, problem_->goal, problem_->colours, seed_, stop, greedy);
+    expanded_ = out.expanded;
+    if (!out.moves) return ptc ? ob::PlannerStatus::TIMEOUT : ob::PlannerStatus::ABORT;
+    std::vector<Cell> cells = problem_->start;
+    std::vector<std::pair<std::size_t, Cell>> labelled;
+    for (const CellMove& m : *out.moves) {
+      const auto i = static_cast<std::size_t>(std::find(cells.begin(), cells.end(), m.from) - cells.begin());
+      MRS_ASSERT(i < cells.size(), "a planner moved a module from an empty cell");
+      cells[i] = m.to;
+      labelled.emplace_back(i, m.to);
+    }
+    pdef_->addSolutionPath(path_of(siC_, problem_->start, labelled), false, 0.0, getName());
+    return ob::PlannerStatus::EXACT_SOLUTION;
+  }
+  [[nodiscard]] std::uint64_t expanded() const { return expanded_; }
+  static constexpr double kWeight = 2.0;
+
+private:
+  oc::SpaceInformationPtr siC_;
+  Kind kind_;
+  std::uint64_t seed_;
+  std::shared_ptr<const Problem> problem_;
+  std::uint64_t expanded_ = 0;
+};
+
+// ---------------------------------------------------------------------------------------------------------------
+// One module routed over the surface of the others by an OMPL geometric planner.
+
+class CellState : public ob::State {
+public:
+  Cell cell;
+};
+Cell cell_of(const ob::State* s) { return s->as<CellState>()->cell; }
+
+// The empty cells face-adjacent to the fixed modules `rest` (sorted): where the moving module can be.
+class SurfaceSampler : public ob::StateSampler {
+public:
+  SurfaceSampler(const ob::StateSpace* space, const std::vector<Cell>* cells) : ob::StateSampler(space), cells_(cells) {}
+  void sampleUniform(ob::State* state) override {
+    state->as<CellState>()->cell = (*cells_)[static_cast<std::size_t>(rng_.uniformInt(0, static_cast<int>(cells_->size()) - 1))];
+  }
+  void sampleUniformNear(ob::State* state, const ob::State* near, double distance) override {
+    std::vector<Cell> close;
+    for (const Cell c : *cells_) {
+      if (move_distance(c, cell_of(near)) <= distance) close.push_back(c);
+    }
+    state->as<CellState>()->cell =
+        close.empty() ? cell_of(near) : close[static_cast<std::size_t>(rng_.uniformInt(0, static_cast<int>(close.size()) - 1))];
+  }
+  void sampleGaussian(ob::State* state, const ob::State* mean, double std_dev) override {
+    sampleUniformNear(state, mean, std_dev);
+  }
+
+private:
+  const std::vector<Cell>* cells_;
+};
+
+class SurfaceSpace : public ob::StateSpace {
+public:
+  explicit SurfaceSpace(std::vector<Cell> cells) : cells_(std::move(cells)) { setName("SurfaceCells"); }
+  bool isDiscrete() const override { return true; }
+  unsigned int getDimension() const override { return 3; }
+  double getMaximumExtent() const override { return 4.0 * static_cast<double>(cells_.size()) + 1.0; }
+  double getMeasure() const override { return static_cast<double>(cells_.size()); }
+  void enforceBounds(ob::State*) const override {}
+  bool satisfiesBounds(const ob::State*) const override { return true; }
+  void copyState(ob::State* destination, const ob::State* source) const override {
+    destination->as<CellState>()->cell = cell_of(source);
+  }
+  double distance(const ob::State* a, const ob::State* b) const override {
+    return static_cast<double>(move_distance(cell_of(a), cell_of(b)));
+  }
+  bool equalStates(const ob::State* a, const ob::State* b) const override { return cell_of(a) == cell_of(b); }
+  void interpolate(const ob::State* from, const ob::State* to, double t, ob::State* state) const override {
+    copyState(state, t < 0.5 ? from : to);
+  }
+  ob::StateSamplerPtr allocDefaultStateSampler() const override { return std::make_shared<SurfaceSampler>(this, &cells_); }
+  unsigned int getSerializationLength() const override { return 3 * sizeof(int); }
+  void serialize(void* serialization, const ob::State* state) const override {
+    auto* out = static_cast<int*>(serialization);
+    const Cell c = cell_of(state);
+    out[0] = c.x;
+    out[1] = c.y;
+    out[2] = c.z;
+  }
+  void deserialize(ob::State* state, const void* serialization) const override {
+    const auto* in = static_cast<const int*>(serialization);
+    state->as<CellState>()->cell = Cell{in[0], in[1], in[2]};
+  }
+  ob::State* allocState() const override { return new CellState; }
+  void freeState(ob::State* state) const override { delete state->as<CellState>(); }
+
+private:
+  std::vector<Cell> cells_;
+};
+
+// A motion of the moving module is valid when it is one legal sliding-cube move over the fixed modules.
+class SurfaceMotionValidator : public ob::MotionValidator {
+public:
+  SurfaceMotionValidator(const ob::SpaceInformationPtr& si, const std::vector<Cell>* rest)
+      : ob::MotionValidator(si), rest_(rest) {}
   bool checkMotion(const ob::State* a, const ob::State* b) const override {
-    const bool ok = a == b || cells_of(a) == cells_of(b) || valid(a, b);
+    const Cell from = cell_of(a);
+    const Cell to = cell_of(b);
+    bool ok = from == to;
+    if (!ok) {
+      const auto occ = [&](Cell c) { return contains(*rest_, c); };
+      for_each_move(from, occ, [&](Cell target, MoveKind) { ok = ok || target == to; });
+    }
     ok ? ++valid_ : ++invalid_;
     return ok;
   }
@@ -199,126 +711,192 @@ public:
   }
 
 private:
-  static bool valid(const ob::State* a, const ob::State* b) {
-    const auto m = single_move(cells_of(a), cells_of(b));
-    return m && connected_without(cells_of(a), m->from);
-  }
+  const std::vector<Cell>* rest_;
 };
 
-// Our searches behind OMPL's Planner API: reads start and goal from the problem definition, honours the
-// termination condition, and adds the path of configurations as the solution.
-class LatticePlanner : public ob::Planner {
+enum class Router { rrt_connect, prm };
+
+// The cells module `mover` visits from its cell to `target` with the others fixed, found by OMPL's planner.
+std::optional<std::vector<Cell>> route(const std::vector<Cell>& cells, std::size_t mover, Cell target, Router router,
+                                       const ob::PlannerTerminationCondition& ptc) {
+  std::vector<Cell> rest;
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    if (i != mover) rest.push_back(cells[i]);
+  }
+  std::sort(rest.begin(), rest.end());
+  std::vector<Cell> surface;
+  for (const Cell c : rest) {
+    for (const Cell d : kUnit) {
+      if (!contains(rest, c + d)) surface.push_back(c + d);
+    }
+  }
+  std::sort(surface.begin(), surface.end());
+  surface.erase(std::unique(surface.begin(), surface.end()), surface.end());
+  if (!contains(surface, target) || !contains(surface, cells[mover])) return std::nullopt;
+  auto space = std::make_shared<SurfaceSpace>(surface);
+  og::SimpleSetup ss(space);
+  const ob::SpaceInformationPtr& si = ss.getSpaceInformation();
+  ss.setStateValidityChecker([](const ob::State*) { return true; });
+  si->setMotionValidator(std::make_shared<SurfaceMotionValidator>(si, &rest));
+  ob::ScopedState<> a(space);
+  ob::ScopedState<> b(space);
+  a->as<CellState>()->cell = cells[mover];
+  b->as<CellState>()->cell = target;
+  ss.setStartAndGoalStates(a, b, 0.5);
+  if (router == Router::rrt_connect) {
+    auto p = std::make_shared<og::RRTConnect>(si);
+    p->setRange(std::numeric_limits<double>::max());  // no interpolation between discrete cells
+    ss.setPlanner(p);
+  } else {
+    ss.setPlanner(std::make_shared<og::PRM>(si));
+  }
+  const ob::PlannerStatus status = ss.solve(ob::plannerOrTerminationCondition(ptc, ob::timedPlannerTerminationCondition(1.0)));
+  if (status != ob::PlannerStatus::EXACT_SOLUTION || !ss.haveExactSolutionPath()) return std::nullopt;
+  std::vector<Cell> out;
+  const og::PathGeometric& path = ss.getSolutionPath();
+  for (std::size_t k = 0; k < path.getStateCount(); ++k) {
+    const Cell c = cell_of(path.getState(static_cast<unsigned int>(k)));
+    if (out.empty() || out.back() != c) out.push_back(c);
+  }
+  return out;
+}
+
+// Sequence planner: while the goal is not reached, the nearest (module off goal, empty goal cell of its colour on
+// the surface) pairs are tried, each routed by OMPL's geometric planner; when none routes, a few random legal
+// moves shake the configuration; a plan grown past its cap restarts from the start.
+class SurfacePlanner : public ob::Planner {
 public:
-  enum class Kind { astar, greedy };
-  // `start` and `colours` label the modules (colours.start follows `start`'s order, colours.goal the goal's
-  // order as given to make_setup).
-  LatticePlanner(const ob::SpaceInformationPtr& si, Kind kind, std::uint64_t seed, std::vector<Cell> start,
-                 std::vector<Cell> goal, Colours colours)
-      : ob::Planner(si, kind == Kind::astar ? "LatticeAStar" : "LatticeGreedy"),
-        kind_(kind),
-        seed_(seed),
-        start_(std::move(start)),
-        goal_(std::move(goal)),
-        colours_(std::move(colours)) {
+  SurfacePlanner(const oc::SpaceInformationPtr& si, Router router, std::shared_ptr<const Problem> problem)
+      : ob::Planner(si, router == Router::rrt_connect ? "SurfaceRRTConnect" : "SurfacePRM"),
+        siC_(si),
+        router_(router),
+        problem_(std::move(problem)) {
     specs_.approximateSolutions = false;
-    specs_.optimizingPaths = kind == Kind::astar;
     specs_.directed = true;
   }
   ob::PlannerStatus solve(const ob::PlannerTerminationCondition& ptc) override {
     checkValidity();
     const ob::State* start = pis_.nextStart();
-    const auto* goal = dynamic_cast<const ob::GoalState*>(pdef_->getGoal().get());
-    if (start == nullptr || goal == nullptr) return ob::PlannerStatus::INVALID_GOAL;
-    const std::vector<Cell>& s = cells_of(start);
-    // The problem's states are unlabelled cell sets; the labels come with the planner (same cell sets).
-    MRS_ASSERT(std::is_permutation(s.begin(), s.end(), start_.begin(), start_.end()), "planner labels for another start");
-    (void)goal;
-    const StopFn stop = [&ptc] { return static_cast<bool>(ptc); };
-    GreedyOptions greedy;
-    greedy.pairs = s.size() <= kPairTravelLimit;
-    SearchOutcome out = kind_ == Kind::astar ? astar_search(start_, goal_, colours_, kWeight, 5'000'000, stop)
-                                             : greedy_search(start_, goal_, colours_, seed_, stop, greedy);
-    expanded_ = out.expanded;
-    if (!out.moves) return ptc ? ob::PlannerStatus::TIMEOUT : ob::PlannerStatus::ABORT;
-    auto path = std::make_shared<og::PathGeometric>(si_);
-    ob::State* cur = si_->allocState();
-    cells_of(cur) = s;
-    path->append(cur);
-    for (const CellMove& m : *out.moves) {
-      std::vector<Cell>& c = cells_of(cur);
-      *std::find(c.begin(), c.end(), m.from) = m.to;
-      std::sort(c.begin(), c.end());
-      path->append(cur);
+    if (start == nullptr) return ob::PlannerStatus::INVALID_START;
+    const Problem& pb = *problem_;
+    const std::size_t n = pb.start.size();
+    const std::size_t cap = 4 * pb.bound(pb.start) + 10 * n + 50;
+    std::vector<Cell> cells = pb.start;
+    std::vector<std::pair<std::size_t, Cell>> moves;
+    while (!ptc) {
+      if (pb.bound(cells) == 0) {
+        pdef_->addSolutionPath(path_of(siC_, pb.start, moves), false, 0.0, getName());
+        return ob::PlannerStatus::EXACT_SOLUTION;
+      }
+      if (moves.size() > cap) {
+        cells = pb.start;
+        moves.clear();
+      }
+      const std::vector<Cell> sorted = sorted_copy(cells);
+      struct Candidate {
+        int distance;
+        double tie;
+        std::size_t module;
+        Cell target;
+      };
+      std::vector<Candidate> candidates;
+      for (std::size_t i = 0; i < n; ++i) {
+        if (pb.settled(cells, i) || !connected_without(sorted, cells[i])) continue;
+        for (const Cell g : pb.goal_by_colour[static_cast<std::size_t>(pb.colour[i])]) {
+          if (!contains(sorted, g)) candidates.push_back({move_distance(cells[i], g), rng_.uniform01(), i, g});
+        }
+      }
+      std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
+        return a.distance != b.distance ? a.distance < b.distance : a.tie < b.tie;
+      });
+      bool routed = false;
+      for (std::size_t k = 0; k < candidates.size() && k < kTries && !ptc; ++k) {
+        const Candidate& c = candidates[k];
+        const auto path = route(cells, c.module, c.target, router_, ptc);
+        if (!path) continue;
+        for (std::size_t s = 1; s < path->size(); ++s) moves.emplace_back(c.module, (*path)[s]);
+        cells[c.module] = c.target;
+        routed = true;
+        break;
+      }
+      if (routed) continue;
+      // Stuck: a few random legal moves.
+      const int shakes = rng_.uniformInt(1, 3);
+      for (int s = 0; s < shakes; ++s) {
+        const std::vector<int> legal = legal_controls(cells);
+        if (legal.empty()) break;
+        const int c = legal[static_cast<std::size_t>(rng_.uniformInt(0, static_cast<int>(legal.size()) - 1))];
+        const auto i = static_cast<std::size_t>(c / kMoveOffsets);
+        cells[i] = cells[i] + move_offset(c % kMoveOffsets);
+        moves.emplace_back(i, cells[i]);
+      }
     }
-    si_->freeState(cur);
-    pdef_->addSolutionPath(path, false, 0.0, getName());
-    return ob::PlannerStatus::EXACT_SOLUTION;
+    return ob::PlannerStatus::TIMEOUT;
   }
-  [[nodiscard]] std::uint64_t expanded() const { return expanded_; }
-  static constexpr double kWeight = 2.0;
 
 private:
-  Kind kind_;
-  std::uint64_t seed_;
-  std::vector<Cell> start_;
-  std::vector<Cell> goal_;
-  Colours colours_;
-  std::uint64_t expanded_ = 0;
+  static constexpr std::size_t kTries = 6;
+  oc::SpaceInformationPtr siC_;
+  Router router_;
+  std::shared_ptr<const Problem> problem_;
+  ompl::RNG rng_;
 };
 
-std::shared_ptr<og::SimpleSetup> make_setup(const std::vector<Cell>& start, const std::vector<Cell>& goal) {
-  static const bool quiet = [] {
-    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-    return true;
-  }();
-  (void)quiet;
-  std::vector<Cell> s = start;
-  std::vector<Cell> g = goal;
-  std::sort(s.begin(), s.end());
-  std::sort(g.begin(), g.end());
-  auto space = std::make_shared<LatticeSpace>(s.size(), s);
-  auto ss = std::make_shared<og::SimpleSetup>(space);
-  ss->setStateValidityChecker([](const ob::State* st) { return connected_without(cells_of(st), std::nullopt); });
-  ss->getSpaceInformation()->setMotionValidator(std::make_shared<LatticeMotionValidator>(ss->getSpaceInformation()));
-  ob::ScopedState<> a(space);
-  ob::ScopedState<> b(space);
-  cells_of(a.get()) = s;
-  cells_of(b.get()) = g;
-  ss->setStartAndGoalStates(a, b, 0.5);
-  return ss;
-}
-
-std::vector<CellMove> moves_of(const og::PathGeometric& path) {
-  std::vector<CellMove> moves;
-  for (unsigned int i = 1; i < path.getStateCount(); ++i) {
-    const auto m = single_move(cells_of(path.getState(i - 1)), cells_of(path.getState(i)));
-    if (m) moves.push_back(*m);
+ob::PlannerPtr make_planner(const std::string& name, const ControlSetup& setup, std::uint64_t seed) {
+  const oc::SpaceInformationPtr& si = setup.ss->getSpaceInformation();
+  if (name == "LatticeAStar") return std::make_shared<LatticePlanner>(si, LatticePlanner::Kind::astar, seed, setup.problem);
+  if (name == "LatticeGreedy") return std::make_shared<LatticePlanner>(si, LatticePlanner::Kind::greedy, seed, setup.problem);
+  if (name == "RRT") {
+    auto p = std::make_shared<oc::RRT>(si);
+    p->setGoalBias(0.2);
+    return p;
   }
-  return moves;
+  if (name == "KPIECE1") {
+    auto p = std::make_shared<oc::KPIECE1>(si);
+    p->setGoalBias(0.3);
+    return p;
+  }
+  if (name == "EST") {
+    auto p = std::make_shared<oc::EST>(si);
+    p->setGoalBias(0.2);
+    return p;
+  }
+  if (name == "SST") {
+    auto p = std::make_shared<oc::SST>(si);
+    p->setGoalBias(0.2);
+    return p;
+  }
+  if (name == "PDST") {
+    auto p = std::make_shared<oc::PDST>(si);
+    p->setGoalBias(0.2);
+    return p;
+  }
+  if (name == "RRTConnect") return std::make_shared<SurfacePlanner>(si, Router::rrt_connect, setup.problem);
+  if (name == "PRM") return std::make_shared<SurfacePlanner>(si, Router::prm, setup.problem);
+  std::string list;
+  for (const std::string& n : ompl_planner_names()) list += (list.empty() ? "" : ", ") + n;
+  throw InputError("plan", "ompl_planner", "unknown OMPL planner '" + name + "'; expected one of " + list);
 }
 
 }  // namespace
 
 SearchOutcome ompl_search(const std::vector<Cell>& start, const std::vector<Cell>& goal, const Colours& colours,
                           const std::string& planner_name, double seconds, std::uint64_t seed) {
+  // Before any OMPL object exists, so that every RNG of this run descends from the seed.
+  seed_ompl(seed);
   SearchOutcome out;
-  if (planner_name != "LatticeAStar" && planner_name != "LatticeGreedy") {
-    out.note = "ompl: unknown planner " + planner_name + " (expected LatticeAStar or LatticeGreedy)";
-    return out;
-  }
-  auto ss = make_setup(start, goal);
-  auto planner = std::make_shared<LatticePlanner>(
-      ss->getSpaceInformation(), planner_name == "LatticeAStar" ? LatticePlanner::Kind::astar : LatticePlanner::Kind::greedy,
-      seed, start, goal, colours);
-  ss->setPlanner(planner);
-  const ob::PlannerStatus status = ss->solve(seconds);
-  out.expanded = planner->expanded();
-  if (status != ob::PlannerStatus::EXACT_SOLUTION || !ss->haveExactSolutionPath()) {
+  const ControlSetup setup = make_control_setup(start, goal, colours);
+  const ob::PlannerPtr planner = make_planner(planner_name, setup, seed);
+  setup.ss->setPlanner(planner);
+  const ob::PlannerStatus status = setup.ss->solve(seconds);
+  out.expanded = setup.propagator->propagations();
+  if (const auto* ours = dynamic_cast<const LatticePlanner*>(planner.get())) out.expanded = ours->expanded();
+  if (status != ob::PlannerStatus::EXACT_SOLUTION || !setup.ss->haveExactSolutionPath()) {
     out.note = "ompl " + planner_name + ": " + status.asString();
     return out;
   }
-  out.moves = moves_of(ss->getSolutionPath());
-  out.note = "ompl " + planner_name;
+  out.moves = moves_of(setup.ss->getSolutionPath(), setup.ss->getSpaceInformation()->getPropagationStepSize());
+  out.note = out.moves ? "ompl " + planner_name : "ompl " + planner_name + ": the solution replays an illegal control";
   return out;
 }
 
@@ -326,20 +904,62 @@ SearchOutcome ompl_search(const std::vector<Cell>& start, const std::vector<Cell
 
 namespace mrs::planning {
 
+const std::vector<std::string>& ompl_planner_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> all{"auto"};
+    for (const std::string& n : detail::ompl_search_planner_names()) all.push_back(n);
+    return all;
+  }();
+  return names;
+}
+
+namespace {
+
+// The plan of labelled cell moves, its assignment read off the final cells, checked against the (placed) goal.
+Plan checked_plan(const graph::Configuration& start, const graph::Configuration& goal,
+                  const std::vector<detail::CellMove>& cell_moves) {
+  Plan p;
+  std::vector<graph::Cell> where = start.cells();
+  for (const detail::CellMove& m : cell_moves) {
+    const auto i = static_cast<std::size_t>(std::find(where.begin(), where.end(), m.from) - where.begin());
+    if (i >= where.size()) return Plan{};
+    where[i] = m.to;
+    p.moves.push_back({graph::ModuleId{static_cast<std::uint32_t>(i)}, m.from, m.to, m.kind});
+  }
+  p.actions.assign(start.module_count(), 0);
+  for (const Move& m : p.moves) ++p.actions[m.module.index()];
+  for (const graph::Cell g : goal.cells()) {
+    const auto i = static_cast<std::size_t>(std::find(where.begin(), where.end(), g) - where.begin());
+    p.assignment.push_back(graph::ModuleId{static_cast<std::uint32_t>(i)});
+  }
+  p.verified = !verify_labelled(start, goal, p).has_value();
+  return p;
+}
+
+}  // namespace
+
 std::string run_ompl_benchmark(const graph::Configuration& start, const graph::Configuration& goal,
                                const OmplBenchmarkParams& params) {
-  using detail::LatticePlanner;
-  auto ss = detail::make_setup(start.cells(), goal.cells());
-  ompl::tools::Benchmark bench(*ss, params.experiment);
-  const detail::Colours colours = detail::colours_of(start, goal);
-  for (const std::string& name : params.planners) {
-    const auto kind = name == "LatticeAStar" ? LatticePlanner::Kind::astar : LatticePlanner::Kind::greedy;
-    bench.addPlanner(std::make_shared<LatticePlanner>(ss->getSpaceInformation(), kind, params.seed, start.cells(),
-                                                      goal.cells(), colours));
-  }
-  // Our own counter in the log: the number of moves of the solution, read back by read_ompl_benchmark_log.
-  bench.setPostRunEvent([ss](const ob::PlannerPtr&, ompl::tools::Benchmark::RunProperties& run) {
-    run["moves INTEGER"] = ss->haveExactSolutionPath() ? std::to_string(ss->getSolutionPath().getStateCount() - 1) : "";
+  detail::seed_ompl(params.seed);
+  const AssignmentResult assignment = min_cost_assignment(start, goal);
+  if (assignment.shortage) throw InputError("ompl benchmark", "goal", *assignment.shortage);
+  const detail::Colours colours = detail::colours_of(goal, assignment.goal_of);
+  const detail::ControlSetup setup = detail::make_control_setup(start.cells(), goal.cells(), colours);
+  ompl::tools::Benchmark bench(*setup.ss, params.experiment);
+  for (const std::string& name : params.planners) bench.addPlanner(detail::make_planner(name, setup, params.seed));
+  // Our counters in the log, read back by read_ompl_benchmark_log: the solution's moves, whether the independent
+  // plan checker (labelled, with the function check) accepted it, and the instance's lower bound.
+  const std::size_t bound = assignment.lower_bound;
+  bench.setPostRunEvent([&setup, &start, &goal, bound](const ob::PlannerPtr&, ompl::tools::Benchmark::RunProperties& run) {
+    run["bound INTEGER"] = std::to_string(bound);
+    run["moves INTEGER"] = "";
+    run["checked BOOLEAN"] = "0";
+    if (!setup.ss->haveExactSolutionPath()) return;
+    const auto moves = detail::moves_of(setup.ss->getSolutionPath(), setup.ss->getSpaceInformation()->getPropagationStepSize());
+    if (!moves) return;
+    const Plan p = checked_plan(start, goal, *moves);
+    run["moves INTEGER"] = std::to_string(p.moves.size());
+    run["checked BOOLEAN"] = p.verified ? "1" : "0";
   });
   ompl::tools::Benchmark::Request request(params.max_seconds, params.max_memory_mb, params.runs);
   request.displayProgress = false;

@@ -451,9 +451,6 @@ std::string to_string(Status status) {
   return "failed";
 }
 
-const std::vector<std::string>& ompl_planner_names() {
-  static const std::vector<std::string> names{"auto", "LatticeAStar", "LatticeGreedy"};
-  return names;
-}
+// ompl_planner_names() lives in ompl_planner.cpp, beside the planners it names.
 
 }  // namespace mrs::planning

@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -15,16 +16,21 @@ namespace mrs::planning {
 
 /// What the OMPL benchmark runs.
 struct OmplBenchmarkParams {
-  std::vector<std::string> planners{"LatticeAStar", "LatticeGreedy"};  ///< OMPL planner names of planning/
+  /// Names from ompl_planner_names() (not "auto"): ours (LatticeAStar, LatticeGreedy), OMPL's control-based planners
+  /// (RRT, KPIECE1, EST, SST, PDST) and OMPL's geometric ones routing one module at a time (RRTConnect, PRM).
+  std::vector<std::string> planners{"LatticeAStar", "LatticeGreedy"};
   unsigned int runs = 5;          ///< runs per planner
   double max_seconds = 10.0;      ///< per run
   double max_memory_mb = 4096.0;  ///< per run
   std::string experiment = "mrs-lattice";
-  std::uint64_t seed = 1;
+  std::uint64_t seed = 1;  ///< reaches ompl::RNG::setSeed before any OMPL object is made
 };
 
-/// Runs ompl::tools::Benchmark on start -> goal and returns OMPL's log text (saveResultsToStream). Each run also
-/// records "moves INTEGER", the number of moves of its solution.
+/// Runs ompl::tools::Benchmark on start -> goal (the goal already placed; modules labelled, the assignment the
+/// minimum-cost compatible one) and returns OMPL's log text (saveResultsToStream). Each run also records
+/// "moves INTEGER" (its solution's moves), "checked BOOLEAN" (proofs::check_plan, labelled, accepted the plan) and
+/// "bound INTEGER" (the instance's labelled lower bound). Throws mrs::InputError when no compatible assignment
+/// exists or a planner name is unknown.
 [[nodiscard]] std::string run_ompl_benchmark(const graph::Configuration& start, const graph::Configuration& goal,
                                              const OmplBenchmarkParams& params = {});
 
@@ -34,7 +40,11 @@ struct OmplPlannerRuns {
   std::vector<double> times;       ///< "time REAL" per run, seconds
   std::vector<bool> solved;        ///< "solved BOOLEAN" per run
   std::vector<double> moves;       ///< "moves INTEGER" of the solved runs (or "solution segments INTEGER")
+  std::vector<bool> checked;       ///< "checked BOOLEAN" per run, when logged: the plan checker accepted it
+  std::optional<double> bound;     ///< "bound INTEGER" of the instance, when logged
   [[nodiscard]] double success_rate() const;
+  /// The share of runs that are solved and, when logged, checked.
+  [[nodiscard]] double checked_rate() const;
   [[nodiscard]] double median_time() const;
 };
 
