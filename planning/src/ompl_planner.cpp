@@ -384,12 +384,17 @@ class ConfigGoal : public ob::GoalSampleableRegion {
 public:
   ConfigGoal(const ob::SpaceInformationPtr& si, std::shared_ptr<const Problem> problem)
       : ob::GoalSampleableRegion(si), problem_(std::move(problem)) {
-    setThreshold(0.0);
+    setThreshold(0.5);  // GoalRegion accepts distances strictly below the threshold; bounds are integers
   }
   double distanceGoal(const ob::State* st) const override {
     return static_cast<double>(problem_->bound(cells_of(st)));
   }
   bool isSatisfied(const ob::State* st) const override { return problem_->bound(cells_of(st)) == 0; }
+  bool isSatisfied(const ob::State* st, double* distance) const override {
+    const std::size_t b = problem_->bound(cells_of(st));
+    if (distance != nullptr) *distance = static_cast<double>(b);
+    return b == 0;
+  }
   void sampleGoal(ob::State* st) const override {
     cells_of(st) = problem_->target;
     st->as<ConfigState>()->valid = true;

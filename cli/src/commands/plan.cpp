@@ -1,8 +1,10 @@
 // `mrs plan FROM TO [--planner auto|astar|greedy|ompl] [--ompl-planner NAME] [--assignment mincost|embedding]
-//  [--place as-given|overlap|best] [--json] [-o PLAN]`: a checked, labelled reconfiguration plan from one
+//  [--place as-given|overlap|best] [--seed N] [--json] [-o PLAN]`: a checked, labelled reconfiguration plan from one
 //  configuration to another (SPEC §5). Exit 0 solved, 1 no function-compatible assignment, 2 bad input,
 //  3 the planner failed or hit its limit.
 #include <fmt/format.h>
+
+#include <algorithm>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -55,16 +57,23 @@ const mrs::cli::CommandRegistrar kPlan{"plan", 50, [](CLI::App& app) {
                   "as-given: goal cells as in the file; overlap: translate the goal onto the start; best: the rotation "
                   "(of 24) and translation with the smallest lower bound")
       ->check(CLI::IsMember({"as-given", "overlap", "best"}));
-  sub->add_option("--ompl-planner", o->ompl_planner, "with --planner ompl: " + [] {
-    std::string list;
-    for (const std::string& n : planning::ompl_planner_names()) list += (list.empty() ? "" : ", ") + n;
-    return list;
-  }());
-  sub->add_option("--seed", o->seed, "tie breaking of the greedy planner")->check(mrs::cli::integer_in(0, mrs::cli::kMaxSeed));
+  sub->add_option("--ompl-planner", o->ompl_planner,
+                  "with --planner ompl: auto (ours), LatticeAStar, LatticeGreedy (ours behind OMPL's Planner API), "
+                  "RRT, KPIECE1, EST, SST, PDST (OMPL's control-based planners over (module, move) controls), "
+                  "RRTConnect, PRM (OMPL's geometric planners routing one module at a time over the surface)");
+  sub->add_option("--seed", o->seed, "tie breaking of the greedy planner; with --planner ompl, OMPL's RNG seed")->check(mrs::cli::integer_in(0, mrs::cli::kMaxSeed));
   sub->add_option("--time-limit", o->time_limit, "seconds (0: none; ompl defaults to 10)")->check(mrs::cli::real_in(0, 1e9));
   sub->add_flag("--json", o->json, "Machine-readable output: the plan JSON of SPEC §5 plus ratio, planner, seconds");
   sub->add_option("-o,--output", o->output, "also write the plan JSON to this file");
   return mrs::cli::Handler{[o] {
+    // An unknown OMPL planner is an input error whatever --planner says (never silently another planner).
+    const auto& names = planning::ompl_planner_names();
+    if (std::find(names.begin(), names.end(), o->ompl_planner) == names.end()) {
+      std::string list;
+      for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+      throw mrs::InputError("--ompl-planner", "", fmt::format("unknown OMPL planner '{}'; expected one of {}",
+                                                              o->ompl_planner, list));
+    }
     mrs::refuse_output_onto_input(o->output, {o->from, o->to});
     const auto start = load(o->from);
     auto goal = load(o->to);
