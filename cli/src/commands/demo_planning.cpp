@@ -1,11 +1,15 @@
 // Demo section "planning" (issue 4): the Roombots transition sequence planned, checked and measured against the
-// lower bound, and a figure of moves and lower bounds per transition.
+// lower bound, a figure of moves and lower bounds per transition, and OMPL's planners beside ours (issue 12).
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "mrs/core/atomic_file.hpp"
 #include "mrs/graph/catalogue.hpp"
+#include "mrs/graph/generators.hpp"
 #include "mrs/planning/plan.hpp"
 #include "mrs/render/chart.hpp"
 #include "registry.hpp"
@@ -13,6 +17,63 @@
 namespace {
 
 namespace planning = mrs::planning;
+
+// OMPL's planners beside ours (issue 12 item 5) on a few small labelled instances with a short limit, every plan
+// through plan()'s checker gate. The full comparison is bench/planning_ompl_bench.cpp (scripts/plannerarena.sh).
+std::string ompl_comparison(bool quick) {
+  using mrs::graph::Configuration;
+  const auto functional = [](std::size_t n, std::uint64_t seed, std::size_t shift) {
+    const Configuration plain = Configuration::from_design(mrs::graph::random_polycube(n, seed));
+    std::vector<mrs::graph::Module> modules(plain.design().modules().begin(), plain.design().modules().end());
+    modules[shift % n].functions = mrs::graph::FunctionSet(std::vector<std::string>{"grip"});
+    modules[(shift + 1) % n].functions = mrs::graph::FunctionSet(std::vector<std::string>{"sense"});
+    return Configuration::from_design(mrs::graph::Design::with_face_links("polycube", std::move(modules)));
+  };
+  std::vector<std::pair<Configuration, Configuration>> instances{{functional(6, 100, 0), functional(6, 101, 3)},
+                                                                 {functional(8, 102, 0), functional(8, 103, 4)}};
+  if (!quick) {
+    instances.emplace_back(functional(10, 104, 0), functional(10, 105, 5));
+    instances.emplace_back(Configuration::from_design(mrs::graph::make_design("chair", 12)),
+                           Configuration::from_design(mrs::graph::make_design("table", 12)));
+  }
+  const double limit = quick ? 1.0 : 3.0;
+  std::string md = fmt::format(
+      "\n### OMPL's planners\n\nOMPL's control-based planners (RRT, KPIECE1, EST, SST, PDST) over (module, move) "
+      "controls with a legal-move propagator, OMPL's geometric planners (RRTConnect, PRM) routing one module at a "
+      "time over the surface, and ours behind OMPL's Planner API, on {} small labelled instances (6–{} modules, goal "
+      "placed for the best overlap), {:.0f} s each, seed 1; every plan checked (labelled). Full benchmark: "
+      "`scripts/plannerarena.sh`.\n\n| planner | solved | median moves / bound | median seconds |\n|---|---|---|---|\n",
+      instances.size(), quick ? 8 : 12, limit);
+  for (const std::string& name : planning::ompl_planner_names()) {
+    if (name == "auto") continue;
+    std::size_t solved = 0;
+    std::vector<double> ratios;
+    std::vector<double> seconds;
+    for (const auto& [start, goal] : instances) {
+      planning::PlanParams params;
+      params.planner = planning::Planner::ompl;
+      params.ompl_planner = name;
+      params.placement = planning::Placement::overlap;
+      params.time_limit_seconds = limit;
+      const planning::PlanResult r = planning::plan(start, goal, params);
+      if (r.status != planning::Status::solved || !r.plan.verified) continue;
+      ++solved;
+      seconds.push_back(r.stats.seconds);
+      if (r.plan.lower_bound > 0) {
+        ratios.push_back(static_cast<double>(r.plan.moves.size()) / static_cast<double>(r.plan.lower_bound));
+      }
+    }
+    const auto median = [](std::vector<double> v) {
+      if (v.empty()) return 0.0;
+      std::sort(v.begin(), v.end());
+      return v.size() % 2 == 1 ? v[v.size() / 2] : (v[v.size() / 2 - 1] + v[v.size() / 2]) / 2.0;
+    };
+    fmt::print("   ompl {:<14} {}/{} solved, median moves/bound {:.2f}, median {:.3f} s\n", name, solved,
+               instances.size(), median(ratios), median(seconds));
+    md += fmt::format("| {} | {}/{} | {:.2f} | {:.3f} |\n", name, solved, instances.size(), median(ratios), median(seconds));
+  }
+  return md + "\n";
+}
 
 const mrs::cli::DemoRegistrar kPlanningDemo{"planning", 40, [](mrs::cli::DemoContext& context) {
   using mrs::graph::Configuration;
@@ -62,6 +123,7 @@ const mrs::cli::DemoRegistrar kPlanningDemo{"planning", 40, [](mrs::cli::DemoCon
   chart.width = 960;
   mrs::write_file_atomically((context.output_dir / "planning-moves.svg").string(), mrs::render::bar_chart_svg(chart));
   md += "\n![moves and lower bound](planning-moves.svg)\n\n";
+  md += ompl_comparison(context.quick);
   context.report_markdown += md;
   if (failures != 0) throw std::runtime_error(fmt::format("{} planning transitions failed", failures));
 }};
