@@ -6,8 +6,8 @@
 // - propagator: applies a control only when it is a legal move (SPEC §5: target empty, sliding-cube support or
 //   pivot, not an articulation point, connected after); otherwise the result is marked invalid, so that
 //   propagateWhileValid stops and no planner ever stores it;
-// - control sampler: state-aware, draws among the legal moves only (half of the time among those that lower the
-//   goal distance most), so OMPL's planners do not waste their samples on illegal controls;
+// - control sampler: state-aware, draws among the legal moves only (70 % of the time among those that lower
+//   the goal distance most), so OMPL's planners do not waste their samples on illegal controls;
 // - goal: an ob::GoalSampleableRegion whose distance is the labelled lower bound (per colour, the minimum-cost
 //   assignment under move_distance), zero exactly on the goal; its sample is the goal under the initial
 //   assignment;
@@ -408,7 +408,7 @@ private:
 int control_value(const oc::Control* c) { return c->as<oc::DiscreteControlSpace::ControlType>()->value; }
 void set_control(oc::Control* c, int value) { c->as<oc::DiscreteControlSpace::ControlType>()->value = value; }
 
-// Draws legal moves only: half of the time among those that lower the goal distance most, else uniformly.
+// Draws legal moves only: mostly (1 - kUniformShare) among those that lower the goal distance most, else uniformly.
 class MoveSampler : public oc::ControlSampler {
 public:
   MoveSampler(const oc::ControlSpace* space, std::shared_ptr<const Problem> problem)
@@ -423,7 +423,7 @@ public:
       sample(control);
       return;
     }
-    if (rng_.uniformBool()) {
+    if (rng_.uniform01() < kUniformShare) {
       set_control(control, legal[static_cast<std::size_t>(rng_.uniformInt(0, static_cast<int>(legal.size()) - 1))]);
       return;
     }
@@ -441,6 +441,8 @@ public:
     set_control(control, best[static_cast<std::size_t>(rng_.uniformInt(0, static_cast<int>(best.size()) - 1))]);
   }
   void sampleNext(oc::Control* control, const oc::Control*) override { sample(control); }
+  // The share of uniform draws among the legal moves; the rest lower the goal distance most.
+  static constexpr double kUniformShare = 0.3;
   void sampleNext(oc::Control* control, const oc::Control*, const ob::State* state) override { sample(control, state); }
 
 private:
@@ -518,7 +520,7 @@ ControlSetup make_control_setup(const std::vector<Cell>& start, const std::vecto
   si->setMinMaxControlDuration(1, 1);
   // RRT steers with the best of a few sampled legal moves towards its random target.
   si->setDirectedControlSamplerAllocator([](const oc::SpaceInformation* s) -> oc::DirectedControlSamplerPtr {
-    return std::make_shared<oc::SimpleDirectedControlSampler>(s, 4);
+    return std::make_shared<oc::SimpleDirectedControlSampler>(s, 8);
   });
   ob::ScopedState<> a(space);
   cells_of(a.get()) = start;
@@ -590,11 +592,9 @@ public:
     if (start == nullptr) return ob::PlannerStatus::INVALID_START;
     MRS_ASSERT(cells_of(start) == problem_->start, "planner labels for another start");
     const StopFn stop = [&ptc] { return static_cast<bool>(ptc); };
-    GreedyOptions greedy;
-    greedy.pairs = problem_->start.size() <= kPairTravelLimit;
     const SearchOutcome out =
         kind_ == Kind::astar ? astar_search(problem_->start, problem_->goal, problem_->colours, kWeight, 5'000'000, stop)
-                             : greedy_search(problem_->start, problem_->goal, problem_->colours, seed_, stop, greedy);
+                             : greedy_with_restarts(stop);
     expanded_ = out.expanded;
     if (!out.moves) return ptc ? ob::PlannerStatus::TIMEOUT : ob::PlannerStatus::ABORT;
     std::vector<Cell> cells = problem_->start;
@@ -612,6 +612,34 @@ public:
   static constexpr double kWeight = 2.0;
 
 private:
+  // As plan() runs the greedy (plan.cpp's run_greedy, private there): alternating farthest-first and
+  // nearest-first over a few seeds, the fewest moves kept; on a dead end, random ties and both class orders.
+  SearchOutcome greedy_with_restarts(const StopFn& stop) const {
+    GreedyOptions options;
+    options.pairs = problem_->start.size() <= kPairTravelLimit;
+    SearchOutcome best;
+    const auto run = [&](std::uint64_t seed) {
+      SearchOutcome next = greedy_search(problem_->start, problem_->goal, problem_->colours, seed, stop, options);
+      next.expanded += best.expanded;
+      if (next.moves && (!best.moves || next.moves->size() < best.moves->size())) {
+        best = std::move(next);
+      } else {
+        best.expanded = next.expanded;
+      }
+    };
+    for (std::uint64_t k = 0; k < 4 && !stop(); ++k) {
+      options.farthest_first = k % 2 == 0;
+      run(seed_ + k / 2);
+    }
+    options.outskirts_first = false;
+    options.farthest_first = false;
+    for (std::uint64_t k = 0; k < 16 && !best.moves && !stop(); ++k) {
+      options.functional_first = k % 2 == 1;
+      run(seed_ + k / 2);
+    }
+    return best;
+  }
+
   oc::SpaceInformationPtr siC_;
   Kind kind_;
   std::uint64_t seed_;
