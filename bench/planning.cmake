@@ -6,7 +6,7 @@ add_executable(mrs_planning_ompl_bench ${CMAKE_CURRENT_SOURCE_DIR}/planning_ompl
 target_link_libraries(mrs_planning_ompl_bench PRIVATE mrs::planning mrs::graph fmt::fmt mrs_warnings)
 if(MRS_BUILD_TESTS)
   add_test(NAME bench_smoke.planning_ompl
-           COMMAND mrs_planning_ompl_bench --sizes 6 --seeds 1 --catalogue "" --time 5
+           COMMAND mrs_planning_ompl_bench --sizes 6 --seeds 1 --catalogue none --time 5
                    --planners LatticeGreedy,RRT,RRTConnect --logs ${CMAKE_CURRENT_BINARY_DIR}/ompl-smoke-logs)
   set_tests_properties(bench_smoke.planning_ompl PROPERTIES LABELS bench_smoke)
 endif()

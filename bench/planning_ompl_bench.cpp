@@ -3,7 +3,7 @@
 // overlap. Writes one OMPL log per instance (for Planner Arena: scripts/plannerarena.sh) and prints the table
 // planner × (success with a checked plan, moves / bound, median time).
 //
-//   mrs_planning_ompl_bench [--sizes 6,8,10,12] [--seeds 2] [--catalogue 10,12] [--runs 1] [--time 10]
+//   mrs_planning_ompl_bench [--sizes 6,8,10,12] [--seeds 2] [--catalogue 10,12|none] [--runs 1] [--time 10]
 //                           [--planners RRT,KPIECE1,...] [--logs DIR] [--seed N]
 #include <fmt/format.h>
 
@@ -81,7 +81,7 @@ int main(int argc, char** argv) {
     const std::string key = argv[i];
     const std::string value = argv[i + 1];
     if (key == "--sizes") sizes = split(value);
-    else if (key == "--catalogue") catalogue = split(value);
+    else if (key == "--catalogue") catalogue = value == "none" ? std::vector<std::string>{} : split(value);
     else if (key == "--seeds") seeds = std::stoul(value);
     else if (key == "--runs") params.runs = static_cast<unsigned int>(std::stoul(value));
     else if (key == "--time") params.max_seconds = std::stod(value);
