@@ -27,6 +27,7 @@
 #include <cstdint>
 #include <deque>
 #include <limits>
+#include <optional>
 #include <queue>
 #include <random>
 #include <unordered_map>
@@ -67,10 +68,14 @@ public:
     goal_ = Grid(low - margin, high + margin);
     dist_ = ScratchGrid(low - margin, high + margin);
     route_ = ScratchGrid(low - margin, high + margin);
+    cost_ = ScratchGrid(low - margin, high + margin);
     box_low_ = low - margin;
     box_high_ = high + margin;
     if (pairs_) free_ = ScratchGrid(box_low_, box_high_);
-    for (std::size_t i = 0; i < pos_.size(); ++i) grid_.set(pos_[i], static_cast<std::int32_t>(i));
+    for (std::size_t i = 0; i < pos_.size(); ++i) {
+      grid_.set(pos_[i], static_cast<std::int32_t>(i));
+      state_ ^= position_hash(i, pos_[i]);
+    }
     colour_.assign(start.size(), 0);
     if (!colours.start.empty()) colour_ = colours.start;
     for (std::size_t j = 0; j < goal.size(); ++j) goal_.set(goal[j], colours.goal.empty() ? 0 : colours.goal[j]);
@@ -106,7 +111,10 @@ public:
         out.expanded = searches_;
         return out;
       }
-      std::optional<Found> found = find_round(/*from_goal=*/false);
+      std::optional<Found> found;
+      if (next_round_ && next_round_->first == state_) found = std::move(next_round_->second);
+      next_round_.reset();
+      if (!found) found = find_round(/*from_goal=*/false);
       if (!found) found = unlock();
       if (!found) {
         // Push an enclosed hole outwards, then go on with the normal rounds.
@@ -149,17 +157,21 @@ public:
   }
 
 private:
-  void apply(const Found& f) {
-    const Cell from = pos_[f.module];
-    const Cell to = f.path.back().to;
-    grid_.set(from, -1);
-    grid_.set(to, static_cast<std::int32_t>(f.module));
-    pos_[f.module] = to;
+  void apply(const Found& f) { place(f.module, f.path.back().to); }
+  void undo(const Found& f, Cell from) { place(f.module, from); }
+  // Every change of the grid goes through here, keeping state_ (a hash of who is where) current.
+  void place(std::size_t m, Cell to) {
+    state_ ^= position_hash(m, pos_[m]);
+    grid_.set(pos_[m], -1);
+    grid_.set(to, static_cast<std::int32_t>(m));
+    pos_[m] = to;
+    state_ ^= position_hash(m, to);
   }
-  void undo(const Found& f, Cell from) {
-    grid_.set(pos_[f.module], -1);
-    grid_.set(from, static_cast<std::int32_t>(f.module));
-    pos_[f.module] = from;
+  std::uint64_t position_hash(std::size_t m, Cell c) const {
+    std::uint64_t h = (static_cast<std::uint64_t>(m) + 1) * 0x9E3779B97F4A7C15ULL ^ graph::CellHash{}(c);
+    h ^= h >> 31;
+    h *= 0xBF58476D1CE4E5B9ULL;
+    return h ^ (h >> 29);
   }
 
   // Module m stands on a goal cell of its own colour.
@@ -167,8 +179,17 @@ private:
   // c is an empty goal cell that a module of `colour` may take.
   bool empty_goal_for(Cell c, std::int32_t colour) const { return goal_.at(c) == colour && !grid_.occupied(c); }
 
-  // Articulation points of the module graph (face adjacency), iterative Hopcroft–Tarjan.
-  std::vector<char> articulation() const {
+  // Articulation points of the module graph (face adjacency), computed once per state (a failed round and the
+  // unlock that follows it, or a trial move and its undo, ask about the same state).
+  const std::vector<char>& articulation() {
+    if (!articulation_state_ || *articulation_state_ != state_) {
+      articulation_ = compute_articulation();
+      articulation_state_ = state_;
+    }
+    return articulation_;
+  }
+  // Iterative Hopcroft–Tarjan.
+  std::vector<char> compute_articulation() const {
     const std::size_t n = pos_.size();
     std::vector<int> disc(n, -1), low(n, 0);
     std::vector<char> ap(n, 0);
@@ -224,6 +245,8 @@ private:
   // Move distance over the surface from every empty cell to the nearest empty goal cell, all modules in place
   // (the moving module's own absence is ignored: this only ranks candidates; the exact search decides).
   void flood() {
+    if (flood_state_ && *flood_state_ == state_) return;
+    flood_state_ = state_;
     std::deque<Cell> queue = seed_empty_goals(dist_);
     const auto occ = [&](Cell c) { return grid_.occupied(c); };
     while (!queue.empty()) {
@@ -333,9 +356,77 @@ private:
     return std::nullopt;
   }
 
-  // Breadth-first search of module m alone over the others to the nearest empty goal cell of its colour.
+  // Module m alone over the others to the nearest empty goal cell of its colour. With a current flood (the
+  // move distance to the nearest empty goal cell with every module in place) the search is an A* guided by it:
+  // the mover's own absence changes that distance only near its start, so the search runs almost straight down
+  // the flood's gradient instead of visiting every cell nearer than the goal (the breadth-first search over the
+  // whole surface was most of the time at 4000 modules). Without a current flood: breadth-first.
   std::optional<std::vector<CellMove>> route(std::size_t m) {
-    return route(m, [this, m](Cell c) { return empty_goal_for(c, colour_[m]); });
+    const auto target = [this, m](Cell c) { return empty_goal_for(c, colour_[m]); };
+    flood();
+    return guided_route(m, target);
+  }
+
+  // A* from module m's cell to the nearest cell with target(c), heuristic the flood distance (cells the flood
+  // did not reach rank after every reached one). The heuristic is not exactly admissible for the mover (its
+  // own cell is a support in the flood), so the path is near-shortest rather than shortest; it is legal either
+  // way, each step generated by for_each_move with the mover absent. A mover that the flood does not reach
+  // (typically in a cavity, or cut off from the empty goal cells) can still get out when its own absence opens
+  // a way, which shows within a few cells of it: after kUnreachedBudget expansions that never met a flooded
+  // cell the search gives up (the round takes another candidate or unlocks a hole).
+  template <class Target>
+  std::optional<std::vector<CellMove>> guided_route(std::size_t m, const Target& target) {
+    ++searches_;
+    const Cell a = pos_[m];
+    const auto occ = [&](Cell c) { return c != a && grid_.occupied(c); };
+    const auto h = [&](Cell c) {
+      const int d = dist_.at(c);
+      return d >= 0 ? d : kUnreachedEstimate;
+    };
+    route_.clear();
+    cost_.clear();
+    route_.set(a, kRouteRoot);
+    cost_.set(a, 0);
+    struct Open {
+      int f;
+      int g;
+      Cell c;
+      bool operator>(const Open& o) const { return f != o.f ? f > o.f : g < o.g; }
+    };
+    std::priority_queue<Open, std::vector<Open>, std::greater<>> open;
+    open.push({h(a), 0, a});
+    std::size_t unflooded = 0;
+    while (!open.empty()) {
+      const Open top = open.top();
+      open.pop();
+      if (cost_.at(top.c) != top.g) continue;  // a stale entry
+      const Cell c = top.c;
+      if (top.f >= kUnreachedEstimate && ++unflooded > kUnreachedBudget) break;
+      if (c != a && target(c)) return path_to(a, c);
+      for_each_move(c, occ, [&](Cell to, MoveKind kind) {
+        if (!grid_.inside(to)) return;
+        const int g = top.g + 1;
+        const std::int32_t known = cost_.at(to);
+        if (known >= 0 && known <= g) return;
+        cost_.set(to, g);
+        route_.set(to, encode_step(to - c) * 2 + (kind == MoveKind::slide ? 0 : 1));
+        open.push({g + h(to), g, to});
+      });
+    }
+    return std::nullopt;
+  }
+
+  // The moves from a to c along route_'s search tree.
+  std::vector<CellMove> path_to(Cell a, Cell c) const {
+    std::vector<CellMove> path;
+    for (Cell x = c; x != a;) {
+      const std::int32_t code = route_.at(x);
+      const Cell from = x - decode_step(code / 2);
+      path.push_back({from, x, code % 2 == 0 ? MoveKind::slide : MoveKind::convex});
+      x = from;
+    }
+    std::reverse(path.begin(), path.end());
+    return path;
   }
   // The same to the nearest cell with target(c).
   template <class Target>
@@ -350,17 +441,7 @@ private:
     while (!queue.empty()) {
       const Cell c = queue.front();
       queue.pop_front();
-      if (c != a && target(c)) {
-        std::vector<CellMove> path;
-        for (Cell x = c; x != a;) {
-          const std::int32_t code = route_.at(x);
-          const Cell from = x - decode_step(code / 2);
-          path.push_back({from, x, code % 2 == 0 ? MoveKind::slide : MoveKind::convex});
-          x = from;
-        }
-        std::reverse(path.begin(), path.end());
-        return path;
-      }
+      if (c != a && target(c)) return path_to(a, c);
       for_each_move(c, occ, [&](Cell to, MoveKind kind) {
         if (!grid_.inside(to) || route_.at(to) >= 0) return;
         route_.set(to, encode_step(to - c) * 2 + (kind == MoveKind::slide ? 0 : 1));
@@ -422,9 +503,10 @@ private:
       const Found f{m, std::move(*path)};
       const Cell from = pos_[m];
       apply(f);
-      const bool unlocked = find_round(false).has_value();
+      std::optional<Found> next = find_round(false);
+      if (next) next_round_ = std::pair{state_, std::move(*next)};
       undo(f, from);
-      if (unlocked) return f;
+      if (next_round_) return f;
     }
     return std::nullopt;
   }
@@ -711,17 +793,18 @@ private:
       Cell ea = fa;
       Cell eb = fb;
       for (const CellMove& m : *path) (m.from == ea ? ea : eb) = m.to;
-      grid_.set(fa, -1);
-      grid_.set(fb, -1);
-      grid_.set(ea, static_cast<std::int32_t>(a));
-      grid_.set(eb, static_cast<std::int32_t>(b));
-      pos_[a] = ea;
-      pos_[b] = eb;
+      // Through a free cell: ea may be b's cell and eb a's.
+      const Cell parked = box_low_;
+      place(a, parked);
+      place(b, eb);
+      place(a, ea);
       return path;
     }
     return std::nullopt;
   }
 
+  static constexpr int kUnreachedEstimate = 1 << 20;
+  static constexpr std::size_t kUnreachedBudget = 512;
   static constexpr std::size_t kMaxEvictions = 4;  // per module, over the whole run
   static constexpr std::size_t kReachedTries = 8;
   static constexpr std::size_t kUnreachedTries = 2;
@@ -745,6 +828,12 @@ private:
   bool farthest_first_ = false;
   bool functional_first_ = true;
   ScratchGrid route_;  // route()'s search tree
+  ScratchGrid cost_;   // guided_route()'s path costs
+  std::uint64_t state_ = 0;                          // XOR of position_hash over all modules
+  std::optional<std::uint64_t> flood_state_;         // the state dist_ is the flood of
+  std::optional<std::uint64_t> articulation_state_;  // the state articulation_ belongs to
+  std::vector<char> articulation_;
+  std::optional<std::pair<std::uint64_t, Found>> next_round_;  // a round found by unlock(), for its state
   ScratchGrid free_;   // free_flood()'s distances (pair travel only)
   Cell box_low_;
   Cell box_high_;

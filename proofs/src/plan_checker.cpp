@@ -1,6 +1,7 @@
 // The plan checker replays the moves on its own occupancy index. It deliberately re-derives everything
-// (move legality, articulation, connectivity) from the definitions in SPEC §5 with plain breadth-first search,
-// sharing nothing with planning/.
+// (move legality, articulation, connectivity) from the definitions in SPEC §5, sharing nothing with planning/.
+// Connectivity is decided exactly: a local test around the moving module when it is conclusive, else a plain
+// breadth-first search over the whole configuration.
 #include "mrs/proofs/plan_checker.hpp"
 
 #include <algorithm>
@@ -125,6 +126,76 @@ std::size_t reachable_count(const Occupancy& occ, Cell seed, std::optional<Cell>
   return reached.size();
 }
 
+bool touches_module(const Occupancy& occ, Cell c) {
+  for (const Cell d : kUnit) {
+    if (occ.occupied(c + d)) return true;
+  }
+  return false;
+}
+
+// Whether the face neighbours of `v` that hold modules are pairwise joined by paths of modules inside the 3x3x3
+// block around v, not through v. Such paths are paths of the configuration without v, so a true answer proves
+// that they lie in one component of it; false proves nothing (they may be joined further away).
+bool neighbours_joined_locally(const Occupancy& occ, Cell v) {
+  // Block cells as indices 0..26 ((dz+1)*9 + (dy+1)*3 + dx+1); v itself (13) is never entered.
+  std::array<char, 27> held{};
+  std::array<char, 27> seen{};
+  for (int dz = -1; dz <= 1; ++dz)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int i = (dz + 1) * 9 + (dy + 1) * 3 + dx + 1;
+        held[static_cast<std::size_t>(i)] = i != 13 && occ.occupied(v + Cell{dx, dy, dz}) ? 1 : 0;
+      }
+  const auto index_of = [](Cell o) { return (o.z + 1) * 9 + (o.y + 1) * 3 + o.x + 1; };
+  int first = -1;
+  int face_neighbours = 0;
+  for (const Cell d : kUnit) {
+    if (!held[static_cast<std::size_t>(index_of(d))]) continue;
+    ++face_neighbours;
+    if (first < 0) first = index_of(d);
+  }
+  if (face_neighbours <= 1) return true;
+  std::array<int, 27> stack{};
+  std::size_t top = 0;
+  stack[top++] = first;
+  seen[static_cast<std::size_t>(first)] = 1;
+  while (top > 0) {
+    const int i = stack[--top];
+    const Cell c{i % 3 - 1, i / 3 % 3 - 1, i / 9 - 1};
+    for (const Cell d : kUnit) {
+      const Cell o = c + d;
+      if (std::abs(o.x) > 1 || std::abs(o.y) > 1 || std::abs(o.z) > 1) continue;
+      const auto j = static_cast<std::size_t>(index_of(o));
+      if (!held[j] || seen[j]) continue;
+      seen[j] = 1;
+      stack[top++] = static_cast<int>(j);
+    }
+  }
+  for (const Cell d : kUnit) {
+    const auto j = static_cast<std::size_t>(index_of(d));
+    if (held[j] && !seen[j]) return false;
+  }
+  return true;
+}
+
+// Whether the n - 1 modules other than the one on `v` are connected, given that all n are (the replay keeps that
+// invariant: the start is checked connected, and every accepted step leaves the whole connected). Every component
+// of the configuration without v contains a face neighbour of v (the whole is connected through v), so when the
+// local test joins all of v's face neighbours the others are connected. Otherwise the local test is inconclusive
+// and a full breadth-first search decides: exact either way, and local on most steps.
+bool others_connected_without(const Occupancy& occ, Cell v, std::vector<char>& seen, std::size_t n) {
+  std::optional<Cell> other;
+  for (const Cell d : kUnit) {
+    if (occ.occupied(v + d)) {
+      other = v + d;
+      break;
+    }
+  }
+  if (!other) return false;
+  if (neighbours_joined_locally(occ, v)) return true;
+  return reachable_count(occ, *other, v, seen) == n - 1;
+}
+
 PlanCheckResult failure(std::optional<std::size_t> step, std::string reason) {
   return PlanCheckResult{false, step, std::move(reason)};
 }
@@ -178,26 +249,16 @@ PlanCheckResult replay(const graph::Configuration& start, const graph::Configura
       return failure(k, at + "no legal " + std::string(s.kind == StepKind::slide ? "slide" : "convex transition") +
                             " from " + show(s.from) + " to " + show(s.to));
     }
-    if (n > 1) {
-      // The others must stay connected without the moving module (it is not an articulation point).
-      std::optional<Cell> other;
-      for (const Cell d : kUnit) {
-        if (occ.occupied(s.from + d)) {
-          other = s.from + d;
-          break;
-        }
-      }
-      if (!other || reachable_count(occ, *other, s.from, seen) != n - 1) {
-        return failure(k, at + "the other modules are disconnected without the moving module at " + show(s.from));
-      }
+    if (n > 1 && !others_connected_without(occ, s.from, seen, n)) {
+      return failure(k, at + "the other modules are disconnected without the moving module at " + show(s.from));
     }
     occ.set(s.from, Occupancy::kEmpty);
     occ.set(s.to, static_cast<std::int64_t>(m));
     where[m] = s.to;
     ++counted[m];
-    // The rest is connected, so the whole is connected exactly when the moved module touches it; checked by
-    // search anyway so that this does not rest on that argument.
-    if (reachable_count(occ, s.to, std::nullopt, seen) != n) {
+    // The others are connected (just checked; for n = 1 there are none), so the whole is connected exactly when
+    // the moved module touches one of them: a module that touches none is a component of its own.
+    if (n > 1 && !touches_module(occ, s.to)) {
       return failure(k, at + "the configuration is disconnected after the move to " + show(s.to));
     }
   }

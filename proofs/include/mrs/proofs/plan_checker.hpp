@@ -45,7 +45,8 @@ struct PlanCheckResult {
 ///   after the step;
 /// - the final set of occupied cells equals the goal's set of cells (which module ends where is free);
 /// - `stated_actions`, when given, has one entry per start module, equal to the number of its steps.
-/// Complexity O(n + steps · n) with hashing (one connectivity test per step).
+/// Complexity O(n + steps · n) worst case: each step's articulation test is local (the 3×3×3 block around the
+/// moving module) when that decides it and a breadth-first search over all modules otherwise; exact either way.
 [[nodiscard]] PlanCheckResult check_plan(const graph::Configuration& start, const graph::Configuration& goal,
                                          const std::vector<PlanStep>& steps,
                                          const std::optional<std::vector<std::size_t>>& stated_actions = std::nullopt);
