@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <unordered_map>
@@ -64,6 +65,20 @@ std::string describe_shortage(const graph::Configuration& start, const graph::Co
 
 AssignmentResult min_cost_assignment(const graph::Configuration& start, const graph::Configuration& goal,
                                      std::size_t exact_limit) {
+  return detail::min_cost_assignment_until(start, goal, exact_limit, {});
+}
+
+AssignmentResult min_cost_assignment(const graph::Configuration& start, const graph::Configuration& goal,
+                                     std::size_t exact_limit, std::chrono::steady_clock::time_point deadline) {
+  return detail::min_cost_assignment_until(start, goal, exact_limit, [deadline] {
+    return std::chrono::steady_clock::now() > deadline;
+  });
+}
+
+namespace detail {
+
+AssignmentResult min_cost_assignment_until(const graph::Configuration& start, const graph::Configuration& goal,
+                                           std::size_t exact_limit, const StopFn& stop) {
   MRS_ASSERT(start.module_count() == goal.module_count(), "assignment needs equal module counts");
   const std::size_t n = start.module_count();
   AssignmentResult result;
@@ -127,7 +142,32 @@ AssignmentResult min_cost_assignment(const graph::Configuration& start, const gr
     result.cost += static_cast<std::size_t>(cost(r, c));
   };
   if (k <= exact_limit) {
-    const std::vector<std::size_t> match = detail::hungarian(k, cost);
+    // The costs once in a dense matrix (k ≤ exact_limit, 64 MB at 4000): the algorithm reads each O(k) times per
+    // row, and a lookup is several times cheaper than the distance and compatibility test (measured 2.2 s -> see
+    // planning/README.md at 4000 modules). -1 marks a forbidden pair.
+    // Not zero-filled: every entry is written below, row by row between deadline polls (filling 64 MB first
+    // took longer than a 10 ms limit).
+    const std::unique_ptr<std::int32_t[]> matrix(new std::int32_t[k * k]);
+    for (std::size_t r = 0; r < k; ++r) {
+      if (r % 256 == 0 && stop && stop()) {
+        result.stopped = true;
+        return result;
+      }
+      for (std::size_t c = 0; c < k; ++c) {
+        matrix[r * k + c] = ok(r, c) ? move_distance(start_cells[rows[r]], goal_cells[cols[c]]) : -1;
+      }
+    }
+    const auto lookup = [&](std::size_t r, std::size_t c) -> std::int64_t {
+      const std::int32_t v = matrix[r * k + c];
+      return v < 0 ? forbidden : v;
+    };
+    const std::optional<std::vector<std::size_t>> solved =
+        detail::hungarian_until(k, lookup, [&] { return stop && stop(); });
+    if (!solved) {
+      result.stopped = true;
+      return result;
+    }
+    const std::vector<std::size_t>& match = *solved;
     for (std::size_t r = 0; r < k; ++r) {
       if (!ok(r, match[r])) {
         result.shortage = describe_shortage(start, goal, gmods[cols[match[r]]].functions);
@@ -180,6 +220,8 @@ AssignmentResult min_cost_assignment(const graph::Configuration& start, const gr
   return result;
 }
 
+}  // namespace detail
+
 namespace {
 
 std::int64_t pack(Cell t) {
@@ -205,11 +247,61 @@ std::vector<Cell> thin(const std::vector<Cell>& cells, std::size_t limit) {
 // The translations that put the most goal cells on start cells, best first (ties: the smallest translation, then
 // lexicographic), with their overlap counts. Every translation putting some goal cell on some start cell gets a
 // vote; packed into one integer so that a sort counts the votes (O(n² log n), no hashing of n² entries).
+// Stopped by `stop` (polled per start cell): nothing.
 std::vector<std::pair<Cell, std::size_t>> best_translations(const std::vector<Cell>& s, const std::vector<Cell>& g,
-                                                             std::size_t keep) {
+                                                             std::size_t keep, const detail::StopFn& stop = {}) {
+  const auto better = [](const std::pair<Cell, std::size_t>& a, const std::pair<Cell, std::size_t>& b) {
+    if (a.second != b.second) return a.second > b.second;
+    const Cell t = a.first;
+    const Cell o = b.first;
+    const int lt = std::abs(t.x) + std::abs(t.y) + std::abs(t.z);
+    const int lo = std::abs(o.x) + std::abs(o.y) + std::abs(o.z);
+    if (lt != lo) return lt < lo;
+    return std::tie(t.x, t.y, t.z) < std::tie(o.x, o.y, o.z);
+  };
+  // The translations span the box [min s - max g, max s - min g]: when that box is modest, the votes are counted
+  // in a dense array, O(|s|·|g| + volume) (a sort of the |s|·|g| votes took 4 s at 4000 modules).
+  {
+    Cell slo = s.front(), shi = s.front(), glo = g.front(), ghi = g.front();
+    for (const Cell c : s) {
+      slo = {std::min(slo.x, c.x), std::min(slo.y, c.y), std::min(slo.z, c.z)};
+      shi = {std::max(shi.x, c.x), std::max(shi.y, c.y), std::max(shi.z, c.z)};
+    }
+    for (const Cell c : g) {
+      glo = {std::min(glo.x, c.x), std::min(glo.y, c.y), std::min(glo.z, c.z)};
+      ghi = {std::max(ghi.x, c.x), std::max(ghi.y, c.y), std::max(ghi.z, c.z)};
+    }
+    const Cell lo = slo - ghi;
+    const Cell hi = shi - glo;
+    const std::int64_t sx = std::int64_t{hi.x} - lo.x + 1, sy = std::int64_t{hi.y} - lo.y + 1,
+                       sz = std::int64_t{hi.z} - lo.z + 1;
+    if (sx * sy * sz <= (std::int64_t{1} << 24)) {
+      std::vector<std::uint32_t> count(static_cast<std::size_t>(sx * sy * sz), 0);
+      for (const Cell a : s) {
+        if (stop && stop()) return {};
+        for (const Cell b : g) {
+          const Cell t = a - b;
+          ++count[static_cast<std::size_t>(((t.z - lo.z) * sy + (t.y - lo.y)) * sx + (t.x - lo.x))];
+        }
+      }
+      std::vector<std::pair<Cell, std::size_t>> all;
+      for (std::size_t i = 0; i < count.size(); ++i) {
+        if (count[i] == 0) continue;
+        const auto ii = static_cast<std::int64_t>(i);
+        all.emplace_back(Cell{static_cast<int>(lo.x + ii % sx), static_cast<int>(lo.y + ii / sx % sy),
+                              static_cast<int>(lo.z + ii / (sx * sy))},
+                         count[i]);
+      }
+      keep = std::min(keep, all.size());
+      std::partial_sort(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(keep), all.end(), better);
+      all.resize(keep);
+      return all;
+    }
+  }
   std::vector<std::int64_t> votes;
   votes.reserve(s.size() * g.size());
   for (const Cell a : s) {
+    if (stop && stop()) return {};
     for (const Cell b : g) votes.push_back(pack(a - b));
   }
   std::sort(votes.begin(), votes.end());
@@ -220,15 +312,6 @@ std::vector<std::pair<Cell, std::size_t>> best_translations(const std::vector<Ce
     all.emplace_back(unpack(votes[i]), j - i);
     i = j;
   }
-  const auto better = [](const std::pair<Cell, std::size_t>& a, const std::pair<Cell, std::size_t>& b) {
-    if (a.second != b.second) return a.second > b.second;
-    const Cell t = a.first;
-    const Cell o = b.first;
-    const int lt = std::abs(t.x) + std::abs(t.y) + std::abs(t.z);
-    const int lo = std::abs(o.x) + std::abs(o.y) + std::abs(o.z);
-    if (lt != lo) return lt < lo;
-    return std::tie(t.x, t.y, t.z) < std::tie(o.x, o.y, o.z);
-  };
   keep = std::min(keep, all.size());
   std::partial_sort(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(keep), all.end(), better);
   all.resize(keep);
@@ -250,11 +333,23 @@ graph::Configuration apply_placement(const graph::Configuration& goal, const gra
 
 graph::Placement choose_placement(const graph::Configuration& start, const graph::Configuration& goal,
                                   Placement placement) {
-  if (placement == Placement::as_given || start.module_count() == 0 || goal.module_count() == 0) return {};
+  return *detail::choose_placement_until(start, goal, placement, {});
+}
+
+namespace detail {
+
+std::optional<graph::Placement> choose_placement_until(const graph::Configuration& start,
+                                                       const graph::Configuration& goal, Placement placement,
+                                                       const StopFn& stop) {
+  if (placement == Placement::as_given || start.module_count() == 0 || goal.module_count() == 0) {
+    return graph::Placement{};
+  }
   const std::vector<Cell> s = start.cells();
   const std::vector<Cell> g = goal.cells();
   if (placement == Placement::overlap) {
-    return graph::Placement{graph::Rotation{}, best_translations(s, g, 1).front().first};
+    const auto best = best_translations(s, g, 1, stop);
+    if (best.empty()) return std::nullopt;
+    return graph::Placement{graph::Rotation{}, best.front().first};
   }
   // Best: per rotation, the few translations with the most overlap (votes on at most kVoteCells cells of each
   // shape) and the one that matches the centroids, each scored by the exact compatible lower bound.
@@ -273,6 +368,7 @@ graph::Placement choose_placement(const graph::Configuration& start, const graph
   std::size_t best_overlap = 0;
   const std::unordered_set<Cell, graph::CellHash> start_set(s.begin(), s.end());
   for (const graph::Rotation& r : graph::lattice_rotations()) {
+    if (stop && stop()) return std::nullopt;
     std::vector<Cell> rotated;
     rotated.reserve(g.size());
     double gx = 0, gy = 0, gz = 0;
@@ -284,7 +380,7 @@ graph::Placement choose_placement(const graph::Configuration& start, const graph
       gz += q.z;
     }
     std::vector<Cell> candidates;
-    for (const auto& [t, votes] : best_translations(s_votes, thin(rotated, kVoteCells), kPerRotation)) {
+    for (const auto& [t, votes] : best_translations(s_votes, thin(rotated, kVoteCells), kPerRotation, stop)) {
       candidates.push_back(t);
     }
     const Cell centroid{static_cast<int>(std::lround((cx - gx) / n)), static_cast<int>(std::lround((cy - gy) / n)),
@@ -293,7 +389,8 @@ graph::Placement choose_placement(const graph::Configuration& start, const graph
     for (const Cell t : candidates) {
       const graph::Placement p{r, t};
       const graph::Configuration placed = apply_placement(goal, p);
-      const AssignmentResult a = min_cost_assignment(start, placed);
+      const AssignmentResult a = min_cost_assignment_until(start, placed, kExactAssignmentLimit, stop);
+      if (a.stopped) return std::nullopt;
       if (a.shortage) continue;
       std::size_t overlap = 0;
       for (const Cell c : rotated) overlap += start_set.contains(c + t) ? 1 : 0;
@@ -306,8 +403,6 @@ graph::Placement choose_placement(const graph::Configuration& start, const graph
   }
   return best;
 }
-
-namespace detail {
 
 std::vector<graph::Placement> overlap_placements(const graph::Configuration& start, const graph::Configuration& goal,
                                                  std::size_t count) {

@@ -4,25 +4,30 @@
 #include <algorithm>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <vector>
 
 namespace mrs::planning::detail {
 
 // Hungarian algorithm (Kuhn–Munkres with potentials, the O(k²·k) shortest-augmenting-path form) on a k×k cost
-// matrix given by a function; returns the column matched to each row.
-template <class Cost>
-inline std::vector<std::size_t> hungarian(std::size_t k, const Cost& cost) {
+// matrix given by a function; returns the column matched to each row, or nothing when stop() (asked before each
+// row's augmenting search, O(k²) apart at most) says to give up.
+template <class Cost, class Stop>
+inline std::optional<std::vector<std::size_t>> hungarian_until(std::size_t k, const Cost& cost, const Stop& stop) {
   constexpr std::int64_t kInf = std::numeric_limits<std::int64_t>::max() / 4;
   // 1-based, row 0 / column 0 are the virtual start of each augmenting search.
   std::vector<std::int64_t> u(k + 1, 0), v(k + 1, 0), minv(k + 1);
   std::vector<std::size_t> p(k + 1, 0), way(k + 1, 0);
   std::vector<char> used(k + 1);
   for (std::size_t i = 1; i <= k; ++i) {
+    if (stop()) return std::nullopt;
     p[0] = i;
     std::size_t j0 = 0;
     std::fill(minv.begin(), minv.end(), kInf);
     std::fill(used.begin(), used.end(), 0);
+    std::size_t steps = 0;
     do {
+      if (++steps % 64 == 0 && stop()) return std::nullopt;
       used[j0] = 1;
       const std::size_t i0 = p[j0];
       std::int64_t delta = kInf;
@@ -58,6 +63,11 @@ inline std::vector<std::size_t> hungarian(std::size_t k, const Cost& cost) {
   std::vector<std::size_t> row_to_col(k);
   for (std::size_t j = 1; j <= k; ++j) row_to_col[p[j] - 1] = j - 1;
   return row_to_col;
+}
+
+template <class Cost>
+inline std::vector<std::size_t> hungarian(std::size_t k, const Cost& cost) {
+  return *hungarian_until(k, cost, [] { return false; });
 }
 
 }  // namespace mrs::planning::detail

@@ -33,7 +33,9 @@ public:
     dense_ = volume <= kDenseLimit;
     if (dense_) cells_.assign(static_cast<std::size_t>(volume), -1);
   }
-  [[nodiscard]] std::int32_t at(Cell c) const {
+  // Always inlined: the searches call these in their innermost loops (GCC otherwise kept them out of line, a
+  // fifth of the greedy's time at 4000 modules).
+  [[nodiscard, gnu::always_inline]] std::int32_t at(Cell c) const {
     if (dense_) {
       const std::int64_t i = index(c);
       return i < 0 ? -1 : cells_[static_cast<std::size_t>(i)];
@@ -41,7 +43,7 @@ public:
     const auto it = sparse_.find(c);
     return it == sparse_.end() ? -1 : it->second;
   }
-  [[nodiscard]] bool occupied(Cell c) const { return at(c) >= 0; }
+  [[nodiscard, gnu::always_inline]] bool occupied(Cell c) const { return at(c) >= 0; }
   void set(Cell c, std::int32_t module) {
     if (dense_) {
       const std::int64_t i = index(c);
@@ -54,7 +56,7 @@ public:
   }
   [[nodiscard]] bool inside(Cell c) const { return !dense_ || index(c) >= 0; }
   /// The cell's index in the box (x fastest), -1 outside it; dense or not.
-  [[nodiscard]] std::int64_t index(Cell c) const {
+  [[nodiscard, gnu::always_inline]] std::int64_t index(Cell c) const {
     const std::int64_t x = static_cast<std::int64_t>(c.x) - low_.x;
     const std::int64_t y = static_cast<std::int64_t>(c.y) - low_.y;
     const std::int64_t z = static_cast<std::int64_t>(c.z) - low_.z;
@@ -77,7 +79,9 @@ class ScratchGrid {
 public:
   ScratchGrid() = default;
   ScratchGrid(Cell low, Cell high) : grid_(low, high) {}
-  [[nodiscard]] std::int32_t at(Cell c) const { return grid_.at(c); }
+  // Always inlined: the searches call these in their innermost loops (GCC otherwise kept them out of line, a
+  // fifth of the greedy's time at 4000 modules).
+  [[nodiscard, gnu::always_inline]] std::int32_t at(Cell c) const { return grid_.at(c); }
   [[nodiscard]] bool inside(Cell c) const { return grid_.inside(c); }
   [[nodiscard]] std::int64_t index(Cell c) const { return grid_.index(c); }
   void set(Cell c, std::int32_t value) {

@@ -165,6 +165,24 @@ void refuse_explicit_links(const graph::Configuration& c, const std::string& whi
 
 namespace {
 
+// The deadline of a plan() call that started at t0, if it has a time limit.
+std::optional<Clock::time_point> deadline_of(const PlanParams& params, Clock::time_point t0) {
+  if (!params.time_limit_seconds) return std::nullopt;
+  return t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(*params.time_limit_seconds));
+}
+// Every phase polls this: placement, assignment, the planners, the checker.
+detail::StopFn stop_at(const PlanParams& params, Clock::time_point t0) {
+  const std::optional<Clock::time_point> deadline = deadline_of(params, t0);
+  if (!deadline) return {};
+  return [deadline] { return Clock::now() > *deadline; };
+}
+// Seconds left before the deadline (at least a millisecond, for planners that take a duration), or `otherwise`.
+double seconds_left(const PlanParams& params, Clock::time_point t0, double otherwise) {
+  const std::optional<Clock::time_point> deadline = deadline_of(params, t0);
+  if (!deadline) return otherwise;
+  return std::max(1e-3, std::chrono::duration<double>(*deadline - Clock::now()).count());
+}
+
 PlanResult plan_placed(const graph::Configuration& start, const graph::Configuration& goal_as_given,
                        const PlanParams& params, const graph::Placement& placement, Clock::time_point t0);
 
@@ -247,9 +265,19 @@ PlanResult plan(const graph::Configuration& start, const graph::Configuration& g
     }
   }
 
-  const graph::Placement placement = choose_placement(start, goal_as_given, params.placement);
+  const detail::StopFn stop = stop_at(params, t0);
+  const std::optional<graph::Placement> chosen = detail::choose_placement_until(start, goal_as_given, params.placement, stop);
+  if (!chosen) {
+    PlanResult stopped;
+    stopped.note = "time limit reached while choosing the goal's placement";
+    stopped.stats.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    return stopped;
+  }
+  const graph::Placement placement = *chosen;
   PlanResult result = plan_placed(start, goal_as_given, params, placement, t0);
   if (result.status != Status::failed) return result;
+  // Out of time: no retries (their overlap votes alone take O(n² log n), over a second at 4000 modules).
+  if (stop && stop()) return result;
   if (params.placement == Placement::as_given) {
     if (std::optional<PlanResult> marched = march(start, goal_as_given, params, result, t0)) return *marched;
     return result;
@@ -289,8 +317,13 @@ PlanResult plan_placed(const graph::Configuration& start, const graph::Configura
   const graph::Configuration goal =
       placement == graph::Placement{} ? goal_as_given : apply_placement(goal_as_given, placement);
   result.plan.placement = placement;
-  const AssignmentResult mincost = min_cost_assignment(start, goal);
+  const detail::StopFn stop = stop_at(params, t0);
+  const AssignmentResult mincost = detail::min_cost_assignment_until(start, goal, kExactAssignmentLimit, stop);
   result.assignment = Assignment::mincost;
+  if (mincost.stopped) {
+    note("time limit reached during the goal assignment (no lower bound computed)");
+    return finish(Status::failed);
+  }
   if (mincost.shortage) {
     note(*mincost.shortage);
     return finish(Status::infeasible);
@@ -302,7 +335,7 @@ PlanResult plan_placed(const graph::Configuration& start, const graph::Configura
 #if MRS_PLANNING_HAVE_EMBEDDING
     embedding::EmbedParams ep;
     ep.seed = params.seed;
-    ep.time_limit_seconds = params.time_limit_seconds.value_or(10.0);
+    ep.time_limit_seconds = seconds_left(params, t0, 10.0);
     const embedding::EmbedResult er = embedding::decide(goal.design(), start.design(), ep);
     if (er.answer == embedding::Answer::yes && er.witness && er.witness->image.size() == goal.module_count()) {
       // Goal module i is played by start module image[i] (an injection between equal counts: a bijection).
@@ -325,11 +358,6 @@ PlanResult plan_placed(const graph::Configuration& start, const graph::Configura
 
   const std::vector<Cell> s = start.cells();
   const std::vector<Cell> g = goal.cells();
-  const std::optional<Clock::time_point> deadline =
-      params.time_limit_seconds
-          ? std::optional{t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(*params.time_limit_seconds))}
-          : std::nullopt;
-  const detail::StopFn stop = [deadline] { return deadline && Clock::now() > *deadline; };
 
   detail::SearchOutcome outcome;
   Planner used = params.planner;
@@ -353,7 +381,7 @@ PlanResult plan_placed(const graph::Configuration& start, const graph::Configura
   } else {
     std::string name = params.ompl_planner;
     if (name == "auto") name = start.module_count() <= params.astar_max_modules ? "LatticeAStar" : "LatticeGreedy";
-    outcome = detail::ompl_search(s, g, colours, name, params.time_limit_seconds.value_or(10.0), params.seed);
+    outcome = detail::ompl_search(s, g, colours, name, seconds_left(params, t0, 10.0), params.seed);
   }
   result.planner = used;
   result.stats.expanded = outcome.expanded;
@@ -382,7 +410,20 @@ PlanResult plan_placed(const graph::Configuration& start, const graph::Configura
                                             : it->second);
     }
   }
-  const std::optional<std::string> problem = verify_labelled(start, goal_as_given, p);
+  std::optional<std::string> problem;
+  if (const std::optional<Clock::time_point> deadline = deadline_of(params, t0)) {
+    const proofs::PlanCheckResult r =
+        proofs::check_plan(start, goal_as_given, p.placement, p.assignment, to_steps(p), p.actions, *deadline);
+    if (r.stopped) {
+      note("time limit reached while checking the plan of " + std::to_string(p.moves.size()) + " moves");
+      result.plan = Plan{};
+      result.plan.placement = placement;
+      return finish(Status::failed);
+    }
+    if (!r.ok) problem = r.reason;
+  } else {
+    problem = verify_labelled(start, goal_as_given, p);
+  }
   if (problem) {
     // A planner bug: never hand out an unchecked plan.
     note("internal error: the plan checker rejected the plan: " + *problem);

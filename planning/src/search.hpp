@@ -43,6 +43,15 @@ std::vector<graph::Placement> overlap_placements(const graph::Configuration& sta
 // Returns true when the search must stop (time limit, OMPL's termination condition).
 using StopFn = std::function<bool()>;
 
+// min_cost_assignment, stopping when stop() says so between the Hungarian algorithm's rows (then `stopped`).
+AssignmentResult min_cost_assignment_until(const graph::Configuration& start, const graph::Configuration& goal,
+                                           std::size_t exact_limit, const StopFn& stop);
+
+// choose_placement, nothing when stop() said to give up (polled per rotation and inside each assignment).
+std::optional<graph::Placement> choose_placement_until(const graph::Configuration& start,
+                                                       const graph::Configuration& goal, Placement placement,
+                                                       const StopFn& stop);
+
 struct SearchOutcome {
   std::optional<std::vector<CellMove>> moves;  // none: failed
   std::uint64_t expanded = 0;

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cstdlib>
 #include <cstdint>
 #include <deque>
@@ -202,9 +203,16 @@ PlanCheckResult failure(std::optional<std::size_t> step, std::string reason) {
 
 // Replays the steps on the start and checks each one against the goal's cells `goal_cells` (which must be where
 // the goal is built); on success, `where` holds every start module's final cell.
+// Steps between two looks at the clock: a step costs well under a microsecond when the local test decides, a
+// breadth-first search (O(n)) otherwise.
+constexpr std::size_t kDeadlinePoll = 256;
+
+using Deadline = std::optional<std::chrono::steady_clock::time_point>;
+
 PlanCheckResult replay(const graph::Configuration& start, const graph::Configuration& goal,
                        const std::vector<Cell>& goal_cells_placed, const std::vector<PlanStep>& steps,
-                       const std::optional<std::vector<std::size_t>>& stated_actions, std::vector<Cell>& where) {
+                       const std::optional<std::vector<std::size_t>>& stated_actions, std::vector<Cell>& where,
+                       const Deadline& deadline) {
   const std::size_t n = start.module_count();
   if (n != goal.module_count()) {
     return failure(std::nullopt, "start has " + std::to_string(n) + " modules but goal has " +
@@ -236,6 +244,11 @@ PlanCheckResult replay(const graph::Configuration& start, const graph::Configura
   std::vector<std::size_t> counted(n, 0);
   std::vector<char> seen(n, 0);  // scratch of reachable_count
   for (std::size_t k = 0; k < steps.size(); ++k) {
+    if (deadline && k % kDeadlinePoll == 0 && std::chrono::steady_clock::now() > *deadline) {
+      PlanCheckResult stopped = failure(k, "the time limit stopped the check at step " + std::to_string(k));
+      stopped.stopped = true;
+      return stopped;
+    }
     const PlanStep& s = steps[k];
     const std::string at = "step " + std::to_string(k) + ": ";
     if (s.module.index() >= n) return failure(k, at + "module id " + std::to_string(s.module.value) + " does not exist");
@@ -315,13 +328,15 @@ PlanCheckResult check_plan(const graph::Configuration& start, const graph::Confi
                            const std::vector<PlanStep>& steps,
                            const std::optional<std::vector<std::size_t>>& stated_actions) {
   std::vector<Cell> where;
-  return replay(start, goal, goal.cells(), steps, stated_actions, where);
+  return replay(start, goal, goal.cells(), steps, stated_actions, where, std::nullopt);
 }
 
-PlanCheckResult check_plan(const graph::Configuration& start, const graph::Configuration& goal,
-                           const graph::Placement& placement, const std::vector<graph::ModuleId>& assignment,
-                           const std::vector<PlanStep>& steps,
-                           const std::optional<std::vector<std::size_t>>& stated_actions) {
+namespace {
+
+PlanCheckResult check_labelled(const graph::Configuration& start, const graph::Configuration& goal,
+                               const graph::Placement& placement, const std::vector<graph::ModuleId>& assignment,
+                               const std::vector<PlanStep>& steps,
+                               const std::optional<std::vector<std::size_t>>& stated_actions, const Deadline& deadline) {
   if (!proper_rotation(placement.rotation)) {
     return failure(std::nullopt, "the placement's rotation is not a proper lattice rotation");
   }
@@ -349,7 +364,7 @@ PlanCheckResult check_plan(const graph::Configuration& start, const graph::Confi
     placed.push_back(placement.apply(*goal.design().modules()[g].cell));
   }
   std::vector<Cell> where;
-  PlanCheckResult r = replay(start, goal, placed, steps, stated_actions, where);
+  PlanCheckResult r = replay(start, goal, placed, steps, stated_actions, where, deadline);
   if (!r.ok) return r;
   for (std::size_t g = 0; g < n; ++g) {
     const graph::Module& wanted = goal.design().modules()[g];
@@ -371,6 +386,23 @@ PlanCheckResult check_plan(const graph::Configuration& start, const graph::Confi
     }
   }
   return r;
+}
+
+}  // namespace
+
+PlanCheckResult check_plan(const graph::Configuration& start, const graph::Configuration& goal,
+                           const graph::Placement& placement, const std::vector<graph::ModuleId>& assignment,
+                           const std::vector<PlanStep>& steps,
+                           const std::optional<std::vector<std::size_t>>& stated_actions) {
+  return check_labelled(start, goal, placement, assignment, steps, stated_actions, std::nullopt);
+}
+
+PlanCheckResult check_plan(const graph::Configuration& start, const graph::Configuration& goal,
+                           const graph::Placement& placement, const std::vector<graph::ModuleId>& assignment,
+                           const std::vector<PlanStep>& steps,
+                           const std::optional<std::vector<std::size_t>>& stated_actions,
+                           std::chrono::steady_clock::time_point deadline) {
+  return check_labelled(start, goal, placement, assignment, steps, stated_actions, deadline);
 }
 
 }  // namespace mrs::proofs

@@ -4,6 +4,7 @@
 /// configuration with the same module count by single-module moves of the sliding-cube model, keeping the
 /// structure connected at every step. Every returned plan has passed proofs::check_plan.
 
+#include <chrono>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -133,6 +134,8 @@ struct AssignmentResult {
   bool exact = false;                      ///< true when the matching is a proven minimum
   /// Set when no function-compatible assignment exists: which function is short and by how many.
   std::optional<std::string> shortage;
+  /// True when the deadline stopped the computation: then nothing else is meaningful (no bound, no matching).
+  bool stopped = false;
 };
 
 /// Largest number of differing cells the assignment solves exactly by default: every instance of up to 4000
@@ -148,6 +151,10 @@ inline constexpr std::size_t kExactAssignmentLimit = 4000;
 [[nodiscard]] AssignmentResult min_cost_assignment(const graph::Configuration& start,
                                                    const graph::Configuration& goal,
                                                    std::size_t exact_limit = kExactAssignmentLimit);
+/// The same, giving up at `deadline` (polled between the Hungarian algorithm's rows): then `stopped` is set.
+[[nodiscard]] AssignmentResult min_cost_assignment(const graph::Configuration& start,
+                                                   const graph::Configuration& goal, std::size_t exact_limit,
+                                                   std::chrono::steady_clock::time_point deadline);
 
 /// The rigid placement (rotation, then translation) of the goal chosen by `placement`: the identity for as_given;
 /// the best-overlap translation for overlap (O(n² log n)); for best, each of the 24 rotations with its few

@@ -4,6 +4,7 @@
 /// configuration in the sliding-cube model and checks every step; it shares no code with planning/
 /// (STYLE.md rule 8), so that a planner bug cannot hide behind a checker bug.
 
+#include <chrono>
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -34,6 +35,8 @@ struct PlanCheckResult {
   bool ok = false;
   std::optional<std::size_t> failed_step;
   std::string reason;
+  /// True when a deadline stopped the check before it decided (ok is false then, and nothing is claimed).
+  bool stopped = false;
   explicit operator bool() const { return ok; }
 };
 
@@ -64,5 +67,14 @@ struct PlanCheckResult {
                                          const std::vector<graph::ModuleId>& assignment,
                                          const std::vector<PlanStep>& steps,
                                          const std::optional<std::vector<std::size_t>>& stated_actions = std::nullopt);
+
+/// The labelled check, giving up at `deadline` (polled every few hundred steps): then ok is false and `stopped`
+/// is set. A check that finishes in time is the same as above.
+[[nodiscard]] PlanCheckResult check_plan(const graph::Configuration& start, const graph::Configuration& goal,
+                                         const graph::Placement& placement,
+                                         const std::vector<graph::ModuleId>& assignment,
+                                         const std::vector<PlanStep>& steps,
+                                         const std::optional<std::vector<std::size_t>>& stated_actions,
+                                         std::chrono::steady_clock::time_point deadline);
 
 }  // namespace mrs::proofs
