@@ -4,6 +4,7 @@
 #include <rapidcheck/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <deque>
 #include <map>
 #include <set>
@@ -296,6 +297,27 @@ TEST(Planning, OmplBenchmarkLogReadsBack) {
     EXPECT_EQ(r.moves.size(), 2U);
   }
   EXPECT_THROW((void)planning::read_ompl_benchmark_log("not a log"), mrs::InputError);
+}
+
+TEST(Planning, ATenMillisecondLimitOn4000ModulesIsUndecidedAndKeptInEveryPlacementMode) {
+  // Issue 14 item 12: the limit was overrun by 3 s. Every phase polls the deadline now (placement votes, the
+  // assignment matrix and Hungarian rows, greedy rounds, the checker), measured at about 0.02 s inside plan().
+  // The bound asserted here is 2 s, not 10 % + 50 ms, so that a loaded CI machine (2 cores shared by parallel
+  // builds) cannot make it flaky; it still fails on the old behaviour (3.2 s and more).
+  const Configuration start = Configuration::from_design(mrs::graph::random_polycube(4000, 1));
+  const Configuration goal = Configuration::from_design(mrs::graph::random_polycube(4000, 2));
+  for (const auto placement : {planning::Placement::as_given, planning::Placement::overlap, planning::Placement::best}) {
+    planning::PlanParams params;
+    params.placement = placement;
+    params.time_limit_seconds = 0.01;
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto r = planning::plan(start, goal, params);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    EXPECT_EQ(r.status, planning::Status::failed) << planning::to_string(placement);
+    EXPECT_TRUE(r.plan.moves.empty());
+    EXPECT_FALSE(r.plan.verified);
+    EXPECT_LT(seconds, 2.0) << planning::to_string(placement) << ": " << r.note;
+  }
 }
 
 }  // namespace

@@ -1,6 +1,12 @@
 #include "mrs/proofs/plan_checker.hpp"
 
 #include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <optional>
+#include <set>
 
 #include <string>
 #include <vector>
@@ -175,6 +181,97 @@ TEST(PlanChecker, LabelledChecksThePlacementAndTheAssignment) {
   EXPECT_NE(check_plan(start, goal, quarter, {ModuleId{0}, ModuleId{0}, ModuleId{2}}, {}).reason.find("two goal modules"),
             std::string::npos);
   EXPECT_FALSE(check_plan(start, goal, quarter, {ModuleId{0}, ModuleId{1}}, {}).ok);
+}
+
+// --- The checker against a brute-force oracle -------------------------------------------------------------------
+// The checker decides articulation locally when it can and by a full search otherwise; the oracle below applies
+// SPEC §5's definitions literally (breadth-first search over the whole set for every question), on random small
+// configurations and random step sequences, legal or not. Both must reject the same first step.
+
+bool oracle_connected(const std::set<Cell>& cells) {
+  if (cells.empty()) return true;
+  std::set<Cell> seen{*cells.begin()};
+  std::vector<Cell> stack{*cells.begin()};
+  const std::vector<Cell> units{{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  while (!stack.empty()) {
+    const Cell c = stack.back();
+    stack.pop_back();
+    for (const Cell d : units) {
+      const Cell n = c + d;
+      if (cells.contains(n) && seen.insert(n).second) stack.push_back(n);
+    }
+  }
+  return seen.size() == cells.size();
+}
+
+// Whether the step is valid on `cells` by the definitions (the mover never supports itself).
+bool oracle_valid(const std::set<Cell>& cells, Cell from, Cell to, StepKind kind) {
+  if (!cells.contains(from) || cells.contains(to)) return false;
+  std::set<Cell> rest = cells;
+  rest.erase(from);
+  const std::vector<Cell> units{{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  const auto dot = [](Cell a, Cell b) { return a.x * b.x + a.y * b.y + a.z * b.z; };
+  bool legal = false;
+  for (const Cell d : units) {
+    for (const Cell n : units) {
+      if (dot(d, n) != 0) continue;
+      if (kind == StepKind::slide && to == from + d && rest.contains(from + n) && rest.contains(to + n)) legal = true;
+      if (kind == StepKind::convex && to == from + d + n && rest.contains(from + n) && !rest.contains(from + d)) {
+        legal = true;
+      }
+    }
+  }
+  if (!legal || !oracle_connected(rest)) return false;
+  rest.insert(to);
+  return oracle_connected(rest);
+}
+
+RC_GTEST_PROP(PlanChecker, AgreesWithABruteForceOracleOnRandomStepSequences, ()) {
+  // Grown from one cell, each draw adding a face neighbour of a cell already in (a fixed number of draws, so
+  // that shrinking cannot loop).
+  std::vector<Cell> grown{{1, 1, 1}};
+  const std::vector<Cell> units{{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  const auto draws = *rc::gen::inRange<std::size_t>(1, 16);
+  for (std::size_t i = 0; i < draws; ++i) {
+    const Cell c = grown[*rc::gen::inRange<std::size_t>(0, grown.size())] + units[*rc::gen::inRange<std::size_t>(0, 6)];
+    if (std::find(grown.begin(), grown.end(), c) == grown.end()) grown.push_back(c);
+  }
+  std::set<Cell> cells(grown.begin(), grown.end());
+  RC_PRE(cells.size() >= 2);
+  std::vector<Cell> start_cells(cells.begin(), cells.end());
+  const auto start = Configuration::from_cells("s", start_cells);
+  // Steps: mostly legal moves per the oracle (so that sequences get long), sometimes any neighbour cell.
+  std::vector<Cell> where = start_cells;
+  std::set<Cell> now = cells;
+  std::vector<PlanStep> steps;
+  std::optional<std::size_t> first_bad;
+  const auto length = *rc::gen::inRange<std::size_t>(1, 12);
+  for (std::size_t k = 0; k < length && !first_bad; ++k) {
+    const auto m = *rc::gen::inRange<std::size_t>(0, where.size());
+    const Cell d{*rc::gen::inRange(-1, 2), *rc::gen::inRange(-1, 2), *rc::gen::inRange(-1, 2)};
+    const int l1 = std::abs(d.x) + std::abs(d.y) + std::abs(d.z);
+    if (l1 == 0 || l1 == 3) continue;
+    const StepKind kind = l1 == 1 ? StepKind::slide : StepKind::convex;
+    const Cell to = where[m] + d;
+    const bool valid = oracle_valid(now, where[m], to, kind);
+    if (!valid && *rc::gen::inRange(0, 4) != 0) continue;  // keep a quarter of the invalid ones
+    steps.push_back({ModuleId{static_cast<std::uint32_t>(m)}, where[m], to, kind});
+    if (!valid) {
+      first_bad = steps.size() - 1;
+      break;
+    }
+    now.erase(where[m]);
+    now.insert(to);
+    where[m] = to;
+  }
+  const auto goal = Configuration::from_cells("g", std::vector<Cell>(now.begin(), now.end()));
+  const auto r = check_plan(start, goal, steps);
+  if (first_bad) {
+    RC_ASSERT(!r.ok);
+    RC_ASSERT(r.failed_step == first_bad);
+  } else {
+    RC_ASSERT(r.ok);
+  }
 }
 
 }  // namespace
