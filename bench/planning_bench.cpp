@@ -49,6 +49,25 @@ void random_pair(benchmark::State& state, planning::Planner planner) {
   run(state, polycube(n, 1), polycube(n, 2), planner);
 }
 
+// The issue-12 scale target exactly as `mrs plan a.json b.json` runs it: the 4000-module pair (seeds 1, 2), goal as
+// given, planner auto (greedy at this size), no time limit.
+void scale_target(benchmark::State& state) {
+  const Configuration start = polycube(4000, 1);
+  const Configuration goal = polycube(4000, 2);
+  planning::PlanResult r;
+  for (auto _ : state) {
+    r = planning::plan(start, goal);
+    benchmark::DoNotOptimize(r.plan.moves.data());
+  }
+  const bool solved = r.status == planning::Status::solved;
+  state.counters["success"] = solved ? 1.0 : 0.0;
+  state.counters["moves"] = static_cast<double>(r.plan.moves.size());
+  state.counters["lower_bound"] = static_cast<double>(r.plan.lower_bound);
+  state.counters["ratio"] = solved && r.plan.lower_bound > 0
+                                ? static_cast<double>(r.plan.moves.size()) / static_cast<double>(r.plan.lower_bound)
+                                : 0.0;
+}
+
 void catalogue(benchmark::State& state, const std::string& from, const std::string& to, planning::Planner planner) {
   const auto n = static_cast<std::size_t>(state.range(0));
   run(state, shape(from, n), shape(to, n), planner);
@@ -94,6 +113,8 @@ void register_all() {
     for (const int n : {30, 50, 100}) b->Arg(n);
     b->Unit(benchmark::kMillisecond);
   }
+  benchmark::RegisterBenchmark("scale/polycube4000-seed1-seed2/as-given", scale_target)
+      ->Unit(benchmark::kMillisecond)->Iterations(1);
   benchmark::RegisterBenchmark("ompl_tools_benchmark/greedy", ompl_tools_benchmark)
       ->Arg(30)->Unit(benchmark::kMillisecond)->Iterations(1);
 }
