@@ -105,7 +105,17 @@ public:
   SearchOutcome run(const StopFn& stop) {
     SearchOutcome out;
     std::vector<CellMove> moves;
+    // Rounds fill goal cells, move holes, push them out or evict blockers; a run that cycles between those
+    // (seen on shapes that do not overlap, e.g. wheel into snake at 100 modules) stops as stuck.
+    const std::size_t round_limit = 20 * pos_.size() + 1000;
+    std::size_t rounds = 0;
     while (off_goal() > 0) {
+      if (++rounds > round_limit) {
+        out.note = "greedy: stuck with " + std::to_string(off_goal()) + " modules off the goal after " +
+                   std::to_string(round_limit) + " rounds without reaching it";
+        out.expanded = searches_;
+        return out;
+      }
       if (stop && stop()) {
         out.note = "greedy: time limit reached with " + std::to_string(off_goal()) + " modules off the goal";
         out.expanded = searches_;

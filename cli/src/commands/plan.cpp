@@ -87,7 +87,8 @@ const mrs::cli::CommandRegistrar kPlan{"plan", 50, [](CLI::App& app) {
     params.assignment = *planning::assignment_from_string(o->assignment);
     params.ompl_planner = o->ompl_planner;
     params.seed = o->seed;
-    if (o->time_limit > 0) params.time_limit_seconds = o->time_limit;
+    // The limit covers the whole command: what reading the designs took is spent.
+    if (o->time_limit > 0) params.time_limit_seconds = mrs::cli::left_of_time_limit(o->time_limit);
     const planning::PlanResult r = planning::plan(start, goal, params);
     const bool solved = r.status == planning::Status::solved;
     // A failed plan states no ratio, and a bound only when it was computed.
