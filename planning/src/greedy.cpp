@@ -107,12 +107,16 @@ public:
     std::vector<CellMove> moves;
     // Rounds fill goal cells, move holes, push them out or evict blockers; a run that cycles between those
     // (seen on shapes that do not overlap, e.g. wheel into snake at 100 modules) stops as stuck.
+    // Likewise the cells its searches expand: the 4000-module random polycube pair needs 4.5 M, and a
+    // 100-module wheel into a snake as overlapped went on past 3 M per attempt without progress.
     const std::size_t round_limit = 20 * pos_.size() + 1000;
+    const std::uint64_t expansion_limit = 5000 * std::uint64_t{pos_.size()} + 2'000'000;
     std::size_t rounds = 0;
     while (off_goal() > 0) {
-      if (++rounds > round_limit) {
+      if (++rounds > round_limit || expansions_ > expansion_limit) {
         out.note = "greedy: stuck with " + std::to_string(off_goal()) + " modules off the goal after " +
-                   std::to_string(round_limit) + " rounds without reaching it";
+                   std::to_string(rounds - 1) + " rounds and " + std::to_string(expansions_) +
+                   " search expansions without reaching it";
         out.expanded = searches_;
         return out;
       }
@@ -410,6 +414,7 @@ private:
       const Open top = open.top();
       open.pop();
       if (cost_.at(top.c) != top.g) continue;  // a stale entry
+      ++expansions_;
       const Cell c = top.c;
       if (top.f >= kUnreachedEstimate && ++unflooded > kUnreachedBudget) break;
       if (c != a && target(c)) return path_to(a, c);
@@ -451,6 +456,7 @@ private:
     while (!queue.empty()) {
       const Cell c = queue.front();
       queue.pop_front();
+      ++expansions_;
       if (c != a && target(c)) return path_to(a, c);
       for_each_move(c, occ, [&](Cell to, MoveKind kind) {
         if (!grid_.inside(to) || route_.at(to) >= 0) return;
@@ -849,6 +855,7 @@ private:
   Cell box_high_;
   std::array<double, 3> centre_{0.0, 0.0, 0.0};
   std::uint64_t searches_ = 0;
+  std::uint64_t expansions_ = 0;  // cells expanded by the single-module searches, over the run
   std::size_t evictions_ = 0;
 };
 

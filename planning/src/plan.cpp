@@ -284,11 +284,11 @@ PlanResult plan(const graph::Configuration& start, const graph::Configuration& g
   }
   // A labelled greedy run can dead-end on one placement and not on another equally good one: the next best
   // overlap translations are tried (each plan is still checked against the placement it states). Without a time
-  // limit the retries together get at most four times what the first attempt took (at least a second), so that
+  // limit the retries together get at most four times what the first attempt took (at least 10 s), so that
   // a pair no placement solves fails in seconds, not minutes (wheel into snake at 100 modules: 10 retries of
   // about a second each before).
   const double first_attempt = std::chrono::duration<double>(Clock::now() - t0).count();
-  const double retry_budget = std::max(1.0, 4.0 * first_attempt);
+  const double retry_budget = std::max(10.0, 4.0 * first_attempt);
   for (const graph::Placement& other : detail::overlap_placements(start, goal_as_given, 10)) {
     if (other == placement) continue;
     const double spent = std::chrono::duration<double>(Clock::now() - t0).count();
