@@ -111,6 +111,10 @@ TEST(ScenarioRoombots, RunsTheThirtyModuleScenarioAsJson) {
   EXPECT_NE(out.output.find("\"medium\": \"broadcast\""), std::string::npos);
   EXPECT_NE(out.output.find("\"clique_share\""), std::string::npos);
   EXPECT_NE(out.output.find("\"clique_trends\""), std::string::npos);
+  // Actions per module per transition beside the thesis' 2.5 (75 actions / 30 modules) and its claim, checked.
+  EXPECT_NE(out.output.find("\"actions_per_module_per_transition\""), std::string::npos);
+  EXPECT_NE(out.output.find("\"thesis\": 2.5"), std::string::npos);
+  EXPECT_NE(out.output.find("\"thesis_claim_holds\""), std::string::npos);
 }
 
 TEST(ScenarioRoombots, RejectsTooFewModulesWithExitCode2) {

@@ -114,10 +114,12 @@ std::vector<PlannedTransition> plan_transitions(std::size_t modules) {
   auto current = graph::Configuration::from_design(graph::make_design(cl::kRoombotsSequence[0], modules));
   for (std::size_t k = 1; k < cl::kRoombotsSequence.size(); ++k) {
     const auto raw = graph::Configuration::from_design(graph::make_design(cl::kRoombotsSequence[k], modules));
-    // The robot reshapes in place: the goal is translated onto the start (most shared cells).
-    const auto goal = planning::place_goal(current, raw, planning::Placement::overlap);
+    // The robot reshapes in place: plan() translates the goal onto the start (most shared cells) and, when the
+    // greedy dead-ends there, tries the next best overlap translations.
     const auto start = std::chrono::steady_clock::now();
-    const planning::PlanResult r = planning::plan(current, goal);
+    planning::PlanParams params;
+    params.placement = planning::Placement::overlap;
+    const planning::PlanResult r = planning::plan(current, raw, params);
     graph::Configuration next;
     PlannedTransition p;
     if (r.status == planning::Status::solved && r.plan.verified) {
@@ -130,6 +132,7 @@ std::vector<PlannedTransition> plan_transitions(std::size_t modules) {
       p.note = r.note;
       next = r.final_configuration;
     } else {
+      const auto goal = planning::place_goal(current, raw, planning::Placement::overlap);
       p = stand_in(current, goal, next, r.note.empty() ? "no verified plan" : r.note);
     }
     p.seconds = seconds_since(start);
@@ -322,6 +325,42 @@ nlohmann::ordered_json protocol_json(const cl::TransitionReport& r, std::size_t 
           {"depleted_modules", r.depleted_modules}};
 }
 
+// Actions per module per transition (thesis §4.4: 75 / 155 / 327 actions per transition at μ = 30 / 50 / 100,
+// 2.5 / 3.1 / 3.3 per module) beside planning's lower bound, and the thesis' qualitative claim that transition 3
+// needs the most actions and transition 2 the fewest, checked on our plans.
+struct ActionsSummary {
+  double per_module = 0.0;        ///< mean over the transitions of moves / μ
+  double bound_per_module = 0.0;  ///< the same for planning's lower bound
+  std::optional<double> thesis;   ///< the thesis' figure at this μ, when it has one
+  std::size_t most = 0;           ///< 0-based transition with the most actions
+  std::size_t fewest = 0;         ///< and with the fewest
+  [[nodiscard]] bool thesis_claim_holds() const { return most == 2 && fewest == 1; }
+};
+
+ActionsSummary actions_summary(const RoombotsRun& run) {
+  ActionsSummary a;
+  double moves = 0, bound = 0;
+  for (std::size_t t = 0; t < run.plans.size(); ++t) {
+    moves += static_cast<double>(run.plans[t].moves);
+    bound += static_cast<double>(run.plans[t].lower_bound);
+    if (run.plans[t].moves > run.plans[a.most].moves) a.most = t;
+    if (run.plans[t].moves < run.plans[a.fewest].moves) a.fewest = t;
+  }
+  const double k = static_cast<double>(std::max<std::size_t>(run.plans.size(), 1)) * static_cast<double>(run.modules);
+  a.per_module = moves / k;
+  a.bound_per_module = bound / k;
+  for (std::size_t j = 0; j < cl::kRoombotsModules.size(); ++j) {
+    if (cl::kRoombotsModules[j] == run.modules) {
+      a.thesis = cl::kThesisNumbers.actions_per_transition[j] / static_cast<double>(run.modules);
+    }
+  }
+  return a;
+}
+
+std::string transition_name(std::size_t t) {
+  return fmt::format("{} ({}→{})", t + 1, cl::kRoombotsSequence[t], cl::kRoombotsSequence[t + 1]);
+}
+
 nlohmann::ordered_json run_json(const RoombotsRun& run) {
   nlohmann::ordered_json out;
   out["modules"] = run.modules;
@@ -349,6 +388,17 @@ nlohmann::ordered_json run_json(const RoombotsRun& run) {
                     {"centralised", protocol_json(row.centralised, run.modules)}});
   }
   out["transitions"] = rows;
+  {
+    const ActionsSummary a = actions_summary(run);
+    out["actions_per_module_per_transition"] = {
+        {"ours", a.per_module},
+        {"lower_bound", a.bound_per_module},
+        {"thesis", a.thesis ? nlohmann::ordered_json(*a.thesis) : nlohmann::ordered_json(nullptr)},
+        {"most_actions_on", a.most + 1},
+        {"fewest_actions_on", a.fewest + 1},
+        {"thesis_claim", "most actions on transition 3, fewest on transition 2"},
+        {"thesis_claim_holds", a.thesis_claim_holds()}};
+  }
   auto grid = nlohmann::ordered_json::array();
   for (const auto& [key, value] : run.mean_cliques) grid.push_back({{"N", key.first}, {"T", key.second}, {"mean_cliques", value}});
   out["clique_grid"] = grid;
@@ -501,6 +551,19 @@ std::string markdown(const std::vector<RoombotsRun>& runs) {
     md += fmt::format("| {} | {:.0f}–{:.0f} % | 13–36 % | {:.1f}; {:.1f} | {:.1f}; {:.1f} | {:.1f} | {} | {:.0f} | {} |\n",
                       run.modules, 100 * lo, 100 * hi, r.packets, r.coordination, v.packets, v.coordination,
                       c.packets, thesis_packets, r.actions, thesis_actions);
+  }
+  md += "\nActions per module per transition (mean over the transitions), beside planning's lower bound and the "
+        "thesis' figure; and the thesis' claim that transition 3 needs the most actions and transition 2 the "
+        "fewest, checked on our plans:\n\n| μ | ours | lower bound | thesis | most actions on | fewest on | thesis' "
+        "claim (most on 3, fewest on 2) |\n|---|---|---|---|---|---|---|\n";
+  for (const auto& run : runs) {
+    const ActionsSummary a = actions_summary(run);
+    md += fmt::format("| {} | {:.1f} | {:.1f} | {} | {} | {} | {} |\n", run.modules, a.per_module, a.bound_per_module,
+                      a.thesis ? fmt::format("{:.1f}", *a.thesis) : std::string("–"), transition_name(a.most),
+                      transition_name(a.fewest),
+                      a.thesis_claim_holds() ? "holds"
+                                             : "does not hold: our plans follow the catalogue shapes' distances (the "
+                                               "long cane costs most), and the thesis' shapes are not published");
   }
   md += "\nPackets per module per transition under each packet accounting and medium (SPEC §4; N = 3, T = 6, each "
         "mode with its own energy trajectory), beside the thesis' RUN figure; the clique share is Fig. 4.3's "
