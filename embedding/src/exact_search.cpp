@@ -50,6 +50,7 @@
 // deadline (checked at the first node and every 256 nodes) stop the search with `undecided`, never with a guess.
 
 #include "exact_search.hpp"
+#include "adjacency.hpp"
 
 #include <algorithm>
 #include <cstddef>
@@ -70,16 +71,6 @@ constexpr int kUnreached = std::numeric_limits<int>::max();
 constexpr std::size_t kFullCheckPairs = 200'000;
 constexpr std::size_t kMatchingPairs = 4'000'000;
 
-using Adjacency = std::vector<std::vector<int>>;
-
-Adjacency adjacency_of(const graph::Design& design) {
-  Adjacency adj(design.module_count());
-  for (std::size_t i = 0; i < design.module_count(); ++i) {
-    for (const graph::ModuleId n : design.neighbours(graph::ModuleId{static_cast<std::uint32_t>(i)}))
-      adj[i].push_back(static_cast<int>(n.value));
-  }
-  return adj;
-}
 
 bool sorted_contains(const std::vector<int>& sorted, int value) {
   return std::binary_search(sorted.begin(), sorted.end(), value);

@@ -20,6 +20,7 @@
 // kPasses). The tests check every no against the brute-force topological-minor oracle.
 
 #include "exit_condition.hpp"
+#include "adjacency.hpp"
 
 #include <algorithm>
 #include <map>
@@ -30,16 +31,6 @@ namespace {
 
 constexpr int kPasses = 4;
 
-using Adjacency = std::vector<std::vector<int>>;
-
-Adjacency adjacency_of(const graph::Design& design) {
-  Adjacency adj(design.module_count());
-  for (std::size_t i = 0; i < design.module_count(); ++i) {
-    for (const graph::ModuleId n : design.neighbours(graph::ModuleId{static_cast<std::uint32_t>(i)}))
-      adj[i].push_back(static_cast<int>(n.value));
-  }
-  return adj;
-}
 
 // Kuhn's augmenting paths: can every left vertex get its own right vertex along `allowed[l][r]`?
 bool saturating_matching(const std::vector<std::vector<char>>& allowed, std::size_t right) {

@@ -38,6 +38,7 @@
 // plus O(|M1|) for the variable choice. Memory O(|M1|·|M2|) bytes for the compatibility table.
 
 #include "topological.hpp"
+#include "adjacency.hpp"
 
 #include "mrs/graph/rotation.hpp"
 
@@ -71,16 +72,6 @@ std::uint64_t luby(std::uint64_t i) {
   }
 }
 
-using Adjacency = std::vector<std::vector<int>>;
-
-Adjacency adjacency_of(const graph::Design& design) {
-  Adjacency adj(design.module_count());
-  for (std::size_t i = 0; i < design.module_count(); ++i) {
-    for (const graph::ModuleId n : design.neighbours(graph::ModuleId{static_cast<std::uint32_t>(i)}))
-      adj[i].push_back(static_cast<int>(n.value));
-  }
-  return adj;
-}
 
 enum class Run { found, failed, restart, limit };
 
