@@ -456,18 +456,8 @@ private:
   }
 
   proofs::EmbeddingWitness witness() const {
-    proofs::EmbeddingWitness w;
-    for (std::size_t u = 0; u < n1_; ++u) w.image.push_back(graph::ModuleId{static_cast<std::uint32_t>(image_[u])});
-    for (std::size_t i = 0; i < sub_.links().size(); ++i) {
-      const auto& link = sub_.links()[i];
-      std::vector<graph::ModuleId> path;
-      for (const int v : paths_[i]) path.push_back(graph::ModuleId{static_cast<std::uint32_t>(v)});
-      // Routed from the later-placed end; the witness runs from h(a) to h(b).
-      if (!path.empty() && path.front().index() != static_cast<std::size_t>(image_[link.a.index()]))
-        std::reverse(path.begin(), path.end());
-      w.paths.push_back(proofs::LinkPath{link.a, link.b, std::move(path)});
-    }
-    return w;
+    // Paths are routed from the later-placed end; witness_from turns them to run from h(a) to h(b).
+    return witness_from(sub_, image_, paths_);
   }
 
   const graph::Design& sub_;

@@ -575,17 +575,7 @@ private:
         }
       }
     }
-    proofs::EmbeddingWitness w;
-    for (std::size_t u = 0; u < n1_; ++u) w.image.push_back(graph::ModuleId{static_cast<std::uint32_t>(image[u])});
-    for (std::size_t i = 0; i < sub_.links().size(); ++i) {
-      const auto& link = sub_.links()[i];
-      std::vector<graph::ModuleId> path;
-      for (const int v : pieces[i]) path.push_back(graph::ModuleId{static_cast<std::uint32_t>(v)});
-      if (!path.empty() && path.front().index() != static_cast<std::size_t>(image[link.a.index()]))
-        std::reverse(path.begin(), path.end());
-      w.paths.push_back(proofs::LinkPath{link.a, link.b, std::move(path)});
-    }
-    return w;
+    return witness_from(sub_, image, pieces);
   }
 
   const graph::Design& sub_;
