@@ -292,6 +292,7 @@ void run_missions(mrs::cli::DemoContext& ctx) {
 
   double clique_low = 1, clique_high = 0;
   std::vector<std::string> packets_ours, actions_ours, vs_baselines;
+  std::vector<std::string> packets_thesis_mode, cliques_thesis_mode;  // the same transitions, --accounting thesis
   for (const MissionRun& run : runs) {
     if (run.builtin.mission.name != "roombots") continue;
     const auto ts = executed(run.shown());
@@ -316,6 +317,18 @@ void run_missions(mrs::cli::DemoContext& ctx) {
     sp.run = run.builtin.params.run;
     sp.module_energy = run.ample ? kAmpleEnergy : run.builtin.params.module_energy;
     const cl::ScenarioResult baselines = cl::run_scenario(scenario, sp);
+    // Thesis mode (SPEC §4): the packets the thesis describes only, cliques from its own energy trajectory.
+    cl::ScenarioParams thesis_sp = sp;
+    thesis_sp.run.energy.accounting = cl::Accounting::thesis;
+    const cl::ScenarioResult thesis_mode = cl::run_scenario(scenario, thesis_sp);
+    double thesis_packets = 0, thesis_share = 0;
+    for (const auto& row : thesis_mode.rows) {
+      thesis_packets += static_cast<double>(row.run.total_sent) / static_cast<double>(run.shown().modules);
+      thesis_share += static_cast<double>(row.cliques) / static_cast<double>(run.shown().modules);
+    }
+    const double rows = static_cast<double>(std::max<std::size_t>(thesis_mode.rows.size(), 1));
+    packets_thesis_mode.push_back(fmt::format("{:.1f} (μ = {})", thesis_packets / rows, run.shown().modules));
+    cliques_thesis_mode.push_back(fmt::format("{} (μ = {})", pct(thesis_share / rows), run.shown().modules));
     std::uint64_t run_packets = 0, vp_packets = 0, c_packets = 0, run_actions = 0, vp_actions = 0;
     for (const auto& row : baselines.rows) {
       run_packets += row.run.total_sent, vp_packets += row.vp.total_sent, c_packets += row.centralised.total_sent;
@@ -336,10 +349,13 @@ void run_missions(mrs::cli::DemoContext& ctx) {
   std::fflush(stdout);
   const FsetMeasure f = measure_fset(ctx.quick);
 
-  md += "### Thesis reported vs ours\n\n| claim (thesis) | thesis reported | ours | why they differ |\n|---|---|---|---|\n";
+  md += "### Thesis reported vs thesis mode vs ours\n\nThesis mode runs the method as the thesis describes it "
+        "(Algorithm 1 storage, `--accounting thesis` packets and its clique statistic, FSET as Algorithm 6); ours "
+        "are our models.\n\n| claim (thesis) | thesis reported | thesis mode | ours | why they differ |\n"
+        "|---|---|---|---|---|\n";
   md += fmt::format(
       "| storage reduction (Fig. 3.4) | 85–90 % less stored data than S-LEC | Algorithm 1 keeps {} of {} reading "
-      "vectors ({}); {} of raw bits, LEC {} of raw (ε = 0.5, generated stream, {} periods) | S-LEC has no public "
+      "vectors ({}); {} of raw bits | lossless LEC {} of raw bits (ε = 0.5, generated stream, {} periods) | S-LEC has no public "
       "encoder, so we compare with raw storage and with LEC, on the decision layer's generated stream rather than "
       "the thesis' data{}. |\n",
       stored, readings, pct(static_cast<double>(stored) / static_cast<double>(std::max<std::uint64_t>(readings, 1))),
@@ -349,35 +365,38 @@ void run_missions(mrs::cli::DemoContext& ctx) {
                                "costs β full 32-bit floats while LEC codes small integer residuals"
                              : "");
   md += fmt::format(
-      "| cliques (Eq. 4.1–4.3) | 13–36 % of modules | {}–{} of modules over the Roombots transitions | {} |\n",
-      pct(clique_low), pct(clique_high),
+      "| cliques (Eq. 4.1–4.3, Fig. 4.3) | 13–36 % of modules | mean share per transition {} | {}–{} of modules "
+      "from one Roombots transition to another (protocol accounting) | {} |\n",
+      join(cliques_thesis_mode), pct(clique_low), pct(clique_high),
       "the share follows our catalogue shapes (compact polycubes, where most modules have N neighbours within "
       "n − 1 hops) and the per-module action counts of each plan (Eq. 4.2: A_i ≤ T), so it varies much more from "
       "transition to transition than the thesis reports; the thesis' shapes and plans are not published.");
   md += fmt::format(
-      "| packets per module per transition | ≈ 3 / 4.5 / 5.2 (μ = 30 / 50 / 100) | {} | we count every packet RUN "
-      "sends, setup floods (neighbour discovery, clique announcements, root election) included, every transition; "
-      "the thesis counts packets relayed for coordination only. |\n",
-      join(packets_ours));
+      "| packets per module per transition (Fig. 4.4) | ≈ 3 / 4.5 / 5.2 (μ = 30 / 50 / 100) | {} | {} | protocol "
+      "accounting counts every packet RUN sends, setup floods (neighbour discovery, clique announcements, root "
+      "election) included, every transition; the thesis counts packets relayed for coordination only. |\n",
+      join(packets_thesis_mode), join(packets_ours));
   md += fmt::format(
-      "| actions per transition | 75 / 155 / 327 (μ = 30 / 50 / 100) | {} | our actions are the moves of a "
+      "| actions per transition (§4.4) | 75 / 155 / 327 (μ = 30 / 50 / 100) | – (chapter 4 has no planner: Eq. 4.2 "
+      "takes A_i as input) | {} | our actions are the moves of a "
       "plan checked step by step in the sliding-cube model between our catalogue shapes; the thesis' shapes and "
       "move model are not published; chair ↔ table transitions are near the thesis' numbers, those to and from the "
       "cane (a long thin shape) need several times more moves and raise our mean. |\n",
       join(actions_ours));
   md += fmt::format(
-      "| RUN vs VP / OPF | 33 % / 15 % fewer actions | {} | every protocol executes the same checked plan here, so "
+      "| RUN vs VP / OPF (§4.4) | 33 % / 15 % fewer actions | equal actions: one checked plan serves every "
+      "protocol | {} | every protocol executes the same checked plan here, so "
       "actions are equal by construction; the protocols differ only in packets, where RUN's setup floods "
       "(rebuilt every transition) cost more than VP's single gradient or the centralised planner's unicasts (which "
       "stands in for OPF, whose public code is limited to about 8 modules). |\n",
       join(vs_baselines));
   const std::size_t decided = f.pairs - f.undecided;
   md += fmt::format(
-      "| FSET vs SET: iterations (Fig. 5.9) | ≥ 30 % fewer | naive SET {} rootings; FSET (Algorithm 6) {} ({}); "
-      "FSET, uniform root sample {} ({}); ranked FSET {} ({}); over {} yes-pairs ({} → {} modules){}{} | Algorithm 6 "
+      "| FSET vs SET: iterations (Fig. 5.9) | ≥ 30 % fewer | FSET (Algorithm 6) {1} vs naive SET {0} rootings ({2}) | "
+      "FSET with a uniform root sample {3} ({4}); ranked FSET {5} ({6}); over {7} yes-pairs ({8} → {9} modules){10}{11} | Algorithm 6 "
       "as we read it (SPEC §2: training trees on Ts = 10 % of |M1| sampled modules choose candidate roots); its "
-      "first candidate succeeded on {} of {} pairs. Stopped after the candidates (the thesis' trade-off), it "
-      "wrongly said no on {} of {} yes-pairs: the two samples are drawn independently, so the training super-tree rarely "
+      "first candidate succeeded on {12} of {7} pairs. Stopped after the candidates (the thesis' trade-off), it "
+      "wrongly said no on {13} of {7} yes-pairs: the two samples are drawn independently, so the training super-tree rarely "
       "holds the images of the training sub-tree and its candidates are weak; ranked FSET (ours) prunes roots by "
       "necessary conditions instead. |\n",
       f.naive.iterations, f.fset.iterations, less_by(static_cast<double>(f.fset.iterations), static_cast<double>(f.naive.iterations)),
@@ -385,16 +404,16 @@ void run_missions(mrs::cli::DemoContext& ctx) {
       f.ranked.iterations, less_by(static_cast<double>(f.ranked.iterations), static_cast<double>(f.naive.iterations)),
       decided, f.sub, f.super, f.disagreements == 0 ? "" : fmt::format(", {} answers differ", f.disagreements),
       f.undecided == 0 ? "" : fmt::format("; {} pair(s) hit the time limit and are left out", f.undecided),
-      f.first_candidate, decided, f.stopped_false_no, decided);
+      f.first_candidate, f.stopped_false_no);
   md += fmt::format(
-      "| FSET vs SET: time (Fig. 5.8) | 10–37 % faster | naive SET {:.3f} s; FSET (Algorithm 6) {:.3f} s ({}); "
-      "uniform sample {:.3f} s ({}); ranked {:.3f} s ({}) | measured once per pair in this demo (the embedding "
+      "| FSET vs SET: time (Fig. 5.8) | 10–37 % faster | FSET (Algorithm 6) {1:.3f} s vs naive SET {0:.3f} s ({2}) | "
+      "uniform sample {3:.3f} s ({4}); ranked {5:.3f} s ({6}) | measured once per pair in this demo (the embedding "
       "benchmark `mrs_embedding_bench` has medians on the thesis' grid); the time follows the rootings tried. |\n",
       f.naive.seconds, f.fset.seconds, less_by(f.fset.seconds, f.naive.seconds), f.uniform.seconds,
       less_by(f.uniform.seconds, f.naive.seconds), f.ranked.seconds, less_by(f.ranked.seconds, f.naive.seconds));
   md += fmt::format(
-      "| FSET vs SET: energy (Fig. 5.10) | up to 68 % less | naive SET {:.0f}; FSET (Algorithm 6) {:.0f} ({}); "
-      "uniform sample {:.0f} ({}); ranked {:.0f} ({}) units | energy is the SPEC §2 cost model (0.2 per message, "
+      "| FSET vs SET: energy (Fig. 5.10) | up to 68 % less | FSET (Algorithm 6) {1:.0f} vs naive SET {0:.0f} units ({2}) | "
+      "uniform sample {3:.0f} ({4}); ranked {5:.0f} ({6}) units | energy is the SPEC §2 cost model (0.2 per message, "
       "0.8 per embedded module), so it follows the messages, i.e. the rootings tried (Algorithm 6's stage 1 "
       "included). |\n\n",
       f.naive.energy, f.fset.energy, less_by(f.fset.energy, f.naive.energy), f.uniform.energy,
