@@ -283,16 +283,13 @@ PlanResult plan(const graph::Configuration& start, const graph::Configuration& g
     return result;
   }
   // A labelled greedy run can dead-end on one placement and not on another equally good one: the next best
-  // overlap translations are tried (each plan is still checked against the placement it states). Without a time
-  // limit the retries together get at most four times what the first attempt took (at least 10 s), so that
-  // a pair no placement solves fails in seconds, not minutes (wheel into snake at 100 modules: 10 retries of
-  // about a second each before).
-  const double first_attempt = std::chrono::duration<double>(Clock::now() - t0).count();
-  const double retry_budget = std::max(10.0, 4.0 * first_attempt);
+  // overlap translations are tried (each plan is still checked against the placement it states). Each greedy run
+  // is bounded by its rounds and search expansions (greedy.cpp), so the retries are bounded without a time
+  // budget, which would make answers depend on the machine's speed.
   for (const graph::Placement& other : detail::overlap_placements(start, goal_as_given, 10)) {
     if (other == placement) continue;
-    const double spent = std::chrono::duration<double>(Clock::now() - t0).count();
-    if (params.time_limit_seconds ? spent > *params.time_limit_seconds : spent - first_attempt > retry_budget) {
+    if (params.time_limit_seconds &&
+        std::chrono::duration<double>(Clock::now() - t0).count() > *params.time_limit_seconds) {
       break;
     }
     PlanResult again = plan_placed(start, goal_as_given, params, other, t0);
