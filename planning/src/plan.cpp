@@ -245,8 +245,12 @@ std::optional<PlanResult> march(const graph::Configuration& start, const graph::
 
 }  // namespace
 
-PlanResult plan(const graph::Configuration& start, const graph::Configuration& goal_as_given, const PlanParams& params) {
+PlanResult plan(const graph::Configuration& start, const graph::Configuration& goal_as_given, const PlanParams& given) {
   const auto t0 = Clock::now();
+  // OMPL's planners run until their limit: without one, the whole call (placement retries included) gets OMPL's
+  // 10 s, not 10 s per retry.
+  PlanParams params = given;
+  if (params.planner == Planner::ompl && !params.time_limit_seconds) params.time_limit_seconds = 10.0;
   if (start.module_count() != goal_as_given.module_count()) {
     throw InputError("plan", "", "start has " + std::to_string(start.module_count()) + " modules but goal has " +
                                      std::to_string(goal_as_given.module_count()) + "; a plan needs equal module counts");

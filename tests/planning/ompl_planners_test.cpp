@@ -2,6 +2,7 @@
 // makes runs identical, unknown names are refused, and the propagator's control model never allows an illegal
 // move (checked against proofs::check_plan's own step rules).
 #include <gtest/gtest.h>
+#include <chrono>
 #include <rapidcheck/gtest.h>
 
 #include <algorithm>
@@ -105,6 +106,23 @@ TEST(OmplPlanners, ATimeoutIsUndecidedWithNoPlan) {
   } else {
     EXPECT_EQ(r.status, planning::Status::failed);
     EXPECT_TRUE(r.plan.moves.empty());
+  }
+}
+
+// Without --time-limit an OMPL run gets 10 s for the whole call: before, every overlap retry after a failed run
+// got 10 s again (up to 110 s). 20 s leaves room for a loaded machine and still catches that.
+TEST(OmplPlanners, WithoutALimitTheWholeCallGetsTenSeconds) {
+  const Configuration start = functional_polycube(30, 21, 0);
+  const Configuration goal = functional_polycube(30, 22, 5);
+  planning::PlanParams p = ompl_params("SST");
+  p.time_limit_seconds.reset();
+  p.placement = planning::Placement::overlap;
+  const auto t0 = std::chrono::steady_clock::now();
+  const planning::PlanResult r = planning::plan(start, goal, p);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_LT(seconds, 20.0) << r.note;
+  if (r.status == planning::Status::solved) {
+    EXPECT_TRUE(r.plan.verified);
   }
 }
 
