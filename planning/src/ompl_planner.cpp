@@ -875,35 +875,23 @@ private:
   ompl::RNG rng_;
 };
 
+// One of OMPL's control planners with its goal bias (the share of samples drawn from the goal region).
+template <class OmplPlanner>
+ob::PlannerPtr with_goal_bias(const oc::SpaceInformationPtr& si, double bias) {
+  auto p = std::make_shared<OmplPlanner>(si);
+  p->setGoalBias(bias);
+  return p;
+}
+
 ob::PlannerPtr make_planner(const std::string& name, const ControlSetup& setup, std::uint64_t seed) {
   const oc::SpaceInformationPtr& si = setup.ss->getSpaceInformation();
   if (name == "LatticeAStar") return std::make_shared<LatticePlanner>(si, LatticePlanner::Kind::astar, seed, setup.problem);
   if (name == "LatticeGreedy") return std::make_shared<LatticePlanner>(si, LatticePlanner::Kind::greedy, seed, setup.problem);
-  if (name == "RRT") {
-    auto p = std::make_shared<oc::RRT>(si);
-    p->setGoalBias(0.2);
-    return p;
-  }
-  if (name == "KPIECE1") {
-    auto p = std::make_shared<oc::KPIECE1>(si);
-    p->setGoalBias(0.3);
-    return p;
-  }
-  if (name == "EST") {
-    auto p = std::make_shared<oc::EST>(si);
-    p->setGoalBias(0.2);
-    return p;
-  }
-  if (name == "SST") {
-    auto p = std::make_shared<oc::SST>(si);
-    p->setGoalBias(0.2);
-    return p;
-  }
-  if (name == "PDST") {
-    auto p = std::make_shared<oc::PDST>(si);
-    p->setGoalBias(0.2);
-    return p;
-  }
+  if (name == "RRT") return with_goal_bias<oc::RRT>(si, 0.2);
+  if (name == "KPIECE1") return with_goal_bias<oc::KPIECE1>(si, 0.3);
+  if (name == "EST") return with_goal_bias<oc::EST>(si, 0.2);
+  if (name == "SST") return with_goal_bias<oc::SST>(si, 0.2);
+  if (name == "PDST") return with_goal_bias<oc::PDST>(si, 0.2);
   if (name == "RRTConnect") return std::make_shared<SurfacePlanner>(si, Router::rrt_connect, setup.problem);
   if (name == "PRM") return std::make_shared<SurfacePlanner>(si, Router::prm, setup.problem);
   std::string list;
