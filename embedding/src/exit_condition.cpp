@@ -137,25 +137,34 @@ std::string failed_exit_condition(const graph::Design& sub, const graph::Design&
         }
         ++label;
       }
+      // touched[x][c]: component c holds or touches a possible image of x other than v. It depends on v and x
+      // only, so it is computed once per x that some u with v in D(u) has as a neighbour.
+      std::vector<std::vector<char>> touched(n1);
+      const auto touched_of = [&](std::size_t x) -> const std::vector<char>& {
+        auto& t_x = touched[x];
+        if (!t_x.empty() || label == 0) return t_x;
+        t_x.assign(static_cast<std::size_t>(label), 0);
+        for (std::size_t t = 0; t < n2; ++t) {
+          if (!domain[x][t] || t == v) continue;
+          if (comp[t] >= 0) {
+            t_x[static_cast<std::size_t>(comp[t])] = 1;
+          } else {
+            for (const int w : adj2[t])
+              if (comp[static_cast<std::size_t>(w)] >= 0) t_x[static_cast<std::size_t>(comp[static_cast<std::size_t>(w)])] = 1;
+          }
+        }
+        return t_x;
+      };
       for (std::size_t u = 0; u < n1; ++u) {
         if (!domain[u][v]) continue;
         const auto& exits = adj2[v];
         std::vector<std::vector<char>> allowed(adj1[u].size(), std::vector<char>(exits.size(), 0));
         for (std::size_t i = 0; i < adj1[u].size(); ++i) {
           const auto x = static_cast<std::size_t>(adj1[u][i]);
-          std::vector<char> touched(static_cast<std::size_t>(label), 0);
-          for (std::size_t t = 0; t < n2; ++t) {
-            if (!domain[x][t] || t == v) continue;
-            if (comp[t] >= 0) {
-              touched[static_cast<std::size_t>(comp[t])] = 1;
-            } else {
-              for (const int w : adj2[t])
-                if (comp[static_cast<std::size_t>(w)] >= 0) touched[static_cast<std::size_t>(comp[static_cast<std::size_t>(w)])] = 1;
-            }
-          }
+          const std::vector<char>& touched_x = touched_of(x);
           for (std::size_t j = 0; j < exits.size(); ++j) {
             const auto w = static_cast<std::size_t>(exits[j]);
-            allowed[i][j] = domain[x][w] || (comp[w] >= 0 && touched[static_cast<std::size_t>(comp[w])]);
+            allowed[i][j] = domain[x][w] || (comp[w] >= 0 && touched_x[static_cast<std::size_t>(comp[w])]);
           }
         }
         if (!saturating_matching(allowed, exits.size())) {

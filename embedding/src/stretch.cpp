@@ -109,6 +109,28 @@ private:
             std::lower_bound(v.begin(), v.end(), coordinate(turned_[u], a)) - v.begin());
       }
     }
+    // Unary pruning: a coordinate value that holds a sub module with functions must be a coordinate of a super
+    // module with those functions (its image has all three coordinates from the maps). Necessary, so no
+    // solution is lost; it cuts the values of the axes that function modules pin down before any check runs.
+    for (int a = 0; a < 3; ++a) {
+      const int span = coordinate(high_, a) - coordinate(low_, a) + 1;
+      allowed_[a].assign(values_[a].size(), std::vector<char>(static_cast<std::size_t>(span), 1));
+    }
+    for (std::size_t u = 0; u < n; ++u) {
+      const auto& functions = sub_.modules()[u].functions;
+      if (functions.empty()) continue;
+      std::array<std::vector<char>, 3> seen;
+      for (int a = 0; a < 3; ++a) seen[a].assign(allowed_[a].empty() ? 0 : allowed_[a][0].size(), 0);
+      for (std::size_t v = 0; v < super_.module_count(); ++v) {
+        if (!functions.subset_of(super_.modules()[v].functions)) continue;
+        const Cell c = *super_.modules()[v].cell;
+        for (int a = 0; a < 3; ++a) seen[a][static_cast<std::size_t>(coordinate(c, a) - coordinate(low_, a))] = 1;
+      }
+      for (int a = 0; a < 3; ++a) {
+        auto& mask = allowed_[a][index_[u][static_cast<std::size_t>(a)]];
+        for (std::size_t t = 0; t < mask.size(); ++t) mask[t] = mask[t] && seen[a][t];
+      }
+    }
     // Variable order and the step at which each variable is set.
     order_.clear();
     std::array<std::vector<std::size_t>, 3> step;
@@ -171,6 +193,7 @@ private:
         stopped_ = true;
         return false;
       }
+      if (!allowed_[axis][i][static_cast<std::size_t>(value - coordinate(low_, axis))]) continue;
       map_[axis][i] = value;
       bool ok = true;
       for (const auto& c : checks_[position]) {
@@ -213,6 +236,7 @@ private:
   std::vector<Cell> turned_;
   std::array<std::vector<int>, 3> values_;
   std::array<std::vector<int>, 3> map_;
+  std::array<std::vector<std::vector<char>>, 3> allowed_;  // per axis, per coordinate value: super values left
   std::vector<std::array<std::size_t, 3>> index_;
   std::vector<Var> order_;
   std::vector<std::vector<std::pair<int, std::size_t>>> checks_;

@@ -12,7 +12,9 @@
 // Search. State: image h(u) or none per sub module; per super module free, an image, or the interior of a path.
 //  - Variable order: the unplaced module with the most placed neighbours (closes 4-cycles of the lattice as soon
 //    as possible, so a wrong value fails early), ties to the fewest compatible super modules (rare functions
-//    first), then higher degree; a new component starts at its rarest module.
+//    first), then higher degree; a new component starts at its rarest module. Every third run places leaves
+//    last (a wheel at the end of a leg placed early takes the nearest wheel and walls off the room the rest of
+//    the shape needs: M-TRAN's chair into the wall is found only this way).
 //  - Values: free, compatible (functions ⊆, degree ≥) super modules v with enough usable exits (free neighbours
 //    plus images of the module's placed neighbours ≥ its degree), reachable through free modules from the image
 //    of every placed neighbour. Ordered by the sum of those free distances (a direct link counts 1: edge-first),
@@ -27,7 +29,8 @@
 //    a longer path); the interior modules are taken.
 //  - Forward checks (necessary for any completion, used here only as pruning): a placed module with p unplaced
 //    neighbours keeps p free neighbours; for every function set of the sub, the unplaced modules needing it are
-//    at most the free super modules that have it.
+//    at most the free super modules that have it; every unplaced branch module with placed arc neighbours still
+//    has a free compatible super module in a free component that touches each of their images (reachable_ok).
 //  - Restarts: a run is cut after a Luby sequence of failures (× kLubyUnit); the next run draws new random keys.
 //    Runs 0, 1 (mod 4) start at the rarest module, runs 2, 3 at the next function module in turn.
 //
@@ -293,6 +296,10 @@ private:
 
   // The next module to place, or -1 when all are placed.
   int choose() const {
+    // Every third run places leaves last: a leaf (a wheel at the end of a leg, say) placed as soon as its
+    // neighbour is takes the nearest compatible module and may wall off the room the rest of the shape needs;
+    // reachable_ok() keeps a deferred leaf reachable. Trees, mostly leaves, are better served the other way.
+    const bool defer_leaves = run_index_ % 3 == 2;
     int best = -1;
     for (std::size_t u = 0; u < n1_; ++u) {
       if (image_[u] != kFree || chain_[u]) continue;
@@ -302,8 +309,8 @@ private:
       }
       const auto b = static_cast<std::size_t>(best);
       const auto key = [&](std::size_t w) {
-        return std::make_tuple(placed_neighbours_[w], -static_cast<long>(domain_size_[w]),
-                               static_cast<long>(adj1_[w].size()));
+        return std::make_tuple(!defer_leaves || adj1_[w].size() > 1 || placed_ == 0, placed_neighbours_[w],
+                               -static_cast<long>(domain_size_[w]), static_cast<long>(adj1_[w].size()));
       };
       if (key(u) > key(b)) best = static_cast<int>(u);
     }
@@ -513,7 +520,7 @@ private:
     }
   }
 
-  bool forward_ok() const {
+  bool forward_ok() {
     for (std::size_t c = 0; c < unplaced_of_class_.size(); ++c) {
       if (unplaced_of_class_[c] > free_of_class_[c]) return false;
     }
@@ -524,6 +531,62 @@ private:
       int free = 0;
       for (const int w : adj2_[static_cast<std::size_t>(image_[y])]) free += is_free(w) ? 1 : 0;
       if (free < need) return false;
+    }
+    return reachable_ok();
+  }
+
+  // Forward checking by free components: an unplaced branch module x with placed arc neighbours y1..yk needs a
+  // free compatible super module v whose free component touches every h(yi) (its paths run through free modules
+  // only, so v and the interior of each path lie in one free component adjacent to h(yi)). Necessary for any
+  // completion; O(|M2| + |L2|) for the labels plus O(|M2|) per such x.
+  bool reachable_ok() {
+    component_.assign(n2_, -1);
+    int count = 0;
+    for (std::size_t s = 0; s < n2_; ++s) {
+      if (owner_[s] != kFree || component_[s] >= 0) continue;
+      component_[s] = count;
+      queue_.assign(1, static_cast<int>(s));
+      for (std::size_t head = 0; head < queue_.size(); ++head) {
+        for (const int w : adj2_[static_cast<std::size_t>(queue_[head])]) {
+          const auto wi = static_cast<std::size_t>(w);
+          if (owner_[wi] == kFree && component_[wi] < 0) {
+            component_[wi] = count;
+            queue_.push_back(w);
+          }
+        }
+      }
+      ++count;
+    }
+    if (touched_by_.size() < static_cast<std::size_t>(count)) touched_by_.resize(static_cast<std::size_t>(count));
+    for (std::size_t x = 0; x < n1_; ++x) {
+      if (image_[x] != kFree || chain_[x] || placed_neighbours_[x] == 0) continue;
+      // touched_by_[c] counts the placed arc neighbours of x whose image is adjacent to component c (stamped by x).
+      int anchors = 0;
+      ++touch_stamp_;
+      for (const auto& [y, arc] : arcs_of_[x]) {
+        (void)arc;
+        const int hy = image_[static_cast<std::size_t>(y)];
+        if (hy < 0) continue;
+        ++anchors;
+        ++touch_stamp_inner_;
+        for (const int w : adj2_[static_cast<std::size_t>(hy)]) {
+          const int c = component_[static_cast<std::size_t>(w)];
+          if (c < 0) continue;
+          auto& mark = touched_by_[static_cast<std::size_t>(c)];
+          if (mark.first != touch_stamp_inner_) {
+            mark.first = touch_stamp_inner_;
+            if (mark.second.first != touch_stamp_) mark.second = {touch_stamp_, 0};
+            ++mark.second.second;
+          }
+        }
+      }
+      bool ok = false;
+      for (std::size_t v = 0; v < n2_ && !ok; ++v) {
+        if (owner_[v] != kFree || !compatible(x, v)) continue;
+        const auto& mark = touched_by_[static_cast<std::size_t>(component_[v])];
+        ok = mark.second.first == touch_stamp_ && mark.second.second == anchors;
+      }
+      if (!ok) return false;
     }
     return true;
   }
@@ -617,6 +680,11 @@ private:
   std::vector<int> dist_;
   std::vector<int> parent_;
   std::vector<int> queue_;
+  std::vector<int> component_;  // per super module, its free component (reachable_ok), -1 when taken
+  // per free component: (stamp of the anchor that last touched it, (stamp of the module x, anchors touching))
+  std::vector<std::pair<std::uint64_t, std::pair<std::uint64_t, int>>> touched_by_;
+  std::uint64_t touch_stamp_ = 0;
+  std::uint64_t touch_stamp_inner_ = 0;
   std::size_t placed_ = 0;
   std::uint64_t nodes_ = 0;
   std::uint64_t run_index_ = 0;
