@@ -13,6 +13,7 @@
 
 #include "exact_search.hpp"
 #include "exit_condition.hpp"
+#include "face_order.hpp"
 #include "monomorphism.hpp"
 #include "placement.hpp"
 #include "stretch.hpp"
@@ -414,7 +415,10 @@ Route run_pipeline(const graph::Design& sub, const graph::Design& super, bool su
     // Forced images and exit matchings (exit_condition.cpp proves it), a complete no: a module whose every
     // candidate image lacks room to send each link towards a possible image of its neighbour. Small pairs only
     // (its cost is cubic), and only here, after the cheap stages: it costs milliseconds that a yes need not pay.
-    if (std::string why = detail::failed_exit_condition(sub, super); !why.empty()) {
+    std::string why = detail::failed_exit_condition(sub, super);
+    // Function modules on the rim of a planar super in an order the sub cannot be drawn in (face_order.cpp).
+    if (why.empty()) why = detail::failed_face_order(sub, super);
+    if (!why.empty()) {
       Route no;
       no.answer = Answer::no;
       no.algorithm = Algorithm::automatic;

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <boost/graph/biconnected_components.hpp>
+#include <boost/graph/boyer_myrvold_planar_test.hpp>
+#include <boost/graph/planar_face_traversal.hpp>
 #include <boost/graph/connected_components.hpp>
 #include <boost/graph/random_spanning_tree.hpp>
 #include <deque>
@@ -23,6 +25,46 @@ std::vector<std::uint32_t> component_labels(const Design& design) {
 std::size_t component_count(const Design& design) {
   const auto labels = component_labels(design);
   return labels.empty() ? 0 : *std::max_element(labels.begin(), labels.end()) + 1;
+}
+
+namespace {
+
+using IndexedGraph = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS, boost::no_property,
+                                           boost::property<boost::edge_index_t, std::size_t>>;
+
+struct FaceWalks : boost::planar_face_traversal_visitor {
+  std::vector<std::vector<ModuleId>>* faces = nullptr;
+  void begin_face() { faces->emplace_back(); }
+  template <typename Vertex>
+  void next_vertex(Vertex v) {
+    faces->back().push_back(ModuleId{static_cast<std::uint32_t>(v)});
+  }
+};
+
+}  // namespace
+
+std::optional<std::vector<std::vector<ModuleId>>> planar_face_walks(const Design& design) {
+  IndexedGraph g(design.module_count());
+  std::size_t index = 0;
+  for (const auto& link : design.links()) boost::add_edge(link.a.index(), link.b.index(), index++, g);
+  using Edge = boost::graph_traits<IndexedGraph>::edge_descriptor;
+  std::vector<std::vector<Edge>> embedding(design.module_count());
+  if (!boost::boyer_myrvold_planarity_test(boost::boyer_myrvold_params::graph = g,
+                                           boost::boyer_myrvold_params::embedding = embedding.data())) {
+    return std::nullopt;
+  }
+  std::vector<std::vector<ModuleId>> faces;
+  if (design.link_count() == 0) return faces;
+  FaceWalks visitor;
+  visitor.faces = &faces;
+  boost::planar_face_traversal(g, embedding.data(), visitor);
+  return faces;
+}
+
+bool is_planar(std::size_t vertex_count, const std::vector<std::pair<std::uint32_t, std::uint32_t>>& edges) {
+  detail::BoostGraph g(vertex_count);
+  for (const auto& [a, b] : edges) boost::add_edge(a, b, g);
+  return boost::boyer_myrvold_planarity_test(g);
 }
 
 bool is_connected(const Design& design) { return component_count(design) == 1; }

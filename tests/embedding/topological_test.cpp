@@ -11,8 +11,10 @@
 
 // The stages are private to embedding/; the tests reach them through their headers on purpose.
 #include "../../embedding/src/exit_condition.hpp"
+#include "../../embedding/src/face_order.hpp"
 #include "../../embedding/src/topological.hpp"
 #include "mrs/embedding/embed.hpp"
+#include "mrs/graph/algorithms.hpp"
 #include "mrs/graph/catalogue.hpp"
 #include "mrs/proofs/embedding_witness.hpp"
 #include "mrs/test_support/design_generators.hpp"
@@ -103,6 +105,95 @@ TEST(ExitCondition, RefutesTheSmallMtranChairInTheLargerOne) {
   const EmbedResult r = decide(graph::make_design("mtran-chair", 30), graph::make_design("mtran-chair", 100), p);
   EXPECT_EQ(r.answer, Answer::no) << r.note;
   EXPECT_EQ(r.stage, Stage::necessary);
+}
+
+// Pairs the face-order condition is about: a ring (with at most one chord) whose modules carry functions a or
+// b, and a random tree or small design with a's and b's. Sizes fit the brute-force oracle.
+ts::DesignPair rim_pair(std::mt19937_64& rng) {
+  std::uniform_int_distribution<std::size_t> size2(5, ts::kOracleMaxSuper);
+  std::uniform_int_distribution<std::size_t> size1(3, ts::kOracleMaxSub);
+  std::uniform_int_distribution<int> label(0, 3);
+  const auto functions = [&]() {
+    const int l = label(rng);
+    return l == 0 ? graph::FunctionSet({"a"}) : l == 1 ? graph::FunctionSet({"b"}) : graph::FunctionSet();
+  };
+  const std::size_t n2 = size2(rng);
+  std::vector<graph::Module> modules;
+  for (std::size_t i = 0; i < n2; ++i) modules.push_back({graph::ModuleLabel(i), functions(), std::nullopt, std::nullopt});
+  std::vector<graph::Link> links;
+  for (std::size_t i = 0; i < n2; ++i) {
+    const auto a = static_cast<std::uint32_t>(i);
+    const auto b = static_cast<std::uint32_t>((i + 1) % n2);
+    links.push_back({graph::ModuleId{std::min(a, b)}, graph::ModuleId{std::max(a, b)}});
+  }
+  if (label(rng) < 2) {  // one chord
+    std::uniform_int_distribution<std::uint32_t> end(0, static_cast<std::uint32_t>(n2 - 1));
+    const std::uint32_t a = end(rng);
+    const std::uint32_t b = (a + 2 + end(rng) % static_cast<std::uint32_t>(n2 - 3)) % static_cast<std::uint32_t>(n2);
+    links.push_back({graph::ModuleId{std::min(a, b)}, graph::ModuleId{std::max(a, b)}});
+  }
+  ts::DesignPair pair;
+  pair.super = Design::with_links("rim", std::move(modules), std::move(links));
+  const Design shape = label(rng) < 3 ? ts::random_tree_design(rng, size1(rng))
+                                      : ts::random_sparse_design(rng, size1(rng), 1, true);
+  std::vector<graph::Module> sub_modules;
+  for (std::size_t i = 0; i < shape.module_count(); ++i)
+    sub_modules.push_back({graph::ModuleLabel(i), functions(), std::nullopt, std::nullopt});
+  std::vector<graph::Link> sub_links(shape.links().begin(), shape.links().end());
+  pair.sub = Design::with_links("sub", std::move(sub_modules), std::move(sub_links));
+  pair.family = "rim";
+  return pair;
+}
+
+TEST(FaceOrder, EveryNoIsTrueAgainstTheTopologicalMinorOracle) {
+  std::mt19937_64 rng(3333);
+  int noes = 0;
+  int beyond_exit = 0;
+  for (int i = 0; i < 24000; ++i) {
+    const ts::DesignPair pair = i % 8 == 0 ? ts::random_design_pair(rng, ts::kOracleMaxSub, ts::kOracleMaxSuper)
+                                           : rim_pair(rng);
+    const std::string why = detail::failed_face_order(pair.sub, pair.super);
+    if (why.empty()) continue;
+    ++noes;
+    beyond_exit += detail::failed_exit_condition(pair.sub, pair.super).empty() ? 1 : 0;
+    ASSERT_FALSE(ts::brute_force_embedding(pair.sub, pair.super).has_value()) << why << "\n" << pair;
+  }
+  std::printf("face-order noes: %d of 24000 (%d that the exit condition does not give)\n", noes, beyond_exit);
+  EXPECT_GT(noes, 20);
+}
+
+RC_GTEST_PROP(FaceOrder, ItsNoIsANo, ()) {
+  const ts::DesignPair pair = *ts::gen_design_pair(ts::kOracleMaxSub, ts::kOracleMaxSuper);
+  const std::string why = detail::failed_face_order(pair.sub, pair.super);
+  if (!why.empty()) RC_ASSERT_FALSE(ts::brute_force_embedding(pair.sub, pair.super).has_value());
+}
+
+TEST(FaceOrder, RefutesTheCrossKindPairsOfTheDemo) {
+  // The M-TRAN wall (120) and stroller (120) are planar, with sensors at two corners of one face, grips
+  // between them and wheels on the far side. These three were undecided after 30 s of search.
+  const Design mtran_chair = graph::make_design("mtran-chair", 40);
+  const Design wall = graph::make_design("wall", 40);
+  const Design stroller_tree = graph::bfs_spanning_tree(graph::make_design("stroller", 40), graph::ModuleId{0});
+  EXPECT_NE(detail::failed_face_order(mtran_chair, graph::make_design("stroller", 120)), "");
+  EXPECT_NE(detail::failed_face_order(wall, graph::make_design("stroller", 120)), "");
+  EXPECT_NE(detail::failed_face_order(stroller_tree, graph::make_design("wall", 120)), "");
+  // A pair that embeds (found by the topological search, witness checked) must pass.
+  EXPECT_EQ(detail::failed_face_order(mtran_chair, graph::make_design("wall", 120)), "");
+}
+
+TEST(FaceOrder, PassesEveryCataloguePairThatEmbeds) {
+  for (const char* kind : {"chair", "table", "cane", "mtran-chair", "wall", "stroller"}) {
+    for (const std::size_t a : {30U, 40U}) {
+      for (const std::size_t b : {100U, 120U}) {
+        const Design sub = graph::make_design(kind, a);
+        const Design super = graph::make_design(kind, b);
+        EmbedParams p;
+        p.time_limit_seconds = 10.0;
+        if (decide(sub, super, p).answer != Answer::yes) continue;
+        EXPECT_EQ(detail::failed_face_order(sub, super), "") << kind << " " << a << " into " << b;
+      }
+    }
+  }
 }
 
 // Every catalogue pair must be decided. Not a timing test: a generous limit, only the answer is asserted.

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <map>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "mrs/graph/design.hpp"
@@ -24,6 +25,14 @@ namespace mrs::graph {
 
 /// Modules whose removal disconnects their component, sorted. O(n + m) (Boost's Hopcroft–Tarjan).
 [[nodiscard]] std::vector<ModuleId> articulation_points(const Design& design);
+
+/// The boundary walks of the faces of one planar embedding of the design (Boost's Boyer–Myrvold embedding and
+/// planar face traversal), each a cyclic sequence of modules in which a module may occur more than once (a
+/// bridge is walked on both sides); nullopt when the design is not planar. O(n + m).
+[[nodiscard]] std::optional<std::vector<std::vector<ModuleId>>> planar_face_walks(const Design& design);
+
+/// Whether the simple graph with vertices 0..vertex_count-1 and these edges is planar (Boyer–Myrvold). O(n + m).
+[[nodiscard]] bool is_planar(std::size_t vertex_count, const std::vector<std::pair<std::uint32_t, std::uint32_t>>& edges);
 
 /// A breadth-first spanning tree from `root`: same modules (cells, functions, energies kept), n - 1 links,
 /// name `<name>-bfs-tree`. Precondition: connected.

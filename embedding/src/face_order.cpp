@@ -1,0 +1,238 @@
+// The face-order condition: a complete no for pairs whose function modules sit on the rim of a planar super in
+// an order the sub cannot be drawn in (M-TRAN's wall and stroller: sensors at the two top corners, grips between
+// them, wheels along the bottom; a sub whose grips hang in the same branch as two of its wheels cannot be
+// drawn with the grips between the sensors and the wheels on the other side).
+//
+// Claim. Let S2 be connected and planar, fix one planar drawing of it (Boyer–Myrvold), and let W be the boundary
+// walk of one face f (a cyclic sequence of corners; a module may occur at several corners). Cut W into arcs:
+// maximal runs of corners on which the same function classes of the sub can be placed (corners where no class
+// can go are skipped). Suppose an embedding h of S1 exists, and for each function module u of S1 let a(u) be an
+// arc with a corner at h(u), or "off" when h(u) is not on W. Then the graph S1 + gadget is planar, where the
+// gadget has one new vertex z_i per arc i used by some a(u), joined in a cycle in the arcs' cyclic order, an apex
+// joined to every z_i, and an edge z_{a(u)} u for every u not off.
+// Proof. The image H of S1 (images plus paths) is a subdivision of S1 drawn inside the drawing of S2, so it
+// avoids the open disc f. Put the gadget inside f: z_i next to arc i, its edges to the corners of the images
+// assigned to it (those corners are consecutive along W among the assigned ones, since the arcs are disjoint
+// runs), the cycle of z's and the apex inside f too. Nothing crosses; contracting H's paths back to links gives
+// a planar drawing of S1 + gadget.
+// The test. We do not know h, so every assignment a that respects capacities (no more modules of a class in an
+// arc, or off, than that arc, or the rest of S2, has distinct modules for the class) is a case; if for some
+// face every case gives a non-planar graph, no embedding exists. A case with fewer than three arcs used cannot
+// be refuted this way, so it passes. Cases are bounded (kFaceOrderMaxCases in all); past the bound the test
+// passes (says nothing), so it stays sound.
+//
+// Domains are the plain ones (functions ⊆, degree ≥). The tests check every no against the brute-force
+// topological-minor oracle.
+
+#include "face_order.hpp"
+
+#include <algorithm>
+#include <map>
+#include <set>
+#include <utility>
+#include <vector>
+
+#include "mrs/graph/algorithms.hpp"
+
+namespace mrs::embedding::detail {
+namespace {
+
+constexpr int kOff = -1;
+
+struct Member {
+  std::size_t module;
+  std::size_t klass;
+  std::vector<int> options;  // arcs (>= 0) and kOff
+};
+
+class FaceCase {
+public:
+  FaceCase(const graph::Design& sub, std::vector<Member> members, std::vector<std::map<int, int>> capacity,
+           std::size_t& budget)
+      : sub_(sub), members_(std::move(members)), capacity_(std::move(capacity)), budget_(budget),
+        choice_(members_.size(), kOff), used_(capacity_.size()) {}
+
+  /// True when every case of this face is non-planar (a proof of no); false when one case is planar, or the
+  /// budget ran out.
+  bool refuted() {
+    exhausted_ = false;
+    const bool all_fail = !some_case_planar(0);
+    return all_fail && !exhausted_;
+  }
+
+private:
+  bool some_case_planar(std::size_t i) {
+    if (exhausted_) return true;
+    if (++nodes_ > kMaxNodes) {
+      exhausted_ = true;
+      return true;
+    }
+    if (i == members_.size()) {
+      if (budget_ == 0) {
+        exhausted_ = true;
+        return true;
+      }
+      --budget_;
+      return planar_with_gadget();
+    }
+    const Member& m = members_[i];
+    for (const int arc : m.options) {
+      int& taken = used_[m.klass][arc];
+      if (taken >= capacity_[m.klass][arc]) continue;
+      ++taken;
+      choice_[i] = arc;
+      const bool planar = some_case_planar(i + 1);
+      --taken;
+      if (planar) return true;
+    }
+    return false;
+  }
+
+  bool planar_with_gadget() const {
+    std::vector<int> arcs;
+    for (const int a : choice_)
+      if (a != kOff) arcs.push_back(a);
+    std::sort(arcs.begin(), arcs.end());
+    arcs.erase(std::unique(arcs.begin(), arcs.end()), arcs.end());
+    if (arcs.size() < 3) return true;  // nothing to refute with fewer than three arcs
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;
+    for (const auto& link : sub_.links()) edges.emplace_back(link.a.value, link.b.value);
+    const auto n1 = static_cast<std::uint32_t>(sub_.module_count());
+    std::map<int, std::uint32_t> z;
+    for (std::size_t k = 0; k < arcs.size(); ++k) z[arcs[k]] = n1 + static_cast<std::uint32_t>(k);
+    const std::uint32_t apex = n1 + static_cast<std::uint32_t>(arcs.size());
+    for (std::size_t k = 0; k < arcs.size(); ++k) {
+      edges.emplace_back(z[arcs[k]], z[arcs[(k + 1) % arcs.size()]]);
+      edges.emplace_back(z[arcs[k]], apex);
+    }
+    for (std::size_t i = 0; i < members_.size(); ++i) {
+      if (choice_[i] != kOff) edges.emplace_back(static_cast<std::uint32_t>(members_[i].module), z.at(choice_[i]));
+    }
+    return graph::is_planar(apex + 1, edges);
+  }
+
+  const graph::Design& sub_;
+  std::vector<Member> members_;
+  std::vector<std::map<int, int>> capacity_;  // per class: arc (or kOff) -> distinct super modules there
+  std::size_t& budget_;
+  std::vector<int> choice_;
+  std::vector<std::map<int, int>> used_;
+  bool exhausted_ = false;
+  std::size_t nodes_ = 0;
+  static constexpr std::size_t kMaxNodes = 1'000'000;  // partial cases per face, a bound on the enumeration
+};
+
+}  // namespace
+
+std::string failed_face_order(const graph::Design& sub, const graph::Design& super) {
+  const std::size_t n1 = sub.module_count();
+  const std::size_t n2 = super.module_count();
+  if (n1 == 0 || n1 > n2 || !graph::is_connected(super)) return {};
+  // Function classes of the sub and their members' domains.
+  std::map<std::vector<std::string>, std::size_t> class_index;
+  std::vector<std::size_t> labelled;
+  std::vector<std::size_t> class_of(n1, 0);
+  for (std::size_t u = 0; u < n1; ++u) {
+    const auto& f = sub.modules()[u].functions;
+    if (f.empty()) continue;
+    const auto [it, fresh] = class_index.try_emplace(f.names(), class_index.size());
+    (void)fresh;
+    class_of[u] = it->second;
+    labelled.push_back(u);
+  }
+  if (labelled.empty()) return {};
+  const std::size_t classes = class_index.size();
+  const auto degree1 = [&](std::size_t u) { return sub.neighbours(graph::ModuleId{static_cast<std::uint32_t>(u)}).size(); };
+  const auto degree2 = [&](std::size_t v) { return super.neighbours(graph::ModuleId{static_cast<std::uint32_t>(v)}).size(); };
+  std::vector<std::vector<std::size_t>> domain(n1);  // labelled modules only
+  for (const std::size_t u : labelled) {
+    for (std::size_t v = 0; v < n2; ++v) {
+      if (degree2(v) >= degree1(u) && sub.modules()[u].functions.subset_of(super.modules()[v].functions))
+        domain[u].push_back(v);
+    }
+    if (domain[u].empty()) return {};  // the necessary conditions say no more plainly
+  }
+  // Which classes can use each super module.
+  std::vector<std::vector<char>> usable(classes, std::vector<char>(n2, 0));
+  for (const std::size_t u : labelled)
+    for (const std::size_t v : domain[u]) usable[class_of[u]][v] = 1;
+  std::vector<int> usable_count(classes, 0);
+  for (std::size_t c = 0; c < classes; ++c)
+    usable_count[c] = static_cast<int>(std::count(usable[c].begin(), usable[c].end(), 1));
+
+  const auto faces = graph::planar_face_walks(super);
+  if (!faces) return {};
+  std::size_t budget = kFaceOrderMaxCases;
+  for (std::size_t f = 0; f < faces->size() && budget > 0; ++f) {
+    const auto& walk = (*faces)[f];
+    if (walk.size() < 3) continue;
+    // Class set per corner, and arcs as maximal runs of equal non-empty class sets.
+    std::vector<std::vector<char>> label(walk.size(), std::vector<char>(classes, 0));
+    std::vector<std::size_t> corners;  // corners with a non-empty class set
+    for (std::size_t i = 0; i < walk.size(); ++i) {
+      bool any = false;
+      for (std::size_t c = 0; c < classes; ++c) {
+        label[i][c] = usable[c][walk[i].index()];
+        any = any || label[i][c];
+      }
+      if (any) corners.push_back(i);
+    }
+    if (corners.size() < 3) continue;
+    std::size_t first = corners.size();
+    for (std::size_t j = 0; j < corners.size(); ++j) {
+      if (label[corners[(j + corners.size() - 1) % corners.size()]] != label[corners[j]]) {
+        first = j;
+        break;
+      }
+    }
+    if (first == corners.size()) continue;  // one arc: nothing to order
+    std::vector<int> arc_of(walk.size(), kOff);
+    int arcs = 0;
+    for (std::size_t k = 0; k < corners.size(); ++k) {
+      const std::size_t i = corners[(first + k) % corners.size()];
+      const std::size_t previous = corners[(first + k + corners.size() - 1) % corners.size()];
+      if (k == 0 || label[i] != label[previous]) ++arcs;
+      arc_of[i] = arcs - 1;
+    }
+    if (arcs < 3) continue;
+    // Arcs of each super module on the walk (a module may have corners in several), and capacities per class:
+    // distinct modules of the class with a corner in the arc, or off the walk.
+    std::map<std::size_t, std::set<int>> arcs_at;
+    for (const std::size_t i : corners) arcs_at[walk[i].index()].insert(arc_of[i]);
+    std::vector<std::map<int, int>> capacity(classes);
+    for (std::size_t c = 0; c < classes; ++c) {
+      int on_walk = 0;
+      for (const auto& [v, at] : arcs_at) {
+        if (!usable[c][v]) continue;
+        ++on_walk;
+        for (const int a : at) ++capacity[c][a];
+      }
+      capacity[c][kOff] = usable_count[c] - on_walk;
+    }
+    std::vector<Member> members;
+    for (const std::size_t u : labelled) {
+      std::set<int> options;
+      bool off = false;
+      for (const std::size_t v : domain[u]) {
+        const auto it = arcs_at.find(v);
+        if (it == arcs_at.end()) {
+          off = true;
+        } else {
+          options.insert(it->second.begin(), it->second.end());
+        }
+      }
+      Member m{u, class_of[u], {options.begin(), options.end()}};
+      if (off) m.options.push_back(kOff);
+      members.push_back(std::move(m));
+    }
+    FaceCase face(sub, std::move(members), std::move(capacity), budget);
+    if (face.refuted()) {
+      return "no planar drawing of the sub puts its function modules on face " + std::to_string(f) + " of the super (" +
+             std::to_string(walk.size()) + " corners, " + std::to_string(arcs) +
+             " arcs of function classes) in that face's order (face-order condition)";
+    }
+  }
+  return {};
+}
+
+}  // namespace mrs::embedding::detail
