@@ -28,6 +28,7 @@
 
 #include <algorithm>
 #include <map>
+#include <optional>
 #include <set>
 #include <utility>
 #include <vector>
@@ -38,6 +39,7 @@ namespace mrs::embedding::detail {
 namespace {
 
 constexpr int kOff = -1;
+constexpr std::uint64_t kEmbeddings = 8;  // planar embeddings of the super tried
 
 struct Member {
   std::size_t module;
@@ -122,6 +124,140 @@ private:
   static constexpr std::size_t kMaxNodes = 1'000'000;  // partial cases per face, a bound on the enumeration
 };
 
+// The face walks of embeddings chosen per face: the 2-core of S2 (what is left after peeling leaves again and
+// again) gets one planar embedding; for each of its faces f, the pendant trees hanging from the modules of f are
+// drawn inside f, at the first corner of their root. Each walk is a valid face walk of some planar drawing of
+// S2 (pendant trees can be drawn in any face at their root), listing each pendant module once, in preorder, right
+// after its root's corner; a walk that keeps at least one corner of each module is enough for the claim above
+// (the arcs of the kept corners are disjoint runs of the full walk). Legs of wheels, which a single embedding
+// may hide in a face of their own, then share the face of the sensors and grips.
+std::optional<std::vector<std::vector<graph::ModuleId>>> face_walks_with_pendant_trees(const graph::Design& super,
+                                                                                     std::uint64_t seed) {
+  const std::size_t n = super.module_count();
+  std::vector<std::size_t> degree(n);
+  for (std::size_t v = 0; v < n; ++v) degree[v] = super.neighbours(graph::ModuleId{static_cast<std::uint32_t>(v)}).size();
+  std::vector<char> peeled(n, 0);
+  std::vector<std::size_t> stack;
+  for (std::size_t v = 0; v < n; ++v)
+    if (degree[v] <= 1) stack.push_back(v);
+  while (!stack.empty()) {
+    const std::size_t v = stack.back();
+    stack.pop_back();
+    if (peeled[v]) continue;
+    peeled[v] = 1;
+    for (const graph::ModuleId w : super.neighbours(graph::ModuleId{static_cast<std::uint32_t>(v)})) {
+      if (!peeled[w.index()] && --degree[w.index()] <= 1) stack.push_back(w.index());
+    }
+  }
+  std::vector<graph::ModuleId> core;
+  for (std::size_t v = 0; v < n; ++v)
+    if (!peeled[v]) core.push_back(graph::ModuleId{static_cast<std::uint32_t>(v)});
+  if (core.size() < 3) return graph::planar_face_walks(super, seed);  // a tree (or nearly): one face is all of it
+  // Pendant modules in preorder under their core root.
+  std::vector<std::vector<graph::ModuleId>> pendant(n);
+  for (const graph::ModuleId root : core) {
+    std::vector<std::pair<graph::ModuleId, graph::ModuleId>> todo;  // (module, parent)
+    for (const graph::ModuleId w : super.neighbours(root))
+      if (peeled[w.index()]) todo.emplace_back(w, root);
+    std::reverse(todo.begin(), todo.end());
+    while (!todo.empty()) {
+      const auto [x, parent] = todo.back();
+      todo.pop_back();
+      pendant[root.index()].push_back(x);
+      const auto nb = super.neighbours(x);
+      for (auto it = nb.rbegin(); it != nb.rend(); ++it)
+        if (*it != parent && peeled[it->index()]) todo.emplace_back(*it, x);
+    }
+  }
+  const graph::Design core_design = graph::induced_subdesign(super, core);
+  auto faces = graph::planar_face_walks(core_design, seed);
+  if (!faces) return std::nullopt;
+  // Chains of the core (maximal paths of core-degree-2 modules between two other modules u != w) can be drawn
+  // in any face next to a link u–w of that face: for each face, every chain that is not on it and whose ends
+  // are consecutive on it is moved in (a drawing of S2 where it runs beside that link). M-TRAN's chair has such
+  // a bump (two modules on top of its backrest, a sensor among them) that an embedding may tuck inside.
+  const std::size_t m = core.size();
+  std::vector<std::size_t> core_degree(m);
+  for (std::size_t x = 0; x < m; ++x)
+    core_degree[x] = core_design.neighbours(graph::ModuleId{static_cast<std::uint32_t>(x)}).size();
+  struct Chain {
+    std::uint32_t u, w;
+    std::vector<graph::ModuleId> inner;  // from u to w
+  };
+  std::vector<Chain> chains;
+  std::vector<char> in_chain(m, 0);
+  for (std::size_t x = 0; x < m; ++x) {
+    if (core_degree[x] != 2 || in_chain[x]) continue;
+    // Walk to one end, then collect towards the other.
+    std::uint32_t previous = static_cast<std::uint32_t>(x);
+    std::uint32_t current = core_design.neighbours(graph::ModuleId{previous})[0].value;
+    std::size_t steps = 0;
+    while (core_degree[current] == 2 && current != x && steps++ <= m) {
+      const auto nb = core_design.neighbours(graph::ModuleId{current});
+      const std::uint32_t next = nb[0].value != previous ? nb[0].value : nb[1].value;
+      previous = current;
+      current = next;
+    }
+    if (current == x) {  // a cycle of degree-2 modules: no ends
+      in_chain[x] = 1;
+      continue;
+    }
+    Chain chain{current, 0, {}};
+    std::uint32_t from = current;
+    std::uint32_t at = previous;
+    while (core_degree[at] == 2) {
+      in_chain[at] = 1;
+      chain.inner.push_back(graph::ModuleId{at});
+      const auto nb = core_design.neighbours(graph::ModuleId{at});
+      const std::uint32_t next = nb[0].value != from ? nb[0].value : nb[1].value;
+      from = at;
+      at = next;
+    }
+    chain.w = at;
+    if (chain.u != chain.w) chains.push_back(std::move(chain));
+  }
+  for (auto& walk : *faces) {
+    std::vector<char> on_walk(m, 0);
+    for (const graph::ModuleId v : walk) on_walk[v.index()] = 1;
+    std::vector<std::vector<graph::ModuleId>> after(walk.size());  // modules moved in after corner i
+    std::vector<char> edge_used(walk.size(), 0);
+    for (const Chain& chain : chains) {
+      if (on_walk[chain.inner.front().index()]) continue;
+      for (std::size_t i = 0; i < walk.size(); ++i) {
+        const std::uint32_t a = walk[i].value;
+        const std::uint32_t b = walk[(i + 1) % walk.size()].value;
+        if (edge_used[i] || !((a == chain.u && b == chain.w) || (a == chain.w && b == chain.u))) continue;
+        edge_used[i] = 1;
+        if (a == chain.u) {
+          after[i] = chain.inner;
+        } else {
+          after[i].assign(chain.inner.rbegin(), chain.inner.rend());
+        }
+        break;
+      }
+    }
+    std::vector<graph::ModuleId> widened;
+    for (std::size_t i = 0; i < walk.size(); ++i) {
+      widened.push_back(walk[i]);
+      widened.insert(widened.end(), after[i].begin(), after[i].end());
+    }
+    walk = std::move(widened);
+  }
+  for (auto& walk : *faces) {
+    std::vector<graph::ModuleId> full;
+    std::vector<char> done(n, 0);
+    for (const graph::ModuleId local : walk) {
+      const graph::ModuleId v = core[local.index()];
+      full.push_back(v);
+      if (done[v.index()]) continue;
+      done[v.index()] = 1;
+      full.insert(full.end(), pendant[v.index()].begin(), pendant[v.index()].end());
+    }
+    walk = std::move(full);
+  }
+  return faces;
+}
+
 }  // namespace
 
 std::string failed_face_order(const graph::Design& sub, const graph::Design& super) {
@@ -160,9 +296,12 @@ std::string failed_face_order(const graph::Design& sub, const graph::Design& sup
   for (std::size_t c = 0; c < classes; ++c)
     usable_count[c] = static_cast<int>(std::count(usable[c].begin(), usable[c].end(), 1));
 
-  const auto faces = graph::planar_face_walks(super);
-  if (!faces) return {};
   std::size_t budget = kFaceOrderMaxCases;
+  // Several embeddings (seed 0 is Boyer–Myrvold's on the given numbering): each is a fixed drawing, so a face
+  // of any of them that refutes every case is a proof; they differ where the super has 2-separations.
+  for (std::uint64_t seed = 0; seed < kEmbeddings && budget > 0; ++seed) {
+  const auto faces = face_walks_with_pendant_trees(super, seed);
+  if (!faces) return {};
   for (std::size_t f = 0; f < faces->size() && budget > 0; ++f) {
     const auto& walk = (*faces)[f];
     if (walk.size() < 3) continue;
@@ -229,8 +368,10 @@ std::string failed_face_order(const graph::Design& sub, const graph::Design& sup
     if (face.refuted()) {
       return "no planar drawing of the sub puts its function modules on face " + std::to_string(f) + " of the super (" +
              std::to_string(walk.size()) + " corners, " + std::to_string(arcs) +
-             " arcs of function classes) in that face's order (face-order condition)";
+             " arcs of function classes, embedding " + std::to_string(seed) +
+             ") in that face's order (face-order condition)";
     }
+  }
   }
   return {};
 }

@@ -43,10 +43,19 @@ struct FaceWalks : boost::planar_face_traversal_visitor {
 
 }  // namespace
 
-std::optional<std::vector<std::vector<ModuleId>>> planar_face_walks(const Design& design) {
-  IndexedGraph g(design.module_count());
+std::optional<std::vector<std::vector<ModuleId>>> planar_face_walks(const Design& design, std::uint64_t seed) {
+  const std::size_t n = design.module_count();
+  std::vector<std::size_t> order(n);  // order[i]: the module that is vertex i
+  for (std::size_t i = 0; i < n; ++i) order[i] = i;
+  if (seed != 0) {
+    std::mt19937_64 rng(seed);  // Fisher–Yates on raw engine output: identical across standard libraries
+    for (std::size_t i = n; i > 1; --i) std::swap(order[i - 1], order[static_cast<std::size_t>(rng() % i)]);
+  }
+  std::vector<std::size_t> vertex_of(n);
+  for (std::size_t i = 0; i < n; ++i) vertex_of[order[i]] = i;
+  IndexedGraph g(n);
   std::size_t index = 0;
-  for (const auto& link : design.links()) boost::add_edge(link.a.index(), link.b.index(), index++, g);
+  for (const auto& link : design.links()) boost::add_edge(vertex_of[link.a.index()], vertex_of[link.b.index()], index++, g);
   using Edge = boost::graph_traits<IndexedGraph>::edge_descriptor;
   std::vector<std::vector<Edge>> embedding(design.module_count());
   if (!boost::boyer_myrvold_planarity_test(boost::boyer_myrvold_params::graph = g,
@@ -58,6 +67,8 @@ std::optional<std::vector<std::vector<ModuleId>>> planar_face_walks(const Design
   FaceWalks visitor;
   visitor.faces = &faces;
   boost::planar_face_traversal(g, embedding.data(), visitor);
+  for (auto& walk : faces)
+    for (auto& v : walk) v = ModuleId{static_cast<std::uint32_t>(order[v.index()])};
   return faces;
 }
 

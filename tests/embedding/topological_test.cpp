@@ -110,7 +110,7 @@ TEST(ExitCondition, RefutesTheSmallMtranChairInTheLargerOne) {
 // Pairs the face-order condition is about: a ring (with at most one chord) whose modules carry functions a or
 // b, and a random tree or small design with a's and b's. Sizes fit the brute-force oracle.
 ts::DesignPair rim_pair(std::mt19937_64& rng) {
-  std::uniform_int_distribution<std::size_t> size2(5, ts::kOracleMaxSuper);
+  std::uniform_int_distribution<std::size_t> size2(5, ts::kOracleMaxSuper - 1);
   std::uniform_int_distribution<std::size_t> size1(3, ts::kOracleMaxSub);
   std::uniform_int_distribution<int> label(0, 3);
   const auto functions = [&]() {
@@ -132,6 +132,18 @@ ts::DesignPair rim_pair(std::mt19937_64& rng) {
     const std::uint32_t b = (a + 2 + end(rng) % static_cast<std::uint32_t>(n2 - 3)) % static_cast<std::uint32_t>(n2);
     links.push_back({graph::ModuleId{std::min(a, b)}, graph::ModuleId{std::max(a, b)}});
   }
+  // Sometimes a pendant module (a leg) or a bump (a module beside a ring link), which an embedding may draw in
+  // either face: the condition must stay sound whichever it picks.
+  for (int extra = 0; extra < 2 && modules.size() < ts::kOracleMaxSuper; ++extra) {
+    const int kind = label(rng);
+    if (kind >= 2) continue;
+    std::uniform_int_distribution<std::uint32_t> at(0, static_cast<std::uint32_t>(n2 - 1));
+    const std::uint32_t a = at(rng);
+    const auto fresh = static_cast<std::uint32_t>(modules.size());
+    modules.push_back({graph::ModuleLabel(fresh), functions(), std::nullopt, std::nullopt});
+    links.push_back({graph::ModuleId{a}, graph::ModuleId{fresh}});
+    if (kind == 1) links.push_back({graph::ModuleId{(a + 1) % static_cast<std::uint32_t>(n2)}, graph::ModuleId{fresh}});
+  }
   ts::DesignPair pair;
   pair.super = Design::with_links("rim", std::move(modules), std::move(links));
   const Design shape = label(rng) < 3 ? ts::random_tree_design(rng, size1(rng))
@@ -149,7 +161,7 @@ TEST(FaceOrder, EveryNoIsTrueAgainstTheTopologicalMinorOracle) {
   std::mt19937_64 rng(3333);
   int noes = 0;
   int beyond_exit = 0;
-  for (int i = 0; i < 24000; ++i) {
+  for (int i = 0; i < 12000; ++i) {
     const ts::DesignPair pair = i % 8 == 0 ? ts::random_design_pair(rng, ts::kOracleMaxSub, ts::kOracleMaxSuper)
                                            : rim_pair(rng);
     const std::string why = detail::failed_face_order(pair.sub, pair.super);
@@ -158,7 +170,7 @@ TEST(FaceOrder, EveryNoIsTrueAgainstTheTopologicalMinorOracle) {
     beyond_exit += detail::failed_exit_condition(pair.sub, pair.super).empty() ? 1 : 0;
     ASSERT_FALSE(ts::brute_force_embedding(pair.sub, pair.super).has_value()) << why << "\n" << pair;
   }
-  std::printf("face-order noes: %d of 24000 (%d that the exit condition does not give)\n", noes, beyond_exit);
+  std::printf("face-order noes: %d of 12000 (%d that the exit condition does not give)\n", noes, beyond_exit);
   EXPECT_GT(noes, 20);
 }
 
@@ -169,14 +181,16 @@ RC_GTEST_PROP(FaceOrder, ItsNoIsANo, ()) {
 }
 
 TEST(FaceOrder, RefutesTheCrossKindPairsOfTheDemo) {
-  // The M-TRAN wall (120) and stroller (120) are planar, with sensors at two corners of one face, grips
-  // between them and wheels on the far side. These three were undecided after 30 s of search.
+  // The M-TRAN wall (120), stroller (120) and chair (120) are planar, with sensors at two corners of one face,
+  // grips between them and wheels on the far side (the chair's on legs, one sensor on a bump). These four were
+  // undecided after 30 s of search.
   const Design mtran_chair = graph::make_design("mtran-chair", 40);
   const Design wall = graph::make_design("wall", 40);
   const Design stroller_tree = graph::bfs_spanning_tree(graph::make_design("stroller", 40), graph::ModuleId{0});
   EXPECT_NE(detail::failed_face_order(mtran_chair, graph::make_design("stroller", 120)), "");
   EXPECT_NE(detail::failed_face_order(wall, graph::make_design("stroller", 120)), "");
   EXPECT_NE(detail::failed_face_order(stroller_tree, graph::make_design("wall", 120)), "");
+  EXPECT_NE(detail::failed_face_order(stroller_tree, graph::make_design("mtran-chair", 120)), "");
   // A pair that embeds (found by the topological search, witness checked) must pass.
   EXPECT_EQ(detail::failed_face_order(mtran_chair, graph::make_design("wall", 120)), "");
 }

@@ -28,8 +28,11 @@ namespace mrs::graph {
 
 /// The boundary walks of the faces of one planar embedding of the design (Boost's Boyer–Myrvold embedding and
 /// planar face traversal), each a cyclic sequence of modules in which a module may occur more than once (a
-/// bridge is walked on both sides); nullopt when the design is not planar. O(n + m).
-[[nodiscard]] std::optional<std::vector<std::vector<ModuleId>>> planar_face_walks(const Design& design);
+/// bridge is walked on both sides); nullopt when the design is not planar. A non-zero `seed` renumbers the
+/// modules (seeded, the same on every platform) before embedding, which gives another of the design's planar
+/// embeddings when it has several (2-separations flip). O(n + m).
+[[nodiscard]] std::optional<std::vector<std::vector<ModuleId>>> planar_face_walks(const Design& design,
+                                                                                 std::uint64_t seed = 0);
 
 /// Whether the simple graph with vertices 0..vertex_count-1 and these edges is planar (Boyer–Myrvold). O(n + m).
 [[nodiscard]] bool is_planar(std::size_t vertex_count, const std::vector<std::pair<std::uint32_t, std::uint32_t>>& edges);
