@@ -227,5 +227,30 @@ TEST(Catalogue, EveryPairIsDecided) {
   EXPECT_EQ(decided, 24);
 }
 
+// The demo's M-TRAN table (issue 11 target): every full design and every breadth-first spanning tree of the 40-module
+// mtran-chair, wall and stroller against the 120-module ones, decided. Not a timing test: a generous limit, only the
+// answers are asserted, with the ones worked out by hand (the chair unfolds into the wall; the face-order noes).
+TEST(Catalogue, EveryCellOfTheMtranTableIsDecided) {
+  const std::vector<std::string> kinds{"mtran-chair", "wall", "stroller"};
+  int decided = 0;
+  for (const auto& a : kinds) {
+    const Design full = graph::make_design(a, 40);
+    const Design tree = graph::bfs_spanning_tree(full, graph::ModuleId{0});
+    for (const auto& b : kinds) {
+      const Design super = graph::make_design(b, 120);
+      for (const Design* sub : {&full, &tree}) {
+        EmbedParams p;
+        p.time_limit_seconds = 60.0;
+        const EmbedResult r = decide(*sub, super, p);
+        EXPECT_NE(r.answer, Answer::undecided) << a << (sub == &tree ? " tree" : "") << " into " << b << ": " << r.note;
+        decided += r.answer != Answer::undecided ? 1 : 0;
+      }
+    }
+  }
+  EXPECT_EQ(decided, 18);
+  EXPECT_EQ(decide(graph::make_design("mtran-chair", 40), graph::make_design("wall", 120)).answer, Answer::yes);
+  EXPECT_EQ(decide(graph::make_design("wall", 40), graph::make_design("stroller", 120)).answer, Answer::no);
+}
+
 }  // namespace
 }  // namespace mrs::embedding
