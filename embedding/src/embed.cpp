@@ -505,6 +505,10 @@ EmbedResult decide(const graph::Design& sub, const graph::Design& super, const E
       case Algorithm::stretch:
         route = run_stretch(sub, super, params.node_limit, deadline);
         break;
+      case Algorithm::topological:
+        route = run_topological(sub, super, params.topological_node_limit, params.seed, deadline);
+        route.algorithm = Algorithm::topological;
+        break;
       case Algorithm::spanning:
         route.stage = Stage::spanning;
         if (!sub_tree) {
@@ -577,6 +581,7 @@ std::string to_string(Algorithm algorithm) {
     case Algorithm::placement: return "placement";
     case Algorithm::monomorphism: return "monomorphism";
     case Algorithm::stretch: return "stretch";
+    case Algorithm::topological: return "topological";
   }
   return "auto";
 }
@@ -584,7 +589,7 @@ std::string to_string(Algorithm algorithm) {
 std::optional<Algorithm> algorithm_from_string(const std::string& name) {
   for (const Algorithm a : {Algorithm::automatic, Algorithm::set, Algorithm::set_naive, Algorithm::fset, Algorithm::fset_uniform,
                             Algorithm::fset_ranked, Algorithm::exact, Algorithm::spanning, Algorithm::placement,
-                            Algorithm::monomorphism, Algorithm::stretch}) {
+                            Algorithm::monomorphism, Algorithm::stretch, Algorithm::topological}) {
     if (to_string(a) == name) return a;
   }
   return std::nullopt;

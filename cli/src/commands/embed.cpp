@@ -128,9 +128,9 @@ const mrs::cli::CommandRegistrar kEmbed{"embed", 30, [](CLI::App& app) {
   sub->add_option("super", options->super, "the super-design (mrs-design-1 file)")->required();
   sub->add_option("--algorithm", options->algorithm,
                   "auto (default), set, set-naive, fset (Algorithm 6), fset-uniform, fset-ranked (trees only), exact, "
-                  "spanning, placement, monomorphism, stretch")
+                  "spanning, placement, monomorphism, stretch, topological")
       ->check(CLI::IsMember({"auto", "set", "set-naive", "fset", "fset-uniform", "fset-ranked", "exact", "spanning", "placement",
-                             "monomorphism", "stretch"}));
+                             "monomorphism", "stretch", "topological"}));
   sub->add_option("--ts", options->ts,
                   "FSET's Ts: percent of the sub-design's modules sampled from each tree (fset), of the "
                   "super-design's roots tried first (fset-uniform); default 10")

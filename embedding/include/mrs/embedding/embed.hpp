@@ -31,6 +31,7 @@ enum class Algorithm {
   placement,    ///< lattice designs: one of the 24 rotations and a translation; yes or undecided, never no
   monomorphism, ///< labelled subgraph monomorphism (paths of length 1); yes or undecided, never no
   stretch,      ///< lattice designs: a placement with each axis stretched, links as straight segments; yes or undecided
+  topological,  ///< the topological search of `automatic` alone (links as paths, restarts); yes or undecided
 };
 
 /// The stage of a decision that gave the answer (for an undecided answer: the last stage that ran).
@@ -115,7 +116,7 @@ struct EmbedResult {
 [[nodiscard]] EmbedResult decide(const graph::Design& sub, const graph::Design& super, const EmbedParams& params = {});
 
 /// Names for the command line and JSON: "auto", "set", "set-naive", "fset", "fset-uniform", "fset-ranked", "exact", "spanning",
-/// "placement", "monomorphism", "stretch".
+/// "placement", "monomorphism", "stretch", "topological".
 [[nodiscard]] std::string to_string(Algorithm algorithm);
 [[nodiscard]] std::optional<Algorithm> algorithm_from_string(const std::string& name);
 [[nodiscard]] std::string to_string(Answer answer);
