@@ -18,7 +18,9 @@
 // behind the same ob::Planner API, so that ompl::tools::Benchmark compares them all on one setup.
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <memory>
+#include <unordered_map>
 #include <mutex>
 #include <sstream>
 
@@ -137,11 +139,55 @@ std::optional<MoveKind> move_kind(const std::vector<Cell>& sorted, Cell from, Ce
   return found;
 }
 
-bool connected_after(const std::vector<Cell>& sorted, Cell from, Cell to) {
-  std::vector<Cell> after = sorted;
-  *std::lower_bound(after.begin(), after.end(), from) = to;
-  std::sort(after.begin(), after.end());
-  return connected_without(after, std::nullopt);
+// Which modules of `cells` are articulation points of the face-adjacency graph (iterative Hopcroft–Tarjan over
+// `sorted`, a sorted copy), by module index. O(n log n).
+std::vector<char> articulation_points(const std::vector<Cell>& cells, const std::vector<Cell>& sorted) {
+  const std::size_t n = sorted.size();
+  std::vector<char> ap_sorted(n, 0);
+  if (n > 2) {
+    std::vector<int> disc(n, -1), low(n, 0);
+    struct Frame {
+      std::size_t v;
+      std::int64_t parent;
+      std::size_t dir;
+      int children;
+    };
+    int timer = 0;
+    std::vector<Frame> stack{{0, -1, 0, 0}};
+    disc[0] = low[0] = timer++;
+    while (!stack.empty()) {
+      Frame& f = stack.back();
+      if (f.dir < kUnit.size()) {
+        const Cell next = sorted[f.v] + kUnit[f.dir++];
+        const auto it = std::lower_bound(sorted.begin(), sorted.end(), next);
+        if (it == sorted.end() || *it != next) continue;
+        const auto w = static_cast<std::size_t>(it - sorted.begin());
+        if (static_cast<std::int64_t>(w) == f.parent) continue;
+        if (disc[w] < 0) {
+          disc[w] = low[w] = timer++;
+          ++f.children;
+          stack.push_back({w, static_cast<std::int64_t>(f.v), 0, 0});
+        } else {
+          low[f.v] = std::min(low[f.v], disc[w]);
+        }
+        continue;
+      }
+      const Frame done = f;
+      stack.pop_back();
+      if (stack.empty()) {
+        if (done.children > 1) ap_sorted[done.v] = 1;
+      } else {
+        Frame& p = stack.back();
+        low[p.v] = std::min(low[p.v], low[done.v]);
+        if (p.parent >= 0 && low[done.v] >= disc[p.v]) ap_sorted[p.v] = 1;
+      }
+    }
+  }
+  std::vector<char> ap(cells.size(), 0);
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    ap[i] = ap_sorted[static_cast<std::size_t>(std::lower_bound(sorted.begin(), sorted.end(), cells[i]) - sorted.begin())];
+  }
+  return ap;
 }
 
 }  // namespace
@@ -157,21 +203,24 @@ std::optional<CellMove> legal_control(const std::vector<Cell>& cells, std::size_
   const Cell from = cells[module];
   const Cell to = from + move_offset(k);
   const std::optional<MoveKind> kind = move_kind(sorted, from, to);
-  if (!kind || !connected_without(sorted, from) || !connected_after(sorted, from, to)) return std::nullopt;
+  // Connected after the move: the others are connected without the mover, and its target touches one of them
+  // (a slide's target touches its support b + n, a convex target its pivot a + n), so the whole is.
+  if (!kind || !connected_without(sorted, from)) return std::nullopt;
   return CellMove{from, to, *kind};
 }
 
 std::vector<int> legal_controls(const std::vector<Cell>& cells) {
   const std::vector<Cell> sorted = sorted_copy(cells);
+  const std::vector<char> ap = articulation_points(cells, sorted);
   std::vector<int> out;
+  std::vector<int> mine;
   for (std::size_t i = 0; i < cells.size(); ++i) {
+    // Connected after a move exactly when the mover is not an articulation point (see legal_control).
+    if (ap[i] != 0) continue;
     const Cell from = cells[i];
-    if (!connected_without(sorted, from)) continue;
     const auto occ = [&](Cell c) { return c != from && contains(sorted, c); };
-    std::vector<int> mine;
-    for_each_move(from, occ, [&](Cell to, MoveKind) {
-      if (connected_after(sorted, from, to)) mine.push_back(offset_index(to - from));
-    });
+    mine.clear();
+    for_each_move(from, occ, [&](Cell to, MoveKind) { mine.push_back(offset_index(to - from)); });
     std::sort(mine.begin(), mine.end());
     for (const int k : mine) out.push_back(static_cast<int>(i) * kMoveOffsets + k);
   }
@@ -208,6 +257,8 @@ struct Problem {
     for (std::size_t j = 0; j < n; ++j) goal_by_colour[static_cast<std::size_t>(gc[j])].push_back(goal[j]);
     for (auto& v : goal_by_colour) std::sort(v.begin(), v.end());
     target.assign(n, Cell{});
+    members.assign(goal_by_colour.size(), {});
+    for (std::size_t i = 0; i < n; ++i) members[static_cast<std::size_t>(colour[i])].push_back(i);
     for (std::size_t k = 0; k < goal_by_colour.size(); ++k) {
       std::vector<std::size_t> rows;
       for (std::size_t i = 0; i < n; ++i) {
@@ -227,16 +278,36 @@ struct Problem {
   // module of its colour.
   [[nodiscard]] std::size_t bound(const std::vector<Cell>& cells) const {
     std::size_t total = 0;
+    for (std::size_t k = 0; k < members.size(); ++k) total += colour_bound(cells, k);
+    return total;
+  }
+  // Colour k's share of bound().
+  [[nodiscard]] std::size_t colour_bound(const std::vector<Cell>& cells, std::size_t k) const {
     std::vector<Cell> mine;
-    for (std::size_t k = 0; k < goal_by_colour.size(); ++k) {
-      mine.clear();
-      for (std::size_t i = 0; i < cells.size(); ++i) {
-        if (colour[i] == static_cast<std::int32_t>(k)) mine.push_back(cells[i]);
+    mine.reserve(members[k].size());
+    for (const std::size_t i : members[k]) mine.push_back(cells[i]);
+    return assignment_bound(mine, goal_by_colour[k]);
+  }
+  // Per colour, the minimum-cost matching of a's modules of that colour onto b's under move_distance (an earth
+  // mover's distance; a metric on configurations up to swaps within a colour, which the goal does not tell
+  // apart). distance(x, any goal state) = bound(x), so OMPL's nearest neighbours and goal biasing see the goal as
+  // the goal test does.
+  [[nodiscard]] std::size_t colour_distance(const std::vector<Cell>& a, const std::vector<Cell>& b) const {
+    std::size_t total = 0;
+    std::vector<Cell> x;
+    std::vector<Cell> y;
+    for (const auto& group : members) {
+      x.clear();
+      y.clear();
+      for (const std::size_t i : group) {
+        x.push_back(a[i]);
+        y.push_back(b[i]);
       }
-      total += assignment_bound(mine, goal_by_colour[k]);
+      total += assignment_bound(x, y);
     }
     return total;
   }
+  std::vector<std::vector<std::size_t>> members;  // by colour: its start modules
   [[nodiscard]] bool settled(const std::vector<Cell>& cells, std::size_t i) const {
     return contains(goal_by_colour[static_cast<std::size_t>(colour[i])], cells[i]);
   }
@@ -245,6 +316,140 @@ struct Problem {
     for (std::size_t i = 0; i < cells.size(); ++i) off += settled(cells, i) ? 0 : 1;
     return off;
   }
+};
+
+// ---------------------------------------------------------------------------------------------------------------
+// The moves of a state in the order of the guidance: the control value r names the r-th of them.
+
+// The legal moves of one configuration, ranked. A move of a module off the goal that follows a shortest surface
+// route to an empty goal cell of its colour (the flood below) comes first, then the other moves of modules off
+// the goal, then moves of modules already on a goal cell of their colour; within each, by the surface distance
+// the move reaches, then by its change of the labelled bound, then by (module, offset). `improving` counts the
+// leading moves that follow a shortest route. Deterministic: the same configuration gives the same list.
+struct RankedMoves {
+  std::vector<int> controls;  // module * kMoveOffsets + offset, in rank order
+  std::size_t improving = 0;
+};
+
+// Move distance over the surface of `sorted` (all modules in place, the movers' own absence ignored: this only
+// ranks moves) from every reachable empty cell to the nearest of `sources`.
+std::unordered_map<Cell, int, graph::CellHash> surface_flood(const std::vector<Cell>& sorted,
+                                                             const std::vector<Cell>& sources) {
+  std::unordered_map<Cell, int, graph::CellHash> dist;
+  std::deque<Cell> queue;
+  for (const Cell c : sources) {
+    if (contains(sorted, c) || dist.contains(c)) continue;
+    dist.emplace(c, 0);
+    queue.push_back(c);
+  }
+  const auto occ = [&](Cell c) { return contains(sorted, c); };
+  while (!queue.empty()) {
+    const Cell c = queue.front();
+    queue.pop_front();
+    const int d = dist.at(c);
+    for_each_move(c, occ, [&](Cell to, MoveKind) {
+      if (dist.emplace(to, d + 1).second) queue.push_back(to);
+    });
+  }
+  return dist;
+}
+
+RankedMoves rank_moves(const Problem& pb, const std::vector<Cell>& cells) {
+  constexpr int kFar = 1 << 20;
+  const std::vector<Cell> sorted = sorted_copy(cells);
+  const std::vector<char> ap = articulation_points(cells, sorted);
+  std::vector<std::unordered_map<Cell, int, graph::CellHash>> flood(pb.goal_by_colour.size());
+  std::vector<char> flooded(pb.goal_by_colour.size(), 0);
+  std::vector<std::size_t> share(pb.members.size());
+  for (std::size_t k = 0; k < share.size(); ++k) share[k] = pb.colour_bound(cells, k);
+  struct Entry {
+    int klass;
+    int reach;
+    long change;
+    int control;
+  };
+  std::vector<Entry> entries;
+  std::vector<Cell> next = cells;
+  std::vector<std::pair<Cell, int>> mine;
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    if (ap[i] != 0) continue;
+    const Cell from = cells[i];
+    const auto occ = [&](Cell c) { return c != from && contains(sorted, c); };
+    mine.clear();
+    for_each_move(from, occ, [&](Cell to, MoveKind) { mine.emplace_back(to, offset_index(to - from)); });
+    if (mine.empty()) continue;
+    const auto k = static_cast<std::size_t>(pb.colour[i]);
+    const bool settled = pb.settled(cells, i);
+    if (!settled && flooded[k] == 0) {
+      flood[k] = surface_flood(sorted, pb.goal_by_colour[k]);
+      flooded[k] = 1;
+    }
+    int best = kFar;
+    std::vector<int> reach(mine.size(), kFar);
+    for (std::size_t j = 0; j < mine.size() && !settled; ++j) {
+      const auto it = flood[k].find(mine[j].first);
+      if (it != flood[k].end()) reach[j] = it->second;
+      best = std::min(best, reach[j]);
+    }
+    for (std::size_t j = 0; j < mine.size(); ++j) {
+      next[i] = mine[j].first;
+      const long change = static_cast<long>(pb.colour_bound(next, k)) - static_cast<long>(share[k]);
+      next[i] = from;
+      const int klass = settled ? 2 : (reach[j] == best && best < kFar ? 0 : 1);
+      entries.push_back({klass, reach[j], change, static_cast<int>(i) * kMoveOffsets + mine[j].second});
+    }
+  }
+  std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
+    if (a.klass != b.klass) return a.klass < b.klass;
+    if (a.reach != b.reach) return a.reach < b.reach;
+    if (a.change != b.change) return a.change < b.change;
+    return a.control < b.control;
+  });
+  RankedMoves out;
+  for (const Entry& e : entries) {
+    out.controls.push_back(e.control);
+    if (e.klass == 0) ++out.improving;
+  }
+  return out;
+}
+
+// rank_moves for the last few configurations asked about: a planner's sampler and the propagator ask about the
+// same state in turn (RRT's steering samples several controls from one state).
+class RankCache {
+public:
+  explicit RankCache(std::shared_ptr<const Problem> problem) : problem_(std::move(problem)) {}
+  const RankedMoves& of(const std::vector<Cell>& cells) const {
+    for (const auto& [key, value] : entries_) {
+      if (key == cells) return value;
+    }
+    next_ = (next_ + 1) % kSize;
+    if (entries_.size() < kSize) {
+      entries_.emplace_back(cells, rank_moves(*problem_, cells));
+      return entries_.back().second;
+    }
+    entries_[next_] = {cells, rank_moves(*problem_, cells)};
+    return entries_[next_].second;
+  }
+  // The move of control value r in `cells`, when r names one.
+  std::optional<CellMove> move(const std::vector<Cell>& cells, int r) const {
+    const RankedMoves& ranked = of(cells);
+    if (r < 0 || static_cast<std::size_t>(r) >= ranked.controls.size()) return std::nullopt;
+    const int c = ranked.controls[static_cast<std::size_t>(r)];
+    return legal_control(cells, static_cast<std::size_t>(c / kMoveOffsets), c % kMoveOffsets);
+  }
+  // The control value (rank) of module i moving to `to` in `cells`; -1 when that is not a legal move.
+  int rank_of(const std::vector<Cell>& cells, std::size_t i, Cell to) const {
+    const RankedMoves& ranked = of(cells);
+    const int c = static_cast<int>(i) * kMoveOffsets + offset_index(to - cells[i]);
+    const auto it = std::find(ranked.controls.begin(), ranked.controls.end(), c);
+    return it == ranked.controls.end() ? -1 : static_cast<int>(it - ranked.controls.begin());
+  }
+
+private:
+  static constexpr std::size_t kSize = 8;
+  std::shared_ptr<const Problem> problem_;
+  mutable std::vector<std::pair<std::vector<Cell>, RankedMoves>> entries_;
+  mutable std::size_t next_ = 0;
 };
 
 // ---------------------------------------------------------------------------------------------------------------
@@ -333,11 +538,7 @@ public:
     destination->as<ConfigState>()->valid = source->as<ConfigState>()->valid;
   }
   double distance(const ob::State* a, const ob::State* b) const override {
-    const auto& x = cells_of(a);
-    const auto& y = cells_of(b);
-    std::size_t d = 0;
-    for (std::size_t i = 0; i < x.size() && i < y.size(); ++i) d += static_cast<std::size_t>(move_distance(x[i], y[i]));
-    return static_cast<double>(d);
+    return static_cast<double>(problem_->colour_distance(cells_of(a), cells_of(b)));
   }
   bool equalStates(const ob::State* a, const ob::State* b) const override { return cells_of(a) == cells_of(b); }
   // Discrete states: the first half of a motion is its origin, the second its end.
@@ -408,60 +609,56 @@ private:
 int control_value(const oc::Control* c) { return c->as<oc::DiscreteControlSpace::ControlType>()->value; }
 void set_control(oc::Control* c, int value) { c->as<oc::DiscreteControlSpace::ControlType>()->value = value; }
 
-// Draws legal moves only: mostly (1 - kUniformShare) among those that lower the goal distance most, else uniformly.
+// Draws control values (ranks, see rank_moves). With the state: mostly (1 - kUniformShare) among the moves that
+// follow a shortest surface route of a module off the goal, else uniformly among the legal moves. Without it (OMPL
+// 1.5's SST asks so): half of the time one of the top kTopRanks ranks, else uniformly over every value, of which
+// those past the state's legal moves are illegal and rejected by the propagator.
 class MoveSampler : public oc::ControlSampler {
 public:
-  MoveSampler(const oc::ControlSpace* space, std::shared_ptr<const Problem> problem)
-      : oc::ControlSampler(space), problem_(std::move(problem)) {}
+  MoveSampler(const oc::ControlSpace* space, std::shared_ptr<const Problem> problem, std::shared_ptr<const RankCache> ranks)
+      : oc::ControlSampler(space), problem_(std::move(problem)), ranks_(std::move(ranks)) {}
   void sample(oc::Control* control) override {
-    set_control(control, rng_.uniformInt(0, static_cast<int>(problem_->start.size()) * kMoveOffsets - 1));
+    if (rng_.uniformBool()) {
+      set_control(control, rng_.uniformInt(0, kTopRanks - 1));
+    } else {
+      set_control(control, rng_.uniformInt(0, static_cast<int>(problem_->start.size()) * kMoveOffsets - 1));
+    }
   }
   void sample(oc::Control* control, const ob::State* state) override {
-    const std::vector<Cell>& cells = cells_of(state);
-    const std::vector<int> legal = legal_controls(cells);
-    if (legal.empty()) {
+    const RankedMoves& ranked = ranks_->of(cells_of(state));
+    if (ranked.controls.empty()) {
       sample(control);
       return;
     }
-    if (rng_.uniform01() < kUniformShare) {
-      set_control(control, legal[static_cast<std::size_t>(rng_.uniformInt(0, static_cast<int>(legal.size()) - 1))]);
-      return;
+    if (ranked.improving > 0 && rng_.uniform01() >= kUniformShare) {
+      set_control(control, rng_.uniformInt(0, static_cast<int>(ranked.improving) - 1));
+    } else {
+      set_control(control, rng_.uniformInt(0, static_cast<int>(ranked.controls.size()) - 1));
     }
-    std::vector<int> best;
-    std::size_t best_bound = std::numeric_limits<std::size_t>::max();
-    std::vector<Cell> next = cells;
-    for (const int c : legal) {
-      const auto i = static_cast<std::size_t>(c / kMoveOffsets);
-      next[i] = cells[i] + move_offset(c % kMoveOffsets);
-      const std::size_t b = problem_->bound(next);
-      next[i] = cells[i];
-      if (b < best_bound) best.clear(), best_bound = b;
-      if (b == best_bound) best.push_back(c);
-    }
-    set_control(control, best[static_cast<std::size_t>(rng_.uniformInt(0, static_cast<int>(best.size()) - 1))]);
   }
   void sampleNext(oc::Control* control, const oc::Control*) override { sample(control); }
-  // The share of uniform draws among the legal moves; the rest lower the goal distance most.
-  static constexpr double kUniformShare = 0.3;
   void sampleNext(oc::Control* control, const oc::Control*, const ob::State* state) override { sample(control, state); }
+  // The share of uniform draws among the legal moves; the rest follow a shortest surface route.
+  static constexpr double kUniformShare = 0.3;
+  static constexpr int kTopRanks = 3;
 
 private:
   std::shared_ptr<const Problem> problem_;
+  std::shared_ptr<const RankCache> ranks_;
 };
 
-// Applies a control when it is a legal move; an illegal control leaves an invalid state.
+// Applies a control (a rank) when it names a legal move of the state; otherwise leaves an invalid state.
 class MovePropagator : public oc::StatePropagator {
 public:
-  explicit MovePropagator(oc::SpaceInformation* si) : oc::StatePropagator(si) {}
+  MovePropagator(oc::SpaceInformation* si, std::shared_ptr<const RankCache> ranks)
+      : oc::StatePropagator(si), ranks_(std::move(ranks)) {}
   void propagate(const ob::State* state, const oc::Control* control, double, ob::State* result) const override {
-    const int c = control_value(control);
     std::vector<Cell> cells = cells_of(state);
     bool ok = state->as<ConfigState>()->valid;
     if (ok) {
-      const auto i = static_cast<std::size_t>(c / kMoveOffsets);
-      const std::optional<CellMove> m = legal_control(cells, i, c % kMoveOffsets);
+      const std::optional<CellMove> m = ranks_->move(cells, control_value(control));
       if (m) {
-        cells[i] = m->to;
+        *std::find(cells.begin(), cells.end(), m->from) = m->to;
       } else {
         ok = false;
       }
@@ -474,11 +671,13 @@ public:
   [[nodiscard]] std::uint64_t propagations() const { return propagations_; }
 
 private:
+  std::shared_ptr<const RankCache> ranks_;
   mutable std::uint64_t propagations_ = 0;
 };
 
 struct ControlSetup {
   std::shared_ptr<const Problem> problem;
+  std::shared_ptr<const RankCache> ranks;
   std::shared_ptr<oc::SimpleSetup> ss;
   std::shared_ptr<MovePropagator> propagator;
 };
@@ -501,6 +700,10 @@ void seed_ompl(std::uint64_t seed) {
   ompl::msg::setLogLevel(level);
 }
 
+// A control is applied for 1 to kMaxControlDuration steps, each step re-ranking the moves of the state it reached:
+// rank 0 repeated follows the guidance for several moves in one tree edge.
+constexpr unsigned int kMaxControlDuration = 5;
+
 ControlSetup make_control_setup(const std::vector<Cell>& start, const std::vector<Cell>& goal, const Colours& colours) {
   ControlSetup out;
   out.problem = std::make_shared<Problem>(start, goal, colours);
@@ -508,16 +711,18 @@ ControlSetup make_control_setup(const std::vector<Cell>& start, const std::vecto
   const int controls = static_cast<int>(start.size()) * kMoveOffsets;
   auto cspace = std::make_shared<oc::DiscreteControlSpace>(space, 0, controls - 1);
   auto problem = out.problem;
-  cspace->setControlSamplerAllocator([problem](const oc::ControlSpace* cs) -> oc::ControlSamplerPtr {
-    return std::make_shared<MoveSampler>(cs, problem);
+  out.ranks = std::make_shared<RankCache>(out.problem);
+  auto ranks = out.ranks;
+  cspace->setControlSamplerAllocator([problem, ranks](const oc::ControlSpace* cs) -> oc::ControlSamplerPtr {
+    return std::make_shared<MoveSampler>(cs, problem, ranks);
   });
   out.ss = std::make_shared<oc::SimpleSetup>(cspace);
   const oc::SpaceInformationPtr& si = out.ss->getSpaceInformation();
-  out.propagator = std::make_shared<MovePropagator>(si.get());
+  out.propagator = std::make_shared<MovePropagator>(si.get(), out.ranks);
   out.ss->setStatePropagator(out.propagator);
   out.ss->setStateValidityChecker([](const ob::State* st) { return st->as<ConfigState>()->valid; });
   si->setPropagationStepSize(1.0);
-  si->setMinMaxControlDuration(1, 1);
+  si->setMinMaxControlDuration(1, kMaxControlDuration);
   // RRT steers with the best of a few sampled legal moves towards its random target.
   si->setDirectedControlSamplerAllocator([](const oc::SpaceInformation* s) -> oc::DirectedControlSamplerPtr {
     return std::make_shared<oc::SimpleDirectedControlSampler>(s, 8);
@@ -535,7 +740,7 @@ ControlSetup make_control_setup(const std::vector<Cell>& start, const std::vecto
 
 // The labelled cell moves of a control path, replayed from its first state; nothing when a control is illegal
 // (a planner bug: plan() would reject the plan anyway).
-std::optional<std::vector<CellMove>> moves_of(const oc::PathControl& path, double step) {
+std::optional<std::vector<CellMove>> moves_of(const oc::PathControl& path, double step, const RankCache& ranks) {
   std::vector<CellMove> moves;
   if (path.getStateCount() == 0) return moves;
   std::vector<Cell> cells = cells_of(path.getState(0));
@@ -543,10 +748,9 @@ std::optional<std::vector<CellMove>> moves_of(const oc::PathControl& path, doubl
     const int c = control_value(path.getControl(static_cast<unsigned int>(j)));
     const auto steps = std::max<long>(1, std::lround(path.getControlDuration(static_cast<unsigned int>(j)) / step));
     for (long s = 0; s < steps; ++s) {
-      const auto i = static_cast<std::size_t>(c / kMoveOffsets);
-      const std::optional<CellMove> m = legal_control(cells, i, c % kMoveOffsets);
+      const std::optional<CellMove> m = ranks.move(cells, c);
       if (!m) return std::nullopt;
-      cells[i] = m->to;
+      *std::find(cells.begin(), cells.end(), m->from) = m->to;
       moves.push_back(*m);
     }
   }
@@ -555,14 +759,14 @@ std::optional<std::vector<CellMove>> moves_of(const oc::PathControl& path, doubl
 
 // A control path of labelled moves (module, to) from `start`.
 std::shared_ptr<oc::PathControl> path_of(const oc::SpaceInformationPtr& si, const std::vector<Cell>& start,
-                                         const std::vector<std::pair<std::size_t, Cell>>& moves) {
+                                         const std::vector<std::pair<std::size_t, Cell>>& moves, const RankCache& ranks) {
   auto path = std::make_shared<oc::PathControl>(si);
   ob::State* cur = si->allocState();
   oc::Control* control = si->allocControl();
   cells_of(cur) = start;
   path->append(cur);
   for (const auto& [i, to] : moves) {
-    set_control(control, static_cast<int>(i) * kMoveOffsets + offset_index(to - cells_of(cur)[i]));
+    set_control(control, ranks.rank_of(cells_of(cur), i, to));
     cells_of(cur)[i] = to;
     path->append(cur, control, si->getPropagationStepSize());
   }
@@ -605,7 +809,7 @@ public:
       cells[i] = m.to;
       labelled.emplace_back(i, m.to);
     }
-    pdef_->addSolutionPath(path_of(siC_, problem_->start, labelled), false, 0.0, getName());
+    pdef_->addSolutionPath(path_of(siC_, problem_->start, labelled, RankCache(problem_)), false, 0.0, getName());
     return ob::PlannerStatus::EXACT_SOLUTION;
   }
   [[nodiscard]] std::uint64_t expanded() const { return expanded_; }
@@ -818,7 +1022,7 @@ public:
     std::vector<std::pair<std::size_t, Cell>> moves;
     while (!ptc) {
       if (pb.bound(cells) == 0) {
-        pdef_->addSolutionPath(path_of(siC_, pb.start, moves), false, 0.0, getName());
+        pdef_->addSolutionPath(path_of(siC_, pb.start, moves, RankCache(problem_)), false, 0.0, getName());
         return ob::PlannerStatus::EXACT_SOLUTION;
       }
       if (moves.size() > cap) {
@@ -890,7 +1094,7 @@ ob::PlannerPtr make_planner(const std::string& name, const ControlSetup& setup, 
   if (name == "RRT") return with_goal_bias<oc::RRT>(si, 0.2);
   if (name == "KPIECE1") return with_goal_bias<oc::KPIECE1>(si, 0.3);
   if (name == "EST") return with_goal_bias<oc::EST>(si, 0.2);
-  if (name == "SST") return with_goal_bias<oc::SST>(si, 0.2);
+  if (name == "SST") return with_goal_bias<oc::SST>(si, 0.5);
   if (name == "PDST") return with_goal_bias<oc::PDST>(si, 0.2);
   if (name == "RRTConnect") return std::make_shared<SurfacePlanner>(si, Router::rrt_connect, setup.problem);
   if (name == "PRM") return std::make_shared<SurfacePlanner>(si, Router::prm, setup.problem);
@@ -916,7 +1120,7 @@ SearchOutcome ompl_search(const std::vector<Cell>& start, const std::vector<Cell
     out.note = "ompl " + planner_name + ": " + status.asString();
     return out;
   }
-  out.moves = moves_of(setup.ss->getSolutionPath(), setup.ss->getSpaceInformation()->getPropagationStepSize());
+  out.moves = moves_of(setup.ss->getSolutionPath(), setup.ss->getSpaceInformation()->getPropagationStepSize(), *setup.ranks);
   out.note = out.moves ? "ompl " + planner_name : "ompl " + planner_name + ": the solution replays an illegal control";
   return out;
 }
@@ -976,7 +1180,7 @@ std::string run_ompl_benchmark(const graph::Configuration& start, const graph::C
     run["moves INTEGER"] = "";
     run["checked BOOLEAN"] = "0";
     if (!setup.ss->haveExactSolutionPath()) return;
-    const auto moves = detail::moves_of(setup.ss->getSolutionPath(), setup.ss->getSpaceInformation()->getPropagationStepSize());
+    const auto moves = detail::moves_of(setup.ss->getSolutionPath(), setup.ss->getSpaceInformation()->getPropagationStepSize(), *setup.ranks);
     if (!moves) return;
     const Plan p = checked_plan(start, goal, *moves);
     run["moves INTEGER"] = std::to_string(p.moves.size());
