@@ -258,20 +258,43 @@ private:
 
   // Move distance over the surface from every empty cell to the nearest empty goal cell, all modules in place
   // (the moving module's own absence is ignored: this only ranks candidates; the exact search decides).
+  //
+  // Nearest-first rounds rank their candidates by this distance and try the nearest few, and a trip runs down
+  // the flood's gradient from its mover: cells beyond the nearest candidates matter to no round. So, unless the
+  // farthest trip goes first, the flood stops kFloodSlack levels after the level at which it has passed next to
+  // kFloodCandidates modules off the goal (on large structures, most rounds then flood a small part of the box);
+  // cells it did not reach rank as unreached, as the cells it cannot reach do.
   void flood() {
     if (flood_state_ && *flood_state_ == state_) return;
     flood_state_ = state_;
     std::deque<Cell> queue = seed_empty_goals(dist_);
     const auto occ = [&](Cell c) { return grid_.occupied(c); };
+    const bool truncate = !farthest_first_;
+    if (truncate && seen_near_.size() != pos_.size()) seen_near_.assign(pos_.size(), 0);
+    ++near_stamp_;
+    std::size_t near = 0;
+    int last_level = kUnreached;
     while (!queue.empty()) {
       const Cell c = queue.front();
       queue.pop_front();
       const int d = dist_.at(c);
+      if (d > last_level) break;
       for_each_move(c, occ, [&](Cell to, MoveKind) {
         if (dist_.at(to) >= 0 || !dist_.inside(to)) return;
         dist_.set(to, d + 1);
         queue.push_back(to);
       });
+      if (!truncate || last_level != kUnreached) continue;
+      // The modules that could step onto c (a move spans at most one cell per coordinate).
+      for (int dz = -1; dz <= 1; ++dz)
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx) {
+            const std::int32_t w = grid_.at(c + Cell{dx, dy, dz});
+            if (w < 0 || seen_near_[static_cast<std::size_t>(w)] == near_stamp_ || on_goal(static_cast<std::size_t>(w))) continue;
+            seen_near_[static_cast<std::size_t>(w)] = near_stamp_;
+            ++near;
+          }
+      if (near >= kFloodCandidates) last_level = d + kFloodSlack;
     }
   }
 
@@ -474,7 +497,6 @@ private:
   // One round: the best-ranked movable module (off the goal, or on it when `from_goal`) that reaches an empty
   // goal cell.
   std::optional<Found> find_round(bool from_goal) {
-    const std::vector<char> ap = articulation();
     flood();
     struct Candidate {
       int klass;
@@ -483,8 +505,10 @@ private:
       std::size_t module;
     };
     std::vector<Candidate> candidates;
+    // Articulation points are ruled out lazily, in rank order (movable()): the same candidates in the same order
+    // as filtering first, without a pass over the whole structure in most rounds.
     for (std::size_t m = 0; m < pos_.size(); ++m) {
-      if (ap[m] || on_goal(m) != from_goal) continue;
+      if (on_goal(m) != from_goal) continue;
       candidates.push_back({klass(m), score(m), tie_key(m), m});
     }
     std::sort(candidates.begin(), candidates.end(), [this](const Candidate& x, const Candidate& y) {
@@ -496,24 +520,147 @@ private:
     });
     std::size_t tried_reached = 0;
     std::size_t tried_unreached = 0;
+    std::size_t searches = 0;
     for (const Candidate& c : candidates) {
-      if (c.score == kUnreached ? ++tried_unreached > kUnreachedTries : ++tried_reached > kReachedTries) continue;
+      if (c.score == kUnreached ? tried_unreached >= kUnreachedTries : tried_reached >= kReachedTries) continue;
+      if (!movable(c.module, searches)) continue;
+      ++(c.score == kUnreached ? tried_unreached : tried_reached);
       if (auto path = route(c.module)) return Found{c.module, std::move(*path)};
     }
     return std::nullopt;
   }
 
+  // Module m is not an articulation point. Decided from the articulation pass when it is current; else locally:
+  // when m's face neighbours are joined by modules inside the 3x3x3 block around m (not through m), the others
+  // stay connected without it (every component of the rest holds a neighbour of m); else by a breadth-first
+  // search without m, and after kLocalSearches of those in one round by the full pass. Exact either way.
+  bool movable(std::size_t m, std::size_t& searches) {
+    if (articulation_state_ && *articulation_state_ == state_) return articulation_[m] == 0;
+    if (neighbours_joined_locally(pos_[m])) return true;
+    if (++searches > kLocalSearches) return articulation()[m] == 0;
+    return others_connected_without(m);
+  }
+
+  bool neighbours_joined_locally(Cell v) const {
+    std::array<char, 27> held{};
+    std::array<char, 27> seen{};
+    const auto index_of = [](Cell o) { return static_cast<std::size_t>((o.z + 1) * 9 + (o.y + 1) * 3 + o.x + 1); };
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const Cell o{dx, dy, dz};
+          held[index_of(o)] = (dx != 0 || dy != 0 || dz != 0) && grid_.occupied(v + o) ? 1 : 0;
+        }
+    std::array<std::size_t, 27> stack{};
+    std::size_t top = 0;
+    std::size_t neighbours = 0;
+    for (const Cell d : kUnit) {
+      if (held[index_of(d)] == 0) continue;
+      if (neighbours++ == 0) {
+        stack[top++] = index_of(d);
+        seen[index_of(d)] = 1;
+      }
+    }
+    if (neighbours <= 1) return true;
+    while (top > 0) {
+      const std::size_t i = stack[--top];
+      const Cell c{static_cast<int>(i % 3) - 1, static_cast<int>(i / 3 % 3) - 1, static_cast<int>(i / 9) - 1};
+      for (const Cell d : kUnit) {
+        const Cell o = c + d;
+        if (std::abs(o.x) > 1 || std::abs(o.y) > 1 || std::abs(o.z) > 1) continue;
+        const std::size_t j = index_of(o);
+        if (held[j] == 0 || seen[j] != 0) continue;
+        seen[j] = 1;
+        stack[top++] = j;
+      }
+    }
+    for (const Cell d : kUnit) {
+      if (held[index_of(d)] != 0 && seen[index_of(d)] == 0) return false;
+    }
+    return true;
+  }
+
+  // Are the modules other than m connected (the whole is)? Every component of the rest holds a face neighbour of
+  // m, so one breadth-first search per neighbour runs, interleaved one expansion at a time: searches that meet
+  // join; the answer is yes when all have joined, no when a joined group runs out of cells first. Each search
+  // stops at the smaller side: a dangling branch is exhausted after its own size, and neighbours joined by a
+  // short cycle meet after a few cells, instead of a pass over all modules per question.
+  bool others_connected_without(std::size_t m) {
+    std::array<std::size_t, 6> group{};  // union-find over the searches
+    std::array<std::vector<std::size_t>, 6>& queue = bfs_queues_;
+    std::array<std::size_t, 6> head{};
+    std::size_t k = 0;
+    if (label_.size() != pos_.size()) label_.assign(pos_.size(), 0);
+    if (++label_stamp_ >= (std::numeric_limits<std::uint32_t>::max() >> 3)) {
+      std::fill(label_.begin(), label_.end(), 0);
+      label_stamp_ = 1;
+    }
+    const std::uint32_t base = label_stamp_ << 3;
+    label_[m] = base | 7;
+    for (const Cell d : kUnit) {
+      const std::int32_t w = grid_.at(pos_[m] + d);
+      if (w < 0) continue;
+      queue[k].clear();
+      queue[k].push_back(static_cast<std::size_t>(w));
+      label_[static_cast<std::size_t>(w)] = base | static_cast<std::uint32_t>(k);
+      group[k] = k;
+      ++k;
+    }
+    if (k == 0) return pos_.size() == 1;
+    const auto find = [&](std::size_t x) {
+      while (group[x] != x) x = group[x] = group[group[x]];
+      return x;
+    };
+    std::size_t groups = k;
+    while (groups > 1) {
+      for (std::size_t q = 0; q < k && groups > 1; ++q) {
+        if (head[q] == queue[q].size()) {
+          // Search q is done: its group is a component of the rest unless another search of it goes on.
+          const std::size_t root = find(q);
+          bool alive = false;
+          for (std::size_t r = 0; r < k && !alive; ++r) alive = find(r) == root && head[r] < queue[r].size();
+          if (!alive) return false;
+          continue;
+        }
+        const std::size_t x = queue[q][head[q]++];
+        for (const Cell d : kUnit) {
+          const std::int32_t w = grid_.at(pos_[x] + d);
+          if (w < 0) continue;
+          const auto wi = static_cast<std::size_t>(w);
+          const std::uint32_t l = label_[wi];
+          if ((l >> 3) != label_stamp_) {
+            label_[wi] = base | static_cast<std::uint32_t>(q);
+            queue[q].push_back(wi);
+          } else if ((l & 7) != 7) {
+            const std::size_t a = find(q);
+            const std::size_t b = find(l & 7);
+            if (a != b) {
+              group[a] = b;
+              --groups;
+            }
+          }
+        }
+      }
+    }
+    return true;
+  }
+
   // A module on a goal cell moves into an empty goal cell, if a normal round is possible afterwards.
   std::optional<Found> unlock() {
-    const std::vector<char> ap = articulation();
     flood();
     std::vector<std::pair<int, std::size_t>> order;
     for (std::size_t m = 0; m < pos_.size(); ++m) {
-      if (!ap[m] && on_goal(m)) order.emplace_back(score(m), m);
+      if (on_goal(m)) order.emplace_back(score(m), m);
     }
     std::sort(order.begin(), order.end());
-    if (order.size() > kUnlockTries) order.resize(kUnlockTries);
+    // The first kUnlockTries movable ones (articulation points ruled out lazily, as in find_round).
+    std::size_t searches = 0;
+    std::vector<std::size_t> movers;
     for (const auto& [ignored, m] : order) {
+      if (movers.size() >= kUnlockTries) break;
+      if (movable(m, searches)) movers.push_back(m);
+    }
+    for (const std::size_t m : movers) {
       auto path = route(m);
       if (!path) continue;
       const Found f{m, std::move(*path)};
@@ -607,13 +754,13 @@ private:
       const Cell from = chain[i];
       const Cell to = chain[i - 1];
       const auto m = static_cast<std::size_t>(grid_.at(from));
-      const std::vector<char> ap = articulation();
       std::optional<MoveKind> kind;
       const auto occ = [&](Cell c) { return c != from && grid_.occupied(c); };
       for_each_move(from, occ, [&](Cell t, MoveKind k) {
         if (t == to) kind = k;
       });
-      if (ap[m] || !kind) {
+      std::size_t searches = 0;
+      if (!kind || !movable(m, searches)) {
         ok = false;
         break;
       }
@@ -823,6 +970,9 @@ private:
   static constexpr std::size_t kUnreachedBudget = 512;
   static constexpr std::size_t kMaxEvictions = 4;  // per module, over the whole run
   static constexpr std::size_t kReachedTries = 8;
+  static constexpr std::size_t kLocalSearches = 8;
+  static constexpr std::size_t kFloodCandidates = 64;
+  static constexpr int kFloodSlack = 2;  // per round, before the full articulation pass
   static constexpr std::size_t kUnreachedTries = 2;
   static constexpr std::size_t kUnlockTries = 24;
   static constexpr std::size_t kHoleExits = 16;
@@ -857,6 +1007,11 @@ private:
   std::uint64_t searches_ = 0;
   std::uint64_t expansions_ = 0;  // cells expanded by the single-module searches, over the run
   std::size_t evictions_ = 0;
+  std::vector<std::uint32_t> label_;  // others_connected_without(): search per module, by stamp
+  std::uint32_t label_stamp_ = 0;
+  std::array<std::vector<std::size_t>, 6> bfs_queues_;
+  std::vector<std::uint32_t> seen_near_;  // flood(): modules off the goal passed, by stamp
+  std::uint32_t near_stamp_ = 0;
 };
 
 }  // namespace

@@ -38,8 +38,9 @@ std::string ompl_comparison(bool quick) {
   }
   const double limit = quick ? 1.0 : 3.0;
   std::string md = fmt::format(
-      "\n### OMPL's planners\n\nOMPL's control-based planners (RRT, KPIECE1, EST, SST, PDST) over (module, move) "
-      "controls with a legal-move propagator, OMPL's geometric planners (RRTConnect, PRM) routing one module at a "
+      "\n### OMPL's planners\n\nOMPL's control-based planners (RRT, KPIECE1, EST, SST, PDST) over discrete controls "
+      "that name a state's legal (module, move) pairs by rank (shortest surface routes of modules off the goal "
+      "first), each applied for 1–5 steps by a legal-move propagator, OMPL's geometric planners (RRTConnect, PRM) routing one module at a "
       "time over the surface, and ours behind OMPL's Planner API, on {} small labelled instances (6–{} modules, goal "
       "placed for the best overlap), {:.0f} s each, seed 1; every plan checked (labelled). Full benchmark: "
       "`scripts/plannerarena.sh`.\n\n| planner | solved | median moves / bound | median seconds |\n|---|---|---|---|\n",
