@@ -521,7 +521,15 @@ private:
     std::size_t tried_reached = 0;
     std::size_t tried_unreached = 0;
     std::size_t searches = 0;
+    // The tries are counted per class: functional modules whose cells are still out of reach (a snake's far end)
+    // must not use up the round before a plain module is tried.
+    int klass_now = candidates.empty() ? 0 : candidates.front().klass;
     for (const Candidate& c : candidates) {
+      if (c.klass != klass_now) {
+        klass_now = c.klass;
+        tried_reached = 0;
+        tried_unreached = 0;
+      }
       if (c.score == kUnreached ? tried_unreached >= kUnreachedTries : tried_reached >= kReachedTries) continue;
       if (!movable(c.module, searches)) continue;
       ++(c.score == kUnreached ? tried_unreached : tried_reached);
