@@ -152,3 +152,24 @@ TEST(Labelled, AGoalThatDoesNotTouchTheStartIsReachedByMarchingTheShape) {
 }
 
 }  // namespace
+
+namespace {
+
+// Issue 12: the 100-module wheel into the 100-module snake (a one-module-thick zigzag with the wheel, propel and
+// sense modules along it). The snake's far functional cells are out of reach for most of the plan; the plain
+// modules must still be tried in those rounds (greedy.cpp counts a round's tries per class), else the greedy
+// stalls with 81 modules off the goal.
+TEST(Labelled, WheelIntoSnakeAtOneHundredModulesIsPlannedWithTheBestPlacement) {
+  const Configuration start = shape("wheel", 100);
+  const Configuration goal = shape("snake", 100);
+  planning::PlanParams p;
+  p.placement = planning::Placement::best;
+  const auto r = planning::plan(start, goal, p);
+  ASSERT_EQ(r.status, planning::Status::solved) << r.note;
+  EXPECT_TRUE(r.plan.verified);
+  EXPECT_FALSE(planning::verify_labelled(start, goal, r.plan).has_value());
+  ASSERT_TRUE(r.lower_bound.has_value());
+  EXPECT_LE(r.plan.moves.size(), 2 * *r.lower_bound);
+}
+
+}  // namespace
