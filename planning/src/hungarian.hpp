@@ -19,7 +19,25 @@ inline std::optional<std::vector<std::size_t>> hungarian_until(std::size_t k, co
   std::vector<std::int64_t> u(k + 1, 0), v(k + 1, 0), minv(k + 1);
   std::vector<std::size_t> p(k + 1, 0), way(k + 1, 0);
   std::vector<char> used(k + 1);
+  // Start (as Jonker–Volgenant do) from row-minimum potentials and every row matched greedily to a free column at
+  // its minimum: the potentials are feasible and the matched pairs tight, which is all the augmenting searches
+  // below assume, and only the unmatched rows need one. On the 4000-module assignment most rows match here.
+  std::vector<char> matched(k + 1, 0);
   for (std::size_t i = 1; i <= k; ++i) {
+    if (stop()) return std::nullopt;
+    std::int64_t low = kInf;
+    for (std::size_t j = 1; j <= k; ++j) low = std::min(low, static_cast<std::int64_t>(cost(i - 1, j - 1)));
+    u[i] = low;
+    for (std::size_t j = 1; j <= k; ++j) {
+      if (p[j] == 0 && static_cast<std::int64_t>(cost(i - 1, j - 1)) == low) {
+        p[j] = i;
+        matched[i] = 1;
+        break;
+      }
+    }
+  }
+  for (std::size_t i = 1; i <= k; ++i) {
+    if (matched[i]) continue;
     if (stop()) return std::nullopt;
     p[0] = i;
     std::size_t j0 = 0;

@@ -321,3 +321,29 @@ TEST(Planning, ATenMillisecondLimitOn4000ModulesIsUndecidedAndKeptInEveryPlaceme
 }
 
 }  // namespace
+
+namespace {
+
+// The assignment's Hungarian algorithm starts from a greedy matching at the row minima (hungarian.hpp): its
+// bound must still be the exact minimum, here against every permutation on small random pairs.
+RC_GTEST_PROP(Planning, TheLowerBoundIsTheMinimumOverEveryAssignment, ()) {
+  const auto n = *rc::gen::inRange<std::size_t>(2, 8);
+  const auto seed = *rc::gen::inRange<std::uint64_t>(0, 1000000);
+  const Configuration start = Configuration::from_design(mrs::graph::random_polycube(n, seed));
+  const Cell shift{*rc::gen::inRange(-2, 3), *rc::gen::inRange(-2, 3), *rc::gen::inRange(-1, 2)};
+  std::vector<Cell> goal_cells = Configuration::from_design(mrs::graph::random_polycube(n, seed + 1)).cells();
+  for (Cell& c : goal_cells) c = c + shift;
+  const Configuration goal = Configuration::from_cells("goal", goal_cells);
+  std::vector<std::size_t> perm(n);
+  for (std::size_t i = 0; i < n; ++i) perm[i] = i;
+  const std::vector<Cell> s = start.cells();
+  long best = std::numeric_limits<long>::max();
+  do {
+    long total = 0;
+    for (std::size_t i = 0; i < n; ++i) total += planning::move_distance(s[i], goal_cells[perm[i]]);
+    best = std::min(best, total);
+  } while (std::next_permutation(perm.begin(), perm.end()));
+  RC_ASSERT(static_cast<long>(planning::min_cost_assignment(start, goal).lower_bound) == best);
+}
+
+}  // namespace
