@@ -3,7 +3,8 @@
 // reach it. A control is (module, offset): module i tries to move to cells[i] + move_offset(k), where the 18
 // offsets are the 6 unit vectors (slides) and the 12 sums d + n of perpendicular unit vectors (convex
 // transitions). In a given configuration at most one move reaches a target (lattice.hpp's for_each_move), so a
-// control names at most one legal move.
+// control names at most one legal move. The OMPL control space names these moves by their rank among a state's
+// legal moves (ompl_planner.cpp, rank_moves); this header is the move model itself.
 
 #include <cstddef>
 #include <optional>

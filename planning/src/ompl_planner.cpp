@@ -1,13 +1,16 @@
 // OMPL's own planners on lattice module moves (SPEC §5, issue 12 item 5). OMPL types stay in this file.
 //
 // The problem is an oc::SimpleSetup:
-// - state space: labelled configurations (where each start module is), distance Σ_i move_distance(a_i, b_i);
-// - control space: an oc::DiscreteControlSpace of (module, offset) pairs, 18 offsets per module (ompl_lattice.hpp);
-// - propagator: applies a control only when it is a legal move (SPEC §5: target empty, sliding-cube support or
-//   pivot, not an articulation point, connected after); otherwise the result is marked invalid, so that
+// - state space: labelled configurations (where each start module is), distance per colour the minimum-cost
+//   matching of the two states' modules under move_distance (so the distance to a goal state is the goal distance);
+// - control space: an oc::DiscreteControlSpace of 18·n values; value r names the r-th legal (module, offset) move
+//   of the state it is applied in, the moves ranked by rank_moves (shortest surface routes of modules off the goal
+//   first); applied for 1 to kMaxControlDuration steps, each step ranked anew;
+// - propagator: applies a control only when it names a legal move (SPEC §5: target empty, sliding-cube support or
+//   pivot, not an articulation point, hence connected after); otherwise the result is marked invalid, so that
 //   propagateWhileValid stops and no planner ever stores it;
-// - control sampler: state-aware, draws among the legal moves only (70 % of the time among those that lower
-//   the goal distance most), so OMPL's planners do not waste their samples on illegal controls;
+// - control sampler: state-aware, draws among the legal moves only (70 % of the time among those that follow a
+//   shortest surface route); state-free (SST's), mostly the top ranks;
 // - goal: an ob::GoalSampleableRegion whose distance is the labelled lower bound (per colour, the minimum-cost
 //   assignment under move_distance), zero exactly on the goal; its sample is the goal under the initial
 //   assignment;
