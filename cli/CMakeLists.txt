@@ -4,7 +4,7 @@ file(GLOB_RECURSE cli_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src
 add_executable(mrs ${cli_sources})
 target_include_directories(mrs PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 set(mrs_cli_layers mrs::core mrs::graph mrs::render)
-foreach(layer IN ITEMS proofs embedding decision planning clustering controller)
+foreach(layer IN ITEMS proofs embedding decision planning clustering controller campaign)
   if(TARGET mrs::${layer})
     list(APPEND mrs_cli_layers mrs::${layer})
     string(TOUPPER ${layer} upper)

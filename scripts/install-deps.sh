@@ -11,6 +11,7 @@ packages=(
   nlohmann-json3-dev libcli11-dev libfmt-dev
   libgtest-dev libgmock-dev librapidcheck-dev libbenchmark-dev
   gnuplot-nox ccache time
+  libopenmpi-dev openmpi-bin  # mrs sweep under mpirun (MRS_WITH_MPI, on when found)
   ompl-demos python3  # ompl_benchmark_statistics: OMPL benchmark logs to the Planner Arena database (tested)
 )
 

@@ -1,0 +1,86 @@
+#pragma once
+/// \file
+/// Campaign files (format `mrs-campaign-1`, SPEC §10) and their expansion into independent jobs with stable ids.
+///
+///   { "format": "mrs-campaign-1", "name": "ci-small", "kind": "embed",
+///     "params": {"sub": "contraction", "super": "polycube-tree"},              // fixed values (optional)
+///     "grid": {"sub_modules": [10, 20], "super_modules": {"from": 40, "to": 80, "step": 40},
+///              "algorithm": ["set", "fset"], "seed": {"from": 1, "to": 3}},    // an object, or a list of them
+///     "require": [["sub_modules", "<=", "super_modules"]] }                    // optional filters
+///
+/// Every grid is a Cartesian product of its axes; a list of grids is the union of their products. A job's
+/// parameters are `params` overlaid with one grid point. Every key, type and name is checked against the job
+/// kind's parameter table (job_parameters()); an error throws mrs::InputError naming the file, the JSON path
+/// (`grid[1].algorithm[2]`) and what was expected, so the tool exits 2.
+
+#include <cstddef>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace mrs::campaign {
+
+/// The job kinds a campaign can run.
+enum class JobKind { embed, plan, cluster, decide, mission, oracle_embed, oracle_plan };
+
+/// "embed", "plan", "cluster", "decide", "mission", "oracle-embed", "oracle-plan".
+[[nodiscard]] std::string to_string(JobKind kind);
+
+/// The type of one parameter's values.
+enum class ParamType {
+  integer,  ///< a whole number (ranges allowed)
+  number,   ///< a finite number (ranges allowed)
+  text,     ///< a string, optionally one of `choices`
+  boolean,
+  design,   ///< a catalogue or generator kind (string), "contraction" where allowed, or {"file": "path"}
+};
+
+/// One parameter a job kind accepts.
+struct ParamSpec {
+  std::string name;
+  ParamType type = ParamType::integer;
+  nlohmann::json default_value;        ///< null: required (or, for `time_limit`, none)
+  std::vector<std::string> choices;    ///< text only: the allowed values (empty: any)
+  double min = 0;                      ///< integer / number: smallest value
+  double max = 1e18;                   ///< integer / number: largest value
+  std::string help;                    ///< one line for the README and error messages
+};
+
+/// The parameter table of a job kind, in a fixed order.
+[[nodiscard]] const std::vector<ParamSpec>& job_parameters(JobKind kind);
+
+/// One job: its stable id and its parameters (given ones only; defaults are filled in when it runs).
+struct Job {
+  /// `KIND:k1=v1,k2=v2,...` over the given parameters sorted by name: the same job has the same id in every
+  /// expansion, whatever other values the grid holds, so `--resume` survives grid edits.
+  std::string id;
+  nlohmann::json params;   ///< object: the given parameters (design files resolved against the campaign's folder)
+  double weight = 1;       ///< a size estimate (product of the size parameters) used to start big jobs first
+};
+
+/// A parsed campaign.
+struct Campaign {
+  std::string source;      ///< file name as given (for messages)
+  std::string name;
+  JobKind kind = JobKind::embed;
+  std::vector<Job> jobs;   ///< in expansion order (grids in order; within a grid, axes by name, last fastest)
+};
+
+/// The current format string.
+inline constexpr std::string_view kCampaignFormat = "mrs-campaign-1";
+
+/// Parses campaign text. `base_dir` resolves relative design file paths. Throws mrs::InputError (`source`, JSON
+/// path, expected) for: syntax errors, a missing or wrong format, unknown keys, an unknown kind or parameter,
+/// values of the wrong type or out of range, an empty axis, an empty range or a step <= 0, a parameter both
+/// fixed and on a grid axis, a required parameter missing, two jobs with the same id, a bad `require` rule, and
+/// more than 10^8 jobs. O(jobs · parameters).
+[[nodiscard]] Campaign parse_campaign(std::string_view text, const std::string& source,
+                                      const std::string& base_dir = ".");
+/// Reads and parses a campaign file (relative design files resolve against its folder).
+[[nodiscard]] Campaign read_campaign(const std::string& path);
+
+/// The value of parameter `name` of a job, or the kind's default. Precondition: `name` is in the table.
+[[nodiscard]] nlohmann::json param(const Job& job, JobKind kind, std::string_view name);
+
+}  // namespace mrs::campaign

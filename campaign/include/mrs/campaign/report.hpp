@@ -1,0 +1,22 @@
+#pragma once
+/// \file
+/// Figures and a table from a results file (`mrs sweep --report`): per job kind, a markdown table with one row per
+/// parameter combination (seeds pooled: the mean of every counter and of the time) and SVG line charts of time,
+/// iterations, energy (embed, like the thesis' Fig. 5.8–5.10) or cliques, packets, actions and energy (cluster,
+/// like Fig. 4.3–4.6) against the size parameter, one line per algorithm or threshold pair.
+
+#include <string>
+#include <vector>
+
+namespace mrs::campaign {
+
+struct ReportSummary {
+  std::size_t lines = 0;             ///< result lines read
+  std::vector<std::string> files;    ///< files written (report.md first), relative to the folder
+};
+
+/// Reads `results` (JSON lines) and writes `report.md` and the SVG figures into `dir` (created if missing), each
+/// file atomically. Throws mrs::InputError naming the file and line for a line that is not a result line.
+ReportSummary write_report(const std::string& results, const std::string& dir);
+
+}  // namespace mrs::campaign

@@ -1,0 +1,428 @@
+// Parsing and expansion of mrs-campaign-1 files. Every check goes through JsonCursor so that each message names
+// the file, the JSON path and what was expected, as for designs.
+#include "mrs/campaign/campaign.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <set>
+
+#include "mrs/core/atomic_file.hpp"
+#include "mrs/core/error.hpp"
+#include "mrs/core/json_reader.hpp"
+#include "mrs/graph/catalogue.hpp"
+
+namespace mrs::campaign {
+namespace {
+
+using nlohmann::json;
+
+constexpr std::size_t kMaxJobs = 100'000'000;
+
+ParamSpec integer(std::string name, json def, double lo, double hi, std::string help) {
+  return {std::move(name), ParamType::integer, std::move(def), {}, lo, hi, std::move(help)};
+}
+ParamSpec number(std::string name, json def, double lo, double hi, std::string help) {
+  return {std::move(name), ParamType::number, std::move(def), {}, lo, hi, std::move(help)};
+}
+ParamSpec text(std::string name, json def, std::vector<std::string> choices, std::string help) {
+  return {std::move(name), ParamType::text, std::move(def), std::move(choices), 0, 0, std::move(help)};
+}
+ParamSpec boolean(std::string name, bool def, std::string help) {
+  return {std::move(name), ParamType::boolean, json(def), {}, 0, 0, std::move(help)};
+}
+ParamSpec design(std::string name, json def, std::string help) {
+  return {std::move(name), ParamType::design, std::move(def), {}, 0, 0, std::move(help)};
+}
+
+const std::vector<std::string> kAlgorithms{"auto", "set", "set-naive", "fset", "fset-uniform", "fset-ranked",
+                                           "exact", "spanning", "placement", "monomorphism", "stretch"};
+constexpr double kSeedMax = 9.2e18;
+
+}  // namespace
+
+std::string to_string(JobKind kind) {
+  switch (kind) {
+    case JobKind::embed: return "embed";
+    case JobKind::plan: return "plan";
+    case JobKind::cluster: return "cluster";
+    case JobKind::decide: return "decide";
+    case JobKind::mission: return "mission";
+    case JobKind::oracle_embed: return "oracle-embed";
+    case JobKind::oracle_plan: return "oracle-plan";
+  }
+  return "embed";
+}
+
+const std::vector<ParamSpec>& job_parameters(JobKind kind) {
+  static const std::map<JobKind, std::vector<ParamSpec>> tables{
+      {JobKind::embed,
+       {design("sub", "contraction", "sub-design: a kind, \"contraction\" (a seeded contraction of super: embeds by construction) or {\"file\": ...}"),
+        design("super", "polycube-tree", "super-design: a catalogue or generator kind, or {\"file\": ...}"),
+        integer("sub_modules", nullptr, 1, 100000, "modules of a generated sub-design"),
+        integer("super_modules", nullptr, 1, 100000, "modules of a generated super-design"),
+        text("algorithm", "auto", kAlgorithms, "mrs embed --algorithm"),
+        number("ts", 10.0, 0.001, 100, "FSET's Ts (percent)"),
+        integer("seed", 1, 0, kSeedMax, "seeds the designs and the algorithm"),
+        integer("node_limit", 50'000'000, 1, 1e15, "search nodes of the exact search"),
+        number("time_limit", nullptr, 0.001, 1e9, "seconds (makes answers depend on the machine's speed)"),
+        boolean("stop_after_candidates", false, "fset: stop after stage 1's candidates"),
+        boolean("necessary_conditions", true, "cheap necessary conditions may answer no first")}},
+      {JobKind::plan,
+       {design("start", "chair", "start configuration: a kind or {\"file\": ...}"),
+        design("goal", "table", "goal configuration: a kind or {\"file\": ...}"),
+        integer("modules", nullptr, 1, 100000, "modules of generated configurations"),
+        text("planner", "auto", {"auto", "astar", "greedy", "ompl"}, "mrs plan --planner"),
+        text("placement", "overlap", {"as-given", "overlap", "best"}, "goal placement"),
+        text("assignment", "mincost", {"mincost", "embedding"}, "goal assignment"),
+        text("ompl_planner", "auto", {}, "OMPL planner name (planner ompl)"),
+        integer("seed", 1, 0, kSeedMax, "seeds generated configurations and the planner"),
+        number("time_limit", nullptr, 0.001, 1e9, "seconds (makes answers depend on the machine's speed)")}},
+      {JobKind::cluster,
+       {integer("modules", nullptr, 10, 10000, "μ: modules of the Roombots chair→table→…→table sequence"),
+        integer("N", 3, 1, 1e6, "neighbour threshold"),
+        integer("T", 6, 0, 1e9, "action threshold"),
+        integer("n", 3, 1, 1000, "hops of spatial correlation"),
+        text("accounting", "protocol", {"protocol", "thesis"}, "packet accounting"),
+        text("medium", "links", {"links", "broadcast"}, "radio medium"),
+        integer("seed", 1, 0, kSeedMax, "planner seed")}},
+      {JobKind::decide,
+       {number("epsilon", 0.5, 0.0, 1e6, "storage reduction ε (every detector)"),
+        integer("periods", 10, 1, 100000, "periods of τ = 100 generated slots"),
+        integer("seed", 1, 0, kSeedMax, "generator seed")}},
+      {JobKind::mission,
+       {text("mission", "roombots", {"sensing", "roombots", "mtran"}, "built-in mission"),
+        integer("modules", 30, 10, 10000, "μ"),
+        integer("seed", 1, 0, kSeedMax, "mission seed"),
+        number("module_energy", nullptr, 0, 1e12, "initial energy per module (default: the mission's)"),
+        number("time_limit", nullptr, 0.001, 1e9, "embedding seconds per transition (speed-dependent)")}},
+      {JobKind::oracle_embed,
+       {text("family", "tree", {"tree", "lattice", "graph"}, "random trees, polycubes or graphs"),
+        integer("cases", 1000, 1, 1e9, "random pairs per job"),
+        integer("sub_max", 5, 1, 7, "largest sub-design (modules)"),
+        integer("super_max", 7, 1, 8, "largest super-design (modules)"),
+        integer("functions", 2, 0, 3, "distinct function names drawn from (grip, sense, wheel)"),
+        text("algorithm", "auto", kAlgorithms, "the algorithm checked (tree-only ones need family tree)"),
+        integer("seed", 1, 0, kSeedMax, "seeds the pairs")}},
+      {JobKind::oracle_plan,
+       {integer("cases", 100, 1, 1e9, "random start/goal pairs per job"),
+        integer("modules", 5, 2, 12, "modules of each random polycube"),
+        text("planner", "astar", {"auto", "astar", "greedy"}, "planner checked"),
+        integer("seed", 1, 0, kSeedMax, "seeds the pairs")}},
+  };
+  return tables.at(kind);
+}
+
+namespace {
+
+const ParamSpec* find_spec(JobKind kind, std::string_view name) {
+  for (const auto& s : job_parameters(kind))
+    if (s.name == name) return &s;
+  return nullptr;
+}
+
+std::string param_names(JobKind kind) {
+  std::string out;
+  for (const auto& s : job_parameters(kind)) out += (out.empty() ? "" : ", ") + s.name;
+  return out;
+}
+
+std::string fmt_range(const ParamSpec& spec) {
+  const auto show = [](double v) {
+    std::string s = std::to_string(v);
+    s.erase(s.find_last_not_of('0') + 1);
+    if (!s.empty() && s.back() == '.') s.pop_back();
+    return s;
+  };
+  return "expected " + spec.name + " from " + show(spec.min) + " to " + show(spec.max);
+}
+
+// Checks one value of parameter `spec` at `at`; returns it normalised (design files resolved).
+json check_value(const ParamSpec& spec, const JsonCursor& at, const std::string& base_dir) {
+  const json& v = at.value();
+  switch (spec.type) {
+    case ParamType::integer:
+      return json(at.as_integer(static_cast<std::int64_t>(spec.min), static_cast<std::int64_t>(spec.max)));
+    case ParamType::number: {
+      const double d = at.as_number();
+      if (d < spec.min || d > spec.max)
+        at.fail(fmt_range(spec));
+      return json(d);
+    }
+    case ParamType::boolean: return json(at.as_bool());
+    case ParamType::text: {
+      const std::string s = at.as_string();
+      if (!spec.choices.empty() && std::find(spec.choices.begin(), spec.choices.end(), s) == spec.choices.end()) {
+        std::string list;
+        for (const auto& c : spec.choices) list += (list.empty() ? "" : ", ") + c;
+        at.fail("expected one of " + list + " for " + spec.name + ", got \"" + s + "\"");
+      }
+      return json(s);
+    }
+    case ParamType::design: {
+      if (v.is_object()) {
+        at.expect_object({"file"});
+        const std::string file = at.at("file").as_string();
+        const std::filesystem::path p(file);
+        return json{{"file", p.is_absolute() ? file : (std::filesystem::path(base_dir) / p).lexically_normal().string()}};
+      }
+      if (!v.is_string()) at.fail("expected a design: a catalogue or generator kind name, or {\"file\": \"path\"}");
+      const std::string s = v.get<std::string>();
+      if (s == "contraction") {
+        if (spec.name != "sub") at.fail("\"contraction\" is only a sub-design (a contraction of the super-design)");
+        return json(s);
+      }
+      if (!graph::find_kind(s)) {
+        std::string list;
+        for (const auto& e : graph::catalogue()) list += (list.empty() ? "" : ", ") + std::string(e.name);
+        at.fail("expected a design kind (" + list + (spec.name == "sub" ? ", contraction" : "") +
+                ") or {\"file\": \"path\"}, got \"" + s + "\"");
+      }
+      return json(s);
+    }
+  }
+  return v;
+}
+
+
+// An axis: a non-empty list of values, or a range {"from", "to", "step"} of integers or numbers (inclusive).
+std::vector<json> axis_values(const ParamSpec& spec, const JsonCursor& at, const std::string& base_dir) {
+  std::vector<json> out;
+  if (at.value().is_array()) {
+    const std::size_t n = at.expect_array();
+    if (n == 0) at.fail("expected a non-empty list of values for " + spec.name);
+    for (std::size_t i = 0; i < n; ++i) out.push_back(check_value(spec, at.at(i), base_dir));
+  } else if (at.value().is_object()) {
+    if (spec.type != ParamType::integer && spec.type != ParamType::number)
+      at.fail("a range {\"from\", \"to\", \"step\"} needs a numeric parameter; " + spec.name + " takes a list");
+    at.expect_object({"from", "to", "step"});
+    const json from = check_value(spec, at.at("from"), base_dir);
+    const json to = check_value(spec, at.at("to"), base_dir);
+    json step = json(1);
+    if (auto s = at.find("step")) {
+      step = spec.type == ParamType::integer ? json(s->as_integer(1, static_cast<std::int64_t>(1e15)))
+                                             : json(s->as_number());
+      if (step.get<double>() <= 0) s->fail("expected a step greater than 0");
+    }
+    if (from.get<double>() > to.get<double>()) at.fail("expected \"from\" <= \"to\" (an empty range)");
+    if (spec.type == ParamType::integer) {
+      const auto a = from.get<std::int64_t>(), b = to.get<std::int64_t>(), st = step.get<std::int64_t>();
+      if (static_cast<double>(b - a) / static_cast<double>(st) > static_cast<double>(kMaxJobs))
+        at.fail("expected at most 10^8 values in a range");
+      for (std::int64_t x = a; x <= b; x += st) {
+        out.push_back(json(x));
+        if (b - x < st) break;
+      }
+    } else {
+      const double a = from.get<double>(), b = to.get<double>(), st = step.get<double>();
+      if ((b - a) / st > static_cast<double>(kMaxJobs)) at.fail("expected at most 10^8 values in a range");
+      // Values a + k·step, computed from k (no accumulated rounding), up to b within a relative 1e-9.
+      for (std::size_t k = 0;; ++k) {
+        const double x = a + static_cast<double>(k) * st;
+        if (x > b + 1e-9 * std::max(1.0, std::abs(b))) break;
+        out.push_back(json(x));
+      }
+    }
+  } else {
+    at.fail("expected a list of values or a range {\"from\": a, \"to\": b, \"step\": s} for " + spec.name);
+  }
+  std::set<std::string> seen;
+  for (const auto& v : out)
+    if (!seen.insert(v.dump()).second) at.fail("the value " + v.dump() + " appears twice on the axis " + spec.name);
+  return out;
+}
+
+std::string value_text(const json& v) {
+  if (v.is_string()) return v.get<std::string>();
+  if (v.is_object()) return v.at("file").get<std::string>();
+  return v.dump();
+}
+
+struct Rule {
+  std::string left, op, right;
+  std::string path;
+};
+
+bool holds(const Rule& r, const json& params, JobKind kind, const JsonCursor& root) {
+  const auto value_of = [&](const std::string& name) -> json {
+    if (params.contains(name)) return params.at(name);
+    const ParamSpec* spec = find_spec(kind, name);
+    if (spec != nullptr && !spec->default_value.is_null()) return spec->default_value;
+    root.fail("require: parameter " + name + " has no value in this job");
+  };
+  const json a = value_of(r.left);
+  json b;
+  if (find_spec(kind, r.right) != nullptr) {
+    b = value_of(r.right);
+  } else {
+    b = json::parse(r.right, nullptr, false);
+  }
+  if (!a.is_number() || !b.is_number()) {
+    if (r.op == "==") return a == b;
+    if (r.op == "!=") return a != b;
+    root.fail("require: " + r.op + " compares numbers only");
+  }
+  const double x = a.get<double>(), y = b.get<double>();
+  if (r.op == "<") return x < y;
+  if (r.op == "<=") return x <= y;
+  if (r.op == ">") return x > y;
+  if (r.op == ">=") return x >= y;
+  if (r.op == "==") return x == y;
+  return x != y;
+}
+
+double weight_of(const json& params, JobKind kind) {
+  const auto num = [&](const char* name, double def) {
+    if (params.contains(name) && params.at(name).is_number()) return params.at(name).get<double>();
+    const ParamSpec* spec = find_spec(kind, name);
+    if (spec != nullptr && spec->default_value.is_number()) return spec->default_value.get<double>();
+    return def;
+  };
+  switch (kind) {
+    case JobKind::embed: return num("sub_modules", 1) * num("super_modules", 1);
+    case JobKind::plan:
+    case JobKind::cluster:
+    case JobKind::mission: return num("modules", 30);
+    case JobKind::decide: return num("periods", 10);
+    case JobKind::oracle_embed:
+    case JobKind::oracle_plan: return num("cases", 1);
+  }
+  return 1;
+}
+
+}  // namespace
+
+Campaign parse_campaign(std::string_view text, const std::string& source, const std::string& base_dir) {
+  const json doc = parse_json(text, source);
+  const JsonCursor root(doc, source);
+  root.expect_object({"format", "name", "kind", "description", "params", "grid", "require"});
+  const JsonCursor format = root.at("format");
+  if (format.as_string() != kCampaignFormat)
+    format.fail("expected \"" + std::string(kCampaignFormat) + "\", got \"" + format.as_string() + "\"");
+  Campaign c;
+  c.source = source;
+  c.name = root.has("name") ? root.at("name").as_string() : std::string("campaign");
+  if (root.has("description")) (void)root.at("description").as_string();
+  const JsonCursor kind_at = root.at("kind");
+  const std::string kind_name = kind_at.as_string();
+  bool known = false;
+  for (const JobKind k : {JobKind::embed, JobKind::plan, JobKind::cluster, JobKind::decide, JobKind::mission,
+                          JobKind::oracle_embed, JobKind::oracle_plan}) {
+    if (to_string(k) == kind_name) {
+      c.kind = k;
+      known = true;
+    }
+  }
+  if (!known)
+    kind_at.fail("expected a job kind: embed, plan, cluster, decide, mission, oracle-embed or oracle-plan, got \"" +
+                 kind_name + "\"");
+
+  const auto spec_at = [&](const JsonCursor& at, const std::string& key) -> const ParamSpec& {
+    const ParamSpec* spec = find_spec(c.kind, key);
+    if (spec == nullptr)
+      at.fail("unknown parameter \"" + key + "\" for kind " + kind_name + " (expected one of " + param_names(c.kind) + ")");
+    return *spec;
+  };
+
+  json fixed = json::object();
+  if (auto p = root.find("params")) {
+    if (!p->value().is_object()) p->fail("expected an object of parameter values");
+    for (const auto& [key, value] : p->value().items()) {
+      const JsonCursor at = p->at(key);
+      fixed[key] = check_value(spec_at(at, key), at, base_dir);
+    }
+  }
+
+  // Grids: one object or a non-empty list of objects.
+  std::vector<JsonCursor> grids;
+  if (auto g = root.find("grid")) {
+    if (g->value().is_array()) {
+      const std::size_t n = g->expect_array();
+      if (n == 0) g->fail("expected a non-empty list of grids");
+      for (std::size_t i = 0; i < n; ++i) grids.push_back(g->at(i));
+    } else {
+      grids.push_back(*g);
+    }
+  }
+
+  std::vector<Rule> rules;
+  if (auto r = root.find("require")) {
+    const std::size_t n = r->expect_array();
+    for (std::size_t i = 0; i < n; ++i) {
+      const JsonCursor rule = r->at(i);
+      rule.expect_array(3);
+      Rule x{rule.at(std::size_t{0}).as_string(), rule.at(1).as_string(), "", rule.path()};
+      const JsonCursor rhs = rule.at(2);
+      x.right = rhs.value().is_string() && find_spec(c.kind, rhs.value().get<std::string>()) != nullptr
+                    ? rhs.value().get<std::string>()
+                    : rhs.value().dump();
+      (void)spec_at(rule.at(std::size_t{0}), x.left);
+      static const std::set<std::string> ops{"<", "<=", ">", ">=", "==", "!="};
+      if (ops.count(x.op) == 0) rule.at(1).fail("expected one of <, <=, >, >=, ==, !=");
+      rules.push_back(std::move(x));
+    }
+  }
+
+  std::set<std::string> ids;
+  const auto add_job = [&](json params, const JsonCursor& where) {
+    for (const auto& spec : job_parameters(c.kind)) {
+      if (spec.default_value.is_null() && spec.name != "time_limit" && spec.name != "module_energy" &&
+          !params.contains(spec.name))
+        where.fail("parameter " + spec.name + " has no value (give it in \"params\" or on a grid axis): " + spec.help);
+    }
+    for (const auto& rule : rules)
+      if (!holds(rule, params, c.kind, root)) return;
+    std::string id = kind_name + ":";
+    bool first = true;
+    for (const auto& [key, value] : params.items()) {  // nlohmann::json keeps keys sorted
+      id += (first ? "" : ",") + key + "=" + value_text(value);
+      first = false;
+    }
+    if (!ids.insert(id).second) where.fail("two jobs have the same parameters (" + id + ")");
+    if (c.jobs.size() >= kMaxJobs) where.fail("expected at most 10^8 jobs");
+    const double w = weight_of(params, c.kind);
+    c.jobs.push_back({std::move(id), std::move(params), w});
+  };
+
+  if (grids.empty()) add_job(fixed, root);
+  for (const JsonCursor& grid : grids) {
+    if (!grid.value().is_object()) grid.fail("expected a grid: an object of parameter axes");
+    std::vector<std::pair<std::string, std::vector<json>>> axes;
+    std::size_t product = 1;
+    for (const auto& [key, value] : grid.value().items()) {
+      const JsonCursor at = grid.at(key);
+      const ParamSpec& spec = spec_at(at, key);
+      if (fixed.contains(key)) at.fail("parameter " + key + " is both in \"params\" and on a grid axis");
+      axes.emplace_back(key, axis_values(spec, at, base_dir));
+      product *= axes.back().second.size();
+      if (product > kMaxJobs) at.fail("expected at most 10^8 jobs");
+    }
+    std::vector<std::size_t> digit(axes.size(), 0);
+    for (std::size_t n = 0; n < product; ++n) {
+      json params = fixed;
+      for (std::size_t a = 0; a < axes.size(); ++a) params[axes[a].first] = axes[a].second[digit[a]];
+      add_job(std::move(params), grid);
+      for (std::size_t a = axes.size(); a-- > 0;) {  // the last axis varies fastest
+        if (++digit[a] < axes[a].second.size()) break;
+        digit[a] = 0;
+      }
+    }
+  }
+  return c;
+}
+
+Campaign read_campaign(const std::string& path) {
+  const std::string text = read_file(path);
+  const std::filesystem::path parent = std::filesystem::path(path == "-" ? "." : path).parent_path();
+  return parse_campaign(text, source_name(path), parent.empty() ? "." : parent.string());
+}
+
+nlohmann::json param(const Job& job, JobKind kind, std::string_view name) {
+  const std::string key(name);
+  if (job.params.contains(key)) return job.params.at(key);
+  const ParamSpec* spec = find_spec(kind, name);
+  return spec != nullptr ? spec->default_value : json();
+}
+
+}  // namespace mrs::campaign

@@ -1,0 +1,556 @@
+// One job into one result line. Each kind calls the library's own entry point (embedding::decide, planning::plan,
+// clustering::run_scenario, decision::run_pipeline, controller::run_mission) and the independent checkers; the
+// oracle kinds compare with the brute-force oracle of tests/support (linked, not copied) and proofs/.
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cstdint>
+#include <exception>
+#include <filesystem>
+#include <new>
+#include <random>
+#include <set>
+
+#include "mrs/campaign/run.hpp"
+#include "mrs/clustering/scenario.hpp"
+#include "mrs/controller/mission.hpp"
+#include "mrs/core/error.hpp"
+#include "mrs/decision/pipeline.hpp"
+#include "mrs/decision/scenario.hpp"
+#include "mrs/embedding/embed.hpp"
+#include "mrs/graph/catalogue.hpp"
+#include "mrs/graph/configuration.hpp"
+#include "mrs/graph/generators.hpp"
+#include "mrs/graph/io.hpp"
+#include "mrs/planning/plan.hpp"
+#include "mrs/proofs/embedding_witness.hpp"
+#include "mrs/test_support/embedding_oracle.hpp"
+
+namespace mrs::campaign {
+namespace {
+
+using nlohmann::ordered_json;
+using graph::Design;
+using graph::ModuleId;
+
+// Random numbers whose sequence is fixed by the standard (std::mt19937_64), reduced by modulo: std::
+// distributions differ between standard libraries, and results must not.
+class Rng {
+public:
+  explicit Rng(std::uint64_t seed) : engine_(seed) {}
+  std::uint64_t next() { return engine_(); }
+  std::size_t below(std::size_t n) { return static_cast<std::size_t>(engine_() % n); }
+
+private:
+  std::mt19937_64 engine_;
+};
+
+// SplitMix64: independent seeds for case k of a job from the job's seed, so that each case reproduces alone.
+std::uint64_t mix(std::uint64_t seed, std::uint64_t k) {
+  std::uint64_t z = seed + 0x9E3779B97F4A7C15ULL * (k + 1);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  return z ^ (z >> 31);
+}
+
+double peak_rss_kib() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_maxrss);  // KiB on Linux
+}
+
+Design make_design_spec(const nlohmann::json& spec, std::size_t modules, std::uint64_t seed) {
+  if (spec.is_object()) return graph::read_design(spec.at("file").get<std::string>());
+  return graph::make_design(spec.get<std::string>(), modules, seed);
+}
+
+// A tree with exactly m1 modules that embeds in `super` by construction: a random connected piece of about
+// 1.3·m1 modules grown along super's links (a tree), then random degree-2 modules suppressed (a path of two links
+// becomes one: a topological minor) and leaves trimmed until m1 remain; labels are shuffled.
+// Precondition 1 <= m1 <= |super|, super connected.
+Design contraction_of(const Design& super, std::size_t m1, std::uint64_t seed) {
+  Rng rng(seed);
+  const std::size_t n = super.module_count();
+  const std::size_t grow = std::min(n, m1 + (m1 * 3) / 10);
+  std::vector<std::set<std::size_t>> adj(n);
+  std::vector<char> kept(n, 0);
+  std::vector<std::pair<std::size_t, std::size_t>> frontier;
+  const std::size_t start = rng.below(n);
+  std::vector<std::size_t> members{start};
+  kept[start] = 1;
+  const auto open = [&](std::size_t v) {
+    for (const ModuleId w : super.neighbours(ModuleId{static_cast<std::uint32_t>(v)}))
+      if (kept[w.index()] == 0) frontier.emplace_back(v, w.index());
+  };
+  open(start);
+  while (members.size() < grow && !frontier.empty()) {
+    const std::size_t pick = rng.below(frontier.size());
+    const auto [from, to] = frontier[pick];
+    frontier[pick] = frontier.back();
+    frontier.pop_back();
+    if (kept[to] != 0) continue;
+    kept[to] = 1;
+    members.push_back(to);
+    adj[from].insert(to);
+    adj[to].insert(from);
+    open(to);
+  }
+  if (members.size() < m1) throw InputError("embed", "sub_modules", "the super-design has fewer modules than sub_modules");
+  std::size_t alive = members.size();
+  for (std::size_t i = members.size(); i > 1; --i) std::swap(members[i - 1], members[rng.below(i)]);
+  for (const std::size_t v : members) {  // suppress degree-2 modules
+    if (alive <= m1) break;
+    if (adj[v].size() != 2) continue;
+    const std::size_t a = *adj[v].begin();
+    const std::size_t b = *adj[v].rbegin();
+    adj[a].erase(v), adj[b].erase(v), adj[a].insert(b), adj[b].insert(a);
+    adj[v].clear();
+    kept[v] = 0;
+    --alive;
+  }
+  while (alive > m1) {  // trim leaves
+    bool trimmed = false;
+    for (const std::size_t v : members) {
+      if (alive <= m1) break;
+      if (kept[v] == 0 || adj[v].size() != 1) continue;
+      adj[*adj[v].begin()].erase(v);
+      adj[v].clear();
+      kept[v] = 0;
+      --alive;
+      trimmed = true;
+    }
+    if (!trimmed) break;
+  }
+  std::vector<std::size_t> order;
+  for (const std::size_t v : members)
+    if (kept[v] != 0) order.push_back(v);
+  if (order.size() == 1 && m1 == 1) adj[order[0]].clear();
+  std::vector<std::int64_t> index(n, -1);
+  std::vector<graph::Module> mods;
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    index[order[i]] = static_cast<std::int64_t>(i);
+    graph::Module m;
+    m.label = graph::ModuleLabel(std::uint64_t{i});
+    m.functions = super.modules()[order[i]].functions;
+    mods.push_back(std::move(m));
+  }
+  std::vector<graph::Link> links;
+  for (const std::size_t v : order)
+    for (const std::size_t w : adj[v])
+      if (v < w)
+        links.push_back({ModuleId{static_cast<std::uint32_t>(index[v])}, ModuleId{static_cast<std::uint32_t>(index[w])}});
+  return Design::with_links("contraction", std::move(mods), std::move(links));
+}
+
+template <class T>
+T get(const Job& job, JobKind kind, std::string_view name) {
+  return param(job, kind, name).get<T>();
+}
+
+ordered_json answer_json(embedding::Answer a) { return embedding::to_string(a); }
+
+struct Outcome {
+  std::string status = "ok";
+  ordered_json answer;
+  ordered_json counters = ordered_json::object();
+  std::string error;
+};
+
+Outcome run_embed(const Job& job) {
+  constexpr JobKind k = JobKind::embed;
+  const auto seed = get<std::uint64_t>(job, k, "seed");
+  const auto super_modules = static_cast<std::size_t>(param(job, k, "super_modules").get<std::int64_t>());
+  const auto sub_modules = static_cast<std::size_t>(param(job, k, "sub_modules").get<std::int64_t>());
+  const Design super = make_design_spec(param(job, k, "super"), super_modules, seed);
+  const auto sub_spec = param(job, k, "sub");
+  const Design sub = sub_spec == "contraction" ? contraction_of(super, sub_modules, mix(seed, 1))
+                                              : make_design_spec(sub_spec, sub_modules, mix(seed, 2));
+  embedding::EmbedParams p;
+  p.algorithm = *embedding::algorithm_from_string(get<std::string>(job, k, "algorithm"));
+  p.ts_percent = get<double>(job, k, "ts");
+  p.seed = seed;
+  p.node_limit = get<std::uint64_t>(job, k, "node_limit");
+  if (const auto t = param(job, k, "time_limit"); !t.is_null()) p.time_limit_seconds = t.get<double>();
+  p.fset_stop_after_candidates = get<bool>(job, k, "stop_after_candidates");
+  p.necessary_conditions = get<bool>(job, k, "necessary_conditions");
+  const embedding::EmbedResult r = embedding::decide(sub, super, p);
+  Outcome o;
+  o.answer = answer_json(r.answer);
+  o.counters["sub_modules"] = sub.module_count();
+  o.counters["super_modules"] = super.module_count();
+  o.counters["algorithm"] = embedding::to_string(r.algorithm);
+  o.counters["stage"] = embedding::to_string(r.stage);
+  o.counters["iterations"] = r.stats.iterations;
+  o.counters["messages"] = r.stats.messages;
+  o.counters["energy"] = r.stats.energy;
+  o.counters["nodes"] = r.stats.nodes;
+  o.counters["exact"] = r.exact;
+  bool verified = false;
+  if (r.witness) verified = proofs::check_embedding(sub, super, *r.witness).ok;
+  o.counters["verified"] = verified;
+  if (r.stats.fset) {
+    o.counters["candidates"] = r.stats.fset->candidates;
+    o.counters["first_candidate_succeeded"] = r.stats.fset->first_candidate_succeeded;
+    o.counters["training_messages"] = r.stats.fset->training_messages;
+    o.counters["formation_iterations"] = r.stats.fset->formation_iterations;
+  }
+  if (r.answer == embedding::Answer::yes && !verified) o.status = "error", o.error = "a witness the checker rejects";
+  return o;
+}
+
+Outcome run_plan(const Job& job) {
+  constexpr JobKind k = JobKind::plan;
+  const auto seed = get<std::uint64_t>(job, k, "seed");
+  const auto modules = static_cast<std::size_t>(param(job, k, "modules").get<std::int64_t>());
+  const auto start = graph::Configuration::from_design(make_design_spec(param(job, k, "start"), modules, seed));
+  const auto goal = graph::Configuration::from_design(make_design_spec(param(job, k, "goal"), modules, mix(seed, 1)));
+  planning::PlanParams p;
+  p.planner = *planning::planner_from_string(get<std::string>(job, k, "planner"));
+  p.placement = *planning::placement_from_string(get<std::string>(job, k, "placement"));
+  p.assignment = *planning::assignment_from_string(get<std::string>(job, k, "assignment"));
+  p.ompl_planner = get<std::string>(job, k, "ompl_planner");
+  p.seed = seed;
+  if (const auto t = param(job, k, "time_limit"); !t.is_null()) p.time_limit_seconds = t.get<double>();
+  const planning::PlanResult r = planning::plan(start, goal, p);
+  Outcome o;
+  o.answer = planning::to_string(r.status);
+  o.counters["planner"] = planning::to_string(r.planner);
+  o.counters["moves"] = r.plan.moves.size();
+  if (r.lower_bound) o.counters["lower_bound"] = *r.lower_bound;
+  o.counters["expanded"] = r.stats.expanded;
+  bool verified = false;
+  if (r.status == planning::Status::solved) verified = !planning::verify_labelled(start, goal, r.plan).has_value();
+  o.counters["verified"] = verified;
+  if (r.status == planning::Status::solved && !verified) o.status = "error", o.error = "a plan the checker rejects";
+  return o;
+}
+
+Outcome run_cluster(const Job& job) {
+  constexpr JobKind k = JobKind::cluster;
+  const auto modules = static_cast<std::size_t>(param(job, k, "modules").get<std::int64_t>());
+  std::vector<clustering::ScenarioTransition> transitions;
+  auto current = graph::Configuration::from_design(graph::make_design(clustering::kRoombotsSequence[0], modules));
+  std::uint64_t moves = 0;
+  for (std::size_t t = 1; t < clustering::kRoombotsSequence.size(); ++t) {
+    const auto goal = graph::Configuration::from_design(graph::make_design(clustering::kRoombotsSequence[t], modules));
+    planning::PlanParams pp;
+    pp.placement = planning::Placement::overlap;
+    pp.seed = get<std::uint64_t>(job, k, "seed");
+    const planning::PlanResult r = planning::plan(current, goal, pp);
+    if (r.status != planning::Status::solved || !r.plan.verified) {
+      Outcome o;
+      o.status = "failed";
+      o.answer = "plan-failed";
+      o.counters["transition"] = t;
+      o.counters["note"] = r.note;
+      return o;
+    }
+    clustering::ScenarioTransition st;
+    st.from = std::string(clustering::kRoombotsSequence[t - 1]);
+    st.to = std::string(clustering::kRoombotsSequence[t]);
+    st.start = current.design();
+    for (const std::size_t a : r.plan.actions) st.actions.push_back(static_cast<std::uint32_t>(a));
+    moves += r.plan.moves.size();
+    transitions.push_back(std::move(st));
+    current = r.final_configuration;
+  }
+  const auto budget = clustering::roombots_budget(modules);
+  clustering::ScenarioParams sp;
+  sp.run.hops = static_cast<int>(get<std::int64_t>(job, k, "n"));
+  sp.run.neighbour_threshold = static_cast<int>(get<std::int64_t>(job, k, "N"));
+  sp.run.action_threshold = get<long long>(job, k, "T");
+  sp.run.energy_threshold = budget.energy_threshold;
+  sp.run.energy.accounting = get<std::string>(job, k, "accounting") == "thesis" ? clustering::Accounting::thesis
+                                                                               : clustering::Accounting::protocol;
+  sp.run.energy.medium = get<std::string>(job, k, "medium") == "broadcast" ? clustering::Medium::broadcast
+                                                                          : clustering::Medium::links;
+  sp.module_energy = budget.module_energy;
+  const clustering::ScenarioResult res = clustering::run_scenario(transitions, sp);
+  Outcome o;
+  o.answer = "simulated";
+  const double rows = static_cast<double>(res.rows.size());
+  const double mu = static_cast<double>(modules);
+  double share = 0;
+  std::uint64_t fallbacks = 0;
+  std::uint64_t packets[3] = {0, 0, 0}, actions[3] = {0, 0, 0};
+  double consumed[3] = {0, 0, 0};
+  for (const auto& row : res.rows) {
+    share += static_cast<double>(row.cliques) / mu;
+    fallbacks += row.fallback ? 1 : 0;
+    const clustering::TransitionReport* reports[3] = {&row.run, &row.vp, &row.centralised};
+    for (int p = 0; p < 3; ++p) {
+      packets[p] += reports[p]->total_sent;
+      actions[p] += reports[p]->total_actions;
+      consumed[p] += reports[p]->total_consumed;
+    }
+  }
+  o.counters["transitions"] = res.rows.size();
+  o.counters["moves"] = moves;
+  o.counters["clique_share"] = share / rows;
+  o.counters["fallbacks"] = fallbacks;
+  const char* names[3] = {"run", "vp", "centralised"};
+  for (int p = 0; p < 3; ++p) {
+    const std::string n = names[p];
+    o.counters[n + "_packets_per_module"] = static_cast<double>(packets[p]) / (mu * rows);
+    o.counters[n + "_actions_per_transition"] = static_cast<double>(actions[p]) / rows;
+    o.counters[n + "_energy"] = consumed[p];
+  }
+  return o;
+}
+
+Outcome run_decide(const Job& job) {
+  constexpr JobKind k = JobKind::decide;
+  decision::GeneratorParams g;
+  g.seed = get<std::uint64_t>(job, k, "seed");
+  g.slots = static_cast<std::size_t>(get<std::int64_t>(job, k, "periods")) * 100;
+  const decision::DecisionConfig config = decision::thesis_config(get<double>(job, k, "epsilon"));
+  const decision::Readings readings = decision::generate_sensing_stream(g);
+  const auto reports = decision::run_pipeline(decision::align_to_config(readings, config), config);
+  Outcome o;
+  ordered_json decisions = ordered_json::array();
+  std::uint64_t readings_n = 0, stored = 0, reconfigurations = 0;
+  decision::MethodBits bits;
+  for (const auto& r : reports) {
+    decisions.push_back(config.events[r.decision.event].morphology);
+    readings_n += r.readings;
+    stored += r.stored;
+    bits += r.bits;
+    reconfigurations += r.event_driven_reconfigurations;
+  }
+  o.answer = decisions;
+  o.counters["periods"] = reports.size();
+  o.counters["readings"] = readings_n;
+  o.counters["stored"] = stored;
+  o.counters["bits_raw"] = bits.raw;
+  o.counters["bits_thesis"] = bits.thesis;
+  o.counters["bits_lec"] = bits.lec;
+  o.counters["event_driven_reconfigurations"] = reconfigurations;
+  return o;
+}
+
+Outcome run_mission(const Job& job) {
+  constexpr JobKind k = JobKind::mission;
+  auto built = controller::builtin_mission(get<std::string>(job, k, "mission"),
+                                           static_cast<std::size_t>(get<std::int64_t>(job, k, "modules")),
+                                           get<std::uint64_t>(job, k, "seed"));
+  // Limits are node counts, not clocks, unless a time_limit is given: answers must not depend on the machine.
+  built.params.embed.time_limit_seconds.reset();
+  if (const auto t = param(job, k, "time_limit"); !t.is_null()) built.params.embed.time_limit_seconds = t.get<double>();
+  if (const auto e = param(job, k, "module_energy"); !e.is_null()) built.params.module_energy = e.get<double>();
+  const controller::MissionResult r = controller::run_mission(built.mission, built.params);
+  Outcome o;
+  o.answer = controller::to_string(r.status);
+  std::uint64_t transitions = 0, packets = 0, actions = 0;
+  double consumed = 0;
+  for (const auto& p : r.periods) {
+    if (!p.transition) continue;
+    ++transitions;
+    packets += p.transition->packets;
+    actions += p.transition->actions;
+    consumed += p.transition->energy_consumed;
+  }
+  o.counters["periods"] = r.periods.size();
+  o.counters["transitions"] = transitions;
+  o.counters["packets"] = packets;
+  o.counters["actions"] = actions;
+  o.counters["energy"] = consumed;
+  o.counters["verified"] = r.verified;
+  o.counters["certificates_checked"] = r.certificates_checked;
+  if (!r.failures.empty()) o.status = "error", o.error = r.failures.front();
+  return o;
+}
+
+// --- oracle campaigns ---
+
+const char* const kFunctionNames[] = {"grip", "sense", "wheel"};
+
+Design with_random_functions(const Design& d, Rng& rng, std::size_t functions, const char* name) {
+  std::vector<graph::Module> mods(d.modules().begin(), d.modules().end());
+  for (auto& m : mods) {
+    std::vector<std::string> names;
+    for (std::size_t f = 0; f < functions; ++f)
+      if (rng.below(4) == 0) names.emplace_back(kFunctionNames[f]);
+    m.functions = graph::FunctionSet(std::move(names));
+  }
+  std::vector<graph::Link> links(d.links().begin(), d.links().end());
+  return Design::with_links(name, std::move(mods), std::move(links));
+}
+
+Design random_graph(std::size_t n, Rng& rng) {
+  std::vector<graph::Module> mods(n);
+  for (std::size_t i = 0; i < n; ++i) mods[i].label = graph::ModuleLabel(std::uint64_t{i});
+  std::vector<graph::Link> links;
+  for (std::uint32_t i = 0; i < n; ++i)
+    for (std::uint32_t j = i + 1; j < n; ++j)
+      if (rng.below(5) < 2) links.push_back({{i}, {j}});
+  return Design::with_links("graph", std::move(mods), std::move(links));
+}
+
+Design random_member(const std::string& family, std::size_t n, std::size_t max_degree, Rng& rng) {
+  if (family == "tree") return graph::random_tree(n, n <= 2 ? 2 : max_degree, rng.next());
+  if (family == "lattice") return graph::random_polycube(n, rng.next());
+  return random_graph(n, rng);
+}
+
+// The oracle's plain form of a checked witness, paths in the order of sub.links().
+test_support::OracleEmbedding plain(const Design& sub, const proofs::EmbeddingWitness& w) {
+  test_support::OracleEmbedding e{w.image, {}};
+  for (const auto& link : sub.links()) {
+    std::vector<ModuleId> found;
+    for (const auto& p : w.paths) {
+      if (p.sub_a == link.a && p.sub_b == link.b) found = p.path;
+      if (p.sub_a == link.b && p.sub_b == link.a) found.assign(p.path.rbegin(), p.path.rend());
+    }
+    e.paths.push_back(std::move(found));
+  }
+  return e;
+}
+
+std::string slug(const std::string& id) {
+  std::string s;
+  for (const char c : id) s += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.') ? c : '_';
+  return s;
+}
+
+void write_pair(const JobContext& ctx, const Job& job, std::uint64_t index, const Design& a, const Design& b,
+                const char* na, const char* nb) {
+  if (ctx.failures_dir.empty()) return;
+  std::filesystem::create_directories(ctx.failures_dir);
+  const std::string stem = ctx.failures_dir + "/" + slug(job.id) + "-case" + std::to_string(index);
+  graph::write_design(a, stem + "-" + na + ".json");
+  graph::write_design(b, stem + "-" + nb + ".json");
+}
+
+Outcome run_oracle_embed(const Job& job, const JobContext& ctx) {
+  constexpr JobKind k = JobKind::oracle_embed;
+  const auto seed = get<std::uint64_t>(job, k, "seed");
+  const auto cases = get<std::uint64_t>(job, k, "cases");
+  const auto sub_max = static_cast<std::size_t>(get<std::int64_t>(job, k, "sub_max"));
+  const auto super_max = static_cast<std::size_t>(get<std::int64_t>(job, k, "super_max"));
+  const auto functions = static_cast<std::size_t>(get<std::int64_t>(job, k, "functions"));
+  const std::string family = get<std::string>(job, k, "family");
+  embedding::EmbedParams p;
+  p.algorithm = *embedding::algorithm_from_string(get<std::string>(job, k, "algorithm"));
+  std::uint64_t yes = 0, no = 0, disagreements = 0;
+  ordered_json failing = ordered_json::array();
+  for (std::uint64_t c = 0; c < cases; ++c) {
+    Rng rng(mix(seed, c));
+    const std::size_t n1 = 1 + rng.below(sub_max);
+    const std::size_t n2 = 1 + rng.below(super_max);
+    const Design sub = with_random_functions(random_member(family, n1, 3, rng), rng, functions, "sub");
+    const Design super = with_random_functions(random_member(family, n2, 4, rng), rng, functions, "super");
+    p.seed = mix(seed, c) >> 1;
+    const embedding::EmbedResult r = embedding::decide(sub, super, p);
+    const auto oracle = test_support::brute_force_embedding(sub, super);
+    bool agree = r.answer != embedding::Answer::undecided && (r.answer == embedding::Answer::yes) == oracle.has_value();
+    if (r.witness && !test_support::embedding_violation(sub, super, plain(sub, *r.witness)).empty()) agree = false;
+    if (oracle.has_value()) ++yes; else ++no;
+    if (!agree) {
+      ++disagreements;
+      if (failing.size() < 10) failing.push_back(c);
+      write_pair(ctx, job, c, sub, super, "sub", "super");
+    }
+  }
+  Outcome o;
+  o.status = disagreements == 0 ? "ok" : "disagree";
+  o.answer = disagreements == 0 ? "agree" : "disagree";
+  o.counters["cases"] = cases;
+  o.counters["yes"] = yes;
+  o.counters["no"] = no;
+  o.counters["disagreements"] = disagreements;
+  o.counters["failing_cases"] = failing;
+  return o;
+}
+
+Outcome run_oracle_plan(const Job& job, const JobContext& ctx) {
+  constexpr JobKind k = JobKind::oracle_plan;
+  const auto seed = get<std::uint64_t>(job, k, "seed");
+  const auto cases = get<std::uint64_t>(job, k, "cases");
+  const auto modules = static_cast<std::size_t>(get<std::int64_t>(job, k, "modules"));
+  planning::PlanParams p;
+  p.planner = *planning::planner_from_string(get<std::string>(job, k, "planner"));
+  p.placement = planning::Placement::overlap;
+  std::uint64_t solved = 0, failed = 0, infeasible = 0, disagreements = 0, moves = 0, bound = 0;
+  ordered_json failing = ordered_json::array();
+  for (std::uint64_t c = 0; c < cases; ++c) {
+    Rng rng(mix(seed, c));
+    const Design a = graph::random_polycube(modules, rng.next());
+    const Design b = graph::random_polycube(modules, rng.next());
+    const auto start = graph::Configuration::from_design(a);
+    const auto goal = graph::Configuration::from_design(b);
+    p.seed = rng.next() >> 1;
+    const planning::PlanResult r = planning::plan(start, goal, p);
+    bool ok = true;
+    if (r.status == planning::Status::solved) {
+      ++solved;
+      moves += r.plan.moves.size();
+      bound += r.plan.lower_bound;
+      // The independent checker (proofs::check_plan, labelled) on the original designs, and the bound.
+      ok = !planning::verify_labelled(start, goal, r.plan).has_value() && r.plan.moves.size() >= r.plan.lower_bound;
+    } else if (r.status == planning::Status::failed) {
+      ++failed;
+    } else {
+      ++infeasible;  // impossible without functions: every assignment is compatible
+      ok = false;
+    }
+    if (!ok) {
+      ++disagreements;
+      if (failing.size() < 10) failing.push_back(c);
+      write_pair(ctx, job, c, a, b, "start", "goal");
+    }
+  }
+  Outcome o;
+  o.status = disagreements == 0 ? "ok" : "disagree";
+  o.answer = disagreements == 0 ? "agree" : "disagree";
+  o.counters["cases"] = cases;
+  o.counters["solved"] = solved;
+  o.counters["failed"] = failed;
+  o.counters["infeasible"] = infeasible;
+  o.counters["moves"] = moves;
+  o.counters["lower_bound"] = bound;
+  o.counters["disagreements"] = disagreements;
+  o.counters["failing_cases"] = failing;
+  return o;
+}
+
+}  // namespace
+
+std::string run_job(const Campaign& campaign, const Job& job, const JobContext& context) {
+  const auto begin = std::chrono::steady_clock::now();
+  Outcome o;
+  try {
+    switch (campaign.kind) {
+      case JobKind::embed: o = run_embed(job); break;
+      case JobKind::plan: o = run_plan(job); break;
+      case JobKind::cluster: o = run_cluster(job); break;
+      case JobKind::decide: o = run_decide(job); break;
+      case JobKind::mission: o = run_mission(job); break;
+      case JobKind::oracle_embed: o = run_oracle_embed(job, context); break;
+      case JobKind::oracle_plan: o = run_oracle_plan(job, context); break;
+    }
+  } catch (const std::bad_alloc&) {
+    o = Outcome{"error", nullptr, ordered_json::object(), "out of memory"};
+  } catch (const std::exception& e) {
+    o = Outcome{"error", nullptr, ordered_json::object(), e.what()};
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+  ordered_json line;
+  line["id"] = job.id;
+  line["kind"] = to_string(campaign.kind);
+  line["params"] = job.params;
+  line["status"] = o.status;
+  line["answer"] = o.answer;
+  line["counters"] = o.counters;
+  if (!o.error.empty()) line["error"] = o.error;
+  line["measured"] = {{"seconds", seconds}, {"peak_rss_kib", peak_rss_kib()}};
+  return line.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
+std::string without_measured(const std::string& line) {
+  auto j = nlohmann::ordered_json::parse(line, nullptr, false);
+  if (j.is_discarded() || !j.is_object()) throw InputError("<results>", "", "expected a JSON result line");
+  j.erase("measured");
+  return j.dump();
+}
+
+}  // namespace mrs::campaign

@@ -1,0 +1,209 @@
+// Tables and figures from a results file. Seeds are pooled (means); one figure per metric (and per panel value,
+// e.g. per |M1| for embedding grids), one line per combination of the other varying parameters.
+#include "mrs/campaign/report.hpp"
+
+#include <filesystem>
+#include <fmt/format.h>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "mrs/core/atomic_file.hpp"
+#include "mrs/core/error.hpp"
+#include "mrs/render/chart.hpp"
+
+namespace mrs::campaign {
+namespace {
+
+using nlohmann::json;
+
+struct Metric {
+  std::string key;    // counters.<key>, or "seconds" for measured.seconds
+  std::string label;  // y axis
+};
+
+struct Layout {
+  std::string x;      // the size parameter on the x axis (empty: table only)
+  std::string panel;  // one figure per value (may be empty)
+  std::vector<Metric> metrics;
+};
+
+Layout layout_of(const std::string& kind) {
+  if (kind == "embed")
+    return {"super_modules", "sub_modules",
+            {{"seconds", "seconds"}, {"iterations", "iterations (rootings of S2)"}, {"energy", "energy (units)"},
+             {"messages", "messages"}}};
+  if (kind == "cluster")
+    return {"modules", "",
+            {{"clique_share", "cliques / modules (mean per transition)"},
+             {"run_packets_per_module", "RUN packets per module per transition"},
+             {"run_actions_per_transition", "actions per transition"},
+             {"run_energy", "RUN energy consumed (units)"},
+             {"vp_packets_per_module", "VP packets per module per transition"}}};
+  if (kind == "plan") return {"modules", "", {{"seconds", "seconds"}, {"moves", "moves"}}};
+  if (kind == "mission") return {"modules", "", {{"energy", "energy consumed"}, {"packets", "packets"}, {"actions", "actions"}}};
+  if (kind == "decide") return {"epsilon", "", {{"stored", "stored vectors"}, {"bits_thesis", "bits kept"}}};
+  return {"", "", {}};
+}
+
+std::optional<double> metric(const json& line, const std::string& key) {
+  if (key == "seconds") {
+    if (line.contains("measured") && line["measured"].contains("seconds")) return line["measured"]["seconds"].get<double>();
+    return std::nullopt;
+  }
+  if (line.contains("counters") && line["counters"].contains(key) && line["counters"][key].is_number())
+    return line["counters"][key].get<double>();
+  return std::nullopt;
+}
+
+std::string value_text(const json& v) {
+  if (v.is_string()) return v.get<std::string>();
+  if (v.is_object() && v.contains("file")) return v["file"].get<std::string>();
+  return v.dump();
+}
+
+std::string key_of(const json& params, const std::set<std::string>& leave_out) {
+  std::string s;
+  for (const auto& [k, v] : params.items()) {
+    if (leave_out.count(k) != 0) continue;
+    s += (s.empty() ? "" : ", ") + k + "=" + value_text(v);
+  }
+  return s.empty() ? "all" : s;
+}
+
+std::string fmt_number(double v) {
+  if (v == 0) return "0";
+  if (std::abs(v) >= 1000 || std::abs(v - std::round(v)) < 1e-9) return fmt::format("{:.0f}", v);
+  return fmt::format("{:.4g}", v);
+}
+
+std::string file_slug(const std::string& s) {
+  std::string out;
+  for (const char c : s) out += std::isalnum(static_cast<unsigned char>(c)) ? c : '-';
+  return out;
+}
+
+}  // namespace
+
+ReportSummary write_report(const std::string& results, const std::string& dir) {
+  const std::string text = read_file(results);
+  std::map<std::string, std::vector<json>> by_kind;
+  std::istringstream in(text);
+  std::string l;
+  std::size_t line_no = 0;
+  ReportSummary summary;
+  while (std::getline(in, l)) {
+    ++line_no;
+    if (l.empty()) continue;
+    json j = json::parse(l, nullptr, false);
+    if (j.is_discarded() || !j.is_object() || !j.contains("kind") || !j["kind"].is_string() || !j.contains("params") ||
+        !j["params"].is_object())
+      throw InputError(source_name(results), "line " + std::to_string(line_no),
+                       "expected a result line of mrs sweep (a JSON object with \"kind\" and \"params\")");
+    by_kind[j["kind"].get<std::string>()].push_back(std::move(j));
+    ++summary.lines;
+  }
+  std::filesystem::create_directories(dir);
+  std::string md = "# Campaign report\n\nFrom `" + results + "`: " + std::to_string(summary.lines) +
+                   " result lines. Seeds are pooled: every number is a mean over the seeds of its row. `seconds` is "
+                   "wall time (a timing field: it depends on the machine and the load).\n";
+  std::vector<std::string> svgs;
+  for (const auto& [kind, lines] : by_kind) {
+    // Which parameters vary within this kind.
+    std::map<std::string, std::set<std::string>> values;
+    for (const auto& j : lines)
+      for (const auto& [k, v] : j["params"].items()) values[k].insert(value_text(v));
+    std::set<std::string> varying;
+    for (const auto& [k, vs] : values)
+      if (vs.size() > 1) varying.insert(k);
+
+    // Table: one row per parameter combination without the seed.
+    std::vector<std::string> counters;
+    for (const auto& j : lines)
+      if (j.contains("counters"))
+        for (const auto& [k, v] : j["counters"].items())
+          if (v.is_number() && std::find(counters.begin(), counters.end(), k) == counters.end()) counters.push_back(k);
+    struct Row {
+      std::size_t jobs = 0;
+      std::map<std::string, std::size_t> answers;
+      std::map<std::string, std::pair<double, std::size_t>> sums;
+    };
+    std::map<std::string, Row> rows;
+    for (const auto& j : lines) {
+      Row& r = rows[key_of(j["params"], {"seed"})];
+      ++r.jobs;
+      const std::string status = j.value("status", std::string("?"));
+      const std::string answer = j.contains("answer") && j["answer"].is_string() ? j["answer"].get<std::string>() : status;
+      ++r.answers[status == "ok" ? answer : status];
+      for (const auto& c : counters)
+        if (auto v = metric(j, c)) r.sums[c].first += *v, ++r.sums[c].second;
+      if (auto v = metric(j, "seconds")) r.sums["seconds"].first += *v, ++r.sums["seconds"].second;
+    }
+    md += "\n## " + kind + "\n\n| parameters | jobs | answers |";
+    for (const auto& c : counters) md += " " + c + " |";
+    md += " seconds |\n|---|---|---|";
+    for (std::size_t i = 0; i <= counters.size(); ++i) md += "---|";
+    md += "\n";
+    for (const auto& [key, r] : rows) {
+      std::string answers;
+      for (const auto& [a, n] : r.answers) answers += (answers.empty() ? "" : ", ") + a + " " + std::to_string(n);
+      md += "| " + key + " | " + std::to_string(r.jobs) + " | " + answers + " |";
+      for (const auto& c : counters) {
+        const auto it = r.sums.find(c);
+        md += " " + (it == r.sums.end() ? std::string("–") : fmt_number(it->second.first / static_cast<double>(it->second.second))) + " |";
+      }
+      const auto it = r.sums.find("seconds");
+      md += " " + (it == r.sums.end() ? std::string("–") : fmt::format("{:.4g}", it->second.first / static_cast<double>(it->second.second))) + " |\n";
+    }
+
+    // Figures.
+    const Layout layout = layout_of(kind);
+    if (layout.x.empty() || values.count(layout.x) == 0) continue;
+    std::set<std::string> leave_out{"seed", layout.x, layout.panel};
+    std::set<std::string> panels;
+    for (const auto& j : lines)
+      panels.insert(layout.panel.empty() || !j["params"].contains(layout.panel) ? "" : value_text(j["params"][layout.panel]));
+    for (const Metric& m : layout.metrics) {
+      for (const std::string& panel : panels) {
+        // series -> x -> (sum, count)
+        std::map<std::string, std::map<double, std::pair<double, std::size_t>>> series;
+        for (const auto& j : lines) {
+          const auto& p = j["params"];
+          if (!layout.panel.empty() && p.contains(layout.panel) && value_text(p[layout.panel]) != panel) continue;
+          if (!p.contains(layout.x) || !p[layout.x].is_number()) continue;
+          const auto v = metric(j, m.key);
+          if (!v) continue;
+          json shown = json::object();
+          for (const auto& [k, val] : p.items())
+            if (varying.count(k) != 0 && leave_out.count(k) == 0) shown[k] = val;
+          auto& cell = series[key_of(shown, {})][p[layout.x].get<double>()];
+          cell.first += *v;
+          ++cell.second;
+        }
+        if (series.empty()) continue;
+        render::LineChart chart;
+        chart.title = kind + ": " + m.label + (panel.empty() ? "" : " (" + layout.panel + " = " + panel + ")");
+        chart.x_label = layout.x;
+        chart.y_label = m.label;
+        chart.log_y = m.key == "seconds" || m.key == "iterations" || m.key == "messages";
+        for (const auto& [name, xs] : series) {
+          render::LineSeries s{name, {}};
+          for (const auto& [x, sc] : xs) s.points.emplace_back(x, sc.first / static_cast<double>(sc.second));
+          chart.series.push_back(std::move(s));
+        }
+        const std::string file = file_slug(kind) + "-" + file_slug(m.key) +
+                                 (panel.empty() ? "" : "-" + file_slug(layout.panel) + "-" + file_slug(panel)) + ".svg";
+        write_file_atomically((std::filesystem::path(dir) / file).string(), render::line_chart_svg(chart));
+        svgs.push_back(file);
+        md += "\n![" + chart.title + "](" + file + ")\n";
+      }
+    }
+  }
+  write_file_atomically((std::filesystem::path(dir) / "report.md").string(), md);
+  summary.files.push_back("report.md");
+  for (auto& s : svgs) summary.files.push_back(std::move(s));
+  return summary;
+}
+
+}  // namespace mrs::campaign

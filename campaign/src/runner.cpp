@@ -1,0 +1,160 @@
+// The results file and the thread runner. One line is one write(2) on a descriptor opened with O_APPEND, so lines
+// never interleave and a killed process leaves at most its unfinished jobs missing (never half a line after a
+// complete one; a torn last line from a power cut is cut off by --resume).
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cerrno>
+#include <chrono>
+#include <cstring>
+#include <fstream>
+#include <mutex>
+#include <set>
+#include <thread>
+
+#include "mrs/campaign/run.hpp"
+#include "mrs/core/atomic_file.hpp"
+#include "mrs/core/error.hpp"
+#include "runner_detail.hpp"
+
+namespace mrs::campaign {
+
+std::vector<std::string> completed_ids(const std::string& path, bool truncate) {
+  std::vector<std::string> ids;
+  struct stat st{};
+  if (path == "-" || ::stat(path.c_str(), &st) != 0 || !S_ISREG(st.st_mode)) return ids;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, "", std::string("cannot read the results file: ") + std::strerror(errno));
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t complete = text.rfind('\n') == std::string::npos ? 0 : text.rfind('\n') + 1;
+  if (complete < text.size() && truncate) {
+    if (::truncate(path.c_str(), static_cast<off_t>(complete)) != 0)
+      throw InputError(path, "", std::string("cannot cut off the unfinished last line: ") + std::strerror(errno));
+  }
+  std::size_t at = 0, line = 0;
+  while (at < complete) {
+    const std::size_t end = text.find('\n', at);
+    ++line;
+    const std::string_view l(text.data() + at, end - at);
+    at = end + 1;
+    if (l.empty()) continue;
+    const auto j = nlohmann::json::parse(l, nullptr, false);
+    if (j.is_discarded() || !j.is_object() || !j.contains("id") || !j.at("id").is_string())
+      throw InputError(path, "line " + std::to_string(line), "expected a result line with an \"id\" (a JSON object)");
+    ids.push_back(j.at("id").get<std::string>());
+  }
+  return ids;
+}
+
+namespace detail {
+
+ResultsFile::ResultsFile(const std::string& path, bool resume, const std::string& campaign_source) : path_(path) {
+  if (path == "-") {
+    fd_ = STDOUT_FILENO;
+    return;
+  }
+  refuse_output_onto_input(path, {campaign_source});
+  struct stat st{};
+  const bool exists = ::stat(path.c_str(), &st) == 0;
+  if (exists && S_ISDIR(st.st_mode)) throw InputError(path, "", "is a directory; expected a results file");
+  if (exists && S_ISREG(st.st_mode) && st.st_size > 0 && !resume)
+    throw InputError(path, "", "already holds results: pass --resume to continue it, or remove it");
+  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw InputError(path, "", std::string("cannot open the results file: ") + std::strerror(errno));
+  owned_ = true;
+}
+
+ResultsFile::~ResultsFile() {
+  if (owned_) ::close(fd_);
+}
+
+void ResultsFile::append(const std::string& line) {
+  std::string data = line + '\n';
+  const char* p = data.data();
+  std::size_t left = data.size();
+  while (left > 0) {
+    const ssize_t n = ::write(fd_, p, left);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) throw InputError(path_ == "-" ? "<stdout>" : path_, "", std::string("cannot write: ") + std::strerror(errno));
+    p += n;
+    left -= static_cast<std::size_t>(n);
+  }
+}
+
+std::vector<std::size_t> pending_jobs(const Campaign& campaign, const RunOptions& options, std::size_t& skipped) {
+  std::set<std::string> done;
+  if (options.resume && options.output != "-") {
+    for (auto& id : completed_ids(options.output, true)) done.insert(std::move(id));
+  }
+  std::vector<std::size_t> order;
+  skipped = 0;
+  for (std::size_t i = 0; i < campaign.jobs.size(); ++i) {
+    if (done.count(campaign.jobs[i].id) != 0) {
+      ++skipped;
+      continue;
+    }
+    order.push_back(i);
+  }
+  // Largest first (longest-processing-time order), so that no big job starts last and the run ends evenly.
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return campaign.jobs[a].weight > campaign.jobs[b].weight; });
+  return order;
+}
+
+std::string failures_dir(const RunOptions& options) {
+  if (!options.failures_dir.empty()) return options.failures_dir;
+  return options.output == "-" ? std::string("mrs-sweep.failures") : options.output + ".failures";
+}
+
+bool line_ok(const std::string& line) { return line.find("\"status\":\"ok\"") != std::string::npos; }
+
+}  // namespace detail
+
+RunSummary run_campaign(const Campaign& campaign, const RunOptions& options) {
+  const auto begin = std::chrono::steady_clock::now();
+  detail::ResultsFile file(options.output, options.resume, campaign.source);
+  RunSummary summary;
+  summary.total = campaign.jobs.size();
+  const std::vector<std::size_t> order = detail::pending_jobs(campaign, options, summary.skipped);
+  std::size_t workers = options.jobs != 0 ? options.jobs : std::max(1u, std::thread::hardware_concurrency());
+  workers = std::max<std::size_t>(1, std::min(workers, order.size()));
+  summary.workers = workers;
+  const JobContext context{detail::failures_dir(options)};
+  std::atomic<std::size_t> next{0};
+  std::mutex lock;
+  std::exception_ptr write_error;
+  const auto work = [&] {
+    for (;;) {
+      const std::size_t k = next.fetch_add(1);
+      if (k >= order.size()) return;
+      const std::string line = run_job(campaign, campaign.jobs[order[k]], context);
+      const std::lock_guard<std::mutex> guard(lock);
+      if (write_error) return;
+      try {
+        file.append(line);
+      } catch (...) {
+        write_error = std::current_exception();
+        next = order.size();
+        return;
+      }
+      ++summary.ran;
+      if (!detail::line_ok(line)) ++summary.failed;
+      if (options.on_progress) {
+        options.on_progress({summary.ran, order.size(),
+                             std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count()});
+      }
+    }
+  };
+  std::vector<std::thread> threads;
+  for (std::size_t t = 1; t < workers; ++t) threads.emplace_back(work);
+  work();
+  for (auto& t : threads) t.join();
+  if (write_error) std::rethrow_exception(write_error);
+  summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+  return summary;
+}
+
+}  // namespace mrs::campaign

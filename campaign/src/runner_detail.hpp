@@ -1,0 +1,31 @@
+#pragma once
+// Shared by the thread runner and the MPI runner.
+#include <string>
+#include <vector>
+
+#include "mrs/campaign/run.hpp"
+
+namespace mrs::campaign::detail {
+
+/// The results file, opened for appending (see run_campaign for what is refused).
+class ResultsFile {
+public:
+  ResultsFile(const std::string& path, bool resume, const std::string& campaign_source);
+  ~ResultsFile();
+  ResultsFile(const ResultsFile&) = delete;
+  ResultsFile& operator=(const ResultsFile&) = delete;
+  /// Appends `line` and a newline with one write(2) (retried only on a short write).
+  void append(const std::string& line);
+
+private:
+  std::string path_;
+  int fd_ = -1;
+  bool owned_ = false;
+};
+
+/// Indices of the jobs still to run, largest weight first; `skipped` counts those already in the file.
+std::vector<std::size_t> pending_jobs(const Campaign& campaign, const RunOptions& options, std::size_t& skipped);
+std::string failures_dir(const RunOptions& options);
+bool line_ok(const std::string& line);
+
+}  // namespace mrs::campaign::detail
