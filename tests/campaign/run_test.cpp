@@ -124,26 +124,33 @@ TEST(CampaignRun, ResumeCutsATornLastLineAndRunsOnlyWhatIsMissing) {
 TEST(CampaignRun, AResumedRunAfterAKillHasEveryJobExactlyOnce) {
   const auto dir = scratch("kill");
   const std::string out = (dir / "r.jsonl").string();
-  const auto c = cp::read_campaign(campaign_file("oracle-embed-small"));
+  // Long enough (a few seconds) that the kill lands in the middle.
+  const std::string campaign = (dir / "c.json").string();
+  {
+    std::ofstream(campaign) << R"({"format": "mrs-campaign-1", "kind": "oracle-embed",
+        "params": {"cases": 300, "sub_max": 6, "super_max": 7}, "grid": {"family": ["tree", "lattice"], "seed": {"from": 1, "to": 12}}})";
+  }
+  const auto c = cp::read_campaign(campaign);
   const pid_t child = ::fork();
   ASSERT_GE(child, 0);
   if (child == 0) {
-    ::execl(kTool.c_str(), kTool.c_str(), "sweep", campaign_file("oracle-embed-small").c_str(), "-o", out.c_str(),
-            "--jobs", "2", "--quiet", static_cast<char*>(nullptr));
+    ::execl(kTool.c_str(), kTool.c_str(), "sweep", campaign.c_str(), "-o", out.c_str(), "--jobs", "2", "--quiet",
+            static_cast<char*>(nullptr));
     ::_exit(127);
   }
   // Kill it once a few lines are in (or after 60 s, whatever it wrote by then).
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   while (std::chrono::steady_clock::now() < deadline && lines_of(out).size() < 3)
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
   ::kill(child, SIGKILL);
   int status = 0;
   ::waitpid(child, &status, 0);
   const std::size_t before = lines_of(out).size();
+  ASSERT_GE(before, 1U);
   ASSERT_LT(before, c.jobs.size()) << "the run finished before it could be killed; the test proves nothing";
-  const auto r = mrs::test_support::run_tool(kTool, "sweep " + campaign_file("oracle-embed-small") + " -o " + out + " --resume --jobs 2");
+  const auto r = mrs::test_support::run_tool(kTool, "sweep " + campaign + " -o " + out + " --resume --jobs 2");
   ASSERT_EQ(r.code, 0) << r.output;
-  EXPECT_NE(r.output.find("already done"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(std::to_string(before) + " already done"), std::string::npos) << r.output;
   std::map<std::string, int> count;
   for (const auto& l : lines_of(out)) ++count[nlohmann::json::parse(l).at("id").get<std::string>()];
   EXPECT_EQ(count.size(), c.jobs.size());
@@ -228,7 +235,7 @@ TEST(CampaignReport, DrawsATableAndFiguresFromResults) {
   std::size_t svgs = 0;
   for (const auto& e : fs::directory_iterator(dir / "out")) svgs += e.path().extension() == ".svg" ? 1 : 0;
   EXPECT_EQ(svgs, 8U);
-  EXPECT_TRUE(fs::exists(dir / "out" / "embed-iterations-sub_modules-10.svg"));
+  EXPECT_TRUE(fs::exists(dir / "out" / "embed-iterations-sub-modules-10.svg"));
   // A results file with a broken line is an input error naming the line.
   { std::ofstream(dir / "bad.jsonl") << "{\"id\": 1, \"kind\": \"embed\", \"params\": {}}\nnot json\n"; }
   const auto bad = mrs::test_support::run_tool(kTool, "sweep --report " + (dir / "bad.jsonl").string() + " -o " + (dir / "o2").string());
