@@ -8,6 +8,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -167,8 +168,19 @@ TEST(CampaignRun, MpiRunEqualsThreadRunLineSetForLineSet) {
   const std::string campaign = campaign_file("ci-small");
   const auto threads = mrs::test_support::run_tool(kTool, "sweep " + campaign + " -o " + (dir / "threads.jsonl").string() + " --jobs 2");
   ASSERT_EQ(threads.code, 0) << threads.output;
+  // Under LeakSanitizer (the asan-ubsan preset) OpenMPI's own allocations from MPI_Init are reported at exit:
+  // suppress those libraries only, on top of the project's suppressions.
+  std::string suppressions;
+  {
+    std::ifstream ci(std::string(MRS_SOURCE_DIR) + "/.ci/lsan.supp");
+    suppressions.assign(std::istreambuf_iterator<char>(ci), std::istreambuf_iterator<char>());
+    std::ofstream(dir / "lsan.supp") << suppressions
+                                     << "\nleak:libmpi.so\nleak:libopen-pal.so\nleak:libopen-rte.so\nleak:libpmix.so\n"
+                                        "leak:libevent\nleak:libhwloc.so\nleak:mca_\n";
+  }
   // OpenMPI refuses root without both variables; --oversubscribe lets 2 ranks run on any machine.
   const auto mpi = mrs::test_support::run_tool(
+      "LSAN_OPTIONS=suppressions=" + (dir / "lsan.supp").string() + ":print_suppressions=0 "
       "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 " + mpirun,
       "-np 2 --oversubscribe " + kTool + " sweep " + campaign + " -o " + (dir / "mpi.jsonl").string());
   ASSERT_EQ(mpi.code, 0) << mpi.output;
