@@ -4,6 +4,10 @@
 #include <sys/resource.h>
 
 #include <chrono>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
 #include <cstdint>
 #include <exception>
 #include <filesystem>
@@ -225,35 +229,61 @@ Outcome run_plan(const Job& job) {
   return o;
 }
 
-Outcome run_cluster(const Job& job) {
-  constexpr JobKind k = JobKind::cluster;
-  const auto modules = static_cast<std::size_t>(param(job, k, "modules").get<std::int64_t>());
+// The Roombots sequence planned once per (μ, seed) and process: every N × T × accounting job of a grid shares it.
+// The plans are a function of (μ, seed) alone, so sharing changes no result line.
+struct PlannedSequence {
   std::vector<clustering::ScenarioTransition> transitions;
-  auto current = graph::Configuration::from_design(graph::make_design(clustering::kRoombotsSequence[0], modules));
   std::uint64_t moves = 0;
+  std::optional<std::pair<std::size_t, std::string>> failure;  // transition index and the planner's note
+};
+
+std::shared_ptr<const PlannedSequence> roombots_sequence(std::size_t modules, std::uint64_t seed) {
+  static std::mutex lock;
+  static std::map<std::pair<std::size_t, std::uint64_t>, std::shared_ptr<const PlannedSequence>> cache;
+  {
+    const std::lock_guard<std::mutex> guard(lock);
+    if (auto it = cache.find({modules, seed}); it != cache.end()) return it->second;
+  }
+  auto out = std::make_shared<PlannedSequence>();
+  auto current = graph::Configuration::from_design(graph::make_design(clustering::kRoombotsSequence[0], modules));
   for (std::size_t t = 1; t < clustering::kRoombotsSequence.size(); ++t) {
     const auto goal = graph::Configuration::from_design(graph::make_design(clustering::kRoombotsSequence[t], modules));
     planning::PlanParams pp;
     pp.placement = planning::Placement::overlap;
-    pp.seed = get<std::uint64_t>(job, k, "seed");
+    pp.seed = seed;
     const planning::PlanResult r = planning::plan(current, goal, pp);
     if (r.status != planning::Status::solved || !r.plan.verified) {
-      Outcome o;
-      o.status = "failed";
-      o.answer = "plan-failed";
-      o.counters["transition"] = t;
-      o.counters["note"] = r.note;
-      return o;
+      out->failure = std::make_pair(t, r.note);
+      break;
     }
     clustering::ScenarioTransition st;
     st.from = std::string(clustering::kRoombotsSequence[t - 1]);
     st.to = std::string(clustering::kRoombotsSequence[t]);
     st.start = current.design();
     for (const std::size_t a : r.plan.actions) st.actions.push_back(static_cast<std::uint32_t>(a));
-    moves += r.plan.moves.size();
-    transitions.push_back(std::move(st));
+    out->moves += r.plan.moves.size();
+    out->transitions.push_back(std::move(st));
     current = r.final_configuration;
   }
+  const std::lock_guard<std::mutex> guard(lock);
+  if (cache.size() > 64) cache.clear();  // bounded: a grid has a few μ values
+  return cache.emplace(std::make_pair(modules, seed), std::move(out)).first->second;
+}
+
+Outcome run_cluster(const Job& job) {
+  constexpr JobKind k = JobKind::cluster;
+  const auto modules = static_cast<std::size_t>(param(job, k, "modules").get<std::int64_t>());
+  const auto planned = roombots_sequence(modules, get<std::uint64_t>(job, k, "seed"));
+  if (planned->failure) {
+    Outcome o;
+    o.status = "failed";
+    o.answer = "plan-failed";
+    o.counters["transition"] = planned->failure->first;
+    o.counters["note"] = planned->failure->second;
+    return o;
+  }
+  const auto& transitions = planned->transitions;
+  const std::uint64_t moves = planned->moves;
   const auto budget = clustering::roombots_budget(modules);
   clustering::ScenarioParams sp;
   sp.run.hops = static_cast<int>(get<std::int64_t>(job, k, "n"));

@@ -129,9 +129,12 @@ ReportSummary write_report(const std::string& results, const std::string& dir) {
       std::map<std::string, std::size_t> answers;
       std::map<std::string, std::pair<double, std::size_t>> sums;
     };
+    std::set<std::string> constant{"seed"};
+    for (const auto& [k, vs] : values)
+      if (vs.size() <= 1) constant.insert(k);
     std::map<std::string, Row> rows;
     for (const auto& j : lines) {
-      Row& r = rows[key_of(j["params"], {"seed"})];
+      Row& r = rows[key_of(j["params"], constant)];
       ++r.jobs;
       const std::string status = j.value("status", std::string("?"));
       const std::string answer = j.contains("answer") && j["answer"].is_string() ? j["answer"].get<std::string>() : status;
@@ -140,7 +143,11 @@ ReportSummary write_report(const std::string& results, const std::string& dir) {
         if (auto v = metric(j, c)) r.sums[c].first += *v, ++r.sums[c].second;
       if (auto v = metric(j, "seconds")) r.sums["seconds"].first += *v, ++r.sums["seconds"].second;
     }
-    md += "\n## " + kind + "\n\n| parameters | jobs | answers |";
+    std::string fixed;
+    for (const auto& [k, vs] : values)
+      if (vs.size() == 1 && k != "seed") fixed += (fixed.empty() ? "" : ", ") + k + "=" + *vs.begin();
+    md += "\n## " + kind + "\n\n" + std::to_string(lines.size()) + " jobs" +
+          (fixed.empty() ? std::string() : "; the same in every job: " + fixed) + ".\n\n| parameters | jobs | answers |";
     for (const auto& c : counters) md += " " + c + " |";
     md += " seconds |\n|---|---|---|";
     for (std::size_t i = 0; i <= counters.size(); ++i) md += "---|";

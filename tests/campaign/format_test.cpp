@@ -117,9 +117,16 @@ TEST(CampaignExpansion, ShippedCampaignsParse) {
                            "oracle-plan", "missions", "decide-epsilon", "plan-catalogue"}) {
     const auto c = mrs::campaign::read_campaign(std::string(MRS_SOURCE_DIR) + "/campaigns/" + name + ".json");
     EXPECT_GT(c.jobs.size(), 0U) << name;
-    if (std::string(name) == "thesis-ch5-embedding") EXPECT_EQ(c.jobs.size(), 16U * 2 + 16U * 4);  // n_b <= n_p: 16 pairs
-    if (std::string(name) == "thesis-ch4-run") EXPECT_EQ(c.jobs.size(), 54U);
-    if (std::string(name) == "oracle-embed-1e6") EXPECT_EQ(c.jobs.size() * 1000, 1'000'000U);
+    const std::string n = name;
+    if (n == "thesis-ch5-embedding") {
+      EXPECT_EQ(c.jobs.size(), 16U * 2 + 16U * 4);  // n_b <= n_p: 16 pairs
+    }
+    if (n == "thesis-ch4-run") {
+      EXPECT_EQ(c.jobs.size(), 54U);
+    }
+    if (n == "oracle-embed-1e6") {
+      EXPECT_EQ(c.jobs.size() * 1000, 1'000'000U);
+    }
   }
 }
 

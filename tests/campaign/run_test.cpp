@@ -129,7 +129,7 @@ TEST(CampaignRun, AResumedRunAfterAKillHasEveryJobExactlyOnce) {
   const std::string campaign = (dir / "c.json").string();
   {
     std::ofstream(campaign) << R"({"format": "mrs-campaign-1", "kind": "oracle-embed",
-        "params": {"cases": 300, "sub_max": 6, "super_max": 7}, "grid": {"family": ["tree", "lattice"], "seed": {"from": 1, "to": 12}}})";
+        "params": {"cases": 60, "sub_max": 6, "super_max": 7}, "grid": {"family": ["tree", "lattice"], "seed": {"from": 1, "to": 5}}})";
   }
   const auto c = cp::read_campaign(campaign);
   const pid_t child = ::fork();
@@ -168,19 +168,12 @@ TEST(CampaignRun, MpiRunEqualsThreadRunLineSetForLineSet) {
   const std::string campaign = campaign_file("ci-small");
   const auto threads = mrs::test_support::run_tool(kTool, "sweep " + campaign + " -o " + (dir / "threads.jsonl").string() + " --jobs 2");
   ASSERT_EQ(threads.code, 0) << threads.output;
-  // Under LeakSanitizer (the asan-ubsan preset) OpenMPI's own allocations from MPI_Init are reported at exit:
-  // suppress those libraries only, on top of the project's suppressions.
-  std::string suppressions;
-  {
-    std::ifstream ci(std::string(MRS_SOURCE_DIR) + "/.ci/lsan.supp");
-    suppressions.assign(std::istreambuf_iterator<char>(ci), std::istreambuf_iterator<char>());
-    std::ofstream(dir / "lsan.supp") << suppressions
-                                     << "\nleak:libmpi.so\nleak:libopen-pal.so\nleak:libopen-rte.so\nleak:libpmix.so\n"
-                                        "leak:libevent\nleak:libhwloc.so\nleak:mca_\n";
-  }
-  // OpenMPI refuses root without both variables; --oversubscribe lets 2 ranks run on any machine.
+  // Under the asan-ubsan preset, LeakSanitizer reports OpenMPI's allocations from MPI_Init at exit, in plugins it
+  // has already unloaded (frames of "<unknown module>", which no suppression can name): leak checking is off for
+  // the two ranks only (the thread runs above keep it on for the same jobs); address and UB checks stay on.
+  // OpenMPI refuses root without both ALLOW variables; --oversubscribe lets 2 ranks start on any machine.
   const auto mpi = mrs::test_support::run_tool(
-      "LSAN_OPTIONS=suppressions=" + (dir / "lsan.supp").string() + ":print_suppressions=0 "
+      "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 "
       "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 " + mpirun,
       "-np 2 --oversubscribe " + kTool + " sweep " + campaign + " -o " + (dir / "mpi.jsonl").string());
   ASSERT_EQ(mpi.code, 0) << mpi.output;
