@@ -82,6 +82,7 @@ RunSummary run_campaign_mpi(const Campaign& campaign, const RunOptions& options)
   RunSummary summary;
   summary.total = campaign.jobs.size();
   summary.workers = static_cast<std::size_t>(size - 1);
+  summary.mpi = true;
   std::string failure;
   std::optional<InputError> open_error;
   if (rank == 0) {

@@ -84,7 +84,7 @@ const mrs::cli::CommandRegistrar kSweep{"sweep", 85, [](CLI::App& app) {
     if (!s.writer) return 0;  // an MPI worker rank: rank 0 reports
     if (!o->quiet) {
       std::fprintf(stderr, "%s: %zu jobs, %zu already done, %zu run on %zu %s in %.2f s, %zu not ok\n",
-                   campaign.name.c_str(), s.total, s.skipped, s.ran, s.workers, use_mpi ? "worker ranks" : "threads",
+                   campaign.name.c_str(), s.total, s.skipped, s.ran, s.workers, s.mpi ? "worker ranks" : "threads",
                    s.seconds, s.failed);
     }
     return 0;

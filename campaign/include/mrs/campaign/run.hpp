@@ -58,6 +58,7 @@ struct RunSummary {
   std::size_t workers = 0;   ///< threads, or MPI worker ranks
   double seconds = 0;
   bool writer = true;        ///< false on MPI ranks other than 0 (they write nothing and print nothing)
+  bool mpi = false;          ///< true when MPI ranks ran the jobs (false: threads, also for one MPI rank)
 };
 
 /// The ids already in a results file, from its complete lines (a last line without its newline, the trace of a
