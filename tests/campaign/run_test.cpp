@@ -28,12 +28,27 @@ namespace {
 namespace fs = std::filesystem;
 namespace cp = mrs::campaign;
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("mrs-campaign-test-" + std::to_string(::getpid())) / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+// A fresh folder for one test, removed when the test ends.
+class Scratch {
+public:
+  explicit Scratch(const std::string& name)
+      : path_(fs::temp_directory_path() / ("mrs-campaign-test-" + name + "-" + std::to_string(::getpid()))) {
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~Scratch() {
+    std::error_code ignored;
+    fs::remove_all(path_, ignored);
+  }
+  Scratch(const Scratch&) = delete;
+  Scratch& operator=(const Scratch&) = delete;
+  fs::path operator/(const std::string& name) const { return path_ / name; }
+
+private:
+  fs::path path_;
+};
+
+Scratch scratch(const std::string& name) { return Scratch(name); }
 
 std::vector<std::string> lines_of(const fs::path& file) {
   std::ifstream in(file);
