@@ -178,7 +178,9 @@ TEST(CampaignRun, AResumedRunAfterAKillHasEveryJobExactlyOnce) {
 
 TEST(CampaignRun, MpiRunEqualsThreadRunLineSetForLineSet) {
   const std::string mpirun = MRS_MPIRUN;
-  if (!cp::mpi_built() || mpirun.empty()) GTEST_SKIP() << "MPI is not built (" << cp::mpi_instructions() << ")";
+  if (!cp::mpi_built()) GTEST_SKIP() << "MPI is not built (" << cp::mpi_instructions() << ")";
+  if (mpirun.empty() || mpirun.find("NOTFOUND") != std::string::npos)
+    GTEST_SKIP() << "MPI is built but CMake found no mpirun (install openmpi-bin: scripts/install-deps.sh)";
   const auto dir = scratch("mpi");
   const std::string campaign = campaign_file("ci-small");
   const auto threads = mrs::test_support::run_tool(kTool, "sweep " + campaign + " -o " + (dir / "threads.jsonl").string() + " --jobs 2");
