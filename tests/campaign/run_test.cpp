@@ -222,6 +222,28 @@ TEST(CampaignOracle, OracleEmbedAgreesOnEveryFamily) {
   }
 }
 
+TEST(CampaignOracle, ADisagreementWritesAReproducibleDesignPair) {
+  // The placement stage answers yes or undecided, never no: against the oracle every no-instance is a
+  // disagreement, which is how a wrong algorithm would show.
+  const auto dir = scratch("failures");
+  const auto c = cp::parse_campaign(R"({"format": "mrs-campaign-1", "kind": "oracle-embed",
+      "params": {"cases": 30, "family": "lattice", "algorithm": "placement"}, "grid": {"seed": [5]}})", "o.json");
+  const auto j = nlohmann::json::parse(cp::run_job(c, c.jobs[0], {(dir / "failures").string()}));
+  EXPECT_EQ(j.at("status"), "disagree") << j.dump();
+  ASSERT_FALSE(j.at("counters").at("failing_cases").empty());
+  const auto first = j.at("counters").at("failing_cases")[0].get<std::uint64_t>();
+  const std::string stem = (dir / "failures").string() + "/oracle-embed_algorithm_placement_cases_30_family_lattice_seed_5-case" +
+                           std::to_string(first);
+  ASSERT_TRUE(fs::exists(stem + "-sub.json")) << stem;
+  ASSERT_TRUE(fs::exists(stem + "-super.json"));
+  // The pair is an ordinary design pair: mrs embed decides it (0 yes, 1 no), and placement alone does not.
+  const auto full = mrs::test_support::run_tool(kTool, "embed " + stem + "-sub.json " + stem + "-super.json");
+  EXPECT_TRUE(full.code == 0 || full.code == 1) << full.output;
+  const auto placement =
+      mrs::test_support::run_tool(kTool, "embed --algorithm placement " + stem + "-sub.json " + stem + "-super.json");
+  EXPECT_EQ(placement.code, 3) << placement.output;
+}
+
 TEST(CampaignOracle, OraclePlanChecksEverySolvedPlan) {
   const auto c = cp::parse_campaign(R"({"format": "mrs-campaign-1", "kind": "oracle-plan",
       "params": {"cases": 10, "modules": 4}, "grid": {"planner": ["astar", "greedy"]}})", "o.json");
