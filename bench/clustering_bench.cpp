@@ -13,6 +13,7 @@
 
 #include <random>
 
+#include "mrs/core/random.hpp"
 #include "mrs/clustering/run.hpp"
 #include "mrs/clustering/simulation.hpp"
 #include "mrs/graph/catalogue.hpp"
@@ -32,11 +33,9 @@ Instance make_instance(bool chair, std::size_t modules) {
   Instance in;
   in.design = chair ? mrs::graph::make_design("chair", modules) : mrs::graph::random_polycube(modules, 7);
   std::mt19937_64 rng(modules);
-  std::uniform_int_distribution<std::uint32_t> actions(0, 12);
-  std::uniform_int_distribution<int> energy(0, 20);
-  for (std::size_t i = 0; i < modules; ++i) {
-    in.state.actions.push_back(actions(rng));
-    in.state.residual_energy.push_back(18.0 + energy(rng) * 0.5);  // 18..28, around I = 14 and above
+  for (std::size_t i = 0; i < modules; ++i) {  // mrs::uniform_int: the same instance with every standard library
+    in.state.actions.push_back(static_cast<std::uint32_t>(mrs::uniform_int(rng, 0, 12)));
+    in.state.residual_energy.push_back(18.0 + static_cast<double>(mrs::uniform_int(rng, 0, 20)) * 0.5);  // 18..28
   }
   in.params.energy_threshold = 14.0;
   return in;

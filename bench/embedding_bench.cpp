@@ -28,6 +28,7 @@
 #include <tuple>
 #include <vector>
 
+#include "mrs/core/random.hpp"
 #include "mrs/embedding/embed.hpp"
 #include "mrs/graph/generators.hpp"
 
@@ -48,7 +49,7 @@ Design contraction_of(const Design& super, std::size_t m1, std::uint64_t seed) {
   std::vector<std::set<std::size_t>> adj(n);
   std::vector<char> kept(n, 0);
   std::vector<std::pair<std::size_t, std::size_t>> frontier;
-  const std::size_t start = std::uniform_int_distribution<std::size_t>(0, n - 1)(rng);
+  const std::size_t start = mrs::uniform_index(rng, n);
   std::vector<std::size_t> members{start};
   kept[start] = 1;
   const auto open = [&](std::size_t v) {
@@ -58,7 +59,7 @@ Design contraction_of(const Design& super, std::size_t m1, std::uint64_t seed) {
   };
   open(start);
   while (members.size() < grow && !frontier.empty()) {
-    const std::size_t pick = std::uniform_int_distribution<std::size_t>(0, frontier.size() - 1)(rng);
+    const std::size_t pick = mrs::uniform_index(rng, frontier.size());
     const auto [from, to] = frontier[pick];
     frontier[pick] = frontier.back();
     frontier.pop_back();
@@ -70,7 +71,7 @@ Design contraction_of(const Design& super, std::size_t m1, std::uint64_t seed) {
     open(to);
   }
   std::size_t alive = members.size();
-  std::shuffle(members.begin(), members.end(), rng);
+  mrs::shuffle(members.begin(), members.end(), rng);
   for (const std::size_t v : members) {  // suppress degree-2 modules
     if (alive <= m1) break;
     if (adj[v].size() != 2) continue;
@@ -98,7 +99,7 @@ Design contraction_of(const Design& super, std::size_t m1, std::uint64_t seed) {
   for (const std::size_t v : members) {
     if (kept[v] != 0) order.push_back(v);
   }
-  std::shuffle(order.begin(), order.end(), rng);
+  mrs::shuffle(order.begin(), order.end(), rng);
   std::vector<std::uint32_t> index(n, 0);
   std::vector<mrs::graph::Module> modules;
   for (const std::size_t v : order) {

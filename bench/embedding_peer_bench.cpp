@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "../embedding/src/exact_search.hpp"
+#include "mrs/core/random.hpp"
 #include "mrs/test_support/design_generators.hpp"
 
 namespace {
@@ -33,7 +34,7 @@ std::vector<ts::DesignPair> batch(std::size_t n) {
     if (i % 4 < 2) {
       pair.sub = ts::random_minor_of(pair.super, rng, max_sub);
     } else {
-      const std::size_t k = std::uniform_int_distribution<std::size_t>(2, max_sub)(rng);
+      const std::size_t k = static_cast<std::size_t>(mrs::uniform_int(rng, 2, static_cast<std::int64_t>(max_sub)));
       pair.sub = ts::with_random_functions(ts::random_sparse_design(rng, k, k / 4), rng, 0.1);
     }
     pairs.push_back(std::move(pair));

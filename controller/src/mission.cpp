@@ -1,5 +1,6 @@
 // The system controller's loop (SPEC §6). Every step calls the layer that owns it; this file only sequences
-// them, checks every certificate with proofs/ and keeps the energy ledger.
+// them, checks the certificates that no layer below has checked (RUN's clusters; embedding witnesses and plans
+// are checked by the gates of decide() and plan()) and keeps the energy ledger.
 #include "mrs/controller/mission.hpp"
 
 #include <algorithm>
@@ -14,8 +15,6 @@
 #include "mrs/decision/io.hpp"
 #include "mrs/decision/scenario.hpp"
 #include "mrs/graph/catalogue.hpp"
-#include "mrs/proofs/embedding_witness.hpp"
-#include "mrs/proofs/plan_checker.hpp"
 
 namespace mrs::controller {
 
@@ -204,12 +203,13 @@ MissionResult run_mission(const Mission& mission, const MissionParams& params) {
         t.embedding_note = er.note;
         t.embedding_stats = er.stats;
         if (er.answer == embedding::Answer::yes) {
+          // decide() gates every yes through proofs::check_embedding on these same two designs and answers
+          // undecided when the check fails, so a yes here is a witness already checked once: counted, not
+          // re-checked (a second run of the same checker on the same input could not disagree).
           ++result.certificates_checked;
-          const proofs::CheckResult check =
-              er.witness ? proofs::check_embedding(goal.design(), current.design(), *er.witness)
-                         : proofs::CheckResult{false, "a yes without a witness"};
-          t.embedding_checked = check.ok;
-          if (!check.ok) fail("period " + std::to_string(p) + ": embedding witness rejected: " + check.reason);
+          t.embedding_checked = er.witness.has_value();
+          t.witness = er.witness;
+          if (!er.witness) fail("period " + std::to_string(p) + ": an embedding yes without a witness");
         }
       }
 
@@ -228,11 +228,12 @@ MissionResult run_mission(const Mission& mission, const MissionParams& params) {
       } else {
         t.moves = pr.plan.moves.size();
         t.lower_bound = pr.plan.lower_bound;
+        // plan() gates every solved plan through proofs::check_plan on (current, raw_goal) with the placement and
+        // assignment it states, and fails rather than return one the checker rejects: one check, counted here.
         ++result.certificates_checked;
-        const proofs::PlanCheckResult check = proofs::check_plan(current, raw_goal, pr.plan.placement, pr.plan.assignment,
-                                                                   planning::to_steps(pr.plan), pr.plan.actions);
-        t.plan_checked = check.ok;
-        if (!check.ok) fail("period " + std::to_string(p) + ": plan rejected: " + check.reason);
+        t.plan_checked = pr.plan.verified;
+        if (!pr.plan.verified) fail("period " + std::to_string(p) + ": a solved plan that plan() did not verify");
+        t.plan = pr.plan;
 
         clustering::ModuleState state;
         state.residual_energy = ledger.residual;

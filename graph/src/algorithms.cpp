@@ -10,6 +10,7 @@
 
 #include "boost_view.hpp"
 #include "mrs/core/assert.hpp"
+#include "mrs/core/random.hpp"
 
 namespace mrs::graph {
 
@@ -74,9 +75,10 @@ Design random_spanning_tree(const Design& design, std::uint64_t seed) {
   MRS_ASSERT(is_connected(design), "random_spanning_tree needs a connected design");
   const auto g = detail::to_boost(design);
   std::mt19937_64 rng(seed);
-  const std::size_t root = static_cast<std::size_t>(rng() % design.module_count());
+  const std::size_t root = mrs::uniform_index(rng, design.module_count());
   std::vector<std::size_t> predecessor(design.module_count());
-  // Wilson's algorithm: a uniformly random spanning tree, as predecessors towards the root.
+  // Wilson's algorithm: a uniformly random spanning tree, as predecessors towards the root. Boost draws its random
+  // out-edges with Boost.Random's own uniform_int, which does not depend on the standard library.
   boost::random_spanning_tree(g, rng,
                               boost::root_vertex(root).predecessor_map(boost::make_iterator_property_map(
                                   predecessor.begin(), boost::get(boost::vertex_index, g))));

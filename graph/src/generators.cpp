@@ -5,6 +5,7 @@
 #include <unordered_set>
 
 #include "mrs/core/assert.hpp"
+#include "mrs/core/random.hpp"
 #include "mrs/graph/algorithms.hpp"
 
 namespace mrs::graph {
@@ -16,14 +17,8 @@ std::vector<Module> numbered_modules(std::size_t n) {
   return modules;
 }
 
-// A uniform integer in [0, bound): unbiased and identical on every platform (std::uniform_int_distribution is not
-// specified bit-for-bit, and generated designs must not depend on the standard library).
-std::size_t below(std::mt19937_64& rng, std::size_t bound) {
-  const std::uint64_t limit = UINT64_MAX - UINT64_MAX % bound;
-  std::uint64_t draw = rng();
-  while (draw >= limit) draw = rng();
-  return static_cast<std::size_t>(draw % bound);
-}
+// Random choices go through mrs::uniform_index (core/random.hpp): generated designs must not depend on the
+// standard library, and std::uniform_int_distribution is not specified bit-for-bit.
 
 }  // namespace
 
@@ -43,7 +38,7 @@ Design random_tree(std::size_t modules, std::size_t max_degree, std::uint64_t se
   std::vector<Link> links;
   links.reserve(modules);
   for (std::size_t i = 1; i < modules; ++i) {
-    const std::size_t pick = below(rng, open.size());
+    const std::size_t pick = mrs::uniform_index(rng, open.size());
     const std::size_t parent = open[pick];
     links.push_back({ModuleId{static_cast<std::uint32_t>(parent)}, ModuleId{static_cast<std::uint32_t>(i)}});
     if (++degree[parent] >= max_degree) {
@@ -75,7 +70,7 @@ Design random_polycube(std::size_t modules, std::uint64_t seed) {
   add(Cell{0, 0, 0});
   in_frontier.erase(Cell{0, 0, 0});
   while (cells.size() < modules) {
-    const std::size_t pick = below(rng, frontier.size());
+    const std::size_t pick = mrs::uniform_index(rng, frontier.size());
     const Cell chosen = frontier[pick];
     frontier[pick] = frontier.back();
     in_frontier[frontier[pick]] = pick;

@@ -8,6 +8,7 @@
 #include <random>
 
 #include "instances.hpp"
+#include "mrs/core/random.hpp"
 #include "mrs/clustering/scenario.hpp"
 #include "mrs/clustering/simulation.hpp"
 #include "mrs/graph/generators.hpp"
@@ -343,7 +344,7 @@ Shuffled shuffle(const mrs::graph::Design& design, std::uint64_t seed) {
   std::vector<std::uint32_t> old_of_new(n);
   std::iota(old_of_new.begin(), old_of_new.end(), 0U);
   std::mt19937_64 rng(seed);
-  std::shuffle(old_of_new.begin(), old_of_new.end(), rng);
+  mrs::shuffle(old_of_new.begin(), old_of_new.end(), rng);
   Shuffled s;
   s.new_of_old.assign(n, 0);
   std::vector<mrs::graph::Module> modules;

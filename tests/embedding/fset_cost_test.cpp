@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
+#include <utility>
+
 #include "mrs/core/error.hpp"
 #include "mrs/embedding/embed.hpp"
 #include "mrs/graph/generators.hpp"
@@ -72,11 +75,24 @@ TEST(Fset, TheSameSeedGivesTheSameWorkAndWitness) {
   p.ts_percent = 5;
   p.seed = 42;
   const EmbedResult a = decide(sub, super, p);
+  // Runs with other seeds in between: nothing but the seed may carry the random choices (no global engine).
+  std::set<std::pair<std::uint64_t, std::uint64_t>> work;  // (iterations, messages) per seed
+  work.emplace(a.stats.iterations, a.stats.messages);
+  for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+    EmbedParams other = p;
+    other.seed = seed;
+    const EmbedResult r = decide(sub, super, other);
+    ASSERT_EQ(r.answer, Answer::yes) << "seed " << seed;
+    work.emplace(r.stats.iterations, r.stats.messages);
+  }
   const EmbedResult b = decide(sub, super, p);
-  ASSERT_EQ(a.answer, b.answer);
+  ASSERT_EQ(a.answer, Answer::yes);
+  ASSERT_EQ(b.answer, Answer::yes);
   EXPECT_EQ(a.stats.iterations, b.stats.iterations);
   EXPECT_EQ(a.stats.messages, b.stats.messages);
   EXPECT_EQ(a.witness, b.witness);
+  // ... and the seed does choose: some other seed takes another amount of work.
+  EXPECT_GT(work.size(), 1U);
 }
 
 TEST(Fset, TrainingSampleSizeMustBeAPercentage) {

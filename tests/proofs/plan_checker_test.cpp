@@ -45,14 +45,21 @@ TEST(PlanChecker, AcceptsALegalSlide) {
   EXPECT_TRUE(r.ok) << r.reason;
 }
 
+// Each illegal-move case below breaks exactly one of check_plan's rules (the others hold: the module exists and
+// is at its origin, the target is empty, the move is geometrically legal, the others stay connected without the
+// mover, the goal is what the move would give) and asserts that the checker names that rule. A legal move always
+// ends touching a support or pivot, so "disconnected after the move" cannot be broken alone and has no case.
+
 TEST(PlanChecker, RejectsASlideWithoutSupport) {
-  // A line of two: the end cannot slide sideways, no face to slide along.
-  const auto start = cells({{0, 0, 0}, {1, 0, 0}});
-  const auto goal = cells({{1, 1, 0}, {1, 0, 0}});
+  // Module 0 is a leaf at (0,0,0) hanging from (-1,0,0); it slides to (0,1,0), next to (0,1,1), but no side of
+  // the slide has both supports: -x has (-1,0,0) but not (-1,1,0); +z has (0,1,1) but not (0,0,1).
+  const auto start = cells({{0, 0, 0}, {-1, 0, 0}, {-1, 0, 1}, {-1, 1, 1}, {0, 1, 1}});
+  const auto goal = cells({{0, 1, 0}, {-1, 0, 0}, {-1, 0, 1}, {-1, 1, 1}, {0, 1, 1}});
   const std::vector<PlanStep> steps{{ModuleId{0}, {0, 0, 0}, {0, 1, 0}, StepKind::slide}};
   const auto r = check_plan(start, goal, steps);
   EXPECT_FALSE(r.ok);
-  EXPECT_EQ(r.failed_step, 0U);
+  EXPECT_EQ(r.failed_step, std::optional<std::size_t>{0});
+  EXPECT_NE(r.reason.find("no legal slide from (0, 0, 0) to (0, 1, 0)"), std::string::npos) << r.reason;
 }
 
 TEST(PlanChecker, AcceptsAConvexTransitionOverAPivot) {
@@ -65,44 +72,68 @@ TEST(PlanChecker, AcceptsAConvexTransitionOverAPivot) {
 }
 
 TEST(PlanChecker, RejectsAConvexTransitionThroughAnOccupiedCorner) {
-  const auto start = cells({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 2, 0}, {1, 2, 0}});
-  const auto goal = cells({{1, 1, 0}, {1, 0, 0}, {0, 1, 0}, {0, 2, 0}, {1, 2, 0}});
-  // (1,1,0) is reachable from (0,0,0) only via a convex move whose both corners (1,0,0), (0,1,0) are full.
+  // (1,1,0) is reachable from (0,0,0) only by a convex transition, and both of its corners (1,0,0) and (0,1,0)
+  // are full. The corners are joined over the top ((1,0,1) (1,1,1) (0,1,1)), so module 0 is no articulation
+  // point, and at (1,1,0) it would touch three modules.
+  const std::vector<Cell> rest{{1, 0, 0}, {0, 1, 0}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
+  std::vector<Cell> before{{0, 0, 0}};
+  std::vector<Cell> after{{1, 1, 0}};
+  before.insert(before.end(), rest.begin(), rest.end());
+  after.insert(after.end(), rest.begin(), rest.end());
   const std::vector<PlanStep> steps{{ModuleId{0}, {0, 0, 0}, {1, 1, 0}, StepKind::convex}};
-  EXPECT_FALSE(check_plan(start, goal, steps).ok);
+  const auto r = check_plan(cells(before), cells(after), steps);
+  EXPECT_FALSE(r.ok);
+  EXPECT_EQ(r.failed_step, std::optional<std::size_t>{0});
+  EXPECT_NE(r.reason.find("no legal convex transition from (0, 0, 0) to (1, 1, 0)"), std::string::npos) << r.reason;
+  // The control: with the corner (0,1,0) empty (and the top still joining everything) the same move is legal.
+  const std::vector<Cell> open_before{{0, 0, 0}, {1, 0, 0}, {1, 0, 1}, {1, 1, 1}};
+  const std::vector<Cell> open_after{{1, 1, 0}, {1, 0, 0}, {1, 0, 1}, {1, 1, 1}};
+  EXPECT_TRUE(check_plan(cells(open_before), cells(open_after), steps).ok);
 }
 
 TEST(PlanChecker, RejectsMovingAnArticulationPoint) {
-  // Line of three along x with a module on top of the middle; the middle one holds the ends together.
-  const auto start = cells({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {1, 1, 0}, {2, 1, 0}});
-  // Middle (1,0,0) slides down to (1,-1,0)? Needs supports; instead try sliding it in z: (1,0,1) with supports
-  // (0,0,0)/(0,0,1)? Not occupied, so test a legal-looking move of an articulation point: module 0 of a chain.
-  const auto chain = cells({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {2, 1, 0}, {1, 1, 0}, {0, 1, 1}});
-  (void)start;
-  // In the chain, (1,1,0) links (2,1,0) and nothing else... build a clear case instead: a U shape.
+  // A U: (1,0,0) is the bottom middle, the only link between the two arms. Its slide to (1,1,0) along the
+  // supports (0,0,0)-(0,1,0) is geometrically legal, the target is empty, and at (1,1,0) it would join both
+  // arms again: only the articulation rule is broken.
   const auto u = cells({{0, 1, 0}, {0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {2, 1, 0}});
-  // (1,0,0) is the bottom middle: removing it splits the U. Sliding it to (1,1,0) along (0,*)? Its supports
-  // would be (0,0,0)-(0,1,0) with n = -x: a legal slide geometrically, but it is an articulation point.
   const auto goal = cells({{0, 1, 0}, {0, 0, 0}, {1, 1, 0}, {2, 0, 0}, {2, 1, 0}});
   const std::vector<PlanStep> steps{{ModuleId{2}, {1, 0, 0}, {1, 1, 0}, StepKind::slide}};
   const auto r = check_plan(u, goal, steps);
   EXPECT_FALSE(r.ok);
-  EXPECT_NE(r.reason.find("disconnected without"), std::string::npos) << r.reason;
-  (void)chain;
+  EXPECT_EQ(r.failed_step, std::optional<std::size_t>{0});
+  EXPECT_NE(r.reason.find("the other modules are disconnected without the moving module at (1, 0, 0)"),
+            std::string::npos)
+      << r.reason;
 }
 
 TEST(PlanChecker, RejectsAnOccupiedTarget) {
-  const auto start = cells(kL);
+  // A 2x2 square: module 0 at (0,0,0) "slides" onto (1,0,0) along the supports (0,1,0)-(1,1,0); no module of a
+  // square is an articulation point; only the target is wrong.
+  const auto start = cells({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}});
   const std::vector<PlanStep> steps{{ModuleId{0}, {0, 0, 0}, {1, 0, 0}, StepKind::slide}};
-  EXPECT_FALSE(check_plan(start, start, steps).ok);
+  const auto r = check_plan(start, start, steps);
+  EXPECT_FALSE(r.ok);
+  EXPECT_EQ(r.failed_step, std::optional<std::size_t>{0});
+  EXPECT_NE(r.reason.find("target (1, 0, 0) is occupied"), std::string::npos) << r.reason;
 }
 
 TEST(PlanChecker, RejectsAWrongOrigin) {
+  // The legal slide of AcceptsALegalSlide, with the wrong origin stated.
   const auto start = cells(kL);
   const std::vector<PlanStep> steps{{ModuleId{0}, {5, 0, 0}, {0, 1, 0}, StepKind::slide}};
   const auto r = check_plan(start, cells({{0, 1, 0}, {1, 0, 0}, {1, 1, 0}}), steps);
   EXPECT_FALSE(r.ok);
-  EXPECT_NE(r.reason.find("not at the stated origin"), std::string::npos);
+  EXPECT_EQ(r.failed_step, std::optional<std::size_t>{0});
+  EXPECT_NE(r.reason.find("not at the stated origin"), std::string::npos) << r.reason;
+}
+
+TEST(PlanChecker, RejectsAModuleThatDoesNotExist) {
+  const auto start = cells(kL);
+  const std::vector<PlanStep> steps{{ModuleId{3}, {0, 0, 0}, {0, 1, 0}, StepKind::slide}};
+  const auto r = check_plan(start, cells({{0, 1, 0}, {1, 0, 0}, {1, 1, 0}}), steps);
+  EXPECT_FALSE(r.ok);
+  EXPECT_EQ(r.failed_step, std::optional<std::size_t>{0});
+  EXPECT_NE(r.reason.find("module id 3 does not exist"), std::string::npos) << r.reason;
 }
 
 TEST(PlanChecker, RejectsAFinalConfigurationOtherThanTheGoal) {
@@ -111,21 +142,28 @@ TEST(PlanChecker, RejectsAFinalConfigurationOtherThanTheGoal) {
   const auto r = check_plan(start, goal, {});
   EXPECT_FALSE(r.ok);
   EXPECT_FALSE(r.failed_step.has_value());
+  EXPECT_NE(r.reason.find("misses 1 goal cells"), std::string::npos) << r.reason;
 }
 
 TEST(PlanChecker, RejectsWrongActionCounts) {
   const auto start = cells(kL);
   const auto goal = cells({{0, 1, 0}, {1, 0, 0}, {1, 1, 0}});
   const std::vector<PlanStep> steps{{ModuleId{0}, {0, 0, 0}, {0, 1, 0}, StepKind::slide}};
-  EXPECT_FALSE(check_plan(start, goal, steps, std::vector<std::size_t>{0, 1, 0}).ok);
-  EXPECT_FALSE(check_plan(start, goal, steps, std::vector<std::size_t>{1, 0}).ok);
+  const auto wrong = check_plan(start, goal, steps, std::vector<std::size_t>{0, 1, 0});
+  EXPECT_FALSE(wrong.ok);
+  EXPECT_NE(wrong.reason.find("module 0 is stated to make 0 moves but makes 1"), std::string::npos) << wrong.reason;
+  const auto short_list = check_plan(start, goal, steps, std::vector<std::size_t>{1, 0});
+  EXPECT_FALSE(short_list.ok);
+  EXPECT_NE(short_list.reason.find("action counts name 2 modules"), std::string::npos) << short_list.reason;
 }
 
 TEST(PlanChecker, RejectsAStatedKindThatDoesNotMatchTheMove) {
   const auto start = cells(kL);
   const auto goal = cells({{0, 1, 0}, {1, 0, 0}, {1, 1, 0}});
   const std::vector<PlanStep> steps{{ModuleId{0}, {0, 0, 0}, {0, 1, 0}, StepKind::convex}};
-  EXPECT_FALSE(check_plan(start, goal, steps).ok);
+  const auto r = check_plan(start, goal, steps);
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.reason.find("no legal convex transition"), std::string::npos) << r.reason;
 }
 
 TEST(PlanChecker, RejectsDifferentModuleCounts) {
@@ -271,6 +309,151 @@ RC_GTEST_PROP(PlanChecker, AgreesWithABruteForceOracleOnRandomStepSequences, ())
     RC_ASSERT(r.failed_step == first_bad);
   } else {
     RC_ASSERT(r.ok);
+  }
+}
+
+// --- Mutation properties ------------------------------------------------------------------------------------------
+// A random legal plan (every step chosen among the moves the oracle above allows) is accepted; the same plan with
+// one step altered in one way is rejected at that step, for the rule the alteration breaks. Alterations are
+// chosen so that the checker's earlier rules still hold at that step (it checks, in order: the module exists,
+// it is at the origin, the target is empty, the move is legal, the mover is no articulation point).
+
+struct LegalPlan {
+  std::vector<Cell> start;                  // per module
+  std::vector<PlanStep> steps;
+  std::vector<std::vector<Cell>> before;  // before[k]: every module's cell before step k
+  std::vector<Cell> final_cells;
+  std::vector<std::size_t> actions;
+};
+
+LegalPlan gen_legal_plan() {
+  const std::vector<Cell> units{{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  std::vector<Cell> grown{{0, 0, 0}};
+  const auto size = *rc::gen::inRange<std::size_t>(2, 10);
+  while (grown.size() < size) {  // every draw adds a cell: pick one of the free face neighbours
+    std::vector<Cell> free;
+    for (const Cell c : grown) {
+      for (const Cell d : units) {
+        if (std::find(grown.begin(), grown.end(), c + d) == grown.end() &&
+            std::find(free.begin(), free.end(), c + d) == free.end()) {
+          free.push_back(c + d);
+        }
+      }
+    }
+    grown.push_back(free[*rc::gen::inRange<std::size_t>(0, free.size())]);
+  }
+  LegalPlan plan;
+  plan.start = grown;
+  plan.actions.assign(grown.size(), 0);
+  std::vector<Cell> where = grown;
+  const auto length = *rc::gen::inRange<std::size_t>(1, 10);
+  for (std::size_t k = 0; k < length; ++k) {
+    const std::set<Cell> now(where.begin(), where.end());
+    std::vector<PlanStep> legal;
+    for (std::size_t m = 0; m < where.size(); ++m) {
+      for (const Cell d : units) {
+        if (oracle_valid(now, where[m], where[m] + d, StepKind::slide)) {
+          legal.push_back({ModuleId{static_cast<std::uint32_t>(m)}, where[m], where[m] + d, StepKind::slide});
+        }
+        for (const Cell n : units) {
+          const Cell to = where[m] + d + n;
+          if (d.x * n.x + d.y * n.y + d.z * n.z == 0 && !(d == n) && oracle_valid(now, where[m], to, StepKind::convex) &&
+              std::none_of(legal.begin(), legal.end(), [&](const PlanStep& s) {
+                return s.module.index() == m && s.to == to && s.kind == StepKind::convex;
+              })) {
+            legal.push_back({ModuleId{static_cast<std::uint32_t>(m)}, where[m], to, StepKind::convex});
+          }
+        }
+      }
+    }
+    if (legal.empty()) break;
+    const PlanStep step = legal[*rc::gen::inRange<std::size_t>(0, legal.size())];
+    plan.before.push_back(where);
+    plan.steps.push_back(step);
+    where[step.module.index()] = step.to;
+    ++plan.actions[step.module.index()];
+  }
+  plan.final_cells = where;
+  return plan;
+}
+
+RC_GTEST_PROP(PlanCheckerMutations, ARandomLegalPlanIsAccepted, ()) {
+  const LegalPlan plan = gen_legal_plan();
+  const auto r = check_plan(cells(plan.start), cells(plan.final_cells), plan.steps, plan.actions);
+  RC_ASSERT(r.ok);
+}
+
+RC_GTEST_PROP(PlanCheckerMutations, OneAlteredStepIsRejectedAtThatStepForTheRuleItBreaks, ()) {
+  const LegalPlan plan = gen_legal_plan();
+  RC_PRE(!plan.steps.empty());
+  const auto k = *rc::gen::inRange<std::size_t>(0, plan.steps.size());
+  std::vector<PlanStep> steps = plan.steps;
+  PlanStep& s = steps[k];
+  const std::vector<Cell>& where = plan.before[k];
+  const std::set<Cell> occupied(where.begin(), where.end());
+  std::string expected;
+  switch (*rc::gen::element(0, 1, 2, 3, 4)) {  // element: uniform, where inRange favours small values
+    case 0:  // a module id that does not exist
+      s.module = ModuleId{static_cast<std::uint32_t>(where.size() + *rc::gen::inRange<std::size_t>(0, 3))};
+      expected = "does not exist";
+      break;
+    case 1: {  // another origin than where the module is
+      const Cell shift{*rc::gen::inRange(1, 4), *rc::gen::inRange(-3, 4), *rc::gen::inRange(-3, 4)};
+      s.from = s.from + shift;
+      expected = "not at the stated origin";
+      break;
+    }
+    case 2: {  // a target some other module stands on
+      std::vector<Cell> others;
+      for (std::size_t i = 0; i < where.size(); ++i) {
+        if (i != s.module.index()) others.push_back(where[i]);
+      }
+      s.to = others[*rc::gen::inRange<std::size_t>(0, others.size())];
+      expected = "is occupied";
+      break;
+    }
+    case 3:  // the other kind: a slide's target is one unit away, a convex transition's is diagonal
+      s.kind = s.kind == StepKind::slide ? StepKind::convex : StepKind::slide;
+      expected = s.kind == StepKind::slide ? "no legal slide" : "no legal convex transition";
+      break;
+    default: {  // an empty target that no single move reaches (two or more cells along one axis further)
+      const int far = *rc::gen::inRange(2, 5);
+      const Cell axis = std::vector<Cell>{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}[*rc::gen::inRange<std::size_t>(0, 3)];
+      Cell to = s.from + Cell{axis.x * far, axis.y * far, axis.z * far};
+      while (occupied.contains(to)) to = to + axis;
+      s.to = to;
+      expected = "no legal";
+      break;
+    }
+  }
+  RC_TAG(expected);
+  // The goal is what the original plan builds: only the altered step is wrong.
+  const auto r = check_plan(cells(plan.start), cells(plan.final_cells), steps, plan.actions);
+  RC_ASSERT(!r.ok);
+  RC_ASSERT(r.failed_step == std::optional<std::size_t>{k});
+  RC_ASSERT(r.reason.find(expected) != std::string::npos);
+}
+
+RC_GTEST_PROP(PlanCheckerMutations, AWrongActionCountOrAMissingLastStepIsRejectedForThePlan, ()) {
+  const LegalPlan plan = gen_legal_plan();
+  RC_PRE(!plan.steps.empty());
+  const auto start = cells(plan.start);
+  const auto goal = cells(plan.final_cells);
+  if (*rc::gen::arbitrary<bool>()) {
+    std::vector<std::size_t> actions = plan.actions;
+    actions[*rc::gen::inRange<std::size_t>(0, actions.size())] += *rc::gen::inRange<std::size_t>(1, 3);
+    const auto r = check_plan(start, goal, plan.steps, actions);
+    RC_ASSERT(!r.ok);
+    RC_ASSERT(!r.failed_step.has_value());
+    RC_ASSERT(r.reason.find("is stated to make") != std::string::npos);
+  } else {
+    // Every step moves a module from a full cell to an empty one, so without the last one a goal cell is missed.
+    std::vector<PlanStep> steps = plan.steps;
+    steps.pop_back();
+    const auto r = check_plan(start, goal, steps);
+    RC_ASSERT(!r.ok);
+    RC_ASSERT(!r.failed_step.has_value());
+    RC_ASSERT(r.reason.find("misses") != std::string::npos);
   }
 }
 

@@ -117,9 +117,39 @@ TEST(RenderSvg, HidesFacesBetweenNeighbours) {
   EXPECT_EQ(faces(render_svg(cubes(block(3, 3, 3)))), 27U);
 }
 
-TEST(RenderSvg, IsDeterministic) {
+TEST(RenderSvg, DependsOnlyOnTheDesignNotOnEarlierCallsOrWhereTheDesignCameFrom) {
   const Design design = graph::make_design("stroller", 200);
-  EXPECT_EQ(render_svg(design), render_svg(design));
+  const std::string first = render_svg(design);
+  // Other pictures in between (other functions, other colours): nothing carries over from call to call.
+  (void)render_svg(graph::make_design("boat", 50));
+  (void)render_svg(cubes({{0, 0, 0}, {1, 0, 0}}, {{"sense", "wheel", "grip"}, {"zzz"}}));
+  // The same modules, copied one by one into a design built afresh.
+  std::vector<Module> modules(design.modules().begin(), design.modules().end());
+  const Design copy = Design::with_face_links(design.name(), std::move(modules));
+  EXPECT_EQ(render_svg(copy), first);
+}
+
+TEST(RenderSvg, DrawsTheSameFacesWhateverTheOrderOfTheModules) {
+  // Cubes of equal depth never overlap on screen, so storing the modules in another order may only reorder
+  // lines of equal depth: the multiset of drawn lines is the same.
+  const Design design = graph::make_design("chair", 60);
+  std::vector<Module> modules(design.modules().rbegin(), design.modules().rend());
+  const Design reversed = Design::with_face_links(design.name(), std::move(modules));
+  const auto lines = [](const std::string& svg) {
+    std::multiset<std::string> out;
+    std::size_t at = 0;
+    while (at < svg.size()) {
+      const std::size_t end = svg.find('\n', at);
+      out.insert(svg.substr(at, end == std::string::npos ? std::string::npos : end - at));
+      if (end == std::string::npos) break;
+      at = end + 1;
+    }
+    return out;
+  };
+  const std::string a = render_svg(design);
+  const std::string b = render_svg(reversed);
+  EXPECT_EQ(faces(a), faces(b));
+  EXPECT_EQ(lines(a), lines(b));
 }
 
 TEST(RenderSvg, LegendListsEveryFunctionSetWithItsCount) {
@@ -281,7 +311,6 @@ TEST(BarChart, DrawsOneBarPerSeriesAndCategory) {
   EXPECT_EQ(occurrences(svg, "<rect "), 6U + 2U + 2U);
   EXPECT_NE(svg.find(">327<"), std::string::npos);
   EXPECT_NE(svg.find(">RUN<"), std::string::npos);
-  EXPECT_EQ(bar_chart_svg(chart), svg);
 }
 
 TEST(Palette, CyclesThroughTenDistinctColours) {

@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "mrs/core/assert.hpp"
+#include "mrs/core/random.hpp"
 
 namespace mrs::test_support {
 namespace {
@@ -17,11 +18,46 @@ using graph::ModuleId;
 
 ModuleId id_of(std::size_t i) { return ModuleId{static_cast<std::uint32_t>(i)}; }
 
-std::size_t uniform(std::mt19937_64& rng, std::size_t low, std::size_t high) {  // inclusive
-  return std::uniform_int_distribution<std::size_t>(low, high)(rng);
-}
+// Every random choice of the generators goes through a Choices: either a seeded engine (through core/random.hpp,
+// the same numbers with every standard library) for fixed-seed loops and fuzzers, or rapidcheck's own picks, so
+// that a failing property shrinks the design itself (fewer modules, simpler family, fewer functions) rather
+// than a seed whose neighbours are unrelated designs.
+class Choices {
+public:
+  virtual ~Choices() = default;
+  /// A value in [low, high] (inclusive); shrinks towards low.
+  virtual std::size_t uniform(std::size_t low, std::size_t high) = 0;
+  /// True with probability p; shrinks towards false.
+  virtual bool coin(double p) = 0;
+};
 
-bool coin(std::mt19937_64& rng, double p) { return std::bernoulli_distribution(p)(rng); }
+class EngineChoices final : public Choices {
+public:
+  explicit EngineChoices(std::mt19937_64& rng) : rng_(rng) {}
+  std::size_t uniform(std::size_t low, std::size_t high) override {
+    return low + mrs::uniform_index(rng_, high - low + 1);
+  }
+  bool coin(double p) override { return mrs::bernoulli(rng_, p); }
+
+private:
+  std::mt19937_64& rng_;
+};
+
+// Only usable inside rc::gen::exec (each pick is a shrinkable value of the generated case).
+class RapidcheckChoices final : public Choices {
+public:
+  std::size_t uniform(std::size_t low, std::size_t high) override {
+    return *rc::gen::inRange(low, high + 1);
+  }
+  bool coin(double p) override {
+    // A pick in [0, 1000) shrinks towards 0, which is false unless p is (almost) 1.
+    const int pick = *rc::gen::inRange(0, 1000);
+    return static_cast<double>(pick) >= (1.0 - p) * 1000.0;
+  }
+};
+
+std::size_t uniform(Choices& c, std::size_t low, std::size_t high) { return c.uniform(low, high); }
+bool coin(Choices& c, double p) { return c.coin(p); }
 
 std::vector<Module> plain_modules(std::size_t n) {
   std::vector<Module> modules(n);
@@ -37,14 +73,26 @@ Design from_link_set(std::string name, std::vector<Module> modules, const std::s
 
 }  // namespace
 
-Design random_tree_design(std::mt19937_64& rng, std::size_t n) {
+Design permuted(const Design& design, const std::vector<std::size_t>& permutation) {
+  const std::size_t n = design.module_count();
+  MRS_ASSERT(permutation.size() == n, "permutation size");
+  std::vector<Module> modules(n);
+  for (std::size_t i = 0; i < n; ++i) modules[permutation[i]] = design.modules()[i];
+  std::vector<Link> links;
+  for (const auto& l : design.links()) links.push_back(Link{id_of(permutation[l.a.index()]), id_of(permutation[l.b.index()])});
+  return Design::with_links(design.name(), std::move(modules), std::move(links));
+}
+
+namespace {
+
+Design random_tree_design_from(Choices& rng, std::size_t n) {
   MRS_ASSERT(n >= 1, "a tree needs a module");
   std::set<std::pair<std::size_t, std::size_t>> links;
   for (std::size_t i = 1; i < n; ++i) links.emplace(uniform(rng, 0, i - 1), i);
   return from_link_set("tree", plain_modules(n), links);
 }
 
-Design random_sparse_design(std::mt19937_64& rng, std::size_t n, std::size_t extra_links, bool connected) {
+Design random_sparse_design_from(Choices& rng, std::size_t n, std::size_t extra_links, bool connected) {
   MRS_ASSERT(n >= 1, "a design needs a module");
   std::set<std::pair<std::size_t, std::size_t>> links;
   for (std::size_t i = 1; i < n; ++i) {
@@ -60,22 +108,31 @@ Design random_sparse_design(std::mt19937_64& rng, std::size_t n, std::size_t ext
   return from_link_set("sparse", plain_modules(n), links);
 }
 
-Design random_polycube_design(std::mt19937_64& rng, std::size_t n, bool planar) {
+Design random_polycube_design_from(Choices& rng, std::size_t n, bool planar) {
   MRS_ASSERT(n >= 1, "a polycube needs a cell");
   std::vector<Cell> cells{Cell{0, 0, 0}};
   std::set<Cell> taken{Cell{0, 0, 0}};
   const std::size_t directions = planar ? 4 : 6;
+  // Each step picks one of the free (cell, direction) slots, so every pick adds a cell (a shrinking rapidcheck
+  // run that sets picks to 0 still terminates).
   while (cells.size() < n) {
-    const Cell from = cells[uniform(rng, 0, cells.size() - 1)];
-    const Cell to = from + graph::kDirections[uniform(rng, 0, directions - 1)];
-    if (taken.insert(to).second) cells.push_back(to);
+    std::vector<Cell> free;
+    for (const Cell& from : cells) {
+      for (std::size_t d = 0; d < directions; ++d) {
+        const Cell to = from + graph::kDirections[d];
+        if (taken.count(to) == 0) free.push_back(to);
+      }
+    }
+    const Cell to = free[uniform(rng, 0, free.size() - 1)];
+    taken.insert(to);
+    cells.push_back(to);
   }
   auto modules = plain_modules(n);
   for (std::size_t i = 0; i < n; ++i) modules[i].cell = cells[i];
   return Design::with_face_links("polycube", std::move(modules));
 }
 
-Design with_random_functions(const Design& design, std::mt19937_64& rng, double p) {
+Design with_random_functions_from(const Design& design, Choices& rng, double p) {
   std::vector<Module> modules(design.modules().begin(), design.modules().end());
   for (auto& m : modules) {
     std::vector<std::string> names;
@@ -88,24 +145,14 @@ Design with_random_functions(const Design& design, std::mt19937_64& rng, double 
   return Design::with_links(design.name(), std::move(modules), std::move(links));
 }
 
-Design permuted(const Design& design, const std::vector<std::size_t>& permutation) {
-  const std::size_t n = design.module_count();
-  MRS_ASSERT(permutation.size() == n, "permutation size");
-  std::vector<Module> modules(n);
-  for (std::size_t i = 0; i < n; ++i) modules[permutation[i]] = design.modules()[i];
-  std::vector<Link> links;
-  for (const auto& l : design.links()) links.push_back(Link{id_of(permutation[l.a.index()]), id_of(permutation[l.b.index()])});
-  return Design::with_links(design.name(), std::move(modules), std::move(links));
-}
-
-std::vector<std::size_t> random_permutation(std::mt19937_64& rng, std::size_t n) {
+std::vector<std::size_t> random_permutation_from(Choices& rng, std::size_t n) {
   std::vector<std::size_t> p(n);
   for (std::size_t i = 0; i < n; ++i) p[i] = i;
-  std::shuffle(p.begin(), p.end(), rng);
+  for (std::size_t i = n; i > 1; --i) std::swap(p[i - 1], p[uniform(rng, 0, i - 1)]);  // Fisher–Yates
   return p;
 }
 
-Design random_minor_of(const Design& super, std::mt19937_64& rng, std::size_t max_modules) {
+Design random_minor_of_from(const Design& super, Choices& rng, std::size_t max_modules) {
   MRS_ASSERT(max_modules >= 1 && !super.empty(), "minor of an empty design");
   const std::size_t n = super.module_count();
   // Adjacency as sets; functions as name vectors. Vertices are removed by marking.
@@ -171,32 +218,69 @@ Design random_minor_of(const Design& super, std::mt19937_64& rng, std::size_t ma
     }
   }
   const Design minor = from_link_set("minor", std::move(modules), links);
-  return permuted(minor, random_permutation(rng, minor.module_count()));
+  return permuted(minor, random_permutation_from(rng, minor.module_count()));
 }
 
-DesignPair random_design_pair(std::mt19937_64& rng, std::size_t max_sub, std::size_t max_super) {
+DesignPair random_design_pair_from(Choices& rng, std::size_t max_sub, std::size_t max_super) {
   MRS_ASSERT(max_sub >= 1 && max_super >= 1, "pair sizes");
   const auto draw = [&](std::size_t max_n, std::size_t family) -> Design {
     const std::size_t n = uniform(rng, 1, max_n);
     switch (family) {
-      case 0: return random_tree_design(rng, n);
-      case 1: return random_polycube_design(rng, n, coin(rng, 0.5));
-      default: return random_sparse_design(rng, n, uniform(rng, 0, n), coin(rng, 0.85));
+      case 0: return random_tree_design_from(rng, n);
+      case 1: return random_polycube_design_from(rng, n, coin(rng, 0.5));
+      default: return random_sparse_design_from(rng, n, uniform(rng, 0, n), coin(rng, 0.85));
     }
   };
   static const char* const kFamilies[] = {"tree", "polycube", "sparse"};
   const std::size_t family_super = uniform(rng, 0, 2);
   DesignPair pair;
-  pair.super = with_random_functions(draw(max_super, family_super), rng, 0.4);
+  pair.super = with_random_functions_from(draw(max_super, family_super), rng, 0.4);
   if (coin(rng, 0.5)) {
-    pair.sub = random_minor_of(pair.super, rng, max_sub);
+    pair.sub = random_minor_of_from(pair.super, rng, max_sub);
     pair.family = std::string("minor of ") + kFamilies[family_super];
   } else {
     const std::size_t family_sub = uniform(rng, 0, 2);
-    pair.sub = with_random_functions(draw(max_sub, family_sub), rng, 0.15);
+    pair.sub = with_random_functions_from(draw(max_sub, family_sub), rng, 0.15);
     pair.family = std::string(kFamilies[family_sub]) + " in " + kFamilies[family_super];
   }
   return pair;
+}
+
+}  // namespace
+
+Design random_tree_design(std::mt19937_64& rng, std::size_t n) {
+  EngineChoices c(rng);
+  return random_tree_design_from(c, n);
+}
+
+Design random_sparse_design(std::mt19937_64& rng, std::size_t n, std::size_t extra_links, bool connected) {
+  EngineChoices c(rng);
+  return random_sparse_design_from(c, n, extra_links, connected);
+}
+
+Design random_polycube_design(std::mt19937_64& rng, std::size_t n, bool planar) {
+  EngineChoices c(rng);
+  return random_polycube_design_from(c, n, planar);
+}
+
+Design with_random_functions(const Design& design, std::mt19937_64& rng, double p) {
+  EngineChoices c(rng);
+  return with_random_functions_from(design, c, p);
+}
+
+std::vector<std::size_t> random_permutation(std::mt19937_64& rng, std::size_t n) {
+  EngineChoices c(rng);
+  return random_permutation_from(c, n);
+}
+
+Design random_minor_of(const Design& super, std::mt19937_64& rng, std::size_t max_modules) {
+  EngineChoices c(rng);
+  return random_minor_of_from(super, c, max_modules);
+}
+
+DesignPair random_design_pair(std::mt19937_64& rng, std::size_t max_sub, std::size_t max_super) {
+  EngineChoices c(rng);
+  return random_design_pair_from(c, max_sub, max_super);
 }
 
 std::string describe(const Design& design) {
@@ -220,17 +304,18 @@ std::ostream& operator<<(std::ostream& out, const DesignPair& pair) {
   return out << pair.family << ": sub " << describe(pair.sub) << " / super " << describe(pair.super);
 }
 
+// The rapidcheck generators make every choice a rapidcheck pick (RapidcheckChoices), so counterexamples shrink.
 rc::Gen<Design> gen_small_design(std::size_t max_modules) {
-  return rc::gen::map(rc::gen::arbitrary<std::uint64_t>(), [max_modules](std::uint64_t seed) {
-    std::mt19937_64 rng(seed);
-    return random_design_pair(rng, max_modules, max_modules).super;
+  return rc::gen::exec([max_modules] {
+    RapidcheckChoices c;
+    return random_design_pair_from(c, max_modules, max_modules).super;
   });
 }
 
 rc::Gen<DesignPair> gen_design_pair(std::size_t max_sub, std::size_t max_super) {
-  return rc::gen::map(rc::gen::arbitrary<std::uint64_t>(), [max_sub, max_super](std::uint64_t seed) {
-    std::mt19937_64 rng(seed);
-    return random_design_pair(rng, max_sub, max_super);
+  return rc::gen::exec([max_sub, max_super] {
+    RapidcheckChoices c;
+    return random_design_pair_from(c, max_sub, max_super);
   });
 }
 

@@ -7,6 +7,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "mrs/core/random.hpp"
 #include "mrs/graph/catalogue.hpp"
 #include "mrs/graph/generators.hpp"
 #include "mrs/graph/rotation.hpp"
@@ -30,7 +31,7 @@ Design planted_super(std::size_t n, std::uint64_t seed) {
 
 /// The modules of a random connected piece of `shape` with `k` modules (random growth from a random module).
 std::vector<ModuleId> random_piece(const Design& shape, std::size_t k, std::mt19937_64& rng) {
-  std::vector<ModuleId> piece{ModuleId{static_cast<std::uint32_t>(rng() % shape.module_count())}};
+  std::vector<ModuleId> piece{ModuleId{static_cast<std::uint32_t>(mrs::uniform_index(rng, shape.module_count()))}};
   std::set<ModuleId> in{piece.front()};
   std::vector<std::pair<ModuleId, ModuleId>> frontier;
   const auto open = [&](ModuleId m) {
@@ -38,7 +39,7 @@ std::vector<ModuleId> random_piece(const Design& shape, std::size_t k, std::mt19
   };
   open(piece.front());
   while (piece.size() < k && !frontier.empty()) {
-    const std::size_t pick = rng() % frontier.size();
+    const std::size_t pick = mrs::uniform_index(rng, frontier.size());
     const ModuleId to = frontier[pick].second;
     frontier[pick] = frontier.back();
     frontier.pop_back();
@@ -53,7 +54,7 @@ std::vector<ModuleId> random_piece(const Design& shape, std::size_t k, std::mt19
 /// ids shuffled (so that no solver is helped by the order of the super's ids).
 Design piece_design(const Design& super, std::vector<ModuleId> piece, const graph::Placement& placement,
                     std::mt19937_64& rng) {
-  std::shuffle(piece.begin(), piece.end(), rng);
+  mrs::shuffle(piece.begin(), piece.end(), rng);
   std::vector<graph::Module> modules;
   for (const ModuleId m : piece) {
     graph::Module module;
@@ -61,7 +62,7 @@ Design piece_design(const Design& super, std::vector<ModuleId> piece, const grap
     module.cell = placement.apply(*super.module(m).cell);
     std::vector<std::string> kept;
     for (const auto& f : super.module(m).functions.names()) {
-      if (rng() % 4 != 0) kept.push_back(f);
+      if (mrs::uniform_index(rng, 4) != 0) kept.push_back(f);
     }
     module.functions = graph::FunctionSet(kept);
     modules.push_back(std::move(module));
@@ -71,14 +72,17 @@ Design piece_design(const Design& super, std::vector<ModuleId> piece, const grap
 
 graph::Placement random_placement(std::mt19937_64& rng) {
   const auto rotations = graph::lattice_rotations();
-  const int span = 50;
-  return graph::Placement{rotations[1 + rng() % (rotations.size() - 1)],
-                          Cell{static_cast<int>(rng() % span) - span / 2, static_cast<int>(rng() % span) - span / 2,
-                               static_cast<int>(rng() % span) - span / 2}};
+  const std::size_t span = 50;
+  const auto offset = [&] { return static_cast<int>(mrs::uniform_index(rng, span)) - static_cast<int>(span / 2); };
+  const graph::Rotation rotation = rotations[1 + mrs::uniform_index(rng, rotations.size() - 1)];
+  const int x = offset();
+  const int y = offset();
+  const int z = offset();
+  return graph::Placement{rotation, Cell{x, y, z}};
 }
 
 std::size_t piece_size(std::size_t n, std::mt19937_64& rng) {
-  return n / 5 + rng() % (2 * n / 5 + 1);  // 20 % .. 60 %
+  return n / 5 + mrs::uniform_index(rng, 2 * n / 5 + 1);  // 20 % .. 60 %
 }
 
 std::vector<LatticePair> planted(std::size_t n, bool rotated) {

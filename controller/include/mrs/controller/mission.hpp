@@ -91,11 +91,16 @@ struct TransitionRecord {
   std::string embedding_note;
   embedding::EmbedStats embedding_stats;
   bool embedding_checked = false;  ///< a yes's witness passed proofs::check_embedding (false for no/undecided)
+  /// A yes's witness (goal module ids -> current configuration ids), as decide() checked it.
+  std::optional<proofs::EmbeddingWitness> witness;
   std::string assignment;          ///< "mincost" or "embedding", as planning used it
   std::string planner;             ///< the planner that produced the plan
   std::size_t moves = 0;           ///< plan length (= total actions)
   std::size_t lower_bound = 0;     ///< planning's lower bound on the moves
   bool plan_checked = false;       ///< proofs::check_plan accepted the plan and its action counts
+  /// The plan, as plan() checked it (empty when no plan was found): from `start` to the goal morphology placed
+  /// by plan.placement, goal module j on the cell of start module plan.assignment[j].
+  planning::Plan plan;
   std::size_t cliques = 0;         ///< RUN's cluster heads
   bool clique_fallback = false;    ///< no module met Eq. 4.1–4.3
   bool clusters_checked = false;   ///< proofs' cluster checker accepted RUN's clusters and trees

@@ -2,7 +2,9 @@
 /// \file
 /// Random small designs for property tests and fuzzing: trees, polycube graphs, sparse general graphs, all with
 /// optional functions, and pairs of designs for embedding tests. Plain functions of a std::mt19937_64 (for fixed-
-/// seed loops and fuzzers) plus rapidcheck generators built on them (for properties; the seed is the value drawn).
+/// seed loops and fuzzers; the choices go through core/random.hpp, so a seed means the same design with every
+/// standard library) plus rapidcheck generators that make the same choices as rapidcheck picks (for properties:
+/// a counterexample shrinks to fewer modules, a simpler family and fewer functions).
 
 #include <cstdint>
 #include <ostream>
