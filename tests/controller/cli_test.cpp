@@ -45,13 +45,29 @@ TEST(MissionCli, ScenarioMtranPrintsACheckedMissionAsJson) {
 }
 
 TEST(MissionCli, TheTableBudgetStopsTheMtranMissionNamingAModule) {
+  // Table 4.1 gives a 30-module robot 20 units per module; the checked M-TRAN plans need more than that over the
+  // mission's three transitions (README, "How the thesis' claims compare"), so the mission must stop.
   const Outcome o = run_tool("scenario mtran --json");
   ASSERT_EQ(o.code, 0) << o.output;
   const nlohmann::json j = nlohmann::json::parse(o.output);
-  if (j.at("status") == "energy-exhausted") {
-    EXPECT_TRUE(j.at("stopped_module").is_string());
-    EXPECT_TRUE(j.at("stopped_period").is_number());
+  ASSERT_EQ(j.at("status"), "energy-exhausted") << j.at("note");
+  const std::string module = j.at("stopped_module").get<std::string>();
+  const std::size_t period = j.at("stopped_period").get<std::size_t>();
+  // The named module is one of the robot's, the stopping period is the last one run, its transition was not
+  // carried out, and the named module is among those that could not pay for it.
+  ASSERT_GE(period, 1U);
+  ASSERT_EQ(j.at("periods").size(), period + 1);
+  const auto& t = j.at("periods")[period].at("transition");
+  EXPECT_EQ(t.at("executed"), false);
+  bool named_is_short = false;
+  for (const auto& m : t.at("modules")) {
+    if (m.at("module") != module) continue;
+    for (const auto& e : j.at("energy")) {
+      if (e.at("module") == module) named_is_short = m.at("consumed").get<double>() > e.at("residual").get<double>();
+    }
   }
+  EXPECT_TRUE(named_is_short) << "module " << module;
+  EXPECT_NE(j.at("note").get<std::string>().find("module " + module), std::string::npos) << j.at("note");
   for (const auto& m : j.at("energy")) EXPECT_GE(m.at("residual").get<double>(), 0.0);
 }
 

@@ -1,5 +1,9 @@
-// End-to-end tests of the system controller (SPEC §6): a short mission with every certificate re-checked here by
-// proofs/, the energy and storage invariants over whole missions, and the energy stop.
+// End-to-end tests of the system controller (SPEC §6): a short mission whose recorded plans and witnesses are
+// re-checked here by proofs/, the energy and storage invariants over whole missions, and the energy stop.
+//
+// plan() and decide() already gate every plan and witness through proofs/ on their own inputs; the re-checks here
+// test what those gates cannot: that the controller recorded the plan and witness it acted on, against the start
+// configuration it recorded, and that the end configuration and the actions it charged are that plan's.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,6 +14,7 @@
 #include "mrs/core/error.hpp"
 #include "mrs/decision/scenario.hpp"
 #include "mrs/graph/catalogue.hpp"
+#include "mrs/planning/plan.hpp"
 #include "mrs/proofs/cluster_checker.hpp"
 #include "mrs/proofs/embedding_witness.hpp"
 #include "mrs/proofs/plan_checker.hpp"
@@ -65,6 +70,36 @@ void expect_monotone(const controller::MissionResult& r) {
   }
 }
 
+// The goal morphology as the catalogue builds it (unplaced): what plan() and decide() were given.
+Configuration goal_shape(const std::string& name, std::size_t modules) {
+  return Configuration::from_design(mrs::graph::make_design(name, modules));
+}
+
+// The transition's recorded plan takes its recorded start to its recorded end, is accepted by proofs::check_plan
+// against the goal morphology, and its per-module moves are the actions charged.
+void expect_plan_recorded(const controller::TransitionRecord& t, std::size_t modules) {
+  const Configuration goal = goal_shape(t.to, modules);
+  const mrs::proofs::PlanCheckResult check =
+      mrs::proofs::check_plan(t.start, goal, t.plan.placement, t.plan.assignment, mrs::planning::to_steps(t.plan),
+                              t.plan.actions);
+  EXPECT_TRUE(check.ok) << t.from << " -> " << t.to << ": " << check.reason;
+  EXPECT_EQ(t.moves, t.plan.moves.size());
+  ASSERT_EQ(t.module_actions.size(), t.plan.actions.size());
+  for (std::size_t i = 0; i < t.plan.actions.size(); ++i) EXPECT_EQ(t.module_actions[i], t.plan.actions[i]) << i;
+  // Replaying the moves on the recorded start gives the recorded end, module by module (labels kept).
+  std::vector<mrs::graph::Cell> where = t.start.cells();
+  for (const mrs::planning::Move& m : t.plan.moves) {
+    ASSERT_EQ(where[m.module.index()], m.from);
+    where[m.module.index()] = m.to;
+  }
+  ASSERT_EQ(t.end.module_count(), where.size());
+  for (std::size_t i = 0; i < where.size(); ++i) {
+    const mrs::graph::ModuleId id{static_cast<std::uint32_t>(i)};
+    EXPECT_EQ(t.end.cell(id), where[i]) << "module " << i;
+    EXPECT_EQ(t.end.design().module(id).label, t.start.design().module(id).label);
+  }
+}
+
 TEST(Mission, AShortMissionHasEveryCertificateChecked) {
   const controller::BuiltinMission b = short_roombots();
   const controller::MissionResult r = controller::run_mission(b.mission, b.params);
@@ -74,6 +109,7 @@ TEST(Mission, AShortMissionHasEveryCertificateChecked) {
   ASSERT_EQ(r.periods.size(), 3U);
   EXPECT_FALSE(r.periods[0].transition.has_value());
   std::size_t transitions = 0;
+  std::size_t yes = 0;
   for (const controller::PeriodRecord& p : r.periods) {
     if (!p.transition) continue;
     ++transitions;
@@ -87,28 +123,45 @@ TEST(Mission, AShortMissionHasEveryCertificateChecked) {
     EXPECT_GE(t.cliques, 1U);
     EXPECT_EQ(t.start.module_count(), 30U);
     EXPECT_EQ(t.end.module_count(), 30U);
+    expect_plan_recorded(t, 30);
     if (t.embedding_answer == mrs::embedding::Answer::yes) {
+      ++yes;
       EXPECT_TRUE(t.embedding_checked);
+      ASSERT_TRUE(t.witness.has_value());
+      EXPECT_TRUE(mrs::proofs::check_embedding(goal_shape(t.to, 30).design(), t.start.design(), *t.witness).ok);
+    } else {
+      EXPECT_FALSE(t.witness.has_value());
     }
   }
   EXPECT_EQ(transitions, 2U);
-  EXPECT_GE(r.certificates_checked, 2 * transitions);
+  // Each certificate counted once, at its first check: a plan and a cluster structure per transition, a witness
+  // per yes.
+  EXPECT_EQ(r.certificates_checked, 2 * transitions + yes);
   expect_energy_invariants(r, b.params);
 }
 
 TEST(Mission, AYesEmbeddingIsReportedWithACheckedWitness) {
-  // chain -> snake shapes of the sensing scenario are paths; the goal's design (same modules) must embed in a
-  // configuration that holds a Hamiltonian path, so at least the answer must never be an unchecked yes.
+  // The 30-module cane holds a Hamiltonian path whose functions cover the 30-module chain's, so the chain is a
+  // spanning subgraph of the cane (every cane module the image of a chain module, every chain link a cane link):
+  // the transition cane -> chain asks a question whose answer is yes.
   controller::BuiltinMission b = short_roombots();
-  b.mission.script = {"snake", "boat"};
-  b.mission.initial_morphology = "snake";
+  b.mission.script = {"cane", "chain"};
+  b.mission.initial_morphology = "cane";
   const controller::MissionResult r = controller::run_mission(b.mission, b.params);
   ASSERT_EQ(r.periods.size(), 2U);
   ASSERT_TRUE(r.periods[1].transition.has_value());
   const controller::TransitionRecord& t = *r.periods[1].transition;
   EXPECT_TRUE(t.embedding_asked);
-  EXPECT_EQ(t.embedding_checked, t.embedding_answer == mrs::embedding::Answer::yes);
-  EXPECT_TRUE(r.verified);
+  ASSERT_EQ(t.embedding_answer, mrs::embedding::Answer::yes) << t.embedding_note;
+  EXPECT_TRUE(t.embedding_checked);
+  ASSERT_TRUE(t.witness.has_value());
+  const mrs::graph::Design chain = goal_shape("chain", 30).design();
+  const mrs::proofs::CheckResult check = mrs::proofs::check_embedding(chain, t.start.design(), *t.witness);
+  EXPECT_TRUE(check.ok) << check.reason;
+  EXPECT_EQ(t.witness->image.size(), chain.module_count());
+  expect_plan_recorded(t, 30);
+  EXPECT_TRUE(r.verified) << r.note;
+  EXPECT_EQ(r.certificates_checked, 3U);  // the witness, the plan, the clusters
 }
 
 TEST(Mission, TheSensingMissionKeepsTheStorageInvariantsEveryPeriod) {
@@ -234,19 +287,47 @@ TEST(Mission, BadMissionsAreInputErrors) {
 }
 
 TEST(Mission, ReadingsFromCsvDriveTheDecisions) {
+  // The expected decisions follow from SPEC §3 alone. Fig. 3.3's edges: temperature 16.4 18.0 19.6 | 21.2 22.8
+  // 24.4, humidity 25.3 28.6 31.9 | 35.2 38.5 41.8, salinity 34.1 34.3 34.5 | 34.6 34.8 34.9 (normal between the
+  // middle edges; one band further out scores 1, the next 2). Events in the detector order (temperature,
+  // salinity, humidity): boat [1,2,1], wheel [1,0,1], snake [0,0,1].
+  // Period 0: (20.5, 29.0, 34.55) scores temperature 0, humidity 1 (28.6..31.9), salinity 0: every reading the
+  // same, so each membership is 1 on one score and G(E) = min_k exp(-(s_k - E_k)²): boat e^-4, wheel e^-1,
+  // snake 1 -> snake.
+  // Period 1: (21.5, 29.0, 34.85) scores temperature 1 (21.2..22.8), humidity 1, salinity 2 (34.8..34.9):
+  // boat 1, wheel e^-4, snake e^-4 -> boat.
   const mrs::decision::DecisionConfig config = mrs::decision::thesis_config(0.5);
-  // 200 slots: a normal first period (every score 0 but salinity 1: E3 snake) and a hot, dry second one.
   std::string csv = "temperature,humidity,salinity\n";
-  for (int t = 0; t < 100; ++t) csv += "20.5,33.0,34.55\n";
-  for (int t = 0; t < 100; ++t) csv += "23.0,29.0,34.55\n";
+  for (int t = 0; t < 100; ++t) csv += "20.5,29.0,34.55\n";
+  for (int t = 0; t < 100; ++t) csv += "21.5,29.0,34.85\n";
   controller::BuiltinMission b = controller::builtin_mission("sensing", 30);
   b.mission.sensing = controller::sensing_from_csv(csv, "test.csv", config);
-  b.mission.initial_morphology = "boat";
+  b.mission.initial_morphology = "wheel";
+  b.params.module_energy = 1000.0;
   const controller::MissionResult r = controller::run_mission(b.mission, b.params);
   ASSERT_EQ(r.periods.size(), 2U);
   EXPECT_EQ(r.periods[0].stored, 1U);
   EXPECT_EQ(r.periods[0].weight_sum, 100U);
+  const double e1 = std::exp(-1.0);
+  const double e4 = std::exp(-4.0);
   ASSERT_TRUE(r.periods[0].decision.has_value());
+  EXPECT_EQ(*r.periods[0].decision, 2U);
+  ASSERT_EQ(r.periods[0].strengths.size(), 3U);
+  EXPECT_NEAR(r.periods[0].strengths[0], e4, 1e-12);
+  EXPECT_NEAR(r.periods[0].strengths[1], e1, 1e-12);
+  EXPECT_NEAR(r.periods[0].strengths[2], 1.0, 1e-12);
+  ASSERT_TRUE(r.periods[1].decision.has_value());
+  EXPECT_EQ(*r.periods[1].decision, 0U);
+  ASSERT_EQ(r.periods[1].strengths.size(), 3U);
+  EXPECT_NEAR(r.periods[1].strengths[0], 1.0, 1e-12);
+  EXPECT_NEAR(r.periods[1].strengths[1], e4, 1e-12);
+  EXPECT_NEAR(r.periods[1].strengths[2], e4, 1e-12);
+  // The decisions drive the robot: wheel -> snake -> boat.
+  ASSERT_EQ(r.status, controller::MissionStatus::completed) << r.note;
+  EXPECT_EQ(r.periods[0].morphology, "snake");
+  EXPECT_EQ(r.periods[1].morphology, "boat");
+  ASSERT_TRUE(r.periods[0].transition.has_value());
+  EXPECT_EQ(r.periods[0].transition->to, "snake");
   EXPECT_TRUE(r.verified);
 }
 
