@@ -7,11 +7,13 @@
 #include <filesystem>
 #include <numeric>
 #include <set>
+#include <span>
 
 #include "mrs/decision/io.hpp"
 #include "mrs/decision/pipeline.hpp"
 #include "mrs/decision/report.hpp"
 #include "mrs/decision/scenario.hpp"
+#include "spec_oracle.hpp"
 
 namespace mrs::decision {
 namespace {
@@ -59,25 +61,30 @@ TEST(Pipeline, BitsOfEveryMethodFollowTheDocumentedAccounting) {
 }
 
 TEST(Pipeline, PeriodicDecisionUsesTheStoredVectorsOfItsPeriod) {
+  // The oracle (spec_oracle.hpp) reduces, scores and decides from SPEC §3's definitions without calling the
+  // decision layer.
   const DecisionConfig c = thesis_config(0.75);
   const Readings r = generate_sensing_stream({3, 300});
   const auto reports = run_pipeline(r, c);
   ASSERT_EQ(reports.size(), 3U);
-  const ScoreTable table = score_table(c);
+  std::vector<double> eps;
+  for (const auto& d : c.detectors) eps.push_back(d.epsilon);
   for (const auto& p : reports) {
-    const std::vector<double> rows(r.values.begin() + static_cast<std::ptrdiff_t>(p.first_slot * 3),
-                                   r.values.begin() + static_cast<std::ptrdiff_t>((p.first_slot + p.readings) * 3));
-    std::vector<double> eps;
-    for (const auto& d : c.detectors) eps.push_back(d.epsilon);
-    const Reduction red = reduce(rows, eps);
-    EXPECT_EQ(red.stored(), p.stored);
-    std::vector<ScoreCounts> counts(3);
-    count_scores(red, table, counts);
-    const auto m = memberships(counts);
-    EXPECT_EQ(m, p.memberships);
-    const auto d = decide_periodic(m, c.events);
-    EXPECT_EQ(d.event, p.decision.event);
-    EXPECT_EQ(d.strengths, p.decision.strengths);
+    const std::span<const double> rows(r.values.data() + p.first_slot * 3, p.readings * 3);
+    const auto stored = spec_oracle::reduce(rows, eps);
+    EXPECT_EQ(stored.size(), p.stored);
+    const spec_oracle::Periodic expected = spec_oracle::periodic(stored, c);
+    ASSERT_EQ(p.memberships.size(), expected.memberships.size());
+    for (std::size_t k = 0; k < expected.memberships.size(); ++k) {
+      for (std::size_t j = 0; j < 4; ++j) {
+        EXPECT_DOUBLE_EQ(p.memberships[k][j], expected.memberships[k][j]) << "period " << p.index << " k " << k;
+      }
+    }
+    ASSERT_EQ(p.decision.strengths.size(), expected.strengths.size());
+    for (std::size_t i = 0; i < expected.strengths.size(); ++i) {
+      EXPECT_NEAR(p.decision.strengths[i], expected.strengths[i], 1e-12) << "period " << p.index << " event " << i;
+    }
+    EXPECT_EQ(p.decision.event, spec_oracle::strongest(expected.strengths)) << "period " << p.index;
   }
 }
 

@@ -14,6 +14,7 @@
 #include "mrs/decision/pipeline.hpp"
 #include "mrs/decision/reduction.hpp"
 #include "mrs/decision/score_table.hpp"
+#include "spec_oracle.hpp"
 
 namespace mrs::decision {
 namespace {
@@ -180,14 +181,20 @@ RC_GTEST_PROP(DecisionProperty, PipelineVotesAndScoreCountsEqualDirectAlgorithm2
   readings.values = *rc::gen::container<std::vector<double>>(beta * slots, reading());
   const auto reports = run_pipeline(readings, config);
   RC_ASSERT(reports.size() == 1U);
-  const ScoreTable table = score_table(config);
+  // The oracle scores and chooses from SPEC §3 (spec_oracle.hpp), without the decision layer's ScoreTable or
+  // decide_event; the sign of a score is the side of the normal interval the reading is on.
   std::vector<std::uint64_t> votes(gamma, 0);
   std::vector<std::array<std::uint64_t, 7>> signed_scores(beta);
-  std::vector<Score> s(beta);
+  std::vector<int> magnitudes(beta);
   for (std::size_t t = 0; t < slots; ++t) {
-    table.score(readings.slot(t), s);
-    ++votes[decide_event(s, config.events).event];
-    for (std::size_t k = 0; k < beta; ++k) ++signed_scores[k][static_cast<std::size_t>(s[k].value + 3)];
+    const auto slot = readings.slot(t);
+    for (std::size_t k = 0; k < beta; ++k) {
+      const auto& edges = config.detectors[k].bands;
+      magnitudes[k] = spec_oracle::score(slot[k], edges);
+      const int sign = magnitudes[k] == 0 ? 0 : (slot[k] < (edges[2] + edges[3]) / 2 ? -1 : 1);
+      ++signed_scores[k][static_cast<std::size_t>(sign * magnitudes[k] + 3)];
+    }
+    ++votes[spec_oracle::nearest_event(magnitudes, config.events)];
   }
   RC_ASSERT(reports[0].event_votes == votes);
   RC_ASSERT(reports[0].signed_scores == signed_scores);

@@ -3,8 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <set>
-#include <utility>
+#include <tuple>
+#include <vector>
 
 #include "mrs/core/error.hpp"
 #include "mrs/embedding/embed.hpp"
@@ -76,14 +78,23 @@ TEST(Fset, TheSameSeedGivesTheSameWorkAndWitness) {
   p.seed = 42;
   const EmbedResult a = decide(sub, super, p);
   // Runs with other seeds in between: nothing but the seed may carry the random choices (no global engine).
-  std::set<std::pair<std::uint64_t, std::uint64_t>> work;  // (iterations, messages) per seed
-  work.emplace(a.stats.iterations, a.stats.messages);
+  // What a seed chooses: the work and the embedding found (the images of the sub's modules).
+  using Outcome = std::tuple<std::uint64_t, std::uint64_t, std::vector<std::uint32_t>>;
+  const auto outcome = [](const EmbedResult& r) {
+    std::vector<std::uint32_t> image;
+    if (r.witness) {
+      for (const graph::ModuleId m : r.witness->image) image.push_back(m.value);
+    }
+    return Outcome{r.stats.iterations, r.stats.messages, image};
+  };
+  std::set<Outcome> work;
+  work.insert(outcome(a));
   for (std::uint64_t seed = 1; seed <= 12; ++seed) {
     EmbedParams other = p;
     other.seed = seed;
     const EmbedResult r = decide(sub, super, other);
     ASSERT_EQ(r.answer, Answer::yes) << "seed " << seed;
-    work.emplace(r.stats.iterations, r.stats.messages);
+    work.insert(outcome(r));
   }
   const EmbedResult b = decide(sub, super, p);
   ASSERT_EQ(a.answer, Answer::yes);
@@ -91,7 +102,7 @@ TEST(Fset, TheSameSeedGivesTheSameWorkAndWitness) {
   EXPECT_EQ(a.stats.iterations, b.stats.iterations);
   EXPECT_EQ(a.stats.messages, b.stats.messages);
   EXPECT_EQ(a.witness, b.witness);
-  // ... and the seed does choose: some other seed takes another amount of work.
+  // ... and the seed does choose: some other seed takes another amount of work or finds another embedding.
   EXPECT_GT(work.size(), 1U);
 }
 

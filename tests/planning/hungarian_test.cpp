@@ -1,0 +1,101 @@
+// The Hungarian solver (planning/src/hungarian.hpp, private: the goal assignment and the A* heuristic use it)
+// against brute force: on every small cost matrix its matching is a permutation whose cost is the minimum over
+// all k! permutations. The lower bound of every plan rests on this optimality.
+#include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <numeric>
+#include <vector>
+
+#include "../../planning/src/hungarian.hpp"
+
+namespace {
+
+using Matrix = std::vector<std::vector<std::int64_t>>;
+
+std::int64_t cost_of(const Matrix& c, const std::vector<std::size_t>& row_to_col) {
+  std::int64_t total = 0;
+  for (std::size_t i = 0; i < row_to_col.size(); ++i) total += c[i][row_to_col[i]];
+  return total;
+}
+
+// Brute force: the least total over every permutation.
+std::int64_t brute_force_minimum(const Matrix& c) {
+  std::vector<std::size_t> perm(c.size());
+  std::iota(perm.begin(), perm.end(), 0);
+  std::int64_t best = INT64_MAX;
+  do {
+    best = std::min(best, cost_of(c, perm));
+  } while (std::next_permutation(perm.begin(), perm.end()));
+  return best;
+}
+
+std::vector<std::size_t> solve(const Matrix& c) {
+  return mrs::planning::detail::hungarian(c.size(), [&](std::size_t i, std::size_t j) { return c[i][j]; });
+}
+
+bool is_permutation_of_columns(const std::vector<std::size_t>& row_to_col, std::size_t k) {
+  std::vector<char> seen(k, 0);
+  for (const std::size_t j : row_to_col) {
+    if (j >= k || seen[j] != 0) return false;
+    seen[j] = 1;
+  }
+  return row_to_col.size() == k;
+}
+
+TEST(Hungarian, SolvesAHandCheckedMatrix) {
+  const Matrix c{{4, 1, 3}, {2, 0, 5}, {3, 2, 2}};
+  // Permutations: (0,1,2) 4+0+2=6, (0,2,1) 4+5+2=11, (1,0,2) 1+2+2=5, (1,2,0) 1+5+3=9, (2,0,1) 3+2+2=7,
+  // (2,1,0) 3+0+3=6. The unique optimum is rows -> columns (1, 0, 2) at 5.
+  const auto m = solve(c);
+  EXPECT_EQ(m, (std::vector<std::size_t>{1, 0, 2}));
+  EXPECT_EQ(cost_of(c, m), 5);
+}
+
+TEST(Hungarian, HandlesTheEmptyAndTheOneByOneMatrix) {
+  EXPECT_TRUE(solve(Matrix{}).empty());
+  EXPECT_EQ(solve(Matrix{{7}}), (std::vector<std::size_t>{0}));
+}
+
+TEST(Hungarian, HonoursItsStopBeforeAnyRow) {
+  const Matrix c{{1, 2}, {3, 4}};
+  const auto r = mrs::planning::detail::hungarian_until(
+      2, [&](std::size_t i, std::size_t j) { return c[i][j]; }, [] { return true; });
+  EXPECT_FALSE(r.has_value());
+}
+
+RC_GTEST_PROP(Hungarian, FindsTheMinimumOfEverySmallMatrix, ()) {
+  // Sizes up to 7 (5040 permutations); costs small and repeated, so ties and degenerate matrices are common,
+  // and large ones (the planner's costs are move distances, up to thousands; infeasible pairs get a big cost).
+  const auto k = *rc::gen::inRange<std::size_t>(1, 8);
+  const auto big = *rc::gen::arbitrary<bool>();
+  const auto high = big ? std::int64_t{1'000'000} : std::int64_t{6};
+  Matrix c(k, std::vector<std::int64_t>(k));
+  for (auto& row : c) {
+    for (auto& x : row) x = *rc::gen::inRange<std::int64_t>(0, high);
+  }
+  const auto m = solve(c);
+  RC_ASSERT(is_permutation_of_columns(m, k));
+  RC_ASSERT(cost_of(c, m) == brute_force_minimum(c));
+}
+
+RC_GTEST_PROP(Hungarian, NegativeCostsAndAConstantRowShiftKeepTheOptimum, ()) {
+  // Adding a constant to one row changes every permutation's cost by the same amount, so the optimum moves by
+  // exactly that constant (a metamorphic check that also covers negative entries).
+  const auto k = *rc::gen::inRange<std::size_t>(1, 7);
+  Matrix c(k, std::vector<std::int64_t>(k));
+  for (auto& row : c) {
+    for (auto& x : row) x = *rc::gen::inRange<std::int64_t>(-50, 50);
+  }
+  const auto row = *rc::gen::inRange<std::size_t>(0, k);
+  const auto shift = *rc::gen::inRange<std::int64_t>(-100, 100);
+  Matrix shifted = c;
+  for (auto& x : shifted[row]) x += shift;
+  const std::int64_t best = cost_of(c, solve(c));
+  RC_ASSERT(best == brute_force_minimum(c));
+  RC_ASSERT(cost_of(shifted, solve(shifted)) == best + shift);
+}
+
+}  // namespace
