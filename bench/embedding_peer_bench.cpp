@@ -34,7 +34,7 @@ std::vector<ts::DesignPair> batch(std::size_t n) {
     if (i % 4 < 2) {
       pair.sub = ts::random_minor_of(pair.super, rng, max_sub);
     } else {
-      const std::size_t k = static_cast<std::size_t>(mrs::uniform_int(rng, 2, static_cast<std::int64_t>(max_sub)));
+      const std::size_t k = mrs::uniform_size(rng, 2, max_sub);
       pair.sub = ts::with_random_functions(ts::random_sparse_design(rng, k, k / 4), rng, 0.1);
     }
     pairs.push_back(std::move(pair));

@@ -95,6 +95,12 @@ double residual_after(double initial, double total_cost) { return std::max(0.0, 
 
 }  // namespace
 
+planning::PlanResult plan_transition(const graph::Configuration& current, const graph::Configuration& raw_goal,
+                                     planning::PlanParams params) {
+  if (params.placement == planning::Placement::as_given) params.placement = planning::Placement::overlap;
+  return planning::plan(current, raw_goal, params);
+}
+
 embedding::EmbedParams default_embed_params() {
   embedding::EmbedParams p;
   p.time_limit_seconds = 0.5;
@@ -213,11 +219,9 @@ MissionResult run_mission(const Mission& mission, const MissionParams& params) {
         }
       }
 
-      // The planner places the goal itself (best overlap unless asked otherwise), so that it may try the next
-      // translations when one dead-ends; the check below uses the placement it states.
-      planning::PlanParams plan_params = params.plan;
-      if (plan_params.placement == planning::Placement::as_given) plan_params.placement = planning::Placement::overlap;
-      const planning::PlanResult pr = planning::plan(current, raw_goal, plan_params);
+      // plan_transition places the goal (best overlap unless asked otherwise) inside plan(), so that plan() may
+      // try the next translations when one dead-ends; the plan states the placement it used.
+      const planning::PlanResult pr = plan_transition(current, raw_goal, params.plan);
       t.assignment = planning::to_string(pr.assignment);
       t.planner = planning::to_string(pr.planner);
       if (pr.status != planning::Status::solved) {

@@ -34,6 +34,7 @@ std::vector<Move> label_moves(const graph::Configuration& start, const std::vect
   for (const detail::CellMove& m : cell_moves) {
     const auto it = at.find(m.from);
     MRS_ASSERT(it != at.end(), "a planner moved a module from an empty cell");
+    if (it == at.end()) break;  // without asserts: stop here; plan()'s check rejects the truncated plan
     const graph::ModuleId id = it->second;
     at.erase(it);
     at.emplace(m.to, id);

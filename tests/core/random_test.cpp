@@ -60,6 +60,18 @@ TEST(Random, UniformIntCoversBothEndsAndNothingElse) {
   (void)mrs::uniform_int(rng, INT64_MIN, INT64_MAX);  // the full range takes one raw draw
 }
 
+TEST(Random, UniformSizeIsLowPlusAnIndexBelowTheSpan) {
+  std::mt19937_64 rng(21);
+  std::mt19937_64 raw(21);
+  for (int i = 0; i < 100; ++i) {
+    const std::size_t v = mrs::uniform_size(rng, 5, 9);
+    EXPECT_EQ(v, 5 + raw() % 5);  // span 5: the rejection limit is within 5 of 2^64
+    EXPECT_GE(v, 5U);
+    EXPECT_LE(v, 9U);
+  }
+  EXPECT_EQ(mrs::uniform_size(rng, 3, 3), 3U);
+}
+
 TEST(Random, UniformUnitIsTheTop53BitsOfOneDraw) {
   std::mt19937_64 rng(11);
   std::mt19937_64 raw(11);

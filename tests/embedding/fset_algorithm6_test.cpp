@@ -8,6 +8,7 @@
 #include <set>
 
 #include "../../embedding/src/tree_set.hpp"
+#include "mrs/core/random.hpp"
 #include "mrs/embedding/embed.hpp"
 #include "mrs/graph/algorithms.hpp"
 #include "mrs/graph/generators.hpp"
@@ -27,7 +28,7 @@ RC_GTEST_PROP(FsetTrainingTree, SpansTheSampleAndIsATopologicalMinorOfTheTree, (
   const graph::Design tree = ts::with_random_functions(ts::random_tree_design(rng, n), rng, 0.2);
   std::vector<std::uint32_t> ids(n);
   for (std::uint32_t i = 0; i < n; ++i) ids[i] = i;
-  std::shuffle(ids.begin(), ids.end(), rng);
+  mrs::shuffle(ids.begin(), ids.end(), rng);
   ids.resize(*rc::gen::inRange<std::size_t>(1, n + 1));
 
   const detail::TrainingTree t = detail::training_tree(tree, ids);

@@ -73,7 +73,8 @@ EmbedResult run(const Design& sub, const Design& super, Algorithm a, double limi
   EmbedResult r = decide(sub, super, p);
   EXPECT_EQ(r.answer == Answer::yes, r.witness.has_value()) << r.note;
   if (r.witness) {
-    EXPECT_TRUE(proofs::check_embedding(sub, super, *r.witness).ok);
+    // No proofs::check_embedding here: decide() gates every yes through it on these same designs
+    // (WitnessChecker.EveryYesFromDecideCarriesAWitnessTheCheckerAccepts tests the gate).
     // The stages of issue 11 list the paths in the order of sub.links(), as the test-support validator wants.
     if (r.stage == Stage::placement || r.stage == Stage::monomorphism || r.stage == Stage::stretch) {
       EXPECT_EQ(ts::embedding_violation(sub, super, plain(*r.witness)), "");

@@ -12,6 +12,7 @@
 #include <random>
 
 #include "../../embedding/src/exact_search.hpp"
+#include "mrs/core/random.hpp"
 #include "mrs/proofs/embedding_witness.hpp"
 #include "mrs/test_support/design_generators.hpp"
 
@@ -52,18 +53,18 @@ bool vf2_monomorphism_exists(const Design& sub, const Design& super) {
 // Medium pairs: a super-design of 6-40 modules (sparse general graph or polycube), a sub-design of up to 12,
 // half of them minors of the super-design (mostly monomorphic, some needing subdivided links).
 ts::DesignPair medium_pair(std::mt19937_64& rng) {
-  const std::size_t n = std::uniform_int_distribution<std::size_t>(6, 40)(rng);
+  const std::size_t n = mrs::uniform_size(rng, 6, 40);
   ts::DesignPair pair;
-  const bool polycube = std::bernoulli_distribution(0.5)(rng);
-  const Design shape = polycube ? ts::random_polycube_design(rng, n, std::bernoulli_distribution(0.5)(rng))
+  const bool polycube = mrs::bernoulli(rng, 0.5);
+  const Design shape = polycube ? ts::random_polycube_design(rng, n, mrs::bernoulli(rng, 0.5))
                                 : ts::random_sparse_design(rng, n, n / 3);
   pair.super = ts::with_random_functions(shape, rng, 0.4);
   const std::size_t max_sub = std::min<std::size_t>(12, n);
-  if (std::bernoulli_distribution(0.6)(rng)) {
+  if (mrs::bernoulli(rng, 0.6)) {
     pair.sub = ts::random_minor_of(pair.super, rng, max_sub);
     pair.family = polycube ? "minor of polycube" : "minor of sparse";
   } else {
-    const std::size_t k = std::uniform_int_distribution<std::size_t>(2, max_sub)(rng);
+    const std::size_t k = mrs::uniform_size(rng, 2, max_sub);
     pair.sub = ts::with_random_functions(ts::random_sparse_design(rng, k, k / 4), rng, 0.1);
     pair.family = polycube ? "sparse in polycube" : "sparse in sparse";
   }

@@ -33,6 +33,9 @@ std::optional<YesCase> yes_case(std::uint64_t seed) {
   return YesCase{pair.sub, pair.super, *r.witness};
 }
 
+// decide() itself gates every yes through proofs::check_embedding; this property is the test of that gate: it
+// checks the witness against the caller's own designs (a gate that checked an intermediate tree or a relabelled
+// copy would pass itself and fail here). Other tests of decide() do not repeat the check.
 RC_GTEST_PROP(WitnessChecker, EveryYesFromDecideCarriesAWitnessTheCheckerAccepts, ()) {
   const auto seed = *rc::gen::arbitrary<std::uint64_t>();
   std::mt19937_64 rng(seed);

@@ -16,11 +16,10 @@
 #include <vector>
 
 #include "mrs/clustering/scenario.hpp"
+#include "mrs/controller/fset_comparison.hpp"
 #include "mrs/controller/mission.hpp"
 #include "mrs/core/atomic_file.hpp"
 #include "mrs/embedding/embed.hpp"
-#include "mrs/graph/algorithms.hpp"
-#include "mrs/graph/generators.hpp"
 #include "mrs/render/chart.hpp"
 #include "registry.hpp"
 
@@ -107,76 +106,17 @@ std::string period_table(const MissionRun& run) {
   return md;
 }
 
-// FSET against the thesis' SET (naive SET: re-rooting in random order) on yes-instances built by construction:
-// the sub-tree is the first |M1| modules of a spanning tree of a random polycube in breadth-first order (a
-// connected part of a tree is a subtree, so it embeds). FSET is measured in both readings (Algorithm 6 and a
-// uniform sample of roots), ranked FSET beside them, and Algorithm 6 stopped after its candidates (the thesis'
-// speed/error trade-off) for its false-no rate.
-struct FsetWork {
-  double seconds = 0;
-  std::uint64_t iterations = 0;
-  double energy = 0;
-};
-
-struct FsetMeasure {
-  std::size_t pairs = 0, sub = 0, super = 0;
-  FsetWork naive, fset, uniform, ranked;
-  std::size_t disagreements = 0;  // both decided, different answers (a bug if ever non-zero)
-  std::size_t undecided = 0;      // pairs where any method hit the time limit (left out of the sums)
-  std::size_t first_candidate = 0;  // Algorithm 6: the first candidate root succeeded
-  std::size_t stopped_false_no = 0;  // Algorithm 6 stopped after the candidates said no on a yes-pair
-};
-
-FsetMeasure measure_fset(bool quick) {
-  using mrs::embedding::Algorithm;
-  using mrs::embedding::Answer;
-  FsetMeasure m;
-  m.pairs = quick ? 2 : 4;
-  m.super = quick ? 300 : 500;
-  m.sub = quick ? 60 : 100;
-  for (std::size_t s = 1; s <= m.pairs; ++s) {
-    const mrs::graph::Design super = mrs::graph::random_polycube_tree(m.super, s);
-    const std::vector<int> dist = mrs::graph::hop_distances(super, mrs::graph::ModuleId{0});
-    std::vector<mrs::graph::ModuleId> order = super.ids();
-    std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) { return dist[a.index()] < dist[b.index()]; });
-    order.resize(m.sub);
-    std::sort(order.begin(), order.end());
-    const mrs::graph::Design sub = mrs::graph::induced_subdesign(super, order);
-    mrs::embedding::EmbedParams p;
-    p.seed = s;
-    p.time_limit_seconds = quick ? 1.0 : 5.0;
-    p.necessary_conditions = false;  // measure the algorithms' own work
-    p.ts_percent = 10;
-    const auto run = [&](Algorithm a) {
-      p.algorithm = a;
-      return mrs::embedding::decide(sub, super, p);
-    };
-    const auto naive = run(Algorithm::set_naive);
-    const auto fset = run(Algorithm::fset);
-    const auto uniform = run(Algorithm::fset_uniform);
-    const auto ranked = run(Algorithm::fset_ranked);
-    p.fset_stop_after_candidates = true;
-    const auto stopped = run(Algorithm::fset);
-    bool any_undecided = false;
-    for (const auto* r : {&naive, &fset, &uniform, &ranked}) any_undecided = any_undecided || r->answer == Answer::undecided;
-    if (any_undecided) {
-      ++m.undecided;
-      continue;
-    }
-    for (const auto* r : {&fset, &uniform, &ranked}) m.disagreements += r->answer != naive.answer ? 1 : 0;
-    const auto add = [](FsetWork& w, const mrs::embedding::EmbedResult& r) {
-      w.seconds += r.stats.seconds;
-      w.iterations += r.stats.iterations;
-      w.energy += r.stats.energy;
-    };
-    add(m.naive, naive);
-    add(m.fset, fset);
-    add(m.uniform, uniform);
-    add(m.ranked, ranked);
-    if (fset.stats.fset && fset.stats.fset->first_candidate_succeeded) ++m.first_candidate;
-    if (naive.answer == Answer::yes && stopped.answer == Answer::no) ++m.stopped_false_no;
+// FSET against the thesis' SET: the experiment is controller::compare_fset_with_set; the demo runs it smaller
+// with --quick.
+ctl::FsetComparison measure_fset(bool quick) {
+  ctl::FsetComparisonParams params;
+  if (quick) {
+    params.pairs = 2;
+    params.super_modules = 300;
+    params.sub_modules = 60;
+    params.time_limit_seconds = 1.0;
   }
-  return m;
+  return ctl::compare_fset_with_set(params);
 }
 
 std::string less_by(double ours_new, double ours_old) {
@@ -347,7 +287,7 @@ void run_missions(mrs::cli::DemoContext& ctx) {
 
   fmt::print("   measuring naive SET vs FSET on tree pairs...\n");
   std::fflush(stdout);
-  const FsetMeasure f = measure_fset(ctx.quick);
+  const ctl::FsetComparison f = measure_fset(ctx.quick);
 
   md += "### Thesis reported vs thesis mode vs ours\n\nThesis mode runs the method as the thesis describes it "
         "(Algorithm 1 storage, `--accounting thesis` packets and its clique statistic, FSET as Algorithm 6); ours "

@@ -1,15 +1,14 @@
 // The Roombots scenario of thesis §4.5 (`mrs scenario roombots [--modules N] [--json]`, and the "clustering" demo
 // section): chair→table→chair→cane→chair→table→cane→table for μ = 30, 50, 100 with the energy budget and the N, T
-// grids of Table 4.1. Each transition is planned by planning::plan (the verified plan gives A_i and the next
-// configuration); RUN, VP and the centralised baseline are then simulated by clustering::run_scenario. This file
-// only wires the layers together and formats the results; no algorithm lives here.
-#if defined(MRS_HAVE_CLUSTERING) && defined(MRS_HAVE_PLANNING)
+// grids of Table 4.1. The study is controller::run_roombots (each transition planned as a mission's transition,
+// then RUN, VP and the centralised baseline simulated by clustering::run_scenario over the N × T grid); this
+// file only parses the options, calls it and formats the results.
+#if defined(MRS_HAVE_CLUSTERING) && defined(MRS_HAVE_PLANNING) && defined(MRS_HAVE_CONTROLLER)
 
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -21,11 +20,11 @@
 #include <vector>
 
 #include "mrs/clustering/scenario.hpp"
+#include "mrs/controller/roombots.hpp"
 #include "mrs/core/atomic_file.hpp"
 #include "mrs/core/error.hpp"
 #include "mrs/graph/catalogue.hpp"
 #include "mrs/graph/configuration.hpp"
-#include "mrs/planning/plan.hpp"
 #include "mrs/render/chart.hpp"
 #include "mrs/render/svg.hpp"
 #include "options.hpp"
@@ -38,152 +37,10 @@ namespace {
 
 namespace cl = mrs::clustering;
 
-/// One planned transition and where its action counts came from.
-struct PlannedTransition {
-  cl::ScenarioTransition transition;
-  bool planned = false;        ///< true: A_i from a verified planning::plan; false: the documented stand-in
-  std::string planner;         ///< the planner that produced the plan, or "stand-in"
-  std::size_t moves = 0;       ///< sum of A_i
-  std::size_t lower_bound = 0; ///< planning's lower bound on the moves of any plan
-  double seconds = 0.0;
-  std::string note;
-};
-
-/// A packet accounting and a medium (SPEC §4).
-struct Mode {
-  cl::Accounting accounting = cl::Accounting::protocol;
-  cl::Medium medium = cl::Medium::links;
-};
-std::string mode_name(const Mode& m) {
-  return std::string(cl::accounting_name(m.accounting)) + " / " + std::string(cl::medium_name(m.medium));
-}
-constexpr std::array<Mode, 4> kModes{{{cl::Accounting::protocol, cl::Medium::links},
-                                      {cl::Accounting::protocol, cl::Medium::broadcast},
-                                      {cl::Accounting::thesis, cl::Medium::links},
-                                      {cl::Accounting::thesis, cl::Medium::broadcast}}};
-
-/// The main setting (N = 3, T = 6) under one mode: its own energy trajectory, so its own cliques.
-struct ModeRun {
-  Mode mode;
-  cl::ScenarioResult result;
-};
-
-/// Everything the scenario computes for one μ.
-struct RoombotsRun {
-  Mode mode;  ///< the mode of `main`, `per_action` and the clique grid (--accounting, --medium)
-  std::size_t modules = 0;
-  cl::RoombotsBudget budget;
-  std::vector<PlannedTransition> plans;
-  cl::ScenarioResult main;  ///< N = 3, T = 6 (the setting of the thesis' Fig. 4.4–4.6)
-  cl::ScenarioResult per_action;  ///< the same with one command and one ack per action
-  /// Mean cliques per transition for every (N, T) of Table 4.1.
-  std::map<std::pair<int, long long>, double> mean_cliques;
-  /// N = 3, T = 6 under each of kModes.
-  std::vector<ModeRun> modes;
-  double seconds = 0.0;
-};
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-// When planning fails on a transition, A_i falls back to each module's single-module move distance to its
-// min-cost-assigned goal cell (planning's own lower-bound assignment), and the modules are placed on those cells.
-// This is a lower bound, not a plan, and every output says so.
-PlannedTransition stand_in(const graph::Configuration& current, const graph::Configuration& goal,
-                           graph::Configuration& next, std::string why) {
-  PlannedTransition p;
-  const auto assignment = planning::min_cost_assignment(current, goal);
-  std::vector<graph::Module> modules(current.design().modules().begin(), current.design().modules().end());
-  p.transition.actions.resize(modules.size());
-  for (std::size_t i = 0; i < modules.size(); ++i) {
-    const int d = planning::move_distance(*modules[i].cell, assignment.assigned_cell[i]);
-    p.transition.actions[i] = static_cast<std::uint32_t>(d);
-    p.moves += static_cast<std::size_t>(d);
-    modules[i].cell = assignment.assigned_cell[i];
-  }
-  next = graph::Configuration::from_design(graph::Design::with_face_links(goal.design().name(), std::move(modules)));
-  p.planner = "stand-in";
-  p.lower_bound = assignment.lower_bound;
-  p.note = "planning failed (" + why + "): A_i = move distance to the min-cost-assigned goal cell, not a plan";
-  return p;
-}
-
-std::vector<PlannedTransition> plan_transitions(std::size_t modules) {
-  std::vector<PlannedTransition> out;
-  auto current = graph::Configuration::from_design(graph::make_design(cl::kRoombotsSequence[0], modules));
-  for (std::size_t k = 1; k < cl::kRoombotsSequence.size(); ++k) {
-    const auto raw = graph::Configuration::from_design(graph::make_design(cl::kRoombotsSequence[k], modules));
-    // The robot reshapes in place: plan() translates the goal onto the start (most shared cells) and, when the
-    // greedy dead-ends there, tries the next best overlap translations.
-    const auto start = std::chrono::steady_clock::now();
-    planning::PlanParams params;
-    params.placement = planning::Placement::overlap;
-    const planning::PlanResult r = planning::plan(current, raw, params);
-    graph::Configuration next;
-    PlannedTransition p;
-    if (r.status == planning::Status::solved && r.plan.verified) {
-      p.planned = true;
-      p.planner = planning::to_string(r.planner);
-      p.transition.actions.resize(modules);
-      for (std::size_t i = 0; i < modules; ++i) p.transition.actions[i] = static_cast<std::uint32_t>(r.plan.actions[i]);
-      p.moves = r.plan.moves.size();
-      p.lower_bound = r.plan.lower_bound;
-      p.note = r.note;
-      next = r.final_configuration;
-    } else {
-      const auto goal = planning::place_goal(current, raw, planning::Placement::overlap);
-      p = stand_in(current, goal, next, r.note.empty() ? "no verified plan" : r.note);
-    }
-    p.seconds = seconds_since(start);
-    p.transition.from = std::string(cl::kRoombotsSequence[k - 1]);
-    p.transition.to = std::string(cl::kRoombotsSequence[k]);
-    p.transition.start = current.design();
-    out.push_back(std::move(p));
-    current = std::move(next);
-  }
-  return out;
-}
-
-cl::ScenarioParams scenario_params(const RoombotsRun& run, int n_threshold, long long t_threshold, Mode mode) {
-  cl::ScenarioParams params;
-  params.run.hops = cl::kRoombotsHops;
-  params.run.neighbour_threshold = n_threshold;
-  params.run.action_threshold = t_threshold;
-  params.run.energy_threshold = run.budget.energy_threshold;
-  params.run.energy.accounting = mode.accounting;
-  params.run.energy.medium = mode.medium;
-  params.module_energy = run.budget.module_energy;
-  return params;
-}
-
-RoombotsRun run_roombots(std::size_t modules, Mode mode) {
-  const auto start = std::chrono::steady_clock::now();
-  RoombotsRun run;
-  run.mode = mode;
-  run.modules = modules;
-  run.budget = cl::roombots_budget(modules);
-  run.plans = plan_transitions(modules);
-  std::vector<cl::ScenarioTransition> transitions;
-  for (const auto& p : run.plans) transitions.push_back(p.transition);
-  for (const int n_threshold : cl::kRoombotsNeighbourThresholds) {
-    for (const long long t_threshold : cl::kRoombotsActionThresholds) {
-      cl::ScenarioParams params = scenario_params(run, n_threshold, t_threshold, mode);
-      auto result = cl::run_scenario(transitions, params);
-      double cliques = 0;
-      for (const auto& row : result.rows) cliques += static_cast<double>(row.cliques);
-      run.mean_cliques[{n_threshold, t_threshold}] = cliques / static_cast<double>(result.rows.size());
-      if (n_threshold == 3 && t_threshold == 6) {
-        run.main = std::move(result);
-        params.commands = cl::Commands::per_action;
-        run.per_action = cl::run_scenario(transitions, params);
-      }
-    }
-  }
-  for (const Mode& m : kModes) run.modes.push_back({m, cl::run_scenario(transitions, scenario_params(run, 3, 6, m))});
-  run.seconds = seconds_since(start);
-  return run;
-}
+// The study itself (plans, the N × T sweep, the packet modes) is controller::run_roombots; this file formats it.
+using controller::RoombotsRun;
+using Mode = controller::PacketMode;
+std::string mode_name(const Mode& m) { return controller::to_string(m); }
 
 struct Summary {
   std::uint64_t total = 0;
@@ -731,7 +588,7 @@ std::vector<std::string> write_figures(const std::vector<RoombotsRun>& runs, con
 
 std::vector<RoombotsRun> run_all(const std::vector<std::size_t>& sizes, Mode mode = {}) {
   std::vector<RoombotsRun> runs;
-  for (const std::size_t mu : sizes) runs.push_back(run_roombots(mu, mode));
+  for (const std::size_t mu : sizes) runs.push_back(controller::run_roombots(mu, mode));
   return runs;
 }
 

@@ -35,7 +35,7 @@ class EngineChoices final : public Choices {
 public:
   explicit EngineChoices(std::mt19937_64& rng) : rng_(rng) {}
   std::size_t uniform(std::size_t low, std::size_t high) override {
-    return low + mrs::uniform_index(rng_, high - low + 1);
+    return mrs::uniform_size(rng_, low, high);
   }
   bool coin(double p) override { return mrs::bernoulli(rng_, p); }
 

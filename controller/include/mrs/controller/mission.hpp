@@ -179,6 +179,13 @@ struct MissionResult {
 /// progress calls it first, so that nothing is printed for a mission that cannot run.
 void validate_mission(const Mission& mission, const MissionParams& params);
 
+/// The planning step of every transition, for missions and the Roombots study alike: planning::plan from
+/// `current` to the goal shape `raw_goal` (unplaced), with the goal placed to overlap `current` best unless
+/// `params` asks for another placement (plan() then tries the next overlap translations when one dead-ends).
+/// A solved result has passed plan()'s gate (proofs::check_plan). Throws what planning::plan throws.
+[[nodiscard]] planning::PlanResult plan_transition(const graph::Configuration& current,
+                                                   const graph::Configuration& raw_goal, planning::PlanParams params);
+
 /// A built-in mission with the parameters the thesis gives it.
 struct BuiltinMission {
   Mission mission;

@@ -42,6 +42,12 @@ namespace mrs {
   return static_cast<std::int64_t>(static_cast<std::uint64_t>(low) + offset);
 }
 
+/// A uniform std::size_t in [low, high], low <= high < SIZE_MAX (inclusive): low + uniform_index(high - low + 1).
+[[nodiscard]] inline std::size_t uniform_size(std::mt19937_64& rng, std::size_t low, std::size_t high) {
+  MRS_ASSERT(low <= high && high - low < SIZE_MAX, "uniform_size needs low <= high < SIZE_MAX");
+  return low + uniform_index(rng, high - low + 1);
+}
+
 /// A uniform real in [0, 1) from the top 53 bits of one draw (every double k / 2^53 equally likely).
 [[nodiscard]] inline double uniform_unit(std::mt19937_64& rng) {
   return static_cast<double>(rng() >> 11) * 0x1.0p-53;
