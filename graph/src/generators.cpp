@@ -11,11 +11,23 @@
 namespace mrs::graph {
 namespace {
 
+// GCC 12 at -O1 (the asan-ubsan preset) reports -Wmaybe-uninitialized inside libstdc++'s std::string when the
+// move assignment of ModuleLabel's std::variant<std::uint64_t, std::string> is inlined into this loop: a false
+// positive (the string alternative is neither held nor read). Off for this one function and GCC 12 only; every
+// other function, and every other compiler, keeps the warning. (Building each module with its label instead
+// moves the same false positive to -O3.) The tests that build modules the same way do the same.
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ == 12
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 std::vector<Module> numbered_modules(std::size_t n) {
   std::vector<Module> modules(n);
   for (std::size_t i = 0; i < n; ++i) modules[i].label = ModuleLabel(static_cast<std::uint64_t>(i));
   return modules;
 }
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ == 12
+#pragma GCC diagnostic pop
+#endif
 
 // Random choices go through mrs::uniform_index (core/random.hpp): generated designs must not depend on the
 // standard library, and std::uniform_int_distribution is not specified bit-for-bit.

@@ -24,6 +24,12 @@ ModuleState uniform_state(std::size_t n, double energy, std::uint32_t actions) {
   return {std::vector<double>(n, energy), std::vector<std::uint32_t>(n, actions), {}};
 }
 
+// GCC 12 false positive: -Wmaybe-uninitialized inside libstdc++'s std::string when ModuleLabel's
+// std::variant<std::uint64_t, std::string> move assignment is inlined here (see graph/src/generators.cpp).
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ == 12
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 mrs::graph::Design labelled(std::size_t n, std::vector<std::pair<std::uint32_t, std::uint32_t>> links) {
   std::vector<mrs::graph::Module> modules(n);
   for (std::size_t i = 0; i < n; ++i) modules[i].label = mrs::graph::ModuleLabel(i);
@@ -31,6 +37,9 @@ mrs::graph::Design labelled(std::size_t n, std::vector<std::pair<std::uint32_t, 
   for (auto [a, b] : links) l.push_back({ModuleId{a}, ModuleId{b}});
   return mrs::graph::Design::with_links("test", std::move(modules), std::move(l));
 }
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ == 12
+#pragma GCC diagnostic pop
+#endif
 
 TEST(Run, CountsNeighboursWithinFewerThanNHops) {
   const auto chain = mrs::graph::chain(5);

@@ -38,6 +38,12 @@ std::size_t components_without(const Design& d, std::optional<ModuleId> removed)
   return count;
 }
 
+// GCC 12 false positive: -Wmaybe-uninitialized inside libstdc++'s std::string when ModuleLabel's
+// std::variant<std::uint64_t, std::string> move assignment is inlined here (see graph/src/generators.cpp).
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ == 12
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 Design path_of(std::size_t n) {
   std::vector<Module> modules(n);
   std::vector<Link> links;
@@ -47,6 +53,9 @@ Design path_of(std::size_t n) {
   }
   return Design::with_links("path", std::move(modules), std::move(links));
 }
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ == 12
+#pragma GCC diagnostic pop
+#endif
 
 TEST(Algorithms, ArticulationPointsOfAPathAreItsInnerModules) {
   const auto points = articulation_points(path_of(5));

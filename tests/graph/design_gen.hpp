@@ -36,6 +36,12 @@ inline Design decorate(const Design& base) {
   }
 }
 
+// GCC 12 false positive: -Wmaybe-uninitialized inside libstdc++'s std::string when ModuleLabel's
+// std::variant<std::uint64_t, std::string> move assignment is inlined here (see graph/src/generators.cpp).
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ == 12
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 /// Small designs of every shape the format allows: polycubes, lattice trees, abstract trees, random abstract graphs.
 inline rc::Gen<Design> arbitrary_design() {
   return rc::gen::exec([] {
@@ -55,5 +61,8 @@ inline rc::Gen<Design> arbitrary_design() {
     return decorate(Design::with_links("graph", std::move(modules), std::move(links)));
   });
 }
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ == 12
+#pragma GCC diagnostic pop
+#endif
 
 }  // namespace mrs::graph::testing

@@ -23,6 +23,12 @@ using mrs::proofs::StepKind;
 Configuration cells(const std::vector<Cell>& c) { return Configuration::from_cells("c", c); }
 
 // Cells with functions per module (face links).
+// GCC 12 false positive: -Wmaybe-uninitialized inside libstdc++'s std::string when ModuleLabel's
+// std::variant<std::uint64_t, std::string> move assignment is inlined here (see graph/src/generators.cpp).
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ == 12
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 Configuration labelled(const std::vector<Cell>& c, const std::vector<std::vector<std::string>>& functions) {
   std::vector<mrs::graph::Module> modules(c.size());
   for (std::size_t i = 0; i < c.size(); ++i) {
@@ -32,6 +38,9 @@ Configuration labelled(const std::vector<Cell>& c, const std::vector<std::vector
   }
   return Configuration::from_design(mrs::graph::Design::with_face_links("l", std::move(modules)));
 }
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ == 12
+#pragma GCC diagnostic pop
+#endif
 
 // An L of three: (0,0,0) (1,0,0) (1,1,0).
 const std::vector<Cell> kL{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}};

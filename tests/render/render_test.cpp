@@ -77,6 +77,12 @@ std::size_t faces(const std::string& svg) {
          occurrences(svg, "<use xlink:href=\"#r");
 }
 
+// GCC 12 false positive: -Wmaybe-uninitialized inside libstdc++'s std::string when ModuleLabel's
+// std::variant<std::uint64_t, std::string> move assignment is inlined here (see graph/src/generators.cpp).
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ == 12
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 Design cubes(const std::vector<Cell>& cells, const std::vector<std::vector<std::string>>& functions = {},
              std::string name = "test") {
   std::vector<Module> modules(cells.size());
@@ -87,6 +93,9 @@ Design cubes(const std::vector<Cell>& cells, const std::vector<std::vector<std::
   }
   return Design::with_face_links(std::move(name), std::move(modules));
 }
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ == 12
+#pragma GCC diagnostic pop
+#endif
 
 std::vector<Cell> block(int a, int b, int c) {
   std::vector<Cell> cells;

@@ -59,11 +59,20 @@ public:
 std::size_t uniform(Choices& c, std::size_t low, std::size_t high) { return c.uniform(low, high); }
 bool coin(Choices& c, double p) { return c.coin(p); }
 
+// GCC 12 false positive: -Wmaybe-uninitialized inside libstdc++'s std::string when ModuleLabel's
+// std::variant<std::uint64_t, std::string> move assignment is inlined here (see graph/src/generators.cpp).
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ == 12
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 std::vector<Module> plain_modules(std::size_t n) {
   std::vector<Module> modules(n);
   for (std::size_t i = 0; i < n; ++i) modules[i].label = graph::ModuleLabel(std::uint64_t{i});
   return modules;
 }
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ == 12
+#pragma GCC diagnostic pop
+#endif
 
 Design from_link_set(std::string name, std::vector<Module> modules, const std::set<std::pair<std::size_t, std::size_t>>& links) {
   std::vector<Link> list;
