@@ -5,25 +5,32 @@
 #include <unordered_set>
 
 #include "mrs/core/assert.hpp"
+#include "mrs/core/random.hpp"
 #include "mrs/graph/algorithms.hpp"
 
 namespace mrs::graph {
 namespace {
 
+// GCC 12 at -O1 (the asan-ubsan preset) reports -Wmaybe-uninitialized inside libstdc++'s std::string when the
+// move assignment of ModuleLabel's std::variant<std::uint64_t, std::string> is inlined into this loop: a false
+// positive (the string alternative is neither held nor read). Off for this one function and GCC 12 only; every
+// other function, and every other compiler, keeps the warning. (Building each module with its label instead
+// moves the same false positive to -O3.) The tests that build modules the same way do the same.
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ == 12
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 std::vector<Module> numbered_modules(std::size_t n) {
   std::vector<Module> modules(n);
   for (std::size_t i = 0; i < n; ++i) modules[i].label = ModuleLabel(static_cast<std::uint64_t>(i));
   return modules;
 }
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ == 12
+#pragma GCC diagnostic pop
+#endif
 
-// A uniform integer in [0, bound): unbiased and identical on every platform (std::uniform_int_distribution is not
-// specified bit-for-bit, and generated designs must not depend on the standard library).
-std::size_t below(std::mt19937_64& rng, std::size_t bound) {
-  const std::uint64_t limit = UINT64_MAX - UINT64_MAX % bound;
-  std::uint64_t draw = rng();
-  while (draw >= limit) draw = rng();
-  return static_cast<std::size_t>(draw % bound);
-}
+// Random choices go through mrs::uniform_index (core/random.hpp): generated designs must not depend on the
+// standard library, and std::uniform_int_distribution is not specified bit-for-bit.
 
 }  // namespace
 
@@ -43,7 +50,7 @@ Design random_tree(std::size_t modules, std::size_t max_degree, std::uint64_t se
   std::vector<Link> links;
   links.reserve(modules);
   for (std::size_t i = 1; i < modules; ++i) {
-    const std::size_t pick = below(rng, open.size());
+    const std::size_t pick = mrs::uniform_index(rng, open.size());
     const std::size_t parent = open[pick];
     links.push_back({ModuleId{static_cast<std::uint32_t>(parent)}, ModuleId{static_cast<std::uint32_t>(i)}});
     if (++degree[parent] >= max_degree) {
@@ -75,7 +82,7 @@ Design random_polycube(std::size_t modules, std::uint64_t seed) {
   add(Cell{0, 0, 0});
   in_frontier.erase(Cell{0, 0, 0});
   while (cells.size() < modules) {
-    const std::size_t pick = below(rng, frontier.size());
+    const std::size_t pick = mrs::uniform_index(rng, frontier.size());
     const Cell chosen = frontier[pick];
     frontier[pick] = frontier.back();
     in_frontier[frontier[pick]] = pick;

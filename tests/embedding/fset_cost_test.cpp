@@ -3,6 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
+#include <set>
+#include <tuple>
+#include <vector>
+
 #include "mrs/core/error.hpp"
 #include "mrs/embedding/embed.hpp"
 #include "mrs/graph/generators.hpp"
@@ -72,11 +77,33 @@ TEST(Fset, TheSameSeedGivesTheSameWorkAndWitness) {
   p.ts_percent = 5;
   p.seed = 42;
   const EmbedResult a = decide(sub, super, p);
+  // Runs with other seeds in between: nothing but the seed may carry the random choices (no global engine).
+  // What a seed chooses: the work and the embedding found (the images of the sub's modules).
+  using Outcome = std::tuple<std::uint64_t, std::uint64_t, std::vector<std::uint32_t>>;
+  const auto outcome = [](const EmbedResult& r) {
+    std::vector<std::uint32_t> image;
+    if (r.witness) {
+      for (const graph::ModuleId m : r.witness->image) image.push_back(m.value);
+    }
+    return Outcome{r.stats.iterations, r.stats.messages, image};
+  };
+  std::set<Outcome> work;
+  work.insert(outcome(a));
+  for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+    EmbedParams other = p;
+    other.seed = seed;
+    const EmbedResult r = decide(sub, super, other);
+    ASSERT_EQ(r.answer, Answer::yes) << "seed " << seed;
+    work.insert(outcome(r));
+  }
   const EmbedResult b = decide(sub, super, p);
-  ASSERT_EQ(a.answer, b.answer);
+  ASSERT_EQ(a.answer, Answer::yes);
+  ASSERT_EQ(b.answer, Answer::yes);
   EXPECT_EQ(a.stats.iterations, b.stats.iterations);
   EXPECT_EQ(a.stats.messages, b.stats.messages);
   EXPECT_EQ(a.witness, b.witness);
+  // ... and the seed does choose: some other seed takes another amount of work or finds another embedding.
+  EXPECT_GT(work.size(), 1U);
 }
 
 TEST(Fset, TrainingSampleSizeMustBeAPercentage) {

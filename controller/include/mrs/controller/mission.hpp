@@ -91,11 +91,16 @@ struct TransitionRecord {
   std::string embedding_note;
   embedding::EmbedStats embedding_stats;
   bool embedding_checked = false;  ///< a yes's witness passed proofs::check_embedding (false for no/undecided)
+  /// A yes's witness (goal module ids -> current configuration ids), as decide() checked it.
+  std::optional<proofs::EmbeddingWitness> witness;
   std::string assignment;          ///< "mincost" or "embedding", as planning used it
   std::string planner;             ///< the planner that produced the plan
   std::size_t moves = 0;           ///< plan length (= total actions)
   std::size_t lower_bound = 0;     ///< planning's lower bound on the moves
   bool plan_checked = false;       ///< proofs::check_plan accepted the plan and its action counts
+  /// The plan, as plan() checked it (empty when no plan was found): from `start` to the goal morphology placed
+  /// by plan.placement, goal module j on the cell of start module plan.assignment[j].
+  planning::Plan plan;
   std::size_t cliques = 0;         ///< RUN's cluster heads
   bool clique_fallback = false;    ///< no module met Eq. 4.1–4.3
   bool clusters_checked = false;   ///< proofs' cluster checker accepted RUN's clusters and trees
@@ -173,6 +178,13 @@ struct MissionResult {
 /// Throws mrs::InputError for everything run_mission() would reject, before any work: a caller that prints
 /// progress calls it first, so that nothing is printed for a mission that cannot run.
 void validate_mission(const Mission& mission, const MissionParams& params);
+
+/// The planning step of every transition, for missions and the Roombots study alike: planning::plan from
+/// `current` to the goal shape `raw_goal` (unplaced), with the goal placed to overlap `current` best unless
+/// `params` asks for another placement (plan() then tries the next overlap translations when one dead-ends).
+/// A solved result has passed plan()'s gate (proofs::check_plan). Throws what planning::plan throws.
+[[nodiscard]] planning::PlanResult plan_transition(const graph::Configuration& current,
+                                                   const graph::Configuration& raw_goal, planning::PlanParams params);
 
 /// A built-in mission with the parameters the thesis gives it.
 struct BuiltinMission {
