@@ -21,6 +21,7 @@
 // ends without its cut is complete, so "none" is proved. Changes are recorded on a trail and undone on
 // backtracking, so the domains are stored once.
 #include "monomorphism.hpp"
+#include "mrs/core/random.hpp"
 
 #include <algorithm>
 #include <bit>
@@ -304,10 +305,9 @@ private:
     }
     std::vector<std::pair<double, std::uint32_t>> keyed;
     keyed.reserve(values.size());
-    std::uniform_real_distribution<double> noise(0.0, 2.0);
     for (const std::uint32_t t : values) {
       const double degree = static_cast<double>(super_.degree(ModuleId{t}));
-      keyed.emplace_back(-(degree + (randomise_ ? noise(rng_) : 0.0)), t);
+      keyed.emplace_back(-(degree + (randomise_ ? 2.0 * mrs::uniform_unit(rng_) : 0.0)), t);
     }
     std::stable_sort(keyed.begin(), keyed.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
     for (std::size_t i = 0; i < keyed.size(); ++i) values[i] = keyed[i].second;

@@ -41,6 +41,7 @@
 // plus O(|M1|) for the variable choice. Memory O(|M1|·|M2|) bytes for the compatibility table.
 
 #include "topological.hpp"
+#include "mrs/core/random.hpp"
 #include "adjacency.hpp"
 
 #include "mrs/graph/rotation.hpp"
@@ -381,7 +382,6 @@ private:
     std::vector<std::vector<int>> dists(anchors.size());
     for (std::size_t k = 0; k < anchors.size(); ++k) free_bfs(anchors[k], dists[k]);
     const long noise = run_index_ % 2 == 0 ? 0 : 3;
-    std::uniform_int_distribution<long> jitter(0, 1023);
     for (std::size_t v = 0; v < n2_; ++v) {
       if (owner_[v] != kFree || !compatible(u, v)) continue;
       long total = 0;
@@ -397,8 +397,8 @@ private:
       }
       if (exits < adj1_[u].size()) continue;
       long key = total * 4 - resemblance(u, v) * 2 + target_distance(u, v) * kTargetWeight;
-      if (noise > 0) key += std::uniform_int_distribution<long>(0, noise * 4)(rng_);
-      out.push_back({key * 1024 + jitter(rng_), static_cast<int>(v)});
+      if (noise > 0) key += mrs::uniform_int(rng_, 0, noise * 4);
+      out.push_back({key * 1024 + mrs::uniform_int(rng_, 0, 1023), static_cast<int>(v)});
     }
     std::sort(out.begin(), out.end(), [](const Candidate& a, const Candidate& b) { return a.key < b.key; });
   }

@@ -8,6 +8,7 @@
 // witness is recovered by re-running the small matchings along the winning branch only.
 
 #include "tree_set.hpp"
+#include "mrs/core/random.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -579,7 +580,7 @@ std::vector<std::uint32_t> ranked_candidates(const SetTables& t, std::uint64_t s
   }
   // Among candidates, higher degree first (more room for the children of r1); a seeded shuffle breaks ties.
   std::mt19937_64 rng(seed);
-  std::shuffle(candidates.begin(), candidates.end(), rng);
+  mrs::shuffle(candidates.begin(), candidates.end(), rng);
   std::stable_sort(candidates.begin(), candidates.end(),
                    [&](std::uint32_t a, std::uint32_t b) { return s2.degree(a) > s2.degree(b); });
   return candidates;
@@ -592,7 +593,7 @@ std::vector<std::uint32_t> root_order(const SetTables& t, RootOrder order, doubl
   switch (order) {
     case RootOrder::random: {
       std::mt19937_64 rng(seed);
-      std::shuffle(roots.begin(), roots.end(), rng);
+      mrs::shuffle(roots.begin(), roots.end(), rng);
       return roots;
     }
     case RootOrder::fset_sample: {
@@ -603,10 +604,9 @@ std::vector<std::uint32_t> root_order(const SetTables& t, RootOrder order, doubl
       const auto sample = static_cast<std::uint32_t>(
           std::min<double>(n2, std::ceil(ts_percent * static_cast<double>(n2) / 100.0)));
       for (std::uint32_t i = 0; i < sample; ++i) {
-        std::uniform_int_distribution<std::uint32_t> pick(i, n2 - 1);
-        std::swap(roots[i], roots[pick(rng)]);
+        std::swap(roots[i], roots[mrs::uniform_size(rng, i, n2 - 1)]);
       }
-      std::shuffle(roots.begin() + sample, roots.end(), rng);
+      mrs::shuffle(roots.begin() + sample, roots.end(), rng);
       return roots;
     }
     case RootOrder::ranked:
@@ -718,8 +718,7 @@ std::vector<std::uint32_t> draw_sample(std::uint32_t n, std::uint32_t count, std
   std::vector<std::uint32_t> all(n);
   std::iota(all.begin(), all.end(), 0U);
   for (std::uint32_t i = 0; i < count; ++i) {
-    std::uniform_int_distribution<std::uint32_t> pick(i, n - 1);
-    std::swap(all[i], all[pick(rng)]);
+    std::swap(all[i], all[mrs::uniform_size(rng, i, n - 1)]);
   }
   all.resize(count);
   return all;
@@ -855,7 +854,7 @@ TreeOutcome fset_two_stage(const graph::Design& sub, const graph::Design& super,
     for (std::uint32_t r = 0; r < n2; ++r) {
       if (listed[r] == 0) rest.push_back(r);
     }
-    std::shuffle(rest.begin(), rest.end(), rng);
+    mrs::shuffle(rest.begin(), rest.end(), rng);
     roots.insert(roots.end(), rest.begin(), rest.end());
   }
   TreeOutcome out = try_rootings(t, roots, limits);
