@@ -65,8 +65,11 @@ TEST(BoundedMemory, EmbedKeepsItsTimeLimitOnLongChains) {
     const auto run = run_tool("embed " + small + " " + large + " --time-limit 0.5 --algorithm " + algorithm);
     EXPECT_EQ(run.exit_code, 3) << algorithm << ": " << run.err;
     EXPECT_NE(run.out.find("time limit reached"), std::string::npos) << algorithm << ": " << run.out;
+    // Wall time of the whole command (two files of 10^4 and 5·10^4 modules read first): about 1 s on an idle
+    // core, 3–5 s when other builds hold both cores. The bound catches what the limit is for (these runs took
+    // minutes without it), not the machine's load.
     if (!kSanitized) {
-      EXPECT_LT(run.seconds, 3.0) << algorithm;
+      EXPECT_LT(run.seconds, 15.0) << algorithm;
     }
   }
 }

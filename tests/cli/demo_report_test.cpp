@@ -45,5 +45,34 @@ TEST(DemoReport, ComparesTheThesisWithThesisModeAndOurs) {
   EXPECT_NE(fset[4].find("ranked FSET"), std::string::npos) << fset[4];
 }
 
+// Issue 16 item 5: the demo's chapter 5 section runs the grid as a campaign and draws its figures from the
+// results file with the report writer.
+TEST(DemoReport, DrawsTheChapterFiveGridFromACampaign) {
+  TempDir dir;
+  const auto run = run_tool("demo --quick --only campaign -o " + dir.file("report"));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const std::string md = slurp(dir.path() / "report" / "report.md");
+  EXPECT_NE(md.find("## Campaign: the thesis' chapter 5 grid"), std::string::npos) << md.substr(0, 1000);
+  const std::string results = slurp(dir.path() / "report" / "campaign-ch5.jsonl");
+  std::size_t lines = 0;
+  std::size_t yes = 0;
+  std::stringstream in(results);
+  for (std::string line; std::getline(in, line);) {
+    ++lines;
+    EXPECT_NE(line.find("\"status\":\"ok\""), std::string::npos) << line;
+    yes += line.find("\"answer\":\"yes\"") != std::string::npos ? 1 : 0;
+  }
+  // --quick: sub 100, 200 x super 500, 950 x (SET, ranked FSET, FSET at four Ts); contractions embed, so every
+  // exact answer is yes (FSET stopped after its candidates may say no).
+  EXPECT_EQ(lines, 24U);
+  EXPECT_GE(yes, 8U);
+  // Each figure the report links exists.
+  for (const char* figure : {"embed-seconds-sub-modules-100.svg", "embed-iterations-sub-modules-200.svg",
+                             "embed-energy-sub-modules-100.svg"}) {
+    EXPECT_NE(md.find(std::string("campaign-ch5/") + figure), std::string::npos) << figure;
+    EXPECT_FALSE(slurp(dir.path() / "report" / "campaign-ch5" / figure).empty()) << figure;
+  }
+}
+
 }  // namespace
 }  // namespace mrs::testing
