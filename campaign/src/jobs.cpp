@@ -28,6 +28,7 @@
 #include "mrs/graph/io.hpp"
 #include "mrs/planning/plan.hpp"
 #include "mrs/proofs/embedding_witness.hpp"
+#include "mrs/proofs/plan_oracle.hpp"
 #include "mrs/test_support/embedding_oracle.hpp"
 
 namespace mrs::campaign {
@@ -500,7 +501,9 @@ Outcome run_oracle_plan(const Job& job, const JobContext& ctx) {
   planning::PlanParams p;
   p.planner = *planning::planner_from_string(get<std::string>(job, k, "planner"));
   p.placement = planning::Placement::overlap;
-  std::uint64_t solved = 0, failed = 0, infeasible = 0, disagreements = 0, moves = 0, bound = 0;
+  std::uint64_t solved = 0, failed = 0, infeasible = 0, disagreements = 0, moves = 0, bound = 0, compared = 0;
+  constexpr std::size_t kOracleModules = 6;        // the breadth-first oracle's reach (states grow fast)
+  constexpr std::size_t kOracleStates = 200'000;
   ordered_json failing = ordered_json::array();
   for (std::uint64_t c = 0; c < cases; ++c) {
     Rng rng(mix(seed, c));
@@ -517,6 +520,17 @@ Outcome run_oracle_plan(const Job& job, const JobContext& ctx) {
       bound += r.plan.lower_bound;
       // The independent checker (proofs::check_plan, labelled) on the original designs, and the bound.
       ok = !planning::verify_labelled(start, goal, r.plan).has_value() && r.plan.moves.size() >= r.plan.lower_bound;
+      // The brute-force optimum (proofs::optimal_moves, breadth-first over configurations) onto the placed goal,
+      // on pairs small enough for it: exact A* must equal it, any other planner can only need more.
+      if (modules <= kOracleModules) {
+        std::vector<graph::Cell> placed;
+        for (const graph::Cell cell : goal.cells()) placed.push_back(r.plan.placement.apply(cell));
+        if (const auto optimum = proofs::optimal_moves(start.cells(), placed, kOracleStates)) {
+          ++compared;
+          const bool exact = p.planner == planning::Planner::astar;
+          ok = ok && (exact ? r.plan.moves.size() == *optimum : r.plan.moves.size() >= *optimum);
+        }
+      }
     } else if (r.status == planning::Status::failed) {
       ++failed;
     } else {
@@ -538,6 +552,7 @@ Outcome run_oracle_plan(const Job& job, const JobContext& ctx) {
   o.counters["infeasible"] = infeasible;
   o.counters["moves"] = moves;
   o.counters["lower_bound"] = bound;
+  o.counters["oracle_compared"] = compared;
   o.counters["disagreements"] = disagreements;
   o.counters["failing_cases"] = failing;
   return o;

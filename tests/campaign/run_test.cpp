@@ -252,6 +252,9 @@ TEST(CampaignOracle, OraclePlanChecksEverySolvedPlan) {
     EXPECT_EQ(j.at("status"), "ok") << j.dump();
     EXPECT_GT(j.at("counters").at("solved").get<int>(), 0) << j.dump();
     EXPECT_GE(j.at("counters").at("moves").get<int>(), j.at("counters").at("lower_bound").get<int>());
+    // Four modules are within the breadth-first oracle's reach: every solved plan is compared with the optimum
+    // (A* must equal it, greedy must not beat it; a disagreement makes the status "disagree").
+    EXPECT_EQ(j.at("counters").at("oracle_compared"), j.at("counters").at("solved")) << j.dump();
   }
 }
 
