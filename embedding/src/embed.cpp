@@ -366,6 +366,10 @@ Route run_spanning(const graph::Design& sub, const graph::Design& super, const E
 }
 
 
+// Pairs with |M1|·|M2| up to this go to the complete search (with kTinyExactNodes) before the topological search.
+constexpr std::size_t kTinyPair = 144;
+constexpr std::uint64_t kTinyExactNodes = 200'000;
+
 /// `automatic` on a pair that is not two trees (SPEC §2, "Lattice designs"): the cheap complete stages first, each
 /// yes a certificate, then the topological search; one deadline for all. The note lists what each stage said.
 Route run_pipeline(const graph::Design& sub, const graph::Design& super, bool sub_tree, const EmbedParams& p,
@@ -426,6 +430,15 @@ Route run_pipeline(const graph::Design& sub, const graph::Design& super, bool su
       no.note = "necessary condition failed: " + why;
       return finish(std::move(no));
     }
+  }
+  if (sub.module_count() * super.module_count() <= kTinyPair) {
+    // Tiny pairs: the complete search decides them in a few thousand nodes, where the topological search, which
+    // cannot say no, would spend its whole node limit on a no (0.5 s on a 6-into-7 pair, 20 s under the fuzzer).
+    detail::ExactOutcome e = detail::exact_search(sub, super, detail::ExactLimits{deadline, kTinyExactNodes});
+    if (e.answer != Answer::undecided) {
+      return finish(Route{e.answer, Algorithm::exact, std::move(e.witness), 0, 0, e.nodes, std::move(e.note), Stage::exact});
+    }
+    nodes += e.nodes;
   }
   {
     // Nine tenths of the time left: the complete search after it mainly refutes small pairs quickly.
