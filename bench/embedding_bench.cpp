@@ -39,83 +39,6 @@ using mrs::embedding::Answer;
 using mrs::graph::Design;
 using mrs::graph::ModuleId;
 
-/// A tree with exactly `m1` modules that embeds in the tree `super`: grow a random connected piece of about
-/// 1.3·m1 modules, suppress random degree-2 modules (a path of two links becomes one) and then trim leaves
-/// until m1 remain, and shuffle the ids. Precondition m1 ≤ |super|.
-Design contraction_of(const Design& super, std::size_t m1, std::uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  const std::size_t n = super.module_count();
-  const std::size_t grow = std::min(n, m1 + (m1 * 3) / 10);
-  std::vector<std::set<std::size_t>> adj(n);
-  std::vector<char> kept(n, 0);
-  std::vector<std::pair<std::size_t, std::size_t>> frontier;
-  const std::size_t start = mrs::uniform_index(rng, n);
-  std::vector<std::size_t> members{start};
-  kept[start] = 1;
-  const auto open = [&](std::size_t v) {
-    for (const ModuleId w : super.neighbours(ModuleId{static_cast<std::uint32_t>(v)})) {
-      if (kept[w.index()] == 0) frontier.emplace_back(v, w.index());
-    }
-  };
-  open(start);
-  while (members.size() < grow && !frontier.empty()) {
-    const std::size_t pick = mrs::uniform_index(rng, frontier.size());
-    const auto [from, to] = frontier[pick];
-    frontier[pick] = frontier.back();
-    frontier.pop_back();
-    if (kept[to] != 0) continue;
-    kept[to] = 1;
-    members.push_back(to);
-    adj[from].insert(to);
-    adj[to].insert(from);
-    open(to);
-  }
-  std::size_t alive = members.size();
-  mrs::shuffle(members.begin(), members.end(), rng);
-  for (const std::size_t v : members) {  // suppress degree-2 modules
-    if (alive <= m1) break;
-    if (adj[v].size() != 2) continue;
-    const std::size_t a = *adj[v].begin();
-    const std::size_t b = *adj[v].rbegin();
-    adj[a].erase(v);
-    adj[b].erase(v);
-    adj[a].insert(b);
-    adj[b].insert(a);
-    adj[v].clear();
-    kept[v] = 0;
-    --alive;
-  }
-  while (alive > m1) {  // trim leaves
-    for (const std::size_t v : members) {
-      if (alive <= m1) break;
-      if (kept[v] == 0 || adj[v].size() > 1 || alive == 1) continue;
-      for (const std::size_t w : adj[v]) adj[w].erase(v);
-      adj[v].clear();
-      kept[v] = 0;
-      --alive;
-    }
-  }
-  std::vector<std::size_t> order;
-  for (const std::size_t v : members) {
-    if (kept[v] != 0) order.push_back(v);
-  }
-  mrs::shuffle(order.begin(), order.end(), rng);
-  std::vector<std::uint32_t> index(n, 0);
-  std::vector<mrs::graph::Module> modules;
-  for (const std::size_t v : order) {
-    index[v] = static_cast<std::uint32_t>(modules.size());
-    mrs::graph::Module m;
-    m.label = mrs::graph::ModuleLabel(std::uint64_t{modules.size()});
-    modules.push_back(m);
-  }
-  std::vector<mrs::graph::Link> links;
-  for (const std::size_t v : order) {
-    for (const std::size_t w : adj[v]) {
-      if (index[v] < index[w]) links.push_back({ModuleId{index[v]}, ModuleId{index[w]}});
-    }
-  }
-  return Design::with_links("contraction", std::move(modules), std::move(links));
-}
 
 struct Pair {
   Design sub;
@@ -128,7 +51,7 @@ const Pair& pair_for(bool yes, std::size_t m1, std::size_t m2) {
   auto it = cache.find(key);
   if (it == cache.end()) {
     Design super = mrs::graph::random_polycube_tree(m2, 1000 + m2);
-    Design sub = yes ? contraction_of(super, m1, 7 * m1 + m2) : mrs::graph::random_polycube_tree(m1, 5000 + m1);
+    Design sub = yes ? mrs::graph::random_contraction(super, m1, 7 * m1 + m2) : mrs::graph::random_polycube_tree(m1, 5000 + m1);
     it = cache.emplace(key, Pair{std::move(sub), std::move(super)}).first;
   }
   return it->second;

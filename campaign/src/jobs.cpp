@@ -69,83 +69,6 @@ Design make_design_spec(const nlohmann::json& spec, std::size_t modules, std::ui
   return graph::make_design(spec.get<std::string>(), modules, seed);
 }
 
-// A tree with exactly m1 modules that embeds in `super` by construction: a random connected piece of about
-// 1.3·m1 modules grown along super's links (a tree), then random degree-2 modules suppressed (a path of two links
-// becomes one: a topological minor) and leaves trimmed until m1 remain; labels are shuffled.
-// Precondition 1 <= m1 <= |super|, super connected.
-Design contraction_of(const Design& super, std::size_t m1, std::uint64_t seed) {
-  Rng rng(seed);
-  const std::size_t n = super.module_count();
-  const std::size_t grow = std::min(n, m1 + (m1 * 3) / 10);
-  std::vector<std::set<std::size_t>> adj(n);
-  std::vector<char> kept(n, 0);
-  std::vector<std::pair<std::size_t, std::size_t>> frontier;
-  const std::size_t start = rng.below(n);
-  std::vector<std::size_t> members{start};
-  kept[start] = 1;
-  const auto open = [&](std::size_t v) {
-    for (const ModuleId w : super.neighbours(ModuleId{static_cast<std::uint32_t>(v)}))
-      if (kept[w.index()] == 0) frontier.emplace_back(v, w.index());
-  };
-  open(start);
-  while (members.size() < grow && !frontier.empty()) {
-    const std::size_t pick = rng.below(frontier.size());
-    const auto [from, to] = frontier[pick];
-    frontier[pick] = frontier.back();
-    frontier.pop_back();
-    if (kept[to] != 0) continue;
-    kept[to] = 1;
-    members.push_back(to);
-    adj[from].insert(to);
-    adj[to].insert(from);
-    open(to);
-  }
-  if (members.size() < m1) throw InputError("embed", "sub_modules", "the super-design has fewer modules than sub_modules");
-  std::size_t alive = members.size();
-  for (std::size_t i = members.size(); i > 1; --i) std::swap(members[i - 1], members[rng.below(i)]);
-  for (const std::size_t v : members) {  // suppress degree-2 modules
-    if (alive <= m1) break;
-    if (adj[v].size() != 2) continue;
-    const std::size_t a = *adj[v].begin();
-    const std::size_t b = *adj[v].rbegin();
-    adj[a].erase(v), adj[b].erase(v), adj[a].insert(b), adj[b].insert(a);
-    adj[v].clear();
-    kept[v] = 0;
-    --alive;
-  }
-  while (alive > m1) {  // trim leaves
-    bool trimmed = false;
-    for (const std::size_t v : members) {
-      if (alive <= m1) break;
-      if (kept[v] == 0 || adj[v].size() != 1) continue;
-      adj[*adj[v].begin()].erase(v);
-      adj[v].clear();
-      kept[v] = 0;
-      --alive;
-      trimmed = true;
-    }
-    if (!trimmed) break;
-  }
-  std::vector<std::size_t> order;
-  for (const std::size_t v : members)
-    if (kept[v] != 0) order.push_back(v);
-  if (order.size() == 1 && m1 == 1) adj[order[0]].clear();
-  std::vector<std::int64_t> index(n, -1);
-  std::vector<graph::Module> mods;
-  for (std::size_t i = 0; i < order.size(); ++i) {
-    index[order[i]] = static_cast<std::int64_t>(i);
-    graph::Module m;
-    m.label = graph::ModuleLabel(std::uint64_t{i});
-    m.functions = super.modules()[order[i]].functions;
-    mods.push_back(std::move(m));
-  }
-  std::vector<graph::Link> links;
-  for (const std::size_t v : order)
-    for (const std::size_t w : adj[v])
-      if (v < w)
-        links.push_back({ModuleId{static_cast<std::uint32_t>(index[v])}, ModuleId{static_cast<std::uint32_t>(index[w])}});
-  return Design::with_links("contraction", std::move(mods), std::move(links));
-}
 
 template <class T>
 T get(const Job& job, JobKind kind, std::string_view name) {
@@ -168,7 +91,7 @@ Outcome run_embed(const Job& job) {
   const auto sub_modules = static_cast<std::size_t>(param(job, k, "sub_modules").get<std::int64_t>());
   const Design super = make_design_spec(param(job, k, "super"), super_modules, seed);
   const auto sub_spec = param(job, k, "sub");
-  const Design sub = sub_spec == "contraction" ? contraction_of(super, sub_modules, mix(seed, 1))
+  const Design sub = sub_spec == "contraction" ? graph::random_contraction(super, sub_modules, mix(seed, 1))
                                               : make_design_spec(sub_spec, sub_modules, mix(seed, 2));
   embedding::EmbedParams p;
   p.algorithm = *embedding::algorithm_from_string(get<std::string>(job, k, "algorithm"));

@@ -23,4 +23,11 @@ namespace mrs::graph {
 /// A random spanning tree of a random polycube: a lattice-based tree (cells kept, explicit links).
 [[nodiscard]] Design random_polycube_tree(std::size_t modules, std::uint64_t seed);
 
+/// A tree with exactly `m1` modules that embeds in `super` by construction (a yes-instance of SPEC §2): a random
+/// connected piece of about 1.3·m1 modules grown along super's links (a tree), random degree-2 modules
+/// suppressed (a path of two links becomes one: a topological minor), leaves trimmed until m1 remain, ids
+/// shuffled. Abstract (no cells), name "contraction". Precondition super connected; throws mrs::InputError
+/// (source "contraction", key "sub_modules") when the piece grown has fewer than m1 modules.
+[[nodiscard]] Design random_contraction(const Design& super, std::size_t m1, std::uint64_t seed);
+
 }  // namespace mrs::graph
