@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 cmake_minimum_required(VERSION 3.25)
 project(mrs VERSION 0.1.0 DESCRIPTION "Self-reconfigurable modular robots: embedding, planning, clustering, decision" LANGUAGES CXX)
 

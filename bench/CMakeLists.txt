@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Google Benchmark programs, one per layer: bench/<layer>_bench.cpp -> mrs_<layer>_bench, built only with
 # MRS_BUILD_BENCH (the release preset). They are never part of the default test run; the `bench_smoke` CTest
 # label runs each for a tiny minimum time to catch bit-rot. Run them for real with scripts/bench.sh.

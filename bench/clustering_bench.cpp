@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // RUN (selection, clusters, both trees) and one simulated transition of RUN, VP and the centralised baseline, on
 // the Roombots chair and on random polycubes of 30 to 4000 modules (issue 5), and RUN with its simulation (and
 // the rest of `mrs cluster`) on polycubes of 4000 to 64,000 modules (issue 14). Target: RUN on 4000 modules

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Benchmarks of the system controller: whole missions end to end (sensing, planning, RUN, checks), per μ.
 // Counters: periods, transitions, actions and packets per mission. Real runs: Release, one core,
 // --benchmark_repetitions=5 --benchmark_report_aggregates_only=true --benchmark_format=json; report medians.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Throughput of the sensing pipeline (thesis chapter 3) for β = 3 detectors. Items are slots (reading vectors
 // of β values); the "values" counter counts single readings. Target (issue 6): reduction plus scoring of at
 // least 50 million readings per second on one core.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The thesis' grid (SPEC §2, thesis 5.4): |M1| ∈ {100, 200, 300, 1000, 2000}, |M2| ∈ {500, 950, 2000, 4000},
 // Ts ∈ {5, 10, 15, 20}, on spanning trees of random polycubes. Two kinds of pairs per grid point:
 //   yes    — the sub-tree is a contraction of a random connected piece of the super-tree (degree-2 modules

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The lattice families of issue 11 (tests/support lattice_families.hpp): catalogue pairs, planted sub-shapes of
 // random polycubes (placed and rotated), and no-instances by construction. One benchmark per family decides every
 // pair once with `decide(auto)` (every yes checked by proofs::check_embedding inside decide) and once with

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # The complete search beside Boost.Graph's vf2_subgraph_mono (issue 3, item 5). Needs the shared test support
 # (generators), which exists when tests are built (the release preset builds both).
 if(TARGET mrs_test_support)

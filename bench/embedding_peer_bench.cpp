@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The complete search (embedding/src/exact_search) beside its peer Boost.Graph vf2_subgraph_mono, which decides
 // the special case where every link maps to one link. Each benchmark iteration decides one fixed batch of pairs:
 // polycube or sparse super-designs of N modules, sub-designs of up to 12 modules built as minors of them (half),

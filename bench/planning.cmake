@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 set(MRS_BENCH_SMOKE_FILTER_planning "random/greedy/10$|catalogue/chair-table/30$")
 mrs_add_benchmark(planning LIBS mrs::planning mrs::graph)
 

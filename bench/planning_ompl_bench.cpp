@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // ompl::tools::Benchmark over OMPL's planners and ours (issue 12 item 5): catalogue and random polycube instances,
 // labelled (the catalogue's functions; random polycubes get a grip and a sense module), goals placed for the best
 // overlap. Writes one OMPL log per instance (for Planner Arena: scripts/plannerarena.sh) and prints the table

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # mrs::campaign — campaign files, grid expansion, the job kinds, the thread and MPI runners and the report.
 # It uses every layer below the tool, and the brute-force embedding oracle of tests/support through the library
 # target fuzz/embed defines for it (mrs_fuzz_embed_oracle; one source file, compiled once per build tree).

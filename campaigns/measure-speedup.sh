@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Measures `mrs sweep --jobs 2` against `--jobs 1` on a campaign (default: the thesis' chapter 5 grid): REPS
 # alternating runs of each into fresh files, then the median wall times, their ratio and the load average.
 # Usage: campaigns/measure-speedup.sh [CAMPAIGN] [REPS]   (Release build: scripts/build.sh release mrs)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # The `mrs` tool. No algorithm lives here: each command parses its flags, calls a layer and prints.
 # Every cli/src/commands/*.cpp registers itself (see registry.hpp), so adding a command touches no other file.
 file(GLOB_RECURSE cli_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp")

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Installs the exported layers with a package config, so that another CMake project can
 #   find_package(mrs 0.1 REQUIRED)
 #   target_link_libraries(app PRIVATE mrs::embedding)

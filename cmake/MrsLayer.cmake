@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # mrs_add_layer(NAME <layer> [PUBLIC_DEPS ...] [PRIVATE_DEPS ...])
 # Builds the library mrs_<layer> (alias mrs::<layer>) from <layer>/src/*.cpp with public headers in
 # <layer>/include/mrs/<layer>/. One target per folder, as STYLE.md asks. A layer without sources is header-only.

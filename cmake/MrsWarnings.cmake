@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Warnings go through a private interface target so that they never leak to consumers.
 add_library(mrs_warnings INTERFACE)
 target_compile_options(mrs_warnings INTERFACE

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # mrs::controller: the system controller (SPEC §6, the thesis' whole loop): sensing -> decisions -> embedding
 # and assignment -> checked plan -> checked RUN clusters -> packets, actions and energy, period by period.
 mrs_add_layer(NAME controller

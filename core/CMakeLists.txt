@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # mrs::core: what every layer shares and nothing else: the input-error type, MRS_ASSERT, atomic file writes, the
 # JSON cursor, and the generated version header <mrs/version.hpp>.
 mrs_add_layer(NAME core PUBLIC_DEPS nlohmann_json::nlohmann_json PRIVATE_DEPS fmt::fmt)

@@ -1,2 +1,3 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # mrs::embedding: does one design embed in another (thesis chapter 5, SPEC §2)? Every yes is checked by mrs::proofs.
 mrs_add_layer(NAME embedding PUBLIC_DEPS mrs::graph mrs::proofs PRIVATE_DEPS mrs::core)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Fuzz targets: fuzz/<target>/<target>.cpp defines LLVMFuzzerTestOneInput; fuzz/<target>/corpus/ is its seed
 # corpus (and crashing inputs found later, kept as regression cases); fuzz/<target>/dict is an optional dictionary.
 # With MRS_BUILD_FUZZ (clang) each becomes a libFuzzer binary; otherwise it links replay_main.cpp and runs as an

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Replays a fuzz target over every file of the given folders (or single files) without libFuzzer, so that the
 // seed corpus and committed crash inputs run as an ordinary test in every build.
 #include <cstdint>

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # mrs::planning: reconfiguration plans on the cubic lattice (SPEC §5). OMPL stays private (planning/src only).
 find_package(ompl REQUIRED)
 set(mrs_planning_public mrs::graph mrs::proofs)

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Runs the Google Benchmark programs in Release on one core (taskset), 5 repetitions, medians, JSON output:
 #   scripts/bench.sh [LAYER...] [-- EXTRA BENCHMARK FLAGS]     e.g. scripts/bench.sh graph -- --benchmark_filter=Parse
 # Results go to bench-results/<layer>.json (not committed). Benchmarks never run in CI beyond the smoke test.

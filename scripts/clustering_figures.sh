@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # The clustering layer's figures and measurements (issue 5):
 #   1. `mrs scenario roombots -o OUT`: the Roombots scenario for μ = 30, 50, 100 — SVG figures like the thesis'
 #      Fig. 4.3–4.6 and OUT/roombots.md (the table beside the thesis' numbers);

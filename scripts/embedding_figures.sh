@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Turns the JSON of bench/embedding_bench.cpp into a markdown table and three SVG figures like the thesis'
 # Fig. 5.8 (time), 5.9 (iterations = rootings) and 5.10 (energy), plus the fitted exponent b of SET's time
 # ~ (|M1|·|M2|)^b over the grid. Times are CPU times (the machine may be shared; wall time is in the table too).

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Builds the fuzz preset (clang + libFuzzer) and runs every fuzz target for SECONDS (default 30) on a scratch copy
 # of its seed corpus, with its dictionary when present. Prints the executions of each run. A finding fails.
 set -euo pipefail

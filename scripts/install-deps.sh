@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Installs the Debian packages mrs needs, only those missing; silent when all are present.
 # Idempotent. Runs `apt-get update` once, only when something must be installed.
 set -euo pipefail

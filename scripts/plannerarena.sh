@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Runs ompl::tools::Benchmark over OMPL's planners and ours (bench/planning_ompl_bench.cpp) and turns its logs into
 # Planner Arena's SQLite database with the converter Debian ships in ompl-demos (ompl_benchmark_statistics).
 #   scripts/plannerarena.sh [OUT_DIR] [-- extra mrs_planning_ompl_bench options, e.g. --sizes 6,8 --time 10]

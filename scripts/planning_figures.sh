@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Figures of the planning benchmark: time and moves / lower bound against module count for each planner on random
 # polycube pairs, from Google Benchmark JSON (median aggregates) written by
 #   mrs_planning_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \

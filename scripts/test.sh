@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # The whole test suite (README's test command): installs missing Debian packages, builds the release preset and
 # runs every unit, property and fuzz-corpus replay test, plus a short benchmark smoke run.
 # Property tests run a fixed number of cases (RC_PARAMS); rapidcheck prints the seed of every property.

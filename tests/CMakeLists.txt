@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # One test executable per layer: tests/<layer>/*_test.cpp -> mrs_<layer>_tests, registered with CTest.
 # RC_PARAMS (rapidcheck) comes from the environment; scripts/test.sh sets a fixed max_success for CI.
 include(GoogleTest)
@@ -31,3 +32,7 @@ foreach(layer IN ITEMS core graph render proofs embedding decision planning clus
     add_subdirectory(${layer})
   endif()
 endforeach()
+
+# Project hygiene: every source, CMake and script file carries its SPDX licence line (LICENSE, issue 15).
+add_test(NAME project.spdx_lines COMMAND bash "${PROJECT_SOURCE_DIR}/scripts/spdx.sh")
+set_tests_properties(project.spdx_lines PROPERTIES LABELS project WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")

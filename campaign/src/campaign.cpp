@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Parsing and expansion of mrs-campaign-1 files. Every check goes through JsonCursor so that each message names
 // the file, the JSON path and what was expected, as for designs.
 #include "mrs/campaign/campaign.hpp"

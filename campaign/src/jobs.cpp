@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // One job into one result line. Each kind calls the library's own entry point (embedding::decide, planning::plan,
 // clustering::run_scenario, decision::run_pipeline, controller::run_mission) and the independent checkers; the
 // oracle kinds compare with the brute-force oracle of tests/support (linked, not copied) and proofs/.

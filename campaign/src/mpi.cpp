@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The MPI runner: rank 0 hands out job indices and writes the file; every other rank asks for a job, runs it,
 // sends its line back and so asks for the next. A campaign thus ends at the pace of its slowest job, not of its
 // slowest rank. Every rank parses the campaign itself (a shared file system, as on any cluster); rank 0 checks

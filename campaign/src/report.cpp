@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Tables and figures from a results file. Seeds are pooled (means); one figure per metric (and per panel value,
 // e.g. per |M1| for embedding grids), one line per combination of the other varying parameters.
 #include "mrs/campaign/report.hpp"

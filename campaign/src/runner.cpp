@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The results file and the thread runner. One line is one write(2) on a descriptor opened with O_APPEND, so lines
 // never interleave and a killed process leaves at most its unfinished jobs missing (never half a line after a
 // complete one; a torn last line from a power cut is cut off by --resume).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The `mrs` tool: one subcommand per job (SPEC §8). Exit codes: 0 yes/success, 1 no, 2 usage or input error,
 // 3 undecided. Bad input (mrs::InputError) is caught here, once, and printed as one line.
 #include <CLI/CLI.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Runs a built-in mission of the system controller and prints it: one progress line per period and a closing
 // line, or the whole result as JSON. Shared by `mrs mission` and `mrs scenario mtran`.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Strict validators for numeric flags. CLI11 converts "-1" into a huge unsigned number, "1e20" into 2^64 − 1 and
 // "nan" into a double that passes every range check; these validators see the text before CLI11 converts it and

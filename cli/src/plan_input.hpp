@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Reading a plan file for a command that uses one (`render --plan`, `cluster --plan`): the plan is parsed against
 // the start configuration and then replayed by the independent checker, so that no command draws or charges a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Self-registration of subcommands and demo sections, so that each lives in one file of cli/src/commands/.
 //

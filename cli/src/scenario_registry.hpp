@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Missions of `mrs scenario MISSION ...` (SPEC §8): each mission lives in its own file of cli/src/commands/ and
 // registers itself here, the way commands register in registry.hpp; scenario.cpp turns them into subcommands.

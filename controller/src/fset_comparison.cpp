@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The FSET-against-SET experiment (fset_comparison.hpp): builds the pairs, decides each with every variant and
 // sums their work.
 #include "mrs/controller/fset_comparison.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Readable and JSON views of a mission result. Nothing here computes: it prints what run_mission recorded.
 #include <fmt/format.h>
 

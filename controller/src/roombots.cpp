@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The Roombots study: the transitions are planned by the same plan_transition() as a mission's, then the
 // clustering layer's scenario simulation runs the protocols on them. See roombots.hpp.
 #include "mrs/controller/roombots.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "mrs/core/error.hpp"
 
 #include <cstdio>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // embedding/src/adjacency.hpp (private to embedding/): a design's neighbour lists as plain ints, the form the
 // searches (exact, topological, exit condition) index by module, and the witness those searches return.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // decide(): dispatch over the algorithms of SPEC §2 and the gate through proofs::check_embedding. The soundness
 // rules of the spanning method live here: a yes from SET on a spanning tree of S2 is a yes for S2 (its paths use
 // links of S2), a no is never taken as a no, and with a cyclic S1 the spanning method says nothing.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Complete search for labelled topological-minor containment on general graphs (SPEC §2 "exact", thesis ch. 5).
 //
 // Problem. S1 embeds in S2 when an injective h: M1 -> M2 with functions(m) ⊆ functions(h(m)) exists and every

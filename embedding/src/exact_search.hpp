@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // embedding/src/exact_search.hpp  (private to embedding/)
 #pragma once
 #include <chrono>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The exit condition: a complete no for pairs where a module has nowhere to send its links.
 //
 // Domains. D(u) ⊇ {h(u) : h an embedding} for every sub module u, starting from functions(u) ⊆ functions(v) and

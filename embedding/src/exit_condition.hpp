@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // embedding/src/exit_condition.hpp  (private to embedding/)
 // A necessary condition of embedding with forced images and exit matchings (see exit_condition.cpp for the
 // proof). It only ever proves no.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The face-order condition: a complete no for pairs whose function modules sit on the rim of a planar super in
 // an order the sub cannot be drawn in (M-TRAN's wall and stroller: sensors at the two top corners, grips between
 // them, wheels along the bottom; a sub whose grips hang in the same branch as two of its wheels cannot be

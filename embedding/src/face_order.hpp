@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // embedding/src/face_order.hpp  (private to embedding/)
 // A necessary condition of embedding on a planar super-design: the function modules that must land on one face
 // of the super must be drawable on one face of the sub in that face's order (see face_order.cpp for the proof).

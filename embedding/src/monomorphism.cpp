@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Labelled subgraph monomorphism by constraint programming, in the manner of the Glasgow Subgraph Solver
 // (McCreesh, Prosser, Trimble: "The Glasgow Subgraph Solver", ICGT 2020, and its papers on restarts); our own code.
 //

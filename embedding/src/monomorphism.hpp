@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // embedding/src/monomorphism.hpp  (private to embedding/)
 // The labelled subgraph-monomorphism stage (SPEC §2, "Lattice designs"): an injective h with functions(m) ⊆
 // functions(h(m)) and every sub link on a super link. A monomorphism is an embedding (every path has length 1);

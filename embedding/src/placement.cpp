@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The placement stage (SPEC §2, "Lattice designs"). A placement P (one of the 24 proper rotations, then a
 // translation) is an embedding when every sub cell c lands on a super module P(c) whose functions contain the
 // sub module's, and every sub link lands on a super link: then h(m) = module at P(cell(m)) is injective (P is a

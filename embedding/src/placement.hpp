@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // embedding/src/placement.hpp  (private to embedding/)
 // The placement stage for lattice designs (SPEC §2, "Lattice designs"): a rigid motion of the lattice that puts
 // every sub cell on a super cell, every sub link on a super link, functions subsumed.

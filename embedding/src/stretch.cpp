@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The stretched placement (see stretch.hpp). Why a solution is an embedding (Def. 3): write X, Y, Z for the
 // sorted coordinate values of the (turned) sub cells and fx, fy, fz for strictly increasing maps into the super's
 // coordinates. h(m) = module at (fx(x), fy(y), fz(z)) is injective because the three maps are. A sub link joins

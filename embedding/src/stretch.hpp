@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // embedding/src/stretch.hpp  (private to embedding/)
 // The stretched-placement stage for lattice designs: a placement whose three axes are stretched by strictly
 // increasing maps, links becoming straight segments. Finds the "stretched copies" (a small wall in a larger wall

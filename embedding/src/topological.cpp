@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The topological search of `auto` (issue 11 item 3): place every sub module on a super module, link by link
 // prefer a direct super link, and fall back to a detour (a shortest path through free super modules) when no
 // direct link is free. It is the monomorphism search with links allowed to stretch, which is what the catalogue

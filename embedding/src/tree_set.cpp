@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The tree algorithms of SPEC §2. Notation follows the spec: R(u, w | x) "subtree(u) embeds in B(w|x) with
 // u ↦ w", D(c, y | w) "subtree(c) embeds somewhere in B(y|w), reached from w through y".
 //

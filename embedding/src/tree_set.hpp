@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // embedding/src/tree_set.hpp (private to embedding/): the tree algorithms of SPEC §2 — exact two-pass SET,
 // the thesis' naive SET (one bottom-up pass per rooting of S2), FSET (Ts% training sample of roots first) and
 // FSET with ranked roots. All of them are exact on trees; they differ only in the order and amount of work.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # The CLI-level target drives the built tool: in the test build through the `mrs` target, in the fuzz preset (which
 # builds no tool) through the release build's binary, or MRS_FUZZ_TOOL when set (scripts/fuzz.sh sets the sanitizer
 # build's). The libraries need not be linked: the tool runs in its own process.

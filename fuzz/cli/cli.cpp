@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The CLI-level fuzz target (issue 14): each input becomes one run of the `mrs` tool, a subcommand with random flags
 // and values, and an input file (and standard input) made of the input's remaining bytes. The tool runs in a
 // scratch folder with valid designs, a plan and readings beside the fuzzed file. A run must end by itself within

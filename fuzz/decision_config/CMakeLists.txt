@@ -1,1 +1,2 @@
+# SPDX-License-Identifier: BSD-3-Clause
 mrs_add_fuzz_target(decision_config LIBS mrs::decision)

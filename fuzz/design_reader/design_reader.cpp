@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Fuzz target for the mrs-design-1 reader: any input either parses into a design that survives a write/read round
 // trip unchanged, or is rejected with mrs::InputError. Anything else (a crash, another exception, a failed round
 // trip) is a finding.

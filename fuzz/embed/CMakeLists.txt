@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # The oracle of tests/support is compiled in here directly: the fuzz preset builds without tests, so the shared
 # test-support library (which also needs rapidcheck) does not exist there.
 add_library(mrs_fuzz_embed_oracle STATIC ${PROJECT_SOURCE_DIR}/tests/support/src/embedding_oracle.cpp)

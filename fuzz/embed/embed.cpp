@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Fuzz target: decode bytes into two tiny designs, decide embedding with the complete search and with the
 // brute-force oracle, and abort when they disagree, when the search is undecided (impossible at this size), or
 // when proofs::check_embedding or the independent validator rejects a witness (the search's or the oracle's).

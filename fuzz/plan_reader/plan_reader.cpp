@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Fuzz target: planning::parse_plan on arbitrary bytes against a fixed start configuration. Any outcome other
 // than a Plan or mrs::InputError (a crash, another exception, a sanitizer report) is a bug. A parsed plan is
 // also handed to the checker, which must answer without crashing.

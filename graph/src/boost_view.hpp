@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The one place where a Design becomes a Boost.Graph graph. Private to graph/.
 #include <boost/graph/adjacency_list.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The built-in morphologies (SPEC §7). Each morphology is a parametric shape made of boxes, discs and paths:
 //
 // 1. A few *thickness* parameters (leg width, slab thickness, wheel radius, ...) follow from the asked count μ

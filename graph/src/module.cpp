@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "mrs/graph/module.hpp"
 
 #include <algorithm>

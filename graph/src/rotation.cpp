@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The 24 proper rotations, enumerated as the signed permutation matrices of determinant +1 (Eigen computes the
 // determinant), sorted so that the identity comes first and the order never depends on the platform.
 #include "mrs/graph/rotation.hpp"

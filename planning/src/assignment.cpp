@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Goal assignment: which start module is matched with which goal cell, and the lower bound on moves it gives.
 #include <algorithm>
 #include <cstdint>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A* over unlabelled configurations (modules are identical for the planner: a state is the sorted list of
 // occupied cells). Successors: every legal move of every module that is not an articulation point.
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The scalable planner. Invariant: the structure is connected before and after every move. Each round picks a
 // module that is not on a goal cell and is not an articulation point, and moves it along the surface of the
 // others (breadth-first search over legal single-module moves with the others fixed) into the nearest empty

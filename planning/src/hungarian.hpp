@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Private: the Hungarian algorithm, shared by the goal assignment and the A* heuristic.
 

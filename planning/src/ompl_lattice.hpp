@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Private: the control model behind OMPL's planners (ompl_planner.cpp), without OMPL types so that tests can
 // reach it. A control is (module, offset): module i tries to move to cells[i] + move_offset(k), where the 18

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Reader of OMPL's benchmark log (ompl::tools::Benchmark::saveResultsToStream): a header, "N planners", then per
 // planner its name, "K common properties" (key = value lines), "P properties for each run" (names), "R runs"
 // (lines of "v1; v2; ...; "), optional progress data, and a "." line.

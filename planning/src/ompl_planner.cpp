@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // OMPL's own planners on lattice module moves (SPEC §5, issue 12 item 5). OMPL types stay in this file.
 //
 // The problem is an oc::SimpleSetup:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // plan(): input checks, goal assignment, planner dispatch, and the independent check of every plan.
 #include "mrs/planning/plan.hpp"
 

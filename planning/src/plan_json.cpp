@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The plan JSON of SPEC §5. Modules are named by the start configuration's labels.
 #include <string>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Private search routines of planning/, shared by the public planners and the OMPL planners (ompl_planner.cpp).
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The cluster checker: plain breadth-first searches over the design, written without looking at clustering/.
 #include "mrs/proofs/cluster_checker.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The plan checker replays the moves on its own occupancy index. It deliberately re-derives everything
 // (move legality, articulation, connectivity) from the definitions in SPEC §5, sharing nothing with planning/.
 // Connectivity is decided exactly: a local test around the moving module when it is conclusive, else a plain

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Breadth-first search over unlabelled configurations (see plan_oracle.hpp). Moved here from the planning tests
 // so that oracle campaigns (campaign/, kind oracle-plan) use the same oracle.
 #include "mrs/proofs/plan_oracle.hpp"

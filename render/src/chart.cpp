@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Line and grouped-bar charts as SVG. The layout is fixed and simple: title on top, plot area with axes and
 // 1-2-5 ticks, legend at the right; every number is printed with few decimals so that output is deterministic.
 #include "mrs/render/chart.hpp"

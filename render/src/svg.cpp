@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Isometric and node-link pictures of designs. Cube faces are <use> references to three small paths per colour
 // defined once in <defs>, which keeps a 4000-module picture small; everything is laid out in user units (a cube
 // edge is kEdge units) and the width/height attributes scale it to the asked pixel size.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Small helpers shared by the SVG writers of this layer: escaping and compact, deterministic number output.
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # mrs::campaign and `mrs sweep`: format errors, expansion ids, resume after a kill, thread-count and MPI
 # independence (mpirun -np 2, when MPI is built), oracle jobs and the report. Label: campaign.
 if(TARGET mrs::campaign)

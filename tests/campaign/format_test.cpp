@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Campaign files: every error names the JSON path and what was expected; expansion gives stable ids.
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Running campaigns: result lines, thread-count independence, resume after a kill, MPI against threads, oracle
 // jobs, the report and the tool's messages.
 #include <gtest/gtest.h>

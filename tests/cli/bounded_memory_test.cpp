@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Issue 14, items 10 and 11, through the built tool: `mrs cluster` on 16,000 modules and `mrs decide` with a
 // period of 10^9 run within 1 GiB of address space (before: 2 GB for the first, an allocation of tens of GB for
 // the second). The limit is `ulimit -v`, which sanitizer builds cannot run under (their shadow memory alone

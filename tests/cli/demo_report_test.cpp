@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Issue 13 item 6 through the built tool: the demo's comparison with the thesis has a thesis-mode column beside
 // ours, and thesis mode really is a different measurement (fewer packets charged than protocol accounting).
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Runs the `mrs` tool with a shell command line and captures its exit code, standard output and standard error.
 #include <array>

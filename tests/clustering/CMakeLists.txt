@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 mrs_add_test_suite(clustering LIBS mrs::clustering mrs::proofs)
 # The command-line tests run the built `mrs` binary to check exit codes.
 if(TARGET mrs)

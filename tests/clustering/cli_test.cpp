@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // `mrs cluster` as a user runs it: exit code 0 with checked output, 2 with one clear message for bad parameters.
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Random RUN instances for the clustering properties: a connected polycube, energies, action counts, parameters.
 #include <rapidcheck.h>

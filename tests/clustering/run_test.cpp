@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // RUN's stage 1 and trees: hand-checked examples, the fallback, bad parameters, and properties checked by the
 // independent cluster checker of proofs/.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The message-level simulation: hand-counted packets, the energy ledger, relabelling and the scenario runner.
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Decides whether a 12-module chain embeds in a 200-module polycube tree (both from the catalogue's generators)
 // and checks the witness with the independent checker: exit 0 when the installed library answers yes with a witness
 // the checker accepts, 1 otherwise.

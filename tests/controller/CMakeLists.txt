@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 mrs_add_test_suite(controller LIBS mrs::controller nlohmann_json::nlohmann_json)
 # The command-line tests run the built `mrs` binary (mrs scenario mtran, mrs mission) to check output and exit codes.
 if(TARGET mrs)

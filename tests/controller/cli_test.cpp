@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The controller through the tool: `mrs scenario mtran --json`, `mrs mission`, and mission_json's content.
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // End-to-end tests of the system controller (SPEC §6): a short mission whose recorded plans and witnesses are
 // re-checked here by proofs/, the energy and storage invariants over whole missions, and the energy stop.
 //

@@ -1,1 +1,2 @@
+# SPDX-License-Identifier: BSD-3-Clause
 mrs_add_test_suite(core LIBS mrs::core)

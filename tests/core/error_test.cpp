@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // mrs::InputError's one-line message (SPEC §1: every error names the file, the position and what was expected)
 // and the tool's exit codes (SPEC §8).
 #include <gtest/gtest.h>

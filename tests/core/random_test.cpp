@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The portable random helpers (core/random.hpp): each is pinned to the engine's draws as the header documents,
 // so a seed gives the same numbers with libstdc++ and libc++, and each is checked for range and uniformity.
 #include <gtest/gtest.h>

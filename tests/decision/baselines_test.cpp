@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // LEC (encoder, decoder, prefix table), deadband, PMC-MR and the bit accounting of every method.
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>

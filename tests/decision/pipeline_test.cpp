@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The whole pipeline: per-period bits of every method agree with the stand-alone baselines, streaming equals
 // batch, memory stays bounded over 10^7 slots, and the generator resembles the real extracts.
 #include <gtest/gtest.h>

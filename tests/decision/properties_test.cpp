@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Properties of SPEC §3 and §9 over random inputs: weight-sum conservation and the ε bound of Algorithm 1,
 // memberships summing to 1, scores monotone in deviation, decisions unchanged by permuting detectors, streaming
 // equal to batch.

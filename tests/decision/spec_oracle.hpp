@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Oracles for the decision layer written from SPEC §3 alone: they use the config's numbers and the readings,
 // and call nothing of decision/ (no reduce, no ScoreTable, no decide_*), so a test comparing the pipeline with

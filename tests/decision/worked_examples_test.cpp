@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The thesis' own worked examples and built-in tables (SPEC §3), checked number by number.
 #include <gtest/gtest.h>
 

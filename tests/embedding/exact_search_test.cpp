@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Hand-made hard cases for the complete search on general graphs (SPEC §2 "exact").
 #include <gtest/gtest.h>
 

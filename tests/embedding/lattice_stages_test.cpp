@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The lattice stages of decide() (SPEC §2, "Lattice designs"; issue 11): rigid placement, labelled subgraph
 // monomorphism, the complete necessary conditions, and the routes `auto` takes.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The complete search against the brute-force oracle of tests/support (SPEC §2, §9): same answer on every small
 // pair, every yes witness accepted by proofs::check_embedding and by the independent validator, answers unchanged
 // by relabelling either design.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // SET = naive SET = FSET = ranked FSET on random tree pairs (SPEC §9), against the brute-force oracle on tiny
 // pairs, invariance under relabelling, and every witness accepted by the independent checker.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Helpers shared by the SET / FSET / trap tests of tests/embedding: spiders and the list of tree algorithms.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The topological search of `auto` and the exit condition (issue 11 item 3): the search's every yes is a real
 // embedding (checker and brute-force oracle), the exit condition's every no is a real no (oracle), and every
 // catalogue pair is decided.

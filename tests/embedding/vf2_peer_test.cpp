@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The peer side by side: Boost.Graph's vf2_subgraph_mono decides the special case where every link of the sub-
 // design maps to one link (subgraph monomorphism, with function subsumption as the vertex predicate). Every
 // monomorphism is an embedding, so a yes from vf2 must be a yes from the complete search; the search may also say

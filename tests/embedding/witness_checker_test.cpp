@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Every witness decide() returns passes the independent checker, and every mutation of a good witness (a path
 // dropped, a module reused, injectivity broken, a function removed) is rejected.
 

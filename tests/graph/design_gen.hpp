@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // rapidcheck generators of designs for the graph layer's properties.
 #include <rapidcheck.h>

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 mrs_add_test_suite(planning LIBS mrs::planning mrs::proofs mrs::graph mrs::core)
 
 # Planner Arena: Debian's converter (ompl-demos) turns an OMPL benchmark log of mrs into its SQLite database.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The thesis' scenarios (SPEC §4, §7): Roombots chair -> table -> chair -> cane -> chair -> table -> cane -> table
 // at 30, 50 and 100 modules, and the M-TRAN chair and wall into a stroller. Goals are shapes: each goal is
 // translated to overlap the current configuration best (planning::Placement::overlap), and each transition

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The Hungarian solver (planning/src/hungarian.hpp, private: the goal assignment and the A* heuristic use it)
 // against brute force: on every small cost matrix its matching is a permutation whose cost is the minimum over
 // all k! permutations. The lower bound of every plan rests on this optimality.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Labelled planning (SPEC §5): functions are hardware, the goal may be rotated, the embedding may fix the roles.
 #include <gtest/gtest.h>
 

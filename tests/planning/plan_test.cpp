@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "mrs/planning/plan.hpp"
 
 #include <gtest/gtest.h>

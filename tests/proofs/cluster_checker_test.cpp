@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The cluster checker on hand-made certificates: one good certificate and one defect per rule.
 #include <gtest/gtest.h>
 

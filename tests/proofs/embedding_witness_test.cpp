@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The independent checker on hand-made witnesses: each condition of Def. 3 accepted when it holds and rejected,
 // with a reason, when it is broken.
 

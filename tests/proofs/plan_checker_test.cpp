@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "mrs/proofs/plan_checker.hpp"
 
 #include <gtest/gtest.h>

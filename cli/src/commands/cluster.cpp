@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // `mrs cluster CONFIG [--n 3 --N 3 --T 6 --I 0 ...] [--json]` (SPEC §4, §8): RUN on one configuration — cliques,
 // clusters, both trees (checked by proofs::check_clusters) — and one simulated transition for RUN, VP and the
 // centralised baseline. Energies come from the file's module energies (or --energy), action counts from a plan

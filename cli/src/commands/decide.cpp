@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // `mrs decide READINGS.csv [--config FILE] [--json]` (SPEC §8, thesis chapter 3): reads a CSV of readings (a
 // header of detector names, one row per slot), runs the sensing pipeline period by period and reports, per
 // period, the stored vectors, the bits of every storage method, the decision and every strength. Without

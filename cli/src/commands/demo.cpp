@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // `mrs demo`: the main job. Runs every registered demo section in order (catalogue, sensing, embedding, planning,
 // clustering, ...), each printing progress and writing its figures, then writes the report folder's report.md.
 #include <algorithm>

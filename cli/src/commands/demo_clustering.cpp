@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The "clustering" section of `mrs demo` (order 50): the thesis' Roombots scenario for RUN, VP and the
 // centralised baseline (μ = 30 with --quick, else 30, 50 and 100), its figures (like Fig. 4.3–4.6) and its table
 // beside the thesis' numbers. The scenario code lives in scenario_roombots.cpp, shared with `mrs scenario roombots`.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Demo section "embedding" (issue 3, thesis ch. 5): the M-TRAN scenario. Which of chair, wall and stroller
 // embeds in which — on the full lattice designs (exact search under a time limit, sound answers only) and, as
 // the thesis does it, with the sub-design taken as a spanning tree (SET on spanning trees of the super-design:

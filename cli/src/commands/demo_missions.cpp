@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Demo section "missions" (order 60, SPEC §6): the thesis' whole loop run by the system controller on its three
 // missions (sensing; Roombots at μ = 30, 50, 100, or 30 with --quick; M-TRAN), a progress line per period, SVG
 // figures (residual energy over periods, packets and actions per transition, decisions per period) and the table

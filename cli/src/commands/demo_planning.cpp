@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Demo section "planning" (issue 4): the Roombots transition sequence planned, checked and measured against the
 // lower bound, a figure of moves and lower bounds per transition, and OMPL's planners beside ours (issue 12).
 #include <fmt/format.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The "sensing" section of `mrs demo` (order 10): the thesis' sensing mission (chapter 3) on the built-in
 // generator, at every ε of the grid, with figures like the thesis' Fig. 3.4–3.8 (SVG) and a report part.
 #if defined(MRS_HAVE_DECISION)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // `mrs embed SUB SUPER [--algorithm ...] [--ts PCT] [--seed N] [--time-limit S] [--json]` (SPEC §8): does SUB
 // embed in SUPER? Exit code 0 yes, 1 no, 2 input error, 3 undecided. Every yes printed here has been accepted
 // by proofs::check_embedding inside embedding::decide().

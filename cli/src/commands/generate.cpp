@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // `mrs generate KIND --modules N [--seed S] [-o FILE]`: a catalogue morphology or a seeded generator, as
 // mrs-design-1 on standard output or written atomically to FILE.
 #include <fmt/format.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // `mrs mission NAME [--modules N] [--energy E] [--accounting protocol|thesis] [--medium links|broadcast] [--readings CSV [--config FILE]] [--json]`: runs a built-in
 // mission of the system controller (sensing, roombots, mtran) and prints one line per period, or the whole
 // result as JSON. With --readings (sensing only) the periods come from a readings CSV instead of the generator,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // `mrs plan FROM TO [--planner auto|astar|greedy|ompl] [--ompl-planner NAME] [--assignment mincost|embedding]
 //  [--place as-given|overlap|best] [--seed N] [--json] [-o PLAN]`: a checked, labelled reconfiguration plan from one
 //  configuration to another (SPEC §5). Exit 0 solved, 1 no function-compatible assignment, 2 bad input,

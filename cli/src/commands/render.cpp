@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // `mrs render FILE [--plan PLAN] -o OUT.svg`: an SVG picture of a design (isometric cubes for configurations, a
 // layered node-link drawing otherwise), or with --plan the frames of a plan applied to FILE, the moved modules
 // highlighted. FILE `-` reads standard input; OUT is written atomically.

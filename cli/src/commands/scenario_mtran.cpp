@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // `mrs scenario mtran [--modules N] [--json]`: the M-TRAN mission of the system controller (SPEC §6, §8): the
 // chair becomes a stroller, then a wall, which becomes a stroller again. The thesis gives this scenario no
 // sensing, so a script drives the transitions. Each transition reports the embedding answer of the stroller's

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The Roombots scenario of thesis §4.5 (`mrs scenario roombots [--modules N] [--json]`, and the "clustering" demo
 // section): chair→table→chair→cane→chair→table→cane→table for μ = 30, 50, 100 with the energy budget and the N, T
 // grids of Table 4.1. The study is controller::run_roombots (each transition planned as a mission's transition,

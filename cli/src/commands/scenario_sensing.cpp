@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // `mrs scenario sensing [--epsilon E] [--seed S] [--periods P] [--data DIR] [--json]`: the thesis' sensing
 // mission (section 3.6): temperature, humidity and salinity; boat, wheel and snake; Fig. 3.3; τ = 100; the ε grid
 // {0.2, 0.5, 0.75, 1}. Reports the run at --epsilon period by period (stored vectors, bits of every method,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // `mrs show FILE [--json] [--dot]`: what a design is made of: modules, links, connectivity, components, degree
 // histogram, bounding box and functions.
 #include <fmt/format.h>

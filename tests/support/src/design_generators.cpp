@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "mrs/test_support/design_generators.hpp"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Deliberately plain: enumerate, then check. Nothing here is shared with the solvers or the checker.
 #include "mrs/test_support/embedding_oracle.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
 /// Campaign files (format `mrs-campaign-1`, SPEC §10) and their expansion into independent jobs with stable ids.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
 /// Figures and a table from a results file (`mrs sweep --report`): per job kind, a markdown table with one row per

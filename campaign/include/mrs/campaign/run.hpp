@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
 /// Running a campaign: one job into one JSON result line, a results file that an interrupted run resumes, and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
 /// The energy model shared by RUN, VP and the centralised baseline (SPEC §4, thesis Table 4.1).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
 /// RUN, stage 1 and the structure of stage 2 (thesis §4.4, SPEC §4): neighbour counts |M_i|, clique selection

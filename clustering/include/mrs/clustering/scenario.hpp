@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
 /// The thesis' Roombots scenario (thesis §4.5, Table 4.1, SPEC §4): a sequence of morphology transitions, each

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
 /// A message-level simulation of one reconfiguration transition for three protocols on one energy model:

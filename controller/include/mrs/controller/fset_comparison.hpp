@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
 /// An experiment harness for the thesis' FSET claim (§5.3.3, Fig. 5.8–5.10): FSET against the thesis' SET

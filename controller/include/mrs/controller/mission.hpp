@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
 /// The system controller (SPEC §6, the thesis' whole loop). One call, run_mission(), runs a mission period by

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
 /// The Roombots study of thesis §4.5 (`mrs scenario roombots`, the demo's clustering section): the transitions

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
 /// MRS_ASSERT(cond, message): a precondition or invariant. A failure is a bug in mrs or in the caller, never

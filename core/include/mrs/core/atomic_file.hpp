@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
 /// Reading input files and writing output files safely: nothing half-written is ever left under the final name,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
 /// Reading JSON input with messages that name the file, the JSON path and what was expected.

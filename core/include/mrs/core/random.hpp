@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
 /// Seeded random choices that are the same on every platform. std::mt19937_64's output is fixed by the C++

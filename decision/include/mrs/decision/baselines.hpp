@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
 /// Storage baselines the thesis' reduction is measured against (SPEC §3), and the bit accounting of every

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
 /// The two decisions of thesis section 3.5: the event-sensing decision of Algorithm 2 (per slot, nearest event

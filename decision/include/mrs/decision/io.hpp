@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
 /// Input and output of the decision layer: readings as CSV (a header of detector names, one row per slot)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
 /// The whole sensing pipeline of thesis chapter 3, per period of τ slots: Algorithm 1 reduces the readings,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
 /// Storage reduction, thesis Algorithm 1 with the Sim function of Eq. 3.1. Each new reading vector is compared

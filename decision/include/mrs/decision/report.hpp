@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
 /// Period reports as JSON (the shape of issue 6, used by `mrs decide` and `mrs scenario sensing`) and as a

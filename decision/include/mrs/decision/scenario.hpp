@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
 /// The thesis' sensing scenario (section 3.6): detectors in §3.6's order temperature, salinity, humidity (the

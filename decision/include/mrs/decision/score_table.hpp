@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
 /// Score tables (thesis Fig. 3.2 and 3.3): per detector a normal open interval ]r_l, r_u[ and two bands of

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
 /// Deciding whether one design embeds in another (thesis chapter 5, SPEC §2): S1 is a labelled topological

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
 /// Graph algorithms over designs: connectivity, components, articulation points, spanning trees, distances and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
 /// The built-in morphologies (SPEC §7): Roombots (chair, table, cane), M-TRAN (mtran-chair, wall, stroller) and

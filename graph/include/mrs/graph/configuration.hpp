@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
 /// Configurations: designs whose modules all sit on distinct lattice cells (SPEC §1).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
 /// Designs: labelled undirected simple graphs of modules and links (thesis Def. 2, SPEC §1).

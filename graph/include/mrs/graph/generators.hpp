@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
 /// Seeded generators of designs for tests and benchmarks (SPEC §7), 2 to 4000 modules and beyond.

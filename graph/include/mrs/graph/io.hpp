@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
 /// The design file format `mrs-design-1` (SPEC §1) and DOT export.

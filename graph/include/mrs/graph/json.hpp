@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
 /// Opt-in JSON conversions of graph values, for other layers' file formats (plans, witnesses). Including this

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
 /// The 24 proper rotations of the cubic lattice (signed permutation matrices of determinant +1) and placements

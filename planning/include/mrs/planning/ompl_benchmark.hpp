@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
 /// Running the lattice planners through ompl::tools::Benchmark and reading its log back. No OMPL type appears

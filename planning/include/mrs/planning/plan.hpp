@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
 /// Reconfiguration planning on the cubic lattice (SPEC §5): turn a start configuration into a goal

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
 /// An independent checker of RUN's clusters and trees (SPEC §4). It reads only the design and the certificate

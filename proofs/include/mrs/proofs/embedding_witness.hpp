@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
 /// The certificate of an embedding (SPEC §2) and its independent checker. The checker reads only the two

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
 /// The independent checker of reconfiguration plans (SPEC §5). It replays a move list on the start

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
 /// A brute-force oracle for plans on tiny instances: the least number of moves from one unlabelled configuration

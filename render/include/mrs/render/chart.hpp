@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
 /// Tiny SVG charts for figures in reports and demos: line charts (series of (x, y) points) and grouped bar

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
 /// Classic small graphs as abstract designs (no cells, no functions, labels 0..n-1), for hand-written test cases.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
 /// Random small designs for property tests and fuzzing: trees, polycube graphs, sparse general graphs, all with

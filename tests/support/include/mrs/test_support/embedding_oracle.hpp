@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
 /// A brute-force decision of labelled topological-minor containment (SPEC §2) on tiny designs, and a plain

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
 /// The lattice embedding families of issue 11 (SPEC §2, "Lattice designs"), deterministic, for the benchmark

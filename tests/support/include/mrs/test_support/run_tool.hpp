@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Runs a command-line tool (the built `mrs`) through /bin/sh and returns its exit code with standard output and
 // standard error together, for tests that check what a user sees.

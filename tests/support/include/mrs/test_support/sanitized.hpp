@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Whether this test binary is built with a sanitizer (the asan-ubsan preset): tests whose cost is the point
 // (filling a 192 MiB budget, a thousand catalogue sizes) do less there; the release run does all of it.
 #pragma once
