@@ -51,13 +51,15 @@ void random_pair(benchmark::State& state, planning::Planner planner) {
 }
 
 // The issue-12 scale target exactly as `mrs plan a.json b.json` runs it: the 4000-module pair (seeds 1, 2), goal as
-// given, planner auto (greedy at this size), no time limit.
-void scale_target(benchmark::State& state) {
+// given, planner auto (greedy at this size), no time limit. `priced` false is the ablation (`--rounds nearest`).
+void scale_target(benchmark::State& state, bool priced) {
   const Configuration start = polycube(4000, 1);
   const Configuration goal = polycube(4000, 2);
+  planning::PlanParams params;
+  params.priced_rounds = priced;
   planning::PlanResult r;
   for (auto _ : state) {
-    r = planning::plan(start, goal);
+    r = planning::plan(start, goal, params);
     benchmark::DoNotOptimize(r.plan.moves.data());
   }
   const bool solved = r.status == planning::Status::solved;
@@ -114,7 +116,10 @@ void register_all() {
     for (const int n : {30, 50, 100}) b->Arg(n);
     b->Unit(benchmark::kMillisecond);
   }
-  benchmark::RegisterBenchmark("scale/polycube4000-seed1-seed2/as-given", scale_target)
+  benchmark::RegisterBenchmark("scale/polycube4000-seed1-seed2/as-given", [](benchmark::State& s) { scale_target(s, true); })
+      ->Unit(benchmark::kMillisecond)->Iterations(1);
+  benchmark::RegisterBenchmark("scale/polycube4000-seed1-seed2/as-given/nearest-first",
+                               [](benchmark::State& s) { scale_target(s, false); })
       ->Unit(benchmark::kMillisecond)->Iterations(1);
   benchmark::RegisterBenchmark("ompl_tools_benchmark/greedy", ompl_tools_benchmark)
       ->Arg(30)->Unit(benchmark::kMillisecond)->Iterations(1);

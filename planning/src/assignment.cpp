@@ -79,7 +79,7 @@ AssignmentResult min_cost_assignment(const graph::Configuration& start, const gr
 namespace detail {
 
 AssignmentResult min_cost_assignment_until(const graph::Configuration& start, const graph::Configuration& goal,
-                                           std::size_t exact_limit, const StopFn& stop) {
+                                           std::size_t exact_limit, const StopFn& stop, Prices* prices) {
   MRS_ASSERT(start.module_count() == goal.module_count(), "assignment needs equal module counts");
   const std::size_t n = start.module_count();
   AssignmentResult result;
@@ -162,8 +162,9 @@ AssignmentResult min_cost_assignment_until(const graph::Configuration& start, co
       const std::int32_t v = matrix[r * k + c];
       return v < 0 ? forbidden : v;
     };
+    Potentials potentials;
     const std::optional<std::vector<std::size_t>> solved =
-        detail::hungarian_until(k, lookup, [&] { return stop && stop(); });
+        detail::hungarian_until(k, lookup, [&] { return stop && stop(); }, prices ? &potentials : nullptr);
     if (!solved) {
       result.stopped = true;
       return result;
@@ -178,6 +179,12 @@ AssignmentResult min_cost_assignment_until(const graph::Configuration& start, co
     for (std::size_t r = 0; r < k; ++r) take(r, match[r]);
     result.lower_bound = result.cost;
     result.exact = true;
+    if (prices) {
+      prices->module.assign(n, 0);
+      prices->cell.assign(n, 0);
+      for (std::size_t r = 0; r < k; ++r) prices->module[rows[r]] = potentials.row[r];
+      for (std::size_t c = 0; c < k; ++c) prices->cell[cols[c]] = potentials.column[c];
+    }
     return result;
   }
   // Approximation for large differences: each unmatched start module (most constrained first: more functions,

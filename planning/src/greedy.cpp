@@ -92,6 +92,22 @@ public:
       centre_[2] += c.z;
     }
     for (double& v : centre_) v /= static_cast<double>(goal.size());
+    if (options.prices && !options.prices->empty() && options.prices->module.size() == pos_.size() &&
+        options.prices->cell.size() == goal.size()) {
+      // Prices: an empty goal cell e is seeded in the flood at -v[e] >= 0, so the flood holds, per cell, the
+      // cheapest surface distance to an empty goal cell plus that cell's price; a mover m then ranks by its
+      // reduced cost, flood - u[m] (greedy nearest-first alone realised a matching 1.3x the optimum's cost on
+      // the 4000-module pair: it fills the near holes with whatever module is nearest).
+      priced_ = true;
+      offset_ = Grid(low - margin, high + margin);
+      for (std::size_t j = 0; j < goal.size(); ++j) {
+        offset_.set(goal[j], static_cast<std::int32_t>(std::clamp<std::int64_t>(-options.prices->cell[j], 0, 1 << 20)));
+      }
+      module_price_.resize(pos_.size());
+      for (std::size_t m = 0; m < pos_.size(); ++m) {
+        module_price_[m] = static_cast<int>(std::clamp<std::int64_t>(options.prices->module[m], 0, 1 << 20));
+      }
+    }
     std::mt19937_64 rng(seed);
     tie_.resize(pos_.size());
     for (auto& t : tie_) t = rng();
@@ -256,6 +272,8 @@ private:
     }
     return queue;
   }
+  // An empty goal cell's price as a flood offset (0 without prices).
+  [[nodiscard]] int offset_of(Cell c) const { return priced_ ? offset_.at(c) : 0; }
 
   // Move distance over the surface from every empty cell to the nearest empty goal cell, all modules in place
   // (the moving module's own absence is ignored: this only ranks candidates; the exact search decides).
@@ -268,22 +286,36 @@ private:
   void flood() {
     if (flood_state_ && *flood_state_ == state_) return;
     flood_state_ = state_;
-    std::deque<Cell> queue = seed_empty_goals(dist_);
+    // Levels in a bucket queue: with prices the seeds start at different levels.
+    dist_.clear();
+    for (auto& level : levels_) level.clear();
+    const auto push = [&](Cell c, int d) {
+      if (levels_.size() <= static_cast<std::size_t>(d)) levels_.resize(static_cast<std::size_t>(d) + 1);
+      levels_[static_cast<std::size_t>(d)].push_back(c);
+    };
+    for (const Cell c : goal_cells_) {
+      if (grid_.occupied(c)) continue;
+      dist_.set(c, offset_of(c));
+      push(c, offset_of(c));
+    }
     const auto occ = [&](Cell c) { return grid_.occupied(c); };
     const bool truncate = !farthest_first_;
     if (truncate && seen_near_.size() != pos_.size()) seen_near_.assign(pos_.size(), 0);
     ++near_stamp_;
     std::size_t near = 0;
     int last_level = kUnreached;
-    while (!queue.empty()) {
-      const Cell c = queue.front();
-      queue.pop_front();
+    for (std::size_t level = 0; level < levels_.size(); ++level) {
+     for (std::size_t qi = 0; qi < levels_[level].size(); ++qi) {
+      const Cell c = levels_[level][qi];
       const int d = dist_.at(c);
+      if (d != static_cast<int>(level)) continue;  // reached at a lower level since it was queued
       if (d > last_level) break;
       for_each_move(c, occ, [&](Cell to, MoveKind) {
-        if (dist_.at(to) >= 0 || !dist_.inside(to)) return;
+        if (!dist_.inside(to)) return;
+        const int known = dist_.at(to);
+        if (known >= 0 && known <= d + 1) return;
         dist_.set(to, d + 1);
-        queue.push_back(to);
+        push(to, d + 1);
       });
       if (!truncate || last_level != kUnreached) continue;
       // The modules that could step onto c (a move spans at most one cell per coordinate).
@@ -296,6 +328,8 @@ private:
             ++near;
           }
       if (near >= kFloodCandidates) last_level = d + kFloodSlack;
+     }
+     if (static_cast<int>(level) >= last_level) break;
     }
   }
 
@@ -429,19 +463,26 @@ private:
       int f;
       int g;
       Cell c;
+      bool arrived;  // with prices: at target c, its price paid (f = g + offset)
       bool operator>(const Open& o) const { return f != o.f ? f > o.f : g < o.g; }
     };
     std::priority_queue<Open, std::vector<Open>, std::greater<>> open;
-    open.push({h(a), 0, a});
+    open.push({h(a), 0, a, false});
     std::size_t unflooded = 0;
     while (!open.empty()) {
       const Open top = open.top();
       open.pop();
       if (cost_.at(top.c) != top.g) continue;  // a stale entry
-      ++expansions_;
       const Cell c = top.c;
+      if (top.arrived) return path_to(a, c);
+      ++expansions_;
       if (top.f >= kUnreachedEstimate && ++unflooded > kUnreachedBudget) break;
-      if (c != a && target(c)) return path_to(a, c);
+      if (c != a && target(c)) {
+        // Without prices the nearest target; with them the one of least distance plus price: arriving costs the
+        // target's offset, which the flood heuristic (at most the offset on a target) never overestimates.
+        if (!priced_ || offset_of(c) == 0) return path_to(a, c);
+        open.push({top.g + offset_of(c), top.g, c, true});  // and on through it: a pricier-to-stop cell
+      }
       for_each_move(c, occ, [&](Cell to, MoveKind kind) {
         if (!grid_.inside(to)) return;
         const int g = top.g + 1;
@@ -449,7 +490,7 @@ private:
         if (known >= 0 && known <= g) return;
         cost_.set(to, g);
         route_.set(to, encode_step(to - c) * 2 + (kind == MoveKind::slide ? 0 : 1));
-        open.push({g + h(to), g, to});
+        open.push({g + h(to), g, to, false});
       });
     }
     return std::nullopt;
@@ -504,16 +545,20 @@ private:
       int score;
       std::uint64_t tie;
       std::size_t module;
+      int reduced;  // with prices: score - u, the trip's cost beyond the optimal assignment's prices
     };
     std::vector<Candidate> candidates;
     // Articulation points are ruled out lazily, in rank order (movable()): the same candidates in the same order
     // as filtering first, without a pass over the whole structure in most rounds.
     for (std::size_t m = 0; m < pos_.size(); ++m) {
       if (on_goal(m) != from_goal) continue;
-      candidates.push_back({klass(m), score(m), tie_key(m), m});
+      const int sc = score(m);
+      const int reduced = priced_ && sc != kUnreached ? sc - module_price_[m] : 0;
+      candidates.push_back({klass(m), sc, tie_key(m), m, reduced});
     }
     std::sort(candidates.begin(), candidates.end(), [this](const Candidate& x, const Candidate& y) {
       if (x.klass != y.klass) return x.klass < y.klass;
+      if (x.reduced != y.reduced && !farthest_first_) return x.reduced < y.reduced;
       if (x.score != y.score && farthest_first_ && x.score != kUnreached && y.score != kUnreached) {
         return x.score > y.score;
       }
@@ -1010,6 +1055,10 @@ private:
   std::vector<char> articulation_;
   std::optional<std::pair<std::uint64_t, Found>> next_round_;  // a round found by unlock(), for its state
   ScratchGrid free_;   // free_flood()'s distances (pair travel only)
+  std::vector<std::vector<Cell>> levels_;  // flood()'s bucket queue
+  bool priced_ = false;                    // the optimal assignment's prices guide the rounds
+  Grid offset_;                            // per goal cell: -v, its price as a flood offset
+  std::vector<int> module_price_;          // per module: u
   Cell box_low_;
   Cell box_high_;
   std::array<double, 3> centre_{0.0, 0.0, 0.0};
@@ -1030,6 +1079,79 @@ SearchOutcome greedy_search(const std::vector<Cell>& start, const std::vector<Ce
   if (start.empty()) return SearchOutcome{std::vector<CellMove>{}, 0, ""};
   Greedy greedy(start, goal, colours, seed, options);
   return greedy.run(stop);
+}
+
+namespace {
+// The greedy planner's result depends on its move order and tie breaking. Up to kGreedyRestartLimit modules it
+// runs kGreedyRestarts times over seeds seed, seed + 1, cycling through four orders: farthest trip first and
+// nearest first, each with and without the optimal assignment's prices (priced: movers ranked by reduced cost,
+// trips to the target of least distance plus price); it keeps the plan with the fewest moves. Above, it runs
+// once, nearest first and priced (or unpriced without prices). Farthest first helps the
+// catalogue's furniture shapes, where long trips cross flat faces; prices help where nearest-first fills the
+// near holes with the wrong modules (random polycubes: 1.78x -> 1.60x the bound at 4000 modules). Up to
+// kPairTravelLimit modules neighbouring modules may travel as pairs. If no run succeeds, the same seeds are tried
+// nearest first with random ties (which can avoid a dead end), and then the problem backwards.
+constexpr std::size_t kGreedyRestarts = 8;
+constexpr std::size_t kGreedyRestartLimit = 200;
+constexpr std::size_t kFallbackRuns = 8;
+}  // namespace
+
+SearchOutcome greedy_with_restarts(const std::vector<Cell>& s, const std::vector<Cell>& g, const Colours& colours,
+                                   std::uint64_t seed, const StopFn& stop, const Prices* prices) {
+  const std::size_t runs = s.size() <= kGreedyRestartLimit ? kGreedyRestarts : 1;
+  GreedyOptions options;
+  options.pairs = s.size() <= kPairTravelLimit;
+  SearchOutcome best;
+  for (std::size_t k = 0; k < runs && !(stop && stop()); ++k) {
+    // Orders: farthest first, nearest first, each with and without prices (the priced flood also changes which
+    // trip is farthest).
+    const std::size_t order = runs > 1 ? k % 4 : 1;
+    options.farthest_first = order % 2 == 0;
+    options.prices = order == 1 || order == 2 ? prices : nullptr;
+    const std::uint64_t run_seed = seed + k / 4;
+    SearchOutcome next = greedy_search(s, g, colours, run_seed, stop, options);
+    next.expanded += best.expanded;
+    if (next.moves && (!best.moves || next.moves->size() < best.moves->size())) {
+      best = std::move(next);
+    } else {
+      best.expanded = next.expanded;
+      if (!best.moves) best.note = next.note;
+    }
+  }
+  options.outskirts_first = false;
+  options.farthest_first = false;
+  for (std::size_t k = 0; k < kFallbackRuns && !best.moves && !(stop && stop()); ++k) {
+    options.functional_first = k % 2 == 1;
+    options.prices = k / 2 % 2 == 0 ? prices : nullptr;
+    SearchOutcome next = greedy_search(s, g, colours, seed + k / 2, stop, options);
+    next.expanded += best.expanded;
+    best = std::move(next);
+  }
+  if (!best.moves && !(stop && stop())) {
+    // Backwards: plan the goal into the start and play it in reverse. Every move of the sliding-cube model is
+    // reversible (a slide by d over supports a + n, a + d + n comes back over the same two; a convex transition
+    // a -> a + d + n pivoting on a + n comes back pivoting on it), the states are the same in reverse order,
+    // so connectivity and the mover's non-articulation hold too; the colours swap sides. Taking a shape apart is
+    // often easier than building it: the 100-module wheel -> snake, overlapped, nearest first, is stuck forwards
+    // with 24 modules off the goal (functional cells inside the one-module-thick chain); backwards the chain is
+    // peeled from its ends (tests/planning/labelled_test.cpp).
+    Colours reversed{colours.goal, colours.start};
+    options.functional_first = true;
+    options.prices = nullptr;  // the prices are the forward problem's
+    SearchOutcome back = greedy_search(g, s, reversed, seed, stop, options);
+    back.expanded += best.expanded;
+    if (back.moves) {
+      std::vector<CellMove> forward;
+      forward.reserve(back.moves->size());
+      for (auto it = back.moves->rbegin(); it != back.moves->rend(); ++it) forward.push_back({it->to, it->from, it->kind});
+      back.moves = std::move(forward);
+      back.note = "planned backwards, goal into start, and reversed (" + best.note + " forwards)";
+      best = std::move(back);
+    } else {
+      best.expanded = back.expanded;
+    }
+  }
+  return best;
 }
 
 }  // namespace mrs::planning::detail

@@ -12,9 +12,16 @@ namespace mrs::planning::detail {
 
 // Hungarian algorithm (Kuhn–Munkres with potentials, the O(k²·k) shortest-augmenting-path form) on a k×k cost
 // matrix given by a function; returns the column matched to each row, or nothing when stop() (asked before each
-// row's augmenting search, O(k²) apart at most) says to give up.
+// row's augmenting search, O(k²) apart at most) says to give up. With `potentials`, also the optimal dual: row
+// potentials u >= 0 and column potentials v <= 0 with u[r] + v[c] <= cost(r, c) everywhere, equality on the
+// matched pairs (so cost(r, c) - u[r] - v[c] is how much pairing r with c costs beyond the optimum's prices).
+struct Potentials {
+  std::vector<std::int64_t> row;
+  std::vector<std::int64_t> column;
+};
 template <class Cost, class Stop>
-inline std::optional<std::vector<std::size_t>> hungarian_until(std::size_t k, const Cost& cost, const Stop& stop) {
+inline std::optional<std::vector<std::size_t>> hungarian_until(std::size_t k, const Cost& cost, const Stop& stop,
+                                                               Potentials* potentials = nullptr) {
   constexpr std::int64_t kInf = std::numeric_limits<std::int64_t>::max() / 4;
   // 1-based, row 0 / column 0 are the virtual start of each augmenting search.
   std::vector<std::int64_t> u(k + 1, 0), v(k + 1, 0), minv(k + 1);
@@ -81,6 +88,10 @@ inline std::optional<std::vector<std::size_t>> hungarian_until(std::size_t k, co
   }
   std::vector<std::size_t> row_to_col(k);
   for (std::size_t j = 1; j <= k; ++j) row_to_col[p[j] - 1] = j - 1;
+  if (potentials) {
+    potentials->row.assign(u.begin() + 1, u.end());
+    potentials->column.assign(v.begin() + 1, v.end());
+  }
   return row_to_col;
 }
 

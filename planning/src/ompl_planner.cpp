@@ -249,6 +249,7 @@ struct Problem {
   std::vector<std::vector<Cell>> goal_by_colour; // sorted
   std::vector<Cell> target;                      // by start module: its goal cell under the initial assignment
   Colours colours;
+  Prices prices;  // the optimal assignment's, when known (LatticeGreedy's priced runs)
 
   Problem(std::vector<Cell> s, std::vector<Cell> g, Colours c)
       : start(std::move(s)), goal(std::move(g)), colours(std::move(c)) {
@@ -434,19 +435,24 @@ public:
     entries_[next_] = {cells, rank_moves(*problem_, cells)};
     return entries_[next_].second;
   }
-  // The move of control value r in `cells`, when r names one.
+  // The move of control value r in `cells`, when r names one: a rank, or (from raw_base() on) module and offset.
   std::optional<CellMove> move(const std::vector<Cell>& cells, int r) const {
+    if (r >= raw_base()) {
+      const int c = r - raw_base();
+      return legal_control(cells, static_cast<std::size_t>(c / kMoveOffsets), c % kMoveOffsets);
+    }
     const RankedMoves& ranked = of(cells);
     if (r < 0 || static_cast<std::size_t>(r) >= ranked.controls.size()) return std::nullopt;
     const int c = ranked.controls[static_cast<std::size_t>(r)];
     return legal_control(cells, static_cast<std::size_t>(c / kMoveOffsets), c % kMoveOffsets);
   }
-  // The control value (rank) of module i moving to `to` in `cells`; -1 when that is not a legal move.
-  int rank_of(const std::vector<Cell>& cells, std::size_t i, Cell to) const {
-    const RankedMoves& ranked = of(cells);
-    const int c = static_cast<int>(i) * kMoveOffsets + offset_index(to - cells[i]);
-    const auto it = std::find(ranked.controls.begin(), ranked.controls.end(), c);
-    return it == ranked.controls.end() ? -1 : static_cast<int>(it - ranked.controls.begin());
+
+  // Control values from here on name (module, offset) directly: the paths of our own planners (LatticeGreedy,
+  // LatticeAStar) are stated so, which needs no ranking of every state they pass (ranking each state of a
+  // 100-module plan was 90 % of LatticeGreedy's time). OMPL's planners only draw ranks (MoveSampler).
+  [[nodiscard]] int raw_base() const { return static_cast<int>(problem_->start.size()) * kMoveOffsets; }
+  [[nodiscard]] int raw_control(const std::vector<Cell>& cells, std::size_t i, Cell to) const {
+    return raw_base() + static_cast<int>(i) * kMoveOffsets + offset_index(to - cells[i]);
   }
 
 private:
@@ -708,12 +714,16 @@ void seed_ompl(std::uint64_t seed) {
 // rank 0 repeated follows the guidance for several moves in one tree edge.
 constexpr unsigned int kMaxControlDuration = 5;
 
-ControlSetup make_control_setup(const std::vector<Cell>& start, const std::vector<Cell>& goal, const Colours& colours) {
+ControlSetup make_control_setup(const std::vector<Cell>& start, const std::vector<Cell>& goal, const Colours& colours,
+                                const Prices* prices) {
   ControlSetup out;
-  out.problem = std::make_shared<Problem>(start, goal, colours);
+  auto problem_with_prices = std::make_shared<Problem>(start, goal, colours);
+  if (prices) problem_with_prices->prices = *prices;
+  out.problem = std::move(problem_with_prices);
   auto space = std::make_shared<ConfigSpace>(out.problem);
   const int controls = static_cast<int>(start.size()) * kMoveOffsets;
-  auto cspace = std::make_shared<oc::DiscreteControlSpace>(space, 0, controls - 1);
+  // Ranks 0 .. controls - 1, then the same count of raw (module, offset) values (RankCache::raw_base).
+  auto cspace = std::make_shared<oc::DiscreteControlSpace>(space, 0, 2 * controls - 1);
   auto problem = out.problem;
   out.ranks = std::make_shared<RankCache>(out.problem);
   auto ranks = out.ranks;
@@ -770,7 +780,7 @@ std::shared_ptr<oc::PathControl> path_of(const oc::SpaceInformationPtr& si, cons
   cells_of(cur) = start;
   path->append(cur);
   for (const auto& [i, to] : moves) {
-    set_control(control, ranks.rank_of(cells_of(cur), i, to));
+    set_control(control, ranks.raw_control(cells_of(cur), i, to));
     cells_of(cur)[i] = to;
     path->append(cur, control, si->getPropagationStepSize());
   }
@@ -802,7 +812,8 @@ public:
     const StopFn stop = [&ptc] { return static_cast<bool>(ptc); };
     const SearchOutcome out =
         kind_ == Kind::astar ? astar_search(problem_->start, problem_->goal, problem_->colours, kWeight, 5'000'000, stop)
-                             : greedy_with_restarts(stop);
+                             : greedy_with_restarts(problem_->start, problem_->goal, problem_->colours, seed_, stop,
+                                                    problem_->prices.empty() ? nullptr : &problem_->prices);
     expanded_ = out.expanded;
     if (!out.moves) return ptc ? ob::PlannerStatus::TIMEOUT : ob::PlannerStatus::ABORT;
     std::vector<Cell> cells = problem_->start;
@@ -820,34 +831,6 @@ public:
   static constexpr double kWeight = 2.0;
 
 private:
-  // As plan() runs the greedy (plan.cpp's run_greedy, private there): alternating farthest-first and
-  // nearest-first over a few seeds, the fewest moves kept; on a dead end, random ties and both class orders.
-  SearchOutcome greedy_with_restarts(const StopFn& stop) const {
-    GreedyOptions options;
-    options.pairs = problem_->start.size() <= kPairTravelLimit;
-    SearchOutcome best;
-    const auto run = [&](std::uint64_t seed) {
-      SearchOutcome next = greedy_search(problem_->start, problem_->goal, problem_->colours, seed, stop, options);
-      next.expanded += best.expanded;
-      if (next.moves && (!best.moves || next.moves->size() < best.moves->size())) {
-        best = std::move(next);
-      } else {
-        best.expanded = next.expanded;
-      }
-    };
-    for (std::uint64_t k = 0; k < 4 && !stop(); ++k) {
-      options.farthest_first = k % 2 == 0;
-      run(seed_ + k / 2);
-    }
-    options.outskirts_first = false;
-    options.farthest_first = false;
-    for (std::uint64_t k = 0; k < 16 && !best.moves && !stop(); ++k) {
-      options.functional_first = k % 2 == 1;
-      run(seed_ + k / 2);
-    }
-    return best;
-  }
-
   oc::SpaceInformationPtr siC_;
   Kind kind_;
   std::uint64_t seed_;
@@ -1110,11 +1093,11 @@ ob::PlannerPtr make_planner(const std::string& name, const ControlSetup& setup, 
 }  // namespace
 
 SearchOutcome ompl_search(const std::vector<Cell>& start, const std::vector<Cell>& goal, const Colours& colours,
-                          const std::string& planner_name, double seconds, std::uint64_t seed) {
+                          const std::string& planner_name, double seconds, std::uint64_t seed, const Prices* prices) {
   // Before any OMPL object exists, so that every RNG of this run descends from the seed.
   seed_ompl(seed);
   SearchOutcome out;
-  const ControlSetup setup = make_control_setup(start, goal, colours);
+  const ControlSetup setup = make_control_setup(start, goal, colours, prices);
   const ob::PlannerPtr planner = make_planner(planner_name, setup, seed);
   setup.ss->setPlanner(planner);
   const ob::PlannerStatus status = setup.ss->solve(seconds);
@@ -1170,10 +1153,12 @@ Plan checked_plan(const graph::Configuration& start, const graph::Configuration&
 std::string run_ompl_benchmark(const graph::Configuration& start, const graph::Configuration& goal,
                                const OmplBenchmarkParams& params) {
   detail::seed_ompl(params.seed);
-  const AssignmentResult assignment = min_cost_assignment(start, goal);
+  detail::Prices prices;
+  const AssignmentResult assignment =
+      detail::min_cost_assignment_until(start, goal, kExactAssignmentLimit, {}, &prices);
   if (assignment.shortage) throw InputError("ompl benchmark", "goal", *assignment.shortage);
   const detail::Colours colours = detail::colours_of(goal, assignment.goal_of);
-  const detail::ControlSetup setup = detail::make_control_setup(start.cells(), goal.cells(), colours);
+  const detail::ControlSetup setup = detail::make_control_setup(start.cells(), goal.cells(), colours, &prices);
   ompl::tools::Benchmark bench(*setup.ss, params.experiment);
   for (const std::string& name : params.planners) bench.addPlanner(detail::make_planner(name, setup, params.seed));
   // Our counters in the log, read back by read_ompl_benchmark_log: the solution's moves, whether the independent

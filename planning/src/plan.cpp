@@ -50,44 +50,6 @@ graph::Configuration final_of(const graph::Configuration& start, const Plan& pla
   return graph::Configuration::from_design(graph::Design::with_face_links(name, std::move(modules)));
 }
 
-// The greedy planner's result depends on its move order and tie breaking. Up to kGreedyRestartLimit modules it
-// runs kGreedyRestarts times, alternating farthest-first and nearest-first order over seeds seed, seed + 1, ...,
-// and keeps the plan with the fewest moves; above, it runs once, nearest first (farthest first helps the
-// catalogue's furniture shapes, where long trips cross flat faces, and costs moves on random polycubes). Up to
-// kPairTravelLimit modules
-// neighbouring modules may travel as pairs. If no run succeeds, the same seeds are tried nearest first with
-// random ties (which can avoid a dead end).
-constexpr std::size_t kGreedyRestarts = 4;
-constexpr std::size_t kGreedyRestartLimit = 200;
-
-detail::SearchOutcome run_greedy(const std::vector<Cell>& s, const std::vector<Cell>& g, const detail::Colours& colours,
-                                 std::uint64_t seed, const detail::StopFn& stop) {
-  const std::size_t runs = s.size() <= kGreedyRestartLimit ? kGreedyRestarts : 1;
-  detail::GreedyOptions options;
-  options.pairs = s.size() <= detail::kPairTravelLimit;
-  detail::SearchOutcome best;
-  for (std::size_t k = 0; k < runs && !(stop && stop()); ++k) {
-    options.farthest_first = runs > 1 && k % 2 == 0;
-    detail::SearchOutcome next = detail::greedy_search(s, g, colours, seed + k / 2, stop, options);
-    next.expanded += best.expanded;
-    if (next.moves && (!best.moves || next.moves->size() < best.moves->size())) {
-      best = std::move(next);
-    } else {
-      best.expanded = next.expanded;
-      if (!best.moves) best.note = next.note;
-    }
-  }
-  options.outskirts_first = false;
-  options.farthest_first = false;
-  for (std::size_t k = 0; k < 2 * kGreedyRestarts && !best.moves && !(stop && stop()); ++k) {
-    options.functional_first = k % 2 == 1;
-    detail::SearchOutcome next = detail::greedy_search(s, g, colours, seed + k / 2, stop, options);
-    next.expanded += best.expanded;
-    best = std::move(next);
-  }
-  return best;
-}
-
 }  // namespace
 
 std::vector<proofs::PlanStep> to_steps(const Plan& plan) {
@@ -188,44 +150,94 @@ double seconds_left(const PlanParams& params, Clock::time_point t0, double other
 PlanResult plan_placed(const graph::Configuration& start, const graph::Configuration& goal_as_given,
                        const PlanParams& params, const graph::Placement& placement, Clock::time_point t0);
 
-// A goal as given that the greedy cannot reach from the start (typically shapes that do not touch): the robot
-// first reshapes in place (the goal translated for the best overlap), then marches the shape towards the goal in
-// legs of at most half its extent per axis, each leg a plan from the previous leg's final configuration to the
-// goal translated a little less; the last leg ends on the goal as given. The concatenated plan is checked as one
-// against the goal as given. `failed` is the as-given attempt's result (its bound is the true one).
+// A goal as given that the greedy cannot reach from the start (typically shapes that do not touch) is reached
+// in legs, each a plan from the previous leg's final configuration, and the concatenated plan is checked as one
+// against the goal as given. With t the translation that lays the goal best over the start (overlap), and legs
+// of at most half the marching shape's extent per axis (so that consecutive positions overlap):
+//  - reshape first: the goal shape is built in place (the goal translated by t), then marched to the goal;
+//  - march first, tried when that fails: the start shape is marched by -t (each leg the start's own shape one
+//    step further), then reshaped into the goal as given. A thin goal (a one-module-thick snake) barely
+//    overlaps itself after half its extent, a compact start does.
+// `failed` is the as-given attempt's result (its bound is the true one).
 std::optional<PlanResult> march(const graph::Configuration& start, const graph::Configuration& goal,
                                 const PlanParams& params, const PlanResult& failed, Clock::time_point t0) {
   if (!failed.lower_bound) return std::nullopt;
   const std::vector<graph::Placement> first = detail::overlap_placements(start, goal, 1);
   if (first.empty()) return std::nullopt;
   const Cell t1 = first.front().translation;
-  Cell low = goal.cells().front();
-  Cell high = low;
-  for (const Cell c : goal.cells()) {
-    low = {std::min(low.x, c.x), std::min(low.y, c.y), std::min(low.z, c.z)};
-    high = {std::max(high.x, c.x), std::max(high.y, c.y), std::max(high.z, c.z)};
-  }
-  const auto legs_for = [](int shift, int extent) { return (2 * std::abs(shift) + extent) / std::max(1, extent); };
-  const int legs = std::max({1, legs_for(t1.x, high.x - low.x + 1), legs_for(t1.y, high.y - low.y + 1),
-                             legs_for(t1.z, high.z - low.z + 1)});
-  graph::Configuration current = start;
-  std::vector<Move> moves;
-  PlanResult last;
-  for (int i = 0; i <= legs; ++i) {
-    if (params.time_limit_seconds &&
-        std::chrono::duration<double>(Clock::now() - t0).count() > *params.time_limit_seconds) {
-      return std::nullopt;
+  const auto legs_over = [&](const graph::Configuration& shape, Cell shift) {
+    Cell low = shape.cells().front();
+    Cell high = low;
+    for (const Cell c : shape.cells()) {
+      low = {std::min(low.x, c.x), std::min(low.y, c.y), std::min(low.z, c.z)};
+      high = {std::max(high.x, c.x), std::max(high.y, c.y), std::max(high.z, c.z)};
     }
-    const auto part = [&](int v) { return static_cast<int>(std::lround(v * static_cast<double>(legs - i) / legs)); };
-    const graph::Placement leg{graph::Rotation{}, Cell{part(t1.x), part(t1.y), part(t1.z)}};
-    last = plan_placed(current, goal, params, leg, t0);
-    if (last.status != Status::solved) return std::nullopt;
-    moves.insert(moves.end(), last.plan.moves.begin(), last.plan.moves.end());
-    current = last.final_configuration;
+    const auto legs_for = [](int by, int extent) { return (2 * std::abs(by) + extent) / std::max(1, extent); };
+    return std::max({1, legs_for(shift.x, high.x - low.x + 1), legs_for(shift.y, high.y - low.y + 1),
+                     legs_for(shift.z, high.z - low.z + 1)});
+  };
+  const auto out_of_time = [&] {
+    return params.time_limit_seconds &&
+           std::chrono::duration<double>(Clock::now() - t0).count() > *params.time_limit_seconds;
+  };
+  // A leg: plan from `current` to `target` placed by translation `shift`; the moves are appended.
+  struct Legs {
+    graph::Configuration current;
+    std::vector<Move> moves;
+    PlanResult last;
+  };
+  const auto leg = [&](Legs& run, const graph::Configuration& target, Cell shift) {
+    if (out_of_time()) return false;
+    run.last = plan_placed(run.current, target, params, graph::Placement{graph::Rotation{}, shift}, t0);
+    if (run.last.status != Status::solved) return false;
+    run.moves.insert(run.moves.end(), run.last.plan.moves.begin(), run.last.plan.moves.end());
+    run.current = run.last.final_configuration;
+    return true;
+  };
+  const auto part = [](Cell v, int i, int legs) {
+    const auto f = [&](int x) { return static_cast<int>(std::lround(x * static_cast<double>(i) / legs)); };
+    return Cell{f(v.x), f(v.y), f(v.z)};
+  };
+  std::optional<Legs> done;
+  std::string how;
+  {
+    // Reshape first: legs to the goal translated by t1 (i = legs: in place) down to t1 * 0 (as given).
+    const int legs = legs_over(goal, t1);
+    Legs run{start, {}, {}};
+    bool ok = true;
+    for (int i = legs; i >= 0 && ok; --i) ok = leg(run, goal, part(t1, i, legs));
+    if (ok) {
+      done = std::move(run);
+      how = "reshaped in place, then marched in " + std::to_string(legs) + " legs";
+    }
   }
-  PlanResult result = last;
+  if (!done) {
+    // March first: the start's own shape to the start translated by -t (legs from where it is), then into the
+    // goal; when that reshape dead-ends, on to the next best-overlap translation (at most 10; a labelled reshape
+    // can dead-end at one translation and not at its neighbour).
+    Legs run{start, {}, {}};
+    Cell at{0, 0, 0};
+    int legs_total = 0;
+    for (const graph::Placement& candidate : detail::overlap_placements(start, goal, 10)) {
+      const Cell to{-candidate.translation.x, -candidate.translation.y, -candidate.translation.z};
+      const Cell shift = to - at;
+      const int legs = shift == Cell{0, 0, 0} ? 0 : legs_over(start, shift);
+      bool ok = true;
+      for (int i = 1; i <= legs && ok; ++i) ok = leg(run, start, at + part(shift, i, legs));
+      if (!ok) break;
+      at = to;
+      legs_total += legs;
+      if (leg(run, goal, Cell{0, 0, 0})) {
+        done = std::move(run);
+        how = "marched in " + std::to_string(legs_total) + " legs, then reshaped";
+        break;
+      }
+    }
+  }
+  if (!done) return std::nullopt;
+  PlanResult result = done->last;
   Plan& p = result.plan;
-  p.moves = std::move(moves);
+  p.moves = std::move(done->moves);
   p.actions.assign(start.module_count(), 0);
   for (const Move& m : p.moves) ++p.actions[m.module.index()];
   p.lower_bound = *failed.lower_bound;
@@ -239,8 +251,7 @@ std::optional<PlanResult> march(const graph::Configuration& start, const graph::
     return result;
   }
   p.verified = true;
-  result.note = "the goal as given was out of reach (" + failed.note + "): reshaped in place, then marched in " +
-                std::to_string(legs) + " legs";
+  result.note = "the goal as given was out of reach (" + failed.note + "): " + how;
   result.stats.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   return result;
 }
@@ -326,7 +337,8 @@ PlanResult plan_placed(const graph::Configuration& start, const graph::Configura
       placement == graph::Placement{} ? goal_as_given : apply_placement(goal_as_given, placement);
   result.plan.placement = placement;
   const detail::StopFn stop = stop_at(params, t0);
-  const AssignmentResult mincost = detail::min_cost_assignment_until(start, goal, kExactAssignmentLimit, stop);
+  detail::Prices prices;
+  const AssignmentResult mincost = detail::min_cost_assignment_until(start, goal, kExactAssignmentLimit, stop, &prices);
   result.assignment = Assignment::mincost;
   if (mincost.stopped) {
     note("time limit reached during the goal assignment (no lower bound computed)");
@@ -352,6 +364,7 @@ PlanResult plan_placed(const graph::Configuration& start, const graph::Configura
         result.assigned_cell[er.witness->image[i].index()] = goal.cell(graph::ModuleId{static_cast<std::uint32_t>(i)});
       }
       result.assignment = Assignment::embedding;
+      prices = {};  // they price the minimum-cost assignment, not the witness's
       note("assignment: the goal's design embeds in the start's (" + embedding::to_string(er.algorithm) +
            "); modules keep the roles of the witness");
     } else {
@@ -376,20 +389,21 @@ PlanResult plan_placed(const graph::Configuration& start, const graph::Configura
       if (!outcome.moves) {
         note(outcome.note + ", greedy used instead");
         used = Planner::greedy;
-        outcome = run_greedy(s, g, colours, params.seed, stop);
+        outcome = detail::greedy_with_restarts(s, g, colours, params.seed, stop, params.priced_rounds ? &prices : nullptr);
       }
     } else {
       used = Planner::greedy;
-      outcome = run_greedy(s, g, colours, params.seed, stop);
+      outcome = detail::greedy_with_restarts(s, g, colours, params.seed, stop, params.priced_rounds ? &prices : nullptr);
     }
   } else if (used == Planner::astar) {
     outcome = detail::astar_search(s, g, colours, 1.0, params.astar_node_limit, stop);
   } else if (used == Planner::greedy) {
-    outcome = run_greedy(s, g, colours, params.seed, stop);
+    outcome = detail::greedy_with_restarts(s, g, colours, params.seed, stop, params.priced_rounds ? &prices : nullptr);
   } else {
     std::string name = params.ompl_planner;
     if (name == "auto") name = start.module_count() <= params.astar_max_modules ? "LatticeAStar" : "LatticeGreedy";
-    outcome = detail::ompl_search(s, g, colours, name, seconds_left(params, t0, 10.0), params.seed);
+    outcome = detail::ompl_search(s, g, colours, name, seconds_left(params, t0, 10.0), params.seed,
+                                  params.priced_rounds ? &prices : nullptr);
   }
   result.planner = used;
   result.stats.expanded = outcome.expanded;

@@ -44,9 +44,19 @@ std::vector<graph::Placement> overlap_placements(const graph::Configuration& sta
 // Returns true when the search must stop (time limit, OMPL's termination condition).
 using StopFn = std::function<bool()>;
 
+// The optimal assignment's dual prices: per start module (index) u >= 0, per goal module (index) v <= 0, with
+// u[i] + v[j] <= move_distance(start i, goal j) for every compatible pair and equality on the matched pairs
+// (0 for modules matched in place). The greedy ranks trips by their reduced cost d - u - v (greedy.cpp).
+struct Prices {
+  std::vector<std::int64_t> module;
+  std::vector<std::int64_t> cell;
+  [[nodiscard]] bool empty() const { return module.empty(); }
+};
+
 // min_cost_assignment, stopping when stop() says so between the Hungarian algorithm's rows (then `stopped`).
+// With `prices`, also the dual prices when the assignment is exact (left empty otherwise).
 AssignmentResult min_cost_assignment_until(const graph::Configuration& start, const graph::Configuration& goal,
-                                           std::size_t exact_limit, const StopFn& stop);
+                                           std::size_t exact_limit, const StopFn& stop, Prices* prices = nullptr);
 
 // choose_placement, nothing when stop() said to give up (polled per rotation and inside each assignment).
 std::optional<graph::Placement> choose_placement_until(const graph::Configuration& start,
@@ -77,6 +87,9 @@ struct GreedyOptions {
   bool farthest_first = false;
   // Labelled rounds: blockers first, then the rarer colours (functional modules), then the rest; off: one class.
   bool functional_first = true;
+  // The optimal assignment's prices (min_cost_assignment_until): rounds rank movers by reduced cost and trips
+  // stop at the target of least distance plus price. Null or empty: nearest first.
+  const Prices* prices = nullptr;
 };
 
 // Pair travel costs search per round; up to this many modules it is switched on (plan(), LatticeGreedy).
@@ -87,12 +100,19 @@ SearchOutcome greedy_search(const std::vector<graph::Cell>& start, const std::ve
                             const Colours& colours, std::uint64_t seed, const StopFn& stop,
                             const GreedyOptions& options = {});
 
+// The greedy as plan() runs it: several orders and seeds up to 200 modules (the fewest moves kept), random ties
+// on a dead end, then backwards (greedy.cpp). `prices` (may be null): the optimal assignment's, for priced runs.
+SearchOutcome greedy_with_restarts(const std::vector<graph::Cell>& start, const std::vector<graph::Cell>& goal,
+                                   const Colours& colours, std::uint64_t seed, const StopFn& stop, const Prices* prices);
+
 // Lower bound of an unlabelled configuration against the goal (exact Hungarian; small inputs).
 std::size_t assignment_bound(const std::vector<graph::Cell>& cells, const std::vector<graph::Cell>& goal);
 
 // Through OMPL (ompl_planner.cpp): SimpleSetup with our lattice state space and planner `name`
 // ("LatticeAStar" or "LatticeGreedy").
+// `prices` (may be null) reach LatticeGreedy's priced runs.
 SearchOutcome ompl_search(const std::vector<graph::Cell>& start, const std::vector<graph::Cell>& goal,
-                          const Colours& colours, const std::string& planner_name, double seconds, std::uint64_t seed);
+                          const Colours& colours, const std::string& planner_name, double seconds, std::uint64_t seed,
+                          const Prices* prices = nullptr);
 
 }  // namespace mrs::planning::detail

@@ -10,6 +10,7 @@
 #include "mrs/graph/generators.hpp"
 #include "mrs/graph/rotation.hpp"
 #include "mrs/planning/plan.hpp"
+#include "mrs/test_support/sanitized.hpp"
 
 namespace {
 
@@ -171,6 +172,50 @@ TEST(Labelled, WheelIntoSnakeAtOneHundredModulesIsPlannedWithTheBestPlacement) {
   EXPECT_FALSE(planning::verify_labelled(start, goal, r.plan).has_value());
   ASSERT_TRUE(r.lower_bound.has_value());
   EXPECT_LE(r.plan.moves.size(), 2 * *r.lower_bound);
+}
+
+// Overlapped (the shapes share cells, so functional snake cells start under plain wheel modules), the priced
+// rounds plan it directly; nearest first is stuck forwards on the functional cells inside the one-module-thick
+// chain and only planning it backwards (snake into wheel, reversed) finds a plan.
+TEST(Labelled, WheelIntoSnakeAtOneHundredModulesIsPlannedOverlapped) {
+  const Configuration start = shape("wheel", 100);
+  const Configuration goal = shape("snake", 100);
+  planning::PlanParams p;
+  p.placement = planning::Placement::overlap;
+  const auto r = planning::plan(start, goal, p);
+  ASSERT_EQ(r.status, planning::Status::solved) << r.note;
+  ASSERT_TRUE(r.lower_bound.has_value());
+  EXPECT_LE(r.plan.moves.size(), 2 * *r.lower_bound);
+  EXPECT_EQ(r.note.find("backwards"), std::string::npos) << r.note;
+}
+
+TEST(Labelled, NearestFirstRoundsPlanTheOverlappedWheelIntoSnakeBackwards) {
+  if (mrs::testing::kSanitized) GTEST_SKIP() << "about 20 greedy runs of 100 modules; the release run checks it";
+  const Configuration start = shape("wheel", 100);
+  const Configuration goal = shape("snake", 100);
+  planning::PlanParams p;
+  p.placement = planning::Placement::overlap;
+  p.priced_rounds = false;
+  const auto r = planning::plan(start, goal, p);
+  ASSERT_EQ(r.status, planning::Status::solved) << r.note;
+  EXPECT_NE(r.note.find("planned backwards"), std::string::npos) << r.note;
+  ASSERT_TRUE(r.lower_bound.has_value());
+  EXPECT_LE(r.plan.moves.size(), 2 * *r.lower_bound);
+}
+
+// As given the two shapes do not touch (the snake lies 44 cells away). Reshaping in place and marching the snake
+// fails (a one-module-thick zigzag shifted by half its extent barely meets itself); the wheel is marched there
+// instead and then reshaped.
+TEST(Labelled, WheelIntoSnakeAtOneHundredModulesAsGivenIsMarchedThenReshaped) {
+  if (mrs::testing::kSanitized) GTEST_SKIP() << "a dozen 100-module plans; the release run checks it";
+  const Configuration start = shape("wheel", 100);
+  const Configuration goal = shape("snake", 100);
+  const auto r = planning::plan(start, goal, planning::PlanParams{});
+  ASSERT_EQ(r.status, planning::Status::solved) << r.note;
+  EXPECT_NE(r.note.find("then reshaped"), std::string::npos) << r.note;
+  EXPECT_EQ(r.plan.placement, mrs::graph::Placement{});
+  ASSERT_TRUE(r.lower_bound.has_value());
+  EXPECT_GE(r.plan.moves.size(), *r.lower_bound);
 }
 
 }  // namespace

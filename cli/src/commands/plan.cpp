@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // `mrs plan FROM TO [--planner auto|astar|greedy|ompl] [--ompl-planner NAME] [--assignment mincost|embedding]
-//  [--place as-given|overlap|best] [--seed N] [--json] [-o PLAN]`: a checked, labelled reconfiguration plan from one
+//  [--place as-given|overlap|best] [--rounds priced|nearest] [--seed N] [--json] [-o PLAN]`: a checked, labelled reconfiguration plan from one
 //  configuration to another (SPEC §5). Exit 0 solved, 1 no function-compatible assignment, 2 bad input,
 //  3 the planner failed or hit its limit.
 #include <fmt/format.h>
@@ -28,6 +28,7 @@ struct PlanOptions {
   std::string assignment = "mincost";
   std::string place = "as-given";
   std::string ompl_planner = "auto";
+  std::string rounds = "priced";
   std::uint64_t seed = 1;
   double time_limit = 0.0;
   bool json = false;
@@ -62,6 +63,10 @@ const mrs::cli::CommandRegistrar kPlan{"plan", 50, [](CLI::App& app) {
                   "with --planner ompl: auto (ours), LatticeAStar, LatticeGreedy (ours behind OMPL's Planner API), "
                   "RRT, KPIECE1, EST, SST, PDST (OMPL's control-based planners over (module, move) controls), "
                   "RRTConnect, PRM (OMPL's geometric planners routing one module at a time over the surface)");
+  sub->add_option("--rounds", o->rounds,
+                  "greedy: priced (trips ranked by reduced cost under the optimal assignment's prices) or nearest "
+                  "(nearest trip first, the ablation)")
+      ->check(CLI::IsMember({"priced", "nearest"}));
   sub->add_option("--seed", o->seed, "tie breaking of the greedy planner; with --planner ompl, OMPL's RNG seed")->check(mrs::cli::integer_in(0, mrs::cli::kMaxSeed));
   sub->add_option("--time-limit", o->time_limit, "seconds (0: none; ompl defaults to 10)")->check(mrs::cli::real_in(0, 1e9));
   sub->add_flag("--json", o->json, "Machine-readable output: the plan JSON of SPEC §5 plus ratio, planner, seconds");
@@ -88,6 +93,7 @@ const mrs::cli::CommandRegistrar kPlan{"plan", 50, [](CLI::App& app) {
     params.assignment = *planning::assignment_from_string(o->assignment);
     params.ompl_planner = o->ompl_planner;
     params.seed = o->seed;
+    params.priced_rounds = o->rounds == "priced";
     // The limit covers the whole command: what reading the designs took is spent.
     if (o->time_limit > 0) params.time_limit_seconds = mrs::cli::left_of_time_limit(o->time_limit);
     const planning::PlanResult r = planning::plan(start, goal, params);

@@ -83,6 +83,9 @@ struct PlanParams {
   std::size_t astar_node_limit = 2'000'000;   ///< expanded states before astar gives up
   /// OMPL planner for Planner::ompl: one of ompl_planner_names(). Unknown names throw mrs::InputError.
   std::string ompl_planner = "auto";
+  /// Greedy: rank trips by their reduced cost under the optimal assignment's dual prices (true), or plain nearest
+  /// first (false, the ablation: about 10 % more moves on random polycubes, see planning/README.md).
+  bool priced_rounds = true;
 };
 
 /// Outcome of planning.
