@@ -9,7 +9,6 @@
 #include <set>
 
 #include "../../embedding/src/tree_set.hpp"
-#include "mrs/core/random.hpp"
 #include "mrs/embedding/embed.hpp"
 #include "mrs/graph/algorithms.hpp"
 #include "mrs/graph/generators.hpp"
@@ -23,13 +22,15 @@ namespace {
 namespace ts = mrs::test_support;
 
 RC_GTEST_PROP(FsetTrainingTree, SpansTheSampleAndIsATopologicalMinorOfTheTree, ()) {
-  const auto seed = *rc::gen::arbitrary<std::uint64_t>();
-  std::mt19937_64 rng(seed);
+  // Every choice is a rapidcheck pick (the tree's parents, its functions, the sample's order and size), so a
+  // counterexample shrinks to a smaller tree and sample.
   const auto n = *rc::gen::inRange<std::size_t>(1, 40);
-  const graph::Design tree = ts::with_random_functions(ts::random_tree_design(rng, n), rng, 0.2);
-  std::vector<std::uint32_t> ids(n);
-  for (std::uint32_t i = 0; i < n; ++i) ids[i] = i;
-  mrs::shuffle(ids.begin(), ids.end(), rng);
+  const graph::Design tree = *rc::gen::exec([n] {
+    ts::RapidcheckChoices c;
+    return ts::with_random_functions(ts::random_tree_design(c, n), c, 0.2);
+  });
+  std::vector<std::uint32_t> ids;
+  for (const std::size_t i : *ts::gen_permutation(n)) ids.push_back(static_cast<std::uint32_t>(i));
   ids.resize(*rc::gen::inRange<std::size_t>(1, n + 1));
 
   const detail::TrainingTree t = detail::training_tree(tree, ids);

@@ -211,10 +211,9 @@ TEST(Monomorphism, AgreesWithBruteForceOnSmallPairs) {
 }
 
 RC_GTEST_PROP(Monomorphism, RelabellingChangesNothing, ()) {
-  const auto seed = *rc::gen::inRange<std::uint64_t>(0, 1'000'000);
-  std::mt19937_64 rng(seed);
-  const ts::DesignPair pair = ts::random_design_pair(rng, 7, 10);
-  const Design moved = ts::permuted(pair.super, ts::random_permutation(rng, pair.super.module_count()));
+  const ts::DesignPair pair = *ts::gen_design_pair(7, 10);
+  const Design moved = (*ts::gen_permuted(pair.super)).first;
+  const auto seed = *rc::gen::inRange<std::uint64_t>(0, 1000);  // the search's seed, not the input's
   const auto a = detail::find_monomorphism(pair.sub, pair.super, {std::nullopt, 10'000'000, seed});
   const auto b = detail::find_monomorphism(pair.sub, moved, {std::nullopt, 10'000'000, seed + 1});
   RC_ASSERT(a.result == b.result);

@@ -80,11 +80,10 @@ RC_GTEST_PROP(ExactSearchOracle, AgreesWithTheOracleOnRandomPairs, ()) {
   RC_ASSERT(problem == std::string{});
 }
 
-RC_GTEST_PROP(ExactSearchOracle, AnswersAreUnchangedByRelabellingEitherDesign, (std::uint64_t seed)) {
-  std::mt19937_64 rng(seed);
-  const auto pair = ts::random_design_pair(rng, 7, 12);
-  const auto sub = ts::permuted(pair.sub, ts::random_permutation(rng, pair.sub.module_count()));
-  const auto super = ts::permuted(pair.super, ts::random_permutation(rng, pair.super.module_count()));
+RC_GTEST_PROP(ExactSearchOracle, AnswersAreUnchangedByRelabellingEitherDesign, ()) {
+  const auto pair = *ts::gen_design_pair(7, 12);
+  const auto sub = (*ts::gen_permuted(pair.sub)).first;
+  const auto super = (*ts::gen_permuted(pair.super)).first;
   const Answer before = exact_search(pair.sub, pair.super, {}).answer;
   const ExactOutcome after = exact_search(sub, super, {});
   RC_ASSERT(before != Answer::undecided);
@@ -92,9 +91,8 @@ RC_GTEST_PROP(ExactSearchOracle, AnswersAreUnchangedByRelabellingEitherDesign, (
   if (after.witness) RC_ASSERT(mrs::proofs::check_embedding(sub, super, *after.witness).ok);
 }
 
-RC_GTEST_PROP(ExactSearchOracle, EveryYesOnMediumPairsCarriesAWitnessTheCheckerAccepts, (std::uint64_t seed)) {
-  std::mt19937_64 rng(seed);
-  const auto pair = ts::random_design_pair(rng, 10, 20);
+RC_GTEST_PROP(ExactSearchOracle, EveryYesOnMediumPairsCarriesAWitnessTheCheckerAccepts, ()) {
+  const auto pair = *ts::gen_design_pair(10, 20);
   const ExactOutcome out = exact_search(pair.sub, pair.super, {});
   RC_ASSERT(out.answer != Answer::undecided);
   RC_ASSERT((out.answer == Answer::yes) == out.witness.has_value());

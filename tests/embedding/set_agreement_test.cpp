@@ -11,7 +11,6 @@
 #include <set>
 #include <sstream>
 
-#include "mrs/core/random.hpp"
 #include "mrs/embedding/embed.hpp"
 #include "mrs/proofs/embedding_witness.hpp"
 #include "mrs/test_support/design_generators.hpp"
@@ -24,13 +23,14 @@ namespace {
 namespace ts = mrs::test_support;
 
 /// A tree that embeds in the tree `super` by construction: a random connected piece of it, with some degree-2
-/// modules suppressed and some functions dropped, in a random order. At most max_modules modules.
-graph::Design tree_minor(const graph::Design& super, std::mt19937_64& rng, std::size_t max_modules) {
+/// modules suppressed and some functions dropped, in a random order. At most max_modules modules. Every choice
+/// goes through `c` (a seeded engine, or rapidcheck picks so that a counterexample shrinks).
+graph::Design tree_minor(const graph::Design& super, ts::Choices& c, std::size_t max_modules) {
   const std::size_t n = super.module_count();
-  const std::size_t target = mrs::uniform_size(rng, 1, std::min(n, max_modules));
+  const std::size_t target = c.uniform(1, std::min(n, max_modules));
   std::vector<std::set<std::size_t>> adj(n);
   std::vector<char> kept(n, 0);
-  std::vector<std::size_t> frontier{mrs::uniform_index(rng, n)};
+  std::vector<std::size_t> frontier{c.uniform(0, n - 1)};
   std::vector<std::size_t> order;
   kept[frontier[0]] = 1;
   order.push_back(frontier[0]);
@@ -42,7 +42,7 @@ graph::Design tree_minor(const graph::Design& super, std::mt19937_64& rng, std::
   };
   add_candidates(order[0]);
   while (order.size() < target && !candidate_links.empty()) {
-    const std::size_t pick = mrs::uniform_index(rng, candidate_links.size());
+    const std::size_t pick = c.uniform(0, candidate_links.size() - 1);
     const auto [from, to] = candidate_links[pick];
     candidate_links.erase(candidate_links.begin() + static_cast<std::ptrdiff_t>(pick));
     if (kept[to] != 0) continue;
@@ -54,7 +54,7 @@ graph::Design tree_minor(const graph::Design& super, std::mt19937_64& rng, std::
   }
   // Suppress degree-2 modules: in a tree their two neighbours are never linked already.
   for (const std::size_t v : order) {
-    if (kept[v] == 0 || adj[v].size() != 2 || !mrs::bernoulli(rng, 0.4)) continue;
+    if (kept[v] == 0 || adj[v].size() != 2 || !c.coin(0.4)) continue;
     const std::size_t a = *adj[v].begin();
     const std::size_t b = *adj[v].rbegin();
     adj[a].erase(v);
@@ -68,7 +68,8 @@ graph::Design tree_minor(const graph::Design& super, std::mt19937_64& rng, std::
   for (const std::size_t v : order) {
     if (kept[v] != 0) alive.push_back(v);
   }
-  mrs::shuffle(alive.begin(), alive.end(), rng);
+  // Fisher–Yates, the draws of mrs::shuffle.
+  for (std::size_t i = alive.size(); i > 1; --i) std::swap(alive[i - 1], alive[c.uniform(0, i - 1)]);
   std::map<std::size_t, std::uint32_t> index;
   std::vector<graph::Module> modules;
   for (const std::size_t v : alive) {
@@ -77,7 +78,7 @@ graph::Design tree_minor(const graph::Design& super, std::mt19937_64& rng, std::
     m.label = graph::ModuleLabel(std::uint64_t{modules.size()});
     std::vector<std::string> functions;
     for (const std::string& f : super.modules()[v].functions.names()) {
-      if (mrs::bernoulli(rng, 0.6)) functions.push_back(f);
+      if (c.coin(0.6)) functions.push_back(f);
     }
     m.functions = graph::FunctionSet(functions);
     modules.push_back(m);
@@ -93,13 +94,28 @@ graph::Design tree_minor(const graph::Design& super, std::mt19937_64& rng, std::
 
 /// A random tree pair: super a random tree with functions; sub a tree minor of it (a yes by construction) or an
 /// independent random tree (mostly no).
+std::pair<graph::Design, graph::Design> tree_pair(ts::Choices& c, std::size_t max_sub, std::size_t max_super) {
+  const std::size_t n2 = c.uniform(1, max_super);
+  graph::Design super = ts::with_random_functions(ts::random_tree_design(c, n2), c, 0.2);
+  if (c.coin(0.5)) return {tree_minor(super, c, max_sub), super};
+  const std::size_t n1 = c.uniform(1, max_sub);
+  return {ts::with_random_functions(ts::random_tree_design(c, n1), c, 0.1), super};
+}
+
+/// The same from a fixed seed (the loops over seeds).
 std::pair<graph::Design, graph::Design> tree_pair(std::uint64_t seed, std::size_t max_sub, std::size_t max_super) {
   std::mt19937_64 rng(seed);
-  const std::size_t n2 = mrs::uniform_size(rng, 1, max_super);
-  graph::Design super = ts::with_random_functions(ts::random_tree_design(rng, n2), rng, 0.2);
-  if (mrs::bernoulli(rng, 0.5)) return {tree_minor(super, rng, max_sub), super};
-  const std::size_t n1 = mrs::uniform_size(rng, 1, max_sub);
-  return {ts::with_random_functions(ts::random_tree_design(rng, n1), rng, 0.1), super};
+  ts::EngineChoices c(rng);
+  return tree_pair(c, max_sub, max_super);
+}
+
+/// rapidcheck: a tree pair whose every choice is a pick, as a DesignPair (which rapidcheck can print).
+rc::Gen<ts::DesignPair> gen_tree_pair(std::size_t max_sub, std::size_t max_super) {
+  return rc::gen::exec([max_sub, max_super] {
+    ts::RapidcheckChoices c;
+    auto [sub, super] = tree_pair(c, max_sub, max_super);
+    return ts::DesignPair{std::move(sub), std::move(super), "tree pair"};
+  });
 }
 
 std::string show(const graph::Design& sub, const graph::Design& super, std::uint64_t seed) {
@@ -112,8 +128,8 @@ constexpr std::array<Algorithm, 5> kTreeOnly{Algorithm::set, Algorithm::set_naiv
                                              Algorithm::fset_uniform, Algorithm::fset_ranked};
 
 RC_GTEST_PROP(SetAgreement, SetNaiveSetFsetAndRankedFsetGiveOneAnswerOnEveryTreePair, ()) {
-  const auto seed = *rc::gen::arbitrary<std::uint64_t>();
-  const auto [sub, super] = tree_pair(seed, 14, 26);
+  const auto [sub, super, family] = *gen_tree_pair(14, 26);
+  const auto seed = *rc::gen::inRange<std::uint64_t>(0, 1000);  // the solvers' seed, not the input's
   RC_TAG(sub.module_count() <= super.module_count() ? "fits by size" : "too big");
   std::optional<Answer> first;
   for (const bool shortcuts : {false, true}) {
@@ -155,11 +171,10 @@ TEST(SetAgreement, SetAgreesWithTheBruteForceOracleOnTinyTreePairs) {
 }
 
 RC_GTEST_PROP(SetAgreement, AnswersDoNotChangeWhenModulesAreRelabelled, ()) {
-  const auto seed = *rc::gen::arbitrary<std::uint64_t>();
-  const auto [sub, super] = tree_pair(seed, 12, 22);
-  std::mt19937_64 rng(seed ^ 0x5A5A);
-  const graph::Design sub2 = ts::permuted(sub, ts::random_permutation(rng, sub.module_count()));
-  const graph::Design super2 = ts::permuted(super, ts::random_permutation(rng, super.module_count()));
+  const auto [sub, super, family] = *gen_tree_pair(12, 22);
+  const auto seed = *rc::gen::inRange<std::uint64_t>(0, 1000);  // the solvers' seed, not the input's
+  const graph::Design sub2 = (*ts::gen_permuted(sub)).first;
+  const graph::Design super2 = (*ts::gen_permuted(super)).first;
   for (const Algorithm a : kTreeOnly) {
     const Answer before = testing::run(sub, super, a, false, seed).answer;
     const EmbedResult after = testing::run(sub2, super2, a, false, seed + 1);
@@ -168,11 +183,14 @@ RC_GTEST_PROP(SetAgreement, AnswersDoNotChangeWhenModulesAreRelabelled, ()) {
 }
 
 RC_GTEST_PROP(SetAgreement, ATreeMinorOfATreeAlwaysEmbeds, ()) {
-  const auto seed = *rc::gen::arbitrary<std::uint64_t>();
-  std::mt19937_64 rng(seed);
   const std::size_t n2 = *rc::gen::inRange<std::size_t>(1, 60);
-  const graph::Design super = ts::with_random_functions(ts::random_tree_design(rng, n2), rng, 0.3);
-  const graph::Design sub = tree_minor(super, rng, 40);
+  const auto [sub, super] = *rc::gen::exec([n2] {
+    ts::RapidcheckChoices c;
+    graph::Design tree = ts::with_random_functions(ts::random_tree_design(c, n2), c, 0.3);
+    graph::Design minor = tree_minor(tree, c, 40);
+    return std::pair<graph::Design, graph::Design>(std::move(minor), std::move(tree));
+  });
+  const auto seed = *rc::gen::inRange<std::uint64_t>(0, 1000);  // the solver's seed, not the input's
   const EmbedResult r = testing::run(sub, super, Algorithm::set, true, seed);
   if (r.answer != Answer::yes) RC_FAIL("a minor by construction was refused: " + r.note + "; " + show(sub, super, seed));
 }

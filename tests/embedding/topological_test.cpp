@@ -14,6 +14,7 @@
 #include "../../embedding/src/exit_condition.hpp"
 #include "../../embedding/src/face_order.hpp"
 #include "../../embedding/src/topological.hpp"
+#include "mrs/core/random.hpp"
 #include "mrs/embedding/embed.hpp"
 #include "mrs/graph/algorithms.hpp"
 #include "mrs/graph/catalogue.hpp"
@@ -111,9 +112,13 @@ TEST(ExitCondition, RefutesTheSmallMtranChairInTheLargerOne) {
 // Pairs the face-order condition is about: a ring (with at most one chord) whose modules carry functions a or
 // b, and a random tree or small design with a's and b's. Sizes fit the brute-force oracle.
 ts::DesignPair rim_pair(std::mt19937_64& rng) {
-  std::uniform_int_distribution<std::size_t> size2(5, ts::kOracleMaxSuper - 1);
-  std::uniform_int_distribution<std::size_t> size1(3, ts::kOracleMaxSub);
-  std::uniform_int_distribution<int> label(0, 3);
+  // Choices through core/random.hpp: the standard distributions differ between standard libraries.
+  const auto size2 = [](std::mt19937_64& r) { return mrs::uniform_size(r, 5, ts::kOracleMaxSuper - 1); };
+  const auto size1 = [](std::mt19937_64& r) { return mrs::uniform_size(r, 3, ts::kOracleMaxSub); };
+  const auto label = [](std::mt19937_64& r) { return static_cast<int>(mrs::uniform_size(r, 0, 3)); };
+  const auto below = [](std::mt19937_64& r, std::size_t n) {
+    return static_cast<std::uint32_t>(mrs::uniform_index(r, n));
+  };
   const auto functions = [&]() {
     const int l = label(rng);
     return l == 0 ? graph::FunctionSet({"a"}) : l == 1 ? graph::FunctionSet({"b"}) : graph::FunctionSet();
@@ -128,9 +133,8 @@ ts::DesignPair rim_pair(std::mt19937_64& rng) {
     links.push_back({graph::ModuleId{std::min(a, b)}, graph::ModuleId{std::max(a, b)}});
   }
   if (label(rng) < 2) {  // one chord
-    std::uniform_int_distribution<std::uint32_t> end(0, static_cast<std::uint32_t>(n2 - 1));
-    const std::uint32_t a = end(rng);
-    const std::uint32_t b = (a + 2 + end(rng) % static_cast<std::uint32_t>(n2 - 3)) % static_cast<std::uint32_t>(n2);
+    const std::uint32_t a = below(rng, n2);
+    const std::uint32_t b = (a + 2 + below(rng, n2) % static_cast<std::uint32_t>(n2 - 3)) % static_cast<std::uint32_t>(n2);
     links.push_back({graph::ModuleId{std::min(a, b)}, graph::ModuleId{std::max(a, b)}});
   }
   // Sometimes a pendant module (a leg) or a bump (a module beside a ring link), which an embedding may draw in
@@ -138,8 +142,7 @@ ts::DesignPair rim_pair(std::mt19937_64& rng) {
   for (int extra = 0; extra < 2 && modules.size() < ts::kOracleMaxSuper; ++extra) {
     const int kind = label(rng);
     if (kind >= 2) continue;
-    std::uniform_int_distribution<std::uint32_t> at(0, static_cast<std::uint32_t>(n2 - 1));
-    const std::uint32_t a = at(rng);
+    const std::uint32_t a = below(rng, n2);
     const auto fresh = static_cast<std::uint32_t>(modules.size());
     modules.push_back({graph::ModuleLabel(fresh), functions(), std::nullopt, std::nullopt});
     links.push_back({graph::ModuleId{a}, graph::ModuleId{fresh}});

@@ -23,38 +23,47 @@ struct YesCase {
   proofs::EmbeddingWitness witness;
 };
 
-std::optional<YesCase> yes_case(std::uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  const ts::DesignPair pair = ts::random_design_pair(rng, 7, 12);
+/// decide() on a pair; the yes-instance with its witness, or nullopt when the answer is not yes.
+std::optional<YesCase> yes_case(const ts::DesignPair& pair, std::uint64_t solver_seed) {
   EmbedParams p;
-  p.seed = seed;
+  p.seed = solver_seed;
   p.time_limit_seconds = 5.0;
   EmbedResult r = decide(pair.sub, pair.super, p);
   if (r.answer != Answer::yes) return std::nullopt;
   return YesCase{pair.sub, pair.super, *r.witness};
 }
 
+/// The same from a fixed seed (for the loop over seeds below).
+std::optional<YesCase> yes_case(std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  return yes_case(ts::random_design_pair(rng, 7, 12), seed);
+}
+
+/// rapidcheck: a pair drawn by gen_design_pair (so a counterexample shrinks the designs) and a solver seed.
+std::optional<YesCase> arbitrary_yes_case() {
+  const auto pair = *ts::gen_design_pair(7, 12);
+  return yes_case(pair, *rc::gen::inRange<std::uint64_t>(0, 1000));
+}
+
 // decide() itself gates every yes through proofs::check_embedding; this property is the test of that gate: it
 // checks the witness against the caller's own designs (a gate that checked an intermediate tree or a relabelled
 // copy would pass itself and fail here). Other tests of decide() do not repeat the check.
 RC_GTEST_PROP(WitnessChecker, EveryYesFromDecideCarriesAWitnessTheCheckerAccepts, ()) {
-  const auto seed = *rc::gen::arbitrary<std::uint64_t>();
-  std::mt19937_64 rng(seed);
-  const ts::DesignPair pair = ts::random_design_pair(rng, 7, 12);
+  const auto pair = *ts::gen_design_pair(7, 12);
   EmbedParams p;
-  p.seed = seed;
+  p.seed = *rc::gen::inRange<std::uint64_t>(0, 1000);
   p.time_limit_seconds = 5.0;
   const EmbedResult r = decide(pair.sub, pair.super, p);
   RC_TAG(to_string(r.answer));
   RC_ASSERT(r.witness.has_value() == (r.answer == Answer::yes));
   if (r.witness) {
     const proofs::CheckResult check = proofs::check_embedding(pair.sub, pair.super, *r.witness);
-    if (!check) RC_FAIL(check.reason + " (" + pair.family + ", seed " + std::to_string(seed) + ")");
+    if (!check) RC_FAIL(check.reason + " (" + pair.family + ", solver seed " + std::to_string(p.seed) + ")");
   }
 }
 
 RC_GTEST_PROP(WitnessChecker, RejectsAWitnessWithAPathDropped, ()) {
-  const auto c = yes_case(*rc::gen::arbitrary<std::uint64_t>());
+  const auto c = arbitrary_yes_case();
   RC_PRE(c.has_value() && !c->witness.paths.empty());
   proofs::EmbeddingWitness w = c->witness;
   w.paths.erase(w.paths.begin() + *rc::gen::inRange<std::ptrdiff_t>(0, static_cast<std::ptrdiff_t>(w.paths.size())));
@@ -62,7 +71,7 @@ RC_GTEST_PROP(WitnessChecker, RejectsAWitnessWithAPathDropped, ()) {
 }
 
 RC_GTEST_PROP(WitnessChecker, RejectsAWitnessWhosePathReusesAnImage, ()) {
-  const auto c = yes_case(*rc::gen::arbitrary<std::uint64_t>());
+  const auto c = arbitrary_yes_case();
   RC_PRE(c.has_value() && c->sub.module_count() >= 2);
   proofs::EmbeddingWitness w = c->witness;
   // Route the path of a link through the image of a module that is not one of its ends.
@@ -101,7 +110,7 @@ TEST(WitnessChecker, RejectsAWitnessWhosePathsShareAModule) {
 }
 
 RC_GTEST_PROP(WitnessChecker, RejectsAWitnessThatIsNotInjective, ()) {
-  const auto c = yes_case(*rc::gen::arbitrary<std::uint64_t>());
+  const auto c = arbitrary_yes_case();
   RC_PRE(c.has_value() && c->sub.module_count() >= 2);
   proofs::EmbeddingWitness w = c->witness;
   const std::size_t i = *rc::gen::inRange<std::size_t>(0, w.image.size());
@@ -111,7 +120,7 @@ RC_GTEST_PROP(WitnessChecker, RejectsAWitnessThatIsNotInjective, ()) {
 }
 
 RC_GTEST_PROP(WitnessChecker, RejectsAWitnessOnceTheImageLosesAFunction, ()) {
-  const auto c = yes_case(*rc::gen::arbitrary<std::uint64_t>());
+  const auto c = arbitrary_yes_case();
   RC_PRE(c.has_value());
   std::optional<std::size_t> with_function;
   for (std::size_t i = 0; i < c->sub.module_count(); ++i) {

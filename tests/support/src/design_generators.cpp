@@ -19,44 +19,6 @@ using graph::ModuleId;
 
 ModuleId id_of(std::size_t i) { return ModuleId{static_cast<std::uint32_t>(i)}; }
 
-// Every random choice of the generators goes through a Choices: either a seeded engine (through core/random.hpp,
-// the same numbers with every standard library) for fixed-seed loops and fuzzers, or rapidcheck's own picks, so
-// that a failing property shrinks the design itself (fewer modules, simpler family, fewer functions) rather
-// than a seed whose neighbours are unrelated designs.
-class Choices {
-public:
-  virtual ~Choices() = default;
-  /// A value in [low, high] (inclusive); shrinks towards low.
-  virtual std::size_t uniform(std::size_t low, std::size_t high) = 0;
-  /// True with probability p; shrinks towards false.
-  virtual bool coin(double p) = 0;
-};
-
-class EngineChoices final : public Choices {
-public:
-  explicit EngineChoices(std::mt19937_64& rng) : rng_(rng) {}
-  std::size_t uniform(std::size_t low, std::size_t high) override {
-    return mrs::uniform_size(rng_, low, high);
-  }
-  bool coin(double p) override { return mrs::bernoulli(rng_, p); }
-
-private:
-  std::mt19937_64& rng_;
-};
-
-// Only usable inside rc::gen::exec (each pick is a shrinkable value of the generated case).
-class RapidcheckChoices final : public Choices {
-public:
-  std::size_t uniform(std::size_t low, std::size_t high) override {
-    return *rc::gen::inRange(low, high + 1);
-  }
-  bool coin(double p) override {
-    // A pick in [0, 1000) shrinks towards 0, which is false unless p is (almost) 1.
-    const int pick = *rc::gen::inRange(0, 1000);
-    return static_cast<double>(pick) >= (1.0 - p) * 1000.0;
-  }
-};
-
 std::size_t uniform(Choices& c, std::size_t low, std::size_t high) { return c.uniform(low, high); }
 bool coin(Choices& c, double p) { return c.coin(p); }
 
@@ -82,6 +44,21 @@ Design from_link_set(std::string name, std::vector<Module> modules, const std::s
 }
 
 }  // namespace
+
+std::size_t EngineChoices::uniform(std::size_t low, std::size_t high) { return mrs::uniform_size(rng_, low, high); }
+bool EngineChoices::coin(double p) { return mrs::bernoulli(rng_, p); }
+
+// Picks are made at rapidcheck's nominal size whatever the size of the current test: inRange scales its range
+// with the size, which would keep every early test's designs tiny and every coin false below size 60. At the
+// nominal size a pick is uniform over its whole range (the engine's distribution); shrinking is unchanged.
+std::size_t RapidcheckChoices::uniform(std::size_t low, std::size_t high) {
+  return *rc::gen::resize(rc::kNominalSize, rc::gen::inRange(low, high + 1));
+}
+bool RapidcheckChoices::coin(double p) {
+  // A pick in [0, 1000) shrinks towards 0, which is false unless p is (almost) 1.
+  const int pick = *rc::gen::resize(rc::kNominalSize, rc::gen::inRange(0, 1000));
+  return static_cast<double>(pick) >= (1.0 - p) * 1000.0;
+}
 
 Design permuted(const Design& design, const std::vector<std::size_t>& permutation) {
   const std::size_t n = design.module_count();
@@ -293,6 +270,44 @@ DesignPair random_design_pair(std::mt19937_64& rng, std::size_t max_sub, std::si
   return random_design_pair_from(c, max_sub, max_super);
 }
 
+Design random_tree_design(Choices& choices, std::size_t n) { return random_tree_design_from(choices, n); }
+Design random_polycube_design(Choices& choices, std::size_t n, bool planar) {
+  return random_polycube_design_from(choices, n, planar);
+}
+
+Design random_spanning_tree(const Design& design, Choices& choices) {
+  std::vector<Link> order(design.links().begin(), design.links().end());
+  for (std::size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[choices.uniform(0, i - 1)]);
+  std::vector<std::size_t> root(design.module_count());
+  for (std::size_t i = 0; i < root.size(); ++i) root[i] = i;
+  const auto top = [&root](std::size_t v) {
+    while (root[v] != v) v = root[v] = root[root[v]];
+    return v;
+  };
+  std::vector<Link> tree;
+  for (const Link& l : order) {
+    const std::size_t a = top(l.a.index());
+    const std::size_t b = top(l.b.index());
+    if (a == b) continue;
+    root[a] = b;
+    tree.push_back(l);
+  }
+  std::vector<Module> modules(design.modules().begin(), design.modules().end());
+  return Design::with_links(design.name() + "-tree", std::move(modules), std::move(tree));
+}
+Design with_random_functions(const Design& design, Choices& choices, double p) {
+  return with_random_functions_from(design, choices, p);
+}
+std::vector<std::size_t> random_permutation(Choices& choices, std::size_t n) {
+  return random_permutation_from(choices, n);
+}
+Design random_minor_of(const Design& super, Choices& choices, std::size_t max_modules) {
+  return random_minor_of_from(super, choices, max_modules);
+}
+DesignPair random_design_pair(Choices& choices, std::size_t max_sub, std::size_t max_super) {
+  return random_design_pair_from(choices, max_sub, max_super);
+}
+
 std::string describe(const Design& design) {
   std::string out = std::to_string(design.module_count()) + " modules";
   bool any = false;
@@ -326,6 +341,22 @@ rc::Gen<DesignPair> gen_design_pair(std::size_t max_sub, std::size_t max_super) 
   return rc::gen::exec([max_sub, max_super] {
     RapidcheckChoices c;
     return random_design_pair_from(c, max_sub, max_super);
+  });
+}
+
+rc::Gen<std::vector<std::size_t>> gen_permutation(std::size_t n) {
+  return rc::gen::exec([n] {
+    RapidcheckChoices c;
+    return random_permutation_from(c, n);
+  });
+}
+
+rc::Gen<std::pair<Design, std::vector<std::size_t>>> gen_permuted(Design design) {
+  return rc::gen::exec([design = std::move(design)] {
+    RapidcheckChoices c;
+    std::vector<std::size_t> permutation = random_permutation_from(c, design.module_count());
+    Design moved = permuted(design, permutation);
+    return std::pair<Design, std::vector<std::size_t>>(std::move(moved), std::move(permutation));
   });
 }
 
