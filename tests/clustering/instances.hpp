@@ -4,7 +4,7 @@
 #include <rapidcheck.h>
 
 #include "mrs/clustering/run.hpp"
-#include "mrs/graph/generators.hpp"
+#include "mrs/test_support/design_generators.hpp"
 
 namespace mrs::clustering::testing {
 
@@ -18,8 +18,11 @@ inline rc::Gen<Instance> arbitrary_instance(std::size_t max_modules = 60) {
   return rc::gen::exec([max_modules] {
     Instance in;
     const auto n = *rc::gen::inRange<std::size_t>(1, max_modules + 1);
-    const auto seed = static_cast<std::uint64_t>(*rc::gen::inRange(0, 1 << 20));
-    in.design = *rc::gen::inRange(0, 3) == 0 ? graph::random_polycube_tree(n, seed) : graph::random_polycube(n, seed);
+    // The polycube's cells and the tree's links are rapidcheck picks, so a counterexample shrinks the shape.
+    test_support::RapidcheckChoices c;
+    const bool tree = *rc::gen::inRange(0, 3) == 0;
+    in.design = test_support::random_polycube_design(c, n);
+    if (tree) in.design = test_support::random_spanning_tree(in.design, c);
     in.params.hops = *rc::gen::inRange(1, 5);
     in.params.neighbour_threshold = *rc::gen::inRange(1, 9);
     in.params.action_threshold = *rc::gen::inRange(0, 13);

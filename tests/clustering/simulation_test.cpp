@@ -6,13 +6,12 @@
 #include <algorithm>
 #include <map>
 #include <numeric>
-#include <random>
 
 #include "instances.hpp"
-#include "mrs/core/random.hpp"
 #include "mrs/clustering/scenario.hpp"
 #include "mrs/clustering/simulation.hpp"
 #include "mrs/graph/generators.hpp"
+#include "mrs/test_support/design_generators.hpp"
 
 namespace {
 
@@ -340,18 +339,15 @@ struct Shuffled {
   std::vector<std::uint32_t> new_of_old;
 };
 
-Shuffled shuffle(const mrs::graph::Design& design, std::uint64_t seed) {
+// old_of_new: module k of the result is module old_of_new[k] of `design` (a permutation of 0..n-1).
+Shuffled shuffle(const mrs::graph::Design& design, const std::vector<std::size_t>& old_of_new) {
   const std::size_t n = design.module_count();
-  std::vector<std::uint32_t> old_of_new(n);
-  std::iota(old_of_new.begin(), old_of_new.end(), 0U);
-  std::mt19937_64 rng(seed);
-  mrs::shuffle(old_of_new.begin(), old_of_new.end(), rng);
   Shuffled s;
   s.new_of_old.assign(n, 0);
   std::vector<mrs::graph::Module> modules;
   for (std::uint32_t k = 0; k < n; ++k) {
     s.new_of_old[old_of_new[k]] = k;
-    modules.push_back(design.module(ModuleId{old_of_new[k]}));
+    modules.push_back(design.module(ModuleId{static_cast<std::uint32_t>(old_of_new[k])}));
   }
   std::vector<mrs::graph::Link> links;
   for (const auto& l : design.links()) {
@@ -364,7 +360,8 @@ Shuffled shuffle(const mrs::graph::Design& design, std::uint64_t seed) {
 
 RC_GTEST_PROP(SimulationProperties, ReorderingModulesChangesNothingButNames, ()) {
   const auto in = *mrs::clustering::testing::arbitrary_instance(40);
-  const auto s = shuffle(in.design, *rc::gen::arbitrary<std::uint64_t>());
+  // The order is a rapidcheck pick (Fisher–Yates swaps), so a counterexample shrinks with the instance.
+  const auto s = shuffle(in.design, *mrs::test_support::gen_permutation(in.design.module_count()));
   const std::size_t n = in.design.module_count();
   ModuleState state2 = in.state;
   for (std::size_t i = 0; i < n; ++i) {
