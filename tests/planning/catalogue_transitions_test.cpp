@@ -22,15 +22,15 @@ Configuration shape(const std::string& name, std::size_t n) {
   return Configuration::from_design(mrs::graph::make_design(name, n));
 }
 
-// Plans start -> goal shape (placed for the best overlap by plan() itself), labelled: the checker verifies that
-// every goal module's placed cell ends with its assigned module, whose functions subsume the goal module's.
+// Plans start -> goal shape (placed for the best overlap by plan() itself), labelled. plan() has run the labelled
+// checker on the plan (verified); this checks the final configuration it reports against the goal's functions
+// and placed cells, and the move count against twice the bound.
 void expect_transition(const Configuration& start, const Configuration& goal_shape, Configuration* final_out) {
   planning::PlanParams params;
   params.placement = planning::Placement::overlap;
   const planning::PlanResult r = planning::plan(start, goal_shape, params);
   ASSERT_EQ(r.status, planning::Status::solved) << r.note;
   EXPECT_TRUE(r.plan.verified);
-  EXPECT_FALSE(planning::verify_labelled(start, goal_shape, r.plan).has_value());
   // The goal's functions are where the goal says: each goal module's placed cell holds a module with them.
   for (std::size_t j = 0; j < goal_shape.module_count(); ++j) {
     const auto& wanted = goal_shape.design().modules()[j];

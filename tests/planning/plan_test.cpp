@@ -9,6 +9,7 @@
 #include <deque>
 #include <map>
 #include <set>
+#include <string>
 
 #include "mrs/core/error.hpp"
 #include "mrs/graph/catalogue.hpp"
@@ -29,17 +30,24 @@ Configuration polycube(std::size_t n, std::uint64_t seed) {
   return Configuration::from_design(mrs::graph::random_polycube(n, seed));
 }
 
-// Checks a solved result with the independent checker, and the bound.
-void expect_valid(const Configuration& start, const Configuration& goal, const planning::PlanResult& r) {
-  ASSERT_EQ(r.status, planning::Status::solved) << r.note;
-  EXPECT_TRUE(r.plan.verified);
+// Not the gate again (plan() ran the labelled check_plan under the placement it chose, on steps it converted
+// itself): the cells-only overload, on the goal exactly as the caller gave it, on steps converted here from the
+// returned moves. Empty when the checker accepts.
+std::string cells_only_problem(const Configuration& start, const Configuration& goal, const planning::PlanResult& r) {
   std::vector<mrs::proofs::PlanStep> steps;
   for (const auto& m : r.plan.moves) {
     steps.push_back({m.module, m.from, m.to,
                      m.kind == planning::MoveKind::slide ? mrs::proofs::StepKind::slide : mrs::proofs::StepKind::convex});
   }
   const auto check = mrs::proofs::check_plan(start, goal, steps, r.plan.actions);
-  EXPECT_TRUE(check.ok) << check.reason;
+  return check.ok ? std::string{} : check.reason;
+}
+
+// Checks a solved result (cells_only_problem), and the bound.
+void expect_valid(const Configuration& start, const Configuration& goal, const planning::PlanResult& r) {
+  ASSERT_EQ(r.status, planning::Status::solved) << r.note;
+  EXPECT_TRUE(r.plan.verified);
+  EXPECT_EQ(cells_only_problem(start, goal, r), "");
   EXPECT_LE(r.plan.lower_bound, r.plan.moves.size());
 }
 
@@ -103,6 +111,22 @@ TEST(Planning, AStarFindsTheOneMovePlanOfAnL) {
   EXPECT_EQ(r.plan.actions[0], 1U);
 }
 
+// planning::verify and verify_labelled (public; plan() gates through the labelled one): both accept the plan as
+// returned and both name the fault once one move is sent to a cell it cannot reach.
+TEST(Planning, VerifyAndVerifyLabelledRejectAPlanWithATamperedMove) {
+  const auto start = cells({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}});
+  const auto goal = cells({{0, 1, 0}, {1, 0, 0}, {1, 1, 0}});
+  const auto r = planning::plan(start, goal);
+  ASSERT_EQ(r.status, planning::Status::solved) << r.note;
+  ASSERT_EQ(r.plan.moves.size(), 1U);
+  EXPECT_EQ(planning::verify(start, goal, r.plan), std::nullopt);
+  EXPECT_EQ(planning::verify_labelled(start, goal, r.plan), std::nullopt);
+  planning::Plan tampered = r.plan;
+  tampered.moves[0].to = Cell{0, 3, 0};
+  EXPECT_NE(planning::verify(start, goal, tampered), std::nullopt);
+  EXPECT_NE(planning::verify_labelled(start, goal, tampered), std::nullopt);
+}
+
 TEST(Planning, RejectsDifferentModuleCountsAsInputError) {
   EXPECT_THROW((void)planning::plan(cells({{0, 0, 0}, {1, 0, 0}}), cells({{0, 0, 0}})), mrs::InputError);
 }
@@ -139,7 +163,7 @@ RC_GTEST_PROP(Planning, EveryGreedyPlanOnRandomPolycubesPassesTheChecker, ()) {
   const auto r = planning::plan(start, goal, p);
   RC_ASSERT(r.status == planning::Status::solved);
   RC_ASSERT(r.plan.verified);
-  RC_ASSERT(!planning::verify(start, goal, r.plan).has_value());
+  RC_ASSERT(cells_only_problem(start, goal, r) == std::string{});  // see cells_only_problem: not the gate again
   RC_ASSERT(r.plan.lower_bound <= r.plan.moves.size());
 }
 
