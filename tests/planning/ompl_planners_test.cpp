@@ -16,6 +16,7 @@
 #include "mrs/planning/ompl_benchmark.hpp"
 #include "mrs/planning/plan.hpp"
 #include "mrs/proofs/plan_checker.hpp"
+#include "mrs/test_support/design_generators.hpp"
 
 namespace {
 
@@ -130,8 +131,7 @@ TEST(OmplPlanners, WithoutALimitTheWholeCallGetsTenSeconds) {
 // control is listed by legal_controls.
 RC_GTEST_PROP(OmplPlanners, ThePropagatorNeverAllowsAnIllegalMove, ()) {
   const auto n = *rc::gen::inRange<std::size_t>(2, 12);
-  const auto seed = *rc::gen::inRange<std::uint64_t>(0, 1000000);
-  const Configuration start = Configuration::from_design(mrs::graph::random_polycube(n, seed));
+  const Configuration start = Configuration::from_design(*mrs::test_support::gen_polycube_design(n));  // shrinks
   const std::vector<Cell> cells = start.cells();
   const std::vector<int> listed = mrs::planning::detail::legal_controls(cells);
   for (std::size_t i = 0; i < n; ++i) {
@@ -160,8 +160,7 @@ RC_GTEST_PROP(OmplPlanners, ThePropagatorNeverAllowsAnIllegalMove, ()) {
 // Conversely: a step the checker accepts from a random configuration is a legal control (nothing legal is missed).
 RC_GTEST_PROP(OmplPlanners, EveryMoveTheCheckerAcceptsIsALegalControl, ()) {
   const auto n = *rc::gen::inRange<std::size_t>(2, 10);
-  const auto seed = *rc::gen::inRange<std::uint64_t>(0, 1000000);
-  const Configuration start = Configuration::from_design(mrs::graph::random_polycube(n, seed));
+  const Configuration start = Configuration::from_design(*mrs::test_support::gen_polycube_design(n));  // shrinks
   const std::vector<Cell> cells = start.cells();
   const auto i = *rc::gen::inRange<std::size_t>(0, n);
   const auto k = *rc::gen::inRange<int>(0, mrs::planning::detail::kMoveOffsets);

@@ -17,6 +17,7 @@
 #include "mrs/planning/ompl_benchmark.hpp"
 #include "mrs/proofs/plan_checker.hpp"
 #include "mrs/proofs/plan_oracle.hpp"
+#include "mrs/test_support/design_generators.hpp"
 
 namespace {
 
@@ -41,6 +42,12 @@ std::string cells_only_problem(const Configuration& start, const Configuration& 
   }
   const auto check = mrs::proofs::check_plan(start, goal, steps, r.plan.actions);
   return check.ok ? std::string{} : check.reason;
+}
+
+// rapidcheck: a random polycube of n modules whose every growth step is a pick (test support), so that a failing
+// property shrinks the shape rather than a seed.
+Configuration shrinking_polycube(std::size_t n) {
+  return Configuration::from_design(*mrs::test_support::gen_polycube_design(n));
 }
 
 // Checks a solved result (cells_only_problem), and the bound.
@@ -155,9 +162,8 @@ TEST(Planning, AStarEqualsBreadthFirstSearchOnTinyInstances) {
 
 RC_GTEST_PROP(Planning, EveryGreedyPlanOnRandomPolycubesPassesTheChecker, ()) {
   const auto n = *rc::gen::inRange<std::size_t>(2, 80);
-  const auto seed = *rc::gen::inRange<std::uint64_t>(1, 1'000'000);
-  const auto start = polycube(n, seed);
-  const auto goal = planning::place_goal(start, polycube(n, seed + 7), planning::Placement::overlap);
+  const auto start = shrinking_polycube(n);
+  const auto goal = planning::place_goal(start, shrinking_polycube(n), planning::Placement::overlap);
   planning::PlanParams p;
   p.planner = planning::Planner::greedy;
   const auto r = planning::plan(start, goal, p);
@@ -309,10 +315,9 @@ namespace {
 // bound must still be the exact minimum, here against every permutation on small random pairs.
 RC_GTEST_PROP(Planning, TheLowerBoundIsTheMinimumOverEveryAssignment, ()) {
   const auto n = *rc::gen::inRange<std::size_t>(2, 8);
-  const auto seed = *rc::gen::inRange<std::uint64_t>(0, 1000000);
-  const Configuration start = Configuration::from_design(mrs::graph::random_polycube(n, seed));
+  const Configuration start = shrinking_polycube(n);
   const Cell shift{*rc::gen::inRange(-2, 3), *rc::gen::inRange(-2, 3), *rc::gen::inRange(-1, 2)};
-  std::vector<Cell> goal_cells = Configuration::from_design(mrs::graph::random_polycube(n, seed + 1)).cells();
+  std::vector<Cell> goal_cells = shrinking_polycube(n).cells();
   for (Cell& c : goal_cells) c = c + shift;
   const Configuration goal = Configuration::from_cells("goal", goal_cells);
   std::vector<std::size_t> perm(n);

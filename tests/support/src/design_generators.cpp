@@ -344,6 +344,13 @@ rc::Gen<DesignPair> gen_design_pair(std::size_t max_sub, std::size_t max_super) 
   });
 }
 
+rc::Gen<Design> gen_polycube_design(std::size_t n, bool planar) {
+  return rc::gen::exec([n, planar] {
+    RapidcheckChoices c;
+    return random_polycube_design_from(c, n, planar);
+  });
+}
+
 rc::Gen<std::vector<std::size_t>> gen_permutation(std::size_t n) {
   return rc::gen::exec([n] {
     RapidcheckChoices c;

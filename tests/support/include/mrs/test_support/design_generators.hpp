@@ -113,6 +113,9 @@ std::ostream& operator<<(std::ostream& out, const DesignPair& pair);
 [[nodiscard]] rc::Gen<graph::Design> gen_small_design(std::size_t max_modules);
 /// rapidcheck: a pair as random_design_pair.
 [[nodiscard]] rc::Gen<DesignPair> gen_design_pair(std::size_t max_sub, std::size_t max_super);
+/// rapidcheck: a polycube of exactly n >= 1 cells as random_polycube_design (each growth step a pick, so a
+/// counterexample shrinks towards a straight bar).
+[[nodiscard]] rc::Gen<graph::Design> gen_polycube_design(std::size_t n, bool planar = false);
 /// rapidcheck: a permutation of 0..n-1 as random_permutation (Fisher–Yates over rapidcheck picks; a
 /// counterexample shrinks towards the permutation whose every pick is 0).
 [[nodiscard]] rc::Gen<std::vector<std::size_t>> gen_permutation(std::size_t n);
