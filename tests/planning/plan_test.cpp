@@ -9,6 +9,7 @@
 #include <deque>
 #include <map>
 #include <set>
+#include <string>
 
 #include "mrs/core/error.hpp"
 #include "mrs/graph/catalogue.hpp"
@@ -16,6 +17,7 @@
 #include "mrs/planning/ompl_benchmark.hpp"
 #include "mrs/proofs/plan_checker.hpp"
 #include "mrs/proofs/plan_oracle.hpp"
+#include "mrs/test_support/design_generators.hpp"
 
 namespace {
 
@@ -29,17 +31,30 @@ Configuration polycube(std::size_t n, std::uint64_t seed) {
   return Configuration::from_design(mrs::graph::random_polycube(n, seed));
 }
 
-// Checks a solved result with the independent checker, and the bound.
-void expect_valid(const Configuration& start, const Configuration& goal, const planning::PlanResult& r) {
-  ASSERT_EQ(r.status, planning::Status::solved) << r.note;
-  EXPECT_TRUE(r.plan.verified);
+// Not the gate again (plan() ran the labelled check_plan under the placement it chose, on steps it converted
+// itself): the cells-only overload, on the goal exactly as the caller gave it, on steps converted here from the
+// returned moves. Empty when the checker accepts.
+std::string cells_only_problem(const Configuration& start, const Configuration& goal, const planning::PlanResult& r) {
   std::vector<mrs::proofs::PlanStep> steps;
   for (const auto& m : r.plan.moves) {
     steps.push_back({m.module, m.from, m.to,
                      m.kind == planning::MoveKind::slide ? mrs::proofs::StepKind::slide : mrs::proofs::StepKind::convex});
   }
   const auto check = mrs::proofs::check_plan(start, goal, steps, r.plan.actions);
-  EXPECT_TRUE(check.ok) << check.reason;
+  return check.ok ? std::string{} : check.reason;
+}
+
+// rapidcheck: a random polycube of n modules whose every growth step is a pick (test support), so that a failing
+// property shrinks the shape rather than a seed.
+Configuration shrinking_polycube(std::size_t n) {
+  return Configuration::from_design(*mrs::test_support::gen_polycube_design(n));
+}
+
+// Checks a solved result (cells_only_problem), and the bound.
+void expect_valid(const Configuration& start, const Configuration& goal, const planning::PlanResult& r) {
+  ASSERT_EQ(r.status, planning::Status::solved) << r.note;
+  EXPECT_TRUE(r.plan.verified);
+  EXPECT_EQ(cells_only_problem(start, goal, r), "");
   EXPECT_LE(r.plan.lower_bound, r.plan.moves.size());
 }
 
@@ -103,6 +118,22 @@ TEST(Planning, AStarFindsTheOneMovePlanOfAnL) {
   EXPECT_EQ(r.plan.actions[0], 1U);
 }
 
+// planning::verify and verify_labelled (public; plan() gates through the labelled one): both accept the plan as
+// returned and both name the fault once one move is sent to a cell it cannot reach.
+TEST(Planning, VerifyAndVerifyLabelledRejectAPlanWithATamperedMove) {
+  const auto start = cells({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}});
+  const auto goal = cells({{0, 1, 0}, {1, 0, 0}, {1, 1, 0}});
+  const auto r = planning::plan(start, goal);
+  ASSERT_EQ(r.status, planning::Status::solved) << r.note;
+  ASSERT_EQ(r.plan.moves.size(), 1U);
+  EXPECT_EQ(planning::verify(start, goal, r.plan), std::nullopt);
+  EXPECT_EQ(planning::verify_labelled(start, goal, r.plan), std::nullopt);
+  planning::Plan tampered = r.plan;
+  tampered.moves[0].to = Cell{0, 3, 0};
+  EXPECT_NE(planning::verify(start, goal, tampered), std::nullopt);
+  EXPECT_NE(planning::verify_labelled(start, goal, tampered), std::nullopt);
+}
+
 TEST(Planning, RejectsDifferentModuleCountsAsInputError) {
   EXPECT_THROW((void)planning::plan(cells({{0, 0, 0}, {1, 0, 0}}), cells({{0, 0, 0}})), mrs::InputError);
 }
@@ -131,15 +162,14 @@ TEST(Planning, AStarEqualsBreadthFirstSearchOnTinyInstances) {
 
 RC_GTEST_PROP(Planning, EveryGreedyPlanOnRandomPolycubesPassesTheChecker, ()) {
   const auto n = *rc::gen::inRange<std::size_t>(2, 80);
-  const auto seed = *rc::gen::inRange<std::uint64_t>(1, 1'000'000);
-  const auto start = polycube(n, seed);
-  const auto goal = planning::place_goal(start, polycube(n, seed + 7), planning::Placement::overlap);
+  const auto start = shrinking_polycube(n);
+  const auto goal = planning::place_goal(start, shrinking_polycube(n), planning::Placement::overlap);
   planning::PlanParams p;
   p.planner = planning::Planner::greedy;
   const auto r = planning::plan(start, goal, p);
   RC_ASSERT(r.status == planning::Status::solved);
   RC_ASSERT(r.plan.verified);
-  RC_ASSERT(!planning::verify(start, goal, r.plan).has_value());
+  RC_ASSERT(cells_only_problem(start, goal, r) == std::string{});  // see cells_only_problem: not the gate again
   RC_ASSERT(r.plan.lower_bound <= r.plan.moves.size());
 }
 
@@ -285,10 +315,9 @@ namespace {
 // bound must still be the exact minimum, here against every permutation on small random pairs.
 RC_GTEST_PROP(Planning, TheLowerBoundIsTheMinimumOverEveryAssignment, ()) {
   const auto n = *rc::gen::inRange<std::size_t>(2, 8);
-  const auto seed = *rc::gen::inRange<std::uint64_t>(0, 1000000);
-  const Configuration start = Configuration::from_design(mrs::graph::random_polycube(n, seed));
+  const Configuration start = shrinking_polycube(n);
   const Cell shift{*rc::gen::inRange(-2, 3), *rc::gen::inRange(-2, 3), *rc::gen::inRange(-1, 2)};
-  std::vector<Cell> goal_cells = Configuration::from_design(mrs::graph::random_polycube(n, seed + 1)).cells();
+  std::vector<Cell> goal_cells = shrinking_polycube(n).cells();
   for (Cell& c : goal_cells) c = c + shift;
   const Configuration goal = Configuration::from_cells("goal", goal_cells);
   std::vector<std::size_t> perm(n);
