@@ -169,48 +169,42 @@ TEST(Labelled, WheelIntoSnakeAtOneHundredModulesIsPlannedWithTheBestPlacement) {
   EXPECT_LE(r.plan.moves.size(), 2 * *r.lower_bound);
 }
 
+// The 100-module wheel into the 100-module snake with `placement`; solved, within `factor` times its bound.
+planning::PlanResult wheel_into_snake(planning::Placement placement, bool priced, std::size_t factor) {
+  planning::PlanParams p;
+  p.placement = placement;
+  p.priced_rounds = priced;
+  planning::PlanResult r = planning::plan(shape("wheel", 100), shape("snake", 100), p);
+  EXPECT_EQ(r.status, planning::Status::solved) << r.note;
+  EXPECT_TRUE(r.lower_bound.has_value());
+  if (r.lower_bound) {
+    EXPECT_LE(r.plan.moves.size(), factor * *r.lower_bound);
+  }
+  return r;
+}
+
 // Overlapped (the shapes share cells, so functional snake cells start under plain wheel modules), the priced
 // rounds plan it directly; nearest first is stuck forwards on the functional cells inside the one-module-thick
 // chain and only planning it backwards (snake into wheel, reversed) finds a plan.
 TEST(Labelled, WheelIntoSnakeAtOneHundredModulesIsPlannedOverlapped) {
-  const Configuration start = shape("wheel", 100);
-  const Configuration goal = shape("snake", 100);
-  planning::PlanParams p;
-  p.placement = planning::Placement::overlap;
-  const auto r = planning::plan(start, goal, p);
-  ASSERT_EQ(r.status, planning::Status::solved) << r.note;
-  ASSERT_TRUE(r.lower_bound.has_value());
-  EXPECT_LE(r.plan.moves.size(), 2 * *r.lower_bound);
+  const auto r = wheel_into_snake(planning::Placement::overlap, true, 2);
   EXPECT_EQ(r.note.find("backwards"), std::string::npos) << r.note;
 }
 
 TEST(Labelled, NearestFirstRoundsPlanTheOverlappedWheelIntoSnakeBackwards) {
   if (mrs::testing::kSanitized) GTEST_SKIP() << "about 20 greedy runs of 100 modules; the release run checks it";
-  const Configuration start = shape("wheel", 100);
-  const Configuration goal = shape("snake", 100);
-  planning::PlanParams p;
-  p.placement = planning::Placement::overlap;
-  p.priced_rounds = false;
-  const auto r = planning::plan(start, goal, p);
-  ASSERT_EQ(r.status, planning::Status::solved) << r.note;
+  const auto r = wheel_into_snake(planning::Placement::overlap, false, 2);
   EXPECT_NE(r.note.find("planned backwards"), std::string::npos) << r.note;
-  ASSERT_TRUE(r.lower_bound.has_value());
-  EXPECT_LE(r.plan.moves.size(), 2 * *r.lower_bound);
 }
 
 // As given the two shapes do not touch (the snake lies 44 cells away). Reshaping in place and marching the snake
 // fails (a one-module-thick zigzag shifted by half its extent barely meets itself); the wheel is marched there
-// instead and then reshaped.
+// instead and then reshaped. Every module travels the 44 cells, so the bound allows a wide ratio.
 TEST(Labelled, WheelIntoSnakeAtOneHundredModulesAsGivenIsMarchedThenReshaped) {
   if (mrs::testing::kSanitized) GTEST_SKIP() << "a dozen 100-module plans; the release run checks it";
-  const Configuration start = shape("wheel", 100);
-  const Configuration goal = shape("snake", 100);
-  const auto r = planning::plan(start, goal, planning::PlanParams{});
-  ASSERT_EQ(r.status, planning::Status::solved) << r.note;
+  const auto r = wheel_into_snake(planning::Placement::as_given, true, 5);
   EXPECT_NE(r.note.find("then reshaped"), std::string::npos) << r.note;
   EXPECT_EQ(r.plan.placement, mrs::graph::Placement{});
-  ASSERT_TRUE(r.lower_bound.has_value());
-  EXPECT_GE(r.plan.moves.size(), *r.lower_bound);
 }
 
 }  // namespace
