@@ -1090,10 +1090,13 @@ namespace {
 // catalogue's furniture shapes, where long trips cross flat faces; prices help where nearest-first fills the
 // near holes with the wrong modules (random polycubes: 1.78x -> 1.60x the bound at 4000 modules). Up to
 // kPairTravelLimit modules neighbouring modules may travel as pairs. If no run succeeds, the same seeds are tried
-// nearest first with random ties (which can avoid a dead end), and then the problem backwards.
+// nearest first with random ties (which can avoid a dead end), then the problem backwards, then (up to
+// kSearchFallbackModules modules) weighted A* with a node limit.
 constexpr std::size_t kGreedyRestarts = 8;
 constexpr std::size_t kGreedyRestartLimit = 200;
 constexpr std::size_t kFallbackRuns = 8;
+constexpr std::size_t kSearchFallbackModules = 40;
+constexpr std::uint64_t kSearchFallbackNodes = 200'000;
 }  // namespace
 
 SearchOutcome greedy_with_restarts(const std::vector<Cell>& s, const std::vector<Cell>& g, const Colours& colours,
@@ -1149,6 +1152,18 @@ SearchOutcome greedy_with_restarts(const std::vector<Cell>& s, const std::vector
       best = std::move(back);
     } else {
       best.expanded = back.expanded;
+    }
+  }
+  if (!best.moves && s.size() <= kSearchFallbackModules && !(stop && stop())) {
+    // Small labelled dead ends (two functional modules each on the other's cell inside a 10-module shape, where
+    // no blocker can step aside) are what a complete search is for: weighted A* (weight 2) with a node limit.
+    SearchOutcome searched = astar_search(s, g, colours, 2.0, kSearchFallbackNodes, stop);
+    searched.expanded += best.expanded;
+    if (searched.moves) {
+      searched.note = "weighted A* after the greedy's dead end (" + best.note + ")";
+      best = std::move(searched);
+    } else {
+      best.expanded = searched.expanded;
     }
   }
   return best;

@@ -207,4 +207,21 @@ TEST(Labelled, WheelIntoSnakeAtOneHundredModulesAsGivenIsMarchedThenReshaped) {
   EXPECT_EQ(r.plan.placement, mrs::graph::Placement{});
 }
 
+// Table into cane at 12 modules, overlapped: the greedy dead-ends with two functional modules each on the other's
+// cell (forwards and backwards), and the weighted A* fallback plans it at that first placement instead of
+// plan() moving on to another overlap translation.
+TEST(Labelled, TheGreedysSmallDeadEndsAreFinishedByWeightedAStarAtTheFirstPlacement) {
+  const Configuration start = shape("table", 12);
+  const Configuration goal = shape("cane", 12);
+  planning::PlanParams p;
+  p.planner = planning::Planner::greedy;
+  p.placement = planning::Placement::overlap;
+  const auto r = planning::plan(start, goal, p);
+  ASSERT_EQ(r.status, planning::Status::solved) << r.note;
+  EXPECT_NE(r.note.find("weighted A*"), std::string::npos) << r.note;
+  EXPECT_EQ(r.plan.placement, planning::choose_placement(start, goal, planning::Placement::overlap));
+  ASSERT_TRUE(r.lower_bound.has_value());
+  EXPECT_LE(r.plan.moves.size(), 2 * *r.lower_bound);
+}
+
 }  // namespace
