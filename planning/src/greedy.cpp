@@ -221,45 +221,11 @@ private:
   }
   // Iterative Hopcroft–Tarjan.
   std::vector<char> compute_articulation() const {
-    const std::size_t n = pos_.size();
-    std::vector<int> disc(n, -1), low(n, 0);
-    std::vector<char> ap(n, 0);
-    struct Frame {
-      std::size_t v;
-      std::int64_t parent;
-      std::size_t dir;
-      int children;
-    };
-    int timer = 0;
-    std::vector<Frame> stack{{0, -1, 0, 0}};
-    disc[0] = low[0] = timer++;
-    while (!stack.empty()) {
-      Frame& f = stack.back();
-      if (f.dir < kUnit.size()) {
-        const std::int32_t w = grid_.at(pos_[f.v] + kUnit[f.dir++]);
-        if (w < 0 || w == f.parent) continue;
-        const auto wi = static_cast<std::size_t>(w);
-        if (disc[wi] < 0) {
-          disc[wi] = low[wi] = timer++;
-          ++f.children;
-          stack.push_back({wi, static_cast<std::int64_t>(f.v), 0, 0});
-        } else {
-          low[f.v] = std::min(low[f.v], disc[wi]);
-        }
-        continue;
-      }
-      const Frame done = f;
-      stack.pop_back();
-      if (stack.empty()) {
-        if (done.children > 1) ap[done.v] = 1;
-      } else {
-        Frame& p = stack.back();
-        low[p.v] = std::min(low[p.v], low[done.v]);
-        if (p.parent >= 0 && low[done.v] >= disc[p.v]) ap[p.v] = 1;
-      }
-    }
-    return ap;
+    return articulation_points(pos_.size(), [this](std::size_t v, std::size_t k) -> std::int64_t {
+      return grid_.at(pos_[v] + kUnit[k]);
+    });
   }
+
 
   // Clears `dist` and sets 0 on every empty goal cell: the sources of a multi-source search, returned as its queue.
   std::deque<Cell> seed_empty_goals(ScratchGrid& dist) const {

@@ -3,6 +3,7 @@
 // Private helpers of planning/: a dense occupancy grid and the single-module move generator of the
 // sliding-cube model (SPEC §5). The checker in proofs/ re-derives all of this on its own.
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <unordered_map>
@@ -125,6 +126,51 @@ void for_each_move(Cell from, const Occupied& occupied, F&& f) {
       if (!occupied(target)) f(target, MoveKind::convex);
     }
   }
+}
+
+// Articulation points of a connected module graph with face adjacency (iterative Hopcroft–Tarjan from module 0):
+// n modules, neighbour(v, k) the index of the module behind face kUnit[k] of module v, or -1. Shared by the
+// greedy (a dense grid lookup) and OMPL's state space (a sorted cell list).
+template <class Neighbour>
+std::vector<char> articulation_points(std::size_t n, const Neighbour& neighbour) {
+  std::vector<char> ap(n, 0);
+  if (n < 3) return ap;
+  std::vector<int> disc(n, -1), low(n, 0);
+  struct Frame {
+    std::size_t v;
+    std::int64_t parent;
+    std::size_t dir;
+    int children;
+  };
+  int timer = 0;
+  std::vector<Frame> stack{{0, -1, 0, 0}};
+  disc[0] = low[0] = timer++;
+  while (!stack.empty()) {
+    Frame& f = stack.back();
+    if (f.dir < kUnit.size()) {
+      const std::int64_t w = neighbour(f.v, f.dir++);
+      if (w < 0 || w == f.parent) continue;
+      const auto wi = static_cast<std::size_t>(w);
+      if (disc[wi] < 0) {
+        disc[wi] = low[wi] = timer++;
+        ++f.children;
+        stack.push_back({wi, static_cast<std::int64_t>(f.v), 0, 0});
+      } else {
+        low[f.v] = std::min(low[f.v], disc[wi]);
+      }
+      continue;
+    }
+    const Frame done = f;
+    stack.pop_back();
+    if (stack.empty()) {
+      if (done.children > 1) ap[done.v] = 1;
+    } else {
+      Frame& p = stack.back();
+      low[p.v] = std::min(low[p.v], low[done.v]);
+      if (p.parent >= 0 && low[done.v] >= disc[p.v]) ap[p.v] = 1;
+    }
+  }
+  return ap;
 }
 
 }  // namespace mrs::planning::detail

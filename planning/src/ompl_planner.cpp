@@ -145,48 +145,13 @@ std::optional<MoveKind> move_kind(const std::vector<Cell>& sorted, Cell from, Ce
 
 // Which modules of `cells` are articulation points of the face-adjacency graph (iterative Hopcroft–Tarjan over
 // `sorted`, a sorted copy), by module index. O(n log n).
-std::vector<char> articulation_points(const std::vector<Cell>& cells, const std::vector<Cell>& sorted) {
-  const std::size_t n = sorted.size();
-  std::vector<char> ap_sorted(n, 0);
-  if (n > 2) {
-    std::vector<int> disc(n, -1), low(n, 0);
-    struct Frame {
-      std::size_t v;
-      std::int64_t parent;
-      std::size_t dir;
-      int children;
-    };
-    int timer = 0;
-    std::vector<Frame> stack{{0, -1, 0, 0}};
-    disc[0] = low[0] = timer++;
-    while (!stack.empty()) {
-      Frame& f = stack.back();
-      if (f.dir < kUnit.size()) {
-        const Cell next = sorted[f.v] + kUnit[f.dir++];
+std::vector<char> articulation_by_module(const std::vector<Cell>& cells, const std::vector<Cell>& sorted) {
+  const std::vector<char> ap_sorted =
+      articulation_points(sorted.size(), [&sorted](std::size_t v, std::size_t k) -> std::int64_t {
+        const Cell next = sorted[v] + kUnit[k];
         const auto it = std::lower_bound(sorted.begin(), sorted.end(), next);
-        if (it == sorted.end() || *it != next) continue;
-        const auto w = static_cast<std::size_t>(it - sorted.begin());
-        if (static_cast<std::int64_t>(w) == f.parent) continue;
-        if (disc[w] < 0) {
-          disc[w] = low[w] = timer++;
-          ++f.children;
-          stack.push_back({w, static_cast<std::int64_t>(f.v), 0, 0});
-        } else {
-          low[f.v] = std::min(low[f.v], disc[w]);
-        }
-        continue;
-      }
-      const Frame done = f;
-      stack.pop_back();
-      if (stack.empty()) {
-        if (done.children > 1) ap_sorted[done.v] = 1;
-      } else {
-        Frame& p = stack.back();
-        low[p.v] = std::min(low[p.v], low[done.v]);
-        if (p.parent >= 0 && low[done.v] >= disc[p.v]) ap_sorted[p.v] = 1;
-      }
-    }
-  }
+        return it == sorted.end() || *it != next ? -1 : static_cast<std::int64_t>(it - sorted.begin());
+      });
   std::vector<char> ap(cells.size(), 0);
   for (std::size_t i = 0; i < cells.size(); ++i) {
     ap[i] = ap_sorted[static_cast<std::size_t>(std::lower_bound(sorted.begin(), sorted.end(), cells[i]) - sorted.begin())];
@@ -215,7 +180,7 @@ std::optional<CellMove> legal_control(const std::vector<Cell>& cells, std::size_
 
 std::vector<int> legal_controls(const std::vector<Cell>& cells) {
   const std::vector<Cell> sorted = sorted_copy(cells);
-  const std::vector<char> ap = articulation_points(cells, sorted);
+  const std::vector<char> ap = articulation_by_module(cells, sorted);
   std::vector<int> out;
   std::vector<int> mine;
   for (std::size_t i = 0; i < cells.size(); ++i) {
@@ -362,7 +327,7 @@ std::unordered_map<Cell, int, graph::CellHash> surface_flood(const std::vector<C
 RankedMoves rank_moves(const Problem& pb, const std::vector<Cell>& cells) {
   constexpr int kFar = 1 << 20;
   const std::vector<Cell> sorted = sorted_copy(cells);
-  const std::vector<char> ap = articulation_points(cells, sorted);
+  const std::vector<char> ap = articulation_by_module(cells, sorted);
   std::vector<std::unordered_map<Cell, int, graph::CellHash>> flood(pb.goal_by_colour.size());
   std::vector<char> flooded(pb.goal_by_colour.size(), 0);
   std::vector<std::size_t> share(pb.members.size());

@@ -140,11 +140,12 @@ TEST(Labelled, AnUnknownOmplPlannerIsAnInputError) {
 }
 
 TEST(Labelled, AGoalThatDoesNotTouchTheStartIsReachedByMarchingTheShape) {
-  const Configuration start = shape("table", 30);
+  // 50 modules: up to 40 the greedy's weighted A* fallback may reach such a goal by itself (it did at 30).
+  const Configuration start = shape("table", 50);
   const Configuration goal = moved(start, mrs::graph::Placement{mrs::graph::Rotation{}, Cell{20, 0, 0}});
   const auto r = planning::plan(start, goal);  // as given: 20 cells away, no contact
   ASSERT_EQ(r.status, planning::Status::solved) << r.note;
-  EXPECT_EQ(r.plan.lower_bound, 600U);  // 30 modules, 20 cells each
+  EXPECT_EQ(r.plan.lower_bound, 1000U);  // 50 modules, 20 cells each
   EXPECT_LE(r.plan.moves.size(), 2 * r.plan.lower_bound);
   EXPECT_NE(r.note.find("marched"), std::string::npos) << r.note;
 }
