@@ -22,6 +22,12 @@ namespace {
 
 namespace ts = mrs::test_support;
 
+// GCC 12 false positive: -Wmaybe-uninitialized inside libstdc++'s std::string when ModuleLabel's
+// std::variant<std::uint64_t, std::string> move assignment is inlined here (see graph/src/generators.cpp).
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ == 12
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 /// A tree that embeds in the tree `super` by construction: a random connected piece of it, with some degree-2
 /// modules suppressed and some functions dropped, in a random order. At most max_modules modules. Every choice
 /// goes through `c` (a seeded engine, or rapidcheck picks so that a counterexample shrinks).
@@ -91,6 +97,9 @@ graph::Design tree_minor(const graph::Design& super, ts::Choices& c, std::size_t
   }
   return graph::Design::with_links("tree-minor", std::move(modules), std::move(links));
 }
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ == 12
+#pragma GCC diagnostic pop
+#endif
 
 /// A random tree pair: super a random tree with functions; sub a tree minor of it (a yes by construction) or an
 /// independent random tree (mostly no).
