@@ -242,7 +242,8 @@ private:
   [[nodiscard]] int offset_of(Cell c) const { return priced_ ? offset_.at(c) : 0; }
 
   // Move distance over the surface from every empty cell to the nearest empty goal cell, all modules in place
-  // (the moving module's own absence is ignored: this only ranks candidates; the exact search decides).
+  // (the moving module's own absence is ignored: this only ranks candidates; the exact search decides); with
+  // prices, the least distance plus the goal cell's price (offset_of).
   //
   // Nearest-first rounds rank their candidates by this distance and try the nearest few, and a trip runs down
   // the flood's gradient from its mover: cells beyond the nearest candidates matter to no round. So, unless the
@@ -270,32 +271,31 @@ private:
     ++near_stamp_;
     std::size_t near = 0;
     int last_level = kUnreached;
-    for (std::size_t level = 0; level < levels_.size(); ++level) {
-     for (std::size_t qi = 0; qi < levels_[level].size(); ++qi) {
-      const Cell c = levels_[level][qi];
-      const int d = dist_.at(c);
-      if (d != static_cast<int>(level)) continue;  // reached at a lower level since it was queued
-      if (d > last_level) break;
-      for_each_move(c, occ, [&](Cell to, MoveKind) {
-        if (!dist_.inside(to)) return;
-        const int known = dist_.at(to);
-        if (known >= 0 && known <= d + 1) return;
-        dist_.set(to, d + 1);
-        push(to, d + 1);
-      });
-      if (!truncate || last_level != kUnreached) continue;
-      // The modules that could step onto c (a move spans at most one cell per coordinate).
-      for (int dz = -1; dz <= 1; ++dz)
-        for (int dy = -1; dy <= 1; ++dy)
-          for (int dx = -1; dx <= 1; ++dx) {
-            const std::int32_t w = grid_.at(c + Cell{dx, dy, dz});
-            if (w < 0 || seen_near_[static_cast<std::size_t>(w)] == near_stamp_ || on_goal(static_cast<std::size_t>(w))) continue;
-            seen_near_[static_cast<std::size_t>(w)] = near_stamp_;
-            ++near;
-          }
-      if (near >= kFloodCandidates) last_level = d + kFloodSlack;
-     }
-     if (static_cast<int>(level) >= last_level) break;
+    // Levels up to last_level (set once kFloodCandidates off-goal modules have been passed), lowest first.
+    for (std::size_t level = 0; level < levels_.size() && static_cast<int>(level) <= last_level; ++level) {
+      for (std::size_t qi = 0; qi < levels_[level].size(); ++qi) {
+        const Cell c = levels_[level][qi];
+        const int d = dist_.at(c);
+        if (d != static_cast<int>(level)) continue;  // reached at a lower level since it was queued
+        for_each_move(c, occ, [&](Cell to, MoveKind) {
+          if (!dist_.inside(to)) return;
+          const int known = dist_.at(to);
+          if (known >= 0 && known <= d + 1) return;
+          dist_.set(to, d + 1);
+          push(to, d + 1);
+        });
+        if (!truncate || last_level != kUnreached) continue;
+        // The modules that could step onto c (a move spans at most one cell per coordinate).
+        for (int dz = -1; dz <= 1; ++dz)
+          for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx) {
+              const std::int32_t w = grid_.at(c + Cell{dx, dy, dz});
+              if (w < 0 || seen_near_[static_cast<std::size_t>(w)] == near_stamp_ || on_goal(static_cast<std::size_t>(w))) continue;
+              seen_near_[static_cast<std::size_t>(w)] = near_stamp_;
+              ++near;
+            }
+        if (near >= kFloodCandidates) last_level = d + kFloodSlack;
+      }
     }
   }
 
