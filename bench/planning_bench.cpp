@@ -4,11 +4,13 @@
 // Counters: moves, lower_bound, ratio, success (1 solved, 0 failed). Every solved plan is verified by plan().
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
 #include "mrs/graph/catalogue.hpp"
 #include "mrs/graph/generators.hpp"
+#include "mrs/graph/hard_pairs.hpp"
 #include "mrs/planning/ompl_benchmark.hpp"
 #include "mrs/planning/plan.hpp"
 
@@ -71,6 +73,50 @@ void scale_target(benchmark::State& state, bool priced) {
                                 : 0.0;
 }
 
+// Counters of a portfolio answer: moves, the labelled bound, their ratio, success, and the attempt that answered
+// (the label) with the number of attempts tried.
+void report(benchmark::State& state, const planning::PlanResult& r, std::size_t n) {
+  const bool solved = r.status == planning::Status::solved;
+  state.counters["success"] = solved ? 1.0 : 0.0;
+  state.counters["moves"] = static_cast<double>(r.plan.moves.size());
+  state.counters["lower_bound"] = static_cast<double>(r.lower_bound.value_or(0));
+  state.counters["ratio"] = solved && r.plan.lower_bound > 0
+                                ? static_cast<double>(r.plan.moves.size()) / static_cast<double>(r.plan.lower_bound)
+                                : 0.0;
+  state.counters["moves_per_n2"] = static_cast<double>(r.plan.moves.size()) / static_cast<double>(n * n);
+  state.counters["attempts"] = static_cast<double>(r.attempts.size());
+  state.SetLabel(r.answered_by.empty() ? planning::to_string(r.status) : r.answered_by);
+}
+
+// Labelled random pairs as a new user makes them: `mrs generate polycube --modules N --seed 1|2`, 5 % of the
+// modules given 'wheel' and 5 % 'sense' at random in start and goal, `mrs plan start goal` (as given, auto).
+// With `forced`, the complete fallback alone (`--planner complete`).
+void labelled_pair(benchmark::State& state, bool forced) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const std::size_t each = std::max<std::size_t>(1, n / 20);
+  const Configuration start = mrs::graph::with_functions(polycube(n, 1), each, 11);
+  const Configuration goal = mrs::graph::with_functions(polycube(n, 2), each, 12);
+  planning::PlanParams params;
+  if (forced) params.planner = planning::Planner::complete;
+  planning::PlanResult r;
+  for (auto _ : state) {
+    r = planning::plan(start, goal, params);
+    benchmark::DoNotOptimize(r.plan.moves.data());
+  }
+  report(state, r, n);
+}
+
+// The hard shapes (mrs/graph/hard_pairs.hpp), as given, through the portfolio.
+void hard_pair(benchmark::State& state, std::size_t index) {
+  const mrs::graph::HardPair pair = mrs::graph::hard_pairs()[index];
+  planning::PlanResult r;
+  for (auto _ : state) {
+    r = planning::plan(pair.start, pair.goal);
+    benchmark::DoNotOptimize(r.plan.moves.data());
+  }
+  report(state, r, pair.start.module_count());
+}
+
 void catalogue(benchmark::State& state, const std::string& from, const std::string& to, planning::Planner planner) {
   const auto n = static_cast<std::size_t>(state.range(0));
   run(state, shape(from, n), shape(to, n), planner);
@@ -121,6 +167,17 @@ void register_all() {
   benchmark::RegisterBenchmark("scale/polycube4000-seed1-seed2/as-given/nearest-first",
                                [](benchmark::State& s) { scale_target(s, false); })
       ->Unit(benchmark::kMillisecond)->Iterations(1);
+  for (const bool forced : {false, true}) {
+    auto* b = benchmark::RegisterBenchmark(forced ? "labelled/complete-alone" : "labelled/portfolio",
+                                           [forced](benchmark::State& s) { labelled_pair(s, forced); });
+    for (const int n : {100, 300, 1000, 4000}) b->Arg(n);
+    b->Unit(benchmark::kMillisecond)->Iterations(1);
+  }
+  const std::vector<mrs::graph::HardPair> hard = mrs::graph::hard_pairs();
+  for (std::size_t i = 0; i < hard.size(); ++i) {
+    benchmark::RegisterBenchmark(("hard/" + hard[i].name).c_str(), [i](benchmark::State& s) { hard_pair(s, i); })
+        ->Unit(benchmark::kMillisecond)->Iterations(1);
+  }
   benchmark::RegisterBenchmark("ompl_tools_benchmark/greedy", ompl_tools_benchmark)
       ->Arg(30)->Unit(benchmark::kMillisecond)->Iterations(1);
 }

@@ -1042,97 +1042,9 @@ private:
 
 SearchOutcome greedy_search(const std::vector<Cell>& start, const std::vector<Cell>& goal, const Colours& colours,
                             std::uint64_t seed, const StopFn& stop, const GreedyOptions& options) {
-  if (start.empty()) return SearchOutcome{std::vector<CellMove>{}, 0, ""};
+  if (start.empty()) return SearchOutcome{std::vector<CellMove>{}, 0, "", ""};
   Greedy greedy(start, goal, colours, seed, options);
   return greedy.run(stop);
-}
-
-namespace {
-// The greedy planner's result depends on its move order and tie breaking. Up to kGreedyRestartLimit modules it
-// runs kGreedyRestarts times over seeds seed, seed + 1, cycling through four orders: farthest trip first and
-// nearest first, each with and without the optimal assignment's prices (priced: movers ranked by reduced cost,
-// trips to the target of least distance plus price); it keeps the plan with the fewest moves. Above, it runs
-// once, nearest first and priced (or unpriced without prices). Farthest first helps the
-// catalogue's furniture shapes, where long trips cross flat faces; prices help where nearest-first fills the
-// near holes with the wrong modules (random polycubes: 1.78x -> 1.60x the bound at 4000 modules). Up to
-// kPairTravelLimit modules neighbouring modules may travel as pairs. If no run succeeds, the same seeds are tried
-// nearest first with random ties (which can avoid a dead end), then the problem backwards, then (up to
-// kSearchFallbackModules modules) weighted A* with a node limit.
-constexpr std::size_t kGreedyRestarts = 8;
-constexpr std::size_t kGreedyRestartLimit = 200;
-constexpr std::size_t kFallbackRuns = 8;
-constexpr std::size_t kSearchFallbackModules = 40;
-constexpr std::uint64_t kSearchFallbackNodes = 200'000;
-}  // namespace
-
-SearchOutcome greedy_with_restarts(const std::vector<Cell>& s, const std::vector<Cell>& g, const Colours& colours,
-                                   std::uint64_t seed, const StopFn& stop, const Prices* prices) {
-  const std::size_t runs = s.size() <= kGreedyRestartLimit ? kGreedyRestarts : 1;
-  GreedyOptions options;
-  options.pairs = s.size() <= kPairTravelLimit;
-  SearchOutcome best;
-  for (std::size_t k = 0; k < runs && !(stop && stop()); ++k) {
-    // Orders: farthest first, nearest first, each with and without prices (the priced flood also changes which
-    // trip is farthest).
-    const std::size_t order = runs > 1 ? k % 4 : 1;
-    options.farthest_first = order % 2 == 0;
-    options.prices = order == 1 || order == 2 ? prices : nullptr;
-    const std::uint64_t run_seed = seed + k / 4;
-    SearchOutcome next = greedy_search(s, g, colours, run_seed, stop, options);
-    next.expanded += best.expanded;
-    if (next.moves && (!best.moves || next.moves->size() < best.moves->size())) {
-      best = std::move(next);
-    } else {
-      best.expanded = next.expanded;
-      if (!best.moves) best.note = next.note;
-    }
-  }
-  options.outskirts_first = false;
-  options.farthest_first = false;
-  for (std::size_t k = 0; k < kFallbackRuns && !best.moves && !(stop && stop()); ++k) {
-    options.functional_first = k % 2 == 1;
-    options.prices = k / 2 % 2 == 0 ? prices : nullptr;
-    SearchOutcome next = greedy_search(s, g, colours, seed + k / 2, stop, options);
-    next.expanded += best.expanded;
-    best = std::move(next);
-  }
-  if (!best.moves && !(stop && stop())) {
-    // Backwards: plan the goal into the start and play it in reverse. Every move of the sliding-cube model is
-    // reversible (a slide by d over supports a + n, a + d + n comes back over the same two; a convex transition
-    // a -> a + d + n pivoting on a + n comes back pivoting on it), the states are the same in reverse order,
-    // so connectivity and the mover's non-articulation hold too; the colours swap sides. Taking a shape apart is
-    // often easier than building it: the 100-module wheel -> snake, overlapped, nearest first, is stuck forwards
-    // with 24 modules off the goal (functional cells inside the one-module-thick chain); backwards the chain is
-    // peeled from its ends (tests/planning/labelled_test.cpp).
-    Colours reversed{colours.goal, colours.start};
-    options.functional_first = true;
-    options.prices = nullptr;  // the prices are the forward problem's
-    SearchOutcome back = greedy_search(g, s, reversed, seed, stop, options);
-    back.expanded += best.expanded;
-    if (back.moves) {
-      std::vector<CellMove> forward;
-      forward.reserve(back.moves->size());
-      for (auto it = back.moves->rbegin(); it != back.moves->rend(); ++it) forward.push_back({it->to, it->from, it->kind});
-      back.moves = std::move(forward);
-      back.note = "planned backwards, goal into start, and reversed (" + best.note + " forwards)";
-      best = std::move(back);
-    } else {
-      best.expanded = back.expanded;
-    }
-  }
-  if (!best.moves && s.size() <= kSearchFallbackModules && !(stop && stop())) {
-    // Small labelled dead ends (two functional modules each on the other's cell inside a 10-module shape, where
-    // no blocker can step aside) are what a complete search is for: weighted A* (weight 2) with a node limit.
-    SearchOutcome searched = astar_search(s, g, colours, 2.0, kSearchFallbackNodes, stop);
-    searched.expanded += best.expanded;
-    if (searched.moves) {
-      searched.note = "weighted A* after the greedy's dead end (" + best.note + ")";
-      best = std::move(searched);
-    } else {
-      best.expanded = searched.expanded;
-    }
-  }
-  return best;
 }
 
 }  // namespace mrs::planning::detail

@@ -67,6 +67,7 @@ struct SearchOutcome {
   std::optional<std::vector<CellMove>> moves;  // none: failed
   std::uint64_t expanded = 0;
   std::string note;
+  std::string by;  // the attempt whose moves these are (a portfolio's runs), empty for a single search
 };
 
 // (Weighted) A* over coloured configurations (a state: per colour, the sorted cells of its modules), heuristic =
@@ -100,10 +101,32 @@ SearchOutcome greedy_search(const std::vector<graph::Cell>& start, const std::ve
                             const Colours& colours, std::uint64_t seed, const StopFn& stop,
                             const GreedyOptions& options = {});
 
+// Appends one attempt of the portfolio to `log` (may be null): its name, outcome and moves, and the seconds since
+// `since`.
+void record_attempt(std::vector<PlanAttempt>* log, std::string name, const SearchOutcome& outcome,
+                    std::chrono::steady_clock::time_point since);
+
 // The greedy as plan() runs it: several orders and seeds up to 200 modules (the fewest moves kept), random ties
-// on a dead end, then backwards (greedy.cpp). `prices` (may be null): the optimal assignment's, for priced runs.
+// on a dead end, then backwards, then weighted A* on small instances (portfolio.cpp). `prices` (may be null): the
+// optimal assignment's, for priced runs. Every run is recorded in `log` (may be null).
 SearchOutcome greedy_with_restarts(const std::vector<graph::Cell>& start, const std::vector<graph::Cell>& goal,
-                                   const Colours& colours, std::uint64_t seed, const StopFn& stop, const Prices* prices);
+                                   const Colours& colours, std::uint64_t seed, const StopFn& stop, const Prices* prices,
+                                   std::vector<PlanAttempt>* log = nullptr);
+
+using Clock = std::chrono::steady_clock;
+
+// The deadline of a plan() call that started at t0, if it has a time limit.
+std::optional<Clock::time_point> deadline_of(const PlanParams& params, Clock::time_point t0);
+// Every phase polls this: placement, assignment, the planners, the checker.
+StopFn stop_at(const PlanParams& params, Clock::time_point t0);
+// Seconds left before the deadline (at least a millisecond, for planners that take a duration), or `otherwise`.
+double seconds_left(const PlanParams& params, Clock::time_point t0, double otherwise);
+
+// One placement of the goal, one planner (params.planner; automatic: A* when small, else the greedy with its
+// restarts): assignment, search, and the labelled check of the plan (plan.cpp). Its attempts go to `log`.
+PlanResult plan_placed(const graph::Configuration& start, const graph::Configuration& goal_as_given,
+                       const PlanParams& params, const graph::Placement& placement, Clock::time_point t0,
+                       std::vector<PlanAttempt>* log);
 
 // Lower bound of an unlabelled configuration against the goal (exact Hungarian; small inputs).
 std::size_t assignment_bound(const std::vector<graph::Cell>& cells, const std::vector<graph::Cell>& goal);

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// `mrs plan FROM TO [--planner auto|astar|greedy|ompl] [--ompl-planner NAME] [--assignment mincost|embedding]
+// `mrs plan FROM TO [--planner auto|astar|greedy|ompl|complete] [--ompl-planner NAME] [--assignment mincost|embedding]
 //  [--place as-given|overlap|best] [--rounds priced|nearest] [--seed N] [--json] [-o PLAN]`: a checked, labelled reconfiguration plan from one
 //  configuration to another (SPEC §5). Exit 0 solved, 1 no function-compatible assignment, 2 bad input,
 //  3 the planner failed or hit its limit.
@@ -51,8 +51,10 @@ const mrs::cli::CommandRegistrar kPlan{"plan", 50, [](CLI::App& app) {
   auto* sub = app.add_subcommand("plan", "Plan a checked reconfiguration FROM -> TO by sliding-cube moves");
   sub->add_option("from", o->from, "start configuration (mrs-design-1, cells required; - for standard input)")->required();
   sub->add_option("to", o->to, "goal configuration (same module count)")->required();
-  sub->add_option("--planner", o->planner, "auto (A* up to 10 modules, else greedy), astar, greedy or ompl")
-      ->check(CLI::IsMember({"auto", "astar", "greedy", "ompl"}));
+  sub->add_option("--planner", o->planner,
+                  "auto (the portfolio: A* up to 10 modules, the greedy's runs, other placements, then the complete "
+                  "fallback), astar, greedy, ompl, or complete (the complete fallback alone)")
+      ->check(CLI::IsMember({"auto", "astar", "greedy", "ompl", "complete"}));
   sub->add_option("--assignment", o->assignment, "mincost, or embedding (falls back to mincost when none)")
       ->check(CLI::IsMember({"mincost", "embedding"}));
   sub->add_option("--place", o->place,
@@ -115,6 +117,13 @@ const mrs::cli::CommandRegistrar kPlan{"plan", 50, [](CLI::App& app) {
     out["placement_method"] = o->place;
     out["seconds"] = r.stats.seconds;
     out["note"] = r.note;
+    out["answered_by"] = r.answered_by;
+    nlohmann::ordered_json attempts = nlohmann::ordered_json::array();
+    for (const planning::PlanAttempt& a : r.attempts) {
+      attempts.push_back({{"name", a.name}, {"outcome", planning::to_string(a.outcome)}, {"moves", a.moves},
+                          {"seconds", a.seconds}});
+    }
+    out["attempts"] = std::move(attempts);
     if (!o->output.empty() && solved) mrs::write_file_atomically(o->output, out.dump(2) + "\n");
     if (o->json) {
       std::cout << out.dump(2) << '\n';
@@ -122,6 +131,7 @@ const mrs::cli::CommandRegistrar kPlan{"plan", 50, [](CLI::App& app) {
       fmt::print("plan        {} -> {} ({} modules)\n", o->from, o->to, start.module_count());
       fmt::print("status      {}\n", solved ? "solved, verified by the plan checker (labelled)" : planning::to_string(r.status));
       fmt::print("planner     {}, assignment {}\n", planning::to_string(r.planner), planning::to_string(r.assignment));
+      if (!r.answered_by.empty()) fmt::print("answered by {} ({} attempts)\n", r.answered_by, r.attempts.size());
       if (solved) {
         std::size_t moving = 0;
         for (const std::size_t a : r.plan.actions) moving += a > 0 ? 1 : 0;

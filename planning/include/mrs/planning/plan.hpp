@@ -53,6 +53,7 @@ enum class Planner {
   astar,      ///< exact A* over unlabelled configurations: optimal move counts, small instances only
   greedy,     ///< scalable: move non-articulation modules along the surface into goal cells, nearest first
   ompl,       ///< the lattice planner run through OMPL's Planner API (ompl::base::Planner subclass)
+  complete,   ///< the complete fallback alone: both shapes into one canonical slab, permuted, the goal's reversed
 };
 
 /// How start modules are matched with goal modules (which module takes which role). Either way only
@@ -100,6 +101,15 @@ struct PlanStats {
   std::uint64_t expanded = 0;  ///< states expanded (astar, ompl) or single-module searches run (greedy)
 };
 
+/// One attempt of plan()'s portfolio (planning/README.md, "Portfolio"): what was tried, in order.
+struct PlanAttempt {
+  std::string name;                ///< e.g. "greedy farthest-first priced seed 1", "backwards", "complete"
+  Status outcome = Status::failed;  ///< solved, failed (dead end or limit) or infeasible
+  std::size_t moves = 0;           ///< the moves of its plan when solved
+  double seconds = 0.0;            ///< wall time it took
+  friend bool operator==(const PlanAttempt&, const PlanAttempt&) = default;
+};
+
 struct PlanResult {
   Status status = Status::failed;
   Planner planner = Planner::automatic;   ///< the planner that produced the answer
@@ -114,6 +124,9 @@ struct PlanResult {
   graph::Configuration final_configuration;
   PlanStats stats;
   std::string note;  ///< why it failed, or which route automatic/embedding took
+  /// Every attempt of the portfolio in the order tried; `answered_by` names the one whose plan was returned.
+  std::vector<PlanAttempt> attempts;
+  std::string answered_by;
 };
 
 /// Plans start -> goal, the goal placed by params.placement. Modules are labelled: every goal module's placed cell

@@ -1,0 +1,378 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The complete fallback (planning/README.md, "Complete fallback"). Under the sliding-cube model any two connected
+// configurations of n modules are reconfigurable (Abel, Akitaya, Kominers, Korman, Stock, SoCG 2024), and the
+// classical way to show it goes through a canonical shape: reshape the start into it, reshape the goal into it,
+// and play the second sequence backwards (every move is reversible over the same supports or pivot). Here the
+// canonical shape is a flat slab (one layer of rows), which has two properties the method needs:
+//  - it is compact: reaching it costs about the sum of the modules' distances to it (O(n^(4/3)) on compact
+//    inputs, O(n²) in the worst case), not n² per module;
+//  - its top is a free road: a module lifted onto the slab slides anywhere over it (both cells under a slide
+//    are slab modules), so two slab cells can exchange their modules through the top. That is the labelled
+//    phase: the goal's reshaping says which colour (function set) every slab cell must hold, and transpositions
+//    through the top put it there.
+// Reshaping fills the slab's cells one module at a time, each moving alone over the fixed others (breadth-first
+// search over legal moves, the rest connected without it, every target touching a support, so the structure is
+// connected at every step). Progress is a lexicographic potential: the number of filled slab cells, then the sum
+// of the ranks of the filled slab cells (a slab module moves only to a lower-ranked empty slab cell), then the
+// sum of the off-slab modules' distances to the slab (an approach move only gets a module strictly closer).
+// Every round lowers it, so the number of rounds is bounded; the search fails only when no legal round exists.
+#include "complete.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <numeric>
+#include <optional>
+
+#include "lattice.hpp"
+
+namespace mrs::planning::detail {
+namespace {
+
+constexpr std::int32_t kNone = -1;
+// The slab method from 9 modules on (three full rows of three); A* below, with this many nodes.
+constexpr std::size_t kSlabModules = 9;
+constexpr std::uint64_t kSmallSearchNodes = 5'000'000;
+
+int slab_distance(Cell c, const Slab& slab) {
+  // Distance (in single-module moves, an admissible count) from c to the slab's bounding rectangle.
+  const int rows = slab.rows + (static_cast<int>(slab.cells.size()) > slab.rows * slab.width ? 1 : 0);
+  const auto gap = [](int v, int lo, int hi) { return v < lo ? lo - v : (v > hi ? v - hi : 0); };
+  const int dx = gap(c.x, slab.origin.x, slab.origin.x + slab.width - 1);
+  const int dy = gap(c.y, slab.origin.y, slab.origin.y + rows - 1);
+  const int dz = std::abs(c.z - slab.origin.z);
+  return std::max({dx, dy, dz, (dx + dy + dz + 1) / 2});
+}
+
+// The modules (tokens) of one configuration on a dense grid, moved one at a time along legal routes.
+class Reshaper {
+public:
+  Reshaper(const std::vector<Cell>& cells, Cell low, Cell high)
+      : pos_(cells), grid_(low, high), scratch_(low, high), low_(low), high_(high) {
+    for (std::size_t i = 0; i < pos_.size(); ++i) grid_.set(pos_[i], static_cast<std::int32_t>(i));
+  }
+
+  [[nodiscard]] const std::vector<CellMove>& moves() const { return moves_; }
+  [[nodiscard]] std::int32_t at(Cell c) const { return grid_.at(c); }
+  [[nodiscard]] Cell where(std::size_t m) const { return pos_[m]; }
+  [[nodiscard]] std::size_t size() const { return pos_.size(); }
+  [[nodiscard]] bool in_box(Cell c) const {
+    return c.x >= low_.x && c.y >= low_.y && c.z >= low_.z && c.x <= high_.x && c.y <= high_.y && c.z <= high_.z;
+  }
+
+  [[nodiscard]] std::vector<char> articulation() const {
+    return articulation_points(pos_.size(), [&](std::size_t v, std::size_t k) -> std::int64_t {
+      return grid_.at(pos_[v] + kUnit[k]);
+    });
+  }
+
+  // True when the modules other than m are face-connected (so m may travel alone).
+  [[nodiscard]] bool rest_connected_without(std::size_t m) {
+    if (pos_.size() <= 2) return true;
+    const std::size_t first = m == 0 ? 1 : 0;
+    std::vector<std::size_t> stack{first};
+    std::vector<char> seen(pos_.size(), 0);
+    seen[first] = 1;
+    seen[m] = 1;
+    std::size_t reached = 1;
+    while (!stack.empty()) {
+      const std::size_t v = stack.back();
+      stack.pop_back();
+      for (const Cell d : kUnit) {
+        const std::int32_t w = grid_.at(pos_[v] + d);
+        if (w < 0 || seen[static_cast<std::size_t>(w)]) continue;
+        seen[static_cast<std::size_t>(w)] = 1;
+        ++reached;
+        stack.push_back(static_cast<std::size_t>(w));
+      }
+    }
+    return reached + 1 == pos_.size();
+  }
+
+  // Moves module m alone, the others fixed, to the nearest cell (in moves) for which accept(cell) holds; `better`
+  // may rank the accepted cells found at the same depth (smaller first). Precondition: the others are connected
+  // without m. Returns false (nothing moved) when no accepted cell is reachable within the box.
+  template <class Accept>
+  bool route(std::size_t m, const Accept& accept, std::size_t node_limit = std::numeric_limits<std::size_t>::max()) {
+    const Cell from = pos_[m];
+    struct Node {
+      Cell cell;
+      std::int32_t parent;
+      MoveKind kind;
+    };
+    std::vector<Node> nodes{{from, kNone, MoveKind::slide}};
+    scratch_.clear();
+    scratch_.set(from, 0);
+    const auto occupied = [&](Cell c) { return c != from && grid_.occupied(c); };
+    std::optional<std::size_t> found;
+    for (std::size_t head = 0; head < nodes.size() && !found && nodes.size() < node_limit; ++head) {
+      const Cell here = nodes[head].cell;
+      for_each_move(here, occupied, [&](Cell to, MoveKind kind) {
+        if (found || !in_box(to) || scratch_.at(to) >= 0) return;
+        scratch_.set(to, static_cast<std::int32_t>(nodes.size()));
+        nodes.push_back({to, static_cast<std::int32_t>(head), kind});
+        if (accept(to)) found = nodes.size() - 1;
+      });
+    }
+    scratch_.clear();
+    if (!found) return false;
+    std::vector<CellMove> path;
+    for (std::int32_t k = static_cast<std::int32_t>(*found); nodes[static_cast<std::size_t>(k)].parent != kNone;
+         k = nodes[static_cast<std::size_t>(k)].parent) {
+      const Node& n = nodes[static_cast<std::size_t>(k)];
+      path.push_back({nodes[static_cast<std::size_t>(n.parent)].cell, n.cell, n.kind});
+    }
+    std::reverse(path.begin(), path.end());
+    grid_.set(from, kNone);
+    grid_.set(path.back().to, static_cast<std::int32_t>(m));
+    pos_[m] = path.back().to;
+    moves_.insert(moves_.end(), path.begin(), path.end());
+    return true;
+  }
+
+  bool route_to(std::size_t m, Cell target) {
+    if (grid_.occupied(target) || !rest_connected_without(m)) return false;
+    return route(m, [target](Cell c) { return c == target; });
+  }
+
+private:
+  std::vector<Cell> pos_;
+  Grid grid_;
+  ScratchGrid scratch_;
+  Cell low_, high_;
+  std::vector<CellMove> moves_;
+};
+
+// Fills every cell of the slab (|slab| == modules). Returns false when a round finds no legal move.
+bool reshape_into(Reshaper& r, const Slab& slab, const StopFn& stop) {
+  const std::size_t n = r.size();
+  std::unordered_map<Cell, std::int32_t, graph::CellHash> rank;
+  for (std::size_t k = 0; k < slab.cells.size(); ++k) rank.emplace(slab.cells[k], static_cast<std::int32_t>(k));
+  const auto rank_of = [&](Cell c) {
+    const auto it = rank.find(c);
+    return it == rank.end() ? kNone : it->second;
+  };
+  const std::size_t round_limit = 64 * n + 1000;
+  for (std::size_t round = 0; round < round_limit; ++round) {
+    if (stop && stop()) return false;
+    std::size_t filled = 0;
+    for (const Cell c : slab.cells) filled += r.at(c) >= 0 ? 1 : 0;
+    if (filled == slab.cells.size()) return true;
+    const std::vector<char> ap = r.articulation();
+    // Movers: off-slab modules first, nearest to the slab first; then slab modules from the highest rank.
+    std::vector<std::size_t> off, on;
+    for (std::size_t m = 0; m < n; ++m) {
+      if (ap[m]) continue;
+      (rank_of(r.where(m)) == kNone ? off : on).push_back(m);
+    }
+    std::sort(off.begin(), off.end(), [&](std::size_t a, std::size_t b) {
+      const int da = slab_distance(r.where(a), slab), db = slab_distance(r.where(b), slab);
+      return da != db ? da < db : a < b;
+    });
+    std::sort(on.begin(), on.end(), [&](std::size_t a, std::size_t b) { return rank_of(r.where(a)) > rank_of(r.where(b)); });
+    bool moved = false;
+    // 1. An off-slab module into any empty slab cell (the lowest rank among the nearest).
+    for (const std::size_t m : off) {
+      if (r.route(m, [&](Cell c) { return rank_of(c) != kNone; })) {
+        moved = true;
+        break;
+      }
+    }
+    // 2. A slab module into a lower-ranked empty slab cell.
+    for (std::size_t i = 0; !moved && i < on.size(); ++i) {
+      const std::int32_t own = rank_of(r.where(on[i]));
+      moved = r.route(on[i], [&](Cell c) {
+        const std::int32_t k = rank_of(c);
+        return k != kNone && k < own;
+      });
+    }
+    // 3. An off-slab module strictly closer to the slab (the structure crawls towards it), farthest first.
+    for (auto it = off.rbegin(); !moved && it != off.rend(); ++it) {
+      const int own = slab_distance(r.where(*it), slab);
+      moved = r.route(*it, [&](Cell c) { return slab_distance(c, slab) < own; });
+    }
+    if (!moved) return false;
+  }
+  return false;
+}
+
+// The colour each slab cell must hold, from the goal's reshaping: the module on slab cell k ends on goal cell
+// goal_token(k) when that reshaping is played backwards.
+struct Permuter {
+  Reshaper& r;
+  const Slab& slab;
+  std::vector<std::int32_t> colour;  // per start module
+  std::vector<std::int32_t> wanted;  // per slab cell
+  std::size_t swaps = 0;
+
+  [[nodiscard]] std::int32_t colour_at(std::size_t k) const {
+    return colour[static_cast<std::size_t>(r.at(slab.cells[k]))];
+  }
+  [[nodiscard]] bool adjacent(Cell a, Cell b) const {
+    const Cell d = a - b;
+    return std::abs(d.x) + std::abs(d.y) + std::abs(d.z) == 1;
+  }
+  [[nodiscard]] static int manhattan(Cell a, Cell b) {
+    return std::abs(a.x - b.x) + std::abs(a.y - b.y) + std::abs(a.z - b.z);
+  }
+
+  // Exchanges the modules of slab cells j and k through the top: the module on k is lifted to a parking cell on
+  // top of the slab, the module on j travels to k, the parked one to j. Parking cells are tried nearest first.
+  bool swap(std::size_t j, std::size_t k) {
+    const Cell cj = slab.cells[j], ck = slab.cells[k];
+    const Cell up{0, 0, 1};
+    std::vector<std::size_t> parks;
+    for (std::size_t p = 0; p < slab.cells.size(); ++p) {
+      const Cell c = slab.cells[p];
+      if (p == j || p == k || adjacent(c, cj) || adjacent(c, ck) || r.at(c + up) >= 0) continue;
+      parks.push_back(p);
+    }
+    std::sort(parks.begin(), parks.end(), [&](std::size_t a, std::size_t b) {
+      const int da = manhattan(slab.cells[a], ck) + manhattan(slab.cells[a], cj);
+      const int db = manhattan(slab.cells[b], ck) + manhattan(slab.cells[b], cj);
+      return da != db ? da < db : a < b;
+    });
+    if (parks.size() > 8) parks.resize(8);
+    const auto x = static_cast<std::size_t>(r.at(ck));
+    const auto y = static_cast<std::size_t>(r.at(cj));
+    for (const std::size_t p : parks) {
+      const Cell park = slab.cells[p] + up;
+      if (!r.route_to(x, park)) continue;
+      if (r.route_to(y, ck)) {
+        if (r.route_to(x, cj)) return true;
+        // The parked module cannot reach j: undo (y back to j, x back to k) and try the next parking cell.
+        if (!r.route_to(y, cj) || !r.route_to(x, ck)) return false;
+        continue;
+      }
+      if (!r.route_to(x, ck)) return false;  // back where it was; the state is unchanged
+    }
+    return false;
+  }
+
+  // A transposition, directly or as three through a third cell c when the direct one finds no route (two holes
+  // that cut a corner off, say): (j c)(k c)(j c) = (j k).
+  bool exchange(std::size_t j, std::size_t k) {
+    if (swap(j, k)) {
+      ++swaps;
+      return true;
+    }
+    for (std::size_t c = 0; c < slab.cells.size(); ++c) {
+      if (c == j || c == k || adjacent(slab.cells[c], slab.cells[j]) || adjacent(slab.cells[c], slab.cells[k])) continue;
+      if (!swap(j, c)) continue;
+      if (!swap(k, c)) return false;
+      if (!swap(j, c)) return false;
+      swaps += 3;
+      return true;
+    }
+    return false;
+  }
+
+  bool run(const StopFn& stop) {
+    const std::size_t n = slab.cells.size();
+    for (std::size_t k = 0; k < n; ++k) {
+      if (colour_at(k) == wanted[k]) continue;
+      if (stop && stop()) return false;
+      // A module of the wanted colour that is itself misplaced; best one whose cell wants k's colour (a 2-cycle).
+      std::optional<std::size_t> best;
+      int best_score = std::numeric_limits<int>::max();
+      for (std::size_t j = k + 1; j < n; ++j) {
+        if (colour_at(j) != wanted[k] || colour_at(j) == wanted[j]) continue;
+        const int score = manhattan(slab.cells[j], slab.cells[k]) + (wanted[j] == colour_at(k) ? 0 : 1'000'000);
+        if (score < best_score) {
+          best_score = score;
+          best = j;
+        }
+      }
+      if (!best || !exchange(*best, k)) return false;
+    }
+    return true;
+  }
+};
+
+}  // namespace
+
+Slab canonical_slab(const std::vector<Cell>& a, const std::vector<Cell>& b) {
+  Slab slab;
+  const std::size_t n = a.size();
+  slab.width = std::max(3, static_cast<int>(std::floor(std::sqrt(static_cast<double>(n)))));
+  slab.rows = static_cast<int>(n) / slab.width;
+  const int rows_total = slab.rows + (static_cast<int>(n) % slab.width ? 1 : 0);
+  double cx = 0, cy = 0;
+  int low_a = std::numeric_limits<int>::max(), low_b = low_a;
+  for (const Cell c : a) {
+    cx += c.x;
+    cy += c.y;
+    low_a = std::min(low_a, c.z);
+  }
+  for (const Cell c : b) {
+    cx += c.x;
+    cy += c.y;
+    low_b = std::min(low_b, c.z);
+  }
+  const double count = static_cast<double>(a.size() + b.size());
+  slab.origin = {static_cast<int>(std::lround(cx / count)) - slab.width / 2,
+                 static_cast<int>(std::lround(cy / count)) - rows_total / 2, std::max(low_a, low_b)};
+  for (std::size_t k = 0; k < n; ++k) {
+    const int i = static_cast<int>(k);
+    slab.cells.push_back(slab.origin + Cell{i % slab.width, i / slab.width, 0});
+  }
+  return slab;
+}
+
+SearchOutcome complete_search(const std::vector<Cell>& start, const std::vector<Cell>& goal, const Colours& colours,
+                              const StopFn& stop, CompleteStats* stats) {
+  SearchOutcome out;
+  if (start.size() < kSlabModules) {
+    // Below nine modules the slab has fewer than three full rows and the permutation phase has no room: the
+    // configurations are few enough for A*, which is complete (it finds a plan whenever one exists, given the
+    // nodes; 2-module dimers and 8-module shapes need at most a few hundred thousand).
+    out = astar_search(start, goal, colours, 1.0, kSmallSearchNodes, stop);
+    out.note = "complete fallback: A* over the " + std::to_string(start.size()) + "-module configurations" +
+               (out.moves ? std::string() : " found no plan (" + out.note + ")");
+    return out;
+  }
+  const Slab slab = canonical_slab(start, goal);
+  Cell low = slab.cells.front(), high = low;
+  for (const auto* cells : {&start, &goal, &slab.cells}) {
+    for (const Cell c : *cells) {
+      low = {std::min(low.x, c.x), std::min(low.y, c.y), std::min(low.z, c.z)};
+      high = {std::max(high.x, c.x), std::max(high.y, c.y), std::max(high.z, c.z)};
+    }
+  }
+  const Cell margin{2, 2, 2};
+  Reshaper forward(start, low - margin, high + margin);
+  if (!reshape_into(forward, slab, stop)) {
+    out.note = "complete fallback: the start found no legal round towards the canonical slab";
+    return out;
+  }
+  Reshaper backward(goal, low - margin, high + margin);
+  if (!reshape_into(backward, slab, stop)) {
+    out.note = "complete fallback: the goal found no legal round towards the canonical slab";
+    return out;
+  }
+  const std::size_t start_moves = forward.moves().size();
+  std::size_t swaps = 0;
+  if (!colours.start.empty()) {
+    Permuter permuter{forward, slab, colours.start, {}, 0};
+    for (const Cell c : slab.cells) permuter.wanted.push_back(colours.goal[static_cast<std::size_t>(backward.at(c))]);
+    if (!permuter.run(stop)) {
+      out.note = "complete fallback: a transposition inside the canonical slab found no legal route";
+      return out;
+    }
+    swaps = permuter.swaps;
+  }
+  std::vector<CellMove> moves = forward.moves();
+  const std::size_t permute_moves = moves.size() - start_moves;
+  const std::vector<CellMove>& back = backward.moves();
+  for (auto it = back.rbegin(); it != back.rend(); ++it) moves.push_back({it->to, it->from, it->kind});
+  if (stats) *stats = {start_moves, permute_moves, back.size(), swaps};
+  out.expanded = moves.size();
+  out.note = "complete fallback: " + std::to_string(start_moves) + " moves into a " + std::to_string(slab.width) +
+             "-wide slab, " + std::to_string(permute_moves) + " permuting it (" + std::to_string(swaps) +
+             " transpositions), " + std::to_string(back.size()) + " out of it into the goal";
+  out.moves = std::move(moves);
+  return out;
+}
+
+}  // namespace mrs::planning::detail

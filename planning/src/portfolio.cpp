@@ -1,0 +1,355 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// plan()'s portfolio (planning/README.md, "Portfolio"): one ordered list of attempts under one deadline, each
+// recorded in PlanResult::attempts (name, outcome, moves, seconds), the answer naming the attempt that produced
+// it. For the automatic planner:
+//  1. on the chosen placement: A* (small instances), then the greedy's runs (orders and seeds, random ties),
+//     backwards, weighted A* (greedy_with_restarts below);
+//  2. other placements: the next best-overlap translations (overlap, best), or marching the shape in legs (as
+//     given);
+//  3. the complete fallback (complete.cpp) on the chosen placement, which does not dead-end on connected pairs.
+// A forced planner (astar, greedy, ompl, complete) runs steps 1 and 2 with that planner only.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "complete.hpp"
+#include "mrs/core/error.hpp"
+#include "mrs/graph/algorithms.hpp"
+#include "mrs/planning/plan.hpp"
+#include "search.hpp"
+
+namespace mrs::planning {
+namespace detail {
+using graph::Cell;
+namespace {
+// The greedy planner's result depends on its move order and tie breaking. Up to kGreedyRestartLimit modules it
+// runs kGreedyRestarts times over seeds seed, seed + 1, cycling through four orders: farthest trip first and
+// nearest first, each with and without the optimal assignment's prices (priced: movers ranked by reduced cost,
+// trips to the target of least distance plus price); it keeps the plan with the fewest moves. Above, it runs
+// once, nearest first and priced (or unpriced without prices). Farthest first helps the
+// catalogue's furniture shapes, where long trips cross flat faces; prices help where nearest-first fills the
+// near holes with the wrong modules (random polycubes: 1.78x -> 1.60x the bound at 4000 modules). Up to
+// kPairTravelLimit modules neighbouring modules may travel as pairs. If no run succeeds, the same seeds are tried
+// nearest first with random ties (which can avoid a dead end; kFallbackRuns of them up to kGreedyRestartLimit
+// modules, kLargeFallbackRuns above), then the problem backwards, then (up to kSearchFallbackModules modules)
+// weighted A* with a node limit.
+constexpr std::size_t kGreedyRestarts = 8;
+constexpr std::size_t kGreedyRestartLimit = 200;
+constexpr std::size_t kFallbackRuns = 8;
+constexpr std::size_t kLargeFallbackRuns = 2;
+constexpr std::size_t kSearchFallbackModules = 40;
+constexpr std::uint64_t kSearchFallbackNodes = 200'000;
+
+std::string order_name(const GreedyOptions& o, std::uint64_t seed) {
+  std::string name = "greedy ";
+  name += o.outskirts_first ? (o.farthest_first ? "farthest-first" : "nearest-first") : "random-ties";
+  if (!o.outskirts_first) name += o.functional_first ? " functional-first" : " one-class";
+  name += o.prices ? " priced" : "";
+  return name + " seed " + std::to_string(seed);
+}
+}  // namespace
+
+SearchOutcome greedy_with_restarts(const std::vector<Cell>& s, const std::vector<Cell>& g, const Colours& colours,
+                                   std::uint64_t seed, const StopFn& stop, const Prices* prices,
+                                   std::vector<PlanAttempt>* log) {
+  const std::size_t runs = s.size() <= kGreedyRestartLimit ? kGreedyRestarts : 1;
+  GreedyOptions options;
+  options.pairs = s.size() <= kPairTravelLimit;
+  SearchOutcome best;
+  const auto run = [&](std::uint64_t run_seed) {
+    const auto since = Clock::now();
+    SearchOutcome next = greedy_search(s, g, colours, run_seed, stop, options);
+    next.by = order_name(options, run_seed);
+    record_attempt(log, next.by, next, since);
+    next.expanded += best.expanded;
+    return next;
+  };
+  for (std::size_t k = 0; k < runs && !(stop && stop()); ++k) {
+    // Orders: farthest first, nearest first, each with and without prices (the priced flood also changes which
+    // trip is farthest).
+    const std::size_t order = runs > 1 ? k % 4 : 1;
+    options.farthest_first = order % 2 == 0;
+    options.prices = order == 1 || order == 2 ? prices : nullptr;
+    SearchOutcome next = run(seed + k / 4);
+    if (next.moves && (!best.moves || next.moves->size() < best.moves->size())) {
+      best = std::move(next);
+    } else {
+      best.expanded = next.expanded;
+      if (!best.moves) best.note = next.note;
+    }
+  }
+  options.outskirts_first = false;
+  options.farthest_first = false;
+  const std::size_t fallback_runs = s.size() <= kGreedyRestartLimit ? kFallbackRuns : kLargeFallbackRuns;
+  for (std::size_t k = 0; k < fallback_runs && !best.moves && !(stop && stop()); ++k) {
+    options.functional_first = k % 2 == 1;
+    options.prices = k / 2 % 2 == 0 ? prices : nullptr;
+    best = run(seed + k / 2);
+  }
+  if (!best.moves && !(stop && stop())) {
+    // Backwards: plan the goal into the start and play it in reverse. Every move of the sliding-cube model is
+    // reversible (a slide by d over supports a + n, a + d + n comes back over the same two; a convex transition
+    // a -> a + d + n pivoting on a + n comes back pivoting on it), the states are the same in reverse order,
+    // so connectivity and the mover's non-articulation hold too; the colours swap sides. Taking a shape apart is
+    // often easier than building it: the 100-module wheel -> snake, overlapped, nearest first, is stuck forwards
+    // with 24 modules off the goal (functional cells inside the one-module-thick chain); backwards the chain is
+    // peeled from its ends (tests/planning/labelled_test.cpp).
+    Colours reversed{colours.goal, colours.start};
+    options.functional_first = true;
+    options.prices = nullptr;  // the prices are the forward problem's
+    const auto since = Clock::now();
+    SearchOutcome back = greedy_search(g, s, reversed, seed, stop, options);
+    record_attempt(log, "backwards", back, since);
+    back.expanded += best.expanded;
+    if (back.moves) {
+      std::vector<CellMove> forward;
+      forward.reserve(back.moves->size());
+      for (auto it = back.moves->rbegin(); it != back.moves->rend(); ++it) forward.push_back({it->to, it->from, it->kind});
+      back.moves = std::move(forward);
+      back.note = "planned backwards, goal into start, and reversed (" + best.note + " forwards)";
+      back.by = "backwards";
+      best = std::move(back);
+    } else {
+      best.expanded = back.expanded;
+    }
+  }
+  if (!best.moves && s.size() <= kSearchFallbackModules && !(stop && stop())) {
+    // Small labelled dead ends (two functional modules each on the other's cell inside a 10-module shape, where
+    // no blocker can step aside) are what a complete search is for: weighted A* (weight 2) with a node limit.
+    const auto since = Clock::now();
+    SearchOutcome searched = astar_search(s, g, colours, 2.0, kSearchFallbackNodes, stop);
+    record_attempt(log, "weighted astar", searched, since);
+    searched.expanded += best.expanded;
+    if (searched.moves) {
+      searched.note = "weighted A* after the greedy's dead end (" + best.note + ")";
+      searched.by = "weighted astar";
+      best = std::move(searched);
+    } else {
+      best.expanded = searched.expanded;
+    }
+  }
+  return best;
+}
+
+}  // namespace detail
+
+namespace {
+
+using detail::Clock;
+using graph::Cell;
+
+// A goal as given that the greedy cannot reach from the start (typically shapes that do not touch) is reached
+// in legs, each a plan from the previous leg's final configuration, and the concatenated plan is checked as one
+// against the goal as given. With t the translation that lays the goal best over the start (overlap), and legs
+// of at most half the marching shape's extent per axis (so that consecutive positions overlap):
+//  - reshape first: the goal shape is built in place (the goal translated by t), then marched to the goal;
+//  - march first, tried when that fails: the start shape is marched by -t (each leg the start's own shape one
+//    step further), then reshaped into the goal as given. A thin goal (a one-module-thick snake) barely
+//    overlaps itself after half its extent, a compact start does.
+// `failed` is the as-given attempt's result (its bound is the true one).
+std::optional<PlanResult> march(const graph::Configuration& start, const graph::Configuration& goal,
+                                const PlanParams& params, const PlanResult& failed, Clock::time_point t0) {
+  if (!failed.lower_bound) return std::nullopt;
+  const std::vector<graph::Placement> first = detail::overlap_placements(start, goal, 1);
+  if (first.empty()) return std::nullopt;
+  const Cell t1 = first.front().translation;
+  const auto legs_over = [&](const graph::Configuration& shape, Cell shift) {
+    Cell low = shape.cells().front();
+    Cell high = low;
+    for (const Cell c : shape.cells()) {
+      low = {std::min(low.x, c.x), std::min(low.y, c.y), std::min(low.z, c.z)};
+      high = {std::max(high.x, c.x), std::max(high.y, c.y), std::max(high.z, c.z)};
+    }
+    const auto legs_for = [](int by, int extent) { return (2 * std::abs(by) + extent) / std::max(1, extent); };
+    return std::max({1, legs_for(shift.x, high.x - low.x + 1), legs_for(shift.y, high.y - low.y + 1),
+                     legs_for(shift.z, high.z - low.z + 1)});
+  };
+  const auto out_of_time = [&] {
+    return params.time_limit_seconds &&
+           std::chrono::duration<double>(Clock::now() - t0).count() > *params.time_limit_seconds;
+  };
+  // A leg: plan from `current` to `target` placed by translation `shift`; the moves are appended.
+  struct Legs {
+    graph::Configuration current;
+    std::vector<Move> moves;
+    PlanResult last;
+  };
+  const auto leg = [&](Legs& run, const graph::Configuration& target, Cell shift) {
+    if (out_of_time()) return false;
+    run.last = detail::plan_placed(run.current, target, params, graph::Placement{graph::Rotation{}, shift}, t0, nullptr);
+    if (run.last.status != Status::solved) return false;
+    run.moves.insert(run.moves.end(), run.last.plan.moves.begin(), run.last.plan.moves.end());
+    run.current = run.last.final_configuration;
+    return true;
+  };
+  const auto part = [](Cell v, int i, int legs) {
+    const auto f = [&](int x) { return static_cast<int>(std::lround(x * static_cast<double>(i) / legs)); };
+    return Cell{f(v.x), f(v.y), f(v.z)};
+  };
+  std::optional<Legs> done;
+  std::string how;
+  {
+    // Reshape first: legs to the goal translated by t1 (i = legs: in place) down to t1 * 0 (as given).
+    const int legs = legs_over(goal, t1);
+    Legs run{start, {}, {}};
+    bool ok = true;
+    for (int i = legs; i >= 0 && ok; --i) ok = leg(run, goal, part(t1, i, legs));
+    if (ok) {
+      done = std::move(run);
+      how = "reshaped in place, then marched in " + std::to_string(legs) + " legs";
+    }
+  }
+  if (!done) {
+    // March first: the start's own shape to the start translated by -t (legs from where it is), then into the
+    // goal; when that reshape dead-ends, on to the next best-overlap translation (at most 10; a labelled reshape
+    // can dead-end at one translation and not at its neighbour).
+    Legs run{start, {}, {}};
+    Cell at{0, 0, 0};
+    int legs_total = 0;
+    for (const graph::Placement& candidate : detail::overlap_placements(start, goal, 10)) {
+      const Cell to{-candidate.translation.x, -candidate.translation.y, -candidate.translation.z};
+      const Cell shift = to - at;
+      const int legs = shift == Cell{0, 0, 0} ? 0 : legs_over(start, shift);
+      bool ok = true;
+      for (int i = 1; i <= legs && ok; ++i) ok = leg(run, start, at + part(shift, i, legs));
+      if (!ok) break;
+      at = to;
+      legs_total += legs;
+      if (leg(run, goal, Cell{0, 0, 0})) {
+        done = std::move(run);
+        how = "marched in " + std::to_string(legs_total) + " legs, then reshaped";
+        break;
+      }
+    }
+  }
+  if (!done) return std::nullopt;
+  PlanResult result = done->last;
+  Plan& p = result.plan;
+  p.moves = std::move(done->moves);
+  p.actions.assign(start.module_count(), 0);
+  for (const Move& m : p.moves) ++p.actions[m.module.index()];
+  p.lower_bound = *failed.lower_bound;
+  p.placement = graph::Placement{};
+  p.verified = false;
+  result.lower_bound = failed.lower_bound;
+  result.assigned_cell = failed.assigned_cell;
+  if (const std::optional<std::string> problem = verify_labelled(start, goal, p)) {
+    result = failed;
+    result.note += "; marching the shape to the goal failed the check: " + *problem;
+    return result;
+  }
+  p.verified = true;
+  result.note = "the goal as given was out of reach (" + failed.note + "): " + how;
+  result.stats.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  return result;
+}
+
+
+bool face_connected(const graph::Configuration& c) {
+  return graph::is_connected(graph::Configuration::from_cells("check", c.cells()).design());
+}
+
+void refuse_explicit_links(const graph::Configuration& c, const std::string& which) {
+  if (c.design().links_are_face_adjacency()) return;
+  throw InputError("plan", which,
+                   "the " + which + " design states links that are not exactly its face adjacencies; the sliding-cube "
+                   "planner keeps every face contact as a link (SPEC §1), so it cannot honour a strict subset of "
+                   "them: drop the links (face adjacency) or plan another way");
+}
+
+void check_inputs(const graph::Configuration& start, const graph::Configuration& goal, const PlanParams& params) {
+  if (start.module_count() != goal.module_count()) {
+    throw InputError("plan", "", "start has " + std::to_string(start.module_count()) + " modules but goal has " +
+                                     std::to_string(goal.module_count()) + "; a plan needs equal module counts");
+  }
+  if (start.module_count() == 0) throw InputError("plan", "", "start and goal have no modules");
+  if (!face_connected(start)) throw InputError("plan", "start", "the start configuration is not face-connected");
+  if (!face_connected(goal)) throw InputError("plan", "goal", "the goal configuration is not face-connected");
+  refuse_explicit_links(start, "start");
+  refuse_explicit_links(goal, "goal");
+  if (params.planner == Planner::ompl) {
+    const auto& names = ompl_planner_names();
+    if (std::find(names.begin(), names.end(), params.ompl_planner) == names.end()) {
+      std::string list;
+      for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+      throw InputError("plan", "ompl_planner", "unknown OMPL planner '" + params.ompl_planner + "'; expected one of " + list);
+    }
+  }
+}
+
+// Placement retries: a labelled greedy run can dead-end on one placement and not on another equally good one.
+// Small instances try the next 9 best-overlap translations, large ones (whose runs cost seconds each) 2, before
+// the complete fallback.
+constexpr std::size_t kRetryPlacements = 9;
+constexpr std::size_t kLargeRetryPlacements = 2;
+constexpr std::size_t kLargeInstance = 300;
+
+}  // namespace
+
+PlanResult plan(const graph::Configuration& start, const graph::Configuration& goal_as_given, const PlanParams& given) {
+  const auto t0 = Clock::now();
+  // OMPL's planners run until their limit: without one, the whole call (placement retries included) gets OMPL's
+  // 10 s, not 10 s per retry.
+  PlanParams params = given;
+  if (params.planner == Planner::ompl && !params.time_limit_seconds) params.time_limit_seconds = 10.0;
+  check_inputs(start, goal_as_given, params);
+  std::vector<PlanAttempt> log;
+  const auto answer = [&](PlanResult r) {
+    r.attempts = std::move(log);
+    r.stats.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    return r;
+  };
+  const detail::StopFn stop = detail::stop_at(params, t0);
+  const std::optional<graph::Placement> chosen =
+      detail::choose_placement_until(start, goal_as_given, params.placement, stop);
+  if (!chosen) {
+    PlanResult stopped;
+    stopped.note = "time limit reached while choosing the goal's placement";
+    return answer(std::move(stopped));
+  }
+  const graph::Placement placement = *chosen;
+  PlanResult result = detail::plan_placed(start, goal_as_given, params, placement, t0, &log);
+  if (result.status != Status::failed || (stop && stop())) return answer(std::move(result));
+  // 2. Other placements, each plan checked against the placement it states. Each greedy run is bounded by its
+  // rounds and search expansions (greedy.cpp), so the retries are bounded without a time budget, which would make
+  // answers depend on the machine's speed; out of time, no retries (their overlap votes alone take O(n² log n)).
+  if (params.placement == Placement::as_given) {
+    const auto since = Clock::now();
+    std::optional<PlanResult> marched = march(start, goal_as_given, params, result, t0);
+    log.push_back({"march", marched && marched->status == Status::solved ? Status::solved : Status::failed,
+                   marched ? marched->plan.moves.size() : 0, std::chrono::duration<double>(Clock::now() - since).count()});
+    if (marched && marched->status == Status::solved) {
+      marched->answered_by = "march";
+      return answer(std::move(*marched));
+    }
+  } else {
+    const std::size_t retries = start.module_count() > kLargeInstance ? kLargeRetryPlacements : kRetryPlacements;
+    std::size_t tried = 0;
+    for (const graph::Placement& other : detail::overlap_placements(start, goal_as_given, retries + 1)) {
+      if (other == placement) continue;
+      if (tried++ == retries || (stop && stop())) break;
+      std::vector<PlanAttempt> sub;
+      PlanResult again = detail::plan_placed(start, goal_as_given, params, other, t0, &sub);
+      for (PlanAttempt& a : sub) {
+        a.name += " (placement " + std::to_string(tried + 1) + ")";
+        log.push_back(std::move(a));
+      }
+      if (again.status == Status::solved) {
+        again.answered_by += " (placement " + std::to_string(tried + 1) + ")";
+        again.note += std::string(again.note.empty() ? "" : "; ") + "placed at another overlap translation (" +
+                      result.note + " at the first)";
+        return answer(std::move(again));
+      }
+    }
+  }
+  // 3. The complete fallback, on the chosen placement.
+  if (params.planner != Planner::automatic || (stop && stop()) || !result.lower_bound) return answer(std::move(result));
+  PlanParams last = params;
+  last.planner = Planner::complete;
+  PlanResult completed = detail::plan_placed(start, goal_as_given, last, placement, t0, &log);
+  if (completed.status != Status::solved) return answer(std::move(result));
+  completed.note = "the heuristics dead-ended (" + result.note + "): " + completed.note;
+  return answer(std::move(completed));
+}
+
+}  // namespace mrs::planning
