@@ -37,10 +37,9 @@ constexpr std::uint64_t kSmallSearchNodes = 5'000'000;
 
 int slab_distance(Cell c, const Slab& slab) {
   // Distance (in single-module moves, an admissible count) from c to the slab's bounding rectangle.
-  const int rows = slab.rows + (static_cast<int>(slab.cells.size()) > slab.rows * slab.width ? 1 : 0);
   const auto gap = [](int v, int lo, int hi) { return v < lo ? lo - v : (v > hi ? v - hi : 0); };
   const int dx = gap(c.x, slab.origin.x, slab.origin.x + slab.width - 1);
-  const int dy = gap(c.y, slab.origin.y, slab.origin.y + rows - 1);
+  const int dy = gap(c.y, slab.origin.y, slab.origin.y + slab.rows);
   const int dz = std::abs(c.z - slab.origin.z);
   return std::max({dx, dy, dz, (dx + dy + dz + 1) / 2});
 }
@@ -250,17 +249,30 @@ struct Permuter {
     return false;
   }
 
-  // A transposition, directly or as three through a third cell c when the direct one finds no route (two holes
-  // that cut a corner off, say): (j c)(k c)(j c) = (j k).
+  // A transposition, directly or as three through a third cell c when the direct one finds no route (j and k
+  // both next to a corner: their two holes would cut the corner off; c = that corner works): (j c)(k c)(j c) =
+  // (j k). Every swap is all or nothing, so a failed second swap is undone by repeating the first.
   bool exchange(std::size_t j, std::size_t k) {
     if (swap(j, k)) {
       ++swaps;
       return true;
     }
+    std::vector<std::size_t> thirds;
     for (std::size_t c = 0; c < slab.cells.size(); ++c) {
-      if (c == j || c == k || adjacent(slab.cells[c], slab.cells[j]) || adjacent(slab.cells[c], slab.cells[k])) continue;
+      if (c != j && c != k) thirds.push_back(c);
+    }
+    const Cell mid = slab.cells[j] + slab.cells[k];
+    std::sort(thirds.begin(), thirds.end(), [&](std::size_t a, std::size_t b) {
+      const Cell ca = slab.cells[a] + slab.cells[a], cb = slab.cells[b] + slab.cells[b];
+      return manhattan(ca, mid) != manhattan(cb, mid) ? manhattan(ca, mid) < manhattan(cb, mid) : a < b;
+    });
+    if (thirds.size() > 8) thirds.resize(8);
+    for (const std::size_t c : thirds) {
       if (!swap(j, c)) continue;
-      if (!swap(k, c)) return false;
+      if (!swap(k, c)) {
+        if (!swap(j, c)) return false;
+        continue;
+      }
       if (!swap(j, c)) return false;
       swaps += 3;
       return true;
@@ -313,8 +325,12 @@ Slab canonical_slab(const std::vector<Cell>& a, const std::vector<Cell>& b) {
   const double count = static_cast<double>(a.size() + b.size());
   slab.origin = {static_cast<int>(std::lround(cx / count)) - slab.width / 2,
                  static_cast<int>(std::lround(cy / count)) - rows_total / 2, std::max(low_a, low_b)};
-  for (std::size_t k = 0; k < n; ++k) {
-    const int i = static_cast<int>(k);
+  // Row-major; a lone cell past the full rows would hang on one neighbour (its module could never be lifted
+  // while the one under it is away), so then the last full row gives up its last cell to a partial row of two.
+  const int total = static_cast<int>(n);
+  const int lone = total % slab.width == 1 ? slab.width * slab.rows - 1 : -1;
+  for (int i = 0; i < total + (lone >= 0 ? 1 : 0); ++i) {
+    if (i == lone) continue;
     slab.cells.push_back(slab.origin + Cell{i % slab.width, i / slab.width, 0});
   }
   return slab;

@@ -13,8 +13,9 @@
 namespace mrs::planning::detail {
 
 // The canonical slab of n modules for a pair of configurations: rows of `width` cells along x, stacked along y,
-// in the plane z = z0; the last row may be partial. `cells` in fill order (row-major). width = max(3, ⌊√n⌋), so
-// that every full rectangle has at least three rows and three columns (two holes in it cut off at most a corner).
+// in the plane z = z0; the last row may be partial (never a lone cell: then the last full row lends it one).
+// `cells` in fill order (row-major). width = max(3, ⌊√n⌋), so that the full rectangle has at least three rows
+// and three columns (two holes in it cut off at most a corner).
 struct Slab {
   std::vector<graph::Cell> cells;
   int width = 0;

@@ -134,8 +134,8 @@ TEST_P(HardShapes, TheCompleteFallbackAlonePlansIt) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Planning, HardShapes, testing::Range<std::size_t>(0, shapes::hard_pairs().size()),
-                         [](const testing::TestParamInfo<std::size_t>& info) {
-                           return shapes::hard_pairs()[info.param].name;
+                         [](const testing::TestParamInfo<std::size_t>& param) {
+                           return shapes::hard_pairs()[param.param].name;
                          });
 
 }  // namespace
