@@ -24,6 +24,7 @@
 #include <limits>
 #include <numeric>
 #include <optional>
+#include <unordered_map>
 
 #include "lattice.hpp"
 
@@ -196,48 +197,55 @@ bool reshape_into(Reshaper& r, const Slab& slab, const StopFn& stop) {
   return false;
 }
 
-// The colour each slab cell must hold, from the goal's reshaping: the module on slab cell k ends on goal cell
-// goal_token(k) when that reshaping is played backwards.
-struct Permuter {
+// Puts the wanted colour on every cell of `cells` (all occupied, e.g. the canonical slab or the goal) by
+// transpositions through the surface: the module on k is parked on a free cell it can reach, the module of the
+// wanted colour travels from j to k, the parked one to j. Each transposition is all or nothing (a failed step is
+// undone), so a failed one leaves the configuration as it was.
+struct ColourRepair {
   Reshaper& r;
-  const Slab& slab;
-  std::vector<std::int32_t> colour;  // per start module
-  std::vector<std::int32_t> wanted;  // per slab cell
+  const std::vector<Cell>& cells;
+  std::vector<std::int32_t> colour;  // per module
+  std::vector<std::int32_t> wanted;  // per cell of `cells`
   std::size_t swaps = 0;
 
+  static constexpr std::size_t kParkings = 6;  // parking cells tried per transposition
+
   [[nodiscard]] std::int32_t colour_at(std::size_t k) const {
-    return colour[static_cast<std::size_t>(r.at(slab.cells[k]))];
-  }
-  [[nodiscard]] bool adjacent(Cell a, Cell b) const {
-    const Cell d = a - b;
-    return std::abs(d.x) + std::abs(d.y) + std::abs(d.z) == 1;
+    return colour[static_cast<std::size_t>(r.at(cells[k]))];
   }
   [[nodiscard]] static int manhattan(Cell a, Cell b) {
     return std::abs(a.x - b.x) + std::abs(a.y - b.y) + std::abs(a.z - b.z);
   }
 
-  // Exchanges the modules of slab cells j and k through the top: the module on k is lifted to a parking cell on
-  // top of the slab, the module on j travels to k, the parked one to j. Parking cells are tried nearest first.
   bool swap(std::size_t j, std::size_t k) {
-    const Cell cj = slab.cells[j], ck = slab.cells[k];
-    const Cell up{0, 0, 1};
-    std::vector<std::size_t> parks;
-    for (std::size_t p = 0; p < slab.cells.size(); ++p) {
-      const Cell c = slab.cells[p];
-      if (p == j || p == k || adjacent(c, cj) || adjacent(c, ck) || r.at(c + up) >= 0) continue;
-      parks.push_back(p);
-    }
-    std::sort(parks.begin(), parks.end(), [&](std::size_t a, std::size_t b) {
-      const int da = manhattan(slab.cells[a], ck) + manhattan(slab.cells[a], cj);
-      const int db = manhattan(slab.cells[b], ck) + manhattan(slab.cells[b], cj);
-      return da != db ? da < db : a < b;
-    });
-    if (parks.size() > 8) parks.resize(8);
+    const Cell cj = cells[j], ck = cells[k];
     const auto x = static_cast<std::size_t>(r.at(ck));
     const auto y = static_cast<std::size_t>(r.at(cj));
-    for (const std::size_t p : parks) {
-      const Cell park = slab.cells[p] + up;
-      if (!r.route_to(x, park)) continue;
+    std::vector<Cell> tried;
+    // When the module on j holds its neighbours together, a parking cell touching two of them (the corner of an
+    // L through j) bridges them while j is empty: those are tried first.
+    std::vector<Cell> around_j;
+    for (const Cell d : kUnit) {
+      if (r.at(cj + d) >= 0 && cj + d != ck) around_j.push_back(cj + d);
+    }
+    const auto bridges = [&](Cell c) {
+      int touching = 0;
+      for (const Cell a : around_j) touching += manhattan(a, c) == 1 ? 1 : 0;
+      return touching >= 2;
+    };
+    const bool y_holds = !r.rest_connected_without(y);
+    for (std::size_t attempt = 0; attempt < kParkings; ++attempt) {
+      const bool bridge = y_holds && attempt < kParkings / 2;
+      // A parking cell away from both holes (next to one it could block the roll into it), not tried before.
+      const bool parked = r.rest_connected_without(x) && r.route(x, [&](Cell c) {
+        return manhattan(c, cj) > 1 && manhattan(c, ck) > 1 && (!bridge || bridges(c)) &&
+               std::find(tried.begin(), tried.end(), c) == tried.end();
+      });
+      if (!parked) {
+        if (bridge) continue;
+        return false;
+      }
+      tried.push_back(r.where(x));
       if (r.route_to(y, ck)) {
         if (r.route_to(x, cj)) return true;
         // The parked module cannot reach j: undo (y back to j, x back to k) and try the next parking cell.
@@ -258,14 +266,15 @@ struct Permuter {
       return true;
     }
     std::vector<std::size_t> thirds;
-    for (std::size_t c = 0; c < slab.cells.size(); ++c) {
+    for (std::size_t c = 0; c < cells.size(); ++c) {
       if (c != j && c != k) thirds.push_back(c);
     }
-    const Cell mid = slab.cells[j] + slab.cells[k];
-    std::sort(thirds.begin(), thirds.end(), [&](std::size_t a, std::size_t b) {
-      const Cell ca = slab.cells[a] + slab.cells[a], cb = slab.cells[b] + slab.cells[b];
-      return manhattan(ca, mid) != manhattan(cb, mid) ? manhattan(ca, mid) < manhattan(cb, mid) : a < b;
-    });
+    const Cell mid = cells[j] + cells[k];
+    const auto off_mid = [&](std::size_t c) { return manhattan(cells[c] + cells[c], mid); };
+    std::partial_sort(thirds.begin(), thirds.begin() + static_cast<std::ptrdiff_t>(std::min<std::size_t>(8, thirds.size())),
+                      thirds.end(), [&](std::size_t a, std::size_t b) {
+                        return off_mid(a) != off_mid(b) ? off_mid(a) < off_mid(b) : a < b;
+                      });
     if (thirds.size() > 8) thirds.resize(8);
     for (const std::size_t c : thirds) {
       if (!swap(j, c)) continue;
@@ -281,7 +290,7 @@ struct Permuter {
   }
 
   bool run(const StopFn& stop) {
-    const std::size_t n = slab.cells.size();
+    const std::size_t n = cells.size();
     for (std::size_t k = 0; k < n; ++k) {
       if (colour_at(k) == wanted[k]) continue;
       if (stop && stop()) return false;
@@ -290,7 +299,7 @@ struct Permuter {
       int best_score = std::numeric_limits<int>::max();
       for (std::size_t j = k + 1; j < n; ++j) {
         if (colour_at(j) != wanted[k] || colour_at(j) == wanted[j]) continue;
-        const int score = manhattan(slab.cells[j], slab.cells[k]) + (wanted[j] == colour_at(k) ? 0 : 1'000'000);
+        const int score = manhattan(cells[j], cells[k]) + (wanted[j] == colour_at(k) ? 0 : 1'000'000);
         if (score < best_score) {
           best_score = score;
           best = j;
@@ -301,6 +310,13 @@ struct Permuter {
     return true;
   }
 };
+
+void widen(Cell& low, Cell& high, const std::vector<Cell>& cells) {
+  for (const Cell c : cells) {
+    low = {std::min(low.x, c.x), std::min(low.y, c.y), std::min(low.z, c.z)};
+    high = {std::max(high.x, c.x), std::max(high.y, c.y), std::max(high.z, c.z)};
+  }
+}
 
 }  // namespace
 
@@ -350,12 +366,7 @@ SearchOutcome complete_search(const std::vector<Cell>& start, const std::vector<
   }
   const Slab slab = canonical_slab(start, goal);
   Cell low = slab.cells.front(), high = low;
-  for (const auto* cells : {&start, &goal, &slab.cells}) {
-    for (const Cell c : *cells) {
-      low = {std::min(low.x, c.x), std::min(low.y, c.y), std::min(low.z, c.z)};
-      high = {std::max(high.x, c.x), std::max(high.y, c.y), std::max(high.z, c.z)};
-    }
-  }
+  for (const auto* cells : {&start, &goal, &slab.cells}) widen(low, high, *cells);
   const Cell margin{2, 2, 2};
   Reshaper forward(start, low - margin, high + margin);
   if (!reshape_into(forward, slab, stop)) {
@@ -370,7 +381,7 @@ SearchOutcome complete_search(const std::vector<Cell>& start, const std::vector<
   const std::size_t start_moves = forward.moves().size();
   std::size_t swaps = 0;
   if (!colours.start.empty()) {
-    Permuter permuter{forward, slab, colours.start, {}, 0};
+    ColourRepair permuter{forward, slab.cells, colours.start, {}, 0};
     for (const Cell c : slab.cells) permuter.wanted.push_back(colours.goal[static_cast<std::size_t>(backward.at(c))]);
     if (!permuter.run(stop)) {
       out.note = "complete fallback: a transposition inside the canonical slab found no legal route";
@@ -389,6 +400,44 @@ SearchOutcome complete_search(const std::vector<Cell>& start, const std::vector<
              " transpositions), " + std::to_string(back.size()) + " out of it into the goal";
   out.moves = std::move(moves);
   return out;
+}
+
+SearchOutcome repair_colours(const std::vector<Cell>& cells, const std::vector<Cell>& goal, const Colours& colours,
+                             const StopFn& stop) {
+  SearchOutcome out;
+  Cell low = goal.front(), high = low;
+  widen(low, high, cells);
+  widen(low, high, goal);
+  const Cell margin{2, 2, 2};
+  Reshaper r(cells, low - margin, high + margin);
+  for (const Cell c : goal) {
+    if (r.at(c) < 0) {
+      out.note = "colour repair: a goal cell is empty";
+      return out;
+    }
+  }
+  ColourRepair repair{r, goal, colours.start, colours.goal, 0};
+  if (!repair.run(stop)) {
+    out.note = "colour repair: a transposition found no legal route (" + std::to_string(repair.swaps) + " made)";
+    return out;
+  }
+  out.note = std::to_string(repair.swaps) + " transpositions";
+  out.moves = r.moves();
+  return out;
+}
+
+std::vector<Cell> replay(std::vector<Cell> cells, const std::vector<CellMove>& moves) {
+  std::unordered_map<Cell, std::size_t, graph::CellHash> at;
+  for (std::size_t i = 0; i < cells.size(); ++i) at.emplace(cells[i], i);
+  for (const CellMove& m : moves) {
+    const auto it = at.find(m.from);
+    if (it == at.end()) break;
+    const std::size_t i = it->second;
+    at.erase(it);
+    at.emplace(m.to, i);
+    cells[i] = m.to;
+  }
+  return cells;
 }
 
 }  // namespace mrs::planning::detail

@@ -42,4 +42,13 @@ struct CompleteStats {
 SearchOutcome complete_search(const std::vector<graph::Cell>& start, const std::vector<graph::Cell>& goal,
                               const Colours& colours, const StopFn& stop, CompleteStats* stats = nullptr);
 
+// The endgame of a labelled greedy run (portfolio.cpp, "greedy, then exchanges"): `cells` (per module) occupy
+// exactly the goal's cells; transpositions through the surface until every goal cell j holds a module of colour
+// colours.goal[j]. Fails (no moves) when a transposition finds no legal route.
+SearchOutcome repair_colours(const std::vector<graph::Cell>& cells, const std::vector<graph::Cell>& goal,
+                             const Colours& colours, const StopFn& stop);
+
+// The cells of the modules after `moves` (each the module on its `from` cell), from `cells`.
+std::vector<graph::Cell> replay(std::vector<graph::Cell> cells, const std::vector<CellMove>& moves);
+
 }  // namespace mrs::planning::detail

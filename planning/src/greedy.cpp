@@ -135,6 +135,7 @@ public:
                    std::to_string(rounds - 1) + " rounds and " + std::to_string(expansions_) +
                    " search expansions without reaching it";
         out.expanded = searches_;
+        out.partial = std::move(moves);
         return out;
       }
       if (stop && stop()) {
@@ -171,6 +172,7 @@ public:
         out.note = "greedy: stuck with " + std::to_string(off_goal()) +
                    " modules off the goal (no movable module reaches an empty goal cell)";
         out.expanded = searches_;
+        out.partial = std::move(moves);
         return out;
       }
       if (pairs_) {
@@ -1042,7 +1044,7 @@ private:
 
 SearchOutcome greedy_search(const std::vector<Cell>& start, const std::vector<Cell>& goal, const Colours& colours,
                             std::uint64_t seed, const StopFn& stop, const GreedyOptions& options) {
-  if (start.empty()) return SearchOutcome{std::vector<CellMove>{}, 0, "", ""};
+  if (start.empty()) return SearchOutcome{std::vector<CellMove>{}, 0, "", "", {}};
   Greedy greedy(start, goal, colours, seed, options);
   return greedy.run(stop);
 }

@@ -137,7 +137,7 @@ void record_attempt(std::vector<PlanAttempt>* log, std::string name, const Searc
   if (!log) return;
   log->push_back({std::move(name), outcome.moves ? Status::solved : Status::failed,
                   outcome.moves ? outcome.moves->size() : 0,
-                  std::chrono::duration<double>(Clock::now() - since).count()});
+                  std::chrono::duration<double>(Clock::now() - since).count(), outcome.note});
 }
 
 PlanResult plan_placed(const graph::Configuration& start, const graph::Configuration& goal_as_given,

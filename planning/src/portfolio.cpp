@@ -31,12 +31,13 @@ namespace {
 // near holes with the wrong modules (random polycubes: 1.78x -> 1.60x the bound at 4000 modules). Up to
 // kPairTravelLimit modules neighbouring modules may travel as pairs. If no run succeeds, the same seeds are tried
 // nearest first with random ties (which can avoid a dead end; kFallbackRuns of them up to kGreedyRestartLimit
-// modules, kLargeFallbackRuns above), then the problem backwards, then (up to kSearchFallbackModules modules)
-// weighted A* with a node limit.
+// modules, kLargeFallbackRuns above: on labelled 300-1000-module pairs they dead-ended as the first run did, at
+// 13 s each for 1000), then the problem backwards, then (up to kSearchFallbackModules modules) weighted A* with a
+// node limit. A labelled first run that dead-ends is also finished as a shape and its colours exchanged.
 constexpr std::size_t kGreedyRestarts = 8;
 constexpr std::size_t kGreedyRestartLimit = 200;
 constexpr std::size_t kFallbackRuns = 8;
-constexpr std::size_t kLargeFallbackRuns = 2;
+constexpr std::size_t kLargeFallbackRuns = 0;
 constexpr std::size_t kSearchFallbackModules = 40;
 constexpr std::uint64_t kSearchFallbackNodes = 200'000;
 
@@ -47,6 +48,39 @@ std::string order_name(const GreedyOptions& o, std::uint64_t seed) {
   name += o.prices ? " priced" : "";
   return name + " seed " + std::to_string(seed);
 }
+// The labelled endgame: a labelled run that dead-ended with a few modules off the goal (their cells enclosed by
+// modules of other colours) is finished as a shape, every colour ignored, and the colours are then put right by
+// transpositions through the surface (complete.cpp, repair_colours). The dead end's moves are kept: the labelled
+// run has already placed most functional modules while the structure was open.
+SearchOutcome greedy_then_exchanges(const std::vector<Cell>& s, const std::vector<Cell>& g, const Colours& colours,
+                                    const std::vector<CellMove>& dead_end, std::uint64_t seed, const StopFn& stop) {
+  SearchOutcome out;
+  out.by = "greedy, then exchanges";
+  std::vector<Cell> now = replay(s, dead_end);
+  GreedyOptions options;
+  options.pairs = s.size() <= kPairTravelLimit;
+  SearchOutcome shape = greedy_search(now, g, Colours{}, seed, stop, options);
+  out.expanded = shape.expanded;
+  if (!shape.moves) {
+    out.note = "the shape alone dead-ended too (" + shape.note + ")";
+    return out;
+  }
+  now = replay(now, *shape.moves);
+  SearchOutcome fix = repair_colours(now, g, colours, stop);
+  if (!fix.moves) {
+    out.note = fix.note;
+    return out;
+  }
+  std::vector<CellMove> moves = dead_end;
+  moves.insert(moves.end(), shape.moves->begin(), shape.moves->end());
+  moves.insert(moves.end(), fix.moves->begin(), fix.moves->end());
+  out.note = "a labelled run dead-ended after " + std::to_string(dead_end.size()) + " moves; the shape was finished in " +
+             std::to_string(shape.moves->size()) + " and the colours put right by " + fix.note + " (" +
+             std::to_string(fix.moves->size()) + " moves)";
+  out.moves = std::move(moves);
+  return out;
+}
+
 }  // namespace
 
 SearchOutcome greedy_with_restarts(const std::vector<Cell>& s, const std::vector<Cell>& g, const Colours& colours,
@@ -56,9 +90,11 @@ SearchOutcome greedy_with_restarts(const std::vector<Cell>& s, const std::vector
   GreedyOptions options;
   options.pairs = s.size() <= kPairTravelLimit;
   SearchOutcome best;
+  std::optional<std::vector<CellMove>> first_dead_end;  // the moves of the first forward run that dead-ended
   const auto run = [&](std::uint64_t run_seed) {
     const auto since = Clock::now();
     SearchOutcome next = greedy_search(s, g, colours, run_seed, stop, options);
+    if (!next.moves && !first_dead_end) first_dead_end = std::move(next.partial);
     next.by = order_name(options, run_seed);
     record_attempt(log, next.by, next, since);
     next.expanded += best.expanded;
@@ -77,6 +113,14 @@ SearchOutcome greedy_with_restarts(const std::vector<Cell>& s, const std::vector
       best.expanded = next.expanded;
       if (!best.moves) best.note = next.note;
     }
+  }
+  if (!best.moves && !colours.start.empty() && first_dead_end && !(stop && stop())) {
+    const auto since = Clock::now();
+    SearchOutcome endgame = greedy_then_exchanges(s, g, colours, *first_dead_end, seed, stop);
+    record_attempt(log, endgame.by, endgame, since);
+    endgame.expanded += best.expanded;
+    if (endgame.moves) return endgame;
+    best.expanded = endgame.expanded;
   }
   options.outskirts_first = false;
   options.farthest_first = false;
@@ -283,6 +327,9 @@ void check_inputs(const graph::Configuration& start, const graph::Configuration&
 constexpr std::size_t kRetryPlacements = 9;
 constexpr std::size_t kLargeRetryPlacements = 2;
 constexpr std::size_t kLargeInstance = 300;
+// Marching plans every leg with the whole portfolio of step 1: 10 s at 300 labelled modules, 78 s at 1000 (and
+// failed). Above this size the complete fallback comes instead.
+constexpr std::size_t kMarchLimit = 500;
 
 }  // namespace
 
@@ -313,11 +360,12 @@ PlanResult plan(const graph::Configuration& start, const graph::Configuration& g
   // 2. Other placements, each plan checked against the placement it states. Each greedy run is bounded by its
   // rounds and search expansions (greedy.cpp), so the retries are bounded without a time budget, which would make
   // answers depend on the machine's speed; out of time, no retries (their overlap votes alone take O(n² log n)).
-  if (params.placement == Placement::as_given) {
+  if (params.placement == Placement::as_given && start.module_count() <= kMarchLimit) {
     const auto since = Clock::now();
     std::optional<PlanResult> marched = march(start, goal_as_given, params, result, t0);
     log.push_back({"march", marched && marched->status == Status::solved ? Status::solved : Status::failed,
-                   marched ? marched->plan.moves.size() : 0, std::chrono::duration<double>(Clock::now() - since).count()});
+                   marched ? marched->plan.moves.size() : 0, std::chrono::duration<double>(Clock::now() - since).count(),
+                   marched ? marched->note : "no leg plan reached the goal"});
     if (marched && marched->status == Status::solved) {
       marched->answered_by = "march";
       return answer(std::move(*marched));

@@ -121,7 +121,7 @@ const mrs::cli::CommandRegistrar kPlan{"plan", 50, [](CLI::App& app) {
     nlohmann::ordered_json attempts = nlohmann::ordered_json::array();
     for (const planning::PlanAttempt& a : r.attempts) {
       attempts.push_back({{"name", a.name}, {"outcome", planning::to_string(a.outcome)}, {"moves", a.moves},
-                          {"seconds", a.seconds}});
+                          {"seconds", a.seconds}, {"note", a.note}});
     }
     out["attempts"] = std::move(attempts);
     if (!o->output.empty() && solved) mrs::write_file_atomically(o->output, out.dump(2) + "\n");

@@ -107,6 +107,7 @@ struct PlanAttempt {
   Status outcome = Status::failed;  ///< solved, failed (dead end or limit) or infeasible
   std::size_t moves = 0;           ///< the moves of its plan when solved
   double seconds = 0.0;            ///< wall time it took
+  std::string note;                ///< why it failed, or how it answered
   friend bool operator==(const PlanAttempt&, const PlanAttempt&) = default;
 };
 
