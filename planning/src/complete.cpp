@@ -426,6 +426,65 @@ SearchOutcome repair_colours(const std::vector<Cell>& cells, const std::vector<C
   return out;
 }
 
+bool xyz_monotone(const std::vector<Cell>& cells) {
+  if (cells.empty()) return true;
+  Cell low = cells.front(), high = low;
+  widen(low, high, cells);
+  Grid grid(low, high);
+  for (const Cell c : cells) grid.set(c, 0);
+  for (const Cell c : cells) {
+    if ((c.x > low.x && !grid.occupied(c - Cell{1, 0, 0})) || (c.y > low.y && !grid.occupied(c - Cell{0, 1, 0})) ||
+        (c.z > low.z && !grid.occupied(c - Cell{0, 0, 1}))) {
+      return false;
+    }
+  }
+  return true;
+}
+
+SearchOutcome compact_monotone(const std::vector<Cell>& cells, const StopFn& stop) {
+  SearchOutcome out;
+  Cell low = cells.front(), high = low;
+  widen(low, high, cells);
+  const Cell margin{2, 2, 2};
+  Reshaper r(cells, low - margin, high + margin);
+  const auto potential = [&](Cell c) { return (c.x - low.x) + (c.y - low.y) + (c.z - low.z); };
+  const auto in_octant = [&](Cell c) { return c.x >= low.x && c.y >= low.y && c.z >= low.z; };
+  const std::size_t n = cells.size();
+  const std::size_t round_limit = static_cast<std::size_t>(potential(high)) * n + n + 10;
+  std::vector<std::size_t> order(n);
+  for (std::size_t round = 0; round < round_limit; ++round) {
+    if (stop && stop()) {
+      out.note = "compaction: time limit reached";
+      return out;
+    }
+    const std::vector<char> ap = r.articulation();
+    order.clear();
+    for (std::size_t m = 0; m < n; ++m) {
+      if (!ap[m]) order.push_back(m);
+    }
+    // The highest module first (the farthest from the corner), to the nearest reachable cell strictly lower.
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      const int pa = potential(r.where(a)), pb = potential(r.where(b));
+      return pa != pb ? pa > pb : a < b;
+    });
+    bool moved = false;
+    for (const std::size_t m : order) {
+      const int own = potential(r.where(m));
+      if (own == 0) break;
+      if (r.route(m, [&](Cell c) { return in_octant(c) && potential(c) < own; })) {
+        moved = true;
+        break;
+      }
+    }
+    if (!moved) break;
+  }
+  out.moves = r.moves();
+  std::vector<Cell> final_cells;
+  for (std::size_t m = 0; m < n; ++m) final_cells.push_back(r.where(m));
+  out.note = xyz_monotone(final_cells) ? "xyz-monotone" : "not xyz-monotone (no module could go lower)";
+  return out;
+}
+
 std::vector<Cell> replay(std::vector<Cell> cells, const std::vector<CellMove>& moves) {
   std::unordered_map<Cell, std::size_t, graph::CellHash> at;
   for (std::size_t i = 0; i < cells.size(); ++i) at.emplace(cells[i], i);

@@ -48,6 +48,14 @@ SearchOutcome complete_search(const std::vector<graph::Cell>& start, const std::
 SearchOutcome repair_colours(const std::vector<graph::Cell>& cells, const std::vector<graph::Cell>& goal,
                              const Colours& colours, const StopFn& stop);
 
+// In-place compaction towards the corner of the bounding box (the task of Kostitsyna et al., SWAT 2024, by our
+// own potential descent): while some module that is not an articulation point can reach a cell of lower
+// coordinate sum x + y + z (relative to the box's low corner, inside its octant), the highest such module moves
+// to the nearest one. Every round lowers the sum, so there are at most sum-of-coordinates rounds. The note says
+// whether the end is xyz-monotone (a down-set of the corner).
+SearchOutcome compact_monotone(const std::vector<graph::Cell>& cells, const StopFn& stop);
+bool xyz_monotone(const std::vector<graph::Cell>& cells);
+
 // The cells of the modules after `moves` (each the module on its `from` cell), from `cells`.
 std::vector<graph::Cell> replay(std::vector<graph::Cell> cells, const std::vector<CellMove>& moves);
 

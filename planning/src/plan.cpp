@@ -23,6 +23,10 @@ namespace {
 using graph::Cell;
 using Clock = std::chrono::steady_clock;
 
+bool face_connected_cells(const graph::Configuration& c) {
+  return graph::is_connected(graph::Configuration::from_cells("check", c.cells()).design());
+}
+
 // Names the moving module of each unlabelled move by replaying the moves on the start.
 std::vector<Move> label_moves(const graph::Configuration& start, const std::vector<detail::CellMove>& cell_moves) {
   std::unordered_map<Cell, graph::ModuleId, graph::CellHash> at;
@@ -293,6 +297,20 @@ PlanResult plan_placed(const graph::Configuration& start, const graph::Configura
 }
 
 }  // namespace detail
+
+Compaction compact(const graph::Configuration& start) {
+  if (!face_connected_cells(start)) throw InputError("compact", "start", "the configuration is not face-connected");
+  Compaction out;
+  const detail::SearchOutcome o = detail::compact_monotone(start.cells(), {});
+  out.plan.moves = label_moves(start, *o.moves);
+  out.plan.actions.assign(start.module_count(), 0);
+  for (const Move& m : out.plan.moves) ++out.plan.actions[m.module.index()];
+  out.final_configuration = final_of(start, out.plan, start.design().name() + "-compacted");
+  out.plan.verified = !verify(start, out.final_configuration, out.plan);
+  MRS_ASSERT(out.plan.verified, "the compaction's plan failed the checker");
+  out.monotone = detail::xyz_monotone(out.final_configuration.cells());
+  return out;
+}
 
 std::string to_string(Planner planner) {
   switch (planner) {

@@ -66,7 +66,7 @@ Plan parse_plan(std::string_view text, const graph::Configuration& start, const 
   const JsonCursor root(doc, source);
   // The keys of SPEC §5, plus those `mrs plan --json` adds around them (so that its output reads back).
   root.expect_object({"moves", "actions", "placement", "assignment", "lower_bound", "verified", "ratio", "planner",
-                      "assignment_method", "placement_method", "seconds", "note", "status"});
+                      "assignment_method", "placement_method", "seconds", "note", "status", "answered_by", "attempts"});
   const auto find_module = [&](const JsonCursor& c) {
     const graph::ModuleLabel l = graph::label_from_json(c);
     const auto id = start.design().find(l);

@@ -138,6 +138,17 @@ struct PlanResult {
 [[nodiscard]] PlanResult plan(const graph::Configuration& start, const graph::Configuration& goal,
                               const PlanParams& params = {});
 
+/// In-place compaction of a configuration towards the low corner of its bounding box (the task of Kostitsyna et
+/// al., SWAT 2024, "Optimal in-place compaction of sliding cubes"; our own potential descent, planning/README.md
+/// "Compaction"): moves that lower the sum of coordinates until no module can go lower. The plan is checked
+/// (proofs::check_plan against `final_configuration`); `monotone` says whether the end is xyz-monotone.
+struct Compaction {
+  Plan plan;
+  graph::Configuration final_configuration;
+  bool monotone = false;
+};
+[[nodiscard]] Compaction compact(const graph::Configuration& start);
+
 /// Single-module move distance: the least number of moves one module needs from a to b when nothing is in its
 /// way and every support it wants is present, max(‖b − a‖∞, ⌈‖b − a‖₁ / 2⌉) (a slide changes one coordinate by
 /// one, a convex transition two coordinates by one each). A true lower bound of any module's own move count.
