@@ -147,6 +147,11 @@ public:
       if (next_round_ && next_round_->first == state_) found = std::move(next_round_->second);
       next_round_.reset();
       if (!found) found = find_round(/*from_goal=*/false);
+      if (!found && seal_guard_ && colour_count_.size() > 1) {
+        seal_guard_ = false;
+        found = find_round(/*from_goal=*/false);
+        seal_guard_ = true;
+      }
       if (!found) found = unlock();
       if (!found) {
         // Push an enclosed hole outwards, then go on with the normal rounds.
@@ -211,6 +216,24 @@ private:
   bool on_goal(std::size_t m) const { return goal_.at(pos_[m]) == colour_[m]; }
   // c is an empty goal cell that a module of `colour` may take.
   bool empty_goal_for(Cell c, std::int32_t colour) const { return goal_.at(c) == colour && !grid_.occupied(c); }
+
+  // Labelled runs: a module of the majority colour (the plain modules) does not take the last empty face neighbour
+  // of an empty goal cell of a rarer colour, which would seal that cell before its functional module arrives
+  // (what dead-ended labelled random pairs at 300-1000 modules: 2-10 functional cells enclosed at the end). A
+  // round that finds nothing under this rule is tried again without it, so it never stops progress.
+  bool seals(Cell c, std::int32_t colour) const {
+    if (!seal_guard_ || colour_count_[static_cast<std::size_t>(colour)] < majority_) return false;
+    for (const Cell d : kUnit) {
+      const Cell e = c + d;
+      const std::int32_t wanted = goal_.at(e);
+      if (wanted < 0 || wanted == colour || grid_.occupied(e)) continue;
+      if (colour_count_[static_cast<std::size_t>(wanted)] >= majority_) continue;
+      bool open = false;
+      for (const Cell d2 : kUnit) open = open || (e + d2 != c && !grid_.occupied(e + d2));
+      if (!open) return true;
+    }
+    return false;
+  }
 
   // Articulation points of the module graph (face adjacency), computed once per state (a failed round and the
   // unlock that follows it, or a trial move and its undo, ask about the same state).
@@ -402,7 +425,7 @@ private:
   // the flood's gradient instead of visiting every cell nearer than the goal (the breadth-first search over the
   // whole surface was most of the time at 4000 modules). Without a current flood: breadth-first.
   std::optional<std::vector<CellMove>> route(std::size_t m) {
-    const auto target = [this, m](Cell c) { return empty_goal_for(c, colour_[m]); };
+    const auto target = [this, m](Cell c) { return empty_goal_for(c, colour_[m]) && !seals(c, colour_[m]); };
     flood();
     return guided_route(m, target);
   }
@@ -1006,6 +1029,7 @@ private:
   std::vector<std::int32_t> colour_;  // per module
   std::vector<std::size_t> colour_count_;  // modules per colour
   std::size_t majority_ = 0;               // the largest colour's count
+  bool seal_guard_ = true;                 // seals() holds plain modules back (off for one retried round)
   std::vector<Cell> goal_cells_;
   Grid grid_;
   Grid goal_;
