@@ -49,7 +49,7 @@ int slab_distance(Cell c, const Slab& slab) {
 class Reshaper {
 public:
   Reshaper(const std::vector<Cell>& cells, Cell low, Cell high)
-      : pos_(cells), grid_(low, high), scratch_(low, high), low_(low), high_(high) {
+      : pos_(cells), grid_(low, high), scratch_(low, high), flood_(low, high), low_(low), high_(high) {
     for (std::size_t i = 0; i < pos_.size(); ++i) grid_.set(pos_[i], static_cast<std::int32_t>(i));
   }
 
@@ -131,6 +131,38 @@ public:
     return true;
   }
 
+  // Marks every empty cell from which a module could move, over legal moves with all modules in place, into a
+  // cell for which seed(c) holds (moves are reversible, so a flood from the seeds over legal moves finds them).
+  // A cheap filter of the movers worth a search: a mover's own absence can open a way only within a few cells of
+  // it, which the caller covers by a second, unfiltered pass.
+  template <class Seed>
+  void flood_from(const std::vector<Cell>& seeds, const Seed& seed) {
+    flood_.clear();
+    std::vector<Cell> queue;
+    for (const Cell c : seeds) {
+      if (!grid_.occupied(c) && seed(c) && flood_.at(c) < 0) {
+        flood_.set(c, 1);
+        queue.push_back(c);
+      }
+    }
+    const auto occupied = [&](Cell c) { return grid_.occupied(c); };
+    for (std::size_t head = 0; head < queue.size(); ++head) {
+      for_each_move(queue[head], occupied, [&](Cell to, MoveKind) {
+        if (!in_box(to) || flood_.at(to) >= 0) return;
+        flood_.set(to, 1);
+        queue.push_back(to);
+      });
+    }
+  }
+  // True when module m has a legal first move (m itself absent) onto a flooded cell, or stands on one.
+  [[nodiscard]] bool touches_flood(std::size_t m) const {
+    const Cell a = pos_[m];
+    const auto occupied = [&](Cell c) { return c != a && grid_.occupied(c); };
+    bool hit = false;
+    for_each_move(a, occupied, [&](Cell to, MoveKind) { hit = hit || flood_.at(to) >= 0; });
+    return hit;
+  }
+
   bool route_to(std::size_t m, Cell target) {
     if (grid_.occupied(target) || !rest_connected_without(m)) return false;
     return route(m, [target](Cell c) { return c == target; });
@@ -140,6 +172,7 @@ private:
   std::vector<Cell> pos_;
   Grid grid_;
   ScratchGrid scratch_;
+  ScratchGrid flood_;
   Cell low_, high_;
   std::vector<CellMove> moves_;
 };
@@ -172,9 +205,11 @@ bool reshape_into(Reshaper& r, const Slab& slab, const StopFn& stop) {
     });
     std::sort(on.begin(), on.end(), [&](std::size_t a, std::size_t b) { return rank_of(r.where(a)) > rank_of(r.where(b)); });
     bool moved = false;
-    // 1. An off-slab module into any empty slab cell (the lowest rank among the nearest).
+    const auto into_slab = [&](std::size_t m) { return r.route(m, [&](Cell c) { return rank_of(c) != kNone; }); };
+    // 1. An off-slab module into any empty slab cell (the nearest), among those the slab's flood reaches.
+    r.flood_from(slab.cells, [](Cell) { return true; });
     for (const std::size_t m : off) {
-      if (r.route(m, [&](Cell c) { return rank_of(c) != kNone; })) {
+      if (r.touches_flood(m) && into_slab(m)) {
         moved = true;
         break;
       }
@@ -192,6 +227,8 @@ bool reshape_into(Reshaper& r, const Slab& slab, const StopFn& stop) {
       const int own = slab_distance(r.where(*it), slab);
       moved = r.route(*it, [&](Cell c) { return slab_distance(c, slab) < own; });
     }
+    // 4. Step 1 without the flood's filter (a mover whose own absence opens the way).
+    for (std::size_t i = 0; !moved && i < off.size(); ++i) moved = !r.touches_flood(off[i]) && into_slab(off[i]);
     if (!moved) return false;
   }
   return false;
