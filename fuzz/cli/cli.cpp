@@ -99,10 +99,10 @@ const std::array<const char*, 34> kTokens{
     "--algorithm", "--ts", "--time-limit", "--planner", "--place", "--assignment", "--config", "--epsilon",
     "--size", "--max-frames", "--animate", "--periods", "--packet-cost", "--ompl-planner", "-", "fuzz.json",
     "chair.json", "table.json", "tree.json", "plan.json", "readings.csv", "out.json"};
-const std::array<const char*, 30> kValues{
+const std::array<const char*, 31> kValues{
     "0", "1", "-1", "2", "10", "12", "30", "100", "4294967297", "18446744073709551616", "99999999999999999999",
     "1e20", "1e400", "nan", "inf", "-inf", "0.5", "1e-300", "0x10", "", " ", "auto", "exact", "set", "greedy", "astar",
-    "ompl", "chair", "polycube", "sensing"};
+    "ompl", "complete", "chair", "polycube", "sensing"};
 
 }  // namespace
 

@@ -35,6 +35,8 @@ constexpr std::int32_t kNone = -1;
 // The slab method from 9 modules on (three full rows of three); A* below, with this many nodes.
 constexpr std::size_t kSlabModules = 9;
 constexpr std::uint64_t kSmallSearchNodes = 5'000'000;
+// Movers searched in a reshaping round before the slab's flood filters the rest.
+constexpr std::size_t kUnfilteredSearches = 4;
 
 int slab_distance(Cell c, const Slab& slab) {
   // Distance (in single-module moves, an admissible count) from c to the slab's bounding rectangle.
@@ -206,10 +208,18 @@ bool reshape_into(Reshaper& r, const Slab& slab, const StopFn& stop) {
     std::sort(on.begin(), on.end(), [&](std::size_t a, std::size_t b) { return rank_of(r.where(a)) > rank_of(r.where(b)); });
     bool moved = false;
     const auto into_slab = [&](std::size_t m) { return r.route(m, [&](Cell c) { return rank_of(c) != kNone; }); };
-    // 1. An off-slab module into any empty slab cell (the nearest), among those the slab's flood reaches.
-    r.flood_from(slab.cells, [](Cell) { return true; });
+    // 1. An off-slab module into any empty slab cell (the nearest); after a few failed searches, only among the
+    // movers the slab's flood reaches (the search of a mover that cannot get there visits all it can reach).
+    bool flooded = false;
+    std::size_t searched = 0;
     for (const std::size_t m : off) {
-      if (r.touches_flood(m) && into_slab(m)) {
+      if (searched == kUnfilteredSearches && !flooded) {
+        r.flood_from(slab.cells, [](Cell) { return true; });
+        flooded = true;
+      }
+      if (flooded && !r.touches_flood(m)) continue;
+      ++searched;
+      if (into_slab(m)) {
         moved = true;
         break;
       }
@@ -228,7 +238,7 @@ bool reshape_into(Reshaper& r, const Slab& slab, const StopFn& stop) {
       moved = r.route(*it, [&](Cell c) { return slab_distance(c, slab) < own; });
     }
     // 4. Step 1 without the flood's filter (a mover whose own absence opens the way).
-    for (std::size_t i = 0; !moved && i < off.size(); ++i) moved = !r.touches_flood(off[i]) && into_slab(off[i]);
+    for (std::size_t i = 0; !moved && flooded && i < off.size(); ++i) moved = !r.touches_flood(off[i]) && into_slab(off[i]);
     if (!moved) return false;
   }
   return false;
@@ -405,13 +415,19 @@ SearchOutcome complete_search(const std::vector<Cell>& start, const std::vector<
   Cell low = slab.cells.front(), high = low;
   for (const auto* cells : {&start, &goal, &slab.cells}) widen(low, high, *cells);
   const Cell margin{2, 2, 2};
+  const auto stopped = [&] {
+    out.note = "complete fallback: time limit reached";
+    return out;
+  };
   Reshaper forward(start, low - margin, high + margin);
   if (!reshape_into(forward, slab, stop)) {
+    if (stop && stop()) return stopped();
     out.note = "complete fallback: the start found no legal round towards the canonical slab";
     return out;
   }
   Reshaper backward(goal, low - margin, high + margin);
   if (!reshape_into(backward, slab, stop)) {
+    if (stop && stop()) return stopped();
     out.note = "complete fallback: the goal found no legal round towards the canonical slab";
     return out;
   }
@@ -421,6 +437,7 @@ SearchOutcome complete_search(const std::vector<Cell>& start, const std::vector<
     ColourRepair permuter{forward, slab.cells, colours.start, {}, 0};
     for (const Cell c : slab.cells) permuter.wanted.push_back(colours.goal[static_cast<std::size_t>(backward.at(c))]);
     if (!permuter.run(stop)) {
+      if (stop && stop()) return stopped();
       out.note = "complete fallback: a transposition inside the canonical slab found no legal route";
       return out;
     }

@@ -330,6 +330,9 @@ constexpr std::size_t kLargeInstance = 300;
 // Marching plans every leg with the whole portfolio of step 1: 10 s at 300 labelled modules, 78 s at 1000 (and
 // failed). Above this size the complete fallback comes instead.
 constexpr std::size_t kMarchLimit = 500;
+// Under a time limit, the share of it that steps 1 and 2 may use (the complete fallback is fast: 1000 labelled
+// modules in 2-4 s on a loaded machine, its check included).
+constexpr double kHeuristicShare = 0.5;
 
 }  // namespace
 
@@ -355,14 +358,20 @@ PlanResult plan(const graph::Configuration& start, const graph::Configuration& g
     return answer(std::move(stopped));
   }
   const graph::Placement placement = *chosen;
-  PlanResult result = detail::plan_placed(start, goal_as_given, params, placement, t0, &log);
+  // With a time limit, steps 1 and 2 get kHeuristicShare of it and the complete fallback keeps the rest.
+  PlanParams heuristics = params;
+  if (params.planner == Planner::automatic && params.time_limit_seconds) {
+    heuristics.time_limit_seconds = *params.time_limit_seconds * kHeuristicShare;
+  }
+  const detail::StopFn heuristics_stop = detail::stop_at(heuristics, t0);
+  PlanResult result = detail::plan_placed(start, goal_as_given, heuristics, placement, t0, &log);
   if (result.status != Status::failed || (stop && stop())) return answer(std::move(result));
   // 2. Other placements, each plan checked against the placement it states. Each greedy run is bounded by its
   // rounds and search expansions (greedy.cpp), so the retries are bounded without a time budget, which would make
   // answers depend on the machine's speed; out of time, no retries (their overlap votes alone take O(n² log n)).
   if (params.placement == Placement::as_given && start.module_count() <= kMarchLimit) {
     const auto since = Clock::now();
-    std::optional<PlanResult> marched = march(start, goal_as_given, params, result, t0);
+    std::optional<PlanResult> marched = march(start, goal_as_given, heuristics, result, t0);
     log.push_back({"march", marched && marched->status == Status::solved ? Status::solved : Status::failed,
                    marched ? marched->plan.moves.size() : 0, std::chrono::duration<double>(Clock::now() - since).count(),
                    marched ? marched->note : "no leg plan reached the goal"});
@@ -375,9 +384,9 @@ PlanResult plan(const graph::Configuration& start, const graph::Configuration& g
     std::size_t tried = 0;
     for (const graph::Placement& other : detail::overlap_placements(start, goal_as_given, retries + 1)) {
       if (other == placement) continue;
-      if (tried++ == retries || (stop && stop())) break;
+      if (tried++ == retries || (heuristics_stop && heuristics_stop())) break;
       std::vector<PlanAttempt> sub;
-      PlanResult again = detail::plan_placed(start, goal_as_given, params, other, t0, &sub);
+      PlanResult again = detail::plan_placed(start, goal_as_given, heuristics, other, t0, &sub);
       for (PlanAttempt& a : sub) {
         a.name += " (placement " + std::to_string(tried + 1) + ")";
         log.push_back(std::move(a));
