@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // One job into one result line. Each kind calls the library's own entry point (embedding::decide, planning::plan,
 // clustering::run_scenario, decision::run_pipeline, controller::run_mission) and the independent checkers; the
-// oracle kinds compare with the brute-force oracle of tests/support (linked, not copied) and proofs/.
+// oracle kinds compare with the brute-force oracles of proofs/ (embedding_oracle.hpp, plan_oracle.hpp).
 #include <sys/resource.h>
 
 #include <chrono>
@@ -20,17 +20,19 @@
 #include "mrs/clustering/scenario.hpp"
 #include "mrs/controller/mission.hpp"
 #include "mrs/core/error.hpp"
+#include "mrs/core/random.hpp"
 #include "mrs/decision/pipeline.hpp"
 #include "mrs/decision/scenario.hpp"
 #include "mrs/embedding/embed.hpp"
+#include "mrs/embedding/json.hpp"
 #include "mrs/graph/catalogue.hpp"
 #include "mrs/graph/configuration.hpp"
 #include "mrs/graph/generators.hpp"
 #include "mrs/graph/io.hpp"
 #include "mrs/planning/plan.hpp"
+#include "mrs/proofs/embedding_oracle.hpp"
 #include "mrs/proofs/embedding_witness.hpp"
 #include "mrs/proofs/plan_oracle.hpp"
-#include "mrs/test_support/embedding_oracle.hpp"
 
 namespace mrs::campaign {
 namespace {
@@ -38,18 +40,6 @@ namespace {
 using nlohmann::ordered_json;
 using graph::Design;
 using graph::ModuleId;
-
-// Random numbers whose sequence is fixed by the standard (std::mt19937_64), reduced by modulo: std::
-// distributions differ between standard libraries, and results must not.
-class Rng {
-public:
-  explicit Rng(std::uint64_t seed) : engine_(seed) {}
-  std::uint64_t next() { return engine_(); }
-  std::size_t below(std::size_t n) { return static_cast<std::size_t>(engine_() % n); }
-
-private:
-  std::mt19937_64 engine_;
-};
 
 // SplitMix64: independent seeds for case k of a job from the job's seed, so that each case reproduces alone.
 std::uint64_t mix(std::uint64_t seed, std::uint64_t k) {
@@ -103,25 +93,22 @@ Outcome run_embed(const Job& job) {
   p.fset_stop_after_candidates = get<bool>(job, k, "stop_after_candidates");
   p.necessary_conditions = get<bool>(job, k, "necessary_conditions");
   const embedding::EmbedResult r = embedding::decide(sub, super, p);
+  // The counters are fields of the library's one JSON form of a result (embedding/json.hpp), flattened; the
+  // witness is checked again here, independently of decide()'s own gate.
+  const ordered_json doc = embedding::to_json(sub, super, r);
+  const ordered_json& stats = doc.at("stats");
   Outcome o;
   o.answer = answer_json(r.answer);
   o.counters["sub_modules"] = sub.module_count();
   o.counters["super_modules"] = super.module_count();
-  o.counters["algorithm"] = embedding::to_string(r.algorithm);
-  o.counters["stage"] = embedding::to_string(r.stage);
-  o.counters["iterations"] = r.stats.iterations;
-  o.counters["messages"] = r.stats.messages;
-  o.counters["energy"] = r.stats.energy;
-  o.counters["nodes"] = r.stats.nodes;
-  o.counters["exact"] = r.exact;
-  bool verified = false;
-  if (r.witness) verified = proofs::check_embedding(sub, super, *r.witness).ok;
+  for (const char* key : {"algorithm", "stage"}) o.counters[key] = doc.at(key);
+  for (const char* key : {"iterations", "messages", "energy", "nodes"}) o.counters[key] = stats.at(key);
+  o.counters["exact"] = doc.at("exact");
+  const bool verified = r.witness && proofs::check_embedding(sub, super, *r.witness).ok;
   o.counters["verified"] = verified;
-  if (r.stats.fset) {
-    o.counters["candidates"] = r.stats.fset->candidates;
-    o.counters["first_candidate_succeeded"] = r.stats.fset->first_candidate_succeeded;
-    o.counters["training_messages"] = r.stats.fset->training_messages;
-    o.counters["formation_iterations"] = r.stats.fset->formation_iterations;
+  if (stats.contains("fset")) {
+    for (const char* key : {"candidates", "first_candidate_succeeded", "training_messages", "formation_iterations"})
+      o.counters[key] = stats.at("fset").at(key);
   }
   if (r.answer == embedding::Answer::yes && !verified) o.status = "error", o.error = "a witness the checker rejects";
   return o;
@@ -316,49 +303,37 @@ Outcome run_mission(const Job& job) {
 }
 
 // --- oracle campaigns ---
+// Every draw goes through core/random.hpp (rejection, not a biased modulo), so a seed means the same cases on
+// every standard library.
 
 const char* const kFunctionNames[] = {"grip", "sense", "wheel"};
 
-Design with_random_functions(const Design& d, Rng& rng, std::size_t functions, const char* name) {
+Design with_random_functions(const Design& d, std::mt19937_64& rng, std::size_t functions, const char* name) {
   std::vector<graph::Module> mods(d.modules().begin(), d.modules().end());
   for (auto& m : mods) {
     std::vector<std::string> names;
     for (std::size_t f = 0; f < functions; ++f)
-      if (rng.below(4) == 0) names.emplace_back(kFunctionNames[f]);
+      if (uniform_index(rng, 4) == 0) names.emplace_back(kFunctionNames[f]);
     m.functions = graph::FunctionSet(std::move(names));
   }
   std::vector<graph::Link> links(d.links().begin(), d.links().end());
   return Design::with_links(name, std::move(mods), std::move(links));
 }
 
-Design random_graph(std::size_t n, Rng& rng) {
+Design random_graph(std::size_t n, std::mt19937_64& rng) {
   std::vector<graph::Module> mods(n);
   for (std::size_t i = 0; i < n; ++i) mods[i].label = graph::ModuleLabel(std::uint64_t{i});
   std::vector<graph::Link> links;
   for (std::uint32_t i = 0; i < n; ++i)
     for (std::uint32_t j = i + 1; j < n; ++j)
-      if (rng.below(5) < 2) links.push_back({{i}, {j}});
+      if (uniform_index(rng, 5) < 2) links.push_back({{i}, {j}});
   return Design::with_links("graph", std::move(mods), std::move(links));
 }
 
-Design random_member(const std::string& family, std::size_t n, std::size_t max_degree, Rng& rng) {
-  if (family == "tree") return graph::random_tree(n, n <= 2 ? 2 : max_degree, rng.next());
-  if (family == "lattice") return graph::random_polycube(n, rng.next());
+Design random_member(const std::string& family, std::size_t n, std::size_t max_degree, std::mt19937_64& rng) {
+  if (family == "tree") return graph::random_tree(n, n <= 2 ? 2 : max_degree, rng());
+  if (family == "lattice") return graph::random_polycube(n, rng());
   return random_graph(n, rng);
-}
-
-// The oracle's plain form of a checked witness, paths in the order of sub.links().
-test_support::OracleEmbedding plain(const Design& sub, const proofs::EmbeddingWitness& w) {
-  test_support::OracleEmbedding e{w.image, {}};
-  for (const auto& link : sub.links()) {
-    std::vector<ModuleId> found;
-    for (const auto& p : w.paths) {
-      if (p.sub_a == link.a && p.sub_b == link.b) found = p.path;
-      if (p.sub_a == link.b && p.sub_b == link.a) found.assign(p.path.rbegin(), p.path.rend());
-    }
-    e.paths.push_back(std::move(found));
-  }
-  return e;
 }
 
 std::string slug(const std::string& id) {
@@ -389,16 +364,17 @@ Outcome run_oracle_embed(const Job& job, const JobContext& ctx) {
   std::uint64_t yes = 0, no = 0, disagreements = 0;
   ordered_json failing = ordered_json::array();
   for (std::uint64_t c = 0; c < cases; ++c) {
-    Rng rng(mix(seed, c));
-    const std::size_t n1 = 1 + rng.below(sub_max);
-    const std::size_t n2 = 1 + rng.below(super_max);
+    std::mt19937_64 rng(mix(seed, c));
+    const std::size_t n1 = 1 + uniform_index(rng, sub_max);
+    const std::size_t n2 = 1 + uniform_index(rng, super_max);
     const Design sub = with_random_functions(random_member(family, n1, 3, rng), rng, functions, "sub");
     const Design super = with_random_functions(random_member(family, n2, 4, rng), rng, functions, "super");
     p.seed = mix(seed, c) >> 1;
     const embedding::EmbedResult r = embedding::decide(sub, super, p);
-    const auto oracle = test_support::brute_force_embedding(sub, super);
+    const auto oracle = proofs::brute_force_embedding(sub, super);
     bool agree = r.answer != embedding::Answer::undecided && (r.answer == embedding::Answer::yes) == oracle.has_value();
-    if (r.witness && !test_support::embedding_violation(sub, super, plain(sub, *r.witness)).empty()) agree = false;
+    if (r.witness && !proofs::embedding_violation(sub, super, proofs::plain_embedding(sub, *r.witness)).empty())
+      agree = false;
     if (oracle.has_value()) ++yes; else ++no;
     if (!agree) {
       ++disagreements;
@@ -430,12 +406,12 @@ Outcome run_oracle_plan(const Job& job, const JobContext& ctx) {
   constexpr std::size_t kOracleStates = 200'000;
   ordered_json failing = ordered_json::array();
   for (std::uint64_t c = 0; c < cases; ++c) {
-    Rng rng(mix(seed, c));
-    const Design a = graph::random_polycube(modules, rng.next());
-    const Design b = graph::random_polycube(modules, rng.next());
+    std::mt19937_64 rng(mix(seed, c));
+    const Design a = graph::random_polycube(modules, rng());
+    const Design b = graph::random_polycube(modules, rng());
     const auto start = graph::Configuration::from_design(a);
     const auto goal = graph::Configuration::from_design(b);
-    p.seed = rng.next() >> 1;
+    p.seed = rng() >> 1;
     const planning::PlanResult r = planning::plan(start, goal, p);
     bool ok = true;
     if (r.status == planning::Status::solved) {

@@ -17,8 +17,8 @@
 #include "../../embedding/src/monomorphism.hpp"
 #include "mrs/embedding/embed.hpp"
 #include "mrs/graph/design.hpp"
+#include "mrs/proofs/embedding_oracle.hpp"
 #include "mrs/proofs/embedding_witness.hpp"
-#include "mrs/test_support/embedding_oracle.hpp"
 
 namespace {
 
@@ -73,39 +73,31 @@ mrs::graph::Design links(Bytes& in, std::vector<mrs::graph::Module> mods, const 
   std::abort();
 }
 
-mrs::proofs::EmbeddingWitness as_witness(const mrs::graph::Design& sub, const mrs::test_support::OracleEmbedding& e) {
-  mrs::proofs::EmbeddingWitness w;
-  w.image = e.image;
-  for (std::size_t k = 0; k < e.paths.size(); ++k) w.paths.push_back({sub.links()[k].a, sub.links()[k].b, e.paths[k]});
-  return w;
-}
-
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   Bytes in(data, size);
-  const std::size_t n1 = 1 + in.next() % mrs::test_support::kOracleMaxSub;
-  const std::size_t n2 = 1 + in.next() % mrs::test_support::kOracleMaxSuper;
+  const std::size_t n1 = 1 + in.next() % mrs::proofs::kOracleMaxSub;
+  const std::size_t n2 = 1 + in.next() % mrs::proofs::kOracleMaxSuper;
   auto sub_modules = modules(in, n1);
   auto super_modules = modules(in, n2);
   const auto sub = links(in, std::move(sub_modules), "sub");
   const auto super = links(in, std::move(super_modules), "super");
 
   const auto out = mrs::embedding::detail::exact_search(sub, super, {});
-  const auto oracle = mrs::test_support::brute_force_embedding(sub, super);
+  const auto oracle = mrs::proofs::brute_force_embedding(sub, super);
   if (out.answer == mrs::embedding::Answer::undecided) fail("undecided without limits: " + out.note);
   if ((out.answer == mrs::embedding::Answer::yes) != oracle.has_value())
     fail(std::string("search and oracle disagree; oracle says ") + (oracle ? "yes" : "no"));
   if (out.witness) {
     const auto check = mrs::proofs::check_embedding(sub, super, *out.witness);
     if (!check.ok) fail("checker rejects the search's witness: " + check.reason);
-    mrs::test_support::OracleEmbedding plain{out.witness->image, {}};
-    for (const auto& p : out.witness->paths) plain.paths.push_back(p.path);
-    const std::string violation = mrs::test_support::embedding_violation(sub, super, plain);
+    const auto plain = mrs::proofs::plain_embedding(sub, *out.witness);
+    const std::string violation = mrs::proofs::embedding_violation(sub, super, plain);
     if (!violation.empty()) fail("validator rejects the search's witness: " + violation);
   }
   if (oracle) {
-    const auto check = mrs::proofs::check_embedding(sub, super, as_witness(sub, *oracle));
+    const auto check = mrs::proofs::check_embedding(sub, super, mrs::proofs::as_witness(sub, *oracle));
     if (!check.ok) fail("checker rejects the oracle's witness: " + check.reason);
   }
   // The whole pipeline of `auto` (necessary conditions, monomorphism, exact search) answers as the oracle, and a

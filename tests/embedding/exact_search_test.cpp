@@ -6,9 +6,9 @@
 
 // exact_search is private to embedding/; the tests reach it through its header on purpose.
 #include "../../embedding/src/exact_search.hpp"
+#include "mrs/proofs/embedding_oracle.hpp"
 #include "mrs/proofs/embedding_witness.hpp"
 #include "mrs/test_support/classic_designs.hpp"
-#include "mrs/test_support/embedding_oracle.hpp"
 
 namespace {
 
@@ -18,22 +18,16 @@ using mrs::embedding::detail::ExactLimits;
 using mrs::embedding::detail::ExactOutcome;
 using mrs::graph::Design;
 namespace ts = mrs::test_support;
+namespace proofs = mrs::proofs;
 
-ts::OracleEmbedding plain(const mrs::proofs::EmbeddingWitness& w) {
-  ts::OracleEmbedding e;
-  e.image = w.image;
-  for (const auto& p : w.paths) e.paths.push_back(p.path);
-  return e;
-}
-
-// Runs the search and, for a yes, checks the witness with proofs/ and with the test-support validator.
+// Runs the search and, for a yes, checks the witness with proofs/ and with the oracle's validator.
 ExactOutcome solve(const Design& sub, const Design& super, ExactLimits limits = {}) {
   ExactOutcome out = exact_search(sub, super, limits);
   EXPECT_EQ(out.answer == Answer::yes, out.witness.has_value()) << out.note;
   if (out.witness) {
     const auto check = mrs::proofs::check_embedding(sub, super, *out.witness);
     EXPECT_TRUE(check.ok) << check.reason;
-    EXPECT_EQ(ts::embedding_violation(sub, super, plain(*out.witness)), "");
+    EXPECT_EQ(proofs::embedding_violation(sub, super, proofs::plain_embedding(sub, *out.witness)), "");
     for (std::size_t k = 0; k < out.witness->paths.size(); ++k) {
       EXPECT_EQ(out.witness->paths[k].sub_a, sub.links()[k].a);
       EXPECT_EQ(out.witness->paths[k].sub_b, sub.links()[k].b);

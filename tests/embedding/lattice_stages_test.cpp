@@ -19,9 +19,9 @@
 #include "mrs/graph/catalogue.hpp"
 #include "mrs/graph/generators.hpp"
 #include "mrs/graph/rotation.hpp"
+#include "mrs/proofs/embedding_oracle.hpp"
 #include "mrs/proofs/embedding_witness.hpp"
 #include "mrs/test_support/design_generators.hpp"
-#include "mrs/test_support/embedding_oracle.hpp"
 #include "mrs/test_support/lattice_families.hpp"
 
 namespace mrs::embedding {
@@ -31,13 +31,6 @@ using graph::Cell;
 using graph::Design;
 using graph::ModuleId;
 namespace ts = mrs::test_support;
-
-ts::OracleEmbedding plain(const proofs::EmbeddingWitness& w) {
-  ts::OracleEmbedding e;
-  e.image = w.image;
-  for (const auto& p : w.paths) e.paths.push_back(p.path);
-  return e;
-}
 
 /// A connected piece of `shape` of `k` modules grown from a random module, with random functions taken from
 /// the modules it sits on (a subset of each), rotated by `rotation` and shifted by `shift`.
@@ -76,9 +69,9 @@ EmbedResult run(const Design& sub, const Design& super, Algorithm a, double limi
   if (r.witness) {
     // No proofs::check_embedding here: decide() gates every yes through it on these same designs
     // (WitnessChecker.EveryYesFromDecideCarriesAWitnessTheCheckerAccepts tests the gate).
-    // The stages of issue 11 list the paths in the order of sub.links(), as the test-support validator wants.
+    // The stages of issue 11 list the paths in the order of sub.links(), as the oracle's validator wants.
     if (r.stage == Stage::placement || r.stage == Stage::monomorphism || r.stage == Stage::stretch) {
-      EXPECT_EQ(ts::embedding_violation(sub, super, plain(*r.witness)), "");
+      EXPECT_EQ(proofs::embedding_violation(sub, super, proofs::plain_embedding(sub, *r.witness)), "");
     }
   }
   return r;
@@ -267,7 +260,7 @@ TEST(Monomorphism, WithEqualSizesItsNoIsANo) {
     EmbedParams p;
     p.algorithm = Algorithm::monomorphism;
     const EmbedResult r = decide(sub, super, p);
-    const bool oracle = ts::brute_force_embedding(sub, super).has_value();
+    const bool oracle = proofs::brute_force_embedding(sub, super).has_value();
     ASSERT_NE(r.answer, Answer::undecided) << r.note;
     ASSERT_EQ(r.answer == Answer::yes, oracle) << r.note << "\n" << ts::describe(sub) << "\n" << ts::describe(super);
     (oracle ? yeses : noes) += 1;
@@ -325,7 +318,7 @@ TEST(Stretch, FindsEveryStretchedAndTurnedCopyOfASmallPolycube) {
     const auto out = detail::find_stretched_placement(sub, super, std::nullopt, 10'000'000);
     ASSERT_TRUE(out.witness) << out.note << "\n" << ts::describe(sub);
     ASSERT_TRUE(proofs::check_embedding(sub, super, *out.witness).ok);
-    ASSERT_EQ(ts::embedding_violation(sub, super, plain(*out.witness)), "");
+    ASSERT_EQ(proofs::embedding_violation(sub, super, proofs::plain_embedding(sub, *out.witness)), "");
   }
 }
 
@@ -338,7 +331,7 @@ TEST(Stretch, NeverFindsWhatTheOracleRejects) {
     const auto out = detail::find_stretched_placement(sub, super, std::nullopt, 10'000'000);
     if (!out.witness) continue;
     ++found;
-    ASSERT_TRUE(ts::brute_force_embedding(sub, super)) << ts::describe(sub) << "\n" << ts::describe(super);
+    ASSERT_TRUE(proofs::brute_force_embedding(sub, super)) << ts::describe(sub) << "\n" << ts::describe(super);
     ASSERT_TRUE(proofs::check_embedding(sub, super, *out.witness).ok);
   }
   EXPECT_GT(found, 100);
@@ -349,14 +342,14 @@ TEST(NecessaryConditions, EveryNoIsTrueAgainstTheTopologicalMinorOracle) {
   std::mt19937_64 rng(77);
   int noes = 0;
   for (int i = 0; i < 3000; ++i) {
-    const ts::DesignPair pair = ts::random_design_pair(rng, ts::kOracleMaxSub, ts::kOracleMaxSuper);
+    const ts::DesignPair pair = ts::random_design_pair(rng, proofs::kOracleMaxSub, proofs::kOracleMaxSuper);
     EmbedParams p;
     p.algorithm = Algorithm::placement;
     const EmbedResult r = decide(pair.sub, pair.super, p);
     if (r.answer != Answer::no) continue;
     ++noes;
     ASSERT_EQ(r.stage, Stage::necessary);
-    ASSERT_FALSE(ts::brute_force_embedding(pair.sub, pair.super)) << r.note << "\n" << pair;
+    ASSERT_FALSE(proofs::brute_force_embedding(pair.sub, pair.super)) << r.note << "\n" << pair;
   }
   std::printf("necessary-condition noes: %d of 3000\n", noes);
   EXPECT_GT(noes, 200);

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The complete search against the brute-force oracle of tests/support (SPEC §2, §9): same answer on every small
+// The complete search against the brute-force oracle of proofs/ (SPEC §2, §9): same answer on every small
 // pair, every yes witness accepted by proofs::check_embedding and by the independent validator, answers unchanged
 // by relabelling either design.
 #include <gtest/gtest.h>
@@ -9,10 +9,10 @@
 #include <random>
 
 #include "../../embedding/src/exact_search.hpp"
+#include "mrs/proofs/embedding_oracle.hpp"
 #include "mrs/proofs/embedding_witness.hpp"
 #include "mrs/test_support/classic_designs.hpp"
 #include "mrs/test_support/design_generators.hpp"
-#include "mrs/test_support/embedding_oracle.hpp"
 
 namespace {
 
@@ -20,32 +20,27 @@ using mrs::embedding::Answer;
 using mrs::embedding::detail::exact_search;
 using mrs::embedding::detail::ExactOutcome;
 namespace ts = mrs::test_support;
-
-ts::OracleEmbedding plain(const mrs::proofs::EmbeddingWitness& w) {
-  ts::OracleEmbedding e;
-  e.image = w.image;
-  for (const auto& p : w.paths) e.paths.push_back(p.path);
-  return e;
-}
+namespace proofs = mrs::proofs;
 
 // Empty when the search agrees with the oracle and its witness is valid; otherwise what went wrong. `embeds`
 // receives the oracle's answer.
 std::string disagreement(const ts::DesignPair& pair, bool* embeds = nullptr) {
   const ExactOutcome out = exact_search(pair.sub, pair.super, {});
-  const auto oracle = ts::brute_force_embedding(pair.sub, pair.super);
+  const auto oracle = proofs::brute_force_embedding(pair.sub, pair.super);
   if (embeds != nullptr) *embeds = oracle.has_value();
   if (out.answer == Answer::undecided) return "undecided without limits: " + out.note;
   if ((out.answer == Answer::yes) != oracle.has_value())
     return std::string("search says ") + (out.answer == Answer::yes ? "yes" : "no") + ", oracle says " +
            (oracle ? "yes" : "no") + " (" + out.note + ")";
   if (oracle) {
-    const std::string oracle_violation = ts::embedding_violation(pair.sub, pair.super, *oracle);
+    const std::string oracle_violation = proofs::embedding_violation(pair.sub, pair.super, *oracle);
     if (!oracle_violation.empty()) return "oracle witness invalid: " + oracle_violation;
   }
   if (out.witness) {
     const auto check = mrs::proofs::check_embedding(pair.sub, pair.super, *out.witness);
     if (!check.ok) return "checker rejects the witness: " + check.reason;
-    const std::string violation = ts::embedding_violation(pair.sub, pair.super, plain(*out.witness));
+    const std::string violation =
+        proofs::embedding_violation(pair.sub, pair.super, proofs::plain_embedding(pair.sub, *out.witness));
     if (!violation.empty()) return "validator rejects the witness: " + violation;
   }
   return {};
@@ -58,7 +53,7 @@ TEST(ExactSearchOracle, AgreesWithTheBruteForceOracleOnTenThousandSmallPairs) {
   int yes = 0;
   int failures = 0;
   for (int i = 0; i < kPairs && failures < 5; ++i) {
-    const ts::DesignPair pair = ts::random_design_pair(rng, ts::kOracleMaxSub, ts::kOracleMaxSuper);
+    const ts::DesignPair pair = ts::random_design_pair(rng, proofs::kOracleMaxSub, proofs::kOracleMaxSuper);
     bool embeds = false;
     const std::string problem = disagreement(pair, &embeds);
     yes += embeds ? 1 : 0;
@@ -75,7 +70,7 @@ TEST(ExactSearchOracle, AgreesWithTheBruteForceOracleOnTenThousandSmallPairs) {
 }
 
 RC_GTEST_PROP(ExactSearchOracle, AgreesWithTheOracleOnRandomPairs, ()) {
-  const auto pair = *ts::gen_design_pair(ts::kOracleMaxSub, ts::kOracleMaxSuper);
+  const auto pair = *ts::gen_design_pair(proofs::kOracleMaxSub, proofs::kOracleMaxSuper);
   const std::string problem = disagreement(pair);
   RC_ASSERT(problem == std::string{});
 }
@@ -98,35 +93,36 @@ RC_GTEST_PROP(ExactSearchOracle, EveryYesOnMediumPairsCarriesAWitnessTheCheckerA
   RC_ASSERT((out.answer == Answer::yes) == out.witness.has_value());
   if (out.witness) {
     RC_ASSERT(mrs::proofs::check_embedding(pair.sub, pair.super, *out.witness).ok);
-    RC_ASSERT(ts::embedding_violation(pair.sub, pair.super, plain(*out.witness)) == std::string{});
+    const auto plain = proofs::plain_embedding(pair.sub, *out.witness);
+    RC_ASSERT(proofs::embedding_violation(pair.sub, pair.super, plain) == std::string{});
   }
 }
 
 TEST(EmbeddingOracle, FindsAndRejectsTheClassicCases) {
-  EXPECT_TRUE(ts::brute_force_embedding(ts::complete_design(4), ts::grid_design(3, 2)).has_value() == false);
-  EXPECT_TRUE(ts::brute_force_embedding(ts::cycle_design(6), ts::grid_design(3, 2)).has_value());
-  EXPECT_FALSE(ts::brute_force_embedding(ts::star_design(3), ts::path_design(4)).has_value());
-  EXPECT_TRUE(ts::brute_force_embedding(ts::star_design(3), ts::complete_design(4)).has_value());
-  EXPECT_FALSE(ts::brute_force_embedding(ts::cycle_design(3), ts::path_design(6)).has_value());
+  EXPECT_TRUE(proofs::brute_force_embedding(ts::complete_design(4), ts::grid_design(3, 2)).has_value() == false);
+  EXPECT_TRUE(proofs::brute_force_embedding(ts::cycle_design(6), ts::grid_design(3, 2)).has_value());
+  EXPECT_FALSE(proofs::brute_force_embedding(ts::star_design(3), ts::path_design(4)).has_value());
+  EXPECT_TRUE(proofs::brute_force_embedding(ts::star_design(3), ts::complete_design(4)).has_value());
+  EXPECT_FALSE(proofs::brute_force_embedding(ts::cycle_design(3), ts::path_design(6)).has_value());
 }
 
 TEST(EmbeddingOracle, ValidatorRejectsEachKindOfBrokenWitness) {
   const auto sub = ts::cycle_design(3);
   const auto super = ts::with_functions(ts::cycle_design(5), {{"grip"}});
-  const auto good = ts::brute_force_embedding(sub, super);
+  const auto good = proofs::brute_force_embedding(sub, super);
   ASSERT_TRUE(good.has_value());
-  EXPECT_EQ(ts::embedding_violation(sub, super, *good), "");
+  EXPECT_EQ(proofs::embedding_violation(sub, super, *good), "");
 
   auto dropped = *good;
   dropped.paths.pop_back();
-  EXPECT_NE(ts::embedding_violation(sub, super, dropped), "");
+  EXPECT_NE(proofs::embedding_violation(sub, super, dropped), "");
 
   auto clash = *good;
   clash.image[1] = clash.image[0];
-  EXPECT_NE(ts::embedding_violation(sub, super, clash), "");
+  EXPECT_NE(proofs::embedding_violation(sub, super, clash), "");
 
   const auto picky = ts::with_functions(sub, {{}, {}, {"grip", "wheel"}});
-  EXPECT_NE(ts::embedding_violation(picky, super, *good), "");
+  EXPECT_NE(proofs::embedding_violation(picky, super, *good), "");
 
   auto broken_link = *good;  // a path jumping over a vertex uses a missing link
   for (auto& p : broken_link.paths) {
@@ -135,7 +131,7 @@ TEST(EmbeddingOracle, ValidatorRejectsEachKindOfBrokenWitness) {
       break;
     }
   }
-  EXPECT_NE(ts::embedding_violation(sub, super, broken_link), "");
+  EXPECT_NE(proofs::embedding_violation(sub, super, broken_link), "");
 }
 
 }  // namespace

@@ -12,9 +12,9 @@
 #include <sstream>
 
 #include "mrs/embedding/embed.hpp"
+#include "mrs/proofs/embedding_oracle.hpp"
 #include "mrs/proofs/embedding_witness.hpp"
 #include "mrs/test_support/design_generators.hpp"
-#include "mrs/test_support/embedding_oracle.hpp"
 #include "set_test_helpers.hpp"
 
 namespace mrs::embedding {
@@ -172,8 +172,8 @@ TEST(SetAgreement, TwoThousandFixedSeedTreePairsGiveOneAnswerAcrossAlgorithms) {
 
 TEST(SetAgreement, SetAgreesWithTheBruteForceOracleOnTinyTreePairs) {
   for (std::uint64_t seed = 0; seed < 1500; ++seed) {
-    const auto [sub, super] = tree_pair(seed * 104729 + 3, ts::kOracleMaxSub, ts::kOracleMaxSuper);
-    const bool oracle = ts::brute_force_embedding(sub, super).has_value();
+    const auto [sub, super] = tree_pair(seed * 104729 + 3, proofs::kOracleMaxSub, proofs::kOracleMaxSuper);
+    const bool oracle = proofs::brute_force_embedding(sub, super).has_value();
     const EmbedResult r = testing::run(sub, super, Algorithm::set, false, seed);
     ASSERT_EQ(r.answer, oracle ? Answer::yes : Answer::no) << show(sub, super, seed);
   }

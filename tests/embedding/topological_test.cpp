@@ -18,9 +18,9 @@
 #include "mrs/embedding/embed.hpp"
 #include "mrs/graph/algorithms.hpp"
 #include "mrs/graph/catalogue.hpp"
+#include "mrs/proofs/embedding_oracle.hpp"
 #include "mrs/proofs/embedding_witness.hpp"
 #include "mrs/test_support/design_generators.hpp"
-#include "mrs/test_support/embedding_oracle.hpp"
 #include "mrs/test_support/lattice_families.hpp"
 
 namespace mrs::embedding {
@@ -29,27 +29,21 @@ namespace {
 using graph::Design;
 namespace ts = mrs::test_support;
 
-ts::OracleEmbedding plain(const proofs::EmbeddingWitness& w) {
-  ts::OracleEmbedding e;
-  e.image = w.image;
-  for (const auto& p : w.paths) e.paths.push_back(p.path);
-  return e;
-}
-
 TEST(Topological, EveryYesIsAnEmbeddingAndItFindsMostOfThem) {
   std::mt19937_64 rng(1111);
   int oracle_yes = 0;
   int found = 0;
   for (int i = 0; i < 3000; ++i) {
-    const ts::DesignPair pair = ts::random_design_pair(rng, ts::kOracleMaxSub, ts::kOracleMaxSuper);
-    const bool yes = ts::brute_force_embedding(pair.sub, pair.super).has_value();
+    const ts::DesignPair pair = ts::random_design_pair(rng, proofs::kOracleMaxSub, proofs::kOracleMaxSuper);
+    const bool yes = proofs::brute_force_embedding(pair.sub, pair.super).has_value();
     oracle_yes += yes ? 1 : 0;
     const auto out = detail::find_topological_embedding(pair.sub, pair.super, {std::nullopt, 20'000, 7});
     if (!out.witness) continue;
     ++found;
     ASSERT_TRUE(yes) << pair;
     ASSERT_TRUE(proofs::check_embedding(pair.sub, pair.super, *out.witness).ok) << pair;
-    ASSERT_EQ(ts::embedding_violation(pair.sub, pair.super, plain(*out.witness)), "") << pair;
+    const auto plain = proofs::plain_embedding(pair.sub, *out.witness);
+    ASSERT_EQ(proofs::embedding_violation(pair.sub, pair.super, plain), "") << pair;
   }
   std::printf("topological search: %d found of %d oracle yes (3000 pairs)\n", found, oracle_yes);
   // Incomplete, but on tiny pairs with restarts it should miss few.
@@ -57,12 +51,12 @@ TEST(Topological, EveryYesIsAnEmbeddingAndItFindsMostOfThem) {
 }
 
 RC_GTEST_PROP(Topological, NeverClaimsWhatTheOracleRejects, ()) {
-  const ts::DesignPair pair = *ts::gen_design_pair(ts::kOracleMaxSub, ts::kOracleMaxSuper);
+  const ts::DesignPair pair = *ts::gen_design_pair(proofs::kOracleMaxSub, proofs::kOracleMaxSuper);
   const auto seed = *rc::gen::inRange<std::uint64_t>(1, 1000);
   const auto out = detail::find_topological_embedding(pair.sub, pair.super, {std::nullopt, 5'000, seed});
   if (out.witness) {
     RC_ASSERT(proofs::check_embedding(pair.sub, pair.super, *out.witness).ok);
-    RC_ASSERT(ts::brute_force_embedding(pair.sub, pair.super).has_value());
+    RC_ASSERT(proofs::brute_force_embedding(pair.sub, pair.super).has_value());
   }
 }
 
@@ -80,20 +74,20 @@ TEST(ExitCondition, EveryNoIsTrueAgainstTheTopologicalMinorOracle) {
   std::mt19937_64 rng(2222);
   int noes = 0;
   for (int i = 0; i < 4000; ++i) {
-    const ts::DesignPair pair = ts::random_design_pair(rng, ts::kOracleMaxSub, ts::kOracleMaxSuper);
+    const ts::DesignPair pair = ts::random_design_pair(rng, proofs::kOracleMaxSub, proofs::kOracleMaxSuper);
     const std::string why = detail::failed_exit_condition(pair.sub, pair.super);
     if (why.empty()) continue;
     ++noes;
-    ASSERT_FALSE(ts::brute_force_embedding(pair.sub, pair.super).has_value()) << why << "\n" << pair;
+    ASSERT_FALSE(proofs::brute_force_embedding(pair.sub, pair.super).has_value()) << why << "\n" << pair;
   }
   std::printf("exit-condition noes: %d of 4000\n", noes);
   EXPECT_GT(noes, 100);
 }
 
 RC_GTEST_PROP(ExitCondition, ItsNoIsANo, ()) {
-  const ts::DesignPair pair = *ts::gen_design_pair(ts::kOracleMaxSub, ts::kOracleMaxSuper);
+  const ts::DesignPair pair = *ts::gen_design_pair(proofs::kOracleMaxSub, proofs::kOracleMaxSuper);
   const std::string why = detail::failed_exit_condition(pair.sub, pair.super);
-  if (!why.empty()) RC_ASSERT_FALSE(ts::brute_force_embedding(pair.sub, pair.super).has_value());
+  if (!why.empty()) RC_ASSERT_FALSE(proofs::brute_force_embedding(pair.sub, pair.super).has_value());
 }
 
 TEST(ExitCondition, RefutesTheSmallMtranChairInTheLargerOne) {
@@ -113,8 +107,8 @@ TEST(ExitCondition, RefutesTheSmallMtranChairInTheLargerOne) {
 // b, and a random tree or small design with a's and b's. Sizes fit the brute-force oracle.
 ts::DesignPair rim_pair(std::mt19937_64& rng) {
   // Choices through core/random.hpp: the standard distributions differ between standard libraries.
-  const auto size2 = [](std::mt19937_64& r) { return mrs::uniform_size(r, 5, ts::kOracleMaxSuper - 1); };
-  const auto size1 = [](std::mt19937_64& r) { return mrs::uniform_size(r, 3, ts::kOracleMaxSub); };
+  const auto size2 = [](std::mt19937_64& r) { return mrs::uniform_size(r, 5, proofs::kOracleMaxSuper - 1); };
+  const auto size1 = [](std::mt19937_64& r) { return mrs::uniform_size(r, 3, proofs::kOracleMaxSub); };
   const auto label = [](std::mt19937_64& r) { return static_cast<int>(mrs::uniform_size(r, 0, 3)); };
   const auto below = [](std::mt19937_64& r, std::size_t n) {
     return static_cast<std::uint32_t>(mrs::uniform_index(r, n));
@@ -139,7 +133,7 @@ ts::DesignPair rim_pair(std::mt19937_64& rng) {
   }
   // Sometimes a pendant module (a leg) or a bump (a module beside a ring link), which an embedding may draw in
   // either face: the condition must stay sound whichever it picks.
-  for (int extra = 0; extra < 2 && modules.size() < ts::kOracleMaxSuper; ++extra) {
+  for (int extra = 0; extra < 2 && modules.size() < proofs::kOracleMaxSuper; ++extra) {
     const int kind = label(rng);
     if (kind >= 2) continue;
     const std::uint32_t a = below(rng, n2);
@@ -166,22 +160,22 @@ TEST(FaceOrder, EveryNoIsTrueAgainstTheTopologicalMinorOracle) {
   int noes = 0;
   int beyond_exit = 0;
   for (int i = 0; i < 12000; ++i) {
-    const ts::DesignPair pair = i % 8 == 0 ? ts::random_design_pair(rng, ts::kOracleMaxSub, ts::kOracleMaxSuper)
+    const ts::DesignPair pair = i % 8 == 0 ? ts::random_design_pair(rng, proofs::kOracleMaxSub, proofs::kOracleMaxSuper)
                                            : rim_pair(rng);
     const std::string why = detail::failed_face_order(pair.sub, pair.super);
     if (why.empty()) continue;
     ++noes;
     beyond_exit += detail::failed_exit_condition(pair.sub, pair.super).empty() ? 1 : 0;
-    ASSERT_FALSE(ts::brute_force_embedding(pair.sub, pair.super).has_value()) << why << "\n" << pair;
+    ASSERT_FALSE(proofs::brute_force_embedding(pair.sub, pair.super).has_value()) << why << "\n" << pair;
   }
   std::printf("face-order noes: %d of 12000 (%d that the exit condition does not give)\n", noes, beyond_exit);
   EXPECT_GT(noes, 20);
 }
 
 RC_GTEST_PROP(FaceOrder, ItsNoIsANo, ()) {
-  const ts::DesignPair pair = *ts::gen_design_pair(ts::kOracleMaxSub, ts::kOracleMaxSuper);
+  const ts::DesignPair pair = *ts::gen_design_pair(proofs::kOracleMaxSub, proofs::kOracleMaxSuper);
   const std::string why = detail::failed_face_order(pair.sub, pair.super);
-  if (!why.empty()) RC_ASSERT_FALSE(ts::brute_force_embedding(pair.sub, pair.super).has_value());
+  if (!why.empty()) RC_ASSERT_FALSE(proofs::brute_force_embedding(pair.sub, pair.super).has_value());
 }
 
 TEST(FaceOrder, RefutesTheCrossKindPairsOfTheDemo) {

@@ -8,12 +8,12 @@
 
 #include <iostream>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 
 #include "mrs/core/error.hpp"
 #include "mrs/embedding/embed.hpp"
+#include "mrs/embedding/json.hpp"
 #include "mrs/graph/io.hpp"
 #include "options.hpp"
 #include "registry.hpp"
@@ -33,58 +33,6 @@ struct EmbedOptions {
   bool stop_after_candidates = false;
   bool json = false;
 };
-
-// Ids as given in the files: a number stays a number, a string a string.
-nlohmann::ordered_json to_json(const mrs::graph::ModuleLabel& label) {
-  return label.is_number() ? nlohmann::ordered_json(label.number()) : nlohmann::ordered_json(label.text());
-}
-
-nlohmann::ordered_json to_json(const mrs::graph::Design& sub, const mrs::graph::Design& super,
-                               const mrs::embedding::EmbedResult& r) {
-  nlohmann::ordered_json out;
-  out["embeds"] = r.answer == Answer::yes ? nlohmann::ordered_json(true)
-                  : r.answer == Answer::no ? nlohmann::ordered_json(false)
-                                           : nlohmann::ordered_json(nullptr);
-  out["algorithm"] = mrs::embedding::to_string(r.algorithm);
-  out["stage"] = mrs::embedding::to_string(r.stage);
-  nlohmann::ordered_json mapping = nlohmann::ordered_json::array();
-  nlohmann::ordered_json paths = nlohmann::ordered_json::array();
-  if (r.witness) {
-    for (std::size_t i = 0; i < r.witness->image.size(); ++i) {
-      mapping.push_back({to_json(sub.modules()[i].label), to_json(super.module(r.witness->image[i]).label)});
-    }
-    for (const auto& lp : r.witness->paths) {
-      nlohmann::ordered_json along = nlohmann::ordered_json::array();
-      for (const auto v : lp.path) along.push_back(to_json(super.module(v).label));
-      paths.push_back({to_json(sub.module(lp.sub_a).label), to_json(sub.module(lp.sub_b).label), along});
-    }
-  }
-  out["mapping"] = mapping;
-  out["paths"] = paths;
-  out["verified"] = r.witness.has_value();  // decide() returns a witness only after the checker accepted it
-  out["stats"] = {{"iterations", r.stats.iterations},
-                  {"messages", r.stats.messages},
-                  {"energy", r.stats.energy},
-                  {"seconds", r.stats.seconds},
-                  {"nodes", r.stats.nodes},
-                  {"placement_trials", r.stats.placement_trials},
-                  {"stage", mrs::embedding::to_string(r.stage)}};
-  if (const auto& f = r.stats.fset) {
-    out["stats"]["fset"] = {{"sample", f->sample},
-                            {"training_sub_modules", f->training_sub_modules},
-                            {"training_super_modules", f->training_super_modules},
-                            {"training_messages", f->training_messages},
-                            {"training_seconds", f->training_seconds},
-                            {"candidates", f->candidates},
-                            {"first_candidate_succeeded", f->first_candidate_succeeded},
-                            {"formation_iterations", f->formation_iterations},
-                            {"formation_messages", f->formation_messages},
-                            {"formation_seconds", f->formation_seconds}};
-  }
-  out["exact"] = r.exact;
-  out["note"] = r.note;
-  return out;
-}
 
 void print_text(const mrs::graph::Design& sub, const mrs::graph::Design& super, const mrs::embedding::EmbedResult& r) {
   const std::string verdict = r.answer == Answer::yes ? "yes" : r.answer == Answer::no ? "no" : "undecided";
@@ -162,7 +110,7 @@ const mrs::cli::CommandRegistrar kEmbed{"embed", 30, [](CLI::App& app) {
     params.fset_stop_after_candidates = options->stop_after_candidates;
     const mrs::embedding::EmbedResult result = mrs::embedding::decide(sub_design, super_design, params);
     if (options->json) {
-      std::cout << to_json(sub_design, super_design, result).dump(2) << '\n';
+      std::cout << mrs::embedding::to_json(sub_design, super_design, result).dump(2) << '\n';
     } else {
       print_text(sub_design, super_design, result);
     }

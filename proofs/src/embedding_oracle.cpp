@@ -1,13 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Deliberately plain: enumerate, then check. Nothing here is shared with the solvers or the checker.
-#include "mrs/test_support/embedding_oracle.hpp"
+// Deliberately plain: enumerate, then check. Nothing here is shared with the solvers or with check_embedding.
+#include "mrs/proofs/embedding_oracle.hpp"
 
 #include <algorithm>
 #include <cstdint>
 
 #include "mrs/core/assert.hpp"
 
-namespace mrs::test_support {
+namespace mrs::proofs {
 namespace {
 
 using graph::Design;
@@ -154,4 +154,26 @@ std::string embedding_violation(const Design& sub, const Design& super, const Or
   return {};
 }
 
-}  // namespace mrs::test_support
+OracleEmbedding plain_embedding(const Design& sub, const EmbeddingWitness& witness) {
+  OracleEmbedding e{witness.image, {}};
+  for (const auto& link : sub.links()) {
+    std::vector<ModuleId> found;
+    for (const auto& p : witness.paths) {
+      if (p.sub_a == link.a && p.sub_b == link.b) found = p.path;
+      if (p.sub_a == link.b && p.sub_b == link.a) found.assign(p.path.rbegin(), p.path.rend());
+    }
+    e.paths.push_back(std::move(found));
+  }
+  return e;
+}
+
+EmbeddingWitness as_witness(const Design& sub, const OracleEmbedding& embedding) {
+  const auto links = sub.links();
+  MRS_ASSERT(embedding.paths.size() == links.size(), "as_witness: one path per link");
+  EmbeddingWitness w;
+  w.image = embedding.image;
+  for (std::size_t k = 0; k < links.size(); ++k) w.paths.push_back({links[k].a, links[k].b, embedding.paths[k]});
+  return w;
+}
+
+}  // namespace mrs::proofs

@@ -2,16 +2,18 @@
 #pragma once
 /// \file
 /// A brute-force decision of labelled topological-minor containment (SPEC §2) on tiny designs, and a plain
-/// validator of embeddings. Both are written from the definition alone and share no code with embedding/ or
-/// proofs/, so that tests can compare the solvers and the checker against them.
+/// validator of embeddings, for tests, fuzz targets and oracle campaigns (as plan_oracle.hpp is for plans). Both are
+/// written from the definition alone and share no code with embedding/ or with check_embedding, so that the
+/// solvers and the checker can each be compared against them.
 
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "mrs/graph/design.hpp"
+#include "mrs/proofs/embedding_witness.hpp"
 
-namespace mrs::test_support {
+namespace mrs::proofs {
 
 /// An embedding in plain form: image[i] = h(module i of the sub-design); paths[k] is the super-design path of
 /// sub.links()[k], from h(a) to h(b), both ends included.
@@ -35,4 +37,12 @@ inline constexpr std::size_t kOracleMaxSuper = 8;
 [[nodiscard]] std::string embedding_violation(const graph::Design& sub, const graph::Design& super,
                                               const OracleEmbedding& embedding);
 
-}  // namespace mrs::test_support
+/// The plain form of a witness: paths in the order of sub.links(), each from h(a) to h(b) (a path the witness
+/// gives from the other end is reversed; a link without one gets an empty path, which embedding_violation
+/// rejects). O(|links of sub| · |paths of witness| + total path length).
+[[nodiscard]] OracleEmbedding plain_embedding(const graph::Design& sub, const EmbeddingWitness& witness);
+
+/// The witness form of a plain embedding, path k carrying sub.links()[k]. Precondition: one path per link.
+[[nodiscard]] EmbeddingWitness as_witness(const graph::Design& sub, const OracleEmbedding& embedding);
+
+}  // namespace mrs::proofs
