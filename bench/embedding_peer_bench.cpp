@@ -81,7 +81,7 @@ BENCHMARK(Vf2SubgraphMono)->Arg(10)->Arg(20)->Arg(40)->Arg(80)->Unit(benchmark::
 
 void ExactSearch(benchmark::State& state) {
   const auto pairs = batch(static_cast<std::size_t>(state.range(0)));
-  mrs::embedding::detail::ExactLimits limits;
+  mrs::embedding::detail::StageLimits limits;
   limits.node_limit = 1'000'000;
   int yes = 0;
   int undecided = 0;
@@ -94,7 +94,7 @@ void ExactSearch(benchmark::State& state) {
       const auto out = mrs::embedding::detail::exact_search(p.sub, p.super, limits);
       yes += out.answer == mrs::embedding::Answer::yes ? 1 : 0;
       undecided += out.answer == mrs::embedding::Answer::undecided ? 1 : 0;
-      nodes += out.nodes;
+      nodes += out.stats.nodes;
     }
   }
   state.SetItemsProcessed(state.iterations() * kBatch);

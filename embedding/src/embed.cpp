@@ -22,6 +22,7 @@
 #include "mrs/core/assert.hpp"
 #include "mrs/core/error.hpp"
 #include "mrs/graph/algorithms.hpp"
+#include "stage.hpp"
 #include "tree_set.hpp"
 
 namespace mrs::embedding {
@@ -204,215 +205,153 @@ std::string failed_necessary_condition(const graph::Design& sub, const graph::De
   return {};
 }
 
-struct Route {
-  Answer answer = Answer::undecided;
-  Algorithm algorithm = Algorithm::automatic;
-  std::optional<proofs::EmbeddingWitness> witness;
-  std::uint64_t iterations = 0;
-  std::uint64_t messages = 0;
-  std::uint64_t nodes = 0;
-  std::string note;
-  Stage stage = Stage::empty;
-  std::uint64_t placement_trials = 0;
-  std::optional<FsetStageStats> fset = std::nullopt;
-  bool exact = true;
-};
+using detail::StageLimits;
+using detail::StageOutcome;
+using OptionalDeadline = std::optional<Clock::time_point>;
 
-Route from_tree(detail::TreeOutcome&& t, Algorithm algorithm) {
-  Route route{t.answer,   algorithm, std::move(t.witness), t.iterations, t.messages, 0, std::move(t.note),
-              algorithm == Algorithm::set ? Stage::set : Stage::set_rootings};
-  route.fset = t.fset;
-  route.exact = t.exact;
-  return route;
+/// The limits of one stage: decide()'s deadline (or a share of it), the stage's node limit, the seed and the tree
+/// algorithms' memory limit.
+StageLimits limits_of(const EmbedParams& p, OptionalDeadline deadline, std::uint64_t node_limit) {
+  return StageLimits{deadline, node_limit, p.seed, p.table_memory_limit_bytes};
 }
 
-Route run_tree(const graph::Design& sub, const graph::Design& super, Algorithm algorithm, const EmbedParams& p,
-               const detail::TreeLimits& limits) {
+/// The algorithm a result names: the one asked for, except that `exact` on two trees names SET, which it runs,
+/// and `auto` names the stage of its pipeline that answered ("auto" itself for the empty design, a necessary
+/// condition, a rooted tree variant and the topological search).
+Algorithm answering_algorithm(Algorithm asked, Stage stage) {
+  if (asked == Algorithm::exact && stage == Stage::set) return Algorithm::set;
+  if (asked != Algorithm::automatic) return asked;
+  switch (stage) {
+    case Stage::set: return Algorithm::set;
+    case Stage::spanning: return Algorithm::spanning;
+    case Stage::placement: return Algorithm::placement;
+    case Stage::monomorphism: return Algorithm::monomorphism;
+    case Stage::stretch: return Algorithm::stretch;
+    case Stage::exact: return Algorithm::exact;
+    case Stage::empty:
+    case Stage::necessary:
+    case Stage::set_rootings:
+    case Stage::topological: return Algorithm::automatic;
+  }
+  return Algorithm::automatic;
+}
+
+StageOutcome run_tree(const graph::Design& sub, const graph::Design& super, Algorithm algorithm, const EmbedParams& p,
+                      const StageLimits& limits) {
   switch (algorithm) {
     case Algorithm::set_naive:
-      return from_tree(detail::set_rootings(sub, super, detail::RootOrder::random, p.ts_percent, p.seed, limits),
-                       algorithm);
+      return detail::set_rootings(sub, super, detail::RootOrder::random, p.ts_percent, limits);
     case Algorithm::fset:
-      return from_tree(
-          detail::fset_two_stage(sub, super, p.ts_percent, p.seed, p.fset_stop_after_candidates, limits), algorithm);
+      return detail::fset_two_stage(sub, super, p.ts_percent, p.fset_stop_after_candidates, limits);
     case Algorithm::fset_uniform:
-      return from_tree(
-          detail::set_rootings(sub, super, detail::RootOrder::fset_sample, p.ts_percent, p.seed, limits), algorithm);
+      return detail::set_rootings(sub, super, detail::RootOrder::fset_sample, p.ts_percent, limits);
     case Algorithm::fset_ranked:
-      return from_tree(detail::set_rootings(sub, super, detail::RootOrder::ranked, p.ts_percent, p.seed, limits),
-                       algorithm);
+      return detail::set_rootings(sub, super, detail::RootOrder::ranked, p.ts_percent, limits);
     default:
-      return from_tree(detail::set_two_pass(sub, super, limits), Algorithm::set);
+      return detail::set_two_pass(sub, super, limits);
   }
-}
-
-Route run_exact(const graph::Design& sub, const graph::Design& super, const EmbedParams& p,
-                std::optional<Clock::time_point> deadline) {
-  detail::ExactOutcome e = detail::exact_search(sub, super, detail::ExactLimits{deadline, p.node_limit});
-  return Route{e.answer, Algorithm::exact, std::move(e.witness), 0, 0, e.nodes, std::move(e.note), Stage::exact};
-}
-
-/// The placement stage: yes with a witness, or undecided (no placement is not a no).
-Route run_placement(const graph::Design& sub, const graph::Design& super, std::optional<Clock::time_point> deadline) {
-  Route route;
-  route.algorithm = Algorithm::placement;
-  route.stage = Stage::placement;
-  if (!detail::placement_applies(sub, super)) {
-    route.note = "placement needs a cell on every module of both designs";
-    return route;
-  }
-  detail::PlacementOutcome out = detail::find_placement(sub, super, deadline);
-  route.placement_trials = out.trials;
-  route.note = std::move(out.note);
-  if (out.witness) {
-    route.answer = Answer::yes;
-    route.witness = std::move(out.witness);
-  }
-  return route;
-}
-
-/// The stretched-placement stage: yes with a witness, or undecided.
-Route run_stretch(const graph::Design& sub, const graph::Design& super, std::uint64_t node_limit,
-                  std::optional<Clock::time_point> deadline) {
-  Route route;
-  route.algorithm = Algorithm::stretch;
-  route.stage = Stage::stretch;
-  detail::StretchOutcome out = detail::find_stretched_placement(sub, super, deadline, node_limit);
-  route.nodes = out.nodes;
-  route.note = std::move(out.note);
-  if (out.witness) {
-    route.answer = Answer::yes;
-    route.witness = std::move(out.witness);
-  }
-  return route;
-}
-
-/// The topological search: yes with a witness, or undecided (it is incomplete, so it never says no).
-Route run_topological(const graph::Design& sub, const graph::Design& super, std::uint64_t node_limit,
-                      std::uint64_t seed, std::optional<Clock::time_point> deadline) {
-  Route route;
-  route.algorithm = Algorithm::automatic;
-  route.stage = Stage::topological;
-  detail::TopologicalOutcome out = detail::find_topological_embedding(sub, super, {deadline, node_limit, seed});
-  route.nodes = out.nodes;
-  route.note = std::move(out.note);
-  if (out.witness) {
-    route.answer = Answer::yes;
-    route.witness = std::move(out.witness);
-  }
-  return route;
 }
 
 /// A deadline `fraction` of the way from now to `deadline` (none stays none).
-std::optional<Clock::time_point> share_of(std::optional<Clock::time_point> deadline, double fraction) {
+OptionalDeadline share_of(OptionalDeadline deadline, double fraction) {
   if (!deadline) return deadline;
   const Clock::time_point now = Clock::now();
   if (*deadline <= now) return now;
   return now + std::chrono::duration_cast<Clock::duration>((*deadline - now) * fraction);
 }
 
-/// The monomorphism stage: yes with a witness, or undecided ("no monomorphism" is not a no for embedding, except
-/// when both designs have as many modules).
-Route run_monomorphism(const graph::Design& sub, const graph::Design& super, std::uint64_t node_limit,
-                       std::uint64_t seed, std::optional<Clock::time_point> deadline) {
-  Route route;
-  route.algorithm = Algorithm::monomorphism;
-  route.stage = Stage::monomorphism;
-  detail::MonomorphismOutcome out = detail::find_monomorphism(sub, super, {deadline, node_limit, seed});
-  route.nodes = out.nodes;
-  route.note = std::move(out.note);
-  if (out.result == detail::MonomorphismResult::found) {
-    route.answer = Answer::yes;
-    route.witness = std::move(out.witness);
-  } else if (out.result == detail::MonomorphismResult::none) {
-    if (sub.module_count() == super.module_count()) {
-      // h is then a bijection: every super module is an image, no path has an interior, so every link maps to
-      // one link and an embedding is exactly a monomorphism. Its absence is a complete no.
-      route.answer = Answer::no;
-      route.note += "; with as many sub as super modules every path has length 1, so this is a no";
-    } else {
-      route.note += "; a link may still map to a longer path, so this is not a no";
-    }
+/// The monomorphism stage in embedding's terms: yes with a witness, or undecided ("no monomorphism" is not a no
+/// for embedding, except when both designs have as many modules).
+StageOutcome run_monomorphism(const graph::Design& sub, const graph::Design& super, const StageLimits& limits) {
+  StageOutcome out = detail::find_monomorphism(sub, super, limits);
+  if (out.answer != Answer::no) return out;
+  if (sub.module_count() == super.module_count()) {
+    // h is then a bijection: every super module is an image, no path has an interior, so every link maps to
+    // one link and an embedding is exactly a monomorphism. Its absence is a complete no.
+    out.note += "; with as many sub as super modules every path has length 1, so this is a no";
+  } else {
+    out.answer = Answer::undecided;
+    out.note += "; a link may still map to a longer path, so this is not a no";
   }
-  return route;
+  return out;
 }
 
 /// SET on up to `spanning_trees` random spanning trees of a connected, cyclic S2. Only a yes is kept; otherwise
-/// the route is undecided (a no on a spanning tree says nothing about S2). Work is summed over the trees.
-Route run_spanning(const graph::Design& sub, const graph::Design& super, const EmbedParams& p,
-                   std::optional<Clock::time_point> deadline) {
-  Route route;
-  route.algorithm = Algorithm::spanning;
-  route.stage = Stage::spanning;
+/// the outcome is undecided (a no on a spanning tree says nothing about S2). Work is summed over the trees.
+StageOutcome run_spanning(const graph::Design& sub, const graph::Design& super, const EmbedParams& p,
+                          OptionalDeadline deadline) {
+  StageOutcome out;
+  out.stage = Stage::spanning;
   for (std::size_t i = 0; i < p.spanning_trees; ++i) {
     if (deadline && Clock::now() >= *deadline) {
-      route.note = "time limit reached after " + std::to_string(i) + " spanning trees";
-      return route;
+      out.note = "time limit reached after " + std::to_string(i) + " spanning trees";
+      return out;
     }
     const graph::Design tree = graph::random_spanning_tree(super, p.seed + i);
-    detail::TreeOutcome t = detail::set_two_pass(sub, tree, detail::TreeLimits{deadline, p.table_memory_limit_bytes});
-    route.iterations += t.iterations;
-    route.messages += t.messages;
+    StageOutcome t = detail::set_two_pass(sub, tree, limits_of(p, deadline, p.node_limit));
+    detail::add_work(out.stats, t.stats);
     if (t.answer == Answer::yes) {
-      route.answer = Answer::yes;
-      route.witness = std::move(t.witness);
-      route.note = "SET found an embedding into random spanning tree " + std::to_string(i + 1) + " of " +
-                   std::to_string(p.spanning_trees);
-      return route;
+      out.answer = Answer::yes;
+      out.witness = std::move(t.witness);
+      out.note = "SET found an embedding into random spanning tree " + std::to_string(i + 1) + " of " +
+                 std::to_string(p.spanning_trees);
+      return out;
     }
   }
-  route.note = "no embedding into " + std::to_string(p.spanning_trees) +
-               " random spanning trees; a no on a spanning tree is not a no for the super-design";
-  return route;
+  out.note = "no embedding into " + std::to_string(p.spanning_trees) +
+             " random spanning trees; a no on a spanning tree is not a no for the super-design";
+  return out;
 }
 
+/// A complete no from a necessary condition that failed for `why`.
+StageOutcome necessary_no(const std::string& why) {
+  StageOutcome out;
+  out.answer = Answer::no;
+  out.stage = Stage::necessary;
+  out.note = "necessary condition failed: " + why;
+  return out;
+}
 
 // Pairs with |M1|·|M2| up to this go to the complete search (with kTinyExactNodes) before the topological search.
 constexpr std::size_t kTinyPair = 144;
 constexpr std::uint64_t kTinyExactNodes = 200'000;
 
 /// `automatic` on a pair that is not two trees (SPEC §2, "Lattice designs"): the cheap complete stages first, each
-/// yes a certificate, then the topological search; one deadline for all. The note lists what each stage said.
-Route run_pipeline(const graph::Design& sub, const graph::Design& super, bool sub_tree, const EmbedParams& p,
-                   std::optional<Clock::time_point> deadline) {
+/// yes a certificate, then the topological search; one deadline for all. The note lists what each stage said, and
+/// the work of every stage that ran is summed into the answer's.
+StageOutcome run_pipeline(const graph::Design& sub, const graph::Design& super, bool sub_tree, const EmbedParams& p,
+                          OptionalDeadline deadline) {
   std::string notes;
-  std::uint64_t iterations = 0;
-  std::uint64_t messages = 0;
-  std::uint64_t nodes = 0;
-  std::uint64_t trials = 0;
-  const auto finish = [&](Route&& r) {
-    r.iterations += iterations;
-    r.messages += messages;
-    r.nodes += nodes;
-    r.placement_trials += trials;
+  EmbedStats work;
+  const auto finish = [&](StageOutcome&& r) {
+    detail::add_work(r.stats, work);
     r.note = notes + r.note;
     return std::move(r);
   };
-  const auto remember = [&](const Route& r, const char* what) {
-    iterations += r.iterations;
-    messages += r.messages;
-    nodes += r.nodes;
-    trials += r.placement_trials;
+  const auto remember = [&](const StageOutcome& r, const char* what) {
+    detail::add_work(work, r.stats);
     notes += std::string(what) + ": " + r.note + "; ";
   };
   if (detail::placement_applies(sub, super)) {
-    Route placed = run_placement(sub, super, deadline);
+    StageOutcome placed = detail::find_placement(sub, super, limits_of(p, deadline, p.node_limit));
     if (placed.answer == Answer::yes) return finish(std::move(placed));
     remember(placed, "placement");
   }
   if (sub_tree && graph::is_connected(super)) {
-    Route spanning = run_spanning(sub, super, p, deadline);
+    StageOutcome spanning = run_spanning(sub, super, p, deadline);
     if (spanning.answer == Answer::yes) return finish(std::move(spanning));
     remember(spanning, "spanning");
   }
   {
     // A third of the remaining time at most, so that the later stages keep their share.
-    Route mono = run_monomorphism(sub, super, p.monomorphism_node_limit, p.seed, share_of(deadline, 1.0 / 3.0));
+    StageOutcome mono =
+        run_monomorphism(sub, super, limits_of(p, share_of(deadline, 1.0 / 3.0), p.monomorphism_node_limit));
     if (mono.answer != Answer::undecided) return finish(std::move(mono));
     remember(mono, "monomorphism");
   }
   if (detail::placement_applies(sub, super)) {
-    Route stretched = run_stretch(sub, super, p.stretch_node_limit, share_of(deadline, 0.5));
+    StageOutcome stretched =
+        detail::find_stretched_placement(sub, super, limits_of(p, share_of(deadline, 0.5), p.stretch_node_limit));
     if (stretched.answer == Answer::yes) return finish(std::move(stretched));
     remember(stretched, "stretch");
   }
@@ -423,31 +362,80 @@ Route run_pipeline(const graph::Design& sub, const graph::Design& super, bool su
     std::string why = detail::failed_exit_condition(sub, super);
     // Function modules on the rim of a planar super in an order the sub cannot be drawn in (face_order.cpp).
     if (why.empty()) why = detail::failed_face_order(sub, super);
-    if (!why.empty()) {
-      Route no;
-      no.answer = Answer::no;
-      no.algorithm = Algorithm::automatic;
-      no.stage = Stage::necessary;
-      no.note = "necessary condition failed: " + why;
-      return finish(std::move(no));
-    }
+    if (!why.empty()) return finish(necessary_no(why));
   }
   if (sub.module_count() * super.module_count() <= kTinyPair) {
     // Tiny pairs: the complete search decides them in a few thousand nodes, where the topological search, which
     // cannot say no, would spend its whole node limit on a no (0.5 s on a 6-into-7 pair, 20 s under the fuzzer).
-    detail::ExactOutcome e = detail::exact_search(sub, super, detail::ExactLimits{deadline, kTinyExactNodes});
-    if (e.answer != Answer::undecided) {
-      return finish(Route{e.answer, Algorithm::exact, std::move(e.witness), 0, 0, e.nodes, std::move(e.note), Stage::exact});
-    }
-    nodes += e.nodes;
+    StageOutcome e = detail::exact_search(sub, super, limits_of(p, deadline, kTinyExactNodes));
+    if (e.answer != Answer::undecided) return finish(std::move(e));
+    work.nodes += e.stats.nodes;  // undecided at its node limit: only its work is kept
   }
   {
     // Nine tenths of the time left: the complete search after it mainly refutes small pairs quickly.
-    Route topo = run_topological(sub, super, p.topological_node_limit, p.seed, share_of(deadline, 0.9));
+    StageOutcome topo =
+        detail::find_topological_embedding(sub, super, limits_of(p, share_of(deadline, 0.9), p.topological_node_limit));
     if (topo.answer == Answer::yes) return finish(std::move(topo));
     remember(topo, "topological");
   }
-  return finish(run_exact(sub, super, p, deadline));
+  return finish(detail::exact_search(sub, super, limits_of(p, deadline, p.node_limit)));
+}
+
+/// `--algorithm spanning`: sound only with a tree sub (SPEC §2), exact when the super is a tree too.
+StageOutcome run_spanning_algorithm(const graph::Design& sub, const graph::Design& super, const EmbedParams& p,
+                                    OptionalDeadline deadline, bool sub_tree, bool super_tree) {
+  if (sub_tree && super_tree) {
+    StageOutcome out = run_tree(sub, super, Algorithm::set, p, limits_of(p, deadline, p.node_limit));
+    out.note = "the super-design is its own spanning tree, so SET's answer is exact";
+    return out;
+  }
+  if (sub_tree && graph::is_connected(super)) return run_spanning(sub, super, p, deadline);
+  StageOutcome out;
+  out.stage = Stage::spanning;
+  out.note = !sub_tree ? "the sub-design is not a tree, so no answer on spanning trees of the super-design is sound"
+                       : "the super-design is not connected and has no spanning tree";
+  return out;
+}
+
+/// The algorithm asked for, on a non-empty sub that passed the necessary conditions.
+StageOutcome run_algorithm(const graph::Design& sub, const graph::Design& super, const EmbedParams& p,
+                           OptionalDeadline deadline, bool sub_tree, bool super_tree) {
+  const StageLimits limits = limits_of(p, deadline, p.node_limit);
+  const auto with_note = [](StageOutcome&& out, const std::string& note) {
+    out.note = note + (out.note.empty() ? "" : "; " + out.note);
+    return std::move(out);
+  };
+  switch (p.algorithm) {
+    case Algorithm::set:
+    case Algorithm::set_naive:
+    case Algorithm::fset:
+    case Algorithm::fset_uniform:
+    case Algorithm::fset_ranked:
+      return run_tree(sub, super, p.algorithm, p, limits);
+    case Algorithm::exact:
+      // The general search is exponential where SET is polynomial and exact on trees: same question, so SET.
+      if (sub_tree && super_tree) {
+        return with_note(run_tree(sub, super, Algorithm::set, p, limits),
+                         "--algorithm exact on two trees: routed to exact SET (same answer, polynomial)");
+      }
+      return detail::exact_search(sub, super, limits);
+    case Algorithm::placement:
+      return detail::find_placement(sub, super, limits);
+    case Algorithm::monomorphism:
+      return run_monomorphism(sub, super, limits);
+    case Algorithm::stretch:
+      return detail::find_stretched_placement(sub, super, limits);
+    case Algorithm::topological:
+      return detail::find_topological_embedding(sub, super, limits_of(p, deadline, p.topological_node_limit));
+    case Algorithm::spanning:
+      return run_spanning_algorithm(sub, super, p, deadline, sub_tree, super_tree);
+    case Algorithm::automatic:
+      if (sub_tree && super_tree) {
+        return with_note(run_tree(sub, super, Algorithm::set, p, limits), "both designs are trees: exact SET");
+      }
+      return run_pipeline(sub, super, sub_tree, p, deadline);
+  }
+  return {};
 }
 
 }  // namespace
@@ -461,7 +449,7 @@ EmbedResult decide(const graph::Design& sub, const graph::Design& super, const E
   if (params.time_limit_seconds && !(*params.time_limit_seconds >= 0.0)) {
     throw InputError("embed", "time-limit", "the time limit must be a non-negative number of seconds");
   }
-  std::optional<Clock::time_point> deadline;
+  OptionalDeadline deadline;
   if (params.time_limit_seconds) {
     deadline = start + std::chrono::duration_cast<Clock::duration>(
                            std::chrono::duration<double>(std::min(*params.time_limit_seconds, 1e9)));
@@ -479,99 +467,37 @@ EmbedResult decide(const graph::Design& sub, const graph::Design& super, const E
     }
   }
 
-  Route route;
-  route.algorithm = params.algorithm;
+  StageOutcome out;
   std::string condition;
   if (sub.empty()) {
-    route.answer = Answer::yes;
-    route.witness = proofs::EmbeddingWitness{};
-    route.note = "the empty design embeds in every design";
+    out.answer = Answer::yes;
+    out.witness = proofs::EmbeddingWitness{};
+    out.note = "the empty design embeds in every design";
   } else if (params.necessary_conditions &&
              !(condition = failed_necessary_condition(sub, super, sub_tree && super_tree)).empty()) {
-    route.answer = Answer::no;
-    route.stage = Stage::necessary;
-    route.note = "necessary condition failed: " + condition;
+    out = necessary_no(condition);
   } else {
-    switch (params.algorithm) {
-      case Algorithm::set:
-      case Algorithm::set_naive:
-      case Algorithm::fset:
-      case Algorithm::fset_uniform:
-      case Algorithm::fset_ranked:
-        route = run_tree(sub, super, params.algorithm, params, detail::TreeLimits{deadline, params.table_memory_limit_bytes});
-        break;
-      case Algorithm::exact:
-        if (sub_tree && super_tree) {
-          // The general search is exponential where SET is polynomial and exact on trees: same question, so SET.
-          route = run_tree(sub, super, Algorithm::set, params, detail::TreeLimits{deadline, params.table_memory_limit_bytes});
-          route.note = "--algorithm exact on two trees: routed to exact SET (same answer, polynomial)" +
-                       (route.note.empty() ? "" : "; " + route.note);
-        } else {
-          route = run_exact(sub, super, params, deadline);
-        }
-        break;
-      case Algorithm::placement:
-        route = run_placement(sub, super, deadline);
-        break;
-      case Algorithm::monomorphism:
-        route = run_monomorphism(sub, super, params.node_limit, params.seed, deadline);
-        break;
-      case Algorithm::stretch:
-        route = run_stretch(sub, super, params.node_limit, deadline);
-        break;
-      case Algorithm::topological:
-        route = run_topological(sub, super, params.topological_node_limit, params.seed, deadline);
-        route.algorithm = Algorithm::topological;
-        break;
-      case Algorithm::spanning:
-        route.stage = Stage::spanning;
-        if (!sub_tree) {
-          route.algorithm = Algorithm::spanning;
-          route.note = "the sub-design is not a tree, so no answer on spanning trees of the super-design is sound";
-        } else if (super_tree) {
-          route = run_tree(sub, super, Algorithm::set, params, detail::TreeLimits{deadline, params.table_memory_limit_bytes});
-          route.algorithm = Algorithm::spanning;
-          route.note = "the super-design is its own spanning tree, so SET's answer is exact";
-        } else if (!graph::is_connected(super)) {
-          route.algorithm = Algorithm::spanning;
-          route.note = "the super-design is not connected and has no spanning tree";
-        } else {
-          route = run_spanning(sub, super, params, deadline);
-        }
-        break;
-      case Algorithm::automatic:
-        if (sub_tree && super_tree) {
-          route = run_tree(sub, super, Algorithm::set, params, detail::TreeLimits{deadline, params.table_memory_limit_bytes});
-          route.note = "both designs are trees: exact SET" + (route.note.empty() ? "" : "; " + route.note);
-        } else {
-          route = run_pipeline(sub, super, sub_tree, params, deadline);
-        }
-        break;
-    }
+    out = run_algorithm(sub, super, params, deadline, sub_tree, super_tree);
   }
 
   EmbedResult result;
-  result.answer = route.answer;
-  result.algorithm = route.algorithm;
-  result.stage = route.stage;
-  result.note = std::move(route.note);
-  result.stats.placement_trials = route.placement_trials;
-  result.stats.iterations = route.iterations;
-  result.stats.messages = route.messages;
-  result.stats.nodes = route.nodes;
-  result.stats.fset = route.fset;
-  result.exact = route.exact;
-  if (route.answer == Answer::yes) {
+  result.answer = out.answer;
+  result.algorithm = answering_algorithm(params.algorithm, out.stage);
+  result.stage = out.stage;
+  result.note = std::move(out.note);
+  result.stats = std::move(out.stats);
+  result.exact = out.exact;
+  if (out.answer == Answer::yes) {
     // The gate: no yes leaves the library unless the independent checker accepts it on the original designs.
-    MRS_ASSERT(route.witness.has_value(), "a yes must carry a witness");
+    MRS_ASSERT(out.witness.has_value(), "a yes must carry a witness");
     const proofs::CheckResult check =
-        route.witness ? proofs::check_embedding(sub, super, *route.witness) : proofs::CheckResult{false, "no witness"};
+        out.witness ? proofs::check_embedding(sub, super, *out.witness) : proofs::CheckResult{false, "no witness"};
     MRS_ASSERT(check.ok, "an embedding witness failed proofs::check_embedding");
     if (check.ok) {
-      result.witness = std::move(route.witness);
+      result.witness = std::move(out.witness);
     } else {
       result.answer = Answer::undecided;
-      result.note = "internal error: the witness of " + to_string(route.algorithm) +
+      result.note = "internal error: the witness of " + to_string(result.algorithm) +
                     " was rejected by the checker (" + check.reason + "), so no answer is given";
     }
   }

@@ -79,12 +79,13 @@ bool sorted_contains(const std::vector<int>& sorted, int value) {
 
 class Search {
 public:
-  Search(const graph::Design& sub, const graph::Design& super, const ExactLimits& limits)
+  Search(const graph::Design& sub, const graph::Design& super, const StageLimits& limits)
       : sub_(sub), super_(super), limits_(limits), adj1_(adjacency_of(sub)), adj2_(adjacency_of(super)),
         n1_(sub.module_count()), n2_(super.module_count()) {}
 
-  ExactOutcome run() {
-    ExactOutcome out;
+  StageOutcome run() {
+    StageOutcome out;
+    out.stage = Stage::exact;
     if (n1_ == 0) {
       out.answer = Answer::yes;
       out.witness = proofs::EmbeddingWitness{};
@@ -115,7 +116,7 @@ public:
 
     const int first = choose_next();
     const bool found = first >= 0 && place(first);
-    out.nodes = nodes_;
+    out.stats.nodes = nodes_;
     if (found) {
       out.answer = Answer::yes;
       out.witness = witness();
@@ -131,10 +132,11 @@ public:
   }
 
 private:
-  ExactOutcome refuted(std::string why) const {
-    ExactOutcome out;
+  StageOutcome refuted(std::string why) const {
+    StageOutcome out;
+    out.stage = Stage::exact;
     out.answer = Answer::no;
-    out.nodes = nodes_;
+    out.stats.nodes = nodes_;
     out.note = std::move(why);
     return out;
   }
@@ -463,7 +465,7 @@ private:
 
   const graph::Design& sub_;
   const graph::Design& super_;
-  const ExactLimits& limits_;
+  const StageLimits& limits_;
   Adjacency adj1_;
   Adjacency adj2_;
   std::size_t n1_;
@@ -485,7 +487,7 @@ private:
 
 }  // namespace
 
-ExactOutcome exact_search(const graph::Design& sub, const graph::Design& super, const ExactLimits& limits) {
+StageOutcome exact_search(const graph::Design& sub, const graph::Design& super, const StageLimits& limits) {
   return Search(sub, super, limits).run();
 }
 

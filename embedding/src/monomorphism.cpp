@@ -54,20 +54,21 @@ enum class Run { found, exhausted, restart, limit };
 
 class Solver {
 public:
-  Solver(const graph::Design& sub, const graph::Design& super, const MonomorphismLimits& limits)
+  Solver(const graph::Design& sub, const graph::Design& super, const StageLimits& limits)
       : sub_(sub), super_(super), limits_(limits), n_(sub.module_count()), big_n_(super.module_count()),
         words_((big_n_ + 63) / 64), rng_(limits.seed) {}
 
-  MonomorphismOutcome solve() {
-    MonomorphismOutcome out;
+  StageOutcome solve() {
+    StageOutcome out;
+    out.stage = Stage::monomorphism;
     if (n_ > big_n_) {
-      out.result = MonomorphismResult::none;
+      out.answer = Answer::no;
       out.note = "more sub modules than super modules";
       return out;
     }
     build_target_adjacency();
     if (!initial_domains()) {
-      out.result = MonomorphismResult::none;
+      out.answer = Answer::no;
       out.note = "a sub module has no compatible super module (functions, degree, neighbour degrees)";
       return out;
     }
@@ -83,7 +84,7 @@ public:
       if (size_[p] == 1) units_.push_back(static_cast<std::uint32_t>(p));
     }
     if (!fixpoint()) {
-      out.result = MonomorphismResult::none;
+      out.answer = Answer::no;
       out.note = "root propagation failed (all-different)";
       return out;
     }
@@ -94,8 +95,7 @@ public:
       failures_ = 0;
       randomise_ = run > 1;
       const Run r = search();
-      out.nodes = nodes_;
-      out.restarts = run - 1;
+      out.stats.nodes = nodes_;
       if (r == Run::found) {
         proofs::EmbeddingWitness w;
         w.image.reserve(n_);
@@ -103,18 +103,18 @@ public:
         for (const graph::Link& l : sub_.links()) {
           w.paths.push_back(proofs::LinkPath{l.a, l.b, {w.image[l.a.index()], w.image[l.b.index()]}});
         }
-        out.result = MonomorphismResult::found;
+        out.answer = Answer::yes;
         out.witness = std::move(w);
         out.note = "monomorphism after " + std::to_string(nodes_) + " nodes, " + std::to_string(run - 1) + " restarts";
         return out;
       }
       if (r == Run::exhausted) {
-        out.result = MonomorphismResult::none;
+        out.answer = Answer::no;
         out.note = "no monomorphism (search exhausted after " + std::to_string(nodes_) + " nodes)";
         return out;
       }
       if (r == Run::limit) {
-        out.result = MonomorphismResult::limit;
+        out.answer = Answer::undecided;
         out.note = "monomorphism search stopped at a limit after " + std::to_string(nodes_) + " nodes, " +
                    std::to_string(run - 1) + " restarts";
         return out;
@@ -342,7 +342,7 @@ private:
 
   const graph::Design& sub_;
   const graph::Design& super_;
-  MonomorphismLimits limits_;
+  StageLimits limits_;
   std::size_t n_;
   std::size_t big_n_;
   std::size_t words_;
@@ -367,16 +367,17 @@ private:
 
 }  // namespace
 
-MonomorphismOutcome find_monomorphism(const graph::Design& sub, const graph::Design& super,
-                                      const MonomorphismLimits& limits) {
+StageOutcome find_monomorphism(const graph::Design& sub, const graph::Design& super, const StageLimits& limits) {
   if (sub.empty()) {
-    MonomorphismOutcome out;
-    out.result = MonomorphismResult::found;
+    StageOutcome out;
+    out.stage = Stage::monomorphism;
+    out.answer = Answer::yes;
     out.witness = proofs::EmbeddingWitness{};
     return out;
   }
   if (super.module_count() > kMonomorphismMaxSuper) {
-    MonomorphismOutcome out;
+    StageOutcome out;
+    out.stage = Stage::monomorphism;
     out.note = "the super-design is larger than the monomorphism stage takes (" +
                std::to_string(kMonomorphismMaxSuper) + " modules)";
     return out;

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "mrs/graph/algorithms.hpp"
+#include "mrs/graph/rotation.hpp"
 
 namespace mrs::embedding::detail {
 namespace {
@@ -118,9 +119,15 @@ bool placement_applies(const graph::Design& sub, const graph::Design& super) {
   return !sub.empty() && !super.empty() && sub.has_cells() && super.has_cells();
 }
 
-PlacementOutcome find_placement(const graph::Design& sub, const graph::Design& super,
-                                std::optional<std::chrono::steady_clock::time_point> deadline) {
-  PlacementOutcome out;
+StageOutcome find_placement(const graph::Design& sub, const graph::Design& super, const StageLimits& limits) {
+  StageOutcome out;
+  out.stage = Stage::placement;
+  if (!placement_applies(sub, super)) {
+    out.note = "placement needs a cell on every module of both designs";
+    return out;
+  }
+  const auto& deadline = limits.deadline;
+  std::uint64_t& trials = out.stats.placement_trials;
   const CellIndex index(super);
   const Box sub_box = box_of(sub);
 
@@ -161,9 +168,8 @@ PlacementOutcome find_placement(const graph::Design& sub, const graph::Design& s
     }
     const Cell turned_anchor = rotation.apply(anchor_cell);
     for (const ModuleId v : targets) {
-      if ((++out.trials & 63U) == 0 && deadline && std::chrono::steady_clock::now() >= *deadline) {
-        out.complete = false;
-        out.note = "time limit reached after " + std::to_string(out.trials) + " placement trials";
+      if ((++trials & 63U) == 0 && deadline && std::chrono::steady_clock::now() >= *deadline) {
+        out.note = "time limit reached after " + std::to_string(trials) + " placement trials";
         return out;
       }
       const Cell translation = *super.module(v).cell - turned_anchor;
@@ -195,12 +201,12 @@ PlacementOutcome find_placement(const graph::Design& sub, const graph::Design& s
       for (const graph::Link& l : sub.links()) {
         witness.paths.push_back(proofs::LinkPath{l.a, l.b, {ModuleId{image[l.a.index()]}, ModuleId{image[l.b.index()]}}});
       }
-      out.placement = placement;
+      out.answer = Answer::yes;
       out.witness = std::move(witness);
       out.note = "placement: rotation " +
                  std::to_string(static_cast<std::size_t>(&rotation - graph::lattice_rotations().data())) +
                  " of 24, translation (" + std::to_string(translation.x) + ", " + std::to_string(translation.y) +
-                 ", " + std::to_string(translation.z) + "), " + std::to_string(out.trials) + " trials";
+                 ", " + std::to_string(translation.z) + "), " + std::to_string(trials) + " trials";
       return out;
     }
   }

@@ -46,25 +46,26 @@ public:
     face_links_ = super.links_are_face_adjacency();
   }
 
-  StretchOutcome run() {
-    StretchOutcome out;
+  StageOutcome run() {
+    StageOutcome out;
+    out.stage = Stage::stretch;
     for (const graph::Rotation& rotation : graph::lattice_rotations()) {
       for (const bool mirror : {false, true}) {
         if (try_orientation(rotation, mirror)) {
+          out.answer = Answer::yes;
           out.witness = witness();
-          out.nodes = nodes_;
+          out.stats.nodes = nodes_;
           out.note = "stretched placement after " + std::to_string(nodes_) + " coordinate values";
           return out;
         }
         if (stopped_) {
-          out.nodes = nodes_;
-          out.complete = false;
+          out.stats.nodes = nodes_;
           out.note = "stretched placement stopped at a limit after " + std::to_string(nodes_) + " values";
           return out;
         }
       }
     }
-    out.nodes = nodes_;
+    out.stats.nodes = nodes_;
     out.note = "no stretched placement (48 symmetries, " + std::to_string(nodes_) + " values)";
     return out;
   }
@@ -247,15 +248,15 @@ private:
 
 }  // namespace
 
-StretchOutcome find_stretched_placement(const graph::Design& sub, const graph::Design& super,
-                                        std::optional<Clock::time_point> deadline, std::uint64_t node_limit) {
+StageOutcome find_stretched_placement(const graph::Design& sub, const graph::Design& super,
+                                      const StageLimits& limits) {
   if (sub.empty() || super.empty() || !sub.has_cells() || !super.has_cells()) {
-    StretchOutcome out;
-    out.complete = false;
+    StageOutcome out;
+    out.stage = Stage::stretch;
     out.note = "stretched placement needs a cell on every module of both designs";
     return out;
   }
-  return Search(sub, super, deadline, node_limit).run();
+  return Search(sub, super, limits.deadline, limits.node_limit).run();
 }
 
 }  // namespace mrs::embedding::detail

@@ -82,12 +82,13 @@ enum class Run { found, failed, restart, limit };
 
 class Topological {
 public:
-  Topological(const graph::Design& sub, const graph::Design& super, const TopologicalLimits& limits)
+  Topological(const graph::Design& sub, const graph::Design& super, const StageLimits& limits)
       : sub_(sub), super_(super), limits_(limits), adj1_(adjacency_of(sub)), adj2_(adjacency_of(super)),
         n1_(sub.module_count()), n2_(super.module_count()), rng_(limits.seed) {}
 
-  TopologicalOutcome run() {
-    TopologicalOutcome out;
+  StageOutcome run() {
+    StageOutcome out;
+    out.stage = Stage::topological;
     if (n1_ == 0 || n1_ > n2_ || n1_ * n2_ > kMaxPairs) {
       out.note = n1_ == 0 ? "nothing to place" : "outside the stage's size range";
       return out;
@@ -100,9 +101,9 @@ public:
       failure_limit_ = luby(r) * kLubyUnit;
       failures_ = 0;
       const Run result = search();
-      out.nodes = nodes_;
-      out.restarts = r - 1;
+      out.stats.nodes = nodes_;
       if (result == Run::found) {
+        out.answer = Answer::yes;
         out.witness = witness();
         out.note = "found by the topological search after " + std::to_string(r - 1) + " restarts";
         return out;
@@ -644,7 +645,7 @@ private:
 
   const graph::Design& sub_;
   const graph::Design& super_;
-  const TopologicalLimits& limits_;
+  const StageLimits& limits_;
   Adjacency adj1_;
   Adjacency adj2_;
   std::size_t n1_;
@@ -696,8 +697,8 @@ private:
 
 }  // namespace
 
-TopologicalOutcome find_topological_embedding(const graph::Design& sub, const graph::Design& super,
-                                              const TopologicalLimits& limits) {
+StageOutcome find_topological_embedding(const graph::Design& sub, const graph::Design& super,
+                                        const StageLimits& limits) {
   return Topological(sub, super, limits).run();
 }
 

@@ -5,28 +5,10 @@
 // Its yes is a witness like any other; it never says no.
 #pragma once
 
-#include <chrono>
-#include <cstdint>
-#include <optional>
-#include <string>
-
 #include "mrs/graph/design.hpp"
-#include "mrs/proofs/embedding_witness.hpp"
+#include "stage.hpp"
 
 namespace mrs::embedding::detail {
-
-struct TopologicalLimits {
-  std::optional<std::chrono::steady_clock::time_point> deadline;
-  std::uint64_t node_limit = 2'000'000;  ///< placements tried, over all restarts
-  std::uint64_t seed = 1;                ///< value order of the randomised restarts
-};
-
-struct TopologicalOutcome {
-  std::optional<proofs::EmbeddingWitness> witness;  ///< present on success: a mapping and one path per link
-  std::uint64_t nodes = 0;                          ///< placements tried
-  std::uint64_t restarts = 0;
-  std::string note;
-};
 
 /// Searches for an embedding of `sub` in `super` (Def. 3). Plain degree-2 sub modules form chains, each routed
 /// as one path between its two branch modules; branch modules are placed one at a time in connected order (the
@@ -35,8 +17,10 @@ struct TopologicalOutcome {
 /// of lattice pairs, the nearest to a bounding-box-stretched target cell; every arc to a placed neighbour is
 /// routed at once as a shortest path through free modules. Backtracking with Luby restarts and seeded random
 /// tie-breaks. Incomplete (one path per arc, not all): no result is not a no. Worst case exponential, bounded by
-/// the node limit and the deadline. Declines pairs with |M1|·|M2| above 64 M.
-[[nodiscard]] TopologicalOutcome find_topological_embedding(const graph::Design& sub, const graph::Design& super,
-                                                            const TopologicalLimits& limits);
+/// the node limit and the deadline. Declines pairs with |M1|·|M2| above 64 M. Limits: deadline, node_limit
+/// (placements tried over all restarts; without it or a deadline the restarts never end on a pair that has no
+/// embedding), seed (the restarts' random keys). Stage::topological: yes with a witness, or undecided, never no.
+[[nodiscard]] StageOutcome find_topological_embedding(const graph::Design& sub, const graph::Design& super,
+                                                      const StageLimits& limits);
 
 }  // namespace mrs::embedding::detail

@@ -31,7 +31,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 constexpr std::uint32_t kNone = UINT32_MAX;
 
-bool past(const TreeLimits& limits) { return limits.deadline && Clock::now() >= *limits.deadline; }
+bool past(const StageLimits& limits) { return limits.deadline && Clock::now() >= *limits.deadline; }
 
 std::string mebibytes(std::uint64_t bytes) {
   return std::to_string((bytes + (1U << 20) - 1) >> 20) + " MiB";
@@ -617,12 +617,12 @@ std::vector<std::uint32_t> root_order(const SetTables& t, RootOrder order, doubl
 }
 
 /// Undecided, before anything is allocated, when the tables would exceed the memory limit.
-std::optional<TreeOutcome> over_memory_limit(const graph::Design& sub, const graph::Design& super,
-                                             const TreeLimits& limits) {
+std::optional<StageOutcome> over_memory_limit(const graph::Design& sub, const graph::Design& super,
+                                              const StageLimits& limits, Stage stage) {
   const std::uint64_t need = SetTables::table_bytes(sub, super);
   if (need <= limits.table_bytes_limit) return std::nullopt;
-  TreeOutcome out;
-  out.answer = Answer::undecided;
+  StageOutcome out;
+  out.stage = stage;
   out.note = "the SET tables would need " + mebibytes(need) + ", above the memory limit of " +
              mebibytes(limits.table_bytes_limit) + " (EmbedParams::table_memory_limit_bytes, --memory-limit)";
   return out;
@@ -630,29 +630,30 @@ std::optional<TreeOutcome> over_memory_limit(const graph::Design& sub, const gra
 
 }  // namespace
 
-TreeOutcome set_two_pass(const graph::Design& sub, const graph::Design& super, const TreeLimits& limits) {
-  if (auto refused = over_memory_limit(sub, super, limits)) return *refused;
+StageOutcome set_two_pass(const graph::Design& sub, const graph::Design& super, const StageLimits& limits) {
+  if (auto refused = over_memory_limit(sub, super, limits, Stage::set)) return *refused;
   SetTables t(sub, super, 0);
   const SuperRooting rooting = root_super(t.super_tree(), 0);
-  TreeOutcome out;
-  out.iterations = 1;
+  StageOutcome out;
+  out.stage = Stage::set;
+  out.stats.iterations = 1;
   for (const std::uint32_t u : t.sub_tree().post_order) {
     if (past(limits)) {
       out.answer = Answer::undecided;
       out.note = "time limit reached during the SET passes";
-      out.messages = t.messages();
+      out.stats.messages = t.messages();
       return out;
     }
     if (!t.fill_r_all_states(u)) {
       out.answer = Answer::no;
       out.note = "the subtree of module " + sub.module(graph::ModuleId{u}).label.to_string() +
                  " embeds nowhere in the super-design";
-      out.messages = t.messages();
+      out.stats.messages = t.messages();
       return out;
     }
     t.fill_d_both_directions(u, rooting);
   }
-  out.messages = t.messages();
+  out.stats.messages = t.messages();
   const std::uint32_t r1 = t.sub_tree().root;
   for (std::uint32_t w = 0; w < t.super_tree().n; ++w) {
     if (t.r_holds(r1, w, kNone)) {
@@ -670,25 +671,26 @@ namespace {
 
 /// Naive-SET rootings of S2 at `roots` in order, S1 rooted as `t` was built; the first success is a yes.
 /// answer = no when every root failed (complete only when `roots` is every module of S2).
-TreeOutcome try_rootings(SetTables& t, std::span<const std::uint32_t> roots, const TreeLimits& limits) {
+StageOutcome try_rootings(SetTables& t, std::span<const std::uint32_t> roots, const StageLimits& limits) {
   const std::uint32_t r1 = t.sub_tree().root;
-  TreeOutcome out;
+  StageOutcome out;
+  out.stage = Stage::set_rootings;
   for (const std::uint32_t r2 : roots) {
     if (past(limits)) {
       out.answer = Answer::undecided;
-      out.note = "time limit reached after " + std::to_string(out.iterations) + " rootings";
-      out.messages = t.messages();
+      out.note = "time limit reached after " + std::to_string(out.stats.iterations) + " rootings";
+      out.stats.messages = t.messages();
       return out;
     }
-    ++out.iterations;
+    ++out.stats.iterations;
     const SuperRooting rooting = root_super(t.super_tree(), r2);
     bool alive = true;
     for (const std::uint32_t u : t.sub_tree().post_order) {
       // One rooting of a large pair can take seconds: the limit is checked per sub module, not per rooting.
       if (past(limits)) {
         out.answer = Answer::undecided;
-        out.note = "time limit reached during rooting " + std::to_string(out.iterations);
-        out.messages = t.messages();
+        out.note = "time limit reached during rooting " + std::to_string(out.stats.iterations);
+        out.stats.messages = t.messages();
         return out;
       }
       if (!t.fill_r_rooted(u, rooting)) {
@@ -703,14 +705,14 @@ TreeOutcome try_rootings(SetTables& t, std::span<const std::uint32_t> roots, con
           rooting.up_edge[w] == kNone ? kNone : rooting.up_edge[w] - t.super_tree().off[w];
       if (t.r_holds(r1, w, parent_j)) {
         out.answer = Answer::yes;
-        out.messages = t.messages();
+        out.stats.messages = t.messages();
         out.witness = t.recover(w, parent_j);
         return out;
       }
     }
   }
   out.answer = Answer::no;
-  out.messages = t.messages();
+  out.stats.messages = t.messages();
   return out;
 }
 
@@ -786,9 +788,9 @@ double seconds_since(Clock::time_point start) { return std::chrono::duration<dou
 
 }  // namespace
 
-TreeOutcome fset_two_stage(const graph::Design& sub, const graph::Design& super, double ts_percent,
-                           std::uint64_t seed, bool stop_after_candidates, const TreeLimits& limits) {
-  if (auto refused = over_memory_limit(sub, super, limits)) return *refused;
+StageOutcome fset_two_stage(const graph::Design& sub, const graph::Design& super, double ts_percent,
+                            bool stop_after_candidates, const StageLimits& limits) {
+  if (auto refused = over_memory_limit(sub, super, limits, Stage::set_rootings)) return *refused;
   const auto n1 = static_cast<std::uint32_t>(sub.module_count());
   const auto n2 = static_cast<std::uint32_t>(super.module_count());
   FsetStageStats stages;
@@ -797,7 +799,7 @@ TreeOutcome fset_two_stage(const graph::Design& sub, const graph::Design& super,
   const auto wanted = static_cast<std::uint32_t>(std::ceil(ts_percent * static_cast<double>(n1) / 100.0));
   const std::uint32_t sample = std::clamp<std::uint32_t>(wanted, 1, n1);
   stages.sample = sample;
-  std::mt19937_64 rng(seed ^ 0xA16'0000'0000'0006ULL);
+  std::mt19937_64 rng(limits.seed ^ 0xA16'0000'0000'0006ULL);
   const TrainingTree s1t = training_tree(sub, draw_sample(n1, sample, rng));
   const TrainingTree s2t = training_tree(super, draw_sample(n2, std::min(sample, n2), rng));
   stages.training_sub_modules = s1t.design.module_count();
@@ -809,12 +811,13 @@ TreeOutcome fset_two_stage(const graph::Design& sub, const graph::Design& super,
     bool alive = true;
     for (const std::uint32_t u : training.sub_tree().post_order) {
       if (past(limits)) {
-        TreeOutcome out;
+        StageOutcome out;
+        out.stage = Stage::set_rootings;
         out.note = "time limit reached in FSET's stage 1 (the training trees)";
-        out.messages = training.messages();
+        out.stats.messages = training.messages();
         stages.training_messages = training.messages();
         stages.training_seconds = seconds_since(training_start);
-        out.fset = stages;
+        out.stats.fset = stages;
         return out;
       }
       if (!training.fill_r_all_states(u)) {
@@ -858,13 +861,13 @@ TreeOutcome fset_two_stage(const graph::Design& sub, const graph::Design& super,
     mrs::shuffle(rest.begin(), rest.end(), rng);
     roots.insert(roots.end(), rest.begin(), rest.end());
   }
-  TreeOutcome out = try_rootings(t, roots, limits);
-  stages.formation_iterations = out.iterations;
-  stages.formation_messages = out.messages;
+  StageOutcome out = try_rootings(t, roots, limits);
+  stages.formation_iterations = out.stats.iterations;
+  stages.formation_messages = out.stats.messages;
   stages.formation_seconds = seconds_since(formation_start);
-  stages.first_candidate_succeeded = out.answer == Answer::yes && !candidates.empty() && out.iterations == 1;
-  out.iterations += 1;  // stage 1's two-pass on the training trees counts as one iteration
-  out.messages += stages.training_messages;
+  stages.first_candidate_succeeded = out.answer == Answer::yes && !candidates.empty() && out.stats.iterations == 1;
+  out.stats.iterations += 1;  // stage 1's two-pass on the training trees counts as one iteration
+  out.stats.messages += stages.training_messages;
   if (out.answer == Answer::no) {
     if (stop_after_candidates) {
       out.exact = false;
@@ -874,17 +877,17 @@ TreeOutcome fset_two_stage(const graph::Design& sub, const graph::Design& super,
       out.note = "all " + std::to_string(n2) + " rootings of the super-design fail";
     }
   }
-  out.fset = stages;
+  out.stats.fset = stages;
   return out;
 }
 
-TreeOutcome set_rootings(const graph::Design& sub, const graph::Design& super, RootOrder order, double ts_percent,
-                         std::uint64_t seed, const TreeLimits& limits) {
-  if (auto refused = over_memory_limit(sub, super, limits)) return *refused;
+StageOutcome set_rootings(const graph::Design& sub, const graph::Design& super, RootOrder order, double ts_percent,
+                          const StageLimits& limits) {
+  if (auto refused = over_memory_limit(sub, super, limits, Stage::set_rootings)) return *refused;
   const std::uint32_t r1 = order == RootOrder::ranked ? ranked_sub_root(sub) : 0;
   SetTables t(sub, super, r1);
-  const std::vector<std::uint32_t> roots = root_order(t, order, ts_percent, seed);
-  TreeOutcome out = try_rootings(t, roots, limits);
+  const std::vector<std::uint32_t> roots = root_order(t, order, ts_percent, limits.seed);
+  StageOutcome out = try_rootings(t, roots, limits);
   if (out.answer == Answer::no) {
     out.note = order == RootOrder::ranked ? "no rooting at a module that passes the necessary conditions succeeds"
                                           : "all " + std::to_string(roots.size()) + " rootings of the super-design fail";

@@ -13,6 +13,7 @@
 #include "mrs/embedding/embed.hpp"
 #include "mrs/graph/design.hpp"
 #include "mrs/proofs/embedding_witness.hpp"
+#include "stage.hpp"
 
 namespace mrs::embedding::detail {
 
@@ -23,27 +24,16 @@ enum class RootOrder {
   ranked,      ///< roots that pass every necessary condition for h(r1), the others are provably useless
 };
 
-/// Limits shared by the tree algorithms.
-struct TreeLimits {
-  std::optional<std::chrono::steady_clock::time_point> deadline;  ///< undecided once passed
-  std::uint64_t table_bytes_limit = UINT64_MAX;                   ///< undecided, before allocating, above it
-};
-
-/// What a tree algorithm found. `witness` is set exactly when answer == yes (not yet checked by proofs/).
-struct TreeOutcome {
-  Answer answer = Answer::undecided;
-  std::optional<proofs::EmbeddingWitness> witness;
-  std::uint64_t iterations = 0;  ///< rootings of S2 tried (two-pass SET: 1)
-  std::uint64_t messages = 0;    ///< table values sent along directed links of S2
-  std::string note;
-  std::optional<FsetStageStats> fset;  ///< the two stages of Algorithm 6 (fset only)
-  bool exact = true;                   ///< false only for fset's no after the candidates alone
-};
+// Every tree algorithm takes StageLimits (deadline; table_bytes_limit: undecided, before allocating, above it;
+// seed for the variants with random choices) and returns a StageOutcome with iterations (rootings of S2 tried;
+// two-pass SET: 1) and messages (table values sent along directed links of S2), fset for FSET's two stages, and
+// exact = false only for fset's no after the candidates alone. Its witness is not yet checked by proofs/.
 
 /// Exact two-pass SET. Preconditions: both designs are trees (connected, n - 1 links), sub non-empty.
 /// Time O(|M1|·|M2|·d³) with d the maximum degree (one small bipartite matching per state); memory
-/// (|M1|·(5|M2| - 4)) bits for the tables R and D.
-[[nodiscard]] TreeOutcome set_two_pass(const graph::Design& sub, const graph::Design& super, const TreeLimits& limits);
+/// (|M1|·(5|M2| - 4)) bits for the tables R and D. Stage::set.
+[[nodiscard]] StageOutcome set_two_pass(const graph::Design& sub, const graph::Design& super,
+                                        const StageLimits& limits);
 
 /// A training tree (Algorithm 6, stage 1): the subtree of `tree` spanning `sample` (the union of the paths
 /// between sampled modules), with its unsampled modules of degree 2 suppressed, so that it is a topological
@@ -62,13 +52,14 @@ struct TrainingTree {
 /// modules w with R(r1', w | ⊥) true, ranked by how many states R(r1', w | x) hold. Stage 2 (morphology formation):
 /// naive-SET rootings of the full trees with S1 rooted at r1', S2 at the candidates first, then every other module
 /// in seeded random order: exact. With `stop_after_candidates` (the thesis' speed/error trade-off, §5.3.3) stage 2
-/// ends after the candidates, and a no is then not exact (`exact = false`).
-[[nodiscard]] TreeOutcome fset_two_stage(const graph::Design& sub, const graph::Design& super, double ts_percent,
-                                         std::uint64_t seed, bool stop_after_candidates, const TreeLimits& limits);
+/// ends after the candidates, and a no is then not exact (`exact = false`). limits.seed draws the samples and the
+/// order of the remaining roots. Stage::set_rootings.
+[[nodiscard]] StageOutcome fset_two_stage(const graph::Design& sub, const graph::Design& super, double ts_percent,
+                                          bool stop_after_candidates, const StageLimits& limits);
 
 /// The rooted variants: naive SET, FSET and ranked FSET. Same preconditions. Worst case O(|M1|·|M2|²·d³).
-/// `ts_percent` is used by RootOrder::fset_sample only; `seed` fixes every random choice.
-[[nodiscard]] TreeOutcome set_rootings(const graph::Design& sub, const graph::Design& super, RootOrder order,
-                                       double ts_percent, std::uint64_t seed, const TreeLimits& limits);
+/// `ts_percent` is used by RootOrder::fset_sample only; limits.seed fixes every random choice. Stage::set_rootings.
+[[nodiscard]] StageOutcome set_rootings(const graph::Design& sub, const graph::Design& super, RootOrder order,
+                                        double ts_percent, const StageLimits& limits);
 
 }  // namespace mrs::embedding::detail

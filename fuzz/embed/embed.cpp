@@ -107,7 +107,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if ((full.answer == mrs::embedding::Answer::yes) != oracle.has_value())
     fail(std::string("auto and oracle disagree; oracle says ") + (oracle ? "yes" : "no") + "; " + full.note);
   const auto mono = mrs::embedding::detail::find_monomorphism(sub, super, {});
-  if (mono.result == mrs::embedding::detail::MonomorphismResult::found) {
+  if (mono.answer == mrs::embedding::Answer::yes) {
     if (!oracle) fail("a monomorphism where the oracle finds no embedding");
     if (!mrs::proofs::check_embedding(sub, super, *mono.witness).ok) fail("checker rejects a monomorphism");
   }

@@ -14,15 +14,15 @@ namespace {
 
 using mrs::embedding::Answer;
 using mrs::embedding::detail::exact_search;
-using mrs::embedding::detail::ExactLimits;
-using mrs::embedding::detail::ExactOutcome;
+using mrs::embedding::detail::StageLimits;
+using mrs::embedding::detail::StageOutcome;
 using mrs::graph::Design;
 namespace ts = mrs::test_support;
 namespace proofs = mrs::proofs;
 
 // Runs the search and, for a yes, checks the witness with proofs/ and with the oracle's validator.
-ExactOutcome solve(const Design& sub, const Design& super, ExactLimits limits = {}) {
-  ExactOutcome out = exact_search(sub, super, limits);
+StageOutcome solve(const Design& sub, const Design& super, StageLimits limits = {}) {
+  StageOutcome out = exact_search(sub, super, limits);
   EXPECT_EQ(out.answer == Answer::yes, out.witness.has_value()) << out.note;
   if (out.witness) {
     const auto check = mrs::proofs::check_embedding(sub, super, *out.witness);
@@ -51,9 +51,9 @@ TEST(ExactSearch, FindsANineCycleInThePetersenGraph) {
 TEST(ExactSearch, ProvesThePetersenGraphIsNotHamiltonian) {
   // C_n embeds in G iff G has a cycle of length >= n; the Petersen graph has no 10-cycle. Degrees and counts all
   // pass here, so only the exhaustive search can say no.
-  const ExactOutcome out = solve(ts::cycle_design(10), ts::petersen_design());
+  const StageOutcome out = solve(ts::cycle_design(10), ts::petersen_design());
   EXPECT_EQ(out.answer, Answer::no) << out.note;
-  EXPECT_GT(out.nodes, 0U);
+  EXPECT_GT(out.stats.nodes, 0U);
 }
 
 TEST(ExactSearch, FindsLongCyclesOnlyUpToTheLongestCycleOfAGrid) {
@@ -90,7 +90,7 @@ TEST(ExactSearch, PlacesFunctionsAtTheEndsOfPathsNotInside) {
   // to serve as an interior vertex of the only path.
   const Design sub = ts::with_functions(ts::path_design(2), {{"grip"}, {"grip"}});
   const Design ends = ts::with_functions(ts::path_design(5), {{"grip"}, {}, {}, {}, {"grip"}});
-  const ExactOutcome out = solve(sub, ends);
+  const StageOutcome out = solve(sub, ends);
   ASSERT_EQ(out.answer, Answer::yes);
   EXPECT_EQ(out.witness->paths.front().path.size(), 5U);
   const Design star = ts::with_functions(ts::path_design(3), {{"grip"}, {"grip"}, {"grip"}});
@@ -140,18 +140,18 @@ TEST(ExactSearch, EmbedsTheEmptyDesignEverywhereAndNothingInTheEmptyDesign) {
 }
 
 TEST(ExactSearch, AnswersUndecidedAtTheNodeLimitNeverAGuess) {
-  ExactLimits limits;
+  StageLimits limits;
   limits.node_limit = 20;
-  const ExactOutcome out = solve(ts::cycle_design(10), ts::petersen_design(), limits);
+  const StageOutcome out = solve(ts::cycle_design(10), ts::petersen_design(), limits);
   EXPECT_EQ(out.answer, Answer::undecided);
   EXPECT_FALSE(out.witness.has_value());
   EXPECT_NE(out.note.find("node limit"), std::string::npos);
 }
 
 TEST(ExactSearch, AnswersUndecidedAfterThePassedDeadline) {
-  ExactLimits limits;
+  StageLimits limits;
   limits.deadline = std::chrono::steady_clock::now() - std::chrono::seconds(1);
-  const ExactOutcome out = solve(ts::cycle_design(9), ts::grid_design(3, 3), limits);
+  const StageOutcome out = solve(ts::cycle_design(9), ts::grid_design(3, 3), limits);
   EXPECT_EQ(out.answer, Answer::undecided);
   EXPECT_NE(out.note.find("time limit"), std::string::npos);
 }

@@ -90,16 +90,26 @@ TEST(Placement, FindsEveryRotatedAndTranslatedCopy) {
   }
 }
 
-TEST(Placement, ReturnsThePlacementThatMapsTheCells) {
+TEST(Placement, ItsWitnessMapsTheCellsByOneRigidMotion) {
   std::mt19937_64 rng(5);
   const Design super = graph::random_polycube(150, 8);
   const graph::Rotation turn = graph::lattice_rotations()[13];
   const Design piece = planted_piece(super, 30, turn, Cell{-3, 4, 40}, rng);
-  const auto out = detail::find_placement(piece, super, std::nullopt);
-  ASSERT_TRUE(out.placement);
-  for (std::size_t i = 0; i < piece.module_count(); ++i) {
-    EXPECT_EQ(out.placement->apply(*piece.modules()[i].cell), *super.module(out.witness->image[i]).cell);
-  }
+  const auto out = detail::find_placement(piece, super, {});
+  ASSERT_EQ(out.answer, Answer::yes) << out.note;
+  EXPECT_EQ(out.stage, Stage::placement);
+  EXPECT_GT(out.stats.placement_trials, 0U);
+  // Some rotation and translation carry every sub cell onto the cell of its image.
+  const auto image_cell = [&](std::size_t i) { return *super.module(out.witness->image[i]).cell; };
+  const auto moves_every_cell = [&](const graph::Rotation& r) {
+    const graph::Placement motion{r, image_cell(0) - r.apply(*piece.modules()[0].cell)};
+    for (std::size_t i = 0; i < piece.module_count(); ++i) {
+      if (motion.apply(*piece.modules()[i].cell) != image_cell(i)) return false;
+    }
+    return true;
+  };
+  const auto rotations = graph::lattice_rotations();
+  EXPECT_TRUE(std::any_of(rotations.begin(), rotations.end(), moves_every_cell));
 }
 
 TEST(Placement, SaysNothingWhenNoRigidCopyExists) {
@@ -125,7 +135,7 @@ TEST(Placement, SaysNothingWhenNoRigidCopyExists) {
   std::vector<graph::Module> line(chain4.modules().begin(), chain4.modules().end());
   line[3].functions = graph::FunctionSet({"grip"});
   const Design host = Design::with_face_links("host", line);
-  const auto out = detail::find_placement(gripper, host, std::nullopt);
+  const auto out = detail::find_placement(gripper, host, {});
   ASSERT_TRUE(out.witness);
   EXPECT_EQ(out.witness->image[0], ModuleId{3});
   EXPECT_EQ(out.witness->image[1], ModuleId{2});
@@ -143,8 +153,8 @@ TEST(Placement, RespectsAnExplicitLinkSubset) {
   const Design full = Design::with_face_links("square", sq);
   const Design tree = Design::with_links("u", sq, {{ModuleId{0}, ModuleId{1}}, {ModuleId{0}, ModuleId{2}},
                                                    {ModuleId{2}, ModuleId{3}}});
-  EXPECT_FALSE(detail::find_placement(full, tree, std::nullopt).witness);
-  EXPECT_TRUE(detail::find_placement(tree, full, std::nullopt).witness);
+  EXPECT_FALSE(detail::find_placement(full, tree, {}).witness);
+  EXPECT_TRUE(detail::find_placement(tree, full, {}).witness);
   (void)square;
 }
 
@@ -190,8 +200,8 @@ TEST(Monomorphism, AgreesWithBruteForceOnSmallPairs) {
     const ts::DesignPair pair = ts::random_design_pair(rng, 6, 8);
     const bool expected = brute_force_monomorphism(pair.sub, pair.super);
     const auto out = detail::find_monomorphism(pair.sub, pair.super, {std::nullopt, 10'000'000, 1});
-    ASSERT_NE(out.result, detail::MonomorphismResult::limit) << pair;
-    ASSERT_EQ(out.result == detail::MonomorphismResult::found, expected) << pair;
+    ASSERT_NE(out.answer, Answer::undecided) << pair;
+    ASSERT_EQ(out.answer == Answer::yes, expected) << pair;
     if (out.witness) {
       ASSERT_TRUE(proofs::check_embedding(pair.sub, pair.super, *out.witness).ok) << pair;
       for (const auto& lp : out.witness->paths) ASSERT_EQ(lp.path.size(), 2U);
@@ -209,7 +219,7 @@ RC_GTEST_PROP(Monomorphism, RelabellingChangesNothing, ()) {
   const auto seed = *rc::gen::inRange<std::uint64_t>(0, 1000);  // the search's seed, not the input's
   const auto a = detail::find_monomorphism(pair.sub, pair.super, {std::nullopt, 10'000'000, seed});
   const auto b = detail::find_monomorphism(pair.sub, moved, {std::nullopt, 10'000'000, seed + 1});
-  RC_ASSERT(a.result == b.result);
+  RC_ASSERT(a.answer == b.answer);
 }
 
 TEST(Monomorphism, FindsCatalogueShapesInLargerOnes) {
@@ -315,7 +325,7 @@ TEST(Stretch, FindsEveryStretchedAndTurnedCopyOfASmallPolycube) {
       modules.push_back(m);
     }
     const Design super = Design::with_face_links("stretched", modules);
-    const auto out = detail::find_stretched_placement(sub, super, std::nullopt, 10'000'000);
+    const auto out = detail::find_stretched_placement(sub, super, {std::nullopt, 10'000'000});
     ASSERT_TRUE(out.witness) << out.note << "\n" << ts::describe(sub);
     ASSERT_TRUE(proofs::check_embedding(sub, super, *out.witness).ok);
     ASSERT_EQ(proofs::embedding_violation(sub, super, proofs::plain_embedding(sub, *out.witness)), "");
@@ -328,7 +338,7 @@ TEST(Stretch, NeverFindsWhatTheOracleRejects) {
   for (int i = 0; i < 2000; ++i) {
     const Design sub = ts::random_polycube_design(rng, 2 + rng() % 5, rng() % 2 == 0);
     const Design super = ts::random_polycube_design(rng, 2 + rng() % 7, rng() % 2 == 0);
-    const auto out = detail::find_stretched_placement(sub, super, std::nullopt, 10'000'000);
+    const auto out = detail::find_stretched_placement(sub, super, {std::nullopt, 10'000'000});
     if (!out.witness) continue;
     ++found;
     ASSERT_TRUE(proofs::brute_force_embedding(sub, super)) << ts::describe(sub) << "\n" << ts::describe(super);

@@ -18,14 +18,14 @@ namespace {
 
 using mrs::embedding::Answer;
 using mrs::embedding::detail::exact_search;
-using mrs::embedding::detail::ExactOutcome;
+using mrs::embedding::detail::StageOutcome;
 namespace ts = mrs::test_support;
 namespace proofs = mrs::proofs;
 
 // Empty when the search agrees with the oracle and its witness is valid; otherwise what went wrong. `embeds`
 // receives the oracle's answer.
 std::string disagreement(const ts::DesignPair& pair, bool* embeds = nullptr) {
-  const ExactOutcome out = exact_search(pair.sub, pair.super, {});
+  const StageOutcome out = exact_search(pair.sub, pair.super, {});
   const auto oracle = proofs::brute_force_embedding(pair.sub, pair.super);
   if (embeds != nullptr) *embeds = oracle.has_value();
   if (out.answer == Answer::undecided) return "undecided without limits: " + out.note;
@@ -80,7 +80,7 @@ RC_GTEST_PROP(ExactSearchOracle, AnswersAreUnchangedByRelabellingEitherDesign, (
   const auto sub = (*ts::gen_permuted(pair.sub)).first;
   const auto super = (*ts::gen_permuted(pair.super)).first;
   const Answer before = exact_search(pair.sub, pair.super, {}).answer;
-  const ExactOutcome after = exact_search(sub, super, {});
+  const StageOutcome after = exact_search(sub, super, {});
   RC_ASSERT(before != Answer::undecided);
   RC_ASSERT(after.answer == before);
   if (after.witness) RC_ASSERT(mrs::proofs::check_embedding(sub, super, *after.witness).ok);
@@ -88,7 +88,7 @@ RC_GTEST_PROP(ExactSearchOracle, AnswersAreUnchangedByRelabellingEitherDesign, (
 
 RC_GTEST_PROP(ExactSearchOracle, EveryYesOnMediumPairsCarriesAWitnessTheCheckerAccepts, ()) {
   const auto pair = *ts::gen_design_pair(10, 20);
-  const ExactOutcome out = exact_search(pair.sub, pair.super, {});
+  const StageOutcome out = exact_search(pair.sub, pair.super, {});
   RC_ASSERT(out.answer != Answer::undecided);
   RC_ASSERT((out.answer == Answer::yes) == out.witness.has_value());
   if (out.witness) {

@@ -21,7 +21,7 @@ namespace {
 
 using mrs::embedding::Answer;
 using mrs::embedding::detail::exact_search;
-using mrs::embedding::detail::ExactLimits;
+using mrs::embedding::detail::StageLimits;
 using mrs::graph::Design;
 namespace ts = mrs::test_support;
 using Clock = std::chrono::steady_clock;
@@ -82,7 +82,7 @@ TEST(Vf2Peer, EveryMonomorphismFoundByVf2IsAnEmbeddingFoundByTheSearch) {
   int search_undecided = 0;
   double vf2_seconds = 0.0;
   double search_seconds = 0.0;
-  ExactLimits limits;
+  StageLimits limits;
   limits.node_limit = 200'000;
   for (int i = 0; i < kPairs; ++i) {
     const ts::DesignPair pair = medium_pair(rng);
