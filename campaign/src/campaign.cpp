@@ -12,6 +12,7 @@
 #include "mrs/core/atomic_file.hpp"
 #include "mrs/core/error.hpp"
 #include "mrs/core/json_reader.hpp"
+#include "mrs/embedding/embed.hpp"
 #include "mrs/graph/catalogue.hpp"
 
 namespace mrs::campaign {
@@ -37,24 +38,15 @@ ParamSpec design(std::string name, json def, std::string help) {
   return {std::move(name), ParamType::design, std::move(def), {}, 0, 0, std::move(help)};
 }
 
-const std::vector<std::string> kAlgorithms{"auto", "set", "set-naive", "fset", "fset-uniform", "fset-ranked",
-                                           "exact", "spanning", "placement", "monomorphism", "stretch"};
+// The embedding's own table: a campaign accepts exactly the names `mrs embed --algorithm` does.
+const std::vector<std::string> kAlgorithms = names_of(embedding::kAlgorithms);
 constexpr double kSeedMax = 9.2e18;
 
 }  // namespace
 
-std::string to_string(JobKind kind) {
-  switch (kind) {
-    case JobKind::embed: return "embed";
-    case JobKind::plan: return "plan";
-    case JobKind::cluster: return "cluster";
-    case JobKind::decide: return "decide";
-    case JobKind::mission: return "mission";
-    case JobKind::oracle_embed: return "oracle-embed";
-    case JobKind::oracle_plan: return "oracle-plan";
-  }
-  return "embed";
-}
+std::string to_string(JobKind kind) { return name_of(kJobKinds, kind); }
+
+std::optional<JobKind> job_kind_from_string(std::string_view name) { return value_named(kJobKinds, name); }
 
 const std::vector<ParamSpec>& job_parameters(JobKind kind) {
   static const std::map<JobKind, std::vector<ParamSpec>> tables{
@@ -307,17 +299,9 @@ Campaign parse_campaign(std::string_view text, const std::string& source, const 
   if (root.has("description")) (void)root.at("description").as_string();
   const JsonCursor kind_at = root.at("kind");
   const std::string kind_name = kind_at.as_string();
-  bool known = false;
-  for (const JobKind k : {JobKind::embed, JobKind::plan, JobKind::cluster, JobKind::decide, JobKind::mission,
-                          JobKind::oracle_embed, JobKind::oracle_plan}) {
-    if (to_string(k) == kind_name) {
-      c.kind = k;
-      known = true;
-    }
-  }
-  if (!known)
-    kind_at.fail("expected a job kind: embed, plan, cluster, decide, mission, oracle-embed or oracle-plan, got \"" +
-                 kind_name + "\"");
+  const std::optional<JobKind> kind = job_kind_from_string(kind_name);
+  if (!kind) kind_at.fail("expected a job kind: " + name_list(kJobKinds) + ", got \"" + kind_name + "\"");
+  c.kind = *kind;
 
   const auto spec_at = [&](const JsonCursor& at, const std::string& key) -> const ParamSpec& {
     const ParamSpec* spec = find_spec(c.kind, key);

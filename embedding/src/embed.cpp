@@ -508,32 +508,9 @@ EmbedResult decide(const graph::Design& sub, const graph::Design& super, const E
   return result;
 }
 
-std::string to_string(Algorithm algorithm) {
-  switch (algorithm) {
-    case Algorithm::automatic: return "auto";
-    case Algorithm::set: return "set";
-    case Algorithm::set_naive: return "set-naive";
-    case Algorithm::fset: return "fset";
-    case Algorithm::fset_uniform: return "fset-uniform";
-    case Algorithm::fset_ranked: return "fset-ranked";
-    case Algorithm::exact: return "exact";
-    case Algorithm::spanning: return "spanning";
-    case Algorithm::placement: return "placement";
-    case Algorithm::monomorphism: return "monomorphism";
-    case Algorithm::stretch: return "stretch";
-    case Algorithm::topological: return "topological";
-  }
-  return "auto";
-}
+std::string to_string(Algorithm algorithm) { return name_of(kAlgorithms, algorithm); }
 
-std::optional<Algorithm> algorithm_from_string(const std::string& name) {
-  for (const Algorithm a : {Algorithm::automatic, Algorithm::set, Algorithm::set_naive, Algorithm::fset, Algorithm::fset_uniform,
-                            Algorithm::fset_ranked, Algorithm::exact, Algorithm::spanning, Algorithm::placement,
-                            Algorithm::monomorphism, Algorithm::stretch, Algorithm::topological}) {
-    if (to_string(a) == name) return a;
-  }
-  return std::nullopt;
-}
+std::optional<Algorithm> algorithm_from_string(const std::string& name) { return value_named(kAlgorithms, name); }
 
 std::string to_string(Answer answer) {
   switch (answer) {
@@ -544,20 +521,8 @@ std::string to_string(Answer answer) {
   return "undecided";
 }
 
-std::string to_string(Stage stage) {
-  switch (stage) {
-    case Stage::empty: return "empty";
-    case Stage::necessary: return "necessary";
-    case Stage::set: return "set";
-    case Stage::set_rootings: return "set-rootings";
-    case Stage::spanning: return "spanning";
-    case Stage::placement: return "placement";
-    case Stage::monomorphism: return "monomorphism";
-    case Stage::stretch: return "stretch";
-    case Stage::topological: return "topological";
-    case Stage::exact: return "exact";
-  }
-  return "empty";
-}
+std::string to_string(Stage stage) { return name_of(kStages, stage); }
+
+std::optional<Stage> stage_from_string(const std::string& name) { return value_named(kStages, name); }
 
 }  // namespace mrs::embedding

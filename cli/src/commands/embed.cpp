@@ -75,11 +75,10 @@ const mrs::cli::CommandRegistrar kEmbed{"embed", 30, [](CLI::App& app) {
                                  "exit 0 yes, 1 no, 3 undecided");
   sub->add_option("sub", options->sub, "the sub-design (mrs-design-1 file, - for standard input)")->required();
   sub->add_option("super", options->super, "the super-design (mrs-design-1 file)")->required();
+  // Names, choices and help come from embedding::kAlgorithms, the one table of algorithms.
   sub->add_option("--algorithm", options->algorithm,
-                  "auto (default), set, set-naive, fset (Algorithm 6), fset-uniform, fset-ranked (trees only), exact, "
-                  "spanning, placement, monomorphism, stretch, topological")
-      ->check(CLI::IsMember({"auto", "set", "set-naive", "fset", "fset-uniform", "fset-ranked", "exact", "spanning", "placement",
-                             "monomorphism", "stretch", "topological"}));
+                  "the method (default auto):\n" + mrs::name_help(mrs::embedding::kAlgorithms))
+      ->check(CLI::IsMember(mrs::names_of(mrs::embedding::kAlgorithms)));
   sub->add_option("--ts", options->ts,
                   "FSET's Ts: percent of the sub-design's modules sampled from each tree (fset), of the "
                   "super-design's roots tried first (fset-uniform); default 10")

@@ -40,8 +40,8 @@ const mrs::cli::CommandRegistrar kSweep{"sweep", 85, [](CLI::App& app) {
   auto o = std::make_shared<SweepOptions>();
   auto* sub = app.add_subcommand(
       "sweep",
-      "Run a campaign (mrs-campaign-1: a grid of embed, plan, cluster, decide, mission, oracle-embed or oracle-plan "
-      "jobs) on this machine's cores or under mpirun, one JSON line per job; or draw a results file's figures");
+      "Run a campaign (mrs-campaign-1: a grid of " + mrs::name_list(mrs::campaign::kJobKinds) +
+          " jobs) on this machine's cores or under mpirun, one JSON line per job; or draw a results file's figures");
   sub->add_option("campaign", o->campaign, "the campaign file (see campaign/README.md)");
   sub->add_option("-o,--output", o->output, "results file (JSON lines; - for standard output), or with --report the "
                                              "folder for report.md and the SVG figures")->required();

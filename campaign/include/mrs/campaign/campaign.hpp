@@ -14,19 +14,36 @@
 /// kind's parameter table (job_parameters()); an error throws mrs::InputError naming the file, the JSON path
 /// (`grid[1].algorithm[2]`) and what was expected, so the tool exits 2.
 
+#include <array>
 #include <cstddef>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "mrs/core/name_table.hpp"
+
 namespace mrs::campaign {
 
-/// The job kinds a campaign can run.
+/// The job kinds a campaign can run; kJobKinds names and describes each one.
 enum class JobKind { embed, plan, cluster, decide, mission, oracle_embed, oracle_plan };
 
-/// "embed", "plan", "cluster", "decide", "mission", "oracle-embed", "oracle-plan".
+/// Every job kind with its name (the campaign file's "kind", result lines, ids) and what it runs. To add a kind,
+/// add its enumerator, a row here, its parameter table (job_parameters) and its runner (run_job).
+inline constexpr auto kJobKinds = std::to_array<NameRow<JobKind>>({
+    {JobKind::embed, "embed", "embedding::decide on a design pair, the witness checked again"},
+    {JobKind::plan, "plan", "planning::plan between two configurations, the plan checked"},
+    {JobKind::cluster, "cluster", "RUN, VP and centralised clustering on the planned Roombots sequence"},
+    {JobKind::decide, "decide", "the decision pipeline on a generated sensing stream"},
+    {JobKind::mission, "mission", "a built-in mission of the system controller"},
+    {JobKind::oracle_embed, "oracle-embed", "embedding::decide against the brute-force oracle on random small pairs"},
+    {JobKind::oracle_plan, "oracle-plan", "planning::plan against the checker and the breadth-first optimum"},
+});
+
+/// A kind's name in kJobKinds, and back (nullopt for a name without a row).
 [[nodiscard]] std::string to_string(JobKind kind);
+[[nodiscard]] std::optional<JobKind> job_kind_from_string(std::string_view name);
 
 /// The type of one parameter's values.
 enum class ParamType {

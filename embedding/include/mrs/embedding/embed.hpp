@@ -4,11 +4,13 @@
 /// Deciding whether one design embeds in another (thesis chapter 5, SPEC §2): S1 is a labelled topological
 /// minor of S2. Every yes carries a witness that proofs::check_embedding has accepted before it is returned.
 
+#include <array>
 #include <chrono>
 #include <cstdint>
 #include <optional>
 #include <string>
 
+#include "mrs/core/name_table.hpp"
 #include "mrs/graph/design.hpp"
 #include "mrs/proofs/embedding_witness.hpp"
 
@@ -17,37 +19,58 @@ namespace mrs::embedding {
 /// The three answers of every decision.
 enum class Answer { yes, no, undecided };
 
-/// Which method decides.
+/// Which method decides; kAlgorithms names and describes each one.
 enum class Algorithm {
-  automatic,    ///< trees: SET; otherwise necessary conditions, placement (lattice designs), spanning trees (a
-                ///< tree sub), monomorphism, stretched placement, the topological search, then exact, sharing one
-                ///< deadline (see Stage)
-  set,          ///< exact two-pass SET (trees only)
-  set_naive,    ///< the thesis' baseline: bottom-up pass per rooting of super, random order (trees only)
-  fset,         ///< the thesis' FSET, Algorithm 6: training trees pick root candidates, then rootings (trees only)
-  fset_uniform, ///< the earlier reading of FSET: a uniform Ts% sample of S2 roots first, then the rest (trees only)
-  fset_ranked,  ///< FSET with roots ranked by necessary conditions (trees only)
-  exact,        ///< complete search for general graphs under limits
-  spanning,     ///< the thesis' method: SET on spanning trees of super; sound only for yes with a tree sub
-  placement,    ///< lattice designs: one of the 24 rotations and a translation; yes or undecided, never no
-  monomorphism, ///< labelled subgraph monomorphism (paths of length 1); yes or undecided, never no
-  stretch,      ///< lattice designs: a placement with each axis stretched, links as straight segments; yes or undecided
-  topological,  ///< the topological search of `automatic` alone (links as paths, restarts); yes or undecided
+  automatic, set, set_naive, fset, fset_uniform, fset_ranked, exact, spanning, placement, monomorphism, stretch,
+  topological,
 };
 
-/// The stage of a decision that gave the answer (for an undecided answer: the last stage that ran).
-enum class Stage {
-  empty,         ///< the sub-design is empty
-  necessary,     ///< a necessary condition failed: a complete no
-  set,           ///< two-pass SET on two trees
-  set_rootings,  ///< naive SET or an FSET variant
-  spanning,      ///< SET on a spanning tree of the super-design
-  placement,     ///< a rigid lattice placement
-  monomorphism,  ///< a labelled subgraph monomorphism
-  stretch,       ///< a stretched lattice placement (links as straight segments)
-  topological,   ///< the topological search: every module placed, links direct where possible, else detours
-  exact,         ///< the complete topological search
-};
+/// Every algorithm with its name (`mrs embed --algorithm`, JSON, campaign files) and what it does. To add an
+/// algorithm, add its enumerator and a row here; to_string, algorithm_from_string, the command line's choices and
+/// help and the campaign's parameter checks follow.
+inline constexpr auto kAlgorithms = std::to_array<NameRow<Algorithm>>({
+    {Algorithm::automatic, "auto",
+     "trees: SET; otherwise necessary conditions, placement (lattice designs), spanning trees (a tree sub), "
+     "monomorphism, stretched placement, the topological search, then exact, sharing one deadline"},
+    {Algorithm::set, "set", "exact two-pass SET (trees only)"},
+    {Algorithm::set_naive, "set-naive",
+     "the thesis' baseline: a bottom-up pass per rooting of the super-design, random order (trees only)"},
+    {Algorithm::fset, "fset",
+     "the thesis' FSET, Algorithm 6: training trees pick root candidates, then rootings (trees only)"},
+    {Algorithm::fset_uniform, "fset-uniform",
+     "the earlier reading of FSET: a uniform Ts% sample of super roots first, then the rest (trees only)"},
+    {Algorithm::fset_ranked, "fset-ranked", "FSET with roots ranked by necessary conditions (trees only)"},
+    {Algorithm::exact, "exact", "complete search for general graphs under limits"},
+    {Algorithm::spanning, "spanning",
+     "the thesis' method: SET on spanning trees of the super-design; sound only for a yes with a tree sub"},
+    {Algorithm::placement, "placement",
+     "lattice designs: one of the 24 rotations and a translation; yes or undecided, never no"},
+    {Algorithm::monomorphism, "monomorphism",
+     "labelled subgraph monomorphism (paths of length 1); yes or undecided, never no"},
+    {Algorithm::stretch, "stretch",
+     "lattice designs: a placement with each axis stretched, links as straight segments; yes or undecided"},
+    {Algorithm::topological, "topological",
+     "the topological search of auto alone (links as paths, restarts); yes or undecided"},
+});
+
+/// The stage of a decision that gave the answer (for an undecided answer: the last stage that ran); kStages
+/// names and describes each one.
+enum class Stage { empty, necessary, set, set_rootings, spanning, placement, monomorphism, stretch, topological, exact };
+
+/// Every stage with its name (JSON, text output) and what it is. To add a stage, add its enumerator and a row.
+inline constexpr auto kStages = std::to_array<NameRow<Stage>>({
+    {Stage::empty, "empty", "the sub-design is empty"},
+    {Stage::necessary, "necessary", "a necessary condition failed: a complete no"},
+    {Stage::set, "set", "two-pass SET on two trees"},
+    {Stage::set_rootings, "set-rootings", "naive SET or an FSET variant"},
+    {Stage::spanning, "spanning", "SET on a spanning tree of the super-design"},
+    {Stage::placement, "placement", "a rigid lattice placement"},
+    {Stage::monomorphism, "monomorphism", "a labelled subgraph monomorphism"},
+    {Stage::stretch, "stretch", "a stretched lattice placement (links as straight segments)"},
+    {Stage::topological, "topological",
+     "the topological search: every module placed, links direct where possible, else detours"},
+    {Stage::exact, "exact", "the complete topological search"},
+});
 
 /// Parameters; every field has a default.
 struct EmbedParams {
@@ -116,13 +139,13 @@ struct EmbedResult {
 /// throws mrs::InputError (source "embed"). Never returns an unchecked yes.
 [[nodiscard]] EmbedResult decide(const graph::Design& sub, const graph::Design& super, const EmbedParams& params = {});
 
-/// Names for the command line and JSON: "auto", "set", "set-naive", "fset", "fset-uniform", "fset-ranked", "exact", "spanning",
-/// "placement", "monomorphism", "stretch", "topological".
+/// An algorithm's name in kAlgorithms, and back (nullopt for a name without a row).
 [[nodiscard]] std::string to_string(Algorithm algorithm);
 [[nodiscard]] std::optional<Algorithm> algorithm_from_string(const std::string& name);
+/// "yes", "no", "undecided".
 [[nodiscard]] std::string to_string(Answer answer);
-/// "empty", "necessary", "set", "set-rootings", "spanning", "placement", "monomorphism", "stretch", "topological",
-/// "exact".
+/// A stage's name in kStages, and back (nullopt for a name without a row).
 [[nodiscard]] std::string to_string(Stage stage);
+[[nodiscard]] std::optional<Stage> stage_from_string(const std::string& name);
 
 }  // namespace mrs::embedding
