@@ -6,34 +6,28 @@
 
 // exact_search is private to embedding/; the tests reach it through its header on purpose.
 #include "../../embedding/src/exact_search.hpp"
+#include "mrs/proofs/embedding_oracle.hpp"
 #include "mrs/proofs/embedding_witness.hpp"
 #include "mrs/test_support/classic_designs.hpp"
-#include "mrs/test_support/embedding_oracle.hpp"
 
 namespace {
 
 using mrs::embedding::Answer;
 using mrs::embedding::detail::exact_search;
-using mrs::embedding::detail::ExactLimits;
-using mrs::embedding::detail::ExactOutcome;
+using mrs::embedding::detail::StageLimits;
+using mrs::embedding::detail::StageOutcome;
 using mrs::graph::Design;
 namespace ts = mrs::test_support;
+namespace proofs = mrs::proofs;
 
-ts::OracleEmbedding plain(const mrs::proofs::EmbeddingWitness& w) {
-  ts::OracleEmbedding e;
-  e.image = w.image;
-  for (const auto& p : w.paths) e.paths.push_back(p.path);
-  return e;
-}
-
-// Runs the search and, for a yes, checks the witness with proofs/ and with the test-support validator.
-ExactOutcome solve(const Design& sub, const Design& super, ExactLimits limits = {}) {
-  ExactOutcome out = exact_search(sub, super, limits);
+// Runs the search and, for a yes, checks the witness with proofs/ and with the oracle's validator.
+StageOutcome solve(const Design& sub, const Design& super, StageLimits limits = {}) {
+  StageOutcome out = exact_search(sub, super, limits);
   EXPECT_EQ(out.answer == Answer::yes, out.witness.has_value()) << out.note;
   if (out.witness) {
     const auto check = mrs::proofs::check_embedding(sub, super, *out.witness);
     EXPECT_TRUE(check.ok) << check.reason;
-    EXPECT_EQ(ts::embedding_violation(sub, super, plain(*out.witness)), "");
+    EXPECT_EQ(proofs::embedding_violation(sub, super, proofs::plain_embedding(sub, *out.witness)), "");
     for (std::size_t k = 0; k < out.witness->paths.size(); ++k) {
       EXPECT_EQ(out.witness->paths[k].sub_a, sub.links()[k].a);
       EXPECT_EQ(out.witness->paths[k].sub_b, sub.links()[k].b);
@@ -57,9 +51,9 @@ TEST(ExactSearch, FindsANineCycleInThePetersenGraph) {
 TEST(ExactSearch, ProvesThePetersenGraphIsNotHamiltonian) {
   // C_n embeds in G iff G has a cycle of length >= n; the Petersen graph has no 10-cycle. Degrees and counts all
   // pass here, so only the exhaustive search can say no.
-  const ExactOutcome out = solve(ts::cycle_design(10), ts::petersen_design());
+  const StageOutcome out = solve(ts::cycle_design(10), ts::petersen_design());
   EXPECT_EQ(out.answer, Answer::no) << out.note;
-  EXPECT_GT(out.nodes, 0U);
+  EXPECT_GT(out.stats.nodes, 0U);
 }
 
 TEST(ExactSearch, FindsLongCyclesOnlyUpToTheLongestCycleOfAGrid) {
@@ -96,7 +90,7 @@ TEST(ExactSearch, PlacesFunctionsAtTheEndsOfPathsNotInside) {
   // to serve as an interior vertex of the only path.
   const Design sub = ts::with_functions(ts::path_design(2), {{"grip"}, {"grip"}});
   const Design ends = ts::with_functions(ts::path_design(5), {{"grip"}, {}, {}, {}, {"grip"}});
-  const ExactOutcome out = solve(sub, ends);
+  const StageOutcome out = solve(sub, ends);
   ASSERT_EQ(out.answer, Answer::yes);
   EXPECT_EQ(out.witness->paths.front().path.size(), 5U);
   const Design star = ts::with_functions(ts::path_design(3), {{"grip"}, {"grip"}, {"grip"}});
@@ -146,18 +140,18 @@ TEST(ExactSearch, EmbedsTheEmptyDesignEverywhereAndNothingInTheEmptyDesign) {
 }
 
 TEST(ExactSearch, AnswersUndecidedAtTheNodeLimitNeverAGuess) {
-  ExactLimits limits;
+  StageLimits limits;
   limits.node_limit = 20;
-  const ExactOutcome out = solve(ts::cycle_design(10), ts::petersen_design(), limits);
+  const StageOutcome out = solve(ts::cycle_design(10), ts::petersen_design(), limits);
   EXPECT_EQ(out.answer, Answer::undecided);
   EXPECT_FALSE(out.witness.has_value());
   EXPECT_NE(out.note.find("node limit"), std::string::npos);
 }
 
 TEST(ExactSearch, AnswersUndecidedAfterThePassedDeadline) {
-  ExactLimits limits;
+  StageLimits limits;
   limits.deadline = std::chrono::steady_clock::now() - std::chrono::seconds(1);
-  const ExactOutcome out = solve(ts::cycle_design(9), ts::grid_design(3, 3), limits);
+  const StageOutcome out = solve(ts::cycle_design(9), ts::grid_design(3, 3), limits);
   EXPECT_EQ(out.answer, Answer::undecided);
   EXPECT_NE(out.note.find("time limit"), std::string::npos);
 }
