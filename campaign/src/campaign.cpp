@@ -13,6 +13,7 @@
 #include "mrs/core/error.hpp"
 #include "mrs/core/json_reader.hpp"
 #include "mrs/embedding/embed.hpp"
+#include "mrs/planning/plan.hpp"
 #include "mrs/graph/catalogue.hpp"
 
 namespace mrs::campaign {
@@ -66,7 +67,7 @@ const std::vector<ParamSpec>& job_parameters(JobKind kind) {
        {design("start", "chair", "start configuration: a kind or {\"file\": ...}"),
         design("goal", "table", "goal configuration: a kind or {\"file\": ...}"),
         integer("modules", nullptr, 1, 100000, "modules of generated configurations"),
-        text("planner", "auto", {"auto", "astar", "greedy", "ompl"}, "mrs plan --planner"),
+        text("planner", "auto", names_of(planning::kPlanners), "mrs plan --planner"),
         text("placement", "overlap", {"as-given", "overlap", "best"}, "goal placement"),
         text("assignment", "mincost", {"mincost", "embedding"}, "goal assignment"),
         text("ompl_planner", "auto", {}, "OMPL planner name (planner ompl)"),

@@ -312,23 +312,9 @@ Compaction compact(const graph::Configuration& start) {
   return out;
 }
 
-std::string to_string(Planner planner) {
-  switch (planner) {
-    case Planner::automatic: return "auto";
-    case Planner::astar: return "astar";
-    case Planner::greedy: return "greedy";
-    case Planner::ompl: return "ompl";
-    case Planner::complete: return "complete";
-  }
-  return "auto";
-}
+std::string to_string(Planner planner) { return name_of(kPlanners, planner); }
 
-std::optional<Planner> planner_from_string(const std::string& name) {
-  for (const Planner p : {Planner::automatic, Planner::astar, Planner::greedy, Planner::ompl, Planner::complete}) {
-    if (to_string(p) == name) return p;
-  }
-  return std::nullopt;
-}
+std::optional<Planner> planner_from_string(const std::string& name) { return value_named(kPlanners, name); }
 
 std::string to_string(Assignment assignment) {
   return assignment == Assignment::mincost ? "mincost" : "embedding";

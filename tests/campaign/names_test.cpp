@@ -9,6 +9,7 @@
 #include "mrs/campaign/campaign.hpp"
 #include "mrs/core/error.hpp"
 #include "mrs/embedding/embed.hpp"
+#include "mrs/planning/plan.hpp"
 #include "mrs/test_support/run_tool.hpp"
 
 namespace {
@@ -54,6 +55,19 @@ TEST(CampaignNames, EmbedAndSweepAcceptTheSameAlgorithms) {
   // And both refuse a name without a row.
   EXPECT_EQ(mrs::test_support::run_tool(kTool, "embed --algorithm sett " + kStar + " " + kStar).code, 2);
   EXPECT_THROW((void)cp::parse_campaign(campaign_with("embed", "sett"), "c.json"), mrs::InputError);
+}
+
+TEST(CampaignNames, PlanAndSweepAcceptTheSamePlanners) {
+  for (const auto& row : mrs::planning::kPlanners) {
+    const std::string name(row.name);
+    const std::string c = R"({"format": "mrs-campaign-1", "kind": "plan", "params": {"modules": 6, "planner": ")" + name + R"("}})";
+    EXPECT_NO_THROW((void)cp::parse_campaign(c, "c.json")) << "a plan campaign refuses " << name;
+    const auto r = mrs::test_support::run_tool(kTool, "plan --planner " + name + " --help");
+    EXPECT_EQ(r.code, 0) << "mrs plan refuses " << name << ": " << r.output;
+  }
+  EXPECT_THROW((void)cp::parse_campaign(R"({"format": "mrs-campaign-1", "kind": "plan", "params": {"modules": 6, "planner": "portfolio"}})",
+                                        "c.json"),
+               mrs::InputError);
 }
 
 }  // namespace

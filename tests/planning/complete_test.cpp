@@ -140,3 +140,18 @@ INSTANTIATE_TEST_SUITE_P(Planning, HardShapes, testing::Range<std::size_t>(0, sh
                          });
 
 }  // namespace
+
+namespace {
+
+TEST(PlannerNames, EveryRowOfTheTableRoundTripsAndNamesAreDistinct) {
+  std::set<std::string> names;
+  for (const auto& row : planning::kPlanners) {
+    EXPECT_EQ(planning::to_string(row.value), std::string(row.name));
+    EXPECT_EQ(planning::planner_from_string(std::string(row.name)), row.value);
+    EXPECT_TRUE(names.insert(std::string(row.name)).second) << row.name;
+  }
+  EXPECT_EQ(names.count("complete"), 1U);
+  EXPECT_FALSE(planning::planner_from_string("portfolio").has_value());
+}
+
+}  // namespace

@@ -51,10 +51,8 @@ const mrs::cli::CommandRegistrar kPlan{"plan", 50, [](CLI::App& app) {
   auto* sub = app.add_subcommand("plan", "Plan a checked reconfiguration FROM -> TO by sliding-cube moves");
   sub->add_option("from", o->from, "start configuration (mrs-design-1, cells required; - for standard input)")->required();
   sub->add_option("to", o->to, "goal configuration (same module count)")->required();
-  sub->add_option("--planner", o->planner,
-                  "auto (the portfolio: A* up to 10 modules, the greedy's runs, other placements, then the complete "
-                  "fallback), astar, greedy, ompl, or complete (the complete fallback alone)")
-      ->check(CLI::IsMember({"auto", "astar", "greedy", "ompl", "complete"}));
+  sub->add_option("--planner", o->planner, "the planner (default auto):\n" + mrs::name_help(planning::kPlanners))
+      ->check(CLI::IsMember(mrs::names_of(planning::kPlanners)));
   sub->add_option("--assignment", o->assignment, "mincost, or embedding (falls back to mincost when none)")
       ->check(CLI::IsMember({"mincost", "embedding"}));
   sub->add_option("--place", o->place,

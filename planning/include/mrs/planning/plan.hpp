@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "mrs/core/name_table.hpp"
 #include "mrs/graph/configuration.hpp"
 #include "mrs/graph/rotation.hpp"
 #include "mrs/proofs/plan_checker.hpp"
@@ -55,6 +56,17 @@ enum class Planner {
   ompl,       ///< the lattice planner run through OMPL's Planner API (ompl::base::Planner subclass)
   complete,   ///< the complete fallback alone: both shapes into one canonical slab, permuted, the goal's reversed
 };
+
+/// The one table of planners: to_string, planner_from_string, `mrs plan --planner`'s choices and help and the
+/// campaign's `planner` parameter derive from it.
+inline constexpr auto kPlanners = std::to_array<NameRow<Planner>>({
+    {Planner::automatic, "auto",
+     "the portfolio: A* up to 10 modules, the greedy's runs, other placements, then the complete fallback"},
+    {Planner::astar, "astar", "exact A* (optimal for the colouring), small instances"},
+    {Planner::greedy, "greedy", "the scalable surface planner with its restarts, backwards and weighted A*"},
+    {Planner::ompl, "ompl", "OMPL's planners (--ompl-planner)"},
+    {Planner::complete, "complete", "the complete fallback alone (canonical slab, permuted, goal's reshaping reversed)"},
+});
 
 /// How start modules are matched with goal modules (which module takes which role). Either way only
 /// function-compatible pairs are matched (functions(goal module) ⊆ functions(start module)), and the planners
