@@ -106,6 +106,13 @@ TEST(ExactSearch, NeedsFunctionSubsumptionOnEveryModule) {
   EXPECT_EQ(solve(sub, no).answer, Answer::no);
 }
 
+// GCC 12 false positive (asan-ubsan preset): -Wmaybe-uninitialized inside libstdc++'s std::string when
+// ModuleLabel's std::variant<std::uint64_t, std::string> move assignment is inlined here, as in
+// set_agreement_test.cpp.
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ == 12
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 TEST(ExactSearch, EmbedsDisconnectedSubDesignsComponentByComponent) {
   Design two_triangles = ts::cycle_design(3);
   {
@@ -133,6 +140,9 @@ TEST(ExactSearch, EmbedsDisconnectedSubDesignsComponentByComponent) {
   const Design wheel = Design::with_links("wheel", std::move(modules), std::move(links));
   EXPECT_EQ(solve(two_triangles, wheel).answer, Answer::no);
 }
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ == 12
+#pragma GCC diagnostic pop
+#endif
 
 TEST(ExactSearch, EmbedsTheEmptyDesignEverywhereAndNothingInTheEmptyDesign) {
   EXPECT_EQ(solve(Design{}, ts::petersen_design()).answer, Answer::yes);
