@@ -400,7 +400,7 @@ Slab canonical_slab(const std::vector<Cell>& a, const std::vector<Cell>& b) {
 }
 
 SearchOutcome complete_search(const std::vector<Cell>& start, const std::vector<Cell>& goal, const Colours& colours,
-                              const StopFn& stop, CompleteStats* stats) {
+                              const StopFn& stop) {
   SearchOutcome out;
   if (start.size() < kSlabModules) {
     // Below nine modules the slab has fewer than three full rows and the permutation phase has no room: the
@@ -447,7 +447,6 @@ SearchOutcome complete_search(const std::vector<Cell>& start, const std::vector<
   const std::size_t permute_moves = moves.size() - start_moves;
   const std::vector<CellMove>& back = backward.moves();
   for (auto it = back.rbegin(); it != back.rend(); ++it) moves.push_back({it->to, it->from, it->kind});
-  if (stats) *stats = {start_moves, permute_moves, back.size(), swaps};
   out.expanded = moves.size();
   out.note = "complete fallback: " + std::to_string(start_moves) + " moves into a " + std::to_string(slab.width) +
              "-wide slab, " + std::to_string(permute_moves) + " permuting it (" + std::to_string(swaps) +

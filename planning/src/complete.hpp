@@ -27,20 +27,12 @@ struct Slab {
 // lowest layers (so that both touch it, as connected configurations spanning it, whenever their heights overlap).
 Slab canonical_slab(const std::vector<graph::Cell>& a, const std::vector<graph::Cell>& b);
 
-// Counts of what the complete fallback did, for PlanResult's attempt note and the bench.
-struct CompleteStats {
-  std::size_t start_moves = 0;    // start -> slab
-  std::size_t permute_moves = 0;  // inside the slab
-  std::size_t goal_moves = 0;     // slab -> goal (the reversed reshaping of the goal)
-  std::size_t swaps = 0;          // transpositions of the permutation phase
-};
-
 // Reshapes `start` into the canonical slab, permutes the colours inside it, and plays the goal's reshaping in
 // reverse. Every move of the result is a legal sliding-cube move keeping the structure connected (plan() still
 // checks it with proofs/). Fails (no moves, a note) only when a reshaping or a swap finds no legal route, or when
 // stop() says so.
 SearchOutcome complete_search(const std::vector<graph::Cell>& start, const std::vector<graph::Cell>& goal,
-                              const Colours& colours, const StopFn& stop, CompleteStats* stats = nullptr);
+                              const Colours& colours, const StopFn& stop);
 
 // The endgame of a labelled greedy run (portfolio.cpp, "greedy, then exchanges"): `cells` (per module) occupy
 // exactly the goal's cells; transpositions through the surface until every goal cell j holds a module of colour

@@ -23,10 +23,6 @@ namespace {
 using graph::Cell;
 using Clock = std::chrono::steady_clock;
 
-bool face_connected_cells(const graph::Configuration& c) {
-  return graph::is_connected(graph::Configuration::from_cells("check", c.cells()).design());
-}
-
 // Names the moving module of each unlabelled move by replaying the moves on the start.
 std::vector<Move> label_moves(const graph::Configuration& start, const std::vector<detail::CellMove>& cell_moves) {
   std::unordered_map<Cell, graph::ModuleId, graph::CellHash> at;
@@ -134,6 +130,10 @@ double seconds_left(const PlanParams& params, Clock::time_point t0, double other
   const std::optional<Clock::time_point> deadline = deadline_of(params, t0);
   if (!deadline) return otherwise;
   return std::max(1e-3, std::chrono::duration<double>(*deadline - Clock::now()).count());
+}
+
+bool face_connected(const graph::Configuration& c) {
+  return graph::is_connected(graph::Configuration::from_cells("check", c.cells()).design());
 }
 
 void record_attempt(std::vector<PlanAttempt>* log, std::string name, const SearchOutcome& outcome,
@@ -299,7 +299,7 @@ PlanResult plan_placed(const graph::Configuration& start, const graph::Configura
 }  // namespace detail
 
 Compaction compact(const graph::Configuration& start) {
-  if (!face_connected_cells(start)) throw InputError("compact", "start", "the configuration is not face-connected");
+  if (!detail::face_connected(start)) throw InputError("compact", "start", "the configuration is not face-connected");
   Compaction out;
   const detail::SearchOutcome o = detail::compact_monotone(start.cells(), {});
   out.plan.moves = label_moves(start, *o.moves);

@@ -289,10 +289,6 @@ std::optional<PlanResult> march(const graph::Configuration& start, const graph::
 }
 
 
-bool face_connected(const graph::Configuration& c) {
-  return graph::is_connected(graph::Configuration::from_cells("check", c.cells()).design());
-}
-
 void refuse_explicit_links(const graph::Configuration& c, const std::string& which) {
   if (c.design().links_are_face_adjacency()) return;
   throw InputError("plan", which,
@@ -307,8 +303,8 @@ void check_inputs(const graph::Configuration& start, const graph::Configuration&
                                      std::to_string(goal.module_count()) + "; a plan needs equal module counts");
   }
   if (start.module_count() == 0) throw InputError("plan", "", "start and goal have no modules");
-  if (!face_connected(start)) throw InputError("plan", "start", "the start configuration is not face-connected");
-  if (!face_connected(goal)) throw InputError("plan", "goal", "the goal configuration is not face-connected");
+  if (!detail::face_connected(start)) throw InputError("plan", "start", "the start configuration is not face-connected");
+  if (!detail::face_connected(goal)) throw InputError("plan", "goal", "the goal configuration is not face-connected");
   refuse_explicit_links(start, "start");
   refuse_explicit_links(goal, "goal");
   if (params.planner == Planner::ompl) {

@@ -102,6 +102,9 @@ SearchOutcome greedy_search(const std::vector<graph::Cell>& start, const std::ve
                             const Colours& colours, std::uint64_t seed, const StopFn& stop,
                             const GreedyOptions& options = {});
 
+// True when the configuration's cells are face-connected (the move model's connectivity; links are not read).
+bool face_connected(const graph::Configuration& c);
+
 // Appends one attempt of the portfolio to `log` (may be null): its name, outcome and moves, and the seconds since
 // `since`.
 void record_attempt(std::vector<PlanAttempt>* log, std::string name, const SearchOutcome& outcome,
