@@ -27,6 +27,8 @@
 #include <unordered_map>
 
 #include "lattice.hpp"
+#include "repair.hpp"
+#include "reshaper.hpp"
 
 namespace mrs::planning::detail {
 namespace {
@@ -46,138 +48,6 @@ int slab_distance(Cell c, const Slab& slab) {
   const int dz = std::abs(c.z - slab.origin.z);
   return std::max({dx, dy, dz, (dx + dy + dz + 1) / 2});
 }
-
-// The modules (tokens) of one configuration on a dense grid, moved one at a time along legal routes.
-class Reshaper {
-public:
-  Reshaper(const std::vector<Cell>& cells, Cell low, Cell high)
-      : pos_(cells), grid_(low, high), scratch_(low, high), flood_(low, high), low_(low), high_(high) {
-    for (std::size_t i = 0; i < pos_.size(); ++i) grid_.set(pos_[i], static_cast<std::int32_t>(i));
-  }
-
-  [[nodiscard]] const std::vector<CellMove>& moves() const { return moves_; }
-  [[nodiscard]] std::int32_t at(Cell c) const { return grid_.at(c); }
-  [[nodiscard]] Cell where(std::size_t m) const { return pos_[m]; }
-  [[nodiscard]] std::size_t size() const { return pos_.size(); }
-  [[nodiscard]] bool in_box(Cell c) const {
-    return c.x >= low_.x && c.y >= low_.y && c.z >= low_.z && c.x <= high_.x && c.y <= high_.y && c.z <= high_.z;
-  }
-
-  [[nodiscard]] std::vector<char> articulation() const {
-    return articulation_points(pos_.size(), [&](std::size_t v, std::size_t k) -> std::int64_t {
-      return grid_.at(pos_[v] + kUnit[k]);
-    });
-  }
-
-  // True when the modules other than m are face-connected (so m may travel alone).
-  [[nodiscard]] bool rest_connected_without(std::size_t m) {
-    if (pos_.size() <= 2) return true;
-    const std::size_t first = m == 0 ? 1 : 0;
-    std::vector<std::size_t> stack{first};
-    std::vector<char> seen(pos_.size(), 0);
-    seen[first] = 1;
-    seen[m] = 1;
-    std::size_t reached = 1;
-    while (!stack.empty()) {
-      const std::size_t v = stack.back();
-      stack.pop_back();
-      for (const Cell d : kUnit) {
-        const std::int32_t w = grid_.at(pos_[v] + d);
-        if (w < 0 || seen[static_cast<std::size_t>(w)]) continue;
-        seen[static_cast<std::size_t>(w)] = 1;
-        ++reached;
-        stack.push_back(static_cast<std::size_t>(w));
-      }
-    }
-    return reached + 1 == pos_.size();
-  }
-
-  // Moves module m alone, the others fixed, to the nearest cell (in moves) for which accept(cell) holds; `better`
-  // may rank the accepted cells found at the same depth (smaller first). Precondition: the others are connected
-  // without m. Returns false (nothing moved) when no accepted cell is reachable within the box.
-  template <class Accept>
-  bool route(std::size_t m, const Accept& accept, std::size_t node_limit = std::numeric_limits<std::size_t>::max()) {
-    const Cell from = pos_[m];
-    struct Node {
-      Cell cell;
-      std::int32_t parent;
-      MoveKind kind;
-    };
-    std::vector<Node> nodes{{from, kNone, MoveKind::slide}};
-    scratch_.clear();
-    scratch_.set(from, 0);
-    const auto occupied = [&](Cell c) { return c != from && grid_.occupied(c); };
-    std::optional<std::size_t> found;
-    for (std::size_t head = 0; head < nodes.size() && !found && nodes.size() < node_limit; ++head) {
-      const Cell here = nodes[head].cell;
-      for_each_move(here, occupied, [&](Cell to, MoveKind kind) {
-        if (found || !in_box(to) || scratch_.at(to) >= 0) return;
-        scratch_.set(to, static_cast<std::int32_t>(nodes.size()));
-        nodes.push_back({to, static_cast<std::int32_t>(head), kind});
-        if (accept(to)) found = nodes.size() - 1;
-      });
-    }
-    scratch_.clear();
-    if (!found) return false;
-    std::vector<CellMove> path;
-    for (std::int32_t k = static_cast<std::int32_t>(*found); nodes[static_cast<std::size_t>(k)].parent != kNone;
-         k = nodes[static_cast<std::size_t>(k)].parent) {
-      const Node& n = nodes[static_cast<std::size_t>(k)];
-      path.push_back({nodes[static_cast<std::size_t>(n.parent)].cell, n.cell, n.kind});
-    }
-    std::reverse(path.begin(), path.end());
-    grid_.set(from, kNone);
-    grid_.set(path.back().to, static_cast<std::int32_t>(m));
-    pos_[m] = path.back().to;
-    moves_.insert(moves_.end(), path.begin(), path.end());
-    return true;
-  }
-
-  // Marks every empty cell from which a module could move, over legal moves with all modules in place, into a
-  // cell for which seed(c) holds (moves are reversible, so a flood from the seeds over legal moves finds them).
-  // A cheap filter of the movers worth a search: a mover's own absence can open a way only within a few cells of
-  // it, which the caller covers by a second, unfiltered pass.
-  template <class Seed>
-  void flood_from(const std::vector<Cell>& seeds, const Seed& seed) {
-    flood_.clear();
-    std::vector<Cell> queue;
-    for (const Cell c : seeds) {
-      if (!grid_.occupied(c) && seed(c) && flood_.at(c) < 0) {
-        flood_.set(c, 1);
-        queue.push_back(c);
-      }
-    }
-    const auto occupied = [&](Cell c) { return grid_.occupied(c); };
-    for (std::size_t head = 0; head < queue.size(); ++head) {
-      for_each_move(queue[head], occupied, [&](Cell to, MoveKind) {
-        if (!in_box(to) || flood_.at(to) >= 0) return;
-        flood_.set(to, 1);
-        queue.push_back(to);
-      });
-    }
-  }
-  // True when module m has a legal first move (m itself absent) onto a flooded cell, or stands on one.
-  [[nodiscard]] bool touches_flood(std::size_t m) const {
-    const Cell a = pos_[m];
-    const auto occupied = [&](Cell c) { return c != a && grid_.occupied(c); };
-    bool hit = false;
-    for_each_move(a, occupied, [&](Cell to, MoveKind) { hit = hit || flood_.at(to) >= 0; });
-    return hit;
-  }
-
-  bool route_to(std::size_t m, Cell target) {
-    if (grid_.occupied(target) || !rest_connected_without(m)) return false;
-    return route(m, [target](Cell c) { return c == target; });
-  }
-
-private:
-  std::vector<Cell> pos_;
-  Grid grid_;
-  ScratchGrid scratch_;
-  ScratchGrid flood_;
-  Cell low_, high_;
-  std::vector<CellMove> moves_;
-};
 
 // Fills every cell of the slab (|slab| == modules). Returns false when a round finds no legal move.
 bool reshape_into(Reshaper& r, const Slab& slab, const StopFn& stop) {
@@ -242,127 +112,6 @@ bool reshape_into(Reshaper& r, const Slab& slab, const StopFn& stop) {
     if (!moved) return false;
   }
   return false;
-}
-
-// Puts the wanted colour on every cell of `cells` (all occupied, e.g. the canonical slab or the goal) by
-// transpositions through the surface: the module on k is parked on a free cell it can reach, the module of the
-// wanted colour travels from j to k, the parked one to j. Each transposition is all or nothing (a failed step is
-// undone), so a failed one leaves the configuration as it was.
-struct ColourRepair {
-  Reshaper& r;
-  const std::vector<Cell>& cells;
-  std::vector<std::int32_t> colour;  // per module
-  std::vector<std::int32_t> wanted;  // per cell of `cells`
-  std::size_t swaps = 0;
-
-  static constexpr std::size_t kParkings = 6;  // parking cells tried per transposition
-
-  [[nodiscard]] std::int32_t colour_at(std::size_t k) const {
-    return colour[static_cast<std::size_t>(r.at(cells[k]))];
-  }
-  [[nodiscard]] static int manhattan(Cell a, Cell b) {
-    return std::abs(a.x - b.x) + std::abs(a.y - b.y) + std::abs(a.z - b.z);
-  }
-
-  bool swap(std::size_t j, std::size_t k) {
-    const Cell cj = cells[j], ck = cells[k];
-    const auto x = static_cast<std::size_t>(r.at(ck));
-    const auto y = static_cast<std::size_t>(r.at(cj));
-    std::vector<Cell> tried;
-    // When the module on j holds its neighbours together, a parking cell touching two of them (the corner of an
-    // L through j) bridges them while j is empty: those are tried first.
-    std::vector<Cell> around_j;
-    for (const Cell d : kUnit) {
-      if (r.at(cj + d) >= 0 && cj + d != ck) around_j.push_back(cj + d);
-    }
-    const auto bridges = [&](Cell c) {
-      int touching = 0;
-      for (const Cell a : around_j) touching += manhattan(a, c) == 1 ? 1 : 0;
-      return touching >= 2;
-    };
-    const bool y_holds = !r.rest_connected_without(y);
-    for (std::size_t attempt = 0; attempt < kParkings; ++attempt) {
-      const bool bridge = y_holds && attempt < kParkings / 2;
-      // A parking cell away from both holes (next to one it could block the roll into it), not tried before.
-      const bool parked = r.rest_connected_without(x) && r.route(x, [&](Cell c) {
-        return manhattan(c, cj) > 1 && manhattan(c, ck) > 1 && (!bridge || bridges(c)) &&
-               std::find(tried.begin(), tried.end(), c) == tried.end();
-      });
-      if (!parked) {
-        if (bridge) continue;
-        return false;
-      }
-      tried.push_back(r.where(x));
-      if (r.route_to(y, ck)) {
-        if (r.route_to(x, cj)) return true;
-        // The parked module cannot reach j: undo (y back to j, x back to k) and try the next parking cell.
-        if (!r.route_to(y, cj) || !r.route_to(x, ck)) return false;
-        continue;
-      }
-      if (!r.route_to(x, ck)) return false;  // back where it was; the state is unchanged
-    }
-    return false;
-  }
-
-  // A transposition, directly or as three through a third cell c when the direct one finds no route (j and k
-  // both next to a corner: their two holes would cut the corner off; c = that corner works): (j c)(k c)(j c) =
-  // (j k). Every swap is all or nothing, so a failed second swap is undone by repeating the first.
-  bool exchange(std::size_t j, std::size_t k) {
-    if (swap(j, k)) {
-      ++swaps;
-      return true;
-    }
-    std::vector<std::size_t> thirds;
-    for (std::size_t c = 0; c < cells.size(); ++c) {
-      if (c != j && c != k) thirds.push_back(c);
-    }
-    const Cell mid = cells[j] + cells[k];
-    const auto off_mid = [&](std::size_t c) { return manhattan(cells[c] + cells[c], mid); };
-    std::partial_sort(thirds.begin(), thirds.begin() + static_cast<std::ptrdiff_t>(std::min<std::size_t>(8, thirds.size())),
-                      thirds.end(), [&](std::size_t a, std::size_t b) {
-                        return off_mid(a) != off_mid(b) ? off_mid(a) < off_mid(b) : a < b;
-                      });
-    if (thirds.size() > 8) thirds.resize(8);
-    for (const std::size_t c : thirds) {
-      if (!swap(j, c)) continue;
-      if (!swap(k, c)) {
-        if (!swap(j, c)) return false;
-        continue;
-      }
-      if (!swap(j, c)) return false;
-      swaps += 3;
-      return true;
-    }
-    return false;
-  }
-
-  bool run(const StopFn& stop) {
-    const std::size_t n = cells.size();
-    for (std::size_t k = 0; k < n; ++k) {
-      if (colour_at(k) == wanted[k]) continue;
-      if (stop && stop()) return false;
-      // A module of the wanted colour that is itself misplaced; best one whose cell wants k's colour (a 2-cycle).
-      std::optional<std::size_t> best;
-      int best_score = std::numeric_limits<int>::max();
-      for (std::size_t j = k + 1; j < n; ++j) {
-        if (colour_at(j) != wanted[k] || colour_at(j) == wanted[j]) continue;
-        const int score = manhattan(cells[j], cells[k]) + (wanted[j] == colour_at(k) ? 0 : 1'000'000);
-        if (score < best_score) {
-          best_score = score;
-          best = j;
-        }
-      }
-      if (!best || !exchange(*best, k)) return false;
-    }
-    return true;
-  }
-};
-
-void widen(Cell& low, Cell& high, const std::vector<Cell>& cells) {
-  for (const Cell c : cells) {
-    low = {std::min(low.x, c.x), std::min(low.y, c.y), std::min(low.z, c.z)};
-    high = {std::max(high.x, c.x), std::max(high.y, c.y), std::max(high.z, c.z)};
-  }
 }
 
 }  // namespace
@@ -434,14 +183,15 @@ SearchOutcome complete_search(const std::vector<Cell>& start, const std::vector<
   const std::size_t start_moves = forward.moves().size();
   std::size_t swaps = 0;
   if (!colours.start.empty()) {
-    ColourRepair permuter{forward, slab.cells, colours.start, {}, 0};
-    for (const Cell c : slab.cells) permuter.wanted.push_back(colours.goal[static_cast<std::size_t>(backward.at(c))]);
-    if (!permuter.run(stop)) {
+    std::vector<std::int32_t> wanted;
+    for (const Cell c : slab.cells) wanted.push_back(colours.goal[static_cast<std::size_t>(backward.at(c))]);
+    Repair permuter(forward, slab.cells, colours.start, std::move(wanted));
+    if (!permuter.put_colours_right(stop)) {
       if (stop && stop()) return stopped();
       out.note = "complete fallback: a transposition inside the canonical slab found no legal route";
       return out;
     }
-    swaps = permuter.swaps;
+    swaps = permuter.transpositions();
   }
   std::vector<CellMove> moves = forward.moves();
   const std::size_t permute_moves = moves.size() - start_moves;
@@ -452,30 +202,6 @@ SearchOutcome complete_search(const std::vector<Cell>& start, const std::vector<
              "-wide slab, " + std::to_string(permute_moves) + " permuting it (" + std::to_string(swaps) +
              " transpositions), " + std::to_string(back.size()) + " out of it into the goal";
   out.moves = std::move(moves);
-  return out;
-}
-
-SearchOutcome repair_colours(const std::vector<Cell>& cells, const std::vector<Cell>& goal, const Colours& colours,
-                             const StopFn& stop) {
-  SearchOutcome out;
-  Cell low = goal.front(), high = low;
-  widen(low, high, cells);
-  widen(low, high, goal);
-  const Cell margin{2, 2, 2};
-  Reshaper r(cells, low - margin, high + margin);
-  for (const Cell c : goal) {
-    if (r.at(c) < 0) {
-      out.note = "colour repair: a goal cell is empty";
-      return out;
-    }
-  }
-  ColourRepair repair{r, goal, colours.start, colours.goal, 0};
-  if (!repair.run(stop)) {
-    out.note = "colour repair: a transposition found no legal route (" + std::to_string(repair.swaps) + " made)";
-    return out;
-  }
-  out.note = std::to_string(repair.swaps) + " transpositions";
-  out.moves = r.moves();
   return out;
 }
 

@@ -34,12 +34,6 @@ Slab canonical_slab(const std::vector<graph::Cell>& a, const std::vector<graph::
 SearchOutcome complete_search(const std::vector<graph::Cell>& start, const std::vector<graph::Cell>& goal,
                               const Colours& colours, const StopFn& stop);
 
-// The endgame of a labelled greedy run (portfolio.cpp, "greedy, then exchanges"): `cells` (per module) occupy
-// exactly the goal's cells; transpositions through the surface until every goal cell j holds a module of colour
-// colours.goal[j]. Fails (no moves) when a transposition finds no legal route.
-SearchOutcome repair_colours(const std::vector<graph::Cell>& cells, const std::vector<graph::Cell>& goal,
-                             const Colours& colours, const StopFn& stop);
-
 // In-place compaction towards the corner of the bounding box (the task of Kostitsyna et al., SWAT 2024, by our
 // own potential descent): while some module that is not an articulation point can reach a cell of lower
 // coordinate sum x + y + z (relative to the box's low corner, inside its octant), the highest such module moves

@@ -13,6 +13,7 @@
 #include <cmath>
 
 #include "complete.hpp"
+#include "repair.hpp"
 #include "mrs/core/error.hpp"
 #include "mrs/graph/algorithms.hpp"
 #include "mrs/planning/plan.hpp"
@@ -33,7 +34,7 @@ namespace {
 // nearest first with random ties (which can avoid a dead end; kFallbackRuns of them up to kGreedyRestartLimit
 // modules, kLargeFallbackRuns above: on labelled 300-1000-module pairs they dead-ended as the first run did, at
 // 13 s each for 1000), then the problem backwards, then (up to kSearchFallbackModules modules) weighted A* with a
-// node limit. A labelled first run that dead-ends is also finished as a shape and its colours exchanged.
+// node limit. A first run that dead-ends is first finished by digging (greedy_then_endgame).
 constexpr std::size_t kGreedyRestarts = 8;
 constexpr std::size_t kGreedyRestartLimit = 200;
 constexpr std::size_t kFallbackRuns = 8;
@@ -48,37 +49,51 @@ std::string order_name(const GreedyOptions& o, std::uint64_t seed) {
   name += o.prices ? " priced" : "";
   return name + " seed " + std::to_string(seed);
 }
-// The labelled endgame: a labelled run that dead-ended with a few modules off the goal (their cells enclosed by
-// modules of other colours) is finished as a shape, every colour ignored, and the colours are then put right by
-// transpositions through the surface (complete.cpp, repair_colours). The dead end's moves are kept: the labelled
-// run has already placed most functional modules while the structure was open.
-SearchOutcome greedy_then_exchanges(const std::vector<Cell>& s, const std::vector<Cell>& g, const Colours& colours,
-                                    const std::vector<CellMove>& dead_end, std::uint64_t seed, const StopFn& stop) {
+// The endgame of a run that dead-ended with a few modules off the goal (their cells enclosed, or reached only by
+// modules of other colours), the dead end's moves kept:
+//  1. digging (complete.cpp, finish_by_digging): each empty goal cell gets a module from off the goal, of the
+//     colour it wants, down a channel dug to it from the surface and refilled; then transpositions (dug the
+//     same way where the cells are inside the shape) put the remaining colours right;
+//  2. labelled only, when digging fails: the shape finished by a greedy run with every colour ignored, then
+//     the transpositions.
+SearchOutcome greedy_then_endgame(const std::vector<Cell>& s, const std::vector<Cell>& g, const Colours& colours,
+                                  const std::vector<CellMove>& dead_end, std::uint64_t seed, const StopFn& stop) {
   SearchOutcome out;
-  out.by = "greedy, then exchanges";
+  out.by = "greedy, then digging";
   std::vector<Cell> now = replay(s, dead_end);
+  const auto after_dead_end = [&](const std::vector<CellMove>& more, const std::string& how) {
+    std::vector<CellMove> moves = dead_end;
+    moves.insert(moves.end(), more.begin(), more.end());
+    out.note = "a run dead-ended after " + std::to_string(dead_end.size()) + " moves; " + how;
+    out.moves = std::move(moves);
+    return out;
+  };
+  SearchOutcome dug = finish_by_digging(now, g, colours, stop);
+  if (dug.moves) return after_dead_end(*dug.moves, dug.note);
+  if (colours.start.empty() || (stop && stop())) {
+    out.note = dug.note;
+    return out;
+  }
+  out.by = "greedy, then exchanges";
   GreedyOptions options;
   options.pairs = s.size() <= kPairTravelLimit;
   SearchOutcome shape = greedy_search(now, g, Colours{}, seed, stop, options);
   out.expanded = shape.expanded;
   if (!shape.moves) {
-    out.note = "the shape alone dead-ended too (" + shape.note + ")";
+    out.note = dug.note + "; the shape alone dead-ended too (" + shape.note + ")";
     return out;
   }
   now = replay(now, *shape.moves);
   SearchOutcome fix = repair_colours(now, g, colours, stop);
   if (!fix.moves) {
-    out.note = fix.note;
+    out.note = dug.note + "; " + fix.note;
     return out;
   }
-  std::vector<CellMove> moves = dead_end;
-  moves.insert(moves.end(), shape.moves->begin(), shape.moves->end());
-  moves.insert(moves.end(), fix.moves->begin(), fix.moves->end());
-  out.note = "a labelled run dead-ended after " + std::to_string(dead_end.size()) + " moves; the shape was finished in " +
-             std::to_string(shape.moves->size()) + " and the colours put right by " + fix.note + " (" +
-             std::to_string(fix.moves->size()) + " moves)";
-  out.moves = std::move(moves);
-  return out;
+  std::vector<CellMove> more = *shape.moves;
+  more.insert(more.end(), fix.moves->begin(), fix.moves->end());
+  return after_dead_end(more, dug.note + "; the shape was finished in " + std::to_string(shape.moves->size()) +
+                                  " and the colours put right by " + fix.note + " (" +
+                                  std::to_string(fix.moves->size()) + " moves)");
 }
 
 }  // namespace
@@ -114,13 +129,25 @@ SearchOutcome greedy_with_restarts(const std::vector<Cell>& s, const std::vector
       if (!best.moves) best.note = next.note;
     }
   }
-  if (!best.moves && !colours.start.empty() && first_dead_end && !(stop && stop())) {
+  // The endgame on the first dead end: straight after the first runs on large instances (where every further
+  // run costs seconds), after every other attempt on small ones (where weighted A* and the random-tie runs find
+  // shorter plans: 60 moves against the endgame's 207 on a 10-module dead end in tests/planning/labelled_test.cpp).
+  const auto endgame = [&] {
+    if (best.moves || !first_dead_end || first_dead_end->empty() || (stop && stop())) return;
     const auto since = Clock::now();
-    SearchOutcome endgame = greedy_then_exchanges(s, g, colours, *first_dead_end, seed, stop);
-    record_attempt(log, endgame.by, endgame, since);
-    endgame.expanded += best.expanded;
-    if (endgame.moves) return endgame;
-    best.expanded = endgame.expanded;
+    SearchOutcome finished = greedy_then_endgame(s, g, colours, *first_dead_end, seed, stop);
+    record_attempt(log, finished.by, finished, since);
+    finished.expanded += best.expanded;
+    if (finished.moves) {
+      best = std::move(finished);
+    } else {
+      best.expanded = finished.expanded;
+    }
+  };
+  const bool large = s.size() > kGreedyRestartLimit;
+  if (large) {
+    endgame();
+    if (best.moves) return best;
   }
   options.outskirts_first = false;
   options.farthest_first = false;
@@ -172,6 +199,7 @@ SearchOutcome greedy_with_restarts(const std::vector<Cell>& s, const std::vector
       best.expanded = searched.expanded;
     }
   }
+  if (!large) endgame();
   return best;
 }
 

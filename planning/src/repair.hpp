@@ -1,0 +1,85 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+// Repairs on a shape that is (nearly) the target (planning/README.md, "Endgame: digging and transpositions"):
+// filling the last empty target cells, and putting colours (function sets) right by transpositions, on the
+// surface or through channels dug into the shape. Used by the complete fallback inside its canonical slab and by
+// the portfolio's endgame after a greedy run that dead-ended. Every step is a legal move of the token model
+// (reshaper.hpp); every attempt is all or nothing (a failed one is dropped from the plan, moves and all).
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include "mrs/graph/cell.hpp"
+#include "reshaper.hpp"
+#include "search.hpp"
+
+namespace mrs::planning::detail {
+
+class Repair {
+public:
+  // `targets` are the cells to fill and colour: wanted[k] is the colour cell targets[k] needs; colour[m] is
+  // module m's. Both outlive the repair, as does the reshaper.
+  Repair(Reshaper& reshaper, const std::vector<graph::Cell>& targets, std::vector<std::int32_t> colour,
+         std::vector<std::int32_t> wanted);
+
+  // Every empty target cell gets a module from off the targets, of the colour it wants where one is left:
+  // straight there, by walking the hole to a module that cannot reach it, or down a channel dug to it. True
+  // when no target cell is left empty.
+  bool fill_holes(const StopFn& stop);
+  // Every target cell occupied: transpositions until each holds its wanted colour. True when they all do.
+  bool put_colours_right(const StopFn& stop);
+
+  [[nodiscard]] std::size_t transpositions() const { return transpositions_; }
+
+private:
+  struct Dug {
+    graph::Cell cell;
+    std::size_t module;
+  };
+
+  [[nodiscard]] std::int32_t colour_at(std::size_t k) const;
+  [[nodiscard]] bool is_target(graph::Cell c) const { return index_of_.count(c) != 0; }
+  [[nodiscard]] bool all_right() const;
+
+  bool fill_hole(std::size_t k);
+  bool shift_towards(graph::Cell hole, std::size_t m, bool keep_colours);
+  void transposition_pass(const StopFn& stop);
+  bool exchange(std::size_t j, std::size_t k);
+  bool transpose(std::size_t j, std::size_t k) { return surface_swap(j, k) || dug_swap(j, k); }
+  bool surface_swap(std::size_t j, std::size_t k);
+  bool dug_swap(std::size_t j, std::size_t k);
+
+  [[nodiscard]] std::vector<graph::Cell> channel_to(graph::Cell t, const std::vector<graph::Cell>& avoid,
+                                                    const std::vector<graph::Cell>& banned, bool inner_only) const;
+  template <class Finish>
+  bool dig(graph::Cell t, const std::vector<graph::Cell>& clear_of, std::vector<Dug>& dug, bool with_t,
+           const Finish& finish);
+  bool refill(const std::vector<graph::Cell>& to_fill, const std::vector<Dug>& dug,
+              std::optional<std::pair<graph::Cell, std::size_t>> first_on);
+  bool fill(graph::Cell c, std::optional<std::size_t> first, std::vector<std::size_t>& pool);
+
+  Reshaper& r_;
+  const std::vector<graph::Cell>& cells_;
+  std::vector<std::int32_t> colour_;
+  std::vector<std::int32_t> wanted_;
+  std::unordered_map<graph::Cell, std::size_t, graph::CellHash> index_of_;
+  std::size_t transpositions_ = 0;
+};
+
+// The endgame of a labelled greedy run (portfolio.cpp, "greedy, then exchanges"): `cells` (per module) occupy
+// exactly the goal's cells; transpositions until every goal cell j holds a module of colour colours.goal[j].
+// Fails (no moves) when a transposition finds no legal route.
+SearchOutcome repair_colours(const std::vector<graph::Cell>& cells, const std::vector<graph::Cell>& goal,
+                             const Colours& colours, const StopFn& stop);
+
+// The endgame of a greedy run that dead-ended (portfolio.cpp, "greedy, then digging"): the empty goal cells are
+// filled (Repair::fill_holes), then the colours put right. Unlabelled when colours.start is empty. Fails (no
+// moves) when a hole or a transposition finds no legal route.
+SearchOutcome finish_by_digging(const std::vector<graph::Cell>& cells, const std::vector<graph::Cell>& goal,
+                                const Colours& colours, const StopFn& stop);
+
+}  // namespace mrs::planning::detail

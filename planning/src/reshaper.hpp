@@ -1,0 +1,176 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+// The token model of the complete fallback and its repairs (complete.cpp, repair.cpp): the modules of one
+// configuration on a dense grid, each moved alone over the fixed others along a legal route (breadth-first
+// search over sliding-cube moves, the rest connected without the mover), every move recorded.
+
+#include <algorithm>
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <vector>
+
+#include "lattice.hpp"
+#include "search.hpp"
+
+namespace mrs::planning::detail {
+
+// The modules (tokens) of one configuration on a dense grid, moved one at a time along legal routes.
+class Reshaper {
+  static constexpr std::int32_t kNone = -1;
+
+
+public:
+  Reshaper(const std::vector<Cell>& cells, Cell low, Cell high)
+      : pos_(cells), grid_(low, high), scratch_(low, high), flood_(low, high), low_(low), high_(high) {
+    for (std::size_t i = 0; i < pos_.size(); ++i) grid_.set(pos_[i], static_cast<std::int32_t>(i));
+  }
+
+  [[nodiscard]] const std::vector<CellMove>& moves() const { return moves_; }
+
+  // A state to come back to: the moves made after it are dropped (a branch of the plan abandoned), so a failed
+  // attempt costs no moves and needs no way back.
+  struct Snapshot {
+    std::vector<Cell> pos;
+    std::size_t moves = 0;
+  };
+  [[nodiscard]] Snapshot snapshot() const { return {pos_, moves_.size()}; }
+  void restore(const Snapshot& s) {
+    for (const Cell c : pos_) grid_.set(c, kNone);
+    pos_ = s.pos;
+    for (std::size_t i = 0; i < pos_.size(); ++i) grid_.set(pos_[i], static_cast<std::int32_t>(i));
+    moves_.resize(s.moves);
+  }
+  [[nodiscard]] std::int32_t at(Cell c) const { return grid_.at(c); }
+  [[nodiscard]] Cell where(std::size_t m) const { return pos_[m]; }
+  [[nodiscard]] std::size_t size() const { return pos_.size(); }
+  [[nodiscard]] Cell low() const { return low_; }
+  [[nodiscard]] bool in_box(Cell c) const {
+    return c.x >= low_.x && c.y >= low_.y && c.z >= low_.z && c.x <= high_.x && c.y <= high_.y && c.z <= high_.z;
+  }
+
+  [[nodiscard]] std::vector<char> articulation() const {
+    return articulation_points(pos_.size(), [&](std::size_t v, std::size_t k) -> std::int64_t {
+      return grid_.at(pos_[v] + kUnit[k]);
+    });
+  }
+
+  // True when the modules other than m are face-connected (so m may travel alone).
+  [[nodiscard]] bool rest_connected_without(std::size_t m) {
+    if (pos_.size() <= 2) return true;
+    const std::size_t first = m == 0 ? 1 : 0;
+    std::vector<std::size_t> stack{first};
+    std::vector<char> seen(pos_.size(), 0);
+    seen[first] = 1;
+    seen[m] = 1;
+    std::size_t reached = 1;
+    while (!stack.empty()) {
+      const std::size_t v = stack.back();
+      stack.pop_back();
+      for (const Cell d : kUnit) {
+        const std::int32_t w = grid_.at(pos_[v] + d);
+        if (w < 0 || seen[static_cast<std::size_t>(w)]) continue;
+        seen[static_cast<std::size_t>(w)] = 1;
+        ++reached;
+        stack.push_back(static_cast<std::size_t>(w));
+      }
+    }
+    return reached + 1 == pos_.size();
+  }
+
+  // Moves module m alone, the others fixed, to the nearest cell (in moves) for which accept(cell) holds; `better`
+  // may rank the accepted cells found at the same depth (smaller first). Precondition: the others are connected
+  // without m. Returns false (nothing moved) when no accepted cell is reachable within the box.
+  template <class Accept>
+  bool route(std::size_t m, const Accept& accept, std::size_t node_limit = std::numeric_limits<std::size_t>::max()) {
+    const Cell from = pos_[m];
+    struct Node {
+      Cell cell;
+      std::int32_t parent;
+      MoveKind kind;
+    };
+    std::vector<Node> nodes{{from, kNone, MoveKind::slide}};
+    scratch_.clear();
+    scratch_.set(from, 0);
+    const auto occupied = [&](Cell c) { return c != from && grid_.occupied(c); };
+    std::optional<std::size_t> found;
+    for (std::size_t head = 0; head < nodes.size() && !found && nodes.size() < node_limit; ++head) {
+      const Cell here = nodes[head].cell;
+      for_each_move(here, occupied, [&](Cell to, MoveKind kind) {
+        if (found || !in_box(to) || scratch_.at(to) >= 0) return;
+        scratch_.set(to, static_cast<std::int32_t>(nodes.size()));
+        nodes.push_back({to, static_cast<std::int32_t>(head), kind});
+        if (accept(to)) found = nodes.size() - 1;
+      });
+    }
+    scratch_.clear();
+    if (!found) return false;
+    std::vector<CellMove> path;
+    for (std::int32_t k = static_cast<std::int32_t>(*found); nodes[static_cast<std::size_t>(k)].parent != kNone;
+         k = nodes[static_cast<std::size_t>(k)].parent) {
+      const Node& n = nodes[static_cast<std::size_t>(k)];
+      path.push_back({nodes[static_cast<std::size_t>(n.parent)].cell, n.cell, n.kind});
+    }
+    std::reverse(path.begin(), path.end());
+    grid_.set(from, kNone);
+    grid_.set(path.back().to, static_cast<std::int32_t>(m));
+    pos_[m] = path.back().to;
+    moves_.insert(moves_.end(), path.begin(), path.end());
+    return true;
+  }
+
+  // Marks every empty cell from which a module could move, over legal moves with all modules in place, into a
+  // cell for which seed(c) holds (moves are reversible, so a flood from the seeds over legal moves finds them).
+  // A cheap filter of the movers worth a search: a mover's own absence can open a way only within a few cells of
+  // it, which the caller covers by a second, unfiltered pass.
+  template <class Seed>
+  void flood_from(const std::vector<Cell>& seeds, const Seed& seed) {
+    flood_.clear();
+    std::vector<Cell> queue;
+    for (const Cell c : seeds) {
+      if (!grid_.occupied(c) && seed(c) && flood_.at(c) < 0) {
+        flood_.set(c, 1);
+        queue.push_back(c);
+      }
+    }
+    const auto occupied = [&](Cell c) { return grid_.occupied(c); };
+    for (std::size_t head = 0; head < queue.size(); ++head) {
+      for_each_move(queue[head], occupied, [&](Cell to, MoveKind) {
+        if (!in_box(to) || flood_.at(to) >= 0) return;
+        flood_.set(to, 1);
+        queue.push_back(to);
+      });
+    }
+  }
+  // True when module m has a legal first move (m itself absent) onto a flooded cell, or stands on one.
+  [[nodiscard]] bool touches_flood(std::size_t m) const {
+    const Cell a = pos_[m];
+    const auto occupied = [&](Cell c) { return c != a && grid_.occupied(c); };
+    bool hit = false;
+    for_each_move(a, occupied, [&](Cell to, MoveKind) { hit = hit || flood_.at(to) >= 0; });
+    return hit;
+  }
+
+  bool route_to(std::size_t m, Cell target) {
+    if (grid_.occupied(target) || !rest_connected_without(m)) return false;
+    return route(m, [target](Cell c) { return c == target; });
+  }
+
+private:
+  std::vector<Cell> pos_;
+  Grid grid_;
+  ScratchGrid scratch_;
+  ScratchGrid flood_;
+  Cell low_, high_;
+  std::vector<CellMove> moves_;
+};
+
+// Widens the box [low, high] to hold `cells`.
+inline void widen(Cell& low, Cell& high, const std::vector<Cell>& cells) {
+  for (const Cell c : cells) {
+    low = {std::min(low.x, c.x), std::min(low.y, c.y), std::min(low.z, c.z)};
+    high = {std::max(high.x, c.x), std::max(high.y, c.y), std::max(high.z, c.z)};
+  }
+}
+
+}  // namespace mrs::planning::detail
