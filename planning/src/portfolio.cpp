@@ -11,6 +11,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <unordered_set>
+#include <utility>
 
 #include "complete.hpp"
 #include "repair.hpp"
@@ -41,6 +43,7 @@ constexpr std::size_t kFallbackRuns = 8;
 constexpr std::size_t kLargeFallbackRuns = 0;
 constexpr std::size_t kSearchFallbackModules = 40;
 constexpr std::uint64_t kSearchFallbackNodes = 200'000;
+constexpr std::size_t kEndgames = 3;
 
 std::string order_name(const GreedyOptions& o, std::uint64_t seed) {
   std::string name = "greedy ";
@@ -105,11 +108,18 @@ SearchOutcome greedy_with_restarts(const std::vector<Cell>& s, const std::vector
   GreedyOptions options;
   options.pairs = s.size() <= kPairTravelLimit;
   SearchOutcome best;
-  std::optional<std::vector<CellMove>> first_dead_end;  // the moves of the first forward run that dead-ended
+  // The forward runs that dead-ended: (modules off the goal, the run's moves), for the endgame.
+  std::vector<std::pair<std::size_t, std::vector<CellMove>>> dead_ends;
+  const std::unordered_set<Cell, graph::CellHash> goal_cells(g.begin(), g.end());
   const auto run = [&](std::uint64_t run_seed) {
     const auto since = Clock::now();
     SearchOutcome next = greedy_search(s, g, colours, run_seed, stop, options);
-    if (!next.moves && !first_dead_end) first_dead_end = std::move(next.partial);
+    if (!next.moves && !next.partial.empty()) {
+      const std::vector<Cell> at = replay(s, next.partial);
+      const auto off = static_cast<std::size_t>(
+          std::count_if(at.begin(), at.end(), [&](Cell c) { return goal_cells.count(c) == 0; }));
+      dead_ends.emplace_back(off, std::move(next.partial));
+    }
     next.by = order_name(options, run_seed);
     record_attempt(log, next.by, next, since);
     next.expanded += best.expanded;
@@ -132,16 +142,20 @@ SearchOutcome greedy_with_restarts(const std::vector<Cell>& s, const std::vector
   // The endgame on the first dead end: straight after the first runs on large instances (where every further
   // run costs seconds), after every other attempt on small ones (where weighted A* and the random-tie runs find
   // shorter plans: 60 moves against the endgame's 207 on a 10-module dead end in tests/planning/labelled_test.cpp).
+  // The dead ends with the fewest modules off the goal first, kEndgames of them.
   const auto endgame = [&] {
-    if (best.moves || !first_dead_end || first_dead_end->empty() || (stop && stop())) return;
-    const auto since = Clock::now();
-    SearchOutcome finished = greedy_then_endgame(s, g, colours, *first_dead_end, seed, stop);
-    record_attempt(log, finished.by, finished, since);
-    finished.expanded += best.expanded;
-    if (finished.moves) {
-      best = std::move(finished);
-    } else {
-      best.expanded = finished.expanded;
+    std::stable_sort(dead_ends.begin(), dead_ends.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (std::size_t i = 0; i < std::min(kEndgames, dead_ends.size()) && !best.moves && !(stop && stop()); ++i) {
+      const auto since = Clock::now();
+      SearchOutcome finished = greedy_then_endgame(s, g, colours, dead_ends[i].second, seed, stop);
+      record_attempt(log, finished.by, finished, since);
+      finished.expanded += best.expanded;
+      if (finished.moves) {
+        best = std::move(finished);
+      } else {
+        best.expanded = finished.expanded;
+      }
     }
   };
   const bool large = s.size() > kGreedyRestartLimit;
