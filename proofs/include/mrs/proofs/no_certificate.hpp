@@ -1,0 +1,134 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+/// \file
+/// Certificates of no (SPEC §2, "Certificates of no"; issue 22) and their independent checker. A certificate
+/// names the argument that refutes every embedding of the sub-design in the super-design and holds the data that
+/// lets check_no_embedding re-derive it from the two original designs alone. The checker shares no code with
+/// embedding/ (STYLE.md rule 8): it re-counts, re-computes compatible sets and replays table entries itself.
+///
+/// Every kind is written in a canonical form, so that changing any one item (a count, a set member, a table entry,
+/// a log step) makes the checker reject it: counts are recomputed and must be equal, a Hall set comes with its
+/// exact neighbourhood and must be closed, a tree table may hold no entry that nothing uses.
+
+#include <array>
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "mrs/core/name_table.hpp"
+#include "mrs/graph/design.hpp"
+#include "mrs/proofs/embedding_witness.hpp"
+
+namespace mrs::proofs {
+
+/// What a counting certificate counts. Each is implied by Def. 3, so the sub needing more than the super has is
+/// a complete no.
+enum class CountedClass { modules, links, degree_at_least, cycle_rank, largest_component, leaves };
+
+/// Every counted class with its name (JSON) and why it refutes embedding.
+inline constexpr auto kCountedClasses = std::to_array<NameRow<CountedClass>>({
+    {CountedClass::modules, "modules", "h is injective, so |M1| ≤ |M2|"},
+    {CountedClass::links, "links", "paths of distinct links share no link, so |L1| ≤ |L2|"},
+    {CountedClass::degree_at_least, "degree-at-least",
+     "deg(h(m)) ≥ deg(m) and h is injective: modules of degree ≥ k cannot be fewer in the super"},
+    {CountedClass::cycle_rank, "cycle-rank",
+     "the paths form a subdivision of S1 inside S2: |L| − |M| + components cannot grow into a subgraph"},
+    {CountedClass::largest_component, "largest-component", "a connected sub part lies in one super component"},
+    {CountedClass::leaves, "leaves",
+     "two trees: the paths form a subtree whose leaves extend to distinct leaves of the super-tree"},
+});
+
+/// `counted` of the sub-design is `sub_count`, of the super-design `super_count` < sub_count. `degree` is k for
+/// degree_at_least (0 otherwise).
+struct CountingCertificate {
+  CountedClass counted = CountedClass::modules;
+  std::size_t degree = 0;
+  std::size_t sub_count = 0;
+  std::size_t super_count = 0;
+  friend bool operator==(const CountingCertificate&, const CountingCertificate&) = default;
+};
+
+/// A Hall violator of the compatibility graph (u ~ v iff functions(u) ⊆ functions(v) and deg(v) ≥ deg(u)):
+/// `sub` is a set X of sub modules, `super` exactly the super modules compatible with some member of X, fewer
+/// than |X|. Canonical: X is closed (every sub module whose compatible modules all lie in `super` is in X).
+struct HallCertificate {
+  std::vector<graph::ModuleId> sub;
+  std::vector<graph::ModuleId> super;
+  friend bool operator==(const HallCertificate&, const HallCertificate&) = default;
+};
+
+/// One false entry of SET's tables (SPEC §2), S1 rooted at TreeTableCertificate::root.
+/// - R(sub, at | from): subtree(sub) does not embed in B(at | from) with sub ↦ at (`from` empty is ⊥). Refuted
+///   either by `functions_differ` (functions(sub) ⊄ functions(at)), or by a Hall set `hall` of children of sub
+///   whose possible branches `reach` (the neighbours y ≠ from of at with D(c, y | at) not refuted for some c in
+///   hall, exactly) are fewer than |hall|; every other D(c, y | at), c in hall, must be an earlier entry, and hall
+///   is closed (every child whose possible branches lie in reach is in it).
+/// - D(sub, at | from), `from` a neighbour of `at`: subtree(sub) embeds nowhere in B(at | from). Needs the earlier
+///   entries R(sub, at | from) and D(sub, z | at) for every neighbour z ≠ from of at.
+struct TreeTableEntry {
+  enum class Table { r, d };
+  Table table = Table::r;
+  graph::ModuleId sub;
+  graph::ModuleId at;
+  std::optional<graph::ModuleId> from;
+  bool functions_differ = false;          ///< R only
+  std::vector<graph::ModuleId> hall;      ///< R only, sub modules (children of `sub`)
+  std::vector<graph::ModuleId> reach;     ///< R only, super modules (neighbours of `at`)
+  friend bool operator==(const TreeTableEntry&, const TreeTableEntry&) = default;
+};
+
+/// SET's refutation on two trees: with S1 rooted at `root`, R(refuted, w | ⊥) is false for every super module w,
+/// so subtree(refuted), a subgraph of S1, embeds nowhere. Entries are in dependency order (each uses only earlier
+/// ones) and every entry is used by a later one or by the final claim.
+struct TreeTableCertificate {
+  graph::ModuleId root;
+  graph::ModuleId refuted;
+  std::vector<TreeTableEntry> entries;
+  friend bool operator==(const TreeTableCertificate&, const TreeTableCertificate&) = default;
+};
+
+/// One step of the exit condition's argument, replayed on domains D(u) that start as the compatible super
+/// modules (functions ⊇, degree ≥) and a forced set F that starts empty:
+/// - forced: `group` has exactly |group| candidate images in all: they are its images in every embedding, so
+///   they join F and leave every other domain;
+/// - exit: `at` leaves D(sub): `hall` is a set of neighbours x of sub whose usable exits at `at` (neighbours w
+///   of `at` with w ∈ D(x), or w ∉ F in a component of S2 − F − at that holds or touches a module of
+///   D(x) \ {at}) are fewer than |hall|;
+/// - empty: D(sub) is empty (a contradiction, the last step);
+/// - short: `group` has fewer candidate images than members (a contradiction, the last step).
+struct ExitStep {
+  enum class Kind { forced, exit, empty, short_group };
+  Kind kind = Kind::forced;
+  std::vector<graph::ModuleId> group;  ///< forced, short_group: sub modules
+  graph::ModuleId sub;                 ///< exit, empty
+  graph::ModuleId at;                  ///< exit: a super module
+  std::vector<graph::ModuleId> hall;   ///< exit: sub modules, neighbours of `sub`
+  friend bool operator==(const ExitStep&, const ExitStep&) = default;
+};
+
+/// The exit condition's refutation: a log of steps ending in a contradiction.
+struct ExitCertificate {
+  std::vector<ExitStep> steps;
+  friend bool operator==(const ExitCertificate&, const ExitCertificate&) = default;
+};
+
+/// A certificate of no: one of the kinds above.
+struct NoCertificate {
+  std::variant<CountingCertificate, HallCertificate, TreeTableCertificate, ExitCertificate> argument;
+  friend bool operator==(const NoCertificate&, const NoCertificate&) = default;
+};
+
+/// The kind's name in JSON: "counting", "hall", "tree-table" or "exit".
+[[nodiscard]] std::string kind_name(const NoCertificate& certificate);
+/// The name of a counted class in kCountedClasses.
+[[nodiscard]] std::string to_string(CountedClass counted);
+
+/// Verifies that `certificate` proves that `sub` does not embed in `super` (thesis Def. 3), from the two designs
+/// alone; ok, or the first failed step in words. Time: counting O(|M| + |L|); hall O(|M1| + |M2|) per class pair;
+/// tree-table O(entries · d) plus O(|M1| + |M2|); exit O(steps · (|M2| + |L2| + |M1|·d·|M2|)).
+[[nodiscard]] CheckResult check_no_embedding(const graph::Design& sub, const graph::Design& super,
+                                             const NoCertificate& certificate);
+
+}  // namespace mrs::proofs

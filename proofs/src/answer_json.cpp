@@ -1,0 +1,251 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Certificates of no and saved embed answers, to and from JSON. Every read goes through JsonCursor, so a bad
+// file names its JSON path; labels are resolved against the designs the answer is about.
+
+#include "mrs/proofs/answer_json.hpp"
+
+#include "mrs/graph/json.hpp"
+
+namespace mrs::proofs {
+namespace {
+
+using graph::Design;
+using graph::ModuleId;
+using nlohmann::ordered_json;
+
+ordered_json label(const Design& d, ModuleId m) { return ordered_json(graph::to_json(d.module(m).label)); }
+
+ordered_json labels(const Design& d, const std::vector<ModuleId>& ids) {
+  ordered_json out = ordered_json::array();
+  for (const ModuleId m : ids) out.push_back(label(d, m));
+  return out;
+}
+
+ordered_json entry_json(const Design& sub, const Design& super, const TreeTableEntry& e) {
+  const ordered_json state = {label(sub, e.sub), label(super, e.at),
+                              e.from ? label(super, *e.from) : ordered_json(nullptr)};
+  ordered_json out;
+  if (e.table == TreeTableEntry::Table::d) {
+    out["D"] = state;
+    return out;
+  }
+  out["R"] = state;
+  if (e.functions_differ) {
+    out["functions"] = true;
+  } else {
+    out["hall"] = labels(sub, e.hall);
+    out["reach"] = labels(super, e.reach);
+  }
+  return out;
+}
+
+ordered_json step_json(const Design& sub, const Design& super, const ExitStep& s) {
+  ordered_json out;
+  switch (s.kind) {
+    case ExitStep::Kind::forced: out["forced"] = labels(sub, s.group); break;
+    case ExitStep::Kind::short_group: out["short"] = labels(sub, s.group); break;
+    case ExitStep::Kind::empty: out["empty"] = label(sub, s.sub); break;
+    case ExitStep::Kind::exit:
+      out["exit"] = {label(sub, s.sub), label(super, s.at)};
+      out["hall"] = labels(sub, s.hall);
+      break;
+  }
+  return out;
+}
+
+ModuleId module_at(const JsonCursor& c, const Design& d, const char* which) {
+  const graph::ModuleLabel l = graph::label_from_json(c);
+  const auto id = d.find(l);
+  if (!id) c.fail(std::string("no module ") + l.to_string() + " in the " + which + "-design");
+  return *id;
+}
+
+std::vector<ModuleId> modules_at(const JsonCursor& c, const Design& d, const char* which) {
+  const std::size_t n = c.expect_array();
+  std::vector<ModuleId> out;
+  out.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) out.push_back(module_at(c.at(i), d, which));
+  return out;
+}
+
+std::size_t count_at(const JsonCursor& c) {
+  return static_cast<std::size_t>(c.as_integer(0, std::int64_t{1} << 53));
+}
+
+TreeTableEntry entry_from_json(const JsonCursor& c, const Design& sub, const Design& super) {
+  TreeTableEntry e;
+  const bool d_table = c.has("D");
+  if (d_table) {
+    c.expect_object({"D"});
+    e.table = TreeTableEntry::Table::d;
+  } else {
+    c.expect_object({"R", "functions", "hall", "reach"});
+  }
+  const JsonCursor state = c.at(d_table ? "D" : "R");
+  state.expect_array(3);
+  e.sub = module_at(state.at(std::size_t{0}), sub, "sub");
+  e.at = module_at(state.at(std::size_t{1}), super, "super");
+  if (!state.at(std::size_t{2}).value().is_null()) e.from = module_at(state.at(std::size_t{2}), super, "super");
+  if (d_table) return e;
+  if (const auto f = c.find("functions")) {
+    if (!f->as_bool()) f->fail("expected true (or no \"functions\" key)");
+    if (c.has("hall") || c.has("reach")) c.fail("an entry refuted by its functions has no \"hall\" or \"reach\"");
+    e.functions_differ = true;
+    return e;
+  }
+  e.hall = modules_at(c.at("hall"), sub, "sub");
+  e.reach = modules_at(c.at("reach"), super, "super");
+  return e;
+}
+
+ExitStep step_from_json(const JsonCursor& c, const Design& sub, const Design& super) {
+  ExitStep s;
+  if (c.has("forced")) {
+    c.expect_object({"forced"});
+    s.kind = ExitStep::Kind::forced;
+    s.group = modules_at(c.at("forced"), sub, "sub");
+  } else if (c.has("short")) {
+    c.expect_object({"short"});
+    s.kind = ExitStep::Kind::short_group;
+    s.group = modules_at(c.at("short"), sub, "sub");
+  } else if (c.has("empty")) {
+    c.expect_object({"empty"});
+    s.kind = ExitStep::Kind::empty;
+    s.sub = module_at(c.at("empty"), sub, "sub");
+  } else {
+    c.expect_object({"exit", "hall"});
+    s.kind = ExitStep::Kind::exit;
+    const JsonCursor pair = c.at("exit");
+    pair.expect_array(2);
+    s.sub = module_at(pair.at(std::size_t{0}), sub, "sub");
+    s.at = module_at(pair.at(std::size_t{1}), super, "super");
+    s.hall = modules_at(c.at("hall"), sub, "sub");
+  }
+  return s;
+}
+
+EmbeddingWitness witness_from_json(const JsonCursor& mapping, const JsonCursor& paths, const Design& sub,
+                                   const Design& super) {
+  EmbeddingWitness w;
+  const std::size_t n = mapping.expect_array();
+  if (n != sub.module_count()) {
+    mapping.fail("expected one pair per sub module (" + std::to_string(sub.module_count()) + "), found " + std::to_string(n));
+  }
+  w.image.assign(n, ModuleId{});
+  std::vector<char> seen(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const JsonCursor pair = mapping.at(i);
+    pair.expect_array(2);
+    const ModuleId u = module_at(pair.at(std::size_t{0}), sub, "sub");
+    if (seen[u.index()] != 0) pair.at(std::size_t{0}).fail("this sub module is mapped twice");
+    seen[u.index()] = 1;
+    w.image[u.index()] = module_at(pair.at(std::size_t{1}), super, "super");
+  }
+  const std::size_t m = paths.expect_array();
+  for (std::size_t i = 0; i < m; ++i) {
+    const JsonCursor p = paths.at(i);
+    p.expect_array(3);
+    w.paths.push_back(LinkPath{module_at(p.at(std::size_t{0}), sub, "sub"), module_at(p.at(std::size_t{1}), sub, "sub"),
+                               modules_at(p.at(std::size_t{2}), super, "super")});
+  }
+  return w;
+}
+
+}  // namespace
+
+ordered_json to_json(const Design& sub, const Design& super, const NoCertificate& certificate) {
+  ordered_json out;
+  out["kind"] = kind_name(certificate);
+  if (const auto* c = std::get_if<CountingCertificate>(&certificate.argument)) {
+    out["class"] = to_string(c->counted);
+    if (c->counted == CountedClass::degree_at_least) out["degree"] = c->degree;
+    out["sub"] = c->sub_count;
+    out["super"] = c->super_count;
+  } else if (const auto* h = std::get_if<HallCertificate>(&certificate.argument)) {
+    out["sub"] = labels(sub, h->sub);
+    out["super"] = labels(super, h->super);
+  } else if (const auto* t = std::get_if<TreeTableCertificate>(&certificate.argument)) {
+    out["root"] = label(sub, t->root);
+    out["refuted"] = label(sub, t->refuted);
+    ordered_json entries = ordered_json::array();
+    for (const TreeTableEntry& e : t->entries) entries.push_back(entry_json(sub, super, e));
+    out["entries"] = std::move(entries);
+  } else {
+    ordered_json steps = ordered_json::array();
+    for (const ExitStep& s : std::get<ExitCertificate>(certificate.argument).steps) steps.push_back(step_json(sub, super, s));
+    out["steps"] = std::move(steps);
+  }
+  return out;
+}
+
+NoCertificate certificate_from_json(const JsonCursor& cursor, const Design& sub, const Design& super) {
+  if (!cursor.value().is_object()) cursor.fail("expected a certificate object");
+  const std::string kind = cursor.at("kind").as_string();
+  if (kind == "counting") {
+    cursor.expect_object({"kind", "class", "degree", "sub", "super"});
+    CountingCertificate c;
+    const JsonCursor cls = cursor.at("class");
+    const auto counted = value_named(kCountedClasses, cls.as_string());
+    if (!counted) cls.fail("expected a counted class: " + name_list(kCountedClasses));
+    c.counted = *counted;
+    if (const auto d = cursor.find("degree")) c.degree = count_at(*d);
+    c.sub_count = count_at(cursor.at("sub"));
+    c.super_count = count_at(cursor.at("super"));
+    return {c};
+  }
+  if (kind == "hall") {
+    cursor.expect_object({"kind", "sub", "super"});
+    return {HallCertificate{modules_at(cursor.at("sub"), sub, "sub"), modules_at(cursor.at("super"), super, "super")}};
+  }
+  if (kind == "tree-table") {
+    cursor.expect_object({"kind", "root", "refuted", "entries"});
+    TreeTableCertificate t;
+    t.root = module_at(cursor.at("root"), sub, "sub");
+    t.refuted = module_at(cursor.at("refuted"), sub, "sub");
+    const JsonCursor entries = cursor.at("entries");
+    const std::size_t n = entries.expect_array();
+    t.entries.reserve(n);
+    for (std::size_t i = 0; i < n; ++i) t.entries.push_back(entry_from_json(entries.at(i), sub, super));
+    return {t};
+  }
+  if (kind == "exit") {
+    cursor.expect_object({"kind", "steps"});
+    ExitCertificate e;
+    const JsonCursor steps = cursor.at("steps");
+    const std::size_t n = steps.expect_array();
+    for (std::size_t i = 0; i < n; ++i) e.steps.push_back(step_from_json(steps.at(i), sub, super));
+    return {e};
+  }
+  cursor.at("kind").fail("expected a certificate kind: counting, hall, tree-table or exit");
+}
+
+SavedAnswer saved_answer_from_json(const JsonCursor& cursor, const Design& sub, const Design& super) {
+  cursor.expect_object({"embeds", "algorithm", "stage", "mapping", "paths", "verified", "stats", "exact", "note",
+                        "certificate", "certificate_missing"});
+  SavedAnswer a;
+  const JsonCursor embeds = cursor.at("embeds");
+  if (!embeds.value().is_null()) a.embeds = embeds.as_bool();
+  if (a.embeds == true) {
+    a.witness = witness_from_json(cursor.at("mapping"), cursor.at("paths"), sub, super);
+  } else if (a.embeds == false) {
+    if (const auto c = cursor.find("certificate"); c && !c->value().is_null()) {
+      a.certificate = certificate_from_json(*c, sub, super);
+    }
+  }
+  return a;
+}
+
+CheckResult check_saved_answer(const Design& sub, const Design& super, const SavedAnswer& answer) {
+  if (!answer.embeds) return {false, "the answer is undecided: there is nothing to verify"};
+  if (*answer.embeds) {
+    CheckResult r = check_embedding(sub, super, *answer.witness);
+    if (!r.ok) r.reason = "the yes witness does not hold: " + r.reason;
+    return r;
+  }
+  if (!answer.certificate) return {false, "the no carries no certificate, so it cannot be verified"};
+  CheckResult r = check_no_embedding(sub, super, *answer.certificate);
+  if (!r.ok) r.reason = "the " + kind_name(*answer.certificate) + " certificate does not hold: " + r.reason;
+  return r;
+}
+
+}  // namespace mrs::proofs
