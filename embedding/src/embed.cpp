@@ -47,24 +47,37 @@ struct ModuleClass {
   std::size_t count;
 };
 
-std::vector<ModuleClass> module_classes(const graph::Design& d) {
+/// The classes of `d`, and in `class_of` each module's class.
+std::vector<ModuleClass> module_classes(const graph::Design& d, std::vector<std::size_t>& class_of) {
   std::map<std::pair<std::vector<std::string>, std::size_t>, std::size_t> index;
   std::vector<ModuleClass> classes;
+  class_of.clear();
   for (const graph::ModuleId m : d.ids()) {
     const auto key = std::make_pair(d.module(m).functions.names(), d.degree(m));
     const auto [it, fresh] = index.try_emplace(key, classes.size());
     if (fresh) classes.push_back({&d.module(m).functions, d.degree(m), 0});
     ++classes[it->second].count;
+    class_of.push_back(it->second);
   }
   return classes;
 }
 
 /// The largest number of sub modules that can be given distinct super modules with functions(u) ⊆ functions(v)
-/// and deg(v) ≥ deg(u): a maximum flow from sub classes to super classes (augmenting paths on the class graph,
-/// which has a few dozen nodes on robot designs however many modules they have).
-std::size_t compatible_matching_size(const graph::Design& sub, const graph::Design& super) {
-  const std::vector<ModuleClass> left = module_classes(sub);
-  const std::vector<ModuleClass> right = module_classes(super);
+/// and deg(v) ≥ deg(u), and when that is fewer than all of them a Hall set that shows it.
+struct CompatibleMatching {
+  std::size_t size = 0;
+  std::optional<proofs::HallCertificate> hall;
+};
+
+/// A maximum flow from sub classes to super classes (augmenting paths on the class graph, which has a few dozen
+/// nodes on robot designs however many modules they have). When it does not saturate M1, the classes the last
+/// search reached from spare sub classes are a Hall violator (König): the reached super classes are exactly their
+/// compatible classes, all saturated by flow from them, so they hold fewer modules than the reached sub classes.
+CompatibleMatching compatible_matching(const graph::Design& sub, const graph::Design& super) {
+  std::vector<std::size_t> left_of;
+  std::vector<std::size_t> right_of;
+  const std::vector<ModuleClass> left = module_classes(sub, left_of);
+  const std::vector<ModuleClass> right = module_classes(super, right_of);
   const std::size_t nl = left.size();
   const std::size_t nr = right.size();
   std::vector<std::vector<std::size_t>> edges(nl);
@@ -79,10 +92,11 @@ std::size_t compatible_matching_size(const graph::Design& sub, const graph::Desi
   for (std::size_t j = 0; j < nr; ++j) right_free[j] = right[j].count;
   std::vector<std::vector<std::size_t>> flow(nl, std::vector<std::size_t>(nr, 0));
   std::size_t total = 0;
+  constexpr std::size_t kUnseen = std::numeric_limits<std::size_t>::max();
   // Breadth-first augmenting paths: source -> left class (spare count) -> right class -> (back along flow) ...
   // -> right class with spare count -> sink. Nodes: left 0..nl-1, right nl..nl+nr-1.
   for (;;) {
-    std::vector<std::size_t> parent(nl + nr, std::numeric_limits<std::size_t>::max());
+    std::vector<std::size_t> parent(nl + nr, kUnseen);
     std::vector<std::size_t> queue;
     for (std::size_t i = 0; i < nl; ++i) {
       if (left_free[i] > 0) {
@@ -90,12 +104,12 @@ std::size_t compatible_matching_size(const graph::Design& sub, const graph::Desi
         queue.push_back(i);
       }
     }
-    std::size_t end = std::numeric_limits<std::size_t>::max();
-    for (std::size_t head = 0; head < queue.size() && end == std::numeric_limits<std::size_t>::max(); ++head) {
+    std::size_t end = kUnseen;
+    for (std::size_t head = 0; head < queue.size() && end == kUnseen; ++head) {
       const std::size_t node = queue[head];
       if (node < nl) {
         for (const std::size_t j : edges[node]) {
-          if (parent[nl + j] != std::numeric_limits<std::size_t>::max()) continue;
+          if (parent[nl + j] != kUnseen) continue;
           parent[nl + j] = node;
           if (right_free[j] > 0) {
             end = nl + j;
@@ -106,14 +120,38 @@ std::size_t compatible_matching_size(const graph::Design& sub, const graph::Desi
       } else {
         const std::size_t j = node - nl;
         for (std::size_t i = 0; i < nl; ++i) {
-          if (flow[i][j] > 0 && parent[i] == std::numeric_limits<std::size_t>::max()) {
+          if (flow[i][j] > 0 && parent[i] == kUnseen) {
             parent[i] = node;
             queue.push_back(i);
           }
         }
       }
     }
-    if (end == std::numeric_limits<std::size_t>::max()) return total;
+    if (end == kUnseen) {
+      CompatibleMatching out;
+      out.size = total;
+      if (total < sub.module_count()) {
+        // Closed, as the certificate asks: every sub class whose compatible classes were all reached.
+        std::vector<char> left_in(nl, 0);
+        for (std::size_t i = 0; i < nl; ++i) {
+          left_in[i] = std::all_of(edges[i].begin(), edges[i].end(), [&](std::size_t j) { return parent[nl + j] != kUnseen; });
+        }
+        proofs::HallCertificate hall;
+        for (const graph::ModuleId m : sub.ids()) {
+          if (left_in[left_of[m.index()]] != 0) hall.sub.push_back(m);
+        }
+        std::vector<char> right_in(nr, 0);
+        for (std::size_t i = 0; i < nl; ++i) {
+          if (left_in[i] == 0) continue;
+          for (const std::size_t j : edges[i]) right_in[j] = 1;
+        }
+        for (const graph::ModuleId m : super.ids()) {
+          if (right_in[right_of[m.index()]] != 0) hall.super.push_back(m);
+        }
+        if (hall.super.size() < hall.sub.size()) out.hall = std::move(hall);
+      }
+      return out;
+    }
     // Bottleneck along the path, then push.
     std::size_t amount = right_free[end - nl];
     for (std::size_t node = end; ;) {
@@ -154,7 +192,7 @@ std::size_t largest_component(const graph::Design& d) {
   return sizes.empty() ? 0 : *std::max_element(sizes.begin(), sizes.end());
 }
 
-/// The first failed necessary condition, or an empty string. Each is implied by Def. 3, so a failure is a
+/// The first failed necessary condition, or nothing. Each is implied by Def. 3, so a failure is a
 /// complete no: h is injective, functions(m) ⊆ functions(h(m)) and every path leaves h(m) through its own link
 /// (so deg(h(m)) ≥ deg(m)): a matching of sub modules to distinct such super modules saturates M1 (this implies
 /// the function counts and, for every k, the counts of modules of degree ≥ k, branch vertices included); paths
@@ -162,9 +200,29 @@ std::size_t largest_component(const graph::Design& d) {
 /// the cycle rank while a subgraph cannot have more, so rank(S1) ≤ rank(S2) (a cycle into a forest is the case
 /// rank 0); a connected component of S1 lies in one component of S2; and the union of the paths in a tree S2 is a
 /// subtree with as many leaves as S1, each of which extends to its own leaf of S2.
-std::string failed_necessary_condition(const graph::Design& sub, const graph::Design& super, bool both_trees) {
-  if (sub.module_count() > super.module_count()) return "the sub-design has more modules than the super-design";
-  if (sub.link_count() > super.link_count()) return "the sub-design has more links than the super-design";
+/// A failed necessary condition: why, in words, and its certificate (none only if the Hall set could not be
+/// extracted, which would be a bug the checker would then report).
+struct Refutation {
+  std::string why;
+  std::optional<proofs::NoCertificate> certificate;
+};
+
+Refutation counted(std::string why, proofs::CountedClass c, std::size_t sub_count, std::size_t super_count,
+                   std::size_t degree = 0) {
+  return {std::move(why), proofs::NoCertificate{proofs::CountingCertificate{c, degree, sub_count, super_count}}};
+}
+
+std::optional<Refutation> failed_necessary_condition(const graph::Design& sub, const graph::Design& super,
+                                                     bool both_trees) {
+  using proofs::CountedClass;
+  if (sub.module_count() > super.module_count()) {
+    return counted("the sub-design has more modules than the super-design", CountedClass::modules,
+                   sub.module_count(), super.module_count());
+  }
+  if (sub.link_count() > super.link_count()) {
+    return counted("the sub-design has more links than the super-design", CountedClass::links, sub.link_count(),
+                   super.link_count());
+  }
   std::map<std::size_t, std::size_t> at_least_sub;
   std::map<std::size_t, std::size_t> at_least_super;
   for (const graph::ModuleId m : sub.ids()) ++at_least_sub[sub.degree(m)];
@@ -177,32 +235,45 @@ std::string failed_necessary_condition(const graph::Design& sub, const graph::De
     for (auto jt = at_least_super.rbegin(); jt != at_least_super.rend() && jt->first >= it->first; ++jt) {
       count_super += jt->second;
     }
-    if (count_sub > count_super) {
-      return std::to_string(count_sub) + " modules of the sub-design have degree at least " +
-             std::to_string(it->first) + ", only " + std::to_string(count_super) + " of the super-design";
+    if (count_sub > count_super && it->first > 0) {
+      return counted(std::to_string(count_sub) + " modules of the sub-design have degree at least " +
+                         std::to_string(it->first) + ", only " + std::to_string(count_super) + " of the super-design",
+                     CountedClass::degree_at_least, count_sub, count_super, it->first);
     }
   }
-  if (is_forest(super) && !is_forest(sub)) return "the sub-design has a cycle and the super-design has none";
   if (const std::size_t r1 = cycle_rank(sub), r2 = cycle_rank(super); r1 > r2) {
-    return "the sub-design has cycle rank " + std::to_string(r1) + ", the super-design only " + std::to_string(r2);
+    const std::string why = is_forest(super) && !is_forest(sub)
+                                ? "the sub-design has a cycle and the super-design has none"
+                                : "the sub-design has cycle rank " + std::to_string(r1) + ", the super-design only " +
+                                      std::to_string(r2);
+    return counted(why, CountedClass::cycle_rank, r1, r2);
   }
   if (const std::size_t c1 = largest_component(sub), c2 = largest_component(super); c1 > c2) {
-    return "a connected part of the sub-design has " + std::to_string(c1) +
-           " modules, the largest of the super-design only " + std::to_string(c2);
+    return counted("a connected part of the sub-design has " + std::to_string(c1) +
+                       " modules, the largest of the super-design only " + std::to_string(c2),
+                   CountedClass::largest_component, c1, c2);
   }
-  if (const std::size_t matched = compatible_matching_size(sub, super); matched < sub.module_count()) {
-    return "only " + std::to_string(matched) + " of the " + std::to_string(sub.module_count()) +
-           " sub modules can be given distinct super modules with their functions and at least their degree";
+  if (CompatibleMatching matched = compatible_matching(sub, super); matched.size < sub.module_count()) {
+    Refutation r;
+    r.why = "only " + std::to_string(matched.size) + " of the " + std::to_string(sub.module_count()) +
+            " sub modules can be given distinct super modules with their functions and at least their degree";
+    if (matched.hall) {
+      r.why += " (" + std::to_string(matched.hall->sub.size()) + " of them fit only " +
+               std::to_string(matched.hall->super.size()) + " super modules)";
+      r.certificate = proofs::NoCertificate{std::move(*matched.hall)};
+    }
+    return r;
   }
   if (both_trees && sub.module_count() >= 2) {
     const std::size_t leaves_sub = graph::degree_stats(sub).leaves;
     const std::size_t leaves_super = graph::degree_stats(super).leaves;
     if (leaves_sub > leaves_super) {
-      return "the sub-tree has " + std::to_string(leaves_sub) + " leaves, the super-tree only " +
-             std::to_string(leaves_super);
+      return counted("the sub-tree has " + std::to_string(leaves_sub) + " leaves, the super-tree only " +
+                         std::to_string(leaves_super),
+                     CountedClass::leaves, leaves_sub, leaves_super);
     }
   }
-  return {};
+  return std::nullopt;
 }
 
 using detail::StageLimits;
@@ -236,8 +307,8 @@ Algorithm answering_algorithm(Algorithm asked, Stage stage) {
   return Algorithm::automatic;
 }
 
-StageOutcome run_tree(const graph::Design& sub, const graph::Design& super, Algorithm algorithm, const EmbedParams& p,
-                      const StageLimits& limits) {
+StageOutcome run_tree_algorithm(const graph::Design& sub, const graph::Design& super, Algorithm algorithm,
+                                const EmbedParams& p, const StageLimits& limits) {
   switch (algorithm) {
     case Algorithm::set_naive:
       return detail::set_rootings(sub, super, detail::RootOrder::random, p.ts_percent, limits);
@@ -250,6 +321,25 @@ StageOutcome run_tree(const graph::Design& sub, const graph::Design& super, Algo
     default:
       return detail::set_two_pass(sub, super, limits);
   }
+}
+
+/// A tree algorithm; a no of a rooted variant (naive SET, the FSETs) gets the certificate of a two-pass SET run
+/// (one more pass over the tables, cheaper than the rootings), since their rootings keep no tables.
+StageOutcome run_tree(const graph::Design& sub, const graph::Design& super, Algorithm algorithm, const EmbedParams& p,
+                      const StageLimits& limits) {
+  StageOutcome out = run_tree_algorithm(sub, super, algorithm, p, limits);
+  if (out.answer != Answer::no || out.certificate) return out;
+  if (!out.exact) {
+    out.uncertified = "a no after the candidates alone is not exact, so it has no certificate";
+    return out;
+  }
+  StageOutcome set = detail::set_two_pass(sub, super, limits);
+  if (set.answer == Answer::no && set.certificate) {
+    out.certificate = std::move(set.certificate);
+  } else {
+    out.uncertified = "the two-pass SET run for its tree table did not finish: " + set.note;
+  }
+  return out;
 }
 
 /// A deadline `fraction` of the way from now to `deadline` (none stays none).
@@ -269,6 +359,7 @@ StageOutcome run_monomorphism(const graph::Design& sub, const graph::Design& sup
     // h is then a bijection: every super module is an image, no path has an interior, so every link maps to
     // one link and an embedding is exactly a monomorphism. Its absence is a complete no.
     out.note += "; with as many sub as super modules every path has length 1, so this is a no";
+    out.uncertified = "the monomorphism search keeps no proof log yet (issue 22, item 1: the search certificate)";
   } else {
     out.answer = Answer::undecided;
     out.note += "; a link may still map to a longer path, so this is not a no";
@@ -303,12 +394,17 @@ StageOutcome run_spanning(const graph::Design& sub, const graph::Design& super, 
   return out;
 }
 
-/// A complete no from a necessary condition that failed for `why`.
-StageOutcome necessary_no(const std::string& why) {
+/// A complete no from a necessary condition that failed for `refutation.why`, with its certificate; without
+/// one, `uncertified` says why.
+StageOutcome necessary_no(Refutation refutation, std::string uncertified = "") {
   StageOutcome out;
   out.answer = Answer::no;
   out.stage = Stage::necessary;
-  out.note = "necessary condition failed: " + why;
+  out.note = "necessary condition failed: " + refutation.why;
+  out.certificate = std::move(refutation.certificate);
+  if (!out.certificate) {
+    out.uncertified = uncertified.empty() ? "the necessary condition gave no certificate" : std::move(uncertified);
+  }
   return out;
 }
 
@@ -359,10 +455,14 @@ StageOutcome run_pipeline(const graph::Design& sub, const graph::Design& super, 
     // Forced images and exit matchings (exit_condition.cpp proves it), a complete no: a module whose every
     // candidate image lacks room to send each link towards a possible image of its neighbour. Small pairs only
     // (its cost is cubic), and only here, after the cheap stages: it costs milliseconds that a yes need not pay.
-    std::string why = detail::failed_exit_condition(sub, super);
+    if (detail::ExitRefutation exit = detail::failed_exit_condition(sub, super); !exit.why.empty()) {
+      return finish(necessary_no(Refutation{std::move(exit.why), std::move(exit.certificate)}));
+    }
     // Function modules on the rim of a planar super in an order the sub cannot be drawn in (face_order.cpp).
-    if (why.empty()) why = detail::failed_face_order(sub, super);
-    if (!why.empty()) return finish(necessary_no(why));
+    if (std::string why = detail::failed_face_order(sub, super); !why.empty()) {
+      return finish(necessary_no(Refutation{std::move(why), std::nullopt},
+                                 "the face-order argument has no checkable certificate yet (issue 22, item 1)"));
+    }
   }
   if (sub.module_count() * super.module_count() <= kTinyPair) {
     // Tiny pairs: the complete search decides them in a few thousand nodes, where the topological search, which
@@ -468,16 +568,22 @@ EmbedResult decide(const graph::Design& sub, const graph::Design& super, const E
   }
 
   StageOutcome out;
-  std::string condition;
+  std::optional<Refutation> condition;
   if (sub.empty()) {
     out.answer = Answer::yes;
     out.witness = proofs::EmbeddingWitness{};
     out.note = "the empty design embeds in every design";
   } else if (params.necessary_conditions &&
-             !(condition = failed_necessary_condition(sub, super, sub_tree && super_tree)).empty()) {
-    out = necessary_no(condition);
+             (condition = failed_necessary_condition(sub, super, sub_tree && super_tree))) {
+    out = necessary_no(std::move(*condition));
   } else {
     out = run_algorithm(sub, super, params, deadline, sub_tree, super_tree);
+  }
+
+  if (out.answer == Answer::no && !out.certificate && out.uncertified.empty()) {
+    out.uncertified = out.stage == Stage::exact
+                          ? "the complete search keeps no proof log yet (issue 22, item 1: the search certificate)"
+                          : "the " + to_string(out.stage) + " stage gives no certificate yet";
   }
 
   EmbedResult result;
@@ -500,6 +606,21 @@ EmbedResult decide(const graph::Design& sub, const graph::Design& super, const E
       result.note = "internal error: the witness of " + to_string(result.algorithm) +
                     " was rejected by the checker (" + check.reason + "), so no answer is given";
     }
+  }
+  if (out.answer == Answer::no && out.certificate) {
+    // The same gate for a no: its certificate must convince the independent checker on the original designs.
+    const proofs::CheckResult check = proofs::check_no_embedding(sub, super, *out.certificate);
+    MRS_ASSERT(check.ok, "a certificate of no failed proofs::check_no_embedding");
+    if (check.ok) {
+      result.certificate = std::move(out.certificate);
+    } else {
+      result.answer = Answer::undecided;
+      result.note = "internal error: the " + proofs::kind_name(*out.certificate) + " certificate of " +
+                    to_string(result.algorithm) + " was rejected by the checker (" + check.reason +
+                    "), so no answer is given";
+    }
+  } else if (out.answer == Answer::no) {
+    result.certificate_missing = std::move(out.uncertified);
   }
   result.stats.energy = kEnergyPerMessage * static_cast<double>(result.stats.messages) +
                         (result.answer == Answer::yes ? kEnergyPerEmbeddedModule * static_cast<double>(sub.module_count())

@@ -24,6 +24,7 @@
 #include "adjacency.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <map>
 #include <vector>
 
@@ -33,8 +34,10 @@ namespace {
 constexpr int kPasses = 4;
 
 
-// Kuhn's augmenting paths: can every left vertex get its own right vertex along `allowed[l][r]`?
-bool saturating_matching(const std::vector<std::vector<char>>& allowed, std::size_t right) {
+// Kuhn's augmenting paths: can every left vertex get its own right vertex along `allowed[l][r]`? When not, the
+// left vertices of the failed search (the one left unmatched and the partners of every right vertex it reached
+// by alternating paths) are returned: their allowed right vertices are one fewer than they are (a Hall set).
+std::vector<std::size_t> hall_violator(const std::vector<std::vector<char>>& allowed, std::size_t right) {
   std::vector<int> match(right, -1);
   for (std::size_t l = 0; l < allowed.size(); ++l) {
     std::vector<char> seen(right, 0);
@@ -49,17 +52,32 @@ bool saturating_matching(const std::vector<std::vector<char>>& allowed, std::siz
       }
       return false;
     };
-    if (!augment(augment, l)) return false;
+    if (!augment(augment, l)) {
+      std::vector<std::size_t> hall{l};
+      for (std::size_t r = 0; r < right; ++r) {
+        if (seen[r]) hall.push_back(static_cast<std::size_t>(match[r]));
+      }
+      return hall;
+    }
   }
-  return true;
+  return {};
 }
+
+graph::ModuleId id_of(std::size_t i) { return graph::ModuleId{static_cast<std::uint32_t>(i)}; }
 
 }  // namespace
 
-std::string failed_exit_condition(const graph::Design& sub, const graph::Design& super) {
+ExitRefutation failed_exit_condition(const graph::Design& sub, const graph::Design& super) {
   const std::size_t n1 = sub.module_count();
   const std::size_t n2 = super.module_count();
   if (n1 == 0 || n1 > n2 || n1 * n2 > kExitConditionMaxPairs) return {};
+  // The log of every step that changed a domain or the forced set, for proofs::check_no_embedding to replay.
+  proofs::ExitCertificate log;
+  std::vector<char> forced_ever(n2, 0);
+  const auto refuted = [&](std::string why, proofs::ExitStep last) {
+    log.steps.push_back(std::move(last));
+    return ExitRefutation{std::move(why), proofs::NoCertificate{std::move(log)}};
+  };
   const Adjacency adj1 = adjacency_of(sub);
   const Adjacency adj2 = adjacency_of(super);
   std::vector<std::vector<char>> domain(n1, std::vector<char>(n2, 0));
@@ -73,14 +91,18 @@ std::string failed_exit_condition(const graph::Design& sub, const graph::Design&
   for (std::size_t u = 0; u < n1; ++u) {
     if (!sub.modules()[u].functions.empty()) classes[sub.modules()[u].functions.names()].push_back(u);
   }
-  const auto empty_domain = [&]() -> std::string {
+  const auto empty_domain = [&]() -> std::optional<ExitRefutation> {
     for (std::size_t u = 0; u < n1; ++u) {
       if (std::find(domain[u].begin(), domain[u].end(), 1) == domain[u].end()) {
-        return "sub module " + sub.modules()[u].label.to_string() +
-               " has no super module left that can hold it and route all its links (forced images and exits)";
+        proofs::ExitStep last;
+        last.kind = proofs::ExitStep::Kind::empty;
+        last.sub = id_of(u);
+        return refuted("sub module " + sub.modules()[u].label.to_string() +
+                           " has no super module left that can hold it and route all its links (forced images and exits)",
+                       std::move(last));
       }
     }
-    return {};
+    return std::nullopt;
   };
   for (int pass = 0; pass < kPasses; ++pass) {
     bool changed = false;
@@ -101,19 +123,29 @@ std::string failed_exit_condition(const graph::Design& sub, const graph::Design&
           }
         }
       }
-      if (union_values.size() < group.size()) return "a set of sub modules has fewer candidate images than members";
+      proofs::ExitStep step;
+      for (const std::size_t u : group) step.group.push_back(id_of(u));
+      if (union_values.size() < group.size()) {
+        step.kind = proofs::ExitStep::Kind::short_group;
+        return refuted("a set of sub modules has fewer candidate images than members", std::move(step));
+      }
       if (union_values.size() != group.size()) continue;
+      bool news = false;
       for (const std::size_t v : union_values) {
         forced[v] = 1;
+        news = news || forced_ever[v] == 0;
+        forced_ever[v] = 1;
         for (std::size_t u = 0; u < n1; ++u) {
           if (!in_group[u] && domain[u][v]) {
             domain[u][v] = 0;
             changed = true;
+            news = true;
           }
         }
       }
+      if (news) log.steps.push_back(std::move(step));
     }
-    if (std::string why = empty_domain(); !why.empty()) return why;
+    if (auto why = empty_domain()) return std::move(*why);
     // Exits.
     std::vector<int> comp(n2, -1);
     std::vector<int> queue;
@@ -168,13 +200,19 @@ std::string failed_exit_condition(const graph::Design& sub, const graph::Design&
             allowed[i][j] = domain[x][w] || (comp[w] >= 0 && touched_x[static_cast<std::size_t>(comp[w])]);
           }
         }
-        if (!saturating_matching(allowed, exits.size())) {
+        if (const std::vector<std::size_t> hall = hall_violator(allowed, exits.size()); !hall.empty()) {
           domain[u][v] = 0;
           changed = true;
+          proofs::ExitStep step;
+          step.kind = proofs::ExitStep::Kind::exit;
+          step.sub = id_of(u);
+          step.at = id_of(v);
+          for (const std::size_t i : hall) step.hall.push_back(graph::ModuleId{static_cast<std::uint32_t>(adj1[u][i])});
+          log.steps.push_back(std::move(step));
         }
       }
     }
-    if (std::string why = empty_domain(); !why.empty()) return why;
+    if (auto why = empty_domain()) return std::move(*why);
     if (!changed) break;
   }
   return {};

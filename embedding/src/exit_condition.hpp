@@ -5,17 +5,25 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 
 #include "mrs/graph/design.hpp"
+#include "mrs/proofs/no_certificate.hpp"
 
 namespace mrs::embedding::detail {
 
 /// Largest |M1|·|M2| the condition is evaluated for (its cost is about |M2|·|M1|·d·|M2|·d per pass).
 inline constexpr std::size_t kExitConditionMaxPairs = 20'000;
 
-/// Empty when the condition holds (or the pair is too large to check); otherwise why no embedding exists.
+/// Why no embedding exists, with the log of the argument (proofs::ExitCertificate) that
+/// proofs::check_no_embedding replays; `why` empty when the condition holds (or the pair is too large to check).
+struct ExitRefutation {
+  std::string why;
+  std::optional<proofs::NoCertificate> certificate;
+};
+
 /// O(passes · |M2| · (|M2| + |L2| + |M1|·d²·|M2|)).
-[[nodiscard]] std::string failed_exit_condition(const graph::Design& sub, const graph::Design& super);
+[[nodiscard]] ExitRefutation failed_exit_condition(const graph::Design& sub, const graph::Design& super);
 
 }  // namespace mrs::embedding::detail

@@ -3,6 +3,7 @@
 #include "mrs/embedding/json.hpp"
 
 #include "mrs/graph/json.hpp"
+#include "mrs/proofs/answer_json.hpp"
 
 namespace mrs::embedding {
 namespace {
@@ -61,6 +62,15 @@ ordered_json to_json(const graph::Design& sub, const graph::Design& super, const
   if (r.stats.fset) out["stats"]["fset"] = fset_json(*r.stats.fset);
   out["exact"] = r.exact;
   out["note"] = r.note;
+  if (r.answer == Answer::no) {
+    // Every no names its refutation (SPEC §2, "Certificates of no"), or says why it has none.
+    if (r.certificate) {
+      out["certificate"] = proofs::to_json(sub, super, *r.certificate);
+    } else {
+      out["certificate"] = nullptr;
+      out["certificate_missing"] = r.certificate_missing;
+    }
+  }
   return out;
 }
 

@@ -12,6 +12,7 @@
 
 #include "mrs/embedding/embed.hpp"
 #include "mrs/proofs/embedding_witness.hpp"
+#include "mrs/proofs/no_certificate.hpp"
 
 namespace mrs::embedding::detail {
 
@@ -35,6 +36,10 @@ struct StageOutcome {
   std::string note;   ///< why undecided or no, or how the yes was found
   Stage stage = Stage::empty;  ///< the stage that answered (for undecided: the one that ran last)
   bool exact = true;  ///< false only for fset's no after the candidates alone (the thesis' trade-off)
+  /// A no's refutation for proofs::check_no_embedding (SPEC §2, "Certificates of no"), not yet checked; when a
+  /// no has none, `uncertified` says why.
+  std::optional<proofs::NoCertificate> certificate;
+  std::string uncertified;
 };
 
 /// Adds the work counters of `from` (iterations, messages, nodes, placement trials) to `into`.

@@ -21,6 +21,9 @@
 #include <random>
 #include <span>
 #include <string>
+#include <unordered_map>
+#include <unordered_set>
+#include <utility>
 #include <vector>
 
 #include "mrs/core/assert.hpp"
@@ -495,7 +498,171 @@ public:
     return witness;
   }
 
+  /// The certificate of a no (SPEC §2, "tree-table"): R(refuted, w | ⊥) is false for every w, and every false
+  /// entry that this depends on, each with its reason (functions, or a Hall set of children that refutes its
+  /// matching), in dependency order. Only entries the claim needs are emitted: a depth-first walk from the claim
+  /// over the dependencies, read from the filled tables. Precondition: the rows of `refuted` and of every module
+  /// below it are filled, and R(refuted, · | ⊥) is false everywhere. O(entries · d²).
+  proofs::TreeTableCertificate refutation(std::uint32_t refuted) {
+    proofs::TreeTableCertificate cert;
+    cert.root = graph::ModuleId{s1_.root};
+    cert.refuted = graph::ModuleId{refuted};
+    const std::uint64_t r_cols = std::uint64_t{s2_.off[s2_.n]} + s2_.n;
+    const std::uint64_t d_cols = s2_.off[s2_.n];
+    const auto r_key = [&](std::uint32_t u, std::size_t bit) { return u * (r_cols + d_cols) + bit; };
+    const auto d_key = [&](std::uint32_t c, std::uint32_t e) { return c * (r_cols + d_cols) + r_cols + e; };
+    struct Frame {
+      std::uint64_t key;
+      bool expanded;
+    };
+    std::vector<Frame> stack;
+    std::unordered_set<std::uint64_t> emitted;
+    std::unordered_map<std::uint64_t, proofs::TreeTableEntry> pending;
+    for (std::uint32_t w = s2_.n; w-- > 0;) stack.push_back({r_key(refuted, s2_.base(w)), false});
+    std::vector<std::uint64_t> deps;
+    while (!stack.empty()) {
+      const Frame top = stack.back();
+      if (emitted.count(top.key) != 0) {
+        stack.pop_back();
+        continue;
+      }
+      if (top.expanded) {
+        stack.pop_back();
+        cert.entries.push_back(std::move(pending.at(top.key)));
+        pending.erase(top.key);
+        emitted.insert(top.key);
+        continue;
+      }
+      stack.back().expanded = true;
+      deps.clear();
+      const std::uint32_t u = static_cast<std::uint32_t>(top.key / (r_cols + d_cols));
+      const std::uint64_t bit = top.key % (r_cols + d_cols);
+      pending[top.key] = bit < r_cols ? false_r_entry(u, static_cast<std::size_t>(bit), d_key, deps)
+                                      : false_d_entry(u, static_cast<std::uint32_t>(bit - r_cols), r_key, d_key, deps);
+      for (const std::uint64_t k : deps) {
+        if (emitted.count(k) == 0) stack.push_back({k, false});
+      }
+    }
+    return cert;
+  }
+
 private:
+  // The module w whose R bits include `bit`, and the slot (0 for ⊥, 1 + j for x = nbr_j(w)).
+  [[nodiscard]] std::pair<std::uint32_t, std::uint32_t> r_state(std::size_t bit) const {
+    // base(w) = off[w] + w is increasing in w: the last w with base(w) ≤ bit.
+    std::uint32_t lo = 0;
+    std::uint32_t hi = s2_.n - 1;
+    while (lo < hi) {
+      const std::uint32_t mid = lo + (hi - lo + 1) / 2;
+      if (s2_.base(mid) <= bit) {
+        lo = mid;
+      } else {
+        hi = mid - 1;
+      }
+    }
+    return {lo, static_cast<std::uint32_t>(bit - s2_.base(lo))};
+  }
+
+  // A false R(u, w | x) with its reason; pushes the keys of the false D entries its Hall set needs.
+  template <class DKey>
+  proofs::TreeTableEntry false_r_entry(std::uint32_t u, std::size_t bit, const DKey& d_key, std::vector<std::uint64_t>& deps) {
+    MRS_ASSERT(!r_.get(u, bit), "a tree-table certificate may only claim false R entries");
+    const auto [w, slot] = r_state(bit);
+    const std::uint32_t x_j = slot == 0 ? kNone : slot - 1;
+    proofs::TreeTableEntry e;
+    e.table = proofs::TreeTableEntry::Table::r;
+    e.sub = graph::ModuleId{u};
+    e.at = graph::ModuleId{w};
+    if (x_j != kNone) e.from = graph::ModuleId{s2_.nbr[s2_.off[w] + x_j]};
+    if (!compat_.ok(u, w)) {
+      e.functions_differ = true;
+      return e;
+    }
+    const auto kids = s1_.children(u);
+    MRS_ASSERT(!kids.empty(), "a compatible leaf holds in every state");
+    const std::uint32_t deg = s2_.degree(w);
+    const auto open = [&](std::uint32_t c, std::uint32_t j) { return j != x_j && d_.get(c, s2_.off[w] + j); };
+    // Maximum matching of children into branches, then the children reachable by alternating paths from an
+    // unmatched one: their open branches are all matched to them, one fewer than they are (König).
+    std::vector<std::uint32_t> match_kid(kids.size(), kNone);
+    std::vector<std::uint32_t> match_branch(deg, kNone);
+    std::vector<char> seen;
+    const auto augment = [&](auto&& self, std::uint32_t i) -> bool {
+      for (std::uint32_t j = 0; j < deg; ++j) {
+        if (!open(kids[i], j) || seen[j] != 0) continue;
+        seen[j] = 1;
+        if (match_branch[j] == kNone || self(self, match_branch[j])) {
+          match_kid[i] = j;
+          match_branch[j] = i;
+          return true;
+        }
+      }
+      return false;
+    };
+    std::uint32_t unmatched = kNone;
+    for (std::uint32_t i = 0; i < kids.size(); ++i) {
+      seen.assign(deg, 0);
+      if (!augment(augment, i)) {
+        unmatched = i;
+        break;
+      }
+    }
+    MRS_ASSERT(unmatched != kNone, "a false R entry with fitting functions has no matching of its children");
+    std::vector<char> in_hall(kids.size(), 0);
+    std::vector<char> in_reach(deg, 0);
+    std::vector<std::uint32_t> queue{unmatched};
+    in_hall[unmatched] = 1;
+    for (std::size_t head = 0; head < queue.size(); ++head) {
+      for (std::uint32_t j = 0; j < deg; ++j) {
+        if (!open(kids[queue[head]], j) || in_reach[j] != 0) continue;
+        in_reach[j] = 1;
+        const std::uint32_t partner = match_branch[j];
+        if (partner != kNone && in_hall[partner] == 0) {
+          in_hall[partner] = 1;
+          queue.push_back(partner);
+        }
+      }
+    }
+    // Closed: every child whose open branches all lie in the reach joins (the checker requires it).
+    for (std::uint32_t i = 0; i < kids.size(); ++i) {
+      bool inside = true;
+      for (std::uint32_t j = 0; j < deg && inside; ++j) inside = !open(kids[i], j) || in_reach[j] != 0;
+      if (inside) in_hall[i] = 1;
+    }
+    for (std::uint32_t i = 0; i < kids.size(); ++i) {
+      if (in_hall[i] == 0) continue;
+      e.hall.push_back(graph::ModuleId{kids[i]});
+      for (std::uint32_t j = 0; j < deg; ++j) {
+        if (j != x_j && in_reach[j] == 0) deps.push_back(d_key(kids[i], s2_.off[w] + j));
+      }
+    }
+    for (std::uint32_t j = 0; j < deg; ++j) {
+      if (in_reach[j] != 0) e.reach.push_back(graph::ModuleId{s2_.nbr[s2_.off[w] + j]});
+    }
+    return e;
+  }
+
+  // A false D(c, y | w) for the directed link e: w → y; pushes R(c, y | w) and D(c, z | y) for z ≠ w.
+  template <class RKey, class DKey>
+  proofs::TreeTableEntry false_d_entry(std::uint32_t c, std::uint32_t e, const RKey& r_key, const DKey& d_key,
+                                       std::vector<std::uint64_t>& deps) {
+    MRS_ASSERT(!d_.get(c, e), "a tree-table certificate may only claim false D entries");
+    const std::uint32_t y = s2_.nbr[e];
+    const std::uint32_t back = s2_.rev[e];  // y → w
+    const std::uint32_t w = s2_.nbr[back];
+    const std::uint32_t back_j = back - s2_.off[y];
+    deps.push_back(r_key(c, s2_.base(y) + 1 + back_j));
+    for (std::uint32_t j = 0; j < s2_.degree(y); ++j) {
+      if (j != back_j) deps.push_back(d_key(c, s2_.off[y] + j));
+    }
+    proofs::TreeTableEntry entry;
+    entry.table = proofs::TreeTableEntry::Table::d;
+    entry.sub = graph::ModuleId{c};
+    entry.at = graph::ModuleId{y};
+    entry.from = graph::ModuleId{w};
+    return entry;
+  }
+
   // D(c, y | p) for p = nbr_{parent_j}(y): c maps to y with p excluded, or lies beyond a child of y.
   void down_message(std::uint32_t c, std::uint32_t y, std::uint32_t parent_j) {
     bool value = r_.get(c, s2_.base(y) + 1 + parent_j);
@@ -649,6 +816,7 @@ StageOutcome set_two_pass(const graph::Design& sub, const graph::Design& super, 
       out.note = "the subtree of module " + sub.module(graph::ModuleId{u}).label.to_string() +
                  " embeds nowhere in the super-design";
       out.stats.messages = t.messages();
+      out.certificate = proofs::NoCertificate{t.refutation(u)};
       return out;
     }
     t.fill_d_both_directions(u, rooting);
@@ -664,6 +832,7 @@ StageOutcome set_two_pass(const graph::Design& sub, const graph::Design& super, 
   }
   out.answer = Answer::no;
   out.note = "R(r1, w | ⊥) is false for every module w of the super-design";
+  out.certificate = proofs::NoCertificate{t.refutation(r1)};
   return out;
 }
 

@@ -443,7 +443,11 @@ private:
       std::vector<char> touched(parts, 0);
       for (std::size_t t = 0; t < n2; ++t) {
         if (domain_[x.index()][t] == 0 || t == s.at.index()) continue;
-        if (comp[t] != SIZE_MAX) touched[comp[t]] = 1;
+        if (comp[t] != SIZE_MAX) {
+          touched[comp[t]] = 1;  // a path ending at t runs inside t's component
+          continue;
+        }
+        // t is forced: the path's last interior module is a neighbour of t
         for (const ModuleId w : super_.neighbours(id(t))) {
           if (comp[w.index()] != SIZE_MAX) touched[comp[w.index()]] = 1;
         }

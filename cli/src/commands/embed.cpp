@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // `mrs embed SUB SUPER [--algorithm ...] [--ts PCT] [--seed N] [--time-limit S] [--json]` (SPEC §8): does SUB
 // embed in SUPER? Exit code 0 yes, 1 no, 2 input error, 3 undecided. Every yes printed here has been accepted
-// by proofs::check_embedding inside embedding::decide().
+// by proofs::check_embedding inside embedding::decide(), every certified no by proofs::check_no_embedding.
+// `mrs embed SUB SUPER --verify ANSWER.json` re-checks a saved --json answer with proofs/ alone (no embedding
+// code runs): exit 0 when it holds, 1 when it does not, with the reason on one line; 2 for bad input.
 #if defined(MRS_HAVE_EMBEDDING)
 
 #include <fmt/format.h>
@@ -11,10 +13,13 @@
 #include <optional>
 #include <string>
 
+#include "mrs/core/atomic_file.hpp"
 #include "mrs/core/error.hpp"
+#include "mrs/core/json_reader.hpp"
 #include "mrs/embedding/embed.hpp"
 #include "mrs/embedding/json.hpp"
 #include "mrs/graph/io.hpp"
+#include "mrs/proofs/answer_json.hpp"
 #include "options.hpp"
 #include "registry.hpp"
 
@@ -32,7 +37,29 @@ struct EmbedOptions {
   std::uint64_t memory_limit_mib = 1024;
   bool stop_after_candidates = false;
   bool json = false;
+  std::string verify;
 };
+
+/// --verify: the saved answer against the two designs, by proofs/ alone.
+int verify_saved_answer(const mrs::graph::Design& sub, const mrs::graph::Design& super, const std::string& path) {
+  const std::string source = mrs::source_name(path);
+  const nlohmann::json document = mrs::parse_json(mrs::read_file(path), source);
+  const mrs::proofs::SavedAnswer answer =
+      mrs::proofs::saved_answer_from_json(mrs::JsonCursor(document, source), sub, super);
+  const mrs::proofs::CheckResult check = mrs::proofs::check_saved_answer(sub, super, answer);
+  const std::string what = !answer.embeds ? "undecided answer"
+                           : *answer.embeds ? "yes witness"
+                                            : "no certificate (" +
+                                                  (answer.certificate ? mrs::proofs::kind_name(*answer.certificate)
+                                                                      : std::string("none")) +
+                                                  ")";
+  if (check.ok) {
+    fmt::print("holds: the {} of {} is accepted by proofs/\n", what, source);
+    return static_cast<int>(mrs::ExitCode::success);
+  }
+  fmt::print("does not hold: {}\n", check.reason);
+  return static_cast<int>(mrs::ExitCode::no);
+}
 
 void print_text(const mrs::graph::Design& sub, const mrs::graph::Design& super, const mrs::embedding::EmbedResult& r) {
   const std::string verdict = r.answer == Answer::yes ? "yes" : r.answer == Answer::no ? "no" : "undecided";
@@ -93,12 +120,16 @@ const mrs::cli::CommandRegistrar kEmbed{"embed", 30, [](CLI::App& app) {
   sub->add_flag("--stop-after-candidates", options->stop_after_candidates,
                "fset: stop after stage 1's candidate roots (the thesis' speed/error trade-off; a no is then not exact)");
   sub->add_flag("--json", options->json, "machine-readable output");
+  sub->add_option("--verify", options->verify,
+                  "re-check a saved --json answer (a yes witness or a no certificate) with proofs/ alone instead of "
+                  "deciding: exit 0 when it holds, 1 when it does not (the reason on one line)");
   return mrs::cli::Handler{[options] {
     if (options->sub == "-" && options->super == "-") {
       throw mrs::InputError("<stdin>", "", "standard input can be read only once; give a file for the other input");
     }
     const mrs::graph::Design sub_design = mrs::graph::read_design(options->sub);
     const mrs::graph::Design super_design = mrs::graph::read_design(options->super);
+    if (!options->verify.empty()) return verify_saved_answer(sub_design, super_design, options->verify);
     mrs::embedding::EmbedParams params;
     params.algorithm = *mrs::embedding::algorithm_from_string(options->algorithm);
     params.ts_percent = options->ts;

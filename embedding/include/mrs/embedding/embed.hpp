@@ -13,6 +13,7 @@
 #include "mrs/core/name_table.hpp"
 #include "mrs/graph/design.hpp"
 #include "mrs/proofs/embedding_witness.hpp"
+#include "mrs/proofs/no_certificate.hpp"
 
 namespace mrs::embedding {
 
@@ -133,6 +134,11 @@ struct EmbedResult {
   EmbedStats stats;
   std::string note;                                ///< why undecided, or which route `automatic` took
   bool exact = true;  ///< false only for a no of fset with fset_stop_after_candidates (the thesis' trade-off)
+  /// For a no: its refutation, already accepted by proofs::check_no_embedding on the original designs (SPEC §2,
+  /// "Certificates of no"). Absent when the stage that said no cannot yet give one; `certificate_missing` then
+  /// says which argument it was and why there is no certificate.
+  std::optional<proofs::NoCertificate> certificate;
+  std::string certificate_missing;
 };
 
 /// Decides whether `sub` embeds in `super`. Preconditions: none on shapes; a tree-only algorithm on a non-tree

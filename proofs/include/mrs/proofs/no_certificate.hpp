@@ -94,8 +94,8 @@ struct TreeTableCertificate {
 /// - forced: `group` has exactly |group| candidate images in all: they are its images in every embedding, so
 ///   they join F and leave every other domain;
 /// - exit: `at` leaves D(sub): `hall` is a set of neighbours x of sub whose usable exits at `at` (neighbours w
-///   of `at` with w ∈ D(x), or w ∉ F in a component of S2 − F − at that holds or touches a module of
-///   D(x) \ {at}) are fewer than |hall|;
+///   of `at` with w ∈ D(x), or w ∉ F in a component of S2 − F − at that holds a module of D(x) \ {at} or
+///   touches one in F) are fewer than |hall|;
 /// - empty: D(sub) is empty (a contradiction, the last step);
 /// - short: `group` has fewer candidate images than members (a contradiction, the last step).
 struct ExitStep {
