@@ -399,12 +399,19 @@ private:
       return fail("the group of " + std::to_string(s.group.size()) + " has " + std::to_string(values.size()) +
                   " candidate images, not as many");
     }
+    // Canonical: a forced step must force a new module or take a candidate from some domain.
+    bool changes = false;
     for (const std::size_t v : values) {
+      changes = changes || forced_[v] == 0;
       forced_[v] = 1;
       for (std::size_t u = 0; u < sub_.module_count(); ++u) {
-        if (in_group[u] == 0) domain_[u][v] = 0;
+        if (in_group[u] == 0 && domain_[u][v] != 0) {
+          domain_[u][v] = 0;
+          changes = true;
+        }
       }
     }
+    if (!changes) return fail("the forced step changes nothing");
     return pass();
   }
 

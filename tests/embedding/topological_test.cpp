@@ -75,7 +75,7 @@ TEST(ExitCondition, EveryNoIsTrueAgainstTheTopologicalMinorOracle) {
   int noes = 0;
   for (int i = 0; i < 4000; ++i) {
     const ts::DesignPair pair = ts::random_design_pair(rng, proofs::kOracleMaxSub, proofs::kOracleMaxSuper);
-    const std::string why = detail::failed_exit_condition(pair.sub, pair.super);
+    const std::string why = detail::failed_exit_condition(pair.sub, pair.super).why;
     if (why.empty()) continue;
     ++noes;
     ASSERT_FALSE(proofs::brute_force_embedding(pair.sub, pair.super).has_value()) << why << "\n" << pair;
@@ -86,7 +86,7 @@ TEST(ExitCondition, EveryNoIsTrueAgainstTheTopologicalMinorOracle) {
 
 RC_GTEST_PROP(ExitCondition, ItsNoIsANo, ()) {
   const ts::DesignPair pair = *ts::gen_design_pair(proofs::kOracleMaxSub, proofs::kOracleMaxSuper);
-  const std::string why = detail::failed_exit_condition(pair.sub, pair.super);
+  const std::string why = detail::failed_exit_condition(pair.sub, pair.super).why;
   if (!why.empty()) RC_ASSERT_FALSE(proofs::brute_force_embedding(pair.sub, pair.super).has_value());
 }
 
@@ -94,7 +94,7 @@ TEST(ExitCondition, RefutesTheSmallMtranChairInTheLargerOne) {
   // mtran-chair 100's only grip of degree 4 is the one grip 30's lower grip (degree 4) can take; one of its four
   // exits leads only to a sensing corner, which both of chair 30's sensors must take: three exits for four links.
   const std::string why =
-      detail::failed_exit_condition(graph::make_design("mtran-chair", 30), graph::make_design("mtran-chair", 100));
+      detail::failed_exit_condition(graph::make_design("mtran-chair", 30), graph::make_design("mtran-chair", 100)).why;
   EXPECT_FALSE(why.empty());
   EmbedParams p;
   p.time_limit_seconds = 10.0;
@@ -165,7 +165,7 @@ TEST(FaceOrder, EveryNoIsTrueAgainstTheTopologicalMinorOracle) {
     const std::string why = detail::failed_face_order(pair.sub, pair.super);
     if (why.empty()) continue;
     ++noes;
-    beyond_exit += detail::failed_exit_condition(pair.sub, pair.super).empty() ? 1 : 0;
+    beyond_exit += detail::failed_exit_condition(pair.sub, pair.super).why.empty() ? 1 : 0;
     ASSERT_FALSE(proofs::brute_force_embedding(pair.sub, pair.super).has_value()) << why << "\n" << pair;
   }
   std::printf("face-order noes: %d of 12000 (%d that the exit condition does not give)\n", noes, beyond_exit);

@@ -92,7 +92,7 @@ struct TreeTableCertificate {
 /// One step of the exit condition's argument, replayed on domains D(u) that start as the compatible super
 /// modules (functions ⊇, degree ≥) and a forced set F that starts empty:
 /// - forced: `group` has exactly |group| candidate images in all: they are its images in every embedding, so
-///   they join F and leave every other domain;
+///   they join F and leave every other domain (the step must change F or a domain);
 /// - exit: `at` leaves D(sub): `hall` is a set of neighbours x of sub whose usable exits at `at` (neighbours w
 ///   of `at` with w ∈ D(x), or w ∉ F in a component of S2 − F − at that holds a module of D(x) \ {at} or
 ///   touches one in F) are fewer than |hall|;

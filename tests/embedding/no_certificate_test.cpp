@@ -1,0 +1,277 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Certificates of no (SPEC §2, issue 22): every no of decide() on small pairs is a no of the brute-force oracle and
+// carries a certificate proofs::check_no_embedding accepts (or says why it has none); every tree algorithm's no
+// carries a tree table; the JSON form round-trips; and a certificate with one item changed — a count, a set member,
+// a table entry, a log step — is rejected.
+#include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
+
+#include <cstdio>
+#include <map>
+#include <random>
+#include <string>
+#include <vector>
+
+// The exit condition is private to embedding/; the tests reach it through its header on purpose.
+#include "../../embedding/src/exit_condition.hpp"
+#include "mrs/embedding/embed.hpp"
+#include "mrs/embedding/json.hpp"
+#include "mrs/proofs/answer_json.hpp"
+#include "mrs/proofs/embedding_oracle.hpp"
+#include "mrs/proofs/no_certificate.hpp"
+#include "mrs/test_support/design_generators.hpp"
+
+namespace mrs::embedding {
+namespace {
+
+using graph::Design;
+using graph::ModuleId;
+using proofs::NoCertificate;
+namespace ts = mrs::test_support;
+
+/// A random tree pair with functions, sub of 2..max_sub and super of 2..max_super modules.
+ts::DesignPair random_tree_pair(std::mt19937_64& rng, std::size_t max_sub, std::size_t max_super) {
+  std::uniform_int_distribution<std::size_t> n1(2, max_sub);
+  std::uniform_int_distribution<std::size_t> n2(2, max_super);
+  ts::DesignPair pair{ts::with_random_functions(ts::random_tree_design(rng, n1(rng)), rng, 0.2),
+                      ts::with_random_functions(ts::random_tree_design(rng, n2(rng)), rng, 0.4), "trees"};
+  return pair;
+}
+
+/// The certificate after a round trip through its JSON form.
+NoCertificate round_trip(const Design& sub, const Design& super, const NoCertificate& c) {
+  const nlohmann::json text = nlohmann::json::parse(proofs::to_json(sub, super, c).dump());
+  return proofs::certificate_from_json(JsonCursor(text, "<test>", "certificate"), sub, super);
+}
+
+bool accepted(const Design& sub, const Design& super, const NoCertificate& c) {
+  return proofs::check_no_embedding(sub, super, c).ok;
+}
+
+TEST(NoCertificates, EveryNoOnSmallPairsIsAnOracleNoAndCertifiedOrSaysWhy) {
+  std::mt19937_64 rng(2201);
+  std::map<std::string, int> kinds;
+  int noes = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const ts::DesignPair pair = ts::random_design_pair(rng, proofs::kOracleMaxSub, proofs::kOracleMaxSuper);
+    const EmbedResult r = decide(pair.sub, pair.super);
+    if (r.answer != Answer::no) continue;
+    ++noes;
+    ASSERT_FALSE(proofs::brute_force_embedding(pair.sub, pair.super).has_value()) << pair;
+    if (!r.certificate) {
+      ASSERT_FALSE(r.certificate_missing.empty()) << pair;
+      ++kinds["none (" + to_string(r.stage) + ")"];
+      continue;
+    }
+    ++kinds[proofs::kind_name(*r.certificate)];
+    ASSERT_TRUE(accepted(pair.sub, pair.super, *r.certificate)) << pair;
+    ASSERT_EQ(round_trip(pair.sub, pair.super, *r.certificate), *r.certificate) << pair;
+  }
+  std::printf("certificates of %d noes on 2000 small pairs:", noes);
+  for (const auto& [kind, count] : kinds) std::printf(" %s %d;", kind.c_str(), count);
+  std::printf("\n");
+  EXPECT_GT(noes, 200);
+  // The counting, Hall and exit kinds answer most small noes; the rest come from the complete search.
+  EXPECT_GT(kinds["counting"] + kinds["hall"] + kinds["exit"], noes / 2);
+}
+
+TEST(NoCertificates, EveryTreeAlgorithmsNoCarriesATreeTableTheOracleAgreesWith) {
+  std::mt19937_64 rng(2202);
+  EmbedParams p;
+  p.necessary_conditions = false;  // the tables, not the cheap counts, must refute
+  int tables = 0;
+  for (int i = 0; i < 600; ++i) {
+    const ts::DesignPair pair = random_tree_pair(rng, 7, 8);
+    for (const Algorithm a : {Algorithm::set, Algorithm::set_naive, Algorithm::fset, Algorithm::fset_ranked}) {
+      p.algorithm = a;
+      const EmbedResult r = decide(pair.sub, pair.super, p);
+      ASSERT_NE(r.answer, Answer::undecided) << pair;
+      if (r.answer == Answer::yes) continue;
+      ASSERT_FALSE(proofs::brute_force_embedding(pair.sub, pair.super).has_value()) << pair;
+      ASSERT_TRUE(r.certificate.has_value()) << to_string(a) << " " << pair;
+      ASSERT_EQ(proofs::kind_name(*r.certificate), "tree-table");
+      ASSERT_TRUE(accepted(pair.sub, pair.super, *r.certificate)) << pair;
+      ASSERT_EQ(round_trip(pair.sub, pair.super, *r.certificate), *r.certificate) << pair;
+      ++tables;
+    }
+  }
+  EXPECT_GT(tables, 400);
+}
+
+TEST(NoCertificates, LargeTreeNoesAreCertifiedToo) {
+  std::mt19937_64 rng(2203);
+  const Design sub = ts::random_tree_design(rng, 300);
+  const Design super = ts::random_tree_design(rng, 1000);
+  const EmbedResult r = decide(sub, super);
+  ASSERT_EQ(r.answer, Answer::no);
+  ASSERT_TRUE(r.certificate.has_value());
+  EXPECT_TRUE(accepted(sub, super, *r.certificate));
+}
+
+/// A no-pair of small trees whose SET certificate (necessary conditions off) has an R entry with a Hall set.
+struct TreeNo {
+  ts::DesignPair pair;
+  proofs::TreeTableCertificate table;
+};
+
+std::optional<TreeNo> tree_no(std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  EmbedParams p;
+  p.necessary_conditions = false;
+  for (int tries = 0; tries < 200; ++tries) {
+    ts::DesignPair pair = random_tree_pair(rng, 8, 10);
+    const EmbedResult r = decide(pair.sub, pair.super, p);
+    if (r.answer != Answer::no || !r.certificate) continue;
+    const auto& t = std::get<proofs::TreeTableCertificate>(r.certificate->argument);
+    const bool has_hall = std::any_of(t.entries.begin(), t.entries.end(), [](const auto& e) { return !e.hall.empty(); });
+    if (has_hall) return TreeNo{std::move(pair), t};
+  }
+  return std::nullopt;
+}
+
+RC_GTEST_PROP(NoCertificates, ATreeTableWithOneItemChangedIsRejected, ()) {
+  const auto found = tree_no(*rc::gen::inRange<std::uint64_t>(1, 1'000'000));
+  RC_PRE(found.has_value());
+  const Design& sub = found->pair.sub;
+  const Design& super = found->pair.super;
+  RC_ASSERT(accepted(sub, super, NoCertificate{found->table}));
+  const std::size_t n1 = sub.module_count();
+  const std::size_t n2 = super.module_count();
+  const int how = *rc::gen::inRange(0, 4);
+  proofs::TreeTableCertificate t = found->table;
+  if (how == 0) {  // one entry dropped
+    t.entries.erase(t.entries.begin() + *rc::gen::inRange<std::size_t>(0, t.entries.size()));
+  } else if (how == 1) {  // one Hall member changed
+    std::vector<std::size_t> with_hall;
+    for (std::size_t i = 0; i < t.entries.size(); ++i) if (!t.entries[i].hall.empty()) with_hall.push_back(i);
+    auto& e = t.entries[*rc::gen::elementOf(with_hall)];
+    auto& member = e.hall[*rc::gen::inRange<std::size_t>(0, e.hall.size())];
+    const auto other = *rc::gen::inRange<std::uint32_t>(0, static_cast<std::uint32_t>(n1 - 1));
+    member = ModuleId{other >= member.value ? other + 1 : other};
+  } else if (how == 2) {  // one entry moved to another super module
+    auto& e = t.entries[*rc::gen::inRange<std::size_t>(0, t.entries.size())];
+    const auto other = *rc::gen::inRange<std::uint32_t>(0, static_cast<std::uint32_t>(n2 - 1));
+    e.at = ModuleId{other >= e.at.value ? other + 1 : other};
+  } else {  // the refuted module changed
+    const auto other = *rc::gen::inRange<std::uint32_t>(0, static_cast<std::uint32_t>(n1 - 1));
+    t.refuted = ModuleId{other >= t.refuted.value ? other + 1 : other};
+  }
+  RC_ASSERT_FALSE(accepted(sub, super, NoCertificate{t}));
+}
+
+/// A no-pair whose decide() certificate has the kind `kind`, from seeded random small pairs.
+std::optional<std::pair<ts::DesignPair, NoCertificate>> no_of_kind(std::uint64_t seed, const std::string& kind) {
+  std::mt19937_64 rng(seed);
+  for (int tries = 0; tries < 400; ++tries) {
+    ts::DesignPair pair = ts::random_design_pair(rng, 7, 8);
+    if (kind == "hall") pair.sub = ts::with_random_functions(pair.sub, rng, 0.6);
+    const EmbedResult r = decide(pair.sub, pair.super);
+    if (r.certificate && proofs::kind_name(*r.certificate) == kind) return std::make_pair(std::move(pair), *r.certificate);
+  }
+  return std::nullopt;
+}
+
+RC_GTEST_PROP(NoCertificates, ACountingCertificateWithOneCountChangedIsRejected, ()) {
+  const auto found = no_of_kind(*rc::gen::inRange<std::uint64_t>(1, 1'000'000), "counting");
+  RC_PRE(found.has_value());
+  auto c = std::get<proofs::CountingCertificate>(found->second.argument);
+  const bool sub_side = *rc::gen::arbitrary<bool>();
+  const bool up = *rc::gen::arbitrary<bool>();
+  std::size_t& count = sub_side ? c.sub_count : c.super_count;
+  count = up || count == 0 ? count + 1 : count - 1;
+  RC_ASSERT_FALSE(accepted(found->first.sub, found->first.super, NoCertificate{c}));
+}
+
+RC_GTEST_PROP(NoCertificates, AHallCertificateWithOneMemberChangedIsRejected, ()) {
+  const auto found = no_of_kind(*rc::gen::inRange<std::uint64_t>(1, 1'000'000), "hall");
+  RC_PRE(found.has_value());
+  const Design& sub = found->first.sub;
+  const Design& super = found->first.super;
+  auto h = std::get<proofs::HallCertificate>(found->second.argument);
+  const bool sub_side = *rc::gen::arbitrary<bool>() || h.super.empty();
+  auto& set = sub_side ? h.sub : h.super;
+  const std::size_t n = sub_side ? sub.module_count() : super.module_count();
+  RC_PRE(n >= 2);
+  auto& member = set[*rc::gen::inRange<std::size_t>(0, set.size())];
+  const auto other = *rc::gen::inRange<std::uint32_t>(0, static_cast<std::uint32_t>(n - 1));
+  member = ModuleId{other >= member.value ? other + 1 : other};
+  RC_ASSERT_FALSE(accepted(sub, super, NoCertificate{h}));
+}
+
+/// Small pairs the exit condition refutes, with its log.
+std::vector<std::pair<ts::DesignPair, proofs::ExitCertificate>> exit_noes(std::uint64_t seed, int pairs) {
+  std::mt19937_64 rng(seed);
+  std::vector<std::pair<ts::DesignPair, proofs::ExitCertificate>> out;
+  for (int i = 0; i < pairs; ++i) {
+    ts::DesignPair pair = ts::random_design_pair(rng, proofs::kOracleMaxSub, proofs::kOracleMaxSuper);
+    detail::ExitRefutation r = detail::failed_exit_condition(pair.sub, pair.super);
+    if (r.why.empty()) continue;
+    EXPECT_TRUE(r.certificate.has_value());
+    if (r.certificate) out.emplace_back(std::move(pair), std::get<proofs::ExitCertificate>(r.certificate->argument));
+  }
+  return out;
+}
+
+TEST(NoCertificates, EveryExitConditionNoReplaysAndIsAnOracleNo) {
+  const auto noes = exit_noes(2204, 3000);
+  EXPECT_GT(noes.size(), 100u);
+  for (const auto& [pair, log] : noes) {
+    ASSERT_TRUE(accepted(pair.sub, pair.super, NoCertificate{log})) << pair;
+    ASSERT_FALSE(proofs::brute_force_embedding(pair.sub, pair.super).has_value()) << pair;
+    ASSERT_EQ(round_trip(pair.sub, pair.super, NoCertificate{log}), NoCertificate{log}) << pair;
+  }
+}
+
+TEST(NoCertificates, AnExitLogWithOneStepRepeatedOrTheContradictionDroppedIsRejected) {
+  for (const auto& [pair, log] : exit_noes(2205, 1500)) {
+    for (std::size_t i = 0; i < log.steps.size(); ++i) {
+      proofs::ExitCertificate twice = log;
+      twice.steps.insert(twice.steps.begin() + static_cast<std::ptrdiff_t>(i), log.steps[i]);
+      ASSERT_FALSE(accepted(pair.sub, pair.super, NoCertificate{twice})) << "step " << i << " repeated\n" << pair;
+    }
+    proofs::ExitCertificate cut = log;
+    cut.steps.pop_back();
+    ASSERT_FALSE(accepted(pair.sub, pair.super, NoCertificate{cut})) << pair;
+  }
+}
+
+RC_GTEST_PROP(NoCertificates, AnExitStepMovedToAnotherSuperModuleIsRejectedOrStillSound, ()) {
+  const auto noes = exit_noes(*rc::gen::inRange<std::uint64_t>(1, 1'000'000), 60);
+  RC_PRE(!noes.empty());
+  const auto& [pair, log] = noes.front();
+  std::vector<std::size_t> exits;
+  for (std::size_t i = 0; i < log.steps.size(); ++i) if (log.steps[i].kind == proofs::ExitStep::Kind::exit) exits.push_back(i);
+  RC_PRE(!exits.empty());
+  proofs::ExitCertificate changed = log;
+  auto& step = changed.steps[*rc::gen::elementOf(exits)];
+  const auto n2 = static_cast<std::uint32_t>(pair.super.module_count());
+  const auto other = *rc::gen::inRange<std::uint32_t>(0, n2 - 1);
+  step.at = ModuleId{other >= step.at.value ? other + 1 : other};
+  // A changed log may happen to be another valid argument; then the pair must still be a no.
+  if (accepted(pair.sub, pair.super, NoCertificate{changed})) {
+    RC_ASSERT_FALSE(proofs::brute_force_embedding(pair.sub, pair.super).has_value());
+  }
+}
+
+TEST(NoCertificates, TheJsonAnswerOfANoNamesItsCertificateOrWhyNot) {
+  std::mt19937_64 rng(2206);
+  int with = 0;
+  for (int i = 0; i < 400; ++i) {
+    const ts::DesignPair pair = ts::random_design_pair(rng, 6, 7);
+    const EmbedResult r = decide(pair.sub, pair.super);
+    if (r.answer != Answer::no) continue;
+    const nlohmann::json text = nlohmann::json::parse(to_json(pair.sub, pair.super, r).dump());
+    const proofs::SavedAnswer saved = proofs::saved_answer_from_json(JsonCursor(text, "<test>"), pair.sub, pair.super);
+    ASSERT_EQ(saved.embeds, std::optional<bool>(false));
+    ASSERT_EQ(saved.certificate.has_value(), r.certificate.has_value());
+    ASSERT_EQ(proofs::check_saved_answer(pair.sub, pair.super, saved).ok, r.certificate.has_value());
+    if (!r.certificate) {
+      ASSERT_TRUE(text.at("certificate_missing").is_string());
+    }
+    with += r.certificate ? 1 : 0;
+  }
+  EXPECT_GT(with, 20);
+}
+
+}  // namespace
+}  // namespace mrs::embedding
