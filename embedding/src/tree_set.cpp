@@ -18,11 +18,10 @@
 #include <new>
 #include <map>
 #include <numeric>
+#include <optional>
 #include <random>
 #include <span>
 #include <string>
-#include <unordered_map>
-#include <unordered_set>
 #include <utility>
 #include <vector>
 
@@ -498,11 +497,12 @@ public:
     return witness;
   }
 
-  /// The certificate of a no (SPEC §2, "tree-table"): R(refuted, w | ⊥) is false for every w, and every false
-  /// entry that this depends on, each with its reason (functions, or a Hall set of children that refutes its
-  /// matching), in dependency order. Only entries the claim needs are emitted: a depth-first walk from the claim
-  /// over the dependencies, read from the filled tables. Precondition: the rows of `refuted` and of every module
-  /// below it are filled, and R(refuted, · | ⊥) is false everywhere. O(entries · d²).
+  /// The certificate of a no (SPEC §2, "tree-table"): R(refuted, w | ⊥) is false for every w. A depth-first walk
+  /// from that claim over what each false value depends on (a false D on R and the D further out; a false R on the
+  /// D its Hall set excludes), read from the filled tables, emits the false R values that the checker cannot
+  /// re-derive by a local rule (functions, more children than branches), each with the Hall set of children that
+  /// refutes its matching, in dependency order. Precondition: the rows of `refuted` and of every module below it
+  /// are filled, and R(refuted, · | ⊥) is false everywhere. O(states visited · d²).
   proofs::TreeTableCertificate refutation(std::uint32_t refuted) {
     proofs::TreeTableCertificate cert;
     cert.root = graph::ModuleId{s1_.root};
@@ -511,36 +511,46 @@ public:
     const std::uint64_t d_cols = s2_.off[s2_.n];
     const auto r_key = [&](std::uint32_t u, std::size_t bit) { return u * (r_cols + d_cols) + bit; };
     const auto d_key = [&](std::uint32_t c, std::uint32_t e) { return c * (r_cols + d_cols) + r_cols + e; };
+    // Frames: a state not yet expanded (entry == kNoEntry), or expanded with its entry waiting in `pool` until
+    // every dependency above it on the stack is emitted. `emitted` is one bit per state, as the tables are.
+    constexpr std::size_t kNoEntry = SIZE_MAX;
+    constexpr std::size_t kDerived = SIZE_MAX - 1;  // the checker derives it: nothing to emit
     struct Frame {
       std::uint64_t key;
-      bool expanded;
+      std::size_t entry;
     };
     std::vector<Frame> stack;
-    std::unordered_set<std::uint64_t> emitted;
-    std::unordered_map<std::uint64_t, proofs::TreeTableEntry> pending;
-    for (std::uint32_t w = s2_.n; w-- > 0;) stack.push_back({r_key(refuted, s2_.base(w)), false});
+    std::vector<std::uint64_t> emitted((sub_tree().parent.size() * (r_cols + d_cols) + 63) / 64, 0);
+    const auto is_emitted = [&](std::uint64_t k) { return ((emitted[k / 64] >> (k % 64)) & 1U) != 0; };
+    std::vector<proofs::TreeTableEntry> pool;
+    for (std::uint32_t w = s2_.n; w-- > 0;) stack.push_back({r_key(refuted, s2_.base(w)), kNoEntry});
     std::vector<std::uint64_t> deps;
     while (!stack.empty()) {
       const Frame top = stack.back();
-      if (emitted.count(top.key) != 0) {
+      if (is_emitted(top.key)) {
         stack.pop_back();
         continue;
       }
-      if (top.expanded) {
+      if (top.entry != kNoEntry) {
         stack.pop_back();
-        cert.entries.push_back(std::move(pending.at(top.key)));
-        pending.erase(top.key);
-        emitted.insert(top.key);
+        if (top.entry != kDerived) cert.entries.push_back(std::move(pool[top.entry]));
+        emitted[top.key / 64] |= std::uint64_t{1} << (top.key % 64);
         continue;
       }
-      stack.back().expanded = true;
       deps.clear();
       const std::uint32_t u = static_cast<std::uint32_t>(top.key / (r_cols + d_cols));
       const std::uint64_t bit = top.key % (r_cols + d_cols);
-      pending[top.key] = bit < r_cols ? false_r_entry(u, static_cast<std::size_t>(bit), d_key, deps)
-                                      : false_d_entry(u, static_cast<std::uint32_t>(bit - r_cols), r_key, d_key, deps);
+      if (bit >= r_cols) {
+        false_d_dependencies(u, static_cast<std::uint32_t>(bit - r_cols), r_key, d_key, deps);
+        stack.back().entry = kDerived;
+      } else if (std::optional<proofs::TreeTableEntry> e = false_r_entry(u, static_cast<std::size_t>(bit), d_key, deps)) {
+        stack.back().entry = pool.size();
+        pool.push_back(std::move(*e));
+      } else {
+        stack.back().entry = kDerived;
+      }
       for (const std::uint64_t k : deps) {
-        if (emitted.count(k) == 0) stack.push_back({k, false});
+        if (!is_emitted(k)) stack.push_back({k, kNoEntry});
       }
     }
     return cert;
@@ -563,24 +573,22 @@ private:
     return {lo, static_cast<std::uint32_t>(bit - s2_.base(lo))};
   }
 
-  // A false R(u, w | x) with its reason; pushes the keys of the false D entries its Hall set needs.
+  // A false R(u, w | x): nothing when a local rule refutes it (functions, more children than branches), else
+  // the entry with its Hall set; pushes the keys of the false D values the Hall set needs.
   template <class DKey>
-  proofs::TreeTableEntry false_r_entry(std::uint32_t u, std::size_t bit, const DKey& d_key, std::vector<std::uint64_t>& deps) {
+  std::optional<proofs::TreeTableEntry> false_r_entry(std::uint32_t u, std::size_t bit, const DKey& d_key,
+                                                      std::vector<std::uint64_t>& deps) {
     MRS_ASSERT(!r_.get(u, bit), "a tree-table certificate may only claim false R entries");
     const auto [w, slot] = r_state(bit);
     const std::uint32_t x_j = slot == 0 ? kNone : slot - 1;
+    const auto kids = s1_.children(u);
+    const std::uint32_t deg = s2_.degree(w);
+    if (!compat_.ok(u, w) || kids.size() + (x_j == kNone ? 0U : 1U) > deg) return std::nullopt;
+    MRS_ASSERT(!kids.empty(), "a compatible leaf holds in every state");
     proofs::TreeTableEntry e;
-    e.table = proofs::TreeTableEntry::Table::r;
     e.sub = graph::ModuleId{u};
     e.at = graph::ModuleId{w};
     if (x_j != kNone) e.from = graph::ModuleId{s2_.nbr[s2_.off[w] + x_j]};
-    if (!compat_.ok(u, w)) {
-      e.functions_differ = true;
-      return e;
-    }
-    const auto kids = s1_.children(u);
-    MRS_ASSERT(!kids.empty(), "a compatible leaf holds in every state");
-    const std::uint32_t deg = s2_.degree(w);
     const auto open = [&](std::uint32_t c, std::uint32_t j) { return j != x_j && d_.get(c, s2_.off[w] + j); };
     // Maximum matching of children into branches, then the children reachable by alternating paths from an
     // unmatched one: their open branches are all matched to them, one fewer than they are (König).
@@ -642,25 +650,19 @@ private:
     return e;
   }
 
-  // A false D(c, y | w) for the directed link e: w → y; pushes R(c, y | w) and D(c, z | y) for z ≠ w.
+  // A false D(c, y | w) for the directed link e: w → y (the checker derives it); pushes R(c, y | w) and
+  // D(c, z | y) for z ≠ w.
   template <class RKey, class DKey>
-  proofs::TreeTableEntry false_d_entry(std::uint32_t c, std::uint32_t e, const RKey& r_key, const DKey& d_key,
-                                       std::vector<std::uint64_t>& deps) {
+  void false_d_dependencies(std::uint32_t c, std::uint32_t e, const RKey& r_key, const DKey& d_key,
+                            std::vector<std::uint64_t>& deps) {
     MRS_ASSERT(!d_.get(c, e), "a tree-table certificate may only claim false D entries");
     const std::uint32_t y = s2_.nbr[e];
     const std::uint32_t back = s2_.rev[e];  // y → w
-    const std::uint32_t w = s2_.nbr[back];
     const std::uint32_t back_j = back - s2_.off[y];
     deps.push_back(r_key(c, s2_.base(y) + 1 + back_j));
     for (std::uint32_t j = 0; j < s2_.degree(y); ++j) {
       if (j != back_j) deps.push_back(d_key(c, s2_.off[y] + j));
     }
-    proofs::TreeTableEntry entry;
-    entry.table = proofs::TreeTableEntry::Table::d;
-    entry.sub = graph::ModuleId{c};
-    entry.at = graph::ModuleId{y};
-    entry.from = graph::ModuleId{w};
-    return entry;
   }
 
   // D(c, y | p) for p = nbr_{parent_j}(y): c maps to y with p excluded, or lies beyond a child of y.

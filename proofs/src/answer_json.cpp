@@ -21,22 +21,11 @@ ordered_json labels(const Design& d, const std::vector<ModuleId>& ids) {
   return out;
 }
 
+// An entry as one short array, [u, w, x or null, [hall], [reach]]: a no on a (2000, 4000) tree pair lists
+// tens of thousands of them.
 ordered_json entry_json(const Design& sub, const Design& super, const TreeTableEntry& e) {
-  const ordered_json state = {label(sub, e.sub), label(super, e.at),
-                              e.from ? label(super, *e.from) : ordered_json(nullptr)};
-  ordered_json out;
-  if (e.table == TreeTableEntry::Table::d) {
-    out["D"] = state;
-    return out;
-  }
-  out["R"] = state;
-  if (e.functions_differ) {
-    out["functions"] = true;
-  } else {
-    out["hall"] = labels(sub, e.hall);
-    out["reach"] = labels(super, e.reach);
-  }
-  return out;
+  return {label(sub, e.sub), label(super, e.at), e.from ? label(super, *e.from) : ordered_json(nullptr),
+          labels(sub, e.hall), labels(super, e.reach)};
 }
 
 ordered_json step_json(const Design& sub, const Design& super, const ExitStep& s) {
@@ -73,28 +62,13 @@ std::size_t count_at(const JsonCursor& c) {
 }
 
 TreeTableEntry entry_from_json(const JsonCursor& c, const Design& sub, const Design& super) {
+  c.expect_array(5);
   TreeTableEntry e;
-  const bool d_table = c.has("D");
-  if (d_table) {
-    c.expect_object({"D"});
-    e.table = TreeTableEntry::Table::d;
-  } else {
-    c.expect_object({"R", "functions", "hall", "reach"});
-  }
-  const JsonCursor state = c.at(d_table ? "D" : "R");
-  state.expect_array(3);
-  e.sub = module_at(state.at(std::size_t{0}), sub, "sub");
-  e.at = module_at(state.at(std::size_t{1}), super, "super");
-  if (!state.at(std::size_t{2}).value().is_null()) e.from = module_at(state.at(std::size_t{2}), super, "super");
-  if (d_table) return e;
-  if (const auto f = c.find("functions")) {
-    if (!f->as_bool()) f->fail("expected true (or no \"functions\" key)");
-    if (c.has("hall") || c.has("reach")) c.fail("an entry refuted by its functions has no \"hall\" or \"reach\"");
-    e.functions_differ = true;
-    return e;
-  }
-  e.hall = modules_at(c.at("hall"), sub, "sub");
-  e.reach = modules_at(c.at("reach"), super, "super");
+  e.sub = module_at(c.at(std::size_t{0}), sub, "sub");
+  e.at = module_at(c.at(std::size_t{1}), super, "super");
+  if (!c.at(std::size_t{2}).value().is_null()) e.from = module_at(c.at(std::size_t{2}), super, "super");
+  e.hall = modules_at(c.at(std::size_t{3}), sub, "sub");
+  e.reach = modules_at(c.at(std::size_t{4}), super, "super");
   return e;
 }
 

@@ -9,7 +9,6 @@
 #include <algorithm>
 #include <cstdint>
 #include <set>
-#include <unordered_map>
 #include <vector>
 
 namespace mrs::proofs {
@@ -174,35 +173,95 @@ CheckResult check(const Design& sub, const Design& super, const HallCertificate&
   return pass();
 }
 
-/// The tree-table replay: S1 rooted at the certificate's root, established false entries keyed by
-/// (table, sub, at, from) with from = |M2| for ⊥.
+/// Whether a short list (a Hall set or a reach, at most a degree long) holds distinct valid ids; O(k²), no
+/// allocation, since a certificate has a million such lists on a (2000, 4000) pair.
+bool distinct_valid(const Design& d, const std::vector<ModuleId>& ids, const char* what, std::string& why) {
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    if (!valid(d, ids[i])) {
+      why = std::string(what) + ": module index " + std::to_string(ids[i].value) + " is not in the design";
+      return false;
+    }
+    if (std::find(ids.begin(), ids.begin() + static_cast<std::ptrdiff_t>(i), ids[i]) != ids.begin() + static_cast<std::ptrdiff_t>(i)) {
+      why = std::string(what) + ": module " + name(d, ids[i]) + " is listed twice";
+      return false;
+    }
+  }
+  return true;
+}
+
+bool contains(const std::vector<ModuleId>& ids, ModuleId m) { return std::find(ids.begin(), ids.end(), m) != ids.end(); }
+
+/// The tree-table replay: SET's tables re-derived from the leaves of S1 (rooted at the certificate's root) up to
+/// the refuted module, with our own two-pass propagation of D over S2; the listed entries are the only R values
+/// taken on trust, each after its Hall set is checked against the children's derived D.
 class TreeTableReplay {
 public:
-  TreeTableReplay(const Design& sub, const Design& super) : sub_(sub), super_(super), parent_(sub.module_count()) {}
+  TreeTableReplay(const Design& sub, const Design& super) : sub_(sub), super_(super) {}
 
   CheckResult run(const TreeTableCertificate& c) {
     if (!is_tree(sub_) || !is_tree(super_)) return fail("tree-table: both designs must be trees");
-    if (!valid(sub_, c.root) || !valid(sub_, c.refuted)) return fail("tree-table: the root or the refuted module is not in the sub-design");
-    root_at(c.root);
-    used_.assign(c.entries.size(), 0);
-    for (std::size_t i = 0; i < c.entries.size(); ++i) {
-      if (CheckResult r = entry(c.entries[i], i); !r.ok) return fail("tree-table entry " + std::to_string(i) + ": " + r.reason);
+    if (!valid(sub_, c.root) || !valid(sub_, c.refuted)) {
+      return fail("tree-table: the root or the refuted module is not in the sub-design");
     }
-    for (std::size_t w = 0; w < super_.module_count(); ++w) {
-      const ModuleId at{static_cast<std::uint32_t>(w)};
-      if (!use(key(false, c.refuted, at, std::nullopt))) {
-        return fail("tree-table: R(" + name(sub_, c.refuted) + ", " + name(super_, at) + " | ⊥) is not refuted");
+    root_sub(c.root);
+    number_super();
+    // The refuted module's subtree, in post-order (children before parents).
+    std::vector<char> inside(sub_.module_count(), 0);
+    std::vector<ModuleId> order{c.refuted};
+    inside[c.refuted.index()] = 1;
+    for (std::size_t head = 0; head < order.size(); ++head) {
+      for (const ModuleId k : children_[order[head].index()]) {
+        inside[k.index()] = 1;
+        order.push_back(k);
       }
     }
-    for (std::size_t i = 0; i < used_.size(); ++i) {
-      if (used_[i] == 0) return fail("tree-table entry " + std::to_string(i) + " is used by nothing");
+    std::vector<std::vector<std::size_t>> listed(sub_.module_count());
+    for (std::size_t i = 0; i < c.entries.size(); ++i) {
+      const TreeTableEntry& e = c.entries[i];
+      if (!valid(sub_, e.sub) || !valid(super_, e.at) || (e.from && !valid(super_, *e.from))) {
+        return fail("tree-table entry " + std::to_string(i) + ": a module is not in its design");
+      }
+      if (e.from && !super_.has_link(e.at, *e.from)) {
+        return fail("tree-table entry " + std::to_string(i) + ": 'from' is not a neighbour of 'at'");
+      }
+      if (inside[e.sub.index()] == 0) {
+        return fail("tree-table entry " + std::to_string(i) + ": " + name(sub_, e.sub) +
+                    " is outside the refuted subtree, so the entry is used by nothing");
+      }
+      listed[e.sub.index()].push_back(i);
+    }
+    d_true_.assign(sub_.module_count(), {});
+    for (std::size_t i = order.size(); i-- > 0;) {
+      const ModuleId u = order[i];
+      r_false_.assign(r_states_, 0);
+      for (const std::size_t k : listed[u.index()]) {
+        if (CheckResult r = listed_entry(c.entries[k]); !r.ok) {
+          return fail("tree-table entry " + std::to_string(k) + ": " + r.reason);
+        }
+      }
+      derive_r(u);
+      const bool everywhere = refuted_everywhere();
+      if (u == c.refuted && !everywhere) {
+        for (std::size_t w = 0; w < super_.module_count(); ++w) {
+          if (r_false_[base_[w]] == 0) {
+            return fail("tree-table: R(" + name(sub_, u) + ", " + name(super_, id(w)) + " | ⊥) is not refuted");
+          }
+        }
+      }
+      if (u != c.refuted && everywhere) {
+        return fail("tree-table: " + name(sub_, u) + ", below the refuted module, is already refuted everywhere");
+      }
+      derive_d(u);
+      for (const ModuleId k : children_[u.index()]) d_true_[k.index()].clear();  // no longer needed
     }
     return pass();
   }
 
 private:
-  void root_at(ModuleId r) {
-    std::fill(parent_.begin(), parent_.end(), std::optional<ModuleId>{});
+  static ModuleId id(std::size_t i) { return ModuleId{static_cast<std::uint32_t>(i)}; }
+
+  void root_sub(ModuleId r) {
+    children_.assign(sub_.module_count(), {});
     std::vector<char> seen(sub_.module_count(), 0);
     std::vector<ModuleId> queue{r};
     seen[r.index()] = 1;
@@ -210,131 +269,158 @@ private:
       for (const ModuleId n : sub_.neighbours(queue[head])) {
         if (seen[n.index()] == 0) {
           seen[n.index()] = 1;
-          parent_[n.index()] = queue[head];
+          children_[queue[head].index()].push_back(n);
           queue.push_back(n);
         }
       }
     }
   }
 
-  std::vector<ModuleId> children(ModuleId u) const {
-    std::vector<ModuleId> out;
-    for (const ModuleId n : sub_.neighbours(u)) {
-      if (parent_[n.index()] == u) out.push_back(n);
+  // R(·, w | x) is state base_[w] + slot (slot 0 for ⊥, 1 + the index of x among w's sorted neighbours); the
+  // directed link w → nbr_j(w) is link_[w] + j. S2 rooted at module 0 in breadth-first order for the D passes.
+  void number_super() {
+    const std::size_t n2 = super_.module_count();
+    base_.assign(n2 + 1, 0);
+    link_.assign(n2 + 1, 0);
+    for (std::size_t w = 0; w < n2; ++w) {
+      base_[w + 1] = base_[w] + 1 + super_.degree(id(w));
+      link_[w + 1] = link_[w] + super_.degree(id(w));
     }
-    return out;
+    r_states_ = base_[n2];
+    bfs_.assign(1, id(0));
+    parent_.assign(n2, std::nullopt);
+    std::vector<char> seen(n2, 0);
+    seen[0] = 1;
+    for (std::size_t head = 0; head < bfs_.size(); ++head) {
+      for (const ModuleId n : super_.neighbours(bfs_[head])) {
+        if (seen[n.index()] == 0) {
+          seen[n.index()] = 1;
+          parent_[n.index()] = bfs_[head];
+          bfs_.push_back(n);
+        }
+      }
+    }
   }
 
-  std::uint64_t key(bool d_table, ModuleId u, ModuleId at, std::optional<ModuleId> from) const {
-    const std::uint64_t n1 = sub_.module_count();
-    const std::uint64_t n2 = super_.module_count();
-    const std::uint64_t f = from ? from->value : n2;
-    return (((d_table ? 1U : 0U) * n1 + u.value) * n2 + at.value) * (n2 + 1) + f;
+  std::size_t index_of(ModuleId w, ModuleId n) const {
+    const auto nbrs = super_.neighbours(w);
+    return static_cast<std::size_t>(std::lower_bound(nbrs.begin(), nbrs.end(), n) - nbrs.begin());
+  }
+  std::size_t slot(ModuleId w, std::optional<ModuleId> x) const { return base_[w.index()] + (x ? 1 + index_of(w, *x) : 0); }
+  std::size_t link(ModuleId w, ModuleId y) const { return link_[w.index()] + index_of(w, y); }
+
+  /// Whether R(u, w | x) fails by a local rule: functions, or more children than branches.
+  bool locally_false(ModuleId u, ModuleId w, bool with_x) const {
+    if (!sub_.module(u).functions.subset_of(super_.module(w).functions)) return true;
+    return children_[u.index()].size() + (with_x ? 1 : 0) > super_.degree(w);
   }
 
-  /// Whether the entry is established; marks it used.
-  bool use(std::uint64_t k) {
-    const auto it = index_.find(k);
-    if (it == index_.end()) return false;
-    used_[it->second] = 1;
+  /// The branches y ≠ x of w through which child c may still go (D(c, y | w) not derived false).
+  std::vector<ModuleId> open_branches(ModuleId c, ModuleId w, std::optional<ModuleId> x) const {
+    std::vector<ModuleId> open;
+    const std::vector<char>& d = d_true_[c.index()];
+    for (const ModuleId y : super_.neighbours(w)) {
+      if (x && y == *x) continue;
+      if (d[link(w, y)] != 0) open.push_back(y);
+    }
+    return open;
+  }
+
+  std::string state(const TreeTableEntry& e) const {
+    return "R(" + name(sub_, e.sub) + ", " + name(super_, e.at) + " | " + (e.from ? name(super_, *e.from) : std::string("⊥")) + ")";
+  }
+
+  CheckResult listed_entry(const TreeTableEntry& e) {
+    const std::size_t s = slot(e.at, e.from);
+    if (r_false_[s] != 0) return fail(state(e) + " is listed twice");
+    if (locally_false(e.sub, e.at, e.from.has_value())) return fail(state(e) + " needs no entry: a local rule refutes it");
+    std::string why;
+    if (!distinct_valid(sub_, e.hall, "Hall set", why) || !distinct_valid(super_, e.reach, "reach", why)) return fail(why);
+    if (e.hall.empty()) return fail(state(e) + " needs a Hall set");
+    if (e.reach.size() >= e.hall.size()) return fail(state(e) + ": the Hall set is not larger than its reach");
+    const std::vector<ModuleId>& kids = children_[e.sub.index()];
+    for (const ModuleId c : e.hall) {
+      if (!contains(kids, c)) return fail(state(e) + ": Hall member " + name(sub_, c) + " is not a child");
+    }
+    for (const ModuleId y : e.reach) {
+      if (!super_.has_link(e.at, y) || (e.from && y == *e.from)) return fail(state(e) + ": reach member " + name(super_, y) + " is no branch");
+    }
+    std::vector<ModuleId> reached;
+    for (const ModuleId c : e.hall) {
+      for (const ModuleId y : open_branches(c, e.at, e.from)) {
+        if (!contains(e.reach, y)) {
+          return fail(state(e) + ": child " + name(sub_, c) + " may still go through " + name(super_, y) +
+                      ", outside the reach");
+        }
+        reached.push_back(y);
+      }
+    }
+    for (const ModuleId y : e.reach) {
+      if (!contains(reached, y)) return fail(state(e) + ": reach member " + name(super_, y) + " is open to no Hall member");
+    }
+    for (const ModuleId c : kids) {
+      if (contains(e.hall, c)) continue;
+      const std::vector<ModuleId> open = open_branches(c, e.at, e.from);
+      if (std::all_of(open.begin(), open.end(), [&](ModuleId y) { return contains(e.reach, y); })) {
+        return fail(state(e) + ": child " + name(sub_, c) + " reaches only the reach but is not in the Hall set");
+      }
+    }
+    r_false_[s] = 1;
+    return pass();
+  }
+
+  /// Every R state of u: false when listed (already marked) or by a local rule.
+  void derive_r(ModuleId u) {
+    for (std::size_t w = 0; w < super_.module_count(); ++w) {
+      const ModuleId at = id(w);
+      if (locally_false(u, at, false)) r_false_[base_[w]] = 1;
+      for (std::size_t j = 0; j < super_.degree(at); ++j) {
+        if (locally_false(u, at, true)) r_false_[base_[w] + 1 + j] = 1;
+      }
+    }
+  }
+
+  bool refuted_everywhere() const {
+    for (std::size_t w = 0; w < super_.module_count(); ++w) {
+      if (r_false_[base_[w]] == 0) return false;
+    }
     return true;
   }
 
-  std::string state(const char* table, ModuleId u, ModuleId at, std::optional<ModuleId> from) const {
-    return std::string(table) + "(" + name(sub_, u) + ", " + name(super_, at) + " | " +
-           (from ? name(super_, *from) : std::string("⊥")) + ")";
-  }
-
-  CheckResult entry(const TreeTableEntry& e, std::size_t index) {
-    if (!valid(sub_, e.sub) || !valid(super_, e.at) || (e.from && !valid(super_, *e.from))) {
-      return fail("a module is not in its design");
+  /// D(u, y | w) on every directed link w → y: true iff R(u, y | w) is not false or some D(u, z | y), z ≠ w, is
+  /// true. Towards the leaves of S2 first (each link's value needs only links further out), then towards the root.
+  void derive_d(ModuleId u) {
+    std::vector<char>& d = d_true_[u.index()];
+    d.assign(link_.back(), 0);
+    const auto r_true = [&](ModuleId y, ModuleId w) { return r_false_[slot(y, w)] == 0; };
+    for (std::size_t i = bfs_.size(); i-- > 1;) {
+      const ModuleId y = bfs_[i];
+      const ModuleId p = *parent_[y.index()];
+      bool value = r_true(y, p);
+      for (const ModuleId z : super_.neighbours(y)) value = value || (z != p && d[link(y, z)] != 0);
+      d[link(p, y)] = value ? 1 : 0;
     }
-    if (e.from && !super_.has_link(e.at, *e.from)) return fail("'from' is not a neighbour of 'at'");
-    const bool d_table = e.table == TreeTableEntry::Table::d;
-    const std::uint64_t k = key(d_table, e.sub, e.at, e.from);
-    if (index_.count(k) != 0) return fail("listed twice");
-    CheckResult r = d_table ? d_entry(e) : r_entry(e);
-    if (!r.ok) return r;
-    index_.emplace(k, index);
-    return pass();
-  }
-
-  CheckResult d_entry(const TreeTableEntry& e) {
-    if (!e.from) return fail("D needs the module it is reached from");
-    if (e.functions_differ || !e.hall.empty() || !e.reach.empty()) return fail("a D entry has no Hall set");
-    if (!use(key(false, e.sub, e.at, e.from))) return fail(state("D", e.sub, e.at, e.from) + " needs " + state("R", e.sub, e.at, e.from) + " refuted first");
-    for (const ModuleId z : super_.neighbours(e.at)) {
-      if (z == *e.from) continue;
-      if (!use(key(true, e.sub, z, e.at))) {
-        return fail(state("D", e.sub, e.at, e.from) + " needs " + state("D", e.sub, z, e.at) + " refuted first");
+    for (const ModuleId p : bfs_) {
+      std::size_t count = 0;
+      for (const ModuleId z : super_.neighbours(p)) count += d[link(p, z)];
+      for (const ModuleId y : super_.neighbours(p)) {
+        if (parent_[p.index()] && y == *parent_[p.index()]) continue;
+        // the link y → p, towards the root: p itself, or any branch of p other than y
+        d[link(y, p)] = (r_true(p, y) || count - d[link(p, y)] > 0) ? 1 : 0;
       }
     }
-    return pass();
-  }
-
-  CheckResult r_entry(const TreeTableEntry& e) {
-    if (e.functions_differ) {
-      if (!e.hall.empty() || !e.reach.empty()) return fail("a functions entry has no Hall set");
-      if (sub_.module(e.sub).functions.subset_of(super_.module(e.at).functions)) {
-        return fail(state("R", e.sub, e.at, e.from) + ": the functions fit");
-      }
-      return pass();
-    }
-    std::string why;
-    const std::vector<char> in_hall = members(sub_, e.hall, "Hall set", why);
-    if (!why.empty()) return fail(why);
-    const std::vector<char> in_reach = members(super_, e.reach, "reach", why);
-    if (!why.empty()) return fail(why);
-    if (e.hall.empty()) return fail("an R entry needs a Hall set or differing functions");
-    if (e.reach.size() >= e.hall.size()) return fail("the Hall set is not larger than its reach");
-    for (const ModuleId c : e.hall) {
-      if (parent_[c.index()] != e.sub) return fail("Hall member " + name(sub_, c) + " is not a child of " + name(sub_, e.sub));
-    }
-    for (const ModuleId y : e.reach) {
-      if (!super_.has_link(e.at, y) || (e.from && y == *e.from)) return fail("reach member " + name(super_, y) + " is no branch here");
-    }
-    // The branches each child may still use: those whose D is not refuted.
-    const auto open_branches = [&](ModuleId c, bool mark) {
-      std::vector<ModuleId> open;
-      for (const ModuleId y : super_.neighbours(e.at)) {
-        if (e.from && y == *e.from) continue;
-        const std::uint64_t k = key(true, c, y, e.at);
-        if (index_.count(k) == 0) {
-          open.push_back(y);
-        } else if (mark && in_reach[y.index()] == 0) {
-          used_[index_.at(k)] = 1;
-        }
-      }
-      return open;
-    };
-    std::vector<char> reached(super_.module_count(), 0);
-    for (const ModuleId c : e.hall) {
-      for (const ModuleId y : open_branches(c, true)) {
-        if (in_reach[y.index()] == 0) {
-          return fail(state("R", e.sub, e.at, e.from) + ": child " + name(sub_, c) + " may still go through " +
-                      name(super_, y) + ", outside the reach");
-        }
-        reached[y.index()] = 1;
-      }
-    }
-    for (const ModuleId y : e.reach) {
-      if (reached[y.index()] == 0) return fail("reach member " + name(super_, y) + " is open to no Hall member");
-    }
-    for (const ModuleId c : children(e.sub)) {
-      if (in_hall[c.index()] != 0) continue;
-      const std::vector<ModuleId> open = open_branches(c, false);
-      if (std::all_of(open.begin(), open.end(), [&](ModuleId y) { return in_reach[y.index()] != 0; })) {
-        return fail("child " + name(sub_, c) + " reaches only the reach but is not in the Hall set");
-      }
-    }
-    return pass();
   }
 
   const Design& sub_;
   const Design& super_;
+  std::vector<std::vector<ModuleId>> children_;
+  std::vector<std::size_t> base_;
+  std::vector<std::size_t> link_;
+  std::size_t r_states_ = 0;
+  std::vector<ModuleId> bfs_;
   std::vector<std::optional<ModuleId>> parent_;
-  std::unordered_map<std::uint64_t, std::size_t> index_;
-  std::vector<char> used_;
+  std::vector<char> r_false_;                 // the current sub module's R states
+  std::vector<std::vector<char>> d_true_;     // per sub module whose parent is not done yet, per directed link
 };
 
 /// The exit condition's replay: domains, the forced set, and each step's rule.

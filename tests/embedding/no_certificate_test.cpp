@@ -159,6 +159,38 @@ RC_GTEST_PROP(NoCertificates, ATreeTableWithOneItemChangedIsRejected, ()) {
   RC_ASSERT_FALSE(accepted(sub, super, NoCertificate{t}));
 }
 
+TEST(NoCertificates, EverySingleChangeOfATreeTableIsRejected) {
+  int tables = 0;
+  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+    const auto found = tree_no(seed * 7919);
+    if (!found) continue;
+    ++tables;
+    const Design& sub = found->pair.sub;
+    const Design& super = found->pair.super;
+    ASSERT_TRUE(accepted(sub, super, NoCertificate{found->table})) << found->pair;
+    for (std::size_t i = 0; i < found->table.entries.size(); ++i) {
+      proofs::TreeTableCertificate dropped = found->table;
+      dropped.entries.erase(dropped.entries.begin() + static_cast<std::ptrdiff_t>(i));
+      ASSERT_FALSE(accepted(sub, super, NoCertificate{dropped})) << "entry " << i << " dropped\n" << found->pair;
+      for (std::uint32_t w = 0; w < super.module_count(); ++w) {
+        proofs::TreeTableCertificate moved = found->table;
+        if (moved.entries[i].at == ModuleId{w}) continue;
+        moved.entries[i].at = ModuleId{w};
+        ASSERT_FALSE(accepted(sub, super, NoCertificate{moved})) << "entry " << i << " moved\n" << found->pair;
+      }
+      for (std::size_t k = 0; k < found->table.entries[i].hall.size(); ++k) {
+        for (std::uint32_t u = 0; u < sub.module_count(); ++u) {
+          proofs::TreeTableCertificate changed = found->table;
+          if (changed.entries[i].hall[k] == ModuleId{u}) continue;
+          changed.entries[i].hall[k] = ModuleId{u};
+          ASSERT_FALSE(accepted(sub, super, NoCertificate{changed})) << "entry " << i << " member\n" << found->pair;
+        }
+      }
+    }
+  }
+  EXPECT_GT(tables, 20);
+}
+
 /// A no-pair whose decide() certificate has the kind `kind`, from seeded random small pairs.
 std::optional<std::pair<ts::DesignPair, NoCertificate>> no_of_kind(std::uint64_t seed, const std::string& kind) {
   std::mt19937_64 rng(seed);

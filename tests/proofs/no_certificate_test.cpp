@@ -49,36 +49,44 @@ TEST(NoCertificateChecker, AcceptsAClosedHallSetWithItsExactNeighbourhoodOnly) {
   EXPECT_FALSE(check_no_embedding(sub, super, {HallCertificate{{m(0), m(1), m(2)}, {m(0), m(1), m(2), m(3)}}}).ok);
 }
 
-// K1,3 (hub 0) into the path 0-1-2-3-4: at every w the three children need three branches, w has at most two.
-TreeTableCertificate star_into_path() {
-  const auto path = ts::path_design(5);
-  TreeTableCertificate t{m(0), m(0), {}};
-  for (std::uint32_t w = 0; w < 5; ++w) {
-    TreeTableEntry e;
-    e.sub = m(0);
-    e.at = m(w);
-    e.hall = {m(1), m(2), m(3)};
-    for (const ModuleId y : path.neighbours(m(w))) e.reach.push_back(y);
-    t.entries.push_back(e);
-  }
-  return t;
+graph::Design tree_of(std::size_t n, const std::vector<std::pair<std::uint32_t, std::uint32_t>>& links) {
+  std::vector<graph::Module> modules(n);
+  for (std::size_t i = 0; i < n; ++i) modules[i].label = graph::ModuleLabel(static_cast<std::uint64_t>(i));
+  std::vector<graph::Link> l;
+  for (const auto& [a, b] : links) l.push_back({m(a), m(b)});
+  return graph::Design::with_links("tree", std::move(modules), std::move(l));
+}
+
+// The path 3-1-0-2-4 (rooted at its middle 0) into the spider 0-1, 0-2, 0-3-4: both of 0's children need a branch
+// with room for one more module, and only one branch has it, at 0 (the leg 3-4) and at 3 (the side of 0). Every
+// other R(0, w | ⊥) fails by a local rule (w has fewer than two branches); the checker derives every D itself.
+graph::Design path5() { return tree_of(5, {{0, 1}, {0, 2}, {1, 3}, {2, 4}}); }
+graph::Design spider() { return tree_of(5, {{0, 1}, {0, 2}, {0, 3}, {3, 4}}); }
+
+TreeTableCertificate path_into_spider() {
+  TreeTableEntry at_hub{m(0), m(0), std::nullopt, {m(1), m(2)}, {m(3)}};
+  TreeTableEntry at_knee{m(0), m(3), std::nullopt, {m(1), m(2)}, {m(0)}};
+  return TreeTableCertificate{m(0), m(0), {at_hub, at_knee}};
 }
 
 TEST(NoCertificateChecker, ReplaysATreeTableAndRejectsItWithAnEntryMissingOrABranchLeftOut) {
-  const auto star = ts::star_design(3);
-  const auto path = ts::path_design(5);
-  const CheckResult ok = check_no_embedding(star, path, {star_into_path()});
+  const CheckResult ok = check_no_embedding(path5(), spider(), {path_into_spider()});
   EXPECT_TRUE(ok.ok) << ok.reason;
-  TreeTableCertificate missing = star_into_path();
+  // K1,3 into a path needs no entry at all: three children never fit two branches.
+  EXPECT_TRUE(check_no_embedding(ts::star_design(3), ts::path_design(5), {TreeTableCertificate{m(0), m(0), {}}}).ok);
+  TreeTableCertificate missing = path_into_spider();
   missing.entries.pop_back();
-  EXPECT_FALSE(check_no_embedding(star, path, {missing}).ok);
-  TreeTableCertificate narrow = star_into_path();
-  narrow.entries[2].reach.pop_back();  // a branch still open to the children is left out of the reach
-  const CheckResult r = check_no_embedding(star, path, {narrow});
+  EXPECT_FALSE(check_no_embedding(path5(), spider(), {missing}).ok);
+  TreeTableCertificate narrow = path_into_spider();
+  narrow.entries[0].reach = {};  // the leg 3-4 is still open to both children
+  const CheckResult r = check_no_embedding(path5(), spider(), {narrow});
   EXPECT_FALSE(r.ok);
   EXPECT_NE(r.reason.find("outside the reach"), std::string::npos) << r.reason;
+  TreeTableCertificate needless = path_into_spider();
+  needless.entries.push_back({m(0), m(1), std::nullopt, {m(1), m(2)}, {}});  // a leaf of the spider: local rule
+  EXPECT_FALSE(check_no_embedding(path5(), spider(), {needless}).ok);
   // The same table says nothing about a super-design with a cycle.
-  EXPECT_FALSE(check_no_embedding(star, ts::cycle_design(5), {star_into_path()}).ok);
+  EXPECT_FALSE(check_no_embedding(path5(), ts::cycle_design(5), {path_into_spider()}).ok);
 }
 
 TEST(NoCertificateChecker, ReplaysAnExitLogThatEndsInAContradictionOnly) {

@@ -9,9 +9,8 @@
 /// - `{"kind": "counting", "class": "degree-at-least", "degree": 3, "sub": 12, "super": 10}` ("degree" only for
 ///   degree-at-least; classes from kCountedClasses);
 /// - `{"kind": "hall", "sub": [labels], "super": [labels]}`;
-/// - `{"kind": "tree-table", "root": label, "refuted": label, "entries": [...]}`, each entry
-///   `{"R": [u, w, x or null], "functions": true}`, `{"R": [u, w, x or null], "hall": [children], "reach": [branches]}`
-///   or `{"D": [c, y, w]}`;
+/// - `{"kind": "tree-table", "root": label, "refuted": label, "entries": [...]}`, each entry R(u, w | x) refuted by
+///   a Hall set: `[u, w, x or null, [children in the Hall set], [branches they reach]]`;
 /// - `{"kind": "exit", "steps": [...]}`, each step `{"forced": [sub labels]}`, `{"exit": [u, v], "hall": [sub
 ///   labels]}`, `{"empty": u}` or `{"short": [sub labels]}`.
 

@@ -59,29 +59,26 @@ struct HallCertificate {
   friend bool operator==(const HallCertificate&, const HallCertificate&) = default;
 };
 
-/// One false entry of SET's tables (SPEC §2), S1 rooted at TreeTableCertificate::root.
-/// - R(sub, at | from): subtree(sub) does not embed in B(at | from) with sub ↦ at (`from` empty is ⊥). Refuted
-///   either by `functions_differ` (functions(sub) ⊄ functions(at)), or by a Hall set `hall` of children of sub
-///   whose possible branches `reach` (the neighbours y ≠ from of at with D(c, y | at) not refuted for some c in
-///   hall, exactly) are fewer than |hall|; every other D(c, y | at), c in hall, must be an earlier entry, and hall
-///   is closed (every child whose possible branches lie in reach is in it).
-/// - D(sub, at | from), `from` a neighbour of `at`: subtree(sub) embeds nowhere in B(at | from). Needs the earlier
-///   entries R(sub, at | from) and D(sub, z | at) for every neighbour z ≠ from of at.
+/// One false entry R(sub, at | from) of SET's tables (SPEC §2), S1 rooted at TreeTableCertificate::root: subtree(sub)
+/// does not embed in B(at | from) with sub ↦ at (`from` empty is ⊥). Refuted by a Hall set `hall` of children of
+/// sub whose possible branches `reach` (the neighbours y ≠ from of at with D(c, y | at) not derived false for some c
+/// in hall, exactly) are fewer than |hall|; hall is closed (every child whose possible branches all lie in reach is
+/// in it).
 struct TreeTableEntry {
-  enum class Table { r, d };
-  Table table = Table::r;
   graph::ModuleId sub;
   graph::ModuleId at;
   std::optional<graph::ModuleId> from;
-  bool functions_differ = false;          ///< R only
-  std::vector<graph::ModuleId> hall;      ///< R only, sub modules (children of `sub`)
-  std::vector<graph::ModuleId> reach;     ///< R only, super modules (neighbours of `at`)
+  std::vector<graph::ModuleId> hall;   ///< sub modules (children of `sub`)
+  std::vector<graph::ModuleId> reach;  ///< super modules (neighbours of `at`)
   friend bool operator==(const TreeTableEntry&, const TreeTableEntry&) = default;
 };
 
 /// SET's refutation on two trees: with S1 rooted at `root`, R(refuted, w | ⊥) is false for every super module w,
-/// so subtree(refuted), a subgraph of S1, embeds nowhere. Entries are in dependency order (each uses only earlier
-/// ones) and every entry is used by a later one or by the final claim.
+/// so subtree(refuted), a subgraph of S1, embeds nowhere. The checker re-derives the tables from the leaves up:
+/// for each sub module in post-order, R(u, w | x) is false when functions(u) ⊄ functions(w), when u has more
+/// children than w has branches besides x, or when `entries` lists it (its Hall set checked against the children's
+/// derived D); D(u, y | w) is false when R(u, y | w) is and every D(u, z | y), z ≠ w, is. Only the entries none of
+/// these local rules gives are listed, each needed by the claim, so dropping or moving one is rejected.
 struct TreeTableCertificate {
   graph::ModuleId root;
   graph::ModuleId refuted;
@@ -127,7 +124,7 @@ struct NoCertificate {
 
 /// Verifies that `certificate` proves that `sub` does not embed in `super` (thesis Def. 3), from the two designs
 /// alone; ok, or the first failed step in words. Time: counting O(|M| + |L|); hall O(|M1| + |M2|) per class pair;
-/// tree-table O(entries · d) plus O(|M1| + |M2|); exit O(steps · (|M2| + |L2| + |M1|·d·|M2|)).
+/// tree-table O(|M1|·|M2|·d + entries · d²); exit O(steps · (|M2| + |L2| + |M1|·d·|M2|)).
 [[nodiscard]] CheckResult check_no_embedding(const graph::Design& sub, const graph::Design& super,
                                              const NoCertificate& certificate);
 
