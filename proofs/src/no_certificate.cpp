@@ -287,6 +287,16 @@ private:
       link_[w + 1] = link_[w] + super_.degree(id(w));
     }
     r_states_ = base_[n2];
+    // The directed links in CSR order, each with its reverse, and each module's link to its BFS parent.
+    target_.clear();
+    for (std::size_t w = 0; w < n2; ++w) {
+      for (const ModuleId y : super_.neighbours(id(w))) target_.push_back(y);
+    }
+    reverse_.resize(target_.size());
+    for (std::size_t w = 0; w < n2; ++w) {
+      for (std::size_t e = link_[w]; e < link_[w + 1]; ++e) reverse_[e] = link(target_[e], id(w));
+    }
+    up_link_.assign(n2, SIZE_MAX);
     bfs_.assign(1, id(0));
     parent_.assign(n2, std::nullopt);
     std::vector<char> seen(n2, 0);
@@ -296,6 +306,7 @@ private:
         if (seen[n.index()] == 0) {
           seen[n.index()] = 1;
           parent_[n.index()] = bfs_[head];
+          up_link_[n.index()] = link(n, bfs_[head]);
           bfs_.push_back(n);
         }
       }
@@ -371,11 +382,18 @@ private:
 
   /// Every R state of u: false when listed (already marked) or by a local rule.
   void derive_r(ModuleId u) {
+    const bool plain = sub_.module(u).functions.empty();
+    const std::size_t kids = children_[u.index()].size();
     for (std::size_t w = 0; w < super_.module_count(); ++w) {
-      const ModuleId at = id(w);
-      if (locally_false(u, at, false)) r_false_[base_[w]] = 1;
-      for (std::size_t j = 0; j < super_.degree(at); ++j) {
-        if (locally_false(u, at, true)) r_false_[base_[w] + 1 + j] = 1;
+      const std::size_t deg = link_[w + 1] - link_[w];
+      if (!plain && !sub_.module(u).functions.subset_of(super_.module(id(w)).functions)) {
+        std::fill(r_false_.begin() + static_cast<std::ptrdiff_t>(base_[w]),
+                  r_false_.begin() + static_cast<std::ptrdiff_t>(base_[w + 1]), 1);
+        continue;
+      }
+      if (kids > deg) r_false_[base_[w]] = 1;
+      if (kids + 1 > deg) {
+        for (std::size_t j = 0; j < deg; ++j) r_false_[base_[w] + 1 + j] = 1;
       }
     }
   }
@@ -392,21 +410,23 @@ private:
   void derive_d(ModuleId u) {
     std::vector<char>& d = d_true_[u.index()];
     d.assign(link_.back(), 0);
-    const auto r_true = [&](ModuleId y, ModuleId w) { return r_false_[slot(y, w)] == 0; };
     for (std::size_t i = bfs_.size(); i-- > 1;) {
-      const ModuleId y = bfs_[i];
-      const ModuleId p = *parent_[y.index()];
-      bool value = r_true(y, p);
-      for (const ModuleId z : super_.neighbours(y)) value = value || (z != p && d[link(y, z)] != 0);
-      d[link(p, y)] = value ? 1 : 0;
+      const std::size_t y = bfs_[i].index();
+      const std::size_t up = up_link_[y];  // y → parent(y)
+      // the link parent(y) → y: u maps to y (parent excluded), or lies beyond a branch of y other than the parent
+      bool value = r_false_[base_[y] + 1 + (up - link_[y])] == 0;
+      for (std::size_t e = link_[y]; e < link_[y + 1] && !value; ++e) value = e != up && d[e] != 0;
+      d[reverse_[up]] = value ? 1 : 0;
     }
-    for (const ModuleId p : bfs_) {
+    for (const ModuleId pm : bfs_) {
+      const std::size_t p = pm.index();
       std::size_t count = 0;
-      for (const ModuleId z : super_.neighbours(p)) count += d[link(p, z)];
-      for (const ModuleId y : super_.neighbours(p)) {
-        if (parent_[p.index()] && y == *parent_[p.index()]) continue;
-        // the link y → p, towards the root: p itself, or any branch of p other than y
-        d[link(y, p)] = (r_true(p, y) || count - d[link(p, y)] > 0) ? 1 : 0;
+      for (std::size_t e = link_[p]; e < link_[p + 1]; ++e) count += static_cast<std::size_t>(d[e]);
+      for (std::size_t e = link_[p]; e < link_[p + 1]; ++e) {
+        if (e == up_link_[p]) continue;
+        // the link y → p for the child y = target(e): u maps to p (y excluded), or beyond a branch of p other than y
+        const bool value = r_false_[base_[p] + 1 + (e - link_[p])] == 0 || count - static_cast<std::size_t>(d[e]) > 0;
+        d[reverse_[e]] = value ? 1 : 0;
       }
     }
   }
@@ -417,6 +437,9 @@ private:
   std::vector<std::size_t> base_;
   std::vector<std::size_t> link_;
   std::size_t r_states_ = 0;
+  std::vector<ModuleId> target_;     // target of each directed link
+  std::vector<std::size_t> reverse_;  // the link back
+  std::vector<std::size_t> up_link_;  // each module's link to its BFS parent (none at the root)
   std::vector<ModuleId> bfs_;
   std::vector<std::optional<ModuleId>> parent_;
   std::vector<char> r_false_;                 // the current sub module's R states

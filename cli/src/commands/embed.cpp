@@ -80,6 +80,14 @@ void print_text(const mrs::graph::Design& sub, const mrs::graph::Design& super, 
                f->formation_messages, f->formation_seconds, f->first_candidate_succeeded ? "succeeded" : "did not succeed");
   }
   if (!r.exact) fmt::print("exact       no (stopped after stage 1's candidates)\n");
+  if (r.answer == Answer::no) {
+    if (r.certificate) {
+      fmt::print("certified   {} (proofs::check_no_embedding on the input designs; --json prints it)\n",
+                 mrs::proofs::kind_name(*r.certificate));
+    } else {
+      fmt::print("certified   no: {}\n", r.certificate_missing);
+    }
+  }
   if (!r.witness) return;
   fmt::print("verified    yes (proofs::check_embedding on the input designs)\n");
   fmt::print("mapping     sub -> super\n");
