@@ -579,8 +579,10 @@ private:
   std::optional<proofs::TreeTableEntry> false_r_entry(std::uint32_t u, std::size_t bit, const DKey& d_key,
                                                       std::vector<std::uint64_t>& deps) {
     MRS_ASSERT(!r_.get(u, bit), "a tree-table certificate may only claim false R entries");
-    const auto [w, slot] = r_state(bit);
-    const std::uint32_t x_j = slot == 0 ? kNone : slot - 1;
+    // Plain variables, not a structured binding: clang 14 cannot capture those in the lambda below.
+    const std::pair<std::uint32_t, std::uint32_t> state = r_state(bit);
+    const std::uint32_t w = state.first;
+    const std::uint32_t x_j = state.second == 0 ? kNone : state.second - 1;
     const auto kids = s1_.children(u);
     const std::uint32_t deg = s2_.degree(w);
     if (!compat_.ok(u, w) || kids.size() + (x_j == kNone ? 0U : 1U) > deg) return std::nullopt;
