@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "mrs/embedding/embed.hpp"
+#include "mrs/proofs/no_certificate.hpp"
 #include "mrs/test_support/lattice_families.hpp"
 
 namespace {
@@ -105,6 +106,8 @@ struct Row {
   std::string family;
   std::size_t pairs = 0;
   int yes = 0, no = 0, undecided = 0, wrong = 0;
+  int certified = 0;                 ///< noes with a certificate proofs::check_no_embedding accepts
+  std::vector<double> check_s;       ///< the checker's time on each certified no, measured again here
   double median_s = 0, max_s = 0;
   int vf2_yes = 0, vf2_no = 0, vf2_timeout = 0;
   double vf2_median_s = 0;
@@ -143,7 +146,15 @@ void Family(benchmark::State& state, const std::string& name) {
       row.max_s = std::max(row.max_s, r.stats.seconds);
       row.by_stage[mrs::embedding::to_string(r.stage)].push_back(r.stats.seconds);
       if (r.answer == Answer::yes) ++row.yes;
-      if (r.answer == Answer::no) ++row.no;
+      if (r.answer == Answer::no) {
+        ++row.no;
+        if (r.certificate) {
+          const auto start = std::chrono::steady_clock::now();
+          const bool ok = mrs::proofs::check_no_embedding(p.sub, p.super, *r.certificate).ok;
+          row.check_s.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+          row.certified += ok ? 1 : 0;
+        }
+      }
       if (r.answer == Answer::undecided) ++row.undecided;
       if (!p.expected.empty() && r.answer != Answer::undecided && mrs::embedding::to_string(r.answer) != p.expected) {
         ++row.wrong;
@@ -162,6 +173,8 @@ void Family(benchmark::State& state, const std::string& name) {
   state.counters["no"] = row.no;
   state.counters["undecided"] = row.undecided;
   state.counters["wrong"] = row.wrong;
+  state.counters["certified"] = row.certified;
+  state.counters["check_median_ms"] = median(row.check_s) * 1e3;
   state.counters["median_ms"] = row.median_s * 1e3;
   state.counters["max_ms"] = row.max_s * 1e3;
   state.counters["vf2_yes"] = row.vf2_yes;
@@ -190,8 +203,9 @@ const int kRegistered = register_families();
 
 void print_table() {
   std::fprintf(stderr,
-               "\n| family | pairs | yes | no | undecided | median s | max s | by stage (count × median s) | vf2 "
-               "yes/no/timeout | vf2 median s | vf2 / ours |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
+               "\n| family | pairs | yes | no | certified noes | check median s | undecided | median s | max s | by stage "
+               "(count × median s) | vf2 yes/no/timeout | vf2 median s | vf2 / ours |\n"
+               "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const Row& r : rows()) {
     std::string stages;
     for (const auto& [stage, times] : r.by_stage) {
@@ -200,8 +214,8 @@ void print_table() {
                     median(times));
       stages += part;
     }
-    std::fprintf(stderr, "| %s | %zu | %d | %d | %d | %.4f | %.4f | %s | %d/%d/%d | %.4f | %.1f |%s\n", r.family.c_str(),
-                 r.pairs, r.yes, r.no, r.undecided, r.median_s, r.max_s, stages.c_str(), r.vf2_yes, r.vf2_no,
+    std::fprintf(stderr, "| %s | %zu | %d | %d | %d | %.4f | %d | %.4f | %.4f | %s | %d/%d/%d | %.4f | %.1f |%s\n",
+                 r.family.c_str(), r.pairs, r.yes, r.no, r.certified, median(r.check_s), r.undecided, r.median_s, r.max_s, stages.c_str(), r.vf2_yes, r.vf2_no,
                  r.vf2_timeout, r.vf2_median_s, r.median_s > 0 ? r.vf2_median_s / r.median_s : 0.0,
                  r.wrong > 0 ? " WRONG ANSWERS" : "");
   }
