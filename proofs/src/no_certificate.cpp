@@ -252,7 +252,7 @@ public:
         return fail("tree-table: " + name(sub_, u) + ", below the refuted module, is already refuted everywhere");
       }
       derive_d(u);
-      for (const ModuleId k : children_[u.index()]) d_true_[k.index()].clear();  // no longer needed
+      for (const ModuleId k : children_[u.index()]) std::vector<char>().swap(d_true_[k.index()]);  // no longer needed
     }
     return pass();
   }
