@@ -442,6 +442,15 @@ StageOutcome run_pipeline(const graph::Design& sub, const graph::Design& super, 
     // A third of the remaining time at most, so that the later stages keep their share.
     StageOutcome mono =
         run_monomorphism(sub, super, limits_of(p, share_of(deadline, 1.0 / 3.0), p.monomorphism_node_limit));
+    if (mono.answer == Answer::no && !mono.certificate) {
+      // The monomorphism search keeps no proof log: when the exit condition also refutes the pair (cheap at the
+      // sizes it takes), its replayable log is the certificate of this no.
+      if (detail::ExitRefutation exit = detail::failed_exit_condition(sub, super); !exit.why.empty()) {
+        detail::add_work(work, mono.stats);
+        notes += "monomorphism: " + mono.note + "; ";
+        return finish(necessary_no(Refutation{std::move(exit.why), std::move(exit.certificate)}));
+      }
+    }
     if (mono.answer != Answer::undecided) return finish(std::move(mono));
     remember(mono, "monomorphism");
   }
