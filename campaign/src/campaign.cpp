@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fmt/format.h>
 #include <map>
 #include <set>
 
@@ -21,7 +22,14 @@ namespace {
 
 using nlohmann::json;
 
-constexpr std::size_t kMaxJobs = 100'000'000;
+// At most 10^6 jobs (and values on one axis): a job costs about 0.5 kB before it runs (its parameters, its id and
+// its place in the duplicate check), so the largest accepted campaign stays near 0.5 GB (issue 26: the old limit
+// of 10^8 would have needed about 50 GB).
+constexpr std::size_t kMaxJobs = 1'000'000;
+
+std::string too_many_values(double count) {
+  return fmt::format("expected at most 10^6 values in a range, found {:.0f}", count);
+}
 
 ParamSpec integer(std::string name, json def, double lo, double hi, std::string help) {
   return {std::move(name), ParamType::integer, std::move(def), {}, lo, hi, std::move(help)};
@@ -202,21 +210,23 @@ std::vector<json> axis_values(const ParamSpec& spec, const JsonCursor& at, const
     if (from.get<double>() > to.get<double>()) at.fail("expected \"from\" <= \"to\" (an empty range)");
     if (spec.type == ParamType::integer) {
       const auto a = from.get<std::int64_t>(), b = to.get<std::int64_t>(), st = step.get<std::int64_t>();
-      if (static_cast<double>(b - a) / static_cast<double>(st) > static_cast<double>(kMaxJobs))
-        at.fail("expected at most 10^8 values in a range");
-      for (std::int64_t x = a; x <= b; x += st) {
-        out.push_back(json(x));
-        if (b - x < st) break;
-      }
+      // Counted exactly before any value is built (issue 26: 10^8 + 1 values passed a check in doubles).
+      const auto count = static_cast<std::uint64_t>(b - a) / static_cast<std::uint64_t>(st) + 1;
+      if (count > kMaxJobs) at.fail(too_many_values(static_cast<double>(count)));
+      out.reserve(static_cast<std::size_t>(count));
+      for (std::uint64_t k = 0; k < count; ++k) out.push_back(json(a + static_cast<std::int64_t>(k) * st));
     } else {
       const double a = from.get<double>(), b = to.get<double>(), st = step.get<double>();
-      if ((b - a) / st > static_cast<double>(kMaxJobs)) at.fail("expected at most 10^8 values in a range");
-      // Values a + k·step, computed from k (no accumulated rounding), up to b within a relative 1e-9.
-      for (std::size_t k = 0;; ++k) {
-        const double x = a + static_cast<double>(k) * st;
-        if (x > b + 1e-9 * std::max(1.0, std::abs(b))) break;
-        out.push_back(json(x));
-      }
+      // Values a + k·step for k = 0, 1, ... while within b (plus a relative 1e-9), counted before any is built
+      // (issue 26: a step of 1e-300 on an empty interval passed the old check, then made values without end).
+      const double slack = 1e-9 * std::max(1.0, std::abs(b));
+      const double quotient = std::floor((b + slack - a) / st);
+      if (!(quotient < static_cast<double>(kMaxJobs)))
+        at.fail(std::isfinite(quotient) ? too_many_values(quotient + 1) : std::string("expected at most 10^6 values in a range"));
+      auto count = static_cast<std::size_t>(quotient) + 1;
+      while (count > 1 && a + static_cast<double>(count - 1) * st > b + slack) --count;  // rounding of the division
+      out.reserve(count);
+      for (std::size_t k = 0; k < count; ++k) out.push_back(json(a + static_cast<double>(k) * st));
     }
   } else {
     at.fail("expected a list of values or a range {\"from\": a, \"to\": b, \"step\": s} for " + spec.name);
@@ -366,7 +376,7 @@ Campaign parse_campaign(std::string_view text, const std::string& source, const 
       first = false;
     }
     if (!ids.insert(id).second) where.fail("two jobs have the same parameters (" + id + ")");
-    if (c.jobs.size() >= kMaxJobs) where.fail("expected at most 10^8 jobs");
+    if (c.jobs.size() >= kMaxJobs) where.fail("expected at most 10^6 jobs");
     const double w = weight_of(params, c.kind);
     c.jobs.push_back({std::move(id), std::move(params), w});
   };
@@ -382,7 +392,7 @@ Campaign parse_campaign(std::string_view text, const std::string& source, const 
       if (fixed.contains(key)) at.fail("parameter " + key + " is both in \"params\" and on a grid axis");
       axes.emplace_back(key, axis_values(spec, at, base_dir));
       product *= axes.back().second.size();
-      if (product > kMaxJobs) at.fail("expected at most 10^8 jobs");
+      if (product > kMaxJobs) at.fail("expected at most 10^6 jobs");
     }
     std::vector<std::size_t> digit(axes.size(), 0);
     for (std::size_t n = 0; n < product; ++n) {

@@ -12,6 +12,8 @@
 
 #include "mrs/core/atomic_file.hpp"
 #include "mrs/core/error.hpp"
+#include "mrs/core/folder_output.hpp"
+#include "mrs/core/json_reader.hpp"
 #include "mrs/render/chart.hpp"
 
 namespace mrs::campaign {
@@ -60,8 +62,38 @@ std::optional<double> metric(const json& line, const std::string& key) {
 
 std::string value_text(const json& v) {
   if (v.is_string()) return v.get<std::string>();
-  if (v.is_object() && v.contains("file")) return v["file"].get<std::string>();
+  if (v.is_object() && v.contains("file") && v["file"].is_string()) return v["file"].get<std::string>();
   return v.dump();
+}
+
+// Text from a results file inside a markdown table or heading: characters markdown would read as markup (a `|`
+// ends a cell, a backtick opens code, `<` opens HTML) are escaped, control characters shown as spaces.
+std::string markdown_text(const std::string& s) {
+  std::string out;
+  for (const char c : s) {
+    if (std::string_view("\\`*[]<>|").find(c) != std::string_view::npos) out += '\\';
+    out += static_cast<unsigned char>(c) < 0x20 ? ' ' : c;
+  }
+  return out;
+}
+
+// Checks the members of a result line that the report reads, with the line and the JSON path in the message
+// (issue 26: a number where `status` should be a string ended the tool with a JSON type_error).
+void check_result_line(const json& j, const std::string& source, std::size_t line_no) {
+  const JsonCursor root(j, source + ": line " + std::to_string(line_no));
+  if (!j.is_object()) root.fail("expected a result line of mrs sweep (a JSON object with \"kind\" and \"params\")");
+  (void)root.at("kind").as_string();
+  if (!root.at("params").value().is_object()) root.at("params").fail("expected an object of parameter values");
+  for (const auto& [k, v] : j["params"].items())
+    if (v.is_object() && !(v.size() == 1 && v.contains("file") && v["file"].is_string()))
+      root.at("params").at(k).fail("expected a value or {\"file\": \"path\"}");
+  if (auto status = root.find("status")) (void)status->as_string();
+  if (auto counters = root.find("counters"))
+    if (!counters->value().is_object()) counters->fail("expected an object of counters");
+  if (auto measured = root.find("measured")) {
+    if (!measured->value().is_object()) measured->fail("expected an object {\"seconds\": s, ...}");
+    if (auto seconds = measured->find("seconds")) (void)seconds->as_number();
+  }
 }
 
 std::string key_of(const json& params, const std::set<std::string>& leave_out) {
@@ -87,7 +119,9 @@ std::string file_slug(const std::string& s) {
 
 }  // namespace
 
-ReportSummary write_report(const std::string& results, const std::string& dir) {
+ReportSummary write_report(const std::string& results, const std::string& dir, const std::string& shown_results) {
+  // The folder is checked before the results are read: a file, device or symbolic link loop as -o is refused.
+  FolderOutput folder(dir);
   const std::string text = read_file(results);
   std::map<std::string, std::vector<json>> by_kind;
   std::istringstream in(text);
@@ -98,15 +132,15 @@ ReportSummary write_report(const std::string& results, const std::string& dir) {
     ++line_no;
     if (l.empty()) continue;
     json j = json::parse(l, nullptr, false);
-    if (j.is_discarded() || !j.is_object() || !j.contains("kind") || !j["kind"].is_string() || !j.contains("params") ||
-        !j["params"].is_object())
+    if (j.is_discarded())
       throw InputError(source_name(results), "line " + std::to_string(line_no),
                        "expected a result line of mrs sweep (a JSON object with \"kind\" and \"params\")");
+    check_result_line(j, source_name(results), line_no);
     by_kind[j["kind"].get<std::string>()].push_back(std::move(j));
     ++summary.lines;
   }
-  std::filesystem::create_directories(dir);
-  std::string md = "# Campaign report\n\nFrom `" + results + "`: " + std::to_string(summary.lines) +
+  std::set<std::string> used_files;  // figure names made unique (values `a"b` and `a b` share a slug)
+  std::string md = "# Campaign report\n\nFrom " + markdown_text(shown_results.empty() ? results : shown_results) + ": " + std::to_string(summary.lines) +
                    " result lines. Seeds are pooled: every number is a mean over the seeds of its row. `seconds` is "
                    "wall time (a timing field: it depends on the machine and the load).\n";
   std::vector<std::string> svgs;
@@ -146,17 +180,17 @@ ReportSummary write_report(const std::string& results, const std::string& dir) {
     }
     std::string fixed;
     for (const auto& [k, vs] : values)
-      if (vs.size() == 1 && k != "seed") fixed += (fixed.empty() ? "" : ", ") + k + "=" + *vs.begin();
-    md += "\n## " + kind + "\n\n" + std::to_string(lines.size()) + " jobs" +
+      if (vs.size() == 1 && k != "seed") fixed += (fixed.empty() ? "" : ", ") + markdown_text(k + "=" + *vs.begin());
+    md += "\n## " + markdown_text(kind) + "\n\n" + std::to_string(lines.size()) + " jobs" +
           (fixed.empty() ? std::string() : "; the same in every job: " + fixed) + ".\n\n| parameters | jobs | answers |";
-    for (const auto& c : counters) md += " " + c + " |";
+    for (const auto& c : counters) md += " " + markdown_text(c) + " |";
     md += " seconds |\n|---|---|---|";
     for (std::size_t i = 0; i <= counters.size(); ++i) md += "---|";
     md += "\n";
     for (const auto& [key, r] : rows) {
       std::string answers;
-      for (const auto& [a, n] : r.answers) answers += (answers.empty() ? "" : ", ") + a + " " + std::to_string(n);
-      md += "| " + key + " | " + std::to_string(r.jobs) + " | " + answers + " |";
+      for (const auto& [a, n] : r.answers) answers += (answers.empty() ? "" : ", ") + markdown_text(a) + " " + std::to_string(n);
+      md += "| " + markdown_text(key) + " | " + std::to_string(r.jobs) + " | " + answers + " |";
       for (const auto& c : counters) {
         const auto it = r.sums.find(c);
         md += " " + (it == r.sums.end() ? std::string("–") : fmt_number(it->second.first / static_cast<double>(it->second.second))) + " |";
@@ -200,15 +234,18 @@ ReportSummary write_report(const std::string& results, const std::string& dir) {
           for (const auto& [x, sc] : xs) s.points.emplace_back(x, sc.first / static_cast<double>(sc.second));
           chart.series.push_back(std::move(s));
         }
-        const std::string file = file_slug(kind) + "-" + file_slug(m.key) +
-                                 (panel.empty() ? "" : "-" + file_slug(layout.panel) + "-" + file_slug(panel)) + ".svg";
-        write_file_atomically((std::filesystem::path(dir) / file).string(), render::line_chart_svg(chart));
+        const std::string stem = file_slug(kind) + "-" + file_slug(m.key) +
+                                 (panel.empty() ? "" : "-" + file_slug(layout.panel) + "-" + file_slug(panel));
+        std::string file = stem + ".svg";
+        for (std::size_t n = 2; !used_files.insert(file).second; ++n) file = stem + "-" + std::to_string(n) + ".svg";
+        write_file_atomically((folder.path() / file).string(), render::line_chart_svg(chart));
         svgs.push_back(file);
-        md += "\n![" + chart.title + "](" + file + ")\n";
+        md += "\n![" + markdown_text(chart.title) + "](" + file + ")\n";
       }
     }
   }
-  write_file_atomically((std::filesystem::path(dir) / "report.md").string(), md);
+  write_file_atomically((folder.path() / "report.md").string(), md);
+  folder.publish("report.md");
   summary.files.push_back("report.md");
   for (auto& s : svgs) summary.files.push_back(std::move(s));
   return summary;

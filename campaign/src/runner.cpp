@@ -3,7 +3,9 @@
 // never interleave and a killed process leaves at most its unfinished jobs missing (never half a line after a
 // complete one; a torn last line from a power cut is cut off by --resume).
 #include <fcntl.h>
+#include <sys/file.h>
 #include <sys/stat.h>
+#include <sys/sysmacros.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -13,7 +15,9 @@
 #include <cstring>
 #include <fstream>
 #include <mutex>
+#include <optional>
 #include <set>
+#include <sstream>
 #include <thread>
 
 #include "mrs/campaign/run.hpp"
@@ -31,10 +35,6 @@ std::vector<std::string> completed_ids(const std::string& path, bool truncate) {
   if (!in) throw InputError(path, "", std::string("cannot read the results file: ") + std::strerror(errno));
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const std::size_t complete = text.rfind('\n') == std::string::npos ? 0 : text.rfind('\n') + 1;
-  if (complete < text.size() && truncate) {
-    if (::truncate(path.c_str(), static_cast<off_t>(complete)) != 0)
-      throw InputError(path, "", std::string("cannot cut off the unfinished last line: ") + std::strerror(errno));
-  }
   std::size_t at = 0, line = 0;
   while (at < complete) {
     const std::size_t end = text.find('\n', at);
@@ -47,10 +47,42 @@ std::vector<std::string> completed_ids(const std::string& path, bool truncate) {
       throw InputError(path, "line " + std::to_string(line), "expected a result line with an \"id\" (a JSON object)");
     ids.push_back(j.at("id").get<std::string>());
   }
+  // Cut only once every complete line was accepted: a refused --resume leaves the file as it was (issue 26).
+  if (complete < text.size() && truncate) {
+    if (::truncate(path.c_str(), static_cast<off_t>(complete)) != 0)
+      throw InputError(path, "", std::string("cannot cut off the unfinished last line: ") + std::strerror(errno));
+  }
   return ids;
 }
 
 namespace detail {
+namespace {
+
+// The pid holding a flock(2) lock on the file open at `fd`, from /proc/locks (Linux); nothing when unknown.
+std::optional<long> lock_holder(int fd) {
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) return std::nullopt;
+  std::ifstream locks("/proc/locks");
+  const std::string inode = ":" + std::to_string(st.st_ino);
+  for (std::string line; std::getline(locks, line);) {
+    // "1: FLOCK  ADVISORY  WRITE 4242 08:01:1234567 0 EOF"
+    std::istringstream fields(line);
+    std::string number, type, mode, access, device_inode;
+    long pid = 0;
+    if (!(fields >> number >> type >> mode >> access >> pid >> device_inode) || type != "FLOCK") continue;
+    const std::size_t last = device_inode.rfind(':');
+    if (last == std::string::npos || device_inode.substr(last) != inode) continue;
+    const std::string device = device_inode.substr(0, last);
+    const std::size_t colon = device.find(':');
+    if (colon == std::string::npos) continue;
+    const unsigned long major = std::stoul(device.substr(0, colon), nullptr, 16);
+    const unsigned long minor = std::stoul(device.substr(colon + 1), nullptr, 16);
+    if (major == ::major(st.st_dev) && minor == ::minor(st.st_dev) && pid != ::getpid()) return pid;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
 
 ResultsFile::ResultsFile(const std::string& path, bool resume, const std::string& campaign_source) : path_(path) {
   if (path == "-") {
@@ -61,11 +93,34 @@ ResultsFile::ResultsFile(const std::string& path, bool resume, const std::string
   struct stat st{};
   const bool exists = ::stat(path.c_str(), &st) == 0;
   if (exists && S_ISDIR(st.st_mode)) throw InputError(path, "", "is a directory; expected a results file");
-  if (exists && S_ISREG(st.st_mode) && st.st_size > 0 && !resume)
-    throw InputError(path, "", "already holds results: pass --resume to continue it, or remove it");
-  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
-  if (fd_ < 0) throw InputError(path, "", std::string("cannot open the results file: ") + std::strerror(errno));
+  fd_ = open_output(path, O_CREAT | O_APPEND);
   owned_ = true;
+  if (::fstat(fd_, &st) == 0 && S_ISREG(st.st_mode)) {
+    regular_ = true;
+    try {
+      lock_or_refuse();
+      // Checked under the lock: a second writer learns who holds the file, not that it already holds results.
+      if (st.st_size > 0 && !resume)
+        throw InputError(path, "", "already holds results: pass --resume to continue it, or remove it");
+    } catch (...) {
+      ::close(fd_);  // a constructor that throws runs no destructor
+      throw;
+    }
+  }
+}
+
+void ResultsFile::lock_or_refuse() {
+  // One writer at a time (issue 26: two sweeps on one file wrote every job twice). flock(2) locks belong to the
+  // open file description: the kernel drops them when the process ends however it ends, and, unlike fcntl record
+  // locks, closing another descriptor of the same file (completed_ids reads it) does not drop them.
+  if (::flock(fd_, LOCK_EX | LOCK_NB) == 0) return;
+  const int error = errno;
+  if (error != EWOULDBLOCK)
+    throw InputError(path_, "", std::string("cannot lock the results file: ") + std::strerror(error));
+  const std::optional<long> holder = lock_holder(fd_);
+  throw InputError(path_, "",
+                   "another process " + (holder ? "(pid " + std::to_string(*holder) + ") " : std::string()) +
+                       "is writing this results file; wait for it to finish, or choose another file");
 }
 
 ResultsFile::~ResultsFile() {
@@ -74,12 +129,19 @@ ResultsFile::~ResultsFile() {
 
 void ResultsFile::append(const std::string& line) {
   std::string data = line + '\n';
+  // A write that fails part way (a full disk) is taken back, so that the file never ends in a torn line.
+  struct stat before {};
+  const bool undo = regular_ && ::fstat(fd_, &before) == 0;
   const char* p = data.data();
   std::size_t left = data.size();
   while (left > 0) {
     const ssize_t n = ::write(fd_, p, left);
     if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) throw InputError(path_ == "-" ? "<stdout>" : path_, "", std::string("cannot write: ") + std::strerror(errno));
+    if (n <= 0) {
+      const int error = n < 0 ? errno : ENOSPC;
+      if (undo && left < data.size()) (void)::ftruncate(fd_, before.st_size);
+      throw InputError(path_ == "-" ? "<stdout>" : path_, "", std::string("cannot write: ") + std::strerror(error));
+    }
     p += n;
     left -= static_cast<std::size_t>(n);
   }

@@ -3,10 +3,12 @@
 // 3 undecided. Bad input (mrs::InputError) is caught here, once, and printed as one line.
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cstdio>
 #include <exception>
 #include <fmt/format.h>
 #include <iostream>
 #include <map>
+#include <system_error>
 
 #include "mrs/core/atomic_file.hpp"
 #include "mrs/core/error.hpp"
@@ -35,9 +37,22 @@ std::string one_line(std::string_view text) {
   return out;
 }
 
+// --help and --version print and exit 0; if their output was lost (a full disk, a closed pipe) that is an error.
+int exit_after_printing(const CLI::App& app, const CLI::Error& e) {
+  const int code = app.exit(e);
+  try {
+    mrs::flush_standard_output();
+  } catch (const mrs::InputError& lost) {
+    std::cerr << "mrs: " << one_line(lost.what()) << '\n';
+    return static_cast<int>(mrs::ExitCode::input_error);
+  }
+  return code;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  mrs::capture_standard_output_errors();
   CLI::App app{"mrs: self-reconfigurable modular robots — embedding, planning, clustering and decision "
                "(methods of Majed 2022, checked)"};
   app.require_subcommand(1);
@@ -63,11 +78,11 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
+    return exit_after_printing(app, e);
   } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
+    return exit_after_printing(app, e);
   } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
+    return exit_after_printing(app, e);
   } catch (const CLI::ParseError& e) {
     // One line, prefixed like every other message of the tool; CLI11's own text may span lines.
     std::string message = e.what();
@@ -93,6 +108,15 @@ int main(int argc, char** argv) {
     std::cerr << "mrs: " << (input.empty() ? std::string("the parameters") : one_line(input))
               << ": out of memory (the input or the parameters ask for more memory than this machine has)\n";
     return static_cast<int>(mrs::ExitCode::input_error);
+  } catch (const std::system_error& e) {
+    // fmt::print throws std::system_error when standard output is lost (a full disk, a closed pipe): the user's
+    // redirection, not a bug.
+    if (std::ferror(stdout) != 0) {
+      std::cerr << "mrs: <stdout>: cannot write the output: " << one_line(e.code().message()) << '\n';
+      return static_cast<int>(mrs::ExitCode::input_error);
+    }
+    std::cerr << "mrs: internal failure: " << one_line(e.what()) << '\n';
+    return 4;
   } catch (const std::exception& e) {
     // Not bad input: a failed self-check (e.g. a demo mission whose certificate did not verify). Exit code 4 keeps it
     // apart from the answers 0 / 1 / 3 and from input errors.

@@ -30,7 +30,8 @@ struct CommandRegistrar {
 
 /// What a demo section gets: where to write figures and the report, and a stream for the readable report.
 struct DemoContext {
-  std::filesystem::path output_dir;  // the report folder (created before the first section runs)
+  std::filesystem::path output_dir;  // where sections write: a temporary folder, put in place when all are done
+  std::filesystem::path shown_dir;   // the report folder as the user named it, for messages
   std::string report_markdown;       // each section appends its part of report.md
   bool quick = false;                // --quick: smaller instances, for tests
 };

@@ -2,10 +2,12 @@
 #include "mrs/core/atomic_file.hpp"
 
 #include <fcntl.h>
+#include <poll.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <atomic>
 #include <cerrno>
 #include <cstdio>
@@ -15,9 +17,11 @@
 #include <mutex>
 #include <random>
 #include <set>
+#include <streambuf>
 #include <utility>
 
 #include "mrs/core/error.hpp"
+#include "mrs/core/temporary_files.hpp"
 
 namespace mrs {
 namespace {
@@ -37,6 +41,12 @@ InputFiles& input_files() {
 
 std::string errno_text(int error) { return error == 0 ? std::string("unknown error") : std::strerror(error); }
 
+std::string fmt_wait(const std::string& what, double seconds) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", seconds);
+  return what + " " + text + " s; start the other side first, or use a regular file";
+}
+
 // Writes all of `contents` to the open descriptor, retrying short writes; returns 0 or the errno of the failure.
 int write_all(int fd, std::string_view contents) {
   std::size_t done = 0;
@@ -51,10 +61,63 @@ int write_all(int fd, std::string_view contents) {
   return 0;
 }
 
+// The first error of a write to standard output, kept before later calls overwrite errno (0: none yet).
+std::atomic<int> stdout_error{0};
+
+// std::cout's buffer once capture_standard_output_errors() ran: the same unbuffered writes to stdout's FILE as the
+// default synchronised buffer (so std::cout and fmt::print keep their order), but the errno of a failed write is
+// kept for the message.
+class StdoutBuffer : public std::streambuf {
+protected:
+  int_type overflow(int_type c) override {
+    if (traits_type::eq_int_type(c, traits_type::eof())) return traits_type::not_eof(c);
+    if (std::fputc(traits_type::to_char_type(c), stdout) == EOF) {
+      keep(errno);
+      return traits_type::eof();
+    }
+    return c;
+  }
+  std::streamsize xsputn(const char* data, std::streamsize n) override {
+    const std::size_t written = std::fwrite(data, 1, static_cast<std::size_t>(n), stdout);
+    if (written < static_cast<std::size_t>(n)) keep(errno);
+    return static_cast<std::streamsize>(written);
+  }
+  int sync() override {
+    if (std::fflush(stdout) != 0) {
+      keep(errno);
+      return -1;
+    }
+    return 0;
+  }
+
+private:
+  static void keep(int error) {
+    int none = 0;
+    if (error != 0) stdout_error.compare_exchange_strong(none, error);
+  }
+};
+
+// Opens `path` (an existing FIFO, device or socket) for writing without blocking forever: a FIFO that no process
+// reads is retried for kFifoWaitSeconds, then refused.
+int open_special_for_writing(const std::string& path, int flags) {
+  const auto started = std::chrono::steady_clock::now();
+  for (;;) {
+    const int fd = ::open(path.c_str(), flags | O_WRONLY | O_NONBLOCK | O_CLOEXEC);
+    if (fd >= 0) {
+      ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);  // writes block as usual once a reader is there
+      return fd;
+    }
+    if (errno != ENXIO) throw InputError(path, "", "cannot open the output for writing: " + errno_text(errno));
+    if (std::chrono::steady_clock::now() - started > std::chrono::duration<double>(kFifoWaitSeconds)) {
+      throw InputError(path, "", fmt_wait("no process opened the FIFO for reading within", kFifoWaitSeconds));
+    }
+    ::usleep(10'000);
+  }
+}
+
 // A device, FIFO or socket is written in place: replacing it by a regular file would destroy it (/dev/null as root).
 void write_in_place(const std::string& path, std::string_view contents) {
-  const int fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
-  if (fd < 0) throw InputError(path, "", "cannot open the output for writing: " + errno_text(errno));
+  const int fd = open_special_for_writing(path, 0);
   const int error = write_all(fd, contents);
   const int closed = ::close(fd);
   if (error != 0) throw InputError(path, "", "cannot write the output: " + errno_text(error));
@@ -81,8 +144,22 @@ void flush_standard_output() {
   if (!flushed || std::ferror(stdout) != 0 || !std::cout) {
     std::clearerr(stdout);
     std::cout.clear();
-    throw InputError("<stdout>", "", "cannot write the output: " + errno_text(flushed ? 0 : error));
+    const int kept = stdout_error.exchange(0);
+    throw InputError("<stdout>", "", "cannot write the output: " + errno_text(!flushed && error != 0 ? error : kept));
   }
+}
+
+void capture_standard_output_errors() {
+  static StdoutBuffer buffer;
+  std::cout.rdbuf(&buffer);
+}
+
+int open_output(const std::string& path, int flags, unsigned mode) {
+  struct stat info {};
+  if (::stat(path.c_str(), &info) == 0 && S_ISFIFO(info.st_mode)) return open_special_for_writing(path, flags);
+  const int fd = ::open(path.c_str(), flags | O_WRONLY | O_CLOEXEC, static_cast<mode_t>(mode));
+  if (fd < 0) throw InputError(path, "", "cannot open the output for writing: " + errno_text(errno));
+  return fd;
 }
 
 void write_file_atomically(const std::string& path, std::string_view contents) {
@@ -104,23 +181,31 @@ void write_file_atomically(const std::string& path, std::string_view contents) {
     // Through a symbolic link, replace the file it points to and keep the link.
     std::error_code ignored;
     if (fs::is_symlink(fs::symlink_status(target, ignored))) target = fs::canonical(target, ignored);
+  } else if (errno == ELOOP) {
+    throw InputError(path, "", "is a loop of symbolic links; remove it or choose another output file");
+  } else if (struct stat link {}; ::lstat(path.c_str(), &link) == 0 && S_ISLNK(link.st_mode)) {
+    throw InputError(path, "", "is a symbolic link to nothing; remove it or choose another output file");
   }
   std::random_device entropy;
   const fs::path temporary = target.parent_path() / ("." + target.filename().string() + ".tmp-" + std::to_string(entropy()));
   const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
   if (fd < 0) throw InputError(path, "", "cannot create the output file: " + errno_text(errno));
+  register_temporary(temporary.string());
   int error = write_all(fd, contents);
   if (error == 0 && ::fsync(fd) != 0 && errno != EINVAL) error = errno;
   if (::close(fd) != 0 && error == 0) error = errno;
   if (error != 0) {
     ::unlink(temporary.c_str());
+    unregister_temporary(temporary.string());
     throw InputError(path, "", "cannot write the output file: " + errno_text(error));
   }
   if (::rename(temporary.c_str(), target.c_str()) != 0) {
     error = errno;
     ::unlink(temporary.c_str());
+    unregister_temporary(temporary.string());
     throw InputError(path, "", "cannot move the output file into place: " + errno_text(error));
   }
+  unregister_temporary(temporary.string());
 }
 
 void refuse_output_onto_input(const std::string& output, std::initializer_list<std::string> inputs) {
@@ -155,14 +240,27 @@ std::string read_file(const std::string& path) {
       throw InputError(name, "", "standard input can be read only once; give a file for the other input");
     }
   } else {
-    fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    // Non-blocking, so that a FIFO with no writer does not block open(2) forever; see wait_for_writer.
+    fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
     if (fd < 0) throw InputError(name, "", "cannot open the file: " + errno_text(errno));
+    ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
   }
   struct stat info {};
   if (::fstat(fd, &info) == 0) {
     if (S_ISDIR(info.st_mode)) {
       if (fd != STDIN_FILENO) ::close(fd);
       throw InputError(name, "", "expected a file to read, found a directory");
+    }
+    if (S_ISFIFO(info.st_mode) && fd != STDIN_FILENO) {
+      // Until a writer opens the FIFO, poll(2) reports nothing; a writer's data or its close ends the wait.
+      struct pollfd wait {fd, POLLIN, 0};
+      int ready = 0;
+      do ready = ::poll(&wait, 1, static_cast<int>(kFifoWaitSeconds * 1000));
+      while (ready < 0 && errno == EINTR);
+      if (ready == 0) {
+        ::close(fd);
+        throw InputError(name, "", fmt_wait("nothing was written to the FIFO within", kFifoWaitSeconds));
+      }
     }
     if (S_ISREG(info.st_mode) && fd != STDIN_FILENO) {
       auto& inputs = input_files();

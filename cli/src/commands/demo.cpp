@@ -8,6 +8,7 @@
 
 #include "mrs/core/atomic_file.hpp"
 #include "mrs/core/error.hpp"
+#include "mrs/core/folder_output.hpp"
 #include "registry.hpp"
 
 namespace {
@@ -31,12 +32,13 @@ const mrs::cli::CommandRegistrar kDemo{"demo", 0, [](CLI::App& app) {
       const bool known = std::any_of(sections.begin(), sections.end(), [&](const auto& s) { return s.name == name; });
       if (!known) throw mrs::InputError("demo", "--only", "unknown section \"" + name + "\"");
     }
-    std::error_code error;
-    std::filesystem::create_directories(options->output, error);
-    if (error) throw mrs::InputError(options->output, "", "cannot create the report folder: " + error.message());
+    // Built whole in a temporary folder beside the report folder and put in place at the end (issue 26: a full
+    // disk or a refused report.md left figures without their report).
+    mrs::FolderOutput folder(options->output);
 
     mrs::cli::DemoContext context;
-    context.output_dir = options->output;
+    context.output_dir = folder.path();
+    context.shown_dir = options->output;
     context.quick = options->quick;
     context.report_markdown = "# mrs demo report\n\nWritten by `mrs demo`" +
                               std::string(options->quick ? " --quick" : "") +
@@ -52,9 +54,9 @@ const mrs::cli::CommandRegistrar kDemo{"demo", 0, [](CLI::App& app) {
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       fmt::print("   {} done in {:.2f} s\n", section.name, seconds);
     }
-    const auto report = (std::filesystem::path(options->output) / "report.md").string();
-    mrs::write_file_atomically(report, context.report_markdown);
-    fmt::print("report: {}\n", report);
+    mrs::write_file_atomically((folder.path() / "report.md").string(), context.report_markdown);
+    folder.publish("report.md");
+    fmt::print("report: {}\n", (std::filesystem::path(options->output) / "report.md").string());
     return 0;
   }};
 }};

@@ -44,9 +44,10 @@ const mrs::cli::DemoRegistrar kCampaign{"campaign", 35, [](mrs::cli::DemoContext
   options.output = results.string();
   options.jobs = 0;  // every core
   const mrs::campaign::RunSummary run = mrs::campaign::run_campaign(campaign, options);
-  const mrs::campaign::ReportSummary report = mrs::campaign::write_report(results.string(), folder.string());
+  const mrs::campaign::ReportSummary report =
+      mrs::campaign::write_report(results.string(), folder.string(), "campaign-ch5.jsonl");
   fmt::print("   chapter 5 grid: {} jobs on {} workers in {:.1f} s, {} failed; report in {}\n", run.ran, run.workers,
-             run.seconds, run.failed, folder.string());
+             run.seconds, run.failed, (context.shown_dir / "campaign-ch5").string());
 
   std::string md = fmt::format(
       "## Campaign: the thesis' chapter 5 grid (§5.4, Fig. 5.8–5.10)\n\n"

@@ -78,7 +78,7 @@ std::string pct(double x) { return fmt::format("{:.0f} %", 100.0 * x); }
 
 void write_figure(mrs::cli::DemoContext& ctx, const std::string& file, const std::string& svg) {
   mrs::write_file_atomically((ctx.output_dir / file).string(), svg);
-  fmt::print("   wrote {}\n", (ctx.output_dir / file).string());
+  fmt::print("   wrote {}\n", (ctx.shown_dir / file).string());
 }
 
 std::string period_table(const MissionRun& run) {

@@ -27,7 +27,7 @@ std::string eps_label(double e) { return fmt::format("ε = {}", e); }
 void write_figure(mrs::cli::DemoContext& ctx, const std::string& file, const std::string& svg, const std::string& caption) {
   mrs::write_file_atomically((ctx.output_dir / file).string(), svg);
   ctx.report_markdown += fmt::format("![{}]({})\n\n*{}*\n\n", caption, file, caption);
-  fmt::print("   wrote {}\n", (ctx.output_dir / file).string());
+  fmt::print("   wrote {}\n", (ctx.shown_dir / file).string());
 }
 
 const mrs::cli::DemoRegistrar kSensingDemo{"sensing", 10, [](mrs::cli::DemoContext& ctx) {

@@ -92,7 +92,7 @@ inline constexpr std::string_view kCampaignFormat = "mrs-campaign-1";
 /// path, expected) for: syntax errors, a missing or wrong format, unknown keys, an unknown kind or parameter,
 /// values of the wrong type or out of range, an empty axis, an empty range or a step <= 0, a parameter both
 /// fixed and on a grid axis, a required parameter missing, two jobs with the same id, a bad `require` rule, and
-/// more than 10^8 jobs. O(jobs · parameters).
+/// more than 10^6 jobs or values on one axis (counted before they are built). O(jobs · parameters).
 [[nodiscard]] Campaign parse_campaign(std::string_view text, const std::string& source,
                                       const std::string& base_dir = ".");
 /// Reads and parses a campaign file (relative design files resolve against its folder).

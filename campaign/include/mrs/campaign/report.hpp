@@ -16,8 +16,12 @@ struct ReportSummary {
   std::vector<std::string> files;    ///< files written (report.md first), relative to the folder
 };
 
-/// Reads `results` (JSON lines) and writes `report.md` and the SVG figures into `dir` (created if missing), each
-/// file atomically. Throws mrs::InputError naming the file and line for a line that is not a result line.
-ReportSummary write_report(const std::string& results, const std::string& dir);
+/// Reads `results` (JSON lines) and writes `report.md` and the SVG figures into `dir` (created if missing), all
+/// built in a temporary folder and moved into place together (mrs::FolderOutput). Throws mrs::InputError naming
+/// the file, line and JSON path for a line that is not a result line (a `status` that is not a string, a
+/// `measured.seconds` that is not a number), and naming `dir` when it is a file, a device or a symbolic link
+/// loop. Parameter text is escaped in report.md; figure names that would collide get a numeric suffix.
+/// `shown_results` is the results file's name in report.md (default: `results`).
+ReportSummary write_report(const std::string& results, const std::string& dir, const std::string& shown_results = "");
 
 }  // namespace mrs::campaign

@@ -15,10 +15,17 @@ namespace mrs {
 /// The largest input mrs reads (1 GiB); a larger file or stream is refused with an InputError.
 inline constexpr std::size_t kMaxInputBytes = std::size_t{1} << 30;
 
+/// How long a reader waits for a FIFO's writer, and a writer for its reader, before refusing it (issue 26: both
+/// blocked forever in open(2)).
+inline constexpr double kFifoWaitSeconds = 5.0;
+
 /// Writes `contents` to `path`:
 /// - a regular file (or a new name) is replaced atomically: written to a temporary file beside it, flushed, then
 ///   renamed over it (through a symbolic link, the file it points to is replaced and the link kept);
-/// - an existing device, FIFO or socket (e.g. /dev/null, /dev/stdout) is written in place, never replaced;
+/// - an existing device, FIFO or socket (e.g. /dev/null, /dev/stdout) is written in place, never replaced (a FIFO
+///   that no process opens for reading within kFifoWaitSeconds is refused);
+/// - a symbolic link to nothing, or a loop of them, is refused (never replaced by a file);
+/// - the temporary file is removed on SIGINT/SIGTERM/SIGHUP (temporary_files.hpp);
 /// - a directory is refused; a regular file that this process read as input (see read_file) is refused;
 /// - `-` writes to standard output and flushes it.
 /// Every failure (including a full disk or a closed pipe) throws mrs::InputError naming `path` (`<stdout>` for `-`);
@@ -27,7 +34,7 @@ void write_file_atomically(const std::string& path, std::string_view contents);
 
 /// Reads a whole text file (`-` reads standard input, named `<stdin>` in messages). Throws mrs::InputError naming
 /// the file when it cannot be read, is a directory, holds a NUL byte (binary data: the position is given) or is
-/// larger than kMaxInputBytes. Remembers a regular file so that write_file_atomically will not overwrite it.
+/// larger than kMaxInputBytes, and a FIFO to which nothing is written within kFifoWaitSeconds. Remembers a regular file so that write_file_atomically will not overwrite it.
 [[nodiscard]] std::string read_file(const std::string& path);
 
 /// The name of `path` in messages: `<stdin>` for `-`, else the path as given.
@@ -41,6 +48,14 @@ void refuse_output_onto_input(const std::string& output, std::initializer_list<s
 /// The name of the last input read_file() opened (`<stdin>` for `-`), empty before the first: the tool names it
 /// when it runs out of memory.
 [[nodiscard]] std::string last_input_name();
+
+/// Opens `path` for writing with `flags` (O_APPEND, O_CREAT, ...) and `mode`; a FIFO without a reader is waited
+/// for kFifoWaitSeconds, then refused. Throws mrs::InputError naming `path`.
+[[nodiscard]] int open_output(const std::string& path, int flags, unsigned mode = 0644);
+
+/// Routes std::cout through a buffer that keeps the errno of a failed write, so that flush_standard_output()
+/// says why output was lost ("No space left on device", not "unknown error"). Called once at the start of main.
+void capture_standard_output_errors();
 
 /// Flushes standard output and throws mrs::InputError (`<stdout>`) if anything written to it was lost.
 void flush_standard_output();
