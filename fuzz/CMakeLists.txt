@@ -26,7 +26,8 @@ if(MRS_BUILD_FUZZ)
   # `cmake --build --preset fuzz --target mrs_fuzz_targets` builds the fuzzers and only what they need.
   add_custom_target(mrs_fuzz_targets)
   # The libraries must be instrumented for coverage too.
-  foreach(lib IN ITEMS mrs_core mrs_graph mrs_proofs mrs_embedding mrs_decision mrs_planning mrs_clustering mrs_controller)
+  foreach(lib IN ITEMS mrs_core mrs_graph mrs_proofs mrs_embedding mrs_decision mrs_planning mrs_clustering mrs_controller
+                   mrs_render mrs_campaign)
     if(TARGET ${lib})
       target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
     endif()

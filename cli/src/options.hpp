@@ -54,7 +54,7 @@ inline CLI::Validator real_in(double lo, double hi, bool exclude_lo = false) {
   return CLI::Validator(
       [lo, hi, exclude_lo, range](std::string& text) -> std::string {
         const std::string expected = fmt::format("expected a number {}, got {}", range, shown(text));
-        if (text.empty() || text.size() > 64) return expected;
+        if (text.empty()) return expected;
         for (const char c : text)
           if (!(std::isdigit(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '+' || c == 'e' || c == 'E'))
             return expected;

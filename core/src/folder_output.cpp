@@ -72,6 +72,12 @@ void FolderOutput::publish(const std::string& last) {
     for (const auto& entry : fs::directory_iterator(temporary_, error)) entries.push_back(entry.path());
     if (error) fail("cannot list the temporary folder", error);
     std::stable_partition(entries.begin(), entries.end(), [&](const fs::path& p) { return p.filename() != last; });
+    // Everything that could refuse a rename is checked before the first one, so that a refusal moves nothing.
+    for (const fs::path& from : entries) {
+      const fs::path to = fs::path(target_) / from.filename();
+      if (fs::is_directory(to, error) && !fs::is_directory(from, error))
+        throw InputError(target_, "", "cannot replace the folder " + from.filename().string() + " in it by a file");
+    }
     for (const fs::path& from : entries) {
       const fs::path to = fs::path(target_) / from.filename();
       if (fs::is_directory(from) && fs::is_directory(to)) fs::remove_all(to, error);

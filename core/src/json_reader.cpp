@@ -123,6 +123,9 @@ private:
 nlohmann::json parse_json(std::string_view text, const std::string& source) {
   // A UTF-8 byte order mark is accepted, as in the CSV reader.
   if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
+  // One mark at most: nlohmann's parser would skip a second one silently.
+  if (text.substr(0, 3) == "\xEF\xBB\xBF")
+    throw InputError(source, "line 1, column 1", "expected at most one byte order mark, found a second one");
   try {
     DuplicateKeyCheck check(source);
     nlohmann::json::sax_parse(text.begin(), text.end(), &check);

@@ -81,6 +81,8 @@ Readings read_readings_csv(std::string_view text, const std::string& source) {
   out.source = source;
   // A UTF-8 byte order mark (spreadsheets write one) is accepted, as in the JSON readers.
   if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
+  if (text.substr(0, 3) == "\xEF\xBB\xBF")
+    throw InputError(source, "line 1, column 1", "expected at most one byte order mark, found a second one");
   std::size_t line_number = 0;
   std::size_t position = 0;
   bool have_header = false;

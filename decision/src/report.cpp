@@ -7,18 +7,22 @@
 
 namespace mrs::decision {
 
+void add_period(RunTotals& t, const PeriodReport& p, const DecisionConfig& config) {
+  if (t.decisions.size() != config.events.size()) t.decisions.assign(config.events.size(), 0);
+  t.readings += p.readings;
+  t.stored += p.stored;
+  t.bits += p.bits;
+  ++t.decisions[p.decision.event];
+  if (t.last_decision && p.decision.event != *t.last_decision) ++t.period_only_reconfigurations;
+  t.last_decision = p.decision.event;
+  t.event_driven_reconfigurations += p.event_driven_reconfigurations + (p.event_driven_corrected ? 1 : 0);
+  t.event_driven_corrections += p.event_driven_corrected ? 1 : 0;
+}
+
 RunTotals totals(const std::vector<PeriodReport>& reports, const DecisionConfig& config) {
   RunTotals t;
   t.decisions.assign(config.events.size(), 0);
-  for (const auto& p : reports) {
-    t.readings += p.readings;
-    t.stored += p.stored;
-    t.bits += p.bits;
-    ++t.decisions[p.decision.event];
-    if (&p != &reports.front() && p.decision.event != (&p - 1)->decision.event) ++t.period_only_reconfigurations;
-    t.event_driven_reconfigurations += p.event_driven_reconfigurations + (p.event_driven_corrected ? 1 : 0);
-    t.event_driven_corrections += p.event_driven_corrected ? 1 : 0;
-  }
+  for (const auto& p : reports) add_period(t, p, config);
   return t;
 }
 
@@ -83,25 +87,28 @@ nlohmann::json totals_json(const RunTotals& t, const DecisionConfig& config) {
                                 {"event_driven_corrections", t.event_driven_corrections}}}};
 }
 
-std::string periods_table(const std::vector<PeriodReport>& reports, const DecisionConfig& config) {
-  std::string out = fmt::format("{:>6} {:>6} {:>6} {:>9} {:>9} {:>9} {:>9} {:>9}  {:<10} {:<10} {:>8}  {}\n", "period",
-                                "slots", "stored", "raw", "thesis", "lec", "deadband", "pmc_mr", "decision",
-                                "from raw", "ev.recfg", "strengths G");
-  for (const auto& p : reports) {
-    std::string strengths;
-    for (std::size_t i = 0; i < config.events.size(); ++i)
-      strengths += fmt::format("{}{} {:.4f}", i ? ", " : "", config.events[i].morphology, p.decision.strengths[i]);
-    const std::string event_driven =
-        fmt::format("{}{}", p.event_driven_reconfigurations, p.event_driven_corrected ? "+c" : "");
-    out += fmt::format("{:>6} {:>6} {:>6} {:>9} {:>9} {:>9} {:>9} {:>9}  {:<10} {:<10} {:>8}  {}\n", p.index,
-                       p.readings, p.stored, p.bits.raw, p.bits.thesis, p.bits.lec, p.bits.deadband, p.bits.pmc_mr,
-                       config.events[p.decision.event].morphology, config.events[p.raw_decision.event].morphology,
-                       event_driven, strengths);
-  }
-  const RunTotals t = totals(reports, config);
+std::string periods_table_header() {
+  return fmt::format("{:>6} {:>6} {:>6} {:>9} {:>9} {:>9} {:>9} {:>9}  {:<10} {:<10} {:>8}  {}\n", "period", "slots",
+                     "stored", "raw", "thesis", "lec", "deadband", "pmc_mr", "decision", "from raw", "ev.recfg",
+                     "strengths G");
+}
+
+std::string periods_table_row(const PeriodReport& p, const DecisionConfig& config) {
+  std::string strengths;
+  for (std::size_t i = 0; i < config.events.size(); ++i)
+    strengths += fmt::format("{}{} {:.4f}", i ? ", " : "", config.events[i].morphology, p.decision.strengths[i]);
+  const std::string event_driven = fmt::format("{}{}", p.event_driven_reconfigurations, p.event_driven_corrected ? "+c" : "");
+  return fmt::format("{:>6} {:>6} {:>6} {:>9} {:>9} {:>9} {:>9} {:>9}  {:<10} {:<10} {:>8}  {}\n", p.index, p.readings,
+                     p.stored, p.bits.raw, p.bits.thesis, p.bits.lec, p.bits.deadband, p.bits.pmc_mr,
+                     config.events[p.decision.event].morphology, config.events[p.raw_decision.event].morphology,
+                     event_driven, strengths);
+}
+
+std::string periods_table_footer(const RunTotals& t, const DecisionConfig& config) {
+  std::string out;
   std::string decisions;
   for (std::size_t i = 0; i < config.events.size(); ++i)
-    decisions += fmt::format("{}{} {}", i ? ", " : "", config.events[i].morphology, t.decisions[i]);
+    decisions += fmt::format("{}{} {}", i ? ", " : "", config.events[i].morphology, i < t.decisions.size() ? t.decisions[i] : 0);
   out += fmt::format("{:>6} {:>6} {:>6} {:>9} {:>9} {:>9} {:>9} {:>9}  periods won: {}\n", "total", t.readings,
                      t.stored, t.bits.raw, t.bits.thesis, t.bits.lec, t.bits.deadband, t.bits.pmc_mr, decisions);
   out += fmt::format("reconfigurations: period-only mode {}, event-driven mode {} ({} of them Algorithm 3's "
@@ -114,6 +121,12 @@ std::string periods_table(const std::vector<PeriodReport>& reports, const Decisi
   out += fmt::format("bits kept (% of raw): thesis {:.1f} %, LEC {:.1f} %, deadband {:.1f} %, PMC-MR {:.1f} %\n",
                      share(t.bits.thesis), share(t.bits.lec), share(t.bits.deadband), share(t.bits.pmc_mr));
   return out;
+}
+
+std::string periods_table(const std::vector<PeriodReport>& reports, const DecisionConfig& config) {
+  std::string out = periods_table_header();
+  for (const auto& p : reports) out += periods_table_row(p, config);
+  return out + periods_table_footer(totals(reports, config), config);
 }
 
 }  // namespace mrs::decision

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fmt/format.h>
+#include <memory>
 #include <numbers>
 #include <random>
 
@@ -62,21 +63,39 @@ double round_to(double x, double step) { return std::nearbyint(x / step) * step;
 
 }  // namespace
 
-Readings generate_sensing_stream(const GeneratorParams& params) {
-  Random random(params.seed);
-  Readings out;
-  out.source = fmt::format("<generated, seed {}>", params.seed);
-  out.detectors = {"temperature", "salinity", "humidity"};
-  out.values.reserve(params.slots * 3);
-
+struct SensingGenerator::State {
+  explicit State(std::uint64_t seed) : random(seed) {
+    next_switch = 150 + static_cast<std::size_t>(random.uniform() * 250);
+    phase = random.uniform() * 2 * std::numbers::pi;
+  }
+  Random random;
   std::size_t environment = 0;  // the robot starts on flat land
-  std::size_t next_switch = 150 + static_cast<std::size_t>(random.uniform() * 250);
+  std::size_t next_switch = 0;
   Environment level = kEnvironments[0];
   double temperature_noise = 0;  // AR(1) deviations around the levels
   double humidity_noise = 0;
   double salinity_noise = 0;
-  const double phase = random.uniform() * 2 * std::numbers::pi;
-  for (std::size_t t = 0; t < params.slots; ++t) {
+  double phase = 0;
+  std::size_t t = 0;
+};
+
+SensingGenerator::SensingGenerator(std::uint64_t seed) : state_(std::make_unique<State>(seed)) {}
+SensingGenerator::~SensingGenerator() = default;
+SensingGenerator::SensingGenerator(SensingGenerator&&) noexcept = default;
+SensingGenerator& SensingGenerator::operator=(SensingGenerator&&) noexcept = default;
+
+void SensingGenerator::next(std::size_t slots, std::vector<double>& out) {
+  State& g = *state_;
+  auto& random = g.random;
+  auto& environment = g.environment;
+  auto& next_switch = g.next_switch;
+  auto& level = g.level;
+  auto& temperature_noise = g.temperature_noise;
+  auto& humidity_noise = g.humidity_noise;
+  auto& salinity_noise = g.salinity_noise;
+  const double phase = g.phase;
+  for (std::size_t end = g.t + slots; g.t < end; ++g.t) {
+    const std::size_t t = g.t;
     if (t == next_switch) {
       // Land leads to water or a tunnel; water and tunnels lead back to land, or (rarely) to each other.
       const double u = random.uniform();
@@ -95,10 +114,19 @@ Readings generate_sensing_stream(const GeneratorParams& params) {
     // Half-hourly slots: one day is 48 slots; the afternoon is warm and dry.
     const double daily = 1.0 * std::sin(2 * std::numbers::pi * static_cast<double>(t) / 48 + phase);
     const double warm = daily + temperature_noise;
-    out.values.push_back(round_to(level.temperature + warm, 0.1));
-    out.values.push_back(round_to(level.salinity + salinity_noise, 0.001));
-    out.values.push_back(round_to(level.humidity - 1.4 * warm + humidity_noise, 0.1));
+    out.push_back(round_to(level.temperature + warm, 0.1));
+    out.push_back(round_to(level.salinity + salinity_noise, 0.001));
+    out.push_back(round_to(level.humidity - 1.4 * warm + humidity_noise, 0.1));
   }
+}
+
+Readings generate_sensing_stream(const GeneratorParams& params) {
+  Readings out;
+  out.source = fmt::format("<generated, seed {}>", params.seed);
+  out.detectors = {"temperature", "salinity", "humidity"};
+  out.values.reserve(params.slots * 3);
+  SensingGenerator generator(params.seed);
+  generator.next(params.slots, out.values);
   return out;
 }
 

@@ -2,7 +2,7 @@
 // The CLI-level fuzz target (issue 14): each input becomes one run of the `mrs` tool, a subcommand with random flags
 // and values, and an input file (and standard input) made of the input's remaining bytes. The tool runs in a
 // scratch folder with valid designs, a plan and readings beside the fuzzed file. A run must end by itself within
-// the time limit with exit code 0 to 4, write nothing outside the scratch folder, and never die of a signal; any
+// the time limit with exit code 0 to 3 (4 is a bug), write nothing outside the scratch folder, and never die of a signal; any
 // other outcome aborts, which libFuzzer (or the replay test) reports as a finding.
 //
 // The tool is the built `mrs` (MRS_TOOL at build time; the environment variable MRS_FUZZ_TOOL overrides it, e.g.
@@ -10,10 +10,13 @@
 // search gets a time limit, so that a slow but correct run is never mistaken for a hang.
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
+#include <cctype>
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
@@ -35,18 +38,19 @@ const char* tool() {
   return override_path != nullptr && *override_path != '\0' ? override_path : MRS_TOOL;
 }
 
-// Runs the tool with `args` in `folder`, standard input from `input`, output discarded. Returns the wait status,
-// or -1 after killing a run that exceeded the time limit.
-int run(const fs::path& folder, const std::vector<std::string>& args, const fs::path& input) {
+// Runs the tool with `args` in `folder`, standard input from `input`, output discarded (or written to `output`).
+// Returns the wait status, or -1 after killing a run that exceeded the time limit.
+int run(const fs::path& folder, const std::vector<std::string>& args, const fs::path& input,
+        const fs::path& output = "/dev/null") {
   const pid_t child = ::fork();
   if (child == 0) {
     if (::chdir(folder.c_str()) != 0) ::_exit(120);
     const int in = ::open(input.c_str(), O_RDONLY);
-    const int null = ::open("/dev/null", O_WRONLY);
+    const int null = ::open(output.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
     if (in < 0 || null < 0) ::_exit(121);
     ::dup2(in, 0);
     ::dup2(null, 1);
-    ::dup2(null, 2);
+    if (output == "/dev/null") ::dup2(null, 2);
     std::vector<char*> argv;
     argv.push_back(const_cast<char*>(tool()));
     for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
@@ -85,6 +89,10 @@ const fs::path& scratch() {
     make({"generate", "polycube-tree", "--modules", "12", "--seed", "2", "-o", "tree.json"});
     make({"plan", "chair.json", "table.json", "--place", "overlap", "-o", "plan.json"});
     std::ofstream(f / "readings.csv") << "temperature,humidity,salinity\n20,33,34.5\n25,40,34.9\n17,28,34.2\n";
+    std::ofstream(f / "campaign.json") << R"({"format": "mrs-campaign-1", "name": "fuzz", "kind": "decide",
+                                            "grid": {"seed": [1, 2], "periods": [1]}})";
+    make({"sweep", "campaign.json", "--jobs", "1", "-o", "results.jsonl"});
+    ::mkfifo((f / "fifo").c_str(), 0600);  // a reader or writer must give up on it, not hang
     return f;
   }();
   return folder;
@@ -92,17 +100,51 @@ const fs::path& scratch() {
 
 // What a byte can stand for. Values are chosen to reach the validators' edges without asking for huge work.
 // (No `mission`: a whole mission under the sanitizers can take longer than the hang limit without hanging.)
-const std::array<const char*, 12> kCommands{"generate", "show", "render", "embed", "plan", "cluster", "decide",
-                                            "scenario", "render", "show", "embed", "plan"};
-const std::array<const char*, 34> kTokens{
+const std::array<const char*, 13> kCommands{"generate", "show", "render", "embed", "plan", "cluster", "decide",
+                                            "scenario", "sweep", "render", "show", "embed", "plan"};
+const std::array<const char*, 40> kTokens{
     "--json", "--dot", "--modules", "--seed", "-o", "--energy", "--plan", "--n", "--N", "--T", "--I", "--actions",
     "--algorithm", "--ts", "--time-limit", "--planner", "--place", "--assignment", "--config", "--epsilon",
     "--size", "--max-frames", "--animate", "--periods", "--packet-cost", "--ompl-planner", "-", "fuzz.json",
-    "chair.json", "table.json", "tree.json", "plan.json", "readings.csv", "out.json"};
+    "chair.json", "table.json", "tree.json", "plan.json", "readings.csv", "out.json", "campaign.json",
+    "results.jsonl", "--report", "--resume", "report-folder", "fifo"};
 const std::array<const char*, 31> kValues{
     "0", "1", "-1", "2", "10", "12", "30", "100", "4294967297", "18446744073709551616", "99999999999999999999",
     "1e20", "1e400", "nan", "inf", "-inf", "0.5", "1e-300", "0x10", "", " ", "auto", "exact", "set", "greedy", "astar",
     "ompl", "complete", "chair", "polycube", "sensing"};
+
+// Every flag of every driven subcommand, read from the tool's own --help (issue 26: the fuzzer drew a fixed list
+// and missed the flags added since), so that a new flag is fuzzed the day it is added.
+const std::vector<std::string>& discovered_flags() {
+  static const std::vector<std::string> flags = [] {
+    std::vector<std::string> out;
+    const fs::path& folder = scratch();
+    const fs::path help = folder / "help.txt";
+    for (const char* command : kCommands) {
+      std::vector<std::string> args{command};
+      if (args[0] == "scenario") args.emplace_back("sensing");
+      args.emplace_back("--help");
+      if (run(folder, args, folder / "empty", help) != 0) continue;
+      std::ifstream in(help);
+      for (std::string word; in >> word;) {
+        // "-o,--output", "--max-frames", "--seed": split at commas, keep what looks like a flag.
+        for (std::size_t start = 0; start <= word.size();) {
+          const std::size_t comma = std::min(word.find(',', start), word.size());
+          std::string flag = word.substr(start, comma - start);
+          start = comma + 1;
+          while (!flag.empty() && (flag.back() == ':' || flag.back() == ']' || flag.back() == ')')) flag.pop_back();
+          const bool looks = flag.size() >= 2 && flag[0] == '-' && flag != "--" &&
+                             flag.find_first_not_of("-abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789") ==
+                                 std::string::npos &&
+                             std::isalpha(static_cast<unsigned char>(flag.back())) != 0;
+          if (looks && std::find(out.begin(), out.end(), flag) == out.end()) out.push_back(flag);
+        }
+      }
+    }
+    return out;
+  }();
+  return flags;
+}
 
 }  // namespace
 
@@ -115,7 +157,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::size_t count = next() % 8;
   for (std::size_t k = 0; k < count; ++k) {
     const std::uint8_t pick = next();
-    if (pick < 160) args.emplace_back(kTokens[pick % kTokens.size()]);
+    const auto& flags = discovered_flags();
+    if (pick < 96) args.emplace_back(kTokens[pick % kTokens.size()]);
+    else if (pick < 176 && !flags.empty()) args.emplace_back(flags[next() % flags.size()]);
     else args.emplace_back(kValues[pick % kValues.size()]);
   }
   // Every search gets a short limit, so that only a hang can exceed the run's time limit.
@@ -135,7 +179,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     std::fprintf(stderr, "fuzz_cli: mrs%s did not finish within %d s\n", line.c_str(), kTimeLimitSeconds);
     std::abort();
   }
-  if (WIFSIGNALED(status) || !WIFEXITED(status) || WEXITSTATUS(status) > 4) {
+  // Exit code 4 is the tool's own report of a bug (issue 26: every user-caused error is 2).
+  if (WIFSIGNALED(status) || !WIFEXITED(status) || WEXITSTATUS(status) >= 4) {
     std::fprintf(stderr, "fuzz_cli: mrs%s ended with status %d\n", line.c_str(), status);
     std::abort();
   }

@@ -19,6 +19,8 @@ ModuleLabel label_from_json(const JsonCursor& cursor) {
     return ModuleLabel(std::move(text));
   }
   if (v.is_number_unsigned()) return ModuleLabel(v.get<std::uint64_t>());
+  // -0 is the number 0, as -0.0 is below.
+  if (v.is_number_integer() && v.get<std::int64_t>() == 0) return ModuleLabel(std::uint64_t{0});
   if (v.is_number_integer()) cursor.fail("expected a non-negative integer or a string as module id, found a negative number");
   if (v.is_number_float()) {
     const double d = v.get<double>();
@@ -30,7 +32,10 @@ ModuleLabel label_from_json(const JsonCursor& cursor) {
 
 Cell cell_from_json(const JsonCursor& cursor) {
   cursor.expect_array(3);
-  constexpr std::int64_t kLimit = 1 << 28;  // far beyond any robot, and safe from overflow in cell arithmetic
+  // ±2^20 per axis: far beyond any robot (10^6 modules in a line), safe from overflow in cell arithmetic, and
+  // small enough that two designs at opposite corners are a bounded amount of work (issue 26: 2^28 apart, mrs
+  // plan ran out of memory).
+  constexpr std::int64_t kLimit = std::int64_t{1} << 20;
   return Cell{static_cast<int>(cursor.at(std::size_t{0}).as_integer(-kLimit, kLimit)),
               static_cast<int>(cursor.at(std::size_t{1}).as_integer(-kLimit, kLimit)),
               static_cast<int>(cursor.at(std::size_t{2}).as_integer(-kLimit, kLimit))};

@@ -369,20 +369,25 @@ std::string render_svg(const Design& design, const RenderOptions& options) {
   return out;
 }
 
+std::vector<std::size_t> sampled_frames(std::size_t count, std::size_t max_frames) {
+  std::vector<std::size_t> shown;
+  const std::size_t limit = std::max<std::size_t>(max_frames, 2);
+  if (count <= limit) {
+    for (std::size_t i = 0; i < count; ++i) shown.push_back(i);
+  } else {
+    for (std::size_t k = 0; k < limit; ++k) {
+      shown.push_back(static_cast<std::size_t>(std::llround(static_cast<double>(k) * static_cast<double>(count - 1) /
+                                                            static_cast<double>(limit - 1))));
+    }
+  }
+  return shown;
+}
+
 std::string render_frames_svg(const std::vector<Design>& frames, const FramesOptions& options) {
   MRS_ASSERT(!frames.empty(), "render_frames_svg needs at least one frame");
   for (const auto& frame : frames) MRS_ASSERT(frame.has_cells(), "every frame must be a lattice configuration");
   // Which frames to show: all, or an even sample keeping the first and the last.
-  std::vector<std::size_t> shown;
-  const std::size_t limit = std::max<std::size_t>(options.max_frames, 2);
-  if (frames.size() <= limit) {
-    for (std::size_t i = 0; i < frames.size(); ++i) shown.push_back(i);
-  } else {
-    for (std::size_t k = 0; k < limit; ++k) {
-      shown.push_back(static_cast<std::size_t>(std::llround(static_cast<double>(k) * static_cast<double>(frames.size() - 1) /
-                                                            static_cast<double>(limit - 1))));
-    }
-  }
+  const std::vector<std::size_t> shown = sampled_frames(frames.size(), options.max_frames);
   // Moved modules: those whose cell differs from the previous shown frame (matched by label); ghosts: the cells
   // they left that are empty now.
   std::vector<std::unordered_set<ModuleId>> moved(shown.size());
@@ -452,7 +457,8 @@ std::string render_frames_svg(const std::vector<Design>& frames, const FramesOpt
           num(from, 4), num(to, 4), num(total, 2));
     }
     out += fmt::format("<text x=\"{}\" y=\"{}\" font-size=\"{}\">step {}</text>\n", num(view.left, 1),
-                       num(view.top - font * 0.5, 1), num(font, 1), shown[k]);
+                       num(view.top - font * 0.5, 1), num(font, 1),
+                       shown[k] < options.steps.size() ? options.steps[shown[k]] : shown[k]);
     out += cube_faces(*all[k], colours, moved[k], ghosts[k]);
     out += "</g>\n";
   }

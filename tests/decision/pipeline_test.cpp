@@ -312,6 +312,34 @@ TEST(Generator, SameSeedSameStreamOtherSeedOtherStream) {
   EXPECT_NE(generate_sensing_stream({42, 500}).values, generate_sensing_stream({43, 500}).values);
 }
 
+// Issue 26: `scenario sensing` streams the generator period by period; chunks must give the whole stream's values.
+TEST(Generator, ChunksOfTheStreamingGeneratorGiveTheWholeStream) {
+  const Readings whole = generate_sensing_stream({42, 1234});
+  SensingGenerator generator(42);
+  std::vector<double> rows;
+  for (const std::size_t chunk : {1, 99, 100, 500, 534}) generator.next(chunk, rows);
+  EXPECT_EQ(rows, whole.values);
+}
+
+// Issue 26: totals added one period at a time equal totals() over the held reports.
+TEST(Totals, AddedOnePeriodAtATimeEqualTheTotalsOfTheRun) {
+  const DecisionConfig c = thesis_config(0.5);
+  const auto reports = run_pipeline(generate_sensing_stream({3, 2500}), c);
+  RunTotals running;
+  for (const auto& p : reports) add_period(running, p, c);
+  const RunTotals whole = totals(reports, c);
+  EXPECT_EQ(running.readings, whole.readings);
+  EXPECT_EQ(running.stored, whole.stored);
+  EXPECT_EQ(running.decisions, whole.decisions);
+  EXPECT_EQ(running.period_only_reconfigurations, whole.period_only_reconfigurations);
+  EXPECT_EQ(running.event_driven_reconfigurations, whole.event_driven_reconfigurations);
+  EXPECT_EQ(periods_table(reports, c), [&] {
+    std::string out = periods_table_header();
+    for (const auto& p : reports) out += periods_table_row(p, c);
+    return out + periods_table_footer(running, c);
+  }());
+}
+
 TEST(Generator, SlotToSlotChangesResembleTheIntelMotesAndArgoProfiles) {
   // Targets measured on the extracts (intel-lab: lag-1 change sd 0.99 °C and 1.6 %RH, 78 % / 65 % of changes
   // within 0.5; argo: lag-1 salinity change sd 0.010–0.018 PSU). Checked on a long stream within loose factors.

@@ -78,7 +78,7 @@ cl::ModuleState read_state(const mrs::graph::Design& design, const ClusterOption
   if (!o.plan.empty()) {
 #if defined(MRS_HAVE_PLANNING)
     const auto start = mrs::graph::Configuration::from_design(design, o.config);
-    const auto plan = mrs::cli::read_checked_plan(o.plan, start);
+    const auto plan = mrs::cli::read_checked_plan(o.plan, start, o.config);
     for (std::size_t i = 0; i < plan.actions.size() && i < state.actions.size(); ++i) {
       state.actions[i] = static_cast<std::uint32_t>(plan.actions[i]);
     }

@@ -46,6 +46,10 @@ const mrs::cli::CommandRegistrar kDecide{"decide", 40, [](CLI::App& app) {
   sub->footer("Exit codes: 0 success, 2 bad input (the message names the file, line and column or JSON path).");
   return mrs::cli::Handler{[options] {
     dc::DecisionConfig config;
+    // Said before either is read: reading the config from standard input first left nothing for the readings,
+    // which then failed with a JSON message about the wrong file.
+    if (options->config == "-" && options->readings == "-")
+      throw mrs::InputError("<stdin>", "", "standard input can be read only once; give a file for the other input");
     if (!options->config.empty()) {
       if (options->epsilon)
         throw mrs::InputError(options->config, "--epsilon", "give epsilon in the config file, not with --epsilon");

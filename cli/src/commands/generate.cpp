@@ -7,6 +7,7 @@
 #include "mrs/graph/catalogue.hpp"
 #include "mrs/graph/io.hpp"
 #include "options.hpp"
+#include "mrs/core/error.hpp"
 #include "registry.hpp"
 
 namespace {
@@ -32,9 +33,11 @@ const mrs::cli::CommandRegistrar kGenerate{"generate", 10, [](CLI::App& app) {
   sub->add_option("kind", options->kind, "Morphology or generator kind (see below)")->required();
   sub->add_option("--modules,-n", options->modules, "Exact number of modules")->required()->check(mrs::cli::integer_in(1, 10'000'000));
   sub->add_option("--seed", options->seed, "Seed of the seeded kinds")->capture_default_str()->check(mrs::cli::integer_in(0, mrs::cli::kMaxSeed));
-  sub->add_option("-o,--output", options->output, "Output file (default: standard output)");
+  auto* output = sub->add_option("-o,--output", options->output, "Output file (default: standard output)");
   sub->footer(kinds_help());
-  return mrs::cli::Handler{[options] {
+  return mrs::cli::Handler{[options, output] {
+    if (output->count() > 0 && options->output.empty())
+      throw mrs::InputError("generate", "-o", "expected an output file name, found an empty one");
     const auto design = mrs::graph::make_design(options->kind, options->modules, options->seed);
     mrs::graph::write_design(design, options->output);
     return 0;

@@ -46,6 +46,28 @@ mrs::graph::Configuration load(const std::string& path) {
   return c;
 }
 
+// The most moves a plan of this tool may need: a goal whose lower bound is above it is refused before any planner
+// allocates (issue 26: two 2-module designs 2^28 cells apart grew to 1.36 GB and ran out of memory). A plan of
+// 10^6 moves is about 40 MB in memory and 170 MB as JSON.
+constexpr std::size_t kMaxPlanMoves = 1'000'000;
+
+// A lower bound of any plan's moves with the goal where it is, in O(n): each start module must at least reach the
+// goal's bounding box, and move_distance to the nearest cell of the box is at most its distance to any goal cell.
+std::size_t bounding_box_bound(const mrs::graph::Configuration& start, const mrs::graph::Configuration& goal) {
+  if (goal.module_count() == 0) return 0;
+  mrs::graph::Cell lo = goal.cells().front(), hi = lo;
+  for (const mrs::graph::Cell c : goal.cells()) {
+    lo = {std::min(lo.x, c.x), std::min(lo.y, c.y), std::min(lo.z, c.z)};
+    hi = {std::max(hi.x, c.x), std::max(hi.y, c.y), std::max(hi.z, c.z)};
+  }
+  std::size_t bound = 0;
+  for (const mrs::graph::Cell c : start.cells()) {
+    const mrs::graph::Cell nearest{std::clamp(c.x, lo.x, hi.x), std::clamp(c.y, lo.y, hi.y), std::clamp(c.z, lo.z, hi.z)};
+    bound += static_cast<std::size_t>(planning::move_distance(c, nearest));
+  }
+  return bound;
+}
+
 const mrs::cli::CommandRegistrar kPlan{"plan", 50, [](CLI::App& app) {
   auto o = std::make_shared<PlanOptions>();
   auto* sub = app.add_subcommand("plan", "Plan a checked reconfiguration FROM -> TO by sliding-cube moves");
@@ -70,8 +92,10 @@ const mrs::cli::CommandRegistrar kPlan{"plan", 50, [](CLI::App& app) {
   sub->add_option("--seed", o->seed, "tie breaking of the greedy planner; with --planner ompl, OMPL's RNG seed")->check(mrs::cli::integer_in(0, mrs::cli::kMaxSeed));
   sub->add_option("--time-limit", o->time_limit, "seconds (0: none; ompl defaults to 10)")->check(mrs::cli::real_in(0, 1e9));
   sub->add_flag("--json", o->json, "Machine-readable output: the plan JSON of SPEC §5 plus ratio, planner, seconds");
-  sub->add_option("-o,--output", o->output, "also write the plan JSON to this file");
-  return mrs::cli::Handler{[o] {
+  auto* output = sub->add_option("-o,--output", o->output, "also write the plan JSON to this file");
+  return mrs::cli::Handler{[o, output] {
+    if (output->count() > 0 && o->output.empty())
+      throw mrs::InputError("plan", "-o", "expected an output file name, found an empty one");
     // An unknown OMPL planner is an input error whatever --planner says (never silently another planner).
     const auto& names = planning::ompl_planner_names();
     if (std::find(names.begin(), names.end(), o->ompl_planner) == names.end()) {
@@ -86,6 +110,17 @@ const mrs::cli::CommandRegistrar kPlan{"plan", 50, [](CLI::App& app) {
     if (start.module_count() != goal.module_count()) {
       throw mrs::InputError(o->to, "", fmt::format("expected {} modules like {}, found {}", start.module_count(),
                                                    o->from, goal.module_count()));
+    }
+    // With the goal as given, far-apart inputs are refused by their bound before planning (overlap and best
+    // translate the goal onto the start, which brings the bound down to the shapes' difference).
+    if (o->place == "as-given") {
+      if (const std::size_t bound = bounding_box_bound(start, goal); bound > kMaxPlanMoves) {
+        throw mrs::InputError(o->to, "modules",
+                              fmt::format("the goal is far from the start: every plan needs at least {} moves (each "
+                                          "module's distance to the goal's bounding box), more than the {} this tool "
+                                          "plans; move the goal nearer, or use --place overlap",
+                                          bound, kMaxPlanMoves));
+      }
     }
     planning::PlanParams params;
     params.placement = *planning::placement_from_string(o->place);

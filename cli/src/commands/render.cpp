@@ -4,6 +4,7 @@
 // highlighted. FILE `-` reads standard input; OUT is written atomically.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <memory>
 #include <string>
 #include <unordered_map>
@@ -23,6 +24,9 @@
 #endif
 
 namespace {
+
+// The most module pictures (frames × modules) one strip holds: 4·10^6, about 240 MB of frames and as much SVG.
+constexpr std::size_t kMaxModulePictures = 4'000'000;
 
 struct RenderCommandOptions {
   std::string file;
@@ -71,16 +75,37 @@ const mrs::cli::CommandRegistrar kRender{"render", 25, [](CLI::App& app) {
       if (options->file == "-" && options->plan == "-") {
         throw mrs::InputError("<stdin>", "", "standard input can be read only once; give a file for the other input");
       }
+      // Each frame held is a copy of the design (about 60 bytes a module): frames × modules is bounded before the
+      // plan is read, so that --max-frames 100000 on 4000 modules (24 GB) is refused rather than tried.
+      const std::size_t frames_held = std::min<std::size_t>(options->max_frames, 100'000);
+      if (frames_held * std::max<std::size_t>(design.module_count(), 1) > kMaxModulePictures) {
+        throw mrs::InputError("render", "--max-frames",
+                              fmt::format("{} frames of {} modules are more than {} module pictures; choose "
+                                          "--max-frames {} or fewer",
+                                          frames_held, design.module_count(), kMaxModulePictures,
+                                          std::max<std::size_t>(2, kMaxModulePictures / std::max<std::size_t>(design.module_count(), 1))));
+      }
       const auto start = mrs::graph::Configuration::from_design(design, options->file);
-      const auto plan = mrs::cli::read_checked_plan(options->plan, start);
+      const auto plan = mrs::cli::read_checked_plan(options->plan, start, options->file);
+      // Only the frames the strip shows are built, replaying the moves on one list of modules (issue 26: building
+      // every frame first took 1.23 GB for a 2448-move plan even with --max-frames 2).
+      const std::vector<std::size_t> shown = mrs::render::sampled_frames(plan.moves.size() + 1, options->max_frames);
       std::vector<mrs::graph::Design> frames;
-      for (const auto& frame : mrs::planning::frames(start, plan)) frames.push_back(frame.design());
+      frames.reserve(shown.size());
+      std::vector<mrs::graph::Module> modules(start.design().modules().begin(), start.design().modules().end());
+      std::size_t applied = 0;
+      for (const std::size_t k : shown) {
+        for (; applied < k; ++applied) modules[plan.moves[applied].module.index()].cell = plan.moves[applied].to;
+        frames.push_back(k == 0 ? start.design()
+                                : mrs::graph::Design::with_face_links(start.design().name() + "-" + std::to_string(k), modules));
+      }
       mrs::render::FramesOptions strip;
       strip.frame = render;
       if (strip.frame.title.empty()) {
         strip.frame.title = fmt::format("{} — plan of {} moves", design.name(), plan.moves.size());
       }
       strip.max_frames = options->max_frames;
+      strip.steps = shown;
       strip.animate = options->animate;
       svg = mrs::render::render_frames_svg(frames, strip);
 #endif

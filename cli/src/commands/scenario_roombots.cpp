@@ -701,8 +701,10 @@ const mrs::cli::ScenarioRegistrar kRoombots{
       mission.add_option("--medium", o->medium, "links (a broadcast to k neighbours is k packets) or broadcast (one)")
           ->capture_default_str()
           ->check(CLI::IsMember({"links", "broadcast"}));
-      mission.add_option("-o,--output", o->output, "Also write the figures (SVG) and roombots.md into this folder");
-      return mrs::cli::Handler{[o] {
+      auto* output = mission.add_option("-o,--output", o->output, "Also write the figures (SVG) and roombots.md into this folder");
+      return mrs::cli::Handler{[o, output] {
+        if (output->count() > 0 && o->output.empty())
+          throw mrs::InputError("scenario roombots", "-o", "expected an output folder name, found an empty one");
         return mrs::cli::run_roombots_scenario(o->modules, o->json, o->output, o->accounting, o->medium);
       }};
     }};

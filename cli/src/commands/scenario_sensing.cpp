@@ -13,8 +13,12 @@
 #include <algorithm>
 #include <iostream>
 #include <memory>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include "mrs/core/error.hpp"
+#include "mrs/decision/pipeline.hpp"
 #include "mrs/decision/report.hpp"
 #include "mrs/decision/scenario.hpp"
 #include "options.hpp"
@@ -32,10 +36,94 @@ struct SensingOptions {
   bool json = false;
 };
 
-const dc::SensingRun& chosen_run(const dc::SensingScenario& s, double epsilon) {
-  for (const auto& run : s.runs)
-    if (run.epsilon == epsilon) return run;
-  throw mrs::InputError("scenario sensing", "--epsilon", "expected one of the thesis' grid: 0.2, 0.5, 0.75, 1");
+// The stream a run reads: the built-in generator one period at a time, or the real extracts (883 slots, held).
+// Each call runs the pipeline at one ε from the start and hands every period's report to `on_period` as it is
+// made, so that a run of 10^6 periods holds one period (issue 26: 6 GB before, everything held).
+class SensingSource {
+public:
+  explicit SensingSource(const SensingOptions& o) : seed_(o.seed), periods_(o.periods) {
+    if (!o.data.empty()) {
+      extracts_ = dc::load_shared_extracts(o.data);
+      data_ = fmt::format("real extracts in {} (Intel lab motes paired index by index with Argo profiles), {} slots",
+                          o.data, extracts_->slots());
+    } else {
+      data_ = fmt::format("built-in generator, seed {}, {} slots", o.seed, o.periods * 100);
+    }
+  }
+  [[nodiscard]] const std::string& data() const { return data_; }
+
+  template <typename OnPeriod>
+  void run(double epsilon, OnPeriod&& on_period) const {
+    dc::SensingPipeline pipeline(dc::thesis_config(epsilon));
+    if (extracts_) {
+      for (const auto& report : dc::run_pipeline(*extracts_, pipeline.config())) on_period(report);
+      return;
+    }
+    dc::SensingGenerator generator(seed_);
+    std::vector<double> rows;
+    constexpr std::size_t kPeriodsPerChunk = 100;  // 10^4 slots, 240 kB of readings at a time
+    for (std::size_t done = 0; done < periods_; done += kPeriodsPerChunk) {
+      rows.clear();
+      generator.next(std::min(kPeriodsPerChunk, periods_ - done) * 100, rows);
+      for (const auto& report : pipeline.push_rows(rows)) on_period(report);
+    }
+    if (auto last = pipeline.finish()) on_period(*last);
+  }
+
+private:
+  std::uint64_t seed_;
+  std::size_t periods_;
+  std::optional<dc::Readings> extracts_;
+  std::string data_;
+};
+
+// `text` (a value dumped by nlohmann with indent 2) indented by `spaces` more after its first line, to sit inside
+// the document that is printed piece by piece exactly as nlohmann would print it whole.
+std::string nested(const nlohmann::json& value, std::size_t spaces) {
+  const std::string text = value.dump(2);
+  std::string out;
+  for (const char c : text) {
+    out += c;
+    if (c == '\n') out.append(spaces, ' ');
+  }
+  return out;
+}
+
+// The JSON document, keys in nlohmann's (sorted) order, periods and decisions streamed.
+void print_json(const SensingSource& source, double epsilon) {
+  const dc::DecisionConfig config = dc::thesis_config(epsilon);
+  nlohmann::json morphologies = nlohmann::json::array();
+  for (const auto& e : config.events) morphologies.push_back(e.morphology);
+  const nlohmann::json detectors = {"temperature", "salinity", "humidity"};
+  std::string out = "{\n  \"data\": " + nlohmann::json(source.data()).dump() + ",\n  \"detectors\": " +
+                    nested(detectors, 2) + ",\n  \"epsilon\": " + nlohmann::json(epsilon).dump() +
+                    ",\n  \"epsilon_grid\": [";
+  fmt::print("{}", out);
+  dc::RunTotals main_totals;
+  for (std::size_t g = 0; g < dc::kThesisEpsilons.size(); ++g) {
+    const double e = dc::kThesisEpsilons[g];
+    const dc::DecisionConfig c = dc::thesis_config(e);
+    fmt::print("{}\n    {{\n      \"decisions\": [", g == 0 ? "" : ",");
+    dc::RunTotals t;
+    bool first = true;
+    source.run(e, [&](const dc::PeriodReport& p) {
+      fmt::print("{}\n        {}", first ? "" : ",", nlohmann::json(c.events[p.decision.event].morphology).dump());
+      first = false;
+      dc::add_period(t, p, c);
+    });
+    fmt::print("{}],\n      \"epsilon\": {},\n      \"totals\": {}\n    }}", first ? "" : "\n      ",
+               nlohmann::json(e).dump(), nested(dc::totals_json(t, c), 6));
+    if (e == epsilon) main_totals = t;
+  }
+  fmt::print("\n  ],\n  \"morphologies\": {},\n  \"period\": {},\n  \"periods\": [", nested(morphologies, 2),
+             config.period);
+  bool first = true;
+  source.run(epsilon, [&](const dc::PeriodReport& p) {
+    fmt::print("{}\n    {}", first ? "" : ",", nested(dc::period_json(p, config), 4));
+    first = false;
+  });
+  fmt::print("{}],\n  \"scenario\": \"sensing\",\n  \"totals\": {}\n}}\n", first ? "" : "\n  ",
+             nested(dc::totals_json(main_totals, config), 2));
 }
 
 const mrs::cli::ScenarioRegistrar kSensing{
@@ -57,44 +145,31 @@ const mrs::cli::ScenarioRegistrar kSensing{
         if (std::find(dc::kThesisEpsilons.begin(), dc::kThesisEpsilons.end(), options->epsilon) ==
             dc::kThesisEpsilons.end())
           throw mrs::InputError("scenario sensing", "--epsilon", "expected one of the thesis' grid: 0.2, 0.5, 0.75, 1");
-        const dc::SensingScenario s = dc::run_sensing_scenario({options->seed, options->periods, options->data});
-        const dc::SensingRun& main = chosen_run(s, options->epsilon);
+        const SensingSource source(*options);
         if (options->json) {
-          nlohmann::json out;
-          out["scenario"] = "sensing";
-          out["data"] = s.data;
-          out["detectors"] = s.readings.detectors;
-          nlohmann::json morphologies = nlohmann::json::array();
-          for (const auto& e : main.config.events) morphologies.push_back(e.morphology);
-          out["morphologies"] = morphologies;
-          out["period"] = main.config.period;
-          out["epsilon"] = main.epsilon;
-          out["periods"] = nlohmann::json::array();
-          for (const auto& p : main.reports) out["periods"].push_back(dc::period_json(p, main.config));
-          out["totals"] = dc::totals_json(dc::totals(main.reports, main.config), main.config);
-          out["epsilon_grid"] = nlohmann::json::array();
-          for (const auto& run : s.runs) {
-            nlohmann::json decisions = nlohmann::json::array();
-            for (const auto& p : run.reports) decisions.push_back(run.config.events[p.decision.event].morphology);
-            out["epsilon_grid"].push_back({{"epsilon", run.epsilon},
-                                           {"totals", dc::totals_json(dc::totals(run.reports, run.config), run.config)},
-                                           {"decisions", decisions}});
-          }
-          std::cout << out.dump(2) << '\n';
+          print_json(source, options->epsilon);
           return 0;
         }
-        fmt::print("sensing mission (thesis ch. 3) on {}\n", s.data);
+        const dc::DecisionConfig config = dc::thesis_config(options->epsilon);
+        fmt::print("sensing mission (thesis ch. 3) on {}\n", source.data());
         std::string names;
-        for (const auto& d : main.config.detectors) names += (names.empty() ? "" : ", ") + d.name;
+        for (const auto& d : config.detectors) names += (names.empty() ? "" : ", ") + d.name;
         fmt::print("detectors {} (§3.6's order); events boat [1,2,1], wheel [1,0,1], snake [0,0,1]; "
                    "Fig. 3.3 score table; period 100 slots\n\n", names);
-        fmt::print("epsilon = {}:\n{}\n", main.epsilon, dc::periods_table(main.reports, main.config));
+        // Three passes over the same seeded stream, each holding one period: the table, the reasons, the grid.
+        fmt::print("epsilon = {}:\n{}", options->epsilon, dc::periods_table_header());
+        dc::RunTotals main_totals;
+        source.run(options->epsilon, [&](const dc::PeriodReport& p) {
+          fmt::print("{}", dc::periods_table_row(p, config));
+          dc::add_period(main_totals, p, config);
+        });
+        fmt::print("{}\n", dc::periods_table_footer(main_totals, config));
         // Why each period decided as it did: per detector the memberships m_k0..m_k3 and the event's expected score;
         // the detector that attains the minimum of Eq. 3.4 limits the winner's strength.
         fmt::print("why (epsilon = {}): memberships m_k0..m_k3 per detector, the winner's expected score s_k in brackets; "
-                   "'limits' marks the detector where G attains its minimum\n", main.epsilon);
-        for (const auto& p : main.reports) {
-          const auto& winner = main.config.events[p.decision.event];
+                   "'limits' marks the detector where G attains its minimum\n", options->epsilon);
+        source.run(options->epsilon, [&](const dc::PeriodReport& p) {
+          const auto& winner = config.events[p.decision.event];
           std::string line;
           std::size_t limiting = 0;
           double least = 2.0;
@@ -111,22 +186,26 @@ const mrs::cli::ScenarioRegistrar kSensing{
           }
           for (std::size_t k = 0; k < p.memberships.size(); ++k) {
             const auto& m = p.memberships[k];
-            line += fmt::format("  {} {:.2f}/{:.2f}/{:.2f}/{:.2f} [{}]{}", main.config.detectors[k].name, m[0], m[1], m[2],
+            line += fmt::format("  {} {:.2f}/{:.2f}/{:.2f}/{:.2f} [{}]{}", config.detectors[k].name, m[0], m[1], m[2],
                                 m[3], winner.scores[k], k == limiting ? " limits" : "");
           }
           fmt::print("  period {} → {} (G = {:.4f}):{}; from every raw reading (Algorithm 3 lines 2–6): {}\n", p.index,
                      winner.morphology, p.decision.strengths[p.decision.event], line,
-                     main.config.events[p.raw_decision.event].morphology);
-        }
+                     config.events[p.raw_decision.event].morphology);
+        });
         fmt::print("\n");
         fmt::print("{:>8} {:>8} {:>8} {:>9} {:>9} {:>9} {:>9}  decisions per period\n", "epsilon", "readings",
                    "stored", "thesis %", "LEC %", "deadband %", "PMC-MR %");
-        for (const auto& run : s.runs) {
-          const auto t = dc::totals(run.reports, run.config);
+        for (const double epsilon : dc::kThesisEpsilons) {
+          const dc::DecisionConfig c = dc::thesis_config(epsilon);
+          dc::RunTotals t;
+          std::string decisions;  // one word a period: 6 MB at 10^6 periods
+          source.run(epsilon, [&](const dc::PeriodReport& p) {
+            decisions += (decisions.empty() ? "" : " ") + c.events[p.decision.event].morphology;
+            dc::add_period(t, p, c);
+          });
           auto share = [&](std::uint64_t bits) { return 100.0 * static_cast<double>(bits) / static_cast<double>(t.bits.raw); };
-          std::string decisions;
-          for (const auto& p : run.reports) decisions += (decisions.empty() ? "" : " ") + run.config.events[p.decision.event].morphology;
-          fmt::print("{:>8} {:>8} {:>8} {:>9.1f} {:>9.1f} {:>9.1f} {:>9.1f}  {}\n", run.epsilon, t.readings, t.stored,
+          fmt::print("{:>8} {:>8} {:>8} {:>9.1f} {:>9.1f} {:>9.1f} {:>9.1f}  {}\n", epsilon, t.readings, t.stored,
                      share(t.bits.thesis), share(t.bits.lec), share(t.bits.deadband), share(t.bits.pmc_mr), decisions);
         }
         return 0;

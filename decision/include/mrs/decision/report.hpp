@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,7 +25,12 @@ struct RunTotals {
   std::uint64_t period_only_reconfigurations = 0;
   std::uint64_t event_driven_reconfigurations = 0;
   std::uint64_t event_driven_corrections = 0;
+  std::optional<std::size_t> last_decision;  ///< the last period's event (for the period-only count)
 };
+
+/// Adds one period to running totals (periods in order): totals() of a run, one period at a time, for runs too
+/// long to hold their reports.
+void add_period(RunTotals& totals, const PeriodReport& report, const DecisionConfig& config);
 
 /// Totals of `reports` (made with `config`).
 [[nodiscard]] RunTotals totals(const std::vector<PeriodReport>& reports, const DecisionConfig& config);
@@ -42,5 +48,10 @@ struct RunTotals {
 /// A fixed-width table: one line per period (slots, stored vectors, bits of every method, decision, strengths)
 /// and a total line.
 [[nodiscard]] std::string periods_table(const std::vector<PeriodReport>& reports, const DecisionConfig& config);
+/// periods_table in three parts, for a run printed one period at a time: the header line, one period's line, and
+/// the total lines and legend.
+[[nodiscard]] std::string periods_table_header();
+[[nodiscard]] std::string periods_table_row(const PeriodReport& report, const DecisionConfig& config);
+[[nodiscard]] std::string periods_table_footer(const RunTotals& totals, const DecisionConfig& config);
 
 }  // namespace mrs::decision

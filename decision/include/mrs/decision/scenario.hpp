@@ -10,6 +10,7 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -40,6 +41,22 @@ struct GeneratorParams {
 /// Fig. 3.3's top edge 34.9, where every reading scores 3, which makes boat (salinity 2, the nearest) win every
 /// period; the generator keeps Argo's variability but centres salinity on Fig. 3.3's bands (34.5–34.9). O(slots).
 [[nodiscard]] Readings generate_sensing_stream(const GeneratorParams& params);
+
+/// The built-in generator as a stream (issue 26: `scenario sensing --periods 10^6` held 10^8 slots): next()
+/// appends the readings of the next `slots` slots (row-major, three values a slot), so that chunks of any sizes
+/// give exactly the values of generate_sensing_stream with the same seed. O(slots) per call, O(1) state.
+class SensingGenerator {
+public:
+  explicit SensingGenerator(std::uint64_t seed);
+  ~SensingGenerator();
+  SensingGenerator(SensingGenerator&&) noexcept;
+  SensingGenerator& operator=(SensingGenerator&&) noexcept;
+  void next(std::size_t slots, std::vector<double>& rows);
+
+private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
 
 /// The real extracts from `data_dir` (the folder described by its README), columns temperature, salinity,
 /// humidity: Intel lab temperature and humidity

@@ -40,7 +40,15 @@ struct FramesOptions {
   std::size_t columns = 0;      ///< frames per row of the strip; 0: up to 6
   bool animate = false;         ///< one SMIL-animated picture (frames shown in turn, looping) instead of a strip
   double seconds_per_frame = 0.6;  ///< for `animate`
+  /// The step each frame shows in its caption (a plan's move count before it); empty: the frame's index. Given
+  /// when the frames are already a sample (sampled_frames) of a longer sequence.
+  std::vector<std::size_t> steps;
 };
+
+/// Which of `count` frames a strip of at most `max_frames` shows: all when they fit, else an even sample that keeps
+/// the first and the last (max_frames below 2 counts as 2). Callers with many frames (a long plan) build only these
+/// and pass them to render_frames_svg, so that memory follows max_frames, not the plan's length. O(max_frames).
+[[nodiscard]] std::vector<std::size_t> sampled_frames(std::size_t count, std::size_t max_frames);
 
 /// A strip of frames, or an animation: frame i highlights the modules whose cell differs from frame i - 1 and
 /// outlines (dashed) the cells they left. All frames share one view, so modules do not jump between frames.
