@@ -12,6 +12,7 @@
 #include <atomic>
 #include <cerrno>
 #include <chrono>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <mutex>
@@ -75,8 +76,8 @@ std::optional<long> lock_holder(int fd) {
     const std::string device = device_inode.substr(0, last);
     const std::size_t colon = device.find(':');
     if (colon == std::string::npos) continue;
-    const unsigned long major = std::stoul(device.substr(0, colon), nullptr, 16);
-    const unsigned long minor = std::stoul(device.substr(colon + 1), nullptr, 16);
+    const unsigned long major = std::strtoul(device.substr(0, colon).c_str(), nullptr, 16);
+    const unsigned long minor = std::strtoul(device.substr(colon + 1).c_str(), nullptr, 16);
     if (major == ::major(st.st_dev) && minor == ::minor(st.st_dev) && pid != ::getpid()) return pid;
   }
   return std::nullopt;

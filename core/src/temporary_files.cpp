@@ -65,7 +65,7 @@ void remove_tree(int parent, const char* name, int depth) {
   ::unlinkat(parent, name, AT_REMOVEDIR);
 }
 
-extern "C" void remove_temporaries_and_reraise(int signal_number) {
+void remove_temporaries_and_reraise(int signal_number) {
   for (Slot& slot : slots)
     if (slot.used.load(std::memory_order_acquire)) remove_tree(AT_FDCWD, slot.path.data(), 8);
   std::signal(signal_number, SIG_DFL);

@@ -150,6 +150,19 @@ TEST(HostileSweep, ASecondWriterIsRefusedNamingTheHolder) {
   EXPECT_TRUE(has(run.err, "second 2")) << run.err;
 }
 
+// Before: a full disk left a torn last line. A file size limit (SIGXFSZ ignored) stands in for the full disk.
+TEST(HostileSweep, AFullDiskLeavesNoTornLastLine) {
+  TempDir dir;
+  const auto campaign = dir.write("c.json", R"({"format": "mrs-campaign-1", "name": "full", "kind": "decide",
+    "grid": {"periods": [1], "seed": {"from": 1, "to": 30}}})");
+  const auto results = dir.file("r.jsonl");
+  const auto run = run_tool("sweep " + campaign + " --jobs 1 -o " + results, "trap '' XFSZ; ulimit -f 8; ");
+  EXPECT_EQ(run.exit_code, 2) << run.err;
+  const std::string text = slurp(results);
+  ASSERT_FALSE(text.empty());
+  EXPECT_EQ(text.back(), '\n') << "the last line is torn";
+}
+
 // --- Half-written folders and temporary files ----------------------------------------------------------------------
 
 TEST(HostileDemo, AnInterruptedDemoLeavesNoTemporaryFolder) {
