@@ -74,6 +74,29 @@ TEST(HostileRender, AStripOfAHugeFrameCountIsRefusedBeforeThePlanIsRead) {
   EXPECT_TRUE(has(run.err, "choose --max-frames 1000 or fewer")) << run.err;
 }
 
+// A rail of 3000 modules with one module on top sliding along it: 2999 moves, each frame 3001 modules. Before,
+// every frame was built (out of memory within 1 GiB); now the 24 shown ones (41 MB peak).
+TEST(HostileRender, ALongPlanIsDrawnInBoundedMemory) {
+  TempDir dir;
+  constexpr int kRail = 3000;
+  std::string design = R"({"format": "mrs-design-1", "name": "rail", "modules": [)";
+  for (int i = 0; i < kRail; ++i) design += "{\"id\": " + std::to_string(i) + ", \"cell\": [" + std::to_string(i) + ", 0, 0]},";
+  design += "{\"id\": " + std::to_string(kRail) + ", \"cell\": [0, 1, 0]}]}";
+  std::string plan = R"({"moves": [)";
+  for (int k = 0; k + 1 < kRail; ++k)
+    plan += std::string(k ? "," : "") + "{\"module\": " + std::to_string(kRail) + ", \"from\": [" + std::to_string(k) +
+            ", 1, 0], \"to\": [" + std::to_string(k + 1) + ", 1, 0], \"kind\": \"slide\"}";
+  plan += "], \"actions\": [";
+  for (int i = 0; i < kRail; ++i) plan += "[" + std::to_string(i) + ", 0],";
+  plan += "[" + std::to_string(kRail) + ", " + std::to_string(kRail - 1) + "]], \"placement\": {\"rotation\": [[1, 0, 0], "
+          "[0, 1, 0], [0, 0, 1]], \"translation\": [0, 0, 0]}, \"verified\": true}";
+  const auto rail = dir.write("rail.json", design), moves = dir.write("plan.json", plan);
+  const auto run = run_tool("render " + rail + " --plan " + moves + " -o " + dir.file("o.svg"),
+                            kSanitized ? "" : "ulimit -v 1048576; ");
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_TRUE(has(slurp(dir.file("o.svg")), ">step 2999<"));
+}
+
 TEST(HostileRender, APlanStripShowsTheSampledStepsOnly) {
   TempDir dir;
   const auto start = dir.file("s.json"), goal = dir.file("g.json"), plan = dir.file("p.json");
@@ -270,6 +293,19 @@ TEST(HostileSmaller, ADisconnectedStartIsBlamedOnTheDesign) {
   EXPECT_TRUE(has(run.err, "apart.json: modules: expected a connected start")) << run.err;
 }
 
+// Before: "actions: the plan checker rejects it: the goal configuration is disconnected".
+TEST(HostileSmaller, ADisconnectingMoveIsReportedAtThatMove) {
+  TempDir dir;
+  const auto line = dir.write("line.json", R"({"format": "mrs-design-1", "name": "line", "modules": [
+    {"id": 0, "cell": [0, 0, 0]}, {"id": 1, "cell": [1, 0, 0]}, {"id": 2, "cell": [2, 0, 0]}]})");
+  const auto plan = dir.write("plan.json", R"({"moves": [{"module": 2, "from": [2, 0, 0], "to": [2, 1, 0], "kind": "slide"}],
+    "actions": [[0, 0], [1, 0], [2, 1]], "placement": {"rotation": [[1, 0, 0], [0, 1, 0], [0, 0, 1]], "translation": [0, 0, 0]},
+    "verified": true})");
+  const auto run = run_tool("render " + line + " --plan " + plan + " -o " + dir.file("o.svg"));
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_TRUE(has(run.err, "plan.json: moves[0]: the plan checker rejects it: a move disconnects")) << run.err;
+}
+
 // Before: a placement whose matrix is not a rotation was accepted.
 TEST(HostileSmaller, APlacementThatIsNotARotationIsRefused) {
   TempDir dir;
@@ -280,8 +316,8 @@ TEST(HostileSmaller, APlacementThatIsNotARotationIsRefused) {
   std::string text = slurp(plan);
   const std::size_t at = text.find("\"rotation\"");
   ASSERT_NE(at, std::string::npos);
-  const std::size_t one = text.find('1', at);
-  text[one] = '2';  // [[2, 0, 0], ...]
+  const std::size_t zero = text.find('0', at);
+  text[zero] = '1';  // [[1, 1, 0], [0, 1, 0], [0, 0, 1]]: entries in range, not a rotation
   const auto bad = dir.write("bad.json", text);
   const auto run = run_tool("render " + start + " --plan " + bad + " -o " + dir.file("o.svg"));
   EXPECT_EQ(run.exit_code, 2);
