@@ -8,8 +8,10 @@
 
 #include <cstdio>
 #include <map>
+#include <optional>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 // The exit condition is private to embedding/; the tests reach it through its header on purpose.
@@ -268,12 +270,25 @@ TEST(NoCertificates, AnExitLogWithOneStepRepeatedOrTheContradictionDroppedIsReje
 }
 
 RC_GTEST_PROP(NoCertificates, AnExitStepMovedToAnotherSuperModuleIsRejectedOrStillSound, ()) {
-  const auto noes = exit_noes(*rc::gen::inRange<std::uint64_t>(1, 1'000'000), 60);
-  RC_PRE(!noes.empty());
-  const auto& [pair, log] = noes.front();
+  // The first exit-condition no whose log has an exit step, from the drawn seed on (most seeds give one within a
+  // few; a discard per seed without one made rapidcheck give up after 92 cases in CI).
+  const auto seed = *rc::gen::inRange<std::uint64_t>(1, 1'000'000);
+  std::optional<std::pair<ts::DesignPair, proofs::ExitCertificate>> found;
   std::vector<std::size_t> exits;
-  for (std::size_t i = 0; i < log.steps.size(); ++i) if (log.steps[i].kind == proofs::ExitStep::Kind::exit) exits.push_back(i);
-  RC_PRE(!exits.empty());
+  for (std::uint64_t s = seed; s < seed + 30 && !found; ++s) {
+    for (const auto& [pair, log] : exit_noes(s, 60)) {
+      exits.clear();
+      for (std::size_t i = 0; i < log.steps.size(); ++i) {
+        if (log.steps[i].kind == proofs::ExitStep::Kind::exit) exits.push_back(i);
+      }
+      if (!exits.empty()) {
+        found.emplace(pair, log);
+        break;
+      }
+    }
+  }
+  RC_PRE(found.has_value());
+  const auto& [pair, log] = *found;
   proofs::ExitCertificate changed = log;
   auto& step = changed.steps[*rc::gen::elementOf(exits)];
   const auto n2 = static_cast<std::uint32_t>(pair.super.module_count());
