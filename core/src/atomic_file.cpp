@@ -150,8 +150,11 @@ void flush_standard_output() {
 }
 
 void capture_standard_output_errors() {
-  static StdoutBuffer buffer;
-  std::cout.rdbuf(&buffer);
+  // Never destroyed: std::cout is flushed once more after every static object is gone (ios_base::Init's
+  // destructor, run from the last library unloaded), and a buffer with static storage would be dead by then
+  // (AddressSanitizer: SEGV in ostream::flush at exit). Reachable from this pointer, so not a leak.
+  static StdoutBuffer* const buffer = new StdoutBuffer;
+  std::cout.rdbuf(buffer);
 }
 
 int open_output(const std::string& path, int flags, unsigned mode) {
