@@ -118,7 +118,7 @@ TEST(HostilePlan, FarApartDesignsAreRefusedByTheirLowerBound) {
   TempDir dir;
   const auto near = pair_at(dir, "near.json", 0);
   const auto far = pair_at(dir, "far.json", (1 << 20) - 1);  // the last two cells of the range
-  const auto run = run_tool("plan " + near + " " + far, "ulimit -v 1048576; ");
+  const auto run = run_tool("plan " + near + " " + far, kSanitized ? "" : "ulimit -v 1048576; ");
   EXPECT_EQ(run.exit_code, 2) << run.err;
   EXPECT_TRUE(has(run.err, "every plan needs at least")) << run.err;
   EXPECT_LT(run.seconds, 10.0);
