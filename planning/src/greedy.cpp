@@ -67,7 +67,6 @@ public:
     const Cell margin{3, 3, 3};
     grid_ = Grid(low - margin, high + margin);
     goal_ = Grid(low - margin, high + margin);
-    dist_ = ScratchGrid(low - margin, high + margin);
     route_ = ScratchGrid(low - margin, high + margin);
     cost_ = ScratchGrid(low - margin, high + margin);
     box_low_ = low - margin;
@@ -86,6 +85,11 @@ public:
       ++colour_count_[static_cast<std::size_t>(c)];
     }
     for (const std::size_t k : colour_count_) majority_ = std::max(majority_, k);
+    // One flood per colour (a module's trip is to the empty goal cells of its own colour), made on demand.
+    std::size_t colours_used = colour_count_.size();
+    for (const Cell c : goal) colours_used = std::max(colours_used, static_cast<std::size_t>(goal_.at(c)) + 1);
+    dists_.assign(colours_used, ScratchGrid(low - margin, high + margin));
+    flood_states_.assign(colours_used, std::nullopt);
     for (const Cell c : goal) {
       centre_[0] += c.x;
       centre_[1] += c.y;
@@ -266,17 +270,22 @@ private:
   // An empty goal cell's price as a flood offset (0 without prices).
   [[nodiscard]] int offset_of(Cell c) const { return priced_ ? offset_.at(c) : 0; }
 
-  // Move distance over the surface from every empty cell to the nearest empty goal cell, all modules in place
+  // Move distance over the surface from every empty cell to the nearest empty goal cell of `colour`, all modules in place
   // (the moving module's own absence is ignored: this only ranks candidates; the exact search decides); with
   // prices, the least distance plus the goal cell's price (offset_of).
   //
   // Nearest-first rounds rank their candidates by this distance and try the nearest few, and a trip runs down
   // the flood's gradient from its mover: cells beyond the nearest candidates matter to no round. So, unless the
   // farthest trip goes first, the flood stops kFloodSlack levels after the level at which it has passed next to
-  // kFloodCandidates modules off the goal (on large structures, most rounds then flood a small part of the box);
-  // cells it did not reach rank as unreached, as the cells it cannot reach do.
-  void flood() {
-    if (flood_state_ && *flood_state_ == state_) return;
+  // kFloodCandidates modules of that colour off the goal (on large structures, most rounds then flood a small part
+  // of the box); cells it did not reach rank as unreached, as the cells it cannot reach do. One flood per colour:
+  // with a single flood from every empty goal cell, a functional module ranked by its distance to the nearest
+  // plain hole, and its guided search to a cell of its own colour expanded the whole region nearer than that
+  // (the labelled 4000-module pair ran into the expansion limit after 2121 rounds).
+  const ScratchGrid& flood(std::int32_t colour) {
+    ScratchGrid& dist_ = dists_[static_cast<std::size_t>(colour)];
+    std::optional<std::uint64_t>& flood_state_ = flood_states_[static_cast<std::size_t>(colour)];
+    if (flood_state_ && *flood_state_ == state_) return dist_;
     flood_state_ = state_;
     // Levels in a bucket queue: with prices the seeds start at different levels.
     dist_.clear();
@@ -286,7 +295,7 @@ private:
       levels_[static_cast<std::size_t>(d)].push_back(c);
     };
     for (const Cell c : goal_cells_) {
-      if (grid_.occupied(c)) continue;
+      if (grid_.occupied(c) || goal_.at(c) != colour) continue;
       dist_.set(c, offset_of(c));
       push(c, offset_of(c));
     }
@@ -315,13 +324,17 @@ private:
           for (int dy = -1; dy <= 1; ++dy)
             for (int dx = -1; dx <= 1; ++dx) {
               const std::int32_t w = grid_.at(c + Cell{dx, dy, dz});
-              if (w < 0 || seen_near_[static_cast<std::size_t>(w)] == near_stamp_ || on_goal(static_cast<std::size_t>(w))) continue;
+              if (w < 0 || seen_near_[static_cast<std::size_t>(w)] == near_stamp_ || on_goal(static_cast<std::size_t>(w)) ||
+                  colour_[static_cast<std::size_t>(w)] != colour) {
+                continue;
+              }
               seen_near_[static_cast<std::size_t>(w)] = near_stamp_;
               ++near;
             }
         if (near >= kFloodCandidates) last_level = d + kFloodSlack;
       }
     }
+    return dist_;
   }
 
   // Among equally near candidates the one farthest (L1) from the goal's centre goes first, so that the outskirts
@@ -334,7 +347,8 @@ private:
     return (((std::uint64_t{1} << 30) - key) << 32) | (tie_[m] & 0xffffffffULL);
   }
 
-  int score(std::size_t m) const {
+  int score(std::size_t m) {
+    const ScratchGrid& dist_ = flood(colour_[m]);
     const Cell a = pos_[m];
     const auto occ = [&](Cell c) { return c != a && grid_.occupied(c); };
     int best = kUnreached;
@@ -426,7 +440,6 @@ private:
   // whole surface was most of the time at 4000 modules). Without a current flood: breadth-first.
   std::optional<std::vector<CellMove>> route(std::size_t m) {
     const auto target = [this, m](Cell c) { return empty_goal_for(c, colour_[m]) && !seals(c, colour_[m]); };
-    flood();
     return guided_route(m, target);
   }
 
@@ -440,6 +453,7 @@ private:
   template <class Target>
   std::optional<std::vector<CellMove>> guided_route(std::size_t m, const Target& target) {
     ++searches_;
+    const ScratchGrid& dist_ = flood(colour_[m]);
     const Cell a = pos_[m];
     const auto occ = [&](Cell c) { return c != a && grid_.occupied(c); };
     const auto h = [&](Cell c) {
@@ -530,7 +544,6 @@ private:
   // One round: the best-ranked movable module (off the goal, or on it when `from_goal`) that reaches an empty
   // goal cell.
   std::optional<Found> find_round(bool from_goal) {
-    flood();
     struct Candidate {
       int klass;
       int score;
@@ -587,42 +600,7 @@ private:
   }
 
   bool neighbours_joined_locally(Cell v) const {
-    std::array<char, 27> held{};
-    std::array<char, 27> seen{};
-    const auto index_of = [](Cell o) { return static_cast<std::size_t>((o.z + 1) * 9 + (o.y + 1) * 3 + o.x + 1); };
-    for (int dz = -1; dz <= 1; ++dz)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
-          const Cell o{dx, dy, dz};
-          held[index_of(o)] = (dx != 0 || dy != 0 || dz != 0) && grid_.occupied(v + o) ? 1 : 0;
-        }
-    std::array<std::size_t, 27> stack{};
-    std::size_t top = 0;
-    std::size_t neighbours = 0;
-    for (const Cell d : kUnit) {
-      if (held[index_of(d)] == 0) continue;
-      if (neighbours++ == 0) {
-        stack[top++] = index_of(d);
-        seen[index_of(d)] = 1;
-      }
-    }
-    if (neighbours <= 1) return true;
-    while (top > 0) {
-      const std::size_t i = stack[--top];
-      const Cell c{static_cast<int>(i % 3) - 1, static_cast<int>(i / 3 % 3) - 1, static_cast<int>(i / 9) - 1};
-      for (const Cell d : kUnit) {
-        const Cell o = c + d;
-        if (std::abs(o.x) > 1 || std::abs(o.y) > 1 || std::abs(o.z) > 1) continue;
-        const std::size_t j = index_of(o);
-        if (held[j] == 0 || seen[j] != 0) continue;
-        seen[j] = 1;
-        stack[top++] = j;
-      }
-    }
-    for (const Cell d : kUnit) {
-      if (held[index_of(d)] != 0 && seen[index_of(d)] == 0) return false;
-    }
-    return true;
+    return detail::neighbours_joined_locally(v, [this](Cell c) { return grid_.occupied(c); });
   }
 
   // Are the modules other than m connected (the whole is)? Every component of the rest holds a face neighbour of
@@ -692,7 +670,6 @@ private:
 
   // A module on a goal cell moves into an empty goal cell, if a normal round is possible afterwards.
   std::optional<Found> unlock() {
-    flood();
     std::vector<std::pair<int, std::size_t>> order;
     for (std::size_t m = 0; m < pos_.size(); ++m) {
       if (on_goal(m)) order.emplace_back(score(m), m);
@@ -971,7 +948,8 @@ private:
           if (w < 0 || static_cast<std::size_t>(w) == a) continue;
           const auto b = static_cast<std::size_t>(w);
           if (on_goal(b)) continue;
-          partners.emplace_back(dist_.at(pos_[b]) < 0 ? kUnreached : dist_.at(pos_[b]), b);
+          const int d = flood(colour_[b]).at(pos_[b]);
+          partners.emplace_back(d < 0 ? kUnreached : d, b);
         }
       }
     }
@@ -1033,7 +1011,7 @@ private:
   std::vector<Cell> goal_cells_;
   Grid grid_;
   Grid goal_;
-  ScratchGrid dist_;
+  std::vector<ScratchGrid> dists_;  // per colour: flood(colour)'s distances
   std::vector<std::uint64_t> tie_;
   bool outskirts_first_ = true;
   bool pairs_ = false;
@@ -1042,7 +1020,7 @@ private:
   ScratchGrid route_;  // route()'s search tree
   ScratchGrid cost_;   // guided_route()'s path costs
   std::uint64_t state_ = 0;                          // XOR of position_hash over all modules
-  std::optional<std::uint64_t> flood_state_;         // the state dist_ is the flood of
+  std::vector<std::optional<std::uint64_t>> flood_states_;  // per colour: the state its flood belongs to
   std::optional<std::uint64_t> articulation_state_;  // the state articulation_ belongs to
   std::vector<char> articulation_;
   std::optional<std::pair<std::uint64_t, Found>> next_round_;  // a round found by unlock(), for its state

@@ -128,6 +128,49 @@ void for_each_move(Cell from, const Occupied& occupied, F&& f) {
   }
 }
 
+// True when the occupied face neighbours of v are joined by occupied cells of the 3x3x3 block around v, v
+// itself excluded: then the others stay connected when the module on v leaves (every component of the rest holds
+// a neighbour of v). A sufficient condition, not a necessary one; `occupied(c)` as for for_each_move.
+template <class Occupied>
+bool neighbours_joined_locally(Cell v, const Occupied& occupied) {
+  std::array<char, 27> held{};
+  std::array<char, 27> seen{};
+  const auto index_of = [](Cell o) { return static_cast<std::size_t>((o.z + 1) * 9 + (o.y + 1) * 3 + o.x + 1); };
+  for (int dz = -1; dz <= 1; ++dz)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const Cell o{dx, dy, dz};
+        held[index_of(o)] = (dx != 0 || dy != 0 || dz != 0) && occupied(v + o) ? 1 : 0;
+      }
+  std::array<std::size_t, 27> stack{};
+  std::size_t top = 0;
+  std::size_t neighbours = 0;
+  for (const Cell d : kUnit) {
+    if (held[index_of(d)] == 0) continue;
+    if (neighbours++ == 0) {
+      stack[top++] = index_of(d);
+      seen[index_of(d)] = 1;
+    }
+  }
+  if (neighbours <= 1) return true;
+  while (top > 0) {
+    const std::size_t i = stack[--top];
+    const Cell c{static_cast<int>(i % 3) - 1, static_cast<int>(i / 3 % 3) - 1, static_cast<int>(i / 9) - 1};
+    for (const Cell d : kUnit) {
+      const Cell o = c + d;
+      if (o.x < -1 || o.x > 1 || o.y < -1 || o.y > 1 || o.z < -1 || o.z > 1) continue;
+      const std::size_t j = index_of(o);
+      if (held[j] == 0 || seen[j] != 0) continue;
+      seen[j] = 1;
+      stack[top++] = j;
+    }
+  }
+  for (const Cell d : kUnit) {
+    if (held[index_of(d)] != 0 && seen[index_of(d)] == 0) return false;
+  }
+  return true;
+}
+
 // Articulation points of a connected module graph with face adjacency (iterative Hopcroft–Tarjan from module 0):
 // n modules, neighbour(v, k) the index of the module behind face kUnit[k] of module v, or -1. Shared by the
 // greedy (a dense grid lookup) and OMPL's state space (a sorted cell list).

@@ -3,8 +3,14 @@
 // increasing cost, each all or nothing (a snapshot of the token model is restored when an attempt fails, and its
 // moves are dropped from the plan):
 //  - on the surface: a module is parked on a free cell it can reach, another travels into its cell;
+//  - walking a token: a module of the colour a hole wants, misplaced on a cell of another colour a few cells
+//    away inside the shape, reaches the hole as in a sliding puzzle: the hole travels (its neighbours step into
+//    it) through cells of the misplaced module's cell colour until the module can step in (a breadth-first
+//    search over hole and module positions); the hole it leaves behind wants that colour and is filled later;
 //  - walking a hole: the modules on a path of target cells each step one cell towards an enclosed hole, so the
 //    hole comes out next to a module that can take it;
+//  - bridging: a module that holds the shape together (on a thin arm, say) cannot leave its cell; modules
+//    borrowed from the surface first join its parts around it, the transposition runs, they go home;
 //  - digging: inside a compact shape a module may have no legal move at all (all six faces covered). Then the
 //    modules of a path of target cells from the surface (or from a cell already dug) down to the cell are parked
 //    outside the targets, mouth first (each slides out along the part already emptied), the module that is
@@ -15,6 +21,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <unordered_set>
 
 #include "lattice.hpp"
 
@@ -27,9 +34,8 @@ constexpr std::size_t kParkings = 6;      // parking cells tried per surface tra
 constexpr int kParkingGap = 3;            // dug modules are parked at least this far (Manhattan) from dug cells
 constexpr std::size_t kChannels = 12;     // channels tried per dig (of each kind)
 constexpr std::size_t kRelays = 8;        // relay modules tried per refilled cell
-constexpr std::size_t kShiftLength = 12;  // longest walk of a hole towards a module
+constexpr std::size_t kShiftLength = 12;  // longest walk of a hole towards a module (Manhattan), colours shifted
 constexpr std::size_t kPasses = 16;       // passes over the cells (a cycle of colours closes on a later pass)
-constexpr std::size_t kCandidates = 6;    // modules of the wanted colour (or movers into a hole) tried per cell
 constexpr std::size_t kThirds = 8;        // third cells tried for a transposition as three
 
 
@@ -64,6 +70,8 @@ bool Repair::fill_holes(const StopFn& stop) {
       filled_one = filled_one || filled;
       holes = holes || !filled;
     }
+    // A walked token leaves a hole behind, perhaps on a cell this pass has passed.
+    holes = holes || std::any_of(cells_.begin(), cells_.end(), [&](Cell c) { return r_.at(c) < 0; });
     if (!holes) return true;
     if (!filled_one) return false;
   }
@@ -80,7 +88,14 @@ bool Repair::fill_hole(std::size_t k) {
   std::sort(movers.begin(), movers.end());
   if (movers.size() > kCandidates) movers.resize(kCandidates);
   for (const auto& [score, m] : movers) {
-    if (r_.route_to(m, e)) return true;
+    if (colour_[m] == wanted_[k] && r_.route_to(m, e)) return true;
+  }
+  if (walk_tokens_ && walk_token_into(k, kFillReach, false)) {
+    ++walks_;
+    return true;
+  }
+  for (const auto& [score, m] : movers) {
+    if (colour_[m] != wanted_[k] && r_.route_to(m, e)) return true;
   }
   for (const bool keep_colours : {true, false}) {
     for (const auto& [score, m] : movers) {
@@ -102,12 +117,11 @@ bool Repair::fill_hole(std::size_t k) {
 }
 
 // The modules on a path of target cells from the hole to a cell next to m each step one cell towards the hole,
-// and m steps into the path's last cell. With keep_colours, only through cells holding and wanting m's colour,
-// which the hole wants too (no colour changes).
+// and m steps into the path's last cell. With keep_colours, only through cells holding and wanting the colour the
+// hole wants, so no colour changes but on the last cell, which gets m's.
 bool Repair::shift_towards(Cell hole, std::size_t m, bool keep_colours) {
   const Cell p = r_.where(m);
   const std::int32_t want = wanted_[index_of_.at(hole)];
-  if (keep_colours && colour_[m] != want) return false;
   std::unordered_map<Cell, Cell, graph::CellHash> parent{{hole, hole}};
   std::vector<Cell> queue{hole};
   std::optional<Cell> end;
@@ -124,7 +138,26 @@ bool Repair::shift_towards(Cell hole, std::size_t m, bool keep_colours) {
       }
     }
   }
-  if (!end || manhattan(*end, hole) > static_cast<int>(kShiftLength)) return false;
+  const int longest = static_cast<int>(keep_colours ? kKeptShiftLength : kShiftLength);
+  if (end && manhattan(*end, hole) > longest) end.reset();
+  // With keep_colours, the path may also end at a cell next to one that m can reach alone, nearest the hole
+  // first: m travels there once the cell is empty (a module hanging off the shape, the tip of an arm of
+  // modules off the goal, is next to no path of target cells).
+  if (!end && keep_colours && r_.rest_connected_without(m)) {
+    std::unordered_set<Cell, graph::CellHash> reach;
+    (void)r_.route(m, [&](Cell c) {
+      reach.insert(c);
+      return false;
+    });
+    for (const Cell n : queue) {
+      if (n == hole || manhattan(n, hole) > longest) continue;
+      if (std::any_of(kUnit.begin(), kUnit.end(), [&](Cell d) { return reach.count(n + d) != 0; })) {
+        end = n;
+        break;
+      }
+    }
+  }
+  if (!end) return false;
   std::vector<Cell> path{*end};
   while (path.back() != hole) path.push_back(parent.at(path.back()));
   std::reverse(path.begin(), path.end());  // the hole first
@@ -145,9 +178,9 @@ bool Repair::shift_towards(Cell hole, std::size_t m, bool keep_colours) {
 bool Repair::put_colours_right(const StopFn& stop) {
   for (std::size_t pass = 0; pass < kPasses; ++pass) {
     if (all_right()) return true;
-    const std::size_t before = transpositions_;
+    const std::size_t before = transpositions_ + walks_;
     transposition_pass(stop);
-    if (transpositions_ == before || (stop && stop())) return all_right();
+    if (transpositions_ + walks_ == before || (stop && stop())) return all_right();
   }
   return all_right();
 }
@@ -159,6 +192,10 @@ void Repair::transposition_pass(const StopFn& stop) {
   for (std::size_t k = 0; k < n; ++k) {
     if (colour_at(k) == wanted_[k]) continue;
     if (stop && stop()) return;
+    if (walk_tokens_ && walk_into_opened(k)) {
+      ++walks_;
+      continue;
+    }
     std::vector<std::pair<int, std::size_t>> candidates;
     for (std::size_t j = 0; j < n; ++j) {
       if (j == k || colour_at(j) != wanted_[k] || colour_at(j) == wanted_[j]) continue;
@@ -197,7 +234,7 @@ bool Repair::exchange(std::size_t j, std::size_t k) {
     }
     r_.restore(before);
   }
-  return false;
+  return bridged_exchange(j, k);
 }
 
 // Through the surface: the module x on k is parked on a free cell it can reach, y travels from j to k, x to j.
@@ -452,23 +489,33 @@ SearchOutcome repair_colours(const std::vector<Cell>& cells, const std::vector<C
 SearchOutcome finish_by_digging(const std::vector<Cell>& cells, const std::vector<Cell>& goal, const Colours& colours,
                                 const StopFn& stop) {
   SearchOutcome out;
-  Reshaper board = board_for(cells, goal);
   const bool labelled = !colours.start.empty();
-  Repair repair(board, goal, labelled ? colours.start : std::vector<std::int32_t>(cells.size(), 0),
-                labelled ? colours.goal : std::vector<std::int32_t>(goal.size(), 0));
-  if (!repair.fill_holes(stop)) {
-    out.note = "digging: an empty goal cell found no module and no channel";
-    return out;
+  // Labelled: first with misplaced modules walked into the holes of their colour (each walk saves a later
+  // transposition), then, if that finds no way, without (the walks change which modules are left to fill the
+  // holes they leave: on the labelled 4000-module dead end, a dangling arm of three off-goal modules that could
+  // not reach the last plain holes).
+  for (const bool walks : {labelled, false}) {
+    Reshaper board = board_for(cells, goal);
+    Repair repair(board, goal, labelled ? colours.start : std::vector<std::int32_t>(cells.size(), 0),
+                  labelled ? colours.goal : std::vector<std::int32_t>(goal.size(), 0));
+    repair.walk_tokens(walks);
+    if (!repair.fill_holes(stop)) {
+      out.note = "digging: an empty goal cell found no module and no channel";
+    } else {
+      const std::size_t filling = board.moves().size();
+      if (!repair.put_colours_right(stop)) {
+        out.note = "digging: a transposition found no legal route (" + std::to_string(repair.transpositions()) + " made)";
+      } else {
+        out.note = "the holes filled in " + std::to_string(filling) + " moves" +
+                   (walks ? " (" + std::to_string(repair.walks()) + " modules walked into holes of their colour)" : "") +
+                   ", the colours put right by " + std::to_string(repair.transpositions()) + " transpositions (" +
+                   std::to_string(board.moves().size() - filling) + " moves)";
+        out.moves = board.moves();
+        return out;
+      }
+    }
+    if (!walks || (stop && stop())) break;
   }
-  const std::size_t filling = board.moves().size();
-  if (!repair.put_colours_right(stop)) {
-    out.note = "digging: a transposition found no legal route (" + std::to_string(repair.transpositions()) + " made)";
-    return out;
-  }
-  out.note = "the holes filled in " + std::to_string(filling) + " moves, the colours put right by " +
-             std::to_string(repair.transpositions()) + " transpositions (" +
-             std::to_string(board.moves().size() - filling) + " moves)";
-  out.moves = board.moves();
   return out;
 }
 

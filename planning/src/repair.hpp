@@ -34,8 +34,16 @@ public:
   bool put_colours_right(const StopFn& stop);
 
   [[nodiscard]] std::size_t transpositions() const { return transpositions_; }
+  // Whether misplaced modules may walk into holes of their colour, in fill_holes and instead of transpositions (off
+  // by default: the complete fallback keeps its transpositions, whose success in a slab its tests rely on).
+  void walk_tokens(bool on) { walk_tokens_ = on; }
+  [[nodiscard]] std::size_t walks() const { return walks_; }
 
 private:
+  static constexpr std::size_t kCandidates = 6;        // modules of the wanted colour (or movers) tried per cell
+  static constexpr std::size_t kKeptShiftLength = 36;  // longest walk of a hole through cells of its colour
+  static constexpr int kFillReach = 8;  // farthest misplaced module walked into a hole of its colour (Manhattan)
+
   struct Dug {
     graph::Cell cell;
     std::size_t module;
@@ -47,8 +55,15 @@ private:
 
   bool fill_hole(std::size_t k);
   bool shift_towards(graph::Cell hole, std::size_t m, bool keep_colours);
+  bool walk_token_into(std::size_t k, int reach, bool own_colour);
+  bool walk_into_opened(std::size_t k);
+  bool open_hole_at(std::size_t k);
+  bool walk_token(std::size_t k, std::size_t j, bool own_colour);
   void transposition_pass(const StopFn& stop);
   bool exchange(std::size_t j, std::size_t k);
+  bool bridged_exchange(std::size_t j, std::size_t k);
+  bool bridge_around(std::size_t m, const std::vector<graph::Cell>& avoid,
+                     std::vector<std::pair<std::size_t, graph::Cell>>& borrowed);
   bool transpose(std::size_t j, std::size_t k) { return surface_swap(j, k) || dug_swap(j, k); }
   bool surface_swap(std::size_t j, std::size_t k);
   bool dug_swap(std::size_t j, std::size_t k);
@@ -68,6 +83,8 @@ private:
   std::vector<std::int32_t> wanted_;
   std::unordered_map<graph::Cell, std::size_t, graph::CellHash> index_of_;
   std::size_t transpositions_ = 0;
+  bool walk_tokens_ = false;
+  std::size_t walks_ = 0;
 };
 
 // The endgame of a labelled greedy run (portfolio.cpp, "greedy, then exchanges"): `cells` (per module) occupy

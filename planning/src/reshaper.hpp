@@ -56,26 +56,28 @@ public:
   }
 
   // True when the modules other than m are face-connected (so m may travel alone).
-  [[nodiscard]] bool rest_connected_without(std::size_t m) {
+  [[nodiscard]] bool rest_connected_without(std::size_t m) const {
     if (pos_.size() <= 2) return true;
-    const std::size_t first = m == 0 ? 1 : 0;
-    std::vector<std::size_t> stack{first};
+    const std::vector<char> seen = reached_without(m, m == 0 ? 1 : 0);
+    return static_cast<std::size_t>(std::count(seen.begin(), seen.end(), char{1})) + 1 == pos_.size();
+  }
+
+  // The modules reached from module `from` over face contacts, module m removed (seen[m] stays 0).
+  [[nodiscard]] std::vector<char> reached_without(std::size_t m, std::size_t from) const {
+    std::vector<std::size_t> stack{from};
     std::vector<char> seen(pos_.size(), 0);
-    seen[first] = 1;
-    seen[m] = 1;
-    std::size_t reached = 1;
+    seen[from] = 1;
     while (!stack.empty()) {
       const std::size_t v = stack.back();
       stack.pop_back();
       for (const Cell d : kUnit) {
         const std::int32_t w = grid_.at(pos_[v] + d);
-        if (w < 0 || seen[static_cast<std::size_t>(w)]) continue;
+        if (w < 0 || static_cast<std::size_t>(w) == m || seen[static_cast<std::size_t>(w)]) continue;
         seen[static_cast<std::size_t>(w)] = 1;
-        ++reached;
         stack.push_back(static_cast<std::size_t>(w));
       }
     }
-    return reached + 1 == pos_.size();
+    return seen;
   }
 
   // Moves module m alone, the others fixed, to the nearest cell (in moves) for which accept(cell) holds; `better`
