@@ -86,7 +86,13 @@ bool Repair::fill_hole(std::size_t k) {
     movers.emplace_back((colour_[m] == wanted_[k] ? 0 : 1'000'000) + manhattan(r_.where(m), e), m);
   }
   std::sort(movers.begin(), movers.end());
-  if (movers.size() > kCandidates) movers.resize(kCandidates);
+  // The first kCandidates that can leave their cells (the rest of a dangling arm of off-goal modules cannot
+  // before its tip has gone: such an arm held every nearest place on a 1000-module dead end).
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < movers.size() && kept < kCandidates; ++i) {
+    if (r_.rest_connected_without(movers[i].second)) movers[kept++] = movers[i];
+  }
+  movers.resize(kept);
   for (const auto& [score, m] : movers) {
     if (colour_[m] == wanted_[k] && r_.route_to(m, e)) return true;
   }
@@ -468,21 +474,27 @@ Reshaper board_for(const std::vector<Cell>& cells, const std::vector<Cell>& goal
 SearchOutcome repair_colours(const std::vector<Cell>& cells, const std::vector<Cell>& goal, const Colours& colours,
                              const StopFn& stop) {
   SearchOutcome out;
-  Reshaper board = board_for(cells, goal);
   for (const Cell c : goal) {
-    if (board.at(c) < 0) {
+    if (std::find(cells.begin(), cells.end(), c) == cells.end()) {
       out.note = "colour repair: a goal cell is empty";
       return out;
     }
   }
-  Repair repair(board, goal, colours.start, colours.goal);
-  if (!repair.put_colours_right(stop)) {
+  // With walks into opened cells first, then, if that finds no way, by transpositions alone.
+  for (const bool walks : {true, false}) {
+    Reshaper board = board_for(cells, goal);
+    Repair repair(board, goal, colours.start, colours.goal);
+    repair.walk_tokens(walks);
+    if (repair.put_colours_right(stop)) {
+      out.note = std::to_string(repair.transpositions()) + " transpositions" +
+                 (walks ? " and " + std::to_string(repair.walks()) + " walks" : "");
+      out.moves = board.moves();
+      return out;
+    }
     out.note = "colour repair: a transposition found no legal route (" + std::to_string(repair.transpositions()) +
                " made)";
-    return out;
+    if (stop && stop()) break;
   }
-  out.note = std::to_string(repair.transpositions()) + " transpositions";
-  out.moves = board.moves();
   return out;
 }
 
