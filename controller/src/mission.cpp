@@ -16,6 +16,8 @@
 #include "mrs/decision/io.hpp"
 #include "mrs/decision/scenario.hpp"
 #include "mrs/graph/catalogue.hpp"
+#include "mrs/planning/fewer.hpp"
+#include "mrs/proofs/plan_checker.hpp"
 
 namespace mrs::controller {
 
@@ -41,9 +43,18 @@ void require_morphology(const std::string& name, std::size_t modules, const std:
 
 }  // namespace
 
+std::size_t robot_modules_of(const Mission& mission) {
+  return mission.robot_modules == 0 ? mission.modules : mission.robot_modules;
+}
+
 void validate_mission(const Mission& mission, const MissionParams& params) {
   if (mission.initial_morphology.empty()) throw InputError("mission", "initial_morphology", "a morphology name");
-  require_morphology(mission.initial_morphology, mission.modules, "initial_morphology");
+  if (mission.robot_modules != 0 && mission.robot_modules < mission.modules) {
+    throw InputError("mission", "robot_modules",
+                     "at least the morphologies' " + std::to_string(mission.modules) + " modules, not " +
+                         std::to_string(mission.robot_modules));
+  }
+  require_morphology(mission.initial_morphology, robot_modules_of(mission), "initial_morphology");
   if (mission.sensing) {
     const SensingSource& s = *mission.sensing;
     if (const auto bad = decision::check_config(s.config)) throw InputError("mission", "sensing.config", *bad);
@@ -96,6 +107,25 @@ double residual_after(double initial, double total_cost) { return std::max(0.0, 
 
 }  // namespace
 
+namespace {
+
+// The transition of a morphology that already embeds: no move, every module stays, checked as a plan of zero
+// steps (the configuration stays connected, nothing is charged for actions).
+planning::PlanResult formed_in_place(const graph::Configuration& current) {
+  planning::PlanResult pr;
+  pr.plan.actions.assign(current.module_count(), 0);
+  pr.plan.verified = proofs::check_plan(current, current, {}, pr.plan.actions).ok;
+  pr.status = pr.plan.verified ? planning::Status::solved : planning::Status::failed;
+  pr.assignment = planning::Assignment::embedding;
+  pr.lower_bound = 0;
+  pr.final_configuration = current;
+  pr.answered_by = "embedding";
+  pr.note = "the morphology embeds in the current configuration: formed without moving";
+  return pr;
+}
+
+}  // namespace
+
 planning::PlanResult plan_transition(const graph::Configuration& current, const graph::Configuration& raw_goal,
                                      planning::PlanParams params) {
   if (params.placement == planning::Placement::as_given) params.placement = planning::Placement::overlap;
@@ -125,7 +155,7 @@ MissionResult run_mission(const Mission& mission, const MissionParams& params) {
   result.mission = mission.name;
   result.modules = mission.modules;
 
-  Configuration current = shape(mission.initial_morphology, mission.modules);
+  Configuration current = shape(mission.initial_morphology, robot_modules_of(mission));
   std::string morphology = mission.initial_morphology;
   const std::size_t n = current.module_count();
   for (const graph::Module& m : current.design().modules()) result.labels.push_back(m.label.to_string());
@@ -200,11 +230,12 @@ MissionResult run_mission(const Mission& mission, const MissionParams& params) {
       t.to = wanted;
       t.start = current;
       const Configuration raw_goal = shape(wanted, mission.modules);
-      const Configuration goal = planning::place_goal(current, raw_goal, planning::Placement::overlap);
+      t.fewer = raw_goal.module_count() < current.module_count();
 
       if (params.embed_on_transition) {
         t.embedding_asked = true;
-        const embedding::EmbedResult er = embedding::decide(goal.design(), current.design(), params.embed);
+        // The design alone is asked about (a placement moves cells, not links): the one question of the transition.
+        const embedding::EmbedResult er = embedding::decide(raw_goal.design(), current.design(), params.embed);
         t.embedding_answer = er.answer;
         t.embedding_algorithm = embedding::to_string(er.algorithm);
         t.embedding_note = er.note;
@@ -220,11 +251,33 @@ MissionResult run_mission(const Mission& mission, const MissionParams& params) {
         }
       }
 
-      // plan_transition places the goal (best overlap unless asked otherwise) inside plan(), so that plan() may
-      // try the next translations when one dead-ends; the plan states the placement it used.
-      const planning::PlanResult pr = plan_transition(current, raw_goal, params.plan);
-      t.assignment = planning::to_string(pr.assignment);
-      t.planner = planning::to_string(pr.planner);
+      // The embedding is the backend: a yes's witness says which modules play which role, so the robot takes the
+      // morphology without moving (thesis ch. 5) and the transition charges only RUN's communication. Otherwise
+      // the witness reaches planning as data, never by a second question.
+      planning::PlanResult pr;
+      std::optional<std::size_t> fewer_bound;
+      if (t.witness && params.form_when_embedded) {
+        pr = formed_in_place(current);
+        t.formed_by_embedding = true;
+        t.target_witness = t.witness;
+      } else if (t.fewer) {
+        planning::PlanParams pp = params.plan;
+        pp.witness.reset();  // a yes would have formed the morphology above; here only planning is asked
+        planning::FewerResult fr = planning::plan_fewer(current, raw_goal, pp);
+        pr = std::move(fr.plan);
+        pr.status = fr.status;
+        pr.note = fr.note;
+        fewer_bound = fr.lower_bound;
+        if (fr.witness_checked) t.target_witness = fr.witness;
+      } else {
+        planning::PlanParams pp = params.plan;
+        pp.witness = t.witness;
+        // plan_transition places the goal (best overlap unless asked otherwise) inside plan(), so that plan() may
+        // try the next translations when one dead-ends; the plan states the placement it used.
+        pr = plan_transition(current, raw_goal, pp);
+      }
+      t.assignment = t.formed_by_embedding ? "embedding" : planning::to_string(pr.assignment);
+      t.planner = t.formed_by_embedding ? "none" : planning::to_string(pr.planner);
       if (pr.status != planning::Status::solved) {
         fail("period " + std::to_string(p) + ": no plan " + t.from + " -> " + t.to + ": " + pr.note);
         record.transition = std::move(t);
@@ -232,7 +285,8 @@ MissionResult run_mission(const Mission& mission, const MissionParams& params) {
         stop = true;
       } else {
         t.moves = pr.plan.moves.size();
-        t.lower_bound = pr.plan.lower_bound;
+        // A fewer-module goal's bound is over every way to hold the target, not the one full goal planned.
+        t.lower_bound = fewer_bound ? *fewer_bound : pr.plan.lower_bound;
         // plan() gates every solved plan through proofs::check_plan on (current, raw_goal) with the placement and
         // assignment it states, and fails rather than return one the checker rejects: one check, counted here.
         ++result.certificates_checked;

@@ -24,9 +24,10 @@ std::string format_period(const PeriodRecord& period) {
   std::string shape = period.morphology;
   if (period.transition) {
     const TransitionRecord& t = *period.transition;
-    shape += fmt::format(" [{} -> {}: embedding {}, {} moves (lower bound {}), {} cliques, {} packets, {} actions, "
+    shape += fmt::format(" [{} -> {}: embedding {}, {}{} moves (lower bound {}), {} cliques, {} packets, {} actions, "
                          "{:.1f} units{}]",
                          t.from, t.to, t.embedding_asked ? embedding::to_string(t.embedding_answer) : "not asked",
+                         t.formed_by_embedding ? "formed in place, " : (t.fewer ? "fewer modules, " : ""),
                          t.moves, t.lower_bound, t.cliques, t.packets, t.actions, t.energy_consumed,
                          t.executed ? "" : ", NOT EXECUTED");
   }
@@ -52,6 +53,9 @@ nlohmann::json transition_json(const TransitionRecord& t, const std::vector<std:
                    {"moves", t.moves},
                    {"lower_bound", t.lower_bound},
                    {"plan_checked", t.plan_checked},
+                   {"formed_by_embedding", t.formed_by_embedding},
+                   {"fewer_modules", t.fewer},
+                   {"target_witness", t.target_witness.has_value()},
                    {"cliques", t.cliques},
                    {"clique_fallback", t.clique_fallback},
                    {"clusters_checked", t.clusters_checked},

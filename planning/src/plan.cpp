@@ -13,9 +13,7 @@
 #include "mrs/proofs/plan_checker.hpp"
 #include "complete.hpp"
 #include "search.hpp"
-#if MRS_PLANNING_HAVE_EMBEDDING
-#include "mrs/embedding/embed.hpp"
-#endif
+#include "mrs/proofs/embedding_witness.hpp"
 
 namespace mrs::planning {
 namespace {
@@ -176,28 +174,26 @@ PlanResult plan_placed(const graph::Configuration& start, const graph::Configura
   result.assigned_cell = mincost.assigned_cell;
   std::vector<std::size_t> goal_of = mincost.goal_of;
   if (params.assignment == Assignment::embedding) {
-#if MRS_PLANNING_HAVE_EMBEDDING
-    embedding::EmbedParams ep;
-    ep.seed = params.seed;
-    ep.time_limit_seconds = seconds_left(params, t0, 10.0);
-    const embedding::EmbedResult er = embedding::decide(goal.design(), start.design(), ep);
-    if (er.answer == embedding::Answer::yes && er.witness && er.witness->image.size() == goal.module_count()) {
+    // The witness comes from above (controller/ asks the embedding layer): planning only checks it, O(n).
+    if (!params.witness) {
+      note("assignment: no embedding witness given, minimum-cost assignment used instead");
+    } else if (params.witness->image.size() != goal.module_count()) {
+      note("assignment: the embedding witness maps " + std::to_string(params.witness->image.size()) + " of the " +
+           std::to_string(goal.module_count()) + " goal modules, minimum-cost assignment used instead");
+    } else if (const proofs::CheckResult ok = proofs::check_embedding(goal.design(), start.design(), *params.witness);
+               !ok) {
+      note("assignment: the embedding witness is rejected (" + ok.reason + "), minimum-cost assignment used instead");
+    } else {
       // Goal module i is played by start module image[i] (an injection between equal counts: a bijection).
-      for (std::size_t i = 0; i < er.witness->image.size(); ++i) {
-        goal_of[er.witness->image[i].index()] = i;
-        result.assigned_cell[er.witness->image[i].index()] = goal.cell(graph::ModuleId{static_cast<std::uint32_t>(i)});
+      const proofs::EmbeddingWitness& w = *params.witness;
+      for (std::size_t i = 0; i < w.image.size(); ++i) {
+        goal_of[w.image[i].index()] = i;
+        result.assigned_cell[w.image[i].index()] = goal.cell(graph::ModuleId{static_cast<std::uint32_t>(i)});
       }
       result.assignment = Assignment::embedding;
       prices = {};  // they price the minimum-cost assignment, not the witness's
-      note("assignment: the goal's design embeds in the start's (" + embedding::to_string(er.algorithm) +
-           "); modules keep the roles of the witness");
-    } else {
-      note("assignment: the goal does not embed in the start (answer " + embedding::to_string(er.answer) +
-           "), minimum-cost assignment used instead");
+      note("assignment: the goal's design embeds in the start's (the witness given); modules keep its roles");
     }
-#else
-    note("assignment: the embedding layer is not built, minimum-cost assignment used instead");
-#endif
   }
   const detail::Colours colours = detail::colours_of(goal, goal_of);
 

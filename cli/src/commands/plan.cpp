@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // `mrs plan FROM TO [--planner auto|astar|greedy|ompl|complete] [--ompl-planner NAME] [--assignment mincost|embedding]
 //  [--place as-given|overlap|best] [--rounds priced|nearest] [--seed N] [--json] [-o PLAN]`: a checked, labelled reconfiguration plan from one
-//  configuration to another (SPEC §5). Exit 0 solved, 1 no function-compatible assignment, 2 bad input,
+//  configuration to another (SPEC §5); TO may have fewer modules (SPEC §5 "Goals with fewer modules": the plan
+//  ends with TO placed inside the robot, its embedding witness checked). Exit 0 solved, 1 no function-compatible assignment, 2 bad input,
 //  3 the planner failed or hit its limit.
 #include <fmt/format.h>
 
@@ -14,6 +15,9 @@
 #include "mrs/graph/algorithms.hpp"
 #include "mrs/graph/io.hpp"
 #include "mrs/planning/plan.hpp"
+#if defined(MRS_HAVE_CONTROLLER)
+#include "mrs/controller/form.hpp"
+#endif
 #include "options.hpp"
 #include "registry.hpp"
 
@@ -68,11 +72,98 @@ std::size_t bounding_box_bound(const mrs::graph::Configuration& start, const mrs
   return bound;
 }
 
+#if defined(MRS_HAVE_CONTROLLER)
+// A goal with fewer modules: controller::form asks the embedding first, then planning::plan_fewer plans. The JSON
+// is the plan JSON of the robot's moves with the target's placement, assignment, bound and witness.
+int plan_fewer_command(const PlanOptions& o, const mrs::graph::Configuration& start,
+                       const mrs::graph::Configuration& target, const planning::PlanParams& params) {
+  mrs::controller::FormParams fp;
+  fp.embed = mrs::controller::default_form_embed_params();
+  fp.embed.seed = params.seed;
+  fp.plan = params;
+  const mrs::controller::FormResult fr = mrs::controller::form(start, target, fp);
+  const planning::FewerResult& f = *fr.fewer_result;
+  const bool solved = f.status == planning::Status::solved;
+  const std::size_t moves = f.plan.plan.moves.size();
+  planning::Plan shown = f.plan.plan;
+  shown.placement = f.placement;
+  nlohmann::ordered_json out = nlohmann::ordered_json::parse(planning::format_plan(shown, start, nullptr, false));
+  const auto label = [](const mrs::graph::Configuration& c, mrs::graph::ModuleId id) {
+    const auto& l = c.design().module(id).label;
+    return l.is_number() ? nlohmann::ordered_json(l.number()) : nlohmann::ordered_json(l.to_string());
+  };
+  out.erase("assignment");
+  out.erase("lower_bound");
+  out.erase("verified");
+  nlohmann::ordered_json assignment = nlohmann::ordered_json::array();
+  if (solved) {
+    for (std::size_t i = 0; i < f.target_assignment.size(); ++i) {
+      assignment.push_back({label(target, mrs::graph::ModuleId{static_cast<std::uint32_t>(i)}),
+                            label(start, f.target_assignment[i])});
+    }
+  }
+  out["assignment"] = std::move(assignment);
+  if (f.lower_bound) out["lower_bound"] = *f.lower_bound;
+  out["verified"] = solved && f.plan.plan.verified && f.witness_checked;
+  if (solved) {
+    const double ratio = *f.lower_bound == 0 ? (moves == 0 ? 1.0 : 0.0)
+                                             : static_cast<double>(moves) / static_cast<double>(*f.lower_bound);
+    out["ratio"] = ratio;
+    nlohmann::ordered_json mapping = nlohmann::ordered_json::array(), paths = nlohmann::ordered_json::array();
+    for (std::size_t i = 0; i < f.witness->image.size(); ++i) {
+      mapping.push_back({label(target, mrs::graph::ModuleId{static_cast<std::uint32_t>(i)}),
+                         label(start, f.witness->image[i])});
+    }
+    for (const auto& lp : f.witness->paths) {
+      nlohmann::ordered_json path = nlohmann::ordered_json::array();
+      for (const auto id : lp.path) path.push_back(label(start, id));
+      paths.push_back({label(target, lp.sub_a), label(target, lp.sub_b), std::move(path)});
+    }
+    out["embedding"] = {{"mapping", std::move(mapping)}, {"paths", std::move(paths)}, {"checked", f.witness_checked}};
+  }
+  out["status"] = planning::to_string(f.status);
+  out["fewer_modules"] = {{"robot", start.module_count()}, {"target", target.module_count()},
+                          {"already_embedded", f.already_embedded}, {"placements_tried", f.placements_tried}};
+  out["embedding_answer"] =
+      fr.embedding ? nlohmann::ordered_json(mrs::embedding::to_string(fr.embedding->answer)) : nlohmann::ordered_json();
+  out["planner"] = planning::to_string(f.plan.planner);
+  out["seconds"] = f.seconds + (fr.embedding ? fr.embedding->stats.seconds : 0.0);
+  out["note"] = fr.note;
+  out["answered_by"] = f.already_embedded ? std::string("embedding") : f.plan.answered_by;
+  if (!o.output.empty() && solved) mrs::write_file_atomically(o.output, out.dump(2) + "\n");
+  if (o.json) {
+    std::cout << out.dump(2) << '\n';
+  } else {
+    fmt::print("plan        {} -> {} ({} modules form a {}-module target)\n", o.from, o.to, start.module_count(),
+               target.module_count());
+    fmt::print("status      {}\n", solved ? (f.already_embedded
+                                                  ? "solved: the target already embeds (witness checked), no move"
+                                                  : "solved, plan checked (labelled), target witness checked")
+                                          : planning::to_string(f.status));
+    if (solved) {
+      fmt::print("moves       {} (lower bound {}, {} placement(s) scored)\n", moves, *f.lower_bound,
+                 f.placements_tried);
+      const auto& rot = f.placement.rotation.m;
+      const auto t = f.placement.translation;
+      fmt::print("placement   rotation [[{},{},{}],[{},{},{}],[{},{},{}]], translation ({}, {}, {})\n", rot[0][0],
+                 rot[0][1], rot[0][2], rot[1][0], rot[1][1], rot[1][2], rot[2][0], rot[2][1], rot[2][2], t.x, t.y, t.z);
+    }
+    fmt::print("time        {:.3f} s\n", out["seconds"].get<double>());
+    if (!fr.note.empty()) fmt::print("note        {}\n", fr.note);
+  }
+  if (solved) return 0;
+  return f.status == planning::Status::infeasible ? 1 : static_cast<int>(mrs::ExitCode::undecided);
+}
+#endif
+
 const mrs::cli::CommandRegistrar kPlan{"plan", 50, [](CLI::App& app) {
   auto o = std::make_shared<PlanOptions>();
   auto* sub = app.add_subcommand("plan", "Plan a checked reconfiguration FROM -> TO by sliding-cube moves");
   sub->add_option("from", o->from, "start configuration (mrs-design-1, cells required; - for standard input)")->required();
-  sub->add_option("to", o->to, "goal configuration (same module count)")->required();
+  sub->add_option("to", o->to,
+                  "goal configuration (same module count, or fewer: then the plan forms it inside the robot, the "
+                  "spare modules kept connected, and --place is ignored)")
+      ->required();
   sub->add_option("--planner", o->planner, "the planner (default auto):\n" + mrs::name_help(planning::kPlanners))
       ->check(CLI::IsMember(mrs::names_of(planning::kPlanners)));
   sub->add_option("--assignment", o->assignment, "mincost, or embedding (falls back to mincost when none)")
@@ -107,13 +198,21 @@ const mrs::cli::CommandRegistrar kPlan{"plan", 50, [](CLI::App& app) {
     mrs::refuse_output_onto_input(o->output, {o->from, o->to});
     const auto start = load(o->from);
     auto goal = load(o->to);
+#if defined(MRS_HAVE_CONTROLLER)
+    if (start.module_count() < goal.module_count() || goal.module_count() == 0) {
+      throw mrs::InputError(o->to, "", fmt::format("expected 1 to {} modules (at most as many as {}), found {}",
+                                                   start.module_count(), o->from, goal.module_count()));
+    }
+#else
     if (start.module_count() != goal.module_count()) {
       throw mrs::InputError(o->to, "", fmt::format("expected {} modules like {}, found {}", start.module_count(),
                                                    o->from, goal.module_count()));
     }
+#endif
+    const bool fewer = goal.module_count() < start.module_count();
     // With the goal as given, far-apart inputs are refused by their bound before planning (overlap and best
     // translate the goal onto the start, which brings the bound down to the shapes' difference).
-    if (o->place == "as-given") {
+    if (o->place == "as-given" && !fewer) {
       if (const std::size_t bound = bounding_box_bound(start, goal); bound > kMaxPlanMoves) {
         throw mrs::InputError(o->to, "modules",
                               fmt::format("the goal is far from the start: every plan needs at least {} moves (each "
@@ -131,7 +230,22 @@ const mrs::cli::CommandRegistrar kPlan{"plan", 50, [](CLI::App& app) {
     params.priced_rounds = o->rounds == "priced";
     // The limit covers the whole command: what reading the designs took is spent.
     if (o->time_limit > 0) params.time_limit_seconds = mrs::cli::left_of_time_limit(o->time_limit);
+#if defined(MRS_HAVE_CONTROLLER)
+    if (fewer) return plan_fewer_command(*o, start, goal, params);
+    // --assignment embedding: the embedding is asked above planning (controller::form) and reaches it as data.
+    planning::PlanResult r;
+    if (params.assignment == planning::Assignment::embedding) {
+      mrs::controller::FormParams fp;
+      fp.embed = mrs::controller::default_form_embed_params();
+      fp.embed.seed = params.seed;
+      fp.plan = params;
+      r = mrs::controller::form(start, goal, fp).plan;
+    } else {
+      r = planning::plan(start, goal, params);
+    }
+#else
     const planning::PlanResult r = planning::plan(start, goal, params);
+#endif
     const bool solved = r.status == planning::Status::solved;
     // A failed plan states no ratio, and a bound only when it was computed.
     double ratio = 0.0;

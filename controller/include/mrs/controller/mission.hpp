@@ -47,6 +47,10 @@ struct Mission {
   std::string name;                ///< e.g. "sensing"
   std::string description;         ///< one line for reports
   std::size_t modules = 30;        ///< μ: module count of every morphology (catalogue range, >= 10)
+  /// The robot's module count when it is larger than its morphologies (thesis ch. 5: n_b = 100–300 formed from
+  /// n_p = 500–4000): the robot is built as initial_morphology with this many modules, and every later
+  /// morphology (μ modules) is formed inside it, the spare modules kept connected (planning::plan_fewer). 0: μ.
+  std::size_t robot_modules = 0;
   std::string initial_morphology;  ///< catalogue kind the robot is built as before period 0
   /// Sensing drive: when present, period p consists of slots [p·τ, (p+1)·τ) of the readings (the last period
   /// may be partial) and the periodic decision picks the morphology.
@@ -75,6 +79,11 @@ struct MissionParams {
   embedding::EmbedParams embed = default_embed_params();
   /// Skip the embedding question (then the assignment is always the minimum-cost one).
   bool embed_on_transition = true;
+  /// A yes forms the morphology without moving (thesis ch. 5: the embedding decides whether the new morphology
+  /// can be formed from the existing structure; its witness says which module plays which role): the transition
+  /// makes no move and charges only RUN's communication. Off: a yes's witness becomes the plan's assignment when
+  /// plan.assignment is Assignment::embedding.
+  bool form_when_embedded = true;
   /// The planner (the goal shape is translated to overlap the current configuration best first).
   planning::PlanParams plan{};
   /// Called after each period with its record (progress lines); may be empty.
@@ -94,6 +103,13 @@ struct TransitionRecord {
   bool embedding_checked = false;  ///< a yes's witness passed proofs::check_embedding (false for no/undecided)
   /// A yes's witness (goal module ids -> current configuration ids), as decide() checked it.
   std::optional<proofs::EmbeddingWitness> witness;
+  /// The morphology was formed by the embedding's yes, without a move (MissionParams::form_when_embedded).
+  bool formed_by_embedding = false;
+  /// The goal morphology has fewer modules than the robot (Mission::robot_modules): planned by plan_fewer().
+  bool fewer = false;
+  /// An embedding of `to`'s design into `end` (checked by proofs::check_embedding): the yes's witness when formed
+  /// in place, else, for a fewer-module goal, the witness of the target placed in the final configuration.
+  std::optional<proofs::EmbeddingWitness> target_witness;
   std::string assignment;          ///< "mincost" or "embedding", as planning used it
   std::string planner;             ///< the planner that produced the plan
   std::size_t moves = 0;           ///< plan length (= total actions)
@@ -175,6 +191,9 @@ struct MissionResult {
 /// sensing, plus per transition one embedding decision (bounded by its limits), one plan, one RUN simulation
 /// and the checks.
 [[nodiscard]] MissionResult run_mission(const Mission& mission, const MissionParams& params);
+
+/// The robot's module count: Mission::robot_modules, or μ when that is 0.
+[[nodiscard]] std::size_t robot_modules_of(const Mission& mission);
 
 /// Throws mrs::InputError for everything run_mission() would reject, before any work: a caller that prints
 /// progress calls it first, so that nothing is printed for a mission that cannot run.

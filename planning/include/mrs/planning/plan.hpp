@@ -15,6 +15,7 @@
 #include "mrs/core/name_table.hpp"
 #include "mrs/graph/configuration.hpp"
 #include "mrs/graph/rotation.hpp"
+#include "mrs/proofs/embedding_witness.hpp"
 #include "mrs/proofs/plan_checker.hpp"
 
 namespace mrs::planning {
@@ -73,8 +74,8 @@ inline constexpr auto kPlanners = std::to_array<NameRow<Planner>>({
 /// keep every module within the roles of its matched goal module's functions.
 enum class Assignment {
   mincost,    ///< minimum-cost compatible matching under the single-module move distance
-  embedding,  ///< the mapping of an embedding of the goal's design into the start's (SPEC §2): roles kept;
-              ///< falls back to mincost when there is none
+  embedding,  ///< the mapping of an embedding of the goal's design into the start's (SPEC §2), given as
+              ///< PlanParams::witness: roles kept; falls back to mincost when there is none
 };
 
 /// How to place a goal shape relative to the start.
@@ -99,6 +100,12 @@ struct PlanParams {
   /// Greedy: rank trips by their reduced cost under the optimal assignment's dual prices (true), or plain nearest
   /// first (false, the ablation: about 10 % more moves on random polycubes, see planning/README.md).
   bool priced_rounds = true;
+  /// Roles decided above planning (the embedding layer reaches planning only as data, never as a call): an
+  /// embedding witness of the goal's design into the start's (goal ids -> start ids), e.g. from
+  /// embedding::decide in controller/. With Assignment::embedding and a goal of the start's size, plan() takes
+  /// its mapping as the assignment when proofs::check_embedding accepts it (else mincost, said in the note);
+  /// plan_fewer() (fewer.hpp) answers zero moves with it. None: Assignment::embedding falls back to mincost.
+  std::optional<proofs::EmbeddingWitness> witness;
 };
 
 /// Outcome of planning.

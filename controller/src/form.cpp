@@ -1,0 +1,52 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// form(): the embedding question first, its witness to planning as data (controller/include/mrs/controller/form.hpp).
+#include "mrs/controller/form.hpp"
+
+namespace mrs::controller {
+
+embedding::EmbedParams default_form_embed_params() {
+  embedding::EmbedParams p;
+  p.time_limit_seconds = 0.5;
+  p.node_limit = 200'000;
+  return p;
+}
+
+FormResult form(const graph::Configuration& current, const graph::Configuration& goal, const FormParams& params) {
+  FormResult out;
+  out.fewer = goal.module_count() < current.module_count();
+  planning::PlanParams pp = params.plan;
+  pp.witness.reset();
+  // Equal sizes: the witness only matters when the caller asked for the embedding's roles.
+  const bool wanted = out.fewer || pp.assignment == planning::Assignment::embedding;
+  if (params.ask_embedding && wanted && goal.module_count() <= current.module_count()) {
+    embedding::EmbedParams ep = params.embed;
+    if (params.plan.time_limit_seconds) {
+      // The question gets at most a tenth of the caller's limit; planning has the rest.
+      const double share = *params.plan.time_limit_seconds / 10.0;
+      ep.time_limit_seconds = ep.time_limit_seconds ? std::min(*ep.time_limit_seconds, share) : share;
+      pp.time_limit_seconds = *params.plan.time_limit_seconds - share;
+    }
+    out.embedding = embedding::decide(goal.design(), current.design(), ep);
+    if (out.embedding->answer == embedding::Answer::yes) pp.witness = out.embedding->witness;
+    out.note = "embedding " + embedding::to_string(out.embedding->answer) + " (" +
+               embedding::to_string(out.embedding->algorithm) + ", " + embedding::to_string(out.embedding->stage) +
+               ")";
+  }
+  const auto add = [&](const std::string& text) {
+    if (!text.empty()) out.note += (out.note.empty() ? "" : "; ") + text;
+  };
+  if (out.fewer) {
+    planning::FewerResult f = planning::plan_fewer(current, goal, pp);
+    out.status = f.status;
+    out.plan = f.plan;
+    add(f.note);
+    out.fewer_result = std::move(f);
+  } else {
+    out.plan = planning::plan(current, goal, pp);
+    out.status = out.plan.status;
+    add(out.plan.note);
+  }
+  return out;
+}
+
+}  // namespace mrs::controller

@@ -1,0 +1,564 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Goals with fewer modules (SPEC §5): choose where the target goes, which n_b of the n_p modules play it and where
+// the spare modules end, then hand the full n_p-cell goal to plan().
+//
+// Placements. For each of the 24 rotations, every (robot module, target module) pair whose functions are
+// compatible votes for the translation that would put the target module on the robot module's cell (a dense
+// array over the translation box, O(n_b·n_p) per rotation); the translation with the most votes is the rotation's
+// candidate (ties: the one nearest the centroids' difference). The candidates with most overlap are scored
+// exactly, best first, as long as the scoring budget lasts (always at least one).
+//
+// Score = a lower bound on the moves of any plan that ends with the target at that placement: every module that
+// ends on a target cell moves at least its move_distance there, and every module that starts on a target cell but
+// does not end on one moves at least once. So bound = |robot ∩ T| + min over assignments of target cells to
+// distinct compatible modules of Σ (d(module, cell) − [module starts on T]), with T the placed target cells: a
+// rectangular assignment problem (k rows, n_p columns), solved exactly by the shortest-augmenting-path Hungarian
+// algorithm on costs d + 1 − [on T] >= 0. A target cell that already holds a module of exactly its functions is
+// matched to it beforehand (the exchange argument of the full-size assignment carries over: move_distance is a
+// metric), so k counts only the other cells.
+//
+// Spare cells. The full goal is T plus the robot's cells outside T (T ∪ S0 is connected: the robot is, and T is),
+// less |S0| − (n_p − n_b) of them: first cells whose module leaves for the target, farthest from T first, each
+// only when T ∪ S stays connected; if that is not enough, the cell farthest from T (a leaf of the breadth-first
+// tree from T, so never a cut). The spare modules that stand outside T keep their cells; the modules displaced
+// from T fill the cells vacated nearest to T.
+#include "mrs/planning/fewer.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <limits>
+#include <map>
+#include <numeric>
+#include <unordered_map>
+#include <unordered_set>
+
+#include "mrs/core/error.hpp"
+#include "mrs/graph/algorithms.hpp"
+#include "mrs/proofs/embedding_witness.hpp"
+
+namespace mrs::planning {
+namespace {
+
+using graph::Cell;
+using graph::ModuleId;
+using Clock = std::chrono::steady_clock;
+
+constexpr std::int64_t kForbidden = std::int64_t{1} << 40;  // an incompatible pair: never in a finite optimum
+
+bool face_connected(const std::vector<Cell>& cells) {
+  return cells.empty() || graph::is_connected(graph::Configuration::from_cells("check", cells).design());
+}
+
+// Shortest-augmenting-path Hungarian algorithm for k rows and m >= k columns (every row matched to its own column),
+// O(k²·m). cost(r, c) >= 0. Returns the column of each row, or nothing when stop() says so (polled per row and every
+// 64 steps of a row's search).
+template <class Cost, class Stop>
+std::optional<std::vector<std::size_t>> rectangular_hungarian(std::size_t k, std::size_t m, const Cost& cost,
+                                                              const Stop& stop) {
+  constexpr std::int64_t kInf = std::numeric_limits<std::int64_t>::max() / 4;
+  std::vector<std::int64_t> u(k + 1, 0), v(m + 1, 0), minv(m + 1);
+  std::vector<std::size_t> p(m + 1, 0), way(m + 1, 0);
+  std::vector<char> used(m + 1);
+  std::vector<char> matched(k + 1, 0);
+  // Row-minimum potentials and a greedy tight matching first (as Jonker–Volgenant): most rows match here.
+  for (std::size_t i = 1; i <= k; ++i) {
+    std::int64_t low = kInf;
+    for (std::size_t j = 1; j <= m; ++j) low = std::min(low, cost(i - 1, j - 1));
+    u[i] = low;
+    for (std::size_t j = 1; j <= m; ++j) {
+      if (p[j] == 0 && cost(i - 1, j - 1) == low) {
+        p[j] = i;
+        matched[i] = 1;
+        break;
+      }
+    }
+  }
+  for (std::size_t i = 1; i <= k; ++i) {
+    if (matched[i]) continue;
+    if (stop()) return std::nullopt;
+    p[0] = i;
+    std::size_t j0 = 0;
+    std::fill(minv.begin(), minv.end(), kInf);
+    std::fill(used.begin(), used.end(), 0);
+    std::size_t steps = 0;
+    do {
+      if (++steps % 64 == 0 && stop()) return std::nullopt;
+      used[j0] = 1;
+      const std::size_t i0 = p[j0];
+      std::int64_t delta = kInf;
+      std::size_t j1 = 0;
+      for (std::size_t j = 1; j <= m; ++j) {
+        if (used[j]) continue;
+        const std::int64_t cur = cost(i0 - 1, j - 1) - u[i0] - v[j];
+        if (cur < minv[j]) {
+          minv[j] = cur;
+          way[j] = j0;
+        }
+        if (minv[j] < delta) {
+          delta = minv[j];
+          j1 = j;
+        }
+      }
+      for (std::size_t j = 0; j <= m; ++j) {
+        if (used[j]) {
+          u[p[j]] += delta;
+          v[j] -= delta;
+        } else {
+          minv[j] -= delta;
+        }
+      }
+      j0 = j1;
+    } while (p[j0] != 0);
+    do {
+      const std::size_t j1 = way[j0];
+      p[j0] = p[j1];
+      j0 = j1;
+    } while (j0 != 0);
+  }
+  std::vector<std::size_t> row_to_col(k, 0);
+  for (std::size_t j = 1; j <= m; ++j) {
+    if (p[j] != 0) row_to_col[p[j] - 1] = j - 1;
+  }
+  return row_to_col;
+}
+
+// Function sets as small integers, and which robot kinds can serve which target kinds.
+struct Kinds {
+  std::vector<std::size_t> target;  // per target module
+  std::vector<std::size_t> robot;   // per robot module
+  std::vector<std::vector<char>> serves;  // serves[robot kind][target kind]
+  std::vector<std::vector<char>> same;    // same[robot kind][target kind]: equal function sets
+};
+
+Kinds kinds_of(const graph::Configuration& robot, const graph::Configuration& target) {
+  std::vector<graph::FunctionSet> rk, tk;
+  const auto index = [](std::vector<graph::FunctionSet>& list, const graph::FunctionSet& f) {
+    const auto it = std::find(list.begin(), list.end(), f);
+    if (it != list.end()) return static_cast<std::size_t>(it - list.begin());
+    list.push_back(f);
+    return list.size() - 1;
+  };
+  Kinds k;
+  for (const graph::Module& m : target.design().modules()) k.target.push_back(index(tk, m.functions));
+  for (const graph::Module& m : robot.design().modules()) k.robot.push_back(index(rk, m.functions));
+  k.serves.assign(rk.size(), std::vector<char>(tk.size(), 0));
+  k.same.assign(rk.size(), std::vector<char>(tk.size(), 0));
+  for (std::size_t a = 0; a < rk.size(); ++a) {
+    for (std::size_t b = 0; b < tk.size(); ++b) {
+      k.serves[a][b] = tk[b].subset_of(rk[a]) ? 1 : 0;
+      k.same[a][b] = tk[b] == rk[a] ? 1 : 0;
+    }
+  }
+  return k;
+}
+
+// Which function the target needs more of than the robot has (counts only; empty when every count suffices).
+std::string shortage_of(const graph::Configuration& robot, const graph::Configuration& target) {
+  std::map<std::string, std::size_t> need, have;
+  for (const graph::Module& m : target.design().modules())
+    for (const std::string& f : m.functions.names()) ++need[f];
+  for (const graph::Module& m : robot.design().modules())
+    for (const std::string& f : m.functions.names()) ++have[f];
+  std::string text;
+  for (const auto& [f, count] : need) {
+    const std::size_t got = have.contains(f) ? have.at(f) : 0;
+    if (got >= count) continue;
+    text += (text.empty() ? "" : "; ") + std::string("function '") + f + "' is short by " +
+            std::to_string(count - got) + " (the target needs " + std::to_string(count) +
+            " modules with it, the robot has " + std::to_string(got) + ")";
+  }
+  return text;
+}
+
+struct Candidate {
+  graph::Placement placement;
+  std::size_t overlap = 0;  // compatible target cells on robot cells
+  std::int64_t spread = 0;  // distance of the translation from the centroids' difference (ties)
+};
+
+// The best-overlap translation of each rotation (see the file comment), most overlap first.
+std::vector<Candidate> rank_placements(const graph::Configuration& robot, const graph::Configuration& target,
+                                       const Kinds& kinds) {
+  const std::vector<Cell> rc = robot.cells();
+  Cell rlo = rc.front(), rhi = rc.front();
+  double rsum[3] = {0, 0, 0};
+  for (const Cell c : rc) {
+    rlo = {std::min(rlo.x, c.x), std::min(rlo.y, c.y), std::min(rlo.z, c.z)};
+    rhi = {std::max(rhi.x, c.x), std::max(rhi.y, c.y), std::max(rhi.z, c.z)};
+    rsum[0] += c.x;
+    rsum[1] += c.y;
+    rsum[2] += c.z;
+  }
+  std::vector<Candidate> out;
+  for (const graph::Rotation& rot : graph::lattice_rotations()) {
+    std::vector<Cell> tc;
+    for (const Cell c : target.cells()) tc.push_back(rot.apply(c));
+    Cell tlo = tc.front(), thi = tc.front();
+    double tsum[3] = {0, 0, 0};
+    for (const Cell c : tc) {
+      tlo = {std::min(tlo.x, c.x), std::min(tlo.y, c.y), std::min(tlo.z, c.z)};
+      thi = {std::max(thi.x, c.x), std::max(thi.y, c.y), std::max(thi.z, c.z)};
+      tsum[0] += c.x;
+      tsum[1] += c.y;
+      tsum[2] += c.z;
+    }
+    // Translations t with some robot cell = target cell + t: t in [rlo − thi, rhi − tlo].
+    const Cell lo = rlo - thi;
+    const Cell ext = (rhi - tlo) - lo + Cell{1, 1, 1};
+    const std::size_t size = static_cast<std::size_t>(ext.x) * ext.y * ext.z;
+    std::vector<std::uint32_t> votes(size, 0);
+    for (std::size_t j = 0; j < rc.size(); ++j) {
+      const auto& serves = kinds.serves[kinds.robot[j]];
+      for (std::size_t i = 0; i < tc.size(); ++i) {
+        if (!serves[kinds.target[i]]) continue;
+        const Cell t = rc[j] - tc[i] - lo;
+        ++votes[(static_cast<std::size_t>(t.z) * ext.y + t.y) * ext.x + t.x];
+      }
+    }
+    const double n_r = static_cast<double>(rc.size()), n_t = static_cast<double>(tc.size());
+    const Cell centre{static_cast<int>(std::lround(rsum[0] / n_r - tsum[0] / n_t)),
+                      static_cast<int>(std::lround(rsum[1] / n_r - tsum[1] / n_t)),
+                      static_cast<int>(std::lround(rsum[2] / n_r - tsum[2] / n_t))};
+    Candidate best;
+    best.placement = {rot, centre};
+    best.spread = std::numeric_limits<std::int64_t>::max();
+    bool any = false;
+    for (int z = 0; z < ext.z; ++z) {
+      for (int y = 0; y < ext.y; ++y) {
+        for (int x = 0; x < ext.x; ++x) {
+          const std::uint32_t n = votes[(static_cast<std::size_t>(z) * ext.y + y) * ext.x + x];
+          if (n == 0) continue;
+          const Cell t = Cell{x, y, z} + lo;
+          const Cell d = t - centre;
+          const std::int64_t spread = std::int64_t{d.x} * d.x + std::int64_t{d.y} * d.y + std::int64_t{d.z} * d.z;
+          if (!any || n > best.overlap || (n == best.overlap && spread < best.spread)) {
+            best = {{rot, t}, n, spread};
+            any = true;
+          }
+        }
+      }
+    }
+    if (!any) best.spread = 0;
+    out.push_back(best);
+  }
+  std::stable_sort(out.begin(), out.end(), [](const Candidate& a, const Candidate& b) {
+    return a.overlap != b.overlap ? a.overlap > b.overlap : a.spread < b.spread;
+  });
+  return out;
+}
+
+// The exact bound of one placement and the holders that attain it.
+struct Scored {
+  bool feasible = false;
+  bool stopped = false;
+  std::size_t bound = 0;
+  std::vector<ModuleId> holder;  // per target module
+};
+
+Scored score_placement(const graph::Configuration& robot, const graph::Configuration& target, const Kinds& kinds,
+                       const graph::Placement& placement, const std::function<bool()>& stop) {
+  Scored s;
+  const std::size_t nb = target.module_count(), np = robot.module_count();
+  std::vector<Cell> placed(nb);
+  std::unordered_map<Cell, std::size_t, graph::CellHash> target_at;
+  for (std::size_t i = 0; i < nb; ++i) {
+    placed[i] = placement.apply(target.cell(ModuleId{static_cast<std::uint32_t>(i)}));
+    target_at.emplace(placed[i], i);
+  }
+  std::vector<char> on_target(np, 0);
+  std::size_t on_t = 0;
+  std::vector<std::size_t> fixed_row(nb, np);  // the robot module fixed to each target module, np when none
+  std::vector<char> fixed_col(np, 0);
+  for (std::size_t j = 0; j < np; ++j) {
+    const auto it = target_at.find(robot.cell(ModuleId{static_cast<std::uint32_t>(j)}));
+    if (it == target_at.end()) continue;
+    on_target[j] = 1;
+    ++on_t;
+    if (kinds.same[kinds.robot[j]][kinds.target[it->second]]) {
+      fixed_row[it->second] = j;
+      fixed_col[j] = 1;
+    }
+  }
+  std::vector<std::size_t> rows, cols;
+  for (std::size_t i = 0; i < nb; ++i)
+    if (fixed_row[i] == np) rows.push_back(i);
+  for (std::size_t j = 0; j < np; ++j)
+    if (!fixed_col[j]) cols.push_back(j);
+  const std::size_t k = rows.size(), m = cols.size();
+  std::vector<std::int64_t> cost(k * m);
+  for (std::size_t r = 0; r < k; ++r) {
+    const std::size_t i = rows[r];
+    for (std::size_t c = 0; c < m; ++c) {
+      const std::size_t j = cols[c];
+      cost[r * m + c] = kinds.serves[kinds.robot[j]][kinds.target[i]]
+                            ? move_distance(robot.cell(ModuleId{static_cast<std::uint32_t>(j)}), placed[i]) + 1 -
+                                  on_target[j]
+                            : kForbidden;
+    }
+  }
+  const auto match = rectangular_hungarian(k, m, [&](std::size_t r, std::size_t c) { return cost[r * m + c]; }, stop);
+  if (!match) {
+    s.stopped = true;
+    return s;
+  }
+  // bound = |robot ∩ T| + Σ (d − [on T]) over the matched pairs (fixed pairs: 0 − 1 each).
+  std::int64_t total = static_cast<std::int64_t>(on_t) - static_cast<std::int64_t>(nb - k);
+  s.holder.assign(nb, ModuleId{0});
+  for (std::size_t i = 0; i < nb; ++i)
+    if (fixed_row[i] != np) s.holder[i] = ModuleId{static_cast<std::uint32_t>(fixed_row[i])};
+  for (std::size_t r = 0; r < k; ++r) {
+    const std::int64_t c = cost[r * m + (*match)[r]];
+    if (c >= kForbidden) return s;  // no compatible assignment at this placement
+    total += c - 1;
+    s.holder[rows[r]] = ModuleId{static_cast<std::uint32_t>(cols[(*match)[r]])};
+  }
+  s.feasible = true;
+  s.bound = static_cast<std::size_t>(std::max<std::int64_t>(0, total));
+  return s;
+}
+
+// The full goal: T plus the robot's cells outside T, peeled down to n_p cells (see the file comment).
+graph::Configuration full_goal_of(const graph::Configuration& robot, const graph::Configuration& target,
+                                  const graph::Placement& placement, const std::vector<ModuleId>& holder) {
+  const std::size_t nb = target.module_count(), np = robot.module_count();
+  std::unordered_set<Cell, graph::CellHash> t_cells;
+  std::vector<graph::Module> modules;
+  for (std::size_t i = 0; i < nb; ++i) {
+    graph::Module m = target.design().module(ModuleId{static_cast<std::uint32_t>(i)});
+    m.label = graph::ModuleLabel(static_cast<std::uint64_t>(i));
+    m.cell = placement.apply(*m.cell);
+    m.energy.reset();
+    t_cells.insert(*m.cell);
+    modules.push_back(std::move(m));
+  }
+  std::vector<char> leaves(np, 0);
+  for (const ModuleId h : holder) leaves[h.index()] = 1;
+  // S0 and whose cells they are.
+  std::unordered_map<Cell, std::size_t, graph::CellHash> spare_at;  // cell -> robot module
+  for (std::size_t j = 0; j < np; ++j) {
+    const Cell c = robot.cell(ModuleId{static_cast<std::uint32_t>(j)});
+    if (!t_cells.contains(c)) spare_at.emplace(c, j);
+  }
+  std::size_t drop = spare_at.size() - (np - nb);
+  std::unordered_set<Cell, graph::CellHash> kept;
+  for (const auto& [c, j] : spare_at) kept.insert(c);
+  // Breadth-first distances from T over the kept cells; and whether T ∪ kept is connected.
+  const auto distances = [&] {
+    std::unordered_map<Cell, int, graph::CellHash> dist;
+    std::deque<Cell> queue;
+    for (const Cell c : t_cells) {
+      dist.emplace(c, 0);
+      queue.push_back(c);
+    }
+    while (!queue.empty()) {
+      const Cell c = queue.front();
+      queue.pop_front();
+      for (const Cell d : graph::kDirections) {
+        const Cell n = c + d;
+        if (!kept.contains(n) || dist.contains(n)) continue;
+        dist.emplace(n, dist.at(c) + 1);
+        queue.push_back(n);
+      }
+    }
+    return dist;
+  };
+  if (drop > 0) {
+    const auto dist = distances();
+    std::vector<Cell> leaving;
+    for (const auto& [c, j] : spare_at)
+      if (leaves[j]) leaving.push_back(c);
+    std::sort(leaving.begin(), leaving.end(), [&](Cell a, Cell b) {
+      const int da = dist.at(a), db = dist.at(b);
+      return da != db ? da > db : a < b;
+    });
+    for (const Cell c : leaving) {
+      if (drop == 0) break;
+      kept.erase(c);
+      if (distances().size() == t_cells.size() + kept.size()) {
+        --drop;
+      } else {
+        kept.insert(c);
+      }
+    }
+  }
+  while (drop > 0) {
+    const auto dist = distances();
+    Cell far{};
+    int best = -1;
+    for (const Cell c : kept) {
+      const int d = dist.at(c);
+      if (d > best || (d == best && c < far)) {
+        best = d;
+        far = c;
+      }
+    }
+    kept.erase(far);
+    --drop;
+  }
+  std::vector<Cell> spare(kept.begin(), kept.end());
+  std::sort(spare.begin(), spare.end());
+  for (const Cell c : spare) {
+    graph::Module m;
+    m.label = graph::ModuleLabel(static_cast<std::uint64_t>(modules.size()));
+    m.cell = c;
+    modules.push_back(std::move(m));
+  }
+  return graph::Configuration::from_design(
+      graph::Design::with_face_links(target.design().name() + "+spare", std::move(modules)));
+}
+
+}  // namespace
+
+proofs::EmbeddingWitness placement_witness(const graph::Configuration& target, const std::vector<ModuleId>& holder) {
+  proofs::EmbeddingWitness w;
+  w.image = holder;
+  for (const graph::Link& l : target.design().links()) {
+    w.paths.push_back({l.a, l.b, {holder[l.a.index()], holder[l.b.index()]}});
+  }
+  return w;
+}
+
+FewerResult plan_fewer(const graph::Configuration& robot, const graph::Configuration& target,
+                       const PlanParams& params) {
+  const auto t0 = Clock::now();
+  FewerResult out;
+  const auto note = [&](const std::string& text) {
+    if (!text.empty()) out.note += (out.note.empty() ? "" : "; ") + text;
+  };
+  const auto finish = [&](Status status) {
+    out.status = status;
+    out.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    return out;
+  };
+  const std::size_t nb = target.module_count(), np = robot.module_count();
+  if (nb > np) {
+    throw InputError("plan", "target", "expected at most " + std::to_string(np) + " modules (the robot's), found " +
+                                           std::to_string(nb));
+  }
+  if (nb == 0) throw InputError("plan", "target", "expected a target with at least one module");
+  if (!face_connected(robot.cells())) throw InputError("plan", "robot", "expected a face-connected configuration");
+  if (!face_connected(target.cells())) throw InputError("plan", "target", "expected a face-connected configuration");
+  for (const graph::Link& l : target.design().links()) {
+    const Cell d = target.cell(l.a) - target.cell(l.b);
+    if (std::abs(d.x) + std::abs(d.y) + std::abs(d.z) != 1) {
+      throw InputError("plan", "target.links",
+                       "expected links between face-adjacent cells (a plan keeps face contact, not given links)");
+    }
+  }
+
+  // Already embedded: the witness from above says which modules play the target, and nothing moves.
+  if (params.witness) {
+    if (const proofs::CheckResult ok = proofs::check_embedding(target.design(), robot.design(), *params.witness)) {
+      out.already_embedded = true;
+      out.witness = params.witness;
+      out.witness_checked = true;
+      out.target_assignment = params.witness->image;
+      out.lower_bound = 0;
+      out.final_configuration = robot;
+      out.full_goal = robot;
+      out.plan.status = Status::solved;
+      out.plan.plan.actions.assign(np, 0);
+      out.plan.plan.verified = true;
+      out.plan.lower_bound = 0;
+      out.plan.final_configuration = robot;
+      out.plan.answered_by = "embedding";
+      note("the target already embeds in the robot (the witness given, checked): zero moves");
+      return finish(Status::solved);
+    } else {
+      note("the embedding witness given is rejected (" + ok.reason + "); planning instead");
+    }
+  }
+
+  const std::optional<Clock::time_point> deadline =
+      params.time_limit_seconds
+          ? std::optional<Clock::time_point>(t0 + std::chrono::duration_cast<Clock::duration>(
+                                                      std::chrono::duration<double>(*params.time_limit_seconds)))
+          : std::nullopt;
+  const auto past = [&](Clock::time_point when) { return Clock::now() > when; };
+
+  const Kinds kinds = kinds_of(robot, target);
+  const std::vector<Candidate> ranked = rank_placements(robot, target, kinds);
+  // Scoring budget: a fifth of the time limit (1 s without one), but at least one placement.
+  const double budget = params.time_limit_seconds ? *params.time_limit_seconds / 5.0 : 1.0;
+  const auto score_until = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(budget));
+  constexpr std::size_t kMaxScored = 6;
+  // Each scored placement gets its full goal; the one whose full goal is cheapest to reach (plan()'s own bound,
+  // the spare cells included) is planned, ties to the smaller target bound. The stated bound is the least target
+  // bound over all scored placements, whichever is planned: it holds for any plan that forms the target there.
+  struct Choice {
+    std::size_t at = 0;
+    std::size_t bound = 0;
+    std::size_t full_cost = 0;
+    graph::Configuration full_goal;
+  };
+  std::optional<Choice> choice;
+  std::optional<std::size_t> least;
+  const std::function<bool()> stop = [&] { return deadline && past(*deadline); };
+  for (std::size_t c = 0; c < ranked.size() && c < kMaxScored; ++c) {
+    if (c > 0 && past(score_until)) break;
+    Scored s = score_placement(robot, target, kinds, ranked[c].placement, stop);
+    if (s.stopped) break;
+    ++out.placements_tried;
+    if (!s.feasible) continue;
+    least = least ? std::min(*least, s.bound) : s.bound;
+    graph::Configuration full = full_goal_of(robot, target, ranked[c].placement, s.holder);
+    const AssignmentResult a = deadline ? min_cost_assignment(robot, full, kExactAssignmentLimit, *deadline)
+                                        : min_cost_assignment(robot, full);
+    if (a.stopped || a.shortage) {
+      if (!choice) choice = Choice{c, s.bound, std::numeric_limits<std::size_t>::max(), std::move(full)};
+      continue;
+    }
+    if (!choice || a.cost < choice->full_cost || (a.cost == choice->full_cost && s.bound < choice->bound)) {
+      choice = Choice{c, s.bound, a.cost, std::move(full)};
+    }
+  }
+  if (!choice) {
+    if (out.placements_tried == 0) {
+      note("time limit reached while scoring the first placement (no lower bound computed)");
+      return finish(Status::failed);
+    }
+    const std::string shortage = shortage_of(robot, target);
+    note(shortage.empty() ? "no function-compatible assignment of the target's cells at the " +
+                                std::to_string(out.placements_tried) + " placements tried"
+                          : shortage);
+    return finish(Status::infeasible);
+  }
+  out.lower_bound = *least;
+  out.placement = ranked[choice->at].placement;
+  out.full_goal = std::move(choice->full_goal);
+  note("placement " + std::to_string(choice->at + 1) + " of " + std::to_string(out.placements_tried) +
+       " scored (compatible overlap " + std::to_string(ranked[choice->at].overlap) + " of " + std::to_string(nb) +
+       " cells, target bound " + std::to_string(choice->bound) + "), least target bound " + std::to_string(*least));
+
+  PlanParams pp = params;
+  pp.placement = Placement::as_given;
+  pp.assignment = Assignment::mincost;
+  pp.witness.reset();
+  if (params.time_limit_seconds) {
+    pp.time_limit_seconds =
+        std::max(1e-3, std::chrono::duration<double>(*deadline - Clock::now()).count());
+  }
+  out.plan = plan(robot, out.full_goal, pp);
+  if (out.plan.status != Status::solved) {
+    note("the plan to the full goal: " + out.plan.note);
+    return finish(out.plan.status == Status::infeasible ? Status::infeasible : Status::failed);
+  }
+  out.final_configuration = out.plan.final_configuration;
+  out.target_assignment.assign(out.plan.plan.assignment.begin(), out.plan.plan.assignment.begin() + nb);
+  // The witness of the target into the final configuration, checked by the independent checker.
+  proofs::EmbeddingWitness w = placement_witness(target, out.target_assignment);
+  const proofs::CheckResult ok = proofs::check_embedding(target.design(), out.final_configuration.design(), w);
+  if (!ok) {
+    note("internal error: the embedding checker rejected the final witness: " + ok.reason);
+    return finish(Status::failed);
+  }
+  out.witness = std::move(w);
+  out.witness_checked = true;
+  return finish(Status::solved);
+}
+
+}  // namespace mrs::planning
