@@ -485,7 +485,7 @@ FewerResult plan_fewer(const graph::Configuration& robot, const graph::Configura
   // Scoring budget: a fifth of the time limit (1 s without one), but at least one placement.
   const double budget = params.time_limit_seconds ? *params.time_limit_seconds / 5.0 : 1.0;
   const auto score_until = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(budget));
-  constexpr std::size_t kMaxScored = 6;
+  constexpr std::size_t kMaxScored = 12;
   // Each scored placement gets its full goal; the one whose full goal is cheapest to reach (plan()'s own bound,
   // the spare cells included) is planned, ties to the smaller target bound. The stated bound is the least target
   // bound over all scored placements, whichever is planned: it holds for any plan that forms the target there.
@@ -495,7 +495,7 @@ FewerResult plan_fewer(const graph::Configuration& robot, const graph::Configura
     std::size_t full_cost = 0;
     graph::Configuration full_goal;
   };
-  std::optional<Choice> choice;
+  std::vector<Choice> choices;
   std::optional<std::size_t> least;
   const std::function<bool()> stop = [&] { return deadline && past(*deadline); };
   for (std::size_t c = 0; c < ranked.size() && c < kMaxScored; ++c) {
@@ -506,17 +506,21 @@ FewerResult plan_fewer(const graph::Configuration& robot, const graph::Configura
     if (!s.feasible) continue;
     least = least ? std::min(*least, s.bound) : s.bound;
     graph::Configuration full = full_goal_of(robot, target, ranked[c].placement, s.holder);
+    std::vector<Cell> cells = full.cells();
+    std::sort(cells.begin(), cells.end());
+    const bool repeated = std::any_of(choices.begin(), choices.end(), [&](const Choice& other) {
+      std::vector<Cell> o = other.full_goal.cells();
+      std::sort(o.begin(), o.end());
+      return o == cells;
+    });
+    if (repeated) continue;  // a symmetry of the target: the same full goal again
     const AssignmentResult a = deadline ? min_cost_assignment(robot, full, kExactAssignmentLimit, *deadline)
                                         : min_cost_assignment(robot, full);
-    if (a.stopped || a.shortage) {
-      if (!choice) choice = Choice{c, s.bound, std::numeric_limits<std::size_t>::max(), std::move(full)};
-      continue;
-    }
-    if (!choice || a.cost < choice->full_cost || (a.cost == choice->full_cost && s.bound < choice->bound)) {
-      choice = Choice{c, s.bound, a.cost, std::move(full)};
-    }
+    if (a.stopped) break;
+    if (a.shortage) continue;
+    choices.push_back({c, s.bound, a.cost, std::move(full)});
   }
-  if (!choice) {
+  if (choices.empty()) {
     if (out.placements_tried == 0) {
       note("time limit reached while scoring the first placement (no lower bound computed)");
       return finish(Status::failed);
@@ -528,25 +532,51 @@ FewerResult plan_fewer(const graph::Configuration& robot, const graph::Configura
     return finish(Status::infeasible);
   }
   out.lower_bound = *least;
-  out.placement = ranked[choice->at].placement;
-  out.full_goal = std::move(choice->full_goal);
-  note("placement " + std::to_string(choice->at + 1) + " of " + std::to_string(out.placements_tried) +
-       " scored (compatible overlap " + std::to_string(ranked[choice->at].overlap) + " of " + std::to_string(nb) +
-       " cells, target bound " + std::to_string(choice->bound) + "), least target bound " + std::to_string(*least));
+  std::stable_sort(choices.begin(), choices.end(), [](const Choice& x, const Choice& y) {
+    return x.full_cost != y.full_cost ? x.full_cost < y.full_cost : x.bound < y.bound;
+  });
 
-  PlanParams pp = params;
-  pp.placement = Placement::as_given;
-  pp.assignment = Assignment::mincost;
-  pp.witness.reset();
-  if (params.time_limit_seconds) {
-    pp.time_limit_seconds =
-        std::max(1e-3, std::chrono::duration<double>(*deadline - Clock::now()).count());
+  // The planner's moves exceed a full goal's bound by a margin that differs from goal to goal: the few cheapest
+  // full goals are planned and the shortest plan kept (the first always; the others while time is left).
+  constexpr std::size_t kPlanned = 6;
+  // Without a time limit, no further full goal is started after this many seconds (the first always runs).
+  constexpr double kPlanningBudget = 4.0;
+  std::optional<std::size_t> planned_at;
+  std::string last_failure;
+  for (std::size_t c = 0; c < choices.size() && c < kPlanned; ++c) {
+    if (planned_at && deadline &&
+        std::chrono::duration<double>(*deadline - Clock::now()).count() < 0.5 * *params.time_limit_seconds) {
+      break;
+    }
+    if (planned_at && !deadline && std::chrono::duration<double>(Clock::now() - t0).count() > kPlanningBudget) break;
+    if (planned_at && out.plan.plan.moves.size() <= *least) break;  // optimal already
+    PlanParams pp = params;
+    pp.placement = Placement::as_given;
+    pp.assignment = Assignment::mincost;
+    pp.witness.reset();
+    if (deadline) pp.time_limit_seconds = std::max(1e-3, std::chrono::duration<double>(*deadline - Clock::now()).count());
+    PlanResult pr = plan(robot, choices[c].full_goal, pp);
+    if (pr.status != Status::solved) {
+      last_failure = pr.note;
+      continue;
+    }
+    if (!planned_at || pr.plan.moves.size() < out.plan.plan.moves.size()) {
+      out.plan = std::move(pr);
+      planned_at = c;
+    }
   }
-  out.plan = plan(robot, out.full_goal, pp);
-  if (out.plan.status != Status::solved) {
-    note("the plan to the full goal: " + out.plan.note);
-    return finish(out.plan.status == Status::infeasible ? Status::infeasible : Status::failed);
+  if (!planned_at) {
+    note("the plan to the full goal: " + last_failure);
+    return finish(Status::failed);
   }
+  const Choice& chosen = choices[*planned_at];
+  out.placement = ranked[chosen.at].placement;
+  out.full_goal = chosen.full_goal;
+  note("placement " + std::to_string(chosen.at + 1) + " of " + std::to_string(out.placements_tried) +
+       " scored (compatible overlap " + std::to_string(ranked[chosen.at].overlap) + " of " + std::to_string(nb) +
+       " cells, target bound " + std::to_string(chosen.bound) + "), least target bound " + std::to_string(*least) +
+       "; its full goal (spare cells included) needs at least " + std::to_string(chosen.full_cost) +
+       " moves, planned in " + std::to_string(out.plan.plan.moves.size()));
   out.final_configuration = out.plan.final_configuration;
   out.target_assignment.assign(out.plan.plan.assignment.begin(), out.plan.plan.assignment.begin() + nb);
   // The witness of the target into the final configuration, checked by the independent checker.
