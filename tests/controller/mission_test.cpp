@@ -80,6 +80,19 @@ Configuration goal_shape(const std::string& name, std::size_t modules) {
 // against the goal morphology, and its per-module moves are the actions charged.
 void expect_plan_recorded(const controller::TransitionRecord& t, std::size_t modules) {
   const Configuration goal = goal_shape(t.to, modules);
+  if (t.formed_by_embedding || t.fewer) {
+    // No placed goal to reach cell for cell: the recorded witness embeds the morphology in the recorded end, and the
+    // moves replayed on the start give that end.
+    ASSERT_TRUE(t.target_witness.has_value()) << t.from << " -> " << t.to;
+    const mrs::proofs::CheckResult w = mrs::proofs::check_embedding(goal.design(), t.end.design(), *t.target_witness);
+    EXPECT_TRUE(w.ok) << t.from << " -> " << t.to << ": " << w.reason;
+    const mrs::proofs::PlanCheckResult check =
+        mrs::proofs::check_plan(t.start, t.end, mrs::planning::to_steps(t.plan), t.plan.actions);
+    EXPECT_TRUE(check.ok) << t.from << " -> " << t.to << ": " << check.reason;
+    if (t.formed_by_embedding) EXPECT_TRUE(t.plan.moves.empty());
+    EXPECT_EQ(t.moves, t.plan.moves.size());
+    return;
+  }
   const mrs::proofs::PlanCheckResult check =
       mrs::proofs::check_plan(t.start, goal, t.plan.placement, t.plan.assignment, mrs::planning::to_steps(t.plan),
                               t.plan.actions);
@@ -162,7 +175,77 @@ TEST(Mission, AYesEmbeddingIsReportedWithACheckedWitness) {
   EXPECT_EQ(t.witness->image.size(), chain.module_count());
   expect_plan_recorded(t, 30);
   EXPECT_TRUE(r.verified) << r.note;
-  EXPECT_EQ(r.certificates_checked, 3U);  // the witness, the plan, the clusters
+  EXPECT_EQ(r.certificates_checked, 3U);  // the witness, the (empty) plan, the clusters
+}
+
+TEST(Mission, AMorphologyThatAlreadyEmbedsIsFormedWithoutMovingAndChargesOnlyCommunication) {
+  controller::BuiltinMission b = short_roombots();
+  b.mission.script = {"cane", "chain"};
+  b.mission.initial_morphology = "cane";
+  const controller::MissionResult r = controller::run_mission(b.mission, b.params);
+  ASSERT_EQ(r.status, controller::MissionStatus::completed) << r.note;
+  ASSERT_TRUE(r.periods[1].transition.has_value());
+  const controller::TransitionRecord& t = *r.periods[1].transition;
+  ASSERT_EQ(t.embedding_answer, mrs::embedding::Answer::yes) << t.embedding_note;
+  EXPECT_TRUE(t.formed_by_embedding);
+  EXPECT_TRUE(t.executed);
+  EXPECT_EQ(t.moves, 0U);
+  EXPECT_EQ(t.actions, 0U);
+  EXPECT_EQ(t.assignment, "embedding");
+  EXPECT_EQ(r.periods[1].morphology, "chain");
+  // Only RUN's packets are paid for, and they are paid for.
+  EXPECT_GT(t.packets, 0U);
+  EXPECT_NEAR(t.energy_consumed, b.params.run.energy.packet_sent * static_cast<double>(t.packets), 1e-9);
+  for (const std::uint64_t a : t.module_actions) EXPECT_EQ(a, 0U);
+  EXPECT_EQ(t.end.cells(), t.start.cells());
+  EXPECT_EQ(r.final_configuration.cells(), t.start.cells());
+  EXPECT_EQ(controller::format_period(r.periods[1]).find("formed in place") == std::string::npos, false);
+  expect_energy_invariants(r, b.params);
+}
+
+TEST(Mission, WithFormingOffAYesStillPlansTheMovesWithTheWitnessAsAssignment) {
+  controller::BuiltinMission b = short_roombots();
+  b.mission.script = {"cane", "chain"};
+  b.mission.initial_morphology = "cane";
+  b.params.form_when_embedded = false;
+  b.params.plan.assignment = mrs::planning::Assignment::embedding;
+  const controller::MissionResult r = controller::run_mission(b.mission, b.params);
+  ASSERT_EQ(r.status, controller::MissionStatus::completed) << r.note;
+  const controller::TransitionRecord& t = *r.periods[1].transition;
+  EXPECT_FALSE(t.formed_by_embedding);
+  EXPECT_EQ(t.assignment, "embedding");  // the witness reached plan() as data
+  expect_plan_recorded(t, 30);
+}
+
+TEST(Mission, ARobotLargerThanItsMorphologiesFormsEachInsideItself) {
+  controller::BuiltinMission b = short_roombots();
+  b.mission.robot_modules = 100;
+  b.mission.script = {"chair", "table", "cane"};
+  const controller::MissionResult r = controller::run_mission(b.mission, b.params);
+  ASSERT_EQ(r.status, controller::MissionStatus::completed) << r.note;
+  EXPECT_TRUE(r.verified) << (r.failures.empty() ? "" : r.failures.front());
+  EXPECT_EQ(r.final_configuration.module_count(), 100U);
+  std::size_t transitions = 0;
+  for (const controller::PeriodRecord& p : r.periods) {
+    if (!p.transition) continue;
+    ++transitions;
+    const controller::TransitionRecord& t = *p.transition;
+    EXPECT_TRUE(t.fewer || t.formed_by_embedding);
+    EXPECT_TRUE(t.executed);
+    EXPECT_EQ(t.start.module_count(), 100U);
+    EXPECT_EQ(t.end.module_count(), 100U);
+    EXPECT_GE(t.moves, t.lower_bound);
+    EXPECT_EQ(t.actions, t.moves);
+    expect_plan_recorded(t, 30);
+  }
+  EXPECT_EQ(transitions, 2U);
+  expect_energy_invariants(r, b.params);
+}
+
+TEST(Mission, ARobotSmallerThanItsMorphologiesIsAnInputError) {
+  controller::BuiltinMission b = short_roombots();
+  b.mission.robot_modules = 20;
+  EXPECT_THROW((void)controller::run_mission(b.mission, b.params), mrs::InputError);
 }
 
 TEST(Mission, TheSensingMissionKeepsTheStorageInvariantsEveryPeriod) {
