@@ -66,7 +66,9 @@ Plan parse_plan(std::string_view text, const graph::Configuration& start, const 
   const JsonCursor root(doc, source);
   // The keys of SPEC §5, plus those `mrs plan --json` adds around them (so that its output reads back).
   root.expect_object({"moves", "actions", "placement", "assignment", "lower_bound", "verified", "ratio", "planner",
-                      "assignment_method", "placement_method", "seconds", "note", "status", "answered_by", "attempts"});
+                      "assignment_method", "placement_method", "seconds", "note", "status", "answered_by", "attempts",
+                      // a goal with fewer modules (fewer.hpp): the target's witness and sizes
+                      "embedding", "embedding_answer", "fewer_modules"});
   const auto find_module = [&](const JsonCursor& c) {
     const graph::ModuleLabel l = graph::label_from_json(c);
     const auto id = start.design().find(l);
