@@ -548,7 +548,13 @@ FewerResult plan_fewer(const graph::Configuration& robot, const graph::Configura
         std::chrono::duration<double>(*deadline - Clock::now()).count() < 0.5 * *params.time_limit_seconds) {
       break;
     }
-    if (planned_at && !deadline && std::chrono::duration<double>(Clock::now() - t0).count() > kPlanningBudget) break;
+    // Past the budget, another full goal is tried only while the best plan is still above twice the bound (a
+    // fallback answered: the greedy dead-ended on that goal, and another goal's spare cells may not).
+    const bool good = planned_at && out.plan.plan.moves.size() <= 2 * *least;
+    if (planned_at && !deadline && good &&
+        std::chrono::duration<double>(Clock::now() - t0).count() > kPlanningBudget) {
+      break;
+    }
     if (planned_at && out.plan.plan.moves.size() <= *least) break;  // optimal already
     PlanParams pp = params;
     pp.placement = Placement::as_given;

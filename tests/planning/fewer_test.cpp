@@ -9,6 +9,7 @@
 #include <rapidcheck/gtest.h>
 
 #include <deque>
+#include <iostream>
 #include <set>
 #include <string>
 #include <unordered_map>
@@ -232,4 +233,17 @@ TEST(Fewer, PlanUsesAGivenWitnessAsTheAssignmentAndSaysWhenThereIsNone) {
   EXPECT_TRUE(with.plan.moves.empty());
 }
 
+}  // namespace
+
+namespace {
+TEST(Fewer, DISABLED_ChainOfMtranTransitions) {
+  Configuration c = Configuration::from_design(mrs::graph::make_design("mtran-chair", 500));
+  for (const char* name : {"stroller", "wall", "stroller"}) {
+    const Configuration t = Configuration::from_design(mrs::graph::make_design(name, 100));
+    const planning::FewerResult r = planning::plan_fewer(c, t);
+    std::cout << name << " " << r.plan.plan.moves.size() << " bound " << *r.lower_bound << " " << r.note << "\n";
+    for (const auto& a : r.plan.attempts) std::cout << "   " << a.name << " " << a.moves << " " << a.note << "\n";
+    c = r.final_configuration;
+  }
+}
 }  // namespace

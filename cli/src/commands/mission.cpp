@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// `mrs mission NAME [--modules N] [--energy E] [--accounting protocol|thesis] [--medium links|broadcast] [--readings CSV [--config FILE]] [--json]`: runs a built-in
+// `mrs mission NAME [--modules N] [--robot-modules N] [--energy E] [--accounting protocol|thesis] [--medium links|broadcast] [--readings CSV [--config FILE]] [--json]`: runs a built-in
 // mission of the system controller (sensing, roombots, mtran) and prints one line per period, or the whole
 // result as JSON. With --readings (sensing only) the periods come from a readings CSV instead of the generator,
 // decided with the thesis config or --config. Exit code 0 when every certificate was checked and accepted.
@@ -22,6 +22,7 @@ namespace {
 struct MissionOptions {
   std::string name;
   std::size_t modules = 30;
+  std::size_t robot_modules = 0;
   double energy = -1;
   std::string readings;
   std::string config;
@@ -36,6 +37,10 @@ const mrs::cli::CommandRegistrar kMission{"mission", 75, [](CLI::App& app) {
   auto* sub = app.add_subcommand("mission", "Run a whole mission of the system controller (the thesis' loop)");
   sub->add_option("name", o->name, "sensing | roombots | mtran")->required();
   sub->add_option("--modules", o->modules, "Modules per morphology (>= 10)")->capture_default_str()->check(mrs::cli::integer_in(1, 10'000'000));
+  sub->add_option("--robot-modules", o->robot_modules,
+                  "The robot's modules when it is larger than its morphologies (0: --modules); each morphology is "
+                  "formed inside it, the spare modules kept connected")
+      ->check(mrs::cli::integer_in(0, 10'000'000));
   sub->add_option("--energy", o->energy, "Every module's initial energy (default: Table 4.1's E/mu)")
       ->check(mrs::cli::real_in(0, mrs::cli::kLargeReal));
   sub->add_option("--readings", o->readings, "Readings CSV for the sensing mission (header of detector names)");
@@ -50,6 +55,7 @@ const mrs::cli::CommandRegistrar kMission{"mission", 75, [](CLI::App& app) {
   sub->add_flag("--json", o->json, "Machine-readable output");
   return mrs::cli::Handler{[o] {
     mrs::controller::BuiltinMission b = mrs::controller::builtin_mission(o->name, o->modules, o->seed);
+    b.mission.robot_modules = o->robot_modules;
     if (o->energy >= 0) b.params.module_energy = o->energy;
     b.params.run.energy.accounting =
         o->accounting == "thesis" ? mrs::clustering::Accounting::thesis : mrs::clustering::Accounting::protocol;
