@@ -1,6 +1,9 @@
 # SPDX-License-Identifier: BSD-3-Clause
 set(MRS_BENCH_SMOKE_FILTER_planning "random/greedy/10$|catalogue/chair-table/30$")
 mrs_add_benchmark(planning LIBS mrs::planning mrs::graph)
+# Goals with fewer modules (planning::plan_fewer): 30/100, 100/500, 300/4000, moves beside the bound and time.
+set(MRS_BENCH_SMOKE_FILTER_planning_fewer "fewer/polycube/30/100/1$")
+mrs_add_benchmark(planning_fewer LIBS mrs::planning mrs::graph)
 
 # ompl::tools::Benchmark over OMPL's planners and ours (its own main: OMPL's harness, not Google Benchmark).
 add_executable(mrs_planning_ompl_bench ${CMAKE_CURRENT_SOURCE_DIR}/planning_ompl_bench.cpp)

@@ -322,8 +322,11 @@ Scored score_placement(const graph::Configuration& robot, const graph::Configura
 }
 
 // The full goal: T plus the robot's cells outside T, peeled down to n_p cells (see the file comment).
+// `grow`: the second way, every leaving module's cell given up where the robot stays connected, and the modules
+// displaced from T each given the nearest free cell beside the structure instead (a cell next to it, usually).
 graph::Configuration full_goal_of(const graph::Configuration& robot, const graph::Configuration& target,
-                                  const graph::Placement& placement, const std::vector<ModuleId>& holder) {
+                                  const graph::Placement& placement, const std::vector<ModuleId>& holder,
+                                  bool grow) {
   const std::size_t nb = target.module_count(), np = robot.module_count();
   std::unordered_set<Cell, graph::CellHash> t_cells;
   std::vector<graph::Module> modules;
@@ -366,7 +369,7 @@ graph::Configuration full_goal_of(const graph::Configuration& robot, const graph
     }
     return dist;
   };
-  if (drop > 0) {
+  if (drop > 0 || grow) {
     const auto dist = distances();
     std::vector<Cell> leaving;
     for (const auto& [c, j] : spare_at)
@@ -376,15 +379,74 @@ graph::Configuration full_goal_of(const graph::Configuration& robot, const graph
       return da != db ? da > db : a < b;
     });
     for (const Cell c : leaving) {
-      if (drop == 0) break;
+      if (drop == 0 && !grow) break;
       kept.erase(c);
       if (distances().size() == t_cells.size() + kept.size()) {
-        --drop;
+        if (drop > 0) --drop;
       } else {
         kept.insert(c);
       }
     }
   }
+  if (grow && kept.size() < np - nb) {
+    // The displaced modules: on a target cell, holding none.
+    std::vector<char> holds(np, 0);
+    for (const ModuleId h : holder) holds[h.index()] = 1;
+    std::vector<Cell> displaced;
+    for (std::size_t j = 0; j < np; ++j) {
+      const Cell c = robot.cell(ModuleId{static_cast<std::uint32_t>(j)});
+      if (t_cells.contains(c) && !holds[j]) displaced.push_back(c);
+    }
+    std::sort(displaced.begin(), displaced.end());
+    const auto in_structure = [&](Cell c) { return t_cells.contains(c) || kept.contains(c); };
+    for (const Cell from : displaced) {
+      if (kept.size() >= np - nb) break;
+      // Breadth-first over the lattice from the displaced module's cell to the nearest free cell beside the
+      // structure (bounded: the structure's own boundary is never far).
+      std::deque<Cell> queue{from};
+      std::unordered_set<Cell, graph::CellHash> seen{from};
+      std::optional<Cell> found;
+      while (!queue.empty() && !found && seen.size() < 20'000) {
+        const Cell c = queue.front();
+        queue.pop_front();
+        for (const Cell d : graph::kDirections) {
+          const Cell n = c + d;
+          if (!seen.insert(n).second) continue;
+          if (!in_structure(n)) {
+            bool beside = false;
+            for (const Cell e : graph::kDirections) beside = beside || in_structure(n + e);
+            if (beside) {
+              found = n;
+              break;
+            }
+          }
+          queue.push_back(n);
+        }
+      }
+      if (found) kept.insert(*found);
+    }
+  }
+  // Whatever is still missing (never, by the count above, unless the search was cut short): the nearest free
+  // cells beside the structure, from T.
+  while (kept.size() < np - nb) {
+    std::optional<Cell> found;
+    for (const Cell c : t_cells) {
+      for (const Cell d : graph::kDirections) {
+        if (!t_cells.contains(c + d) && !kept.contains(c + d)) found = c + d;
+      }
+      if (found) break;
+    }
+    if (!found) {
+      for (const Cell c : kept) {
+        for (const Cell d : graph::kDirections) {
+          if (!t_cells.contains(c + d) && !kept.contains(c + d)) found = c + d;
+        }
+        if (found) break;
+      }
+    }
+    kept.insert(*found);
+  }
+  drop = kept.size() - (np - nb);
   while (drop > 0) {
     const auto dist = distances();
     Cell far{};
@@ -505,20 +567,27 @@ FewerResult plan_fewer(const graph::Configuration& robot, const graph::Configura
     ++out.placements_tried;
     if (!s.feasible) continue;
     least = least ? std::min(*least, s.bound) : s.bound;
-    graph::Configuration full = full_goal_of(robot, target, ranked[c].placement, s.holder);
-    std::vector<Cell> cells = full.cells();
-    std::sort(cells.begin(), cells.end());
-    const bool repeated = std::any_of(choices.begin(), choices.end(), [&](const Choice& other) {
-      std::vector<Cell> o = other.full_goal.cells();
-      std::sort(o.begin(), o.end());
-      return o == cells;
-    });
-    if (repeated) continue;  // a symmetry of the target: the same full goal again
-    const AssignmentResult a = deadline ? min_cost_assignment(robot, full, kExactAssignmentLimit, *deadline)
-                                        : min_cost_assignment(robot, full);
-    if (a.stopped) break;
-    if (a.shortage) continue;
-    choices.push_back({c, s.bound, a.cost, std::move(full)});
+    bool stopped = false;
+    for (const bool grow : {false, true}) {
+      graph::Configuration full = full_goal_of(robot, target, ranked[c].placement, s.holder, grow);
+      std::vector<Cell> cells = full.cells();
+      std::sort(cells.begin(), cells.end());
+      const bool repeated = std::any_of(choices.begin(), choices.end(), [&](const Choice& other) {
+        std::vector<Cell> o = other.full_goal.cells();
+        std::sort(o.begin(), o.end());
+        return o == cells;
+      });
+      if (repeated) continue;  // a symmetry of the target, or both ways agree: the same full goal again
+      const AssignmentResult a = deadline ? min_cost_assignment(robot, full, kExactAssignmentLimit, *deadline)
+                                          : min_cost_assignment(robot, full);
+      if (a.stopped) {
+        stopped = true;
+        break;
+      }
+      if (a.shortage) continue;
+      choices.push_back({c, s.bound, a.cost, std::move(full)});
+    }
+    if (stopped) break;
   }
   if (choices.empty()) {
     if (out.placements_tried == 0) {
@@ -539,28 +608,27 @@ FewerResult plan_fewer(const graph::Configuration& robot, const graph::Configura
   // The planner's moves exceed a full goal's bound by a margin that differs from goal to goal: the few cheapest
   // full goals are planned and the shortest plan kept (the first always; the others while time is left).
   constexpr std::size_t kPlanned = 6;
-  // Without a time limit, no further full goal is started after this many seconds (the first always runs).
+  // The first full goal is planned under the caller's limit (none: plan()'s portfolio ends with its complete
+  // fallback). Each further one runs only inside a budget: half of the caller's limit, or without one kPlanningBudget
+  // seconds from the start (three times that while the best plan is still above twice the bound: a fallback
+  // answered, and another goal's spare cells may let the greedy finish), and is cut at the budget's end.
   constexpr double kPlanningBudget = 4.0;
   std::optional<std::size_t> planned_at;
   std::string last_failure;
   for (std::size_t c = 0; c < choices.size() && c < kPlanned; ++c) {
-    if (planned_at && deadline &&
-        std::chrono::duration<double>(*deadline - Clock::now()).count() < 0.5 * *params.time_limit_seconds) {
-      break;
-    }
-    // Past the budget, another full goal is tried only while the best plan is still above twice the bound (a
-    // fallback answered: the greedy dead-ended on that goal, and another goal's spare cells may not).
-    const bool good = planned_at && out.plan.plan.moves.size() <= 2 * *least;
-    if (planned_at && !deadline && good &&
-        std::chrono::duration<double>(Clock::now() - t0).count() > kPlanningBudget) {
-      break;
-    }
-    if (planned_at && out.plan.plan.moves.size() <= *least) break;  // optimal already
     PlanParams pp = params;
     pp.placement = Placement::as_given;
     pp.assignment = Assignment::mincost;
     pp.witness.reset();
     if (deadline) pp.time_limit_seconds = std::max(1e-3, std::chrono::duration<double>(*deadline - Clock::now()).count());
+    if (planned_at) {
+      if (out.plan.plan.moves.size() <= *least) break;  // optimal already
+      const bool good = out.plan.plan.moves.size() <= 2 * *least;
+      const double budget_end = deadline ? 0.5 * *params.time_limit_seconds : (good ? 1.0 : 3.0) * kPlanningBudget;
+      const double left = budget_end - std::chrono::duration<double>(Clock::now() - t0).count();
+      if (left < 0.05) break;
+      pp.time_limit_seconds = left;
+    }
     PlanResult pr = plan(robot, choices[c].full_goal, pp);
     if (pr.status != Status::solved) {
       last_failure = pr.note;
