@@ -18,6 +18,7 @@
 
 #include "mrs/campaign/run.hpp"
 #include "mrs/clustering/scenario.hpp"
+#include "mrs/controller/form.hpp"
 #include "mrs/controller/mission.hpp"
 #include "mrs/core/error.hpp"
 #include "mrs/core/random.hpp"
@@ -127,7 +128,13 @@ Outcome run_plan(const Job& job) {
   p.ompl_planner = get<std::string>(job, k, "ompl_planner");
   p.seed = seed;
   if (const auto t = param(job, k, "time_limit"); !t.is_null()) p.time_limit_seconds = t.get<double>();
-  const planning::PlanResult r = planning::plan(start, goal, p);
+  // The embedding assignment asks the embedding above planning (controller::form), which hands its witness down.
+  controller::FormParams fp;
+  fp.embed = controller::default_form_embed_params();
+  fp.embed.seed = seed;
+  fp.plan = p;
+  const planning::PlanResult r = p.assignment == planning::Assignment::embedding ? controller::form(start, goal, fp).plan
+                                                                                 : planning::plan(start, goal, p);
   Outcome o;
   o.answer = planning::to_string(r.status);
   o.counters["planner"] = planning::to_string(r.planner);

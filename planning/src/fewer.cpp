@@ -610,7 +610,7 @@ FewerResult plan_fewer(const graph::Configuration& robot, const graph::Configura
   constexpr std::size_t kPlanned = 6;
   // The first full goal is planned under the caller's limit (none: plan()'s portfolio ends with its complete
   // fallback). Each further one runs only inside a budget: half of the caller's limit, or without one kPlanningBudget
-  // seconds from the start (three times that while the best plan is still above twice the bound: a fallback
+  // seconds from the start (twice that while the best plan is still above twice the bound: a fallback
   // answered, and another goal's spare cells may let the greedy finish), and is cut at the budget's end.
   constexpr double kPlanningBudget = 4.0;
   std::optional<std::size_t> planned_at;
@@ -624,7 +624,7 @@ FewerResult plan_fewer(const graph::Configuration& robot, const graph::Configura
     if (planned_at) {
       if (out.plan.plan.moves.size() <= *least) break;  // optimal already
       const bool good = out.plan.plan.moves.size() <= 2 * *least;
-      const double budget_end = deadline ? 0.5 * *params.time_limit_seconds : (good ? 1.0 : 3.0) * kPlanningBudget;
+      const double budget_end = deadline ? 0.5 * *params.time_limit_seconds : (good ? 1.0 : 2.0) * kPlanningBudget;
       const double left = budget_end - std::chrono::duration<double>(Clock::now() - t0).count();
       if (left < 0.05) break;
       pp.time_limit_seconds = left;
