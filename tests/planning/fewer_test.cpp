@@ -9,7 +9,6 @@
 #include <rapidcheck/gtest.h>
 
 #include <deque>
-#include <iostream>
 #include <set>
 #include <string>
 #include <unordered_map>
@@ -235,23 +234,3 @@ TEST(Fewer, PlanUsesAGivenWitnessAsTheAssignmentAndSaysWhenThereIsNone) {
 
 }  // namespace
 
-namespace {
-TEST(Fewer, DISABLED_Probe) {
-  const Configuration c = Configuration::from_design(mrs::graph::make_design("table", 100));
-  const Configuration t = Configuration::from_design(mrs::graph::make_design("cane", 30));
-  const planning::FewerResult r = planning::plan_fewer(c, t);
-  std::cout << r.plan.plan.moves.size() << " bound " << *r.lower_bound << " " << r.seconds << " s " << r.note << "\n";
-  for (const auto& a : r.plan.attempts) std::cout << "   " << a.name << " " << a.moves << " " << a.seconds << " " << a.note.substr(0, 100) << "\n";
-}
-
-TEST(Fewer, DISABLED_ChainOfMtranTransitions) {
-  Configuration c = Configuration::from_design(mrs::graph::make_design("mtran-chair", 500));
-  for (const char* name : {"stroller", "wall", "stroller"}) {
-    const Configuration t = Configuration::from_design(mrs::graph::make_design(name, 100));
-    const planning::FewerResult r = planning::plan_fewer(c, t);
-    std::cout << name << " " << r.plan.plan.moves.size() << " bound " << *r.lower_bound << " " << r.note << "\n";
-    for (const auto& a : r.plan.attempts) std::cout << "   " << a.name << " " << a.moves << " " << a.note << "\n";
-    c = r.final_configuration;
-  }
-}
-}  // namespace
