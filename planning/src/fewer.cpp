@@ -544,10 +544,13 @@ FewerResult plan_fewer(const graph::Configuration& robot, const graph::Configura
 
   const Kinds kinds = kinds_of(robot, target);
   const std::vector<Candidate> ranked = rank_placements(robot, target, kinds);
-  // Scoring budget: a fifth of the time limit (1 s without one), but at least one placement.
-  const double budget = params.time_limit_seconds ? *params.time_limit_seconds / 5.0 : 1.0;
-  const auto score_until = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(budget));
-  constexpr std::size_t kMaxScored = 12;
+  // How many placements are scored: a fixed count without a time limit (so that answers do not depend on the
+  // machine's load): 12, or 6 above 1000 robot modules, where one scoring (a 300 × 4000 assignment and two full
+  // goals' assignments) takes a few tenths of a second; with a limit, as many as a fifth of it allows.
+  const std::size_t max_scored = np > 1000 ? 6 : 12;
+  const auto score_until =
+      t0 + std::chrono::duration_cast<Clock::duration>(
+               std::chrono::duration<double>(params.time_limit_seconds ? *params.time_limit_seconds / 5.0 : 0.0));
   // Each scored placement gets its full goal; the one whose full goal is cheapest to reach (plan()'s own bound,
   // the spare cells included) is planned, ties to the smaller target bound. The stated bound is the least target
   // bound over all scored placements, whichever is planned: it holds for any plan that forms the target there.
@@ -560,8 +563,8 @@ FewerResult plan_fewer(const graph::Configuration& robot, const graph::Configura
   std::vector<Choice> choices;
   std::optional<std::size_t> least;
   const std::function<bool()> stop = [&] { return deadline && past(*deadline); };
-  for (std::size_t c = 0; c < ranked.size() && c < kMaxScored; ++c) {
-    if (c > 0 && past(score_until)) break;
+  for (std::size_t c = 0; c < ranked.size() && c < max_scored; ++c) {
+    if (c > 0 && deadline && past(score_until)) break;
     Scored s = score_placement(robot, target, kinds, ranked[c].placement, stop);
     if (s.stopped) break;
     ++out.placements_tried;
@@ -607,7 +610,7 @@ FewerResult plan_fewer(const graph::Configuration& robot, const graph::Configura
 
   // The planner's moves exceed a full goal's bound by a margin that differs from goal to goal: the few cheapest
   // full goals are planned and the shortest plan kept (the first always; the others while time is left).
-  constexpr std::size_t kPlanned = 6;
+  const std::size_t planned_max = np > 1000 ? 3 : 6;
   // The first full goal is planned under the caller's limit (none: plan()'s portfolio ends with its complete
   // fallback). Each further one runs only inside a budget: half of the caller's limit, or without one kPlanningBudget
   // seconds from the start (twice that while the best plan is still above twice the bound: a fallback
@@ -615,7 +618,7 @@ FewerResult plan_fewer(const graph::Configuration& robot, const graph::Configura
   constexpr double kPlanningBudget = 4.0;
   std::optional<std::size_t> planned_at;
   std::string last_failure;
-  for (std::size_t c = 0; c < choices.size() && c < kPlanned; ++c) {
+  for (std::size_t c = 0; c < choices.size() && c < planned_max; ++c) {
     PlanParams pp = params;
     pp.placement = Placement::as_given;
     pp.assignment = Assignment::mincost;
