@@ -11,6 +11,7 @@
 #include <deque>
 #include <set>
 #include <string>
+#include <tuple>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -213,6 +214,27 @@ RC_GTEST_PROP(Fewer, TheBoundIsAtMostTheFullSizeBoundOfTheSameHolders, ()) {
   RC_ASSERT(r.status == planning::Status::solved);
   RC_ASSERT(r.plan.lower_bound.has_value());
   RC_ASSERT(*r.lower_bound <= *r.plan.lower_bound);
+}
+
+TEST(Fewer, CatalogueRobotsFormSmallerCatalogueDesignsOrNameTheShortFunction) {
+  // Functions are hardware: a target cell needs a module with its functions, and a robot of one morphology may
+  // lack some. Either answer is checked: solved from its moves, infeasible by the function it names.
+  const std::vector<std::tuple<std::string, std::size_t, std::string, std::size_t>> pairs{
+      {"table", 60, "chair", 20}, {"stroller", 80, "wall", 30}, {"wall", 80, "stroller", 30},
+      {"boat", 60, "snake", 20}};
+  // Not here, for time: chair 60 -> table 20 and cane 60 -> chair 20 dead-end the greedy on every full goal and
+  // are answered by the portfolio's fallbacks (8 s and 33 s; planning/README.md, "Goals with fewer modules").
+  for (const auto& [robot_kind, np, target_kind, nb] : pairs) {
+    SCOPED_TRACE(robot_kind + " " + std::to_string(np) + " -> " + target_kind + " " + std::to_string(nb));
+    const Configuration robot = shape(robot_kind, np);
+    const Configuration target = shape(target_kind, nb);
+    const planning::FewerResult r = planning::plan_fewer(robot, target);
+    if (r.status == planning::Status::infeasible) {
+      EXPECT_NE(r.note.find("short by"), std::string::npos) << r.note;
+      continue;
+    }
+    EXPECT_EQ(independent_problem(robot, target, r), "");
+  }
 }
 
 TEST(Fewer, PlanUsesAGivenWitnessAsTheAssignmentAndSaysWhenThereIsNone) {
