@@ -21,6 +21,7 @@
 #include "mrs/graph/rotation.hpp"
 #include "mrs/planning/plan.hpp"
 #include "mrs/proofs/plan_checker.hpp"
+#include "mrs/proofs/step_checker.hpp"
 
 namespace mrs::cli {
 
@@ -68,6 +69,14 @@ inline planning::Plan read_checked_plan(const std::string& path, const graph::Co
       throw InputError(source, where, "the plan checker rejects it: a move disconnects the configuration");
     }
     throw InputError(source, where, "the plan checker rejects it: " + verdict.reason);
+  }
+  // Parallel steps are judged by the step checker (SPEC §5, "Parallel steps").
+  if (plan.steps) {
+    const proofs::StepCheckResult steps = proofs::check_steps(start, planning::to_steps(plan), *plan.steps);
+    if (!steps.ok) {
+      const std::string where = steps.failed_step ? fmt::format("steps[{}]", *steps.failed_step) : std::string("steps");
+      throw InputError(source, where, "the step checker rejects it: " + steps.reason);
+    }
   }
   return plan;
 }

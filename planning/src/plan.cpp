@@ -11,6 +11,7 @@
 #include "mrs/core/error.hpp"
 #include "mrs/graph/algorithms.hpp"
 #include "mrs/proofs/plan_checker.hpp"
+#include "mrs/proofs/step_checker.hpp"
 #include "complete.hpp"
 #include "search.hpp"
 #if MRS_PLANNING_HAVE_EMBEDDING
@@ -61,16 +62,24 @@ std::vector<proofs::PlanStep> to_steps(const Plan& plan) {
 std::optional<std::string> verify(const graph::Configuration& start, const graph::Configuration& goal,
                                   const Plan& plan) {
   const proofs::PlanCheckResult r = proofs::check_plan(start, goal, to_steps(plan), plan.actions);
-  if (r.ok) return std::nullopt;
-  return r.reason;
+  if (!r.ok) return r.reason;
+  if (plan.steps) {
+    const proofs::StepCheckResult s = proofs::check_steps(start, to_steps(plan), *plan.steps);
+    if (!s.ok) return "parallel steps: " + s.reason;
+  }
+  return std::nullopt;
 }
 
 std::optional<std::string> verify_labelled(const graph::Configuration& start, const graph::Configuration& goal,
                                            const Plan& plan) {
   const proofs::PlanCheckResult r =
       proofs::check_plan(start, goal, plan.placement, plan.assignment, to_steps(plan), plan.actions);
-  if (r.ok) return std::nullopt;
-  return r.reason;
+  if (!r.ok) return r.reason;
+  if (plan.steps) {
+    const proofs::StepCheckResult s = proofs::check_steps(start, to_steps(plan), *plan.steps);
+    if (!s.ok) return "parallel steps: " + s.reason;
+  }
+  return std::nullopt;
 }
 
 std::vector<graph::Configuration> frames(const graph::Configuration& start, const Plan& plan) {

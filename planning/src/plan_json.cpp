@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The plan JSON of SPEC §5. Modules are named by the start configuration's labels.
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include "mrs/core/json_reader.hpp"
 #include "mrs/graph/json.hpp"
@@ -56,6 +58,23 @@ std::string format_plan(const Plan& plan, const graph::Configuration& start, con
     out += "],\n";
   }
   if (with_bound) out += "  \"lower_bound\": " + std::to_string(plan.lower_bound) + ",\n";
+  if (plan.steps) {
+    out += "  \"steps\": [";
+    for (std::size_t s = 0; s < plan.steps->size(); ++s) {
+      out += s == 0 ? "\n    [" : ",\n    [";
+      const std::vector<std::size_t>& step = (*plan.steps)[s];
+      for (std::size_t j = 0; j < step.size(); ++j) {
+        out += j == 0 ? "" : ", ";
+        out += std::to_string(step[j]);
+      }
+      out += "]";
+    }
+    out += plan.steps->empty() ? "],\n" : "\n  ],\n";
+    out += "  \"makespan\": " + std::to_string(plan.steps->size()) + ",\n";
+  }
+  if (plan.makespan_lower_bound) {
+    out += "  \"makespan_lower_bound\": " + std::to_string(*plan.makespan_lower_bound) + ",\n";
+  }
   out += std::string("  \"verified\": ") + (plan.verified ? "true" : "false") + "\n}\n";
   return out;
 }
@@ -66,7 +85,8 @@ Plan parse_plan(std::string_view text, const graph::Configuration& start, const 
   const JsonCursor root(doc, source);
   // The keys of SPEC §5, plus those `mrs plan --json` adds around them (so that its output reads back).
   root.expect_object({"moves", "actions", "placement", "assignment", "lower_bound", "verified", "ratio", "planner",
-                      "assignment_method", "placement_method", "seconds", "note", "status", "answered_by", "attempts"});
+                      "assignment_method", "placement_method", "seconds", "note", "status", "answered_by", "attempts",
+                      "steps", "makespan", "makespan_lower_bound", "makespan_ratio"});
   const auto find_module = [&](const JsonCursor& c) {
     const graph::ModuleLabel l = graph::label_from_json(c);
     const auto id = start.design().find(l);
@@ -138,6 +158,37 @@ Plan parse_plan(std::string_view text, const graph::Configuration& start, const 
       seen[gid->index()] = 1;
       plan.assignment[gid->index()] = find_module(pair.at(std::size_t{1}));
     }
+  }
+  // Parallel steps: indices into the moves (each once, no step empty: the step checker judges that), and a stated
+  // makespan that must be their count.
+  if (const auto st = root.find("steps")) {
+    const std::size_t n_steps = st->expect_array();
+    plan.steps.emplace();
+    plan.steps->reserve(n_steps);
+    for (std::size_t s = 0; s < n_steps; ++s) {
+      const JsonCursor step = st->at(s);
+      const std::size_t size = step.expect_array();
+      std::vector<std::size_t> indices;
+      indices.reserve(size);
+      for (std::size_t j = 0; j < size; ++j) {
+        const JsonCursor index = step.at(j);
+        if (plan.moves.empty()) index.fail("expected no move index: the plan has no moves");
+        indices.push_back(
+            static_cast<std::size_t>(index.as_integer(0, static_cast<std::int64_t>(plan.moves.size()) - 1)));
+      }
+      plan.steps->push_back(std::move(indices));
+    }
+  }
+  if (const auto mk = root.find("makespan")) {
+    if (!plan.steps) mk->fail("expected \"steps\" beside \"makespan\"");
+    const auto stated = static_cast<std::size_t>(mk->as_integer(0, 1'000'000'000'000));
+    if (stated != plan.steps->size()) {
+      mk->fail("expected the number of steps, " + std::to_string(plan.steps->size()) + ", found " +
+               std::to_string(stated));
+    }
+  }
+  if (const auto mlb = root.find("makespan_lower_bound")) {
+    plan.makespan_lower_bound = static_cast<std::size_t>(mlb->as_integer(0, 1'000'000'000'000));
   }
   if (const auto v = root.find("verified")) plan.verified = v->as_bool();
   return plan;

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // `mrs plan FROM TO [--planner auto|astar|greedy|ompl|complete] [--ompl-planner NAME] [--assignment mincost|embedding]
-//  [--place as-given|overlap|best] [--rounds priced|nearest] [--seed N] [--json] [-o PLAN]`: a checked, labelled reconfiguration plan from one
+//  [--place as-given|overlap|best] [--rounds priced|nearest] [--seed N] [--parallel] [--json] [-o PLAN]`: a checked, labelled reconfiguration plan from one
 //  configuration to another (SPEC §5). Exit 0 solved, 1 no function-compatible assignment, 2 bad input,
 //  3 the planner failed or hit its limit.
 #include <fmt/format.h>
@@ -14,6 +14,7 @@
 #include "mrs/graph/algorithms.hpp"
 #include "mrs/graph/io.hpp"
 #include "mrs/planning/plan.hpp"
+#include "mrs/planning/schedule.hpp"
 #include "options.hpp"
 #include "registry.hpp"
 
@@ -32,6 +33,7 @@ struct PlanOptions {
   std::uint64_t seed = 1;
   double time_limit = 0.0;
   bool json = false;
+  bool parallel = false;
   std::string output;
 };
 
@@ -91,6 +93,9 @@ const mrs::cli::CommandRegistrar kPlan{"plan", 50, [](CLI::App& app) {
       ->check(CLI::IsMember({"priced", "nearest"}));
   sub->add_option("--seed", o->seed, "tie breaking of the greedy planner; with --planner ompl, OMPL's RNG seed")->check(mrs::cli::integer_in(0, mrs::cli::kMaxSeed));
   sub->add_option("--time-limit", o->time_limit, "seconds (0: none; ompl defaults to 10)")->check(mrs::cli::real_in(0, 1e9));
+  sub->add_flag("--parallel", o->parallel,
+                "Pack the plan into parallel steps (moves at once, checked by the step checker): adds steps, makespan "
+                "and the makespan's lower bound (the bottleneck assignment)");
   sub->add_flag("--json", o->json, "Machine-readable output: the plan JSON of SPEC §5 plus ratio, planner, seconds");
   auto* output = sub->add_option("-o,--output", o->output, "also write the plan JSON to this file");
   return mrs::cli::Handler{[o, output] {
@@ -131,7 +136,8 @@ const mrs::cli::CommandRegistrar kPlan{"plan", 50, [](CLI::App& app) {
     params.priced_rounds = o->rounds == "priced";
     // The limit covers the whole command: what reading the designs took is spent.
     if (o->time_limit > 0) params.time_limit_seconds = mrs::cli::left_of_time_limit(o->time_limit);
-    const planning::PlanResult r = planning::plan(start, goal, params);
+    const planning::PlanResult r =
+        o->parallel ? planning::plan_parallel(start, goal, params) : planning::plan(start, goal, params);
     const bool solved = r.status == planning::Status::solved;
     // A failed plan states no ratio, and a bound only when it was computed.
     double ratio = 0.0;
@@ -144,6 +150,9 @@ const mrs::cli::CommandRegistrar kPlan{"plan", 50, [](CLI::App& app) {
     nlohmann::ordered_json out =
         nlohmann::ordered_json::parse(planning::format_plan(shown, start, &goal, r.lower_bound.has_value()));
     if (solved) out["ratio"] = ratio;
+    if (solved && r.plan.steps && r.plan.makespan_lower_bound && *r.plan.makespan_lower_bound > 0) {
+      out["makespan_ratio"] = static_cast<double>(r.plan.steps->size()) / static_cast<double>(*r.plan.makespan_lower_bound);
+    }
     out["status"] = planning::to_string(r.status);
     out["planner"] = planning::to_string(r.planner);
     out["assignment_method"] = planning::to_string(r.assignment);
@@ -169,6 +178,13 @@ const mrs::cli::CommandRegistrar kPlan{"plan", 50, [](CLI::App& app) {
         std::size_t moving = 0;
         for (const std::size_t a : r.plan.actions) moving += a > 0 ? 1 : 0;
         fmt::print("moves       {} (lower bound {}, ratio {:.2f})\n", r.plan.moves.size(), r.plan.lower_bound, ratio);
+        if (r.plan.steps) {
+          fmt::print("makespan    {} steps (lower bound {}, {:.1f} moves a step)\n", r.plan.steps->size(),
+                     r.plan.makespan_lower_bound ? std::to_string(*r.plan.makespan_lower_bound) : std::string("none"),
+                     r.plan.steps->empty() ? 0.0
+                                           : static_cast<double>(r.plan.moves.size()) /
+                                                 static_cast<double>(r.plan.steps->size()));
+        }
         const auto& rot = r.plan.placement.rotation.m;
         const auto t = r.plan.placement.translation;
         fmt::print("placement   rotation [[{},{},{}],[{},{},{}],[{},{},{}]], translation ({}, {}, {})\n", rot[0][0],

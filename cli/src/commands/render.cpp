@@ -89,20 +89,40 @@ const mrs::cli::CommandRegistrar kRender{"render", 25, [](CLI::App& app) {
       const auto plan = mrs::cli::read_checked_plan(options->plan, start, options->file);
       // Only the frames the strip shows are built, replaying the moves on one list of modules (issue 26: building
       // every frame first took 1.23 GB for a 2448-move plan even with --max-frames 2).
-      const std::vector<std::size_t> shown = mrs::render::sampled_frames(plan.moves.size() + 1, options->max_frames);
+      // A plan with parallel steps draws one frame per step: the moves in step order, a frame after each step.
+      std::vector<std::size_t> order;  // move indices in execution order
+      std::vector<std::size_t> after;  // after[k]: moves done after k frames' worth (k moves, or k steps)
+      if (plan.steps) {
+        after.push_back(0);
+        for (const std::vector<std::size_t>& step : *plan.steps) {
+          order.insert(order.end(), step.begin(), step.end());
+          after.push_back(order.size());
+        }
+      } else {
+        for (std::size_t i = 0; i <= plan.moves.size(); ++i) {
+          if (i < plan.moves.size()) order.push_back(i);
+          after.push_back(i);
+        }
+      }
+      const std::vector<std::size_t> shown = mrs::render::sampled_frames(after.size(), options->max_frames);
       std::vector<mrs::graph::Design> frames;
       frames.reserve(shown.size());
       std::vector<mrs::graph::Module> modules(start.design().modules().begin(), start.design().modules().end());
       std::size_t applied = 0;
       for (const std::size_t k : shown) {
-        for (; applied < k; ++applied) modules[plan.moves[applied].module.index()].cell = plan.moves[applied].to;
+        for (; applied < after[k]; ++applied) {
+          const auto& move = plan.moves[order[applied]];
+          modules[move.module.index()].cell = move.to;
+        }
         frames.push_back(k == 0 ? start.design()
                                 : mrs::graph::Design::with_face_links(start.design().name() + "-" + std::to_string(k), modules));
       }
       mrs::render::FramesOptions strip;
       strip.frame = render;
       if (strip.frame.title.empty()) {
-        strip.frame.title = fmt::format("{} — plan of {} moves", design.name(), plan.moves.size());
+        strip.frame.title = plan.steps ? fmt::format("{} — plan of {} moves in {} steps", design.name(),
+                                                     plan.moves.size(), plan.steps->size())
+                                       : fmt::format("{} — plan of {} moves", design.name(), plan.moves.size());
       }
       strip.max_frames = options->max_frames;
       strip.steps = shown;

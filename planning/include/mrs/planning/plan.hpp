@@ -45,6 +45,11 @@ struct Plan {
   std::vector<graph::ModuleId> assignment;
   /// True when proofs::check_plan accepted the plan.
   bool verified = false;
+  /// Parallel steps (SPEC §5, "Parallel steps"): each a list of indices into `moves` executed at once; none for a
+  /// sequential plan. The makespan is steps->size(). See schedule.hpp.
+  std::optional<std::vector<std::vector<std::size_t>>> steps;
+  /// The bottleneck assignment, a lower bound on any plan's makespan (stated beside `steps`).
+  std::optional<std::size_t> makespan_lower_bound;
   friend bool operator==(const Plan&, const Plan&) = default;
 };
 
@@ -216,7 +221,9 @@ inline constexpr std::size_t kExactAssignmentLimit = 4000;
 /// The plan JSON of SPEC §5: {"moves": [{"module": id, "from": [x,y,z], "to": [x,y,z], "kind": ...}, ...],
 /// "actions": [[id, count], ...], "placement": {"rotation": 3x3, "translation": [x,y,z]},
 /// "assignment": [[goal_id, module_id], ...] (only when `goal` is given and the plan has an assignment),
-/// "lower_bound": n (only when `with_bound`), "verified": bool}, modules named by the start's (and goal's) labels.
+/// "lower_bound": n (only when `with_bound`), "steps": [[move index, ...], ...] and "makespan": k (only when the plan
+/// has steps), "makespan_lower_bound": b (when stated), "verified": bool}, modules named by the start's (and goal's)
+/// labels.
 [[nodiscard]] std::string format_plan(const Plan& plan, const graph::Configuration& start,
                                       const graph::Configuration* goal = nullptr, bool with_bound = true);
 /// Parses plan JSON against the start configuration (labels resolved to ids). Unknown keys, unknown module
@@ -233,7 +240,8 @@ inline constexpr std::size_t kExactAssignmentLimit = 4000;
 
 [[nodiscard]] std::optional<std::string> verify(const graph::Configuration& start, const graph::Configuration& goal,
                                                 const Plan& plan);
-/// Runs the labelled proofs::check_plan: `goal` as given (unplaced), with plan.placement and plan.assignment.
+/// Runs the labelled proofs::check_plan: `goal` as given (unplaced), with plan.placement and plan.assignment; when
+/// the plan has steps, proofs::check_steps too.
 [[nodiscard]] std::optional<std::string> verify_labelled(const graph::Configuration& start,
                                                          const graph::Configuration& goal, const Plan& plan);
 

@@ -1,0 +1,183 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The makespan's lower bound (SPEC §5, "Parallel steps"): the bottleneck assignment. A move changes a module's
+// move_distance to any cell by at most one (a slide changes one coordinate by one, a convex transition two), so a
+// module at distance t from its goal cell moves in at least t distinct steps. Over every function-compatible
+// assignment the least possible largest distance is therefore a lower bound on the makespan.
+//
+// Method: the answer is one of the pairwise distances; a threshold t is feasible when the bipartite graph of
+// compatible pairs within distance t has a perfect matching (Hopcroft–Karp, O(E √n)). The search starts at the
+// largest of the row and column minima (every module must reach some cell, every cell be reached), which is
+// usually the answer or close to it, probes upwards by doubling, then bisects.
+#include <algorithm>
+#include <cstdint>
+#include <deque>
+#include <limits>
+#include <vector>
+
+#include "mrs/planning/schedule.hpp"
+
+namespace mrs::planning {
+namespace {
+
+using graph::Cell;
+
+constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+
+// Hopcroft–Karp on a bipartite graph in compressed rows (left vertex u: right vertices adj[start[u]..start[u+1])).
+class Matching {
+public:
+  Matching(std::size_t left, std::size_t right, const std::vector<std::size_t>& start,
+           const std::vector<std::uint32_t>& adj)
+      : start_(start), adj_(adj), match_left_(left, kNone), match_right_(right, kNone), level_(left), next_(left) {}
+
+  std::size_t maximum() {
+    std::size_t size = 0;
+    // A greedy start: most edges of a near-identity instance match at once.
+    for (std::size_t u = 0; u < match_left_.size(); ++u) {
+      for (std::size_t e = start_[u]; e < start_[u + 1]; ++e) {
+        if (match_right_[adj_[e]] == kNone) {
+          match_right_[adj_[e]] = static_cast<std::uint32_t>(u);
+          match_left_[u] = adj_[e];
+          ++size;
+          break;
+        }
+      }
+    }
+    while (layer()) {
+      for (std::size_t u = 0; u < match_left_.size(); ++u) next_[u] = start_[u];
+      for (std::size_t u = 0; u < match_left_.size(); ++u) {
+        if (match_left_[u] == kNone && augment(static_cast<std::uint32_t>(u))) ++size;
+      }
+    }
+    return size;
+  }
+
+private:
+  bool layer() {
+    std::deque<std::uint32_t> queue;
+    for (std::size_t u = 0; u < match_left_.size(); ++u) {
+      level_[u] = match_left_[u] == kNone ? 0 : kNone;
+      if (level_[u] == 0) queue.push_back(static_cast<std::uint32_t>(u));
+    }
+    bool found = false;
+    while (!queue.empty()) {
+      const std::uint32_t u = queue.front();
+      queue.pop_front();
+      for (std::size_t e = start_[u]; e < start_[u + 1]; ++e) {
+        const std::uint32_t w = match_right_[adj_[e]];
+        if (w == kNone) {
+          found = true;
+        } else if (level_[w] == kNone) {
+          level_[w] = level_[u] + 1;
+          queue.push_back(w);
+        }
+      }
+    }
+    return found;
+  }
+  // Depth at most the number of left vertices (4000 in our largest instances).
+  bool augment(std::uint32_t u) {
+    for (std::size_t& e = next_[u]; e < start_[u + 1]; ++e) {
+      const std::uint32_t v = adj_[e];
+      const std::uint32_t w = match_right_[v];
+      if (w == kNone || (level_[w] == level_[u] + 1 && augment(w))) {
+        match_left_[u] = v;
+        match_right_[v] = u;
+        ++e;
+        return true;
+      }
+    }
+    level_[u] = kNone;
+    return false;
+  }
+  const std::vector<std::size_t>& start_;
+  const std::vector<std::uint32_t>& adj_;
+  std::vector<std::uint32_t> match_left_, match_right_, level_;
+  std::vector<std::size_t> next_;
+};
+
+}  // namespace
+
+std::optional<std::size_t> bottleneck_bound(const graph::Configuration& start, const graph::Configuration& goal,
+                                            const graph::Placement& placement) {
+  const std::size_t n = start.module_count();
+  if (n != goal.module_count()) return std::nullopt;
+  if (n == 0) return 0;
+  std::vector<Cell> from = start.cells();
+  std::vector<Cell> to;
+  to.reserve(n);
+  for (const graph::Module& m : goal.design().modules()) to.push_back(placement.apply(*m.cell));
+  // Function kinds, so that compatibility is a small table.
+  std::vector<graph::FunctionSet> kinds;
+  const auto kind_of = [&](const graph::FunctionSet& f) {
+    const auto it = std::find(kinds.begin(), kinds.end(), f);
+    if (it != kinds.end()) return static_cast<std::size_t>(it - kinds.begin());
+    kinds.push_back(f);
+    return kinds.size() - 1;
+  };
+  std::vector<std::size_t> start_kind, goal_kind;
+  for (const graph::Module& m : start.design().modules()) start_kind.push_back(kind_of(m.functions));
+  for (const graph::Module& m : goal.design().modules()) goal_kind.push_back(kind_of(m.functions));
+  std::vector<char> fits(kinds.size() * kinds.size(), 0);  // fits[s * k + g]: goal kind g ⊆ start kind s
+  for (std::size_t s = 0; s < kinds.size(); ++s)
+    for (std::size_t g = 0; g < kinds.size(); ++g) fits[s * kinds.size() + g] = kinds[g].subset_of(kinds[s]) ? 1 : 0;
+  const auto compatible = [&](std::size_t s, std::size_t g) {
+    return fits[start_kind[s] * kinds.size() + goal_kind[g]] != 0;
+  };
+
+  constexpr int kFar = std::numeric_limits<int>::max();
+  std::vector<int> row_min(n, kFar), column_min(n, kFar);
+  int largest = 0;
+  for (std::size_t s = 0; s < n; ++s) {
+    for (std::size_t g = 0; g < n; ++g) {
+      if (!compatible(s, g)) continue;
+      const int d = move_distance(from[s], to[g]);
+      row_min[s] = std::min(row_min[s], d);
+      column_min[g] = std::min(column_min[g], d);
+      largest = std::max(largest, d);
+    }
+  }
+  int low = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (row_min[i] == kFar || column_min[i] == kFar) return std::nullopt;
+    low = std::max({low, row_min[i], column_min[i]});
+  }
+
+  std::vector<std::size_t> row_start(n + 1);
+  std::vector<std::uint32_t> adj;
+  const auto feasible = [&](int t) {
+    adj.clear();
+    for (std::size_t s = 0; s < n; ++s) {
+      row_start[s] = adj.size();
+      for (std::size_t g = 0; g < n; ++g) {
+        if (compatible(s, g) && move_distance(from[s], to[g]) <= t) adj.push_back(static_cast<std::uint32_t>(g));
+      }
+    }
+    row_start[n] = adj.size();
+    return Matching(n, n, row_start, adj).maximum() == n;
+  };
+  // Invariant: every t < `bad` + 1 below the answer is infeasible; `good` is feasible.
+  if (feasible(low)) return static_cast<std::size_t>(low);
+  int bad = low;
+  int good = -1;
+  for (int step = 1;; step *= 2) {
+    const int t = std::min(largest, low + step);
+    if (feasible(t)) {
+      good = t;
+      break;
+    }
+    bad = t;
+    if (t == largest) return std::nullopt;  // no perfect compatible matching at all
+  }
+  while (good - bad > 1) {
+    const int mid = bad + (good - bad) / 2;
+    if (feasible(mid)) {
+      good = mid;
+    } else {
+      bad = mid;
+    }
+  }
+  return static_cast<std::size_t>(good);
+}
+
+}  // namespace mrs::planning
