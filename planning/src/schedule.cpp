@@ -318,6 +318,14 @@ ScheduleResult schedule(const graph::Configuration& start, const Plan& plan, con
   }
   const std::vector<Footprint> prints = footprints(start, plan.moves);
   Dependencies g = dependencies(prints);
+  {
+    // Edges go from earlier to later moves: the list order is topological.
+    std::vector<std::size_t> depth(plan.moves.size(), 1);
+    for (std::size_t i = 0; i < plan.moves.size(); ++i) {
+      for (const std::uint32_t j : g.succ[i]) depth[j] = std::max(depth[j], depth[i] + 1);
+      result.critical_path = std::max(result.critical_path, depth[i]);
+    }
+  }
   Packing packing;
   for (;;) {
     packing = pack(start, plan.moves, g, params);
@@ -360,9 +368,18 @@ PlanResult plan_parallel(const graph::Configuration& start, const graph::Configu
   }
   ScheduleResult s = schedule(start, r.plan, sp);
   Plan scheduled = std::move(s.plan);
+  const auto t1 = Clock::now();
   scheduled.makespan_lower_bound = bottleneck_bound(start, goal, scheduled.placement);
+  const auto t2 = Clock::now();
   const std::optional<std::string> problem = verify_labelled(start, goal, scheduled);
-  std::string note = "parallel: " + std::to_string(scheduled.steps->size()) + " steps";
+  const auto t3 = Clock::now();
+  const auto secs = [](Clock::time_point a, Clock::time_point b) {
+    return std::to_string(std::chrono::duration<double>(b - a).count()).substr(0, 5);
+  };
+  std::string note = "parallel: " + std::to_string(scheduled.steps->size()) + " steps, dependency chain " +
+                     std::to_string(s.critical_path) + " (packing " +
+                     secs(t1 - std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s.seconds)), t1) +
+                     " s, bound " + secs(t1, t2) + " s, checks " + secs(t2, t3) + " s)";
   if (s.restarts > 0) note += " after " + std::to_string(s.restarts) + " restarts";
   if (s.sequential) note += " (one move a step: " + s.note + ")";
   if (problem) {

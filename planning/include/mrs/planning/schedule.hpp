@@ -32,6 +32,9 @@ struct ScheduleResult {
   /// indices), `makespan_lower_bound` untouched. The reordered move list is itself a valid sequential plan.
   Plan plan;
   std::size_t restarts = 0;  ///< dead ends met and started over from
+  /// The longest chain of the dependency graph (before any restart): no packing of this move list takes fewer
+  /// steps, whatever connectivity allows. With `makespan` the gap says what connectivity cost.
+  std::size_t critical_path = 0;
   bool sequential = false;   ///< true when it fell back to one move a step (a limit, or a failed check)
   double seconds = 0.0;
   std::string note;  ///< why it fell back, if it did
