@@ -15,7 +15,7 @@ function(mrs_add_benchmark layer)
   endif()
 endfunction()
 
-foreach(layer IN ITEMS graph embedding embedding_peer decision planning clustering controller)
+foreach(layer IN ITEMS graph embedding embedding_peer decision planning planning_parallel clustering controller)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${layer}_bench.cpp" AND NOT layer IN_LIST MRS_SKIP_LAYERS)
     include(${CMAKE_CURRENT_SOURCE_DIR}/${layer}.cmake)
   endif()

@@ -23,6 +23,8 @@
 #include <cstdint>
 #include <cstdlib>
 #include <deque>
+#include <limits>
+#include <optional>
 #include <set>
 #include <unordered_map>
 #include <unordered_set>
@@ -50,63 +52,74 @@ struct Footprint {
   std::size_t read_count = 0;
 };
 
-std::vector<Footprint> footprints(const graph::Configuration& start, const std::vector<Move>& moves) {
-  std::unordered_set<Cell, graph::CellHash> occupied;
-  for (const Cell c : start.cells()) occupied.insert(c);
-  std::vector<Footprint> out(moves.size());
-  for (std::size_t i = 0; i < moves.size(); ++i) {
-    const Move& m = moves[i];
-    Footprint& f = out[i];
-    f.writes[f.write_count++] = m.from;
-    f.writes[f.write_count++] = m.to;
-    const Cell v = m.to - m.from;
-    if (m.kind == MoveKind::slide) {
-      for (const Cell n : kUnit) {
-        if (perpendicular(v, n) && occupied.contains(m.from + n) && occupied.contains(m.to + n)) {
-          f.reads[f.read_count++] = m.from + n;
-          f.reads[f.read_count++] = m.to + n;
-          break;
-        }
-      }
-    } else {
-      // Both corners count as written (the checker counts every legal decomposition's corner); the pivot is the
-      // one of a decomposition legal in the replay.
-      for (const Cell d : kUnit) {
-        const Cell n = v - d;
-        if (std::abs(n.x) + std::abs(n.y) + std::abs(n.z) != 1 || !perpendicular(d, n)) continue;
-        f.writes[f.write_count++] = m.from + d;
-        if (f.read_count == 0 && occupied.contains(m.from + n) && !occupied.contains(m.from + d)) {
-          f.reads[f.read_count++] = m.from + n;
-        }
-      }
-    }
-    occupied.erase(m.from);
-    occupied.insert(m.to);
-  }
-  return out;
-}
-
 // The dependency graph: succ[i] lists the moves that wait for i (duplicates harmless), indeg[i] counts i's waits.
 struct Dependencies {
   std::vector<std::vector<std::uint32_t>> succ;
   std::vector<std::uint32_t> indeg;
+  std::size_t longest_chain = 0;
   void add(std::size_t before, std::size_t after) {
     succ[before].push_back(static_cast<std::uint32_t>(after));
     ++indeg[after];
   }
 };
 
-Dependencies dependencies(const std::vector<Footprint>& prints) {
+// Replays the moves, giving each its footprint and its dependencies in one pass. Where a move has a choice of what
+// to lean on (several support pairs of a slide, two decompositions of a convex transition) it leans on the cells
+// whose last writer is shallowest in the graph so far, so that chains stay short. A convex transition writes the
+// corner of every decomposition that is empty (the checker counts each legal one as used) and reads the corner
+// of one that is occupied (so that it stays occupied when the move runs, and that decomposition stays illegal).
+Dependencies dependencies(const graph::Configuration& start, const std::vector<Move>& moves) {
+  std::unordered_set<Cell, graph::CellHash> occupied;
+  for (const Cell c : start.cells()) occupied.insert(c);
   Dependencies g;
-  g.succ.resize(prints.size());
-  g.indeg.assign(prints.size(), 0);
+  g.succ.resize(moves.size());
+  g.indeg.assign(moves.size(), 0);
+  std::vector<std::size_t> depth(moves.size(), 1);
   struct Hazard {
     std::int64_t writer = -1;
     std::vector<std::uint32_t> readers;  // since the last writer
   };
   std::unordered_map<Cell, Hazard, graph::CellHash> cells;
-  for (std::size_t i = 0; i < prints.size(); ++i) {
-    const Footprint& f = prints[i];
+  const auto writer_depth = [&](Cell c) -> std::size_t {
+    const auto it = cells.find(c);
+    return it == cells.end() || it->second.writer < 0 ? 0 : depth[static_cast<std::size_t>(it->second.writer)];
+  };
+  for (std::size_t i = 0; i < moves.size(); ++i) {
+    const Move& m = moves[i];
+    Footprint f;
+    f.writes[f.write_count++] = m.from;
+    f.writes[f.write_count++] = m.to;
+    const Cell v = m.to - m.from;
+    if (m.kind == MoveKind::slide) {
+      std::size_t best = SIZE_MAX;
+      for (const Cell n : kUnit) {
+        if (!perpendicular(v, n) || !occupied.contains(m.from + n) || !occupied.contains(m.to + n)) continue;
+        const std::size_t cost = std::max(writer_depth(m.from + n), writer_depth(m.to + n));
+        if (cost < best) {
+          best = cost;
+          f.reads[0] = m.from + n;
+          f.reads[1] = m.to + n;
+          f.read_count = 2;
+        }
+      }
+    } else {
+      std::size_t best = SIZE_MAX;
+      std::optional<Cell> pivot;
+      for (const Cell d : kUnit) {
+        const Cell n = v - d;
+        if (std::abs(n.x) + std::abs(n.y) + std::abs(n.z) != 1 || !perpendicular(d, n)) continue;
+        if (occupied.contains(m.from + d)) {
+          f.reads[f.read_count++] = m.from + d;
+          continue;
+        }
+        f.writes[f.write_count++] = m.from + d;
+        if (occupied.contains(m.from + n) && writer_depth(m.from + n) < best) {
+          best = writer_depth(m.from + n);
+          pivot = m.from + n;
+        }
+      }
+      if (pivot) f.reads[f.read_count++] = *pivot;
+    }
     std::vector<std::size_t> before;
     for (std::size_t k = 0; k < f.write_count; ++k) {
       Hazard& h = cells[f.writes[k]];
@@ -120,8 +133,11 @@ Dependencies dependencies(const std::vector<Footprint>& prints) {
     std::sort(before.begin(), before.end());
     before.erase(std::unique(before.begin(), before.end()), before.end());
     for (const std::size_t b : before) {
-      if (b != i) g.add(b, i);
+      if (b == i) continue;
+      g.add(b, i);
+      depth[i] = std::max(depth[i], depth[b] + 1);
     }
+    g.longest_chain = std::max(g.longest_chain, depth[i]);
     for (std::size_t k = 0; k < f.write_count; ++k) {
       Hazard& h = cells[f.writes[k]];
       h.writer = static_cast<std::int64_t>(i);
@@ -131,20 +147,71 @@ Dependencies dependencies(const std::vector<Footprint>& prints) {
       Hazard& h = cells[f.reads[k]];
       if (h.readers.empty() || h.readers.back() != i) h.readers.push_back(static_cast<std::uint32_t>(i));
     }
+    occupied.erase(m.from);
+    occupied.insert(m.to);
   }
   return g;
 }
 
 // The configuration during packing: which module holds a cell, and which modules move in the step being built.
+// Which module holds a cell: a dense box around every cell of the plan (one cell of margin) when it is of modest
+// volume, a hash map otherwise.
+class Holders {
+public:
+  static constexpr std::uint32_t kEmpty = std::numeric_limits<std::uint32_t>::max();
+  Holders(Cell low, Cell high) {
+    const auto span = [](int a, int b) { return static_cast<std::int64_t>(b) - a + 1; };
+    const std::int64_t volume = span(low.x, high.x) * span(low.y, high.y) * span(low.z, high.z);
+    if (volume <= (std::int64_t{1} << 24)) {
+      low_ = low;
+      sx_ = span(low.x, high.x);
+      sy_ = span(low.y, high.y);
+      sz_ = span(low.z, high.z);
+      dense_.assign(static_cast<std::size_t>(volume), kEmpty);
+    }
+  }
+  [[nodiscard]] std::uint32_t get(Cell c) const {
+    if (!dense_.empty()) {
+      const std::int64_t i = index(c);
+      return i < 0 ? kEmpty : dense_[static_cast<std::size_t>(i)];
+    }
+    const auto it = sparse_.find(c);
+    return it == sparse_.end() ? kEmpty : it->second;
+  }
+  void set(Cell c, std::uint32_t module) {
+    if (!dense_.empty()) {
+      dense_[static_cast<std::size_t>(index(c))] = module;
+    } else if (module == kEmpty) {
+      sparse_.erase(c);
+    } else {
+      sparse_[c] = module;
+    }
+  }
+
+private:
+  [[nodiscard]] std::int64_t index(Cell c) const {
+    const std::int64_t x = static_cast<std::int64_t>(c.x) - low_.x;
+    const std::int64_t y = static_cast<std::int64_t>(c.y) - low_.y;
+    const std::int64_t z = static_cast<std::int64_t>(c.z) - low_.z;
+    if (x < 0 || y < 0 || z < 0 || x >= sx_ || y >= sy_ || z >= sz_) return -1;
+    return (z * sy_ + y) * sx_ + x;
+  }
+  Cell low_;
+  std::int64_t sx_ = 0, sy_ = 0, sz_ = 0;
+  std::vector<std::uint32_t> dense_;
+  std::unordered_map<Cell, std::uint32_t, graph::CellHash> sparse_;
+};
+
 struct Lattice {
-  std::unordered_map<Cell, std::uint32_t, graph::CellHash> at;
+  explicit Lattice(Holders h) : at(std::move(h)) {}
+  Holders at;
   std::vector<char> moving;
   std::vector<std::uint32_t> seen;  // breadth-first search marks, by generation
   std::uint32_t generation = 0;
 
   [[nodiscard]] bool is_static(Cell c) const {
-    const auto it = at.find(c);
-    return it != at.end() && !moving[it->second];
+    const std::uint32_t m = at.get(c);
+    return m != Holders::kEmpty && !moving[m];
   }
 
   // Whether the static face neighbours of v are joined by static paths inside the 3×3×3 block around v, not
@@ -188,34 +255,108 @@ struct Lattice {
     return true;
   }
 
-  // Static modules reached from a static neighbour of v without entering v.
-  std::size_t static_reached_without(Cell v) {
-    std::optional<Cell> seed;
-    for (const Cell d : kUnit) {
-      if (is_static(v + d)) {
-        seed = v + d;
-        break;
+  // Biconnected blocks of the static modules (connected on entry; `cells` holds each module's cell): block_of[m]
+  // is the block of static module m when it is not an articulation point, -1 otherwise (and for moving modules).
+  // Removing at most one such module from each block keeps the static set connected: every block stays connected
+  // and keeps its articulation points, so the block-cut tree stays whole. Iterative Tarjan, O(n).
+  void blocks(const std::vector<Cell>& cells, std::vector<std::int32_t>& block_of) {
+    const std::size_t n = cells.size();
+    block_of.assign(n, -1);
+    std::vector<std::uint32_t> disc(n, 0), low(n, 0);
+    std::vector<char> cut(n, 0);
+    std::uint32_t time = 0;
+    std::int32_t next_block = 0;
+    std::size_t root = n;
+    for (std::size_t m = 0; m < n && root == n; ++m) {
+      if (!moving[m]) root = m;
+    }
+    if (root == n) return;
+    struct Frame {
+      std::uint32_t module;
+      std::uint32_t parent;
+      std::uint8_t next;  // next direction to try
+    };
+    std::vector<Frame> stack{{static_cast<std::uint32_t>(root), Holders::kEmpty, 0}};
+    std::vector<std::uint32_t> members;  // vertices not yet assigned to a block, in discovery order
+    disc[root] = low[root] = ++time;
+    members.push_back(static_cast<std::uint32_t>(root));
+    std::size_t root_children = 0;
+    while (!stack.empty()) {
+      Frame& f = stack.back();
+      if (f.next < 6) {
+        const std::uint32_t w = at.get(cells[f.module] + kUnit[f.next++]);
+        if (w == Holders::kEmpty || moving[w] || w == f.parent) continue;
+        if (disc[w] == 0) {
+          disc[w] = low[w] = ++time;
+          members.push_back(w);
+          stack.push_back({w, f.module, 0});
+        } else {
+          low[f.module] = std::min(low[f.module], disc[w]);
+        }
+        continue;
+      }
+      const std::uint32_t child = f.module;
+      const std::uint32_t parent = f.parent;
+      stack.pop_back();
+      if (parent == Holders::kEmpty) break;
+      low[parent] = std::min(low[parent], low[child]);
+      if (low[child] >= disc[parent]) {
+        // parent closes a block: the members from child onwards, plus parent.
+        const std::int32_t b = next_block++;
+        while (true) {
+          const std::uint32_t x = members.back();
+          members.pop_back();
+          block_of[x] = b;
+          if (x == child) break;
+        }
+        if (parent == root) {
+          ++root_children;
+          if (block_of[parent] < 0) block_of[parent] = b;
+        } else {
+          cut[parent] = 1;
+        }
       }
     }
-    if (!seed) return 0;
+    if (root_children >= 2) cut[root] = 1;
+    for (std::size_t m = 0; m < n; ++m) {
+      if (cut[m] || moving[m]) block_of[m] = -1;
+    }
+  }
+
+  // Whether the static set without v is connected, given that it is connected with v: exactly when v's static
+  // face neighbours are joined without v (every component of the rest holds one of them). A breadth-first search
+  // from one neighbour that stops as soon as it has met the others; a full search only when it fails.
+  bool static_connected_without(Cell v) {
+    std::array<std::uint32_t, 6> wanted{};
+    std::size_t wanted_count = 0;
+    for (const Cell d : kUnit) {
+      const std::uint32_t m = at.get(v + d);
+      if (m != Holders::kEmpty && !moving[m]) wanted[wanted_count++] = m;
+    }
+    if (wanted_count == 0) return false;
+    if (wanted_count == 1) return true;
     ++generation;
-    std::deque<Cell> queue{*seed};
-    seen[at.at(*seed)] = generation;
-    std::size_t count = 1;
+    std::deque<Cell> queue;
+    for (const Cell d : kUnit) {
+      if (at.get(v + d) == wanted[0]) queue.push_back(v + d);
+    }
+    seen[wanted[0]] = generation;
+    std::size_t met = 1;
     while (!queue.empty()) {
       const Cell c = queue.front();
       queue.pop_front();
       for (const Cell d : kUnit) {
         const Cell o = c + d;
         if (o == v) continue;
-        const auto it = at.find(o);
-        if (it == at.end() || moving[it->second] || seen[it->second] == generation) continue;
-        seen[it->second] = generation;
-        ++count;
+        const std::uint32_t m = at.get(o);
+        if (m == Holders::kEmpty || moving[m] || seen[m] == generation) continue;
+        seen[m] = generation;
+        for (std::size_t k = 1; k < wanted_count; ++k) met += wanted[k] == m ? 1 : 0;
+        if (met == wanted_count) return true;
         queue.push_back(o);
       }
     }
-    return count;
+    return false;
   }
 };
 
@@ -231,11 +372,19 @@ Packing pack(const graph::Configuration& start, const std::vector<Move>& moves, 
              const ScheduleParams& params) {
   Packing out;
   const std::size_t n = start.module_count();
-  Lattice lat;
+  Cell low = n > 0 ? start.cell(graph::ModuleId{0}) : Cell{};
+  Cell high = low;
+  const auto extend = [&](Cell c) {
+    low = {std::min(low.x, c.x - 1), std::min(low.y, c.y - 1), std::min(low.z, c.z - 1)};
+    high = {std::max(high.x, c.x + 1), std::max(high.y, c.y + 1), std::max(high.z, c.z + 1)};
+  };
+  for (const Cell c : start.cells()) extend(c);
+  for (const Move& m : moves) extend(m.to);
+  Lattice lat{Holders(low, high)};
   lat.moving.assign(n, 0);
   lat.seen.assign(n, 0);
-  for (std::size_t m = 0; m < n; ++m) lat.at.emplace(start.cell(graph::ModuleId{static_cast<std::uint32_t>(m)}),
-                                                      static_cast<std::uint32_t>(m));
+  for (std::size_t m = 0; m < n; ++m) lat.at.set(start.cell(graph::ModuleId{static_cast<std::uint32_t>(m)}),
+                                                 static_cast<std::uint32_t>(m));
   std::set<std::size_t> ready;
   for (std::size_t i = 0; i < moves.size(); ++i) {
     if (g.indeg[i] == 0) ready.insert(i);
@@ -243,25 +392,57 @@ Packing pack(const graph::Configuration& start, const std::vector<Move>& moves, 
   std::vector<char> done(moves.size(), 0);
   std::size_t earliest_pending = 0;
   std::size_t statics = n;
+  std::vector<Cell> where = start.cells();
+  std::vector<std::int32_t> block_of;
+  std::vector<char> touched;
   while (!ready.empty()) {
     if (params.deadline && Clock::now() > *params.deadline) {
       out.out_of_time = true;
       return out;
     }
+    // First the moves whose module the local test clears, in list order; then, on the blocks of what stays, at
+    // most one more module per block; then a few breadth-first searches for the rest.
     std::vector<std::size_t> step;
-    std::size_t searches = 0;
+    std::vector<std::size_t> rest;
     for (const std::size_t i : ready) {
       const Cell v = moves[i].from;
-      const std::uint32_t module = lat.at.at(v);
-      bool keeps = lat.joined_locally(v);
-      if (!keeps && searches < params.searches_per_step) {
-        ++searches;
-        keeps = lat.static_reached_without(v) == statics - 1;
+      if (!lat.joined_locally(v)) {
+        rest.push_back(i);
+        continue;
       }
-      if (!keeps) continue;
-      lat.moving[module] = 1;
+      lat.moving[lat.at.get(v)] = 1;
       --statics;
       step.push_back(i);
+    }
+    if (!rest.empty()) {
+      lat.blocks(where, block_of);
+      touched.assign(n, 0);
+      std::vector<std::size_t> unresolved;
+      for (const std::size_t i : rest) {
+        const std::uint32_t module = lat.at.get(moves[i].from);
+        const std::int32_t b = block_of[module];
+        if (b < 0 || touched[static_cast<std::size_t>(b)]) {
+          unresolved.push_back(i);
+          continue;
+        }
+        touched[static_cast<std::size_t>(b)] = 1;
+        lat.moving[module] = 1;
+        --statics;
+        step.push_back(i);
+      }
+      std::size_t searches = 0;
+      for (const std::size_t i : unresolved) {
+        if (searches == params.searches_per_step) break;
+        const Cell v = moves[i].from;
+        // An articulation point of what stayed at the block pass: only the removal of what it cut off (a leaf
+        // moving at once) could free it, and that is rare; the search goes to the others.
+        if (block_of[lat.at.get(v)] < 0) continue;
+        ++searches;
+        if (!lat.static_connected_without(v)) continue;
+        lat.moving[lat.at.get(v)] = 1;
+        --statics;
+        step.push_back(i);
+      }
     }
     if (step.empty()) {
       out.dead_end = true;
@@ -271,10 +452,11 @@ Packing pack(const graph::Configuration& start, const std::vector<Move>& moves, 
       }
       return out;
     }
-    for (const std::size_t i : step) lat.at.erase(moves[i].from);
+    for (const std::size_t i : step) lat.at.set(moves[i].from, Holders::kEmpty);
     for (const std::size_t i : step) {
       const std::uint32_t module = static_cast<std::uint32_t>(moves[i].module.index());
-      lat.at.emplace(moves[i].to, module);
+      lat.at.set(moves[i].to, module);
+      where[module] = moves[i].to;
       lat.moving[module] = 0;
       ++statics;
       done[i] = 1;
@@ -316,16 +498,8 @@ ScheduleResult schedule(const graph::Configuration& start, const Plan& plan, con
     p.steps.emplace();
     return finish(std::move(p), false, "");
   }
-  const std::vector<Footprint> prints = footprints(start, plan.moves);
-  Dependencies g = dependencies(prints);
-  {
-    // Edges go from earlier to later moves: the list order is topological.
-    std::vector<std::size_t> depth(plan.moves.size(), 1);
-    for (std::size_t i = 0; i < plan.moves.size(); ++i) {
-      for (const std::uint32_t j : g.succ[i]) depth[j] = std::max(depth[j], depth[i] + 1);
-      result.critical_path = std::max(result.critical_path, depth[i]);
-    }
-  }
+  Dependencies g = dependencies(start, plan.moves);
+  result.critical_path = g.longest_chain;
   Packing packing;
   for (;;) {
     packing = pack(start, plan.moves, g, params);
@@ -371,7 +545,13 @@ PlanResult plan_parallel(const graph::Configuration& start, const graph::Configu
   const auto t1 = Clock::now();
   scheduled.makespan_lower_bound = bottleneck_bound(start, goal, scheduled.placement);
   const auto t2 = Clock::now();
-  const std::optional<std::string> problem = verify_labelled(start, goal, scheduled);
+  // schedule() has run the step checker; the reordered moves go through the labelled sequential check.
+  std::optional<std::string> problem;
+  if (const proofs::PlanCheckResult c = proofs::check_plan(start, goal, scheduled.placement, scheduled.assignment,
+                                                           to_steps(scheduled), scheduled.actions);
+      !c.ok) {
+    problem = c.reason;
+  }
   const auto t3 = Clock::now();
   const auto secs = [](Clock::time_point a, Clock::time_point b) {
     return std::to_string(std::chrono::duration<double>(b - a).count()).substr(0, 5);

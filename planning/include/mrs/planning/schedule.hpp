@@ -22,7 +22,7 @@ struct ScheduleParams {
   /// because later moves ran early); each restart orders the culprits after that move. Beyond it: one move a step.
   std::size_t max_restarts = 64;
   /// Breadth-first searches a step may spend on modules whose removal the local test cannot clear.
-  std::size_t searches_per_step = 8;
+  std::size_t searches_per_step = 16;
   std::optional<std::chrono::steady_clock::time_point> deadline;  ///< none: unbounded
 };
 
