@@ -57,6 +57,8 @@ RC_GTEST_PROP(Schedule, EveryScheduledPlanPassesTheStepCheckerAndTheSequentialCh
   RC_ASSERT(s.sequential.status == planning::Status::solved);
   const planning::Plan& p = s.parallel.plan;
   RC_ASSERT(p.steps.has_value());
+  // Never the fallback: a packing the step checker refused would land here as one move a step.
+  RC_ASSERT(!s.parallel.sequential);
   const auto verdict = mrs::proofs::check_steps(start, planning::to_steps(p), *p.steps);
   RC_ASSERT(verdict.ok);
   // The reordered moves are a valid sequential plan to the same labelled goal.

@@ -58,8 +58,25 @@ struct ScheduleResult {
                                                           const graph::Configuration& goal,
                                                           const graph::Placement& placement = {});
 
-/// plan(), then schedule() on a solved plan and the bottleneck bound of its placement: the result's plan carries
-/// `steps` and `makespan_lower_bound` (both re-checked: verify_labelled() checks the steps too).
+/// A native parallel planner that moves whole fronts: per step, every module not yet on a goal cell of its own
+/// functions takes one move down a distance field towards the nearest unfilled goal cell of its kind, as many at
+/// once as the step rules allow (planning/README.md, "Parallel steps"). Modules already placed never move, so it
+/// can be walled in: then, or past its step cap or the deadline, it returns the steps it made (`complete`
+/// false), which plan_parallel() finishes with plan() and schedule(). Nothing when the start's and the goal's
+/// function sets do not match one for one. The plan (moves in step order, steps, actions, placement, assignment) is
+/// not checked here: plan_parallel() checks it. O(makespan · (volume of the box + n)).
+struct FrontPlan {
+  Plan plan;              ///< the moves and steps made (all of them when `complete`)
+  bool complete = false;  ///< true when every goal cell is filled: then `assignment` is set
+  std::size_t unsettled = 0;  ///< modules not yet on a goal cell of their kind when it stopped
+};
+[[nodiscard]] std::optional<FrontPlan> plan_fronts(const graph::Configuration& start, const graph::Configuration& goal,
+                                              const graph::Placement& placement,
+                                                   std::optional<std::chrono::steady_clock::time_point> deadline = {});
+
+/// plan(), then schedule() on a solved plan and plan_fronts() on its placement, keeping the checked one with fewer
+/// steps (ties: fewer moves), and the bottleneck bound of its placement: the result's plan carries `steps` and
+/// `makespan_lower_bound` (re-checked: verify_labelled() checks the steps too).
 [[nodiscard]] PlanResult plan_parallel(const graph::Configuration& start, const graph::Configuration& goal,
                                        const PlanParams& params = {});
 

@@ -1,0 +1,293 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// A native parallel planner (SPEC §5, "Parallel steps"): whole fronts of modules flow along the surface at once.
+//
+// Method. A module is settled when it stands on a placed goal cell whose goal module has exactly its functions;
+// the others must move, and the goal cells without a settled module (the holes) must be filled, kind by kind.
+// Each step recomputes, per function kind, a distance field over the cells around the robot: the fewest legal
+// moves from a cell to a hole of that kind with the robot as it stands (a reverse breadth-first search from the
+// holes over slides and convex transitions). Then every unsettled module, farthest first, takes one move down its
+// field if the move is legal against the modules that stay, uses no cell another move of the step uses, moves no
+// module another move leans on, and leaves the modules that stay connected (the local test, else a breadth-first
+// search). A module that reaches a hole of its kind settles there. No settled module ever moves, so this is
+// incomplete: when a step finds no move (a front walled in) or the step cap is reached it gives up, and
+// plan_parallel keeps the scheduled sequential plan. Every plan it returns is checked by the caller.
+#include <algorithm>
+#include <chrono>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <deque>
+#include <unordered_map>
+#include <vector>
+
+#include "mrs/planning/schedule.hpp"
+#include "step_lattice.hpp"
+
+namespace mrs::planning {
+namespace {
+
+using graph::Cell;
+using detail::Holders;
+using detail::kUnitSteps;
+using detail::Lattice;
+using Clock = std::chrono::steady_clock;
+
+bool perpendicular(Cell a, Cell b) { return a.x * b.x + a.y * b.y + a.z * b.z == 0; }
+
+// A dense index over a box.
+struct Box {
+  Cell low;
+  std::int64_t sx = 0, sy = 0, sz = 0;
+  [[nodiscard]] std::int64_t index(Cell c) const {
+    const std::int64_t x = static_cast<std::int64_t>(c.x) - low.x;
+    const std::int64_t y = static_cast<std::int64_t>(c.y) - low.y;
+    const std::int64_t z = static_cast<std::int64_t>(c.z) - low.z;
+    if (x < 0 || y < 0 || z < 0 || x >= sx || y >= sy || z >= sz) return -1;
+    return (z * sy + y) * sx + x;
+  }
+  [[nodiscard]] std::size_t volume() const { return static_cast<std::size_t>(sx * sy * sz); }
+};
+
+// One candidate move from `from`: target, kind, the cells it writes (target, empty corners) and leans on.
+struct Option {
+  Cell to;
+  MoveKind kind = MoveKind::slide;
+  std::array<Cell, 2> corners{};
+  std::size_t corner_count = 0;
+  std::array<Cell, 2> leans{};
+  std::size_t lean_count = 0;
+};
+
+}  // namespace
+
+std::optional<FrontPlan> plan_fronts(const graph::Configuration& start, const graph::Configuration& goal,
+                                     const graph::Placement& placement,
+                                     std::optional<std::chrono::steady_clock::time_point> deadline) {
+  const std::size_t n = start.module_count();
+  if (n < 2 || n != goal.module_count()) return std::nullopt;
+  // Function kinds: exact function sets.
+  std::vector<graph::FunctionSet> kinds;
+  const auto kind_of = [&](const graph::FunctionSet& f) {
+    const auto it = std::find(kinds.begin(), kinds.end(), f);
+    if (it != kinds.end()) return static_cast<std::size_t>(it - kinds.begin());
+    kinds.push_back(f);
+    return kinds.size() - 1;
+  };
+  std::vector<std::size_t> module_kind, goal_kind;
+  for (const graph::Module& m : start.design().modules()) module_kind.push_back(kind_of(m.functions));
+  std::vector<Cell> placed;
+  for (const graph::Module& m : goal.design().modules()) {
+    goal_kind.push_back(kind_of(m.functions));
+    placed.push_back(placement.apply(*m.cell));
+  }
+  {
+    std::vector<std::size_t> a(kinds.size(), 0), b(kinds.size(), 0);
+    for (const std::size_t k : module_kind) ++a[k];
+    for (const std::size_t k : goal_kind) ++b[k];
+    if (a != b) return std::nullopt;  // the kinds do not match one for one
+  }
+  std::vector<Cell> where = start.cells();
+  Cell low = where.front();
+  Cell high = low;
+  const auto extend = [&](Cell c, int margin) {
+    low = {std::min(low.x, c.x - margin), std::min(low.y, c.y - margin), std::min(low.z, c.z - margin)};
+    high = {std::max(high.x, c.x + margin), std::max(high.y, c.y + margin), std::max(high.z, c.z + margin)};
+  };
+  for (const Cell c : where) extend(c, 3);
+  for (const Cell c : placed) extend(c, 3);
+  Box box{low, high.x - low.x + 1, high.y - low.y + 1, high.z - low.z + 1};
+  if (box.volume() > (std::size_t{1} << 23)) return std::nullopt;
+  Lattice lat{Holders(low, high)};
+  lat.moving.assign(n, 0);
+  lat.seen.assign(n, 0);
+  for (std::size_t m = 0; m < n; ++m) lat.at.set(where[m], static_cast<std::uint32_t>(m));
+  const auto occupied = [&](Cell c) { return lat.at.get(c) != Holders::kEmpty; };
+
+  std::unordered_map<Cell, std::size_t, graph::CellHash> goal_at;
+  for (std::size_t g = 0; g < placed.size(); ++g) goal_at.emplace(placed[g], g);
+  std::vector<char> settled(n, 0);
+  std::vector<char> filled(placed.size(), 0);
+  for (std::size_t m = 0; m < n; ++m) {
+    const auto it = goal_at.find(where[m]);
+    if (it != goal_at.end() && goal_kind[it->second] == module_kind[m]) {
+      settled[m] = 1;
+      filled[it->second] = 1;
+    }
+  }
+
+  // The legal moves from `from` with the robot as it stands (the module on `from` does not lean on itself).
+  const auto options = [&](Cell from) {
+    std::vector<Option> out;
+    for (const Cell d : kUnitSteps) {
+      const Cell to = from + d;
+      if (occupied(to)) continue;
+      for (const Cell nrm : kUnitSteps) {
+        if (!perpendicular(d, nrm)) continue;
+        if (occupied(from + nrm) && occupied(to + nrm)) {
+          Option o{to, MoveKind::slide};
+          o.leans = {from + nrm, to + nrm};
+          o.lean_count = 2;
+          out.push_back(o);
+          break;
+        }
+      }
+    }
+    for (const Cell d : kUnitSteps) {
+      for (const Cell m : kUnitSteps) {
+        if (!perpendicular(d, m)) continue;
+        // Pivot from + m, corner from + d, target from + d + m.
+        const Cell pivot = from + m;
+        const Cell corner = from + d;
+        const Cell to = from + d + m;
+        if (!occupied(pivot) || occupied(corner) || occupied(to)) continue;
+        Option o{to, MoveKind::convex};
+        o.leans = {pivot, pivot};
+        o.lean_count = 1;
+        o.corners[o.corner_count++] = corner;
+        // The other decomposition's corner, from + m, is the pivot (occupied): it is never legal, never used.
+        out.push_back(o);
+      }
+    }
+    return out;
+  };
+
+  Plan plan;
+  plan.placement = placement;
+  plan.actions.assign(n, 0);
+  plan.steps.emplace();
+  const std::size_t max_steps = 200 + 4 * n;
+  std::vector<std::int32_t> field(box.volume());
+  std::vector<std::vector<std::int32_t>> fields(kinds.size());
+  std::vector<Cell> reserved;
+  std::unordered_map<Cell, char, graph::CellHash> used;
+  std::unordered_map<Cell, char, graph::CellHash> leaned;
+  for (std::size_t step_no = 0;; ++step_no) {
+    std::vector<std::uint32_t> unsettled;
+    for (std::size_t m = 0; m < n; ++m) {
+      if (!settled[m]) unsettled.push_back(static_cast<std::uint32_t>(m));
+    }
+    if (unsettled.empty()) break;
+    if (step_no == max_steps || (deadline && Clock::now() > *deadline)) return FrontPlan{std::move(plan), false, unsettled.size()};
+    // The fields of the kinds still moving.
+    std::vector<char> wanted(kinds.size(), 0);
+    for (const std::uint32_t m : unsettled) wanted[module_kind[m]] = 1;
+    for (std::size_t k = 0; k < kinds.size(); ++k) {
+      if (!wanted[k]) continue;
+      std::vector<std::int32_t>& f = fields[k];
+      f.assign(box.volume(), -1);
+      std::deque<Cell> queue;
+      for (std::size_t g = 0; g < placed.size(); ++g) {
+        if (filled[g] || goal_kind[g] != k || occupied(placed[g])) continue;
+        f[static_cast<std::size_t>(box.index(placed[g]))] = 0;
+        queue.push_back(placed[g]);
+      }
+      while (!queue.empty()) {
+        const Cell t = queue.front();
+        queue.pop_front();
+        const std::int32_t dt = f[static_cast<std::size_t>(box.index(t))];
+        const auto reach = [&](Cell c) {
+          const std::int64_t i = box.index(c);
+          if (i < 0 || f[static_cast<std::size_t>(i)] >= 0) return;
+          f[static_cast<std::size_t>(i)] = dt + 1;
+          if (!occupied(c)) queue.push_back(c);
+        };
+        for (const Cell d : kUnitSteps) {
+          // Slides c -> t = c + d.
+          const Cell c = t - d;
+          for (const Cell nrm : kUnitSteps) {
+            if (perpendicular(d, nrm) && occupied(c + nrm) && occupied(t + nrm)) {
+              reach(c);
+              break;
+            }
+          }
+          // Convex c -> t = c + d + m with pivot c + m and corner c + d.
+          for (const Cell m : kUnitSteps) {
+            if (!perpendicular(d, m)) continue;
+            const Cell cc = t - d - m;
+            if (occupied(cc + m) && !occupied(cc + d)) reach(cc);
+          }
+        }
+      }
+    }
+    // Farthest first.
+    const auto value = [&](std::uint32_t m) {
+      const std::int64_t i = box.index(where[m]);
+      return i < 0 ? -1 : fields[module_kind[m]][static_cast<std::size_t>(i)];
+    };
+    std::sort(unsettled.begin(), unsettled.end(), [&](std::uint32_t a, std::uint32_t b) {
+      const auto va = value(a), vb = value(b);
+      return va != vb ? va > vb : a < b;
+    });
+    used.clear();
+    leaned.clear();
+    std::vector<std::pair<std::uint32_t, Option>> chosen;
+    std::size_t searches = 0;
+    for (const std::uint32_t m : unsettled) {
+      const std::int32_t v = value(m);
+      if (v <= 0) continue;  // unreachable (or already on a hole of another kind's field)
+      const Cell from = where[m];
+      if (leaned.contains(from)) continue;  // another move of this step leans on this module
+      const std::vector<std::int32_t>& f = fields[module_kind[m]];
+      const Option* pick = nullptr;
+      std::vector<Option> opts = options(from);
+      for (const Option& o : opts) {
+        const std::int64_t i = box.index(o.to);
+        if (i < 0 || f[static_cast<std::size_t>(i)] != v - 1) continue;
+        if (used.contains(o.to)) continue;
+        bool ok = true;
+        for (std::size_t k = 0; k < o.corner_count && ok; ++k) ok = !used.contains(o.corners[k]);
+        for (std::size_t k = 0; k < o.lean_count && ok; ++k) ok = lat.is_static(o.leans[k]);
+        if (!ok) continue;
+        pick = &o;
+        break;
+      }
+      if (pick == nullptr || used.contains(from)) continue;
+      bool keeps = lat.joined_locally(from);
+      if (!keeps && searches < 16) {
+        ++searches;
+        keeps = lat.static_connected_without(from);
+      }
+      if (!keeps) continue;
+      lat.moving[m] = 1;
+      used.emplace(from, 1);
+      used.emplace(pick->to, 1);
+      for (std::size_t k = 0; k < pick->corner_count; ++k) used.emplace(pick->corners[k], 1);
+      for (std::size_t k = 0; k < pick->lean_count; ++k) leaned.emplace(pick->leans[k], 1);
+      chosen.emplace_back(m, *pick);
+    }
+    if (chosen.empty()) {
+      if (std::getenv("MRS_FRONT_DEBUG")) {
+        std::size_t unreachable = 0;
+        for (const std::uint32_t m : unsettled) unreachable += value(m) <= 0 ? 1 : 0;
+        std::fprintf(stderr, "fronts stuck at step %zu: %zu unsettled, %zu unreachable\n", step_no, unsettled.size(),
+                     unreachable);
+      }
+      return FrontPlan{std::move(plan), false, unsettled.size()};
+    }
+    std::vector<std::size_t> indices;
+    for (const auto& [m, o] : chosen) lat.at.set(where[m], Holders::kEmpty);
+    for (const auto& [m, o] : chosen) {
+      indices.push_back(plan.moves.size());
+      plan.moves.push_back({graph::ModuleId{m}, where[m], o.to, o.kind});
+      ++plan.actions[m];
+      where[m] = o.to;
+      lat.at.set(o.to, m);
+      lat.moving[m] = 0;
+      const auto it = goal_at.find(o.to);
+      if (it != goal_at.end() && !filled[it->second] && goal_kind[it->second] == module_kind[m]) {
+        settled[m] = 1;
+        filled[it->second] = 1;
+      }
+    }
+    plan.steps->push_back(std::move(indices));
+  }
+  plan.assignment.assign(placed.size(), graph::ModuleId{0});
+  for (std::size_t g = 0; g < placed.size(); ++g) {
+    const std::uint32_t m = lat.at.get(placed[g]);
+    if (m == Holders::kEmpty) return std::nullopt;
+    plan.assignment[g] = graph::ModuleId{m};
+  }
+  return FrontPlan{std::move(plan), true, 0};
+}
+
+}  // namespace mrs::planning
