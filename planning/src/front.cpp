@@ -62,7 +62,8 @@ struct Option {
 
 std::optional<FrontPlan> plan_fronts(const graph::Configuration& start, const graph::Configuration& goal,
                                      const graph::Placement& placement,
-                                     std::optional<std::chrono::steady_clock::time_point> deadline) {
+                                     std::optional<std::chrono::steady_clock::time_point> deadline,
+                                     std::size_t max_steps) {
   const std::size_t n = start.module_count();
   if (n < 2 || n != goal.module_count()) return std::nullopt;
   // Function kinds: exact function sets.
@@ -151,11 +152,12 @@ std::optional<FrontPlan> plan_fronts(const graph::Configuration& start, const gr
     return out;
   };
 
+  // Fields change every step, so modules could chase one another for ever: a cap whatever the caller asks.
+  max_steps = std::min(max_steps, 200 + 8 * n);
   Plan plan;
   plan.placement = placement;
   plan.actions.assign(n, 0);
   plan.steps.emplace();
-  const std::size_t max_steps = 200 + 4 * n;
   std::vector<std::int32_t> field(box.volume());
   std::vector<std::vector<std::int32_t>> fields(kinds.size());
   std::vector<Cell> reserved;
@@ -167,7 +169,7 @@ std::optional<FrontPlan> plan_fronts(const graph::Configuration& start, const gr
       if (!settled[m]) unsettled.push_back(static_cast<std::uint32_t>(m));
     }
     if (unsettled.empty()) break;
-    if (step_no == max_steps || (deadline && Clock::now() > *deadline)) return FrontPlan{std::move(plan), false, unsettled.size()};
+    if (step_no == max_steps || (deadline && Clock::now() > *deadline)) return std::nullopt;
     // The fields of the kinds still moving.
     std::vector<char> wanted(kinds.size(), 0);
     for (const std::uint32_t m : unsettled) wanted[module_kind[m]] = 1;

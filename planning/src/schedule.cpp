@@ -271,6 +271,8 @@ Packing pack(const graph::Configuration& start, const std::vector<Move>& moves, 
   return out;
 }
 
+constexpr std::size_t kFrontsMaxModules = 2000;
+
 Plan one_move_a_step(const Plan& plan) {
   Plan out = plan;
   out.steps.emplace();
@@ -367,8 +369,19 @@ PlanResult plan_parallel(const graph::Configuration& start, const graph::Configu
   }
   // The front planner on the same placement: kept when it checks and takes fewer steps.
   const auto t4 = Clock::now();
+  // It can only win below the scheduled makespan; above 2000 modules its surface routes cost more time than the
+  // issue's budget leaves (measured at 4000: 12.7 s for 373 steps against the packing's 243).
   std::optional<Plan> fronts;
-  if (std::optional<FrontPlan> f = plan_fronts(start, goal, scheduled.placement, sp.deadline)) {
+  std::optional<FrontPlan> f;
+  if (start.module_count() <= kFrontsMaxModules && scheduled.steps->size() > 1) {
+    f = plan_fronts(start, goal, scheduled.placement, sp.deadline, scheduled.steps->size() - 1);
+  }
+  if (f && !f->complete && f->plan.steps->size() + 1 >= scheduled.steps->size()) {
+    note += "; fronts: walled in after " + std::to_string(f->plan.steps->size()) + " steps, no gain";
+  } else if (start.module_count() <= kFrontsMaxModules && !f) {
+    note += "; fronts: no fewer steps";
+  }
+  if (f && (f->complete || f->plan.steps->size() + 1 < scheduled.steps->size())) {
     fronts = std::move(f->plan);
     if (!f->complete) {
       // Walled in: plan the rest from where the fronts stopped, schedule it, and append its steps.
@@ -394,8 +407,9 @@ PlanResult plan_parallel(const graph::Configuration& start, const graph::Configu
         }
         for (std::size_t m = 0; m < fronts->actions.size(); ++m) fronts->actions[m] += rs.plan.actions[m];
         fronts->assignment = rr.plan.assignment;
-        note += "; fronts walled in with " + std::to_string(f->unsettled) + " modules to go, finished by " +
-                rr.answered_by;
+        note += "; fronts walled in after " + std::to_string(offset == 0 ? 0 : fronts->steps->size() - rs.plan.steps->size()) +
+                " steps with " + std::to_string(f->unsettled) + " modules to go, finished by " + rr.answered_by +
+                " in " + std::to_string(rs.plan.steps->size()) + " steps";
       } else {
         fronts.reset();
         note += "; fronts walled in, the rest unplanned";

@@ -137,6 +137,45 @@ RC_GTEST_PROP(Schedule, MergingAConflictingMoveIntoTheStepBeforeIsRejected, ()) 
   RC_TAG(tampered > 0 ? "tampered" : "nothing to tamper");
 }
 
+// The front planner's plans, complete or not, go through the checkers here directly (plan_parallel gates them).
+RC_GTEST_PROP(Fronts, EveryStepTheFrontPlannerMakesPassesTheStepChecker, ()) {
+  const auto n = *rc::gen::inRange<std::size_t>(2, 60);
+  const auto seed = *rc::gen::inRange<std::uint64_t>(1, 1'000'000);
+  const Configuration start = polycube(n, seed);
+  const Configuration goal = polycube(n, seed + 15485863);
+  const auto f = planning::plan_fronts(start, goal, {});
+  if (!f) {
+    RC_TAG("past its step cap");  // modules chasing one another: plan_parallel then keeps the packed plan
+    return;
+  }
+  const auto moves = planning::to_steps(f->plan);
+  const auto steps = mrs::proofs::check_steps(start, moves, *f->plan.steps);
+  RC_ASSERT(steps.ok);
+  RC_TAG(f->complete ? "complete" : "walled in");
+  if (f->complete) {
+    const auto whole = mrs::proofs::check_plan(start, goal, f->plan.placement, f->plan.assignment, moves, f->plan.actions);
+    RC_ASSERT(whole.ok);
+  }
+}
+
+TEST(Fronts, FormsATableFromAChairInFewerStepsThanThePackedSequentialPlan) {
+  const Configuration start = Configuration::from_design(mrs::graph::make_design("chair", 100));
+  const Configuration goal = Configuration::from_design(mrs::graph::make_design("table", 100));
+  planning::PlanParams params;
+  params.placement = planning::Placement::overlap;
+  const auto sequential = planning::plan(start, goal, params);
+  ASSERT_EQ(sequential.status, planning::Status::solved);
+  const auto packed = planning::schedule(start, sequential.plan);
+  const auto f = planning::plan_fronts(start, goal, sequential.plan.placement);
+  ASSERT_TRUE(f.has_value());
+  ASSERT_TRUE(f->complete) << f->unsettled << " modules left";
+  const auto moves = planning::to_steps(f->plan);
+  EXPECT_TRUE(mrs::proofs::check_steps(start, moves, *f->plan.steps).ok);
+  EXPECT_TRUE(mrs::proofs::check_plan(start, goal, f->plan.placement, f->plan.assignment, moves, f->plan.actions).ok);
+  // Measured: 82 steps against 104.
+  EXPECT_LT(f->plan.steps->size(), packed.plan.steps->size());
+}
+
 TEST(Schedule, OneMoveAStepOfAVerifiedPlanIsAccepted) {
   const Configuration start = polycube(30, 3);
   const Configuration goal = polycube(30, 4);

@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -61,8 +62,8 @@ struct ScheduleResult {
 /// A native parallel planner that moves whole fronts: per step, every module not yet on a goal cell of its own
 /// functions takes one move down a distance field towards the nearest unfilled goal cell of its kind, as many at
 /// once as the step rules allow (planning/README.md, "Parallel steps"). Modules already placed never move, so it
-/// can be walled in: then, or past its step cap or the deadline, it returns the steps it made (`complete`
-/// false), which plan_parallel() finishes with plan() and schedule(). Nothing when the start's and the goal's
+/// can be walled in: then it returns the steps it made (`complete` false), which plan_parallel() finishes with
+/// plan() and schedule(). Past `max_steps` steps (never more than 200 + 8n) or the deadline: nothing. Nothing when the start's and the goal's
 /// function sets do not match one for one. The plan (moves in step order, steps, actions, placement, assignment) is
 /// not checked here: plan_parallel() checks it. O(makespan · (volume of the box + n)).
 struct FrontPlan {
@@ -72,7 +73,8 @@ struct FrontPlan {
 };
 [[nodiscard]] std::optional<FrontPlan> plan_fronts(const graph::Configuration& start, const graph::Configuration& goal,
                                               const graph::Placement& placement,
-                                                   std::optional<std::chrono::steady_clock::time_point> deadline = {});
+                                                   std::optional<std::chrono::steady_clock::time_point> deadline = {},
+                                                   std::size_t max_steps = SIZE_MAX);
 
 /// plan(), then schedule() on a solved plan and plan_fronts() on its placement, keeping the checked one with fewer
 /// steps (ties: fewer moves), and the bottleneck bound of its placement: the result's plan carries `steps` and
