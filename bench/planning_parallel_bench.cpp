@@ -3,7 +3,9 @@
 // as given, as `mrs plan a.json b.json --parallel` runs them) and on the catalogue transitions (goal translated
 // for the best overlap). Counters: moves, lower_bound (moves), makespan, makespan_bound (the bottleneck
 // assignment), makespan_ratio, moves_per_step, chain (the dependency graph's longest chain: no packing of these
-// moves does better), restarts, and the seconds of each stage (plan, schedule, bound, checks).
+// moves does better), restarts, and the seconds of each stage (plan, schedule, bound, checks); then what
+// plan_parallel answers (the packed plan or the front planner's, fewer steps kept): answer_makespan,
+// answer_moves, answer_ratio, fronts_kept, parallel_s (its whole time).
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -62,6 +64,17 @@ void run(benchmark::State& state, const Configuration& start, const Configuratio
   state.counters["moves_per_step"] = makespan > 0 ? static_cast<double>(s.plan.moves.size()) / makespan : 0.0;
   state.counters["chain"] = static_cast<double>(s.critical_path);
   state.counters["restarts"] = static_cast<double>(s.restarts);
+  // What plan_parallel (`mrs plan --parallel`) answers: the packed plan or the front planner's, fewer steps kept.
+  const auto t = Clock::now();
+  planning::PlanResult both = planning::plan_parallel(start, goal, params);
+  state.counters["parallel_s"] = since(t);
+  if (both.status == planning::Status::solved && both.plan.steps) {
+    state.counters["answer_makespan"] = static_cast<double>(both.plan.steps->size());
+    state.counters["answer_moves"] = static_cast<double>(both.plan.moves.size());
+    state.counters["answer_ratio"] =
+        bound && *bound > 0 ? static_cast<double>(both.plan.steps->size()) / static_cast<double>(*bound) : 0.0;
+    state.counters["fronts_kept"] = both.note.find(", kept") != std::string::npos ? 1.0 : 0.0;
+  }
   state.counters["plan_s"] = plan_s;
   state.counters["schedule_s"] = schedule_s;
   state.counters["bound_s"] = bound_s;

@@ -14,8 +14,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdint>
-#include <cstdio>
-#include <cstdlib>
 #include <deque>
 #include <unordered_map>
 #include <vector>
@@ -258,12 +256,6 @@ std::optional<FrontPlan> plan_fronts(const graph::Configuration& start, const gr
       chosen.emplace_back(m, *pick);
     }
     if (chosen.empty()) {
-      if (std::getenv("MRS_FRONT_DEBUG")) {
-        std::size_t unreachable = 0;
-        for (const std::uint32_t m : unsettled) unreachable += value(m) <= 0 ? 1 : 0;
-        std::fprintf(stderr, "fronts stuck at step %zu: %zu unsettled, %zu unreachable\n", step_no, unsettled.size(),
-                     unreachable);
-      }
       return FrontPlan{std::move(plan), false, unsettled.size()};
     }
     std::vector<std::size_t> indices;

@@ -271,7 +271,7 @@ Packing pack(const graph::Configuration& start, const std::vector<Move>& moves, 
   return out;
 }
 
-constexpr std::size_t kFrontsMaxModules = 2000;
+constexpr std::size_t kFrontsMaxModules = 1000;
 
 Plan one_move_a_step(const Plan& plan) {
   Plan out = plan;
@@ -369,8 +369,8 @@ PlanResult plan_parallel(const graph::Configuration& start, const graph::Configu
   }
   // The front planner on the same placement: kept when it checks and takes fewer steps.
   const auto t4 = Clock::now();
-  // It can only win below the scheduled makespan; above 2000 modules its surface routes cost more time than the
-  // issue's budget leaves (measured at 4000: 12.7 s for 373 steps against the packing's 243).
+  // It can only win below the scheduled makespan; above 1000 modules its surface routes cost more time than they
+  // gain (measured: at 4000, 12.7 s for 373 steps against the packing's 243; at 2000, walled in for no gain).
   std::optional<Plan> fronts;
   std::optional<FrontPlan> f;
   if (start.module_count() <= kFrontsMaxModules && scheduled.steps->size() > 1) {
