@@ -89,7 +89,9 @@ void expect_plan_recorded(const controller::TransitionRecord& t, std::size_t mod
     const mrs::proofs::PlanCheckResult check =
         mrs::proofs::check_plan(t.start, t.end, mrs::planning::to_steps(t.plan), t.plan.actions);
     EXPECT_TRUE(check.ok) << t.from << " -> " << t.to << ": " << check.reason;
-    if (t.formed_by_embedding) EXPECT_TRUE(t.plan.moves.empty());
+    if (t.formed_by_embedding) {
+      EXPECT_TRUE(t.plan.moves.empty());
+    }
     EXPECT_EQ(t.moves, t.plan.moves.size());
     return;
   }

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // `mrs plan FROM TO [--planner auto|astar|greedy|ompl|complete] [--ompl-planner NAME] [--assignment mincost|embedding]
-//  [--place as-given|overlap|best] [--rounds priced|nearest] [--seed N] [--json] [-o PLAN]`: a checked, labelled reconfiguration plan from one
+//  [--place as-given|overlap|best] [--rounds priced|nearest] [--seed N] [--parallel] [--json] [-o PLAN]`: a checked, labelled reconfiguration plan from one
 //  configuration to another (SPEC §5); TO may have fewer modules (SPEC §5 "Goals with fewer modules": the plan
 //  ends with TO placed inside the robot, its embedding witness checked). Exit 0 solved, 1 no function-compatible assignment, 2 bad input,
 //  3 the planner failed or hit its limit.
@@ -18,6 +18,7 @@
 #if defined(MRS_HAVE_CONTROLLER)
 #include "mrs/controller/form.hpp"
 #endif
+#include "mrs/planning/schedule.hpp"
 #include "options.hpp"
 #include "registry.hpp"
 
@@ -36,6 +37,7 @@ struct PlanOptions {
   std::uint64_t seed = 1;
   double time_limit = 0.0;
   bool json = false;
+  bool parallel = false;
   std::string output;
 };
 
@@ -182,6 +184,9 @@ const mrs::cli::CommandRegistrar kPlan{"plan", 50, [](CLI::App& app) {
       ->check(CLI::IsMember({"priced", "nearest"}));
   sub->add_option("--seed", o->seed, "tie breaking of the greedy planner; with --planner ompl, OMPL's RNG seed")->check(mrs::cli::integer_in(0, mrs::cli::kMaxSeed));
   sub->add_option("--time-limit", o->time_limit, "seconds (0: none; ompl defaults to 10)")->check(mrs::cli::real_in(0, 1e9));
+  sub->add_flag("--parallel", o->parallel,
+                "Pack the plan into parallel steps (moves at once, checked by the step checker): adds steps, makespan "
+                "and the makespan's lower bound (the bottleneck assignment)");
   sub->add_flag("--json", o->json, "Machine-readable output: the plan JSON of SPEC §5 plus ratio, planner, seconds");
   auto* output = sub->add_option("-o,--output", o->output, "also write the plan JSON to this file");
   return mrs::cli::Handler{[o, output] {
@@ -239,12 +244,22 @@ const mrs::cli::CommandRegistrar kPlan{"plan", 50, [](CLI::App& app) {
       fp.embed = mrs::controller::default_form_embed_params();
       fp.embed.seed = params.seed;
       fp.plan = params;
-      r = mrs::controller::form(start, goal, fp).plan;
+      const mrs::controller::FormResult formed = mrs::controller::form(start, goal, fp);
+      r = formed.plan;
+      if (o->parallel && r.status == planning::Status::solved) {
+        // Planned again with the same witness, then packed into steps.
+        planning::PlanParams with_roles = params;
+        if (formed.embedding && formed.embedding->answer == mrs::embedding::Answer::yes) {
+          with_roles.witness = formed.embedding->witness;
+        }
+        r = planning::plan_parallel(start, goal, with_roles);
+      }
     } else {
-      r = planning::plan(start, goal, params);
+      r = o->parallel ? planning::plan_parallel(start, goal, params) : planning::plan(start, goal, params);
     }
 #else
-    const planning::PlanResult r = planning::plan(start, goal, params);
+    const planning::PlanResult r =
+        o->parallel ? planning::plan_parallel(start, goal, params) : planning::plan(start, goal, params);
 #endif
     const bool solved = r.status == planning::Status::solved;
     // A failed plan states no ratio, and a bound only when it was computed.
@@ -258,6 +273,9 @@ const mrs::cli::CommandRegistrar kPlan{"plan", 50, [](CLI::App& app) {
     nlohmann::ordered_json out =
         nlohmann::ordered_json::parse(planning::format_plan(shown, start, &goal, r.lower_bound.has_value()));
     if (solved) out["ratio"] = ratio;
+    if (solved && r.plan.steps && r.plan.makespan_lower_bound && *r.plan.makespan_lower_bound > 0) {
+      out["makespan_ratio"] = static_cast<double>(r.plan.steps->size()) / static_cast<double>(*r.plan.makespan_lower_bound);
+    }
     out["status"] = planning::to_string(r.status);
     out["planner"] = planning::to_string(r.planner);
     out["assignment_method"] = planning::to_string(r.assignment);
@@ -283,6 +301,13 @@ const mrs::cli::CommandRegistrar kPlan{"plan", 50, [](CLI::App& app) {
         std::size_t moving = 0;
         for (const std::size_t a : r.plan.actions) moving += a > 0 ? 1 : 0;
         fmt::print("moves       {} (lower bound {}, ratio {:.2f})\n", r.plan.moves.size(), r.plan.lower_bound, ratio);
+        if (r.plan.steps) {
+          fmt::print("makespan    {} steps (lower bound {}, {:.1f} moves a step)\n", r.plan.steps->size(),
+                     r.plan.makespan_lower_bound ? std::to_string(*r.plan.makespan_lower_bound) : std::string("none"),
+                     r.plan.steps->empty() ? 0.0
+                                           : static_cast<double>(r.plan.moves.size()) /
+                                                 static_cast<double>(r.plan.steps->size()));
+        }
         const auto& rot = r.plan.placement.rotation.m;
         const auto t = r.plan.placement.translation;
         fmt::print("placement   rotation [[{},{},{}],[{},{},{}],[{},{},{}]], translation ({}, {}, {})\n", rot[0][0],

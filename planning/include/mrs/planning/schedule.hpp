@@ -1,0 +1,85 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+/// \file
+/// Parallel steps (SPEC §5, "Parallel steps"): packing a checked sequential plan into steps of moves executed at
+/// once, the makespan's lower bound (the bottleneck assignment), and plan_parallel(), which plans and schedules.
+/// Every schedule returned has passed proofs::check_steps; see planning/README.md, "Parallel steps".
+
+#include <chrono>
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "mrs/graph/configuration.hpp"
+#include "mrs/graph/rotation.hpp"
+#include "mrs/planning/plan.hpp"
+
+namespace mrs::planning {
+
+/// Parameters of schedule(); every field has a default.
+struct ScheduleParams {
+  /// Times the packing may start over after a dead end (a pending move whose module became an articulation point
+  /// because later moves ran early); each restart orders the culprits after that move. Beyond it: one move a step.
+  std::size_t max_restarts = 64;
+  /// Breadth-first searches a step may spend on modules whose removal the local test cannot clear.
+  std::size_t searches_per_step = 16;
+  std::optional<std::chrono::steady_clock::time_point> deadline;  ///< none: unbounded
+};
+
+/// What schedule() did.
+struct ScheduleResult {
+  /// The input plan with its moves reordered into step order and `steps` set (step k = a run of consecutive move
+  /// indices), `makespan_lower_bound` untouched. The reordered move list is itself a valid sequential plan.
+  Plan plan;
+  std::size_t restarts = 0;  ///< dead ends met and started over from
+  /// The longest chain of the dependency graph (before any restart): no packing of this move list takes fewer
+  /// steps, whatever connectivity allows. With `makespan` the gap says what connectivity cost.
+  std::size_t critical_path = 0;
+  bool sequential = false;   ///< true when it fell back to one move a step (a limit, or a failed check)
+  double seconds = 0.0;
+  std::string note;  ///< why it fell back, if it did
+};
+
+/// Packs a sequential plan into parallel steps. Dependencies: a move waits for every earlier move that uses a cell
+/// it uses (start, target, a convex transition's corners) or a cell it leans on (its supports or pivot as they are
+/// in the sequential replay), and for every earlier move leaning on a cell it uses. A step takes ready moves in
+/// list order while the modules that stay remain connected (a local 3×3×3 test, else a breadth-first search).
+/// Precondition: `plan` is valid for `start` (e.g. verified). Result checked by proofs::check_steps; on a failed
+/// check (a bug) or past the limits, one move a step. Complexity about O(moves + makespan · n).
+[[nodiscard]] ScheduleResult schedule(const graph::Configuration& start, const Plan& plan,
+                                      const ScheduleParams& params = {});
+
+/// The makespan's lower bound: the bottleneck assignment, the least t such that every goal module (placed by
+/// `placement`) can be matched with a distinct function-compatible start module within move_distance t. A module
+/// moves at most one cell of move distance per step, so no plan with these placed cells finishes in fewer steps.
+/// Nothing when no compatible assignment exists or the module counts differ. Exponential then binary search on t
+/// from max(Σ-free row/column minima), each probe a Hopcroft–Karp matching: O(log D · n² ) worst case.
+[[nodiscard]] std::optional<std::size_t> bottleneck_bound(const graph::Configuration& start,
+                                                          const graph::Configuration& goal,
+                                                          const graph::Placement& placement = {});
+
+/// A native parallel planner that moves whole fronts: per step, every module not yet on a goal cell of its own
+/// functions takes one move down a distance field towards the nearest unfilled goal cell of its kind, as many at
+/// once as the step rules allow (planning/README.md, "Parallel steps"). Modules already placed never move, so it
+/// can be walled in: then it returns the steps it made (`complete` false), which plan_parallel() finishes with
+/// plan() and schedule(). Past `max_steps` steps (never more than 200 + 8n) or the deadline: nothing. Nothing when the start's and the goal's
+/// function sets do not match one for one. The plan (moves in step order, steps, actions, placement, assignment) is
+/// not checked here: plan_parallel() checks it. O(makespan · (volume of the box + n)).
+struct FrontPlan {
+  Plan plan;              ///< the moves and steps made (all of them when `complete`)
+  bool complete = false;  ///< true when every goal cell is filled: then `assignment` is set
+  std::size_t unsettled = 0;  ///< modules not yet on a goal cell of their kind when it stopped
+};
+[[nodiscard]] std::optional<FrontPlan> plan_fronts(const graph::Configuration& start, const graph::Configuration& goal,
+                                              const graph::Placement& placement,
+                                                   std::optional<std::chrono::steady_clock::time_point> deadline = {},
+                                                   std::size_t max_steps = SIZE_MAX);
+
+/// plan(), then schedule() on a solved plan and plan_fronts() on its placement, keeping the checked one with fewer
+/// steps (ties: fewer moves), and the bottleneck bound of its placement: the result's plan carries `steps` and
+/// `makespan_lower_bound` (re-checked: verify_labelled() checks the steps too).
+[[nodiscard]] PlanResult plan_parallel(const graph::Configuration& start, const graph::Configuration& goal,
+                                       const PlanParams& params = {});
+
+}  // namespace mrs::planning
