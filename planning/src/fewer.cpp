@@ -40,6 +40,8 @@
 #include "mrs/graph/algorithms.hpp"
 #include "mrs/proofs/embedding_witness.hpp"
 
+#include "hungarian.hpp"
+
 namespace mrs::planning {
 namespace {
 
@@ -51,79 +53,6 @@ constexpr std::int64_t kForbidden = std::int64_t{1} << 40;  // an incompatible p
 
 bool face_connected(const std::vector<Cell>& cells) {
   return cells.empty() || graph::is_connected(graph::Configuration::from_cells("check", cells).design());
-}
-
-// Shortest-augmenting-path Hungarian algorithm for k rows and m >= k columns (every row matched to its own column),
-// O(k²·m). cost(r, c) >= 0. Returns the column of each row, or nothing when stop() says so (polled per row and every
-// 64 steps of a row's search).
-template <class Cost, class Stop>
-std::optional<std::vector<std::size_t>> rectangular_hungarian(std::size_t k, std::size_t m, const Cost& cost,
-                                                              const Stop& stop) {
-  constexpr std::int64_t kInf = std::numeric_limits<std::int64_t>::max() / 4;
-  std::vector<std::int64_t> u(k + 1, 0), v(m + 1, 0), minv(m + 1);
-  std::vector<std::size_t> p(m + 1, 0), way(m + 1, 0);
-  std::vector<char> used(m + 1);
-  std::vector<char> matched(k + 1, 0);
-  // Row-minimum potentials and a greedy tight matching first (as Jonker–Volgenant): most rows match here.
-  for (std::size_t i = 1; i <= k; ++i) {
-    std::int64_t low = kInf;
-    for (std::size_t j = 1; j <= m; ++j) low = std::min(low, cost(i - 1, j - 1));
-    u[i] = low;
-    for (std::size_t j = 1; j <= m; ++j) {
-      if (p[j] == 0 && cost(i - 1, j - 1) == low) {
-        p[j] = i;
-        matched[i] = 1;
-        break;
-      }
-    }
-  }
-  for (std::size_t i = 1; i <= k; ++i) {
-    if (matched[i]) continue;
-    if (stop()) return std::nullopt;
-    p[0] = i;
-    std::size_t j0 = 0;
-    std::fill(minv.begin(), minv.end(), kInf);
-    std::fill(used.begin(), used.end(), 0);
-    std::size_t steps = 0;
-    do {
-      if (++steps % 64 == 0 && stop()) return std::nullopt;
-      used[j0] = 1;
-      const std::size_t i0 = p[j0];
-      std::int64_t delta = kInf;
-      std::size_t j1 = 0;
-      for (std::size_t j = 1; j <= m; ++j) {
-        if (used[j]) continue;
-        const std::int64_t cur = cost(i0 - 1, j - 1) - u[i0] - v[j];
-        if (cur < minv[j]) {
-          minv[j] = cur;
-          way[j] = j0;
-        }
-        if (minv[j] < delta) {
-          delta = minv[j];
-          j1 = j;
-        }
-      }
-      for (std::size_t j = 0; j <= m; ++j) {
-        if (used[j]) {
-          u[p[j]] += delta;
-          v[j] -= delta;
-        } else {
-          minv[j] -= delta;
-        }
-      }
-      j0 = j1;
-    } while (p[j0] != 0);
-    do {
-      const std::size_t j1 = way[j0];
-      p[j0] = p[j1];
-      j0 = j1;
-    } while (j0 != 0);
-  }
-  std::vector<std::size_t> row_to_col(k, 0);
-  for (std::size_t j = 1; j <= m; ++j) {
-    if (p[j] != 0) row_to_col[p[j] - 1] = j - 1;
-  }
-  return row_to_col;
 }
 
 // Function sets as small integers, and which robot kinds can serve which target kinds.
@@ -300,7 +229,8 @@ Scored score_placement(const graph::Configuration& robot, const graph::Configura
                             : kForbidden;
     }
   }
-  const auto match = rectangular_hungarian(k, m, [&](std::size_t r, std::size_t c) { return cost[r * m + c]; }, stop);
+  const auto match =
+      detail::rectangular_hungarian_until(k, m, [&](std::size_t r, std::size_t c) { return cost[r * m + c]; }, stop);
   if (!match) {
     s.stopped = true;
     return s;

@@ -19,14 +19,17 @@ struct Potentials {
   std::vector<std::int64_t> row;
   std::vector<std::int64_t> column;
 };
+// Rectangular: k rows and m >= k columns (every row matched to its own column, m - k columns left over), O(k²·m);
+// the goal assignment is the square case.
 template <class Cost, class Stop>
-inline std::optional<std::vector<std::size_t>> hungarian_until(std::size_t k, const Cost& cost, const Stop& stop,
-                                                               Potentials* potentials = nullptr) {
+inline std::optional<std::vector<std::size_t>> rectangular_hungarian_until(std::size_t k, std::size_t m,
+                                                                           const Cost& cost, const Stop& stop,
+                                                                           Potentials* potentials = nullptr) {
   constexpr std::int64_t kInf = std::numeric_limits<std::int64_t>::max() / 4;
   // 1-based, row 0 / column 0 are the virtual start of each augmenting search.
-  std::vector<std::int64_t> u(k + 1, 0), v(k + 1, 0), minv(k + 1);
-  std::vector<std::size_t> p(k + 1, 0), way(k + 1, 0);
-  std::vector<char> used(k + 1);
+  std::vector<std::int64_t> u(k + 1, 0), v(m + 1, 0), minv(m + 1);
+  std::vector<std::size_t> p(m + 1, 0), way(m + 1, 0);
+  std::vector<char> used(m + 1);
   // Start (as Jonker–Volgenant do) from row-minimum potentials and every row matched greedily to a free column at
   // its minimum: the potentials are feasible and the matched pairs tight, which is all the augmenting searches
   // below assume, and only the unmatched rows need one. On the 4000-module assignment most rows match here.
@@ -34,9 +37,9 @@ inline std::optional<std::vector<std::size_t>> hungarian_until(std::size_t k, co
   for (std::size_t i = 1; i <= k; ++i) {
     if (stop()) return std::nullopt;
     std::int64_t low = kInf;
-    for (std::size_t j = 1; j <= k; ++j) low = std::min(low, static_cast<std::int64_t>(cost(i - 1, j - 1)));
+    for (std::size_t j = 1; j <= m; ++j) low = std::min(low, static_cast<std::int64_t>(cost(i - 1, j - 1)));
     u[i] = low;
-    for (std::size_t j = 1; j <= k; ++j) {
+    for (std::size_t j = 1; j <= m; ++j) {
       if (p[j] == 0 && static_cast<std::int64_t>(cost(i - 1, j - 1)) == low) {
         p[j] = i;
         matched[i] = 1;
@@ -58,7 +61,7 @@ inline std::optional<std::vector<std::size_t>> hungarian_until(std::size_t k, co
       const std::size_t i0 = p[j0];
       std::int64_t delta = kInf;
       std::size_t j1 = 0;
-      for (std::size_t j = 1; j <= k; ++j) {
+      for (std::size_t j = 1; j <= m; ++j) {
         if (used[j]) continue;
         const std::int64_t cur = cost(i0 - 1, j - 1) - u[i0] - v[j];
         if (cur < minv[j]) {
@@ -70,7 +73,7 @@ inline std::optional<std::vector<std::size_t>> hungarian_until(std::size_t k, co
           j1 = j;
         }
       }
-      for (std::size_t j = 0; j <= k; ++j) {
+      for (std::size_t j = 0; j <= m; ++j) {
         if (used[j]) {
           u[p[j]] += delta;
           v[j] -= delta;
@@ -87,12 +90,20 @@ inline std::optional<std::vector<std::size_t>> hungarian_until(std::size_t k, co
     } while (j0 != 0);
   }
   std::vector<std::size_t> row_to_col(k);
-  for (std::size_t j = 1; j <= k; ++j) row_to_col[p[j] - 1] = j - 1;
+  for (std::size_t j = 1; j <= m; ++j) {
+    if (p[j] != 0) row_to_col[p[j] - 1] = j - 1;
+  }
   if (potentials) {
     potentials->row.assign(u.begin() + 1, u.end());
     potentials->column.assign(v.begin() + 1, v.end());
   }
   return row_to_col;
+}
+
+template <class Cost, class Stop>
+inline std::optional<std::vector<std::size_t>> hungarian_until(std::size_t k, const Cost& cost, const Stop& stop,
+                                                               Potentials* potentials = nullptr) {
+  return rectangular_hungarian_until(k, k, cost, stop, potentials);
 }
 
 template <class Cost>
