@@ -17,14 +17,11 @@
 #include "mrs/proofs/embedding_witness.hpp"
 
 namespace mrs::planning {
-namespace {
-
-using graph::Cell;
-using Clock = std::chrono::steady_clock;
+namespace detail {
 
 // Names the moving module of each unlabelled move by replaying the moves on the start.
 std::vector<Move> label_moves(const graph::Configuration& start, const std::vector<detail::CellMove>& cell_moves) {
-  std::unordered_map<Cell, graph::ModuleId, graph::CellHash> at;
+  std::unordered_map<graph::Cell, graph::ModuleId, graph::CellHash> at;
   for (const graph::ModuleId id : start.design().ids()) at.emplace(start.cell(id), id);
   std::vector<Move> moves;
   moves.reserve(cell_moves.size());
@@ -45,6 +42,30 @@ graph::Configuration final_of(const graph::Configuration& start, const Plan& pla
   for (const Move& m : plan.moves) modules[m.module.index()].cell = m.to;
   return graph::Configuration::from_design(graph::Design::with_face_links(name, std::move(modules)));
 }
+
+std::vector<graph::ModuleId> realised_assignment(const graph::Configuration& start, const std::vector<Move>& moves,
+                                                 const std::vector<graph::Cell>& goal_cells) {
+  std::vector<graph::Cell> where = start.cells();
+  for (const Move& m : moves) where[m.module.index()] = m.to;
+  std::unordered_map<graph::Cell, graph::ModuleId, graph::CellHash> at;
+  for (std::size_t i = 0; i < where.size(); ++i) at.emplace(where[i], graph::ModuleId{static_cast<std::uint32_t>(i)});
+  std::vector<graph::ModuleId> assignment;
+  assignment.reserve(goal_cells.size());
+  for (const graph::Cell c : goal_cells) {
+    const auto it = at.find(c);
+    assignment.push_back(it == at.end() ? graph::ModuleId{static_cast<std::uint32_t>(start.module_count())}
+                                        : it->second);
+  }
+  return assignment;
+}
+
+}  // namespace detail
+namespace {
+
+using graph::Cell;
+using Clock = std::chrono::steady_clock;
+using detail::final_of;
+using detail::label_moves;
 
 }  // namespace
 
@@ -263,18 +284,7 @@ PlanResult plan_placed(const graph::Configuration& start, const graph::Configura
   p.lower_bound = mincost.lower_bound;
   // The final assignment: who stands on each goal module's placed cell (the planners may swap equally
   // compatible modules; the checker verifies subsumption).
-  {
-    std::unordered_map<Cell, graph::ModuleId, graph::CellHash> at;
-    std::vector<Cell> where = s;
-    for (const Move& m : p.moves) where[m.module.index()] = m.to;
-    for (std::size_t i = 0; i < where.size(); ++i) at.emplace(where[i], graph::ModuleId{static_cast<std::uint32_t>(i)});
-    p.assignment.clear();
-    for (std::size_t j = 0; j < g.size(); ++j) {
-      const auto it = at.find(g[j]);
-      p.assignment.push_back(it == at.end() ? graph::ModuleId{static_cast<std::uint32_t>(start.module_count())}
-                                            : it->second);
-    }
-  }
+  p.assignment = realised_assignment(start, p.moves, g);
   std::optional<std::string> problem;
   if (const std::optional<Clock::time_point> deadline = deadline_of(params, t0)) {
     const proofs::PlanCheckResult r =

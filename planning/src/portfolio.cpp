@@ -14,6 +14,7 @@
 #include <unordered_set>
 #include <utility>
 
+#include "bridge.hpp"
 #include "complete.hpp"
 #include "repair.hpp"
 #include "mrs/core/error.hpp"
@@ -331,6 +332,80 @@ std::optional<PlanResult> march(const graph::Configuration& start, const graph::
 }
 
 
+// A goal as given that does not touch the start: a bridge of modules from the start towards the nearest goal
+// cell (bridge.hpp), then the heuristics of step 1 from the bridged robot; or, when that dead-ends, the same
+// backwards (a bridge from the goal towards the start, planned into the start, every move reversed: the
+// greedy's labelled dead ends differ by direction, e.g. the wheel's functional hub that must leave first). The
+// plan is checked as one. Cheaper than marching the whole shape when the two are a few cells apart (wheel ->
+// snake at 50 modules: the march answered 3964 moves against a bound of 588).
+std::optional<PlanResult> bridge_then_plan(const graph::Configuration& start, const graph::Configuration& goal,
+                                           const PlanParams& params, const PlanResult& failed, Clock::time_point t0,
+                                           std::vector<PlanAttempt>* log, std::string& why) {
+  if (!failed.lower_bound) return std::nullopt;
+  const auto bridged_plan = [&](const graph::Configuration& from, const graph::Configuration& to,
+                                const std::string& label, std::vector<Move>& moves) -> std::optional<PlanResult> {
+    const std::optional<std::vector<detail::CellMove>> bridge = detail::bridge_towards(from.cells(), to.cells());
+    if (!bridge) {
+      why += (why.empty() ? "" : "; ") + label + ": the start touches the goal, or no bridge was found";
+      return std::nullopt;
+    }
+    Plan built;
+    built.moves = detail::label_moves(from, *bridge);
+    const graph::Configuration bridged = detail::final_of(from, built, from.design().name() + "-bridged");
+    std::vector<PlanAttempt> sub;
+    PlanResult rest = detail::plan_placed(bridged, to, params, graph::Placement{}, t0, &sub);
+    for (PlanAttempt& a : sub) {
+      a.name += " (" + label + ")";
+      if (log) log->push_back(std::move(a));
+    }
+    if (rest.status != Status::solved) {
+      why += (why.empty() ? "" : "; ") + label + " in " + std::to_string(bridge->size()) + " moves, then " + rest.note;
+      return std::nullopt;
+    }
+    moves = std::move(built.moves);
+    moves.insert(moves.end(), rest.plan.moves.begin(), rest.plan.moves.end());
+    rest.note = label + " in " + std::to_string(bridge->size()) + " moves, then " +
+                (rest.note.empty() ? rest.answered_by : rest.note);
+    return rest;
+  };
+  std::vector<Move> moves;
+  std::optional<PlanResult> found = bridged_plan(start, goal, "bridged", moves);
+  const detail::StopFn stop = detail::stop_at(params, t0);
+  if (!found && !(stop && stop())) {
+    std::vector<Move> back;
+    found = bridged_plan(goal, start, "bridged backwards", back);
+    if (found) {
+      // Reversed: each cell move undone, last first; the modules renamed by replaying on the start.
+      std::vector<detail::CellMove> reversed;
+      reversed.reserve(back.size());
+      for (auto it = back.rbegin(); it != back.rend(); ++it) reversed.push_back({it->to, it->from, it->kind});
+      moves = detail::label_moves(start, reversed);
+    }
+  }
+  if (!found) return std::nullopt;
+  PlanResult result = std::move(*found);
+  Plan& p = result.plan;
+  p.moves = std::move(moves);
+  p.actions.assign(start.module_count(), 0);
+  for (const Move& m : p.moves) ++p.actions[m.module.index()];
+  p.assignment = detail::realised_assignment(start, p.moves, goal.cells());
+  p.placement = graph::Placement{};
+  p.lower_bound = *failed.lower_bound;
+  p.verified = false;
+  result.lower_bound = failed.lower_bound;
+  result.assigned_cell = failed.assigned_cell;
+  if (const std::optional<std::string> problem = verify_labelled(start, goal, p)) {
+    why += "; the bridged plan failed the check: " + *problem;
+    return std::nullopt;
+  }
+  p.verified = true;
+  result.final_configuration = detail::final_of(start, p, goal.design().name());
+  result.answered_by = (result.note.rfind("bridged backwards", 0) == 0 ? "bridge backwards, then " : "bridge, then ") +
+                       result.answered_by;
+  result.note = "the goal as given does not touch the start (" + failed.note + "): " + result.note;
+  return result;
+}
+
 void refuse_explicit_links(const graph::Configuration& c, const std::string& which) {
   if (c.design().links_are_face_adjacency()) return;
   throw InputError("plan", which,
@@ -407,6 +482,16 @@ PlanResult plan(const graph::Configuration& start, const graph::Configuration& g
   // 2. Other placements, each plan checked against the placement it states. Each greedy run is bounded by its
   // rounds and search expansions (greedy.cpp), so the retries are bounded without a time budget, which would make
   // answers depend on the machine's speed; out of time, no retries (their overlap votes alone take O(n² log n)).
+  if (params.placement == Placement::as_given) {
+    const auto since = Clock::now();
+    std::string why;
+    std::vector<PlanAttempt> sub;
+    std::optional<PlanResult> bridged = bridge_then_plan(start, goal_as_given, heuristics, result, t0, &sub, why);
+    log.insert(log.end(), sub.begin(), sub.end());
+    log.push_back({"bridge", bridged ? Status::solved : Status::failed, bridged ? bridged->plan.moves.size() : 0,
+                   std::chrono::duration<double>(Clock::now() - since).count(), bridged ? bridged->note : why});
+    if (bridged) return answer(std::move(*bridged));
+  }
   if (params.placement == Placement::as_given && start.module_count() <= kMarchLimit) {
     const auto since = Clock::now();
     std::optional<PlanResult> marched = march(start, goal_as_given, heuristics, result, t0);

@@ -322,19 +322,26 @@ bool Repair::dug_swap(std::size_t j, std::size_t k) {
 // is no way out).
 std::vector<Cell> Repair::channel_to(Cell t, const std::vector<Cell>& avoid, const std::vector<Cell>& banned,
                                      bool inner_only) const {
-  std::unordered_map<Cell, char, graph::CellHash> outside;
-  if (!inner_only) {
+  // The outside's dense marks are kept per state of the token model (a hash map rebuilt on every call was
+  // three quarters of the endgame's time on wheel -> snake as given).
+  if (!inner_only && outside_version_ != r_.version()) {
+    outside_mark_.assign(r_.volume(), 0);
     std::vector<Cell> queue{r_.low()};
-    outside.emplace(r_.low(), 1);
+    outside_mark_[static_cast<std::size_t>(r_.index(r_.low()))] = 1;
     for (std::size_t head = 0; head < queue.size(); ++head) {
       for (const Cell d : kUnit) {
         const Cell n = queue[head] + d;
-        if (!r_.in_box(n) || r_.at(n) >= 0 || outside.count(n)) continue;
-        outside.emplace(n, 1);
+        if (!r_.in_box(n) || r_.at(n) >= 0 || outside_mark_[static_cast<std::size_t>(r_.index(n))] != 0) continue;
+        outside_mark_[static_cast<std::size_t>(r_.index(n))] = 1;
         queue.push_back(n);
       }
     }
+    outside_version_ = r_.version();
   }
+  const auto outside = [&](Cell c) {
+    const std::int64_t i = r_.index(c);
+    return !inner_only && i >= 0 && outside_mark_[static_cast<std::size_t>(i)] != 0;
+  };
   std::unordered_map<Cell, Cell, graph::CellHash> parent{{t, t}};
   std::vector<Cell> queue{t};
   for (std::size_t head = 0; head < queue.size(); ++head) {
@@ -342,7 +349,7 @@ std::vector<Cell> Repair::channel_to(Cell t, const std::vector<Cell>& avoid, con
     bool mouth = false;
     for (const Cell d : kUnit) {
       const Cell n = c + d;
-      mouth = mouth || (is_target(n) ? r_.at(n) < 0 && !listed(avoid, n) : outside.count(n) != 0);
+      mouth = mouth || (is_target(n) ? r_.at(n) < 0 && !listed(avoid, n) : outside(n));
     }
     if (mouth && !listed(banned, c)) {
       std::vector<Cell> path{c};

@@ -8,6 +8,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <unordered_map>
 #include <utility>
@@ -40,6 +41,10 @@ public:
   [[nodiscard]] std::size_t walks() const { return walks_; }
 
 private:
+  // channel_to's marks of the empty cells joined to the box's corner, for the token model's state
+  // outside_version_ (none yet: the maximum).
+  mutable std::vector<char> outside_mark_;
+  mutable std::uint64_t outside_version_ = std::numeric_limits<std::uint64_t>::max();
   static constexpr std::size_t kCandidates = 6;        // modules of the wanted colour (or movers) tried per cell
   static constexpr std::size_t kKeptShiftLength = 36;  // longest walk of a hole through cells of its colour
   static constexpr int kFillReach = 8;  // farthest misplaced module walked into a hole of its colour (Manhattan)

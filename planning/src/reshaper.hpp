@@ -33,9 +33,14 @@ public:
   struct Snapshot {
     std::vector<Cell> pos;
     std::size_t moves = 0;
+    std::uint64_t version = 0;
   };
-  [[nodiscard]] Snapshot snapshot() const { return {pos_, moves_.size()}; }
+  [[nodiscard]] Snapshot snapshot() const { return {pos_, moves_.size(), version_}; }
+  // Names the current state: every route gives a new number, a restore the snapshot's (so callers may cache
+  // what they derive from the state).
+  [[nodiscard]] std::uint64_t version() const { return version_; }
   void restore(const Snapshot& s) {
+    version_ = s.version;
     for (const Cell c : pos_) grid_.set(c, kNone);
     pos_ = s.pos;
     for (std::size_t i = 0; i < pos_.size(); ++i) grid_.set(pos_[i], static_cast<std::int32_t>(i));
@@ -45,6 +50,12 @@ public:
   [[nodiscard]] Cell where(std::size_t m) const { return pos_[m]; }
   [[nodiscard]] std::size_t size() const { return pos_.size(); }
   [[nodiscard]] Cell low() const { return low_; }
+  // The cell's index in the box (x fastest), -1 outside it; the box has volume() cells.
+  [[nodiscard]] std::int64_t index(Cell c) const { return grid_.index(c); }
+  [[nodiscard]] std::size_t volume() const {
+    return static_cast<std::size_t>(high_.x - low_.x + 1) * static_cast<std::size_t>(high_.y - low_.y + 1) *
+           static_cast<std::size_t>(high_.z - low_.z + 1);
+  }
   [[nodiscard]] bool in_box(Cell c) const {
     return c.x >= low_.x && c.y >= low_.y && c.z >= low_.z && c.x <= high_.x && c.y <= high_.y && c.z <= high_.z;
   }
@@ -117,6 +128,7 @@ public:
     grid_.set(from, kNone);
     grid_.set(path.back().to, static_cast<std::int32_t>(m));
     pos_[m] = path.back().to;
+    version_ = next_version_++;
     moves_.insert(moves_.end(), path.begin(), path.end());
     return true;
   }
@@ -165,6 +177,8 @@ private:
   ScratchGrid flood_;
   Cell low_, high_;
   std::vector<CellMove> moves_;
+  std::uint64_t version_ = 0;
+  std::uint64_t next_version_ = 1;
 };
 
 // Widens the box [low, high] to hold `cells`.

@@ -132,6 +132,16 @@ PlanResult plan_placed(const graph::Configuration& start, const graph::Configura
                        const PlanParams& params, const graph::Placement& placement, Clock::time_point t0,
                        std::vector<PlanAttempt>* log);
 
+// Names the moving module of each move by replaying the moves on the start (plan.cpp).
+std::vector<Move> label_moves(const graph::Configuration& start, const std::vector<CellMove>& cell_moves);
+// The start's design with every module where `plan` leaves it, named `name`.
+graph::Configuration final_of(const graph::Configuration& start, const Plan& plan, const std::string& name);
+
+// Who stands on each of `goal_cells` after `moves` (a start module id; start.module_count() for nobody): a plan's
+// assignment as its moves realise it (planners may swap equally compatible modules).
+std::vector<graph::ModuleId> realised_assignment(const graph::Configuration& start, const std::vector<Move>& moves,
+                                                 const std::vector<graph::Cell>& goal_cells);
+
 // Lower bound of an unlabelled configuration against the goal (exact Hungarian; small inputs).
 std::size_t assignment_bound(const std::vector<graph::Cell>& cells, const std::vector<graph::Cell>& goal);
 

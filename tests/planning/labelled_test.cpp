@@ -139,13 +139,25 @@ TEST(Labelled, AnUnknownOmplPlannerIsAnInputError) {
   EXPECT_THROW((void)planning::plan(start, start, p), mrs::InputError);
 }
 
-TEST(Labelled, AGoalThatDoesNotTouchTheStartIsReachedByMarchingTheShape) {
+TEST(Labelled, AGoalThatDoesNotTouchTheStartIsReachedOverABridge) {
   // 50 modules: up to 40 the greedy's weighted A* fallback may reach such a goal by itself (it did at 30).
   const Configuration start = shape("table", 50);
   const Configuration goal = moved(start, mrs::graph::Placement{mrs::graph::Rotation{}, Cell{20, 0, 0}});
   const auto r = planning::plan(start, goal);  // as given: 20 cells away, no contact
   ASSERT_EQ(r.status, planning::Status::solved) << r.note;
   EXPECT_EQ(r.plan.lower_bound, 1000U);  // 50 modules, 20 cells each
+  EXPECT_LE(r.plan.moves.size(), 2 * r.plan.lower_bound);
+  EXPECT_EQ(r.answered_by.rfind("bridge", 0), 0U) << r.answered_by;
+}
+
+TEST(Labelled, AGoalFartherThanHalfTheModulesCanBridgeIsReachedByMarchingTheShape) {
+  if (mrs::testing::kSanitized) GTEST_SKIP() << "a march of 50-module legs; the release run checks it";
+  // 40 cells away: a bridge would take 39 of the 50 modules (more than half), so the shape marches in legs.
+  const Configuration start = shape("table", 50);
+  const Configuration goal = moved(start, mrs::graph::Placement{mrs::graph::Rotation{}, Cell{40, 0, 0}});
+  const auto r = planning::plan(start, goal);
+  ASSERT_EQ(r.status, planning::Status::solved) << r.note;
+  EXPECT_EQ(r.plan.lower_bound, 2000U);
   EXPECT_LE(r.plan.moves.size(), 2 * r.plan.lower_bound);
   EXPECT_NE(r.note.find("marched"), std::string::npos) << r.note;
 }
@@ -198,14 +210,26 @@ TEST(Labelled, NearestFirstRoundsPlanTheOverlappedWheelIntoSnakeBackwards) {
   EXPECT_NE(r.note.find("planned backwards"), std::string::npos) << r.note;
 }
 
-// As given the two shapes do not touch (the snake lies 44 cells away). Reshaping in place and marching the snake
-// fails (a one-module-thick zigzag shifted by half its extent barely meets itself); the wheel is marched there
-// instead and then reshaped. Every module travels the 44 cells, so the bound allows a wide ratio.
-TEST(Labelled, WheelIntoSnakeAtOneHundredModulesAsGivenIsMarchedThenReshaped) {
+// As given the two shapes do not touch (a few cells apart). A bridge of modules from the wheel towards the
+// snake's nearest cell lets the greedy start; forwards the greedy then dead-ends on the wheel's functional hub,
+// backwards (a bridge from the snake, planned into the wheel, reversed) it does not. The march this replaced
+// answered at 3.27 times the bound (7534 moves).
+TEST(Labelled, WheelIntoSnakeAtOneHundredModulesAsGivenIsBridged) {
   if (mrs::testing::kSanitized) GTEST_SKIP() << "a dozen 100-module plans; the release run checks it";
-  const auto r = wheel_into_snake(planning::Placement::as_given, true, 5);
-  EXPECT_NE(r.note.find("then reshaped"), std::string::npos) << r.note;
+  const auto r = wheel_into_snake(planning::Placement::as_given, true, 2);
+  EXPECT_EQ(r.answered_by.rfind("bridge", 0), 0U) << r.answered_by;
   EXPECT_EQ(r.plan.placement, mrs::graph::Placement{});
+}
+
+// Wheel into snake at 50 modules as given: the march answered 3964 moves (6.7 times the bound of 588) in about
+// 190 s; bridged backwards it is 1057 (1.80 times).
+TEST(Labelled, WheelIntoSnakeAtFiftyModulesAsGivenIsBridgedWithinTwiceTheBound) {
+  if (mrs::testing::kSanitized) GTEST_SKIP() << "two dozen 50-module plans; the release run checks it";
+  planning::PlanResult r = planning::plan(shape("wheel", 50), shape("snake", 50));
+  ASSERT_EQ(r.status, planning::Status::solved) << r.note;
+  ASSERT_TRUE(r.lower_bound.has_value());
+  EXPECT_LE(r.plan.moves.size(), 2 * *r.lower_bound);
+  EXPECT_EQ(r.answered_by.rfind("bridge", 0), 0U) << r.answered_by;
 }
 
 // Table into cane at 12 modules, overlapped: the greedy dead-ends with two functional modules each on the other's
