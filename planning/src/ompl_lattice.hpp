@@ -30,6 +30,21 @@ std::optional<CellMove> legal_control(const std::vector<graph::Cell>& cells, std
 // Every legal control of `cells` as module * kMoveOffsets + k, ascending. O(n² log n).
 std::vector<int> legal_controls(const std::vector<graph::Cell>& cells);
 
+// Helpers of the move model, shared with the OMPL problem (ompl_problem.hpp) and the surface planner.
+// The 18 move offsets (move_offset(k)) and the index of one.
+const std::vector<graph::Cell>& offsets();
+int offset_index(graph::Cell d);
+// Membership in a sorted cell set; the sorted copy of a set.
+bool contains(const std::vector<graph::Cell>& sorted, graph::Cell c);
+std::vector<graph::Cell> sorted_copy(const std::vector<graph::Cell>& cells);
+// Is the sorted cell set connected once `skip` (if any) is removed?
+bool connected_without(const std::vector<graph::Cell>& sorted, std::optional<graph::Cell> skip);
+// The move kind of from -> to when legal for the module at `from` among `sorted` (which holds it).
+std::optional<MoveKind> move_kind(const std::vector<graph::Cell>& sorted, graph::Cell from, graph::Cell to);
+// Which modules of `cells` are articulation points of the face-adjacency graph (iterative Hopcroft–Tarjan over
+// `sorted`, a sorted copy), by module index. O(n log n).
+std::vector<char> articulation_by_module(const std::vector<graph::Cell>& cells, const std::vector<graph::Cell>& sorted);
+
 // The OMPL planners of ompl_search besides "auto": ours behind OMPL's Planner API, OMPL's control-based
 // planners, and OMPL's geometric planners routing one module at a time over the surface.
 const std::vector<std::string>& ompl_search_planner_names();

@@ -1,0 +1,181 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Pair travel (greedy_state.hpp): two neighbouring off-goal modules rolling over each other, one move per
+// diagonal step, kept when cheaper than their two single trips.
+#include "greedy_state.hpp"
+
+namespace mrs::planning::detail {
+
+bool Greedy::connected_without(std::size_t a, std::size_t b) const {
+  std::size_t first = pos_.size();
+  for (std::size_t m = 0; m < pos_.size() && first == pos_.size(); ++m) {
+    if (m != a && m != b) first = m;
+  }
+  if (first == pos_.size()) return false;
+  std::vector<char> seen(pos_.size(), 0);
+  std::vector<std::size_t> stack{first};
+  seen[first] = 1;
+  std::size_t count = 1;
+  while (!stack.empty()) {
+    const Cell c = pos_[stack.back()];
+    stack.pop_back();
+    for (const Cell d : kUnit) {
+      const std::int32_t w = grid_.at(c + d);
+      if (w < 0) continue;
+      const auto wi = static_cast<std::size_t>(w);
+      if (wi == a || wi == b || seen[wi]) continue;
+      seen[wi] = 1;
+      ++count;
+      stack.push_back(wi);
+    }
+  }
+  return count + 2 == pos_.size();
+}
+
+void Greedy::free_flood() {
+  std::deque<Cell> queue = seed_empty_goals(free_);
+  while (!queue.empty()) {
+    const Cell c = queue.front();
+    queue.pop_front();
+    const int d = free_.at(c);
+    const auto visit = [&](Cell to) {
+      if (free_.index(to) < 0 || free_.at(to) >= 0) return;
+      free_.set(to, d + 1);
+      queue.push_back(to);
+    };
+    for (const Cell u : kUnit) {
+      visit(c + u);
+      for (const Cell v : kUnit) {
+        if (perpendicular(u, v)) visit(c + u + v);
+      }
+    }
+  }
+}
+
+std::optional<std::vector<CellMove>> Greedy::pair_route(std::size_t a, std::size_t b, std::size_t budget) {
+  ++searches_;
+  const Cell a0 = pos_[a];
+  const Cell b0 = pos_[b];
+  const auto in_rest = [&](Cell c) { return c != a0 && c != b0 && grid_.occupied(c); };
+  const auto touches_rest = [&](Cell c) {
+    for (const Cell d : kUnit) {
+      if (in_rest(c + d)) return true;
+    }
+    return false;
+  };
+  const auto h = [&](Cell c) {
+    const int v = free_.at(c);
+    return v < 0 ? 1'000'000 : v;
+  };
+  struct Node {
+    std::uint64_t parent;
+    CellMove move;
+    int g;
+    Cell a;
+    Cell b;
+  };
+  struct Open {
+    int f;
+    int g;
+    std::uint64_t key;
+    bool operator>(const Open& o) const { return f != o.f ? f > o.f : g < o.g; }
+  };
+  std::unordered_map<std::uint64_t, Node> nodes;
+  std::priority_queue<Open, std::vector<Open>, std::greater<>> open;
+  const std::uint64_t root = pair_key(a0, b0);
+  nodes.emplace(root, Node{root, CellMove{a0, a0, MoveKind::slide}, 0, a0, b0});
+  open.push({h(a0) + h(b0), 0, root});
+  std::size_t expanded = 0;
+  while (!open.empty()) {
+    const Open top = open.top();
+    open.pop();
+    if (static_cast<std::size_t>(top.f) >= budget) return std::nullopt;
+    const Node node = nodes.at(top.key);
+    if (node.g != top.g) continue;  // a stale entry
+    if (node.a != node.b && empty_goal_for(node.a, colour_[a]) && empty_goal_for(node.b, colour_[b])) {
+      std::vector<CellMove> path;
+      for (std::uint64_t k = top.key; k != root;) {
+        const Node& n = nodes.at(k);
+        path.push_back(n.move);
+        k = n.parent;
+      }
+      std::reverse(path.begin(), path.end());
+      return path;
+    }
+    if (++expanded > kPairExpansions) return std::nullopt;
+    for (int which = 0; which < 2; ++which) {
+      const Cell x = which == 0 ? node.a : node.b;
+      const Cell y = which == 0 ? node.b : node.a;
+      if (!touches_rest(y)) continue;
+      const auto occ = [&](Cell c) { return c == y || in_rest(c); };
+      for_each_move(x, occ, [&](Cell to, MoveKind kind) {
+        if (grid_.index(to) < 0) return;
+        const Cell o = to - y;
+        if (std::max({std::abs(o.x), std::abs(o.y), std::abs(o.z)}) > 1) return;
+        if (!touches_rest(to) && std::abs(o.x) + std::abs(o.y) + std::abs(o.z) != 1) return;
+        const Cell na = which == 0 ? to : node.a;
+        const Cell nb = which == 0 ? node.b : to;
+        const std::uint64_t key = pair_key(na, nb);
+        const int g = node.g + 1;
+        const auto it = nodes.find(key);
+        if (it != nodes.end() && it->second.g <= g) return;
+        nodes.insert_or_assign(key, Node{top.key, CellMove{x, to, kind}, g, na, nb});
+        open.push({g + h(na) + h(nb), g, key});
+      });
+    }
+  }
+  return std::nullopt;
+}
+
+std::optional<std::vector<CellMove>> Greedy::pair_round(const Found& single) {
+  const std::size_t a = single.module;
+  const Cell a0 = pos_[a];
+  std::vector<std::pair<int, std::size_t>> partners;
+  for (int dz = -1; dz <= 1; ++dz) {
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        const std::int32_t w = grid_.at(a0 + Cell{dx, dy, dz});
+        if (w < 0 || static_cast<std::size_t>(w) == a) continue;
+        const auto b = static_cast<std::size_t>(w);
+        if (on_goal(b)) continue;
+        const int d = flood(colour_[b]).at(pos_[b]);
+        partners.emplace_back(d < 0 ? kUnreached : d, b);
+      }
+    }
+  }
+  if (partners.empty()) return std::nullopt;
+  std::sort(partners.begin(), partners.end());
+  bool flooded = false;
+  std::size_t tried = 0;
+  for (const auto& [ignored, b] : partners) {
+    if (tried >= kPairPartners) break;
+    if (!connected_without(a, b)) continue;
+    ++tried;
+    // The two single trips: a's, then b's with a in place (b must then be movable).
+    const Cell from = pos_[a];
+    apply(single);
+    std::optional<std::vector<CellMove>> second;
+    if (!articulation()[b]) second = route(b);
+    undo(single, from);
+    const std::size_t budget = single.path.size() + (second ? second->size() : single.path.size() * 2 + 8);
+    if (!flooded) {
+      free_flood();
+      flooded = true;
+    }
+    auto path = pair_route(a, b, budget);
+    if (!path) continue;
+    const Cell fa = pos_[a];
+    const Cell fb = pos_[b];
+    Cell ea = fa;
+    Cell eb = fb;
+    for (const CellMove& m : *path) (m.from == ea ? ea : eb) = m.to;
+    // Through a free cell: ea may be b's cell and eb a's.
+    const Cell parked = box_low_;
+    place(a, parked);
+    place(b, eb);
+    place(a, ea);
+    return path;
+  }
+  return std::nullopt;
+}
+
+}  // namespace mrs::planning::detail

@@ -1,0 +1,231 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The greedy planner's rounds (greedy_state.hpp): the per-colour floods, candidate scores, the articulation
+// tests and the single-module routes that fill one more goal cell per round.
+#include "greedy_state.hpp"
+
+namespace mrs::planning::detail {
+
+bool Greedy::seals(Cell c, std::int32_t colour) const {
+  if (!seal_guard_ || colour_count_[static_cast<std::size_t>(colour)] < majority_) return false;
+  for (const Cell d : kUnit) {
+    const Cell e = c + d;
+    const std::int32_t wanted = goal_.at(e);
+    if (wanted < 0 || wanted == colour || grid_.occupied(e)) continue;
+    if (colour_count_[static_cast<std::size_t>(wanted)] >= majority_) continue;
+    bool open = false;
+    for (const Cell d2 : kUnit) open = open || (e + d2 != c && !grid_.occupied(e + d2));
+    if (!open) return true;
+  }
+  return false;
+}
+
+const std::vector<char>& Greedy::articulation() {
+  if (!articulation_state_ || *articulation_state_ != state_) {
+    articulation_ = compute_articulation();
+    articulation_state_ = state_;
+  }
+  return articulation_;
+}
+
+std::vector<char> Greedy::compute_articulation() const {
+  return articulation_points(pos_.size(), [this](std::size_t v, std::size_t k) -> std::int64_t {
+    return grid_.at(pos_[v] + kUnit[k]);
+  });
+}
+
+std::deque<Cell> Greedy::seed_empty_goals(ScratchGrid& dist) const {
+  dist.clear();
+  std::deque<Cell> queue;
+  for (const Cell c : goal_cells_) {
+    if (grid_.occupied(c)) continue;
+    dist.set(c, 0);
+    queue.push_back(c);
+  }
+  return queue;
+}
+
+const ScratchGrid& Greedy::flood(std::int32_t colour) {
+  ScratchGrid& dist_ = dists_[static_cast<std::size_t>(colour)];
+  std::optional<std::uint64_t>& flood_state_ = flood_states_[static_cast<std::size_t>(colour)];
+  if (flood_state_ && *flood_state_ == state_) return dist_;
+  flood_state_ = state_;
+  // Levels in a bucket queue: with prices the seeds start at different levels.
+  dist_.clear();
+  for (auto& level : levels_) level.clear();
+  const auto push = [&](Cell c, int d) {
+    if (levels_.size() <= static_cast<std::size_t>(d)) levels_.resize(static_cast<std::size_t>(d) + 1);
+    levels_[static_cast<std::size_t>(d)].push_back(c);
+  };
+  for (const Cell c : goal_cells_) {
+    if (grid_.occupied(c) || goal_.at(c) != colour) continue;
+    dist_.set(c, offset_of(c));
+    push(c, offset_of(c));
+  }
+  const auto occ = [&](Cell c) { return grid_.occupied(c); };
+  const bool truncate = !farthest_first_;
+  if (truncate && seen_near_.size() != pos_.size()) seen_near_.assign(pos_.size(), 0);
+  ++near_stamp_;
+  std::size_t near = 0;
+  int last_level = kUnreached;
+  // Levels up to last_level (set once kFloodCandidates off-goal modules have been passed), lowest first.
+  for (std::size_t level = 0; level < levels_.size() && static_cast<int>(level) <= last_level; ++level) {
+    for (std::size_t qi = 0; qi < levels_[level].size(); ++qi) {
+      const Cell c = levels_[level][qi];
+      const int d = dist_.at(c);
+      if (d != static_cast<int>(level)) continue;  // reached at a lower level since it was queued
+      for_each_move(c, occ, [&](Cell to, MoveKind) {
+        if (!dist_.inside(to)) return;
+        const int known = dist_.at(to);
+        if (known >= 0 && known <= d + 1) return;
+        dist_.set(to, d + 1);
+        push(to, d + 1);
+      });
+      if (!truncate || last_level != kUnreached) continue;
+      // The modules that could step onto c (a move spans at most one cell per coordinate).
+      for (int dz = -1; dz <= 1; ++dz)
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx) {
+            const std::int32_t w = grid_.at(c + Cell{dx, dy, dz});
+            const auto mw = static_cast<std::size_t>(w);
+            if (w < 0 || seen_near_[mw] == near_stamp_ || on_goal(mw) || colour_[mw] != colour) {
+              continue;
+            }
+            seen_near_[static_cast<std::size_t>(w)] = near_stamp_;
+            ++near;
+          }
+      if (near >= kFloodCandidates) last_level = d + kFloodSlack;
+    }
+  }
+  return dist_;
+}
+
+int Greedy::score(std::size_t m) {
+  const ScratchGrid& dist_ = flood(colour_[m]);
+  const Cell a = pos_[m];
+  const auto occ = [&](Cell c) { return c != a && grid_.occupied(c); };
+  int best = kUnreached;
+  for_each_move(a, occ, [&](Cell to, MoveKind) {
+    const int d = dist_.at(to);
+    if (d >= 0) best = std::min(best, d + 1);
+  });
+  return best;
+}
+
+std::optional<std::vector<CellMove>> Greedy::route(std::size_t m) {
+  const auto target = [this, m](Cell c) { return empty_goal_for(c, colour_[m]) && !seals(c, colour_[m]); };
+  return guided_route(m, target);
+}
+
+std::optional<Found> Greedy::find_round(bool from_goal) {
+  struct Candidate {
+    int klass;
+    int score;
+    std::uint64_t tie;
+    std::size_t module;
+    int reduced;  // with prices: score - u, the trip's cost beyond the optimal assignment's prices
+  };
+  std::vector<Candidate> candidates;
+  // Articulation points are ruled out lazily, in rank order (movable()): the same candidates in the same order
+  // as filtering first, without a pass over the whole structure in most rounds.
+  for (std::size_t m = 0; m < pos_.size(); ++m) {
+    if (on_goal(m) != from_goal) continue;
+    const int sc = score(m);
+    const int reduced = priced_ && sc != kUnreached ? sc - module_price_[m] : 0;
+    candidates.push_back({klass(m), sc, tie_key(m), m, reduced});
+  }
+  std::sort(candidates.begin(), candidates.end(), [this](const Candidate& x, const Candidate& y) {
+    if (x.klass != y.klass) return x.klass < y.klass;
+    if (x.reduced != y.reduced && !farthest_first_) return x.reduced < y.reduced;
+    if (x.score != y.score && farthest_first_ && x.score != kUnreached && y.score != kUnreached) {
+      return x.score > y.score;
+    }
+    return x.score != y.score ? x.score < y.score : x.tie < y.tie;
+  });
+  std::size_t tried_reached = 0;
+  std::size_t tried_unreached = 0;
+  std::size_t searches = 0;
+  // The tries are counted per class: functional modules whose cells are still out of reach (a snake's far end)
+  // must not use up the round before a plain module is tried.
+  int klass_now = candidates.empty() ? 0 : candidates.front().klass;
+  for (const Candidate& c : candidates) {
+    if (c.klass != klass_now) {
+      klass_now = c.klass;
+      tried_reached = 0;
+      tried_unreached = 0;
+    }
+    if (c.score == kUnreached ? tried_unreached >= kUnreachedTries : tried_reached >= kReachedTries) continue;
+    if (!movable(c.module, searches)) continue;
+    ++(c.score == kUnreached ? tried_unreached : tried_reached);
+    if (auto path = route(c.module)) return Found{c.module, std::move(*path)};
+  }
+  return std::nullopt;
+}
+
+bool Greedy::movable(std::size_t m, std::size_t& searches) {
+  if (articulation_state_ && *articulation_state_ == state_) return articulation_[m] == 0;
+  if (neighbours_joined_locally(pos_[m])) return true;
+  if (++searches > kLocalSearches) return articulation()[m] == 0;
+  return others_connected_without(m);
+}
+
+bool Greedy::others_connected_without(std::size_t m) {
+  std::array<std::size_t, 6> group{};  // union-find over the searches
+  std::array<std::vector<std::size_t>, 6>& queue = bfs_queues_;
+  std::array<std::size_t, 6> head{};
+  std::size_t k = 0;
+  if (label_.size() != pos_.size()) label_.assign(pos_.size(), 0);
+  if (++label_stamp_ >= (std::numeric_limits<std::uint32_t>::max() >> 3)) {
+    std::fill(label_.begin(), label_.end(), 0);
+    label_stamp_ = 1;
+  }
+  const std::uint32_t base = label_stamp_ << 3;
+  label_[m] = base | 7;
+  for (const Cell d : kUnit) {
+    const std::int32_t w = grid_.at(pos_[m] + d);
+    if (w < 0) continue;
+    queue[k].clear();
+    queue[k].push_back(static_cast<std::size_t>(w));
+    label_[static_cast<std::size_t>(w)] = base | static_cast<std::uint32_t>(k);
+    group[k] = k;
+    ++k;
+  }
+  if (k == 0) return pos_.size() == 1;
+  const auto find = [&](std::size_t x) {
+    while (group[x] != x) x = group[x] = group[group[x]];
+    return x;
+  };
+  std::size_t groups = k;
+  while (groups > 1) {
+    for (std::size_t q = 0; q < k && groups > 1; ++q) {
+      if (head[q] == queue[q].size()) {
+        // Search q is done: its group is a component of the rest unless another search of it goes on.
+        const std::size_t root = find(q);
+        bool alive = false;
+        for (std::size_t r = 0; r < k && !alive; ++r) alive = find(r) == root && head[r] < queue[r].size();
+        if (!alive) return false;
+        continue;
+      }
+      const std::size_t x = queue[q][head[q]++];
+      for (const Cell d : kUnit) {
+        const std::int32_t w = grid_.at(pos_[x] + d);
+        if (w < 0) continue;
+        const auto wi = static_cast<std::size_t>(w);
+        const std::uint32_t l = label_[wi];
+        if ((l >> 3) != label_stamp_) {
+          label_[wi] = base | static_cast<std::uint32_t>(q);
+          queue[q].push_back(wi);
+        } else if ((l & 7) != 7) {
+          const std::size_t a = find(q);
+          const std::size_t b = find(l & 7);
+          if (a != b) {
+            group[a] = b;
+            --groups;
+          }
+        }
+      }
+    }
+  }
+  return true;
+}
+
+}  // namespace mrs::planning::detail

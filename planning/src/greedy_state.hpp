@@ -1,0 +1,372 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+// The greedy planner's state (greedy.cpp: the rounds' driver; greedy_rounds.cpp: a round's candidates,
+// floods and routes; greedy_unlock.cpp: evictions, rescues and hole pushes; greedy_pairs.cpp: pair travel).
+//
+// The scalable planner. Invariant: the structure is connected before and after every move. Each round picks a
+// module that is not on a goal cell and is not an articulation point, and moves it along the surface of the
+// others (breadth-first search over legal single-module moves with the others fixed) into the nearest empty
+// goal cell. While it travels the others do not move, so they stay connected, and every move's target touches
+// a support, so the whole stays connected too. Each such round fills one more goal cell, so there are at most
+// as many rounds as start modules off the goal.
+//
+// When no such module can reach an empty goal cell (an empty goal cell enclosed by the structure, or every
+// off-goal module holding the structure together), a module already on a goal cell that is not an articulation
+// point moves into an empty goal cell instead, which moves the hole; it is taken only if a normal round is
+// possible right after it, so the number of rounds stays bounded.
+//
+// Pair travel: one module alone crosses a flat face by slides only (a convex transition needs a pivot beside
+// it), two moves per diagonal step. Two off-goal modules side by side can roll over each other instead, each
+// convex transition using the partner as pivot, one move per diagonal step. After a round has picked its module,
+// an off-goal neighbour is tried as partner: an A* over the pair's joint moves (the others fixed) to two empty
+// goal cells, kept only when it needs fewer moves than the two modules' single trips.
+//
+// Labelled modules: every module has a colour (the function set of the goal module it is assigned to) and so does
+// every goal cell (its goal module's function set). A module is on the goal only on a goal cell of its own colour
+// and travels only to empty goal cells of its colour; since every module of a colour subsumes that colour's
+// functions, any module of the colour may take any cell of the colour, and the final re-assignment stays
+// function-compatible.
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <deque>
+#include <limits>
+#include <optional>
+#include <queue>
+#include <random>
+#include <unordered_map>
+#include "lattice.hpp"
+#include "search.hpp"
+
+namespace mrs::planning::detail {
+
+inline constexpr int kUnreached = std::numeric_limits<int>::max();
+
+struct Found {
+  std::size_t module = 0;
+  std::vector<CellMove> path;
+};
+
+class Greedy {
+public:
+  Greedy(const std::vector<Cell>& start, const std::vector<Cell>& goal, const Colours& colours, std::uint64_t seed,
+         const GreedyOptions& options);
+
+  [[nodiscard]] std::size_t off_goal() const {
+    std::size_t count = 0;
+    for (std::size_t m = 0; m < pos_.size(); ++m) count += on_goal(m) ? 0 : 1;
+    return count;
+  }
+
+  SearchOutcome run(const StopFn& stop);
+
+private:
+  void apply(const Found& f) { place(f.module, f.path.back().to); }
+  void undo(const Found& f, Cell from) { place(f.module, from); }
+  // Every change of the grid goes through here, keeping state_ (a hash of who is where) current.
+  void place(std::size_t m, Cell to) {
+    state_ ^= position_hash(m, pos_[m]);
+    grid_.set(pos_[m], -1);
+    grid_.set(to, static_cast<std::int32_t>(m));
+    pos_[m] = to;
+    state_ ^= position_hash(m, to);
+  }
+  std::uint64_t position_hash(std::size_t m, Cell c) const {
+    std::uint64_t h = (static_cast<std::uint64_t>(m) + 1) * 0x9E3779B97F4A7C15ULL ^ graph::CellHash{}(c);
+    h ^= h >> 31;
+    h *= 0xBF58476D1CE4E5B9ULL;
+    return h ^ (h >> 29);
+  }
+
+  // Module m stands on a goal cell of its own colour.
+  bool on_goal(std::size_t m) const { return goal_.at(pos_[m]) == colour_[m]; }
+  // c is an empty goal cell that a module of `colour` may take.
+  bool empty_goal_for(Cell c, std::int32_t colour) const { return goal_.at(c) == colour && !grid_.occupied(c); }
+
+  // Labelled runs: a module of the majority colour (the plain modules) does not take the last empty face neighbour
+  // of an empty goal cell of a rarer colour, which would seal that cell before its functional module arrives
+  // (what dead-ended labelled random pairs at 300-1000 modules: 2-10 functional cells enclosed at the end). A
+  // round that finds nothing under this rule is tried again without it, so it never stops progress.
+  bool seals(Cell c, std::int32_t colour) const;
+
+  // Articulation points of the module graph (face adjacency), computed once per state (a failed round and the
+  // unlock that follows it, or a trial move and its undo, ask about the same state).
+  const std::vector<char>& articulation();
+  // Iterative Hopcroft–Tarjan.
+  std::vector<char> compute_articulation() const;
+
+
+  // Clears `dist` and sets 0 on every empty goal cell: the sources of a multi-source search, returned as its queue.
+  std::deque<Cell> seed_empty_goals(ScratchGrid& dist) const;
+  // An empty goal cell's price as a flood offset (0 without prices).
+  [[nodiscard]] int offset_of(Cell c) const { return priced_ ? offset_.at(c) : 0; }
+
+  // Move distance over the surface from every empty cell to the nearest empty goal cell of `colour`, all modules
+  // in place (the moving module's own absence is ignored: this only ranks candidates; the exact search decides); with
+  // prices, the least distance plus the goal cell's price (offset_of).
+  //
+  // Nearest-first rounds rank their candidates by this distance and try the nearest few, and a trip runs down
+  // the flood's gradient from its mover: cells beyond the nearest candidates matter to no round. So, unless the
+  // farthest trip goes first, the flood stops kFloodSlack levels after the level at which it has passed next to
+  // kFloodCandidates modules of that colour off the goal (on large structures, most rounds then flood a small part
+  // of the box); cells it did not reach rank as unreached, as the cells it cannot reach do. One flood per colour:
+  // with a single flood from every empty goal cell, a functional module ranked by its distance to the nearest
+  // plain hole, and its guided search to a cell of its own colour expanded the whole region nearer than that
+  // (the labelled 4000-module pair ran into the expansion limit after 2121 rounds).
+  const ScratchGrid& flood(std::int32_t colour);
+
+  // Among equally near candidates the one farthest (L1) from the goal's centre goes first, so that the outskirts
+  // of the start are pulled in while the modules near the goal still have short trips left; then seeded order.
+  std::uint64_t tie_key(std::size_t m) const {
+    if (!outskirts_first_) return tie_[m];
+    const Cell p = pos_[m];
+    const double d = std::abs(p.x - centre_[0]) + std::abs(p.y - centre_[1]) + std::abs(p.z - centre_[2]);
+    const auto key = static_cast<std::uint64_t>(d * 16.0);
+    return (((std::uint64_t{1} << 30) - key) << 32) | (tie_[m] & 0xffffffffULL);
+  }
+
+  int score(std::size_t m);
+
+  // Labelled rounds go in three classes: first the blockers (modules on a goal cell of another colour, whose
+  // cell another module needs), then the modules of the rarer colours (the functional modules, placed while
+  // the structure is still open, before their cells can be enclosed), then the rest.
+  int klass(std::size_t m) const {
+    if (!functional_first_) return 0;
+    if (goal_.occupied(pos_[m]) && !on_goal(m)) return 0;
+    return colour_count_[static_cast<std::size_t>(colour_[m])] < majority_ ? 1 : 2;
+  }
+
+  // A module on a goal cell of another colour that is not an articulation point moves to the nearest empty cell
+  // off the goal (and then travels on normally), preferring blockers of cells whose colour has an off-goal
+  // module waiting.
+  std::optional<Found> evict();
+
+  // A blocker that is an articulation point cannot step aside. Another movable module steps off the goal to a
+  // cell touching some third module, when that makes a blocker movable (kept applied; the caller records it).
+  std::optional<Found> rescue();
+
+  // Module m alone over the others to the nearest empty goal cell of its colour. With a current flood (the
+  // move distance to the nearest empty goal cell with every module in place) the search is an A* guided by it:
+  // the mover's own absence changes that distance only near its start, so the search runs almost straight down
+  // the flood's gradient instead of visiting every cell nearer than the goal (the breadth-first search over the
+  // whole surface was most of the time at 4000 modules). Without a current flood: breadth-first.
+  std::optional<std::vector<CellMove>> route(std::size_t m);
+
+  // A* from module m's cell to the nearest cell with target(c), heuristic the flood distance (cells the flood
+  // did not reach rank after every reached one). The heuristic is not exactly admissible for the mover (its
+  // own cell is a support in the flood), so the path is near-shortest rather than shortest; it is legal either
+  // way, each step generated by for_each_move with the mover absent. A mover that the flood does not reach
+  // (typically in a cavity, or cut off from the empty goal cells) can still get out when its own absence opens
+  // a way, which shows within a few cells of it: after kUnreachedBudget expansions that never met a flooded
+  // cell the search gives up (the round takes another candidate or unlocks a hole).
+  template <class Target>
+  std::optional<std::vector<CellMove>> guided_route(std::size_t m, const Target& target) {
+    ++searches_;
+    const ScratchGrid& dist_ = flood(colour_[m]);
+    const Cell a = pos_[m];
+    const auto occ = [&](Cell c) { return c != a && grid_.occupied(c); };
+    const auto h = [&](Cell c) {
+      const int d = dist_.at(c);
+      return d >= 0 ? d : kUnreachedEstimate;
+    };
+    route_.clear();
+    cost_.clear();
+    route_.set(a, kRouteRoot);
+    cost_.set(a, 0);
+    struct Open {
+      int f;
+      int g;
+      Cell c;
+      bool arrived;  // with prices: at target c, its price paid (f = g + offset)
+      bool operator>(const Open& o) const { return f != o.f ? f > o.f : g < o.g; }
+    };
+    std::priority_queue<Open, std::vector<Open>, std::greater<>> open;
+    open.push({h(a), 0, a, false});
+    std::size_t unflooded = 0;
+    while (!open.empty()) {
+      const Open top = open.top();
+      open.pop();
+      if (cost_.at(top.c) != top.g) continue;  // a stale entry
+      const Cell c = top.c;
+      if (top.arrived) return path_to(a, c);
+      ++expansions_;
+      if (top.f >= kUnreachedEstimate && ++unflooded > kUnreachedBudget) break;
+      if (c != a && target(c)) {
+        // Without prices the nearest target; with them the one of least distance plus price: arriving costs the
+        // target's offset, which the flood heuristic (at most the offset on a target) never overestimates.
+        if (!priced_ || offset_of(c) == 0) return path_to(a, c);
+        open.push({top.g + offset_of(c), top.g, c, true});  // and on through it: a pricier-to-stop cell
+      }
+      for_each_move(c, occ, [&](Cell to, MoveKind kind) {
+        if (!grid_.inside(to)) return;
+        const int g = top.g + 1;
+        const std::int32_t known = cost_.at(to);
+        if (known >= 0 && known <= g) return;
+        cost_.set(to, g);
+        route_.set(to, encode_step(to - c) * 2 + (kind == MoveKind::slide ? 0 : 1));
+        open.push({g + h(to), g, to, false});
+      });
+    }
+    return std::nullopt;
+  }
+
+  // The moves from a to c along route_'s search tree.
+  std::vector<CellMove> path_to(Cell a, Cell c) const {
+    std::vector<CellMove> path;
+    for (Cell x = c; x != a;) {
+      const std::int32_t code = route_.at(x);
+      const Cell from = x - decode_step(code / 2);
+      path.push_back({from, x, code % 2 == 0 ? MoveKind::slide : MoveKind::convex});
+      x = from;
+    }
+    std::reverse(path.begin(), path.end());
+    return path;
+  }
+  // The same to the nearest cell with target(c).
+  template <class Target>
+  std::optional<std::vector<CellMove>> route(std::size_t m, const Target& target) {
+    ++searches_;
+    const Cell a = pos_[m];
+    const auto occ = [&](Cell c) { return c != a && grid_.occupied(c); };
+    // Search tree in a grid reused across searches: each reached cell stores the move that reached it.
+    route_.clear();
+    route_.set(a, kRouteRoot);
+    std::deque<Cell> queue{a};
+    while (!queue.empty()) {
+      const Cell c = queue.front();
+      queue.pop_front();
+      ++expansions_;
+      if (c != a && target(c)) return path_to(a, c);
+      for_each_move(c, occ, [&](Cell to, MoveKind kind) {
+        if (!grid_.inside(to) || route_.at(to) >= 0) return;
+        route_.set(to, encode_step(to - c) * 2 + (kind == MoveKind::slide ? 0 : 1));
+        queue.push_back(to);
+      });
+    }
+    return std::nullopt;
+  }
+  // A step of at most one in each coordinate as 0..26, and back.
+  static std::int32_t encode_step(Cell d) { return (d.z + 1) * 9 + (d.y + 1) * 3 + (d.x + 1); }
+  static Cell decode_step(std::int32_t code) { return {code % 3 - 1, code / 3 % 3 - 1, code / 9 - 1}; }
+  static constexpr std::int32_t kRouteRoot = 2 * 27;
+
+  // One round: the best-ranked movable module (off the goal, or on it when `from_goal`) that reaches an empty
+  // goal cell.
+  std::optional<Found> find_round(bool from_goal);
+
+  // Module m is not an articulation point. Decided from the articulation pass when it is current; else locally:
+  // when m's face neighbours are joined by modules inside the 3x3x3 block around m (not through m), the others
+  // stay connected without it (every component of the rest holds a neighbour of m); else by a breadth-first
+  // search without m, and after kLocalSearches of those in one round by the full pass. Exact either way.
+  bool movable(std::size_t m, std::size_t& searches);
+
+  bool neighbours_joined_locally(Cell v) const {
+    return detail::neighbours_joined_locally(v, [this](Cell c) { return grid_.occupied(c); });
+  }
+
+  // Are the modules other than m connected (the whole is)? Every component of the rest holds a face neighbour of
+  // m, so one breadth-first search per neighbour runs, interleaved one expansion at a time: searches that meet
+  // join; the answer is yes when all have joined, no when a joined group runs out of cells first. Each search
+  // stops at the smaller side: a dangling branch is exhausted after its own size, and neighbours joined by a
+  // short cycle meet after a few cells, instead of a pass over all modules per question.
+  bool others_connected_without(std::size_t m);
+
+  // A module on a goal cell moves into an empty goal cell, if a normal round is possible afterwards.
+  std::optional<Found> unlock();
+
+  // The empty cells connected to the box's corner through empty cells (the box has a margin of empty cells
+  // around everything): the outside, as opposed to cavities enclosed by the structure.
+  Grid outside_cells() const;
+
+  // An empty goal cell that nothing reaches (typically enclosed): the modules on a shortest chain of goal cells
+  // from it to a goal cell with an empty neighbour each slide one cell back into the hole, which so travels to
+  // the surface. Kept only when every push is legal (mover not an articulation point) and a normal round is
+  // possible afterwards.
+  std::optional<std::vector<CellMove>> push_hole();
+
+  // Pushes the hole q to `exit` along the parent chain, each module one cell back; kept when every push is legal
+  // and (if `need_round`) a normal round is possible afterwards, else undone.
+  std::optional<std::vector<CellMove>> push_along(Cell q, Cell exit, const std::unordered_map<Cell, Cell,
+                                                  graph::CellHash>& parent, bool need_round);
+
+  // --- Pair travel -------------------------------------------------------------------------------------------
+
+  // Is the configuration without modules a and b connected (and not empty)?
+  bool connected_without(std::size_t a, std::size_t b) const;
+
+  // Free-space move distance (6 slides and 12 diagonal steps, obstacles ignored) from every cell of the box to
+  // the nearest empty goal cell: an admissible, consistent heuristic for each module of a pair.
+  void free_flood();
+
+  // The partner stays in the 26-neighbourhood of the first module: (a, b) packs as a's box index and b - a.
+  [[nodiscard]] std::uint64_t pair_key(Cell a, Cell b) const {
+    const Cell o = b - a;
+    return static_cast<std::uint64_t>(grid_.index(a)) * 27 + static_cast<std::uint64_t>(encode_step(o));
+  }
+
+  // A* over the joint moves of modules a and b (all others fixed) until both stand on distinct empty goal cells,
+  // with fewer than `budget` moves. The others R are connected without a and b (checked by the caller). A step
+  // moves one module X of the pair, its partner Y staying: the move must be legal among R and Y; Y must touch R
+  // (so R + Y, the configuration without X, is connected); X's target must touch R or Y (so all is connected).
+  std::optional<std::vector<CellMove>> pair_route(std::size_t a, std::size_t b, std::size_t budget);
+
+  // After a round picked `single` (module and path), tries its off-goal neighbours as travel partners: a pair
+  // plan is taken when it fills two goal cells in fewer moves than `single` followed by the partner's own trip.
+  std::optional<std::vector<CellMove>> pair_round(const Found& single);
+
+  static constexpr int kUnreachedEstimate = 1 << 20;
+  static constexpr std::size_t kUnreachedBudget = 512;
+  static constexpr std::size_t kMaxEvictions = 4;  // per module, over the whole run
+  static constexpr std::size_t kReachedTries = 8;
+  static constexpr std::size_t kLocalSearches = 8;
+  static constexpr std::size_t kFloodCandidates = 64;
+  static constexpr int kFloodSlack = 2;  // per round, before the full articulation pass
+  static constexpr std::size_t kUnreachedTries = 2;
+  static constexpr std::size_t kUnlockTries = 24;
+  static constexpr std::size_t kHoleExits = 16;
+  static constexpr std::size_t kHoleSearch = 4096;
+  static constexpr std::size_t kPairPartners = 4;
+  static constexpr std::size_t kPairExpansions = 50'000;
+
+  std::vector<Cell> pos_;
+  std::vector<std::int32_t> colour_;  // per module
+  std::vector<std::size_t> colour_count_;  // modules per colour
+  std::size_t majority_ = 0;               // the largest colour's count
+  bool seal_guard_ = true;                 // seals() holds plain modules back (off for one retried round)
+  std::vector<Cell> goal_cells_;
+  Grid grid_;
+  Grid goal_;
+  std::vector<ScratchGrid> dists_;  // per colour: flood(colour)'s distances
+  std::vector<std::uint64_t> tie_;
+  bool outskirts_first_ = true;
+  bool pairs_ = false;
+  bool farthest_first_ = false;
+  bool functional_first_ = true;
+  ScratchGrid route_;  // route()'s search tree
+  ScratchGrid cost_;   // guided_route()'s path costs
+  std::uint64_t state_ = 0;                          // XOR of position_hash over all modules
+  std::vector<std::optional<std::uint64_t>> flood_states_;  // per colour: the state its flood belongs to
+  std::optional<std::uint64_t> articulation_state_;  // the state articulation_ belongs to
+  std::vector<char> articulation_;
+  std::optional<std::pair<std::uint64_t, Found>> next_round_;  // a round found by unlock(), for its state
+  ScratchGrid free_;   // free_flood()'s distances (pair travel only)
+  std::vector<std::vector<Cell>> levels_;  // flood()'s bucket queue
+  bool priced_ = false;                    // the optimal assignment's prices guide the rounds
+  Grid offset_;                            // per goal cell: -v, its price as a flood offset
+  std::vector<int> module_price_;          // per module: u
+  Cell box_low_;
+  Cell box_high_;
+  std::array<double, 3> centre_{0.0, 0.0, 0.0};
+  std::uint64_t searches_ = 0;
+  std::uint64_t expansions_ = 0;  // cells expanded by the single-module searches, over the run
+  std::size_t evictions_ = 0;
+  std::vector<std::uint32_t> label_;  // others_connected_without(): search per module, by stamp
+  std::uint32_t label_stamp_ = 0;
+  std::array<std::vector<std::size_t>, 6> bfs_queues_;
+  std::vector<std::uint32_t> seen_near_;  // flood(): modules off the goal passed, by stamp
+  std::uint32_t near_stamp_ = 0;
+};
+
+}  // namespace mrs::planning::detail
