@@ -14,6 +14,7 @@
 #include <limits>
 #include <vector>
 
+#include "function_kinds.hpp"
 #include "mrs/planning/schedule.hpp"
 
 namespace mrs::planning {
@@ -108,19 +109,14 @@ std::optional<std::size_t> bottleneck_bound(const graph::Configuration& start, c
   to.reserve(n);
   for (const graph::Module& m : goal.design().modules()) to.push_back(placement.apply(*m.cell));
   // Function kinds, so that compatibility is a small table.
-  std::vector<graph::FunctionSet> kinds;
-  const auto kind_of = [&](const graph::FunctionSet& f) {
-    const auto it = std::find(kinds.begin(), kinds.end(), f);
-    if (it != kinds.end()) return static_cast<std::size_t>(it - kinds.begin());
-    kinds.push_back(f);
-    return kinds.size() - 1;
-  };
+  detail::FunctionKinds kinds;
+  const auto kind_of = [&](const graph::FunctionSet& f) { return kinds.of(f); };
   std::vector<std::size_t> start_kind, goal_kind;
   for (const graph::Module& m : start.design().modules()) start_kind.push_back(kind_of(m.functions));
   for (const graph::Module& m : goal.design().modules()) goal_kind.push_back(kind_of(m.functions));
   std::vector<char> fits(kinds.size() * kinds.size(), 0);  // fits[s * k + g]: goal kind g ⊆ start kind s
   for (std::size_t s = 0; s < kinds.size(); ++s)
-    for (std::size_t g = 0; g < kinds.size(); ++g) fits[s * kinds.size() + g] = kinds[g].subset_of(kinds[s]) ? 1 : 0;
+    for (std::size_t g = 0; g < kinds.size(); ++g) fits[s * kinds.size() + g] = kinds.sets[g].subset_of(kinds.sets[s]) ? 1 : 0;
   const auto compatible = [&](std::size_t s, std::size_t g) {
     return fits[start_kind[s] * kinds.size() + goal_kind[g]] != 0;
   };

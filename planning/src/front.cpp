@@ -18,6 +18,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "function_kinds.hpp"
 #include "mrs/planning/schedule.hpp"
 #include "step_lattice.hpp"
 
@@ -65,13 +66,8 @@ std::optional<FrontPlan> plan_fronts(const graph::Configuration& start, const gr
   const std::size_t n = start.module_count();
   if (n < 2 || n != goal.module_count()) return std::nullopt;
   // Function kinds: exact function sets.
-  std::vector<graph::FunctionSet> kinds;
-  const auto kind_of = [&](const graph::FunctionSet& f) {
-    const auto it = std::find(kinds.begin(), kinds.end(), f);
-    if (it != kinds.end()) return static_cast<std::size_t>(it - kinds.begin());
-    kinds.push_back(f);
-    return kinds.size() - 1;
-  };
+  detail::FunctionKinds kinds;
+  const auto kind_of = [&](const graph::FunctionSet& f) { return kinds.of(f); };
   std::vector<std::size_t> module_kind, goal_kind;
   for (const graph::Module& m : start.design().modules()) module_kind.push_back(kind_of(m.functions));
   std::vector<Cell> placed;

@@ -47,7 +47,7 @@ private:
   mutable std::uint64_t outside_version_ = std::numeric_limits<std::uint64_t>::max();
   static constexpr std::size_t kCandidates = 6;        // modules of the wanted colour (or movers) tried per cell
   static constexpr std::size_t kKeptShiftLength = 36;  // longest walk of a hole through cells of its colour
-  static constexpr int kFillReach = 8;  // farthest misplaced module walked into a hole of its colour (Manhattan)
+  static constexpr int kFillReach = 14;  // farthest misplaced module walked into a hole of its colour (Manhattan)
 
   struct Dug {
     graph::Cell cell;

@@ -15,7 +15,7 @@ namespace {
 
 using graph::Cell;
 
-constexpr int kOpenedReach = 14;               // farthest misplaced module walked into a cell opened for it
+constexpr int kOpenedReach = 24;               // farthest misplaced module walked into a cell opened for it
 constexpr std::size_t kWalkStates = 1u << 19;  // largest (module, hole) state space searched exactly
 constexpr int kTokenMargin = 1;                // a walk's box: the two cells' box, this much wider on every side
 constexpr std::size_t kBridgeLength = 6;  // longest bridge of borrowed modules around a module that holds the shape
