@@ -359,7 +359,18 @@ StageOutcome run_monomorphism(const graph::Design& sub, const graph::Design& sup
     // h is then a bijection: every super module is an image, no path has an interior, so every link maps to
     // one link and an embedding is exactly a monomorphism. Its absence is a complete no.
     out.note += "; with as many sub as super modules every path has length 1, so this is a no";
-    out.uncertified = "the monomorphism search keeps no proof log yet (issue 22, item 1: the search certificate)";
+    // The monomorphism search keeps no proof log; the complete search, which logs its tree, certifies the no when
+    // it refutes the pair within the same limits (with every super module an image it routes links only).
+    StageOutcome logged = detail::exact_search(sub, super, limits);
+    detail::add_work(out.stats, logged.stats);
+    if (logged.answer == Answer::no && logged.certificate) {
+      out.certificate = std::move(logged.certificate);
+    } else {
+      out.uncertified = "the monomorphism search keeps no proof log, and the complete search run for one " +
+                        std::string(logged.answer == Answer::undecided ? "did not finish: " + logged.note
+                                                                       : "gave none: " + logged.uncertified);
+    }
+    MRS_ASSERT(logged.answer != Answer::yes, "the complete search found an embedding where no monomorphism exists");
   } else {
     out.answer = Answer::undecided;
     out.note += "; a link may still map to a longer path, so this is not a no";
@@ -468,9 +479,8 @@ StageOutcome run_pipeline(const graph::Design& sub, const graph::Design& super, 
       return finish(necessary_no(Refutation{std::move(exit.why), std::move(exit.certificate)}));
     }
     // Function modules on the rim of a planar super in an order the sub cannot be drawn in (face_order.cpp).
-    if (std::string why = detail::failed_face_order(sub, super); !why.empty()) {
-      return finish(necessary_no(Refutation{std::move(why), std::nullopt},
-                                 "the face-order argument has no checkable certificate yet (issue 22, item 1)"));
+    if (detail::FaceOrderRefutation face = detail::failed_face_order(sub, super); !face.why.empty()) {
+      return finish(necessary_no(Refutation{std::move(face.why), std::move(face.certificate)}));
     }
   }
   if (sub.module_count() * super.module_count() <= kTinyPair) {
@@ -590,9 +600,7 @@ EmbedResult decide(const graph::Design& sub, const graph::Design& super, const E
   }
 
   if (out.answer == Answer::no && !out.certificate && out.uncertified.empty()) {
-    out.uncertified = out.stage == Stage::exact
-                          ? "the complete search keeps no proof log yet (issue 22, item 1: the search certificate)"
-                          : "the " + to_string(out.stage) + " stage gives no certificate yet";
+    out.uncertified = "the " + to_string(out.stage) + " stage gives no certificate yet";
   }
 
   EmbedResult result;

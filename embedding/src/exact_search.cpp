@@ -57,6 +57,8 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <optional>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -71,6 +73,10 @@ constexpr int kUnreached = std::numeric_limits<int>::max();
 // is skipped: both are necessary conditions, so dropping them keeps the search complete, only slower to refute.
 constexpr std::size_t kFullCheckPairs = 200'000;
 constexpr std::size_t kMatchingPairs = 4'000'000;
+// A no's proof log (SPEC §2 "search", proofs::SearchCertificate) is kept up to this many steps; a longer search's
+// no is still a no, without a certificate (its note says so).
+constexpr std::size_t kMaxLogSteps = 8'000'000;
+using Step = proofs::SearchStep::Kind;
 
 
 bool sorted_contains(const std::vector<int>& sorted, int value) {
@@ -92,12 +98,17 @@ public:
       out.note = "the empty design embeds in every design";
       return out;
     }
-    if (n1_ > n2_) return refuted("the sub-design has more modules than the super-design");
-    if (sub_.link_count() > super_.link_count())
-      return refuted("the sub-design has more links than the super-design (paths are link-disjoint)");
+    if (n1_ > n2_) {
+      return refuted("the sub-design has more modules than the super-design",
+                     proofs::CountingCertificate{proofs::CountedClass::modules, 0, n1_, n2_});
+    }
+    if (sub_.link_count() > super_.link_count()) {
+      return refuted("the sub-design has more links than the super-design (paths are link-disjoint)",
+                     proofs::CountingCertificate{proofs::CountedClass::links, 0, sub_.link_count(), super_.link_count()});
+    }
     compute_compatibility();
     if (n1_ * n2_ <= kMatchingPairs && !candidate_matching_exists())
-      return refuted("no injective assignment respects functions and degrees");
+      return refuted("no injective assignment respects functions and degrees", std::nullopt);
 
     image_.assign(n1_, kFree);
     owner_.assign(n2_, kFree);
@@ -127,18 +138,40 @@ public:
     } else {
       out.answer = Answer::no;
       out.note = "refuted by complete search";
+      if (log_full_) {
+        out.uncertified = "the complete search's proof log passed " + std::to_string(kMaxLogSteps) + " steps";
+      } else {
+        out.certificate = proofs::NoCertificate{proofs::SearchCertificate{std::move(log_)}};
+      }
     }
     return out;
   }
 
 private:
-  StageOutcome refuted(std::string why) const {
+  StageOutcome refuted(std::string why, std::optional<proofs::CountingCertificate> counted) const {
     StageOutcome out;
     out.stage = Stage::exact;
     out.answer = Answer::no;
     out.stats.nodes = nodes_;
     out.note = std::move(why);
+    if (counted) {
+      out.certificate = proofs::NoCertificate{*counted};
+    } else {
+      out.uncertified = "the complete search's root matching keeps no Hall set (the necessary conditions give one)";
+    }
     return out;
+  }
+
+  // Appends a step to the proof log (the search tree in preorder, proofs::SearchStep), until it is too long.
+  void log(Step kind, std::size_t value = 0) {
+    if (log_full_) return;
+    if (log_.size() >= kMaxLogSteps) {
+      log_full_ = true;
+      log_.clear();
+      log_.shrink_to_fit();
+      return;
+    }
+    log_.push_back(proofs::SearchStep{kind, static_cast<std::uint32_t>(value)});
   }
 
   void compute_compatibility() {
@@ -253,13 +286,19 @@ private:
       if (image_[u] >= 0) {
         std::size_t exits = 0;
         for (const int w : adj2_[static_cast<std::size_t>(image_[u])]) exits += is_free(w) ? 1 : 0;
-        if (exits < static_cast<std::size_t>(unplaced_neighbours_[u])) return -2;
+        if (exits < static_cast<std::size_t>(unplaced_neighbours_[u])) {
+          log(Step::fail_exits, u);
+          return -2;
+        }
       } else {
         ++unplaced;
       }
     }
     if (unplaced == 0) return -1;
-    if (unplaced > free_count) return -2;
+    if (unplaced > free_count) {
+      log(Step::fail_count);
+      return -2;
+    }
     label_free_components();
 
     // Frontier vertices (with a placed neighbour) come first, then frontier leaves, fewest candidates first, ties
@@ -279,7 +318,10 @@ private:
       }
       std::size_t count = 0;
       for (std::size_t v = 0; v < n2_; ++v) count += viable(u, v) ? 1 : 0;
-      if (count == 0) return -2;
+      if (count == 0) {
+        log(Step::fail_empty, u);
+        return -2;
+      }
       // Leaves go last: they constrain nobody, and their images are cut down by the leaf rule in place().
       const int rank = frontier ? (adj1_[u].size() == 1 ? 1 : 2) : 0;
       bool better = best < 0 || rank > best_rank;
@@ -365,9 +407,11 @@ private:
     for (const auto& [x, link] : link_index_[static_cast<std::size_t>(u)]) {
       if (image_[static_cast<std::size_t>(x)] >= 0) to_route.emplace_back(x, link);
     }
+    log(Step::place, static_cast<std::size_t>(u));
     for (const auto& [key, v] : candidates) {
       (void)key;
       if (!tick()) return false;
+      log(Step::to, static_cast<std::size_t>(v));
       assign(u, v);
       const bool found = route(u, to_route, 0);
       unassign(u, v);
@@ -377,6 +421,7 @@ private:
       }
       if (stopped_) return false;
     }
+    log(Step::done);
     return false;
   }
 
@@ -427,6 +472,7 @@ private:
     if (sorted_contains(adj2_[static_cast<std::size_t>(tip)], target)) {
       // Dominance: finishing here uses a subset of the vertices of any longer completion. The chord counters
       // describe the path being routed only, so this path's share is lifted while the next links are routed.
+      log(Step::finish, static_cast<std::size_t>(to_route[i].second));
       path.push_back(target);
       for (std::size_t k = 0; k + 1 < path.size(); ++k) pop_near(path[k]);
       if (route(u, to_route, i + 1)) return true;
@@ -443,8 +489,10 @@ private:
         steps.emplace_back(dist[static_cast<std::size_t>(w)], w);
     }
     std::sort(steps.begin(), steps.end());
+    log(Step::route, static_cast<std::size_t>(to_route[i].second));
     for (const auto& [d, w] : steps) {
       (void)d;
+      log(Step::via, static_cast<std::size_t>(w));
       owner_[static_cast<std::size_t>(w)] = kInterior;
       path.push_back(w);
       push_near(w);
@@ -455,6 +503,7 @@ private:
       owner_[static_cast<std::size_t>(w)] = kFree;
       if (stopped_) return false;
     }
+    log(Step::done);
     return false;
   }
 
@@ -483,6 +532,8 @@ private:
   std::uint64_t nodes_ = 0;
   bool stopped_ = false;
   std::string stop_reason_;
+  std::vector<proofs::SearchStep> log_;  // the proof log of a no (SPEC §2 "search")
+  bool log_full_ = false;
 };
 
 }  // namespace

@@ -63,6 +63,9 @@ public:
     return all_fail && !exhausted_;
   }
 
+  /// Complete cases visited (all of them, after refuted() returned true).
+  std::size_t cases() const { return cases_; }
+
 private:
   bool some_case_planar(std::size_t i) {
     if (exhausted_) return true;
@@ -76,6 +79,7 @@ private:
         return true;
       }
       --budget_;
+      ++cases_;
       return planar_with_gadget();
     }
     const Member& m = members_[i];
@@ -122,6 +126,7 @@ private:
   std::vector<std::map<int, int>> used_;
   bool exhausted_ = false;
   std::size_t nodes_ = 0;
+  std::size_t cases_ = 0;
   static constexpr std::size_t kMaxNodes = 1'000'000;  // partial cases per face, a bound on the enumeration
 };
 
@@ -261,7 +266,7 @@ std::optional<std::vector<std::vector<graph::ModuleId>>> face_walks_with_pendant
 
 }  // namespace
 
-std::string failed_face_order(const graph::Design& sub, const graph::Design& super) {
+FaceOrderRefutation failed_face_order(const graph::Design& sub, const graph::Design& super) {
   const std::size_t n1 = sub.module_count();
   const std::size_t n2 = super.module_count();
   if (n1 == 0 || n1 > n2 || !graph::is_connected(super)) return {};
@@ -367,10 +372,13 @@ std::string failed_face_order(const graph::Design& sub, const graph::Design& sup
     }
     FaceCase face(sub, std::move(members), std::move(capacity), budget);
     if (face.refuted()) {
-      return "no planar drawing of the sub puts its function modules on face " + std::to_string(f) + " of the super (" +
+      FaceOrderRefutation r;
+      r.certificate = proofs::NoCertificate{proofs::FaceOrderCertificate{walk, face.cases()}};
+      r.why = "no planar drawing of the sub puts its function modules on face " + std::to_string(f) + " of the super (" +
              std::to_string(walk.size()) + " corners, " + std::to_string(arcs) +
              " arcs of function classes, embedding " + std::to_string(seed) +
              ") in that face's order (face-order condition)";
+      return r;
     }
   }
   }

@@ -42,6 +42,36 @@ ordered_json step_json(const Design& sub, const Design& super, const ExitStep& s
   return out;
 }
 
+// A search step as one short array: ["place", u], ["to", v], ["finish", e], ["route", e], ["via", w], ["done"],
+// ["fail-empty", u], ["fail-exits", u], ["fail-count"] (u a sub label, v and w super labels, e a link index).
+struct SearchStepName {
+  SearchStep::Kind kind;
+  const char* name;
+  int operand;  // 0 none, 1 sub module, 2 super module, 3 link index
+};
+constexpr SearchStepName kSearchSteps[] = {
+    {SearchStep::Kind::place, "place", 1},       {SearchStep::Kind::to, "to", 2},
+    {SearchStep::Kind::finish, "finish", 3},     {SearchStep::Kind::route, "route", 3},
+    {SearchStep::Kind::via, "via", 2},           {SearchStep::Kind::done, "done", 0},
+    {SearchStep::Kind::fail_empty, "fail-empty", 1}, {SearchStep::Kind::fail_exits, "fail-exits", 1},
+    {SearchStep::Kind::fail_count, "fail-count", 0},
+};
+
+const SearchStepName& step_name(SearchStep::Kind kind) {
+  for (const auto& n : kSearchSteps)
+    if (n.kind == kind) return n;
+  return kSearchSteps[5];
+}
+
+ordered_json search_step_json(const Design& sub, const Design& super, const SearchStep& s) {
+  const SearchStepName& n = step_name(s.kind);
+  ordered_json out = ordered_json::array({n.name});
+  if (n.operand == 1) out.push_back(label(sub, ModuleId{s.value}));
+  if (n.operand == 2) out.push_back(label(super, ModuleId{s.value}));
+  if (n.operand == 3) out.push_back(s.value);
+  return out;
+}
+
 ModuleId module_at(const JsonCursor& c, const Design& d, const char* which) {
   const graph::ModuleLabel l = graph::label_from_json(c);
   const auto id = d.find(l);
@@ -98,6 +128,23 @@ ExitStep step_from_json(const JsonCursor& c, const Design& sub, const Design& su
   return s;
 }
 
+SearchStep search_step_from_json(const JsonCursor& c, const Design& sub, const Design& super) {
+  const std::size_t size = c.expect_array();
+  if (size < 1 || size > 2) c.fail("expected a search step: [name] or [name, operand]");
+  const std::string what = c.at(std::size_t{0}).as_string();
+  for (const auto& n : kSearchSteps) {
+    if (what != n.name) continue;
+    if (size != (n.operand == 0 ? 1U : 2U)) c.fail(std::string("the search step ") + n.name + " takes " + (n.operand == 0 ? "no operand" : "one operand"));
+    SearchStep s;
+    s.kind = n.kind;
+    if (n.operand == 1) s.value = module_at(c.at(std::size_t{1}), sub, "sub").value;
+    if (n.operand == 2) s.value = module_at(c.at(std::size_t{1}), super, "super").value;
+    if (n.operand == 3) s.value = static_cast<std::uint32_t>(c.at(std::size_t{1}).as_integer(0, std::int64_t{1} << 31));
+    return s;
+  }
+  c.at(std::size_t{0}).fail("expected a search step: place, to, finish, route, via, done, fail-empty, fail-exits or fail-count");
+}
+
 EmbeddingWitness witness_from_json(const JsonCursor& mapping, const JsonCursor& paths, const Design& sub,
                                    const Design& super) {
   EmbeddingWitness w;
@@ -144,10 +191,18 @@ ordered_json to_json(const Design& sub, const Design& super, const NoCertificate
     ordered_json entries = ordered_json::array();
     for (const TreeTableEntry& e : t->entries) entries.push_back(entry_json(sub, super, e));
     out["entries"] = std::move(entries);
-  } else {
+  } else if (const auto* e = std::get_if<ExitCertificate>(&certificate.argument)) {
     ordered_json steps = ordered_json::array();
-    for (const ExitStep& s : std::get<ExitCertificate>(certificate.argument).steps) steps.push_back(step_json(sub, super, s));
+    for (const ExitStep& s : e->steps) steps.push_back(step_json(sub, super, s));
     out["steps"] = std::move(steps);
+  } else if (const auto* l = std::get_if<SearchCertificate>(&certificate.argument)) {
+    ordered_json steps = ordered_json::array();
+    for (const SearchStep& s : l->steps) steps.push_back(search_step_json(sub, super, s));
+    out["steps"] = std::move(steps);
+  } else {
+    const auto& f = std::get<FaceOrderCertificate>(certificate.argument);
+    out["walk"] = labels(super, f.walk);
+    out["cases"] = f.cases;
   }
   return out;
 }
@@ -190,7 +245,25 @@ NoCertificate certificate_from_json(const JsonCursor& cursor, const Design& sub,
     for (std::size_t i = 0; i < n; ++i) e.steps.push_back(step_from_json(steps.at(i), sub, super));
     return {e};
   }
-  cursor.at("kind").fail("expected a certificate kind: counting, hall, tree-table or exit");
+  if (kind == "search") {
+    cursor.expect_object({"kind", "steps"});
+    SearchCertificate l;
+    const JsonCursor steps = cursor.at("steps");
+    const std::size_t n = steps.expect_array();
+    l.steps.reserve(n);
+    for (std::size_t i = 0; i < n; ++i) l.steps.push_back(search_step_from_json(steps.at(i), sub, super));
+    return {l};
+  }
+  if (kind == "face-order") {
+    cursor.expect_object({"kind", "walk", "cases"});
+    FaceOrderCertificate f;
+    const JsonCursor walk = cursor.at("walk");
+    const std::size_t n = walk.expect_array();
+    for (std::size_t i = 0; i < n; ++i) f.walk.push_back(module_at(walk.at(i), super, "super"));
+    f.cases = count_at(cursor.at("cases"));
+    return {f};
+  }
+  cursor.at("kind").fail("expected a certificate kind: counting, hall, tree-table, exit, search or face-order");
 }
 
 SavedAnswer saved_answer_from_json(const JsonCursor& cursor, const Design& sub, const Design& super) {

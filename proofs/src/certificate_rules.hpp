@@ -96,5 +96,9 @@ inline bool contains(const std::vector<ModuleId>& ids, ModuleId m) { return std:
 [[nodiscard]] CheckResult replay_tree_table(const Design& sub, const Design& super, const TreeTableCertificate& c);
 /// The exit condition's log replayed (exit_replay.cpp).
 [[nodiscard]] CheckResult replay_exit_log(const Design& sub, const Design& super, const ExitCertificate& c);
+/// The complete search's proof log replayed (search_replay.cpp).
+[[nodiscard]] CheckResult replay_search_log(const Design& sub, const Design& super, const SearchCertificate& c);
+/// The face-order argument re-run on the certificate's face walk (face_order_replay.cpp).
+[[nodiscard]] CheckResult replay_face_order(const Design& sub, const Design& super, const FaceOrderCertificate& c);
 
 }  // namespace mrs::proofs::detail

@@ -127,7 +127,9 @@ std::string kind_name(const NoCertificate& certificate) {
     case 0: return "counting";
     case 1: return "hall";
     case 2: return "tree-table";
-    default: return "exit";
+    case 3: return "exit";
+    case 4: return "search";
+    default: return "face-order";
   }
 }
 
@@ -135,7 +137,9 @@ CheckResult check_no_embedding(const Design& sub, const Design& super, const NoC
   if (const auto* c = std::get_if<CountingCertificate>(&certificate.argument)) return check(sub, super, *c);
   if (const auto* c = std::get_if<HallCertificate>(&certificate.argument)) return check(sub, super, *c);
   if (const auto* c = std::get_if<TreeTableCertificate>(&certificate.argument)) return replay_tree_table(sub, super, *c);
-  return replay_exit_log(sub, super, std::get<ExitCertificate>(certificate.argument));
+  if (const auto* c = std::get_if<ExitCertificate>(&certificate.argument)) return replay_exit_log(sub, super, *c);
+  if (const auto* c = std::get_if<SearchCertificate>(&certificate.argument)) return replay_search_log(sub, super, *c);
+  return replay_face_order(sub, super, std::get<FaceOrderCertificate>(certificate.argument));
 }
 
 }  // namespace mrs::proofs

@@ -60,11 +60,8 @@ TEST(NoCertificates, EveryNoOnSmallPairsIsAnOracleNoAndCertifiedOrSaysWhy) {
     if (r.answer != Answer::no) continue;
     ++noes;
     ASSERT_FALSE(proofs::brute_force_embedding(pair.sub, pair.super).has_value()) << pair;
-    if (!r.certificate) {
-      ASSERT_FALSE(r.certificate_missing.empty()) << pair;
-      ++kinds["none (" + to_string(r.stage) + ")"];
-      continue;
-    }
+    // Every no of decide() on these pairs is certified (the complete search's by its proof log).
+    ASSERT_TRUE(r.certificate.has_value()) << r.certificate_missing << "\n" << pair;
     ++kinds[proofs::kind_name(*r.certificate)];
     ASSERT_TRUE(accepted(pair.sub, pair.super, *r.certificate)) << pair;
     ASSERT_EQ(round_trip(pair.sub, pair.super, *r.certificate), *r.certificate) << pair;
@@ -298,6 +295,116 @@ RC_GTEST_PROP(NoCertificates, AnExitStepMovedToAnotherSuperModuleIsRejectedOrSti
   if (accepted(pair.sub, pair.super, NoCertificate{changed})) {
     RC_ASSERT_FALSE(proofs::brute_force_embedding(pair.sub, pair.super).has_value());
   }
+}
+
+/// Small pairs (not two trees) the complete search refutes, the necessary conditions off, with its proof log.
+std::vector<std::pair<ts::DesignPair, proofs::SearchCertificate>> search_noes(std::uint64_t seed, int pairs) {
+  std::mt19937_64 rng(seed);
+  EmbedParams p;
+  p.algorithm = Algorithm::exact;
+  p.necessary_conditions = false;
+  std::vector<std::pair<ts::DesignPair, proofs::SearchCertificate>> out;
+  for (int i = 0; i < pairs; ++i) {
+    ts::DesignPair pair = ts::random_design_pair(rng, proofs::kOracleMaxSub, proofs::kOracleMaxSuper);
+    const EmbedResult r = decide(pair.sub, pair.super, p);
+    if (r.answer != Answer::no || r.stage != Stage::exact) continue;
+    EXPECT_TRUE(r.certificate.has_value() || r.certificate_missing.find("matching") != std::string::npos)
+        << r.certificate_missing << "\n" << pair;
+    if (!r.certificate || proofs::kind_name(*r.certificate) != "search") continue;
+    out.emplace_back(std::move(pair), std::get<proofs::SearchCertificate>(r.certificate->argument));
+  }
+  return out;
+}
+
+TEST(SearchLogs, EveryCompleteSearchNoReplaysAndIsAnOracleNo) {
+  const auto noes = search_noes(2207, 20000);
+  std::size_t longest = 0;
+  for (const auto& [pair, log] : noes) {
+    ASSERT_TRUE(accepted(pair.sub, pair.super, NoCertificate{log})) << pair;
+    ASSERT_FALSE(proofs::brute_force_embedding(pair.sub, pair.super).has_value()) << pair;
+    ASSERT_EQ(round_trip(pair.sub, pair.super, NoCertificate{log}), NoCertificate{log}) << pair;
+    longest = std::max(longest, log.steps.size());
+  }
+  std::printf("search logs: %zu noes, longest log %zu steps\n", noes.size(), longest);
+  EXPECT_GT(noes.size(), 100u);
+}
+
+TEST(SearchLogs, EveryStepDroppedOrRepeatedAndEveryBranchValueChangedIsRejected) {
+  int logs = 0;
+  for (const auto& [pair, log] : search_noes(2208, 10000)) {
+    if (log.steps.size() > 120 || logs >= 60) continue;
+    ++logs;
+    const Design& sub = pair.sub;
+    const Design& super = pair.super;
+    for (std::size_t i = 0; i < log.steps.size(); ++i) {
+      proofs::SearchCertificate dropped = log;
+      dropped.steps.erase(dropped.steps.begin() + static_cast<std::ptrdiff_t>(i));
+      ASSERT_FALSE(accepted(sub, super, NoCertificate{dropped})) << "step " << i << " dropped\n" << pair;
+      proofs::SearchCertificate twice = log;
+      twice.steps.insert(twice.steps.begin() + static_cast<std::ptrdiff_t>(i), log.steps[i]);
+      ASSERT_FALSE(accepted(sub, super, NoCertificate{twice})) << "step " << i << " repeated\n" << pair;
+      const auto kind = log.steps[i].kind;
+      if (kind != proofs::SearchStep::Kind::to && kind != proofs::SearchStep::Kind::via) continue;
+      for (std::uint32_t w = 0; w < super.module_count(); ++w) {
+        if (w == log.steps[i].value) continue;
+        proofs::SearchCertificate moved = log;
+        moved.steps[i].value = w;
+        ASSERT_FALSE(accepted(sub, super, NoCertificate{moved})) << "step " << i << " moved to " << w << "\n" << pair;
+      }
+    }
+  }
+  EXPECT_GT(logs, 30);
+}
+
+RC_GTEST_PROP(SearchLogs, ALogWithOneStepChangedIsRejectedOrStillSound, ()) {
+  const auto seed = *rc::gen::inRange<std::uint64_t>(1, 1'000'000);
+  std::vector<std::pair<ts::DesignPair, proofs::SearchCertificate>> noes;
+  for (std::uint64_t s = seed; s < seed + 20 && noes.empty(); ++s) noes = search_noes(s, 20);
+  RC_PRE(!noes.empty());
+  const auto& [pair, log] = noes.front();
+  proofs::SearchCertificate changed = log;
+  const std::size_t i = *rc::gen::inRange<std::size_t>(0, log.steps.size());
+  const int how = *rc::gen::inRange(0, 3);
+  bool must_fail = true;
+  if (how == 0) {
+    changed.steps.erase(changed.steps.begin() + static_cast<std::ptrdiff_t>(i));
+  } else if (how == 1) {
+    changed.steps.insert(changed.steps.begin() + static_cast<std::ptrdiff_t>(i), log.steps[i]);
+  } else {
+    auto& step = changed.steps[i];
+    using K = proofs::SearchStep::Kind;
+    const bool on_super = step.kind == K::to || step.kind == K::via;
+    const bool on_link = step.kind == K::finish || step.kind == K::route;
+    const std::size_t range = on_super ? pair.super.module_count() : on_link ? pair.sub.link_count() + 1 : pair.sub.module_count();
+    RC_PRE(range >= 2 && step.kind != K::done && step.kind != K::fail_count);
+    const auto other = *rc::gen::inRange<std::uint32_t>(0, static_cast<std::uint32_t>(range - 1));
+    step.value = other >= step.value ? other + 1 : other;
+    // A place or fail step naming another sub module may happen to be another valid argument.
+    must_fail = on_super || on_link;
+  }
+  if (must_fail) {
+    RC_ASSERT_FALSE(accepted(pair.sub, pair.super, NoCertificate{changed}));
+  } else if (accepted(pair.sub, pair.super, NoCertificate{changed})) {
+    RC_ASSERT_FALSE(proofs::brute_force_embedding(pair.sub, pair.super).has_value());
+  }
+}
+
+TEST(SearchLogs, NoLogProvesANoForAPairThatEmbeds) {
+  // Each log against the same sub and the complete graph on the super's modules (the same functions): where the
+  // oracle finds an embedding there, the log must be rejected.
+  int checked = 0;
+  for (const auto& [pair, log] : search_noes(2209, 10000)) {
+    std::vector<graph::Module> modules(pair.super.modules().begin(), pair.super.modules().end());
+    for (auto& m : modules) m.cell.reset();  // abstract: links need not join face-adjacent cells
+    std::vector<graph::Link> links;
+    for (std::uint32_t a = 0; a < modules.size(); ++a)
+      for (std::uint32_t b = a + 1; b < modules.size(); ++b) links.push_back({ModuleId{a}, ModuleId{b}});
+    const Design complete = Design::with_links("complete", std::move(modules), std::move(links));
+    if (!proofs::brute_force_embedding(pair.sub, complete)) continue;
+    ++checked;
+    ASSERT_FALSE(accepted(pair.sub, complete, NoCertificate{log})) << pair;
+  }
+  EXPECT_GT(checked, 30);
 }
 
 TEST(NoCertificates, TheJsonAnswerOfANoNamesItsCertificateOrWhyNot) {

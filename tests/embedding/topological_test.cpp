@@ -6,7 +6,10 @@
 #include <rapidcheck/gtest.h>
 
 #include <cstdio>
+#include <algorithm>
+#include <optional>
 #include <random>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -20,6 +23,7 @@
 #include "mrs/graph/catalogue.hpp"
 #include "mrs/proofs/embedding_oracle.hpp"
 #include "mrs/proofs/embedding_witness.hpp"
+#include "mrs/proofs/no_certificate.hpp"
 #include "mrs/test_support/design_generators.hpp"
 #include "mrs/test_support/lattice_families.hpp"
 
@@ -162,9 +166,14 @@ TEST(FaceOrder, EveryNoIsTrueAgainstTheTopologicalMinorOracle) {
   for (int i = 0; i < 12000; ++i) {
     const ts::DesignPair pair = i % 8 == 0 ? ts::random_design_pair(rng, proofs::kOracleMaxSub, proofs::kOracleMaxSuper)
                                            : rim_pair(rng);
-    const std::string why = detail::failed_face_order(pair.sub, pair.super);
+    const detail::FaceOrderRefutation face = detail::failed_face_order(pair.sub, pair.super);
+    const std::string& why = face.why;
     if (why.empty()) continue;
     ++noes;
+    // Its certificate convinces the independent checker (proofs/face_order_replay.cpp).
+    ASSERT_TRUE(face.certificate.has_value()) << pair;
+    const proofs::CheckResult check = proofs::check_no_embedding(pair.sub, pair.super, *face.certificate);
+    ASSERT_TRUE(check.ok) << check.reason << "\n" << pair;
     beyond_exit += detail::failed_exit_condition(pair.sub, pair.super).why.empty() ? 1 : 0;
     ASSERT_FALSE(proofs::brute_force_embedding(pair.sub, pair.super).has_value()) << why << "\n" << pair;
   }
@@ -174,8 +183,37 @@ TEST(FaceOrder, EveryNoIsTrueAgainstTheTopologicalMinorOracle) {
 
 RC_GTEST_PROP(FaceOrder, ItsNoIsANo, ()) {
   const ts::DesignPair pair = *ts::gen_design_pair(proofs::kOracleMaxSub, proofs::kOracleMaxSuper);
-  const std::string why = detail::failed_face_order(pair.sub, pair.super);
+  const std::string why = detail::failed_face_order(pair.sub, pair.super).why;
   if (!why.empty()) RC_ASSERT_FALSE(proofs::brute_force_embedding(pair.sub, pair.super).has_value());
+}
+
+RC_GTEST_PROP(FaceOrder, ACertificateWithOneCornerOrTheCaseCountChangedIsRejectedOrStillSound, ()) {
+  // The first face-order no among rim pairs from the drawn seed on.
+  const auto seed = *rc::gen::inRange<std::uint64_t>(1, 1'000'000);
+  std::mt19937_64 rng(seed);
+  std::optional<std::pair<ts::DesignPair, proofs::FaceOrderCertificate>> found;
+  for (int i = 0; i < 400 && !found; ++i) {
+    ts::DesignPair pair = rim_pair(rng);
+    const detail::FaceOrderRefutation face = detail::failed_face_order(pair.sub, pair.super);
+    if (!face.why.empty()) found.emplace(std::move(pair), std::get<proofs::FaceOrderCertificate>(face.certificate->argument));
+  }
+  RC_PRE(found.has_value());
+  const auto& [pair, certificate] = *found;
+  RC_ASSERT(proofs::check_no_embedding(pair.sub, pair.super, {certificate}).ok);
+  proofs::FaceOrderCertificate changed = certificate;
+  if (*rc::gen::arbitrary<bool>()) {
+    changed.cases = *rc::gen::arbitrary<bool>() || changed.cases == 0 ? changed.cases + 1 : changed.cases - 1;
+    RC_ASSERT_FALSE(proofs::check_no_embedding(pair.sub, pair.super, {changed}).ok);
+  } else {
+    // Another module at one corner may still be a face walk that refutes: then the pair must be an oracle no.
+    const auto n2 = static_cast<std::uint32_t>(pair.super.module_count());
+    auto& corner = changed.walk[*rc::gen::inRange<std::size_t>(0, changed.walk.size())];
+    const auto other = *rc::gen::inRange<std::uint32_t>(0, n2 - 1);
+    corner = graph::ModuleId{other >= corner.value ? other + 1 : other};
+    if (proofs::check_no_embedding(pair.sub, pair.super, {changed}).ok) {
+      RC_ASSERT_FALSE(proofs::brute_force_embedding(pair.sub, pair.super).has_value());
+    }
+  }
 }
 
 TEST(FaceOrder, RefutesTheCrossKindPairsOfTheDemo) {
@@ -185,12 +223,31 @@ TEST(FaceOrder, RefutesTheCrossKindPairsOfTheDemo) {
   const Design mtran_chair = graph::make_design("mtran-chair", 40);
   const Design wall = graph::make_design("wall", 40);
   const Design stroller_tree = graph::bfs_spanning_tree(graph::make_design("stroller", 40), graph::ModuleId{0});
-  EXPECT_NE(detail::failed_face_order(mtran_chair, graph::make_design("stroller", 120)), "");
-  EXPECT_NE(detail::failed_face_order(wall, graph::make_design("stroller", 120)), "");
-  EXPECT_NE(detail::failed_face_order(stroller_tree, graph::make_design("wall", 120)), "");
-  EXPECT_NE(detail::failed_face_order(stroller_tree, graph::make_design("mtran-chair", 120)), "");
+  const std::vector<std::pair<const Design*, Design>> noes = {
+      {&mtran_chair, graph::make_design("stroller", 120)},
+      {&wall, graph::make_design("stroller", 120)},
+      {&stroller_tree, graph::make_design("wall", 120)},
+      {&stroller_tree, graph::make_design("mtran-chair", 120)}};
+  for (const auto& [sub, super] : noes) {
+    const detail::FaceOrderRefutation face = detail::failed_face_order(*sub, super);
+    ASSERT_NE(face.why, "") << sub->name() << " into " << super.name();
+    // Each certificate convinces proofs/; its case count changed, or its walk shuffled (no face walk), does not.
+    ASSERT_TRUE(face.certificate.has_value());
+    const proofs::CheckResult check = proofs::check_no_embedding(*sub, super, *face.certificate);
+    EXPECT_TRUE(check.ok) << check.reason;
+    auto changed = std::get<proofs::FaceOrderCertificate>(face.certificate->argument);
+    changed.cases += 1;
+    EXPECT_FALSE(proofs::check_no_embedding(*sub, super, {changed}).ok);
+    changed.cases -= 1;
+    std::mt19937_64 rng(7);
+    std::shuffle(changed.walk.begin(), changed.walk.end(), rng);
+    const proofs::CheckResult shuffled = proofs::check_no_embedding(*sub, super, {changed});
+    EXPECT_FALSE(shuffled.ok);
+    std::printf("face-order %s into %s: %zu corners, %zu cases; shuffled: %s\n", sub->name().c_str(),
+                super.name().c_str(), changed.walk.size(), changed.cases, shuffled.reason.c_str());
+  }
   // A pair that embeds (found by the topological search, witness checked) must pass.
-  EXPECT_EQ(detail::failed_face_order(mtran_chair, graph::make_design("wall", 120)), "");
+  EXPECT_EQ(detail::failed_face_order(mtran_chair, graph::make_design("wall", 120)).why, "");
 }
 
 TEST(FaceOrder, PassesEveryCataloguePairThatEmbeds) {
@@ -202,7 +259,7 @@ TEST(FaceOrder, PassesEveryCataloguePairThatEmbeds) {
         EmbedParams p;
         p.time_limit_seconds = 10.0;
         if (decide(sub, super, p).answer != Answer::yes) continue;
-        EXPECT_EQ(detail::failed_face_order(sub, super), "") << kind << " " << a << " into " << b;
+        EXPECT_EQ(detail::failed_face_order(sub, super).why, "") << kind << " " << a << " into " << b;
       }
     }
   }

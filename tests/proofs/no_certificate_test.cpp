@@ -103,5 +103,47 @@ TEST(NoCertificateChecker, ReplaysAnExitLogThatEndsInAContradictionOnly) {
   EXPECT_FALSE(check_no_embedding(sub, super, {ExitCertificate{{short_group, short_group}}}).ok);
 }
 
+
+SearchCertificate search_log(const std::vector<std::pair<SearchStep::Kind, std::uint32_t>>& steps) {
+  SearchCertificate c;
+  for (const auto& [kind, value] : steps) c.steps.push_back(SearchStep{kind, value});
+  return c;
+}
+
+TEST(SearchLogChecker, ReplaysATriangleIntoAPathAndRejectsEachBrokenStep) {
+  // The triangle's modules have degree 2; only the path's middle module has degree 2, so once 0 takes it, 1 has
+  // no candidate.
+  using K = SearchStep::Kind;
+  const auto triangle = ts::cycle_design(3);
+  const auto path = ts::path_design(3);
+  const auto ok = search_log({{K::place, 0}, {K::to, 1}, {K::fail_empty, 1}, {K::done, 0}});
+  EXPECT_TRUE(check_no_embedding(triangle, path, {ok}).ok) << check_no_embedding(triangle, path, {ok}).reason;
+  // The end module 0 is no candidate (degree 1), 1 tried twice, the closing done missing, a step too many.
+  EXPECT_FALSE(check_no_embedding(triangle, path, {search_log({{K::place, 0}, {K::to, 0}, {K::fail_empty, 1}, {K::done, 0}})}).ok);
+  EXPECT_FALSE(check_no_embedding(triangle, path,
+                                  {search_log({{K::place, 0}, {K::to, 1}, {K::fail_empty, 1}, {K::to, 1}, {K::fail_empty, 1}, {K::done, 0}})}).ok);
+  EXPECT_FALSE(check_no_embedding(triangle, path, {search_log({{K::place, 0}, {K::to, 1}, {K::fail_empty, 1}})}).ok);
+  EXPECT_FALSE(check_no_embedding(triangle, path, {search_log({{K::place, 0}, {K::to, 1}, {K::fail_empty, 1}, {K::done, 0}, {K::done, 0}})}).ok);
+  // A candidate never tried: with no branch at all the placement of 0 is not exhausted.
+  EXPECT_FALSE(check_no_embedding(triangle, path, {search_log({{K::place, 0}, {K::done, 0}})}).ok);
+  // Fail rules that do not hold: 3 unplaced against 3 free modules; 0 is not placed.
+  EXPECT_FALSE(check_no_embedding(triangle, path, {search_log({{K::fail_count, 0}})}).ok);
+  EXPECT_FALSE(check_no_embedding(triangle, path, {search_log({{K::fail_exits, 0}})}).ok);
+  // An empty log, and a module index outside the sub-design.
+  EXPECT_FALSE(check_no_embedding(triangle, path, {SearchCertificate{}}).ok);
+  EXPECT_FALSE(check_no_embedding(triangle, path, {search_log({{K::place, 7}, {K::done, 0}})}).ok);
+}
+
+TEST(SearchLogChecker, RejectsALogThatHidesAnEmbedding) {
+  // A link into a path of three: placing both ends next to each other and finishing the link is an embedding.
+  using K = SearchStep::Kind;
+  const auto link = ts::path_design(2);
+  const auto path = ts::path_design(3);
+  const CheckResult r = check_no_embedding(
+      link, path, {search_log({{K::place, 0}, {K::to, 0}, {K::place, 1}, {K::to, 1}, {K::finish, 0}, {K::fail_count, 0}})});
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.reason.find("embedding"), std::string::npos) << r.reason;
+}
+
 }  // namespace
 }  // namespace mrs::proofs

@@ -12,7 +12,11 @@
 /// - `{"kind": "tree-table", "root": label, "refuted": label, "entries": [...]}`, each entry R(u, w | x) refuted by
 ///   a Hall set: `[u, w, x or null, [children in the Hall set], [branches they reach]]`;
 /// - `{"kind": "exit", "steps": [...]}`, each step `{"forced": [sub labels]}`, `{"exit": [u, v], "hall": [sub
-///   labels]}`, `{"empty": u}` or `{"short": [sub labels]}`.
+///   labels]}`, `{"empty": u}` or `{"short": [sub labels]}`;
+/// - `{"kind": "search", "steps": [...]}`, each step `["place", u]`, `["to", v]`, `["finish", link index]`,
+///   `["route", link index]`, `["via", w]`, `["done"]`, `["fail-empty", u]`, `["fail-exits", u]` or
+///   `["fail-count"]` (a link index counts the sub-design's links in file order, from 0);
+/// - `{"kind": "face-order", "walk": [super labels], "cases": n}`.
 
 #include <optional>
 #include <string>

@@ -12,6 +12,7 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <variant>
@@ -111,20 +112,72 @@ struct ExitCertificate {
   friend bool operator==(const ExitCertificate&, const ExitCertificate&) = default;
 };
 
+/// One line of the complete search's proof log (SPEC §2, `search`). The log is the search tree in preorder; the
+/// checker replays it on its own state (images h, the modules inside finished paths, the path being routed) and
+/// derives every rule itself:
+/// - `place u`: branch on the image of the unplaced sub module u; then one `to v` per candidate, each followed by
+///   the subtree of that choice, then `done`. The `to` values must be exactly u's candidates: the free super
+///   modules v compatible with u (functions ⊇, degree ≥) with at least deg(u) usable neighbours (free, or images
+///   of u's neighbours) whose free component touches the image of every placed neighbour of u; when u is a leaf
+///   whose neighbour x is placed, only those of them a breadth-first search from h(x) through free incompatible
+///   modules reaches (a leaf moved to the first compatible module of its path keeps an embedding).
+/// - after `to v`, the links from u to placed neighbours are routed one after another in increasing link index,
+///   each as a path from h(u) extended one module at a time: `finish e` when the path's tip is a neighbour of the
+///   target image (finishing there uses a subset of any longer completion's modules), else `route e`, then one
+///   `via w` per extension, each followed by its subtree, then `done`; the `via` values must be exactly the free
+///   neighbours w of the tip adjacent to no other module of the path (chordless) that reach the target through
+///   free modules.
+/// - `fail empty u`: the unplaced u has no candidate; `fail exits u`: the image of the placed u has fewer free
+///   neighbours than u has unplaced neighbours; `fail count`: fewer free super modules than unplaced sub modules.
+/// A subtree in which every sub module is placed and every link routed would be an embedding: rejected.
+struct SearchStep {
+  enum class Kind { place, to, finish, route, via, done, fail_empty, fail_exits, fail_count };
+  Kind kind = Kind::done;
+  std::uint32_t value = 0;  ///< place, fail_*: a sub module; to, via: a super module; finish, route: a link index
+  friend bool operator==(const SearchStep&, const SearchStep&) = default;
+};
+
+/// The complete search's refutation: its whole search tree as a proof log.
+struct SearchCertificate {
+  std::vector<SearchStep> steps;
+  friend bool operator==(const SearchCertificate&, const SearchCertificate&) = default;
+};
+
+/// The face-order condition's refutation (SPEC §2, `face-order`). `walk` is a cyclic sequence of super modules
+/// (a module may occur more than once) that is a face walk of a planar drawing of S2; the checker verifies it by
+/// testing S2 plus a wheel (one new vertex per corner, joined in a cycle in the walk's order, each to its
+/// corner's module, and a hub joined to all of them) for planarity: then the region inside the wheel's rim is a
+/// disc that S2's drawing avoids and touches at the corners in that order. Then it cuts the walk into arcs
+/// (maximal runs of corners where the same function classes of S1 may go; corners where none may go are left
+/// out), and enumerates every assignment of S1's function modules to an arc holding a corner of a compatible
+/// module, or to "off" (a compatible module without a corner), within each class's capacity (distinct compatible
+/// modules with a corner in the arc, or off the walk); each assignment using three arcs or more must make S1 plus
+/// the gadget (a vertex per used arc, joined in a cycle in the arcs' order, an apex joined to them, each assigned
+/// module joined to its arc's vertex) non-planar, since an embedding would draw it inside the disc. `cases` is the
+/// number of complete assignments, which the checker must count the same.
+struct FaceOrderCertificate {
+  std::vector<graph::ModuleId> walk;
+  std::size_t cases = 0;
+  friend bool operator==(const FaceOrderCertificate&, const FaceOrderCertificate&) = default;
+};
+
 /// A certificate of no: one of the kinds above.
 struct NoCertificate {
-  std::variant<CountingCertificate, HallCertificate, TreeTableCertificate, ExitCertificate> argument;
+  std::variant<CountingCertificate, HallCertificate, TreeTableCertificate, ExitCertificate, SearchCertificate,
+               FaceOrderCertificate>
+      argument;
   friend bool operator==(const NoCertificate&, const NoCertificate&) = default;
 };
 
-/// The kind's name in JSON: "counting", "hall", "tree-table" or "exit".
+/// The kind's name in JSON: "counting", "hall", "tree-table", "exit", "search" or "face-order".
 [[nodiscard]] std::string kind_name(const NoCertificate& certificate);
 /// The name of a counted class in kCountedClasses.
 [[nodiscard]] std::string to_string(CountedClass counted);
 
 /// Verifies that `certificate` proves that `sub` does not embed in `super` (thesis Def. 3), from the two designs
 /// alone; ok, or the first failed step in words. Time: counting O(|M| + |L|); hall O(|M1| + |M2|) per class pair;
-/// tree-table O(|M1|·|M2|·d + entries · d²); exit O(steps · (|M2| + |L2| + |M1|·d·|M2|)).
+/// tree-table O(|M1|·|M2|·d + entries · d²); exit O(steps · (|M2| + |L2| + |M1|·d·|M2|)); search
+/// O(steps · (|M1| + |M2| + |L2|) · d); face-order O(cases · (|M1| + |L1|)) plus one planarity test of S2.
 [[nodiscard]] CheckResult check_no_embedding(const graph::Design& sub, const graph::Design& super,
                                              const NoCertificate& certificate);
 
