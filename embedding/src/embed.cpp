@@ -359,8 +359,14 @@ StageOutcome run_monomorphism(const graph::Design& sub, const graph::Design& sup
     // h is then a bijection: every super module is an image, no path has an interior, so every link maps to
     // one link and an embedding is exactly a monomorphism. Its absence is a complete no.
     out.note += "; with as many sub as super modules every path has length 1, so this is a no";
-    // The monomorphism search keeps no proof log; the complete search, which logs its tree, certifies the no when
-    // it refutes the pair within the same limits (with every super module an image it routes links only).
+    // The monomorphism search keeps no proof log. The exit condition's log certifies the no when it refutes the
+    // pair too (cheap at the sizes it takes: snake 100 into wheel 100); else the complete search, which logs its
+    // tree, when it refutes the pair within the same limits (every super module is an image: it routes links only).
+    if (detail::ExitRefutation exit = detail::failed_exit_condition(sub, super); exit.certificate) {
+      out.note += "; " + exit.why;
+      out.certificate = std::move(exit.certificate);
+      return out;
+    }
     StageOutcome logged = detail::exact_search(sub, super, limits);
     detail::add_work(out.stats, logged.stats);
     if (logged.answer == Answer::no && logged.certificate) {
@@ -453,15 +459,6 @@ StageOutcome run_pipeline(const graph::Design& sub, const graph::Design& super, 
     // A third of the remaining time at most, so that the later stages keep their share.
     StageOutcome mono =
         run_monomorphism(sub, super, limits_of(p, share_of(deadline, 1.0 / 3.0), p.monomorphism_node_limit));
-    if (mono.answer == Answer::no && !mono.certificate) {
-      // The monomorphism search keeps no proof log: when the exit condition also refutes the pair (cheap at the
-      // sizes it takes), its replayable log is the certificate of this no.
-      if (detail::ExitRefutation exit = detail::failed_exit_condition(sub, super); !exit.why.empty()) {
-        detail::add_work(work, mono.stats);
-        notes += "monomorphism: " + mono.note + "; ";
-        return finish(necessary_no(Refutation{std::move(exit.why), std::move(exit.certificate)}));
-      }
-    }
     if (mono.answer != Answer::undecided) return finish(std::move(mono));
     remember(mono, "monomorphism");
   }

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
+#include <chrono>
 #include <cstdio>
 #include <map>
 #include <optional>
@@ -298,7 +299,9 @@ RC_GTEST_PROP(NoCertificates, AnExitStepMovedToAnotherSuperModuleIsRejectedOrSti
 }
 
 /// Small pairs (not two trees) the complete search refutes, the necessary conditions off, with its proof log.
-std::vector<std::pair<ts::DesignPair, proofs::SearchCertificate>> search_noes(std::uint64_t seed, int pairs) {
+/// `answer_s`, when given, sums decide()'s seconds on the returned pairs (the search and its gate check).
+std::vector<std::pair<ts::DesignPair, proofs::SearchCertificate>> search_noes(std::uint64_t seed, int pairs,
+                                                                                double* answer_s = nullptr) {
   std::mt19937_64 rng(seed);
   EmbedParams p;
   p.algorithm = Algorithm::exact;
@@ -311,22 +314,62 @@ std::vector<std::pair<ts::DesignPair, proofs::SearchCertificate>> search_noes(st
     EXPECT_TRUE(r.certificate.has_value() || r.certificate_missing.find("matching") != std::string::npos)
         << r.certificate_missing << "\n" << pair;
     if (!r.certificate || proofs::kind_name(*r.certificate) != "search") continue;
+    if (answer_s != nullptr) *answer_s += r.stats.seconds;
     out.emplace_back(std::move(pair), std::get<proofs::SearchCertificate>(r.certificate->argument));
   }
   return out;
 }
 
 TEST(SearchLogs, EveryCompleteSearchNoReplaysAndIsAnOracleNo) {
-  const auto noes = search_noes(2207, 20000);
+  double answer_s = 0.0;
+  const auto noes = search_noes(2207, 20000, &answer_s);
   std::size_t longest = 0;
+  double check_s = 0.0;
   for (const auto& [pair, log] : noes) {
-    ASSERT_TRUE(accepted(pair.sub, pair.super, NoCertificate{log})) << pair;
+    const auto start = std::chrono::steady_clock::now();
+    const bool ok = accepted(pair.sub, pair.super, NoCertificate{log});
+    check_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    ASSERT_TRUE(ok) << pair;
     ASSERT_FALSE(proofs::brute_force_embedding(pair.sub, pair.super).has_value()) << pair;
     ASSERT_EQ(round_trip(pair.sub, pair.super, NoCertificate{log}), NoCertificate{log}) << pair;
     longest = std::max(longest, log.steps.size());
   }
-  std::printf("search logs: %zu noes, longest log %zu steps\n", noes.size(), longest);
+  std::printf("search logs: %zu noes, longest log %zu steps, checked in %.4f s in all (answers %.4f s)\n", noes.size(), longest, check_s,
+              answer_s);
   EXPECT_GT(noes.size(), 100u);
+}
+
+TEST(SearchLogs, LongerLogsOnLargerPairsAreAcceptedAndTheirCheckingCostIsMeasured) {
+  // Pairs beyond the oracle's sizes: the log must still replay; the checker's time against the search's is printed
+  // (the answer's seconds include its gate check, which is measured again here and taken off).
+  std::mt19937_64 rng(2210);
+  EmbedParams p;
+  p.algorithm = Algorithm::exact;
+  p.necessary_conditions = false;
+  p.time_limit_seconds = 2.0;
+  int logs = 0;
+  std::size_t steps = 0;
+  std::size_t longest = 0;
+  double search_s = 0.0;
+  double check_s = 0.0;
+  for (int i = 0; i < 2000; ++i) {
+    const ts::DesignPair pair = ts::random_design_pair(rng, 12, 16);
+    const EmbedResult r = decide(pair.sub, pair.super, p);
+    if (r.answer != Answer::no || !r.certificate || proofs::kind_name(*r.certificate) != "search") continue;
+    const auto start = std::chrono::steady_clock::now();
+    const bool ok = accepted(pair.sub, pair.super, *r.certificate);
+    const double c = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    ASSERT_TRUE(ok) << pair;
+    ++logs;
+    const std::size_t n = std::get<proofs::SearchCertificate>(r.certificate->argument).steps.size();
+    steps += n;
+    longest = std::max(longest, n);
+    check_s += c;
+    search_s += std::max(0.0, r.stats.seconds - c);
+  }
+  std::printf("larger search logs: %d noes, %zu steps in all, longest %zu; search %.4f s, checker %.4f s\n", logs, steps,
+              longest, search_s, check_s);
+  EXPECT_GT(logs, 20);
 }
 
 TEST(SearchLogs, EveryStepDroppedOrRepeatedAndEveryBranchValueChangedIsRejected) {
