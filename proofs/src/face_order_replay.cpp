@@ -35,6 +35,10 @@ namespace mrs::proofs::detail {
 namespace {
 
 constexpr int kOff = -1;
+// The checker's own bounds on the enumeration (the stage tries at most 4096 cases in all): a certificate that
+// needs more is rejected rather than checked for hours.
+constexpr std::size_t kMaxCases = 1'000'000;
+constexpr std::size_t kMaxNodes = 50'000'000;
 using Edges = std::vector<std::pair<std::uint32_t, std::uint32_t>>;
 
 struct Member {
@@ -53,6 +57,11 @@ public:
 
   /// Every complete assignment non-planar; counts them in `count`.
   bool all_non_planar(std::size_t i, std::size_t& count, std::string& why) {
+    if (++nodes_ > kMaxNodes || count >= kMaxCases) {
+      why = "face-order: more than " + std::to_string(kMaxCases) + " cases or " + std::to_string(kMaxNodes) +
+            " partial cases, beyond what the checker enumerates";
+      return false;
+    }
     if (i == members_.size()) {
       ++count;
       return non_planar(why);
@@ -110,6 +119,7 @@ private:
   std::vector<int> choice_;
   std::vector<std::map<int, int>> used_;
   Edges base_;
+  std::size_t nodes_ = 0;
 };
 
 }  // namespace
