@@ -47,6 +47,13 @@ inline std::optional<std::vector<std::size_t>> rectangular_hungarian_until(std::
       }
     }
   }
+  // Each augmenting search is Dijkstra's over the columns with lazy potentials: `total` is the sum of the search's
+  // deltas so far; an unscanned column keeps minv + total (so one pass per step reads and updates it, instead of a
+  // second pass subtracting each delta), and a scanned column remembers `total` when it was scanned, its column's
+  // and row's potentials settled once at the end. The same comparisons as the eager form, so the same matching
+  // and potentials (a third of the 4000-module assignment's time was the second pass).
+  std::vector<std::int64_t> since(m + 1, 0);
+  std::vector<std::size_t> scanned;
   for (std::size_t i = 1; i <= k; ++i) {
     if (matched[i]) continue;
     if (stop()) return std::nullopt;
@@ -54,35 +61,38 @@ inline std::optional<std::vector<std::size_t>> rectangular_hungarian_until(std::
     std::size_t j0 = 0;
     std::fill(minv.begin(), minv.end(), kInf);
     std::fill(used.begin(), used.end(), 0);
+    scanned.clear();
+    std::int64_t total = 0;
     std::size_t steps = 0;
     do {
       if (++steps % 64 == 0 && stop()) return std::nullopt;
       used[j0] = 1;
+      since[j0] = total;
+      scanned.push_back(j0);
       const std::size_t i0 = p[j0];
-      std::int64_t delta = kInf;
+      const std::int64_t u0 = u[i0];  // row i0's potential is current: its column was scanned just now
+      std::int64_t best = kInf;
       std::size_t j1 = 0;
       for (std::size_t j = 1; j <= m; ++j) {
         if (used[j]) continue;
-        const std::int64_t cur = cost(i0 - 1, j - 1) - u[i0] - v[j];
-        if (cur < minv[j]) {
-          minv[j] = cur;
+        const std::int64_t cur = cost(i0 - 1, j - 1) - u0 - v[j];
+        if (cur < minv[j] - total) {
+          minv[j] = cur + total;
           way[j] = j0;
         }
-        if (minv[j] < delta) {
-          delta = minv[j];
+        if (minv[j] < best) {
+          best = minv[j];
           j1 = j;
         }
       }
-      for (std::size_t j = 0; j <= m; ++j) {
-        if (used[j]) {
-          u[p[j]] += delta;
-          v[j] -= delta;
-        } else {
-          minv[j] -= delta;
-        }
-      }
+      total = best;  // total += delta, with delta = best - total
       j0 = j1;
     } while (p[j0] != 0);
+    for (const std::size_t j : scanned) {
+      const std::int64_t d = total - since[j];
+      u[p[j]] += d;
+      v[j] -= d;
+    }
     do {
       const std::size_t j1 = way[j0];
       p[j0] = p[j1];
