@@ -20,6 +20,7 @@
 #include <streambuf>
 #include <utility>
 
+#include "mrs/core/assert.hpp"
 #include "mrs/core/error.hpp"
 #include "mrs/core/temporary_files.hpp"
 
@@ -115,15 +116,6 @@ int open_special_for_writing(const std::string& path, int flags) {
   }
 }
 
-// A device, FIFO or socket is written in place: replacing it by a regular file would destroy it (/dev/null as root).
-void write_in_place(const std::string& path, std::string_view contents) {
-  const int fd = open_special_for_writing(path, 0);
-  const int error = write_all(fd, contents);
-  const int closed = ::close(fd);
-  if (error != 0) throw InputError(path, "", "cannot write the output: " + errno_text(error));
-  if (closed != 0) throw InputError(path, "", "cannot write the output: " + errno_text(errno));
-}
-
 void refuse_if_input(const std::string& path, const struct stat& info) {
   auto& inputs = input_files();
   const std::lock_guard lock(inputs.mutex);
@@ -165,19 +157,15 @@ int open_output(const std::string& path, int flags, unsigned mode) {
   return fd;
 }
 
-void write_file_atomically(const std::string& path, std::string_view contents) {
-  if (path == "-") {
-    std::cout.write(contents.data(), static_cast<std::streamsize>(contents.size()));
-    flush_standard_output();
-    return;
-  }
+AtomicOutput::AtomicOutput(const std::string& path) : path_(path) {
+  if (path == "-") return;
   if (path.empty()) throw InputError("<output>", "", "expected an output file name, found an empty one");
   struct stat info {};
   fs::path target(path);
   if (::stat(path.c_str(), &info) == 0) {
     if (S_ISDIR(info.st_mode)) throw InputError(path, "", "expected a file to write, found a directory");
-    if (!S_ISREG(info.st_mode)) {
-      write_in_place(path, contents);
+    if (!S_ISREG(info.st_mode)) {  // a device, FIFO or socket: written in place, never replaced
+      fd_ = open_special_for_writing(path, 0);
       return;
     }
     refuse_if_input(path, info);
@@ -191,24 +179,61 @@ void write_file_atomically(const std::string& path, std::string_view contents) {
   }
   std::random_device entropy;
   const fs::path temporary = target.parent_path() / ("." + target.filename().string() + ".tmp-" + std::to_string(entropy()));
-  const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-  if (fd < 0) throw InputError(path, "", "cannot create the output file: " + errno_text(errno));
-  register_temporary(temporary.string());
-  int error = write_all(fd, contents);
-  if (error == 0 && ::fsync(fd) != 0 && errno != EINVAL) error = errno;
+  fd_ = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+  if (fd_ < 0) throw InputError(path, "", "cannot create the output file: " + errno_text(errno));
+  target_ = target.string();
+  temporary_ = temporary.string();
+  register_temporary(temporary_);
+}
+
+AtomicOutput::~AtomicOutput() {
+  if (fd_ >= 0) ::close(fd_);
+  if (!temporary_.empty() && !committed_) {
+    ::unlink(temporary_.c_str());
+    unregister_temporary(temporary_);
+  }
+}
+
+void AtomicOutput::write(std::string_view piece) {
+  MRS_ASSERT(!committed_, "AtomicOutput::write after commit");
+  if (fd_ < 0) {
+    std::cout.write(piece.data(), static_cast<std::streamsize>(piece.size()));
+    return;
+  }
+  if (const int error = write_all(fd_, piece); error != 0) {
+    throw InputError(path_, "", (temporary_.empty() ? "cannot write the output: " : "cannot write the output file: ") +
+                                    errno_text(error));
+  }
+}
+
+void AtomicOutput::commit() {
+  MRS_ASSERT(!committed_, "AtomicOutput::commit twice");
+  if (fd_ < 0) {
+    committed_ = true;
+    flush_standard_output();
+    return;
+  }
+  const int fd = std::exchange(fd_, -1);
+  if (temporary_.empty()) {  // written in place
+    committed_ = true;
+    if (::close(fd) != 0) throw InputError(path_, "", "cannot write the output: " + errno_text(errno));
+    return;
+  }
+  int error = 0;
+  if (::fsync(fd) != 0 && errno != EINVAL) error = errno;
   if (::close(fd) != 0 && error == 0) error = errno;
-  if (error != 0) {
-    ::unlink(temporary.c_str());
-    unregister_temporary(temporary.string());
-    throw InputError(path, "", "cannot write the output file: " + errno_text(error));
+  if (error != 0) throw InputError(path_, "", "cannot write the output file: " + errno_text(error));
+  if (::rename(temporary_.c_str(), target_.c_str()) != 0) {
+    throw InputError(path_, "", "cannot move the output file into place: " + errno_text(errno));
   }
-  if (::rename(temporary.c_str(), target.c_str()) != 0) {
-    error = errno;
-    ::unlink(temporary.c_str());
-    unregister_temporary(temporary.string());
-    throw InputError(path, "", "cannot move the output file into place: " + errno_text(error));
-  }
-  unregister_temporary(temporary.string());
+  committed_ = true;
+  unregister_temporary(temporary_);
+}
+
+void write_file_atomically(const std::string& path, std::string_view contents) {
+  AtomicOutput out(path);
+  out.write(contents);
+  out.commit();
 }
 
 void refuse_output_onto_input(const std::string& output, std::initializer_list<std::string> inputs) {

@@ -8,6 +8,7 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <set>
 #include <string>
 #include <unordered_map>
@@ -91,8 +92,21 @@ public:
     std::set<std::string> keys;
     for (const Design* design : designs)
       for (const auto& module : design->modules()) keys.insert(function_key(module));
+    std::map<std::string, std::size_t> counts;
     if (!designs.empty())
-      for (const auto& module : designs.front()->modules()) ++counts_[function_key(module)];
+      for (const auto& module : designs.front()->modules()) ++counts[function_key(module)];
+    assign(keys, std::move(counts), with_highlight);
+  }
+  Colours(const std::set<std::string>& keys, std::map<std::string, std::size_t> counts, bool with_highlight) {
+    assign(keys, std::move(counts), with_highlight);
+  }
+  [[nodiscard]] std::size_t index(const std::string& key) const { return index_.at(key); }
+  [[nodiscard]] const std::map<std::string, std::string>& colours() const { return colour_; }
+  [[nodiscard]] const std::map<std::string, std::size_t>& counts() const { return counts_; }
+
+private:
+  void assign(const std::set<std::string>& keys, std::map<std::string, std::size_t> counts, bool with_highlight) {
+    counts_ = std::move(counts);
     std::size_t next = 0;
     for (const auto& key : keys) colour_[key] = key == "plain" ? std::string(kPlainColour) : palette_colour(next++);
     if (with_highlight) colour_[kHighlightKey] = kHighlightColour;
@@ -102,11 +116,7 @@ public:
       index_[key] = index++;
     }
   }
-  [[nodiscard]] std::size_t index(const std::string& key) const { return index_.at(key); }
-  [[nodiscard]] const std::map<std::string, std::string>& colours() const { return colour_; }
-  [[nodiscard]] const std::map<std::string, std::size_t>& counts() const { return counts_; }
 
-private:
   std::map<std::string, std::size_t> counts_;
   std::map<std::string, std::string> colour_;
   std::map<std::string, std::size_t> index_;
@@ -383,51 +393,63 @@ std::vector<std::size_t> sampled_frames(std::size_t count, std::size_t max_frame
   return shown;
 }
 
-std::string render_frames_svg(const std::vector<Design>& frames, const FramesOptions& options) {
-  MRS_ASSERT(!frames.empty(), "render_frames_svg needs at least one frame");
-  for (const auto& frame : frames) MRS_ASSERT(frame.has_cells(), "every frame must be a lattice configuration");
-  // Which frames to show: all, or an even sample keeping the first and the last.
-  const std::vector<std::size_t> shown = sampled_frames(frames.size(), options.max_frames);
-  // Moved modules: those whose cell differs from the previous shown frame (matched by label); ghosts: the cells
-  // they left that are empty now.
-  std::vector<std::unordered_set<ModuleId>> moved(shown.size());
-  std::vector<std::vector<Cell>> ghosts(shown.size());
-  for (std::size_t k = 1; k < shown.size(); ++k) {
-    const Design& now = frames[shown[k]];
-    const Design& before = frames[shown[k - 1]];
-    for (const ModuleId id : now.ids()) {
-      const auto& module = now.module(id);
-      const auto old = before.find(module.label);
-      if (old && before.module(*old).cell == module.cell) continue;
-      moved[k].insert(id);
-      if (old) {
-        const Cell left_cell = *before.module(*old).cell;
-        if (!now.module_at(left_cell)) ghosts[k].push_back(left_cell);
-      }
+// The modules of `now` whose cell differs from `before` (matched by label), and the cells they left that are
+// empty now (ghosts).
+void moved_since(const Design& before, const Design& now, std::unordered_set<ModuleId>& moved, std::vector<Cell>& ghosts) {
+  moved.clear();
+  ghosts.clear();
+  for (const ModuleId id : now.ids()) {
+    const auto& module = now.module(id);
+    const auto old = before.find(module.label);
+    if (old && before.module(*old).cell == module.cell) continue;
+    moved.insert(id);
+    if (old) {
+      const Cell left_cell = *before.module(*old).cell;
+      if (!now.module_at(left_cell)) ghosts.push_back(left_cell);
     }
   }
-  std::vector<const Design*> all;
-  for (const std::size_t i : shown) all.push_back(&frames[i]);
+}
+
+void write_frames_svg(const FrameSource& source, const FramesOptions& options,
+                      const std::function<void(std::string_view)>& sink) {
+  // First pass: the common view, the colour keys, whether anything moved; two frames held.
+  std::size_t count = 0;
+  std::string first_name;
+  std::set<std::string> keys;
+  std::map<std::string, std::size_t> counts;
   bool any_moved = false;
-  for (const auto& m : moved) any_moved = any_moved || !m.empty();
-  const Colours colours(all, any_moved);
-  Box view;  // one view for every frame
-  for (const Design* d : all) view.include(cubes_box(*d));
-  for (const auto& g : ghosts)
-    for (const Cell c : g) view.include(cube_box(c));
+  Box view;  // one view for every frame (a ghost is a cell of the frame before, so inside it too)
+  std::optional<Design> previous;
+  std::unordered_set<ModuleId> moved;
+  std::vector<Cell> ghosts;
+  source([&](const Design& frame) {
+    MRS_ASSERT(frame.has_cells(), "every frame must be a lattice configuration");
+    for (const auto& module : frame.modules()) keys.insert(function_key(module));
+    if (count == 0) {
+      first_name = frame.name();
+      for (const auto& module : frame.modules()) ++counts[function_key(module)];
+    } else if (!any_moved) {
+      moved_since(*previous, frame, moved, ghosts);
+      any_moved = !moved.empty();
+    }
+    view.include(cubes_box(frame));
+    if (!any_moved) previous = frame;
+    ++count;
+  });
+  MRS_ASSERT(count > 0, "write_frames_svg needs at least one frame");
+  const Colours colours(keys, std::move(counts), any_moved);
 
   const std::size_t columns =
-      options.animate ? 1 : std::min(shown.size(), options.columns == 0 ? std::size_t{6} : options.columns);
-  const std::size_t rows = options.animate ? 1 : (shown.size() + columns - 1) / columns;
+      options.animate ? 1 : std::min(count, options.columns == 0 ? std::size_t{6} : options.columns);
+  const std::size_t rows = options.animate ? 1 : (count + columns - 1) / columns;
   const double longest = std::max(view.width() * static_cast<double>(columns), view.height() * static_cast<double>(rows));
   const double scale = std::min(kMaxEdgePixels / kEdge, options.frame.max_pixels / std::max(longest, 1.0));
   const double font = kTextPixels / scale;
   const double gap = font * 1.5;
   const double cell_w = view.width() + gap, cell_h = view.height() + font * 2.0;
   const double title_h = font * 2.4;
-  const std::string title = options.frame.title.empty()
-                                ? fmt::format("{} — {} frames", frames.front().name(), frames.size())
-                                : options.frame.title;
+  const std::string title =
+      options.frame.title.empty() ? fmt::format("{} — {} frames", first_name, count) : options.frame.title;
   const double legend_w = options.frame.legend ? legend_width(colours, font, any_moved) + 2 * font : 0.0;
   const double width =
       std::max(cell_w * static_cast<double>(columns) + legend_w + font, text_width(title, font * 1.2) + 2 * font);
@@ -440,33 +462,65 @@ std::string render_frames_svg(const std::vector<Design>& frames, const FramesOpt
                      num(height, 1));
   out += fmt::format("<text x=\"{}\" y=\"{}\" font-size=\"{}\" font-weight=\"bold\">{}</text>\n", num(font, 1),
                      num(font * 1.6, 1), num(font * 1.2, 1), escape(title));
-  const double total = options.seconds_per_frame * static_cast<double>(shown.size());
-  for (std::size_t k = 0; k < shown.size(); ++k) {
+  sink(out);
+  // Second pass: each frame drawn and handed on at once.
+  const double total = options.seconds_per_frame * static_cast<double>(count);
+  std::size_t k = 0;
+  previous.reset();
+  source([&](const Design& frame) {
+    MRS_ASSERT(k < count, "the frame source visited more frames the second time");
+    if (previous) {
+      moved_since(*previous, frame, moved, ghosts);
+    } else {
+      moved.clear();
+      ghosts.clear();
+    }
     const double ox = font + cell_w * static_cast<double>(options.animate ? 0 : k % columns);
     const double oy = title_h + cell_h * static_cast<double>(options.animate ? 0 : k / columns);
-    const bool last = k + 1 == shown.size();
-    out += fmt::format("<g transform=\"translate({} {})\"{}>\n", num(ox - view.left, 1), num(oy + font * 1.6 - view.top, 1),
-                       options.animate && !last ? " visibility=\"hidden\"" : "");
+    const bool last = k + 1 == count;
+    out = fmt::format("<g transform=\"translate({} {})\"{}>\n", num(ox - view.left, 1), num(oy + font * 1.6 - view.top, 1),
+                      options.animate && !last ? " visibility=\"hidden\"" : "");
     if (options.animate) {
       // Shown during its own slice of the loop; the last frame stays visible in viewers without SMIL.
-      const double from = static_cast<double>(k) / static_cast<double>(shown.size());
-      const double to = static_cast<double>(k + 1) / static_cast<double>(shown.size());
+      const double from = static_cast<double>(k) / static_cast<double>(count);
+      const double to = static_cast<double>(k + 1) / static_cast<double>(count);
       out += fmt::format(
           "<animate attributeName=\"visibility\" calcMode=\"discrete\" values=\"hidden;visible;hidden\" "
           "keyTimes=\"0;{};{}\" dur=\"{}s\" repeatCount=\"indefinite\"/>\n",
           num(from, 4), num(to, 4), num(total, 2));
     }
     out += fmt::format("<text x=\"{}\" y=\"{}\" font-size=\"{}\">step {}</text>\n", num(view.left, 1),
-                       num(view.top - font * 0.5, 1), num(font, 1),
-                       shown[k] < options.steps.size() ? options.steps[shown[k]] : shown[k]);
-    out += cube_faces(*all[k], colours, moved[k], ghosts[k]);
+                       num(view.top - font * 0.5, 1), num(font, 1), k < options.steps.size() ? options.steps[k] : k);
+    out += cube_faces(frame, colours, moved, ghosts);
     out += "</g>\n";
-  }
+    sink(out);
+    previous = frame;
+    ++k;
+  });
+  MRS_ASSERT(k == count, "the frame source visited fewer frames the second time");
+  out.clear();
   if (options.frame.legend) {
     legend(out, colours, font + cell_w * static_cast<double>(columns) + font, title_h, font, any_moved,
            "moved since the previous frame");
   }
   out += "</svg>\n";
+  sink(out);
+}
+
+std::string render_frames_svg(const std::vector<Design>& frames, const FramesOptions& options) {
+  MRS_ASSERT(!frames.empty(), "render_frames_svg needs at least one frame");
+  // Which frames to show: all, or an even sample keeping the first and the last.
+  const std::vector<std::size_t> shown = sampled_frames(frames.size(), options.max_frames);
+  FramesOptions sample = options;
+  sample.steps.clear();
+  for (const std::size_t i : shown) sample.steps.push_back(i < options.steps.size() ? options.steps[i] : i);
+  if (sample.frame.title.empty()) sample.frame.title = fmt::format("{} — {} frames", frames.front().name(), frames.size());
+  std::string out;
+  write_frames_svg(
+      [&](const FrameVisitor& visit) {
+        for (const std::size_t i : shown) visit(frames[i]);
+      },
+      sample, [&](std::string_view piece) { out += piece; });
   return out;
 }
 

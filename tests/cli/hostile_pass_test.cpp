@@ -97,6 +97,35 @@ TEST(HostileRender, ALongPlanIsDrawnInBoundedMemory) {
   EXPECT_TRUE(has(slurp(dir.file("o.svg")), ">step 2999<"));
 }
 
+// Second pass: the 500 shown frames of 2001 modules were all held, with the whole SVG (339 MB peak; out of memory
+// within 256 MiB); now they are streamed, two frames at a time, the SVG written as it is drawn (16 MB peak).
+TEST(HostileRender, FrameMemoryDoesNotGrowWithMaxFrames) {
+  TempDir dir;
+  constexpr int kRail = 2000;
+  std::string design = R"({"format": "mrs-design-1", "name": "rail", "modules": [)";
+  for (int i = 0; i < kRail; ++i) design += "{\"id\": " + std::to_string(i) + ", \"cell\": [" + std::to_string(i) + ", 0, 0]},";
+  design += "{\"id\": " + std::to_string(kRail) + ", \"cell\": [0, 1, 0]}]}";
+  std::string plan = R"({"moves": [)";
+  for (int k = 0; k + 1 < kRail; ++k)
+    plan += std::string(k ? "," : "") + "{\"module\": " + std::to_string(kRail) + ", \"from\": [" + std::to_string(k) +
+            ", 1, 0], \"to\": [" + std::to_string(k + 1) + ", 1, 0], \"kind\": \"slide\"}";
+  plan += "], \"actions\": [";
+  for (int i = 0; i < kRail; ++i) plan += "[" + std::to_string(i) + ", 0],";
+  plan += "[" + std::to_string(kRail) + ", " + std::to_string(kRail - 1) + "]], \"placement\": {\"rotation\": [[1, 0, 0], "
+          "[0, 1, 0], [0, 0, 1]], \"translation\": [0, 0, 0]}, \"verified\": true}";
+  const auto rail = dir.write("rail.json", design), moves = dir.write("plan.json", plan);
+  const auto run = run_tool("render " + rail + " --plan " + moves + " --max-frames 500 -o " + dir.file("o.svg"),
+                            kSanitized ? "" : "ulimit -v 262144; ");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const std::string svg = slurp(dir.file("o.svg"));
+  EXPECT_TRUE(has(svg, ">step 1999<"));
+  EXPECT_TRUE(has(svg, "</svg>\n"));
+  std::size_t frames = 0;
+  for (std::size_t at = svg.find(">step "); at != std::string::npos; at = svg.find(">step ", at + 1)) ++frames;
+  EXPECT_EQ(frames, 500U);
+  EXPECT_EQ(hidden_temporaries(dir.path()), 0U);
+}
+
 TEST(HostileRender, APlanStripShowsTheSampledStepsOnly) {
   TempDir dir;
   const auto start = dir.file("s.json"), goal = dir.file("g.json"), plan = dir.file("p.json");

@@ -39,6 +39,41 @@ std::string error_of(const auto& action) {
   return "(no error)";
 }
 
+// Issue 26 (render --plan streams its SVG): pieces appended, nothing under the name until commit, and an output
+// abandoned on the way (an exception) leaves the old file and no temporary. First in the file: the inputs other
+// tests read are remembered by inode, and a later file may get a freed one.
+TEST(AtomicOutput, PutsThePiecesInPlaceOnlyOnCommit) {
+  Folder folder;
+  const auto path = folder.file("out.txt");
+  write_file_atomically(path, "old");
+  {
+    AtomicOutput out(path);
+    out.write("new ");
+    out.write("text");
+    EXPECT_EQ(contents(path), "old");
+  }
+  EXPECT_EQ(contents(path), "old");
+  std::size_t entries = 0;
+  for ([[maybe_unused]] const auto& entry : fs::directory_iterator(folder.path)) ++entries;
+  EXPECT_EQ(entries, 1U);
+  AtomicOutput out(path);
+  out.write("new ");
+  out.write("text");
+  out.commit();
+  EXPECT_EQ(contents(path), "new text");
+}
+
+TEST(AtomicOutput, AFullDeviceIsAnErrorNamingIt) {
+  if (!fs::exists("/dev/full")) GTEST_SKIP();
+  const std::string error = error_of([] {
+    AtomicOutput out("/dev/full");
+    out.write(std::string(1 << 16, 'x'));
+    out.commit();
+  });
+  EXPECT_NE(error.find("/dev/full"), std::string::npos) << error;
+  EXPECT_NE(error.find("No space left on device"), std::string::npos) << error;
+}
+
 TEST(WriteFileAtomically, ReplacesARegularFileAndLeavesNoTemporary) {
   Folder folder;
   const auto path = folder.file("out.txt");

@@ -262,6 +262,31 @@ TEST(RenderFrames, SamplesLongPlansKeepingFirstAndLast) {
   EXPECT_NE(svg.find(">step 99<"), std::string::npos);
 }
 
+// Issue 26: a long plan's strip is streamed, frame by frame, from a source that builds each frame on demand.
+TEST(RenderFrames, StreamedFramesGiveTheSameStripAndOnePiecePerFrame) {
+  std::vector<Design> frames;
+  for (int k = 0; k < 7; ++k) frames.push_back(cubes({{0, 0, 0}, {1, 0, 0}, {k % 2 == 0 ? 2 : 1, 0, k % 2}}, {}, "p"));
+  FramesOptions options;
+  options.frame.title = "seven";
+  std::size_t visits = 0;
+  std::vector<std::string> pieces;
+  write_frames_svg(
+      [&](const FrameVisitor& visit) {
+        for (const Design& frame : frames) {
+          ++visits;
+          visit(Design(frame));  // a temporary: the frame lives only during the call
+        }
+      },
+      options, [&](std::string_view piece) { pieces.emplace_back(piece); });
+  std::string streamed;
+  for (const auto& piece : pieces) streamed += piece;
+  EXPECT_EQ(streamed, render_frames_svg(frames, options));
+  EXPECT_EQ(visits, 2 * frames.size());        // one pass to size the view, one to draw
+  EXPECT_EQ(pieces.size(), frames.size() + 2);  // the header, one piece per frame, the legend and end
+  EXPECT_EQ(occurrences(pieces[1], ">step "), 1U);
+  EXPECT_EQ(xml_problem(streamed), "");
+}
+
 TEST(RenderFrames, AnimatesWithOneAnimationPerFrame) {
   const Design a = cubes({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}}, {}, "plan");
   const Design b = cubes({{0, 0, 0}, {1, 0, 0}, {1, 0, 1}}, {}, "plan");

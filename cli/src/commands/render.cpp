@@ -25,7 +25,8 @@
 
 namespace {
 
-// The most module pictures (frames × modules) one strip holds: 4·10^6, about 240 MB of frames and as much SVG.
+// The most module pictures (frames × modules) one strip holds: 4·10^6, about 160 MB of SVG (the frames themselves
+// are streamed: two are held at a time).
 constexpr std::size_t kMaxModulePictures = 4'000'000;
 
 struct RenderCommandOptions {
@@ -75,8 +76,8 @@ const mrs::cli::CommandRegistrar kRender{"render", 25, [](CLI::App& app) {
       if (options->file == "-" && options->plan == "-") {
         throw mrs::InputError("<stdin>", "", "standard input can be read only once; give a file for the other input");
       }
-      // Each frame held is a copy of the design (about 60 bytes a module): frames × modules is bounded before the
-      // plan is read, so that --max-frames 100000 on 4000 modules (24 GB) is refused rather than tried.
+      // The SVG takes about 40 bytes a module picture: frames × modules is bounded before the plan is read, so that
+      // --max-frames 100000 on 4000 modules (16 GB of SVG) is refused rather than tried.
       const std::size_t frames_held = std::min<std::size_t>(options->max_frames, 100'000);
       if (frames_held * std::max<std::size_t>(design.module_count(), 1) > kMaxModulePictures) {
         throw mrs::InputError("render", "--max-frames",
@@ -105,18 +106,6 @@ const mrs::cli::CommandRegistrar kRender{"render", 25, [](CLI::App& app) {
         }
       }
       const std::vector<std::size_t> shown = mrs::render::sampled_frames(after.size(), options->max_frames);
-      std::vector<mrs::graph::Design> frames;
-      frames.reserve(shown.size());
-      std::vector<mrs::graph::Module> modules(start.design().modules().begin(), start.design().modules().end());
-      std::size_t applied = 0;
-      for (const std::size_t k : shown) {
-        for (; applied < after[k]; ++applied) {
-          const auto& move = plan.moves[order[applied]];
-          modules[move.module.index()].cell = move.to;
-        }
-        frames.push_back(k == 0 ? start.design()
-                                : mrs::graph::Design::with_face_links(start.design().name() + "-" + std::to_string(k), modules));
-      }
       mrs::render::FramesOptions strip;
       strip.frame = render;
       if (strip.frame.title.empty()) {
@@ -127,7 +116,27 @@ const mrs::cli::CommandRegistrar kRender{"render", 25, [](CLI::App& app) {
       strip.max_frames = options->max_frames;
       strip.steps = shown;
       strip.animate = options->animate;
-      svg = mrs::render::render_frames_svg(frames, strip);
+      // The shown frames are built one at a time, replaying the moves on one list of modules, and the SVG is
+      // written as it is drawn (issue 26: holding 1000 frames of 4000 modules and their SVG took 1.3 GB).
+      const auto frames = [&](const mrs::render::FrameVisitor& visit) {
+        std::vector<mrs::graph::Module> modules(start.design().modules().begin(), start.design().modules().end());
+        std::size_t applied = 0;
+        for (const std::size_t k : shown) {
+          for (; applied < after[k]; ++applied) {
+            const auto& move = plan.moves[order[applied]];
+            modules[move.module.index()].cell = move.to;
+          }
+          if (k == 0) {
+            visit(start.design());
+          } else {
+            visit(mrs::graph::Design::with_face_links(start.design().name() + "-" + std::to_string(k), modules));
+          }
+        }
+      };
+      mrs::AtomicOutput out(options->output);
+      mrs::render::write_frames_svg(frames, strip, [&](std::string_view piece) { out.write(piece); });
+      out.commit();
+      return 0;
 #endif
     }
     mrs::write_file_atomically(options->output, svg);

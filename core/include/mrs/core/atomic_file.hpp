@@ -32,6 +32,30 @@ inline constexpr double kFifoWaitSeconds = 5.0;
 /// `path` is then either untouched or complete.
 void write_file_atomically(const std::string& path, std::string_view contents);
 
+/// write_file_atomically in pieces, for outputs too large to hold (`mrs render --plan`, issue 26): the same rules
+/// for every kind of `path`, checked when it is constructed; write() appends (to the temporary file, the device, or
+/// standard output), commit() flushes and renames the temporary file into place. Destroyed without commit() (an
+/// exception on the way), the temporary file is removed and `path` is untouched. Every failure throws
+/// mrs::InputError naming `path`. Memory: none beyond the pieces given.
+class AtomicOutput {
+public:
+  explicit AtomicOutput(const std::string& path);
+  AtomicOutput(const AtomicOutput&) = delete;
+  AtomicOutput& operator=(const AtomicOutput&) = delete;
+  ~AtomicOutput();
+  /// Appends `piece`. Precondition: commit() was not called.
+  void write(std::string_view piece);
+  /// Makes the output whole under its name (a regular file) or flushes it (standard output, a device).
+  void commit();
+
+private:
+  std::string path_;       // as given, for messages
+  std::string target_;     // the regular file replaced (a symbolic link resolved)
+  std::string temporary_;  // the hidden file beside it; empty when writing in place or to standard output
+  int fd_ = -1;            // -1 for standard output
+  bool committed_ = false;
+};
+
 /// Reads a whole text file (`-` reads standard input, named `<stdin>` in messages). Throws mrs::InputError naming
 /// the file when it cannot be read, is a directory, holds a NUL byte (binary data: the position is given) or is
 /// larger than kMaxInputBytes, and a FIFO to which nothing is written within kFifoWaitSeconds. Remembers a regular file so that write_file_atomically will not overwrite it.

@@ -11,7 +11,9 @@
 /// Output is a complete, deterministic SVG document.
 
 #include <cstddef>
+#include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "mrs/graph/design.hpp"
@@ -55,6 +57,20 @@ struct FramesOptions {
 /// Preconditions: every frame has cells; frames with the same module count name modules by the same ids.
 /// Complexity O(total modules · log).
 [[nodiscard]] std::string render_frames_svg(const std::vector<graph::Design>& frames, const FramesOptions& options = {});
+
+/// Frames handed out one at a time: called with a visitor, a source calls it once for each frame, in order. The
+/// frame passed need live only during the call.
+using FrameVisitor = std::function<void(const graph::Design&)>;
+using FrameSource = std::function<void(const FrameVisitor&)>;
+
+/// render_frames_svg for sequences too long to hold (`mrs render --plan` on a 4000-module plan, issue 26): every
+/// frame `source` visits is shown (no sampling: visit only the frames to draw, see sampled_frames), and the SVG is
+/// handed to `sink` piece by piece, one frame at a time. `source` is called twice: once to size the common view
+/// and collect the colours, once to draw. At most two frames are held at once, so memory is O(modules), whatever
+/// the frame count. `options.steps[j]` captions the j-th frame visited (its index when absent); an empty title
+/// names the first frame and the count. Same preconditions and output as render_frames_svg.
+void write_frames_svg(const FrameSource& source, const FramesOptions& options,
+                      const std::function<void(std::string_view)>& sink);
 
 /// The legend entry of a module: its functions joined with '+', or "plain" for a module without functions.
 [[nodiscard]] std::string function_key(const graph::Module& module);
