@@ -7,9 +7,14 @@
 #include <cmath>
 #include <filesystem>
 #include <fmt/format.h>
+#include <iterator>
 #include <map>
+#include <memory>
+#include <optional>
+#include <stdexcept>
 #include <set>
 
+#include "mrs/core/assert.hpp"
 #include "mrs/core/atomic_file.hpp"
 #include "mrs/core/error.hpp"
 #include "mrs/core/json_reader.hpp"
@@ -22,9 +27,9 @@ namespace {
 
 using nlohmann::json;
 
-// At most 10^6 jobs (and values on one axis): a job costs about 0.5 kB before it runs (its parameters, its id and
-// its place in the duplicate check), so the largest accepted campaign stays near 0.5 GB (issue 26: the old limit
-// of 10^8 would have needed about 50 GB).
+// At most 10^6 jobs (and values on one axis). Jobs are built when asked for (JobList): the list keeps 8 bytes a
+// job, and the duplicate check 24 more while parsing (issue 26: the old limit of 10^8 would have needed about
+// 50 GB, and 10^6 jobs held as values took 1 GB).
 constexpr std::size_t kMaxJobs = 1'000'000;
 
 std::string too_many_values(double count) {
@@ -226,8 +231,13 @@ std::vector<json> axis_values(const ParamSpec& spec, const JsonCursor& at, const
       auto count = static_cast<std::size_t>(quotient) + 1;
       while (count > 1 && a + static_cast<double>(count - 1) * st > b + slack) --count;  // rounding of the division
       out.reserve(count);
-      for (std::size_t k = 0; k < count; ++k) out.push_back(json(a + static_cast<double>(k) * st));
+      for (std::size_t k = 0; k < count; ++k) {
+        out.push_back(json(a + static_cast<double>(k) * st));
+        // a + k·step never decreases with k, so equal values are neighbours (a step below the spacing of doubles)
+        if (k > 0 && out[k] == out[k - 1]) at.fail("the value " + out[k].dump() + " appears twice on the axis " + spec.name);
+      }
     }
+    return out;  // an integer range's values differ by construction; no set of 10^6 strings (issue 26, 70 MB)
   } else {
     at.fail("expected a list of values or a range {\"from\": a, \"to\": b, \"step\": s} for " + spec.name);
   }
@@ -297,6 +307,70 @@ double weight_of(const json& params, JobKind kind) {
 
 }  // namespace
 
+namespace innards {
+
+// Everything a job is built from: job g of the grids' concatenated points overlays `fixed` with one value of each
+// axis of its grid. `kept` lists the points the `require` rules let through, in order: job i is point kept[i].
+struct Expansion {
+  JobKind kind = JobKind::embed;
+  std::string kind_name;
+  json fixed;
+  struct Grid {
+    std::vector<std::pair<std::string, std::vector<json>>> axes;
+    std::size_t first = 0;  // global index of its first point
+    std::size_t points = 1;
+  };
+  std::vector<Grid> grids;  // none: one job of the fixed values
+  std::vector<std::uint64_t> kept;
+
+  [[nodiscard]] json params_of_point(std::size_t g) const {
+    json params = fixed;
+    if (grids.empty()) return params;
+    const auto grid = std::prev(std::upper_bound(grids.begin(), grids.end(), g,
+                                                 [](std::size_t x, const Grid& a) { return x < a.first; }));
+    std::size_t rest = g - grid->first;
+    for (std::size_t a = grid->axes.size(); a-- > 0;) {  // the last axis varies fastest
+      const auto& [name, values] = grid->axes[a];
+      params[name] = values[rest % values.size()];
+      rest /= values.size();
+    }
+    return params;
+  }
+
+  [[nodiscard]] std::string id_of(const json& params) const {
+    std::string id = kind_name + ":";
+    bool first = true;
+    for (const auto& [key, value] : params.items()) {  // nlohmann::json keeps keys sorted
+      id += (first ? "" : ",") + key + "=" + value_text(value);
+      first = false;
+    }
+    return id;
+  }
+
+  [[nodiscard]] Job job_of_point(std::size_t g) const {
+    json params = params_of_point(g);
+    std::string id = id_of(params);
+    const double w = weight_of(params, kind);
+    return {std::move(id), std::move(params), w};
+  }
+};
+
+}  // namespace innards
+
+JobList::JobList(std::shared_ptr<const innards::Expansion> expansion) : expansion_(std::move(expansion)) {}
+
+std::size_t JobList::size() const { return expansion_ ? expansion_->kept.size() : 0; }
+
+Job JobList::operator[](std::size_t i) const {
+  MRS_ASSERT(i < size(), "job index out of range");
+  return expansion_->job_of_point(static_cast<std::size_t>(expansion_->kept[i]));
+}
+
+Job JobList::at(std::size_t i) const {
+  if (i >= size()) throw std::out_of_range("JobList::at: job " + std::to_string(i) + " of " + std::to_string(size()));
+  return (*this)[i];
+}
+
 Campaign parse_campaign(std::string_view text, const std::string& source, const std::string& base_dir) {
   const json doc = parse_json(text, source);
   const JsonCursor root(doc, source);
@@ -360,51 +434,78 @@ Campaign parse_campaign(std::string_view text, const std::string& source, const 
     }
   }
 
-  std::set<std::string> ids;
-  const auto add_job = [&](json params, const JsonCursor& where) {
+  // Expansion: every grid point is built once here, to check it and apply the rules, and then dropped; the list
+  // keeps its index and the hash of its id. Ids are compared exactly where hashes meet.
+  auto expansion = std::make_shared<innards::Expansion>();
+  expansion->kind = c.kind;
+  expansion->kind_name = kind_name;
+  expansion->fixed = fixed;
+  std::vector<std::pair<std::uint64_t, std::size_t>> hashes;  // (hash of the id, job index)
+  std::vector<const JsonCursor*> where_of;                    // the grid of each job, for messages
+  const auto add_job = [&](const json& params, std::size_t point, const JsonCursor& where) {
+    for (const auto& rule : rules)
+      if (!holds(rule, params, c.kind, root)) return;
+    if (expansion->kept.size() >= kMaxJobs) where.fail("expected at most 10^6 jobs");
+    hashes.emplace_back(std::hash<std::string>{}(expansion->id_of(params)), expansion->kept.size());
+    where_of.push_back(&where);
+    expansion->kept.push_back(point);
+  };
+  const auto require_all = [&](const json& params, const JsonCursor& where) {
     for (const auto& spec : job_parameters(c.kind)) {
       if (spec.default_value.is_null() && spec.name != "time_limit" && spec.name != "module_energy" &&
           !params.contains(spec.name))
         where.fail("parameter " + spec.name + " has no value (give it in \"params\" or on a grid axis): " + spec.help);
     }
-    for (const auto& rule : rules)
-      if (!holds(rule, params, c.kind, root)) return;
-    std::string id = kind_name + ":";
-    bool first = true;
-    for (const auto& [key, value] : params.items()) {  // nlohmann::json keeps keys sorted
-      id += (first ? "" : ",") + key + "=" + value_text(value);
-      first = false;
-    }
-    if (!ids.insert(id).second) where.fail("two jobs have the same parameters (" + id + ")");
-    if (c.jobs.size() >= kMaxJobs) where.fail("expected at most 10^6 jobs");
-    const double w = weight_of(params, c.kind);
-    c.jobs.push_back({std::move(id), std::move(params), w});
   };
 
-  if (grids.empty()) add_job(fixed, root);
+  if (grids.empty()) {
+    require_all(fixed, root);
+    add_job(fixed, 0, root);
+  }
+  std::size_t first_point = 0;
   for (const JsonCursor& grid : grids) {
     if (!grid.value().is_object()) grid.fail("expected a grid: an object of parameter axes");
-    std::vector<std::pair<std::string, std::vector<json>>> axes;
-    std::size_t product = 1;
+    innards::Expansion::Grid axes;
+    axes.first = first_point;
     for (const auto& [key, value] : grid.value().items()) {
       const JsonCursor at = grid.at(key);
       const ParamSpec& spec = spec_at(at, key);
       if (fixed.contains(key)) at.fail("parameter " + key + " is both in \"params\" and on a grid axis");
-      axes.emplace_back(key, axis_values(spec, at, base_dir));
-      product *= axes.back().second.size();
-      if (product > kMaxJobs) at.fail("expected at most 10^6 jobs");
+      axes.axes.emplace_back(key, axis_values(spec, at, base_dir));
+      axes.points *= axes.axes.back().second.size();
+      if (axes.points > kMaxJobs) at.fail("expected at most 10^6 jobs");
     }
-    std::vector<std::size_t> digit(axes.size(), 0);
-    for (std::size_t n = 0; n < product; ++n) {
-      json params = fixed;
-      for (std::size_t a = 0; a < axes.size(); ++a) params[axes[a].first] = axes[a].second[digit[a]];
-      add_job(std::move(params), grid);
-      for (std::size_t a = axes.size(); a-- > 0;) {  // the last axis varies fastest
-        if (++digit[a] < axes[a].second.size()) break;
-        digit[a] = 0;
-      }
+    expansion->grids.push_back(std::move(axes));
+    const innards::Expansion::Grid& added = expansion->grids.back();
+    // Every point of a grid has the same keys: the required parameters are checked on its first.
+    require_all(expansion->params_of_point(added.first), grid);
+    for (std::size_t n = 0; n < added.points; ++n) {
+      add_job(expansion->params_of_point(added.first + n), added.first + n, grid);
     }
+    first_point += added.points;
   }
+  // Two jobs with the same id: the first job whose id an earlier one already had is reported, as expansion meets it.
+  std::sort(hashes.begin(), hashes.end());
+  std::optional<std::size_t> duplicate;
+  for (std::size_t i = 0; i < hashes.size();) {
+    std::size_t j = i + 1;
+    while (j < hashes.size() && hashes[j].first == hashes[i].first) ++j;
+    for (std::size_t a = i; a < j; ++a)  // a run of equal hashes (almost always one or two entries)
+      for (std::size_t b = a + 1; b < j; ++b) {
+        const std::size_t later = std::max(hashes[a].second, hashes[b].second);
+        if ((!duplicate || later < *duplicate) &&
+            expansion->job_of_point(expansion->kept[hashes[a].second]).id ==
+                expansion->job_of_point(expansion->kept[hashes[b].second]).id)
+          duplicate = later;
+      }
+    i = j;
+  }
+  if (duplicate) {
+    where_of[*duplicate]->fail("two jobs have the same parameters (" +
+                               expansion->job_of_point(expansion->kept[*duplicate]).id + ")");
+  }
+  expansion->kept.shrink_to_fit();
+  c.jobs = JobList(std::move(expansion));
   return c;
 }
 

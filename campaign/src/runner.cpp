@@ -153,18 +153,21 @@ std::vector<std::size_t> pending_jobs(const Campaign& campaign, const RunOptions
   if (options.resume && options.output != "-") {
     for (auto& id : completed_ids(options.output, true)) done.insert(std::move(id));
   }
-  std::vector<std::size_t> order;
+  std::vector<std::pair<double, std::size_t>> pending;  // (weight, index): each job built once, here
   skipped = 0;
   for (std::size_t i = 0; i < campaign.jobs.size(); ++i) {
-    if (done.count(campaign.jobs[i].id) != 0) {
+    const Job job = campaign.jobs[i];
+    if (done.count(job.id) != 0) {
       ++skipped;
       continue;
     }
-    order.push_back(i);
+    pending.emplace_back(job.weight, i);
   }
   // Largest first (longest-processing-time order), so that no big job starts last and the run ends evenly.
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::size_t a, std::size_t b) { return campaign.jobs[a].weight > campaign.jobs[b].weight; });
+  std::stable_sort(pending.begin(), pending.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  std::vector<std::size_t> order;
+  order.reserve(pending.size());
+  for (const auto& [weight, index] : pending) order.push_back(index);
   return order;
 }
 

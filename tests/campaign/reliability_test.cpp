@@ -8,6 +8,8 @@
 #include <fstream>
 #include <iterator>
 #include <set>
+#include <stdexcept>
+#include <vector>
 #include <string>
 
 #include "mrs/campaign/campaign.hpp"
@@ -60,6 +62,37 @@ TEST(CampaignRanges, OneValueMoreThanTheLimitIsRefused) {
   const auto c = cp::parse_campaign(with(R"("params": {"super_modules": 4, "sub_modules": 2},
                                             "grid": {"seed": {"from": 1, "to": 1000, "step": 1}})"), "c.json");
   EXPECT_EQ(c.jobs.size(), 1000U);
+}
+
+// Second pass of issue 26: the job list is built on demand (10^6 jobs held as values took 1 GB); it reads like the
+// vector it replaced: the same jobs by index, by iteration and at().
+TEST(CampaignJobs, AreBuiltOnDemandInExpansionOrder) {
+  const auto c = cp::parse_campaign(with(R"("params": {"super_modules": 4},
+      "grid": [{"sub_modules": [2, 3], "seed": {"from": 1, "to": 3}}, {"sub_modules": [1], "ts": [10, 20]}],
+      "require": [["seed", "!=", 2]])"), "c.json");
+  std::vector<std::string> ids;
+  for (const cp::Job& job : c.jobs) ids.push_back(job.id);
+  const std::vector<std::string> expected = {
+      "embed:seed=1,sub_modules=2,super_modules=4", "embed:seed=1,sub_modules=3,super_modules=4",  // axes by name,
+      "embed:seed=3,sub_modules=2,super_modules=4", "embed:seed=3,sub_modules=3,super_modules=4",  // the last fastest
+      "embed:sub_modules=1,super_modules=4,ts=10.0", "embed:sub_modules=1,super_modules=4,ts=20.0"};
+  EXPECT_EQ(ids, expected);
+  ASSERT_EQ(c.jobs.size(), expected.size());
+  for (std::size_t i = 0; i < c.jobs.size(); ++i) EXPECT_EQ(c.jobs[i].id, expected[i]);
+  EXPECT_EQ(c.jobs.at(5).params.at("ts"), 20);
+  EXPECT_EQ(c.jobs.back().weight, 4.0);  // sub_modules × super_modules
+  EXPECT_THROW((void)c.jobs.at(6), std::out_of_range);
+  const cp::Campaign copy = c;  // copies share the expansion
+  EXPECT_EQ(copy.jobs.front().id, expected.front());
+}
+
+// Duplicates are found through hashes of the ids, then compared exactly: the first repeated job in expansion order
+// is named, at its grid.
+TEST(CampaignJobs, TheFirstRepeatedJobIsReportedAtItsGrid) {
+  const std::string e = error_of(with(R"("params": {"super_modules": 4},
+      "grid": [{"sub_modules": [1, 2, 3]}, {"sub_modules": [7], "seed": [5]}, {"sub_modules": [3, 2]}])"));
+  EXPECT_NE(e.find("grid[2]: two jobs have the same parameters (embed:sub_modules=3,super_modules=4)"), std::string::npos)
+      << e;
 }
 
 TEST(CampaignRanges, ANumberRangeHoldsItsEndPoint) {

@@ -162,6 +162,20 @@ TEST(HostilePlan, ACellBeyondTheCoordinateRangeIsRefused) {
   EXPECT_TRUE(has(run.err, "modules[0].cell[0]")) << run.err;
 }
 
+// Second pass: 10^6 jobs, the most a campaign may hold, took 1 GB as a list of values, and under 384 MiB the
+// tool died of an uncaught std::bad_alloc (exit 134). Now they are built on demand (74 MB peak): the run gets as
+// far as its first result line, which /dev/full refuses.
+TEST(HostileCampaign, AMillionJobsExpandInBoundedMemory) {
+  if (kSanitized) GTEST_SKIP() << "ulimit -v does not apply under ASan";
+  TempDir dir;
+  const auto campaign = dir.write("big.json", R"({"format": "mrs-campaign-1", "name": "big", "kind": "embed",
+    "params": {"sub": "contraction", "super": "polycube-tree", "sub_modules": 4, "super_modules": 8},
+    "grid": {"seed": {"from": 1, "to": 1000000}}})");
+  const auto run = run_tool("sweep " + campaign + " --jobs 1 -o /dev/full", "ulimit -v 393216; ");
+  EXPECT_EQ(run.exit_code, 2) << run.err;
+  EXPECT_TRUE(has(run.err, "/dev/full: cannot write: No space left on device")) << run.err;
+}
+
 // Before: about 6 GB for the documented maximum of 10^6 periods (1.2 GB for the 2·10^5 here); now one period is
 // held at a time (30 MB peak at 10^6 periods, measured with /usr/bin/time -v; that run takes minutes, so not here).
 TEST(HostileSensing, ManyPeriodsRunInBoundedMemory) {

@@ -16,6 +16,7 @@
 
 #include <array>
 #include <cstddef>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -77,12 +78,61 @@ struct Job {
   double weight = 1;       ///< a size estimate (product of the size parameters) used to start big jobs first
 };
 
+namespace innards {
+struct Expansion;  // the campaign's fixed values, grid axes and kept grid points (campaign.cpp)
+}  // namespace innards
+
+/// The jobs of a campaign, built one at a time when asked for (issue 26: 10^6 jobs held as values took 1 GB; this
+/// list holds the grid axes and 8 bytes per job). Reads like a std::vector<Job> that returns its elements by value:
+/// `jobs[i]` builds job i, O(parameters). Copies share the expansion.
+class JobList {
+public:
+  class Iterator {
+  public:
+    using value_type = Job;
+    using difference_type = std::ptrdiff_t;
+    Iterator() = default;
+    Iterator(const JobList* list, std::size_t index) : list_(list), index_(index) {}
+    Job operator*() const { return (*list_)[index_]; }
+    Iterator& operator++() {
+      ++index_;
+      return *this;
+    }
+    Iterator operator++(int) {
+      Iterator before = *this;
+      ++index_;
+      return before;
+    }
+    bool operator==(const Iterator& other) const { return index_ == other.index_; }
+
+  private:
+    const JobList* list_ = nullptr;
+    std::size_t index_ = 0;
+  };
+
+  JobList() = default;
+  explicit JobList(std::shared_ptr<const innards::Expansion> expansion);
+  [[nodiscard]] std::size_t size() const;
+  [[nodiscard]] bool empty() const { return size() == 0; }
+  /// Job `i` in expansion order. Precondition: i < size().
+  [[nodiscard]] Job operator[](std::size_t i) const;
+  /// Job `i`; throws std::out_of_range when i >= size().
+  [[nodiscard]] Job at(std::size_t i) const;
+  [[nodiscard]] Job front() const { return (*this)[0]; }
+  [[nodiscard]] Job back() const { return (*this)[size() - 1]; }
+  [[nodiscard]] Iterator begin() const { return {this, 0}; }
+  [[nodiscard]] Iterator end() const { return {this, size()}; }
+
+private:
+  std::shared_ptr<const innards::Expansion> expansion_;
+};
+
 /// A parsed campaign.
 struct Campaign {
   std::string source;      ///< file name as given (for messages)
   std::string name;
   JobKind kind = JobKind::embed;
-  std::vector<Job> jobs;   ///< in expansion order (grids in order; within a grid, axes by name, last fastest)
+  JobList jobs;            ///< in expansion order (grids in order; within a grid, axes by name, last fastest)
 };
 
 /// The current format string.
@@ -92,7 +142,8 @@ inline constexpr std::string_view kCampaignFormat = "mrs-campaign-1";
 /// path, expected) for: syntax errors, a missing or wrong format, unknown keys, an unknown kind or parameter,
 /// values of the wrong type or out of range, an empty axis, an empty range or a step <= 0, a parameter both
 /// fixed and on a grid axis, a required parameter missing, two jobs with the same id, a bad `require` rule, and
-/// more than 10^6 jobs or values on one axis (counted before they are built). O(jobs · parameters).
+/// more than 10^6 jobs or values on one axis (counted before they are built). O(jobs · parameters) time; memory
+/// O(axis values + jobs) words: the jobs themselves are built when asked for (JobList).
 [[nodiscard]] Campaign parse_campaign(std::string_view text, const std::string& source,
                                       const std::string& base_dir = ".");
 /// Reads and parses a campaign file (relative design files resolve against its folder).
