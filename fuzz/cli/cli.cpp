@@ -99,9 +99,9 @@ const fs::path& scratch() {
 }
 
 // What a byte can stand for. Values are chosen to reach the validators' edges without asking for huge work.
-// (No `mission`: a whole mission under the sanitizers can take longer than the hang limit without hanging.)
-const std::array<const char*, 13> kCommands{"generate", "show", "render", "embed", "plan", "cluster", "decide",
-                                            "scenario", "sweep", "render", "show", "embed", "plan"};
+// (`mission` on small robots only: see keep_missions_small.)
+const std::array<const char*, 14> kCommands{"generate", "show", "render", "embed", "plan", "cluster", "decide",
+                                            "scenario", "sweep", "render", "show", "embed", "plan", "mission"};
 const std::array<const char*, 40> kTokens{
     "--json", "--dot", "--modules", "--seed", "-o", "--energy", "--plan", "--n", "--N", "--T", "--I", "--actions",
     "--algorithm", "--ts", "--time-limit", "--planner", "--place", "--assignment", "--config", "--epsilon",
@@ -113,16 +113,41 @@ const std::array<const char*, 31> kValues{
     "1e20", "1e400", "nan", "inf", "-inf", "0.5", "1e-300", "0x10", "", " ", "auto", "exact", "set", "greedy", "astar",
     "ompl", "complete", "chair", "polycube", "sensing"};
 
-// Every flag of every driven subcommand, read from the tool's own --help (issue 26: the fuzzer drew a fixed list
-// and missed the flags added since), so that a new flag is fuzzed the day it is added.
+// The subcommands `mrs --help` lists (the words indented under "Subcommands:"), each scenario's name expanded.
+std::vector<std::vector<std::string>> listed_subcommands() {
+  const fs::path& folder = scratch();
+  const fs::path help = folder / "help.txt";
+  std::vector<std::vector<std::string>> out{{}};  // the tool itself: --version, --help
+  if (run(folder, {"--help"}, folder / "empty", help) != 0) return out;
+  std::ifstream in(help);
+  bool listing = false;
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("Subcommands:", 0) == 0) {
+      listing = true;
+      continue;
+    }
+    if (!listing || line.size() < 3 || line[0] != ' ') continue;
+    const std::size_t start = line.find_first_not_of(' ');
+    const std::string name = line.substr(start, line.find(' ', start) - start);
+    if (name == "scenario") {
+      for (const char* which : {"roombots", "mtran", "sensing"}) out.push_back({name, which});
+    } else {
+      out.push_back({name});
+    }
+  }
+  return out;
+}
+
+// Every flag of every subcommand, read from the tool's own --help (issue 26: the fuzzer drew a fixed list and
+// missed the flags added since; the second pass: only the driven subcommands were read, so mission's
+// --robot-modules was never drawn), so that a new flag is fuzzed the day it is added. A flag of a subcommand that
+// is not driven still reaches the parsers of those that are, which must refuse it with exit 2.
 const std::vector<std::string>& discovered_flags() {
   static const std::vector<std::string> flags = [] {
     std::vector<std::string> out;
     const fs::path& folder = scratch();
     const fs::path help = folder / "help.txt";
-    for (const char* command : kCommands) {
-      std::vector<std::string> args{command};
-      if (args[0] == "scenario") args.emplace_back("sensing");
+    for (std::vector<std::string> args : listed_subcommands()) {
       args.emplace_back("--help");
       if (run(folder, args, folder / "empty", help) != 0) continue;
       std::ifstream in(help);
@@ -141,9 +166,30 @@ const std::vector<std::string>& discovered_flags() {
         }
       }
     }
+    // Discovery is checked against flags known to exist, one per subcommand family and the newest ones, so that
+    // a change to the help layout cannot silently shrink what is fuzzed.
+    for (const char* known : {"--version", "--max-frames", "--parallel", "--robot-modules", "--ompl-planner",
+                              "--resume", "--periods", "--memory-limit", "--accounting", "--readings"}) {
+      if (std::find(out.begin(), out.end(), known) == out.end()) {
+        std::fprintf(stderr, "fuzz_cli: %s --help lists no %s; the flag discovery is broken\n", tool(), known);
+        std::abort();
+      }
+    }
     return out;
   }();
   return flags;
+}
+
+// `mission` is driven on small robots: a size flag's value above 30 becomes 12, so that a run stays far below the
+// hang limit under the sanitizers and only a real hang can exceed it.
+void keep_missions_small(std::vector<std::string>& args) {
+  for (std::size_t k = 1; k + 1 < args.size(); ++k) {
+    if (args[k] != "--modules" && args[k] != "--robot-modules" && args[k] != "--periods") continue;
+    const std::string& value = args[k + 1];
+    char* end = nullptr;
+    const double number = std::strtod(value.c_str(), &end);
+    if (end != value.c_str() && !(number <= 30)) args[k + 1] = "12";
+  }
 }
 
 }  // namespace
@@ -154,6 +200,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const auto next = [&]() -> std::uint8_t { return at < size ? data[at++] : 0; };
   std::vector<std::string> args{kCommands[next() % kCommands.size()]};
   if (args[0] == "scenario") args.emplace_back("sensing");
+  if (args[0] == "mission") args.emplace_back(next() % 2 == 0 ? "roombots" : "sensing");
   const std::size_t count = next() % 8;
   for (std::size_t k = 0; k < count; ++k) {
     const std::uint8_t pick = next();
@@ -163,6 +210,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     else args.emplace_back(kValues[pick % kValues.size()]);
   }
   // Every search gets a short limit, so that only a hang can exceed the run's time limit.
+  if (args[0] == "mission") keep_missions_small(args);
   if (args[0] == "embed" || args[0] == "plan") {
     args.emplace_back("--time-limit");
     args.emplace_back("2");
