@@ -3,6 +3,7 @@
 // 3 undecided. Bad input (mrs::InputError) is caught here, once, and printed as one line.
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <csignal>
 #include <cstdio>
 #include <exception>
 #include <fmt/format.h>
@@ -53,6 +54,10 @@ int exit_after_printing(const CLI::App& app, const CLI::Error& e) {
 
 int main(int argc, char** argv) {
   mrs::capture_standard_output_errors();
+  // Past a file size limit (ulimit -f) a write raises SIGXFSZ, whose default action kills the process and leaves
+  // an atomic write's temporary file behind (second hostile pass of issue 26: exit 153). Ignored, the write fails
+  // with EFBIG instead, which every writer reports as one line (exit 2) after removing its temporary file.
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"mrs: self-reconfigurable modular robots — embedding, planning, clustering and decision "
                "(methods of Majed 2022, checked)"};
   app.require_subcommand(1);

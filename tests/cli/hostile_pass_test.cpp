@@ -229,6 +229,38 @@ TEST(HostileSweep, AFullDiskLeavesNoTornLastLine) {
   EXPECT_EQ(text.back(), '\n') << "the last line is torn";
 }
 
+// Second pass: past a file size limit the write raised SIGXFSZ, which killed the tool (exit 153) and left the
+// atomic write's temporary file; the sweep test above ignored the signal in its shell, as users do not.
+TEST(HostileOutputs, AFileSizeLimitIsOneMessageAndLeavesNoTemporary) {
+  TempDir dir;
+  const auto design = dir.file("chair.json");
+  ASSERT_EQ(run_tool("generate chair --modules 100 -o " + design).exit_code, 0);
+  for (const std::string& command : {"render " + design + " -o " + dir.file("o.svg"),
+                                     "generate chair --modules 4000 -o " + dir.file("g.json")}) {
+    const auto run = run_tool(command, "ulimit -f 1; ");
+    EXPECT_EQ(run.exit_code, 2) << command << ": " << run.err;
+    EXPECT_TRUE(one_line(run.err)) << run.err;
+    EXPECT_TRUE(has(run.err, "File too large")) << run.err;
+  }
+  EXPECT_EQ(hidden_temporaries(dir.path()), 0U);
+  EXPECT_FALSE(fs::exists(dir.file("o.svg")));
+}
+
+// Second pass: `scenario roombots -o DIR` wrote its figures straight into DIR, so a full disk left the first
+// figures and no roombots.md; now DIR appears whole or not at all.
+TEST(HostileOutputs, ScenarioRoombotsFolderAppearsWholeOrNotAtAll) {
+  TempDir dir;
+  const auto folder = dir.file("rb");
+  const auto refused = run_tool("scenario roombots --modules 10 -o " + folder, "ulimit -f 1; ");
+  EXPECT_EQ(refused.exit_code, 2) << refused.err;
+  EXPECT_TRUE(has(refused.err, "File too large")) << refused.err;
+  EXPECT_FALSE(fs::exists(folder));
+  for (const auto& e : fs::directory_iterator(dir.path())) ADD_FAILURE() << "left behind: " << e.path();
+  const auto run = run_tool("scenario roombots --modules 10 -o " + dir.file("deeper/rb"));
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_TRUE(fs::exists(dir.file("deeper/rb/roombots.md")));
+}
+
 // --- Half-written folders and temporary files ----------------------------------------------------------------------
 
 TEST(HostileDemo, AnInterruptedDemoLeavesNoTemporaryFolder) {

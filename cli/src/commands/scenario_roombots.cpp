@@ -24,6 +24,7 @@
 #include "mrs/controller/roombots.hpp"
 #include "mrs/core/atomic_file.hpp"
 #include "mrs/core/error.hpp"
+#include "mrs/core/folder_output.hpp"
 #include "mrs/graph/catalogue.hpp"
 #include "mrs/graph/configuration.hpp"
 #include "mrs/render/chart.hpp"
@@ -625,15 +626,17 @@ int run_roombots_scenario(std::optional<std::size_t> modules, bool json, const s
   } else {
     sizes.assign(cl::kRoombotsModules.begin(), cl::kRoombotsModules.end());
   }
-  // Everything is checked before any output: the folder is made (or found) first, so that a bad -o never comes
-  // after a printed report.
+  // Everything is checked before any output: the folder is checked (its missing parents made) first, so that a
+  // bad -o never comes after a printed report. Its files are written into a temporary folder beside it and put in
+  // place whole, roombots.md last (second hostile pass of issue 26: a full disk left the first figures and no
+  // roombots.md).
+  std::optional<FolderOutput> folder;
   if (!output.empty()) {
+    const std::filesystem::path parent = std::filesystem::path(output).parent_path();
     std::error_code error;
-    std::filesystem::create_directories(output, error);
-    if (error || !std::filesystem::is_directory(output)) {
-      throw InputError(output, "", "expected a folder for the figures: " +
-                                       (error ? error.message() : std::string("a file of that name exists")));
-    }
+    if (!parent.empty() && !std::filesystem::exists(parent, error)) std::filesystem::create_directories(parent, error);
+    if (error) throw InputError(output, "", "cannot create the folder's parent: " + error.message());
+    folder.emplace(output);
   }
   Mode mode;
   mode.accounting = accounting == "thesis" ? cl::Accounting::thesis : cl::Accounting::protocol;
@@ -652,9 +655,10 @@ int run_roombots_scenario(std::optional<std::size_t> modules, bool json, const s
     for (const auto& run : runs) print_text(run);
     print_trends(runs);
   }
-  if (!output.empty()) {
-    const auto files = write_figures(runs, output);
-    write_file_atomically((std::filesystem::path(output) / "roombots.md").string(), markdown(runs));
+  if (folder) {
+    const auto files = write_figures(runs, folder->path().string());
+    write_file_atomically((folder->path() / "roombots.md").string(), markdown(runs));
+    folder->publish("roombots.md");
     if (!json) fmt::print("wrote {} figures and roombots.md into {}\n", files.size(), output);
   }
   return 0;
