@@ -67,7 +67,10 @@ BAD = {
 }
 for rn, rc in READERS.items():
     for bn, content in BAD.items():
-        case("malformed", "%s: %s" % (rn, bn), "printf '%s' > bad; %s %s" % (content.replace("'", "'\\''"), M, rc.format("bad")))
+        # An empty results file is a sweep that ran no job (every grid point filtered out): its report says so.
+        ok = (0,) if (rn, bn) == ("sweep --report", "empty") else (2,)
+        case("malformed", "%s: %s" % (rn, bn), "printf '%s' > bad; %s %s" % (content.replace("'", "'\\''"), M, rc.format("bad")),
+             codes=ok, one_line=ok == (2,))
     case("malformed", rn + ": directory", "mkdir dd; " + M + " " + rc.format("dd"))
     case("malformed", rn + ": missing", M + " " + rc.format("missing.json"))
     case("malformed", rn + ": /dev/zero", M + " " + rc.format("/dev/zero"))
