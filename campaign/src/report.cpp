@@ -5,10 +5,14 @@
 
 #include <filesystem>
 #include <fmt/format.h>
+#include <algorithm>
+#include <cstdint>
 #include <map>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
+#include <vector>
 
 #include "mrs/core/atomic_file.hpp"
 #include "mrs/core/error.hpp"
@@ -50,16 +54,6 @@ Layout layout_of(const std::string& kind) {
   return {"", "", {}};
 }
 
-std::optional<double> metric(const json& line, const std::string& key) {
-  if (key == "seconds") {
-    if (line.contains("measured") && line["measured"].contains("seconds")) return line["measured"]["seconds"].get<double>();
-    return std::nullopt;
-  }
-  if (line.contains("counters") && line["counters"].contains(key) && line["counters"][key].is_number())
-    return line["counters"][key].get<double>();
-  return std::nullopt;
-}
-
 std::string value_text(const json& v) {
   if (v.is_string()) return v.get<std::string>();
   if (v.is_object() && v.contains("file") && v["file"].is_string()) return v["file"].get<std::string>();
@@ -96,10 +90,50 @@ void check_result_line(const json& j, const std::string& source, std::size_t lin
   }
 }
 
-std::string key_of(const json& params, const std::set<std::string>& leave_out) {
+// What the report keeps of one result line (second hostile pass of issue 26: the lines held as JSON took 2.4 GB
+// for the 10^6 lines of the largest campaign): parameter values as JSON scalars (no heap for numbers) under interned
+// names, the numeric counters and the seconds.
+struct Line {
+  std::vector<std::pair<std::uint32_t, json>> params;  // (name id, value), in name order as in the file's object
+  std::vector<std::pair<std::uint32_t, double>> counters;  // numeric counters only: (name id, value)
+  std::optional<double> seconds;
+  std::uint32_t outcome = 0;  // interned: the answer (a string answer of an ok line) or the status
+};
+
+class Names {
+public:
+  std::uint32_t id(const std::string& name) {
+    const auto [it, added] = ids_.try_emplace(name, static_cast<std::uint32_t>(names_.size()));
+    if (added) names_.push_back(name);
+    return it->second;
+  }
+  [[nodiscard]] const std::string& name(std::uint32_t id) const { return names_[id]; }
+
+private:
+  std::map<std::string, std::uint32_t> ids_;
+  std::vector<std::string> names_;
+};
+
+std::optional<double> metric(const Line& line, const Names& names, const std::string& key) {
+  if (key == "seconds") return line.seconds;
+  for (const auto& [id, value] : line.counters)
+    if (names.name(id) == key) return value;
+  return std::nullopt;
+}
+
+const json* param_of(const Line& line, const Names& names, const std::string& key) {
+  for (const auto& [id, value] : line.params)
+    if (names.name(id) == key) return &value;
+  return nullptr;
+}
+
+// "k1=v1, k2=v2" over the parameters `keep` accepts, in name order; "all" when none.
+template <typename Keep>
+std::string key_of(const Line& line, const Names& names, const Keep& keep) {
   std::string s;
-  for (const auto& [k, v] : params.items()) {
-    if (leave_out.count(k) != 0) continue;
+  for (const auto& [id, v] : line.params) {
+    const std::string& k = names.name(id);
+    if (!keep(k)) continue;
     s += (s.empty() ? "" : ", ") + k + "=" + value_text(v);
   }
   return s.empty() ? "all" : s;
@@ -123,7 +157,12 @@ ReportSummary write_report(const std::string& results, const std::string& dir, c
   // The folder is checked before the results are read: a file, device or symbolic link loop as -o is refused.
   FolderOutput folder(dir);
   const std::string text = read_file(results);
-  std::map<std::string, std::vector<json>> by_kind;
+  Names names;
+  struct Kind {
+    std::vector<Line> lines;
+    std::vector<std::string> counters;  // numeric counters in order of first appearance
+  };
+  std::map<std::string, Kind> by_kind;
   std::istringstream in(text);
   std::string l;
   std::size_t line_no = 0;
@@ -136,7 +175,22 @@ ReportSummary write_report(const std::string& results, const std::string& dir, c
       throw InputError(source_name(results), "line " + std::to_string(line_no),
                        "expected a result line of mrs sweep (a JSON object with \"kind\" and \"params\")");
     check_result_line(j, source_name(results), line_no);
-    by_kind[j["kind"].get<std::string>()].push_back(std::move(j));
+    Kind& kind = by_kind[j["kind"].get<std::string>()];
+    Line line;
+    for (const auto& [k, v] : j["params"].items()) line.params.emplace_back(names.id(k), v);
+    if (j.contains("counters"))
+      for (const auto& [k, v] : j["counters"].items())
+        if (v.is_number()) {
+          line.counters.emplace_back(names.id(k), v.get<double>());
+          if (std::find(kind.counters.begin(), kind.counters.end(), k) == kind.counters.end()) kind.counters.push_back(k);
+        }
+    if (j.contains("measured") && j["measured"].contains("seconds")) line.seconds = j["measured"]["seconds"].get<double>();
+    const std::string status = j.value("status", std::string("?"));
+    const std::string answer = j.contains("answer") && j["answer"].is_string() ? j["answer"].get<std::string>() : status;
+    line.outcome = names.id(status == "ok" ? answer : status);
+    line.params.shrink_to_fit();
+    line.counters.shrink_to_fit();
+    kind.lines.push_back(std::move(line));
     ++summary.lines;
   }
   std::set<std::string> used_files;  // figure names made unique (values `a"b` and `a b` share a slug)
@@ -144,21 +198,26 @@ ReportSummary write_report(const std::string& results, const std::string& dir, c
                    " result lines. Seeds are pooled: every number is a mean over the seeds of its row. `seconds` is "
                    "wall time (a timing field: it depends on the machine and the load).\n";
   std::vector<std::string> svgs;
-  for (const auto& [kind, lines] : by_kind) {
-    // Which parameters vary within this kind.
-    std::map<std::string, std::set<std::string>> values;
-    for (const auto& j : lines)
-      for (const auto& [k, v] : j["params"].items()) values[k].insert(value_text(v));
+  for (const auto& [kind, parsed] : by_kind) {
+    const std::vector<Line>& lines = parsed.lines;
+    const std::vector<std::string>& counters = parsed.counters;
+    // Which parameters vary within this kind: per name, its first value and whether another one was seen (a set of
+    // every value would hold 10^6 seeds).
+    struct Values {
+      std::string first;
+      bool varies = false;
+    };
+    std::map<std::string, Values> values;
+    for (const auto& line : lines)
+      for (const auto& [id, v] : line.params) {
+        const auto [it, added] = values.try_emplace(names.name(id), Values{value_text(v), false});
+        if (!added && !it->second.varies && value_text(v) != it->second.first) it->second.varies = true;
+      }
     std::set<std::string> varying;
     for (const auto& [k, vs] : values)
-      if (vs.size() > 1) varying.insert(k);
+      if (vs.varies) varying.insert(k);
 
     // Table: one row per parameter combination without the seed.
-    std::vector<std::string> counters;
-    for (const auto& j : lines)
-      if (j.contains("counters"))
-        for (const auto& [k, v] : j["counters"].items())
-          if (v.is_number() && std::find(counters.begin(), counters.end(), k) == counters.end()) counters.push_back(k);
     struct Row {
       std::size_t jobs = 0;
       std::map<std::string, std::size_t> answers;
@@ -166,21 +225,19 @@ ReportSummary write_report(const std::string& results, const std::string& dir, c
     };
     std::set<std::string> constant{"seed"};
     for (const auto& [k, vs] : values)
-      if (vs.size() <= 1) constant.insert(k);
+      if (!vs.varies) constant.insert(k);
     std::map<std::string, Row> rows;
-    for (const auto& j : lines) {
-      Row& r = rows[key_of(j["params"], constant)];
+    for (const auto& line : lines) {
+      Row& r = rows[key_of(line, names, [&](const std::string& k) { return constant.count(k) == 0; })];
       ++r.jobs;
-      const std::string status = j.value("status", std::string("?"));
-      const std::string answer = j.contains("answer") && j["answer"].is_string() ? j["answer"].get<std::string>() : status;
-      ++r.answers[status == "ok" ? answer : status];
+      ++r.answers[names.name(line.outcome)];
       for (const auto& c : counters)
-        if (auto v = metric(j, c)) r.sums[c].first += *v, ++r.sums[c].second;
-      if (auto v = metric(j, "seconds")) r.sums["seconds"].first += *v, ++r.sums["seconds"].second;
+        if (auto v = metric(line, names, c)) r.sums[c].first += *v, ++r.sums[c].second;
+      if (auto v = metric(line, names, "seconds")) r.sums["seconds"].first += *v, ++r.sums["seconds"].second;
     }
     std::string fixed;
     for (const auto& [k, vs] : values)
-      if (vs.size() == 1 && k != "seed") fixed += (fixed.empty() ? "" : ", ") + markdown_text(k + "=" + *vs.begin());
+      if (!vs.varies && k != "seed") fixed += (fixed.empty() ? "" : ", ") + markdown_text(k + "=" + vs.first);
     md += "\n## " + markdown_text(kind) + "\n\n" + std::to_string(lines.size()) + " jobs" +
           (fixed.empty() ? std::string() : "; the same in every job: " + fixed) + ".\n\n| parameters | jobs | answers |";
     for (const auto& c : counters) md += " " + markdown_text(c) + " |";
@@ -204,22 +261,24 @@ ReportSummary write_report(const std::string& results, const std::string& dir, c
     if (layout.x.empty() || values.count(layout.x) == 0) continue;
     std::set<std::string> leave_out{"seed", layout.x, layout.panel};
     std::set<std::string> panels;
-    for (const auto& j : lines)
-      panels.insert(layout.panel.empty() || !j["params"].contains(layout.panel) ? "" : value_text(j["params"][layout.panel]));
+    for (const auto& line : lines) {
+      const json* p = layout.panel.empty() ? nullptr : param_of(line, names, layout.panel);
+      panels.insert(p == nullptr ? "" : value_text(*p));
+    }
     for (const Metric& m : layout.metrics) {
       for (const std::string& panel : panels) {
         // series -> x -> (sum, count)
         std::map<std::string, std::map<double, std::pair<double, std::size_t>>> series;
-        for (const auto& j : lines) {
-          const auto& p = j["params"];
-          if (!layout.panel.empty() && p.contains(layout.panel) && value_text(p[layout.panel]) != panel) continue;
-          if (!p.contains(layout.x) || !p[layout.x].is_number()) continue;
-          const auto v = metric(j, m.key);
+        for (const auto& line : lines) {
+          const json* p = layout.panel.empty() ? nullptr : param_of(line, names, layout.panel);
+          if (p != nullptr && value_text(*p) != panel) continue;
+          const json* x = param_of(line, names, layout.x);
+          if (x == nullptr || !x->is_number()) continue;
+          const auto v = metric(line, names, m.key);
           if (!v) continue;
-          json shown = json::object();
-          for (const auto& [k, val] : p.items())
-            if (varying.count(k) != 0 && leave_out.count(k) == 0) shown[k] = val;
-          auto& cell = series[key_of(shown, {})][p[layout.x].get<double>()];
+          const std::string shown =
+              key_of(line, names, [&](const std::string& k) { return varying.count(k) != 0 && leave_out.count(k) == 0; });
+          auto& cell = series[shown][x->get<double>()];
           cell.first += *v;
           ++cell.second;
         }

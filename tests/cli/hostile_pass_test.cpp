@@ -62,6 +62,24 @@ TEST(HostileReport, AnOutputThatIsNotAFolderExitsTwo) {
   EXPECT_EQ(slurp(file), "x");
 }
 
+// Second pass: the report held every result line as JSON, 2.4 GB for the 10^6 lines of the largest campaign
+// (490 MB here, and under 384 MiB an uncaught std::bad_alloc, exit 134); now what it needs of each (139 MB here).
+TEST(HostileReport, ManyResultLinesAreReportedInBoundedMemory) {
+  if (kSanitized) GTEST_SKIP() << "ulimit -v does not apply under ASan";
+  TempDir dir;
+  std::string lines;
+  for (int i = 0; i < 200'000; ++i)
+    lines += R"({"id":"decide:periods=1,seed=)" + std::to_string(i) + R"(","kind":"decide","params":{"periods":1,"seed":)" +
+             std::to_string(i) + R"(},"status":"ok","answer":["wheel"],"counters":{"periods":1,"readings":100,)"
+             R"("stored":60},"measured":{"seconds":0.0001,"peak_rss_kib":1000}})" "\n";
+  const auto results = dir.write("r.jsonl", lines);
+  const auto run = run_tool("sweep --report " + results + " -o " + dir.file("out"), "ulimit -v 393216; ");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const std::string report = slurp(dir.file("out/report.md"));
+  EXPECT_TRUE(has(report, "200000 result lines")) << report.substr(0, 300);
+  EXPECT_TRUE(has(report, "| all | 200000 | ok 200000 | 1 | 100 | 60 | 0.0001 |")) << report;
+}
+
 // Before: every frame of the plan was built before --max-frames sampled them (9.5 GB for 18,232 moves on 1000
 // modules, out of memory on 4000). Now only the shown frames are built, and frames × modules is bounded.
 TEST(HostileRender, AStripOfAHugeFrameCountIsRefusedBeforeThePlanIsRead) {
