@@ -62,6 +62,24 @@ TEST(HostileReport, AnOutputThatIsNotAFolderExitsTwo) {
   EXPECT_EQ(slurp(file), "x");
 }
 
+// Second pass: the report held every result line as JSON, 2.4 GB for the 10^6 lines of the largest campaign
+// (490 MB here, and under 384 MiB an uncaught std::bad_alloc, exit 134); now what it needs of each (139 MB here).
+TEST(HostileReport, ManyResultLinesAreReportedInBoundedMemory) {
+  if (kSanitized) GTEST_SKIP() << "ulimit -v does not apply under ASan";
+  TempDir dir;
+  std::string lines;
+  for (int i = 0; i < 200'000; ++i)
+    lines += R"({"id":"decide:periods=1,seed=)" + std::to_string(i) + R"(","kind":"decide","params":{"periods":1,"seed":)" +
+             std::to_string(i) + R"(},"status":"ok","answer":["wheel"],"counters":{"periods":1,"readings":100,)"
+             R"("stored":60},"measured":{"seconds":0.0001,"peak_rss_kib":1000}})" "\n";
+  const auto results = dir.write("r.jsonl", lines);
+  const auto run = run_tool("sweep --report " + results + " -o " + dir.file("out"), "ulimit -v 393216; ");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const std::string report = slurp(dir.file("out/report.md"));
+  EXPECT_TRUE(has(report, "200000 result lines")) << report.substr(0, 300);
+  EXPECT_TRUE(has(report, "| all | 200000 | ok 200000 | 1 | 100 | 60 | 0.0001 |")) << report;
+}
+
 // Before: every frame of the plan was built before --max-frames sampled them (9.5 GB for 18,232 moves on 1000
 // modules, out of memory on 4000). Now only the shown frames are built, and frames × modules is bounded.
 TEST(HostileRender, AStripOfAHugeFrameCountIsRefusedBeforeThePlanIsRead) {
@@ -95,6 +113,35 @@ TEST(HostileRender, ALongPlanIsDrawnInBoundedMemory) {
                             kSanitized ? "" : "ulimit -v 1048576; ");
   EXPECT_EQ(run.exit_code, 0) << run.err;
   EXPECT_TRUE(has(slurp(dir.file("o.svg")), ">step 2999<"));
+}
+
+// Second pass: the 500 shown frames of 2001 modules were all held, with the whole SVG (339 MB peak; out of memory
+// within 256 MiB); now they are streamed, two frames at a time, the SVG written as it is drawn (16 MB peak).
+TEST(HostileRender, FrameMemoryDoesNotGrowWithMaxFrames) {
+  TempDir dir;
+  constexpr int kRail = 2000;
+  std::string design = R"({"format": "mrs-design-1", "name": "rail", "modules": [)";
+  for (int i = 0; i < kRail; ++i) design += "{\"id\": " + std::to_string(i) + ", \"cell\": [" + std::to_string(i) + ", 0, 0]},";
+  design += "{\"id\": " + std::to_string(kRail) + ", \"cell\": [0, 1, 0]}]}";
+  std::string plan = R"({"moves": [)";
+  for (int k = 0; k + 1 < kRail; ++k)
+    plan += std::string(k ? "," : "") + "{\"module\": " + std::to_string(kRail) + ", \"from\": [" + std::to_string(k) +
+            ", 1, 0], \"to\": [" + std::to_string(k + 1) + ", 1, 0], \"kind\": \"slide\"}";
+  plan += "], \"actions\": [";
+  for (int i = 0; i < kRail; ++i) plan += "[" + std::to_string(i) + ", 0],";
+  plan += "[" + std::to_string(kRail) + ", " + std::to_string(kRail - 1) + "]], \"placement\": {\"rotation\": [[1, 0, 0], "
+          "[0, 1, 0], [0, 0, 1]], \"translation\": [0, 0, 0]}, \"verified\": true}";
+  const auto rail = dir.write("rail.json", design), moves = dir.write("plan.json", plan);
+  const auto run = run_tool("render " + rail + " --plan " + moves + " --max-frames 500 -o " + dir.file("o.svg"),
+                            kSanitized ? "" : "ulimit -v 262144; ");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const std::string svg = slurp(dir.file("o.svg"));
+  EXPECT_TRUE(has(svg, ">step 1999<"));
+  EXPECT_TRUE(has(svg, "</svg>\n"));
+  std::size_t frames = 0;
+  for (std::size_t at = svg.find(">step "); at != std::string::npos; at = svg.find(">step ", at + 1)) ++frames;
+  EXPECT_EQ(frames, 500U);
+  EXPECT_EQ(hidden_temporaries(dir.path()), 0U);
 }
 
 TEST(HostileRender, APlanStripShowsTheSampledStepsOnly) {
@@ -131,6 +178,20 @@ TEST(HostilePlan, ACellBeyondTheCoordinateRangeIsRefused) {
   const auto run = run_tool("show " + beyond);
   EXPECT_EQ(run.exit_code, 2) << run.err;
   EXPECT_TRUE(has(run.err, "modules[0].cell[0]")) << run.err;
+}
+
+// Second pass: 10^6 jobs, the most a campaign may hold, took 1 GB as a list of values, and under 384 MiB the
+// tool died of an uncaught std::bad_alloc (exit 134). Now they are built on demand (74 MB peak): the run gets as
+// far as its first result line, which /dev/full refuses.
+TEST(HostileCampaign, AMillionJobsExpandInBoundedMemory) {
+  if (kSanitized) GTEST_SKIP() << "ulimit -v does not apply under ASan";
+  TempDir dir;
+  const auto campaign = dir.write("big.json", R"({"format": "mrs-campaign-1", "name": "big", "kind": "embed",
+    "params": {"sub": "contraction", "super": "polycube-tree", "sub_modules": 4, "super_modules": 8},
+    "grid": {"seed": {"from": 1, "to": 1000000}}})");
+  const auto run = run_tool("sweep " + campaign + " --jobs 1 -o /dev/full", "ulimit -v 393216; ");
+  EXPECT_EQ(run.exit_code, 2) << run.err;
+  EXPECT_TRUE(has(run.err, "/dev/full: cannot write: No space left on device")) << run.err;
 }
 
 // Before: about 6 GB for the documented maximum of 10^6 periods (1.2 GB for the 2·10^5 here); now one period is
@@ -184,6 +245,38 @@ TEST(HostileSweep, AFullDiskLeavesNoTornLastLine) {
   const std::string text = slurp(results);
   ASSERT_FALSE(text.empty());
   EXPECT_EQ(text.back(), '\n') << "the last line is torn";
+}
+
+// Second pass: past a file size limit the write raised SIGXFSZ, which killed the tool (exit 153) and left the
+// atomic write's temporary file; the sweep test above ignored the signal in its shell, as users do not.
+TEST(HostileOutputs, AFileSizeLimitIsOneMessageAndLeavesNoTemporary) {
+  TempDir dir;
+  const auto design = dir.file("chair.json");
+  ASSERT_EQ(run_tool("generate chair --modules 100 -o " + design).exit_code, 0);
+  for (const std::string& command : {"render " + design + " -o " + dir.file("o.svg"),
+                                     "generate chair --modules 4000 -o " + dir.file("g.json")}) {
+    const auto run = run_tool(command, "ulimit -f 1; ");
+    EXPECT_EQ(run.exit_code, 2) << command << ": " << run.err;
+    EXPECT_TRUE(one_line(run.err)) << run.err;
+    EXPECT_TRUE(has(run.err, "File too large")) << run.err;
+  }
+  EXPECT_EQ(hidden_temporaries(dir.path()), 0U);
+  EXPECT_FALSE(fs::exists(dir.file("o.svg")));
+}
+
+// Second pass: `scenario roombots -o DIR` wrote its figures straight into DIR, so a full disk left the first
+// figures and no roombots.md; now DIR appears whole or not at all.
+TEST(HostileOutputs, ScenarioRoombotsFolderAppearsWholeOrNotAtAll) {
+  TempDir dir;
+  const auto folder = dir.file("rb");
+  const auto refused = run_tool("scenario roombots --modules 10 -o " + folder, "ulimit -f 1; ");
+  EXPECT_EQ(refused.exit_code, 2) << refused.err;
+  EXPECT_TRUE(has(refused.err, "File too large")) << refused.err;
+  EXPECT_FALSE(fs::exists(folder));
+  for (const auto& e : fs::directory_iterator(dir.path())) ADD_FAILURE() << "left behind: " << e.path();
+  const auto run = run_tool("scenario roombots --modules 10 -o " + dir.file("deeper/rb"));
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_TRUE(fs::exists(dir.file("deeper/rb/roombots.md")));
 }
 
 // --- Half-written folders and temporary files ----------------------------------------------------------------------
