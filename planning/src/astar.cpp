@@ -158,7 +158,9 @@ SearchOutcome astar_search(const std::vector<Cell>& start, const std::vector<Cel
       out.note = "astar: node limit of " + std::to_string(node_limit) + " expanded states reached";
       return out;
     }
-    if (stop && (out.expanded & 255U) == 0 && stop()) {
+    // Every expansion polls the clock: one scores hundreds of successors by a Hungarian matching each at 100
+    // modules (every 256 expansions overshot a 0.1 s limit by a minute), which a clock read is nothing beside.
+    if (stop && stop()) {
       out.note = "astar: time limit reached after " + std::to_string(out.expanded) + " expanded states";
       return out;
     }
@@ -173,6 +175,10 @@ SearchOutcome astar_search(const std::vector<Cell>& start, const std::vector<Cel
     std::sort(all.begin(), all.end());
     const std::uint32_t g = nodes[e.node].g + 1;
     for (std::size_t i = 0; i < state.size(); ++i) {
+      if (stop && (i & 7U) == 7U && stop()) {
+        out.note = "astar: time limit reached after " + std::to_string(out.expanded) + " expanded states";
+        return out;
+      }
       const Cell from = state[i];
       const auto at = static_cast<std::size_t>(std::lower_bound(all.begin(), all.end(), from) - all.begin());
       if (!connected_without(all, at)) continue;

@@ -485,7 +485,10 @@ SearchOutcome ompl_search(const std::vector<Cell>& start, const std::vector<Cell
   const ControlSetup setup = make_control_setup(start, goal, colours, prices);
   const ob::PlannerPtr planner = make_planner(planner_name, setup, seed);
   setup.ss->setPlanner(planner);
+  setup.ranks->rank_until(std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                                 std::chrono::duration<double>(seconds)));
   const ob::PlannerStatus status = setup.ss->solve(seconds);
+  setup.ranks->rank_until(std::nullopt);
   out.expanded = setup.propagator->propagations();
   if (const auto* ours = dynamic_cast<const LatticePlanner*>(planner.get())) out.expanded = ours->expanded();
   if (status != ob::PlannerStatus::EXACT_SOLUTION || !setup.ss->haveExactSolutionPath()) {

@@ -4,6 +4,7 @@
 // ranked legal moves that OMPL's controls name, and the helpers both planners' files share.
 
 #include <algorithm>
+#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -157,6 +158,10 @@ class RankCache {
 public:
   explicit RankCache(std::shared_ptr<const Problem> problem) : problem_(std::move(problem)) {}
   const RankedMoves& of(const std::vector<Cell>& cells) const {
+    if (deadline_ && std::chrono::steady_clock::now() > *deadline_) {
+      static const RankedMoves none;
+      return none;  // past the deadline no state is ranked, so no control applies: OMPL's iteration ends
+    }
     for (const auto& [key, value] : entries_) {
       if (key == cells) return value;
     }
@@ -188,7 +193,14 @@ public:
     return raw_base() + static_cast<int>(i) * kMoveOffsets + offset_index(to - cells[i]);
   }
 
+  // Past `deadline` every state has no ranked move (so every rank control is invalid and the sampler draws
+  // blindly): one OMPL iteration ranks the legal moves of many states, each by a Hungarian bound, and OMPL's
+  // planners poll their termination condition only between iterations (EST overshot a 0.1 s limit by 25 s).
+  // Nothing (the default) ranks always: the solution path is replayed so.
+  void rank_until(std::optional<std::chrono::steady_clock::time_point> deadline) const { deadline_ = deadline; }
+
 private:
+  mutable std::optional<std::chrono::steady_clock::time_point> deadline_;
   static constexpr std::size_t kSize = 8;
   std::shared_ptr<const Problem> problem_;
   mutable std::vector<std::pair<std::vector<Cell>, RankedMoves>> entries_;
