@@ -25,6 +25,7 @@
 #include "mrs/planning/fewer.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -109,32 +110,33 @@ struct Candidate {
   std::int64_t spread = 0;  // distance of the translation from the centroids' difference (ties)
 };
 
+// The bounding box of `cells` (not empty) and the sum of their coordinates.
+struct Extent {
+  Cell low, high;
+  std::array<double, 3> sum{0, 0, 0};
+};
+Extent extent_of(const std::vector<Cell>& cells) {
+  Extent e{cells.front(), cells.front()};
+  for (const Cell c : cells) {
+    e.low = {std::min(e.low.x, c.x), std::min(e.low.y, c.y), std::min(e.low.z, c.z)};
+    e.high = {std::max(e.high.x, c.x), std::max(e.high.y, c.y), std::max(e.high.z, c.z)};
+    e.sum[0] += c.x;
+    e.sum[1] += c.y;
+    e.sum[2] += c.z;
+  }
+  return e;
+}
+
 // The best-overlap translation of each rotation (see the file comment), most overlap first.
 std::vector<Candidate> rank_placements(const graph::Configuration& robot, const graph::Configuration& target,
                                        const Kinds& kinds) {
   const std::vector<Cell> rc = robot.cells();
-  Cell rlo = rc.front(), rhi = rc.front();
-  double rsum[3] = {0, 0, 0};
-  for (const Cell c : rc) {
-    rlo = {std::min(rlo.x, c.x), std::min(rlo.y, c.y), std::min(rlo.z, c.z)};
-    rhi = {std::max(rhi.x, c.x), std::max(rhi.y, c.y), std::max(rhi.z, c.z)};
-    rsum[0] += c.x;
-    rsum[1] += c.y;
-    rsum[2] += c.z;
-  }
+  const auto [rlo, rhi, rsum] = extent_of(rc);
   std::vector<Candidate> out;
   for (const graph::Rotation& rot : graph::lattice_rotations()) {
     std::vector<Cell> tc;
     for (const Cell c : target.cells()) tc.push_back(rot.apply(c));
-    Cell tlo = tc.front(), thi = tc.front();
-    double tsum[3] = {0, 0, 0};
-    for (const Cell c : tc) {
-      tlo = {std::min(tlo.x, c.x), std::min(tlo.y, c.y), std::min(tlo.z, c.z)};
-      thi = {std::max(thi.x, c.x), std::max(thi.y, c.y), std::max(thi.z, c.z)};
-      tsum[0] += c.x;
-      tsum[1] += c.y;
-      tsum[2] += c.z;
-    }
+    const auto [tlo, thi, tsum] = extent_of(tc);
     // Translations t with some robot cell = target cell + t: t in [rlo − thi, rhi − tlo].
     const Cell lo = rlo - thi;
     const Cell ext = (rhi - tlo) - lo + Cell{1, 1, 1};
