@@ -51,10 +51,10 @@ inline std::optional<std::vector<std::size_t>> rectangular_hungarian_until(std::
   // deltas so far; an unscanned column keeps minv + total (so one pass per step reads and updates it, instead of a
   // second pass subtracting each delta), and a scanned column remembers `total` when it was scanned, its column's
   // and row's potentials settled once at the end. The same comparisons as the eager form, so the same matching
-  // and potentials (a third of the 4000-module assignment's time was the second pass). Among the columns at the
-  // least distance a free one is taken first, which ends the search there: integer move distances tie often, and
-  // the first of the tied columns was usually matched (the 4000-module pair's 849 searches took 278 781 steps,
-  // now 99 507; the matching may differ among optimal ones, the bound does not).
+  // and potentials (a third of the 4000-module assignment's time was the second pass). Taking a free column first
+  // among the tied nearest ones would end searches sooner (on the 4000-module pair 99 507 steps instead of
+  // 278 781) but picks another optimal matching, whose prices changed a fewer-module plan from 457 to 711 moves
+  // (polycube 1000 into 300, the same bound): not done.
   std::vector<std::int64_t> since(m + 1, 0);
   std::vector<std::size_t> scanned;
   for (std::size_t i = 1; i <= k; ++i) {
@@ -83,7 +83,7 @@ inline std::optional<std::vector<std::size_t>> rectangular_hungarian_until(std::
           minv[j] = cur + total;
           way[j] = j0;
         }
-        if (minv[j] < best || (minv[j] == best && p[j] == 0 && p[j1] != 0)) {
+        if (minv[j] < best) {
           best = minv[j];
           j1 = j;
         }
