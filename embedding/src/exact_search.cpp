@@ -106,9 +106,12 @@ public:
       return refuted("the sub-design has more links than the super-design (paths are link-disjoint)",
                      proofs::CountingCertificate{proofs::CountedClass::links, 0, sub_.link_count(), super_.link_count()});
     }
-    compute_compatibility();
-    if (n1_ * n2_ <= kMatchingPairs && !candidate_matching_exists())
-      return refuted("no injective assignment respects functions and degrees", std::nullopt);
+    if (!compute_compatibility()) return stopped_at_set_up(out);
+    if (n1_ * n2_ <= kMatchingPairs) {
+      const RootMatching root = candidate_matching_exists();
+      if (root == RootMatching::stopped) return stopped_at_set_up(out);
+      if (root == RootMatching::none) return refuted("no injective assignment respects functions and degrees", std::nullopt);
+    }
 
     image_.assign(n1_, kFree);
     owner_.assign(n2_, kFree);
@@ -174,22 +177,46 @@ private:
     log_.push_back(proofs::SearchStep{kind, static_cast<std::uint32_t>(value)});
   }
 
-  void compute_compatibility() {
+  StageOutcome stopped_at_set_up(StageOutcome& out) const {
+    out.answer = Answer::undecided;
+    out.note = "time limit reached before the first search node";
+    return out;
+  }
+
+  // The compatibility table, row by row; false when the deadline passed first.
+  bool compute_compatibility() {
     compatible_.assign(n1_ * n2_, 0);
     for (std::size_t u = 0; u < n1_; ++u) {
+      if (u % 16 == 0 && limits_.past_deadline()) return false;
       const auto& fu = sub_.modules()[u].functions;
       for (std::size_t v = 0; v < n2_; ++v) {
         compatible_[u * n2_ + v] =
             adj2_[v].size() >= adj1_[u].size() && fu.subset_of(super_.modules()[v].functions) ? 1 : 0;
       }
     }
+    return true;
   }
 
   bool compatible(std::size_t u, std::size_t v) const { return compatible_[u * n2_ + v] != 0; }
 
-  // Kuhn's augmenting paths on the compatibility graph (greedy start): every S1 vertex needs its own image.
-  bool candidate_matching_exists() const {
+  enum class RootMatching { exists, none, stopped };
+
+  // Kuhn's augmenting paths on the compatibility graph: every S1 vertex needs its own image. A greedy pass first
+  // gives each S1 vertex a free compatible image where it can (without it, every augmentation walked the chain of
+  // earlier matches: quadratic in n1 on a 1000-into-4000 pair); the deadline is polled per S1 vertex.
+  RootMatching candidate_matching_exists() const {
     std::vector<int> match_of_super(n2_, -1);
+    std::vector<char> matched(n1_, 0);
+    for (std::size_t u = 0; u < n1_; ++u) {
+      if (u % 16 == 0 && limits_.past_deadline()) return RootMatching::stopped;
+      for (std::size_t v = 0; v < n2_; ++v) {
+        if (compatible(u, v) && match_of_super[v] < 0) {
+          match_of_super[v] = static_cast<int>(u);
+          matched[u] = 1;
+          break;
+        }
+      }
+    }
     std::vector<char> seen(n2_, 0);
     const auto augment = [&](auto&& self, std::size_t u) -> bool {
       for (std::size_t v = 0; v < n2_; ++v) {
@@ -203,10 +230,12 @@ private:
       return false;
     };
     for (std::size_t u = 0; u < n1_; ++u) {
+      if (matched[u] != 0) continue;
+      if (limits_.past_deadline()) return RootMatching::stopped;
       std::fill(seen.begin(), seen.end(), 0);
-      if (!augment(augment, u)) return false;
+      if (!augment(augment, u)) return RootMatching::none;
     }
-    return true;
+    return RootMatching::exists;
   }
 
   // Counts a node; false once a limit is hit (then the whole search unwinds and answers undecided).

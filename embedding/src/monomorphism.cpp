@@ -67,7 +67,9 @@ public:
       return out;
     }
     build_target_adjacency();
-    if (!initial_domains()) {
+    const bool domains = initial_domains();
+    if (set_up_stopped_) return stopped_at_set_up(out);
+    if (!domains) {
       out.answer = Answer::no;
       out.note = "a sub module has no compatible super module (functions, degree, neighbour degrees)";
       return out;
@@ -83,7 +85,9 @@ public:
     for (std::size_t p = 0; p < n_; ++p) {
       if (size_[p] == 1) units_.push_back(static_cast<std::uint32_t>(p));
     }
-    if (!fixpoint()) {
+    const bool root = fixpoint(/*at_root=*/true);
+    if (set_up_stopped_) return stopped_at_set_up(out);
+    if (!root) {
       out.answer = Answer::no;
       out.note = "root propagation failed (all-different)";
       return out;
@@ -124,6 +128,12 @@ public:
   }
 
 private:
+  StageOutcome stopped_at_set_up(StageOutcome& out) const {
+    out.answer = Answer::undecided;
+    out.note = "monomorphism: time limit reached before the first search node";
+    return out;
+  }
+
   struct TrailEntry {
     std::uint32_t var;
     std::uint32_t word;
@@ -155,6 +165,10 @@ private:
     for (const ModuleId t : super_.ids()) target_nds[t.index()] = neighbour_degrees(super_, t);
     std::map<std::vector<std::string>, std::vector<char>> compatible;  // per sub function set
     for (const ModuleId p : sub_.ids()) {
+      if (p.index() % 16 == 0 && limits_.past_deadline()) {
+        set_up_stopped_ = true;
+        return false;
+      }
       const graph::FunctionSet& f = sub_.module(p).functions;
       auto [it, fresh] = compatible.try_emplace(f.names());
       if (fresh) {
@@ -232,8 +246,12 @@ private:
   }
 
   /// Unit propagation and the all-different check until nothing changes. False on a failure.
-  bool fixpoint() {
+  bool fixpoint(bool at_root = false) {
     for (;;) {
+      if (at_root && limits_.past_deadline()) {  // below the root, search() polls per node
+        set_up_stopped_ = true;
+        return false;
+      }
       while (!units_.empty()) {
         const std::size_t q = units_.back();
         units_.pop_back();
@@ -347,6 +365,7 @@ private:
   std::size_t big_n_;
   std::size_t words_;
   std::mt19937_64 rng_;
+  bool set_up_stopped_ = false;  // the deadline passed in initial_domains() or the root's fixpoint()
   std::vector<Word> target_adjacency_;
   std::vector<Word> domains_;
   std::vector<std::size_t> size_;

@@ -23,6 +23,10 @@ struct StageLimits {
   std::uint64_t node_limit = UINT64_MAX;  ///< the stage's unit of work (its header names it) before undecided
   std::uint64_t seed = 1;                 ///< the stage's random choices (orders, samples, restarts)
   std::uint64_t table_bytes_limit = UINT64_MAX;  ///< tree algorithms: undecided, before allocating, above it
+
+  /// True once the deadline has passed. Stages poll it in their set-up loops (domains, compatibility tables,
+  /// root matchings) as well as per search node, so that no quadratic preparation runs past the limit.
+  [[nodiscard]] bool past_deadline() const { return deadline && std::chrono::steady_clock::now() >= *deadline; }
 };
 
 /// What a stage found, in decide()'s terms. `answer` is the stage's answer to its own question (each header says

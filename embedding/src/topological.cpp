@@ -93,7 +93,10 @@ public:
       out.note = n1_ == 0 ? "nothing to place" : "outside the stage's size range";
       return out;
     }
-    prepare();
+    if (!prepare()) {
+      out.note = "time limit reached before the first placement (topological search)";
+      return out;
+    }
     for (std::uint64_t r = 1;; ++r) {
       run_index_ = r - 1;
       reset();
@@ -123,10 +126,12 @@ public:
   }
 
 private:
-  void prepare() {
+  // The tables of the search; false when the deadline passed while they were built (row by row).
+  bool prepare() {
     compatible_.assign(n1_ * n2_, 0);
     domain_size_.assign(n1_, 0);
     for (std::size_t u = 0; u < n1_; ++u) {
+      if (u % 16 == 0 && limits_.past_deadline()) return false;
       const auto& fu = sub_.modules()[u].functions;
       for (std::size_t v = 0; v < n2_; ++v) {
         const bool ok = adj2_[v].size() >= adj1_[u].size() && fu.subset_of(super_.modules()[v].functions);
@@ -166,6 +171,7 @@ private:
     stamp_.assign(n2_, 0);
     dist_.assign(n2_, kUnreached);
     parent_.assign(n2_, -1);
+    return true;
   }
 
   // Plain modules of degree 2 are chain modules: a maximal chain a - c1 - ... - ck - b between two branch modules
