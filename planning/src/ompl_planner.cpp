@@ -128,7 +128,16 @@ private:
 class ConfigProjection : public ob::ProjectionEvaluator {
 public:
   ConfigProjection(const ob::StateSpace* space, std::shared_ptr<const Problem> problem)
-      : ob::ProjectionEvaluator(space), problem_(std::move(problem)) {}
+      : ob::ProjectionEvaluator(space), problem_(std::move(problem)) {
+    // Stated bounds, so that a planner's setup (PDST's) does not estimate them by sampling random states (each a
+    // random walk of legal moves): 0.25 s of a 100-module setup, before the search and its deadline.
+    ob::RealVectorBounds bounds(2);
+    const auto n = static_cast<double>(problem_->start.size());
+    bounds.setLow(0.0);
+    bounds.setHigh(0, 4.0 * static_cast<double>(problem_->bound(problem_->start)) + n + 1.0);
+    bounds.setHigh(1, n + 1.0);
+    setBounds(bounds);
+  }
   unsigned int getDimension() const override { return 2; }
   void defaultCellSizes() override { cellSizes_ = {1.0, 1.0}; }
   void project(const ob::State* state, Eigen::Ref<Eigen::VectorXd> projection) const override {

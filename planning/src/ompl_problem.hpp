@@ -150,7 +150,10 @@ struct RankedMoves {
   std::size_t improving = 0;
 };
 
-RankedMoves rank_moves(const Problem& pb, const std::vector<Cell>& cells);
+// With a deadline, polled per module (one module's moves each cost a labelled bound, a Hungarian matching per
+// move: a 100-module state takes a few tenths of a second): nothing once it has passed.
+RankedMoves rank_moves(const Problem& pb, const std::vector<Cell>& cells,
+                       std::optional<std::chrono::steady_clock::time_point> deadline = std::nullopt);
 
 // rank_moves for the last few configurations asked about: a planner's sampler and the propagator ask about the
 // same state in turn (RRT's steering samples several controls from one state).
@@ -165,12 +168,17 @@ public:
     for (const auto& [key, value] : entries_) {
       if (key == cells) return value;
     }
+    std::optional<RankedMoves> ranked = rank_moves_by(cells);
+    if (!ranked) {
+      static const RankedMoves none;
+      return none;  // the deadline passed while ranking: not cached, so no half-ranked state is ever reused
+    }
     next_ = (next_ + 1) % kSize;
     if (entries_.size() < kSize) {
-      entries_.emplace_back(cells, rank_moves(*problem_, cells));
+      entries_.emplace_back(cells, std::move(*ranked));
       return entries_.back().second;
     }
-    entries_[next_] = {cells, rank_moves(*problem_, cells)};
+    entries_[next_] = {cells, std::move(*ranked)};
     return entries_[next_].second;
   }
   // The move of control value r in `cells`, when r names one: a rank, or (from raw_base() on) module and offset.
@@ -198,6 +206,12 @@ public:
   // planners poll their termination condition only between iterations (EST overshot a 0.1 s limit by 25 s).
   // Nothing (the default) ranks always: the solution path is replayed so.
   void rank_until(std::optional<std::chrono::steady_clock::time_point> deadline) const { deadline_ = deadline; }
+  // The ranking of `cells`, or nothing when the deadline passed before it was complete.
+  std::optional<RankedMoves> rank_moves_by(const std::vector<Cell>& cells) const {
+    RankedMoves ranked = rank_moves(*problem_, cells, deadline_);
+    if (deadline_ && std::chrono::steady_clock::now() > *deadline_) return std::nullopt;
+    return ranked;
+  }
 
 private:
   mutable std::optional<std::chrono::steady_clock::time_point> deadline_;
