@@ -14,6 +14,7 @@ packages=(
   gnuplot-nox ccache time
   libopenmpi-dev openmpi-bin  # mrs sweep under mpirun (MRS_WITH_MPI, on when found)
   ompl-demos python3  # ompl_benchmark_statistics: OMPL benchmark logs to the Planner Arena database (tested)
+  doxygen  # the API reference (scripts/docs_check.sh, docs/README.md)
 )
 
 missing=()
