@@ -34,7 +34,8 @@ if(MRS_BUILD_TESTS AND NOT MRS_BUILD_TOOL)
   message(FATAL_ERROR "MRS_BUILD_TESTS needs MRS_BUILD_TOOL (the CLI tests run the tool)")
 endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-# `mrs sweep` under mpirun (SPEC §10): on by default where OpenMPI is found (scripts/install-deps.sh installs it).
+# `mrs sweep` under mpirun (docs/design/campaigns.md): on by default where OpenMPI is found (scripts/install-deps.sh
+# installs it).
 find_package(MPI COMPONENTS CXX QUIET)
 option(MRS_WITH_MPI "Build mrs sweep's MPI runner (needs OpenMPI: libopenmpi-dev)" ${MPI_CXX_FOUND})
 if(MRS_WITH_MPI AND NOT MPI_CXX_FOUND)

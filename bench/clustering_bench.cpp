@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // RUN (selection, clusters, both trees) and one simulated transition of RUN, VP and the centralised baseline, on
-// the Roombots chair and on random polycubes of 30 to 4000 modules (issue 5), and RUN with its simulation (and
-// the rest of `mrs cluster`) on polycubes of 4000 to 64,000 modules (issue 14). Target: RUN on 4000 modules
-// within 100 ms. Run in Release on one core:
+// the Roombots chair and on random polycubes of 30 to 4000 modules, and RUN with its simulation (and the rest of `mrs
+// cluster`) on polycubes of 4000 to 64,000 modules. Target: RUN on 4000 modules within 100 ms. Run in Release on one
+// core:
 //   build/release/bench/mrs_clustering_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 //     --benchmark_format=json
 // scripts/clustering_figures.sh fits the exponent of time and packets against μ (log-log least squares).
@@ -89,9 +89,9 @@ BENCHMARK(SimulateVp)->Arg(30)->Arg(50)->Arg(100)->Arg(250)->Arg(500)->Arg(1000)
 BENCHMARK(SimulateCentralised)->Arg(30)->Arg(50)->Arg(100)->Arg(250)->Arg(500)->Arg(1000)->Arg(2000)
     ->Unit(benchmark::kMillisecond);
 
-// What `mrs cluster` computes, on random polycubes of 4000 to 64,000 modules (issue 14, item 10): RUN and its
-// packet simulation, then the checker, VP and the centralised baseline. Each part is near-linear for bounded
-// degree and bounded n; the sink's 1-median is exact, with pruned searches (see simulation.cpp).
+// What `mrs cluster` computes, on random polycubes of 4000 to 64,000 modules: RUN and its packet simulation, then the
+// checker, VP and the centralised baseline. Each part is near-linear for bounded degree and bounded n; the sink's
+// 1-median is exact, with pruned searches (see simulation.cpp).
 void simulate_large(benchmark::State& state, bool whole_command) {
   const auto in = make_instance(false, static_cast<std::size_t>(state.range(0)));
   cl::TransitionReport report;

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Throughput of the sensing pipeline (thesis chapter 3) for β = 3 detectors. Items are slots (reading vectors
-// of β values); the "values" counter counts single readings. Target (issue 6): reduction plus scoring of at
-// least 50 million readings per second on one core.
+// of β values); the "values" counter counts single readings. Target: reduction plus scoring of at least 50 million
+// readings per second on one core.
 //   mrs_decision_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true --benchmark_format=json
 #include <benchmark/benchmark.h>
 

@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The thesis' grid (SPEC §2, thesis 5.4): |M1| ∈ {100, 200, 300, 1000, 2000}, |M2| ∈ {500, 950, 2000, 4000},
-// Ts ∈ {5, 10, 15, 20}, on spanning trees of random polycubes. Two kinds of pairs per grid point:
+// The thesis' grid (docs/design/embedding.md, thesis 5.4): |M1| ∈ {100, 200, 300, 1000, 2000}, |M2| ∈ {500, 950, 2000,
+// 4000}, Ts ∈ {5, 10, 15, 20}, on spanning trees of random polycubes. Two kinds of pairs per grid point:
 //   yes    — the sub-tree is a contraction of a random connected piece of the super-tree (degree-2 modules
 //            suppressed, leaves trimmed), relabelled: it embeds by construction;
 //   random — an independent random polycube tree of |M1| modules: mostly no.
-// Each benchmark decides one pair once per iteration and reports the SPEC cost model as counters: iterations
-// (rootings of S2), messages, energy, the answer (1 yes, 0 no, -1 undecided) and the sizes, so that
-// scripts/embedding_figures.sh can build the table and the figures like Fig. 5.8–5.10 from the JSON output.
+// Each benchmark decides one pair once per iteration and reports the cost model of docs/design/embedding.md as
+// counters: iterations (rootings of S2), messages, energy, the answer (1 yes, 0 no, -1 undecided) and the sizes, so
+// that scripts/embedding_figures.sh can build the table and the figures like Fig. 5.8–5.10 from the JSON output.
 //
 // Run (Release, one core):
 //   mrs_embedding_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
@@ -82,7 +82,7 @@ void run_decision(benchmark::State& state, Algorithm algorithm, bool yes, std::s
   state.counters["rootings"] = static_cast<double>(result.stats.iterations);
   state.counters["messages"] = static_cast<double>(result.stats.messages);
   state.counters["energy"] = result.stats.energy;
-  if (const auto& f = result.stats.fset) {  // FSET's two stages, separately (SPEC §2)
+  if (const auto& f = result.stats.fset) {  // FSET's two stages, separately (docs/design/embedding.md)
     state.counters["stage1_messages"] = static_cast<double>(f->training_messages);
     state.counters["stage1_seconds"] = f->training_seconds;
     state.counters["stage1_candidates"] = static_cast<double>(f->candidates);

@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The lattice families of issue 11 (tests/support lattice_families.hpp): catalogue pairs, planted sub-shapes of
-// random polycubes (placed and rotated), and no-instances by construction. One benchmark per family decides every
-// pair once with `decide(auto)` (every yes checked by proofs::check_embedding inside decide) and once with
-// Boost.Graph's vf2_subgraph_mono (labelled: function subsumption as the vertex predicate) in a forked child
-// capped at MRS_VF2_LIMIT seconds (default 2; vf2 has no deadline of its own). Counters: yes / no / undecided,
-// median and max seconds, the same for vf2, the ratio vf2 median / our median, and per stage the count and the
-// median. After the run a markdown table (the one in embedding/README.md) is printed to stderr.
+// The lattice families (tests/support lattice_families.hpp): catalogue pairs, planted sub-shapes of random polycubes
+// (placed and rotated), and no-instances by construction. One benchmark per family decides every pair once with
+// `decide(auto)` (every yes checked by proofs::check_embedding inside decide) and once with Boost.Graph's
+// vf2_subgraph_mono (labelled: function subsumption as the vertex predicate) in a forked child capped at MRS_VF2_LIMIT
+// seconds (default 2; vf2 has no deadline of its own). Counters: yes / no / undecided, median and max seconds, the same
+// for vf2, the ratio vf2 median / our median, and per stage the count and the median. After the run a markdown table
+// (the one in embedding/README.md) is printed to stderr.
 //
 //   build/release/bench/mrs_embedding_lattice_bench --benchmark_counters_tabular=true
 //   MRS_EMBED_LIMIT=1 (our time limit per pair, default 1 s), MRS_VF2_LIMIT=2,

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Parsing, writing and generating designs of 100 to 4000 modules (issue 2). Run in Release on one core:
+// Parsing, writing and generating designs of 100 to 4000 modules. Run in Release on one core:
 //   build/release/bench/mrs_graph_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 

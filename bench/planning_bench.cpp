@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Planning benchmarks (SPEC §5): moves, moves / lower bound, time and success per planner, on the catalogue
-// transitions (goal translated onto the start for the best overlap) and on random polycube pairs.
-// Counters: moves, lower_bound, ratio, success (1 solved, 0 failed). Every solved plan is verified by plan().
+// Planning benchmarks (docs/design/planning.md): moves, moves / lower bound, time and success per planner, on the
+// catalogue transitions (goal translated onto the start for the best overlap) and on random polycube pairs. Counters:
+// moves, lower_bound, ratio, success (1 solved, 0 failed). Every solved plan is verified by plan().
 #include <benchmark/benchmark.h>
 
 #include <algorithm>

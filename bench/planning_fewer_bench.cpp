@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Goals with fewer modules (issue 25): planning::plan_fewer on a robot of n_p modules and a target of n_b, at the
-// pairs 30/100, 100/500, 300/4000, for random polycubes (robot and target independent, no functions) and for
-// catalogue designs (the robot one morphology at n_p, the target another at n_b: its functions must be found
-// among the robot's). Counters: moves, lower_bound (the least function-compatible assignment of the target's cells
-// to any n_b modules, over the placements tried), ratio = moves / lower_bound, full_bound (the bound of the full
-// goal actually planned, spare cells included), placements, success (1 solved with the final witness checked by
-// proofs::check_embedding, 0 otherwise). The embedding question is not asked here (controller::form asks it).
-// Run: build/release/bench/mrs_planning_fewer_bench --benchmark_out=fewer.json --benchmark_out_format=json
+// Goals with fewer modules: planning::plan_fewer on a robot of n_p modules and a target of n_b, at the pairs 30/100,
+// 100/500, 300/4000, for random polycubes (robot and target independent, no functions) and for catalogue designs (the
+// robot one morphology at n_p, the target another at n_b: its functions must be found among the robot's). Counters:
+// moves, lower_bound (the least function-compatible assignment of the target's cells to any n_b modules, over the
+// placements tried), ratio = moves / lower_bound, full_bound (the bound of the full goal actually planned, spare cells
+// included), placements, success (1 solved with the final witness checked by proofs::check_embedding, 0 otherwise). The
+// embedding question is not asked here (controller::form asks it). Run: build/release/bench/mrs_planning_fewer_bench
+// --benchmark_out=fewer.json --benchmark_out_format=json
 #include <benchmark/benchmark.h>
 
 #include <string>

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// ompl::tools::Benchmark over OMPL's planners and ours (issue 12 item 5): catalogue and random polycube instances,
-// labelled (the catalogue's functions; random polycubes get a grip and a sense module), goals placed for the best
-// overlap. Writes one OMPL log per instance (for Planner Arena: scripts/plannerarena.sh) and prints the table
-// planner × (success with a checked plan, moves / bound, median time).
+// ompl::tools::Benchmark over OMPL's planners and ours: catalogue and random polycube instances, labelled (the
+// catalogue's functions; random polycubes get a grip and a sense module), goals placed for the best overlap. Writes one
+// OMPL log per instance (for Planner Arena: scripts/plannerarena.sh) and prints the table planner × (success with a
+// checked plan, moves / bound, median time).
 //
 //   mrs_planning_ompl_bench [--sizes 6,8,10,12] [--seeds 2] [--catalogue 10,12|none] [--runs 1] [--time 10]
 //                           [--planners RRT,KPIECE1,...] [--logs DIR] [--seed N]

@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Parallel steps (SPEC §5): makespan and moves beside both bounds, on random polycube pairs (seed 1 -> seed 2, goal
-// as given, as `mrs plan a.json b.json --parallel` runs them) and on the catalogue transitions (goal translated
-// for the best overlap). Counters: moves, lower_bound (moves), makespan, makespan_bound (the bottleneck
-// assignment), makespan_ratio, moves_per_step, chain (the dependency graph's longest chain: no packing of these
-// moves does better), restarts, and the seconds of each stage (plan, schedule, bound, checks); then what
-// plan_parallel answers (the packed plan or the front planner's, fewer steps kept): answer_makespan,
-// answer_moves, answer_ratio, fronts_kept, parallel_s (its whole time).
+// Parallel steps (docs/design/planning.md): makespan and moves beside both bounds, on random polycube pairs (seed 1 ->
+// seed 2, goal as given, as `mrs plan a.json b.json --parallel` runs them) and on the catalogue transitions (goal
+// translated for the best overlap). Counters: moves, lower_bound (moves), makespan, makespan_bound (the bottleneck
+// assignment), makespan_ratio, moves_per_step, chain (the dependency graph's longest chain: no packing of these moves
+// does better), restarts, and the seconds of each stage (plan, schedule, bound, checks); then what plan_parallel
+// answers (the packed plan or the front planner's, fewer steps kept): answer_makespan, answer_moves, answer_ratio,
+// fronts_kept, parallel_s (its whole time).
 #include <benchmark/benchmark.h>
 
 #include <chrono>

@@ -11,9 +11,8 @@ target_compile_options(mrs_warnings INTERFACE
 #   `"literal" + std::string` (e.g. core/src/atomic_file.cpp): GCC bugs 105329 and 105651;
 # - -Wnull-dereference at streambuf:490/493 (gptr/egptr), std::string built from std::istreambuf_iterator when
 #   a file is read whole (e.g. campaign/src/runner.cpp), the GCC 12 false positive also met by nlohmann/json
-#   (issue 3525) and SFML (issue 2100).
-# So they are off for GCC 12 only, project-wide (per target would be nearly every target). Other compilers (clang
-# in the fuzz preset) keep them.
+# (nlohmann/json#3525) and SFML (SFML/SFML#2100). So they are off for GCC 12 only, project-wide (per target would be
+# nearly every target). Other compilers (clang in the fuzz preset) keep them.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12
    AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   target_compile_options(mrs_warnings INTERFACE -Wno-null-dereference -Wno-restrict)

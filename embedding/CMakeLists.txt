@@ -1,3 +1,4 @@
 # SPDX-License-Identifier: BSD-3-Clause
-# mrs::embedding: does one design embed in another (thesis chapter 5, SPEC §2)? Every yes is checked by mrs::proofs.
+# mrs::embedding: does one design embed in another (thesis chapter 5, docs/design/embedding.md)? Every yes is checked by
+# mrs::proofs.
 mrs_add_layer(NAME embedding PUBLIC_DEPS mrs::graph mrs::proofs PRIVATE_DEPS mrs::core)

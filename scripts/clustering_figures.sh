@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: BSD-3-Clause
-# The clustering layer's figures and measurements (issue 5):
+# The clustering layer's figures and measurements:
 #   1. `mrs scenario roombots -o OUT`: the Roombots scenario for μ = 30, 50, 100 — SVG figures like the thesis'
 #      Fig. 4.3–4.6 and OUT/roombots.md (the table beside the thesis' numbers);
 #   2. the clustering benchmark (Release, one core, 5 repetitions, medians) and a log-log least-squares fit of

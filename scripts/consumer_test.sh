@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: BSD-3-Clause
-# The consumer test (issue 15): installs the release build into a temporary prefix, then configures, builds and runs
-# tests/consumer/ (a project outside the tree: find_package(mrs), link mrs::embedding and mrs::campaign, decide a
-# pair, check the witness, run one oracle-embed job) against it. Prints "1 passed, 0 failed" or fails.
+# The consumer test: installs the release build into a temporary prefix, then configures, builds and runs
+# tests/consumer/ (a project outside the tree: find_package(mrs), link mrs::embedding and mrs::campaign, decide a pair,
+# check the witness, run one oracle-embed job) against it. Prints "1 passed, 0 failed" or fails.
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 "$here/scripts/build.sh" release >/dev/null

@@ -33,9 +33,9 @@ spec='shared/'"SPEC"'|\<'"SPEC"'\>'
 items='[Ii]ssues? #?[0-9]'
 globs=('*.cpp' '*.hpp' '*.h' '*.md' '*.py' '*.sh' '*.txt' '*.json' '*.cmake' '*CMakeLists.txt' '*.in' '*.supp')
 if git rev-parse --is-inside-work-tree >/dev/null 2>&1; then
-  hits=$(git grep -n -I -E "$spec|$items" -- "${globs[@]}" ':!docs/history/' ':!build/' || true)
+  hits=$(git grep -n -I -E "$spec|$items" -- "${globs[@]}" ':!docs/history/' ':!build/' ':!scripts/docs_check.sh' || true)
 else
-  hits=$(grep -rn -I -E "$spec|$items" "${globs[@]/#/--include=}" --exclude-dir=build --exclude-dir=.git . |
+  hits=$(grep -rn -I -E "$spec|$items" "${globs[@]/#/--include=}" --exclude-dir=build --exclude-dir=.git --exclude=docs_check.sh . |
          grep -v '^\./docs/history/' || true)
 fi
 if [[ -n $hits ]]; then

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: BSD-3-Clause
-# Peak memory of every `mrs` subcommand (issue 14, "Targets"): each runs once under /usr/bin/time -v on a
-# 4000-module input (a 4000-row readings file for decide), and cluster also on 64,000 modules; prints the peak
-# resident set size per command and fails when one exceeds its bound (256 MiB; 1 GiB for cluster on 64,000).
+# Peak memory of every `mrs` subcommand: each runs once under /usr/bin/time -v on a 4000-module input (a 4000-row
+# readings file for decide), and cluster also on 64,000 modules; prints the peak resident set size per command and fails
+# when one exceeds its bound (256 MiB; 1 GiB for cluster on 64,000).
 #   scripts/peak_memory.sh [MRS_BINARY]          (default build/release/cli/mrs; build it with
 #                                                 scripts/build.sh release mrs)
 # Not part of CI by default: it takes a few minutes (plan and embed run to their time limits) and measures the

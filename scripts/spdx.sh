@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# SPDX licence lines (issue 15): every C++ source and header, CMake file, shell and Python script of the project
-# carries "SPDX-License-Identifier: BSD-3-Clause" (the LICENSE file) in its first lines.
+# SPDX licence lines: every C++ source and header, CMake file, shell and Python script of the project carries
+# "SPDX-License-Identifier: BSD-3-Clause" (the LICENSE file) in its first lines.
 #
 #   scripts/spdx.sh          list the files that lack it; exit 1 if any (ctest: project.spdx_lines)
 #   scripts/spdx.sh --add    add it (after a shebang line, if any) to the files that lack it

@@ -33,6 +33,6 @@ foreach(layer IN ITEMS core graph render proofs embedding decision planning clus
   endif()
 endforeach()
 
-# Project hygiene: every source, CMake and script file carries its SPDX licence line (LICENSE, issue 15).
+# Project hygiene: every source, CMake and script file carries its SPDX licence line (LICENSE).
 add_test(NAME project.spdx_lines COMMAND bash "${PROJECT_SOURCE_DIR}/scripts/spdx.sh")
 set_tests_properties(project.spdx_lines PROPERTIES LABELS project WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")

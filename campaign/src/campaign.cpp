@@ -28,8 +28,8 @@ namespace {
 using nlohmann::json;
 
 // At most 10^6 jobs (and values on one axis). Jobs are built when asked for (JobList): the list keeps 8 bytes a
-// job, and the duplicate check 24 more while parsing (issue 26: the old limit of 10^8 would have needed about
-// 50 GB, and 10^6 jobs held as values took 1 GB).
+// job, and the duplicate check 24 more while parsing (the old limit of 10^8 would have needed about 50 GB, and 10^6
+// jobs held as values took 1 GB).
 constexpr std::size_t kMaxJobs = 1'000'000;
 
 std::string too_many_values(double count) {
@@ -215,7 +215,7 @@ std::vector<json> axis_values(const ParamSpec& spec, const JsonCursor& at, const
     if (from.get<double>() > to.get<double>()) at.fail("expected \"from\" <= \"to\" (an empty range)");
     if (spec.type == ParamType::integer) {
       const auto a = from.get<std::int64_t>(), b = to.get<std::int64_t>(), st = step.get<std::int64_t>();
-      // Counted exactly before any value is built (issue 26: 10^8 + 1 values passed a check in doubles).
+      // Counted exactly before any value is built (10^8 + 1 values passed a check in doubles).
       const auto count = static_cast<std::uint64_t>(b - a) / static_cast<std::uint64_t>(st) + 1;
       if (count > kMaxJobs) at.fail(too_many_values(static_cast<double>(count)));
       out.reserve(static_cast<std::size_t>(count));
@@ -223,7 +223,7 @@ std::vector<json> axis_values(const ParamSpec& spec, const JsonCursor& at, const
     } else {
       const double a = from.get<double>(), b = to.get<double>(), st = step.get<double>();
       // Values a + k·step for k = 0, 1, ... while within b (plus a relative 1e-9), counted before any is built
-      // (issue 26: a step of 1e-300 on an empty interval passed the old check, then made values without end).
+      // (a step of 1e-300 on an empty interval passed the old check, then made values without end).
       const double slack = 1e-9 * std::max(1.0, std::abs(b));
       const double quotient = std::floor((b + slack - a) / st);
       if (!(quotient < static_cast<double>(kMaxJobs)))
@@ -237,7 +237,7 @@ std::vector<json> axis_values(const ParamSpec& spec, const JsonCursor& at, const
         if (k > 0 && out[k] == out[k - 1]) at.fail("the value " + out[k].dump() + " appears twice on the axis " + spec.name);
       }
     }
-    return out;  // an integer range's values differ by construction; no set of 10^6 strings (issue 26, 70 MB)
+    return out;  // an integer range's values differ by construction; no set of 10^6 strings (70 MB)
   } else {
     at.fail("expected a list of values or a range {\"from\": a, \"to\": b, \"step\": s} for " + spec.name);
   }

@@ -72,7 +72,7 @@ std::string markdown_text(const std::string& s) {
 }
 
 // Checks the members of a result line that the report reads, with the line and the JSON path in the message
-// (issue 26: a number where `status` should be a string ended the tool with a JSON type_error).
+// (a number where `status` should be a string ended the tool with a JSON type_error).
 void check_result_line(const json& j, const std::string& source, std::size_t line_no) {
   const JsonCursor root(j, source + ": line " + std::to_string(line_no));
   if (!j.is_object()) root.fail("expected a result line of mrs sweep (a JSON object with \"kind\" and \"params\")");
@@ -90,9 +90,9 @@ void check_result_line(const json& j, const std::string& source, std::size_t lin
   }
 }
 
-// What the report keeps of one result line (second hostile pass of issue 26: the lines held as JSON took 2.4 GB
-// for the 10^6 lines of the largest campaign): parameter values as JSON scalars (no heap for numbers) under interned
-// names, the numeric counters and the seconds.
+// What the report keeps of one result line (the lines held as JSON took 2.4 GB for the 10^6 lines of the largest
+// campaign): parameter values as JSON scalars (no heap for numbers) under interned names, the numeric counters and the
+// seconds.
 struct Line {
   std::vector<std::pair<std::uint32_t, json>> params;  // (name id, value), in name order as in the file's object
   std::vector<std::pair<std::uint32_t, double>> counters;  // numeric counters only: (name id, value)

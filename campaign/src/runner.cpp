@@ -48,7 +48,7 @@ std::vector<std::string> completed_ids(const std::string& path, bool truncate) {
       throw InputError(path, "line " + std::to_string(line), "expected a result line with an \"id\" (a JSON object)");
     ids.push_back(j.at("id").get<std::string>());
   }
-  // Cut only once every complete line was accepted: a refused --resume leaves the file as it was (issue 26).
+  // Cut only once every complete line was accepted: a refused --resume leaves the file as it was.
   if (complete < text.size() && truncate) {
     if (::truncate(path.c_str(), static_cast<off_t>(complete)) != 0)
       throw InputError(path, "", std::string("cannot cut off the unfinished last line: ") + std::strerror(errno));
@@ -111,9 +111,9 @@ ResultsFile::ResultsFile(const std::string& path, bool resume, const std::string
 }
 
 void ResultsFile::lock_or_refuse() {
-  // One writer at a time (issue 26: two sweeps on one file wrote every job twice). flock(2) locks belong to the
-  // open file description: the kernel drops them when the process ends however it ends, and, unlike fcntl record
-  // locks, closing another descriptor of the same file (completed_ids reads it) does not drop them.
+  // One writer at a time (two sweeps on one file wrote every job twice). flock(2) locks belong to the open file
+  // description: the kernel drops them when the process ends however it ends, and, unlike fcntl record locks, closing
+  // another descriptor of the same file (completed_ids reads it) does not drop them.
   if (::flock(fd_, LOCK_EX | LOCK_NB) == 0) return;
   const int error = errno;
   if (error != EWOULDBLOCK)

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The `mrs` tool: one subcommand per job (SPEC §8). Exit codes: 0 yes/success, 1 no, 2 usage or input error,
-// 3 undecided. Bad input (mrs::InputError) is caught here, once, and printed as one line.
+// The `mrs` tool: one subcommand per job (docs/cli.md). Exit codes: 0 yes/success, 1 no, 2 usage or input error, 3
+// undecided. Bad input (mrs::InputError) is caught here, once, and printed as one line.
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <csignal>
@@ -55,8 +55,8 @@ int exit_after_printing(const CLI::App& app, const CLI::Error& e) {
 int main(int argc, char** argv) {
   mrs::capture_standard_output_errors();
   // Past a file size limit (ulimit -f) a write raises SIGXFSZ, whose default action kills the process and leaves
-  // an atomic write's temporary file behind (second hostile pass of issue 26: exit 153). Ignored, the write fails
-  // with EFBIG instead, which every writer reports as one line (exit 2) after removing its temporary file.
+  // an atomic write's temporary file behind (exit 153). Ignored, the write fails with EFBIG instead, which every writer
+  // reports as one line (exit 2) after removing its temporary file.
   std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"mrs: self-reconfigurable modular robots — embedding, planning, clustering and decision "
                "(methods of Majed 2022, checked)"};

@@ -70,7 +70,7 @@ inline planning::Plan read_checked_plan(const std::string& path, const graph::Co
     }
     throw InputError(source, where, "the plan checker rejects it: " + verdict.reason);
   }
-  // Parallel steps are judged by the step checker (SPEC §5, "Parallel steps").
+  // Parallel steps are judged by the step checker (docs/design/planning.md, "Parallel steps").
   if (plan.steps) {
     const proofs::StepCheckResult steps = proofs::check_steps(start, planning::to_steps(plan), *plan.steps);
     if (!steps.ok) {

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
-// Missions of `mrs scenario MISSION ...` (SPEC §8): each mission lives in its own file of cli/src/commands/ and
+// Missions of `mrs scenario MISSION ...` (docs/cli.md): each mission lives in its own file of cli/src/commands/ and
 // registers itself here, the way commands register in registry.hpp; scenario.cpp turns them into subcommands.
 //
 //   static const mrs::cli::ScenarioRegistrar kSensing{"sensing", 30, "The sensing mission (thesis ch. 3)",

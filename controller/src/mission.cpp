@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The system controller's loop (SPEC §6). Every step calls the layer that owns it; this file only sequences
-// them, checks the certificates that no layer below has checked (RUN's clusters; embedding witnesses and plans
-// are checked by the gates of decide() and plan()) and keeps the energy ledger.
+// The system controller's loop (docs/design/controller.md). Every step calls the layer that owns it; this file only
+// sequences them, checks the certificates that no layer below has checked (RUN's clusters; embedding witnesses and
+// plans are checked by the gates of decide() and plan()) and keeps the energy ledger.
 #include "mrs/controller/mission.hpp"
 
 #include <algorithm>

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// decide(): dispatch over the algorithms of SPEC §2 and the gate through proofs::check_embedding. The soundness
-// rules of the spanning method live here: a yes from SET on a spanning tree of S2 is a yes for S2 (its paths use
-// links of S2), a no is never taken as a no, and with a cyclic S1 the spanning method says nothing.
+// decide(): dispatch over the algorithms of docs/design/embedding.md and the gate through proofs::check_embedding. The
+// soundness rules of the spanning method live here: a yes from SET on a spanning tree of S2 is a yes for S2 (its paths
+// use links of S2), a no is never taken as a no, and with a cyclic S1 the spanning method says nothing.
 
 #include "mrs/embedding/embed.hpp"
 
@@ -429,9 +429,9 @@ StageOutcome necessary_no(Refutation refutation, std::string uncertified = "") {
 constexpr std::size_t kTinyPair = 144;
 constexpr std::uint64_t kTinyExactNodes = 200'000;
 
-/// `automatic` on a pair that is not two trees (SPEC §2, "Lattice designs"): the cheap complete stages first, each
-/// yes a certificate, then the topological search; one deadline for all. The note lists what each stage said, and
-/// the work of every stage that ran is summed into the answer's.
+/// `automatic` on a pair that is not two trees (docs/design/embedding.md, "Lattice designs"): the cheap complete stages
+/// first, each yes a certificate, then the topological search; one deadline for all. The note lists what each stage
+/// said, and the work of every stage that ran is summed into the answer's.
 StageOutcome run_pipeline(const graph::Design& sub, const graph::Design& super, bool sub_tree, const EmbedParams& p,
                           OptionalDeadline deadline) {
   std::string notes;
@@ -497,7 +497,7 @@ StageOutcome run_pipeline(const graph::Design& sub, const graph::Design& super, 
   return finish(detail::exact_search(sub, super, limits_of(p, deadline, p.node_limit)));
 }
 
-/// `--algorithm spanning`: sound only with a tree sub (SPEC §2), exact when the super is a tree too.
+/// `--algorithm spanning`: sound only with a tree sub (docs/design/embedding.md), exact when the super is a tree too.
 StageOutcome run_spanning_algorithm(const graph::Design& sub, const graph::Design& super, const EmbedParams& p,
                                     OptionalDeadline deadline, bool sub_tree, bool super_tree) {
   if (sub_tree && super_tree) {

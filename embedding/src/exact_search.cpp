@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Complete search for labelled topological-minor containment on general graphs (SPEC §2 "exact", thesis ch. 5).
+// Complete search for labelled topological-minor containment on general graphs (docs/design/embedding.md "exact",
+// thesis ch. 5).
 //
 // Problem. S1 embeds in S2 when an injective h: M1 -> M2 with functions(m) ⊆ functions(h(m)) exists and every
 // link (a, b) of S1 maps to a simple path h(a) ~> h(b) of S2, the paths internally vertex-disjoint and their
@@ -73,8 +74,8 @@ constexpr int kUnreached = std::numeric_limits<int>::max();
 // is skipped: both are necessary conditions, so dropping them keeps the search complete, only slower to refute.
 constexpr std::size_t kFullCheckPairs = 200'000;
 constexpr std::size_t kMatchingPairs = 4'000'000;
-// A no's proof log (SPEC §2 "search", proofs::SearchCertificate) is kept up to this many steps; a longer search's
-// no is still a no, without a certificate (its note says so).
+// A no's proof log (docs/design/embedding.md "search", proofs::SearchCertificate) is kept up to this many steps; a
+// longer search's no is still a no, without a certificate (its note says so).
 constexpr std::size_t kMaxLogSteps = 8'000'000;
 using Step = proofs::SearchStep::Kind;
 
@@ -532,7 +533,7 @@ private:
   std::uint64_t nodes_ = 0;
   bool stopped_ = false;
   std::string stop_reason_;
-  std::vector<proofs::SearchStep> log_;  // the proof log of a no (SPEC §2 "search")
+  std::vector<proofs::SearchStep> log_;  // the proof log of a no (docs/design/embedding.md "search")
   bool log_full_ = false;
 };
 

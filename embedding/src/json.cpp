@@ -63,7 +63,7 @@ ordered_json to_json(const graph::Design& sub, const graph::Design& super, const
   out["exact"] = r.exact;
   out["note"] = r.note;
   if (r.answer == Answer::no) {
-    // Every no names its refutation (SPEC §2, "Certificates of no"), or says why it has none.
+    // Every no names its refutation (docs/design/embedding.md, "Certificates of no"), or says why it has none.
     if (r.certificate) {
       out["certificate"] = proofs::to_json(sub, super, *r.certificate);
     } else {

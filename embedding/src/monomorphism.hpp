@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // embedding/src/monomorphism.hpp  (private to embedding/)
-// The labelled subgraph-monomorphism stage (SPEC §2, "Lattice designs"): an injective h with functions(m) ⊆
-// functions(h(m)) and every sub link on a super link. A monomorphism is an embedding (every path has length 1);
-// "no monomorphism" is not a no for embedding (a link may need a longer path).
+// The labelled subgraph-monomorphism stage (docs/design/embedding.md, "Lattice designs"): an injective h with
+// functions(m) ⊆ functions(h(m)) and every sub link on a super link. A monomorphism is an embedding (every path has
+// length 1); "no monomorphism" is not a no for embedding (a link may need a longer path).
 #pragma once
 
 #include <cstddef>

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The placement stage (SPEC §2, "Lattice designs"). A placement P (one of the 24 proper rotations, then a
-// translation) is an embedding when every sub cell c lands on a super module P(c) whose functions contain the
+// The placement stage (docs/design/embedding.md, "Lattice designs"). A placement P (one of the 24 proper rotations,
+// then a translation) is an embedding when every sub cell c lands on a super module P(c) whose functions contain the
 // sub module's, and every sub link lands on a super link: then h(m) = module at P(cell(m)) is injective (P is a
-// bijection of the lattice) and each link is carried by a path of length 1, so the three conditions of Def. 3
-// hold. The witness goes through proofs::check_embedding in decide() like any other.
+// bijection of the lattice) and each link is carried by a path of length 1, so the three conditions of Def. 3 hold. The
+// witness goes through proofs::check_embedding in decide() like any other.
 //
 // Enumeration. Any placement puts the anchor a (a sub module whose function set has the fewest compatible super
 // modules) on some compatible super module v, and the rotation R then fixes the translation v − R·cell(a). So the

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // embedding/src/placement.hpp  (private to embedding/)
-// The placement stage for lattice designs (SPEC §2, "Lattice designs"): a rigid motion of the lattice that puts
-// every sub cell on a super cell, every sub link on a super link, functions subsumed.
+// The placement stage for lattice designs (docs/design/embedding.md, "Lattice designs"): a rigid motion of the lattice
+// that puts every sub cell on a super cell, every sub link on a super link, functions subsumed.
 #pragma once
 
 #include "mrs/graph/design.hpp"

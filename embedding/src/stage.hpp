@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // embedding/src/stage.hpp  (private to embedding/)
-// The one contract of every stage of decide() (SPEC §2): the tree algorithms, placement, monomorphism,
-// stretched placement, the topological search and the complete search each take StageLimits and return a
-// StageOutcome, and decide() chains them without translating one stage's record into another's.
+// The one contract of every stage of decide() (docs/design/embedding.md): the tree algorithms, placement, monomorphism,
+// stretched placement, the topological search and the complete search each take StageLimits and return a StageOutcome,
+// and decide() chains them without translating one stage's record into another's.
 #pragma once
 
 #include <chrono>
@@ -36,8 +36,8 @@ struct StageOutcome {
   std::string note;   ///< why undecided or no, or how the yes was found
   Stage stage = Stage::empty;  ///< the stage that answered (for undecided: the one that ran last)
   bool exact = true;  ///< false only for fset's no after the candidates alone (the thesis' trade-off)
-  /// A no's refutation for proofs::check_no_embedding (SPEC §2, "Certificates of no"), not yet checked; when a
-  /// no has none, `uncertified` says why.
+  /// A no's refutation for proofs::check_no_embedding (docs/design/embedding.md, "Certificates of no"), not yet
+  /// checked; when a no has none, `uncertified` says why.
   std::optional<proofs::NoCertificate> certificate;
   std::string uncertified;
 };

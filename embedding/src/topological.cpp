@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The topological search of `auto` (issue 11 item 3): place every sub module on a super module, link by link
-// prefer a direct super link, and fall back to a detour (a shortest path through free super modules) when no
-// direct link is free. It is the monomorphism search with links allowed to stretch, which is what the catalogue
-// pairs need: a small chair's function modules sit at other relative places than a large chair's, so a rigid or
-// axis-stretched copy does not exist, but the small chair folds into the large one with a few rows stretched.
+// The topological search of `auto`: place every sub module on a super module, link by link prefer a direct super link,
+// and fall back to a detour (a shortest path through free super modules) when no direct link is free. It is the
+// monomorphism search with links allowed to stretch, which is what the catalogue pairs need: a small chair's function
+// modules sit at other relative places than a large chair's, so a rigid or axis-stretched copy does not exist, but the
+// small chair folds into the large one with a few rows stretched.
 //
 // Why not only branch vertices. The catalogue designs are thick polycubes: most modules have degree ≥ 3, so the
 // branch vertices are nearly all the modules, and the degree-2 chains are short (legs, rims). Mapping every

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // embedding/src/topological.hpp  (private to embedding/)
-// The topological search of `auto` (SPEC §2 "Lattice designs", issue 11 item 3): an incomplete, randomised,
-// restarting search that maps every sub module and lets a link become a path when no direct link is free.
-// Its yes is a witness like any other; it never says no.
+// The topological search of `auto` (docs/design/embedding.md "Lattice designs"): an incomplete, randomised, restarting
+// search that maps every sub module and lets a link become a path when no direct link is free. Its yes is a witness
+// like any other; it never says no.
 #pragma once
 
 #include "mrs/graph/design.hpp"

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The tree algorithms of SPEC §2. Notation follows the spec: R(u, w | x) "subtree(u) embeds in B(w|x) with
-// u ↦ w", D(c, y | w) "subtree(c) embeds somewhere in B(y|w), reached from w through y".
+// The tree algorithms of docs/design/embedding.md. Notation follows the spec: R(u, w | x) "subtree(u) embeds in B(w|x)
+// with u ↦ w", D(c, y | w) "subtree(c) embeds somewhere in B(y|w), reached from w through y".
 //
 // Layout. S2 is kept in CSR form: the directed link w → nbr_j(w) has index off[w] + j, and D(c, nbr_j(w) | w) is
 // bit off[w] + j of row c of table D (2|M2| - 2 bits per sub module). R(u, w | x) is bit base(w) + slot of row u
@@ -497,12 +497,12 @@ public:
     return witness;
   }
 
-  /// The certificate of a no (SPEC §2, "tree-table"): R(refuted, w | ⊥) is false for every w. A depth-first walk
-  /// from that claim over what each false value depends on (a false D on R and the D further out; a false R on the
-  /// D its Hall set excludes), read from the filled tables, emits the false R values that the checker cannot
-  /// re-derive by a local rule (functions, more children than branches), each with the Hall set of children that
-  /// refutes its matching, in dependency order. Precondition: the rows of `refuted` and of every module below it
-  /// are filled, and R(refuted, · | ⊥) is false everywhere. O(states visited · d²).
+  /// The certificate of a no (docs/design/embedding.md, "tree-table"): R(refuted, w | ⊥) is false for every w. A
+  /// depth-first walk from that claim over what each false value depends on (a false D on R and the D further out; a
+  /// false R on the D its Hall set excludes), read from the filled tables, emits the false R values that the checker
+  /// cannot re-derive by a local rule (functions, more children than branches), each with the Hall set of children that
+  /// refutes its matching, in dependency order. Precondition: the rows of `refuted` and of every module below it are
+  /// filled, and R(refuted, · | ⊥) is false everywhere. O(states visited · d²).
   proofs::TreeTableCertificate refutation(std::uint32_t refuted) {
     proofs::TreeTableCertificate cert;
     cert.root = graph::ModuleId{s1_.root};

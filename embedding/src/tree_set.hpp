@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// embedding/src/tree_set.hpp (private to embedding/): the tree algorithms of SPEC §2 — exact two-pass SET,
-// the thesis' naive SET (one bottom-up pass per rooting of S2), FSET (Ts% training sample of roots first) and
-// FSET with ranked roots. All of them are exact on trees; they differ only in the order and amount of work.
+// embedding/src/tree_set.hpp (private to embedding/): the tree algorithms of docs/design/embedding.md — exact two-pass
+// SET, the thesis' naive SET (one bottom-up pass per rooting of S2), FSET (Ts% training sample of roots first) and FSET
+// with ranked roots. All of them are exact on trees; they differ only in the order and amount of work.
 #pragma once
 
 #include <chrono>
@@ -46,14 +46,14 @@ struct TrainingTree {
 };
 [[nodiscard]] TrainingTree training_tree(const graph::Design& tree, const std::vector<std::uint32_t>& sample);
 
-/// FSET as the thesis' Algorithm 6 (SPEC §2), in our reading. Stage 1 (root selection): seeded samples of
-/// N_s = ⌈Ts·|M1|/100⌉ modules of each tree, the training trees spanning them (unsampled degree-2 modules
+/// FSET as the thesis' Algorithm 6 (docs/design/embedding.md), in our reading. Stage 1 (root selection): seeded samples
+/// of N_s = ⌈Ts·|M1|/100⌉ modules of each tree, the training trees spanning them (unsampled degree-2 modules
 /// suppressed), two-pass SET of the training sub-tree into the training super-tree; its candidates are the super
 /// modules w with R(r1', w | ⊥) true, ranked by how many states R(r1', w | x) hold. Stage 2 (morphology formation):
-/// naive-SET rootings of the full trees with S1 rooted at r1', S2 at the candidates first, then every other module
-/// in seeded random order: exact. With `stop_after_candidates` (the thesis' speed/error trade-off, §5.3.3) stage 2
-/// ends after the candidates, and a no is then not exact (`exact = false`). limits.seed draws the samples and the
-/// order of the remaining roots. Stage::set_rootings.
+/// naive-SET rootings of the full trees with S1 rooted at r1', S2 at the candidates first, then every other module in
+/// seeded random order: exact. With `stop_after_candidates` (the thesis' speed/error trade-off, §5.3.3) stage 2 ends
+/// after the candidates, and a no is then not exact (`exact = false`). limits.seed draws the samples and the order of
+/// the remaining roots. Stage::set_rootings.
 [[nodiscard]] StageOutcome fset_two_stage(const graph::Design& sub, const graph::Design& super, double ts_percent,
                                           bool stop_after_candidates, const StageLimits& limits);
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Fuzz target (issue 26): campaign::parse_campaign on arbitrary bytes. Any outcome other than a Campaign or
-// mrs::InputError (a crash, another exception, a sanitizer report, memory beyond libFuzzer's limit: a range
-// expanded before it was counted) is a bug.
+// Fuzz target: campaign::parse_campaign on arbitrary bytes. Any outcome other than a Campaign or mrs::InputError (a
+// crash, another exception, a sanitizer report, memory beyond libFuzzer's limit: a range expanded before it was
+// counted) is a bug.
 #include <cstddef>
 #include <cstdint>
 #include <string_view>

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The CLI-level fuzz target (issue 14): each input becomes one run of the `mrs` tool, a subcommand with random flags
-// and values, and an input file (and standard input) made of the input's remaining bytes. The tool runs in a
-// scratch folder with valid designs, a plan and readings beside the fuzzed file. A run must end by itself within
-// the time limit with exit code 0 to 3 (4 is a bug), write nothing outside the scratch folder, and never die of a signal; any
-// other outcome aborts, which libFuzzer (or the replay test) reports as a finding.
+// The CLI-level fuzz target: each input becomes one run of the `mrs` tool, a subcommand with random flags and values,
+// and an input file (and standard input) made of the input's remaining bytes. The tool runs in a scratch folder with
+// valid designs, a plan and readings beside the fuzzed file. A run must end by itself within the time limit with exit
+// code 0 to 3 (4 is a bug), write nothing outside the scratch folder, and never die of a signal; any other outcome
+// aborts, which libFuzzer (or the replay test) reports as a finding.
 //
 // The tool is the built `mrs` (MRS_TOOL at build time; the environment variable MRS_FUZZ_TOOL overrides it, e.g.
 // with the sanitizer build's binary). Only quick subcommands are driven (no demo, no full scenarios), and every
@@ -138,10 +138,10 @@ std::vector<std::vector<std::string>> listed_subcommands() {
   return out;
 }
 
-// Every flag of every subcommand, read from the tool's own --help (issue 26: the fuzzer drew a fixed list and
-// missed the flags added since; the second pass: only the driven subcommands were read, so mission's
-// --robot-modules was never drawn), so that a new flag is fuzzed the day it is added. A flag of a subcommand that
-// is not driven still reaches the parsers of those that are, which must refuse it with exit 2.
+// Every flag of every subcommand, read from the tool's own --help (the fuzzer drew a fixed list and missed the flags
+// added since; the second pass: only the driven subcommands were read, so mission's --robot-modules was never drawn),
+// so that a new flag is fuzzed the day it is added. A flag of a subcommand that is not driven still reaches the parsers
+// of those that are, which must refuse it with exit 2.
 const std::vector<std::string>& discovered_flags() {
   static const std::vector<std::string> flags = [] {
     std::vector<std::string> out;
@@ -227,7 +227,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     std::fprintf(stderr, "fuzz_cli: mrs%s did not finish within %d s\n", line.c_str(), kTimeLimitSeconds);
     std::abort();
   }
-  // Exit code 4 is the tool's own report of a bug (issue 26: every user-caused error is 2).
+  // Exit code 4 is the tool's own report of a bug (every user-caused error is 2).
   if (WIFSIGNALED(status) || !WIFEXITED(status) || WEXITSTATUS(status) >= 4) {
     std::fprintf(stderr, "fuzz_cli: mrs%s ended with status %d\n", line.c_str(), status);
     std::abort();

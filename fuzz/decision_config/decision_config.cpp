@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Fuzz target: the decision config reader (issue 6). Any input either parses into a config that passes
-// check_config and round-trips through write_decision_config, or throws mrs::InputError. Anything else is a finding.
+// Fuzz target: the decision config reader. Any input either parses into a config that passes check_config and
+// round-trips through write_decision_config, or throws mrs::InputError. Anything else is a finding.
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>

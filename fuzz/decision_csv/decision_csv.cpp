@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Fuzz target: the readings CSV reader (issue 6). Any input either parses or throws mrs::InputError; a parsed
-// table round-trips through write_readings_csv, and the pipeline runs on it (with one score table for every
-// column) or rejects a reading with InputError. Anything else (a crash, another exception) is a finding.
+// Fuzz target: the readings CSV reader. Any input either parses or throws mrs::InputError; a parsed table round-trips
+// through write_readings_csv, and the pipeline runs on it (with one score table for every column) or rejects a reading
+// with InputError. Anything else (a crash, another exception) is a finding.
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>

@@ -1,8 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Fuzz target (issue 26): the two readers of a results file, on arbitrary bytes written to a scratch file:
-// campaign::completed_ids (what --resume reads) and campaign::write_report (what --report reads, into a scratch
-// folder). Any outcome other than a result or mrs::InputError (a crash, nlohmann's type_error escaping as before,
-// a sanitizer report) is a bug.
+// Fuzz target: the two readers of a results file, on arbitrary bytes written to a scratch file: campaign::completed_ids
+// (what --resume reads) and campaign::write_report (what --report reads, into a scratch folder). Any outcome other than
+// a result or mrs::InputError (a crash, nlohmann's type_error escaping as before, a sanitizer report) is a bug.
 #include <unistd.h>
 
 #include <cstddef>

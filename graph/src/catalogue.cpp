@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The built-in morphologies (SPEC §7). Each morphology is a parametric shape made of boxes, discs and paths:
+// The built-in morphologies (docs/design/model.md). Each morphology is a parametric shape made of boxes, discs and
+// paths:
 //
 // 1. A few *thickness* parameters (leg width, slab thickness, wheel radius, ...) follow from the asked count μ
 //    through a rough size estimate, so that small robots are one module thick and large ones are solid.
@@ -601,7 +602,8 @@ Design make_snake(std::size_t n) {
       });
 }
 
-// ---- Functions: one robot's modules per scenario (SPEC §1, §7). -------------------------------------------------
+// ---- Functions: one robot's modules per scenario (docs/design/model.md).
+// -------------------------------------------------
 //
 // Functions are hardware, so the morphologies of one scenario at one count carry the same multiset of functions:
 // the shape builders above lay out the geometry, then `assign_functions` strips their functions and hands out the

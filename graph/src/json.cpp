@@ -33,8 +33,8 @@ ModuleLabel label_from_json(const JsonCursor& cursor) {
 Cell cell_from_json(const JsonCursor& cursor) {
   cursor.expect_array(3);
   // ±2^20 per axis: far beyond any robot (10^6 modules in a line), safe from overflow in cell arithmetic, and
-  // small enough that two designs at opposite corners are a bounded amount of work (issue 26: 2^28 apart, mrs
-  // plan ran out of memory).
+  // small enough that two designs at opposite corners are a bounded amount of work (2^28 apart, mrs plan ran out of
+  // memory).
   constexpr std::int64_t kLimit = std::int64_t{1} << 20;
   return Cell{static_cast<int>(cursor.at(std::size_t{0}).as_integer(-kLimit, kLimit)),
               static_cast<int>(cursor.at(std::size_t{1}).as_integer(-kLimit, kLimit)),

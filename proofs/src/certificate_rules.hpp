@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // proofs/src/certificate_rules.hpp (private to proofs/): the small rules every checker of a certificate of no
-// shares (verdicts, names for messages, components, the compatibility of SPEC §2's necessary conditions), and the
-// replays of the two long certificates, each in its own file (tree_table_replay.cpp, exit_replay.cpp).
+// shares (verdicts, names for messages, components, the compatibility of docs/design/embedding.md's necessary
+// conditions), and the replays of the two long certificates, each in its own file (tree_table_replay.cpp,
+// exit_replay.cpp).
 #pragma once
 
 #include <algorithm>

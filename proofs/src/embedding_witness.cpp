@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The independent checker of embedding witnesses (thesis Def. 3, SPEC §2). It reads only the two original
-// designs and the witness, and deliberately shares nothing with embedding/: it walks the witness as given and
+// The independent checker of embedding witnesses (thesis Def. 3, docs/design/embedding.md). It reads only the two
+// original designs and the witness, and deliberately shares nothing with embedding/: it walks the witness as given and
 // tests each condition directly, so a bug in a solver cannot be mirrored by the same bug here.
 
 #include "mrs/proofs/embedding_witness.hpp"

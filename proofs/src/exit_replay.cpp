@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The exit certificate's checker (SPEC §2, "exit"): the exit condition's log replayed on domains that start as the
-// compatible super modules and a forced set that starts empty; each forced group, removal and final contradiction
-// re-derived by its rule (no_certificate.hpp says why each is sound), with our own components and counts.
+// The exit certificate's checker (docs/design/embedding.md, "exit"): the exit condition's log replayed on domains that
+// start as the compatible super modules and a forced set that starts empty; each forced group, removal and final
+// contradiction re-derived by its rule (no_certificate.hpp says why each is sound), with our own components and counts.
 
 #include <algorithm>
 #include <vector>

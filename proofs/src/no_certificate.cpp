@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// check_no_embedding: re-derives a certificate of no from the two designs alone. Written from SPEC §2 and the
-// certificate's definition (no_certificate.hpp), never from the embedding layer's code: counts are counted again,
-// compatible sets computed again, table entries and log steps replayed one at a time against what is already
-// established, each by the plain rule that justifies it. The counting and Hall checks are here; the two replays
-// have a file each.
+// check_no_embedding: re-derives a certificate of no from the two designs alone. Written from docs/design/embedding.md
+// and the certificate's definition (no_certificate.hpp), never from the embedding layer's code: counts are counted
+// again, compatible sets computed again, table entries and log steps replayed one at a time against what is already
+// established, each by the plain rule that justifies it. The counting and Hall checks are here; the two replays have a
+// file each.
 
 #include "mrs/proofs/no_certificate.hpp"
 

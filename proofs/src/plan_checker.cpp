@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The plan checker replays the moves on its own occupancy index. It deliberately re-derives everything
-// (move legality, articulation, connectivity) from the definitions in SPEC §5, sharing nothing with planning/.
-// Connectivity is decided exactly: a local test around the moving module when it is conclusive, else a plain
+// (move legality, articulation, connectivity) from the definitions in docs/design/moves.md, sharing nothing with
+// planning/. Connectivity is decided exactly: a local test around the moving module when it is conclusive, else a plain
 // breadth-first search over the whole configuration.
 #include "mrs/proofs/plan_checker.hpp"
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The `search` certificate: the complete search's proof log (SPEC §2), replayed in the manner of the proof logs of
-// the Glasgow Subgraph Solver's papers (our own format, no_certificate.hpp). Written from the definition of
-// embedding (thesis Def. 3) and the log's grammar alone, never from embedding/'s search.
+// The `search` certificate: the complete search's proof log (docs/design/embedding.md), replayed in the manner of the
+// proof logs of the Glasgow Subgraph Solver's papers (our own format, no_certificate.hpp). Written from the definition
+// of embedding (thesis Def. 3) and the log's grammar alone, never from embedding/'s search.
 //
 // Why an accepted log proves no. The replay walks the logged search tree and keeps, at each node, a partial
 // embedding: images h of some sub modules, the modules inside finished paths, and the path being routed. Every

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The step checker replays parallel steps on its own occupancy map and re-derives every condition of SPEC §5
-// ("Parallel steps") from the definitions: legality against the step's starting configuration with supports
-// among the modules that stay, disjoint cells, the static modules connected, the whole connected afterwards.
+// The step checker replays parallel steps on its own occupancy map and re-derives every condition of
+// docs/design/moves.md ("Parallel steps") from the definitions: legality against the step's starting configuration with
+// supports among the modules that stay, disjoint cells, the static modules connected, the whole connected afterwards.
 // Connectivity is decided by plain breadth-first searches (two per step): simple and exact.
 #include "mrs/proofs/step_checker.hpp"
 

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The tree-table certificate's checker (SPEC §2, "tree-table"): SET's tables R and D re-derived from the leaves of
-// S1 up to the refuted module by local rules and our own two-pass propagation over S2, taking on trust only the
-// listed R entries, each after its Hall set is checked against the children's derived D. Sound because a derived
-// false value is false in every embedding (functions, too few branches, a Hall violator, a branch with no place),
-// and it never runs the embedding layer's matchings.
+// The tree-table certificate's checker (docs/design/embedding.md, "tree-table"): SET's tables R and D re-derived from
+// the leaves of S1 up to the refuted module by local rules and our own two-pass propagation over S2, taking on trust
+// only the listed R entries, each after its Hall set is checked against the children's derived D. Sound because a
+// derived false value is false in every embedding (functions, too few branches, a Hall violator, a branch with no
+// place), and it never runs the embedding layer's matchings.
 
 #include <algorithm>
 #include <optional>

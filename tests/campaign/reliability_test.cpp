@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Issue 26 in the campaign layer: ranges counted before they are built, one writer per results file, a refused
+// The campaign layer under hostile use: ranges counted before they are built, one writer per results file, a refused
 // --resume that leaves the file alone, and report lines checked member by member.
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -64,8 +64,8 @@ TEST(CampaignRanges, OneValueMoreThanTheLimitIsRefused) {
   EXPECT_EQ(c.jobs.size(), 1000U);
 }
 
-// Second pass of issue 26: the job list is built on demand (10^6 jobs held as values took 1 GB); it reads like the
-// vector it replaced: the same jobs by index, by iteration and at().
+// The job list is built on demand (10^6 jobs held as values took 1 GB); it reads like the vector it replaced: the same
+// jobs by index, by iteration and at().
 TEST(CampaignJobs, AreBuiltOnDemandInExpansionOrder) {
   const auto c = cp::parse_campaign(with(R"("params": {"super_modules": 4},
       "grid": [{"sub_modules": [2, 3], "seed": {"from": 1, "to": 3}}, {"sub_modules": [1], "ts": [10, 20]}],

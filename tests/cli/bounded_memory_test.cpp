@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Issue 14, items 10 and 11, through the built tool: `mrs cluster` on 16,000 modules and `mrs decide` with a
-// period of 10^9 run within 1 GiB of address space (before: 2 GB for the first, an allocation of tens of GB for
-// the second). The limit is `ulimit -v`, which sanitizer builds cannot run under (their shadow memory alone
-// is larger), so there the commands run without it and only their results are checked.
+// Through the built tool: `mrs cluster` on 16,000 modules and `mrs decide` with a period of 10^9 run within 1 GiB of
+// address space (before: 2 GB for the first, an allocation of tens of GB for the second). The limit is `ulimit -v`,
+// which sanitizer builds cannot run under (their shadow memory alone is larger), so there the commands run without it
+// and only their results are checked.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -38,8 +38,8 @@ TEST(BoundedMemory, ClusterOnSixteenThousandModulesRunsInOneGib) {
   EXPECT_GT(out["transition"][0]["packets_by_phase"]["neighbour_discovery"].get<std::uint64_t>(), 0U);
 }
 
-// Issue 14 item 12: SET's tables are |M1|·(5|M2| - 4) bits, 3 GB for a 5·10^4-module chain into a 10^5-module
-// one. Above --memory-limit (1024 MiB by default) every tree algorithm answers undecided before allocating.
+// SET's tables are |M1|·(5|M2| - 4) bits, 3 GB for a 5·10^4-module chain into a 10^5-module one. Above --memory-limit
+// (1024 MiB by default) every tree algorithm answers undecided before allocating.
 TEST(BoundedMemory, EmbedOfLongChainsAnswersUndecidedAtItsTableMemoryLimit) {
   TempDir dir;
   const auto small = dir.file("chain50000.json");
@@ -53,9 +53,9 @@ TEST(BoundedMemory, EmbedOfLongChainsAnswersUndecidedAtItsTableMemoryLimit) {
   }
 }
 
-// Issue 14 item 12: a --time-limit covers the whole command. Before, 300 MB of zeroed tables cost 5-6 s of page
-// faults before SET's first deadline check, so `--time-limit 1` took 6 s on this pair. The bound of 3 s for a
-// 0.5 s limit leaves room for reading the 6·10^4 modules (0.3 s) on a loaded CI machine and still catches that.
+// A --time-limit covers the whole command. Before, 300 MB of zeroed tables cost 5-6 s of page faults before SET's first
+// deadline check, so `--time-limit 1` took 6 s on this pair. The bound of 3 s for a 0.5 s limit leaves room for reading
+// the 6·10^4 modules (0.3 s) on a loaded CI machine and still catches that.
 TEST(BoundedMemory, EmbedKeepsItsTimeLimitOnLongChains) {
   TempDir dir;
   const auto small = dir.file("chain10000.json");

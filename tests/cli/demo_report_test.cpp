@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Issue 13 item 6 through the built tool: the demo's comparison with the thesis has a thesis-mode column beside
-// ours, and thesis mode really is a different measurement (fewer packets charged than protocol accounting).
+// Through the built tool: the demo's comparison with the thesis has a thesis-mode column beside ours, and thesis mode
+// really is a different measurement (fewer packets charged than protocol accounting).
 #include <gtest/gtest.h>
 
 #include <sstream>
@@ -46,8 +46,8 @@ TEST(DemoReport, ComparesTheThesisWithThesisModeAndOurs) {
   EXPECT_NE(fset[4].find("ranked FSET"), std::string::npos) << fset[4];
 }
 
-// Issue 16 item 5: the demo's chapter 5 section runs the grid as a campaign and draws its figures from the
-// results file with the report writer.
+// The demo's chapter 5 section runs the grid as a campaign and draws its figures from the results file with the report
+// writer.
 TEST(DemoReport, DrawsTheChapterFiveGridFromACampaign) {
   TempDir dir;
   const auto run = run_tool("demo --quick --only campaign -o " + dir.file("report"));

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // `mrs embed --json` gives every no a certificate (or says why not), and `mrs embed SUB SUPER --verify ANSWER.json`
 // re-checks a saved answer with proofs/ alone: 0 when it holds, 1 with the reason on one line when it does not, 2
-// with the file and JSON path for bad input (SPEC §2, §8; issue 22).
+// with the file and JSON path for bad input (docs/design/embedding.md, docs/cli.md).
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>

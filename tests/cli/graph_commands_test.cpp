@@ -51,8 +51,8 @@ struct BadFile {
 
 class ShowRejects : public ::testing::TestWithParam<BadFile> {};
 
-// Every bad-input case of issue 2: one line on standard error naming the file and JSON path, exit code 2, nothing on
-// standard output.
+// Every bad-input case of the design reader: one line on standard error naming the file and JSON path, exit code 2,
+// nothing on standard output.
 TEST_P(ShowRejects, BadInputWithOneMessageAndExitCode2) {
   TempDir dir;
   const auto path = dir.write("bad.json", GetParam().contents);

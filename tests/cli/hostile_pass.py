@@ -1,9 +1,9 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: BSD-3-Clause
-# The hostile pass of issue 26 (second pass), as a new user would try the tool: each case is a shell command run in
-# a fresh copy of a folder of valid inputs, with the exit code it must end with, a one-line message for exit 2, no
-# hidden temporary file left, and a check of what is left where it matters. Not part of CI (it takes minutes and
-# runs the tool ~500 times); run it by hand on a release build:
+# The hostile pass (the second one), as a new user would try the tool: each case is a shell command run in a fresh copy
+# of a folder of valid inputs, with the exit code it must end with, a one-line message for exit 2, no hidden temporary
+# file left, and a check of what is left where it matters. Not part of CI (it takes minutes and runs the tool ~500
+# times); run it by hand on a release build:
 #   python3 tests/cli/hostile_pass.py build/release/cli/mrs [CATEGORY]
 # It prints the case counts per category and every wrong outcome. Run as root, a read-only folder is writable, so
 # the read-only cases use /proc/sys instead.

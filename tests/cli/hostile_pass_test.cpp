@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Issue 26, the second hostile pass, through the built tool: each test failed before its fix (the comment says how).
+// The second hostile pass, through the built tool: each test failed before its fix (the comment says how).
 #include <gtest/gtest.h>
 
 #include <sys/stat.h>

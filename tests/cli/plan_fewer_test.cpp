@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// `mrs plan ROBOT TARGET` with fewer modules in TARGET (issue 25), through the built tool: exit codes, one clear
-// message for bad input, and a plan file that the other commands read back and re-check.
+// `mrs plan ROBOT TARGET` with fewer modules in TARGET, through the built tool: exit codes, one clear message for bad
+// input, and a plan file that the other commands read back and re-check.
 #include <gtest/gtest.h>
 
 #include <string>

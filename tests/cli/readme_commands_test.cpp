@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Every command line shown in README.md and the layer READMEs runs (issue 14, item 8): lines of fenced code blocks
-// that start with `mrs ` or `$ mrs ` are run in order, in one temporary folder per README, so that a file one line
-// writes is there for the next. A line succeeds when it exits 0, or 1 for a question answered no (embed).
-// `mrs demo` runs with --quick (the full demo is the README's main job, not a test).
+// Every command line shown in README.md and the layer READMEs runs: lines of fenced code blocks that start with `mrs `
+// or `$ mrs ` are run in order, in one temporary folder per README, so that a file one line writes is there for the
+// next. A line succeeds when it exits 0, or 1 for a question answered no (embed). `mrs demo` runs with --quick (the
+// full demo is the README's main job, not a test).
 #include <gtest/gtest.h>
 
 #include <filesystem>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Issue 14: the tool as a hostile but ordinary user meets it. Every case runs the built tool.
+// The tool as a hostile but ordinary user meets it. Every case runs the built tool.
 #include <gtest/gtest.h>
 
 #include <sys/stat.h>

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// End-to-end tests of the system controller (SPEC §6): a short mission whose recorded plans and witnesses are
-// re-checked here by proofs/, the energy and storage invariants over whole missions, and the energy stop.
+// End-to-end tests of the system controller (docs/design/controller.md): a short mission whose recorded plans and
+// witnesses are re-checked here by proofs/, the energy and storage invariants over whole missions, and the energy stop.
 //
 // plan() and decide() already gate every plan and witness through proofs/ on their own inputs; the re-checks here
 // test what those gates cannot: that the controller recorded the plan and witness it acted on, against the start
@@ -373,15 +373,13 @@ TEST(Mission, BadMissionsAreInputErrors) {
 }
 
 TEST(Mission, ReadingsFromCsvDriveTheDecisions) {
-  // The expected decisions follow from SPEC §3 alone. Fig. 3.3's edges: temperature 16.4 18.0 19.6 | 21.2 22.8
-  // 24.4, humidity 25.3 28.6 31.9 | 35.2 38.5 41.8, salinity 34.1 34.3 34.5 | 34.6 34.8 34.9 (normal between the
-  // middle edges; one band further out scores 1, the next 2). Events in the detector order (temperature,
-  // salinity, humidity): boat [1,2,1], wheel [1,0,1], snake [0,0,1].
-  // Period 0: (20.5, 29.0, 34.55) scores temperature 0, humidity 1 (28.6..31.9), salinity 0: every reading the
-  // same, so each membership is 1 on one score and G(E) = min_k exp(-(s_k - E_k)²): boat e^-4, wheel e^-1,
-  // snake 1 -> snake.
-  // Period 1: (21.5, 29.0, 34.85) scores temperature 1 (21.2..22.8), humidity 1, salinity 2 (34.8..34.9):
-  // boat 1, wheel e^-4, snake e^-4 -> boat.
+  // The expected decisions follow from docs/design/decision.md alone. Fig. 3.3's edges: temperature 16.4 18.0 19.6 |
+  // 21.2 22.8 24.4, humidity 25.3 28.6 31.9 | 35.2 38.5 41.8, salinity 34.1 34.3 34.5 | 34.6 34.8 34.9 (normal between
+  // the middle edges; one band further out scores 1, the next 2). Events in the detector order (temperature, salinity,
+  // humidity): boat [1,2,1], wheel [1,0,1], snake [0,0,1]. Period 0: (20.5, 29.0, 34.55) scores temperature 0, humidity
+  // 1 (28.6..31.9), salinity 0: every reading the same, so each membership is 1 on one score and G(E) = min_k exp(-(s_k
+  // - E_k)²): boat e^-4, wheel e^-1, snake 1 -> snake. Period 1: (21.5, 29.0, 34.85) scores temperature 1 (21.2..22.8),
+  // humidity 1, salinity 2 (34.8..34.9): boat 1, wheel e^-4, snake e^-4 -> boat.
   const mrs::decision::DecisionConfig config = mrs::decision::thesis_config(0.5);
   std::string csv = "temperature,humidity,salinity\n";
   for (int t = 0; t < 100; ++t) csv += "20.5,29.0,34.55\n";

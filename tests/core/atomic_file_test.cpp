@@ -39,9 +39,9 @@ std::string error_of(const auto& action) {
   return "(no error)";
 }
 
-// Issue 26 (render --plan streams its SVG): pieces appended, nothing under the name until commit, and an output
-// abandoned on the way (an exception) leaves the old file and no temporary. First in the file: the inputs other
-// tests read are remembered by inode, and a later file may get a freed one.
+// For render --plan, which streams its SVG: pieces appended, nothing under the name until commit, and an output
+// abandoned on the way (an exception) leaves the old file and no temporary. First in the file: the inputs other tests
+// read are remembered by inode, and a later file may get a freed one.
 TEST(AtomicOutput, PutsThePiecesInPlaceOnlyOnCommit) {
   Folder folder;
   const auto path = folder.file("out.txt");

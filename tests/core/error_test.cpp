@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// mrs::InputError's one-line message (SPEC §1: every error names the file, the position and what was expected)
-// and the tool's exit codes (SPEC §8).
+// mrs::InputError's one-line message (docs/design/model.md: every error names the file, the position and what was
+// expected) and the tool's exit codes (docs/cli.md).
 #include <gtest/gtest.h>
 
 #include <string>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Issue 26: folder outputs appear whole or not at all, and temporary files do not outlive SIGTERM.
+// Folder outputs appear whole or not at all, and temporary files do not outlive SIGTERM.
 #include <gtest/gtest.h>
 
 #include <signal.h>

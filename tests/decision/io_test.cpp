@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Readings CSV and decision config JSON: every bad-input case of issue 6 gets one message with its position,
-// and good input round-trips (SPEC §9: parse(print(x)) = x).
+// Readings CSV and decision config JSON: every bad-input case gets one message with its position, and good input
+// round-trips (docs/design/invariants.md: parse(print(x)) = x).
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 

@@ -62,8 +62,8 @@ TEST(Pipeline, BitsOfEveryMethodFollowTheDocumentedAccounting) {
 }
 
 TEST(Pipeline, PeriodicDecisionUsesTheStoredVectorsOfItsPeriod) {
-  // The oracle (spec_oracle.hpp) reduces, scores and decides from SPEC §3's definitions without calling the
-  // decision layer.
+  // The oracle (spec_oracle.hpp) reduces, scores and decides from docs/design/decision.md's definitions without calling
+  // the decision layer.
   const DecisionConfig c = thesis_config(0.75);
   const Readings r = generate_sensing_stream({3, 300});
   const auto reports = run_pipeline(r, c);
@@ -212,8 +212,8 @@ TEST(Pipeline, StreamingAndBatchGiveTheSameReports) {
   EXPECT_FALSE(pipeline.finish());
 }
 
-// Issue 14, item 11: memory follows the readings, not the config's period. With τ = 10^9 (the largest accepted)
-// the pipeline used to reserve τ stored vectors up front (tens of GB; 10^8 took 2.5 GB for 250 rows).
+// Memory follows the readings, not the config's period. With τ = 10^9 (the largest accepted) the pipeline used to
+// reserve τ stored vectors up front (tens of GB; 10^8 took 2.5 GB for 250 rows).
 TEST(Pipeline, APeriodLongerThanTheStreamHoldsOnlyWhatWasRead) {
   DecisionConfig c = thesis_config(0.2);
   c.period = 1'000'000'000;
@@ -312,7 +312,7 @@ TEST(Generator, SameSeedSameStreamOtherSeedOtherStream) {
   EXPECT_NE(generate_sensing_stream({42, 500}).values, generate_sensing_stream({43, 500}).values);
 }
 
-// Issue 26: `scenario sensing` streams the generator period by period; chunks must give the whole stream's values.
+// `scenario sensing` streams the generator period by period; chunks must give the whole stream's values.
 TEST(Generator, ChunksOfTheStreamingGeneratorGiveTheWholeStream) {
   const Readings whole = generate_sensing_stream({42, 1234});
   SensingGenerator generator(42);
@@ -321,7 +321,7 @@ TEST(Generator, ChunksOfTheStreamingGeneratorGiveTheWholeStream) {
   EXPECT_EQ(rows, whole.values);
 }
 
-// Issue 26: totals added one period at a time equal totals() over the held reports.
+// Totals added one period at a time equal totals() over the held reports.
 TEST(Totals, AddedOnePeriodAtATimeEqualTheTotalsOfTheRun) {
   const DecisionConfig c = thesis_config(0.5);
   const auto reports = run_pipeline(generate_sensing_stream({3, 2500}), c);

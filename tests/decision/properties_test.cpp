@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Properties of SPEC §3 and §9 over random inputs: weight-sum conservation and the ε bound of Algorithm 1,
-// memberships summing to 1, scores monotone in deviation, decisions unchanged by permuting detectors, streaming
-// equal to batch.
+// Properties of docs/design/decision.md, docs/design/invariants.md over random inputs: weight-sum conservation and the
+// ε bound of Algorithm 1, memberships summing to 1, scores monotone in deviation, decisions unchanged by permuting
+// detectors, streaming equal to batch.
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
@@ -32,7 +32,7 @@ rc::Gen<double> reading() {
   return rc::gen::map(rc::gen::inRange(-400, 400), [](int i) { return i / 10.0; });
 }
 
-// SPEC §3's comparison of a reading with an edge: on it when within a relative 1e-9.
+// docs/design/decision.md's comparison of a reading with an edge: on it when within a relative 1e-9.
 bool reaches_up(double x, double edge) { return x >= edge || std::abs(x - edge) <= 1e-9 * std::abs(edge); }
 bool reaches_down(double x, double edge) { return x <= edge || std::abs(x - edge) <= 1e-9 * std::abs(edge); }
 
@@ -182,8 +182,8 @@ RC_GTEST_PROP(DecisionProperty, PipelineVotesAndScoreCountsEqualDirectAlgorithm2
   readings.values = *rc::gen::container<std::vector<double>>(beta * slots, reading());
   const auto reports = run_pipeline(readings, config);
   RC_ASSERT(reports.size() == 1U);
-  // The oracle scores and chooses from SPEC §3 (spec_oracle.hpp), without the decision layer's ScoreTable or
-  // decide_event; the sign of a score is the side of the normal interval the reading is on.
+  // The oracle scores and chooses from docs/design/decision.md (spec_oracle.hpp), without the decision layer's
+  // ScoreTable or decide_event; the sign of a score is the side of the normal interval the reading is on.
   std::vector<std::uint64_t> votes(gamma, 0);
   std::vector<std::array<std::uint64_t, 7>> signed_scores(beta);
   std::vector<int> magnitudes(beta);

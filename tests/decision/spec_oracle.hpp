@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
-// Oracles for the decision layer written from SPEC §3 alone: they use the config's numbers and the readings,
-// and call nothing of decision/ (no reduce, no ScoreTable, no decide_*), so a test comparing the pipeline with
-// them compares two independent readings of the specification.
+// Oracles for the decision layer written from docs/design/decision.md alone: they use the config's numbers and the
+// readings, and call nothing of decision/ (no reduce, no ScoreTable, no decide_*), so a test comparing the pipeline
+// with them compares two independent readings of the specification.
 #include <algorithm>
 #include <array>
 #include <cmath>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The thesis' own worked examples and built-in tables (SPEC §3), checked number by number.
+// The thesis' own worked examples and built-in tables (docs/design/decision.md), checked number by number.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Hand-made hard cases for the complete search on general graphs (SPEC §2 "exact").
+// Hand-made hard cases for the complete search on general graphs (docs/design/embedding.md "exact").
 #include <gtest/gtest.h>
 
 #include <chrono>

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// FSET as the thesis' Algorithm 6 (SPEC §2, issue 13 item 1): the training trees of stage 1, SET's answer from
-// both stages, and the stop-after-candidates trade-off, whose no is never claimed exact.
+// FSET as the thesis' Algorithm 6 (docs/design/embedding.md): the training trees of stage 1, SET's answer from both
+// stages, and the stop-after-candidates trade-off, whose no is never claimed exact.
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 

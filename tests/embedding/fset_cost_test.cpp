@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The SPEC §2 cost model (iterations, messages, energy) of SET, naive SET, FSET and ranked FSET, FSET's
-// determinism for a seed, and limits giving undecided rather than a guess.
+// The docs/design/embedding.md cost model (iterations, messages, energy) of SET, naive SET, FSET and ranked FSET,
+// FSET's determinism for a seed, and limits giving undecided rather than a guess.
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The lattice stages of decide() (SPEC §2, "Lattice designs"; issue 11): rigid placement, labelled subgraph
+// The lattice stages of decide() (docs/design/embedding.md, "Lattice designs"): rigid placement, labelled subgraph
 // monomorphism, the complete necessary conditions, and the routes `auto` takes.
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
@@ -69,7 +69,7 @@ EmbedResult run(const Design& sub, const Design& super, Algorithm a, double limi
   if (r.witness) {
     // No proofs::check_embedding here: decide() gates every yes through it on these same designs
     // (WitnessChecker.EveryYesFromDecideCarriesAWitnessTheCheckerAccepts tests the gate).
-    // The stages of issue 11 list the paths in the order of sub.links(), as the oracle's validator wants.
+    // The lattice stages list the paths in the order of sub.links(), as the oracle's validator wants.
     if (r.stage == Stage::placement || r.stage == Stage::monomorphism || r.stage == Stage::stretch) {
       EXPECT_EQ(proofs::embedding_violation(sub, super, proofs::plain_embedding(sub, *r.witness)), "");
     }
@@ -223,9 +223,9 @@ RC_GTEST_PROP(Monomorphism, RelabellingChangesNothing, ()) {
 }
 
 TEST(Monomorphism, FindsCatalogueShapesInLargerOnes) {
-  // Since the catalogue carries one function multiset per scenario (issue 12), chair, table, wall and mtran-chair
-  // 30 -> 100 have no monomorphism the stage finds in time (their function cells move apart as μ grows); the cane
-  // still has one. The lost pairs are an open item of issue 11.
+  // Since the catalogue carries one function multiset per scenario, chair, table, wall and mtran-chair 30 -> 100 have
+  // no monomorphism the stage finds in time (their function cells move apart as μ grows); the cane still has one. The
+  // lost pairs are an open item.
   for (const char* kind : {"cane"}) {
     const Design small = graph::make_design(kind, 30);
     const Design large = graph::make_design(kind, 100);
@@ -284,7 +284,7 @@ TEST(Monomorphism, WithEqualSizesItsNoIsANo) {
 }
 
 TEST(Stretch, FindsASmallTableInALargerOneWithItsCornersOnTheCorners) {
-  // (The wall was the example before the catalogue's one-multiset functions; it is undecided now, see issue 11.)
+  // (The wall was the example before the catalogue's one-multiset functions; it is undecided now.)
   const Design small = graph::make_design("table", 30);
   const Design large = graph::make_design("table", 100);
   EXPECT_NE(run(small, large, Algorithm::monomorphism, 1.0).answer, Answer::yes);

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Certificates of no (SPEC §2, issue 22): every no of decide() on small pairs is a no of the brute-force oracle and
-// carries a certificate proofs::check_no_embedding accepts (or says why it has none); every tree algorithm's no
-// carries a tree table; the JSON form round-trips; and a certificate with one item changed — a count, a set member,
-// a table entry, a log step — is rejected.
+// Certificates of no (docs/design/embedding.md): every no of decide() on small pairs is a no of the brute-force oracle
+// and carries a certificate proofs::check_no_embedding accepts (or says why it has none); every tree algorithm's no
+// carries a tree table; the JSON form round-trips; and a certificate with one item changed — a count, a set member, a
+// table entry, a log step — is rejected.
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 

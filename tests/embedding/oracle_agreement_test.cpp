@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The complete search against the brute-force oracle of proofs/ (SPEC §2, §9): same answer on every small
-// pair, every yes witness accepted by proofs::check_embedding and by the independent validator, answers unchanged
-// by relabelling either design.
+// The complete search against the brute-force oracle of proofs/ (docs/design/embedding.md, docs/design/invariants.md):
+// same answer on every small pair, every yes witness accepted by proofs::check_embedding and by the independent
+// validator, answers unchanged by relabelling either design.
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// SET = naive SET = FSET = ranked FSET on random tree pairs (SPEC §9), against the brute-force oracle on tiny
-// pairs, invariance under relabelling, and every witness accepted by the independent checker.
+// SET = naive SET = FSET = ranked FSET on random tree pairs (docs/design/invariants.md), against the brute-force oracle
+// on tiny pairs, invariance under relabelling, and every witness accepted by the independent checker.
 
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>

@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The topological search of `auto` and the exit condition (issue 11 item 3): the search's every yes is a real
-// embedding (checker and brute-force oracle), the exit condition's every no is a real no (oracle), and every
-// catalogue pair is decided.
+// The topological search of `auto` and the exit condition: the search's every yes is a real embedding (checker and
+// brute-force oracle), the exit condition's every no is a real no (oracle), and every catalogue pair is decided.
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
@@ -282,9 +281,9 @@ TEST(Catalogue, EveryPairIsDecided) {
   EXPECT_EQ(decided, 24);
 }
 
-// The demo's M-TRAN table (issue 11 target): every full design and every breadth-first spanning tree of the 40-module
-// mtran-chair, wall and stroller against the 120-module ones, decided. Not a timing test: a generous limit, only the
-// answers are asserted, with the ones worked out by hand (the chair unfolds into the wall; the face-order noes).
+// The demo's M-TRAN table: every full design and every breadth-first spanning tree of the 40-module mtran-chair, wall
+// and stroller against the 120-module ones, decided. Not a timing test: a generous limit, only the answers are
+// asserted, with the ones worked out by hand (the chair unfolds into the wall; the face-order noes).
 TEST(Catalogue, EveryCellOfTheMtranTableIsDecided) {
   const std::vector<std::string> kinds{"mtran-chair", "wall", "stroller"};
   int decided = 0;

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The traps of SPEC §2 / issue 3: inputs on which a plausible but wrong SET gives the wrong answer.
+// The traps of docs/design/embedding.md ("Trees: exact two-pass SET"): inputs on which a plausible but wrong SET gives
+// the wrong answer.
 
 #include <gtest/gtest.h>
 

@@ -281,10 +281,10 @@ TEST(Catalogue, MtranMorphologiesShareOneRobotsFunctions) {
   }
 }
 
-// SPEC §1, §7: functions are hardware, so the morphologies of one scenario at one count are the same robot's
-// modules (the same multiset of functions), and a morphology keeps its proportions as the count grows: the ratio
-// of its two longest bounding-box sides stays within a factor 3 over 10..1000 modules (a cane that turns into a
-// 6 x 1 x 39 pole at one count fails it).
+// docs/design/model.md: functions are hardware, so the morphologies of one scenario at one count are the same robot's
+// modules (the same multiset of functions), and a morphology keeps its proportions as the count grows: the ratio of its
+// two longest bounding-box sides stays within a factor 3 over 10..1000 modules (a cane that turns into a 6 x 1 x 39
+// pole at one count fails it).
 TEST(Catalogue, ScenarioMorphologiesCarryTheSameFunctionsAndKeepTheirProportionsFromTenToAThousand) {
   const std::vector<std::vector<std::string>> scenarios{
       {"chair", "table", "cane"}, {"mtran-chair", "wall", "stroller"}, {"boat", "wheel", "snake"}};

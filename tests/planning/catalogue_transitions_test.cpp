@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The thesis' scenarios (SPEC §4, §7): Roombots chair -> table -> chair -> cane -> chair -> table -> cane -> table
-// at 30, 50 and 100 modules, and the M-TRAN chair and wall into a stroller. Goals are shapes: each goal is
-// translated to overlap the current configuration best (planning::Placement::overlap), and each transition
-// starts from the checked final configuration of the previous one.
+// The thesis' scenarios (docs/design/clustering.md, docs/design/model.md): Roombots chair -> table -> chair -> cane ->
+// chair -> table -> cane -> table at 30, 50 and 100 modules, and the M-TRAN chair and wall into a stroller. Goals are
+// shapes: each goal is translated to overlap the current configuration best (planning::Placement::overlap), and each
+// transition starts from the checked final configuration of the previous one.
 #include <gtest/gtest.h>
 
 #include <cstdio>

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Labelled planning (SPEC §5): functions are hardware, the goal may be rotated, the embedding may fix the roles.
+// Labelled planning (docs/design/planning.md): functions are hardware, the goal may be rotated, the embedding may fix
+// the roles.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -166,10 +167,10 @@ TEST(Labelled, AGoalFartherThanHalfTheModulesCanBridgeIsReachedByMarchingTheShap
 
 namespace {
 
-// Issue 12: the 100-module wheel into the 100-module snake (a one-module-thick zigzag with the wheel, propel and
-// sense modules along it). The snake's far functional cells are out of reach for most of the plan; the plain
-// modules must still be tried in those rounds (greedy.cpp counts a round's tries per class), else the greedy
-// stalls with 81 modules off the goal.
+// The 100-module wheel into the 100-module snake (a one-module-thick zigzag with the wheel, propel and sense modules
+// along it). The snake's far functional cells are out of reach for most of the plan; the plain modules must still be
+// tried in those rounds (greedy.cpp counts a round's tries per class), else the greedy stalls with 81 modules off the
+// goal.
 TEST(Labelled, WheelIntoSnakeAtOneHundredModulesIsPlannedWithTheBestPlacement) {
   const Configuration start = shape("wheel", 100);
   const Configuration goal = shape("snake", 100);

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: BSD-3-Clause
-"""Planner Arena step (issue 12 item 5): Debian's converter (ompl-demos' ompl_benchmark_statistics) turns an OMPL
+"""Planner Arena step: Debian's converter (ompl-demos' ompl_benchmark_statistics) turns an OMPL
 benchmark log written by mrs into Planner Arena's SQLite database, with one row per planner and per run, and our
 own run properties (moves, checked, bound) as columns. Exit 77 (skipped) when the converter is not installed.
 

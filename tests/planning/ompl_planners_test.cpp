@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// OMPL's own planners on lattice moves (issue 12 item 5): every planner returns a checked labelled plan, the seed
-// makes runs identical, unknown names are refused, and the propagator's control model never allows an illegal
-// move (checked against proofs::check_plan's own step rules).
+// OMPL's own planners on lattice moves: every planner returns a checked labelled plan, the seed makes runs identical,
+// unknown names are refused, and the propagator's control model never allows an illegal move (checked against
+// proofs::check_plan's own step rules).
 #include <gtest/gtest.h>
 #include <chrono>
 #include <rapidcheck/gtest.h>

@@ -68,7 +68,7 @@ planning::PlanResult plan_greedy_and_check(const Configuration& start, const Con
 }
 
 // Oracle: proofs::optimal_moves, breadth-first search over unlabelled configurations with its own move generator
-// written from the SPEC's definitions (not planning/'s), returning the optimal number of moves.
+// written from the definitions of docs/design/moves.md (not planning/'s), returning the optimal number of moves.
 std::optional<std::size_t> bfs_moves(std::vector<Cell> start, std::vector<Cell> goal, std::size_t limit) {
   return mrs::proofs::optimal_moves(std::move(start), std::move(goal), limit);
 }
@@ -287,10 +287,10 @@ TEST(Planning, OmplBenchmarkLogReadsBack) {
 }
 
 TEST(Planning, ATenMillisecondLimitOn4000ModulesIsUndecidedAndKeptInEveryPlacementMode) {
-  // Issue 14 item 12: the limit was overrun by 3 s. Every phase polls the deadline now (placement votes, the
-  // assignment matrix and Hungarian rows, greedy rounds, the checker), measured at about 0.02 s inside plan().
-  // The bound asserted here is 2 s, not 10 % + 50 ms, so that a loaded CI machine (2 cores shared by parallel
-  // builds) cannot make it flaky; it still fails on the old behaviour (3.2 s and more).
+  // The limit was overrun by 3 s. Every phase polls the deadline now (placement votes, the assignment matrix and
+  // Hungarian rows, greedy rounds, the checker), measured at about 0.02 s inside plan(). The bound asserted here is 2
+  // s, not 10 % + 50 ms, so that a loaded CI machine (2 cores shared by parallel builds) cannot make it flaky; it still
+  // fails on the old behaviour (3.2 s and more).
   const Configuration start = Configuration::from_design(mrs::graph::random_polycube(4000, 1));
   const Configuration goal = Configuration::from_design(mrs::graph::random_polycube(4000, 2));
   for (const auto placement : {planning::Placement::as_given, planning::Placement::overlap, planning::Placement::best}) {

@@ -180,8 +180,8 @@ TEST(PlanChecker, RejectsDifferentModuleCounts) {
   EXPECT_FALSE(check_plan(cells(kL), cells({{0, 0, 0}, {1, 0, 0}}), {}).ok);
 }
 
-// The labelled check (SPEC §5): an L whose corner module 0 has `sense`; the goal wants `sense` at (0,1,0).
-// Module 0 slides there: accepted. A plain module on the sense cell instead: rejected with the reason.
+// The labelled check (docs/design/planning.md): an L whose corner module 0 has `sense`; the goal wants `sense` at
+// (0,1,0). Module 0 slides there: accepted. A plain module on the sense cell instead: rejected with the reason.
 TEST(PlanChecker, LabelledAcceptsTheSenseModuleOnTheSenseCell) {
   const auto start = labelled(kL, {{"sense"}, {}, {}});
   const auto goal = labelled({{0, 1, 0}, {1, 0, 0}, {1, 1, 0}}, {{"sense"}, {}, {}});
@@ -233,8 +233,8 @@ TEST(PlanChecker, LabelledChecksThePlacementAndTheAssignment) {
 
 // --- The checker against a brute-force oracle -------------------------------------------------------------------
 // The checker decides articulation locally when it can and by a full search otherwise; the oracle below applies
-// SPEC §5's definitions literally (breadth-first search over the whole set for every question), on random small
-// configurations and random step sequences, legal or not. Both must reject the same first step.
+// docs/design/moves.md's definitions literally (breadth-first search over the whole set for every question), on random
+// small configurations and random step sequences, legal or not. Both must reject the same first step.
 
 bool oracle_connected(const std::set<Cell>& cells) {
   if (cells.empty()) return true;

@@ -262,7 +262,7 @@ TEST(RenderFrames, SamplesLongPlansKeepingFirstAndLast) {
   EXPECT_NE(svg.find(">step 99<"), std::string::npos);
 }
 
-// Issue 26: a long plan's strip is streamed, frame by frame, from a source that builds each frame on demand.
+// A long plan's strip is streamed, frame by frame, from a source that builds each frame on demand.
 TEST(RenderFrames, StreamedFramesGiveTheSameStripAndOnePiecePerFrame) {
   std::vector<Design> frames;
   for (int k = 0; k < 7; ++k) frames.push_back(cubes({{0, 0, 0}, {1, 0, 0}, {k % 2 == 0 ? 2 : 1, 0, k % 2}}, {}, "p"));

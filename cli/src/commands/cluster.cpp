@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// `mrs cluster CONFIG [--n 3 --N 3 --T 6 --I 0 ...] [--json]` (SPEC §4, §8): RUN on one configuration — cliques,
-// clusters, both trees (checked by proofs::check_clusters) — and one simulated transition for RUN, VP and the
-// centralised baseline. Energies come from the file's module energies (or --energy), action counts from a plan
-// file (--plan) or one count for every module (--actions).
+// `mrs cluster CONFIG [--n 3 --N 3 --T 6 --I 0 ...] [--json]` (docs/design/clustering.md, docs/cli.md): RUN on one
+// configuration — cliques, clusters, both trees (checked by proofs::check_clusters) — and one simulated transition for
+// RUN, VP and the centralised baseline. Energies come from the file's module energies (or --energy), action counts from
+// a plan file (--plan) or one count for every module (--actions).
 #if defined(MRS_HAVE_CLUSTERING)
 
 #include <fmt/format.h>
@@ -142,7 +142,8 @@ const mrs::cli::CommandRegistrar kCluster{"cluster", 60, [](CLI::App& app) {
   sub->add_option("--I", o->energy_threshold, "energy threshold: a clique has Er_i >= I (>= 0)")->capture_default_str()->check(mrs::cli::real_in(0, mrs::cli::kLargeReal));
   sub->add_option("--energy", o->energy, "residual energy of modules whose file entry has none")->check(mrs::cli::real_in(0, mrs::cli::kLargeReal));
   sub->add_option("--actions", o->actions, "A_i of every module when no --plan is given")->capture_default_str()->check(mrs::cli::integer_in(0, 4'294'967'295));
-  sub->add_option("--plan", o->plan, "a plan JSON file for CONFIG (SPEC §5) whose per-module actions give A_i");
+  sub->add_option("--plan", o->plan,
+                  "a plan JSON file for CONFIG (docs/design/formats.md) whose per-module actions give A_i");
   sub->add_option("--packet-cost", o->packet_cost, "energy per packet sent")->capture_default_str()->check(mrs::cli::real_in(0, 1e6));
   sub->add_option("--receive-cost", o->receive_cost, "energy per packet received")->capture_default_str()->check(mrs::cli::real_in(0, 1e6));
   sub->add_option("--action-cost", o->action_cost, "energy per action")->capture_default_str()->check(mrs::cli::real_in(0, 1e6));

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// `mrs decide READINGS.csv [--config FILE] [--json]` (SPEC §8, thesis chapter 3): reads a CSV of readings (a
-// header of detector names, one row per slot), runs the sensing pipeline period by period and reports, per
-// period, the stored vectors, the bits of every storage method, the decision and every strength. Without
-// --config the thesis' scenario is used (temperature, salinity, humidity as in §3.6; Fig. 3.3; boat / wheel / snake).
+// `mrs decide READINGS.csv [--config FILE] [--json]` (docs/cli.md, thesis chapter 3): reads a CSV of readings (a header
+// of detector names, one row per slot), runs the sensing pipeline period by period and reports, per period, the stored
+// vectors, the bits of every storage method, the decision and every strength. Without --config the thesis' scenario is
+// used (temperature, salinity, humidity as in §3.6; Fig. 3.3; boat / wheel / snake).
 #if defined(MRS_HAVE_DECISION)
 
 #include <fmt/format.h>

@@ -32,8 +32,8 @@ const mrs::cli::CommandRegistrar kDemo{"demo", 0, [](CLI::App& app) {
       const bool known = std::any_of(sections.begin(), sections.end(), [&](const auto& s) { return s.name == name; });
       if (!known) throw mrs::InputError("demo", "--only", "unknown section \"" + name + "\"");
     }
-    // Built whole in a temporary folder beside the report folder and put in place at the end (issue 26: a full
-    // disk or a refused report.md left figures without their report).
+    // Built whole in a temporary folder beside the report folder and put in place at the end (a full disk or a refused
+    // report.md left figures without their report).
     mrs::FolderOutput folder(options->output);
 
     mrs::cli::DemoContext context;

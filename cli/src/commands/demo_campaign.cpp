@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Demo section "campaign" (issue 16 item 5, thesis §5.4 Fig. 5.8–5.10): the thesis' chapter 5 grid run as a
-// campaign on every core (mrs::campaign, as `mrs sweep campaigns/thesis-ch5-embedding.json` does), and its figures
-// drawn from the results file by the report writer (as `mrs sweep --report`), beside the thesis' claims.
+// Demo section "campaign" (thesis §5.4 Fig. 5.8–5.10): the thesis' chapter 5 grid run as a campaign on every core
+// (mrs::campaign, as `mrs sweep campaigns/thesis-ch5-embedding.json` does), and its figures drawn from the results file
+// by the report writer (as `mrs sweep --report`), beside the thesis' claims.
 #if defined(MRS_HAVE_CAMPAIGN)
 
 #include <fmt/format.h>

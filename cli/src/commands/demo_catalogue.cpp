@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Demo section "catalogue" (issue 2): builds every built-in morphology at the scenario sizes, checks that each is
-// connected with exactly the asked count, and renders it.
+// Demo section "catalogue": builds every built-in morphology at the scenario sizes, checks that each is connected with
+// exactly the asked count, and renders it.
 #include <fmt/format.h>
 
 #include "mrs/core/atomic_file.hpp"

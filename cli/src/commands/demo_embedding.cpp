@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Demo section "embedding" (issue 3, thesis ch. 5): the M-TRAN scenario. Which of chair, wall and stroller
-// embeds in which — on the full lattice designs (exact search under a time limit, sound answers only) and, as
-// the thesis does it, with the sub-design taken as a spanning tree (SET on spanning trees of the super-design:
-// a yes there is a yes for the real super-design). Then SET, naive SET, FSET and ranked FSET side by side on a
-// tree pair, and a picture of one checked mapping.
+// Demo section "embedding" (thesis ch. 5): the M-TRAN scenario. Which of chair, wall and stroller embeds in which — on
+// the full lattice designs (exact search under a time limit, sound answers only) and, as the thesis does it, with the
+// sub-design taken as a spanning tree (SET on spanning trees of the super-design: a yes there is a yes for the real
+// super-design). Then SET, naive SET, FSET and ranked FSET side by side on a tree pair, and a picture of one checked
+// mapping.
 #if defined(MRS_HAVE_EMBEDDING)
 
 #include <fmt/format.h>
@@ -131,7 +131,7 @@ const mrs::cli::DemoRegistrar kEmbedding{"embedding", 30, [](mrs::cli::DemoConte
     }
   }
   md += fmt::format("Tree algorithms on one pair: {}'s spanning tree ({} modules) into a random spanning tree of "
-                    "the {} ({} modules); the SPEC cost model (a message is one table value on one directed "
+                    "the {} ({} modules); the cost model (a message is one table value on one directed "
                     "link; energy = 0.2 per message + 0.8 per embedded module).\n\n"
                     "| algorithm | answer | rootings | messages | energy | seconds |\n|---|---|---|---|---|---|\n",
                     kinds[1], sub_tree.module_count(), kinds[super_kind], super_tree.module_count());
@@ -157,9 +157,9 @@ const mrs::cli::DemoRegistrar kEmbedding{"embedding", 30, [](mrs::cli::DemoConte
                       r.stats.iterations, r.stats.messages, r.stats.energy, r.stats.seconds);
   }
   md += "\n";
-  // The lattice family table of issue 11 (catalogue, planted and no-by-construction pairs beside Boost VF2) needs
-  // the test-support generators and about a minute with VF2, so the demo points to the benchmark instead of
-  // computing it or printing a cached copy.
+  // The lattice family table (catalogue, planted and no-by-construction pairs beside Boost VF2) needs the test-support
+  // generators and about a minute with VF2, so the demo points to the benchmark instead of computing it or printing a
+  // cached copy.
   md += "The lattice family table (per family: yes / no / undecided counts, median time per stage, Boost VF2 "
         "beside ours) is printed by the benchmark, not by the demo (it takes about a minute): "
         "`build/release/bench/mrs_embedding_lattice_bench` (the table goes to standard error; "

@@ -1,10 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Demo section "fewer" (order 65, issue 25): missions whose robot is larger than its morphologies, at the sizes of
-// the thesis' chapter 5 (a design of n_b = 100–300 modules formed from a robot of n_p = 500–4000). Each transition
-// asks the embedding first (a yes forms the morphology without moving), else plans a fewer-module goal
-// (planning::plan_fewer): the morphology placed inside the robot, the spare modules kept connected, the witness of
-// the morphology in the end configuration checked. Every number comes from mrs::controller; this file only runs
-// and prints.
+// Demo section "fewer" (order 65): missions whose robot is larger than its morphologies, at the sizes of the thesis'
+// chapter 5 (a design of n_b = 100–300 modules formed from a robot of n_p = 500–4000). Each transition asks the
+// embedding first (a yes forms the morphology without moving), else plans a fewer-module goal (planning::plan_fewer):
+// the morphology placed inside the robot, the spare modules kept connected, the witness of the morphology in the end
+// configuration checked. Every number comes from mrs::controller; this file only runs and prints.
 #if defined(MRS_HAVE_CONTROLLER)
 
 #include <fmt/format.h>

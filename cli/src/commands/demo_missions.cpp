@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Demo section "missions" (order 60, SPEC §6): the thesis' whole loop run by the system controller on its three
-// missions (sensing; Roombots at μ = 30, 50, 100, or 30 with --quick; M-TRAN), a progress line per period, SVG
-// figures (residual energy over periods, packets and actions per transition, decisions per period) and the table
-// "thesis reported vs ours". Every number comes from mrs::controller, mrs::clustering or mrs::embedding; this
-// file only sequences the runs, draws and writes.
+// Demo section "missions" (order 60, docs/design/controller.md): the thesis' whole loop run by the system controller on
+// its three missions (sensing; Roombots at μ = 30, 50, 100, or 30 with --quick; M-TRAN), a progress line per period,
+// SVG figures (residual energy over periods, packets and actions per transition, decisions per period) and the table
+// "thesis reported vs ours". Every number comes from mrs::controller, mrs::clustering or mrs::embedding; this file only
+// sequences the runs, draws and writes.
 #if defined(MRS_HAVE_CONTROLLER)
 
 #include <fmt/format.h>
@@ -258,7 +258,8 @@ void run_missions(mrs::cli::DemoContext& ctx) {
     sp.run = run.builtin.params.run;
     sp.module_energy = run.ample ? kAmpleEnergy : run.builtin.params.module_energy;
     const cl::ScenarioResult baselines = cl::run_scenario(scenario, sp);
-    // Thesis mode (SPEC §4): the packets the thesis describes only, cliques from its own energy trajectory.
+    // Thesis mode (docs/design/clustering.md): the packets the thesis describes only, cliques from its own energy
+    // trajectory.
     cl::ScenarioParams thesis_sp = sp;
     thesis_sp.run.energy.accounting = cl::Accounting::thesis;
     const cl::ScenarioResult thesis_mode = cl::run_scenario(scenario, thesis_sp);
@@ -335,7 +336,8 @@ void run_missions(mrs::cli::DemoContext& ctx) {
   md += fmt::format(
       "| FSET vs SET: iterations (Fig. 5.9) | ≥ 30 % fewer | FSET (Algorithm 6) {1} vs naive SET {0} rootings ({2}) | "
       "FSET with a uniform root sample {3} ({4}); ranked FSET {5} ({6}); over {7} yes-pairs ({8} → {9} modules){10}{11} | Algorithm 6 "
-      "as we read it (SPEC §2: training trees on Ts = 10 % of |M1| sampled modules choose candidate roots); its "
+      "as we read it (docs/design/embedding.md: training trees on Ts = 10 % of |M1| sampled modules choose "
+      "candidate roots); its "
       "first candidate succeeded on {12} of {7} pairs. Stopped after the candidates (the thesis' trade-off), it "
       "wrongly said no on {13} of {7} yes-pairs: the two samples are drawn independently, so the training super-tree rarely "
       "holds the images of the training sub-tree and its candidates are weak; ranked FSET (ours) prunes roots by "
@@ -354,7 +356,8 @@ void run_missions(mrs::cli::DemoContext& ctx) {
       less_by(f.uniform.seconds, f.naive.seconds), f.ranked.seconds, less_by(f.ranked.seconds, f.naive.seconds));
   md += fmt::format(
       "| FSET vs SET: energy (Fig. 5.10) | up to 68 % less | FSET (Algorithm 6) {1:.0f} vs naive SET {0:.0f} units ({2}) | "
-      "uniform sample {3:.0f} ({4}); ranked {5:.0f} ({6}) units | energy is the SPEC §2 cost model (0.2 per message, "
+      "uniform sample {3:.0f} ({4}); ranked {5:.0f} ({6}) units | energy is the cost model of "
+      "docs/design/embedding.md (0.2 per message, "
       "0.8 per embedded module), so it follows the messages, i.e. the rootings tried (Algorithm 6's stage 1 "
       "included). |\n\n",
       f.naive.energy, f.fset.energy, less_by(f.fset.energy, f.naive.energy), f.uniform.energy,

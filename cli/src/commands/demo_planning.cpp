@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Demo section "planning" (issue 4): the Roombots transition sequence planned, checked and measured against the
-// lower bound, a figure of moves and lower bounds per transition, and OMPL's planners beside ours (issue 12).
+// Demo section "planning": the Roombots transition sequence planned, checked and measured against the lower bound, a
+// figure of moves and lower bounds per transition, and OMPL's planners beside ours.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -19,8 +19,8 @@ namespace {
 
 namespace planning = mrs::planning;
 
-// OMPL's planners beside ours (issue 12 item 5) on a few small labelled instances with a short limit, every plan
-// through plan()'s checker gate. The full comparison is bench/planning_ompl_bench.cpp (scripts/plannerarena.sh).
+// OMPL's planners beside ours on a few small labelled instances with a short limit, every plan through plan()'s checker
+// gate. The full comparison is bench/planning_ompl_bench.cpp (scripts/plannerarena.sh).
 std::string ompl_comparison(bool quick) {
   using mrs::graph::Configuration;
   const auto functional = [](std::size_t n, std::uint64_t seed, std::size_t shift) {

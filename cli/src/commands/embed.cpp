@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// `mrs embed SUB SUPER [--algorithm ...] [--ts PCT] [--seed N] [--time-limit S] [--json]` (SPEC §8): does SUB
-// embed in SUPER? Exit code 0 yes, 1 no, 2 input error, 3 undecided. Every yes printed here has been accepted
-// by proofs::check_embedding inside embedding::decide(), every certified no by proofs::check_no_embedding.
-// `mrs embed SUB SUPER --verify ANSWER.json` re-checks a saved --json answer with proofs/ alone (no embedding
-// code runs): exit 0 when it holds, 1 when it does not, with the reason on one line; 2 for bad input.
+// `mrs embed SUB SUPER [--algorithm ...] [--ts PCT] [--seed N] [--time-limit S] [--json]` (docs/cli.md): does SUB embed
+// in SUPER? Exit code 0 yes, 1 no, 2 input error, 3 undecided. Every yes printed here has been accepted by
+// proofs::check_embedding inside embedding::decide(), every certified no by proofs::check_no_embedding. `mrs embed SUB
+// SUPER --verify ANSWER.json` re-checks a saved --json answer with proofs/ alone (no embedding code runs): exit 0 when
+// it holds, 1 when it does not, with the reason on one line; 2 for bad input.
 #if defined(MRS_HAVE_EMBEDDING)
 
 #include <fmt/format.h>

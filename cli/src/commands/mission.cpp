@@ -46,7 +46,7 @@ const mrs::cli::CommandRegistrar kMission{"mission", 75, [](CLI::App& app) {
   sub->add_option("--readings", o->readings, "Readings CSV for the sensing mission (header of detector names)");
   sub->add_option("--config", o->config, "Decision config (mrs-decision-1) for --readings");
   sub->add_option("--seed", o->seed, "Seed of the generator, planner and embedding")->capture_default_str()->check(mrs::cli::integer_in(0, mrs::cli::kMaxSeed));
-  sub->add_option("--accounting", o->accounting, "RUN packets charged: protocol or thesis (SPEC §4)")
+  sub->add_option("--accounting", o->accounting, "RUN packets charged: protocol or thesis (docs/design/clustering.md)")
       ->capture_default_str()
       ->check(CLI::IsMember({"protocol", "thesis"}));
   sub->add_option("--medium", o->medium, "links (a broadcast to k neighbours is k packets) or broadcast (one)")

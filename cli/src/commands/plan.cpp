@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // `mrs plan FROM TO [--planner auto|astar|greedy|ompl|complete] [--ompl-planner NAME] [--assignment mincost|embedding]
 //  [--place as-given|overlap|best] [--rounds priced|nearest] [--seed N] [--parallel] [--json] [-o PLAN]`: a checked, labelled reconfiguration plan from one
-//  configuration to another (SPEC §5); TO may have fewer modules (SPEC §5 "Goals with fewer modules": the plan
-//  ends with TO placed inside the robot, its embedding witness checked). Exit 0 solved, 1 no function-compatible assignment, 2 bad input,
-//  3 the planner failed or hit its limit.
+// configuration to another (docs/design/planning.md); TO may have fewer modules (docs/design/planning.md "Goals with
+// fewer modules": the plan ends with TO placed inside the robot, its embedding witness checked). Exit 0 solved, 1 no
+// function-compatible assignment, 2 bad input, 3 the planner failed or hit its limit.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -53,8 +53,8 @@ mrs::graph::Configuration load(const std::string& path) {
 }
 
 // The most moves a plan of this tool may need: a goal whose lower bound is above it is refused before any planner
-// allocates (issue 26: two 2-module designs 2^28 cells apart grew to 1.36 GB and ran out of memory). A plan of
-// 10^6 moves is about 40 MB in memory and 170 MB as JSON.
+// allocates (two 2-module designs 2^28 cells apart grew to 1.36 GB and ran out of memory). A plan of 10^6 moves is
+// about 40 MB in memory and 170 MB as JSON.
 constexpr std::size_t kMaxPlanMoves = 1'000'000;
 
 // A lower bound of any plan's moves with the goal where it is, in O(n): each start module must at least reach the
@@ -187,7 +187,8 @@ const mrs::cli::CommandRegistrar kPlan{"plan", 50, [](CLI::App& app) {
   sub->add_flag("--parallel", o->parallel,
                 "Pack the plan into parallel steps (moves at once, checked by the step checker): adds steps, makespan "
                 "and the makespan's lower bound (the bottleneck assignment)");
-  sub->add_flag("--json", o->json, "Machine-readable output: the plan JSON of SPEC §5 plus ratio, planner, seconds");
+  sub->add_flag("--json", o->json,
+                "Machine-readable output: the plan JSON of docs/design/formats.md plus ratio, planner, seconds");
   auto* output = sub->add_option("-o,--output", o->output, "also write the plan JSON to this file");
   return mrs::cli::Handler{[o, output] {
     if (output->count() > 0 && o->output.empty())

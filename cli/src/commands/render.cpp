@@ -88,9 +88,9 @@ const mrs::cli::CommandRegistrar kRender{"render", 25, [](CLI::App& app) {
       }
       const auto start = mrs::graph::Configuration::from_design(design, options->file);
       const auto plan = mrs::cli::read_checked_plan(options->plan, start, options->file);
-      // Only the frames the strip shows are built, replaying the moves on one list of modules (issue 26: building
-      // every frame first took 1.23 GB for a 2448-move plan even with --max-frames 2).
-      // A plan with parallel steps draws one frame per step: the moves in step order, a frame after each step.
+      // Only the frames the strip shows are built, replaying the moves on one list of modules (building every frame
+      // first took 1.23 GB for a 2448-move plan even with --max-frames 2). A plan with parallel steps draws one frame
+      // per step: the moves in step order, a frame after each step.
       std::vector<std::size_t> order;  // move indices in execution order
       std::vector<std::size_t> after;  // after[k]: moves done after k frames' worth (k moves, or k steps)
       if (plan.steps) {
@@ -117,7 +117,7 @@ const mrs::cli::CommandRegistrar kRender{"render", 25, [](CLI::App& app) {
       strip.steps = shown;
       strip.animate = options->animate;
       // The shown frames are built one at a time, replaying the moves on one list of modules, and the SVG is
-      // written as it is drawn (issue 26: holding 1000 frames of 4000 modules and their SVG took 1.3 GB).
+      // written as it is drawn (holding 1000 frames of 4000 modules and their SVG took 1.3 GB).
       const auto frames = [&](const mrs::render::FrameVisitor& visit) {
         std::vector<mrs::graph::Module> modules(start.design().modules().begin(), start.design().modules().end());
         std::size_t applied = 0;

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// `mrs scenario MISSION [options]`: runs one of the thesis' missions end to end on built-in data (SPEC §8).
-// The missions (roombots, mtran, sensing, ...) register themselves through scenario_registry.hpp, each in its own
-// file; this one only makes each a subcommand and dispatches to it.
+// `mrs scenario MISSION [options]`: runs one of the thesis' missions end to end on built-in data (docs/cli.md). The
+// missions (roombots, mtran, sensing, ...) register themselves through scenario_registry.hpp, each in its own file;
+// this one only makes each a subcommand and dispatches to it.
 #include <algorithm>
 #include <map>
 #include <memory>

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// `mrs scenario mtran [--modules N] [--json]`: the M-TRAN mission of the system controller (SPEC §6, §8): the
-// chair becomes a stroller, then a wall, which becomes a stroller again. The thesis gives this scenario no
-// sensing, so a script drives the transitions. Each transition reports the embedding answer of the stroller's
-// (or wall's) design into the current configuration, the checked plan, RUN's checked clusters, packets, actions
-// and energy. Exit code 0 when every certificate was checked and accepted, 4 otherwise.
+// `mrs scenario mtran [--modules N] [--json]`: the M-TRAN mission of the system controller (docs/design/controller.md,
+// docs/cli.md): the chair becomes a stroller, then a wall, which becomes a stroller again. The thesis gives this
+// scenario no sensing, so a script drives the transitions. Each transition reports the embedding answer of the
+// stroller's (or wall's) design into the current configuration, the checked plan, RUN's checked clusters, packets,
+// actions and energy. Exit code 0 when every certificate was checked and accepted, 4 otherwise.
 #if defined(MRS_HAVE_CONTROLLER)
 
 #include <fmt/format.h>

@@ -424,7 +424,8 @@ std::string markdown(const std::vector<RoombotsRun>& runs) {
                                              : "does not hold: our plans follow the catalogue shapes' distances (the "
                                                "long cane costs most), and the thesis' shapes are not published");
   }
-  md += "\nPackets per module per transition under each packet accounting and medium (SPEC §4; N = 3, T = 6, each "
+  md += "\nPackets per module per transition under each packet accounting and medium (docs/design/clustering.md; "
+        "N = 3, T = 6, each "
         "mode with its own energy trajectory), beside the thesis' RUN figure; the clique share is Fig. 4.3's "
         "statistic (mean over the transitions):\n\n| μ | accounting / medium | RUN | VP | centralised | thesis (RUN) | "
         "mean clique share |\n|---|---|---|---|---|---|---|\n";
@@ -628,8 +629,7 @@ int run_roombots_scenario(std::optional<std::size_t> modules, bool json, const s
   }
   // Everything is checked before any output: the folder is checked (its missing parents made) first, so that a
   // bad -o never comes after a printed report. Its files are written into a temporary folder beside it and put in
-  // place whole, roombots.md last (second hostile pass of issue 26: a full disk left the first figures and no
-  // roombots.md).
+  // place whole, roombots.md last (a full disk left the first figures and no roombots.md).
   std::optional<FolderOutput> folder;
   if (!output.empty()) {
     const std::filesystem::path parent = std::filesystem::path(output).parent_path();

@@ -38,7 +38,7 @@ struct SensingOptions {
 
 // The stream a run reads: the built-in generator one period at a time, or the real extracts (883 slots, held).
 // Each call runs the pipeline at one ε from the start and hands every period's report to `on_period` as it is
-// made, so that a run of 10^6 periods holds one period (issue 26: 6 GB before, everything held).
+// made, so that a run of 10^6 periods holds one period (6 GB before, everything held).
 class SensingSource {
 public:
   explicit SensingSource(const SensingOptions& o) : seed_(o.seed), periods_(o.periods) {

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // `mrs sweep CAMPAIGN -o RESULTS.jsonl [--jobs N] [--resume]` and `mrs sweep --report RESULTS.jsonl -o DIR`
-// (SPEC §8, §10): runs a campaign on this machine's cores, or under mpirun across ranks, and draws its figures.
-// Everything is in mrs::campaign; this file parses flags and prints progress.
+// (docs/cli.md, docs/design/campaigns.md): runs a campaign on this machine's cores, or under mpirun across ranks, and
+// draws its figures. Everything is in mrs::campaign; this file parses flags and prints progress.
 #if defined(MRS_HAVE_CAMPAIGN)
 
 #include <fmt/format.h>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The lattice families of issue 11: see lattice_families.hpp for what each contains and why its answer is known.
+// The lattice families: see lattice_families.hpp for what each contains and why its answer is known.
 #include "mrs/test_support/lattice_families.hpp"
 
 #include <algorithm>

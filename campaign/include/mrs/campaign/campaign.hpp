@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
-/// Campaign files (format `mrs-campaign-1`, SPEC §10) and their expansion into independent jobs with stable ids.
+/// Campaign files (format `mrs-campaign-1`, docs/design/campaigns.md) and their expansion into independent jobs with
+/// stable ids.
 ///
 ///   { "format": "mrs-campaign-1", "name": "ci-small", "kind": "embed",
 ///     "params": {"sub": "contraction", "super": "polycube-tree"},              // fixed values (optional)
@@ -82,9 +83,9 @@ namespace innards {
 struct Expansion;  // the campaign's fixed values, grid axes and kept grid points (campaign.cpp)
 }  // namespace innards
 
-/// The jobs of a campaign, built one at a time when asked for (issue 26: 10^6 jobs held as values took 1 GB; this
-/// list holds the grid axes and 8 bytes per job). Reads like a std::vector<Job> that returns its elements by value:
-/// `jobs[i]` builds job i, O(parameters). Copies share the expansion.
+/// The jobs of a campaign, built one at a time when asked for (10^6 jobs held as values took 1 GB; this list holds the
+/// grid axes and 8 bytes per job). Reads like a std::vector<Job> that returns its elements by value: `jobs[i]` builds
+/// job i, O(parameters). Copies share the expansion.
 class JobList {
 public:
   class Iterator {

@@ -1,13 +1,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
-/// The energy model shared by RUN, VP and the centralised baseline (SPEC §4, thesis Table 4.1).
+/// The energy model shared by RUN, VP and the centralised baseline (docs/design/clustering.md, thesis Table 4.1).
 
 #include <cstdint>
 
 namespace mrs::clustering {
 
-/// Which packets a simulation charges (SPEC §4 "Packet accounting"; simulation.hpp lists the phases of each).
+/// Which packets a simulation charges (docs/design/clustering.md "Packet accounting"; simulation.hpp lists the phases
+/// of each).
 enum class Accounting : std::uint8_t {
   /// Every packet a distributed implementation sends: neighbour discovery (RUN and VP), clique announcements,
   /// root election, tree building, then the transition's traffic. Today's default.

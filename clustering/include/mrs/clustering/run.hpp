@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
-/// RUN, stage 1 and the structure of stage 2 (thesis §4.4, SPEC §4): neighbour counts |M_i|, clique selection
-/// (Eq. 4.1–4.3), clusters (Algorithm 4), the inter-cluster shortest-path tree and the intra-cluster
+/// RUN, stage 1 and the structure of stage 2 (thesis §4.4, docs/design/clustering.md): neighbour counts |M_i|, clique
+/// selection (Eq. 4.1–4.3), clusters (Algorithm 4), the inter-cluster shortest-path tree and the intra-cluster
 /// energy-balanced trees (Algorithm 5).
 ///
 /// Tie-breaking never uses the dense ModuleId: wherever the thesis leaves a choice open ("the lower id"), the

@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
-/// The thesis' Roombots scenario (thesis §4.5, Table 4.1, SPEC §4): a sequence of morphology transitions, each
-/// simulated with RUN, VP and the centralised baseline, every protocol carrying its own residual energies from
-/// one transition to the next. The transitions (start configuration and per-module action counts) come from a
-/// planner outside this layer, so that clustering depends on graph only.
+/// The thesis' Roombots scenario (thesis §4.5, Table 4.1, docs/design/clustering.md): a sequence of morphology
+/// transitions, each simulated with RUN, VP and the centralised baseline, every protocol carrying its own residual
+/// energies from one transition to the next. The transitions (start configuration and per-module action counts) come
+/// from a planner outside this layer, so that clustering depends on graph only.
 
 #include <array>
 #include <cstdint>

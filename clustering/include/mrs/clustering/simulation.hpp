@@ -36,14 +36,14 @@
 /// The lists above are Accounting::protocol with Medium::links (the defaults; EnergyModel carries both).
 /// VP in protocol mode also sends neighbour_discovery: every module one hello to each neighbour (VP's source
 /// paper discovers neighbours before the gradient; it needs only one hop).
-/// Accounting::thesis (SPEC §4): RUN sends no neighbour_discovery, clique_announcement or root_election and no Et
-/// announcements; instead root_flood (the inter-cluster root floods once: every module sends it once to all
-/// neighbours but its parent), then inter_join, the attaches (intra_tree: one per non-clique), then the same
-/// coordination. VP sends no neighbour_discovery. The centralised planner has no setup in either mode.
+/// Accounting::thesis (docs/design/clustering.md): RUN sends no neighbour_discovery, clique_announcement or
+/// root_election and no Et announcements; instead root_flood (the inter-cluster root floods once: every module sends it
+/// once to all neighbours but its parent), then inter_join, the attaches (intra_tree: one per non-clique), then the
+/// same coordination. VP sends no neighbour_discovery. The centralised planner has no setup in either mode.
 /// Medium::broadcast: every "to all neighbours (but ...)" above, including the Et announcement to in-cluster
-/// neighbours, is one transmission when it reaches k >= 1 modules (each still receives one packet); unicasts
-/// (joins, attaches, reports, commands, acks, ...) are unchanged. So thesis <= protocol and broadcast <= links
-/// packets on the same input (tested).
+/// neighbours, is one transmission when it reaches k >= 1 modules (each still receives one packet); unicasts (joins,
+/// attaches, reports, commands, acks, ...) are unchanged. So thesis <= protocol and broadcast <= links packets on the
+/// same input (tested).
 
 #include <array>
 #include <cstdint>

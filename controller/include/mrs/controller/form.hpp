@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
-/// The embedding as the backend of planning (SPEC §5 and §6): form a goal morphology from the current
-/// configuration by first asking the embedding layer whether the goal's design already embeds in it (a
-/// topological minor, SPEC §2), then handing its witness to planning as data (PlanParams::witness). Planning
-/// itself never calls the embedding layer; this is the layer above both, used by the mission loop and by
-/// `mrs plan`. Nothing is decided twice: one embedding question per call, its witness reused.
+/// The embedding as the backend of planning (docs/design/planning.md, docs/design/controller.md): form a goal
+/// morphology from the current configuration by first asking the embedding layer whether the goal's design already
+/// embeds in it (a topological minor, docs/design/embedding.md), then handing its witness to planning as data
+/// (PlanParams::witness). Planning itself never calls the embedding layer; this is the layer above both, used by the
+/// mission loop and by `mrs plan`. Nothing is decided twice: one embedding question per call, its witness reused.
 
 #include <optional>
 #include <string>

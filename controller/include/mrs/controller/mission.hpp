@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
-/// The system controller (SPEC §6, the thesis' whole loop). One call, run_mission(), runs a mission period by
-/// period:
+/// The system controller (docs/design/controller.md, the thesis' whole loop). One call, run_mission(), runs a mission
+/// period by period:
 ///
 ///   readings -> storage reduction (Algorithm 1) -> event decisions per slot (Algorithm 2) and the periodic
 ///   decision (Algorithm 3) -> if the morphology changes: embedding of the new morphology's design into the

@@ -21,7 +21,7 @@
 
 namespace mrs::controller {
 
-/// A packet accounting and a medium (SPEC §4).
+/// A packet accounting and a medium (docs/design/clustering.md).
 struct PacketMode {
   clustering::Accounting accounting = clustering::Accounting::protocol;
   clustering::Medium medium = clustering::Medium::links;

@@ -15,8 +15,8 @@ namespace mrs {
 /// The largest input mrs reads (1 GiB); a larger file or stream is refused with an InputError.
 inline constexpr std::size_t kMaxInputBytes = std::size_t{1} << 30;
 
-/// How long a reader waits for a FIFO's writer, and a writer for its reader, before refusing it (issue 26: both
-/// blocked forever in open(2)).
+/// How long a reader waits for a FIFO's writer, and a writer for its reader, before refusing it (both blocked forever
+/// in open(2)).
 inline constexpr double kFifoWaitSeconds = 5.0;
 
 /// Writes `contents` to `path`:
@@ -32,11 +32,11 @@ inline constexpr double kFifoWaitSeconds = 5.0;
 /// `path` is then either untouched or complete.
 void write_file_atomically(const std::string& path, std::string_view contents);
 
-/// write_file_atomically in pieces, for outputs too large to hold (`mrs render --plan`, issue 26): the same rules
-/// for every kind of `path`, checked when it is constructed; write() appends (to the temporary file, the device, or
-/// standard output), commit() flushes and renames the temporary file into place. Destroyed without commit() (an
-/// exception on the way), the temporary file is removed and `path` is untouched. Every failure throws
-/// mrs::InputError naming `path`. Memory: none beyond the pieces given.
+/// write_file_atomically in pieces, for outputs too large to hold (`mrs render --plan`): the same rules for every kind
+/// of `path`, checked when it is constructed; write() appends (to the temporary file, the device, or standard output),
+/// commit() flushes and renames the temporary file into place. Destroyed without commit() (an exception on the way),
+/// the temporary file is removed and `path` is untouched. Every failure throws mrs::InputError naming `path`. Memory:
+/// none beyond the pieces given.
 class AtomicOutput {
 public:
   explicit AtomicOutput(const std::string& path);

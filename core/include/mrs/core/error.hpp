@@ -30,7 +30,7 @@ private:
   std::string message_;
 };
 
-/// Exit codes of the `mrs` tool (SPEC §8).
+/// Exit codes of the `mrs` tool (docs/cli.md).
 enum class ExitCode : int { success = 0, no = 1, input_error = 2, undecided = 3 };
 
 }  // namespace mrs

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
-/// A folder output (`mrs sweep --report -o DIR`, `mrs demo -o DIR`) built whole (issue 26): every file is written
-/// into a hidden temporary folder beside DIR, and only publish() puts them in place, so that a full disk, a
-/// refused file or an interrupt never leaves figures without their report.md.
+/// A folder output (`mrs sweep --report -o DIR`, `mrs demo -o DIR`) built whole: every file is written into a hidden
+/// temporary folder beside DIR, and only publish() puts them in place, so that a full disk, a refused file or an
+/// interrupt never leaves figures without their report.md.
 
 #include <filesystem>
 #include <string>

@@ -3,7 +3,7 @@
 /// \file
 /// Reading JSON input with messages that name the file, the JSON path and what was expected.
 /// Every reader of a JSON file in mrs (designs, plans, decision configs) goes through JsonCursor, so that all
-/// of them reject unknown keys and wrong types the same way (SPEC §1).
+/// of them reject unknown keys and wrong types the same way (docs/design/model.md).
 
 #include <cstdint>
 #include <initializer_list>

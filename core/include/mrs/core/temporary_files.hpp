@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
-/// Temporary files and folders that must not outlive an interrupted process (issue 26). An atomic write's hidden
-/// temporary file and a folder output's temporary folder are registered while they exist; on SIGINT, SIGTERM or
-/// SIGHUP the handlers (installed at the first registration) remove every registered path with async-signal-safe
-/// system calls only, then end the process as the signal would have (same signal, default action).
+/// Temporary files and folders that must not outlive an interrupted process. An atomic write's hidden temporary file
+/// and a folder output's temporary folder are registered while they exist; on SIGINT, SIGTERM or SIGHUP the handlers
+/// (installed at the first registration) remove every registered path with async-signal-safe system calls only, then
+/// end the process as the signal would have (same signal, default action).
 
 #include <string>
 

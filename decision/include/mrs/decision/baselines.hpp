@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
-/// Storage baselines the thesis' reduction is measured against (SPEC §3), and the bit accounting of every
-/// method. Bit accounting, per period of τ slots and β detectors (documented in decision/README.md):
+/// Storage baselines the thesis' reduction is measured against (docs/design/decision.md), and the bit accounting of
+/// every method. Bit accounting, per period of τ slots and β detectors (documented in decision/README.md):
 /// - raw: every reading as a 32-bit float: readings · β · 32;
 /// - thesis (Algorithm 1): every stored vector as β 32-bit floats plus a weight of bit_width(τ) bits
 ///   (weights run 1..τ; 7 bits for τ = 100);

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
-/// Period reports as JSON (the shape of issue 6, used by `mrs decide` and `mrs scenario sensing`) and as a
-/// readable table, plus totals over a run.
+/// Period reports as JSON (the shape used by `mrs decide` and `mrs scenario sensing`) and as a readable table, plus
+/// totals over a run.
 
 #include <cstdint>
 #include <nlohmann/json.hpp>

@@ -42,9 +42,9 @@ struct GeneratorParams {
 /// period; the generator keeps Argo's variability but centres salinity on Fig. 3.3's bands (34.5–34.9). O(slots).
 [[nodiscard]] Readings generate_sensing_stream(const GeneratorParams& params);
 
-/// The built-in generator as a stream (issue 26: `scenario sensing --periods 10^6` held 10^8 slots): next()
-/// appends the readings of the next `slots` slots (row-major, three values a slot), so that chunks of any sizes
-/// give exactly the values of generate_sensing_stream with the same seed. O(slots) per call, O(1) state.
+/// The built-in generator as a stream (`scenario sensing --periods 10^6` held 10^8 slots): next() appends the readings
+/// of the next `slots` slots (row-major, three values a slot), so that chunks of any sizes give exactly the values of
+/// generate_sensing_stream with the same seed. O(slots) per call, O(1) state.
 class SensingGenerator {
 public:
   explicit SensingGenerator(std::uint64_t seed);

@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
-/// Deciding whether one design embeds in another (thesis chapter 5, SPEC §2): S1 is a labelled topological
-/// minor of S2. Every yes carries a witness that proofs::check_embedding has accepted before it is returned.
+/// Deciding whether one design embeds in another (thesis chapter 5, docs/design/embedding.md): S1 is a labelled
+/// topological minor of S2. Every yes carries a witness that proofs::check_embedding has accepted before it is
+/// returned.
 
 #include <array>
 #include <chrono>
@@ -100,7 +101,7 @@ struct EmbedParams {
   bool necessary_conditions = true;
 };
 
-/// The two stages of FSET (Algorithm 6), reported separately (SPEC §2).
+/// The two stages of FSET (Algorithm 6), reported separately (docs/design/embedding.md).
 struct FsetStageStats {
   std::size_t sample = 0;                 ///< N_s modules sampled from each tree
   std::size_t training_sub_modules = 0;   ///< modules of the training trees S1' and S2'
@@ -114,8 +115,8 @@ struct FsetStageStats {
   double formation_seconds = 0.0;
 };
 
-/// Work counters (SPEC §2 cost model): a message is one table value sent along one directed link of S2;
-/// energy = 0.2 per message + 0.8 per module of S1 when it embeds.
+/// Work counters (docs/design/embedding.md cost model): a message is one table value sent along one directed link of
+/// S2; energy = 0.2 per message + 0.8 per module of S1 when it embeds.
 struct EmbedStats {
   std::uint64_t iterations = 0;  ///< rootings of S2 tried (SET: 1)
   std::uint64_t messages = 0;
@@ -134,9 +135,9 @@ struct EmbedResult {
   EmbedStats stats;
   std::string note;                                ///< why undecided, or which route `automatic` took
   bool exact = true;  ///< false only for a no of fset with fset_stop_after_candidates (the thesis' trade-off)
-  /// For a no: its refutation, already accepted by proofs::check_no_embedding on the original designs (SPEC §2,
-  /// "Certificates of no"). Absent when the stage that said no cannot yet give one; `certificate_missing` then
-  /// says which argument it was and why there is no certificate.
+  /// For a no: its refutation, already accepted by proofs::check_no_embedding on the original designs
+  /// (docs/design/embedding.md, "Certificates of no"). Absent when the stage that said no cannot yet give one;
+  /// `certificate_missing` then says which argument it was and why there is no certificate.
   std::optional<proofs::NoCertificate> certificate;
   std::string certificate_missing;
 };

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
-/// The one JSON form of a decision (SPEC §8, `mrs embed --json`), used by the tool and by campaigns. Opt-in, as
+/// The one JSON form of a decision (docs/cli.md, `mrs embed --json`), used by the tool and by campaigns. Opt-in, as
 /// graph/json.hpp: including it brings nlohmann/json in; embed.hpp does not need it.
 
 #include <nlohmann/json.hpp>

@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
-/// The built-in morphologies (SPEC §7): Roombots (chair, table, cane), M-TRAN (mtran-chair, wall, stroller) and
-/// sensing (boat, wheel, snake) scenarios, plus the generator kinds (chain, tree, polycube, polycube-tree).
-/// Every morphology is a connected lattice configuration with exactly the asked module count, deterministic
-/// (the seed is ignored), for every count in 10..10000; modules are labelled 0..n-1, the design is named after the
-/// kind, cells start at (0, 0, 0), z is up and the front faces +x / +y (the direction `mrs render` looks from).
+/// The built-in morphologies (docs/design/model.md): Roombots (chair, table, cane), M-TRAN (mtran-chair, wall,
+/// stroller) and sensing (boat, wheel, snake) scenarios, plus the generator kinds (chain, tree, polycube,
+/// polycube-tree). Every morphology is a connected lattice configuration with exactly the asked module count,
+/// deterministic (the seed is ignored), for every count in 10..10000; modules are labelled 0..n-1, the design is named
+/// after the kind, cells start at (0, 0, 0), z is up and the front faces +x / +y (the direction `mrs render` looks
+/// from).
 ///
 /// | kind        | shape                                                    | where its functions go                 |
 /// |-------------|----------------------------------------------------------|----------------------------------------|
@@ -19,14 +20,14 @@
 /// | wheel       | a rim, four spokes and a hub in the x-z plane            | `sense`/`propel`: the hub; `wheel`: the rim |
 /// | snake       | a body winding along +x, a head at the front             | `sense`: the head's front; `propel`: the tail; `wheel`: the belly |
 ///
-/// Functions are hardware (SPEC §1, §7): the morphologies of one scenario at one count carry the same multiset of
-/// functions, a budget that depends only on the scenario and the count (Roombots: sense 1, grip max(2, n/15);
-/// M-TRAN: wheel 4·max(1, n/40), sense 2, grip max(2, n/25); sensing: sense max(1, n/100), propel max(1, n/50),
-/// wheel max(4, n/5)), handed out to the cells each shape prefers, one function per module. Every morphology keeps
-/// its proportions as the count grows (the ratio of its two longest sides stays within a factor 3 from 10 to 1000
-/// modules; the cane's shaft : arm is 3 : 1 at every count).
-/// Shapes are recognisable from about 30 modules (stroller and wheel from about 50); thickness (legs, slabs,
-/// walls, wheel width) grows with the count, so large robots are solid rather than one module thin.
+/// Functions are hardware (docs/design/model.md): the morphologies of one scenario at one count carry the same multiset
+/// of functions, a budget that depends only on the scenario and the count (Roombots: sense 1, grip max(2, n/15);
+/// M-TRAN: wheel 4·max(1, n/40), sense 2, grip max(2, n/25); sensing: sense max(1, n/100), propel max(1, n/50), wheel
+/// max(4, n/5)), handed out to the cells each shape prefers, one function per module. Every morphology keeps its
+/// proportions as the count grows (the ratio of its two longest sides stays within a factor 3 from 10 to 1000 modules;
+/// the cane's shaft : arm is 3 : 1 at every count). Shapes are recognisable from about 30 modules (stroller and wheel
+/// from about 50); thickness (legs, slabs, walls, wheel width) grows with the count, so large robots are solid rather
+/// than one module thin.
 
 #include <cstdint>
 #include <optional>

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
-/// Cells of the cubic lattice (SPEC §1).
+/// Cells of the cubic lattice (docs/design/model.md).
 
 #include <array>
 #include <compare>

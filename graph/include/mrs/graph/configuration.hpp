@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
-/// Configurations: designs whose modules all sit on distinct lattice cells (SPEC §1).
+/// Configurations: designs whose modules all sit on distinct lattice cells (docs/design/model.md).
 
 #include <string>
 #include <vector>

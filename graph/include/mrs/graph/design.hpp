@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
-/// Designs: labelled undirected simple graphs of modules and links (thesis Def. 2, SPEC §1).
+/// Designs: labelled undirected simple graphs of modules and links (thesis Def. 2, docs/design/model.md).
 
 #include <cstddef>
 #include <optional>

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
-/// Seeded generators of designs for tests and benchmarks (SPEC §7), 2 to 4000 modules and beyond.
-/// Every generator is deterministic for its arguments and returns exactly the asked module count.
+/// Seeded generators of designs for tests and benchmarks (docs/design/model.md), 2 to 4000 modules and beyond. Every
+/// generator is deterministic for its arguments and returns exactly the asked module count.
 
 #include <cstdint>
 
@@ -24,10 +24,10 @@ namespace mrs::graph {
 /// A random spanning tree of a random polycube: a lattice-based tree (cells kept, explicit links).
 [[nodiscard]] Design random_polycube_tree(std::size_t modules, std::uint64_t seed);
 
-/// A tree with exactly `m1` modules that embeds in `super` by construction (a yes-instance of SPEC §2): a random
-/// connected piece of about 1.3·m1 modules grown along super's links (a tree), random degree-2 modules
-/// suppressed (a path of two links becomes one: a topological minor), leaves trimmed until m1 remain, ids
-/// shuffled. Abstract (no cells), name "contraction". Precondition super connected; throws mrs::InputError
+/// A tree with exactly `m1` modules that embeds in `super` by construction (a yes-instance of
+/// docs/design/embedding.md): a random connected piece of about 1.3·m1 modules grown along super's links (a tree),
+/// random degree-2 modules suppressed (a path of two links becomes one: a topological minor), leaves trimmed until m1
+/// remain, ids shuffled. Abstract (no cells), name "contraction". Precondition super connected; throws mrs::InputError
 /// (source "contraction", key "sub_modules") when the piece grown has fewer than m1 modules.
 [[nodiscard]] Design random_contraction(const Design& super, std::size_t m1, std::uint64_t seed);
 

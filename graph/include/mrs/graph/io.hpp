@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
-/// The design file format `mrs-design-1` (SPEC §1) and DOT export.
+/// The design file format `mrs-design-1` (docs/design/model.md) and DOT export.
 ///
 /// Reading either returns a complete Design or throws mrs::InputError naming the file, the JSON path and what
 /// was expected; nothing is ever partly loaded. Writing is deterministic, and parse(format(d)) == d.

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
-/// Modules, their ids and their functions (SPEC §1).
+/// Modules, their ids and their functions (docs/design/model.md).
 
 #include <compare>
 #include <functional>

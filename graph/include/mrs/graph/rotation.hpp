@@ -3,7 +3,7 @@
 /// \file
 /// The 24 proper rotations of the cubic lattice (signed permutation matrices of determinant +1) and placements
 /// (a rotation, then a translation) that map cells of one configuration onto another. Used by the embedding's
-/// placement stage and by the planner's goal placement (SPEC §2, §5).
+/// placement stage and by the planner's goal placement (docs/design/embedding.md, docs/design/planning.md).
 
 #include <array>
 #include <span>

@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
-/// An independent checker of RUN's clusters and trees (SPEC §4). It reads only the design and the certificate
-/// below, recomputes hop distances with its own breadth-first searches, and shares no code with clustering/.
+/// An independent checker of RUN's clusters and trees (docs/design/clustering.md). It reads only the design and the
+/// certificate below, recomputes hop distances with its own breadth-first searches, and shares no code with
+/// clustering/.
 
 #include <optional>
 #include <vector>

@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
-/// A brute-force decision of labelled topological-minor containment (SPEC §2) on tiny designs, and a plain
-/// validator of embeddings, for tests, fuzz targets and oracle campaigns (as plan_oracle.hpp is for plans). Both are
-/// written from the definition alone and share no code with embedding/ or with check_embedding, so that the
-/// solvers and the checker can each be compared against them.
+/// A brute-force decision of labelled topological-minor containment (docs/design/embedding.md) on tiny designs, and a
+/// plain validator of embeddings, for tests, fuzz targets and oracle campaigns (as plan_oracle.hpp is for plans). Both
+/// are written from the definition alone and share no code with embedding/ or with check_embedding, so that the solvers
+/// and the checker can each be compared against them.
 
 #include <optional>
 #include <string>

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
-/// The certificate of an embedding (SPEC §2) and its independent checker. The checker reads only the two
-/// original designs and the witness; it shares no code with embedding/ (STYLE.md rule 8).
+/// The certificate of an embedding (docs/design/embedding.md) and its independent checker. The checker reads only the
+/// two original designs and the witness; it shares no code with embedding/ (STYLE.md rule 8).
 
 #include <string>
 #include <vector>

@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
-/// Certificates of no (SPEC §2, "Certificates of no"; issue 22) and their independent checker. A certificate
-/// names the argument that refutes every embedding of the sub-design in the super-design and holds the data that
-/// lets check_no_embedding re-derive it from the two original designs alone. The checker shares no code with
-/// embedding/ (STYLE.md rule 8): it re-counts, re-computes compatible sets and replays table entries itself.
+/// Certificates of no (docs/design/embedding.md, "Certificates of no") and their independent checker. A certificate
+/// names the argument that refutes every embedding of the sub-design in the super-design and holds the data that lets
+/// check_no_embedding re-derive it from the two original designs alone. The checker shares no code with embedding/
+/// (STYLE.md rule 8): it re-counts, re-computes compatible sets and replays table entries itself.
 ///
 /// Every kind is written in a canonical form, so that changing any one item (a count, a set member, a table entry,
 /// a log step) makes the checker reject it: counts are recomputed and must be equal, a Hall set comes with its
@@ -60,11 +60,11 @@ struct HallCertificate {
   friend bool operator==(const HallCertificate&, const HallCertificate&) = default;
 };
 
-/// One false entry R(sub, at | from) of SET's tables (SPEC §2), S1 rooted at TreeTableCertificate::root: subtree(sub)
-/// does not embed in B(at | from) with sub ↦ at (`from` empty is ⊥). Refuted by a Hall set `hall` of children of
-/// sub whose possible branches `reach` (the neighbours y ≠ from of at with D(c, y | at) not derived false for some c
-/// in hall, exactly) are fewer than |hall|; hall is closed (every child whose possible branches all lie in reach is
-/// in it).
+/// One false entry R(sub, at | from) of SET's tables (docs/design/embedding.md), S1 rooted at
+/// TreeTableCertificate::root: subtree(sub) does not embed in B(at | from) with sub ↦ at (`from` empty is ⊥). Refuted
+/// by a Hall set `hall` of children of sub whose possible branches `reach` (the neighbours y ≠ from of at with D(c, y |
+/// at) not derived false for some c in hall, exactly) are fewer than |hall|; hall is closed (every child whose possible
+/// branches all lie in reach is in it).
 struct TreeTableEntry {
   graph::ModuleId sub;
   graph::ModuleId at;
@@ -112,9 +112,9 @@ struct ExitCertificate {
   friend bool operator==(const ExitCertificate&, const ExitCertificate&) = default;
 };
 
-/// One line of the complete search's proof log (SPEC §2, `search`). The log is the search tree in preorder; the
-/// checker replays it on its own state (images h, the modules inside finished paths, the path being routed) and
-/// derives every rule itself:
+/// One line of the complete search's proof log (docs/design/embedding.md, `search`). The log is the search tree in
+/// preorder; the checker replays it on its own state (images h, the modules inside finished paths, the path being
+/// routed) and derives every rule itself:
 /// - `place u`: branch on the image of the unplaced sub module u; then one `to v` per candidate, each followed by
 ///   the subtree of that choice, then `done`. The `to` values must be exactly u's candidates: the free super
 ///   modules v compatible with u (functions ⊇, degree ≥) with at least deg(u) usable neighbours (free, or images
@@ -143,18 +143,18 @@ struct SearchCertificate {
   friend bool operator==(const SearchCertificate&, const SearchCertificate&) = default;
 };
 
-/// The face-order condition's refutation (SPEC §2, `face-order`). `walk` is a cyclic sequence of super modules
-/// (a module may occur more than once) that is a face walk of a planar drawing of S2; the checker verifies it by
-/// testing S2 plus a wheel (one new vertex per corner, joined in a cycle in the walk's order, each to its
-/// corner's module, and a hub joined to all of them) for planarity: then the region inside the wheel's rim is a
-/// disc that S2's drawing avoids and touches at the corners in that order. Then it cuts the walk into arcs
-/// (maximal runs of corners where the same function classes of S1 may go; corners where none may go are left
-/// out), and enumerates every assignment of S1's function modules to an arc holding a corner of a compatible
-/// module, or to "off" (a compatible module without a corner), within each class's capacity (distinct compatible
-/// modules with a corner in the arc, or off the walk); each assignment using three arcs or more must make S1 plus
-/// the gadget (a vertex per used arc, joined in a cycle in the arcs' order, an apex joined to them, each assigned
-/// module joined to its arc's vertex) non-planar, since an embedding would draw it inside the disc. `cases` is the
-/// number of complete assignments, which the checker must count the same.
+/// The face-order condition's refutation (docs/design/embedding.md, `face-order`). `walk` is a cyclic sequence of super
+/// modules (a module may occur more than once) that is a face walk of a planar drawing of S2; the checker verifies it
+/// by testing S2 plus a wheel (one new vertex per corner, joined in a cycle in the walk's order, each to its corner's
+/// module, and a hub joined to all of them) for planarity: then the region inside the wheel's rim is a disc that S2's
+/// drawing avoids and touches at the corners in that order. Then it cuts the walk into arcs (maximal runs of corners
+/// where the same function classes of S1 may go; corners where none may go are left out), and enumerates every
+/// assignment of S1's function modules to an arc holding a corner of a compatible module, or to "off" (a compatible
+/// module without a corner), within each class's capacity (distinct compatible modules with a corner in the arc, or off
+/// the walk); each assignment using three arcs or more must make S1 plus the gadget (a vertex per used arc, joined in a
+/// cycle in the arcs' order, an apex joined to them, each assigned module joined to its arc's vertex) non-planar, since
+/// an embedding would draw it inside the disc. `cases` is the number of complete assignments, which the checker must
+/// count the same.
 struct FaceOrderCertificate {
   std::vector<graph::ModuleId> walk;
   std::size_t cases = 0;

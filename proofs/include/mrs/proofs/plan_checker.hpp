@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
-/// The independent checker of reconfiguration plans (SPEC §5). It replays a move list on the start
-/// configuration in the sliding-cube model and checks every step; it shares no code with planning/
-/// (STYLE.md rule 8), so that a planner bug cannot hide behind a checker bug.
+/// The independent checker of reconfiguration plans (docs/design/moves.md). It replays a move list on the start
+/// configuration in the sliding-cube model and checks every step; it shares no code with planning/ (STYLE.md rule 8),
+/// so that a planner bug cannot hide behind a checker bug.
 
 #include <chrono>
 #include <cstddef>
@@ -55,7 +55,8 @@ struct PlanCheckResult {
                                          const std::vector<PlanStep>& steps,
                                          const std::optional<std::vector<std::size_t>>& stated_actions = std::nullopt);
 
-/// The labelled check (SPEC §5): as above, with the goal given as designed (unplaced) and where it is built:
+/// The labelled check (docs/design/planning.md): as above, with the goal given as designed (unplaced) and where it is
+/// built:
 /// - `placement` maps every goal cell c to placement.apply(c); its rotation must be one of the 24 proper lattice
 ///   rotations (checked: a signed permutation matrix of determinant +1);
 /// - `assignment` names, per goal module id, the start module that takes its place: a bijection onto the start's

@@ -2,9 +2,10 @@
 #pragma once
 /// \file
 /// A brute-force oracle for plans on tiny instances: the least number of moves from one unlabelled configuration
-/// to another, by breadth-first search over configurations with its own move generator written from SPEC §5's
-/// definitions (slides along a neighbour's face, convex moves around a corner, the rest connected), sharing
-/// nothing with planning/. For tests and oracle campaigns (a few modules: the state space grows fast).
+/// to another, by breadth-first search over configurations with its own move generator written from
+/// docs/design/moves.md's definitions (slides along a neighbour's face, convex moves around a corner, the rest
+/// connected), sharing nothing with planning/. For tests and oracle campaigns (a few modules: the state space grows
+/// fast).
 #include <cstddef>
 #include <optional>
 #include <vector>

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
-/// The independent checker of parallel steps (SPEC §5, "Parallel steps"). A step is a set of moves of distinct
-/// modules executed at once; this checker replays the steps on the start configuration and judges each one under
-/// the stated model. It shares no code with planning/ (STYLE.md rule 8) and none with the sequential checker
+/// The independent checker of parallel steps (docs/design/moves.md, "Parallel steps"). A step is a set of moves of
+/// distinct modules executed at once; this checker replays the steps on the start configuration and judges each one
+/// under the stated model. It shares no code with planning/ (STYLE.md rule 8) and none with the sequential checker
 /// either, beyond the move type PlanStep: the sequential order of the same moves is judged by check_plan().
 
 #include <cstddef>

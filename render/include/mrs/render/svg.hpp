@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
-/// SVG pictures of designs (issue 2, `mrs render`):
+/// SVG pictures of designs (`mrs render`):
 /// - lattice configurations as isometric cubes, seen from (+x, +y, +z): drawn back to front (painter's order),
 ///   top faces light, +y ("left") faces mid, +x ("right") faces dark, coloured by function set, with a legend;
 ///   only faces whose neighbouring cell is empty are drawn, so a 4000-module robot stays a few hundred kB;
@@ -63,12 +63,12 @@ struct FramesOptions {
 using FrameVisitor = std::function<void(const graph::Design&)>;
 using FrameSource = std::function<void(const FrameVisitor&)>;
 
-/// render_frames_svg for sequences too long to hold (`mrs render --plan` on a 4000-module plan, issue 26): every
-/// frame `source` visits is shown (no sampling: visit only the frames to draw, see sampled_frames), and the SVG is
-/// handed to `sink` piece by piece, one frame at a time. `source` is called twice: once to size the common view
-/// and collect the colours, once to draw. At most two frames are held at once, so memory is O(modules), whatever
-/// the frame count. `options.steps[j]` captions the j-th frame visited (its index when absent); an empty title
-/// names the first frame and the count. Same preconditions and output as render_frames_svg.
+/// render_frames_svg for sequences too long to hold (`mrs render --plan` on a 4000-module plan): every frame `source`
+/// visits is shown (no sampling: visit only the frames to draw, see sampled_frames), and the SVG is handed to `sink`
+/// piece by piece, one frame at a time. `source` is called twice: once to size the common view and collect the colours,
+/// once to draw. At most two frames are held at once, so memory is O(modules), whatever the frame count.
+/// `options.steps[j]` captions the j-th frame visited (its index when absent); an empty title names the first frame and
+/// the count. Same preconditions and output as render_frames_svg.
 void write_frames_svg(const FrameSource& source, const FramesOptions& options,
                       const std::function<void(std::string_view)>& sink);
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
-/// The lattice embedding families of issue 11 (SPEC §2, "Lattice designs"), deterministic, for the benchmark
+/// The lattice embedding families (docs/design/embedding.md, "Lattice designs"), deterministic, for the benchmark
 /// (bench/embedding_lattice_bench.cpp) and the tests:
 ///
 /// | family            | pairs | sub                                                   | super                  | answer |
