@@ -1,9 +1,9 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # mrs_add_layer(NAME <layer> [PUBLIC_DEPS ...] [PRIVATE_DEPS ...])
 # Builds the library mrs_<layer> (alias mrs::<layer>) from <layer>/src/*.cpp with public headers in
-# <layer>/include/mrs/<layer>/. One target per folder, as STYLE.md asks. A layer without sources is header-only.
-# Every layer is installed and exported as mrs::<layer> (see cmake/MrsInstall.cmake); the warnings target is linked
-# only inside the build tree, so it never appears in the export.
+# <layer>/include/mrs/<layer>/. One target per folder, as docs/style.md asks. A layer without sources is header-only.
+# Every layer is installed and exported as mrs::<layer> (see cmake/MrsInstall.cmake); the warnings target is linked only
+# inside the build tree, so it never appears in the export.
 include(GNUInstallDirs)
 
 function(mrs_add_layer)

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
-/// The three channels for things going wrong (STYLE.md rule 6):
+/// The three channels for things going wrong (docs/style.md rule 6):
 /// - a broken precondition is a bug: MRS_ASSERT (see assert.hpp);
 /// - an expected outcome (no, undecided) is a value in a result;
 /// - bad input throws mrs::InputError, caught once in the `mrs` tool, which prints it and exits with code 2.

@@ -2,7 +2,7 @@
 #pragma once
 /// \file
 /// The certificate of an embedding (docs/design/embedding.md) and its independent checker. The checker reads only the
-/// two original designs and the witness; it shares no code with embedding/ (STYLE.md rule 8).
+/// two original designs and the witness; it shares no code with embedding/ (docs/style.md rule 8).
 
 #include <string>
 #include <vector>

@@ -4,7 +4,7 @@
 /// Certificates of no (docs/design/embedding.md, "Certificates of no") and their independent checker. A certificate
 /// names the argument that refutes every embedding of the sub-design in the super-design and holds the data that lets
 /// check_no_embedding re-derive it from the two original designs alone. The checker shares no code with embedding/
-/// (STYLE.md rule 8): it re-counts, re-computes compatible sets and replays table entries itself.
+/// (docs/style.md rule 8): it re-counts, re-computes compatible sets and replays table entries itself.
 ///
 /// Every kind is written in a canonical form, so that changing any one item (a count, a set member, a table entry,
 /// a log step) makes the checker reject it: counts are recomputed and must be equal, a Hall set comes with its

@@ -2,8 +2,8 @@
 #pragma once
 /// \file
 /// The independent checker of reconfiguration plans (docs/design/moves.md). It replays a move list on the start
-/// configuration in the sliding-cube model and checks every step; it shares no code with planning/ (STYLE.md rule 8),
-/// so that a planner bug cannot hide behind a checker bug.
+/// configuration in the sliding-cube model and checks every step; it shares no code with planning/ (docs/style.md rule
+/// 8), so that a planner bug cannot hide behind a checker bug.
 
 #include <chrono>
 #include <cstddef>

@@ -3,7 +3,7 @@
 /// \file
 /// The independent checker of parallel steps (docs/design/moves.md, "Parallel steps"). A step is a set of moves of
 /// distinct modules executed at once; this checker replays the steps on the start configuration and judges each one
-/// under the stated model. It shares no code with planning/ (STYLE.md rule 8) and none with the sequential checker
+/// under the stated model. It shares no code with planning/ (docs/style.md rule 8) and none with the sequential checker
 /// either, beyond the move type PlanStep: the sequential order of the same moves is judged by check_plan().
 
 #include <cstddef>
