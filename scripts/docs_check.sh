@@ -4,7 +4,7 @@
 #   1. the API reference: Doxygen (Debian's doxygen, installed through scripts/install-deps.sh when missing) over
 #      the public headers, into build/doxygen/html; any warning fails;
 #   2. self-containment: no source, header, README, test, script or CMake file cites a text outside the repository
-#      (the project's former specification, or work items by number) instead of a docs/ page. Only docs/history/
+#      (the project's former specification or style guide, or work items by number) instead of a docs/ page. Only docs/history/
 #      may name work items.
 #
 #   scripts/docs_check.sh            both checks; exit 1 on a warning or a citation
@@ -29,7 +29,7 @@ if [[ ${1:-} != --no-api ]]; then
 fi
 
 # The patterns are split so that this file does not match itself.
-spec='shared/'"SPEC"'|\<'"SPEC"'\>'
+spec='shared/'"SPEC"'|\<'"SPEC"'\>|\<'"STYLE"'\.md'
 items='[Ii]ssues? #?[0-9]'
 globs=('*.cpp' '*.hpp' '*.h' '*.md' '*.py' '*.sh' '*.txt' '*.json' '*.cmake' '*CMakeLists.txt' '*.in' '*.supp')
 if git rev-parse --is-inside-work-tree >/dev/null 2>&1; then
