@@ -6,8 +6,8 @@
 #   2. links: every relative link of docs/, README.md and the layer READMEs names a file that exists, and an anchor
 #      (#section) names a heading of that file (GitHub's rule: lower case, punctuation dropped, spaces as hyphens);
 #   3. self-containment: no source, header, README, test, script or CMake file cites a text outside the repository
-#      (the project's former specification or style guide, or work items by number) instead of a docs/ page. Only docs/history/
-#      may name work items.
+#      (the project's former specification or style guide, or work items by number) instead of a docs/ page. Only
+#      docs/history/ may name work items.
 #
 #   scripts/docs_check.sh            all three; exit 1 on a warning, a broken link or a citation
 #   scripts/docs_check.sh --no-api   the link and citation checks alone (no doxygen needed)
