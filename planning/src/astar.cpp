@@ -131,7 +131,7 @@ SearchOutcome astar_search(const std::vector<Cell>& start, const std::vector<Cel
   std::vector<char> closed;
   // The open list generates many more states than it expands: the stored states are bounded by a memory budget
   // (each is held twice, in `nodes` and as the key of `index`), so that A* answers undecided instead of growing
-  // until the machine runs out of memory (issue 14: 60 MB/s on a 30-module chair -> table).
+  // until the machine runs out of memory (60 MB/s on a 30-module chair -> table).
   const std::size_t bytes_per_state = 2 * n * sizeof(Cell) + 128;
   const std::size_t state_limit = std::max<std::size_t>(1024, kAstarMemoryBytes / bytes_per_state);
   bool out_of_memory = false;

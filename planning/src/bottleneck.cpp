@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The makespan's lower bound (SPEC §5, "Parallel steps"): the bottleneck assignment. A move changes a module's
-// move_distance to any cell by at most one (a slide changes one coordinate by one, a convex transition two), so a
-// module at distance t from its goal cell moves in at least t distinct steps. Over every function-compatible
+// The makespan's lower bound (docs/design/planning.md, "Parallel steps"): the bottleneck assignment. A move changes a
+// module's move_distance to any cell by at most one (a slide changes one coordinate by one, a convex transition two),
+// so a module at distance t from its goal cell moves in at least t distinct steps. Over every function-compatible
 // assignment the least possible largest distance is therefore a lower bound on the makespan.
 //
 // Method: the answer is one of the pairwise distances; a threshold t is feasible when the bipartite graph of

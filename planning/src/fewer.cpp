@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Goals with fewer modules (SPEC §5): choose where the target goes, which n_b of the n_p modules play it and where
-// the spare modules end, then hand the full n_p-cell goal to plan().
+// Goals with fewer modules (docs/design/planning.md): choose where the target goes, which n_b of the n_p modules play
+// it and where the spare modules end, then hand the full n_p-cell goal to plan().
 //
 // Placements. For each of the 24 rotations, every (robot module, target module) pair whose functions are
 // compatible votes for the translation that would put the target module on the robot module's cell (a dense

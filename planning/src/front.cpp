@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// A native parallel planner (SPEC §5, "Parallel steps"): whole fronts of modules flow along the surface at once.
+// A native parallel planner (docs/design/planning.md, "Parallel steps"): whole fronts of modules flow along the surface
+// at once.
 //
 // Method. A module is settled when it stands on a placed goal cell whose goal module has exactly its functions;
 // the others must move, and the goal cells without a settled module (the holes) must be filled, kind by kind.

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Private helpers of planning/: a dense occupancy grid and the single-module move generator of the
-// sliding-cube model (SPEC §5). The checker in proofs/ re-derives all of this on its own.
+// sliding-cube model (docs/design/moves.md). The checker in proofs/ re-derives all of this on its own.
 
 #include <algorithm>
 #include <array>

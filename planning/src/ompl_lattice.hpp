@@ -23,8 +23,8 @@ inline constexpr int kMoveOffsets = 18;
 graph::Cell move_offset(int k);
 
 // The move of control (module, k) on the labelled configuration `cells` (cells[i]: where module i is) when it
-// is legal under SPEC §5: the target is empty, the sliding-cube move exists (support or pivot), the module is
-// not an articulation point and the configuration stays connected. Nothing otherwise. O(n log n).
+// is legal under docs/design/moves.md: the target is empty, the sliding-cube move exists (support or pivot), the module
+// is not an articulation point and the configuration stays connected. Nothing otherwise. O(n log n).
 std::optional<CellMove> legal_control(const std::vector<graph::Cell>& cells, std::size_t module, int k);
 
 // Every legal control of `cells` as module * kMoveOffsets + k, ascending. O(n² log n).

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// OMPL's own planners on lattice module moves (SPEC §5, issue 12 item 5): the control space and our planners
-// behind ob::Planner here; the move model in ompl_lattice.cpp, the problem and its ranked moves in ompl_problem.*,
-// the geometric surface planner in ompl_surface.cpp. OMPL types stay in these files.
+// OMPL's own planners on lattice module moves (docs/design/planning.md): the control space and our planners behind
+// ob::Planner here; the move model in ompl_lattice.cpp, the problem and its ranked moves in ompl_problem.*, the
+// geometric surface planner in ompl_surface.cpp. OMPL types stay in these files.
 //
 // The problem is an oc::SimpleSetup:
 // - state space: labelled configurations (where each start module is), distance per colour the minimum-cost
@@ -9,7 +9,8 @@
 // - control space: an oc::DiscreteControlSpace of 18·n values; value r names the r-th legal (module, offset) move
 //   of the state it is applied in, the moves ranked by rank_moves (shortest surface routes of modules off the goal
 //   first); applied for 1 to kMaxControlDuration steps, each step ranked anew;
-// - propagator: applies a control only when it names a legal move (SPEC §5: target empty, sliding-cube support or
+// - propagator: applies a control only when it names a legal move (docs/design/moves.md: target empty, sliding-cube
+// support or
 //   pivot, not an articulation point, hence connected after); otherwise the result is marked invalid, so that
 //   propagateWhileValid stops and no planner ever stores it;
 // - control sampler: state-aware, draws among the legal moves only (70 % of the time among those that follow a

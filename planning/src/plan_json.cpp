@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The plan JSON of SPEC §5. Modules are named by the start configuration's labels.
+// The plan JSON of docs/design/formats.md. Modules are named by the start configuration's labels.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -14,7 +14,7 @@ std::string format_plan(const Plan& plan, const graph::Configuration& start, con
                         bool with_bound) {
   const auto label = [&](graph::ModuleId id) { return graph::to_json(start.design().module(id).label).dump(); };
   const auto cell = [](graph::Cell c) { return graph::to_json(c).dump(); };
-  // Written by hand so that the key order is the SPEC's and each move sits on its own line.
+  // Written by hand so that the key order is that of docs/design/formats.md and each move sits on its own line.
   std::string out = "{\n  \"moves\": [";
   for (std::size_t k = 0; k < plan.moves.size(); ++k) {
     const Move& m = plan.moves[k];
@@ -83,7 +83,7 @@ Plan parse_plan(std::string_view text, const graph::Configuration& start, const 
                 const graph::Configuration* goal) {
   const nlohmann::json doc = parse_json(text, source);
   const JsonCursor root(doc, source);
-  // The keys of SPEC §5, plus those `mrs plan --json` adds around them (so that its output reads back).
+  // The keys of docs/design/formats.md, plus those `mrs plan --json` adds around them (so that its output reads back).
   root.expect_object({"moves", "actions", "placement", "assignment", "lower_bound", "verified", "ratio", "planner",
                       "assignment_method", "placement_method", "seconds", "note", "status", "answered_by", "attempts",
                       // a goal with fewer modules (fewer.hpp): the target's witness and sizes

@@ -410,8 +410,8 @@ void refuse_explicit_links(const graph::Configuration& c, const std::string& whi
   if (c.design().links_are_face_adjacency()) return;
   throw InputError("plan", which,
                    "the " + which + " design states links that are not exactly its face adjacencies; the sliding-cube "
-                   "planner keeps every face contact as a link (SPEC §1), so it cannot honour a strict subset of "
-                   "them: drop the links (face adjacency) or plan another way");
+                   "planner keeps every face contact as a link (docs/design/model.md), so it cannot honour a strict "
+                   "subset of them: drop the links (face adjacency) or plan another way");
 }
 
 void check_inputs(const graph::Configuration& start, const graph::Configuration& goal, const PlanParams& params) {

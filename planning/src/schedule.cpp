@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Packing a sequential plan into parallel steps (SPEC §5, "Parallel steps").
+// Packing a sequential plan into parallel steps (docs/design/planning.md, "Parallel steps").
 //
 // Method. Replaying the plan once gives every move's cells (start, target, both corners of a convex transition)
 // and what it leans on in the sequential replay (a slide's two supports, a convex transition's pivot). A move

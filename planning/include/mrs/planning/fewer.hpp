@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
-/// Goals with fewer modules (SPEC §5): the robot has n_p modules, the target design n_b <= n_p. The plan ends in
-/// a connected configuration of all n_p modules that contains the target placed (a proper lattice rotation and a
-/// translation), each target cell held by a module whose functions subsume the target module's; the n_p − n_b
-/// spare modules end anywhere that keeps the robot connected. The answer carries an embedding witness of the
-/// target into the final configuration, checked by proofs::check_embedding, and a lower bound on the moves.
+/// Goals with fewer modules (docs/design/planning.md): the robot has n_p modules, the target design n_b <= n_p. The
+/// plan ends in a connected configuration of all n_p modules that contains the target placed (a proper lattice rotation
+/// and a translation), each target cell held by a module whose functions subsume the target module's; the n_p − n_b
+/// spare modules end anywhere that keeps the robot connected. The answer carries an embedding witness of the target
+/// into the final configuration, checked by proofs::check_embedding, and a lower bound on the moves.
 ///
 /// Method (planning/README.md, "Goals with fewer modules"): a few placements of the target are scored by the
 /// least-cost function-compatible assignment of its cells to any n_b of the n_p modules (a rectangular Hungarian
@@ -13,7 +13,8 @@
 /// target plus the robot's cells outside it, peeled, cells of modules that leave for the target first, until it
 /// has n_p cells and stays connected. Then plan() plans robot -> full goal, and its checked final configuration
 /// gives the witness. The embedding layer reaches this file only as data (PlanParams::witness): when the caller
-/// has a witness of the target into the robot itself (a topological minor, SPEC §2), the answer is zero moves.
+/// has a witness of the target into the robot itself (a topological minor, docs/design/embedding.md), the answer is
+/// zero moves.
 
 #include <optional>
 #include <string>

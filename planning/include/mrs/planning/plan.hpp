@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
-/// Reconfiguration planning on the cubic lattice (SPEC §5): turn a start configuration into a goal
-/// configuration with the same module count by single-module moves of the sliding-cube model, keeping the
-/// structure connected at every step. Every returned plan has passed proofs::check_plan.
+/// Reconfiguration planning on the cubic lattice (docs/design/planning.md): turn a start configuration into a goal
+/// configuration with the same module count by single-module moves of the sliding-cube model, keeping the structure
+/// connected at every step. Every returned plan has passed proofs::check_plan.
 
 #include <chrono>
 #include <cstddef>
@@ -36,7 +36,8 @@ struct Move {
 /// A reconfiguration plan.
 struct Plan {
   std::vector<Move> moves;
-  /// Per module id of the start configuration: how many moves it makes (A_i, the input of clustering, SPEC §4).
+  /// Per module id of the start configuration: how many moves it makes (A_i, the input of clustering,
+  /// docs/design/clustering.md).
   std::vector<std::size_t> actions;
   /// A true lower bound on the number of moves of any plan: the minimum-cost function-compatible assignment.
   std::size_t lower_bound = 0;
@@ -46,8 +47,8 @@ struct Plan {
   std::vector<graph::ModuleId> assignment;
   /// True when proofs::check_plan accepted the plan.
   bool verified = false;
-  /// Parallel steps (SPEC §5, "Parallel steps"): each a list of indices into `moves` executed at once; none for a
-  /// sequential plan. The makespan is steps->size(). See schedule.hpp.
+  /// Parallel steps (docs/design/planning.md, "Parallel steps"): each a list of indices into `moves` executed at once;
+  /// none for a sequential plan. The makespan is steps->size(). See schedule.hpp.
   std::optional<std::vector<std::vector<std::size_t>>> steps;
   /// The bottleneck assignment, a lower bound on any plan's makespan (stated beside `steps`).
   std::optional<std::size_t> makespan_lower_bound;
@@ -79,7 +80,7 @@ inline constexpr auto kPlanners = std::to_array<NameRow<Planner>>({
 /// keep every module within the roles of its matched goal module's functions.
 enum class Assignment {
   mincost,    ///< minimum-cost compatible matching under the single-module move distance
-  embedding,  ///< the mapping of an embedding of the goal's design into the start's (SPEC §2), given as
+  embedding,  ///< the mapping of an embedding of the goal's design into the start's (docs/design/embedding.md), given as
               ///< PlanParams::witness: roles kept; falls back to mincost when there is none
 };
 
@@ -225,12 +226,11 @@ inline constexpr std::size_t kExactAssignmentLimit = 4000;
 /// `mrs render --plan`. Precondition: the plan is valid for start (e.g. verified).
 [[nodiscard]] std::vector<graph::Configuration> frames(const graph::Configuration& start, const Plan& plan);
 
-/// The plan JSON of SPEC §5: {"moves": [{"module": id, "from": [x,y,z], "to": [x,y,z], "kind": ...}, ...],
-/// "actions": [[id, count], ...], "placement": {"rotation": 3x3, "translation": [x,y,z]},
-/// "assignment": [[goal_id, module_id], ...] (only when `goal` is given and the plan has an assignment),
-/// "lower_bound": n (only when `with_bound`), "steps": [[move index, ...], ...] and "makespan": k (only when the plan
-/// has steps), "makespan_lower_bound": b (when stated), "verified": bool}, modules named by the start's (and goal's)
-/// labels.
+/// The plan JSON of docs/design/formats.md: {"moves": [{"module": id, "from": [x,y,z], "to": [x,y,z], "kind": ...},
+/// ...], "actions": [[id, count], ...], "placement": {"rotation": 3x3, "translation": [x,y,z]}, "assignment":
+/// [[goal_id, module_id], ...] (only when `goal` is given and the plan has an assignment), "lower_bound": n (only when
+/// `with_bound`), "steps": [[move index, ...], ...] and "makespan": k (only when the plan has steps),
+/// "makespan_lower_bound": b (when stated), "verified": bool}, modules named by the start's (and goal's) labels.
 [[nodiscard]] std::string format_plan(const Plan& plan, const graph::Configuration& start,
                                       const graph::Configuration* goal = nullptr, bool with_bound = true);
 /// Parses plan JSON against the start configuration (labels resolved to ids). Unknown keys, unknown module

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file
-/// Parallel steps (SPEC §5, "Parallel steps"): packing a checked sequential plan into steps of moves executed at
-/// once, the makespan's lower bound (the bottleneck assignment), and plan_parallel(), which plans and schedules.
-/// Every schedule returned has passed proofs::check_steps; see planning/README.md, "Parallel steps".
+/// Parallel steps (docs/design/planning.md, "Parallel steps"): packing a checked sequential plan into steps of moves
+/// executed at once, the makespan's lower bound (the bottleneck assignment), and plan_parallel(), which plans and
+/// schedules. Every schedule returned has passed proofs::check_steps; see planning/README.md, "Parallel steps".
 
 #include <chrono>
 #include <cstddef>
