@@ -11,6 +11,7 @@
 #include <map>
 #include <system_error>
 
+#include "mrs/core/folder_output.hpp"
 #include "mrs/core/atomic_file.hpp"
 #include "mrs/core/error.hpp"
 #include "mrs/version.hpp"
@@ -106,7 +107,7 @@ int main(int argc, char** argv) {
       return code;
     }
   } catch (const mrs::InputError& e) {
-    std::cerr << "mrs: " << one_line(e.what()) << '\n';
+    std::cerr << "mrs: " << one_line(mrs::as_published(e.what())) << '\n';
     return static_cast<int>(mrs::ExitCode::input_error);
   } catch (const std::bad_alloc&) {
     const std::string input = mrs::last_input_name();

@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
+#include <mutex>
+#include <utility>
 #include <random>
 #include <system_error>
 #include <vector>
@@ -27,7 +29,28 @@ std::string kind_of(const struct stat& info) {
   return "something that is not a folder";
 }
 
+// Every (temporary folder, target) this process made, kept after the FolderOutput is gone: the error that unwound
+// it is printed afterwards. A process makes a handful.
+std::mutex& made_mutex() {
+  static std::mutex m;
+  return m;
+}
+std::vector<std::pair<std::string, std::string>>& made() {
+  static std::vector<std::pair<std::string, std::string>> folders;
+  return folders;
+}
+
 }  // namespace
+
+std::string as_published(std::string text) {
+  const std::lock_guard<std::mutex> lock(made_mutex());
+  for (const auto& [temporary, target] : made()) {
+    for (std::size_t at = text.find(temporary); at != std::string::npos; at = text.find(temporary, at + target.size())) {
+      text.replace(at, temporary.size(), target);
+    }
+  }
+  return text;
+}
 
 FolderOutput::FolderOutput(const std::string& target) : target_(target) {
   if (target.empty()) throw InputError("<output>", "", "expected an output folder name, found an empty one");
@@ -50,6 +73,10 @@ FolderOutput::FolderOutput(const std::string& target) : target_(target) {
     throw InputError(target, "", std::string("cannot create the output folder beside it: ") + std::strerror(errno));
   }
   register_temporary(temporary_.string());
+  fs::path shown(target);
+  if (shown.filename().empty()) shown = shown.parent_path();
+  const std::lock_guard<std::mutex> lock(made_mutex());
+  made().emplace_back(temporary_.string(), shown.string());
 }
 
 FolderOutput::~FolderOutput() {

@@ -69,6 +69,21 @@ TEST(FolderOutput, IntoAnExistingFolderOtherFilesAreKept) {
   EXPECT_TRUE(fs::exists(f.path / "report" / "report.md"));
 }
 
+TEST(FolderOutput, AnErrorWhileWritingNamesTheFolderAskedForNotTheTemporaryOne) {
+  Folder f;
+  const std::string target = (f.path / "report").string();
+  std::string message;
+  try {
+    FolderOutput out(target + "/");
+    throw InputError((out.path() / "figure.svg").string(), "", "cannot write the output file: No space left on device");
+  } catch (const InputError& e) {
+    message = as_published(e.what());
+  }
+  EXPECT_EQ(message.find(".report.tmp-"), std::string::npos) << message;
+  EXPECT_NE(message.find(target + "/figure.svg: cannot write"), std::string::npos) << message;
+  EXPECT_EQ(as_published("nothing to replace"), "nothing to replace");
+}
+
 TEST(FolderOutput, AFileADeviceAndALinkLoopAreRefused) {
   Folder f;
   std::ofstream(f.path / "file") << "x";

@@ -35,4 +35,8 @@ private:
   bool published_ = false;
 };
 
+/// `text` with the temporary folder of every folder output this process made replaced by the folder it stands for,
+/// so that an error met while writing into one (a full disk) names the folder the user asked for.
+std::string as_published(std::string text);
+
 }  // namespace mrs
