@@ -20,3 +20,12 @@ foreach(layer IN ITEMS graph embedding embedding_peer decision planning planning
     include(${CMAKE_CURRENT_SOURCE_DIR}/${layer}.cmake)
   endif()
 endforeach()
+
+# How late --time-limit ends, every algorithm and planner at 0.1 and 1 s, one run each: a smoke run that fails only
+# when a run ends more than 2 s past its limit (the measured table is scripts/time_limits.sh with its defaults).
+if(MRS_BUILD_TESTS AND TARGET mrs)
+  add_test(NAME bench_smoke.time_limits
+           COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/time_limits.sh --mrs $<TARGET_FILE:mrs> --limits "0.1 1" --runs 1
+                   --slack 2)
+  set_tests_properties(bench_smoke.time_limits PROPERTIES LABELS bench_smoke TIMEOUT 600)
+endif()
