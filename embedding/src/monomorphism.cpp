@@ -41,14 +41,6 @@ using Word = std::uint64_t;
 constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
 constexpr std::uint64_t kLubyUnit = 100;
 
-/// The i-th term (1-based) of the Luby sequence 1 1 2 1 1 2 4 1 1 2 ...
-std::uint64_t luby(std::uint64_t i) {
-  for (std::uint64_t k = 1;; ++k) {
-    const std::uint64_t full = (std::uint64_t{1} << k) - 1;
-    if (i == full) return std::uint64_t{1} << (k - 1);
-    if (i < full) return luby(i - ((std::uint64_t{1} << (k - 1)) - 1));
-  }
-}
 
 enum class Run { found, exhausted, restart, limit };
 

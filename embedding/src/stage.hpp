@@ -46,6 +46,17 @@ struct StageOutcome {
   std::string uncertified;
 };
 
+/// The Luby sequence 1 1 2 1 1 2 4 1 1 2 ... (i >= 1): the restart budgets of the monomorphism and topological
+/// searches, a multiple of luby(run) failures per run (Luby, Sinclair, Zuckerman 1993: within a log factor of the
+/// best fixed restart strategy).
+inline std::uint64_t luby(std::uint64_t i) {
+  for (std::uint64_t k = 1;; ++k) {
+    const std::uint64_t full = (std::uint64_t{1} << k) - 1;
+    if (i == full) return std::uint64_t{1} << (k - 1);
+    if (i < full) return luby(i - ((std::uint64_t{1} << (k - 1)) - 1));
+  }
+}
+
 /// Adds the work counters of `from` (iterations, messages, nodes, placement trials) to `into`.
 inline void add_work(EmbedStats& into, const EmbedStats& from) {
   into.iterations += from.iterations;

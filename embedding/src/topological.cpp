@@ -44,7 +44,6 @@
 #include "topological.hpp"
 #include "mrs/core/random.hpp"
 #include "adjacency.hpp"
-
 #include "mrs/graph/rotation.hpp"
 
 #include <algorithm>
@@ -60,23 +59,12 @@
 namespace mrs::embedding::detail {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
 constexpr int kFree = -1;
 constexpr int kInterior = -2;
 constexpr int kUnreached = std::numeric_limits<int>::max();
 constexpr std::uint64_t kLubyUnit = 64;
 // Above this many (sub, super) pairs the stage declines (its table would be large and its searches slow).
 constexpr std::size_t kMaxPairs = 64'000'000;
-
-std::uint64_t luby(std::uint64_t i) {
-  for (std::uint64_t k = 1;; ++k) {
-    const std::uint64_t full = (std::uint64_t{1} << k) - 1;
-    if (i == full) return std::uint64_t{1} << (k - 1);
-    if (i < full) return luby(i - ((std::uint64_t{1} << (k - 1)) - 1));
-  }
-}
-
 
 enum class Run { found, failed, restart, limit };
 
@@ -284,7 +272,7 @@ private:
       stop_reason_ = "node limit reached";
       return false;
     }
-    if (limits_.deadline && (nodes_ & 63U) == 1 && Clock::now() >= *limits_.deadline) {
+    if ((nodes_ & 63U) == 1 && limits_.past_deadline()) {
       stop_reason_ = "time limit reached";
       return false;
     }
