@@ -14,6 +14,7 @@ packages=(
   gnuplot-nox ccache time
   libopenmpi-dev openmpi-bin  # mrs sweep under mpirun (MRS_WITH_MPI, on when found)
   ompl-demos python3  # ompl_benchmark_statistics: OMPL benchmark logs to the Planner Arena database (tested)
+  libjs-three chromium  # mrs view: three.js r111 embedded into the viewer page; headless Chromium tests the page
 )
 
 missing=()

@@ -27,7 +27,7 @@ function(mrs_add_test_suite layer)
 endfunction()
 
 # Each tests/<layer>/CMakeLists.txt calls mrs_add_test_suite; layers that do not exist yet are skipped.
-foreach(layer IN ITEMS core graph render proofs embedding decision planning clustering controller cli campaign)
+foreach(layer IN ITEMS core graph render proofs embedding decision planning clustering controller cli campaign browser)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt" AND NOT layer IN_LIST MRS_SKIP_LAYERS)
     add_subdirectory(${layer})
   endif()

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -13,6 +14,7 @@
 #include "mrs/graph/generators.hpp"
 #include "mrs/planning/plan.hpp"
 #include "mrs/render/chart.hpp"
+#include "mrs/render/viewer.hpp"
 #include "registry.hpp"
 
 namespace {
@@ -77,6 +79,19 @@ std::string ompl_comparison(bool quick) {
   return md + "\n";
 }
 
+// One 3-D viewer page (`mrs view`) of a checked plan, in the report's viewers/ folder; returns its file name.
+std::string write_viewer(const mrs::cli::DemoContext& context, const mrs::graph::Configuration& start,
+                         const planning::Plan& plan, const std::string& file, const std::string& title) {
+  mrs::render::ViewerInput input;
+  input.design = &start.design();
+  input.title = title;
+  for (const planning::Move& move : plan.moves)
+    input.moves.push_back({move.module, move.to, move.kind == planning::MoveKind::convex});
+  std::filesystem::create_directories(context.output_dir / "viewers");
+  mrs::write_file_atomically((context.output_dir / "viewers" / file).string(), mrs::render::viewer_html(input));
+  return "viewers/" + file;
+}
+
 const mrs::cli::DemoRegistrar kPlanningDemo{"planning", 40, [](mrs::cli::DemoContext& context) {
   using mrs::graph::Configuration;
   const std::vector<std::string> order{"chair", "table", "chair", "cane", "chair", "table", "cane", "table"};
@@ -92,6 +107,7 @@ const mrs::cli::DemoRegistrar kPlanningDemo{"planning", 40, [](mrs::cli::DemoCon
   mrs::render::BarSeries moves{"moves", {}};
   mrs::render::BarSeries bounds{"lower bound", {}};
   std::size_t failures = 0;
+  std::string viewers;  // links to the viewer pages, for the report
   for (const std::size_t n : sizes) {
     Configuration current = Configuration::from_design(mrs::graph::make_design(order.front(), n));
     for (std::size_t i = 1; i < order.size(); ++i) {
@@ -118,6 +134,13 @@ const mrs::cli::DemoRegistrar kPlanningDemo{"planning", 40, [](mrs::cli::DemoCon
       chart.categories.push_back(fmt::format("{} {}", n, name));
       moves.values.push_back(static_cast<double>(r.plan.moves.size()));
       bounds.values.push_back(static_cast<double>(r.plan.lower_bound));
+      if (mrs::render::viewer_available()) {
+        const std::string page = write_viewer(
+            context, current, r.plan, fmt::format("plan-{}-{}-{}-to-{}.html", n, i, order[i - 1], order[i]),
+            fmt::format("{} modules, {}: {} checked moves (lower bound {})", n, name, r.plan.moves.size(),
+                        r.plan.lower_bound));
+        viewers += fmt::format("{}[{} {}]({})", viewers.empty() ? "" : ", ", n, name, page);
+      }
       current = r.final_configuration;
     }
   }
@@ -125,6 +148,10 @@ const mrs::cli::DemoRegistrar kPlanningDemo{"planning", 40, [](mrs::cli::DemoCon
   chart.width = 960;
   mrs::write_file_atomically((context.output_dir / "planning-moves.svg").string(), mrs::render::bar_chart_svg(chart));
   md += "\n![moves and lower bound](planning-moves.svg)\n\n";
+  if (!viewers.empty()) {
+    md += "Each plan in 3-D (open in a browser: step slider, play, the moving module highlighted; `mrs view`): " +
+          viewers + ".\n\n";
+  }
   md += ompl_comparison(context.quick);
   context.report_markdown += md;
   if (failures != 0) throw std::runtime_error(fmt::format("{} planning transitions failed", failures));
