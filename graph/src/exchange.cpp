@@ -104,7 +104,7 @@ Design parse_cubeslider(std::string_view text, const std::string& source, const 
   const nlohmann::json document = parse_json(text, source);
   const JsonCursor root(document, source);
   root.expect_object({"_version", "cubes", "squares"});
-  if (const auto version = root.find("_version")) version->as_integer(1, 1);
+  if (const auto version = root.find("_version")) (void)version->as_integer(1, 1);
   if (root.has("cubes") == root.has("squares")) root.fail("expected one list of cubes: \"cubes\" (or \"squares\")");
   const JsonCursor cubes = root.at(root.has("cubes") ? "cubes" : "squares");
   const std::size_t n = cubes.expect_array();
@@ -142,8 +142,8 @@ Design parse_pathfinder(std::string_view text, const std::string& source, const 
   const JsonCursor root(document, source);
   root.expect_object({"name", "description", "order", "axisSize", "tensorPadding", "modules", "boundaries"});
   const auto order = root.at("order").as_integer(2, 3);
-  if (const auto axis = root.find("axisSize")) axis->as_integer(1, 2 * kCoordinateLimit);
-  if (const auto padding = root.find("tensorPadding")) padding->as_integer(0, kCoordinateLimit);
+  if (const auto axis = root.find("axisSize")) (void)axis->as_integer(1, 2 * kCoordinateLimit);
+  if (const auto padding = root.find("tensorPadding")) (void)padding->as_integer(0, kCoordinateLimit);
   if (const auto boundaries = root.find("boundaries")) boundaries->expect_array();
   if (const auto description = root.find("description")) (void)description->as_string();
   const std::string design_name = root.has("name") ? root.at("name").as_string() : name;

@@ -155,7 +155,20 @@ Scenario parse_scenario(std::string_view text, const std::string& source) {
       const Cell to{from.x + static_cast<int>(v[2]), from.y + static_cast<int>(v[3]), from.z + static_cast<int>(v[4])};
       step.push_back({id->second, from, to, line.number});
     }
-    for (const ScenarioMove& move : step) cells[move.module.index()] = move.to;
+    // A target must be empty when its step starts, and no two moves of a step may share one: otherwise two
+    // modules would end on one cell.
+    std::unordered_set<Cell, CellHash> targets;
+    for (const ScenarioMove& move : step) {
+      if (at_cell.contains(move.to) || !targets.insert(move.to).second) {
+        throw InputError(source, where(move.line),
+                         fmt::format("expected a free target cell, ({}, {}, {}) is taken", move.to.x, move.to.y, move.to.z));
+      }
+    }
+    for (const ScenarioMove& move : step) at_cell.erase(move.from);
+    for (const ScenarioMove& move : step) {
+      at_cell.emplace(move.to, move.line);
+      cells[move.module.index()] = move.to;
+    }
     scenario.steps.push_back(std::move(step));
   }
   scenario.design = Design::with_face_links(name, std::move(modules));

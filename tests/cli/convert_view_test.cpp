@@ -140,6 +140,12 @@ TEST(Convert, MalformedInputsAreRefusedWithTheirPosition) {
   expect_refused("convert " + scen("illegal.scen", header + "\n1, -1, 0, 1, 0\n") + " --to mrs -o " + out +
                      " --plan-output " + dir.file("p.json"),
                  out, "illegal.scen: line 10: expected a legal sliding-cube move");
+  // Connected all along (it ends beside module 4), but a slide needs two supports on one side: there are none.
+  const std::string hook = "s\nd\nCUBE\n\n0, 230, 230, 230, 95\n\n0, 0, 0, 0, 0\n1, 0, 1, 0, 0\n2, 0, 1, 0, 1\n"
+                           "3, 0, 1, 1, 1\n4, 0, 0, 1, 1\n";
+  expect_refused("convert " + scen("unsupported.scen", hook + "\n0, -1, 0, 1, 0\n") + " --to mrs -o " + out +
+                     " --plan-output " + dir.file("p.json"),
+                 out, "unsupported.scen: line 13: expected a legal sliding-cube move");
   expect_refused("convert " + scen("unknown.scen", header + "\n9, -1, 0, 1, 0\n") + " --to mrs -o " + out +
                      " --plan-output " + dir.file("p.json"),
                  out, "unknown.scen: line 10: expected a defined module id");

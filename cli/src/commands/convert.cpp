@@ -74,6 +74,12 @@ mrs::planning::Plan plan_of_scenario(const mrs::graph::Scenario& scenario, const
   // Checked move by move (a parallel block's moves in its order), as the sliding-cube model of our checker: an
   // illegal move names its line.
   const auto verdict = mrs::proofs::check_plan(start, end, mrs::planning::to_steps(plan), plan.actions);
+  if (!verdict.ok && !verdict.failed_step && !mrs::graph::is_connected(end.design())) {
+    // The checker judged the end before the moves: name the first move that disconnects the robot.
+    const auto step = mrs::cli::first_disconnecting_move(start, plan);
+    throw mrs::InputError(source, step ? fmt::format("line {}", lines[*step]) : std::string("moves"),
+                          "expected a legal sliding-cube move: it disconnects the configuration");
+  }
   if (!verdict.ok) {
     const std::string where =
         verdict.failed_step ? fmt::format("line {}", lines[*verdict.failed_step]) : std::string("moves");
