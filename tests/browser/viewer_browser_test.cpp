@@ -261,7 +261,7 @@ TEST_F(Viewer, FourThousandModulesAndTenThousandMovesFitInThreeMegabytesAndPlay)
   EXPECT_EQ(result.at("modules").get<std::size_t>(), 4000u);
   EXPECT_EQ(result.at("steps").get<std::size_t>(), 10'000u);
   EXPECT_EQ(page_cells(result), plan_end(design_cells(design), nlohmann::json::parse(slurp(plan))));
-  // Frames per second of stepping (one step and one rendered frame at a time, gl.finish() each): reported only.
+  // Frames per second of stepping (one step and one rendered frame at a time, each waited for): reported only.
   const BrowserRun bench = run_chromium(dir_, page, "#bench", "--dump-dom");
   const nlohmann::json measured = page_result(bench.dom);
   ASSERT_FALSE(measured.is_null()) << bench.log.substr(0, 2000);
