@@ -198,6 +198,23 @@ TEST(View, WritesOneSelfContainedPage) {
   EXPECT_EQ(slurp(again), html);
 }
 
+TEST(View, TheDemoWritesOneViewerPerPlanningTransition) {
+  TempDir dir;
+  const auto report = dir.file("report");
+  const auto run = run_tool("demo --quick --only planning -o " + report);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  std::size_t pages = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(report) / "viewers")) {
+    ++pages;
+    const std::string html = slurp(entry.path());
+    EXPECT_NE(html.find("\"moves\":"), std::string::npos);
+    EXPECT_EQ(html.find("\"moves\":0,"), std::string::npos) << entry.path();
+  }
+  EXPECT_EQ(pages, 7u);  // chair -> table -> chair -> cane -> chair -> table -> cane -> table at 30 modules
+  EXPECT_NE(slurp(std::filesystem::path(report) / "report.md").find("(viewers/plan-30-1-chair-to-table.html)"),
+            std::string::npos);
+}
+
 TEST(View, RefusesWhatItCannotShow) {
   TempDir dir;
   const auto out = dir.file("out.html");
