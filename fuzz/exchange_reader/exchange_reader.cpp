@@ -26,7 +26,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   try {
     switch (mrs::graph::detect_exchange_format(text, "fuzz")) {
-      case ExchangeFormat::mrs: break;  // fuzz/design_reader's business
+      case ExchangeFormat::mrs:
+        break;  // fuzz/design_reader's business
       case ExchangeFormat::cubeslider: {
         const auto design = mrs::graph::parse_cubeslider(text, "fuzz.json", "fuzz");
         const auto again = mrs::graph::parse_cubeslider(mrs::graph::format_cubeslider(design), "again.json", "fuzz");

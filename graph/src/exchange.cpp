@@ -34,7 +34,9 @@ Rgb colour_from_json(const JsonCursor& cursor) {
           static_cast<int>(cursor.at(std::size_t{2}).as_integer(0, 255))};
 }
 
-int coordinate(const JsonCursor& cursor) { return static_cast<int>(cursor.as_integer(-kCoordinateLimit, kCoordinateLimit)); }
+int coordinate(const JsonCursor& cursor) {
+  return static_cast<int>(cursor.as_integer(-kCoordinateLimit, kCoordinateLimit));
+}
 
 // The design of cells read from a file: ids 0..n-1 in file order, distinct cells (a repeat fails at `path_of(i)`).
 template <typename PathOf>
@@ -43,7 +45,8 @@ Design design_of(std::string name, std::vector<Module> modules, const std::strin
   for (std::size_t i = 0; i < modules.size(); ++i) {
     const auto [at, inserted] = seen.emplace(*modules[i].cell, i);
     if (!inserted) {
-      throw InputError(source, path_of(i), fmt::format("expected a cell no other module has; module {} is there too", at->second));
+      throw InputError(source, path_of(i),
+                       fmt::format("expected a cell no other module has; module {} is there too", at->second));
     }
   }
   return Design::with_face_links(std::move(name), std::move(modules));
@@ -96,8 +99,9 @@ ExchangeFormat detect_exchange_format(std::string_view text, const std::string& 
   if (document.contains("order") || document.contains("axisSize") || document.contains("modules")) {
     return ExchangeFormat::pathfinder;
   }
-  throw InputError(source, "", "expected an mrs-design-1 design (\"format\"), a CubeSlider world (\"_version\", "
-                               "\"cubes\") or a Pathfinder configuration (\"order\", \"axisSize\", \"modules\")");
+  throw InputError(source, "",
+                   "expected an mrs-design-1 design (\"format\"), a CubeSlider world (\"_version\", "
+                   "\"cubes\") or a Pathfinder configuration (\"order\", \"axisSize\", \"modules\")");
 }
 
 Design parse_cubeslider(std::string_view text, const std::string& source, const std::string& name) {
@@ -130,8 +134,11 @@ std::string format_cubeslider(const Design& design, const std::string& source) {
   for (std::size_t i = 0; i < design.module_count(); ++i) {
     const Module& m = design.modules()[i];
     const Cell c = *m.cell;
-    cubes.push_back({{"x", c.x}, {"y", c.y}, {"z", c.z},
-                     {"color", colour_json(colour_of_functions(m.functions, source, fmt::format("modules[{}].functions", i)))}});
+    cubes.push_back(
+        {{"x", c.x},
+         {"y", c.y},
+         {"z", c.z},
+         {"color", colour_json(colour_of_functions(m.functions, source, fmt::format("modules[{}].functions", i)))}});
   }
   const nlohmann::ordered_json world = {{"_version", 1}, {"cubes", std::move(cubes)}};
   return world.dump() + "\n";

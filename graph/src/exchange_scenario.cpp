@@ -40,12 +40,13 @@ std::vector<std::int64_t> integers(const Line& line, std::size_t count, const st
     std::int64_t v = 0;
     const auto [end, error] = std::from_chars(field.data(), field.data() + field.size(), v);
     if (field.empty() || error != std::errc() || end != field.data() + field.size()) {
-      throw InputError(source, where(line.number),
-                       fmt::format("expected {} ({} comma-separated integers), got '{}'", what, count,
-                                   field.substr(0, 40)));
+      throw InputError(
+          source, where(line.number),
+          fmt::format("expected {} ({} comma-separated integers), got '{}'", what, count, field.substr(0, 40)));
     }
     if (v < lo || v > hi) {
-      throw InputError(source, where(line.number), fmt::format("expected values from {} to {} in {}, got {}", lo, hi, what, v));
+      throw InputError(source, where(line.number),
+                       fmt::format("expected values from {} to {} in {}, got {}", lo, hi, what, v));
     }
     values.push_back(v);
     at = comma + 1;
@@ -69,12 +70,15 @@ Scenario parse_scenario(std::string_view text, const std::string& source) {
     if (!raw.back().empty() && raw.back().back() == '\r') raw.back().pop_back();
     at = end + 1;
   }
-  if (raw.size() < 4) throw InputError(source, "", "expected a scenario: a name, a description, CUBE, a blank line, then groups and modules");
+  if (raw.size() < 4)
+    throw InputError(source, "",
+                     "expected a scenario: a name, a description, CUBE, a blank line, then groups and modules");
   Scenario scenario;
   const std::string name = raw[0];
   scenario.description = raw[1];
   if (raw[2] != "CUBE") {
-    throw InputError(source, where(3), fmt::format("expected the module type CUBE (sliding cubes), got '{}'", raw[2].substr(0, 40)));
+    throw InputError(source, where(3),
+                     fmt::format("expected the module type CUBE (sliding cubes), got '{}'", raw[2].substr(0, 40)));
   }
   if (!raw[3].empty()) throw InputError(source, where(4), "expected a blank line after the three header lines");
   std::vector<std::vector<Line>> blocks;
@@ -99,7 +103,8 @@ Scenario parse_scenario(std::string_view text, const std::string& source) {
     if (line.text[0] == '*') throw InputError(source, where(line.number), "expected a group line 'id, r, g, b, size'");
     const auto v = integers(line, 5, source, "a group 'id, r, g, b, size'", -kCoordinateLimit, kCoordinateLimit);
     for (int k = 1; k <= 3; ++k)
-      if (v[k] < 0 || v[k] > 255) throw InputError(source, where(line.number), "expected colour channels from 0 to 255");
+      if (v[k] < 0 || v[k] > 255)
+        throw InputError(source, where(line.number), "expected colour channels from 0 to 255");
     if (v[4] < 1 || v[4] > 100) throw InputError(source, where(line.number), "expected a group size from 1 to 100");
     if (!groups.emplace(v[0], Rgb{static_cast<int>(v[1]), static_cast<int>(v[2]), static_cast<int>(v[3])}).second) {
       throw InputError(source, where(line.number), fmt::format("expected a new group id, {} is defined above", v[0]));
@@ -109,12 +114,15 @@ Scenario parse_scenario(std::string_view text, const std::string& source) {
   std::unordered_map<std::int64_t, ModuleId> by_id;
   std::unordered_map<Cell, std::size_t, CellHash> at_cell;
   for (const Line& line : blocks[1]) {
-    if (modules.size() >= kMaxModules) throw InputError(source, where(line.number), fmt::format("expected at most {} modules", kMaxModules));
-    if (line.text[0] == '*') throw InputError(source, where(line.number), "expected a module line 'id, group, x, y, z'");
+    if (modules.size() >= kMaxModules)
+      throw InputError(source, where(line.number), fmt::format("expected at most {} modules", kMaxModules));
+    if (line.text[0] == '*')
+      throw InputError(source, where(line.number), "expected a module line 'id, group, x, y, z'");
     const auto v = integers(line, 5, source, "a module 'id, group, x, y, z'", -kCoordinateLimit, kCoordinateLimit);
     if (v[0] < 0) throw InputError(source, where(line.number), "expected a non-negative module id");
     const auto group = groups.find(v[1]);
-    if (group == groups.end()) throw InputError(source, where(line.number), fmt::format("expected a defined group, {} is not", v[1]));
+    if (group == groups.end())
+      throw InputError(source, where(line.number), fmt::format("expected a defined group, {} is not", v[1]));
     const Cell cell{static_cast<int>(v[2]), static_cast<int>(v[3]), static_cast<int>(v[4])};
     if (!by_id.emplace(v[0], ModuleId{static_cast<std::uint32_t>(modules.size())}).second) {
       throw InputError(source, where(line.number), fmt::format("expected a new module id, {} is defined above", v[0]));
@@ -139,17 +147,21 @@ Scenario parse_scenario(std::string_view text, const std::string& source) {
     for (const Line& line : blocks[b]) {
       Line stripped = line;
       if (!stripped.text.empty() && stripped.text[0] == '*') stripped.text.erase(0, 1);
-      const auto v = integers(stripped, 5, source, "a move '[*]id, animType, dx, dy, dz'", -kCoordinateLimit, kCoordinateLimit);
+      const auto v =
+          integers(stripped, 5, source, "a move '[*]id, animType, dx, dy, dz'", -kCoordinateLimit, kCoordinateLimit);
       const auto id = by_id.find(v[0]);
-      if (id == by_id.end()) throw InputError(source, where(line.number), fmt::format("expected a defined module id, {} is not", v[0]));
+      if (id == by_id.end())
+        throw InputError(source, where(line.number), fmt::format("expected a defined module id, {} is not", v[0]));
       const std::int64_t length = std::abs(v[2]) + std::abs(v[3]) + std::abs(v[4]);
       if (std::max({std::abs(v[2]), std::abs(v[3]), std::abs(v[4])}) != 1 || length > 2) {
         throw InputError(source, where(line.number),
                          fmt::format("expected a sliding-cube move (one cell along one axis, or along two for a convex "
-                                     "transition), got ({}, {}, {})", v[2], v[3], v[4]));
+                                     "transition), got ({}, {}, {})",
+                                     v[2], v[3], v[4]));
       }
       if (!moving.insert(id->second.value).second) {
-        throw InputError(source, where(line.number), fmt::format("expected each module to move once per step, {} moves twice", v[0]));
+        throw InputError(source, where(line.number),
+                         fmt::format("expected each module to move once per step, {} moves twice", v[0]));
       }
       const Cell from = cells[id->second.index()];
       const Cell to{from.x + static_cast<int>(v[2]), from.y + static_cast<int>(v[3]), from.z + static_cast<int>(v[4])};
@@ -160,8 +172,9 @@ Scenario parse_scenario(std::string_view text, const std::string& source) {
     std::unordered_set<Cell, CellHash> targets;
     for (const ScenarioMove& move : step) {
       if (at_cell.contains(move.to) || !targets.insert(move.to).second) {
-        throw InputError(source, where(move.line),
-                         fmt::format("expected a free target cell, ({}, {}, {}) is taken", move.to.x, move.to.y, move.to.z));
+        throw InputError(
+            source, where(move.line),
+            fmt::format("expected a free target cell, ({}, {}, {}) is taken", move.to.x, move.to.y, move.to.z));
       }
     }
     for (const ScenarioMove& move : step) at_cell.erase(move.from);
@@ -186,8 +199,9 @@ std::string format_scenario(const Design& start, const std::vector<std::vector<S
     if (found == colours.end()) found = colours.insert(colours.end(), c);
     group_of.push_back(static_cast<std::size_t>(found - colours.begin()));
   }
-  const bool numbered = std::all_of(start.modules().begin(), start.modules().end(),
-                                    [](const Module& m) { return m.label.is_number() && m.label.number() <= (1ull << 53); });
+  const bool numbered = std::all_of(start.modules().begin(), start.modules().end(), [](const Module& m) {
+    return m.label.is_number() && m.label.number() <= (1ull << 53);
+  });
   const auto id_of = [&](ModuleId id) {
     return numbered ? start.module(id).label.number() : static_cast<std::uint64_t>(id.index());
   };
@@ -198,11 +212,13 @@ std::string format_scenario(const Design& start, const std::vector<std::vector<S
     return text.empty() ? std::string("mrs") : text;
   };
   std::string out = one_line(start.name()) + "\n" + one_line(description) + "\nCUBE\n\n";
-  for (std::size_t g = 0; g < colours.size(); ++g) out += fmt::format("{}, {}, {}, {}, 90\n", g, colours[g].r, colours[g].g, colours[g].b);
+  for (std::size_t g = 0; g < colours.size(); ++g)
+    out += fmt::format("{}, {}, {}, {}, 90\n", g, colours[g].r, colours[g].g, colours[g].b);
   out += "\n";
   for (std::size_t i = 0; i < start.module_count(); ++i) {
     const Cell c = *start.modules()[i].cell;
-    out += fmt::format("{}, {}, {}, {}, {}\n", id_of(ModuleId{static_cast<std::uint32_t>(i)}), group_of[i], c.x, c.y, c.z);
+    out +=
+        fmt::format("{}, {}, {}, {}, {}\n", id_of(ModuleId{static_cast<std::uint32_t>(i)}), group_of[i], c.x, c.y, c.z);
   }
   // animType: minus the axis of the first leg (a convex transition first goes to the empty cell beside it, then
   // around its pivot), found by replaying the occupancy.

@@ -33,10 +33,14 @@ std::string json_string(std::string_view text) {
   std::string out = "\"";
   for (const char c : text) {
     const auto u = static_cast<unsigned char>(c);
-    if (c == '"') out += "\\\"";
-    else if (c == '\\') out += "\\\\";
-    else if (c == '<' || c == '>' || c == '&' || c == '*' || u < 0x20) out += fmt::format("\\u{:04x}", u);
-    else out += c;
+    if (c == '"')
+      out += "\\\"";
+    else if (c == '\\')
+      out += "\\\\";
+    else if (c == '<' || c == '>' || c == '&' || c == '*' || u < 0x20)
+      out += fmt::format("\\u{:04x}", u);
+    else
+      out += c;
   }
   return out + "\"";
 }
@@ -95,8 +99,9 @@ bool viewer_available() { return !detail::three_js().empty() && !detail::orbit_c
 std::string viewer_html(const ViewerInput& input) {
   MRS_ASSERT(input.design != nullptr && input.design->has_cells(), "the viewer shows configurations");
   if (!viewer_available()) {
-    throw InputError("view", "", "this mrs was built without three.js (Debian package libjs-three, "
-                                 "/usr/share/javascript/three); install it and rebuild to write viewer pages");
+    throw InputError("view", "",
+                     "this mrs was built without three.js (Debian package libjs-three, "
+                     "/usr/share/javascript/three); install it and rebuild to write viewer pages");
   }
   const graph::Design& design = *input.design;
   const std::size_t n = design.module_count();
@@ -109,7 +114,8 @@ std::string viewer_html(const ViewerInput& input) {
   std::size_t next = 0;
   for (const auto& [key, count] : counts) {
     const std::string colour = key == "plain" ? std::string(kPlainColour) : palette_colour(next++);
-    palette += fmt::format("{}[{},{},{}]", colour_index.empty() ? "" : ",", json_string(key), json_string(colour), count);
+    palette +=
+        fmt::format("{}[{},{},{}]", colour_index.empty() ? "" : ",", json_string(key), json_string(colour), count);
     colour_index.emplace(key, colour_index.size());
   }
   palette += "]";
@@ -173,8 +179,7 @@ std::string viewer_html(const ViewerInput& input) {
                             images, base64_of(segments), input.paths.size());
   }
 
-  const std::string title =
-      input.title.empty() ? fmt::format("{} — {} modules", design.name(), n) : input.title;
+  const std::string title = input.title.empty() ? fmt::format("{} — {} modules", design.name(), n) : input.title;
   const std::string data = fmt::format(
       "{{\"title\":{},\"modules\":{},\"cells\":\"{}\",\"colours\":\"{}\",\"palette\":{},\"labels\":{},"
       "\"moves\":{},\"move_module\":\"{}\",\"move_to\":\"{}\",\"move_corner\":\"{}\",\"steps\":{},\"step_ends\":\"{}\","
@@ -187,17 +192,23 @@ std::string viewer_html(const ViewerInput& input) {
   replace_marker(page, "/*@TITLE@*/", [&] {
     std::string escaped;
     for (const char c : title) {
-      if (c == '<') escaped += "&lt;";
-      else if (c == '>') escaped += "&gt;";
-      else if (c == '&') escaped += "&amp;";
-      else if (c == '*') escaped += "&#42;";  // so that no marker of the template can appear in the text
-      else escaped += c;
+      if (c == '<')
+        escaped += "&lt;";
+      else if (c == '>')
+        escaped += "&gt;";
+      else if (c == '&')
+        escaped += "&amp;";
+      else if (c == '*')
+        escaped += "&#42;";  // so that no marker of the template can appear in the text
+      else
+        escaped += c;
     }
     return escaped;
   }());
   // Data first: the three.js text is long, and a marker inside it must not be found.
   replace_marker(page, "/*@DATA@*/", data);
-  std::string scripts = "/* three.js r111 (MIT licence, Copyright 2010-2019 three.js authors), from Debian's libjs-three */\n";
+  std::string scripts =
+      "/* three.js r111 (MIT licence, Copyright 2010-2019 three.js authors), from Debian's libjs-three */\n";
   scripts += detail::three_js();
   scripts += "\n/* OrbitControls, three.js r111 examples/js/controls (MIT licence) */\n";
   scripts += detail::orbit_controls_js();

@@ -13,6 +13,7 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -49,8 +50,8 @@ BrowserRun run_chromium(const TempDir& dir, const std::string& page, const std::
       "timeout 180 " + chromium_path() +
       " --headless --no-sandbox --disable-gpu --disable-quic --no-first-run --disable-background-networking"
       " --disable-component-update --disable-sync --use-angle=swiftshader --enable-unsafe-swiftshader"
-      " --hide-scrollbars --window-size=1000,700 --enable-logging=stderr --user-data-dir=" + profile + " " + action +
-      " 'file://" + page + fragment + "' >" + out + " 2>" + err;
+      " --hide-scrollbars --window-size=1000,700 --enable-logging=stderr --user-data-dir=" +
+      profile + " " + action + " 'file://" + page + fragment + "' >" + out + " 2>" + err;
   const int status = std::system(command.c_str());
   BrowserRun run;
   run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -82,11 +83,20 @@ nlohmann::json page_result(const std::string& dom) {
   std::string text = dom.substr(at + open.size(), end - at - open.size());
   std::string plain;
   for (std::size_t i = 0; i < text.size(); ++i) {
-    if (text.compare(i, 5, "&amp;") == 0) { plain += '&'; i += 4; }
-    else if (text.compare(i, 4, "&lt;") == 0) { plain += '<'; i += 3; }
-    else if (text.compare(i, 4, "&gt;") == 0) { plain += '>'; i += 3; }
-    else if (text.compare(i, 6, "&quot;") == 0) { plain += '"'; i += 5; }
-    else plain += text[i];
+    if (text.compare(i, 5, "&amp;") == 0) {
+      plain += '&';
+      i += 4;
+    } else if (text.compare(i, 4, "&lt;") == 0) {
+      plain += '<';
+      i += 3;
+    } else if (text.compare(i, 4, "&gt;") == 0) {
+      plain += '>';
+      i += 3;
+    } else if (text.compare(i, 6, "&quot;") == 0) {
+      plain += '"';
+      i += 5;
+    } else
+      plain += text[i];
   }
   if (plain.empty()) return nullptr;
   return nlohmann::json::parse(plain);
@@ -124,6 +134,23 @@ Cells page_cells(const nlohmann::json& result) {
   return cells;
 }
 
+// Faces of the cubes that touch no other cube: what the page draws (it drops the others).
+std::size_t exposed_faces(const Cells& cells) {
+  std::set<std::vector<int>> occupied;
+  for (const auto& [label, cell] : cells) occupied.insert(cell);
+  std::size_t faces = 0;
+  for (const auto& cell : occupied) {
+    for (int axis = 0; axis < 3; ++axis) {
+      for (const int step : {-1, 1}) {
+        std::vector<int> next = cell;
+        next[axis] += step;
+        faces += occupied.count(next) == 0 ? 1 : 0;
+      }
+    }
+  }
+  return faces;
+}
+
 std::filesystem::path artifact(const std::string& name) {
   std::filesystem::create_directories(MRS_ARTIFACT_DIR);
   return std::filesystem::path(MRS_ARTIFACT_DIR) / name;
@@ -156,9 +183,10 @@ nlohmann::json self_test(const TempDir& dir, const std::string& page, const std:
 }
 
 class Viewer : public ::testing::Test {
-protected:
+ protected:
   void SetUp() override {
-    if (chromium_path().empty()) GTEST_SKIP() << "chromium is not installed (Debian package chromium): browser tests skipped";
+    if (chromium_path().empty())
+      GTEST_SKIP() << "chromium is not installed (Debian package chromium): browser tests skipped";
   }
   TempDir dir_;
 };
@@ -182,6 +210,7 @@ TEST_F(Viewer, PlanPageStepsToThePlansFinalConfiguration) {
   const Cells expected = plan_end(start, plan_json);
   EXPECT_NE(expected, start);
   EXPECT_EQ(page_cells(result), expected);
+  EXPECT_EQ(result.at("final_visible_faces").get<std::size_t>(), exposed_faces(expected));
 }
 
 TEST_F(Viewer, ParallelPlanPagePlaysOneStepAtATime) {
@@ -199,6 +228,8 @@ TEST_F(Viewer, ParallelPlanPagePlaysOneStepAtATime) {
   EXPECT_EQ(result.at("steps").get<std::size_t>(), plan_json.at("steps").size());
   EXPECT_LT(result.at("steps").get<std::size_t>(), plan_json.at("moves").size());
   EXPECT_EQ(page_cells(result), plan_end(design_cells(chair), plan_json));
+  EXPECT_EQ(result.at("final_visible_faces").get<std::size_t>(),
+            exposed_faces(plan_end(design_cells(chair), plan_json)));
 }
 
 TEST_F(Viewer, EmbeddingPageShowsEveryPath) {
@@ -218,6 +249,7 @@ TEST_F(Viewer, EmbeddingPageShowsEveryPath) {
   EXPECT_EQ(result.at("embedding").at("paths").get<std::size_t>(),
             nlohmann::json::parse(slurp(answer)).at("paths").size());
   EXPECT_EQ(page_cells(result), design_cells(big));  // nothing moves
+  EXPECT_EQ(result.at("final_visible_faces").get<std::size_t>(), exposed_faces(design_cells(big)));
 }
 
 // A 4000-module slab (80 × 50, one corner cell left out) and one module on it that slides 10 000 times along
@@ -241,7 +273,8 @@ void write_long_plan(const std::string& design_path, const std::string& plan_pat
   nlohmann::ordered_json actions = nlohmann::json::array();
   for (int i = 0; i <= walker; ++i) actions.push_back({i, i == walker ? 10'000 : 0});
   const nlohmann::ordered_json plan = {
-      {"moves", moves}, {"actions", actions},
+      {"moves", moves},
+      {"actions", actions},
       {"placement", {{"rotation", {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}}, {"translation", {0, 0, 0}}}},
       {"verified", true}};
   std::ofstream(plan_path) << plan.dump();
@@ -260,16 +293,18 @@ TEST_F(Viewer, FourThousandModulesAndTenThousandMovesFitInThreeMegabytesAndPlay)
   ASSERT_FALSE(result.is_null());
   EXPECT_EQ(result.at("modules").get<std::size_t>(), 4000u);
   EXPECT_EQ(result.at("steps").get<std::size_t>(), 10'000u);
-  EXPECT_EQ(page_cells(result), plan_end(design_cells(design), nlohmann::json::parse(slurp(plan))));
+  const Cells end = plan_end(design_cells(design), nlohmann::json::parse(slurp(plan)));
+  EXPECT_EQ(page_cells(result), end);
+  EXPECT_EQ(result.at("final_visible_faces").get<std::size_t>(), exposed_faces(end));
   // Frames per second of stepping (one step and one rendered frame at a time, each waited for): reported only.
   const BrowserRun bench = run_chromium(dir_, page, "#bench", "--dump-dom");
   const nlohmann::json measured = page_result(bench.dom);
   ASSERT_FALSE(measured.is_null()) << bench.log.substr(0, 2000);
   EXPECT_TRUE(measured.at("errors").empty());
-  std::printf("headless chromium (SwiftShader), 4000 modules: %.1f frames/s stepping (%d frames), %.1f frames/s "
-              "rendering alone\n",
-              measured.at("fps").get<double>(), measured.at("frames").get<int>(),
-              measured.at("render_only_fps").get<double>());
+  std::printf(
+      "headless chromium (SwiftShader), 4000 modules: %.1f frames/s stepping (%d frames), %.1f frames/s "
+      "rendering alone\n",
+      measured.at("fps").get<double>(), measured.at("frames").get<int>(), measured.at("render_only_fps").get<double>());
   RecordProperty("stepping_fps", std::to_string(measured.at("fps").get<double>()));
 }
 

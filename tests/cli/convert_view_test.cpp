@@ -141,8 +141,9 @@ TEST(Convert, MalformedInputsAreRefusedWithTheirPosition) {
                      " --plan-output " + dir.file("p.json"),
                  out, "illegal.scen: line 10: expected a legal sliding-cube move");
   // Connected all along (it ends beside module 4), but a slide needs two supports on one side: there are none.
-  const std::string hook = "s\nd\nCUBE\n\n0, 230, 230, 230, 95\n\n0, 0, 0, 0, 0\n1, 0, 1, 0, 0\n2, 0, 1, 0, 1\n"
-                           "3, 0, 1, 1, 1\n4, 0, 0, 1, 1\n";
+  const std::string hook =
+      "s\nd\nCUBE\n\n0, 230, 230, 230, 95\n\n0, 0, 0, 0, 0\n1, 0, 1, 0, 0\n2, 0, 1, 0, 1\n"
+      "3, 0, 1, 1, 1\n4, 0, 0, 1, 1\n";
   expect_refused("convert " + scen("unsupported.scen", hook + "\n0, -1, 0, 1, 0\n") + " --to mrs -o " + out +
                      " --plan-output " + dir.file("p.json"),
                  out, "unsupported.scen: line 13: expected a legal sliding-cube move");
@@ -154,30 +155,40 @@ TEST(Convert, MalformedInputsAreRefusedWithTheirPosition) {
   expect_refused("convert " + scen("rd.scen", "s\nd\nRHOMBIC_DODECAHEDRON\n\n0, 1, 1, 1, 1\n\n0, 0, 0, 0, 0\n") +
                      " --to mrs -o " + out,
                  out, "rd.scen: line 3: expected the module type CUBE");
-  expect_refused("convert " + scen("group.scen", "s\nd\nCUBE\n\n0, 1, 1, 1, 1\n\n0, 5, 0, 0, 0\n") + " --to mrs -o " + out,
-                 out, "group.scen: line 7: expected a defined group");
-  expect_refused("convert " + scen("number.scen", "s\nd\nCUBE\n\n0, 1, 1, x, 1\n\n0, 0, 0, 0, 0\n") + " --to mrs -o " + out,
-                 out, "number.scen: line 5: expected a group");
-  expect_refused("convert " + scen("twice.json", R"({"_version": 1, "cubes": [{"x": 0, "y": 0, "z": 0}, {"x": 0, "y": 0, "z": 0}]})") +
-                     " --to mrs -o " + out,
-                 out, "twice.json: cubes[1]: expected a cell no other module has");
-  expect_refused("convert " + scen("colour.json", R"({"_version": 1, "cubes": [{"x": 0, "y": 0, "z": 0, "color": [1, 2, 300]}]})") +
-                     " --to mrs -o " + out,
-                 out, "colour.json: cubes[0].color[2]");
-  expect_refused("convert " + scen("key.json", R"({"order": 3, "axisSize": 2, "modules": [{"position": [0, 0, 0], "mass": 1}]})") +
-                     " --to mrs -o " + out,
-                 out, "key.json: modules[0].mass");
+  expect_refused(
+      "convert " + scen("group.scen", "s\nd\nCUBE\n\n0, 1, 1, 1, 1\n\n0, 5, 0, 0, 0\n") + " --to mrs -o " + out, out,
+      "group.scen: line 7: expected a defined group");
+  expect_refused(
+      "convert " + scen("number.scen", "s\nd\nCUBE\n\n0, 1, 1, x, 1\n\n0, 0, 0, 0, 0\n") + " --to mrs -o " + out, out,
+      "number.scen: line 5: expected a group");
+  expect_refused(
+      "convert " +
+          scen("twice.json", R"({"_version": 1, "cubes": [{"x": 0, "y": 0, "z": 0}, {"x": 0, "y": 0, "z": 0}]})") +
+          " --to mrs -o " + out,
+      out, "twice.json: cubes[1]: expected a cell no other module has");
+  expect_refused(
+      "convert " +
+          scen("colour.json", R"({"_version": 1, "cubes": [{"x": 0, "y": 0, "z": 0, "color": [1, 2, 300]}]})") +
+          " --to mrs -o " + out,
+      out, "colour.json: cubes[0].color[2]");
+  expect_refused(
+      "convert " + scen("key.json", R"({"order": 3, "axisSize": 2, "modules": [{"position": [0, 0, 0], "mass": 1}]})") +
+          " --to mrs -o " + out,
+      out, "key.json: modules[0].mass");
   expect_refused("convert " + scen("neither.json", R"({"robots": []})") + " --to mrs -o " + out, out,
                  "neither.json: expected an mrs-design-1 design");
   // A module with two functions has no one colour.
-  const auto two = scen("two.json", R"({"format": "mrs-design-1", "name": "t", "modules": [{"id": 0, "functions": ["grip", "sense"], "cell": [0, 0, 0]}]})");
+  const auto two = scen(
+      "two.json",
+      R"({"format": "mrs-design-1", "name": "t", "modules": [{"id": 0, "functions": ["grip", "sense"], "cell": [0, 0, 0]}]})");
   expect_refused("convert " + two + " --to cubeslider -o " + out, out, "two.json: modules[0].functions");
   // A plan cannot go into a CubeSlider world.
   const auto chair = dir.file("chair.json"), table = dir.file("table.json"), plan = dir.file("plan.json");
   ASSERT_EQ(run_tool("generate chair --modules 10 -o " + chair).exit_code, 0);
   ASSERT_EQ(run_tool("generate table --modules 10 -o " + table).exit_code, 0);
   ASSERT_EQ(run_tool("plan " + chair + " " + table + " --place overlap -o " + plan).exit_code, 0);
-  expect_refused("convert " + chair + " --plan " + plan + " --to cubeslider -o " + out, out, "holds a configuration, not moves");
+  expect_refused("convert " + chair + " --plan " + plan + " --to cubeslider -o " + out, out,
+                 "holds a configuration, not moves");
 }
 
 TEST(View, WritesOneSelfContainedPage) {
@@ -218,11 +229,15 @@ TEST(View, TheDemoWritesOneViewerPerPlanningTransition) {
 TEST(View, RefusesWhatItCannotShow) {
   TempDir dir;
   const auto out = dir.file("out.html");
-  const auto abstract = dir.write("abstract.json", R"({"format": "mrs-design-1", "name": "a", "modules": [{"id": 0}, {"id": 1}], "links": [[0, 1]]})");
+  const auto abstract =
+      dir.write("abstract.json",
+                R"({"format": "mrs-design-1", "name": "a", "modules": [{"id": 0}, {"id": 1}], "links": [[0, 1]]})");
   expect_refused("view " + abstract + " -o " + out, out, "abstract.json: modules: expected a configuration");
   const auto chair = dir.file("chair.json");
   ASSERT_EQ(run_tool("generate chair --modules 10 -o " + chair).exit_code, 0);
-  const auto bad_plan = dir.write("bad.json", R"({"moves": [{"module": 0, "from": [0, 0, 0], "to": [5, 5, 5], "kind": "slide"}], "verified": true})");
+  const auto bad_plan =
+      dir.write("bad.json",
+                R"({"moves": [{"module": 0, "from": [0, 0, 0], "to": [5, 5, 5], "kind": "slide"}], "verified": true})");
   const auto refused = run_tool("view " + chair + " --plan " + bad_plan + " -o " + out);
   EXPECT_EQ(refused.exit_code, 2) << refused.err;
   EXPECT_NE(refused.err.find("bad.json"), std::string::npos) << refused.err;

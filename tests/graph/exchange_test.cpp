@@ -2,6 +2,8 @@
 // The exchange formats (graph/exchange.hpp): the colour table both ways, round trips of random polycubes through
 // CubeSlider, Pathfinder and .scen, the .scen reader's blocks, comments and checkpoints, and malformed inputs
 // refused with their position.
+#include "mrs/graph/exchange.hpp"
+
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
@@ -9,7 +11,6 @@
 #include <vector>
 
 #include "mrs/core/error.hpp"
-#include "mrs/graph/exchange.hpp"
 #include "mrs/graph/generators.hpp"
 
 namespace {
@@ -109,13 +110,15 @@ TEST(Scenario, MalformedLinesAreNamed) {
             std::string::npos);
   EXPECT_NE(parse("n\nd\nCUBE\n\n0, 1, 2, 3, 50\n0, 1, 2, 3, 50\n\n0,0,0,0,0\n").find("line 6: expected a new group"),
             std::string::npos);
-  EXPECT_NE(parse("n\nd\nCUBE\n\n0, 1, 2, 3, 0\n\n0,0,0,0,0\n").find("line 5: expected a group size"), std::string::npos);
+  EXPECT_NE(parse("n\nd\nCUBE\n\n0, 1, 2, 3, 0\n\n0,0,0,0,0\n").find("line 5: expected a group size"),
+            std::string::npos);
   EXPECT_NE(parse("n\nd\nCUBE\n\n0, 1, 2, 256, 5\n\n0,0,0,0,0\n").find("line 5: expected colour"), std::string::npos);
   EXPECT_NE(parse("n\nd\nCUBE\n\n0,1,2,3,5\n\n0,0,0,0,0\n1,0,0,0,0\n").find("line 8: expected a free cell"),
             std::string::npos);
   EXPECT_NE(parse("n\nd\nCUBE\n\n0,1,2,3,5\n\n0,0,0,0,0\n0,0,1,0,0\n").find("line 8: expected a new module id"),
             std::string::npos);
-  EXPECT_NE(parse("n\nd\nCUBE\n\n0,1,2,3,5\n\n-1,0,0,0,0\n").find("line 7: expected a non-negative"), std::string::npos);
+  EXPECT_NE(parse("n\nd\nCUBE\n\n0,1,2,3,5\n\n-1,0,0,0,0\n").find("line 7: expected a non-negative"),
+            std::string::npos);
   EXPECT_NE(parse("n\nd\nCUBE\n\n0,1,2,3,5\n\n0,0,99999999,0,0\n").find("line 7: expected values"), std::string::npos);
   EXPECT_NE(parse("n\nd\nCUBE\n\n0,1,2,3,5\n\n0,0,+1,0,0\n").find("line 7"), std::string::npos);
 }
@@ -130,14 +133,16 @@ TEST(ExchangeJson, MalformedFilesAreNamedByTheirPath) {
   EXPECT_NE(cubes(R"({"cubes": [{"x": 0, "y": 0}]})").find("cubes[0]"), std::string::npos);
   EXPECT_NE(cubes(R"({"cubes": [{"x": 0.5, "y": 0, "z": 0}]})").find("cubes[0].x"), std::string::npos);
   EXPECT_NE(cubes(R"({"cubes": [{"x": 0, "y": 0, "z": 0, "colour": 1}]})").find("cubes[0].colour"), std::string::npos);
-  EXPECT_NE(cubes(R"({"cubes": [{"x": 0, "y": 0, "z": 0, "color": [1, 2]}]})").find("cubes[0].color"), std::string::npos);
+  EXPECT_NE(cubes(R"({"cubes": [{"x": 0, "y": 0, "z": 0, "color": [1, 2]}]})").find("cubes[0].color"),
+            std::string::npos);
   EXPECT_NE(cubes(R"({"cubes": )").find("line 1"), std::string::npos);
   const auto pathfinder = [](const std::string& text) {
     return refusal([&] { (void)mrs::graph::parse_pathfinder(text, "p.json", "p"); });
   };
   EXPECT_EQ(pathfinder(R"({"order": 3, "modules": []})"), "");
   EXPECT_NE(pathfinder(R"({"order": 4, "modules": []})").find("order"), std::string::npos);
-  EXPECT_NE(pathfinder(R"({"order": 3, "modules": [{"position": [0, 0]}]})").find("modules[0].position"), std::string::npos);
+  EXPECT_NE(pathfinder(R"({"order": 3, "modules": [{"position": [0, 0]}]})").find("modules[0].position"),
+            std::string::npos);
   EXPECT_NE(pathfinder(R"({"order": 3, "modules": [{"position": [0, 0, 0], "static": 1}]})").find("modules[0].static"),
             std::string::npos);
   EXPECT_NE(pathfinder(R"({"order": 3, "modules": [{"position": [0, 0, 0], "properties": {"mass": {}}}]})")

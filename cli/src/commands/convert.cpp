@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// `mrs convert IN --to mrs|cubeslider|pathfinder|scen -o OUT [--plan PLAN] [--plan-output PLAN]`: a configuration
-// (and a plan) between our formats and CubeSlider's and Pathfinder's (graph/exchange.hpp). IN's format is
+// `mrs convert IN --to mrs|mrs-design-1|cubeslider|pathfinder|scen -o OUT [--plan PLAN] [--plan-output PLAN]`: a
+// configuration (and a plan) between our formats and CubeSlider's and Pathfinder's (graph/exchange.hpp). IN's format is
 // recognised from its content. A plan going out is checked first (plan_input.hpp); a .scen coming in has its moves
 // checked by proofs::check_plan (and the step checker when a block moves several modules), so that a plan we write
 // is one our checker accepts. Outputs are built whole, then written atomically.
@@ -58,8 +58,8 @@ mrs::planning::Plan plan_of_scenario(const mrs::graph::Scenario& scenario, const
     for (const auto& move : block) {
       steps.back().push_back(plan.moves.size());
       const bool convex = mrs::graph::manhattan(move.from, move.to) == 2;
-      plan.moves.push_back({move.module, move.from, move.to,
-                            convex ? mrs::planning::MoveKind::convex : mrs::planning::MoveKind::slide});
+      plan.moves.push_back(
+          {move.module, move.from, move.to, convex ? mrs::planning::MoveKind::convex : mrs::planning::MoveKind::slide});
       lines.push_back(move.line);
     }
   }
@@ -69,7 +69,8 @@ mrs::planning::Plan plan_of_scenario(const mrs::graph::Scenario& scenario, const
   for (const auto& move : plan.moves) cells[move.module.index()] = move.to;
   const auto end = mrs::graph::Configuration::from_cells("end", cells);
   if (start.module_count() > 0 && !mrs::graph::is_connected(start.design())) {
-    throw mrs::InputError(source, "modules", "expected a connected configuration (the sliding-cube model keeps the robot connected)");
+    throw mrs::InputError(source, "modules",
+                          "expected a connected configuration (the sliding-cube model keeps the robot connected)");
   }
   // Checked move by move (a parallel block's moves in its order), as the sliding-cube model of our checker: an
   // illegal move names its line.
@@ -83,7 +84,8 @@ mrs::planning::Plan plan_of_scenario(const mrs::graph::Scenario& scenario, const
   if (!verdict.ok) {
     const std::string where =
         verdict.failed_step ? fmt::format("line {}", lines[*verdict.failed_step]) : std::string("moves");
-    throw mrs::InputError(source, where, "expected a legal sliding-cube move (slide or convex transition): " + verdict.reason);
+    throw mrs::InputError(source, where,
+                          "expected a legal sliding-cube move (slide or convex transition): " + verdict.reason);
   }
   if (parallel) {
     const auto checked = mrs::proofs::check_steps(start, mrs::planning::to_steps(plan), steps);
@@ -100,111 +102,137 @@ mrs::planning::Plan plan_of_scenario(const mrs::graph::Scenario& scenario, const
 }
 #endif
 
-const mrs::cli::CommandRegistrar kConvert{"convert", 27, [](CLI::App& app) {
-  auto options = std::make_shared<ConvertOptions>();
-  auto* sub = app.add_subcommand(
-      "convert", "Convert a configuration (and a plan) between mrs-design-1 and CubeSlider's or Pathfinder's formats "
-                 "(the input's format is recognised from its content)");
-  sub->add_option("input", options->input,
-                  "mrs-design-1, CubeSlider world (.json), Pathfinder configuration (.json) or scenario (.scen); - "
-                  "for standard input")
-      ->required();
-  sub->add_option("--to", options->to,
-                  "mrs (mrs-design-1), cubeslider, pathfinder (configuration JSON; with a plan: a .scen), scen")
-      ->required()
-      ->check(CLI::IsMember({"mrs", "cubeslider", "pathfinder", "scen"}));
-  sub->add_option("-o,--output", options->output, "File to write (atomically), - for standard output")->required();
+const mrs::cli::CommandRegistrar kConvert{
+    "convert", 27, [](CLI::App& app) {
+      auto options = std::make_shared<ConvertOptions>();
+      auto* sub = app.add_subcommand(
+          "convert",
+          "Convert a configuration (and a plan) between mrs-design-1 and CubeSlider's or Pathfinder's formats "
+          "(the input's format is recognised from its content)");
+      sub->add_option("input", options->input,
+                      "mrs-design-1, CubeSlider world (.json), Pathfinder configuration (.json) or scenario (.scen); - "
+                      "for standard input")
+          ->required();
+      sub->add_option(
+             "--to", options->to,
+             "mrs or mrs-design-1 (ours), cubeslider, pathfinder (configuration JSON; with a plan: a .scen), scen")
+          ->required()
+          ->check(CLI::IsMember({"mrs", "mrs-design-1", "cubeslider", "pathfinder", "scen"}));
+      sub->add_option("-o,--output", options->output, "File to write (atomically), - for standard output")->required();
 #if MRS_HAVE_PLANNING
-  sub->add_option("--plan", options->plan, "With an mrs-design-1 input: its plan (`mrs plan --json`), written into the .scen");
-  sub->add_option("--plan-output", options->plan_output,
-                  "With a .scen input that has moves and --to mrs: where to write them as our plan JSON (checked)");
+      sub->add_option("--plan", options->plan,
+                      "With an mrs-design-1 input: its plan (`mrs plan --json`), written into the .scen");
+      sub->add_option("--plan-output", options->plan_output,
+                      "With a .scen input that has moves and --to mrs: where to write them as our plan JSON (checked)");
 #endif
-  return mrs::cli::Handler{[options] {
-    mrs::refuse_output_onto_input(options->output, {options->input, options->plan});
-    if (!options->plan_output.empty()) mrs::refuse_output_onto_input(options->plan_output, {options->input, options->plan});
-    if (!options->plan_output.empty() && options->plan_output == options->output && options->output != "-") {
-      throw mrs::InputError("convert", "--plan-output", "expected another file than --output");
-    }
-    const std::string source = mrs::source_name(options->input);
-    const std::string text = mrs::read_file(options->input);
-    const ExchangeFormat from = mrs::graph::detect_exchange_format(text, source);
-    mrs::graph::Scenario scenario;
-    switch (from) {
-      case ExchangeFormat::mrs: scenario.design = mrs::graph::parse_design(text, source); break;
-      case ExchangeFormat::cubeslider: scenario.design = mrs::graph::parse_cubeslider(text, source, stem_of(options->input)); break;
-      case ExchangeFormat::pathfinder: scenario.design = mrs::graph::parse_pathfinder(text, source, stem_of(options->input)); break;
-      case ExchangeFormat::scenario: scenario = mrs::graph::parse_scenario(text, source); break;
-    }
-    const mrs::graph::Design& design = scenario.design;
-    if (options->to != "mrs" && !design.has_cells()) {
-      throw mrs::InputError(source, "modules", "expected a configuration (every module with a cell): the other formats hold cubes on a lattice");
-    }
-    std::size_t move_count = 0;
-    for (const auto& step : scenario.steps) move_count += step.size();
-    if (!options->plan.empty()) {
-      if (from != ExchangeFormat::mrs) throw mrs::InputError("convert", "--plan", "expected an mrs-design-1 input with --plan");
-      if (options->input == "-" && options->plan == "-") {
-        throw mrs::InputError("<stdin>", "", "standard input can be read only once; give a file for the other input");
-      }
-    }
-    std::string written;       // OUT
-    std::string plan_written;  // --plan-output
-    if (options->to == "mrs") {
-      if (!options->plan.empty()) throw mrs::InputError("convert", "--plan", "expected --to pathfinder or scen with --plan (a plan is already ours)");
-      written = mrs::graph::format_design(design);
-      if (move_count > 0) {
-#if MRS_HAVE_PLANNING
-        if (options->plan_output.empty()) {
-          throw mrs::InputError(source, "", fmt::format("the scenario holds {} moves; give --plan-output PLAN.json for them", move_count));
+      return mrs::cli::Handler{[options] {
+        mrs::refuse_output_onto_input(options->output, {options->input, options->plan});
+        if (!options->plan_output.empty())
+          mrs::refuse_output_onto_input(options->plan_output, {options->input, options->plan});
+        if (!options->plan_output.empty() && options->plan_output == options->output && options->output != "-") {
+          throw mrs::InputError("convert", "--plan-output", "expected another file than --output");
         }
-        const auto plan = plan_of_scenario(scenario, source);
-        plan_written = mrs::planning::format_plan(plan, mrs::graph::Configuration::from_design(design, source), nullptr, false);
-#endif
-      } else if (!options->plan_output.empty()) {
-        throw mrs::InputError("convert", "--plan-output", "expected a .scen input with moves");
-      }
-    } else {
-      if (!options->plan_output.empty()) throw mrs::InputError("convert", "--plan-output", "expected --to mrs with --plan-output");
+        if (options->to == "mrs-design-1") options->to = "mrs";
+        const std::string source = mrs::source_name(options->input);
+        const std::string text = mrs::read_file(options->input);
+        const ExchangeFormat from = mrs::graph::detect_exchange_format(text, source);
+        mrs::graph::Scenario scenario;
+        switch (from) {
+          case ExchangeFormat::mrs:
+            scenario.design = mrs::graph::parse_design(text, source);
+            break;
+          case ExchangeFormat::cubeslider:
+            scenario.design = mrs::graph::parse_cubeslider(text, source, stem_of(options->input));
+            break;
+          case ExchangeFormat::pathfinder:
+            scenario.design = mrs::graph::parse_pathfinder(text, source, stem_of(options->input));
+            break;
+          case ExchangeFormat::scenario:
+            scenario = mrs::graph::parse_scenario(text, source);
+            break;
+        }
+        const mrs::graph::Design& design = scenario.design;
+        if (options->to != "mrs" && !design.has_cells()) {
+          throw mrs::InputError(
+              source, "modules",
+              "expected a configuration (every module with a cell): the other formats hold cubes on a lattice");
+        }
+        std::size_t move_count = 0;
+        for (const auto& step : scenario.steps) move_count += step.size();
+        if (!options->plan.empty()) {
+          if (from != ExchangeFormat::mrs)
+            throw mrs::InputError("convert", "--plan", "expected an mrs-design-1 input with --plan");
+          if (options->input == "-" && options->plan == "-") {
+            throw mrs::InputError("<stdin>", "",
+                                  "standard input can be read only once; give a file for the other input");
+          }
+        }
+        std::string written;       // OUT
+        std::string plan_written;  // --plan-output
+        if (options->to == "mrs") {
+          if (!options->plan.empty())
+            throw mrs::InputError("convert", "--plan",
+                                  "expected --to pathfinder or scen with --plan (a plan is already ours)");
+          written = mrs::graph::format_design(design);
+          if (move_count > 0) {
 #if MRS_HAVE_PLANNING
-      if (move_count > 0) (void)plan_of_scenario(scenario, source);  // their moves go out only when our checker accepts them
+            if (options->plan_output.empty()) {
+              throw mrs::InputError(
+                  source, "",
+                  fmt::format("the scenario holds {} moves; give --plan-output PLAN.json for them", move_count));
+            }
+            const auto plan = plan_of_scenario(scenario, source);
+            plan_written = mrs::planning::format_plan(plan, mrs::graph::Configuration::from_design(design, source),
+                                                      nullptr, false);
 #endif
-#if MRS_HAVE_PLANNING
-      if (!options->plan.empty()) {
-        const auto start = mrs::graph::Configuration::from_design(design, source);
-        const auto plan = mrs::cli::read_checked_plan(options->plan, start, options->input);
-        scenario.steps.clear();
-        const auto add = [&](std::size_t index, std::vector<mrs::graph::ScenarioMove>& step) {
-          const auto& m = plan.moves[index];
-          step.push_back({m.module, m.from, m.to, 0});
-        };
-        if (plan.steps) {
-          for (const auto& indices : *plan.steps) {
-            scenario.steps.emplace_back();
-            for (const std::size_t index : indices) add(index, scenario.steps.back());
+          } else if (!options->plan_output.empty()) {
+            throw mrs::InputError("convert", "--plan-output", "expected a .scen input with moves");
           }
         } else {
-          for (std::size_t i = 0; i < plan.moves.size(); ++i) add(i, scenario.steps.emplace_back());
-        }
-        move_count = plan.moves.size();
-      }
+          if (!options->plan_output.empty())
+            throw mrs::InputError("convert", "--plan-output", "expected --to mrs with --plan-output");
+#if MRS_HAVE_PLANNING
+          if (move_count > 0)
+            (void)plan_of_scenario(scenario, source);  // their moves go out only when our checker accepts them
 #endif
-      if (options->to == "cubeslider") {
-        if (move_count > 0) {
-          throw mrs::InputError(source, "", "a CubeSlider world holds a configuration, not moves; use --to pathfinder "
-                                            "(a .scen) to keep them");
+#if MRS_HAVE_PLANNING
+          if (!options->plan.empty()) {
+            const auto start = mrs::graph::Configuration::from_design(design, source);
+            const auto plan = mrs::cli::read_checked_plan(options->plan, start, options->input);
+            scenario.steps.clear();
+            const auto add = [&](std::size_t index, std::vector<mrs::graph::ScenarioMove>& step) {
+              const auto& m = plan.moves[index];
+              step.push_back({m.module, m.from, m.to, 0});
+            };
+            if (plan.steps) {
+              for (const auto& indices : *plan.steps) {
+                scenario.steps.emplace_back();
+                for (const std::size_t index : indices) add(index, scenario.steps.back());
+              }
+            } else {
+              for (std::size_t i = 0; i < plan.moves.size(); ++i) add(i, scenario.steps.emplace_back());
+            }
+            move_count = plan.moves.size();
+          }
+#endif
+          if (options->to == "cubeslider") {
+            if (move_count > 0) {
+              throw mrs::InputError(source, "",
+                                    "a CubeSlider world holds a configuration, not moves; use --to pathfinder "
+                                    "(a .scen) to keep them");
+            }
+            written = mrs::graph::format_cubeslider(design, source);
+          } else if (options->to == "pathfinder" && move_count == 0) {
+            written = mrs::graph::format_pathfinder(design, source);
+          } else {
+            written = mrs::graph::format_scenario(
+                design, scenario.steps, scenario.description.empty() ? "written by mrs" : scenario.description, source);
+          }
         }
-        written = mrs::graph::format_cubeslider(design, source);
-      } else if (options->to == "pathfinder" && move_count == 0) {
-        written = mrs::graph::format_pathfinder(design, source);
-      } else {
-        written = mrs::graph::format_scenario(design, scenario.steps,
-                                              scenario.description.empty() ? "written by mrs" : scenario.description, source);
-      }
-    }
-    mrs::write_file_atomically(options->output, written);
-    if (!plan_written.empty()) mrs::write_file_atomically(options->plan_output, plan_written);
-    return 0;
-  }};
-}};
+        mrs::write_file_atomically(options->output, written);
+        if (!plan_written.empty()) mrs::write_file_atomically(options->plan_output, plan_written);
+        return 0;
+      }};
+    }};
 
 }  // namespace

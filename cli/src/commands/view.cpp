@@ -54,7 +54,8 @@ void add_embedding(mrs::render::ViewerInput& input, const mrs::graph::Design& su
   input.roles.assign(n, mrs::render::ViewerRole::none);
   input.image_of.assign(n, "");
   for (const auto& link : answer.witness->paths) {
-    for (std::size_t k = 1; k + 1 < link.path.size(); ++k) input.roles[link.path[k].index()] = mrs::render::ViewerRole::path_interior;
+    for (std::size_t k = 1; k + 1 < link.path.size(); ++k)
+      input.roles[link.path[k].index()] = mrs::render::ViewerRole::path_interior;
     input.paths.push_back(link.path);
   }
   for (std::size_t i = 0; i < answer.witness->image.size(); ++i) {
@@ -64,87 +65,96 @@ void add_embedding(mrs::render::ViewerInput& input, const mrs::graph::Design& su
   }
 }
 
-const mrs::cli::CommandRegistrar kView{"view", 26, [](CLI::App& app) {
-  auto options = std::make_shared<ViewOptions>();
-  auto* sub = app.add_subcommand(
-      "view", "Write a self-contained 3-D viewer page (HTML, three.js inlined, no network): a configuration, a plan "
-              "with a step slider, or an embedding");
-  sub->add_option("file", options->file, "mrs-design-1 configuration (every module has a cell), or - for standard input")
-      ->required();
-  sub->add_option("-o,--output", options->output, "HTML file to write (atomically)")->required();
+const mrs::cli::CommandRegistrar kView{
+    "view", 26, [](CLI::App& app) {
+      auto options = std::make_shared<ViewOptions>();
+      auto* sub = app.add_subcommand(
+          "view",
+          "Write a self-contained 3-D viewer page (HTML, three.js inlined, no network): a configuration, a plan "
+          "with a step slider, or an embedding");
+      sub->add_option("file", options->file,
+                      "mrs-design-1 configuration (every module has a cell), or - for standard input")
+          ->required();
+      sub->add_option("-o,--output", options->output, "HTML file to write (atomically)")->required();
 #if MRS_HAVE_PLANNING
-  sub->add_option("--plan", options->plan,
-                  "Plan JSON (as written by `mrs plan --json`) of FILE: played step by step, checked first");
+      sub->add_option("--plan", options->plan,
+                      "Plan JSON (as written by `mrs plan --json`) of FILE: played step by step, checked first");
 #endif
-  sub->add_option("--embedding", options->embedding,
-                  "An `mrs embed SUB FILE --json` yes answer: its images and path interiors in FILE (needs --sub)");
-  sub->add_option("--sub", options->sub, "With --embedding: the embedded design SUB, to check the answer");
-  sub->add_option("--title", options->title, "Title of the page (default: name and module count)");
-  return mrs::cli::Handler{[options] {
-    mrs::refuse_output_onto_input(options->output, {options->file, options->plan, options->embedding, options->sub});
-    if (!options->embedding.empty() && options->sub.empty()) {
-      throw mrs::InputError("view", "--embedding", "expected --sub SUB.json too: the answer is checked against both designs");
-    }
-    if (options->embedding.empty() && !options->sub.empty()) {
-      throw mrs::InputError("view", "--sub", "expected --embedding ANSWER.json with it");
-    }
-    if (!options->plan.empty() && !options->embedding.empty()) {
-      throw mrs::InputError("view", "--embedding", "expected either --plan or --embedding, not both");
-    }
-    if (!mrs::render::viewer_available()) {
-      throw mrs::InputError("view", "", "this mrs was built without three.js (Debian package libjs-three); install "
-                                        "it and rebuild to write viewer pages");
-    }
-    const auto design = mrs::graph::read_design(options->file);
-    if (!design.has_cells()) {
-      throw mrs::InputError(mrs::source_name(options->file), "modules",
-                            "expected a configuration (every module with a cell); `mrs render` draws designs without cells");
-    }
-    mrs::render::ViewerInput input;
-    input.design = &design;
-    input.title = options->title;
-#if MRS_HAVE_PLANNING
-    if (!options->plan.empty()) {
-      if (options->file == "-" && options->plan == "-") {
-        throw mrs::InputError("<stdin>", "", "standard input can be read only once; give a file for the other input");
-      }
-      const auto start = mrs::graph::Configuration::from_design(design, options->file);
-      const auto plan = mrs::cli::read_checked_plan(options->plan, start, options->file);
-      const auto add = [&](std::size_t index) {
-        const auto& move = plan.moves[index];
-        input.moves.push_back({move.module, move.to, move.kind == mrs::planning::MoveKind::convex});
-      };
-      if (plan.steps) {
-        for (const auto& step : *plan.steps) {
-          for (const std::size_t index : step) add(index);
-          input.step_ends.push_back(input.moves.size());
+      sub->add_option("--embedding", options->embedding,
+                      "An `mrs embed SUB FILE --json` yes answer: its images and path interiors in FILE (needs --sub)");
+      sub->add_option("--sub", options->sub, "With --embedding: the embedded design SUB, to check the answer");
+      sub->add_option("--title", options->title, "Title of the page (default: name and module count)");
+      return mrs::cli::Handler{[options] {
+        mrs::refuse_output_onto_input(options->output,
+                                      {options->file, options->plan, options->embedding, options->sub});
+        if (!options->embedding.empty() && options->sub.empty()) {
+          throw mrs::InputError("view", "--embedding",
+                                "expected --sub SUB.json too: the answer is checked against both designs");
         }
-      } else {
-        for (std::size_t i = 0; i < plan.moves.size(); ++i) add(i);
-      }
-      if (input.title.empty()) {
-        input.title = plan.steps ? fmt::format("{} — {} modules, plan of {} moves in {} steps", design.name(),
-                                               design.module_count(), plan.moves.size(), plan.steps->size())
-                                 : fmt::format("{} — {} modules, plan of {} moves", design.name(),
-                                               design.module_count(), plan.moves.size());
-      }
-    }
+        if (options->embedding.empty() && !options->sub.empty()) {
+          throw mrs::InputError("view", "--sub", "expected --embedding ANSWER.json with it");
+        }
+        if (!options->plan.empty() && !options->embedding.empty()) {
+          throw mrs::InputError("view", "--embedding", "expected either --plan or --embedding, not both");
+        }
+        if (!mrs::render::viewer_available()) {
+          throw mrs::InputError("view", "",
+                                "this mrs was built without three.js (Debian package libjs-three); install "
+                                "it and rebuild to write viewer pages");
+        }
+        const auto design = mrs::graph::read_design(options->file);
+        if (!design.has_cells()) {
+          throw mrs::InputError(
+              mrs::source_name(options->file), "modules",
+              "expected a configuration (every module with a cell); `mrs render` draws designs without cells");
+        }
+        mrs::render::ViewerInput input;
+        input.design = &design;
+        input.title = options->title;
+#if MRS_HAVE_PLANNING
+        if (!options->plan.empty()) {
+          if (options->file == "-" && options->plan == "-") {
+            throw mrs::InputError("<stdin>", "",
+                                  "standard input can be read only once; give a file for the other input");
+          }
+          const auto start = mrs::graph::Configuration::from_design(design, options->file);
+          const auto plan = mrs::cli::read_checked_plan(options->plan, start, options->file);
+          const auto add = [&](std::size_t index) {
+            const auto& move = plan.moves[index];
+            input.moves.push_back({move.module, move.to, move.kind == mrs::planning::MoveKind::convex});
+          };
+          if (plan.steps) {
+            for (const auto& step : *plan.steps) {
+              for (const std::size_t index : step) add(index);
+              input.step_ends.push_back(input.moves.size());
+            }
+          } else {
+            for (std::size_t i = 0; i < plan.moves.size(); ++i) add(i);
+          }
+          if (input.title.empty()) {
+            input.title = plan.steps ? fmt::format("{} — {} modules, plan of {} moves in {} steps", design.name(),
+                                                   design.module_count(), plan.moves.size(), plan.steps->size())
+                                     : fmt::format("{} — {} modules, plan of {} moves", design.name(),
+                                                   design.module_count(), plan.moves.size());
+          }
+        }
 #endif
-    std::optional<mrs::graph::Design> sub_design;
-    if (!options->embedding.empty()) {
-      if ((options->file == "-") + (options->sub == "-") + (options->embedding == "-") > 1) {
-        throw mrs::InputError("<stdin>", "", "standard input can be read only once; give files for the other inputs");
-      }
-      sub_design = mrs::graph::read_design(options->sub);
-      add_embedding(input, *sub_design, design, options->embedding);
-      if (input.title.empty()) {
-        input.title = fmt::format("'{}' ({} modules) embedded in '{}' ({} modules)", sub_design->name(),
-                                  sub_design->module_count(), design.name(), design.module_count());
-      }
-    }
-    mrs::write_file_atomically(options->output, mrs::render::viewer_html(input));
-    return 0;
-  }};
-}};
+        std::optional<mrs::graph::Design> sub_design;
+        if (!options->embedding.empty()) {
+          if ((options->file == "-") + (options->sub == "-") + (options->embedding == "-") > 1) {
+            throw mrs::InputError("<stdin>", "",
+                                  "standard input can be read only once; give files for the other inputs");
+          }
+          sub_design = mrs::graph::read_design(options->sub);
+          add_embedding(input, *sub_design, design, options->embedding);
+          if (input.title.empty()) {
+            input.title = fmt::format("'{}' ({} modules) embedded in '{}' ({} modules)", sub_design->name(),
+                                      sub_design->module_count(), design.name(), design.module_count());
+          }
+        }
+        mrs::write_file_atomically(options->output, mrs::render::viewer_html(input));
+        return 0;
+      }};
+    }};
 
 }  // namespace
