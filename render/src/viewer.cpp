@@ -179,7 +179,8 @@ std::string viewer_html(const ViewerInput& input) {
                             images, base64_of(segments), input.paths.size());
   }
 
-  const std::string title = input.title.empty() ? fmt::format("{} — {} modules", design.name(), n) : input.title;
+  const std::string title =
+      input.title.empty() ? fmt::format("{} — {} module{}", design.name(), n, n == 1 ? "" : "s") : input.title;
   const std::string data = fmt::format(
       "{{\"title\":{},\"modules\":{},\"cells\":\"{}\",\"colours\":\"{}\",\"palette\":{},\"labels\":{},"
       "\"moves\":{},\"move_module\":\"{}\",\"move_to\":\"{}\",\"move_corner\":\"{}\",\"steps\":{},\"step_ends\":\"{}\","
