@@ -15,6 +15,7 @@ packages=(
   libopenmpi-dev openmpi-bin  # mrs sweep under mpirun (MRS_WITH_MPI, on when found)
   ompl-demos python3  # ompl_benchmark_statistics: OMPL benchmark logs to the Planner Arena database (tested)
   doxygen  # the API reference (scripts/docs_check.sh, docs/README.md)
+  libjs-three chromium  # mrs view: three.js r111 embedded into the viewer page; headless Chromium tests the page
 )
 
 missing=()
