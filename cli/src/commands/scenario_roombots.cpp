@@ -22,6 +22,7 @@
 
 #include "mrs/clustering/scenario.hpp"
 #include "mrs/controller/roombots.hpp"
+#include "mrs/controller/roombots_analysis.hpp"
 #include "mrs/core/atomic_file.hpp"
 #include "mrs/core/error.hpp"
 #include "mrs/core/folder_output.hpp"
@@ -43,131 +44,22 @@ namespace cl = mrs::clustering;
 using controller::RoombotsRun;
 using Mode = controller::PacketMode;
 std::string mode_name(const Mode& m) { return controller::to_string(m); }
+using controller::clique_share;
+using controller::clique_trends;
+using controller::grid_share_range;
+using controller::mode_packets;
+using controller::packet_summary;
+using controller::per_module;
+using controller::protocol_means;
+using controller::relative_change;
+using controller::sum_of;
+using controller::thesis_packets;
 
-struct Summary {
-  std::uint64_t total = 0;
-  std::uint64_t setup = 0;
-};
-Summary packets(const cl::TransitionReport& r) {
-  Summary s;
-  s.total = r.total_sent;
-  for (std::size_t p = 0; p < cl::kPhaseCount; ++p) {
-    if (cl::is_setup_phase(static_cast<cl::Phase>(p))) s.setup += r.sent_by_phase[p];
-  }
-  return s;
-}
-double total(const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0); }
-double per_module(std::uint64_t count, std::size_t modules) {
-  return static_cast<double>(count) / static_cast<double>(modules);
-}
-
-// Means over the transitions of one protocol.
-struct Means {
-  double packets = 0, coordination = 0, actions = 0, overdraft = 0;
-};
-Means means(const RoombotsRun& run, const cl::TransitionReport cl::ScenarioRow::*member, bool per_action = false) {
-  Means m;
-  for (const auto& row : (per_action ? run.per_action : run.main).rows) {
-    const auto& r = row.*member;
-    const auto s = packets(r);
-    m.packets += per_module(s.total, run.modules);
-    m.coordination += per_module(s.total - s.setup, run.modules);
-    m.actions += static_cast<double>(r.total_actions);
-    m.overdraft += r.overdraft;
-  }
-  const double k = static_cast<double>(run.main.rows.size());
-  m.packets /= k;
-  m.coordination /= k;
-  m.actions /= k;
-  return m;
-}
-
-// Packets per module per transition of one protocol, means over the transitions: in all and per phase.
-struct ModePackets {
-  double total = 0.0;
-  std::array<double, cl::kPhaseCount> by_phase{};
-};
-ModePackets mode_packets(const cl::ScenarioResult& result, const cl::TransitionReport cl::ScenarioRow::*member,
-                         std::size_t modules) {
-  ModePackets m;
-  if (result.rows.empty()) return m;
-  for (const auto& row : result.rows) {
-    const auto& r = row.*member;
-    m.total += per_module(r.total_sent, modules);
-    for (std::size_t p = 0; p < cl::kPhaseCount; ++p) m.by_phase[p] += per_module(r.sent_by_phase[p], modules);
-  }
-  const double k = static_cast<double>(result.rows.size());
-  m.total /= k;
-  for (double& v : m.by_phase) v /= k;
-  return m;
-}
-
-// The thesis' packets per module per transition for this μ (§4.5), if μ is one of Table 4.1's.
-std::optional<double> thesis_packets(std::size_t modules) {
-  for (std::size_t j = 0; j < cl::kRoombotsModules.size(); ++j) {
-    if (cl::kRoombotsModules[j] == modules) return cl::kThesisNumbers.packets_per_module[j];
-  }
-  return std::nullopt;
-}
-
-// Fig. 4.3's statistic: the share of cliques per transition, averaged over the transitions; and, separately,
-// the least and the largest share of any single transition.
-struct CliqueShare {
-  double mean = 0.0, min = 0.0, max = 0.0;
-};
-CliqueShare clique_share(const cl::ScenarioResult& result, std::size_t modules) {
-  CliqueShare c;
-  if (result.rows.empty()) return c;
-  c.min = 1.0;
-  for (const auto& row : result.rows) {
-    const double share = static_cast<double>(row.cliques) / static_cast<double>(modules);
-    c.mean += share;
-    c.min = std::min(c.min, share);
-    c.max = std::max(c.max, share);
-  }
-  c.mean /= static_cast<double>(result.rows.size());
-  return c;
-}
-// The range of the mean clique share over the N × T grid of one μ.
-std::pair<double, double> grid_share_range(const RoombotsRun& run) {
-  double lo = 1.0, hi = 0.0;
-  for (const auto& [key, value] : run.mean_cliques) {
-    const double share = value / static_cast<double>(run.modules);
-    lo = std::min(lo, share);
-    hi = std::max(hi, share);
-  }
-  return {lo, hi};
-}
-double relative_change(double from, double to) { return from == 0.0 ? std::nan("") : (to - from) / from; }
 std::string percent(double x) { return std::isnan(x) ? std::string("n/a") : fmt::format("{:+.0f} %", 100.0 * x); }
 
-// Fig. 4.3's trends as relative changes of the mean clique share (the mean over the transitions): N from 3 to 7
-// (T = 6) and T from 6 to 12 (N = 3) per μ; μ from 30 to 100 at N = 3, T = 6, of the share and of the count.
-struct CliqueTrends {
-  std::vector<std::pair<std::size_t, double>> neighbours, actions;  ///< per μ
-  std::optional<double> modules_share, modules_count;                ///< when μ = 30 and μ = 100 were both run
-};
-CliqueTrends clique_trends(const std::vector<RoombotsRun>& runs) {
-  CliqueTrends t;
-  const RoombotsRun* small = nullptr;
-  const RoombotsRun* large = nullptr;
-  for (const auto& run : runs) {
-    const double base = run.mean_cliques.at({3, 6});
-    t.neighbours.emplace_back(run.modules, relative_change(base, run.mean_cliques.at({7, 6})));
-    t.actions.emplace_back(run.modules, relative_change(base, run.mean_cliques.at({3, 12})));
-    if (run.modules == 30) small = &run;
-    if (run.modules == 100) large = &run;
-  }
-  if (small != nullptr && large != nullptr) {
-    const double c30 = small->mean_cliques.at({3, 6}), c100 = large->mean_cliques.at({3, 6});
-    t.modules_count = relative_change(c30, c100);
-    t.modules_share = relative_change(c30 / 30.0, c100 / 100.0);
-  }
-  return t;
-}
 
 nlohmann::ordered_json protocol_json(const cl::TransitionReport& r, std::size_t modules) {
-  const auto s = packets(r);
+  const auto s = packet_summary(r);
   nlohmann::ordered_json phases = nlohmann::ordered_json::object();
   for (std::size_t p = 0; p < cl::kPhaseCount; ++p) {
     if (r.sent_by_phase[p] > 0) phases[std::string(cl::phase_name(static_cast<cl::Phase>(p)))] = r.sent_by_phase[p];
@@ -179,7 +71,7 @@ nlohmann::ordered_json protocol_json(const cl::TransitionReport& r, std::size_t 
           {"packets_by_phase", phases},
           {"actions", r.total_actions},
           {"energy_consumed", r.total_consumed},
-          {"residual_energy_after", total(r.energy_after)},
+          {"residual_energy_after", sum_of(r.energy_after)},
           {"overdraft", r.overdraft},
           {"depleted_modules", r.depleted_modules}};
 }
@@ -291,7 +183,7 @@ nlohmann::ordered_json run_json(const RoombotsRun& run) {
         if (pk.by_phase[p] > 0) phases[std::string(cl::phase_name(static_cast<cl::Phase>(p)))] = pk.by_phase[p];
       }
       double residual = 0.0;
-      if (!m.result.rows.empty()) residual = total((m.result.rows.back().*member).energy_after);
+      if (!m.result.rows.empty()) residual = sum_of((m.result.rows.back().*member).energy_after);
       entry[name] = {{"packets_per_module", pk.total}, {"packets_per_module_by_phase", phases},
                      {"residual_energy_after_last", residual}};
     }
@@ -310,13 +202,13 @@ void print_text(const RoombotsRun& run) {
              "RUN pkt/mod", "(coord)", "VP pkt/mod", "central", "residual RUN/VP/c");
   for (std::size_t t = 0; t < run.main.rows.size(); ++t) {
     const auto& row = run.main.rows[t];
-    const auto r = packets(row.run);
+    const auto r = packet_summary(row.run);
     fmt::print("  {:<3} {:<14} {:>7} {:>8} {:>14.2f} {:>8.2f} {:>12.2f} {:>7.2f}  {:>6.0f}/{:>6.0f}/{:>6.0f}{}\n",
                row.index, row.from + "→" + row.to, row.run.total_actions,
                fmt::format("{} ({:.0f}%)", row.cliques, 100.0 * static_cast<double>(row.cliques) / static_cast<double>(run.modules)),
                per_module(r.total, run.modules), per_module(r.total - r.setup, run.modules),
                per_module(row.vp.total_sent, run.modules), per_module(row.centralised.total_sent, run.modules),
-               total(row.run.energy_after), total(row.vp.energy_after), total(row.centralised.energy_after),
+               sum_of(row.run.energy_after), sum_of(row.vp.energy_after), sum_of(row.centralised.energy_after),
                run.plans[t].planned ? "" : "  [stand-in A_i]");
   }
   fmt::print("  mean cliques per transition over (N, T):");
@@ -335,7 +227,7 @@ void print_text(const RoombotsRun& run) {
     const auto r = mode_packets(m.result, &cl::ScenarioRow::run, run.modules);
     const auto v = mode_packets(m.result, &cl::ScenarioRow::vp, run.modules);
     const auto c = mode_packets(m.result, &cl::ScenarioRow::centralised, run.modules);
-    const double residual = m.result.rows.empty() ? 0.0 : total(m.result.rows.back().run.energy_after);
+    const double residual = m.result.rows.empty() ? 0.0 : sum_of(m.result.rows.back().run.energy_after);
     fmt::print("    {:<22} {:>7.2f} {:>7.2f} {:>8.2f} {:>8.1f}%  {:.0f}\n", mode_name(m.mode), r.total, v.total, c.total,
                100 * clique_share(m.result, run.modules).mean, residual);
   }
@@ -397,9 +289,9 @@ std::string markdown(const std::vector<RoombotsRun>& runs) {
       lo = std::min(lo, share);
       hi = std::max(hi, share);
     }
-    const auto r = means(run, &cl::ScenarioRow::run);
-    const auto v = means(run, &cl::ScenarioRow::vp);
-    const auto c = means(run, &cl::ScenarioRow::centralised);
+    const auto r = protocol_means(run, &cl::ScenarioRow::run);
+    const auto v = protocol_means(run, &cl::ScenarioRow::vp);
+    const auto c = protocol_means(run, &cl::ScenarioRow::centralised);
     std::string thesis_packets = "–", thesis_actions = "–";
     for (std::size_t j = 0; j < cl::kRoombotsModules.size(); ++j) {
       if (cl::kRoombotsModules[j] == run.modules) {
@@ -445,9 +337,9 @@ std::string markdown(const std::vector<RoombotsRun>& runs) {
         "module, packets per module per transition become:\n\n| μ | RUN (all; coordination) | VP | centralised |\n"
         "|---|---|---|---|\n";
   for (const auto& run : runs) {
-    const auto r = means(run, &cl::ScenarioRow::run, true);
-    const auto v = means(run, &cl::ScenarioRow::vp, true);
-    const auto c = means(run, &cl::ScenarioRow::centralised, true);
+    const auto r = protocol_means(run, &cl::ScenarioRow::run, true);
+    const auto v = protocol_means(run, &cl::ScenarioRow::vp, true);
+    const auto c = protocol_means(run, &cl::ScenarioRow::centralised, true);
     md += fmt::format("| {} | {:.1f}; {:.1f} | {:.1f} | {:.1f} |\n", run.modules, r.packets, r.coordination, v.packets,
                       c.packets);
   }
@@ -459,14 +351,14 @@ std::string markdown(const std::vector<RoombotsRun>& runs) {
           "residual RUN / VP / centralised |\n|---|---|---|---|---|---|---|---|---|\n";
     for (std::size_t t = 0; t < run.main.rows.size(); ++t) {
       const auto& row = run.main.rows[t];
-      const auto s = packets(row.run);
+      const auto s = packet_summary(row.run);
       md += fmt::format("| {} | {}→{} | {}{} | {} | {}{} | {:.1f} ({:.1f} + {:.1f}) | {:.1f} | {:.1f} | {:.0f} / {:.0f} / {:.0f} |\n",
                         row.index, row.from, row.to, row.run.total_actions, run.plans[t].planned ? "" : " (stand-in)",
                         run.plans[t].lower_bound, row.cliques, row.fallback ? " (fallback)" : "",
                         per_module(s.total, run.modules), per_module(s.setup, run.modules),
                         per_module(s.total - s.setup, run.modules), per_module(row.vp.total_sent, run.modules),
-                        per_module(row.centralised.total_sent, run.modules), total(row.run.energy_after),
-                        total(row.vp.energy_after), total(row.centralised.energy_after));
+                        per_module(row.centralised.total_sent, run.modules), sum_of(row.run.energy_after),
+                        sum_of(row.vp.energy_after), sum_of(row.centralised.energy_after));
     }
     md += "\nMean cliques per transition: ";
     for (const auto& [key, value] : run.mean_cliques) md += fmt::format("N={}, T={}: {:.1f}; ", key.first, key.second, value);
@@ -576,7 +468,7 @@ std::vector<std::string> write_figures(const std::vector<RoombotsRun>& runs, con
         const auto& r = row.*member;
         p.values.push_back(per_module(r.total_sent, run.modules));
         a.values.push_back(static_cast<double>(r.total_actions));
-        e.points.emplace_back(static_cast<double>(row.index), total(r.energy_after));
+        e.points.emplace_back(static_cast<double>(row.index), sum_of(r.energy_after));
       }
       pk.series.push_back(p);
       ac.series.push_back(a);
