@@ -53,20 +53,33 @@ bool connected_without(const State& s, std::size_t skip) {
 
 }  // namespace
 
-std::size_t assignment_bound(const std::vector<Cell>& cells, const std::vector<Cell>& goal) {
+std::optional<std::size_t> assignment_bound_until(const std::vector<Cell>& cells, const std::vector<Cell>& goal,
+                                                  const StopFn& stop) {
+  // The cells off the goal and the goal cells left empty, each in its given order (membership by binary search in
+  // sorted copies: the same rows and columns, so the same matching, as a linear search each, which was quadratic).
+  std::vector<Cell> sorted_goal = goal;
+  std::sort(sorted_goal.begin(), sorted_goal.end());
+  std::vector<Cell> sorted_cells = cells;
+  std::sort(sorted_cells.begin(), sorted_cells.end());
   std::vector<Cell> rows;
   std::vector<Cell> cols;
   for (const Cell c : cells) {
-    if (std::find(goal.begin(), goal.end(), c) == goal.end()) rows.push_back(c);
+    if (!std::binary_search(sorted_goal.begin(), sorted_goal.end(), c)) rows.push_back(c);
   }
   for (const Cell c : goal) {
-    if (std::find(cells.begin(), cells.end(), c) == cells.end()) cols.push_back(c);
+    if (!std::binary_search(sorted_cells.begin(), sorted_cells.end(), c)) cols.push_back(c);
   }
   const auto cost = [&](std::size_t r, std::size_t c) -> std::int64_t { return move_distance(rows[r], cols[c]); };
-  const std::vector<std::size_t> match = hungarian(rows.size(), cost);
+  const std::optional<std::vector<std::size_t>> match =
+      hungarian_until(rows.size(), cost, [&] { return stop && stop(); });
+  if (!match) return std::nullopt;
   std::size_t total = 0;
-  for (std::size_t r = 0; r < rows.size(); ++r) total += static_cast<std::size_t>(cost(r, match[r]));
+  for (std::size_t r = 0; r < rows.size(); ++r) total += static_cast<std::size_t>(cost(r, (*match)[r]));
   return total;
+}
+
+std::size_t assignment_bound(const std::vector<Cell>& cells, const std::vector<Cell>& goal) {
+  return *assignment_bound_until(cells, goal, {});
 }
 
 /// The memory A*'s stored states may take.
@@ -103,13 +116,19 @@ SearchOutcome astar_search(const std::vector<Cell>& start, const std::vector<Cel
     normalise_block(s0, k);
     normalise_block(target, k);
   }
+  // The labelled bound of a state; a Hungarian matching per colour, each polling `stop` per row (at 4000 modules
+  // one takes about a second). Once stopped, `stopped` is set and the search ends at its next check.
+  bool stopped = false;
   const auto heuristic = [&](const State& st) {
     std::size_t total = 0;
-    for (std::size_t k = 0; k + 1 < offset.size(); ++k) {
+    for (std::size_t k = 0; k + 1 < offset.size() && !stopped; ++k) {
       const auto b = static_cast<std::ptrdiff_t>(offset[k]);
       const auto e = static_cast<std::ptrdiff_t>(offset[k + 1]);
-      total += assignment_bound(std::vector<Cell>(st.begin() + b, st.begin() + e),
-                                std::vector<Cell>(target.begin() + b, target.begin() + e));
+      const std::optional<std::size_t> part = assignment_bound_until(
+          std::vector<Cell>(st.begin() + b, st.begin() + e), std::vector<Cell>(target.begin() + b, target.begin() + e),
+          stop);
+      if (!part) stopped = true;
+      total += part.value_or(0);
     }
     return total;
   };
@@ -175,7 +194,7 @@ SearchOutcome astar_search(const std::vector<Cell>& start, const std::vector<Cel
     std::sort(all.begin(), all.end());
     const std::uint32_t g = nodes[e.node].g + 1;
     for (std::size_t i = 0; i < state.size(); ++i) {
-      if (stop && (i & 7U) == 7U && stop()) {
+      if (stopped || (stop && (i & 7U) == 7U && stop())) {
         out.note = "astar: time limit reached after " + std::to_string(out.expanded) + " expanded states";
         return out;
       }
@@ -184,6 +203,7 @@ SearchOutcome astar_search(const std::vector<Cell>& start, const std::vector<Cel
       if (!connected_without(all, at)) continue;
       const auto occ = [&](Cell c) { return c != from && contains(all, c); };
       for_each_move(from, occ, [&](Cell to, MoveKind kind) {
+        if (stopped) return;
         State next = state;
         next[i] = to;
         normalise_block(next, block_of[i]);

@@ -144,6 +144,9 @@ std::vector<graph::ModuleId> realised_assignment(const graph::Configuration& sta
 
 // Lower bound of an unlabelled configuration against the goal (exact Hungarian; small inputs).
 std::size_t assignment_bound(const std::vector<graph::Cell>& cells, const std::vector<graph::Cell>& goal);
+// assignment_bound, or nothing once stop() says so (polled per row of the Hungarian matching).
+std::optional<std::size_t> assignment_bound_until(const std::vector<graph::Cell>& cells,
+                                                  const std::vector<graph::Cell>& goal, const StopFn& stop);
 
 // Through OMPL (ompl_planner.cpp): SimpleSetup with our lattice state space and planner `name`
 // ("LatticeAStar" or "LatticeGreedy").
