@@ -41,6 +41,15 @@ if(MRS_WITH_MPI AND NOT MPI_CXX_FOUND)
   message(FATAL_ERROR "MRS_WITH_MPI is ON but no MPI was found: install libopenmpi-dev openmpi-bin (scripts/install-deps.sh)")
 endif()
 
+# The Python package mrs (python/): on where Debian's pybind11 is found. Its extension module links the static
+# layers, so they are built position-independent then.
+find_package(pybind11 2.6 CONFIG QUIET)
+option(MRS_BUILD_PYTHON "Build the Python package mrs (needs pybind11-dev and python3-dev)" ${pybind11_FOUND})
+if(MRS_BUILD_PYTHON)
+  find_package(pybind11 2.6 CONFIG REQUIRED)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
+
 if(MRS_SANITIZE)
   # Sanitizers must reach every object, the libraries' too, so this one flag is global on purpose.
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
@@ -64,6 +73,12 @@ foreach(layer IN ITEMS proofs embedding decision planning clustering controller 
 endforeach()
 if(mrs_campaign_ok)
   add_subdirectory(campaign)
+endif()
+if(MRS_BUILD_PYTHON)
+  if(NOT mrs_campaign_ok)
+    message(FATAL_ERROR "MRS_BUILD_PYTHON needs every layer (MRS_SKIP_LAYERS is '${MRS_SKIP_LAYERS}')")
+  endif()
+  add_subdirectory(python)
 endif()
 if(MRS_BUILD_TOOL)
   add_subdirectory(cli)

@@ -14,6 +14,8 @@ packages=(
   gnuplot-nox ccache time
   libopenmpi-dev openmpi-bin  # mrs sweep under mpirun (MRS_WITH_MPI, on when found)
   ompl-demos python3  # ompl_benchmark_statistics: OMPL benchmark logs to the Planner Arena database (tested)
+  pybind11-dev python3-pybind11 python3-dev python3-numpy  # the Python package mrs (MRS_BUILD_PYTHON, python/)
+  python3-pip python3-venv python3-setuptools python3-wheel python3-pytest python3-hypothesis  # pip install ., its tests
 )
 
 missing=()

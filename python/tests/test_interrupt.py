@@ -1,0 +1,53 @@
+# SPDX-License-Identifier: BSD-3-Clause
+"""Long calls release the GIL and stop on Ctrl-C."""
+
+import subprocess
+import sys
+import textwrap
+import threading
+import time
+
+import mrs
+
+
+def test_other_python_threads_run_while_a_plan_is_computed():
+    start, goal = mrs.generate("polycube", 1000, seed=1), mrs.generate("polycube", 1000, seed=2)
+    ticks = 0
+    done = threading.Event()
+
+    def count():
+        nonlocal ticks
+        while not done.is_set():
+            ticks += 1
+            time.sleep(0.001)
+
+    counter = threading.Thread(target=count)
+    counter.start()
+    t0 = time.perf_counter()
+    p = mrs.plan(start, goal)
+    elapsed = time.perf_counter() - t0
+    done.set()
+    counter.join()
+    assert p.status == "solved"
+    # With the GIL held for the whole call the counter would not advance at all.
+    assert ticks > 0.2 * elapsed / 0.001, (ticks, elapsed)
+
+
+def test_ctrl_c_stops_a_long_call_at_once():
+    script = textwrap.dedent("""
+        import os, signal, threading, time, mrs
+        start, goal = mrs.generate("polycube", 4000, seed=1), mrs.generate("polycube", 4000, seed=2)
+        threading.Timer(0.5, lambda: os.kill(os.getpid(), signal.SIGINT)).start()
+        t0 = time.perf_counter()
+        try:
+            mrs.plan(start, goal)
+            print("finished", time.perf_counter() - t0)
+        except KeyboardInterrupt:
+            print("interrupted", time.perf_counter() - t0, flush=True)
+            os._exit(0)
+    """)
+    run = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=120)
+    assert run.returncode == 0, run.stderr
+    word, seconds = run.stdout.split()
+    # The plan takes seconds; the interrupt comes after 0.5 s and is seen within 20 ms plus scheduling.
+    assert word == "interrupted" and float(seconds) < 1.5, run.stdout

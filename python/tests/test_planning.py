@@ -1,0 +1,130 @@
+# SPDX-License-Identifier: BSD-3-Clause
+"""mrs.plan and mrs.check_plan: moves as arrays that replay to the goal, the bound, the tool's JSON, and the
+checker's property (a generated plan is accepted, a tampered one refused)."""
+
+import json
+import subprocess
+
+import numpy as np
+import pytest
+
+import mrs
+
+try:
+    from hypothesis import given, settings, strategies as st
+except ImportError:
+    given = None
+
+
+def replay(start, moves):
+    """The cells after the moves, replayed with numpy alone (module index -> cell)."""
+    cells = start.cells.copy()
+    for module, fx, fy, fz, tx, ty, tz, kind in moves:
+        assert (cells[module] == (fx, fy, fz)).all()
+        assert kind in (0, 1)
+        cells[module] = (tx, ty, tz)
+    return cells
+
+
+def placed(goal, placement):
+    return goal.cells @ placement["rotation"].T + placement["translation"]
+
+
+def test_a_chair_becomes_a_table_by_checked_moves():
+    start, goal = mrs.generate("chair", 30), mrs.generate("table", 30)
+    p = mrs.plan(start, goal, placement="overlap")
+    assert p.status == "solved" and p.verified
+    assert p.moves.shape == (len(p), 8) and p.moves.dtype == np.int64
+    assert len(p) >= p.bound > 0
+    assert p.actions.sum() == len(p)
+    end = replay(start, p.moves)
+    target = placed(goal, p.placement)
+    # Every goal module's placed cell ends holding its assigned start module, which has its functions.
+    for g, s in enumerate(p.assignment):
+        assert (end[s] == target[g]).all()
+        assert set(goal.functions[g]) <= set(start.functions[s])
+    assert mrs.check_plan(start, goal, p).ok
+    assert mrs.check_plan(start, goal, p.moves, placement=p.placement, assignment=p.assignment).ok
+    assert mrs.check_plan(start, goal, p.to_json()).ok
+
+
+def test_parallel_steps_cover_every_move_once_and_are_checked():
+    start, goal = mrs.generate("chair", 30), mrs.generate("table", 30)
+    p = mrs.plan(start, goal, placement="overlap", parallel=True)
+    assert p.status == "solved" and p.steps is not None
+    assert sorted(np.concatenate(p.steps).tolist()) == list(range(len(p)))
+    assert len(p.steps) >= p.makespan_bound
+    assert mrs.check_plan(start, goal, p).ok
+
+
+def test_the_json_is_the_tools(tmp_path, tool):
+    a, b = tmp_path / "a.json", tmp_path / "b.json"
+    mrs.generate("polycube", 60, seed=1).to_file(str(a))
+    mrs.generate("polycube", 60, seed=2).to_file(str(b))
+    run = subprocess.run([tool, "plan", str(a), str(b), "--json"], capture_output=True, text=True)
+    theirs = json.loads(run.stdout)
+    ours = mrs.plan(mrs.Design.from_file(str(a)), mrs.Design.from_file(str(b))).json()
+    for d in [ours, theirs] + ours["attempts"] + theirs["attempts"]:
+        d.pop("seconds")
+    assert ours == theirs
+
+
+def test_bad_inputs_raise_input_errors():
+    with pytest.raises(mrs.InputError, match="modules"):
+        mrs.plan(mrs.generate("chair", 30), mrs.generate("chair", 40))
+    with pytest.raises(mrs.InputError, match="cell"):
+        mrs.plan(mrs.generate("tree", 30), mrs.generate("tree", 30))
+    with pytest.raises(mrs.InputError, match="unknown placement"):
+        mrs.plan(mrs.generate("chair", 30), mrs.generate("table", 30), placement="anywhere")
+    far = mrs.Design(cells=mrs.generate("chain", 30).cells + [10**6, 0, 0])
+    with pytest.raises(mrs.InputError, match="far from the start"):
+        mrs.plan(mrs.generate("chain", 30), far)
+
+
+def tamper(moves, how, rng, n):
+    moves = moves.copy()
+    k = rng.integers(len(moves))
+    if how == "drop":
+        return np.delete(moves, k, axis=0)            # the goal is no longer reached (or a later move breaks)
+    if how == "teleport":
+        moves[k, 4:7] += (0, 0, 7)                    # not a slide nor a convex transition
+        return moves
+    if how == "wrong-module":
+        moves[k, 0] = (moves[k, 0] + 1 + rng.integers(n - 1)) % n
+        return moves                                   # another module: it is not on the move's `from` cell
+    if how == "swap" and len(moves) > 1:
+        j = (k + 1) % len(moves)
+        if (moves[k] == moves[j]).all():
+            return None
+        moves[[k, j]] = moves[[j, k]]
+        return moves
+    return None
+
+
+if given is not None:
+    @settings(max_examples=25, deadline=None)
+    @given(st.integers(6, 60), st.integers(0, 10**6), st.sampled_from(["drop", "teleport", "wrong-module", "swap"]),
+           st.integers(0, 2**32 - 1))
+    def test_the_checker_accepts_generated_plans_and_refuses_tampered_ones(n, seed, how, salt):
+        start, goal = mrs.generate("polycube", n, seed=seed), mrs.generate("polycube", n, seed=seed + 1)
+        p = mrs.plan(start, goal, placement="overlap", time_limit=20)
+        if p.status != "solved":
+            return
+        assert mrs.check_plan(start, goal, p.moves, placement=p.placement).ok
+        assert mrs.check_plan(start, goal, p).ok
+        if len(p) == 0:
+            return
+        broken = tamper(p.moves, how, np.random.default_rng(salt), n)
+        if broken is None:
+            return
+        if how == "swap":
+            # Two moves exchanged may still be a valid plan; the checker must agree with a numpy replay that
+            # judges only what it can (the modules on their `from` cells).
+            try:
+                replay(start, broken)
+            except AssertionError:
+                assert not mrs.check_plan(start, goal, broken, placement=p.placement).ok
+            return
+        verdict = mrs.check_plan(start, goal, broken, placement=p.placement, assignment=p.assignment,
+                                 actions=p.actions)
+        assert not verdict.ok and verdict.reason
