@@ -30,8 +30,8 @@ from pathlib import Path
 import mrs
 
 CASES = {
-    "embed": ("mrs_embedding_bench", "^embed/set/yes/m1=2000/m2=4000/ts=0$"),
-    "plan": ("mrs_planning_bench", "^scale/polycube4000-seed1-seed2/as-given$"),
+    "embed": ("mrs_embedding_bench", "^embed/set/yes/m1=2000/m2=4000/ts=0/"),
+    "plan": ("mrs_planning_bench", "^scale/polycube4000-seed1-seed2/as-given/iterations"),
 }
 
 
@@ -76,11 +76,16 @@ def main():
             if not ok:
                 raise SystemExit(f"{case}: unexpected answer {answer!r}")
         m_py, m_cpp = statistics.median(py), statistics.median(cpp)
+        # The binding's own cost, free of the load's noise between processes: the call's wall time minus the
+        # seconds the library measured inside it (same process, same run).
+        binding = statistics.median(p - l for p, l in zip(py, library))
         report[case] = {"python_s": py, "cpp_s": cpp, "library_seconds_field": library, "median_python_s": m_py,
-                        "median_cpp_s": m_cpp, "overhead_percent": 100.0 * (m_py - m_cpp) / m_cpp}
+                        "median_cpp_s": m_cpp, "overhead_percent": 100.0 * (m_py - m_cpp) / m_cpp,
+                        "median_binding_s": binding, "binding_percent": 100.0 * binding / statistics.median(library)}
         print(f"{case:6s} python median {m_py:.4f} s  C++ median {m_cpp:.4f} s  overhead "
               f"{report[case]['overhead_percent']:+.1f} %  ({args.rounds} rounds; python {', '.join(f'{x:.3f}' for x in py)}; "
-              f"C++ {', '.join(f'{x:.3f}' for x in cpp)})", flush=True)
+              f"C++ {', '.join(f'{x:.3f}' for x in cpp)}); around the library's own seconds: "
+              f"{1000 * binding:.2f} ms ({report[case]['binding_percent']:.2f} %)", flush=True)
     if args.json:
         Path(args.json).write_text(json.dumps(report, indent=2) + "\n")
     return 0
