@@ -42,8 +42,14 @@ if(MRS_WITH_MPI AND NOT MPI_CXX_FOUND)
 endif()
 
 # The Python package mrs (python/): on where Debian's pybind11 is found. Its extension module links the static
-# layers, so they are built position-independent then.
-find_package(pybind11 2.6 CONFIG QUIET)
+# layers, so they are built position-independent then. The module is for Debian's /usr/bin/python3 unless
+# PYTHON_EXECUTABLE says otherwise (pip passes its own; a pyenv shim first on PATH is not what pip runs).
+if(NOT DEFINED PYTHON_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the package mrs is built for")
+endif()
+if(NOT DEFINED MRS_BUILD_PYTHON)
+  find_package(pybind11 2.6 CONFIG QUIET)
+endif()
 option(MRS_BUILD_PYTHON "Build the Python package mrs (needs pybind11-dev and python3-dev)" ${pybind11_FOUND})
 if(MRS_BUILD_PYTHON)
   find_package(pybind11 2.6 CONFIG REQUIRED)

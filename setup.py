@@ -38,10 +38,17 @@ class CMakeBuild(build_ext):
         if not (build / "CMakeCache.txt").exists():
             args = ["cmake", "-S", str(ROOT), "-B", str(build), "-G", "Ninja", "-DCMAKE_BUILD_TYPE=Release",
                     "-DMRS_BUILD_TOOL=OFF", "-DMRS_BUILD_TESTS=OFF", "-DMRS_BUILD_BENCH=OFF"]
+            args += ["-DMRS_BUILD_PYTHON=ON", f"-DPYTHON_EXECUTABLE={os.path.realpath(sys.executable)}"]
             subprocess.run(args + shlex.split(os.environ.get("MRS_PYTHON_CMAKE_ARGS", "")), check=True, env=env)
-        # The interpreter that runs pip is the one the module is for.
-        subprocess.run(["cmake", str(build), "-DMRS_BUILD_PYTHON=ON", f"-DPYTHON_EXECUTABLE={sys.executable}"],
-                       check=True, env=env, stdout=subprocess.DEVNULL)
+        # The interpreter that runs pip is the one the module is for: the venv's base interpreter (a venv is
+        # removed after its tests, and the build tree must not keep a path into it).
+        python = os.path.realpath(sys.executable)
+        cache = (build / "CMakeCache.txt").read_text()
+        cached = [line.split("=", 1)[1] for line in cache.splitlines() if line.startswith("PYTHON_EXECUTABLE:")]
+        enabled = "MRS_BUILD_PYTHON:BOOL=ON" in cache
+        if not enabled or not cached or os.path.realpath(cached[0]) != python:
+            subprocess.run(["cmake", str(build), "-DMRS_BUILD_PYTHON=ON", f"-DPYTHON_EXECUTABLE={python}"],
+                           check=True, env=env, stdout=subprocess.DEVNULL)
         subprocess.run(["cmake", "--build", str(build), "--target", "mrs_python", "--parallel",
                         os.environ.get("MRS_PYTHON_JOBS", "2")], check=True, env=env)
         built = list((build / "python" / "mrs").glob("_mrs*.so"))

@@ -94,9 +94,6 @@ inline py::array_t<std::int64_t> ids_array(const std::vector<graph::ModuleId>& i
 /// JSON text of a Python value: a str is taken as the text itself, anything else goes through json.dumps.
 std::string json_text(const py::handle& value);
 
-/// A label as the design file writes it: a number stays a number.
-nlohmann::json label_json(const graph::ModuleLabel& label);
-
 void bind_graph(py::module_& m);
 void bind_embedding(py::module_& m);
 void bind_planning(py::module_& m);

@@ -13,7 +13,6 @@
 #include "mrs/graph/catalogue.hpp"
 #include "mrs/graph/generators.hpp"
 #include "mrs/graph/io.hpp"
-#include "mrs/graph/json.hpp"
 
 namespace mrs::python {
 
@@ -21,8 +20,6 @@ std::string json_text(const py::handle& value) {
   if (py::isinstance<py::str>(value)) return value.cast<std::string>();
   return py::module_::import("json").attr("dumps")(value).cast<std::string>();
 }
-
-nlohmann::json label_json(const graph::ModuleLabel& label) { return graph::to_json(label); }
 
 namespace {
 
@@ -231,6 +228,8 @@ abstract design without cells give modules=n and links. Checked like a file: bad
     return out;
   }, "Every kind mrs.generate knows, with its module range.");
   m.def("random_contraction", [](const DesignPtr& super, std::size_t modules, std::uint64_t seed) {
+    if (super->empty() || !graph::is_connected(*super))
+      throw InputError("contraction", "super", "expected a connected super-design");
     return std::make_shared<graph::Design>(graph::random_contraction(*super, modules, seed));
   }, py::arg("super"), py::arg("modules"), py::arg("seed") = 1,
      "A tree of exactly `modules` modules that embeds in the connected design `super` by construction.");
