@@ -128,3 +128,17 @@ if given is not None:
         verdict = mrs.check_plan(start, goal, broken, placement=p.placement, assignment=p.assignment,
                                  actions=p.actions)
         assert not verdict.ok and verdict.reason
+
+
+def test_a_plan_file_written_by_the_tool_is_checked_and_a_tampered_one_refused(tmp_path, tool):
+    a, b, out = tmp_path / "a.json", tmp_path / "b.json", tmp_path / "plan.json"
+    mrs.generate("chair", 30).to_file(str(a))
+    mrs.generate("table", 30).to_file(str(b))
+    subprocess.run([tool, "plan", str(a), str(b), "--place", "overlap", "-o", str(out)], check=True,
+                   capture_output=True)
+    start, goal = mrs.Design.from_file(str(a)), mrs.Design.from_file(str(b))
+    assert mrs.check_plan(start, goal, out.read_text()).ok
+    doc = json.loads(out.read_text())
+    doc["moves"][3]["to"][2] += 5
+    verdict = mrs.check_plan(start, goal, doc)
+    assert not verdict.ok and verdict.failed_step == 3
