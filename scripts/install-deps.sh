@@ -16,6 +16,8 @@ packages=(
   ompl-demos python3  # ompl_benchmark_statistics: OMPL benchmark logs to the Planner Arena database (tested)
   doxygen  # the API reference (scripts/docs_check.sh, docs/README.md)
   libjs-three chromium  # mrs view: three.js r111 embedded into the viewer page; headless Chromium tests the page
+  pybind11-dev python3-pybind11 python3-dev python3-numpy  # the Python package mrs (MRS_BUILD_PYTHON, python/)
+  python3-pip python3-venv python3-setuptools python3-wheel python3-pytest python3-hypothesis  # pip install ., its tests
 )
 
 missing=()
