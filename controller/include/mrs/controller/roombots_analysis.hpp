@@ -34,7 +34,7 @@ struct PacketSummary {
 struct ProtocolMeans {
   double packets = 0, coordination = 0, actions = 0, overdraft = 0;
 };
-/// For the protocol `member` (&ScenarioRow::run, ::vp, ::central) of the main sweep, or of the per-action one.
+/// For one protocol (`member` points at its report in a ScenarioRow) of the main sweep, or of the per-action one.
 [[nodiscard]] ProtocolMeans protocol_means(const RoombotsRun& run,
                                            const clustering::TransitionReport clustering::ScenarioRow::*member,
                                            bool per_action = false);
