@@ -413,9 +413,9 @@ std::optional<graph::Placement> choose_placement_until(const graph::Configuratio
 }
 
 std::vector<graph::Placement> overlap_placements(const graph::Configuration& start, const graph::Configuration& goal,
-                                                 std::size_t count) {
+                                                 std::size_t count, const StopFn& stop) {
   std::vector<graph::Placement> out;
-  for (const auto& [t, votes] : best_translations(start.cells(), goal.cells(), count)) {
+  for (const auto& [t, votes] : best_translations(start.cells(), goal.cells(), count, stop)) {
     out.push_back(graph::Placement{graph::Rotation{}, t});
   }
   return out;

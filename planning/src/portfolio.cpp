@@ -237,7 +237,8 @@ using graph::Cell;
 std::optional<PlanResult> march(const graph::Configuration& start, const graph::Configuration& goal,
                                 const PlanParams& params, const PlanResult& failed, Clock::time_point t0) {
   if (!failed.lower_bound) return std::nullopt;
-  const std::vector<graph::Placement> first = detail::overlap_placements(start, goal, 1);
+  const detail::StopFn stop = detail::stop_at(params, t0);
+  const std::vector<graph::Placement> first = detail::overlap_placements(start, goal, 1, stop);
   if (first.empty()) return std::nullopt;
   const Cell t1 = first.front().translation;
   const auto legs_over = [&](const graph::Configuration& shape, Cell shift) {
@@ -293,7 +294,7 @@ std::optional<PlanResult> march(const graph::Configuration& start, const graph::
     Legs run{start, {}, {}};
     Cell at{0, 0, 0};
     int legs_total = 0;
-    for (const graph::Placement& candidate : detail::overlap_placements(start, goal, 10)) {
+    for (const graph::Placement& candidate : detail::overlap_placements(start, goal, 10, stop)) {
       const Cell to{-candidate.translation.x, -candidate.translation.y, -candidate.translation.z};
       const Cell shift = to - at;
       const int legs = shift == Cell{0, 0, 0} ? 0 : legs_over(start, shift);
@@ -505,7 +506,8 @@ PlanResult plan(const graph::Configuration& start, const graph::Configuration& g
   } else {
     const std::size_t retries = start.module_count() > kLargeInstance ? kLargeRetryPlacements : kRetryPlacements;
     std::size_t tried = 0;
-    for (const graph::Placement& other : detail::overlap_placements(start, goal_as_given, retries + 1)) {
+    for (const graph::Placement& other :
+         detail::overlap_placements(start, goal_as_given, retries + 1, heuristics_stop)) {
       if (other == placement) continue;
       if (tried++ == retries || (heuristics_stop && heuristics_stop())) break;
       std::vector<PlanAttempt> sub;

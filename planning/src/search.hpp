@@ -37,12 +37,13 @@ Colours colours_of(const graph::Configuration& start, const graph::Configuration
 // The colours of a given assignment: goal_of[i] is the goal module (index) start module i plays.
 Colours colours_of(const graph::Configuration& goal, const std::vector<std::size_t>& goal_of);
 
-// The `count` best-overlap translations of the goal onto the start (identity rotation), best first.
-std::vector<graph::Placement> overlap_placements(const graph::Configuration& start, const graph::Configuration& goal,
-                                                 std::size_t count);
-
 // Returns true when the search must stop (time limit, OMPL's termination condition).
 using StopFn = std::function<bool()>;
+
+// The `count` best-overlap translations of the goal onto the start (identity rotation), best first; none once
+// stop() says so (polled per start cell of the vote count: O(n²) votes, 16 M at 4000 modules).
+std::vector<graph::Placement> overlap_placements(const graph::Configuration& start, const graph::Configuration& goal,
+                                                 std::size_t count, const StopFn& stop = {});
 
 // The optimal assignment's dual prices: per start module (index) u >= 0, per goal module (index) v <= 0, with
 // u[i] + v[j] <= move_distance(start i, goal j) for every compatible pair and equality on the matched pairs
