@@ -74,6 +74,21 @@ nlohmann::json period_json(const PeriodReport& p, const DecisionConfig& config) 
                             {"corrected", p.event_driven_corrected}}}};
 }
 
+nlohmann::json run_json(const std::string& source, const std::vector<std::string>& detectors,
+                        const std::vector<PeriodReport>& reports, const DecisionConfig& config) {
+  nlohmann::json out;
+  out["source"] = source;
+  out["detectors"] = detectors;
+  nlohmann::json eps = nlohmann::json::array();
+  for (const auto& d : config.detectors) eps.push_back(d.epsilon);
+  out["epsilon"] = eps;
+  out["period"] = config.period;
+  out["periods"] = nlohmann::json::array();
+  for (const auto& p : reports) out["periods"].push_back(period_json(p, config));
+  out["totals"] = totals_json(totals(reports, config), config);
+  return out;
+}
+
 nlohmann::json totals_json(const RunTotals& t, const DecisionConfig& config) {
   nlohmann::json decisions = nlohmann::json::array();
   for (std::size_t i = 0; i < config.events.size(); ++i)

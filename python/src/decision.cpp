@@ -65,18 +65,7 @@ void bind_decision(py::module_& m) {
     }
     const dc::Readings aligned = dc::align_to_config(readings_from(readings), cfg);
     const auto answer = run_interruptible([aligned, cfg] {
-      const auto reports = dc::run_pipeline(aligned, cfg);
-      nlohmann::json out;
-      out["source"] = aligned.source;
-      out["detectors"] = aligned.detectors;
-      nlohmann::json eps = nlohmann::json::array();
-      for (const auto& d : cfg.detectors) eps.push_back(d.epsilon);
-      out["epsilon"] = eps;
-      out["period"] = cfg.period;
-      out["periods"] = nlohmann::json::array();
-      for (const auto& p : reports) out["periods"].push_back(dc::period_json(p, cfg));
-      out["totals"] = dc::totals_json(dc::totals(reports, cfg), cfg);
-      return out;
+      return dc::run_json(aligned.source, aligned.detectors, dc::run_pipeline(aligned, cfg), cfg);
     });
     return to_python(answer);
   }, py::arg("readings"), py::arg("config") = py::none(), py::arg("epsilon") = py::none(),

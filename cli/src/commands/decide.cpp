@@ -62,17 +62,7 @@ const mrs::cli::CommandRegistrar kDecide{"decide", 40, [](CLI::App& app) {
         dc::align_to_config(dc::read_readings_csv(mrs::read_file(options->readings), source), config);
     const auto reports = dc::run_pipeline(readings, config);
     if (options->json) {
-      nlohmann::json out;
-      out["source"] = source;
-      out["detectors"] = readings.detectors;
-      nlohmann::json eps = nlohmann::json::array();
-      for (const auto& d : config.detectors) eps.push_back(d.epsilon);
-      out["epsilon"] = eps;
-      out["period"] = config.period;
-      out["periods"] = nlohmann::json::array();
-      for (const auto& p : reports) out["periods"].push_back(dc::period_json(p, config));
-      out["totals"] = dc::totals_json(dc::totals(reports, config), config);
-      std::cout << out.dump(2) << '\n';
+      std::cout << dc::run_json(source, readings.detectors, reports, config).dump(2) << '\n';
     } else {
       std::string names;
       for (const auto& d : config.detectors) names += (names.empty() ? "" : ", ") + d.name;

@@ -45,6 +45,11 @@ void add_period(RunTotals& totals, const PeriodReport& report, const DecisionCon
 /// `{"readings", "stored", "bits": {…}, "decisions": [[morphology, periods], …]}`.
 [[nodiscard]] nlohmann::json totals_json(const RunTotals& totals, const DecisionConfig& config);
 
+/// A whole run as `mrs decide --json` writes it: `{"source", "detectors", "epsilon": [per detector], "period",
+/// "periods": [period_json …], "totals": totals_json}` (the tool and the Python package both give this).
+[[nodiscard]] nlohmann::json run_json(const std::string& source, const std::vector<std::string>& detectors,
+                                      const std::vector<PeriodReport>& reports, const DecisionConfig& config);
+
 /// A fixed-width table: one line per period (slots, stored vectors, bits of every method, decision, strengths)
 /// and a total line.
 [[nodiscard]] std::string periods_table(const std::vector<PeriodReport>& reports, const DecisionConfig& config);
