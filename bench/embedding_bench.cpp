@@ -69,9 +69,9 @@ void run_decision(benchmark::State& state, Algorithm algorithm, bool yes, std::s
   params.algorithm = algorithm;
   params.ts_percent = ts > 0 ? ts : 10.0;
   params.seed = 1;
-  params.time_limit_seconds = time_limit();
   mrs::embedding::EmbedResult result;
   for (auto _ : state) {
+    params.deadline = mrs::Deadline::after(time_limit());
     result = mrs::embedding::decide(pair.sub, pair.super, params);
     benchmark::DoNotOptimize(result);
   }

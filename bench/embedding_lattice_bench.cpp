@@ -139,7 +139,7 @@ void Family(benchmark::State& state, const std::string& name) {
     std::vector<double> theirs;
     for (const auto& p : pairs) {
       mrs::embedding::EmbedParams params;
-      params.time_limit_seconds = limit;
+      params.deadline = mrs::Deadline::after(limit);
       params.algorithm = *algorithm;
       const auto r = mrs::embedding::decide(p.sub, p.super, params);
       ours.push_back(r.stats.seconds);

@@ -23,9 +23,9 @@ void run(benchmark::State& state, const Configuration& start, const Configuratio
   const Configuration goal = planning::place_goal(start, goal_shape, planning::Placement::overlap);
   planning::PlanParams params;
   params.planner = planner;
-  params.time_limit_seconds = 60.0;
   planning::PlanResult r;
   for (auto _ : state) {
+    params.deadline = mrs::Deadline::after(60.0);
     r = planning::plan(start, goal, params);
     benchmark::DoNotOptimize(r.plan.moves.data());
   }

@@ -30,13 +30,13 @@ double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::
 void run(benchmark::State& state, const Configuration& start, const Configuration& goal, planning::Placement placement) {
   planning::PlanParams params;
   params.placement = placement;
-  params.time_limit_seconds = 120.0;
   planning::PlanResult r;
   planning::ScheduleResult s;
   std::optional<std::size_t> bound;
   bool checked = false;
   double plan_s = 0, schedule_s = 0, bound_s = 0, check_s = 0;
   for (auto _ : state) {
+    params.deadline = mrs::Deadline::after(120.0);
     auto t = Clock::now();
     r = planning::plan(start, goal, params);
     plan_s = since(t);

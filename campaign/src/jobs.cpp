@@ -5,6 +5,7 @@
 #include <sys/resource.h>
 
 #include <chrono>
+#include <limits>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -90,7 +91,7 @@ Outcome run_embed(const Job& job) {
   p.ts_percent = get<double>(job, k, "ts");
   p.seed = seed;
   p.node_limit = get<std::uint64_t>(job, k, "node_limit");
-  if (const auto t = param(job, k, "time_limit"); !t.is_null()) p.time_limit_seconds = t.get<double>();
+  if (const auto t = param(job, k, "time_limit"); !t.is_null()) p.deadline = mrs::Deadline::after(t.get<double>());
   p.fset_stop_after_candidates = get<bool>(job, k, "stop_after_candidates");
   p.necessary_conditions = get<bool>(job, k, "necessary_conditions");
   const embedding::EmbedResult r = embedding::decide(sub, super, p);
@@ -127,7 +128,7 @@ Outcome run_plan(const Job& job) {
   p.assignment = *planning::assignment_from_string(get<std::string>(job, k, "assignment"));
   p.ompl_planner = get<std::string>(job, k, "ompl_planner");
   p.seed = seed;
-  if (const auto t = param(job, k, "time_limit"); !t.is_null()) p.time_limit_seconds = t.get<double>();
+  if (const auto t = param(job, k, "time_limit"); !t.is_null()) p.deadline = mrs::Deadline::after(t.get<double>());
   // The embedding assignment asks the embedding above planning (controller::form), which hands its witness down.
   controller::FormParams fp;
   fp.embed = controller::default_form_embed_params();
@@ -283,8 +284,8 @@ Outcome run_mission(const Job& job) {
                                            static_cast<std::size_t>(get<std::int64_t>(job, k, "modules")),
                                            get<std::uint64_t>(job, k, "seed"));
   // Limits are node counts, not clocks, unless a time_limit is given: answers must not depend on the machine.
-  built.params.embed.time_limit_seconds.reset();
-  if (const auto t = param(job, k, "time_limit"); !t.is_null()) built.params.embed.time_limit_seconds = t.get<double>();
+  built.params.embed_seconds = std::numeric_limits<double>::infinity();
+  if (const auto t = param(job, k, "time_limit"); !t.is_null()) built.params.embed_seconds = t.get<double>();
   if (const auto e = param(job, k, "module_energy"); !e.is_null()) built.params.module_energy = e.get<double>();
   const controller::MissionResult r = controller::run_mission(built.mission, built.params);
   Outcome o;

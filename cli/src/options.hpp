@@ -11,7 +11,10 @@
 #include <cstdint>
 #include <fmt/format.h>
 #include <limits>
+#include <optional>
 #include <string>
+
+#include "mrs/core/deadline.hpp"
 
 namespace mrs::cli {
 
@@ -71,14 +74,11 @@ inline CLI::Validator real_in(double lo, double hi, bool exclude_lo = false) {
 /// The largest finite value a "no upper limit" real option accepts, printed short.
 inline constexpr double kLargeReal = 1e300;
 
-/// When the process started (dynamic initialisation, before main): a `--time-limit` is a limit on the whole
-/// command, reading and checking included, so commands pass the library what is left of it.
-inline const std::chrono::steady_clock::time_point kProcessStart = std::chrono::steady_clock::now();
-
-/// What is left of a command's time limit of `seconds` (never negative).
-inline double left_of_time_limit(double seconds) {
-  const std::chrono::duration<double> spent = std::chrono::steady_clock::now() - kProcessStart;
-  return std::max(0.0, seconds - spent.count());
+/// A command's deadline from its `--time-limit` (none: never), built once as the command's handler starts, before
+/// it reads its inputs: the limit covers the whole command, reading and checking included, and the library's
+/// layers share it (mrs/core/deadline.hpp).
+inline mrs::Deadline command_deadline(std::optional<double> seconds) {
+  return seconds ? mrs::Deadline::after(*seconds) : mrs::Deadline{};
 }
 
 }  // namespace mrs::cli

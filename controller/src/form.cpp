@@ -6,7 +6,6 @@ namespace mrs::controller {
 
 embedding::EmbedParams default_form_embed_params() {
   embedding::EmbedParams p;
-  p.time_limit_seconds = 0.5;
   p.node_limit = 200'000;
   return p;
 }
@@ -20,12 +19,9 @@ FormResult form(const graph::Configuration& current, const graph::Configuration&
   const bool wanted = out.fewer || pp.assignment == planning::Assignment::embedding;
   if (params.ask_embedding && wanted && goal.module_count() <= current.module_count()) {
     embedding::EmbedParams ep = params.embed;
-    if (params.plan.time_limit_seconds) {
-      // The question gets at most a tenth of the caller's limit; planning has the rest.
-      const double share = *params.plan.time_limit_seconds / 10.0;
-      ep.time_limit_seconds = ep.time_limit_seconds ? std::min(*ep.time_limit_seconds, share) : share;
-      pp.time_limit_seconds = *params.plan.time_limit_seconds - share;
-    }
+    // The question gets at most embed_seconds and a tenth of what is left of the caller's deadline (planning
+    // keeps the rest: the deadline is one point in time for both).
+    ep.deadline = params.plan.deadline.share(0.1).capped(params.embed_seconds);
     out.embedding = embedding::decide(goal.design(), current.design(), ep);
     if (out.embedding->answer == embedding::Answer::yes) pp.witness = out.embedding->witness;
     out.note = "embedding " + embedding::to_string(out.embedding->answer) + " (" +

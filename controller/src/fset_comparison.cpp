@@ -29,11 +29,11 @@ FsetComparison compare_fset_with_set(const FsetComparisonParams& params) {
     const graph::Design sub = graph::induced_subdesign(super, order);
     embedding::EmbedParams p;
     p.seed = s;
-    p.time_limit_seconds = params.time_limit_seconds;
     p.necessary_conditions = false;  // measure the algorithms' own work
     p.ts_percent = params.ts_percent;
     const auto run = [&](Algorithm a) {
       p.algorithm = a;
+      p.deadline = mrs::Deadline::after(params.time_limit_seconds);  // per decision
       return embedding::decide(sub, super, p);
     };
     const auto naive = run(Algorithm::set_naive);

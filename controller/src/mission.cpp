@@ -134,7 +134,6 @@ planning::PlanResult plan_transition(const graph::Configuration& current, const 
 
 embedding::EmbedParams default_embed_params() {
   embedding::EmbedParams p;
-  p.time_limit_seconds = 0.5;
   p.node_limit = 200'000;
   return p;
 }
@@ -235,7 +234,9 @@ MissionResult run_mission(const Mission& mission, const MissionParams& params) {
       if (params.embed_on_transition) {
         t.embedding_asked = true;
         // The design alone is asked about (a placement moves cells, not links): the one question of the transition.
-        const embedding::EmbedResult er = embedding::decide(raw_goal.design(), current.design(), params.embed);
+        embedding::EmbedParams ep = params.embed;
+        ep.deadline = params.embed.deadline.capped(params.embed_seconds);
+        const embedding::EmbedResult er = embedding::decide(raw_goal.design(), current.design(), ep);
         t.embedding_answer = er.answer;
         t.embedding_algorithm = embedding::to_string(er.algorithm);
         t.embedding_note = er.note;

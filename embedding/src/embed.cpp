@@ -278,11 +278,10 @@ std::optional<Refutation> failed_necessary_condition(const graph::Design& sub, c
 
 using detail::StageLimits;
 using detail::StageOutcome;
-using OptionalDeadline = std::optional<Clock::time_point>;
 
 /// The limits of one stage: decide()'s deadline (or a share of it), the stage's node limit, the seed and the tree
 /// algorithms' memory limit.
-StageLimits limits_of(const EmbedParams& p, OptionalDeadline deadline, std::uint64_t node_limit) {
+StageLimits limits_of(const EmbedParams& p, const mrs::Deadline& deadline, std::uint64_t node_limit) {
   return StageLimits{deadline, node_limit, p.seed, p.table_memory_limit_bytes};
 }
 
@@ -342,14 +341,6 @@ StageOutcome run_tree(const graph::Design& sub, const graph::Design& super, Algo
   return out;
 }
 
-/// A deadline `fraction` of the way from now to `deadline` (none stays none).
-OptionalDeadline share_of(OptionalDeadline deadline, double fraction) {
-  if (!deadline) return deadline;
-  const Clock::time_point now = Clock::now();
-  if (*deadline <= now) return now;
-  return now + std::chrono::duration_cast<Clock::duration>((*deadline - now) * fraction);
-}
-
 /// The monomorphism stage in embedding's terms: yes with a witness, or undecided ("no monomorphism" is not a no
 /// for embedding, except when both designs have as many modules).
 StageOutcome run_monomorphism(const graph::Design& sub, const graph::Design& super, const StageLimits& limits) {
@@ -387,11 +378,11 @@ StageOutcome run_monomorphism(const graph::Design& sub, const graph::Design& sup
 /// SET on up to `spanning_trees` random spanning trees of a connected, cyclic S2. Only a yes is kept; otherwise
 /// the outcome is undecided (a no on a spanning tree says nothing about S2). Work is summed over the trees.
 StageOutcome run_spanning(const graph::Design& sub, const graph::Design& super, const EmbedParams& p,
-                          OptionalDeadline deadline) {
+                          const mrs::Deadline& deadline) {
   StageOutcome out;
   out.stage = Stage::spanning;
   for (std::size_t i = 0; i < p.spanning_trees; ++i) {
-    if (deadline && Clock::now() >= *deadline) {
+    if (deadline.expired()) {
       out.note = "time limit reached after " + std::to_string(i) + " spanning trees";
       return out;
     }
@@ -433,7 +424,7 @@ constexpr std::uint64_t kTinyExactNodes = 200'000;
 /// first, each yes a certificate, then the topological search; one deadline for all. The note lists what each stage
 /// said, and the work of every stage that ran is summed into the answer's.
 StageOutcome run_pipeline(const graph::Design& sub, const graph::Design& super, bool sub_tree, const EmbedParams& p,
-                          OptionalDeadline deadline) {
+                          const mrs::Deadline& deadline) {
   std::string notes;
   EmbedStats work;
   const auto finish = [&](StageOutcome&& r) {
@@ -458,13 +449,13 @@ StageOutcome run_pipeline(const graph::Design& sub, const graph::Design& super, 
   {
     // A third of the remaining time at most, so that the later stages keep their share.
     StageOutcome mono =
-        run_monomorphism(sub, super, limits_of(p, share_of(deadline, 1.0 / 3.0), p.monomorphism_node_limit));
+        run_monomorphism(sub, super, limits_of(p, deadline.share(1.0 / 3.0), p.monomorphism_node_limit));
     if (mono.answer != Answer::undecided) return finish(std::move(mono));
     remember(mono, "monomorphism");
   }
   if (detail::placement_applies(sub, super)) {
     StageOutcome stretched =
-        detail::find_stretched_placement(sub, super, limits_of(p, share_of(deadline, 0.5), p.stretch_node_limit));
+        detail::find_stretched_placement(sub, super, limits_of(p, deadline.share(0.5), p.stretch_node_limit));
     if (stretched.answer == Answer::yes) return finish(std::move(stretched));
     remember(stretched, "stretch");
   }
@@ -490,7 +481,7 @@ StageOutcome run_pipeline(const graph::Design& sub, const graph::Design& super, 
   {
     // Nine tenths of the time left: the complete search after it mainly refutes small pairs quickly.
     StageOutcome topo =
-        detail::find_topological_embedding(sub, super, limits_of(p, share_of(deadline, 0.9), p.topological_node_limit));
+        detail::find_topological_embedding(sub, super, limits_of(p, deadline.share(0.9), p.topological_node_limit));
     if (topo.answer == Answer::yes) return finish(std::move(topo));
     remember(topo, "topological");
   }
@@ -499,7 +490,7 @@ StageOutcome run_pipeline(const graph::Design& sub, const graph::Design& super, 
 
 /// `--algorithm spanning`: sound only with a tree sub (docs/design/embedding.md), exact when the super is a tree too.
 StageOutcome run_spanning_algorithm(const graph::Design& sub, const graph::Design& super, const EmbedParams& p,
-                                    OptionalDeadline deadline, bool sub_tree, bool super_tree) {
+                                    const mrs::Deadline& deadline, bool sub_tree, bool super_tree) {
   if (sub_tree && super_tree) {
     StageOutcome out = run_tree(sub, super, Algorithm::set, p, limits_of(p, deadline, p.node_limit));
     out.note = "the super-design is its own spanning tree, so SET's answer is exact";
@@ -515,7 +506,7 @@ StageOutcome run_spanning_algorithm(const graph::Design& sub, const graph::Desig
 
 /// The algorithm asked for, on a non-empty sub that passed the necessary conditions.
 StageOutcome run_algorithm(const graph::Design& sub, const graph::Design& super, const EmbedParams& p,
-                           OptionalDeadline deadline, bool sub_tree, bool super_tree) {
+                           const mrs::Deadline& deadline, bool sub_tree, bool super_tree) {
   const StageLimits limits = limits_of(p, deadline, p.node_limit);
   const auto with_note = [](StageOutcome&& out, const std::string& note) {
     out.note = note + (out.note.empty() ? "" : "; " + out.note);
@@ -562,14 +553,7 @@ EmbedResult decide(const graph::Design& sub, const graph::Design& super, const E
     throw InputError("embed", "ts", "the training sample Ts must be a percentage in ]0, 100], not " +
                                         std::to_string(params.ts_percent));
   }
-  if (params.time_limit_seconds && !(*params.time_limit_seconds >= 0.0)) {
-    throw InputError("embed", "time-limit", "the time limit must be a non-negative number of seconds");
-  }
-  OptionalDeadline deadline;
-  if (params.time_limit_seconds) {
-    deadline = start + std::chrono::duration_cast<Clock::duration>(
-                           std::chrono::duration<double>(std::min(*params.time_limit_seconds, 1e9)));
-  }
+  const mrs::Deadline& deadline = params.deadline;
 
   const bool sub_tree = graph::is_tree(sub);
   const bool super_tree = graph::is_tree(super);

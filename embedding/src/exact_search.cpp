@@ -248,7 +248,7 @@ private:
       stop_reason_ = "node limit reached";
       return false;
     }
-    if (limits_.deadline && (nodes_ & 255U) == 1 && std::chrono::steady_clock::now() >= *limits_.deadline) {
+    if ((nodes_ & 255U) == 1 && limits_.past_deadline()) {
       stopped_ = true;
       stop_reason_ = "time limit reached";
       return false;

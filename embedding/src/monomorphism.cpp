@@ -327,7 +327,7 @@ private:
 
   bool out_of_limits() {
     if (nodes_ >= limits_.node_limit) return true;
-    if ((nodes_ & 31U) == 0 && limits_.deadline && Clock::now() >= *limits_.deadline) return true;
+    if ((nodes_ & 31U) == 0 && limits_.past_deadline()) return true;
     return false;
   }
 

@@ -168,7 +168,7 @@ StageOutcome find_placement(const graph::Design& sub, const graph::Design& super
     }
     const Cell turned_anchor = rotation.apply(anchor_cell);
     for (const ModuleId v : targets) {
-      if ((++trials & 63U) == 0 && deadline && std::chrono::steady_clock::now() >= *deadline) {
+      if ((++trials & 63U) == 0 && deadline.expired()) {
         out.note = "time limit reached after " + std::to_string(trials) + " placement trials";
         return out;
       }

@@ -10,6 +10,7 @@
 #include <optional>
 #include <string>
 
+#include "mrs/core/deadline.hpp"
 #include "mrs/embedding/embed.hpp"
 #include "mrs/proofs/embedding_witness.hpp"
 #include "mrs/proofs/no_certificate.hpp"
@@ -19,14 +20,14 @@ namespace mrs::embedding::detail {
 /// What a stage may spend. Each field has a default that sets no limit; a stage reads the fields it has a use for
 /// (its header says which) and ignores the others.
 struct StageLimits {
-  std::optional<std::chrono::steady_clock::time_point> deadline;  ///< undecided once passed; none: no clock
+  mrs::Deadline deadline;  ///< undecided once expired; default: never
   std::uint64_t node_limit = UINT64_MAX;  ///< the stage's unit of work (its header names it) before undecided
   std::uint64_t seed = 1;                 ///< the stage's random choices (orders, samples, restarts)
   std::uint64_t table_bytes_limit = UINT64_MAX;  ///< tree algorithms: undecided, before allocating, above it
 
   /// True once the deadline has passed. Stages poll it in their set-up loops (domains, compatibility tables,
   /// root matchings) as well as per search node, so that no quadratic preparation runs past the limit.
-  [[nodiscard]] bool past_deadline() const { return deadline && std::chrono::steady_clock::now() >= *deadline; }
+  [[nodiscard]] bool past_deadline() const { return deadline.expired(); }
 };
 
 /// What a stage found, in decide()'s terms. `answer` is the stage's answer to its own question (each header says

@@ -37,7 +37,7 @@ int coordinate(Cell c, int axis) { return axis == 0 ? c.x : axis == 1 ? c.y : c.
 
 class Search {
 public:
-  Search(const graph::Design& sub, const graph::Design& super, std::optional<Clock::time_point> deadline,
+  Search(const graph::Design& sub, const graph::Design& super, const mrs::Deadline& deadline,
          std::uint64_t node_limit)
       : sub_(sub), super_(super), deadline_(deadline), node_limit_(node_limit) {
     const auto box = graph::bounding_box(super);
@@ -191,7 +191,7 @@ private:
     const int first = i == 0 ? coordinate(low_, axis) : map_[axis][i - 1] + 1;
     const int last = coordinate(high_, axis) - remaining;
     for (int value = first; value <= last; ++value) {
-      if (++nodes_ >= node_limit_ || ((nodes_ & 1023U) == 0 && deadline_ && Clock::now() >= *deadline_)) {
+      if (++nodes_ >= node_limit_ || ((nodes_ & 1023U) == 0 && deadline_.expired())) {
         stopped_ = true;
         return false;
       }
@@ -230,7 +230,7 @@ private:
 
   const graph::Design& sub_;
   const graph::Design& super_;
-  std::optional<Clock::time_point> deadline_;
+  mrs::Deadline deadline_;
   std::uint64_t node_limit_;
   Cell low_;
   Cell high_;

@@ -30,7 +30,7 @@ namespace mrs::embedding::detail::tree_tables {
 using Clock = std::chrono::steady_clock;
 constexpr std::uint32_t kNone = UINT32_MAX;
 
-inline bool past(const StageLimits& limits) { return limits.deadline && Clock::now() >= *limits.deadline; }
+inline bool past(const StageLimits& limits) { return limits.past_deadline(); }
 
 inline std::string mebibytes(std::uint64_t bytes) {
   return std::to_string((bytes + (1U << 20) - 1) >> 20) + " MiB";

@@ -70,10 +70,8 @@ AssignmentResult min_cost_assignment(const graph::Configuration& start, const gr
 }
 
 AssignmentResult min_cost_assignment(const graph::Configuration& start, const graph::Configuration& goal,
-                                     std::size_t exact_limit, std::chrono::steady_clock::time_point deadline) {
-  return detail::min_cost_assignment_until(start, goal, exact_limit, [deadline] {
-    return std::chrono::steady_clock::now() > deadline;
-  });
+                                     std::size_t exact_limit, const mrs::Deadline& deadline) {
+  return detail::min_cost_assignment_until(start, goal, exact_limit, detail::stop_of(deadline));
 }
 
 namespace detail {

@@ -419,6 +419,8 @@ proofs::EmbeddingWitness placement_witness(const graph::Configuration& target, c
 FewerResult plan_fewer(const graph::Configuration& robot, const graph::Configuration& target,
                        const PlanParams& params) {
   const auto t0 = Clock::now();
+  // Half of a time limit, from the start: the budget of the full goals planned after the first.
+  const mrs::Deadline half_of_limit = params.deadline.share(0.5);
   FewerResult out;
   const auto note = [&](const std::string& text) {
     if (!text.empty()) out.note += (out.note.empty() ? "" : "; ") + text;
@@ -467,12 +469,6 @@ FewerResult plan_fewer(const graph::Configuration& robot, const graph::Configura
     }
   }
 
-  const std::optional<Clock::time_point> deadline =
-      params.time_limit_seconds
-          ? std::optional<Clock::time_point>(t0 + std::chrono::duration_cast<Clock::duration>(
-                                                      std::chrono::duration<double>(*params.time_limit_seconds)))
-          : std::nullopt;
-  const auto past = [&](Clock::time_point when) { return Clock::now() > when; };
 
   const Kinds kinds = kinds_of(robot, target);
   const std::vector<Candidate> ranked = rank_placements(robot, target, kinds);
@@ -480,9 +476,7 @@ FewerResult plan_fewer(const graph::Configuration& robot, const graph::Configura
   // machine's load): 12, or 6 above 1000 robot modules, where one scoring (a 300 × 4000 assignment and two full
   // goals' assignments) takes a few tenths of a second; with a limit, as many as a fifth of it allows.
   const std::size_t max_scored = np > 1000 ? 6 : 12;
-  const auto score_until =
-      t0 + std::chrono::duration_cast<Clock::duration>(
-               std::chrono::duration<double>(params.time_limit_seconds ? *params.time_limit_seconds / 5.0 : 0.0));
+  const mrs::Deadline score_until = params.deadline.share(0.2);
   // Each scored placement gets its full goal; the one whose full goal is cheapest to reach (plan()'s own bound,
   // the spare cells included) is planned, ties to the smaller target bound. The stated bound is the least target
   // bound over all scored placements, whichever is planned: it holds for any plan that forms the target there.
@@ -494,9 +488,9 @@ FewerResult plan_fewer(const graph::Configuration& robot, const graph::Configura
   };
   std::vector<Choice> choices;
   std::optional<std::size_t> least;
-  const std::function<bool()> stop = [&] { return deadline && past(*deadline); };
+  const std::function<bool()> stop = [&] { return params.deadline.expired(); };
   for (std::size_t c = 0; c < ranked.size() && c < max_scored; ++c) {
-    if (c > 0 && deadline && past(score_until)) break;
+    if (c > 0 && score_until.expired()) break;
     Scored s = score_placement(robot, target, kinds, ranked[c].placement, stop);
     if (s.stopped) break;
     ++out.placements_tried;
@@ -513,8 +507,9 @@ FewerResult plan_fewer(const graph::Configuration& robot, const graph::Configura
         return o == cells;
       });
       if (repeated) continue;  // a symmetry of the target, or both ways agree: the same full goal again
-      const AssignmentResult a = deadline ? min_cost_assignment(robot, full, kExactAssignmentLimit, *deadline)
-                                          : min_cost_assignment(robot, full);
+      const AssignmentResult a = params.deadline.bounded()
+                                     ? min_cost_assignment(robot, full, kExactAssignmentLimit, params.deadline)
+                                     : min_cost_assignment(robot, full);
       if (a.stopped) {
         stopped = true;
         break;
@@ -555,14 +550,13 @@ FewerResult plan_fewer(const graph::Configuration& robot, const graph::Configura
     pp.placement = Placement::as_given;
     pp.assignment = Assignment::mincost;
     pp.witness.reset();
-    if (deadline) pp.time_limit_seconds = std::max(1e-3, std::chrono::duration<double>(*deadline - Clock::now()).count());
     if (planned_at) {
       if (out.plan.plan.moves.size() <= *least) break;  // optimal already
       const bool good = out.plan.plan.moves.size() <= 2 * *least;
-      const double budget_end = deadline ? 0.5 * *params.time_limit_seconds : (good ? 1.0 : 2.0) * kPlanningBudget;
-      const double left = budget_end - std::chrono::duration<double>(Clock::now() - t0).count();
-      if (left < 0.05) break;
-      pp.time_limit_seconds = left;
+      const double spent = std::chrono::duration<double>(Clock::now() - t0).count();
+      pp.deadline = params.deadline.timed() ? half_of_limit
+                                            : params.deadline.capped((good ? 1.0 : 2.0) * kPlanningBudget - spent);
+      if (pp.deadline.seconds_left(0.0) < 0.05 || pp.deadline.expired()) break;
     }
     PlanResult pr = plan(robot, choices[c].full_goal, pp);
     if (pr.status != Status::solved) {

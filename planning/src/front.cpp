@@ -62,7 +62,7 @@ struct Option {
 
 std::optional<FrontPlan> plan_fronts(const graph::Configuration& start, const graph::Configuration& goal,
                                      const graph::Placement& placement,
-                                     std::optional<std::chrono::steady_clock::time_point> deadline,
+                                     const mrs::Deadline& deadline,
                                      std::size_t max_steps) {
   const std::size_t n = start.module_count();
   if (n < 2 || n != goal.module_count()) return std::nullopt;
@@ -164,7 +164,7 @@ std::optional<FrontPlan> plan_fronts(const graph::Configuration& start, const gr
       if (!settled[m]) unsettled.push_back(static_cast<std::uint32_t>(m));
     }
     if (unsettled.empty()) break;
-    if (step_no == max_steps || (deadline && Clock::now() > *deadline)) return std::nullopt;
+    if (step_no == max_steps || deadline.expired()) return std::nullopt;
     // The fields of the kinds still moving.
     std::vector<char> wanted(kinds.size(), 0);
     for (const std::uint32_t m : unsettled) wanted[module_kind[m]] = 1;

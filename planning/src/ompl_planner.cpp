@@ -488,17 +488,18 @@ ob::PlannerPtr make_planner(const std::string& name, const ControlSetup& setup, 
 }  // namespace
 
 SearchOutcome ompl_search(const std::vector<Cell>& start, const std::vector<Cell>& goal, const Colours& colours,
-                          const std::string& planner_name, double seconds, std::uint64_t seed, const Prices* prices) {
+                          const std::string& planner_name, const mrs::Deadline& deadline, std::uint64_t seed,
+                          const Prices* prices) {
   // Before any OMPL object exists, so that every RNG of this run descends from the seed.
   seed_ompl(seed);
   SearchOutcome out;
   const ControlSetup setup = make_control_setup(start, goal, colours, prices);
   const ob::PlannerPtr planner = make_planner(planner_name, setup, seed);
   setup.ss->setPlanner(planner);
-  setup.ranks->rank_until(std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                                                 std::chrono::duration<double>(seconds)));
-  const ob::PlannerStatus status = setup.ss->solve(seconds);
-  setup.ranks->rank_until(std::nullopt);
+  setup.ranks->rank_until(deadline);
+  const ob::PlannerStatus status =
+      setup.ss->solve(ob::PlannerTerminationCondition([&deadline] { return deadline.expired(); }));
+  setup.ranks->rank_until(mrs::Deadline{});
   out.expanded = setup.propagator->propagations();
   if (const auto* ours = dynamic_cast<const LatticePlanner*>(planner.get())) out.expanded = ours->expanded();
   if (status != ob::PlannerStatus::EXACT_SOLUTION || !setup.ss->haveExactSolutionPath()) {

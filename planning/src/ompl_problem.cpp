@@ -34,7 +34,7 @@ std::unordered_map<Cell, int, graph::CellHash> surface_flood(const std::vector<C
 }  // namespace
 
 RankedMoves rank_moves(const Problem& pb, const std::vector<Cell>& cells,
-                       std::optional<std::chrono::steady_clock::time_point> deadline) {
+                       const mrs::Deadline& deadline) {
   constexpr int kFar = 1 << 20;
   const std::vector<Cell> sorted = sorted_copy(cells);
   const std::vector<char> ap = articulation_by_module(cells, sorted);
@@ -53,7 +53,7 @@ RankedMoves rank_moves(const Problem& pb, const std::vector<Cell>& cells,
   std::vector<std::pair<Cell, int>> mine;
   for (std::size_t i = 0; i < cells.size(); ++i) {
     if (ap[i] != 0) continue;
-    if (deadline && std::chrono::steady_clock::now() > *deadline) return {};
+    if (deadline.expired()) return {};
     const Cell from = cells[i];
     const auto occ = [&](Cell c) { return c != from && contains(sorted, c); };
     mine.clear();

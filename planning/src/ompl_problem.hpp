@@ -153,7 +153,7 @@ struct RankedMoves {
 // With a deadline, polled per module (one module's moves each cost a labelled bound, a Hungarian matching per
 // move: a 100-module state takes a few tenths of a second): nothing once it has passed.
 RankedMoves rank_moves(const Problem& pb, const std::vector<Cell>& cells,
-                       std::optional<std::chrono::steady_clock::time_point> deadline = std::nullopt);
+                       const mrs::Deadline& deadline = {});
 
 // rank_moves for the last few configurations asked about: a planner's sampler and the propagator ask about the
 // same state in turn (RRT's steering samples several controls from one state).
@@ -161,7 +161,7 @@ class RankCache {
 public:
   explicit RankCache(std::shared_ptr<const Problem> problem) : problem_(std::move(problem)) {}
   const RankedMoves& of(const std::vector<Cell>& cells) const {
-    if (deadline_ && std::chrono::steady_clock::now() > *deadline_) {
+    if (deadline_.expired()) {
       static const RankedMoves none;
       return none;  // past the deadline no state is ranked, so no control applies: OMPL's iteration ends
     }
@@ -205,16 +205,16 @@ public:
   // blindly): one OMPL iteration ranks the legal moves of many states, each by a Hungarian bound, and OMPL's
   // planners poll their termination condition only between iterations (EST overshot a 0.1 s limit by 25 s).
   // Nothing (the default) ranks always: the solution path is replayed so.
-  void rank_until(std::optional<std::chrono::steady_clock::time_point> deadline) const { deadline_ = deadline; }
+  void rank_until(const mrs::Deadline& deadline) const { deadline_ = deadline; }
   // The ranking of `cells`, or nothing when the deadline passed before it was complete.
   std::optional<RankedMoves> rank_moves_by(const std::vector<Cell>& cells) const {
     RankedMoves ranked = rank_moves(*problem_, cells, deadline_);
-    if (deadline_ && std::chrono::steady_clock::now() > *deadline_) return std::nullopt;
+    if (deadline_.expired()) return std::nullopt;
     return ranked;
   }
 
 private:
-  mutable std::optional<std::chrono::steady_clock::time_point> deadline_;
+  mutable mrs::Deadline deadline_;
   static constexpr std::size_t kSize = 8;
   std::shared_ptr<const Problem> problem_;
   mutable std::vector<std::pair<std::vector<Cell>, RankedMoves>> entries_;

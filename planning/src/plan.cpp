@@ -143,21 +143,9 @@ Colours colours_of(const graph::Configuration& start, const graph::Configuration
 
 namespace detail {
 
-std::optional<Clock::time_point> deadline_of(const PlanParams& params, Clock::time_point t0) {
-  if (!params.time_limit_seconds) return std::nullopt;
-  return t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(*params.time_limit_seconds));
-}
-
-StopFn stop_at(const PlanParams& params, Clock::time_point t0) {
-  const std::optional<Clock::time_point> deadline = deadline_of(params, t0);
-  if (!deadline) return {};
-  return [deadline] { return Clock::now() > *deadline; };
-}
-
-double seconds_left(const PlanParams& params, Clock::time_point t0, double otherwise) {
-  const std::optional<Clock::time_point> deadline = deadline_of(params, t0);
-  if (!deadline) return otherwise;
-  return std::max(1e-3, std::chrono::duration<double>(*deadline - Clock::now()).count());
+StopFn stop_of(const mrs::Deadline& deadline) {
+  if (!deadline.bounded()) return {};
+  return [deadline] { return deadline.expired(); };
 }
 
 bool face_connected(const graph::Configuration& c) {
@@ -188,7 +176,7 @@ PlanResult plan_placed(const graph::Configuration& start, const graph::Configura
   const graph::Configuration goal =
       placement == graph::Placement{} ? goal_as_given : apply_placement(goal_as_given, placement);
   result.plan.placement = placement;
-  const detail::StopFn stop = stop_at(params, t0);
+  const detail::StopFn stop = stop_of(params.deadline);
   detail::Prices prices;
   const AssignmentResult mincost = detail::min_cost_assignment_until(start, goal, kExactAssignmentLimit, stop, &prices);
   result.assignment = Assignment::mincost;
@@ -263,7 +251,7 @@ PlanResult plan_placed(const graph::Configuration& start, const graph::Configura
     std::string name = params.ompl_planner;
     if (name == "auto") name = start.module_count() <= params.astar_max_modules ? "LatticeAStar" : "LatticeGreedy";
     const auto since = Clock::now();
-    outcome = ompl_search(s, g, colours, name, seconds_left(params, t0, 10.0), params.seed, priced);
+    outcome = ompl_search(s, g, colours, name, params.deadline, params.seed, priced);
     outcome.by = "ompl " + name;
     record_attempt(log, outcome.by, outcome, since);
   }
@@ -286,9 +274,9 @@ PlanResult plan_placed(const graph::Configuration& start, const graph::Configura
   // compatible modules; the checker verifies subsumption).
   p.assignment = realised_assignment(start, p.moves, g);
   std::optional<std::string> problem;
-  if (const std::optional<Clock::time_point> deadline = deadline_of(params, t0)) {
+  if (params.deadline.bounded()) {
     const proofs::PlanCheckResult r =
-        proofs::check_plan(start, goal_as_given, p.placement, p.assignment, to_steps(p), p.actions, *deadline);
+        proofs::check_plan(start, goal_as_given, p.placement, p.assignment, to_steps(p), p.actions, params.deadline);
     if (r.stopped) {
       note("time limit reached while checking the plan of " + std::to_string(p.moves.size()) + " moves");
       result.plan = Plan{};

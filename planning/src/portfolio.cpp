@@ -237,7 +237,7 @@ using graph::Cell;
 std::optional<PlanResult> march(const graph::Configuration& start, const graph::Configuration& goal,
                                 const PlanParams& params, const PlanResult& failed, Clock::time_point t0) {
   if (!failed.lower_bound) return std::nullopt;
-  const detail::StopFn stop = detail::stop_at(params, t0);
+  const detail::StopFn stop = detail::stop_of(params.deadline);
   const std::vector<graph::Placement> first = detail::overlap_placements(start, goal, 1, stop);
   if (first.empty()) return std::nullopt;
   const Cell t1 = first.front().translation;
@@ -252,10 +252,7 @@ std::optional<PlanResult> march(const graph::Configuration& start, const graph::
     return std::max({1, legs_for(shift.x, high.x - low.x + 1), legs_for(shift.y, high.y - low.y + 1),
                      legs_for(shift.z, high.z - low.z + 1)});
   };
-  const auto out_of_time = [&] {
-    return params.time_limit_seconds &&
-           std::chrono::duration<double>(Clock::now() - t0).count() > *params.time_limit_seconds;
-  };
+  const auto out_of_time = [&] { return params.deadline.expired(); };
   // A leg: plan from `current` to `target` placed by translation `shift`; the moves are appended.
   struct Legs {
     graph::Configuration current;
@@ -371,7 +368,7 @@ std::optional<PlanResult> bridge_then_plan(const graph::Configuration& start, co
   };
   std::vector<Move> moves;
   std::optional<PlanResult> found = bridged_plan(start, goal, "bridged", moves);
-  const detail::StopFn stop = detail::stop_at(params, t0);
+  const detail::StopFn stop = detail::stop_of(params.deadline);
   if (!found && !(stop && stop())) {
     std::vector<Move> back;
     found = bridged_plan(goal, start, "bridged backwards", back);
@@ -455,7 +452,10 @@ PlanResult plan(const graph::Configuration& start, const graph::Configuration& g
   // OMPL's planners run until their limit: without one, the whole call (placement retries included) gets OMPL's
   // 10 s, not 10 s per retry.
   PlanParams params = given;
-  if (params.planner == Planner::ompl && !params.time_limit_seconds) params.time_limit_seconds = 10.0;
+  if (params.planner == Planner::ompl && !params.deadline.timed()) params.deadline = params.deadline.capped(10.0);
+  // With a time limit, steps 1 and 2 get kHeuristicShare of it and the complete fallback keeps the rest.
+  PlanParams heuristics = params;
+  if (params.planner == Planner::automatic) heuristics.deadline = params.deadline.share(kHeuristicShare);
   check_inputs(start, goal_as_given, params);
   std::vector<PlanAttempt> log;
   const auto answer = [&](PlanResult r) {
@@ -463,7 +463,7 @@ PlanResult plan(const graph::Configuration& start, const graph::Configuration& g
     r.stats.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
     return r;
   };
-  const detail::StopFn stop = detail::stop_at(params, t0);
+  const detail::StopFn stop = detail::stop_of(params.deadline);
   const std::optional<graph::Placement> chosen =
       detail::choose_placement_until(start, goal_as_given, params.placement, stop);
   if (!chosen) {
@@ -472,12 +472,7 @@ PlanResult plan(const graph::Configuration& start, const graph::Configuration& g
     return answer(std::move(stopped));
   }
   const graph::Placement placement = *chosen;
-  // With a time limit, steps 1 and 2 get kHeuristicShare of it and the complete fallback keeps the rest.
-  PlanParams heuristics = params;
-  if (params.planner == Planner::automatic && params.time_limit_seconds) {
-    heuristics.time_limit_seconds = *params.time_limit_seconds * kHeuristicShare;
-  }
-  const detail::StopFn heuristics_stop = detail::stop_at(heuristics, t0);
+  const detail::StopFn heuristics_stop = detail::stop_of(heuristics.deadline);
   PlanResult result = detail::plan_placed(start, goal_as_given, heuristics, placement, t0, &log);
   if (result.status != Status::failed || (stop && stop())) return answer(std::move(result));
   // 2. Other placements, each plan checked against the placement it states. Each greedy run is bounded by its

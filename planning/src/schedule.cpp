@@ -193,7 +193,7 @@ Packing pack(const graph::Configuration& start, const std::vector<Move>& moves, 
   std::vector<std::int32_t> block_of;
   std::vector<char> touched;
   while (!ready.empty()) {
-    if (params.deadline && Clock::now() > *params.deadline) {
+    if (params.deadline.expired()) {
       out.out_of_time = true;
       return out;
     }
@@ -336,9 +336,7 @@ PlanResult plan_parallel(const graph::Configuration& start, const graph::Configu
   PlanResult r = plan(start, goal, params);
   if (r.status != Status::solved) return r;
   ScheduleParams sp;
-  if (params.time_limit_seconds) {
-    sp.deadline = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(*params.time_limit_seconds));
-  }
+  sp.deadline = params.deadline;
   ScheduleResult s = schedule(start, r.plan, sp);
   Plan scheduled = std::move(s.plan);
   const auto t1 = Clock::now();
@@ -391,10 +389,6 @@ PlanResult plan_parallel(const graph::Configuration& start, const graph::Configu
           graph::Configuration::from_design(graph::Design::with_face_links(start.design().name(), std::move(modules)));
       PlanParams rest = params;
       rest.placement = Placement::as_given;
-      if (params.time_limit_seconds) {
-        rest.time_limit_seconds =
-            std::max(0.1, *params.time_limit_seconds - std::chrono::duration<double>(Clock::now() - t0).count());
-      }
       const PlanResult rr = plan(mid, apply_placement(goal, fronts->placement), rest);
       if (rr.status == Status::solved) {
         const ScheduleResult rs = schedule(mid, rr.plan, sp);

@@ -120,12 +120,9 @@ SearchOutcome greedy_with_restarts(const std::vector<graph::Cell>& start, const 
 
 using Clock = std::chrono::steady_clock;
 
-// The deadline of a plan() call that started at t0, if it has a time limit.
-std::optional<Clock::time_point> deadline_of(const PlanParams& params, Clock::time_point t0);
-// Every phase polls this: placement, assignment, the planners, the checker.
-StopFn stop_at(const PlanParams& params, Clock::time_point t0);
-// Seconds left before the deadline (at least a millisecond, for planners that take a duration), or `otherwise`.
-double seconds_left(const PlanParams& params, Clock::time_point t0, double otherwise);
+// What every phase polls (placement, assignment, the planners, the checker): params.deadline.expired(), or an
+// empty function when the deadline can never expire.
+StopFn stop_of(const mrs::Deadline& deadline);
 
 // One placement of the goal, one planner (params.planner; automatic: A* when small, else the greedy with its
 // restarts): assignment, search, and the labelled check of the plan (plan.cpp). Its attempts go to `log`.
@@ -153,7 +150,7 @@ std::optional<std::size_t> assignment_bound_until(const std::vector<graph::Cell>
 // ("LatticeAStar" or "LatticeGreedy").
 // `prices` (may be null) reach LatticeGreedy's priced runs.
 SearchOutcome ompl_search(const std::vector<graph::Cell>& start, const std::vector<graph::Cell>& goal,
-                          const Colours& colours, const std::string& planner_name, double seconds, std::uint64_t seed,
-                          const Prices* prices = nullptr);
+                          const Colours& colours, const std::string& planner_name, const mrs::Deadline& deadline,
+                          std::uint64_t seed, const Prices* prices = nullptr);
 
 }  // namespace mrs::planning::detail

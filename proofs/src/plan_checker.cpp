@@ -208,7 +208,7 @@ PlanCheckResult failure(std::optional<std::size_t> step, std::string reason) {
 // breadth-first search (O(n)) otherwise.
 constexpr std::size_t kDeadlinePoll = 256;
 
-using Deadline = std::optional<std::chrono::steady_clock::time_point>;
+using Deadline = std::optional<mrs::Deadline>;
 
 PlanCheckResult replay(const graph::Configuration& start, const graph::Configuration& goal,
                        const std::vector<Cell>& goal_cells_placed, const std::vector<PlanStep>& steps,
@@ -245,7 +245,7 @@ PlanCheckResult replay(const graph::Configuration& start, const graph::Configura
   std::vector<std::size_t> counted(n, 0);
   std::vector<char> seen(n, 0);  // scratch of reachable_count
   for (std::size_t k = 0; k < steps.size(); ++k) {
-    if (deadline && k % kDeadlinePoll == 0 && std::chrono::steady_clock::now() > *deadline) {
+    if (deadline && k % kDeadlinePoll == 0 && deadline->expired()) {
       PlanCheckResult stopped = failure(k, "the time limit stopped the check at step " + std::to_string(k));
       stopped.stopped = true;
       return stopped;
@@ -402,7 +402,7 @@ PlanCheckResult check_plan(const graph::Configuration& start, const graph::Confi
                            const graph::Placement& placement, const std::vector<graph::ModuleId>& assignment,
                            const std::vector<PlanStep>& steps,
                            const std::optional<std::vector<std::size_t>>& stated_actions,
-                           std::chrono::steady_clock::time_point deadline) {
+                           const mrs::Deadline& deadline) {
   return check_labelled(start, goal, placement, assignment, steps, stated_actions, deadline);
 }
 

@@ -7,6 +7,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <atomic>
 #include <chrono>
 #include <exception>
 #include <future>
@@ -20,6 +21,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "mrs/core/deadline.hpp"
 #include "mrs/embedding/embed.hpp"
 #include "mrs/graph/design.hpp"
 
@@ -39,9 +41,9 @@ struct EmbedAnswer {
 
 /// Runs `work` (a callable owning everything it reads) on its own thread while this thread, without the GIL,
 /// waits for it and, every 20 ms, takes the GIL back to run Python's signal handlers (PyErr_CheckSignals). When a
-/// handler raises (Ctrl-C: KeyboardInterrupt), the exception goes to the caller at once. The library's calls take
-/// no stop request, only their own limits, so the abandoned call runs on in the background until it ends, on data
-/// it owns, and its result is dropped; a `time_limit` bounds it. Exceptions of `work` (mrs::InputError) are
+/// handler raises (Ctrl-C: KeyboardInterrupt), the exception goes to the caller at once; the abandoned call runs
+/// on in the background until it ends, on data it owns, and its result is dropped. For calls that take no
+/// deadline (clustering, campaigns); the others use run_cancellable. Exceptions of `work` (mrs::InputError) are
 /// rethrown here, under the GIL, where pybind11 translates them.
 template <class Work>
 auto run_interruptible(Work work) -> std::invoke_result_t<Work&> {
@@ -54,6 +56,35 @@ auto run_interruptible(Work work) -> std::invoke_result_t<Work&> {
     while (done.wait_for(std::chrono::milliseconds(20)) != std::future_status::ready) {
       py::gil_scoped_acquire acquire;
       if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+    }
+  }
+  return done.get();
+}
+
+/// The same for calls that take an mrs::Deadline: `work(deadline)` gets `time_limit` seconds from now (none:
+/// no time) with a cancel flag that Ctrl-C raises. Then this waits (up to a second) for the call to see the
+/// flag and return, so that the computation stops with the KeyboardInterrupt instead of running on.
+template <class Work>
+auto run_cancellable(std::optional<double> time_limit, Work work) -> std::invoke_result_t<Work&, const Deadline&> {
+  using Result = std::invoke_result_t<Work&, const Deadline&>;
+  auto cancel = std::make_shared<std::atomic<bool>>(false);
+  const Deadline deadline = (time_limit ? Deadline::after(*time_limit) : Deadline{}).cancelled_by(cancel);
+  auto task = std::make_shared<std::packaged_task<Result()>>(
+      [work = std::move(work), deadline]() mutable { return work(deadline); });
+  std::future<Result> done = task->get_future();
+  {
+    py::gil_scoped_release release;
+    std::thread([task] { (*task)(); }).detach();
+    while (done.wait_for(std::chrono::milliseconds(20)) != std::future_status::ready) {
+      py::gil_scoped_acquire acquire;
+      if (PyErr_CheckSignals() != 0) {
+        cancel->store(true);
+        {
+          py::gil_scoped_release wait;
+          done.wait_for(std::chrono::seconds(1));
+        }
+        throw py::error_already_set();
+      }
     }
   }
   return done.get();

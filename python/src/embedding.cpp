@@ -73,9 +73,10 @@ void bind_embedding(py::module_& m) {
   m.def("embed", [](const DesignPtr& sub, const DesignPtr& super, const std::string& algorithm,
                     std::optional<double> time_limit, std::uint64_t seed, double ts, std::uint64_t node_limit,
                     bool stop_after_candidates, bool necessary_conditions) {
+    if (time_limit && !(*time_limit >= 0.0))
+      throw InputError("embed", "time_limit", "the time limit must be a non-negative number of seconds");
     embedding::EmbedParams params;
     params.algorithm = algorithm_named(algorithm);
-    params.time_limit_seconds = time_limit;
     params.seed = seed;
     params.ts_percent = ts;
     params.node_limit = node_limit;
@@ -84,7 +85,11 @@ void bind_embedding(py::module_& m) {
     auto answer = std::make_shared<EmbedAnswer>();
     answer->sub = sub;
     answer->super = super;
-    answer->result = run_interruptible([sub, super, params] { return embedding::decide(*sub, *super, params); });
+    answer->result = run_cancellable(time_limit, [sub, super, params](const Deadline& deadline) {
+      embedding::EmbedParams p = params;
+      p.deadline = deadline;
+      return embedding::decide(*sub, *super, p);
+    });
     return answer;
   }, py::arg("sub"), py::arg("super"), py::arg("algorithm") = "auto", py::arg("time_limit") = py::none(),
      py::arg("seed") = 1, py::arg("ts") = 10.0, py::arg("node_limit") = embedding::EmbedParams{}.node_limit,

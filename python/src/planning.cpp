@@ -281,7 +281,6 @@ void bind_planning(py::module_& m) {
     params.placement = placement_named(placement);
     params.assignment = assignment_named(assignment);
     params.seed = seed;
-    params.time_limit_seconds = time_limit;
     params.priced_rounds = rounds == "priced";
     params.ompl_planner = ompl_planner;
     if (witness) {
@@ -294,8 +293,10 @@ void bind_planning(py::module_& m) {
     answer->start = start;
     answer->goal = goal;
     answer->placement_method = placement;
-    answer->result = run_interruptible([start, goal, params, parallel] {
-      return parallel ? planning::plan_parallel(*start, *goal, params) : planning::plan(*start, *goal, params);
+    answer->result = run_cancellable(time_limit, [start, goal, params, parallel](const Deadline& deadline) {
+      planning::PlanParams p = params;
+      p.deadline = deadline;
+      return parallel ? planning::plan_parallel(*start, *goal, p) : planning::plan(*start, *goal, p);
     });
     return answer;
   }, py::arg("start"), py::arg("goal"), py::arg("planner") = "auto", py::arg("placement") = "as-given",

@@ -51,3 +51,31 @@ def test_ctrl_c_stops_a_long_call_at_once():
     word, seconds = run.stdout.split()
     # The plan takes seconds; the interrupt comes after 0.5 s and is seen within 20 ms plus scheduling.
     assert word == "interrupted" and float(seconds) < 1.5, run.stdout
+
+
+def test_ctrl_c_stops_the_computation_too():
+    # The deadline handed to the library carries a cancel flag that Ctrl-C raises: after KeyboardInterrupt the
+    # worker thread stops within a poll, so the process stops spending CPU (it would spend seconds of it if the
+    # abandoned call ran on, as it did before the library took a stop request).
+    script = textwrap.dedent("""
+        import os, signal, threading, time, mrs
+        start, goal = mrs.generate("polycube", 4000, seed=1), mrs.generate("polycube", 4000, seed=2)
+        for call in (lambda: mrs.plan(start, goal),
+                     lambda: mrs.embed(mrs.generate("polycube", 1000, seed=3), start, algorithm="exact")):
+            threading.Timer(0.5, lambda: os.kill(os.getpid(), signal.SIGINT)).start()
+            try:
+                call()
+                print("finished")
+            except KeyboardInterrupt:
+                cpu0 = time.process_time()
+                time.sleep(1.0)
+                print("interrupted", time.process_time() - cpu0, flush=True)
+        os._exit(0)
+    """)
+    run = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=120)
+    assert run.returncode == 0, run.stderr
+    lines = run.stdout.split("\n")[:2]
+    for line in lines:
+        word, cpu = line.split()
+        # One idle second: a computation still running on would use about a second of CPU.
+        assert word == "interrupted" and float(cpu) < 0.3, run.stdout

@@ -160,7 +160,7 @@ TEST(ExactSearch, AnswersUndecidedAtTheNodeLimitNeverAGuess) {
 
 TEST(ExactSearch, AnswersUndecidedAfterThePassedDeadline) {
   StageLimits limits;
-  limits.deadline = std::chrono::steady_clock::now() - std::chrono::seconds(1);
+  limits.deadline = mrs::Deadline::at(std::chrono::steady_clock::now() - std::chrono::seconds(1));
   const StageOutcome out = solve(ts::cycle_design(9), ts::grid_design(3, 3), limits);
   EXPECT_EQ(out.answer, Answer::undecided);
   EXPECT_NE(out.note.find("time limit"), std::string::npos);

@@ -124,7 +124,7 @@ TEST(Limits, AZeroTimeLimitGivesUndecidedNeverAGuess) {
     EmbedParams p;
     p.algorithm = a;
     p.necessary_conditions = false;
-    p.time_limit_seconds = 0.0;
+    p.deadline = mrs::Deadline::after(0.0);
     const EmbedResult r = decide(sub, super, p);
     EXPECT_EQ(r.answer, Answer::undecided) << to_string(a);
     EXPECT_FALSE(r.witness);

@@ -63,7 +63,7 @@ Design planted_piece(const Design& shape, std::size_t k, const graph::Rotation& 
 EmbedResult run(const Design& sub, const Design& super, Algorithm a, double limit = 10.0) {
   EmbedParams p;
   p.algorithm = a;
-  p.time_limit_seconds = limit;
+  p.deadline = mrs::Deadline::after(limit);
   EmbedResult r = decide(sub, super, p);
   EXPECT_EQ(r.answer == Answer::yes, r.witness.has_value()) << r.note;
   if (r.witness) {
@@ -199,7 +199,7 @@ TEST(Monomorphism, AgreesWithBruteForceOnSmallPairs) {
   for (int i = 0; i < 3000; ++i) {
     const ts::DesignPair pair = ts::random_design_pair(rng, 6, 8);
     const bool expected = brute_force_monomorphism(pair.sub, pair.super);
-    const auto out = detail::find_monomorphism(pair.sub, pair.super, {std::nullopt, 10'000'000, 1});
+    const auto out = detail::find_monomorphism(pair.sub, pair.super, {mrs::Deadline{}, 10'000'000, 1});
     ASSERT_NE(out.answer, Answer::undecided) << pair;
     ASSERT_EQ(out.answer == Answer::yes, expected) << pair;
     if (out.witness) {
@@ -217,8 +217,8 @@ RC_GTEST_PROP(Monomorphism, RelabellingChangesNothing, ()) {
   const ts::DesignPair pair = *ts::gen_design_pair(7, 10);
   const Design moved = (*ts::gen_permuted(pair.super)).first;
   const auto seed = *rc::gen::inRange<std::uint64_t>(0, 1000);  // the search's seed, not the input's
-  const auto a = detail::find_monomorphism(pair.sub, pair.super, {std::nullopt, 10'000'000, seed});
-  const auto b = detail::find_monomorphism(pair.sub, moved, {std::nullopt, 10'000'000, seed + 1});
+  const auto a = detail::find_monomorphism(pair.sub, pair.super, {mrs::Deadline{}, 10'000'000, seed});
+  const auto b = detail::find_monomorphism(pair.sub, moved, {mrs::Deadline{}, 10'000'000, seed + 1});
   RC_ASSERT(a.answer == b.answer);
 }
 
@@ -325,7 +325,7 @@ TEST(Stretch, FindsEveryStretchedAndTurnedCopyOfASmallPolycube) {
       modules.push_back(m);
     }
     const Design super = Design::with_face_links("stretched", modules);
-    const auto out = detail::find_stretched_placement(sub, super, {std::nullopt, 10'000'000});
+    const auto out = detail::find_stretched_placement(sub, super, {mrs::Deadline{}, 10'000'000});
     ASSERT_TRUE(out.witness) << out.note << "\n" << ts::describe(sub);
     ASSERT_TRUE(proofs::check_embedding(sub, super, *out.witness).ok);
     ASSERT_EQ(proofs::embedding_violation(sub, super, proofs::plain_embedding(sub, *out.witness)), "");
@@ -338,7 +338,7 @@ TEST(Stretch, NeverFindsWhatTheOracleRejects) {
   for (int i = 0; i < 2000; ++i) {
     const Design sub = ts::random_polycube_design(rng, 2 + rng() % 5, rng() % 2 == 0);
     const Design super = ts::random_polycube_design(rng, 2 + rng() % 7, rng() % 2 == 0);
-    const auto out = detail::find_stretched_placement(sub, super, {std::nullopt, 10'000'000});
+    const auto out = detail::find_stretched_placement(sub, super, {mrs::Deadline{}, 10'000'000});
     if (!out.witness) continue;
     ++found;
     ASSERT_TRUE(proofs::brute_force_embedding(sub, super)) << ts::describe(sub) << "\n" << ts::describe(super);
@@ -443,7 +443,7 @@ TEST(Families, EveryPairBuiltWithAKnownAnswerGetsIt) {
     for (const auto& pair : test_support::lattice_family(family)) {
       ASSERT_FALSE(pair.expected.empty()) << family;
       EmbedParams p;
-      p.time_limit_seconds = 10.0;
+      p.deadline = mrs::Deadline::after(10.0);
       const EmbedResult r = decide(pair.sub, pair.super, p);
       EXPECT_EQ(to_string(r.answer), pair.expected) << family << " " << pair.name << ": " << r.note;
       EXPECT_TRUE(r.stage == Stage::placement || r.stage == Stage::necessary) << to_string(r.stage);

@@ -84,7 +84,8 @@ TEST(NoCertificates, EveryTreeAlgorithmsNoCarriesATreeTableTheOracleAgreesWith) 
     const ts::DesignPair pair = random_tree_pair(rng, 7, 8);
     for (const Algorithm a : {Algorithm::set, Algorithm::set_naive, Algorithm::fset, Algorithm::fset_ranked}) {
       p.algorithm = a;
-      const EmbedResult r = decide(pair.sub, pair.super, p);
+      p.deadline = mrs::Deadline::after(2.0);
+    const EmbedResult r = decide(pair.sub, pair.super, p);
       ASSERT_NE(r.answer, Answer::undecided) << pair;
       if (r.answer == Answer::yes) continue;
       ASSERT_FALSE(proofs::brute_force_embedding(pair.sub, pair.super).has_value()) << pair;
@@ -346,7 +347,6 @@ TEST(SearchLogs, LongerLogsOnLargerPairsAreAcceptedAndTheirCheckingCostIsMeasure
   EmbedParams p;
   p.algorithm = Algorithm::exact;
   p.necessary_conditions = false;
-  p.time_limit_seconds = 2.0;
   int logs = 0;
   std::size_t steps = 0;
   std::size_t longest = 0;

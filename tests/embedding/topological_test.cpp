@@ -40,7 +40,7 @@ TEST(Topological, EveryYesIsAnEmbeddingAndItFindsMostOfThem) {
     const ts::DesignPair pair = ts::random_design_pair(rng, proofs::kOracleMaxSub, proofs::kOracleMaxSuper);
     const bool yes = proofs::brute_force_embedding(pair.sub, pair.super).has_value();
     oracle_yes += yes ? 1 : 0;
-    const auto out = detail::find_topological_embedding(pair.sub, pair.super, {std::nullopt, 20'000, 7});
+    const auto out = detail::find_topological_embedding(pair.sub, pair.super, {mrs::Deadline{}, 20'000, 7});
     if (!out.witness) continue;
     ++found;
     ASSERT_TRUE(yes) << pair;
@@ -56,7 +56,7 @@ TEST(Topological, EveryYesIsAnEmbeddingAndItFindsMostOfThem) {
 RC_GTEST_PROP(Topological, NeverClaimsWhatTheOracleRejects, ()) {
   const ts::DesignPair pair = *ts::gen_design_pair(proofs::kOracleMaxSub, proofs::kOracleMaxSuper);
   const auto seed = *rc::gen::inRange<std::uint64_t>(1, 1000);
-  const auto out = detail::find_topological_embedding(pair.sub, pair.super, {std::nullopt, 5'000, seed});
+  const auto out = detail::find_topological_embedding(pair.sub, pair.super, {mrs::Deadline{}, 5'000, seed});
   if (out.witness) {
     RC_ASSERT(proofs::check_embedding(pair.sub, pair.super, *out.witness).ok);
     RC_ASSERT(proofs::brute_force_embedding(pair.sub, pair.super).has_value());
@@ -68,7 +68,7 @@ TEST(Topological, FoldsASmallChairIntoALargerOne) {
   // monomorphism, but the seat folds into the backrest.
   const Design sub = graph::make_design("chair", 30);
   const Design super = graph::make_design("chair", 100);
-  const auto out = detail::find_topological_embedding(sub, super, {std::nullopt, 2'000'000, 1});
+  const auto out = detail::find_topological_embedding(sub, super, {mrs::Deadline{}, 2'000'000, 1});
   ASSERT_TRUE(out.witness) << out.note;
   EXPECT_TRUE(proofs::check_embedding(sub, super, *out.witness).ok);
 }
@@ -100,7 +100,7 @@ TEST(ExitCondition, RefutesTheSmallMtranChairInTheLargerOne) {
       detail::failed_exit_condition(graph::make_design("mtran-chair", 30), graph::make_design("mtran-chair", 100)).why;
   EXPECT_FALSE(why.empty());
   EmbedParams p;
-  p.time_limit_seconds = 10.0;
+  p.deadline = mrs::Deadline::after(10.0);
   const EmbedResult r = decide(graph::make_design("mtran-chair", 30), graph::make_design("mtran-chair", 100), p);
   EXPECT_EQ(r.answer, Answer::no) << r.note;
   EXPECT_EQ(r.stage, Stage::necessary);
@@ -256,7 +256,7 @@ TEST(FaceOrder, PassesEveryCataloguePairThatEmbeds) {
         const Design sub = graph::make_design(kind, a);
         const Design super = graph::make_design(kind, b);
         EmbedParams p;
-        p.time_limit_seconds = 10.0;
+        p.deadline = mrs::Deadline::after(10.0);
         if (decide(sub, super, p).answer != Answer::yes) continue;
         EXPECT_EQ(detail::failed_face_order(sub, super).why, "") << kind << " " << a << " into " << b;
       }
@@ -269,7 +269,7 @@ TEST(Catalogue, EveryPairIsDecided) {
   int decided = 0;
   for (const auto& pair : ts::lattice_family("catalogue")) {
     EmbedParams p;
-    p.time_limit_seconds = 30.0;
+    p.deadline = mrs::Deadline::after(30.0);
     const EmbedResult r = decide(pair.sub, pair.super, p);
     EXPECT_NE(r.answer, Answer::undecided) << pair.name << ": " << r.note;
     // A yes's witness is not re-checked: decide() gates it through proofs::check_embedding on these designs.
@@ -294,7 +294,7 @@ TEST(Catalogue, EveryCellOfTheMtranTableIsDecided) {
       const Design super = graph::make_design(b, 120);
       for (const Design* sub : {&full, &tree}) {
         EmbedParams p;
-        p.time_limit_seconds = 60.0;
+        p.deadline = mrs::Deadline::after(60.0);
         const EmbedResult r = decide(*sub, super, p);
         EXPECT_NE(r.answer, Answer::undecided) << a << (sub == &tree ? " tree" : "") << " into " << b << ": " << r.note;
         decided += r.answer != Answer::undecided ? 1 : 0;

@@ -27,7 +27,7 @@ struct YesCase {
 std::optional<YesCase> yes_case(const ts::DesignPair& pair, std::uint64_t solver_seed) {
   EmbedParams p;
   p.seed = solver_seed;
-  p.time_limit_seconds = 5.0;
+  p.deadline = mrs::Deadline::after(5.0);
   EmbedResult r = decide(pair.sub, pair.super, p);
   if (r.answer != Answer::yes) return std::nullopt;
   return YesCase{pair.sub, pair.super, *r.witness};
@@ -52,7 +52,7 @@ RC_GTEST_PROP(WitnessChecker, EveryYesFromDecideCarriesAWitnessTheCheckerAccepts
   const auto pair = *ts::gen_design_pair(7, 12);
   EmbedParams p;
   p.seed = *rc::gen::inRange<std::uint64_t>(0, 1000);
-  p.time_limit_seconds = 5.0;
+  p.deadline = mrs::Deadline::after(5.0);
   const EmbedResult r = decide(pair.sub, pair.super, p);
   RC_TAG(to_string(r.answer));
   RC_ASSERT(r.witness.has_value() == (r.answer == Answer::yes));

@@ -38,7 +38,7 @@ planning::PlanParams ompl_params(const std::string& name, std::uint64_t seed = 1
   p.planner = planning::Planner::ompl;
   p.ompl_planner = name;
   p.placement = planning::Placement::overlap;
-  p.time_limit_seconds = 60.0;  // generous: this is not a timing test
+  p.deadline = mrs::Deadline::after(60.0);  // generous: this is not a timing test
   p.seed = seed;
   return p;
 }
@@ -100,7 +100,7 @@ TEST(OmplPlanners, ATimeoutIsUndecidedWithNoPlan) {
   const Configuration start = functional_polycube(30, 21, 0);
   const Configuration goal = functional_polycube(30, 22, 5);
   planning::PlanParams p = ompl_params("EST");
-  p.time_limit_seconds = 0.05;
+  p.deadline = mrs::Deadline::after(0.05);
   const planning::PlanResult r = planning::plan(start, goal, p);
   if (r.status == planning::Status::solved) {
     EXPECT_TRUE(r.plan.verified);
@@ -116,7 +116,7 @@ TEST(OmplPlanners, WithoutALimitTheWholeCallGetsTenSeconds) {
   const Configuration start = functional_polycube(30, 21, 0);
   const Configuration goal = functional_polycube(30, 22, 5);
   planning::PlanParams p = ompl_params("SST");
-  p.time_limit_seconds.reset();
+  p.deadline = mrs::Deadline{};
   p.placement = planning::Placement::overlap;
   const auto t0 = std::chrono::steady_clock::now();
   const planning::PlanResult r = planning::plan(start, goal, p);

@@ -264,7 +264,7 @@ TEST(Planning, OmplPlannersSolveThroughOmplsPlannerApi) {
     planning::PlanParams p;
     p.planner = planning::Planner::ompl;
     p.ompl_planner = name;
-    p.time_limit_seconds = 20.0;
+    p.deadline = mrs::Deadline::after(20.0);
     expect_valid(start, goal, planning::plan(start, goal, p));
   }
 }
@@ -296,7 +296,7 @@ TEST(Planning, ATenMillisecondLimitOn4000ModulesIsUndecidedAndKeptInEveryPlaceme
   for (const auto placement : {planning::Placement::as_given, planning::Placement::overlap, planning::Placement::best}) {
     planning::PlanParams params;
     params.placement = placement;
-    params.time_limit_seconds = 0.01;
+    params.deadline = mrs::Deadline::after(0.01);
     const auto t0 = std::chrono::steady_clock::now();
     const auto r = planning::plan(start, goal, params);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -79,8 +79,9 @@ const mrs::cli::DemoRegistrar kEmbedding{"embedding", 30, [](mrs::cli::DemoConte
     const Design tree = mrs::graph::bfs_spanning_tree(small[a], mrs::graph::ModuleId{0});
     for (std::size_t b = 0; b < kinds.size(); ++b) {
       EmbedParams p;
-      p.time_limit_seconds = limit;
+      p.deadline = mrs::Deadline::after(limit);
       const EmbedResult full = mrs::embedding::decide(small[a], large[b], p);
+      p.deadline = mrs::Deadline::after(limit);
       const EmbedResult as_tree = mrs::embedding::decide(tree, large[b], p);
       fmt::print("   {:<11} ({:>3}) in {:<11} ({:>3}): full {:<9} tree {:<9} ({:.2f} s)\n", kinds[a], sub_modules,
                  kinds[b], super_modules, mrs::embedding::to_string(full.answer),
@@ -146,7 +147,7 @@ const mrs::cli::DemoRegistrar kEmbedding{"embedding", 30, [](mrs::cli::DemoConte
     p.algorithm = row.algorithm;
     p.ts_percent = row.ts;
     p.necessary_conditions = false;  // show each algorithm's own work
-    p.time_limit_seconds = limit * 4;
+    p.deadline = mrs::Deadline::after(limit * 4);
     const EmbedResult r = mrs::embedding::decide(sub_tree, super_tree, p);
     const std::string name = row.algorithm == Algorithm::fset
                                  ? fmt::format("fset (Ts {} %)", row.ts)

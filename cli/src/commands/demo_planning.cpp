@@ -58,7 +58,7 @@ std::string ompl_comparison(bool quick) {
       params.planner = planning::Planner::ompl;
       params.ompl_planner = name;
       params.placement = planning::Placement::overlap;
-      params.time_limit_seconds = limit;
+      params.deadline = mrs::Deadline::after(limit);
       const planning::PlanResult r = planning::plan(start, goal, params);
       if (r.status != planning::Status::solved || !r.plan.verified) continue;
       ++solved;

@@ -132,6 +132,7 @@ const mrs::cli::CommandRegistrar kEmbed{"embed", 30, [](CLI::App& app) {
                   "re-check a saved --json answer (a yes witness or a no certificate) with proofs/ alone instead of "
                   "deciding: exit 0 when it holds, 1 when it does not (the reason on one line)");
   return mrs::cli::Handler{[options] {
+    const mrs::Deadline deadline = mrs::cli::command_deadline(options->time_limit);
     if (options->sub == "-" && options->super == "-") {
       throw mrs::InputError("<stdin>", "", "standard input can be read only once; give a file for the other input");
     }
@@ -142,8 +143,7 @@ const mrs::cli::CommandRegistrar kEmbed{"embed", 30, [](CLI::App& app) {
     params.algorithm = *mrs::embedding::algorithm_from_string(options->algorithm);
     params.ts_percent = options->ts;
     params.seed = options->seed;
-    // The limit covers the whole command: what reading the designs took is spent.
-    if (options->time_limit) params.time_limit_seconds = mrs::cli::left_of_time_limit(*options->time_limit);
+    params.deadline = deadline;  // what reading the designs took is spent
     params.table_memory_limit_bytes = options->memory_limit_mib << 20;
     params.fset_stop_after_candidates = options->stop_after_candidates;
     const mrs::embedding::EmbedResult result = mrs::embedding::decide(sub_design, super_design, params);

@@ -191,6 +191,8 @@ const mrs::cli::CommandRegistrar kPlan{"plan", 50, [](CLI::App& app) {
                 "Machine-readable output: the plan JSON of docs/design/formats.md plus ratio, planner, seconds");
   auto* output = sub->add_option("-o,--output", o->output, "also write the plan JSON to this file");
   return mrs::cli::Handler{[o, output] {
+    const mrs::Deadline deadline =
+        mrs::cli::command_deadline(o->time_limit > 0 ? std::optional<double>(o->time_limit) : std::nullopt);
     if (output->count() > 0 && o->output.empty())
       throw mrs::InputError("plan", "-o", "expected an output file name, found an empty one");
     // An unknown OMPL planner is an input error whatever --planner says (never silently another planner).
@@ -234,8 +236,7 @@ const mrs::cli::CommandRegistrar kPlan{"plan", 50, [](CLI::App& app) {
     params.ompl_planner = o->ompl_planner;
     params.seed = o->seed;
     params.priced_rounds = o->rounds == "priced";
-    // The limit covers the whole command: what reading the designs took is spent.
-    if (o->time_limit > 0) params.time_limit_seconds = mrs::cli::left_of_time_limit(o->time_limit);
+    params.deadline = deadline;  // what reading the designs took is spent
 #if defined(MRS_HAVE_CONTROLLER)
     if (fewer) return plan_fewer_command(*o, start, goal, params);
     // --assignment embedding: the embedding is asked above planning (controller::form) and reaches it as data.

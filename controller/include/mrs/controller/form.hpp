@@ -22,8 +22,11 @@ struct FormParams {
   /// Ask the embedding question first. Off: equal-size goals are planned with the minimum-cost assignment (an
   /// Assignment::embedding request then falls back, said in the note) and fewer-module goals are always planned.
   bool ask_embedding = true;
-  /// The limits of that question (0.5 s and 200,000 nodes keep it well under a second at thousands of modules).
+  /// The limits of that question (200,000 nodes and embed_seconds keep it well under a second at thousands of
+  /// modules). Its deadline is set by form(): see embed_seconds.
   embedding::EmbedParams embed;
+  /// The question's time: at most this, and at most a tenth of what is left of plan.deadline.
+  double embed_seconds = 0.5;
   /// The planner. Equal-size goals: plan() with these parameters, the witness given when assignment is
   /// Assignment::embedding. Fewer-module goals: plan_fewer(), which answers zero moves with the witness.
   planning::PlanParams plan;
@@ -44,7 +47,7 @@ struct FormResult {
   std::string note;
 };
 
-/// Default limits of the embedding question asked before planning: 0.5 s, 200,000 nodes.
+/// Default limits of the embedding question asked before planning: 200,000 nodes (and FormParams::embed_seconds).
 [[nodiscard]] embedding::EmbedParams default_form_embed_params();
 
 /// Forms `goal` from `current`: the embedding question (when asked), then planning::plan (equal module counts)

@@ -61,8 +61,8 @@ struct Mission {
 
 struct PeriodRecord;
 
-/// Embedding limits that keep one transition of a 30–100 module robot well under a second: 0.5 s and
-/// 200,000 search nodes.
+/// Embedding limits that keep one transition of a 30–100 module robot well under a second: 200,000 search nodes
+/// (and MissionParams::embed_seconds).
 [[nodiscard]] embedding::EmbedParams default_embed_params();
 
 /// How a mission is run; every field has a default.
@@ -77,6 +77,8 @@ struct MissionParams {
   /// The embedding question asked at each transition (goal design into the current configuration). Limits
   /// are arguments: an undecided answer is reported as such and the minimum-cost assignment is used.
   embedding::EmbedParams embed = default_embed_params();
+  /// The embedding question's time at each transition: embed.deadline capped at this many seconds from the ask.
+  double embed_seconds = 0.5;
   /// Skip the embedding question (then the assignment is always the minimum-cost one).
   bool embed_on_transition = true;
   /// A yes forms the morphology without moving (thesis ch. 5: the embedding decides whether the new morphology

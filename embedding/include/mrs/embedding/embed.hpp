@@ -11,6 +11,7 @@
 #include <optional>
 #include <string>
 
+#include "mrs/core/deadline.hpp"
 #include "mrs/core/name_table.hpp"
 #include "mrs/graph/design.hpp"
 #include "mrs/proofs/embedding_witness.hpp"
@@ -82,7 +83,7 @@ struct EmbedParams {
   /// exact and EmbedResult::exact says so.
   bool fset_stop_after_candidates = false;
   std::uint64_t seed = 1;              ///< random root order, samples, spanning trees
-  std::optional<double> time_limit_seconds;  ///< none: no time limit
+  mrs::Deadline deadline;              ///< when to give up: undecided then (mrs/core/deadline.hpp; default never)
   std::uint64_t node_limit = 50'000'000;     ///< search nodes of the exact search before `undecided`
   std::size_t spanning_trees = 8;      ///< random spanning trees tried by `spanning` and `automatic`
   /// Search nodes the monomorphism stage may use inside `automatic` before the topological search takes over

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "mrs/core/deadline.hpp"
 #include "mrs/core/name_table.hpp"
 #include "mrs/graph/configuration.hpp"
 #include "mrs/graph/rotation.hpp"
@@ -98,7 +99,9 @@ struct PlanParams {
   Assignment assignment = Assignment::mincost;
   Placement placement = Placement::as_given;  ///< where the goal is built (see choose_placement())
   std::uint64_t seed = 1;                     ///< tie breaking of the greedy planner, OMPL's RNG
-  std::optional<double> time_limit_seconds;   ///< none: astar/greedy unbounded, ompl 10 s
+  /// When to give up (mrs/core/deadline.hpp: a time, a cancel flag, or neither). Never by default: astar and the
+  /// greedy then run to their node limits, ompl gets 10 s.
+  mrs::Deadline deadline;
   std::size_t astar_max_modules = 10;         ///< automatic uses astar up to this many modules
   std::size_t astar_node_limit = 2'000'000;   ///< expanded states before astar gives up
   /// OMPL planner for Planner::ompl: one of ompl_planner_names(). Unknown names throw mrs::InputError.
@@ -205,10 +208,11 @@ inline constexpr std::size_t kExactAssignmentLimit = 4000;
 [[nodiscard]] AssignmentResult min_cost_assignment(const graph::Configuration& start,
                                                    const graph::Configuration& goal,
                                                    std::size_t exact_limit = kExactAssignmentLimit);
-/// The same, giving up at `deadline` (polled between the Hungarian algorithm's rows): then `stopped` is set.
+/// The same, giving up once `deadline` expires (polled between the Hungarian algorithm's rows): then `stopped` is
+/// set.
 [[nodiscard]] AssignmentResult min_cost_assignment(const graph::Configuration& start,
                                                    const graph::Configuration& goal, std::size_t exact_limit,
-                                                   std::chrono::steady_clock::time_point deadline);
+                                                   const mrs::Deadline& deadline);
 
 /// The rigid placement (rotation, then translation) of the goal chosen by `placement`: the identity for as_given;
 /// the best-overlap translation for overlap (O(n² log n)); for best, each of the 24 rotations with its few

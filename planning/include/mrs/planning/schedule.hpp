@@ -24,7 +24,7 @@ struct ScheduleParams {
   std::size_t max_restarts = 64;
   /// Breadth-first searches a step may spend on modules whose removal the local test cannot clear.
   std::size_t searches_per_step = 16;
-  std::optional<std::chrono::steady_clock::time_point> deadline;  ///< none: unbounded
+  mrs::Deadline deadline;  ///< when to give up (default: never)
 };
 
 /// What schedule() did.
@@ -73,7 +73,7 @@ struct FrontPlan {
 };
 [[nodiscard]] std::optional<FrontPlan> plan_fronts(const graph::Configuration& start, const graph::Configuration& goal,
                                               const graph::Placement& placement,
-                                                   std::optional<std::chrono::steady_clock::time_point> deadline = {},
+                                                   const mrs::Deadline& deadline = {},
                                                    std::size_t max_steps = SIZE_MAX);
 
 /// plan(), then schedule() on a solved plan and plan_fronts() on its placement, keeping the checked one with fewer

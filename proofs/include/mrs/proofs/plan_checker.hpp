@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "mrs/core/deadline.hpp"
 #include "mrs/graph/configuration.hpp"
 #include "mrs/graph/rotation.hpp"
 
@@ -70,13 +71,13 @@ struct PlanCheckResult {
                                          const std::vector<PlanStep>& steps,
                                          const std::optional<std::vector<std::size_t>>& stated_actions = std::nullopt);
 
-/// The labelled check, giving up at `deadline` (polled every few hundred steps): then ok is false and `stopped`
+/// The labelled check, giving up once `deadline` expires (polled every few hundred steps): then ok is false and `stopped`
 /// is set. A check that finishes in time is the same as above.
 [[nodiscard]] PlanCheckResult check_plan(const graph::Configuration& start, const graph::Configuration& goal,
                                          const graph::Placement& placement,
                                          const std::vector<graph::ModuleId>& assignment,
                                          const std::vector<PlanStep>& steps,
                                          const std::optional<std::vector<std::size_t>>& stated_actions,
-                                         std::chrono::steady_clock::time_point deadline);
+                                         const mrs::Deadline& deadline);
 
 }  // namespace mrs::proofs
