@@ -43,10 +43,12 @@ READERS = {  # command with {} for the hostile input
     "plan from": "plan {} table.json", "plan to": "plan chair.json {}", "cluster": "cluster {}",
     "cluster --plan": "cluster chair.json --plan {}", "decide": "decide {}", "decide --config": "decide readings.csv --config {}",
     "mission --readings": "mission sensing --readings {}", "sweep": "sweep {} -o r2.jsonl", "sweep --report": "sweep --report {} -o rep",
+    "view": "view {} -o out.html", "view --plan": "view chair.json --plan {} -o out.html", "convert": "convert {} --to cubeslider -o out.json",
 }
 WRITERS = {
     "generate -o": "generate chair --modules 12 -o {}", "render -o": "render chair.json -o {}",
     "plan -o": "plan chair.json table.json --place overlap -o {}", "sweep -o": "sweep camp.json --jobs 1 -o {}",
+    "view -o": "view chair.json -o {}", "convert -o": "convert chair.json --to cubeslider -o {}",
 }
 DIRWRITERS = {"sweep --report -o": "sweep --report results.jsonl -o {}", "demo -o": "demo --quick --only fewer -o {}",
               "scenario roombots -o": "scenario roombots --modules 10 -o {}"}
@@ -122,11 +124,12 @@ case("writers", "refused resume keeps last line", "cp results.jsonl rz.jsonl; pr
      " sweep camp.json --resume -o rz.jsonl; r=$?; cmp -s rz.jsonl before || [ $r = 0 ] || exit 9; exit $r", codes=(0, 2), one_line=False)
 
 # --- Signals during writes -------------------------------------------------------------------------------------------
+# `set -m`: without job control bash starts background commands with SIGINT ignored, so the SIGINT cases tested nothing.
 for sig in ["INT", "TERM", "HUP"]:
-    case("signals", "render 1000 frames SIG" + sig, M + " generate chair --modules 2000 -o c.json && " + M + " generate table --modules 2000 -o t.json && " + M +
+    case("signals", "render 1000 frames SIG" + sig, "set -m; " + M + " generate chair --modules 2000 -o c.json && " + M + " generate table --modules 2000 -o t.json && " + M +
          " plan c.json t.json --place overlap -o p.json > /dev/null; " + M + " render c.json --plan p.json --max-frames 500 -o o.svg & pid=$!; sleep 1.5; kill -" + sig +
          " $pid; wait $pid; ls -a | grep -q tmp- && exit 9; exit 2", timeout=120, one_line=False)
-    case("signals", "report SIG" + sig, M + " sweep --report results.jsonl -o rep & pid=$!; sleep 0.05; kill -" + sig +
+    case("signals", "report SIG" + sig, "set -m; " + M + " sweep --report results.jsonl -o rep & pid=$!; sleep 0.05; kill -" + sig +
          " $pid; wait $pid; ls -a | grep -q tmp && exit 9; exit 2", one_line=False)
 
 # --- Smaller items -----------------------------------------------------------------------------------------------
