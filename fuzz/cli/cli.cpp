@@ -109,10 +109,12 @@ const std::array<const char*, 40> kTokens{
     "--size", "--max-frames", "--animate", "--periods", "--packet-cost", "--ompl-planner", "-", "fuzz.json",
     "chair.json", "table.json", "tree.json", "plan.json", "readings.csv", "out.json", "campaign.json",
     "results.jsonl", "--report", "--resume", "report-folder", "fifo"};
-const std::array<const char*, 35> kValues{
+const std::array<const char*, 40> kValues{
     "0", "1", "-1", "2", "10", "12", "30", "100", "4294967297", "18446744073709551616", "99999999999999999999",
     "1e20", "1e400", "nan", "inf", "-inf", "0.5", "1e-300", "0x10", "", " ", "auto", "exact", "set", "greedy", "astar",
-    "ompl", "complete", "chair", "polycube", "sensing", "mrs", "cubeslider", "pathfinder", "scen"};
+    "ompl", "complete", "chair", "polycube", "sensing", "mrs", "cubeslider", "pathfinder", "scen",
+    // the choices of the newer enumerated flags (--accounting, --medium, convert --to)
+    "protocol", "thesis", "links", "broadcast", "mrs-design-1"};
 
 // The subcommands `mrs --help` lists (the words indented under "Subcommands:"), each scenario's name expanded.
 std::vector<std::vector<std::string>> listed_subcommands() {
@@ -170,7 +172,9 @@ const std::vector<std::string>& discovered_flags() {
     // Discovery is checked against flags known to exist, one per subcommand family and the newest ones, so that
     // a change to the help layout cannot silently shrink what is fuzzed.
     for (const char* known : {"--version", "--max-frames", "--parallel", "--robot-modules", "--ompl-planner",
-                              "--resume", "--periods", "--memory-limit", "--accounting", "--readings", "--plan-output"}) {
+                              "--resume", "--periods", "--memory-limit", "--accounting", "--readings", "--plan-output",
+                              "--stop-after-candidates", "--rounds", "--embedding", "--sub", "--to", "--data",
+                              "--medium", "--no-legend", "--title", "--mpi"}) {
       if (std::find(out.begin(), out.end(), known) == out.end()) {
         std::fprintf(stderr, "fuzz_cli: %s --help lists no %s; the flag discovery is broken\n", tool(), known);
         std::abort();
