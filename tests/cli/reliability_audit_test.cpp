@@ -109,7 +109,8 @@ TEST(AuditFifo, EveryWriterGivesUpOnAFifoWithoutAReader) {
   const auto runs = run_on_fifos(dir, writers);
   for (std::size_t i = 0; i < writers.size(); ++i) {
     EXPECT_EQ(runs[i].first, 2) << writers[i] << ": " << runs[i].second;
-    EXPECT_TRUE(has(runs[i].second, "no process opened the FIFO for reading within 5 s")) << writers[i] << ": " << runs[i].second;
+    EXPECT_TRUE(has(runs[i].second, "no process opened the FIFO for reading within 5 s"))
+        << writers[i] << ": " << runs[i].second;
   }
   const std::vector<std::string> folders{"sweep --report results.jsonl -o {}", "scenario roombots --modules 10 -o {}",
                                          "demo --quick --only fewer -o {}"};
@@ -149,7 +150,8 @@ TEST(AuditSweep, ASecondFreshWriterIsRefusedAndEveryJobIsWrittenOnce) {
 // Before: exit 4 "internal failure: [json.exception.type_error.302]" for a measured.seconds that is not a number.
 TEST(AuditReport, MeasuredSecondsNotANumberExitsTwoWithLineAndPath) {
   TempDir dir;
-  const auto results = dir.write("r.jsonl", R"({"id": "a", "kind": "decide", "params": {}, "status": "ok", "measured": {"seconds": "x"}})" "\n");
+  const auto results = dir.write(
+      "r.jsonl", R"({"id": "a", "kind": "decide", "params": {}, "status": "ok", "measured": {"seconds": "x"}})" "\n");
   const auto run = run_tool("sweep --report " + results + " -o " + dir.file("rep"));
   EXPECT_EQ(run.exit_code, 2) << run.err;
   EXPECT_TRUE(one_line(run.err)) << run.err;
@@ -175,7 +177,8 @@ TEST(AuditReport, ParameterStringsAreEscapedInReportMd) {
   std::string lines;
   for (int m : {4, 8})
     lines += R"({"kind": "plan", "params": {"modules": )" + std::to_string(m) +
-             R"(, "planner": "x\n<b>`y`*z", "seed": 1}, "status": "ok", "counters": {"moves": 3}, "measured": {"seconds": 0.1}})" "\n";
+             R"(, "planner": "x\n<b>`y`*z", "seed": 1}, "status": "ok", "counters": {"moves": 3}, )"
+             R"("measured": {"seconds": 0.1}})" "\n";
   const auto results = dir.write("r.jsonl", lines);
   const auto run = run_tool("sweep --report " + results + " -o " + dir.file("rep"));
   ASSERT_EQ(run.exit_code, 0) << run.err;
@@ -217,27 +220,15 @@ TEST(AuditFolders, AFullDiskLeavesNoReportFolderAndNoDemoFolder) {
 // its SVG into the temporary file; the signal is sent once that file exists, while the tool is still writing it.
 TEST(AuditSignals, ASignalDuringAnAtomicWriteLeavesNoTemporary) {
   TempDir dir;
-  std::string design = R"({"format": "mrs-design-1", "name": "rail", "modules": [)";
-  constexpr int kRail = 1500;  // 200 frames of 1501 modules: a 26 MB SVG, seconds of writing
-  for (int i = 0; i < kRail; ++i) design += "{\"id\": " + std::to_string(i) + ", \"cell\": [" + std::to_string(i) + ", 0, 0]},";
-  design += "{\"id\": " + std::to_string(kRail) + ", \"cell\": [0, 1, 0]}]}";
-  std::string plan = R"({"moves": [)";
-  for (int k = 0; k + 1 < kRail; ++k)
-    plan += std::string(k ? "," : "") + "{\"module\": " + std::to_string(kRail) + ", \"from\": [" + std::to_string(k) +
-            ", 1, 0], \"to\": [" + std::to_string(k + 1) + ", 1, 0], \"kind\": \"slide\"}";
-  plan += "], \"actions\": [";
-  for (int i = 0; i < kRail; ++i) plan += "[" + std::to_string(i) + ", 0],";
-  plan += "[" + std::to_string(kRail) + ", " + std::to_string(kRail - 1) + "]], \"placement\": {\"rotation\": [[1, 0, 0], "
-          "[0, 1, 0], [0, 0, 1]], \"translation\": [0, 0, 0]}, \"verified\": true}";
-  (void)dir.write("rail.json", design);
-  (void)dir.write("plan.json", plan);
+  (void)write_rail_slide(dir, 1500);  // 200 frames of 1501 modules: a 26 MB SVG, seconds of writing
   for (const std::string signal : {"INT", "TERM", "HUP"}) {
     const fs::path sub = dir.path() / signal;
     fs::create_directories(sub);
     // `set -m`: a non-interactive shell starts background commands with SIGINT ignored, so without job control the
     // SIGINT case would test nothing (the render would finish and exit 0).
     // The shell's job notices ("Interrupt", "Hangup") go to /dev/null with the render's own standard error.
-    const int code = bash_in(sub, "set -m\nexec 2>/dev/null\n" + kTool + " render ../rail.json --plan ../plan.json --max-frames 200 -o o.svg & p=$!\n"
+    const int code = bash_in(sub, "set -m\nexec 2>/dev/null\n" + kTool +
+                                      " render ../rail.json --plan ../plan.json --max-frames 200 -o o.svg & p=$!\n"
                                           "while ! ls -a | grep -q 'tmp' && kill -0 $p 2>/dev/null; do sleep 0.005; done\n"
                                           "ls -a | grep -q tmp && echo seen > seen\n"
                                           "kill -" + signal + " $p; wait $p; echo $? > code");

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <utility>
 #include <sys/wait.h>
 
 namespace mrs::testing {
@@ -67,5 +68,23 @@ private:
   }
   std::filesystem::path path_;
 };
+
+// A rail of `length` modules along x with one module on top at its start, and the plan that slides that module
+// to the far end (length - 1 moves, each frame length + 1 modules): the design's and the plan's paths in dir
+// (rail.json, plan.json). Long plans for the render memory tests and the signal test.
+inline std::pair<std::string, std::string> write_rail_slide(const TempDir& dir, int length) {
+  std::string design = R"({"format": "mrs-design-1", "name": "rail", "modules": [)";
+  for (int i = 0; i < length; ++i) design += "{\"id\": " + std::to_string(i) + ", \"cell\": [" + std::to_string(i) + ", 0, 0]},";
+  design += "{\"id\": " + std::to_string(length) + ", \"cell\": [0, 1, 0]}]}";
+  std::string plan = R"({"moves": [)";
+  for (int k = 0; k + 1 < length; ++k)
+    plan += std::string(k ? "," : "") + "{\"module\": " + std::to_string(length) + ", \"from\": [" + std::to_string(k) +
+            ", 1, 0], \"to\": [" + std::to_string(k + 1) + ", 1, 0], \"kind\": \"slide\"}";
+  plan += "], \"actions\": [";
+  for (int i = 0; i < length; ++i) plan += "[" + std::to_string(i) + ", 0],";
+  plan += "[" + std::to_string(length) + ", " + std::to_string(length - 1) + "]], \"placement\": {\"rotation\": [[1, 0, 0], "
+          "[0, 1, 0], [0, 0, 1]], \"translation\": [0, 0, 0]}, \"verified\": true}";
+  return {dir.write("rail.json", design), dir.write("plan.json", plan)};
+}
 
 }  // namespace mrs::testing
