@@ -148,18 +148,28 @@ std::string to_string(MissionStatus status) {
   return "failed";
 }
 
-MissionResult run_mission(const Mission& mission, const MissionParams& params) {
-  validate_mission(mission, params);
+namespace {
 
+// One mission under way: what run_mission's steps share. Its steps below are run_mission's loop split at its
+// seams, in the order the loop runs them.
+struct MissionRun {
+  const Mission& mission;
+  const MissionParams& params;
   MissionResult result;
-  result.mission = mission.name;
-  result.modules = mission.modules;
+  Configuration current;
+  std::string morphology;
+  std::size_t n = 0;
+  Ledger ledger;
 
-  Configuration current = shape(mission.initial_morphology, robot_modules_of(mission));
-  std::string morphology = mission.initial_morphology;
-  const std::size_t n = current.module_count();
-  for (const graph::Module& m : current.design().modules()) result.labels.push_back(m.label.to_string());
+  void fail(std::string why) {
+    result.failures.push_back(std::move(why));
+    result.status = MissionStatus::failed;
+  }
+};
 
+// Every module's initial energy (the default, then the overrides by label).
+Ledger open_ledger(const MissionParams& params, const std::vector<std::string>& labels, std::size_t n,
+                   const std::string& morphology) {
   Ledger ledger;
   ledger.residual.assign(n, params.module_energy);
   ledger.packet_energy.assign(n, 0.0);
@@ -167,14 +177,254 @@ MissionResult run_mission(const Mission& mission, const MissionParams& params) {
   ledger.received.assign(n, 0);
   ledger.actions.assign(n, 0);
   for (const auto& [label, energy] : params.energy_overrides) {
-    const auto it = std::find(result.labels.begin(), result.labels.end(), label);
-    if (it == result.labels.end()) {
+    const auto it = std::find(labels.begin(), labels.end(), label);
+    if (it == labels.end()) {
       throw InputError("mission", "energy_overrides." + label, "a module label of the " + morphology);
     }
-    ledger.residual[static_cast<std::size_t>(it - result.labels.begin())] = energy;
+    ledger.residual[static_cast<std::size_t>(it - labels.begin())] = energy;
   }
-  result.initial_energy = ledger.residual;
   ledger.initial = ledger.residual;
+  return ledger;
+}
+
+// A sensing period's record and the morphology its decision wants.
+std::string sensed_morphology(MissionRun& run, std::size_t p, const decision::PeriodReport& report,
+                              const std::vector<double>& epsilon, PeriodRecord& record) {
+  const decision::Readings& readings = run.mission.sensing->readings;
+  record.readings = report.readings;
+  record.stored = report.stored;
+  record.bits = report.bits;
+  record.decision = report.decision.event;
+  record.strengths = report.decision.strengths;
+  record.event_votes = report.event_votes;
+  // Storage invariants, checked on an independent batch reduction of the same slots: the weights sum to the
+  // readings, and the batch and streaming reducers keep the same number of vectors.
+  const std::size_t beta = readings.detectors.size();
+  const std::span<const double> rows(readings.values.data() + report.first_slot * beta, report.readings * beta);
+  const decision::Reduction reduction = decision::reduce(rows, epsilon);
+  record.weight_sum = std::accumulate(reduction.weights.begin(), reduction.weights.end(), std::uint64_t{0});
+  if (record.weight_sum != record.readings) {
+    run.fail("period " + std::to_string(p) + ": stored weights sum to " + std::to_string(record.weight_sum) +
+             ", not to the " + std::to_string(record.readings) + " readings");
+  }
+  if (reduction.stored() != report.stored) {
+    run.fail("period " + std::to_string(p) + ": the pipeline stored " + std::to_string(report.stored) +
+             " vectors, the batch reduction " + std::to_string(reduction.stored()));
+  }
+  return run.mission.sensing->config.events[report.decision.event].morphology;
+}
+
+// The transition's one embedding question: the goal's design into the current one.
+void ask_embedding(MissionRun& run, std::size_t p, const Configuration& raw_goal, TransitionRecord& t) {
+  t.embedding_asked = true;
+  // The design alone is asked about (a placement moves cells, not links): the one question of the transition.
+  const embedding::EmbedResult er = embedding::decide(raw_goal.design(), run.current.design(), run.params.embed);
+  t.embedding_answer = er.answer;
+  t.embedding_algorithm = embedding::to_string(er.algorithm);
+  t.embedding_note = er.note;
+  t.embedding_stats = er.stats;
+  if (er.answer == embedding::Answer::yes) {
+    // decide() gates every yes through proofs::check_embedding on these same two designs and answers
+    // undecided when the check fails, so a yes here is a witness already checked once: counted, not
+    // re-checked (a second run of the same checker on the same input could not disagree).
+    ++run.result.certificates_checked;
+    t.embedding_checked = er.witness.has_value();
+    t.witness = er.witness;
+    if (!er.witness) run.fail("period " + std::to_string(p) + ": an embedding yes without a witness");
+  }
+}
+
+// The transition's plan: formed in place after a yes, planned with fewer modules, or planned to the placed goal.
+planning::PlanResult transition_plan(MissionRun& run, const Configuration& raw_goal, TransitionRecord& t,
+                                     std::optional<std::size_t>& fewer_bound) {
+  // The embedding is the backend: a yes's witness says which modules play which role, so the robot takes the
+  // morphology without moving (thesis ch. 5) and the transition charges only RUN's communication. Otherwise
+  // the witness reaches planning as data, never by a second question.
+  planning::PlanResult pr;
+  if (t.witness && run.params.form_when_embedded) {
+    pr = formed_in_place(run.current);
+    t.formed_by_embedding = true;
+    t.target_witness = t.witness;
+  } else if (t.fewer) {
+    planning::PlanParams pp = run.params.plan;
+    pp.witness.reset();  // a yes would have formed the morphology above; here only planning is asked
+    planning::FewerResult fr = planning::plan_fewer(run.current, raw_goal, pp);
+    pr = std::move(fr.plan);
+    pr.status = fr.status;
+    pr.note = fr.note;
+    fewer_bound = fr.lower_bound;
+    if (fr.witness_checked) t.target_witness = fr.witness;
+  } else {
+    planning::PlanParams pp = run.params.plan;
+    pp.witness = t.witness;
+    // plan_transition places the goal (best overlap unless asked otherwise) inside plan(), so that plan() may
+    // try the next translations when one dead-ends; the plan states the placement it used.
+    pr = plan_transition(run.current, raw_goal, pp);
+  }
+  return pr;
+}
+
+// RUN's clustering and communication for a solved plan, its clusters checked.
+clustering::TransitionReport simulate_transition(MissionRun& run, std::size_t p, const planning::PlanResult& pr,
+                                                 TransitionRecord& t) {
+  clustering::ModuleState state;
+  state.residual_energy = run.ledger.residual;
+  state.actions.resize(run.n);
+  for (std::size_t i = 0; i < run.n; ++i) state.actions[i] = static_cast<std::uint32_t>(pr.plan.actions[i]);
+  state.packet_energy = run.ledger.packet_energy;
+  clustering::RunResult structure;
+  const clustering::TransitionReport report =
+      clustering::simulate_run(run.current.design(), run.params.run, state, &structure);
+  t.cliques = structure.cliques.size();
+  t.clique_fallback = structure.fallback;
+  ++run.result.certificates_checked;
+  const auto cluster_failure = clustering::verify(run.current.design(), structure, state);
+  t.clusters_checked = !cluster_failure.has_value();
+  if (cluster_failure) run.fail("period " + std::to_string(p) + ": clusters rejected: " + *cluster_failure);
+  return report;
+}
+
+// Every module's demand recomputed from its counts and checked against the simulation's; the modules that
+// could not pay it.
+std::vector<std::size_t> modules_short(MissionRun& run, std::size_t p, const clustering::TransitionReport& report,
+                                       const planning::PlanResult& pr, TransitionRecord& t) {
+  const MissionParams& params = run.params;
+  const Ledger& ledger = run.ledger;
+  t.module_sent = report.sent;
+  t.module_actions = report.actions;
+  t.module_consumed.resize(run.n);
+  std::vector<std::size_t> deficit;
+  for (std::size_t i = 0; i < run.n; ++i) {
+    if (report.actions[i] != pr.plan.actions[i]) {
+      run.fail("period " + std::to_string(p) + ": module " + run.result.labels[i] + " acted " +
+               std::to_string(report.actions[i]) + " times, the plan says " + std::to_string(pr.plan.actions[i]));
+    }
+    const double demand = params.run.energy.cost(report.sent[i], report.received[i], report.actions[i]);
+    if (demand != report.consumed[i]) {
+      run.fail("period " + std::to_string(p) + ": module " + run.result.labels[i] + " consumed " +
+               std::to_string(report.consumed[i]) + ", the cost model says " + std::to_string(demand));
+    }
+    t.module_consumed[i] = demand;
+    t.packets += report.sent[i];
+    t.actions += report.actions[i];
+    const double total = params.run.energy.cost(ledger.sent[i] + report.sent[i],
+                                                ledger.received[i] + report.received[i],
+                                                ledger.actions[i] + report.actions[i]);
+    if (!affordable(ledger.initial[i], total)) deficit.push_back(i);
+  }
+  return deficit;
+}
+
+// The mission stops before charging: the first module short (by label) is named.
+void stop_for_energy(MissionRun& run, std::size_t p, const std::vector<std::size_t>& deficit,
+                     const TransitionRecord& t) {
+  MissionResult& result = run.result;
+  const auto& mods = run.current.design().modules();
+  const std::size_t first = *std::min_element(deficit.begin(), deficit.end(), [&](std::size_t a, std::size_t b) {
+    return mods[a].label < mods[b].label;
+  });
+  result.status = MissionStatus::energy_exhausted;
+  result.stopped_module = result.labels[first];
+  result.stopped_period = p;
+  result.modules_in_deficit = deficit.size();
+  result.note = "period " + std::to_string(p) + ": module " + result.labels[first] + " needs " +
+                std::to_string(t.module_consumed[first]) + " units for " + t.from + " -> " + t.to +
+                " but has " + std::to_string(run.ledger.residual[first]) + " (" + std::to_string(deficit.size()) +
+                " module(s) short); the mission stops before charging";
+}
+
+// Every module pays the transition; the robot takes the planner's final configuration.
+void charge_and_execute(MissionRun& run, std::size_t p, const clustering::TransitionReport& report,
+                        const planning::PlanResult& pr, TransitionRecord& t) {
+  const MissionParams& params = run.params;
+  Ledger& ledger = run.ledger;
+  for (std::size_t i = 0; i < run.n; ++i) {
+    ledger.sent[i] += report.sent[i];
+    ledger.received[i] += report.received[i];
+    ledger.actions[i] += report.actions[i];
+    ledger.residual[i] = residual_after(
+        ledger.initial[i], params.run.energy.cost(ledger.sent[i], ledger.received[i], ledger.actions[i]));
+    ledger.packet_energy[i] = params.run.energy.packet_sent * static_cast<double>(report.sent[i]) +
+                              params.run.energy.packet_received * static_cast<double>(report.received[i]);
+    t.energy_consumed += t.module_consumed[i];
+  }
+  t.executed = true;
+  t.end = pr.final_configuration;
+  for (std::size_t i = 0; i < run.n; ++i) {
+    if (t.end.design().module(ModuleId{static_cast<std::uint32_t>(i)}).label.to_string() != run.result.labels[i]) {
+      run.fail("period " + std::to_string(p) + ": the planner's final configuration renumbered the modules");
+      break;
+    }
+  }
+  run.current = pr.final_configuration;
+}
+
+// One change of morphology: asked, planned, simulated, charged. Returns whether the mission stops here.
+bool transition(MissionRun& run, std::size_t p, const std::string& wanted, PeriodRecord& record) {
+  bool stop = false;
+  TransitionRecord t;
+  t.from = run.morphology;
+  t.to = wanted;
+  t.start = run.current;
+  const Configuration raw_goal = shape(wanted, run.mission.modules);
+  t.fewer = raw_goal.module_count() < run.current.module_count();
+
+  if (run.params.embed_on_transition) ask_embedding(run, p, raw_goal, t);
+
+  std::optional<std::size_t> fewer_bound;
+  const planning::PlanResult pr = transition_plan(run, raw_goal, t, fewer_bound);
+  t.assignment = t.formed_by_embedding ? "embedding" : planning::to_string(pr.assignment);
+  t.planner = t.formed_by_embedding ? "none" : planning::to_string(pr.planner);
+  if (pr.status != planning::Status::solved) {
+    run.fail("period " + std::to_string(p) + ": no plan " + t.from + " -> " + t.to + ": " + pr.note);
+    record.transition = std::move(t);
+    record.morphology = run.morphology;
+    return true;
+  }
+  t.moves = pr.plan.moves.size();
+  // A fewer-module goal's bound is over every way to hold the target, not the one full goal planned.
+  t.lower_bound = fewer_bound ? *fewer_bound : pr.plan.lower_bound;
+  // plan() gates every solved plan through proofs::check_plan on (current, raw_goal) with the placement and
+  // assignment it states, and fails rather than return one the checker rejects: one check, counted here.
+  ++run.result.certificates_checked;
+  t.plan_checked = pr.plan.verified;
+  if (!pr.plan.verified) run.fail("period " + std::to_string(p) + ": a solved plan that plan() did not verify");
+  t.plan = pr.plan;
+
+  const clustering::TransitionReport report = simulate_transition(run, p, pr, t);
+  // The ledger: recompute every module's demand from its counts, check it against the simulation's, and
+  // charge nothing unless every module can pay.
+  const std::vector<std::size_t> deficit = modules_short(run, p, report, pr, t);
+  if (!deficit.empty()) {
+    stop_for_energy(run, p, deficit, t);
+    record.morphology = run.morphology;
+    stop = true;
+  } else {
+    charge_and_execute(run, p, report, pr, t);
+    run.morphology = wanted;
+    record.morphology = run.morphology;
+  }
+  record.transition = std::move(t);
+  return stop;
+}
+
+}  // namespace
+
+MissionResult run_mission(const Mission& mission, const MissionParams& params) {
+  validate_mission(mission, params);
+
+  MissionRun run{mission, params, {}, shape(mission.initial_morphology, robot_modules_of(mission)),
+                 mission.initial_morphology, 0, {}};
+  MissionResult& result = run.result;
+  result.mission = mission.name;
+  result.modules = mission.modules;
+  run.n = run.current.module_count();
+  const std::size_t n = run.n;
+  for (const graph::Module& m : run.current.design().modules()) result.labels.push_back(m.label.to_string());
+
+  run.ledger = open_ledger(params, result.labels, n, run.morphology);
+  result.initial_energy = run.ledger.residual;
+  const Ledger& ledger = run.ledger;
 
   // The sensing side: one batch run of the decision pipeline (it validates every reading first, so a bad
   // reading is an InputError before the robot moves at all).
@@ -186,195 +436,17 @@ MissionResult run_mission(const Mission& mission, const MissionParams& params) {
   }
   const std::size_t periods = mission.sensing ? reports.size() : mission.script.size();
 
-  const auto fail = [&](std::string why) {
-    result.failures.push_back(std::move(why));
-    result.status = MissionStatus::failed;
-  };
-
   bool stop = false;
   for (std::size_t p = 0; p < periods && !stop; ++p) {
     PeriodRecord record;
     record.index = p;
-    std::string wanted;
-    if (mission.sensing) {
-      const decision::PeriodReport& report = reports[p];
-      const decision::Readings& readings = mission.sensing->readings;
-      record.readings = report.readings;
-      record.stored = report.stored;
-      record.bits = report.bits;
-      record.decision = report.decision.event;
-      record.strengths = report.decision.strengths;
-      record.event_votes = report.event_votes;
-      // Storage invariants, checked on an independent batch reduction of the same slots: the weights sum to the
-      // readings, and the batch and streaming reducers keep the same number of vectors.
-      const std::size_t beta = readings.detectors.size();
-      const std::span<const double> rows(readings.values.data() + report.first_slot * beta, report.readings * beta);
-      const decision::Reduction reduction = decision::reduce(rows, epsilon);
-      record.weight_sum = std::accumulate(reduction.weights.begin(), reduction.weights.end(), std::uint64_t{0});
-      if (record.weight_sum != record.readings) {
-        fail("period " + std::to_string(p) + ": stored weights sum to " + std::to_string(record.weight_sum) +
-             ", not to the " + std::to_string(record.readings) + " readings");
-      }
-      if (reduction.stored() != report.stored) {
-        fail("period " + std::to_string(p) + ": the pipeline stored " + std::to_string(report.stored) +
-             " vectors, the batch reduction " + std::to_string(reduction.stored()));
-      }
-      wanted = mission.sensing->config.events[report.decision.event].morphology;
+    const std::string wanted =
+        mission.sensing ? sensed_morphology(run, p, reports[p], epsilon, record) : mission.script[p];
+
+    if (wanted != run.morphology && result.status != MissionStatus::failed) {
+      stop = transition(run, p, wanted, record);
     } else {
-      wanted = mission.script[p];
-    }
-
-    if (wanted != morphology && result.status != MissionStatus::failed) {
-      TransitionRecord t;
-      t.from = morphology;
-      t.to = wanted;
-      t.start = current;
-      const Configuration raw_goal = shape(wanted, mission.modules);
-      t.fewer = raw_goal.module_count() < current.module_count();
-
-      if (params.embed_on_transition) {
-        t.embedding_asked = true;
-        // The design alone is asked about (a placement moves cells, not links): the one question of the transition.
-        const embedding::EmbedResult er = embedding::decide(raw_goal.design(), current.design(), params.embed);
-        t.embedding_answer = er.answer;
-        t.embedding_algorithm = embedding::to_string(er.algorithm);
-        t.embedding_note = er.note;
-        t.embedding_stats = er.stats;
-        if (er.answer == embedding::Answer::yes) {
-          // decide() gates every yes through proofs::check_embedding on these same two designs and answers
-          // undecided when the check fails, so a yes here is a witness already checked once: counted, not
-          // re-checked (a second run of the same checker on the same input could not disagree).
-          ++result.certificates_checked;
-          t.embedding_checked = er.witness.has_value();
-          t.witness = er.witness;
-          if (!er.witness) fail("period " + std::to_string(p) + ": an embedding yes without a witness");
-        }
-      }
-
-      // The embedding is the backend: a yes's witness says which modules play which role, so the robot takes the
-      // morphology without moving (thesis ch. 5) and the transition charges only RUN's communication. Otherwise
-      // the witness reaches planning as data, never by a second question.
-      planning::PlanResult pr;
-      std::optional<std::size_t> fewer_bound;
-      if (t.witness && params.form_when_embedded) {
-        pr = formed_in_place(current);
-        t.formed_by_embedding = true;
-        t.target_witness = t.witness;
-      } else if (t.fewer) {
-        planning::PlanParams pp = params.plan;
-        pp.witness.reset();  // a yes would have formed the morphology above; here only planning is asked
-        planning::FewerResult fr = planning::plan_fewer(current, raw_goal, pp);
-        pr = std::move(fr.plan);
-        pr.status = fr.status;
-        pr.note = fr.note;
-        fewer_bound = fr.lower_bound;
-        if (fr.witness_checked) t.target_witness = fr.witness;
-      } else {
-        planning::PlanParams pp = params.plan;
-        pp.witness = t.witness;
-        // plan_transition places the goal (best overlap unless asked otherwise) inside plan(), so that plan() may
-        // try the next translations when one dead-ends; the plan states the placement it used.
-        pr = plan_transition(current, raw_goal, pp);
-      }
-      t.assignment = t.formed_by_embedding ? "embedding" : planning::to_string(pr.assignment);
-      t.planner = t.formed_by_embedding ? "none" : planning::to_string(pr.planner);
-      if (pr.status != planning::Status::solved) {
-        fail("period " + std::to_string(p) + ": no plan " + t.from + " -> " + t.to + ": " + pr.note);
-        record.transition = std::move(t);
-        record.morphology = morphology;
-        stop = true;
-      } else {
-        t.moves = pr.plan.moves.size();
-        // A fewer-module goal's bound is over every way to hold the target, not the one full goal planned.
-        t.lower_bound = fewer_bound ? *fewer_bound : pr.plan.lower_bound;
-        // plan() gates every solved plan through proofs::check_plan on (current, raw_goal) with the placement and
-        // assignment it states, and fails rather than return one the checker rejects: one check, counted here.
-        ++result.certificates_checked;
-        t.plan_checked = pr.plan.verified;
-        if (!pr.plan.verified) fail("period " + std::to_string(p) + ": a solved plan that plan() did not verify");
-        t.plan = pr.plan;
-
-        clustering::ModuleState state;
-        state.residual_energy = ledger.residual;
-        state.actions.resize(n);
-        for (std::size_t i = 0; i < n; ++i) state.actions[i] = static_cast<std::uint32_t>(pr.plan.actions[i]);
-        state.packet_energy = ledger.packet_energy;
-        clustering::RunResult structure;
-        const clustering::TransitionReport report =
-            clustering::simulate_run(current.design(), params.run, state, &structure);
-        t.cliques = structure.cliques.size();
-        t.clique_fallback = structure.fallback;
-        ++result.certificates_checked;
-        const auto cluster_failure = clustering::verify(current.design(), structure, state);
-        t.clusters_checked = !cluster_failure.has_value();
-        if (cluster_failure) fail("period " + std::to_string(p) + ": clusters rejected: " + *cluster_failure);
-
-        // The ledger: recompute every module's demand from its counts, check it against the simulation's, and
-        // charge nothing unless every module can pay.
-        t.module_sent = report.sent;
-        t.module_actions = report.actions;
-        t.module_consumed.resize(n);
-        std::vector<std::size_t> deficit;
-        for (std::size_t i = 0; i < n; ++i) {
-          if (report.actions[i] != pr.plan.actions[i]) {
-            fail("period " + std::to_string(p) + ": module " + result.labels[i] + " acted " +
-                 std::to_string(report.actions[i]) + " times, the plan says " + std::to_string(pr.plan.actions[i]));
-          }
-          const double demand = params.run.energy.cost(report.sent[i], report.received[i], report.actions[i]);
-          if (demand != report.consumed[i]) {
-            fail("period " + std::to_string(p) + ": module " + result.labels[i] + " consumed " +
-                 std::to_string(report.consumed[i]) + ", the cost model says " + std::to_string(demand));
-          }
-          t.module_consumed[i] = demand;
-          t.packets += report.sent[i];
-          t.actions += report.actions[i];
-          const double total = params.run.energy.cost(ledger.sent[i] + report.sent[i],
-                                                      ledger.received[i] + report.received[i],
-                                                      ledger.actions[i] + report.actions[i]);
-          if (!affordable(ledger.initial[i], total)) deficit.push_back(i);
-        }
-        if (!deficit.empty()) {
-          const auto& mods = current.design().modules();
-          const std::size_t first = *std::min_element(deficit.begin(), deficit.end(), [&](std::size_t a, std::size_t b) {
-            return mods[a].label < mods[b].label;
-          });
-          result.status = MissionStatus::energy_exhausted;
-          result.stopped_module = result.labels[first];
-          result.stopped_period = p;
-          result.modules_in_deficit = deficit.size();
-          result.note = "period " + std::to_string(p) + ": module " + result.labels[first] + " needs " +
-                        std::to_string(t.module_consumed[first]) + " units for " + t.from + " -> " + t.to +
-                        " but has " + std::to_string(ledger.residual[first]) + " (" + std::to_string(deficit.size()) +
-                        " module(s) short); the mission stops before charging";
-          record.morphology = morphology;
-          stop = true;
-        } else {
-          for (std::size_t i = 0; i < n; ++i) {
-            ledger.sent[i] += report.sent[i];
-            ledger.received[i] += report.received[i];
-            ledger.actions[i] += report.actions[i];
-            ledger.residual[i] = residual_after(
-                ledger.initial[i], params.run.energy.cost(ledger.sent[i], ledger.received[i], ledger.actions[i]));
-            ledger.packet_energy[i] = params.run.energy.packet_sent * static_cast<double>(report.sent[i]) +
-                                      params.run.energy.packet_received * static_cast<double>(report.received[i]);
-            t.energy_consumed += t.module_consumed[i];
-          }
-          t.executed = true;
-          t.end = pr.final_configuration;
-          for (std::size_t i = 0; i < n; ++i) {
-            if (t.end.design().module(ModuleId{static_cast<std::uint32_t>(i)}).label.to_string() != result.labels[i]) {
-              fail("period " + std::to_string(p) + ": the planner's final configuration renumbered the modules");
-              break;
-            }
-          }
-          current = pr.final_configuration;
-          morphology = wanted;
-          record.morphology = morphology;
-        }
-        record.transition = std::move(t);
-      }
-    } else {
-      record.morphology = morphology;
+      record.morphology = run.morphology;
     }
 
     record.residual_total = std::accumulate(ledger.residual.begin(), ledger.residual.end(), 0.0);
@@ -385,14 +457,14 @@ MissionResult run_mission(const Mission& mission, const MissionParams& params) {
   }
 
   result.residual_energy = ledger.residual;
-  result.final_configuration = current;
+  result.final_configuration = run.current;
   result.verified = result.failures.empty();
   if (result.status == MissionStatus::completed) {
     result.note = "completed " + std::to_string(result.periods.size()) + " periods";
   } else if (result.status == MissionStatus::failed) {
     result.note = result.failures.front();
   }
-  return result;
+  return std::move(result);
 }
 
 std::span<const std::string_view> builtin_mission_names() {
