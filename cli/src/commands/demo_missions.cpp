@@ -126,14 +126,8 @@ std::string less_by(double ours_new, double ours_old) {
   return d >= 0 ? fmt::format("{:.0f} % less", 100 * d) : fmt::format("{:.0f} % more", -100 * d);
 }
 
-void run_missions(mrs::cli::DemoContext& ctx) {
-  std::vector<MissionRun> runs;
-  runs.push_back(run_one("sensing", 30));
-  const std::vector<std::size_t> mus = ctx.quick ? std::vector<std::size_t>{30} : std::vector<std::size_t>{30, 50, 100};
-  for (const std::size_t mu : mus) runs.push_back(run_one("roombots", mu));
-  runs.push_back(run_one("mtran", 30));
-
-  // Figure 1: residual energy over periods, as a share of the initial total (comparable across μ).
+// Figure 1: residual energy over periods, as a share of the initial total (comparable across μ).
+void draw_residual_energy(mrs::cli::DemoContext& ctx, const std::vector<MissionRun>& runs) {
   mrs::render::LineChart energy;
   energy.title = "Residual energy over the periods of each mission";
   energy.x_label = "period";
@@ -152,8 +146,10 @@ void run_missions(mrs::cli::DemoContext& ctx) {
   }
   energy.width = 900;
   write_figure(ctx, "missions_residual_energy.svg", mrs::render::line_chart_svg(energy));
+}
 
-  // Figure 2 (one per run): packets and actions per transition.
+// Figure 2 (one per run): packets and actions per transition.
+void draw_transitions(mrs::cli::DemoContext& ctx, const std::vector<MissionRun>& runs) {
   for (const MissionRun& run : runs) {
     const auto ts = executed(run.shown());
     if (ts.empty()) continue;
@@ -171,26 +167,26 @@ void run_missions(mrs::cli::DemoContext& ctx) {
     bars.width = 160 + 110 * static_cast<int>(ts.size());
     write_figure(ctx, "missions_transitions_" + run.key + ".svg", mrs::render::bar_chart_svg(bars));
   }
+}
 
-  // Figure 3: the sensing mission's decisions per period (Fig. 3.7: every event's strength G).
-  const MissionRun& sensing = runs.front();
-  {
-    mrs::render::BarChart g;
-    g.title = "Periodic decision per period: strength G of each event (sensing mission)";
-    g.x_label = "period (decided morphology)";
-    g.y_label = "G(E_i)";
-    const auto& events = sensing.builtin.mission.sensing->config.events;
-    for (std::size_t i = 0; i < events.size(); ++i) g.series.push_back({fmt::format("E{} {}", i + 1, events[i].morphology), {}});
-    for (const auto& p : sensing.shown().periods) {
-      g.categories.push_back(fmt::format("{} ({})", p.index, events[p.decision.value_or(0)].morphology));
-      for (std::size_t i = 0; i < events.size(); ++i) g.series[i].values.push_back(p.strengths.at(i));
-    }
-    g.width = 900;
-    write_figure(ctx, "missions_sensing_decisions.svg", mrs::render::bar_chart_svg(g));
+// Figure 3: the sensing mission's decisions per period (Fig. 3.7: every event's strength G).
+void draw_sensing_decisions(mrs::cli::DemoContext& ctx, const MissionRun& sensing) {
+  mrs::render::BarChart g;
+  g.title = "Periodic decision per period: strength G of each event (sensing mission)";
+  g.x_label = "period (decided morphology)";
+  g.y_label = "G(E_i)";
+  const auto& events = sensing.builtin.mission.sensing->config.events;
+  for (std::size_t i = 0; i < events.size(); ++i) g.series.push_back({fmt::format("E{} {}", i + 1, events[i].morphology), {}});
+  for (const auto& p : sensing.shown().periods) {
+    g.categories.push_back(fmt::format("{} ({})", p.index, events[p.decision.value_or(0)].morphology));
+    for (std::size_t i = 0; i < events.size(); ++i) g.series[i].values.push_back(p.strengths.at(i));
   }
+  g.width = 900;
+  write_figure(ctx, "missions_sensing_decisions.svg", mrs::render::bar_chart_svg(g));
+}
 
-  // The report.
-  std::string& md = ctx.report_markdown;
+// The report's first part: what the loop does, one row per mission, the figures and every run's periods.
+void report_missions(std::string& md, const std::vector<MissionRun>& runs) {
   md += "## Missions: the whole loop (system controller)\n\n"
         "Each period: readings → storage reduction (Algorithm 1) → event decisions per slot (Algorithm 2) and the "
         "periodic decision (Algorithm 3) → on a morphology change: the embedding question (the new morphology's "
@@ -224,16 +220,17 @@ void run_missions(mrs::cli::DemoContext& ctx) {
       md += fmt::format("![Packets and actions per transition](missions_transitions_{}.svg)\n\n", run.key);
     }
   }
+}
 
-  // Numbers for the comparison with the thesis.
-  const ctl::MissionResult& sr = sensing.shown();
-  std::uint64_t readings = 0, stored = 0;
-  mrs::decision::MethodBits bits;
-  for (const auto& p : sr.periods) readings += p.readings, stored += p.stored, bits += p.bits;
-
+// The Roombots runs' numbers for the comparison with the thesis, each list one entry per μ.
+struct RoombotsNumbers {
   double clique_low = 1, clique_high = 0;
   std::vector<std::string> packets_ours, actions_ours, vs_baselines;
   std::vector<std::string> packets_thesis_mode, cliques_thesis_mode;  // the same transitions, --accounting thesis
+};
+
+RoombotsNumbers measure_roombots(const std::vector<MissionRun>& runs) {
+  RoombotsNumbers rb;
   for (const MissionRun& run : runs) {
     if (run.builtin.mission.name != "roombots") continue;
     const auto ts = executed(run.shown());
@@ -242,8 +239,8 @@ void run_missions(mrs::cli::DemoContext& ctx) {
     std::vector<cl::ScenarioTransition> scenario;
     for (const auto* t : ts) {
       const double share = static_cast<double>(t->cliques) / static_cast<double>(run.shown().modules);
-      clique_low = std::min(clique_low, share);
-      clique_high = std::max(clique_high, share);
+      rb.clique_low = std::min(rb.clique_low, share);
+      rb.clique_high = std::max(rb.clique_high, share);
       packets += static_cast<double>(t->packets) / static_cast<double>(run.shown().modules);
       actions += static_cast<double>(t->actions);
       least = std::min(least, static_cast<double>(t->actions));
@@ -252,8 +249,8 @@ void run_missions(mrs::cli::DemoContext& ctx) {
       scenario.push_back({t->from, t->to, t->start.design(), std::move(a)});
     }
     const double k = static_cast<double>(ts.size());
-    packets_ours.push_back(fmt::format("{:.1f} (μ = {})", packets / k, run.shown().modules));
-    actions_ours.push_back(fmt::format("{:.0f} (μ = {}; {:.0f}–{:.0f})", actions / k, run.shown().modules, least, most));
+    rb.packets_ours.push_back(fmt::format("{:.1f} (μ = {})", packets / k, run.shown().modules));
+    rb.actions_ours.push_back(fmt::format("{:.0f} (μ = {}; {:.0f}–{:.0f})", actions / k, run.shown().modules, least, most));
     cl::ScenarioParams sp;
     sp.run = run.builtin.params.run;
     sp.module_energy = run.ample ? kAmpleEnergy : run.builtin.params.module_energy;
@@ -269,27 +266,35 @@ void run_missions(mrs::cli::DemoContext& ctx) {
       thesis_share += static_cast<double>(row.cliques) / static_cast<double>(run.shown().modules);
     }
     const double rows = static_cast<double>(std::max<std::size_t>(thesis_mode.rows.size(), 1));
-    packets_thesis_mode.push_back(fmt::format("{:.1f} (μ = {})", thesis_packets / rows, run.shown().modules));
-    cliques_thesis_mode.push_back(fmt::format("{} (μ = {})", pct(thesis_share / rows), run.shown().modules));
+    rb.packets_thesis_mode.push_back(fmt::format("{:.1f} (μ = {})", thesis_packets / rows, run.shown().modules));
+    rb.cliques_thesis_mode.push_back(fmt::format("{} (μ = {})", pct(thesis_share / rows), run.shown().modules));
     std::uint64_t run_packets = 0, vp_packets = 0, c_packets = 0, run_actions = 0, vp_actions = 0;
     for (const auto& row : baselines.rows) {
       run_packets += row.run.total_sent, vp_packets += row.vp.total_sent, c_packets += row.centralised.total_sent;
       run_actions += row.run.total_actions, vp_actions += row.vp.total_actions;
     }
-    vs_baselines.push_back(fmt::format("μ = {}: actions RUN {} = VP {}; packets RUN {} vs VP {} ({}), centralised {} ({})",
+    rb.vs_baselines.push_back(fmt::format("μ = {}: actions RUN {} = VP {}; packets RUN {} vs VP {} ({}), centralised {} ({})",
                                        run.shown().modules, run_actions, vp_actions, run_packets, vp_packets,
                                        less_by(static_cast<double>(run_packets), static_cast<double>(vp_packets)),
                                        c_packets, less_by(static_cast<double>(run_packets), static_cast<double>(c_packets))));
   }
-  const auto join = [](const std::vector<std::string>& v) {
-    std::string s;
-    for (std::size_t i = 0; i < v.size(); ++i) s += (i ? "; " : "") + v[i];
-    return s.empty() ? std::string("–") : s;
-  };
+  return rb;
+}
 
-  fmt::print("   measuring naive SET vs FSET on tree pairs...\n");
-  std::fflush(stdout);
-  const ctl::FsetComparison f = measure_fset(ctx.quick);
+std::string join(const std::vector<std::string>& v) {
+  std::string s;
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? "; " : "") + v[i];
+  return s.empty() ? std::string("–") : s;
+}
+
+// The table "thesis reported vs thesis mode vs ours".
+void report_thesis_comparison(std::string& md, const MissionRun& sensing, const RoombotsNumbers& rb,
+                              const ctl::FsetComparison& f) {
+  // The sensing mission's storage, over every period.
+  const ctl::MissionResult& sr = sensing.shown();
+  std::uint64_t readings = 0, stored = 0;
+  mrs::decision::MethodBits bits;
+  for (const auto& p : sr.periods) readings += p.readings, stored += p.stored, bits += p.bits;
 
   md += "### Thesis reported vs thesis mode vs ours\n\nThesis mode runs the method as the thesis describes it "
         "(Algorithm 1 storage, `--accounting thesis` packets and its clique statistic, FSET as Algorithm 6); ours "
@@ -309,7 +314,7 @@ void run_missions(mrs::cli::DemoContext& ctx) {
   md += fmt::format(
       "| cliques (Eq. 4.1–4.3, Fig. 4.3) | 13–36 % of modules | mean share per transition {} | {}–{} of modules "
       "from one Roombots transition to another (protocol accounting) | {} |\n",
-      join(cliques_thesis_mode), pct(clique_low), pct(clique_high),
+      join(rb.cliques_thesis_mode), pct(rb.clique_low), pct(rb.clique_high),
       "the share follows our catalogue shapes (compact polycubes, where most modules have N neighbours within "
       "n − 1 hops) and the per-module action counts of each plan (Eq. 4.2: A_i ≤ T), so it varies much more from "
       "transition to transition than the thesis reports; the thesis' shapes and plans are not published.");
@@ -317,21 +322,21 @@ void run_missions(mrs::cli::DemoContext& ctx) {
       "| packets per module per transition (Fig. 4.4) | ≈ 3 / 4.5 / 5.2 (μ = 30 / 50 / 100) | {} | {} | protocol "
       "accounting counts every packet RUN sends, setup floods (neighbour discovery, clique announcements, root "
       "election) included, every transition; the thesis counts packets relayed for coordination only. |\n",
-      join(packets_thesis_mode), join(packets_ours));
+      join(rb.packets_thesis_mode), join(rb.packets_ours));
   md += fmt::format(
       "| actions per transition (§4.4) | 75 / 155 / 327 (μ = 30 / 50 / 100) | – (chapter 4 has no planner: Eq. 4.2 "
       "takes A_i as input) | {} | our actions are the moves of a "
       "plan checked step by step in the sliding-cube model between our catalogue shapes; the thesis' shapes and "
       "move model are not published; chair ↔ table transitions are near the thesis' numbers, those to and from the "
       "cane (a long thin shape) need several times more moves and raise our mean. |\n",
-      join(actions_ours));
+      join(rb.actions_ours));
   md += fmt::format(
       "| RUN vs VP / OPF (§4.4) | 33 % / 15 % fewer actions | equal actions: one checked plan serves every "
       "protocol | {} | every protocol executes the same checked plan here, so "
       "actions are equal by construction; the protocols differ only in packets, where RUN's setup floods "
       "(rebuilt every transition) cost more than VP's single gradient or the centralised planner's unicasts (which "
       "stands in for OPF, whose public code is limited to about 8 modules). |\n",
-      join(vs_baselines));
+      join(rb.vs_baselines));
   const std::size_t decided = f.pairs - f.undecided;
   md += fmt::format(
       "| FSET vs SET: iterations (Fig. 5.9) | ≥ 30 % fewer | FSET (Algorithm 6) {1} vs naive SET {0} rootings ({2}) | "
@@ -362,6 +367,27 @@ void run_missions(mrs::cli::DemoContext& ctx) {
       "included). |\n\n",
       f.naive.energy, f.fset.energy, less_by(f.fset.energy, f.naive.energy), f.uniform.energy,
       less_by(f.uniform.energy, f.naive.energy), f.ranked.energy, less_by(f.ranked.energy, f.naive.energy));
+}
+
+void run_missions(mrs::cli::DemoContext& ctx) {
+  std::vector<MissionRun> runs;
+  runs.push_back(run_one("sensing", 30));
+  const std::vector<std::size_t> mus = ctx.quick ? std::vector<std::size_t>{30} : std::vector<std::size_t>{30, 50, 100};
+  for (const std::size_t mu : mus) runs.push_back(run_one("roombots", mu));
+  runs.push_back(run_one("mtran", 30));
+
+  draw_residual_energy(ctx, runs);
+  draw_transitions(ctx, runs);
+  const MissionRun& sensing = runs.front();
+  draw_sensing_decisions(ctx, sensing);
+  report_missions(ctx.report_markdown, runs);
+  // Numbers for the comparison with the thesis.
+  const RoombotsNumbers roombots = measure_roombots(runs);
+
+  fmt::print("   measuring naive SET vs FSET on tree pairs...\n");
+  std::fflush(stdout);
+  const ctl::FsetComparison f = measure_fset(ctx.quick);
+  report_thesis_comparison(ctx.report_markdown, sensing, roombots, f);
 }
 
 const mrs::cli::DemoRegistrar kMissions{"missions", 60, [](mrs::cli::DemoContext& ctx) { run_missions(ctx); }};
