@@ -30,18 +30,19 @@ void write_figure(mrs::cli::DemoContext& ctx, const std::string& file, const std
   fmt::print("   wrote {}\n", (ctx.shown_dir / file).string());
 }
 
-const mrs::cli::DemoRegistrar kSensingDemo{"sensing", 10, [](mrs::cli::DemoContext& ctx) {
-  const dc::SensingScenario s = dc::run_sensing_scenario({1, 10, ""});
-  fmt::print("   sensing mission on {}\n", s.data);
-  const auto& events = s.runs.front().config.events;
+// Every run's share of the raw bits that each method keeps, in %.
+struct StorageShares {
+  std::vector<double> thesis, lec, deadband, pmc;
+};
 
   // Fig. 3.4: share of the raw bits that each method keeps, per ε.
+rd::BarChart storage_chart(const dc::SensingScenario& s, StorageShares& shares) {
   rd::BarChart fig34;
   fig34.title = "Bits kept, % of raw (Fig. 3.4)";
   fig34.x_label = "threshold ε (all detectors)";
   fig34.y_label = "% of raw bits";
   fig34.value_labels = false;  // the four bars of a group are too narrow for labels
-  std::vector<double> thesis, lec, deadband, pmc;
+  auto& [thesis, lec, deadband, pmc] = shares;
   for (const auto& run : s.runs) {
     const auto t = dc::totals(run.reports, run.config);
     fig34.categories.push_back(eps_label(run.epsilon));
@@ -51,8 +52,11 @@ const mrs::cli::DemoRegistrar kSensingDemo{"sensing", 10, [](mrs::cli::DemoConte
     pmc.push_back(percent(t.bits.pmc_mr, t.bits.raw));
   }
   fig34.series = {{"thesis (Algorithm 1)", thesis}, {"LEC (lossless)", lec}, {"deadband", deadband}, {"PMC-MR", pmc}};
+  return fig34;
+}
 
   // Fig. 3.5: bits kept per period, thesis at every ε against LEC (which does not depend on ε).
+rd::LineChart storage_per_period_chart(const dc::SensingScenario& s) {
   rd::LineChart fig35;
   fig35.title = "Bits kept per period (Fig. 3.5)";
   fig35.x_label = "period";
@@ -67,8 +71,11 @@ const mrs::cli::DemoRegistrar kSensingDemo{"sensing", 10, [](mrs::cli::DemoConte
   for (const auto& p : s.runs.front().reports)
     lec_line.points.emplace_back(static_cast<double>(p.index + 1), percent(p.bits.lec, p.bits.raw));
   fig35.series.push_back(lec_line);
+  return fig35;
+}
 
   // Fig. 3.6: the morphology chosen each period (Algorithm 3), per ε.
+rd::LineChart morphology_chart(const dc::SensingScenario& s) {
   rd::LineChart fig36;
   fig36.title = "Morphology per period (Fig. 3.6)";
   fig36.x_label = "period";
@@ -79,9 +86,11 @@ const mrs::cli::DemoRegistrar kSensingDemo{"sensing", 10, [](mrs::cli::DemoConte
       line.points.emplace_back(static_cast<double>(p.index + 1), static_cast<double>(p.decision.event));
     fig36.series.push_back(line);
   }
+  return fig36;
+}
 
-  // Fig. 3.7 and 3.8 at ε = 0.5: every strength G per period; the criticality (score magnitudes) per period.
-  const dc::SensingRun& main = s.runs[1];
+// Fig. 3.7 at ε = 0.5: every strength G per period.
+rd::LineChart strength_chart(const dc::SensingRun& main, const std::vector<dc::Event>& events) {
   rd::LineChart fig37;
   fig37.title = "Strength G per period (Fig. 3.7), ε = 0.5";
   fig37.x_label = "period";
@@ -92,6 +101,11 @@ const mrs::cli::DemoRegistrar kSensingDemo{"sensing", 10, [](mrs::cli::DemoConte
       line.points.emplace_back(static_cast<double>(p.index + 1), p.decision.strengths[i]);
     fig37.series.push_back(line);
   }
+  return fig37;
+}
+
+// Fig. 3.8 at ε = 0.5: the criticality (score magnitudes) per period.
+rd::BarChart criticality_chart(const dc::SensingRun& main) {
   rd::BarChart fig38;
   fig38.title = "Criticality per period (Fig. 3.8), ε = 0.5";
   fig38.x_label = "period";
@@ -107,6 +121,21 @@ const mrs::cli::DemoRegistrar kSensingDemo{"sensing", 10, [](mrs::cli::DemoConte
   }
   fig38.series = {{"score 0 (normal)", by_score[0]}, {"score 1", by_score[1]}, {"score 2", by_score[2]},
                   {"score 3", by_score[3]}};
+  return fig38;
+}
+
+void run_sensing_demo(mrs::cli::DemoContext& ctx) {
+  const dc::SensingScenario s = dc::run_sensing_scenario({1, 10, ""});
+  fmt::print("   sensing mission on {}\n", s.data);
+  const auto& events = s.runs.front().config.events;
+  StorageShares shares;
+  const rd::BarChart fig34 = storage_chart(s, shares);
+  const auto& [thesis, lec, deadband, pmc] = shares;
+  const rd::LineChart fig35 = storage_per_period_chart(s);
+  const rd::LineChart fig36 = morphology_chart(s);
+  const dc::SensingRun& main = s.runs[1];
+  const rd::LineChart fig37 = strength_chart(main, events);
+  const rd::BarChart fig38 = criticality_chart(main);
 
   ctx.report_markdown +=
       "## Sensing: storage reduction and morphology decisions (thesis chapter 3)\n\n"
@@ -150,7 +179,9 @@ const mrs::cli::DemoRegistrar kSensingDemo{"sensing", 10, [](mrs::cli::DemoConte
   write_figure(ctx, "sensing_fig3_8_criticality.svg", rd::bar_chart_svg(fig38),
                "Fig. 3.8: share of readings by score per period, ε = 0.5");
   ctx.report_markdown += "Period by period at ε = 0.5:\n\n```\n" + dc::periods_table(main.reports, main.config) + "```\n\n";
-}};
+}
+
+const mrs::cli::DemoRegistrar kSensingDemo{"sensing", 10, [](mrs::cli::DemoContext& ctx) { run_sensing_demo(ctx); }};
 
 }  // namespace
 
