@@ -102,6 +102,130 @@ mrs::planning::Plan plan_of_scenario(const mrs::graph::Scenario& scenario, const
 }
 #endif
 
+// The input as a scenario: its configuration, and its moves when it is a .scen.
+mrs::graph::Scenario read_scenario(const std::string& text, const std::string& source, ExchangeFormat from,
+                                   const std::string& input) {
+  mrs::graph::Scenario scenario;
+  switch (from) {
+    case ExchangeFormat::mrs:
+      scenario.design = mrs::graph::parse_design(text, source);
+      break;
+    case ExchangeFormat::cubeslider:
+      scenario.design = mrs::graph::parse_cubeslider(text, source, stem_of(input));
+      break;
+    case ExchangeFormat::pathfinder:
+      scenario.design = mrs::graph::parse_pathfinder(text, source, stem_of(input));
+      break;
+    case ExchangeFormat::scenario:
+      scenario = mrs::graph::parse_scenario(text, source);
+      break;
+  }
+  return scenario;
+}
+
+#if MRS_HAVE_PLANNING
+// --plan: the checked plan's moves as the scenario's steps (one step per parallel step, else one per move);
+// returns their number.
+std::size_t steps_of_plan(const ConvertOptions& o, const std::string& source, mrs::graph::Scenario& scenario) {
+  const auto start = mrs::graph::Configuration::from_design(scenario.design, source);
+  const auto plan = mrs::cli::read_checked_plan(o.plan, start, o.input);
+  scenario.steps.clear();
+  const auto add = [&](std::size_t index, std::vector<mrs::graph::ScenarioMove>& step) {
+    const auto& m = plan.moves[index];
+    step.push_back({m.module, m.from, m.to, 0});
+  };
+  if (plan.steps) {
+    for (const auto& indices : *plan.steps) {
+      scenario.steps.emplace_back();
+      for (const std::size_t index : indices) add(index, scenario.steps.back());
+    }
+  } else {
+    for (std::size_t i = 0; i < plan.moves.size(); ++i) add(i, scenario.steps.emplace_back());
+  }
+  return plan.moves.size();
+}
+#endif
+
+// --to mrs: our design; a .scen's moves become our checked plan, in plan_written.
+std::string to_ours(const ConvertOptions& o, const mrs::graph::Scenario& scenario, const std::string& source,
+                    std::size_t move_count, std::string& plan_written) {
+  const mrs::graph::Design& design = scenario.design;
+  if (!o.plan.empty())
+    throw mrs::InputError("convert", "--plan", "expected --to pathfinder or scen with --plan (a plan is already ours)");
+  std::string written = mrs::graph::format_design(design);
+  if (move_count > 0) {
+#if MRS_HAVE_PLANNING
+    if (o.plan_output.empty()) {
+      throw mrs::InputError(source, "",
+                            fmt::format("the scenario holds {} moves; give --plan-output PLAN.json for them", move_count));
+    }
+    const auto plan = plan_of_scenario(scenario, source);
+    plan_written =
+        mrs::planning::format_plan(plan, mrs::graph::Configuration::from_design(design, source), nullptr, false);
+#else
+    (void)plan_written;
+#endif
+  } else if (!o.plan_output.empty()) {
+    throw mrs::InputError("convert", "--plan-output", "expected a .scen input with moves");
+  }
+  return written;
+}
+
+// --to cubeslider, pathfinder or scen: their format, with the scenario's moves or those of --plan.
+std::string to_theirs(const ConvertOptions& o, mrs::graph::Scenario& scenario, const std::string& source,
+                      std::size_t move_count) {
+  const mrs::graph::Design& design = scenario.design;
+  if (!o.plan_output.empty()) throw mrs::InputError("convert", "--plan-output", "expected --to mrs with --plan-output");
+#if MRS_HAVE_PLANNING
+  if (move_count > 0) (void)plan_of_scenario(scenario, source);  // their moves go out only when our checker accepts them
+  if (!o.plan.empty()) move_count = steps_of_plan(o, source, scenario);
+#endif
+  if (o.to == "cubeslider") {
+    if (move_count > 0) {
+      throw mrs::InputError(source, "",
+                            "a CubeSlider world holds a configuration, not moves; use --to pathfinder "
+                            "(a .scen) to keep them");
+    }
+    return mrs::graph::format_cubeslider(design, source);
+  }
+  if (o.to == "pathfinder" && move_count == 0) return mrs::graph::format_pathfinder(design, source);
+  return mrs::graph::format_scenario(design, scenario.steps,
+                                     scenario.description.empty() ? "written by mrs" : scenario.description, source);
+}
+
+int convert(ConvertOptions& o) {
+  mrs::refuse_output_onto_input(o.output, {o.input, o.plan});
+  if (!o.plan_output.empty()) mrs::refuse_output_onto_input(o.plan_output, {o.input, o.plan});
+  if (!o.plan_output.empty() && o.plan_output == o.output && o.output != "-") {
+    throw mrs::InputError("convert", "--plan-output", "expected another file than --output");
+  }
+  if (o.to == "mrs-design-1") o.to = "mrs";
+  const std::string source = mrs::source_name(o.input);
+  const std::string text = mrs::read_file(o.input);
+  const ExchangeFormat from = mrs::graph::detect_exchange_format(text, source);
+  mrs::graph::Scenario scenario = read_scenario(text, source, from, o.input);
+  const mrs::graph::Design& design = scenario.design;
+  if (o.to != "mrs" && !design.has_cells()) {
+    throw mrs::InputError(
+        source, "modules",
+        "expected a configuration (every module with a cell): the other formats hold cubes on a lattice");
+  }
+  std::size_t move_count = 0;
+  for (const auto& step : scenario.steps) move_count += step.size();
+  if (!o.plan.empty()) {
+    if (from != ExchangeFormat::mrs) throw mrs::InputError("convert", "--plan", "expected an mrs-design-1 input with --plan");
+    if (o.input == "-" && o.plan == "-") {
+      throw mrs::InputError("<stdin>", "", "standard input can be read only once; give a file for the other input");
+    }
+  }
+  std::string plan_written;  // --plan-output
+  const std::string written =  // OUT
+      o.to == "mrs" ? to_ours(o, scenario, source, move_count, plan_written) : to_theirs(o, scenario, source, move_count);
+  mrs::write_file_atomically(o.output, written);
+  if (!plan_written.empty()) mrs::write_file_atomically(o.plan_output, plan_written);
+  return 0;
+}
+
 const mrs::cli::CommandRegistrar kConvert{
     "convert", 27, [](CLI::App& app) {
       auto options = std::make_shared<ConvertOptions>();
@@ -125,114 +249,7 @@ const mrs::cli::CommandRegistrar kConvert{
       sub->add_option("--plan-output", options->plan_output,
                       "With a .scen input that has moves and --to mrs: where to write them as our plan JSON (checked)");
 #endif
-      return mrs::cli::Handler{[options] {
-        mrs::refuse_output_onto_input(options->output, {options->input, options->plan});
-        if (!options->plan_output.empty())
-          mrs::refuse_output_onto_input(options->plan_output, {options->input, options->plan});
-        if (!options->plan_output.empty() && options->plan_output == options->output && options->output != "-") {
-          throw mrs::InputError("convert", "--plan-output", "expected another file than --output");
-        }
-        if (options->to == "mrs-design-1") options->to = "mrs";
-        const std::string source = mrs::source_name(options->input);
-        const std::string text = mrs::read_file(options->input);
-        const ExchangeFormat from = mrs::graph::detect_exchange_format(text, source);
-        mrs::graph::Scenario scenario;
-        switch (from) {
-          case ExchangeFormat::mrs:
-            scenario.design = mrs::graph::parse_design(text, source);
-            break;
-          case ExchangeFormat::cubeslider:
-            scenario.design = mrs::graph::parse_cubeslider(text, source, stem_of(options->input));
-            break;
-          case ExchangeFormat::pathfinder:
-            scenario.design = mrs::graph::parse_pathfinder(text, source, stem_of(options->input));
-            break;
-          case ExchangeFormat::scenario:
-            scenario = mrs::graph::parse_scenario(text, source);
-            break;
-        }
-        const mrs::graph::Design& design = scenario.design;
-        if (options->to != "mrs" && !design.has_cells()) {
-          throw mrs::InputError(
-              source, "modules",
-              "expected a configuration (every module with a cell): the other formats hold cubes on a lattice");
-        }
-        std::size_t move_count = 0;
-        for (const auto& step : scenario.steps) move_count += step.size();
-        if (!options->plan.empty()) {
-          if (from != ExchangeFormat::mrs)
-            throw mrs::InputError("convert", "--plan", "expected an mrs-design-1 input with --plan");
-          if (options->input == "-" && options->plan == "-") {
-            throw mrs::InputError("<stdin>", "",
-                                  "standard input can be read only once; give a file for the other input");
-          }
-        }
-        std::string written;       // OUT
-        std::string plan_written;  // --plan-output
-        if (options->to == "mrs") {
-          if (!options->plan.empty())
-            throw mrs::InputError("convert", "--plan",
-                                  "expected --to pathfinder or scen with --plan (a plan is already ours)");
-          written = mrs::graph::format_design(design);
-          if (move_count > 0) {
-#if MRS_HAVE_PLANNING
-            if (options->plan_output.empty()) {
-              throw mrs::InputError(
-                  source, "",
-                  fmt::format("the scenario holds {} moves; give --plan-output PLAN.json for them", move_count));
-            }
-            const auto plan = plan_of_scenario(scenario, source);
-            plan_written = mrs::planning::format_plan(plan, mrs::graph::Configuration::from_design(design, source),
-                                                      nullptr, false);
-#endif
-          } else if (!options->plan_output.empty()) {
-            throw mrs::InputError("convert", "--plan-output", "expected a .scen input with moves");
-          }
-        } else {
-          if (!options->plan_output.empty())
-            throw mrs::InputError("convert", "--plan-output", "expected --to mrs with --plan-output");
-#if MRS_HAVE_PLANNING
-          if (move_count > 0)
-            (void)plan_of_scenario(scenario, source);  // their moves go out only when our checker accepts them
-#endif
-#if MRS_HAVE_PLANNING
-          if (!options->plan.empty()) {
-            const auto start = mrs::graph::Configuration::from_design(design, source);
-            const auto plan = mrs::cli::read_checked_plan(options->plan, start, options->input);
-            scenario.steps.clear();
-            const auto add = [&](std::size_t index, std::vector<mrs::graph::ScenarioMove>& step) {
-              const auto& m = plan.moves[index];
-              step.push_back({m.module, m.from, m.to, 0});
-            };
-            if (plan.steps) {
-              for (const auto& indices : *plan.steps) {
-                scenario.steps.emplace_back();
-                for (const std::size_t index : indices) add(index, scenario.steps.back());
-              }
-            } else {
-              for (std::size_t i = 0; i < plan.moves.size(); ++i) add(i, scenario.steps.emplace_back());
-            }
-            move_count = plan.moves.size();
-          }
-#endif
-          if (options->to == "cubeslider") {
-            if (move_count > 0) {
-              throw mrs::InputError(source, "",
-                                    "a CubeSlider world holds a configuration, not moves; use --to pathfinder "
-                                    "(a .scen) to keep them");
-            }
-            written = mrs::graph::format_cubeslider(design, source);
-          } else if (options->to == "pathfinder" && move_count == 0) {
-            written = mrs::graph::format_pathfinder(design, source);
-          } else {
-            written = mrs::graph::format_scenario(
-                design, scenario.steps, scenario.description.empty() ? "written by mrs" : scenario.description, source);
-          }
-        }
-        mrs::write_file_atomically(options->output, written);
-        if (!plan_written.empty()) mrs::write_file_atomically(options->plan_output, plan_written);
-        return 0;
-      }};
+      return mrs::cli::Handler{[options] { return convert(*options); }};
     }};
 
 }  // namespace
