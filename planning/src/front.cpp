@@ -58,16 +58,184 @@ struct Option {
   std::size_t lean_count = 0;
 };
 
-}  // namespace
+// The legal moves from `from` with the robot as it stands (the module on `from` does not lean on itself).
+std::vector<Option> options_from(const Lattice& lat, Cell from) {
+  const auto occupied = [&](Cell c) { return lat.at.get(c) != Holders::kEmpty; };
+  std::vector<Option> out;
+  for (const Cell d : kUnitSteps) {
+    const Cell to = from + d;
+    if (occupied(to)) continue;
+    for (const Cell nrm : kUnitSteps) {
+      if (!perpendicular(d, nrm)) continue;
+      if (occupied(from + nrm) && occupied(to + nrm)) {
+        Option o{to, MoveKind::slide};
+        o.leans = {from + nrm, to + nrm};
+        o.lean_count = 2;
+        out.push_back(o);
+        break;
+      }
+    }
+  }
+  for (const Cell d : kUnitSteps) {
+    for (const Cell m : kUnitSteps) {
+      if (!perpendicular(d, m)) continue;
+      // Pivot from + m, corner from + d, target from + d + m.
+      const Cell pivot = from + m;
+      const Cell corner = from + d;
+      const Cell to = from + d + m;
+      if (!occupied(pivot) || occupied(corner) || occupied(to)) continue;
+      Option o{to, MoveKind::convex};
+      o.leans = {pivot, pivot};
+      o.lean_count = 1;
+      o.corners[o.corner_count++] = corner;
+      // The other decomposition's corner, from + m, is the pivot (occupied): it is never legal, never used.
+      out.push_back(o);
+    }
+  }
+  return out;
+}
 
-std::optional<FrontPlan> plan_fronts(const graph::Configuration& start, const graph::Configuration& goal,
-                                     const graph::Placement& placement,
-                                     std::optional<std::chrono::steady_clock::time_point> deadline,
-                                     std::size_t max_steps) {
+// The robot as the fronts move it: every module's kind and cell, the placed goal and which of it is filled.
+struct Fronts {
+  explicit Fronts(Holders h) : lat(std::move(h)) {}
+  std::vector<std::size_t> module_kind, goal_kind;
+  std::vector<Cell> placed;
+  std::vector<Cell> where;
+  Box box;
+  Lattice lat;
+  std::unordered_map<Cell, std::size_t, graph::CellHash> goal_at;
+  std::vector<char> settled;
+  std::vector<char> filled;
+
+  [[nodiscard]] bool occupied(Cell c) const { return lat.at.get(c) != Holders::kEmpty; }
+};
+
+// Kind k's distance field: the fewest legal moves from a cell to an open hole of kind k (a reverse breadth-first
+// search from the holes).
+void fill_field(const Fronts& fr, std::size_t k, std::vector<std::int32_t>& f) {
+  const Box& box = fr.box;
+  const auto occupied = [&](Cell c) { return fr.occupied(c); };
+  f.assign(box.volume(), -1);
+  std::deque<Cell> queue;
+  for (std::size_t g = 0; g < fr.placed.size(); ++g) {
+    if (fr.filled[g] || fr.goal_kind[g] != k || occupied(fr.placed[g])) continue;
+    f[static_cast<std::size_t>(box.index(fr.placed[g]))] = 0;
+    queue.push_back(fr.placed[g]);
+  }
+  while (!queue.empty()) {
+    const Cell t = queue.front();
+    queue.pop_front();
+    const std::int32_t dt = f[static_cast<std::size_t>(box.index(t))];
+    const auto reach = [&](Cell c) {
+      const std::int64_t i = box.index(c);
+      if (i < 0 || f[static_cast<std::size_t>(i)] >= 0) return;
+      f[static_cast<std::size_t>(i)] = dt + 1;
+      if (!occupied(c)) queue.push_back(c);
+    };
+    for (const Cell d : kUnitSteps) {
+      // Slides c -> t = c + d.
+      const Cell c = t - d;
+      for (const Cell nrm : kUnitSteps) {
+        if (perpendicular(d, nrm) && occupied(c + nrm) && occupied(t + nrm)) {
+          reach(c);
+          break;
+        }
+      }
+      // Convex c -> t = c + d + m with pivot c + m and corner c + d.
+      for (const Cell m : kUnitSteps) {
+        if (!perpendicular(d, m)) continue;
+        const Cell cc = t - d - m;
+        if (occupied(cc + m) && !occupied(cc + d)) reach(cc);
+      }
+    }
+  }
+}
+
+// One step's moves: every unsettled module, farthest first, takes one move down its field if the move is legal
+// against the modules that stay, uses no cell another move uses, moves no module another move leans on, and
+// leaves the modules that stay connected.
+std::vector<std::pair<std::uint32_t, Option>> choose_moves(Fronts& fr, std::vector<std::uint32_t>& unsettled,
+                                                           const std::vector<std::vector<std::int32_t>>& fields,
+                                                           std::unordered_map<Cell, char, graph::CellHash>& used,
+                                                           std::unordered_map<Cell, char, graph::CellHash>& leaned) {
+  const Box& box = fr.box;
+  Lattice& lat = fr.lat;
+  // Farthest first.
+  const auto value = [&](std::uint32_t m) {
+    const std::int64_t i = box.index(fr.where[m]);
+    return i < 0 ? -1 : fields[fr.module_kind[m]][static_cast<std::size_t>(i)];
+  };
+  std::sort(unsettled.begin(), unsettled.end(), [&](std::uint32_t a, std::uint32_t b) {
+    const auto va = value(a), vb = value(b);
+    return va != vb ? va > vb : a < b;
+  });
+  used.clear();
+  leaned.clear();
+  std::vector<std::pair<std::uint32_t, Option>> chosen;
+  std::size_t searches = 0;
+  for (const std::uint32_t m : unsettled) {
+    const std::int32_t v = value(m);
+    if (v <= 0) continue;  // unreachable (or already on a hole of another kind's field)
+    const Cell from = fr.where[m];
+    if (leaned.contains(from)) continue;  // another move of this step leans on this module
+    const std::vector<std::int32_t>& f = fields[fr.module_kind[m]];
+    const Option* pick = nullptr;
+    std::vector<Option> opts = options_from(lat, from);
+    for (const Option& o : opts) {
+      const std::int64_t i = box.index(o.to);
+      if (i < 0 || f[static_cast<std::size_t>(i)] != v - 1) continue;
+      if (used.contains(o.to)) continue;
+      bool ok = true;
+      for (std::size_t k = 0; k < o.corner_count && ok; ++k) ok = !used.contains(o.corners[k]);
+      for (std::size_t k = 0; k < o.lean_count && ok; ++k) ok = lat.is_static(o.leans[k]);
+      if (!ok) continue;
+      pick = &o;
+      break;
+    }
+    if (pick == nullptr || used.contains(from)) continue;
+    bool keeps = lat.joined_locally(from);
+    if (!keeps && searches < 16) {
+      ++searches;
+      keeps = lat.static_connected_without(from);
+    }
+    if (!keeps) continue;
+    lat.moving[m] = 1;
+    used.emplace(from, 1);
+    used.emplace(pick->to, 1);
+    for (std::size_t k = 0; k < pick->corner_count; ++k) used.emplace(pick->corners[k], 1);
+    for (std::size_t k = 0; k < pick->lean_count; ++k) leaned.emplace(pick->leans[k], 1);
+    chosen.emplace_back(m, *pick);
+  }
+  return chosen;
+}
+
+// The step's moves made at once, as one parallel step of the plan; a module that reaches a hole of its kind
+// settles there.
+void make_moves(Fronts& fr, const std::vector<std::pair<std::uint32_t, Option>>& chosen, Plan& plan) {
+  std::vector<std::size_t> indices;
+  for (const auto& [m, o] : chosen) fr.lat.at.set(fr.where[m], Holders::kEmpty);
+  for (const auto& [m, o] : chosen) {
+    indices.push_back(plan.moves.size());
+    plan.moves.push_back({graph::ModuleId{m}, fr.where[m], o.to, o.kind});
+    ++plan.actions[m];
+    fr.where[m] = o.to;
+    fr.lat.at.set(o.to, m);
+    fr.lat.moving[m] = 0;
+    const auto it = fr.goal_at.find(o.to);
+    if (it != fr.goal_at.end() && !fr.filled[it->second] && fr.goal_kind[it->second] == fr.module_kind[m]) {
+      fr.settled[m] = 1;
+      fr.filled[it->second] = 1;
+    }
+  }
+  plan.steps->push_back(std::move(indices));
+}
+
+// The start robot on a lattice over a box around both shapes, the modules already on a goal cell of their kind
+// settled; nullopt when the kinds do not match one for one or the box is too large.
+std::optional<Fronts> open_fronts(const graph::Configuration& start, const graph::Configuration& goal,
+                                  const graph::Placement& placement, detail::FunctionKinds& kinds) {
   const std::size_t n = start.module_count();
-  if (n < 2 || n != goal.module_count()) return std::nullopt;
   // Function kinds: exact function sets.
-  detail::FunctionKinds kinds;
   const auto kind_of = [&](const graph::FunctionSet& f) { return kinds.of(f); };
   std::vector<std::size_t> module_kind, goal_kind;
   for (const graph::Module& m : start.design().modules()) module_kind.push_back(kind_of(m.functions));
@@ -93,59 +261,43 @@ std::optional<FrontPlan> plan_fronts(const graph::Configuration& start, const gr
   for (const Cell c : placed) extend(c, 3);
   Box box{low, high.x - low.x + 1, high.y - low.y + 1, high.z - low.z + 1};
   if (box.volume() > (std::size_t{1} << 23)) return std::nullopt;
-  Lattice lat{Holders(low, high)};
+  std::optional<Fronts> out(std::in_place, Holders(low, high));
+  Fronts& fr = *out;
+  fr.box = box;
+  Lattice& lat = fr.lat;
   lat.moving.assign(n, 0);
   lat.seen.assign(n, 0);
   for (std::size_t m = 0; m < n; ++m) lat.at.set(where[m], static_cast<std::uint32_t>(m));
-  const auto occupied = [&](Cell c) { return lat.at.get(c) != Holders::kEmpty; };
 
-  std::unordered_map<Cell, std::size_t, graph::CellHash> goal_at;
-  for (std::size_t g = 0; g < placed.size(); ++g) goal_at.emplace(placed[g], g);
-  std::vector<char> settled(n, 0);
-  std::vector<char> filled(placed.size(), 0);
+  for (std::size_t g = 0; g < placed.size(); ++g) fr.goal_at.emplace(placed[g], g);
+  fr.settled.assign(n, 0);
+  fr.filled.assign(placed.size(), 0);
   for (std::size_t m = 0; m < n; ++m) {
-    const auto it = goal_at.find(where[m]);
-    if (it != goal_at.end() && goal_kind[it->second] == module_kind[m]) {
-      settled[m] = 1;
-      filled[it->second] = 1;
+    const auto it = fr.goal_at.find(where[m]);
+    if (it != fr.goal_at.end() && goal_kind[it->second] == module_kind[m]) {
+      fr.settled[m] = 1;
+      fr.filled[it->second] = 1;
     }
   }
+  fr.module_kind = std::move(module_kind);
+  fr.goal_kind = std::move(goal_kind);
+  fr.placed = std::move(placed);
+  fr.where = std::move(where);
+  return out;
+}
 
-  // The legal moves from `from` with the robot as it stands (the module on `from` does not lean on itself).
-  const auto options = [&](Cell from) {
-    std::vector<Option> out;
-    for (const Cell d : kUnitSteps) {
-      const Cell to = from + d;
-      if (occupied(to)) continue;
-      for (const Cell nrm : kUnitSteps) {
-        if (!perpendicular(d, nrm)) continue;
-        if (occupied(from + nrm) && occupied(to + nrm)) {
-          Option o{to, MoveKind::slide};
-          o.leans = {from + nrm, to + nrm};
-          o.lean_count = 2;
-          out.push_back(o);
-          break;
-        }
-      }
-    }
-    for (const Cell d : kUnitSteps) {
-      for (const Cell m : kUnitSteps) {
-        if (!perpendicular(d, m)) continue;
-        // Pivot from + m, corner from + d, target from + d + m.
-        const Cell pivot = from + m;
-        const Cell corner = from + d;
-        const Cell to = from + d + m;
-        if (!occupied(pivot) || occupied(corner) || occupied(to)) continue;
-        Option o{to, MoveKind::convex};
-        o.leans = {pivot, pivot};
-        o.lean_count = 1;
-        o.corners[o.corner_count++] = corner;
-        // The other decomposition's corner, from + m, is the pivot (occupied): it is never legal, never used.
-        out.push_back(o);
-      }
-    }
-    return out;
-  };
+}  // namespace
+
+std::optional<FrontPlan> plan_fronts(const graph::Configuration& start, const graph::Configuration& goal,
+                                     const graph::Placement& placement,
+                                     std::optional<std::chrono::steady_clock::time_point> deadline,
+                                     std::size_t max_steps) {
+  const std::size_t n = start.module_count();
+  if (n < 2 || n != goal.module_count()) return std::nullopt;
+  detail::FunctionKinds kinds;
+  std::optional<Fronts> opened = open_fronts(start, goal, placement, kinds);
+  if (!opened) return std::nullopt;
+  Fronts& fr = *opened;
 
   // Fields change every step, so modules could chase one another for ever: a cap whatever the caller asks.
   max_steps = std::min(max_steps, 200 + 8 * n);
@@ -153,128 +305,31 @@ std::optional<FrontPlan> plan_fronts(const graph::Configuration& start, const gr
   plan.placement = placement;
   plan.actions.assign(n, 0);
   plan.steps.emplace();
-  std::vector<std::int32_t> field(box.volume());
   std::vector<std::vector<std::int32_t>> fields(kinds.size());
-  std::vector<Cell> reserved;
   std::unordered_map<Cell, char, graph::CellHash> used;
   std::unordered_map<Cell, char, graph::CellHash> leaned;
   for (std::size_t step_no = 0;; ++step_no) {
     std::vector<std::uint32_t> unsettled;
     for (std::size_t m = 0; m < n; ++m) {
-      if (!settled[m]) unsettled.push_back(static_cast<std::uint32_t>(m));
+      if (!fr.settled[m]) unsettled.push_back(static_cast<std::uint32_t>(m));
     }
     if (unsettled.empty()) break;
     if (step_no == max_steps || (deadline && Clock::now() > *deadline)) return std::nullopt;
     // The fields of the kinds still moving.
     std::vector<char> wanted(kinds.size(), 0);
-    for (const std::uint32_t m : unsettled) wanted[module_kind[m]] = 1;
+    for (const std::uint32_t m : unsettled) wanted[fr.module_kind[m]] = 1;
     for (std::size_t k = 0; k < kinds.size(); ++k) {
-      if (!wanted[k]) continue;
-      std::vector<std::int32_t>& f = fields[k];
-      f.assign(box.volume(), -1);
-      std::deque<Cell> queue;
-      for (std::size_t g = 0; g < placed.size(); ++g) {
-        if (filled[g] || goal_kind[g] != k || occupied(placed[g])) continue;
-        f[static_cast<std::size_t>(box.index(placed[g]))] = 0;
-        queue.push_back(placed[g]);
-      }
-      while (!queue.empty()) {
-        const Cell t = queue.front();
-        queue.pop_front();
-        const std::int32_t dt = f[static_cast<std::size_t>(box.index(t))];
-        const auto reach = [&](Cell c) {
-          const std::int64_t i = box.index(c);
-          if (i < 0 || f[static_cast<std::size_t>(i)] >= 0) return;
-          f[static_cast<std::size_t>(i)] = dt + 1;
-          if (!occupied(c)) queue.push_back(c);
-        };
-        for (const Cell d : kUnitSteps) {
-          // Slides c -> t = c + d.
-          const Cell c = t - d;
-          for (const Cell nrm : kUnitSteps) {
-            if (perpendicular(d, nrm) && occupied(c + nrm) && occupied(t + nrm)) {
-              reach(c);
-              break;
-            }
-          }
-          // Convex c -> t = c + d + m with pivot c + m and corner c + d.
-          for (const Cell m : kUnitSteps) {
-            if (!perpendicular(d, m)) continue;
-            const Cell cc = t - d - m;
-            if (occupied(cc + m) && !occupied(cc + d)) reach(cc);
-          }
-        }
-      }
+      if (wanted[k]) fill_field(fr, k, fields[k]);
     }
-    // Farthest first.
-    const auto value = [&](std::uint32_t m) {
-      const std::int64_t i = box.index(where[m]);
-      return i < 0 ? -1 : fields[module_kind[m]][static_cast<std::size_t>(i)];
-    };
-    std::sort(unsettled.begin(), unsettled.end(), [&](std::uint32_t a, std::uint32_t b) {
-      const auto va = value(a), vb = value(b);
-      return va != vb ? va > vb : a < b;
-    });
-    used.clear();
-    leaned.clear();
-    std::vector<std::pair<std::uint32_t, Option>> chosen;
-    std::size_t searches = 0;
-    for (const std::uint32_t m : unsettled) {
-      const std::int32_t v = value(m);
-      if (v <= 0) continue;  // unreachable (or already on a hole of another kind's field)
-      const Cell from = where[m];
-      if (leaned.contains(from)) continue;  // another move of this step leans on this module
-      const std::vector<std::int32_t>& f = fields[module_kind[m]];
-      const Option* pick = nullptr;
-      std::vector<Option> opts = options(from);
-      for (const Option& o : opts) {
-        const std::int64_t i = box.index(o.to);
-        if (i < 0 || f[static_cast<std::size_t>(i)] != v - 1) continue;
-        if (used.contains(o.to)) continue;
-        bool ok = true;
-        for (std::size_t k = 0; k < o.corner_count && ok; ++k) ok = !used.contains(o.corners[k]);
-        for (std::size_t k = 0; k < o.lean_count && ok; ++k) ok = lat.is_static(o.leans[k]);
-        if (!ok) continue;
-        pick = &o;
-        break;
-      }
-      if (pick == nullptr || used.contains(from)) continue;
-      bool keeps = lat.joined_locally(from);
-      if (!keeps && searches < 16) {
-        ++searches;
-        keeps = lat.static_connected_without(from);
-      }
-      if (!keeps) continue;
-      lat.moving[m] = 1;
-      used.emplace(from, 1);
-      used.emplace(pick->to, 1);
-      for (std::size_t k = 0; k < pick->corner_count; ++k) used.emplace(pick->corners[k], 1);
-      for (std::size_t k = 0; k < pick->lean_count; ++k) leaned.emplace(pick->leans[k], 1);
-      chosen.emplace_back(m, *pick);
-    }
+    const auto chosen = choose_moves(fr, unsettled, fields, used, leaned);
     if (chosen.empty()) {
       return FrontPlan{std::move(plan), false, unsettled.size()};
     }
-    std::vector<std::size_t> indices;
-    for (const auto& [m, o] : chosen) lat.at.set(where[m], Holders::kEmpty);
-    for (const auto& [m, o] : chosen) {
-      indices.push_back(plan.moves.size());
-      plan.moves.push_back({graph::ModuleId{m}, where[m], o.to, o.kind});
-      ++plan.actions[m];
-      where[m] = o.to;
-      lat.at.set(o.to, m);
-      lat.moving[m] = 0;
-      const auto it = goal_at.find(o.to);
-      if (it != goal_at.end() && !filled[it->second] && goal_kind[it->second] == module_kind[m]) {
-        settled[m] = 1;
-        filled[it->second] = 1;
-      }
-    }
-    plan.steps->push_back(std::move(indices));
+    make_moves(fr, chosen, plan);
   }
-  plan.assignment.assign(placed.size(), graph::ModuleId{0});
-  for (std::size_t g = 0; g < placed.size(); ++g) {
-    const std::uint32_t m = lat.at.get(placed[g]);
+  plan.assignment.assign(fr.placed.size(), graph::ModuleId{0});
+  for (std::size_t g = 0; g < fr.placed.size(); ++g) {
+    const std::uint32_t m = fr.lat.at.get(fr.placed[g]);
     if (m == Holders::kEmpty) return std::nullopt;
     plan.assignment[g] = graph::ModuleId{m};
   }
