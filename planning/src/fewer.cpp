@@ -253,6 +253,134 @@ Scored score_placement(const graph::Configuration& robot, const graph::Configura
   return s;
 }
 
+using CellSet = std::unordered_set<Cell, graph::CellHash>;
+
+// Breadth-first distances from T over the kept cells (T ∪ kept is connected when every kept cell has one).
+std::unordered_map<Cell, int, graph::CellHash> distances_from(const CellSet& t_cells, const CellSet& kept) {
+  std::unordered_map<Cell, int, graph::CellHash> dist;
+  std::deque<Cell> queue;
+  for (const Cell c : t_cells) {
+    dist.emplace(c, 0);
+    queue.push_back(c);
+  }
+  while (!queue.empty()) {
+    const Cell c = queue.front();
+    queue.pop_front();
+    for (const Cell d : graph::kDirections) {
+      const Cell n = c + d;
+      if (!kept.contains(n) || dist.contains(n)) continue;
+      dist.emplace(n, dist.at(c) + 1);
+      queue.push_back(n);
+    }
+  }
+  return dist;
+}
+
+// The leaving modules' cells given up, farthest from T first, where the rest stays connected: `drop` of them,
+// or every one that can go with `grow`. Returns how many of the `drop` are still to go.
+std::size_t give_up_leaving(const std::unordered_map<Cell, std::size_t, graph::CellHash>& spare_at,
+                            const std::vector<char>& leaves, const CellSet& t_cells, CellSet& kept, std::size_t drop,
+                            bool grow) {
+  const auto dist = distances_from(t_cells, kept);
+  std::vector<Cell> leaving;
+  for (const auto& [c, j] : spare_at)
+    if (leaves[j]) leaving.push_back(c);
+  std::sort(leaving.begin(), leaving.end(), [&](Cell a, Cell b) {
+    const int da = dist.at(a), db = dist.at(b);
+    return da != db ? da > db : a < b;
+  });
+  for (const Cell c : leaving) {
+    if (drop == 0 && !grow) break;
+    kept.erase(c);
+    if (distances_from(t_cells, kept).size() == t_cells.size() + kept.size()) {
+      if (drop > 0) --drop;
+    } else {
+      kept.insert(c);
+    }
+  }
+  return drop;
+}
+
+// `grow`'s second half: each module displaced from T (on a target cell, holding none) given the nearest free
+// cell beside the structure, until there are `spare` kept cells.
+void keep_beside_displaced(const graph::Configuration& robot, const std::vector<ModuleId>& holder,
+                           const CellSet& t_cells, CellSet& kept, std::size_t spare) {
+  const std::size_t np = robot.module_count();
+  std::vector<char> holds(np, 0);
+  for (const ModuleId h : holder) holds[h.index()] = 1;
+  std::vector<Cell> displaced;
+  for (std::size_t j = 0; j < np; ++j) {
+    const Cell c = robot.cell(ModuleId{static_cast<std::uint32_t>(j)});
+    if (t_cells.contains(c) && !holds[j]) displaced.push_back(c);
+  }
+  std::sort(displaced.begin(), displaced.end());
+  const auto in_structure = [&](Cell c) { return t_cells.contains(c) || kept.contains(c); };
+  for (const Cell from : displaced) {
+    if (kept.size() >= spare) break;
+    // Breadth-first over the lattice from the displaced module's cell to the nearest free cell beside the
+    // structure (bounded: the structure's own boundary is never far).
+    std::deque<Cell> queue{from};
+    CellSet seen{from};
+    std::optional<Cell> found;
+    while (!queue.empty() && !found && seen.size() < 20'000) {
+      const Cell c = queue.front();
+      queue.pop_front();
+      for (const Cell d : graph::kDirections) {
+        const Cell n = c + d;
+        if (!seen.insert(n).second) continue;
+        if (!in_structure(n)) {
+          bool beside = false;
+          for (const Cell e : graph::kDirections) beside = beside || in_structure(n + e);
+          if (beside) {
+            found = n;
+            break;
+          }
+        }
+        queue.push_back(n);
+      }
+    }
+    if (found) kept.insert(*found);
+  }
+}
+
+// Exactly `spare` kept cells: the nearest free cells beside the structure added while some are missing (never,
+// by the counts, unless a search was cut short), then the farthest from T dropped while there are too many.
+void settle_spare_count(const CellSet& t_cells, CellSet& kept, std::size_t spare) {
+  while (kept.size() < spare) {
+    std::optional<Cell> found;
+    for (const Cell c : t_cells) {
+      for (const Cell d : graph::kDirections) {
+        if (!t_cells.contains(c + d) && !kept.contains(c + d)) found = c + d;
+      }
+      if (found) break;
+    }
+    if (!found) {
+      for (const Cell c : kept) {
+        for (const Cell d : graph::kDirections) {
+          if (!t_cells.contains(c + d) && !kept.contains(c + d)) found = c + d;
+        }
+        if (found) break;
+      }
+    }
+    kept.insert(*found);
+  }
+  std::size_t drop = kept.size() - spare;
+  while (drop > 0) {
+    const auto dist = distances_from(t_cells, kept);
+    Cell far{};
+    int best = -1;
+    for (const Cell c : kept) {
+      const int d = dist.at(c);
+      if (d > best || (d == best && c < far)) {
+        best = d;
+        far = c;
+      }
+    }
+    kept.erase(far);
+    --drop;
+  }
+}
+
 // The full goal: T plus the robot's cells outside T, peeled down to n_p cells (see the file comment).
 // `grow`: the second way, every leaving module's cell given up where the robot stays connected, and the modules
 // displaced from T each given the nearest free cell beside the structure instead (a cell next to it, usually).
@@ -260,7 +388,7 @@ graph::Configuration full_goal_of(const graph::Configuration& robot, const graph
                                   const graph::Placement& placement, const std::vector<ModuleId>& holder,
                                   bool grow) {
   const std::size_t nb = target.module_count(), np = robot.module_count();
-  std::unordered_set<Cell, graph::CellHash> t_cells;
+  CellSet t_cells;
   std::vector<graph::Module> modules;
   for (std::size_t i = 0; i < nb; ++i) {
     graph::Module m = target.design().module(ModuleId{static_cast<std::uint32_t>(i)});
@@ -279,120 +407,11 @@ graph::Configuration full_goal_of(const graph::Configuration& robot, const graph
     if (!t_cells.contains(c)) spare_at.emplace(c, j);
   }
   std::size_t drop = spare_at.size() - (np - nb);
-  std::unordered_set<Cell, graph::CellHash> kept;
+  CellSet kept;
   for (const auto& [c, j] : spare_at) kept.insert(c);
-  // Breadth-first distances from T over the kept cells; and whether T ∪ kept is connected.
-  const auto distances = [&] {
-    std::unordered_map<Cell, int, graph::CellHash> dist;
-    std::deque<Cell> queue;
-    for (const Cell c : t_cells) {
-      dist.emplace(c, 0);
-      queue.push_back(c);
-    }
-    while (!queue.empty()) {
-      const Cell c = queue.front();
-      queue.pop_front();
-      for (const Cell d : graph::kDirections) {
-        const Cell n = c + d;
-        if (!kept.contains(n) || dist.contains(n)) continue;
-        dist.emplace(n, dist.at(c) + 1);
-        queue.push_back(n);
-      }
-    }
-    return dist;
-  };
-  if (drop > 0 || grow) {
-    const auto dist = distances();
-    std::vector<Cell> leaving;
-    for (const auto& [c, j] : spare_at)
-      if (leaves[j]) leaving.push_back(c);
-    std::sort(leaving.begin(), leaving.end(), [&](Cell a, Cell b) {
-      const int da = dist.at(a), db = dist.at(b);
-      return da != db ? da > db : a < b;
-    });
-    for (const Cell c : leaving) {
-      if (drop == 0 && !grow) break;
-      kept.erase(c);
-      if (distances().size() == t_cells.size() + kept.size()) {
-        if (drop > 0) --drop;
-      } else {
-        kept.insert(c);
-      }
-    }
-  }
-  if (grow && kept.size() < np - nb) {
-    // The displaced modules: on a target cell, holding none.
-    std::vector<char> holds(np, 0);
-    for (const ModuleId h : holder) holds[h.index()] = 1;
-    std::vector<Cell> displaced;
-    for (std::size_t j = 0; j < np; ++j) {
-      const Cell c = robot.cell(ModuleId{static_cast<std::uint32_t>(j)});
-      if (t_cells.contains(c) && !holds[j]) displaced.push_back(c);
-    }
-    std::sort(displaced.begin(), displaced.end());
-    const auto in_structure = [&](Cell c) { return t_cells.contains(c) || kept.contains(c); };
-    for (const Cell from : displaced) {
-      if (kept.size() >= np - nb) break;
-      // Breadth-first over the lattice from the displaced module's cell to the nearest free cell beside the
-      // structure (bounded: the structure's own boundary is never far).
-      std::deque<Cell> queue{from};
-      std::unordered_set<Cell, graph::CellHash> seen{from};
-      std::optional<Cell> found;
-      while (!queue.empty() && !found && seen.size() < 20'000) {
-        const Cell c = queue.front();
-        queue.pop_front();
-        for (const Cell d : graph::kDirections) {
-          const Cell n = c + d;
-          if (!seen.insert(n).second) continue;
-          if (!in_structure(n)) {
-            bool beside = false;
-            for (const Cell e : graph::kDirections) beside = beside || in_structure(n + e);
-            if (beside) {
-              found = n;
-              break;
-            }
-          }
-          queue.push_back(n);
-        }
-      }
-      if (found) kept.insert(*found);
-    }
-  }
-  // Whatever is still missing (never, by the count above, unless the search was cut short): the nearest free
-  // cells beside the structure, from T.
-  while (kept.size() < np - nb) {
-    std::optional<Cell> found;
-    for (const Cell c : t_cells) {
-      for (const Cell d : graph::kDirections) {
-        if (!t_cells.contains(c + d) && !kept.contains(c + d)) found = c + d;
-      }
-      if (found) break;
-    }
-    if (!found) {
-      for (const Cell c : kept) {
-        for (const Cell d : graph::kDirections) {
-          if (!t_cells.contains(c + d) && !kept.contains(c + d)) found = c + d;
-        }
-        if (found) break;
-      }
-    }
-    kept.insert(*found);
-  }
-  drop = kept.size() - (np - nb);
-  while (drop > 0) {
-    const auto dist = distances();
-    Cell far{};
-    int best = -1;
-    for (const Cell c : kept) {
-      const int d = dist.at(c);
-      if (d > best || (d == best && c < far)) {
-        best = d;
-        far = c;
-      }
-    }
-    kept.erase(far);
-    --drop;
-  }
+  if (drop > 0 || grow) drop = give_up_leaving(spare_at, leaves, t_cells, kept, drop, grow);
+  if (grow && kept.size() < np - nb) keep_beside_displaced(robot, holder, t_cells, kept, np - nb);
+  settle_spare_count(t_cells, kept, np - nb);
   std::vector<Cell> spare(kept.begin(), kept.end());
   std::sort(spare.begin(), spare.end());
   for (const Cell c : spare) {
@@ -416,18 +435,15 @@ proofs::EmbeddingWitness placement_witness(const graph::Configuration& target, c
   return w;
 }
 
-FewerResult plan_fewer(const graph::Configuration& robot, const graph::Configuration& target,
-                       const PlanParams& params) {
-  const auto t0 = Clock::now();
-  FewerResult out;
-  const auto note = [&](const std::string& text) {
-    if (!text.empty()) out.note += (out.note.empty() ? "" : "; ") + text;
-  };
-  const auto finish = [&](Status status) {
-    out.status = status;
-    out.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-    return out;
-  };
+namespace {
+
+void add_note(FewerResult& out, const std::string& text) {
+  if (!text.empty()) out.note += (out.note.empty() ? "" : "; ") + text;
+}
+
+// Throws InputError unless the target is at most as large as the robot, both are face-connected and the
+// target's links join face-adjacent cells.
+void check_fewer_input(const graph::Configuration& robot, const graph::Configuration& target) {
   const std::size_t nb = target.module_count(), np = robot.module_count();
   if (nb > np) {
     throw InputError("plan", "target", "expected at most " + std::to_string(np) + " modules (the robot's), found " +
@@ -443,39 +459,51 @@ FewerResult plan_fewer(const graph::Configuration& robot, const graph::Configura
                        "expected links between face-adjacent cells (a plan keeps face contact, not given links)");
     }
   }
+}
 
-  // Already embedded: the witness from above says which modules play the target, and nothing moves.
-  if (params.witness) {
-    if (const proofs::CheckResult ok = proofs::check_embedding(target.design(), robot.design(), *params.witness)) {
-      out.already_embedded = true;
-      out.witness = params.witness;
-      out.witness_checked = true;
-      out.target_assignment = params.witness->image;
-      out.lower_bound = 0;
-      out.final_configuration = robot;
-      out.full_goal = robot;
-      out.plan.status = Status::solved;
-      out.plan.plan.actions.assign(np, 0);
-      out.plan.plan.verified = true;
-      out.plan.lower_bound = 0;
-      out.plan.final_configuration = robot;
-      out.plan.answered_by = "embedding";
-      note("the target already embeds in the robot (the witness given, checked): zero moves");
-      return finish(Status::solved);
-    } else {
-      note("the embedding witness given is rejected (" + ok.reason + "); planning instead");
-    }
+// Already embedded: the witness from above says which modules play the target, and nothing moves. Returns
+// whether the witness given was accepted (then `out` is the zero-move answer).
+bool form_by_witness(const graph::Configuration& robot, const graph::Configuration& target,
+                     const PlanParams& params, FewerResult& out) {
+  if (const proofs::CheckResult ok = proofs::check_embedding(target.design(), robot.design(), *params.witness)) {
+    out.already_embedded = true;
+    out.witness = params.witness;
+    out.witness_checked = true;
+    out.target_assignment = params.witness->image;
+    out.lower_bound = 0;
+    out.final_configuration = robot;
+    out.full_goal = robot;
+    out.plan.status = Status::solved;
+    out.plan.plan.actions.assign(robot.module_count(), 0);
+    out.plan.plan.verified = true;
+    out.plan.lower_bound = 0;
+    out.plan.final_configuration = robot;
+    out.plan.answered_by = "embedding";
+    add_note(out, "the target already embeds in the robot (the witness given, checked): zero moves");
+    return true;
+  } else {
+    add_note(out, "the embedding witness given is rejected (" + ok.reason + "); planning instead");
+    return false;
   }
+}
 
-  const std::optional<Clock::time_point> deadline =
-      params.time_limit_seconds
-          ? std::optional<Clock::time_point>(t0 + std::chrono::duration_cast<Clock::duration>(
-                                                      std::chrono::duration<double>(*params.time_limit_seconds)))
-          : std::nullopt;
+// A scored placement's full goal and what reaching it costs.
+struct Choice {
+  std::size_t at = 0;
+  std::size_t bound = 0;
+  std::size_t full_cost = 0;
+  graph::Configuration full_goal;
+};
+
+// Each scored placement gets its full goal; the one whose full goal is cheapest to reach (plan()'s own bound,
+// the spare cells included) is planned, ties to the smaller target bound. The stated bound is the least target
+// bound over all scored placements, whichever is planned: it holds for any plan that forms the target there.
+std::vector<Choice> score_choices(const graph::Configuration& robot, const graph::Configuration& target,
+                                  const PlanParams& params, const std::vector<Candidate>& ranked, const Kinds& kinds,
+                                  Clock::time_point t0, const std::optional<Clock::time_point>& deadline,
+                                  std::optional<std::size_t>& least, FewerResult& out) {
+  const std::size_t np = robot.module_count();
   const auto past = [&](Clock::time_point when) { return Clock::now() > when; };
-
-  const Kinds kinds = kinds_of(robot, target);
-  const std::vector<Candidate> ranked = rank_placements(robot, target, kinds);
   // How many placements are scored: a fixed count without a time limit (so that answers do not depend on the
   // machine's load): 12, or 6 above 1000 robot modules, where one scoring (a 300 × 4000 assignment and two full
   // goals' assignments) takes a few tenths of a second; with a limit, as many as a fifth of it allows.
@@ -483,17 +511,7 @@ FewerResult plan_fewer(const graph::Configuration& robot, const graph::Configura
   const auto score_until =
       t0 + std::chrono::duration_cast<Clock::duration>(
                std::chrono::duration<double>(params.time_limit_seconds ? *params.time_limit_seconds / 5.0 : 0.0));
-  // Each scored placement gets its full goal; the one whose full goal is cheapest to reach (plan()'s own bound,
-  // the spare cells included) is planned, ties to the smaller target bound. The stated bound is the least target
-  // bound over all scored placements, whichever is planned: it holds for any plan that forms the target there.
-  struct Choice {
-    std::size_t at = 0;
-    std::size_t bound = 0;
-    std::size_t full_cost = 0;
-    graph::Configuration full_goal;
-  };
   std::vector<Choice> choices;
-  std::optional<std::size_t> least;
   const std::function<bool()> stop = [&] { return deadline && past(*deadline); };
   for (std::size_t c = 0; c < ranked.size() && c < max_scored; ++c) {
     if (c > 0 && deadline && past(score_until)) break;
@@ -524,6 +542,78 @@ FewerResult plan_fewer(const graph::Configuration& robot, const graph::Configura
     }
     if (stopped) break;
   }
+  return choices;
+}
+
+// The planner's moves exceed a full goal's bound by a margin that differs from goal to goal: the few cheapest
+// full goals are planned and the shortest plan kept in out.plan (the first always; the others while time is
+// left). Returns the index of the choice planned, or nullopt with the last failure's note.
+std::optional<std::size_t> plan_cheapest(const graph::Configuration& robot, const PlanParams& params,
+                                         const std::vector<Choice>& choices, std::size_t least, Clock::time_point t0,
+                                         const std::optional<Clock::time_point>& deadline, FewerResult& out,
+                                         std::string& last_failure) {
+  const std::size_t np = robot.module_count();
+  const std::size_t planned_max = np > 1000 ? 3 : 6;
+  // The first full goal is planned under the caller's limit (none: plan()'s portfolio ends with its complete
+  // fallback). Each further one runs only inside a budget: half of the caller's limit, or without one kPlanningBudget
+  // seconds from the start (twice that while the best plan is still above twice the bound: a fallback
+  // answered, and another goal's spare cells may let the greedy finish), and is cut at the budget's end.
+  constexpr double kPlanningBudget = 4.0;
+  std::optional<std::size_t> planned_at;
+  for (std::size_t c = 0; c < choices.size() && c < planned_max; ++c) {
+    PlanParams pp = params;
+    pp.placement = Placement::as_given;
+    pp.assignment = Assignment::mincost;
+    pp.witness.reset();
+    if (deadline) pp.time_limit_seconds = std::max(1e-3, std::chrono::duration<double>(*deadline - Clock::now()).count());
+    if (planned_at) {
+      if (out.plan.plan.moves.size() <= least) break;  // optimal already
+      const bool good = out.plan.plan.moves.size() <= 2 * least;
+      const double budget_end = deadline ? 0.5 * *params.time_limit_seconds : (good ? 1.0 : 2.0) * kPlanningBudget;
+      const double left = budget_end - std::chrono::duration<double>(Clock::now() - t0).count();
+      if (left < 0.05) break;
+      pp.time_limit_seconds = left;
+    }
+    PlanResult pr = plan(robot, choices[c].full_goal, pp);
+    if (pr.status != Status::solved) {
+      last_failure = pr.note;
+      continue;
+    }
+    if (!planned_at || pr.plan.moves.size() < out.plan.plan.moves.size()) {
+      out.plan = std::move(pr);
+      planned_at = c;
+    }
+  }
+  return planned_at;
+}
+
+}  // namespace
+
+FewerResult plan_fewer(const graph::Configuration& robot, const graph::Configuration& target,
+                       const PlanParams& params) {
+  const auto t0 = Clock::now();
+  FewerResult out;
+  const auto note = [&](const std::string& text) { add_note(out, text); };
+  const auto finish = [&](Status status) {
+    out.status = status;
+    out.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    return out;
+  };
+  const std::size_t nb = target.module_count();
+  check_fewer_input(robot, target);
+
+  if (params.witness && form_by_witness(robot, target, params, out)) return finish(Status::solved);
+
+  const std::optional<Clock::time_point> deadline =
+      params.time_limit_seconds
+          ? std::optional<Clock::time_point>(t0 + std::chrono::duration_cast<Clock::duration>(
+                                                      std::chrono::duration<double>(*params.time_limit_seconds)))
+          : std::nullopt;
+
+  const Kinds kinds = kinds_of(robot, target);
+  const std::vector<Candidate> ranked = rank_placements(robot, target, kinds);
+  std::optional<std::size_t> least;
+  std::vector<Choice> choices = score_choices(robot, target, params, ranked, kinds, t0, deadline, least, out);
   if (choices.empty()) {
     if (out.placements_tried == 0) {
       note("time limit reached while scoring the first placement (no lower bound computed)");
@@ -540,40 +630,9 @@ FewerResult plan_fewer(const graph::Configuration& robot, const graph::Configura
     return x.full_cost != y.full_cost ? x.full_cost < y.full_cost : x.bound < y.bound;
   });
 
-  // The planner's moves exceed a full goal's bound by a margin that differs from goal to goal: the few cheapest
-  // full goals are planned and the shortest plan kept (the first always; the others while time is left).
-  const std::size_t planned_max = np > 1000 ? 3 : 6;
-  // The first full goal is planned under the caller's limit (none: plan()'s portfolio ends with its complete
-  // fallback). Each further one runs only inside a budget: half of the caller's limit, or without one kPlanningBudget
-  // seconds from the start (twice that while the best plan is still above twice the bound: a fallback
-  // answered, and another goal's spare cells may let the greedy finish), and is cut at the budget's end.
-  constexpr double kPlanningBudget = 4.0;
-  std::optional<std::size_t> planned_at;
   std::string last_failure;
-  for (std::size_t c = 0; c < choices.size() && c < planned_max; ++c) {
-    PlanParams pp = params;
-    pp.placement = Placement::as_given;
-    pp.assignment = Assignment::mincost;
-    pp.witness.reset();
-    if (deadline) pp.time_limit_seconds = std::max(1e-3, std::chrono::duration<double>(*deadline - Clock::now()).count());
-    if (planned_at) {
-      if (out.plan.plan.moves.size() <= *least) break;  // optimal already
-      const bool good = out.plan.plan.moves.size() <= 2 * *least;
-      const double budget_end = deadline ? 0.5 * *params.time_limit_seconds : (good ? 1.0 : 2.0) * kPlanningBudget;
-      const double left = budget_end - std::chrono::duration<double>(Clock::now() - t0).count();
-      if (left < 0.05) break;
-      pp.time_limit_seconds = left;
-    }
-    PlanResult pr = plan(robot, choices[c].full_goal, pp);
-    if (pr.status != Status::solved) {
-      last_failure = pr.note;
-      continue;
-    }
-    if (!planned_at || pr.plan.moves.size() < out.plan.plan.moves.size()) {
-      out.plan = std::move(pr);
-      planned_at = c;
-    }
-  }
+  const std::optional<std::size_t> planned_at =
+      plan_cheapest(robot, params, choices, *least, t0, deadline, out, last_failure);
   if (!planned_at) {
     note("the plan to the full goal: " + last_failure);
     return finish(Status::failed);
