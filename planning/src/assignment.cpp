@@ -7,6 +7,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <unordered_map>
 #include <tuple>
@@ -76,121 +77,127 @@ AssignmentResult min_cost_assignment(const graph::Configuration& start, const gr
   });
 }
 
-namespace detail {
+namespace {
 
-AssignmentResult min_cost_assignment_until(const graph::Configuration& start, const graph::Configuration& goal,
-                                           std::size_t exact_limit, const StopFn& stop, Prices* prices) {
-  MRS_ASSERT(start.module_count() == goal.module_count(), "assignment needs equal module counts");
-  const std::size_t n = start.module_count();
-  AssignmentResult result;
-  result.assigned_cell.resize(n);
-  result.goal_of.assign(n, 0);
-  if (const std::string s = describe_shortage(start, goal, std::nullopt); !s.empty()) {
-    result.shortage = s;
-    return result;
-  }
-  const std::vector<Cell> start_cells = start.cells();
-  const std::vector<Cell> goal_cells = goal.cells();
-  const auto& smods = start.design().modules();
-  const auto& gmods = goal.design().modules();
-  std::unordered_map<Cell, std::size_t, graph::CellHash> goal_at;
-  for (std::size_t j = 0; j < n; ++j) goal_at.emplace(goal_cells[j], j);
-  // A module on a goal cell whose goal module has exactly its functions stays matched there: with a metric cost
-  // some optimal compatible matching does so (exchange: if s -> g' and s' -> g, then s' can serve g' because
-  // functions(g') ⊆ functions(s) = functions(g) ⊆ functions(s'), and d(s', g') <= d(s', g) + d(s, g')).
-  std::vector<std::size_t> rows;  // start modules not so matched
-  std::vector<char> goal_taken(n, 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto it = goal_at.find(start_cells[i]);
-    if (it != goal_at.end() && gmods[it->second].functions == smods[i].functions) {
-      result.assigned_cell[i] = start_cells[i];
-      result.goal_of[i] = it->second;
-      goal_taken[it->second] = 1;
-    } else {
-      rows.push_back(i);
-    }
-  }
+// The modules left after the settled ones, rows (start modules) against columns (goal modules), with the
+// compatibility of every pair through the distinct function sets (few), so that the cost is cheap.
+struct Unmatched {
+  const std::vector<Cell>& start_cells;
+  const std::vector<Cell>& goal_cells;
+  std::vector<std::size_t> rows;  // start modules not matched in place
   std::vector<std::size_t> cols;  // goal modules not taken
-  for (std::size_t j = 0; j < n; ++j) {
-    if (!goal_taken[j]) cols.push_back(j);
-  }
-  MRS_ASSERT(rows.size() == cols.size(), "equal counts leave equally many unmatched modules");
-  const std::size_t k = rows.size();
-  // Compatibility per (row, column) through the distinct function sets (few), so that the cost is cheap.
   std::vector<graph::FunctionSet> kinds;
-  const auto kind_of = [&](const graph::FunctionSet& f) {
+  std::vector<std::size_t> row_kind, col_kind;
+  std::vector<char> compatible;
+  std::int64_t forbidden = 0;
+
+  std::size_t kind_of(const graph::FunctionSet& f) {
     const auto it = std::find(kinds.begin(), kinds.end(), f);
     if (it != kinds.end()) return static_cast<std::size_t>(it - kinds.begin());
     kinds.push_back(f);
     return kinds.size() - 1;
-  };
-  std::vector<std::size_t> row_kind(k), col_kind(k);
-  for (std::size_t r = 0; r < k; ++r) row_kind[r] = kind_of(smods[rows[r]].functions);
-  for (std::size_t c = 0; c < k; ++c) col_kind[c] = kind_of(gmods[cols[c]].functions);
-  std::vector<char> compatible(kinds.size() * kinds.size(), 0);
-  for (std::size_t a = 0; a < kinds.size(); ++a)
-    for (std::size_t b = 0; b < kinds.size(); ++b) compatible[a * kinds.size() + b] = kinds[b].subset_of(kinds[a]) ? 1 : 0;
-  const auto ok = [&](std::size_t r, std::size_t c) { return compatible[row_kind[r] * kinds.size() + col_kind[c]] != 0; };
-  // A forbidden pair costs more than any compatible matching can, so the optimum uses one only when no
-  // compatible perfect matching exists.
-  const std::int64_t forbidden = static_cast<std::int64_t>(k + 1) * (1 << 22);
-  const auto cost = [&](std::size_t r, std::size_t c) -> std::int64_t {
+  }
+  [[nodiscard]] bool ok(std::size_t r, std::size_t c) const {
+    return compatible[row_kind[r] * kinds.size() + col_kind[c]] != 0;
+  }
+  [[nodiscard]] std::int64_t cost(std::size_t r, std::size_t c) const {
     return ok(r, c) ? move_distance(start_cells[rows[r]], goal_cells[cols[c]]) : forbidden;
-  };
-  const auto take = [&](std::size_t r, std::size_t c) {
+  }
+  void take(AssignmentResult& result, std::size_t r, std::size_t c) const {
     result.assigned_cell[rows[r]] = goal_cells[cols[c]];
     result.goal_of[rows[r]] = cols[c];
     result.cost += static_cast<std::size_t>(cost(r, c));
-  };
-  if (k <= exact_limit) {
-    // The costs once in a dense matrix (k ≤ exact_limit, 64 MB at 4000): the algorithm reads each O(k) times per
-    // row, and a lookup is several times cheaper than the distance and compatibility test (measured 2.2 s -> see
-    // planning/README.md at 4000 modules). -1 marks a forbidden pair.
-    // Not zero-filled: every entry is written below, row by row between deadline polls (filling 64 MB first
-    // took longer than a 10 ms limit).
-    const std::unique_ptr<std::int32_t[]> matrix(new std::int32_t[k * k]);
-    for (std::size_t r = 0; r < k; ++r) {
-      if (r % 256 == 0 && stop && stop()) {
-        result.stopped = true;
-        return result;
-      }
-      for (std::size_t c = 0; c < k; ++c) {
-        matrix[r * k + c] = ok(r, c) ? move_distance(start_cells[rows[r]], goal_cells[cols[c]]) : -1;
-      }
-    }
-    const auto lookup = [&](std::size_t r, std::size_t c) -> std::int64_t {
-      const std::int32_t v = matrix[r * k + c];
-      return v < 0 ? forbidden : v;
-    };
-    Potentials potentials;
-    const std::optional<std::vector<std::size_t>> solved =
-        detail::hungarian_until(k, lookup, [&] { return stop && stop(); }, prices ? &potentials : nullptr);
-    if (!solved) {
+  }
+};
+
+void classify(Unmatched& u, std::span<const graph::Module> smods, std::span<const graph::Module> gmods) {
+  const std::size_t k = u.rows.size();
+  u.row_kind.resize(k);
+  u.col_kind.resize(k);
+  for (std::size_t r = 0; r < k; ++r) u.row_kind[r] = u.kind_of(smods[u.rows[r]].functions);
+  for (std::size_t c = 0; c < k; ++c) u.col_kind[c] = u.kind_of(gmods[u.cols[c]].functions);
+  const auto& kinds = u.kinds;
+  u.compatible.assign(kinds.size() * kinds.size(), 0);
+  for (std::size_t a = 0; a < kinds.size(); ++a)
+    for (std::size_t b = 0; b < kinds.size(); ++b) u.compatible[a * kinds.size() + b] = kinds[b].subset_of(kinds[a]) ? 1 : 0;
+  // A forbidden pair costs more than any compatible matching can, so the optimum uses one only when no
+  // compatible perfect matching exists.
+  u.forbidden = static_cast<std::int64_t>(k + 1) * (1 << 22);
+}
+
+// The exact optimum of the unmatched modules by the Hungarian method (and its prices when asked).
+AssignmentResult assign_exactly(const graph::Configuration& start, const graph::Configuration& goal,
+                                const Unmatched& u, AssignmentResult result, const detail::StopFn& stop,
+                                detail::Prices* prices) {
+  const std::size_t n = start.module_count();
+  const std::size_t k = u.rows.size();
+  const auto& gmods = goal.design().modules();
+  const auto ok = [&](std::size_t r, std::size_t c) { return u.ok(r, c); };
+  const std::int64_t forbidden = u.forbidden;
+  const std::vector<std::size_t>& rows = u.rows;
+  const std::vector<std::size_t>& cols = u.cols;
+  const std::vector<Cell>& start_cells = u.start_cells;
+  const std::vector<Cell>& goal_cells = u.goal_cells;
+  const auto take = [&](std::size_t r, std::size_t c) { u.take(result, r, c); };
+  // The costs once in a dense matrix (k ≤ exact_limit, 64 MB at 4000): the algorithm reads each O(k) times per
+  // row, and a lookup is several times cheaper than the distance and compatibility test (measured 2.2 s -> see
+  // planning/README.md at 4000 modules). -1 marks a forbidden pair.
+  // Not zero-filled: every entry is written below, row by row between deadline polls (filling 64 MB first
+  // took longer than a 10 ms limit).
+  const std::unique_ptr<std::int32_t[]> matrix(new std::int32_t[k * k]);
+  for (std::size_t r = 0; r < k; ++r) {
+    if (r % 256 == 0 && stop && stop()) {
       result.stopped = true;
       return result;
     }
-    const std::vector<std::size_t>& match = *solved;
-    for (std::size_t r = 0; r < k; ++r) {
-      if (!ok(r, match[r])) {
-        result.shortage = describe_shortage(start, goal, gmods[cols[match[r]]].functions);
-        return result;
-      }
+    for (std::size_t c = 0; c < k; ++c) {
+      matrix[r * k + c] = ok(r, c) ? move_distance(start_cells[rows[r]], goal_cells[cols[c]]) : -1;
     }
-    for (std::size_t r = 0; r < k; ++r) take(r, match[r]);
-    result.lower_bound = result.cost;
-    result.exact = true;
-    if (prices) {
-      prices->module.assign(n, 0);
-      prices->cell.assign(n, 0);
-      for (std::size_t r = 0; r < k; ++r) prices->module[rows[r]] = potentials.row[r];
-      for (std::size_t c = 0; c < k; ++c) prices->cell[cols[c]] = potentials.column[c];
-    }
+  }
+  const auto lookup = [&](std::size_t r, std::size_t c) -> std::int64_t {
+    const std::int32_t v = matrix[r * k + c];
+    return v < 0 ? forbidden : v;
+  };
+  detail::Potentials potentials;
+  const std::optional<std::vector<std::size_t>> solved =
+      detail::hungarian_until(k, lookup, [&] { return stop && stop(); }, prices ? &potentials : nullptr);
+  if (!solved) {
+    result.stopped = true;
     return result;
   }
-  // Approximation for large differences: each unmatched start module (most constrained first: more functions,
-  // then id order) takes its nearest free compatible goal cell. The bound is then the larger of the two
-  // relaxations "every start module to its nearest compatible goal cell" and "every goal cell from its nearest
-  // compatible start module", each a true lower bound of the optimum.
+  const std::vector<std::size_t>& match = *solved;
+  for (std::size_t r = 0; r < k; ++r) {
+    if (!ok(r, match[r])) {
+      result.shortage = describe_shortage(start, goal, gmods[cols[match[r]]].functions);
+      return result;
+    }
+  }
+  for (std::size_t r = 0; r < k; ++r) take(r, match[r]);
+  result.lower_bound = result.cost;
+  result.exact = true;
+  if (prices) {
+    prices->module.assign(n, 0);
+    prices->cell.assign(n, 0);
+    for (std::size_t r = 0; r < k; ++r) prices->module[rows[r]] = potentials.row[r];
+    for (std::size_t c = 0; c < k; ++c) prices->cell[cols[c]] = potentials.column[c];
+  }
+  return result;
+}
+
+// Approximation for large differences: each unmatched start module (most constrained first: more functions,
+// then id order) takes its nearest free compatible goal cell. The bound is then the larger of the two
+// relaxations "every start module to its nearest compatible goal cell" and "every goal cell from its nearest
+// compatible start module", each a true lower bound of the optimum.
+AssignmentResult assign_greedily(const graph::Configuration& start, const graph::Configuration& goal,
+                                 const Unmatched& u, AssignmentResult result) {
+  const std::size_t k = u.rows.size();
+  const auto& smods = start.design().modules();
+  const auto& kinds = u.kinds;
+  const auto& row_kind = u.row_kind;
+  const std::vector<std::size_t>& rows = u.rows;
+  const auto ok = [&](std::size_t r, std::size_t c) { return u.ok(r, c); };
+  const auto cost = [&](std::size_t r, std::size_t c) { return u.cost(r, c); };
+  const auto take = [&](std::size_t r, std::size_t c) { u.take(result, r, c); };
   std::vector<std::size_t> order(k);
   for (std::size_t r = 0; r < k; ++r) order[r] = r;
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
@@ -226,6 +233,51 @@ AssignmentResult min_cost_assignment_until(const graph::Configuration& start, co
   result.lower_bound = static_cast<std::size_t>(std::max(row_min_sum, col_min_sum));
   result.exact = false;
   return result;
+}
+
+}  // namespace
+
+namespace detail {
+
+AssignmentResult min_cost_assignment_until(const graph::Configuration& start, const graph::Configuration& goal,
+                                           std::size_t exact_limit, const StopFn& stop, Prices* prices) {
+  MRS_ASSERT(start.module_count() == goal.module_count(), "assignment needs equal module counts");
+  const std::size_t n = start.module_count();
+  AssignmentResult result;
+  result.assigned_cell.resize(n);
+  result.goal_of.assign(n, 0);
+  if (const std::string s = describe_shortage(start, goal, std::nullopt); !s.empty()) {
+    result.shortage = s;
+    return result;
+  }
+  const std::vector<Cell> start_cells = start.cells();
+  const std::vector<Cell> goal_cells = goal.cells();
+  const auto& smods = start.design().modules();
+  const auto& gmods = goal.design().modules();
+  std::unordered_map<Cell, std::size_t, graph::CellHash> goal_at;
+  for (std::size_t j = 0; j < n; ++j) goal_at.emplace(goal_cells[j], j);
+  // A module on a goal cell whose goal module has exactly its functions stays matched there: with a metric cost
+  // some optimal compatible matching does so (exchange: if s -> g' and s' -> g, then s' can serve g' because
+  // functions(g') ⊆ functions(s) = functions(g) ⊆ functions(s'), and d(s', g') <= d(s', g) + d(s, g')).
+  Unmatched u{start_cells, goal_cells, {}, {}, {}, {}, {}, {}, 0};
+  std::vector<char> goal_taken(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto it = goal_at.find(start_cells[i]);
+    if (it != goal_at.end() && gmods[it->second].functions == smods[i].functions) {
+      result.assigned_cell[i] = start_cells[i];
+      result.goal_of[i] = it->second;
+      goal_taken[it->second] = 1;
+    } else {
+      u.rows.push_back(i);
+    }
+  }
+  for (std::size_t j = 0; j < n; ++j) {
+    if (!goal_taken[j]) u.cols.push_back(j);
+  }
+  MRS_ASSERT(u.rows.size() == u.cols.size(), "equal counts leave equally many unmatched modules");
+  classify(u, smods, gmods);
+  if (u.rows.size() <= exact_limit) return assign_exactly(start, goal, u, std::move(result), stop, prices);
+  return assign_greedily(start, goal, u, std::move(result));
 }
 
 }  // namespace detail
