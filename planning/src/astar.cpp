@@ -85,6 +85,68 @@ std::size_t assignment_bound(const std::vector<Cell>& cells, const std::vector<C
 /// The memory A*'s stored states may take.
 constexpr std::size_t kAstarMemoryBytes = std::size_t{192} << 20;
 
+namespace {
+
+// A state lists the cells colour block by colour block, each block sorted (modules of one colour are
+// interchangeable, modules of different colours are not).
+struct Blocks {
+  std::size_t n = 0;
+  std::vector<std::size_t> offset;    // block k holds the positions offset[k] .. offset[k + 1] - 1
+  std::vector<std::size_t> block_of;  // the block of each position
+
+  // The cells laid out by colour (blocks not yet sorted).
+  [[nodiscard]] State layout(const std::vector<Cell>& cells, const std::vector<std::int32_t>& colour) const {
+    State st(n);
+    std::vector<std::size_t> fill(offset.begin(), offset.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) st[fill[static_cast<std::size_t>(colour[i])]++] = cells[i];
+    return st;
+  }
+  void normalise_block(State& st, std::size_t k) const {
+    std::sort(st.begin() + static_cast<std::ptrdiff_t>(offset[k]), st.begin() + static_cast<std::ptrdiff_t>(offset[k + 1]));
+  }
+};
+
+Blocks blocks_of(const std::vector<std::int32_t>& sc) {
+  Blocks b;
+  b.n = sc.size();
+  std::int32_t kinds = 0;
+  for (const std::int32_t c : sc) kinds = std::max(kinds, c + 1);
+  b.offset.assign(static_cast<std::size_t>(kinds) + 1, 0);
+  for (const std::int32_t c : sc) ++b.offset[static_cast<std::size_t>(c) + 1];
+  for (std::size_t k = 1; k < b.offset.size(); ++k) b.offset[k] += b.offset[k - 1];
+  b.block_of.resize(b.n);
+  for (std::size_t k = 0; k + 1 < b.offset.size(); ++k)
+    for (std::size_t i = b.offset[k]; i < b.offset[k + 1]; ++i) b.block_of[i] = k;
+  return b;
+}
+
+struct Node {
+  State state;
+  std::uint32_t g;
+  std::int64_t parent;
+  CellMove move;
+};
+
+struct Entry {
+  double f;
+  std::uint32_t g;
+  std::size_t node;
+  bool operator<(const Entry& o) const { return f != o.f ? f > o.f : g < o.g; }  // min f, then max g
+};
+
+// The moves from the start to `node`, along the parents.
+std::vector<CellMove> path_to(const std::vector<Node>& nodes, std::size_t node) {
+  std::vector<CellMove> moves;
+  for (std::int64_t i = static_cast<std::int64_t>(node); nodes[static_cast<std::size_t>(i)].parent >= 0;
+       i = nodes[static_cast<std::size_t>(i)].parent) {
+    moves.push_back(nodes[static_cast<std::size_t>(i)].move);
+  }
+  std::reverse(moves.begin(), moves.end());
+  return moves;
+}
+
+}  // namespace
+
 SearchOutcome astar_search(const std::vector<Cell>& start, const std::vector<Cell>& goal, const Colours& colours,
                            double weight, std::uint64_t node_limit, const StopFn& stop) {
   SearchOutcome out;
@@ -93,28 +155,13 @@ SearchOutcome astar_search(const std::vector<Cell>& start, const std::vector<Cel
   // interchangeable, modules of different colours are not).
   const std::vector<std::int32_t> sc = colours.start.empty() ? std::vector<std::int32_t>(n, 0) : colours.start;
   const std::vector<std::int32_t> gc = colours.goal.empty() ? std::vector<std::int32_t>(n, 0) : colours.goal;
-  std::int32_t kinds = 0;
-  for (const std::int32_t c : sc) kinds = std::max(kinds, c + 1);
-  std::vector<std::size_t> offset(static_cast<std::size_t>(kinds) + 1, 0);
-  for (const std::int32_t c : sc) ++offset[static_cast<std::size_t>(c) + 1];
-  for (std::size_t k = 1; k < offset.size(); ++k) offset[k] += offset[k - 1];
-  std::vector<std::size_t> block_of(n);
-  for (std::size_t k = 0; k + 1 < offset.size(); ++k)
-    for (std::size_t i = offset[k]; i < offset[k + 1]; ++i) block_of[i] = k;
-  const auto layout = [&](const std::vector<Cell>& cells, const std::vector<std::int32_t>& colour) {
-    State st(n);
-    std::vector<std::size_t> fill(offset.begin(), offset.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) st[fill[static_cast<std::size_t>(colour[i])]++] = cells[i];
-    return st;
-  };
-  const auto normalise_block = [&](State& st, std::size_t k) {
-    std::sort(st.begin() + static_cast<std::ptrdiff_t>(offset[k]), st.begin() + static_cast<std::ptrdiff_t>(offset[k + 1]));
-  };
-  State s0 = layout(start, sc);
-  State target = layout(goal, gc);
+  const Blocks blocks = blocks_of(sc);
+  const std::vector<std::size_t>& offset = blocks.offset;
+  State s0 = blocks.layout(start, sc);
+  State target = blocks.layout(goal, gc);
   for (std::size_t k = 0; k + 1 < offset.size(); ++k) {
-    normalise_block(s0, k);
-    normalise_block(target, k);
+    blocks.normalise_block(s0, k);
+    blocks.normalise_block(target, k);
   }
   // The labelled bound of a state; a Hungarian matching per colour, each polling `stop` per row (at 4000 modules
   // one takes about a second). Once stopped, `stopped` is set and the search ends at its next check.
@@ -132,20 +179,8 @@ SearchOutcome astar_search(const std::vector<Cell>& start, const std::vector<Cel
     }
     return total;
   };
-  struct Node {
-    State state;
-    std::uint32_t g;
-    std::int64_t parent;
-    CellMove move;
-  };
   std::vector<Node> nodes;
   std::unordered_map<State, std::size_t, StateHash> index;
-  struct Entry {
-    double f;
-    std::uint32_t g;
-    std::size_t node;
-    bool operator<(const Entry& o) const { return f != o.f ? f > o.f : g < o.g; }  // min f, then max g
-  };
   std::priority_queue<Entry> open;
   std::vector<char> closed;
   // The open list generates many more states than it expands: the stored states are bounded by a memory budget
@@ -164,13 +199,7 @@ SearchOutcome astar_search(const std::vector<Cell>& start, const std::vector<Cel
     if (closed[e.node] || e.g != nodes[e.node].g) continue;
     closed[e.node] = 1;
     if (nodes[e.node].state == target) {
-      std::vector<CellMove> moves;
-      for (std::int64_t i = static_cast<std::int64_t>(e.node); nodes[static_cast<std::size_t>(i)].parent >= 0;
-           i = nodes[static_cast<std::size_t>(i)].parent) {
-        moves.push_back(nodes[static_cast<std::size_t>(i)].move);
-      }
-      std::reverse(moves.begin(), moves.end());
-      out.moves = std::move(moves);
+      out.moves = path_to(nodes, e.node);
       return out;
     }
     if (++out.expanded > node_limit) {
@@ -206,7 +235,7 @@ SearchOutcome astar_search(const std::vector<Cell>& start, const std::vector<Cel
         if (stopped) return;
         State next = state;
         next[i] = to;
-        normalise_block(next, block_of[i]);
+        blocks.normalise_block(next, blocks.block_of[i]);
         const auto it = index.find(next);
         if (it != index.end()) {
           Node& old = nodes[it->second];
