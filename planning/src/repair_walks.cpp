@@ -23,6 +23,121 @@ constexpr std::size_t kBridges = 3;       // bridges built around one module (on
 
 bool listed(const std::vector<Cell>& list, Cell c) { return std::find(list.begin(), list.end(), c) != list.end(); }
 
+// A walk's box: the two cells' box, kTokenMargin wider on every side, its cells indexed densely.
+struct TokenBox {
+  Cell low, high;
+  int nx = 0, ny = 0, nz = 0;
+  std::size_t size = 0;
+
+  TokenBox(Cell e, Cell s)
+      : low(Cell{std::min(e.x, s.x), std::min(e.y, s.y), std::min(e.z, s.z)} -
+            Cell{kTokenMargin, kTokenMargin, kTokenMargin}),
+        high(Cell{std::max(e.x, s.x), std::max(e.y, s.y), std::max(e.z, s.z)} +
+             Cell{kTokenMargin, kTokenMargin, kTokenMargin}),
+        nx(high.x - low.x + 1),
+        ny(high.y - low.y + 1),
+        nz(high.z - low.z + 1),
+        size(static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny) * static_cast<std::size_t>(nz)) {}
+
+  [[nodiscard]] bool inside(Cell c) const {
+    return c.x >= low.x && c.y >= low.y && c.z >= low.z && c.x <= high.x && c.y <= high.y && c.z <= high.z;
+  }
+  [[nodiscard]] std::size_t index(Cell c) const {
+    return static_cast<std::size_t>(((c.z - low.z) * ny + (c.y - low.y)) * nx + (c.x - low.x));
+  }
+  [[nodiscard]] Cell cell_at(std::size_t i) const {
+    const int x = static_cast<int>(i) % nx, y = static_cast<int>(i) / nx % ny, z = static_cast<int>(i) / (nx * ny);
+    return Cell{low.x + x, low.y + y, low.z + z};
+  }
+};
+
+// The hole's cells of the fewest-steps walk of the module on s to e, by a breadth-first search over (module,
+// hole) positions in the box; empty when there is none.
+template <typename CanCross, typename LegalStep>
+std::vector<Cell> exact_hole_walk(const TokenBox& box, Cell s, Cell e, bool own_colour, const CanCross& can_cross,
+                                  const LegalStep& legal_step) {
+  const std::size_t size = box.size;
+  std::vector<Cell> holes;
+  const std::size_t start = box.index(s) * size + box.index(e);
+  std::vector<std::int64_t> parent(size * size, -1);
+  parent[start] = static_cast<std::int64_t>(start);
+  std::vector<std::size_t> queue{start};
+  std::optional<std::size_t> reached;
+  for (std::size_t head = 0; head < queue.size() && !reached; ++head) {
+    const std::size_t state = queue[head];
+    const Cell token = box.cell_at(state / size), hole = box.cell_at(state % size);
+    for (const Cell d : kUnit) {
+      const Cell from = hole + d;
+      if (!can_cross(from) || !legal_step(from, hole)) continue;
+      const Cell next_token = from == token ? hole : token;
+      const std::size_t next = box.index(next_token) * size + box.index(from);
+      if (parent[next] >= 0) continue;
+      parent[next] = static_cast<std::int64_t>(state);
+      queue.push_back(next);
+      if (next_token == e && (!own_colour || from == s)) {
+        reached = next;
+        break;
+      }
+    }
+  }
+  if (!reached) return holes;
+  for (std::size_t st = *reached;; st = static_cast<std::size_t>(parent[st])) {
+    holes.push_back(box.cell_at(st % size));
+    if (st == start) break;
+  }
+  std::reverse(holes.begin(), holes.end());
+  return holes;
+}
+
+// Step by step, for walks too long for the exact search: the module's shortest path over crossable cells, and
+// before each of its steps the hole brought round to the cell ahead of it (a breadth-first search over the
+// hole's positions, the module's cell left alone). The hole's cells; empty when a search fails.
+template <typename CanCross, typename LegalStep>
+std::vector<Cell> stepwise_hole_walk(Cell s, Cell e, bool own_colour, const CanCross& can_cross,
+                                     const LegalStep& legal_step) {
+  std::vector<Cell> holes;
+  const auto path_over = [&](Cell from, Cell to, Cell barred, bool hole_moves) {
+    std::unordered_map<Cell, Cell, graph::CellHash> parent{{from, from}};
+    std::vector<Cell> queue{from};
+    for (std::size_t head = 0; head < queue.size(); ++head) {
+      const Cell c = queue[head];
+      if (c == to) break;
+      for (const Cell d : kUnit) {
+        const Cell n = c + d;
+        if (!can_cross(n) || n == barred || parent.count(n) || (hole_moves && !legal_step(n, c))) continue;
+        parent.emplace(n, c);
+        queue.push_back(n);
+      }
+    }
+    std::vector<Cell> path;
+    if (!parent.count(to)) return path;
+    for (Cell c = to; c != from; c = parent.at(c)) path.push_back(c);
+    std::reverse(path.begin(), path.end());  // without `from`
+    return path;
+  };
+  const std::vector<Cell> route = path_over(s, e, s, false);
+  if (route.empty()) return {};
+  Cell token = s, hole = e;
+  holes.push_back(e);
+  for (const Cell ahead : route) {
+    if (hole != ahead) {
+      const std::vector<Cell> round = path_over(hole, ahead, token, true);
+      if (round.empty()) return {};
+      holes.insert(holes.end(), round.begin(), round.end());
+      hole = ahead;
+    }
+    if (!legal_step(token, hole)) return {};
+    holes.push_back(token);
+    std::swap(token, hole);
+  }
+  if (own_colour && hole != s) {
+    const std::vector<Cell> back = path_over(hole, s, token, true);
+    if (back.empty()) return {};
+    holes.insert(holes.end(), back.begin(), back.end());
+  }
+  return holes;
+}
+
 }  // namespace
 
 // The misplaced modules of the colour the empty target cell k wants, nearest first, walked into it (walk_token).
@@ -52,23 +167,11 @@ bool Repair::walk_token_into(std::size_t k, int reach, bool own_colour) {
 bool Repair::walk_token(std::size_t k, std::size_t j, bool own_colour) {
   const Cell e = cells_[k], s = cells_[j];
   const std::int32_t crossing = own_colour ? colour_at(j) : wanted_[j];
-  const Cell low = Cell{std::min(e.x, s.x), std::min(e.y, s.y), std::min(e.z, s.z)} -
-                   Cell{kTokenMargin, kTokenMargin, kTokenMargin};
-  const Cell high = Cell{std::max(e.x, s.x), std::max(e.y, s.y), std::max(e.z, s.z)} +
-                    Cell{kTokenMargin, kTokenMargin, kTokenMargin};
-  const int nx = high.x - low.x + 1, ny = high.y - low.y + 1, nz = high.z - low.z + 1;
-  const auto inside = [&](Cell c) {
-    return c.x >= low.x && c.y >= low.y && c.z >= low.z && c.x <= high.x && c.y <= high.y && c.z <= high.z;
-  };
-  const auto index = [&](Cell c) { return static_cast<std::size_t>(((c.z - low.z) * ny + (c.y - low.y)) * nx + (c.x - low.x)); };
-  const auto cell_at = [&](std::size_t i) {
-    const int x = static_cast<int>(i) % nx, y = static_cast<int>(i) / nx % ny, z = static_cast<int>(i) / (nx * ny);
-    return Cell{low.x + x, low.y + y, low.z + z};
-  };
-  const std::size_t size = static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny) * static_cast<std::size_t>(nz);
+  const TokenBox box(e, s);
+  const std::size_t size = box.size;
   std::vector<char> crossable(size, 0);
   for (std::size_t i = 0; i < size; ++i) {
-    const Cell c = cell_at(i);
+    const Cell c = box.cell_at(i);
     const auto t = index_of_.find(c);
     if (c == e || c == s) {
       crossable[i] = 1;
@@ -76,7 +179,7 @@ bool Repair::walk_token(std::size_t k, std::size_t j, bool own_colour) {
       crossable[i] = 1;
     }
   }
-  const auto can_cross = [&](Cell c) { return inside(c) && crossable[index(c)] != 0; };
+  const auto can_cross = [&](Cell c) { return box.inside(c) && crossable[box.index(c)] != 0; };
   // Every crossable cell but the hole is occupied (e starts as the hole); the rest of the grid as it is.
   const auto legal_step = [&](Cell from, Cell hole) {
     const auto occupied = [&](Cell c) { return c != from && c != hole && (c == e || r_.at(c) >= 0); };
@@ -86,81 +189,10 @@ bool Repair::walk_token(std::size_t k, std::size_t j, bool own_colour) {
   };
   // The hole's cells, one per step (holes[i]: where it is after step i; step i moves the module on holes[i]
   // into holes[i - 1]).
-  std::vector<Cell> holes;
-  if (size * size <= kWalkStates) {
-    // Exact: the fewest steps, over (module, hole) positions.
-    const std::size_t start = index(s) * size + index(e);
-    std::vector<std::int64_t> parent(size * size, -1);
-    parent[start] = static_cast<std::int64_t>(start);
-    std::vector<std::size_t> queue{start};
-    std::optional<std::size_t> reached;
-    for (std::size_t head = 0; head < queue.size() && !reached; ++head) {
-      const std::size_t state = queue[head];
-      const Cell token = cell_at(state / size), hole = cell_at(state % size);
-      for (const Cell d : kUnit) {
-        const Cell from = hole + d;
-        if (!can_cross(from) || !legal_step(from, hole)) continue;
-        const Cell next_token = from == token ? hole : token;
-        const std::size_t next = index(next_token) * size + index(from);
-        if (parent[next] >= 0) continue;
-        parent[next] = static_cast<std::int64_t>(state);
-        queue.push_back(next);
-        if (next_token == e && (!own_colour || from == s)) {
-          reached = next;
-          break;
-        }
-      }
-    }
-    if (!reached) return false;
-    for (std::size_t st = *reached;; st = static_cast<std::size_t>(parent[st])) {
-      holes.push_back(cell_at(st % size));
-      if (st == start) break;
-    }
-    std::reverse(holes.begin(), holes.end());
-  } else {
-    // Step by step, for walks too long for the exact search: the module's shortest path over crossable cells,
-    // and before each of its steps the hole brought round to the cell ahead of it (a breadth-first search over
-    // the hole's positions, the module's cell left alone).
-    const auto path_over = [&](Cell from, Cell to, Cell barred, bool hole_moves) {
-      std::unordered_map<Cell, Cell, graph::CellHash> parent{{from, from}};
-      std::vector<Cell> queue{from};
-      for (std::size_t head = 0; head < queue.size(); ++head) {
-        const Cell c = queue[head];
-        if (c == to) break;
-        for (const Cell d : kUnit) {
-          const Cell n = c + d;
-          if (!can_cross(n) || n == barred || parent.count(n) || (hole_moves && !legal_step(n, c))) continue;
-          parent.emplace(n, c);
-          queue.push_back(n);
-        }
-      }
-      std::vector<Cell> path;
-      if (!parent.count(to)) return path;
-      for (Cell c = to; c != from; c = parent.at(c)) path.push_back(c);
-      std::reverse(path.begin(), path.end());  // without `from`
-      return path;
-    };
-    const std::vector<Cell> route = path_over(s, e, s, false);
-    if (route.empty()) return false;
-    Cell token = s, hole = e;
-    holes.push_back(e);
-    for (const Cell ahead : route) {
-      if (hole != ahead) {
-        const std::vector<Cell> round = path_over(hole, ahead, token, true);
-        if (round.empty()) return false;
-        holes.insert(holes.end(), round.begin(), round.end());
-        hole = ahead;
-      }
-      if (!legal_step(token, hole)) return false;
-      holes.push_back(token);
-      std::swap(token, hole);
-    }
-    if (own_colour && hole != s) {
-      const std::vector<Cell> back = path_over(hole, s, token, true);
-      if (back.empty()) return false;
-      holes.insert(holes.end(), back.begin(), back.end());
-    }
-  }
+  const std::vector<Cell> holes = size * size <= kWalkStates
+                                      ? exact_hole_walk(box, s, e, own_colour, can_cross, legal_step)
+                                      : stepwise_hole_walk(s, e, own_colour, can_cross, legal_step);
+  if (holes.empty()) return false;
   const Reshaper::Snapshot before = r_.snapshot();
   for (std::size_t i = 1; i < holes.size(); ++i) {
     if (!r_.route_to(static_cast<std::size_t>(r_.at(holes[i])), holes[i - 1])) {
