@@ -65,25 +65,170 @@ std::vector<std::size_t> hall_violator(const std::vector<std::vector<char>>& all
 
 graph::ModuleId id_of(std::size_t i) { return graph::ModuleId{static_cast<std::uint32_t>(i)}; }
 
+// The rules' state: the domains and the log of every step that changed a domain or the forced set, for
+// proofs::check_no_embedding to replay.
+struct Exits {
+  const graph::Design& sub;
+  const graph::Design& super;
+  std::size_t n1 = 0, n2 = 0;
+  Adjacency adj1, adj2;
+  std::vector<std::vector<char>> domain;
+  proofs::ExitCertificate log;
+  std::vector<char> forced_ever;
+
+  ExitRefutation refuted(std::string why, proofs::ExitStep last) {
+    log.steps.push_back(std::move(last));
+    return ExitRefutation{std::move(why), proofs::NoCertificate{std::move(log)}};
+  }
+};
+
+std::optional<ExitRefutation> empty_domain(Exits& e) {
+  for (std::size_t u = 0; u < e.n1; ++u) {
+    if (std::find(e.domain[u].begin(), e.domain[u].end(), 1) == e.domain[u].end()) {
+      proofs::ExitStep last;
+      last.kind = proofs::ExitStep::Kind::empty;
+      last.sub = id_of(u);
+      return e.refuted("sub module " + e.sub.modules()[u].label.to_string() +
+                           " has no super module left that can hold it and route all its links (forced images and exits)",
+                       std::move(last));
+    }
+  }
+  return std::nullopt;
+}
+
+// Forced images: function classes and single-value domains. Marks `forced`, removes the forced super modules
+// from the domains outside their group (setting `changed`); a group with fewer candidate images than members
+// refutes.
+std::optional<ExitRefutation> force_images(Exits& e,
+                                           const std::map<std::vector<std::string>, std::vector<std::size_t>>& classes,
+                                           std::vector<char>& forced, bool& changed) {
+  const std::size_t n1 = e.n1, n2 = e.n2;
+  auto& domain = e.domain;
+  std::vector<std::vector<std::size_t>> groups;
+  for (const auto& [names, members] : classes) groups.push_back(members);
+  for (std::size_t u = 0; u < n1; ++u) groups.push_back({u});
+  for (const auto& group : groups) {
+    std::vector<char> in_group(n1, 0);
+    for (const std::size_t u : group) in_group[u] = 1;
+    std::vector<std::size_t> union_values;
+    for (std::size_t v = 0; v < n2; ++v) {
+      for (const std::size_t u : group) {
+        if (domain[u][v]) {
+          union_values.push_back(v);
+          break;
+        }
+      }
+    }
+    proofs::ExitStep step;
+    for (const std::size_t u : group) step.group.push_back(id_of(u));
+    if (union_values.size() < group.size()) {
+      step.kind = proofs::ExitStep::Kind::short_group;
+      return e.refuted("a set of sub modules has fewer candidate images than members", std::move(step));
+    }
+    if (union_values.size() != group.size()) continue;
+    bool news = false;
+    for (const std::size_t v : union_values) {
+      forced[v] = 1;
+      news = news || e.forced_ever[v] == 0;
+      e.forced_ever[v] = 1;
+      for (std::size_t u = 0; u < n1; ++u) {
+        if (!in_group[u] && domain[u][v]) {
+          domain[u][v] = 0;
+          changed = true;
+          news = true;
+        }
+      }
+    }
+    if (news) e.log.steps.push_back(std::move(step));
+  }
+  return std::nullopt;
+}
+
+// Labels the components of S2 − F − v in comp (-1 for v and F); returns their number.
+int components_without(const Adjacency& adj2, const std::vector<char>& forced, std::size_t v, std::vector<int>& comp,
+                       std::vector<int>& queue) {
+  const std::size_t n2 = adj2.size();
+  std::fill(comp.begin(), comp.end(), -1);
+  int label = 0;
+  for (std::size_t s = 0; s < n2; ++s) {
+    if (s == v || forced[s] || comp[s] >= 0) continue;
+    comp[s] = label;
+    queue.assign(1, static_cast<int>(s));
+    for (std::size_t head = 0; head < queue.size(); ++head) {
+      for (const int w : adj2[static_cast<std::size_t>(queue[head])]) {
+        const auto wi = static_cast<std::size_t>(w);
+        if (wi == v || forced[wi] || comp[wi] >= 0) continue;
+        comp[wi] = label;
+        queue.push_back(w);
+      }
+    }
+    ++label;
+  }
+  return label;
+}
+
+// Exits at super module v: v leaves D(u) for every u whose neighbours cannot be matched into v's neighbours along
+// "w usable for x" (comp: the components of S2 − F − v, `label` of them).
+void exits_at(Exits& e, std::size_t v, const std::vector<int>& comp, int label, bool& changed) {
+  const std::size_t n1 = e.n1, n2 = e.n2;
+  auto& domain = e.domain;
+  const Adjacency& adj1 = e.adj1;
+  const Adjacency& adj2 = e.adj2;
+  // touched[x][c]: component c holds or touches a possible image of x other than v. It depends on v and x
+  // only, so it is computed once per x that some u with v in D(u) has as a neighbour.
+  std::vector<std::vector<char>> touched(n1);
+  const auto touched_of = [&](std::size_t x) -> const std::vector<char>& {
+    auto& t_x = touched[x];
+    if (!t_x.empty() || label == 0) return t_x;
+    t_x.assign(static_cast<std::size_t>(label), 0);
+    for (std::size_t t = 0; t < n2; ++t) {
+      if (!domain[x][t] || t == v) continue;
+      if (comp[t] >= 0) {
+        t_x[static_cast<std::size_t>(comp[t])] = 1;
+      } else {
+        for (const int w : adj2[t])
+          if (comp[static_cast<std::size_t>(w)] >= 0) t_x[static_cast<std::size_t>(comp[static_cast<std::size_t>(w)])] = 1;
+      }
+    }
+    return t_x;
+  };
+  for (std::size_t u = 0; u < n1; ++u) {
+    if (!domain[u][v]) continue;
+    const auto& exits = adj2[v];
+    std::vector<std::vector<char>> allowed(adj1[u].size(), std::vector<char>(exits.size(), 0));
+    for (std::size_t i = 0; i < adj1[u].size(); ++i) {
+      const auto x = static_cast<std::size_t>(adj1[u][i]);
+      const std::vector<char>& touched_x = touched_of(x);
+      for (std::size_t j = 0; j < exits.size(); ++j) {
+        const auto w = static_cast<std::size_t>(exits[j]);
+        allowed[i][j] = domain[x][w] || (comp[w] >= 0 && touched_x[static_cast<std::size_t>(comp[w])]);
+      }
+    }
+    if (const std::vector<std::size_t> hall = hall_violator(allowed, exits.size()); !hall.empty()) {
+      domain[u][v] = 0;
+      changed = true;
+      proofs::ExitStep step;
+      step.kind = proofs::ExitStep::Kind::exit;
+      step.sub = id_of(u);
+      step.at = id_of(v);
+      for (const std::size_t i : hall) step.hall.push_back(graph::ModuleId{static_cast<std::uint32_t>(adj1[u][i])});
+      e.log.steps.push_back(std::move(step));
+    }
+  }
+}
+
 }  // namespace
 
 ExitRefutation failed_exit_condition(const graph::Design& sub, const graph::Design& super) {
   const std::size_t n1 = sub.module_count();
   const std::size_t n2 = super.module_count();
   if (n1 == 0 || n1 > n2 || n1 * n2 > kExitConditionMaxPairs) return {};
-  // The log of every step that changed a domain or the forced set, for proofs::check_no_embedding to replay.
-  proofs::ExitCertificate log;
-  std::vector<char> forced_ever(n2, 0);
-  const auto refuted = [&](std::string why, proofs::ExitStep last) {
-    log.steps.push_back(std::move(last));
-    return ExitRefutation{std::move(why), proofs::NoCertificate{std::move(log)}};
-  };
-  const Adjacency adj1 = adjacency_of(sub);
-  const Adjacency adj2 = adjacency_of(super);
-  std::vector<std::vector<char>> domain(n1, std::vector<char>(n2, 0));
+  Exits e{sub, super, n1, n2, adjacency_of(sub), adjacency_of(super), {}, {}, std::vector<char>(n2, 0)};
+  auto& domain = e.domain;
+  domain.assign(n1, std::vector<char>(n2, 0));
   for (std::size_t u = 0; u < n1; ++u) {
     for (std::size_t v = 0; v < n2; ++v) {
-      domain[u][v] = adj2[v].size() >= adj1[u].size() &&
+      domain[u][v] = e.adj2[v].size() >= e.adj1[u].size() &&
                      sub.modules()[u].functions.subset_of(super.modules()[v].functions);
     }
   }
@@ -91,61 +236,11 @@ ExitRefutation failed_exit_condition(const graph::Design& sub, const graph::Desi
   for (std::size_t u = 0; u < n1; ++u) {
     if (!sub.modules()[u].functions.empty()) classes[sub.modules()[u].functions.names()].push_back(u);
   }
-  const auto empty_domain = [&]() -> std::optional<ExitRefutation> {
-    for (std::size_t u = 0; u < n1; ++u) {
-      if (std::find(domain[u].begin(), domain[u].end(), 1) == domain[u].end()) {
-        proofs::ExitStep last;
-        last.kind = proofs::ExitStep::Kind::empty;
-        last.sub = id_of(u);
-        return refuted("sub module " + sub.modules()[u].label.to_string() +
-                           " has no super module left that can hold it and route all its links (forced images and exits)",
-                       std::move(last));
-      }
-    }
-    return std::nullopt;
-  };
   for (int pass = 0; pass < kPasses; ++pass) {
     bool changed = false;
-    // Forced images: function classes and single-value domains.
     std::vector<char> forced(n2, 0);
-    std::vector<std::vector<std::size_t>> groups;
-    for (const auto& [names, members] : classes) groups.push_back(members);
-    for (std::size_t u = 0; u < n1; ++u) groups.push_back({u});
-    for (const auto& group : groups) {
-      std::vector<char> in_group(n1, 0);
-      for (const std::size_t u : group) in_group[u] = 1;
-      std::vector<std::size_t> union_values;
-      for (std::size_t v = 0; v < n2; ++v) {
-        for (const std::size_t u : group) {
-          if (domain[u][v]) {
-            union_values.push_back(v);
-            break;
-          }
-        }
-      }
-      proofs::ExitStep step;
-      for (const std::size_t u : group) step.group.push_back(id_of(u));
-      if (union_values.size() < group.size()) {
-        step.kind = proofs::ExitStep::Kind::short_group;
-        return refuted("a set of sub modules has fewer candidate images than members", std::move(step));
-      }
-      if (union_values.size() != group.size()) continue;
-      bool news = false;
-      for (const std::size_t v : union_values) {
-        forced[v] = 1;
-        news = news || forced_ever[v] == 0;
-        forced_ever[v] = 1;
-        for (std::size_t u = 0; u < n1; ++u) {
-          if (!in_group[u] && domain[u][v]) {
-            domain[u][v] = 0;
-            changed = true;
-            news = true;
-          }
-        }
-      }
-      if (news) log.steps.push_back(std::move(step));
-    }
-    if (auto why = empty_domain()) return std::move(*why);
+    if (auto why = force_images(e, classes, forced, changed)) return std::move(*why);
+    if (auto why = empty_domain(e)) return std::move(*why);
     // Exits.
     std::vector<int> comp(n2, -1);
     std::vector<int> queue;
@@ -153,66 +248,10 @@ ExitRefutation failed_exit_condition(const graph::Design& sub, const graph::Desi
       bool wanted = false;
       for (std::size_t u = 0; u < n1 && !wanted; ++u) wanted = domain[u][v] != 0;
       if (!wanted) continue;
-      // Components of S2 − F − v.
-      std::fill(comp.begin(), comp.end(), -1);
-      int label = 0;
-      for (std::size_t s = 0; s < n2; ++s) {
-        if (s == v || forced[s] || comp[s] >= 0) continue;
-        comp[s] = label;
-        queue.assign(1, static_cast<int>(s));
-        for (std::size_t head = 0; head < queue.size(); ++head) {
-          for (const int w : adj2[static_cast<std::size_t>(queue[head])]) {
-            const auto wi = static_cast<std::size_t>(w);
-            if (wi == v || forced[wi] || comp[wi] >= 0) continue;
-            comp[wi] = label;
-            queue.push_back(w);
-          }
-        }
-        ++label;
-      }
-      // touched[x][c]: component c holds or touches a possible image of x other than v. It depends on v and x
-      // only, so it is computed once per x that some u with v in D(u) has as a neighbour.
-      std::vector<std::vector<char>> touched(n1);
-      const auto touched_of = [&](std::size_t x) -> const std::vector<char>& {
-        auto& t_x = touched[x];
-        if (!t_x.empty() || label == 0) return t_x;
-        t_x.assign(static_cast<std::size_t>(label), 0);
-        for (std::size_t t = 0; t < n2; ++t) {
-          if (!domain[x][t] || t == v) continue;
-          if (comp[t] >= 0) {
-            t_x[static_cast<std::size_t>(comp[t])] = 1;
-          } else {
-            for (const int w : adj2[t])
-              if (comp[static_cast<std::size_t>(w)] >= 0) t_x[static_cast<std::size_t>(comp[static_cast<std::size_t>(w)])] = 1;
-          }
-        }
-        return t_x;
-      };
-      for (std::size_t u = 0; u < n1; ++u) {
-        if (!domain[u][v]) continue;
-        const auto& exits = adj2[v];
-        std::vector<std::vector<char>> allowed(adj1[u].size(), std::vector<char>(exits.size(), 0));
-        for (std::size_t i = 0; i < adj1[u].size(); ++i) {
-          const auto x = static_cast<std::size_t>(adj1[u][i]);
-          const std::vector<char>& touched_x = touched_of(x);
-          for (std::size_t j = 0; j < exits.size(); ++j) {
-            const auto w = static_cast<std::size_t>(exits[j]);
-            allowed[i][j] = domain[x][w] || (comp[w] >= 0 && touched_x[static_cast<std::size_t>(comp[w])]);
-          }
-        }
-        if (const std::vector<std::size_t> hall = hall_violator(allowed, exits.size()); !hall.empty()) {
-          domain[u][v] = 0;
-          changed = true;
-          proofs::ExitStep step;
-          step.kind = proofs::ExitStep::Kind::exit;
-          step.sub = id_of(u);
-          step.at = id_of(v);
-          for (const std::size_t i : hall) step.hall.push_back(graph::ModuleId{static_cast<std::uint32_t>(adj1[u][i])});
-          log.steps.push_back(std::move(step));
-        }
-      }
+      const int label = components_without(e.adj2, forced, v, comp, queue);
+      exits_at(e, v, comp, label, changed);
     }
-    if (auto why = empty_domain()) return std::move(*why);
+    if (auto why = empty_domain(e)) return std::move(*why);
     if (!changed) break;
   }
   return {};
