@@ -130,15 +130,8 @@ private:
   static constexpr std::size_t kMaxNodes = 1'000'000;  // partial cases per face, a bound on the enumeration
 };
 
-// The face walks of embeddings chosen per face: the 2-core of S2 (what is left after peeling leaves again and
-// again) gets one planar embedding; for each of its faces f, the pendant trees hanging from the modules of f are
-// drawn inside f, at the first corner of their root. Each walk is a valid face walk of some planar drawing of
-// S2 (pendant trees can be drawn in any face at their root), listing each pendant module once, in preorder, right
-// after its root's corner; a walk that keeps at least one corner of each module is enough for the claim above
-// (the arcs of the kept corners are disjoint runs of the full walk). Legs of wheels, which a single embedding
-// may hide in a face of their own, then share the face of the sensors and grips.
-std::optional<std::vector<std::vector<graph::ModuleId>>> face_walks_with_pendant_trees(const graph::Design& super,
-                                                                                     std::uint64_t seed) {
+// The modules left after peeling leaves again and again (the 2-core), marked 0 in `peeled`.
+std::vector<char> peel_leaves(const graph::Design& super) {
   const std::size_t n = super.module_count();
   std::vector<std::size_t> degree(n);
   for (std::size_t v = 0; v < n; ++v) degree[v] = super.neighbours(graph::ModuleId{static_cast<std::uint32_t>(v)}).size();
@@ -155,12 +148,13 @@ std::optional<std::vector<std::vector<graph::ModuleId>>> face_walks_with_pendant
       if (!peeled[w.index()] && --degree[w.index()] <= 1) stack.push_back(w.index());
     }
   }
-  std::vector<graph::ModuleId> core;
-  for (std::size_t v = 0; v < n; ++v)
-    if (!peeled[v]) core.push_back(graph::ModuleId{static_cast<std::uint32_t>(v)});
-  if (core.size() < 3) return graph::planar_face_walks(super, seed);  // a tree (or nearly): one face is all of it
-  // Pendant modules in preorder under their core root.
-  std::vector<std::vector<graph::ModuleId>> pendant(n);
+  return peeled;
+}
+
+// Pendant modules in preorder under their core root, per root.
+std::vector<std::vector<graph::ModuleId>> pendant_trees(const graph::Design& super, const std::vector<char>& peeled,
+                                                        const std::vector<graph::ModuleId>& core) {
+  std::vector<std::vector<graph::ModuleId>> pendant(super.module_count());
   for (const graph::ModuleId root : core) {
     std::vector<std::pair<graph::ModuleId, graph::ModuleId>> todo;  // (module, parent)
     for (const graph::ModuleId w : super.neighbours(root))
@@ -175,21 +169,20 @@ std::optional<std::vector<std::vector<graph::ModuleId>>> face_walks_with_pendant
         if (*it != parent && peeled[it->index()]) todo.emplace_back(*it, x);
     }
   }
-  const graph::Design core_design = graph::induced_subdesign(super, core);
-  auto faces = graph::planar_face_walks(core_design, seed);
-  if (!faces) return std::nullopt;
-  // Chains of the core (maximal paths of core-degree-2 modules between two other modules u != w) can be drawn
-  // in any face next to a link u–w of that face: for each face, every chain that is not on it and whose ends
-  // are consecutive on it is moved in (a drawing of S2 where it runs beside that link). M-TRAN's chair has such
-  // a bump (two modules on top of its backrest, a sensor among them) that an embedding may tuck inside.
-  const std::size_t m = core.size();
+  return pendant;
+}
+
+// A maximal path of core-degree-2 modules between two other modules u != w.
+struct Chain {
+  std::uint32_t u, w;
+  std::vector<graph::ModuleId> inner;  // from u to w
+};
+
+std::vector<Chain> chains_of(const graph::Design& core_design) {
+  const std::size_t m = core_design.module_count();
   std::vector<std::size_t> core_degree(m);
   for (std::size_t x = 0; x < m; ++x)
     core_degree[x] = core_design.neighbours(graph::ModuleId{static_cast<std::uint32_t>(x)}).size();
-  struct Chain {
-    std::uint32_t u, w;
-    std::vector<graph::ModuleId> inner;  // from u to w
-  };
   std::vector<Chain> chains;
   std::vector<char> in_chain(m, 0);
   for (std::size_t x = 0; x < m; ++x) {
@@ -222,33 +215,63 @@ std::optional<std::vector<std::vector<graph::ModuleId>>> face_walks_with_pendant
     chain.w = at;
     if (chain.u != chain.w) chains.push_back(std::move(chain));
   }
-  for (auto& walk : *faces) {
-    std::vector<char> on_walk(m, 0);
-    for (const graph::ModuleId v : walk) on_walk[v.index()] = 1;
-    std::vector<std::vector<graph::ModuleId>> after(walk.size());  // modules moved in after corner i
-    std::vector<char> edge_used(walk.size(), 0);
-    for (const Chain& chain : chains) {
-      if (on_walk[chain.inner.front().index()]) continue;
-      for (std::size_t i = 0; i < walk.size(); ++i) {
-        const std::uint32_t a = walk[i].value;
-        const std::uint32_t b = walk[(i + 1) % walk.size()].value;
-        if (edge_used[i] || !((a == chain.u && b == chain.w) || (a == chain.w && b == chain.u))) continue;
-        edge_used[i] = 1;
-        if (a == chain.u) {
-          after[i] = chain.inner;
-        } else {
-          after[i].assign(chain.inner.rbegin(), chain.inner.rend());
-        }
-        break;
-      }
-    }
-    std::vector<graph::ModuleId> widened;
+  return chains;
+}
+
+// Every chain not on the face walk whose ends are consecutive on it moved in beside that link.
+void widen_by_chains(std::vector<graph::ModuleId>& walk, const std::vector<Chain>& chains, std::size_t m) {
+  std::vector<char> on_walk(m, 0);
+  for (const graph::ModuleId v : walk) on_walk[v.index()] = 1;
+  std::vector<std::vector<graph::ModuleId>> after(walk.size());  // modules moved in after corner i
+  std::vector<char> edge_used(walk.size(), 0);
+  for (const Chain& chain : chains) {
+    if (on_walk[chain.inner.front().index()]) continue;
     for (std::size_t i = 0; i < walk.size(); ++i) {
-      widened.push_back(walk[i]);
-      widened.insert(widened.end(), after[i].begin(), after[i].end());
+      const std::uint32_t a = walk[i].value;
+      const std::uint32_t b = walk[(i + 1) % walk.size()].value;
+      if (edge_used[i] || !((a == chain.u && b == chain.w) || (a == chain.w && b == chain.u))) continue;
+      edge_used[i] = 1;
+      if (a == chain.u) {
+        after[i] = chain.inner;
+      } else {
+        after[i].assign(chain.inner.rbegin(), chain.inner.rend());
+      }
+      break;
     }
-    walk = std::move(widened);
   }
+  std::vector<graph::ModuleId> widened;
+  for (std::size_t i = 0; i < walk.size(); ++i) {
+    widened.push_back(walk[i]);
+    widened.insert(widened.end(), after[i].begin(), after[i].end());
+  }
+  walk = std::move(widened);
+}
+
+// The face walks of embeddings chosen per face: the 2-core of S2 (what is left after peeling leaves again and
+// again) gets one planar embedding; for each of its faces f, the pendant trees hanging from the modules of f are
+// drawn inside f, at the first corner of their root. Each walk is a valid face walk of some planar drawing of
+// S2 (pendant trees can be drawn in any face at their root), listing each pendant module once, in preorder, right
+// after its root's corner; a walk that keeps at least one corner of each module is enough for the claim above
+// (the arcs of the kept corners are disjoint runs of the full walk). Legs of wheels, which a single embedding
+// may hide in a face of their own, then share the face of the sensors and grips.
+std::optional<std::vector<std::vector<graph::ModuleId>>> face_walks_with_pendant_trees(const graph::Design& super,
+                                                                                     std::uint64_t seed) {
+  const std::size_t n = super.module_count();
+  const std::vector<char> peeled = peel_leaves(super);
+  std::vector<graph::ModuleId> core;
+  for (std::size_t v = 0; v < n; ++v)
+    if (!peeled[v]) core.push_back(graph::ModuleId{static_cast<std::uint32_t>(v)});
+  if (core.size() < 3) return graph::planar_face_walks(super, seed);  // a tree (or nearly): one face is all of it
+  const std::vector<std::vector<graph::ModuleId>> pendant = pendant_trees(super, peeled, core);
+  const graph::Design core_design = graph::induced_subdesign(super, core);
+  auto faces = graph::planar_face_walks(core_design, seed);
+  if (!faces) return std::nullopt;
+  // Chains of the core (maximal paths of core-degree-2 modules between two other modules u != w) can be drawn
+  // in any face next to a link u–w of that face: for each face, every chain that is not on it and whose ends
+  // are consecutive on it is moved in (a drawing of S2 where it runs beside that link). M-TRAN's chair has such
+  // a bump (two modules on top of its backrest, a sensor among them) that an embedding may tuck inside.
+  const std::vector<Chain> chains = chains_of(core_design);
+  for (auto& walk : *faces) widen_by_chains(walk, chains, core.size());
   for (auto& walk : *faces) {
     std::vector<graph::ModuleId> full;
     std::vector<char> done(n, 0);
