@@ -371,6 +371,90 @@ Job JobList::at(std::size_t i) const {
   return (*this)[i];
 }
 
+namespace {
+
+// The spec of parameter `key` of the kind; an unknown one fails at `at`.
+const ParamSpec& spec_at(JobKind kind, const std::string& kind_name, const JsonCursor& at, const std::string& key) {
+  const ParamSpec* spec = find_spec(kind, key);
+  if (spec == nullptr)
+    at.fail("unknown parameter \"" + key + "\" for kind " + kind_name + " (expected one of " + param_names(kind) + ")");
+  return *spec;
+}
+
+// "params": the values every job shares, each checked against its spec.
+json fixed_params(const JsonCursor& root, JobKind kind, const std::string& kind_name, const std::string& base_dir) {
+  json fixed = json::object();
+  if (auto p = root.find("params")) {
+    if (!p->value().is_object()) p->fail("expected an object of parameter values");
+    for (const auto& [key, value] : p->value().items()) {
+      const JsonCursor at = p->at(key);
+      fixed[key] = check_value(spec_at(kind, kind_name, at, key), at, base_dir);
+    }
+  }
+  return fixed;
+}
+
+// Grids: one object or a non-empty list of objects.
+std::vector<JsonCursor> grids_of(const JsonCursor& root) {
+  std::vector<JsonCursor> grids;
+  if (auto g = root.find("grid")) {
+    if (g->value().is_array()) {
+      const std::size_t n = g->expect_array();
+      if (n == 0) g->fail("expected a non-empty list of grids");
+      for (std::size_t i = 0; i < n; ++i) grids.push_back(g->at(i));
+    } else {
+      grids.push_back(*g);
+    }
+  }
+  return grids;
+}
+
+// "require": rules [left, op, right] over the parameters.
+std::vector<Rule> rules_of(const JsonCursor& root, JobKind kind, const std::string& kind_name) {
+  std::vector<Rule> rules;
+  if (auto r = root.find("require")) {
+    const std::size_t n = r->expect_array();
+    for (std::size_t i = 0; i < n; ++i) {
+      const JsonCursor rule = r->at(i);
+      rule.expect_array(3);
+      Rule x{rule.at(std::size_t{0}).as_string(), rule.at(1).as_string(), "", rule.path()};
+      const JsonCursor rhs = rule.at(2);
+      x.right = rhs.value().is_string() && find_spec(kind, rhs.value().get<std::string>()) != nullptr
+                    ? rhs.value().get<std::string>()
+                    : rhs.value().dump();
+      (void)spec_at(kind, kind_name, rule.at(std::size_t{0}), x.left);
+      static const std::set<std::string> ops{"<", "<=", ">", ">=", "==", "!="};
+      if (ops.count(x.op) == 0) rule.at(1).fail("expected one of <, <=, >, >=, ==, !=");
+      rules.push_back(std::move(x));
+    }
+  }
+  return rules;
+}
+
+// Two jobs with the same id: the first job whose id an earlier one already had, as expansion meets it. `hashes`
+// holds (hash of the id, job index) and is sorted here.
+std::optional<std::size_t> first_duplicate(std::vector<std::pair<std::uint64_t, std::size_t>>& hashes,
+                                           const innards::Expansion& expansion) {
+  std::sort(hashes.begin(), hashes.end());
+  std::optional<std::size_t> duplicate;
+  for (std::size_t i = 0; i < hashes.size();) {
+    std::size_t j = i + 1;
+    while (j < hashes.size() && hashes[j].first == hashes[i].first) ++j;
+    for (std::size_t a = i; a < j; ++a)  // a run of equal hashes (almost always one or two entries)
+      for (std::size_t b = a + 1; b < j; ++b) {
+        const std::size_t later = std::max(hashes[a].second, hashes[b].second);
+        if ((!duplicate || later < *duplicate) &&
+            expansion.job_of_point(expansion.kept[hashes[a].second]).id ==
+                expansion.job_of_point(expansion.kept[hashes[b].second]).id)
+          duplicate = later;
+      }
+    i = j;
+  }
+  return duplicate;
+}
+
+}  // namespace
+
 Campaign parse_campaign(std::string_view text, const std::string& source, const std::string& base_dir) {
   const json doc = parse_json(text, source);
   const JsonCursor root(doc, source);
@@ -388,51 +472,9 @@ Campaign parse_campaign(std::string_view text, const std::string& source, const 
   if (!kind) kind_at.fail("expected a job kind: " + name_list(kJobKinds) + ", got \"" + kind_name + "\"");
   c.kind = *kind;
 
-  const auto spec_at = [&](const JsonCursor& at, const std::string& key) -> const ParamSpec& {
-    const ParamSpec* spec = find_spec(c.kind, key);
-    if (spec == nullptr)
-      at.fail("unknown parameter \"" + key + "\" for kind " + kind_name + " (expected one of " + param_names(c.kind) + ")");
-    return *spec;
-  };
-
-  json fixed = json::object();
-  if (auto p = root.find("params")) {
-    if (!p->value().is_object()) p->fail("expected an object of parameter values");
-    for (const auto& [key, value] : p->value().items()) {
-      const JsonCursor at = p->at(key);
-      fixed[key] = check_value(spec_at(at, key), at, base_dir);
-    }
-  }
-
-  // Grids: one object or a non-empty list of objects.
-  std::vector<JsonCursor> grids;
-  if (auto g = root.find("grid")) {
-    if (g->value().is_array()) {
-      const std::size_t n = g->expect_array();
-      if (n == 0) g->fail("expected a non-empty list of grids");
-      for (std::size_t i = 0; i < n; ++i) grids.push_back(g->at(i));
-    } else {
-      grids.push_back(*g);
-    }
-  }
-
-  std::vector<Rule> rules;
-  if (auto r = root.find("require")) {
-    const std::size_t n = r->expect_array();
-    for (std::size_t i = 0; i < n; ++i) {
-      const JsonCursor rule = r->at(i);
-      rule.expect_array(3);
-      Rule x{rule.at(std::size_t{0}).as_string(), rule.at(1).as_string(), "", rule.path()};
-      const JsonCursor rhs = rule.at(2);
-      x.right = rhs.value().is_string() && find_spec(c.kind, rhs.value().get<std::string>()) != nullptr
-                    ? rhs.value().get<std::string>()
-                    : rhs.value().dump();
-      (void)spec_at(rule.at(std::size_t{0}), x.left);
-      static const std::set<std::string> ops{"<", "<=", ">", ">=", "==", "!="};
-      if (ops.count(x.op) == 0) rule.at(1).fail("expected one of <, <=, >, >=, ==, !=");
-      rules.push_back(std::move(x));
-    }
-  }
+  const json fixed = fixed_params(root, c.kind, kind_name, base_dir);
+  const std::vector<JsonCursor> grids = grids_of(root);
+  const std::vector<Rule> rules = rules_of(root, c.kind, kind_name);
 
   // Expansion: every grid point is built once here, to check it and apply the rules, and then dropped; the list
   // keeps its index and the hash of its id. Ids are compared exactly where hashes meet.
@@ -469,7 +511,7 @@ Campaign parse_campaign(std::string_view text, const std::string& source, const 
     axes.first = first_point;
     for (const auto& [key, value] : grid.value().items()) {
       const JsonCursor at = grid.at(key);
-      const ParamSpec& spec = spec_at(at, key);
+      const ParamSpec& spec = spec_at(c.kind, kind_name, at, key);
       if (fixed.contains(key)) at.fail("parameter " + key + " is both in \"params\" and on a grid axis");
       axes.axes.emplace_back(key, axis_values(spec, at, base_dir));
       axes.points *= axes.axes.back().second.size();
@@ -485,21 +527,7 @@ Campaign parse_campaign(std::string_view text, const std::string& source, const 
     first_point += added.points;
   }
   // Two jobs with the same id: the first job whose id an earlier one already had is reported, as expansion meets it.
-  std::sort(hashes.begin(), hashes.end());
-  std::optional<std::size_t> duplicate;
-  for (std::size_t i = 0; i < hashes.size();) {
-    std::size_t j = i + 1;
-    while (j < hashes.size() && hashes[j].first == hashes[i].first) ++j;
-    for (std::size_t a = i; a < j; ++a)  // a run of equal hashes (almost always one or two entries)
-      for (std::size_t b = a + 1; b < j; ++b) {
-        const std::size_t later = std::max(hashes[a].second, hashes[b].second);
-        if ((!duplicate || later < *duplicate) &&
-            expansion->job_of_point(expansion->kept[hashes[a].second]).id ==
-                expansion->job_of_point(expansion->kept[hashes[b].second]).id)
-          duplicate = later;
-      }
-    i = j;
-  }
+  const std::optional<std::size_t> duplicate = first_duplicate(hashes, *expansion);
   if (duplicate) {
     where_of[*duplicate]->fail("two jobs have the same parameters (" +
                                expansion->job_of_point(expansion->kept[*duplicate]).id + ")");

@@ -151,22 +151,19 @@ std::string file_slug(const std::string& s) {
   return out;
 }
 
-}  // namespace
+// One kind's result lines.
+struct Kind {
+  std::vector<Line> lines;
+  std::vector<std::string> counters;  // numeric counters in order of first appearance
+};
 
-ReportSummary write_report(const std::string& results, const std::string& dir, const std::string& shown_results) {
-  // The folder is checked before the results are read: a file, device or symbolic link loop as -o is refused.
-  FolderOutput folder(dir);
-  const std::string text = read_file(results);
-  Names names;
-  struct Kind {
-    std::vector<Line> lines;
-    std::vector<std::string> counters;  // numeric counters in order of first appearance
-  };
+// The result lines of mrs sweep, by kind, their names interned; counts them in summary.lines.
+std::map<std::string, Kind> read_results(const std::string& text, const std::string& results, Names& names,
+                                         ReportSummary& summary) {
   std::map<std::string, Kind> by_kind;
   std::istringstream in(text);
   std::string l;
   std::size_t line_no = 0;
-  ReportSummary summary;
   while (std::getline(in, l)) {
     ++line_no;
     if (l.empty()) continue;
@@ -193,115 +190,145 @@ ReportSummary write_report(const std::string& results, const std::string& dir, c
     kind.lines.push_back(std::move(line));
     ++summary.lines;
   }
+  return by_kind;
+}
+
+// Which parameters vary within a kind: per name, its first value and whether another one was seen (a set of
+// every value would hold 10^6 seeds).
+struct Values {
+  std::string first;
+  bool varies = false;
+};
+
+std::map<std::string, Values> values_of(const std::vector<Line>& lines, const Names& names) {
+  std::map<std::string, Values> values;
+  for (const auto& line : lines)
+    for (const auto& [id, v] : line.params) {
+      const auto [it, added] = values.try_emplace(names.name(id), Values{value_text(v), false});
+      if (!added && !it->second.varies && value_text(v) != it->second.first) it->second.varies = true;
+    }
+  return values;
+}
+
+// A kind's section and table: one row per parameter combination without the seed.
+std::string kind_table(const std::string& kind, const Kind& parsed, const std::map<std::string, Values>& values,
+                       const Names& names) {
+  const std::vector<Line>& lines = parsed.lines;
+  const std::vector<std::string>& counters = parsed.counters;
+  std::string md;
+  struct Row {
+    std::size_t jobs = 0;
+    std::map<std::string, std::size_t> answers;
+    std::map<std::string, std::pair<double, std::size_t>> sums;
+  };
+  std::set<std::string> constant{"seed"};
+  for (const auto& [k, vs] : values)
+    if (!vs.varies) constant.insert(k);
+  std::map<std::string, Row> rows;
+  for (const auto& line : lines) {
+    Row& r = rows[key_of(line, names, [&](const std::string& k) { return constant.count(k) == 0; })];
+    ++r.jobs;
+    ++r.answers[names.name(line.outcome)];
+    for (const auto& c : counters)
+      if (auto v = metric(line, names, c)) r.sums[c].first += *v, ++r.sums[c].second;
+    if (auto v = metric(line, names, "seconds")) r.sums["seconds"].first += *v, ++r.sums["seconds"].second;
+  }
+  std::string fixed;
+  for (const auto& [k, vs] : values)
+    if (!vs.varies && k != "seed") fixed += (fixed.empty() ? "" : ", ") + markdown_text(k + "=" + vs.first);
+  md += "\n## " + markdown_text(kind) + "\n\n" + std::to_string(lines.size()) + " jobs" +
+        (fixed.empty() ? std::string() : "; the same in every job: " + fixed) + ".\n\n| parameters | jobs | answers |";
+  for (const auto& c : counters) md += " " + markdown_text(c) + " |";
+  md += " seconds |\n|---|---|---|";
+  for (std::size_t i = 0; i <= counters.size(); ++i) md += "---|";
+  md += "\n";
+  for (const auto& [key, r] : rows) {
+    std::string answers;
+    for (const auto& [a, n] : r.answers) answers += (answers.empty() ? "" : ", ") + markdown_text(a) + " " + std::to_string(n);
+    md += "| " + markdown_text(key) + " | " + std::to_string(r.jobs) + " | " + answers + " |";
+    for (const auto& c : counters) {
+      const auto it = r.sums.find(c);
+      md += " " + (it == r.sums.end() ? std::string("–") : fmt_number(it->second.first / static_cast<double>(it->second.second))) + " |";
+    }
+    const auto it = r.sums.find("seconds");
+    md += " " + (it == r.sums.end() ? std::string("–") : fmt::format("{:.4g}", it->second.first / static_cast<double>(it->second.second))) + " |\n";
+  }
+  return md;
+}
+
+// A kind's figures, one per metric of its layout and panel: written into the folder, named in used_files and
+// svgs, linked from md.
+void draw_kind_figures(const std::string& kind, const std::vector<Line>& lines,
+                       const std::map<std::string, Values>& values, const Names& names, const FolderOutput& folder,
+                       std::set<std::string>& used_files, std::vector<std::string>& svgs, std::string& md) {
+  std::set<std::string> varying;
+  for (const auto& [k, vs] : values)
+    if (vs.varies) varying.insert(k);
+  const Layout layout = layout_of(kind);
+  if (layout.x.empty() || values.count(layout.x) == 0) return;
+  std::set<std::string> leave_out{"seed", layout.x, layout.panel};
+  std::set<std::string> panels;
+  for (const auto& line : lines) {
+    const json* p = layout.panel.empty() ? nullptr : param_of(line, names, layout.panel);
+    panels.insert(p == nullptr ? "" : value_text(*p));
+  }
+  for (const Metric& m : layout.metrics) {
+    for (const std::string& panel : panels) {
+      // series -> x -> (sum, count)
+      std::map<std::string, std::map<double, std::pair<double, std::size_t>>> series;
+      for (const auto& line : lines) {
+        const json* p = layout.panel.empty() ? nullptr : param_of(line, names, layout.panel);
+        if (p != nullptr && value_text(*p) != panel) continue;
+        const json* x = param_of(line, names, layout.x);
+        if (x == nullptr || !x->is_number()) continue;
+        const auto v = metric(line, names, m.key);
+        if (!v) continue;
+        const std::string shown =
+            key_of(line, names, [&](const std::string& k) { return varying.count(k) != 0 && leave_out.count(k) == 0; });
+        auto& cell = series[shown][x->get<double>()];
+        cell.first += *v;
+        ++cell.second;
+      }
+      if (series.empty()) continue;
+      render::LineChart chart;
+      chart.title = kind + ": " + m.label + (panel.empty() ? "" : " (" + layout.panel + " = " + panel + ")");
+      chart.x_label = layout.x;
+      chart.y_label = m.label;
+      chart.log_y = m.key == "seconds" || m.key == "iterations" || m.key == "messages";
+      for (const auto& [name, xs] : series) {
+        render::LineSeries s{name, {}};
+        for (const auto& [x, sc] : xs) s.points.emplace_back(x, sc.first / static_cast<double>(sc.second));
+        chart.series.push_back(std::move(s));
+      }
+      const std::string stem = file_slug(kind) + "-" + file_slug(m.key) +
+                               (panel.empty() ? "" : "-" + file_slug(layout.panel) + "-" + file_slug(panel));
+      std::string file = stem + ".svg";
+      for (std::size_t n = 2; !used_files.insert(file).second; ++n) file = stem + "-" + std::to_string(n) + ".svg";
+      write_file_atomically((folder.path() / file).string(), render::line_chart_svg(chart));
+      svgs.push_back(file);
+      md += "\n![" + markdown_text(chart.title) + "](" + file + ")\n";
+    }
+  }
+}
+
+}  // namespace
+
+ReportSummary write_report(const std::string& results, const std::string& dir, const std::string& shown_results) {
+  // The folder is checked before the results are read: a file, device or symbolic link loop as -o is refused.
+  FolderOutput folder(dir);
+  const std::string text = read_file(results);
+  Names names;
+  ReportSummary summary;
+  const std::map<std::string, Kind> by_kind = read_results(text, results, names, summary);
   std::set<std::string> used_files;  // figure names made unique (values `a"b` and `a b` share a slug)
   std::string md = "# Campaign report\n\nFrom " + markdown_text(shown_results.empty() ? results : shown_results) + ": " + std::to_string(summary.lines) +
                    " result lines. Seeds are pooled: every number is a mean over the seeds of its row. `seconds` is "
                    "wall time (a timing field: it depends on the machine and the load).\n";
   std::vector<std::string> svgs;
   for (const auto& [kind, parsed] : by_kind) {
-    const std::vector<Line>& lines = parsed.lines;
-    const std::vector<std::string>& counters = parsed.counters;
-    // Which parameters vary within this kind: per name, its first value and whether another one was seen (a set of
-    // every value would hold 10^6 seeds).
-    struct Values {
-      std::string first;
-      bool varies = false;
-    };
-    std::map<std::string, Values> values;
-    for (const auto& line : lines)
-      for (const auto& [id, v] : line.params) {
-        const auto [it, added] = values.try_emplace(names.name(id), Values{value_text(v), false});
-        if (!added && !it->second.varies && value_text(v) != it->second.first) it->second.varies = true;
-      }
-    std::set<std::string> varying;
-    for (const auto& [k, vs] : values)
-      if (vs.varies) varying.insert(k);
-
-    // Table: one row per parameter combination without the seed.
-    struct Row {
-      std::size_t jobs = 0;
-      std::map<std::string, std::size_t> answers;
-      std::map<std::string, std::pair<double, std::size_t>> sums;
-    };
-    std::set<std::string> constant{"seed"};
-    for (const auto& [k, vs] : values)
-      if (!vs.varies) constant.insert(k);
-    std::map<std::string, Row> rows;
-    for (const auto& line : lines) {
-      Row& r = rows[key_of(line, names, [&](const std::string& k) { return constant.count(k) == 0; })];
-      ++r.jobs;
-      ++r.answers[names.name(line.outcome)];
-      for (const auto& c : counters)
-        if (auto v = metric(line, names, c)) r.sums[c].first += *v, ++r.sums[c].second;
-      if (auto v = metric(line, names, "seconds")) r.sums["seconds"].first += *v, ++r.sums["seconds"].second;
-    }
-    std::string fixed;
-    for (const auto& [k, vs] : values)
-      if (!vs.varies && k != "seed") fixed += (fixed.empty() ? "" : ", ") + markdown_text(k + "=" + vs.first);
-    md += "\n## " + markdown_text(kind) + "\n\n" + std::to_string(lines.size()) + " jobs" +
-          (fixed.empty() ? std::string() : "; the same in every job: " + fixed) + ".\n\n| parameters | jobs | answers |";
-    for (const auto& c : counters) md += " " + markdown_text(c) + " |";
-    md += " seconds |\n|---|---|---|";
-    for (std::size_t i = 0; i <= counters.size(); ++i) md += "---|";
-    md += "\n";
-    for (const auto& [key, r] : rows) {
-      std::string answers;
-      for (const auto& [a, n] : r.answers) answers += (answers.empty() ? "" : ", ") + markdown_text(a) + " " + std::to_string(n);
-      md += "| " + markdown_text(key) + " | " + std::to_string(r.jobs) + " | " + answers + " |";
-      for (const auto& c : counters) {
-        const auto it = r.sums.find(c);
-        md += " " + (it == r.sums.end() ? std::string("–") : fmt_number(it->second.first / static_cast<double>(it->second.second))) + " |";
-      }
-      const auto it = r.sums.find("seconds");
-      md += " " + (it == r.sums.end() ? std::string("–") : fmt::format("{:.4g}", it->second.first / static_cast<double>(it->second.second))) + " |\n";
-    }
-
-    // Figures.
-    const Layout layout = layout_of(kind);
-    if (layout.x.empty() || values.count(layout.x) == 0) continue;
-    std::set<std::string> leave_out{"seed", layout.x, layout.panel};
-    std::set<std::string> panels;
-    for (const auto& line : lines) {
-      const json* p = layout.panel.empty() ? nullptr : param_of(line, names, layout.panel);
-      panels.insert(p == nullptr ? "" : value_text(*p));
-    }
-    for (const Metric& m : layout.metrics) {
-      for (const std::string& panel : panels) {
-        // series -> x -> (sum, count)
-        std::map<std::string, std::map<double, std::pair<double, std::size_t>>> series;
-        for (const auto& line : lines) {
-          const json* p = layout.panel.empty() ? nullptr : param_of(line, names, layout.panel);
-          if (p != nullptr && value_text(*p) != panel) continue;
-          const json* x = param_of(line, names, layout.x);
-          if (x == nullptr || !x->is_number()) continue;
-          const auto v = metric(line, names, m.key);
-          if (!v) continue;
-          const std::string shown =
-              key_of(line, names, [&](const std::string& k) { return varying.count(k) != 0 && leave_out.count(k) == 0; });
-          auto& cell = series[shown][x->get<double>()];
-          cell.first += *v;
-          ++cell.second;
-        }
-        if (series.empty()) continue;
-        render::LineChart chart;
-        chart.title = kind + ": " + m.label + (panel.empty() ? "" : " (" + layout.panel + " = " + panel + ")");
-        chart.x_label = layout.x;
-        chart.y_label = m.label;
-        chart.log_y = m.key == "seconds" || m.key == "iterations" || m.key == "messages";
-        for (const auto& [name, xs] : series) {
-          render::LineSeries s{name, {}};
-          for (const auto& [x, sc] : xs) s.points.emplace_back(x, sc.first / static_cast<double>(sc.second));
-          chart.series.push_back(std::move(s));
-        }
-        const std::string stem = file_slug(kind) + "-" + file_slug(m.key) +
-                                 (panel.empty() ? "" : "-" + file_slug(layout.panel) + "-" + file_slug(panel));
-        std::string file = stem + ".svg";
-        for (std::size_t n = 2; !used_files.insert(file).second; ++n) file = stem + "-" + std::to_string(n) + ".svg";
-        write_file_atomically((folder.path() / file).string(), render::line_chart_svg(chart));
-        svgs.push_back(file);
-        md += "\n![" + markdown_text(chart.title) + "](" + file + ")\n";
-      }
-    }
+    const std::map<std::string, Values> values = values_of(parsed.lines, names);
+    md += kind_table(kind, parsed, values, names);
+    draw_kind_figures(kind, parsed.lines, values, names, folder, used_files, svgs, md);
   }
   write_file_atomically((folder.path() / "report.md").string(), md);
   folder.publish("report.md");
