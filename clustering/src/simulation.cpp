@@ -353,111 +353,116 @@ ModuleId median_module(const graph::Design& design) {
   return best;
 }
 
-TransitionReport simulate_run(const graph::Design& design, const RunParams& params, const ModuleState& state,
-                              RunResult* structure, Commands commands) {
-  RunResult result = run(design, params, state);  // validates
-  const auto rank = label_ranks(design);
+namespace {
+
+using Ranks = std::vector<std::uint32_t>;
+
+// neighbour_discovery: a beacon with TTL n-1 per origin.
+void neighbour_discovery(Ledger& ledger, const graph::Design& design, const RunParams& params, const Ranks& rank) {
   const std::size_t n = design.module_count();
-  TransitionReport report;
-  report.protocol = Protocol::run;
-  report.sink = result.inter_tree.root;
-  Ledger ledger(design, report, params.energy.medium);
-  const bool protocol = params.energy.accounting == Accounting::protocol;
-  std::vector<bool> is_clique(n, false);
-  for (const ModuleId q : result.cliques) is_clique[q.index()] = true;
-
-  if (protocol) {
-    // neighbour_discovery: a beacon with TTL n-1 per origin.
-    if (params.hops >= 2) {
-      const auto forward_limit = static_cast<std::uint32_t>(params.hops - 2);
-      LocalBfs bfs(n);
-      for (const ModuleId origin : design.ids()) {
-        bfs.run(design, origin, rank, forward_limit + 1);
-        for (const ModuleId u : bfs.order()) {
-          if (bfs.dist(u) > forward_limit) continue;
-          ledger.broadcast(u, u == origin ? origin : bfs.parent(u), Phase::neighbour_discovery);
-        }
-      }
-    }
-
-    // clique_announcement: cliques announce; others forward their nearest clique's announcement once.
-    for (const ModuleId v : design.ids()) {
-      if (is_clique[v.index()]) {
-        ledger.broadcast(v, v, Phase::clique_announcement);
-        continue;
-      }
-      ModuleId parent = v;
-      for (const ModuleId u : design.neighbours(v)) {
-        if (result.hops_to_clique[u.index()] + 1 != result.hops_to_clique[v.index()] ||
-            result.cluster_of[u.index()] != result.cluster_of[v.index()]) {
-          continue;
-        }
-        if (parent == v || rank[u.index()] < rank[parent.index()]) parent = u;
-      }
-      MRS_ASSERT(parent != v, "a module's nearest clique is reached through a neighbour of the same cluster");
-      ledger.broadcast(v, parent, Phase::clique_announcement);
-    }
-
-    // root_election: synchronous flooding of the best (energy, label) candidate seen so far.
-    {
-      constexpr std::uint32_t kNone = kUnreached;
-      std::vector<std::uint32_t> best(n, kNone);
-      std::vector<ModuleId> from(n);
-      std::vector<std::uint32_t> changed_in_round(n, kNone);
-      std::vector<ModuleId> active;
-      for (const ModuleId q : result.cliques) {
-        best[q.index()] = q.value;
-        from[q.index()] = q;
-        active.push_back(q);
-      }
-      struct Delivery {
-        ModuleId to;
-        std::uint32_t candidate;
-        ModuleId sender;
-      };
-      std::vector<Delivery> inbox;
-      for (std::uint32_t round = 0; !active.empty(); ++round) {
-        inbox.clear();
-        for (const ModuleId u : active) {
-          ledger.broadcast(u, from[u.index()], Phase::root_election);
-          for (const ModuleId w : design.neighbours(u)) {
-            if (w != from[u.index()]) inbox.push_back({w, best[u.index()], u});
-          }
-        }
-        active.clear();
-        for (const Delivery& d : inbox) {
-          const auto wi = d.to.index();
-          const ModuleId cand{d.candidate};
-          const bool improves =
-              best[wi] == kNone || better_candidate(cand, ModuleId{best[wi]}, state.residual_energy, rank);
-          const bool earlier_sender = best[wi] == d.candidate && changed_in_round[wi] == round &&
-                                      rank[d.sender.index()] < rank[from[wi].index()];
-          if (improves || earlier_sender) {
-            if (changed_in_round[wi] != round) active.push_back(d.to);
-            best[wi] = d.candidate;
-            from[wi] = d.sender;
-            changed_in_round[wi] = round;
-          }
-        }
-      }
-      for (const ModuleId v : design.ids()) {
-        MRS_ASSERT(best[v.index()] == result.inter_tree.root.value, "the flood elects the inter-tree root");
-        MRS_ASSERT(!result.on_inter_tree[v.index()] || v == result.inter_tree.root ||
-                       from[v.index()] == result.inter_parent[v.index()],
-                   "the root's flood is the unit-cost Dijkstra tree");
-      }
-    }
-
-  } else {
-    // root_flood (thesis accounting): the structure is computed from the configuration; the inter-cluster root
-    // floods once so that every module learns the transition has begun (each sends it once, to all but its parent).
+  if (params.hops >= 2) {
+    const auto forward_limit = static_cast<std::uint32_t>(params.hops - 2);
     LocalBfs bfs(n);
-    bfs.run(design, result.inter_tree.root, rank);
-    for (const ModuleId u : bfs.order()) {
-      ledger.broadcast(u, u == result.inter_tree.root ? u : bfs.parent(u), Phase::root_flood);
+    for (const ModuleId origin : design.ids()) {
+      bfs.run(design, origin, rank, forward_limit + 1);
+      for (const ModuleId u : bfs.order()) {
+        if (bfs.dist(u) > forward_limit) continue;
+        ledger.broadcast(u, u == origin ? origin : bfs.parent(u), Phase::neighbour_discovery);
+      }
     }
   }
+}
 
+// clique_announcement: cliques announce; others forward their nearest clique's announcement once.
+void clique_announcement(Ledger& ledger, const graph::Design& design, const RunResult& result,
+                         const std::vector<bool>& is_clique, const Ranks& rank) {
+  for (const ModuleId v : design.ids()) {
+    if (is_clique[v.index()]) {
+      ledger.broadcast(v, v, Phase::clique_announcement);
+      continue;
+    }
+    ModuleId parent = v;
+    for (const ModuleId u : design.neighbours(v)) {
+      if (result.hops_to_clique[u.index()] + 1 != result.hops_to_clique[v.index()] ||
+          result.cluster_of[u.index()] != result.cluster_of[v.index()]) {
+        continue;
+      }
+      if (parent == v || rank[u.index()] < rank[parent.index()]) parent = u;
+    }
+    MRS_ASSERT(parent != v, "a module's nearest clique is reached through a neighbour of the same cluster");
+    ledger.broadcast(v, parent, Phase::clique_announcement);
+  }
+}
+
+// root_election: synchronous flooding of the best (energy, label) candidate seen so far.
+void root_election(Ledger& ledger, const graph::Design& design, const RunResult& result, const ModuleState& state,
+                   const Ranks& rank) {
+  const std::size_t n = design.module_count();
+  constexpr std::uint32_t kNone = kUnreached;
+  std::vector<std::uint32_t> best(n, kNone);
+  std::vector<ModuleId> from(n);
+  std::vector<std::uint32_t> changed_in_round(n, kNone);
+  std::vector<ModuleId> active;
+  for (const ModuleId q : result.cliques) {
+    best[q.index()] = q.value;
+    from[q.index()] = q;
+    active.push_back(q);
+  }
+  struct Delivery {
+    ModuleId to;
+    std::uint32_t candidate;
+    ModuleId sender;
+  };
+  std::vector<Delivery> inbox;
+  for (std::uint32_t round = 0; !active.empty(); ++round) {
+    inbox.clear();
+    for (const ModuleId u : active) {
+      ledger.broadcast(u, from[u.index()], Phase::root_election);
+      for (const ModuleId w : design.neighbours(u)) {
+        if (w != from[u.index()]) inbox.push_back({w, best[u.index()], u});
+      }
+    }
+    active.clear();
+    for (const Delivery& d : inbox) {
+      const auto wi = d.to.index();
+      const ModuleId cand{d.candidate};
+      const bool improves =
+          best[wi] == kNone || better_candidate(cand, ModuleId{best[wi]}, state.residual_energy, rank);
+      const bool earlier_sender = best[wi] == d.candidate && changed_in_round[wi] == round &&
+                                  rank[d.sender.index()] < rank[from[wi].index()];
+      if (improves || earlier_sender) {
+        if (changed_in_round[wi] != round) active.push_back(d.to);
+        best[wi] = d.candidate;
+        from[wi] = d.sender;
+        changed_in_round[wi] = round;
+      }
+    }
+  }
+  for (const ModuleId v : design.ids()) {
+    MRS_ASSERT(best[v.index()] == result.inter_tree.root.value, "the flood elects the inter-tree root");
+    MRS_ASSERT(!result.on_inter_tree[v.index()] || v == result.inter_tree.root ||
+                   from[v.index()] == result.inter_parent[v.index()],
+               "the root's flood is the unit-cost Dijkstra tree");
+  }
+}
+
+// root_flood (thesis accounting): the structure is computed from the configuration; the inter-cluster root
+// floods once so that every module learns the transition has begun (each sends it once, to all but its parent).
+void root_flood(Ledger& ledger, const graph::Design& design, const RunResult& result, const Ranks& rank) {
+  const std::size_t n = design.module_count();
+  LocalBfs bfs(n);
+  bfs.run(design, result.inter_tree.root, rank);
+  for (const ModuleId u : bfs.order()) {
+    ledger.broadcast(u, u == result.inter_tree.root ? u : bfs.parent(u), Phase::root_flood);
+  }
+}
+
+// The trees joined (inter_join, intra_tree) and the transition coordinated over them (report, summary, schedule,
+// commands and acknowledgements, done).
+void join_and_coordinate(Ledger& ledger, const graph::Design& design, const RunResult& result,
+                         const std::vector<bool>& is_clique, bool protocol, const ModuleState& state,
+                         Commands commands) {
+  const std::size_t n = design.module_count();
   // inter_join: members other than the root join their parent once.
   for (const ModuleId v : design.ids()) {
     if (result.on_inter_tree[v.index()] && v != result.inter_tree.root) {
@@ -498,6 +503,31 @@ TransitionReport simulate_run(const graph::Design& design, const RunParams& para
       ledger.send(v, result.inter_parent[v.index()], Phase::done);
     }
   }
+}
+
+}  // namespace
+
+TransitionReport simulate_run(const graph::Design& design, const RunParams& params, const ModuleState& state,
+                              RunResult* structure, Commands commands) {
+  RunResult result = run(design, params, state);  // validates
+  const auto rank = label_ranks(design);
+  const std::size_t n = design.module_count();
+  TransitionReport report;
+  report.protocol = Protocol::run;
+  report.sink = result.inter_tree.root;
+  Ledger ledger(design, report, params.energy.medium);
+  const bool protocol = params.energy.accounting == Accounting::protocol;
+  std::vector<bool> is_clique(n, false);
+  for (const ModuleId q : result.cliques) is_clique[q.index()] = true;
+
+  if (protocol) {
+    neighbour_discovery(ledger, design, params, rank);
+    clique_announcement(ledger, design, result, is_clique, rank);
+    root_election(ledger, design, result, state, rank);
+  } else {
+    root_flood(ledger, design, result, rank);
+  }
+  join_and_coordinate(ledger, design, result, is_clique, protocol, state, commands);
 
   finish(design, params.energy, state, report);
   if (structure != nullptr) *structure = std::move(result);
