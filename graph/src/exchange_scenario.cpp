@@ -59,23 +59,12 @@ std::vector<std::int64_t> integers(const Line& line, std::size_t count, const st
   return values;
 }
 
-}  // namespace
-
-Scenario parse_scenario(std::string_view text, const std::string& source) {
-  // Lines, with '\r' and spaces removed and comments cut.
-  std::vector<std::string> raw;
-  for (std::size_t at = 0; at <= text.size();) {
-    const std::size_t end = std::min(text.find('\n', at), text.size());
-    raw.emplace_back(text.substr(at, end - at));
-    if (!raw.back().empty() && raw.back().back() == '\r') raw.back().pop_back();
-    at = end + 1;
-  }
+// The header's three lines checked; the rest as blocks of lines separated by blank lines, with spaces, tabs and
+// comments removed.
+std::vector<std::vector<Line>> blocks_of(const std::vector<std::string>& raw, const std::string& source) {
   if (raw.size() < 4)
     throw InputError(source, "",
                      "expected a scenario: a name, a description, CUBE, a blank line, then groups and modules");
-  Scenario scenario;
-  const std::string name = raw[0];
-  scenario.description = raw[1];
   if (raw[2] != "CUBE") {
     throw InputError(source, where(3),
                      fmt::format("expected the module type CUBE (sliding cubes), got '{}'", raw[2].substr(0, 40)));
@@ -97,9 +86,13 @@ Scenario parse_scenario(std::string_view text, const std::string& source) {
     blocks.back().push_back({i + 1, std::move(t)});
   }
   if (blocks.size() < 2) throw InputError(source, "", "expected a block of group lines and a block of module lines");
+  return blocks;
+}
 
+// The group lines 'id, r, g, b, size': each group's colour by id.
+std::map<std::int64_t, Rgb> groups_of(const std::vector<Line>& block, const std::string& source) {
   std::map<std::int64_t, Rgb> groups;
-  for (const Line& line : blocks[0]) {
+  for (const Line& line : block) {
     if (line.text[0] == '*') throw InputError(source, where(line.number), "expected a group line 'id, r, g, b, size'");
     const auto v = integers(line, 5, source, "a group 'id, r, g, b, size'", -kCoordinateLimit, kCoordinateLimit);
     for (int k = 1; k <= 3; ++k)
@@ -110,10 +103,15 @@ Scenario parse_scenario(std::string_view text, const std::string& source) {
       throw InputError(source, where(line.number), fmt::format("expected a new group id, {} is defined above", v[0]));
     }
   }
+  return groups;
+}
+
+// The module lines 'id, group, x, y, z': the modules, their ids and which line holds each cell.
+std::vector<Module> modules_of(const std::vector<Line>& block, const std::map<std::int64_t, Rgb>& groups,
+                               const std::string& source, std::unordered_map<std::int64_t, ModuleId>& by_id,
+                               std::unordered_map<Cell, std::size_t, CellHash>& at_cell) {
   std::vector<Module> modules;
-  std::unordered_map<std::int64_t, ModuleId> by_id;
-  std::unordered_map<Cell, std::size_t, CellHash> at_cell;
-  for (const Line& line : blocks[1]) {
+  for (const Line& line : block) {
     if (modules.size() >= kMaxModules)
       throw InputError(source, where(line.number), fmt::format("expected at most {} modules", kMaxModules));
     if (line.text[0] == '*')
@@ -138,35 +136,66 @@ Scenario parse_scenario(std::string_view text, const std::string& source) {
     m.cell = cell;
     modules.push_back(std::move(m));
   }
+  return modules;
+}
+
+// One block of move lines '[*]id, animType, dx, dy, dz' as a step from `cells`, each module moving once by a
+// sliding-cube displacement.
+std::vector<ScenarioMove> step_of(const std::vector<Line>& block, const std::vector<Cell>& cells,
+                                  const std::unordered_map<std::int64_t, ModuleId>& by_id, const std::string& source) {
+  std::vector<ScenarioMove> step;
+  std::unordered_set<std::uint32_t> moving;
+  for (const Line& line : block) {
+    Line stripped = line;
+    if (!stripped.text.empty() && stripped.text[0] == '*') stripped.text.erase(0, 1);
+    const auto v =
+        integers(stripped, 5, source, "a move '[*]id, animType, dx, dy, dz'", -kCoordinateLimit, kCoordinateLimit);
+    const auto id = by_id.find(v[0]);
+    if (id == by_id.end())
+      throw InputError(source, where(line.number), fmt::format("expected a defined module id, {} is not", v[0]));
+    const std::int64_t length = std::abs(v[2]) + std::abs(v[3]) + std::abs(v[4]);
+    if (std::max({std::abs(v[2]), std::abs(v[3]), std::abs(v[4])}) != 1 || length > 2) {
+      throw InputError(source, where(line.number),
+                       fmt::format("expected a sliding-cube move (one cell along one axis, or along two for a convex "
+                                   "transition), got ({}, {}, {})",
+                                   v[2], v[3], v[4]));
+    }
+    if (!moving.insert(id->second.value).second) {
+      throw InputError(source, where(line.number),
+                       fmt::format("expected each module to move once per step, {} moves twice", v[0]));
+    }
+    const Cell from = cells[id->second.index()];
+    const Cell to{from.x + static_cast<int>(v[2]), from.y + static_cast<int>(v[3]), from.z + static_cast<int>(v[4])};
+    step.push_back({id->second, from, to, line.number});
+  }
+  return step;
+}
+
+}  // namespace
+
+Scenario parse_scenario(std::string_view text, const std::string& source) {
+  // Lines, with '\r' and spaces removed and comments cut.
+  std::vector<std::string> raw;
+  for (std::size_t at = 0; at <= text.size();) {
+    const std::size_t end = std::min(text.find('\n', at), text.size());
+    raw.emplace_back(text.substr(at, end - at));
+    if (!raw.back().empty() && raw.back().back() == '\r') raw.back().pop_back();
+    at = end + 1;
+  }
+  const std::vector<std::vector<Line>> blocks = blocks_of(raw, source);
+  Scenario scenario;
+  const std::string name = raw[0];
+  scenario.description = raw[1];
+
+  const std::map<std::int64_t, Rgb> groups = groups_of(blocks[0], source);
+  std::unordered_map<std::int64_t, ModuleId> by_id;
+  std::unordered_map<Cell, std::size_t, CellHash> at_cell;
+  std::vector<Module> modules = modules_of(blocks[1], groups, source, by_id, at_cell);
   // Moves: replayed on the cells, so that each knows where it starts (legality is the checker's business).
   std::vector<Cell> cells;
   for (const Module& m : modules) cells.push_back(*m.cell);
   for (std::size_t b = 2; b < blocks.size(); ++b) {
-    std::vector<ScenarioMove> step;
-    std::unordered_set<std::uint32_t> moving;
-    for (const Line& line : blocks[b]) {
-      Line stripped = line;
-      if (!stripped.text.empty() && stripped.text[0] == '*') stripped.text.erase(0, 1);
-      const auto v =
-          integers(stripped, 5, source, "a move '[*]id, animType, dx, dy, dz'", -kCoordinateLimit, kCoordinateLimit);
-      const auto id = by_id.find(v[0]);
-      if (id == by_id.end())
-        throw InputError(source, where(line.number), fmt::format("expected a defined module id, {} is not", v[0]));
-      const std::int64_t length = std::abs(v[2]) + std::abs(v[3]) + std::abs(v[4]);
-      if (std::max({std::abs(v[2]), std::abs(v[3]), std::abs(v[4])}) != 1 || length > 2) {
-        throw InputError(source, where(line.number),
-                         fmt::format("expected a sliding-cube move (one cell along one axis, or along two for a convex "
-                                     "transition), got ({}, {}, {})",
-                                     v[2], v[3], v[4]));
-      }
-      if (!moving.insert(id->second.value).second) {
-        throw InputError(source, where(line.number),
-                         fmt::format("expected each module to move once per step, {} moves twice", v[0]));
-      }
-      const Cell from = cells[id->second.index()];
-      const Cell to{from.x + static_cast<int>(v[2]), from.y + static_cast<int>(v[3]), from.z + static_cast<int>(v[4])};
-      step.push_back({id->second, from, to, line.number});
-    }
+    std::vector<ScenarioMove> step = step_of(blocks[b], cells, by_id, source);
     // A target must be empty when its step starts, and no two moves of a step may share one: otherwise two
     // modules would end on one cell.
     std::unordered_set<Cell, CellHash> targets;
