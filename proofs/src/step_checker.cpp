@@ -85,12 +85,9 @@ bool legal_static_slide(const World& w, Cell from, Cell to) {
   return false;
 }
 
-}  // namespace
-
-StepCheckResult check_steps(const graph::Configuration& start, const std::vector<PlanStep>& moves,
-                            const std::vector<std::vector<std::size_t>>& steps) {
-  const std::size_t n = start.module_count();
-  // Every move exactly once.
+// Every move exactly once, in steps that each move something.
+std::optional<StepCheckResult> check_partition(const std::vector<PlanStep>& moves,
+                                               const std::vector<std::vector<std::size_t>>& steps) {
   std::vector<std::size_t> step_of(moves.size(), steps.size());
   for (std::size_t s = 0; s < steps.size(); ++s) {
     if (steps[s].empty()) return failure(s, "step " + std::to_string(s) + " moves no module");
@@ -110,6 +107,118 @@ StepCheckResult check_steps(const graph::Configuration& start, const std::vector
     if (step_of[i] == steps.size()) return failure(std::nullopt, "move " + std::to_string(i) + " is in no step");
   }
 
+  return std::nullopt;
+}
+
+// Step s, checked against the world as the step starts and then executed on it. used_by: which move uses a cell
+// (start, target, corner), cleared here.
+std::optional<StepCheckResult> check_step(World& w, const std::vector<PlanStep>& moves,
+                                          const std::vector<std::vector<std::size_t>>& steps, std::size_t s,
+                                          std::unordered_map<Cell, std::size_t, graph::CellHash>& used_by) {
+  const std::size_t n = w.where.size();
+  const std::string at = "step " + std::to_string(s) + ": ";
+  const std::vector<std::size_t>& step = steps[s];
+  for (const std::size_t i : step) {
+    const PlanStep& mv = moves[i];
+    if (mv.module.index() >= n) {
+      return failure(s, at + "move " + std::to_string(i) + " names module id " + std::to_string(mv.module.value) +
+                            ", which does not exist");
+    }
+    if (w.moving[mv.module.index()]) {
+      return failure(s, at + "module id " + std::to_string(mv.module.value) + " makes two moves in one step");
+    }
+    w.moving[mv.module.index()] = 1;
+  }
+  used_by.clear();
+  const auto use = [&](std::size_t i, Cell c) -> std::optional<StepCheckResult> {
+    const auto [it, fresh] = used_by.emplace(c, i);
+    if (fresh || it->second == i) return std::nullopt;
+    const PlanStep& a = moves[it->second];
+    const PlanStep& b = moves[i];
+    if (a.from == b.to && a.to == b.from) {
+      return failure(s, at + "moves " + std::to_string(it->second) + " and " + std::to_string(i) + " swap cells " +
+                            show(a.from) + " and " + show(b.from));
+    }
+    return failure(s, at + "moves " + std::to_string(it->second) + " and " + std::to_string(i) + " both use cell " +
+                          show(c));
+  };
+  // Starts and targets first, so that a swap or a chain is named as such rather than as an occupied target.
+  for (const std::size_t i : step) {
+    const PlanStep& mv = moves[i];
+    const std::size_t m = mv.module.index();
+    if (w.where[m] != mv.from) {
+      return failure(s, at + "move " + std::to_string(i) + ": module is at " + show(w.where[m]) +
+                            ", not at the stated origin " + show(mv.from));
+    }
+    if (auto bad = use(i, mv.from)) return *bad;
+    if (auto bad = use(i, mv.to)) return *bad;
+  }
+  for (const std::size_t i : step) {
+    const PlanStep& mv = moves[i];
+    const std::string which = at + "move " + std::to_string(i) + ": ";
+    if (w.occupied(mv.to)) return failure(s, which + "target " + show(mv.to) + " is occupied at the step's start");
+    std::vector<Cell> cells;
+    if (mv.kind == StepKind::slide) {
+      if (!legal_static_slide(w, mv.from, mv.to)) {
+        return failure(s, which + "no slide from " + show(mv.from) + " to " + show(mv.to) +
+                              " along two modules that stay in this step");
+      }
+    } else {
+      const std::vector<Cell> corners = legal_convex_corners(w, mv.from, mv.to);
+      if (corners.empty()) {
+        return failure(s, which + "no convex transition from " + show(mv.from) + " to " + show(mv.to) +
+                              " around a pivot that stays in this step");
+      }
+      cells = corners;
+    }
+    for (const Cell c : cells) {
+      if (auto bad = use(i, c)) return *bad;
+    }
+  }
+  // The modules that stay are connected.
+  const std::size_t staying = n - step.size();
+  std::optional<Cell> seed;
+  for (std::size_t m = 0; m < n && !seed; ++m) {
+    if (!w.moving[m]) seed = w.where[m];
+  }
+  if (!seed || w.reached_from(*seed, true) != staying) {
+    return failure(s, at + "the modules that do not move are disconnected");
+  }
+  // Execute: all leave, then all arrive (the cells are disjoint, so the order does not matter).
+  for (const std::size_t i : step) w.at.erase(moves[i].from);
+  for (const std::size_t i : step) {
+    w.at.emplace(moves[i].to, static_cast<std::uint32_t>(moves[i].module.index()));
+    w.where[moves[i].module.index()] = moves[i].to;
+    w.moving[moves[i].module.index()] = 0;
+  }
+  if (w.reached_from(*seed, false) != n) return failure(s, at + "the configuration is disconnected after the step");
+  return std::nullopt;
+}
+
+// The listed order's end, each module's last target, against where the steps leave it.
+std::optional<StepCheckResult> check_final(const graph::Configuration& start, const std::vector<PlanStep>& moves,
+                                           const World& w) {
+  const std::size_t n = start.module_count();
+  std::vector<Cell> final_cells = start.cells();
+  for (const PlanStep& mv : moves) {
+    if (mv.module.index() < n) final_cells[mv.module.index()] = mv.to;
+  }
+  for (std::size_t m = 0; m < n; ++m) {
+    if (final_cells[m] != w.where[m]) {
+      return failure(std::nullopt, "module id " + std::to_string(m) + " ends the steps on " + show(w.where[m]) +
+                                       " but the listed moves leave it on " + show(final_cells[m]));
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+StepCheckResult check_steps(const graph::Configuration& start, const std::vector<PlanStep>& moves,
+                            const std::vector<std::vector<std::size_t>>& steps) {
+  const std::size_t n = start.module_count();
+  if (auto bad = check_partition(moves, steps)) return *bad;
+
   World w;
   w.where = start.cells();
   w.moving.assign(n, 0);
@@ -121,95 +230,9 @@ StepCheckResult check_steps(const graph::Configuration& start, const std::vector
   // Per step: which move uses a cell (start, target, corner).
   std::unordered_map<Cell, std::size_t, graph::CellHash> used_by;
   for (std::size_t s = 0; s < steps.size(); ++s) {
-    const std::string at = "step " + std::to_string(s) + ": ";
-    const std::vector<std::size_t>& step = steps[s];
-    for (const std::size_t i : step) {
-      const PlanStep& mv = moves[i];
-      if (mv.module.index() >= n) {
-        return failure(s, at + "move " + std::to_string(i) + " names module id " + std::to_string(mv.module.value) +
-                              ", which does not exist");
-      }
-      if (w.moving[mv.module.index()]) {
-        return failure(s, at + "module id " + std::to_string(mv.module.value) + " makes two moves in one step");
-      }
-      w.moving[mv.module.index()] = 1;
-    }
-    used_by.clear();
-    const auto use = [&](std::size_t i, Cell c) -> std::optional<StepCheckResult> {
-      const auto [it, fresh] = used_by.emplace(c, i);
-      if (fresh || it->second == i) return std::nullopt;
-      const PlanStep& a = moves[it->second];
-      const PlanStep& b = moves[i];
-      if (a.from == b.to && a.to == b.from) {
-        return failure(s, at + "moves " + std::to_string(it->second) + " and " + std::to_string(i) + " swap cells " +
-                              show(a.from) + " and " + show(b.from));
-      }
-      return failure(s, at + "moves " + std::to_string(it->second) + " and " + std::to_string(i) + " both use cell " +
-                            show(c));
-    };
-    // Starts and targets first, so that a swap or a chain is named as such rather than as an occupied target.
-    for (const std::size_t i : step) {
-      const PlanStep& mv = moves[i];
-      const std::size_t m = mv.module.index();
-      if (w.where[m] != mv.from) {
-        return failure(s, at + "move " + std::to_string(i) + ": module is at " + show(w.where[m]) +
-                              ", not at the stated origin " + show(mv.from));
-      }
-      if (auto bad = use(i, mv.from)) return *bad;
-      if (auto bad = use(i, mv.to)) return *bad;
-    }
-    for (const std::size_t i : step) {
-      const PlanStep& mv = moves[i];
-      const std::string which = at + "move " + std::to_string(i) + ": ";
-      if (w.occupied(mv.to)) return failure(s, which + "target " + show(mv.to) + " is occupied at the step's start");
-      std::vector<Cell> cells;
-      if (mv.kind == StepKind::slide) {
-        if (!legal_static_slide(w, mv.from, mv.to)) {
-          return failure(s, which + "no slide from " + show(mv.from) + " to " + show(mv.to) +
-                                " along two modules that stay in this step");
-        }
-      } else {
-        const std::vector<Cell> corners = legal_convex_corners(w, mv.from, mv.to);
-        if (corners.empty()) {
-          return failure(s, which + "no convex transition from " + show(mv.from) + " to " + show(mv.to) +
-                                " around a pivot that stays in this step");
-        }
-        cells = corners;
-      }
-      for (const Cell c : cells) {
-        if (auto bad = use(i, c)) return *bad;
-      }
-    }
-    // The modules that stay are connected.
-    const std::size_t staying = n - step.size();
-    std::optional<Cell> seed;
-    for (std::size_t m = 0; m < n && !seed; ++m) {
-      if (!w.moving[m]) seed = w.where[m];
-    }
-    if (!seed || w.reached_from(*seed, true) != staying) {
-      return failure(s, at + "the modules that do not move are disconnected");
-    }
-    // Execute: all leave, then all arrive (the cells are disjoint, so the order does not matter).
-    for (const std::size_t i : step) w.at.erase(moves[i].from);
-    for (const std::size_t i : step) {
-      w.at.emplace(moves[i].to, static_cast<std::uint32_t>(moves[i].module.index()));
-      w.where[moves[i].module.index()] = moves[i].to;
-      w.moving[moves[i].module.index()] = 0;
-    }
-    if (w.reached_from(*seed, false) != n) return failure(s, at + "the configuration is disconnected after the step");
+    if (auto bad = check_step(w, moves, steps, s, used_by)) return *bad;
   }
-
-  // The listed order's end: each module's last target.
-  std::vector<Cell> final_cells = start.cells();
-  for (const PlanStep& mv : moves) {
-    if (mv.module.index() < n) final_cells[mv.module.index()] = mv.to;
-  }
-  for (std::size_t m = 0; m < n; ++m) {
-    if (final_cells[m] != w.where[m]) {
-      return failure(std::nullopt, "module id " + std::to_string(m) + " ends the steps on " + show(w.where[m]) +
-                                       " but the listed moves leave it on " + show(final_cells[m]));
-    }
-  }
+  if (auto bad = check_final(start, moves, w)) return *bad;
   return StepCheckResult{true, std::nullopt, ""};
 }
 
