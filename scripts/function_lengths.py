@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: BSD-3-Clause
-"""Size targets of issue 23: no function over N lines (default 120) and no file over M lines (default 700)
+r"""Size targets of issue 23: no function over N lines (default 120) and no file over M lines (default 700)
 in the product source, that is every C++ file under */src and */include, cli/ and python/src; tests/, bench/,
 fuzz/ and build/ are not product source.
 
@@ -23,6 +23,12 @@ before it:
 A function's length counts its lines from the line of its name (a lambda's from its `[`) to its closing `}`,
 both included; a function's length includes the lambdas and local classes in it, and each lambda is also
 listed on its own. A file's length is its number of lines, as `wc -l` counts them.
+
+Cross-check of the named functions (clang-tidy's check skips lambdas, and counts body lines only, so a line or two
+fewer than here):
+    run-clang-tidy-14 -p build/release -j 1 -quiet -checks='-*,readability-function-size' \
+      -config='{CheckOptions: [{key: readability-function-size.LineThreshold, value: 120}]}' \
+      -extra-arg=-Wno-unknown-warning-option -header-filter='/[a-z_]+/(src|include)/' '([a-z_]+/src/|cli/)'
 """
 from __future__ import annotations
 
