@@ -13,20 +13,27 @@
 //    and convex transitions (at most kMaxDepth deep, kSearchNodes cells) finds its shortest walk to each such
 //    p_a; a loop (p_a = s) is the empty walk. The others stay connected without m (move t was legal, so m is
 //    not an articulation point) and every walk move lands on a support, so the walk is valid;
-//  - the candidate with the largest gain (a − walk length) replaces m's a moves: m walks at once and waits on
-//    p_a. The other modules' moves up to m's a-th are replayed with m there (each checked: origin, empty target,
-//    the kind's supports, the mover not a cut vertex, as proofs/ checks it); if one fails, the next candidate
-//    (kTries in all), else m's moves stand. After the window the configuration is the one of the input plan,
-//    so the rest of the plan stays legal untouched.
-// Passes repeat while they cut (kPasses at most), since one cut can expose another.
+//  - early cut: the candidate with the largest gain (its moves − walk length) replaces m's moves: m walks at
+//    once and waits on the target. The other modules' moves up to m's last replaced one are replayed with m
+//    there (each checked: origin, empty target, the kind's supports, the mover not a cut vertex, as proofs/
+//    checks a step); if one fails, the next candidate (kTries in all);
+//  - waiting cut, when no early cut holds: on the candidate of most excess moves, m stays where it is as long as
+//    the others' moves allow (up to the first that fails with it there, or the window's end), then walks in the
+//    configuration of that moment and waits on the target to the window's end (the rest of the window replayed
+//    with it there). The walk is inserted into the plan after the move before that moment.
+// After the window the configuration is the input plan's, so the rest of the plan stays legal untouched.
+// Passes repeat while they cut at least 1/kPassGain of the moves (kPasses at most): one cut can expose another.
 //
-// Bounds. Each pass visits every move once and per move runs at most one search (kSearchNodes cells) and kTries
-// replays of at most kMaxWindow moves, and all replays of a pass together stop at kReplayFactor times its length;
-// so the work is linear in the plan's length with constant factors, whatever the deadline. stop() is polled
-// every kPoll moves: then the moves not yet swept are kept as they are (the cuts made so far stand).
+// Bounds. Each pass visits every move once; per pass the walk searches reach at most max(kSearchFloor,
+// kSearchFactor · L) cells (kSearchNodes each) and the replays play at most max(kReplayFloor, kReplayFactor · L)
+// moves, each replayed move's connectivity test reaching at most kJoinCells modules (beyond, the cut is
+// rejected: conservative). So the work is linear in the plan's length L with constant factors, whatever the
+// deadline. stop() is polled every kPoll moves: then the moves not yet swept are kept as they are (the cuts made
+// so far stand).
 #include "shorten.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstdlib>
 #include <deque>
@@ -41,15 +48,17 @@ namespace {
 using graph::Cell;
 
 constexpr std::size_t kPasses = 4;
+constexpr std::size_t kPassGain = 200;      // a pass must cut 0.5 % of the moves for another to follow
 constexpr std::size_t kHorizon = 96;        // own moves of m looked ahead per candidate start
 constexpr std::size_t kMaxWindow = 8192;    // plan moves one cut may span
 constexpr int kMaxDepth = 32;               // longest replacement walk
 constexpr std::size_t kSearchNodes = 4000;  // cells one walk search may reach
 constexpr std::size_t kTries = 3;           // candidates replayed per move
-constexpr std::size_t kReplayFactor = 16;   // replayed moves per pass, per move of the plan
+constexpr std::size_t kReplayFactor = 32;   // replayed moves per pass, per move of the plan
 constexpr std::size_t kReplayFloor = 100'000;  // ... and at least this many (short plans)
-constexpr std::size_t kSearchFactor = 32;   // cells reached by the walk searches per pass, per move of the plan
-constexpr std::size_t kSearchFloor = 250'000;  // ... and at least this many (short plans)
+constexpr std::size_t kSearchFactor = 64;   // cells reached by the walk searches per pass, per move of the plan
+constexpr std::size_t kSearchFloor = 1'000'000;// ... and at least this many (short plans)
+constexpr std::size_t kJoinCells = 2048;   // modules one connectivity test may reach (else: not shown, no cut)
 constexpr std::size_t kPoll = 32;
 
 bool is_unit(Cell v) { return std::abs(v.x) + std::abs(v.y) + std::abs(v.z) == 1; }
@@ -85,11 +94,39 @@ public:
   // Whether module m (on `from`) may make this move now, as proofs/ checks a step.
   [[nodiscard]] bool legal(std::size_t m, Cell from, Cell to, MoveKind kind) {
     if (lattice_.at.get(from) != m || occupied(to) || !shape_allows(from, to, kind)) return false;
-    return lattice_.joined_locally(from) || lattice_.static_connected_without(from);
+    return lattice_.joined_locally(from) || joined_near(from);
   }
   // Whether module m may leave its cell: the others stay connected without it.
-  [[nodiscard]] bool legal_to_lift(std::size_t m) {
-    return lattice_.joined_locally(pos_[m]) || lattice_.static_connected_without(pos_[m]);
+  [[nodiscard]] bool legal_to_lift(std::size_t m) { return lattice_.joined_locally(pos_[m]) || joined_near(pos_[m]); }
+  // Whether the face neighbours of v are joined without v by a breadth-first search that reaches at most kJoinCells
+  // modules: true proves that the others stay connected without v (they are connected with it); false may be
+  // wrong, which only rejects a cut (a search over every module cost a tenth of a 4000-module plan()).
+  [[nodiscard]] bool joined_near(Cell v) {
+    std::array<std::uint32_t, 6> wanted{};
+    std::size_t count = 0;
+    for (const Cell d : kUnitSteps) {
+      const std::uint32_t m = lattice_.at.get(v + d);
+      if (m != Holders::kEmpty) wanted[count++] = m;
+    }
+    if (count <= 1) return count == 1;
+    const std::uint32_t mark = ++lattice_.generation;
+    queue_.clear();
+    queue_.push_back(pos_[wanted[0]]);
+    lattice_.seen[wanted[0]] = mark;
+    std::size_t met = 1;
+    for (std::size_t head = 0; head < queue_.size() && queue_.size() < kJoinCells; ++head) {
+      const Cell c = queue_[head];
+      for (const Cell d : kUnitSteps) {
+        const Cell o = c + d;
+        const std::uint32_t m = o == v ? Holders::kEmpty : lattice_.at.get(o);
+        if (m == Holders::kEmpty || lattice_.seen[m] == mark) continue;
+        lattice_.seen[m] = mark;
+        for (std::size_t k = 1; k < count; ++k) met += wanted[k] == m ? 1 : 0;
+        if (met == count) return true;
+        queue_.push_back(o);
+      }
+    }
+    return false;
   }
   // The moves the kind's supports allow from `from` to `to` (the mover, on `from`, never supports itself: no
   // support cell is `from`).
@@ -151,6 +188,7 @@ public:
 
 private:
   Lattice lattice_;
+  std::vector<Cell> queue_;
   Cell low_;
   Cell high_;
   std::vector<Cell> pos_;
@@ -419,8 +457,12 @@ std::vector<Move> shorten_moves(const graph::Configuration& start, const std::ve
       std::vector<Move> next = Sweep(cells, low, high, best, stop, st).run(cut);
       ++st.passes;
       MRS_ASSERT(next.size() <= best.size(), "a shortening pass never adds moves");
+      // Another pass only when this one cut at least 1/kPassGain of the moves: later passes find the cuts that
+      // earlier ones exposed, a fraction of the first's (on 4000-module random pairs both passes together cut
+      // 0.2 % for 2 s).
+      const bool worth = (best.size() - next.size()) * kPassGain >= best.size();
       best = std::move(next);
-      if (!cut) break;
+      if (!cut || !worth) break;
     }
   }
   st.after = best.size();
