@@ -460,7 +460,7 @@ PlanResult plan(const graph::Configuration& start, const graph::Configuration& g
   check_inputs(start, goal_as_given, params);
   std::vector<PlanAttempt> log;
   const auto answer = [&](PlanResult r) {
-    detail::shorten_result(start, goal_as_given, r, detail::stop_at(params, t0), &log);  // the post-pass, shorten.hpp
+    detail::shorten_result(start, goal_as_given, r, params.deadline, &log);  // the post-pass, shorten.hpp
     r.attempts = std::move(log);
     r.stats.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
     return r;

@@ -470,8 +470,15 @@ std::vector<Move> shorten_moves(const graph::Configuration& start, const std::ve
 }
 
 void shorten_result(const graph::Configuration& start, const graph::Configuration& goal, PlanResult& result,
-                    const StopFn& stop, std::vector<PlanAttempt>* log) {
+                    const mrs::Deadline& deadline, std::vector<PlanAttempt>* log) {
+  const StopFn stop = stop_of(deadline);
   if (result.status != Status::solved || result.plan.steps || result.plan.moves.size() < 3 || (stop && stop())) return;
+  // Plans near their bound have little to cut (measured: 0.2 % of the 4000-module pair's 10,399 moves, at 1.60×
+  // its bound, for 1.9 s; 2–7 % of plans at 1.7–2.7×): the pass runs above kShortenAbove times the bound.
+  if (result.plan.lower_bound > 0 &&
+      static_cast<double>(result.plan.moves.size()) <= kShortenAbove * static_cast<double>(result.plan.lower_bound)) {
+    return;
+  }
   const auto since = std::chrono::steady_clock::now();
   ShortenStats st;
   std::vector<Move> moves = shorten_moves(start, result.plan.moves, stop, &st);
@@ -490,7 +497,22 @@ void shorten_result(const graph::Configuration& start, const graph::Configuratio
     p.actions.assign(start.module_count(), 0);
     for (const Move& m : p.moves) ++p.actions[m.module.index()];
     p.verified = false;
-    if (const std::optional<std::string> problem = verify_labelled(start, goal, p)) {
+    std::optional<std::string> problem;
+    if (deadline.bounded()) {
+      const proofs::PlanCheckResult r =
+          proofs::check_plan(start, goal, p.placement, p.assignment, to_steps(p), p.actions, deadline);
+      if (r.stopped) {
+        attempt.outcome = Status::failed;
+        attempt.note += "; the deadline passed while checking the shortened plan (kept the input)";
+        attempt.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+        if (log) log->push_back(std::move(attempt));
+        return;
+      }
+      if (!r.ok) problem = r.reason;
+    } else {
+      problem = verify_labelled(start, goal, p);
+    }
+    if (problem) {
       attempt.outcome = Status::failed;
       attempt.note += "; the checker rejected the shortened plan (kept the input): " + *problem;
     } else {

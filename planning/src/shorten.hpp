@@ -35,8 +35,10 @@ std::vector<Move> shorten_moves(const graph::Configuration& start, const std::ve
 
 // On a solved PlanResult: its moves shortened, the plan re-checked by proofs::check_plan (labelled) and kept only
 // when the checker accepts it and it is shorter; recorded in `log` (may be null) as the attempt "shorten" and in
-// the note. Anything else is returned unchanged.
+// the note. Anything else is returned unchanged. Runs only on plans above kShortenAbove times their bound; the
+// pass and the re-check poll `deadline` (stopped: the input kept).
+inline constexpr double kShortenAbove = 1.7;
 void shorten_result(const graph::Configuration& start, const graph::Configuration& goal, PlanResult& result,
-                    const StopFn& stop, std::vector<PlanAttempt>* log);
+                    const mrs::Deadline& deadline, std::vector<PlanAttempt>* log);
 
 }  // namespace mrs::planning::detail

@@ -116,15 +116,26 @@ TEST(Shorten, RemovesAnInsertedDetour) {
 }
 
 // plan() records the pass among its attempts, and its answer is never longer than the attempt that produced it.
-TEST(Shorten, IsRecordedInThePortfolio) {
-  const auto [start, goal] = labelled_pair(120, 6, 3);
-  const planning::PlanResult r = planning::plan(start, goal);
-  ASSERT_EQ(r.status, planning::Status::solved) << r.note;
-  const auto it = std::find_if(r.attempts.begin(), r.attempts.end(),
-                               [](const planning::PlanAttempt& a) { return a.name == "shorten"; });
-  ASSERT_NE(it, r.attempts.end());
-  EXPECT_EQ(it->moves, r.plan.moves.size());
-  EXPECT_EQ(problem(start, goal, r, r.plan.moves), "");
+TEST(Shorten, IsRecordedInThePortfolioAboveItsThreshold) {
+  // The pass runs on plans above kShortenAbove times their bound and is then an attempt of the answer.
+  int above = 0, below = 0;
+  for (const std::uint64_t seed : {3U, 4U, 5U}) {
+    const auto [start, goal] = labelled_pair(120, 6, seed);
+    const planning::PlanResult r = planning::plan(start, goal);
+    ASSERT_EQ(r.status, planning::Status::solved) << r.note;
+    const auto it = std::find_if(r.attempts.begin(), r.attempts.end(),
+                                 [](const planning::PlanAttempt& a) { return a.name == "shorten"; });
+    ASSERT_GT(r.plan.lower_bound, 0U);
+    // What the pass saw: its input's moves (its note starts with them), else the answer's.
+    const std::size_t input = it == r.attempts.end() ? r.plan.moves.size() : std::stoul(it->note);
+    const bool runs = static_cast<double>(input) > planning::detail::kShortenAbove * static_cast<double>(r.plan.lower_bound);
+    EXPECT_EQ(it != r.attempts.end(), runs) << input << " moves, bound " << r.plan.lower_bound;
+    if (it != r.attempts.end()) EXPECT_EQ(it->moves, r.plan.moves.size());
+    (runs ? above : below) += 1;
+    EXPECT_EQ(problem(start, goal, r, r.plan.moves), "");
+  }
+  RecordProperty("plans_above_threshold", above);
+  RecordProperty("plans_below_threshold", below);
 }
 
 // Random labelled pairs, with random detours inserted into plan()'s answer: the shortened plan checks, is never
