@@ -57,19 +57,41 @@ void run_structure(benchmark::State& state, bool chair) {
 }
 void RunChair(benchmark::State& state) { run_structure(state, true); }
 void RunPolycube(benchmark::State& state) { run_structure(state, false); }
-BENCHMARK(RunChair)->Arg(30)->Arg(50)->Arg(100)->Arg(250)->Arg(500)->Arg(1000)->Arg(2000)->Arg(4000)
-    ->Unit(benchmark::kMillisecond)->Complexity();
-BENCHMARK(RunPolycube)->Arg(30)->Arg(100)->Arg(500)->Arg(1000)->Arg(2000)->Arg(4000)
-    ->Unit(benchmark::kMillisecond)->Complexity();
+BENCHMARK(RunChair)
+    ->Arg(30)
+    ->Arg(50)
+    ->Arg(100)
+    ->Arg(250)
+    ->Arg(500)
+    ->Arg(1000)
+    ->Arg(2000)
+    ->Arg(4000)
+    ->Unit(benchmark::kMillisecond)
+    ->Complexity();
+BENCHMARK(RunPolycube)
+    ->Arg(30)
+    ->Arg(100)
+    ->Arg(500)
+    ->Arg(1000)
+    ->Arg(2000)
+    ->Arg(4000)
+    ->Unit(benchmark::kMillisecond)
+    ->Complexity();
 
 void simulate(benchmark::State& state, cl::Protocol protocol) {
   const auto in = make_instance(true, static_cast<std::size_t>(state.range(0)));
   cl::TransitionReport report;
   for (auto _ : state) {
     switch (protocol) {
-      case cl::Protocol::run: report = cl::simulate_run(in.design, in.params, in.state); break;
-      case cl::Protocol::vp: report = cl::simulate_vp(in.design, in.params.energy, in.state); break;
-      case cl::Protocol::centralised: report = cl::simulate_centralised(in.design, in.params.energy, in.state); break;
+      case cl::Protocol::run:
+        report = cl::simulate_run(in.design, in.params, in.state);
+        break;
+      case cl::Protocol::vp:
+        report = cl::simulate_vp(in.design, in.params.energy, in.state);
+        break;
+      case cl::Protocol::centralised:
+        report = cl::simulate_centralised(in.design, in.params.energy, in.state);
+        break;
     }
     benchmark::DoNotOptimize(report);
   }
@@ -82,11 +104,32 @@ void simulate(benchmark::State& state, cl::Protocol protocol) {
 void SimulateRun(benchmark::State& state) { simulate(state, cl::Protocol::run); }
 void SimulateVp(benchmark::State& state) { simulate(state, cl::Protocol::vp); }
 void SimulateCentralised(benchmark::State& state) { simulate(state, cl::Protocol::centralised); }
-BENCHMARK(SimulateRun)->Arg(30)->Arg(50)->Arg(100)->Arg(250)->Arg(500)->Arg(1000)->Arg(2000)
+BENCHMARK(SimulateRun)
+    ->Arg(30)
+    ->Arg(50)
+    ->Arg(100)
+    ->Arg(250)
+    ->Arg(500)
+    ->Arg(1000)
+    ->Arg(2000)
     ->Unit(benchmark::kMillisecond);
-BENCHMARK(SimulateVp)->Arg(30)->Arg(50)->Arg(100)->Arg(250)->Arg(500)->Arg(1000)->Arg(2000)
+BENCHMARK(SimulateVp)
+    ->Arg(30)
+    ->Arg(50)
+    ->Arg(100)
+    ->Arg(250)
+    ->Arg(500)
+    ->Arg(1000)
+    ->Arg(2000)
     ->Unit(benchmark::kMillisecond);
-BENCHMARK(SimulateCentralised)->Arg(30)->Arg(50)->Arg(100)->Arg(250)->Arg(500)->Arg(1000)->Arg(2000)
+BENCHMARK(SimulateCentralised)
+    ->Arg(30)
+    ->Arg(50)
+    ->Arg(100)
+    ->Arg(250)
+    ->Arg(500)
+    ->Arg(1000)
+    ->Arg(2000)
     ->Unit(benchmark::kMillisecond);
 
 // What `mrs cluster` computes, on random polycubes of 4000 to 64,000 modules: RUN and its packet simulation, then the
@@ -116,9 +159,17 @@ void simulate_large(benchmark::State& state, bool whole_command) {
 }
 void SimulateRunPolycube(benchmark::State& state) { simulate_large(state, false); }
 void ClusterCommandPolycube(benchmark::State& state) { simulate_large(state, true); }
-BENCHMARK(SimulateRunPolycube)->Arg(4000)->Arg(16000)->Arg(64000)->Unit(benchmark::kMillisecond)
+BENCHMARK(SimulateRunPolycube)
+    ->Arg(4000)
+    ->Arg(16000)
+    ->Arg(64000)
+    ->Unit(benchmark::kMillisecond)
     ->Complexity(benchmark::oN);
-BENCHMARK(ClusterCommandPolycube)->Arg(4000)->Arg(16000)->Arg(64000)->Unit(benchmark::kMillisecond)
+BENCHMARK(ClusterCommandPolycube)
+    ->Arg(4000)
+    ->Arg(16000)
+    ->Arg(64000)
+    ->Unit(benchmark::kMillisecond)
     ->Complexity(benchmark::oN);
 
 }  // namespace

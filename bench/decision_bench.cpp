@@ -27,8 +27,8 @@ const Readings& stream(std::size_t slots) {
 
 void report(benchmark::State& state, std::size_t slots, std::size_t beta) {
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * slots));
-  state.counters["values"] = benchmark::Counter(static_cast<double>(state.iterations() * slots * beta),
-                                                benchmark::Counter::kIsRate);
+  state.counters["values"] =
+      benchmark::Counter(static_cast<double>(state.iterations() * slots * beta), benchmark::Counter::kIsRate);
 }
 
 // Algorithm 1 and the score of every reading (what Algorithm 2 needs per slot), a period at a time, through
@@ -50,7 +50,8 @@ void BM_ReduceAndScore(benchmark::State& state) {
       const auto rows = all.subspan(p * config.period * 3, config.period * 3);
       reducer.push_rows(rows);
       for (std::size_t i = 0; i < rows.size(); i += 3)
-        for (std::size_t k = 0; k < 3; ++k) score_sum += static_cast<std::uint64_t>(table.score(k, rows[i + k]).value + 3);
+        for (std::size_t k = 0; k < 3; ++k)
+          score_sum += static_cast<std::uint64_t>(table.score(k, rows[i + k]).value + 3);
       stored += reducer.stored();
       reducer.clear();
     }
@@ -77,9 +78,14 @@ void BM_Pipeline(benchmark::State& state) {
   }
   report(state, slots, 3);
 }
-BENCHMARK(BM_Pipeline)->ArgNames({"periods", "block", "baselines"})
-    ->Args({100, 1000, 0})->Args({1000, 1000, 0})->Args({1000, 100, 0})
-    ->Args({100, 1000, 1})->Args({1000, 1000, 1})->Args({1000, 100, 1});
+BENCHMARK(BM_Pipeline)
+    ->ArgNames({"periods", "block", "baselines"})
+    ->Args({100, 1000, 0})
+    ->Args({1000, 1000, 0})
+    ->Args({1000, 100, 0})
+    ->Args({100, 1000, 1})
+    ->Args({1000, 1000, 1})
+    ->Args({1000, 100, 1});
 
 // The same pipeline fed one slot at a time (push).
 void BM_PipelinePerSlot(benchmark::State& state) {

@@ -12,7 +12,8 @@
 //   mrs_embedding_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 //     --benchmark_format=json > embedding.json
 // The rooted variants (naive SET, FSET) can need up to |M2| passes; each decision has a time limit
-// (MRS_EMBED_BENCH_LIMIT wall-clock seconds, default 20) after which it counts as undecided rather than running for hours.
+// (MRS_EMBED_BENCH_LIMIT wall-clock seconds, default 20) after which it counts as undecided rather than running for
+// hours.
 
 #include <benchmark/benchmark.h>
 
@@ -40,7 +41,6 @@ using mrs::embedding::Answer;
 using mrs::graph::Design;
 using mrs::graph::ModuleId;
 
-
 struct Pair {
   Design sub;
   Design super;
@@ -52,7 +52,8 @@ const Pair& pair_for(bool yes, std::size_t m1, std::size_t m2) {
   auto it = cache.find(key);
   if (it == cache.end()) {
     Design super = mrs::graph::random_polycube_tree(m2, 1000 + m2);
-    Design sub = yes ? mrs::graph::random_contraction(super, m1, 7 * m1 + m2) : mrs::graph::random_polycube_tree(m1, 5000 + m1);
+    Design sub =
+        yes ? mrs::graph::random_contraction(super, m1, 7 * m1 + m2) : mrs::graph::random_polycube_tree(m1, 5000 + m1);
     it = cache.emplace(key, Pair{std::move(sub), std::move(super)}).first;
   }
   return it->second;

@@ -106,8 +106,8 @@ struct Row {
   std::string family;
   std::size_t pairs = 0;
   int yes = 0, no = 0, undecided = 0, wrong = 0;
-  int certified = 0;                 ///< noes with a certificate proofs::check_no_embedding accepts
-  std::vector<double> check_s;       ///< the checker's time on each certified no, measured again here
+  int certified = 0;            ///< noes with a certificate proofs::check_no_embedding accepts
+  std::vector<double> check_s;  ///< the checker's time on each certified no, measured again here
   double median_s = 0, max_s = 0;
   int vf2_yes = 0, vf2_no = 0, vf2_timeout = 0;
   double vf2_median_s = 0;
@@ -202,10 +202,11 @@ int register_families() {
 const int kRegistered = register_families();
 
 void print_table() {
-  std::fprintf(stderr,
-               "\n| family | pairs | yes | no | certified noes | check median s | undecided | median s | max s | by stage "
-               "(count × median s) | vf2 yes/no/timeout | vf2 median s | vf2 / ours |\n"
-               "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::fprintf(
+      stderr,
+      "\n| family | pairs | yes | no | certified noes | check median s | undecided | median s | max s | by stage "
+      "(count × median s) | vf2 yes/no/timeout | vf2 median s | vf2 / ours |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const Row& r : rows()) {
     std::string stages;
     for (const auto& [stage, times] : r.by_stage) {
@@ -215,9 +216,9 @@ void print_table() {
       stages += part;
     }
     std::fprintf(stderr, "| %s | %zu | %d | %d | %d | %.4f | %d | %.4f | %.4f | %s | %d/%d/%d | %.4f | %.1f |%s\n",
-                 r.family.c_str(), r.pairs, r.yes, r.no, r.certified, median(r.check_s), r.undecided, r.median_s, r.max_s, stages.c_str(), r.vf2_yes, r.vf2_no,
-                 r.vf2_timeout, r.vf2_median_s, r.median_s > 0 ? r.vf2_median_s / r.median_s : 0.0,
-                 r.wrong > 0 ? " WRONG ANSWERS" : "");
+                 r.family.c_str(), r.pairs, r.yes, r.no, r.certified, median(r.check_s), r.undecided, r.median_s,
+                 r.max_s, stages.c_str(), r.vf2_yes, r.vf2_no, r.vf2_timeout, r.vf2_median_s,
+                 r.median_s > 0 ? r.vf2_median_s / r.median_s : 0.0, r.wrong > 0 ? " WRONG ANSWERS" : "");
   }
 }
 

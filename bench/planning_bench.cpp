@@ -19,7 +19,8 @@ namespace {
 using mrs::graph::Configuration;
 namespace planning = mrs::planning;
 
-void run(benchmark::State& state, const Configuration& start, const Configuration& goal_shape, planning::Planner planner) {
+void run(benchmark::State& state, const Configuration& start, const Configuration& goal_shape,
+         planning::Planner planner) {
   const Configuration goal = planning::place_goal(start, goal_shape, planning::Placement::overlap);
   planning::PlanParams params;
   params.planner = planner;
@@ -158,33 +159,39 @@ void ompl_tools_benchmark(benchmark::State& state) {
 }
 
 void register_all() {
-  const std::vector<std::pair<std::string, planning::Planner>> planners{
-      {"greedy", planning::Planner::greedy}, {"ompl", planning::Planner::ompl}};
+  const std::vector<std::pair<std::string, planning::Planner>> planners{{"greedy", planning::Planner::greedy},
+                                                                        {"ompl", planning::Planner::ompl}};
   for (const auto& [name, p] : planners) {
-    auto* b = benchmark::RegisterBenchmark(("random/" + name).c_str(),
-                                           [p = p](benchmark::State& s) { random_pair(s, p); });
+    auto* b =
+        benchmark::RegisterBenchmark(("random/" + name).c_str(), [p = p](benchmark::State& s) { random_pair(s, p); });
     for (const int n : {10, 30, 100, 200, 500, 1000}) b->Arg(n);
     if (p == planning::Planner::greedy) b->Arg(2000)->Arg(4000);  // the scalable planner's whole range
     b->Unit(benchmark::kMillisecond)->Iterations(1);
   }
   benchmark::RegisterBenchmark("random/astar", [](benchmark::State& s) { random_pair(s, planning::Planner::astar); })
-      ->Arg(6)->Arg(8)->Arg(10)->Unit(benchmark::kMillisecond)->Iterations(1);
+      ->Arg(6)
+      ->Arg(8)
+      ->Arg(10)
+      ->Unit(benchmark::kMillisecond)
+      ->Iterations(1);
   const std::vector<std::pair<std::string, std::string>> transitions{
-      {"chair", "table"}, {"table", "chair"}, {"chair", "cane"}, {"cane", "chair"},
+      {"chair", "table"}, {"table", "chair"}, {"chair", "cane"},           {"cane", "chair"},
       {"table", "cane"},  {"cane", "table"},  {"mtran-chair", "stroller"}, {"wall", "stroller"}};
   for (const auto& [from, to] : transitions) {
-    auto* b = benchmark::RegisterBenchmark(("catalogue/" + from + "-" + to).c_str(),
-                                           [from = from, to = to](benchmark::State& s) {
-                                             catalogue(s, from, to, planning::Planner::greedy);
-                                           });
+    auto* b = benchmark::RegisterBenchmark(
+        ("catalogue/" + from + "-" + to).c_str(),
+        [from = from, to = to](benchmark::State& s) { catalogue(s, from, to, planning::Planner::greedy); });
     for (const int n : {30, 50, 100}) b->Arg(n);
     b->Unit(benchmark::kMillisecond);
   }
-  benchmark::RegisterBenchmark("scale/polycube4000-seed1-seed2/as-given", [](benchmark::State& s) { scale_target(s, true); })
-      ->Unit(benchmark::kMillisecond)->Iterations(1);
+  benchmark::RegisterBenchmark("scale/polycube4000-seed1-seed2/as-given",
+                               [](benchmark::State& s) { scale_target(s, true); })
+      ->Unit(benchmark::kMillisecond)
+      ->Iterations(1);
   benchmark::RegisterBenchmark("scale/polycube4000-seed1-seed2/as-given/nearest-first",
                                [](benchmark::State& s) { scale_target(s, false); })
-      ->Unit(benchmark::kMillisecond)->Iterations(1);
+      ->Unit(benchmark::kMillisecond)
+      ->Iterations(1);
   for (const bool forced : {false, true}) {
     auto* b = benchmark::RegisterBenchmark(forced ? "labelled/complete-alone" : "labelled/portfolio",
                                            [forced](benchmark::State& s) { labelled_pair(s, forced); });
@@ -192,14 +199,22 @@ void register_all() {
     b->Unit(benchmark::kMillisecond)->Iterations(1);
   }
   benchmark::RegisterBenchmark("compaction/swat2024-task", compaction)
-      ->Arg(50)->Arg(100)->Arg(300)->Arg(1000)->Unit(benchmark::kMillisecond)->Iterations(1);
+      ->Arg(50)
+      ->Arg(100)
+      ->Arg(300)
+      ->Arg(1000)
+      ->Unit(benchmark::kMillisecond)
+      ->Iterations(1);
   const std::vector<mrs::graph::HardPair> hard = mrs::graph::hard_pairs();
   for (std::size_t i = 0; i < hard.size(); ++i) {
     benchmark::RegisterBenchmark(("hard/" + hard[i].name).c_str(), [i](benchmark::State& s) { hard_pair(s, i); })
-        ->Unit(benchmark::kMillisecond)->Iterations(1);
+        ->Unit(benchmark::kMillisecond)
+        ->Iterations(1);
   }
   benchmark::RegisterBenchmark("ompl_tools_benchmark/greedy", ompl_tools_benchmark)
-      ->Arg(30)->Unit(benchmark::kMillisecond)->Iterations(1);
+      ->Arg(30)
+      ->Unit(benchmark::kMillisecond)
+      ->Iterations(1);
 }
 
 }  // namespace

@@ -75,10 +75,19 @@ void seeded_pairs(benchmark::internal::Benchmark* b) {
 
 BENCHMARK(random_polycubes)->Name("fewer/polycube")->Apply(seeded_pairs)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK_CAPTURE(catalogue, chair_table, "chair", "table")
-    ->Name("fewer/chair-table")->Apply(pairs)->Unit(benchmark::kMillisecond)->Iterations(1);
+    ->Name("fewer/chair-table")
+    ->Apply(pairs)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 BENCHMARK_CAPTURE(catalogue, table_cane, "table", "cane")
-    ->Name("fewer/table-cane")->Apply(pairs)->Unit(benchmark::kMillisecond)->Iterations(1);
+    ->Name("fewer/table-cane")
+    ->Apply(pairs)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 BENCHMARK_CAPTURE(catalogue, mtran_chair_stroller, "mtran-chair", "stroller")
-    ->Name("fewer/mtran-chair-stroller")->Apply(pairs)->Unit(benchmark::kMillisecond)->Iterations(1);
+    ->Name("fewer/mtran-chair-stroller")
+    ->Apply(pairs)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 
 BENCHMARK_MAIN();

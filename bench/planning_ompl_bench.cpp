@@ -54,11 +54,11 @@ struct Instance {
 
 struct Tally {
   std::size_t runs = 0;
-  std::size_t solved = 0;       // solved with a checked plan
-  std::size_t small_runs = 0;   // 6-12 modules
+  std::size_t solved = 0;      // solved with a checked plan
+  std::size_t small_runs = 0;  // 6-12 modules
   std::size_t small_solved = 0;
-  std::vector<double> ratios;   // moves / bound of the checked plans
-  std::vector<double> times;    // of the checked plans
+  std::vector<double> ratios;  // moves / bound of the checked plans
+  std::vector<double> times;   // of the checked plans
 };
 
 double median(std::vector<double> v) {
@@ -81,14 +81,22 @@ int main(int argc, char** argv) {
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string key = argv[i];
     const std::string value = argv[i + 1];
-    if (key == "--sizes") sizes = split(value);
-    else if (key == "--catalogue") catalogue = value == "none" ? std::vector<std::string>{} : split(value);
-    else if (key == "--seeds") seeds = std::stoul(value);
-    else if (key == "--runs") params.runs = static_cast<unsigned int>(std::stoul(value));
-    else if (key == "--time") params.max_seconds = std::stod(value);
-    else if (key == "--planners") params.planners = split(value);
-    else if (key == "--logs") logs = value;
-    else if (key == "--seed") params.seed = std::stoull(value);
+    if (key == "--sizes")
+      sizes = split(value);
+    else if (key == "--catalogue")
+      catalogue = value == "none" ? std::vector<std::string>{} : split(value);
+    else if (key == "--seeds")
+      seeds = std::stoul(value);
+    else if (key == "--runs")
+      params.runs = static_cast<unsigned int>(std::stoul(value));
+    else if (key == "--time")
+      params.max_seconds = std::stod(value);
+    else if (key == "--planners")
+      params.planners = split(value);
+    else if (key == "--logs")
+      logs = value;
+    else if (key == "--seed")
+      params.seed = std::stoull(value);
     else {
       std::cerr << "unknown option " << key << "\n";
       return 2;
@@ -104,8 +112,8 @@ int main(int argc, char** argv) {
     const std::size_t n = std::stoul(s);
     for (std::uint64_t k = 0; k < seeds; ++k) {
       const Configuration start = functional_polycube(n, 100 + 2 * k, 0);
-      const Configuration goal = planning::place_goal(start, functional_polycube(n, 101 + 2 * k, n / 2),
-                                                      planning::Placement::overlap);
+      const Configuration goal =
+          planning::place_goal(start, functional_polycube(n, 101 + 2 * k, n / 2), planning::Placement::overlap);
       instances.push_back({fmt::format("polycube{}-s{}", n, k), n, start, goal});
     }
   }
@@ -139,18 +147,21 @@ int main(int argc, char** argv) {
         ++t.solved;
         t.small_solved += small ? 1 : 0;
         t.times.push_back(r.times[k]);
-        if (r.bound && *r.bound > 0 && moves_seen - 1 < r.moves.size()) t.ratios.push_back(r.moves[moves_seen - 1] / *r.bound);
+        if (r.bound && *r.bound > 0 && moves_seen - 1 < r.moves.size())
+          t.ratios.push_back(r.moves[moves_seen - 1] / *r.bound);
       }
       fmt::print(stderr, "{:<18} {:<28} {}/{} solved and checked\n", inst.name, r.planner,
-                 static_cast<std::size_t>(r.checked_rate() * static_cast<double>(r.solved.size()) + 0.5), r.solved.size());
+                 static_cast<std::size_t>(r.checked_rate() * static_cast<double>(r.solved.size()) + 0.5),
+                 r.solved.size());
     }
   }
   fmt::print("| planner | solved (checked) | solved 6–12 modules | median moves / bound | median time (s) |\n");
   fmt::print("|---|---|---|---|---|\n");
   for (const auto& [name, t] : tally) {
-    fmt::print("| {} | {}/{} | {}/{} ({:.0f} %) | {:.2f} | {:.3f} |\n", name, t.solved, t.runs, t.small_solved,
-               t.small_runs, t.small_runs == 0 ? 0.0 : 100.0 * static_cast<double>(t.small_solved) / static_cast<double>(t.small_runs),
-               median(t.ratios), median(t.times));
+    fmt::print(
+        "| {} | {}/{} | {}/{} ({:.0f} %) | {:.2f} | {:.3f} |\n", name, t.solved, t.runs, t.small_solved, t.small_runs,
+        t.small_runs == 0 ? 0.0 : 100.0 * static_cast<double>(t.small_solved) / static_cast<double>(t.small_runs),
+        median(t.ratios), median(t.times));
   }
   fmt::print("\n{} instances, {} run(s) each, {:.0f} s limit per run, logs in {}/\n", instances.size(), params.runs,
              params.max_seconds, logs);

@@ -27,7 +27,8 @@ namespace planning = mrs::planning;
 
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-void run(benchmark::State& state, const Configuration& start, const Configuration& goal, planning::Placement placement) {
+void run(benchmark::State& state, const Configuration& start, const Configuration& goal,
+         planning::Placement placement) {
   planning::PlanParams params;
   params.placement = placement;
   planning::PlanResult r;
@@ -97,7 +98,7 @@ void register_all() {
   for (const int n : {30, 100, 300, 1000, 2000, 4000}) random->Arg(n);
   random->Unit(benchmark::kMillisecond)->Iterations(1);
   const std::vector<std::pair<std::string, std::string>> transitions{
-      {"chair", "table"}, {"table", "chair"}, {"chair", "cane"}, {"cane", "chair"},
+      {"chair", "table"}, {"table", "chair"}, {"chair", "cane"},           {"cane", "chair"},
       {"table", "cane"},  {"cane", "table"},  {"mtran-chair", "stroller"}, {"wall", "stroller"}};
   for (const auto& [from, to] : transitions) {
     benchmark::RegisterBenchmark(("parallel/catalogue/" + from + "-" + to).c_str(),

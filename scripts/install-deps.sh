@@ -6,7 +6,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake ninja-build pkg-config
-  clang-14 libfuzzer-14-dev libclang-rt-14-dev
+  clang-14 libfuzzer-14-dev libclang-rt-14-dev clang-format-14  # clang-format-14: scripts/format_check.sh (CI)
   libboost-graph-dev libboost-filesystem-dev libboost-serialization-dev libboost-system-dev
   libompl-dev libode-dev libeigen3-dev
   nlohmann-json3-dev libcli11-dev libfmt-dev

@@ -65,7 +65,9 @@ std::optional<JobKind> job_kind_from_string(std::string_view name) { return valu
 const std::vector<ParamSpec>& job_parameters(JobKind kind) {
   static const std::map<JobKind, std::vector<ParamSpec>> tables{
       {JobKind::embed,
-       {design("sub", "contraction", "sub-design: a kind, \"contraction\" (a seeded contraction of super: embeds by construction) or {\"file\": ...}"),
+       {design("sub", "contraction",
+               "sub-design: a kind, \"contraction\" (a seeded contraction of super: embeds by construction) or "
+               "{\"file\": ...}"),
         design("super", "polycube-tree", "super-design: a catalogue or generator kind, or {\"file\": ...}"),
         integer("sub_modules", nullptr, 1, 100000, "modules of a generated sub-design"),
         integer("super_modules", nullptr, 1, 100000, "modules of a generated super-design"),
@@ -88,8 +90,7 @@ const std::vector<ParamSpec>& job_parameters(JobKind kind) {
         number("time_limit", nullptr, 0.001, 1e9, "seconds (makes answers depend on the machine's speed)")}},
       {JobKind::cluster,
        {integer("modules", nullptr, 10, 10000, "μ: modules of the Roombots chair→table→…→table sequence"),
-        integer("N", 3, 1, 1e6, "neighbour threshold"),
-        integer("T", 6, 0, 1e9, "action threshold"),
+        integer("N", 3, 1, 1e6, "neighbour threshold"), integer("T", 6, 0, 1e9, "action threshold"),
         integer("n", 3, 1, 1000, "hops of spatial correlation"),
         text("accounting", "protocol", {"protocol", "thesis"}, "packet accounting"),
         text("medium", "links", {"links", "broadcast"}, "radio medium"),
@@ -100,8 +101,7 @@ const std::vector<ParamSpec>& job_parameters(JobKind kind) {
         integer("seed", 1, 0, kSeedMax, "generator seed")}},
       {JobKind::mission,
        {text("mission", "roombots", {"sensing", "roombots", "mtran"}, "built-in mission"),
-        integer("modules", 30, 10, 10000, "μ"),
-        integer("seed", 1, 0, kSeedMax, "mission seed"),
+        integer("modules", 30, 10, 10000, "μ"), integer("seed", 1, 0, kSeedMax, "mission seed"),
         number("module_energy", nullptr, 0, 1e12, "initial energy per module (default: the mission's)"),
         number("time_limit", nullptr, 0.001, 1e9, "embedding seconds per transition (speed-dependent)")}},
       {JobKind::oracle_embed,
@@ -153,11 +153,11 @@ json check_value(const ParamSpec& spec, const JsonCursor& at, const std::string&
       return json(at.as_integer(static_cast<std::int64_t>(spec.min), static_cast<std::int64_t>(spec.max)));
     case ParamType::number: {
       const double d = at.as_number();
-      if (d < spec.min || d > spec.max)
-        at.fail(fmt_range(spec));
+      if (d < spec.min || d > spec.max) at.fail(fmt_range(spec));
       return json(d);
     }
-    case ParamType::boolean: return json(at.as_bool());
+    case ParamType::boolean:
+      return json(at.as_bool());
     case ParamType::text: {
       const std::string s = at.as_string();
       if (!spec.choices.empty() && std::find(spec.choices.begin(), spec.choices.end(), s) == spec.choices.end()) {
@@ -172,7 +172,8 @@ json check_value(const ParamSpec& spec, const JsonCursor& at, const std::string&
         at.expect_object({"file"});
         const std::string file = at.at("file").as_string();
         const std::filesystem::path p(file);
-        return json{{"file", p.is_absolute() ? file : (std::filesystem::path(base_dir) / p).lexically_normal().string()}};
+        return json{
+            {"file", p.is_absolute() ? file : (std::filesystem::path(base_dir) / p).lexically_normal().string()}};
       }
       if (!v.is_string()) at.fail("expected a design: a catalogue or generator kind name, or {\"file\": \"path\"}");
       const std::string s = v.get<std::string>();
@@ -191,7 +192,6 @@ json check_value(const ParamSpec& spec, const JsonCursor& at, const std::string&
   }
   return v;
 }
-
 
 // An axis: a non-empty list of values, or a range {"from", "to", "step"} of integers or numbers (inclusive).
 std::vector<json> axis_values(const ParamSpec& spec, const JsonCursor& at, const std::string& base_dir) {
@@ -227,14 +227,16 @@ std::vector<json> axis_values(const ParamSpec& spec, const JsonCursor& at, const
       const double slack = 1e-9 * std::max(1.0, std::abs(b));
       const double quotient = std::floor((b + slack - a) / st);
       if (!(quotient < static_cast<double>(kMaxJobs)))
-        at.fail(std::isfinite(quotient) ? too_many_values(quotient + 1) : std::string("expected at most 10^6 values in a range"));
+        at.fail(std::isfinite(quotient) ? too_many_values(quotient + 1)
+                                        : std::string("expected at most 10^6 values in a range"));
       auto count = static_cast<std::size_t>(quotient) + 1;
       while (count > 1 && a + static_cast<double>(count - 1) * st > b + slack) --count;  // rounding of the division
       out.reserve(count);
       for (std::size_t k = 0; k < count; ++k) {
         out.push_back(json(a + static_cast<double>(k) * st));
         // a + k·step never decreases with k, so equal values are neighbours (a step below the spacing of doubles)
-        if (k > 0 && out[k] == out[k - 1]) at.fail("the value " + out[k].dump() + " appears twice on the axis " + spec.name);
+        if (k > 0 && out[k] == out[k - 1])
+          at.fail("the value " + out[k].dump() + " appears twice on the axis " + spec.name);
       }
     }
     return out;  // an integer range's values differ by construction; no set of 10^6 strings (70 MB)
@@ -294,13 +296,17 @@ double weight_of(const json& params, JobKind kind) {
     return def;
   };
   switch (kind) {
-    case JobKind::embed: return num("sub_modules", 1) * num("super_modules", 1);
+    case JobKind::embed:
+      return num("sub_modules", 1) * num("super_modules", 1);
     case JobKind::plan:
     case JobKind::cluster:
-    case JobKind::mission: return num("modules", 30);
-    case JobKind::decide: return num("periods", 10);
+    case JobKind::mission:
+      return num("modules", 30);
+    case JobKind::decide:
+      return num("periods", 10);
     case JobKind::oracle_embed:
-    case JobKind::oracle_plan: return num("cases", 1);
+    case JobKind::oracle_plan:
+      return num("cases", 1);
   }
   return 1;
 }
@@ -326,8 +332,8 @@ struct Expansion {
   [[nodiscard]] json params_of_point(std::size_t g) const {
     json params = fixed;
     if (grids.empty()) return params;
-    const auto grid = std::prev(std::upper_bound(grids.begin(), grids.end(), g,
-                                                 [](std::size_t x, const Grid& a) { return x < a.first; }));
+    const auto grid = std::prev(
+        std::upper_bound(grids.begin(), grids.end(), g, [](std::size_t x, const Grid& a) { return x < a.first; }));
     std::size_t rest = g - grid->first;
     for (std::size_t a = grid->axes.size(); a-- > 0;) {  // the last axis varies fastest
       const auto& [name, values] = grid->axes[a];
@@ -443,9 +449,8 @@ std::optional<std::size_t> first_duplicate(std::vector<std::pair<std::uint64_t, 
     for (std::size_t a = i; a < j; ++a)  // a run of equal hashes (almost always one or two entries)
       for (std::size_t b = a + 1; b < j; ++b) {
         const std::size_t later = std::max(hashes[a].second, hashes[b].second);
-        if ((!duplicate || later < *duplicate) &&
-            expansion.job_of_point(expansion.kept[hashes[a].second]).id ==
-                expansion.job_of_point(expansion.kept[hashes[b].second]).id)
+        if ((!duplicate || later < *duplicate) && expansion.job_of_point(expansion.kept[hashes[a].second]).id ==
+                                                      expansion.job_of_point(expansion.kept[hashes[b].second]).id)
           duplicate = later;
       }
     i = j;

@@ -39,9 +39,9 @@
 namespace mrs::campaign {
 namespace {
 
-using nlohmann::ordered_json;
 using graph::Design;
 using graph::ModuleId;
+using nlohmann::ordered_json;
 
 // SplitMix64: independent seeds for case k of a job from the job's seed, so that each case reproduces alone.
 std::uint64_t mix(std::uint64_t seed, std::uint64_t k) {
@@ -61,7 +61,6 @@ Design make_design_spec(const nlohmann::json& spec, std::size_t modules, std::ui
   if (spec.is_object()) return graph::read_design(spec.at("file").get<std::string>());
   return graph::make_design(spec.get<std::string>(), modules, seed);
 }
-
 
 template <class T>
 T get(const Job& job, JobKind kind, std::string_view name) {
@@ -85,7 +84,7 @@ Outcome run_embed(const Job& job) {
   const Design super = make_design_spec(param(job, k, "super"), super_modules, seed);
   const auto sub_spec = param(job, k, "sub");
   const Design sub = sub_spec == "contraction" ? graph::random_contraction(super, sub_modules, mix(seed, 1))
-                                              : make_design_spec(sub_spec, sub_modules, mix(seed, 2));
+                                               : make_design_spec(sub_spec, sub_modules, mix(seed, 2));
   embedding::EmbedParams p;
   p.algorithm = *embedding::algorithm_from_string(get<std::string>(job, k, "algorithm"));
   p.ts_percent = get<double>(job, k, "ts");
@@ -134,8 +133,9 @@ Outcome run_plan(const Job& job) {
   fp.embed = controller::default_form_embed_params();
   fp.embed.seed = seed;
   fp.plan = p;
-  const planning::PlanResult r = p.assignment == planning::Assignment::embedding ? controller::form(start, goal, fp).plan
-                                                                                 : planning::plan(start, goal, p);
+  const planning::PlanResult r = p.assignment == planning::Assignment::embedding
+                                     ? controller::form(start, goal, fp).plan
+                                     : planning::plan(start, goal, p);
   Outcome o;
   o.answer = planning::to_string(r.status);
   o.counters["planner"] = planning::to_string(r.planner);
@@ -211,9 +211,9 @@ Outcome run_cluster(const Job& job) {
   sp.run.action_threshold = get<long long>(job, k, "T");
   sp.run.energy_threshold = budget.energy_threshold;
   sp.run.energy.accounting = get<std::string>(job, k, "accounting") == "thesis" ? clustering::Accounting::thesis
-                                                                               : clustering::Accounting::protocol;
-  sp.run.energy.medium = get<std::string>(job, k, "medium") == "broadcast" ? clustering::Medium::broadcast
-                                                                          : clustering::Medium::links;
+                                                                                : clustering::Accounting::protocol;
+  sp.run.energy.medium =
+      get<std::string>(job, k, "medium") == "broadcast" ? clustering::Medium::broadcast : clustering::Medium::links;
   sp.module_energy = budget.module_energy;
   const clustering::ScenarioResult res = clustering::run_scenario(transitions, sp);
   Outcome o;
@@ -346,7 +346,8 @@ Design random_member(const std::string& family, std::size_t n, std::size_t max_d
 
 std::string slug(const std::string& id) {
   std::string s;
-  for (const char c : id) s += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.') ? c : '_';
+  for (const char c : id)
+    s += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.') ? c : '_';
   return s;
 }
 
@@ -383,7 +384,10 @@ Outcome run_oracle_embed(const Job& job, const JobContext& ctx) {
     bool agree = r.answer != embedding::Answer::undecided && (r.answer == embedding::Answer::yes) == oracle.has_value();
     if (r.witness && !proofs::embedding_violation(sub, super, proofs::plain_embedding(sub, *r.witness)).empty())
       agree = false;
-    if (oracle.has_value()) ++yes; else ++no;
+    if (oracle.has_value())
+      ++yes;
+    else
+      ++no;
     if (!agree) {
       ++disagreements;
       if (failing.size() < 10) failing.push_back(c);
@@ -410,7 +414,7 @@ Outcome run_oracle_plan(const Job& job, const JobContext& ctx) {
   p.planner = *planning::planner_from_string(get<std::string>(job, k, "planner"));
   p.placement = planning::Placement::overlap;
   std::uint64_t solved = 0, failed = 0, infeasible = 0, disagreements = 0, moves = 0, bound = 0, compared = 0;
-  constexpr std::size_t kOracleModules = 6;        // the breadth-first oracle's reach (states grow fast)
+  constexpr std::size_t kOracleModules = 6;  // the breadth-first oracle's reach (states grow fast)
   constexpr std::size_t kOracleStates = 200'000;
   ordered_json failing = ordered_json::array();
   for (std::uint64_t c = 0; c < cases; ++c) {
@@ -473,13 +477,27 @@ std::string run_job(const Campaign& campaign, const Job& job, const JobContext& 
   Outcome o;
   try {
     switch (campaign.kind) {
-      case JobKind::embed: o = run_embed(job); break;
-      case JobKind::plan: o = run_plan(job); break;
-      case JobKind::cluster: o = run_cluster(job); break;
-      case JobKind::decide: o = run_decide(job); break;
-      case JobKind::mission: o = run_mission(job); break;
-      case JobKind::oracle_embed: o = run_oracle_embed(job, context); break;
-      case JobKind::oracle_plan: o = run_oracle_plan(job, context); break;
+      case JobKind::embed:
+        o = run_embed(job);
+        break;
+      case JobKind::plan:
+        o = run_plan(job);
+        break;
+      case JobKind::cluster:
+        o = run_cluster(job);
+        break;
+      case JobKind::decide:
+        o = run_decide(job);
+        break;
+      case JobKind::mission:
+        o = run_mission(job);
+        break;
+      case JobKind::oracle_embed:
+        o = run_oracle_embed(job, context);
+        break;
+      case JobKind::oracle_plan:
+        o = run_oracle_plan(job, context);
+        break;
     }
   } catch (const std::bad_alloc&) {
     o = Outcome{"error", nullptr, ordered_json::object(), "out of memory"};

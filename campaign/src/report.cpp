@@ -38,18 +38,23 @@ struct Layout {
 
 Layout layout_of(const std::string& kind) {
   if (kind == "embed")
-    return {"super_modules", "sub_modules",
-            {{"seconds", "seconds"}, {"iterations", "iterations (rootings of S2)"}, {"energy", "energy (units)"},
+    return {"super_modules",
+            "sub_modules",
+            {{"seconds", "seconds"},
+             {"iterations", "iterations (rootings of S2)"},
+             {"energy", "energy (units)"},
              {"messages", "messages"}}};
   if (kind == "cluster")
-    return {"modules", "",
+    return {"modules",
+            "",
             {{"clique_share", "cliques / modules (mean per transition)"},
              {"run_packets_per_module", "RUN packets per module per transition"},
              {"run_actions_per_transition", "actions per transition"},
              {"run_energy", "RUN energy consumed (units)"},
              {"vp_packets_per_module", "VP packets per module per transition"}}};
   if (kind == "plan") return {"modules", "", {{"seconds", "seconds"}, {"moves", "moves"}}};
-  if (kind == "mission") return {"modules", "", {{"energy", "energy consumed"}, {"packets", "packets"}, {"actions", "actions"}}};
+  if (kind == "mission")
+    return {"modules", "", {{"energy", "energy consumed"}, {"packets", "packets"}, {"actions", "actions"}}};
   if (kind == "decide") return {"epsilon", "", {{"stored", "stored vectors"}, {"bits_thesis", "bits kept"}}};
   return {"", "", {}};
 }
@@ -94,14 +99,14 @@ void check_result_line(const json& j, const std::string& source, std::size_t lin
 // campaign): parameter values as JSON scalars (no heap for numbers) under interned names, the numeric counters and the
 // seconds.
 struct Line {
-  std::vector<std::pair<std::uint32_t, json>> params;  // (name id, value), in name order as in the file's object
+  std::vector<std::pair<std::uint32_t, json>> params;      // (name id, value), in name order as in the file's object
   std::vector<std::pair<std::uint32_t, double>> counters;  // numeric counters only: (name id, value)
   std::optional<double> seconds;
   std::uint32_t outcome = 0;  // interned: the answer (a string answer of an ok line) or the status
 };
 
 class Names {
-public:
+ public:
   std::uint32_t id(const std::string& name) {
     const auto [it, added] = ids_.try_emplace(name, static_cast<std::uint32_t>(names_.size()));
     if (added) names_.push_back(name);
@@ -109,7 +114,7 @@ public:
   }
   [[nodiscard]] const std::string& name(std::uint32_t id) const { return names_[id]; }
 
-private:
+ private:
   std::map<std::string, std::uint32_t> ids_;
   std::vector<std::string> names_;
 };
@@ -179,11 +184,14 @@ std::map<std::string, Kind> read_results(const std::string& text, const std::str
       for (const auto& [k, v] : j["counters"].items())
         if (v.is_number()) {
           line.counters.emplace_back(names.id(k), v.get<double>());
-          if (std::find(kind.counters.begin(), kind.counters.end(), k) == kind.counters.end()) kind.counters.push_back(k);
+          if (std::find(kind.counters.begin(), kind.counters.end(), k) == kind.counters.end())
+            kind.counters.push_back(k);
         }
-    if (j.contains("measured") && j["measured"].contains("seconds")) line.seconds = j["measured"]["seconds"].get<double>();
+    if (j.contains("measured") && j["measured"].contains("seconds"))
+      line.seconds = j["measured"]["seconds"].get<double>();
     const std::string status = j.value("status", std::string("?"));
-    const std::string answer = j.contains("answer") && j["answer"].is_string() ? j["answer"].get<std::string>() : status;
+    const std::string answer =
+        j.contains("answer") && j["answer"].is_string() ? j["answer"].get<std::string>() : status;
     line.outcome = names.id(status == "ok" ? answer : status);
     line.params.shrink_to_fit();
     line.counters.shrink_to_fit();
@@ -244,14 +252,21 @@ std::string kind_table(const std::string& kind, const Kind& parsed, const std::m
   md += "\n";
   for (const auto& [key, r] : rows) {
     std::string answers;
-    for (const auto& [a, n] : r.answers) answers += (answers.empty() ? "" : ", ") + markdown_text(a) + " " + std::to_string(n);
+    for (const auto& [a, n] : r.answers)
+      answers += (answers.empty() ? "" : ", ") + markdown_text(a) + " " + std::to_string(n);
     md += "| " + markdown_text(key) + " | " + std::to_string(r.jobs) + " | " + answers + " |";
     for (const auto& c : counters) {
       const auto it = r.sums.find(c);
-      md += " " + (it == r.sums.end() ? std::string("–") : fmt_number(it->second.first / static_cast<double>(it->second.second))) + " |";
+      md += " " +
+            (it == r.sums.end() ? std::string("–")
+                                : fmt_number(it->second.first / static_cast<double>(it->second.second))) +
+            " |";
     }
     const auto it = r.sums.find("seconds");
-    md += " " + (it == r.sums.end() ? std::string("–") : fmt::format("{:.4g}", it->second.first / static_cast<double>(it->second.second))) + " |\n";
+    md += " " +
+          (it == r.sums.end() ? std::string("–")
+                              : fmt::format("{:.4g}", it->second.first / static_cast<double>(it->second.second))) +
+          " |\n";
   }
   return md;
 }
@@ -321,7 +336,8 @@ ReportSummary write_report(const std::string& results, const std::string& dir, c
   ReportSummary summary;
   const std::map<std::string, Kind> by_kind = read_results(text, results, names, summary);
   std::set<std::string> used_files;  // figure names made unique (values `a"b` and `a b` share a slug)
-  std::string md = "# Campaign report\n\nFrom " + markdown_text(shown_results.empty() ? results : shown_results) + ": " + std::to_string(summary.lines) +
+  std::string md = "# Campaign report\n\nFrom " + markdown_text(shown_results.empty() ? results : shown_results) +
+                   ": " + std::to_string(summary.lines) +
                    " result lines. Seeds are pooled: every number is a mean over the seeds of its row. `seconds` is "
                    "wall time (a timing field: it depends on the machine and the load).\n";
   std::vector<std::string> svgs;

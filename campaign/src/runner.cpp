@@ -30,7 +30,7 @@ namespace mrs::campaign {
 
 std::vector<std::string> completed_ids(const std::string& path, bool truncate) {
   std::vector<std::string> ids;
-  struct stat st{};
+  struct stat st {};
   if (path == "-" || ::stat(path.c_str(), &st) != 0 || !S_ISREG(st.st_mode)) return ids;
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "", std::string("cannot read the results file: ") + std::strerror(errno));
@@ -91,7 +91,7 @@ ResultsFile::ResultsFile(const std::string& path, bool resume, const std::string
     return;
   }
   refuse_output_onto_input(path, {campaign_source});
-  struct stat st{};
+  struct stat st {};
   const bool exists = ::stat(path.c_str(), &st) == 0;
   if (exists && S_ISDIR(st.st_mode)) throw InputError(path, "", "is a directory; expected a results file");
   fd_ = open_output(path, O_CREAT | O_APPEND);

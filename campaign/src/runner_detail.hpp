@@ -11,7 +11,7 @@ namespace mrs::campaign::detail {
 /// The results file, opened for appending and, when it is a regular file, locked (flock) for as long as
 /// the object lives: a second writer is refused with the holder's pid (see run_campaign for what else is refused).
 class ResultsFile {
-public:
+ public:
   ResultsFile(const std::string& path, bool resume, const std::string& campaign_source);
   ~ResultsFile();
   ResultsFile(const ResultsFile&) = delete;
@@ -20,7 +20,7 @@ public:
   /// take the whole line is cut back to where it was.
   void append(const std::string& line);
 
-private:
+ private:
   void lock_or_refuse();
   std::string path_;
   int fd_ = -1;

@@ -30,11 +30,16 @@ std::string one_line(std::string_view text) {
       out += "...";
       break;
     }
-    if (c == '\n') out += "\\n";
-    else if (c == '\r') out += "\\r";
-    else if (c == '\t') out += ' ';
-    else if (static_cast<unsigned char>(c) < 0x20) out += fmt::format("\\x{:02x}", static_cast<unsigned char>(c));
-    else out += c;
+    if (c == '\n')
+      out += "\\n";
+    else if (c == '\r')
+      out += "\\r";
+    else if (c == '\t')
+      out += ' ';
+    else if (static_cast<unsigned char>(c) < 0x20)
+      out += fmt::format("\\x{:02x}", static_cast<unsigned char>(c));
+    else
+      out += c;
   }
   return out;
 }
@@ -59,8 +64,9 @@ int main(int argc, char** argv) {
   // an atomic write's temporary file behind (exit 153). Ignored, the write fails with EFBIG instead, which every writer
   // reports as one line (exit 2) after removing its temporary file.
   std::signal(SIGXFSZ, SIG_IGN);
-  CLI::App app{"mrs: self-reconfigurable modular robots — embedding, planning, clustering and decision "
-               "(methods of Majed 2022, checked)"};
+  CLI::App app{
+      "mrs: self-reconfigurable modular robots — embedding, planning, clustering and decision "
+      "(methods of Majed 2022, checked)"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("mrs ") + mrs::kVersion);
 

@@ -59,7 +59,8 @@ inline CLI::Validator real_in(double lo, double hi, bool exclude_lo = false) {
         const std::string expected = fmt::format("expected a number {}, got {}", range, shown(text));
         if (text.empty()) return expected;
         for (const char c : text)
-          if (!(std::isdigit(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '+' || c == 'e' || c == 'E'))
+          if (!(std::isdigit(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '+' || c == 'e' ||
+                c == 'E'))
             return expected;
         char* end = nullptr;
         const double value = std::strtod(text.c_str(), &end);

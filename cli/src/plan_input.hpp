@@ -27,7 +27,8 @@ namespace mrs::cli {
 
 // The first step after which the configuration is not face-connected, replaying the moves; nothing when that
 // would take more than 10^8 module visits (then the message names "moves" without an index).
-inline std::optional<std::size_t> first_disconnecting_move(const graph::Configuration& start, const planning::Plan& plan) {
+inline std::optional<std::size_t> first_disconnecting_move(const graph::Configuration& start,
+                                                           const planning::Plan& plan) {
   if (plan.moves.size() * std::max<std::size_t>(start.module_count(), 1) > 100'000'000) return std::nullopt;
   std::vector<graph::Cell> cells = start.cells();
   for (std::size_t k = 0; k < plan.moves.size(); ++k) {

@@ -23,9 +23,9 @@
 namespace mrs::cli {
 
 struct ScenarioMission {
-  std::string name;                              // e.g. "sensing"
-  int order;                                     // position in `mrs scenario --help`
-  std::string description;                       // one line for --help
+  std::string name;         // e.g. "sensing"
+  int order;                // position in `mrs scenario --help`
+  std::string description;  // one line for --help
   std::function<Handler(CLI::App& mission)> setup;
 };
 

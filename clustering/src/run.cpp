@@ -94,8 +94,7 @@ void assign_clusters(const graph::Design& design, const std::vector<ModuleId>& c
           result.cluster_of[vi] = result.cluster_of[u.index()];
           next.push_back(v);
         } else if (result.hops_to_clique[vi] == depth + 1 &&
-                   better_clique(cliques[result.cluster_of[u.index()]], cliques[result.cluster_of[vi]], energy,
-                                 rank)) {
+                   better_clique(cliques[result.cluster_of[u.index()]], cliques[result.cluster_of[vi]], energy, rank)) {
           result.cluster_of[vi] = result.cluster_of[u.index()];
         }
       }
@@ -131,7 +130,8 @@ void build_inter_tree(const graph::Design& design, ModuleId root, const std::vec
   result.on_inter_tree.assign(n, false);
   result.on_inter_tree[root.index()] = true;
   for (const ModuleId q : cliques) {
-    for (ModuleId v = q; !result.on_inter_tree[v.index()]; v = parent[v.index()]) result.on_inter_tree[v.index()] = true;
+    for (ModuleId v = q; !result.on_inter_tree[v.index()]; v = parent[v.index()])
+      result.on_inter_tree[v.index()] = true;
   }
   result.inter_parent.assign(n, ModuleId{});
   for (std::size_t i = 0; i < n; ++i) result.inter_parent[i] = ModuleId{static_cast<std::uint32_t>(i)};
@@ -209,7 +209,8 @@ void build_intra_trees(const graph::Design& design, const RunParams& params, con
 void validate(const graph::Design& design, const RunParams& params, const ModuleState& state,
               const std::string& source) {
   if (params.hops < 1) {
-    throw InputError(source, "n", fmt::format("the spatial correlation threshold n must be at least 1, got {}", params.hops));
+    throw InputError(source, "n",
+                     fmt::format("the spatial correlation threshold n must be at least 1, got {}", params.hops));
   }
   if (params.neighbour_threshold < 1) {
     throw InputError(source, "N",
@@ -220,13 +221,13 @@ void validate(const graph::Design& design, const RunParams& params, const Module
                      fmt::format("the action threshold T must be non-negative, got {}", params.action_threshold));
   }
   if (!std::isfinite(params.energy_threshold) || params.energy_threshold < 0.0) {
-    throw InputError(source, "I",
-                     fmt::format("the energy threshold I must be finite and non-negative, got {}",
-                                 params.energy_threshold));
+    throw InputError(
+        source, "I",
+        fmt::format("the energy threshold I must be finite and non-negative, got {}", params.energy_threshold));
   }
   const EnergyModel& e = params.energy;
-  for (const auto& [name, value] : {std::pair{"packet-cost", e.packet_sent}, std::pair{"receive-cost", e.packet_received},
-                                    std::pair{"action-cost", e.action}}) {
+  for (const auto& [name, value] : {std::pair{"packet-cost", e.packet_sent},
+                                    std::pair{"receive-cost", e.packet_received}, std::pair{"action-cost", e.action}}) {
     if (!std::isfinite(value) || value < 0.0) {
       throw InputError(source, name, fmt::format("expected a finite non-negative energy cost, got {}", value));
     }
@@ -235,14 +236,14 @@ void validate(const graph::Design& design, const RunParams& params, const Module
   check_energy_vector(design, state.residual_energy, false, source, "energy");
   check_energy_vector(design, state.packet_energy, true, source, "packet_energy");
   if (state.actions.size() != design.module_count()) {
-    throw InputError(source, "actions",
-                     fmt::format("expected one action count per module ({}), got {}", design.module_count(),
-                                 state.actions.size()));
+    throw InputError(
+        source, "actions",
+        fmt::format("expected one action count per module ({}), got {}", design.module_count(), state.actions.size()));
   }
   if (!graph::is_connected(design)) {
-    throw InputError(source, "links",
-                     fmt::format("RUN needs a connected configuration; this one has {} components",
-                                 graph::component_count(design)));
+    throw InputError(
+        source, "links",
+        fmt::format("RUN needs a connected configuration; this one has {} components", graph::component_count(design)));
   }
 }
 

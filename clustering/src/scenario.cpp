@@ -34,13 +34,12 @@ ScenarioResult run_scenario(std::span<const ScenarioTransition> transitions, con
     row.from = tr.from;
     row.to = tr.to;
     RunResult structure;
-    row.run = simulate_run(tr.start, params.run, {run_energy, tr.actions, packet_energy}, &structure,
-                           params.commands);
+    row.run = simulate_run(tr.start, params.run, {run_energy, tr.actions, packet_energy}, &structure, params.commands);
     row.cliques = structure.cliques.size();
     row.fallback = structure.fallback;
     row.vp = simulate_vp(tr.start, params.run.energy, {vp_energy, tr.actions, {}}, params.commands);
-    row.centralised = simulate_centralised(tr.start, params.run.energy, {central_energy, tr.actions, {}},
-                                           params.commands);
+    row.centralised =
+        simulate_centralised(tr.start, params.run.energy, {central_energy, tr.actions, {}}, params.commands);
     run_energy = row.run.energy_after;
     vp_energy = row.vp.energy_after;
     central_energy = row.centralised.energy_after;

@@ -17,7 +17,7 @@ constexpr std::uint32_t kUnreached = std::numeric_limits<std::uint32_t>::max();
 // Every packet goes through here, so per-module and per-phase counts cannot disagree, and a packet over a
 // missing link is caught in debug builds.
 class Ledger {
-public:
+ public:
   Ledger(const graph::Design& design, TransitionReport& report, Medium medium)
       : design_(design), report_(report), medium_(medium) {
     const std::size_t n = design.module_count();
@@ -55,7 +55,7 @@ public:
     ++report_.sent_by_phase[static_cast<std::size_t>(phase)];
   }
 
-private:
+ private:
   const graph::Design& design_;
   TransitionReport& report_;
   Medium medium_;
@@ -67,7 +67,7 @@ private:
 // writes nothing else, so a search costs the size of the ball it explores, never O(n) (neighbour discovery runs
 // one per module).
 class LocalBfs {
-public:
+ public:
   explicit LocalBfs(std::size_t n) : stamp_(n, 0), dist_(n, 0), parent_(n) {}
 
   void run(const graph::Design& design, ModuleId source, const std::vector<std::uint32_t>& rank,
@@ -101,7 +101,7 @@ public:
   /// Parents indexed by module, meaningful for the modules reached by the last search.
   [[nodiscard]] const std::vector<ModuleId>& parents() const { return parent_; }
 
-private:
+ private:
   void reach(ModuleId v, std::uint32_t d, ModuleId parent) {
     stamp_[v.index()] = current_;
     dist_[v.index()] = d;
@@ -180,29 +180,46 @@ void commands_and_acks(Ledger& ledger, const std::vector<ModuleId>& order, const
 
 std::string_view protocol_name(Protocol protocol) {
   switch (protocol) {
-    case Protocol::run: return "RUN";
-    case Protocol::vp: return "VP";
-    case Protocol::centralised: return "centralised";
+    case Protocol::run:
+      return "RUN";
+    case Protocol::vp:
+      return "VP";
+    case Protocol::centralised:
+      return "centralised";
   }
   return "?";
 }
 
 std::string_view phase_name(Phase phase) {
   switch (phase) {
-    case Phase::neighbour_discovery: return "neighbour_discovery";
-    case Phase::clique_announcement: return "clique_announcement";
-    case Phase::root_election: return "root_election";
-    case Phase::inter_join: return "inter_join";
-    case Phase::intra_tree: return "intra_tree";
-    case Phase::report: return "report";
-    case Phase::summary: return "summary";
-    case Phase::schedule: return "schedule";
-    case Phase::command: return "command";
-    case Phase::ack: return "ack";
-    case Phase::done: return "done";
-    case Phase::gradient: return "gradient";
-    case Phase::request: return "request";
-    case Phase::root_flood: return "root_flood";
+    case Phase::neighbour_discovery:
+      return "neighbour_discovery";
+    case Phase::clique_announcement:
+      return "clique_announcement";
+    case Phase::root_election:
+      return "root_election";
+    case Phase::inter_join:
+      return "inter_join";
+    case Phase::intra_tree:
+      return "intra_tree";
+    case Phase::report:
+      return "report";
+    case Phase::summary:
+      return "summary";
+    case Phase::schedule:
+      return "schedule";
+    case Phase::command:
+      return "command";
+    case Phase::ack:
+      return "ack";
+    case Phase::done:
+      return "done";
+    case Phase::gradient:
+      return "gradient";
+    case Phase::request:
+      return "request";
+    case Phase::root_flood:
+      return "root_flood";
   }
   return "?";
 }
@@ -221,8 +238,10 @@ bool is_setup_phase(Phase phase) {
     case Phase::inter_join:
     case Phase::intra_tree:
     case Phase::root_flood:
-    case Phase::gradient: return true;
-    default: return false;
+    case Phase::gradient:
+      return true;
+    default:
+      return false;
   }
 }
 
@@ -428,8 +447,8 @@ void root_election(Ledger& ledger, const graph::Design& design, const RunResult&
       const ModuleId cand{d.candidate};
       const bool improves =
           best[wi] == kNone || better_candidate(cand, ModuleId{best[wi]}, state.residual_energy, rank);
-      const bool earlier_sender = best[wi] == d.candidate && changed_in_round[wi] == round &&
-                                  rank[d.sender.index()] < rank[from[wi].index()];
+      const bool earlier_sender =
+          best[wi] == d.candidate && changed_in_round[wi] == round && rank[d.sender.index()] < rank[from[wi].index()];
       if (improves || earlier_sender) {
         if (changed_in_round[wi] != round) active.push_back(d.to);
         best[wi] = d.candidate;
@@ -536,8 +555,8 @@ TransitionReport simulate_run(const graph::Design& design, const RunParams& para
 
 namespace {
 
-TransitionReport simulate_sink_protocol(const graph::Design& design, const EnergyModel& model,
-                                        const ModuleState& state, Protocol protocol, Commands commands) {
+TransitionReport simulate_sink_protocol(const graph::Design& design, const EnergyModel& model, const ModuleState& state,
+                                        Protocol protocol, Commands commands) {
   RunParams params;
   params.energy = model;
   validate(design, params, state);
@@ -576,8 +595,8 @@ TransitionReport simulate_vp(const graph::Design& design, const EnergyModel& mod
   return simulate_sink_protocol(design, model, state, Protocol::vp, commands);
 }
 
-TransitionReport simulate_centralised(const graph::Design& design, const EnergyModel& model,
-                                      const ModuleState& state, Commands commands) {
+TransitionReport simulate_centralised(const graph::Design& design, const EnergyModel& model, const ModuleState& state,
+                                      Commands commands) {
   return simulate_sink_protocol(design, model, state, Protocol::centralised, commands);
 }
 

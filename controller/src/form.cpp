@@ -25,8 +25,7 @@ FormResult form(const graph::Configuration& current, const graph::Configuration&
     out.embedding = embedding::decide(goal.design(), current.design(), ep);
     if (out.embedding->answer == embedding::Answer::yes) pp.witness = out.embedding->witness;
     out.note = "embedding " + embedding::to_string(out.embedding->answer) + " (" +
-               embedding::to_string(out.embedding->algorithm) + ", " + embedding::to_string(out.embedding->stage) +
-               ")";
+               embedding::to_string(out.embedding->algorithm) + ", " + embedding::to_string(out.embedding->stage) + ")";
   }
   const auto add = [&](const std::string& text) {
     if (!text.empty()) out.note += (out.note.empty() ? "" : "; ") + text;

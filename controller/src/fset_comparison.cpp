@@ -43,7 +43,8 @@ FsetComparison compare_fset_with_set(const FsetComparisonParams& params) {
     p.fset_stop_after_candidates = true;
     const auto stopped = run(Algorithm::fset);
     bool any_undecided = false;
-    for (const auto* r : {&naive, &fset, &uniform, &ranked}) any_undecided = any_undecided || r->answer == Answer::undecided;
+    for (const auto* r : {&naive, &fset, &uniform, &ranked})
+      any_undecided = any_undecided || r->answer == Answer::undecided;
     if (any_undecided) {
       ++m.undecided;
       continue;

@@ -40,7 +40,6 @@ void require_morphology(const std::string& name, std::size_t modules, const std:
   }
 }
 
-
 }  // namespace
 
 std::size_t robot_modules_of(const Mission& mission) {
@@ -140,9 +139,12 @@ embedding::EmbedParams default_embed_params() {
 
 std::string to_string(MissionStatus status) {
   switch (status) {
-    case MissionStatus::completed: return "completed";
-    case MissionStatus::energy_exhausted: return "energy-exhausted";
-    case MissionStatus::failed: return "failed";
+    case MissionStatus::completed:
+      return "completed";
+    case MissionStatus::energy_exhausted:
+      return "energy-exhausted";
+    case MissionStatus::failed:
+      return "failed";
   }
   return "failed";
 }
@@ -308,9 +310,9 @@ std::vector<std::size_t> modules_short(MissionRun& run, std::size_t p, const clu
     t.module_consumed[i] = demand;
     t.packets += report.sent[i];
     t.actions += report.actions[i];
-    const double total = params.run.energy.cost(ledger.sent[i] + report.sent[i],
-                                                ledger.received[i] + report.received[i],
-                                                ledger.actions[i] + report.actions[i]);
+    const double total =
+        params.run.energy.cost(ledger.sent[i] + report.sent[i], ledger.received[i] + report.received[i],
+                               ledger.actions[i] + report.actions[i]);
     if (!affordable(ledger.initial[i], total)) deficit.push_back(i);
   }
   return deficit;
@@ -321,16 +323,15 @@ void stop_for_energy(MissionRun& run, std::size_t p, const std::vector<std::size
                      const TransitionRecord& t) {
   MissionResult& result = run.result;
   const auto& mods = run.current.design().modules();
-  const std::size_t first = *std::min_element(deficit.begin(), deficit.end(), [&](std::size_t a, std::size_t b) {
-    return mods[a].label < mods[b].label;
-  });
+  const std::size_t first = *std::min_element(
+      deficit.begin(), deficit.end(), [&](std::size_t a, std::size_t b) { return mods[a].label < mods[b].label; });
   result.status = MissionStatus::energy_exhausted;
   result.stopped_module = result.labels[first];
   result.stopped_period = p;
   result.modules_in_deficit = deficit.size();
   result.note = "period " + std::to_string(p) + ": module " + result.labels[first] + " needs " +
-                std::to_string(t.module_consumed[first]) + " units for " + t.from + " -> " + t.to +
-                " but has " + std::to_string(run.ledger.residual[first]) + " (" + std::to_string(deficit.size()) +
+                std::to_string(t.module_consumed[first]) + " units for " + t.from + " -> " + t.to + " but has " +
+                std::to_string(run.ledger.residual[first]) + " (" + std::to_string(deficit.size()) +
                 " module(s) short); the mission stops before charging";
 }
 
@@ -343,8 +344,8 @@ void charge_and_execute(MissionRun& run, std::size_t p, const clustering::Transi
     ledger.sent[i] += report.sent[i];
     ledger.received[i] += report.received[i];
     ledger.actions[i] += report.actions[i];
-    ledger.residual[i] = residual_after(
-        ledger.initial[i], params.run.energy.cost(ledger.sent[i], ledger.received[i], ledger.actions[i]));
+    ledger.residual[i] = residual_after(ledger.initial[i],
+                                        params.run.energy.cost(ledger.sent[i], ledger.received[i], ledger.actions[i]));
     ledger.packet_energy[i] = params.run.energy.packet_sent * static_cast<double>(report.sent[i]) +
                               params.run.energy.packet_received * static_cast<double>(report.received[i]);
     t.energy_consumed += t.module_consumed[i];
@@ -414,8 +415,9 @@ bool transition(MissionRun& run, std::size_t p, const std::string& wanted, Perio
 MissionResult run_mission(const Mission& mission, const MissionParams& params) {
   validate_mission(mission, params);
 
-  MissionRun run{mission, params, {}, shape(mission.initial_morphology, robot_modules_of(mission)),
-                 mission.initial_morphology, 0, {}};
+  MissionRun run{
+      mission, params, {}, shape(mission.initial_morphology, robot_modules_of(mission)), mission.initial_morphology,
+      0,       {}};
   MissionResult& result = run.result;
   result.mission = mission.name;
   result.modules = mission.modules;

@@ -24,12 +24,12 @@ std::string format_period(const PeriodRecord& period) {
   std::string shape = period.morphology;
   if (period.transition) {
     const TransitionRecord& t = *period.transition;
-    shape += fmt::format(" [{} -> {}: embedding {}, {}{} moves (lower bound {}), {} cliques, {} packets, {} actions, "
-                         "{:.1f} units{}]",
-                         t.from, t.to, t.embedding_asked ? embedding::to_string(t.embedding_answer) : "not asked",
-                         t.formed_by_embedding ? "formed in place, " : (t.fewer ? "fewer modules, " : ""),
-                         t.moves, t.lower_bound, t.cliques, t.packets, t.actions, t.energy_consumed,
-                         t.executed ? "" : ", NOT EXECUTED");
+    shape += fmt::format(
+        " [{} -> {}: embedding {}, {}{} moves (lower bound {}), {} cliques, {} packets, {} actions, "
+        "{:.1f} units{}]",
+        t.from, t.to, t.embedding_asked ? embedding::to_string(t.embedding_answer) : "not asked",
+        t.formed_by_embedding ? "formed in place, " : (t.fewer ? "fewer modules, " : ""), t.moves, t.lower_bound,
+        t.cliques, t.packets, t.actions, t.energy_consumed, t.executed ? "" : ", NOT EXECUTED");
   }
   parts.push_back(shape);
   parts.push_back(fmt::format("residual {:.1f} (min {:.2f})", period.residual_total, period.residual_min));
@@ -86,12 +86,9 @@ nlohmann::json transition_json(const TransitionRecord& t, const std::vector<std:
 }  // namespace
 
 std::string mission_json(const MissionResult& result) {
-  nlohmann::json j{{"mission", result.mission},
-                   {"modules", result.modules},
-                   {"status", to_string(result.status)},
-                   {"note", result.note},
-                   {"verified", result.verified},
-                   {"certificates_checked", result.certificates_checked},
+  nlohmann::json j{{"mission", result.mission},          {"modules", result.modules},
+                   {"status", to_string(result.status)}, {"note", result.note},
+                   {"verified", result.verified},        {"certificates_checked", result.certificates_checked},
                    {"failures", result.failures}};
   j["stopped_module"] = result.stopped_module ? nlohmann::json(*result.stopped_module) : nlohmann::json(nullptr);
   j["stopped_period"] = result.stopped_period ? nlohmann::json(*result.stopped_period) : nlohmann::json(nullptr);
@@ -114,9 +111,8 @@ std::string mission_json(const MissionResult& result) {
   j["periods"] = std::move(periods);
   nlohmann::json energy = nlohmann::json::array();
   for (std::size_t i = 0; i < result.labels.size(); ++i) {
-    energy.push_back({{"module", result.labels[i]},
-                      {"initial", result.initial_energy[i]},
-                      {"residual", result.residual_energy[i]}});
+    energy.push_back(
+        {{"module", result.labels[i]}, {"initial", result.initial_energy[i]}, {"residual", result.residual_energy[i]}});
   }
   j["energy"] = std::move(energy);
   return j.dump(2) + "\n";

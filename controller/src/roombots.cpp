@@ -122,7 +122,8 @@ RoombotsRun run_roombots(std::size_t modules, PacketMode mode) {
       }
     }
   }
-  for (const PacketMode& m : kModes) run.modes.push_back({m, cl::run_scenario(transitions, scenario_params(run, 3, 6, m))});
+  for (const PacketMode& m : kModes)
+    run.modes.push_back({m, cl::run_scenario(transitions, scenario_params(run, 3, 6, m))});
   run.seconds = seconds_since(start);
   return run;
 }

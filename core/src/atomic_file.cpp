@@ -69,7 +69,7 @@ std::atomic<int> stdout_error{0};
 // default synchronised buffer (so std::cout and fmt::print keep their order), but the errno of a failed write is
 // kept for the message.
 class StdoutBuffer : public std::streambuf {
-protected:
+ protected:
   int_type overflow(int_type c) override {
     if (traits_type::eq_int_type(c, traits_type::eof())) return traits_type::not_eof(c);
     if (std::fputc(traits_type::to_char_type(c), stdout) == EOF) {
@@ -91,7 +91,7 @@ protected:
     return 0;
   }
 
-private:
+ private:
   static void keep(int error) {
     int none = 0;
     if (error != 0) stdout_error.compare_exchange_strong(none, error);
@@ -174,11 +174,12 @@ AtomicOutput::AtomicOutput(const std::string& path) : path_(path) {
     if (fs::is_symlink(fs::symlink_status(target, ignored))) target = fs::canonical(target, ignored);
   } else if (errno == ELOOP) {
     throw InputError(path, "", "is a loop of symbolic links; remove it or choose another output file");
-  } else if (struct stat link {}; ::lstat(path.c_str(), &link) == 0 && S_ISLNK(link.st_mode)) {
+  } else if (struct stat link{}; ::lstat(path.c_str(), &link) == 0 && S_ISLNK(link.st_mode)) {
     throw InputError(path, "", "is a symbolic link to nothing; remove it or choose another output file");
   }
   std::random_device entropy;
-  const fs::path temporary = target.parent_path() / ("." + target.filename().string() + ".tmp-" + std::to_string(entropy()));
+  const fs::path temporary =
+      target.parent_path() / ("." + target.filename().string() + ".tmp-" + std::to_string(entropy()));
   fd_ = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
   if (fd_ < 0) throw InputError(path, "", "cannot create the output file: " + errno_text(errno));
   target_ = target.string();
@@ -201,8 +202,9 @@ void AtomicOutput::write(std::string_view piece) {
     return;
   }
   if (const int error = write_all(fd_, piece); error != 0) {
-    throw InputError(path_, "", (temporary_.empty() ? "cannot write the output: " : "cannot write the output file: ") +
-                                    errno_text(error));
+    throw InputError(
+        path_, "",
+        (temporary_.empty() ? "cannot write the output: " : "cannot write the output file: ") + errno_text(error));
   }
 }
 
@@ -281,7 +283,9 @@ std::string read_file(const std::string& path) {
     }
     if (S_ISFIFO(info.st_mode) && fd != STDIN_FILENO) {
       // Until a writer opens the FIFO, poll(2) reports nothing; a writer's data or its close ends the wait.
-      struct pollfd wait {fd, POLLIN, 0};
+      struct pollfd wait {
+        fd, POLLIN, 0
+      };
       int ready = 0;
       do ready = ::poll(&wait, 1, static_cast<int>(kFifoWaitSeconds * 1000));
       while (ready < 0 && errno == EINTR);
@@ -315,7 +319,8 @@ std::string read_file(const std::string& path) {
       const std::string_view before = chunk.substr(0, nul);
       const auto newlines = static_cast<std::size_t>(std::count(before.begin(), before.end(), '\n'));
       const std::size_t last_newline = before.rfind('\n');
-      const std::size_t column = last_newline == std::string_view::npos ? text.size() + nul - line_start + 1 : nul - last_newline;
+      const std::size_t column =
+          last_newline == std::string_view::npos ? text.size() + nul - line_start + 1 : nul - last_newline;
       if (fd != STDIN_FILENO) ::close(fd);
       throw InputError(name, "line " + std::to_string(line + newlines) + ", column " + std::to_string(column),
                        "expected text, found a NUL byte (binary data)");

@@ -45,7 +45,8 @@ std::vector<std::pair<std::string, std::string>>& made() {
 std::string as_published(std::string text) {
   const std::lock_guard<std::mutex> lock(made_mutex());
   for (const auto& [temporary, target] : made()) {
-    for (std::size_t at = text.find(temporary); at != std::string::npos; at = text.find(temporary, at + target.size())) {
+    for (std::size_t at = text.find(temporary); at != std::string::npos;
+         at = text.find(temporary, at + target.size())) {
       text.replace(at, temporary.size(), target);
     }
   }
@@ -92,8 +93,8 @@ void FolderOutput::publish(const std::string& last) {
   };
   std::error_code error;
   if (!fs::exists(target_, error)) {
-    if (::rename(temporary_.c_str(), target_.c_str()) != 0) fail("cannot move the output folder into place",
-                                                               std::error_code(errno, std::generic_category()));
+    if (::rename(temporary_.c_str(), target_.c_str()) != 0)
+      fail("cannot move the output folder into place", std::error_code(errno, std::generic_category()));
   } else {
     std::vector<fs::path> entries;
     for (const auto& entry : fs::directory_iterator(temporary_, error)) entries.push_back(entry.path());
@@ -108,8 +109,9 @@ void FolderOutput::publish(const std::string& last) {
     for (const fs::path& from : entries) {
       const fs::path to = fs::path(target_) / from.filename();
       if (fs::is_directory(from) && fs::is_directory(to)) fs::remove_all(to, error);
-      if (::rename(from.c_str(), to.c_str()) != 0) fail("cannot move " + from.filename().string() + " into place",
-                                                      std::error_code(errno, std::generic_category()));
+      if (::rename(from.c_str(), to.c_str()) != 0)
+        fail("cannot move " + from.filename().string() + " into place",
+             std::error_code(errno, std::generic_category()));
     }
     fs::remove_all(temporary_, error);
   }

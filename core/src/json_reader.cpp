@@ -13,15 +13,23 @@ namespace {
 
 std::string kind_of(const nlohmann::json& v) {
   switch (v.type()) {
-    case nlohmann::json::value_t::null: return "null";
-    case nlohmann::json::value_t::object: return "an object";
-    case nlohmann::json::value_t::array: return "an array";
-    case nlohmann::json::value_t::string: return "a string";
-    case nlohmann::json::value_t::boolean: return "a boolean";
+    case nlohmann::json::value_t::null:
+      return "null";
+    case nlohmann::json::value_t::object:
+      return "an object";
+    case nlohmann::json::value_t::array:
+      return "an array";
+    case nlohmann::json::value_t::string:
+      return "a string";
+    case nlohmann::json::value_t::boolean:
+      return "a boolean";
     case nlohmann::json::value_t::number_integer:
-    case nlohmann::json::value_t::number_unsigned: return "an integer";
-    case nlohmann::json::value_t::number_float: return "a number";
-    default: return "an unsupported value";
+    case nlohmann::json::value_t::number_unsigned:
+      return "an integer";
+    case nlohmann::json::value_t::number_float:
+      return "a number";
+    default:
+      return "an unsupported value";
   }
 }
 
@@ -39,7 +47,6 @@ std::string line_column(std::string_view text, std::size_t byte) {
   return fmt::format("line {}, column {}", line, column);
 }
 
-
 // Cuts what a message quotes from the input, so that a 10^6-digit number cannot echo itself into the message.
 std::string shortened(std::string text) {
   constexpr std::size_t kLongest = 160;
@@ -52,7 +59,7 @@ std::string shortened(std::string text) {
 // parser rescans the enclosing array at every object end, which made a 10^6-element array take minutes.
 // Syntax errors stop this pass quietly; the DOM pass that follows reports them with their position.
 class DuplicateKeyCheck : public nlohmann::json_sax<nlohmann::json> {
-public:
+ public:
   explicit DuplicateKeyCheck(const std::string& source) : source_(&source) {}
 
   bool null() override { return value(); }
@@ -79,7 +86,7 @@ public:
     return false;
   }
 
-private:
+ private:
   struct Frame {
     bool object;
     std::set<std::string> keys;
@@ -146,8 +153,10 @@ nlohmann::json parse_json(std::string_view text, const std::string& source) {
     std::string position;
     if (const auto open = detail.find('\''); open != std::string::npos) {
       const auto close = detail.find('\'', open + 1);
-      const std::string number = detail.substr(open + 1, close == std::string::npos ? std::string::npos : close - open - 1);
-      if (const auto at = text.find(number); !number.empty() && at != std::string_view::npos) position = line_column(text, at);
+      const std::string number =
+          detail.substr(open + 1, close == std::string::npos ? std::string::npos : close - open - 1);
+      if (const auto at = text.find(number); !number.empty() && at != std::string_view::npos)
+        position = line_column(text, at);
       detail = detail.substr(0, open) + "'" + shortened(number) + "'";
     }
     throw InputError(source, position, "unreadable JSON: " + detail + " (a number beyond the range of a double)");
@@ -182,9 +191,7 @@ std::size_t JsonCursor::expect_array(std::optional<std::size_t> size) const {
   return value_->size();
 }
 
-bool JsonCursor::has(std::string_view key) const {
-  return value_->is_object() && value_->contains(key);
-}
+bool JsonCursor::has(std::string_view key) const { return value_->is_object() && value_->contains(key); }
 
 JsonCursor JsonCursor::at(std::string_view key) const {
   auto found = find(key);

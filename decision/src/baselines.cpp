@@ -79,7 +79,8 @@ std::vector<std::int64_t> lec_decode(const BitStream& in, std::size_t count) {
         while (read(1) == 1) {
           ++ones;
           // Samples within ±2^50 have residuals of at most kLecMaxGroup bits.
-          if (ones + 3 > kLecMaxGroup) throw InputError("<lec>", fmt::format("bit {}", start), "prefix longer than any group");
+          if (ones + 3 > kLecMaxGroup)
+            throw InputError("<lec>", fmt::format("bit {}", start), "prefix longer than any group");
         }
         group = ones + 3;
       }

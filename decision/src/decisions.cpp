@@ -55,14 +55,20 @@ EventDecision decide_event(std::span<const Score> scores, std::span<const Event>
 
 void count_scores(const Reducer& reducer, const ScoreTable& table, std::span<ScoreCounts> counts) {
   MRS_ASSERT(reducer.detectors() == table.detectors(), "reducer and table must have the same detectors");
-  count_weighted([&](std::size_t i) { return std::pair{reducer.vector(i), reducer.weight(i)}; }, reducer.stored(),
-                 table, counts);
+  count_weighted(
+      [&](std::size_t i) {
+        return std::pair{reducer.vector(i), reducer.weight(i)};
+      },
+      reducer.stored(), table, counts);
 }
 
 void count_scores(const Reduction& reduction, const ScoreTable& table, std::span<ScoreCounts> counts) {
   MRS_ASSERT(reduction.detectors == table.detectors(), "reduction and table must have the same detectors");
-  count_weighted([&](std::size_t i) { return std::pair{reduction.vector(i), reduction.weights[i]}; },
-                 reduction.stored(), table, counts);
+  count_weighted(
+      [&](std::size_t i) {
+        return std::pair{reduction.vector(i), reduction.weights[i]};
+      },
+      reduction.stored(), table, counts);
 }
 
 std::vector<Memberships> memberships(std::span<const ScoreCounts> counts) {

@@ -60,9 +60,9 @@ double parse_reading(const Field& field, std::size_t line, const std::string& de
   double value = 0;
   const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
   if (error == std::errc::result_out_of_range)
-    throw InputError(source, at(line, field.column),
-                     fmt::format("number '{}' for detector '{}' is out of the range of a double", shown(field.text),
-                                 detector));
+    throw InputError(
+        source, at(line, field.column),
+        fmt::format("number '{}' for detector '{}' is out of the range of a double", shown(field.text), detector));
   if (error != std::errc{} || end != text.data() + text.size())
     throw InputError(source, at(line, field.column),
                      fmt::format("expected a number for detector '{}', found '{}'", detector, shown(field.text)));
@@ -70,7 +70,8 @@ double parse_reading(const Field& field, std::size_t line, const std::string& de
     throw InputError(source, at(line, field.column),
                      fmt::format("NaN is not a reading (detector '{}'); leave no gaps in the data", detector));
   if (std::isinf(value))
-    throw InputError(source, at(line, field.column), fmt::format("infinity is not a reading (detector '{}')", detector));
+    throw InputError(source, at(line, field.column),
+                     fmt::format("infinity is not a reading (detector '{}')", detector));
   return value;
 }
 
@@ -88,8 +89,8 @@ Readings read_readings_csv(std::string_view text, const std::string& source) {
   bool have_header = false;
   while (position < text.size()) {
     const std::size_t newline = text.find('\n', position);
-    std::string_view line = text.substr(position, newline == std::string_view::npos ? std::string_view::npos
-                                                                                     : newline - position);
+    std::string_view line =
+        text.substr(position, newline == std::string_view::npos ? std::string_view::npos : newline - position);
     position = newline == std::string_view::npos ? text.size() : newline + 1;
     ++line_number;
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
@@ -105,8 +106,7 @@ Readings read_readings_csv(std::string_view text, const std::string& source) {
           while (!name.empty() && is_blank(name.front())) name.remove_prefix(1);
           while (!name.empty() && is_blank(name.back())) name.remove_suffix(1);
         }
-        if (name.empty())
-          throw InputError(source, at(line_number, f.column), "empty detector name in the header");
+        if (name.empty()) throw InputError(source, at(line_number, f.column), "empty detector name in the header");
         for (const char c : name)
           if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
             throw InputError(source, at(line_number, f.column),
@@ -193,9 +193,8 @@ DecisionConfig read_decision_config(std::string_view text, const std::string& so
     const JsonCursor name = d.at("name");
     detector.name = name.as_string();
     if (detector.name.empty()) name.fail("expected a non-empty detector name");
-    const bool control = std::any_of(detector.name.begin(), detector.name.end(), [](char c) {
-      return static_cast<unsigned char>(c) < 0x20 || c == 0x7f;
-    });
+    const bool control = std::any_of(detector.name.begin(), detector.name.end(),
+                                     [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; });
     if (control || detector.name.find_first_of(",\"") != std::string::npos)
       name.fail("a detector name cannot hold a comma, a double quote or a control character (it names a CSV column)");
     if (detector.name.front() == ' ' || detector.name.back() == ' ')
@@ -212,8 +211,7 @@ DecisionConfig read_decision_config(std::string_view text, const std::string& so
     const auto normal = d.find("normal");
     const auto delta = d.find("delta");
     const auto bands = d.find("bands");
-    if (bands && (normal || delta))
-      bands->fail("give either \"bands\" or \"normal\" with \"delta\", not both");
+    if (bands && (normal || delta)) bands->fail("give either \"bands\" or \"normal\" with \"delta\", not both");
     if (bands) {
       bands->expect_array(6);
       for (std::size_t i = 0; i < 6; ++i) detector.bands[i] = bands->at(i).as_number();
@@ -245,7 +243,8 @@ DecisionConfig read_decision_config(std::string_view text, const std::string& so
     const JsonCursor scores = e.at("scores");
     const std::size_t n = scores.expect_array();
     if (n != beta) scores.fail(fmt::format("expected {} scores (one per detector), found {}", beta, n));
-    for (std::size_t k = 0; k < n; ++k) event.scores.push_back(static_cast<std::uint8_t>(scores.at(k).as_integer(0, 3)));
+    for (std::size_t k = 0; k < n; ++k)
+      event.scores.push_back(static_cast<std::uint8_t>(scores.at(k).as_integer(0, 3)));
     config.events.push_back(std::move(event));
   }
   return config;
@@ -257,7 +256,9 @@ std::string write_decision_config(const DecisionConfig& config) {
   j["period"] = config.period;
   j["detectors"] = nlohmann::json::array();
   for (const auto& d : config.detectors)
-    j["detectors"].push_back({{"name", d.name}, {"epsilon", d.epsilon}, {"resolution", d.resolution},
+    j["detectors"].push_back({{"name", d.name},
+                              {"epsilon", d.epsilon},
+                              {"resolution", d.resolution},
                               {"bands", std::vector<double>(d.bands.begin(), d.bands.end())}});
   j["events"] = nlohmann::json::array();
   for (const auto& e : config.events) {

@@ -169,8 +169,10 @@ void SensingPipeline::process(const double* all_rows, std::size_t all_slots) {
             codes_[t] = static_cast<std::uint16_t>(codes_[t] | ((a1 + a2 + a3 + b1 + b2 + b3) << shift));
         }
       };
-      if (tabulated) score_all(std::true_type{});
-      else score_all(std::false_type{});
+      if (tabulated)
+        score_all(std::true_type{});
+      else
+        score_all(std::false_type{});
       reached_[k] = reached;
     }
     // Then the baselines it is compared with.
@@ -280,13 +282,13 @@ PeriodReport SensingPipeline::close_period() {
   for (std::size_t k = 0; k < beta; ++k) {
     const auto& n = reached_[k];  // reached edges: 0..2 below (outermost first), 3..5 above (innermost first)
     auto& s = r.signed_scores[k];
-    s[0] = n[0];                                 // −3
-    s[1] = n[1] - n[0];                          // −2
-    s[2] = n[2] - n[1];                          // −1
-    s[4] = n[3] - n[4];                          // +1
-    s[5] = n[4] - n[5];                          // +2
-    s[6] = n[5];                                 // +3
-    s[3] = in_period_ - n[2] - n[3];             // 0
+    s[0] = n[0];                      // −3
+    s[1] = n[1] - n[0];               // −2
+    s[2] = n[2] - n[1];               // −1
+    s[4] = n[3] - n[4];               // +1
+    s[5] = n[4] - n[5];               // +2
+    s[6] = n[5];                      // +3
+    s[3] = in_period_ - n[2] - n[3];  // 0
   }
   // Algorithm 3 from every raw reading: the magnitudes of the signed scores counted above.
   std::vector<ScoreCounts> raw(beta);
@@ -318,9 +320,9 @@ Readings align_to_config(const Readings& readings, const DecisionConfig& config)
     const bool known = std::any_of(config.detectors.begin(), config.detectors.end(),
                                    [&](const DetectorConfig& d) { return d.name == name; });
     if (!known)
-      throw InputError(readings.source, "line 1",
-                       fmt::format("column '{}' names no detector of the config (expected {})", name,
-                                   detector_list(config)));
+      throw InputError(
+          readings.source, "line 1",
+          fmt::format("column '{}' names no detector of the config (expected {})", name, detector_list(config)));
   }
   for (std::size_t k = 0; k < beta; ++k) {
     const auto it = std::find(readings.detectors.begin(), readings.detectors.end(), config.detectors[k].name);
@@ -346,15 +348,15 @@ std::vector<PeriodReport> run_pipeline(const Readings& readings, const DecisionC
   if (auto bad = check_config(config)) throw InputError(readings.source, "config", *bad);
   const std::size_t beta = config.detectors.size();
   if (readings.detectors.size() != beta)
-    throw InputError(readings.source, "line 1",
-                     fmt::format("expected {} columns ({}), found {}", beta, detector_list(config),
-                                 readings.detectors.size()));
+    throw InputError(
+        readings.source, "line 1",
+        fmt::format("expected {} columns ({}), found {}", beta, detector_list(config), readings.detectors.size()));
   for (std::size_t t = 0; t < readings.slots(); ++t) {
     const auto row = readings.slot(t);
     for (std::size_t k = 0; k < beta; ++k) {
       if (lec_fits(row[k], config.detectors[k].resolution)) continue;
-      const std::string where = t < readings.lines.size() ? fmt::format("line {}", readings.lines[t])
-                                                         : fmt::format("slot {}", t);
+      const std::string where =
+          t < readings.lines.size() ? fmt::format("line {}", readings.lines[t]) : fmt::format("slot {}", t);
       throw InputError(readings.source, where,
                        fmt::format("reading {} of detector '{}' is not a finite number within ±2^52 steps of its "
                                    "resolution {}",

@@ -65,13 +65,15 @@ nlohmann::json period_json(const PeriodReport& p, const DecisionConfig& config) 
           {"memberships", memberships},
           {"signed_scores", scores},
           // Algorithm 3 lines 2–6 as the thesis writes them: memberships from every raw reading.
-          {"raw_readings", {{"decision", config.events[p.raw_decision.event].morphology},
-                            {"strengths", raw_strengths},
-                            {"memberships", rows(p.raw_memberships)}}},
+          {"raw_readings",
+           {{"decision", config.events[p.raw_decision.event].morphology},
+            {"strengths", raw_strengths},
+            {"memberships", rows(p.raw_memberships)}}},
           // Event-driven mode (§3.5.2–3.5.3): Algorithm 2 reconfigures per slot, Algorithm 3 corrects at the end.
-          {"event_driven", {{"reconfigurations", p.event_driven_reconfigurations},
-                            {"before_correction", config.events[p.event_driven_before_correction].morphology},
-                            {"corrected", p.event_driven_corrected}}}};
+          {"event_driven",
+           {{"reconfigurations", p.event_driven_reconfigurations},
+            {"before_correction", config.events[p.event_driven_before_correction].morphology},
+            {"corrected", p.event_driven_corrected}}}};
 }
 
 nlohmann::json run_json(const std::string& source, const std::vector<std::string>& detectors,
@@ -97,9 +99,10 @@ nlohmann::json totals_json(const RunTotals& t, const DecisionConfig& config) {
           {"stored", t.stored},
           {"bits", bits_json(t.bits)},
           {"decisions", decisions},
-          {"reconfigurations", {{"period_only", t.period_only_reconfigurations},
-                                {"event_driven", t.event_driven_reconfigurations},
-                                {"event_driven_corrections", t.event_driven_corrections}}}};
+          {"reconfigurations",
+           {{"period_only", t.period_only_reconfigurations},
+            {"event_driven", t.event_driven_reconfigurations},
+            {"event_driven_corrections", t.event_driven_corrections}}}};
 }
 
 std::string periods_table_header() {
@@ -112,7 +115,8 @@ std::string periods_table_row(const PeriodReport& p, const DecisionConfig& confi
   std::string strengths;
   for (std::size_t i = 0; i < config.events.size(); ++i)
     strengths += fmt::format("{}{} {:.4f}", i ? ", " : "", config.events[i].morphology, p.decision.strengths[i]);
-  const std::string event_driven = fmt::format("{}{}", p.event_driven_reconfigurations, p.event_driven_corrected ? "+c" : "");
+  const std::string event_driven =
+      fmt::format("{}{}", p.event_driven_reconfigurations, p.event_driven_corrected ? "+c" : "");
   return fmt::format("{:>6} {:>6} {:>6} {:>9} {:>9} {:>9} {:>9} {:>9}  {:<10} {:<10} {:>8}  {}\n", p.index, p.readings,
                      p.stored, p.bits.raw, p.bits.thesis, p.bits.lec, p.bits.deadband, p.bits.pmc_mr,
                      config.events[p.decision.event].morphology, config.events[p.raw_decision.event].morphology,
@@ -123,16 +127,21 @@ std::string periods_table_footer(const RunTotals& t, const DecisionConfig& confi
   std::string out;
   std::string decisions;
   for (std::size_t i = 0; i < config.events.size(); ++i)
-    decisions += fmt::format("{}{} {}", i ? ", " : "", config.events[i].morphology, i < t.decisions.size() ? t.decisions[i] : 0);
+    decisions +=
+        fmt::format("{}{} {}", i ? ", " : "", config.events[i].morphology, i < t.decisions.size() ? t.decisions[i] : 0);
   out += fmt::format("{:>6} {:>6} {:>6} {:>9} {:>9} {:>9} {:>9} {:>9}  periods won: {}\n", "total", t.readings,
                      t.stored, t.bits.raw, t.bits.thesis, t.bits.lec, t.bits.deadband, t.bits.pmc_mr, decisions);
-  out += fmt::format("reconfigurations: period-only mode {}, event-driven mode {} ({} of them Algorithm 3's "
-                     "corrections at a period's end)\n",
-                     t.period_only_reconfigurations, t.event_driven_reconfigurations, t.event_driven_corrections);
-  out += "decision: Algorithm 3 on the stored vectors, weighted; from raw: Algorithm 3 on every raw reading (lines "
-         "2-6); ev.recfg: event-driven mode, Algorithm 2's reconfigurations in the period (+c: Algorithm 3 corrected "
-         "the morphology at its end)\n";
-  auto share = [&](std::uint64_t bits) { return t.bits.raw ? 100.0 * static_cast<double>(bits) / static_cast<double>(t.bits.raw) : 0.0; };
+  out += fmt::format(
+      "reconfigurations: period-only mode {}, event-driven mode {} ({} of them Algorithm 3's "
+      "corrections at a period's end)\n",
+      t.period_only_reconfigurations, t.event_driven_reconfigurations, t.event_driven_corrections);
+  out +=
+      "decision: Algorithm 3 on the stored vectors, weighted; from raw: Algorithm 3 on every raw reading (lines "
+      "2-6); ev.recfg: event-driven mode, Algorithm 2's reconfigurations in the period (+c: Algorithm 3 corrected "
+      "the morphology at its end)\n";
+  auto share = [&](std::uint64_t bits) {
+    return t.bits.raw ? 100.0 * static_cast<double>(bits) / static_cast<double>(t.bits.raw) : 0.0;
+  };
   out += fmt::format("bits kept (% of raw): thesis {:.1f} %, LEC {:.1f} %, deadband {:.1f} %, PMC-MR {:.1f} %\n",
                      share(t.bits.thesis), share(t.bits.lec), share(t.bits.deadband), share(t.bits.pmc_mr));
   return out;

@@ -33,7 +33,7 @@ namespace {
 // Uniform and normal variates from raw 64-bit draws, so that a seed gives the same stream with any standard
 // library (std::normal_distribution's algorithm is left to the implementation).
 class Random {
-public:
+ public:
   explicit Random(std::uint64_t seed) : engine_(seed) {}
   double uniform() { return (static_cast<double>(engine_() >> 11) + 0.5) * 0x1.0p-53; }
   double normal(double sigma) {
@@ -46,7 +46,7 @@ public:
     return uniform() < jump_share ? normal(jump) : normal(small);
   }
 
-private:
+ private:
   std::mt19937_64 engine_;
 };
 

@@ -134,7 +134,8 @@ CompatibleMatching compatible_matching(const graph::Design& sub, const graph::De
         // Closed, as the certificate asks: every sub class whose compatible classes were all reached.
         std::vector<char> left_in(nl, 0);
         for (std::size_t i = 0; i < nl; ++i) {
-          left_in[i] = std::all_of(edges[i].begin(), edges[i].end(), [&](std::size_t j) { return parent[nl + j] != kUnseen; });
+          left_in[i] =
+              std::all_of(edges[i].begin(), edges[i].end(), [&](std::size_t j) { return parent[nl + j] != kUnseen; });
         }
         proofs::HallCertificate hall;
         for (const graph::ModuleId m : sub.ids()) {
@@ -154,7 +155,7 @@ CompatibleMatching compatible_matching(const graph::Design& sub, const graph::De
     }
     // Bottleneck along the path, then push.
     std::size_t amount = right_free[end - nl];
-    for (std::size_t node = end; ;) {
+    for (std::size_t node = end;;) {
       const std::size_t prev = parent[node];
       if (node >= nl) {
         // prev is a left class, forward edge of unbounded capacity
@@ -167,7 +168,7 @@ CompatibleMatching compatible_matching(const graph::Design& sub, const graph::De
       node = prev;
     }
     right_free[end - nl] -= amount;
-    for (std::size_t node = end; ;) {
+    for (std::size_t node = end;;) {
       const std::size_t prev = parent[node];
       if (node >= nl) {
         flow[prev][node - nl] += amount;
@@ -216,8 +217,8 @@ std::optional<Refutation> failed_necessary_condition(const graph::Design& sub, c
                                                      bool both_trees) {
   using proofs::CountedClass;
   if (sub.module_count() > super.module_count()) {
-    return counted("the sub-design has more modules than the super-design", CountedClass::modules,
-                   sub.module_count(), super.module_count());
+    return counted("the sub-design has more modules than the super-design", CountedClass::modules, sub.module_count(),
+                   super.module_count());
   }
   if (sub.link_count() > super.link_count()) {
     return counted("the sub-design has more links than the super-design", CountedClass::links, sub.link_count(),
@@ -242,10 +243,10 @@ std::optional<Refutation> failed_necessary_condition(const graph::Design& sub, c
     }
   }
   if (const std::size_t r1 = cycle_rank(sub), r2 = cycle_rank(super); r1 > r2) {
-    const std::string why = is_forest(super) && !is_forest(sub)
-                                ? "the sub-design has a cycle and the super-design has none"
-                                : "the sub-design has cycle rank " + std::to_string(r1) + ", the super-design only " +
-                                      std::to_string(r2);
+    const std::string why =
+        is_forest(super) && !is_forest(sub)
+            ? "the sub-design has a cycle and the super-design has none"
+            : "the sub-design has cycle rank " + std::to_string(r1) + ", the super-design only " + std::to_string(r2);
     return counted(why, CountedClass::cycle_rank, r1, r2);
   }
   if (const std::size_t c1 = largest_component(sub), c2 = largest_component(super); c1 > c2) {
@@ -292,16 +293,23 @@ Algorithm answering_algorithm(Algorithm asked, Stage stage) {
   if (asked == Algorithm::exact && stage == Stage::set) return Algorithm::set;
   if (asked != Algorithm::automatic) return asked;
   switch (stage) {
-    case Stage::set: return Algorithm::set;
-    case Stage::spanning: return Algorithm::spanning;
-    case Stage::placement: return Algorithm::placement;
-    case Stage::monomorphism: return Algorithm::monomorphism;
-    case Stage::stretch: return Algorithm::stretch;
-    case Stage::exact: return Algorithm::exact;
+    case Stage::set:
+      return Algorithm::set;
+    case Stage::spanning:
+      return Algorithm::spanning;
+    case Stage::placement:
+      return Algorithm::placement;
+    case Stage::monomorphism:
+      return Algorithm::monomorphism;
+    case Stage::stretch:
+      return Algorithm::stretch;
+    case Stage::exact:
+      return Algorithm::exact;
     case Stage::empty:
     case Stage::necessary:
     case Stage::set_rootings:
-    case Stage::topological: return Algorithm::automatic;
+    case Stage::topological:
+      return Algorithm::automatic;
   }
   return Algorithm::automatic;
 }
@@ -550,8 +558,9 @@ StageOutcome run_algorithm(const graph::Design& sub, const graph::Design& super,
 EmbedResult decide(const graph::Design& sub, const graph::Design& super, const EmbedParams& params) {
   const Clock::time_point start = Clock::now();
   if (params.ts_percent <= 0.0 || params.ts_percent > 100.0) {
-    throw InputError("embed", "ts", "the training sample Ts must be a percentage in ]0, 100], not " +
-                                        std::to_string(params.ts_percent));
+    throw InputError(
+        "embed", "ts",
+        "the training sample Ts must be a percentage in ]0, 100], not " + std::to_string(params.ts_percent));
   }
   const mrs::Deadline& deadline = params.deadline;
 
@@ -560,9 +569,10 @@ EmbedResult decide(const graph::Design& sub, const graph::Design& super, const E
   if (tree_only(params.algorithm) && !sub.empty()) {
     for (const auto* d : {&sub, &super}) {
       if (!graph::is_tree(*d)) {
-        throw InputError("embed", "", "algorithm " + to_string(params.algorithm) + " needs two trees; the " +
-                                          (d == &sub ? "sub" : "super") + "-design '" + d->name() +
-                                          "' is not a tree (use exact, spanning or auto)");
+        throw InputError("embed", "",
+                         "algorithm " + to_string(params.algorithm) + " needs two trees; the " +
+                             (d == &sub ? "sub" : "super") + "-design '" + d->name() +
+                             "' is not a tree (use exact, spanning or auto)");
       }
     }
   }
@@ -601,8 +611,8 @@ EmbedResult decide(const graph::Design& sub, const graph::Design& super, const E
       result.witness = std::move(out.witness);
     } else {
       result.answer = Answer::undecided;
-      result.note = "internal error: the witness of " + to_string(result.algorithm) +
-                    " was rejected by the checker (" + check.reason + "), so no answer is given";
+      result.note = "internal error: the witness of " + to_string(result.algorithm) + " was rejected by the checker (" +
+                    check.reason + "), so no answer is given";
     }
   }
   if (out.answer == Answer::no && out.certificate) {
@@ -620,9 +630,9 @@ EmbedResult decide(const graph::Design& sub, const graph::Design& super, const E
   } else if (out.answer == Answer::no) {
     result.certificate_missing = std::move(out.uncertified);
   }
-  result.stats.energy = kEnergyPerMessage * static_cast<double>(result.stats.messages) +
-                        (result.answer == Answer::yes ? kEnergyPerEmbeddedModule * static_cast<double>(sub.module_count())
-                                                      : 0.0);
+  result.stats.energy =
+      kEnergyPerMessage * static_cast<double>(result.stats.messages) +
+      (result.answer == Answer::yes ? kEnergyPerEmbeddedModule * static_cast<double>(sub.module_count()) : 0.0);
   result.stats.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   return result;
 }
@@ -633,9 +643,12 @@ std::optional<Algorithm> algorithm_from_string(const std::string& name) { return
 
 std::string to_string(Answer answer) {
   switch (answer) {
-    case Answer::yes: return "yes";
-    case Answer::no: return "no";
-    case Answer::undecided: return "undecided";
+    case Answer::yes:
+      return "yes";
+    case Answer::no:
+      return "no";
+    case Answer::undecided:
+      return "undecided";
   }
   return "undecided";
 }

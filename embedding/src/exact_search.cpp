@@ -79,16 +79,20 @@ constexpr std::size_t kMatchingPairs = 4'000'000;
 constexpr std::size_t kMaxLogSteps = 8'000'000;
 using Step = proofs::SearchStep::Kind;
 
-
 bool sorted_contains(const std::vector<int>& sorted, int value) {
   return std::binary_search(sorted.begin(), sorted.end(), value);
 }
 
 class Search {
-public:
+ public:
   Search(const graph::Design& sub, const graph::Design& super, const StageLimits& limits)
-      : sub_(sub), super_(super), limits_(limits), adj1_(adjacency_of(sub)), adj2_(adjacency_of(super)),
-        n1_(sub.module_count()), n2_(super.module_count()) {}
+      : sub_(sub),
+        super_(super),
+        limits_(limits),
+        adj1_(adjacency_of(sub)),
+        adj2_(adjacency_of(super)),
+        n1_(sub.module_count()),
+        n2_(super.module_count()) {}
 
   StageOutcome run() {
     StageOutcome out;
@@ -104,14 +108,16 @@ public:
                      proofs::CountingCertificate{proofs::CountedClass::modules, 0, n1_, n2_});
     }
     if (sub_.link_count() > super_.link_count()) {
-      return refuted("the sub-design has more links than the super-design (paths are link-disjoint)",
-                     proofs::CountingCertificate{proofs::CountedClass::links, 0, sub_.link_count(), super_.link_count()});
+      return refuted(
+          "the sub-design has more links than the super-design (paths are link-disjoint)",
+          proofs::CountingCertificate{proofs::CountedClass::links, 0, sub_.link_count(), super_.link_count()});
     }
     if (!compute_compatibility()) return stopped_at_set_up(out);
     if (n1_ * n2_ <= kMatchingPairs) {
       const RootMatching root = candidate_matching_exists();
       if (root == RootMatching::stopped) return stopped_at_set_up(out);
-      if (root == RootMatching::none) return refuted("no injective assignment respects functions and degrees", std::nullopt);
+      if (root == RootMatching::none)
+        return refuted("no injective assignment respects functions and degrees", std::nullopt);
     }
 
     image_.assign(n1_, kFree);
@@ -151,7 +157,7 @@ public:
     return out;
   }
 
-private:
+ private:
   StageOutcome refuted(std::string why, std::optional<proofs::CountingCertificate> counted) const {
     StageOutcome out;
     out.stage = Stage::exact;
@@ -550,13 +556,13 @@ private:
   std::size_t n1_;
   std::size_t n2_;
   std::vector<char> compatible_;
-  std::vector<int> image_;                  // S1 vertex -> S2 vertex, or kFree
-  std::vector<int> owner_;                  // S2 vertex -> S1 vertex it images, kFree or kInterior
-  std::vector<int> unplaced_neighbours_;    // per S1 vertex
+  std::vector<int> image_;                                    // S1 vertex -> S2 vertex, or kFree
+  std::vector<int> owner_;                                    // S2 vertex -> S1 vertex it images, kFree or kInterior
+  std::vector<int> unplaced_neighbours_;                      // per S1 vertex
   std::vector<std::vector<std::pair<int, int>>> link_index_;  // per S1 vertex: (neighbour, link index)
-  std::vector<std::vector<int>> paths_;     // per S1 link, from the later-placed end
-  std::vector<int> near_;                   // per S2 vertex: path vertices adjacent to it (current path)
-  std::vector<int> component_;              // free components, labelled by choose_next()
+  std::vector<std::vector<int>> paths_;                       // per S1 link, from the later-placed end
+  std::vector<int> near_;       // per S2 vertex: path vertices adjacent to it (current path)
+  std::vector<int> component_;  // free components, labelled by choose_next()
   std::vector<int> queue_;
   bool full_check_ = true;
   std::uint64_t nodes_ = 0;

@@ -6,4 +6,4 @@ namespace mrs::embedding::detail {
 /// Complete search: yes with a witness, no (proved), or undecided when a limit is hit — never a guess.
 /// Limits: deadline, node_limit (search nodes). Stage::exact.
 StageOutcome exact_search(const graph::Design& sub, const graph::Design& super, const StageLimits& limits);
-}
+}  // namespace mrs::embedding::detail

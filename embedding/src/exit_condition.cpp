@@ -33,7 +33,6 @@ namespace {
 
 constexpr int kPasses = 4;
 
-
 // Kuhn's augmenting paths: can every left vertex get its own right vertex along `allowed[l][r]`? When not, the
 // left vertices of the failed search (the one left unmatched and the partners of every right vertex it reached
 // by alternating paths) are returned: their allowed right vertices are one fewer than they are (a Hall set).
@@ -88,9 +87,10 @@ std::optional<ExitRefutation> empty_domain(Exits& e) {
       proofs::ExitStep last;
       last.kind = proofs::ExitStep::Kind::empty;
       last.sub = id_of(u);
-      return e.refuted("sub module " + e.sub.modules()[u].label.to_string() +
-                           " has no super module left that can hold it and route all its links (forced images and exits)",
-                       std::move(last));
+      return e.refuted(
+          "sub module " + e.sub.modules()[u].label.to_string() +
+              " has no super module left that can hold it and route all its links (forced images and exits)",
+          std::move(last));
     }
   }
   return std::nullopt;
@@ -187,7 +187,8 @@ void exits_at(Exits& e, std::size_t v, const std::vector<int>& comp, int label, 
         t_x[static_cast<std::size_t>(comp[t])] = 1;
       } else {
         for (const int w : adj2[t])
-          if (comp[static_cast<std::size_t>(w)] >= 0) t_x[static_cast<std::size_t>(comp[static_cast<std::size_t>(w)])] = 1;
+          if (comp[static_cast<std::size_t>(w)] >= 0)
+            t_x[static_cast<std::size_t>(comp[static_cast<std::size_t>(w)])] = 1;
       }
     }
     return t_x;
@@ -228,8 +229,8 @@ ExitRefutation failed_exit_condition(const graph::Design& sub, const graph::Desi
   domain.assign(n1, std::vector<char>(n2, 0));
   for (std::size_t u = 0; u < n1; ++u) {
     for (std::size_t v = 0; v < n2; ++v) {
-      domain[u][v] = e.adj2[v].size() >= e.adj1[u].size() &&
-                     sub.modules()[u].functions.subset_of(super.modules()[v].functions);
+      domain[u][v] =
+          e.adj2[v].size() >= e.adj1[u].size() && sub.modules()[u].functions.subset_of(super.modules()[v].functions);
     }
   }
   std::map<std::vector<std::string>, std::vector<std::size_t>> classes;

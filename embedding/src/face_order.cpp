@@ -49,11 +49,15 @@ struct Member {
 };
 
 class FaceCase {
-public:
+ public:
   FaceCase(const graph::Design& sub, std::vector<Member> members, std::vector<std::map<int, int>> capacity,
            std::size_t& budget)
-      : sub_(sub), members_(std::move(members)), capacity_(std::move(capacity)), budget_(budget),
-        choice_(members_.size(), kOff), used_(capacity_.size()) {}
+      : sub_(sub),
+        members_(std::move(members)),
+        capacity_(std::move(capacity)),
+        budget_(budget),
+        choice_(members_.size(), kOff),
+        used_(capacity_.size()) {}
 
   /// True when every case of this face is non-planar (a proof of no); false when one case is planar, or the
   /// budget ran out.
@@ -66,7 +70,7 @@ public:
   /// Complete cases visited (all of them, after refuted() returned true).
   std::size_t cases() const { return cases_; }
 
-private:
+ private:
   bool some_case_planar(std::size_t i) {
     if (exhausted_) return true;
     if (++nodes_ > kMaxNodes) {
@@ -134,7 +138,8 @@ private:
 std::vector<char> peel_leaves(const graph::Design& super) {
   const std::size_t n = super.module_count();
   std::vector<std::size_t> degree(n);
-  for (std::size_t v = 0; v < n; ++v) degree[v] = super.neighbours(graph::ModuleId{static_cast<std::uint32_t>(v)}).size();
+  for (std::size_t v = 0; v < n; ++v)
+    degree[v] = super.neighbours(graph::ModuleId{static_cast<std::uint32_t>(v)}).size();
   std::vector<char> peeled(n, 0);
   std::vector<std::size_t> stack;
   for (std::size_t v = 0; v < n; ++v)
@@ -255,7 +260,7 @@ void widen_by_chains(std::vector<graph::ModuleId>& walk, const std::vector<Chain
 // (the arcs of the kept corners are disjoint runs of the full walk). Legs of wheels, which a single embedding
 // may hide in a face of their own, then share the face of the sensors and grips.
 std::optional<std::vector<std::vector<graph::ModuleId>>> face_walks_with_pendant_trees(const graph::Design& super,
-                                                                                     std::uint64_t seed) {
+                                                                                       std::uint64_t seed) {
   const std::size_t n = super.module_count();
   const std::vector<char> peeled = peel_leaves(super);
   std::vector<graph::ModuleId> core;
@@ -307,8 +312,12 @@ FaceOrderRefutation failed_face_order(const graph::Design& sub, const graph::Des
   }
   if (labelled.empty()) return {};
   const std::size_t classes = class_index.size();
-  const auto degree1 = [&](std::size_t u) { return sub.neighbours(graph::ModuleId{static_cast<std::uint32_t>(u)}).size(); };
-  const auto degree2 = [&](std::size_t v) { return super.neighbours(graph::ModuleId{static_cast<std::uint32_t>(v)}).size(); };
+  const auto degree1 = [&](std::size_t u) {
+    return sub.neighbours(graph::ModuleId{static_cast<std::uint32_t>(u)}).size();
+  };
+  const auto degree2 = [&](std::size_t v) {
+    return super.neighbours(graph::ModuleId{static_cast<std::uint32_t>(v)}).size();
+  };
   std::vector<std::vector<std::size_t>> domain(n1);  // labelled modules only
   for (const std::size_t u : labelled) {
     for (std::size_t v = 0; v < n2; ++v) {
@@ -329,81 +338,81 @@ FaceOrderRefutation failed_face_order(const graph::Design& sub, const graph::Des
   // Several embeddings (seed 0 is Boyer–Myrvold's on the given numbering): each is a fixed drawing, so a face
   // of any of them that refutes every case is a proof; they differ where the super has 2-separations.
   for (std::uint64_t seed = 0; seed < kEmbeddings && budget > 0; ++seed) {
-  const auto faces = face_walks_with_pendant_trees(super, seed);
-  if (!faces) return {};
-  for (std::size_t f = 0; f < faces->size() && budget > 0; ++f) {
-    const auto& walk = (*faces)[f];
-    if (walk.size() < 3) continue;
-    // Class set per corner, and arcs as maximal runs of equal non-empty class sets.
-    std::vector<std::vector<char>> label(walk.size(), std::vector<char>(classes, 0));
-    std::vector<std::size_t> corners;  // corners with a non-empty class set
-    for (std::size_t i = 0; i < walk.size(); ++i) {
-      bool any = false;
-      for (std::size_t c = 0; c < classes; ++c) {
-        label[i][c] = usable[c][walk[i].index()];
-        any = any || label[i][c];
+    const auto faces = face_walks_with_pendant_trees(super, seed);
+    if (!faces) return {};
+    for (std::size_t f = 0; f < faces->size() && budget > 0; ++f) {
+      const auto& walk = (*faces)[f];
+      if (walk.size() < 3) continue;
+      // Class set per corner, and arcs as maximal runs of equal non-empty class sets.
+      std::vector<std::vector<char>> label(walk.size(), std::vector<char>(classes, 0));
+      std::vector<std::size_t> corners;  // corners with a non-empty class set
+      for (std::size_t i = 0; i < walk.size(); ++i) {
+        bool any = false;
+        for (std::size_t c = 0; c < classes; ++c) {
+          label[i][c] = usable[c][walk[i].index()];
+          any = any || label[i][c];
+        }
+        if (any) corners.push_back(i);
       }
-      if (any) corners.push_back(i);
-    }
-    if (corners.size() < 3) continue;
-    std::size_t first = corners.size();
-    for (std::size_t j = 0; j < corners.size(); ++j) {
-      if (label[corners[(j + corners.size() - 1) % corners.size()]] != label[corners[j]]) {
-        first = j;
-        break;
-      }
-    }
-    if (first == corners.size()) continue;  // one arc: nothing to order
-    std::vector<int> arc_of(walk.size(), kOff);
-    int arcs = 0;
-    for (std::size_t k = 0; k < corners.size(); ++k) {
-      const std::size_t i = corners[(first + k) % corners.size()];
-      const std::size_t previous = corners[(first + k + corners.size() - 1) % corners.size()];
-      if (k == 0 || label[i] != label[previous]) ++arcs;
-      arc_of[i] = arcs - 1;
-    }
-    if (arcs < 3) continue;
-    // Arcs of each super module on the walk (a module may have corners in several), and capacities per class:
-    // distinct modules of the class with a corner in the arc, or off the walk.
-    std::map<std::size_t, std::set<int>> arcs_at;
-    for (const std::size_t i : corners) arcs_at[walk[i].index()].insert(arc_of[i]);
-    std::vector<std::map<int, int>> capacity(classes);
-    for (std::size_t c = 0; c < classes; ++c) {
-      int on_walk = 0;
-      for (const auto& [v, at] : arcs_at) {
-        if (!usable[c][v]) continue;
-        ++on_walk;
-        for (const int a : at) ++capacity[c][a];
-      }
-      capacity[c][kOff] = usable_count[c] - on_walk;
-    }
-    std::vector<Member> members;
-    for (const std::size_t u : labelled) {
-      std::set<int> options;
-      bool off = false;
-      for (const std::size_t v : domain[u]) {
-        const auto it = arcs_at.find(v);
-        if (it == arcs_at.end()) {
-          off = true;
-        } else {
-          options.insert(it->second.begin(), it->second.end());
+      if (corners.size() < 3) continue;
+      std::size_t first = corners.size();
+      for (std::size_t j = 0; j < corners.size(); ++j) {
+        if (label[corners[(j + corners.size() - 1) % corners.size()]] != label[corners[j]]) {
+          first = j;
+          break;
         }
       }
-      Member m{u, class_of[u], {options.begin(), options.end()}};
-      if (off) m.options.push_back(kOff);
-      members.push_back(std::move(m));
+      if (first == corners.size()) continue;  // one arc: nothing to order
+      std::vector<int> arc_of(walk.size(), kOff);
+      int arcs = 0;
+      for (std::size_t k = 0; k < corners.size(); ++k) {
+        const std::size_t i = corners[(first + k) % corners.size()];
+        const std::size_t previous = corners[(first + k + corners.size() - 1) % corners.size()];
+        if (k == 0 || label[i] != label[previous]) ++arcs;
+        arc_of[i] = arcs - 1;
+      }
+      if (arcs < 3) continue;
+      // Arcs of each super module on the walk (a module may have corners in several), and capacities per class:
+      // distinct modules of the class with a corner in the arc, or off the walk.
+      std::map<std::size_t, std::set<int>> arcs_at;
+      for (const std::size_t i : corners) arcs_at[walk[i].index()].insert(arc_of[i]);
+      std::vector<std::map<int, int>> capacity(classes);
+      for (std::size_t c = 0; c < classes; ++c) {
+        int on_walk = 0;
+        for (const auto& [v, at] : arcs_at) {
+          if (!usable[c][v]) continue;
+          ++on_walk;
+          for (const int a : at) ++capacity[c][a];
+        }
+        capacity[c][kOff] = usable_count[c] - on_walk;
+      }
+      std::vector<Member> members;
+      for (const std::size_t u : labelled) {
+        std::set<int> options;
+        bool off = false;
+        for (const std::size_t v : domain[u]) {
+          const auto it = arcs_at.find(v);
+          if (it == arcs_at.end()) {
+            off = true;
+          } else {
+            options.insert(it->second.begin(), it->second.end());
+          }
+        }
+        Member m{u, class_of[u], {options.begin(), options.end()}};
+        if (off) m.options.push_back(kOff);
+        members.push_back(std::move(m));
+      }
+      FaceCase face(sub, std::move(members), std::move(capacity), budget);
+      if (face.refuted()) {
+        FaceOrderRefutation r;
+        r.certificate = proofs::NoCertificate{proofs::FaceOrderCertificate{walk, face.cases()}};
+        r.why = "no planar drawing of the sub puts its function modules on face " + std::to_string(f) +
+                " of the super (" + std::to_string(walk.size()) + " corners, " + std::to_string(arcs) +
+                " arcs of function classes, embedding " + std::to_string(seed) +
+                ") in that face's order (face-order condition)";
+        return r;
+      }
     }
-    FaceCase face(sub, std::move(members), std::move(capacity), budget);
-    if (face.refuted()) {
-      FaceOrderRefutation r;
-      r.certificate = proofs::NoCertificate{proofs::FaceOrderCertificate{walk, face.cases()}};
-      r.why = "no planar drawing of the sub puts its function modules on face " + std::to_string(f) + " of the super (" +
-             std::to_string(walk.size()) + " corners, " + std::to_string(arcs) +
-             " arcs of function classes, embedding " + std::to_string(seed) +
-             ") in that face's order (face-order condition)";
-      return r;
-    }
-  }
   }
   return {};
 }

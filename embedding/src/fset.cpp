@@ -90,7 +90,8 @@ TrainingTree training_tree(const graph::Design& tree, const std::vector<std::uin
     if (parent[v] == kNone) continue;
     std::uint32_t up = parent[v];
     while (index[up] == kNone) up = parent[up];  // through suppressed modules, each walked once
-    links.push_back(graph::Link{graph::ModuleId{std::min(index[v], index[up])}, graph::ModuleId{std::max(index[v], index[up])}});
+    links.push_back(
+        graph::Link{graph::ModuleId{std::min(index[v], index[up])}, graph::ModuleId{std::max(index[v], index[up])}});
   }
   out.design = graph::Design::with_links(tree.name() + " (training)", std::move(modules), std::move(links));
   return out;
@@ -147,7 +148,8 @@ StageOutcome fset_two_stage(const graph::Design& sub, const graph::Design& super
       }
       std::stable_sort(ranked.begin(), ranked.end(), [&](const auto& a, const auto& b) {
         if (a.first != b.first) return a.first > b.first;
-        return super.degree(graph::ModuleId{s2t.original[a.second]}) > super.degree(graph::ModuleId{s2t.original[b.second]});
+        return super.degree(graph::ModuleId{s2t.original[a.second]}) >
+               super.degree(graph::ModuleId{s2t.original[b.second]});
       });
       for (const auto& [held, w] : ranked) candidates.push_back(s2t.original[w]);
     }

@@ -31,7 +31,7 @@ ordered_json fset_json(const FsetStageStats& f) {
 
 ordered_json to_json(const graph::Design& sub, const graph::Design& super, const EmbedResult& r) {
   ordered_json out;
-  out["embeds"] = r.answer == Answer::yes ? ordered_json(true)
+  out["embeds"] = r.answer == Answer::yes  ? ordered_json(true)
                   : r.answer == Answer::no ? ordered_json(false)
                                            : ordered_json(nullptr);
   out["algorithm"] = to_string(r.algorithm);
@@ -52,12 +52,9 @@ ordered_json to_json(const graph::Design& sub, const graph::Design& super, const
   out["mapping"] = mapping;
   out["paths"] = paths;
   out["verified"] = r.witness.has_value();  // decide() returns a witness only after the checker accepted it
-  out["stats"] = {{"iterations", r.stats.iterations},
-                  {"messages", r.stats.messages},
-                  {"energy", r.stats.energy},
-                  {"seconds", r.stats.seconds},
-                  {"nodes", r.stats.nodes},
-                  {"placement_trials", r.stats.placement_trials},
+  out["stats"] = {{"iterations", r.stats.iterations}, {"messages", r.stats.messages},
+                  {"energy", r.stats.energy},         {"seconds", r.stats.seconds},
+                  {"nodes", r.stats.nodes},           {"placement_trials", r.stats.placement_trials},
                   {"stage", to_string(r.stage)}};
   if (r.stats.fset) out["stats"]["fset"] = fset_json(*r.stats.fset);
   out["exact"] = r.exact;

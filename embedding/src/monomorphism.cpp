@@ -41,14 +41,18 @@ using Word = std::uint64_t;
 constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
 constexpr std::uint64_t kLubyUnit = 100;
 
-
 enum class Run { found, exhausted, restart, limit };
 
 class Solver {
-public:
+ public:
   Solver(const graph::Design& sub, const graph::Design& super, const StageLimits& limits)
-      : sub_(sub), super_(super), limits_(limits), n_(sub.module_count()), big_n_(super.module_count()),
-        words_((big_n_ + 63) / 64), rng_(limits.seed) {}
+      : sub_(sub),
+        super_(super),
+        limits_(limits),
+        n_(sub.module_count()),
+        big_n_(super.module_count()),
+        words_((big_n_ + 63) / 64),
+        rng_(limits.seed) {}
 
   StageOutcome solve() {
     StageOutcome out;
@@ -119,7 +123,7 @@ public:
     }
   }
 
-private:
+ private:
   StageOutcome stopped_at_set_up(StageOutcome& out) const {
     out.answer = Answer::undecided;
     out.note = "monomorphism: time limit reached before the first search node";
@@ -262,8 +266,9 @@ private:
 
   bool all_different() {
     scratch_vars_.assign(order_.begin() + static_cast<std::ptrdiff_t>(assigned_count_), order_.end());
-    std::sort(scratch_vars_.begin(), scratch_vars_.end(),
-              [this](std::uint32_t a, std::uint32_t b) { return size_[a] < size_[b] || (size_[a] == size_[b] && a < b); });
+    std::sort(scratch_vars_.begin(), scratch_vars_.end(), [this](std::uint32_t a, std::uint32_t b) {
+      return size_[a] < size_[b] || (size_[a] == size_[b] && a < b);
+    });
     union_.assign(words_, 0);
     hall_.assign(words_, 0);
     bool any_hall = false;
@@ -362,8 +367,8 @@ private:
   std::vector<Word> domains_;
   std::vector<std::size_t> size_;
   std::vector<std::uint32_t> assigned_;
-  std::vector<std::uint32_t> order_;    // assigned variables first, in assignment order, then the unassigned
-  std::vector<std::size_t> position_;   // position of each variable in order_
+  std::vector<std::uint32_t> order_;   // assigned variables first, in assignment order, then the unassigned
+  std::vector<std::size_t> position_;  // position of each variable in order_
   std::size_t assigned_count_ = 0;
   std::vector<TrailEntry> trail_;
   std::vector<std::uint32_t> units_;

@@ -54,7 +54,7 @@ Box rotated(const graph::Rotation& r, const Box& box) {
 
 /// Super modules by cell: a dense grid over the bounding box when it is small enough, else the hash map.
 class CellIndex {
-public:
+ public:
   explicit CellIndex(const graph::Design& super) : super_(super), box_(box_of(super)) {
     const std::int64_t sx = box_.high.x - box_.low.x + 1;
     const std::int64_t sy = box_.high.y - box_.low.y + 1;
@@ -75,7 +75,7 @@ public:
     return m ? m->value : kEmpty;
   }
 
-private:
+ private:
   [[nodiscard]] std::size_t offset(Cell c) const {
     return static_cast<std::size_t>((static_cast<std::int64_t>(c.z - box_.low.z) * sy_ + (c.y - box_.low.y)) * sx_ +
                                     (c.x - box_.low.x));
@@ -199,14 +199,15 @@ StageOutcome find_placement(const graph::Design& sub, const graph::Design& super
       witness.image.reserve(sub.module_count());
       for (const std::uint32_t w : image) witness.image.push_back(ModuleId{w});
       for (const graph::Link& l : sub.links()) {
-        witness.paths.push_back(proofs::LinkPath{l.a, l.b, {ModuleId{image[l.a.index()]}, ModuleId{image[l.b.index()]}}});
+        witness.paths.push_back(
+            proofs::LinkPath{l.a, l.b, {ModuleId{image[l.a.index()]}, ModuleId{image[l.b.index()]}}});
       }
       out.answer = Answer::yes;
       out.witness = std::move(witness);
       out.note = "placement: rotation " +
                  std::to_string(static_cast<std::size_t>(&rotation - graph::lattice_rotations().data())) +
-                 " of 24, translation (" + std::to_string(translation.x) + ", " + std::to_string(translation.y) +
-                 ", " + std::to_string(translation.z) + "), " + std::to_string(trials) + " trials";
+                 " of 24, translation (" + std::to_string(translation.x) + ", " + std::to_string(translation.y) + ", " +
+                 std::to_string(translation.z) + "), " + std::to_string(trials) + " trials";
       return out;
     }
   }

@@ -10,7 +10,7 @@ namespace mrs::embedding::detail::tree_tables {
 
 /// The tables R and D with the passes that fill them and the witness recovery that reads them.
 class SetTables {
-public:
+ public:
   /// Bytes of R and D for these designs, known before anything is allocated.
   [[nodiscard]] static std::uint64_t table_bytes(const graph::Design& sub, const graph::Design& super) {
     const std::uint64_t n2 = super.module_count();
@@ -233,7 +233,8 @@ public:
       if (bit >= r_cols) {
         false_d_dependencies(u, static_cast<std::uint32_t>(bit - r_cols), r_key, d_key, deps);
         stack.back().entry = kDerived;
-      } else if (std::optional<proofs::TreeTableEntry> e = false_r_entry(u, static_cast<std::size_t>(bit), d_key, deps)) {
+      } else if (std::optional<proofs::TreeTableEntry> e =
+                     false_r_entry(u, static_cast<std::size_t>(bit), d_key, deps)) {
         stack.back().entry = pool.size();
         pool.push_back(std::move(*e));
       } else {
@@ -246,7 +247,7 @@ public:
     return cert;
   }
 
-private:
+ private:
   // The module w whose R bits include `bit`, and the slot (0 for ⊥, 1 + j for x = nbr_j(w)).
   [[nodiscard]] std::pair<std::uint32_t, std::uint32_t> r_state(std::size_t bit) const {
     // base(w) = off[w] + w is increasing in w: the last w with base(w) ≤ bit.

@@ -20,9 +20,9 @@ namespace mrs::embedding::detail {
 /// What a stage may spend. Each field has a default that sets no limit; a stage reads the fields it has a use for
 /// (its header says which) and ignores the others.
 struct StageLimits {
-  mrs::Deadline deadline;  ///< undecided once expired; default: never
-  std::uint64_t node_limit = UINT64_MAX;  ///< the stage's unit of work (its header names it) before undecided
-  std::uint64_t seed = 1;                 ///< the stage's random choices (orders, samples, restarts)
+  mrs::Deadline deadline;                        ///< undecided once expired; default: never
+  std::uint64_t node_limit = UINT64_MAX;         ///< the stage's unit of work (its header names it) before undecided
+  std::uint64_t seed = 1;                        ///< the stage's random choices (orders, samples, restarts)
   std::uint64_t table_bytes_limit = UINT64_MAX;  ///< tree algorithms: undecided, before allocating, above it
 
   /// True once the deadline has passed. Stages poll it in their set-up loops (domains, compatibility tables,
@@ -38,9 +38,9 @@ struct StageOutcome {
   Answer answer = Answer::undecided;
   std::optional<proofs::EmbeddingWitness> witness;
   EmbedStats stats;
-  std::string note;   ///< why undecided or no, or how the yes was found
+  std::string note;            ///< why undecided or no, or how the yes was found
   Stage stage = Stage::empty;  ///< the stage that answered (for undecided: the one that ran last)
-  bool exact = true;  ///< false only for fset's no after the candidates alone (the thesis' trade-off)
+  bool exact = true;           ///< false only for fset's no after the candidates alone (the thesis' trade-off)
   /// A no's refutation for proofs::check_no_embedding (docs/design/embedding.md, "Certificates of no"), not yet
   /// checked; when a no has none, `uncertified` says why.
   std::optional<proofs::NoCertificate> certificate;

@@ -36,9 +36,8 @@ constexpr std::uint32_t kEmpty = std::numeric_limits<std::uint32_t>::max();
 int coordinate(Cell c, int axis) { return axis == 0 ? c.x : axis == 1 ? c.y : c.z; }
 
 class Search {
-public:
-  Search(const graph::Design& sub, const graph::Design& super, const mrs::Deadline& deadline,
-         std::uint64_t node_limit)
+ public:
+  Search(const graph::Design& sub, const graph::Design& super, const mrs::Deadline& deadline, std::uint64_t node_limit)
       : sub_(sub), super_(super), deadline_(deadline), node_limit_(node_limit) {
     const auto box = graph::bounding_box(super);
     low_ = box->low;
@@ -70,7 +69,7 @@ public:
     return out;
   }
 
-private:
+ private:
   struct Var {
     int axis;
     std::size_t index;
@@ -107,8 +106,8 @@ private:
     for (std::size_t u = 0; u < n; ++u) {
       for (int a = 0; a < 3; ++a) {
         const auto& v = values_[a];
-        index_[u][static_cast<std::size_t>(a)] = static_cast<std::size_t>(
-            std::lower_bound(v.begin(), v.end(), coordinate(turned_[u], a)) - v.begin());
+        index_[u][static_cast<std::size_t>(a)] =
+            static_cast<std::size_t>(std::lower_bound(v.begin(), v.end(), coordinate(turned_[u], a)) - v.begin());
       }
     }
     // Unary pruning: a coordinate value that holds a sub module with functions must be a coordinate of a super
@@ -172,7 +171,8 @@ private:
     const graph::Link& l = sub_.links()[constraint.second];
     const Cell from = image_cell(l.a.index());
     const Cell to = image_cell(l.b.index());
-    const Cell d{(to.x > from.x) - (to.x < from.x), (to.y > from.y) - (to.y < from.y), (to.z > from.z) - (to.z < from.z)};
+    const Cell d{(to.x > from.x) - (to.x < from.x), (to.y > from.y) - (to.y < from.y),
+                 (to.z > from.z) - (to.z < from.z)};
     std::uint32_t previous = at(from);
     for (Cell c = from; c != to;) {
       c = c + d;
@@ -217,7 +217,8 @@ private:
       proofs::LinkPath lp{l.a, l.b, {}};
       const Cell from = image_cell(l.a.index());
       const Cell to = image_cell(l.b.index());
-      const Cell d{(to.x > from.x) - (to.x < from.x), (to.y > from.y) - (to.y < from.y), (to.z > from.z) - (to.z < from.z)};
+      const Cell d{(to.x > from.x) - (to.x < from.x), (to.y > from.y) - (to.y < from.y),
+                   (to.z > from.z) - (to.z < from.z)};
       lp.path.push_back(ModuleId{at(from)});
       for (Cell c = from; c != to;) {
         c = c + d;
@@ -248,8 +249,7 @@ private:
 
 }  // namespace
 
-StageOutcome find_stretched_placement(const graph::Design& sub, const graph::Design& super,
-                                      const StageLimits& limits) {
+StageOutcome find_stretched_placement(const graph::Design& sub, const graph::Design& super, const StageLimits& limits) {
   if (sub.empty() || super.empty() || !sub.has_cells() || !super.has_cells()) {
     StageOutcome out;
     out.stage = Stage::stretch;

@@ -69,10 +69,16 @@ constexpr std::size_t kMaxPairs = 64'000'000;
 enum class Run { found, failed, restart, limit };
 
 class Topological {
-public:
+ public:
   Topological(const graph::Design& sub, const graph::Design& super, const StageLimits& limits)
-      : sub_(sub), super_(super), limits_(limits), adj1_(adjacency_of(sub)), adj2_(adjacency_of(super)),
-        n1_(sub.module_count()), n2_(super.module_count()), rng_(limits.seed) {}
+      : sub_(sub),
+        super_(super),
+        limits_(limits),
+        adj1_(adjacency_of(sub)),
+        adj2_(adjacency_of(super)),
+        n1_(sub.module_count()),
+        n2_(super.module_count()),
+        rng_(limits.seed) {}
 
   StageOutcome run() {
     StageOutcome out;
@@ -113,7 +119,7 @@ public:
     }
   }
 
-private:
+ private:
   // The tables of the search; false when the deadline passed while they were built (row by row).
   bool prepare() {
     compatible_.assign(n1_ * n2_, 0);
@@ -263,7 +269,8 @@ private:
   long target_distance(std::size_t u, std::size_t v) const {
     if (targets_.empty()) return 0;
     const graph::Cell c = cell2_[v];
-    return std::lround(std::abs(c.x - targets_[u][0]) + std::abs(c.y - targets_[u][1]) + std::abs(c.z - targets_[u][2]));
+    return std::lround(std::abs(c.x - targets_[u][0]) + std::abs(c.y - targets_[u][1]) +
+                       std::abs(c.z - targets_[u][2]));
   }
 
   bool tick() {
@@ -663,7 +670,7 @@ private:
   bool geometric_ = false;
   std::vector<graph::Cell> cell1_;
   std::vector<graph::Cell> cell2_;
-  static constexpr long kTargetWeight = 2;  // per lattice step off target; a free-distance step counts 4
+  static constexpr long kTargetWeight = 2;      // per lattice step off target; a free-distance step counts 4
   std::vector<std::array<double, 3>> targets_;  // per sub module, this run's target cell (empty: none)
   std::vector<int> image_;
   std::vector<int> owner_;

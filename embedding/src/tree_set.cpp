@@ -99,8 +99,8 @@ std::vector<std::uint32_t> root_order(const SetTables& t, RootOrder order, doubl
       // Fisher–Yates shuffle); morphology formation: the remaining rootings, in random order. A stream of its
       // own, so that FSET and naive SET with one seed are independent draws.
       std::mt19937_64 rng(seed ^ 0xF5E7'0000'0000'0001ULL);
-      const auto sample = static_cast<std::uint32_t>(
-          std::min<double>(n2, std::ceil(ts_percent * static_cast<double>(n2) / 100.0)));
+      const auto sample =
+          static_cast<std::uint32_t>(std::min<double>(n2, std::ceil(ts_percent * static_cast<double>(n2) / 100.0)));
       for (std::uint32_t i = 0; i < sample; ++i) {
         std::swap(roots[i], roots[mrs::uniform_size(rng, i, n2 - 1)]);
       }
@@ -124,7 +124,6 @@ std::optional<StageOutcome> over_memory_limit(const graph::Design& sub, const gr
              mebibytes(limits.table_bytes_limit) + " (EmbedParams::table_memory_limit_bytes, --memory-limit)";
   return out;
 }
-
 
 /// Naive-SET rootings of S2 at `roots` in order, S1 rooted as `t` was built; the first success is a yes.
 /// answer = no when every root failed (complete only when `roots` is every module of S2).
@@ -158,8 +157,7 @@ StageOutcome try_rootings(SetTables& t, std::span<const std::uint32_t> roots, co
     }
     if (!alive) continue;
     for (std::uint32_t w = 0; w < t.super_tree().n; ++w) {
-      const std::uint32_t parent_j =
-          rooting.up_edge[w] == kNone ? kNone : rooting.up_edge[w] - t.super_tree().off[w];
+      const std::uint32_t parent_j = rooting.up_edge[w] == kNone ? kNone : rooting.up_edge[w] - t.super_tree().off[w];
       if (t.r_holds(r1, w, parent_j)) {
         out.answer = Answer::yes;
         out.stats.messages = t.messages();
@@ -176,7 +174,6 @@ StageOutcome try_rootings(SetTables& t, std::span<const std::uint32_t> roots, co
 }  // namespace tree_tables
 
 using namespace tree_tables;
-
 
 StageOutcome set_two_pass(const graph::Design& sub, const graph::Design& super, const StageLimits& limits) {
   if (auto refused = over_memory_limit(sub, super, limits, Stage::set)) return *refused;
@@ -225,8 +222,9 @@ StageOutcome set_rootings(const graph::Design& sub, const graph::Design& super, 
   const std::vector<std::uint32_t> roots = root_order(t, order, ts_percent, limits.seed);
   StageOutcome out = try_rootings(t, roots, limits);
   if (out.answer == Answer::no) {
-    out.note = order == RootOrder::ranked ? "no rooting at a module that passes the necessary conditions succeeds"
-                                          : "all " + std::to_string(roots.size()) + " rootings of the super-design fail";
+    out.note = order == RootOrder::ranked
+                   ? "no rooting at a module that passes the necessary conditions succeeds"
+                   : "all " + std::to_string(roots.size()) + " rootings of the super-design fail";
   }
   return out;
 }

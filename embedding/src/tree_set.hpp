@@ -19,9 +19,9 @@ namespace mrs::embedding::detail {
 
 /// How the rooted (one-pass-per-rooting) variants order the rootings of S2.
 enum class RootOrder {
-  random,      ///< naive SET: a seeded random permutation of all modules of S2
-  fset_sample, ///< FSET: ⌈Ts·|M2|/100⌉ sampled roots first (seeded), then the rest in random order
-  ranked,      ///< roots that pass every necessary condition for h(r1), the others are provably useless
+  random,       ///< naive SET: a seeded random permutation of all modules of S2
+  fset_sample,  ///< FSET: ⌈Ts·|M2|/100⌉ sampled roots first (seeded), then the rest in random order
+  ranked,       ///< roots that pass every necessary condition for h(r1), the others are provably useless
 };
 
 // Every tree algorithm takes StageLimits (deadline; table_bytes_limit: undecided, before allocating, above it;

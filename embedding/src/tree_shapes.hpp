@@ -32,19 +32,18 @@ constexpr std::uint32_t kNone = UINT32_MAX;
 
 inline bool past(const StageLimits& limits) { return limits.past_deadline(); }
 
-inline std::string mebibytes(std::uint64_t bytes) {
-  return std::to_string((bytes + (1U << 20) - 1) >> 20) + " MiB";
-}
+inline std::string mebibytes(std::uint64_t bytes) { return std::to_string((bytes + (1U << 20) - 1) >> 20) + " MiB"; }
 
 /// A dense bit matrix, one row per sub module. The words come from calloc, whose large blocks are fresh zero
 /// pages: nothing is touched before a row is written, so allocating 300 MB costs no time up front and a time
 /// limit is kept from the first row on (a zeroing std::vector spent seconds in page faults before the first
 /// deadline check).
 class BitTable {
-public:
+ public:
   BitTable(std::size_t rows, std::size_t cols)
       : stride_((cols + 63) / 64),
-        words_(static_cast<std::uint64_t*>(std::calloc(std::max<std::size_t>(rows * stride_, 1), sizeof(std::uint64_t)))) {
+        words_(
+            static_cast<std::uint64_t*>(std::calloc(std::max<std::size_t>(rows * stride_, 1), sizeof(std::uint64_t)))) {
     if (!words_) throw std::bad_alloc();
   }
   [[nodiscard]] bool get(std::size_t r, std::size_t c) const {
@@ -58,7 +57,7 @@ public:
     return static_cast<std::uint64_t>(rows) * ((cols + 63) / 64) * sizeof(std::uint64_t);
   }
 
-private:
+ private:
   struct Free {
     void operator()(std::uint64_t* p) const { std::free(p); }
   };
@@ -180,9 +179,8 @@ inline SuperRooting root_super(const SuperTree& t, std::uint32_t r2) {
 
 /// compatible(u, w) = functions(u) ⊆ functions(w), computed once per distinct function set of S1.
 class Compatibility {
-public:
-  Compatibility(const graph::Design& sub, const graph::Design& super)
-      : n2_(super.module_count()), table_(0, 0) {
+ public:
+  Compatibility(const graph::Design& sub, const graph::Design& super) : n2_(super.module_count()), table_(0, 0) {
     std::map<std::string, int> names;  // only the names S1 uses matter
     for (const graph::Module& m : sub.modules()) {
       for (const std::string& f : m.functions.names()) names.emplace(f, static_cast<int>(names.size()));
@@ -221,7 +219,7 @@ public:
   /// True when functions(u) ⊆ functions(w) for every w (e.g. a plain structural module).
   [[nodiscard]] bool everywhere(std::uint32_t u) const { return everywhere_[class_of_[u]] != 0; }
 
-private:
+ private:
   std::size_t n2_;
   std::vector<std::uint32_t> class_of_;
   std::vector<char> everywhere_;
@@ -231,7 +229,7 @@ private:
 /// Maximum bipartite matching of a few children (left) into a few neighbours (right), Kuhn's augmenting paths
 /// after a greedy start. Buffers are reused across the millions of tiny instances.
 class SmallMatcher {
-public:
+ public:
   void reset(std::uint32_t left, std::uint32_t right) {
     left_ = left;
     right_ = right;
@@ -292,7 +290,7 @@ public:
 
   [[nodiscard]] const std::vector<std::uint32_t>& match_left() const { return match_left_; }
 
-private:
+ private:
   bool augment(std::uint32_t i) {
     for (std::uint32_t j = 0; j < right_; ++j) {
       if (adj_[std::size_t{i} * right_ + j] == 0 || visited_[j] != 0) continue;

@@ -11,8 +11,8 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   try {
-    const auto campaign = mrs::campaign::parse_campaign(std::string_view(reinterpret_cast<const char*>(data), size),
-                                                        "<fuzz>");
+    const auto campaign =
+        mrs::campaign::parse_campaign(std::string_view(reinterpret_cast<const char*>(data), size), "<fuzz>");
     (void)campaign.jobs.size();
   } catch (const mrs::InputError&) {
   }

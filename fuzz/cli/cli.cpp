@@ -100,19 +100,53 @@ const fs::path& scratch() {
 
 // What a byte can stand for. Values are chosen to reach the validators' edges without asking for huge work.
 // (`mission` on small robots only: see keep_missions_small.)
-const std::array<const char*, 16> kCommands{"generate", "show", "render", "embed", "plan", "cluster", "decide",
-                                            "scenario", "sweep", "render", "show", "embed", "plan", "mission",
-                                            "view", "convert"};
-const std::array<const char*, 40> kTokens{
-    "--json", "--dot", "--modules", "--seed", "-o", "--energy", "--plan", "--n", "--N", "--T", "--I", "--actions",
-    "--algorithm", "--ts", "--time-limit", "--planner", "--place", "--assignment", "--config", "--epsilon",
-    "--size", "--max-frames", "--animate", "--periods", "--packet-cost", "--ompl-planner", "-", "fuzz.json",
-    "chair.json", "table.json", "tree.json", "plan.json", "readings.csv", "out.json", "campaign.json",
-    "results.jsonl", "--report", "--resume", "report-folder", "fifo"};
+const std::array<const char*, 16> kCommands{"generate", "show",     "render", "embed",  "plan", "cluster",
+                                            "decide",   "scenario", "sweep",  "render", "show", "embed",
+                                            "plan",     "mission",  "view",   "convert"};
+const std::array<const char*, 40> kTokens{"--json",
+                                          "--dot",
+                                          "--modules",
+                                          "--seed",
+                                          "-o",
+                                          "--energy",
+                                          "--plan",
+                                          "--n",
+                                          "--N",
+                                          "--T",
+                                          "--I",
+                                          "--actions",
+                                          "--algorithm",
+                                          "--ts",
+                                          "--time-limit",
+                                          "--planner",
+                                          "--place",
+                                          "--assignment",
+                                          "--config",
+                                          "--epsilon",
+                                          "--size",
+                                          "--max-frames",
+                                          "--animate",
+                                          "--periods",
+                                          "--packet-cost",
+                                          "--ompl-planner",
+                                          "-",
+                                          "fuzz.json",
+                                          "chair.json",
+                                          "table.json",
+                                          "tree.json",
+                                          "plan.json",
+                                          "readings.csv",
+                                          "out.json",
+                                          "campaign.json",
+                                          "results.jsonl",
+                                          "--report",
+                                          "--resume",
+                                          "report-folder",
+                                          "fifo"};
 const std::array<const char*, 40> kValues{
-    "0", "1", "-1", "2", "10", "12", "30", "100", "4294967297", "18446744073709551616", "99999999999999999999",
-    "1e20", "1e400", "nan", "inf", "-inf", "0.5", "1e-300", "0x10", "", " ", "auto", "exact", "set", "greedy", "astar",
-    "ompl", "complete", "chair", "polycube", "sensing", "mrs", "cubeslider", "pathfinder", "scen",
+    "0", "1", "-1", "2", "10", "12", "30", "100", "4294967297", "18446744073709551616", "99999999999999999999", "1e20",
+    "1e400", "nan", "inf", "-inf", "0.5", "1e-300", "0x10", "", " ", "auto", "exact", "set", "greedy", "astar", "ompl",
+    "complete", "chair", "polycube", "sensing", "mrs", "cubeslider", "pathfinder", "scen",
     // the choices of the newer enumerated flags (--accounting, --medium, convert --to)
     "protocol", "thesis", "links", "broadcast", "mrs-design-1"};
 
@@ -161,20 +195,23 @@ const std::vector<std::string>& discovered_flags() {
           std::string flag = word.substr(start, comma - start);
           start = comma + 1;
           while (!flag.empty() && (flag.back() == ':' || flag.back() == ']' || flag.back() == ')')) flag.pop_back();
-          const bool looks = flag.size() >= 2 && flag[0] == '-' && flag != "--" &&
-                             flag.find_first_not_of("-abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789") ==
-                                 std::string::npos &&
-                             std::isalpha(static_cast<unsigned char>(flag.back())) != 0;
+          const bool looks =
+              flag.size() >= 2 && flag[0] == '-' && flag != "--" &&
+              flag.find_first_not_of("-abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789") ==
+                  std::string::npos &&
+              std::isalpha(static_cast<unsigned char>(flag.back())) != 0;
           if (looks && std::find(out.begin(), out.end(), flag) == out.end()) out.push_back(flag);
         }
       }
     }
     // Discovery is checked against flags known to exist, one per subcommand family and the newest ones, so that
     // a change to the help layout cannot silently shrink what is fuzzed.
-    for (const char* known : {"--version", "--max-frames", "--parallel", "--robot-modules", "--ompl-planner",
-                              "--resume", "--periods", "--memory-limit", "--accounting", "--readings", "--plan-output",
-                              "--stop-after-candidates", "--rounds", "--embedding", "--sub", "--to", "--data",
-                              "--medium", "--no-legend", "--title", "--mpi"}) {
+    for (const char* known : {"--version",      "--max-frames", "--parallel",    "--robot-modules",
+                              "--ompl-planner", "--resume",     "--periods",     "--memory-limit",
+                              "--accounting",   "--readings",   "--plan-output", "--stop-after-candidates",
+                              "--rounds",       "--embedding",  "--sub",         "--to",
+                              "--data",         "--medium",     "--no-legend",   "--title",
+                              "--mpi"}) {
       if (std::find(out.begin(), out.end(), known) == out.end()) {
         std::fprintf(stderr, "fuzz_cli: %s --help lists no %s; the flag discovery is broken\n", tool(), known);
         std::abort();
@@ -210,9 +247,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (std::size_t k = 0; k < count; ++k) {
     const std::uint8_t pick = next();
     const auto& flags = discovered_flags();
-    if (pick < 96) args.emplace_back(kTokens[pick % kTokens.size()]);
-    else if (pick < 176 && !flags.empty()) args.emplace_back(flags[next() % flags.size()]);
-    else args.emplace_back(kValues[pick % kValues.size()]);
+    if (pick < 96)
+      args.emplace_back(kTokens[pick % kTokens.size()]);
+    else if (pick < 176 && !flags.empty())
+      args.emplace_back(flags[next() % flags.size()]);
+    else
+      args.emplace_back(kValues[pick % kValues.size()]);
   }
   // Every search gets a short limit, so that only a hang can exceed the run's time limit.
   if (args[0] == "mission") keep_missions_small(args);

@@ -23,7 +23,7 @@
 namespace {
 
 class Bytes {
-public:
+ public:
   Bytes(const std::uint8_t* data, std::size_t size) : data_(data), size_(size) {}
   std::uint8_t next() { return at_ < size_ ? data_[at_++] : std::uint8_t{0}; }
   bool next_bit() {
@@ -34,7 +34,7 @@ public:
     return ((byte_ >> bit_++) & 1U) != 0;
   }
 
-private:
+ private:
   const std::uint8_t* data_;
   std::size_t size_;
   std::size_t at_ = 0;

@@ -29,9 +29,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // A star of three leaves into a tree of five (a path with a branch at 2), so the tree-table replay runs too.
   static const mrs::graph::Design sub =
       design("star", 4, {{ModuleId{0}, ModuleId{1}}, {ModuleId{0}, ModuleId{2}}, {ModuleId{0}, ModuleId{3}}});
-  static const mrs::graph::Design super =
-      design("tree", 5, {{ModuleId{0}, ModuleId{1}}, {ModuleId{1}, ModuleId{2}}, {ModuleId{2}, ModuleId{3}},
-                         {ModuleId{2}, ModuleId{4}}});
+  static const mrs::graph::Design super = design(
+      "tree", 5,
+      {{ModuleId{0}, ModuleId{1}}, {ModuleId{1}, ModuleId{2}}, {ModuleId{2}, ModuleId{3}}, {ModuleId{2}, ModuleId{4}}});
   try {
     const auto document = mrs::parse_json(std::string_view(reinterpret_cast<const char*>(data), size), "<fuzz>");
     const auto answer = mrs::proofs::saved_answer_from_json(mrs::JsonCursor(document, "<fuzz>"), sub, super);

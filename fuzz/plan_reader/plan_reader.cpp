@@ -14,8 +14,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   static const Configuration start = Configuration::from_cells("l", {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}});
   static const Configuration goal = Configuration::from_cells("g", {{0, 1, 0}, {1, 0, 0}, {1, 1, 0}});
   try {
-    const auto plan = mrs::planning::parse_plan(std::string_view(reinterpret_cast<const char*>(data), size), start,
-                                                "<fuzz>");
+    const auto plan =
+        mrs::planning::parse_plan(std::string_view(reinterpret_cast<const char*>(data), size), start, "<fuzz>");
     (void)mrs::planning::verify(start, goal, plan);
   } catch (const mrs::InputError&) {
   }

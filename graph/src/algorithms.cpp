@@ -57,7 +57,8 @@ std::optional<std::vector<std::vector<ModuleId>>> planar_face_walks(const Design
   for (std::size_t i = 0; i < n; ++i) vertex_of[order[i]] = i;
   IndexedGraph g(n);
   std::size_t index = 0;
-  for (const auto& link : design.links()) boost::add_edge(vertex_of[link.a.index()], vertex_of[link.b.index()], index++, g);
+  for (const auto& link : design.links())
+    boost::add_edge(vertex_of[link.a.index()], vertex_of[link.b.index()], index++, g);
   using Edge = boost::graph_traits<IndexedGraph>::edge_descriptor;
   std::vector<std::vector<Edge>> embedding(design.module_count());
   if (!boost::boyer_myrvold_planarity_test(boost::boyer_myrvold_params::graph = g,
@@ -99,9 +100,7 @@ std::vector<ModuleId> articulation_points(const Design& design) {
 }
 
 namespace {
-std::vector<Module> copy_modules(const Design& design) {
-  return {design.modules().begin(), design.modules().end()};
-}
+std::vector<Module> copy_modules(const Design& design) { return {design.modules().begin(), design.modules().end()}; }
 }  // namespace
 
 Design bfs_spanning_tree(const Design& design, ModuleId root) {
@@ -201,7 +200,8 @@ Design induced_subdesign(const Design& design, const std::vector<ModuleId>& keep
   for (const auto& link : design.links()) {
     const auto a = position[link.a.index()];
     const auto b = position[link.b.index()];
-    if (a >= 0 && b >= 0) links.push_back({ModuleId{static_cast<std::uint32_t>(a)}, ModuleId{static_cast<std::uint32_t>(b)}});
+    if (a >= 0 && b >= 0)
+      links.push_back({ModuleId{static_cast<std::uint32_t>(a)}, ModuleId{static_cast<std::uint32_t>(b)}});
   }
   return Design::with_links(design.name(), std::move(modules), std::move(links));
 }

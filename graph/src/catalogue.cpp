@@ -40,7 +40,7 @@ constexpr std::size_t kGeneratorMax = 100'000;
 
 // Distinct cells in insertion order, with the functions given to some of them.
 class Shape {
-public:
+ public:
   void add(Cell c, std::vector<std::string> functions = {}) {
     if (seen_.insert(c).second) {
       cells_.push_back(c);
@@ -75,7 +75,7 @@ public:
     return Design::with_face_links(std::move(name), std::move(modules));
   }
 
-private:
+ private:
   std::vector<Cell> cells_;
   std::unordered_set<Cell, CellHash> seen_;
   std::map<Cell, std::vector<std::string>> functions_;
@@ -195,8 +195,7 @@ Design fitted(std::string name, std::size_t target, double estimate, const Dimen
   double scale = estimate;
   while (scale > 0.5 && build(scale, mins(scale)).size() > target) scale *= 0.85;
   if (scale <= 0.5) scale = 0.0;
-  const Values values =
-      fit_dimensions(target, dims_at(scale), [&](const Values& v) { return build(scale, v).size(); });
+  const Values values = fit_dimensions(target, dims_at(scale), [&](const Values& v) { return build(scale, v).size(); });
   Shape shape = build(scale, values);
   grow(shape, target - shape.size(), rule(scale, values, shape), remainder_functions);
   MRS_ASSERT(shape.size() == target, "a catalogue shape missed its module count");
@@ -211,9 +210,7 @@ struct ChairParts {
   int leg, seat, back;  // leg side, seat thickness, backrest thickness
 };
 
-ChairParts chair_parts(double s) {
-  return {at_least(1, s / 5.0), at_least(1, s / 8.0), at_least(1, s / 8.0)};
-}
+ChairParts chair_parts(double s) { return {at_least(1, s / 5.0), at_least(1, s / 8.0), at_least(1, s / 8.0)}; }
 
 // v = {width W (x), depth D (y), leg height H, backrest height B}.
 Shape chair_shape(double s, const Values& v, bool mtran) {
@@ -245,7 +242,7 @@ GrowthRule chair_rule(double s, const Values& v) {
   return [=](Cell c) -> std::optional<GrowthKey> {
     if (c.x < 0 || c.x >= w || c.y < 0 || c.y >= d) return std::nullopt;
     if (c.z >= top && c.y < back) return GrowthKey{0, c.z, c.x, c.y};  // the backrest's next rows
-    if (c.z < h && c.z >= 0) return GrowthKey{1, -c.z, c.y, c.x};       // a second seat layer below the seat
+    if (c.z < h && c.z >= 0) return GrowthKey{1, -c.z, c.y, c.x};      // a second seat layer below the seat
     return std::nullopt;
   };
 }
@@ -282,15 +279,16 @@ GrowthRule table_rule(const Values& v) {
   const int w = v[0], d = v[1], h = v[2];
   return [=](Cell c) -> std::optional<GrowthKey> {
     if (c.x < 0 || c.x >= w || c.y < 0 || c.y >= d || c.z < 0) return std::nullopt;
-    if (c.z < h) return GrowthKey{0, -c.z, c.y, c.x};      // an apron layer under the top
-    return GrowthKey{1, c.z, c.y, c.x};                       // small tables: a second layer on top
+    if (c.z < h) return GrowthKey{0, -c.z, c.y, c.x};  // an apron layer under the top
+    return GrowthKey{1, c.z, c.y, c.x};                // small tables: a second layer on top
   };
 }
 
 Design make_table(std::size_t n) {
   const double estimate = std::cbrt(static_cast<double>(n) / 0.072);
   return fitted(
-      "table", n, estimate, fixed({{2, 1.0}, {2, 0.6}, {1, 0.55}}), [](double s, const Values& v) { return table_shape(s, v); },
+      "table", n, estimate, fixed({{2, 1.0}, {2, 0.6}, {1, 0.55}}),
+      [](double s, const Values& v) { return table_shape(s, v); },
       [](double, const Values& v, const Shape&) { return table_rule(v); });
 }
 
@@ -480,7 +478,8 @@ Shape boat_shape(const Values& v) {
 
 Design make_boat(std::size_t n) {
   return fitted(
-      "boat", n, 0.0, fixed({{3, 1.0}, {1, 0.4}, {1, 0.2}, {0, 0.6}}), [](double, const Values& v) { return boat_shape(v); },
+      "boat", n, 0.0, fixed({{3, 1.0}, {1, 0.4}, {1, 0.2}, {0, 0.6}}),
+      [](double, const Values& v) { return boat_shape(v); },
       [](double, const Values& v, const Shape&) -> GrowthRule {
         const BoatGeometry g{v[0], v[1], v[2]};
         const int cy = (g.beam - 1) / 2;
@@ -542,7 +541,8 @@ Shape wheel_shape(double s, const Values& v) {
 Design make_wheel(std::size_t n) {
   const double estimate = std::cbrt(static_cast<double>(n) / 0.217);
   return fitted(
-      "wheel", n, estimate, fixed({{1, 1.0}, {1, 0.18}, {0, 0.2}}), [](double s, const Values& v) { return wheel_shape(s, v); },
+      "wheel", n, estimate, fixed({{1, 1.0}, {1, 0.18}, {0, 0.2}}),
+      [](double s, const Values& v) { return wheel_shape(s, v); },
       [](double s, const Values& v, const Shape&) -> GrowthRule {
         const int t = wheel_thickness(s), outer = v[0];
         // A tread around the rim, laid around the circle from the bottom.
@@ -550,8 +550,8 @@ Design make_wheel(std::size_t n) {
           if (c.y < 0 || c.y >= t) return std::nullopt;
           const double d = std::sqrt(static_cast<double>(c.x * c.x + c.z * c.z));
           if (d <= outer + 0.5) return std::nullopt;
-          const int angle = static_cast<int>(std::lround(std::atan2(static_cast<double>(c.x), -static_cast<double>(c.z)) *
-                                                         1000.0));
+          const int angle =
+              static_cast<int>(std::lround(std::atan2(static_cast<double>(c.x), -static_cast<double>(c.z)) * 1000.0));
           return GrowthKey{static_cast<int>(std::ceil(d - outer - 0.5)), angle < 0 ? angle + 7000 : angle, c.y, 0};
         };
       },
@@ -602,7 +602,6 @@ Design make_snake(std::size_t n) {
         };
       });
 }
-
 
 constexpr std::array<CatalogueEntry, 13> kCatalogue{{
     {"chair", "roombots", kMorphologyMin, kMorphologyMax, false,

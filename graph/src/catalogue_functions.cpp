@@ -47,7 +47,8 @@ std::vector<std::pair<std::string, std::size_t>> function_budget(std::string_vie
   if (scenario == "mtran") {
     return {{"wheel", 4 * std::max<std::size_t>(1, n / 40)}, {"sense", 2}, {"grip", std::max<std::size_t>(2, n / 25)}};
   }
-  return {{"sense", std::max<std::size_t>(1, n / 100)}, {"propel", std::max<std::size_t>(1, n / 50)},
+  return {{"sense", std::max<std::size_t>(1, n / 100)},
+          {"propel", std::max<std::size_t>(1, n / 50)},
           {"wheel", std::max<std::size_t>(4, n / 5)}};
 }
 
@@ -62,7 +63,8 @@ Design assign_functions(const Design& design, std::string_view scenario, const s
   for (const auto& [function, count] : function_budget(scenario, modules.size())) {
     // A named copy: clang 14 cannot capture a structured binding in a lambda.
     const auto& wanted = function;
-    const auto rule = std::find_if(rules.begin(), rules.end(), [&](const FunctionRule& r) { return r.function == wanted; });
+    const auto rule =
+        std::find_if(rules.begin(), rules.end(), [&](const FunctionRule& r) { return r.function == wanted; });
     MRS_ASSERT(rule != rules.end(), "a morphology without a rule for a function of its scenario");
     std::map<int, std::vector<std::pair<double, std::size_t>>> groups;
     for (std::size_t i = 0; i < modules.size(); ++i) {
@@ -110,12 +112,15 @@ std::vector<FunctionRule> rules_for(std::string_view kind) {
     // Sense: the seat's centre (Roombots) or the top of the backrest (M-TRAN, two cameras); grip: the backrest's
     // top edge, a handle to carry the chair by; wheel: the feet.
     const bool mtran = kind == "mtran-chair";
-    return {rule("sense", [mtran](Cell c, const Extent& e) -> P {
-              if (mtran) return near(c, e, c.x * 2 > e.x ? 1.0 : 0.0, 0.0, 1.0, c.x * 2 > e.x ? 1 : 0);
-              return Preference{0, from(c, e, 0.5, 0.5, 0.0) + 100.0 * std::abs(c.z - e.z / 2.0)};
-            }),
+    return {rule("sense",
+                 [mtran](Cell c, const Extent& e) -> P {
+                   if (mtran) return near(c, e, c.x * 2 > e.x ? 1.0 : 0.0, 0.0, 1.0, c.x * 2 > e.x ? 1 : 0);
+                   return Preference{0, from(c, e, 0.5, 0.5, 0.0) + 100.0 * std::abs(c.z - e.z / 2.0)};
+                 }),
             rule("grip", [](Cell c, const Extent& e) -> P { return near(c, e, 0.5, 0.0, 1.0); }),
-            rule("wheel", [](Cell c, const Extent& e) -> P { return Preference{quadrant(c, e), c.z + 0.01 * from(c, e, 0.5, 0.5, 0.0)}; })};
+            rule("wheel", [](Cell c, const Extent& e) -> P {
+              return Preference{quadrant(c, e), c.z + 0.01 * from(c, e, 0.5, 0.5, 0.0)};
+            })};
   }
   if (kind == "table") {
     // Sense: the top's centre; grip: the top's long edges.
@@ -127,32 +132,55 @@ std::vector<FunctionRule> rules_for(std::string_view kind) {
   }
   if (kind == "cane") {
     // Sense: the tip; grip: the handle arm, from its top.
-    return {rule("sense", [](Cell c, const Extent&) -> P { return Preference{0, c.z + 0.01 * (c.x + c.y)}; }),
-            rule("grip", [](Cell c, const Extent& e) -> P { return Preference{0, (e.z - c.z) + 0.01 * c.x}; })};
+    return {rule("sense",
+                 [](Cell c, const Extent&) -> P {
+                   return Preference{0, c.z + 0.01 * (c.x + c.y)};
+                 }),
+            rule("grip", [](Cell c, const Extent& e) -> P {
+              return Preference{0, (e.z - c.z) + 0.01 * c.x};
+            })};
   }
   if (kind == "wall") {
     // Wheels: the bottom row, in four stretches; sense: the two top corners; grip: the top edge's middle.
-    return {rule("wheel", [](Cell c, const Extent& e) -> P {
-              return Preference{std::min(3, 4 * c.x / std::max(1, e.x + 1)), c.z + 0.01 * c.y};
-            }),
-            rule("sense", [](Cell c, const Extent& e) -> P { return near(c, e, c.x * 2 > e.x ? 1.0 : 0.0, 1.0, 1.0, c.x * 2 > e.x ? 1 : 0); }),
+    return {rule("wheel",
+                 [](Cell c, const Extent& e) -> P {
+                   return Preference{std::min(3, 4 * c.x / std::max(1, e.x + 1)), c.z + 0.01 * c.y};
+                 }),
+            rule("sense",
+                 [](Cell c, const Extent& e) -> P {
+                   return near(c, e, c.x * 2 > e.x ? 1.0 : 0.0, 1.0, 1.0, c.x * 2 > e.x ? 1 : 0);
+                 }),
             rule("grip", [](Cell c, const Extent& e) -> P { return near(c, e, 0.5, 1.0, 1.0); })};
   }
   if (kind == "stroller") {
     // Wheels: the four wheel discs from the ground up; sense: the two front corners of the rim; grip: the
     // handle's top, at the back (x = 0).
-    return {rule("wheel", [](Cell c, const Extent& e) -> P { return Preference{quadrant(c, e), c.z + 0.01 * from(c, e, 0.5, 0.5, 0.0)}; }),
-            rule("sense", [](Cell c, const Extent& e) -> P {
-              if (c.x != e.x) return std::nullopt;
-              return Preference{c.y * 2 > e.y ? 1 : 0, -c.z + 0.01 * std::min(c.y, e.y - c.y)};
-            }),
-            rule("grip", [](Cell c, const Extent& e) -> P { return Preference{0, c.x * 100.0 + (e.z - c.z) + 0.01 * c.y}; })};
+    return {rule("wheel",
+                 [](Cell c, const Extent& e) -> P {
+                   return Preference{quadrant(c, e), c.z + 0.01 * from(c, e, 0.5, 0.5, 0.0)};
+                 }),
+            rule("sense",
+                 [](Cell c, const Extent& e) -> P {
+                   if (c.x != e.x) return std::nullopt;
+                   return Preference{c.y * 2 > e.y ? 1 : 0, -c.z + 0.01 * std::min(c.y, e.y - c.y)};
+                 }),
+            rule("grip", [](Cell c, const Extent& e) -> P {
+              return Preference{0, c.x * 100.0 + (e.z - c.z) + 0.01 * c.y};
+            })};
   }
   if (kind == "boat") {
     // Sense: the bow's keel; propel: the stern; wheel (the amphibious robot's rollers): the hull's bottom.
-    return {rule("sense", [](Cell c, const Extent& e) -> P { return Preference{0, (e.x - c.x) * 10.0 + c.z + 0.1 * std::abs(c.y - e.y / 2.0)}; }),
-            rule("propel", [](Cell c, const Extent& e) -> P { return Preference{0, c.x * 10.0 + c.z + 0.1 * std::abs(c.y - e.y / 2.0)}; }),
-            rule("wheel", [](Cell c, const Extent& e) -> P { return Preference{quadrant(c, e), c.z + 0.01 * std::abs(c.x - e.x / 2.0)}; })};
+    return {rule("sense",
+                 [](Cell c, const Extent& e) -> P {
+                   return Preference{0, (e.x - c.x) * 10.0 + c.z + 0.1 * std::abs(c.y - e.y / 2.0)};
+                 }),
+            rule("propel",
+                 [](Cell c, const Extent& e) -> P {
+                   return Preference{0, c.x * 10.0 + c.z + 0.1 * std::abs(c.y - e.y / 2.0)};
+                 }),
+            rule("wheel", [](Cell c, const Extent& e) -> P {
+              return Preference{quadrant(c, e), c.z + 0.01 * std::abs(c.x - e.x / 2.0)};
+            })};
   }
   if (kind == "wheel") {
     // Sense: the hub; propel: the hub's neighbours (the motor); wheel: the rim, outermost first.
@@ -165,8 +193,14 @@ std::vector<FunctionRule> rules_for(std::string_view kind) {
             })};
   }
   // Snake: sense at the head's front (x = e.x), propel at the tail, wheels along the belly in four stretches.
-  return {rule("sense", [](Cell c, const Extent& e) -> P { return Preference{0, (e.x - c.x) * 100.0 - c.z}; }),
-          rule("propel", [](Cell c, const Extent&) -> P { return Preference{0, c.x * 100.0 + c.z}; }),
+  return {rule("sense",
+               [](Cell c, const Extent& e) -> P {
+                 return Preference{0, (e.x - c.x) * 100.0 - c.z};
+               }),
+          rule("propel",
+               [](Cell c, const Extent&) -> P {
+                 return Preference{0, c.x * 100.0 + c.z};
+               }),
           rule("wheel", [](Cell c, const Extent& e) -> P {
             return Preference{std::min(3, 4 * c.x / std::max(1, e.x + 1)), c.z + 0.001 * c.x};
           })};

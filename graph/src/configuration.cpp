@@ -9,8 +9,8 @@ Configuration Configuration::from_design(Design design, const std::string& sourc
   for (std::size_t i = 0; i < design.module_count(); ++i)
     if (!design.modules()[i].cell)
       throw InputError(source, "modules[" + std::to_string(i) + "].cell",
-                       "a configuration needs a cell on every module (module " +
-                           design.modules()[i].label.to_string() + " has none)");
+                       "a configuration needs a cell on every module (module " + design.modules()[i].label.to_string() +
+                           " has none)");
   return Configuration(std::move(design));
 }
 

@@ -69,7 +69,7 @@ Design random_polycube(std::size_t modules, std::uint64_t seed) {
   MRS_ASSERT(modules >= 1, "a polycube needs at least one module");
   std::mt19937_64 rng(seed);
   std::unordered_set<Cell, CellHash> filled;
-  std::vector<Cell> frontier;                                 // empty cells next to the shape
+  std::vector<Cell> frontier;                                   // empty cells next to the shape
   std::unordered_map<Cell, std::size_t, CellHash> in_frontier;  // cell -> position in frontier
   filled.reserve(modules * 2);
   std::vector<Cell> cells;
@@ -130,7 +130,8 @@ Design random_contraction(const Design& super, std::size_t m1, std::uint64_t see
     adj[to].insert(from);
     open(to);
   }
-  if (members.size() < m1) throw InputError("contraction", "sub_modules", "the super-design has fewer modules than sub_modules");
+  if (members.size() < m1)
+    throw InputError("contraction", "sub_modules", "the super-design has fewer modules than sub_modules");
   std::size_t alive = members.size();
   mrs::shuffle(members.begin(), members.end(), rng);
   for (const std::size_t v : members) {  // suppress degree-2 modules

@@ -100,8 +100,8 @@ std::vector<HardPair> hard_pairs() {
   pairs.push_back({"shell_to_slab", cells_of("shell", box(5, 5, 5, true)), cells_of("slab", box(7, 7, 2, false))});
   pairs.push_back({"ring_to_tree", cells_of("ring", ring(10)), cells_of("tree", branching_tree())});
   pairs.push_back({"comb_mirrored", cells_of("comb", comb(1)), cells_of("comb-mirrored", comb(-1))});
-  pairs.push_back({"block_corners_permuted", labelled_block({0, 1, 2, 3, 4, 5, 6, 7}),
-                   labelled_block({7, 0, 1, 2, 3, 4, 5, 6})});
+  pairs.push_back(
+      {"block_corners_permuted", labelled_block({0, 1, 2, 3, 4, 5, 6, 7}), labelled_block({7, 0, 1, 2, 3, 4, 5, 6})});
   for (const std::size_t percent : {5, 10, 20}) {
     const std::size_t each = 100 * percent / 200;
     const auto a = Configuration::from_design(random_polycube(100, percent));

@@ -77,8 +77,8 @@ Design parse_design(std::string_view text, const std::string& source) {
     if (m.cell) {
       ++with_cells;
       if (auto [it, fresh] = by_cell.emplace(*m.cell, i); !fresh)
-        at.at("cell").fail(fmt::format("duplicate cell [{}, {}, {}] (also modules[{}])", m.cell->x, m.cell->y,
-                                       m.cell->z, it->second));
+        at.at("cell").fail(
+            fmt::format("duplicate cell [{}, {}, {}] (also modules[{}])", m.cell->x, m.cell->y, m.cell->z, it->second));
     }
     modules.push_back(std::move(m));
   }
@@ -147,9 +147,10 @@ std::string format_design(const Design& design) {
     out += ",\n \"links\": [";
     for (std::size_t k = 0; k < design.link_count(); ++k) {
       const Link& link = design.links()[k];
-      out += (k % 8 == 0 ? "\n  " : " ") +
-             nlohmann::json::array({to_json(design.module(link.a).label), to_json(design.module(link.b).label)}).dump() +
-             (k + 1 < design.link_count() ? "," : "");
+      out +=
+          (k % 8 == 0 ? "\n  " : " ") +
+          nlohmann::json::array({to_json(design.module(link.a).label), to_json(design.module(link.b).label)}).dump() +
+          (k + 1 < design.link_count() ? "," : "");
     }
     out += "\n ]";
   }
@@ -176,8 +177,7 @@ std::string to_dot(const Design& design) {
     }
     out += "];\n";
   }
-  for (const Link& link : design.links())
-    out += fmt::format("  m{} -- m{};\n", link.a.value, link.b.value);
+  for (const Link& link : design.links()) out += fmt::format("  m{} -- m{};\n", link.a.value, link.b.value);
   out += "}\n";
   return out;
 }

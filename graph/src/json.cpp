@@ -21,7 +21,8 @@ ModuleLabel label_from_json(const JsonCursor& cursor) {
   if (v.is_number_unsigned()) return ModuleLabel(v.get<std::uint64_t>());
   // -0 is the number 0, as -0.0 is below.
   if (v.is_number_integer() && v.get<std::int64_t>() == 0) return ModuleLabel(std::uint64_t{0});
-  if (v.is_number_integer()) cursor.fail("expected a non-negative integer or a string as module id, found a negative number");
+  if (v.is_number_integer())
+    cursor.fail("expected a non-negative integer or a string as module id, found a negative number");
   if (v.is_number_float()) {
     const double d = v.get<double>();
     if (d >= 0 && d <= 9007199254740992.0 && static_cast<double>(static_cast<std::uint64_t>(d)) == d)

@@ -53,8 +53,9 @@ std::string describe_shortage(const graph::Configuration& start, const graph::Co
   for (const auto& [f, count] : need) {
     const std::size_t got = have.contains(f) ? have.at(f) : 0;
     if (got >= count) continue;
-    text += (text.empty() ? "" : "; ") + std::string("function '") + f + "' is short by " + std::to_string(count - got) +
-            " (the goal needs " + std::to_string(count) + " modules with it, the start has " + std::to_string(got) + ")";
+    text += (text.empty() ? "" : "; ") + std::string("function '") + f + "' is short by " +
+            std::to_string(count - got) + " (the goal needs " + std::to_string(count) +
+            " modules with it, the start has " + std::to_string(got) + ")";
   }
   if (!text.empty() || !unserved) return text;
   std::string set;
@@ -117,16 +118,16 @@ void classify(Unmatched& u, std::span<const graph::Module> smods, std::span<cons
   const auto& kinds = u.kinds;
   u.compatible.assign(kinds.size() * kinds.size(), 0);
   for (std::size_t a = 0; a < kinds.size(); ++a)
-    for (std::size_t b = 0; b < kinds.size(); ++b) u.compatible[a * kinds.size() + b] = kinds[b].subset_of(kinds[a]) ? 1 : 0;
+    for (std::size_t b = 0; b < kinds.size(); ++b)
+      u.compatible[a * kinds.size() + b] = kinds[b].subset_of(kinds[a]) ? 1 : 0;
   // A forbidden pair costs more than any compatible matching can, so the optimum uses one only when no
   // compatible perfect matching exists.
   u.forbidden = static_cast<std::int64_t>(k + 1) * (1 << 22);
 }
 
 // The exact optimum of the unmatched modules by the Hungarian method (and its prices when asked).
-AssignmentResult assign_exactly(const graph::Configuration& start, const graph::Configuration& goal,
-                                const Unmatched& u, AssignmentResult result, const detail::StopFn& stop,
-                                detail::Prices* prices) {
+AssignmentResult assign_exactly(const graph::Configuration& start, const graph::Configuration& goal, const Unmatched& u,
+                                AssignmentResult result, const detail::StopFn& stop, detail::Prices* prices) {
   const std::size_t n = start.module_count();
   const std::size_t k = u.rows.size();
   const auto& gmods = goal.design().modules();
@@ -157,8 +158,8 @@ AssignmentResult assign_exactly(const graph::Configuration& start, const graph::
     return v < 0 ? forbidden : v;
   };
   detail::Potentials potentials;
-  const std::optional<std::vector<std::size_t>> solved =
-      detail::hungarian_until(k, lookup, [&] { return stop && stop(); }, prices ? &potentials : nullptr);
+  const std::optional<std::vector<std::size_t>> solved = detail::hungarian_until(
+      k, lookup, [&] { return stop && stop(); }, prices ? &potentials : nullptr);
   if (!solved) {
     result.stopped = true;
     return result;
@@ -198,9 +199,8 @@ AssignmentResult assign_greedily(const graph::Configuration& start, const graph:
   const auto take = [&](std::size_t r, std::size_t c) { u.take(result, r, c); };
   std::vector<std::size_t> order(k);
   for (std::size_t r = 0; r < k; ++r) order[r] = r;
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    return kinds[row_kind[a]].size() > kinds[row_kind[b]].size();
-  });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return kinds[row_kind[a]].size() > kinds[row_kind[b]].size(); });
   std::vector<char> taken(k, 0);
   std::vector<std::int64_t> col_min(k, std::numeric_limits<std::int64_t>::max());
   std::int64_t row_min_sum = 0;
@@ -307,7 +307,7 @@ std::vector<Cell> thin(const std::vector<Cell>& cells, std::size_t limit) {
 // vote; packed into one integer so that a sort counts the votes (O(n² log n), no hashing of n² entries).
 // Stopped by `stop` (polled per start cell): nothing.
 std::vector<std::pair<Cell, std::size_t>> best_translations(const std::vector<Cell>& s, const std::vector<Cell>& g,
-                                                             std::size_t keep, const detail::StopFn& stop = {}) {
+                                                            std::size_t keep, const detail::StopFn& stop = {}) {
   const auto better = [](const std::pair<Cell, std::size_t>& a, const std::pair<Cell, std::size_t>& b) {
     if (a.second != b.second) return a.second > b.second;
     const Cell t = a.first;

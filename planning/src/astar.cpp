@@ -102,7 +102,8 @@ struct Blocks {
     return st;
   }
   void normalise_block(State& st, std::size_t k) const {
-    std::sort(st.begin() + static_cast<std::ptrdiff_t>(offset[k]), st.begin() + static_cast<std::ptrdiff_t>(offset[k + 1]));
+    std::sort(st.begin() + static_cast<std::ptrdiff_t>(offset[k]),
+              st.begin() + static_cast<std::ptrdiff_t>(offset[k + 1]));
   }
 };
 
@@ -171,9 +172,9 @@ SearchOutcome astar_search(const std::vector<Cell>& start, const std::vector<Cel
     for (std::size_t k = 0; k + 1 < offset.size() && !stopped; ++k) {
       const auto b = static_cast<std::ptrdiff_t>(offset[k]);
       const auto e = static_cast<std::ptrdiff_t>(offset[k + 1]);
-      const std::optional<std::size_t> part = assignment_bound_until(
-          std::vector<Cell>(st.begin() + b, st.begin() + e), std::vector<Cell>(target.begin() + b, target.begin() + e),
-          stop);
+      const std::optional<std::size_t> part =
+          assignment_bound_until(std::vector<Cell>(st.begin() + b, st.begin() + e),
+                                 std::vector<Cell>(target.begin() + b, target.begin() + e), stop);
       if (!part) stopped = true;
       total += part.value_or(0);
     }

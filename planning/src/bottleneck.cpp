@@ -26,7 +26,7 @@ constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
 
 // Hopcroft–Karp on a bipartite graph in compressed rows (left vertex u: right vertices adj[start[u]..start[u+1])).
 class Matching {
-public:
+ public:
   Matching(std::size_t left, std::size_t right, const std::vector<std::size_t>& start,
            const std::vector<std::uint32_t>& adj)
       : start_(start), adj_(adj), match_left_(left, kNone), match_right_(right, kNone), level_(left), next_(left) {}
@@ -53,7 +53,7 @@ public:
     return size;
   }
 
-private:
+ private:
   bool layer() {
     std::deque<std::uint32_t> queue;
     for (std::size_t u = 0; u < match_left_.size(); ++u) {
@@ -116,7 +116,8 @@ std::optional<std::size_t> bottleneck_bound(const graph::Configuration& start, c
   for (const graph::Module& m : goal.design().modules()) goal_kind.push_back(kind_of(m.functions));
   std::vector<char> fits(kinds.size() * kinds.size(), 0);  // fits[s * k + g]: goal kind g ⊆ start kind s
   for (std::size_t s = 0; s < kinds.size(); ++s)
-    for (std::size_t g = 0; g < kinds.size(); ++g) fits[s * kinds.size() + g] = kinds.sets[g].subset_of(kinds.sets[s]) ? 1 : 0;
+    for (std::size_t g = 0; g < kinds.size(); ++g)
+      fits[s * kinds.size() + g] = kinds.sets[g].subset_of(kinds.sets[s]) ? 1 : 0;
   const auto compatible = [&](std::size_t s, std::size_t g) {
     return fits[start_kind[s] * kinds.size() + goal_kind[g]] != 0;
   };

@@ -21,7 +21,8 @@ constexpr std::size_t kRouteNodes = 200'000;
 // A shortest chain of empty cells (breadth-first over face neighbours inside the box), its first cell beside
 // the start and its last beside an empty goal cell; that goal cell is `reached`. Empty when an empty goal cell
 // already touches the start, or none is reachable.
-std::vector<Cell> chain_towards(const std::vector<Cell>& start, const std::unordered_set<Cell, graph::CellHash>& occupied,
+std::vector<Cell> chain_towards(const std::vector<Cell>& start,
+                                const std::unordered_set<Cell, graph::CellHash>& occupied,
                                 const std::unordered_set<Cell, graph::CellHash>& empty_goal, Cell low, Cell high,
                                 Cell& reached) {
   const auto inside = [&](Cell c) {
@@ -103,7 +104,8 @@ std::optional<std::vector<CellMove>> bridge_towards(const std::vector<Cell>& sta
     if (movers.size() > kMoversPerCell) movers.resize(kMoversPerCell);
     bool placed = false;
     for (const std::size_t m : movers) {
-      if (r.route(m, [target](Cell c) { return c == target; }, kRouteNodes)) {
+      if (r.route(
+              m, [target](Cell c) { return c == target; }, kRouteNodes)) {
         on_bridge[m] = 1;
         placed = true;
         break;

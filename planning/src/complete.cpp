@@ -75,7 +75,8 @@ bool reshape_into(Reshaper& r, const Slab& slab, const StopFn& stop) {
       const int da = slab_distance(r.where(a), slab), db = slab_distance(r.where(b), slab);
       return da != db ? da < db : a < b;
     });
-    std::sort(on.begin(), on.end(), [&](std::size_t a, std::size_t b) { return rank_of(r.where(a)) > rank_of(r.where(b)); });
+    std::sort(on.begin(), on.end(),
+              [&](std::size_t a, std::size_t b) { return rank_of(r.where(a)) > rank_of(r.where(b)); });
     bool moved = false;
     const auto into_slab = [&](std::size_t m) { return r.route(m, [&](Cell c) { return rank_of(c) != kNone; }); };
     // 1. An off-slab module into any empty slab cell (the nearest); after a few failed searches, only among the
@@ -108,7 +109,8 @@ bool reshape_into(Reshaper& r, const Slab& slab, const StopFn& stop) {
       moved = r.route(*it, [&](Cell c) { return slab_distance(c, slab) < own; });
     }
     // 4. Step 1 without the flood's filter (a mover whose own absence opens the way).
-    for (std::size_t i = 0; !moved && flooded && i < off.size(); ++i) moved = !r.touches_flood(off[i]) && into_slab(off[i]);
+    for (std::size_t i = 0; !moved && flooded && i < off.size(); ++i)
+      moved = !r.touches_flood(off[i]) && into_slab(off[i]);
     if (!moved) return false;
   }
   return false;

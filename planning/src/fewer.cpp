@@ -58,8 +58,8 @@ bool face_connected(const std::vector<Cell>& cells) {
 
 // Function sets as small integers, and which robot kinds can serve which target kinds.
 struct Kinds {
-  std::vector<std::size_t> target;  // per target module
-  std::vector<std::size_t> robot;   // per robot module
+  std::vector<std::size_t> target;        // per target module
+  std::vector<std::size_t> robot;         // per robot module
   std::vector<std::vector<char>> serves;  // serves[robot kind][target kind]
   std::vector<std::vector<char>> same;    // same[robot kind][target kind]: equal function sets
 };
@@ -225,14 +225,14 @@ Scored score_placement(const graph::Configuration& robot, const graph::Configura
     const std::size_t i = rows[r];
     for (std::size_t c = 0; c < m; ++c) {
       const std::size_t j = cols[c];
-      cost[r * m + c] = kinds.serves[kinds.robot[j]][kinds.target[i]]
-                            ? move_distance(robot.cell(ModuleId{static_cast<std::uint32_t>(j)}), placed[i]) + 1 -
-                                  on_target[j]
-                            : kForbidden;
+      cost[r * m + c] =
+          kinds.serves[kinds.robot[j]][kinds.target[i]]
+              ? move_distance(robot.cell(ModuleId{static_cast<std::uint32_t>(j)}), placed[i]) + 1 - on_target[j]
+              : kForbidden;
     }
   }
-  const auto match =
-      detail::rectangular_hungarian_until(k, m, [&](std::size_t r, std::size_t c) { return cost[r * m + c]; }, stop);
+  const auto match = detail::rectangular_hungarian_until(
+      k, m, [&](std::size_t r, std::size_t c) { return cost[r * m + c]; }, stop);
   if (!match) {
     s.stopped = true;
     return s;
@@ -385,8 +385,7 @@ void settle_spare_count(const CellSet& t_cells, CellSet& kept, std::size_t spare
 // `grow`: the second way, every leaving module's cell given up where the robot stays connected, and the modules
 // displaced from T each given the nearest free cell beside the structure instead (a cell next to it, usually).
 graph::Configuration full_goal_of(const graph::Configuration& robot, const graph::Configuration& target,
-                                  const graph::Placement& placement, const std::vector<ModuleId>& holder,
-                                  bool grow) {
+                                  const graph::Placement& placement, const std::vector<ModuleId>& holder, bool grow) {
   const std::size_t nb = target.module_count(), np = robot.module_count();
   CellSet t_cells;
   std::vector<graph::Module> modules;
@@ -446,8 +445,8 @@ void add_note(FewerResult& out, const std::string& text) {
 void check_fewer_input(const graph::Configuration& robot, const graph::Configuration& target) {
   const std::size_t nb = target.module_count(), np = robot.module_count();
   if (nb > np) {
-    throw InputError("plan", "target", "expected at most " + std::to_string(np) + " modules (the robot's), found " +
-                                           std::to_string(nb));
+    throw InputError("plan", "target",
+                     "expected at most " + std::to_string(np) + " modules (the robot's), found " + std::to_string(nb));
   }
   if (nb == 0) throw InputError("plan", "target", "expected a target with at least one module");
   if (!face_connected(robot.cells())) throw InputError("plan", "robot", "expected a face-connected configuration");
@@ -463,8 +462,8 @@ void check_fewer_input(const graph::Configuration& robot, const graph::Configura
 
 // Already embedded: the witness from above says which modules play the target, and nothing moves. Returns
 // whether the witness given was accepted (then `out` is the zero-move answer).
-bool form_by_witness(const graph::Configuration& robot, const graph::Configuration& target,
-                     const PlanParams& params, FewerResult& out) {
+bool form_by_witness(const graph::Configuration& robot, const graph::Configuration& target, const PlanParams& params,
+                     FewerResult& out) {
   if (const proofs::CheckResult ok = proofs::check_embedding(target.design(), robot.design(), *params.witness)) {
     out.already_embedded = true;
     out.witness = params.witness;

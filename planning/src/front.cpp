@@ -26,10 +26,10 @@
 namespace mrs::planning {
 namespace {
 
-using graph::Cell;
 using detail::Holders;
 using detail::kUnitSteps;
 using detail::Lattice;
+using graph::Cell;
 using Clock = std::chrono::steady_clock;
 
 bool perpendicular(Cell a, Cell b) { return a.x * b.x + a.y * b.y + a.z * b.z == 0; }
@@ -289,8 +289,7 @@ std::optional<Fronts> open_fronts(const graph::Configuration& start, const graph
 }  // namespace
 
 std::optional<FrontPlan> plan_fronts(const graph::Configuration& start, const graph::Configuration& goal,
-                                     const graph::Placement& placement,
-                                     const mrs::Deadline& deadline,
+                                     const graph::Placement& placement, const mrs::Deadline& deadline,
                                      std::size_t max_steps) {
   const std::size_t n = start.module_count();
   if (n < 2 || n != goal.module_count()) return std::nullopt;

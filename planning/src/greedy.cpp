@@ -5,8 +5,7 @@
 namespace mrs::planning::detail {
 
 Greedy::Greedy(const std::vector<Cell>& start, const std::vector<Cell>& goal, const Colours& colours,
-               std::uint64_t seed,
-       const GreedyOptions& options)
+               std::uint64_t seed, const GreedyOptions& options)
     : pos_(start),
       outskirts_first_(options.outskirts_first),
       pairs_(options.pairs),

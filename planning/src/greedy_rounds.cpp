@@ -28,9 +28,8 @@ const std::vector<char>& Greedy::articulation() {
 }
 
 std::vector<char> Greedy::compute_articulation() const {
-  return articulation_points(pos_.size(), [this](std::size_t v, std::size_t k) -> std::int64_t {
-    return grid_.at(pos_[v] + kUnit[k]);
-  });
+  return articulation_points(
+      pos_.size(), [this](std::size_t v, std::size_t k) -> std::int64_t { return grid_.at(pos_[v] + kUnit[k]); });
 }
 
 std::deque<Cell> Greedy::seed_empty_goals(ScratchGrid& dist) const {

@@ -50,7 +50,7 @@ struct Found {
 };
 
 class Greedy {
-public:
+ public:
   Greedy(const std::vector<Cell>& start, const std::vector<Cell>& goal, const Colours& colours, std::uint64_t seed,
          const GreedyOptions& options);
 
@@ -62,7 +62,7 @@ public:
 
   SearchOutcome run(const StopFn& stop);
 
-private:
+ private:
   void apply(const Found& f) { place(f.module, f.path.back().to); }
   void undo(const Found& f, Cell from) { place(f.module, from); }
   // Every change of the grid goes through here, keeping state_ (a hash of who is where) current.
@@ -96,7 +96,6 @@ private:
   const std::vector<char>& articulation();
   // Iterative Hopcroft–Tarjan.
   std::vector<char> compute_articulation() const;
-
 
   // Clears `dist` and sets 0 on every empty goal cell: the sources of a multi-source search, returned as its queue.
   std::deque<Cell> seed_empty_goals(ScratchGrid& dist) const;
@@ -288,8 +287,9 @@ private:
 
   // Pushes the hole q to `exit` along the parent chain, each module one cell back; kept when every push is legal
   // and (if `need_round`) a normal round is possible afterwards, else undone.
-  std::optional<std::vector<CellMove>> push_along(Cell q, Cell exit, const std::unordered_map<Cell, Cell,
-                                                  graph::CellHash>& parent, bool need_round);
+  std::optional<std::vector<CellMove>> push_along(Cell q, Cell exit,
+                                                  const std::unordered_map<Cell, Cell, graph::CellHash>& parent,
+                                                  bool need_round);
 
   // --- Pair travel -------------------------------------------------------------------------------------------
 
@@ -331,7 +331,7 @@ private:
   static constexpr std::size_t kPairExpansions = 50'000;
 
   std::vector<Cell> pos_;
-  std::vector<std::int32_t> colour_;  // per module
+  std::vector<std::int32_t> colour_;       // per module
   std::vector<std::size_t> colour_count_;  // modules per colour
   std::size_t majority_ = 0;               // the largest colour's count
   bool seal_guard_ = true;                 // seals() holds plain modules back (off for one retried round)
@@ -344,18 +344,18 @@ private:
   bool pairs_ = false;
   bool farthest_first_ = false;
   bool functional_first_ = true;
-  ScratchGrid route_;  // route()'s search tree
-  ScratchGrid cost_;   // guided_route()'s path costs
-  std::uint64_t state_ = 0;                          // XOR of position_hash over all modules
+  ScratchGrid route_;                                       // route()'s search tree
+  ScratchGrid cost_;                                        // guided_route()'s path costs
+  std::uint64_t state_ = 0;                                 // XOR of position_hash over all modules
   std::vector<std::optional<std::uint64_t>> flood_states_;  // per colour: the state its flood belongs to
-  std::optional<std::uint64_t> articulation_state_;  // the state articulation_ belongs to
+  std::optional<std::uint64_t> articulation_state_;         // the state articulation_ belongs to
   std::vector<char> articulation_;
   std::optional<std::pair<std::uint64_t, Found>> next_round_;  // a round found by unlock(), for its state
-  ScratchGrid free_;   // free_flood()'s distances (pair travel only)
-  std::vector<std::vector<Cell>> levels_;  // flood()'s bucket queue
-  bool priced_ = false;                    // the optimal assignment's prices guide the rounds
-  Grid offset_;                            // per goal cell: -v, its price as a flood offset
-  std::vector<int> module_price_;          // per module: u
+  ScratchGrid free_;                                           // free_flood()'s distances (pair travel only)
+  std::vector<std::vector<Cell>> levels_;                      // flood()'s bucket queue
+  bool priced_ = false;                                        // the optimal assignment's prices guide the rounds
+  Grid offset_;                                                // per goal cell: -v, its price as a flood offset
+  std::vector<int> module_price_;                              // per module: u
   Cell box_low_;
   Cell box_high_;
   std::array<double, 3> centre_{0.0, 0.0, 0.0};

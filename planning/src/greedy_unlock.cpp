@@ -151,8 +151,9 @@ std::optional<std::vector<CellMove>> Greedy::push_hole() {
   return std::nullopt;
 }
 
-std::optional<std::vector<CellMove>> Greedy::push_along(Cell q, Cell exit, const std::unordered_map<Cell, Cell,
-                                                        graph::CellHash>& parent, bool need_round) {
+std::optional<std::vector<CellMove>> Greedy::push_along(Cell q, Cell exit,
+                                                        const std::unordered_map<Cell, Cell, graph::CellHash>& parent,
+                                                        bool need_round) {
   std::vector<Cell> chain;  // q, c1, ..., exit
   for (Cell c = exit; c != q; c = parent.at(c)) chain.push_back(c);
   chain.push_back(q);

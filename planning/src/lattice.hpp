@@ -23,7 +23,7 @@ inline bool perpendicular(Cell a, Cell b) { return a.x * b.x + a.y * b.y + a.z *
 // Module index per cell (-1 empty) over a box; cells outside the box read as empty and are never written.
 // Large boxes fall back to a hash map.
 class Grid {
-public:
+ public:
   Grid() = default;
   Grid(Cell low, Cell high) {
     const auto span = [](int a, int b) { return static_cast<std::int64_t>(b) - a + 1; };
@@ -66,7 +66,7 @@ public:
     return (z * sy_ + y) * sx_ + x;
   }
 
-private:
+ private:
   static constexpr std::int64_t kDenseLimit = std::int64_t{1} << 25;
   bool dense_ = true;
   Cell low_;
@@ -78,7 +78,7 @@ private:
 // A Grid of per-search values (distances, search trees) that remembers the cells it wrote, so that the next
 // search clears only those instead of the whole box.
 class ScratchGrid {
-public:
+ public:
   ScratchGrid() = default;
   ScratchGrid(Cell low, Cell high) : grid_(low, high) {}
   // Always inlined: the searches call these in their innermost loops (GCC otherwise kept them out of line, a
@@ -95,7 +95,7 @@ public:
     written_.clear();
   }
 
-private:
+ private:
   Grid grid_;
   std::vector<Cell> written_;
 };

@@ -12,7 +12,6 @@ namespace mrs::planning::detail {
 // ---------------------------------------------------------------------------------------------------------------
 // The control model (no OMPL types).
 
-
 const std::vector<Cell>& offsets() {
   static const std::vector<Cell> all = [] {
     std::vector<Cell> out(kUnit.begin(), kUnit.end());
@@ -86,11 +85,11 @@ std::vector<char> articulation_by_module(const std::vector<Cell>& cells, const s
       });
   std::vector<char> ap(cells.size(), 0);
   for (std::size_t i = 0; i < cells.size(); ++i) {
-    ap[i] = ap_sorted[static_cast<std::size_t>(std::lower_bound(sorted.begin(), sorted.end(), cells[i]) - sorted.begin())];
+    ap[i] =
+        ap_sorted[static_cast<std::size_t>(std::lower_bound(sorted.begin(), sorted.end(), cells[i]) - sorted.begin())];
   }
   return ap;
 }
-
 
 Cell move_offset(int k) {
   MRS_ASSERT(k >= 0 && k < kMoveOffsets, "move offset out of range");

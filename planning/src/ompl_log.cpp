@@ -12,7 +12,7 @@ namespace mrs::planning {
 namespace {
 
 class Lines {
-public:
+ public:
   Lines(std::string_view text, std::string source) : source_(std::move(source)) {
     std::string line;
     std::istringstream in{std::string(text)};
@@ -44,15 +44,15 @@ public:
   void skip_to(const std::string& suffix) {
     while (!done()) {
       const std::string& l = lines_[next_];
-      if (l.size() >= suffix.size() && l.compare(l.size() - suffix.size(), suffix.size(), suffix) == 0 &&
-          !l.empty() && std::isdigit(static_cast<unsigned char>(l.front())) != 0) {
+      if (l.size() >= suffix.size() && l.compare(l.size() - suffix.size(), suffix.size(), suffix) == 0 && !l.empty() &&
+          std::isdigit(static_cast<unsigned char>(l.front())) != 0) {
         return;
       }
       ++next_;
     }
   }
 
-private:
+ private:
   std::string source_;
   std::vector<std::string> lines_;
   std::size_t next_ = 0;
@@ -89,7 +89,8 @@ double OmplPlannerRuns::success_rate() const {
 double OmplPlannerRuns::checked_rate() const {
   if (solved.empty()) return 0.0;
   std::size_t ok = 0;
-  for (std::size_t i = 0; i < solved.size(); ++i) ok += solved[i] && (checked.size() != solved.size() || checked[i]) ? 1 : 0;
+  for (std::size_t i = 0; i < solved.size(); ++i)
+    ok += solved[i] && (checked.size() != solved.size() || checked[i]) ? 1 : 0;
   return static_cast<double>(ok) / static_cast<double>(solved.size());
 }
 
@@ -136,7 +137,8 @@ std::vector<OmplPlannerRuns> read_ompl_benchmark_log(std::string_view text, cons
         if (solved && moves_col != std::string::npos && !values[moves_col].empty()) {
           r.moves.push_back(std::stod(values[moves_col]));
         }
-        if (checked_col != std::string::npos) r.checked.push_back(values[checked_col] == "1" || values[checked_col] == "true");
+        if (checked_col != std::string::npos)
+          r.checked.push_back(values[checked_col] == "1" || values[checked_col] == "true");
         if (bound_col != std::string::npos && !values[bound_col].empty()) r.bound = std::stod(values[bound_col]);
       } catch (const std::exception&) {
         lines.fail("expected numbers in the time and moves columns", at);

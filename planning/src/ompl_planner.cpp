@@ -76,7 +76,7 @@ namespace {
 // The configuration state space.
 
 class ConfigState : public ob::State {
-public:
+ public:
   std::vector<Cell> cells;  // by start module
   bool valid = true;        // false: the result of an illegal control (never stored by a planner)
 };
@@ -99,7 +99,7 @@ std::vector<Cell> walk(std::vector<Cell> cells, std::size_t steps, ompl::RNG& rn
 }
 
 class ConfigSampler : public ob::StateSampler {
-public:
+ public:
   ConfigSampler(const ob::StateSpace* space, std::shared_ptr<const Problem> problem)
       : ob::StateSampler(space), problem_(std::move(problem)) {}
   // Uniform over the walks of up to kWalk moves from the start or from the goal (under the initial assignment).
@@ -116,7 +116,7 @@ public:
     sampleUniformNear(state, mean, std_dev);
   }
 
-private:
+ private:
   static constexpr int kWalk = 12;
   static void set(ob::State* state, std::vector<Cell> cells) {
     cells_of(state) = std::move(cells);
@@ -127,7 +127,7 @@ private:
 
 // (labelled lower bound to the goal, modules off a goal cell of their colour): KPIECE1's and PDST's grid.
 class ConfigProjection : public ob::ProjectionEvaluator {
-public:
+ public:
   ConfigProjection(const ob::StateSpace* space, std::shared_ptr<const Problem> problem)
       : ob::ProjectionEvaluator(space), problem_(std::move(problem)) {
     // Stated bounds, so that a planner's setup (PDST's) does not estimate them by sampling random states (each a
@@ -146,12 +146,12 @@ public:
     projection[1] = static_cast<double>(problem_->off_goal(cells_of(state)));
   }
 
-private:
+ private:
   std::shared_ptr<const Problem> problem_;
 };
 
 class ConfigSpace : public ob::StateSpace {
-public:
+ public:
   explicit ConfigSpace(std::shared_ptr<const Problem> problem)
       : modules_(problem->start.size()), problem_(std::move(problem)) {
     setName("LabelledLatticeConfigurations");
@@ -177,12 +177,8 @@ public:
   ob::StateSamplerPtr allocDefaultStateSampler() const override {
     return std::make_shared<ConfigSampler>(this, problem_);
   }
-  void registerProjections() override {
-    registerDefaultProjection(std::make_shared<ConfigProjection>(this, problem_));
-  }
-  unsigned int getSerializationLength() const override {
-    return static_cast<unsigned int>(3 * modules_ * sizeof(int));
-  }
+  void registerProjections() override { registerDefaultProjection(std::make_shared<ConfigProjection>(this, problem_)); }
+  unsigned int getSerializationLength() const override { return static_cast<unsigned int>(3 * modules_ * sizeof(int)); }
   void serialize(void* serialization, const ob::State* state) const override {
     auto* out = static_cast<int*>(serialization);
     for (const Cell c : cells_of(state)) {
@@ -205,20 +201,18 @@ public:
   ob::State* allocState() const override { return new ConfigState; }
   void freeState(ob::State* state) const override { delete state->as<ConfigState>(); }
 
-private:
+ private:
   std::size_t modules_;
   std::shared_ptr<const Problem> problem_;
 };
 
 class ConfigGoal : public ob::GoalSampleableRegion {
-public:
+ public:
   ConfigGoal(const ob::SpaceInformationPtr& si, std::shared_ptr<const Problem> problem)
       : ob::GoalSampleableRegion(si), problem_(std::move(problem)) {
     setThreshold(0.5);  // GoalRegion accepts distances strictly below the threshold; bounds are integers
   }
-  double distanceGoal(const ob::State* st) const override {
-    return static_cast<double>(problem_->bound(cells_of(st)));
-  }
+  double distanceGoal(const ob::State* st) const override { return static_cast<double>(problem_->bound(cells_of(st))); }
   bool isSatisfied(const ob::State* st) const override { return problem_->bound(cells_of(st)) == 0; }
   bool isSatisfied(const ob::State* st, double* distance) const override {
     const std::size_t b = problem_->bound(cells_of(st));
@@ -231,7 +225,7 @@ public:
   }
   unsigned int maxSampleCount() const override { return 1; }
 
-private:
+ private:
   std::shared_ptr<const Problem> problem_;
 };
 
@@ -243,8 +237,9 @@ void set_control(oc::Control* c, int value) { c->as<oc::DiscreteControlSpace::Co
 // 1.5's SST asks so): half of the time one of the top kTopRanks ranks, else uniformly over every value, of which
 // those past the state's legal moves are illegal and rejected by the propagator.
 class MoveSampler : public oc::ControlSampler {
-public:
-  MoveSampler(const oc::ControlSpace* space, std::shared_ptr<const Problem> problem, std::shared_ptr<const RankCache> ranks)
+ public:
+  MoveSampler(const oc::ControlSpace* space, std::shared_ptr<const Problem> problem,
+              std::shared_ptr<const RankCache> ranks)
       : oc::ControlSampler(space), problem_(std::move(problem)), ranks_(std::move(ranks)) {}
   void sample(oc::Control* control) override {
     if (rng_.uniformBool()) {
@@ -271,14 +266,14 @@ public:
   static constexpr double kUniformShare = 0.3;
   static constexpr int kTopRanks = 3;
 
-private:
+ private:
   std::shared_ptr<const Problem> problem_;
   std::shared_ptr<const RankCache> ranks_;
 };
 
 // Applies a control (a rank) when it names a legal move of the state; otherwise leaves an invalid state.
 class MovePropagator : public oc::StatePropagator {
-public:
+ public:
   MovePropagator(oc::SpaceInformation* si, std::shared_ptr<const RankCache> ranks)
       : oc::StatePropagator(si), ranks_(std::move(ranks)) {}
   void propagate(const ob::State* state, const oc::Control* control, double, ob::State* result) const override {
@@ -299,7 +294,7 @@ public:
   bool canPropagateBackward() const override { return false; }
   [[nodiscard]] std::uint64_t propagations() const { return propagations_; }
 
-private:
+ private:
   std::shared_ptr<const RankCache> ranks_;
   mutable std::uint64_t propagations_ = 0;
 };
@@ -394,7 +389,8 @@ std::optional<std::vector<CellMove>> moves_of(const oc::PathControl& path, doubl
 
 // A control path of labelled moves (module, to) from `start`.
 std::shared_ptr<oc::PathControl> path_of(const oc::SpaceInformationPtr& si, const std::vector<Cell>& start,
-                                         const std::vector<std::pair<std::size_t, Cell>>& moves, const RankCache& ranks) {
+                                         const std::vector<std::pair<std::size_t, Cell>>& moves,
+                                         const RankCache& ranks) {
   auto path = std::make_shared<oc::PathControl>(si);
   ob::State* cur = si->allocState();
   oc::Control* control = si->allocControl();
@@ -416,9 +412,10 @@ namespace {
 // Our searches behind OMPL's Planner API (the problem's labels come with the planner).
 
 class LatticePlanner : public ob::Planner {
-public:
+ public:
   enum class Kind { astar, greedy };
-  LatticePlanner(const oc::SpaceInformationPtr& si, Kind kind, std::uint64_t seed, std::shared_ptr<const Problem> problem)
+  LatticePlanner(const oc::SpaceInformationPtr& si, Kind kind, std::uint64_t seed,
+                 std::shared_ptr<const Problem> problem)
       : ob::Planner(si, kind == Kind::astar ? "LatticeAStar" : "LatticeGreedy"),
         siC_(si),
         kind_(kind),
@@ -434,9 +431,10 @@ public:
     MRS_ASSERT(cells_of(start) == problem_->start, "planner labels for another start");
     const StopFn stop = [&ptc] { return static_cast<bool>(ptc); };
     const SearchOutcome out =
-        kind_ == Kind::astar ? astar_search(problem_->start, problem_->goal, problem_->colours, kWeight, 5'000'000, stop)
-                             : greedy_with_restarts(problem_->start, problem_->goal, problem_->colours, seed_, stop,
-                                                    problem_->prices.empty() ? nullptr : &problem_->prices);
+        kind_ == Kind::astar
+            ? astar_search(problem_->start, problem_->goal, problem_->colours, kWeight, 5'000'000, stop)
+            : greedy_with_restarts(problem_->start, problem_->goal, problem_->colours, seed_, stop,
+                                   problem_->prices.empty() ? nullptr : &problem_->prices);
     expanded_ = out.expanded;
     if (!out.moves) return ptc ? ob::PlannerStatus::TIMEOUT : ob::PlannerStatus::ABORT;
     std::vector<Cell> cells = problem_->start;
@@ -453,7 +451,7 @@ public:
   [[nodiscard]] std::uint64_t expanded() const { return expanded_; }
   static constexpr double kWeight = 2.0;
 
-private:
+ private:
   oc::SpaceInformationPtr siC_;
   Kind kind_;
   std::uint64_t seed_;
@@ -471,8 +469,10 @@ ob::PlannerPtr with_goal_bias(const oc::SpaceInformationPtr& si, double bias) {
 
 ob::PlannerPtr make_planner(const std::string& name, const ControlSetup& setup, std::uint64_t seed) {
   const oc::SpaceInformationPtr& si = setup.ss->getSpaceInformation();
-  if (name == "LatticeAStar") return std::make_shared<LatticePlanner>(si, LatticePlanner::Kind::astar, seed, setup.problem);
-  if (name == "LatticeGreedy") return std::make_shared<LatticePlanner>(si, LatticePlanner::Kind::greedy, seed, setup.problem);
+  if (name == "LatticeAStar")
+    return std::make_shared<LatticePlanner>(si, LatticePlanner::Kind::astar, seed, setup.problem);
+  if (name == "LatticeGreedy")
+    return std::make_shared<LatticePlanner>(si, LatticePlanner::Kind::greedy, seed, setup.problem);
   if (name == "RRT") return with_goal_bias<oc::RRT>(si, 0.2);
   if (name == "KPIECE1") return with_goal_bias<oc::KPIECE1>(si, 0.3);
   if (name == "EST") return with_goal_bias<oc::EST>(si, 0.2);
@@ -506,7 +506,8 @@ SearchOutcome ompl_search(const std::vector<Cell>& start, const std::vector<Cell
     out.note = "ompl " + planner_name + ": " + status.asString();
     return out;
   }
-  out.moves = moves_of(setup.ss->getSolutionPath(), setup.ss->getSpaceInformation()->getPropagationStepSize(), *setup.ranks);
+  out.moves =
+      moves_of(setup.ss->getSolutionPath(), setup.ss->getSpaceInformation()->getPropagationStepSize(), *setup.ranks);
   out.note = out.moves ? "ompl " + planner_name : "ompl " + planner_name + ": the solution replays an illegal control";
   return out;
 }
@@ -563,17 +564,19 @@ std::string run_ompl_benchmark(const graph::Configuration& start, const graph::C
   // Our counters in the log, read back by read_ompl_benchmark_log: the solution's moves, whether the independent
   // plan checker (labelled, with the function check) accepted it, and the instance's lower bound.
   const std::size_t bound = assignment.lower_bound;
-  bench.setPostRunEvent([&setup, &start, &goal, bound](const ob::PlannerPtr&, ompl::tools::Benchmark::RunProperties& run) {
-    run["bound INTEGER"] = std::to_string(bound);
-    run["moves INTEGER"] = "";
-    run["checked BOOLEAN"] = "0";
-    if (!setup.ss->haveExactSolutionPath()) return;
-    const auto moves = detail::moves_of(setup.ss->getSolutionPath(), setup.ss->getSpaceInformation()->getPropagationStepSize(), *setup.ranks);
-    if (!moves) return;
-    const Plan p = checked_plan(start, goal, *moves);
-    run["moves INTEGER"] = std::to_string(p.moves.size());
-    run["checked BOOLEAN"] = p.verified ? "1" : "0";
-  });
+  bench.setPostRunEvent(
+      [&setup, &start, &goal, bound](const ob::PlannerPtr&, ompl::tools::Benchmark::RunProperties& run) {
+        run["bound INTEGER"] = std::to_string(bound);
+        run["moves INTEGER"] = "";
+        run["checked BOOLEAN"] = "0";
+        if (!setup.ss->haveExactSolutionPath()) return;
+        const auto moves = detail::moves_of(setup.ss->getSolutionPath(),
+                                            setup.ss->getSpaceInformation()->getPropagationStepSize(), *setup.ranks);
+        if (!moves) return;
+        const Plan p = checked_plan(start, goal, *moves);
+        run["moves INTEGER"] = std::to_string(p.moves.size());
+        run["checked BOOLEAN"] = p.verified ? "1" : "0";
+      });
   ompl::tools::Benchmark::Request request(params.max_seconds, params.max_memory_mb, params.runs);
   request.displayProgress = false;
   request.saveConsoleOutput = false;

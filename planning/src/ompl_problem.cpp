@@ -33,8 +33,7 @@ std::unordered_map<Cell, int, graph::CellHash> surface_flood(const std::vector<C
 
 }  // namespace
 
-RankedMoves rank_moves(const Problem& pb, const std::vector<Cell>& cells,
-                       const mrs::Deadline& deadline) {
+RankedMoves rank_moves(const Problem& pb, const std::vector<Cell>& cells, const mrs::Deadline& deadline) {
   constexpr int kFar = 1 << 20;
   const std::vector<Cell> sorted = sorted_copy(cells);
   const std::vector<char> ap = articulation_by_module(cells, sorted);

@@ -52,16 +52,15 @@ namespace og = ompl::geometric;
 
 namespace mrs::planning::detail {
 
-
 // ---------------------------------------------------------------------------------------------------------------
 // The goal and its distance.
 
 struct Problem {
-  std::vector<Cell> start;                       // by start module
-  std::vector<Cell> goal;                        // by goal module
-  std::vector<std::int32_t> colour;              // by start module
-  std::vector<std::vector<Cell>> goal_by_colour; // sorted
-  std::vector<Cell> target;                      // by start module: its goal cell under the initial assignment
+  std::vector<Cell> start;                        // by start module
+  std::vector<Cell> goal;                         // by goal module
+  std::vector<std::int32_t> colour;               // by start module
+  std::vector<std::vector<Cell>> goal_by_colour;  // sorted
+  std::vector<Cell> target;                       // by start module: its goal cell under the initial assignment
   Colours colours;
   Prices prices;  // the optimal assignment's, when known (LatticeGreedy's priced runs)
 
@@ -152,13 +151,12 @@ struct RankedMoves {
 
 // With a deadline, polled per module (one module's moves each cost a labelled bound, a Hungarian matching per
 // move: a 100-module state takes a few tenths of a second): nothing once it has passed.
-RankedMoves rank_moves(const Problem& pb, const std::vector<Cell>& cells,
-                       const mrs::Deadline& deadline = {});
+RankedMoves rank_moves(const Problem& pb, const std::vector<Cell>& cells, const mrs::Deadline& deadline = {});
 
 // rank_moves for the last few configurations asked about: a planner's sampler and the propagator ask about the
 // same state in turn (RRT's steering samples several controls from one state).
 class RankCache {
-public:
+ public:
   explicit RankCache(std::shared_ptr<const Problem> problem) : problem_(std::move(problem)) {}
   const RankedMoves& of(const std::vector<Cell>& cells) const {
     if (deadline_.expired()) {
@@ -213,14 +211,13 @@ public:
     return ranked;
   }
 
-private:
+ private:
   mutable mrs::Deadline deadline_;
   static constexpr std::size_t kSize = 8;
   std::shared_ptr<const Problem> problem_;
   mutable std::vector<std::pair<std::vector<Cell>, RankedMoves>> entries_;
   mutable std::size_t next_ = 0;
 };
-
 
 // A control path of labelled moves (module, to) from `start` (ompl_planner.cpp).
 std::shared_ptr<oc::PathControl> path_of(const oc::SpaceInformationPtr& si, const std::vector<Cell>& start,

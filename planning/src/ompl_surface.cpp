@@ -9,17 +9,19 @@ namespace {
 // One module routed over the surface of the others by an OMPL geometric planner.
 
 class CellState : public ob::State {
-public:
+ public:
   Cell cell;
 };
 Cell cell_of(const ob::State* s) { return s->as<CellState>()->cell; }
 
 // The empty cells face-adjacent to the fixed modules `rest` (sorted): where the moving module can be.
 class SurfaceSampler : public ob::StateSampler {
-public:
-  SurfaceSampler(const ob::StateSpace* space, const std::vector<Cell>* cells) : ob::StateSampler(space), cells_(cells) {}
+ public:
+  SurfaceSampler(const ob::StateSpace* space, const std::vector<Cell>* cells)
+      : ob::StateSampler(space), cells_(cells) {}
   void sampleUniform(ob::State* state) override {
-    state->as<CellState>()->cell = (*cells_)[static_cast<std::size_t>(rng_.uniformInt(0, static_cast<int>(cells_->size()) - 1))];
+    state->as<CellState>()->cell =
+        (*cells_)[static_cast<std::size_t>(rng_.uniformInt(0, static_cast<int>(cells_->size()) - 1))];
   }
   void sampleUniformNear(ob::State* state, const ob::State* near, double distance) override {
     std::vector<Cell> close;
@@ -27,18 +29,19 @@ public:
       if (move_distance(c, cell_of(near)) <= distance) close.push_back(c);
     }
     state->as<CellState>()->cell =
-        close.empty() ? cell_of(near) : close[static_cast<std::size_t>(rng_.uniformInt(0, static_cast<int>(close.size()) - 1))];
+        close.empty() ? cell_of(near)
+                      : close[static_cast<std::size_t>(rng_.uniformInt(0, static_cast<int>(close.size()) - 1))];
   }
   void sampleGaussian(ob::State* state, const ob::State* mean, double std_dev) override {
     sampleUniformNear(state, mean, std_dev);
   }
 
-private:
+ private:
   const std::vector<Cell>* cells_;
 };
 
 class SurfaceSpace : public ob::StateSpace {
-public:
+ public:
   explicit SurfaceSpace(std::vector<Cell> cells) : cells_(std::move(cells)) { setName("SurfaceCells"); }
   bool isDiscrete() const override { return true; }
   unsigned int getDimension() const override { return 3; }
@@ -56,7 +59,9 @@ public:
   void interpolate(const ob::State* from, const ob::State* to, double t, ob::State* state) const override {
     copyState(state, t < 0.5 ? from : to);
   }
-  ob::StateSamplerPtr allocDefaultStateSampler() const override { return std::make_shared<SurfaceSampler>(this, &cells_); }
+  ob::StateSamplerPtr allocDefaultStateSampler() const override {
+    return std::make_shared<SurfaceSampler>(this, &cells_);
+  }
   unsigned int getSerializationLength() const override { return 3 * sizeof(int); }
   void serialize(void* serialization, const ob::State* state) const override {
     auto* out = static_cast<int*>(serialization);
@@ -72,13 +77,13 @@ public:
   ob::State* allocState() const override { return new CellState; }
   void freeState(ob::State* state) const override { delete state->as<CellState>(); }
 
-private:
+ private:
   std::vector<Cell> cells_;
 };
 
 // A motion of the moving module is valid when it is one legal sliding-cube move over the fixed modules.
 class SurfaceMotionValidator : public ob::MotionValidator {
-public:
+ public:
   SurfaceMotionValidator(const ob::SpaceInformationPtr& si, const std::vector<Cell>* rest)
       : ob::MotionValidator(si), rest_(rest) {}
   bool checkMotion(const ob::State* a, const ob::State* b) const override {
@@ -101,7 +106,7 @@ public:
     return ok;
   }
 
-private:
+ private:
   const std::vector<Cell>* rest_;
 };
 
@@ -141,7 +146,8 @@ std::optional<std::vector<Cell>> route(const std::vector<Cell>& cells, std::size
   } else {
     ss.setPlanner(std::make_shared<og::PRM>(si));
   }
-  const ob::PlannerStatus status = ss.solve(ob::plannerOrTerminationCondition(ptc, ob::timedPlannerTerminationCondition(1.0)));
+  const ob::PlannerStatus status =
+      ss.solve(ob::plannerOrTerminationCondition(ptc, ob::timedPlannerTerminationCondition(1.0)));
   if (status != ob::PlannerStatus::EXACT_SOLUTION || !ss.haveExactSolutionPath()) return std::nullopt;
   std::vector<Cell> out;
   const og::PathGeometric& path = ss.getSolutionPath();
@@ -156,7 +162,7 @@ std::optional<std::vector<Cell>> route(const std::vector<Cell>& cells, std::size
 // the surface) pairs are tried, each routed by OMPL's geometric planner; when none routes, a few random legal
 // moves shake the configuration; a plan grown past its cap restarts from the start.
 class SurfacePlanner : public ob::Planner {
-public:
+ public:
   SurfacePlanner(const oc::SpaceInformationPtr& si, Router router, std::shared_ptr<const Problem> problem)
       : ob::Planner(si, router == Router::rrt_connect ? "SurfaceRRTConnect" : "SurfacePRM"),
         siC_(si),
@@ -225,7 +231,7 @@ public:
     return ob::PlannerStatus::TIMEOUT;
   }
 
-private:
+ private:
   static constexpr std::size_t kTries = 6;
   oc::SpaceInformationPtr siC_;
   Router router_;

@@ -73,7 +73,8 @@ std::vector<proofs::PlanStep> to_steps(const Plan& plan) {
   std::vector<proofs::PlanStep> steps;
   steps.reserve(plan.moves.size());
   for (const Move& m : plan.moves) {
-    steps.push_back({m.module, m.from, m.to, m.kind == MoveKind::slide ? proofs::StepKind::slide : proofs::StepKind::convex});
+    steps.push_back(
+        {m.module, m.from, m.to, m.kind == MoveKind::slide ? proofs::StepKind::slide : proofs::StepKind::convex});
   }
   return steps;
 }
@@ -139,7 +140,6 @@ Colours colours_of(const graph::Configuration& start, const graph::Configuration
 }
 
 }  // namespace detail
-
 
 namespace detail {
 
@@ -319,9 +319,7 @@ std::string to_string(Planner planner) { return name_of(kPlanners, planner); }
 
 std::optional<Planner> planner_from_string(const std::string& name) { return value_named(kPlanners, name); }
 
-std::string to_string(Assignment assignment) {
-  return assignment == Assignment::mincost ? "mincost" : "embedding";
-}
+std::string to_string(Assignment assignment) { return assignment == Assignment::mincost ? "mincost" : "embedding"; }
 
 std::optional<Assignment> assignment_from_string(const std::string& name) {
   if (name == "mincost") return Assignment::mincost;
@@ -333,9 +331,12 @@ std::string to_string(MoveKind kind) { return kind == MoveKind::slide ? "slide" 
 
 std::string to_string(Placement placement) {
   switch (placement) {
-    case Placement::as_given: return "as-given";
-    case Placement::overlap: return "overlap";
-    case Placement::best: return "best";
+    case Placement::as_given:
+      return "as-given";
+    case Placement::overlap:
+      return "overlap";
+    case Placement::best:
+      return "best";
   }
   return "as-given";
 }
@@ -349,9 +350,12 @@ std::optional<Placement> placement_from_string(const std::string& name) {
 
 std::string to_string(Status status) {
   switch (status) {
-    case Status::solved: return "solved";
-    case Status::failed: return "failed";
-    case Status::infeasible: return "infeasible";
+    case Status::solved:
+      return "solved";
+    case Status::failed:
+      return "failed";
+    case Status::infeasible:
+      return "infeasible";
   }
   return "failed";
 }

@@ -191,7 +191,8 @@ SearchOutcome greedy_with_restarts(const std::vector<Cell>& s, const std::vector
     if (back.moves) {
       std::vector<CellMove> forward;
       forward.reserve(back.moves->size());
-      for (auto it = back.moves->rbegin(); it != back.moves->rend(); ++it) forward.push_back({it->to, it->from, it->kind});
+      for (auto it = back.moves->rbegin(); it != back.moves->rend(); ++it)
+        forward.push_back({it->to, it->from, it->kind});
       back.moves = std::move(forward);
       back.note = "planned backwards, goal into start, and reversed (" + best.note + " forwards)";
       back.by = "backwards";
@@ -262,7 +263,8 @@ std::optional<PlanResult> march(const graph::Configuration& start, const graph::
   };
   const auto leg = [&](Legs& run, const graph::Configuration& target, Cell shift) {
     if (out_of_time()) return false;
-    run.last = detail::plan_placed(run.current, target, params, graph::Placement{graph::Rotation{}, shift}, t0, nullptr);
+    run.last =
+        detail::plan_placed(run.current, target, params, graph::Placement{graph::Rotation{}, shift}, t0, nullptr);
     if (run.last.status != Status::solved) return false;
     run.moves.insert(run.moves.end(), run.last.plan.moves.begin(), run.last.plan.moves.end());
     run.current = run.last.final_configuration;
@@ -329,7 +331,6 @@ std::optional<PlanResult> march(const graph::Configuration& start, const graph::
   result.stats.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   return result;
 }
-
 
 // A goal as given that does not touch the start: a bridge of modules from the start towards the nearest goal
 // cell (bridge.hpp), then the heuristics of step 1 from the bridged robot; or, when that dead-ends, the same
@@ -407,19 +408,23 @@ std::optional<PlanResult> bridge_then_plan(const graph::Configuration& start, co
 
 void refuse_explicit_links(const graph::Configuration& c, const std::string& which) {
   if (c.design().links_are_face_adjacency()) return;
-  throw InputError("plan", which,
-                   "the " + which + " design states links that are not exactly its face adjacencies; the sliding-cube "
-                   "planner keeps every face contact as a link (docs/design/model.md), so it cannot honour a strict "
-                   "subset of them: drop the links (face adjacency) or plan another way");
+  throw InputError(
+      "plan", which,
+      "the " + which +
+          " design states links that are not exactly its face adjacencies; the sliding-cube "
+          "planner keeps every face contact as a link (docs/design/model.md), so it cannot honour a strict "
+          "subset of them: drop the links (face adjacency) or plan another way");
 }
 
 void check_inputs(const graph::Configuration& start, const graph::Configuration& goal, const PlanParams& params) {
   if (start.module_count() != goal.module_count()) {
-    throw InputError("plan", "", "start has " + std::to_string(start.module_count()) + " modules but goal has " +
-                                     std::to_string(goal.module_count()) + "; a plan needs equal module counts");
+    throw InputError("plan", "",
+                     "start has " + std::to_string(start.module_count()) + " modules but goal has " +
+                         std::to_string(goal.module_count()) + "; a plan needs equal module counts");
   }
   if (start.module_count() == 0) throw InputError("plan", "", "start and goal have no modules");
-  if (!detail::face_connected(start)) throw InputError("plan", "start", "the start configuration is not face-connected");
+  if (!detail::face_connected(start))
+    throw InputError("plan", "start", "the start configuration is not face-connected");
   if (!detail::face_connected(goal)) throw InputError("plan", "goal", "the goal configuration is not face-connected");
   refuse_explicit_links(start, "start");
   refuse_explicit_links(goal, "goal");
@@ -428,7 +433,8 @@ void check_inputs(const graph::Configuration& start, const graph::Configuration&
     if (std::find(names.begin(), names.end(), params.ompl_planner) == names.end()) {
       std::string list;
       for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
-      throw InputError("plan", "ompl_planner", "unknown OMPL planner '" + params.ompl_planner + "'; expected one of " + list);
+      throw InputError("plan", "ompl_planner",
+                       "unknown OMPL planner '" + params.ompl_planner + "'; expected one of " + list);
     }
   }
 }
@@ -494,7 +500,8 @@ PlanResult plan(const graph::Configuration& start, const graph::Configuration& g
     const auto since = Clock::now();
     std::optional<PlanResult> marched = march(start, goal_as_given, heuristics, result, t0);
     log.push_back({"march", marched && marched->status == Status::solved ? Status::solved : Status::failed,
-                   marched ? marched->plan.moves.size() : 0, std::chrono::duration<double>(Clock::now() - since).count(),
+                   marched ? marched->plan.moves.size() : 0,
+                   std::chrono::duration<double>(Clock::now() - since).count(),
                    marched ? marched->note : "no leg plan reached the goal"});
     if (marched && marched->status == Status::solved) {
       marched->answered_by = "march";

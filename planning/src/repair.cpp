@@ -38,7 +38,6 @@ constexpr std::size_t kShiftLength = 12;  // longest walk of a hole towards a mo
 constexpr std::size_t kPasses = 16;       // passes over the cells (a cycle of colours closes on a later pass)
 constexpr std::size_t kThirds = 8;        // third cells tried for a transposition as three
 
-
 bool listed(const std::vector<Cell>& list, Cell c) { return std::find(list.begin(), list.end(), c) != list.end(); }
 
 }  // namespace
@@ -229,8 +228,9 @@ bool Repair::exchange(std::size_t j, std::size_t k) {
   const Cell mid = cells_[j] + cells_[k];
   const auto off_mid = [&](std::size_t c) { return manhattan(cells_[c] + cells_[c], mid); };
   const std::size_t tried = std::min(kThirds, thirds.size());
-  std::partial_sort(thirds.begin(), thirds.begin() + static_cast<std::ptrdiff_t>(tried), thirds.end(),
-                    [&](std::size_t a, std::size_t b) { return off_mid(a) != off_mid(b) ? off_mid(a) < off_mid(b) : a < b; });
+  std::partial_sort(
+      thirds.begin(), thirds.begin() + static_cast<std::ptrdiff_t>(tried), thirds.end(),
+      [&](std::size_t a, std::size_t b) { return off_mid(a) != off_mid(b) ? off_mid(a) < off_mid(b) : a < b; });
   thirds.resize(tried);
   for (const std::size_t c : thirds) {
     const Reshaper::Snapshot before = r_.snapshot();
@@ -384,7 +384,8 @@ bool Repair::dig(Cell t, const std::vector<Cell>& clear_of, std::vector<Dug>& du
         if (is_target(p)) return false;
         const auto near = [p](Cell c) { return manhattan(p, c) <= kParkingGap; };
         return std::none_of(dug.begin(), dug.end(), [&](const Dug& d) { return near(d.cell); }) &&
-               std::none_of(clear_of.begin(), clear_of.end(), near) && std::none_of(channel.begin(), channel.end(), near);
+               std::none_of(clear_of.begin(), clear_of.end(), near) &&
+               std::none_of(channel.begin(), channel.end(), near);
       };
       bool emptied = true;
       for (const Cell c : channel) {
@@ -411,7 +412,8 @@ bool Repair::refill(const std::vector<Cell>& to_fill, const std::vector<Dug>& du
   for (const Dug& d : dug) pool.push_back(d.module);
   const Reshaper::Snapshot before = r_.snapshot();
   for (const Cell c : to_fill) {
-    if (!fill(c, first_on && c == first_on->first ? std::optional<std::size_t>(first_on->second) : std::nullopt, pool)) {
+    if (!fill(c, first_on && c == first_on->first ? std::optional<std::size_t>(first_on->second) : std::nullopt,
+              pool)) {
       r_.restore(before);
       return false;
     }
@@ -498,8 +500,8 @@ SearchOutcome repair_colours(const std::vector<Cell>& cells, const std::vector<C
       out.moves = board.moves();
       return out;
     }
-    out.note = "colour repair: a transposition found no legal route (" + std::to_string(repair.transpositions()) +
-               " made)";
+    out.note =
+        "colour repair: a transposition found no legal route (" + std::to_string(repair.transpositions()) + " made)";
     if (stop && stop()) break;
   }
   return out;
@@ -523,12 +525,14 @@ SearchOutcome finish_by_digging(const std::vector<Cell>& cells, const std::vecto
     } else {
       const std::size_t filling = board.moves().size();
       if (!repair.put_colours_right(stop)) {
-        out.note = "digging: a transposition found no legal route (" + std::to_string(repair.transpositions()) + " made)";
+        out.note =
+            "digging: a transposition found no legal route (" + std::to_string(repair.transpositions()) + " made)";
       } else {
-        out.note = "the holes filled in " + std::to_string(filling) + " moves" +
-                   (walks ? " (" + std::to_string(repair.walks()) + " modules walked into holes of their colour)" : "") +
-                   ", the colours put right by " + std::to_string(repair.transpositions()) + " transpositions (" +
-                   std::to_string(board.moves().size() - filling) + " moves)";
+        out.note =
+            "the holes filled in " + std::to_string(filling) + " moves" +
+            (walks ? " (" + std::to_string(repair.walks()) + " modules walked into holes of their colour)" : "") +
+            ", the colours put right by " + std::to_string(repair.transpositions()) + " transpositions (" +
+            std::to_string(board.moves().size() - filling) + " moves)";
         out.moves = board.moves();
         return out;
       }

@@ -21,7 +21,7 @@
 namespace mrs::planning::detail {
 
 class Repair {
-public:
+ public:
   // `targets` are the cells to fill and colour: wanted[k] is the colour cell targets[k] needs; colour[m] is
   // module m's. Both outlive the repair, as does the reshaper.
   Repair(Reshaper& reshaper, const std::vector<graph::Cell>& targets, std::vector<std::int32_t> colour,
@@ -40,7 +40,7 @@ public:
   void walk_tokens(bool on) { walk_tokens_ = on; }
   [[nodiscard]] std::size_t walks() const { return walks_; }
 
-private:
+ private:
   // channel_to's marks of the empty cells joined to the box's corner, for the token model's state
   // outside_version_ (none yet: the maximum).
   mutable std::vector<char> outside_mark_;

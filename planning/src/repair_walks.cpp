@@ -175,7 +175,8 @@ bool Repair::walk_token(std::size_t k, std::size_t j, bool own_colour) {
     const auto t = index_of_.find(c);
     if (c == e || c == s) {
       crossable[i] = 1;
-    } else if (t != index_of_.end() && r_.at(c) >= 0 && wanted_[t->second] == crossing && colour_at(t->second) == crossing) {
+    } else if (t != index_of_.end() && r_.at(c) >= 0 && wanted_[t->second] == crossing &&
+               colour_at(t->second) == crossing) {
       crossable[i] = 1;
     }
   }
@@ -202,7 +203,6 @@ bool Repair::walk_token(std::size_t k, std::size_t j, bool own_colour) {
   }
   return true;
 }
-
 
 // Target cell k holds a module of the wrong colour: k is emptied, colours kept (open_hole_at), a misplaced module
 // of the colour k wants walks in (walk_token), and the hole that walk leaves, which wants the colour of the
@@ -234,9 +234,8 @@ bool Repair::open_hole_at(std::size_t k) {
   std::vector<Cell> queue{t};
   std::size_t tried = 0;
   const auto open_beside = [&](Cell c) {
-    return std::any_of(kUnit.begin(), kUnit.end(), [&](Cell d) {
-      return r_.in_box(c + d) && r_.at(c + d) < 0 && !is_target(c + d);
-    });
+    return std::any_of(kUnit.begin(), kUnit.end(),
+                       [&](Cell d) { return r_.in_box(c + d) && r_.at(c + d) < 0 && !is_target(c + d); });
   };
   for (std::size_t head = 0; head < queue.size() && tried < kCandidates; ++head) {
     const Cell n = queue[head];
@@ -263,7 +262,6 @@ bool Repair::open_hole_at(std::size_t k) {
   }
   return false;
 }
-
 
 // A transposition of j and k where the module on one of them holds the shape together: bridges of modules
 // borrowed from elsewhere join its parts around it first, and go back to their cells afterwards.

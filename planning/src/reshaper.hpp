@@ -19,8 +19,7 @@ namespace mrs::planning::detail {
 class Reshaper {
   static constexpr std::int32_t kNone = -1;
 
-
-public:
+ public:
   Reshaper(const std::vector<Cell>& cells, Cell low, Cell high)
       : pos_(cells), grid_(low, high), scratch_(low, high), flood_(low, high), low_(low), high_(high) {
     for (std::size_t i = 0; i < pos_.size(); ++i) grid_.set(pos_[i], static_cast<std::int32_t>(i));
@@ -61,9 +60,8 @@ public:
   }
 
   [[nodiscard]] std::vector<char> articulation() const {
-    return articulation_points(pos_.size(), [&](std::size_t v, std::size_t k) -> std::int64_t {
-      return grid_.at(pos_[v] + kUnit[k]);
-    });
+    return articulation_points(
+        pos_.size(), [&](std::size_t v, std::size_t k) -> std::int64_t { return grid_.at(pos_[v] + kUnit[k]); });
   }
 
   // True when the modules other than m are face-connected (so m may travel alone).
@@ -170,7 +168,7 @@ public:
     return route(m, [target](Cell c) { return c == target; });
   }
 
-private:
+ private:
   std::vector<Cell> pos_;
   Grid grid_;
   ScratchGrid scratch_;

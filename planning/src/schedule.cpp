@@ -180,8 +180,8 @@ Packing pack(const graph::Configuration& start, const std::vector<Move>& moves, 
   Lattice lat{Holders(low, high)};
   lat.moving.assign(n, 0);
   lat.seen.assign(n, 0);
-  for (std::size_t m = 0; m < n; ++m) lat.at.set(start.cell(graph::ModuleId{static_cast<std::uint32_t>(m)}),
-                                                 static_cast<std::uint32_t>(m));
+  for (std::size_t m = 0; m < n; ++m)
+    lat.at.set(start.cell(graph::ModuleId{static_cast<std::uint32_t>(m)}), static_cast<std::uint32_t>(m));
   std::set<std::size_t> ready;
   for (std::size_t i = 0; i < moves.size(); ++i) {
     if (g.indeg[i] == 0) ready.insert(i);
@@ -326,7 +326,8 @@ ScheduleResult schedule(const graph::Configuration& start, const Plan& plan, con
   }
   const std::vector<proofs::PlanStep> listed = to_steps(out);
   const proofs::StepCheckResult verdict = proofs::check_steps(start, listed, *out.steps);
-  if (!verdict.ok) return finish(one_move_a_step(plan), true, "the step checker rejected the packing: " + verdict.reason);
+  if (!verdict.ok)
+    return finish(one_move_a_step(plan), true, "the step checker rejected the packing: " + verdict.reason);
   return finish(std::move(out), false, "");
 }
 
@@ -353,10 +354,11 @@ PlanResult plan_parallel(const graph::Configuration& start, const graph::Configu
   const auto secs = [](Clock::time_point a, Clock::time_point b) {
     return std::to_string(std::chrono::duration<double>(b - a).count()).substr(0, 5);
   };
-  std::string note = "parallel: " + std::to_string(scheduled.steps->size()) + " steps, dependency chain " +
-                     std::to_string(s.critical_path) + " (packing " +
-                     secs(t1 - std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s.seconds)), t1) +
-                     " s, bound " + secs(t1, t2) + " s, checks " + secs(t2, t3) + " s)";
+  std::string note =
+      "parallel: " + std::to_string(scheduled.steps->size()) + " steps, dependency chain " +
+      std::to_string(s.critical_path) + " (packing " +
+      secs(t1 - std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s.seconds)), t1) +
+      " s, bound " + secs(t1, t2) + " s, checks " + secs(t2, t3) + " s)";
   if (s.restarts > 0) note += " after " + std::to_string(s.restarts) + " restarts";
   if (s.sequential) note += " (one move a step: " + s.note + ")";
   if (problem) {
@@ -401,9 +403,10 @@ PlanResult plan_parallel(const graph::Configuration& start, const graph::Configu
         }
         for (std::size_t m = 0; m < fronts->actions.size(); ++m) fronts->actions[m] += rs.plan.actions[m];
         fronts->assignment = rr.plan.assignment;
-        note += "; fronts walled in after " + std::to_string(offset == 0 ? 0 : fronts->steps->size() - rs.plan.steps->size()) +
-                " steps with " + std::to_string(f->unsettled) + " modules to go, finished by " + rr.answered_by +
-                " in " + std::to_string(rs.plan.steps->size()) + " steps";
+        note += "; fronts walled in after " +
+                std::to_string(offset == 0 ? 0 : fronts->steps->size() - rs.plan.steps->size()) + " steps with " +
+                std::to_string(f->unsettled) + " modules to go, finished by " + rr.answered_by + " in " +
+                std::to_string(rs.plan.steps->size()) + " steps";
       } else {
         fronts.reset();
         note += "; fronts walled in, the rest unplanned";

@@ -68,7 +68,7 @@ struct SearchOutcome {
   std::optional<std::vector<CellMove>> moves;  // none: failed
   std::uint64_t expanded = 0;
   std::string note;
-  std::string by;  // the attempt whose moves these are (a portfolio's runs), empty for a single search
+  std::string by;                 // the attempt whose moves these are (a portfolio's runs), empty for a single search
   std::vector<CellMove> partial;  // a failed greedy run: the legal moves it made before its dead end
 };
 

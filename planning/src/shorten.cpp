@@ -48,17 +48,17 @@ namespace {
 using graph::Cell;
 
 constexpr std::size_t kPasses = 4;
-constexpr std::size_t kPassGain = 200;      // a pass must cut 0.5 % of the moves for another to follow
-constexpr std::size_t kHorizon = 96;        // own moves of m looked ahead per candidate start
-constexpr std::size_t kMaxWindow = 8192;    // plan moves one cut may span
-constexpr int kMaxDepth = 32;               // longest replacement walk
-constexpr std::size_t kSearchNodes = 4000;  // cells one walk search may reach
-constexpr std::size_t kTries = 3;           // candidates replayed per move
-constexpr std::size_t kReplayFactor = 32;   // replayed moves per pass, per move of the plan
-constexpr std::size_t kReplayFloor = 100'000;  // ... and at least this many (short plans)
-constexpr std::size_t kSearchFactor = 64;   // cells reached by the walk searches per pass, per move of the plan
-constexpr std::size_t kSearchFloor = 1'000'000;// ... and at least this many (short plans)
-constexpr std::size_t kJoinCells = 2048;   // modules one connectivity test may reach (else: not shown, no cut)
+constexpr std::size_t kPassGain = 200;           // a pass must cut 0.5 % of the moves for another to follow
+constexpr std::size_t kHorizon = 96;             // own moves of m looked ahead per candidate start
+constexpr std::size_t kMaxWindow = 8192;         // plan moves one cut may span
+constexpr int kMaxDepth = 32;                    // longest replacement walk
+constexpr std::size_t kSearchNodes = 4000;       // cells one walk search may reach
+constexpr std::size_t kTries = 3;                // candidates replayed per move
+constexpr std::size_t kReplayFactor = 32;        // replayed moves per pass, per move of the plan
+constexpr std::size_t kReplayFloor = 100'000;    // ... and at least this many (short plans)
+constexpr std::size_t kSearchFactor = 64;        // cells reached by the walk searches per pass, per move of the plan
+constexpr std::size_t kSearchFloor = 1'000'000;  // ... and at least this many (short plans)
+constexpr std::size_t kJoinCells = 2048;         // modules one connectivity test may reach (else: not shown, no cut)
 constexpr std::size_t kPoll = 32;
 
 bool is_unit(Cell v) { return std::abs(v.x) + std::abs(v.y) + std::abs(v.z) == 1; }
@@ -72,10 +72,12 @@ struct WalkStep {
 
 // The configuration as the sweep replays it: who holds each cell, where each module is.
 class Replay {
-public:
+ public:
   Replay(const std::vector<Cell>& start, Cell low, Cell high)
-      : lattice_(Holders(low - Cell{3, 3, 3}, high + Cell{3, 3, 3})), low_(low - Cell{1, 1, 1}),
-        high_(high + Cell{1, 1, 1}), pos_(start) {
+      : lattice_(Holders(low - Cell{3, 3, 3}, high + Cell{3, 3, 3})),
+        low_(low - Cell{1, 1, 1}),
+        high_(high + Cell{1, 1, 1}),
+        pos_(start) {
     lattice_.moving.assign(start.size(), 0);
     lattice_.seen.assign(start.size(), 0);
     for (std::size_t i = 0; i < start.size(); ++i) lattice_.at.set(start[i], static_cast<std::uint32_t>(i));
@@ -154,7 +156,8 @@ public:
     MoveKind kind;
     int distance;
   };
-  void walks(Cell source, int depth, std::size_t nodes, std::unordered_map<Cell, Reached, graph::CellHash>& reached) const {
+  void walks(Cell source, int depth, std::size_t nodes,
+             std::unordered_map<Cell, Reached, graph::CellHash>& reached) const {
     reached.clear();
     reached.emplace(source, Reached{source, MoveKind::slide, 0});
     std::deque<Cell> queue{source};
@@ -186,7 +189,7 @@ public:
     }
   }
 
-private:
+ private:
   Lattice lattice_;
   std::vector<Cell> queue_;
   Cell low_;
@@ -202,11 +205,17 @@ struct Candidate {
 
 // One sweep over `in` (valid from `start`); cuts detours as the header of this file says.
 class Sweep {
-public:
+ public:
   Sweep(const std::vector<Cell>& start, Cell low, Cell high, const std::vector<Move>& in, const StopFn& stop,
         ShortenStats& stats)
-      : in_(in), stop_(stop), stats_(stats), state_(start, low, high), own_(start.size()), ordinal_(in.size()),
-        dropped_(in.size(), 0), budget_(std::max(kReplayFloor, kReplayFactor * in.size())),
+      : in_(in),
+        stop_(stop),
+        stats_(stats),
+        state_(start, low, high),
+        own_(start.size()),
+        ordinal_(in.size()),
+        dropped_(in.size(), 0),
+        budget_(std::max(kReplayFloor, kReplayFactor * in.size())),
         search_budget_(std::max(kSearchFloor, kSearchFactor * in.size())) {
     for (std::size_t t = 0; t < in_.size(); ++t) {
       auto& list = own_[in_[t].module.index()];
@@ -238,7 +247,7 @@ public:
     return out;
   }
 
-private:
+ private:
   // Move t (unless dropped) and the walk inserted after it, appended to `out` and, when `apply`, played.
   void emit(std::size_t t, std::vector<Move>& out, bool apply) {
     if (!dropped_[t]) {
@@ -380,9 +389,12 @@ private:
     if (candidates_.empty()) return false;
     const Move& mv = in_[t];
     const std::size_t m = mv.module.index();
-    const auto excess = [&](const Candidate& c) { return c.gain - static_cast<std::size_t>(move_distance(mv.from, c.target)); };
-    const Candidate best = *std::max_element(candidates_.begin(), candidates_.end(),
-                                             [&](const Candidate& x, const Candidate& y) { return excess(x) < excess(y); });
+    const auto excess = [&](const Candidate& c) {
+      return c.gain - static_cast<std::size_t>(move_distance(mv.from, c.target));
+    };
+    const Candidate best =
+        *std::max_element(candidates_.begin(), candidates_.end(),
+                          [&](const Candidate& x, const Candidate& y) { return excess(x) < excess(y); });
     const std::size_t end = own_[m][best.last];
     undo_.clear();
     const std::size_t failed = replay(t, end, m);
@@ -484,11 +496,10 @@ void shorten_result(const graph::Configuration& start, const graph::Configuratio
   std::vector<Move> moves = shorten_moves(start, result.plan.moves, stop, &st);
   const double sweep_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
   PlanAttempt attempt{"shorten", Status::solved, result.plan.moves.size(), 0.0, ""};
-  attempt.note = std::to_string(st.before) + " -> " + std::to_string(st.after) + " moves: " +
-                 std::to_string(st.cuts) + " detours cut (" + std::to_string(st.loops) + " loops) in " +
-                 std::to_string(st.passes) + " passes (" + std::to_string(st.replayed) + " moves replayed, " +
-                 std::to_string(st.searched) + " cells searched, " + std::to_string(sweep_seconds) + " s)" +
-                 (st.stopped ? ", stopped by the deadline" : "");
+  attempt.note = std::to_string(st.before) + " -> " + std::to_string(st.after) + " moves: " + std::to_string(st.cuts) +
+                 " detours cut (" + std::to_string(st.loops) + " loops) in " + std::to_string(st.passes) + " passes (" +
+                 std::to_string(st.replayed) + " moves replayed, " + std::to_string(st.searched) + " cells searched, " +
+                 std::to_string(sweep_seconds) + " s)" + (st.stopped ? ", stopped by the deadline" : "");
   if (moves.size() < result.plan.moves.size()) {
     // Every module ends where it ended: the assignment, placement and final configuration stay; the checker
     // decides all the same.

@@ -15,21 +15,22 @@ namespace mrs::planning::detail {
 
 // What shorten_moves() did.
 struct ShortenStats {
-  std::size_t before = 0;     // moves in
-  std::size_t after = 0;      // moves out (<= before)
-  std::size_t cuts = 0;       // detours replaced: loops dropped and walks shortened
-  std::size_t loops = 0;      // of which the module came back to a cell and its moves in between were dropped
-  std::size_t passes = 0;     // sweeps over the plan
-  std::size_t replayed = 0;   // moves replayed to validate candidates (bounded by kReplayFactor · moves per pass)
-  std::size_t searched = 0;   // cells reached by walk searches (bounded by max(kSearchFloor, kSearchFactor · moves))
-  bool stopped = false;       // stop() said to give up (what was cut until then is kept)
+  std::size_t before = 0;    // moves in
+  std::size_t after = 0;     // moves out (<= before)
+  std::size_t cuts = 0;      // detours replaced: loops dropped and walks shortened
+  std::size_t loops = 0;     // of which the module came back to a cell and its moves in between were dropped
+  std::size_t passes = 0;    // sweeps over the plan
+  std::size_t replayed = 0;  // moves replayed to validate candidates (bounded by kReplayFactor · moves per pass)
+  std::size_t searched = 0;  // cells reached by walk searches (bounded by max(kSearchFloor, kSearchFactor · moves))
+  bool stopped = false;      // stop() said to give up (what was cut until then is kept)
 };
 
 // Given moves that are valid from `start` (every move legal under the sliding-cube model, the structure
 // connected at every step), returns moves that are never more, also valid from `start`, and leave every module
 // on the cell the input leaves it on (so a plan's assignment and final configuration are unchanged). Work is
 // O(passes · moves) replayed moves and searched cells (constant factors and caps in shorten.cpp), whatever the
-// deadline; stop() is polled every few moves. Precondition: the moves are valid from `start` (MRS_ASSERT on the replay).
+// deadline; stop() is polled every few moves. Precondition: the moves are valid from `start` (MRS_ASSERT on the
+// replay).
 std::vector<Move> shorten_moves(const graph::Configuration& start, const std::vector<Move>& moves, const StopFn& stop,
                                 ShortenStats* stats = nullptr);
 

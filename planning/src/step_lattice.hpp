@@ -23,7 +23,7 @@ inline constexpr std::array<Cell, 6> kUnitSteps{{{1, 0, 0}, {-1, 0, 0}, {0, 1, 0
 // Which module holds a cell: a dense box around every cell of the plan (one cell of margin) when it is of modest
 // volume, a hash map otherwise.
 class Holders {
-public:
+ public:
   static constexpr std::uint32_t kEmpty = std::numeric_limits<std::uint32_t>::max();
   Holders(Cell low, Cell high) {
     const auto span = [](int a, int b) { return static_cast<std::int64_t>(b) - a + 1; };
@@ -54,7 +54,7 @@ public:
     }
   }
 
-private:
+ private:
   [[nodiscard]] std::int64_t index(Cell c) const {
     const std::int64_t x = static_cast<std::int64_t>(c.x) - low_.x;
     const std::int64_t y = static_cast<std::int64_t>(c.y) - low_.y;
@@ -225,6 +225,5 @@ struct Lattice {
     return false;
   }
 };
-
 
 }  // namespace mrs::planning::detail

@@ -31,9 +31,15 @@ ordered_json entry_json(const Design& sub, const Design& super, const TreeTableE
 ordered_json step_json(const Design& sub, const Design& super, const ExitStep& s) {
   ordered_json out;
   switch (s.kind) {
-    case ExitStep::Kind::forced: out["forced"] = labels(sub, s.group); break;
-    case ExitStep::Kind::short_group: out["short"] = labels(sub, s.group); break;
-    case ExitStep::Kind::empty: out["empty"] = label(sub, s.sub); break;
+    case ExitStep::Kind::forced:
+      out["forced"] = labels(sub, s.group);
+      break;
+    case ExitStep::Kind::short_group:
+      out["short"] = labels(sub, s.group);
+      break;
+    case ExitStep::Kind::empty:
+      out["empty"] = label(sub, s.sub);
+      break;
     case ExitStep::Kind::exit:
       out["exit"] = {label(sub, s.sub), label(super, s.at)};
       out["hall"] = labels(sub, s.hall);
@@ -50,10 +56,14 @@ struct SearchStepName {
   int operand;  // 0 none, 1 sub module, 2 super module, 3 link index
 };
 constexpr SearchStepName kSearchSteps[] = {
-    {SearchStep::Kind::place, "place", 1},       {SearchStep::Kind::to, "to", 2},
-    {SearchStep::Kind::finish, "finish", 3},     {SearchStep::Kind::route, "route", 3},
-    {SearchStep::Kind::via, "via", 2},           {SearchStep::Kind::done, "done", 0},
-    {SearchStep::Kind::fail_empty, "fail-empty", 1}, {SearchStep::Kind::fail_exits, "fail-exits", 1},
+    {SearchStep::Kind::place, "place", 1},
+    {SearchStep::Kind::to, "to", 2},
+    {SearchStep::Kind::finish, "finish", 3},
+    {SearchStep::Kind::route, "route", 3},
+    {SearchStep::Kind::via, "via", 2},
+    {SearchStep::Kind::done, "done", 0},
+    {SearchStep::Kind::fail_empty, "fail-empty", 1},
+    {SearchStep::Kind::fail_exits, "fail-exits", 1},
     {SearchStep::Kind::fail_count, "fail-count", 0},
 };
 
@@ -87,9 +97,7 @@ std::vector<ModuleId> modules_at(const JsonCursor& c, const Design& d, const cha
   return out;
 }
 
-std::size_t count_at(const JsonCursor& c) {
-  return static_cast<std::size_t>(c.as_integer(0, std::int64_t{1} << 53));
-}
+std::size_t count_at(const JsonCursor& c) { return static_cast<std::size_t>(c.as_integer(0, std::int64_t{1} << 53)); }
 
 TreeTableEntry entry_from_json(const JsonCursor& c, const Design& sub, const Design& super) {
   c.expect_array(5);
@@ -134,7 +142,8 @@ SearchStep search_step_from_json(const JsonCursor& c, const Design& sub, const D
   const std::string what = c.at(std::size_t{0}).as_string();
   for (const auto& n : kSearchSteps) {
     if (what != n.name) continue;
-    if (size != (n.operand == 0 ? 1U : 2U)) c.fail(std::string("the search step ") + n.name + " takes " + (n.operand == 0 ? "no operand" : "one operand"));
+    if (size != (n.operand == 0 ? 1U : 2U))
+      c.fail(std::string("the search step ") + n.name + " takes " + (n.operand == 0 ? "no operand" : "one operand"));
     SearchStep s;
     s.kind = n.kind;
     if (n.operand == 1) s.value = module_at(c.at(std::size_t{1}), sub, "sub").value;
@@ -142,7 +151,8 @@ SearchStep search_step_from_json(const JsonCursor& c, const Design& sub, const D
     if (n.operand == 3) s.value = static_cast<std::uint32_t>(c.at(std::size_t{1}).as_integer(0, std::int64_t{1} << 31));
     return s;
   }
-  c.at(std::size_t{0}).fail("expected a search step: place, to, finish, route, via, done, fail-empty, fail-exits or fail-count");
+  c.at(std::size_t{0})
+      .fail("expected a search step: place, to, finish, route, via, done, fail-empty, fail-exits or fail-count");
 }
 
 EmbeddingWitness witness_from_json(const JsonCursor& mapping, const JsonCursor& paths, const Design& sub,
@@ -150,7 +160,8 @@ EmbeddingWitness witness_from_json(const JsonCursor& mapping, const JsonCursor& 
   EmbeddingWitness w;
   const std::size_t n = mapping.expect_array();
   if (n != sub.module_count()) {
-    mapping.fail("expected one pair per sub module (" + std::to_string(sub.module_count()) + "), found " + std::to_string(n));
+    mapping.fail("expected one pair per sub module (" + std::to_string(sub.module_count()) + "), found " +
+                 std::to_string(n));
   }
   w.image.assign(n, ModuleId{});
   std::vector<char> seen(n, 0);

@@ -59,7 +59,8 @@ inline bool compatible(const Design& sub, ModuleId u, const Design& super, Modul
 }
 
 /// Distinct valid ids, as a membership vector; empty on failure with `why` set.
-inline std::vector<char> members(const Design& d, const std::vector<ModuleId>& ids, const char* what, std::string& why) {
+inline std::vector<char> members(const Design& d, const std::vector<ModuleId>& ids, const char* what,
+                                 std::string& why) {
   std::vector<char> in(d.module_count(), 0);
   for (const ModuleId m : ids) {
     if (!valid(d, m)) {
@@ -83,7 +84,8 @@ inline bool distinct_valid(const Design& d, const std::vector<ModuleId>& ids, co
       why = std::string(what) + ": module index " + std::to_string(ids[i].value) + " is not in the design";
       return false;
     }
-    if (std::find(ids.begin(), ids.begin() + static_cast<std::ptrdiff_t>(i), ids[i]) != ids.begin() + static_cast<std::ptrdiff_t>(i)) {
+    if (std::find(ids.begin(), ids.begin() + static_cast<std::ptrdiff_t>(i), ids[i]) !=
+        ids.begin() + static_cast<std::ptrdiff_t>(i)) {
       why = std::string(what) + ": module " + name(d, ids[i]) + " is listed twice";
       return false;
     }
@@ -91,7 +93,9 @@ inline bool distinct_valid(const Design& d, const std::vector<ModuleId>& ids, co
   return true;
 }
 
-inline bool contains(const std::vector<ModuleId>& ids, ModuleId m) { return std::find(ids.begin(), ids.end(), m) != ids.end(); }
+inline bool contains(const std::vector<ModuleId>& ids, ModuleId m) {
+  return std::find(ids.begin(), ids.end(), m) != ids.end();
+}
 
 /// SET's tables re-derived from the leaves (tree_table_replay.cpp).
 [[nodiscard]] CheckResult replay_tree_table(const Design& sub, const Design& super, const TreeTableCertificate& c);

@@ -88,16 +88,20 @@ CheckResult check_tree(const graph::Design& design, const TreeCertificate& tree,
     path.clear();
     std::size_t x = v;
     while (depth[x] < 0) {
-      if (path.size() > n) return fail(cat(what, ": a cycle through module ", name(design, graph::ModuleId{static_cast<std::uint32_t>(v)})));
+      if (path.size() > n)
+        return fail(
+            cat(what, ": a cycle through module ", name(design, graph::ModuleId{static_cast<std::uint32_t>(v)})));
       path.push_back(x);
       const long p = parent[x];
       if (p < 0) return fail(what + ": a member other than the root has no parent");
       if (parent[static_cast<std::size_t>(p)] == -2) {
-        return fail(cat(what, ": the parent ", name(design, graph::ModuleId{static_cast<std::uint32_t>(p)}), " of ", name(design, graph::ModuleId{static_cast<std::uint32_t>(x)}), " is not in the tree"));
+        return fail(cat(what, ": the parent ", name(design, graph::ModuleId{static_cast<std::uint32_t>(p)}), " of ",
+                        name(design, graph::ModuleId{static_cast<std::uint32_t>(x)}), " is not in the tree"));
       }
       x = static_cast<std::size_t>(p);
     }
-    for (auto it = path.rbegin(); it != path.rend(); ++it) depth[*it] = depth[static_cast<std::size_t>(parent[*it])] + 1;
+    for (auto it = path.rbegin(); it != path.rend(); ++it)
+      depth[*it] = depth[static_cast<std::size_t>(parent[*it])] + 1;
   }
   return CheckResult{true, ""};
 }
@@ -119,10 +123,12 @@ std::string nearest_clique_failure(const graph::Design& design, const ClusterCer
   for (std::size_t q = 0; q < c.cliques.size(); ++q) {
     const long dq = distances_from(design, c.cliques[q])[v];
     if (dq < dm) {
-      return cat("module ", name(design, vid), " is ", dm, " hops from its clique ", name(design, c.cliques[mine]), " but ", dq, " from clique ", name(design, c.cliques[q]));
+      return cat("module ", name(design, vid), " is ", dm, " hops from its clique ", name(design, c.cliques[mine]),
+                 " but ", dq, " from clique ", name(design, c.cliques[q]));
     }
     if (c.energies.has_value() && q != mine && dq == dm && wins_tie(c, c.cliques[q], c.cliques[mine])) {
-      return cat("module ", name(design, vid), " is as near to clique ", name(design, c.cliques[q]), " as to ", name(design, c.cliques[mine]), ", which wins the tie rule");
+      return cat("module ", name(design, vid), " is as near to clique ", name(design, c.cliques[q]), " as to ",
+                 name(design, c.cliques[mine]), ", which wins the tie rule");
     }
   }
   return cat("module ", name(design, vid), ": inconsistent nearest-clique distances");  // unreachable
@@ -147,7 +153,8 @@ CheckResult check_clusters(const graph::Design& design, const ClusterCertificate
     if (c.cluster_of[id.index()] != q) return fail(cat("clique ", name(design, id), " is not in its own cluster"));
   }
   for (std::size_t v = 0; v < n; ++v) {
-    if (c.cluster_of[v] >= k) return fail(cat("module ", name(design, graph::ModuleId{static_cast<std::uint32_t>(v)}), " is in no cluster"));
+    if (c.cluster_of[v] >= k)
+      return fail(cat("module ", name(design, graph::ModuleId{static_cast<std::uint32_t>(v)}), " is in no cluster"));
   }
 
   const bool tie_rule = c.energies.has_value();
@@ -220,21 +227,24 @@ CheckResult check_clusters(const graph::Design& design, const ClusterCertificate
     for (std::size_t v = 0; v < n; ++v) {  // name the first module in one but not the other
       const bool member = depth[v] >= 0;
       if (member != (c.cluster_of[v] == q)) {
-        return fail(cat(what, ": module ", name(design, graph::ModuleId{static_cast<std::uint32_t>(v)}), " is ", member ? "in" : "not in", " the tree but ", member ? "not in" : "in", " the cluster"));
+        return fail(cat(what, ": module ", name(design, graph::ModuleId{static_cast<std::uint32_t>(v)}), " is ",
+                        member ? "in" : "not in", " the tree but ", member ? "not in" : "in", " the cluster"));
       }
     }
   }
 
   // Inter-cluster tree: rooted at a clique, reaches every clique, depths are hop distances from the root.
   const std::string what = "inter-cluster tree";
-  if (c.inter_tree.root.index() >= n || !is_clique[c.inter_tree.root.index()]) return fail(what + ": root is not a clique");
+  if (c.inter_tree.root.index() >= n || !is_clique[c.inter_tree.root.index()])
+    return fail(what + ": root is not a clique");
   if (auto r = check_tree(design, c.inter_tree, what, scratch); !r) return r;
   const auto root_dist = distances_from(design, c.inter_tree.root);
   for (std::size_t v = 0; v < n; ++v) {
     const auto vid = graph::ModuleId{static_cast<std::uint32_t>(v)};
     if (is_clique[v] && depth[v] < 0) return fail(cat(what, ": clique ", name(design, vid), " is not in the tree"));
     if (depth[v] >= 0 && depth[v] != root_dist[v]) {
-      return fail(cat(what, ": module ", name(design, vid), " is at depth ", depth[v], " but ", root_dist[v], " hops from the root"));
+      return fail(cat(what, ": module ", name(design, vid), " is at depth ", depth[v], " but ", root_dist[v],
+                      " hops from the root"));
     }
   }
   return CheckResult{true, ""};

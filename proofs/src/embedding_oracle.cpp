@@ -16,7 +16,7 @@ using graph::ModuleId;
 ModuleId id_of(std::size_t i) { return ModuleId{static_cast<std::uint32_t>(i)}; }
 
 class Enumerator {
-public:
+ public:
   Enumerator(const Design& sub, const Design& super) : sub_(sub), super_(super) {}
 
   std::optional<OracleEmbedding> run() {
@@ -26,7 +26,7 @@ public:
     return std::nullopt;
   }
 
-private:
+ private:
   // Step 1: injective maps respecting functions, module by module in index order.
   bool map_from(std::size_t i) {
     if (i == sub_.module_count()) return paths_for_map();
@@ -126,7 +126,8 @@ std::string embedding_violation(const Design& sub, const Design& super, const Or
   for (std::size_t i = 0; i < n1; ++i) {
     const std::size_t v = embedding.image[i].index();
     if (v >= n2) return "module " + std::to_string(i) + " maps outside the super-design";
-    if (preimage[v] >= 0) return "modules " + std::to_string(preimage[v]) + " and " + std::to_string(i) + " share an image";
+    if (preimage[v] >= 0)
+      return "modules " + std::to_string(preimage[v]) + " and " + std::to_string(i) + " share an image";
     preimage[v] = static_cast<int>(i);
     if (!sub.modules()[i].functions.subset_of(super.modules()[v].functions))
       return "module " + std::to_string(i) + " has a function its image lacks";

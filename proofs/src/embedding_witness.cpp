@@ -16,9 +16,7 @@ namespace {
 
 CheckResult fail(std::string reason) { return CheckResult{false, std::move(reason)}; }
 
-std::string name_of(const graph::Design& design, graph::ModuleId id) {
-  return design.module(id).label.to_string();
-}
+std::string name_of(const graph::Design& design, graph::ModuleId id) { return design.module(id).label.to_string(); }
 
 std::string link_name(const graph::Design& sub, graph::ModuleId a, graph::ModuleId b) {
   return "(" + name_of(sub, a) + ", " + name_of(sub, b) + ")";
@@ -44,8 +42,7 @@ CheckResult check_embedding(const graph::Design& sub, const graph::Design& super
                   " maps outside the super-design");
     }
     if (preimage[target.index()] != kNone) {
-      return fail("h is not injective: modules " +
-                  name_of(sub, graph::ModuleId{preimage[target.index()]}) + " and " +
+      return fail("h is not injective: modules " + name_of(sub, graph::ModuleId{preimage[target.index()]}) + " and " +
                   name_of(sub, graph::ModuleId{static_cast<std::uint32_t>(i)}) + " both map to " +
                   name_of(super, target));
     }

@@ -13,9 +13,11 @@ namespace {
 
 /// The exit condition's replay: domains, the forced set, and each step's rule.
 class ExitReplay {
-public:
+ public:
   ExitReplay(const Design& sub, const Design& super)
-      : sub_(sub), super_(super), domain_(sub.module_count(), std::vector<char>(super.module_count(), 0)),
+      : sub_(sub),
+        super_(super),
+        domain_(sub.module_count(), std::vector<char>(super.module_count(), 0)),
         forced_(super.module_count(), 0) {
     for (std::size_t u = 0; u < sub.module_count(); ++u) {
       for (std::size_t v = 0; v < super.module_count(); ++v) {
@@ -30,26 +32,30 @@ public:
       const ExitStep& s = c.steps[i];
       const bool last = i + 1 == c.steps.size();
       const bool contradiction = s.kind == ExitStep::Kind::empty || s.kind == ExitStep::Kind::short_group;
-      if (contradiction != last) return fail("exit step " + std::to_string(i) + ": only the last step is a contradiction");
+      if (contradiction != last)
+        return fail("exit step " + std::to_string(i) + ": only the last step is a contradiction");
       if (CheckResult r = step(s); !r.ok) return fail("exit step " + std::to_string(i) + ": " + r.reason);
     }
     return pass();
   }
 
-private:
+ private:
   static ModuleId id(std::size_t i) { return ModuleId{static_cast<std::uint32_t>(i)}; }
 
   CheckResult step(const ExitStep& s) {
     switch (s.kind) {
       case ExitStep::Kind::forced:
-      case ExitStep::Kind::short_group: return group_step(s);
+      case ExitStep::Kind::short_group:
+        return group_step(s);
       case ExitStep::Kind::empty:
         if (!valid(sub_, s.sub)) return fail("the module is not in the sub-design");
-        if (std::find(domain_[s.sub.index()].begin(), domain_[s.sub.index()].end(), 1) != domain_[s.sub.index()].end()) {
+        if (std::find(domain_[s.sub.index()].begin(), domain_[s.sub.index()].end(), 1) !=
+            domain_[s.sub.index()].end()) {
           return fail("sub module " + name(sub_, s.sub) + " still has candidate images");
         }
         return pass();
-      case ExitStep::Kind::exit: return exit_step(s);
+      case ExitStep::Kind::exit:
+        return exit_step(s);
     }
     return fail("unknown step");
   }
@@ -91,7 +97,8 @@ private:
 
   CheckResult exit_step(const ExitStep& s) {
     if (!valid(sub_, s.sub) || !valid(super_, s.at)) return fail("a module is not in its design");
-    if (domain_[s.sub.index()][s.at.index()] == 0) return fail(name(super_, s.at) + " is no longer a candidate of " + name(sub_, s.sub));
+    if (domain_[s.sub.index()][s.at.index()] == 0)
+      return fail(name(super_, s.at) + " is no longer a candidate of " + name(sub_, s.sub));
     std::string why;
     (void)members(sub_, s.hall, "exit Hall set", why);
     if (!why.empty()) return fail(why);
@@ -134,7 +141,8 @@ private:
         }
       }
       for (const ModuleId w : super_.neighbours(s.at)) {
-        const bool ok = domain_[x.index()][w.index()] != 0 || (comp[w.index()] != SIZE_MAX && touched[comp[w.index()]] != 0);
+        const bool ok =
+            domain_[x.index()][w.index()] != 0 || (comp[w.index()] != SIZE_MAX && touched[comp[w.index()]] != 0);
         if (ok && usable[w.index()] == 0) {
           usable[w.index()] = 1;
           ++usable_count;
@@ -154,7 +162,6 @@ private:
   std::vector<std::vector<char>> domain_;
   std::vector<char> forced_;
 };
-
 
 }  // namespace
 

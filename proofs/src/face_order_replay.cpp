@@ -48,9 +48,12 @@ struct Member {
 };
 
 class Cases {
-public:
+ public:
   Cases(const Design& sub, std::vector<Member> members, std::vector<std::map<int, int>> capacity)
-      : sub_(sub), members_(std::move(members)), capacity_(std::move(capacity)), choice_(members_.size(), kOff),
+      : sub_(sub),
+        members_(std::move(members)),
+        capacity_(std::move(capacity)),
+        choice_(members_.size(), kOff),
         used_(capacity_.size()) {
     for (const auto& l : sub.links()) base_.emplace_back(l.a.value, l.b.value);
   }
@@ -79,7 +82,7 @@ public:
     return true;
   }
 
-private:
+ private:
   bool non_planar(std::string& why) const {
     std::vector<int> arcs;
     for (const int a : choice_)
@@ -130,7 +133,8 @@ CheckResult replay_face_order(const Design& sub, const Design& super, const Face
   const std::size_t k = c.walk.size();
   if (k < 3) return fail("face-order: a face walk needs at least three corners");
   for (const ModuleId v : c.walk) {
-    if (!valid(super, v)) return fail("face-order: module index " + std::to_string(v.value) + " is not in the super-design");
+    if (!valid(super, v))
+      return fail("face-order: module index " + std::to_string(v.value) + " is not in the super-design");
   }
   std::size_t parts = 0;
   (void)components(super, parts);
@@ -148,8 +152,9 @@ CheckResult replay_face_order(const Design& sub, const Design& super, const Face
       edges.emplace_back(ci, c.walk[i].value);
     }
     if (!graph::is_planar(n2 + k + 1, edges)) {
-      return fail("face-order: the walk is no face walk of a planar drawing of the super-design (the super with a "
-                  "wheel on its corners is not planar)");
+      return fail(
+          "face-order: the walk is no face walk of a planar drawing of the super-design (the super with a "
+          "wheel on its corners is not planar)");
     }
   }
   // Function classes of the sub, and the super modules each class may use.

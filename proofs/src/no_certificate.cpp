@@ -19,11 +19,14 @@ using namespace detail;
 
 std::size_t count_of(const Design& d, CountedClass counted, std::size_t degree) {
   switch (counted) {
-    case CountedClass::modules: return d.module_count();
-    case CountedClass::links: return d.link_count();
+    case CountedClass::modules:
+      return d.module_count();
+    case CountedClass::links:
+      return d.link_count();
     case CountedClass::degree_at_least: {
       std::size_t n = 0;
-      for (std::size_t i = 0; i < d.module_count(); ++i) n += d.degree(ModuleId{static_cast<std::uint32_t>(i)}) >= degree;
+      for (std::size_t i = 0; i < d.module_count(); ++i)
+        n += d.degree(ModuleId{static_cast<std::uint32_t>(i)}) >= degree;
       return n;
     }
     case CountedClass::cycle_rank: {
@@ -58,7 +61,8 @@ CheckResult check(const Design& sub, const Design& super, const CountingCertific
   const std::size_t s = count_of(sub, c.counted, c.degree);
   const std::size_t t = count_of(super, c.counted, c.degree);
   if (s != c.sub_count) {
-    return fail("counting: the sub-design has " + std::to_string(s) + " (" + what + "), not " + std::to_string(c.sub_count));
+    return fail("counting: the sub-design has " + std::to_string(s) + " (" + what + "), not " +
+                std::to_string(c.sub_count));
   }
   if (t != c.super_count) {
     return fail("counting: the super-design has " + std::to_string(t) + " (" + what + "), not " +
@@ -117,26 +121,32 @@ CheckResult check(const Design& sub, const Design& super, const HallCertificate&
   return pass();
 }
 
-
 }  // namespace
 
 std::string to_string(CountedClass counted) { return name_of(kCountedClasses, counted); }
 
 std::string kind_name(const NoCertificate& certificate) {
   switch (certificate.argument.index()) {
-    case 0: return "counting";
-    case 1: return "hall";
-    case 2: return "tree-table";
-    case 3: return "exit";
-    case 4: return "search";
-    default: return "face-order";
+    case 0:
+      return "counting";
+    case 1:
+      return "hall";
+    case 2:
+      return "tree-table";
+    case 3:
+      return "exit";
+    case 4:
+      return "search";
+    default:
+      return "face-order";
   }
 }
 
 CheckResult check_no_embedding(const Design& sub, const Design& super, const NoCertificate& certificate) {
   if (const auto* c = std::get_if<CountingCertificate>(&certificate.argument)) return check(sub, super, *c);
   if (const auto* c = std::get_if<HallCertificate>(&certificate.argument)) return check(sub, super, *c);
-  if (const auto* c = std::get_if<TreeTableCertificate>(&certificate.argument)) return replay_tree_table(sub, super, *c);
+  if (const auto* c = std::get_if<TreeTableCertificate>(&certificate.argument))
+    return replay_tree_table(sub, super, *c);
   if (const auto* c = std::get_if<ExitCertificate>(&certificate.argument)) return replay_exit_log(sub, super, *c);
   if (const auto* c = std::get_if<SearchCertificate>(&certificate.argument)) return replay_search_log(sub, super, *c);
   return replay_face_order(sub, super, std::get<FaceOrderCertificate>(certificate.argument));

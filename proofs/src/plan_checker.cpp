@@ -30,7 +30,7 @@ std::string show(Cell c) {
 // Which module holds a cell. A dense box when the cells involved fit in a modest volume (the usual case),
 // a hash map otherwise, so that the checker stays linear per step on large plans.
 class Occupancy {
-public:
+ public:
   Occupancy(Cell low, Cell high) {
     const auto span = [](int a, int b) { return static_cast<std::int64_t>(b) - a + 1; };
     const std::int64_t volume = span(low.x, high.x) * span(low.y, high.y) * span(low.z, high.z);
@@ -64,7 +64,7 @@ public:
   }
   static constexpr std::int64_t kEmpty = -1;
 
-private:
+ private:
   static constexpr std::int64_t kDenseLimit = 1 << 24;
   [[nodiscard]] std::int64_t index(Cell c) const {
     const std::int64_t x = static_cast<std::int64_t>(c.x) - low_.x;
@@ -216,8 +216,8 @@ PlanCheckResult replay(const graph::Configuration& start, const graph::Configura
                        const Deadline& deadline) {
   const std::size_t n = start.module_count();
   if (n != goal.module_count()) {
-    return failure(std::nullopt, "start has " + std::to_string(n) + " modules but goal has " +
-                                     std::to_string(goal.module_count()));
+    return failure(std::nullopt,
+                   "start has " + std::to_string(n) + " modules but goal has " + std::to_string(goal.module_count()));
   }
   if (n == 0) {
     return steps.empty() ? PlanCheckResult{true, std::nullopt, ""} : failure(0, "no module can move in an empty start");
@@ -252,7 +252,8 @@ PlanCheckResult replay(const graph::Configuration& start, const graph::Configura
     }
     const PlanStep& s = steps[k];
     const std::string at = "step " + std::to_string(k) + ": ";
-    if (s.module.index() >= n) return failure(k, at + "module id " + std::to_string(s.module.value) + " does not exist");
+    if (s.module.index() >= n)
+      return failure(k, at + "module id " + std::to_string(s.module.value) + " does not exist");
     const std::size_t m = s.module.index();
     if (where[m] != s.from) {
       return failure(k, at + "module is at " + show(where[m]) + ", not at the stated origin " + show(s.from));
@@ -293,10 +294,11 @@ PlanCheckResult replay(const graph::Configuration& start, const graph::Configura
     }
     for (std::size_t i = 0; i < n; ++i) {
       if ((*stated_actions)[i] != counted[i]) {
-        return failure(std::nullopt, "module " + start.design().module(graph::ModuleId{static_cast<std::uint32_t>(i)})
-                                                     .label.to_string() +
-                                         " is stated to make " + std::to_string((*stated_actions)[i]) +
-                                         " moves but makes " + std::to_string(counted[i]));
+        return failure(std::nullopt,
+                       "module " +
+                           start.design().module(graph::ModuleId{static_cast<std::uint32_t>(i)}).label.to_string() +
+                           " is stated to make " + std::to_string((*stated_actions)[i]) + " moves but makes " +
+                           std::to_string(counted[i]));
       }
     }
   }
@@ -318,8 +320,8 @@ bool proper_rotation(const graph::Rotation& r) {
     if (row != 1 || column != 1) return false;
   }
   const auto& m = r.m;
-  const int det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
-                  m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+  const int det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
+                  m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
   return det == 1;
 }
 
@@ -337,7 +339,8 @@ namespace {
 PlanCheckResult check_labelled(const graph::Configuration& start, const graph::Configuration& goal,
                                const graph::Placement& placement, const std::vector<graph::ModuleId>& assignment,
                                const std::vector<PlanStep>& steps,
-                               const std::optional<std::vector<std::size_t>>& stated_actions, const Deadline& deadline) {
+                               const std::optional<std::vector<std::size_t>>& stated_actions,
+                               const Deadline& deadline) {
   if (!proper_rotation(placement.rotation)) {
     return failure(std::nullopt, "the placement's rotation is not a proper lattice rotation");
   }

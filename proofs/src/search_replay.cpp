@@ -53,7 +53,7 @@ struct State {
 using Kind = SearchStep::Kind;
 
 class Replay {
-public:
+ public:
   Replay(const Design& sub, const Design& super, const std::vector<SearchStep>& steps)
       : sub_(sub), super_(super), steps_(steps), n1_(sub.module_count()), n2_(super.module_count()) {
     adj1_.resize(n1_);
@@ -87,7 +87,7 @@ public:
     return pass();
   }
 
-private:
+ private:
   bool reject(std::string why) {
     why_ = "search: step " + std::to_string(pos_ == 0 ? 0 : pos_ - 1) + ": " + std::move(why);
     return false;
@@ -143,7 +143,8 @@ private:
       const int hx = s.image[static_cast<std::size_t>(x)];
       if (hx < 0) continue;
       bool touches = false;
-      for (const int w : adj2_[static_cast<std::size_t>(hx)]) touches = touches || label_[static_cast<std::size_t>(w)] == label_[v];
+      for (const int w : adj2_[static_cast<std::size_t>(hx)])
+        touches = touches || label_[static_cast<std::size_t>(w)] == label_[v];
       if (!touches) return false;
     }
     return true;
@@ -213,21 +214,25 @@ private:
       case Kind::fail_exits: {
         if (!sub_module(step->value)) return false;
         const std::size_t u = step->value;
-        if (s.image[u] < 0) return reject("fail exits: sub module " + name(sub_, ModuleId{step->value}) + " is not placed");
+        if (s.image[u] < 0)
+          return reject("fail exits: sub module " + name(sub_, ModuleId{step->value}) + " is not placed");
         std::size_t unplaced = 0;
         for (const int x : adj1_[u]) unplaced += s.image[static_cast<std::size_t>(x)] < 0 ? 1 : 0;
         std::size_t exits = 0;
-        for (const int w : adj2_[static_cast<std::size_t>(s.image[u])]) exits += s.owner[static_cast<std::size_t>(w)] == kFree ? 1 : 0;
+        for (const int w : adj2_[static_cast<std::size_t>(s.image[u])])
+          exits += s.owner[static_cast<std::size_t>(w)] == kFree ? 1 : 0;
         if (exits >= unplaced) {
-          return reject("fail exits: the image of " + name(sub_, ModuleId{step->value}) + " has " + std::to_string(exits) +
-                        " free neighbours for " + std::to_string(unplaced) + " unplaced neighbours");
+          return reject("fail exits: the image of " + name(sub_, ModuleId{step->value}) + " has " +
+                        std::to_string(exits) + " free neighbours for " + std::to_string(unplaced) +
+                        " unplaced neighbours");
         }
         return true;
       }
       case Kind::fail_empty: {
         if (!sub_module(step->value)) return false;
         const std::size_t u = step->value;
-        if (s.image[u] >= 0) return reject("fail empty: sub module " + name(sub_, ModuleId{step->value}) + " is placed");
+        if (s.image[u] >= 0)
+          return reject("fail empty: sub module " + name(sub_, ModuleId{step->value}) + " is placed");
         const std::vector<char> in = candidates(s, u, false);
         const auto v = std::find(in.begin(), in.end(), 1);
         if (v != in.end()) {
@@ -236,8 +241,10 @@ private:
         }
         return true;
       }
-      case Kind::place: return placement(s, step->value);
-      default: return reject("expected place or fail with no path being routed");
+      case Kind::place:
+        return placement(s, step->value);
+      default:
+        return reject("expected place or fail with no path being routed");
     }
   }
 
@@ -254,8 +261,9 @@ private:
       if (step->kind != Kind::to) return reject("place " + name(sub_, ModuleId{uid}) + ": expected to or done");
       if (step->value >= n2_ || in[step->value] != 1) {
         return reject("place " + name(sub_, ModuleId{uid}) + ": " +
-                      (step->value >= n2_ ? "super module index " + std::to_string(step->value) + " is not in the super-design"
-                                          : name(super_, ModuleId{step->value}) + " is not a candidate, or is tried twice"));
+                      (step->value >= n2_
+                           ? "super module index " + std::to_string(step->value) + " is not in the super-design"
+                           : name(super_, ModuleId{step->value}) + " is not a candidate, or is tried twice"));
       }
       in[step->value] = 2;
       --left;
@@ -311,7 +319,9 @@ private:
     std::vector<char> in(n2_, 0);
     std::size_t left = 0;
     for (const int w : adj2_[static_cast<std::size_t>(tip)]) {
-      if (s.owner[static_cast<std::size_t>(w)] != kFree || !reaches[static_cast<std::size_t>(w)] || in[static_cast<std::size_t>(w)]) continue;
+      if (s.owner[static_cast<std::size_t>(w)] != kFree || !reaches[static_cast<std::size_t>(w)] ||
+          in[static_cast<std::size_t>(w)])
+        continue;
       bool chord = false;
       for (std::size_t k = 0; k + 1 < s.path.size() && !chord; ++k) chord = adjacent2(w, s.path[k]);
       if (chord) continue;

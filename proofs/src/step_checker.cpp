@@ -139,8 +139,8 @@ std::optional<StepCheckResult> check_step(World& w, const std::vector<PlanStep>&
       return failure(s, at + "moves " + std::to_string(it->second) + " and " + std::to_string(i) + " swap cells " +
                             show(a.from) + " and " + show(b.from));
     }
-    return failure(s, at + "moves " + std::to_string(it->second) + " and " + std::to_string(i) + " both use cell " +
-                          show(c));
+    return failure(
+        s, at + "moves " + std::to_string(it->second) + " and " + std::to_string(i) + " both use cell " + show(c));
   };
   // Starts and targets first, so that a swap or a chain is named as such rather than as an occupied target.
   for (const std::size_t i : step) {

@@ -18,7 +18,7 @@ namespace {
 /// the refuted module, with our own two-pass propagation of D over S2; the listed entries are the only R values
 /// taken on trust, each after its Hall set is checked against the children's derived D.
 class TreeTableReplay {
-public:
+ public:
   TreeTableReplay(const Design& sub, const Design& super) : sub_(sub), super_(super) {}
 
   CheckResult run(const TreeTableCertificate& c) {
@@ -80,7 +80,7 @@ public:
     return pass();
   }
 
-private:
+ private:
   static ModuleId id(std::size_t i) { return ModuleId{static_cast<std::uint32_t>(i)}; }
 
   void root_sub(ModuleId r) {
@@ -140,7 +140,9 @@ private:
     const auto nbrs = super_.neighbours(w);
     return static_cast<std::size_t>(std::lower_bound(nbrs.begin(), nbrs.end(), n) - nbrs.begin());
   }
-  std::size_t slot(ModuleId w, std::optional<ModuleId> x) const { return base_[w.index()] + (x ? 1 + index_of(w, *x) : 0); }
+  std::size_t slot(ModuleId w, std::optional<ModuleId> x) const {
+    return base_[w.index()] + (x ? 1 + index_of(w, *x) : 0);
+  }
   std::size_t link(ModuleId w, ModuleId y) const { return link_[w.index()] + index_of(w, y); }
 
   /// Whether R(u, w | x) fails by a local rule: functions, or more children than branches.
@@ -161,15 +163,18 @@ private:
   }
 
   std::string state(const TreeTableEntry& e) const {
-    return "R(" + name(sub_, e.sub) + ", " + name(super_, e.at) + " | " + (e.from ? name(super_, *e.from) : std::string("⊥")) + ")";
+    return "R(" + name(sub_, e.sub) + ", " + name(super_, e.at) + " | " +
+           (e.from ? name(super_, *e.from) : std::string("⊥")) + ")";
   }
 
   CheckResult listed_entry(const TreeTableEntry& e) {
     const std::size_t s = slot(e.at, e.from);
     if (r_false_[s] != 0) return fail(state(e) + " is listed twice");
-    if (locally_false(e.sub, e.at, e.from.has_value())) return fail(state(e) + " needs no entry: a local rule refutes it");
+    if (locally_false(e.sub, e.at, e.from.has_value()))
+      return fail(state(e) + " needs no entry: a local rule refutes it");
     std::string why;
-    if (!distinct_valid(sub_, e.hall, "Hall set", why) || !distinct_valid(super_, e.reach, "reach", why)) return fail(why);
+    if (!distinct_valid(sub_, e.hall, "Hall set", why) || !distinct_valid(super_, e.reach, "reach", why))
+      return fail(why);
     if (e.hall.empty()) return fail(state(e) + " needs a Hall set");
     if (e.reach.size() >= e.hall.size()) return fail(state(e) + ": the Hall set is not larger than its reach");
     const std::vector<ModuleId>& kids = children_[e.sub.index()];
@@ -177,7 +182,8 @@ private:
       if (!contains(kids, c)) return fail(state(e) + ": Hall member " + name(sub_, c) + " is not a child");
     }
     for (const ModuleId y : e.reach) {
-      if (!super_.has_link(e.at, y) || (e.from && y == *e.from)) return fail(state(e) + ": reach member " + name(super_, y) + " is no branch");
+      if (!super_.has_link(e.at, y) || (e.from && y == *e.from))
+        return fail(state(e) + ": reach member " + name(super_, y) + " is no branch");
     }
     std::vector<ModuleId> reached;
     for (const ModuleId c : e.hall) {
@@ -190,7 +196,8 @@ private:
       }
     }
     for (const ModuleId y : e.reach) {
-      if (!contains(reached, y)) return fail(state(e) + ": reach member " + name(super_, y) + " is open to no Hall member");
+      if (!contains(reached, y))
+        return fail(state(e) + ": reach member " + name(super_, y) + " is open to no Hall member");
     }
     for (const ModuleId c : kids) {
       if (contains(e.hall, c)) continue;
@@ -260,15 +267,14 @@ private:
   std::vector<std::size_t> base_;
   std::vector<std::size_t> link_;
   std::size_t r_states_ = 0;
-  std::vector<ModuleId> target_;     // target of each directed link
+  std::vector<ModuleId> target_;      // target of each directed link
   std::vector<std::size_t> reverse_;  // the link back
   std::vector<std::size_t> up_link_;  // each module's link to its BFS parent (none at the root)
   std::vector<ModuleId> bfs_;
   std::vector<std::optional<ModuleId>> parent_;
-  std::vector<char> r_false_;                 // the current sub module's R states
-  std::vector<std::vector<char>> d_true_;     // per sub module whose parent is not done yet, per directed link
+  std::vector<char> r_false_;              // the current sub module's R states
+  std::vector<std::vector<char>> d_true_;  // per sub module whose parent is not done yet, per directed link
 };
-
 
 }  // namespace
 

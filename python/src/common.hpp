@@ -94,12 +94,18 @@ auto run_cancellable(std::optional<double> time_limit, Work work) -> std::invoke
 template <class Json>
 py::object to_python(const Json& value) {
   switch (value.type()) {
-    case nlohmann::json::value_t::null: return py::none();
-    case nlohmann::json::value_t::boolean: return py::bool_(value.template get<bool>());
-    case nlohmann::json::value_t::number_integer: return py::int_(value.template get<std::int64_t>());
-    case nlohmann::json::value_t::number_unsigned: return py::int_(value.template get<std::uint64_t>());
-    case nlohmann::json::value_t::number_float: return py::float_(value.template get<double>());
-    case nlohmann::json::value_t::string: return py::str(value.template get_ref<const std::string&>());
+    case nlohmann::json::value_t::null:
+      return py::none();
+    case nlohmann::json::value_t::boolean:
+      return py::bool_(value.template get<bool>());
+    case nlohmann::json::value_t::number_integer:
+      return py::int_(value.template get<std::int64_t>());
+    case nlohmann::json::value_t::number_unsigned:
+      return py::int_(value.template get<std::uint64_t>());
+    case nlohmann::json::value_t::number_float:
+      return py::float_(value.template get<double>());
+    case nlohmann::json::value_t::string:
+      return py::str(value.template get_ref<const std::string&>());
     case nlohmann::json::value_t::array: {
       py::list list;
       for (const auto& item : value) list.append(to_python(item));
@@ -110,7 +116,8 @@ py::object to_python(const Json& value) {
       for (auto it = value.begin(); it != value.end(); ++it) dict[py::str(it.key())] = to_python(it.value());
       return dict;
     }
-    default: return py::none();  // binary and discarded values never occur in mrs's JSON
+    default:
+      return py::none();  // binary and discarded values never occur in mrs's JSON
   }
 }
 

@@ -76,10 +76,12 @@ DesignPtr design_from_arrays(const py::object& cells, const py::object& function
       label_of[i] = i;
     } else {
       const py::handle l = label_list[i];
-      if (py::isinstance<py::bool_>(l)) throw InputError(kArrays, fmt::format("labels[{}]", i), "expected a non-negative integer or a string");
+      if (py::isinstance<py::bool_>(l))
+        throw InputError(kArrays, fmt::format("labels[{}]", i), "expected a non-negative integer or a string");
       if (py::isinstance<py::int_>(l)) {
         const auto v = l.cast<long long>();
-        if (v < 0) throw InputError(kArrays, fmt::format("labels[{}]", i), "expected a non-negative integer or a string");
+        if (v < 0)
+          throw InputError(kArrays, fmt::format("labels[{}]", i), "expected a non-negative integer or a string");
         label_of[i] = static_cast<std::uint64_t>(v);
       } else if (py::isinstance<py::str>(l)) {
         label_of[i] = l.cast<std::string>();
@@ -142,97 +144,139 @@ arrays or with mrs.generate.
            R"doc(A design from arrays: cells (n, 3) integers; functions, one list of names (or one name) per module;
 links (m, 2) module indices (default: the face adjacency of the cells); labels (default 0..n-1); energies; for an
 abstract design without cells give modules=n and links. Checked like a file: bad input raises mrs.InputError.)doc")
-      .def_static("from_file", [](const std::string& path) { return std::make_shared<graph::Design>(graph::read_design(path)); },
-                  py::arg("path"), "Reads an mrs-design-1 file ('-' is standard input).")
-      .def_static("from_json", [](const py::object& text, const std::string& source) {
-                    return std::make_shared<graph::Design>(graph::parse_design(json_text(text), source));
-                  }, py::arg("text"), py::arg("source") = "<string>",
-                  "Parses mrs-design-1 JSON text (or a dict of that form); `source` names it in messages.")
+      .def_static(
+          "from_file",
+          [](const std::string& path) { return std::make_shared<graph::Design>(graph::read_design(path)); },
+          py::arg("path"), "Reads an mrs-design-1 file ('-' is standard input).")
+      .def_static(
+          "from_json",
+          [](const py::object& text, const std::string& source) {
+            return std::make_shared<graph::Design>(graph::parse_design(json_text(text), source));
+          },
+          py::arg("text"), py::arg("source") = "<string>",
+          "Parses mrs-design-1 JSON text (or a dict of that form); `source` names it in messages.")
       .def("to_json", &graph::format_design, "The mrs-design-1 text (what `mrs generate` writes).")
-      .def("to_file", [](const graph::Design& d, const std::string& path) { graph::write_design(d, path); }, py::arg("path"),
-           "Writes the mrs-design-1 file atomically.")
+      .def(
+          "to_file", [](const graph::Design& d, const std::string& path) { graph::write_design(d, path); },
+          py::arg("path"), "Writes the mrs-design-1 file atomically.")
       .def("to_dot", &graph::to_dot, "Graphviz DOT text.")
-      .def("renamed", [](const graph::Design& d, std::string name) { return std::make_shared<graph::Design>(d.renamed(std::move(name))); },
-           py::arg("name"))
+      .def(
+          "renamed",
+          [](const graph::Design& d, std::string name) {
+            return std::make_shared<graph::Design>(d.renamed(std::move(name)));
+          },
+          py::arg("name"))
       .def_property_readonly("name", &graph::Design::name)
       .def_property_readonly("module_count", &graph::Design::module_count)
       .def_property_readonly("link_count", &graph::Design::link_count)
       .def_property_readonly("has_cells", &graph::Design::has_cells, "True when every module has a cell.")
       .def_property_readonly("is_connected", [](const graph::Design& d) { return graph::is_connected(d); })
       .def_property_readonly("is_tree", [](const graph::Design& d) { return graph::is_tree(d); })
-      .def_property_readonly("cells", [](const graph::Design& d) -> py::object {
-        if (!d.has_cells()) return py::none();
-        py::array_t<std::int64_t> out(std::vector<py::ssize_t>{static_cast<py::ssize_t>(d.module_count()), 3});
-        auto w = out.mutable_unchecked<2>();
-        for (std::size_t i = 0; i < d.module_count(); ++i) {
-          const graph::Cell c = *d.modules()[i].cell;
-          w(i, 0) = c.x; w(i, 1) = c.y; w(i, 2) = c.z;
-        }
-        return out;
-      }, "The cells as a numpy (n, 3) int64 array, row i for module i; None when some module has no cell.")
-      .def_property_readonly("links", [](const graph::Design& d) {
-        py::array_t<std::int64_t> out(std::vector<py::ssize_t>{static_cast<py::ssize_t>(d.link_count()), 2});
-        auto w = out.mutable_unchecked<2>();
-        for (std::size_t k = 0; k < d.link_count(); ++k) {
-          w(k, 0) = d.links()[k].a.value; w(k, 1) = d.links()[k].b.value;
-        }
-        return out;
-      }, "The links as a numpy (m, 2) int64 array of module indices, each row a < b, sorted.")
-      .def_property_readonly("functions", [](const graph::Design& d) {
-        py::list out;
-        for (const auto& module : d.modules()) out.append(py::cast(module.functions.names()));
-        return out;
-      }, "Per module, its sorted function names.")
-      .def_property_readonly("labels", [](const graph::Design& d) {
-        py::list out;
-        for (const auto& module : d.modules()) out.append(label_object(module.label));
-        return out;
-      }, "Per module, its label as the file gives it (an int or a str).")
-      .def_property_readonly("energies", [](const graph::Design& d) {
-        py::list out;
-        for (const auto& module : d.modules()) out.append(module.energy ? py::object(py::float_(*module.energy)) : py::object(py::none()));
-        return out;
-      }, "Per module, its residual energy or None.")
-      .def("index_of", [](const graph::Design& d, const py::object& label) -> py::object {
-        std::optional<graph::ModuleId> id;
-        if (py::isinstance<py::int_>(label) && !py::isinstance<py::bool_>(label) && label.cast<long long>() >= 0)
-          id = d.find(graph::ModuleLabel(label.cast<std::uint64_t>()));
-        else if (py::isinstance<py::str>(label))
-          id = d.find(graph::ModuleLabel(label.cast<std::string>()));
-        if (!id) return py::none();
-        return py::int_(id->value);
-      }, py::arg("label"), "The index of the module with this label, or None.")
+      .def_property_readonly(
+          "cells",
+          [](const graph::Design& d) -> py::object {
+            if (!d.has_cells()) return py::none();
+            py::array_t<std::int64_t> out(std::vector<py::ssize_t>{static_cast<py::ssize_t>(d.module_count()), 3});
+            auto w = out.mutable_unchecked<2>();
+            for (std::size_t i = 0; i < d.module_count(); ++i) {
+              const graph::Cell c = *d.modules()[i].cell;
+              w(i, 0) = c.x;
+              w(i, 1) = c.y;
+              w(i, 2) = c.z;
+            }
+            return out;
+          },
+          "The cells as a numpy (n, 3) int64 array, row i for module i; None when some module has no cell.")
+      .def_property_readonly(
+          "links",
+          [](const graph::Design& d) {
+            py::array_t<std::int64_t> out(std::vector<py::ssize_t>{static_cast<py::ssize_t>(d.link_count()), 2});
+            auto w = out.mutable_unchecked<2>();
+            for (std::size_t k = 0; k < d.link_count(); ++k) {
+              w(k, 0) = d.links()[k].a.value;
+              w(k, 1) = d.links()[k].b.value;
+            }
+            return out;
+          },
+          "The links as a numpy (m, 2) int64 array of module indices, each row a < b, sorted.")
+      .def_property_readonly(
+          "functions",
+          [](const graph::Design& d) {
+            py::list out;
+            for (const auto& module : d.modules()) out.append(py::cast(module.functions.names()));
+            return out;
+          },
+          "Per module, its sorted function names.")
+      .def_property_readonly(
+          "labels",
+          [](const graph::Design& d) {
+            py::list out;
+            for (const auto& module : d.modules()) out.append(label_object(module.label));
+            return out;
+          },
+          "Per module, its label as the file gives it (an int or a str).")
+      .def_property_readonly(
+          "energies",
+          [](const graph::Design& d) {
+            py::list out;
+            for (const auto& module : d.modules())
+              out.append(module.energy ? py::object(py::float_(*module.energy)) : py::object(py::none()));
+            return out;
+          },
+          "Per module, its residual energy or None.")
+      .def(
+          "index_of",
+          [](const graph::Design& d, const py::object& label) -> py::object {
+            std::optional<graph::ModuleId> id;
+            if (py::isinstance<py::int_>(label) && !py::isinstance<py::bool_>(label) && label.cast<long long>() >= 0)
+              id = d.find(graph::ModuleLabel(label.cast<std::uint64_t>()));
+            else if (py::isinstance<py::str>(label))
+              id = d.find(graph::ModuleLabel(label.cast<std::string>()));
+            if (!id) return py::none();
+            return py::int_(id->value);
+          },
+          py::arg("label"), "The index of the module with this label, or None.")
       .def("__len__", &graph::Design::module_count)
-      .def("__eq__", [](const graph::Design& a, const graph::Design& b) { return a == b; }, py::is_operator())
+      .def(
+          "__eq__", [](const graph::Design& a, const graph::Design& b) { return a == b; }, py::is_operator())
       .def("__repr__", [](const graph::Design& d) {
         return fmt::format("<mrs.Design '{}': {} modules, {} links{}>", d.name(), d.module_count(), d.link_count(),
                            d.has_cells() ? ", lattice" : "");
       });
 
-  m.def("generate", [](const std::string& kind, std::size_t modules, std::uint64_t seed) {
-    return std::make_shared<graph::Design>(graph::make_design(kind, modules, seed));
-  }, py::arg("kind"), py::arg("modules"), py::arg("seed") = 1,
-     "A catalogue morphology or a seeded generator, as `mrs generate KIND --modules N --seed S`.");
-  m.def("kinds", [] {
-    py::list out;
-    for (const auto& e : graph::catalogue()) {
-      py::dict row;
-      row["name"] = std::string(e.name);
-      row["scenario"] = std::string(e.scenario);
-      row["min_modules"] = e.min_modules;
-      row["max_modules"] = e.max_modules;
-      row["seeded"] = e.seeded;
-      row["description"] = std::string(e.description);
-      out.append(row);
-    }
-    return out;
-  }, "Every kind mrs.generate knows, with its module range.");
-  m.def("random_contraction", [](const DesignPtr& super, std::size_t modules, std::uint64_t seed) {
-    if (super->empty() || !graph::is_connected(*super))
-      throw InputError("contraction", "super", "expected a connected super-design");
-    return std::make_shared<graph::Design>(graph::random_contraction(*super, modules, seed));
-  }, py::arg("super"), py::arg("modules"), py::arg("seed") = 1,
-     "A tree of exactly `modules` modules that embeds in the connected design `super` by construction.");
+  m.def(
+      "generate",
+      [](const std::string& kind, std::size_t modules, std::uint64_t seed) {
+        return std::make_shared<graph::Design>(graph::make_design(kind, modules, seed));
+      },
+      py::arg("kind"), py::arg("modules"), py::arg("seed") = 1,
+      "A catalogue morphology or a seeded generator, as `mrs generate KIND --modules N --seed S`.");
+  m.def(
+      "kinds",
+      [] {
+        py::list out;
+        for (const auto& e : graph::catalogue()) {
+          py::dict row;
+          row["name"] = std::string(e.name);
+          row["scenario"] = std::string(e.scenario);
+          row["min_modules"] = e.min_modules;
+          row["max_modules"] = e.max_modules;
+          row["seeded"] = e.seeded;
+          row["description"] = std::string(e.description);
+          out.append(row);
+        }
+        return out;
+      },
+      "Every kind mrs.generate knows, with its module range.");
+  m.def(
+      "random_contraction",
+      [](const DesignPtr& super, std::size_t modules, std::uint64_t seed) {
+        if (super->empty() || !graph::is_connected(*super))
+          throw InputError("contraction", "super", "expected a connected super-design");
+        return std::make_shared<graph::Design>(graph::random_contraction(*super, modules, seed));
+      },
+      py::arg("super"), py::arg("modules"), py::arg("seed") = 1,
+      "A tree of exactly `modules` modules that embeds in the connected design `super` by construction.");
 }
 
 }  // namespace mrs::python

@@ -34,8 +34,9 @@ std::shared_ptr<const graph::Configuration> configuration(const graph::Design& d
   auto c = graph::Configuration::from_design(design, role);
   const auto faces = graph::Configuration::from_cells("faces", c.cells());
   if (c.module_count() > 0 && !graph::is_connected(faces.design())) {
-    throw InputError(role, "modules", fmt::format("expected a face-connected configuration, found {} components",
-                                                  graph::component_count(faces.design())));
+    throw InputError(role, "modules",
+                     fmt::format("expected a face-connected configuration, found {} components",
+                                 graph::component_count(faces.design())));
   }
   return std::make_shared<const graph::Configuration>(std::move(c));
 }
@@ -76,7 +77,8 @@ T named(const std::array<NameRow<T>, N>& table, const std::string& name, const c
 
 planning::Placement placement_named(const std::string& name) {
   if (const auto p = planning::placement_from_string(name)) return *p;
-  throw InputError("plan", "placement", fmt::format("unknown placement '{}'; expected as-given, overlap or best", name));
+  throw InputError("plan", "placement",
+                   fmt::format("unknown placement '{}'; expected as-given, overlap or best", name));
 }
 
 planning::Assignment assignment_named(const std::string& name) {
@@ -93,8 +95,12 @@ py::array_t<std::int64_t> moves_array(const std::vector<planning::Move>& moves) 
   for (std::size_t k = 0; k < moves.size(); ++k) {
     const auto& mv = moves[k];
     w(k, 0) = mv.module.value;
-    w(k, 1) = mv.from.x; w(k, 2) = mv.from.y; w(k, 3) = mv.from.z;
-    w(k, 4) = mv.to.x; w(k, 5) = mv.to.y; w(k, 6) = mv.to.z;
+    w(k, 1) = mv.from.x;
+    w(k, 2) = mv.from.y;
+    w(k, 3) = mv.from.z;
+    w(k, 4) = mv.to.x;
+    w(k, 5) = mv.to.y;
+    w(k, 6) = mv.to.z;
     w(k, 7) = mv.kind == planning::MoveKind::convex ? 1 : 0;
   }
   return out;
@@ -107,7 +113,9 @@ py::dict placement_dict(const graph::Placement& p) {
     for (int j = 0; j < 3; ++j) r(i, j) = p.rotation.m[i][j];
   py::array_t<std::int64_t> translation(3);
   auto t = translation.mutable_unchecked<1>();
-  t(0) = p.translation.x; t(1) = p.translation.y; t(2) = p.translation.z;
+  t(0) = p.translation.x;
+  t(1) = p.translation.y;
+  t(2) = p.translation.z;
   py::dict out;
   out["rotation"] = rotation;
   out["translation"] = translation;
@@ -123,11 +131,13 @@ nlohmann::ordered_json plan_json(const PlanAnswer& a) {
   const planning::PlanResult& r = a.result;
   planning::Plan shown = r.plan;
   if (r.lower_bound) shown.lower_bound = *r.lower_bound;
-  auto out = nlohmann::ordered_json::parse(planning::format_plan(shown, *a.start, a.goal.get(), r.lower_bound.has_value()));
+  auto out =
+      nlohmann::ordered_json::parse(planning::format_plan(shown, *a.start, a.goal.get(), r.lower_bound.has_value()));
   const bool solved = r.status == planning::Status::solved;
   if (solved) {
-    out["ratio"] = r.plan.lower_bound == 0 ? (r.plan.moves.empty() ? 1.0 : 0.0)
-                                           : static_cast<double>(r.plan.moves.size()) / static_cast<double>(r.plan.lower_bound);
+    out["ratio"] = r.plan.lower_bound == 0
+                       ? (r.plan.moves.empty() ? 1.0 : 0.0)
+                       : static_cast<double>(r.plan.moves.size()) / static_cast<double>(r.plan.lower_bound);
   }
   out["status"] = planning::to_string(r.status);
   out["planner"] = planning::to_string(r.planner);
@@ -138,8 +148,11 @@ nlohmann::ordered_json plan_json(const PlanAnswer& a) {
   out["answered_by"] = r.answered_by;
   auto attempts = nlohmann::ordered_json::array();
   for (const planning::PlanAttempt& t : r.attempts) {
-    attempts.push_back({{"name", t.name}, {"outcome", planning::to_string(t.outcome)}, {"moves", t.moves},
-                        {"seconds", t.seconds}, {"note", t.note}});
+    attempts.push_back({{"name", t.name},
+                        {"outcome", planning::to_string(t.outcome)},
+                        {"moves", t.moves},
+                        {"seconds", t.seconds},
+                        {"note", t.note}});
   }
   out["attempts"] = std::move(attempts);
   return out;
@@ -170,12 +183,14 @@ std::vector<proofs::PlanStep> steps_from_array(const py::handle& value, std::siz
   std::vector<proofs::PlanStep> steps;
   if (a.size() == 0) return steps;
   if (a.ndim() != 2 || a.shape(1) != kMoveColumns)
-    throw InputError("<arrays>", "moves", "expected an integer array of shape (k, 8): module, from x y z, to x y z, kind");
+    throw InputError("<arrays>", "moves",
+                     "expected an integer array of shape (k, 8): module, from x y z, to x y z, kind");
   const auto rows = py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>::ensure(a);
   const auto r = rows.unchecked<2>();
   for (py::ssize_t k = 0; k < rows.shape(0); ++k) {
     if (r(k, 0) < 0 || static_cast<std::size_t>(r(k, 0)) >= modules)
-      throw InputError("<arrays>", fmt::format("moves[{}][0]", k), fmt::format("expected a module index in 0..{}", modules - 1));
+      throw InputError("<arrays>", fmt::format("moves[{}][0]", k),
+                       fmt::format("expected a module index in 0..{}", modules - 1));
     if (r(k, 7) != 0 && r(k, 7) != 1)
       throw InputError("<arrays>", fmt::format("moves[{}][7]", k), "expected 0 (slide) or 1 (convex)");
     steps.push_back({graph::ModuleId{static_cast<std::uint32_t>(r(k, 0))}, cell_at(r, k, 1, k), cell_at(r, k, 4, k),
@@ -189,7 +204,8 @@ graph::Placement placement_from(const py::handle& value) {
   if (value.is_none()) return p;
   const py::dict d = py::reinterpret_borrow<py::dict>(value);
   const auto rotation = py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>::ensure(d["rotation"]);
-  const auto translation = py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>::ensure(d["translation"]);
+  const auto translation =
+      py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>::ensure(d["translation"]);
   if (!rotation || rotation.ndim() != 2 || rotation.shape(0) != 3 || rotation.shape(1) != 3)
     throw InputError("<arrays>", "placement.rotation", "expected a 3x3 integer matrix");
   if (!translation || translation.ndim() != 1 || translation.shape(0) != 3)
@@ -206,49 +222,66 @@ graph::Placement placement_from(const py::handle& value) {
 
 void bind_planning(py::module_& m) {
   py::class_<PlanAnswer, std::shared_ptr<PlanAnswer>>(m, "PlanResult", "The answer of mrs.plan.")
-      .def_property_readonly("status", [](const PlanAnswer& a) { return planning::to_string(a.result.status); },
-                             "'solved', 'failed' (a limit or a dead end) or 'infeasible' (no function-compatible "
-                             "assignment).")
-      .def_property_readonly("moves", [](const PlanAnswer& a) { return moves_array(a.result.plan.moves); },
-                             "A numpy int64 array (k, 8): module index, from x y z, to x y z, kind (0 slide, 1 convex).")
-      .def_property_readonly("actions", [](const PlanAnswer& a) {
-        py::array_t<std::int64_t> out(static_cast<py::ssize_t>(a.result.plan.actions.size()));
-        auto w = out.mutable_unchecked<1>();
-        for (std::size_t i = 0; i < a.result.plan.actions.size(); ++i) w(i) = static_cast<std::int64_t>(a.result.plan.actions[i]);
-        return out;
-      }, "Per start module, its number of moves (A_i).")
-      .def_property_readonly("placement", [](const PlanAnswer& a) { return placement_dict(a.result.plan.placement); },
-                             "Where the goal is built: {'rotation': 3x3, 'translation': 3}; goal cell c goes to R c + t.")
-      .def_property_readonly("assignment", [](const PlanAnswer& a) { return ids_array(a.result.plan.assignment); },
-                             "Per goal module, the start module index that ends on its placed cell.")
-      .def_property_readonly("bound", [](const PlanAnswer& a) -> py::object {
-        if (!a.result.lower_bound) return py::none();
-        return py::int_(*a.result.lower_bound);
-      }, "The lower bound on any plan's moves (the min-cost compatible assignment), or None.")
+      .def_property_readonly(
+          "status", [](const PlanAnswer& a) { return planning::to_string(a.result.status); },
+          "'solved', 'failed' (a limit or a dead end) or 'infeasible' (no function-compatible "
+          "assignment).")
+      .def_property_readonly(
+          "moves", [](const PlanAnswer& a) { return moves_array(a.result.plan.moves); },
+          "A numpy int64 array (k, 8): module index, from x y z, to x y z, kind (0 slide, 1 convex).")
+      .def_property_readonly(
+          "actions",
+          [](const PlanAnswer& a) {
+            py::array_t<std::int64_t> out(static_cast<py::ssize_t>(a.result.plan.actions.size()));
+            auto w = out.mutable_unchecked<1>();
+            for (std::size_t i = 0; i < a.result.plan.actions.size(); ++i)
+              w(i) = static_cast<std::int64_t>(a.result.plan.actions[i]);
+            return out;
+          },
+          "Per start module, its number of moves (A_i).")
+      .def_property_readonly(
+          "placement", [](const PlanAnswer& a) { return placement_dict(a.result.plan.placement); },
+          "Where the goal is built: {'rotation': 3x3, 'translation': 3}; goal cell c goes to R c + t.")
+      .def_property_readonly(
+          "assignment", [](const PlanAnswer& a) { return ids_array(a.result.plan.assignment); },
+          "Per goal module, the start module index that ends on its placed cell.")
+      .def_property_readonly(
+          "bound",
+          [](const PlanAnswer& a) -> py::object {
+            if (!a.result.lower_bound) return py::none();
+            return py::int_(*a.result.lower_bound);
+          },
+          "The lower bound on any plan's moves (the min-cost compatible assignment), or None.")
       .def_property_readonly("verified", [](const PlanAnswer& a) { return a.result.plan.verified; })
-      .def_property_readonly("steps", [](const PlanAnswer& a) -> py::object {
-        if (!a.result.plan.steps) return py::none();
-        py::list out;
-        for (const auto& step : *a.result.plan.steps) {
-          py::array_t<std::int64_t> s(static_cast<py::ssize_t>(step.size()));
-          auto w = s.mutable_unchecked<1>();
-          for (std::size_t i = 0; i < step.size(); ++i) w(i) = static_cast<std::int64_t>(step[i]);
-          out.append(s);
-        }
-        return out;
-      }, "With parallel=True: each step's move indices; else None.")
-      .def_property_readonly("makespan_bound", [](const PlanAnswer& a) -> py::object {
-        if (!a.result.plan.makespan_lower_bound) return py::none();
-        return py::int_(*a.result.plan.makespan_lower_bound);
-      })
+      .def_property_readonly(
+          "steps",
+          [](const PlanAnswer& a) -> py::object {
+            if (!a.result.plan.steps) return py::none();
+            py::list out;
+            for (const auto& step : *a.result.plan.steps) {
+              py::array_t<std::int64_t> s(static_cast<py::ssize_t>(step.size()));
+              auto w = s.mutable_unchecked<1>();
+              for (std::size_t i = 0; i < step.size(); ++i) w(i) = static_cast<std::int64_t>(step[i]);
+              out.append(s);
+            }
+            return out;
+          },
+          "With parallel=True: each step's move indices; else None.")
+      .def_property_readonly("makespan_bound",
+                             [](const PlanAnswer& a) -> py::object {
+                               if (!a.result.plan.makespan_lower_bound) return py::none();
+                               return py::int_(*a.result.plan.makespan_lower_bound);
+                             })
       .def_property_readonly("planner", [](const PlanAnswer& a) { return planning::to_string(a.result.planner); })
       .def_property_readonly("answered_by", [](const PlanAnswer& a) { return a.result.answered_by; })
       .def_property_readonly("note", [](const PlanAnswer& a) { return a.result.note; })
       .def_property_readonly("seconds", [](const PlanAnswer& a) { return a.result.stats.seconds; })
       .def_property_readonly("attempts", [](const PlanAnswer& a) { return to_python(plan_json(a)["attempts"]); })
-      .def("to_json", [](const PlanAnswer& a) { return plan_json(a).dump(2); },
-           "The JSON text `mrs plan --json` prints (a plan file `mrs render --plan` and `mrs cluster --plan` read).")
-      .def("json", [](const PlanAnswer& a) { return to_python(plan_json(a)); }, "The same as a dict.")
+      .def(
+          "to_json", [](const PlanAnswer& a) { return plan_json(a).dump(2); },
+          "The JSON text `mrs plan --json` prints (a plan file `mrs render --plan` and `mrs cluster --plan` read).")
+      .def(
+          "json", [](const PlanAnswer& a) { return to_python(plan_json(a)); }, "The same as a dict.")
       .def("__len__", [](const PlanAnswer& a) { return a.result.plan.moves.size(); })
       .def("__repr__", [](const PlanAnswer& a) {
         return fmt::format("<mrs.PlanResult {}: {} moves, bound {}>", planning::to_string(a.result.status),
@@ -256,54 +289,59 @@ void bind_planning(py::module_& m) {
                            a.result.lower_bound ? std::to_string(*a.result.lower_bound) : std::string("none"));
       });
 
-  m.def("plan", [](const DesignPtr& start_design, const DesignPtr& goal_design, const std::string& planner,
-                   const std::string& placement, const std::string& assignment, std::uint64_t seed,
-                   std::optional<double> time_limit, bool parallel, const std::string& rounds,
-                   const std::string& ompl_planner, const std::shared_ptr<EmbedAnswer>& witness) {
-    auto start = configuration(*start_design, "start");
-    auto goal = configuration(*goal_design, "goal");
-    if (start->module_count() != goal->module_count()) {
-      throw InputError("goal", "", fmt::format("expected {} modules like the start, found {}", start->module_count(),
-                                               goal->module_count()));
-    }
-    const auto& names = planning::ompl_planner_names();
-    if (std::find(names.begin(), names.end(), ompl_planner) == names.end()) {
-      std::string list;
-      for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
-      throw InputError("ompl_planner", "", fmt::format("unknown OMPL planner '{}'; expected one of {}", ompl_planner, list));
-    }
-    if (rounds != "priced" && rounds != "nearest")
-      throw InputError("plan", "rounds", fmt::format("unknown rounds '{}'; expected priced or nearest", rounds));
-    if (time_limit && !(*time_limit >= 0.0))
-      throw InputError("plan", "time_limit", "the time limit must be a non-negative number of seconds");
-    planning::PlanParams params;
-    params.planner = named(planning::kPlanners, planner, "planner");
-    params.placement = placement_named(placement);
-    params.assignment = assignment_named(assignment);
-    params.seed = seed;
-    params.priced_rounds = rounds == "priced";
-    params.ompl_planner = ompl_planner;
-    if (witness) {
-      if (!witness->result.witness)
-        throw InputError("plan", "witness", "expected an embedding whose answer is yes (it carries no mapping)");
-      params.witness = witness->result.witness;
-    }
-    if (params.placement == planning::Placement::as_given) refuse_far_goal(*start, *goal);
-    auto answer = std::make_shared<PlanAnswer>();
-    answer->start = start;
-    answer->goal = goal;
-    answer->placement_method = placement;
-    answer->result = run_cancellable(time_limit, [start, goal, params, parallel](const Deadline& deadline) {
-      planning::PlanParams p = params;
-      p.deadline = deadline;
-      return parallel ? planning::plan_parallel(*start, *goal, p) : planning::plan(*start, *goal, p);
-    });
-    return answer;
-  }, py::arg("start"), py::arg("goal"), py::arg("planner") = "auto", py::arg("placement") = "as-given",
-     py::arg("assignment") = "mincost", py::arg("seed") = 1, py::arg("time_limit") = py::none(),
-     py::arg("parallel") = false, py::arg("rounds") = "priced", py::arg("ompl_planner") = "auto",
-     py::arg("witness") = nullptr,
-     R"doc(A checked, labelled sliding-cube plan from `start` to `goal` (same module count), as `mrs plan`.
+  m.def(
+      "plan",
+      [](const DesignPtr& start_design, const DesignPtr& goal_design, const std::string& planner,
+         const std::string& placement, const std::string& assignment, std::uint64_t seed,
+         std::optional<double> time_limit, bool parallel, const std::string& rounds, const std::string& ompl_planner,
+         const std::shared_ptr<EmbedAnswer>& witness) {
+        auto start = configuration(*start_design, "start");
+        auto goal = configuration(*goal_design, "goal");
+        if (start->module_count() != goal->module_count()) {
+          throw InputError(
+              "goal", "",
+              fmt::format("expected {} modules like the start, found {}", start->module_count(), goal->module_count()));
+        }
+        const auto& names = planning::ompl_planner_names();
+        if (std::find(names.begin(), names.end(), ompl_planner) == names.end()) {
+          std::string list;
+          for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+          throw InputError("ompl_planner", "",
+                           fmt::format("unknown OMPL planner '{}'; expected one of {}", ompl_planner, list));
+        }
+        if (rounds != "priced" && rounds != "nearest")
+          throw InputError("plan", "rounds", fmt::format("unknown rounds '{}'; expected priced or nearest", rounds));
+        if (time_limit && !(*time_limit >= 0.0))
+          throw InputError("plan", "time_limit", "the time limit must be a non-negative number of seconds");
+        planning::PlanParams params;
+        params.planner = named(planning::kPlanners, planner, "planner");
+        params.placement = placement_named(placement);
+        params.assignment = assignment_named(assignment);
+        params.seed = seed;
+        params.priced_rounds = rounds == "priced";
+        params.ompl_planner = ompl_planner;
+        if (witness) {
+          if (!witness->result.witness)
+            throw InputError("plan", "witness", "expected an embedding whose answer is yes (it carries no mapping)");
+          params.witness = witness->result.witness;
+        }
+        if (params.placement == planning::Placement::as_given) refuse_far_goal(*start, *goal);
+        auto answer = std::make_shared<PlanAnswer>();
+        answer->start = start;
+        answer->goal = goal;
+        answer->placement_method = placement;
+        answer->result = run_cancellable(time_limit, [start, goal, params, parallel](const Deadline& deadline) {
+          planning::PlanParams p = params;
+          p.deadline = deadline;
+          return parallel ? planning::plan_parallel(*start, *goal, p) : planning::plan(*start, *goal, p);
+        });
+        return answer;
+      },
+      py::arg("start"), py::arg("goal"), py::arg("planner") = "auto", py::arg("placement") = "as-given",
+      py::arg("assignment") = "mincost", py::arg("seed") = 1, py::arg("time_limit") = py::none(),
+      py::arg("parallel") = false, py::arg("rounds") = "priced", py::arg("ompl_planner") = "auto",
+      py::arg("witness") = nullptr,
+      R"doc(A checked, labelled sliding-cube plan from `start` to `goal` (same module count), as `mrs plan`.
 placement: 'as-given', 'overlap' or 'best'; assignment: 'mincost', or 'embedding' with `witness`, an mrs.embed
 answer of the goal's design into the start's. Every solved plan has passed the independent plan checker.
 Runs without the GIL; Ctrl-C raises KeyboardInterrupt at once.)doc");
@@ -317,71 +355,74 @@ Runs without the GIL; Ctrl-C raises KeyboardInterrupt at once.)doc");
         return v.ok ? std::string("<mrs.PlanCheck ok>") : fmt::format("<mrs.PlanCheck refused: {}>", v.reason);
       });
 
-  m.def("check_plan", [](const DesignPtr& start_design, const DesignPtr& goal_design, const py::object& plan,
-                         const py::object& placement, const py::object& assignment, const py::object& actions,
-                         const py::object& steps) {
-    auto start = configuration(*start_design, "start");
-    auto goal = configuration(*goal_design, "goal");
-    std::vector<proofs::PlanStep> moves;
-    graph::Placement where;
-    std::vector<graph::ModuleId> roles;
-    std::optional<std::vector<std::size_t>> stated;
-    std::optional<std::vector<std::vector<std::size_t>>> parallel;
-    if (py::isinstance<PlanAnswer>(plan)) {
-      const auto& p = plan.cast<const PlanAnswer&>().result.plan;
-      moves = planning::to_steps(p);
-      where = p.placement;
-      roles = p.assignment;
-      stated = p.actions;
-      parallel = p.steps;
-    } else if (py::isinstance<py::str>(plan) || py::isinstance<py::dict>(plan)) {
-      const planning::Plan p = planning::parse_plan(json_text(plan), *start, "<plan>", goal.get());
-      moves = planning::to_steps(p);
-      where = p.placement;
-      roles = p.assignment;
-      stated = p.actions;
-      parallel = p.steps;
-    } else {
-      moves = steps_from_array(plan, start->module_count());
-      where = placement_from(placement);
-      if (!assignment.is_none()) {
-        for (const py::handle id : assignment) {
-          const auto v = id.cast<long long>();
-          if (v < 0 || static_cast<std::size_t>(v) >= start->module_count())
-            throw InputError("<arrays>", "assignment", "expected start module indices");
-          roles.push_back(graph::ModuleId{static_cast<std::uint32_t>(v)});
+  m.def(
+      "check_plan",
+      [](const DesignPtr& start_design, const DesignPtr& goal_design, const py::object& plan,
+         const py::object& placement, const py::object& assignment, const py::object& actions,
+         const py::object& steps) {
+        auto start = configuration(*start_design, "start");
+        auto goal = configuration(*goal_design, "goal");
+        std::vector<proofs::PlanStep> moves;
+        graph::Placement where;
+        std::vector<graph::ModuleId> roles;
+        std::optional<std::vector<std::size_t>> stated;
+        std::optional<std::vector<std::vector<std::size_t>>> parallel;
+        if (py::isinstance<PlanAnswer>(plan)) {
+          const auto& p = plan.cast<const PlanAnswer&>().result.plan;
+          moves = planning::to_steps(p);
+          where = p.placement;
+          roles = p.assignment;
+          stated = p.actions;
+          parallel = p.steps;
+        } else if (py::isinstance<py::str>(plan) || py::isinstance<py::dict>(plan)) {
+          const planning::Plan p = planning::parse_plan(json_text(plan), *start, "<plan>", goal.get());
+          moves = planning::to_steps(p);
+          where = p.placement;
+          roles = p.assignment;
+          stated = p.actions;
+          parallel = p.steps;
+        } else {
+          moves = steps_from_array(plan, start->module_count());
+          where = placement_from(placement);
+          if (!assignment.is_none()) {
+            for (const py::handle id : assignment) {
+              const auto v = id.cast<long long>();
+              if (v < 0 || static_cast<std::size_t>(v) >= start->module_count())
+                throw InputError("<arrays>", "assignment", "expected start module indices");
+              roles.push_back(graph::ModuleId{static_cast<std::uint32_t>(v)});
+            }
+          }
+          if (!actions.is_none()) stated = actions.cast<std::vector<std::size_t>>();
+          if (!steps.is_none()) {
+            parallel.emplace();
+            for (const py::handle s : steps) parallel->push_back(s.cast<std::vector<std::size_t>>());
+          }
         }
-      }
-      if (!actions.is_none()) stated = actions.cast<std::vector<std::size_t>>();
-      if (!steps.is_none()) {
-        parallel.emplace();
-        for (const py::handle s : steps) parallel->push_back(s.cast<std::vector<std::size_t>>());
-      }
-    }
-    return run_interruptible([start, goal, moves, where, roles, stated, parallel] {
-      PlanVerdict v;
-      // Without roles only the cells are judged: against the goal's cells moved by the placement.
-      proofs::PlanCheckResult r;
-      if (roles.empty()) {
-        std::vector<graph::Cell> cells;
-        for (const graph::Cell c : goal->cells()) cells.push_back(where.apply(c));
-        r = proofs::check_plan(*start, graph::Configuration::from_cells("goal", cells), moves, stated);
-      } else {
-        r = proofs::check_plan(*start, *goal, where, roles, moves, stated);
-      }
-      v.ok = r.ok;
-      v.reason = r.reason;
-      v.failed_step = r.failed_step;
-      if (v.ok && parallel) {
-        const auto s = proofs::check_steps(*start, moves, *parallel);
-        v.ok = s.ok;
-        v.reason = s.reason;
-      }
-      return v;
-    });
-  }, py::arg("start"), py::arg("goal"), py::arg("plan"), py::arg("placement") = py::none(),
-     py::arg("assignment") = py::none(), py::arg("actions") = py::none(), py::arg("steps") = py::none(),
-     R"doc(Checks a plan with the independent checker of proofs/ (it shares no code with the planners): every move a
+        return run_interruptible([start, goal, moves, where, roles, stated, parallel] {
+          PlanVerdict v;
+          // Without roles only the cells are judged: against the goal's cells moved by the placement.
+          proofs::PlanCheckResult r;
+          if (roles.empty()) {
+            std::vector<graph::Cell> cells;
+            for (const graph::Cell c : goal->cells()) cells.push_back(where.apply(c));
+            r = proofs::check_plan(*start, graph::Configuration::from_cells("goal", cells), moves, stated);
+          } else {
+            r = proofs::check_plan(*start, *goal, where, roles, moves, stated);
+          }
+          v.ok = r.ok;
+          v.reason = r.reason;
+          v.failed_step = r.failed_step;
+          if (v.ok && parallel) {
+            const auto s = proofs::check_steps(*start, moves, *parallel);
+            v.ok = s.ok;
+            v.reason = s.reason;
+          }
+          return v;
+        });
+      },
+      py::arg("start"), py::arg("goal"), py::arg("plan"), py::arg("placement") = py::none(),
+      py::arg("assignment") = py::none(), py::arg("actions") = py::none(), py::arg("steps") = py::none(),
+      R"doc(Checks a plan with the independent checker of proofs/ (it shares no code with the planners): every move a
 legal slide or convex transition, the robot connected at every step, the goal reached, and with an assignment
 every goal module's placed cell held by its assigned module with the functions it needs. `plan` is an
 mrs.plan answer, plan JSON (text or dict), or a moves array (k, 8) with optional placement, assignment

@@ -42,43 +42,49 @@ void bind_proofs(py::module_& m) {
         return c.ok ? std::string("<mrs.Check ok>") : fmt::format("<mrs.Check refused: {}>", c.reason);
       });
 
-  m.def("check_embedding", [](const DesignPtr& sub, const DesignPtr& super, const py::object& answer,
-                              const py::object& paths) {
-    if (py::isinstance<EmbedAnswer>(answer)) {
-      const auto& a = answer.cast<const EmbedAnswer&>();
-      if (a.result.witness) {
-        const auto witness = *a.result.witness;
+  m.def(
+      "check_embedding",
+      [](const DesignPtr& sub, const DesignPtr& super, const py::object& answer, const py::object& paths) {
+        if (py::isinstance<EmbedAnswer>(answer)) {
+          const auto& a = answer.cast<const EmbedAnswer&>();
+          if (a.result.witness) {
+            const auto witness = *a.result.witness;
+            return run_interruptible([sub, super, witness] { return proofs::check_embedding(*sub, *super, witness); });
+          }
+          const auto saved = proofs::saved_answer_from_json(
+              JsonCursor(nlohmann::json::parse(embedding::to_json(*a.sub, *a.super, a.result).dump()), "<answer>"),
+              *sub, *super);
+          return run_interruptible([sub, super, saved] { return proofs::check_saved_answer(*sub, *super, saved); });
+        }
+        if (py::isinstance<py::str>(answer) || py::isinstance<py::dict>(answer)) {
+          const std::string text = json_text(answer);
+          nlohmann::json doc;
+          try {
+            doc = nlohmann::json::parse(text);
+          } catch (const nlohmann::json::parse_error& e) {
+            throw InputError("<answer>", "", fmt::format("expected JSON: {}", e.what()));
+          }
+          const auto saved = proofs::saved_answer_from_json(JsonCursor(doc, "<answer>"), *sub, *super);
+          return run_interruptible([sub, super, saved] { return proofs::check_saved_answer(*sub, *super, saved); });
+        }
+        if (paths.is_none())
+          throw InputError("<arrays>", "paths", "give the paths with the mapping (one per sub-design link)");
+        proofs::EmbeddingWitness witness;
+        witness.image = indices(answer, super->module_count(), "mapping");
+        std::size_t k = 0;
+        for (const py::handle p : paths) {
+          const py::sequence triple = py::reinterpret_borrow<py::sequence>(p);
+          if (py::len(triple) != 3) throw InputError("<arrays>", fmt::format("paths[{}]", k), "expected (a, b, path)");
+          const auto ends =
+              indices(py::make_tuple(triple[0], triple[1]), sub->module_count(), fmt::format("paths[{}]", k));
+          witness.paths.push_back(
+              {ends[0], ends[1], indices(triple[2], super->module_count(), fmt::format("paths[{}][2]", k))});
+          ++k;
+        }
         return run_interruptible([sub, super, witness] { return proofs::check_embedding(*sub, *super, witness); });
-      }
-      const auto saved = proofs::saved_answer_from_json(
-          JsonCursor(nlohmann::json::parse(embedding::to_json(*a.sub, *a.super, a.result).dump()), "<answer>"), *sub, *super);
-      return run_interruptible([sub, super, saved] { return proofs::check_saved_answer(*sub, *super, saved); });
-    }
-    if (py::isinstance<py::str>(answer) || py::isinstance<py::dict>(answer)) {
-      const std::string text = json_text(answer);
-      nlohmann::json doc;
-      try {
-        doc = nlohmann::json::parse(text);
-      } catch (const nlohmann::json::parse_error& e) {
-        throw InputError("<answer>", "", fmt::format("expected JSON: {}", e.what()));
-      }
-      const auto saved = proofs::saved_answer_from_json(JsonCursor(doc, "<answer>"), *sub, *super);
-      return run_interruptible([sub, super, saved] { return proofs::check_saved_answer(*sub, *super, saved); });
-    }
-    if (paths.is_none()) throw InputError("<arrays>", "paths", "give the paths with the mapping (one per sub-design link)");
-    proofs::EmbeddingWitness witness;
-    witness.image = indices(answer, super->module_count(), "mapping");
-    std::size_t k = 0;
-    for (const py::handle p : paths) {
-      const py::sequence triple = py::reinterpret_borrow<py::sequence>(p);
-      if (py::len(triple) != 3) throw InputError("<arrays>", fmt::format("paths[{}]", k), "expected (a, b, path)");
-      const auto ends = indices(py::make_tuple(triple[0], triple[1]), sub->module_count(), fmt::format("paths[{}]", k));
-      witness.paths.push_back({ends[0], ends[1], indices(triple[2], super->module_count(), fmt::format("paths[{}][2]", k))});
-      ++k;
-    }
-    return run_interruptible([sub, super, witness] { return proofs::check_embedding(*sub, *super, witness); });
-  }, py::arg("sub"), py::arg("super"), py::arg("answer"), py::arg("paths") = py::none(),
-     R"doc(Checks an embedding with the independent checker of proofs/ (it shares no code with the algorithms): the
+      },
+      py::arg("sub"), py::arg("super"), py::arg("answer"), py::arg("paths") = py::none(),
+      R"doc(Checks an embedding with the independent checker of proofs/ (it shares no code with the algorithms): the
 mapping is total, injective and keeps functions, every sub-design link has one simple path of the super-design
 between the images, and paths meet only at common ends. `answer` is a mapping (sub index -> super index) with
 `paths` [(a, b, path of super indices)], an mrs.embed answer, or a saved `mrs embed --json` answer (text or

@@ -24,7 +24,7 @@ constexpr double kTitleFont = 15.0;
 
 // A linear or logarithmic axis from data to pixels.
 struct Axis {
-  double low = 0.0;   // data space (log10 of data when logarithmic)
+  double low = 0.0;  // data space (log10 of data when logarithmic)
   double high = 1.0;
   bool log = false;
   double pixel_low = 0.0;
@@ -117,8 +117,9 @@ Frame begin_chart(std::string& out, int width, int height, const std::string& ti
       width, height, num(kFont));
   out += fmt::format("<rect x=\"0\" y=\"0\" width=\"{}\" height=\"{}\" fill=\"#ffffff\"/>\n", width, height);
   if (!title.empty()) {
-    out += fmt::format("<text x=\"{}\" y=\"24\" text-anchor=\"middle\" font-size=\"{}\" font-weight=\"bold\">{}</text>\n",
-                       num((frame.left + frame.right) / 2), num(kTitleFont), escape(title));
+    out +=
+        fmt::format("<text x=\"{}\" y=\"24\" text-anchor=\"middle\" font-size=\"{}\" font-weight=\"bold\">{}</text>\n",
+                    num((frame.left + frame.right) / 2), num(kTitleFont), escape(title));
   }
   if (!x_label.empty()) {
     out += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{}</text>\n",
@@ -263,11 +264,12 @@ std::string bar_chart_svg(const BarChart& chart) {
   // long labels such as "3: chair→cane" never overlap their neighbours.
   const std::size_t categories = std::max<std::size_t>(chart.categories.size(), 1);
   double widest_category = 0.0;
-  for (const auto& category : chart.categories) widest_category = std::max(widest_category, text_width(category, kFont));
+  for (const auto& category : chart.categories)
+    widest_category = std::max(widest_category, text_width(category, kFont));
   double legend_width = 0.0;
   for (const auto& name : names) legend_width = std::max(legend_width, text_width(name, kFont));
-  const double approximate_group = (chart.width - 120.0 - (names.empty() ? 0.0 : legend_width + 50.0)) /
-                                   static_cast<double>(categories);
+  const double approximate_group =
+      (chart.width - 120.0 - (names.empty() ? 0.0 : legend_width + 50.0)) / static_cast<double>(categories);
   const bool slanted = widest_category > 0.95 * approximate_group;
   constexpr double kSlant = 0.6;  // the sine of the 37° slant: a label of width w drops 0.6·w below the axis
   const double label_room = slanted ? std::min(widest_category * kSlant, chart.height * 0.35) : 0.0;
@@ -279,8 +281,7 @@ std::string bar_chart_svg(const BarChart& chart) {
 
   const std::size_t groups = std::max<std::size_t>(chart.categories.size(), 1);
   const double group_width = (frame.right - frame.left) / static_cast<double>(groups);
-  const double bar_width =
-      group_width * 0.8 / static_cast<double>(std::max<std::size_t>(chart.series.size(), 1));
+  const double bar_width = group_width * 0.8 / static_cast<double>(std::max<std::size_t>(chart.series.size(), 1));
   const double zero = y.to_pixel(0.0);
   for (std::size_t c = 0; c < chart.categories.size(); ++c) {
     const double group_left = frame.left + group_width * static_cast<double>(c) + group_width * 0.1;
@@ -290,8 +291,8 @@ std::string bar_chart_svg(const BarChart& chart) {
       const double top = std::min(zero, y.to_pixel(value));
       const double height = std::abs(y.to_pixel(value) - zero);
       const double left = group_left + bar_width * static_cast<double>(s);
-      out += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"{}\"/>\n", num(left, 1), num(top, 1),
-                         num(bar_width, 1), num(height, 1), palette_colour(s));
+      out += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"{}\"/>\n", num(left, 1),
+                         num(top, 1), num(bar_width, 1), num(height, 1), palette_colour(s));
       if (chart.value_labels) {
         out += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\" font-size=\"10\">{}</text>\n",
                            num(left + bar_width / 2, 1), num(top - 3, 1), escape(fmt::format("{:.4g}", value)));

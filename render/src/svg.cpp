@@ -31,10 +31,10 @@ using innards::escape;
 using innards::num;
 using innards::text_width;
 
-constexpr double kEdge = 10.0;                  // user units per cube edge
-constexpr double kCos30 = 0.8660254037844386;   // isometric x step
-constexpr double kTextPixels = 13.0;            // legend and caption text, in screen pixels
-constexpr double kMaxEdgePixels = 36.0;         // small robots are not blown up beyond this
+constexpr double kEdge = 10.0;                 // user units per cube edge
+constexpr double kCos30 = 0.8660254037844386;  // isometric x step
+constexpr double kTextPixels = 13.0;           // legend and caption text, in screen pixels
+constexpr double kMaxEdgePixels = 36.0;        // small robots are not blown up beyond this
 constexpr const char* kPlainColour = "#b4b4b4";
 constexpr const char* kHighlightColour = "#d81b60";
 constexpr const char* kHighlightKey = "moved";
@@ -67,15 +67,17 @@ struct Box {
 // The screen box of one cube: its hexagon's extreme points.
 Box cube_box(Cell c) {
   Box box;
-  box.include(project(c.x, c.y + 1, c.z + 1));      // leftmost
-  box.include(project(c.x + 1, c.y, c.z + 1));      // rightmost
-  box.include(project(c.x, c.y, c.z + 1));          // top
-  box.include(project(c.x + 1, c.y + 1, c.z));      // bottom
+  box.include(project(c.x, c.y + 1, c.z + 1));  // leftmost
+  box.include(project(c.x + 1, c.y, c.z + 1));  // rightmost
+  box.include(project(c.x, c.y, c.z + 1));      // top
+  box.include(project(c.x + 1, c.y + 1, c.z));  // bottom
   return box;
 }
 
 std::string mix(const std::string& hex, double toward, double amount) {
-  const auto channel = [&](int i) { return std::stoi(hex.substr(1 + 2 * static_cast<std::size_t>(i), 2), nullptr, 16); };
+  const auto channel = [&](int i) {
+    return std::stoi(hex.substr(1 + 2 * static_cast<std::size_t>(i), 2), nullptr, 16);
+  };
   std::string out = "#";
   for (int i = 0; i < 3; ++i) {
     const double value = channel(i) + (toward - channel(i)) * amount;
@@ -86,7 +88,7 @@ std::string mix(const std::string& hex, double toward, double amount) {
 
 // Colour of every legend key: "plain" is grey, the other keys take palette colours in sorted order.
 class Colours {
-public:
+ public:
   explicit Colours(const std::vector<const Design*>& designs, bool with_highlight) {
     // Keys from every design, counts from the first (a plan's frames all hold the same modules).
     std::set<std::string> keys;
@@ -104,7 +106,7 @@ public:
   [[nodiscard]] const std::map<std::string, std::string>& colours() const { return colour_; }
   [[nodiscard]] const std::map<std::string, std::size_t>& counts() const { return counts_; }
 
-private:
+ private:
   void assign(const std::set<std::string>& keys, std::map<std::string, std::size_t> counts, bool with_highlight) {
     counts_ = std::move(counts);
     std::size_t next = 0;
@@ -139,14 +141,14 @@ std::string cube_defs(const Colours& colours, bool outlines, bool ghost) {
     out += fmt::format("<path id=\"l{}\" d=\"M-{} {}v{}l{} {}v-{}z\" fill=\"{}\"{}/>\n", i, num(c), num(h), num(kEdge),
                        num(c), num(h), num(kEdge), colour, stroke);
     // Right (+x) face: from (x+1, y+1, z+1) down, up to (x+1, y, z+1).
-    out += fmt::format("<path id=\"r{}\" d=\"M0 {}v{}l{}-{}v-{}z\" fill=\"{}\"{}/>\n", i, num(kEdge), num(kEdge), num(c),
-                       num(h), num(kEdge), mix(colour, 0, 0.3), stroke);
+    out += fmt::format("<path id=\"r{}\" d=\"M0 {}v{}l{}-{}v-{}z\" fill=\"{}\"{}/>\n", i, num(kEdge), num(kEdge),
+                       num(c), num(h), num(kEdge), mix(colour, 0, 0.3), stroke);
   }
   if (ghost)
     out += fmt::format(
-      "<path id=\"ghost\" d=\"M0 0l{0} {1}v{2}l-{0} {1}-{0}-{1}v-{2}z\" fill=\"none\" stroke=\"{3}\" "
-      "stroke-width=\"{4}\" stroke-dasharray=\"{5}\"/>\n",
-      num(c), num(h), num(kEdge), kHighlightColour, num(kEdge / 10.0), num(kEdge / 5.0));
+        "<path id=\"ghost\" d=\"M0 0l{0} {1}v{2}l-{0} {1}-{0}-{1}v-{2}z\" fill=\"none\" stroke=\"{3}\" "
+        "stroke-width=\"{4}\" stroke-dasharray=\"{5}\"/>\n",
+        num(c), num(h), num(kEdge), kHighlightColour, num(kEdge / 10.0), num(kEdge / 5.0));
   out += "</defs>\n";
   return out;
 }
@@ -172,7 +174,8 @@ std::string cube_faces(const Design& design, const Colours& colours, const std::
   for (const ModuleId id : order) {
     const auto& module = design.module(id);
     const Cell c = *module.cell;
-    const std::size_t colour = colours.index(highlight.count(id) != 0 ? std::string(kHighlightKey) : function_key(module));
+    const std::size_t colour =
+        colours.index(highlight.count(id) != 0 ? std::string(kHighlightKey) : function_key(module));
     const Point corner = project(c.x, c.y, c.z + 1);
     if (!design.module_at({c.x, c.y + 1, c.z})) use('l', colour, corner);
     if (!design.module_at({c.x + 1, c.y, c.z})) use('r', colour, corner);
@@ -208,11 +211,13 @@ double legend(std::string& out, const Colours& colours, double x, double y, doub
     const bool is_highlight = key == kHighlightKey;
     if (is_highlight && !highlight_used) continue;
     const auto count = colours.counts().find(key);
-    const std::string text = is_highlight ? highlight_text
-                                          : fmt::format("{} ({})", key, count == colours.counts().end() ? 0 : count->second);
-    out += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"{}\" stroke=\"#555\" "
-                       "stroke-width=\"{}\"/>\n",
-                       num(x, 1), num(row, 1), num(font, 1), num(font, 1), colour, num(font / 14.0, 2));
+    const std::string text = is_highlight
+                                 ? highlight_text
+                                 : fmt::format("{} ({})", key, count == colours.counts().end() ? 0 : count->second);
+    out += fmt::format(
+        "<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"{}\" stroke=\"#555\" "
+        "stroke-width=\"{}\"/>\n",
+        num(x, 1), num(row, 1), num(font, 1), num(font, 1), colour, num(font / 14.0, 2));
     out += fmt::format("<text x=\"{}\" y=\"{}\" font-size=\"{}\">{}</text>\n", num(x + font * 1.5, 1),
                        num(row + font * 0.85, 1), num(font, 1), escape(text));
     row += font * 1.5;
@@ -310,10 +315,11 @@ std::string render_abstract(const Design& design, const RenderOptions& options) 
   const double title_h = font * 2.0;
   const double left = box.left - font, top = box.top - title_h;
   const double width = std::max(box.width() + 2 * font + legend_w, text_width(title, font * 1.2) + 2 * font);
-  const double height = std::max(box.height() + title_h + font, title_h + font * 1.5 * static_cast<double>(colours.colours().size()) + font);
+  const double height = std::max(box.height() + title_h + font,
+                                 title_h + font * 1.5 * static_cast<double>(colours.colours().size()) + font);
   std::string out = header(left, top, width, height, scale);
-  out += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"#ffffff\"/>\n", num(left, 1), num(top, 1),
-                     num(width, 1), num(height, 1));
+  out += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"#ffffff\"/>\n", num(left, 1),
+                     num(top, 1), num(width, 1), num(height, 1));
   out += fmt::format("<text x=\"{}\" y=\"{}\" font-size=\"{}\" font-weight=\"bold\">{}</text>\n", num(left + font, 1),
                      num(top + font * 1.4, 1), num(font * 1.2, 1), escape(title));
   if (design.link_count() > 0) {
@@ -322,8 +328,8 @@ std::string render_abstract(const Design& design, const RenderOptions& options) 
       const Point a = position[link.a.index()], b = position[link.b.index()];
       path += fmt::format("M{} {}L{} {}", num(a.x, 1), num(a.y, 1), num(b.x, 1), num(b.y, 1));
     }
-    out += fmt::format("<path d=\"{}\" stroke=\"#666\" stroke-width=\"{}\" fill=\"none\"/>\n", path,
-                       num(radius / 5.0, 2));
+    out +=
+        fmt::format("<path d=\"{}\" stroke=\"#666\" stroke-width=\"{}\" fill=\"none\"/>\n", path, num(radius / 5.0, 2));
   }
   const bool labels = n <= 60;
   for (const ModuleId id : design.ids()) {
@@ -365,12 +371,13 @@ std::string render_svg(const Design& design, const RenderOptions& options) {
   const double legend_w = options.legend ? legend_width(colours, font, !highlight.empty()) + 2 * font : 0.0;
   const double left = box.left - font, top = box.top - title_h;
   const double width = std::max(box.width() + 2 * font + legend_w, text_width(title, font * 1.2) + 2 * font);
-  const double height = std::max(box.height() + title_h + font, title_h + font * 1.5 * static_cast<double>(colours.colours().size()) + font);
+  const double height = std::max(box.height() + title_h + font,
+                                 title_h + font * 1.5 * static_cast<double>(colours.colours().size()) + font);
 
   std::string out = header(left, top, width, height, scale);
   out += cube_defs(colours, kEdge * scale >= options.outline_min_pixels, false);
-  out += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"#ffffff\"/>\n", num(left, 1), num(top, 1),
-                     num(width, 1), num(height, 1));
+  out += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"#ffffff\"/>\n", num(left, 1),
+                     num(top, 1), num(width, 1), num(height, 1));
   out += fmt::format("<text x=\"{}\" y=\"{}\" font-size=\"{}\" font-weight=\"bold\">{}</text>\n", num(left + font, 1),
                      num(top + font * 1.5, 1), num(font * 1.2, 1), escape(title));
   out += cube_faces(design, colours, highlight, {});
@@ -386,8 +393,8 @@ std::vector<std::size_t> sampled_frames(std::size_t count, std::size_t max_frame
     for (std::size_t i = 0; i < count; ++i) shown.push_back(i);
   } else {
     for (std::size_t k = 0; k < limit; ++k) {
-      shown.push_back(static_cast<std::size_t>(std::llround(static_cast<double>(k) * static_cast<double>(count - 1) /
-                                                            static_cast<double>(limit - 1))));
+      shown.push_back(static_cast<std::size_t>(
+          std::llround(static_cast<double>(k) * static_cast<double>(count - 1) / static_cast<double>(limit - 1))));
     }
   }
   return shown;
@@ -395,7 +402,8 @@ std::vector<std::size_t> sampled_frames(std::size_t count, std::size_t max_frame
 
 // The modules of `now` whose cell differs from `before` (matched by label), and the cells they left that are
 // empty now (ghosts).
-void moved_since(const Design& before, const Design& now, std::unordered_set<ModuleId>& moved, std::vector<Cell>& ghosts) {
+void moved_since(const Design& before, const Design& now, std::unordered_set<ModuleId>& moved,
+                 std::vector<Cell>& ghosts) {
   moved.clear();
   ghosts.clear();
   for (const ModuleId id : now.ids()) {
@@ -442,7 +450,8 @@ void write_frames_svg(const FrameSource& source, const FramesOptions& options,
   const std::size_t columns =
       options.animate ? 1 : std::min(count, options.columns == 0 ? std::size_t{6} : options.columns);
   const std::size_t rows = options.animate ? 1 : (count + columns - 1) / columns;
-  const double longest = std::max(view.width() * static_cast<double>(columns), view.height() * static_cast<double>(rows));
+  const double longest =
+      std::max(view.width() * static_cast<double>(columns), view.height() * static_cast<double>(rows));
   const double scale = std::min(kMaxEdgePixels / kEdge, options.frame.max_pixels / std::max(longest, 1.0));
   const double font = kTextPixels / scale;
   const double gap = font * 1.5;
@@ -478,8 +487,8 @@ void write_frames_svg(const FrameSource& source, const FramesOptions& options,
     const double ox = font + cell_w * static_cast<double>(options.animate ? 0 : k % columns);
     const double oy = title_h + cell_h * static_cast<double>(options.animate ? 0 : k / columns);
     const bool last = k + 1 == count;
-    out = fmt::format("<g transform=\"translate({} {})\"{}>\n", num(ox - view.left, 1), num(oy + font * 1.6 - view.top, 1),
-                      options.animate && !last ? " visibility=\"hidden\"" : "");
+    out = fmt::format("<g transform=\"translate({} {})\"{}>\n", num(ox - view.left, 1),
+                      num(oy + font * 1.6 - view.top, 1), options.animate && !last ? " visibility=\"hidden\"" : "");
     if (options.animate) {
       // Shown during its own slice of the loop; the last frame stays visible in viewers without SMIL.
       const double from = static_cast<double>(k) / static_cast<double>(count);
@@ -514,7 +523,8 @@ std::string render_frames_svg(const std::vector<Design>& frames, const FramesOpt
   FramesOptions sample = options;
   sample.steps.clear();
   for (const std::size_t i : shown) sample.steps.push_back(i < options.steps.size() ? options.steps[i] : i);
-  if (sample.frame.title.empty()) sample.frame.title = fmt::format("{} — {} frames", frames.front().name(), frames.size());
+  if (sample.frame.title.empty())
+    sample.frame.title = fmt::format("{} — {} frames", frames.front().name(), frames.size());
   std::string out;
   write_frames_svg(
       [&](const FrameVisitor& visit) {

@@ -67,15 +67,19 @@ TEST(CampaignFormat, RejectsMissingAndDoublyGivenParameters) {
   std::string msg;
   EXPECT_EQ(error_position(with(R"("grid": {"sub_modules": [3]})"), &msg), "grid");
   EXPECT_NE(msg.find("super_modules"), std::string::npos) << msg;
-  EXPECT_EQ(error_position(with(R"("params": {"seed": 1}, "grid": {"seed": [2], "sub_modules": [1], "super_modules": [4]})")),
-            "grid.seed");
+  EXPECT_EQ(
+      error_position(with(R"("params": {"seed": 1}, "grid": {"seed": [2], "sub_modules": [1], "super_modules": [4]})")),
+      "grid.seed");
   EXPECT_EQ(error_position(with(R"("params": {"sub": "chiar"}, "grid": {"sub_modules": [1], "super_modules": [4]})")),
             "params.sub");
-  EXPECT_EQ(error_position(with(R"("params": {"super": "contraction"}, "grid": {"sub_modules": [1], "super_modules": [4]})")),
-            "params.super");
-  EXPECT_EQ(error_position(with(R"("params": {"sub": {"path": "x"}}, "grid": {"sub_modules": [1], "super_modules": [4]})")),
-            "params.sub.path");
-  EXPECT_EQ(error_position(with(R"("grid": {"sub_modules": [1], "super_modules": [4]}, "require": [["sub_modules", "=<", 3]])")),
+  EXPECT_EQ(
+      error_position(with(R"("params": {"super": "contraction"}, "grid": {"sub_modules": [1], "super_modules": [4]})")),
+      "params.super");
+  EXPECT_EQ(
+      error_position(with(R"("params": {"sub": {"path": "x"}}, "grid": {"sub_modules": [1], "super_modules": [4]})")),
+      "params.sub.path");
+  EXPECT_EQ(error_position(
+                with(R"("grid": {"sub_modules": [1], "super_modules": [4]}, "require": [["sub_modules", "=<", 3]])")),
             "require[0][1]");
 }
 
@@ -86,7 +90,8 @@ TEST(CampaignFormat, ASyntaxErrorGivesLineAndColumn) {
 TEST(CampaignExpansion, IsTheProductOfTheAxesFilteredByRequire) {
   const auto c = parse_campaign(with(R"("grid": [{"sub_modules": {"from": 100, "to": 300, "step": 100},
       "super_modules": [200, 500], "seed": {"from": 1, "to": 3}}, {"sub_modules": [7], "super_modules": [8]}],
-      "require": [["sub_modules", "<=", "super_modules"]])"), "c.json");
+      "require": [["sub_modules", "<=", "super_modules"]])"),
+                                "c.json");
   // 3 x 2 x 3 = 18 minus sub 300 > super 200 (3 seeds) = 15, plus 1.
   EXPECT_EQ(c.jobs.size(), 16U);
   EXPECT_EQ(c.jobs.front().id, "embed:seed=1,sub_modules=100,super_modules=200");
@@ -97,7 +102,8 @@ TEST(CampaignExpansion, IsTheProductOfTheAxesFilteredByRequire) {
 }
 
 TEST(CampaignExpansion, IdsAreStableWhenTheGridGrows) {
-  const auto small = parse_campaign(with(R"("grid": {"sub_modules": [10, 20], "super_modules": [40], "algorithm": ["set"]})"), "a");
+  const auto small =
+      parse_campaign(with(R"("grid": {"sub_modules": [10, 20], "super_modules": [40], "algorithm": ["set"]})"), "a");
   const auto big = parse_campaign(
       with(R"("grid": {"sub_modules": [5, 10, 20], "super_modules": [40, 80], "algorithm": ["fset", "set"]})"), "b");
   std::set<std::string> ids;
@@ -108,14 +114,17 @@ TEST(CampaignExpansion, IdsAreStableWhenTheGridGrows) {
 
 TEST(CampaignExpansion, RejectsTwoJobsWithTheSameParameters) {
   std::string msg;
-  EXPECT_EQ(error_position(with(R"("grid": [{"sub_modules": [1], "super_modules": [4]}, {"sub_modules": [1], "super_modules": [4]}])"), &msg),
-            "grid[1]");
+  EXPECT_EQ(
+      error_position(
+          with(R"("grid": [{"sub_modules": [1], "super_modules": [4]}, {"sub_modules": [1], "super_modules": [4]}])"),
+          &msg),
+      "grid[1]");
   EXPECT_NE(msg.find("same parameters"), std::string::npos);
 }
 
 TEST(CampaignExpansion, ShippedCampaignsParse) {
-  for (const char* name : {"ci-small", "thesis-ch5-embedding", "thesis-ch4-run", "oracle-embed-1e6", "oracle-embed-small",
-                           "oracle-plan", "missions", "decide-epsilon", "plan-catalogue"}) {
+  for (const char* name : {"ci-small", "thesis-ch5-embedding", "thesis-ch4-run", "oracle-embed-1e6",
+                           "oracle-embed-small", "oracle-plan", "missions", "decide-epsilon", "plan-catalogue"}) {
     const auto c = mrs::campaign::read_campaign(std::string(MRS_SOURCE_DIR) + "/campaigns/" + name + ".json");
     EXPECT_GT(c.jobs.size(), 0U) << name;
     const std::string n = name;

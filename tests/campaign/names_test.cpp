@@ -60,13 +60,15 @@ TEST(CampaignNames, EmbedAndSweepAcceptTheSameAlgorithms) {
 TEST(CampaignNames, PlanAndSweepAcceptTheSamePlanners) {
   for (const auto& row : mrs::planning::kPlanners) {
     const std::string name(row.name);
-    const std::string c = R"({"format": "mrs-campaign-1", "kind": "plan", "params": {"modules": 6, "planner": ")" + name + R"("}})";
+    const std::string c =
+        R"({"format": "mrs-campaign-1", "kind": "plan", "params": {"modules": 6, "planner": ")" + name + R"("}})";
     EXPECT_NO_THROW((void)cp::parse_campaign(c, "c.json")) << "a plan campaign refuses " << name;
     const auto r = mrs::test_support::run_tool(kTool, "plan --planner " + name + " --help");
     EXPECT_EQ(r.code, 0) << "mrs plan refuses " << name << ": " << r.output;
   }
-  EXPECT_THROW((void)cp::parse_campaign(R"({"format": "mrs-campaign-1", "kind": "plan", "params": {"modules": 6, "planner": "portfolio"}})",
-                                        "c.json"),
+  EXPECT_THROW((void)cp::parse_campaign(
+                   R"({"format": "mrs-campaign-1", "kind": "plan", "params": {"modules": 6, "planner": "portfolio"}})",
+                   "c.json"),
                mrs::InputError);
 }
 

@@ -60,7 +60,8 @@ TEST(CampaignRanges, OneValueMoreThanTheLimitIsRefused) {
                                             "grid": {"seed": {"from": 0, "to": 1000000}})"));
   EXPECT_NE(over.find("found 1000001"), std::string::npos) << over;
   const auto c = cp::parse_campaign(with(R"("params": {"super_modules": 4, "sub_modules": 2},
-                                            "grid": {"seed": {"from": 1, "to": 1000, "step": 1}})"), "c.json");
+                                            "grid": {"seed": {"from": 1, "to": 1000, "step": 1}})"),
+                                    "c.json");
   EXPECT_EQ(c.jobs.size(), 1000U);
 }
 
@@ -69,12 +70,13 @@ TEST(CampaignRanges, OneValueMoreThanTheLimitIsRefused) {
 TEST(CampaignJobs, AreBuiltOnDemandInExpansionOrder) {
   const auto c = cp::parse_campaign(with(R"("params": {"super_modules": 4},
       "grid": [{"sub_modules": [2, 3], "seed": {"from": 1, "to": 3}}, {"sub_modules": [1], "ts": [10, 20]}],
-      "require": [["seed", "!=", 2]])"), "c.json");
+      "require": [["seed", "!=", 2]])"),
+                                    "c.json");
   std::vector<std::string> ids;
   for (const cp::Job& job : c.jobs) ids.push_back(job.id);
   const std::vector<std::string> expected = {
-      "embed:seed=1,sub_modules=2,super_modules=4", "embed:seed=1,sub_modules=3,super_modules=4",  // axes by name,
-      "embed:seed=3,sub_modules=2,super_modules=4", "embed:seed=3,sub_modules=3,super_modules=4",  // the last fastest
+      "embed:seed=1,sub_modules=2,super_modules=4",  "embed:seed=1,sub_modules=3,super_modules=4",  // axes by name,
+      "embed:seed=3,sub_modules=2,super_modules=4",  "embed:seed=3,sub_modules=3,super_modules=4",  // the last fastest
       "embed:sub_modules=1,super_modules=4,ts=10.0", "embed:sub_modules=1,super_modules=4,ts=20.0"};
   EXPECT_EQ(ids, expected);
   ASSERT_EQ(c.jobs.size(), expected.size());
@@ -91,13 +93,15 @@ TEST(CampaignJobs, AreBuiltOnDemandInExpansionOrder) {
 TEST(CampaignJobs, TheFirstRepeatedJobIsReportedAtItsGrid) {
   const std::string e = error_of(with(R"("params": {"super_modules": 4},
       "grid": [{"sub_modules": [1, 2, 3]}, {"sub_modules": [7], "seed": [5]}, {"sub_modules": [3, 2]}])"));
-  EXPECT_NE(e.find("grid[2]: two jobs have the same parameters (embed:sub_modules=3,super_modules=4)"), std::string::npos)
+  EXPECT_NE(e.find("grid[2]: two jobs have the same parameters (embed:sub_modules=3,super_modules=4)"),
+            std::string::npos)
       << e;
 }
 
 TEST(CampaignRanges, ANumberRangeHoldsItsEndPoint) {
   const auto c = cp::parse_campaign(with(R"("params": {"super_modules": 4, "sub_modules": 2},
-                                            "grid": {"ts": {"from": 0.1, "to": 0.3, "step": 0.1}})"), "c.json");
+                                            "grid": {"ts": {"from": 0.1, "to": 0.3, "step": 0.1}})"),
+                                    "c.json");
   EXPECT_EQ(c.jobs.size(), 3U);
 }
 
@@ -153,11 +157,14 @@ std::string report_error(const std::string& line, const fs::path& dir) {
 // Before: nlohmann's type_error escaped as an internal failure (exit 4) and left an empty folder.
 TEST(ReportLines, AMemberOfTheWrongTypeIsAnInputErrorWithLineAndPath) {
   const auto dir = fresh("report");
-  EXPECT_NE(report_error(R"({"kind": "embed", "params": {}, "status": 5})", dir).find("line 1: status: expected a string"),
-            std::string::npos);
-  EXPECT_NE(report_error(R"({"kind": "embed", "params": {"super_modules": 3}, "status": "ok", "measured": {"seconds": "x"}})", dir)
-                .find("line 1: measured.seconds: expected a number"),
-            std::string::npos);
+  EXPECT_NE(
+      report_error(R"({"kind": "embed", "params": {}, "status": 5})", dir).find("line 1: status: expected a string"),
+      std::string::npos);
+  EXPECT_NE(
+      report_error(R"({"kind": "embed", "params": {"super_modules": 3}, "status": "ok", "measured": {"seconds": "x"}})",
+                   dir)
+          .find("line 1: measured.seconds: expected a number"),
+      std::string::npos);
   EXPECT_NE(report_error(R"({"kind": "embed", "params": {"sub": {"file": 3}}})", dir).find("line 1: params.sub"),
             std::string::npos);
   EXPECT_FALSE(fs::exists(dir / "out"));

@@ -31,7 +31,7 @@ namespace cp = mrs::campaign;
 
 // A fresh folder for one test, removed when the test ends.
 class Scratch {
-public:
+ public:
   explicit Scratch(const std::string& name)
       : path_(fs::temp_directory_path() / ("mrs-campaign-test-" + name + "-" + std::to_string(::getpid()))) {
     fs::remove_all(path_);
@@ -45,7 +45,7 @@ public:
   Scratch& operator=(const Scratch&) = delete;
   fs::path operator/(const std::string& name) const { return path_ / name; }
 
-private:
+ private:
   fs::path path_;
 };
 
@@ -65,7 +65,9 @@ std::multiset<std::string> comparable(const fs::path& file) {
   return out;
 }
 
-std::string campaign_file(const std::string& name) { return std::string(MRS_SOURCE_DIR) + "/campaigns/" + name + ".json"; }
+std::string campaign_file(const std::string& name) {
+  return std::string(MRS_SOURCE_DIR) + "/campaigns/" + name + ".json";
+}
 
 const std::string kTool = MRS_TOOL;
 
@@ -184,7 +186,8 @@ TEST(CampaignRun, MpiRunEqualsThreadRunLineSetForLineSet) {
     GTEST_SKIP() << "MPI is built but CMake found no mpirun (install openmpi-bin: scripts/install-deps.sh)";
   const auto dir = scratch("mpi");
   const std::string campaign = campaign_file("ci-small");
-  const auto threads = mrs::test_support::run_tool(kTool, "sweep " + campaign + " -o " + (dir / "threads.jsonl").string() + " --jobs 2");
+  const auto threads =
+      mrs::test_support::run_tool(kTool, "sweep " + campaign + " -o " + (dir / "threads.jsonl").string() + " --jobs 2");
   ASSERT_EQ(threads.code, 0) << threads.output;
   // Under the asan-ubsan preset, LeakSanitizer reports OpenMPI's allocations from MPI_Init at exit, in plugins it
   // has already unloaded (frames of "<unknown module>", which no suppression can name): leak checking is off for
@@ -192,7 +195,8 @@ TEST(CampaignRun, MpiRunEqualsThreadRunLineSetForLineSet) {
   // OpenMPI refuses root without both ALLOW variables; --oversubscribe lets 2 ranks start on any machine.
   const auto mpi = mrs::test_support::run_tool(
       "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 "
-      "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 " + mpirun,
+      "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 " +
+          mpirun,
       "-np 2 --oversubscribe " + kTool + " sweep " + campaign + " -o " + (dir / "mpi.jsonl").string());
   ASSERT_EQ(mpi.code, 0) << mpi.output;
   EXPECT_NE(mpi.output.find("1 worker ranks"), std::string::npos) << mpi.output;
@@ -204,8 +208,8 @@ TEST(CampaignRun, MpiRunEqualsThreadRunLineSetForLineSet) {
 TEST(CampaignRun, WithoutMpiAnMpiLaunchSaysHowToGetIt) {
   if (cp::mpi_built()) GTEST_SKIP() << "this build has MPI";
   const auto dir = scratch("nompi");
-  const auto r = mrs::test_support::run_tool("OMPI_COMM_WORLD_SIZE=2 " + kTool,
-                                             "sweep " + campaign_file("ci-small") + " -o " + (dir / "r.jsonl").string());
+  const auto r = mrs::test_support::run_tool(
+      "OMPI_COMM_WORLD_SIZE=2 " + kTool, "sweep " + campaign_file("ci-small") + " -o " + (dir / "r.jsonl").string());
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("libopenmpi-dev"), std::string::npos) << r.output;
 }
@@ -213,7 +217,9 @@ TEST(CampaignRun, WithoutMpiAnMpiLaunchSaysHowToGetIt) {
 TEST(CampaignOracle, OracleEmbedAgreesOnEveryFamily) {
   for (const char* family : {"tree", "lattice", "graph"}) {
     const auto c = cp::parse_campaign(std::string(R"({"format": "mrs-campaign-1", "kind": "oracle-embed",
-        "params": {"cases": 60, "family": ")") + family + R"("}, "grid": {"seed": [7]}})", "o.json");
+        "params": {"cases": 60, "family": ")") +
+                                          family + R"("}, "grid": {"seed": [7]}})",
+                                      "o.json");
     const auto j = nlohmann::json::parse(cp::run_job(c, c.jobs[0], {}));
     EXPECT_EQ(j.at("status"), "ok") << j.dump();
     EXPECT_EQ(j.at("counters").at("disagreements"), 0);
@@ -228,12 +234,14 @@ TEST(CampaignOracle, ADisagreementWritesAReproducibleDesignPair) {
   // disagreement, which is how a wrong algorithm would show.
   const auto dir = scratch("failures");
   const auto c = cp::parse_campaign(R"({"format": "mrs-campaign-1", "kind": "oracle-embed",
-      "params": {"cases": 30, "family": "lattice", "algorithm": "placement"}, "grid": {"seed": [5]}})", "o.json");
+      "params": {"cases": 30, "family": "lattice", "algorithm": "placement"}, "grid": {"seed": [5]}})",
+                                    "o.json");
   const auto j = nlohmann::json::parse(cp::run_job(c, c.jobs[0], {(dir / "failures").string()}));
   EXPECT_EQ(j.at("status"), "disagree") << j.dump();
   ASSERT_FALSE(j.at("counters").at("failing_cases").empty());
   const auto first = j.at("counters").at("failing_cases")[0].get<std::uint64_t>();
-  const std::string stem = (dir / "failures").string() + "/oracle-embed_algorithm_placement_cases_30_family_lattice_seed_5-case" +
+  const std::string stem = (dir / "failures").string() +
+                           "/oracle-embed_algorithm_placement_cases_30_family_lattice_seed_5-case" +
                            std::to_string(first);
   ASSERT_TRUE(fs::exists(stem + "-sub.json")) << stem;
   ASSERT_TRUE(fs::exists(stem + "-super.json"));
@@ -247,7 +255,8 @@ TEST(CampaignOracle, ADisagreementWritesAReproducibleDesignPair) {
 
 TEST(CampaignOracle, OraclePlanChecksEverySolvedPlan) {
   const auto c = cp::parse_campaign(R"({"format": "mrs-campaign-1", "kind": "oracle-plan",
-      "params": {"cases": 10, "modules": 4}, "grid": {"planner": ["astar", "greedy"]}})", "o.json");
+      "params": {"cases": 10, "modules": 4}, "grid": {"planner": ["astar", "greedy"]}})",
+                                    "o.json");
   for (const auto& job : c.jobs) {
     const auto j = nlohmann::json::parse(cp::run_job(c, job, {}));
     EXPECT_EQ(j.at("status"), "ok") << j.dump();
@@ -262,7 +271,8 @@ TEST(CampaignOracle, OraclePlanChecksEverySolvedPlan) {
 TEST(CampaignOracle, AJobThatThrowsIsAResultLineWithItsStatus) {
   // A tree-only algorithm on general graphs: embedding::decide throws InputError inside the job.
   const auto c = cp::parse_campaign(R"({"format": "mrs-campaign-1", "kind": "oracle-embed",
-      "params": {"cases": 5, "family": "graph", "algorithm": "set", "sub_max": 5}, "grid": {"seed": [3]}})", "o.json");
+      "params": {"cases": 5, "family": "graph", "algorithm": "set", "sub_max": 5}, "grid": {"seed": [3]}})",
+                                    "o.json");
   const auto j = nlohmann::json::parse(cp::run_job(c, c.jobs[0], {}));
   EXPECT_EQ(j.at("status"), "error") << j.dump();
   EXPECT_FALSE(j.at("error").get<std::string>().empty());
@@ -273,7 +283,8 @@ TEST(CampaignReport, DrawsATableAndFiguresFromResults) {
   const auto dir = scratch("report");
   const auto c = cp::read_campaign(campaign_file("ci-small"));
   (void)cp::run_campaign(c, {(dir / "r.jsonl").string(), 2, false, "", {}});
-  const auto r = mrs::test_support::run_tool(kTool, "sweep --report " + (dir / "r.jsonl").string() + " -o " + (dir / "out").string());
+  const auto r = mrs::test_support::run_tool(
+      kTool, "sweep --report " + (dir / "r.jsonl").string() + " -o " + (dir / "out").string());
   ASSERT_EQ(r.code, 0) << r.output;
   std::ifstream md(dir / "out" / "report.md");
   const std::string text((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
@@ -286,19 +297,25 @@ TEST(CampaignReport, DrawsATableAndFiguresFromResults) {
   EXPECT_TRUE(fs::exists(dir / "out" / "embed-iterations-sub-modules-10.svg"));
   // A results file with a broken line is an input error naming the line.
   { std::ofstream(dir / "bad.jsonl") << "{\"id\": 1, \"kind\": \"embed\", \"params\": {}}\nnot json\n"; }
-  const auto bad = mrs::test_support::run_tool(kTool, "sweep --report " + (dir / "bad.jsonl").string() + " -o " + (dir / "o2").string());
+  const auto bad = mrs::test_support::run_tool(
+      kTool, "sweep --report " + (dir / "bad.jsonl").string() + " -o " + (dir / "o2").string());
   EXPECT_EQ(bad.code, 2);
   EXPECT_NE(bad.output.find("line 2"), std::string::npos) << bad.output;
 }
 
 TEST(CampaignTool, ABadCampaignExitsTwoNamingTheJsonPath) {
   const auto dir = scratch("tool");
-  { std::ofstream(dir / "c.json") << R"({"format": "mrs-campaign-1", "kind": "embed", "grid": {"sub_modules": [1, -4], "super_modules": [3]}})"; }
-  const auto r = mrs::test_support::run_tool(kTool, "sweep " + (dir / "c.json").string() + " -o " + (dir / "r.jsonl").string());
+  {
+    std::ofstream(dir / "c.json")
+        << R"({"format": "mrs-campaign-1", "kind": "embed", "grid": {"sub_modules": [1, -4], "super_modules": [3]}})";
+  }
+  const auto r =
+      mrs::test_support::run_tool(kTool, "sweep " + (dir / "c.json").string() + " -o " + (dir / "r.jsonl").string());
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("grid.sub_modules[1]"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(dir / "r.jsonl"));
-  const auto onto = mrs::test_support::run_tool(kTool, "sweep " + campaign_file("ci-small") + " -o " + campaign_file("ci-small"));
+  const auto onto =
+      mrs::test_support::run_tool(kTool, "sweep " + campaign_file("ci-small") + " -o " + campaign_file("ci-small"));
   EXPECT_EQ(onto.code, 2) << onto.output;
 }
 

@@ -99,7 +99,8 @@ TEST(BoundedMemory, DecideWithAPeriodOfOneBillionHoldsOnlyTheReadings) {
   ],
   "events": [{"morphology": "boat", "scores": [1, 1]}, {"morphology": "wheel", "scores": [0, 3]}]
 })");
-  const auto readings = dir.write("readings.csv", "temperature,salinity\n20.0,34.5\n20.1,34.5\n23.0,34.95\n23.1,35.0\n");
+  const auto readings =
+      dir.write("readings.csv", "temperature,salinity\n20.0,34.5\n20.1,34.5\n23.0,34.95\n23.1,35.0\n");
   const auto run = run_tool("decide " + readings + " --config " + config + " --json", one_gib());
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const auto out = nlohmann::json::parse(run.out);

@@ -22,7 +22,9 @@ struct Files {
   }
 };
 
-std::size_t lines(const std::string& text) { return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')); }
+std::size_t lines(const std::string& text) {
+  return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+}
 
 TEST(EmbedVerify, ASavedYesAndASavedTreeTableNoBothHold) {
   Files f;
@@ -86,8 +88,9 @@ TEST(EmbedVerify, BadAnswerFilesAreInputErrorsNamingFileAndJsonPath) {
   const auto garbage = run_tool("embed " + sub + " " + super + " --verify " + f.dir.write("g.json", "{\"embeds\": "));
   EXPECT_EQ(garbage.exit_code, 2);
   EXPECT_NE(garbage.err.find("g.json"), std::string::npos) << garbage.err;
-  const auto member = run_tool("embed " + sub + " " + super + " --verify " +
-                               f.dir.write("m.json", R"({"embeds": false, "certificate": {"kind": "hall", "sub": [0, "nope"], "super": []}})"));
+  const auto member = run_tool(
+      "embed " + sub + " " + super + " --verify " +
+      f.dir.write("m.json", R"({"embeds": false, "certificate": {"kind": "hall", "sub": [0, "nope"], "super": []}})"));
   EXPECT_EQ(member.exit_code, 2);
   EXPECT_NE(member.err.find("m.json: certificate.sub[1]"), std::string::npos) << member.err;
   const auto kind = run_tool("embed " + sub + " " + super + " --verify " +

@@ -65,30 +65,41 @@ TEST_P(ShowRejects, BadInputWithOneMessageAndExitCode2) {
 INSTANTIATE_TEST_SUITE_P(
     Tool, ShowRejects,
     ::testing::Values(
-        BadFile{"malformed JSON", "{\"format\": ", "line 1, column 12: malformed JSON: syntax error while parsing value - unexpected end of input; expected '[', '{', or a literal"},
+        BadFile{"malformed JSON", "{\"format\": ",
+                "line 1, column 12: malformed JSON: syntax error while parsing value - unexpected end of input; "
+                "expected '[', '{', or a literal"},
         BadFile{"unknown key", R"({"format": "mrs-design-1", "modules": [{"id": 0, "colour": 1}]})",
                 "modules[0].colour: unknown key \"colour\" (expected one of: id, functions, cell, energy)"},
         BadFile{"wrong type", R"({"format": "mrs-design-1", "modules": [{"id": 0, "cell": "here"}]})",
                 "modules[0].cell: expected an array, found a string"},
-        BadFile{"missing id", R"({"format": "mrs-design-1", "modules": [{}]})", "modules[0]: missing required key \"id\""},
+        BadFile{"missing id", R"({"format": "mrs-design-1", "modules": [{}]})",
+                "modules[0]: missing required key \"id\""},
         BadFile{"duplicate id", R"({"format": "mrs-design-1", "modules": [{"id": 3}, {"id": 3}], "links": []})",
                 "modules[1].id: duplicate module id 3 (also modules[0])"},
-        BadFile{"duplicate cell", R"({"format": "mrs-design-1", "modules": [{"id": 0, "cell": [1,2,3]}, {"id": 1, "cell": [1,2,3]}]})",
+        BadFile{"duplicate cell",
+                R"({"format": "mrs-design-1", "modules": [{"id": 0, "cell": [1,2,3]}, {"id": 1, "cell": [1,2,3]}]})",
                 "modules[1].cell: duplicate cell [1, 2, 3] (also modules[0])"},
-        BadFile{"link to unknown module", R"({"format": "mrs-design-1", "modules": [{"id": 0}, {"id": 1}], "links": [[0, "x"]]})",
+        BadFile{"link to unknown module",
+                R"({"format": "mrs-design-1", "modules": [{"id": 0}, {"id": 1}], "links": [[0, "x"]]})",
                 "links[0][1]: link to unknown module \"x\""},
         BadFile{"self-link", R"({"format": "mrs-design-1", "modules": [{"id": 0}, {"id": 1}], "links": [[0, 0]]})",
                 "links[0]: self-link of module 0"},
-        BadFile{"repeated link", R"({"format": "mrs-design-1", "modules": [{"id": 0}, {"id": 1}], "links": [[0, 1], [0, 1]]})",
+        BadFile{"repeated link",
+                R"({"format": "mrs-design-1", "modules": [{"id": 0}, {"id": 1}], "links": [[0, 1], [0, 1]]})",
                 "links[1]: repeated link between 0 and 1"},
-        BadFile{"link between cells that are not face-adjacent", R"({"format": "mrs-design-1", "modules": [{"id": 0, "cell": [0,0,0]}, {"id": 1, "cell": [0,0,2]}], "links": [[0, 1]]})",
-                "links[0]: link between cells [0, 0, 0] and [0, 0, 2], which are not face-adjacent"},
-        BadFile{"several modules with neither cells nor links", R"({"format": "mrs-design-1", "modules": [{"id": 0}, {"id": 1}]})",
-                "modules[0]: module has no cell and the design has no \"links\": several modules need either a cell each (links are then the face-adjacent pairs) or explicit links"},
+        BadFile{
+            "link between cells that are not face-adjacent",
+            R"({"format": "mrs-design-1", "modules": [{"id": 0, "cell": [0,0,0]}, {"id": 1, "cell": [0,0,2]}], "links": [[0, 1]]})",
+            "links[0]: link between cells [0, 0, 0] and [0, 0, 2], which are not face-adjacent"},
+        BadFile{"several modules with neither cells nor links",
+                R"({"format": "mrs-design-1", "modules": [{"id": 0}, {"id": 1}]})",
+                "modules[0]: module has no cell and the design has no \"links\": several modules need either a cell "
+                "each (links are then the face-adjacent pairs) or explicit links"},
         BadFile{"negative energy", R"({"format": "mrs-design-1", "modules": [{"id": 0, "energy": -0.5}]})",
                 "modules[0].energy: expected a non-negative energy, found -0.5"},
         BadFile{"non-finite energy", R"({"format": "mrs-design-1", "modules": [{"id": 0, "energy": -1e400}]})",
-                "line 1, column 60: unreadable JSON: number overflow parsing '-1e400' (a number beyond the range of a double)"},
+                "line 1, column 60: unreadable JSON: number overflow parsing '-1e400' (a number beyond the range of a "
+                "double)"},
         BadFile{"duplicate key", R"({"format": "mrs-design-1", "modules": [{"id": 0, "id": 1}]})",
                 "modules[0].id: duplicate key \"id\" (each key once per object)"}));
 
@@ -98,9 +109,7 @@ TEST(Tool, MissingFileIsAnInputError) {
   EXPECT_NE(run.err.find("/nonexistent/design.json: cannot open the file"), std::string::npos) << run.err;
 }
 
-TEST(Tool, UnknownFlagIsAUsageError) {
-  EXPECT_EQ(run_tool("show --frobnicate x.json").exit_code, 2);
-}
+TEST(Tool, UnknownFlagIsAUsageError) { EXPECT_EQ(run_tool("show --frobnicate x.json").exit_code, 2); }
 
 TEST(Tool, FailedWriteLeavesNoFileBehind) {
   TempDir dir;

@@ -30,7 +30,8 @@ std::size_t hidden_temporaries(const fs::path& dir) {
 // A 2-module design at x = `x`.
 std::string pair_at(const TempDir& dir, const std::string& name, long x) {
   return dir.write(name, R"({"format": "mrs-design-1", "name": ")" + name + R"(", "modules": [
-    {"id": "a", "cell": [)" + std::to_string(x) + R"(, 0, 0]}, {"id": "b", "cell": [)" + std::to_string(x + 1) + R"(, 0, 0]}]})");
+    {"id": "a", "cell": [)" + std::to_string(x) +
+                             R"(, 0, 0]}, {"id": "b", "cell": [)" + std::to_string(x + 1) + R"(, 0, 0]}]})");
 }
 
 // --- Crashes and blow-ups ------------------------------------------------------------------------------------------
@@ -38,7 +39,8 @@ std::string pair_at(const TempDir& dir, const std::string& name, long x) {
 // Before: exit 4 "internal failure: [json.exception.type_error.302]" and an empty folder left behind.
 TEST(HostileReport, AResultLineOfTheWrongTypeExitsTwoWithLineAndPath) {
   TempDir dir;
-  const auto results = dir.write("r.jsonl", R"({"id": "a", "kind": "embed", "params": {}, "status": 5})" "\n");
+  const auto results = dir.write("r.jsonl", R"({"id": "a", "kind": "embed", "params": {}, "status": 5})"
+                                            "\n");
   const auto run = run_tool("sweep --report " + results + " -o " + dir.file("out"));
   EXPECT_EQ(run.exit_code, 2) << run.err;
   EXPECT_TRUE(one_line(run.err)) << run.err;
@@ -50,7 +52,8 @@ TEST(HostileReport, AResultLineOfTheWrongTypeExitsTwoWithLineAndPath) {
 // Before: exit 4 "filesystem error" for each of these.
 TEST(HostileReport, AnOutputThatIsNotAFolderExitsTwo) {
   TempDir dir;
-  const auto results = dir.write("r.jsonl", R"({"id": "a", "kind": "embed", "params": {}})" "\n");
+  const auto results = dir.write("r.jsonl", R"({"id": "a", "kind": "embed", "params": {}})"
+                                            "\n");
   const auto file = dir.write("file", "x");
   fs::create_symlink(dir.file("loop-b"), dir.file("loop-a"));
   fs::create_symlink(dir.file("loop-a"), dir.file("loop-b"));
@@ -69,9 +72,11 @@ TEST(HostileReport, ManyResultLinesAreReportedInBoundedMemory) {
   TempDir dir;
   std::string lines;
   for (int i = 0; i < 200'000; ++i)
-    lines += R"({"id":"decide:periods=1,seed=)" + std::to_string(i) + R"(","kind":"decide","params":{"periods":1,"seed":)" +
-             std::to_string(i) + R"(},"status":"ok","answer":["wheel"],"counters":{"periods":1,"readings":100,)"
-             R"("stored":60},"measured":{"seconds":0.0001,"peak_rss_kib":1000}})" "\n";
+    lines += R"({"id":"decide:periods=1,seed=)" + std::to_string(i) +
+             R"(","kind":"decide","params":{"periods":1,"seed":)" + std::to_string(i) +
+             R"(},"status":"ok","answer":["wheel"],"counters":{"periods":1,"readings":100,)"
+             R"("stored":60},"measured":{"seconds":0.0001,"peak_rss_kib":1000}})"
+             "\n";
   const auto results = dir.write("r.jsonl", lines);
   const auto run = run_tool("sweep --report " + results + " -o " + dir.file("out"), "ulimit -v 393216; ");
   ASSERT_EQ(run.exit_code, 0) << run.err;
@@ -134,7 +139,8 @@ TEST(HostileRender, APlanStripShowsTheSampledStepsOnly) {
   EXPECT_TRUE(has(svg, ">step 0<")) << svg.substr(0, 400);
   const std::string moves = slurp(plan);
   std::size_t count = 0;
-  for (std::size_t at = moves.find("\"module\""); at != std::string::npos; at = moves.find("\"module\"", at + 1)) ++count;
+  for (std::size_t at = moves.find("\"module\""); at != std::string::npos; at = moves.find("\"module\"", at + 1))
+    ++count;
   EXPECT_TRUE(has(svg, ">step " + std::to_string(count) + "<")) << count;  // the last frame, after every move
 }
 
@@ -194,7 +200,8 @@ TEST(HostileFifo, AReaderWithoutAWriterAndAWriterWithoutAReaderGiveUp) {
   EXPECT_EQ(write.exit_code, 2) << write.err;
   EXPECT_TRUE(has(write.err, "no process opened the FIFO for reading within 5 s")) << write.err;
   // With the other side there, a FIFO works as before.
-  const auto both = run_tool("show " + fifo + " & " + std::string(MRS_TOOL) + " generate chain --modules 3 -o " + fifo + "; wait; }", "{ ");
+  const auto both = run_tool(
+      "show " + fifo + " & " + std::string(MRS_TOOL) + " generate chain --modules 3 -o " + fifo + "; wait; }", "{ ");
   EXPECT_EQ(both.exit_code, 0) << both.err;
 }
 
@@ -205,8 +212,10 @@ TEST(HostileSweep, ASecondWriterIsRefusedNamingTheHolder) {
   const auto campaign = dir.write("c.json", R"({"format": "mrs-campaign-1", "name": "slow", "kind": "decide",
     "grid": {"periods": [100000], "seed": {"from": 1, "to": 40}}})");
   const auto results = dir.file("r.jsonl");
-  const auto run = run_tool("sweep " + campaign + " --jobs 1 -o " + results + " & first=$!; sleep 1; " + std::string(MRS_TOOL) +
-                            " sweep " + campaign + " --resume -o " + results + " ; echo \"second $?\" >&2; kill $first; wait; }", "{ ");
+  const auto run =
+      run_tool("sweep " + campaign + " --jobs 1 -o " + results + " & first=$!; sleep 1; " + std::string(MRS_TOOL) +
+                   " sweep " + campaign + " --resume -o " + results + " ; echo \"second $?\" >&2; kill $first; wait; }",
+               "{ ");
   EXPECT_TRUE(has(run.err, "is writing this results file")) << run.err;
   EXPECT_TRUE(has(run.err, "(pid ")) << run.err;
   EXPECT_TRUE(has(run.err, "second 2")) << run.err;
@@ -231,8 +240,8 @@ TEST(HostileOutputs, AFileSizeLimitIsOneMessageAndLeavesNoTemporary) {
   TempDir dir;
   const auto design = dir.file("chair.json");
   ASSERT_EQ(run_tool("generate chair --modules 100 -o " + design).exit_code, 0);
-  for (const std::string& command : {"render " + design + " -o " + dir.file("o.svg"),
-                                     "generate chair --modules 4000 -o " + dir.file("g.json")}) {
+  for (const std::string& command :
+       {"render " + design + " -o " + dir.file("o.svg"), "generate chair --modules 4000 -o " + dir.file("g.json")}) {
     const auto run = run_tool(command, "ulimit -f 1; ");
     EXPECT_EQ(run.exit_code, 2) << command << ": " << run.err;
     EXPECT_TRUE(one_line(run.err)) << run.err;
@@ -261,7 +270,8 @@ TEST(HostileOutputs, ScenarioRoombotsFolderAppearsWholeOrNotAtAll) {
 
 TEST(HostileDemo, AnInterruptedDemoLeavesNoTemporaryFolder) {
   TempDir dir;
-  const auto run = run_tool("demo --quick -o " + dir.file("report") + " & first=$!; sleep 2; kill -TERM $first; wait; }", "{ ");
+  const auto run =
+      run_tool("demo --quick -o " + dir.file("report") + " & first=$!; sleep 2; kill -TERM $first; wait; }", "{ ");
   EXPECT_EQ(hidden_temporaries(dir.path()), 0U);
   EXPECT_FALSE(fs::exists(dir.file("report")));
 }
@@ -269,9 +279,11 @@ TEST(HostileDemo, AnInterruptedDemoLeavesNoTemporaryFolder) {
 // Before: the SVGs were moved in and the report.md refused; now nothing moves when one of them would be refused.
 TEST(HostileReport, ARefusedReportMdMovesNoFigure) {
   TempDir dir;
-  const auto results = dir.write("r.jsonl",
-                                 R"({"kind": "plan", "params": {"modules": 4}, "status": "ok", "counters": {"moves": 3}})" "\n"
-                                 R"({"kind": "plan", "params": {"modules": 8}, "status": "ok", "counters": {"moves": 5}})" "\n");
+  const auto results =
+      dir.write("r.jsonl", R"({"kind": "plan", "params": {"modules": 4}, "status": "ok", "counters": {"moves": 3}})"
+                           "\n"
+                           R"({"kind": "plan", "params": {"modules": 8}, "status": "ok", "counters": {"moves": 5}})"
+                           "\n");
   fs::create_directories(dir.path() / "out" / "report.md");
   const auto run = run_tool("sweep --report " + results + " -o " + dir.file("out"));
   EXPECT_EQ(run.exit_code, 2) << run.err;
@@ -285,7 +297,8 @@ TEST(HostileReport, ARefusedReportMdMovesNoFigure) {
 
 // Before: exit 4 (fmt's system_error), and "unknown error" from other commands.
 TEST(HostileSmaller, AFullStandardOutputExitsTwoSayingWhy) {
-  for (const std::string command : {"scenario sensing", "generate chain --modules 3", "--help", "--version", "plan --help"}) {
+  for (const std::string command :
+       {"scenario sensing", "generate chain --modules 3", "--help", "--version", "plan --help"}) {
     // In a group, so that the group's own redirection (run_tool's capture) does not replace /dev/full.
     const auto run = run_tool(command + " > /dev/full; }", "{ ");
     EXPECT_EQ(run.exit_code, 2) << command << ": " << run.err;
@@ -310,7 +323,8 @@ TEST(HostileSmaller, ADanglingLinkOrALinkLoopAsOutputIsRefusedAndKept) {
 TEST(HostileSmaller, AnEmptyOutputNameIsRefused) {
   TempDir dir;
   const auto a = pair_at(dir, "a.json", 0);
-  for (const std::string& command : {"plan " + a + " " + a + " -o ''", std::string("generate chain --modules 3 -o ''")}) {
+  for (const std::string& command :
+       {"plan " + a + " " + a + " -o ''", std::string("generate chain --modules 3 -o ''")}) {
     const auto run = run_tool(command);
     EXPECT_EQ(run.exit_code, 2) << command << ": " << run.err;
     EXPECT_TRUE(has(run.err, "expected an output file name, found an empty one")) << run.err;
@@ -346,7 +360,9 @@ TEST(HostileSmaller, IdMinusZeroIsTheIdZeroAsMinusZeroPointZeroIs) {
 // Before: two byte-order marks were read as one.
 TEST(HostileSmaller, TwoByteOrderMarksAreRefused) {
   TempDir dir;
-  const auto design = dir.write("bom.json", "\xEF\xBB\xBF\xEF\xBB\xBF" R"({"format": "mrs-design-1", "name": "b",
+  const auto design = dir.write("bom.json",
+                                "\xEF\xBB\xBF\xEF\xBB\xBF"
+                                R"({"format": "mrs-design-1", "name": "b",
     "modules": [{"id": 0, "cell": [0, 0, 0]}]})");
   const auto run = run_tool("show " + design);
   EXPECT_EQ(run.exit_code, 2);
@@ -369,7 +385,8 @@ TEST(HostileSmaller, ADisconnectingMoveIsReportedAtThatMove) {
   TempDir dir;
   const auto line = dir.write("line.json", R"({"format": "mrs-design-1", "name": "line", "modules": [
     {"id": 0, "cell": [0, 0, 0]}, {"id": 1, "cell": [1, 0, 0]}, {"id": 2, "cell": [2, 0, 0]}]})");
-  const auto plan = dir.write("plan.json", R"({"moves": [{"module": 2, "from": [2, 0, 0], "to": [2, 1, 0], "kind": "slide"}],
+  const auto plan =
+      dir.write("plan.json", R"({"moves": [{"module": 2, "from": [2, 0, 0], "to": [2, 1, 0], "kind": "slide"}],
     "actions": [[0, 0], [1, 0], [2, 1]], "placement": {"rotation": [[1, 0, 0], [0, 1, 0], [0, 0, 1]], "translation": [0, 0, 0]},
     "verified": true})");
   const auto run = run_tool("render " + line + " --plan " + plan + " -o " + dir.file("o.svg"));

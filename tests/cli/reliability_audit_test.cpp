@@ -84,16 +84,28 @@ std::vector<std::pair<int, std::string>> run_on_fifos(const TempDir& dir, const 
 TEST(AuditFifo, EveryReaderGivesUpOnAFifoWithoutAWriter) {
   TempDir dir;
   prepare_inputs(dir);
-  const std::vector<std::string> readers{
-      "show {}", "render {} -o out.svg", "render chair.json --plan {} -o out.svg", "view {} -o out.html",
-      "convert {} --to cubeslider -o out.json", "embed {} chair.json", "embed tree.json {}",
-      "embed tree.json chair.json --verify {}", "plan {} table.json", "plan chair.json {}", "cluster {}",
-      "cluster chair.json --plan {}", "decide {}", "decide readings.csv --config {}",
-      "mission sensing --readings {}", "sweep {} -o r2.jsonl", "sweep --report {} -o rep"};
+  const std::vector<std::string> readers{"show {}",
+                                         "render {} -o out.svg",
+                                         "render chair.json --plan {} -o out.svg",
+                                         "view {} -o out.html",
+                                         "convert {} --to cubeslider -o out.json",
+                                         "embed {} chair.json",
+                                         "embed tree.json {}",
+                                         "embed tree.json chair.json --verify {}",
+                                         "plan {} table.json",
+                                         "plan chair.json {}",
+                                         "cluster {}",
+                                         "cluster chair.json --plan {}",
+                                         "decide {}",
+                                         "decide readings.csv --config {}",
+                                         "mission sensing --readings {}",
+                                         "sweep {} -o r2.jsonl",
+                                         "sweep --report {} -o rep"};
   const auto runs = run_on_fifos(dir, readers);
   for (std::size_t i = 0; i < readers.size(); ++i) {
     EXPECT_EQ(runs[i].first, 2) << readers[i] << ": " << runs[i].second;
-    EXPECT_TRUE(has(runs[i].second, "nothing was written to the FIFO within 5 s")) << readers[i] << ": " << runs[i].second;
+    EXPECT_TRUE(has(runs[i].second, "nothing was written to the FIFO within 5 s"))
+        << readers[i] << ": " << runs[i].second;
     EXPECT_TRUE(one_line(runs[i].second)) << readers[i] << ": " << runs[i].second;
   }
 }
@@ -102,9 +114,11 @@ TEST(AuditFifo, EveryReaderGivesUpOnAFifoWithoutAWriter) {
 TEST(AuditFifo, EveryWriterGivesUpOnAFifoWithoutAReader) {
   TempDir dir;
   prepare_inputs(dir);
-  const std::vector<std::string> writers{"generate chair --modules 12 -o {}", "render chair.json -o {}",
+  const std::vector<std::string> writers{"generate chair --modules 12 -o {}",
+                                         "render chair.json -o {}",
                                          "plan chair.json table.json --place overlap -o {}",
-                                         "sweep camp.json --jobs 1 -o {}", "view chair.json -o {}",
+                                         "sweep camp.json --jobs 1 -o {}",
+                                         "view chair.json -o {}",
                                          "convert chair.json --to cubeslider -o {}"};
   const auto runs = run_on_fifos(dir, writers);
   for (std::size_t i = 0; i < writers.size(); ++i) {
@@ -129,10 +143,13 @@ TEST(AuditSweep, ASecondFreshWriterIsRefusedAndEveryJobIsWrittenOnce) {
   TempDir dir;
   (void)dir.write("slow.json", R"({"format": "mrs-campaign-1", "name": "s", "kind": "decide",
                                     "grid": {"seed": {"from": 1, "to": 6}, "periods": [300]}})");
-  const int code = bash_in(dir.path(), kTool + " sweep slow.json --jobs 1 --quiet -o w.jsonl & first=$!\n"
-                                       "while [ ! -s w.jsonl ] && kill -0 $first 2>/dev/null; do sleep 0.02; done\n" +
-                                       kTool + " sweep slow.json --jobs 1 -o w.jsonl 2> second.err; echo $? > second.code\n"
-                                               "wait $first");
+  const int code =
+      bash_in(dir.path(), kTool +
+                              " sweep slow.json --jobs 1 --quiet -o w.jsonl & first=$!\n"
+                              "while [ ! -s w.jsonl ] && kill -0 $first 2>/dev/null; do sleep 0.02; done\n" +
+                              kTool +
+                              " sweep slow.json --jobs 1 -o w.jsonl 2> second.err; echo $? > second.code\n"
+                              "wait $first");
   EXPECT_EQ(code, 0);
   const std::string err = slurp(dir.path() / "second.err");
   EXPECT_EQ(slurp(dir.path() / "second.code"), "2\n") << err;
@@ -151,7 +168,8 @@ TEST(AuditSweep, ASecondFreshWriterIsRefusedAndEveryJobIsWrittenOnce) {
 TEST(AuditReport, MeasuredSecondsNotANumberExitsTwoWithLineAndPath) {
   TempDir dir;
   const auto results = dir.write(
-      "r.jsonl", R"({"id": "a", "kind": "decide", "params": {}, "status": "ok", "measured": {"seconds": "x"}})" "\n");
+      "r.jsonl", R"({"id": "a", "kind": "decide", "params": {}, "status": "ok", "measured": {"seconds": "x"}})"
+                 "\n");
   const auto run = run_tool("sweep --report " + results + " -o " + dir.file("rep"));
   EXPECT_EQ(run.exit_code, 2) << run.err;
   EXPECT_TRUE(one_line(run.err)) << run.err;
@@ -163,7 +181,8 @@ TEST(AuditReport, MeasuredSecondsNotANumberExitsTwoWithLineAndPath) {
 // Before: `--report -o` onto a read-only place exited 4 "filesystem error". /proc/sys refuses new files even to root.
 TEST(AuditReport, AReadOnlyPlaceIsAnInputError) {
   TempDir dir;
-  const auto results = dir.write("r.jsonl", R"({"id": "a", "kind": "decide", "params": {}, "status": "ok"})" "\n");
+  const auto results = dir.write("r.jsonl", R"({"id": "a", "kind": "decide", "params": {}, "status": "ok"})"
+                                            "\n");
   const auto run = run_tool("sweep --report " + results + " -o /proc/sys/mrs-audit-report");
   EXPECT_EQ(run.exit_code, 2) << run.err;
   EXPECT_TRUE(one_line(run.err)) << run.err;
@@ -178,7 +197,8 @@ TEST(AuditReport, ParameterStringsAreEscapedInReportMd) {
   for (int m : {4, 8})
     lines += R"({"kind": "plan", "params": {"modules": )" + std::to_string(m) +
              R"(, "planner": "x\n<b>`y`*z", "seed": 1}, "status": "ok", "counters": {"moves": 3}, )"
-             R"("measured": {"seconds": 0.1}})" "\n";
+             R"("measured": {"seconds": 0.1}})"
+             "\n";
   const auto results = dir.write("r.jsonl", lines);
   const auto run = run_tool("sweep --report " + results + " -o " + dir.file("rep"));
   ASSERT_EQ(run.exit_code, 0) << run.err;
@@ -196,11 +216,13 @@ TEST(AuditFolders, AFullDiskLeavesNoReportFolderAndNoDemoFolder) {
   TempDir dir;
   std::string lines;
   for (int m : {4, 8, 12})
-    lines += R"({"id": "plan:)" + std::to_string(m) + R"(", "kind": "plan", "params": {"modules": )" + std::to_string(m) +
-             R"(}, "status": "ok", "counters": {"moves": 3}, "measured": {"seconds": 0.1}})" "\n";
+    lines += R"({"id": "plan:)" + std::to_string(m) + R"(", "kind": "plan", "params": {"modules": )" +
+             std::to_string(m) +
+             R"(}, "status": "ok", "counters": {"moves": 3}, "measured": {"seconds": 0.1}})"
+             "\n";
   const auto results = dir.write("r.jsonl", lines);
-  for (const std::string& command : {"sweep --report " + results + " -o " + dir.file("rep"),
-                                     "demo --quick --only fewer -o " + dir.file("demo")}) {
+  for (const std::string& command :
+       {"sweep --report " + results + " -o " + dir.file("rep"), "demo --quick --only fewer -o " + dir.file("demo")}) {
     const auto run = run_tool(command, "ulimit -f 1; ");
     EXPECT_EQ(run.exit_code, 2) << command << ": " << run.err;
     EXPECT_TRUE(one_line(run.err)) << command << ": " << run.err;
@@ -229,9 +251,10 @@ TEST(AuditSignals, ASignalDuringAnAtomicWriteLeavesNoTemporary) {
     // The shell's job notices ("Interrupt", "Hangup") go to /dev/null with the render's own standard error.
     const int code = bash_in(sub, "set -m\nexec 2>/dev/null\n" + kTool +
                                       " render ../rail.json --plan ../plan.json --max-frames 200 -o o.svg & p=$!\n"
-                                          "while ! ls -a | grep -q 'tmp' && kill -0 $p 2>/dev/null; do sleep 0.005; done\n"
-                                          "ls -a | grep -q tmp && echo seen > seen\n"
-                                          "kill -" + signal + " $p; wait $p; echo $? > code");
+                                      "while ! ls -a | grep -q 'tmp' && kill -0 $p 2>/dev/null; do sleep 0.005; done\n"
+                                      "ls -a | grep -q tmp && echo seen > seen\n"
+                                      "kill -" +
+                                      signal + " $p; wait $p; echo $? > code");
     EXPECT_EQ(code, 0);
     if (!fs::exists(sub / "seen")) {
       ADD_FAILURE() << "SIG" << signal << ": the render ended before its temporary file was seen";
@@ -249,9 +272,12 @@ TEST(AuditSignals, ASignalDuringAnAtomicWriteLeavesNoTemporary) {
 TEST(AuditOutputs, EveryWriterRefusesADanglingLinkAndALinkLoopAndKeepsThem) {
   TempDir dir;
   prepare_inputs(dir);
-  const std::vector<std::string> writers{"render chair.json -o {}", "plan chair.json table.json --place overlap -o {}",
-                                         "sweep camp.json --jobs 1 -o {}", "view chair.json -o {}",
-                                         "convert chair.json --to cubeslider -o {}", "sweep --report results.jsonl -o {}",
+  const std::vector<std::string> writers{"render chair.json -o {}",
+                                         "plan chair.json table.json --place overlap -o {}",
+                                         "sweep camp.json --jobs 1 -o {}",
+                                         "view chair.json -o {}",
+                                         "convert chair.json --to cubeslider -o {}",
+                                         "sweep --report results.jsonl -o {}",
                                          "scenario roombots --modules 10 -o {}"};
   std::size_t n = 0;
   for (const auto& writer : writers) {
@@ -279,11 +305,11 @@ TEST(AuditOutputs, EveryWriterRefusesADanglingLinkAndALinkLoopAndKeepsThem) {
 TEST(AuditStdout, AFullStandardOutputIsAnErrorNamingItsCauseForEveryAnswer) {
   TempDir dir;
   prepare_inputs(dir);
-  for (const std::string command : {"show chair.json", "show chair.json --json", "embed tree.json chair.json",
-                                    "plan chair.json table.json --place overlap", "decide readings.csv",
-                                    "cluster chair.json", "scenario mtran --modules 10", "render chair.json -o -",
-                                    "view chair.json -o -", "convert chair.json --to cubeslider -o -",
-                                    "sweep camp.json --jobs 1 -o -"}) {
+  for (const std::string command :
+       {"show chair.json", "show chair.json --json", "embed tree.json chair.json",
+        "plan chair.json table.json --place overlap", "decide readings.csv", "cluster chair.json",
+        "scenario mtran --modules 10", "render chair.json -o -", "view chair.json -o -",
+        "convert chair.json --to cubeslider -o -", "sweep camp.json --jobs 1 -o -"}) {
     // In a group, so that the group's own redirection (run_tool's capture) does not replace /dev/full.
     const auto run = run_tool(command + " > /dev/full; }", "cd " + dir.path().string() + " && { ");
     EXPECT_EQ(run.exit_code, 2) << command << ": " << run.err;

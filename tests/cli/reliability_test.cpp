@@ -106,7 +106,8 @@ TEST_P(FullStdout, IsAnErrorWithExitCode2) {
   (void)dir.write("readings.csv", "temperature,salinity,humidity\n20,34.5,30\n21,34.6,31\n");
   std::string command = GetParam();
   for (const auto& [key, value] : {std::pair{"CHAIR", chair}, {"TABLE", table}, {"CSV", csv}}) {
-    for (auto at = command.find(key); at != std::string::npos; at = command.find(key)) command.replace(at, std::string(key).size(), value);
+    for (auto at = command.find(key); at != std::string::npos; at = command.find(key))
+      command.replace(at, std::string(key).size(), value);
   }
   // run_tool redirects standard output itself, so this case runs the shell directly.
   const std::string err_file = dir.file("err.txt");
@@ -125,7 +126,8 @@ INSTANTIATE_TEST_SUITE_P(EveryPrintingCommand, FullStdout,
                                            "embed CHAIR TABLE", "cluster CHAIR --energy 20", "decide CSV",
                                            "scenario sensing --periods 1"));
 
-// --- Damage 4: nothing printed before an error ------------------------------------------------------------------------
+// --- Damage 4: nothing printed before an error
+// ------------------------------------------------------------------------
 
 TEST(ValidateFirst, ScenarioRoombotsWithAFileAsItsFolderPrintsNothing) {
   TempDir dir;
@@ -138,8 +140,9 @@ TEST(ValidateFirst, ScenarioRoombotsWithAFileAsItsFolderPrintsNothing) {
 }
 
 TEST(ValidateFirst, MissionsWithBadParametersPrintNothing) {
-  for (const char* command : {"scenario mtran --modules 9", "mission roombots --modules 9", "mission mtran --energy inf",
-                              "mission mtran --energy -1", "mission roombots --modules 0", "scenario mtran --modules 0"}) {
+  for (const char* command :
+       {"scenario mtran --modules 9", "mission roombots --modules 9", "mission mtran --energy inf",
+        "mission mtran --energy -1", "mission roombots --modules 0", "scenario mtran --modules 0"}) {
     const auto run = run_tool(command);
     EXPECT_EQ(run.exit_code, 2) << command;
     EXPECT_EQ(run.out, "") << command;
@@ -147,7 +150,8 @@ TEST(ValidateFirst, MissionsWithBadParametersPrintNothing) {
   }
 }
 
-// --- Silently wrong 5, 6 and messages 15: numbers are never wrapped, clamped or defaulted -------------------------------
+// --- Silently wrong 5, 6 and messages 15: numbers are never wrapped, clamped or defaulted
+// -------------------------------
 
 struct BadFlag {
   const char* command;
@@ -173,7 +177,8 @@ TEST_P(RejectsFlag, WithOneLineAndExitCode2) {
 INSTANTIATE_TEST_SUITE_P(
     NumericFlags, RejectsFlag,
     ::testing::Values(
-        BadFlag{"cluster CHAIR --energy 20 --actions 4294967297", "--actions: expected an integer from 0 to 4294967295"},
+        BadFlag{"cluster CHAIR --energy 20 --actions 4294967297",
+                "--actions: expected an integer from 0 to 4294967295"},
         BadFlag{"generate polycube --modules 10 --seed -1", "--seed: expected an integer from 0 to"},
         BadFlag{"generate polycube --modules 10 --seed 18446744073709551616", "--seed: expected an integer"},
         BadFlag{"generate polycube --modules 10 --seed 1e20", "--seed: expected an integer"},
@@ -185,8 +190,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadFlag{"generate chair --modules -1", "mrs: --modules: expected an integer from 1 to 10000000, got -1"},
         BadFlag{"generate chair --modules 1e400", "--modules: expected an integer from 1 to 10000000"},
         BadFlag{"decide CHAIR --epsilon nan", "--epsilon: expected a number greater than 0"},
-        BadFlag{"bogus", "mrs: unknown subcommand 'bogus'"},
-        BadFlag{"generate", "mrs: "}));
+        BadFlag{"bogus", "mrs: unknown subcommand 'bogus'"}, BadFlag{"generate", "mrs: "}));
 
 TEST(RejectsFlag, AHundredThousandDigitNumberIsNotEchoed) {
   // One argument may hold at most 128 KiB on Linux, so the flag gets 10^5 digits (the JSON readers get 10^6).
@@ -241,7 +245,8 @@ TEST(InputMessages, StandardInputCanBeReadOnceAndSaysSo) {
   EXPECT_EQ(run.err, "mrs: <stdin>: standard input can be read only once; give a file for the other input\n");
 }
 
-// --- Silently wrong 7 and 8: plans are checked wherever they are read; the README's cluster line works -----------------
+// --- Silently wrong 7 and 8: plans are checked wherever they are read; the README's cluster line works
+// -----------------
 
 TEST(PlanInputs, RenderAndClusterRefuseAPlanTheCheckerRejects) {
   TempDir dir;
@@ -260,7 +265,8 @@ TEST(PlanInputs, RenderAndClusterRefuseAPlanTheCheckerRejects) {
   ASSERT_NE(first_to, std::string::npos);
   const std::vector<Mutation> mutations{
       {"unverified", "\"verified\": true", "\"verified\": false"},
-      {"wrong kind", good.find("\"kind\": \"slide\"") != std::string::npos ? "\"kind\": \"slide\"" : "\"kind\": \"convex\"",
+      {"wrong kind",
+       good.find("\"kind\": \"slide\"") != std::string::npos ? "\"kind\": \"slide\"" : "\"kind\": \"convex\"",
        good.find("\"kind\": \"slide\"") != std::string::npos ? "\"kind\": \"convex\"" : "\"kind\": \"slide\""},
       {"far target", good.substr(first_to, good.find(']', first_to) - first_to + 1), "\"to\": [40, 40, 40]"},
   };

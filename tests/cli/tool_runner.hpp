@@ -29,8 +29,8 @@ inline ToolRun run_tool(const std::string& arguments, const std::string& before 
   const auto dir = std::filesystem::temp_directory_path();
   const auto out_file = dir / ("mrs-test-out-" + std::to_string(::getpid()));
   const auto err_file = dir / ("mrs-test-err-" + std::to_string(::getpid()));
-  const std::string command = before + std::string(MRS_TOOL) + " " + arguments + " >" + out_file.string() + " 2>" +
-                              err_file.string();
+  const std::string command =
+      before + std::string(MRS_TOOL) + " " + arguments + " >" + out_file.string() + " 2>" + err_file.string();
   const auto start = std::chrono::steady_clock::now();
   const int status = std::system(command.c_str());
   ToolRun run;
@@ -45,9 +45,10 @@ inline ToolRun run_tool(const std::string& arguments, const std::string& before 
 
 /// A file in a fresh temporary folder, removed with the folder at the end of the test.
 class TempDir {
-public:
-  TempDir() : path_(std::filesystem::temp_directory_path() / ("mrs-test-" + std::to_string(::getpid()) + "-" +
-                                                               std::to_string(counter()++))) {
+ public:
+  TempDir()
+      : path_(std::filesystem::temp_directory_path() /
+              ("mrs-test-" + std::to_string(::getpid()) + "-" + std::to_string(counter()++))) {
     std::filesystem::create_directories(path_);
   }
   ~TempDir() { std::filesystem::remove_all(path_); }
@@ -61,7 +62,7 @@ public:
   [[nodiscard]] std::string file(const std::string& name) const { return (path_ / name).string(); }
   [[nodiscard]] const std::filesystem::path& path() const { return path_; }
 
-private:
+ private:
   static int& counter() {
     static int n = 0;
     return n;
@@ -74,7 +75,8 @@ private:
 // (rail.json, plan.json). Long plans for the render memory tests and the signal test.
 inline std::pair<std::string, std::string> write_rail_slide(const TempDir& dir, int length) {
   std::string design = R"({"format": "mrs-design-1", "name": "rail", "modules": [)";
-  for (int i = 0; i < length; ++i) design += "{\"id\": " + std::to_string(i) + ", \"cell\": [" + std::to_string(i) + ", 0, 0]},";
+  for (int i = 0; i < length; ++i)
+    design += "{\"id\": " + std::to_string(i) + ", \"cell\": [" + std::to_string(i) + ", 0, 0]},";
   design += "{\"id\": " + std::to_string(length) + ", \"cell\": [0, 1, 0]}]}";
   std::string plan = R"({"moves": [)";
   for (int k = 0; k + 1 < length; ++k)
@@ -82,7 +84,8 @@ inline std::pair<std::string, std::string> write_rail_slide(const TempDir& dir, 
             ", 1, 0], \"to\": [" + std::to_string(k + 1) + ", 1, 0], \"kind\": \"slide\"}";
   plan += "], \"actions\": [";
   for (int i = 0; i < length; ++i) plan += "[" + std::to_string(i) + ", 0],";
-  plan += "[" + std::to_string(length) + ", " + std::to_string(length - 1) + "]], \"placement\": {\"rotation\": [[1, 0, 0], "
+  plan += "[" + std::to_string(length) + ", " + std::to_string(length - 1) +
+          "]], \"placement\": {\"rotation\": [[1, 0, 0], "
           "[0, 1, 0], [0, 0, 1]], \"translation\": [0, 0, 0]}, \"verified\": true}";
   return {dir.write("rail.json", design), dir.write("plan.json", plan)};
 }

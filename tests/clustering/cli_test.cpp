@@ -63,7 +63,8 @@ TEST(ClusterCommand, RejectsBadParametersWithExitCode2) {
 TEST(ClusterCommand, ChargesPacketsUnderTheChosenAccountingAndMedium) {
   const auto plate = write_plate("plate_modes.json", 14.0);
   const auto protocol = run("cluster " + plate + " --n 2 --N 3 --T 1 --actions 1 --json");
-  const auto thesis = run("cluster " + plate + " --n 2 --N 3 --T 1 --actions 1 --accounting thesis --medium broadcast --json");
+  const auto thesis =
+      run("cluster " + plate + " --n 2 --N 3 --T 1 --actions 1 --accounting thesis --medium broadcast --json");
   ASSERT_EQ(protocol.code, 0) << protocol.output;
   ASSERT_EQ(thesis.code, 0) << thesis.output;
   EXPECT_NE(protocol.output.find("\"accounting\": \"protocol\""), std::string::npos) << protocol.output;

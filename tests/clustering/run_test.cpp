@@ -88,7 +88,7 @@ TEST(Run, BreaksClusterTiesByEnergyThenLabel) {
   const auto result = mrs::clustering::run(chain, params, state);
   ASSERT_EQ(result.cliques, (std::vector<ModuleId>{ModuleId{0}, ModuleId{2}, ModuleId{4}}));
   EXPECT_EQ(result.cluster_of, (std::vector<std::uint32_t>{0, 0, 1, 2, 2}));  // the 7s beat the 5
-  EXPECT_EQ(result.inter_tree.root, ModuleId{0});  // 0 and 4 tie at 7: the lower label
+  EXPECT_EQ(result.inter_tree.root, ModuleId{0});                             // 0 and 4 tie at 7: the lower label
   state.residual_energy = {5, 0, 5, 0, 5};
   const auto tied = mrs::clustering::run(chain, params, state);
   EXPECT_EQ(tied.cluster_of, (std::vector<std::uint32_t>{0, 0, 1, 1, 2}));  // equal energies: lower label
@@ -211,7 +211,7 @@ RC_GTEST_PROP(RunProperties, IntraTreeCostsAreAFixedPointOfAlgorithm5, ()) {
   for (std::size_t i = 0; i < n; ++i) {
     const double spent = (in.state.packet_energy.empty() ? 0.0 : in.state.packet_energy[i]) +
                          in.params.energy.action * in.state.actions[i];
-    inv_w[i] = spent == 0.0 ? 0.0
+    inv_w[i] = spent == 0.0                         ? 0.0
                : in.state.residual_energy[i] == 0.0 ? std::numeric_limits<double>::infinity()
                                                     : spent / in.state.residual_energy[i];
   }

@@ -43,8 +43,8 @@ TEST(Simulation, VpAddsTheGradientFloodAndOneRequestPerMovingModule) {
   ModuleState state{std::vector<double>(5, 10.0), {1, 0, 0, 0, 2}, {}};
   const auto r = mrs::clustering::simulate_vp(chain, {}, state, mrs::clustering::Commands::per_action);
   EXPECT_EQ(phase(r, Phase::neighbour_discovery), 8U);  // protocol accounting: one hello per module per neighbour
-  EXPECT_EQ(phase(r, Phase::gradient), 4U);  // every module forwards once, to all neighbours but its parent
-  EXPECT_EQ(phase(r, Phase::request), 4U);   // modules 0 and 4, 2 hops each
+  EXPECT_EQ(phase(r, Phase::gradient), 4U);             // every module forwards once, to all neighbours but its parent
+  EXPECT_EQ(phase(r, Phase::request), 4U);              // modules 0 and 4, 2 hops each
   EXPECT_EQ(phase(r, Phase::command), 6U);
   EXPECT_EQ(phase(r, Phase::ack), 6U);
   EXPECT_EQ(r.total_sent, 28U);
@@ -65,7 +65,7 @@ TEST(Simulation, RunCountsEveryPhaseOnAChain) {
   mrs::clustering::RunResult s;
   const auto r = mrs::clustering::simulate_run(chain, params, state, &s, mrs::clustering::Commands::per_action);
   ASSERT_EQ(s.cliques, (std::vector<ModuleId>{ModuleId{1}, ModuleId{2}, ModuleId{3}}));
-  EXPECT_EQ(r.sink, ModuleId{2});  // most energy
+  EXPECT_EQ(r.sink, ModuleId{2});                       // most energy
   EXPECT_EQ(phase(r, Phase::neighbour_discovery), 8U);  // TTL 1: every module beacons its neighbours (sum of degrees)
   EXPECT_EQ(phase(r, Phase::clique_announcement), 6U);  // cliques: 2+2+2; modules 0 and 4: degree 1 minus parent
   // Root election: round 0, the cliques send 6 packets; 1 and 3 adopt 2 (better) and forward to 0 and 4 (not
@@ -171,8 +171,10 @@ TEST(PacketAccounting, VpAndCentralisedOnAChainUnderEachAccountingAndMedium) {
   // The centralised planner has no setup and only unicasts: 12 in every mode.
   for (const auto a : {Accounting::protocol, Accounting::thesis}) {
     for (const auto m : {Medium::links, Medium::broadcast}) {
-      EXPECT_EQ(mrs::clustering::simulate_centralised(chain, model_of(a, m), state,
-                                                      mrs::clustering::Commands::per_action).total_sent, 12U);
+      EXPECT_EQ(
+          mrs::clustering::simulate_centralised(chain, model_of(a, m), state, mrs::clustering::Commands::per_action)
+              .total_sent,
+          12U);
     }
   }
 }
@@ -189,8 +191,7 @@ void expect_mode_ledger(const TransitionReport& r, const ModuleState& state, con
     RC_ASSERT(r.consumed[i] == 0.2 * static_cast<double>(r.sent[i]) + 0.8 * static_cast<double>(state.actions[i]));
     RC_ASSERT(r.energy_after[i] <= r.energy_before[i]);
   }
-  RC_ASSERT(r.total_consumed ==
-            0.2 * static_cast<double>(r.total_sent) + 0.8 * static_cast<double>(r.total_actions));
+  RC_ASSERT(r.total_consumed == 0.2 * static_cast<double>(r.total_sent) + 0.8 * static_cast<double>(r.total_actions));
 }
 
 RC_GTEST_PROP(PacketAccountingProperties, ThesisSendsNoMoreThanProtocolAndBroadcastNoMoreThanLinks, ()) {

@@ -95,9 +95,8 @@ void expect_plan_recorded(const controller::TransitionRecord& t, std::size_t mod
     EXPECT_EQ(t.moves, t.plan.moves.size());
     return;
   }
-  const mrs::proofs::PlanCheckResult check =
-      mrs::proofs::check_plan(t.start, goal, t.plan.placement, t.plan.assignment, mrs::planning::to_steps(t.plan),
-                              t.plan.actions);
+  const mrs::proofs::PlanCheckResult check = mrs::proofs::check_plan(t.start, goal, t.plan.placement, t.plan.assignment,
+                                                                     mrs::planning::to_steps(t.plan), t.plan.actions);
   EXPECT_TRUE(check.ok) << t.from << " -> " << t.to << ": " << check.reason;
   EXPECT_EQ(t.moves, t.plan.moves.size());
   ASSERT_EQ(t.module_actions.size(), t.plan.actions.size());

@@ -139,8 +139,7 @@ TEST(RefuseOutputOntoInput, ComparesFilesNotSpellings) {
   Folder folder;
   const auto path = folder.file("a.json");
   write_file_atomically(path, "{}");
-  EXPECT_NE(error_of([&] { refuse_output_onto_input(folder.path.string() + "/./a.json", {"-", path}); }),
-            "(no error)");
+  EXPECT_NE(error_of([&] { refuse_output_onto_input(folder.path.string() + "/./a.json", {"-", path}); }), "(no error)");
   EXPECT_EQ(error_of([&] { refuse_output_onto_input(folder.file("b.json"), {path}); }), "(no error)");
   EXPECT_EQ(error_of([&] { refuse_output_onto_input("-", {path}); }), "(no error)");
 }

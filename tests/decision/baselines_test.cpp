@@ -37,7 +37,12 @@ TEST(Lec, PrefixCodesFollowMarcelloniAndVecchiosTable) {
 TEST(Lec, NegativeResidualsAreSentAsTheOnesComplementOfTheirMagnitude) {
   BitStream s;
   lec_encode(std::vector<std::int64_t>{0, 3, 0}, s);  // residuals 0, +3, −3
-  EXPECT_EQ(bits_of(s), "00" "011" "11" "011" "00");
+  EXPECT_EQ(bits_of(s),
+            "00"
+            "011"
+            "11"
+            "011"
+            "00");
   EXPECT_EQ(lec_decode(s, 3), (std::vector<std::int64_t>{0, 3, 0}));
 }
 

@@ -55,9 +55,11 @@ TEST(ReadingsCsv, QuotedHeaderNamesAndPlusSignsAreAccepted) {
 
 TEST(ReadingsCsv, EveryBadInputNamesItsLineAndColumn) {
   EXPECT_EQ(csv_error(""), "r.csv: line 1: empty file: expected a header of detector names, then one row per slot");
-  EXPECT_EQ(csv_error("\n  \n"), "r.csv: line 1: empty file: expected a header of detector names, then one row per slot");
+  EXPECT_EQ(csv_error("\n  \n"),
+            "r.csv: line 1: empty file: expected a header of detector names, then one row per slot");
   EXPECT_EQ(csv_error("a,b\n"), "r.csv: line 2: expected at least one row of readings after the header");
-  EXPECT_EQ(csv_error("a,b\n1\n"), "r.csv: line 2, column 2: missing value for detector 'b' (expected 2 values, found 1)");
+  EXPECT_EQ(csv_error("a,b\n1\n"),
+            "r.csv: line 2, column 2: missing value for detector 'b' (expected 2 values, found 1)");
   EXPECT_EQ(csv_error("a,b\n1,2,3\n"), "r.csv: line 2, column 5: extra value '3': the header names 2 detectors");
   EXPECT_EQ(csv_error("a,b\n1,x\n"), "r.csv: line 2, column 3: expected a number for detector 'b', found 'x'");
   EXPECT_EQ(csv_error("a,b\n1,2x\n"), "r.csv: line 2, column 3: expected a number for detector 'b', found '2x'");
@@ -65,10 +67,12 @@ TEST(ReadingsCsv, EveryBadInputNamesItsLineAndColumn) {
   EXPECT_EQ(csv_error("a,b\n1,2\nnan,1\n"),
             "r.csv: line 3, column 1: NaN is not a reading (detector 'a'); leave no gaps in the data");
   EXPECT_EQ(csv_error("a\ninf\n"), "r.csv: line 2, column 1: infinity is not a reading (detector 'a')");
-  EXPECT_EQ(csv_error("a\n1e999\n"), "r.csv: line 2, column 1: number '1e999' for detector 'a' is out of the range of a double");
+  EXPECT_EQ(csv_error("a\n1e999\n"),
+            "r.csv: line 2, column 1: number '1e999' for detector 'a' is out of the range of a double");
   EXPECT_EQ(csv_error("a,,c\n1,2,3\n"), "r.csv: line 1, column 3: empty detector name in the header");
   EXPECT_EQ(csv_error("a,a\n1,2\n"), "r.csv: line 1, column 3: detector 'a' appears twice in the header");
-  EXPECT_EQ(csv_error("1,2\n1,2\n"), "r.csv: line 1, column 1: expected a header of detector names, found the number '1'");
+  EXPECT_EQ(csv_error("1,2\n1,2\n"),
+            "r.csv: line 1, column 1: expected a header of detector names, found the number '1'");
   EXPECT_EQ(csv_error("a\"b\n1\n"), "r.csv: line 1, column 1: detector name 'a\"b' has a stray double quote");
   EXPECT_EQ(csv_error("a\rb\n1\n"),
             "r.csv: line 1, column 1: detector name 'a\\x0db' holds a control character (byte 0x0d)");
@@ -127,7 +131,9 @@ std::string with(const std::string& from, const std::string& to) {
 }
 
 TEST(DecisionConfigJson, EveryBadInputNamesItsJsonPath) {
-  EXPECT_EQ(config_error(""), "c.json: line 1, column 1: malformed JSON: syntax error while parsing value - unexpected end of input; expected '[', '{', or a literal");
+  EXPECT_EQ(config_error(""),
+            "c.json: line 1, column 1: malformed JSON: syntax error while parsing value - unexpected end of input; "
+            "expected '[', '{', or a literal");
   EXPECT_EQ(config_error(with("\"delta\": 1.6", "\"delta\": 0")),
             "c.json: detectors[0].delta: expected a step delta > 0, found 0");
   EXPECT_EQ(config_error(with("\"delta\": 1.6", "\"delta\": -2")),
@@ -146,7 +152,8 @@ TEST(DecisionConfigJson, EveryBadInputNamesItsJsonPath) {
             "c.json: detectors[0].epsilon: expected epsilon >= 0, found -0.2");
   EXPECT_EQ(config_error(with("\"resolution\": 0.1", "\"resolution\": 0")),
             "c.json: detectors[0].resolution: expected a resolution > 0, found 0");
-  EXPECT_EQ(config_error(with("\"period\": 50", "\"period\": 0")), "c.json: period: expected an integer from 1 to 1000000000, found 0");
+  EXPECT_EQ(config_error(with("\"period\": 50", "\"period\": 0")),
+            "c.json: period: expected an integer from 1 to 1000000000, found 0");
   EXPECT_EQ(config_error(with("\"name\": \"salinity\"", "\"name\": \"temperature\"")),
             "c.json: detectors[1].name: detector name 'temperature' appears twice");
   EXPECT_EQ(config_error(with("\"name\": \"salinity\", ", "")), "c.json: detectors[1]: missing required key \"name\"");
@@ -155,9 +162,12 @@ TEST(DecisionConfigJson, EveryBadInputNamesItsJsonPath) {
   EXPECT_EQ(config_error(with(", \"delta\": 1.6", "")), "c.json: detectors[0]: \"normal\" needs a step \"delta\"");
   EXPECT_EQ(config_error(with("\"events\": [", "\"colour\": 1, \"events\": [")),
             "c.json: colour: unknown key \"colour\" (expected one of: format, period, detectors, events)");
-  EXPECT_EQ(config_error(with("\"mrs-decision-1\"", "\"mrs-design-1\"")), "c.json: format: expected \"mrs-decision-1\"");
-  EXPECT_EQ(config_error(with("[{\"morphology\": \"boat\", \"scores\": [1, 1]}, {\"morphology\": \"wheel\", \"scores\": [0, 3]}]", "[]")),
-            "c.json: events: expected at least one event");
+  EXPECT_EQ(config_error(with("\"mrs-decision-1\"", "\"mrs-design-1\"")),
+            "c.json: format: expected \"mrs-decision-1\"");
+  EXPECT_EQ(
+      config_error(with(
+          "[{\"morphology\": \"boat\", \"scores\": [1, 1]}, {\"morphology\": \"wheel\", \"scores\": [0, 3]}]", "[]")),
+      "c.json: events: expected at least one event");
   EXPECT_EQ(config_error(with("\"epsilon\": 0.2", "\"epsilon\": \"small\"")),
             "c.json: detectors[0].epsilon: expected a number, found a string");
 }
@@ -172,13 +182,17 @@ TEST(AlignToConfig, ReordersColumnsAndRejectsMissingOrExtraOnes) {
     (void)align_to_config(read_readings_csv("temperature,humidity\n1,2\n", "r.csv"), c);
     FAIL() << "a missing column must be an input error";
   } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(), "r.csv: line 1: missing column 'salinity' (the config's detectors are temperature, salinity, humidity)");
+    EXPECT_STREQ(
+        e.what(),
+        "r.csv: line 1: missing column 'salinity' (the config's detectors are temperature, salinity, humidity)");
   }
   try {
     (void)align_to_config(read_readings_csv("temperature,humidity,salinity,wind\n1,2,3,4\n", "r.csv"), c);
     FAIL() << "an extra column must be an input error";
   } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(), "r.csv: line 1: column 'wind' names no detector of the config (expected temperature, salinity, humidity)");
+    EXPECT_STREQ(
+        e.what(),
+        "r.csv: line 1: column 'wind' names no detector of the config (expected temperature, salinity, humidity)");
   }
 }
 

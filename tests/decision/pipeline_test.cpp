@@ -169,8 +169,9 @@ TEST(Pipeline, StreamingOverTenMillionSlotsKeepsMemoryBoundedByOnePeriod) {
   constexpr std::size_t kSlots = 10'000'000;
   // Blocks of 64 slots, which cut across period boundaries (push_rows, the fast streaming entry).
   std::vector<double> block;
-  for (std::size_t t = 0; t < 64; ++t) block.insert(block.end(), period.begin() + static_cast<std::ptrdiff_t>((t % c.period) * 3),
-                                                    period.begin() + static_cast<std::ptrdiff_t>((t % c.period) * 3 + 3));
+  for (std::size_t t = 0; t < 64; ++t)
+    block.insert(block.end(), period.begin() + static_cast<std::ptrdiff_t>((t % c.period) * 3),
+                 period.begin() + static_cast<std::ptrdiff_t>((t % c.period) * 3 + 3));
   std::size_t pushed = 0;
   while (pushed < kSlots) {
     for (const auto& report : pipeline.push_rows(block)) {

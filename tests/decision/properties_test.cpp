@@ -37,9 +37,8 @@ bool reaches_up(double x, double edge) { return x >= edge || std::abs(x - edge) 
 bool reaches_down(double x, double edge) { return x <= edge || std::abs(x - edge) <= 1e-9 * std::abs(edge); }
 
 rc::Gen<std::vector<double>> epsilons(std::size_t beta) {
-  return rc::gen::container<std::vector<double>>(beta, rc::gen::map(rc::gen::inRange(0, 40), [](int i) {
-                                                   return i / 10.0;
-                                                 }));
+  return rc::gen::container<std::vector<double>>(beta,
+                                                 rc::gen::map(rc::gen::inRange(0, 40), [](int i) { return i / 10.0; }));
 }
 
 rc::Gen<BandEdges> band_edges() {
@@ -130,8 +129,7 @@ RC_GTEST_PROP(DecisionProperty, PermutingDetectorsConsistentlyChangesNoDecision,
   DecisionConfig config;
   config.period = *rc::gen::inRange<std::size_t>(1, 120);
   const auto eps = *epsilons(beta);
-  for (std::size_t k = 0; k < beta; ++k)
-    config.detectors.push_back({numbered("d", k), eps[k], 0.1, *band_edges()});
+  for (std::size_t k = 0; k < beta; ++k) config.detectors.push_back({numbered("d", k), eps[k], 0.1, *band_edges()});
   for (std::size_t i = 0; i < gamma; ++i) {
     Event e{numbered("m", i), {}};
     for (std::size_t k = 0; k < beta; ++k) e.scores.push_back(static_cast<std::uint8_t>(*rc::gen::inRange(0, 4)));

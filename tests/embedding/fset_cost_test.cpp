@@ -119,8 +119,8 @@ TEST(Fset, TrainingSampleSizeMustBeAPercentage) {
 TEST(Limits, AZeroTimeLimitGivesUndecidedNeverAGuess) {
   const graph::Design sub = graph::random_polycube_tree(50, 5);
   const graph::Design super = graph::random_polycube_tree(200, 6);
-  for (const Algorithm a : {Algorithm::set, Algorithm::set_naive, Algorithm::fset, Algorithm::fset_uniform,
-                            Algorithm::fset_ranked}) {
+  for (const Algorithm a :
+       {Algorithm::set, Algorithm::set_naive, Algorithm::fset, Algorithm::fset_uniform, Algorithm::fset_ranked}) {
     EmbedParams p;
     p.algorithm = a;
     p.necessary_conditions = false;

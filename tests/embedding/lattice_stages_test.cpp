@@ -151,8 +151,8 @@ TEST(Placement, RespectsAnExplicitLinkSubset) {
     sq[i].label = graph::ModuleLabel(std::uint64_t{i});
   }
   const Design full = Design::with_face_links("square", sq);
-  const Design tree = Design::with_links("u", sq, {{ModuleId{0}, ModuleId{1}}, {ModuleId{0}, ModuleId{2}},
-                                                   {ModuleId{2}, ModuleId{3}}});
+  const Design tree =
+      Design::with_links("u", sq, {{ModuleId{0}, ModuleId{1}}, {ModuleId{0}, ModuleId{2}}, {ModuleId{2}, ModuleId{3}}});
   EXPECT_FALSE(detail::find_placement(full, tree, {}).witness);
   EXPECT_TRUE(detail::find_placement(tree, full, {}).witness);
   (void)square;
@@ -264,8 +264,9 @@ TEST(Monomorphism, WithEqualSizesItsNoIsANo) {
     const std::size_t n = 2 + rng() % 6;
     const Design super = ts::with_random_functions(
         rng() % 2 == 0 ? ts::random_polycube_design(rng, n) : ts::random_sparse_design(rng, n, rng() % 4), rng, 0.2);
-    const Design sub = rng() % 2 == 0 ? ts::random_minor_of(super, rng, n)
-                                      : ts::with_random_functions(ts::random_sparse_design(rng, n, rng() % 3), rng, 0.1);
+    const Design sub = rng() % 2 == 0
+                           ? ts::random_minor_of(super, rng, n)
+                           : ts::with_random_functions(ts::random_sparse_design(rng, n, rng() % 3), rng, 0.1);
     if (sub.module_count() != super.module_count()) continue;
     EmbedParams p;
     p.algorithm = Algorithm::monomorphism;
@@ -278,7 +279,8 @@ TEST(Monomorphism, WithEqualSizesItsNoIsANo) {
   std::printf("equal sizes: %d yes, %d no\n", yeses, noes);
   EXPECT_GT(noes, 100);
   EXPECT_GT(yeses, 20);
-  const EmbedResult table = run(graph::make_design("table", 100), graph::make_design("chair", 100), Algorithm::automatic, 3.0);
+  const EmbedResult table =
+      run(graph::make_design("table", 100), graph::make_design("chair", 100), Algorithm::automatic, 3.0);
   EXPECT_EQ(table.answer, Answer::no) << table.note;
   EXPECT_TRUE(table.stage == Stage::monomorphism || table.stage == Stage::necessary) << to_string(table.stage);
 }
@@ -413,11 +415,10 @@ TEST(Auto, DecidesLatticePairsByTheCheapStagesFirst) {
   EXPECT_EQ(placed.stage, Stage::placement);
   EXPECT_EQ(placed.algorithm, Algorithm::placement);
 
-  const EmbedResult chair = run(graph::make_design("cane", 30), graph::make_design("cane", 100),
-                                Algorithm::automatic, 5.0);
+  const EmbedResult chair =
+      run(graph::make_design("cane", 30), graph::make_design("cane", 100), Algorithm::automatic, 5.0);
   EXPECT_EQ(chair.answer, Answer::yes) << chair.note;
-  EXPECT_TRUE(chair.stage == Stage::placement || chair.stage == Stage::monomorphism ||
-              chair.stage == Stage::spanning)
+  EXPECT_TRUE(chair.stage == Stage::placement || chair.stage == Stage::monomorphism || chair.stage == Stage::spanning)
       << to_string(chair.stage);
 }
 

@@ -85,7 +85,7 @@ TEST(NoCertificates, EveryTreeAlgorithmsNoCarriesATreeTableTheOracleAgreesWith) 
     for (const Algorithm a : {Algorithm::set, Algorithm::set_naive, Algorithm::fset, Algorithm::fset_ranked}) {
       p.algorithm = a;
       p.deadline = mrs::Deadline::after(2.0);
-    const EmbedResult r = decide(pair.sub, pair.super, p);
+      const EmbedResult r = decide(pair.sub, pair.super, p);
       ASSERT_NE(r.answer, Answer::undecided) << pair;
       if (r.answer == Answer::yes) continue;
       ASSERT_FALSE(proofs::brute_force_embedding(pair.sub, pair.super).has_value()) << pair;
@@ -124,7 +124,8 @@ std::optional<TreeNo> tree_no(std::uint64_t seed) {
     const EmbedResult r = decide(pair.sub, pair.super, p);
     if (r.answer != Answer::no || !r.certificate) continue;
     const auto& t = std::get<proofs::TreeTableCertificate>(r.certificate->argument);
-    const bool has_hall = std::any_of(t.entries.begin(), t.entries.end(), [](const auto& e) { return !e.hall.empty(); });
+    const bool has_hall =
+        std::any_of(t.entries.begin(), t.entries.end(), [](const auto& e) { return !e.hall.empty(); });
     if (has_hall) return TreeNo{std::move(pair), t};
   }
   return std::nullopt;
@@ -144,7 +145,8 @@ RC_GTEST_PROP(NoCertificates, ATreeTableWithOneItemChangedIsRejected, ()) {
     t.entries.erase(t.entries.begin() + *rc::gen::inRange<std::size_t>(0, t.entries.size()));
   } else if (how == 1) {  // one Hall member changed
     std::vector<std::size_t> with_hall;
-    for (std::size_t i = 0; i < t.entries.size(); ++i) if (!t.entries[i].hall.empty()) with_hall.push_back(i);
+    for (std::size_t i = 0; i < t.entries.size(); ++i)
+      if (!t.entries[i].hall.empty()) with_hall.push_back(i);
     auto& e = t.entries[*rc::gen::elementOf(with_hall)];
     auto& member = e.hall[*rc::gen::inRange<std::size_t>(0, e.hall.size())];
     const auto other = *rc::gen::inRange<std::uint32_t>(0, static_cast<std::uint32_t>(n1 - 1));
@@ -199,7 +201,8 @@ std::optional<std::pair<ts::DesignPair, NoCertificate>> no_of_kind(std::uint64_t
     ts::DesignPair pair = ts::random_design_pair(rng, 7, 8);
     if (kind == "hall") pair.sub = ts::with_random_functions(pair.sub, rng, 0.6);
     const EmbedResult r = decide(pair.sub, pair.super);
-    if (r.certificate && proofs::kind_name(*r.certificate) == kind) return std::make_pair(std::move(pair), *r.certificate);
+    if (r.certificate && proofs::kind_name(*r.certificate) == kind)
+      return std::make_pair(std::move(pair), *r.certificate);
   }
   return std::nullopt;
 }
@@ -302,7 +305,7 @@ RC_GTEST_PROP(NoCertificates, AnExitStepMovedToAnotherSuperModuleIsRejectedOrSti
 /// Small pairs (not two trees) the complete search refutes, the necessary conditions off, with its proof log.
 /// `answer_s`, when given, sums decide()'s seconds on the returned pairs (the search and its gate check).
 std::vector<std::pair<ts::DesignPair, proofs::SearchCertificate>> search_noes(std::uint64_t seed, int pairs,
-                                                                                double* answer_s = nullptr) {
+                                                                              double* answer_s = nullptr) {
   std::mt19937_64 rng(seed);
   EmbedParams p;
   p.algorithm = Algorithm::exact;
@@ -313,7 +316,8 @@ std::vector<std::pair<ts::DesignPair, proofs::SearchCertificate>> search_noes(st
     const EmbedResult r = decide(pair.sub, pair.super, p);
     if (r.answer != Answer::no || r.stage != Stage::exact) continue;
     EXPECT_TRUE(r.certificate.has_value() || r.certificate_missing.find("matching") != std::string::npos)
-        << r.certificate_missing << "\n" << pair;
+        << r.certificate_missing << "\n"
+        << pair;
     if (!r.certificate || proofs::kind_name(*r.certificate) != "search") continue;
     if (answer_s != nullptr) *answer_s += r.stats.seconds;
     out.emplace_back(std::move(pair), std::get<proofs::SearchCertificate>(r.certificate->argument));
@@ -335,8 +339,8 @@ TEST(SearchLogs, EveryCompleteSearchNoReplaysAndIsAnOracleNo) {
     ASSERT_EQ(round_trip(pair.sub, pair.super, NoCertificate{log}), NoCertificate{log}) << pair;
     longest = std::max(longest, log.steps.size());
   }
-  std::printf("search logs: %zu noes, longest log %zu steps, checked in %.4f s in all (answers %.4f s)\n", noes.size(), longest, check_s,
-              answer_s);
+  std::printf("search logs: %zu noes, longest log %zu steps, checked in %.4f s in all (answers %.4f s)\n", noes.size(),
+              longest, check_s, answer_s);
   EXPECT_GT(noes.size(), 100u);
 }
 
@@ -367,8 +371,8 @@ TEST(SearchLogs, LongerLogsOnLargerPairsAreAcceptedAndTheirCheckingCostIsMeasure
     check_s += c;
     search_s += std::max(0.0, r.stats.seconds - c);
   }
-  std::printf("larger search logs: %d noes, %zu steps in all, longest %zu; search %.4f s, checker %.4f s\n", logs, steps,
-              longest, search_s, check_s);
+  std::printf("larger search logs: %d noes, %zu steps in all, longest %zu; search %.4f s, checker %.4f s\n", logs,
+              steps, longest, search_s, check_s);
   EXPECT_GT(logs, 20);
 }
 
@@ -418,7 +422,9 @@ RC_GTEST_PROP(SearchLogs, ALogWithOneStepChangedIsRejectedOrStillSound, ()) {
     using K = proofs::SearchStep::Kind;
     const bool on_super = step.kind == K::to || step.kind == K::via;
     const bool on_link = step.kind == K::finish || step.kind == K::route;
-    const std::size_t range = on_super ? pair.super.module_count() : on_link ? pair.sub.link_count() + 1 : pair.sub.module_count();
+    const std::size_t range = on_super  ? pair.super.module_count()
+                              : on_link ? pair.sub.link_count() + 1
+                                        : pair.sub.module_count();
     RC_PRE(range >= 2 && step.kind != K::done && step.kind != K::fail_count);
     const auto other = *rc::gen::inRange<std::uint32_t>(0, static_cast<std::uint32_t>(range - 1));
     step.value = other >= step.value ? other + 1 : other;

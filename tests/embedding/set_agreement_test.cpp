@@ -201,7 +201,8 @@ RC_GTEST_PROP(SetAgreement, ATreeMinorOfATreeAlwaysEmbeds, ()) {
   });
   const auto seed = *rc::gen::inRange<std::uint64_t>(0, 1000);  // the solver's seed, not the input's
   const EmbedResult r = testing::run(sub, super, Algorithm::set, true, seed);
-  if (r.answer != Answer::yes) RC_FAIL("a minor by construction was refused: " + r.note + "; " + show(sub, super, seed));
+  if (r.answer != Answer::yes)
+    RC_FAIL("a minor by construction was refused: " + r.note + "; " + show(sub, super, seed));
 }
 
 }  // namespace

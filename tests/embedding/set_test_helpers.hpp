@@ -31,10 +31,9 @@ inline graph::Design spider(const std::vector<std::size_t>& legs) {
 }
 
 /// Every algorithm that works on trees.
-inline constexpr std::array<Algorithm, 7> kTreeAlgorithms{Algorithm::set, Algorithm::set_naive, Algorithm::fset,
-                                                         Algorithm::fset_uniform, Algorithm::fset_ranked,
-                                                         Algorithm::automatic,
-                                                         Algorithm::spanning};
+inline constexpr std::array<Algorithm, 7> kTreeAlgorithms{
+    Algorithm::set,         Algorithm::set_naive, Algorithm::fset,    Algorithm::fset_uniform,
+    Algorithm::fset_ranked, Algorithm::automatic, Algorithm::spanning};
 
 /// decide() with one algorithm and, optionally, the necessary-condition short cuts off.
 inline EmbedResult run(const graph::Design& sub, const graph::Design& super, Algorithm algorithm,

@@ -45,10 +45,11 @@ RC_GTEST_PROP(ShrinkingGenerators, APermutedDesignIsTheSameLabelledGraph, ()) {
 
 // Listens to nothing: the failure below is expected, so rapidcheck must not list it for reproduction at exit.
 class Unrecorded final : public rc::detail::TestListener {
-public:
+ public:
   void onTestCaseFinished(const rc::detail::CaseDescription& /*description*/) override {}
   void onShrinkTried(const rc::detail::CaseDescription& /*shrink*/, bool /*accepted*/) override {}
-  void onTestFinished(const rc::detail::TestMetadata& /*metadata*/, const rc::detail::TestResult& /*result*/) override {}
+  void onTestFinished(const rc::detail::TestMetadata& /*metadata*/, const rc::detail::TestResult& /*result*/) override {
+  }
 };
 
 // "Every design has fewer than five modules" is false, and the smallest designs that break it have five.
@@ -74,8 +75,8 @@ TEST(ShrinkingGenerators, ACounterexampleShrinksToTheSmallestModuleCountThatBrea
       rc::detail::checkTestable(property, metadata, rc::detail::configuration().testParams, listener);
   ASSERT_TRUE(result.is<rc::detail::FailureResult>());
   ASSERT_TRUE(last_failing.has_value());
-  EXPECT_EQ(last_failing->module_count(), 5U) << "first failing: " << ts::describe(*first_failing)
-                                              << "; reported: " << ts::describe(*last_failing);
+  EXPECT_EQ(last_failing->module_count(), 5U)
+      << "first failing: " << ts::describe(*first_failing) << "; reported: " << ts::describe(*last_failing);
 }
 
 }  // namespace

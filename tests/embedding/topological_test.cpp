@@ -122,7 +122,8 @@ ts::DesignPair rim_pair(std::mt19937_64& rng) {
   };
   const std::size_t n2 = size2(rng);
   std::vector<graph::Module> modules;
-  for (std::size_t i = 0; i < n2; ++i) modules.push_back({graph::ModuleLabel(i), functions(), std::nullopt, std::nullopt});
+  for (std::size_t i = 0; i < n2; ++i)
+    modules.push_back({graph::ModuleLabel(i), functions(), std::nullopt, std::nullopt});
   std::vector<graph::Link> links;
   for (std::size_t i = 0; i < n2; ++i) {
     const auto a = static_cast<std::uint32_t>(i);
@@ -131,7 +132,8 @@ ts::DesignPair rim_pair(std::mt19937_64& rng) {
   }
   if (label(rng) < 2) {  // one chord
     const std::uint32_t a = below(rng, n2);
-    const std::uint32_t b = (a + 2 + below(rng, n2) % static_cast<std::uint32_t>(n2 - 3)) % static_cast<std::uint32_t>(n2);
+    const std::uint32_t b =
+        (a + 2 + below(rng, n2) % static_cast<std::uint32_t>(n2 - 3)) % static_cast<std::uint32_t>(n2);
     links.push_back({graph::ModuleId{std::min(a, b)}, graph::ModuleId{std::max(a, b)}});
   }
   // Sometimes a pendant module (a leg) or a bump (a module beside a ring link), which an embedding may draw in
@@ -147,8 +149,8 @@ ts::DesignPair rim_pair(std::mt19937_64& rng) {
   }
   ts::DesignPair pair;
   pair.super = Design::with_links("rim", std::move(modules), std::move(links));
-  const Design shape = label(rng) < 3 ? ts::random_tree_design(rng, size1(rng))
-                                      : ts::random_sparse_design(rng, size1(rng), 1, true);
+  const Design shape =
+      label(rng) < 3 ? ts::random_tree_design(rng, size1(rng)) : ts::random_sparse_design(rng, size1(rng), 1, true);
   std::vector<graph::Module> sub_modules;
   for (std::size_t i = 0; i < shape.module_count(); ++i)
     sub_modules.push_back({graph::ModuleLabel(i), functions(), std::nullopt, std::nullopt});
@@ -163,8 +165,8 @@ TEST(FaceOrder, EveryNoIsTrueAgainstTheTopologicalMinorOracle) {
   int noes = 0;
   int beyond_exit = 0;
   for (int i = 0; i < 12000; ++i) {
-    const ts::DesignPair pair = i % 8 == 0 ? ts::random_design_pair(rng, proofs::kOracleMaxSub, proofs::kOracleMaxSuper)
-                                           : rim_pair(rng);
+    const ts::DesignPair pair =
+        i % 8 == 0 ? ts::random_design_pair(rng, proofs::kOracleMaxSub, proofs::kOracleMaxSuper) : rim_pair(rng);
     const detail::FaceOrderRefutation face = detail::failed_face_order(pair.sub, pair.super);
     const std::string& why = face.why;
     if (why.empty()) continue;
@@ -194,7 +196,8 @@ RC_GTEST_PROP(FaceOrder, ACertificateWithOneCornerOrTheCaseCountChangedIsRejecte
   for (int i = 0; i < 400 && !found; ++i) {
     ts::DesignPair pair = rim_pair(rng);
     const detail::FaceOrderRefutation face = detail::failed_face_order(pair.sub, pair.super);
-    if (!face.why.empty()) found.emplace(std::move(pair), std::get<proofs::FaceOrderCertificate>(face.certificate->argument));
+    if (!face.why.empty())
+      found.emplace(std::move(pair), std::get<proofs::FaceOrderCertificate>(face.certificate->argument));
   }
   RC_PRE(found.has_value());
   const auto& [pair, certificate] = *found;
@@ -222,11 +225,10 @@ TEST(FaceOrder, RefutesTheCrossKindPairsOfTheDemo) {
   const Design mtran_chair = graph::make_design("mtran-chair", 40);
   const Design wall = graph::make_design("wall", 40);
   const Design stroller_tree = graph::bfs_spanning_tree(graph::make_design("stroller", 40), graph::ModuleId{0});
-  const std::vector<std::pair<const Design*, Design>> noes = {
-      {&mtran_chair, graph::make_design("stroller", 120)},
-      {&wall, graph::make_design("stroller", 120)},
-      {&stroller_tree, graph::make_design("wall", 120)},
-      {&stroller_tree, graph::make_design("mtran-chair", 120)}};
+  const std::vector<std::pair<const Design*, Design>> noes = {{&mtran_chair, graph::make_design("stroller", 120)},
+                                                              {&wall, graph::make_design("stroller", 120)},
+                                                              {&stroller_tree, graph::make_design("wall", 120)},
+                                                              {&stroller_tree, graph::make_design("mtran-chair", 120)}};
   for (const auto& [sub, super] : noes) {
     const detail::FaceOrderRefutation face = detail::failed_face_order(*sub, super);
     ASSERT_NE(face.why, "") << sub->name() << " into " << super.name();

@@ -124,9 +124,10 @@ TEST(Traps, TheEmptyDesignEmbedsEverywhere) {
 }
 
 TEST(Traps, AlgorithmNamesRoundTrip) {
-  for (const Algorithm a : {Algorithm::automatic, Algorithm::set, Algorithm::set_naive, Algorithm::fset,
-                            Algorithm::fset_uniform, Algorithm::fset_ranked, Algorithm::exact, Algorithm::spanning,
-                            Algorithm::placement, Algorithm::monomorphism, Algorithm::stretch, Algorithm::topological}) {
+  for (const Algorithm a :
+       {Algorithm::automatic, Algorithm::set, Algorithm::set_naive, Algorithm::fset, Algorithm::fset_uniform,
+        Algorithm::fset_ranked, Algorithm::exact, Algorithm::spanning, Algorithm::placement, Algorithm::monomorphism,
+        Algorithm::stretch, Algorithm::topological}) {
     EXPECT_EQ(algorithm_from_string(to_string(a)), a);
   }
   EXPECT_FALSE(algorithm_from_string("vf2"));

@@ -57,8 +57,8 @@ ts::DesignPair medium_pair(std::mt19937_64& rng) {
   const std::size_t n = mrs::uniform_size(rng, 6, 40);
   ts::DesignPair pair;
   const bool polycube = mrs::bernoulli(rng, 0.5);
-  const Design shape = polycube ? ts::random_polycube_design(rng, n, mrs::bernoulli(rng, 0.5))
-                                : ts::random_sparse_design(rng, n, n / 3);
+  const Design shape =
+      polycube ? ts::random_polycube_design(rng, n, mrs::bernoulli(rng, 0.5)) : ts::random_sparse_design(rng, n, n / 3);
   pair.super = ts::with_random_functions(shape, rng, 0.4);
   const std::size_t max_sub = std::min<std::size_t>(12, n);
   if (mrs::bernoulli(rng, 0.6)) {
@@ -108,10 +108,11 @@ TEST(Vf2Peer, EveryMonomorphismFoundByVf2IsAnEmbeddingFoundByTheSearch) {
       ++both_no;
     }
   }
-  std::printf("[ vf2 peer ] %d pairs (6-40 modules, seed %llu): both yes %d, search yes / vf2 no %d, both no %d, "
-              "search undecided %d; vf2 %.3f s, search %.3f s\n",
-              kPairs, static_cast<unsigned long long>(kSeed), both_yes, only_search_yes, both_no, search_undecided,
-              vf2_seconds, search_seconds);
+  std::printf(
+      "[ vf2 peer ] %d pairs (6-40 modules, seed %llu): both yes %d, search yes / vf2 no %d, both no %d, "
+      "search undecided %d; vf2 %.3f s, search %.3f s\n",
+      kPairs, static_cast<unsigned long long>(kSeed), both_yes, only_search_yes, both_no, search_undecided, vf2_seconds,
+      search_seconds);
   // The sample must exercise both the shared case and the topological one, or it shows little.
   EXPECT_GT(both_yes, 0);
   EXPECT_GT(only_search_yes, 0);

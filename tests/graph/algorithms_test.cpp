@@ -27,9 +27,12 @@ std::size_t components_without(const Design& d, std::optional<ModuleId> removed)
       stack.pop_back();
       for (const auto& link : d.links()) {
         ModuleId other;
-        if (link.a == u) other = link.b;
-        else if (link.b == u) other = link.a;
-        else continue;
+        if (link.a == u)
+          other = link.b;
+        else if (link.b == u)
+          other = link.a;
+        else
+          continue;
         if (other == removed || seen[other.index()]) continue;
         seen[other.index()] = 1;
         stack.push_back(other);
@@ -84,7 +87,8 @@ TEST(Algorithms, HopDistancesFollowLinks) {
 TEST(Algorithms, DegreeStatsOfAStar) {
   std::vector<Module> modules(4);
   for (std::uint32_t i = 0; i < 4; ++i) modules[i].label = ModuleLabel(std::uint64_t{i});
-  const auto star = Design::with_links("star", modules, {{ModuleId{0}, ModuleId{1}}, {ModuleId{0}, ModuleId{2}}, {ModuleId{0}, ModuleId{3}}});
+  const auto star = Design::with_links(
+      "star", modules, {{ModuleId{0}, ModuleId{1}}, {ModuleId{0}, ModuleId{2}}, {ModuleId{0}, ModuleId{3}}});
   const auto stats = degree_stats(star);
   EXPECT_EQ(stats.max, 3u);
   EXPECT_EQ(stats.min, 1u);

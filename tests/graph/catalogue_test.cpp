@@ -17,8 +17,8 @@
 namespace mrs::graph {
 namespace {
 
-const std::vector<std::string> kMorphologies{"chair", "table", "cane", "mtran-chair", "wall",
-                                             "stroller", "boat", "wheel", "snake"};
+const std::vector<std::string> kMorphologies{"chair",    "table", "cane",  "mtran-chair", "wall",
+                                             "stroller", "boat",  "wheel", "snake"};
 
 // Everything a catalogue design promises: the count, connectivity, distinct cells, labels 0..n-1, the name.
 void expect_valid(const Design& design, std::string_view kind, std::size_t n) {
@@ -184,8 +184,7 @@ TEST(Catalogue, ChairAndTableStandOnFourLegs) {
       for (int z = 1; z <= box.high.z && !slab; ++z) {
         std::size_t cells = 0;
         for (const auto& m : d.modules()) cells += m.cell->z == z ? 1 : 0;
-        slab = groups_in_layer(d, z) == 1 &&
-               cells >= static_cast<std::size_t>((box.high.x + 1) * (box.high.y + 1));
+        slab = groups_in_layer(d, z) == 1 && cells >= static_cast<std::size_t>((box.high.x + 1) * (box.high.y + 1));
       }
       EXPECT_TRUE(slab) << kind << " " << n;
     }

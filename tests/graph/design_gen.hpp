@@ -10,9 +10,10 @@ namespace mrs::graph::testing {
 
 /// A label: a small integer or a short string (possibly looking like a number, to test that "7" != 7).
 inline rc::Gen<ModuleLabel> arbitrary_label() {
-  return rc::gen::oneOf(rc::gen::map(rc::gen::inRange<std::uint64_t>(0, 1000), [](std::uint64_t v) { return ModuleLabel(v); }),
-                        rc::gen::map(rc::gen::nonEmpty(rc::gen::container<std::string>(rc::gen::elementOf(std::string("ab7-_")))),
-                                     [](std::string s) { return ModuleLabel(std::move(s)); }));
+  return rc::gen::oneOf(
+      rc::gen::map(rc::gen::inRange<std::uint64_t>(0, 1000), [](std::uint64_t v) { return ModuleLabel(v); }),
+      rc::gen::map(rc::gen::nonEmpty(rc::gen::container<std::string>(rc::gen::elementOf(std::string("ab7-_")))),
+                   [](std::string s) { return ModuleLabel(std::move(s)); }));
 }
 
 /// Relabels modules with unique labels and random functions/energies, keeping structure.

@@ -45,7 +45,8 @@ TEST(DesignFile, DefaultsLinksToFaceAdjacency) {
 }
 
 TEST(DesignFile, IntegerAndStringIdsAreDifferent) {
-  const auto d = parse_design(R"({"format": "mrs-design-1", "modules": [{"id": 7}, {"id": "7"}], "links": [[7, "7"]]})");
+  const auto d =
+      parse_design(R"({"format": "mrs-design-1", "modules": [{"id": 7}, {"id": "7"}], "links": [[7, "7"]]})");
   EXPECT_EQ(d.module_count(), 2u);
   EXPECT_EQ(parse_design(format_design(d)), d);
 }
@@ -86,7 +87,8 @@ INSTANTIATE_TEST_SUITE_P(
                  "modules[0].id: expected a non-negative integer or a string"},
         BadInput{"id of wrong type", R"({"format": "mrs-design-1", "modules": [{"id": [1]}]})",
                  "modules[0].id: expected a non-negative integer or a string"},
-        BadInput{"duplicate id", R"({"format": "mrs-design-1", "modules": [{"id": 1, "cell": [0,0,0]}, {"id": 1, "cell": [1,0,0]}]})",
+        BadInput{"duplicate id",
+                 R"({"format": "mrs-design-1", "modules": [{"id": 1, "cell": [0,0,0]}, {"id": 1, "cell": [1,0,0]}]})",
                  "modules[1].id: duplicate module id 1 (also modules[0])"},
         BadInput{"functions not strings", R"({"format": "mrs-design-1", "modules": [{"id": 0, "functions": [3]}]})",
                  "modules[0].functions[0]: expected a string"},
@@ -94,7 +96,8 @@ INSTANTIATE_TEST_SUITE_P(
                  "modules[0].cell: expected an array of 3 elements"},
         BadInput{"fractional cell", R"({"format": "mrs-design-1", "modules": [{"id": 0, "cell": [0, 0.5, 0]}]})",
                  "modules[0].cell[1]: expected an integer"},
-        BadInput{"duplicate cell", R"({"format": "mrs-design-1", "modules": [{"id": 0, "cell": [0,0,0]}, {"id": 1, "cell": [0,0,0]}]})",
+        BadInput{"duplicate cell",
+                 R"({"format": "mrs-design-1", "modules": [{"id": 0, "cell": [0,0,0]}, {"id": 1, "cell": [0,0,0]}]})",
                  "modules[1].cell: duplicate cell [0, 0, 0] (also modules[0])"},
         BadInput{"negative energy", R"({"format": "mrs-design-1", "modules": [{"id": 0, "energy": -2}]})",
                  "modules[0].energy: expected a non-negative energy"},
@@ -102,17 +105,23 @@ INSTANTIATE_TEST_SUITE_P(
                  "unreadable JSON: number overflow parsing '1e999'"},
         BadInput{"energy as string", R"({"format": "mrs-design-1", "modules": [{"id": 0, "energy": "full"}]})",
                  "modules[0].energy: expected a number, found a string"},
-        BadInput{"link to unknown module", R"({"format": "mrs-design-1", "modules": [{"id": 0}, {"id": 1}], "links": [[0, 2]]})",
+        BadInput{"link to unknown module",
+                 R"({"format": "mrs-design-1", "modules": [{"id": 0}, {"id": 1}], "links": [[0, 2]]})",
                  "links[0][1]: link to unknown module 2"},
         BadInput{"self-link", R"({"format": "mrs-design-1", "modules": [{"id": 0}, {"id": 1}], "links": [[1, 1]]})",
                  "links[0]: self-link of module 1"},
-        BadInput{"repeated link", R"({"format": "mrs-design-1", "modules": [{"id": 0}, {"id": "b"}], "links": [[0, "b"], ["b", 0]]})",
+        BadInput{"repeated link",
+                 R"({"format": "mrs-design-1", "modules": [{"id": 0}, {"id": "b"}], "links": [[0, "b"], ["b", 0]]})",
                  "links[1]: repeated link between \"b\" and 0"},
-        BadInput{"link of three ends", R"({"format": "mrs-design-1", "modules": [{"id": 0}, {"id": 1}], "links": [[0, 1, 1]]})",
+        BadInput{"link of three ends",
+                 R"({"format": "mrs-design-1", "modules": [{"id": 0}, {"id": 1}], "links": [[0, 1, 1]]})",
                  "links[0]: expected an array of 2 elements"},
-        BadInput{"link between distant cells", R"({"format": "mrs-design-1", "modules": [{"id": 0, "cell": [0,0,0]}, {"id": 1, "cell": [1,1,0]}], "links": [[0, 1]]})",
-                 "links[0]: link between cells [0, 0, 0] and [1, 1, 0], which are not face-adjacent"},
-        BadInput{"several modules with neither cells nor links", R"({"format": "mrs-design-1", "modules": [{"id": 0}, {"id": 1}]})",
+        BadInput{
+            "link between distant cells",
+            R"({"format": "mrs-design-1", "modules": [{"id": 0, "cell": [0,0,0]}, {"id": 1, "cell": [1,1,0]}], "links": [[0, 1]]})",
+            "links[0]: link between cells [0, 0, 0] and [1, 1, 0], which are not face-adjacent"},
+        BadInput{"several modules with neither cells nor links",
+                 R"({"format": "mrs-design-1", "modules": [{"id": 0}, {"id": 1}]})",
                  "modules[0]: module has no cell and the design has no \"links\""}));
 
 TEST(DesignFile, RejectsMoreThanAMillionModules) {

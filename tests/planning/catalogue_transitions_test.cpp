@@ -40,13 +40,15 @@ void expect_transition(const Configuration& start, const Configuration& goal_sha
   }
   EXPECT_LE(r.plan.lower_bound, r.plan.moves.size());
   // The target: at most twice the labelled lower bound on every catalogue transition.
-  EXPECT_LE(r.plan.moves.size(), 2 * r.plan.lower_bound) << "moves " << r.plan.moves.size() << ", bound "
-                                                         << r.plan.lower_bound;
+  EXPECT_LE(r.plan.moves.size(), 2 * r.plan.lower_bound)
+      << "moves " << r.plan.moves.size() << ", bound " << r.plan.lower_bound;
   std::printf("  %-28s %5zu moves, bound %5zu, ratio %.2f, %.2f s\n",
-              (start.design().name() + " -> " + goal_shape.design().name() + " " +
-               std::to_string(start.module_count())).c_str(),
+              (start.design().name() + " -> " + goal_shape.design().name() + " " + std::to_string(start.module_count()))
+                  .c_str(),
               r.plan.moves.size(), r.plan.lower_bound,
-              r.plan.lower_bound == 0 ? 1.0 : static_cast<double>(r.plan.moves.size()) / static_cast<double>(r.plan.lower_bound),
+              r.plan.lower_bound == 0
+                  ? 1.0
+                  : static_cast<double>(r.plan.moves.size()) / static_cast<double>(r.plan.lower_bound),
               r.stats.seconds);
   if (final_out != nullptr) *final_out = r.final_configuration;
 }
@@ -67,9 +69,12 @@ TEST(CatalogueTransitions, RoombotsSequenceIsPlannedLabelledAndCheckedAt30And50A
 
 TEST(CatalogueTransitions, MtranTransitionsArePlannedLabelled) {
   for (const std::size_t n : {30U, 50U, 100U}) {
-    for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{
-             {"mtran-chair", "stroller"}, {"wall", "stroller"}, {"stroller", "mtran-chair"}, {"stroller", "wall"},
-             {"mtran-chair", "wall"}, {"wall", "mtran-chair"}}) {
+    for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{{"mtran-chair", "stroller"},
+                                                                                   {"wall", "stroller"},
+                                                                                   {"stroller", "mtran-chair"},
+                                                                                   {"stroller", "wall"},
+                                                                                   {"mtran-chair", "wall"},
+                                                                                   {"wall", "mtran-chair"}}) {
       SCOPED_TRACE(from + " -> " + to + " at " + std::to_string(n));
       expect_transition(shape(from, n), shape(to, n), nullptr);
     }

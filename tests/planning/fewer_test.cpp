@@ -219,9 +219,10 @@ RC_GTEST_PROP(Fewer, TheBoundIsAtMostTheFullSizeBoundOfTheSameHolders, ()) {
 TEST(Fewer, CatalogueRobotsFormSmallerCatalogueDesignsOrNameTheShortFunction) {
   // Functions are hardware: a target cell needs a module with its functions, and a robot of one morphology may
   // lack some. Either answer is checked: solved from its moves, infeasible by the function it names.
-  const std::vector<std::tuple<std::string, std::size_t, std::string, std::size_t>> pairs{
-      {"table", 60, "chair", 20}, {"stroller", 80, "wall", 30}, {"wall", 80, "stroller", 30},
-      {"boat", 60, "snake", 20}};
+  const std::vector<std::tuple<std::string, std::size_t, std::string, std::size_t>> pairs{{"table", 60, "chair", 20},
+                                                                                          {"stroller", 80, "wall", 30},
+                                                                                          {"wall", 80, "stroller", 30},
+                                                                                          {"boat", 60, "snake", 20}};
   // Not here, for time: chair 60 -> table 20 and cane 60 -> chair 20 dead-end the greedy on every full goal and
   // are answered by the portfolio's fallbacks (8 s and 33 s; planning/README.md, "Goals with fewer modules").
   for (const auto& [robot_kind, np, target_kind, nb] : pairs) {
@@ -255,4 +256,3 @@ TEST(Fewer, PlanUsesAGivenWitnessAsTheAssignmentAndSaysWhenThereIsNone) {
 }
 
 }  // namespace
-

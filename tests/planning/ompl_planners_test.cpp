@@ -57,8 +57,8 @@ TEST(OmplPlanners, EveryPlannerReturnsALabelledPlanTheCheckerAccepts) {
 
 TEST(OmplPlanners, TheListNamesOmplsControlAndGeometricPlannersAndOurs) {
   const auto& names = planning::ompl_planner_names();
-  for (const std::string want : {"auto", "LatticeAStar", "LatticeGreedy", "RRT", "KPIECE1", "EST", "SST", "PDST",
-                                 "RRTConnect", "PRM"}) {
+  for (const std::string want :
+       {"auto", "LatticeAStar", "LatticeGreedy", "RRT", "KPIECE1", "EST", "SST", "PDST", "RRTConnect", "PRM"}) {
     EXPECT_NE(std::find(names.begin(), names.end(), want), names.end()) << want;
   }
 }
@@ -146,9 +146,9 @@ RC_GTEST_PROP(OmplPlanners, ThePropagatorNeverAllowsAnIllegalMove, ()) {
       std::vector<Cell> after = cells;
       after[i] = m->to;
       const Configuration goal = Configuration::from_cells("after", after);
-      const mrs::proofs::PlanStep step{mrs::graph::ModuleId{static_cast<std::uint32_t>(i)}, m->from, m->to,
-                                       m->kind == planning::MoveKind::slide ? mrs::proofs::StepKind::slide
-                                                                            : mrs::proofs::StepKind::convex};
+      const mrs::proofs::PlanStep step{
+          mrs::graph::ModuleId{static_cast<std::uint32_t>(i)}, m->from, m->to,
+          m->kind == planning::MoveKind::slide ? mrs::proofs::StepKind::slide : mrs::proofs::StepKind::convex};
       std::vector<std::size_t> actions(n, 0);
       actions[i] = 1;
       const auto check = mrs::proofs::check_plan(start, goal, {step}, actions);
@@ -173,7 +173,8 @@ RC_GTEST_PROP(OmplPlanners, EveryMoveTheCheckerAcceptsIsALegalControl, ()) {
   actions[i] = 1;
   const auto kind = k < 6 ? mrs::proofs::StepKind::slide : mrs::proofs::StepKind::convex;
   const auto check = mrs::proofs::check_plan(
-      start, goal, {mrs::proofs::PlanStep{mrs::graph::ModuleId{static_cast<std::uint32_t>(i)}, cells[i], to, kind}}, actions);
+      start, goal, {mrs::proofs::PlanStep{mrs::graph::ModuleId{static_cast<std::uint32_t>(i)}, cells[i], to, kind}},
+      actions);
   RC_ASSERT(check.ok == mrs::planning::detail::legal_control(cells, i, k).has_value());
 }
 

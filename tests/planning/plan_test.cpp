@@ -37,8 +37,9 @@ Configuration polycube(std::size_t n, std::uint64_t seed) {
 std::string cells_only_problem(const Configuration& start, const Configuration& goal, const planning::PlanResult& r) {
   std::vector<mrs::proofs::PlanStep> steps;
   for (const auto& m : r.plan.moves) {
-    steps.push_back({m.module, m.from, m.to,
-                     m.kind == planning::MoveKind::slide ? mrs::proofs::StepKind::slide : mrs::proofs::StepKind::convex});
+    steps.push_back(
+        {m.module, m.from, m.to,
+         m.kind == planning::MoveKind::slide ? mrs::proofs::StepKind::slide : mrs::proofs::StepKind::convex});
   }
   const auto check = mrs::proofs::check_plan(start, goal, steps, r.plan.actions);
   return check.ok ? std::string{} : check.reason;
@@ -293,7 +294,8 @@ TEST(Planning, ATenMillisecondLimitOn4000ModulesIsUndecidedAndKeptInEveryPlaceme
   // fails on the old behaviour (3.2 s and more).
   const Configuration start = Configuration::from_design(mrs::graph::random_polycube(4000, 1));
   const Configuration goal = Configuration::from_design(mrs::graph::random_polycube(4000, 2));
-  for (const auto placement : {planning::Placement::as_given, planning::Placement::overlap, planning::Placement::best}) {
+  for (const auto placement :
+       {planning::Placement::as_given, planning::Placement::overlap, planning::Placement::best}) {
     planning::PlanParams params;
     params.placement = placement;
     params.deadline = mrs::Deadline::after(0.01);

@@ -31,7 +31,8 @@ Configuration polycube(std::size_t n, std::uint64_t seed) {
 // Cells with functions per module (face links): the first `gripping` modules grip.
 Configuration with_grippers(const Configuration& c, std::size_t gripping) {
   std::vector<mrs::graph::Module> modules(c.design().modules().begin(), c.design().modules().end());
-  for (std::size_t i = 0; i < modules.size() && i < gripping; ++i) modules[i].functions = mrs::graph::FunctionSet({"grip"});
+  for (std::size_t i = 0; i < modules.size() && i < gripping; ++i)
+    modules[i].functions = mrs::graph::FunctionSet({"grip"});
   return Configuration::from_design(mrs::graph::Design::with_face_links("g", std::move(modules)));
 }
 
@@ -102,7 +103,8 @@ RC_GTEST_PROP(Schedule, MergingAConflictingMoveIntoTheStepBeforeIsRejected, ()) 
       if (moves[i].kind != mrs::proofs::StepKind::slide) continue;
       const Cell d = moves[i].to - moves[i].from;
       std::vector<Cell> pairs;
-      for (const Cell nrm : {Cell{1, 0, 0}, Cell{-1, 0, 0}, Cell{0, 1, 0}, Cell{0, -1, 0}, Cell{0, 0, 1}, Cell{0, 0, -1}}) {
+      for (const Cell nrm :
+           {Cell{1, 0, 0}, Cell{-1, 0, 0}, Cell{0, 1, 0}, Cell{0, -1, 0}, Cell{0, 0, 1}, Cell{0, 0, -1}}) {
         if (nrm.x * d.x + nrm.y * d.y + nrm.z * d.z != 0) continue;
         const Cell a = moves[i].from + nrm;
         const Cell b = moves[i].to + nrm;
@@ -153,7 +155,8 @@ RC_GTEST_PROP(Fronts, EveryStepTheFrontPlannerMakesPassesTheStepChecker, ()) {
   RC_ASSERT(steps.ok);
   RC_TAG(f->complete ? "complete" : "walled in");
   if (f->complete) {
-    const auto whole = mrs::proofs::check_plan(start, goal, f->plan.placement, f->plan.assignment, moves, f->plan.actions);
+    const auto whole =
+        mrs::proofs::check_plan(start, goal, f->plan.placement, f->plan.assignment, moves, f->plan.actions);
     RC_ASSERT(whole.ok);
   }
 }
@@ -195,8 +198,8 @@ TEST(Schedule, PacksManyMovesAStepOnAThousandModules) {
   ASSERT_FALSE(s.parallel.sequential) << s.parallel.note;
   const std::size_t makespan = s.parallel.plan.steps->size();
   // Measured: 2320 moves in 105 steps; the bar is loose so that planner changes do not break it.
-  EXPECT_LE(20 * makespan, 2 * s.parallel.plan.moves.size()) << makespan << " steps for "
-                                                              << s.parallel.plan.moves.size() << " moves";
+  EXPECT_LE(20 * makespan, 2 * s.parallel.plan.moves.size())
+      << makespan << " steps for " << s.parallel.plan.moves.size() << " moves";
   EXPECT_TRUE(mrs::proofs::check_steps(start, planning::to_steps(s.parallel.plan), *s.parallel.plan.steps).ok);
 }
 

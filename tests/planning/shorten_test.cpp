@@ -60,8 +60,8 @@ TEST(Shorten, DropsAKnownLoop) {
   const Configuration goal = Configuration::from_cells("goal", {{1, 0, 0}, {2, 0, 0}, {1, 0, 1}});
   const ModuleId end{2};
   const std::vector<Move> moves{
-      {end, {2, 0, 0}, {1, 0, 1}, MoveKind::convex}, {end, {1, 0, 1}, {0, 0, 1}, MoveKind::slide},
-      {end, {0, 0, 1}, {1, 0, 1}, MoveKind::slide},  {end, {1, 0, 1}, {2, 0, 0}, MoveKind::convex},
+      {end, {2, 0, 0}, {1, 0, 1}, MoveKind::convex},         {end, {1, 0, 1}, {0, 0, 1}, MoveKind::slide},
+      {end, {0, 0, 1}, {1, 0, 1}, MoveKind::slide},          {end, {1, 0, 1}, {2, 0, 0}, MoveKind::convex},
       {ModuleId{0}, {0, 0, 0}, {1, 0, 1}, MoveKind::convex},
   };
   planning::PlanResult r;
@@ -128,7 +128,8 @@ TEST(Shorten, IsRecordedInThePortfolioAboveItsThreshold) {
     ASSERT_GT(r.plan.lower_bound, 0U);
     // What the pass saw: its input's moves (its note starts with them), else the answer's.
     const std::size_t input = it == r.attempts.end() ? r.plan.moves.size() : std::stoul(it->note);
-    const bool runs = static_cast<double>(input) > planning::detail::kShortenAbove * static_cast<double>(r.plan.lower_bound);
+    const bool runs =
+        static_cast<double>(input) > planning::detail::kShortenAbove * static_cast<double>(r.plan.lower_bound);
     EXPECT_EQ(it != r.attempts.end(), runs) << input << " moves, bound " << r.plan.lower_bound;
     if (it != r.attempts.end()) EXPECT_EQ(it->moves, r.plan.moves.size());
     (runs ? above : below) += 1;
@@ -168,7 +169,8 @@ TEST(Shorten, StopsAtOnce) {
   ASSERT_EQ(r.status, planning::Status::solved) << r.note;
   const std::vector<Move> longer = with_detour(r.plan.moves, 0);
   planning::detail::ShortenStats stats;
-  const std::vector<Move> same = planning::detail::shorten_moves(start, longer, [] { return true; }, &stats);
+  const std::vector<Move> same = planning::detail::shorten_moves(
+      start, longer, [] { return true; }, &stats);
   EXPECT_TRUE(stats.stopped);
   EXPECT_EQ(same, longer);
 }

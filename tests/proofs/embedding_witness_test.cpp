@@ -79,11 +79,11 @@ TEST(EmbeddingChecker, RejectsAPathThatStartsElsewhere) {
 
 TEST(EmbeddingChecker, RejectsAPathThroughTheImageOfAnotherModule) {
   // sub: path 0-1 plus isolated 2; h = (0, 2, 1): the path 0-1-2 runs through h(2) = 1.
-  const graph::Design sub =
-      graph::Design::with_links("p2+1", {graph::Module{graph::ModuleLabel(std::uint64_t{0}), {}, {}, {}},
-                                         graph::Module{graph::ModuleLabel(std::uint64_t{1}), {}, {}, {}},
-                                         graph::Module{graph::ModuleLabel(std::uint64_t{2}), {}, {}, {}}},
-                                {{m(0), m(1)}});
+  const graph::Design sub = graph::Design::with_links("p2+1",
+                                                      {graph::Module{graph::ModuleLabel(std::uint64_t{0}), {}, {}, {}},
+                                                       graph::Module{graph::ModuleLabel(std::uint64_t{1}), {}, {}, {}},
+                                                       graph::Module{graph::ModuleLabel(std::uint64_t{2}), {}, {}, {}}},
+                                                      {{m(0), m(1)}});
   const EmbeddingWitness w{{m(0), m(2), m(1)}, {{m(0), m(1), {m(0), m(1), m(2)}}}};
   const CheckResult r = check_embedding(sub, ts::path_design(3), w);
   EXPECT_FALSE(r.ok);

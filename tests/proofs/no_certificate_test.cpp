@@ -42,10 +42,10 @@ TEST(NoCertificateChecker, AcceptsAClosedHallSetWithItsExactNeighbourhoodOnly) {
   const auto sub = ts::with_functions(ts::path_design(3), {{"grip"}, {}, {"grip"}});
   const auto super = ts::with_functions(ts::path_design(4), {{}, {"grip"}, {}, {}});
   EXPECT_TRUE(check_no_embedding(sub, super, {HallCertificate{{m(0), m(2)}, {m(1)}}}).ok);
-  EXPECT_FALSE(check_no_embedding(sub, super, {HallCertificate{{m(0)}, {}}}).ok);             // not closed
-  EXPECT_FALSE(check_no_embedding(sub, super, {HallCertificate{{m(0), m(2)}, {}}}).ok);       // 1 is compatible
-  EXPECT_FALSE(check_no_embedding(sub, super, {HallCertificate{{m(0), m(2)}, {m(2)}}}).ok);   // 2 holds no member
-  EXPECT_FALSE(check_no_embedding(sub, super, {HallCertificate{{m(0), m(0)}, {m(1)}}}).ok);   // listed twice
+  EXPECT_FALSE(check_no_embedding(sub, super, {HallCertificate{{m(0)}, {}}}).ok);            // not closed
+  EXPECT_FALSE(check_no_embedding(sub, super, {HallCertificate{{m(0), m(2)}, {}}}).ok);      // 1 is compatible
+  EXPECT_FALSE(check_no_embedding(sub, super, {HallCertificate{{m(0), m(2)}, {m(2)}}}).ok);  // 2 holds no member
+  EXPECT_FALSE(check_no_embedding(sub, super, {HallCertificate{{m(0), m(0)}, {m(1)}}}).ok);  // listed twice
   EXPECT_FALSE(check_no_embedding(sub, super, {HallCertificate{{m(0), m(1), m(2)}, {m(0), m(1), m(2), m(3)}}}).ok);
 }
 
@@ -103,7 +103,6 @@ TEST(NoCertificateChecker, ReplaysAnExitLogThatEndsInAContradictionOnly) {
   EXPECT_FALSE(check_no_embedding(sub, super, {ExitCertificate{{short_group, short_group}}}).ok);
 }
 
-
 SearchCertificate search_log(const std::vector<std::pair<SearchStep::Kind, std::uint32_t>>& steps) {
   SearchCertificate c;
   for (const auto& [kind, value] : steps) c.steps.push_back(SearchStep{kind, value});
@@ -119,11 +118,19 @@ TEST(SearchLogChecker, ReplaysATriangleIntoAPathAndRejectsEachBrokenStep) {
   const auto ok = search_log({{K::place, 0}, {K::to, 1}, {K::fail_empty, 1}, {K::done, 0}});
   EXPECT_TRUE(check_no_embedding(triangle, path, {ok}).ok) << check_no_embedding(triangle, path, {ok}).reason;
   // The end module 0 is no candidate (degree 1), 1 tried twice, the closing done missing, a step too many.
-  EXPECT_FALSE(check_no_embedding(triangle, path, {search_log({{K::place, 0}, {K::to, 0}, {K::fail_empty, 1}, {K::done, 0}})}).ok);
-  EXPECT_FALSE(check_no_embedding(triangle, path,
-                                  {search_log({{K::place, 0}, {K::to, 1}, {K::fail_empty, 1}, {K::to, 1}, {K::fail_empty, 1}, {K::done, 0}})}).ok);
+  EXPECT_FALSE(
+      check_no_embedding(triangle, path, {search_log({{K::place, 0}, {K::to, 0}, {K::fail_empty, 1}, {K::done, 0}})})
+          .ok);
+  EXPECT_FALSE(
+      check_no_embedding(
+          triangle, path,
+          {search_log({{K::place, 0}, {K::to, 1}, {K::fail_empty, 1}, {K::to, 1}, {K::fail_empty, 1}, {K::done, 0}})})
+          .ok);
   EXPECT_FALSE(check_no_embedding(triangle, path, {search_log({{K::place, 0}, {K::to, 1}, {K::fail_empty, 1}})}).ok);
-  EXPECT_FALSE(check_no_embedding(triangle, path, {search_log({{K::place, 0}, {K::to, 1}, {K::fail_empty, 1}, {K::done, 0}, {K::done, 0}})}).ok);
+  EXPECT_FALSE(
+      check_no_embedding(triangle, path,
+                         {search_log({{K::place, 0}, {K::to, 1}, {K::fail_empty, 1}, {K::done, 0}, {K::done, 0}})})
+          .ok);
   // A candidate never tried: with no branch at all the placement of 0 is not exhausted.
   EXPECT_FALSE(check_no_embedding(triangle, path, {search_log({{K::place, 0}, {K::done, 0}})}).ok);
   // Fail rules that do not hold: 3 unplaced against 3 free modules; 0 is not placed.
@@ -140,7 +147,8 @@ TEST(SearchLogChecker, RejectsALogThatHidesAnEmbedding) {
   const auto link = ts::path_design(2);
   const auto path = ts::path_design(3);
   const CheckResult r = check_no_embedding(
-      link, path, {search_log({{K::place, 0}, {K::to, 0}, {K::place, 1}, {K::to, 1}, {K::finish, 0}, {K::fail_count, 0}})});
+      link, path,
+      {search_log({{K::place, 0}, {K::to, 0}, {K::place, 1}, {K::to, 1}, {K::finish, 0}, {K::fail_count, 0}})});
   EXPECT_FALSE(r.ok);
   EXPECT_NE(r.reason.find("embedding"), std::string::npos) << r.reason;
 }

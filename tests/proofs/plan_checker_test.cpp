@@ -226,8 +226,9 @@ TEST(PlanChecker, LabelledChecksThePlacementAndTheAssignment) {
   mrs::graph::Placement mirror;
   mirror.rotation.m = {{{-1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};  // determinant -1: not a rotation
   EXPECT_NE(check_plan(start, goal, mirror, same, {}).reason.find("not a proper lattice rotation"), std::string::npos);
-  EXPECT_NE(check_plan(start, goal, quarter, {ModuleId{0}, ModuleId{0}, ModuleId{2}}, {}).reason.find("two goal modules"),
-            std::string::npos);
+  EXPECT_NE(
+      check_plan(start, goal, quarter, {ModuleId{0}, ModuleId{0}, ModuleId{2}}, {}).reason.find("two goal modules"),
+      std::string::npos);
   EXPECT_FALSE(check_plan(start, goal, quarter, {ModuleId{0}, ModuleId{1}}, {}).ok);
 }
 
@@ -329,7 +330,7 @@ RC_GTEST_PROP(PlanChecker, AgreesWithABruteForceOracleOnRandomStepSequences, ())
 // it is at the origin, the target is empty, the move is legal, the mover is no articulation point).
 
 struct LegalPlan {
-  std::vector<Cell> start;                  // per module
+  std::vector<Cell> start;  // per module
   std::vector<PlanStep> steps;
   std::vector<std::vector<Cell>> before;  // before[k]: every module's cell before step k
   std::vector<Cell> final_cells;
@@ -367,7 +368,8 @@ LegalPlan gen_legal_plan() {
         }
         for (const Cell n : units) {
           const Cell to = where[m] + d + n;
-          if (d.x * n.x + d.y * n.y + d.z * n.z == 0 && !(d == n) && oracle_valid(now, where[m], to, StepKind::convex) &&
+          if (d.x * n.x + d.y * n.y + d.z * n.z == 0 && !(d == n) &&
+              oracle_valid(now, where[m], to, StepKind::convex) &&
               std::none_of(legal.begin(), legal.end(), [&](const PlanStep& s) {
                 return s.module.index() == m && s.to == to && s.kind == StepKind::convex;
               })) {
@@ -403,7 +405,7 @@ RC_GTEST_PROP(PlanCheckerMutations, OneAlteredStepIsRejectedAtThatStepForTheRule
   const std::set<Cell> occupied(where.begin(), where.end());
   std::string expected;
   switch (*rc::gen::element(0, 1, 2, 3, 4)) {  // element: uniform, where inRange favours small values
-    case 0:  // a module id that does not exist
+    case 0:                                    // a module id that does not exist
       s.module = ModuleId{static_cast<std::uint32_t>(where.size() + *rc::gen::inRange<std::size_t>(0, 3))};
       expected = "does not exist";
       break;

@@ -54,8 +54,17 @@ TEST(StepChecker, RejectsAMoveIntoTheCornerOfAConvexTransition) {
   // Module 3 on (1,2,0) rolls over the pivot (0,2,0) to (0,3,0) through the corner (1,3,0); module 4 on (2,3,0)
   // slides into that corner along the static row z = 1 ((2,3,1)-(1,3,1)). Each alone is legal; together the
   // corner is shared.
-  const auto start = cells({{0, 0, 0}, {0, 1, 0}, {0, 2, 0}, {1, 2, 0}, {2, 3, 0}, {2, 2, 0}, {1, 1, 0}, {2, 1, 0},
-                            {1, 3, 1}, {2, 3, 1}, {2, 2, 1}});
+  const auto start = cells({{0, 0, 0},
+                            {0, 1, 0},
+                            {0, 2, 0},
+                            {1, 2, 0},
+                            {2, 3, 0},
+                            {2, 2, 0},
+                            {1, 1, 0},
+                            {2, 1, 0},
+                            {1, 3, 1},
+                            {2, 3, 1},
+                            {2, 2, 1}});
   const std::vector<PlanStep> moves{{ModuleId{3}, {1, 2, 0}, {0, 3, 0}, StepKind::convex},
                                     {ModuleId{4}, {2, 3, 0}, {1, 3, 0}, StepKind::slide}};
   const auto roll = check_steps(start, {moves[0]}, {{0}});

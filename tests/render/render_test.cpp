@@ -114,9 +114,7 @@ TEST(RenderSvg, IsWellFormedWithAViewBox) {
   EXPECT_NE(svg.find("chair — 30 modules"), std::string::npos);
 }
 
-TEST(RenderSvg, DrawsThreeFacesOfASingleCube) {
-  EXPECT_EQ(faces(render_svg(cubes({{0, 0, 0}}))), 3U);
-}
+TEST(RenderSvg, DrawsThreeFacesOfASingleCube) { EXPECT_EQ(faces(render_svg(cubes({{0, 0, 0}}))), 3U); }
 
 TEST(RenderSvg, HidesFacesBetweenNeighbours) {
   // A 2x2x2 block shows 4 cells on each of its three visible sides: 12 faces, not 8 x 3 = 24.
@@ -252,7 +250,8 @@ TEST(RenderFrames, HighlightsTheMovedModuleAndTheCellItLeft) {
 
 TEST(RenderFrames, SamplesLongPlansKeepingFirstAndLast) {
   std::vector<Design> frames;
-  for (int k = 0; k < 100; ++k) frames.push_back(cubes({{0, 0, 0}, {1, 0, 0}, {k % 2 == 0 ? 2 : 1, 0, k % 2}}, {}, "p"));
+  for (int k = 0; k < 100; ++k)
+    frames.push_back(cubes({{0, 0, 0}, {1, 0, 0}, {k % 2 == 0 ? 2 : 1, 0, k % 2}}, {}, "p"));
   FramesOptions options;
   options.max_frames = 10;
   const std::string svg = render_frames_svg(frames, options);
@@ -281,7 +280,7 @@ TEST(RenderFrames, StreamedFramesGiveTheSameStripAndOnePiecePerFrame) {
   std::string streamed;
   for (const auto& piece : pieces) streamed += piece;
   EXPECT_EQ(streamed, render_frames_svg(frames, options));
-  EXPECT_EQ(visits, 2 * frames.size());        // one pass to size the view, one to draw
+  EXPECT_EQ(visits, 2 * frames.size());         // one pass to size the view, one to draw
   EXPECT_EQ(pieces.size(), frames.size() + 2);  // the header, one piece per frame, the legend and end
   EXPECT_EQ(occurrences(pieces[1], ">step "), 1U);
   EXPECT_EQ(xml_problem(streamed), "");

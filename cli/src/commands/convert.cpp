@@ -156,8 +156,8 @@ std::string to_ours(const ConvertOptions& o, const mrs::graph::Scenario& scenari
   if (move_count > 0) {
 #if MRS_HAVE_PLANNING
     if (o.plan_output.empty()) {
-      throw mrs::InputError(source, "",
-                            fmt::format("the scenario holds {} moves; give --plan-output PLAN.json for them", move_count));
+      throw mrs::InputError(
+          source, "", fmt::format("the scenario holds {} moves; give --plan-output PLAN.json for them", move_count));
     }
     const auto plan = plan_of_scenario(scenario, source);
     plan_written =
@@ -177,7 +177,8 @@ std::string to_theirs(const ConvertOptions& o, mrs::graph::Scenario& scenario, c
   const mrs::graph::Design& design = scenario.design;
   if (!o.plan_output.empty()) throw mrs::InputError("convert", "--plan-output", "expected --to mrs with --plan-output");
 #if MRS_HAVE_PLANNING
-  if (move_count > 0) (void)plan_of_scenario(scenario, source);  // their moves go out only when our checker accepts them
+  if (move_count > 0)
+    (void)plan_of_scenario(scenario, source);  // their moves go out only when our checker accepts them
   if (!o.plan.empty()) move_count = steps_of_plan(o, source, scenario);
 #endif
   if (o.to == "cubeslider") {
@@ -213,14 +214,16 @@ int convert(ConvertOptions& o) {
   std::size_t move_count = 0;
   for (const auto& step : scenario.steps) move_count += step.size();
   if (!o.plan.empty()) {
-    if (from != ExchangeFormat::mrs) throw mrs::InputError("convert", "--plan", "expected an mrs-design-1 input with --plan");
+    if (from != ExchangeFormat::mrs)
+      throw mrs::InputError("convert", "--plan", "expected an mrs-design-1 input with --plan");
     if (o.input == "-" && o.plan == "-") {
       throw mrs::InputError("<stdin>", "", "standard input can be read only once; give a file for the other input");
     }
   }
-  std::string plan_written;  // --plan-output
+  std::string plan_written;    // --plan-output
   const std::string written =  // OUT
-      o.to == "mrs" ? to_ours(o, scenario, source, move_count, plan_written) : to_theirs(o, scenario, source, move_count);
+      o.to == "mrs" ? to_ours(o, scenario, source, move_count, plan_written)
+                    : to_theirs(o, scenario, source, move_count);
   mrs::write_file_atomically(o.output, written);
   if (!plan_written.empty()) mrs::write_file_atomically(o.plan_output, plan_written);
   return 0;

@@ -13,8 +13,8 @@ void run_roombots_demo(DemoContext& context);
 
 namespace {
 
-const mrs::cli::DemoRegistrar kClusteringDemo{"clustering", 50,
-                                               [](mrs::cli::DemoContext& context) { mrs::cli::run_roombots_demo(context); }};
+const mrs::cli::DemoRegistrar kClusteringDemo{
+    "clustering", 50, [](mrs::cli::DemoContext& context) { mrs::cli::run_roombots_demo(context); }};
 
 }  // namespace
 

@@ -37,7 +37,7 @@ struct MissionRun {
   std::string key;    // file-name part, e.g. "roombots-30"
   std::string title;  // e.g. "roombots, μ = 30"
   ctl::BuiltinMission builtin;
-  ctl::MissionResult thesis_budget;       // with Table 4.1's E/μ
+  ctl::MissionResult thesis_budget;         // with Table 4.1's E/μ
   std::optional<ctl::MissionResult> ample;  // rerun with kAmpleEnergy if the thesis budget ran out
   [[nodiscard]] const ctl::MissionResult& shown() const { return ample ? *ample : thesis_budget; }
 };
@@ -135,7 +135,8 @@ void draw_residual_energy(mrs::cli::DemoContext& ctx, const std::vector<MissionR
   const auto add_series = [&energy](const ctl::MissionResult& r, const std::string& name) {
     const double initial = std::accumulate(r.initial_energy.begin(), r.initial_energy.end(), 0.0);
     mrs::render::LineSeries s{name, {}};
-    for (const auto& p : r.periods) s.points.emplace_back(static_cast<double>(p.index), 100.0 * p.residual_total / initial);
+    for (const auto& p : r.periods)
+      s.points.emplace_back(static_cast<double>(p.index), 100.0 * p.residual_total / initial);
     energy.series.push_back(std::move(s));
   };
   for (const MissionRun& run : runs) {
@@ -176,7 +177,8 @@ void draw_sensing_decisions(mrs::cli::DemoContext& ctx, const MissionRun& sensin
   g.x_label = "period (decided morphology)";
   g.y_label = "G(E_i)";
   const auto& events = sensing.builtin.mission.sensing->config.events;
-  for (std::size_t i = 0; i < events.size(); ++i) g.series.push_back({fmt::format("E{} {}", i + 1, events[i].morphology), {}});
+  for (std::size_t i = 0; i < events.size(); ++i)
+    g.series.push_back({fmt::format("E{} {}", i + 1, events[i].morphology), {}});
   for (const auto& p : sensing.shown().periods) {
     g.categories.push_back(fmt::format("{} ({})", p.index, events[p.decision.value_or(0)].morphology));
     for (std::size_t i = 0; i < events.size(); ++i) g.series[i].values.push_back(p.strengths.at(i));
@@ -187,18 +189,20 @@ void draw_sensing_decisions(mrs::cli::DemoContext& ctx, const MissionRun& sensin
 
 // The report's first part: what the loop does, one row per mission, the figures and every run's periods.
 void report_missions(std::string& md, const std::vector<MissionRun>& runs) {
-  md += "## Missions: the whole loop (system controller)\n\n"
-        "Each period: readings → storage reduction (Algorithm 1) → event decisions per slot (Algorithm 2) and the "
-        "periodic decision (Algorithm 3) → on a morphology change: the embedding question (the new morphology's "
-        "design into the current configuration, witness checked by `proofs`), the goal assignment and a plan "
-        "checked step by step by the proofs plan checker → RUN's clusters and trees, checked by the cluster checker "
-        "→ packets and actions simulated and charged per module (0.2 per packet sent, 0.8 per action) → next "
-        "period. Roombots and M-TRAN have no sensing in the thesis, so a script drives their transitions. A "
-        "module that cannot afford a transition stops the mission before anything is charged. Each mission is first "
-        "run with Table 4.1's budget E/μ; when that runs out it is run again with E/μ = 1000 so every transition "
-        "can be measured, and the tables below show that second run.\n\n";
-  md += "| mission | μ | drive | periods | transitions | with Table 4.1's E/μ | certificates checked | verified |\n"
-        "|---|---|---|---|---|---|---|---|\n";
+  md +=
+      "## Missions: the whole loop (system controller)\n\n"
+      "Each period: readings → storage reduction (Algorithm 1) → event decisions per slot (Algorithm 2) and the "
+      "periodic decision (Algorithm 3) → on a morphology change: the embedding question (the new morphology's "
+      "design into the current configuration, witness checked by `proofs`), the goal assignment and a plan "
+      "checked step by step by the proofs plan checker → RUN's clusters and trees, checked by the cluster checker "
+      "→ packets and actions simulated and charged per module (0.2 per packet sent, 0.8 per action) → next "
+      "period. Roombots and M-TRAN have no sensing in the thesis, so a script drives their transitions. A "
+      "module that cannot afford a transition stops the mission before anything is charged. Each mission is first "
+      "run with Table 4.1's budget E/μ; when that runs out it is run again with E/μ = 1000 so every transition "
+      "can be measured, and the tables below show that second run.\n\n";
+  md +=
+      "| mission | μ | drive | periods | transitions | with Table 4.1's E/μ | certificates checked | verified |\n"
+      "|---|---|---|---|---|---|---|---|\n";
   for (const MissionRun& run : runs) {
     const ctl::MissionResult& r = run.shown();
     std::string budget = ctl::to_string(run.thesis_budget.status);
@@ -250,7 +254,8 @@ RoombotsNumbers measure_roombots(const std::vector<MissionRun>& runs) {
     }
     const double k = static_cast<double>(ts.size());
     rb.packets_ours.push_back(fmt::format("{:.1f} (μ = {})", packets / k, run.shown().modules));
-    rb.actions_ours.push_back(fmt::format("{:.0f} (μ = {}; {:.0f}–{:.0f})", actions / k, run.shown().modules, least, most));
+    rb.actions_ours.push_back(
+        fmt::format("{:.0f} (μ = {}; {:.0f}–{:.0f})", actions / k, run.shown().modules, least, most));
     cl::ScenarioParams sp;
     sp.run = run.builtin.params.run;
     sp.module_energy = run.ample ? kAmpleEnergy : run.builtin.params.module_energy;
@@ -273,10 +278,11 @@ RoombotsNumbers measure_roombots(const std::vector<MissionRun>& runs) {
       run_packets += row.run.total_sent, vp_packets += row.vp.total_sent, c_packets += row.centralised.total_sent;
       run_actions += row.run.total_actions, vp_actions += row.vp.total_actions;
     }
-    rb.vs_baselines.push_back(fmt::format("μ = {}: actions RUN {} = VP {}; packets RUN {} vs VP {} ({}), centralised {} ({})",
-                                       run.shown().modules, run_actions, vp_actions, run_packets, vp_packets,
-                                       less_by(static_cast<double>(run_packets), static_cast<double>(vp_packets)),
-                                       c_packets, less_by(static_cast<double>(run_packets), static_cast<double>(c_packets))));
+    rb.vs_baselines.push_back(
+        fmt::format("μ = {}: actions RUN {} = VP {}; packets RUN {} vs VP {} ({}), centralised {} ({})",
+                    run.shown().modules, run_actions, vp_actions, run_packets, vp_packets,
+                    less_by(static_cast<double>(run_packets), static_cast<double>(vp_packets)), c_packets,
+                    less_by(static_cast<double>(run_packets), static_cast<double>(c_packets))));
   }
   return rb;
 }
@@ -296,13 +302,15 @@ void report_thesis_comparison(std::string& md, const MissionRun& sensing, const 
   mrs::decision::MethodBits bits;
   for (const auto& p : sr.periods) readings += p.readings, stored += p.stored, bits += p.bits;
 
-  md += "### Thesis reported vs thesis mode vs ours\n\nThesis mode runs the method as the thesis describes it "
-        "(Algorithm 1 storage, `--accounting thesis` packets and its clique statistic, FSET as Algorithm 6); ours "
-        "are our models.\n\n| claim (thesis) | thesis reported | thesis mode | ours | why they differ |\n"
-        "|---|---|---|---|---|\n";
+  md +=
+      "### Thesis reported vs thesis mode vs ours\n\nThesis mode runs the method as the thesis describes it "
+      "(Algorithm 1 storage, `--accounting thesis` packets and its clique statistic, FSET as Algorithm 6); ours "
+      "are our models.\n\n| claim (thesis) | thesis reported | thesis mode | ours | why they differ |\n"
+      "|---|---|---|---|---|\n";
   md += fmt::format(
       "| storage reduction (Fig. 3.4) | 85–90 % less stored data than S-LEC | Algorithm 1 keeps {} of {} reading "
-      "vectors ({}); {} of raw bits | lossless LEC {} of raw bits (ε = 0.5, generated stream, {} periods) | S-LEC has no public "
+      "vectors ({}); {} of raw bits | lossless LEC {} of raw bits (ε = 0.5, generated stream, {} periods) | S-LEC has "
+      "no public "
       "encoder, so we compare with raw storage and with LEC, on the decision layer's generated stream rather than "
       "the thesis' data{}. |\n",
       stored, readings, pct(static_cast<double>(stored) / static_cast<double>(std::max<std::uint64_t>(readings, 1))),
@@ -340,17 +348,20 @@ void report_thesis_comparison(std::string& md, const MissionRun& sensing, const 
   const std::size_t decided = f.pairs - f.undecided;
   md += fmt::format(
       "| FSET vs SET: iterations (Fig. 5.9) | ≥ 30 % fewer | FSET (Algorithm 6) {1} vs naive SET {0} rootings ({2}) | "
-      "FSET with a uniform root sample {3} ({4}); ranked FSET {5} ({6}); over {7} yes-pairs ({8} → {9} modules){10}{11} | Algorithm 6 "
+      "FSET with a uniform root sample {3} ({4}); ranked FSET {5} ({6}); over {7} yes-pairs ({8} → {9} "
+      "modules){10}{11} | Algorithm 6 "
       "as we read it (docs/design/embedding.md: training trees on Ts = 10 % of |M1| sampled modules choose "
       "candidate roots); its "
       "first candidate succeeded on {12} of {7} pairs. Stopped after the candidates (the thesis' trade-off), it "
-      "wrongly said no on {13} of {7} yes-pairs: the two samples are drawn independently, so the training super-tree rarely "
+      "wrongly said no on {13} of {7} yes-pairs: the two samples are drawn independently, so the training super-tree "
+      "rarely "
       "holds the images of the training sub-tree and its candidates are weak; ranked FSET (ours) prunes roots by "
       "necessary conditions instead. |\n",
-      f.naive.iterations, f.fset.iterations, less_by(static_cast<double>(f.fset.iterations), static_cast<double>(f.naive.iterations)),
-      f.uniform.iterations, less_by(static_cast<double>(f.uniform.iterations), static_cast<double>(f.naive.iterations)),
-      f.ranked.iterations, less_by(static_cast<double>(f.ranked.iterations), static_cast<double>(f.naive.iterations)),
-      decided, f.sub, f.super, f.disagreements == 0 ? "" : fmt::format(", {} answers differ", f.disagreements),
+      f.naive.iterations, f.fset.iterations,
+      less_by(static_cast<double>(f.fset.iterations), static_cast<double>(f.naive.iterations)), f.uniform.iterations,
+      less_by(static_cast<double>(f.uniform.iterations), static_cast<double>(f.naive.iterations)), f.ranked.iterations,
+      less_by(static_cast<double>(f.ranked.iterations), static_cast<double>(f.naive.iterations)), decided, f.sub,
+      f.super, f.disagreements == 0 ? "" : fmt::format(", {} answers differ", f.disagreements),
       f.undecided == 0 ? "" : fmt::format("; {} pair(s) hit the time limit and are left out", f.undecided),
       f.first_candidate, f.stopped_false_no);
   md += fmt::format(
@@ -360,7 +371,8 @@ void report_thesis_comparison(std::string& md, const MissionRun& sensing, const 
       f.naive.seconds, f.fset.seconds, less_by(f.fset.seconds, f.naive.seconds), f.uniform.seconds,
       less_by(f.uniform.seconds, f.naive.seconds), f.ranked.seconds, less_by(f.ranked.seconds, f.naive.seconds));
   md += fmt::format(
-      "| FSET vs SET: energy (Fig. 5.10) | up to 68 % less | FSET (Algorithm 6) {1:.0f} vs naive SET {0:.0f} units ({2}) | "
+      "| FSET vs SET: energy (Fig. 5.10) | up to 68 % less | FSET (Algorithm 6) {1:.0f} vs naive SET {0:.0f} units "
+      "({2}) | "
       "uniform sample {3:.0f} ({4}); ranked {5:.0f} ({6}) units | energy is the cost model of "
       "docs/design/embedding.md (0.2 per message, "
       "0.8 per embedded module), so it follows the messages, i.e. the rootings tried (Algorithm 6's stage 1 "

@@ -24,7 +24,8 @@ double percent(std::uint64_t part, std::uint64_t whole) {
 
 std::string eps_label(double e) { return fmt::format("ε = {}", e); }
 
-void write_figure(mrs::cli::DemoContext& ctx, const std::string& file, const std::string& svg, const std::string& caption) {
+void write_figure(mrs::cli::DemoContext& ctx, const std::string& file, const std::string& svg,
+                  const std::string& caption) {
   mrs::write_file_atomically((ctx.output_dir / file).string(), svg);
   ctx.report_markdown += fmt::format("![{}]({})\n\n*{}*\n\n", caption, file, caption);
   fmt::print("   wrote {}\n", (ctx.shown_dir / file).string());
@@ -35,7 +36,7 @@ struct StorageShares {
   std::vector<double> thesis, lec, deadband, pmc;
 };
 
-  // Fig. 3.4: share of the raw bits that each method keeps, per ε.
+// Fig. 3.4: share of the raw bits that each method keeps, per ε.
 rd::BarChart storage_chart(const dc::SensingScenario& s, StorageShares& shares) {
   rd::BarChart fig34;
   fig34.title = "Bits kept, % of raw (Fig. 3.4)";
@@ -55,7 +56,7 @@ rd::BarChart storage_chart(const dc::SensingScenario& s, StorageShares& shares) 
   return fig34;
 }
 
-  // Fig. 3.5: bits kept per period, thesis at every ε against LEC (which does not depend on ε).
+// Fig. 3.5: bits kept per period, thesis at every ε against LEC (which does not depend on ε).
 rd::LineChart storage_per_period_chart(const dc::SensingScenario& s) {
   rd::LineChart fig35;
   fig35.title = "Bits kept per period (Fig. 3.5)";
@@ -74,7 +75,7 @@ rd::LineChart storage_per_period_chart(const dc::SensingScenario& s) {
   return fig35;
 }
 
-  // Fig. 3.6: the morphology chosen each period (Algorithm 3), per ε.
+// Fig. 3.6: the morphology chosen each period (Algorithm 3), per ε.
 rd::LineChart morphology_chart(const dc::SensingScenario& s) {
   rd::LineChart fig36;
   fig36.title = "Morphology per period (Fig. 3.6)";
@@ -119,8 +120,8 @@ rd::BarChart criticality_chart(const dc::SensingRun& main) {
     const std::uint64_t all = n[0] + n[1] + n[2] + n[3];
     for (std::size_t j = 0; j < 4; ++j) by_score[j].push_back(percent(n[j], all));
   }
-  fig38.series = {{"score 0 (normal)", by_score[0]}, {"score 1", by_score[1]}, {"score 2", by_score[2]},
-                  {"score 3", by_score[3]}};
+  fig38.series = {
+      {"score 0 (normal)", by_score[0]}, {"score 1", by_score[1]}, {"score 2", by_score[2]}, {"score 3", by_score[3]}};
   return fig38;
 }
 
@@ -139,7 +140,8 @@ void run_sensing_demo(mrs::cli::DemoContext& ctx) {
 
   ctx.report_markdown +=
       "## Sensing: storage reduction and morphology decisions (thesis chapter 3)\n\n"
-      "Data: " + s.data +
+      "Data: " +
+      s.data +
       ". Detectors temperature, salinity, humidity (§3.6); events boat [1,2,1], wheel [1,0,1], snake [0,0,1] "
       "(the thesis' printed matrix); the Fig. 3.3 score table; periods of 100 slots; one ε for all detectors. "
       "Bits: raw = 32 per reading; thesis = 32 per stored value plus a 7-bit weight per stored vector; LEC = "
@@ -164,12 +166,15 @@ void run_sensing_demo(mrs::cli::DemoContext& ctx) {
   ctx.report_markdown +=
       "\nThe thesis reports that its reduction keeps less than S-LEC except at ε = 0.2, and wheel for the first three "
       "periods, then boat, then wheel again (Fig. 3.6). Here, against lossless LEC, the thesis' method keeps fewer "
-      "bits " + (below_lec.empty() ? std::string("at no ε of the grid") : "at ε = " + below_lec) +
-      " (it stores whole 32-bit vectors, while LEC codes small integer residuals). On the real extracts (`mrs scenario sensing --data DIR`) "
+      "bits " +
+      (below_lec.empty() ? std::string("at no ε of the grid") : "at ε = " + below_lec) +
+      " (it stores whole 32-bit vectors, while LEC codes small integer residuals). On the real extracts (`mrs scenario "
+      "sensing --data DIR`) "
       "salinity (35.4–36.6 PSU) lies above Fig. 3.3's top edge, so every salinity reading scores 3; in §3.6's "
       "detector order boat expects salinity 2 and wheel and snake 0, so boat wins every period; the generator "
       "therefore centres salinity on Fig. 3.3's bands while keeping the extracts' variability.\n\n";
-  write_figure(ctx, "sensing_fig3_4_storage.svg", rd::bar_chart_svg(fig34), "Fig. 3.4: bits kept by each method, per ε");
+  write_figure(ctx, "sensing_fig3_4_storage.svg", rd::bar_chart_svg(fig34),
+               "Fig. 3.4: bits kept by each method, per ε");
   write_figure(ctx, "sensing_fig3_5_storage_per_period.svg", rd::line_chart_svg(fig35),
                "Fig. 3.5: bits kept per period, thesis at each ε against LEC");
   write_figure(ctx, "sensing_fig3_6_morphology.svg", rd::line_chart_svg(fig36),
@@ -178,7 +183,8 @@ void run_sensing_demo(mrs::cli::DemoContext& ctx) {
                "Fig. 3.7: strength G of every event per period, ε = 0.5");
   write_figure(ctx, "sensing_fig3_8_criticality.svg", rd::bar_chart_svg(fig38),
                "Fig. 3.8: share of readings by score per period, ε = 0.5");
-  ctx.report_markdown += "Period by period at ε = 0.5:\n\n```\n" + dc::periods_table(main.reports, main.config) + "```\n\n";
+  ctx.report_markdown +=
+      "Period by period at ε = 0.5:\n\n```\n" + dc::periods_table(main.reports, main.config) + "```\n\n";
 }
 
 const mrs::cli::DemoRegistrar kSensingDemo{"sensing", 10, [](mrs::cli::DemoContext& ctx) { run_sensing_demo(ctx); }};

@@ -27,21 +27,26 @@ std::string kinds_help() {
   return text;
 }
 
-const mrs::cli::CommandRegistrar kGenerate{"generate", 10, [](CLI::App& app) {
-  auto options = std::make_shared<GenerateOptions>();
-  auto* sub = app.add_subcommand("generate", "Write a built-in morphology or a generated design (mrs-design-1)");
-  sub->add_option("kind", options->kind, "Morphology or generator kind (see below)")->required();
-  sub->add_option("--modules,-n", options->modules, "Exact number of modules")->required()->check(mrs::cli::integer_in(1, 10'000'000));
-  sub->add_option("--seed", options->seed, "Seed of the seeded kinds")->capture_default_str()->check(mrs::cli::integer_in(0, mrs::cli::kMaxSeed));
-  auto* output = sub->add_option("-o,--output", options->output, "Output file (default: standard output)");
-  sub->footer(kinds_help());
-  return mrs::cli::Handler{[options, output] {
-    if (output->count() > 0 && options->output.empty())
-      throw mrs::InputError("generate", "-o", "expected an output file name, found an empty one");
-    const auto design = mrs::graph::make_design(options->kind, options->modules, options->seed);
-    mrs::graph::write_design(design, options->output);
-    return 0;
-  }};
-}};
+const mrs::cli::CommandRegistrar kGenerate{
+    "generate", 10, [](CLI::App& app) {
+      auto options = std::make_shared<GenerateOptions>();
+      auto* sub = app.add_subcommand("generate", "Write a built-in morphology or a generated design (mrs-design-1)");
+      sub->add_option("kind", options->kind, "Morphology or generator kind (see below)")->required();
+      sub->add_option("--modules,-n", options->modules, "Exact number of modules")
+          ->required()
+          ->check(mrs::cli::integer_in(1, 10'000'000));
+      sub->add_option("--seed", options->seed, "Seed of the seeded kinds")
+          ->capture_default_str()
+          ->check(mrs::cli::integer_in(0, mrs::cli::kMaxSeed));
+      auto* output = sub->add_option("-o,--output", options->output, "Output file (default: standard output)");
+      sub->footer(kinds_help());
+      return mrs::cli::Handler{[options, output] {
+        if (output->count() > 0 && options->output.empty())
+          throw mrs::InputError("generate", "-o", "expected an output file name, found an empty one");
+        const auto design = mrs::graph::make_design(options->kind, options->modules, options->seed);
+        mrs::graph::write_design(design, options->output);
+        return 0;
+      }};
+    }};
 
 }  // namespace

@@ -27,14 +27,17 @@ const mrs::cli::ScenarioRegistrar kMtran{
     "mtran", 50, "M-TRAN: chair and wall into a stroller (embedding answers, checked plans, RUN)",
     [](CLI::App& mission) {
       auto o = std::make_shared<MtranOptions>();
-      mission.add_option("--modules", o->modules, "Modules per morphology (>= 10)")->capture_default_str()->check(mrs::cli::integer_in(1, 10'000'000));
+      mission.add_option("--modules", o->modules, "Modules per morphology (>= 10)")
+          ->capture_default_str()
+          ->check(mrs::cli::integer_in(1, 10'000'000));
       mission.add_option("--energy", o->energy, "Every module's initial energy (default: Table 4.1's E/mu)")
           ->check(mrs::cli::real_in(0, mrs::cli::kLargeReal));
       mission.add_flag("--json", o->json, "Machine-readable output");
       return mrs::cli::Handler{[o] {
         mrs::controller::BuiltinMission b = mrs::controller::builtin_mission("mtran", o->modules);
         if (o->energy >= 0) b.params.module_energy = o->energy;
-        const std::string heading = fmt::format("mission mtran ({} modules): {}", b.mission.modules, b.mission.description);
+        const std::string heading =
+            fmt::format("mission mtran ({} modules): {}", b.mission.modules, b.mission.description);
         return mrs::cli::run_and_print_mission(b, heading, o->json);
       }};
     }};

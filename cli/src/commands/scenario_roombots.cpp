@@ -57,7 +57,6 @@ using controller::thesis_packets;
 
 std::string percent(double x) { return std::isnan(x) ? std::string("n/a") : fmt::format("{:+.0f} %", 100.0 * x); }
 
-
 nlohmann::ordered_json protocol_json(const cl::TransitionReport& r, std::size_t modules) {
   const auto s = packet_summary(r);
   nlohmann::ordered_json phases = nlohmann::ordered_json::object();
@@ -115,10 +114,17 @@ std::string transition_name(std::size_t t) {
 nlohmann::ordered_json run_json(const RoombotsRun& run) {
   nlohmann::ordered_json out;
   out["modules"] = run.modules;
-  out["budget"] = {{"E", run.budget.total_energy}, {"E_Mi", run.budget.module_energy},
-                   {"I", run.budget.energy_threshold}, {"from_table_4_1", run.budget.from_table}};
-  out["params"] = {{"n", cl::kRoombotsHops}, {"N", 3}, {"T", 6}, {"packet_cost", 0.2}, {"receive_cost", 0.0},
-                   {"action_cost", 0.8}, {"accounting", cl::accounting_name(run.mode.accounting)},
+  out["budget"] = {{"E", run.budget.total_energy},
+                   {"E_Mi", run.budget.module_energy},
+                   {"I", run.budget.energy_threshold},
+                   {"from_table_4_1", run.budget.from_table}};
+  out["params"] = {{"n", cl::kRoombotsHops},
+                   {"N", 3},
+                   {"T", 6},
+                   {"packet_cost", 0.2},
+                   {"receive_cost", 0.0},
+                   {"action_cost", 0.8},
+                   {"accounting", cl::accounting_name(run.mode.accounting)},
                    {"medium", cl::medium_name(run.mode.medium)}};
   auto rows = nlohmann::ordered_json::array();
   for (std::size_t t = 0; t < run.main.rows.size(); ++t) {
@@ -151,7 +157,8 @@ nlohmann::ordered_json run_json(const RoombotsRun& run) {
         {"thesis_claim_holds", a.thesis_claim_holds()}};
   }
   auto grid = nlohmann::ordered_json::array();
-  for (const auto& [key, value] : run.mean_cliques) grid.push_back({{"N", key.first}, {"T", key.second}, {"mean_cliques", value}});
+  for (const auto& [key, value] : run.mean_cliques)
+    grid.push_back({{"N", key.first}, {"T", key.second}, {"mean_cliques", value}});
   out["clique_grid"] = grid;
   {
     const auto share = clique_share(run.main, run.modules);
@@ -184,7 +191,8 @@ nlohmann::ordered_json run_json(const RoombotsRun& run) {
       }
       double residual = 0.0;
       if (!m.result.rows.empty()) residual = sum_of((m.result.rows.back().*member).energy_after);
-      entry[name] = {{"packets_per_module", pk.total}, {"packets_per_module_by_phase", phases},
+      entry[name] = {{"packets_per_module", pk.total},
+                     {"packets_per_module_by_phase", phases},
                      {"residual_energy_after_last", residual}};
     }
     modes.push_back(entry);
@@ -205,7 +213,8 @@ void print_text(const RoombotsRun& run) {
     const auto r = packet_summary(row.run);
     fmt::print("  {:<3} {:<14} {:>7} {:>8} {:>14.2f} {:>8.2f} {:>12.2f} {:>7.2f}  {:>6.0f}/{:>6.0f}/{:>6.0f}{}\n",
                row.index, row.from + "→" + row.to, row.run.total_actions,
-               fmt::format("{} ({:.0f}%)", row.cliques, 100.0 * static_cast<double>(row.cliques) / static_cast<double>(run.modules)),
+               fmt::format("{} ({:.0f}%)", row.cliques,
+                           100.0 * static_cast<double>(row.cliques) / static_cast<double>(run.modules)),
                per_module(r.total, run.modules), per_module(r.total - r.setup, run.modules),
                per_module(row.vp.total_sent, run.modules), per_module(row.centralised.total_sent, run.modules),
                sum_of(row.run.energy_after), sum_of(row.vp.energy_after), sum_of(row.centralised.energy_after),
@@ -216,20 +225,22 @@ void print_text(const RoombotsRun& run) {
   fmt::print("\n");
   const auto share = clique_share(run.main, run.modules);
   const auto [lo, hi] = grid_share_range(run);
-  fmt::print("  clique share (Fig. 4.3: mean over transitions of cliques/μ): {:.1f} % at N = 3, T = 6; {:.1f}–{:.1f} % "
-             "over the N × T grid; thesis 13–36 %. Single transitions (N = 3, T = 6): min {:.1f} %, max {:.1f} %\n",
-             100 * share.mean, 100 * lo, 100 * hi, 100 * share.min, 100 * share.max);
+  fmt::print(
+      "  clique share (Fig. 4.3: mean over transitions of cliques/μ): {:.1f} % at N = 3, T = 6; {:.1f}–{:.1f} % "
+      "over the N × T grid; thesis 13–36 %. Single transitions (N = 3, T = 6): min {:.1f} %, max {:.1f} %\n",
+      100 * share.mean, 100 * lo, 100 * hi, 100 * share.min, 100 * share.max);
   const auto thesis = thesis_packets(run.modules);
   fmt::print("  packets per module per transition, means over the transitions (N = 3, T = 6; thesis RUN: {}):\n",
              thesis ? fmt::format("{}", *thesis) : std::string("– (μ not in Table 4.1)"));
-  fmt::print("    {:<22} {:>7} {:>7} {:>8} {:>9}  {}\n", "accounting / medium", "RUN", "VP", "central", "cliques", "RUN residual after the last");
+  fmt::print("    {:<22} {:>7} {:>7} {:>8} {:>9}  {}\n", "accounting / medium", "RUN", "VP", "central", "cliques",
+             "RUN residual after the last");
   for (const auto& m : run.modes) {
     const auto r = mode_packets(m.result, &cl::ScenarioRow::run, run.modules);
     const auto v = mode_packets(m.result, &cl::ScenarioRow::vp, run.modules);
     const auto c = mode_packets(m.result, &cl::ScenarioRow::centralised, run.modules);
     const double residual = m.result.rows.empty() ? 0.0 : sum_of(m.result.rows.back().run.energy_after);
-    fmt::print("    {:<22} {:>7.2f} {:>7.2f} {:>8.2f} {:>8.1f}%  {:.0f}\n", mode_name(m.mode), r.total, v.total, c.total,
-               100 * clique_share(m.result, run.modules).mean, residual);
+    fmt::print("    {:<22} {:>7.2f} {:>7.2f} {:>8.2f} {:>8.1f}%  {:.0f}\n", mode_name(m.mode), r.total, v.total,
+               c.total, 100 * clique_share(m.result, run.modules).mean, residual);
   }
   using Member = const cl::TransitionReport cl::ScenarioRow::*;
   const std::array<std::pair<const char*, Member>, 3> protocols{
@@ -240,7 +251,8 @@ void print_text(const RoombotsRun& run) {
       const auto pk = mode_packets(m.result, member, run.modules);
       std::string line;
       for (std::size_t p = 0; p < cl::kPhaseCount; ++p) {
-        if (pk.by_phase[p] > 0) line += fmt::format(" {} {:.2f};", cl::phase_name(static_cast<cl::Phase>(p)), pk.by_phase[p]);
+        if (pk.by_phase[p] > 0)
+          line += fmt::format(" {} {:.2f};", cl::phase_name(static_cast<cl::Phase>(p)), pk.by_phase[p]);
       }
       fmt::print("      {:<22} {:<12}{}\n", mode_name(m.mode), name, line);
     }
@@ -266,20 +278,23 @@ void print_trends(const std::vector<RoombotsRun>& runs) {
 
 std::string markdown(const std::vector<RoombotsRun>& runs) {
   std::string md = "## Clustering and communication: RUN on the Roombots scenario (thesis ch. 4)\n\n";
-  md += "Transitions chair→table→chair→cane→chair→table→cane→table, n = 3, energy budget of Table 4.1 "
-        "(E_Mi = E/μ, I = E_Mi/2), 0.2 per packet sent (receiving not charged), 0.8 per action. Packets, actions and "
-        "residual energy at N = 3, T = 6 (as in Fig. 4.4–4.6). A_i comes from the verified plan of each transition "
-        "(`planning::plan`, goal translated onto the start); the same plan serves all three protocols.\n\n";
+  md +=
+      "Transitions chair→table→chair→cane→chair→table→cane→table, n = 3, energy budget of Table 4.1 "
+      "(E_Mi = E/μ, I = E_Mi/2), 0.2 per packet sent (receiving not charged), 0.8 per action. Packets, actions and "
+      "residual energy at N = 3, T = 6 (as in Fig. 4.4–4.6). A_i comes from the verified plan of each transition "
+      "(`planning::plan`, goal translated onto the start); the same plan serves all three protocols.\n\n";
   bool any_stand_in = false;
   for (const auto& run : runs) {
     for (const auto& p : run.plans) any_stand_in = any_stand_in || !p.planned;
   }
   if (any_stand_in) {
-    md += "**Some transitions could not be planned; their A_i is a stand-in** (each module's move distance to its "
-          "min-cost-assigned goal cell, a lower bound, not a plan). They are marked in the tables.\n\n";
+    md +=
+        "**Some transitions could not be planned; their A_i is a stand-in** (each module's move distance to its "
+        "min-cost-assigned goal cell, a lower bound, not a plan). They are marked in the tables.\n\n";
   }
-  md += "| μ | cliques (% of modules, min–max over transitions) | thesis | RUN packets / module / transition (all; "
-        "coordination only) | VP | centralised | thesis (RUN) | actions / transition | thesis (RUN) |\n";
+  md +=
+      "| μ | cliques (% of modules, min–max over transitions) | thesis | RUN packets / module / transition (all; "
+      "coordination only) | VP | centralised | thesis (RUN) | actions / transition | thesis (RUN) |\n";
   md += "|---|---|---|---|---|---|---|---|---|\n";
   for (std::size_t k = 0; k < runs.size(); ++k) {
     const auto& run = runs[k];
@@ -299,14 +314,16 @@ std::string markdown(const std::vector<RoombotsRun>& runs) {
         thesis_actions = fmt::format("{}", cl::kThesisNumbers.actions_per_transition[j]);
       }
     }
-    md += fmt::format("| {} | {:.0f}–{:.0f} % | 13–36 % | {:.1f}; {:.1f} | {:.1f}; {:.1f} | {:.1f} | {} | {:.0f} | {} |\n",
-                      run.modules, 100 * lo, 100 * hi, r.packets, r.coordination, v.packets, v.coordination,
-                      c.packets, thesis_packets, r.actions, thesis_actions);
+    md += fmt::format(
+        "| {} | {:.0f}–{:.0f} % | 13–36 % | {:.1f}; {:.1f} | {:.1f}; {:.1f} | {:.1f} | {} | {:.0f} | {} |\n",
+        run.modules, 100 * lo, 100 * hi, r.packets, r.coordination, v.packets, v.coordination, c.packets,
+        thesis_packets, r.actions, thesis_actions);
   }
-  md += "\nActions per module per transition (mean over the transitions), beside planning's lower bound and the "
-        "thesis' figure; and the thesis' claim that transition 3 needs the most actions and transition 2 the "
-        "fewest, checked on our plans:\n\n| μ | ours | lower bound | thesis | most actions on | fewest on | thesis' "
-        "claim (most on 3, fewest on 2) |\n|---|---|---|---|---|---|---|\n";
+  md +=
+      "\nActions per module per transition (mean over the transitions), beside planning's lower bound and the "
+      "thesis' figure; and the thesis' claim that transition 3 needs the most actions and transition 2 the "
+      "fewest, checked on our plans:\n\n| μ | ours | lower bound | thesis | most actions on | fewest on | thesis' "
+      "claim (most on 3, fewest on 2) |\n|---|---|---|---|---|---|---|\n";
   for (const auto& run : runs) {
     const ActionsSummary a = actions_summary(run);
     md += fmt::format("| {} | {:.1f} | {:.1f} | {} | {} | {} | {} |\n", run.modules, a.per_module, a.bound_per_module,
@@ -316,11 +333,12 @@ std::string markdown(const std::vector<RoombotsRun>& runs) {
                                              : "does not hold: our plans follow the catalogue shapes' distances (the "
                                                "long cane costs most), and the thesis' shapes are not published");
   }
-  md += "\nPackets per module per transition under each packet accounting and medium (docs/design/clustering.md; "
-        "N = 3, T = 6, each "
-        "mode with its own energy trajectory), beside the thesis' RUN figure; the clique share is Fig. 4.3's "
-        "statistic (mean over the transitions):\n\n| μ | accounting / medium | RUN | VP | centralised | thesis (RUN) | "
-        "mean clique share |\n|---|---|---|---|---|---|---|\n";
+  md +=
+      "\nPackets per module per transition under each packet accounting and medium (docs/design/clustering.md; "
+      "N = 3, T = 6, each "
+      "mode with its own energy trajectory), beside the thesis' RUN figure; the clique share is Fig. 4.3's "
+      "statistic (mean over the transitions):\n\n| μ | accounting / medium | RUN | VP | centralised | thesis (RUN) | "
+      "mean clique share |\n|---|---|---|---|---|---|---|\n";
   for (const auto& run : runs) {
     const auto thesis = thesis_packets(run.modules);
     for (const auto& m : run.modes) {
@@ -332,10 +350,12 @@ std::string markdown(const std::vector<RoombotsRun>& runs) {
                         100 * clique_share(m.result, run.modules).mean);
     }
   }
-  md += "\nActions are identical for RUN, VP and centralised (thesis: RUN 33 % fewer than VP, 15 % fewer than OPF).\n\n";
-  md += "With one command and one ack per action (a coordinator sequencing every move) instead of one move list per "
-        "module, packets per module per transition become:\n\n| μ | RUN (all; coordination) | VP | centralised |\n"
-        "|---|---|---|---|\n";
+  md +=
+      "\nActions are identical for RUN, VP and centralised (thesis: RUN 33 % fewer than VP, 15 % fewer than OPF).\n\n";
+  md +=
+      "With one command and one ack per action (a coordinator sequencing every move) instead of one move list per "
+      "module, packets per module per transition become:\n\n| μ | RUN (all; coordination) | VP | centralised |\n"
+      "|---|---|---|---|\n";
   for (const auto& run : runs) {
     const auto r = protocol_means(run, &cl::ScenarioRow::run, true);
     const auto v = protocol_means(run, &cl::ScenarioRow::vp, true);
@@ -347,21 +367,24 @@ std::string markdown(const std::vector<RoombotsRun>& runs) {
   for (const auto& run : runs) {
     md += fmt::format("### μ = {} (E = {}, E_Mi = {}, I = {})\n\n", run.modules, run.budget.total_energy,
                       run.budget.module_energy, run.budget.energy_threshold);
-    md += "| # | transition | A (plan) | lower bound | cliques | RUN pkt/module (setup + coordination) | VP | centralised | "
-          "residual RUN / VP / centralised |\n|---|---|---|---|---|---|---|---|---|\n";
+    md +=
+        "| # | transition | A (plan) | lower bound | cliques | RUN pkt/module (setup + coordination) | VP | "
+        "centralised | "
+        "residual RUN / VP / centralised |\n|---|---|---|---|---|---|---|---|---|\n";
     for (std::size_t t = 0; t < run.main.rows.size(); ++t) {
       const auto& row = run.main.rows[t];
       const auto s = packet_summary(row.run);
-      md += fmt::format("| {} | {}→{} | {}{} | {} | {}{} | {:.1f} ({:.1f} + {:.1f}) | {:.1f} | {:.1f} | {:.0f} / {:.0f} / {:.0f} |\n",
-                        row.index, row.from, row.to, row.run.total_actions, run.plans[t].planned ? "" : " (stand-in)",
-                        run.plans[t].lower_bound, row.cliques, row.fallback ? " (fallback)" : "",
-                        per_module(s.total, run.modules), per_module(s.setup, run.modules),
-                        per_module(s.total - s.setup, run.modules), per_module(row.vp.total_sent, run.modules),
-                        per_module(row.centralised.total_sent, run.modules), sum_of(row.run.energy_after),
-                        sum_of(row.vp.energy_after), sum_of(row.centralised.energy_after));
+      md += fmt::format(
+          "| {} | {}→{} | {}{} | {} | {}{} | {:.1f} ({:.1f} + {:.1f}) | {:.1f} | {:.1f} | {:.0f} / {:.0f} / {:.0f} |\n",
+          row.index, row.from, row.to, row.run.total_actions, run.plans[t].planned ? "" : " (stand-in)",
+          run.plans[t].lower_bound, row.cliques, row.fallback ? " (fallback)" : "", per_module(s.total, run.modules),
+          per_module(s.setup, run.modules), per_module(s.total - s.setup, run.modules),
+          per_module(row.vp.total_sent, run.modules), per_module(row.centralised.total_sent, run.modules),
+          sum_of(row.run.energy_after), sum_of(row.vp.energy_after), sum_of(row.centralised.energy_after));
     }
     md += "\nMean cliques per transition: ";
-    for (const auto& [key, value] : run.mean_cliques) md += fmt::format("N={}, T={}: {:.1f}; ", key.first, key.second, value);
+    for (const auto& [key, value] : run.mean_cliques)
+      md += fmt::format("N={}, T={}: {:.1f}; ", key.first, key.second, value);
     md += "\n\n";
   }
   return md;
@@ -379,7 +402,8 @@ std::vector<std::string> write_figures(const std::vector<RoombotsRun>& runs, con
     for (const auto& row : runs.front().main.rows) transitions.push_back(fmt::format("{}", row.index));
   }
   // Short category labels (the full names overlap); the axis label spells the sequence out.
-  const std::string transition_axis = "transition (1 chair→table, 2 →chair, 3 →cane, 4 →chair, 5 →table, 6 →cane, 7 →table)";
+  const std::string transition_axis =
+      "transition (1 chair→table, 2 →chair, 3 →cane, 4 →chair, 5 →table, 6 →cane, 7 →table)";
   // Fig. 4.3 (a): cliques per transition; (b) against μ; (c) against N; (d) against T.
   {
     render::BarChart chart;
@@ -489,7 +513,9 @@ std::vector<RoombotsRun> run_all(const std::vector<std::size_t>& sizes, Mode mod
 
 nlohmann::ordered_json trends_json(const std::vector<RoombotsRun>& runs) {
   const auto t = clique_trends(runs);
-  const auto number = [](double x) { return std::isnan(x) ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(x); };
+  const auto number = [](double x) {
+    return std::isnan(x) ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(x);
+  };
   auto n = nlohmann::ordered_json::array(), a = nlohmann::ordered_json::array();
   for (const auto& [mu, x] : t.neighbours) n.push_back({{"modules", mu}, {"change", number(x)}});
   for (const auto& [mu, x] : t.actions) a.push_back({{"modules", mu}, {"change", number(x)}});
@@ -511,7 +537,8 @@ nlohmann::ordered_json trends_json(const std::vector<RoombotsRun>& runs) {
 int run_roombots_scenario(std::optional<std::size_t> modules, bool json, const std::string& output,
                           const std::string& accounting, const std::string& medium) {
   if (modules && *modules < 10) {
-    throw InputError("parameters", "--modules", fmt::format("the Roombots morphologies need at least 10 modules, got {}", *modules));
+    throw InputError("parameters", "--modules",
+                     fmt::format("the Roombots morphologies need at least 10 modules, got {}", *modules));
   }
   std::vector<std::size_t> sizes;
   if (modules) {
@@ -582,22 +609,23 @@ struct RoombotsOptions {
 };
 
 const mrs::cli::ScenarioRegistrar kRoombots{
-    "roombots", 40,
-    "Roombots (thesis ch. 4): chair→table→chair→cane→chair→table→cane→table; RUN vs VP vs centralised",
+    "roombots", 40, "Roombots (thesis ch. 4): chair→table→chair→cane→chair→table→cane→table; RUN vs VP vs centralised",
     [](CLI::App& mission) {
       auto o = std::make_shared<RoombotsOptions>();
       mission.add_option("--modules", o->modules, "μ, modules per morphology (>= 10; default: 30, 50 and 100)")
           ->check(mrs::cli::integer_in(1, 10'000'000));
       mission.add_flag("--json", o->json, "Machine-readable output");
-      mission.add_option("--accounting", o->accounting,
-                         "packets charged: protocol (every packet of a distributed implementation) or thesis (one "
-                         "root flood, joins, attaches, then the traffic); the table shows all four modes")
+      mission
+          .add_option("--accounting", o->accounting,
+                      "packets charged: protocol (every packet of a distributed implementation) or thesis (one "
+                      "root flood, joins, attaches, then the traffic); the table shows all four modes")
           ->capture_default_str()
           ->check(CLI::IsMember({"protocol", "thesis"}));
       mission.add_option("--medium", o->medium, "links (a broadcast to k neighbours is k packets) or broadcast (one)")
           ->capture_default_str()
           ->check(CLI::IsMember({"links", "broadcast"}));
-      auto* output = mission.add_option("-o,--output", o->output, "Also write the figures (SVG) and roombots.md into this folder");
+      auto* output =
+          mission.add_option("-o,--output", o->output, "Also write the figures (SVG) and roombots.md into this folder");
       return mrs::cli::Handler{[o, output] {
         if (output->count() > 0 && o->output.empty())
           throw mrs::InputError("scenario roombots", "-o", "expected an output folder name, found an empty one");

@@ -40,7 +40,7 @@ struct SensingOptions {
 // Each call runs the pipeline at one ε from the start and hands every period's report to `on_period` as it is
 // made, so that a run of 10^6 periods holds one period (6 GB before, everything held).
 class SensingSource {
-public:
+ public:
   explicit SensingSource(const SensingOptions& o) : seed_(o.seed), periods_(o.periods) {
     if (!o.data.empty()) {
       extracts_ = dc::load_shared_extracts(o.data);
@@ -70,7 +70,7 @@ public:
     if (auto last = pipeline.finish()) on_period(*last);
   }
 
-private:
+ private:
   std::uint64_t seed_;
   std::size_t periods_;
   std::optional<dc::Readings> extracts_;
@@ -95,9 +95,9 @@ void print_json(const SensingSource& source, double epsilon) {
   nlohmann::json morphologies = nlohmann::json::array();
   for (const auto& e : config.events) morphologies.push_back(e.morphology);
   const nlohmann::json detectors = {"temperature", "salinity", "humidity"};
-  std::string out = "{\n  \"data\": " + nlohmann::json(source.data()).dump() + ",\n  \"detectors\": " +
-                    nested(detectors, 2) + ",\n  \"epsilon\": " + nlohmann::json(epsilon).dump() +
-                    ",\n  \"epsilon_grid\": [";
+  std::string out = "{\n  \"data\": " + nlohmann::json(source.data()).dump() +
+                    ",\n  \"detectors\": " + nested(detectors, 2) +
+                    ",\n  \"epsilon\": " + nlohmann::json(epsilon).dump() + ",\n  \"epsilon_grid\": [";
   fmt::print("{}", out);
   dc::RunTotals main_totals;
   for (std::size_t g = 0; g < dc::kThesisEpsilons.size(); ++g) {
@@ -127,14 +127,17 @@ void print_json(const SensingSource& source, double epsilon) {
 }
 
 const mrs::cli::ScenarioRegistrar kSensing{
-    "sensing", 30, "Sensing mission (thesis ch. 3): reduction, score table, event and periodic decisions vs LEC, "
-                   "deadband and PMC-MR",
+    "sensing", 30,
+    "Sensing mission (thesis ch. 3): reduction, score table, event and periodic decisions vs LEC, "
+    "deadband and PMC-MR",
     [](CLI::App& mission) {
       auto options = std::make_shared<SensingOptions>();
       mission.add_option("--epsilon", options->epsilon, "The ε of the detailed run (one of 0.2, 0.5, 0.75, 1)")
           ->capture_default_str()
           ->check(mrs::cli::real_in(0, 1e9, true));
-      mission.add_option("--seed", options->seed, "Seed of the built-in generator")->capture_default_str()->check(mrs::cli::integer_in(0, mrs::cli::kMaxSeed));
+      mission.add_option("--seed", options->seed, "Seed of the built-in generator")
+          ->capture_default_str()
+          ->check(mrs::cli::integer_in(0, mrs::cli::kMaxSeed));
       mission.add_option("--periods", options->periods, "Periods of 100 slots to generate")
           ->check(mrs::cli::integer_in(1, 1'000'000))
           ->capture_default_str();
@@ -154,8 +157,10 @@ const mrs::cli::ScenarioRegistrar kSensing{
         fmt::print("sensing mission (thesis ch. 3) on {}\n", source.data());
         std::string names;
         for (const auto& d : config.detectors) names += (names.empty() ? "" : ", ") + d.name;
-        fmt::print("detectors {} (§3.6's order); events boat [1,2,1], wheel [1,0,1], snake [0,0,1]; "
-                   "Fig. 3.3 score table; period 100 slots\n\n", names);
+        fmt::print(
+            "detectors {} (§3.6's order); events boat [1,2,1], wheel [1,0,1], snake [0,0,1]; "
+            "Fig. 3.3 score table; period 100 slots\n\n",
+            names);
         // Three passes over the same seeded stream, each holding one period: the table, the reasons, the grid.
         fmt::print("epsilon = {}:\n{}", options->epsilon, dc::periods_table_header());
         dc::RunTotals main_totals;
@@ -166,8 +171,10 @@ const mrs::cli::ScenarioRegistrar kSensing{
         fmt::print("{}\n", dc::periods_table_footer(main_totals, config));
         // Why each period decided as it did: per detector the memberships m_k0..m_k3 and the event's expected score;
         // the detector that attains the minimum of Eq. 3.4 limits the winner's strength.
-        fmt::print("why (epsilon = {}): memberships m_k0..m_k3 per detector, the winner's expected score s_k in brackets; "
-                   "'limits' marks the detector where G attains its minimum\n", options->epsilon);
+        fmt::print(
+            "why (epsilon = {}): memberships m_k0..m_k3 per detector, the winner's expected score s_k in brackets; "
+            "'limits' marks the detector where G attains its minimum\n",
+            options->epsilon);
         source.run(options->epsilon, [&](const dc::PeriodReport& p) {
           const auto& winner = config.events[p.decision.event];
           std::string line;
@@ -194,8 +201,8 @@ const mrs::cli::ScenarioRegistrar kSensing{
                      config.events[p.raw_decision.event].morphology);
         });
         fmt::print("\n");
-        fmt::print("{:>8} {:>8} {:>8} {:>9} {:>9} {:>9} {:>9}  decisions per period\n", "epsilon", "readings",
-                   "stored", "thesis %", "LEC %", "deadband %", "PMC-MR %");
+        fmt::print("{:>8} {:>8} {:>8} {:>9} {:>9} {:>9} {:>9}  decisions per period\n", "epsilon", "readings", "stored",
+                   "thesis %", "LEC %", "deadband %", "PMC-MR %");
         for (const double epsilon : dc::kThesisEpsilons) {
           const dc::DecisionConfig c = dc::thesis_config(epsilon);
           dc::RunTotals t;
@@ -204,7 +211,9 @@ const mrs::cli::ScenarioRegistrar kSensing{
             decisions += (decisions.empty() ? "" : " ") + c.events[p.decision.event].morphology;
             dc::add_period(t, p, c);
           });
-          auto share = [&](std::uint64_t bits) { return 100.0 * static_cast<double>(bits) / static_cast<double>(t.bits.raw); };
+          auto share = [&](std::uint64_t bits) {
+            return 100.0 * static_cast<double>(bits) / static_cast<double>(t.bits.raw);
+          };
           fmt::print("{:>8} {:>8} {:>8} {:>9.1f} {:>9.1f} {:>9.1f} {:>9.1f}  {}\n", epsilon, t.readings, t.stored,
                      share(t.bits.thesis), share(t.bits.lec), share(t.bits.deadband), share(t.bits.pmc_mr), decisions);
         }

@@ -34,10 +34,10 @@ nlohmann::ordered_json summary(const mrs::graph::Design& design) {
   for (const auto& [degree, count] : stats.histogram) histogram[std::to_string(degree)] = count;
   out["degree"] = {{"min", stats.min}, {"max", stats.max}, {"mean", stats.mean}, {"histogram", histogram}};
   if (auto box = bounding_box(design)) {
-    out["bounding_box"] = {{"low", {box->low.x, box->low.y, box->low.z}},
-                           {"high", {box->high.x, box->high.y, box->high.z}},
-                           {"size", {box->high.x - box->low.x + 1, box->high.y - box->low.y + 1,
-                                     box->high.z - box->low.z + 1}}};
+    out["bounding_box"] = {
+        {"low", {box->low.x, box->low.y, box->low.z}},
+        {"high", {box->high.x, box->high.y, box->high.z}},
+        {"size", {box->high.x - box->low.x + 1, box->high.y - box->low.y + 1, box->high.z - box->low.z + 1}}};
   }
   std::map<std::string, std::size_t> functions;
   std::size_t structural = 0;
@@ -78,23 +78,25 @@ void print_text(const nlohmann::ordered_json& s) {
              s["structural_modules"].get<std::size_t>());
 }
 
-const mrs::cli::CommandRegistrar kShow{"show", 20, [](CLI::App& app) {
-  auto options = std::make_shared<ShowOptions>();
-  auto* sub = app.add_subcommand("show", "Describe a design: modules, links, connectivity, degrees, box, functions");
-  sub->add_option("file", options->file, "mrs-design-1 file, or - for standard input")->required();
-  sub->add_flag("--json", options->json, "Machine-readable output");
-  sub->add_flag("--dot", options->dot, "Print the design as Graphviz DOT instead");
-  return mrs::cli::Handler{[options] {
-    const auto design = mrs::graph::read_design(options->file);
-    if (options->dot) {
-      std::cout << mrs::graph::to_dot(design);
-    } else if (options->json) {
-      std::cout << summary(design).dump(2) << '\n';
-    } else {
-      print_text(summary(design));
-    }
-    return 0;
-  }};
-}};
+const mrs::cli::CommandRegistrar kShow{
+    "show", 20, [](CLI::App& app) {
+      auto options = std::make_shared<ShowOptions>();
+      auto* sub =
+          app.add_subcommand("show", "Describe a design: modules, links, connectivity, degrees, box, functions");
+      sub->add_option("file", options->file, "mrs-design-1 file, or - for standard input")->required();
+      sub->add_flag("--json", options->json, "Machine-readable output");
+      sub->add_flag("--dot", options->dot, "Print the design as Graphviz DOT instead");
+      return mrs::cli::Handler{[options] {
+        const auto design = mrs::graph::read_design(options->file);
+        if (options->dot) {
+          std::cout << mrs::graph::to_dot(design);
+        } else if (options->json) {
+          std::cout << summary(design).dump(2) << '\n';
+        } else {
+          print_text(summary(design));
+        }
+        return 0;
+      }};
+    }};
 
 }  // namespace

@@ -13,7 +13,8 @@ graph::Design make(std::string name, std::size_t n, const std::vector<std::pair<
   for (std::size_t i = 0; i < n; ++i) modules[i].label = graph::ModuleLabel(std::uint64_t{i});
   std::vector<graph::Link> links;
   for (const auto& [a, b] : pairs)
-    links.push_back(graph::Link{graph::ModuleId{static_cast<std::uint32_t>(a)}, graph::ModuleId{static_cast<std::uint32_t>(b)}});
+    links.push_back(
+        graph::Link{graph::ModuleId{static_cast<std::uint32_t>(a)}, graph::ModuleId{static_cast<std::uint32_t>(b)}});
   return graph::Design::with_links(std::move(name), std::move(modules), std::move(links));
 }
 

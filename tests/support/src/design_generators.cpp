@@ -37,7 +37,8 @@ std::vector<Module> plain_modules(std::size_t n) {
 #pragma GCC diagnostic pop
 #endif
 
-Design from_link_set(std::string name, std::vector<Module> modules, const std::set<std::pair<std::size_t, std::size_t>>& links) {
+Design from_link_set(std::string name, std::vector<Module> modules,
+                     const std::set<std::pair<std::size_t, std::size_t>>& links) {
   std::vector<Link> list;
   for (const auto& [a, b] : links) list.push_back(Link{id_of(a), id_of(b)});
   return Design::with_links(std::move(name), std::move(modules), std::move(list));
@@ -66,7 +67,8 @@ Design permuted(const Design& design, const std::vector<std::size_t>& permutatio
   std::vector<Module> modules(n);
   for (std::size_t i = 0; i < n; ++i) modules[permutation[i]] = design.modules()[i];
   std::vector<Link> links;
-  for (const auto& l : design.links()) links.push_back(Link{id_of(permutation[l.a.index()]), id_of(permutation[l.b.index()])});
+  for (const auto& l : design.links())
+    links.push_back(Link{id_of(permutation[l.a.index()]), id_of(permutation[l.b.index()])});
   return Design::with_links(design.name(), std::move(modules), std::move(links));
 }
 
@@ -213,9 +215,12 @@ DesignPair random_design_pair_from(Choices& rng, std::size_t max_sub, std::size_
   const auto draw = [&](std::size_t max_n, std::size_t family) -> Design {
     const std::size_t n = uniform(rng, 1, max_n);
     switch (family) {
-      case 0: return random_tree_design_from(rng, n);
-      case 1: return random_polycube_design_from(rng, n, coin(rng, 0.5));
-      default: return random_sparse_design_from(rng, n, uniform(rng, 0, n), coin(rng, 0.85));
+      case 0:
+        return random_tree_design_from(rng, n);
+      case 1:
+        return random_polycube_design_from(rng, n, coin(rng, 0.5));
+      default:
+        return random_sparse_design_from(rng, n, uniform(rng, 0, n), coin(rng, 0.85));
     }
   };
   static const char* const kFamilies[] = {"tree", "polycube", "sparse"};

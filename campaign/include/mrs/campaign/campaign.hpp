@@ -53,18 +53,18 @@ enum class ParamType {
   number,   ///< a finite number (ranges allowed)
   text,     ///< a string, optionally one of `choices`
   boolean,
-  design,   ///< a catalogue or generator kind (string), "contraction" where allowed, or {"file": "path"}
+  design,  ///< a catalogue or generator kind (string), "contraction" where allowed, or {"file": "path"}
 };
 
 /// One parameter a job kind accepts.
 struct ParamSpec {
   std::string name;
   ParamType type = ParamType::integer;
-  nlohmann::json default_value;        ///< null: required (or, for `time_limit`, none)
-  std::vector<std::string> choices;    ///< text only: the allowed values (empty: any)
-  double min = 0;                      ///< integer / number: smallest value
-  double max = 1e18;                   ///< integer / number: largest value
-  std::string help;                    ///< one line for the README and error messages
+  nlohmann::json default_value;      ///< null: required (or, for `time_limit`, none)
+  std::vector<std::string> choices;  ///< text only: the allowed values (empty: any)
+  double min = 0;                    ///< integer / number: smallest value
+  double max = 1e18;                 ///< integer / number: largest value
+  std::string help;                  ///< one line for the README and error messages
 };
 
 /// The parameter table of a job kind, in a fixed order.
@@ -75,8 +75,8 @@ struct Job {
   /// `KIND:k1=v1,k2=v2,...` over the given parameters sorted by name: the same job has the same id in every
   /// expansion, whatever other values the grid holds, so `--resume` survives grid edits.
   std::string id;
-  nlohmann::json params;   ///< object: the given parameters (design files resolved against the campaign's folder)
-  double weight = 1;       ///< a size estimate (product of the size parameters) used to start big jobs first
+  nlohmann::json params;  ///< object: the given parameters (design files resolved against the campaign's folder)
+  double weight = 1;      ///< a size estimate (product of the size parameters) used to start big jobs first
 };
 
 namespace innards {
@@ -87,9 +87,9 @@ struct Expansion;  // the campaign's fixed values, grid axes and kept grid point
 /// grid axes and 8 bytes per job). Reads like a std::vector<Job> that returns its elements by value: `jobs[i]` builds
 /// job i, O(parameters). Copies share the expansion.
 class JobList {
-public:
+ public:
   class Iterator {
-  public:
+   public:
     using value_type = Job;
     using difference_type = std::ptrdiff_t;
     Iterator() = default;
@@ -106,7 +106,7 @@ public:
     }
     bool operator==(const Iterator& other) const { return index_ == other.index_; }
 
-  private:
+   private:
     const JobList* list_ = nullptr;
     std::size_t index_ = 0;
   };
@@ -124,16 +124,16 @@ public:
   [[nodiscard]] Iterator begin() const { return {this, 0}; }
   [[nodiscard]] Iterator end() const { return {this, size()}; }
 
-private:
+ private:
   std::shared_ptr<const innards::Expansion> expansion_;
 };
 
 /// A parsed campaign.
 struct Campaign {
-  std::string source;      ///< file name as given (for messages)
+  std::string source;  ///< file name as given (for messages)
   std::string name;
   JobKind kind = JobKind::embed;
-  JobList jobs;            ///< in expansion order (grids in order; within a grid, axes by name, last fastest)
+  JobList jobs;  ///< in expansion order (grids in order; within a grid, axes by name, last fastest)
 };
 
 /// The current format string.

@@ -12,8 +12,8 @@
 namespace mrs::campaign {
 
 struct ReportSummary {
-  std::size_t lines = 0;             ///< result lines read
-  std::vector<std::string> files;    ///< files written (report.md first), relative to the folder
+  std::size_t lines = 0;           ///< result lines read
+  std::vector<std::string> files;  ///< files written (report.md first), relative to the folder
 };
 
 /// Reads `results` (JSON lines) and writes `report.md` and the SVG figures into `dir` (created if missing), all

@@ -38,9 +38,9 @@ struct JobContext {
 
 /// Progress after each finished job.
 struct Progress {
-  std::size_t done = 0;      ///< jobs finished in this run
-  std::size_t total = 0;     ///< jobs this run has to do (after --resume skipped some)
-  double seconds = 0;        ///< since this run started
+  std::size_t done = 0;   ///< jobs finished in this run
+  std::size_t total = 0;  ///< jobs this run has to do (after --resume skipped some)
+  double seconds = 0;     ///< since this run started
 };
 
 struct RunOptions {
@@ -52,14 +52,14 @@ struct RunOptions {
 };
 
 struct RunSummary {
-  std::size_t total = 0;     ///< jobs in the campaign
-  std::size_t skipped = 0;   ///< already in the file (--resume)
-  std::size_t ran = 0;       ///< run now
-  std::size_t failed = 0;    ///< of those, lines whose status is not "ok"
-  std::size_t workers = 0;   ///< threads, or MPI worker ranks
+  std::size_t total = 0;    ///< jobs in the campaign
+  std::size_t skipped = 0;  ///< already in the file (--resume)
+  std::size_t ran = 0;      ///< run now
+  std::size_t failed = 0;   ///< of those, lines whose status is not "ok"
+  std::size_t workers = 0;  ///< threads, or MPI worker ranks
   double seconds = 0;
-  bool writer = true;        ///< false on MPI ranks other than 0 (they write nothing and print nothing)
-  bool mpi = false;          ///< true when MPI ranks ran the jobs (false: threads, also for one MPI rank)
+  bool writer = true;  ///< false on MPI ranks other than 0 (they write nothing and print nothing)
+  bool mpi = false;    ///< true when MPI ranks ran the jobs (false: threads, also for one MPI rank)
 };
 
 /// The ids already in a results file, from its complete lines (a last line without its newline, the trace of a

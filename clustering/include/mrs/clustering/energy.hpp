@@ -25,7 +25,6 @@ enum class Medium : std::uint8_t {
   broadcast,  ///< a broadcast to k >= 1 neighbours is one transmission (Roombots modules broadcast, thesis §5.2)
 };
 
-
 /// Energy units charged per event. Consumption is always computed from integer event counts in one expression
 /// (`consumed = packet_sent·sent + packet_received·received + action·actions`), never accumulated step by step,
 /// so that it equals the cost model exactly.
@@ -37,8 +36,7 @@ struct EnergyModel {
   Medium medium = Medium::links;                 ///< how a broadcast is counted (links: today's numbers)
 
   /// The energy for these counts.
-  [[nodiscard]] double cost(unsigned long long sent, unsigned long long received,
-                            unsigned long long actions) const {
+  [[nodiscard]] double cost(unsigned long long sent, unsigned long long received, unsigned long long actions) const {
     return packet_sent * static_cast<double>(sent) + packet_received * static_cast<double>(received) +
            action * static_cast<double>(actions);
   }

@@ -23,11 +23,11 @@ using graph::ModuleId;
 
 /// The four thresholds of the module clustering stage (thesis §4.4.1, Table 4.1).
 struct RunParams {
-  int hops = 3;                     ///< n: modules within fewer than n hops are neighbours (n >= 1)
-  int neighbour_threshold = 3;      ///< N: a clique needs |M_i| >= N (Eq. 4.1; N >= 1)
-  long long action_threshold = 6;   ///< T: a clique needs A_i <= T (Eq. 4.2; T >= 0)
-  double energy_threshold = 0.0;    ///< I: a clique needs Er_i >= I (Eq. 4.3; I >= 0)
-  EnergyModel energy;               ///< for Em_i = energy.action · A_i in Algorithm 5
+  int hops = 3;                    ///< n: modules within fewer than n hops are neighbours (n >= 1)
+  int neighbour_threshold = 3;     ///< N: a clique needs |M_i| >= N (Eq. 4.1; N >= 1)
+  long long action_threshold = 6;  ///< T: a clique needs A_i <= T (Eq. 4.2; T >= 0)
+  double energy_threshold = 0.0;   ///< I: a clique needs Er_i >= I (Eq. 4.3; I >= 0)
+  EnergyModel energy;              ///< for Em_i = energy.action · A_i in Algorithm 5
 };
 
 /// What RUN knows of each module before a transition. All vectors are indexed by ModuleId.
@@ -96,7 +96,8 @@ void validate(const graph::Design& design, const RunParams& params, const Module
 ///   by the in-cluster link (i, j) of least Ec_ij = Et_i + 1/W_ij, W_ij = Er_i / (Ep_i + Em_i),
 ///   Em_i = energy.action · A_i; then Et_j = Ec_ij. 1/W_ij is taken as 0 when Ep_i + Em_i = 0 (a module that
 ///   spends nothing relays for free) and as +infinity when Er_i = 0 < Ep_i + Em_i. Ties (the thesis is silent):
-///   the link putting j fewer hops from the clique, then the lower label of j, then of i. Because W_ij depends on i only, this Prim-style growth is Dijkstra with arc cost 1/W_i.
+///   the link putting j fewer hops from the clique, then the lower label of j, then of i. Because W_ij depends on i
+///   only, this Prim-style growth is Dijkstra with arc cost 1/W_i.
 [[nodiscard]] RunResult run(const graph::Design& design, const RunParams& params, const ModuleState& state);
 
 /// Checks `result` with the independent cluster checker of proofs/ (partition; every module at a nearest clique,

@@ -21,10 +21,10 @@ namespace mrs::clustering {
 
 /// One transition of a scenario.
 struct ScenarioTransition {
-  std::string from;                     ///< morphology before
-  std::string to;                       ///< morphology after
-  graph::Design start;                  ///< the configuration before; module i is the same module throughout
-  std::vector<std::uint32_t> actions;   ///< A_i of the plan of this transition
+  std::string from;                    ///< morphology before
+  std::string to;                      ///< morphology after
+  graph::Design start;                 ///< the configuration before; module i is the same module throughout
+  std::vector<std::uint32_t> actions;  ///< A_i of the plan of this transition
 };
 
 /// The parameters of a scenario run.
@@ -82,9 +82,9 @@ inline constexpr int kRoombotsHops = 3;
 
 /// What the thesis reports (§4.5), for the comparison table.
 struct ThesisNumbers {
-  double clique_share_low = 0.13;   ///< cliques are 13 % ...
-  double clique_share_high = 0.36;  ///< ... to 36 % of the modules
-  std::array<double, 3> packets_per_module{3.0, 4.5, 5.2};   ///< relayed per module per transition, μ = 30/50/100
+  double clique_share_low = 0.13;                              ///< cliques are 13 % ...
+  double clique_share_high = 0.36;                             ///< ... to 36 % of the modules
+  std::array<double, 3> packets_per_module{3.0, 4.5, 5.2};     ///< relayed per module per transition, μ = 30/50/100
   std::array<double, 3> actions_per_transition{75, 155, 327};  ///< μ = 30/50/100
   double fewer_actions_than_vp = 0.33;
   double fewer_actions_than_opf = 0.15;

@@ -98,11 +98,11 @@ enum class Commands : std::uint8_t {
 /// Everything one protocol did in one transition. Per-module vectors are indexed by ModuleId.
 struct TransitionReport {
   Protocol protocol = Protocol::run;
-  std::vector<std::uint64_t> sent;        ///< packets transmitted by each module
-  std::vector<std::uint64_t> received;    ///< packets received by each module
-  std::vector<std::uint64_t> actions;     ///< actions performed by each module (A_i)
+  std::vector<std::uint64_t> sent;                         ///< packets transmitted by each module
+  std::vector<std::uint64_t> received;                     ///< packets received by each module
+  std::vector<std::uint64_t> actions;                      ///< actions performed by each module (A_i)
   std::array<std::uint64_t, kPhaseCount> sent_by_phase{};  ///< packets per phase (all modules)
-  std::vector<double> energy_before;      ///< Er_i at the start
+  std::vector<double> energy_before;                       ///< Er_i at the start
   /// Energy the counts demand: model.cost(sent_i, received_i, actions_i), one expression per module.
   std::vector<double> consumed;
   /// max(0, before - consumed): residual energy never rises and never goes below zero.
@@ -132,8 +132,7 @@ struct TransitionReport {
 
 /// The centralised planner baseline on one transition. Same preconditions and cost as simulate_vp.
 [[nodiscard]] TransitionReport simulate_centralised(const graph::Design& design, const EnergyModel& model,
-                                                    const ModuleState& state,
-                                                    Commands commands = Commands::per_module);
+                                                    const ModuleState& state, Commands commands = Commands::per_module);
 
 /// The 1-median of a connected design: the module of least total hop distance to all others, ties to the
 /// lower label. Exact. The searches run in increasing order of a lower bound on the total (distances from a few

@@ -15,11 +15,11 @@ namespace mrs::controller {
 
 /// What the comparison runs; every field has a default (the full demo's sizes).
 struct FsetComparisonParams {
-  std::size_t pairs = 4;                ///< pairs, seeds 1..pairs (the tree's seed and the embedding seed)
-  std::size_t sub_modules = 100;        ///< |M1|
-  std::size_t super_modules = 500;      ///< |M2|
-  double time_limit_seconds = 5.0;      ///< per decision; a pair where any method hits it is left out
-  double ts_percent = 10.0;             ///< FSET's Ts
+  std::size_t pairs = 4;            ///< pairs, seeds 1..pairs (the tree's seed and the embedding seed)
+  std::size_t sub_modules = 100;    ///< |M1|
+  std::size_t super_modules = 500;  ///< |M2|
+  double time_limit_seconds = 5.0;  ///< per decision; a pair where any method hits it is left out
+  double ts_percent = 10.0;         ///< FSET's Ts
 };
 
 /// Work summed over the pairs that every method decided.
@@ -33,10 +33,10 @@ struct FsetWork {
 struct FsetComparison {
   std::size_t pairs = 0, sub = 0, super = 0;
   FsetWork naive, fset, uniform, ranked;  ///< naive SET, Algorithm 6, uniform root sample, ranked FSET
-  std::size_t disagreements = 0;     ///< both decided, different answers (a bug if ever non-zero)
-  std::size_t undecided = 0;         ///< pairs where any method hit the time limit (left out of the sums)
-  std::size_t first_candidate = 0;   ///< Algorithm 6: the first candidate root succeeded
-  std::size_t stopped_false_no = 0;  ///< Algorithm 6 stopped after the candidates said no on a yes-pair
+  std::size_t disagreements = 0;          ///< both decided, different answers (a bug if ever non-zero)
+  std::size_t undecided = 0;              ///< pairs where any method hit the time limit (left out of the sums)
+  std::size_t first_candidate = 0;        ///< Algorithm 6: the first candidate root succeeded
+  std::size_t stopped_false_no = 0;       ///< Algorithm 6 stopped after the candidates said no on a yes-pair
 };
 
 /// Runs the comparison (necessary conditions off, so that the algorithms' own work is measured). Complexity:

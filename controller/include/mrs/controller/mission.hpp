@@ -44,9 +44,9 @@ struct SensingSource {
 
 /// What a mission is: the robot, how many modules, where it starts and what drives its transitions.
 struct Mission {
-  std::string name;                ///< e.g. "sensing"
-  std::string description;         ///< one line for reports
-  std::size_t modules = 30;        ///< μ: module count of every morphology (catalogue range, >= 10)
+  std::string name;          ///< e.g. "sensing"
+  std::string description;   ///< one line for reports
+  std::size_t modules = 30;  ///< μ: module count of every morphology (catalogue range, >= 10)
   /// The robot's module count when it is larger than its morphologies (thesis ch. 5: n_b = 100–300 formed from
   /// n_p = 500–4000): the robot is built as initial_morphology with this many modules, and every later
   /// morphology (μ modules) is formed inside it, the spare modules kept connected (planning::plan_fewer). 0: μ.
@@ -112,20 +112,20 @@ struct TransitionRecord {
   /// An embedding of `to`'s design into `end` (checked by proofs::check_embedding): the yes's witness when formed
   /// in place, else, for a fewer-module goal, the witness of the target placed in the final configuration.
   std::optional<proofs::EmbeddingWitness> target_witness;
-  std::string assignment;          ///< "mincost" or "embedding", as planning used it
-  std::string planner;             ///< the planner that produced the plan
-  std::size_t moves = 0;           ///< plan length (= total actions)
-  std::size_t lower_bound = 0;     ///< planning's lower bound on the moves
-  bool plan_checked = false;       ///< proofs::check_plan accepted the plan and its action counts
+  std::string assignment;       ///< "mincost" or "embedding", as planning used it
+  std::string planner;          ///< the planner that produced the plan
+  std::size_t moves = 0;        ///< plan length (= total actions)
+  std::size_t lower_bound = 0;  ///< planning's lower bound on the moves
+  bool plan_checked = false;    ///< proofs::check_plan accepted the plan and its action counts
   /// The plan, as plan() checked it (empty when no plan was found): from `start` to the goal morphology placed
   /// by plan.placement, goal module j on the cell of start module plan.assignment[j].
   planning::Plan plan;
-  std::size_t cliques = 0;         ///< RUN's cluster heads
-  bool clique_fallback = false;    ///< no module met Eq. 4.1–4.3
-  bool clusters_checked = false;   ///< proofs' cluster checker accepted RUN's clusters and trees
-  std::uint64_t packets = 0;       ///< packets sent by all modules
-  std::uint64_t actions = 0;       ///< actions of all modules
-  double energy_consumed = 0.0;    ///< Σ per-module consumption (0 when not executed)
+  std::size_t cliques = 0;        ///< RUN's cluster heads
+  bool clique_fallback = false;   ///< no module met Eq. 4.1–4.3
+  bool clusters_checked = false;  ///< proofs' cluster checker accepted RUN's clusters and trees
+  std::uint64_t packets = 0;      ///< packets sent by all modules
+  std::uint64_t actions = 0;      ///< actions of all modules
+  double energy_consumed = 0.0;   ///< Σ per-module consumption (0 when not executed)
   /// Per module (ModuleId order): packets sent, actions, energy demanded.
   std::vector<std::uint64_t> module_sent;
   std::vector<std::uint64_t> module_actions;
@@ -139,18 +139,18 @@ struct TransitionRecord {
 
 /// One period of a mission.
 struct PeriodRecord {
-  std::size_t index = 0;          ///< 0-based
-  std::size_t readings = 0;       ///< reading vectors of the period (0 for a scripted mission)
-  std::size_t stored = 0;         ///< vectors kept by Algorithm 1
-  std::uint64_t weight_sum = 0;   ///< Σ weights of the stored vectors (== readings: weight-sum conservation)
-  decision::MethodBits bits;      ///< storage of every method
-  std::optional<std::size_t> decision;  ///< Algorithm 3's event index (sensing missions)
-  std::vector<double> strengths;        ///< G(E_i) of every event
+  std::size_t index = 0;                   ///< 0-based
+  std::size_t readings = 0;                ///< reading vectors of the period (0 for a scripted mission)
+  std::size_t stored = 0;                  ///< vectors kept by Algorithm 1
+  std::uint64_t weight_sum = 0;            ///< Σ weights of the stored vectors (== readings: weight-sum conservation)
+  decision::MethodBits bits;               ///< storage of every method
+  std::optional<std::size_t> decision;     ///< Algorithm 3's event index (sensing missions)
+  std::vector<double> strengths;           ///< G(E_i) of every event
   std::vector<std::uint64_t> event_votes;  ///< Algorithm 2: slots that chose each event
-  std::string morphology;               ///< the morphology the robot has at the end of the period
+  std::string morphology;                  ///< the morphology the robot has at the end of the period
   std::optional<TransitionRecord> transition;  ///< when the morphology changed (or was to change)
-  double residual_total = 0.0;          ///< Σ residual energy at the end of the period
-  double residual_min = 0.0;            ///< min residual energy at the end of the period
+  double residual_total = 0.0;                 ///< Σ residual energy at the end of the period
+  double residual_min = 0.0;                   ///< min residual energy at the end of the period
 };
 
 /// How a mission ended.
@@ -179,10 +179,10 @@ struct MissionResult {
   /// and accepted, and every storage invariant held.
   bool verified = false;
   std::size_t certificates_checked = 0;
-  std::vector<std::string> failures;     ///< rejected certificates or broken invariants, in words
-  std::vector<std::string> labels;       ///< module labels, ModuleId order
-  std::vector<double> initial_energy;    ///< per module
-  std::vector<double> residual_energy;   ///< per module at the end
+  std::vector<std::string> failures;    ///< rejected certificates or broken invariants, in words
+  std::vector<std::string> labels;      ///< module labels, ModuleId order
+  std::vector<double> initial_energy;   ///< per module
+  std::vector<double> residual_energy;  ///< per module at the end
   graph::Configuration final_configuration;
 };
 

@@ -3,9 +3,9 @@
 /// \file
 /// The Roombots study of thesis §4.5 (`mrs scenario roombots`, the demo's clustering section): the transitions
 /// chair→table→chair→cane→chair→table→cane→table for μ modules, each planned like a mission's transition
-/// (plan_transition() of mission.hpp: goal placed to overlap the current configuration, plan() checked by its gate), then RUN,
-/// VP and the centralised baseline simulated on those plans by clustering::run_scenario over Table 4.1's N × T
-/// grid and under every packet accounting and medium. The tool only formats the result.
+/// (plan_transition() of mission.hpp: goal placed to overlap the current configuration, plan() checked by its gate),
+/// then RUN, VP and the centralised baseline simulated on those plans by clustering::run_scenario over Table 4.1's N ×
+/// T grid and under every packet accounting and medium. The tool only formats the result.
 
 #include <cstddef>
 #include <map>

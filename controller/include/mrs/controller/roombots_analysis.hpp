@@ -68,7 +68,7 @@ struct CliqueShare {
 /// (T = 6) and T from 6 to 12 (N = 3) per μ; μ from 30 to 100 at N = 3, T = 6, of the share and of the count.
 struct CliqueTrends {
   std::vector<std::pair<std::size_t, double>> neighbours, actions;  ///< per μ
-  std::optional<double> modules_share, modules_count;                ///< when μ = 30 and μ = 100 were both run
+  std::optional<double> modules_share, modules_count;               ///< when μ = 30 and μ = 100 were both run
 };
 [[nodiscard]] CliqueTrends clique_trends(const std::vector<RoombotsRun>& runs);
 

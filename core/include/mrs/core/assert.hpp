@@ -10,8 +10,8 @@ namespace mrs::detail {
 }
 
 #if !defined(NDEBUG) || defined(MRS_ALWAYS_ASSERT)
-#define MRS_ASSERT(condition, message)                                                 \
-  do {                                                                                 \
+#define MRS_ASSERT(condition, message)                                                          \
+  do {                                                                                          \
     if (!(condition)) ::mrs::detail::assertion_failed(#condition, message, __FILE__, __LINE__); \
   } while (false)
 #else

@@ -38,7 +38,7 @@ void write_file_atomically(const std::string& path, std::string_view contents);
 /// the temporary file is removed and `path` is untouched. Every failure throws mrs::InputError naming `path`. Memory:
 /// none beyond the pieces given.
 class AtomicOutput {
-public:
+ public:
   explicit AtomicOutput(const std::string& path);
   AtomicOutput(const AtomicOutput&) = delete;
   AtomicOutput& operator=(const AtomicOutput&) = delete;
@@ -48,7 +48,7 @@ public:
   /// Makes the output whole under its name (a regular file) or flushes it (standard output, a device).
   void commit();
 
-private:
+ private:
   std::string path_;       // as given, for messages
   std::string target_;     // the regular file replaced (a symbolic link resolved)
   std::string temporary_;  // the hidden file beside it; empty when writing in place or to standard output
@@ -58,7 +58,8 @@ private:
 
 /// Reads a whole text file (`-` reads standard input, named `<stdin>` in messages). Throws mrs::InputError naming
 /// the file when it cannot be read, is a directory, holds a NUL byte (binary data: the position is given) or is
-/// larger than kMaxInputBytes, and a FIFO to which nothing is written within kFifoWaitSeconds. Remembers a regular file so that write_file_atomically will not overwrite it.
+/// larger than kMaxInputBytes, and a FIFO to which nothing is written within kFifoWaitSeconds. Remembers a regular file
+/// so that write_file_atomically will not overwrite it.
 [[nodiscard]] std::string read_file(const std::string& path);
 
 /// The name of `path` in messages: `<stdin>` for `-`, else the path as given.

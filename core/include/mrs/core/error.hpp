@@ -14,7 +14,7 @@ namespace mrs {
 /// Bad input: a file, a position in it (a JSON path such as `modules[3].cell`, or `line 4, column 2`) and what
 /// was expected there. `what()` is the whole one-line message: `FILE: POSITION: EXPECTED`.
 class InputError : public std::runtime_error {
-public:
+ public:
   /// \param source the file name as the user gave it (`-` or `<stdin>` for standard input, `<string>` for text)
   /// \param position where in the source: a JSON path, `line L, column C`, or empty for the whole input
   /// \param message what was expected, or what is wrong, in the user's terms
@@ -24,7 +24,7 @@ public:
   [[nodiscard]] const std::string& position() const noexcept { return position_; }
   [[nodiscard]] const std::string& message() const noexcept { return message_; }
 
-private:
+ private:
   std::string source_;
   std::string position_;
   std::string message_;

@@ -11,7 +11,7 @@
 namespace mrs {
 
 class FolderOutput {
-public:
+ public:
   /// Checks `target` and creates the temporary folder `.NAME.tmp-N` beside it (registered for removal on
   /// SIGINT/SIGTERM). Throws mrs::InputError naming `target` when it is empty, exists and is not a folder (a
   /// file, a device, a FIFO), cannot be looked at (a symbolic link loop) or its parent cannot be written.
@@ -29,7 +29,7 @@ public:
   /// there are kept. Throws mrs::InputError when a rename fails.
   void publish(const std::string& last = "report.md");
 
-private:
+ private:
   std::string target_;
   std::filesystem::path temporary_;
   bool published_ = false;

@@ -20,7 +20,7 @@ namespace mrs {
 /// A position inside a parsed JSON document: the value, its path (`modules[3].cell`) and the file name.
 /// Cheap to copy; it refers to the document, which must outlive it.
 class JsonCursor {
-public:
+ public:
   JsonCursor(const nlohmann::json& value, std::string source, std::string path = "");
 
   [[nodiscard]] const nlohmann::json& value() const noexcept { return *value_; }
@@ -50,7 +50,7 @@ public:
   /// An integer (no fraction) within [lo, hi].
   [[nodiscard]] std::int64_t as_integer(std::int64_t lo, std::int64_t hi) const;
 
-private:
+ private:
   const nlohmann::json* value_;
   std::string source_;
   std::string path_;

@@ -50,9 +50,7 @@ namespace mrs {
 }
 
 /// A uniform real in [0, 1) from the top 53 bits of one draw (every double k / 2^53 equally likely).
-[[nodiscard]] inline double uniform_unit(std::mt19937_64& rng) {
-  return static_cast<double>(rng() >> 11) * 0x1.0p-53;
-}
+[[nodiscard]] inline double uniform_unit(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
 
 /// True with probability p (one draw; p <= 0 is never true, p >= 1 always).
 [[nodiscard]] inline bool bernoulli(std::mt19937_64& rng, double p) { return uniform_unit(rng) < p; }

@@ -53,7 +53,7 @@ inline constexpr unsigned kLecMaxGroup = 52;
 
 /// A growable bit string, most significant bit first within each appended field.
 class BitStream {
-public:
+ public:
   /// Appends the low `count` bits of `value` (count ≤ 64), most significant first.
   void append(std::uint64_t value, unsigned count);
   /// Bit i (0-based). Precondition: i < size().
@@ -64,7 +64,7 @@ public:
   [[nodiscard]] const std::vector<std::uint64_t>& words() const noexcept { return words_; }
   friend bool operator==(const BitStream&, const BitStream&) = default;
 
-private:
+ private:
   std::vector<std::uint64_t> words_;
   std::size_t bits_ = 0;
 };

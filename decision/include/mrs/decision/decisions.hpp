@@ -20,7 +20,7 @@ namespace mrs::decision {
 
 /// An event E_i: one expected score magnitude (0..3) per detector, tied to the morphology it calls for.
 struct Event {
-  std::string morphology;        ///< e.g. "boat"
+  std::string morphology;            ///< e.g. "boat"
   std::vector<std::uint8_t> scores;  ///< s_ik, one per detector, each 0..3
   friend bool operator==(const Event&, const Event&) = default;
 };
@@ -30,7 +30,7 @@ struct Event {
 
 /// Result of Algorithm 2.
 struct EventDecision {
-  std::size_t event = 0;          ///< index of the nearest event (ties: the lowest index)
+  std::size_t event = 0;               ///< index of the nearest event (ties: the lowest index)
   std::uint32_t squared_distance = 0;  ///< Σ_k (|s_k| − s_ik)², an integer, so ties are exact
 };
 
@@ -56,8 +56,8 @@ void count_scores(const Reduction& reduction, const ScoreTable& table, std::span
 
 /// Result of Algorithm 3.
 struct PeriodicDecision {
-  std::size_t event = 0;           ///< index of the strongest event (ties: the lowest index)
-  std::vector<double> strengths;   ///< G(E_i) of every event, in event order (Fig. 3.7)
+  std::size_t event = 0;          ///< index of the strongest event (ties: the lowest index)
+  std::vector<double> strengths;  ///< G(E_i) of every event, in event order (Fig. 3.7)
 };
 
 /// Strength of one event (Eq. 3.4): G(E_i) = min over detectors k of max over j of m_kj · exp(−(j − s_ik)²).

@@ -48,10 +48,10 @@ struct DecisionConfig {
 
 /// What one period produced.
 struct PeriodReport {
-  std::size_t index = 0;       ///< 0-based period number
-  std::size_t first_slot = 0;  ///< slot number of its first reading
-  std::size_t readings = 0;    ///< slots in the period (τ, or fewer for a final partial period)
-  std::size_t stored = 0;      ///< vectors kept by Algorithm 1
+  std::size_t index = 0;                   ///< 0-based period number
+  std::size_t first_slot = 0;              ///< slot number of its first reading
+  std::size_t readings = 0;                ///< slots in the period (τ, or fewer for a final partial period)
+  std::size_t stored = 0;                  ///< vectors kept by Algorithm 1
   std::vector<std::size_t> deadband_kept;  ///< values kept by the deadband filter, per detector
   std::vector<std::size_t> pmc_segments;   ///< PMC-MR segments, per detector
   bool baselines = true;                   ///< whether LEC, deadband and PMC-MR ran (else their bits are 0)
@@ -79,7 +79,7 @@ struct PeriodReport {
 /// min(τ, 65,536) stored vectors is allocated once; a longer period grows it with the vectors actually stored
 /// (amortised doubling), so memory follows the readings, never τ alone (τ may be 10^9).
 class SensingPipeline {
-public:
+ public:
   /// Precondition: check_config(config) passes. With `baselines` false only the thesis' method runs (reduction,
   /// scores, both decisions): LEC, deadband and PMC-MR are neither run nor reported (their bits stay 0).
   explicit SensingPipeline(DecisionConfig config, bool baselines = true);
@@ -101,7 +101,7 @@ public:
   /// about twice the most vectors a period stored so far, times (β + 1) · 8.
   [[nodiscard]] std::size_t stored_capacity_bytes() const noexcept { return reducer_.capacity_bytes(); }
 
-private:
+ private:
   PeriodReport close_period();
   // Runs `slots` slots that stay within the current period.
   void process(const double* rows, std::size_t slots);
@@ -110,14 +110,14 @@ private:
   bool baselines_ = true;
   ScoreTable table_;
   Reducer reducer_;
-  std::vector<double> epsilon_;         // widened, for the baselines
+  std::vector<double> epsilon_;  // widened, for the baselines
   std::vector<double> resolution_;
-  std::vector<std::uint8_t> nearest_;   // Algorithm 2's answer for every magnitude code Σ |s_k|·4^k (β ≤ 8)
-  std::vector<Score> scratch_;          // scores of one slot, when Algorithm 2 is not tabulated
-  std::vector<std::uint16_t> codes_;    // magnitude code of every slot of the block being processed
+  std::vector<std::uint8_t> nearest_;  // Algorithm 2's answer for every magnitude code Σ |s_k|·4^k (β ≤ 8)
+  std::vector<Score> scratch_;         // scores of one slot, when Algorithm 2 is not tabulated
+  std::vector<std::uint16_t> codes_;   // magnitude code of every slot of the block being processed
   std::size_t period_index_ = 0;
-  std::size_t slot_ = 0;                // slots seen in total
-  std::size_t in_period_ = 0;           // slots of the current period
+  std::size_t slot_ = 0;       // slots seen in total
+  std::size_t in_period_ = 0;  // slots of the current period
   std::size_t peak_stored_ = 0;
   std::uint64_t lec_bits_ = 0;
   // Event-driven mode: the robot's current event (none before the first slot) and this period's switches.

@@ -28,7 +28,7 @@ namespace mrs::decision {
 /// Algorithm 1, streaming: one slot at a time. Memory is the stored vectors only (β doubles and a weight each),
 /// and clear() keeps it allocated, so a long stream cut into periods allocates once.
 class Reducer {
-public:
+ public:
   /// \param epsilon the thresholds ε_k ≥ 0, one per detector (β = epsilon.size() ≥ 1).
   explicit Reducer(std::vector<double> epsilon);
 
@@ -42,11 +42,16 @@ public:
   std::size_t push_rows(std::span<const double> rows) {
     // The hot loop of the pipeline: one copy compiled for each common small β.
     switch (epsilon_.size()) {
-      case 1: return push_fixed<1>(rows.data(), rows.size());
-      case 2: return push_fixed<2>(rows.data(), rows.size() / 2);
-      case 3: return push_fixed<3>(rows.data(), rows.size() / 3);
-      case 4: return push_fixed<4>(rows.data(), rows.size() / 4);
-      default: return push_fixed<0>(rows.data(), rows.size() / epsilon_.size());
+      case 1:
+        return push_fixed<1>(rows.data(), rows.size());
+      case 2:
+        return push_fixed<2>(rows.data(), rows.size() / 2);
+      case 3:
+        return push_fixed<3>(rows.data(), rows.size() / 3);
+      case 4:
+        return push_fixed<4>(rows.data(), rows.size() / 4);
+      default:
+        return push_fixed<0>(rows.data(), rows.size() / epsilon_.size());
     }
   }
 
@@ -74,7 +79,7 @@ public:
     return values_.capacity() * sizeof(double) + weights_.capacity() * sizeof(std::uint64_t);
   }
 
-private:
+ private:
   std::vector<double> epsilon_;  // widened
   std::vector<double> values_;   // capacity_ rows of β values; the first stored_ rows are the stored vectors
   std::vector<std::uint64_t> weights_;

@@ -31,9 +31,9 @@ struct GeneratorParams {
   std::size_t slots = 1000;  ///< number of slots (10 periods of τ = 100 by default)
 };
 
-/// A three-detector stream (columns temperature, salinity, humidity, as thesis_config) whose statistics resemble the real extracts:
-/// half-hourly slots with a daily cycle, humidity moving against temperature, heavy-tailed slot-to-slot changes
-/// (most below the sensor's step, a few jumps of a degree or more), readings rounded to 0.1 °C / 0.1 %RH like
+/// A three-detector stream (columns temperature, salinity, humidity, as thesis_config) whose statistics resemble the
+/// real extracts: half-hourly slots with a daily cycle, humidity moving against temperature, heavy-tailed slot-to-slot
+/// changes (most below the sensor's step, a few jumps of a degree or more), readings rounded to 0.1 °C / 0.1 %RH like
 /// the Intel extract and to 0.001 PSU like Argo; salinity is smooth with a lag-1 spread of about 0.01 PSU.
 /// The environment switches, at seeded random times (every 1.5 to 4 periods), between flat land, water and a
 /// tunnel, whose levels sit in the bands of wheel (T1, S0, H1), boat (T1, S2, H1) and snake (T0, S0, H1). One
@@ -46,14 +46,14 @@ struct GeneratorParams {
 /// of the next `slots` slots (row-major, three values a slot), so that chunks of any sizes give exactly the values of
 /// generate_sensing_stream with the same seed. O(slots) per call, O(1) state.
 class SensingGenerator {
-public:
+ public:
   explicit SensingGenerator(std::uint64_t seed);
   ~SensingGenerator();
   SensingGenerator(SensingGenerator&&) noexcept;
   SensingGenerator& operator=(SensingGenerator&&) noexcept;
   void next(std::size_t slots, std::vector<double>& rows);
 
-private:
+ private:
   struct State;
   std::unique_ptr<State> state_;
 };
@@ -66,9 +66,9 @@ private:
 
 /// What to run the thesis' scenario on.
 struct SensingScenarioParams {
-  std::uint64_t seed = 1;            ///< generator seed
-  std::size_t periods = 10;          ///< periods of τ = 100 slots to generate
-  std::string data_dir;              ///< if not empty: the real extracts from this folder instead of the generator
+  std::uint64_t seed = 1;    ///< generator seed
+  std::size_t periods = 10;  ///< periods of τ = 100 slots to generate
+  std::string data_dir;      ///< if not empty: the real extracts from this folder instead of the generator
 };
 
 /// One run of the pipeline at one ε of the grid.
@@ -80,9 +80,9 @@ struct SensingRun {
 
 /// The scenario over the whole ε grid, on one stream.
 struct SensingScenario {
-  std::string data;               ///< where the readings came from, for reports
-  Readings readings;              ///< the stream (temperature, salinity, humidity)
-  std::vector<SensingRun> runs;   ///< one per ε of kThesisEpsilons, in that order
+  std::string data;              ///< where the readings came from, for reports
+  Readings readings;             ///< the stream (temperature, salinity, humidity)
+  std::vector<SensingRun> runs;  ///< one per ε of kThesisEpsilons, in that order
 };
 
 /// Runs the thesis' scenario at every ε of the grid. Throws mrs::InputError if data_dir is given but unreadable.

@@ -57,7 +57,7 @@ using BandEdges = std::array<double, 6>;
 /// A score table: one BandEdges per detector, with the tolerance folded into per-edge thresholds so that
 /// scoring is six comparisons and no division.
 class ScoreTable {
-public:
+ public:
   ScoreTable() = default;
   /// Precondition: every entry passes check_band_edges. Complexity O(β).
   explicit ScoreTable(std::vector<BandEdges> edges);
@@ -83,7 +83,7 @@ public:
 
   friend bool operator==(const ScoreTable& a, const ScoreTable& b) { return a.edges_ == b.edges_; }
 
-private:
+ private:
   std::vector<BandEdges> edges_;
   // edges_ moved by the tolerance towards the normal interval: lower edges up, upper edges down, so that a
   // reading within 1e-9·|edge| of an edge compares as on it.

@@ -24,7 +24,17 @@ enum class Answer { yes, no, undecided };
 
 /// Which method decides; kAlgorithms names and describes each one.
 enum class Algorithm {
-  automatic, set, set_naive, fset, fset_uniform, fset_ranked, exact, spanning, placement, monomorphism, stretch,
+  automatic,
+  set,
+  set_naive,
+  fset,
+  fset_uniform,
+  fset_ranked,
+  exact,
+  spanning,
+  placement,
+  monomorphism,
+  stretch,
   topological,
 };
 
@@ -58,7 +68,18 @@ inline constexpr auto kAlgorithms = std::to_array<NameRow<Algorithm>>({
 
 /// The stage of a decision that gave the answer (for an undecided answer: the last stage that ran); kStages
 /// names and describes each one.
-enum class Stage { empty, necessary, set, set_rootings, spanning, placement, monomorphism, stretch, topological, exact };
+enum class Stage {
+  empty,
+  necessary,
+  set,
+  set_rootings,
+  spanning,
+  placement,
+  monomorphism,
+  stretch,
+  topological,
+  exact
+};
 
 /// Every stage with its name (JSON, text output) and what it is. To add a stage, add its enumerator and a row.
 inline constexpr auto kStages = std::to_array<NameRow<Stage>>({
@@ -78,14 +99,14 @@ inline constexpr auto kStages = std::to_array<NameRow<Stage>>({
 /// Parameters; every field has a default.
 struct EmbedParams {
   Algorithm algorithm = Algorithm::automatic;
-  double ts_percent = 10.0;            ///< FSET's Ts: percent of |M1| sampled (fset), of |M2| (fset-uniform)
+  double ts_percent = 10.0;  ///< FSET's Ts: percent of |M1| sampled (fset), of |M2| (fset-uniform)
   /// fset only: stop after stage 1's candidates (the thesis' speed/error trade-off, §5.3.3); a no is then not
   /// exact and EmbedResult::exact says so.
   bool fset_stop_after_candidates = false;
-  std::uint64_t seed = 1;              ///< random root order, samples, spanning trees
-  mrs::Deadline deadline;              ///< when to give up: undecided then (mrs/core/deadline.hpp; default never)
-  std::uint64_t node_limit = 50'000'000;     ///< search nodes of the exact search before `undecided`
-  std::size_t spanning_trees = 8;      ///< random spanning trees tried by `spanning` and `automatic`
+  std::uint64_t seed = 1;                 ///< random root order, samples, spanning trees
+  mrs::Deadline deadline;                 ///< when to give up: undecided then (mrs/core/deadline.hpp; default never)
+  std::uint64_t node_limit = 50'000'000;  ///< search nodes of the exact search before `undecided`
+  std::size_t spanning_trees = 8;         ///< random spanning trees tried by `spanning` and `automatic`
   /// Search nodes the monomorphism stage may use inside `automatic` before the topological search takes over
   /// (it also gets at most half of the remaining time when there is a time limit).
   std::uint64_t monomorphism_node_limit = 2'000'000;
@@ -104,14 +125,14 @@ struct EmbedParams {
 
 /// The two stages of FSET (Algorithm 6), reported separately (docs/design/embedding.md).
 struct FsetStageStats {
-  std::size_t sample = 0;                 ///< N_s modules sampled from each tree
-  std::size_t training_sub_modules = 0;   ///< modules of the training trees S1' and S2'
+  std::size_t sample = 0;                ///< N_s modules sampled from each tree
+  std::size_t training_sub_modules = 0;  ///< modules of the training trees S1' and S2'
   std::size_t training_super_modules = 0;
-  std::uint64_t training_messages = 0;    ///< stage 1: the two-pass table on the training trees (one iteration)
+  std::uint64_t training_messages = 0;  ///< stage 1: the two-pass table on the training trees (one iteration)
   double training_seconds = 0.0;
-  std::size_t candidates = 0;             ///< candidate roots r2 from stage 1
+  std::size_t candidates = 0;  ///< candidate roots r2 from stage 1
   bool first_candidate_succeeded = false;
-  std::uint64_t formation_iterations = 0; ///< stage 2: rootings of the full S2 tried
+  std::uint64_t formation_iterations = 0;  ///< stage 2: rootings of the full S2 tried
   std::uint64_t formation_messages = 0;
   double formation_seconds = 0.0;
 };
@@ -123,18 +144,18 @@ struct EmbedStats {
   std::uint64_t messages = 0;
   double energy = 0.0;
   double seconds = 0.0;
-  std::uint64_t nodes = 0;       ///< search nodes (exact search and monomorphism stage, summed)
+  std::uint64_t nodes = 0;             ///< search nodes (exact search and monomorphism stage, summed)
   std::uint64_t placement_trials = 0;  ///< (rotation, anchor target) pairs the placement stage tried
   std::optional<FsetStageStats> fset;  ///< fset only: stage 1 and stage 2 separately
 };
 
 struct EmbedResult {
   Answer answer = Answer::undecided;
-  Algorithm algorithm = Algorithm::automatic;      ///< the method that gave the answer
-  Stage stage = Stage::empty;                      ///< the stage that gave the answer (or ran last)
-  std::optional<proofs::EmbeddingWitness> witness; ///< present exactly when answer == yes, already checked
+  Algorithm algorithm = Algorithm::automatic;       ///< the method that gave the answer
+  Stage stage = Stage::empty;                       ///< the stage that gave the answer (or ran last)
+  std::optional<proofs::EmbeddingWitness> witness;  ///< present exactly when answer == yes, already checked
   EmbedStats stats;
-  std::string note;                                ///< why undecided, or which route `automatic` took
+  std::string note;   ///< why undecided, or which route `automatic` took
   bool exact = true;  ///< false only for a no of fset with fset_stop_after_candidates (the thesis' trade-off)
   /// For a no: its refutation, already accepted by proofs::check_no_embedding on the original designs
   /// (docs/design/embedding.md, "Certificates of no"). Absent when the stage that said no cannot yet give one;

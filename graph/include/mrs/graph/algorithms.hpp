@@ -33,10 +33,11 @@ namespace mrs::graph {
 /// modules (seeded, the same on every platform) before embedding, which gives another of the design's planar
 /// embeddings when it has several (2-separations flip). O(n + m).
 [[nodiscard]] std::optional<std::vector<std::vector<ModuleId>>> planar_face_walks(const Design& design,
-                                                                                 std::uint64_t seed = 0);
+                                                                                  std::uint64_t seed = 0);
 
 /// Whether the simple graph with vertices 0..vertex_count-1 and these edges is planar (Boyer–Myrvold). O(n + m).
-[[nodiscard]] bool is_planar(std::size_t vertex_count, const std::vector<std::pair<std::uint32_t, std::uint32_t>>& edges);
+[[nodiscard]] bool is_planar(std::size_t vertex_count,
+                             const std::vector<std::pair<std::uint32_t, std::uint32_t>>& edges);
 
 /// A breadth-first spanning tree from `root`: same modules (cells, functions, energies kept), n - 1 links,
 /// name `<name>-bfs-tree`. Precondition: connected.
@@ -55,7 +56,7 @@ struct DegreeStats {
   std::size_t max = 0;
   double mean = 0.0;
   std::map<std::size_t, std::size_t> histogram;  ///< degree -> number of modules of that degree
-  std::size_t leaves = 0;                         ///< modules of degree 1
+  std::size_t leaves = 0;                        ///< modules of degree 1
 };
 [[nodiscard]] DegreeStats degree_stats(const Design& design);
 

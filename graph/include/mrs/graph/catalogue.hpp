@@ -10,15 +10,17 @@
 ///
 /// | kind        | shape                                                    | where its functions go                 |
 /// |-------------|----------------------------------------------------------|----------------------------------------|
-/// | chair       | four legs, a seat slab, a backrest on the y = 0 edge     | `sense`: the seat; `grip`: the backrest's top |
-/// | table       | a top slab on four legs                                  | `sense`: the top's centre; `grip`: its long edges |
-/// | cane        | a shaft, a handle arm with a crook hanging from its end  | `sense`: the tip; `grip`: the handle    |
-/// | mtran-chair | the chair's geometry                                     | `wheel`: the feet; `sense`: top of the backrest; `grip`: its top edge |
-/// | wall        | a vertical slab in the x-z plane                         | `wheel`: the bottom row; `sense`: the top corners; `grip`: the top edge |
-/// | stroller    | a chassis on four wheel discs, a basket, a handle        | `wheel`: the wheels; `grip`: the handle; `sense`: two front corners |
-/// | boat        | an open hull tapering to a bow at +x, a mast with a sail | `sense`: the bow; `propel`: the stern; `wheel`: the bottom |
-/// | wheel       | a rim, four spokes and a hub in the x-z plane            | `sense`/`propel`: the hub; `wheel`: the rim |
-/// | snake       | a body winding along +x, a head at the front             | `sense`: the head's front; `propel`: the tail; `wheel`: the belly |
+/// | chair       | four legs, a seat slab, a backrest on the y = 0 edge     | `sense`: the seat; `grip`: the backrest's
+/// top | | table       | a top slab on four legs                                  | `sense`: the top's centre; `grip`:
+/// its long edges | | cane        | a shaft, a handle arm with a crook hanging from its end  | `sense`: the tip;
+/// `grip`: the handle    | | mtran-chair | the chair's geometry                                     | `wheel`: the
+/// feet; `sense`: top of the backrest; `grip`: its top edge | | wall        | a vertical slab in the x-z plane |
+/// `wheel`: the bottom row; `sense`: the top corners; `grip`: the top edge | | stroller    | a chassis on four wheel
+/// discs, a basket, a handle        | `wheel`: the wheels; `grip`: the handle; `sense`: two front corners | | boat | an
+/// open hull tapering to a bow at +x, a mast with a sail | `sense`: the bow; `propel`: the stern; `wheel`: the bottom |
+/// | wheel       | a rim, four spokes and a hub in the x-z plane            | `sense`/`propel`: the hub; `wheel`: the
+/// rim | | snake       | a body winding along +x, a head at the front             | `sense`: the head's front;
+/// `propel`: the tail; `wheel`: the belly |
 ///
 /// Functions are hardware (docs/design/model.md): the morphologies of one scenario at one count carry the same multiset
 /// of functions, a budget that depends only on the scenario and the count (Roombots: sense 1, grip max(2, n/15);

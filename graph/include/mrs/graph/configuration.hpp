@@ -13,7 +13,7 @@ namespace mrs::graph {
 /// A design in which every module has a cell. The links are the face-adjacent pairs unless the design gave
 /// them explicitly (a spanning tree of a configuration keeps its cells but has fewer links).
 class Configuration {
-public:
+ public:
   Configuration() = default;
   /// Throws mrs::InputError (source `source`, path `modules[i].cell`) if some module has no cell.
   [[nodiscard]] static Configuration from_design(Design design, const std::string& source = "<design>");
@@ -30,7 +30,7 @@ public:
 
   friend bool operator==(const Configuration&, const Configuration&) = default;
 
-private:
+ private:
   explicit Configuration(Design design) : design_(std::move(design)) {}
   Design design_;
 };

@@ -31,7 +31,7 @@ struct Link {
 /// labels are unique; cells, where present, are distinct; links join two different existing modules, appear once,
 /// and join face-adjacent cells when both ends have cells.
 class Design {
-public:
+ public:
   Design() = default;
 
   /// A design with explicit links. Complexity O(n + m log m).
@@ -76,7 +76,7 @@ public:
     return a.name_ == b.name_ && a.modules_ == b.modules_ && a.links_ == b.links_;
   }
 
-private:
+ private:
   void index();
 
   std::string name_;

@@ -26,7 +26,7 @@ struct ModuleId {
 /// The id of a module as the user wrote it in a file: a non-negative integer or a string. Output always names
 /// modules by their labels. Integers and strings never compare equal (`7` and `"7"` are different ids).
 class ModuleLabel {
-public:
+ public:
   ModuleLabel() = default;
   explicit ModuleLabel(std::uint64_t number) : value_(number) {}
   explicit ModuleLabel(std::string text) : value_(std::move(text)) {}
@@ -40,7 +40,7 @@ public:
   friend auto operator<=>(const ModuleLabel&, const ModuleLabel&) = default;
   friend bool operator==(const ModuleLabel&, const ModuleLabel&) = default;
 
-private:
+ private:
   std::variant<std::uint64_t, std::string> value_{std::uint64_t{0}};
 };
 
@@ -54,7 +54,7 @@ struct ModuleLabelHash {
 
 /// A set of function names (the thesis' unit block functionality φ), kept sorted and without repeats.
 class FunctionSet {
-public:
+ public:
   FunctionSet() = default;
   /// Sorts and removes repeats.
   explicit FunctionSet(std::vector<std::string> names);
@@ -68,7 +68,7 @@ public:
 
   friend bool operator==(const FunctionSet&, const FunctionSet&) = default;
 
-private:
+ private:
   std::vector<std::string> names_;
 };
 

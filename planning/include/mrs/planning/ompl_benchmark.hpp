@@ -37,12 +37,12 @@ struct OmplBenchmarkParams {
 
 /// One planner's results in an OMPL benchmark log.
 struct OmplPlannerRuns {
-  std::string planner;             ///< as logged, e.g. "geometric_LatticeGreedy"
-  std::vector<double> times;       ///< "time REAL" per run, seconds
-  std::vector<bool> solved;        ///< "solved BOOLEAN" per run
-  std::vector<double> moves;       ///< "moves INTEGER" of the solved runs (or "solution segments INTEGER")
-  std::vector<bool> checked;       ///< "checked BOOLEAN" per run, when logged: the plan checker accepted it
-  std::optional<double> bound;     ///< "bound INTEGER" of the instance, when logged
+  std::string planner;          ///< as logged, e.g. "geometric_LatticeGreedy"
+  std::vector<double> times;    ///< "time REAL" per run, seconds
+  std::vector<bool> solved;     ///< "solved BOOLEAN" per run
+  std::vector<double> moves;    ///< "moves INTEGER" of the solved runs (or "solution segments INTEGER")
+  std::vector<bool> checked;    ///< "checked BOOLEAN" per run, when logged: the plan checker accepted it
+  std::optional<double> bound;  ///< "bound INTEGER" of the instance, when logged
   [[nodiscard]] double success_rate() const;
   /// The share of runs that are solved and, when logged, checked.
   [[nodiscard]] double checked_rate() const;

@@ -73,7 +73,8 @@ inline constexpr auto kPlanners = std::to_array<NameRow<Planner>>({
     {Planner::astar, "astar", "exact A* (optimal for the colouring), small instances"},
     {Planner::greedy, "greedy", "the scalable surface planner with its restarts, backwards and weighted A*"},
     {Planner::ompl, "ompl", "OMPL's planners (--ompl-planner)"},
-    {Planner::complete, "complete", "the complete fallback alone (canonical slab, permuted, goal's reshaping reversed)"},
+    {Planner::complete, "complete",
+     "the complete fallback alone (canonical slab, permuted, goal's reshaping reversed)"},
 });
 
 /// How start modules are matched with goal modules (which module takes which role). Either way only
@@ -81,8 +82,8 @@ inline constexpr auto kPlanners = std::to_array<NameRow<Planner>>({
 /// keep every module within the roles of its matched goal module's functions.
 enum class Assignment {
   mincost,    ///< minimum-cost compatible matching under the single-module move distance
-  embedding,  ///< the mapping of an embedding of the goal's design into the start's (docs/design/embedding.md), given as
-              ///< PlanParams::witness: roles kept; falls back to mincost when there is none
+  embedding,  ///< the mapping of an embedding of the goal's design into the start's (docs/design/embedding.md), given
+              ///< as PlanParams::witness: roles kept; falls back to mincost when there is none
 };
 
 /// How to place a goal shape relative to the start.
@@ -102,8 +103,8 @@ struct PlanParams {
   /// When to give up (mrs/core/deadline.hpp: a time, a cancel flag, or neither). Never by default: astar and the
   /// greedy then run to their node limits, ompl gets 10 s.
   mrs::Deadline deadline;
-  std::size_t astar_max_modules = 10;         ///< automatic uses astar up to this many modules
-  std::size_t astar_node_limit = 2'000'000;   ///< expanded states before astar gives up
+  std::size_t astar_max_modules = 10;        ///< automatic uses astar up to this many modules
+  std::size_t astar_node_limit = 2'000'000;  ///< expanded states before astar gives up
   /// OMPL planner for Planner::ompl: one of ompl_planner_names(). Unknown names throw mrs::InputError.
   std::string ompl_planner = "auto";
   /// Greedy: rank trips by their reduced cost under the optimal assignment's dual prices (true), or plain nearest
@@ -131,17 +132,17 @@ struct PlanStats {
 
 /// One attempt of plan()'s portfolio (planning/README.md, "Portfolio"): what was tried, in order.
 struct PlanAttempt {
-  std::string name;                ///< e.g. "greedy farthest-first priced seed 1", "backwards", "complete"
+  std::string name;                 ///< e.g. "greedy farthest-first priced seed 1", "backwards", "complete"
   Status outcome = Status::failed;  ///< solved, failed (dead end or limit) or infeasible
-  std::size_t moves = 0;           ///< the moves of its plan when solved
-  double seconds = 0.0;            ///< wall time it took
-  std::string note;                ///< why it failed, or how it answered
+  std::size_t moves = 0;            ///< the moves of its plan when solved
+  double seconds = 0.0;             ///< wall time it took
+  std::string note;                 ///< why it failed, or how it answered
   friend bool operator==(const PlanAttempt&, const PlanAttempt&) = default;
 };
 
 struct PlanResult {
   Status status = Status::failed;
-  Planner planner = Planner::automatic;   ///< the planner that produced the answer
+  Planner planner = Planner::automatic;         ///< the planner that produced the answer
   Assignment assignment = Assignment::mincost;  ///< the assignment actually used (embedding may fall back)
   Plan plan;
   /// The lower bound, when it was computed (not when the assignment is infeasible).
@@ -205,14 +206,12 @@ inline constexpr std::size_t kExactAssignmentLimit = 4000;
 /// rest is solved exactly (Hungarian algorithm with forbidden pairs, O(k³) for k others) when k <= exact_limit,
 /// else approximately (nearest free compatible goal cell in order) with lower_bound = max(Σ row minima,
 /// Σ column minima) over compatible pairs. `shortage` is set when no compatible assignment exists.
-[[nodiscard]] AssignmentResult min_cost_assignment(const graph::Configuration& start,
-                                                   const graph::Configuration& goal,
+[[nodiscard]] AssignmentResult min_cost_assignment(const graph::Configuration& start, const graph::Configuration& goal,
                                                    std::size_t exact_limit = kExactAssignmentLimit);
 /// The same, giving up once `deadline` expires (polled between the Hungarian algorithm's rows): then `stopped` is
 /// set.
-[[nodiscard]] AssignmentResult min_cost_assignment(const graph::Configuration& start,
-                                                   const graph::Configuration& goal, std::size_t exact_limit,
-                                                   const mrs::Deadline& deadline);
+[[nodiscard]] AssignmentResult min_cost_assignment(const graph::Configuration& start, const graph::Configuration& goal,
+                                                   std::size_t exact_limit, const mrs::Deadline& deadline);
 
 /// The rigid placement (rotation, then translation) of the goal chosen by `placement`: the identity for as_given;
 /// the best-overlap translation for overlap (O(n² log n)); for best, each of the 24 rotations with its few

@@ -36,7 +36,7 @@ struct ScheduleResult {
   /// The longest chain of the dependency graph (before any restart): no packing of this move list takes fewer
   /// steps, whatever connectivity allows. With `makespan` the gap says what connectivity cost.
   std::size_t critical_path = 0;
-  bool sequential = false;   ///< true when it fell back to one move a step (a limit, or a failed check)
+  bool sequential = false;  ///< true when it fell back to one move a step (a limit, or a failed check)
   double seconds = 0.0;
   std::string note;  ///< why it fell back, if it did
 };
@@ -63,16 +63,16 @@ struct ScheduleResult {
 /// functions takes one move down a distance field towards the nearest unfilled goal cell of its kind, as many at
 /// once as the step rules allow (planning/README.md, "Parallel steps"). Modules already placed never move, so it
 /// can be walled in: then it returns the steps it made (`complete` false), which plan_parallel() finishes with
-/// plan() and schedule(). Past `max_steps` steps (never more than 200 + 8n) or the deadline: nothing. Nothing when the start's and the goal's
-/// function sets do not match one for one. The plan (moves in step order, steps, actions, placement, assignment) is
-/// not checked here: plan_parallel() checks it. O(makespan · (volume of the box + n)).
+/// plan() and schedule(). Past `max_steps` steps (never more than 200 + 8n) or the deadline: nothing. Nothing when the
+/// start's and the goal's function sets do not match one for one. The plan (moves in step order, steps, actions,
+/// placement, assignment) is not checked here: plan_parallel() checks it. O(makespan · (volume of the box + n)).
 struct FrontPlan {
-  Plan plan;              ///< the moves and steps made (all of them when `complete`)
-  bool complete = false;  ///< true when every goal cell is filled: then `assignment` is set
+  Plan plan;                  ///< the moves and steps made (all of them when `complete`)
+  bool complete = false;      ///< true when every goal cell is filled: then `assignment` is set
   std::size_t unsettled = 0;  ///< modules not yet on a goal cell of their kind when it stopped
 };
 [[nodiscard]] std::optional<FrontPlan> plan_fronts(const graph::Configuration& start, const graph::Configuration& goal,
-                                              const graph::Placement& placement,
+                                                   const graph::Placement& placement,
                                                    const mrs::Deadline& deadline = {},
                                                    std::size_t max_steps = SIZE_MAX);
 

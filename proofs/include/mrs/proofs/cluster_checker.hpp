@@ -22,10 +22,10 @@ struct TreeCertificate {
 /// What RUN claims: the cluster heads, each module's cluster, the inter-cluster tree and one intra-cluster tree
 /// per clique.
 struct ClusterCertificate {
-  std::vector<graph::ModuleId> cliques;        ///< distinct, non-empty
-  std::vector<std::size_t> cluster_of;         ///< per module: index into `cliques`
-  TreeCertificate inter_tree;                  ///< rooted at a clique, reaching every clique
-  std::vector<TreeCertificate> intra_trees;    ///< intra_trees[k] rooted at cliques[k]
+  std::vector<graph::ModuleId> cliques;      ///< distinct, non-empty
+  std::vector<std::size_t> cluster_of;       ///< per module: index into `cliques`
+  TreeCertificate inter_tree;                ///< rooted at a clique, reaching every clique
+  std::vector<TreeCertificate> intra_trees;  ///< intra_trees[k] rooted at cliques[k]
   /// When given (one per module), the checker also verifies the tie rule among equally near cliques: the
   /// chosen clique has the most residual energy, then the lowest rank (`label_rank`, also required then).
   std::optional<std::vector<double>> energies;

@@ -13,9 +13,9 @@ namespace mrs::proofs {
 
 /// One link (a, b) of the sub-design and the simple path of the super-design that carries it.
 struct LinkPath {
-  graph::ModuleId sub_a;                ///< one end of the link, in the sub-design
-  graph::ModuleId sub_b;                ///< the other end
-  std::vector<graph::ModuleId> path;    ///< super-design ids from h(sub_a) to h(sub_b), both included
+  graph::ModuleId sub_a;              ///< one end of the link, in the sub-design
+  graph::ModuleId sub_b;              ///< the other end
+  std::vector<graph::ModuleId> path;  ///< super-design ids from h(sub_a) to h(sub_b), both included
   friend bool operator==(const LinkPath&, const LinkPath&) = default;
 };
 

@@ -71,8 +71,8 @@ struct PlanCheckResult {
                                          const std::vector<PlanStep>& steps,
                                          const std::optional<std::vector<std::size_t>>& stated_actions = std::nullopt);
 
-/// The labelled check, giving up once `deadline` expires (polled every few hundred steps): then ok is false and `stopped`
-/// is set. A check that finishes in time is the same as above.
+/// The labelled check, giving up once `deadline` expires (polled every few hundred steps): then ok is false and
+/// `stopped` is set. A check that finishes in time is the same as above.
 [[nodiscard]] PlanCheckResult check_plan(const graph::Configuration& start, const graph::Configuration& goal,
                                          const graph::Placement& placement,
                                          const std::vector<graph::ModuleId>& assignment,

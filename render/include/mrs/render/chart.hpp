@@ -30,11 +30,11 @@ struct LineChart {
   std::string x_label;
   std::string y_label;
   std::vector<LineSeries> series;
-  bool log_x = false;    ///< logarithmic x axis (points with x <= 0 are skipped)
-  bool log_y = false;    ///< logarithmic y axis (points with y <= 0 are skipped)
-  bool markers = true;   ///< a dot on every point
-  int width = 640;       ///< pixels
-  int height = 400;      ///< pixels
+  bool log_x = false;   ///< logarithmic x axis (points with x <= 0 are skipped)
+  bool log_y = false;   ///< logarithmic y axis (points with y <= 0 are skipped)
+  bool markers = true;  ///< a dot on every point
+  int width = 640;      ///< pixels
+  int height = 400;     ///< pixels
 };
 
 /// The SVG document of a line chart. Complexity O(total points).

@@ -22,9 +22,9 @@ namespace mrs::render {
 
 /// How to draw one design.
 struct RenderOptions {
-  std::string title;              ///< shown above the picture; empty: "<name> — <n> modules"
-  int max_pixels = 800;           ///< width/height attributes: the longer side of the picture, in pixels
-  bool legend = true;             ///< list each function set with its colour and count
+  std::string title;     ///< shown above the picture; empty: "<name> — <n> modules"
+  int max_pixels = 800;  ///< width/height attributes: the longer side of the picture, in pixels
+  bool legend = true;    ///< list each function set with its colour and count
   /// Cube outlines: drawn when a cube edge is at least this many pixels long, so that small robots show their
   /// modules and large ones do not turn into a mesh of lines.
   double outline_min_pixels = 6.0;
@@ -37,10 +37,10 @@ struct RenderOptions {
 
 /// How to draw a sequence of configurations (a plan).
 struct FramesOptions {
-  RenderOptions frame;          ///< per-frame options (the title is the caption above the strip)
-  std::size_t max_frames = 24;  ///< more frames are sampled evenly, the first and the last always kept
-  std::size_t columns = 0;      ///< frames per row of the strip; 0: up to 6
-  bool animate = false;         ///< one SMIL-animated picture (frames shown in turn, looping) instead of a strip
+  RenderOptions frame;             ///< per-frame options (the title is the caption above the strip)
+  std::size_t max_frames = 24;     ///< more frames are sampled evenly, the first and the last always kept
+  std::size_t columns = 0;         ///< frames per row of the strip; 0: up to 6
+  bool animate = false;            ///< one SMIL-animated picture (frames shown in turn, looping) instead of a strip
   double seconds_per_frame = 0.6;  ///< for `animate`
   /// The step each frame shows in its caption (a plan's move count before it); empty: the frame's index. Given
   /// when the frames are already a sample (sampled_frames) of a longer sequence.
@@ -56,7 +56,8 @@ struct FramesOptions {
 /// outlines (dashed) the cells they left. All frames share one view, so modules do not jump between frames.
 /// Preconditions: every frame has cells; frames with the same module count name modules by the same ids.
 /// Complexity O(total modules · log).
-[[nodiscard]] std::string render_frames_svg(const std::vector<graph::Design>& frames, const FramesOptions& options = {});
+[[nodiscard]] std::string render_frames_svg(const std::vector<graph::Design>& frames,
+                                            const FramesOptions& options = {});
 
 /// Frames handed out one at a time: called with a visitor, a source calls it once for each frame, in order. The
 /// frame passed need live only during the call.

@@ -28,7 +28,7 @@ inline const std::vector<std::string> kTestFunctions{"grip", "sense", "wheel"};
 /// (RapidcheckChoices: properties, so that a counterexample shrinks the structure itself rather than a seed
 /// whose neighbours are unrelated inputs).
 class Choices {
-public:
+ public:
   virtual ~Choices() = default;
   /// A value in [low, high] (inclusive), low <= high; shrinks towards low.
   virtual std::size_t uniform(std::size_t low, std::size_t high) = 0;
@@ -38,12 +38,12 @@ public:
 
 /// Choices drawn from a seeded engine through core/random.hpp (the same numbers with every standard library).
 class EngineChoices final : public Choices {
-public:
+ public:
   explicit EngineChoices(std::mt19937_64& rng) : rng_(rng) {}
   std::size_t uniform(std::size_t low, std::size_t high) override;
   bool coin(double p) override;
 
-private:
+ private:
   std::mt19937_64& rng_;
 };
 
@@ -51,7 +51,7 @@ private:
 /// the engine's): usable only inside a property or rc::gen::exec, where each pick is a shrinkable value of the
 /// generated case.
 class RapidcheckChoices final : public Choices {
-public:
+ public:
   std::size_t uniform(std::size_t low, std::size_t high) override;
   bool coin(double p) override;
 };

@@ -4,13 +4,15 @@
 /// The lattice embedding families (docs/design/embedding.md, "Lattice designs"), deterministic, for the benchmark
 /// (bench/embedding_lattice_bench.cpp) and the tests:
 ///
-/// | family            | pairs | sub                                                   | super                  | answer |
+/// | family            | pairs | sub                                                   | super                  |
+/// answer |
 /// |-------------------|-------|-------------------------------------------------------|------------------------|--------|
-/// | catalogue         | 24    | chair, table, cane, mtran-chair, wall, stroller at 30, 40 | the same kind at 100, 120 | decided by the solvers |
-/// | planted-N placed  | 6     | a random connected piece (20–60 %) of the super, same cells, ids shuffled | random polycube of N = 100, 300, 1000 modules with functions | yes |
-/// | planted-N rotated | 6     | the same, rotated by a random proper rotation and translated | as above | yes |
-/// | no-function-N     | 3     | a planted piece in which one function occurs once more than in the super | as above | no |
-/// | no-degree-N       | 3     | a planted piece whose hub gets leaves up to one more than the super's largest degree (no cells) | as above | no |
+/// | catalogue         | 24    | chair, table, cane, mtran-chair, wall, stroller at 30, 40 | the same kind at 100, 120
+/// | decided by the solvers | | planted-N placed  | 6     | a random connected piece (20–60 %) of the super, same
+/// cells, ids shuffled | random polycube of N = 100, 300, 1000 modules with functions | yes | | planted-N rotated | 6
+/// | the same, rotated by a random proper rotation and translated | as above | yes | | no-function-N     | 3     | a
+/// planted piece in which one function occurs once more than in the super | as above | no | | no-degree-N       | 3 | a
+/// planted piece whose hub gets leaves up to one more than the super's largest degree (no cells) | as above | no |
 
 #include <cstdint>
 #include <string>
