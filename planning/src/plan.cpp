@@ -160,6 +160,96 @@ void record_attempt(std::vector<PlanAttempt>* log, std::string name, const Searc
                   std::chrono::duration<double>(Clock::now() - since).count(), outcome.note});
 }
 
+namespace {
+
+void append_note(PlanResult& result, const std::string& text) {
+  if (text.empty()) return;
+  result.note += (result.note.empty() ? "" : "; ") + text;
+}
+
+// Assignment::embedding: the witness from above (controller/ asks the embedding layer) becomes the roles when it
+// maps every goal module and proofs::check_embedding accepts it (O(n)); otherwise the minimum-cost assignment
+// stays, and the note says why. The prices are dropped with it (they price the minimum-cost assignment).
+void take_witness_roles(const graph::Configuration& start, const graph::Configuration& goal, const PlanParams& params,
+                        PlanResult& result, std::vector<std::size_t>& goal_of, Prices& prices) {
+  if (!params.witness) {
+    append_note(result, "assignment: no embedding witness given, minimum-cost assignment used instead");
+  } else if (params.witness->image.size() != goal.module_count()) {
+    append_note(result, "assignment: the embedding witness maps " + std::to_string(params.witness->image.size()) +
+                            " of the " + std::to_string(goal.module_count()) +
+                            " goal modules, minimum-cost assignment used instead");
+  } else if (const proofs::CheckResult ok = proofs::check_embedding(goal.design(), start.design(), *params.witness);
+             !ok) {
+    append_note(result, "assignment: the embedding witness is rejected (" + ok.reason +
+                            "), minimum-cost assignment used instead");
+  } else {
+    // Goal module i is played by start module image[i] (an injection between equal counts: a bijection).
+    const proofs::EmbeddingWitness& w = *params.witness;
+    for (std::size_t i = 0; i < w.image.size(); ++i) {
+      goal_of[w.image[i].index()] = i;
+      result.assigned_cell[w.image[i].index()] = goal.cell(graph::ModuleId{static_cast<std::uint32_t>(i)});
+    }
+    result.assignment = Assignment::embedding;
+    prices = {};
+    append_note(result,
+                "assignment: the goal's design embeds in the start's (the witness given); modules keep its roles");
+  }
+}
+
+// params.planner on the cells (automatic: A* when small, else the greedy with its restarts); `used` becomes the
+// planner that answered.
+SearchOutcome run_planner(const std::vector<Cell>& s, const std::vector<Cell>& g, const Colours& colours,
+                          const PlanParams& params, const StopFn& stop, const Prices* priced,
+                          std::vector<PlanAttempt>* log, PlanResult& result, Planner& used) {
+  SearchOutcome outcome;
+  used = params.planner;
+  const auto timed = [&](const std::string& by, const auto& search) {
+    const auto since = Clock::now();
+    outcome = search();
+    outcome.by = by;
+    record_attempt(log, outcome.by, outcome, since);
+  };
+  const auto astar = [&] {
+    timed("astar", [&] { return astar_search(s, g, colours, 1.0, params.astar_node_limit, stop); });
+  };
+  if (used == Planner::automatic) {
+    used = Planner::greedy;
+    if (s.size() <= params.astar_max_modules) {
+      astar();
+      used = Planner::astar;
+      if (!outcome.moves) {
+        append_note(result, outcome.note + ", greedy used instead");
+        used = Planner::greedy;
+      }
+    }
+    if (used == Planner::greedy) outcome = greedy_with_restarts(s, g, colours, params.seed, stop, priced, log);
+  } else if (used == Planner::astar) {
+    astar();
+  } else if (used == Planner::greedy) {
+    outcome = greedy_with_restarts(s, g, colours, params.seed, stop, priced, log);
+  } else if (used == Planner::complete) {
+    timed("complete", [&] { return complete_search(s, g, colours, stop); });
+  } else {
+    std::string name = params.ompl_planner;
+    if (name == "auto") name = s.size() <= params.astar_max_modules ? "LatticeAStar" : "LatticeGreedy";
+    timed("ompl " + name, [&] { return ompl_search(s, g, colours, name, params.deadline, params.seed, priced); });
+  }
+  return outcome;
+}
+
+// The labelled check of a plan, under the deadline when there is one: the checker's reason, "" when it holds, or
+// nothing when the deadline passed first.
+std::optional<std::string> check_placed(const graph::Configuration& start, const graph::Configuration& goal_as_given,
+                                        const Plan& p, const mrs::Deadline& deadline) {
+  if (!deadline.bounded()) return verify_labelled(start, goal_as_given, p).value_or("");
+  const proofs::PlanCheckResult r =
+      proofs::check_plan(start, goal_as_given, p.placement, p.assignment, to_steps(p), p.actions, deadline);
+  if (r.stopped) return std::nullopt;
+  return r.ok ? std::string() : r.reason;
+}
+
+}  // namespace
+
 PlanResult plan_placed(const graph::Configuration& start, const graph::Configuration& goal_as_given,
                        const PlanParams& params, const graph::Placement& placement, Clock::time_point t0,
                        std::vector<PlanAttempt>* log) {
@@ -169,10 +259,7 @@ PlanResult plan_placed(const graph::Configuration& start, const graph::Configura
     result.stats.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
     return result;
   };
-  const auto note = [&](const std::string& text) {
-    if (text.empty()) return;
-    result.note += (result.note.empty() ? "" : "; ") + text;
-  };
+  const auto note = [&](const std::string& text) { append_note(result, text); };
   const graph::Configuration goal =
       placement == graph::Placement{} ? goal_as_given : apply_placement(goal_as_given, placement);
   result.plan.placement = placement;
@@ -191,70 +278,14 @@ PlanResult plan_placed(const graph::Configuration& start, const graph::Configura
   result.lower_bound = mincost.lower_bound;
   result.assigned_cell = mincost.assigned_cell;
   std::vector<std::size_t> goal_of = mincost.goal_of;
-  if (params.assignment == Assignment::embedding) {
-    // The witness comes from above (controller/ asks the embedding layer): planning only checks it, O(n).
-    if (!params.witness) {
-      note("assignment: no embedding witness given, minimum-cost assignment used instead");
-    } else if (params.witness->image.size() != goal.module_count()) {
-      note("assignment: the embedding witness maps " + std::to_string(params.witness->image.size()) + " of the " +
-           std::to_string(goal.module_count()) + " goal modules, minimum-cost assignment used instead");
-    } else if (const proofs::CheckResult ok = proofs::check_embedding(goal.design(), start.design(), *params.witness);
-               !ok) {
-      note("assignment: the embedding witness is rejected (" + ok.reason + "), minimum-cost assignment used instead");
-    } else {
-      // Goal module i is played by start module image[i] (an injection between equal counts: a bijection).
-      const proofs::EmbeddingWitness& w = *params.witness;
-      for (std::size_t i = 0; i < w.image.size(); ++i) {
-        goal_of[w.image[i].index()] = i;
-        result.assigned_cell[w.image[i].index()] = goal.cell(graph::ModuleId{static_cast<std::uint32_t>(i)});
-      }
-      result.assignment = Assignment::embedding;
-      prices = {};  // they price the minimum-cost assignment, not the witness's
-      note("assignment: the goal's design embeds in the start's (the witness given); modules keep its roles");
-    }
-  }
+  if (params.assignment == Assignment::embedding) take_witness_roles(start, goal, params, result, goal_of, prices);
   const detail::Colours colours = detail::colours_of(goal, goal_of);
 
   const std::vector<Cell> s = start.cells();
   const std::vector<Cell> g = goal.cells();
-
-  detail::SearchOutcome outcome;
   Planner used = params.planner;
-  const Prices* priced = params.priced_rounds ? &prices : nullptr;
-  const auto astar = [&] {
-    const auto since = Clock::now();
-    outcome = astar_search(s, g, colours, 1.0, params.astar_node_limit, stop);
-    outcome.by = "astar";
-    record_attempt(log, outcome.by, outcome, since);
-  };
-  if (used == Planner::automatic) {
-    used = Planner::greedy;
-    if (start.module_count() <= params.astar_max_modules) {
-      astar();
-      used = Planner::astar;
-      if (!outcome.moves) {
-        note(outcome.note + ", greedy used instead");
-        used = Planner::greedy;
-      }
-    }
-    if (used == Planner::greedy) outcome = greedy_with_restarts(s, g, colours, params.seed, stop, priced, log);
-  } else if (used == Planner::astar) {
-    astar();
-  } else if (used == Planner::greedy) {
-    outcome = greedy_with_restarts(s, g, colours, params.seed, stop, priced, log);
-  } else if (used == Planner::complete) {
-    const auto since = Clock::now();
-    outcome = complete_search(s, g, colours, stop);
-    outcome.by = "complete";
-    record_attempt(log, outcome.by, outcome, since);
-  } else {
-    std::string name = params.ompl_planner;
-    if (name == "auto") name = start.module_count() <= params.astar_max_modules ? "LatticeAStar" : "LatticeGreedy";
-    const auto since = Clock::now();
-    outcome = ompl_search(s, g, colours, name, params.deadline, params.seed, priced);
-    outcome.by = "ompl " + name;
-    record_attempt(log, outcome.by, outcome, since);
-  }
+  const detail::SearchOutcome outcome =
+      run_planner(s, g, colours, params, stop, params.priced_rounds ? &prices : nullptr, log, result, used);
   // The weighted A* that finishes the greedy's small dead ends is an A*: the answer says so.
   result.planner = outcome.by == "weighted astar" ? Planner::astar : used;
   result.answered_by = outcome.by;
@@ -273,23 +304,11 @@ PlanResult plan_placed(const graph::Configuration& start, const graph::Configura
   // The final assignment: who stands on each goal module's placed cell (the planners may swap equally
   // compatible modules; the checker verifies subsumption).
   p.assignment = realised_assignment(start, p.moves, g);
-  std::optional<std::string> problem;
-  if (params.deadline.bounded()) {
-    const proofs::PlanCheckResult r =
-        proofs::check_plan(start, goal_as_given, p.placement, p.assignment, to_steps(p), p.actions, params.deadline);
-    if (r.stopped) {
-      note("time limit reached while checking the plan of " + std::to_string(p.moves.size()) + " moves");
-      result.plan = Plan{};
-      result.plan.placement = placement;
-      return finish(Status::failed);
-    }
-    if (!r.ok) problem = r.reason;
-  } else {
-    problem = verify_labelled(start, goal_as_given, p);
-  }
-  if (problem) {
-    // A planner bug: never hand out an unchecked plan.
-    note("internal error: the plan checker rejected the plan: " + *problem);
+  const std::optional<std::string> problem = check_placed(start, goal_as_given, p, params.deadline);
+  if (!problem || !problem->empty()) {
+    // Out of time, or a planner bug: never hand out an unchecked plan.
+    note(problem ? "internal error: the plan checker rejected the plan: " + *problem
+                 : "time limit reached while checking the plan of " + std::to_string(p.moves.size()) + " moves");
     result.plan = Plan{};
     result.plan.placement = placement;
     return finish(Status::failed);
