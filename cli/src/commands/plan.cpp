@@ -17,6 +17,7 @@
 #include "mrs/planning/plan.hpp"
 #if defined(MRS_HAVE_CONTROLLER)
 #include "mrs/controller/form.hpp"
+#include "mrs/controller/form_json.hpp"
 #endif
 #include "mrs/planning/schedule.hpp"
 #include "options.hpp"
@@ -75,253 +76,249 @@ std::size_t bounding_box_bound(const mrs::graph::Configuration& start, const mrs
 }
 
 #if defined(MRS_HAVE_CONTROLLER)
-// A goal with fewer modules: controller::form asks the embedding first, then planning::plan_fewer plans. The JSON
-// is the plan JSON of the robot's moves with the target's placement, assignment, bound and witness.
-int plan_fewer_command(const PlanOptions& o, const mrs::graph::Configuration& start,
-                       const mrs::graph::Configuration& target, const planning::PlanParams& params) {
-  mrs::controller::FormParams fp;
-  fp.embed = mrs::controller::default_form_embed_params();
-  fp.embed.seed = params.seed;
-  fp.plan = params;
-  const mrs::controller::FormResult fr = mrs::controller::form(start, target, fp);
+void print_fewer(const PlanOptions& o, const mrs::graph::Configuration& start, const mrs::graph::Configuration& target,
+                 const mrs::controller::FormResult& fr, const nlohmann::ordered_json& out) {
   const planning::FewerResult& f = *fr.fewer_result;
   const bool solved = f.status == planning::Status::solved;
-  const std::size_t moves = f.plan.plan.moves.size();
-  planning::Plan shown = f.plan.plan;
-  shown.placement = f.placement;
-  nlohmann::ordered_json out = nlohmann::ordered_json::parse(planning::format_plan(shown, start, nullptr, false));
-  const auto label = [](const mrs::graph::Configuration& c, mrs::graph::ModuleId id) {
-    const auto& l = c.design().module(id).label;
-    return l.is_number() ? nlohmann::ordered_json(l.number()) : nlohmann::ordered_json(l.to_string());
-  };
-  out.erase("assignment");
-  out.erase("lower_bound");
-  out.erase("verified");
-  nlohmann::ordered_json assignment = nlohmann::ordered_json::array();
+  fmt::print("plan        {} -> {} ({} modules form a {}-module target)\n", o.from, o.to, start.module_count(),
+             target.module_count());
+  fmt::print("status      {}\n", solved ? (f.already_embedded
+                                                ? "solved: the target already embeds (witness checked), no move"
+                                                : "solved, plan checked (labelled), target witness checked")
+                                        : planning::to_string(f.status));
   if (solved) {
-    for (std::size_t i = 0; i < f.target_assignment.size(); ++i) {
-      assignment.push_back({label(target, mrs::graph::ModuleId{static_cast<std::uint32_t>(i)}),
-                            label(start, f.target_assignment[i])});
-    }
+    fmt::print("moves       {} (lower bound {}, {} placement(s) scored)\n", f.plan.plan.moves.size(), *f.lower_bound,
+               f.placements_tried);
+    const auto& rot = f.placement.rotation.m;
+    const auto t = f.placement.translation;
+    fmt::print("placement   rotation [[{},{},{}],[{},{},{}],[{},{},{}]], translation ({}, {}, {})\n", rot[0][0],
+               rot[0][1], rot[0][2], rot[1][0], rot[1][1], rot[1][2], rot[2][0], rot[2][1], rot[2][2], t.x, t.y, t.z);
   }
-  out["assignment"] = std::move(assignment);
-  if (f.lower_bound) out["lower_bound"] = *f.lower_bound;
-  out["verified"] = solved && f.plan.plan.verified && f.witness_checked;
-  if (solved) {
-    const double ratio = *f.lower_bound == 0 ? (moves == 0 ? 1.0 : 0.0)
-                                             : static_cast<double>(moves) / static_cast<double>(*f.lower_bound);
-    out["ratio"] = ratio;
-    nlohmann::ordered_json mapping = nlohmann::ordered_json::array(), paths = nlohmann::ordered_json::array();
-    for (std::size_t i = 0; i < f.witness->image.size(); ++i) {
-      mapping.push_back({label(target, mrs::graph::ModuleId{static_cast<std::uint32_t>(i)}),
-                         label(start, f.witness->image[i])});
-    }
-    for (const auto& lp : f.witness->paths) {
-      nlohmann::ordered_json path = nlohmann::ordered_json::array();
-      for (const auto id : lp.path) path.push_back(label(start, id));
-      paths.push_back({label(target, lp.sub_a), label(target, lp.sub_b), std::move(path)});
-    }
-    out["embedding"] = {{"mapping", std::move(mapping)}, {"paths", std::move(paths)}, {"checked", f.witness_checked}};
-  }
-  out["status"] = planning::to_string(f.status);
-  out["fewer_modules"] = {{"robot", start.module_count()}, {"target", target.module_count()},
-                          {"already_embedded", f.already_embedded}, {"placements_tried", f.placements_tried}};
-  out["embedding_answer"] =
-      fr.embedding ? nlohmann::ordered_json(mrs::embedding::to_string(fr.embedding->answer)) : nlohmann::ordered_json();
-  out["planner"] = planning::to_string(f.plan.planner);
-  out["seconds"] = f.seconds + (fr.embedding ? fr.embedding->stats.seconds : 0.0);
-  out["note"] = fr.note;
-  out["answered_by"] = f.already_embedded ? std::string("embedding") : f.plan.answered_by;
+  fmt::print("time        {:.3f} s\n", out["seconds"].get<double>());
+  if (!fr.note.empty()) fmt::print("note        {}\n", fr.note);
+}
+
+// A goal with fewer modules: controller::form asks the embedding first, then planning::plan_fewer plans; the JSON
+// is controller::fewer_json's (the plan JSON of the robot's moves with the target's placement, assignment, bound
+// and witness).
+int plan_fewer_command(const PlanOptions& o, const mrs::graph::Configuration& start,
+                       const mrs::graph::Configuration& target, const planning::PlanParams& params) {
+  const mrs::controller::FormResult fr = mrs::controller::form(start, target, mrs::controller::form_params_for(params));
+  const planning::FewerResult& f = *fr.fewer_result;
+  const bool solved = f.status == planning::Status::solved;
+  const nlohmann::ordered_json out = mrs::controller::fewer_json(fr, start, target);
   if (!o.output.empty() && solved) mrs::write_file_atomically(o.output, out.dump(2) + "\n");
   if (o.json) {
     std::cout << out.dump(2) << '\n';
   } else {
-    fmt::print("plan        {} -> {} ({} modules form a {}-module target)\n", o.from, o.to, start.module_count(),
-               target.module_count());
-    fmt::print("status      {}\n", solved ? (f.already_embedded
-                                                  ? "solved: the target already embeds (witness checked), no move"
-                                                  : "solved, plan checked (labelled), target witness checked")
-                                          : planning::to_string(f.status));
-    if (solved) {
-      fmt::print("moves       {} (lower bound {}, {} placement(s) scored)\n", moves, *f.lower_bound,
-                 f.placements_tried);
-      const auto& rot = f.placement.rotation.m;
-      const auto t = f.placement.translation;
-      fmt::print("placement   rotation [[{},{},{}],[{},{},{}],[{},{},{}]], translation ({}, {}, {})\n", rot[0][0],
-                 rot[0][1], rot[0][2], rot[1][0], rot[1][1], rot[1][2], rot[2][0], rot[2][1], rot[2][2], t.x, t.y, t.z);
-    }
-    fmt::print("time        {:.3f} s\n", out["seconds"].get<double>());
-    if (!fr.note.empty()) fmt::print("note        {}\n", fr.note);
+    print_fewer(o, start, target, fr, out);
   }
   if (solved) return 0;
   return f.status == planning::Status::infeasible ? 1 : static_cast<int>(mrs::ExitCode::undecided);
 }
 #endif
 
-const mrs::cli::CommandRegistrar kPlan{"plan", 50, [](CLI::App& app) {
-  auto o = std::make_shared<PlanOptions>();
-  auto* sub = app.add_subcommand("plan", "Plan a checked reconfiguration FROM -> TO by sliding-cube moves");
-  sub->add_option("from", o->from, "start configuration (mrs-design-1, cells required; - for standard input)")->required();
-  sub->add_option("to", o->to,
+// The options of `mrs plan` into `o`; returns -o's option (to tell an empty name from none).
+CLI::Option* add_plan_options(CLI::App* sub, PlanOptions& o) {
+  sub->add_option("from", o.from, "start configuration (mrs-design-1, cells required; - for standard input)")->required();
+  sub->add_option("to", o.to,
                   "goal configuration (same module count, or fewer: then the plan forms it inside the robot, the "
                   "spare modules kept connected, and --place is ignored)")
       ->required();
-  sub->add_option("--planner", o->planner, "the planner (default auto):\n" + mrs::name_help(planning::kPlanners))
+  sub->add_option("--planner", o.planner, "the planner (default auto):\n" + mrs::name_help(planning::kPlanners))
       ->check(CLI::IsMember(mrs::names_of(planning::kPlanners)));
-  sub->add_option("--assignment", o->assignment, "mincost, or embedding (falls back to mincost when none)")
+  sub->add_option("--assignment", o.assignment, "mincost, or embedding (falls back to mincost when none)")
       ->check(CLI::IsMember({"mincost", "embedding"}));
-  sub->add_option("--place", o->place,
+  sub->add_option("--place", o.place,
                   "as-given: goal cells as in the file; overlap: translate the goal onto the start; best: the rotation "
                   "(of 24) and translation with the smallest lower bound")
       ->check(CLI::IsMember({"as-given", "overlap", "best"}));
-  sub->add_option("--ompl-planner", o->ompl_planner,
+  sub->add_option("--ompl-planner", o.ompl_planner,
                   "with --planner ompl: auto (ours), LatticeAStar, LatticeGreedy (ours behind OMPL's Planner API), "
                   "RRT, KPIECE1, EST, SST, PDST (OMPL's control-based planners over (module, move) controls), "
                   "RRTConnect, PRM (OMPL's geometric planners routing one module at a time over the surface)");
-  sub->add_option("--rounds", o->rounds,
+  sub->add_option("--rounds", o.rounds,
                   "greedy: priced (trips ranked by reduced cost under the optimal assignment's prices) or nearest "
                   "(nearest trip first, the ablation)")
       ->check(CLI::IsMember({"priced", "nearest"}));
-  sub->add_option("--seed", o->seed, "tie breaking of the greedy planner; with --planner ompl, OMPL's RNG seed")->check(mrs::cli::integer_in(0, mrs::cli::kMaxSeed));
-  sub->add_option("--time-limit", o->time_limit, "seconds (0: none; ompl defaults to 10)")->check(mrs::cli::real_in(0, 1e9));
-  sub->add_flag("--parallel", o->parallel,
+  sub->add_option("--seed", o.seed, "tie breaking of the greedy planner; with --planner ompl, OMPL's RNG seed")->check(mrs::cli::integer_in(0, mrs::cli::kMaxSeed));
+  sub->add_option("--time-limit", o.time_limit, "seconds (0: none; ompl defaults to 10)")->check(mrs::cli::real_in(0, 1e9));
+  sub->add_flag("--parallel", o.parallel,
                 "Pack the plan into parallel steps (moves at once, checked by the step checker): adds steps, makespan "
                 "and the makespan's lower bound (the bottleneck assignment)");
-  sub->add_flag("--json", o->json,
+  sub->add_flag("--json", o.json,
                 "Machine-readable output: the plan JSON of docs/design/formats.md plus ratio, planner, seconds");
-  auto* output = sub->add_option("-o,--output", o->output, "also write the plan JSON to this file");
-  return mrs::cli::Handler{[o, output] {
-    const mrs::Deadline deadline =
-        mrs::cli::command_deadline(o->time_limit > 0 ? std::optional<double>(o->time_limit) : std::nullopt);
-    if (output->count() > 0 && o->output.empty())
-      throw mrs::InputError("plan", "-o", "expected an output file name, found an empty one");
-    // An unknown OMPL planner is an input error whatever --planner says (never silently another planner).
-    const auto& names = planning::ompl_planner_names();
-    if (std::find(names.begin(), names.end(), o->ompl_planner) == names.end()) {
-      std::string list;
-      for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
-      throw mrs::InputError("--ompl-planner", "", fmt::format("unknown OMPL planner '{}'; expected one of {}",
-                                                              o->ompl_planner, list));
-    }
-    mrs::refuse_output_onto_input(o->output, {o->from, o->to});
-    const auto start = load(o->from);
-    auto goal = load(o->to);
+  return sub->add_option("-o,--output", o.output, "also write the plan JSON to this file");
+}
+
+// Refusals before any file is read: an empty -o, an unknown OMPL planner (an input error whatever --planner says,
+// never silently another planner), -o onto an input.
+void check_plan_options(const PlanOptions& o, const CLI::Option* output) {
+  if (output->count() > 0 && o.output.empty())
+    throw mrs::InputError("plan", "-o", "expected an output file name, found an empty one");
+  const auto& names = planning::ompl_planner_names();
+  if (std::find(names.begin(), names.end(), o.ompl_planner) == names.end()) {
+    std::string list;
+    for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+    throw mrs::InputError("--ompl-planner", "",
+                          fmt::format("unknown OMPL planner '{}'; expected one of {}", o.ompl_planner, list));
+  }
+  mrs::refuse_output_onto_input(o.output, {o.from, o.to});
+}
+
+// Refusals of the loaded pair: module counts (fewer goal modules only with the controller), and with the goal as
+// given, far-apart inputs by their bound before planning (overlap and best translate the goal onto the start, which
+// brings the bound down to the shapes' difference).
+void check_plan_pair(const PlanOptions& o, const mrs::graph::Configuration& start,
+                     const mrs::graph::Configuration& goal) {
 #if defined(MRS_HAVE_CONTROLLER)
-    if (start.module_count() < goal.module_count() || goal.module_count() == 0) {
-      throw mrs::InputError(o->to, "", fmt::format("expected 1 to {} modules (at most as many as {}), found {}",
-                                                   start.module_count(), o->from, goal.module_count()));
-    }
+  if (start.module_count() < goal.module_count() || goal.module_count() == 0) {
+    throw mrs::InputError(o.to, "", fmt::format("expected 1 to {} modules (at most as many as {}), found {}",
+                                                start.module_count(), o.from, goal.module_count()));
+  }
 #else
-    if (start.module_count() != goal.module_count()) {
-      throw mrs::InputError(o->to, "", fmt::format("expected {} modules like {}, found {}", start.module_count(),
-                                                   o->from, goal.module_count()));
-    }
+  if (start.module_count() != goal.module_count()) {
+    throw mrs::InputError(o.to, "", fmt::format("expected {} modules like {}, found {}", start.module_count(), o.from,
+                                                goal.module_count()));
+  }
 #endif
-    const bool fewer = goal.module_count() < start.module_count();
-    // With the goal as given, far-apart inputs are refused by their bound before planning (overlap and best
-    // translate the goal onto the start, which brings the bound down to the shapes' difference).
-    if (o->place == "as-given" && !fewer) {
-      if (const std::size_t bound = bounding_box_bound(start, goal); bound > kMaxPlanMoves) {
-        throw mrs::InputError(o->to, "modules",
-                              fmt::format("the goal is far from the start: every plan needs at least {} moves (each "
-                                          "module's distance to the goal's bounding box), more than the {} this tool "
-                                          "plans; move the goal nearer, or use --place overlap",
-                                          bound, kMaxPlanMoves));
-      }
+  const bool fewer = goal.module_count() < start.module_count();
+  if (o.place == "as-given" && !fewer) {
+    if (const std::size_t bound = bounding_box_bound(start, goal); bound > kMaxPlanMoves) {
+      throw mrs::InputError(o.to, "modules",
+                            fmt::format("the goal is far from the start: every plan needs at least {} moves (each "
+                                        "module's distance to the goal's bounding box), more than the {} this tool "
+                                        "plans; move the goal nearer, or use --place overlap",
+                                        bound, kMaxPlanMoves));
     }
-    planning::PlanParams params;
-    params.placement = *planning::placement_from_string(o->place);
-    params.planner = *planning::planner_from_string(o->planner);
-    params.assignment = *planning::assignment_from_string(o->assignment);
-    params.ompl_planner = o->ompl_planner;
-    params.seed = o->seed;
-    params.priced_rounds = o->rounds == "priced";
-    params.deadline = deadline;  // what reading the designs took is spent
+  }
+}
+
+planning::PlanParams plan_params(const PlanOptions& o, const mrs::Deadline& deadline) {
+  planning::PlanParams params;
+  params.placement = *planning::placement_from_string(o.place);
+  params.planner = *planning::planner_from_string(o.planner);
+  params.assignment = *planning::assignment_from_string(o.assignment);
+  params.ompl_planner = o.ompl_planner;
+  params.seed = o.seed;
+  params.priced_rounds = o.rounds == "priced";
+  params.deadline = deadline;  // what reading the designs took is spent
+  return params;
+}
+
+// An equal-size plan: --assignment embedding asks the embedding above planning (controller::form) and hands it
+// over as data; --parallel packs the plan into steps.
+planning::PlanResult plan_equal(const PlanOptions& o, const mrs::graph::Configuration& start,
+                                const mrs::graph::Configuration& goal, const planning::PlanParams& params) {
 #if defined(MRS_HAVE_CONTROLLER)
-    if (fewer) return plan_fewer_command(*o, start, goal, params);
-    // --assignment embedding: the embedding is asked above planning (controller::form) and reaches it as data.
-    planning::PlanResult r;
-    if (params.assignment == planning::Assignment::embedding) {
-      mrs::controller::FormParams fp;
-      fp.embed = mrs::controller::default_form_embed_params();
-      fp.embed.seed = params.seed;
-      fp.plan = params;
-      const mrs::controller::FormResult formed = mrs::controller::form(start, goal, fp);
-      r = formed.plan;
-      if (o->parallel && r.status == planning::Status::solved) {
-        // Planned again with the same witness, then packed into steps.
-        planning::PlanParams with_roles = params;
-        if (formed.embedding && formed.embedding->answer == mrs::embedding::Answer::yes) {
-          with_roles.witness = formed.embedding->witness;
-        }
-        r = planning::plan_parallel(start, goal, with_roles);
+  if (params.assignment == planning::Assignment::embedding) {
+    const mrs::controller::FormResult formed =
+        mrs::controller::form(start, goal, mrs::controller::form_params_for(params));
+    planning::PlanResult r = formed.plan;
+    if (o.parallel && r.status == planning::Status::solved) {
+      // Planned again with the same witness, then packed into steps.
+      planning::PlanParams with_roles = params;
+      if (formed.embedding && formed.embedding->answer == mrs::embedding::Answer::yes) {
+        with_roles.witness = formed.embedding->witness;
       }
-    } else {
-      r = o->parallel ? planning::plan_parallel(start, goal, params) : planning::plan(start, goal, params);
+      r = planning::plan_parallel(start, goal, with_roles);
     }
-#else
-    const planning::PlanResult r =
-        o->parallel ? planning::plan_parallel(start, goal, params) : planning::plan(start, goal, params);
+    return r;
+  }
 #endif
-    const bool solved = r.status == planning::Status::solved;
-    // A failed plan states no ratio, and a bound only when it was computed.
-    double ratio = 0.0;
-    if (solved) {
-      ratio = r.plan.lower_bound == 0 ? (r.plan.moves.empty() ? 1.0 : 0.0)
-                                      : static_cast<double>(r.plan.moves.size()) / static_cast<double>(r.plan.lower_bound);
+  return o.parallel ? planning::plan_parallel(start, goal, params) : planning::plan(start, goal, params);
+}
+
+// A failed plan states no ratio, and a bound only when it was computed.
+double plan_ratio(const planning::PlanResult& r) {
+  if (r.status != planning::Status::solved) return 0.0;
+  return r.plan.lower_bound == 0 ? (r.plan.moves.empty() ? 1.0 : 0.0)
+                                 : static_cast<double>(r.plan.moves.size()) / static_cast<double>(r.plan.lower_bound);
+}
+
+nlohmann::ordered_json equal_json(const PlanOptions& o, const mrs::graph::Configuration& start,
+                                  const mrs::graph::Configuration& goal, const planning::PlanResult& r) {
+  const bool solved = r.status == planning::Status::solved;
+  planning::Plan shown = r.plan;
+  if (r.lower_bound) shown.lower_bound = *r.lower_bound;
+  nlohmann::ordered_json out =
+      nlohmann::ordered_json::parse(planning::format_plan(shown, start, &goal, r.lower_bound.has_value()));
+  if (solved) out["ratio"] = plan_ratio(r);
+  if (solved && r.plan.steps && r.plan.makespan_lower_bound && *r.plan.makespan_lower_bound > 0) {
+    out["makespan_ratio"] = static_cast<double>(r.plan.steps->size()) / static_cast<double>(*r.plan.makespan_lower_bound);
+  }
+  out["status"] = planning::to_string(r.status);
+  out["planner"] = planning::to_string(r.planner);
+  out["assignment_method"] = planning::to_string(r.assignment);
+  out["placement_method"] = o.place;
+  out["seconds"] = r.stats.seconds;
+  out["note"] = r.note;
+  out["answered_by"] = r.answered_by;
+  nlohmann::ordered_json attempts = nlohmann::ordered_json::array();
+  for (const planning::PlanAttempt& a : r.attempts) {
+    attempts.push_back({{"name", a.name}, {"outcome", planning::to_string(a.outcome)}, {"moves", a.moves},
+                        {"seconds", a.seconds}, {"note", a.note}});
+  }
+  out["attempts"] = std::move(attempts);
+  return out;
+}
+
+void print_equal(const PlanOptions& o, const mrs::graph::Configuration& start, const planning::PlanResult& r) {
+  const bool solved = r.status == planning::Status::solved;
+  fmt::print("plan        {} -> {} ({} modules)\n", o.from, o.to, start.module_count());
+  fmt::print("status      {}\n", solved ? "solved, verified by the plan checker (labelled)" : planning::to_string(r.status));
+  fmt::print("planner     {}, assignment {}\n", planning::to_string(r.planner), planning::to_string(r.assignment));
+  if (!r.answered_by.empty()) fmt::print("answered by {} ({} attempts)\n", r.answered_by, r.attempts.size());
+  if (solved) {
+    std::size_t moving = 0;
+    for (const std::size_t a : r.plan.actions) moving += a > 0 ? 1 : 0;
+    fmt::print("moves       {} (lower bound {}, ratio {:.2f})\n", r.plan.moves.size(), r.plan.lower_bound, plan_ratio(r));
+    if (r.plan.steps) {
+      fmt::print("makespan    {} steps (lower bound {}, {:.1f} moves a step)\n", r.plan.steps->size(),
+                 r.plan.makespan_lower_bound ? std::to_string(*r.plan.makespan_lower_bound) : std::string("none"),
+                 r.plan.steps->empty() ? 0.0
+                                       : static_cast<double>(r.plan.moves.size()) /
+                                             static_cast<double>(r.plan.steps->size()));
     }
-    planning::Plan shown = r.plan;
-    if (r.lower_bound) shown.lower_bound = *r.lower_bound;
-    nlohmann::ordered_json out =
-        nlohmann::ordered_json::parse(planning::format_plan(shown, start, &goal, r.lower_bound.has_value()));
-    if (solved) out["ratio"] = ratio;
-    if (solved && r.plan.steps && r.plan.makespan_lower_bound && *r.plan.makespan_lower_bound > 0) {
-      out["makespan_ratio"] = static_cast<double>(r.plan.steps->size()) / static_cast<double>(*r.plan.makespan_lower_bound);
-    }
-    out["status"] = planning::to_string(r.status);
-    out["planner"] = planning::to_string(r.planner);
-    out["assignment_method"] = planning::to_string(r.assignment);
-    out["placement_method"] = o->place;
-    out["seconds"] = r.stats.seconds;
-    out["note"] = r.note;
-    out["answered_by"] = r.answered_by;
-    nlohmann::ordered_json attempts = nlohmann::ordered_json::array();
-    for (const planning::PlanAttempt& a : r.attempts) {
-      attempts.push_back({{"name", a.name}, {"outcome", planning::to_string(a.outcome)}, {"moves", a.moves},
-                          {"seconds", a.seconds}, {"note", a.note}});
-    }
-    out["attempts"] = std::move(attempts);
-    if (!o->output.empty() && solved) mrs::write_file_atomically(o->output, out.dump(2) + "\n");
-    if (o->json) {
-      std::cout << out.dump(2) << '\n';
-    } else {
-      fmt::print("plan        {} -> {} ({} modules)\n", o->from, o->to, start.module_count());
-      fmt::print("status      {}\n", solved ? "solved, verified by the plan checker (labelled)" : planning::to_string(r.status));
-      fmt::print("planner     {}, assignment {}\n", planning::to_string(r.planner), planning::to_string(r.assignment));
-      if (!r.answered_by.empty()) fmt::print("answered by {} ({} attempts)\n", r.answered_by, r.attempts.size());
-      if (solved) {
-        std::size_t moving = 0;
-        for (const std::size_t a : r.plan.actions) moving += a > 0 ? 1 : 0;
-        fmt::print("moves       {} (lower bound {}, ratio {:.2f})\n", r.plan.moves.size(), r.plan.lower_bound, ratio);
-        if (r.plan.steps) {
-          fmt::print("makespan    {} steps (lower bound {}, {:.1f} moves a step)\n", r.plan.steps->size(),
-                     r.plan.makespan_lower_bound ? std::to_string(*r.plan.makespan_lower_bound) : std::string("none"),
-                     r.plan.steps->empty() ? 0.0
-                                           : static_cast<double>(r.plan.moves.size()) /
-                                                 static_cast<double>(r.plan.steps->size()));
-        }
-        const auto& rot = r.plan.placement.rotation.m;
-        const auto t = r.plan.placement.translation;
-        fmt::print("placement   rotation [[{},{},{}],[{},{},{}],[{},{},{}]], translation ({}, {}, {})\n", rot[0][0],
-                   rot[0][1], rot[0][2], rot[1][0], rot[1][1], rot[1][2], rot[2][0], rot[2][1], rot[2][2], t.x, t.y, t.z);
-        fmt::print("modules     {} of {} move\n", moving, start.module_count());
-      }
-      fmt::print("time        {:.3f} s\n", r.stats.seconds);
-      if (!r.note.empty()) fmt::print("note        {}\n", r.note);
-    }
-    if (solved) return 0;
-    return r.status == planning::Status::infeasible ? 1 : static_cast<int>(mrs::ExitCode::undecided);
-  }};
+    const auto& rot = r.plan.placement.rotation.m;
+    const auto t = r.plan.placement.translation;
+    fmt::print("placement   rotation [[{},{},{}],[{},{},{}],[{},{},{}]], translation ({}, {}, {})\n", rot[0][0],
+               rot[0][1], rot[0][2], rot[1][0], rot[1][1], rot[1][2], rot[2][0], rot[2][1], rot[2][2], t.x, t.y, t.z);
+    fmt::print("modules     {} of {} move\n", moving, start.module_count());
+  }
+  fmt::print("time        {:.3f} s\n", r.stats.seconds);
+  if (!r.note.empty()) fmt::print("note        {}\n", r.note);
+}
+
+int run_plan_command(const PlanOptions& o, const CLI::Option* output) {
+  const mrs::Deadline deadline =
+      mrs::cli::command_deadline(o.time_limit > 0 ? std::optional<double>(o.time_limit) : std::nullopt);
+  check_plan_options(o, output);
+  const auto start = load(o.from);
+  const auto goal = load(o.to);
+  check_plan_pair(o, start, goal);
+  const planning::PlanParams params = plan_params(o, deadline);
+#if defined(MRS_HAVE_CONTROLLER)
+  if (goal.module_count() < start.module_count()) return plan_fewer_command(o, start, goal, params);
+#endif
+  const planning::PlanResult r = plan_equal(o, start, goal, params);
+  const bool solved = r.status == planning::Status::solved;
+  const nlohmann::ordered_json out = equal_json(o, start, goal, r);
+  if (!o.output.empty() && solved) mrs::write_file_atomically(o.output, out.dump(2) + "\n");
+  if (o.json) {
+    std::cout << out.dump(2) << '\n';
+  } else {
+    print_equal(o, start, r);
+  }
+  if (solved) return 0;
+  return r.status == planning::Status::infeasible ? 1 : static_cast<int>(mrs::ExitCode::undecided);
+}
+
+const mrs::cli::CommandRegistrar kPlan{"plan", 50, [](CLI::App& app) {
+  auto o = std::make_shared<PlanOptions>();
+  auto* sub = app.add_subcommand("plan", "Plan a checked reconfiguration FROM -> TO by sliding-cube moves");
+  auto* output = add_plan_options(sub, *o);
+  return mrs::cli::Handler{[o, output] { return run_plan_command(*o, output); }};
 }};
 
 }  // namespace
