@@ -7,7 +7,7 @@ pybind11_add_module(mrs_python MODULE NO_EXTRAS
   src/module.cpp src/graph.cpp src/embedding.cpp src/planning.cpp src/proofs.cpp src/clustering.cpp
   src/decision.cpp src/campaign.cpp)
 set_target_properties(mrs_python PROPERTIES OUTPUT_NAME _mrs LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/mrs)
-target_link_libraries(mrs_python PRIVATE mrs::graph mrs::proofs mrs::embedding mrs::planning mrs::clustering
+target_link_libraries(mrs_python PRIVATE mrs::graph mrs::proofs mrs::embedding mrs::planning mrs::controller mrs::clustering
                                          mrs::decision mrs::campaign fmt::fmt mrs_warnings)
 
 # The package folder in the build tree, importable with PYTHONPATH=<build>/python.

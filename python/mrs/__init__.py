@@ -12,6 +12,7 @@ from ._mrs import (  # noqa: F401
     ClusterResult,
     Design,
     EmbedResult,
+    FewerPlanResult,
     InputError,
     PlanCheck,
     PlanResult,
@@ -29,6 +30,7 @@ from ._mrs import (  # noqa: F401
 )
 
 __all__ = [
-    "Check", "ClusterResult", "Design", "EmbedResult", "InputError", "PlanCheck", "PlanResult", "check_embedding",
-    "check_plan", "cluster", "decide", "embed", "generate", "kinds", "plan", "random_contraction", "sweep",
+    "Check", "ClusterResult", "Design", "EmbedResult", "FewerPlanResult", "InputError", "PlanCheck", "PlanResult",
+    "check_embedding", "check_plan", "cluster", "decide", "embed", "generate", "kinds", "plan", "random_contraction",
+    "sweep",
 ]

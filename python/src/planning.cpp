@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// mrs.plan and mrs.check_plan: planning::plan (or plan_parallel) with moves as a numpy array, and the independent
+// mrs.plan and mrs.check_plan: planning::plan (or plan_parallel) with moves as a numpy array, controller::form for
+// a goal with fewer modules (the JSON is controller::fewer_json's, as `mrs plan` prints it), and the independent
 // plan checker of proofs/ on a plan from mrs.plan, from plan JSON or from arrays.
 
 #include <fmt/format.h>
@@ -7,6 +8,8 @@
 #include <algorithm>
 
 #include "common.hpp"
+#include "mrs/controller/form.hpp"
+#include "mrs/controller/form_json.hpp"
 #include "mrs/core/error.hpp"
 #include "mrs/graph/algorithms.hpp"
 #include "mrs/graph/configuration.hpp"
@@ -27,6 +30,14 @@ struct PlanAnswer {
   std::shared_ptr<const graph::Configuration> goal;
   planning::PlanResult result;
   std::string placement_method;
+};
+
+/// A plan into a goal with fewer modules (controller::form, then planning::plan_fewer), with the robot and target.
+struct FewerAnswer {
+  std::shared_ptr<const graph::Configuration> robot;
+  std::shared_ptr<const graph::Configuration> target;
+  controller::FormResult result;
+  [[nodiscard]] const planning::FewerResult& fewer() const { return *result.fewer_result; }
 };
 
 // As `mrs plan` loads a file: cells required, and connected by faces (the move model keeps face contact).
@@ -202,9 +213,7 @@ graph::Placement placement_from(const py::handle& value) {
   return p;
 }
 
-}  // namespace
-
-void bind_planning(py::module_& m) {
+void bind_plan_result(py::module_& m) {
   py::class_<PlanAnswer, std::shared_ptr<PlanAnswer>>(m, "PlanResult", "The answer of mrs.plan.")
       .def_property_readonly("status", [](const PlanAnswer& a) { return planning::to_string(a.result.status); },
                              "'solved', 'failed' (a limit or a dead end) or 'infeasible' (no function-compatible "
@@ -255,59 +264,167 @@ void bind_planning(py::module_& m) {
                            a.result.plan.moves.size(),
                            a.result.lower_bound ? std::to_string(*a.result.lower_bound) : std::string("none"));
       });
+}
 
-  m.def("plan", [](const DesignPtr& start_design, const DesignPtr& goal_design, const std::string& planner,
-                   const std::string& placement, const std::string& assignment, std::uint64_t seed,
-                   std::optional<double> time_limit, bool parallel, const std::string& rounds,
-                   const std::string& ompl_planner, const std::shared_ptr<EmbedAnswer>& witness) {
-    auto start = configuration(*start_design, "start");
-    auto goal = configuration(*goal_design, "goal");
-    if (start->module_count() != goal->module_count()) {
-      throw InputError("goal", "", fmt::format("expected {} modules like the start, found {}", start->module_count(),
-                                               goal->module_count()));
-    }
-    const auto& names = planning::ompl_planner_names();
-    if (std::find(names.begin(), names.end(), ompl_planner) == names.end()) {
-      std::string list;
-      for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
-      throw InputError("ompl_planner", "", fmt::format("unknown OMPL planner '{}'; expected one of {}", ompl_planner, list));
-    }
-    if (rounds != "priced" && rounds != "nearest")
-      throw InputError("plan", "rounds", fmt::format("unknown rounds '{}'; expected priced or nearest", rounds));
-    if (time_limit && !(*time_limit >= 0.0))
-      throw InputError("plan", "time_limit", "the time limit must be a non-negative number of seconds");
-    planning::PlanParams params;
-    params.planner = named(planning::kPlanners, planner, "planner");
-    params.placement = placement_named(placement);
-    params.assignment = assignment_named(assignment);
-    params.seed = seed;
-    params.priced_rounds = rounds == "priced";
-    params.ompl_planner = ompl_planner;
-    if (witness) {
-      if (!witness->result.witness)
-        throw InputError("plan", "witness", "expected an embedding whose answer is yes (it carries no mapping)");
-      params.witness = witness->result.witness;
-    }
-    if (params.placement == planning::Placement::as_given) refuse_far_goal(*start, *goal);
-    auto answer = std::make_shared<PlanAnswer>();
-    answer->start = start;
-    answer->goal = goal;
-    answer->placement_method = placement;
-    answer->result = run_cancellable(time_limit, [start, goal, params, parallel](const Deadline& deadline) {
-      planning::PlanParams p = params;
-      p.deadline = deadline;
-      return parallel ? planning::plan_parallel(*start, *goal, p) : planning::plan(*start, *goal, p);
-    });
-    return answer;
-  }, py::arg("start"), py::arg("goal"), py::arg("planner") = "auto", py::arg("placement") = "as-given",
-     py::arg("assignment") = "mincost", py::arg("seed") = 1, py::arg("time_limit") = py::none(),
-     py::arg("parallel") = false, py::arg("rounds") = "priced", py::arg("ompl_planner") = "auto",
-     py::arg("witness") = nullptr,
-     R"doc(A checked, labelled sliding-cube plan from `start` to `goal` (same module count), as `mrs plan`.
-placement: 'as-given', 'overlap' or 'best'; assignment: 'mincost', or 'embedding' with `witness`, an mrs.embed
-answer of the goal's design into the start's. Every solved plan has passed the independent plan checker.
+// mrs.plan's choices as PlanParams, each refused with the tool's words when unknown.
+planning::PlanParams plan_params(const std::string& planner, const std::string& placement,
+                                 const std::string& assignment, std::uint64_t seed, std::optional<double> time_limit,
+                                 const std::string& rounds, const std::string& ompl_planner) {
+  const auto& names = planning::ompl_planner_names();
+  if (std::find(names.begin(), names.end(), ompl_planner) == names.end()) {
+    std::string list;
+    for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+    throw InputError("ompl_planner", "", fmt::format("unknown OMPL planner '{}'; expected one of {}", ompl_planner, list));
+  }
+  if (rounds != "priced" && rounds != "nearest")
+    throw InputError("plan", "rounds", fmt::format("unknown rounds '{}'; expected priced or nearest", rounds));
+  if (time_limit && !(*time_limit >= 0.0))
+    throw InputError("plan", "time_limit", "the time limit must be a non-negative number of seconds");
+  planning::PlanParams params;
+  params.planner = named(planning::kPlanners, planner, "planner");
+  params.placement = placement_named(placement);
+  params.assignment = assignment_named(assignment);
+  params.seed = seed;
+  params.priced_rounds = rounds == "priced";
+  params.ompl_planner = ompl_planner;
+  return params;
+}
+
+// A goal with fewer modules: controller::form as `mrs plan ROBOT TARGET` runs it (the embedding question first,
+// then planning::plan_fewer), its deadline carrying the cancel flag that Ctrl-C raises.
+std::shared_ptr<FewerAnswer> plan_fewer_answer(std::shared_ptr<const graph::Configuration> robot,
+                                               std::shared_ptr<const graph::Configuration> target,
+                                               const planning::PlanParams& params, std::optional<double> time_limit) {
+  auto answer = std::make_shared<FewerAnswer>();
+  answer->robot = robot;
+  answer->target = target;
+  answer->result = run_cancellable(time_limit, [robot, target, params](const Deadline& deadline) {
+    planning::PlanParams p = params;
+    p.deadline = deadline;
+    return controller::form(*robot, *target, controller::form_params_for(p));
+  });
+  return answer;
+}
+
+py::object plan_call(const DesignPtr& start_design, const DesignPtr& goal_design, const std::string& planner,
+                const std::string& placement, const std::string& assignment, std::uint64_t seed,
+                std::optional<double> time_limit, bool parallel, const std::string& rounds,
+                const std::string& ompl_planner, const std::shared_ptr<EmbedAnswer>& witness) {
+  auto start = configuration(*start_design, "start");
+  auto goal = configuration(*goal_design, "goal");
+  if (start->module_count() < goal->module_count() || goal->module_count() == 0) {
+    throw InputError("goal", "", fmt::format("expected 1 to {} modules (at most as many as the start), found {}",
+                                             start->module_count(), goal->module_count()));
+  }
+  planning::PlanParams params = plan_params(planner, placement, assignment, seed, time_limit, rounds, ompl_planner);
+  if (goal->module_count() < start->module_count()) {
+    if (parallel) throw InputError("plan", "parallel", "parallel steps are not planned into a goal with fewer modules");
+    if (witness)
+      throw InputError("plan", "witness", "a goal with fewer modules asks the embedding itself; give no witness");
+    return py::cast(plan_fewer_answer(start, goal, params, time_limit));
+  }
+  if (witness) {
+    if (!witness->result.witness)
+      throw InputError("plan", "witness", "expected an embedding whose answer is yes (it carries no mapping)");
+    params.witness = witness->result.witness;
+  }
+  if (params.placement == planning::Placement::as_given) refuse_far_goal(*start, *goal);
+  auto answer = std::make_shared<PlanAnswer>();
+  answer->start = start;
+  answer->goal = goal;
+  answer->placement_method = placement;
+  answer->result = run_cancellable(time_limit, [start, goal, params, parallel](const Deadline& deadline) {
+    planning::PlanParams p = params;
+    p.deadline = deadline;
+    return parallel ? planning::plan_parallel(*start, *goal, p) : planning::plan(*start, *goal, p);
+  });
+  return py::cast(answer);
+}
+
+void bind_plan(py::module_& m) {
+  m.def("plan", &plan_call, py::arg("start"), py::arg("goal"), py::arg("planner") = "auto",
+        py::arg("placement") = "as-given", py::arg("assignment") = "mincost", py::arg("seed") = 1,
+        py::arg("time_limit") = py::none(), py::arg("parallel") = false, py::arg("rounds") = "priced",
+        py::arg("ompl_planner") = "auto", py::arg("witness") = nullptr,
+        R"doc(A checked, labelled sliding-cube plan from `start` to `goal`, as `mrs plan`.
+Same module count: an mrs.PlanResult. placement: 'as-given', 'overlap' or 'best'; assignment: 'mincost', or
+'embedding' with `witness`, an mrs.embed answer of the goal's design into the start's. Every solved plan has
+passed the independent plan checker.
+Fewer goal modules: an mrs.FewerPlanResult, the plan that forms `goal` inside the robot, the spare modules kept
+connected (placement is chosen, not given; no parallel, no witness): the embedding is asked first, a yes is zero
+moves, and the final configuration's witness is checked. Its json() is `mrs plan ROBOT TARGET --json`'s.
 Runs without the GIL; Ctrl-C raises KeyboardInterrupt at once.)doc");
+}
 
+nlohmann::ordered_json fewer_json(const FewerAnswer& a) {
+  return controller::fewer_json(a.result, *a.robot, *a.target);
+}
+
+void bind_fewer_result(py::module_& m) {
+  py::class_<FewerAnswer, std::shared_ptr<FewerAnswer>>(m, "FewerPlanResult",
+                                                        "The answer of mrs.plan into a goal with fewer modules.")
+      .def_property_readonly("status", [](const FewerAnswer& a) { return planning::to_string(a.fewer().status); },
+                             "'solved', 'failed' (a limit or a dead end) or 'infeasible' (no function-compatible "
+                             "assignment for any placement tried).")
+      .def_property_readonly("moves", [](const FewerAnswer& a) { return moves_array(a.fewer().plan.plan.moves); },
+                             "A numpy int64 array (k, 8) of the robot's moves, as PlanResult.moves (empty when "
+                             "already embedded).")
+      .def_property_readonly("placement", [](const FewerAnswer& a) { return placement_dict(a.fewer().placement); },
+                             "Where the target is built: target cell c goes to R c + t (the identity when already "
+                             "embedded).")
+      .def_property_readonly("assignment", [](const FewerAnswer& a) { return ids_array(a.fewer().target_assignment); },
+                             "Per target module, the robot module that plays it at the end.")
+      .def_property_readonly("mapping", [](const FewerAnswer& a) -> py::object {
+        if (!a.fewer().witness) return py::none();
+        return ids_array(a.fewer().witness->image);
+      }, "When solved: the checked witness into the final configuration, mapping[i] = the robot module of target "
+         "module i; else None.")
+      .def_property_readonly("paths", [](const FewerAnswer& a) -> py::object {
+        if (!a.fewer().witness) return py::none();
+        py::list out;
+        for (const auto& p : a.fewer().witness->paths)
+          out.append(py::make_tuple(p.sub_a.value, p.sub_b.value, ids_array(p.path)));
+        return out;
+      }, "When solved: per target link, (a, b, path) with the robot modules of its path in the final configuration.")
+      .def_property_readonly("bound", [](const FewerAnswer& a) -> py::object {
+        if (!a.fewer().lower_bound) return py::none();
+        return py::int_(*a.fewer().lower_bound);
+      }, "The lower bound on any plan's moves over the placements tried (0 when already embedded), or None.")
+      .def_property_readonly("already_embedded", [](const FewerAnswer& a) { return a.fewer().already_embedded; },
+                             "True when the target embeds in the robot as it stands: zero moves.")
+      .def_property_readonly("placements_tried", [](const FewerAnswer& a) { return a.fewer().placements_tried; })
+      .def_property_readonly("embedding_answer", [](const FewerAnswer& a) -> py::object {
+        if (!a.result.embedding) return py::none();
+        return py::str(embedding::to_string(a.result.embedding->answer));
+      }, "The answer of the embedding question asked first ('yes', 'no', 'unknown').")
+      .def_property_readonly("final", [](const FewerAnswer& a) {
+        return std::make_shared<graph::Design>(a.fewer().final_configuration.design());
+      }, "The robot on its final cells, as an mrs.Design (the target embeds in it).")
+      .def_property_readonly("verified", [](const FewerAnswer& a) {
+        const auto& f = a.fewer();
+        return f.status == planning::Status::solved && f.plan.plan.verified && f.witness_checked;
+      }, "The plan passed the plan checker and the witness the embedding checker.")
+      .def_property_readonly("planner",
+                             [](const FewerAnswer& a) { return planning::to_string(a.fewer().plan.planner); })
+      .def_property_readonly("note", [](const FewerAnswer& a) { return a.result.note; })
+      .def_property_readonly("seconds", [](const FewerAnswer& a) {
+        return fewer_json(a)["seconds"].get<double>();
+      })
+      .def("to_json", [](const FewerAnswer& a) { return fewer_json(a).dump(2); },
+           "The JSON text `mrs plan ROBOT TARGET --json` prints.")
+      .def("json", [](const FewerAnswer& a) { return to_python(fewer_json(a)); },
+           "The same as a dict.")
+      .def("__len__", [](const FewerAnswer& a) { return a.fewer().plan.plan.moves.size(); })
+      .def("__repr__", [](const FewerAnswer& a) {
+        const auto& f = a.fewer();
+        return fmt::format("<mrs.FewerPlanResult {}: {} moves, bound {}{}>", planning::to_string(f.status),
+                           f.plan.plan.moves.size(),
+                           f.lower_bound ? std::to_string(*f.lower_bound) : std::string("none"),
+                           f.already_embedded ? ", already embedded" : "");
+      });
+}
+
+void bind_check_plan(py::module_& m) {
   py::class_<PlanVerdict>(m, "PlanCheck", "The verdict of mrs.check_plan.")
       .def_readonly("ok", &PlanVerdict::ok)
       .def_readonly("reason", &PlanVerdict::reason, "The first violated condition, in words ('' when ok).")
@@ -387,6 +504,15 @@ every goal module's placed cell held by its assigned module with the functions i
 mrs.plan answer, plan JSON (text or dict), or a moves array (k, 8) with optional placement, assignment
 (per goal module a start index), actions and parallel steps. Without an assignment and with the identity
 placement, only the cells are checked (which module ends where is free).)doc");
+}
+
+}  // namespace
+
+void bind_planning(py::module_& m) {
+  bind_plan_result(m);
+  bind_fewer_result(m);
+  bind_plan(m);
+  bind_check_plan(m);
 }
 
 }  // namespace mrs::python

@@ -60,9 +60,12 @@ def test_ctrl_c_stops_the_computation_too():
     script = textwrap.dedent("""
         import os, signal, threading, time, mrs
         start, goal = mrs.generate("polycube", 4000, seed=1), mrs.generate("polycube", 4000, seed=2)
-        for call in (lambda: mrs.plan(start, goal),
-                     lambda: mrs.embed(mrs.generate("polycube", 1000, seed=3), start, algorithm="exact")):
-            threading.Timer(0.5, lambda: os.kill(os.getpid(), signal.SIGINT)).start()
+        fewer = mrs.generate("polycube", 1000, seed=3)
+        for call, after in ((lambda: mrs.plan(start, goal), 0.5),
+                            (lambda: mrs.embed(fewer, start, algorithm="exact"), 0.5),
+                            # A goal with fewer modules (8 s): past its embedding question, inside plan_fewer.
+                            (lambda: mrs.plan(start, fewer), 1.5)):
+            threading.Timer(after, lambda: os.kill(os.getpid(), signal.SIGINT)).start()
             try:
                 call()
                 print("finished")
@@ -74,7 +77,7 @@ def test_ctrl_c_stops_the_computation_too():
     """)
     run = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=120)
     assert run.returncode == 0, run.stderr
-    lines = run.stdout.split("\n")[:2]
+    lines = run.stdout.split("\n")[:3]
     for line in lines:
         word, cpu = line.split()
         # One idle second: a computation still running on would use about a second of CPU.

@@ -142,3 +142,61 @@ def test_a_plan_file_written_by_the_tool_is_checked_and_a_tampered_one_refused(t
     doc["moves"][3]["to"][2] += 5
     verdict = mrs.check_plan(start, goal, doc)
     assert not verdict.ok and verdict.failed_step == 3
+
+
+def strip_seconds(d):
+    d.pop("seconds")
+    return d
+
+
+def test_a_30_module_target_is_formed_inside_a_100_module_robot(tmp_path, tool):
+    robot, target = mrs.generate("chair", 100), mrs.generate("table", 30)
+    p = mrs.plan(robot, target)
+    assert isinstance(p, mrs.FewerPlanResult)
+    assert p.status == "solved" and p.verified and not p.already_embedded
+    assert len(p) >= p.bound > 0 and p.moves.shape == (len(p), 8)
+    # The moves replay to the final configuration, and the target embeds in it by the returned witness.
+    end = replay(robot, p.moves)
+    assert (end == p.final.cells).all()
+    assert mrs.check_embedding(target, p.final, p.mapping, p.paths).ok
+    assert mrs.embed(target, p.final).answer == "yes"
+    # The assigned modules stand on the placed target cells, with the target's functions.
+    where = placed(target, p.placement)
+    for g, s in enumerate(p.assignment):
+        assert (end[s] == where[g]).all()
+        assert set(target.functions[g]) <= set(robot.functions[s])
+    # The JSON is the tool's, key for key (timing aside).
+    a, b = tmp_path / "robot.json", tmp_path / "target.json"
+    robot.to_file(str(a))
+    target.to_file(str(b))
+    run = subprocess.run([tool, "plan", str(a), str(b), "--json"], capture_output=True, text=True)
+    assert run.returncode == 0, run.stderr
+    theirs = json.loads(run.stdout, object_pairs_hook=dict)
+    assert strip_seconds(p.json()) == strip_seconds(theirs)
+    assert list(json.loads(p.to_json())) == list(json.loads(run.stdout))
+    assert p.json()["fewer_modules"] == {"robot": 100, "target": 30, "already_embedded": False,
+                                         "placements_tried": p.placements_tried}
+
+
+def test_an_already_embedded_target_takes_no_move(tmp_path, tool):
+    robot, target = mrs.generate("chair", 100), mrs.generate("chair", 30)
+    p = mrs.plan(robot, target)
+    assert p.status == "solved" and p.already_embedded and len(p) == 0 and p.bound == 0
+    assert p.embedding_answer == "yes" and p.json()["answered_by"] == "embedding"
+    assert mrs.check_embedding(target, robot, p.mapping, p.paths).ok
+    assert (p.final.cells == robot.cells).all()
+    a, b = tmp_path / "robot.json", tmp_path / "target.json"
+    robot.to_file(str(a))
+    target.to_file(str(b))
+    run = subprocess.run([tool, "plan", str(a), str(b), "--json"], capture_output=True, text=True)
+    assert strip_seconds(p.json()) == strip_seconds(json.loads(run.stdout))
+
+
+def test_a_goal_with_fewer_modules_refuses_what_it_cannot_honour():
+    robot, target = mrs.generate("chair", 100), mrs.generate("chair", 30)
+    with pytest.raises(mrs.InputError, match="parallel"):
+        mrs.plan(robot, target, parallel=True)
+    with pytest.raises(mrs.InputError, match="expected 1 to 30 modules"):
+        mrs.plan(target, robot)
+    with pytest.raises(mrs.InputError, match="unknown OMPL planner"):
+        mrs.plan(robot, target, ompl_planner="Nope")
