@@ -71,8 +71,10 @@ nlohmann::ordered_json fewer_json(const FormResult& result, const graph::Configu
     out["embedding"] = witness_json(f, robot, target);
   }
   out["status"] = planning::to_string(f.status);
-  out["fewer_modules"] = {{"robot", robot.module_count()}, {"target", target.module_count()},
-                          {"already_embedded", f.already_embedded}, {"placements_tried", f.placements_tried}};
+  out["fewer_modules"] = {{"robot", robot.module_count()},
+                          {"target", target.module_count()},
+                          {"already_embedded", f.already_embedded},
+                          {"placements_tried", f.placements_tried}};
   out["embedding_answer"] = result.embedding ? nlohmann::ordered_json(embedding::to_string(result.embedding->answer))
                                              : nlohmann::ordered_json();
   out["planner"] = planning::to_string(f.plan.planner);

@@ -89,8 +89,9 @@ TEST(FormJson, AFewerModuleResultIsThePlanJsonWithTheTargetsWitnessByLabel) {
   std::vector<std::string> keys;
   for (auto it = j.begin(); it != j.end(); ++it) keys.push_back(it.key());
   // The tail the tool's plan JSON gets for a fewer-module goal, in its order.
-  const std::vector<std::string> tail{"assignment", "lower_bound", "verified", "ratio", "embedding", "status",
-                                      "fewer_modules", "embedding_answer", "planner", "seconds", "note", "answered_by"};
+  const std::vector<std::string> tail{"assignment", "lower_bound", "verified",      "ratio",
+                                      "embedding",  "status",      "fewer_modules", "embedding_answer",
+                                      "planner",    "seconds",     "note",          "answered_by"};
   ASSERT_GE(keys.size(), tail.size());
   EXPECT_EQ(std::vector<std::string>(keys.end() - static_cast<std::ptrdiff_t>(tail.size()), keys.end()), tail);
   EXPECT_EQ(j["moves"].size(), r.plan.plan.moves.size());
