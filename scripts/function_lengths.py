@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: BSD-3-Clause
-r"""Size targets of issue 23: no function over N lines (default 120) and no file over M lines (default 700)
+r"""Size rules of docs/style.md (rule 16): no function over N lines (default 120) and no file over M lines (default 700)
 in the product source, that is every C++ file under */src and */include, cli/ and python/src; tests/, bench/,
 fuzz/ and build/ are not product source.
 
