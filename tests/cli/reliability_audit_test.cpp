@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The reliability audit (docs/cli.md, docs/design/invariants.md): defects that had no test through the built tool, or a
-// test of one case where the defect list named several (every reader, every writer, fresh and resumed sweeps, SIGINT as well
-// as SIGTERM). Each comment says what the tool did before the fix.
+// test of one case where the defect list named several (every reader, every writer, fresh and resumed sweeps, SIGINT as
+// well as SIGTERM). Each comment says what the tool did before the fix.
 #include <gtest/gtest.h>
 
 #include <sys/stat.h>
