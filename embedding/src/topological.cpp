@@ -24,7 +24,8 @@
 //    sub turned by one of the 24 rotations and its bounding box stretched onto the super's), then by a seeded
 //    random key; odd runs add a little random noise to the distances instead, so that runs explore detours.
 //  - Chains: plain degree-2 sub modules are not placed; each maximal chain between two branch modules is one arc
-//    (see build_arcs), routed as one path with at least as many interior modules as the chain has.
+//    (see build_arcs in topological_arcs.cpp), routed as one path with at least as many interior modules as the
+//    chain has.
 //  - Routing: right after u ↦ v, every arc to a placed neighbour x is routed by breadth-first search from v to
 //    h(x) through free modules (direct links first; a detour through an intermediate module when a chain needs
 //    a longer path); the interior modules are taken.
@@ -44,6 +45,7 @@
 #include "topological.hpp"
 #include "mrs/core/random.hpp"
 #include "adjacency.hpp"
+#include "topological_arcs.hpp"
 #include "mrs/graph/rotation.hpp"
 
 #include <algorithm>
@@ -150,13 +152,10 @@ class Topological {
           classes_of_super_[v].push_back(static_cast<int>(c));
       }
     }
-    link_index_.assign(n1_, {});
-    for (std::size_t i = 0; i < sub_.links().size(); ++i) {
-      const auto& link = sub_.links()[i];
-      link_index_[link.a.index()].emplace_back(static_cast<int>(link.b.value), static_cast<int>(i));
-      link_index_[link.b.index()].emplace_back(static_cast<int>(link.a.value), static_cast<int>(i));
-    }
-    build_arcs();
+    ChainArcs arcs = build_arcs(sub_, adj1_, link_index_of(sub_));
+    chain_ = std::move(arcs.chain);
+    arcs_ = std::move(arcs.arcs);
+    arcs_of_ = std::move(arcs.arcs_of);
     geometric_ = sub_.has_cells() && super_.has_cells();
     if (geometric_) {
       for (std::size_t u = 0; u < n1_; ++u) cell1_.push_back(*sub_.modules()[u].cell);
@@ -166,58 +165,6 @@ class Topological {
     dist_.assign(n2_, kUnreached);
     parent_.assign(n2_, -1);
     return true;
-  }
-
-  // Plain modules of degree 2 are chain modules: a maximal chain a - c1 - ... - ck - b between two branch modules
-  // (every other module) becomes one arc, routed as one path with at least k interior modules (c1..ck take the
-  // first k of them; the rest of the path is interior of the last link). A chain that would close on its own
-  // start (a == b, or a cycle of chain modules only) keeps its first module as a branch module, so every arc joins
-  // two distinct branch modules.
-  void build_arcs() {
-    chain_.assign(n1_, 0);
-    for (std::size_t u = 0; u < n1_; ++u)
-      chain_[u] = sub_.modules()[u].functions.empty() && adj1_[u].size() == 2 ? 1 : 0;
-    for (;;) {
-      arcs_.clear();
-      arcs_of_.assign(n1_, {});
-      std::vector<char> link_done(sub_.links().size(), 0);
-      std::vector<char> covered(n1_, 0);
-      int demote = -1;
-      for (std::size_t a = 0; a < n1_ && demote < 0; ++a) {
-        if (chain_[a]) continue;
-        for (const auto& [first, first_link] : link_index_[a]) {
-          if (link_done[static_cast<std::size_t>(first_link)]) continue;
-          Arc arc;
-          arc.a = static_cast<int>(a);
-          arc.links.push_back(first_link);
-          int prev = static_cast<int>(a);
-          int cur = first;
-          while (chain_[static_cast<std::size_t>(cur)]) {
-            arc.inner.push_back(cur);
-            covered[static_cast<std::size_t>(cur)] = 1;
-            const auto& nb = link_index_[static_cast<std::size_t>(cur)];
-            const auto& step = nb[0].first != prev ? nb[0] : nb[1];
-            arc.links.push_back(step.second);
-            prev = cur;
-            cur = step.first;
-          }
-          arc.b = cur;
-          if (arc.b == arc.a) {
-            demote = arc.inner.front();
-            break;
-          }
-          for (const int l : arc.links) link_done[static_cast<std::size_t>(l)] = 1;
-          arcs_of_[a].emplace_back(arc.b, static_cast<int>(arcs_.size()));
-          arcs_of_[static_cast<std::size_t>(arc.b)].emplace_back(arc.a, static_cast<int>(arcs_.size()));
-          arcs_.push_back(std::move(arc));
-        }
-      }
-      for (std::size_t u = 0; u < n1_ && demote < 0; ++u) {
-        if (chain_[u] && !covered[u]) demote = static_cast<int>(u);  // a cycle of chain modules only
-      }
-      if (demote < 0) return;
-      chain_[static_cast<std::size_t>(demote)] = 0;
-    }
   }
 
   void reset() {
@@ -657,14 +604,8 @@ class Topological {
   std::vector<int> class_of_;
   std::vector<const graph::FunctionSet*> class_functions_;
   std::vector<std::vector<int>> classes_of_super_;
-  std::vector<std::vector<std::pair<int, int>>> link_index_;  // per sub module: (neighbour, link)
-  struct Arc {
-    int a = -1;
-    int b = -1;
-    std::vector<int> inner;  // chain modules from a to b
-    std::vector<int> links;  // the links from a to b, in order
-  };
-  std::vector<char> chain_;
+  using Arc = ChainArc;
+  std::vector<char> chain_;  // per sub module: 1 for a chain module (topological_arcs.hpp)
   std::vector<Arc> arcs_;
   std::vector<std::vector<std::pair<int, int>>> arcs_of_;  // per branch module: (other end, arc)
   bool geometric_ = false;
