@@ -292,47 +292,143 @@ std::optional<std::vector<std::vector<graph::ModuleId>>> face_walks_with_pendant
   return faces;
 }
 
-}  // namespace
+// The function classes of the sub (distinct non-empty function sets) and where their members can go.
+struct SubClasses {
+  std::vector<std::size_t> labelled;             // the sub's function modules
+  std::vector<std::size_t> class_of;             // per sub module, its class (labelled modules only)
+  std::size_t classes = 0;                       // how many
+  std::vector<std::vector<std::size_t>> domain;  // per labelled module: the super modules it may map to
+  std::vector<std::vector<char>> usable;         // per class and super module: some member may map there
+  std::vector<int> usable_count;                 // per class: how many super modules it may use
+};
 
-FaceOrderRefutation failed_face_order(const graph::Design& sub, const graph::Design& super) {
+// The classes and their members' domains (functions ⊆, degree ≥), or nothing when the test has nothing to say
+// (no function module, or an empty domain, which the necessary conditions refute more plainly).
+std::optional<SubClasses> function_classes(const graph::Design& sub, const graph::Design& super) {
   const std::size_t n1 = sub.module_count();
   const std::size_t n2 = super.module_count();
-  if (n1 == 0 || n1 > n2 || !graph::is_connected(super)) return {};
-  // Function classes of the sub and their members' domains.
+  SubClasses out;
   std::map<std::vector<std::string>, std::size_t> class_index;
-  std::vector<std::size_t> labelled;
-  std::vector<std::size_t> class_of(n1, 0);
+  out.class_of.assign(n1, 0);
   for (std::size_t u = 0; u < n1; ++u) {
     const auto& f = sub.modules()[u].functions;
     if (f.empty()) continue;
     const auto [it, fresh] = class_index.try_emplace(f.names(), class_index.size());
     (void)fresh;
-    class_of[u] = it->second;
-    labelled.push_back(u);
+    out.class_of[u] = it->second;
+    out.labelled.push_back(u);
   }
-  if (labelled.empty()) return {};
-  const std::size_t classes = class_index.size();
+  if (out.labelled.empty()) return std::nullopt;
+  out.classes = class_index.size();
   const auto degree1 = [&](std::size_t u) {
     return sub.neighbours(graph::ModuleId{static_cast<std::uint32_t>(u)}).size();
   };
   const auto degree2 = [&](std::size_t v) {
     return super.neighbours(graph::ModuleId{static_cast<std::uint32_t>(v)}).size();
   };
-  std::vector<std::vector<std::size_t>> domain(n1);  // labelled modules only
-  for (const std::size_t u : labelled) {
+  out.domain.assign(n1, {});  // labelled modules only
+  for (const std::size_t u : out.labelled) {
     for (std::size_t v = 0; v < n2; ++v) {
       if (degree2(v) >= degree1(u) && sub.modules()[u].functions.subset_of(super.modules()[v].functions))
-        domain[u].push_back(v);
+        out.domain[u].push_back(v);
     }
-    if (domain[u].empty()) return {};  // the necessary conditions say no more plainly
+    if (out.domain[u].empty()) return std::nullopt;  // the necessary conditions say no more plainly
   }
   // Which classes can use each super module.
-  std::vector<std::vector<char>> usable(classes, std::vector<char>(n2, 0));
-  for (const std::size_t u : labelled)
-    for (const std::size_t v : domain[u]) usable[class_of[u]][v] = 1;
-  std::vector<int> usable_count(classes, 0);
-  for (std::size_t c = 0; c < classes; ++c)
-    usable_count[c] = static_cast<int>(std::count(usable[c].begin(), usable[c].end(), 1));
+  out.usable.assign(out.classes, std::vector<char>(n2, 0));
+  for (const std::size_t u : out.labelled)
+    for (const std::size_t v : out.domain[u]) out.usable[out.class_of[u]][v] = 1;
+  out.usable_count.assign(out.classes, 0);
+  for (std::size_t c = 0; c < out.classes; ++c)
+    out.usable_count[c] = static_cast<int>(std::count(out.usable[c].begin(), out.usable[c].end(), 1));
+  return out;
+}
+
+// A face walk cut into arcs: maximal runs of corners with equal non-empty class sets.
+struct FaceArcs {
+  std::vector<std::size_t> corners;  // corners with a non-empty class set
+  std::vector<int> arc_of;           // per corner, its arc (kOff for a corner no class can use)
+  int arcs = 0;
+};
+
+// The arcs of `walk`, or nothing when there are fewer than three (nothing to order).
+std::optional<FaceArcs> arcs_of_walk(const std::vector<graph::ModuleId>& walk, const SubClasses& sc) {
+  // Class set per corner, and arcs as maximal runs of equal non-empty class sets.
+  FaceArcs out;
+  std::vector<std::vector<char>> label(walk.size(), std::vector<char>(sc.classes, 0));
+  std::vector<std::size_t>& corners = out.corners;
+  for (std::size_t i = 0; i < walk.size(); ++i) {
+    bool any = false;
+    for (std::size_t c = 0; c < sc.classes; ++c) {
+      label[i][c] = sc.usable[c][walk[i].index()];
+      any = any || label[i][c];
+    }
+    if (any) corners.push_back(i);
+  }
+  if (corners.size() < 3) return std::nullopt;
+  std::size_t first = corners.size();
+  for (std::size_t j = 0; j < corners.size(); ++j) {
+    if (label[corners[(j + corners.size() - 1) % corners.size()]] != label[corners[j]]) {
+      first = j;
+      break;
+    }
+  }
+  if (first == corners.size()) return std::nullopt;  // one arc: nothing to order
+  out.arc_of.assign(walk.size(), kOff);
+  for (std::size_t k = 0; k < corners.size(); ++k) {
+    const std::size_t i = corners[(first + k) % corners.size()];
+    const std::size_t previous = corners[(first + k + corners.size() - 1) % corners.size()];
+    if (k == 0 || label[i] != label[previous]) ++out.arcs;
+    out.arc_of[i] = out.arcs - 1;
+  }
+  if (out.arcs < 3) return std::nullopt;
+  return out;
+}
+
+// The cases of one face: per class its capacities (distinct modules of the class with a corner in each arc, or
+// off the walk), per function module its options (the arcs its domain reaches, and kOff).
+FaceCase face_case(const graph::Design& sub, const std::vector<graph::ModuleId>& walk, const SubClasses& sc,
+                   const FaceArcs& fa, std::size_t& budget) {
+  // Arcs of each super module on the walk (a module may have corners in several).
+  std::map<std::size_t, std::set<int>> arcs_at;
+  for (const std::size_t i : fa.corners) arcs_at[walk[i].index()].insert(fa.arc_of[i]);
+  std::vector<std::map<int, int>> capacity(sc.classes);
+  for (std::size_t c = 0; c < sc.classes; ++c) {
+    int on_walk = 0;
+    for (const auto& [v, at] : arcs_at) {
+      if (!sc.usable[c][v]) continue;
+      ++on_walk;
+      for (const int a : at) ++capacity[c][a];
+    }
+    capacity[c][kOff] = sc.usable_count[c] - on_walk;
+  }
+  std::vector<Member> members;
+  for (const std::size_t u : sc.labelled) {
+    std::set<int> options;
+    bool off = false;
+    for (const std::size_t v : sc.domain[u]) {
+      const auto it = arcs_at.find(v);
+      if (it == arcs_at.end()) {
+        off = true;
+      } else {
+        options.insert(it->second.begin(), it->second.end());
+      }
+    }
+    Member m{u, sc.class_of[u], {options.begin(), options.end()}};
+    if (off) m.options.push_back(kOff);
+    members.push_back(std::move(m));
+  }
+  return FaceCase(sub, std::move(members), std::move(capacity), budget);
+}
+
+}  // namespace
+
+FaceOrderRefutation failed_face_order(const graph::Design& sub, const graph::Design& super) {
+  const std::size_t n1 = sub.module_count();
+  const std::size_t n2 = super.module_count();
+  if (n1 == 0 || n1 > n2 || !graph::is_connected(super)) return {};
+  const std::optional<SubClasses> classes = function_classes(sub, super);
+  if (!classes) return {};
 
   std::size_t budget = kFaceOrderMaxCases;
   // Several embeddings (seed 0 is Boyer–Myrvold's on the given numbering): each is a fixed drawing, so a face
@@ -343,71 +439,14 @@ FaceOrderRefutation failed_face_order(const graph::Design& sub, const graph::Des
     for (std::size_t f = 0; f < faces->size() && budget > 0; ++f) {
       const auto& walk = (*faces)[f];
       if (walk.size() < 3) continue;
-      // Class set per corner, and arcs as maximal runs of equal non-empty class sets.
-      std::vector<std::vector<char>> label(walk.size(), std::vector<char>(classes, 0));
-      std::vector<std::size_t> corners;  // corners with a non-empty class set
-      for (std::size_t i = 0; i < walk.size(); ++i) {
-        bool any = false;
-        for (std::size_t c = 0; c < classes; ++c) {
-          label[i][c] = usable[c][walk[i].index()];
-          any = any || label[i][c];
-        }
-        if (any) corners.push_back(i);
-      }
-      if (corners.size() < 3) continue;
-      std::size_t first = corners.size();
-      for (std::size_t j = 0; j < corners.size(); ++j) {
-        if (label[corners[(j + corners.size() - 1) % corners.size()]] != label[corners[j]]) {
-          first = j;
-          break;
-        }
-      }
-      if (first == corners.size()) continue;  // one arc: nothing to order
-      std::vector<int> arc_of(walk.size(), kOff);
-      int arcs = 0;
-      for (std::size_t k = 0; k < corners.size(); ++k) {
-        const std::size_t i = corners[(first + k) % corners.size()];
-        const std::size_t previous = corners[(first + k + corners.size() - 1) % corners.size()];
-        if (k == 0 || label[i] != label[previous]) ++arcs;
-        arc_of[i] = arcs - 1;
-      }
-      if (arcs < 3) continue;
-      // Arcs of each super module on the walk (a module may have corners in several), and capacities per class:
-      // distinct modules of the class with a corner in the arc, or off the walk.
-      std::map<std::size_t, std::set<int>> arcs_at;
-      for (const std::size_t i : corners) arcs_at[walk[i].index()].insert(arc_of[i]);
-      std::vector<std::map<int, int>> capacity(classes);
-      for (std::size_t c = 0; c < classes; ++c) {
-        int on_walk = 0;
-        for (const auto& [v, at] : arcs_at) {
-          if (!usable[c][v]) continue;
-          ++on_walk;
-          for (const int a : at) ++capacity[c][a];
-        }
-        capacity[c][kOff] = usable_count[c] - on_walk;
-      }
-      std::vector<Member> members;
-      for (const std::size_t u : labelled) {
-        std::set<int> options;
-        bool off = false;
-        for (const std::size_t v : domain[u]) {
-          const auto it = arcs_at.find(v);
-          if (it == arcs_at.end()) {
-            off = true;
-          } else {
-            options.insert(it->second.begin(), it->second.end());
-          }
-        }
-        Member m{u, class_of[u], {options.begin(), options.end()}};
-        if (off) m.options.push_back(kOff);
-        members.push_back(std::move(m));
-      }
-      FaceCase face(sub, std::move(members), std::move(capacity), budget);
+      const std::optional<FaceArcs> arcs = arcs_of_walk(walk, *classes);
+      if (!arcs) continue;
+      FaceCase face = face_case(sub, walk, *classes, *arcs, budget);
       if (face.refuted()) {
         FaceOrderRefutation r;
         r.certificate = proofs::NoCertificate{proofs::FaceOrderCertificate{walk, face.cases()}};
         r.why = "no planar drawing of the sub puts its function modules on face " + std::to_string(f) +
-                " of the super (" + std::to_string(walk.size()) + " corners, " + std::to_string(arcs) +
+                " of the super (" + std::to_string(walk.size()) + " corners, " + std::to_string(arcs->arcs) +
                 " arcs of function classes, embedding " + std::to_string(seed) +
                 ") in that face's order (face-order condition)";
         return r;
