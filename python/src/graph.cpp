@@ -130,14 +130,11 @@ py::object label_object(const graph::ModuleLabel& label) {
   return py::str(label.text());
 }
 
-}  // namespace
+using DesignClass = py::class_<graph::Design, DesignPtr>;
 
-void bind_graph(py::module_& m) {
-  py::class_<graph::Design, DesignPtr>(m, "Design", R"doc(
-A design: modules (dense indices 0..n-1, each with a label, functions and optionally a lattice cell and an
-energy) and undirected links. Immutable. Build one from a file, from mrs-design-1 JSON text, from numpy
-arrays or with mrs.generate.
-)doc")
+// Construction and serialisation: from arrays, files and JSON text, and back.
+void bind_design_io(DesignClass& design) {
+  design
       .def(py::init(&design_from_arrays), py::arg("cells") = py::none(), py::arg("functions") = py::none(),
            py::arg("links") = py::none(), py::arg("labels") = py::none(), py::arg("energies") = py::none(),
            py::arg("name") = "design", py::arg("modules") = py::none(),
@@ -165,8 +162,12 @@ abstract design without cells give modules=n and links. Checked like a file: bad
           [](const graph::Design& d, std::string name) {
             return std::make_shared<graph::Design>(d.renamed(std::move(name)));
           },
-          py::arg("name"))
-      .def_property_readonly("name", &graph::Design::name)
+          py::arg("name"));
+}
+
+// The design's contents as properties: sizes, shape predicates and per-module numpy arrays and lists.
+void bind_design_properties(DesignClass& design) {
+  design.def_property_readonly("name", &graph::Design::name)
       .def_property_readonly("module_count", &graph::Design::module_count)
       .def_property_readonly("link_count", &graph::Design::link_count)
       .def_property_readonly("has_cells", &graph::Design::has_cells, "True when every module has a cell.")
@@ -223,7 +224,12 @@ abstract design without cells give modules=n and links. Checked like a file: bad
               out.append(module.energy ? py::object(py::float_(*module.energy)) : py::object(py::none()));
             return out;
           },
-          "Per module, its residual energy or None.")
+          "Per module, its residual energy or None.");
+}
+
+// Looking modules up by label, and the Python protocol (len, ==, repr).
+void bind_design_lookup(DesignClass& design) {
+  design
       .def(
           "index_of",
           [](const graph::Design& d, const py::object& label) -> py::object {
@@ -243,7 +249,10 @@ abstract design without cells give modules=n and links. Checked like a file: bad
         return fmt::format("<mrs.Design '{}': {} modules, {} links{}>", d.name(), d.module_count(), d.link_count(),
                            d.has_cells() ? ", lattice" : "");
       });
+}
 
+// Module-level functions that make designs: the catalogue and random contractions.
+void bind_generators(py::module_& m) {
   m.def(
       "generate",
       [](const std::string& kind, std::size_t modules, std::uint64_t seed) {
@@ -277,6 +286,20 @@ abstract design without cells give modules=n and links. Checked like a file: bad
       },
       py::arg("super"), py::arg("modules"), py::arg("seed") = 1,
       "A tree of exactly `modules` modules that embeds in the connected design `super` by construction.");
+}
+
+}  // namespace
+
+void bind_graph(py::module_& m) {
+  DesignClass design(m, "Design", R"doc(
+A design: modules (dense indices 0..n-1, each with a label, functions and optionally a lattice cell and an
+energy) and undirected links. Immutable. Build one from a file, from mrs-design-1 JSON text, from numpy
+arrays or with mrs.generate.
+)doc");
+  bind_design_io(design);
+  bind_design_properties(design);
+  bind_design_lookup(design);
+  bind_generators(m);
 }
 
 }  // namespace mrs::python
