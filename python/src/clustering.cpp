@@ -47,9 +47,8 @@ py::dict tree_dict(const cl::Tree& tree) {
   return out;
 }
 
-}  // namespace
-
-void bind_clustering(py::module_& m) {
+// mrs.ClusterResult: the arrays and trees of one RUN, read-only.
+void bind_cluster_result(py::module_& m) {
   py::class_<ClusterAnswer, std::shared_ptr<ClusterAnswer>>(m, "ClusterResult", "The answer of mrs.cluster.")
       .def_property_readonly(
           "cliques", [](const ClusterAnswer& a) { return int_array(a.result.cliques); },
@@ -96,7 +95,10 @@ void bind_clustering(py::module_& m) {
         return fmt::format("<mrs.ClusterResult {} cliques over {} modules>", a.result.cliques.size(),
                            a.result.cluster_of.size());
       });
+}
 
+// mrs.cluster: RUN on one design, energies and action counts as `mrs cluster` takes them, checked before it returns.
+void bind_cluster(py::module_& m) {
   m.def(
       "cluster",
       [](const DesignPtr& design, int n, int N, long long T, double I, std::optional<double> energy,
@@ -170,6 +172,13 @@ void bind_clustering(py::module_& m) {
       R"doc(RUN on one design, as `mrs cluster`: cliques by Eq. 4.1-4.3 (n hops, N neighbours, T actions, I energy),
 clusters, the inter-cluster tree and one energy-balanced tree per cluster, checked by the independent cluster
 checker. `actions` is one count for every module or one per module (e.g. mrs.plan(...).actions).)doc");
+}
+
+}  // namespace
+
+void bind_clustering(py::module_& m) {
+  bind_cluster_result(m);
+  bind_cluster(m);
 }
 
 }  // namespace mrs::python
