@@ -138,11 +138,13 @@ TEST(AuditFifo, EveryWriterGivesUpOnAFifoWithoutAReader) {
 // --- Two writers: fresh as well as --resume ------------------------------------------------------------------------
 
 // Before: two sweeps on one results file wrote every job twice, fresh or --resume (6 of 6 trials). The hostile-pass
-// test covers a --resume second writer; here the second is fresh, and the first's file keeps each job once.
+// test covers a --resume second writer; here the second is fresh, and the first's file keeps each job once. The first
+// has 60 jobs, so that it still holds the file while the second asks /proc/locks who does (6 jobs could end between
+// the second's refused flock and its look-up, which then cannot name the holder).
 TEST(AuditSweep, ASecondFreshWriterIsRefusedAndEveryJobIsWrittenOnce) {
   TempDir dir;
   (void)dir.write("slow.json", R"({"format": "mrs-campaign-1", "name": "s", "kind": "decide",
-                                    "grid": {"seed": {"from": 1, "to": 6}, "periods": [300]}})");
+                                    "grid": {"seed": {"from": 1, "to": 60}, "periods": [300]}})");
   const int code =
       bash_in(dir.path(), kTool +
                               " sweep slow.json --jobs 1 --quiet -o w.jsonl & first=$!\n"
@@ -159,7 +161,7 @@ TEST(AuditSweep, ASecondFreshWriterIsRefusedAndEveryJobIsWrittenOnce) {
   const std::string lines = slurp(dir.path() / "w.jsonl");
   std::size_t count = 0;
   for (const char ch : lines) count += ch == '\n' ? 1 : 0;
-  EXPECT_EQ(count, 6U) << lines;
+  EXPECT_EQ(count, 60U) << lines;
 }
 
 // --- Crashes: the report's second wrong type and the read-only place, through the tool ---------------------------

@@ -131,7 +131,9 @@ TEST(Shorten, IsRecordedInThePortfolioAboveItsThreshold) {
     const bool runs =
         static_cast<double>(input) > planning::detail::kShortenAbove * static_cast<double>(r.plan.lower_bound);
     EXPECT_EQ(it != r.attempts.end(), runs) << input << " moves, bound " << r.plan.lower_bound;
-    if (it != r.attempts.end()) EXPECT_EQ(it->moves, r.plan.moves.size());
+    if (it != r.attempts.end()) {
+      EXPECT_EQ(it->moves, r.plan.moves.size());
+    }
     (runs ? above : below) += 1;
     EXPECT_EQ(problem(start, goal, r, r.plan.moves), "");
   }
