@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "mrs/core/assert.hpp"
+#include "function_kinds.hpp"
 #include "hungarian.hpp"
 #include "search.hpp"
 #include "mrs/graph/rotation.hpp"
@@ -36,6 +37,25 @@ int move_distance(Cell a, Cell b) {
   return std::max(linf, (l1 + 1) / 2);
 }
 
+std::string detail::function_shortage(const graph::Configuration& have, const graph::Configuration& need,
+                                      std::string_view have_name, std::string_view need_name) {
+  std::map<std::string, std::size_t> needed;
+  std::map<std::string, std::size_t> had;
+  for (const graph::Module& m : need.design().modules())
+    for (const std::string& f : m.functions.names()) ++needed[f];
+  for (const graph::Module& m : have.design().modules())
+    for (const std::string& f : m.functions.names()) ++had[f];
+  std::string text;
+  for (const auto& [f, count] : needed) {
+    const std::size_t got = had.contains(f) ? had.at(f) : 0;
+    if (got >= count) continue;
+    text += (text.empty() ? "" : "; ") + std::string("function '") + f + "' is short by " +
+            std::to_string(count - got) + " (the " + std::string(need_name) + " needs " + std::to_string(count) +
+            " modules with it, the " + std::string(have_name) + " has " + std::to_string(got) + ")";
+  }
+  return text;
+}
+
 namespace {
 
 // Which function the goal needs more of than the start has, and by how many; or, when every function count
@@ -43,20 +63,7 @@ namespace {
 // module), the goal function set that cannot be served.
 std::string describe_shortage(const graph::Configuration& start, const graph::Configuration& goal,
                               const std::optional<graph::FunctionSet>& unserved) {
-  std::map<std::string, std::size_t> need;
-  std::map<std::string, std::size_t> have;
-  for (const graph::Module& m : goal.design().modules())
-    for (const std::string& f : m.functions.names()) ++need[f];
-  for (const graph::Module& m : start.design().modules())
-    for (const std::string& f : m.functions.names()) ++have[f];
-  std::string text;
-  for (const auto& [f, count] : need) {
-    const std::size_t got = have.contains(f) ? have.at(f) : 0;
-    if (got >= count) continue;
-    text += (text.empty() ? "" : "; ") + std::string("function '") + f + "' is short by " +
-            std::to_string(count - got) + " (the goal needs " + std::to_string(count) +
-            " modules with it, the start has " + std::to_string(got) + ")";
-  }
+  std::string text = detail::function_shortage(start, goal, "start", "goal");
   if (!text.empty() || !unserved) return text;
   std::string set;
   for (const std::string& f : unserved->names()) set += (set.empty() ? "" : ", ") + f;

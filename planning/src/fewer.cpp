@@ -41,6 +41,8 @@
 #include "mrs/graph/algorithms.hpp"
 #include "mrs/proofs/embedding_witness.hpp"
 
+#include "fewer_spare.hpp"
+#include "function_kinds.hpp"
 #include "hungarian.hpp"
 
 namespace mrs::planning {
@@ -49,6 +51,8 @@ namespace {
 using graph::Cell;
 using graph::ModuleId;
 using Clock = std::chrono::steady_clock;
+using detail::full_goal_of;
+using detail::SpareRule;
 
 constexpr std::int64_t kForbidden = std::int64_t{1} << 40;  // an incompatible pair: never in a finite optimum
 
@@ -84,24 +88,6 @@ Kinds kinds_of(const graph::Configuration& robot, const graph::Configuration& ta
     }
   }
   return k;
-}
-
-// Which function the target needs more of than the robot has (counts only; empty when every count suffices).
-std::string shortage_of(const graph::Configuration& robot, const graph::Configuration& target) {
-  std::map<std::string, std::size_t> need, have;
-  for (const graph::Module& m : target.design().modules())
-    for (const std::string& f : m.functions.names()) ++need[f];
-  for (const graph::Module& m : robot.design().modules())
-    for (const std::string& f : m.functions.names()) ++have[f];
-  std::string text;
-  for (const auto& [f, count] : need) {
-    const std::size_t got = have.contains(f) ? have.at(f) : 0;
-    if (got >= count) continue;
-    text += (text.empty() ? "" : "; ") + std::string("function '") + f + "' is short by " +
-            std::to_string(count - got) + " (the target needs " + std::to_string(count) +
-            " modules with it, the robot has " + std::to_string(got) + ")";
-  }
-  return text;
 }
 
 struct Candidate {
@@ -188,10 +174,15 @@ struct Scored {
   bool stopped = false;
   std::size_t bound = 0;
   std::vector<ModuleId> holder;  // per target module
+  // The holders of the same matching with each move into T by a module that holds the robot together (an
+  // articulation point outside T) priced one more: its cell must be refilled, or the target filled from
+  // elsewhere. Not a bound, a better guess of the cheaper full goal; empty when no such module was matched.
+  std::vector<ModuleId> holder_avoiding_cuts;
 };
 
 Scored score_placement(const graph::Configuration& robot, const graph::Configuration& target, const Kinds& kinds,
-                       const graph::Placement& placement, const std::function<bool()>& stop) {
+                       const std::vector<char>& cut, const graph::Placement& placement,
+                       const std::function<bool()>& stop) {
   Scored s;
   const std::size_t nb = target.module_count(), np = robot.module_count();
   std::vector<Cell> placed(nb);
@@ -250,177 +241,22 @@ Scored score_placement(const graph::Configuration& robot, const graph::Configura
   }
   s.feasible = true;
   s.bound = static_cast<std::size_t>(std::max<std::int64_t>(0, total));
+  bool cut_matched = false;
+  for (std::size_t r = 0; r < k; ++r)
+    cut_matched = cut_matched || (cut[cols[(*match)[r]]] && !on_target[cols[(*match)[r]]]);
+  if (!cut_matched) return s;
+  const auto taxed = detail::rectangular_hungarian_until(
+      k, m,
+      [&](std::size_t r, std::size_t c) {
+        const std::int64_t base = cost[r * m + c];
+        return base >= kForbidden ? base : base + (cut[cols[c]] && !on_target[cols[c]] ? 1 : 0);
+      },
+      stop);
+  if (!taxed) return s;
+  s.holder_avoiding_cuts = s.holder;
+  for (std::size_t r = 0; r < k; ++r)
+    s.holder_avoiding_cuts[rows[r]] = ModuleId{static_cast<std::uint32_t>(cols[(*taxed)[r]])};
   return s;
-}
-
-using CellSet = std::unordered_set<Cell, graph::CellHash>;
-
-// Breadth-first distances from T over the kept cells (T ∪ kept is connected when every kept cell has one).
-std::unordered_map<Cell, int, graph::CellHash> distances_from(const CellSet& t_cells, const CellSet& kept) {
-  std::unordered_map<Cell, int, graph::CellHash> dist;
-  std::deque<Cell> queue;
-  for (const Cell c : t_cells) {
-    dist.emplace(c, 0);
-    queue.push_back(c);
-  }
-  while (!queue.empty()) {
-    const Cell c = queue.front();
-    queue.pop_front();
-    for (const Cell d : graph::kDirections) {
-      const Cell n = c + d;
-      if (!kept.contains(n) || dist.contains(n)) continue;
-      dist.emplace(n, dist.at(c) + 1);
-      queue.push_back(n);
-    }
-  }
-  return dist;
-}
-
-// The leaving modules' cells given up, farthest from T first, where the rest stays connected: `drop` of them,
-// or every one that can go with `grow`. Returns how many of the `drop` are still to go.
-std::size_t give_up_leaving(const std::unordered_map<Cell, std::size_t, graph::CellHash>& spare_at,
-                            const std::vector<char>& leaves, const CellSet& t_cells, CellSet& kept, std::size_t drop,
-                            bool grow) {
-  const auto dist = distances_from(t_cells, kept);
-  std::vector<Cell> leaving;
-  for (const auto& [c, j] : spare_at)
-    if (leaves[j]) leaving.push_back(c);
-  std::sort(leaving.begin(), leaving.end(), [&](Cell a, Cell b) {
-    const int da = dist.at(a), db = dist.at(b);
-    return da != db ? da > db : a < b;
-  });
-  for (const Cell c : leaving) {
-    if (drop == 0 && !grow) break;
-    kept.erase(c);
-    if (distances_from(t_cells, kept).size() == t_cells.size() + kept.size()) {
-      if (drop > 0) --drop;
-    } else {
-      kept.insert(c);
-    }
-  }
-  return drop;
-}
-
-// `grow`'s second half: each module displaced from T (on a target cell, holding none) given the nearest free
-// cell beside the structure, until there are `spare` kept cells.
-void keep_beside_displaced(const graph::Configuration& robot, const std::vector<ModuleId>& holder,
-                           const CellSet& t_cells, CellSet& kept, std::size_t spare) {
-  const std::size_t np = robot.module_count();
-  std::vector<char> holds(np, 0);
-  for (const ModuleId h : holder) holds[h.index()] = 1;
-  std::vector<Cell> displaced;
-  for (std::size_t j = 0; j < np; ++j) {
-    const Cell c = robot.cell(ModuleId{static_cast<std::uint32_t>(j)});
-    if (t_cells.contains(c) && !holds[j]) displaced.push_back(c);
-  }
-  std::sort(displaced.begin(), displaced.end());
-  const auto in_structure = [&](Cell c) { return t_cells.contains(c) || kept.contains(c); };
-  for (const Cell from : displaced) {
-    if (kept.size() >= spare) break;
-    // Breadth-first over the lattice from the displaced module's cell to the nearest free cell beside the
-    // structure (bounded: the structure's own boundary is never far).
-    std::deque<Cell> queue{from};
-    CellSet seen{from};
-    std::optional<Cell> found;
-    while (!queue.empty() && !found && seen.size() < 20'000) {
-      const Cell c = queue.front();
-      queue.pop_front();
-      for (const Cell d : graph::kDirections) {
-        const Cell n = c + d;
-        if (!seen.insert(n).second) continue;
-        if (!in_structure(n)) {
-          bool beside = false;
-          for (const Cell e : graph::kDirections) beside = beside || in_structure(n + e);
-          if (beside) {
-            found = n;
-            break;
-          }
-        }
-        queue.push_back(n);
-      }
-    }
-    if (found) kept.insert(*found);
-  }
-}
-
-// Exactly `spare` kept cells: the nearest free cells beside the structure added while some are missing (never,
-// by the counts, unless a search was cut short), then the farthest from T dropped while there are too many.
-void settle_spare_count(const CellSet& t_cells, CellSet& kept, std::size_t spare) {
-  while (kept.size() < spare) {
-    std::optional<Cell> found;
-    for (const Cell c : t_cells) {
-      for (const Cell d : graph::kDirections) {
-        if (!t_cells.contains(c + d) && !kept.contains(c + d)) found = c + d;
-      }
-      if (found) break;
-    }
-    if (!found) {
-      for (const Cell c : kept) {
-        for (const Cell d : graph::kDirections) {
-          if (!t_cells.contains(c + d) && !kept.contains(c + d)) found = c + d;
-        }
-        if (found) break;
-      }
-    }
-    kept.insert(*found);
-  }
-  std::size_t drop = kept.size() - spare;
-  while (drop > 0) {
-    const auto dist = distances_from(t_cells, kept);
-    Cell far{};
-    int best = -1;
-    for (const Cell c : kept) {
-      const int d = dist.at(c);
-      if (d > best || (d == best && c < far)) {
-        best = d;
-        far = c;
-      }
-    }
-    kept.erase(far);
-    --drop;
-  }
-}
-
-// The full goal: T plus the robot's cells outside T, peeled down to n_p cells (see the file comment).
-// `grow`: the second way, every leaving module's cell given up where the robot stays connected, and the modules
-// displaced from T each given the nearest free cell beside the structure instead (a cell next to it, usually).
-graph::Configuration full_goal_of(const graph::Configuration& robot, const graph::Configuration& target,
-                                  const graph::Placement& placement, const std::vector<ModuleId>& holder, bool grow) {
-  const std::size_t nb = target.module_count(), np = robot.module_count();
-  CellSet t_cells;
-  std::vector<graph::Module> modules;
-  for (std::size_t i = 0; i < nb; ++i) {
-    graph::Module m = target.design().module(ModuleId{static_cast<std::uint32_t>(i)});
-    m.label = graph::ModuleLabel(static_cast<std::uint64_t>(i));
-    m.cell = placement.apply(*m.cell);
-    m.energy.reset();
-    t_cells.insert(*m.cell);
-    modules.push_back(std::move(m));
-  }
-  std::vector<char> leaves(np, 0);
-  for (const ModuleId h : holder) leaves[h.index()] = 1;
-  // S0 and whose cells they are.
-  std::unordered_map<Cell, std::size_t, graph::CellHash> spare_at;  // cell -> robot module
-  for (std::size_t j = 0; j < np; ++j) {
-    const Cell c = robot.cell(ModuleId{static_cast<std::uint32_t>(j)});
-    if (!t_cells.contains(c)) spare_at.emplace(c, j);
-  }
-  std::size_t drop = spare_at.size() - (np - nb);
-  CellSet kept;
-  for (const auto& [c, j] : spare_at) kept.insert(c);
-  if (drop > 0 || grow) drop = give_up_leaving(spare_at, leaves, t_cells, kept, drop, grow);
-  if (grow && kept.size() < np - nb) keep_beside_displaced(robot, holder, t_cells, kept, np - nb);
-  settle_spare_count(t_cells, kept, np - nb);
-  std::vector<Cell> spare(kept.begin(), kept.end());
-  std::sort(spare.begin(), spare.end());
-  for (const Cell c : spare) {
-    graph::Module m;
-    m.label = graph::ModuleLabel(static_cast<std::uint64_t>(modules.size()));
-    m.cell = c;
-    modules.push_back(std::move(m));
-  }
-  return graph::Configuration::from_design(
-      graph::Design::with_face_links(target.design().name() + "+spare", std::move(modules)));
 }
 
 }  // namespace
@@ -508,16 +344,22 @@ std::vector<Choice> score_choices(const graph::Configuration& robot, const graph
   const std::size_t max_scored = np > 1000 ? 6 : 12;
   std::vector<Choice> choices;
   const std::function<bool()> stop = [&] { return params.deadline.expired(); };
+  std::vector<char> cut(np, 0);
+  for (const ModuleId a : graph::articulation_points(robot.design())) cut[a.index()] = 1;
   for (std::size_t c = 0; c < ranked.size() && c < max_scored; ++c) {
     if (c > 0 && score_until.expired()) break;
-    Scored s = score_placement(robot, target, kinds, ranked[c].placement, stop);
+    Scored s = score_placement(robot, target, kinds, cut, ranked[c].placement, stop);
     if (s.stopped) break;
     ++out.placements_tried;
     if (!s.feasible) continue;
     least = least ? std::min(*least, s.bound) : s.bound;
     bool stopped = false;
-    for (const bool grow : {false, true}) {
-      graph::Configuration full = full_goal_of(robot, target, ranked[c].placement, s.holder, grow);
+    std::vector<std::pair<const std::vector<ModuleId>*, SpareRule>> ways;
+    if (!s.holder_avoiding_cuts.empty()) ways.emplace_back(&s.holder_avoiding_cuts, SpareRule::peel_near);
+    for (const SpareRule rule : {SpareRule::peel, SpareRule::grow, SpareRule::peel_near})
+      ways.emplace_back(&s.holder, rule);
+    for (const auto& [holder, rule] : ways) {
+      graph::Configuration full = full_goal_of(robot, target, ranked[c].placement, *holder, rule);
       std::vector<Cell> cells = full.cells();
       std::sort(cells.begin(), cells.end());
       const bool repeated = std::any_of(choices.begin(), choices.end(), [&](const Choice& other) {
@@ -611,7 +453,7 @@ FewerResult plan_fewer(const graph::Configuration& robot, const graph::Configura
       note("time limit reached while scoring the first placement (no lower bound computed)");
       return finish(Status::failed);
     }
-    const std::string shortage = shortage_of(robot, target);
+    const std::string shortage = detail::function_shortage(robot, target, "robot", "target");
     note(shortage.empty() ? "no function-compatible assignment of the target's cells at the " +
                                 std::to_string(out.placements_tried) + " placements tried"
                           : shortage);

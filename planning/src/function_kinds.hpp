@@ -5,8 +5,11 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <string>
+#include <string_view>
 #include <vector>
 
+#include "mrs/graph/configuration.hpp"
 #include "mrs/graph/module.hpp"
 
 namespace mrs::planning::detail {
@@ -22,5 +25,11 @@ struct FunctionKinds {
   }
   [[nodiscard]] std::size_t size() const { return sets.size(); }
 };
+
+// Which function `need` asks of more modules than `have` has, and by how many ("function 'wheel' is short by 3
+// (the goal needs 3 modules with it, the start has 0)", `need_name` and `have_name` naming the two sides); empty
+// when every count suffices. Counts only: a matching can still fail (assignment.cpp says which set then).
+std::string function_shortage(const graph::Configuration& have, const graph::Configuration& need,
+                              std::string_view have_name, std::string_view need_name);
 
 }  // namespace mrs::planning::detail
