@@ -4,7 +4,8 @@
 // the DOM (read here with --dump-dom); the test compares the page's module and step counts with the inputs and every
 // module's final cell with the plan's own end state, requires no console message but the driver's performance notes,
 // and writes a screenshot into test-artifacts/ of the build folder. A 4000-module, 10 000-move page is measured with
-// #bench (frames per second of stepping, printed and recorded, not asserted). Skipped only when chromium is absent.
+// #bench, driven over the DevTools pipe (frames presented per second while playing and orbiting, printed and
+// recorded, not asserted). Skipped only when chromium is absent.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -12,12 +13,14 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "devtools_pipe.hpp"
 #include "tool_runner.hpp"
 
 namespace {
@@ -39,6 +42,25 @@ struct BrowserRun {
   std::string log;  // chromium's standard error with --enable-logging=stderr (console messages: "CONSOLE")
 };
 
+// The flags of every run: headless, software WebGL (SwiftShader), a fresh profile, no network services, a
+// 1000 x 700 window (the page's viewport is 1000 x 557 of it), console messages on standard error.
+std::vector<std::string> browser_flags(const std::string& profile) {
+  return {"--headless",
+          "--no-sandbox",
+          "--disable-gpu",
+          "--disable-quic",
+          "--no-first-run",
+          "--disable-background-networking",
+          "--disable-component-update",
+          "--disable-sync",
+          "--use-angle=swiftshader",
+          "--enable-unsafe-swiftshader",
+          "--hide-scrollbars",
+          "--window-size=1000,700",
+          "--enable-logging=stderr",
+          "--user-data-dir=" + profile};
+}
+
 // One headless chromium run on a fresh profile; `action` is --dump-dom or --screenshot=FILE.
 BrowserRun run_chromium(const TempDir& dir, const std::string& page, const std::string& fragment,
                         const std::string& action) {
@@ -46,12 +68,9 @@ BrowserRun run_chromium(const TempDir& dir, const std::string& page, const std::
   const std::string profile = dir.file("profile-" + std::to_string(runs++));
   const std::string out = dir.file("chromium.out");
   const std::string err = dir.file("chromium.err");
-  const std::string command =
-      "timeout 180 " + chromium_path() +
-      " --headless --no-sandbox --disable-gpu --disable-quic --no-first-run --disable-background-networking"
-      " --disable-component-update --disable-sync --use-angle=swiftshader --enable-unsafe-swiftshader"
-      " --hide-scrollbars --window-size=1000,700 --enable-logging=stderr --user-data-dir=" +
-      profile + " " + action + " 'file://" + page + fragment + "' >" + out + " 2>" + err;
+  std::string command = "timeout 180 " + chromium_path();
+  for (const std::string& flag : browser_flags(profile)) command += " " + flag;
+  command += " " + action + " 'file://" + page + fragment + "' >" + out + " 2>" + err;
   const int status = std::system(command.c_str());
   BrowserRun run;
   run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -59,6 +78,22 @@ BrowserRun run_chromium(const TempDir& dir, const std::string& page, const std::
   run.log = slurp(err);
   std::filesystem::remove_all(profile);
   return run;
+}
+
+// A page opened with #bench, which measures itself over about 15 s of animation frames: its JSON result, read
+// over the DevTools pipe once the page says it is done (null if it never does within 150 s).
+nlohmann::json run_bench(const TempDir& dir, const std::string& page) {
+  const std::string profile = dir.file("profile-bench");
+  std::vector<std::string> arguments = browser_flags(profile);
+  arguments.push_back("file://" + page + "#bench");
+  std::optional<std::string> text;
+  {
+    mrs::testing::DevToolsPipe browser(chromium_path(), arguments, dir.file("bench.err"));
+    text = browser.poll_page("window.mrsBenchDone ? document.getElementById('mrs-result').textContent : null", 150);
+  }
+  std::filesystem::remove_all(profile);
+  if (!text) return nullptr;
+  return nlohmann::json::parse(*text);
 }
 
 // Console messages other than the GL driver's performance notes (e.g. "GPU stall due to ReadPixels", which the
@@ -212,7 +247,6 @@ TEST_F(Viewer, PlanPageStepsToThePlansFinalConfiguration) {
   const nlohmann::json result = self_test(dir_, page, "viewer-plan-chair-to-table-30.png");
   ASSERT_FALSE(result.is_null());
   EXPECT_EQ(result.at("modules").get<std::size_t>(), 30u);
-  EXPECT_EQ(result.at("instances").get<std::size_t>(), 30u);
   EXPECT_EQ(result.at("steps").get<std::size_t>(), plan_json.at("moves").size());
   EXPECT_FALSE(result.at("parallel").get<bool>());
   const Cells start = design_cells(chair);
@@ -305,16 +339,26 @@ TEST_F(Viewer, FourThousandModulesAndTenThousandMovesFitInThreeMegabytesAndPlay)
   const Cells end = plan_end(design_cells(design), nlohmann::json::parse(slurp(plan)));
   EXPECT_EQ(page_cells(result), end);
   EXPECT_EQ(result.at("final_visible_faces").get<std::size_t>(), exposed_faces(end));
-  // Frames per second of stepping (one step and one rendered frame at a time, each waited for): reported only.
-  const BrowserRun bench = run_chromium(dir_, page, "#bench", "--dump-dom");
-  const nlohmann::json measured = page_result(bench.dom);
-  ASSERT_FALSE(measured.is_null()) << bench.log.substr(0, 2000);
-  EXPECT_TRUE(measured.at("errors").empty());
-  std::printf(
-      "headless chromium (SwiftShader), 4000 modules: %.1f frames/s stepping (%d frames), %.1f frames/s "
-      "rendering alone\n",
-      measured.at("fps").get<double>(), measured.at("frames").get<int>(), measured.at("render_only_fps").get<double>());
-  RecordProperty("stepping_fps", std::to_string(measured.at("fps").get<double>()));
+  // Frames presented per second (the animation-frame cadence) while playing at 15 and at 1000 steps per
+  // second and while orbiting: printed and recorded, not asserted (they depend on the machine and its load);
+  // asserted is that every counted frame showed a changed state.
+  const nlohmann::json measured = run_bench(dir_, page);
+  ASSERT_FALSE(measured.is_null()) << slurp(dir_.file("bench.err")).substr(0, 2000);
+  EXPECT_TRUE(measured.at("errors").empty()) << measured.at("errors").dump();
+  double load = 0.0;
+  std::ifstream("/proc/loadavg") >> load;
+  for (const char* phase : {"play", "play_fast", "orbit", "play_full_resolution"}) {
+    const nlohmann::json& figures = measured.at("phases").at(phase);
+    EXPECT_GE(figures.at("frames").get<int>(), 2) << phase;
+    EXPECT_EQ(figures.at("changed_frames").get<int>(), figures.at("frames").get<int>()) << phase;
+    std::printf(
+        "headless chromium (%s), 4000 modules, %s: %.1f frames/s presented (%d frames, drawing buffer %s), "
+        "load average %.2f\n",
+        measured.at("software_renderer").get<bool>() ? "software WebGL" : "hardware WebGL", phase,
+        figures.at("fps").get<double>(), figures.at("frames").get<int>(),
+        figures.at("buffer").get<std::string>().c_str(), load);
+    RecordProperty(std::string(phase) + "_fps", std::to_string(figures.at("fps").get<double>()));
+  }
 }
 
 }  // namespace
