@@ -125,7 +125,8 @@ class DevToolsPipe {
         if (message.is_object() && message.value("id", -1) == id)
           return message.contains("result") ? std::optional(message.at("result")) : std::nullopt;
       }
-      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+      const auto left =
+          std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
       if (left.count() <= 0) return std::nullopt;
       pollfd ready = {read_, POLLIN, 0};
       if (::poll(&ready, 1, static_cast<int>(left.count())) <= 0) return std::nullopt;

@@ -205,6 +205,7 @@ nlohmann::json self_test(const TempDir& dir, const std::string& page, const std:
   EXPECT_TRUE(result.at("errors").empty()) << result.at("errors").dump();
   EXPECT_GT(result.at("final_pixels").get<int>(), 1000) << "no cubes drawn";
   EXPECT_TRUE(result.at("stepped_back_to_start").get<bool>());
+  EXPECT_TRUE(result.at("patched_faces_as_rebuilt").get<bool>());
   if (result.at("steps").get<std::size_t>() > 1) {
     // Playing at 15 steps per second, two frames 90 ms apart: one step done, 0.35 of the next, then paused.
     const nlohmann::json& played = result.at("played");
@@ -212,6 +213,7 @@ nlohmann::json self_test(const TempDir& dir, const std::string& page, const std:
     EXPECT_EQ(played.at("steps_done").get<int>(), 1);
     EXPECT_NEAR(played.at("fraction").get<double>(), 0.35, 1e-6);
     EXPECT_TRUE(played.at("midway").get<bool>());
+    EXPECT_TRUE(played.at("patched_faces_as_rebuilt").get<bool>());
     EXPECT_EQ(played.at("paused_at").get<int>(), 1);
   }
   // A screenshot of the final configuration (the self-test ends there), kept as a test artifact.

@@ -2,7 +2,8 @@
 #pragma once
 /// \file
 /// The 3-D viewer page of `mrs view`: one self-contained HTML file (three.js r111 from Debian's libjs-three and the
-/// page's own script inlined, no network) that shows a configuration as instanced cubes coloured by function, with
+/// page's own script inlined, no network) that shows a configuration as cubes coloured by function (merged
+/// geometry of the exposed faces, patched when the step changes; render/README.md), with
 /// an orbit camera, and optionally a plan (a step slider, play/pause and speed, the modules of the current step
 /// highlighted) or an embedding (its images and path interiors coloured apart, the paths drawn as lines).
 ///
@@ -10,8 +11,8 @@
 /// take about 0.3 MB beside three.js' 0.85 MB. The page has two test modes, chosen by the URL's fragment:
 /// `#selftest` steps to the end through the slider, renders, writes a JSON result (module and step counts, every
 /// module's final cell, console errors, drawn pixels) into `<pre id="mrs-result">`, steps back to the start and
-/// checks that it is the start again; `#bench` steps through the plan one step per rendered frame and writes the
-/// frames per second it reached.
+/// checks that it is the start again; `#bench` plays the plan and orbits the camera for about 15 s and writes the
+/// frames presented per second (animation frames, each with a changed state) and the drawing buffer's size.
 
 #include <cstdint>
 #include <string>
