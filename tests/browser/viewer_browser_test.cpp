@@ -80,7 +80,7 @@ BrowserRun run_chromium(const TempDir& dir, const std::string& page, const std::
   return run;
 }
 
-// A page opened with #bench, which measures itself over about 15 s of animation frames: its JSON result, read
+// A page opened with #bench, which measures itself over about 16 s of animation frames: its JSON result, read
 // over the DevTools pipe once the page says it is done (null if it never does within 150 s).
 nlohmann::json run_bench(const TempDir& dir, const std::string& page) {
   const std::string profile = dir.file("profile-bench");
@@ -275,6 +275,17 @@ TEST_F(Viewer, ParallelPlanPagePlaysOneStepAtATime) {
   EXPECT_EQ(page_cells(result), plan_end(design_cells(chair), plan_json));
   EXPECT_EQ(result.at("final_visible_faces").get<std::size_t>(),
             exposed_faces(plan_end(design_cells(chair), plan_json)));
+  // The same with the occupancy in a Map (what a plan that spreads over more than 4 M cells gets).
+  const BrowserRun mapped = run_chromium(dir_, page, "#selftest-map", "--dump-dom");
+  const nlohmann::json with_map = page_result(mapped.dom);
+  ASSERT_FALSE(with_map.is_null()) << mapped.log.substr(0, 2000);
+  EXPECT_EQ(result.at("occupancy").get<std::string>(), "grid");
+  EXPECT_EQ(with_map.at("occupancy").get<std::string>(), "map");
+  EXPECT_TRUE(with_map.at("errors").empty()) << with_map.at("errors").dump();
+  EXPECT_TRUE(with_map.at("patched_faces_as_rebuilt").get<bool>());
+  EXPECT_TRUE(with_map.at("played").at("patched_faces_as_rebuilt").get<bool>());
+  EXPECT_EQ(page_cells(with_map), page_cells(result));
+  EXPECT_EQ(with_map.at("final_visible_faces"), result.at("final_visible_faces"));
 }
 
 TEST_F(Viewer, EmbeddingPageShowsEveryPath) {

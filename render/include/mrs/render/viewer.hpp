@@ -11,7 +11,7 @@
 /// take about 0.3 MB beside three.js' 0.85 MB. The page has two test modes, chosen by the URL's fragment:
 /// `#selftest` steps to the end through the slider, renders, writes a JSON result (module and step counts, every
 /// module's final cell, console errors, drawn pixels) into `<pre id="mrs-result">`, steps back to the start and
-/// checks that it is the start again; `#bench` plays the plan and orbits the camera for about 15 s and writes the
+/// checks that it is the start again; `#bench` plays the plan and orbits the camera for about 16 s and writes the
 /// frames presented per second (animation frames, each with a changed state) and the drawing buffer's size.
 
 #include <cstdint>
