@@ -79,11 +79,14 @@ class DevToolsPipe {
   // returned; nothing when `seconds` pass first or the browser goes away.
   std::optional<std::string> poll_page(const std::string& expression, int seconds) {
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(seconds);
-    const auto targets = call("Target.getTargets", nlohmann::json::object(), "", deadline);
-    if (!targets) return std::nullopt;
-    std::string target;
-    for (const auto& info : targets->value("targetInfos", nlohmann::json::array()))
-      if (info.value("type", "") == "page") target = info.value("targetId", "");
+    std::string target;  // the page may not be there yet when the browser first answers
+    while (target.empty() && std::chrono::steady_clock::now() < deadline) {
+      const auto targets = call("Target.getTargets", nlohmann::json::object(), "", deadline);
+      if (!targets) return std::nullopt;
+      for (const auto& info : targets->value("targetInfos", nlohmann::json::array()))
+        if (info.value("type", "") == "page") target = info.value("targetId", "");
+      if (target.empty()) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
     if (target.empty()) return std::nullopt;
     const auto attached = call("Target.attachToTarget", {{"targetId", target}, {"flatten", true}}, "", deadline);
     if (!attached || !attached->contains("sessionId")) return std::nullopt;
