@@ -17,6 +17,9 @@
 #include "mrs/version.hpp"
 #include "options.hpp"
 #include "registry.hpp"
+#if defined(MRS_CLI_FRONT)
+#include "front.hpp"
+#endif
 
 namespace {
 
@@ -59,6 +62,10 @@ int exit_after_printing(const CLI::App& app, const CLI::Error& e) {
 }  // namespace
 
 int main(int argc, char** argv) {
+#if defined(MRS_CLI_FRONT)
+  // The front executable runs embed, generate and show itself and hands everything else to mrs-full (front.hpp).
+  mrs::cli::forward_unless_local(argc, argv);
+#endif
   mrs::capture_standard_output_errors();
   // Past a file size limit (ulimit -f) a write raises SIGXFSZ, whose default action kills the process and leaves
   // an atomic write's temporary file behind (exit 153). Ignored, the write fails with EFBIG instead, which every writer

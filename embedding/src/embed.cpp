@@ -427,6 +427,8 @@ StageOutcome necessary_no(Refutation refutation, std::string uncertified = "") {
 // Pairs with |M1|·|M2| up to this go to the complete search (with kTinyExactNodes) before the topological search.
 constexpr std::size_t kTinyPair = 144;
 constexpr std::uint64_t kTinyExactNodes = 200'000;
+// The node limit of the topological probe that runs before the exit and face-order conditions.
+constexpr std::uint64_t kProbeNodes = 4'000;
 
 /// `automatic` on a pair that is not two trees (docs/design/embedding.md, "Lattice designs"): the cheap complete stages
 /// first, each yes a certificate, then the topological search; one deadline for all. The note lists what each stage
@@ -467,6 +469,16 @@ StageOutcome run_pipeline(const graph::Design& sub, const graph::Design& super, 
     if (stretched.answer == Answer::yes) return finish(std::move(stretched));
     remember(stretched, "stretch");
   }
+  const bool tiny = sub.module_count() * super.module_count() <= kTinyPair;
+  if (!tiny) {
+    // A short topological probe before the exit and face-order conditions, which take 5-15 ms of CPU on a pair of
+    // 30 and 100 modules: the small lattice yes pairs need fewer nodes (chair 30 into chair 100: 2 806, wall 30
+    // into wall 100: 407), and a no pays at most kProbeNodes nodes for it (the full search below starts afresh).
+    StageOutcome probe = detail::find_topological_embedding(
+        sub, super, limits_of(p, deadline.share(0.25), std::min(p.topological_node_limit, kProbeNodes)));
+    if (probe.answer == Answer::yes) return finish(std::move(probe));
+    work.nodes += probe.stats.nodes;
+  }
   {
     // Forced images and exit matchings (exit_condition.cpp proves it), a complete no: a module whose every
     // candidate image lacks room to send each link towards a possible image of its neighbour. Small pairs only
@@ -474,12 +486,14 @@ StageOutcome run_pipeline(const graph::Design& sub, const graph::Design& super, 
     if (detail::ExitRefutation exit = detail::failed_exit_condition(sub, super); !exit.why.empty()) {
       return finish(necessary_no(Refutation{std::move(exit.why), std::move(exit.certificate)}));
     }
+  }
+  {
     // Function modules on the rim of a planar super in an order the sub cannot be drawn in (face_order.cpp).
     if (detail::FaceOrderRefutation face = detail::failed_face_order(sub, super); !face.why.empty()) {
       return finish(necessary_no(Refutation{std::move(face.why), std::move(face.certificate)}));
     }
   }
-  if (sub.module_count() * super.module_count() <= kTinyPair) {
+  if (tiny) {
     // Tiny pairs: the complete search decides them in a few thousand nodes, where the topological search, which
     // cannot say no, would spend its whole node limit on a no (0.5 s on a 6-into-7 pair, 20 s under the fuzzer).
     StageOutcome e = detail::exact_search(sub, super, limits_of(p, deadline, kTinyExactNodes));
