@@ -483,7 +483,7 @@ StageOutcome run_pipeline(const graph::Design& sub, const graph::Design& super, 
     // Forced images and exit matchings (exit_condition.cpp proves it), a complete no: a module whose every
     // candidate image lacks room to send each link towards a possible image of its neighbour. Small pairs only
     // (its cost is cubic), and only here, after the cheap stages: it costs milliseconds that a yes need not pay.
-    if (detail::ExitRefutation exit = detail::failed_exit_condition(sub, super); !exit.why.empty()) {
+    if (detail::ExitRefutation exit = detail::failed_exit_condition(sub, super, deadline); !exit.why.empty()) {
       return finish(necessary_no(Refutation{std::move(exit.why), std::move(exit.certificate)}));
     }
   }

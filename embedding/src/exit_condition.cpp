@@ -62,6 +62,68 @@ std::vector<std::size_t> hall_violator(const std::vector<std::vector<char>>& all
   return {};
 }
 
+// The largest Hall-tight set of sub modules: with a maximum matching of sub modules into their domains, the sub
+// modules that no alternating path from an unmatched super module reaches (super -> a sub whose domain holds it
+// -> that sub's partner -> ...). Every domain value v of such an s is matched (else s is reached) to an s' that is
+// not reached either (else s is, through v), so their domains together hold exactly their partners: as many super
+// modules as members, a forced group. When the matching leaves a sub module unmatched, the set its failed search
+// reached instead (fewer values than members: force_images reports it as a short group). Empty when nothing is
+// tight.
+std::vector<std::size_t> tight_set(const std::vector<std::vector<char>>& domain, std::size_t n2) {
+  const std::size_t n1 = domain.size();
+  std::vector<int> partner_of_super(n2, -1);
+  std::vector<int> partner_of_sub(n1, -1);
+  std::vector<std::uint32_t> seen(n2, 0);
+  std::uint32_t stamp = 0;
+  const auto augment = [&](auto&& self, std::size_t u) -> bool {
+    for (std::size_t v = 0; v < n2; ++v) {
+      if (!domain[u][v] || seen[v] == stamp) continue;
+      seen[v] = stamp;
+      if (partner_of_super[v] < 0 || self(self, static_cast<std::size_t>(partner_of_super[v]))) {
+        partner_of_super[v] = static_cast<int>(u);
+        partner_of_sub[u] = static_cast<int>(v);
+        return true;
+      }
+    }
+    return false;
+  };
+  for (std::size_t u = 0; u < n1; ++u) {
+    ++stamp;
+    if (!augment(augment, u)) {
+      // u and the partners of every super module its failed search saw: their domains hold only those.
+      std::vector<std::size_t> short_group{u};
+      for (std::size_t v = 0; v < n2; ++v)
+        if (seen[v] == stamp) short_group.push_back(static_cast<std::size_t>(partner_of_super[v]));
+      return short_group;
+    }
+  }
+  std::vector<char> reached(n1, 0);
+  std::vector<std::size_t> queue;  // super modules
+  std::vector<char> super_seen(n2, 0);
+  for (std::size_t v = 0; v < n2; ++v) {
+    if (partner_of_super[v] < 0) {
+      super_seen[v] = 1;
+      queue.push_back(v);
+    }
+  }
+  for (std::size_t head = 0; head < queue.size(); ++head) {
+    const std::size_t v = queue[head];
+    for (std::size_t u = 0; u < n1; ++u) {
+      if (reached[u] || !domain[u][v]) continue;
+      reached[u] = 1;
+      const auto w = static_cast<std::size_t>(partner_of_sub[u]);
+      if (!super_seen[w]) {
+        super_seen[w] = 1;
+        queue.push_back(w);
+      }
+    }
+  }
+  std::vector<std::size_t> tight;
+  for (std::size_t u = 0; u < n1; ++u)
+    if (!reached[u]) tight.push_back(u);
+  return tight;
+}
+
 graph::ModuleId id_of(std::size_t i) { return graph::ModuleId{static_cast<std::uint32_t>(i)}; }
 
 // The rules' state: the domains and the log of every step that changed a domain or the forced set, for
@@ -107,6 +169,7 @@ std::optional<ExitRefutation> force_images(Exits& e,
   std::vector<std::vector<std::size_t>> groups;
   for (const auto& [names, members] : classes) groups.push_back(members);
   for (std::size_t u = 0; u < n1; ++u) groups.push_back({u});
+  if (std::vector<std::size_t> tight = tight_set(domain, n2); !tight.empty()) groups.push_back(std::move(tight));
   for (const auto& group : groups) {
     std::vector<char> in_group(n1, 0);
     for (const std::size_t u : group) in_group[u] = 1;
@@ -220,7 +283,8 @@ void exits_at(Exits& e, std::size_t v, const std::vector<int>& comp, int label, 
 
 }  // namespace
 
-ExitRefutation failed_exit_condition(const graph::Design& sub, const graph::Design& super) {
+ExitRefutation failed_exit_condition(const graph::Design& sub, const graph::Design& super,
+                                     const mrs::Deadline& deadline) {
   const std::size_t n1 = sub.module_count();
   const std::size_t n2 = super.module_count();
   if (n1 == 0 || n1 > n2 || n1 * n2 > kExitConditionMaxPairs) return {};
@@ -249,6 +313,7 @@ ExitRefutation failed_exit_condition(const graph::Design& sub, const graph::Desi
       bool wanted = false;
       for (std::size_t u = 0; u < n1 && !wanted; ++u) wanted = domain[u][v] != 0;
       if (!wanted) continue;
+      if (deadline.expired()) return {};
       const int label = components_without(e.adj2, forced, v, comp, queue);
       exits_at(e, v, comp, label, changed);
     }

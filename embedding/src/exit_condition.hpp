@@ -8,13 +8,15 @@
 #include <optional>
 #include <string>
 
+#include "mrs/core/deadline.hpp"
 #include "mrs/graph/design.hpp"
 #include "mrs/proofs/no_certificate.hpp"
 
 namespace mrs::embedding::detail {
 
-/// Largest |M1|·|M2| the condition is evaluated for (its cost is about |M2|·|M1|·d·|M2|·d per pass).
-inline constexpr std::size_t kExitConditionMaxPairs = 20'000;
+/// Largest |M1|·|M2| the condition is evaluated for (its cost is about |M2|·|M1|·d·|M2|·d per pass: 0.2 s on
+/// chair 100 into table 300, which it refutes; the catalogue's 100-into-300 pairs are 30 000).
+inline constexpr std::size_t kExitConditionMaxPairs = 40'000;
 
 /// Why no embedding exists, with the log of the argument (proofs::ExitCertificate) that
 /// proofs::check_no_embedding replays; `why` empty when the condition holds (or the pair is too large to check).
@@ -23,7 +25,9 @@ struct ExitRefutation {
   std::optional<proofs::NoCertificate> certificate;
 };
 
-/// O(passes · |M2| · (|M2| + |L2| + |M1|·d²·|M2|)).
-[[nodiscard]] ExitRefutation failed_exit_condition(const graph::Design& sub, const graph::Design& super);
+/// O(passes · |M2| · (|M2| + |L2| + |M1|·d²·|M2|)). Past `deadline` (polled per super module) it gives up: `why`
+/// empty, as when the condition holds.
+[[nodiscard]] ExitRefutation failed_exit_condition(const graph::Design& sub, const graph::Design& super,
+                                                   const mrs::Deadline& deadline = {});
 
 }  // namespace mrs::embedding::detail

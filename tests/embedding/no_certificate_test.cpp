@@ -19,6 +19,7 @@
 #include "../../embedding/src/exit_condition.hpp"
 #include "mrs/embedding/embed.hpp"
 #include "mrs/embedding/json.hpp"
+#include "mrs/graph/catalogue.hpp"
 #include "mrs/proofs/answer_json.hpp"
 #include "mrs/proofs/embedding_oracle.hpp"
 #include "mrs/proofs/no_certificate.hpp"
@@ -269,6 +270,29 @@ TEST(NoCertificates, AnExitLogWithOneStepRepeatedOrTheContradictionDroppedIsReje
     cut.steps.pop_back();
     ASSERT_FALSE(accepted(pair.sub, pair.super, NoCertificate{cut})) << pair;
   }
+}
+
+// Chair 100 into table 300 (30 000 module pairs, above the exit condition's earlier size limit of 20 000) was
+// undecided after 10 s; the exit condition refutes it in about 0.2 s, with a log that the checker replays.
+TEST(NoCertificates, Chair100IntoTable300IsAnExitNoWhoseLogResistsRepeatsAndACut) {
+  const Design sub = graph::make_design("chair", 100);
+  const Design super = graph::make_design("table", 300);
+  EmbedParams p;
+  p.deadline = mrs::Deadline::after(60.0);
+  const EmbedResult r = decide(sub, super, p);
+  ASSERT_EQ(r.answer, Answer::no) << r.note;
+  EXPECT_EQ(r.stage, Stage::necessary);
+  ASSERT_TRUE(r.certificate.has_value()) << r.certificate_missing;
+  ASSERT_TRUE(accepted(sub, super, *r.certificate));
+  const auto& log = std::get<proofs::ExitCertificate>(r.certificate->argument);
+  for (std::size_t i = 0; i < log.steps.size(); i += 7) {
+    proofs::ExitCertificate twice = log;
+    twice.steps.insert(twice.steps.begin() + static_cast<std::ptrdiff_t>(i), log.steps[i]);
+    ASSERT_FALSE(accepted(sub, super, NoCertificate{twice})) << "step " << i << " repeated";
+  }
+  proofs::ExitCertificate cut = log;
+  cut.steps.pop_back();
+  EXPECT_FALSE(accepted(sub, super, NoCertificate{cut}));
 }
 
 RC_GTEST_PROP(NoCertificates, AnExitStepMovedToAnotherSuperModuleIsRejectedOrStillSound, ()) {
