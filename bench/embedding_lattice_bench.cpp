@@ -23,10 +23,16 @@
 #include <cstdio>
 #include <cstdlib>
 #include <map>
+#include <numeric>
+#include <random>
+#include <set>
+#include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "mrs/embedding/embed.hpp"
+#include "mrs/graph/catalogue.hpp"
 #include "mrs/proofs/no_certificate.hpp"
 #include "mrs/test_support/lattice_families.hpp"
 
@@ -53,6 +59,97 @@ BoostGraph to_boost(const Design& design) {
   BoostGraph g(design.module_count());
   for (const auto& link : design.links()) boost::add_edge(link.a.index(), link.b.index(), g);
   return g;
+}
+
+/// `design` with each link replaced by a path of 1-3 new plain modules (seeded), ids shuffled, plus `extra` of the
+/// link count as new links between random non-adjacent modules; no cells (an abstract design). The design embeds
+/// in it: each module on its copy, each link along its path.
+Design subdivision(const Design& design, std::uint64_t seed, double extra) {
+  std::mt19937_64 rng(seed);
+  std::vector<mrs::graph::Module> modules;
+  for (const auto& m : design.modules()) modules.push_back({m.label, m.functions, std::nullopt, std::nullopt});
+  std::vector<std::pair<std::size_t, std::size_t>> links;
+  for (const auto& link : design.links()) {
+    std::size_t previous = link.a.index();
+    const std::size_t inner = 1 + rng() % 3;
+    for (std::size_t k = 0; k < inner; ++k) {
+      mrs::graph::Module m;
+      m.label = mrs::graph::ModuleLabel("s" + std::to_string(modules.size()));
+      links.emplace_back(previous, modules.size());
+      previous = modules.size();
+      modules.push_back(std::move(m));
+    }
+    links.emplace_back(previous, link.b.index());
+  }
+  std::set<std::pair<std::size_t, std::size_t>> present;
+  for (const auto& [a, b] : links) present.insert({std::min(a, b), std::max(a, b)});
+  const auto wanted = static_cast<std::size_t>(extra * static_cast<double>(links.size()));
+  for (std::size_t added = 0, tries = 0; added < wanted && tries < 100 * (wanted + 1); ++tries) {
+    const std::size_t a = rng() % modules.size(), b = rng() % modules.size();
+    if (a == b || !present.insert({std::min(a, b), std::max(a, b)}).second) continue;
+    links.emplace_back(a, b);
+    ++added;
+  }
+  std::vector<std::size_t> order(modules.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::shuffle(order.begin(), order.end(), rng);  // order[new id] = old id
+  std::vector<std::size_t> new_id(modules.size());
+  for (std::size_t i = 0; i < order.size(); ++i) new_id[order[i]] = i;
+  std::vector<mrs::graph::Module> shuffled;
+  for (const std::size_t old : order) shuffled.push_back(modules[old]);
+  std::vector<mrs::graph::Link> out;
+  for (const auto& [a, b] : links) {
+    out.push_back({mrs::graph::ModuleId{static_cast<std::uint32_t>(new_id[a])},
+                   mrs::graph::ModuleId{static_cast<std::uint32_t>(new_id[b])}});
+  }
+  return Design::with_links(design.name() + "-subdivided", std::move(shuffled), std::move(out));
+}
+
+const std::vector<std::vector<const char*>>& scenario_kinds() {
+  static const std::vector<std::vector<const char*>> kinds{
+      {"chair", "table", "cane"}, {"mtran-chair", "wall", "stroller"}, {"boat", "wheel", "snake"}};
+  return kinds;
+}
+
+/// The bench's own families (see the file comment); empty for another name.
+std::vector<ts::LatticePair> bench_family(const std::string& name) {
+  std::vector<ts::LatticePair> pairs;
+  if (name == "cross-300") {
+    for (const auto& kinds : scenario_kinds()) {
+      for (const char* small : kinds) {
+        for (const char* large : kinds) {
+          pairs.push_back({name, std::string(small) + " 100 in " + large + " 300", mrs::graph::make_design(small, 100),
+                           mrs::graph::make_design(large, 300), ""});
+        }
+      }
+    }
+  } else if (name == "subdivided" || name == "subdivided-extra") {
+    const double extra = name == "subdivided" ? 0.0 : 0.1;
+    std::uint64_t seed = 1;
+    for (const auto& kinds : scenario_kinds()) {
+      for (const char* kind : kinds) {
+        for (const std::size_t n : {40, 50}) {
+          const Design sub = mrs::graph::make_design(kind, n);
+          Design super = subdivision(sub, seed++, extra);
+          pairs.push_back({name, std::string(kind) + " " + std::to_string(n), sub, std::move(super), "yes"});
+        }
+      }
+    }
+  }
+  return pairs;
+}
+
+std::vector<std::string> family_names() {
+  std::vector<std::string> names = ts::lattice_family_names();
+  for (const char* own : {"cross-300", "subdivided", "subdivided-extra"}) names.emplace_back(own);
+  const char* only = std::getenv("MRS_FAMILIES");
+  if (only == nullptr || *only == 0) return names;
+  std::vector<std::string> kept;
+  std::stringstream list(only);
+  for (std::string item; std::getline(list, item, ',');) {
+    if (std::find(names.begin(), names.end(), item) != names.end()) kept.push_back(item);
+  }
+  return kept;
 }
 
 struct Vf2Run {
@@ -106,8 +203,10 @@ struct Row {
   std::string family;
   std::size_t pairs = 0;
   int yes = 0, no = 0, undecided = 0, wrong = 0;
-  int certified = 0;            ///< noes with a certificate proofs::check_no_embedding accepts
-  std::vector<double> check_s;  ///< the checker's time on each certified no, measured again here
+  int certified = 0;              ///< noes with a certificate proofs::check_no_embedding accepts
+  std::vector<double> check_s;    ///< the checker's time on each certified no, measured again here
+  std::vector<double> no_s;       ///< the answer's time (decide(), its own gate check included) on each certified no
+  std::vector<std::string> open;  ///< the pairs left undecided
   double median_s = 0, max_s = 0;
   int vf2_yes = 0, vf2_no = 0, vf2_timeout = 0;
   double vf2_median_s = 0;
@@ -120,7 +219,8 @@ std::vector<Row>& rows() {
 }
 
 void Family(benchmark::State& state, const std::string& name) {
-  const std::vector<ts::LatticePair> pairs = ts::lattice_family(name);
+  std::vector<ts::LatticePair> pairs = bench_family(name);
+  if (pairs.empty()) pairs = ts::lattice_family(name);
   const double limit = env_seconds("MRS_EMBED_LIMIT", 1.0);
   const double vf2_limit = env_seconds("MRS_VF2_LIMIT", 2.0);
   const char* algorithm_name = std::getenv("MRS_EMBED_ALGORITHM");
@@ -153,9 +253,13 @@ void Family(benchmark::State& state, const std::string& name) {
           const bool ok = mrs::proofs::check_no_embedding(p.sub, p.super, *r.certificate).ok;
           row.check_s.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
           row.certified += ok ? 1 : 0;
+          row.no_s.push_back(r.stats.seconds);
         }
       }
-      if (r.answer == Answer::undecided) ++row.undecided;
+      if (r.answer == Answer::undecided) {
+        ++row.undecided;
+        row.open.push_back(p.name);
+      }
       if (!p.expected.empty() && r.answer != Answer::undecided && mrs::embedding::to_string(r.answer) != p.expected) {
         ++row.wrong;
       }
@@ -175,6 +279,7 @@ void Family(benchmark::State& state, const std::string& name) {
   state.counters["wrong"] = row.wrong;
   state.counters["certified"] = row.certified;
   state.counters["check_median_ms"] = median(row.check_s) * 1e3;
+  state.counters["certified_share"] = row.no > 0 ? static_cast<double>(row.certified) / row.no : 1.0;
   state.counters["median_ms"] = row.median_s * 1e3;
   state.counters["max_ms"] = row.max_s * 1e3;
   state.counters["vf2_yes"] = row.vf2_yes;
@@ -190,7 +295,7 @@ void Family(benchmark::State& state, const std::string& name) {
 }
 
 int register_families() {
-  for (const std::string& name : ts::lattice_family_names()) {
+  for (const std::string& name : family_names()) {
     benchmark::RegisterBenchmark(("embed_lattice/" + name).c_str(), [name](benchmark::State& s) { Family(s, name); })
         ->Iterations(1)
         ->Unit(benchmark::kMillisecond)
@@ -201,12 +306,14 @@ int register_families() {
 
 const int kRegistered = register_families();
 
+double total(const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0); }
+
 void print_table() {
   std::fprintf(
       stderr,
-      "\n| family | pairs | yes | no | certified noes | check median s | undecided | median s | max s | by stage "
-      "(count × median s) | vf2 yes/no/timeout | vf2 median s | vf2 / ours |\n"
-      "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+      "\n| family | pairs | yes | no | certified noes (share) | check median s | check / answer time | undecided | "
+      "median s | max s | by stage (count × median s) | vf2 yes/no/timeout | vf2 median s | vf2 / ours |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const Row& r : rows()) {
     std::string stages;
     for (const auto& [stage, times] : r.by_stage) {
@@ -215,10 +322,17 @@ void print_table() {
                     median(times));
       stages += part;
     }
-    std::fprintf(stderr, "| %s | %zu | %d | %d | %d | %.4f | %d | %.4f | %.4f | %s | %d/%d/%d | %.4f | %.1f |%s\n",
-                 r.family.c_str(), r.pairs, r.yes, r.no, r.certified, median(r.check_s), r.undecided, r.median_s,
-                 r.max_s, stages.c_str(), r.vf2_yes, r.vf2_no, r.vf2_timeout, r.vf2_median_s,
-                 r.median_s > 0 ? r.vf2_median_s / r.median_s : 0.0, r.wrong > 0 ? " WRONG ANSWERS" : "");
+    const double share = r.no > 0 ? 100.0 * r.certified / r.no : 100.0;
+    const double check_ratio = total(r.no_s) > 0 ? total(r.check_s) / total(r.no_s) : 0.0;
+    std::fprintf(
+        stderr,
+        "| %s | %zu | %d | %d | %d (%.0f %%) | %.4f | %.2f | %d | %.4f | %.4f | %s | %d/%d/%d | %.4f | %.1f |%s\n",
+        r.family.c_str(), r.pairs, r.yes, r.no, r.certified, share, median(r.check_s), check_ratio, r.undecided,
+        r.median_s, r.max_s, stages.c_str(), r.vf2_yes, r.vf2_no, r.vf2_timeout, r.vf2_median_s,
+        r.median_s > 0 ? r.vf2_median_s / r.median_s : 0.0, r.wrong > 0 ? " WRONG ANSWERS" : "");
+  }
+  for (const Row& r : rows()) {
+    for (const std::string& name : r.open) std::fprintf(stderr, "undecided: %s: %s\n", r.family.c_str(), name.c_str());
   }
 }
 
