@@ -16,10 +16,12 @@
 #include <chrono>
 #include <cstdint>
 #include <deque>
+#include <cstdlib>
 #include <unordered_map>
 #include <vector>
 
 #include "function_kinds.hpp"
+#include "hungarian.hpp"
 #include "mrs/planning/schedule.hpp"
 #include "step_lattice.hpp"
 
@@ -110,17 +112,16 @@ struct Fronts {
   [[nodiscard]] bool occupied(Cell c) const { return lat.at.get(c) != Holders::kEmpty; }
 };
 
-// Kind k's distance field: the fewest legal moves from a cell to an open hole of kind k (a reverse breadth-first
-// search from the holes).
-void fill_field(const Fronts& fr, std::size_t k, std::vector<std::int32_t>& f) {
+// A distance field: the fewest legal moves from a cell to one of `sources` (empty cells) with the robot as it
+// stands (a reverse breadth-first search).
+void fill_field_from(const Fronts& fr, const std::vector<Cell>& sources, std::vector<std::int32_t>& f) {
   const Box& box = fr.box;
   const auto occupied = [&](Cell c) { return fr.occupied(c); };
   f.assign(box.volume(), -1);
   std::deque<Cell> queue;
-  for (std::size_t g = 0; g < fr.placed.size(); ++g) {
-    if (fr.filled[g] || fr.goal_kind[g] != k || occupied(fr.placed[g])) continue;
-    f[static_cast<std::size_t>(box.index(fr.placed[g]))] = 0;
-    queue.push_back(fr.placed[g]);
+  for (const Cell c : sources) {
+    f[static_cast<std::size_t>(box.index(c))] = 0;
+    queue.push_back(c);
   }
   while (!queue.empty()) {
     const Cell t = queue.front();
@@ -151,19 +152,74 @@ void fill_field(const Fronts& fr, std::size_t k, std::vector<std::int32_t>& f) {
   }
 }
 
+// Kind k's distance field: to the nearest open hole of kind k.
+void fill_field(const Fronts& fr, std::size_t k, std::vector<std::int32_t>& f) {
+  std::vector<Cell> sources;
+  for (std::size_t g = 0; g < fr.placed.size(); ++g) {
+    if (!fr.filled[g] && fr.goal_kind[g] == k && !fr.occupied(fr.placed[g])) sources.push_back(fr.placed[g]);
+  }
+  fill_field_from(fr, sources, f);
+}
+
+// Per kind, the unsettled modules matched one for one with the open holes by the Hungarian algorithm on
+// cost = (surface distance to the hole)^power: a large power approaches the bottleneck assignment (the least largest
+// distance, which bounds the steps), the sum breaking its ties. A hole a module cannot reach now costs as if it were
+// far. field_of[m]: the field of m's hole (null when the hole is held by a module of another kind).
+void assign_targets(const Fronts& fr, const std::vector<std::uint32_t>& unsettled, std::size_t kind_count,
+                    const FrontParams& params, std::vector<std::vector<std::int32_t>>& hole_fields,
+                    std::vector<const std::vector<std::int32_t>*>& field_of) {
+  hole_fields.resize(fr.placed.size());
+  for (std::size_t k = 0; k < kind_count; ++k) {
+    std::vector<std::uint32_t> movers;
+    for (const std::uint32_t m : unsettled) {
+      if (fr.module_kind[m] == k) movers.push_back(m);
+    }
+    if (movers.empty()) continue;
+    std::vector<std::size_t> holes;
+    for (std::size_t g = 0; g < fr.placed.size(); ++g) {
+      if (fr.filled[g] || fr.goal_kind[g] != k) continue;
+      holes.push_back(g);
+      if (fr.occupied(fr.placed[g])) {
+        hole_fields[g].clear();
+      } else {
+        fill_field_from(fr, {fr.placed[g]}, hole_fields[g]);
+      }
+    }
+    if (holes.size() < movers.size()) continue;  // never: counts match one for one
+    const auto cost = [&](std::size_t i, std::size_t j) -> std::int64_t {
+      const std::vector<std::int32_t>& f = hole_fields[holes[j]];
+      const Cell a = fr.where[movers[i]];
+      std::int64_t d = f.empty() ? -1 : f[static_cast<std::size_t>(fr.box.index(a))];
+      if (d < 0) {
+        const Cell b = fr.placed[holes[j]];
+        d = 100 + 4 * (std::abs(a.x - b.x) + std::abs(a.y - b.y) + std::abs(a.z - b.z));
+      }
+      std::int64_t c = 1;
+      for (int p = 0; p < std::clamp(params.power, 1, 6); ++p) c *= d;
+      return c + d;
+    };
+    const std::vector<std::size_t> col =
+        *detail::rectangular_hungarian_until(movers.size(), holes.size(), cost, [] { return false; });
+    for (std::size_t i = 0; i < movers.size(); ++i) {
+      const std::vector<std::int32_t>& f = hole_fields[holes[col[i]]];
+      field_of[movers[i]] = f.empty() ? nullptr : &f;
+    }
+  }
+}
+
 // One step's moves: every unsettled module, farthest first, takes one move down its field if the move is legal
 // against the modules that stay, uses no cell another move uses, moves no module another move leans on, and
 // leaves the modules that stay connected.
-std::vector<std::pair<std::uint32_t, Option>> choose_moves(Fronts& fr, std::vector<std::uint32_t>& unsettled,
-                                                           const std::vector<std::vector<std::int32_t>>& fields,
-                                                           std::unordered_map<Cell, char, graph::CellHash>& used,
-                                                           std::unordered_map<Cell, char, graph::CellHash>& leaned) {
+std::vector<std::pair<std::uint32_t, Option>> choose_moves(
+    Fronts& fr, std::vector<std::uint32_t>& unsettled, const std::vector<const std::vector<std::int32_t>*>& field_of,
+    const std::vector<const std::vector<std::int32_t>*>& fallback_of,
+    std::unordered_map<Cell, char, graph::CellHash>& used, std::unordered_map<Cell, char, graph::CellHash>& leaned) {
   const Box& box = fr.box;
   Lattice& lat = fr.lat;
   // Farthest first.
   const auto value = [&](std::uint32_t m) {
     const std::int64_t i = box.index(fr.where[m]);
-    return i < 0 ? -1 : fields[fr.module_kind[m]][static_cast<std::size_t>(i)];
+    return i < 0 || field_of[m] == nullptr ? -1 : (*field_of[m])[static_cast<std::size_t>(i)];
   };
   std::sort(unsettled.begin(), unsettled.end(), [&](std::uint32_t a, std::uint32_t b) {
     const auto va = value(a), vb = value(b);
@@ -173,26 +229,31 @@ std::vector<std::pair<std::uint32_t, Option>> choose_moves(Fronts& fr, std::vect
   leaned.clear();
   std::vector<std::pair<std::uint32_t, Option>> chosen;
   std::size_t searches = 0;
-  for (const std::uint32_t m : unsettled) {
-    const std::int32_t v = value(m);
-    if (v <= 0) continue;  // unreachable (or already on a hole of another kind's field)
-    const Cell from = fr.where[m];
-    if (leaned.contains(from)) continue;  // another move of this step leans on this module
-    const std::vector<std::int32_t>& f = fields[fr.module_kind[m]];
-    const Option* pick = nullptr;
-    std::vector<Option> opts = options_from(lat, from);
+  // A move one level down field f from `from` that the step allows, if any.
+  std::vector<Option> opts;
+  const auto down = [&](const std::vector<std::int32_t>* f, Cell from) -> const Option* {
+    if (f == nullptr) return nullptr;
+    const std::int64_t at = box.index(from);
+    const std::int32_t v = at < 0 ? -1 : (*f)[static_cast<std::size_t>(at)];
+    if (v <= 0) return nullptr;  // unreachable (or already on a hole of another kind's field)
     for (const Option& o : opts) {
       const std::int64_t i = box.index(o.to);
-      if (i < 0 || f[static_cast<std::size_t>(i)] != v - 1) continue;
+      if (i < 0 || (*f)[static_cast<std::size_t>(i)] != v - 1) continue;
       if (used.contains(o.to)) continue;
       bool ok = true;
       for (std::size_t k = 0; k < o.corner_count && ok; ++k) ok = !used.contains(o.corners[k]);
       for (std::size_t k = 0; k < o.lean_count && ok; ++k) ok = lat.is_static(o.leans[k]);
-      if (!ok) continue;
-      pick = &o;
-      break;
+      if (ok) return &o;
     }
-    if (pick == nullptr || used.contains(from)) continue;
+    return nullptr;
+  };
+  for (const std::uint32_t m : unsettled) {
+    const Cell from = fr.where[m];
+    if (leaned.contains(from) || used.contains(from)) continue;  // another move of this step leans on it or uses it
+    opts = options_from(lat, from);
+    const Option* pick = down(field_of[m], from);
+    if (pick == nullptr && fallback_of[m] != field_of[m]) pick = down(fallback_of[m], from);
+    if (pick == nullptr) continue;
     bool keeps = lat.joined_locally(from);
     if (!keeps && searches < 16) {
       ++searches;
@@ -290,7 +351,7 @@ std::optional<Fronts> open_fronts(const graph::Configuration& start, const graph
 
 std::optional<FrontPlan> plan_fronts(const graph::Configuration& start, const graph::Configuration& goal,
                                      const graph::Placement& placement, const mrs::Deadline& deadline,
-                                     std::size_t max_steps) {
+                                     std::size_t max_steps, const FrontParams& params) {
   const std::size_t n = start.module_count();
   if (n < 2 || n != goal.module_count()) return std::nullopt;
   detail::FunctionKinds kinds;
@@ -305,6 +366,8 @@ std::optional<FrontPlan> plan_fronts(const graph::Configuration& start, const gr
   plan.actions.assign(n, 0);
   plan.steps.emplace();
   std::vector<std::vector<std::int32_t>> fields(kinds.size());
+  std::vector<std::vector<std::int32_t>> hole_fields;
+  std::vector<const std::vector<std::int32_t>*> field_of(n, nullptr), fallback_of(n, nullptr);
   std::unordered_map<Cell, char, graph::CellHash> used;
   std::unordered_map<Cell, char, graph::CellHash> leaned;
   for (std::size_t step_no = 0;; ++step_no) {
@@ -314,13 +377,17 @@ std::optional<FrontPlan> plan_fronts(const graph::Configuration& start, const gr
     }
     if (unsettled.empty()) break;
     if (step_no == max_steps || deadline.expired()) return std::nullopt;
-    // The fields of the kinds still moving.
+    // The fields of the kinds still moving (nearest open hole), and with assigned targets each module's own.
     std::vector<char> wanted(kinds.size(), 0);
     for (const std::uint32_t m : unsettled) wanted[fr.module_kind[m]] = 1;
     for (std::size_t k = 0; k < kinds.size(); ++k) {
       if (wanted[k]) fill_field(fr, k, fields[k]);
     }
-    const auto chosen = choose_moves(fr, unsettled, fields, used, leaned);
+    for (const std::uint32_t m : unsettled) field_of[m] = fallback_of[m] = &fields[fr.module_kind[m]];
+    if (params.targets == FrontParams::Targets::assigned) {
+      assign_targets(fr, unsettled, kinds.size(), params, hole_fields, field_of);
+    }
+    const auto chosen = choose_moves(fr, unsettled, field_of, fallback_of, used, leaned);
     if (chosen.empty()) {
       return FrontPlan{std::move(plan), false, unsettled.size()};
     }

@@ -66,6 +66,14 @@ struct ScheduleResult {
 /// plan() and schedule(). Past `max_steps` steps (never more than 200 + 8n) or the deadline: nothing. Nothing when the
 /// start's and the goal's function sets do not match one for one. The plan (moves in step order, steps, actions,
 /// placement, assignment) is not checked here: plan_parallel() checks it. O(makespan · (volume of the box + n)).
+/// How plan_fronts() steers its modules.
+struct FrontParams {
+  /// nearest: every module down the field of the nearest open hole of its kind; assigned: every step, the modules
+  /// matched to the holes (per kind, least sum of distance^power over surface distances), each down its own hole's.
+  enum class Targets { nearest, assigned };
+  Targets targets = Targets::assigned;
+  int power = 3;
+};
 struct FrontPlan {
   Plan plan;                  ///< the moves and steps made (all of them when `complete`)
   bool complete = false;      ///< true when every goal cell is filled: then `assignment` is set
@@ -73,8 +81,8 @@ struct FrontPlan {
 };
 [[nodiscard]] std::optional<FrontPlan> plan_fronts(const graph::Configuration& start, const graph::Configuration& goal,
                                                    const graph::Placement& placement,
-                                                   const mrs::Deadline& deadline = {},
-                                                   std::size_t max_steps = SIZE_MAX);
+                                                   const mrs::Deadline& deadline = {}, std::size_t max_steps = SIZE_MAX,
+                                                   const FrontParams& params = {});
 
 /// plan(), then schedule() on a solved plan and plan_fronts() on its placement, keeping the checked one with fewer
 /// steps (ties: fewer moves), and the bottleneck bound of its placement: the result's plan carries `steps` and
