@@ -25,10 +25,10 @@ int main(int argc, char** argv) {
   }
   const bool random = std::string(argv[1]) == "random";
   const std::size_t n = std::strtoul(argv[random ? 2 : 3], nullptr, 10);
-  const Configuration start = Configuration::from_design(random ? mrs::graph::random_polycube(n, 1)
-                                                                : mrs::graph::make_design(argv[1], n));
-  const Configuration goal = Configuration::from_design(random ? mrs::graph::random_polycube(n, 2)
-                                                               : mrs::graph::make_design(argv[2], n));
+  const Configuration start =
+      Configuration::from_design(random ? mrs::graph::random_polycube(n, 1) : mrs::graph::make_design(argv[1], n));
+  const Configuration goal =
+      Configuration::from_design(random ? mrs::graph::random_polycube(n, 2) : mrs::graph::make_design(argv[2], n));
   mrs::graph::Placement placement;
   if (!random) placement = planning::choose_placement(start, goal, planning::Placement::overlap);
   const int power = argc > (random ? 3 : 4) ? std::atoi(argv[random ? 3 : 4]) : 3;
@@ -36,16 +36,19 @@ int main(int argc, char** argv) {
   fp.power = power;
   if (power == 0) fp.targets = planning::FrontParams::Targets::nearest;
   const auto t0 = Clock::now();
-  const auto f = planning::plan_fronts(start, goal, placement, {}, SIZE_MAX, fp);
+  const bool back = std::getenv("MRS_PROBE_BACKWARDS") != nullptr;
+  const auto f = back ? planning::plan_fronts(planning::apply_placement(goal, placement), start, {}, {}, SIZE_MAX, fp)
+                      : planning::plan_fronts(start, goal, placement, {}, SIZE_MAX, fp);
   const double secs = std::chrono::duration<double>(Clock::now() - t0).count();
   const auto bound = planning::bottleneck_bound(start, goal, placement);
   if (!f) {
     std::printf("fronts: nothing (%.2f s), bound %zu\n", secs, bound.value_or(0));
     return 1;
   }
-  const auto st = mrs::proofs::check_steps(start, planning::to_steps(f->plan), *f->plan.steps);
+  const auto st = mrs::proofs::check_steps(back ? planning::apply_placement(goal, placement) : start,
+                                           planning::to_steps(f->plan), *f->plan.steps);
   bool plan_ok = false;
-  if (f->complete) {
+  if (f->complete && !back) {
     plan_ok = mrs::proofs::check_plan(start, goal, f->plan.placement, f->plan.assignment, planning::to_steps(f->plan),
                                       f->plan.actions)
                   .ok;

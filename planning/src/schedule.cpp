@@ -33,6 +33,7 @@
 #include "mrs/core/assert.hpp"
 #include "mrs/proofs/plan_checker.hpp"
 #include "mrs/proofs/step_checker.hpp"
+#include "front_portfolio.hpp"
 #include "step_lattice.hpp"
 
 namespace mrs::planning {
@@ -272,7 +273,6 @@ Packing pack(const graph::Configuration& start, const std::vector<Move>& moves, 
 }
 
 constexpr std::size_t kFrontsMaxModules = 1000;
-
 Plan one_move_a_step(const Plan& plan) {
   Plan out = plan;
   out.steps.emplace();
@@ -374,7 +374,7 @@ PlanResult plan_parallel(const graph::Configuration& start, const graph::Configu
   std::optional<Plan> fronts;
   std::optional<FrontPlan> f;
   if (start.module_count() <= kFrontsMaxModules && scheduled.steps->size() > 1) {
-    f = plan_fronts(start, goal, scheduled.placement, sp.deadline, scheduled.steps->size() - 1);
+    f = detail::best_fronts(start, goal, scheduled.placement, sp.deadline, scheduled.steps->size() - 1);
   }
   if (f && !f->complete && f->plan.steps->size() + 1 >= scheduled.steps->size()) {
     note += "; fronts: walled in after " + std::to_string(f->plan.steps->size()) + " steps, no gain";

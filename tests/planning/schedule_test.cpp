@@ -145,7 +145,10 @@ RC_GTEST_PROP(Fronts, EveryStepTheFrontPlannerMakesPassesTheStepChecker, ()) {
   const auto seed = *rc::gen::inRange<std::uint64_t>(1, 1'000'000);
   const Configuration start = polycube(n, seed);
   const Configuration goal = polycube(n, seed + 15485863);
-  const auto f = planning::plan_fronts(start, goal, {});
+  planning::FrontParams fp;
+  fp.targets = *rc::gen::element(planning::FrontParams::Targets::nearest, planning::FrontParams::Targets::assigned);
+  fp.power = *rc::gen::inRange(1, 7);
+  const auto f = planning::plan_fronts(start, goal, {}, {}, SIZE_MAX, fp);
   if (!f) {
     RC_TAG("past its step cap");  // modules chasing one another: plan_parallel then keeps the packed plan
     return;
@@ -175,8 +178,23 @@ TEST(Fronts, FormsATableFromAChairInFewerStepsThanThePackedSequentialPlan) {
   const auto moves = planning::to_steps(f->plan);
   EXPECT_TRUE(mrs::proofs::check_steps(start, moves, *f->plan.steps).ok);
   EXPECT_TRUE(mrs::proofs::check_plan(start, goal, f->plan.placement, f->plan.assignment, moves, f->plan.actions).ok);
-  // Measured: 82 steps against 104.
+  // Measured: 53 steps against 104 (82 with every module down the nearest hole's field).
   EXPECT_LT(f->plan.steps->size(), packed.plan.steps->size());
+}
+
+// table -> chair: the forward fronts wall themselves in; the fronts planned from the placed chair into the table and
+// played backwards are a checked plan, and plan_parallel keeps them.
+TEST(Fronts, PlanParallelKeepsTheFrontsPlayedBackwards) {
+  const Configuration start = Configuration::from_design(mrs::graph::make_design("table", 100));
+  const Configuration goal = Configuration::from_design(mrs::graph::make_design("chair", 100));
+  planning::PlanParams params;
+  params.placement = planning::Placement::overlap;
+  const auto r = planning::plan_parallel(start, goal, params);
+  ASSERT_EQ(r.status, planning::Status::solved);
+  ASSERT_TRUE(r.plan.steps.has_value());
+  EXPECT_FALSE(planning::verify_labelled(start, goal, r.plan).has_value());
+  // Measured: 51 steps (the packed sequential plan 107, the nearest-hole fronts forwards 70).
+  EXPECT_LE(r.plan.steps->size(), 60U) << r.note;
 }
 
 TEST(Schedule, OneMoveAStepOfAVerifiedPlanIsAccepted) {

@@ -1,0 +1,97 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The front planner's portfolio (planning/README.md, "Parallel steps"). Its makespan varies by tens of per cent from
+// one variant to the next, chaotically, so up to kPortfolioModules modules several run and the best is kept.
+//
+// Backwards: every sliding-cube move is reversible with the same supports or pivot (a convex transition's corner and
+// pivot swap roles with the same cells), so a parallel step played backwards is a parallel step: the same modules
+// stay, the same cells are used, the configurations are the same in reverse order. The fronts planned from the
+// placed goal into the start, each step and each move reversed and the modules renamed by where they end, are a plan
+// of the start into the goal. Taking a shape apart front by front is sometimes faster than building it.
+#include "front_portfolio.hpp"
+
+#include <algorithm>
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+namespace mrs::planning::detail {
+namespace {
+
+constexpr std::size_t kPortfolioModules = 300;
+
+// The complete backward plan `b` (goal modules, from the placed goal into the start) as a forward plan of the
+// start's modules: start module s plays the goal module that ends the backward plan on s's cell.
+FrontPlan reversed(const FrontPlan& b, const graph::Placement& placement, std::size_t n) {
+  // b.plan.assignment[s] = the goal module on start cell s at the end of the backward plan.
+  std::vector<graph::ModuleId> start_of(n, graph::ModuleId{0});
+  for (std::size_t s = 0; s < n; ++s) start_of[b.plan.assignment[s].index()] = graph::ModuleId{static_cast<std::uint32_t>(s)};
+  FrontPlan out;
+  out.complete = true;
+  Plan& p = out.plan;
+  p.placement = placement;
+  p.actions.assign(n, 0);
+  p.steps.emplace();
+  const std::size_t total = b.plan.moves.size();
+  for (std::size_t i = total; i-- > 0;) {
+    const Move& m = b.plan.moves[i];
+    const graph::ModuleId s = start_of[m.module.index()];
+    p.moves.push_back({s, m.to, m.from, m.kind});
+    ++p.actions[s.index()];
+  }
+  for (std::size_t k = b.plan.steps->size(); k-- > 0;) {
+    std::vector<std::size_t> step;
+    for (const std::size_t i : (*b.plan.steps)[k]) step.push_back(total - 1 - i);
+    std::sort(step.begin(), step.end());
+    p.steps->push_back(std::move(step));
+  }
+  p.assignment = std::move(start_of);
+  return out;
+}
+
+}  // namespace
+
+std::optional<FrontPlan> best_fronts(const graph::Configuration& start, const graph::Configuration& goal,
+                                     const graph::Placement& placement, const mrs::Deadline& deadline,
+                                     std::size_t cap) {
+  struct Variant {
+    FrontParams params;
+    bool backwards = false;
+  };
+  std::vector<Variant> variants;
+  for (const bool backwards : {false, true}) {
+    for (const int power : {3, 1, 6, 2}) {
+      FrontParams p;
+      p.power = power;
+      variants.push_back({p, backwards});
+    }
+    FrontParams nearest;
+    nearest.targets = FrontParams::Targets::nearest;
+    variants.push_back({nearest, backwards});
+  }
+  if (start.module_count() > kPortfolioModules) variants.resize(1);
+  std::optional<graph::Configuration> placed_goal;
+  std::optional<FrontPlan> best;
+  for (const Variant& v : variants) {
+    if (deadline.expired()) break;
+    std::optional<FrontPlan> f;
+    if (v.backwards) {
+      if (!placed_goal) placed_goal = apply_placement(goal, placement);
+      f = plan_fronts(*placed_goal, start, {}, deadline, cap, v.params);
+      if (!f || !f->complete) continue;  // a walled-in backward plan has no forward use
+      f = reversed(*f, placement, start.module_count());
+    } else {
+      f = plan_fronts(start, goal, placement, deadline, cap, v.params);
+    }
+    if (!f) continue;
+    const bool better =
+        !best || (f->complete && !best->complete) ||
+        (f->complete == best->complete &&
+         (f->complete ? f->plan.steps->size() < best->plan.steps->size() : f->unsettled < best->unsettled));
+    if (!better) continue;
+    if (f->complete) cap = f->plan.steps->size() - 1;
+    best = std::move(f);
+  }
+  return best;
+}
+
+}  // namespace mrs::planning::detail
