@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
   const int power = argc > (random ? 3 : 4) ? std::atoi(argv[random ? 3 : 4]) : 3;
   planning::FrontParams fp;
   fp.power = power;
+  if (const char* e = std::getenv("MRS_PROBE_SEED")) fp.seed = std::strtoull(e, nullptr, 10);
   if (power == 0) fp.targets = planning::FrontParams::Targets::nearest;
   const auto t0 = Clock::now();
   const bool back = std::getenv("MRS_PROBE_BACKWARDS") != nullptr;

@@ -213,7 +213,8 @@ void assign_targets(const Fronts& fr, const std::vector<std::uint32_t>& unsettle
 std::vector<std::pair<std::uint32_t, Option>> choose_moves(
     Fronts& fr, std::vector<std::uint32_t>& unsettled, const std::vector<const std::vector<std::int32_t>*>& field_of,
     const std::vector<const std::vector<std::int32_t>*>& fallback_of,
-    std::unordered_map<Cell, char, graph::CellHash>& used, std::unordered_map<Cell, char, graph::CellHash>& leaned) {
+    std::unordered_map<Cell, char, graph::CellHash>& used, std::unordered_map<Cell, char, graph::CellHash>& leaned,
+    std::uint64_t seed) {
   const Box& box = fr.box;
   Lattice& lat = fr.lat;
   // Farthest first.
@@ -221,9 +222,16 @@ std::vector<std::pair<std::uint32_t, Option>> choose_moves(
     const std::int64_t i = box.index(fr.where[m]);
     return i < 0 || field_of[m] == nullptr ? -1 : (*field_of[m])[static_cast<std::size_t>(i)];
   };
+  // Ties by module id, or by a hash of it and the seed (splitmix64's finaliser).
+  const auto tie = [seed](std::uint32_t m) {
+    std::uint64_t z = m + seed * 0x9e3779b97f4a7c15ULL;
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return seed == 0 ? static_cast<std::uint64_t>(m) : z ^ (z >> 31);
+  };
   std::sort(unsettled.begin(), unsettled.end(), [&](std::uint32_t a, std::uint32_t b) {
     const auto va = value(a), vb = value(b);
-    return va != vb ? va > vb : a < b;
+    return va != vb ? va > vb : tie(a) < tie(b);
   });
   used.clear();
   leaned.clear();
@@ -387,7 +395,7 @@ std::optional<FrontPlan> plan_fronts(const graph::Configuration& start, const gr
     if (params.targets == FrontParams::Targets::assigned) {
       assign_targets(fr, unsettled, kinds.size(), params, hole_fields, field_of);
     }
-    const auto chosen = choose_moves(fr, unsettled, field_of, fallback_of, used, leaned);
+    const auto chosen = choose_moves(fr, unsettled, field_of, fallback_of, used, leaned, params.seed);
     if (chosen.empty()) {
       return FrontPlan{std::move(plan), false, unsettled.size()};
     }

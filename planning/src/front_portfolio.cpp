@@ -10,6 +10,7 @@
 #include "front_portfolio.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <utility>
 #include <vector>
@@ -24,7 +25,8 @@ constexpr std::size_t kPortfolioModules = 300;
 FrontPlan reversed(const FrontPlan& b, const graph::Placement& placement, std::size_t n) {
   // b.plan.assignment[s] = the goal module on start cell s at the end of the backward plan.
   std::vector<graph::ModuleId> start_of(n, graph::ModuleId{0});
-  for (std::size_t s = 0; s < n; ++s) start_of[b.plan.assignment[s].index()] = graph::ModuleId{static_cast<std::uint32_t>(s)};
+  for (std::size_t s = 0; s < n; ++s)
+    start_of[b.plan.assignment[s].index()] = graph::ModuleId{static_cast<std::uint32_t>(s)};
   FrontPlan out;
   out.complete = true;
   Plan& p = out.plan;
@@ -58,10 +60,14 @@ std::optional<FrontPlan> best_fronts(const graph::Configuration& start, const gr
     bool backwards = false;
   };
   std::vector<Variant> variants;
+  // Power and tie seed; then every module down the nearest hole's field.
+  constexpr std::array<std::pair<int, std::uint64_t>, 7> kAssigned{
+      {{3, 0}, {1, 0}, {6, 0}, {2, 0}, {3, 1}, {3, 3}, {6, 2}}};
   for (const bool backwards : {false, true}) {
-    for (const int power : {3, 1, 6, 2}) {
+    for (const auto& [power, seed] : kAssigned) {
       FrontParams p;
       p.power = power;
+      p.seed = seed;
       variants.push_back({p, backwards});
     }
     FrontParams nearest;

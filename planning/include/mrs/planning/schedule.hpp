@@ -73,6 +73,8 @@ struct FrontParams {
   enum class Targets { nearest, assigned };
   Targets targets = Targets::assigned;
   int power = 3;
+  /// Ties among modules as far from their holes: by id (0), else by a hash of the id and this seed.
+  std::uint64_t seed = 0;
 };
 struct FrontPlan {
   Plan plan;                  ///< the moves and steps made (all of them when `complete`)
