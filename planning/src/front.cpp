@@ -6,17 +6,20 @@
 // the others must move, and the goal cells without a settled module (the holes) must be filled, kind by kind.
 // Each step recomputes, per function kind, a distance field over the cells around the robot: the fewest legal
 // moves from a cell to a hole of that kind with the robot as it stands (a reverse breadth-first search from the
-// holes over slides and convex transitions). Then every unsettled module, farthest first, takes one move down its
-// field if the move is legal against the modules that stay, uses no cell another move of the step uses, moves no
-// module another move leans on, and leaves the modules that stay connected (the local test, else a breadth-first
-// search). A module that reaches a hole of its kind settles there. No settled module ever moves, so this is
-// incomplete: when a step finds no move (a front walled in) or the step cap is reached it gives up, and
-// plan_parallel keeps the scheduled sequential plan. Every plan it returns is checked by the caller.
+// holes over slides and convex transitions). With assigned targets it also computes one such field per hole and
+// matches the unsettled modules with the holes, per kind, by the Hungarian algorithm on distance^p + distance (a
+// large p approaches the bottleneck assignment, which bounds the steps). Then every unsettled module, farthest
+// first, takes one move down its hole's field (else down its kind's) if the move is legal against the modules that
+// stay, uses no cell another move of the step uses, moves no module another move leans on, and leaves the modules
+// that stay connected (the local test, else a breadth-first search). A module that reaches a hole of its kind
+// settles there. No settled module ever moves, so this is incomplete: when a step finds no move (a front walled
+// in) or the step cap is reached it gives up, and plan_parallel finishes or keeps the scheduled sequential plan.
+// Every plan it returns is checked by the caller.
 #include <algorithm>
 #include <chrono>
 #include <cstdint>
-#include <deque>
 #include <cstdlib>
+#include <deque>
 #include <unordered_map>
 #include <vector>
 

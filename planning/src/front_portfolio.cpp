@@ -74,7 +74,11 @@ std::optional<FrontPlan> best_fronts(const graph::Configuration& start, const gr
     nearest.targets = FrontParams::Targets::nearest;
     variants.push_back({nearest, backwards});
   }
-  if (start.module_count() > kPortfolioModules) variants.resize(1);
+  // Above kPortfolioModules one run, nearest holes: one field per hole and step costs too much there.
+  if (start.module_count() > kPortfolioModules) {
+    const Variant only = variants[kAssigned.size()];
+    variants.assign(1, only);
+  }
   std::optional<graph::Configuration> placed_goal;
   std::optional<FrontPlan> best;
   for (const Variant& v : variants) {
@@ -94,8 +98,10 @@ std::optional<FrontPlan> best_fronts(const graph::Configuration& start, const gr
         (f->complete == best->complete &&
          (f->complete ? f->plan.steps->size() < best->plan.steps->size() : f->unsettled < best->unsettled));
     if (!better) continue;
-    if (f->complete) cap = f->plan.steps->size() - 1;
+    const bool done = f->complete && f->plan.steps->empty();  // nothing to move: no variant does better
+    if (f->complete && !done) cap = f->plan.steps->size() - 1;
     best = std::move(f);
+    if (done) break;
   }
   return best;
 }

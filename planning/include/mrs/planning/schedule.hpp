@@ -59,20 +59,13 @@ struct ScheduleResult {
                                                           const graph::Configuration& goal,
                                                           const graph::Placement& placement = {});
 
-/// A native parallel planner that moves whole fronts: per step, every module not yet on a goal cell of its own
-/// functions takes one move down a distance field towards the nearest unfilled goal cell of its kind, as many at
-/// once as the step rules allow (planning/README.md, "Parallel steps"). Modules already placed never move, so it
-/// can be walled in: then it returns the steps it made (`complete` false), which plan_parallel() finishes with
-/// plan() and schedule(). Past `max_steps` steps (never more than 200 + 8n) or the deadline: nothing. Nothing when the
-/// start's and the goal's function sets do not match one for one. The plan (moves in step order, steps, actions,
-/// placement, assignment) is not checked here: plan_parallel() checks it. O(makespan · (volume of the box + n)).
 /// How plan_fronts() steers its modules.
 struct FrontParams {
   /// nearest: every module down the field of the nearest open hole of its kind; assigned: every step, the modules
   /// matched to the holes (per kind, least sum of distance^power over surface distances), each down its own hole's.
   enum class Targets { nearest, assigned };
   Targets targets = Targets::assigned;
-  int power = 3;
+  int power = 3;  ///< the matching's cost is distance^power + distance (clamped to 1..6)
   /// Ties among modules as far from their holes: by id (0), else by a hash of the id and this seed.
   std::uint64_t seed = 0;
 };
@@ -81,12 +74,22 @@ struct FrontPlan {
   bool complete = false;      ///< true when every goal cell is filled: then `assignment` is set
   std::size_t unsettled = 0;  ///< modules not yet on a goal cell of their kind when it stopped
 };
+/// A native parallel planner that moves whole fronts: per step, every module not yet on a goal cell of its own
+/// functions takes one move down a distance field towards its hole (with assigned targets, the default: the hole the
+/// step's matching gives it, else the nearest unfilled goal cell of its kind), as many at once as the step rules allow
+/// (planning/README.md, "Parallel steps"). Modules already placed never move, so it can be walled in: then it
+/// returns the steps it made (`complete` false), which plan_parallel() finishes with plan() and schedule(). Past
+/// `max_steps` steps (never more than 200 + 8n) or the deadline: nothing. Nothing when the start's and the goal's
+/// function sets do not match one for one. The plan (moves in step order, steps, actions, placement, assignment) is
+/// not checked here: plan_parallel() checks it. O(makespan · (volume of the box + n)) with nearest holes, times the
+/// number of holes with assigned targets.
 [[nodiscard]] std::optional<FrontPlan> plan_fronts(const graph::Configuration& start, const graph::Configuration& goal,
                                                    const graph::Placement& placement,
                                                    const mrs::Deadline& deadline = {}, std::size_t max_steps = SIZE_MAX,
                                                    const FrontParams& params = {});
 
-/// plan(), then schedule() on a solved plan and plan_fronts() on its placement, keeping the checked one with fewer
+/// plan(), then schedule() on a solved plan and plan_fronts() on its placement (up to 300 modules 16 variants,
+/// forwards and backwards from the placed goal, the best kept; up to 1000 one), keeping the checked one with fewer
 /// steps (ties: fewer moves), and the bottleneck bound of its placement: the result's plan carries `steps` and
 /// `makespan_lower_bound` (re-checked: verify_labelled() checks the steps too).
 [[nodiscard]] PlanResult plan_parallel(const graph::Configuration& start, const graph::Configuration& goal,
