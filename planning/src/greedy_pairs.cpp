@@ -32,23 +32,29 @@ bool Greedy::connected_without(std::size_t a, std::size_t b) const {
 }
 
 void Greedy::free_flood() {
-  std::deque<Cell> queue = seed_empty_goals(free_);
-  while (!queue.empty()) {
-    const Cell c = queue.front();
-    queue.pop_front();
-    const int d = free_.at(c);
-    const auto visit = [&](Cell to) {
-      if (free_.index(to) < 0 || free_.at(to) >= 0) return;
-      free_.set(to, d + 1);
-      queue.push_back(to);
-    };
-    for (const Cell u : kUnit) {
-      visit(c + u);
-      for (const Cell v : kUnit) {
-        if (perpendicular(u, v)) visit(c + u + v);
-      }
+  free_budget_ = std::numeric_limits<std::size_t>::max();  // free_distance()'s memo is stale
+  near_goals_.clear();
+  for (const Cell c : goal_cells_) {
+    if (!grid_.occupied(c)) near_goals_.push_back(c);
+  }
+}
+
+int Greedy::free_distance(Cell c, Cell from, std::size_t budget) {
+  if (free_from_ != from || free_budget_ != budget) {
+    free_.clear();
+    free_from_ = from;
+    free_budget_ = budget;
+    in_reach_.clear();
+    for (const Cell e : near_goals_) {
+      if (static_cast<std::size_t>(move_distance(from, e)) <= budget + 1) in_reach_.push_back(e);
     }
   }
+  const int known = free_.at(c);
+  if (known >= 0) return known;
+  int best = kFar;
+  for (const Cell e : in_reach_) best = std::min(best, move_distance(c, e));
+  free_.set(c, best);
+  return best;
 }
 
 std::optional<std::vector<CellMove>> Greedy::pair_route(std::size_t a, std::size_t b, std::size_t budget) {
@@ -62,10 +68,7 @@ std::optional<std::vector<CellMove>> Greedy::pair_route(std::size_t a, std::size
     }
     return false;
   };
-  const auto h = [&](Cell c) {
-    const int v = free_.at(c);
-    return v < 0 ? 1'000'000 : v;
-  };
+  const auto h = [&](Cell c) { return free_distance(c, a0, budget); };
   struct Node {
     std::uint64_t parent;
     CellMove move;

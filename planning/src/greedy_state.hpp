@@ -296,9 +296,17 @@ class Greedy {
   // Is the configuration without modules a and b connected (and not empty)?
   bool connected_without(std::size_t a, std::size_t b) const;
 
-  // Free-space move distance (6 slides and 12 diagonal steps, obstacles ignored) from every cell of the box to
-  // the nearest empty goal cell: an admissible, consistent heuristic for each module of a pair.
+  // Free-space move distance (6 slides and 12 diagonal steps, obstacles ignored, i.e. move_distance) to the nearest
+  // empty goal cell: an admissible, consistent heuristic for each module of a pair. free_flood() lists the empty
+  // goal cells of the state; free_distance(c, from, budget) is the least move_distance from c to those within
+  // budget + 1 of `from` (the pair's first module), memoised per cell for one (from, budget). Only those can give
+  // a node of the pair's search an estimate below its budget (each node's cells are within its g of the pair's
+  // start cells, which touch), and a node at or above the budget is never expanded (the search stops there), so
+  // the search is the same as with every empty goal cell. It replaced a breadth-first flood of the whole box per
+  // pair round: a quarter of the labelled 1000-module plan's time under perf, the same plans.
   void free_flood();
+  int free_distance(Cell c, Cell from, std::size_t budget);
+  static constexpr int kFar = 1'000'000;
 
   // The partner stays in the 26-neighbourhood of the first module: (a, b) packs as a's box index and b - a.
   [[nodiscard]] std::uint64_t pair_key(Cell a, Cell b) const {
@@ -351,11 +359,15 @@ class Greedy {
   std::optional<std::uint64_t> articulation_state_;         // the state articulation_ belongs to
   std::vector<char> articulation_;
   std::optional<std::pair<std::uint64_t, Found>> next_round_;  // a round found by unlock(), for its state
-  ScratchGrid free_;                                           // free_flood()'s distances (pair travel only)
-  std::vector<std::vector<Cell>> levels_;                      // flood()'s bucket queue
-  bool priced_ = false;                                        // the optimal assignment's prices guide the rounds
-  Grid offset_;                                                // per goal cell: -v, its price as a flood offset
-  std::vector<int> module_price_;                              // per module: u
+  ScratchGrid free_;                                           // free_distance()'s memo (pair travel only)
+  std::vector<Cell> near_goals_;                               // free_flood(): the empty goal cells
+  std::vector<Cell> in_reach_;                                 // those within the budget of free_from_
+  Cell free_from_{0, 0, 0};
+  std::size_t free_budget_ = 0;
+  std::vector<std::vector<Cell>> levels_;  // flood()'s bucket queue
+  bool priced_ = false;                    // the optimal assignment's prices guide the rounds
+  Grid offset_;                            // per goal cell: -v, its price as a flood offset
+  std::vector<int> module_price_;          // per module: u
   Cell box_low_;
   Cell box_high_;
   std::array<double, 3> centre_{0.0, 0.0, 0.0};
