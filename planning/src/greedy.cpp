@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The greedy planner's driver (greedy_state.hpp explains the method): the constructor and the rounds' loop.
 #include "greedy_state.hpp"
+#include "hungarian.hpp"
 
 namespace mrs::planning::detail {
 
@@ -73,6 +74,40 @@ Greedy::Greedy(const std::vector<Cell>& start, const std::vector<Cell>& goal, co
   for (auto& t : tie_) t = rng();
 }
 
+void Greedy::reprice() {
+  // Per colour: the modules off the goal against the goal cells of that colour not held by a module of it (as
+  // many: each module of the colour is on one of its cells or off the goal).
+  std::vector<std::vector<std::size_t>> rows(colour_count_.size());
+  for (std::size_t m = 0; m < pos_.size(); ++m) {
+    if (!on_goal(m)) rows[static_cast<std::size_t>(colour_[m])].push_back(m);
+  }
+  std::vector<std::vector<Cell>> columns(colour_count_.size());
+  for (const Cell c : goal_cells_) {
+    const std::int32_t k = goal_.at(c);
+    const std::int32_t w = grid_.at(c);
+    if (w >= 0 && on_goal(static_cast<std::size_t>(w))) continue;
+    if (static_cast<std::size_t>(k) < columns.size()) columns[static_cast<std::size_t>(k)].push_back(c);
+  }
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const std::vector<std::size_t>& r = rows[k];
+    const std::vector<Cell>& col = columns[k];
+    if (r.empty() || r.size() != col.size()) continue;
+    Potentials potentials;
+    const auto cost = [&](std::size_t i, std::size_t j) { return move_distance(pos_[r[i]], col[j]); };
+    if (!rectangular_hungarian_until(
+            r.size(), col.size(), cost, [] { return false; }, &potentials))
+      continue;
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      module_price_[r[i]] = static_cast<int>(std::clamp<std::int64_t>(potentials.row[i], 0, 1 << 20));
+    }
+    for (std::size_t j = 0; j < col.size(); ++j) {
+      offset_.set(col[j], static_cast<std::int32_t>(std::clamp<std::int64_t>(-potentials.column[j], 0, 1 << 20)));
+    }
+  }
+  for (auto& f : flood_states_) f.reset();  // the floods are seeded at the prices
+  next_round_.reset();
+}
+
 SearchOutcome Greedy::run(const StopFn& stop) {
   SearchOutcome out;
   std::vector<CellMove> moves;
@@ -83,13 +118,43 @@ SearchOutcome Greedy::run(const StopFn& stop) {
   const std::size_t round_limit = 20 * pos_.size() + 1000;
   const std::uint64_t expansion_limit = 5000 * std::uint64_t{pos_.size()} + 2'000'000;
   std::size_t rounds = 0;
+  // A dead end's moves end where the fewest modules were off the goal: what the rounds did after that (unlocks,
+  // evictions and pushes that never got below it) the endgame does not need. A run that has not got below that
+  // count for kStallRounds + n / 16 rounds stops there (a labelled 1000-module run went on to its expansion
+  // limit, 1470 rounds and 1470 moves past its best, 16 s of the plan's 22).
+  std::size_t fewest_off = off_goal();
+  std::size_t fewest_at = 0;  // moves made when fewest_off was first reached
+  std::size_t fewest_round = 0;
+  const std::size_t stall_limit = kStallRounds + pos_.size() / 16;
+  const auto dead_end = [&] {
+    if (fewest_at > 0) moves.resize(fewest_at);  // (a run that never got below the start keeps its moves)
+    return std::move(moves);
+  };
+  const bool repricing = priced_ && colour_count_.size() > 1 && pos_.size() <= kRepriceModules;
+  std::size_t reprice_at = repricing ? off_goal() * kRepriceShare / 8 : 0;
   while (off_goal() > 0) {
+    if (const std::size_t off = off_goal(); off < fewest_off) {
+      fewest_off = off;
+      fewest_at = moves.size();
+      fewest_round = rounds;
+    }
+    if (rounds - fewest_round > stall_limit) {
+      out.note = "greedy: stuck with " + std::to_string(fewest_off) + " modules off the goal after " +
+                 std::to_string(rounds) + " rounds, none of the last " + std::to_string(stall_limit) + " below that";
+      out.expanded = searches_;
+      out.partial = dead_end();
+      return out;
+    }
+    if (repricing && off_goal() <= reprice_at && off_goal() >= kRepriceMinimum) {
+      reprice();
+      reprice_at = off_goal() * kRepriceShare / 8;
+    }
     if (++rounds > round_limit || expansions_ > expansion_limit) {
       out.note = "greedy: stuck with " + std::to_string(off_goal()) + " modules off the goal after " +
                  std::to_string(rounds - 1) + " rounds and " + std::to_string(expansions_) +
                  " search expansions without reaching it";
       out.expanded = searches_;
-      out.partial = std::move(moves);
+      out.partial = dead_end();
       return out;
     }
     if (stop && stop()) {
@@ -131,7 +196,7 @@ SearchOutcome Greedy::run(const StopFn& stop) {
       out.note = "greedy: stuck with " + std::to_string(off_goal()) +
                  " modules off the goal (no movable module reaches an empty goal cell)";
       out.expanded = searches_;
-      out.partial = std::move(moves);
+      out.partial = dead_end();
       return out;
     }
     if (pairs_) {
