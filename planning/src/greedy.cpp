@@ -130,7 +130,8 @@ SearchOutcome Greedy::run(const StopFn& stop) {
     if (fewest_at > 0) moves.resize(fewest_at);  // (a run that never got below the start keeps its moves)
     return std::move(moves);
   };
-  const bool repricing = priced_ && colour_count_.size() > 1 && pos_.size() <= kRepriceModules;
+  const bool repricing =
+      priced_ && colour_count_.size() > 1 && pos_.size() > kRepriceFrom && pos_.size() <= kRepriceModules;
   std::size_t reprice_at = repricing ? off_goal() * kRepriceShare / 8 : 0;
   while (off_goal() > 0) {
     if (const std::size_t off = off_goal(); off < fewest_off) {

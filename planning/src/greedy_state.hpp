@@ -324,15 +324,18 @@ class Greedy {
   // plan is taken when it fills two goal cells in fewer moves than `single` followed by the partner's own trip.
   std::optional<std::vector<CellMove>> pair_round(const Found& single);
 
-  // Priced labelled runs (up to kRepriceModules modules) re-solve the assignment each time the modules off the goal
-  // have fallen to kRepriceShare / 8 of their number at the last solve: per colour, the modules off the goal
-  // against the goal cells not held by a module of their colour, under move_distance from where the modules stand
-  // now (the Hungarian algorithm of hungarian.hpp); its prices replace u and the floods' offsets. The start's
-  // prices go stale as the structure changes under the rounds (planning/README.md, "Priced rounds").
+  // Priced labelled runs (above kRepriceFrom and up to kRepriceModules modules) re-solve the assignment each time the
+  // modules off the goal have fallen to kRepriceShare / 8 of their number at the last solve: per colour, the modules
+  // off the goal against the goal cells not held by a module of their colour, under move_distance from where the
+  // modules stand now (the Hungarian algorithm of hungarian.hpp); its prices replace u and the floods' offsets. The
+  // start's prices go stale as the structure changes under the rounds (planning/README.md, "Priced rounds"). Up to
+  // kRepriceFrom modules the portfolio runs eight orders instead, and there it dead-ended the priced runs of the
+  // overlapped 100-module wheel into snake (tests/planning/labelled_test.cpp).
   void reprice();
   static constexpr std::size_t kRepriceShare = 6;
   static constexpr std::size_t kRepriceMinimum = 8;
   static constexpr std::size_t kRepriceModules = 2000;
+  static constexpr std::size_t kRepriceFrom = 200;
   static constexpr std::size_t kStallRounds = 64;  // plus n / 16: run()'s stall limit
   static constexpr int kUnreachedEstimate = 1 << 20;
   static constexpr std::size_t kUnreachedBudget = 512;
