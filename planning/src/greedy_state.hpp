@@ -296,9 +296,17 @@ class Greedy {
   // Is the configuration without modules a and b connected (and not empty)?
   bool connected_without(std::size_t a, std::size_t b) const;
 
-  // Free-space move distance (6 slides and 12 diagonal steps, obstacles ignored) from every cell of the box to
-  // the nearest empty goal cell: an admissible, consistent heuristic for each module of a pair.
+  // Free-space move distance (6 slides and 12 diagonal steps, obstacles ignored, i.e. move_distance) to the nearest
+  // empty goal cell: an admissible, consistent heuristic for each module of a pair. free_flood() lists the empty
+  // goal cells of the state; free_distance(c, from, budget) is the least move_distance from c to those within
+  // budget + 1 of `from` (the pair's first module), memoised per cell for one (from, budget). Only those can give
+  // a node of the pair's search an estimate below its budget (each node's cells are within its g of the pair's
+  // start cells, which touch), and a node at or above the budget is never expanded (the search stops there), so
+  // the search is the same as with every empty goal cell. It replaced a breadth-first flood of the whole box per
+  // pair round: a quarter of the labelled 1000-module plan's time under perf, the same plans.
   void free_flood();
+  int free_distance(Cell c, Cell from, std::size_t budget);
+  static constexpr int kFar = 1'000'000;
 
   // The partner stays in the 26-neighbourhood of the first module: (a, b) packs as a's box index and b - a.
   [[nodiscard]] std::uint64_t pair_key(Cell a, Cell b) const {
@@ -316,6 +324,19 @@ class Greedy {
   // plan is taken when it fills two goal cells in fewer moves than `single` followed by the partner's own trip.
   std::optional<std::vector<CellMove>> pair_round(const Found& single);
 
+  // Priced labelled runs (above kRepriceFrom and up to kRepriceModules modules) re-solve the assignment each time the
+  // modules off the goal have fallen to kRepriceShare / 8 of their number at the last solve: per colour, the modules
+  // off the goal against the goal cells not held by a module of their colour, under move_distance from where the
+  // modules stand now (the Hungarian algorithm of hungarian.hpp); its prices replace u and the floods' offsets. The
+  // start's prices go stale as the structure changes under the rounds (planning/README.md, "Priced rounds"). Up to
+  // kRepriceFrom modules the portfolio runs eight orders instead, and there it dead-ended the priced runs of the
+  // overlapped 100-module wheel into snake (tests/planning/labelled_test.cpp).
+  void reprice();
+  static constexpr std::size_t kRepriceShare = 6;
+  static constexpr std::size_t kRepriceMinimum = 8;
+  static constexpr std::size_t kRepriceModules = 2000;
+  static constexpr std::size_t kRepriceFrom = 200;
+  static constexpr std::size_t kStallRounds = 64;  // plus n / 16: run()'s stall limit
   static constexpr int kUnreachedEstimate = 1 << 20;
   static constexpr std::size_t kUnreachedBudget = 512;
   static constexpr std::size_t kMaxEvictions = 4;  // per module, over the whole run
@@ -351,11 +372,15 @@ class Greedy {
   std::optional<std::uint64_t> articulation_state_;         // the state articulation_ belongs to
   std::vector<char> articulation_;
   std::optional<std::pair<std::uint64_t, Found>> next_round_;  // a round found by unlock(), for its state
-  ScratchGrid free_;                                           // free_flood()'s distances (pair travel only)
-  std::vector<std::vector<Cell>> levels_;                      // flood()'s bucket queue
-  bool priced_ = false;                                        // the optimal assignment's prices guide the rounds
-  Grid offset_;                                                // per goal cell: -v, its price as a flood offset
-  std::vector<int> module_price_;                              // per module: u
+  ScratchGrid free_;                                           // free_distance()'s memo (pair travel only)
+  std::vector<Cell> near_goals_;                               // free_flood(): the empty goal cells
+  std::vector<Cell> in_reach_;                                 // those within the budget of free_from_
+  Cell free_from_{0, 0, 0};
+  std::size_t free_budget_ = 0;
+  std::vector<std::vector<Cell>> levels_;  // flood()'s bucket queue
+  bool priced_ = false;                    // the optimal assignment's prices guide the rounds
+  Grid offset_;                            // per goal cell: -v, its price as a flood offset
+  std::vector<int> module_price_;          // per module: u
   Cell box_low_;
   Cell box_high_;
   std::array<double, 3> centre_{0.0, 0.0, 0.0};
