@@ -9,6 +9,7 @@
 
 #include "hungarian.hpp"
 #include "lattice.hpp"
+#include "planner_runs.hpp"
 #include "search.hpp"
 
 namespace mrs::planning::detail {
@@ -261,6 +262,14 @@ SearchOutcome astar_search(const std::vector<Cell>& start, const std::vector<Cel
   }
   out.note = "astar: the goal is unreachable from the start";
   return out;
+}
+
+// The row `astar` of MRS_PLANNING_PLANNERS (planner_runs.hpp): exact A* under params.astar_node_limit.
+SearchOutcome run_astar(PlannerRun& run) {
+  run.used = Planner::astar;
+  return run.timed("astar", [&] {
+    return astar_search(run.start, run.goal, run.colours, 1.0, run.params.astar_node_limit, run.stop);
+  });
 }
 
 }  // namespace mrs::planning::detail

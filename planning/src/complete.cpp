@@ -27,6 +27,7 @@
 #include <unordered_map>
 
 #include "lattice.hpp"
+#include "planner_runs.hpp"
 #include "repair.hpp"
 #include "reshaper.hpp"
 
@@ -220,6 +221,11 @@ bool xyz_monotone(const std::vector<Cell>& cells) {
     }
   }
   return true;
+}
+
+// The row `complete` of MRS_PLANNING_PLANNERS (planner_runs.hpp): the complete fallback alone.
+SearchOutcome run_complete(PlannerRun& run) {
+  return run.timed("complete", [&] { return complete_search(run.start, run.goal, run.colours, run.stop); });
 }
 
 SearchOutcome compact_monotone(const std::vector<Cell>& cells, const StopFn& stop) {

@@ -62,6 +62,7 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include "lattice.hpp"
+#include "planner_runs.hpp"
 #include "mrs/core/assert.hpp"
 #include "mrs/core/error.hpp"
 #include "mrs/planning/ompl_benchmark.hpp"
@@ -411,51 +412,42 @@ namespace {
 // ---------------------------------------------------------------------------------------------------------------
 // Our searches behind OMPL's Planner API (the problem's labels come with the planner).
 
-class LatticePlanner : public ob::Planner {
+class LatticePlanner : public LabelledPlanner {
  public:
   enum class Kind { astar, greedy };
   LatticePlanner(const oc::SpaceInformationPtr& si, Kind kind, std::uint64_t seed,
                  std::shared_ptr<const Problem> problem)
-      : ob::Planner(si, kind == Kind::astar ? "LatticeAStar" : "LatticeGreedy"),
-        siC_(si),
+      : LabelledPlanner(si, kind == Kind::astar ? "LatticeAStar" : "LatticeGreedy", std::move(problem)),
         kind_(kind),
-        seed_(seed),
-        problem_(std::move(problem)) {
-    specs_.approximateSolutions = false;
-    specs_.directed = true;
-  }
-  ob::PlannerStatus solve(const ob::PlannerTerminationCondition& ptc) override {
-    checkValidity();
-    const ob::State* start = pis_.nextStart();
-    if (start == nullptr) return ob::PlannerStatus::INVALID_START;
-    MRS_ASSERT(cells_of(start) == problem_->start, "planner labels for another start");
+        seed_(seed) {}
+  [[nodiscard]] std::uint64_t expanded() const { return expanded_; }
+  static constexpr double kWeight = 2.0;
+
+ protected:
+  ob::PlannerStatus plan_moves(const ob::State* start, const ob::PlannerTerminationCondition& ptc,
+                               std::vector<std::pair<std::size_t, Cell>>& labelled) override {
+    const Problem& pb = problem();
+    MRS_ASSERT(cells_of(start) == pb.start, "planner labels for another start");
     const StopFn stop = [&ptc] { return static_cast<bool>(ptc); };
-    const SearchOutcome out =
-        kind_ == Kind::astar
-            ? astar_search(problem_->start, problem_->goal, problem_->colours, kWeight, 5'000'000, stop)
-            : greedy_with_restarts(problem_->start, problem_->goal, problem_->colours, seed_, stop,
-                                   problem_->prices.empty() ? nullptr : &problem_->prices);
+    const SearchOutcome out = kind_ == Kind::astar
+                                  ? astar_search(pb.start, pb.goal, pb.colours, kWeight, 5'000'000, stop)
+                                  : greedy_with_restarts(pb.start, pb.goal, pb.colours, seed_, stop,
+                                                         pb.prices.empty() ? nullptr : &pb.prices);
     expanded_ = out.expanded;
     if (!out.moves) return ptc ? ob::PlannerStatus::TIMEOUT : ob::PlannerStatus::ABORT;
-    std::vector<Cell> cells = problem_->start;
-    std::vector<std::pair<std::size_t, Cell>> labelled;
+    std::vector<Cell> cells = pb.start;
     for (const CellMove& m : *out.moves) {
       const auto i = static_cast<std::size_t>(std::find(cells.begin(), cells.end(), m.from) - cells.begin());
       MRS_ASSERT(i < cells.size(), "a planner moved a module from an empty cell");
       cells[i] = m.to;
       labelled.emplace_back(i, m.to);
     }
-    pdef_->addSolutionPath(path_of(siC_, problem_->start, labelled, RankCache(problem_)), false, 0.0, getName());
     return ob::PlannerStatus::EXACT_SOLUTION;
   }
-  [[nodiscard]] std::uint64_t expanded() const { return expanded_; }
-  static constexpr double kWeight = 2.0;
 
  private:
-  oc::SpaceInformationPtr siC_;
   Kind kind_;
   std::uint64_t seed_;
-  std::shared_ptr<const Problem> problem_;
   std::uint64_t expanded_ = 0;
 };
 
@@ -510,6 +502,16 @@ SearchOutcome ompl_search(const std::vector<Cell>& start, const std::vector<Cell
       moves_of(setup.ss->getSolutionPath(), setup.ss->getSpaceInformation()->getPropagationStepSize(), *setup.ranks);
   out.note = out.moves ? "ompl " + planner_name : "ompl " + planner_name + ": the solution replays an illegal control";
   return out;
+}
+
+// The row `ompl` of MRS_PLANNING_PLANNERS (planner_runs.hpp): params.ompl_planner through OMPL ("auto": ours,
+// LatticeAStar on small instances, else LatticeGreedy), under params.deadline.
+SearchOutcome run_ompl(PlannerRun& run) {
+  std::string name = run.params.ompl_planner;
+  if (name == "auto") name = run.start.size() <= run.params.astar_max_modules ? "LatticeAStar" : "LatticeGreedy";
+  return run.timed("ompl " + name, [&] {
+    return ompl_search(run.start, run.goal, run.colours, name, run.params.deadline, run.params.seed, run.priced);
+  });
 }
 
 }  // namespace mrs::planning::detail

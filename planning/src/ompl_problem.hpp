@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -223,6 +224,40 @@ class RankCache {
 std::shared_ptr<oc::PathControl> path_of(const oc::SpaceInformationPtr& si, const std::vector<Cell>& start,
                                          const std::vector<std::pair<std::size_t, Cell>>& moves,
                                          const RankCache& ranks);
+
+// What our own planners behind OMPL's Planner API share (LatticePlanner in ompl_planner.cpp, SurfacePlanner in
+// ompl_surface.cpp): the control space and the labelled problem they plan on, and solve()'s frame: the start
+// state, then the planner's labelled moves (module, to) as OMPL's solution path when it found one.
+class LabelledPlanner : public ob::Planner {
+ public:
+  LabelledPlanner(const oc::SpaceInformationPtr& si, const std::string& name, std::shared_ptr<const Problem> problem)
+      : ob::Planner(si, name), siC_(si), problem_(std::move(problem)) {
+    specs_.approximateSolutions = false;
+    specs_.directed = true;
+  }
+  ob::PlannerStatus solve(const ob::PlannerTerminationCondition& ptc) final {
+    checkValidity();
+    const ob::State* start = pis_.nextStart();
+    if (start == nullptr) return ob::PlannerStatus::INVALID_START;
+    std::vector<std::pair<std::size_t, Cell>> moves;
+    const ob::PlannerStatus status = plan_moves(start, ptc, moves);
+    if (status == ob::PlannerStatus::EXACT_SOLUTION) {
+      pdef_->addSolutionPath(path_of(siC_, problem_->start, moves, RankCache(problem_)), false, 0.0, getName());
+    }
+    return status;
+  }
+
+ protected:
+  // The planner's own search from `start` (the problem's start): EXACT_SOLUTION with `moves` reaching the goal, or
+  // why not.
+  virtual ob::PlannerStatus plan_moves(const ob::State* start, const ob::PlannerTerminationCondition& ptc,
+                                       std::vector<std::pair<std::size_t, Cell>>& moves) = 0;
+  [[nodiscard]] const Problem& problem() const { return *problem_; }
+
+ private:
+  oc::SpaceInformationPtr siC_;
+  std::shared_ptr<const Problem> problem_;
+};
 
 // OMPL's geometric planners (og::RRTConnect when rrt_connect, else og::PRM) routing one module at a time over the
 // surface of the others, behind ob::Planner on the control setup (ompl_surface.cpp).

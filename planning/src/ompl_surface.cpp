@@ -161,30 +161,21 @@ std::optional<std::vector<Cell>> route(const std::vector<Cell>& cells, std::size
 // Sequence planner: while the goal is not reached, the nearest (module off goal, empty goal cell of its colour on
 // the surface) pairs are tried, each routed by OMPL's geometric planner; when none routes, a few random legal
 // moves shake the configuration; a plan grown past its cap restarts from the start.
-class SurfacePlanner : public ob::Planner {
+class SurfacePlanner : public LabelledPlanner {
  public:
   SurfacePlanner(const oc::SpaceInformationPtr& si, Router router, std::shared_ptr<const Problem> problem)
-      : ob::Planner(si, router == Router::rrt_connect ? "SurfaceRRTConnect" : "SurfacePRM"),
-        siC_(si),
-        router_(router),
-        problem_(std::move(problem)) {
-    specs_.approximateSolutions = false;
-    specs_.directed = true;
-  }
-  ob::PlannerStatus solve(const ob::PlannerTerminationCondition& ptc) override {
-    checkValidity();
-    const ob::State* start = pis_.nextStart();
-    if (start == nullptr) return ob::PlannerStatus::INVALID_START;
-    const Problem& pb = *problem_;
+      : LabelledPlanner(si, router == Router::rrt_connect ? "SurfaceRRTConnect" : "SurfacePRM", std::move(problem)),
+        router_(router) {}
+
+ protected:
+  ob::PlannerStatus plan_moves(const ob::State* /*start*/, const ob::PlannerTerminationCondition& ptc,
+                               std::vector<std::pair<std::size_t, Cell>>& moves) override {
+    const Problem& pb = problem();
     const std::size_t n = pb.start.size();
     const std::size_t cap = 4 * pb.bound(pb.start) + 10 * n + 50;
     std::vector<Cell> cells = pb.start;
-    std::vector<std::pair<std::size_t, Cell>> moves;
     while (!ptc) {
-      if (pb.bound(cells) == 0) {
-        pdef_->addSolutionPath(path_of(siC_, pb.start, moves, RankCache(problem_)), false, 0.0, getName());
-        return ob::PlannerStatus::EXACT_SOLUTION;
-      }
+      if (pb.bound(cells) == 0) return ob::PlannerStatus::EXACT_SOLUTION;
       if (moves.size() > cap) {
         cells = pb.start;
         moves.clear();
@@ -233,9 +224,7 @@ class SurfacePlanner : public ob::Planner {
 
  private:
   static constexpr std::size_t kTries = 6;
-  oc::SpaceInformationPtr siC_;
   Router router_;
-  std::shared_ptr<const Problem> problem_;
   ompl::RNG rng_;
 };
 

@@ -13,6 +13,7 @@
 #include "mrs/proofs/plan_checker.hpp"
 #include "mrs/proofs/step_checker.hpp"
 #include "complete.hpp"
+#include "planner_runs.hpp"
 #include "search.hpp"
 #include "mrs/proofs/embedding_witness.hpp"
 
@@ -196,47 +197,6 @@ void take_witness_roles(const graph::Configuration& start, const graph::Configur
   }
 }
 
-// params.planner on the cells (automatic: A* when small, else the greedy with its restarts); `used` becomes the
-// planner that answered.
-SearchOutcome run_planner(const std::vector<Cell>& s, const std::vector<Cell>& g, const Colours& colours,
-                          const PlanParams& params, const StopFn& stop, const Prices* priced,
-                          std::vector<PlanAttempt>* log, PlanResult& result, Planner& used) {
-  SearchOutcome outcome;
-  used = params.planner;
-  const auto timed = [&](const std::string& by, const auto& search) {
-    const auto since = Clock::now();
-    outcome = search();
-    outcome.by = by;
-    record_attempt(log, outcome.by, outcome, since);
-  };
-  const auto astar = [&] {
-    timed("astar", [&] { return astar_search(s, g, colours, 1.0, params.astar_node_limit, stop); });
-  };
-  if (used == Planner::automatic) {
-    used = Planner::greedy;
-    if (s.size() <= params.astar_max_modules) {
-      astar();
-      used = Planner::astar;
-      if (!outcome.moves) {
-        append_note(result, outcome.note + ", greedy used instead");
-        used = Planner::greedy;
-      }
-    }
-    if (used == Planner::greedy) outcome = greedy_with_restarts(s, g, colours, params.seed, stop, priced, log);
-  } else if (used == Planner::astar) {
-    astar();
-  } else if (used == Planner::greedy) {
-    outcome = greedy_with_restarts(s, g, colours, params.seed, stop, priced, log);
-  } else if (used == Planner::complete) {
-    timed("complete", [&] { return complete_search(s, g, colours, stop); });
-  } else {
-    std::string name = params.ompl_planner;
-    if (name == "auto") name = s.size() <= params.astar_max_modules ? "LatticeAStar" : "LatticeGreedy";
-    timed("ompl " + name, [&] { return ompl_search(s, g, colours, name, params.deadline, params.seed, priced); });
-  }
-  return outcome;
-}
-
 // The labelled check of a plan, under the deadline when there is one: the checker's reason, "" when it holds, or
 // nothing when the deadline passed first.
 std::optional<std::string> check_placed(const graph::Configuration& start, const graph::Configuration& goal_as_given,
@@ -283,9 +243,11 @@ PlanResult plan_placed(const graph::Configuration& start, const graph::Configura
 
   const std::vector<Cell> s = start.cells();
   const std::vector<Cell> g = goal.cells();
-  Planner used = params.planner;
-  const detail::SearchOutcome outcome =
-      run_planner(s, g, colours, params, stop, params.priced_rounds ? &prices : nullptr, log, result, used);
+  // params.planner through its row of MRS_PLANNING_PLANNERS (planner_runs.hpp); `used` becomes the one that answered.
+  PlannerRun run{s, g, colours, params, stop, params.priced_rounds ? &prices : nullptr, log, params.planner, {}};
+  const detail::SearchOutcome outcome = run_planner(run);
+  note(run.note);
+  const Planner used = run.used;
   // The weighted A* that finishes the greedy's small dead ends is an A*: the answer says so.
   result.planner = outcome.by == "weighted astar" ? Planner::astar : used;
   result.answered_by = outcome.by;

@@ -56,25 +56,35 @@ struct Plan {
   friend bool operator==(const Plan&, const Plan&) = default;
 };
 
-/// Which planner runs.
+/// Every planner, one row each: X(value, "name", "help", runner). The Planner enum and kPlanners (to_string,
+/// planner_from_string, `mrs plan --planner`'s choices and help, the campaign's `planner` parameter) are derived
+/// from these rows, and so is plan()'s dispatch: `runner` names the function in planning/src that runs the planner
+/// (declared and dispatched by planning/src/planner_runs.hpp, defined in the planner's own file). To add a planner,
+/// add its row here and define its runner in its own file (planning/README.md, "Adding a planner"); nothing else
+/// changes. Rows are in the order of the enum; the first is the default.
+#define MRS_PLANNING_PLANNERS(X)                                                                               \
+  X(automatic, "auto",                                                                                         \
+    "the portfolio: A* up to 10 modules, the greedy's runs, other placements, then the complete fallback",     \
+    run_automatic)                                                                                             \
+  X(astar, "astar", "exact A* (optimal for the colouring), small instances", run_astar)                        \
+  X(greedy, "greedy", "the scalable surface planner with its restarts, backwards and weighted A*", run_greedy) \
+  X(ompl, "ompl", "OMPL's planners (--ompl-planner)", run_ompl)                                                \
+  X(complete, "complete", "the complete fallback alone (canonical slab, permuted, goal's reshaping reversed)", \
+    run_complete)                                                                                              \
+  /* a new planner: one row above this line */
+
+/// Which planner runs (one enumerator per row of MRS_PLANNING_PLANNERS, whose help says what each does).
 enum class Planner {
-  automatic,  ///< astar when the instance is small (<= PlanParams::astar_max_modules moving modules), else greedy
-  astar,      ///< exact A* over unlabelled configurations: optimal move counts, small instances only
-  greedy,     ///< scalable: move non-articulation modules along the surface into goal cells, nearest first
-  ompl,       ///< the lattice planner run through OMPL's Planner API (ompl::base::Planner subclass)
-  complete,   ///< the complete fallback alone: both shapes into one canonical slab, permuted, the goal's reversed
+#define MRS_PLANNING_PLANNER_VALUE(value, name, help, runner) value,
+  MRS_PLANNING_PLANNERS(MRS_PLANNING_PLANNER_VALUE)
+#undef MRS_PLANNING_PLANNER_VALUE
 };
 
-/// The one table of planners: to_string, planner_from_string, `mrs plan --planner`'s choices and help and the
-/// campaign's `planner` parameter derive from it.
+/// The one table of planners, derived from MRS_PLANNING_PLANNERS.
 inline constexpr auto kPlanners = std::to_array<NameRow<Planner>>({
-    {Planner::automatic, "auto",
-     "the portfolio: A* up to 10 modules, the greedy's runs, other placements, then the complete fallback"},
-    {Planner::astar, "astar", "exact A* (optimal for the colouring), small instances"},
-    {Planner::greedy, "greedy", "the scalable surface planner with its restarts, backwards and weighted A*"},
-    {Planner::ompl, "ompl", "OMPL's planners (--ompl-planner)"},
-    {Planner::complete, "complete",
-     "the complete fallback alone (canonical slab, permuted, goal's reshaping reversed)"},
+#define MRS_PLANNING_PLANNER_ROW(value, name, help, runner) {Planner::value, name, help},
+    MRS_PLANNING_PLANNERS(MRS_PLANNING_PLANNER_ROW)
+#undef MRS_PLANNING_PLANNER_ROW
 });
 
 /// How start modules are matched with goal modules (which module takes which role). Either way only
