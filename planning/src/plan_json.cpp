@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The plan JSON of docs/design/formats.md. Modules are named by the start configuration's labels.
+// The plan JSON of docs/design/formats.md, and the one JSON form of a plan result (json.hpp). Modules are named by the
+// start configuration's labels.
 #include <cstdint>
 #include <string>
 #include <vector>
 
 #include "mrs/core/json_reader.hpp"
 #include "mrs/graph/json.hpp"
+#include "mrs/planning/json.hpp"
 #include "mrs/planning/plan.hpp"
 
 namespace mrs::planning {
@@ -195,6 +197,43 @@ Plan parse_plan(std::string_view text, const graph::Configuration& start, const 
   }
   if (const auto v = root.find("verified")) plan.verified = v->as_bool();
   return plan;
+}
+
+double plan_ratio(const PlanResult& r) {
+  if (r.status != Status::solved) return 0.0;
+  return r.plan.lower_bound == 0 ? (r.plan.moves.empty() ? 1.0 : 0.0)
+                                 : static_cast<double>(r.plan.moves.size()) / static_cast<double>(r.plan.lower_bound);
+}
+
+nlohmann::ordered_json to_json(const PlanResult& r, const graph::Configuration& start, const graph::Configuration* goal,
+                               const std::string& placement_method) {
+  const bool solved = r.status == Status::solved;
+  Plan shown = r.plan;
+  if (r.lower_bound) shown.lower_bound = *r.lower_bound;
+  nlohmann::ordered_json out =
+      nlohmann::ordered_json::parse(format_plan(shown, start, goal, r.lower_bound.has_value()));
+  if (solved) out["ratio"] = plan_ratio(r);
+  if (solved && r.plan.steps && r.plan.makespan_lower_bound && *r.plan.makespan_lower_bound > 0) {
+    out["makespan_ratio"] =
+        static_cast<double>(r.plan.steps->size()) / static_cast<double>(*r.plan.makespan_lower_bound);
+  }
+  out["status"] = to_string(r.status);
+  out["planner"] = to_string(r.planner);
+  out["assignment_method"] = to_string(r.assignment);
+  out["placement_method"] = placement_method;
+  out["seconds"] = r.stats.seconds;
+  out["note"] = r.note;
+  out["answered_by"] = r.answered_by;
+  nlohmann::ordered_json attempts = nlohmann::ordered_json::array();
+  for (const PlanAttempt& a : r.attempts) {
+    attempts.push_back({{"name", a.name},
+                        {"outcome", to_string(a.outcome)},
+                        {"moves", a.moves},
+                        {"seconds", a.seconds},
+                        {"note", a.note}});
+  }
+  out["attempts"] = std::move(attempts);
+  return out;
 }
 
 }  // namespace mrs::planning

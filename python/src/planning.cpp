@@ -13,6 +13,7 @@
 #include "mrs/core/error.hpp"
 #include "mrs/graph/algorithms.hpp"
 #include "mrs/graph/configuration.hpp"
+#include "mrs/planning/json.hpp"
 #include "mrs/planning/plan.hpp"
 #include "mrs/planning/schedule.hpp"
 #include "mrs/proofs/plan_checker.hpp"
@@ -139,34 +140,7 @@ std::vector<std::size_t> size_vector(const A& values) {
 }
 
 nlohmann::ordered_json plan_json(const PlanAnswer& a) {
-  const planning::PlanResult& r = a.result;
-  planning::Plan shown = r.plan;
-  if (r.lower_bound) shown.lower_bound = *r.lower_bound;
-  auto out =
-      nlohmann::ordered_json::parse(planning::format_plan(shown, *a.start, a.goal.get(), r.lower_bound.has_value()));
-  const bool solved = r.status == planning::Status::solved;
-  if (solved) {
-    out["ratio"] = r.plan.lower_bound == 0
-                       ? (r.plan.moves.empty() ? 1.0 : 0.0)
-                       : static_cast<double>(r.plan.moves.size()) / static_cast<double>(r.plan.lower_bound);
-  }
-  out["status"] = planning::to_string(r.status);
-  out["planner"] = planning::to_string(r.planner);
-  out["assignment_method"] = planning::to_string(r.assignment);
-  out["placement_method"] = a.placement_method;
-  out["seconds"] = r.stats.seconds;
-  out["note"] = r.note;
-  out["answered_by"] = r.answered_by;
-  auto attempts = nlohmann::ordered_json::array();
-  for (const planning::PlanAttempt& t : r.attempts) {
-    attempts.push_back({{"name", t.name},
-                        {"outcome", planning::to_string(t.outcome)},
-                        {"moves", t.moves},
-                        {"seconds", t.seconds},
-                        {"note", t.note}});
-  }
-  out["attempts"] = std::move(attempts);
-  return out;
+  return planning::to_json(a.result, *a.start, a.goal.get(), a.placement_method);
 }
 
 /// What mrs.check_plan says.

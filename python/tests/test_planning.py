@@ -69,6 +69,19 @@ def test_the_json_is_the_tools(tmp_path, tool):
     assert ours == theirs
 
 
+def test_the_parallel_json_is_the_tools(tmp_path, tool):
+    a, b = tmp_path / "a.json", tmp_path / "b.json"
+    mrs.generate("chair", 40).to_file(str(a))
+    mrs.generate("table", 40).to_file(str(b))
+    run = subprocess.run([tool, "plan", str(a), str(b), "--parallel", "--json"], capture_output=True, text=True)
+    theirs = json.loads(run.stdout)
+    ours = mrs.plan(mrs.Design.from_file(str(a)), mrs.Design.from_file(str(b)), parallel=True).json()
+    assert "makespan_ratio" in theirs
+    for d in [ours, theirs] + ours["attempts"] + theirs["attempts"]:
+        d.pop("seconds")
+    assert ours == theirs
+
+
 def test_bad_inputs_raise_input_errors():
     with pytest.raises(mrs.InputError, match="modules"):
         mrs.plan(mrs.generate("chair", 30), mrs.generate("chair", 40))

@@ -15,6 +15,7 @@
 #include "mrs/core/error.hpp"
 #include "mrs/graph/algorithms.hpp"
 #include "mrs/graph/io.hpp"
+#include "mrs/planning/json.hpp"
 #include "mrs/planning/plan.hpp"
 #if defined(MRS_HAVE_CONTROLLER)
 #include "mrs/controller/form.hpp"
@@ -238,43 +239,6 @@ planning::PlanResult plan_equal(const PlanOptions& o, const mrs::graph::Configur
 }
 
 // A failed plan states no ratio, and a bound only when it was computed.
-double plan_ratio(const planning::PlanResult& r) {
-  if (r.status != planning::Status::solved) return 0.0;
-  return r.plan.lower_bound == 0 ? (r.plan.moves.empty() ? 1.0 : 0.0)
-                                 : static_cast<double>(r.plan.moves.size()) / static_cast<double>(r.plan.lower_bound);
-}
-
-nlohmann::ordered_json equal_json(const PlanOptions& o, const mrs::graph::Configuration& start,
-                                  const mrs::graph::Configuration& goal, const planning::PlanResult& r) {
-  const bool solved = r.status == planning::Status::solved;
-  planning::Plan shown = r.plan;
-  if (r.lower_bound) shown.lower_bound = *r.lower_bound;
-  nlohmann::ordered_json out =
-      nlohmann::ordered_json::parse(planning::format_plan(shown, start, &goal, r.lower_bound.has_value()));
-  if (solved) out["ratio"] = plan_ratio(r);
-  if (solved && r.plan.steps && r.plan.makespan_lower_bound && *r.plan.makespan_lower_bound > 0) {
-    out["makespan_ratio"] =
-        static_cast<double>(r.plan.steps->size()) / static_cast<double>(*r.plan.makespan_lower_bound);
-  }
-  out["status"] = planning::to_string(r.status);
-  out["planner"] = planning::to_string(r.planner);
-  out["assignment_method"] = planning::to_string(r.assignment);
-  out["placement_method"] = o.place;
-  out["seconds"] = r.stats.seconds;
-  out["note"] = r.note;
-  out["answered_by"] = r.answered_by;
-  nlohmann::ordered_json attempts = nlohmann::ordered_json::array();
-  for (const planning::PlanAttempt& a : r.attempts) {
-    attempts.push_back({{"name", a.name},
-                        {"outcome", planning::to_string(a.outcome)},
-                        {"moves", a.moves},
-                        {"seconds", a.seconds},
-                        {"note", a.note}});
-  }
-  out["attempts"] = std::move(attempts);
-  return out;
-}
-
 void print_equal(const PlanOptions& o, const mrs::graph::Configuration& start, const planning::PlanResult& r) {
   const bool solved = r.status == planning::Status::solved;
   fmt::print("plan        {} -> {} ({} modules)\n", o.from, o.to, start.module_count());
@@ -286,7 +250,7 @@ void print_equal(const PlanOptions& o, const mrs::graph::Configuration& start, c
     std::size_t moving = 0;
     for (const std::size_t a : r.plan.actions) moving += a > 0 ? 1 : 0;
     fmt::print("moves       {} (lower bound {}, ratio {:.2f})\n", r.plan.moves.size(), r.plan.lower_bound,
-               plan_ratio(r));
+               planning::plan_ratio(r));
     if (r.plan.steps) {
       fmt::print("makespan    {} steps (lower bound {}, {:.1f} moves a step)\n", r.plan.steps->size(),
                  r.plan.makespan_lower_bound ? std::to_string(*r.plan.makespan_lower_bound) : std::string("none"),
@@ -317,7 +281,7 @@ int run_plan_command(const PlanOptions& o, const CLI::Option* output) {
 #endif
   const planning::PlanResult r = plan_equal(o, start, goal, params);
   const bool solved = r.status == planning::Status::solved;
-  const nlohmann::ordered_json out = equal_json(o, start, goal, r);
+  const nlohmann::ordered_json out = planning::to_json(r, start, &goal, o.place);
   if (!o.output.empty() && solved) mrs::write_file_atomically(o.output, out.dump(2) + "\n");
   if (o.json) {
     std::cout << out.dump(2) << '\n';
