@@ -4,17 +4,20 @@
 // "nan" into a double that passes every range check; these validators see the text before CLI11 converts it and
 // accept only what they promise, so that no value is ever wrapped, clamped or replaced by a default. Their
 // messages read `--modules: expected an integer from 1 to 10000000, got -1` (CLI11 puts the option's name first).
+// Also what every command builds from its options before reading: the deadline, and the one-reader rule of stdin.
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <fmt/format.h>
+#include <initializer_list>
 #include <limits>
 #include <optional>
 #include <string>
 
 #include "mrs/core/deadline.hpp"
+#include "mrs/core/error.hpp"
 
 namespace mrs::cli {
 
@@ -80,6 +83,16 @@ inline constexpr double kLargeReal = 1e300;
 /// layers share it (mrs/core/deadline.hpp).
 inline mrs::Deadline command_deadline(std::optional<double> seconds) {
   return seconds ? mrs::Deadline::after(*seconds) : mrs::Deadline{};
+}
+
+/// Throws mrs::InputError (source `<stdin>`) when more than one of a command's `inputs` is `-`: standard input can
+/// be read only once. Called before any input is read, so that the message names the cause rather than the second
+/// reader's parse error. Empty inputs (options not given) never count.
+inline void refuse_stdin_twice(std::initializer_list<std::string> inputs) {
+  if (std::count(inputs.begin(), inputs.end(), std::string("-")) < 2) return;
+  throw mrs::InputError("<stdin>", "",
+                        inputs.size() == 2 ? "standard input can be read only once; give a file for the other input"
+                                           : "standard input can be read only once; give files for the other inputs");
 }
 
 }  // namespace mrs::cli

@@ -216,9 +216,7 @@ int convert(ConvertOptions& o) {
   if (!o.plan.empty()) {
     if (from != ExchangeFormat::mrs)
       throw mrs::InputError("convert", "--plan", "expected an mrs-design-1 input with --plan");
-    if (o.input == "-" && o.plan == "-") {
-      throw mrs::InputError("<stdin>", "", "standard input can be read only once; give a file for the other input");
-    }
+    mrs::cli::refuse_stdin_twice({o.input, o.plan});
   }
   std::string plan_written;    // --plan-output
   const std::string written =  // OUT

@@ -53,8 +53,7 @@ const mrs::cli::CommandRegistrar kDecide{
         dc::DecisionConfig config;
         // Said before either is read: reading the config from standard input first left nothing for the readings,
         // which then failed with a JSON message about the wrong file.
-        if (options->config == "-" && options->readings == "-")
-          throw mrs::InputError("<stdin>", "", "standard input can be read only once; give a file for the other input");
+        mrs::cli::refuse_stdin_twice({options->config, options->readings});
         if (!options->config.empty()) {
           if (options->epsilon)
             throw mrs::InputError(options->config, "--epsilon", "give epsilon in the config file, not with --epsilon");

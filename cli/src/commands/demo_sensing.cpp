@@ -6,6 +6,8 @@
 #include <fmt/format.h>
 
 #include <filesystem>
+#include <string>
+#include <utility>
 
 #include "mrs/core/atomic_file.hpp"
 #include "mrs/decision/report.hpp"
@@ -29,6 +31,23 @@ void write_figure(mrs::cli::DemoContext& ctx, const std::string& file, const std
   mrs::write_file_atomically((ctx.output_dir / file).string(), svg);
   ctx.report_markdown += fmt::format("![{}]({})\n\n*{}*\n\n", caption, file, caption);
   fmt::print("   wrote {}\n", (ctx.shown_dir / file).string());
+}
+
+// A line chart over the periods (x: period 1, 2, ...).
+rd::LineChart period_chart(std::string title, std::string y_label) {
+  rd::LineChart chart;
+  chart.title = std::move(title);
+  chart.x_label = "period";
+  chart.y_label = std::move(y_label);
+  return chart;
+}
+
+// One line of a period chart: value(report) at each period of `reports`.
+template <class Reports, class Value>
+rd::LineSeries period_series(std::string label, const Reports& reports, const Value& value) {
+  rd::LineSeries line{std::move(label), {}};
+  for (const auto& p : reports) line.points.emplace_back(static_cast<double>(p.index + 1), value(p));
+  return line;
 }
 
 // Every run's share of the raw bits that each method keeps, in %.
@@ -58,49 +77,29 @@ rd::BarChart storage_chart(const dc::SensingScenario& s, StorageShares& shares) 
 
 // Fig. 3.5: bits kept per period, thesis at every ε against LEC (which does not depend on ε).
 rd::LineChart storage_per_period_chart(const dc::SensingScenario& s) {
-  rd::LineChart fig35;
-  fig35.title = "Bits kept per period (Fig. 3.5)";
-  fig35.x_label = "period";
-  fig35.y_label = "% of raw bits";
-  for (const auto& run : s.runs) {
-    rd::LineSeries line{"thesis, " + eps_label(run.epsilon), {}};
-    for (const auto& p : run.reports)
-      line.points.emplace_back(static_cast<double>(p.index + 1), percent(p.bits.thesis, p.bits.raw));
-    fig35.series.push_back(line);
-  }
-  rd::LineSeries lec_line{"LEC", {}};
-  for (const auto& p : s.runs.front().reports)
-    lec_line.points.emplace_back(static_cast<double>(p.index + 1), percent(p.bits.lec, p.bits.raw));
-  fig35.series.push_back(lec_line);
+  rd::LineChart fig35 = period_chart("Bits kept per period (Fig. 3.5)", "% of raw bits");
+  const auto thesis = [](const auto& p) { return percent(p.bits.thesis, p.bits.raw); };
+  for (const auto& run : s.runs)
+    fig35.series.push_back(period_series("thesis, " + eps_label(run.epsilon), run.reports, thesis));
+  fig35.series.push_back(
+      period_series("LEC", s.runs.front().reports, [](const auto& p) { return percent(p.bits.lec, p.bits.raw); }));
   return fig35;
 }
 
 // Fig. 3.6: the morphology chosen each period (Algorithm 3), per ε.
 rd::LineChart morphology_chart(const dc::SensingScenario& s) {
-  rd::LineChart fig36;
-  fig36.title = "Morphology per period (Fig. 3.6)";
-  fig36.x_label = "period";
-  fig36.y_label = "0 = boat, 1 = wheel, 2 = snake";
-  for (const auto& run : s.runs) {
-    rd::LineSeries line{eps_label(run.epsilon), {}};
-    for (const auto& p : run.reports)
-      line.points.emplace_back(static_cast<double>(p.index + 1), static_cast<double>(p.decision.event));
-    fig36.series.push_back(line);
-  }
+  rd::LineChart fig36 = period_chart("Morphology per period (Fig. 3.6)", "0 = boat, 1 = wheel, 2 = snake");
+  const auto event = [](const auto& p) { return static_cast<double>(p.decision.event); };
+  for (const auto& run : s.runs) fig36.series.push_back(period_series(eps_label(run.epsilon), run.reports, event));
   return fig36;
 }
 
 // Fig. 3.7 at ε = 0.5: every strength G per period.
 rd::LineChart strength_chart(const dc::SensingRun& main, const std::vector<dc::Event>& events) {
-  rd::LineChart fig37;
-  fig37.title = "Strength G per period (Fig. 3.7), ε = 0.5";
-  fig37.x_label = "period";
-  fig37.y_label = "strength G";
+  rd::LineChart fig37 = period_chart("Strength G per period (Fig. 3.7), ε = 0.5", "strength G");
   for (std::size_t i = 0; i < events.size(); ++i) {
-    rd::LineSeries line{events[i].morphology, {}};
-    for (const auto& p : main.reports)
-      line.points.emplace_back(static_cast<double>(p.index + 1), p.decision.strengths[i]);
-    fig37.series.push_back(line);
+    fig37.series.push_back(
+        period_series(events[i].morphology, main.reports, [i](const auto& p) { return p.decision.strengths[i]; }));
   }
   return fig37;
 }

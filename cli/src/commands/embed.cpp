@@ -140,9 +140,7 @@ const mrs::cli::CommandRegistrar kEmbed{
           "deciding: exit 0 when it holds, 1 when it does not (the reason on one line)");
       return mrs::cli::Handler{[options] {
         const mrs::Deadline deadline = mrs::cli::command_deadline(options->time_limit);
-        if (options->sub == "-" && options->super == "-") {
-          throw mrs::InputError("<stdin>", "", "standard input can be read only once; give a file for the other input");
-        }
+        mrs::cli::refuse_stdin_twice({options->sub, options->super});
         const mrs::graph::Design sub_design = mrs::graph::read_design(options->sub);
         const mrs::graph::Design super_design = mrs::graph::read_design(options->super);
         if (!options->verify.empty()) return verify_saved_answer(sub_design, super_design, options->verify);

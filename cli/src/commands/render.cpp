@@ -74,10 +74,7 @@ const mrs::cli::CommandRegistrar kRender{
           svg = mrs::render::render_svg(design, render);
         } else {
 #if MRS_HAVE_PLANNING
-          if (options->file == "-" && options->plan == "-") {
-            throw mrs::InputError("<stdin>", "",
-                                  "standard input can be read only once; give a file for the other input");
-          }
+          mrs::cli::refuse_stdin_twice({options->file, options->plan});
           // The SVG takes about 40 bytes a module picture: frames × modules is bounded before the plan is read, so that
           // --max-frames 100000 on 4000 modules (16 GB of SVG) is refused rather than tried.
           const std::size_t frames_held = std::min<std::size_t>(options->max_frames, 100'000);

@@ -113,10 +113,7 @@ const mrs::cli::CommandRegistrar kView{
         input.title = options->title;
 #if MRS_HAVE_PLANNING
         if (!options->plan.empty()) {
-          if (options->file == "-" && options->plan == "-") {
-            throw mrs::InputError("<stdin>", "",
-                                  "standard input can be read only once; give a file for the other input");
-          }
+          mrs::cli::refuse_stdin_twice({options->file, options->plan});
           const auto start = mrs::graph::Configuration::from_design(design, options->file);
           const auto plan = mrs::cli::read_checked_plan(options->plan, start, options->file);
           const auto add = [&](std::size_t index) {
@@ -141,10 +138,7 @@ const mrs::cli::CommandRegistrar kView{
 #endif
         std::optional<mrs::graph::Design> sub_design;
         if (!options->embedding.empty()) {
-          if ((options->file == "-") + (options->sub == "-") + (options->embedding == "-") > 1) {
-            throw mrs::InputError("<stdin>", "",
-                                  "standard input can be read only once; give files for the other inputs");
-          }
+          mrs::cli::refuse_stdin_twice({options->file, options->sub, options->embedding});
           sub_design = mrs::graph::read_design(options->sub);
           add_embedding(input, *sub_design, design, options->embedding);
           if (input.title.empty()) {
