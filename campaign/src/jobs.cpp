@@ -360,6 +360,30 @@ void write_pair(const JobContext& ctx, const Job& job, std::uint64_t index, cons
   graph::write_design(b, stem + "-" + nb + ".json");
 }
 
+// The cases of an oracle job on which the library and the oracle disagree: how many, the first ten (their case
+// numbers), and each pair written for replay (write_pair).
+struct Disagreements {
+  std::uint64_t count = 0;
+  ordered_json failing = ordered_json::array();
+
+  void add(const JobContext& ctx, const Job& job, std::uint64_t c, const Design& a, const Design& b, const char* na,
+           const char* nb) {
+    ++count;
+    if (failing.size() < 10) failing.push_back(c);
+    write_pair(ctx, job, c, a, b, na, nb);
+  }
+  // The job's outcome: ok and agree when no case disagreed; `counters` first, then disagreements, failing_cases.
+  [[nodiscard]] Outcome outcome(ordered_json counters) const {
+    Outcome o;
+    o.status = count == 0 ? "ok" : "disagree";
+    o.answer = count == 0 ? "agree" : "disagree";
+    o.counters = std::move(counters);
+    o.counters["disagreements"] = count;
+    o.counters["failing_cases"] = failing;
+    return o;
+  }
+};
+
 Outcome run_oracle_embed(const Job& job, const JobContext& ctx) {
   constexpr JobKind k = JobKind::oracle_embed;
   const auto seed = get<std::uint64_t>(job, k, "seed");
@@ -370,8 +394,8 @@ Outcome run_oracle_embed(const Job& job, const JobContext& ctx) {
   const std::string family = get<std::string>(job, k, "family");
   embedding::EmbedParams p;
   p.algorithm = *embedding::algorithm_from_string(get<std::string>(job, k, "algorithm"));
-  std::uint64_t yes = 0, no = 0, disagreements = 0;
-  ordered_json failing = ordered_json::array();
+  std::uint64_t yes = 0, no = 0;
+  Disagreements disagreements;
   for (std::uint64_t c = 0; c < cases; ++c) {
     std::mt19937_64 rng(mix(seed, c));
     const std::size_t n1 = 1 + uniform_index(rng, sub_max);
@@ -388,21 +412,9 @@ Outcome run_oracle_embed(const Job& job, const JobContext& ctx) {
       ++yes;
     else
       ++no;
-    if (!agree) {
-      ++disagreements;
-      if (failing.size() < 10) failing.push_back(c);
-      write_pair(ctx, job, c, sub, super, "sub", "super");
-    }
+    if (!agree) disagreements.add(ctx, job, c, sub, super, "sub", "super");
   }
-  Outcome o;
-  o.status = disagreements == 0 ? "ok" : "disagree";
-  o.answer = disagreements == 0 ? "agree" : "disagree";
-  o.counters["cases"] = cases;
-  o.counters["yes"] = yes;
-  o.counters["no"] = no;
-  o.counters["disagreements"] = disagreements;
-  o.counters["failing_cases"] = failing;
-  return o;
+  return disagreements.outcome({{"cases", cases}, {"yes", yes}, {"no", no}});
 }
 
 Outcome run_oracle_plan(const Job& job, const JobContext& ctx) {
@@ -413,10 +425,10 @@ Outcome run_oracle_plan(const Job& job, const JobContext& ctx) {
   planning::PlanParams p;
   p.planner = *planning::planner_from_string(get<std::string>(job, k, "planner"));
   p.placement = planning::Placement::overlap;
-  std::uint64_t solved = 0, failed = 0, infeasible = 0, disagreements = 0, moves = 0, bound = 0, compared = 0;
+  std::uint64_t solved = 0, failed = 0, infeasible = 0, moves = 0, bound = 0, compared = 0;
+  Disagreements disagreements;
   constexpr std::size_t kOracleModules = 6;  // the breadth-first oracle's reach (states grow fast)
   constexpr std::size_t kOracleStates = 200'000;
-  ordered_json failing = ordered_json::array();
   for (std::uint64_t c = 0; c < cases; ++c) {
     std::mt19937_64 rng(mix(seed, c));
     const Design a = graph::random_polycube(modules, rng());
@@ -449,25 +461,15 @@ Outcome run_oracle_plan(const Job& job, const JobContext& ctx) {
       ++infeasible;  // impossible without functions: every assignment is compatible
       ok = false;
     }
-    if (!ok) {
-      ++disagreements;
-      if (failing.size() < 10) failing.push_back(c);
-      write_pair(ctx, job, c, a, b, "start", "goal");
-    }
+    if (!ok) disagreements.add(ctx, job, c, a, b, "start", "goal");
   }
-  Outcome o;
-  o.status = disagreements == 0 ? "ok" : "disagree";
-  o.answer = disagreements == 0 ? "agree" : "disagree";
-  o.counters["cases"] = cases;
-  o.counters["solved"] = solved;
-  o.counters["failed"] = failed;
-  o.counters["infeasible"] = infeasible;
-  o.counters["moves"] = moves;
-  o.counters["lower_bound"] = bound;
-  o.counters["oracle_compared"] = compared;
-  o.counters["disagreements"] = disagreements;
-  o.counters["failing_cases"] = failing;
-  return o;
+  return disagreements.outcome({{"cases", cases},
+                                {"solved", solved},
+                                {"failed", failed},
+                                {"infeasible", infeasible},
+                                {"moves", moves},
+                                {"lower_bound", bound},
+                                {"oracle_compared", compared}});
 }
 
 }  // namespace
