@@ -12,7 +12,9 @@
 // 4.1 at μ = 100), I = 14, n = 3, N = 3, T = 6.
 #include <benchmark/benchmark.h>
 
+#include <cstdint>
 #include <random>
+#include <vector>
 
 #include "mrs/core/random.hpp"
 #include "mrs/clustering/run.hpp"
@@ -58,25 +60,10 @@ void run_structure(benchmark::State& state, bool chair) {
 void RunChair(benchmark::State& state) { run_structure(state, true); }
 void RunPolycube(benchmark::State& state) { run_structure(state, false); }
 BENCHMARK(RunChair)
-    ->Arg(30)
-    ->Arg(50)
-    ->Arg(100)
-    ->Arg(250)
-    ->Arg(500)
-    ->Arg(1000)
-    ->Arg(2000)
-    ->Arg(4000)
+    ->ArgsProduct({{30, 50, 100, 250, 500, 1000, 2000, 4000}})
     ->Unit(benchmark::kMillisecond)
     ->Complexity();
-BENCHMARK(RunPolycube)
-    ->Arg(30)
-    ->Arg(100)
-    ->Arg(500)
-    ->Arg(1000)
-    ->Arg(2000)
-    ->Arg(4000)
-    ->Unit(benchmark::kMillisecond)
-    ->Complexity();
+BENCHMARK(RunPolycube)->ArgsProduct({{30, 100, 500, 1000, 2000, 4000}})->Unit(benchmark::kMillisecond)->Complexity();
 
 void simulate(benchmark::State& state, cl::Protocol protocol) {
   const auto in = make_instance(true, static_cast<std::size_t>(state.range(0)));
@@ -104,33 +91,11 @@ void simulate(benchmark::State& state, cl::Protocol protocol) {
 void SimulateRun(benchmark::State& state) { simulate(state, cl::Protocol::run); }
 void SimulateVp(benchmark::State& state) { simulate(state, cl::Protocol::vp); }
 void SimulateCentralised(benchmark::State& state) { simulate(state, cl::Protocol::centralised); }
-BENCHMARK(SimulateRun)
-    ->Arg(30)
-    ->Arg(50)
-    ->Arg(100)
-    ->Arg(250)
-    ->Arg(500)
-    ->Arg(1000)
-    ->Arg(2000)
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK(SimulateVp)
-    ->Arg(30)
-    ->Arg(50)
-    ->Arg(100)
-    ->Arg(250)
-    ->Arg(500)
-    ->Arg(1000)
-    ->Arg(2000)
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK(SimulateCentralised)
-    ->Arg(30)
-    ->Arg(50)
-    ->Arg(100)
-    ->Arg(250)
-    ->Arg(500)
-    ->Arg(1000)
-    ->Arg(2000)
-    ->Unit(benchmark::kMillisecond);
+// The sizes of the simulated transitions on the chair.
+const std::vector<std::vector<std::int64_t>> kTransitionSizes{{30, 50, 100, 250, 500, 1000, 2000}};
+BENCHMARK(SimulateRun)->ArgsProduct(kTransitionSizes)->Unit(benchmark::kMillisecond);
+BENCHMARK(SimulateVp)->ArgsProduct(kTransitionSizes)->Unit(benchmark::kMillisecond);
+BENCHMARK(SimulateCentralised)->ArgsProduct(kTransitionSizes)->Unit(benchmark::kMillisecond);
 
 // What `mrs cluster` computes, on random polycubes of 4000 to 64,000 modules: RUN and its packet simulation, then the
 // checker, VP and the centralised baseline. Each part is near-linear for bounded degree and bounded n; the sink's
@@ -160,15 +125,11 @@ void simulate_large(benchmark::State& state, bool whole_command) {
 void SimulateRunPolycube(benchmark::State& state) { simulate_large(state, false); }
 void ClusterCommandPolycube(benchmark::State& state) { simulate_large(state, true); }
 BENCHMARK(SimulateRunPolycube)
-    ->Arg(4000)
-    ->Arg(16000)
-    ->Arg(64000)
+    ->ArgsProduct({{4000, 16000, 64000}})
     ->Unit(benchmark::kMillisecond)
     ->Complexity(benchmark::oN);
 BENCHMARK(ClusterCommandPolycube)
-    ->Arg(4000)
-    ->Arg(16000)
-    ->Arg(64000)
+    ->ArgsProduct({{4000, 16000, 64000}})
     ->Unit(benchmark::kMillisecond)
     ->Complexity(benchmark::oN);
 

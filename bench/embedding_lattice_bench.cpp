@@ -12,9 +12,6 @@
 //   MRS_EMBED_ALGORITHM=auto (any --algorithm name: e.g. monomorphism to time that stage alone), MRS_VF2=0 (skip vf2)
 #include <benchmark/benchmark.h>
 
-#include <boost/graph/adjacency_list.hpp>
-#include <boost/graph/vf2_sub_graph_iso.hpp>
-
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -29,6 +26,7 @@
 #include "mrs/embedding/embed.hpp"
 #include "mrs/proofs/no_certificate.hpp"
 #include "mrs/test_support/lattice_families.hpp"
+#include "mrs/test_support/vf2_peer.hpp"
 
 namespace {
 
@@ -36,7 +34,6 @@ using mrs::embedding::Answer;
 using mrs::graph::Design;
 namespace ts = mrs::test_support;
 using Clock = std::chrono::steady_clock;
-using BoostGraph = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS>;
 
 double env_seconds(const char* name, double fallback) {
   const char* text = std::getenv(name);
@@ -47,12 +44,6 @@ double median(std::vector<double> v) {
   if (v.empty()) return 0.0;
   std::sort(v.begin(), v.end());
   return v.size() % 2 == 1 ? v[v.size() / 2] : (v[v.size() / 2 - 1] + v[v.size() / 2]) / 2;
-}
-
-BoostGraph to_boost(const Design& design) {
-  BoostGraph g(design.module_count());
-  for (const auto& link : design.links()) boost::add_edge(link.a.index(), link.b.index(), g);
-  return g;
 }
 
 struct Vf2Run {
@@ -69,20 +60,7 @@ Vf2Run vf2_capped(const Design& sub, const Design& super, double limit) {
     close(fds[0]);
     alarm(static_cast<unsigned>(std::max(1.0, limit)));
     const auto start = Clock::now();
-    bool found = false;
-    if (sub.module_count() <= super.module_count()) {
-      const BoostGraph small = to_boost(sub);
-      const BoostGraph large = to_boost(super);
-      const auto stop_at_first = [&found](const auto&, const auto&) {
-        found = true;
-        return false;
-      };
-      const auto subsumed = [&](std::size_t s, std::size_t l) {
-        return sub.modules()[s].functions.subset_of(super.modules()[l].functions);
-      };
-      boost::vf2_subgraph_mono(small, large, stop_at_first, boost::vertex_order_by_mult(small),
-                               boost::vertices_equivalent(subsumed));
-    }
+    const bool found = mrs::test_support::vf2_monomorphism_exists(sub, super);
     const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
     const double message[2] = {found ? 1.0 : 0.0, seconds};
     const ssize_t written = write(fds[1], message, sizeof message);

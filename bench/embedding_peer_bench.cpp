@@ -6,21 +6,18 @@
 //   build/release/bench/mrs_embedding_peer_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
-#include <boost/graph/adjacency_list.hpp>
-#include <boost/graph/vf2_sub_graph_iso.hpp>
-
 #include <random>
 #include <vector>
 
 #include "../embedding/src/exact_search.hpp"
 #include "mrs/core/random.hpp"
 #include "mrs/test_support/design_generators.hpp"
+#include "mrs/test_support/vf2_peer.hpp"
 
 namespace {
 
 using mrs::graph::Design;
 namespace ts = mrs::test_support;
-using BoostGraph = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS>;
 
 constexpr int kBatch = 20;
 
@@ -43,36 +40,15 @@ std::vector<ts::DesignPair> batch(std::size_t n) {
   return pairs;
 }
 
-BoostGraph to_boost(const Design& design) {
-  BoostGraph g(design.module_count());
-  for (const auto& link : design.links()) boost::add_edge(link.a.index(), link.b.index(), g);
-  return g;
-}
-
-bool vf2(const Design& sub, const Design& super, const BoostGraph& small, const BoostGraph& large) {
-  if (sub.module_count() > super.module_count()) return false;
-  bool found = false;
-  const auto stop_at_first = [&found](const auto&, const auto&) {
-    found = true;
-    return false;
-  };
-  const auto subsumed = [&](std::size_t s, std::size_t l) {
-    return sub.modules()[s].functions.subset_of(super.modules()[l].functions);
-  };
-  boost::vf2_subgraph_mono(small, large, stop_at_first, boost::vertex_order_by_mult(small),
-                           boost::vertices_equivalent(subsumed));
-  return found;
-}
-
 void Vf2SubgraphMono(benchmark::State& state) {
   const auto pairs = batch(static_cast<std::size_t>(state.range(0)));
-  std::vector<std::pair<BoostGraph, BoostGraph>> graphs;
-  for (const auto& p : pairs) graphs.emplace_back(to_boost(p.sub), to_boost(p.super));
+  std::vector<std::pair<ts::Vf2Graph, ts::Vf2Graph>> graphs;
+  for (const auto& p : pairs) graphs.emplace_back(ts::to_vf2_graph(p.sub), ts::to_vf2_graph(p.super));
   int yes = 0;
   for (auto _ : state) {
     yes = 0;
     for (std::size_t i = 0; i < pairs.size(); ++i)
-      yes += vf2(pairs[i].sub, pairs[i].super, graphs[i].first, graphs[i].second) ? 1 : 0;
+      yes += ts::vf2_monomorphism_exists(pairs[i].sub, pairs[i].super, graphs[i].first, graphs[i].second) ? 1 : 0;
   }
   state.SetItemsProcessed(state.iterations() * kBatch);
   state.counters["yes"] = yes;

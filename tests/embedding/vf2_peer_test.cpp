@@ -5,9 +5,6 @@
 // yes where vf2 says no (a link needs a longer path). Counts and both total times are printed, not asserted.
 #include <gtest/gtest.h>
 
-#include <boost/graph/adjacency_list.hpp>
-#include <boost/graph/vf2_sub_graph_iso.hpp>
-
 #include <chrono>
 #include <cstdio>
 #include <random>
@@ -16,6 +13,7 @@
 #include "mrs/core/random.hpp"
 #include "mrs/proofs/embedding_witness.hpp"
 #include "mrs/test_support/design_generators.hpp"
+#include "mrs/test_support/vf2_peer.hpp"
 
 namespace {
 
@@ -26,30 +24,7 @@ using mrs::graph::Design;
 namespace ts = mrs::test_support;
 using Clock = std::chrono::steady_clock;
 
-using BoostGraph = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS>;
-
-BoostGraph to_boost(const Design& design) {
-  BoostGraph g(design.module_count());
-  for (const auto& link : design.links()) boost::add_edge(link.a.index(), link.b.index(), g);
-  return g;
-}
-
-bool vf2_monomorphism_exists(const Design& sub, const Design& super) {
-  if (sub.module_count() > super.module_count()) return false;
-  const BoostGraph small = to_boost(sub);
-  const BoostGraph large = to_boost(super);
-  bool found = false;
-  const auto stop_at_first = [&found](const auto&, const auto&) {
-    found = true;
-    return false;
-  };
-  const auto subsumed = [&](std::size_t s, std::size_t l) {
-    return sub.modules()[s].functions.subset_of(super.modules()[l].functions);
-  };
-  boost::vf2_subgraph_mono(small, large, stop_at_first, boost::vertex_order_by_mult(small),
-                           boost::vertices_equivalent(subsumed));
-  return found;
-}
+using ts::vf2_monomorphism_exists;
 
 // Medium pairs: a super-design of 6-40 modules (sparse general graph or polycube), a sub-design of up to 12,
 // half of them minors of the super-design (mostly monomorphic, some needing subdivided links).
