@@ -57,6 +57,7 @@ run() {
     for a in "$@"; do args+=("${a//OUT\//$work/$side/$name.}"); done
     (cd "$work/in" && "$bin" "${args[@]}" >"$work/$side/$name.out" 2>"$work/$side/$name.err"
      echo "exit $?" >"$work/$side/$name.rc")
+    sed -i "s|$bin|mrs|g" "$work/$side/$name.out" "$work/$side/$name.err"  # --help's usage line names the binary
     for f in "$work/$side/$name".*; do
       case $f in *.raw | *.rc | *.norm) continue ;; esac
       normalise <"$f" >"$f.norm"
@@ -104,10 +105,12 @@ for i in "${!designs[@]}"; do
   from=${designs[$i]}
   to=${designs[$(((i + 1) % ${#designs[@]}))]}
   run "plan-$from-$to-40" plan "$from-40.json" "$to-40.json" --json -o "OUT/plan.json"
-  run "plan-parallel-$from-$to-40" plan "$from-40.json" "$to-40.json" --parallel --json
+  # Parallel steps on two of the pairs (table -> cane alone takes minutes of packing).
+  case $from in chair | wheel) run "plan-parallel-$from-$to-40" plan "$from-40.json" "$to-40.json" --parallel --json ;; esac
 done
 run plan-parallel-poly120 plan poly120-1.json poly120-2.json --parallel --json
-run plan-parallel-text-poly120 plan poly120-1.json poly120-2.json --parallel
+run plan-parallel-text-poly30 plan poly30-1.json poly30-2.json --parallel
+for command in plan embed cluster convert view sweep; do run "help-$command" "$command" --help; done
 # A goal with fewer modules (controller::form, then plan_fewer).
 run plan-fewer-chair plan chair-120.json table-40.json --json
 
