@@ -106,7 +106,6 @@ void keep_beside_displaced(const graph::Configuration& robot, const std::vector<
   }
 }
 
-
 // The kept cells in order of their breadth-first distance (over T and the kept cells) from `near`, nearest first.
 std::vector<Cell> nearest_to(const std::vector<Cell>& near, const CellSet& t_cells, const CellSet& kept) {
   std::unordered_map<Cell, int, graph::CellHash> dist;
