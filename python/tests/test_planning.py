@@ -3,6 +3,7 @@
 checker's property (a generated plan is accepted, a tampered one refused)."""
 
 import json
+import re
 import subprocess
 
 import numpy as np
@@ -79,6 +80,8 @@ def test_the_parallel_json_is_the_tools(tmp_path, tool):
     assert "makespan_ratio" in theirs
     for d in [ours, theirs] + ours["attempts"] + theirs["attempts"]:
         d.pop("seconds")
+        if "note" in d:
+            d["note"] = re.sub(r"\d+\.\d+ s\b", "(time) s", d["note"])  # the notes time their parts
     assert ours == theirs
 
 
