@@ -164,11 +164,23 @@ RC_GTEST_PROP(Fronts, EveryStepTheFrontPlannerMakesPassesTheStepChecker, ()) {
   }
 }
 
-TEST(Fronts, FormsATableFromAChairInFewerStepsThanThePackedSequentialPlan) {
-  const Configuration start = Configuration::from_design(mrs::graph::make_design("chair", 100));
-  const Configuration goal = Configuration::from_design(mrs::graph::make_design("table", 100));
+// The catalogue designs at 100 modules, and the goal placed for overlap (as the README's parallel table plans them).
+struct CataloguePair {
+  Configuration start;
+  Configuration goal;
   planning::PlanParams params;
-  params.placement = planning::Placement::overlap;
+};
+
+CataloguePair catalogue_pair(const char* from, const char* to) {
+  CataloguePair p{Configuration::from_design(mrs::graph::make_design(from, 100)),
+                  Configuration::from_design(mrs::graph::make_design(to, 100)),
+                  {}};
+  p.params.placement = planning::Placement::overlap;
+  return p;
+}
+
+TEST(Fronts, FormsATableFromAChairInFewerStepsThanThePackedSequentialPlan) {
+  const auto [start, goal, params] = catalogue_pair("chair", "table");
   const auto sequential = planning::plan(start, goal, params);
   ASSERT_EQ(sequential.status, planning::Status::solved);
   const auto packed = planning::schedule(start, sequential.plan);
@@ -185,10 +197,7 @@ TEST(Fronts, FormsATableFromAChairInFewerStepsThanThePackedSequentialPlan) {
 // table -> chair: the forward fronts wall themselves in; the fronts planned from the placed chair into the table and
 // played backwards are a checked plan, and plan_parallel keeps them.
 TEST(Fronts, PlanParallelKeepsTheFrontsPlayedBackwards) {
-  const Configuration start = Configuration::from_design(mrs::graph::make_design("table", 100));
-  const Configuration goal = Configuration::from_design(mrs::graph::make_design("chair", 100));
-  planning::PlanParams params;
-  params.placement = planning::Placement::overlap;
+  const auto [start, goal, params] = catalogue_pair("table", "chair");
   const auto r = planning::plan_parallel(start, goal, params);
   ASSERT_EQ(r.status, planning::Status::solved);
   ASSERT_TRUE(r.plan.steps.has_value());
