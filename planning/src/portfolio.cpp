@@ -46,6 +46,9 @@ constexpr std::size_t kLargeFallbackRuns = 0;
 constexpr std::size_t kSearchFallbackModules = 40;
 constexpr std::uint64_t kSearchFallbackNodes = 200'000;
 constexpr std::size_t kEndgames = 3;
+// A nudge (nudged_search below) up to this many modules: six one-cell translations, each then 2 x 2 runs.
+constexpr std::size_t kNudgeLimit = 200;
+constexpr std::uint64_t kNudgeSeeds = 2;
 
 std::string order_name(const GreedyOptions& o, std::uint64_t seed) {
   std::string name = "greedy ";
@@ -101,11 +104,54 @@ SearchOutcome greedy_then_endgame(const std::vector<Cell>& s, const std::vector<
                                   std::to_string(fix.moves->size()) + " moves)");
 }
 
+// A nudge (goals as given: with `overlap` and `best` the next placements answer better, e.g. the overlapped
+// 100-module wheel -> snake, nearest first: nudged 2412 moves, backwards at the next translation 2026): the start
+// translated by one cell (a march of one leg, the start's own shape and colours), then the goal from there; each of the
+// six directions, the shortest plan that both legs solve kept. A labelled dead end often hangs on where the start
+// happens to lie: boat -> snake at 30 modules as given starts its only sense module on a plain cell of the
+// one-module-thick snake, which every run then builds around (2 modules off the goal, no legal transposition); one cell
+// down, a greedy run answers 241 moves after the leg's 36, against the bound's 228 (the march answered 606). The second
+// leg has no prices (they are the unshifted problem's): the two orders unpriced, over kNudgeSeeds seeds. Work: at most
+// 6 x (1 + 2 kNudgeSeeds) greedy runs.
+SearchOutcome nudged_search(const std::vector<Cell>& s, const std::vector<Cell>& g, const Colours& colours,
+                            std::uint64_t seed, const StopFn& stop, bool pairs) {
+  SearchOutcome best;
+  best.note = "no one-cell translation of the start led to the goal";
+  const Colours own{colours.start, colours.start};
+  for (const Cell d : {Cell{1, 0, 0}, Cell{-1, 0, 0}, Cell{0, 1, 0}, Cell{0, -1, 0}, Cell{0, 0, 1}, Cell{0, 0, -1}}) {
+    if (stop && stop()) break;
+    std::vector<Cell> shifted = s;
+    for (Cell& c : shifted) c = c + d;
+    GreedyOptions options;  // outskirts first, functional first, unpriced; the leg nearest first
+    options.pairs = pairs;
+    SearchOutcome leg = greedy_search(s, shifted, colours.start.empty() ? Colours{} : own, seed, stop, options);
+    best.expanded += leg.expanded;
+    if (!leg.moves) continue;
+    const std::vector<Cell> there = replay(s, *leg.moves);
+    for (std::uint64_t k = 0; k < 2 * kNudgeSeeds && !(stop && stop()); ++k) {
+      options.farthest_first = k % 2 == 0;
+      SearchOutcome rest = greedy_search(there, g, colours, seed + k / 2, stop, options);
+      best.expanded += rest.expanded;
+      if (!rest.moves) continue;
+      const std::size_t total = leg.moves->size() + rest.moves->size();
+      if (best.moves && best.moves->size() <= total) continue;
+      std::vector<CellMove> moves = *leg.moves;
+      moves.insert(moves.end(), rest.moves->begin(), rest.moves->end());
+      best.moves = std::move(moves);
+      best.note = "the start nudged one cell (" + std::to_string(d.x) + ", " + std::to_string(d.y) + ", " +
+                  std::to_string(d.z) + ") in " + std::to_string(leg.moves->size()) + " moves, then " +
+                  order_name(options, seed + k / 2) + " in " + std::to_string(rest.moves->size());
+    }
+  }
+  best.by = "nudge";
+  return best;
+}
+
 }  // namespace
 
 SearchOutcome greedy_with_restarts(const std::vector<Cell>& s, const std::vector<Cell>& g, const Colours& colours,
                                    std::uint64_t seed, const StopFn& stop, const Prices* prices,
-                                   std::vector<PlanAttempt>* log) {
+                                   std::vector<PlanAttempt>* log, bool nudge) {
   const std::size_t runs = s.size() <= kGreedyRestartLimit ? kGreedyRestarts : 1;
   GreedyOptions options;
   options.pairs = s.size() <= kPairTravelLimit;
@@ -199,6 +245,17 @@ SearchOutcome greedy_with_restarts(const std::vector<Cell>& s, const std::vector
       best = std::move(back);
     } else {
       best.expanded = back.expanded;
+    }
+  }
+  if (!best.moves && nudge && s.size() <= kNudgeLimit && !(stop && stop())) {
+    const auto since = Clock::now();
+    SearchOutcome nudged = nudged_search(s, g, colours, seed, stop, options.pairs);
+    record_attempt(log, "nudge", nudged, since);
+    nudged.expanded += best.expanded;
+    if (nudged.moves) {
+      best = std::move(nudged);
+    } else {
+      best.expanded = nudged.expanded;
     }
   }
   if (!best.moves && s.size() <= kSearchFallbackModules && !(stop && stop())) {

@@ -12,6 +12,7 @@
 
 #include "mrs/graph/catalogue.hpp"
 #include "mrs/planning/plan.hpp"
+#include "mrs/test_support/sanitized.hpp"
 
 namespace {
 
@@ -25,9 +26,10 @@ Configuration shape(const std::string& name, std::size_t n) {
 // Plans start -> goal shape (placed for the best overlap by plan() itself), labelled. plan() has run the labelled
 // checker on the plan (verified); this checks the final configuration it reports against the goal's functions
 // and placed cells, and the move count against twice the bound.
-void expect_transition(const Configuration& start, const Configuration& goal_shape, Configuration* final_out) {
+void expect_transition(const Configuration& start, const Configuration& goal_shape, Configuration* final_out,
+                       planning::Placement placement = planning::Placement::overlap) {
   planning::PlanParams params;
-  params.placement = planning::Placement::overlap;
+  params.placement = placement;
   const planning::PlanResult r = planning::plan(start, goal_shape, params);
   ASSERT_EQ(r.status, planning::Status::solved) << r.note;
   EXPECT_TRUE(r.plan.verified);
@@ -78,6 +80,22 @@ TEST(CatalogueTransitions, MtranTransitionsArePlannedLabelled) {
       SCOPED_TRACE(from + " -> " + to + " at " + std::to_string(n));
       expect_transition(shape(from, n), shape(to, n), nullptr);
     }
+  }
+}
+
+// The sensing kinds at 30 modules with the goal as given (the generators' own coordinates, which barely overlap):
+// boat -> snake dead-ends every greedy run there (its only sense module starts on a plain cell of the
+// one-module-thick snake) and the march answered 2.48x; the nudge (the start one cell over first) answers 1.24x.
+TEST(CatalogueTransitions, SensingKindsAsGivenAreWithinTwiceTheBoundAt30Modules) {
+  if (mrs::testing::kSanitized) GTEST_SKIP() << "six 30-module plans of 2-15 s; the release run checks them";
+  for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{{"boat", "wheel"},
+                                                                                 {"wheel", "boat"},
+                                                                                 {"boat", "snake"},
+                                                                                 {"snake", "boat"},
+                                                                                 {"wheel", "snake"},
+                                                                                 {"snake", "wheel"}}) {
+    SCOPED_TRACE(from + " -> " + to + " at 30, as given");
+    expect_transition(shape(from, 30), shape(to, 30), nullptr, planning::Placement::as_given);
   }
 }
 
