@@ -206,6 +206,9 @@ nlohmann::json self_test(const TempDir& dir, const std::string& page, const std:
   EXPECT_GT(result.at("final_pixels").get<int>(), 1000) << "no cubes drawn";
   EXPECT_TRUE(result.at("stepped_back_to_start").get<bool>());
   EXPECT_TRUE(result.at("patched_faces_as_rebuilt").get<bool>());
+  // The merged rectangles cover exactly the exposed faces, and there are no more of them than faces.
+  EXPECT_EQ(result.at("final_drawn_face_area"), result.at("final_visible_faces"));
+  EXPECT_LE(result.at("final_quads").get<std::size_t>(), result.at("final_visible_faces").get<std::size_t>());
   if (result.at("steps").get<std::size_t>() > 1) {
     // Playing at 15 steps per second, two frames 90 ms apart: one step done, 0.35 of the next, then paused.
     const nlohmann::json& played = result.at("played");
