@@ -80,7 +80,7 @@ BrowserRun run_chromium(const TempDir& dir, const std::string& page, const std::
   return run;
 }
 
-// A page opened with #bench, which measures itself over about 16 s of animation frames: its JSON result, read
+// A page opened with #bench, which measures itself over about 23 s of animation frames: its JSON result, read
 // over the DevTools pipe once the page says it is done (null if it never does within 150 s).
 nlohmann::json run_bench(const TempDir& dir, const std::string& page) {
   const std::string profile = dir.file("profile-bench");
@@ -355,15 +355,16 @@ TEST_F(Viewer, FourThousandModulesAndTenThousandMovesFitInThreeMegabytesAndPlay)
   const Cells end = plan_end(design_cells(design), nlohmann::json::parse(slurp(plan)));
   EXPECT_EQ(page_cells(result), end);
   EXPECT_EQ(result.at("final_visible_faces").get<std::size_t>(), exposed_faces(end));
-  // Frames presented per second (the animation-frame cadence) while playing at 15 and at 1000 steps per
-  // second and while orbiting: printed and recorded, not asserted (they depend on the machine and its load);
-  // asserted is that every counted frame showed a changed state.
+  // Frames presented per second (the animation-frame cadence) while playing at 15 steps per second from the
+  // start, the middle and near the end of the plan, at 1000 steps per second and while orbiting: printed and
+  // recorded, not asserted (they depend on the machine and its load); asserted is that every counted frame showed
+  // a changed state.
   const nlohmann::json measured = run_bench(dir_, page);
   ASSERT_FALSE(measured.is_null()) << slurp(dir_.file("bench.err")).substr(0, 2000);
   EXPECT_TRUE(measured.at("errors").empty()) << measured.at("errors").dump();
   double load = 0.0;
   std::ifstream("/proc/loadavg") >> load;
-  for (const char* phase : {"play", "play_fast", "orbit", "play_full_resolution"}) {
+  for (const char* phase : {"play", "play_middle", "play_end", "play_fast", "orbit", "play_full_resolution"}) {
     const nlohmann::json& figures = measured.at("phases").at(phase);
     EXPECT_GE(figures.at("frames").get<int>(), 2) << phase;
     EXPECT_EQ(figures.at("changed_frames").get<int>(), figures.at("frames").get<int>()) << phase;
