@@ -119,21 +119,25 @@ void hard_pair(benchmark::State& state, std::size_t index) {
 }
 
 // The SWAT 2024 task: a random polycube compacted in place into an xyz-monotone shape. `compaction_moves` is our
-// implementation of the method (planning::compact, potential descent); `moves` is the portfolio's plan from the
-// same start to the same compacted shape (as given), `lower_bound` its bound.
-void compaction(benchmark::State& state) {
+// implementation of the method (planning::compact, CompactionMethod::gather), `descent_moves` the older plain
+// descent; `moves` is the portfolio's plan from the same start to the method's compacted shape (as given),
+// `lower_bound` its bound. With `portfolio` false, only the two compactions (a quick look at the method).
+void compaction(benchmark::State& state, bool portfolio) {
   const auto n = static_cast<std::size_t>(state.range(0));
   const Configuration start = polycube(n, 1);
-  planning::Compaction c;
+  planning::Compaction c, old;
   planning::PlanResult r;
   for (auto _ : state) {
     c = planning::compact(start);
-    r = planning::plan(start, c.final_configuration);
-    benchmark::DoNotOptimize(r.plan.moves.data());
+    old = planning::compact(start, planning::CompactionMethod::descent);
+    if (portfolio) r = planning::plan(start, c.final_configuration);
+    benchmark::DoNotOptimize(c.plan.moves.data());
   }
-  report(state, r, n);
+  if (portfolio) report(state, r, n);
   state.counters["compaction_moves"] = static_cast<double>(c.plan.moves.size());
-  state.counters["monotone"] = c.monotone ? 1.0 : 0.0;
+  state.counters["descent_moves"] = static_cast<double>(old.plan.moves.size());
+  state.counters["monotone"] = c.monotone && old.monotone ? 1.0 : 0.0;
+  if (!portfolio) state.SetLabel(c.note);
 }
 
 void catalogue(benchmark::State& state, const std::string& from, const std::string& to, planning::Planner planner) {
@@ -198,13 +202,16 @@ void register_all() {
     for (const int n : {100, 300, 1000, 4000}) b->Arg(n);
     b->Unit(benchmark::kMillisecond)->Iterations(1);
   }
-  benchmark::RegisterBenchmark("compaction/swat2024-task", compaction)
-      ->Arg(50)
-      ->Arg(100)
-      ->Arg(300)
-      ->Arg(1000)
-      ->Unit(benchmark::kMillisecond)
-      ->Iterations(1);
+  for (const bool portfolio : {true, false}) {
+    benchmark::RegisterBenchmark(portfolio ? "compaction/swat2024-task" : "compaction/method-only",
+                                 [portfolio](benchmark::State& s) { compaction(s, portfolio); })
+        ->Arg(50)
+        ->Arg(100)
+        ->Arg(300)
+        ->Arg(1000)
+        ->Unit(benchmark::kMillisecond)
+        ->Iterations(1);
+  }
   const std::vector<mrs::graph::HardPair> hard = mrs::graph::hard_pairs();
   for (std::size_t i = 0; i < hard.size(); ++i) {
     benchmark::RegisterBenchmark(("hard/" + hard[i].name).c_str(), [i](benchmark::State& s) { hard_pair(s, i); })

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "compaction.hpp"
 #include "mrs/graph/cell.hpp"
 #include "search.hpp"
 

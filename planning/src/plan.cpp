@@ -282,10 +282,13 @@ PlanResult plan_placed(const graph::Configuration& start, const graph::Configura
 
 }  // namespace detail
 
-Compaction compact(const graph::Configuration& start) {
+Compaction compact(const graph::Configuration& start, CompactionMethod method) {
   if (!detail::face_connected(start)) throw InputError("compact", "start", "the configuration is not face-connected");
   Compaction out;
-  const detail::SearchOutcome o = detail::compact_monotone(start.cells(), {});
+  const detail::SearchOutcome o = method == CompactionMethod::gather ? detail::compact_gather(start.cells(), {})
+                                                                     : detail::compact_monotone(start.cells(), {});
+  MRS_ASSERT(o.moves.has_value(), "the compaction found no moves: " + o.note);
+  out.note = o.note;
   out.plan.moves = label_moves(start, *o.moves);
   out.plan.actions.assign(start.module_count(), 0);
   for (const Move& m : out.plan.moves) ++out.plan.actions[m.module.index()];

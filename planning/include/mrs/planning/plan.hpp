@@ -177,16 +177,22 @@ struct PlanResult {
 [[nodiscard]] PlanResult plan(const graph::Configuration& start, const graph::Configuration& goal,
                               const PlanParams& params = {});
 
-/// In-place compaction of a configuration towards the low corner of its bounding box (the task of Kostitsyna et
-/// al., SWAT 2024, "Optimal in-place compaction of sliding cubes"; our own potential descent, planning/README.md
-/// "Compaction"): moves that lower the sum of coordinates until no module can go lower. The plan is checked
-/// (proofs::check_plan against `final_configuration`); `monotone` says whether the end is xyz-monotone.
+/// In-place compaction of a configuration towards the low corner of its bounding box, into an xyz-monotone shape
+/// (the task of Kostitsyna et al., SWAT 2024, "Optimal in-place compaction of sliding cubes"; planning/README.md
+/// "Compaction"). `gather` (the default) is our implementation of that paper's method: local steps (single moves,
+/// two-module chain moves, routes as a last resort) that each lower the paper's potential, height first, until the
+/// shape is xyz-monotone. `descent` is the older plain potential descent (the highest movable module to the
+/// nearest cell of lower x + y + z), kept for comparison. The plan is checked (proofs::check_plan against
+/// `final_configuration`); `monotone` says whether the end is xyz-monotone; `note` what the method did.
+enum class CompactionMethod { gather, descent };
 struct Compaction {
   Plan plan;
   graph::Configuration final_configuration;
   bool monotone = false;
+  std::string note;
 };
-[[nodiscard]] Compaction compact(const graph::Configuration& start);
+[[nodiscard]] Compaction compact(const graph::Configuration& start,
+                                 CompactionMethod method = CompactionMethod::gather);
 
 /// Single-module move distance: the least number of moves one module needs from a to b when nothing is in its
 /// way and every support it wants is present, max(‖b − a‖∞, ⌈‖b − a‖₁ / 2⌉) (a slide changes one coordinate by

@@ -1,0 +1,301 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// In-place compaction into an xyz-monotone shape (planning/README.md, "Compaction"). The method, after Kostitsyna
+// et al. (SWAT 2024; in 2D "Compacting squares", SWAT 2022), as we understand it: the modules gather towards the
+// low corner of the bounding box, never leaving it, by local steps that each lower a potential; the potential
+// weighs height most (a module falls before it moves sideways), then depth, then width:
+//   φ(x, y, z) = w · (x + 2y + 4z),  w = 5 above the second layer, 4 on it, 3 / 2 / 1 in the bottom layer by row,
+// coordinates relative to the box's low corner. The sum of φ over the modules is proportional to the sum of their
+// coordinates, and every step lowers it by at least one, so the number of steps is at most that sum: work
+// proportional to the sum of coordinates, as the paper proves for its moves.
+// A step is, for the module of highest φ that has one, the cheapest of:
+//  1. a single move (a slide or convex transition, the rest connected without the mover) to a cell of lower φ in
+//     the box, the lowest such cell;
+//  2. a chain move: a face neighbour q of p, on a cell of lower φ, steps aside to a cell t of lower φ than p's
+//     (q's own move legal), then p takes q's old cell (legal in the new configuration): two moves, the net change
+//     φ(t) − φ(p) < 0. This is the paper's move of a pillar's foot under its neighbour, in general form: a module
+//     that cannot leave (it holds the shape together, or nothing supports its way down) is replaced by one that can;
+//  3. a route: the module travels alone (breadth-first over legal moves, the others fixed) to the nearest cell of
+//     lower φ in the box (the paper's long-range operations: a pillar shoved, a low component cleared).
+// The gathering stops as soon as the shape is xyz-monotone. Should no step exist before that (not seen on any
+// test), the plain descent of complete.cpp finishes it, and the note says so.
+#include "compaction.hpp"
+
+#include <algorithm>
+#include <cstdint>
+#include <limits>
+#include <numeric>
+#include <optional>
+#include <string>
+
+#include "complete.hpp"
+#include "lattice.hpp"
+#include "reshaper.hpp"
+
+namespace mrs::planning::detail {
+namespace {
+
+constexpr std::int32_t kEmpty = -1;
+const Cell kOne{1, 1, 1};
+
+std::int64_t potential(Cell c, Cell low) {
+  const std::int64_t x = c.x - low.x, y = c.y - low.y, z = c.z - low.z;
+  const std::int64_t weight = z > 1 ? 5 : z == 1 ? 4 : y > 1 ? 3 : y == 1 ? 2 : 1;
+  return weight * (x + 2 * y + 4 * z);
+}
+
+// Occupancy as a mover sees it: every module but the one on `mover`.
+struct Others {
+  const Grid* grid;
+  Cell mover;
+  bool operator()(Cell c) const { return c != mover && grid->occupied(c); }
+};
+
+// The modules on a dense grid over the box and one cell around it (routes may pass there; steps end inside).
+class Gatherer {
+ public:
+  Gatherer(const std::vector<Cell>& cells, Cell low, Cell high)
+      : pos_(cells), grid_(low - kOne, high + kOne), scratch_(low - kOne, high + kOne), low_(low), high_(high) {
+    for (std::size_t i = 0; i < pos_.size(); ++i) grid_.set(pos_[i], static_cast<std::int32_t>(i));
+  }
+
+  [[nodiscard]] const std::vector<CellMove>& moves() const { return moves_; }
+  [[nodiscard]] const std::vector<Cell>& cells() const { return pos_; }
+  [[nodiscard]] std::int64_t phi(Cell c) const { return potential(c, low_); }
+  [[nodiscard]] std::int64_t total() const {
+    std::int64_t sum = 0;
+    for (const Cell c : pos_) sum += phi(c);
+    return sum;
+  }
+
+  // xyz-monotone relative to the shape's own low corner (as xyz_monotone() in complete.cpp).
+  [[nodiscard]] bool monotone() const {
+    Cell low = pos_.front();
+    for (const Cell c : pos_) low = {std::min(low.x, c.x), std::min(low.y, c.y), std::min(low.z, c.z)};
+    return std::all_of(pos_.begin(), pos_.end(), [&](Cell c) {
+      return (c.x == low.x || grid_.occupied(c - Cell{1, 0, 0})) && (c.y == low.y || grid_.occupied(c - Cell{0, 1, 0})) &&
+             (c.z == low.z || grid_.occupied(c - Cell{0, 0, 1}));
+    });
+  }
+
+  // The modules by falling φ (ties by index): the paper's order, the highest module first.
+  [[nodiscard]] std::vector<std::size_t> order() const {
+    std::vector<std::size_t> order(pos_.size());
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      const std::int64_t pa = phi(pos_[a]), pb = phi(pos_[b]);
+      return pa != pb ? pa > pb : a < b;
+    });
+    return order;
+  }
+
+  [[nodiscard]] Others others(Cell mover) const { return {&grid_, mover}; }
+
+  [[nodiscard]] std::vector<char> articulation() const {
+    return articulation_points(
+        pos_.size(), [&](std::size_t v, std::size_t k) -> std::int64_t { return grid_.at(pos_[v] + kUnit[k]); });
+  }
+
+  bool single(const std::vector<std::size_t>& order, const std::vector<char>& ap) {
+    for (const std::size_t m : order) {
+      if (ap[m]) continue;
+      const Cell from = pos_[m];
+      std::int64_t best = phi(from);
+      Cell target = from;
+      MoveKind how = MoveKind::slide;
+      for_each_move(from, others(from), [&](Cell to, MoveKind kind) {
+        if (in_box(to) && phi(to) < best) {
+          best = phi(to);
+          target = to;
+          how = kind;
+        }
+      });
+      if (target != from) {
+        apply(m, target, how);
+        return true;
+      }
+    }
+    return false;
+  }
+
+  bool chain(const std::vector<std::size_t>& order, const std::vector<char>& ap) {
+    for (const std::size_t p : order) {
+      const Cell head = pos_[p];
+      const std::int64_t own = phi(head);
+      for (const Cell d : kUnit) {
+        const Cell s = head + d;
+        const std::int32_t q = grid_.at(s);
+        if (q < 0 || ap[static_cast<std::size_t>(q)] || phi(s) >= own) continue;
+        if (chain_through(p, static_cast<std::size_t>(q), own)) return true;
+      }
+    }
+    return false;
+  }
+
+  bool route(const std::vector<std::size_t>& order, const std::vector<char>& ap) {
+    for (const std::size_t m : order) {
+      if (!ap[m] && phi(pos_[m]) > 0 && route_lower(m)) return true;
+    }
+    return false;
+  }
+
+ private:
+  [[nodiscard]] bool in_box(Cell c) const {
+    return c.x >= low_.x && c.y >= low_.y && c.z >= low_.z && c.x <= high_.x && c.y <= high_.y && c.z <= high_.z;
+  }
+  [[nodiscard]] bool in_grid(Cell c) const { return grid_.index(c) >= 0; }
+
+  void apply(std::size_t m, Cell to, MoveKind kind) {
+    moves_.push_back({pos_[m], to, kind});
+    grid_.set(pos_[m], kEmpty);
+    grid_.set(to, static_cast<std::int32_t>(m));
+    pos_[m] = to;
+  }
+  void undo_last(std::size_t m) {
+    const CellMove last = moves_.back();
+    moves_.pop_back();
+    grid_.set(last.to, kEmpty);
+    grid_.set(last.from, static_cast<std::int32_t>(m));
+    pos_[m] = last.from;
+  }
+
+  // True when the modules other than m are face-connected (a local test first, then a flood).
+  [[nodiscard]] bool connected_without(std::size_t m) const {
+    if (neighbours_joined_locally(pos_[m], others(pos_[m]))) return true;
+    const std::size_t from = m == 0 ? 1 : 0;
+    std::vector<char> seen(pos_.size(), 0);
+    std::vector<std::size_t> stack{from};
+    seen[from] = 1;
+    std::size_t reached = 1;
+    while (!stack.empty()) {
+      const std::size_t v = stack.back();
+      stack.pop_back();
+      for (const Cell d : kUnit) {
+        const std::int32_t w = grid_.at(pos_[v] + d);
+        if (w < 0 || static_cast<std::size_t>(w) == m || seen[static_cast<std::size_t>(w)]) continue;
+        seen[static_cast<std::size_t>(w)] = 1;
+        ++reached;
+        stack.push_back(static_cast<std::size_t>(w));
+      }
+    }
+    return reached + 1 == pos_.size();
+  }
+
+  // Module q (beside p, not an articulation point) steps to a cell of lower φ than p's, then p takes q's cell.
+  bool chain_through(std::size_t p, std::size_t q, std::int64_t own) {
+    const Cell s = pos_[q];
+    std::vector<std::pair<Cell, MoveKind>> aside;
+    for_each_move(s, others(s), [&](Cell to, MoveKind kind) {
+      if (in_box(to) && phi(to) < own) aside.emplace_back(to, kind);
+    });
+    std::stable_sort(aside.begin(), aside.end(),
+                     [&](const auto& a, const auto& b) { return phi(a.first) < phi(b.first); });
+    for (const auto& [t, kind] : aside) {
+      apply(q, t, kind);
+      std::optional<MoveKind> in;
+      for_each_move(pos_[p], others(pos_[p]), [&](Cell to, MoveKind k) {
+        if (to == s) in = k;
+      });
+      if (in && connected_without(p)) {
+        apply(p, s, *in);
+        return true;
+      }
+      undo_last(q);
+    }
+    return false;
+  }
+
+  // Module m (not an articulation point) travels to the nearest cell (in moves) of lower φ in the box.
+  bool route_lower(std::size_t m) {
+    const Cell from = pos_[m];
+    const std::int64_t own = phi(from);
+    struct Node {
+      Cell cell;
+      std::int32_t parent;
+      MoveKind kind;
+    };
+    std::vector<Node> nodes{{from, kEmpty, MoveKind::slide}};
+    scratch_.clear();
+    scratch_.set(from, 0);
+    std::int32_t found = kEmpty;
+    for (std::size_t head = 0; head < nodes.size() && found == kEmpty; ++head) {
+      const Cell here = nodes[head].cell;
+      for_each_move(here, others(from), [&](Cell to, MoveKind kind) {
+        if (found != kEmpty || !in_grid(to) || scratch_.at(to) >= 0) return;
+        scratch_.set(to, static_cast<std::int32_t>(nodes.size()));
+        nodes.push_back({to, static_cast<std::int32_t>(head), kind});
+        if (in_box(to) && phi(to) < own) found = static_cast<std::int32_t>(nodes.size() - 1);
+      });
+    }
+    scratch_.clear();
+    if (found == kEmpty) return false;
+    std::vector<std::size_t> path;
+    for (std::int32_t k = found; nodes[static_cast<std::size_t>(k)].parent != kEmpty;
+         k = nodes[static_cast<std::size_t>(k)].parent) {
+      path.push_back(static_cast<std::size_t>(k));
+    }
+    for (auto it = path.rbegin(); it != path.rend(); ++it) apply(m, nodes[*it].cell, nodes[*it].kind);
+    return true;
+  }
+
+  std::vector<Cell> pos_;
+  Grid grid_;
+  ScratchGrid scratch_;
+  Cell low_, high_;
+  std::vector<CellMove> moves_;
+};
+
+}  // namespace
+
+SearchOutcome compact_gather(const std::vector<Cell>& cells, const StopFn& stop, GatherCounts* counts) {
+  SearchOutcome out;
+  GatherCounts local;
+  GatherCounts& count = counts ? *counts : local;
+  count = {};
+  if (cells.size() < 2) {
+    out.moves = std::vector<CellMove>{};
+    out.note = "xyz-monotone";
+    return out;
+  }
+  Cell low = cells.front(), high = low;
+  widen(low, high, cells);
+  Gatherer g(cells, low, high);
+  // Every step lowers the total by at least one: a bound on the steps by construction.
+  const std::int64_t steps = g.total() + 1;
+  for (std::int64_t step = 0; step < steps && !g.monotone(); ++step) {
+    if (stop && stop()) {
+      out.note = "compaction: time limit reached";
+      return out;
+    }
+    const std::vector<std::size_t> order = g.order();
+    const std::vector<char> ap = g.articulation();
+    if (g.single(order, ap)) {
+      ++count.single;
+    } else if (g.chain(order, ap)) {
+      ++count.chain;
+    } else if (g.route(order, ap)) {
+      ++count.routed;
+    } else {
+      break;
+    }
+  }
+  std::vector<CellMove> moves = g.moves();
+  if (!g.monotone()) {
+    // Not seen in tests: the plain descent (towards the same corner) finishes it.
+    const SearchOutcome rest = compact_monotone(g.cells(), stop);
+    if (!rest.moves) {
+      out.note = rest.note;
+      return out;
+    }
+    count.descent = rest.moves->size();
+    moves.insert(moves.end(), rest.moves->begin(), rest.moves->end());
+  }
+  const std::vector<Cell> end = replay(cells, moves);
+  out.note = std::string(xyz_monotone(end) ? "xyz-monotone" : "not xyz-monotone (no module could go lower)") +
+             ": " + std::to_string(count.single) + " single moves, " + std::to_string(count.chain) +
+             " chain moves, " + std::to_string(count.routed) + " routes, " + std::to_string(count.descent) +
+             " moves of the descent";
+  out.moves = std::move(moves);
+  return out;
+}
+
+}  // namespace mrs::planning::detail
