@@ -119,9 +119,9 @@ void hard_pair(benchmark::State& state, std::size_t index) {
 }
 
 // The SWAT 2024 task: a random polycube compacted in place into an xyz-monotone shape. `compaction_moves` is our
-// implementation of the method (planning::compact, CompactionMethod::gather), `descent_moves` the older plain
-// descent; `moves` is the portfolio's plan from the same start to the method's compacted shape (as given),
-// `lower_bound` its bound. With `portfolio` false, only the two compactions (a quick look at the method).
+// implementation of the method (planning::compact, CompactionMethod::gather); `moves` is the portfolio's plan from
+// the same start to the method's compacted shape (as given), `lower_bound` its bound. With `portfolio` false
+// (`compaction/method-only`), the method against the older plain descent (`descent_moves`), no portfolio.
 void compaction(benchmark::State& state, bool portfolio) {
   const auto n = static_cast<std::size_t>(state.range(0));
   const Configuration start = polycube(n, 1);
@@ -129,15 +129,21 @@ void compaction(benchmark::State& state, bool portfolio) {
   planning::PlanResult r;
   for (auto _ : state) {
     c = planning::compact(start);
-    old = planning::compact(start, planning::CompactionMethod::descent);
-    if (portfolio) r = planning::plan(start, c.final_configuration);
+    if (portfolio) {
+      r = planning::plan(start, c.final_configuration);
+    } else {
+      old = planning::compact(start, planning::CompactionMethod::descent);
+    }
     benchmark::DoNotOptimize(c.plan.moves.data());
   }
   if (portfolio) report(state, r, n);
   state.counters["compaction_moves"] = static_cast<double>(c.plan.moves.size());
-  state.counters["descent_moves"] = static_cast<double>(old.plan.moves.size());
-  state.counters["monotone"] = c.monotone && old.monotone ? 1.0 : 0.0;
-  if (!portfolio) state.SetLabel(c.note);
+  state.counters["monotone"] = c.monotone ? 1.0 : 0.0;
+  if (!portfolio) {
+    state.counters["descent_moves"] = static_cast<double>(old.plan.moves.size());
+    state.counters["descent_monotone"] = old.monotone ? 1.0 : 0.0;
+    state.SetLabel(c.note);
+  }
 }
 
 void catalogue(benchmark::State& state, const std::string& from, const std::string& to, planning::Planner planner) {

@@ -72,8 +72,8 @@ class Gatherer {
     Cell low = pos_.front();
     for (const Cell c : pos_) low = {std::min(low.x, c.x), std::min(low.y, c.y), std::min(low.z, c.z)};
     return std::all_of(pos_.begin(), pos_.end(), [&](Cell c) {
-      return (c.x == low.x || grid_.occupied(c - Cell{1, 0, 0})) && (c.y == low.y || grid_.occupied(c - Cell{0, 1, 0})) &&
-             (c.z == low.z || grid_.occupied(c - Cell{0, 0, 1}));
+      return (c.x == low.x || grid_.occupied(c - Cell{1, 0, 0})) &&
+             (c.y == low.y || grid_.occupied(c - Cell{0, 1, 0})) && (c.z == low.z || grid_.occupied(c - Cell{0, 0, 1}));
     });
   }
 
@@ -290,10 +290,9 @@ SearchOutcome compact_gather(const std::vector<Cell>& cells, const StopFn& stop,
     moves.insert(moves.end(), rest.moves->begin(), rest.moves->end());
   }
   const std::vector<Cell> end = replay(cells, moves);
-  out.note = std::string(xyz_monotone(end) ? "xyz-monotone" : "not xyz-monotone (no module could go lower)") +
-             ": " + std::to_string(count.single) + " single moves, " + std::to_string(count.chain) +
-             " chain moves, " + std::to_string(count.routed) + " routes, " + std::to_string(count.descent) +
-             " moves of the descent";
+  out.note = std::string(xyz_monotone(end) ? "xyz-monotone" : "not xyz-monotone (no module could go lower)") + ": " +
+             std::to_string(count.single) + " single moves, " + std::to_string(count.chain) + " chain moves, " +
+             std::to_string(count.routed) + " routes, " + std::to_string(count.descent) + " moves of the descent";
   out.moves = std::move(moves);
   return out;
 }

@@ -25,7 +25,6 @@ struct GatherCounts {
 // (the paper's potential), so the number of steps is at most the start's potential. A step is the cheapest that
 // exists for the highest module that has one: a single move, a two-module chain move, or a route. `counts`, if
 // given, receives the steps taken. Deterministic; every move legal with the rest connected.
-SearchOutcome compact_gather(const std::vector<graph::Cell>& cells, const StopFn& stop,
-                             GatherCounts* counts = nullptr);
+SearchOutcome compact_gather(const std::vector<graph::Cell>& cells, const StopFn& stop, GatherCounts* counts = nullptr);
 
 }  // namespace mrs::planning::detail

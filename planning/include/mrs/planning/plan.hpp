@@ -191,8 +191,7 @@ struct Compaction {
   bool monotone = false;
   std::string note;
 };
-[[nodiscard]] Compaction compact(const graph::Configuration& start,
-                                 CompactionMethod method = CompactionMethod::gather);
+[[nodiscard]] Compaction compact(const graph::Configuration& start, CompactionMethod method = CompactionMethod::gather);
 
 /// Single-module move distance: the least number of moves one module needs from a to b when nothing is in its
 /// way and every support it wants is present, max(‖b − a‖∞, ⌈‖b − a‖₁ / 2⌉) (a slide changes one coordinate by
