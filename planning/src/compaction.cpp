@@ -15,9 +15,10 @@
 //     φ(t) − φ(p) < 0. This is the paper's move of a pillar's foot under its neighbour, in general form: a module
 //     that cannot leave (it holds the shape together, or nothing supports its way down) is replaced by one that can;
 //  3. a route: the module travels alone (breadth-first over legal moves, the others fixed) to the nearest cell of
-//     lower φ in the box (the paper's long-range operations: a pillar shoved, a low component cleared).
-// The gathering stops as soon as the shape is xyz-monotone. Should no step exist before that (not seen on any
-// test), the plain descent of complete.cpp finishes it, and the note says so.
+//     lower φ in the box (where the paper has long-range operations: a pillar shoved, a low component cleared).
+// The gathering stops as soon as the shape is xyz-monotone. Should no step exist before that (about 4 % of random
+// polycubes and trees up to 120 modules: our steps never raise the potential, the paper's pillar shoves do on
+// the way), the plain descent of complete.cpp (towards the corner by x + y + z) finishes it, and the note says so.
 #include "compaction.hpp"
 
 #include <algorithm>
@@ -280,7 +281,7 @@ SearchOutcome compact_gather(const std::vector<Cell>& cells, const StopFn& stop,
   }
   std::vector<CellMove> moves = g.moves();
   if (!g.monotone()) {
-    // Not seen in tests: the plain descent (towards the same corner) finishes it.
+    // Stuck off monotone (no step lowers φ): the plain descent (towards the same corner) finishes it.
     const SearchOutcome rest = compact_monotone(g.cells(), stop);
     if (!rest.moves) {
       out.note = rest.note;

@@ -64,9 +64,10 @@ RC_GTEST_PROP(Compaction, GatherEndsXyzMonotoneCheckedAndDeterministicUpTo120Mod
   const planning::Compaction c = planning::compact(start);
   const std::string problem = compaction_problem(start, c);
   RC_ASSERT(problem == std::string());
-  // Which kinds of step the gathering needed (planning/README.md says: single moves only, so far).
-  RC_CLASSIFY(c.note.find(" 0 chain moves, 0 routes, 0 moves of the descent") == std::string::npos,
-              "chains, routes or the descent needed");
+  // Which kinds of step the gathering needed (planning/README.md, "Compaction", gives the shares).
+  RC_CLASSIFY(c.note.find(" 0 chain moves") == std::string::npos, "chain moves");
+  RC_CLASSIFY(c.note.find(" 0 routes") == std::string::npos, "routes");
+  RC_CLASSIFY(c.note.find(" 0 moves of the descent") == std::string::npos, "the descent");
   // Work proportional to the sum of coordinates: every move lowers the potential (at most 20 per unit of
   // coordinate) by at least one, routes aside.
   RC_ASSERT(c.plan.moves.size() <= static_cast<std::size_t>(20 * coordinate_sum(start.cells())) + 1);
