@@ -5,6 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -122,9 +123,10 @@ void hard_pair(benchmark::State& state, std::size_t index) {
 // implementation of the method (planning::compact, CompactionMethod::gather); `moves` is the portfolio's plan from
 // the same start to the method's compacted shape (as given), `lower_bound` its bound. With `portfolio` false
 // (`compaction/method-only`), the method against the older plain descent (`descent_moves`), no portfolio.
+// Arguments: modules, polycube seed.
 void compaction(benchmark::State& state, bool portfolio) {
   const auto n = static_cast<std::size_t>(state.range(0));
-  const Configuration start = polycube(n, 1);
+  const Configuration start = polycube(n, static_cast<std::uint64_t>(state.range(1)));
   planning::Compaction c, old;
   planning::PlanResult r;
   for (auto _ : state) {
@@ -211,10 +213,12 @@ void register_all() {
   for (const bool portfolio : {true, false}) {
     benchmark::RegisterBenchmark(portfolio ? "compaction/swat2024-task" : "compaction/method-only",
                                  [portfolio](benchmark::State& s) { compaction(s, portfolio); })
-        ->Arg(50)
-        ->Arg(100)
-        ->Arg(300)
-        ->Arg(1000)
+        ->Args({50, 1})
+        ->Args({100, 1})
+        ->Args({300, 1})
+        ->Args({300, 2})
+        ->Args({300, 3})
+        ->Args({1000, 1})
         ->Unit(benchmark::kMillisecond)
         ->Iterations(1);
   }
