@@ -20,7 +20,10 @@
 //  - waiting cut, when no early cut holds: on the candidate of most excess moves, m stays where it is as long as
 //    the others' moves allow (up to the first that fails with it there, or the window's end), then walks in the
 //    configuration of that moment and waits on the target to the window's end (the rest of the window replayed
-//    with it there). The walk is inserted into the plan after the move before that moment.
+//    with it there). The walk is inserted into the plan after the move before that moment;
+//  - catching up, when that walk or the rest of the window fails: from the same search (m waited on its cell up
+//    to that moment), m walks to where the input has it at that moment, if that is shorter than its own moves up
+//    to there; the configuration after it is the input's, so nothing later is replayed.
 // After the window the configuration is the input plan's, so the rest of the plan stays legal untouched.
 // Passes repeat while they cut at least 1/kPassGain of the moves (kPasses at most): one cut can expose another.
 //
@@ -403,7 +406,8 @@ class Sweep {
     bool found = false;
     const bool free = failed != kInsertFailed && state_.legal_to_lift(m);
     state_.lift(m);
-    if (free && walks(mv.from, std::min(kMaxDepth, static_cast<int>(best.gain) - 1))) {
+    const bool searched = free && walks(mv.from, std::min(kMaxDepth, static_cast<int>(best.gain) - 1));
+    if (searched) {
       const auto it = reached_.find(best.target);
       found = it != reached_.end() && static_cast<std::size_t>(it->second.distance) < best.gain;
       if (found && failed != kPlayed) {
@@ -413,7 +417,9 @@ class Sweep {
         state_.lift(m);
       }
     }
-    if (found) walk_ = walk_to(mv.module, mv.from, best.target);
+    Candidate chosen = best;
+    if (!found && searched && failed != kPlayed) chosen = catch_up(m, at, found);
+    if (found) walk_ = walk_to(mv.module, mv.from, chosen.target);
     // m is off the lattice while the others go back to time t (one of them may have stood on m's cells since),
     // then back on its cell.
     undo();
@@ -422,9 +428,26 @@ class Sweep {
     // A walk already inserted after `at` (by a module whose window ended there) comes first, as in the replay.
     std::vector<Move>& slot = inserts_[at];
     slot.insert(slot.end(), walk_.begin(), walk_.end());
-    drop(m, ordinal_[t], best.last);
+    drop(m, ordinal_[t], chosen.last);
     stats_.loops += walk_.empty() ? 1 : 0;
     return true;
+  }
+
+  // Catching up, when the waiting cut's walk to its candidate fails: m waited on its cell up to move `at` (the
+  // others' moves up to there legal with it there, the last walk search made from there at that moment); it walks
+  // now to where the input has it at that moment (after its last own move up to `at`), when that walk is shorter
+  // than its own moves to there. The configuration after it is the input's, so nothing later needs replaying.
+  // Sets `found` and returns that candidate.
+  Candidate catch_up(std::size_t m, std::size_t at, bool& found) const {
+    const Candidate* last = nullptr;
+    for (const Candidate& c : candidates_) {
+      if (own_[m][c.last] <= at && (!last || c.last > last->last)) last = &c;
+    }
+    // Only the candidate of m's last own move up to `at`: a later own move before `at` would come out of order.
+    if (!last || (last->last + 1 < own_[m].size() && own_[m][last->last + 1] <= at)) return Candidate{};
+    const auto it = reached_.find(last->target);
+    found = it != reached_.end() && static_cast<std::size_t>(it->second.distance) < last->gain;
+    return *last;
   }
 
   const std::vector<Move>& in_;
