@@ -418,7 +418,10 @@ class Sweep {
       }
     }
     Candidate chosen = best;
-    if (!found && searched && failed != kPlayed) chosen = catch_up(m, at, found);
+    if (!found && searched && failed != kPlayed) {
+      chosen = catch_up(m, at, found);
+      stats_.caught_up += found ? 1 : 0;
+    }
     if (found) walk_ = walk_to(mv.module, mv.from, chosen.target);
     // m is off the lattice while the others go back to time t (one of them may have stood on m's cells since),
     // then back on its cell.
@@ -520,8 +523,9 @@ void shorten_result(const graph::Configuration& start, const graph::Configuratio
   const double sweep_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
   PlanAttempt attempt{"shorten", Status::solved, result.plan.moves.size(), 0.0, ""};
   attempt.note = std::to_string(st.before) + " -> " + std::to_string(st.after) + " moves: " + std::to_string(st.cuts) +
-                 " detours cut (" + std::to_string(st.loops) + " loops) in " + std::to_string(st.passes) + " passes (" +
-                 std::to_string(st.replayed) + " moves replayed, " + std::to_string(st.searched) + " cells searched, " +
+                 " detours cut (" + std::to_string(st.loops) + " loops, " + std::to_string(st.caught_up) +
+                 " caught up) in " + std::to_string(st.passes) + " passes (" + std::to_string(st.replayed) +
+                 " moves replayed, " + std::to_string(st.searched) + " cells searched, " +
                  std::to_string(sweep_seconds) + " s)" + (st.stopped ? ", stopped by the deadline" : "");
   if (moves.size() < result.plan.moves.size()) {
     // Every module ends where it ended: the assignment, placement and final configuration stay; the checker

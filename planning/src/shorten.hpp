@@ -15,14 +15,15 @@ namespace mrs::planning::detail {
 
 // What shorten_moves() did.
 struct ShortenStats {
-  std::size_t before = 0;    // moves in
-  std::size_t after = 0;     // moves out (<= before)
-  std::size_t cuts = 0;      // detours replaced: loops dropped and walks shortened
-  std::size_t loops = 0;     // of which the module came back to a cell and its moves in between were dropped
-  std::size_t passes = 0;    // sweeps over the plan
-  std::size_t replayed = 0;  // moves replayed to validate candidates (bounded by kReplayFactor · moves per pass)
-  std::size_t searched = 0;  // cells reached by walk searches (bounded by max(kSearchFloor, kSearchFactor · moves))
-  bool stopped = false;      // stop() said to give up (what was cut until then is kept)
+  std::size_t before = 0;     // moves in
+  std::size_t after = 0;      // moves out (<= before)
+  std::size_t cuts = 0;       // detours replaced: loops dropped and walks shortened
+  std::size_t loops = 0;      // of which the module came back to a cell and its moves in between were dropped
+  std::size_t caught_up = 0;  // of which the module waited and then walked to where the input has it (shorten.cpp)
+  std::size_t passes = 0;     // sweeps over the plan
+  std::size_t replayed = 0;   // moves replayed to validate candidates (bounded by kReplayFactor · moves per pass)
+  std::size_t searched = 0;   // cells reached by walk searches (bounded by max(kSearchFloor, kSearchFactor · moves))
+  bool stopped = false;       // stop() said to give up (what was cut until then is kept)
 };
 
 // Given moves that are valid from `start` (every move legal under the sliding-cube model, the structure

@@ -164,6 +164,25 @@ RC_GTEST_PROP(Shorten, ShortenedPlansCheckAndAreNeverLonger, ()) {
   RC_ASSERT(shorter.size() < longer.size());
 }
 
+// Catching up (shorten.cpp): on plan()'s answers for labelled 300-module pairs, the shortened plans check, the
+// catching-up cuts are among the cuts, and some are made (a module that waited walks to where the input has it).
+TEST(Shorten, CatchingUpCutsCheck) {
+  std::size_t caught_up = 0;
+  for (const std::uint64_t seed : {1, 3}) {
+    const auto [start, goal] = labelled_pair(300, 15, seed);
+    const planning::PlanResult r = planning::plan(start, goal);
+    ASSERT_EQ(r.status, planning::Status::solved) << r.note;
+    planning::detail::ShortenStats stats;
+    const std::vector<Move> shorter = planning::detail::shorten_moves(start, r.plan.moves, {}, &stats);
+    EXPECT_TRUE(problem(start, goal, r, shorter).empty());
+    EXPECT_LE(shorter.size(), r.plan.moves.size());
+    EXPECT_LE(stats.caught_up, stats.cuts);
+    caught_up += stats.caught_up;
+  }
+  RecordProperty("caught_up", static_cast<int>(caught_up));
+  EXPECT_GT(caught_up, 0U);
+}
+
 // The deadline: a stop function that is already true leaves the moves as they are.
 TEST(Shorten, StopsAtOnce) {
   const auto [start, goal] = labelled_pair(40, 2, 9);
