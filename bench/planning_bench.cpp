@@ -14,6 +14,8 @@
 #include "mrs/planning/ompl_benchmark.hpp"
 #include "mrs/planning/plan.hpp"
 
+#include "bench_main.hpp"
+
 namespace {
 
 using mrs::graph::Configuration;
@@ -220,9 +222,5 @@ void register_all() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  register_all();
-  benchmark::Initialize(&argc, argv);
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
+  return mrs::bench::run_benchmarks(argc, argv, &register_all, mrs::bench::UnknownArguments::ignore);
 }

@@ -19,6 +19,8 @@
 #include "mrs/planning/schedule.hpp"
 #include "mrs/proofs/step_checker.hpp"
 
+#include "bench_main.hpp"
+
 namespace {
 
 using mrs::graph::Configuration;
@@ -115,10 +117,5 @@ void register_all() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  register_all();
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
+  return mrs::bench::run_benchmarks(argc, argv, &register_all, mrs::bench::UnknownArguments::refuse);
 }

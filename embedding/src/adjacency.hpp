@@ -1,15 +1,17 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // embedding/src/adjacency.hpp (private to embedding/): a design's neighbour lists as plain ints, the form the
-// searches (exact, topological, exit condition) index by module, and the witness those searches return.
+// searches (exact, topological, exit condition) index by module, the pair and compatibility table the exact and
+// topological searches share, and the witness those searches return.
 #pragma once
 
+#include <algorithm>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
-#include <algorithm>
-
 #include "mrs/graph/design.hpp"
 #include "mrs/proofs/embedding_witness.hpp"
+#include "stage.hpp"
 
 namespace mrs::embedding::detail {
 
@@ -23,6 +25,47 @@ inline Adjacency adjacency_of(const graph::Design& design) {
   }
   return adj;
 }
+
+/// The pair a search on int ids works on: both designs, the stage's limits, their neighbour lists and sizes, and
+/// the compatibility table (u may image to v: functions(u) ⊆ functions(v) and deg(v) ≥ deg(u)). The exact and the
+/// topological search derive from it.
+class SearchPair {
+ protected:
+  SearchPair(const graph::Design& sub, const graph::Design& super, const StageLimits& limits)
+      : sub_(sub),
+        super_(super),
+        limits_(limits),
+        adj1_(adjacency_of(sub)),
+        adj2_(adjacency_of(super)),
+        n1_(sub.module_count()),
+        n2_(super.module_count()) {}
+
+  /// Fills the compatibility table row by row, O(|M1|·|M2|) subset tests; false when the deadline passed first
+  /// (polled every 16 rows).
+  bool compute_compatibility() {
+    compatible_.assign(n1_ * n2_, 0);
+    for (std::size_t u = 0; u < n1_; ++u) {
+      if (u % 16 == 0 && limits_.past_deadline()) return false;
+      const auto& fu = sub_.modules()[u].functions;
+      for (std::size_t v = 0; v < n2_; ++v) {
+        compatible_[u * n2_ + v] =
+            adj2_[v].size() >= adj1_[u].size() && fu.subset_of(super_.modules()[v].functions) ? 1 : 0;
+      }
+    }
+    return true;
+  }
+
+  [[nodiscard]] bool compatible(std::size_t u, std::size_t v) const { return compatible_[u * n2_ + v] != 0; }
+
+  const graph::Design& sub_;
+  const graph::Design& super_;
+  const StageLimits& limits_;
+  Adjacency adj1_;
+  Adjacency adj2_;
+  std::size_t n1_;
+  std::size_t n2_;
+  std::vector<char> compatible_;  // u * n2_ + v: 1 when sub module u may image to super module v
+};
 
 /// The witness of a search that works on int ids: `image[u]` for each sub module, `paths[i]` for sub link i in
 /// either direction (turned so that it runs from h(a) to h(b)).

@@ -83,16 +83,10 @@ bool sorted_contains(const std::vector<int>& sorted, int value) {
   return std::binary_search(sorted.begin(), sorted.end(), value);
 }
 
-class Search {
+class Search : SearchPair {
  public:
   Search(const graph::Design& sub, const graph::Design& super, const StageLimits& limits)
-      : sub_(sub),
-        super_(super),
-        limits_(limits),
-        adj1_(adjacency_of(sub)),
-        adj2_(adjacency_of(super)),
-        n1_(sub.module_count()),
-        n2_(super.module_count()) {}
+      : SearchPair(sub, super, limits) {}
 
   StageOutcome run() {
     StageOutcome out;
@@ -189,22 +183,6 @@ class Search {
     out.note = "time limit reached before the first search node";
     return out;
   }
-
-  // The compatibility table, row by row; false when the deadline passed first.
-  bool compute_compatibility() {
-    compatible_.assign(n1_ * n2_, 0);
-    for (std::size_t u = 0; u < n1_; ++u) {
-      if (u % 16 == 0 && limits_.past_deadline()) return false;
-      const auto& fu = sub_.modules()[u].functions;
-      for (std::size_t v = 0; v < n2_; ++v) {
-        compatible_[u * n2_ + v] =
-            adj2_[v].size() >= adj1_[u].size() && fu.subset_of(super_.modules()[v].functions) ? 1 : 0;
-      }
-    }
-    return true;
-  }
-
-  bool compatible(std::size_t u, std::size_t v) const { return compatible_[u * n2_ + v] != 0; }
 
   enum class RootMatching { exists, none, stopped };
 
@@ -548,14 +526,6 @@ class Search {
     return witness_from(sub_, image_, paths_);
   }
 
-  const graph::Design& sub_;
-  const graph::Design& super_;
-  const StageLimits& limits_;
-  Adjacency adj1_;
-  Adjacency adj2_;
-  std::size_t n1_;
-  std::size_t n2_;
-  std::vector<char> compatible_;
   std::vector<int> image_;                                    // S1 vertex -> S2 vertex, or kFree
   std::vector<int> owner_;                                    // S2 vertex -> S1 vertex it images, kFree or kInterior
   std::vector<int> unplaced_neighbours_;                      // per S1 vertex

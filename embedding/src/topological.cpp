@@ -70,17 +70,10 @@ constexpr std::size_t kMaxPairs = 64'000'000;
 
 enum class Run { found, failed, restart, limit };
 
-class Topological {
+class Topological : SearchPair {
  public:
   Topological(const graph::Design& sub, const graph::Design& super, const StageLimits& limits)
-      : sub_(sub),
-        super_(super),
-        limits_(limits),
-        adj1_(adjacency_of(sub)),
-        adj2_(adjacency_of(super)),
-        n1_(sub.module_count()),
-        n2_(super.module_count()),
-        rng_(limits.seed) {}
+      : SearchPair(sub, super, limits), rng_(limits.seed) {}
 
   StageOutcome run() {
     StageOutcome out;
@@ -124,16 +117,10 @@ class Topological {
  private:
   // The tables of the search; false when the deadline passed while they were built (row by row).
   bool prepare() {
-    compatible_.assign(n1_ * n2_, 0);
+    if (!compute_compatibility()) return false;
     domain_size_.assign(n1_, 0);
     for (std::size_t u = 0; u < n1_; ++u) {
-      if (u % 16 == 0 && limits_.past_deadline()) return false;
-      const auto& fu = sub_.modules()[u].functions;
-      for (std::size_t v = 0; v < n2_; ++v) {
-        const bool ok = adj2_[v].size() >= adj1_[u].size() && fu.subset_of(super_.modules()[v].functions);
-        compatible_[u * n2_ + v] = ok ? 1 : 0;
-        domain_size_[u] += ok ? 1 : 0;
-      }
+      for (std::size_t v = 0; v < n2_; ++v) domain_size_[u] += compatible(u, v) ? 1 : 0;
     }
     // Function classes of the sub (distinct non-empty function sets) and which super modules have each.
     std::map<std::vector<std::string>, int> index;
@@ -233,7 +220,6 @@ class Topological {
     return true;
   }
 
-  bool compatible(std::size_t u, std::size_t v) const { return compatible_[u * n2_ + v] != 0; }
   bool is_free(int v) const { return owner_[static_cast<std::size_t>(v)] == kFree; }
 
   void take(int v, int what) {
@@ -591,15 +577,7 @@ class Topological {
     return witness_from(sub_, image, pieces);
   }
 
-  const graph::Design& sub_;
-  const graph::Design& super_;
-  const StageLimits& limits_;
-  Adjacency adj1_;
-  Adjacency adj2_;
-  std::size_t n1_;
-  std::size_t n2_;
   std::mt19937_64 rng_;
-  std::vector<char> compatible_;
   std::vector<std::size_t> domain_size_;
   std::vector<int> class_of_;
   std::vector<const graph::FunctionSet*> class_functions_;

@@ -54,6 +54,22 @@ Design design_of(std::string name, std::vector<Module> modules, const std::strin
 
 nlohmann::ordered_json colour_json(Rgb c) { return nlohmann::ordered_json::array({c.r, c.g, c.b}); }
 
+/// The modules of a JSON list of at most kMaxModules entries (`what` names them in the message): module i is
+/// read from entry i by `read` and labelled i.
+template <class Read>
+std::vector<Module> read_modules(const JsonCursor& list, const char* what, const Read& read) {
+  const std::size_t n = list.expect_array();
+  if (n > kMaxModules) list.fail(fmt::format("expected at most {} {}", kMaxModules, what));
+  std::vector<Module> modules;
+  modules.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    Module m = read(list.at(i));
+    m.label = ModuleLabel(static_cast<std::uint64_t>(i));
+    modules.push_back(std::move(m));
+  }
+  return modules;
+}
+
 }  // namespace
 
 FunctionSet functions_of_colour(Rgb colour) {
@@ -111,21 +127,15 @@ Design parse_cubeslider(std::string_view text, const std::string& source, const 
   if (const auto version = root.find("_version")) (void)version->as_integer(1, 1);
   if (root.has("cubes") == root.has("squares")) root.fail("expected one list of cubes: \"cubes\" (or \"squares\")");
   const JsonCursor cubes = root.at(root.has("cubes") ? "cubes" : "squares");
-  const std::size_t n = cubes.expect_array();
-  if (n > kMaxModules) cubes.fail(fmt::format("expected at most {} cubes", kMaxModules));
-  std::vector<Module> modules;
-  modules.reserve(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const JsonCursor cube = cubes.at(i);
+  std::vector<Module> modules = read_modules(cubes, "cubes", [](const JsonCursor& cube) {
     cube.expect_object({"x", "y", "z", "color"});
     Module m;
-    m.label = ModuleLabel(static_cast<std::uint64_t>(i));
     m.cell = Cell{coordinate(cube.at("x")), coordinate(cube.at("y")), coordinate(cube.at("z"))};
     // CubeSlider's default for a cube without a colour is its blue.
     m.functions = cube.has("color") ? functions_of_colour(colour_from_json(cube.at("color")))
                                     : functions_of_colour(kFunctionColours[1].colour);
-    modules.push_back(std::move(m));
-  }
+    return m;
+  });
   return design_of(name, std::move(modules), source, [&](std::size_t i) { return cubes.at(i).path(); });
 }
 
@@ -155,17 +165,11 @@ Design parse_pathfinder(std::string_view text, const std::string& source, const 
   if (const auto description = root.find("description")) (void)description->as_string();
   const std::string design_name = root.has("name") ? root.at("name").as_string() : name;
   const JsonCursor list = root.at("modules");
-  const std::size_t n = list.expect_array();
-  if (n > kMaxModules) list.fail(fmt::format("expected at most {} modules", kMaxModules));
-  std::vector<Module> modules;
-  modules.reserve(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const JsonCursor entry = list.at(i);
+  std::vector<Module> modules = read_modules(list, "modules", [order](const JsonCursor& entry) {
     entry.expect_object({"position", "static", "properties"});
     const JsonCursor position = entry.at("position");
     position.expect_array(static_cast<std::size_t>(order));
     Module m;
-    m.label = ModuleLabel(static_cast<std::uint64_t>(i));
     m.cell = Cell{coordinate(position.at(std::size_t{0})), coordinate(position.at(std::size_t{1})),
                   order == 3 ? coordinate(position.at(std::size_t{2})) : 0};
     if (const auto fixed = entry.find("static")) (void)fixed->as_bool();
@@ -176,8 +180,8 @@ Design parse_pathfinder(std::string_view text, const std::string& source, const 
         m.functions = functions_of_colour(colour_from_json(colour->at("color")));
       }
     }
-    modules.push_back(std::move(m));
-  }
+    return m;
+  });
   return design_of(design_name, std::move(modules), source,
                    [&](std::size_t i) { return list.at(i).at("position").path(); });
 }

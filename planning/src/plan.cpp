@@ -300,34 +300,15 @@ std::string to_string(Planner planner) { return name_of(kPlanners, planner); }
 
 std::optional<Planner> planner_from_string(const std::string& name) { return value_named(kPlanners, name); }
 
-std::string to_string(Assignment assignment) { return assignment == Assignment::mincost ? "mincost" : "embedding"; }
+std::string to_string(Assignment assignment) { return name_of(kAssignments, assignment); }
 
-std::optional<Assignment> assignment_from_string(const std::string& name) {
-  if (name == "mincost") return Assignment::mincost;
-  if (name == "embedding") return Assignment::embedding;
-  return std::nullopt;
-}
+std::optional<Assignment> assignment_from_string(const std::string& name) { return value_named(kAssignments, name); }
 
 std::string to_string(MoveKind kind) { return kind == MoveKind::slide ? "slide" : "convex"; }
 
-std::string to_string(Placement placement) {
-  switch (placement) {
-    case Placement::as_given:
-      return "as-given";
-    case Placement::overlap:
-      return "overlap";
-    case Placement::best:
-      return "best";
-  }
-  return "as-given";
-}
+std::string to_string(Placement placement) { return name_of(kPlacements, placement); }
 
-std::optional<Placement> placement_from_string(const std::string& name) {
-  for (const Placement p : {Placement::as_given, Placement::overlap, Placement::best}) {
-    if (to_string(p) == name) return p;
-  }
-  return std::nullopt;
-}
+std::optional<Placement> placement_from_string(const std::string& name) { return value_named(kPlacements, name); }
 
 std::string to_string(Status status) {
   switch (status) {

@@ -90,6 +90,17 @@ auto run_cancellable(std::optional<double> time_limit, Work work) -> std::invoke
   return done.get();
 }
 
+/// run_cancellable for a layer's entry point over Params: `solve(p)` on a copy `p` of `params` whose deadline is
+/// the one run_cancellable builds from `time_limit`.
+template <class Params, class Solve>
+auto run_with_deadline(std::optional<double> time_limit, const Params& params, Solve solve) {
+  return run_cancellable(time_limit, [params, solve = std::move(solve)](const Deadline& deadline) {
+    Params p = params;
+    p.deadline = deadline;
+    return solve(p);
+  });
+}
+
 /// A JSON value as the Python object json.loads would give (objects keep their key order).
 template <class Json>
 py::object to_python(const Json& value) {

@@ -105,9 +105,7 @@ void bind_embedding(py::module_& m) {
         auto answer = std::make_shared<EmbedAnswer>();
         answer->sub = sub;
         answer->super = super;
-        answer->result = run_cancellable(time_limit, [sub, super, params](const Deadline& deadline) {
-          embedding::EmbedParams p = params;
-          p.deadline = deadline;
+        answer->result = run_with_deadline(time_limit, params, [sub, super](const embedding::EmbedParams& p) {
           return embedding::decide(*sub, *super, p);
         });
         return answer;

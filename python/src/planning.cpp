@@ -306,9 +306,7 @@ std::shared_ptr<FewerAnswer> plan_fewer_answer(std::shared_ptr<const graph::Conf
   auto answer = std::make_shared<FewerAnswer>();
   answer->robot = robot;
   answer->target = target;
-  answer->result = run_cancellable(time_limit, [robot, target, params](const Deadline& deadline) {
-    planning::PlanParams p = params;
-    p.deadline = deadline;
+  answer->result = run_with_deadline(time_limit, params, [robot, target](const planning::PlanParams& p) {
     return controller::form(*robot, *target, controller::form_params_for(p));
   });
   return answer;
@@ -342,9 +340,7 @@ py::object plan_call(const DesignPtr& start_design, const DesignPtr& goal_design
   answer->start = start;
   answer->goal = goal;
   answer->placement_method = placement;
-  answer->result = run_cancellable(time_limit, [start, goal, params, parallel](const Deadline& deadline) {
-    planning::PlanParams p = params;
-    p.deadline = deadline;
+  answer->result = run_with_deadline(time_limit, params, [start, goal, parallel](const planning::PlanParams& p) {
     return parallel ? planning::plan_parallel(*start, *goal, p) : planning::plan(*start, *goal, p);
   });
   return py::cast(answer);

@@ -13,10 +13,10 @@
 namespace mrs::embedding {
 namespace {
 
-// `last` is the table's last enumerator; `from_string` is the table's parser.
+// `from_string` is the table's parser. The enum and the table are derived from the same X-macro rows, so row i
+// must hold enumerator i (the dispatch tables index by enumerator).
 template <class E, std::size_t N, class FromString>
-void expect_one_row_per_value(const std::array<NameRow<E>, N>& table, E last, FromString from_string) {
-  ASSERT_EQ(N, static_cast<std::size_t>(last) + 1);
+void expect_one_row_per_value(const std::array<NameRow<E>, N>& table, FromString from_string) {
   std::set<std::string> seen;
   for (std::size_t i = 0; i < N; ++i) {
     const auto value = static_cast<E>(i);
@@ -29,13 +29,13 @@ void expect_one_row_per_value(const std::array<NameRow<E>, N>& table, E last, Fr
 }
 
 TEST(Names, EveryAlgorithmHasOneRowAndItsNameRoundTrips) {
-  expect_one_row_per_value(kAlgorithms, Algorithm::topological, algorithm_from_string);
+  expect_one_row_per_value(kAlgorithms, algorithm_from_string);
   EXPECT_EQ(to_string(Algorithm::automatic), "auto");
   EXPECT_FALSE(algorithm_from_string("automatic").has_value());
 }
 
 TEST(Names, EveryStageHasOneRowAndItsNameRoundTrips) {
-  expect_one_row_per_value(kStages, Stage::exact, stage_from_string);
+  expect_one_row_per_value(kStages, stage_from_string);
   EXPECT_EQ(to_string(Stage::set_rootings), "set-rootings");
   EXPECT_FALSE(stage_from_string("set_rootings").has_value());
 }

@@ -154,4 +154,21 @@ TEST(PlannerNames, EveryRowOfTheTableRoundTripsAndNamesAreDistinct) {
   EXPECT_FALSE(planning::planner_from_string("portfolio").has_value());
 }
 
+TEST(AssignmentAndPlacementNames, EveryRowOfTheirTablesRoundTripsAndNamesAreDistinct) {
+  std::set<std::string> names;
+  for (const auto& row : planning::kAssignments) {
+    EXPECT_EQ(planning::to_string(row.value), std::string(row.name));
+    EXPECT_EQ(planning::assignment_from_string(std::string(row.name)), row.value);
+    EXPECT_TRUE(names.insert(std::string(row.name)).second) << row.name;
+  }
+  for (const auto& row : planning::kPlacements) {
+    EXPECT_EQ(planning::to_string(row.value), std::string(row.name));
+    EXPECT_EQ(planning::placement_from_string(std::string(row.name)), row.value);
+    EXPECT_TRUE(names.insert(std::string(row.name)).second) << row.name;
+  }
+  EXPECT_EQ(planning::to_string(planning::Placement::as_given), "as-given");
+  EXPECT_FALSE(planning::placement_from_string("as_given").has_value());
+  EXPECT_FALSE(planning::assignment_from_string("min-cost").has_value());
+}
+
 }  // namespace

@@ -227,30 +227,32 @@ int convert(ConvertOptions& o) {
   return 0;
 }
 
-const mrs::cli::CommandRegistrar kConvert{
-    "convert", 27, [](CLI::App& app) {
-      auto options = std::make_shared<ConvertOptions>();
-      auto* sub = app.add_subcommand(
-          "convert",
-          "Convert a configuration (and a plan) between mrs-design-1 and CubeSlider's or Pathfinder's formats "
-          "(the input's format is recognised from its content)");
-      sub->add_option("input", options->input,
-                      "mrs-design-1, CubeSlider world (.json), Pathfinder configuration (.json) or scenario (.scen); - "
-                      "for standard input")
-          ->required();
-      sub->add_option(
-             "--to", options->to,
-             "mrs or mrs-design-1 (ours), cubeslider, pathfinder (configuration JSON; with a plan: a .scen), scen")
-          ->required()
-          ->check(CLI::IsMember({"mrs", "mrs-design-1", "cubeslider", "pathfinder", "scen"}));
-      sub->add_option("-o,--output", options->output, "File to write (atomically), - for standard output")->required();
+// The subcommand `convert` and its options into `o`.
+CLI::App* add_convert_command(CLI::App& app, ConvertOptions& o) {
+  auto* sub = app.add_subcommand("convert",
+                                 "Convert a configuration (and a plan) between mrs-design-1 and CubeSlider's or "
+                                 "Pathfinder's formats (the input's format is recognised from its content)");
+  sub->add_option("input", o.input,
+                  "mrs-design-1, CubeSlider world (.json), Pathfinder configuration (.json) or scenario (.scen); - "
+                  "for standard input")
+      ->required();
+  sub->add_option("--to", o.to,
+                  "mrs or mrs-design-1 (ours), cubeslider, pathfinder (configuration JSON; with a plan: a .scen), scen")
+      ->required()
+      ->check(CLI::IsMember({"mrs", "mrs-design-1", "cubeslider", "pathfinder", "scen"}));
+  sub->add_option("-o,--output", o.output, "File to write (atomically), - for standard output")->required();
 #if MRS_HAVE_PLANNING
-      sub->add_option("--plan", options->plan,
-                      "With an mrs-design-1 input: its plan (`mrs plan --json`), written into the .scen");
-      sub->add_option("--plan-output", options->plan_output,
-                      "With a .scen input that has moves and --to mrs: where to write them as our plan JSON (checked)");
+  sub->add_option("--plan", o.plan, "With an mrs-design-1 input: its plan (`mrs plan --json`), written into the .scen");
+  sub->add_option("--plan-output", o.plan_output,
+                  "With a .scen input that has moves and --to mrs: where to write them as our plan JSON (checked)");
 #endif
-      return mrs::cli::Handler{[options] { return convert(*options); }};
-    }};
+  return sub;
+}
+
+const mrs::cli::CommandRegistrar kConvert{"convert", 27, [](CLI::App& app) {
+                                            auto options = std::make_shared<ConvertOptions>();
+                                            add_convert_command(app, *options);
+                                            return mrs::cli::Handler{[options] { return convert(*options); }};
+                                          }};
 
 }  // namespace

@@ -22,78 +22,91 @@ namespace mrs::embedding {
 /// The three answers of every decision.
 enum class Answer { yes, no, undecided };
 
-/// Which method decides; kAlgorithms names and describes each one.
+/// Every algorithm, one row each: X(value, "name", "help", runner, trees_only). The Algorithm enum and kAlgorithms
+/// (to_string, algorithm_from_string, `mrs embed --algorithm`'s choices and help, the campaign's parameter checks)
+/// are derived from these rows, and so is decide()'s dispatch: `runner` names the function in embedding/src that
+/// runs the algorithm (declared and dispatched by embedding/src/algorithm_runs.hpp, defined in its own file or in
+/// algorithm_runs.cpp for the adapters of existing stages); `trees_only` makes decide() refuse a pair that is not
+/// two trees. To add an algorithm, add its row here and define its runner (docs/architecture.md, "How to add an
+/// embedding stage"); nothing else changes. Rows are in the order of the enum; the first is the default.
+#define MRS_EMBEDDING_ALGORITHMS(X)                                                                                   \
+  X(automatic, "auto",                                                                                                \
+    "trees: SET; otherwise necessary conditions, placement (lattice designs), spanning trees (a tree sub), "          \
+    "monomorphism, stretched placement, the topological search, then exact, sharing one deadline",                    \
+    run_automatic, false)                                                                                             \
+  X(set, "set", "exact two-pass SET (trees only)", run_set, true)                                                     \
+  X(set_naive, "set-naive",                                                                                           \
+    "the thesis' baseline: a bottom-up pass per rooting of the super-design, random order (trees only)",              \
+    run_set_naive, true)                                                                                              \
+  X(fset, "fset", "the thesis' FSET, Algorithm 6: training trees pick root candidates, then rootings (trees only)",   \
+    run_fset, true)                                                                                                   \
+  X(fset_uniform, "fset-uniform",                                                                                     \
+    "the earlier reading of FSET: a uniform Ts% sample of super roots first, then the rest (trees only)",             \
+    run_fset_uniform, true)                                                                                           \
+  X(fset_ranked, "fset-ranked", "FSET with roots ranked by necessary conditions (trees only)", run_fset_ranked, true) \
+  X(exact, "exact", "complete search for general graphs under limits", run_exact, false)                              \
+  X(spanning, "spanning",                                                                                             \
+    "the thesis' method: SET on spanning trees of the super-design; sound only for a yes with a tree sub",            \
+    run_spanning_algorithm, false)                                                                                    \
+  X(placement, "placement", "lattice designs: one of the 24 rotations and a translation; yes or undecided, never no", \
+    run_placement, false)                                                                                             \
+  X(monomorphism, "monomorphism", "labelled subgraph monomorphism (paths of length 1); yes or undecided, never no",   \
+    run_monomorphism_algorithm, false)                                                                                \
+  X(stretch, "stretch",                                                                                               \
+    "lattice designs: a placement with each axis stretched, links as straight segments; yes or undecided",            \
+    run_stretch, false)                                                                                               \
+  X(topological, "topological", "the topological search of auto alone (links as paths, restarts); yes or undecided",  \
+    run_topological, false)                                                                                           \
+  /* a new algorithm: one row above this comment, */                                                                  \
+  /* X(value, "name", "help", its runner, whether it needs two trees) */
+
+/// Which method decides (one enumerator per row of MRS_EMBEDDING_ALGORITHMS, whose help says what each does).
 enum class Algorithm {
-  automatic,
-  set,
-  set_naive,
-  fset,
-  fset_uniform,
-  fset_ranked,
-  exact,
-  spanning,
-  placement,
-  monomorphism,
-  stretch,
-  topological,
+#define MRS_EMBEDDING_ALGORITHM_VALUE(value, name, help, runner, trees_only) value,
+  MRS_EMBEDDING_ALGORITHMS(MRS_EMBEDDING_ALGORITHM_VALUE)
+#undef MRS_EMBEDDING_ALGORITHM_VALUE
 };
 
-/// Every algorithm with its name (`mrs embed --algorithm`, JSON, campaign files) and what it does. To add an
-/// algorithm, add its enumerator and a row here; to_string, algorithm_from_string, the command line's choices and
-/// help and the campaign's parameter checks follow.
+/// The one table of algorithms (`mrs embed --algorithm`, JSON, campaign files), derived from
+/// MRS_EMBEDDING_ALGORITHMS.
 inline constexpr auto kAlgorithms = std::to_array<NameRow<Algorithm>>({
-    {Algorithm::automatic, "auto",
-     "trees: SET; otherwise necessary conditions, placement (lattice designs), spanning trees (a tree sub), "
-     "monomorphism, stretched placement, the topological search, then exact, sharing one deadline"},
-    {Algorithm::set, "set", "exact two-pass SET (trees only)"},
-    {Algorithm::set_naive, "set-naive",
-     "the thesis' baseline: a bottom-up pass per rooting of the super-design, random order (trees only)"},
-    {Algorithm::fset, "fset",
-     "the thesis' FSET, Algorithm 6: training trees pick root candidates, then rootings (trees only)"},
-    {Algorithm::fset_uniform, "fset-uniform",
-     "the earlier reading of FSET: a uniform Ts% sample of super roots first, then the rest (trees only)"},
-    {Algorithm::fset_ranked, "fset-ranked", "FSET with roots ranked by necessary conditions (trees only)"},
-    {Algorithm::exact, "exact", "complete search for general graphs under limits"},
-    {Algorithm::spanning, "spanning",
-     "the thesis' method: SET on spanning trees of the super-design; sound only for a yes with a tree sub"},
-    {Algorithm::placement, "placement",
-     "lattice designs: one of the 24 rotations and a translation; yes or undecided, never no"},
-    {Algorithm::monomorphism, "monomorphism",
-     "labelled subgraph monomorphism (paths of length 1); yes or undecided, never no"},
-    {Algorithm::stretch, "stretch",
-     "lattice designs: a placement with each axis stretched, links as straight segments; yes or undecided"},
-    {Algorithm::topological, "topological",
-     "the topological search of auto alone (links as paths, restarts); yes or undecided"},
+#define MRS_EMBEDDING_ALGORITHM_ROW(value, name, help, runner, trees_only) {Algorithm::value, name, help},
+    MRS_EMBEDDING_ALGORITHMS(MRS_EMBEDDING_ALGORITHM_ROW)
+#undef MRS_EMBEDDING_ALGORITHM_ROW
 });
 
-/// The stage of a decision that gave the answer (for an undecided answer: the last stage that ran); kStages
-/// names and describes each one.
+/// Every stage, one row each: X(value, "name", "help", algorithm). A stage is what a result names as the one that
+/// answered (for an undecided answer: the last one that ran); `algorithm` is the Algorithm that `auto` reports when
+/// this stage answered (`automatic` for a stage that is not an algorithm of its own). The Stage enum, kStages
+/// (to_string, stage_from_string) and that mapping are derived from these rows. To add a stage, add its row here
+/// and write it in its own file (docs/architecture.md, "How to add an embedding stage"); where `auto` runs it is
+/// one row of embedding/src/pipeline.cpp's list, and running it alone is one row of MRS_EMBEDDING_ALGORITHMS.
+#define MRS_EMBEDDING_STAGES(X)                                                                          \
+  X(empty, "empty", "the sub-design is empty", automatic)                                                \
+  X(necessary, "necessary", "a necessary condition failed: a complete no", automatic)                    \
+  X(set, "set", "two-pass SET on two trees", set)                                                        \
+  X(set_rootings, "set-rootings", "naive SET or an FSET variant", automatic)                             \
+  X(spanning, "spanning", "SET on a spanning tree of the super-design", spanning)                        \
+  X(placement, "placement", "a rigid lattice placement", placement)                                      \
+  X(monomorphism, "monomorphism", "a labelled subgraph monomorphism", monomorphism)                      \
+  X(stretch, "stretch", "a stretched lattice placement (links as straight segments)", stretch)           \
+  X(topological, "topological",                                                                          \
+    "the topological search: every module placed, links direct where possible, else detours", automatic) \
+  X(exact, "exact", "the complete topological search", exact)                                            \
+  /* a new stage: one row above this line */
+
+/// The stage of a decision that gave the answer (one enumerator per row of MRS_EMBEDDING_STAGES).
 enum class Stage {
-  empty,
-  necessary,
-  set,
-  set_rootings,
-  spanning,
-  placement,
-  monomorphism,
-  stretch,
-  topological,
-  exact
+#define MRS_EMBEDDING_STAGE_VALUE(value, name, help, algorithm) value,
+  MRS_EMBEDDING_STAGES(MRS_EMBEDDING_STAGE_VALUE)
+#undef MRS_EMBEDDING_STAGE_VALUE
 };
 
-/// Every stage with its name (JSON, text output) and what it is. To add a stage, add its enumerator and a row.
+/// The one table of stages (JSON, text output), derived from MRS_EMBEDDING_STAGES.
 inline constexpr auto kStages = std::to_array<NameRow<Stage>>({
-    {Stage::empty, "empty", "the sub-design is empty"},
-    {Stage::necessary, "necessary", "a necessary condition failed: a complete no"},
-    {Stage::set, "set", "two-pass SET on two trees"},
-    {Stage::set_rootings, "set-rootings", "naive SET or an FSET variant"},
-    {Stage::spanning, "spanning", "SET on a spanning tree of the super-design"},
-    {Stage::placement, "placement", "a rigid lattice placement"},
-    {Stage::monomorphism, "monomorphism", "a labelled subgraph monomorphism"},
-    {Stage::stretch, "stretch", "a stretched lattice placement (links as straight segments)"},
-    {Stage::topological, "topological",
-     "the topological search: every module placed, links direct where possible, else detours"},
-    {Stage::exact, "exact", "the complete topological search"},
+#define MRS_EMBEDDING_STAGE_ROW(value, name, help, algorithm) {Stage::value, name, help},
+    MRS_EMBEDDING_STAGES(MRS_EMBEDDING_STAGE_ROW)
+#undef MRS_EMBEDDING_STAGE_ROW
 });
 
 /// Parameters; every field has a default.

@@ -96,6 +96,13 @@ enum class Assignment {
               ///< as PlanParams::witness: roles kept; falls back to mincost when there is none
 };
 
+/// The one table of assignments (`mrs plan --assignment`, JSON, campaign files): to_string and
+/// assignment_from_string are derived from it. To add one, add its enumerator and a row.
+inline constexpr auto kAssignments = std::to_array<NameRow<Assignment>>({
+    {Assignment::mincost, "mincost", "the minimum-cost compatible matching under the single-module move distance"},
+    {Assignment::embedding, "embedding", "the roles of an embedding witness (falls back to mincost when none)"},
+});
+
 /// How to place a goal shape relative to the start.
 enum class Placement {
   as_given,  ///< use the goal's cells unchanged
@@ -103,6 +110,14 @@ enum class Placement {
              ///< translation, then lexicographic); always overlaps by at least one cell
   best,      ///< the proper rotation (of 24) and translation with the smallest lower bound on moves
 };
+
+/// The one table of placements (`mrs plan --place`, JSON, campaign files): to_string and placement_from_string are
+/// derived from it. To add one, add its enumerator and a row.
+inline constexpr auto kPlacements = std::to_array<NameRow<Placement>>({
+    {Placement::as_given, "as-given", "goal cells as in the file"},
+    {Placement::overlap, "overlap", "translate the goal onto the start"},
+    {Placement::best, "best", "the rotation (of 24) and translation with the smallest lower bound"},
+});
 
 /// Parameters; every field has a default.
 struct PlanParams {
