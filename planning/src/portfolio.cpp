@@ -104,6 +104,33 @@ SearchOutcome greedy_then_endgame(const std::vector<Cell>& s, const std::vector<
                                   std::to_string(fix.moves->size()) + " moves)");
 }
 
+// Backwards: plan the goal into the start and play it in reverse. Every move of the sliding-cube model is
+// reversible (a slide by d over supports a + n, a + d + n comes back over the same two; a convex transition
+// a -> a + d + n pivoting on a + n comes back pivoting on it), the states are the same in reverse order, so
+// connectivity and the mover's non-articulation hold too; the colours swap sides. Taking a shape apart is often
+// easier than building it: the 100-module wheel -> snake, overlapped, nearest first, is stuck forwards with 24
+// modules off the goal (functional cells inside the one-module-thick chain); backwards the chain is peeled from
+// its ends (tests/planning/labelled_test.cpp). Random ties, functional first, unpriced (the prices are the
+// forward problem's).
+SearchOutcome backwards_search(const std::vector<Cell>& s, const std::vector<Cell>& g, const Colours& colours,
+                               std::uint64_t seed, const StopFn& stop, bool pairs) {
+  GreedyOptions options;
+  options.pairs = pairs;
+  options.outskirts_first = false;
+  options.farthest_first = false;
+  options.functional_first = true;
+  SearchOutcome back = greedy_search(g, s, Colours{colours.goal, colours.start}, seed, stop, options);
+  if (back.moves) {
+    std::vector<CellMove> forward;
+    forward.reserve(back.moves->size());
+    for (auto it = back.moves->rbegin(); it != back.moves->rend(); ++it)
+      forward.push_back({it->to, it->from, it->kind});
+    back.moves = std::move(forward);
+    back.by = "backwards";
+  }
+  return back;
+}
+
 // A nudge (goals as given: with `overlap` and `best` the next placements answer better, e.g. the overlapped
 // 100-module wheel -> snake, nearest first: nudged 2412 moves, backwards at the next translation 2026): the start
 // translated by one cell (a march of one leg, the start's own shape and colours), then the goal from there; each of the
@@ -219,44 +246,27 @@ SearchOutcome greedy_with_restarts(const std::vector<Cell>& s, const std::vector
     options.prices = k / 2 % 2 == 0 ? prices : nullptr;
     best = run(seed + k / 2);
   }
-  if (!best.moves && !(stop && stop())) {
-    // Backwards: plan the goal into the start and play it in reverse. Every move of the sliding-cube model is
-    // reversible (a slide by d over supports a + n, a + d + n comes back over the same two; a convex transition
-    // a -> a + d + n pivoting on a + n comes back pivoting on it), the states are the same in reverse order,
-    // so connectivity and the mover's non-articulation hold too; the colours swap sides. Taking a shape apart is
-    // often easier than building it: the 100-module wheel -> snake, overlapped, nearest first, is stuck forwards
-    // with 24 modules off the goal (functional cells inside the one-module-thick chain); backwards the chain is
-    // peeled from its ends (tests/planning/labelled_test.cpp).
-    Colours reversed{colours.goal, colours.start};
-    options.functional_first = true;
-    options.prices = nullptr;  // the prices are the forward problem's
-    const auto since = Clock::now();
-    SearchOutcome back = greedy_search(g, s, reversed, seed, stop, options);
-    record_attempt(log, "backwards", back, since);
-    back.expanded += best.expanded;
-    if (back.moves) {
-      std::vector<CellMove> forward;
-      forward.reserve(back.moves->size());
-      for (auto it = back.moves->rbegin(); it != back.moves->rend(); ++it)
-        forward.push_back({it->to, it->from, it->kind});
-      back.moves = std::move(forward);
-      back.note = "planned backwards, goal into start, and reversed (" + best.note + " forwards)";
-      back.by = "backwards";
-      best = std::move(back);
+  // A fallback's outcome, already recorded: its expansions counted, and taken when it has moves.
+  const auto adopt = [&best](SearchOutcome next) {
+    next.expanded += best.expanded;
+    if (next.moves) {
+      best = std::move(next);
     } else {
-      best.expanded = back.expanded;
+      best.expanded = next.expanded;
     }
+  };
+  if (!best.moves && !(stop && stop())) {
+    const auto since = Clock::now();
+    SearchOutcome back = backwards_search(s, g, colours, seed, stop, options.pairs);
+    record_attempt(log, "backwards", back, since);
+    if (back.moves) back.note = "planned backwards, goal into start, and reversed (" + best.note + " forwards)";
+    adopt(std::move(back));
   }
   if (!best.moves && nudge && s.size() <= kNudgeLimit && !(stop && stop())) {
     const auto since = Clock::now();
     SearchOutcome nudged = nudged_search(s, g, colours, seed, stop, options.pairs);
     record_attempt(log, "nudge", nudged, since);
-    nudged.expanded += best.expanded;
-    if (nudged.moves) {
-      best = std::move(nudged);
-    } else {
-      best.expanded = nudged.expanded;
-    }
+    adopt(std::move(nudged));
   }
   if (!best.moves && s.size() <= kSearchFallbackModules && !(stop && stop())) {
     // Small labelled dead ends (two functional modules each on the other's cell inside a 10-module shape, where
@@ -264,14 +274,11 @@ SearchOutcome greedy_with_restarts(const std::vector<Cell>& s, const std::vector
     const auto since = Clock::now();
     SearchOutcome searched = astar_search(s, g, colours, 2.0, kSearchFallbackNodes, stop);
     record_attempt(log, "weighted astar", searched, since);
-    searched.expanded += best.expanded;
     if (searched.moves) {
       searched.note = "weighted A* after the greedy's dead end (" + best.note + ")";
       searched.by = "weighted astar";
-      best = std::move(searched);
-    } else {
-      best.expanded = searched.expanded;
     }
+    adopt(std::move(searched));
   }
   if (!large) endgame();
   return best;
