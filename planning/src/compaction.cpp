@@ -162,23 +162,8 @@ class Gatherer {
   // True when the modules other than m are face-connected (a local test first, then a flood).
   [[nodiscard]] bool connected_without(std::size_t m) const {
     if (neighbours_joined_locally(pos_[m], others(pos_[m]))) return true;
-    const std::size_t from = m == 0 ? 1 : 0;
-    std::vector<char> seen(pos_.size(), 0);
-    std::vector<std::size_t> stack{from};
-    seen[from] = 1;
-    std::size_t reached = 1;
-    while (!stack.empty()) {
-      const std::size_t v = stack.back();
-      stack.pop_back();
-      for (const Cell d : kUnit) {
-        const std::int32_t w = grid_.at(pos_[v] + d);
-        if (w < 0 || static_cast<std::size_t>(w) == m || seen[static_cast<std::size_t>(w)]) continue;
-        seen[static_cast<std::size_t>(w)] = 1;
-        ++reached;
-        stack.push_back(static_cast<std::size_t>(w));
-      }
-    }
-    return reached + 1 == pos_.size();
+    const std::vector<char> seen = modules_reached_without(pos_, grid_, m, m == 0 ? 1 : 0);
+    return static_cast<std::size_t>(std::count(seen.begin(), seen.end(), char{1})) + 1 == pos_.size();
   }
 
   // Module q (beside p, not an articulation point) steps to a cell of lower φ than p's, then p takes q's cell.

@@ -16,6 +16,26 @@
 namespace mrs::planning::detail {
 
 // The modules (tokens) of one configuration on a dense grid, moved one at a time along legal routes.
+// The modules reached from module `from` over face contacts, module m removed (seen[m] stays 0): `grid` holds
+// each module's index on its cell pos[i] (negative where empty). Shared by the Reshaper and the compaction.
+inline std::vector<char> modules_reached_without(const std::vector<Cell>& pos, const Grid& grid, std::size_t m,
+                                                 std::size_t from) {
+  std::vector<std::size_t> stack{from};
+  std::vector<char> seen(pos.size(), 0);
+  seen[from] = 1;
+  while (!stack.empty()) {
+    const std::size_t v = stack.back();
+    stack.pop_back();
+    for (const Cell d : kUnit) {
+      const std::int32_t w = grid.at(pos[v] + d);
+      if (w < 0 || static_cast<std::size_t>(w) == m || seen[static_cast<std::size_t>(w)]) continue;
+      seen[static_cast<std::size_t>(w)] = 1;
+      stack.push_back(static_cast<std::size_t>(w));
+    }
+  }
+  return seen;
+}
+
 class Reshaper {
   static constexpr std::int32_t kNone = -1;
 
@@ -73,20 +93,7 @@ class Reshaper {
 
   // The modules reached from module `from` over face contacts, module m removed (seen[m] stays 0).
   [[nodiscard]] std::vector<char> reached_without(std::size_t m, std::size_t from) const {
-    std::vector<std::size_t> stack{from};
-    std::vector<char> seen(pos_.size(), 0);
-    seen[from] = 1;
-    while (!stack.empty()) {
-      const std::size_t v = stack.back();
-      stack.pop_back();
-      for (const Cell d : kUnit) {
-        const std::int32_t w = grid_.at(pos_[v] + d);
-        if (w < 0 || static_cast<std::size_t>(w) == m || seen[static_cast<std::size_t>(w)]) continue;
-        seen[static_cast<std::size_t>(w)] = 1;
-        stack.push_back(static_cast<std::size_t>(w));
-      }
-    }
-    return seen;
+    return modules_reached_without(pos_, grid_, m, from);
   }
 
   // Moves module m alone, the others fixed, to the nearest cell (in moves) for which accept(cell) holds; `better`
