@@ -287,7 +287,7 @@ Compaction compact(const graph::Configuration& start, CompactionMethod method) {
   Compaction out;
   const detail::SearchOutcome o = method == CompactionMethod::gather ? detail::compact_gather(start.cells(), {})
                                                                      : detail::compact_monotone(start.cells(), {});
-  MRS_ASSERT(o.moves.has_value(), "the compaction found no moves: " + o.note);
+  MRS_ASSERT(o.moves.has_value(), "the compaction found no moves");
   out.note = o.note;
   out.plan.moves = label_moves(start, *o.moves);
   out.plan.actions.assign(start.module_count(), 0);
