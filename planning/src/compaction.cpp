@@ -194,32 +194,11 @@ class Gatherer {
   bool route_lower(std::size_t m) {
     const Cell from = pos_[m];
     const std::int64_t own = phi(from);
-    struct Node {
-      Cell cell;
-      std::int32_t parent;
-      MoveKind kind;
-    };
-    std::vector<Node> nodes{{from, kEmpty, MoveKind::slide}};
-    scratch_.clear();
-    scratch_.set(from, 0);
-    std::int32_t found = kEmpty;
-    for (std::size_t head = 0; head < nodes.size() && found == kEmpty; ++head) {
-      const Cell here = nodes[head].cell;
-      for_each_move(here, others(from), [&](Cell to, MoveKind kind) {
-        if (found != kEmpty || !in_grid(to) || scratch_.at(to) >= 0) return;
-        scratch_.set(to, static_cast<std::int32_t>(nodes.size()));
-        nodes.push_back({to, static_cast<std::int32_t>(head), kind});
-        if (in_box(to) && phi(to) < own) found = static_cast<std::int32_t>(nodes.size() - 1);
-      });
-    }
-    scratch_.clear();
-    if (found == kEmpty) return false;
-    std::vector<std::size_t> path;
-    for (std::int32_t k = found; nodes[static_cast<std::size_t>(k)].parent != kEmpty;
-         k = nodes[static_cast<std::size_t>(k)].parent) {
-      path.push_back(static_cast<std::size_t>(k));
-    }
-    for (auto it = path.rbegin(); it != path.rend(); ++it) apply(m, nodes[*it].cell, nodes[*it].kind);
+    const std::optional<std::vector<CellMove>> path = shortest_route(
+        from, others(from), scratch_, [&](Cell c) { return in_grid(c); },
+        [&](Cell c) { return in_box(c) && phi(c) < own; });
+    if (!path) return false;
+    for (const CellMove& step : *path) apply(m, step.to, step.kind);
     return true;
   }
 

@@ -36,6 +36,45 @@ inline std::vector<char> modules_reached_without(const std::vector<Cell>& pos, c
   return seen;
 }
 
+// The shortest route of one module from `from`, the others fixed (`occupied` false on `from` itself), to the
+// first cell accept() takes, breadth-first over legal moves into cells allowed() admits: its moves in order, or
+// none when no such cell is reached before node_limit cells are. `scratch` (empty on entry) is left empty.
+// Shared by the Reshaper and the compaction.
+template <class Occupied, class Allowed, class Accept>
+std::optional<std::vector<CellMove>> shortest_route(Cell from, const Occupied& occupied, ScratchGrid& scratch,
+                                                    const Allowed& allowed, const Accept& accept,
+                                                    std::size_t node_limit = std::numeric_limits<std::size_t>::max()) {
+  constexpr std::int32_t kRoot = -1;
+  struct Node {
+    Cell cell;
+    std::int32_t parent;
+    MoveKind kind;
+  };
+  std::vector<Node> nodes{{from, kRoot, MoveKind::slide}};
+  scratch.clear();
+  scratch.set(from, 0);
+  std::optional<std::size_t> found;
+  for (std::size_t head = 0; head < nodes.size() && !found && nodes.size() < node_limit; ++head) {
+    const Cell here = nodes[head].cell;
+    for_each_move(here, occupied, [&](Cell to, MoveKind kind) {
+      if (found || !allowed(to) || scratch.at(to) >= 0) return;
+      scratch.set(to, static_cast<std::int32_t>(nodes.size()));
+      nodes.push_back({to, static_cast<std::int32_t>(head), kind});
+      if (accept(to)) found = nodes.size() - 1;
+    });
+  }
+  scratch.clear();
+  if (!found) return std::nullopt;
+  std::vector<CellMove> path;
+  for (std::int32_t k = static_cast<std::int32_t>(*found); nodes[static_cast<std::size_t>(k)].parent != kRoot;
+       k = nodes[static_cast<std::size_t>(k)].parent) {
+    const Node& n = nodes[static_cast<std::size_t>(k)];
+    path.push_back({nodes[static_cast<std::size_t>(n.parent)].cell, n.cell, n.kind});
+  }
+  std::reverse(path.begin(), path.end());
+  return path;
+}
+
 class Reshaper {
   static constexpr std::int32_t kNone = -1;
 
@@ -102,34 +141,12 @@ class Reshaper {
   template <class Accept>
   bool route(std::size_t m, const Accept& accept, std::size_t node_limit = std::numeric_limits<std::size_t>::max()) {
     const Cell from = pos_[m];
-    struct Node {
-      Cell cell;
-      std::int32_t parent;
-      MoveKind kind;
-    };
-    std::vector<Node> nodes{{from, kNone, MoveKind::slide}};
-    scratch_.clear();
-    scratch_.set(from, 0);
     const auto occupied = [&](Cell c) { return c != from && grid_.occupied(c); };
-    std::optional<std::size_t> found;
-    for (std::size_t head = 0; head < nodes.size() && !found && nodes.size() < node_limit; ++head) {
-      const Cell here = nodes[head].cell;
-      for_each_move(here, occupied, [&](Cell to, MoveKind kind) {
-        if (found || !in_box(to) || scratch_.at(to) >= 0) return;
-        scratch_.set(to, static_cast<std::int32_t>(nodes.size()));
-        nodes.push_back({to, static_cast<std::int32_t>(head), kind});
-        if (accept(to)) found = nodes.size() - 1;
-      });
-    }
-    scratch_.clear();
+    const auto allowed = [&](Cell c) { return in_box(c); };
+    const std::optional<std::vector<CellMove>> found =
+        shortest_route(from, occupied, scratch_, allowed, accept, node_limit);
     if (!found) return false;
-    std::vector<CellMove> path;
-    for (std::int32_t k = static_cast<std::int32_t>(*found); nodes[static_cast<std::size_t>(k)].parent != kNone;
-         k = nodes[static_cast<std::size_t>(k)].parent) {
-      const Node& n = nodes[static_cast<std::size_t>(k)];
-      path.push_back({nodes[static_cast<std::size_t>(n.parent)].cell, n.cell, n.kind});
-    }
-    std::reverse(path.begin(), path.end());
+    const std::vector<CellMove>& path = *found;
     grid_.set(from, kNone);
     grid_.set(path.back().to, static_cast<std::int32_t>(m));
     pos_[m] = path.back().to;
