@@ -62,7 +62,7 @@ void scale_target(benchmark::State& state, bool priced) {
   const Configuration start = polycube(4000, 1);
   const Configuration goal = polycube(4000, 2);
   planning::PlanParams params;
-  params.priced_rounds = priced;
+  params.rounds = priced ? planning::Rounds::priced : planning::Rounds::nearest;
   planning::PlanResult r;
   for (auto _ : state) {
     r = planning::plan(start, goal, params);
@@ -162,7 +162,7 @@ void ompl_tools_benchmark(benchmark::State& state) {
   const Configuration goal = planning::place_goal(start, polycube(n, 2), planning::Placement::overlap);
   planning::OmplBenchmarkParams params;
   params.runs = 3;
-  params.planners = {"LatticeGreedy"};
+  params.planners = {planning::OmplPlanner::lattice_greedy};
   std::vector<planning::OmplPlannerRuns> runs;
   for (auto _ : state) runs = planning::read_ompl_benchmark_log(planning::run_ompl_benchmark(start, goal, params));
   if (!runs.empty()) {

@@ -15,6 +15,7 @@
 #include <iostream>
 #include <map>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,20 @@ std::vector<std::string> split(const std::string& s) {
   std::stringstream in(s);
   for (std::string item; std::getline(in, item, ',');) {
     if (!item.empty()) out.push_back(item);
+  }
+  return out;
+}
+
+// --planners NAME,NAME,...: rows of planning::kOmplPlanners; an unknown name ends the run with the valid ones.
+std::vector<planning::OmplPlanner> ompl_planners(const std::vector<std::string>& names) {
+  std::vector<planning::OmplPlanner> out;
+  for (const std::string& name : names) {
+    const auto planner = planning::ompl_planner_from_string(name);
+    if (!planner || *planner == planning::OmplPlanner::automatic) {
+      throw std::invalid_argument("--planners: unknown OMPL planner '" + name + "'; expected names of " +
+                                  mrs::name_list(planning::kOmplPlanners) + " but auto");
+    }
+    out.push_back(*planner);
   }
   return out;
 }
@@ -76,7 +91,10 @@ int main(int argc, char** argv) {
   planning::OmplBenchmarkParams params;
   params.runs = 1;
   params.max_seconds = 10.0;
-  params.planners = {"LatticeAStar", "LatticeGreedy", "RRT", "KPIECE1", "EST", "SST", "PDST", "RRTConnect", "PRM"};
+  params.planners.clear();
+  for (const auto& row : planning::kOmplPlanners) {
+    if (row.value != planning::OmplPlanner::automatic) params.planners.push_back(row.value);
+  }
   std::string logs = "ompl-bench-logs";
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string key = argv[i];
@@ -92,7 +110,7 @@ int main(int argc, char** argv) {
     else if (key == "--time")
       params.max_seconds = std::stod(value);
     else if (key == "--planners")
-      params.planners = split(value);
+      params.planners = ompl_planners(split(value));
     else if (key == "--logs")
       logs = value;
     else if (key == "--seed")

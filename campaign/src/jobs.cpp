@@ -125,7 +125,8 @@ Outcome run_plan(const Job& job) {
   p.planner = *planning::planner_from_string(get<std::string>(job, k, "planner"));
   p.placement = *planning::placement_from_string(get<std::string>(job, k, "placement"));
   p.assignment = *planning::assignment_from_string(get<std::string>(job, k, "assignment"));
-  p.ompl_planner = get<std::string>(job, k, "ompl_planner");
+  p.ompl_planner = *planning::ompl_planner_from_string(get<std::string>(job, k, "ompl_planner"));
+  p.rounds = *planning::rounds_from_string(get<std::string>(job, k, "rounds"));
   p.seed = seed;
   if (const auto t = param(job, k, "time_limit"); !t.is_null()) p.deadline = mrs::Deadline::after(t.get<double>());
   // The embedding assignment asks the embedding above planning (controller::form), which hands its witness down.

@@ -126,10 +126,4 @@ std::vector<int> legal_controls(const std::vector<Cell>& cells) {
   return out;
 }
 
-const std::vector<std::string>& ompl_search_planner_names() {
-  static const std::vector<std::string> names{"LatticeAStar", "LatticeGreedy", "RRT",        "KPIECE1", "EST",
-                                              "SST",          "PDST",          "RRTConnect", "PRM"};
-  return names;
-}
-
 }  // namespace mrs::planning::detail

@@ -45,8 +45,4 @@ std::optional<MoveKind> move_kind(const std::vector<graph::Cell>& sorted, graph:
 // `sorted`, a sorted copy), by module index. O(n log n).
 std::vector<char> articulation_by_module(const std::vector<graph::Cell>& cells, const std::vector<graph::Cell>& sorted);
 
-// The OMPL planners of ompl_search besides "auto": ours behind OMPL's Planner API, OMPL's control-based
-// planners, and OMPL's geometric planners routing one module at a time over the surface.
-const std::vector<std::string>& ompl_search_planner_names();
-
 }  // namespace mrs::planning::detail

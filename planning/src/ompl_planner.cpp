@@ -415,11 +415,12 @@ namespace {
 class LatticePlanner : public LabelledPlanner {
  public:
   enum class Kind { astar, greedy };
-  LatticePlanner(const oc::SpaceInformationPtr& si, Kind kind, std::uint64_t seed,
+  LatticePlanner(const oc::SpaceInformationPtr& si, Kind kind, const PlannerSettings& settings,
                  std::shared_ptr<const Problem> problem)
       : LabelledPlanner(si, kind == Kind::astar ? "LatticeAStar" : "LatticeGreedy", std::move(problem)),
         kind_(kind),
-        seed_(seed) {}
+        seed_(settings.seed),
+        node_limit_(settings.astar_node_limit) {}
   [[nodiscard]] std::uint64_t expanded() const { return expanded_; }
   static constexpr double kWeight = 2.0;
 
@@ -430,7 +431,7 @@ class LatticePlanner : public LabelledPlanner {
     MRS_ASSERT(cells_of(start) == pb.start, "planner labels for another start");
     const StopFn stop = [&ptc] { return static_cast<bool>(ptc); };
     const SearchOutcome out = kind_ == Kind::astar
-                                  ? astar_search(pb.start, pb.goal, pb.colours, kWeight, 5'000'000, stop)
+                                  ? astar_search(pb.start, pb.goal, pb.colours, kWeight, node_limit_, stop)
                                   : greedy_with_restarts(pb.start, pb.goal, pb.colours, seed_, stop,
                                                          pb.prices.empty() ? nullptr : &pb.prices);
     expanded_ = out.expanded;
@@ -448,6 +449,7 @@ class LatticePlanner : public LabelledPlanner {
  private:
   Kind kind_;
   std::uint64_t seed_;
+  std::size_t node_limit_;
   std::uint64_t expanded_ = 0;
 };
 
@@ -459,34 +461,44 @@ ob::PlannerPtr with_goal_bias(const oc::SpaceInformationPtr& si, double bias) {
   return p;
 }
 
-ob::PlannerPtr make_planner(const std::string& name, const ControlSetup& setup, std::uint64_t seed) {
+ob::PlannerPtr make_planner(OmplPlanner planner, const ControlSetup& setup, const PlannerSettings& settings) {
   const oc::SpaceInformationPtr& si = setup.ss->getSpaceInformation();
-  if (name == "LatticeAStar")
-    return std::make_shared<LatticePlanner>(si, LatticePlanner::Kind::astar, seed, setup.problem);
-  if (name == "LatticeGreedy")
-    return std::make_shared<LatticePlanner>(si, LatticePlanner::Kind::greedy, seed, setup.problem);
-  if (name == "RRT") return with_goal_bias<oc::RRT>(si, 0.2);
-  if (name == "KPIECE1") return with_goal_bias<oc::KPIECE1>(si, 0.3);
-  if (name == "EST") return with_goal_bias<oc::EST>(si, 0.2);
-  if (name == "SST") return with_goal_bias<oc::SST>(si, 0.5);
-  if (name == "PDST") return with_goal_bias<oc::PDST>(si, 0.2);
-  if (name == "RRTConnect") return make_surface_planner(si, true, setup.problem);
-  if (name == "PRM") return make_surface_planner(si, false, setup.problem);
-  std::string list;
-  for (const std::string& n : ompl_planner_names()) list += (list.empty() ? "" : ", ") + n;
-  throw InputError("plan", "ompl_planner", "unknown OMPL planner '" + name + "'; expected one of " + list);
+  switch (planner) {
+    case OmplPlanner::lattice_astar:
+      return std::make_shared<LatticePlanner>(si, LatticePlanner::Kind::astar, settings, setup.problem);
+    case OmplPlanner::lattice_greedy:
+      return std::make_shared<LatticePlanner>(si, LatticePlanner::Kind::greedy, settings, setup.problem);
+    case OmplPlanner::rrt:
+      return with_goal_bias<oc::RRT>(si, 0.2);
+    case OmplPlanner::kpiece1:
+      return with_goal_bias<oc::KPIECE1>(si, 0.3);
+    case OmplPlanner::est:
+      return with_goal_bias<oc::EST>(si, 0.2);
+    case OmplPlanner::sst:
+      return with_goal_bias<oc::SST>(si, 0.5);
+    case OmplPlanner::pdst:
+      return with_goal_bias<oc::PDST>(si, 0.2);
+    case OmplPlanner::rrt_connect:
+      return make_surface_planner(si, true, setup.problem);
+    case OmplPlanner::prm:
+      return make_surface_planner(si, false, setup.problem);
+    case OmplPlanner::automatic:
+      break;  // resolved by run_ompl before any OMPL object is made
+  }
+  throw InputError("plan", "ompl_planner", "'auto' names no OMPL planner here: LatticeAStar or LatticeGreedy");
 }
 
 }  // namespace
 
 SearchOutcome ompl_search(const std::vector<Cell>& start, const std::vector<Cell>& goal, const Colours& colours,
-                          const std::string& planner_name, const mrs::Deadline& deadline, std::uint64_t seed,
+                          OmplPlanner planner_kind, const mrs::Deadline& deadline, const PlannerSettings& settings,
                           const Prices* prices) {
+  const std::string planner_name = to_string(planner_kind);
   // Before any OMPL object exists, so that every RNG of this run descends from the seed.
-  seed_ompl(seed);
+  seed_ompl(settings.seed);
   SearchOutcome out;
   const ControlSetup setup = make_control_setup(start, goal, colours, prices);
-  const ob::PlannerPtr planner = make_planner(planner_name, setup, seed);
+  const ob::PlannerPtr planner = make_planner(planner_kind, setup, settings);
   setup.ss->setPlanner(planner);
   setup.ranks->rank_until(deadline);
   const ob::PlannerStatus status =
@@ -507,25 +519,20 @@ SearchOutcome ompl_search(const std::vector<Cell>& start, const std::vector<Cell
 // The row `ompl` of MRS_PLANNING_PLANNERS (planner_runs.hpp): params.ompl_planner through OMPL ("auto": ours,
 // LatticeAStar on small instances, else LatticeGreedy), under params.deadline.
 SearchOutcome run_ompl(PlannerRun& run) {
-  std::string name = run.params.ompl_planner;
-  if (name == "auto") name = run.start.size() <= run.params.astar_max_modules ? "LatticeAStar" : "LatticeGreedy";
-  return run.timed("ompl " + name, [&] {
-    return ompl_search(run.start, run.goal, run.colours, name, run.params.deadline, run.params.seed, run.priced);
+  OmplPlanner planner = run.params.ompl_planner;
+  if (planner == OmplPlanner::automatic) {
+    planner =
+        run.start.size() <= run.params.astar_max_modules ? OmplPlanner::lattice_astar : OmplPlanner::lattice_greedy;
+  }
+  return run.timed("ompl " + to_string(planner), [&] {
+    return ompl_search(run.start, run.goal, run.colours, planner, run.params.deadline,
+                       {run.params.seed, run.params.astar_node_limit}, run.priced);
   });
 }
 
 }  // namespace mrs::planning::detail
 
 namespace mrs::planning {
-
-const std::vector<std::string>& ompl_planner_names() {
-  static const std::vector<std::string> names = [] {
-    std::vector<std::string> all{"auto"};
-    for (const std::string& n : detail::ompl_search_planner_names()) all.push_back(n);
-    return all;
-  }();
-  return names;
-}
 
 namespace {
 
@@ -562,7 +569,8 @@ std::string run_ompl_benchmark(const graph::Configuration& start, const graph::C
   const detail::Colours colours = detail::colours_of(goal, assignment.goal_of);
   const detail::ControlSetup setup = detail::make_control_setup(start.cells(), goal.cells(), colours, &prices);
   ompl::tools::Benchmark bench(*setup.ss, params.experiment);
-  for (const std::string& name : params.planners) bench.addPlanner(detail::make_planner(name, setup, params.seed));
+  for (const OmplPlanner planner : params.planners)
+    bench.addPlanner(detail::make_planner(planner, setup, {params.seed, params.astar_node_limit}));
   // Our counters in the log, read back by read_ompl_benchmark_log: the solution's moves, whether the independent
   // plan checker (labelled, with the function check) accepted it, and the instance's lower bound.
   const std::size_t bound = assignment.lower_bound;

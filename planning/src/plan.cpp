@@ -244,7 +244,8 @@ PlanResult plan_placed(const graph::Configuration& start, const graph::Configura
   const std::vector<Cell> s = start.cells();
   const std::vector<Cell> g = goal.cells();
   // params.planner through its row of MRS_PLANNING_PLANNERS (planner_runs.hpp); `used` becomes the one that answered.
-  PlannerRun run{s, g, colours, params, stop, params.priced_rounds ? &prices : nullptr, log, params.planner, {}};
+  PlannerRun run{s, g, colours, params, stop, params.rounds == Rounds::priced ? &prices : nullptr, log, params.planner,
+                 {}};
   const detail::SearchOutcome outcome = run_planner(run);
   note(run.note);
   const Planner used = run.used;
@@ -313,6 +314,16 @@ std::string to_string(Placement placement) { return name_of(kPlacements, placeme
 
 std::optional<Placement> placement_from_string(const std::string& name) { return value_named(kPlacements, name); }
 
+std::string to_string(Rounds rounds) { return name_of(kRounds, rounds); }
+
+std::optional<Rounds> rounds_from_string(const std::string& name) { return value_named(kRounds, name); }
+
+std::string to_string(OmplPlanner planner) { return name_of(kOmplPlanners, planner); }
+
+std::optional<OmplPlanner> ompl_planner_from_string(const std::string& name) {
+  return value_named(kOmplPlanners, name);
+}
+
 std::string to_string(Status status) {
   switch (status) {
     case Status::solved:
@@ -324,7 +335,5 @@ std::string to_string(Status status) {
   }
   return "failed";
 }
-
-// ompl_planner_names() lives in ompl_planner.cpp, beside the planners it names.
 
 }  // namespace mrs::planning

@@ -492,15 +492,6 @@ void check_inputs(const graph::Configuration& start, const graph::Configuration&
   if (!detail::face_connected(goal)) throw InputError("plan", "goal", "the goal configuration is not face-connected");
   refuse_explicit_links(start, "start");
   refuse_explicit_links(goal, "goal");
-  if (params.planner == Planner::ompl) {
-    const auto& names = ompl_planner_names();
-    if (std::find(names.begin(), names.end(), params.ompl_planner) == names.end()) {
-      std::string list;
-      for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
-      throw InputError("plan", "ompl_planner",
-                       "unknown OMPL planner '" + params.ompl_planner + "'; expected one of " + list);
-    }
-  }
 }
 
 // Placement retries: a labelled greedy run can dead-end on one placement and not on another equally good one.

@@ -147,11 +147,17 @@ std::size_t assignment_bound(const std::vector<graph::Cell>& cells, const std::v
 std::optional<std::size_t> assignment_bound_until(const std::vector<graph::Cell>& cells,
                                                   const std::vector<graph::Cell>& goal, const StopFn& stop);
 
-// Through OMPL (ompl_planner.cpp): SimpleSetup with our lattice state space and planner `name`
-// ("LatticeAStar" or "LatticeGreedy").
+// What the planners behind OMPL's API take besides the problem: the seed (OMPL's RNG, LatticeGreedy's tie breaking)
+// and LatticeAStar's expanded states (PlanParams::astar_node_limit).
+struct PlannerSettings {
+  std::uint64_t seed = 1;
+  std::size_t astar_node_limit = 2'000'000;
+};
+
+// Through OMPL (ompl_planner.cpp): SimpleSetup with our lattice state space and `planner` (not automatic).
 // `prices` (may be null) reach LatticeGreedy's priced runs.
 SearchOutcome ompl_search(const std::vector<graph::Cell>& start, const std::vector<graph::Cell>& goal,
-                          const Colours& colours, const std::string& planner_name, const mrs::Deadline& deadline,
-                          std::uint64_t seed, const Prices* prices = nullptr);
+                          const Colours& colours, OmplPlanner planner, const mrs::Deadline& deadline,
+                          const PlannerSettings& settings, const Prices* prices = nullptr);
 
 }  // namespace mrs::planning::detail

@@ -22,12 +22,24 @@
 #include <nlohmann/json.hpp>
 
 #include "mrs/core/deadline.hpp"
+#include "mrs/core/error.hpp"
+#include "mrs/core/name_table.hpp"
 #include "mrs/embedding/embed.hpp"
 #include "mrs/graph/design.hpp"
 
 namespace mrs::python {
 
 namespace py = pybind11;
+
+// The value of `table` named `name`, or an InputError at `command`'s `field`: "unknown WHAT 'name'; expected one of
+// a, b or c" (every argument of the package that names a choice is checked against its one table).
+template <class E, std::size_t N>
+E named(const std::array<NameRow<E>, N>& table, const std::string& name, const char* command, const char* field,
+        const char* what) {
+  if (const auto value = value_named(table, name)) return *value;
+  throw InputError(command, field,
+                   std::string("unknown ") + what + " '" + name + "'; expected one of " + name_list(table));
+}
 
 /// Designs are immutable; Python objects share them, and so does a call still running after Ctrl-C.
 using DesignPtr = std::shared_ptr<graph::Design>;

@@ -11,17 +11,6 @@
 
 namespace mrs::python {
 
-namespace {
-
-embedding::Algorithm algorithm_named(const std::string& name) {
-  if (const auto a = embedding::algorithm_from_string(name)) return *a;
-  std::string names;
-  for (const auto& row : embedding::kAlgorithms) names += (names.empty() ? "" : ", ") + std::string(row.name);
-  throw InputError("embed", "algorithm", fmt::format("unknown algorithm '{}'; expected one of {}", name, names));
-}
-
-}  // namespace
-
 void bind_embedding(py::module_& m) {
   py::class_<EmbedAnswer, std::shared_ptr<EmbedAnswer>>(m, "EmbedResult", "The answer of mrs.embed.")
       .def_property_readonly(
@@ -96,7 +85,7 @@ void bind_embedding(py::module_& m) {
         if (time_limit && !(*time_limit >= 0.0))
           throw InputError("embed", "time_limit", "the time limit must be a non-negative number of seconds");
         embedding::EmbedParams params;
-        params.algorithm = algorithm_named(algorithm);
+        params.algorithm = named(embedding::kAlgorithms, algorithm, "embed", "algorithm", "algorithm");
         params.seed = seed;
         params.ts_percent = ts;
         params.node_limit = node_limit;

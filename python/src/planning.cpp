@@ -77,27 +77,6 @@ void refuse_far_goal(const graph::Configuration& start, const graph::Configurati
   }
 }
 
-template <class T, std::size_t N>
-T named(const std::array<NameRow<T>, N>& table, const std::string& name, const char* what) {
-  std::string names;
-  for (const auto& row : table) {
-    if (row.name == name) return row.value;
-    names += (names.empty() ? "" : ", ") + std::string(row.name);
-  }
-  throw InputError("plan", what, fmt::format("unknown {} '{}'; expected one of {}", what, name, names));
-}
-
-planning::Placement placement_named(const std::string& name) {
-  if (const auto p = planning::placement_from_string(name)) return *p;
-  throw InputError("plan", "placement",
-                   fmt::format("unknown placement '{}'; expected as-given, overlap or best", name));
-}
-
-planning::Assignment assignment_named(const std::string& name) {
-  if (const auto a = planning::assignment_from_string(name)) return *a;
-  throw InputError("plan", "assignment", fmt::format("unknown assignment '{}'; expected mincost or embedding", name));
-}
-
 // Columns of the moves array.
 constexpr int kMoveColumns = 8;  // module, from x y z, to x y z, kind (0 slide, 1 convex)
 
@@ -277,24 +256,15 @@ void bind_plan_result(py::module_& m) {
 planning::PlanParams plan_params(const std::string& planner, const std::string& placement,
                                  const std::string& assignment, std::uint64_t seed, std::optional<double> time_limit,
                                  const std::string& rounds, const std::string& ompl_planner) {
-  const auto& names = planning::ompl_planner_names();
-  if (std::find(names.begin(), names.end(), ompl_planner) == names.end()) {
-    std::string list;
-    for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
-    throw InputError("ompl_planner", "",
-                     fmt::format("unknown OMPL planner '{}'; expected one of {}", ompl_planner, list));
-  }
-  if (rounds != "priced" && rounds != "nearest")
-    throw InputError("plan", "rounds", fmt::format("unknown rounds '{}'; expected priced or nearest", rounds));
   if (time_limit && !(*time_limit >= 0.0))
     throw InputError("plan", "time_limit", "the time limit must be a non-negative number of seconds");
   planning::PlanParams params;
-  params.planner = named(planning::kPlanners, planner, "planner");
-  params.placement = placement_named(placement);
-  params.assignment = assignment_named(assignment);
+  params.planner = named(planning::kPlanners, planner, "plan", "planner", "planner");
+  params.placement = named(planning::kPlacements, placement, "plan", "placement", "placement");
+  params.assignment = named(planning::kAssignments, assignment, "plan", "assignment", "assignment");
   params.seed = seed;
-  params.priced_rounds = rounds == "priced";
-  params.ompl_planner = ompl_planner;
+  params.rounds = named(planning::kRounds, rounds, "plan", "rounds", "rounds");
+  params.ompl_planner = named(planning::kOmplPlanners, ompl_planner, "plan", "ompl_planner", "OMPL planner");
   return params;
 }
 

@@ -5,7 +5,7 @@
 #include <chrono>
 
 // exact_search is private to embedding/; the tests reach it through its header on purpose.
-#include "../../embedding/src/exact_search.hpp"
+#include "exact_search.hpp"
 #include "mrs/proofs/embedding_oracle.hpp"
 #include "mrs/proofs/embedding_witness.hpp"
 #include "mrs/test_support/classic_designs.hpp"

@@ -8,7 +8,7 @@
 #include <random>
 #include <set>
 
-#include "../../embedding/src/tree_set.hpp"
+#include "tree_set.hpp"
 #include "mrs/embedding/embed.hpp"
 #include "mrs/graph/algorithms.hpp"
 #include "mrs/graph/generators.hpp"

@@ -12,9 +12,9 @@
 #include <vector>
 
 // The stages are private to embedding/; the tests reach them through their headers on purpose.
-#include "../../embedding/src/monomorphism.hpp"
-#include "../../embedding/src/placement.hpp"
-#include "../../embedding/src/stretch.hpp"
+#include "monomorphism.hpp"
+#include "placement.hpp"
+#include "stretch.hpp"
 #include "mrs/embedding/embed.hpp"
 #include "mrs/graph/catalogue.hpp"
 #include "mrs/graph/generators.hpp"

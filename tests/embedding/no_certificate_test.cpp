@@ -16,7 +16,7 @@
 #include <vector>
 
 // The exit condition is private to embedding/; the tests reach it through its header on purpose.
-#include "../../embedding/src/exit_condition.hpp"
+#include "exit_condition.hpp"
 #include "mrs/embedding/embed.hpp"
 #include "mrs/embedding/json.hpp"
 #include "mrs/graph/catalogue.hpp"

@@ -8,7 +8,7 @@
 #include <cstdio>
 #include <random>
 
-#include "../../embedding/src/exact_search.hpp"
+#include "exact_search.hpp"
 #include "mrs/proofs/embedding_oracle.hpp"
 #include "mrs/proofs/embedding_witness.hpp"
 #include "mrs/test_support/classic_designs.hpp"

@@ -13,9 +13,9 @@
 #include <vector>
 
 // The stages are private to embedding/; the tests reach them through their headers on purpose.
-#include "../../embedding/src/exit_condition.hpp"
-#include "../../embedding/src/face_order.hpp"
-#include "../../embedding/src/topological.hpp"
+#include "exit_condition.hpp"
+#include "face_order.hpp"
+#include "topological.hpp"
 #include "mrs/core/random.hpp"
 #include "mrs/embedding/embed.hpp"
 #include "mrs/graph/algorithms.hpp"

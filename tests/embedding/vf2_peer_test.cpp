@@ -9,7 +9,7 @@
 #include <cstdio>
 #include <random>
 
-#include "../../embedding/src/exact_search.hpp"
+#include "exact_search.hpp"
 #include "mrs/core/random.hpp"
 #include "mrs/proofs/embedding_witness.hpp"
 #include "mrs/test_support/design_generators.hpp"

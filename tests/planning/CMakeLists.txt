@@ -1,7 +1,6 @@
 # SPDX-License-Identifier: BSD-3-Clause
-mrs_add_test_suite(planning LIBS mrs::planning mrs::proofs mrs::graph mrs::core)
-# repair_test.cpp and shorten_test.cpp test private parts of the layer (planning/src/repair.hpp, shorten.hpp).
-target_include_directories(mrs_planning_tests PRIVATE ${PROJECT_SOURCE_DIR}/planning/src)
+# mrs::planning_internal: some tests reach private parts of the layer (planning/src: repair.hpp, shorten.hpp, ...).
+mrs_add_test_suite(planning LIBS mrs::planning mrs::planning_internal mrs::proofs mrs::graph mrs::core)
 
 # Planner Arena: Debian's converter (ompl-demos) turns an OMPL benchmark log of mrs into its SQLite database.
 find_package(Python3 COMPONENTS Interpreter)

@@ -10,7 +10,7 @@
 #include <numeric>
 #include <vector>
 
-#include "../../planning/src/hungarian.hpp"
+#include "hungarian.hpp"
 
 namespace {
 

@@ -132,14 +132,6 @@ TEST(Labelled, TheEmbeddingAssignmentKeepsMatchingModulesInPlace) {
   }
 }
 
-TEST(Labelled, AnUnknownOmplPlannerIsAnInputError) {
-  const auto start = labelled({{0, 0, 0}, {1, 0, 0}}, {});
-  planning::PlanParams p;
-  p.planner = planning::Planner::ompl;
-  p.ompl_planner = "NoSuchPlanner";
-  EXPECT_THROW((void)planning::plan(start, start, p), mrs::InputError);
-}
-
 TEST(Labelled, AGoalThatDoesNotTouchTheStartIsReachedOverABridge) {
   // 50 modules: up to 40 the greedy's weighted A* fallback may reach such a goal by itself (it did at 30).
   const Configuration start = shape("table", 50);
@@ -187,7 +179,7 @@ TEST(Labelled, WheelIntoSnakeAtOneHundredModulesIsPlannedWithTheBestPlacement) {
 planning::PlanResult wheel_into_snake(planning::Placement placement, bool priced, std::size_t factor) {
   planning::PlanParams p;
   p.placement = placement;
-  p.priced_rounds = priced;
+  p.rounds = priced ? planning::Rounds::priced : planning::Rounds::nearest;
   planning::PlanResult r = planning::plan(shape("wheel", 100), shape("snake", 100), p);
   EXPECT_EQ(r.status, planning::Status::solved) << r.note;
   EXPECT_TRUE(r.lower_bound.has_value());

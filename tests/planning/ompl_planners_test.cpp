@@ -7,10 +7,11 @@
 #include <rapidcheck/gtest.h>
 
 #include <algorithm>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
-#include "../../planning/src/ompl_lattice.hpp"
+#include "ompl_lattice.hpp"
 #include "mrs/core/error.hpp"
 #include "mrs/graph/generators.hpp"
 #include "mrs/planning/ompl_benchmark.hpp"
@@ -36,7 +37,9 @@ Configuration functional_polycube(std::size_t n, std::uint64_t seed, std::size_t
 planning::PlanParams ompl_params(const std::string& name, std::uint64_t seed = 1) {
   planning::PlanParams p;
   p.planner = planning::Planner::ompl;
-  p.ompl_planner = name;
+  const auto planner = planning::ompl_planner_from_string(name);
+  if (!planner) throw std::invalid_argument("no OMPL planner named " + name);
+  p.ompl_planner = *planner;
   p.placement = planning::Placement::overlap;
   p.deadline = mrs::Deadline::after(60.0);  // generous: this is not a timing test
   p.seed = seed;
@@ -46,7 +49,8 @@ planning::PlanParams ompl_params(const std::string& name, std::uint64_t seed = 1
 TEST(OmplPlanners, EveryPlannerReturnsALabelledPlanTheCheckerAccepts) {
   const Configuration start = functional_polycube(7, 3, 0);
   const Configuration goal = functional_polycube(7, 4, 3);
-  for (const std::string& name : planning::ompl_planner_names()) {
+  for (const auto& row : planning::kOmplPlanners) {
+    const std::string name(row.name);
     const planning::PlanResult r = planning::plan(start, goal, ompl_params(name));
     ASSERT_EQ(r.status, planning::Status::solved) << name << ": " << r.note;
     EXPECT_TRUE(r.plan.verified) << name;
@@ -56,7 +60,7 @@ TEST(OmplPlanners, EveryPlannerReturnsALabelledPlanTheCheckerAccepts) {
 }
 
 TEST(OmplPlanners, TheListNamesOmplsControlAndGeometricPlannersAndOurs) {
-  const auto& names = planning::ompl_planner_names();
+  const std::vector<std::string> names = mrs::names_of(planning::kOmplPlanners);
   for (const std::string want :
        {"auto", "LatticeAStar", "LatticeGreedy", "RRT", "KPIECE1", "EST", "SST", "PDST", "RRTConnect", "PRM"}) {
     EXPECT_NE(std::find(names.begin(), names.end(), want), names.end()) << want;
@@ -83,17 +87,12 @@ TEST(OmplPlanners, TheSameSeedGivesTheSamePlanAndAnotherSeedMayNot) {
   EXPECT_TRUE(std::any_of(plans.begin(), plans.end(), [&](const auto& p) { return p != plans.front(); }));
 }
 
-TEST(OmplPlanners, AnUnknownNameIsAnInputErrorListingTheValidNames) {
-  const Configuration start = functional_polycube(4, 1, 0);
-  try {
-    (void)planning::plan(start, start, ompl_params("RRTStar"));
-    FAIL() << "no error";
-  } catch (const mrs::InputError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("RRTStar"), std::string::npos) << what;
-    EXPECT_NE(what.find("KPIECE1"), std::string::npos) << what;
-    EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+TEST(OmplPlanners, EveryRowRoundTripsAndAnUnknownNameHasNoValue) {
+  for (const auto& row : planning::kOmplPlanners) {
+    EXPECT_EQ(planning::to_string(row.value), std::string(row.name));
+    EXPECT_EQ(planning::ompl_planner_from_string(std::string(row.name)), row.value);
   }
+  EXPECT_FALSE(planning::ompl_planner_from_string("RRTStar").has_value());
 }
 
 TEST(OmplPlanners, ATimeoutIsUndecidedWithNoPlan) {
@@ -182,7 +181,8 @@ TEST(OmplPlanners, TheBenchmarkLogsEveryPlannerWithCheckedPlans) {
   const Configuration start = functional_polycube(6, 5, 0);
   const Configuration goal = planning::place_goal(start, functional_polycube(6, 6, 1), planning::Placement::overlap);
   planning::OmplBenchmarkParams p;
-  p.planners = {"LatticeGreedy", "RRT", "KPIECE1", "RRTConnect"};
+  p.planners = {planning::OmplPlanner::lattice_greedy, planning::OmplPlanner::rrt, planning::OmplPlanner::kpiece1,
+                planning::OmplPlanner::rrt_connect};
   p.runs = 2;
   p.max_seconds = 20.0;
   const auto runs = planning::read_ompl_benchmark_log(planning::run_ompl_benchmark(start, goal, p));

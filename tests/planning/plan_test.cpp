@@ -261,10 +261,10 @@ TEST(Planning, FramesReplayThePlan) {
 TEST(Planning, OmplPlannersSolveThroughOmplsPlannerApi) {
   const auto start = polycube(8, 11);
   const auto goal = planning::place_goal(start, polycube(8, 12), planning::Placement::overlap);
-  for (const std::string name : {"LatticeAStar", "LatticeGreedy"}) {
+  for (const auto planner : {planning::OmplPlanner::lattice_astar, planning::OmplPlanner::lattice_greedy}) {
     planning::PlanParams p;
     p.planner = planning::Planner::ompl;
-    p.ompl_planner = name;
+    p.ompl_planner = planner;
     p.deadline = mrs::Deadline::after(20.0);
     expect_valid(start, goal, planning::plan(start, goal, p));
   }

@@ -49,15 +49,16 @@ std::string ompl_comparison(bool quick) {
       "placed for the best overlap), {:.0f} s each, seed 1; every plan checked (labelled). Full benchmark: "
       "`scripts/plannerarena.sh`.\n\n| planner | solved | median moves / bound | median seconds |\n|---|---|---|---|\n",
       instances.size(), quick ? 8 : 12, limit);
-  for (const std::string& name : planning::ompl_planner_names()) {
-    if (name == "auto") continue;
+  for (const auto& row : planning::kOmplPlanners) {
+    if (row.value == planning::OmplPlanner::automatic) continue;
+    const std::string name(row.name);
     std::size_t solved = 0;
     std::vector<double> ratios;
     std::vector<double> seconds;
     for (const auto& [start, goal] : instances) {
       planning::PlanParams params;
       params.planner = planning::Planner::ompl;
-      params.ompl_planner = name;
+      params.ompl_planner = row.value;
       params.placement = planning::Placement::overlap;
       params.deadline = mrs::Deadline::after(limit);
       const planning::PlanResult r = planning::plan(start, goal, params);

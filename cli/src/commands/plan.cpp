@@ -132,20 +132,18 @@ CLI::Option* add_plan_options(CLI::App* sub, PlanOptions& o) {
       ->required();
   sub->add_option("--planner", o.planner, "the planner (default auto):\n" + mrs::name_help(planning::kPlanners))
       ->check(CLI::IsMember(mrs::names_of(planning::kPlanners)));
-  sub->add_option("--assignment", o.assignment, "mincost, or embedding (falls back to mincost when none)")
-      ->check(CLI::IsMember({"mincost", "embedding"}));
+  sub->add_option("--assignment", o.assignment,
+                  "the goal's assignment (default mincost):\n" + mrs::name_help(planning::kAssignments))
+      ->check(CLI::IsMember(mrs::names_of(planning::kAssignments)));
   sub->add_option("--place", o.place,
-                  "as-given: goal cells as in the file; overlap: translate the goal onto the start; best: the rotation "
-                  "(of 24) and translation with the smallest lower bound")
-      ->check(CLI::IsMember({"as-given", "overlap", "best"}));
+                  "the goal's placement (default as-given):\n" + mrs::name_help(planning::kPlacements))
+      ->check(CLI::IsMember(mrs::names_of(planning::kPlacements)));
   sub->add_option("--ompl-planner", o.ompl_planner,
-                  "with --planner ompl: auto (ours), LatticeAStar, LatticeGreedy (ours behind OMPL's Planner API), "
-                  "RRT, KPIECE1, EST, SST, PDST (OMPL's control-based planners over (module, move) controls), "
-                  "RRTConnect, PRM (OMPL's geometric planners routing one module at a time over the surface)");
+                  "with --planner ompl (default auto):\n" + mrs::name_help(planning::kOmplPlanners))
+      ->check(CLI::IsMember(mrs::names_of(planning::kOmplPlanners)));
   sub->add_option("--rounds", o.rounds,
-                  "greedy: priced (trips ranked by reduced cost under the optimal assignment's prices) or nearest "
-                  "(nearest trip first, the ablation)")
-      ->check(CLI::IsMember({"priced", "nearest"}));
+                  "how the greedy ranks its trips (default priced):\n" + mrs::name_help(planning::kRounds))
+      ->check(CLI::IsMember(mrs::names_of(planning::kRounds)));
   sub->add_option("--seed", o.seed, "tie breaking of the greedy planner; with --planner ompl, OMPL's RNG seed")
       ->check(mrs::cli::integer_in(0, mrs::cli::kMaxSeed));
   sub->add_option("--time-limit", o.time_limit, "seconds (0: none; ompl defaults to 10)")
@@ -158,18 +156,11 @@ CLI::Option* add_plan_options(CLI::App* sub, PlanOptions& o) {
   return sub->add_option("-o,--output", o.output, "also write the plan JSON to this file");
 }
 
-// Refusals before any file is read: an empty -o, an unknown OMPL planner (an input error whatever --planner says,
-// never silently another planner), -o onto an input.
+// Refusals before any file is read (unknown names are refused by the options' checks): an empty -o, -o onto an
+// input.
 void check_plan_options(const PlanOptions& o, const CLI::Option* output) {
   if (output->count() > 0 && o.output.empty())
     throw mrs::InputError("plan", "-o", "expected an output file name, found an empty one");
-  const auto& names = planning::ompl_planner_names();
-  if (std::find(names.begin(), names.end(), o.ompl_planner) == names.end()) {
-    std::string list;
-    for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
-    throw mrs::InputError("--ompl-planner", "",
-                          fmt::format("unknown OMPL planner '{}'; expected one of {}", o.ompl_planner, list));
-  }
   mrs::refuse_output_onto_input(o.output, {o.from, o.to});
 }
 
@@ -208,9 +199,9 @@ planning::PlanParams plan_params(const PlanOptions& o, const mrs::Deadline& dead
   params.placement = *planning::placement_from_string(o.place);
   params.planner = *planning::planner_from_string(o.planner);
   params.assignment = *planning::assignment_from_string(o.assignment);
-  params.ompl_planner = o.ompl_planner;
+  params.ompl_planner = *planning::ompl_planner_from_string(o.ompl_planner);
   params.seed = o.seed;
-  params.priced_rounds = o.rounds == "priced";
+  params.rounds = *planning::rounds_from_string(o.rounds);
   params.deadline = deadline;  // what reading the designs took is spent
   return params;
 }

@@ -12,26 +12,28 @@
 #include <vector>
 
 #include "mrs/graph/configuration.hpp"
+#include "mrs/planning/plan.hpp"
 
 namespace mrs::planning {
 
 /// What the OMPL benchmark runs.
 struct OmplBenchmarkParams {
-  /// Names from ompl_planner_names() (not "auto"): ours (LatticeAStar, LatticeGreedy), OMPL's control-based planners
+  /// Rows of kOmplPlanners (not automatic): ours (LatticeAStar, LatticeGreedy), OMPL's control-based planners
   /// (RRT, KPIECE1, EST, SST, PDST) and OMPL's geometric ones routing one module at a time (RRTConnect, PRM).
-  std::vector<std::string> planners{"LatticeAStar", "LatticeGreedy"};
+  std::vector<OmplPlanner> planners{OmplPlanner::lattice_astar, OmplPlanner::lattice_greedy};
   unsigned int runs = 5;          ///< runs per planner
   double max_seconds = 10.0;      ///< per run
   double max_memory_mb = 4096.0;  ///< per run
   std::string experiment = "mrs-lattice";
-  std::uint64_t seed = 1;  ///< reaches ompl::RNG::setSeed before any OMPL object is made
+  std::uint64_t seed = 1;                    ///< reaches ompl::RNG::setSeed before any OMPL object is made
+  std::size_t astar_node_limit = 2'000'000;  ///< LatticeAStar's expanded states (as PlanParams::astar_node_limit)
 };
 
 /// Runs ompl::tools::Benchmark on start -> goal (the goal already placed; modules labelled, the assignment the
 /// minimum-cost compatible one) and returns OMPL's log text (saveResultsToStream). Each run also records
 /// "moves INTEGER" (its solution's moves), "checked BOOLEAN" (proofs::check_plan, labelled, accepted the plan) and
 /// "bound INTEGER" (the instance's labelled lower bound). Throws mrs::InputError when no compatible assignment
-/// exists or a planner name is unknown.
+/// exists or a planner is OmplPlanner::automatic.
 [[nodiscard]] std::string run_ompl_benchmark(const graph::Configuration& start, const graph::Configuration& goal,
                                              const OmplBenchmarkParams& params = {});
 

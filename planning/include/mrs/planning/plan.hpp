@@ -119,6 +119,40 @@ inline constexpr auto kPlacements = std::to_array<NameRow<Placement>>({
     {Placement::best, "best", "the rotation (of 24) and translation with the smallest lower bound"},
 });
 
+/// How the greedy ranks its trips.
+enum class Rounds {
+  priced,   ///< by reduced cost under the optimal assignment's dual prices
+  nearest,  ///< nearest trip first (the ablation: about 10 % more moves on random polycubes, see planning/README.md)
+};
+
+/// The one table of greedy rounds (`mrs plan --rounds`, the Python package): to_string and rounds_from_string are
+/// derived from it. To add one, add its enumerator and a row.
+inline constexpr auto kRounds = std::to_array<NameRow<Rounds>>({
+    {Rounds::priced, "priced", "trips ranked by reduced cost under the optimal assignment's prices"},
+    {Rounds::nearest, "nearest", "nearest trip first (the ablation)"},
+});
+
+/// The planners that Planner::ompl runs: ours behind OMPL's Planner API, OMPL's control-based planners over
+/// (module, move) controls, and OMPL's geometric planners routing one module at a time over the surface.
+enum class OmplPlanner { automatic, lattice_astar, lattice_greedy, rrt, kpiece1, est, sst, pdst, rrt_connect, prm };
+
+/// The one table of OMPL planners (`mrs plan --ompl-planner`, campaign files, the Python package, the OMPL
+/// benchmark): to_string and ompl_planner_from_string are derived from it. To add one, add its enumerator, a row and
+/// its case in make_planner (planning/src/ompl_planner.cpp).
+inline constexpr auto kOmplPlanners = std::to_array<NameRow<OmplPlanner>>({
+    {OmplPlanner::automatic, "auto",
+     "ours: LatticeAStar up to 10 modules (PlanParams::astar_max_modules), else LatticeGreedy"},
+    {OmplPlanner::lattice_astar, "LatticeAStar", "our A* behind OMPL's Planner API"},
+    {OmplPlanner::lattice_greedy, "LatticeGreedy", "our greedy behind OMPL's Planner API"},
+    {OmplPlanner::rrt, "RRT", "OMPL's control-based RRT over (module, move) controls"},
+    {OmplPlanner::kpiece1, "KPIECE1", "OMPL's control-based KPIECE1 over (module, move) controls"},
+    {OmplPlanner::est, "EST", "OMPL's control-based EST over (module, move) controls"},
+    {OmplPlanner::sst, "SST", "OMPL's control-based SST over (module, move) controls"},
+    {OmplPlanner::pdst, "PDST", "OMPL's control-based PDST over (module, move) controls"},
+    {OmplPlanner::rrt_connect, "RRTConnect", "OMPL's geometric RRTConnect, one module at a time over the surface"},
+    {OmplPlanner::prm, "PRM", "OMPL's geometric PRM, one module at a time over the surface"},
+});
+
 /// Parameters; every field has a default.
 struct PlanParams {
   Planner planner = Planner::automatic;
@@ -128,13 +162,10 @@ struct PlanParams {
   /// When to give up (mrs/core/deadline.hpp: a time, a cancel flag, or neither). Never by default: astar and the
   /// greedy then run to their node limits, ompl gets 10 s.
   mrs::Deadline deadline;
-  std::size_t astar_max_modules = 10;        ///< automatic uses astar up to this many modules
-  std::size_t astar_node_limit = 2'000'000;  ///< expanded states before astar gives up
-  /// OMPL planner for Planner::ompl: one of ompl_planner_names(). Unknown names throw mrs::InputError.
-  std::string ompl_planner = "auto";
-  /// Greedy: rank trips by their reduced cost under the optimal assignment's dual prices (true), or plain nearest
-  /// first (false, the ablation: about 10 % more moves on random polycubes, see planning/README.md).
-  bool priced_rounds = true;
+  std::size_t astar_max_modules = 10;                 ///< automatic uses astar up to this many modules
+  std::size_t astar_node_limit = 2'000'000;           ///< expanded states before astar gives up
+  OmplPlanner ompl_planner = OmplPlanner::automatic;  ///< what Planner::ompl runs (kOmplPlanners)
+  Rounds rounds = Rounds::priced;                     ///< how the greedy ranks its trips (kRounds)
   /// Roles decided above planning (the embedding layer reaches planning only as data, never as a call): an
   /// embedding witness of the goal's design into the start's (goal ids -> start ids), e.g. from
   /// embedding::decide in controller/. With Assignment::embedding and a goal of the start's size, plan() takes
@@ -278,6 +309,8 @@ inline constexpr std::size_t kExactAssignmentLimit = 4000;
 /// proofs::check_plan themselves and need its failed step. O(moves).
 [[nodiscard]] std::vector<proofs::PlanStep> to_steps(const Plan& plan);
 
+/// Runs the cells-only proofs::check_plan (`goal` already placed; functions not compared) and, when the plan has
+/// steps, proofs::check_steps: nullopt when the plan holds, else the checker's reason.
 [[nodiscard]] std::optional<std::string> verify(const graph::Configuration& start, const graph::Configuration& goal,
                                                 const Plan& plan);
 /// Runs the labelled proofs::check_plan: `goal` as given (unplaced), with plan.placement and plan.assignment; when
@@ -285,11 +318,7 @@ inline constexpr std::size_t kExactAssignmentLimit = 4000;
 [[nodiscard]] std::optional<std::string> verify_labelled(const graph::Configuration& start,
                                                          const graph::Configuration& goal, const Plan& plan);
 
-/// The names accepted by PlanParams::ompl_planner: "auto", ours ("LatticeAStar", "LatticeGreedy") and OMPL's
-/// control-based planners ("RRT", "KPIECE1", "EST", "SST", "PDST").
-[[nodiscard]] const std::vector<std::string>& ompl_planner_names();
-
-/// "auto", "astar", "greedy", "ompl" / "mincost", "embedding" / "slide", "convex" / "as-given", "overlap", "best".
+/// The names of the tables above; "slide", "convex" for a MoveKind.
 [[nodiscard]] std::string to_string(Planner planner);
 [[nodiscard]] std::optional<Planner> planner_from_string(const std::string& name);
 [[nodiscard]] std::string to_string(Assignment assignment);
@@ -297,6 +326,10 @@ inline constexpr std::size_t kExactAssignmentLimit = 4000;
 [[nodiscard]] std::string to_string(MoveKind kind);
 [[nodiscard]] std::string to_string(Placement placement);
 [[nodiscard]] std::optional<Placement> placement_from_string(const std::string& name);
+[[nodiscard]] std::string to_string(Rounds rounds);
+[[nodiscard]] std::optional<Rounds> rounds_from_string(const std::string& name);
+[[nodiscard]] std::string to_string(OmplPlanner planner);
+[[nodiscard]] std::optional<OmplPlanner> ompl_planner_from_string(const std::string& name);
 /// "solved", "failed", "infeasible".
 [[nodiscard]] std::string to_string(Status status);
 
