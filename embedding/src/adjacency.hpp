@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "mrs/graph/design.hpp"
@@ -17,6 +18,11 @@ namespace mrs::embedding::detail {
 
 using Adjacency = std::vector<std::vector<int>>;
 
+/// The owner of a super module that no sub module images and no path runs through (SearchPair::owner_).
+constexpr int kFree = -1;
+/// A breadth-first distance not reached.
+constexpr int kUnreached = std::numeric_limits<int>::max();
+
 inline Adjacency adjacency_of(const graph::Design& design) {
   Adjacency adj(design.module_count());
   for (std::size_t i = 0; i < design.module_count(); ++i) {
@@ -26,9 +32,9 @@ inline Adjacency adjacency_of(const graph::Design& design) {
   return adj;
 }
 
-/// The pair a search on int ids works on: both designs, the stage's limits, their neighbour lists and sizes, and
-/// the compatibility table (u may image to v: functions(u) ⊆ functions(v) and deg(v) ≥ deg(u)). The exact and the
-/// topological search derive from it.
+/// The pair a search on int ids works on: both designs, the stage's limits, their neighbour lists and sizes, the
+/// compatibility table (u may image to v: functions(u) ⊆ functions(v) and deg(v) ≥ deg(u)), and who holds each super
+/// module with the breadth-first searches over the free ones. The exact and the topological search derive from it.
 class SearchPair {
  protected:
   SearchPair(const graph::Design& sub, const graph::Design& super, const StageLimits& limits)
@@ -57,6 +63,49 @@ class SearchPair {
 
   [[nodiscard]] bool compatible(std::size_t u, std::size_t v) const { return compatible_[u * n2_ + v] != 0; }
 
+  [[nodiscard]] bool is_free(int v) const { return owner_[static_cast<std::size_t>(v)] == kFree; }
+
+  /// Breadth-first distances from `source` through free super modules into `dist` (kUnreached elsewhere); the
+  /// source itself may be taken. O(|M2| + |L2|).
+  void free_distances(int source, std::vector<int>& dist) {
+    dist.assign(n2_, kUnreached);
+    dist[static_cast<std::size_t>(source)] = 0;
+    queue_.assign(1, source);
+    for (std::size_t head = 0; head < queue_.size(); ++head) {
+      const int x = queue_[head];
+      for (const int w : adj2_[static_cast<std::size_t>(x)]) {
+        const auto wi = static_cast<std::size_t>(w);
+        if (owner_[wi] == kFree && dist[wi] == kUnreached) {
+          dist[wi] = dist[static_cast<std::size_t>(x)] + 1;
+          queue_.push_back(w);
+        }
+      }
+    }
+  }
+
+  /// Labels the components of the subgraph the free super modules induce, 0, 1, ... into `component` (-1 for a
+  /// taken module); returns their number. O(|M2| + |L2|).
+  int label_free_components(std::vector<int>& component) {
+    component.assign(n2_, -1);
+    int count = 0;
+    for (std::size_t s = 0; s < n2_; ++s) {
+      if (owner_[s] != kFree || component[s] >= 0) continue;
+      component[s] = count;
+      queue_.assign(1, static_cast<int>(s));
+      for (std::size_t head = 0; head < queue_.size(); ++head) {
+        for (const int w : adj2_[static_cast<std::size_t>(queue_[head])]) {
+          const auto wi = static_cast<std::size_t>(w);
+          if (owner_[wi] == kFree && component[wi] < 0) {
+            component[wi] = count;
+            queue_.push_back(w);
+          }
+        }
+      }
+      ++count;
+    }
+    return count;
+  }
+
   const graph::Design& sub_;
   const graph::Design& super_;
   const StageLimits& limits_;
@@ -65,6 +114,8 @@ class SearchPair {
   std::size_t n1_;
   std::size_t n2_;
   std::vector<char> compatible_;  // u * n2_ + v: 1 when sub module u may image to super module v
+  std::vector<int> owner_;        // per super module: the sub module it images, kFree, or the search's own marks
+  std::vector<int> queue_;        // the breadth-first searches' queue
 };
 
 /// The witness of a search that works on int ids: `image[u]` for each sub module, `paths[i]` for sub link i in

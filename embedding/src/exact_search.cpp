@@ -57,7 +57,6 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
-#include <limits>
 #include <optional>
 #include <string>
 #include <utility>
@@ -66,9 +65,7 @@
 namespace mrs::embedding::detail {
 namespace {
 
-constexpr int kFree = -1;
 constexpr int kInterior = -2;
-constexpr int kUnreached = std::numeric_limits<int>::max();
 
 // Above this many (sub, super) pairs the forward check looks at frontier vertices only, and the root matching
 // is skipped: both are necessary conditions, so dropping them keeps the search complete, only slower to refute.
@@ -240,8 +237,6 @@ class Search : SearchPair {
     return true;
   }
 
-  bool is_free(int v) const { return owner_[static_cast<std::size_t>(v)] == kFree; }
-
   // Neighbours of v that a path of u could leave v through: free ones, or images of S1 neighbours of u.
   bool has_enough_exits(std::size_t u, std::size_t v) const {
     std::size_t usable = 0;
@@ -250,27 +245,6 @@ class Search : SearchPair {
       if (o == kFree || (o >= 0 && sorted_contains(adj1_[u], o))) ++usable;
     }
     return usable >= adj1_[u].size();
-  }
-
-  // Labels the components of the subgraph induced by the free vertices.
-  void label_free_components() {
-    std::fill(component_.begin(), component_.end(), -1);
-    int label = 0;
-    queue_.clear();
-    for (std::size_t s = 0; s < n2_; ++s) {
-      if (owner_[s] != kFree || component_[s] >= 0) continue;
-      component_[s] = label;
-      queue_.assign(1, static_cast<int>(s));
-      for (std::size_t head = 0; head < queue_.size(); ++head) {
-        for (const int w : adj2_[static_cast<std::size_t>(queue_[head])]) {
-          if (is_free(w) && component_[static_cast<std::size_t>(w)] < 0) {
-            component_[static_cast<std::size_t>(w)] = label;
-            queue_.push_back(w);
-          }
-        }
-      }
-      ++label;
-    }
   }
 
   bool component_touches(int component, int branch) const {
@@ -313,7 +287,7 @@ class Search : SearchPair {
       log(Step::fail_count);
       return -2;
     }
-    label_free_components();
+    label_free_components(component_);
 
     // Frontier vertices (with a placed neighbour) come first, then frontier leaves, fewest candidates first, ties
     // to the higher degree; without a frontier (the start, or a new component of S1) the highest degree starts,
@@ -352,22 +326,6 @@ class Search : SearchPair {
       }
     }
     return best >= 0 ? best : fallback;
-  }
-
-  // Breadth-first distances from `source` through free vertices (source itself may be a branch vertex).
-  void free_distances(int source, std::vector<int>& dist) {
-    dist.assign(n2_, kUnreached);
-    dist[static_cast<std::size_t>(source)] = 0;
-    queue_.assign(1, source);
-    for (std::size_t head = 0; head < queue_.size(); ++head) {
-      const int x = queue_[head];
-      for (const int w : adj2_[static_cast<std::size_t>(x)]) {
-        if (is_free(w) && dist[static_cast<std::size_t>(w)] == kUnreached) {
-          dist[static_cast<std::size_t>(w)] = dist[static_cast<std::size_t>(x)] + 1;
-          queue_.push_back(w);
-        }
-      }
-    }
   }
 
   // Leaf rule (dominance): a leaf u hangs on one path from the image of its neighbour. If an embedding puts u at
@@ -527,13 +485,11 @@ class Search : SearchPair {
   }
 
   std::vector<int> image_;                                    // S1 vertex -> S2 vertex, or kFree
-  std::vector<int> owner_;                                    // S2 vertex -> S1 vertex it images, kFree or kInterior
   std::vector<int> unplaced_neighbours_;                      // per S1 vertex
   std::vector<std::vector<std::pair<int, int>>> link_index_;  // per S1 vertex: (neighbour, link index)
   std::vector<std::vector<int>> paths_;                       // per S1 link, from the later-placed end
   std::vector<int> near_;       // per S2 vertex: path vertices adjacent to it (current path)
   std::vector<int> component_;  // free components, labelled by choose_next()
-  std::vector<int> queue_;
   bool full_check_ = true;
   std::uint64_t nodes_ = 0;
   bool stopped_ = false;

@@ -51,7 +51,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <limits>
 #include <map>
 #include <random>
 #include <string>
@@ -61,9 +60,7 @@
 namespace mrs::embedding::detail {
 namespace {
 
-constexpr int kFree = -1;
 constexpr int kInterior = -2;
-constexpr int kUnreached = std::numeric_limits<int>::max();
 constexpr std::uint64_t kLubyUnit = 64;
 // Above this many (sub, super) pairs the stage declines (its table would be large and its searches slow).
 constexpr std::size_t kMaxPairs = 64'000'000;
@@ -220,8 +217,6 @@ class Topological : SearchPair {
     return true;
   }
 
-  bool is_free(int v) const { return owner_[static_cast<std::size_t>(v)] == kFree; }
-
   void take(int v, int what) {
     owner_[static_cast<std::size_t>(v)] = what;
     for (const int c : classes_of_super_[static_cast<std::size_t>(v)]) --free_of_class_[static_cast<std::size_t>(c)];
@@ -264,24 +259,6 @@ class Topological : SearchPair {
     return best;
   }
 
-  // Breadth-first distances from `source` through free modules into dist (stamped: only valid where stamp_ ==
-  // current). The source itself may be taken.
-  void free_bfs(int source, std::vector<int>& dist) {
-    dist.assign(n2_, kUnreached);
-    dist[static_cast<std::size_t>(source)] = 0;
-    queue_.assign(1, source);
-    for (std::size_t head = 0; head < queue_.size(); ++head) {
-      const int x = queue_[head];
-      for (const int w : adj2_[static_cast<std::size_t>(x)]) {
-        const auto wi = static_cast<std::size_t>(w);
-        if (owner_[wi] == kFree && dist[wi] == kUnreached) {
-          dist[wi] = dist[static_cast<std::size_t>(x)] + 1;
-          queue_.push_back(w);
-        }
-      }
-    }
-  }
-
   // Geometric resemblance of u ↦ v: for each placed neighbour x of u and each placed neighbour y of x with u, x,
   // y on a straight line of the sub, a point when v, h(x), h(y) are on a straight line of the super too.
   int resemblance(std::size_t u, std::size_t v) const {
@@ -316,7 +293,7 @@ class Topological : SearchPair {
       if (image_[static_cast<std::size_t>(x)] >= 0) anchors.push_back(image_[static_cast<std::size_t>(x)]);
     }
     std::vector<std::vector<int>> dists(anchors.size());
-    for (std::size_t k = 0; k < anchors.size(); ++k) free_bfs(anchors[k], dists[k]);
+    for (std::size_t k = 0; k < anchors.size(); ++k) free_distances(anchors[k], dists[k]);
     const long noise = run_index_ % 2 == 0 ? 0 : 3;
     for (std::size_t v = 0; v < n2_; ++v) {
       if (owner_[v] != kFree || !compatible(u, v)) continue;
@@ -373,8 +350,8 @@ class Topological : SearchPair {
   std::vector<int> long_path(int from, int to, std::size_t min_edges) {
     std::vector<int> ds;
     std::vector<int> dt;
-    free_bfs(from, ds);
-    free_bfs(to, dt);
+    free_distances(from, ds);
+    free_distances(to, dt);
     std::vector<std::pair<long, int>> via;
     for (std::size_t m = 0; m < n2_; ++m) {
       if (owner_[m] != kFree || ds[m] == kUnreached || dt[m] == kUnreached) continue;
@@ -476,23 +453,7 @@ class Topological : SearchPair {
   // only, so v and the interior of each path lie in one free component adjacent to h(yi)). Necessary for any
   // completion; O(|M2| + |L2|) for the labels plus O(|M2|) per such x.
   bool reachable_ok() {
-    component_.assign(n2_, -1);
-    int count = 0;
-    for (std::size_t s = 0; s < n2_; ++s) {
-      if (owner_[s] != kFree || component_[s] >= 0) continue;
-      component_[s] = count;
-      queue_.assign(1, static_cast<int>(s));
-      for (std::size_t head = 0; head < queue_.size(); ++head) {
-        for (const int w : adj2_[static_cast<std::size_t>(queue_[head])]) {
-          const auto wi = static_cast<std::size_t>(w);
-          if (owner_[wi] == kFree && component_[wi] < 0) {
-            component_[wi] = count;
-            queue_.push_back(w);
-          }
-        }
-      }
-      ++count;
-    }
+    const int count = label_free_components(component_);
     if (touched_by_.size() < static_cast<std::size_t>(count)) touched_by_.resize(static_cast<std::size_t>(count));
     for (std::size_t x = 0; x < n1_; ++x) {
       if (image_[x] != kFree || chain_[x] || placed_neighbours_[x] == 0) continue;
@@ -592,7 +553,6 @@ class Topological : SearchPair {
   static constexpr long kTargetWeight = 2;      // per lattice step off target; a free-distance step counts 4
   std::vector<std::array<double, 3>> targets_;  // per sub module, this run's target cell (empty: none)
   std::vector<int> image_;
-  std::vector<int> owner_;
   std::vector<int> placed_neighbours_;
   std::vector<std::vector<int>> paths_;  // per arc, from the later-placed end
   std::vector<int> unplaced_of_class_;
@@ -601,7 +561,6 @@ class Topological : SearchPair {
   std::uint32_t generation_ = 0;
   std::vector<int> dist_;
   std::vector<int> parent_;
-  std::vector<int> queue_;
   std::vector<int> component_;  // per super module, its free component (reachable_ok), -1 when taken
   // per free component: (stamp of the anchor that last touched it, (stamp of the module x, anchors touching))
   std::vector<std::pair<std::uint64_t, std::pair<std::uint64_t, int>>> touched_by_;
