@@ -51,6 +51,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <deque>
 #include <map>
 #include <random>
 #include <string>
@@ -145,6 +146,9 @@ class Topological : SearchPair {
       for (std::size_t u = 0; u < n1_; ++u) cell1_.push_back(*sub_.modules()[u].cell);
       for (std::size_t v = 0; v < n2_; ++v) cell2_.push_back(*super_.modules()[v].cell);
     }
+    plain_chain2_.assign(n2_, 0);
+    for (std::size_t v = 0; v < n2_; ++v)
+      plain_chain2_[v] = adj2_[v].size() == 2 && super_.modules()[v].functions.empty() ? 1 : 0;
     stamp_.assign(n2_, 0);
     dist_.assign(n2_, kUnreached);
     parent_.assign(n2_, -1);
@@ -280,6 +284,31 @@ class Topological : SearchPair {
     return score;
   }
 
+  // On abstract designs: free distances from `source` counted in super branch modules only (a step onto a plain
+  // module of degree 2 costs nothing, 0-1 breadth-first search), so that an arc along one subdivided chain costs 1
+  // however many modules the chain has. Unreached as in free_distances().
+  void chain_distances(int source, std::vector<int>& dist) {
+    dist.assign(n2_, kUnreached);
+    dist[static_cast<std::size_t>(source)] = 0;
+    std::deque<int> work{source};
+    while (!work.empty()) {
+      const int x = work.front();
+      work.pop_front();
+      const int dx = dist[static_cast<std::size_t>(x)];
+      for (const int w : adj2_[static_cast<std::size_t>(x)]) {
+        const auto wi = static_cast<std::size_t>(w);
+        if (owner_[wi] != kFree) continue;
+        const int cost = plain_chain2_[wi] ? 0 : 1;
+        if (dx + cost >= dist[wi]) continue;
+        dist[wi] = dx + cost;
+        if (cost == 0)
+          work.push_front(w);
+        else
+          work.push_back(w);
+      }
+    }
+  }
+
   struct Candidate {
     long key;
     int v;
@@ -293,7 +322,12 @@ class Topological : SearchPair {
       if (image_[static_cast<std::size_t>(x)] >= 0) anchors.push_back(image_[static_cast<std::size_t>(x)]);
     }
     std::vector<std::vector<int>> dists(anchors.size());
-    for (std::size_t k = 0; k < anchors.size(); ++k) free_distances(anchors[k], dists[k]);
+    for (std::size_t k = 0; k < anchors.size(); ++k) {
+      if (geometric_)
+        free_distances(anchors[k], dists[k]);
+      else
+        chain_distances(anchors[k], dists[k]);
+    }
     const long noise = run_index_ % 2 == 0 ? 0 : 3;
     for (std::size_t v = 0; v < n2_; ++v) {
       if (owner_[v] != kFree || !compatible(u, v)) continue;
@@ -548,6 +582,7 @@ class Topological : SearchPair {
   std::vector<Arc> arcs_;
   std::vector<std::vector<std::pair<int, int>>> arcs_of_;  // per branch module: (other end, arc)
   bool geometric_ = false;
+  std::vector<char> plain_chain2_;  // per super module: 1 when plain with degree 2 (chain_distances)
   std::vector<graph::Cell> cell1_;
   std::vector<graph::Cell> cell2_;
   static constexpr long kTargetWeight = 2;      // per lattice step off target; a free-distance step counts 4
