@@ -379,6 +379,50 @@ class Topological : SearchPair {
     return {};
   }
 
+  // On abstract designs: a path from `from` to `to` through free modules that is cheapest when a plain module of
+  // degree 2 costs 1 and any other module kBranchStep (Dijkstra): it runs along subdivided chains and leaves the
+  // modules that could hold a branch module of the sub free; or empty.
+  std::vector<int> chain_path(int from, int to) {
+    for (const int w : adj2_[static_cast<std::size_t>(from)]) {
+      if (w == to) return {from, to};
+    }
+    // Costs live in dist_ where stamp_ holds this call's generation; the heap is a member so that no call allocates.
+    ++generation_;
+    const auto cost_of = [&](int v) {
+      const auto vi = static_cast<std::size_t>(v);
+      return stamp_[vi] == generation_ ? dist_[vi] : kUnreached;
+    };
+    heap_.clear();
+    stamp_[static_cast<std::size_t>(from)] = generation_;
+    dist_[static_cast<std::size_t>(from)] = 0;
+    parent_[static_cast<std::size_t>(from)] = -1;
+    heap_.emplace_back(0, from);
+    while (!heap_.empty()) {
+      std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
+      const auto [c, x] = heap_.back();
+      heap_.pop_back();
+      if (c != cost_of(x)) continue;
+      for (const int w : adj2_[static_cast<std::size_t>(x)]) {
+        const auto wi = static_cast<std::size_t>(w);
+        if (w == to && x != from) {
+          std::vector<int> path{to};
+          for (int p = x; p >= 0; p = parent_[static_cast<std::size_t>(p)]) path.push_back(p);
+          std::reverse(path.begin(), path.end());
+          return path;
+        }
+        if (owner_[wi] != kFree) continue;
+        const int next = c + (plain_chain2_[wi] ? 1 : kBranchStep);
+        if (next >= cost_of(w)) continue;
+        stamp_[wi] = generation_;
+        dist_[wi] = next;
+        parent_[wi] = x;
+        heap_.emplace_back(next, w);
+        std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
+      }
+    }
+    return {};
+  }
+
   // A path from `from` to `to` through free modules with at least `min_edges` links: the shortest path through
   // an intermediate free module m, nearest sufficient detours first (a few tries), or empty.
   std::vector<int> long_path(int from, int to, std::size_t min_edges) {
@@ -446,7 +490,7 @@ class Topological : SearchPair {
     std::sort(todo.begin(), todo.end());
     for (const auto& [kind, need, link, target] : todo) {
       (void)kind;
-      std::vector<int> path = shortest_path(image_[u], target);
+      std::vector<int> path = geometric_ ? shortest_path(image_[u], target) : chain_path(image_[u], target);
       if (!path.empty() && path.size() < need + 2) path = long_path(image_[u], target, need + 1);
       if (path.empty()) {
         unroute(routed);
@@ -582,7 +626,9 @@ class Topological : SearchPair {
   std::vector<Arc> arcs_;
   std::vector<std::vector<std::pair<int, int>>> arcs_of_;  // per branch module: (other end, arc)
   bool geometric_ = false;
-  std::vector<char> plain_chain2_;  // per super module: 1 when plain with degree 2 (chain_distances)
+  static constexpr int kBranchStep = 4;    // chain_path: the cost of a step through a module that is not plain degree 2
+  std::vector<char> plain_chain2_;         // per super module: 1 when plain with degree 2 (chain_distances)
+  std::vector<std::pair<int, int>> heap_;  // chain_path's (cost, module) heap
   std::vector<graph::Cell> cell1_;
   std::vector<graph::Cell> cell2_;
   static constexpr long kTargetWeight = 2;      // per lattice step off target; a free-distance step counts 4
