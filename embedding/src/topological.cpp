@@ -51,7 +51,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <limits>
+#include <deque>
 #include <map>
 #include <random>
 #include <string>
@@ -61,9 +61,7 @@
 namespace mrs::embedding::detail {
 namespace {
 
-constexpr int kFree = -1;
 constexpr int kInterior = -2;
-constexpr int kUnreached = std::numeric_limits<int>::max();
 constexpr std::uint64_t kLubyUnit = 64;
 // Above this many (sub, super) pairs the stage declines (its table would be large and its searches slow).
 constexpr std::size_t kMaxPairs = 64'000'000;
@@ -148,6 +146,9 @@ class Topological : SearchPair {
       for (std::size_t u = 0; u < n1_; ++u) cell1_.push_back(*sub_.modules()[u].cell);
       for (std::size_t v = 0; v < n2_; ++v) cell2_.push_back(*super_.modules()[v].cell);
     }
+    plain_chain2_.assign(n2_, 0);
+    for (std::size_t v = 0; v < n2_; ++v)
+      plain_chain2_[v] = adj2_[v].size() == 2 && super_.modules()[v].functions.empty() ? 1 : 0;
     stamp_.assign(n2_, 0);
     dist_.assign(n2_, kUnreached);
     parent_.assign(n2_, -1);
@@ -220,8 +221,6 @@ class Topological : SearchPair {
     return true;
   }
 
-  bool is_free(int v) const { return owner_[static_cast<std::size_t>(v)] == kFree; }
-
   void take(int v, int what) {
     owner_[static_cast<std::size_t>(v)] = what;
     for (const int c : classes_of_super_[static_cast<std::size_t>(v)]) --free_of_class_[static_cast<std::size_t>(c)];
@@ -264,24 +263,6 @@ class Topological : SearchPair {
     return best;
   }
 
-  // Breadth-first distances from `source` through free modules into dist (stamped: only valid where stamp_ ==
-  // current). The source itself may be taken.
-  void free_bfs(int source, std::vector<int>& dist) {
-    dist.assign(n2_, kUnreached);
-    dist[static_cast<std::size_t>(source)] = 0;
-    queue_.assign(1, source);
-    for (std::size_t head = 0; head < queue_.size(); ++head) {
-      const int x = queue_[head];
-      for (const int w : adj2_[static_cast<std::size_t>(x)]) {
-        const auto wi = static_cast<std::size_t>(w);
-        if (owner_[wi] == kFree && dist[wi] == kUnreached) {
-          dist[wi] = dist[static_cast<std::size_t>(x)] + 1;
-          queue_.push_back(w);
-        }
-      }
-    }
-  }
-
   // Geometric resemblance of u ↦ v: for each placed neighbour x of u and each placed neighbour y of x with u, x,
   // y on a straight line of the sub, a point when v, h(x), h(y) are on a straight line of the super too.
   int resemblance(std::size_t u, std::size_t v) const {
@@ -303,6 +284,31 @@ class Topological : SearchPair {
     return score;
   }
 
+  // On abstract designs: free distances from `source` counted in super branch modules only (a step onto a plain
+  // module of degree 2 costs nothing, 0-1 breadth-first search), so that an arc along one subdivided chain costs 1
+  // however many modules the chain has. Unreached as in free_distances().
+  void chain_distances(int source, std::vector<int>& dist) {
+    dist.assign(n2_, kUnreached);
+    dist[static_cast<std::size_t>(source)] = 0;
+    std::deque<int> work{source};
+    while (!work.empty()) {
+      const int x = work.front();
+      work.pop_front();
+      const int dx = dist[static_cast<std::size_t>(x)];
+      for (const int w : adj2_[static_cast<std::size_t>(x)]) {
+        const auto wi = static_cast<std::size_t>(w);
+        if (owner_[wi] != kFree) continue;
+        const int cost = plain_chain2_[wi] ? 0 : 1;
+        if (dx + cost >= dist[wi]) continue;
+        dist[wi] = dx + cost;
+        if (cost == 0)
+          work.push_front(w);
+        else
+          work.push_back(w);
+      }
+    }
+  }
+
   struct Candidate {
     long key;
     int v;
@@ -316,7 +322,12 @@ class Topological : SearchPair {
       if (image_[static_cast<std::size_t>(x)] >= 0) anchors.push_back(image_[static_cast<std::size_t>(x)]);
     }
     std::vector<std::vector<int>> dists(anchors.size());
-    for (std::size_t k = 0; k < anchors.size(); ++k) free_bfs(anchors[k], dists[k]);
+    for (std::size_t k = 0; k < anchors.size(); ++k) {
+      if (geometric_)
+        free_distances(anchors[k], dists[k]);
+      else
+        chain_distances(anchors[k], dists[k]);
+    }
     const long noise = run_index_ % 2 == 0 ? 0 : 3;
     for (std::size_t v = 0; v < n2_; ++v) {
       if (owner_[v] != kFree || !compatible(u, v)) continue;
@@ -368,13 +379,57 @@ class Topological : SearchPair {
     return {};
   }
 
+  // On abstract designs: a path from `from` to `to` through free modules that is cheapest when a plain module of
+  // degree 2 costs 1 and any other module kBranchStep (Dijkstra): it runs along subdivided chains and leaves the
+  // modules that could hold a branch module of the sub free; or empty.
+  std::vector<int> chain_path(int from, int to) {
+    for (const int w : adj2_[static_cast<std::size_t>(from)]) {
+      if (w == to) return {from, to};
+    }
+    // Costs live in dist_ where stamp_ holds this call's generation; the heap is a member so that no call allocates.
+    ++generation_;
+    const auto cost_of = [&](int v) {
+      const auto vi = static_cast<std::size_t>(v);
+      return stamp_[vi] == generation_ ? dist_[vi] : kUnreached;
+    };
+    heap_.clear();
+    stamp_[static_cast<std::size_t>(from)] = generation_;
+    dist_[static_cast<std::size_t>(from)] = 0;
+    parent_[static_cast<std::size_t>(from)] = -1;
+    heap_.emplace_back(0, from);
+    while (!heap_.empty()) {
+      std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
+      const auto [c, x] = heap_.back();
+      heap_.pop_back();
+      if (c != cost_of(x)) continue;
+      for (const int w : adj2_[static_cast<std::size_t>(x)]) {
+        const auto wi = static_cast<std::size_t>(w);
+        if (w == to && x != from) {
+          std::vector<int> path{to};
+          for (int p = x; p >= 0; p = parent_[static_cast<std::size_t>(p)]) path.push_back(p);
+          std::reverse(path.begin(), path.end());
+          return path;
+        }
+        if (owner_[wi] != kFree) continue;
+        const int next = c + (plain_chain2_[wi] ? 1 : kBranchStep);
+        if (next >= cost_of(w)) continue;
+        stamp_[wi] = generation_;
+        dist_[wi] = next;
+        parent_[wi] = x;
+        heap_.emplace_back(next, w);
+        std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
+      }
+    }
+    return {};
+  }
+
   // A path from `from` to `to` through free modules with at least `min_edges` links: the shortest path through
   // an intermediate free module m, nearest sufficient detours first (a few tries), or empty.
   std::vector<int> long_path(int from, int to, std::size_t min_edges) {
     std::vector<int> ds;
     std::vector<int> dt;
-    free_bfs(from, ds);
-    free_bfs(to, dt);
+    free_distances(from, ds);
+    free_distances(to, dt);
     std::vector<std::pair<long, int>> via;
     for (std::size_t m = 0; m < n2_; ++m) {
       if (owner_[m] != kFree || ds[m] == kUnreached || dt[m] == kUnreached) continue;
@@ -435,7 +490,7 @@ class Topological : SearchPair {
     std::sort(todo.begin(), todo.end());
     for (const auto& [kind, need, link, target] : todo) {
       (void)kind;
-      std::vector<int> path = shortest_path(image_[u], target);
+      std::vector<int> path = geometric_ ? shortest_path(image_[u], target) : chain_path(image_[u], target);
       if (!path.empty() && path.size() < need + 2) path = long_path(image_[u], target, need + 1);
       if (path.empty()) {
         unroute(routed);
@@ -476,23 +531,7 @@ class Topological : SearchPair {
   // only, so v and the interior of each path lie in one free component adjacent to h(yi)). Necessary for any
   // completion; O(|M2| + |L2|) for the labels plus O(|M2|) per such x.
   bool reachable_ok() {
-    component_.assign(n2_, -1);
-    int count = 0;
-    for (std::size_t s = 0; s < n2_; ++s) {
-      if (owner_[s] != kFree || component_[s] >= 0) continue;
-      component_[s] = count;
-      queue_.assign(1, static_cast<int>(s));
-      for (std::size_t head = 0; head < queue_.size(); ++head) {
-        for (const int w : adj2_[static_cast<std::size_t>(queue_[head])]) {
-          const auto wi = static_cast<std::size_t>(w);
-          if (owner_[wi] == kFree && component_[wi] < 0) {
-            component_[wi] = count;
-            queue_.push_back(w);
-          }
-        }
-      }
-      ++count;
-    }
+    const int count = label_free_components(component_);
     if (touched_by_.size() < static_cast<std::size_t>(count)) touched_by_.resize(static_cast<std::size_t>(count));
     for (std::size_t x = 0; x < n1_; ++x) {
       if (image_[x] != kFree || chain_[x] || placed_neighbours_[x] == 0) continue;
@@ -587,12 +626,14 @@ class Topological : SearchPair {
   std::vector<Arc> arcs_;
   std::vector<std::vector<std::pair<int, int>>> arcs_of_;  // per branch module: (other end, arc)
   bool geometric_ = false;
+  static constexpr int kBranchStep = 4;    // chain_path: the cost of a step through a module that is not plain degree 2
+  std::vector<char> plain_chain2_;         // per super module: 1 when plain with degree 2 (chain_distances)
+  std::vector<std::pair<int, int>> heap_;  // chain_path's (cost, module) heap
   std::vector<graph::Cell> cell1_;
   std::vector<graph::Cell> cell2_;
   static constexpr long kTargetWeight = 2;      // per lattice step off target; a free-distance step counts 4
   std::vector<std::array<double, 3>> targets_;  // per sub module, this run's target cell (empty: none)
   std::vector<int> image_;
-  std::vector<int> owner_;
   std::vector<int> placed_neighbours_;
   std::vector<std::vector<int>> paths_;  // per arc, from the later-placed end
   std::vector<int> unplaced_of_class_;
@@ -601,7 +642,6 @@ class Topological : SearchPair {
   std::uint32_t generation_ = 0;
   std::vector<int> dist_;
   std::vector<int> parent_;
-  std::vector<int> queue_;
   std::vector<int> component_;  // per super module, its free component (reachable_ok), -1 when taken
   // per free component: (stamp of the anchor that last touched it, (stamp of the module x, anchors touching))
   std::vector<std::pair<std::uint64_t, std::pair<std::uint64_t, int>>> touched_by_;
