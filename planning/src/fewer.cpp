@@ -387,17 +387,19 @@ std::vector<Choice> score_choices(const graph::Configuration& robot, const graph
 // full goals are planned and the shortest plan kept in out.plan (the first always; the others while time is
 // left). Returns the index of the choice planned, or nullopt with the last failure's note.
 std::optional<std::size_t> plan_cheapest(const graph::Configuration& robot, const PlanParams& params,
-                                         const std::vector<Choice>& choices, std::size_t least, Clock::time_point t0,
+                                         const std::vector<Choice>& choices, std::size_t least,
                                          const mrs::Deadline& half_of_limit, FewerResult& out,
                                          std::string& last_failure) {
   const std::size_t np = robot.module_count();
-  const std::size_t planned_max = np > 1000 ? 3 : 6;
+  const std::size_t planned_max = np > 1000 ? 2 : 4;
   // The first full goal is planned under the caller's limit (none: plan()'s portfolio ends with its complete
-  // fallback). Each further one runs only inside a budget: half of the caller's limit, or without one kPlanningBudget
-  // seconds from the start (twice that while the best plan is still above twice the bound: a fallback
-  // answered, and another goal's spare cells may let the greedy finish), and is cut at the budget's end.
-  constexpr double kPlanningBudget = 4.0;
+  // fallback). With a time limit each further one runs inside half of it. Without one the work is bounded by
+  // counts, not by the clock, so that the answer does not depend on the machine's load: each further goal gets the
+  // greedy alone (its own node limits, no complete fallback), above 1000 modules one at most, and once the best plan
+  // is within twice the bound two more up to 1000 modules, none above (three more at most).
+  const std::size_t further_when_good = np > 1000 ? 0 : 2;
   std::optional<std::size_t> planned_at;
+  std::size_t further = 0;
   for (std::size_t c = 0; c < choices.size() && c < planned_max; ++c) {
     PlanParams pp = params;
     pp.placement = Placement::as_given;
@@ -406,10 +408,14 @@ std::optional<std::size_t> plan_cheapest(const graph::Configuration& robot, cons
     if (planned_at) {
       if (out.plan.plan.moves.size() <= least) break;  // optimal already
       const bool good = out.plan.plan.moves.size() <= 2 * least;
-      const double spent = std::chrono::duration<double>(Clock::now() - t0).count();
-      pp.deadline = params.deadline.timed() ? half_of_limit
-                                            : params.deadline.capped((good ? 1.0 : 2.0) * kPlanningBudget - spent);
-      if (pp.deadline.seconds_left(0.0) < 0.05 || pp.deadline.expired()) break;
+      if (good && further >= further_when_good) break;
+      ++further;
+      if (params.deadline.timed()) {
+        pp.deadline = half_of_limit;
+        if (pp.deadline.seconds_left(0.0) < 0.05 || pp.deadline.expired()) break;
+      } else {
+        pp.planner = Planner::greedy;
+      }
     }
     PlanResult pr = plan(robot, choices[c].full_goal, pp);
     if (pr.status != Status::solved) {
@@ -466,7 +472,7 @@ FewerResult plan_fewer(const graph::Configuration& robot, const graph::Configura
 
   std::string last_failure;
   const std::optional<std::size_t> planned_at =
-      plan_cheapest(robot, params, choices, *least, t0, half_of_limit, out, last_failure);
+      plan_cheapest(robot, params, choices, *least, half_of_limit, out, last_failure);
   if (!planned_at) {
     note("the plan to the full goal: " + last_failure);
     return finish(Status::failed);

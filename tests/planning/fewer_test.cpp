@@ -256,3 +256,21 @@ TEST(Fewer, PlanUsesAGivenWitnessAsTheAssignmentAndSaysWhenThereIsNone) {
 }
 
 }  // namespace
+
+// Without a time limit the work after the first full goal is bounded by counts, not by the clock: the same pair
+// gives the same plan, move for move, however loaded the machine (before, later full goals ran inside a wall-clock
+// budget, and a busy machine answered longer plans).
+TEST(Fewer, WithoutATimeLimitTheAnswerIsTheSameEveryTime) {
+  const Configuration robot = shape("mtran-chair", 100);
+  const Configuration target = shape("stroller", 30);
+  const planning::FewerResult a = planning::plan_fewer(robot, target);
+  const planning::FewerResult b = planning::plan_fewer(robot, target);
+  ASSERT_EQ(a.status, planning::Status::solved) << a.note;
+  EXPECT_EQ(independent_problem(robot, target, a), "");
+  ASSERT_EQ(a.plan.plan.moves.size(), b.plan.plan.moves.size());
+  for (std::size_t i = 0; i < a.plan.plan.moves.size(); ++i) {
+    EXPECT_EQ(a.plan.plan.moves[i].module, b.plan.plan.moves[i].module) << "move " << i;
+    EXPECT_EQ(a.plan.plan.moves[i].to, b.plan.plan.moves[i].to) << "move " << i;
+  }
+  EXPECT_EQ(a.target_assignment, b.target_assignment);
+}
