@@ -19,6 +19,9 @@ namespace mrs::planning::detail {
 namespace {
 
 constexpr std::size_t kPortfolioModules = 300;
+// Up to this many modules, eight more backward runs at power 3 with other tie seeds (a front run costs a tenth of a
+// second or two there, and the makespan varies by tens of per cent with the seed).
+constexpr std::size_t kMoreSeedsModules = 150;
 
 // The complete backward plan `b` (goal modules, from the placed goal into the start) as a forward plan of the
 // start's modules: start module s plays the goal module that ends the backward plan on s's cell.
@@ -73,6 +76,13 @@ std::optional<FrontPlan> best_fronts(const graph::Configuration& start, const gr
     FrontParams nearest;
     nearest.targets = FrontParams::Targets::nearest;
     variants.push_back({nearest, backwards});
+  }
+  if (start.module_count() <= kMoreSeedsModules) {
+    for (std::uint64_t seed = 4; seed < 12; ++seed) {
+      FrontParams p;
+      p.seed = seed;
+      variants.push_back({p, true});
+    }
   }
   // Above kPortfolioModules one run, nearest holes: one field per hole and step costs too much there.
   if (start.module_count() > kPortfolioModules) {
