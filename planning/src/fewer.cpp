@@ -40,6 +40,7 @@
 #include "mrs/core/error.hpp"
 #include "mrs/graph/algorithms.hpp"
 #include "mrs/proofs/embedding_witness.hpp"
+#include "mrs/proofs/plan_checker.hpp"
 
 #include "fewer_spare.hpp"
 #include "function_kinds.hpp"
@@ -430,6 +431,91 @@ std::optional<std::size_t> plan_cheapest(const graph::Configuration& robot, cons
   return planned_at;
 }
 
+// The plan to the full goal may move spare modules after the target is formed: the first prefix after which every
+// placed target cell holds a module with its functions ends there (the robot is connected after every move, and the
+// spare modules may end anywhere). The full goal becomes the configuration actually reached (target cells first,
+// then the spare modules' cells), with its assignment and its own bound, and the cut plan is checked by the
+// independent checker against it; on any failure the plan stays whole. Returns the moves cut.
+std::size_t cut_at_formed(const graph::Configuration& robot, const graph::Configuration& target,
+                          const graph::Placement& placement, graph::Configuration& full_goal, PlanResult& pr) {
+  const std::size_t nb = target.module_count(), np = robot.module_count();
+  std::vector<Move>& moves = pr.plan.moves;
+  std::unordered_map<Cell, std::size_t, graph::CellHash> target_at;
+  std::vector<Cell> placed;
+  for (std::size_t i = 0; i < nb; ++i) {
+    placed.push_back(placement.apply(target.cell(ModuleId{static_cast<std::uint32_t>(i)})));
+    target_at.emplace(placed.back(), i);
+  }
+  std::unordered_map<Cell, std::uint32_t, graph::CellHash> at;
+  for (std::uint32_t j = 0; j < np; ++j) at.emplace(robot.cell(ModuleId{j}), j);
+  const auto fits = [&](Cell c) {
+    const auto t = target_at.find(c);
+    const auto h = at.find(c);
+    return t != target_at.end() && h != at.end() &&
+           target.design()
+               .module(ModuleId{static_cast<std::uint32_t>(t->second)})
+               .functions.subset_of(robot.design().module(ModuleId{h->second}).functions);
+  };
+  std::size_t held = 0;
+  for (const Cell c : placed) held += fits(c) ? 1 : 0;
+  std::size_t formed = held == nb ? 0 : moves.size();
+  for (std::size_t i = 0; i < moves.size() && formed == moves.size(); ++i) {
+    const Move& m = moves[i];
+    for (const Cell c : {m.from, m.to}) held -= fits(c) ? 1 : 0;
+    at.erase(m.from);
+    at[m.to] = static_cast<std::uint32_t>(m.module.index());
+    for (const Cell c : {m.from, m.to}) held += fits(c) ? 1 : 0;
+    if (held == nb) formed = i + 1;
+  }
+  if (formed + 1 >= moves.size()) return 0;  // formed only by the last move (or never): nothing to cut
+  std::vector<Cell> where = robot.cells();
+  for (std::size_t i = 0; i < formed; ++i) where[moves[i].module.index()] = moves[i].to;
+  // The reached configuration as a full goal: the target modules on their placed cells, then the spare cells.
+  std::vector<graph::Module> modules;
+  std::vector<ModuleId> assignment;
+  std::vector<char> holds(np, 0);
+  std::unordered_map<Cell, std::uint32_t, graph::CellHash> holder;
+  for (std::uint32_t j = 0; j < np; ++j) holder.emplace(where[j], j);
+  for (std::size_t i = 0; i < nb; ++i) {
+    graph::Module m = target.design().module(ModuleId{static_cast<std::uint32_t>(i)});
+    m.label = graph::ModuleLabel(static_cast<std::uint64_t>(i));
+    m.cell = placed[i];
+    m.energy.reset();
+    modules.push_back(std::move(m));
+    assignment.push_back(ModuleId{holder.at(placed[i])});
+    holds[assignment.back().index()] = 1;
+  }
+  for (std::uint32_t j = 0; j < np; ++j) {
+    if (holds[j]) continue;
+    graph::Module m;
+    m.label = graph::ModuleLabel(static_cast<std::uint64_t>(modules.size()));
+    m.cell = where[j];
+    modules.push_back(std::move(m));
+    assignment.push_back(ModuleId{j});
+  }
+  graph::Configuration reached =
+      graph::Configuration::from_design(graph::Design::with_face_links(full_goal.design().name(), std::move(modules)));
+  Plan cut = pr.plan;
+  cut.moves.resize(formed);
+  cut.actions.assign(np, 0);
+  for (const Move& m : cut.moves) ++cut.actions[m.module.index()];
+  cut.assignment = assignment;
+  cut.placement = {};
+  if (!proofs::check_plan(robot, reached, cut.placement, cut.assignment, to_steps(cut), cut.actions).ok) return 0;
+  const AssignmentResult bound = min_cost_assignment(robot, reached);
+  if (bound.shortage || bound.stopped) return 0;
+  const std::size_t removed = moves.size() - formed;
+  cut.lower_bound = bound.lower_bound;
+  pr.plan = std::move(cut);
+  pr.lower_bound = bound.lower_bound;
+  std::vector<graph::Module> final_modules(robot.design().modules().begin(), robot.design().modules().end());
+  for (std::size_t j = 0; j < np; ++j) final_modules[j].cell = where[j];
+  pr.final_configuration = graph::Configuration::from_design(
+      graph::Design::with_face_links(pr.final_configuration.design().name(), std::move(final_modules)));
+  full_goal = std::move(reached);
+  return removed;
+}
+
 }  // namespace
 
 FewerResult plan_fewer(const graph::Configuration& robot, const graph::Configuration& target,
@@ -485,6 +571,9 @@ FewerResult plan_fewer(const graph::Configuration& robot, const graph::Configura
        " cells, target bound " + std::to_string(chosen.bound) + "), least target bound " + std::to_string(*least) +
        "; its full goal (spare cells included) needs at least " + std::to_string(chosen.full_cost) +
        " moves, planned in " + std::to_string(out.plan.plan.moves.size()));
+  if (const std::size_t cut = cut_at_formed(robot, target, out.placement, out.full_goal, out.plan); cut > 0) {
+    note("the target was formed " + std::to_string(cut) + " moves before the full goal: the plan ends there");
+  }
   out.final_configuration = out.plan.final_configuration;
   out.target_assignment.assign(out.plan.plan.assignment.begin(), out.plan.plan.assignment.begin() + nb);
   // The witness of the target into the final configuration, checked by the independent checker.

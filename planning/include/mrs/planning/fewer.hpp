@@ -30,7 +30,8 @@ namespace mrs::planning {
 /// What plan_fewer() did and found.
 struct FewerResult {
   Status status = Status::failed;
-  /// The plan robot -> full_goal as plan() returned it (checked by proofs::check_plan); empty on zero moves.
+  /// The plan robot -> full_goal as plan() returned it (checked by proofs::check_plan), ended at the first move after
+  /// which the target is formed (then checked again against the configuration reached); empty on zero moves.
   PlanResult plan;
   /// Where the target is built: target cell c is at placement.apply(c). The identity when the target was found
   /// already embedded (then the embedding is topological, not rigid: see `witness`).
@@ -48,8 +49,8 @@ struct FewerResult {
   /// move_distance, minimised over the placements tried (0 when already embedded; absent when not computed).
   std::optional<std::size_t> lower_bound;
   std::size_t placements_tried = 0;
-  /// The n_p-cell goal handed to plan(): target modules first (ids 0..n_b-1, the target's functions), then the
-  /// spare cells (no functions).
+  /// The n_p-cell goal handed to plan(), or the configuration reached when the plan was ended early: target modules
+  /// first (ids 0..n_b-1, the target's functions), then the spare cells (no functions).
   graph::Configuration full_goal;
   /// The robot's modules (labels, functions, energies) on their final cells.
   graph::Configuration final_configuration;
