@@ -40,6 +40,7 @@
 #include "mrs/core/error.hpp"
 #include "mrs/graph/algorithms.hpp"
 #include "mrs/proofs/embedding_witness.hpp"
+#include "mrs/proofs/plan_checker.hpp"
 
 #include "fewer_spare.hpp"
 #include "function_kinds.hpp"
@@ -387,17 +388,19 @@ std::vector<Choice> score_choices(const graph::Configuration& robot, const graph
 // full goals are planned and the shortest plan kept in out.plan (the first always; the others while time is
 // left). Returns the index of the choice planned, or nullopt with the last failure's note.
 std::optional<std::size_t> plan_cheapest(const graph::Configuration& robot, const PlanParams& params,
-                                         const std::vector<Choice>& choices, std::size_t least, Clock::time_point t0,
+                                         const std::vector<Choice>& choices, std::size_t least,
                                          const mrs::Deadline& half_of_limit, FewerResult& out,
                                          std::string& last_failure) {
   const std::size_t np = robot.module_count();
-  const std::size_t planned_max = np > 1000 ? 3 : 6;
+  const std::size_t planned_max = np > 1000 ? 2 : 4;
   // The first full goal is planned under the caller's limit (none: plan()'s portfolio ends with its complete
-  // fallback). Each further one runs only inside a budget: half of the caller's limit, or without one kPlanningBudget
-  // seconds from the start (twice that while the best plan is still above twice the bound: a fallback
-  // answered, and another goal's spare cells may let the greedy finish), and is cut at the budget's end.
-  constexpr double kPlanningBudget = 4.0;
+  // fallback). With a time limit each further one runs inside half of it. Without one the work is bounded by
+  // counts, not by the clock, so that the answer does not depend on the machine's load: each further goal gets the
+  // greedy alone (its own node limits, no complete fallback), above 1000 modules one at most, and once the best plan
+  // is within twice the bound two more up to 1000 modules, none above (three more at most).
+  const std::size_t further_when_good = np > 1000 ? 0 : 2;
   std::optional<std::size_t> planned_at;
+  std::size_t further = 0;
   for (std::size_t c = 0; c < choices.size() && c < planned_max; ++c) {
     PlanParams pp = params;
     pp.placement = Placement::as_given;
@@ -406,10 +409,14 @@ std::optional<std::size_t> plan_cheapest(const graph::Configuration& robot, cons
     if (planned_at) {
       if (out.plan.plan.moves.size() <= least) break;  // optimal already
       const bool good = out.plan.plan.moves.size() <= 2 * least;
-      const double spent = std::chrono::duration<double>(Clock::now() - t0).count();
-      pp.deadline = params.deadline.timed() ? half_of_limit
-                                            : params.deadline.capped((good ? 1.0 : 2.0) * kPlanningBudget - spent);
-      if (pp.deadline.seconds_left(0.0) < 0.05 || pp.deadline.expired()) break;
+      if (good && further >= further_when_good) break;
+      ++further;
+      if (params.deadline.timed()) {
+        pp.deadline = half_of_limit;
+        if (pp.deadline.seconds_left(0.0) < 0.05 || pp.deadline.expired()) break;
+      } else {
+        pp.planner = Planner::greedy;
+      }
     }
     PlanResult pr = plan(robot, choices[c].full_goal, pp);
     if (pr.status != Status::solved) {
@@ -422,6 +429,91 @@ std::optional<std::size_t> plan_cheapest(const graph::Configuration& robot, cons
     }
   }
   return planned_at;
+}
+
+// The plan to the full goal may move spare modules after the target is formed: the first prefix after which every
+// placed target cell holds a module with its functions ends there (the robot is connected after every move, and the
+// spare modules may end anywhere). The full goal becomes the configuration actually reached (target cells first,
+// then the spare modules' cells), with its assignment and its own bound, and the cut plan is checked by the
+// independent checker against it; on any failure the plan stays whole. Returns the moves cut.
+std::size_t cut_at_formed(const graph::Configuration& robot, const graph::Configuration& target,
+                          const graph::Placement& placement, graph::Configuration& full_goal, PlanResult& pr) {
+  const std::size_t nb = target.module_count(), np = robot.module_count();
+  std::vector<Move>& moves = pr.plan.moves;
+  std::unordered_map<Cell, std::size_t, graph::CellHash> target_at;
+  std::vector<Cell> placed;
+  for (std::size_t i = 0; i < nb; ++i) {
+    placed.push_back(placement.apply(target.cell(ModuleId{static_cast<std::uint32_t>(i)})));
+    target_at.emplace(placed.back(), i);
+  }
+  std::unordered_map<Cell, std::uint32_t, graph::CellHash> at;
+  for (std::uint32_t j = 0; j < np; ++j) at.emplace(robot.cell(ModuleId{j}), j);
+  const auto fits = [&](Cell c) {
+    const auto t = target_at.find(c);
+    const auto h = at.find(c);
+    return t != target_at.end() && h != at.end() &&
+           target.design()
+               .module(ModuleId{static_cast<std::uint32_t>(t->second)})
+               .functions.subset_of(robot.design().module(ModuleId{h->second}).functions);
+  };
+  std::size_t held = 0;
+  for (const Cell c : placed) held += fits(c) ? 1 : 0;
+  std::size_t formed = held == nb ? 0 : moves.size();
+  for (std::size_t i = 0; i < moves.size() && formed == moves.size(); ++i) {
+    const Move& m = moves[i];
+    for (const Cell c : {m.from, m.to}) held -= fits(c) ? 1 : 0;
+    at.erase(m.from);
+    at[m.to] = static_cast<std::uint32_t>(m.module.index());
+    for (const Cell c : {m.from, m.to}) held += fits(c) ? 1 : 0;
+    if (held == nb) formed = i + 1;
+  }
+  if (formed + 1 >= moves.size()) return 0;  // formed only by the last move (or never): nothing to cut
+  std::vector<Cell> where = robot.cells();
+  for (std::size_t i = 0; i < formed; ++i) where[moves[i].module.index()] = moves[i].to;
+  // The reached configuration as a full goal: the target modules on their placed cells, then the spare cells.
+  std::vector<graph::Module> modules;
+  std::vector<ModuleId> assignment;
+  std::vector<char> holds(np, 0);
+  std::unordered_map<Cell, std::uint32_t, graph::CellHash> holder;
+  for (std::uint32_t j = 0; j < np; ++j) holder.emplace(where[j], j);
+  for (std::size_t i = 0; i < nb; ++i) {
+    graph::Module m = target.design().module(ModuleId{static_cast<std::uint32_t>(i)});
+    m.label = graph::ModuleLabel(static_cast<std::uint64_t>(i));
+    m.cell = placed[i];
+    m.energy.reset();
+    modules.push_back(std::move(m));
+    assignment.push_back(ModuleId{holder.at(placed[i])});
+    holds[assignment.back().index()] = 1;
+  }
+  for (std::uint32_t j = 0; j < np; ++j) {
+    if (holds[j]) continue;
+    graph::Module m;
+    m.label = graph::ModuleLabel(static_cast<std::uint64_t>(modules.size()));
+    m.cell = where[j];
+    modules.push_back(std::move(m));
+    assignment.push_back(ModuleId{j});
+  }
+  graph::Configuration reached =
+      graph::Configuration::from_design(graph::Design::with_face_links(full_goal.design().name(), std::move(modules)));
+  Plan cut = pr.plan;
+  cut.moves.resize(formed);
+  cut.actions.assign(np, 0);
+  for (const Move& m : cut.moves) ++cut.actions[m.module.index()];
+  cut.assignment = assignment;
+  cut.placement = {};
+  if (!proofs::check_plan(robot, reached, cut.placement, cut.assignment, to_steps(cut), cut.actions).ok) return 0;
+  const AssignmentResult bound = min_cost_assignment(robot, reached);
+  if (bound.shortage || bound.stopped) return 0;
+  const std::size_t removed = moves.size() - formed;
+  cut.lower_bound = bound.lower_bound;
+  pr.plan = std::move(cut);
+  pr.lower_bound = bound.lower_bound;
+  std::vector<graph::Module> final_modules(robot.design().modules().begin(), robot.design().modules().end());
+  for (std::size_t j = 0; j < np; ++j) final_modules[j].cell = where[j];
+  pr.final_configuration = graph::Configuration::from_design(
+      graph::Design::with_face_links(pr.final_configuration.design().name(), std::move(final_modules)));
+  full_goal = std::move(reached);
+  return removed;
 }
 
 }  // namespace
@@ -466,7 +558,7 @@ FewerResult plan_fewer(const graph::Configuration& robot, const graph::Configura
 
   std::string last_failure;
   const std::optional<std::size_t> planned_at =
-      plan_cheapest(robot, params, choices, *least, t0, half_of_limit, out, last_failure);
+      plan_cheapest(robot, params, choices, *least, half_of_limit, out, last_failure);
   if (!planned_at) {
     note("the plan to the full goal: " + last_failure);
     return finish(Status::failed);
@@ -479,6 +571,9 @@ FewerResult plan_fewer(const graph::Configuration& robot, const graph::Configura
        " cells, target bound " + std::to_string(chosen.bound) + "), least target bound " + std::to_string(*least) +
        "; its full goal (spare cells included) needs at least " + std::to_string(chosen.full_cost) +
        " moves, planned in " + std::to_string(out.plan.plan.moves.size()));
+  if (const std::size_t cut = cut_at_formed(robot, target, out.placement, out.full_goal, out.plan); cut > 0) {
+    note("the target was formed " + std::to_string(cut) + " moves before the full goal: the plan ends there");
+  }
   out.final_configuration = out.plan.final_configuration;
   out.target_assignment.assign(out.plan.plan.assignment.begin(), out.plan.plan.assignment.begin() + nb);
   // The witness of the target into the final configuration, checked by the independent checker.
