@@ -100,30 +100,74 @@ class ScratchGrid {
   std::vector<Cell> written_;
 };
 
+// The 18 cells of the 3x3x3 block around a cell that a move can read (6 faces, 12 edges; no corner), as bits of a
+// mask: for_each_move() asks `occupied` once per cell instead of once per condition (up to ~60 asks per cell).
+namespace moves {
+[[nodiscard]] constexpr int block_bit(Cell o) { return (o.z + 1) * 9 + (o.y + 1) * 3 + (o.x + 1); }
+struct Pair {
+  int n;      // bit of the face cell a + n (a slide's support beside the mover, a convex transition's pivot)
+  int edge;   // bit of a + d + n (a slide's second support, a convex transition's target)
+  Cell step;  // d + n
+};
+struct Table {
+  std::array<int, 6> face{};                           // bit of a + d, per kUnit index
+  std::array<std::array<Pair, 4>, 6> perpendicular{};  // the four n perpendicular to d, in kUnit order
+  std::array<Cell, 18> cell{};                         // the 18 offsets the mask is gathered from
+  std::array<int, 18> bit{};
+};
+constexpr Table make_table() {
+  Table t;
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < 6; ++i) {
+    const Cell d = kUnit[i];
+    t.face[i] = block_bit(d);
+    t.cell[k] = d;
+    t.bit[k++] = block_bit(d);
+    std::size_t j = 0;
+    for (const Cell n : kUnit) {
+      if (d.x * n.x + d.y * n.y + d.z * n.z != 0) continue;
+      const Cell e{d.x + n.x, d.y + n.y, d.z + n.z};
+      t.perpendicular[i][j++] = Pair{block_bit(n), block_bit(e), e};
+    }
+  }
+  // The 12 edges, each once (from the pairs d < n by kUnit index).
+  for (std::size_t i = 0; i < 6; ++i)
+    for (std::size_t j = i + 1; j < 6; ++j) {
+      const Cell d = kUnit[i];
+      const Cell n = kUnit[j];
+      if (d.x * n.x + d.y * n.y + d.z * n.z != 0) continue;
+      const Cell e{d.x + n.x, d.y + n.y, d.z + n.z};
+      t.cell[k] = e;
+      t.bit[k++] = block_bit(e);
+    }
+  return t;
+}
+inline constexpr Table kTable = make_table();
+}  // namespace moves
+
 // Calls f(to, kind) for every legal move of a module at `from`, where `occupied(c)` says whether c holds
-// another module (the caller makes the mover itself read as empty). Targets are distinct.
+// another module (the caller makes the mover itself read as empty). Targets are distinct. Order: the slides by
+// kUnit's d, then the convex transitions by d, then n.
 template <class Occupied, class F>
 void for_each_move(Cell from, const Occupied& occupied, F&& f) {
-  for (const Cell d : kUnit) {
-    const Cell b = from + d;
-    if (occupied(b)) continue;
+  const moves::Table& t = moves::kTable;
+  std::uint32_t mask = 0;
+  for (std::size_t k = 0; k < t.cell.size(); ++k) {
+    if (occupied(from + t.cell[k])) mask |= std::uint32_t{1} << t.bit[k];
+  }
+  const auto held = [mask](int bit) { return ((mask >> bit) & 1U) != 0; };
+  for (std::size_t i = 0; i < 6; ++i) {
+    if (held(t.face[i])) continue;
     bool slide = false;
-    for (const Cell n : kUnit) {
-      if (perpendicular(d, n) && occupied(from + n) && occupied(b + n)) {
-        slide = true;
-        break;
-      }
-    }
-    if (slide) f(b, MoveKind::slide);
+    for (const moves::Pair& p : t.perpendicular[i]) slide = slide || (held(p.n) && held(p.edge));
+    if (slide) f(from + kUnit[i], MoveKind::slide);
   }
   // A convex target a + d + n has two corners (d then n, or n then d), but their conditions exclude each other
   // (one needs a + n occupied and a + d empty, the other the reverse), so every target is reported once.
-  for (const Cell d : kUnit) {
-    if (occupied(from + d)) continue;
-    for (const Cell n : kUnit) {
-      if (!perpendicular(d, n) || !occupied(from + n)) continue;
-      const Cell target = from + d + n;
-      if (!occupied(target)) f(target, MoveKind::convex);
+  for (std::size_t i = 0; i < 6; ++i) {
+    if (held(t.face[i])) continue;
+    for (const moves::Pair& p : t.perpendicular[i]) {
+      if (held(p.n) && !held(p.edge)) f(from + p.step, MoveKind::convex);
     }
   }
 }
