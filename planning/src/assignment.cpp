@@ -151,22 +151,37 @@ AssignmentResult assign_exactly(const graph::Configuration& start, const graph::
   // Not zero-filled: every entry is written below, row by row between deadline polls (filling 64 MB first
   // took longer than a 10 ms limit).
   const std::unique_ptr<std::int32_t[]> matrix(new std::int32_t[k * k]);
+  bool any_forbidden = false;
   for (std::size_t r = 0; r < k; ++r) {
     if (r % 256 == 0 && stop && stop()) {
       result.stopped = true;
       return result;
     }
     for (std::size_t c = 0; c < k; ++c) {
-      matrix[r * k + c] = ok(r, c) ? move_distance(start_cells[rows[r]], goal_cells[cols[c]]) : -1;
+      const bool compatible = ok(r, c);
+      any_forbidden = any_forbidden || !compatible;
+      matrix[r * k + c] = compatible ? move_distance(start_cells[rows[r]], goal_cells[cols[c]]) : -1;
     }
   }
-  const auto lookup = [&](std::size_t r, std::size_t c) -> std::int64_t {
-    const std::int32_t v = matrix[r * k + c];
-    return v < 0 ? forbidden : v;
-  };
+  // In 32-bit arithmetic when the forbidden cost and the potentials fit (no pair forbidden: the unlabelled case),
+  // else in 64 bits; the same matching and prices either way (hungarian.hpp).
+  const std::int64_t barred = any_forbidden ? forbidden : 0;
   detail::Potentials potentials;
-  const std::optional<std::vector<std::size_t>> solved = detail::hungarian_until(
-      k, lookup, [&] { return stop && stop(); }, prices ? &potentials : nullptr);
+  const auto stopped = [&] { return stop && stop(); };
+  bool overflow = false;
+  std::optional<std::vector<std::size_t>> solved = detail::dense_hungarian_until<std::int32_t>(
+      k, k, matrix.get(), barred, stopped, prices ? &potentials : nullptr, &overflow);
+  if (overflow) {
+    solved = detail::dense_hungarian_until<std::int64_t>(k, k, matrix.get(), barred, stopped,
+                                                         prices ? &potentials : nullptr, &overflow);
+  }
+  if (overflow) {  // (not met: entries below 2^28 and potentials bounded by k of them)
+    const auto lookup = [&](std::size_t r, std::size_t c) -> std::int64_t {
+      const std::int32_t v = matrix[r * k + c];
+      return v < 0 ? forbidden : v;
+    };
+    solved = detail::hungarian_until(k, lookup, stopped, prices ? &potentials : nullptr);
+  }
   if (!solved) {
     result.stopped = true;
     return result;

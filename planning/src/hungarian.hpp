@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <limits>
 #include <optional>
+#include <type_traits>
 #include <vector>
 
 namespace mrs::planning::detail {
@@ -98,6 +99,116 @@ inline std::optional<std::vector<std::size_t>> rectangular_hungarian_until(std::
     }
     do {
       const std::size_t j1 = way[j0];
+      p[j0] = p[j1];
+      j0 = j1;
+    } while (j0 != 0);
+  }
+  std::vector<std::size_t> row_to_col(k);
+  for (std::size_t j = 1; j <= m; ++j) {
+    if (p[j] != 0) row_to_col[p[j] - 1] = j - 1;
+  }
+  if (potentials) {
+    potentials->row.assign(u.begin() + 1, u.end());
+    potentials->column.assign(v.begin() + 1, v.end());
+  }
+  return row_to_col;
+}
+
+// The same algorithm on a dense row-major k×m matrix of entries in [0, 2^28), -1 marking a pair that costs
+// `forbidden`, computed in T (std::int32_t or std::int64_t): the same comparisons in the same order, so the same
+// matching and potentials as rectangular_hungarian_until() on cost(r, c) = matrix[r * m + c] (or forbidden). Its
+// inner loop is branch-free over flat arrays, which the compiler vectorises (a lookup through a function and
+// 64-bit arithmetic were the 4000-module assignment's time). With T = std::int32_t the potentials must stay well
+// inside its range: the search gives up (std::nullopt, `overflow` set) when `forbidden` does not fit or the sum of
+// the searches' path lengths, which bounds every potential, passes 2^28; the caller then runs the 64-bit form.
+template <class T, class Stop>
+inline std::optional<std::vector<std::size_t>> dense_hungarian_until(std::size_t k, std::size_t m,
+                                                                     const std::int32_t* matrix, std::int64_t forbidden,
+                                                                     const Stop& stop, Potentials* potentials,
+                                                                     bool* overflow) {
+  constexpr bool narrow = std::is_same_v<T, std::int32_t>;
+  constexpr T kInf = narrow ? T{1} << 30 : std::numeric_limits<T>::max() / 4;
+  constexpr T kLimit = narrow ? T{1} << 28 : kInf;
+  *overflow = forbidden >= kLimit;
+  if (*overflow) return std::nullopt;
+  const T barred = static_cast<T>(forbidden);
+  std::vector<T> u(k + 1, 0), v(m + 1, 0), minv(m + 1);
+  std::vector<T> way(m + 1, 0), used(m + 1);  // used: 0 or -1 (a mask)
+  std::vector<std::size_t> p(m + 1, 0);
+  std::vector<char> matched(k + 1, 0);
+  for (std::size_t i = 1; i <= k; ++i) {
+    if (stop()) return std::nullopt;
+    const std::int32_t* row = matrix + (i - 1) * m;
+    T low = kInf;
+    for (std::size_t j = 0; j < m; ++j) low = std::min(low, row[j] < 0 ? barred : T{row[j]});
+    u[i] = low;
+    for (std::size_t j = 1; j <= m; ++j) {
+      if (p[j] == 0 && (row[j - 1] < 0 ? barred : T{row[j - 1]}) == low) {
+        p[j] = i;
+        matched[i] = 1;
+        break;
+      }
+    }
+  }
+  std::vector<T> since(m + 1, 0);
+  std::vector<std::size_t> scanned;
+  T bound = 0;  // the largest row minimum plus the searches' totals so far: bounds |u| and |v|
+  for (std::size_t i = 1; i <= k; ++i) bound = std::max(bound, u[i]);
+  for (std::size_t i = 1; i <= k; ++i) {
+    if (matched[i]) continue;
+    if (stop()) return std::nullopt;
+    p[0] = i;
+    std::size_t j0 = 0;
+    std::fill(minv.begin(), minv.end(), kInf);
+    std::fill(used.begin(), used.end(), T{0});
+    scanned.clear();
+    T total = 0;
+    std::size_t steps = 0;
+    do {
+      if (++steps % 64 == 0 && stop()) return std::nullopt;
+      used[j0] = T{-1};
+      since[j0] = total;
+      scanned.push_back(j0);
+      const std::int32_t* __restrict row = matrix + (p[j0] - 1) * m - 1;  // row[j], j = 1..m
+      const T step = static_cast<T>(j0);
+      T* __restrict mv = minv.data();
+      T* __restrict wy = way.data();
+      const T* __restrict vv = v.data();
+      const T* __restrict us = used.data();
+      const T shift = total - u[p[j0]];  // row p[j0]'s potential is current: its column was scanned just now
+      T best = kInf;
+      for (std::size_t j = 1; j <= m; ++j) {
+        const T raw = row[j];
+        const T cur = (raw < 0 ? barred : raw) - vv[j] + shift;  // the lazy form: cost - u - v + total
+        const T old = mv[j];
+        const T better = -static_cast<T>(cur < old) & ~us[j];  // all ones where an unscanned column improves
+        const T now = (cur & better) | (old & ~better);
+        mv[j] = now;
+        wy[j] = (step & better) | (wy[j] & ~better);
+        best = std::min(best, (now & ~us[j]) | (kInf & us[j]));
+      }
+      std::size_t j1 = 0;  // the first unscanned column at the minimum, as the scalar form's strict comparison
+      for (std::size_t j = 1; j <= m; ++j) {
+        if (us[j] == 0 && mv[j] == best) {
+          j1 = j;
+          break;
+        }
+      }
+      total = best;
+      j0 = j1;
+      if (j0 == 0 || total >= kLimit - bound) {  // (j0 == 0, every column scanned, cannot happen for m >= k)
+        *overflow = true;
+        return std::nullopt;
+      }
+    } while (p[j0] != 0);
+    bound += total;
+    for (const std::size_t j : scanned) {
+      const T d = total - since[j];
+      u[p[j]] += d;
+      v[j] -= d;
+    }
+    do {
+      const auto j1 = static_cast<std::size_t>(way[j0]);
       p[j0] = p[j1];
       j0 = j1;
     } while (j0 != 0);

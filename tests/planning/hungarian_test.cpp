@@ -100,3 +100,68 @@ RC_GTEST_PROP(Hungarian, NegativeCostsAndAConstantRowShiftKeepTheOptimum, ()) {
 }
 
 }  // namespace
+
+namespace {
+
+// The dense form (hungarian.hpp, the goal assignment's) against the scalar one on the same matrix: the same
+// matching and the same potentials, in 32 and in 64 bits, with and without forbidden pairs (-1).
+void expect_dense_matches_scalar(std::size_t k, std::size_t m, const std::vector<std::int32_t>& matrix,
+                                 std::int64_t forbidden) {
+  using namespace mrs::planning::detail;
+  const auto never = [] { return false; };
+  Potentials scalar;
+  const auto cost = [&](std::size_t i, std::size_t j) -> std::int64_t {
+    const std::int32_t v = matrix[i * m + j];
+    return v < 0 ? forbidden : v;
+  };
+  const auto expected = rectangular_hungarian_until(k, m, cost, never, &scalar);
+  ASSERT_TRUE(expected.has_value());
+  bool overflow = true;
+  Potentials wide;
+  const auto in64 = dense_hungarian_until<std::int64_t>(k, m, matrix.data(), forbidden, never, &wide, &overflow);
+  ASSERT_FALSE(overflow);
+  ASSERT_TRUE(in64.has_value());
+  EXPECT_EQ(*in64, *expected);
+  EXPECT_EQ(wide.row, scalar.row);
+  EXPECT_EQ(wide.column, scalar.column);
+  Potentials narrow;
+  const auto in32 = dense_hungarian_until<std::int32_t>(k, m, matrix.data(), forbidden, never, &narrow, &overflow);
+  if (forbidden >= (std::int64_t{1} << 28)) {
+    EXPECT_TRUE(overflow);  // the caller then runs the 64-bit form
+    return;
+  }
+  ASSERT_FALSE(overflow);
+  ASSERT_TRUE(in32.has_value());
+  EXPECT_EQ(*in32, *expected);
+  EXPECT_EQ(narrow.row, scalar.row);
+  EXPECT_EQ(narrow.column, scalar.column);
+}
+
+}  // namespace
+
+RC_GTEST_PROP(Hungarian, TheDenseFormGivesTheScalarFormsMatchingAndPotentials, ()) {
+  const auto k = *rc::gen::inRange<std::size_t>(1, 40);
+  const auto m = k + *rc::gen::inRange<std::size_t>(0, 4);
+  const auto high = *rc::gen::element<std::int32_t>(3, 8, 40, 100000);
+  const auto with_forbidden = *rc::gen::arbitrary<bool>();
+  const auto forbidden = *rc::gen::element<std::int64_t>(std::int64_t{1} << 20, std::int64_t{41} << 22);
+  std::vector<std::int32_t> matrix(k * m);
+  for (auto& x : matrix) {
+    x = *rc::gen::inRange<std::int32_t>(0, high);
+    if (with_forbidden && *rc::gen::inRange(0, 10) == 0) x = -1;
+  }
+  expect_dense_matches_scalar(k, m, matrix, forbidden);
+}
+
+TEST(Hungarian, TheDenseFormMatchesOnALargeTiedMatrix) {
+  // 300 x 300, costs 0..5 (many ties, long augmenting searches, as the planner's move distances).
+  const std::size_t k = 300;
+  std::vector<std::int32_t> matrix(k * k);
+  std::uint64_t x = 12345;
+  for (auto& c : matrix) {
+    x = x * 6364136223846793005ULL + 1442695040888963407ULL;
+    c = static_cast<std::int32_t>((x >> 33) % 6);
+  }
+  expect_dense_matches_scalar(k, k, matrix, std::int64_t{301} << 22);
+  expect_dense_matches_scalar(k, k, matrix, 0);
+}
