@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The plan checker replays the moves on its own occupancy index. It deliberately re-derives everything
 // (move legality, articulation, connectivity) from the definitions in docs/design/moves.md, sharing nothing with
-// planning/. Connectivity is decided exactly: a local test around the moving module when it is conclusive, else a plain
-// breadth-first search over the whole configuration.
+// planning/. Connectivity is decided exactly: a local test around the moving module when it is conclusive, else
+// breadth-first searches from the mover's neighbours until they meet or one side runs out.
 #include "mrs/proofs/plan_checker.hpp"
 
 #include <algorithm>
@@ -10,7 +10,6 @@
 #include <chrono>
 #include <cstdlib>
 #include <cstdint>
-#include <deque>
 #include <optional>
 #include <string>
 #include <unordered_map>
@@ -105,29 +104,6 @@ bool legal_convex(const Occupancy& occ, Cell from, Cell to) {
   return false;
 }
 
-// Breadth-first search over face-adjacent occupied cells from `seed`, never entering `skip`; `seen` (one flag per
-// module, all clear on entry and on return) marks the modules reached.
-std::size_t reachable_count(const Occupancy& occ, Cell seed, std::optional<Cell> skip, std::vector<char>& seen) {
-  std::vector<std::size_t> reached{static_cast<std::size_t>(occ.get(seed))};
-  seen[reached.front()] = 1;
-  std::deque<Cell> queue{seed};
-  while (!queue.empty()) {
-    const Cell c = queue.front();
-    queue.pop_front();
-    for (const Cell d : kUnit) {
-      const Cell next = c + d;
-      if (skip && next == *skip) continue;
-      const std::int64_t m = occ.get(next);
-      if (m == Occupancy::kEmpty || seen[static_cast<std::size_t>(m)]) continue;
-      seen[static_cast<std::size_t>(m)] = 1;
-      reached.push_back(static_cast<std::size_t>(m));
-      queue.push_back(next);
-    }
-  }
-  for (const std::size_t m : reached) seen[m] = 0;
-  return reached.size();
-}
-
 bool touches_module(const Occupancy& occ, Cell c) {
   for (const Cell d : kUnit) {
     if (occ.occupied(c + d)) return true;
@@ -184,19 +160,73 @@ bool neighbours_joined_locally(const Occupancy& occ, Cell v) {
 // invariant: the start is checked connected, and every accepted step leaves the whole connected). Every component
 // of the configuration without v contains a face neighbour of v (the whole is connected through v), so when the
 // local test joins all of v's face neighbours the others are connected. Otherwise the local test is inconclusive
-// and a full breadth-first search decides: exact either way, and local on most steps.
-bool others_connected_without(const Occupancy& occ, Cell v, std::vector<char>& seen, std::size_t n) {
-  std::optional<Cell> other;
-  for (const Cell d : kUnit) {
-    if (occ.occupied(v + d)) {
-      other = v + d;
-      break;
+// and breadth-first searches decide, one from each face neighbour, never entering v, taking one cell each in
+// turn: two that reach each other's cells join (union-find over at most six); all joined, the others are
+// connected; a joined group whose searches all run out of cells first has explored a whole component of the
+// rest without the other neighbours, so the others are not. Exact either way; a search stops at the smaller side
+// (a dangling branch after its own size, neighbours joined by a short cycle after a few cells), where one full
+// search was O(n) per step (a tenth of a 4000-module plan's time).
+class Connectivity {
+ public:
+  explicit Connectivity(std::size_t n) : mark_(n, 0) {}
+
+  bool others_connected_without(const Occupancy& occ, Cell v) {
+    if (neighbours_joined_locally(occ, v)) return touches_module(occ, v);
+    ++stamp_;
+    std::array<std::size_t, 6> group{};
+    std::array<std::size_t, 6> head{};
+    std::size_t k = 0;
+    for (const Cell d : kUnit) {
+      const std::int64_t m = occ.get(v + d);
+      if (m == Occupancy::kEmpty) continue;
+      queue_[k].assign(1, v + d);
+      mark_[static_cast<std::size_t>(m)] = stamp_ * 8 + k;
+      group[k] = k;
+      ++k;
     }
+    if (k == 0) return false;
+    const auto find = [&](std::size_t x) {
+      while (group[x] != x) x = group[x] = group[group[x]];
+      return x;
+    };
+    std::size_t groups = k;
+    while (groups > 1) {
+      for (std::size_t q = 0; q < k && groups > 1; ++q) {
+        if (head[q] == queue_[q].size()) {
+          bool alive = false;
+          for (std::size_t r = 0; r < k && !alive; ++r) alive = find(r) == find(q) && head[r] < queue_[r].size();
+          if (!alive) return false;
+          continue;
+        }
+        const Cell c = queue_[q][head[q]++];
+        for (const Cell d : kUnit) {
+          const Cell next = c + d;
+          if (next == v) continue;
+          const std::int64_t m = occ.get(next);
+          if (m == Occupancy::kEmpty) continue;
+          std::uint64_t& mark = mark_[static_cast<std::size_t>(m)];
+          if (mark / 8 != stamp_) {
+            mark = stamp_ * 8 + q;
+            queue_[q].push_back(next);
+            continue;
+          }
+          const std::size_t a = find(q);
+          const std::size_t b = find(static_cast<std::size_t>(mark % 8));
+          if (a != b) {
+            group[a] = b;
+            --groups;
+          }
+        }
+      }
+    }
+    return true;
   }
-  if (!other) return false;
-  if (neighbours_joined_locally(occ, v)) return true;
-  return reachable_count(occ, *other, v, seen) == n - 1;
-}
+
+ private:
+  std::vector<std::uint64_t> mark_;  // per module: stamp_ * 8 + the search that reached it
+  std::uint64_t stamp_ = 0;
+  std::array<std::vector<Cell>, 6> queue_;
+};
 
 PlanCheckResult failure(std::optional<std::size_t> step, std::string reason) {
   return PlanCheckResult{false, step, std::move(reason)};
@@ -205,7 +235,7 @@ PlanCheckResult failure(std::optional<std::size_t> step, std::string reason) {
 // Replays the steps on the start and checks each one against the goal's cells `goal_cells` (which must be where
 // the goal is built); on success, `where` holds every start module's final cell.
 // Steps between two looks at the clock: a step costs well under a microsecond when the local test decides, a
-// breadth-first search (O(n)) otherwise.
+// few breadth-first searches (at most O(n), usually the smaller side) otherwise.
 constexpr std::size_t kDeadlinePoll = 256;
 
 using Deadline = std::optional<mrs::Deadline>;
@@ -243,7 +273,7 @@ PlanCheckResult replay(const graph::Configuration& start, const graph::Configura
   for (std::size_t i = 0; i < n; ++i) occ.set(where[i], static_cast<std::int64_t>(i));
 
   std::vector<std::size_t> counted(n, 0);
-  std::vector<char> seen(n, 0);  // scratch of reachable_count
+  Connectivity connectivity(n);
   for (std::size_t k = 0; k < steps.size(); ++k) {
     if (deadline && k % kDeadlinePoll == 0 && deadline->expired()) {
       PlanCheckResult stopped = failure(k, "the time limit stopped the check at step " + std::to_string(k));
@@ -264,7 +294,7 @@ PlanCheckResult replay(const graph::Configuration& start, const graph::Configura
       return failure(k, at + "no legal " + std::string(s.kind == StepKind::slide ? "slide" : "convex transition") +
                             " from " + show(s.from) + " to " + show(s.to));
     }
-    if (n > 1 && !others_connected_without(occ, s.from, seen, n)) {
+    if (n > 1 && !connectivity.others_connected_without(occ, s.from)) {
       return failure(k, at + "the other modules are disconnected without the moving module at " + show(s.from));
     }
     occ.set(s.from, Occupancy::kEmpty);
