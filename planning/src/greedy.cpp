@@ -46,6 +46,11 @@ Greedy::Greedy(const std::vector<Cell>& start, const std::vector<Cell>& goal, co
   std::size_t colours_used = colour_count_.size();
   for (const Cell c : goal) colours_used = std::max(colours_used, static_cast<std::size_t>(goal_.at(c)) + 1);
   dists_.assign(colours_used, ScratchGrid(low - margin, high + margin));
+  empty_goals_.assign(colours_used, {});
+  empty_slot_ = Grid(low - margin, high + margin);
+  for (const Cell c : goal) {
+    if (!grid_.occupied(c)) add_empty_goal(c);
+  }
   flood_states_.assign(colours_used, std::nullopt);
   for (const Cell c : goal) {
     centre_[0] += c.x;

@@ -55,8 +55,7 @@ const ScratchGrid& Greedy::flood(std::int32_t colour) {
     if (levels_.size() <= static_cast<std::size_t>(d)) levels_.resize(static_cast<std::size_t>(d) + 1);
     levels_[static_cast<std::size_t>(d)].push_back(c);
   };
-  for (const Cell c : goal_cells_) {
-    if (grid_.occupied(c) || goal_.at(c) != colour) continue;
+  for (const Cell c : empty_goals_[static_cast<std::size_t>(colour)]) {
     dist_.set(c, offset_of(c));
     push(c, offset_of(c));
   }

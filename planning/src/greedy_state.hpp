@@ -69,9 +69,26 @@ class Greedy {
   void place(std::size_t m, Cell to) {
     state_ ^= position_hash(m, pos_[m]);
     grid_.set(pos_[m], -1);
+    if (goal_.occupied(pos_[m])) add_empty_goal(pos_[m]);
     grid_.set(to, static_cast<std::int32_t>(m));
+    if (goal_.occupied(to)) remove_empty_goal(to);
     pos_[m] = to;
     state_ ^= position_hash(m, to);
+  }
+  // The empty goal cells of each colour (the floods' seeds; their order does not matter: a flood's distances are
+  // the same whatever order its seeds come in), kept by place(); empty_slot_ is each one's index in its list.
+  void add_empty_goal(Cell c) {
+    auto& cells = empty_goals_[static_cast<std::size_t>(goal_.at(c))];
+    empty_slot_.set(c, static_cast<std::int32_t>(cells.size()));
+    cells.push_back(c);
+  }
+  void remove_empty_goal(Cell c) {
+    auto& cells = empty_goals_[static_cast<std::size_t>(goal_.at(c))];
+    const auto slot = static_cast<std::size_t>(empty_slot_.at(c));
+    cells[slot] = cells.back();
+    empty_slot_.set(cells[slot], static_cast<std::int32_t>(slot));
+    cells.pop_back();
+    empty_slot_.set(c, -1);
   }
   std::uint64_t position_hash(std::size_t m, Cell c) const {
     std::uint64_t h = (static_cast<std::uint64_t>(m) + 1) * 0x9E3779B97F4A7C15ULL ^ graph::CellHash{}(c);
@@ -357,6 +374,8 @@ class Greedy {
   std::size_t majority_ = 0;               // the largest colour's count
   bool seal_guard_ = true;                 // seals() holds plain modules back (off for one retried round)
   std::vector<Cell> goal_cells_;
+  std::vector<std::vector<Cell>> empty_goals_;  // per colour: its empty goal cells (place())
+  Grid empty_slot_;                             // per empty goal cell: its index in empty_goals_
   Grid grid_;
   Grid goal_;
   std::vector<ScratchGrid> dists_;  // per colour: flood(colour)'s distances
