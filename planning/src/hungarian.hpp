@@ -114,6 +114,31 @@ inline std::optional<std::vector<std::size_t>> rectangular_hungarian_until(std::
   return row_to_col;
 }
 
+// One step of an augmenting search over columns 1..m (dense_hungarian_until below): every unscanned column whose
+// path through the row just scanned is shorter takes it (minv, way); returns the least minv over the unscanned
+// columns. Branch-free over flat arrays, which the compiler vectorises. `used` is 0 or -1 (a mask).
+template <class T>
+inline T relax_columns(std::size_t m, const std::int32_t* __restrict row, T barred, T shift, T step, T* __restrict mv,
+                       T* __restrict wy, const T* __restrict vv, const T* __restrict us) {
+  constexpr T kInf = std::is_same_v<T, std::int32_t> ? T{1} << 30 : std::numeric_limits<T>::max() / 4;
+  T best = kInf;
+  for (std::size_t j = 1; j <= m; ++j) {
+    const T raw = row[j];
+    const T cur = (raw < 0 ? barred : raw) - vv[j] + shift;  // the lazy form: cost - u - v + total
+    const T old = mv[j];
+    const T better = -static_cast<T>(cur < old) & ~us[j];  // all ones where an unscanned column improves
+    const T now = (cur & better) | (old & ~better);
+    mv[j] = now;
+    wy[j] = (step & better) | (wy[j] & ~better);
+    best = std::min(best, (now & ~us[j]) | (kInf & us[j]));
+  }
+  return best;
+}
+// The 32-bit form, compiled for AVX2 too and chosen at load time on processors that have it (hungarian.cpp).
+std::int32_t relax_columns_int32(std::size_t m, const std::int32_t* row, std::int32_t barred, std::int32_t shift,
+                                 std::int32_t step, std::int32_t* mv, std::int32_t* wy, const std::int32_t* vv,
+                                 const std::int32_t* us);
+
 // The same algorithm on a dense row-major k×m matrix of entries in [0, 2^28), -1 marking a pair that costs
 // `forbidden`, computed in T (std::int32_t or std::int64_t): the same comparisons in the same order, so the same
 // matching and potentials as rectangular_hungarian_until() on cost(r, c) = matrix[r * m + c] (or forbidden). Its
@@ -169,27 +194,18 @@ inline std::optional<std::vector<std::size_t>> dense_hungarian_until(std::size_t
       used[j0] = T{-1};
       since[j0] = total;
       scanned.push_back(j0);
-      const std::int32_t* __restrict row = matrix + (p[j0] - 1) * m - 1;  // row[j], j = 1..m
-      const T step = static_cast<T>(j0);
-      T* __restrict mv = minv.data();
-      T* __restrict wy = way.data();
-      const T* __restrict vv = v.data();
-      const T* __restrict us = used.data();
+      const std::int32_t* row = matrix + (p[j0] - 1) * m - 1;  // row[j], j = 1..m
       const T shift = total - u[p[j0]];  // row p[j0]'s potential is current: its column was scanned just now
-      T best = kInf;
-      for (std::size_t j = 1; j <= m; ++j) {
-        const T raw = row[j];
-        const T cur = (raw < 0 ? barred : raw) - vv[j] + shift;  // the lazy form: cost - u - v + total
-        const T old = mv[j];
-        const T better = -static_cast<T>(cur < old) & ~us[j];  // all ones where an unscanned column improves
-        const T now = (cur & better) | (old & ~better);
-        mv[j] = now;
-        wy[j] = (step & better) | (wy[j] & ~better);
-        best = std::min(best, (now & ~us[j]) | (kInf & us[j]));
+      T best;
+      if constexpr (narrow) {
+        best = relax_columns_int32(m, row, barred, shift, static_cast<T>(j0), minv.data(), way.data(), v.data(),
+                                   used.data());
+      } else {
+        best = relax_columns(m, row, barred, shift, static_cast<T>(j0), minv.data(), way.data(), v.data(), used.data());
       }
       std::size_t j1 = 0;  // the first unscanned column at the minimum, as the scalar form's strict comparison
       for (std::size_t j = 1; j <= m; ++j) {
-        if (us[j] == 0 && mv[j] == best) {
+        if (used[j] == 0 && minv[j] == best) {
           j1 = j;
           break;
         }
