@@ -100,12 +100,16 @@ const ScratchGrid& Greedy::flood(std::int32_t colour) {
 int Greedy::score(std::size_t m) {
   const ScratchGrid& dist_ = flood(colour_[m]);
   const Cell a = pos_[m];
-  // Every move's target is in the 3x3x3 block around a: when the flood reached none of it (most modules, the
-  // flood stopping near the nearest candidates), the score is unreached without generating the moves.
+  // Every move's target is a face or edge cell of the 3x3x3 block around a: when the flood reached none of them
+  // (most modules, the flood stopping near the nearest candidates), the score is unreached without generating the
+  // moves.
   bool near = false;
-  for (int dz = -1; dz <= 1 && !near; ++dz)
-    for (int dy = -1; dy <= 1 && !near; ++dy)
-      for (int dx = -1; dx <= 1 && !near; ++dx) near = dist_.at(a + Cell{dx, dy, dz}) >= 0;
+  for (const Cell o : moves::kTable.cell) {
+    if (dist_.at(a + o) >= 0) {
+      near = true;
+      break;
+    }
+  }
   if (!near) return kUnreached;
   const auto occ = [&](Cell c) { return c != a && grid_.occupied(c); };
   int best = kUnreached;
