@@ -51,17 +51,34 @@ struct Others {
   bool operator()(Cell c) const { return c != mover && grid->occupied(c); }
 };
 
-// The modules on a dense grid over the box and one cell around it (routes may pass there; steps end inside).
+constexpr std::int64_t kOff = std::numeric_limits<std::int64_t>::max();
+
+// The modules on a dense grid over the box and one cell around it (routes may pass there; steps end inside, on
+// cells of finite potential).
 class Gatherer {
  public:
-  Gatherer(const std::vector<Cell>& cells, Cell low, Cell high)
-      : pos_(cells), grid_(low - kOne, high + kOne), scratch_(low - kOne, high + kOne), low_(low), high_(high) {
+  // potential(c) for every cell c of the box [low, high]; a route from a cell of potential at least `enter` ends
+  // below `enter` (the goal's cells, when the gathering has a goal), other routes below the mover's potential.
+  template <class Potential>
+  Gatherer(const std::vector<Cell>& cells, Cell low, Cell high, const Potential& potential, std::int64_t enter = kOff)
+      : pos_(cells), grid_(low - kOne, high + kOne), scratch_(low - kOne, high + kOne), enter_(enter) {
     for (std::size_t i = 0; i < pos_.size(); ++i) grid_.set(pos_[i], static_cast<std::int32_t>(i));
+    const Cell a = low - kOne, b = high + kOne;
+    phi_.assign(static_cast<std::size_t>(b.x - a.x + 1) * static_cast<std::size_t>(b.y - a.y + 1) *
+                    static_cast<std::size_t>(b.z - a.z + 1),
+                kOff);
+    for (int z = low.z; z <= high.z; ++z)
+      for (int y = low.y; y <= high.y; ++y)
+        for (int x = low.x; x <= high.x; ++x)
+          phi_[static_cast<std::size_t>(grid_.index({x, y, z}))] = potential(Cell{x, y, z});
   }
 
   [[nodiscard]] const std::vector<CellMove>& moves() const { return moves_; }
   [[nodiscard]] const std::vector<Cell>& cells() const { return pos_; }
-  [[nodiscard]] std::int64_t phi(Cell c) const { return potential(c, low_); }
+  [[nodiscard]] std::int64_t phi(Cell c) const {
+    const std::int64_t i = grid_.index(c);
+    return i < 0 ? kOff : phi_[static_cast<std::size_t>(i)];
+  }
   [[nodiscard]] std::int64_t total() const {
     std::int64_t sum = 0;
     for (const Cell c : pos_) sum += phi(c);
@@ -96,7 +113,9 @@ class Gatherer {
         pos_.size(), [&](std::size_t v, std::size_t k) -> std::int64_t { return grid_.at(pos_[v] + kUnit[k]); });
   }
 
-  bool single(const std::vector<std::size_t>& order, const std::vector<char>& ap) {
+  // The first module in `order` (not an articulation point) with a single move to a cell of lower potential
+  // moves there, to the lowest such cell; with `falls`, only moves that lower the module (z) count.
+  bool single(const std::vector<std::size_t>& order, const std::vector<char>& ap, bool falls = false) {
     for (const std::size_t m : order) {
       if (ap[m]) continue;
       const Cell from = pos_[m];
@@ -104,7 +123,7 @@ class Gatherer {
       Cell target = from;
       MoveKind how = MoveKind::slide;
       for_each_move(from, others(from), [&](Cell to, MoveKind kind) {
-        if (in_box(to) && phi(to) < best) {
+        if ((!falls || to.z < from.z) && in_box(to) && phi(to) < best) {
           best = phi(to);
           target = to;
           how = kind;
@@ -140,9 +159,7 @@ class Gatherer {
   }
 
  private:
-  [[nodiscard]] bool in_box(Cell c) const {
-    return c.x >= low_.x && c.y >= low_.y && c.z >= low_.z && c.x <= high_.x && c.y <= high_.y && c.z <= high_.z;
-  }
+  [[nodiscard]] bool in_box(Cell c) const { return phi(c) != kOff; }
   [[nodiscard]] bool in_grid(Cell c) const { return grid_.index(c) >= 0; }
 
   void apply(std::size_t m, Cell to, MoveKind kind) {
@@ -194,9 +211,10 @@ class Gatherer {
   bool route_lower(std::size_t m) {
     const Cell from = pos_[m];
     const std::int64_t own = phi(from);
+    const std::int64_t below = own >= enter_ ? enter_ : own;
     const std::optional<std::vector<CellMove>> path = shortest_route(
         from, others(from), scratch_, [&](Cell c) { return in_grid(c); },
-        [&](Cell c) { return in_box(c) && phi(c) < own; });
+        [&](Cell c) { return in_box(c) && phi(c) < below; });
     if (!path) return false;
     for (const CellMove& step : *path) apply(m, step.to, step.kind);
     return true;
@@ -205,7 +223,8 @@ class Gatherer {
   std::vector<Cell> pos_;
   Grid grid_;
   ScratchGrid scratch_;
-  Cell low_, high_;
+  std::vector<std::int64_t> phi_;
+  std::int64_t enter_ = kOff;
   std::vector<CellMove> moves_;
 };
 
@@ -223,7 +242,7 @@ SearchOutcome compact_gather(const std::vector<Cell>& cells, const StopFn& stop,
   }
   Cell low = cells.front(), high = low;
   widen(low, high, cells);
-  Gatherer g(cells, low, high);
+  Gatherer g(cells, low, high, [low](Cell c) { return potential(c, low); });
   // Every step lowers the total by at least one: a bound on the steps by construction.
   const std::int64_t steps = g.total() + 1;
   for (std::int64_t step = 0; step < steps && !g.monotone(); ++step) {
@@ -259,6 +278,107 @@ SearchOutcome compact_gather(const std::vector<Cell>& cells, const StopFn& stop,
              std::to_string(count.single) + " single moves, " + std::to_string(count.chain) + " chain moves, " +
              std::to_string(count.routed) + " routes, " + std::to_string(count.descent) + " moves of the descent";
   out.moves = std::move(moves);
+  return out;
+}
+
+namespace {
+
+// Move distance (slides and convex transitions, obstacles ignored) from every cell of [low, high] to the nearest
+// of `goal`: breadth-first over the 18 offsets of one move (the 6 faces, the 12 edges), whose path lengths are
+// exactly move_distance (each step changes at most two coordinates by one).
+ScratchGrid distance_to(const std::vector<Cell>& goal, Cell low, Cell high) {
+  ScratchGrid dist(low, high);
+  std::vector<Cell> queue;
+  for (const Cell c : goal) {
+    if (dist.at(c) >= 0) continue;
+    dist.set(c, 0);
+    queue.push_back(c);
+  }
+  std::vector<Cell> offsets;
+  for (int dz = -1; dz <= 1; ++dz)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int l1 = std::abs(dx) + std::abs(dy) + std::abs(dz);
+        if (l1 == 1 || l1 == 2) offsets.push_back({dx, dy, dz});
+      }
+  for (std::size_t head = 0; head < queue.size(); ++head) {
+    const Cell c = queue[head];
+    for (const Cell d : offsets) {
+      const Cell o = c + d;
+      if (dist.index(o) < 0 || dist.at(o) >= 0) continue;
+      dist.set(o, dist.at(c) + 1);
+      queue.push_back(o);
+    }
+  }
+  return dist;
+}
+
+}  // namespace
+
+SearchOutcome gather_into(const std::vector<Cell>& cells, const std::vector<Cell>& goal, const StopFn& stop,
+                          std::size_t max_moves, GatherCounts* counts) {
+  SearchOutcome out;
+  out.by = "gather";
+  GatherCounts local;
+  GatherCounts& count = counts ? *counts : local;
+  count = {};
+  Cell low = cells.front(), high = low;
+  widen(low, high, cells);
+  widen(low, high, goal);
+  const auto volume = static_cast<std::size_t>(high.x - low.x + 1) * static_cast<std::size_t>(high.y - low.y + 1) *
+                      static_cast<std::size_t>(high.z - low.z + 1);
+  if (volume > kGatherVolume) {
+    out.note = "gather: the pair's box holds " + std::to_string(volume) + " cells (more than " +
+               std::to_string(kGatherVolume) + ")";
+    return out;
+  }
+  Grid in_goal(low, high);
+  for (const Cell c : goal) in_goal.set(c, 0);
+  // The goal's cells below every other: potential() there; elsewhere above the goal's highest, by the move
+  // distance to the goal first, then potential().
+  std::int64_t top = 0;
+  for (const Cell c : goal) top = std::max(top, potential(c, low));
+  const std::int64_t span = potential(high, low) + 1;
+  const ScratchGrid dist = distance_to(goal, low, high);
+  const std::int64_t enter = top + 1;
+  Gatherer g(
+      cells, low, high,
+      [&](Cell c) { return in_goal.occupied(c) ? potential(c, low) : enter + dist.at(c) * span + potential(c, low); },
+      enter);
+  std::size_t off = 0;
+  const auto placed = [&] {
+    off = static_cast<std::size_t>(
+        std::count_if(g.cells().begin(), g.cells().end(), [&](Cell c) { return !in_goal.occupied(c); }));
+    return off == 0;
+  };
+  const std::int64_t steps = g.total() + 1;
+  for (std::int64_t step = 0; step < steps && !placed() && g.moves().size() < max_moves; ++step) {
+    if (stop && stop()) {
+      out.note = "gather: time limit reached";
+      return out;
+    }
+    const std::vector<std::size_t> order = g.order();
+    const std::vector<char> ap = g.articulation();
+    if (g.single(order, ap, true) || g.single(order, ap)) {
+      ++count.single;
+    } else if (g.chain(order, ap)) {
+      ++count.chain;
+    } else if (g.route(order, ap)) {
+      ++count.routed;
+    } else {
+      break;
+    }
+  }
+  out.note = std::to_string(count.single) + " single moves, " + std::to_string(count.chain) + " chain moves, " +
+             std::to_string(count.routed) + " routes";
+  if (off > 0) {
+    out.note = "gather: " + std::to_string(off) + " modules off the goal after " + std::to_string(g.moves().size()) +
+               " moves (" + (g.moves().size() >= max_moves ? "the move cap" : "no step lowers the potential") + "; " +
+               out.note + ")";
+    out.partial = g.moves();
+    return out;
+  }
+  out.moves = g.moves();
   return out;
 }
 

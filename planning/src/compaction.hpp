@@ -27,4 +27,16 @@ struct GatherCounts {
 // given, receives the steps taken. Deterministic; every move legal with the rest connected.
 SearchOutcome compact_gather(const std::vector<graph::Cell>& cells, const StopFn& stop, GatherCounts* counts = nullptr);
 
+// The gathering into a given goal (planning/README.md, "Gathering into a goal"): the same steps as
+// compact_gather, the highest module first, over a potential that puts every goal cell below every other cell
+// (goal cells by the paper's potential from the pair's low corner, so the goal fills from its lowest layer up;
+// other cells by their move distance to the goal, then that potential), falls first: a module that can lower
+// itself (z) by a single move to a cell of lower potential does so before any module moves sideways. Routes
+// from off the goal end on its nearest empty cell. Succeeds when every module stands on a goal cell; fails (the
+// moves so far in `partial`) when no step lowers the potential, after `max_moves` moves, or when the pair's box
+// holds more than kGatherVolume cells. Unlabelled; deterministic; every step lowers the sum of the potential.
+inline constexpr std::size_t kGatherVolume = std::size_t{1} << 21;
+SearchOutcome gather_into(const std::vector<graph::Cell>& cells, const std::vector<graph::Cell>& goal,
+                          const StopFn& stop, std::size_t max_moves, GatherCounts* counts = nullptr);
+
 }  // namespace mrs::planning::detail
