@@ -11,10 +11,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <unordered_set>
 #include <utility>
 
 #include "bridge.hpp"
+#include "compaction.hpp"
 #include "complete.hpp"
 #include "repair.hpp"
 #include "shorten.hpp"
@@ -174,6 +176,45 @@ SearchOutcome nudged_search(const std::vector<Cell>& s, const std::vector<Cell>&
   return best;
 }
 
+// The gathering into the goal (compaction.cpp, gather_into): tried, unlabelled, when fewer than 1/kGatherOverlap
+// of the modules start on goal cells (a reshaping that moves nearly every module, such as compacting a random
+// polycube into an xyz-monotone shape: 7-14 % there), at most kGatherModules modules (a step costs O(n): the
+// articulation points and the order). Where most modules already stand on the goal (random pairs as given,
+// 38-57 %), its falls shuffle the goal's own modules (a 100-module pair: 515 moves against the greedy's 147).
+// Capped at `cap` moves (the best plan so far: beyond, it cannot win); a gathering that stops short is finished
+// by one greedy run, nearest first, from where it stopped.
+constexpr std::size_t kGatherOverlap = 3;
+constexpr std::size_t kGatherModules = 2000;
+
+bool gather_suits(const std::vector<Cell>& s, const std::vector<Cell>& g, const Colours& colours) {
+  const bool one_colour =
+      std::all_of(colours.goal.begin(), colours.goal.end(), [&](std::int32_t c) { return c == colours.goal.front(); });
+  if (!one_colour || s.size() < 2 || s.size() > kGatherModules) return false;
+  const std::unordered_set<Cell, graph::CellHash> goal(g.begin(), g.end());
+  const auto on = static_cast<std::size_t>(std::count_if(s.begin(), s.end(), [&](Cell c) { return goal.count(c); }));
+  return on * kGatherOverlap < s.size();
+}
+
+SearchOutcome gather_then_greedy(const std::vector<Cell>& s, const std::vector<Cell>& g, std::uint64_t seed,
+                                 const StopFn& stop, std::size_t cap, bool pairs) {
+  SearchOutcome gathered = gather_into(s, g, stop, cap);
+  if (gathered.moves || gathered.partial.empty() || gathered.partial.size() >= cap || (stop && stop())) return gathered;
+  GreedyOptions options;
+  options.pairs = pairs;
+  SearchOutcome rest = greedy_search(replay(s, gathered.partial), g, Colours{}, seed, stop, options);
+  if (!rest.moves || gathered.partial.size() + rest.moves->size() >= cap) {
+    gathered.note += "; the greedy did not finish it shorter";
+    return gathered;
+  }
+  std::vector<CellMove> moves = std::move(gathered.partial);
+  moves.insert(moves.end(), rest.moves->begin(), rest.moves->end());
+  gathered.note += "; then greedy nearest-first in " + std::to_string(rest.moves->size()) + " moves";
+  gathered.expanded += rest.expanded;
+  gathered.moves = std::move(moves);
+  gathered.by = "gather, then greedy";
+  return gathered;
+}
+
 }  // namespace
 
 SearchOutcome greedy_with_restarts(const std::vector<Cell>& s, const std::vector<Cell>& g, const Colours& colours,
@@ -212,6 +253,16 @@ SearchOutcome greedy_with_restarts(const std::vector<Cell>& s, const std::vector
     } else {
       best.expanded = next.expanded;
       if (!best.moves) best.note = next.note;
+    }
+  }
+  if (gather_suits(s, g, colours) && !(stop && stop())) {
+    const auto since = Clock::now();
+    const std::size_t cap = best.moves ? best.moves->size() : std::numeric_limits<std::size_t>::max();
+    SearchOutcome gathered = gather_then_greedy(s, g, seed, stop, cap, options.pairs);
+    record_attempt(log, gathered.by, gathered, since);
+    if (gathered.moves && gathered.moves->size() < cap) {
+      gathered.expanded += best.expanded;
+      best = std::move(gathered);
     }
   }
   // The endgame on the first dead end: straight after the first runs on large instances (where every further
