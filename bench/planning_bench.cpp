@@ -123,7 +123,8 @@ void hard_pair(benchmark::State& state, std::size_t index) {
 
 // The SWAT 2024 task: a random polycube compacted in place into an xyz-monotone shape. `compaction_moves` is our
 // implementation of the method (planning::compact, CompactionMethod::gather); `moves` is the portfolio's plan from
-// the same start to the method's compacted shape (as given), `lower_bound` its bound. With `portfolio` false
+// the same start to the method's compacted shape (as given), `lower_bound` its bound, and the label names the attempt
+// that answered (from 300 modules the portfolio's gathering into the goal, planning/README.md). With `portfolio` false
 // (`compaction/method-only`), the method against the older plain descent (`descent_moves`), no portfolio.
 // Arguments: modules, polycube seed.
 void compaction(benchmark::State& state, bool portfolio) {

@@ -2,8 +2,9 @@
 // plan()'s portfolio (planning/README.md, "Portfolio"): one ordered list of attempts under one deadline, each
 // recorded in PlanResult::attempts (name, outcome, moves, seconds), the answer naming the attempt that produced
 // it. For the automatic planner:
-//  1. on the chosen placement: A* (small instances), then the greedy's runs (orders and seeds, random ties),
-//     backwards, weighted A* (greedy_with_restarts below);
+//  1. on the chosen placement: A* (small instances), then the greedy's runs (orders and seeds), the gathering
+//     into the goal (compaction.cpp, when it suits: gather_suits below), random ties, backwards, weighted A*
+//     (greedy_with_restarts below);
 //  2. other placements: the next best-overlap translations (overlap, best), or marching the shape in legs (as
 //     given);
 //  3. the complete fallback (complete.cpp) on the chosen placement, which does not dead-end on connected pairs.
