@@ -29,7 +29,7 @@ int main(int argc, char** argv) {
       Configuration::from_design(random ? mrs::graph::random_polycube(n, 1) : mrs::graph::make_design(argv[1], n));
   const Configuration goal =
       Configuration::from_design(random ? mrs::graph::random_polycube(n, 2) : mrs::graph::make_design(argv[2], n));
-  mrs::graph::Placement placement;
+  mrs::graph::Pose placement;
   if (!random) placement = planning::choose_placement(start, goal, planning::Placement::overlap);
   const int power = argc > (random ? 3 : 4) ? std::atoi(argv[random ? 3 : 4]) : 3;
   planning::FrontParams fp;

@@ -176,7 +176,7 @@ StageOutcome find_placement(const graph::Design& sub, const graph::Design& super
       if (!index.box().contains(turned.low + translation) || !index.box().contains(turned.high + translation)) {
         continue;
       }
-      const graph::Placement placement{rotation, translation};
+      const graph::Pose placement{rotation, translation};
       bool fits = true;
       for (const ModuleId u : order) {
         const std::uint32_t w = index.at(placement.apply(*sub.module(u).cell));

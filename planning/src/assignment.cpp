@@ -400,7 +400,7 @@ std::vector<std::pair<Cell, std::size_t>> best_translations(const std::vector<Ce
 
 }  // namespace
 
-graph::Configuration apply_placement(const graph::Configuration& goal, const graph::Placement& placement) {
+graph::Configuration apply_placement(const graph::Configuration& goal, const graph::Pose& placement) {
   std::vector<graph::Module> modules(goal.design().modules().begin(), goal.design().modules().end());
   for (graph::Module& m : modules) m.cell = placement.apply(*m.cell);
   if (goal.design().links_are_face_adjacency()) {
@@ -411,25 +411,25 @@ graph::Configuration apply_placement(const graph::Configuration& goal, const gra
       graph::Design::with_links(goal.design().name(), std::move(modules), std::move(links)));
 }
 
-graph::Placement choose_placement(const graph::Configuration& start, const graph::Configuration& goal,
+graph::Pose choose_placement(const graph::Configuration& start, const graph::Configuration& goal,
                                   Placement placement) {
   return *detail::choose_placement_until(start, goal, placement, {});
 }
 
 namespace detail {
 
-std::optional<graph::Placement> choose_placement_until(const graph::Configuration& start,
+std::optional<graph::Pose> choose_placement_until(const graph::Configuration& start,
                                                        const graph::Configuration& goal, Placement placement,
                                                        const StopFn& stop) {
   if (placement == Placement::as_given || start.module_count() == 0 || goal.module_count() == 0) {
-    return graph::Placement{};
+    return graph::Pose{};
   }
   const std::vector<Cell> s = start.cells();
   const std::vector<Cell> g = goal.cells();
   if (placement == Placement::overlap) {
     const auto best = best_translations(s, g, 1, stop);
     if (best.empty()) return std::nullopt;
-    return graph::Placement{graph::Rotation{}, best.front().first};
+    return graph::Pose{graph::Rotation{}, best.front().first};
   }
   // Best: per rotation, the few translations with the most overlap (votes on at most kVoteCells cells of each
   // shape) and the one that matches the centroids, each scored by the exact compatible lower bound.
@@ -443,7 +443,7 @@ std::optional<graph::Placement> choose_placement_until(const graph::Configuratio
     cz += c.z;
   }
   const double n = static_cast<double>(s.size());
-  graph::Placement best;
+  graph::Pose best;
   std::size_t best_bound = std::numeric_limits<std::size_t>::max();
   std::size_t best_overlap = 0;
   const std::unordered_set<Cell, graph::CellHash> start_set(s.begin(), s.end());
@@ -467,7 +467,7 @@ std::optional<graph::Placement> choose_placement_until(const graph::Configuratio
                         static_cast<int>(std::lround((cz - gz) / n))};
     if (std::find(candidates.begin(), candidates.end(), centroid) == candidates.end()) candidates.push_back(centroid);
     for (const Cell t : candidates) {
-      const graph::Placement p{r, t};
+      const graph::Pose p{r, t};
       const graph::Configuration placed = apply_placement(goal, p);
       const AssignmentResult a = min_cost_assignment_until(start, placed, kExactAssignmentLimit, stop);
       if (a.stopped) return std::nullopt;
@@ -484,11 +484,11 @@ std::optional<graph::Placement> choose_placement_until(const graph::Configuratio
   return best;
 }
 
-std::vector<graph::Placement> overlap_placements(const graph::Configuration& start, const graph::Configuration& goal,
+std::vector<graph::Pose> overlap_placements(const graph::Configuration& start, const graph::Configuration& goal,
                                                  std::size_t count, const StopFn& stop) {
-  std::vector<graph::Placement> out;
+  std::vector<graph::Pose> out;
   for (const auto& [t, votes] : best_translations(start.cells(), goal.cells(), count, stop)) {
-    out.push_back(graph::Placement{graph::Rotation{}, t});
+    out.push_back(graph::Pose{graph::Rotation{}, t});
   }
   return out;
 }

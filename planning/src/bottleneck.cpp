@@ -100,7 +100,7 @@ class Matching {
 }  // namespace
 
 std::optional<std::size_t> bottleneck_bound(const graph::Configuration& start, const graph::Configuration& goal,
-                                            const graph::Placement& placement) {
+                                            const graph::Pose& placement) {
   const std::size_t n = start.module_count();
   if (n != goal.module_count()) return std::nullopt;
   if (n == 0) return 0;

@@ -92,7 +92,7 @@ Kinds kinds_of(const graph::Configuration& robot, const graph::Configuration& ta
 }
 
 struct Candidate {
-  graph::Placement placement;
+  graph::Pose placement;
   std::size_t overlap = 0;  // compatible target cells on robot cells
   std::int64_t spread = 0;  // distance of the translation from the centroids' difference (ties)
 };
@@ -182,7 +182,7 @@ struct Scored {
 };
 
 Scored score_placement(const graph::Configuration& robot, const graph::Configuration& target, const Kinds& kinds,
-                       const std::vector<char>& cut, const graph::Placement& placement,
+                       const std::vector<char>& cut, const graph::Pose& placement,
                        const std::function<bool()>& stop) {
   Scored s;
   const std::size_t nb = target.module_count(), np = robot.module_count();
@@ -437,7 +437,7 @@ std::optional<std::size_t> plan_cheapest(const graph::Configuration& robot, cons
 // then the spare modules' cells), with its assignment and its own bound, and the cut plan is checked by the
 // independent checker against it; on any failure the plan stays whole. Returns the moves cut.
 std::size_t cut_at_formed(const graph::Configuration& robot, const graph::Configuration& target,
-                          const graph::Placement& placement, graph::Configuration& full_goal, PlanResult& pr) {
+                          const graph::Pose& placement, graph::Configuration& full_goal, PlanResult& pr) {
   const std::size_t nb = target.module_count(), np = robot.module_count();
   std::vector<Move>& moves = pr.plan.moves;
   std::unordered_map<Cell, std::size_t, graph::CellHash> target_at;

@@ -19,7 +19,7 @@ enum class SpareRule { peel, grow, peel_near };
 // T (the target placed) plus n_p − n_b spare cells, connected; `holder` is the robot module that plays each target
 // module. Target modules keep their ids 0..n_b−1 and functions; the spare modules follow, plain.
 graph::Configuration full_goal_of(const graph::Configuration& robot, const graph::Configuration& target,
-                                  const graph::Placement& placement, const std::vector<graph::ModuleId>& holder,
+                                  const graph::Pose& placement, const std::vector<graph::ModuleId>& holder,
                                   SpareRule rule);
 
 }  // namespace mrs::planning::detail

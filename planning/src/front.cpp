@@ -305,7 +305,7 @@ void make_moves(Fronts& fr, const std::vector<std::pair<std::uint32_t, Option>>&
 // The start robot on a lattice over a box around both shapes, the modules already on a goal cell of their kind
 // settled; nullopt when the kinds do not match one for one or the box is too large.
 std::optional<Fronts> open_fronts(const graph::Configuration& start, const graph::Configuration& goal,
-                                  const graph::Placement& placement, detail::FunctionKinds& kinds) {
+                                  const graph::Pose& placement, detail::FunctionKinds& kinds) {
   const std::size_t n = start.module_count();
   // Function kinds: exact function sets.
   const auto kind_of = [&](const graph::FunctionSet& f) { return kinds.of(f); };
@@ -361,7 +361,7 @@ std::optional<Fronts> open_fronts(const graph::Configuration& start, const graph
 }  // namespace
 
 std::optional<FrontPlan> plan_fronts(const graph::Configuration& start, const graph::Configuration& goal,
-                                     const graph::Placement& placement, const mrs::Deadline& deadline,
+                                     const graph::Pose& placement, const mrs::Deadline& deadline,
                                      std::size_t max_steps, const FrontParams& params) {
   const std::size_t n = start.module_count();
   if (n < 2 || n != goal.module_count()) return std::nullopt;

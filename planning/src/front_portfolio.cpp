@@ -25,7 +25,7 @@ constexpr std::size_t kMoreSeedsModules = 150;
 
 // The complete backward plan `b` (goal modules, from the placed goal into the start) as a forward plan of the
 // start's modules: start module s plays the goal module that ends the backward plan on s's cell.
-FrontPlan reversed(const FrontPlan& b, const graph::Placement& placement, std::size_t n) {
+FrontPlan reversed(const FrontPlan& b, const graph::Pose& placement, std::size_t n) {
   // b.plan.assignment[s] = the goal module on start cell s at the end of the backward plan.
   std::vector<graph::ModuleId> start_of(n, graph::ModuleId{0});
   for (std::size_t s = 0; s < n; ++s)
@@ -56,7 +56,7 @@ FrontPlan reversed(const FrontPlan& b, const graph::Placement& placement, std::s
 }  // namespace
 
 std::optional<FrontPlan> best_fronts(const graph::Configuration& start, const graph::Configuration& goal,
-                                     const graph::Placement& placement, const mrs::Deadline& deadline,
+                                     const graph::Pose& placement, const mrs::Deadline& deadline,
                                      std::size_t cap) {
   struct Variant {
     FrontParams params;

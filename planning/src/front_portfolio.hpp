@@ -13,7 +13,7 @@ namespace mrs::planning::detail {
 // else the walled-in forward one with the fewest modules to go. Up to 300 modules; above, the nearest-hole variant
 // forwards alone.
 [[nodiscard]] std::optional<FrontPlan> best_fronts(const graph::Configuration& start, const graph::Configuration& goal,
-                                                   const graph::Placement& placement, const mrs::Deadline& deadline,
+                                                   const graph::Pose& placement, const mrs::Deadline& deadline,
                                                    std::size_t cap);
 
 }  // namespace mrs::planning::detail

@@ -211,7 +211,7 @@ std::optional<std::string> check_placed(const graph::Configuration& start, const
 }  // namespace
 
 PlanResult plan_placed(const graph::Configuration& start, const graph::Configuration& goal_as_given,
-                       const PlanParams& params, const graph::Placement& placement, Clock::time_point t0,
+                       const PlanParams& params, const graph::Pose& placement, Clock::time_point t0,
                        std::vector<PlanAttempt>* log) {
   PlanResult result;
   const auto finish = [&](Status status) {
@@ -221,7 +221,7 @@ PlanResult plan_placed(const graph::Configuration& start, const graph::Configura
   };
   const auto note = [&](const std::string& text) { append_note(result, text); };
   const graph::Configuration goal =
-      placement == graph::Placement{} ? goal_as_given : apply_placement(goal_as_given, placement);
+      placement == graph::Pose{} ? goal_as_given : apply_placement(goal_as_given, placement);
   result.plan.placement = placement;
   const detail::StopFn stop = stop_of(params.deadline);
   detail::Prices prices;

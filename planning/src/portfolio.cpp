@@ -356,7 +356,7 @@ std::optional<PlanResult> march(const graph::Configuration& start, const graph::
                                 const PlanParams& params, const PlanResult& failed, Clock::time_point t0) {
   if (!failed.lower_bound) return std::nullopt;
   const detail::StopFn stop = detail::stop_of(params.deadline);
-  const std::vector<graph::Placement> first = detail::overlap_placements(start, goal, 1, stop);
+  const std::vector<graph::Pose> first = detail::overlap_placements(start, goal, 1, stop);
   if (first.empty()) return std::nullopt;
   const Cell t1 = first.front().translation;
   const auto legs_over = [&](const graph::Configuration& shape, Cell shift) {
@@ -380,7 +380,7 @@ std::optional<PlanResult> march(const graph::Configuration& start, const graph::
   const auto leg = [&](Legs& run, const graph::Configuration& target, Cell shift) {
     if (out_of_time()) return false;
     run.last =
-        detail::plan_placed(run.current, target, params, graph::Placement{graph::Rotation{}, shift}, t0, nullptr);
+        detail::plan_placed(run.current, target, params, graph::Pose{graph::Rotation{}, shift}, t0, nullptr);
     if (run.last.status != Status::solved) return false;
     run.moves.insert(run.moves.end(), run.last.plan.moves.begin(), run.last.plan.moves.end());
     run.current = run.last.final_configuration;
@@ -410,7 +410,7 @@ std::optional<PlanResult> march(const graph::Configuration& start, const graph::
     Legs run{start, {}, {}};
     Cell at{0, 0, 0};
     int legs_total = 0;
-    for (const graph::Placement& candidate : detail::overlap_placements(start, goal, 10, stop)) {
+    for (const graph::Pose& candidate : detail::overlap_placements(start, goal, 10, stop)) {
       const Cell to{-candidate.translation.x, -candidate.translation.y, -candidate.translation.z};
       const Cell shift = to - at;
       const int legs = shift == Cell{0, 0, 0} ? 0 : legs_over(start, shift);
@@ -433,7 +433,7 @@ std::optional<PlanResult> march(const graph::Configuration& start, const graph::
   p.actions.assign(start.module_count(), 0);
   for (const Move& m : p.moves) ++p.actions[m.module.index()];
   p.lower_bound = *failed.lower_bound;
-  p.placement = graph::Placement{};
+  p.placement = graph::Pose{};
   p.verified = false;
   result.lower_bound = failed.lower_bound;
   result.assigned_cell = failed.assigned_cell;
@@ -469,7 +469,7 @@ std::optional<PlanResult> bridge_then_plan(const graph::Configuration& start, co
     built.moves = detail::label_moves(from, *bridge);
     const graph::Configuration bridged = detail::final_of(from, built, from.design().name() + "-bridged");
     std::vector<PlanAttempt> sub;
-    PlanResult rest = detail::plan_placed(bridged, to, params, graph::Placement{}, t0, &sub);
+    PlanResult rest = detail::plan_placed(bridged, to, params, graph::Pose{}, t0, &sub);
     for (PlanAttempt& a : sub) {
       a.name += " (" + label + ")";
       if (log) log->push_back(std::move(a));
@@ -505,7 +505,7 @@ std::optional<PlanResult> bridge_then_plan(const graph::Configuration& start, co
   p.actions.assign(start.module_count(), 0);
   for (const Move& m : p.moves) ++p.actions[m.module.index()];
   p.assignment = detail::realised_assignment(start, p.moves, goal.cells());
-  p.placement = graph::Placement{};
+  p.placement = graph::Pose{};
   p.lower_bound = *failed.lower_bound;
   p.verified = false;
   result.lower_bound = failed.lower_bound;
@@ -579,14 +579,14 @@ PlanResult plan(const graph::Configuration& start, const graph::Configuration& g
     return r;
   };
   const detail::StopFn stop = detail::stop_of(params.deadline);
-  const std::optional<graph::Placement> chosen =
+  const std::optional<graph::Pose> chosen =
       detail::choose_placement_until(start, goal_as_given, params.placement, stop);
   if (!chosen) {
     PlanResult stopped;
     stopped.note = "time limit reached while choosing the goal's placement";
     return answer(std::move(stopped));
   }
-  const graph::Placement placement = *chosen;
+  const graph::Pose placement = *chosen;
   const detail::StopFn heuristics_stop = detail::stop_of(heuristics.deadline);
   PlanResult result = detail::plan_placed(start, goal_as_given, heuristics, placement, t0, &log);
   if (result.status != Status::failed || (stop && stop())) return answer(std::move(result));
@@ -617,7 +617,7 @@ PlanResult plan(const graph::Configuration& start, const graph::Configuration& g
   } else {
     const std::size_t retries = start.module_count() > kLargeInstance ? kLargeRetryPlacements : kRetryPlacements;
     std::size_t tried = 0;
-    for (const graph::Placement& other :
+    for (const graph::Pose& other :
          detail::overlap_placements(start, goal_as_given, retries + 1, heuristics_stop)) {
       if (other == placement) continue;
       if (tried++ == retries || (heuristics_stop && heuristics_stop())) break;

@@ -42,7 +42,7 @@ using StopFn = std::function<bool()>;
 
 // The `count` best-overlap translations of the goal onto the start (identity rotation), best first; none once
 // stop() says so (polled per start cell of the vote count: O(n²) votes, 16 M at 4000 modules).
-std::vector<graph::Placement> overlap_placements(const graph::Configuration& start, const graph::Configuration& goal,
+std::vector<graph::Pose> overlap_placements(const graph::Configuration& start, const graph::Configuration& goal,
                                                  std::size_t count, const StopFn& stop = {});
 
 // The optimal assignment's dual prices: per start module (index) u >= 0, per goal module (index) v <= 0, with
@@ -60,7 +60,7 @@ AssignmentResult min_cost_assignment_until(const graph::Configuration& start, co
                                            std::size_t exact_limit, const StopFn& stop, Prices* prices = nullptr);
 
 // choose_placement, nothing when stop() said to give up (polled per rotation and inside each assignment).
-std::optional<graph::Placement> choose_placement_until(const graph::Configuration& start,
+std::optional<graph::Pose> choose_placement_until(const graph::Configuration& start,
                                                        const graph::Configuration& goal, Placement placement,
                                                        const StopFn& stop);
 
@@ -128,7 +128,7 @@ StopFn stop_of(const mrs::Deadline& deadline);
 // One placement of the goal, one planner (params.planner; automatic: A* when small, else the greedy with its
 // restarts): assignment, search, and the labelled check of the plan (plan.cpp). Its attempts go to `log`.
 PlanResult plan_placed(const graph::Configuration& start, const graph::Configuration& goal_as_given,
-                       const PlanParams& params, const graph::Placement& placement, Clock::time_point t0,
+                       const PlanParams& params, const graph::Pose& placement, Clock::time_point t0,
                        std::vector<PlanAttempt>* log);
 
 // Names the moving module of each move by replaying the moves on the start (plan.cpp).

@@ -367,7 +367,7 @@ PlanCheckResult check_plan(const graph::Configuration& start, const graph::Confi
 namespace {
 
 PlanCheckResult check_labelled(const graph::Configuration& start, const graph::Configuration& goal,
-                               const graph::Placement& placement, const std::vector<graph::ModuleId>& assignment,
+                               const graph::Pose& placement, const std::vector<graph::ModuleId>& assignment,
                                const std::vector<PlanStep>& steps,
                                const std::optional<std::vector<std::size_t>>& stated_actions,
                                const Deadline& deadline) {
@@ -425,14 +425,14 @@ PlanCheckResult check_labelled(const graph::Configuration& start, const graph::C
 }  // namespace
 
 PlanCheckResult check_plan(const graph::Configuration& start, const graph::Configuration& goal,
-                           const graph::Placement& placement, const std::vector<graph::ModuleId>& assignment,
+                           const graph::Pose& placement, const std::vector<graph::ModuleId>& assignment,
                            const std::vector<PlanStep>& steps,
                            const std::optional<std::vector<std::size_t>>& stated_actions) {
   return check_labelled(start, goal, placement, assignment, steps, stated_actions, std::nullopt);
 }
 
 PlanCheckResult check_plan(const graph::Configuration& start, const graph::Configuration& goal,
-                           const graph::Placement& placement, const std::vector<graph::ModuleId>& assignment,
+                           const graph::Pose& placement, const std::vector<graph::ModuleId>& assignment,
                            const std::vector<PlanStep>& steps,
                            const std::optional<std::vector<std::size_t>>& stated_actions,
                            const mrs::Deadline& deadline) {

@@ -97,7 +97,7 @@ py::array_t<std::int64_t> moves_array(const std::vector<planning::Move>& moves) 
   return out;
 }
 
-py::dict placement_dict(const graph::Placement& p) {
+py::dict placement_dict(const graph::Pose& p) {
   py::array_t<std::int64_t> rotation(std::vector<py::ssize_t>{3, 3});
   auto r = rotation.mutable_unchecked<2>();
   for (int i = 0; i < 3; ++i)
@@ -163,8 +163,8 @@ std::vector<proofs::PlanStep> steps_from_array(const py::handle& value, std::siz
   return steps;
 }
 
-graph::Placement placement_from(const py::handle& value) {
-  graph::Placement p;
+graph::Pose placement_from(const py::handle& value) {
+  graph::Pose p;
   if (value.is_none()) return p;
   const py::dict d = py::reinterpret_borrow<py::dict>(value);
   const auto rotation = py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>::ensure(d["rotation"]);
@@ -437,7 +437,7 @@ void bind_check_plan(py::module_& m) {
         auto start = configuration(*start_design, "start");
         auto goal = configuration(*goal_design, "goal");
         std::vector<proofs::PlanStep> moves;
-        graph::Placement where;
+        graph::Pose where;
         std::vector<graph::ModuleId> roles;
         std::optional<std::vector<std::size_t>> stated;
         std::optional<std::vector<std::vector<std::size_t>>> parallel;

@@ -102,7 +102,7 @@ TEST(Placement, ItsWitnessMapsTheCellsByOneRigidMotion) {
   // Some rotation and translation carry every sub cell onto the cell of its image.
   const auto image_cell = [&](std::size_t i) { return *super.module(out.witness->image[i]).cell; };
   const auto moves_every_cell = [&](const graph::Rotation& r) {
-    const graph::Placement motion{r, image_cell(0) - r.apply(*piece.modules()[0].cell)};
+    const graph::Pose motion{r, image_cell(0) - r.apply(*piece.modules()[0].cell)};
     for (std::size_t i = 0; i < piece.module_count(); ++i) {
       if (motion.apply(*piece.modules()[i].cell) != image_cell(i)) return false;
     }

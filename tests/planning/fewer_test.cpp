@@ -39,7 +39,7 @@ Configuration polycube(std::size_t n, std::uint64_t seed) {
 }
 
 // The first k cells of a breadth-first walk of `c` from its module 0 (connected), moved by `placement`.
-Configuration piece_of(const Configuration& c, std::size_t k, const mrs::graph::Placement& placement) {
+Configuration piece_of(const Configuration& c, std::size_t k, const mrs::graph::Pose& placement) {
   std::unordered_set<Cell, mrs::graph::CellHash> all;
   for (const Cell x : c.cells()) all.insert(x);
   std::vector<Cell> order{c.cells().front()};
@@ -113,7 +113,7 @@ TEST(Fewer, APolycubeOfAHundredIsFormedInsideFiveHundred) {
 
 TEST(Fewer, APieceOfTheRobotRotatedAndMovedAwayNeedsNoMove) {
   const Configuration robot = polycube(60, 7);
-  const mrs::graph::Placement away{mrs::graph::lattice_rotations()[5], Cell{40, -7, 3}};
+  const mrs::graph::Pose away{mrs::graph::lattice_rotations()[5], Cell{40, -7, 3}};
   const Configuration target = piece_of(robot, 20, away);
   const planning::FewerResult r = planning::plan_fewer(robot, target);
   ASSERT_EQ(r.status, planning::Status::solved) << r.note;

@@ -35,7 +35,7 @@ Configuration shape(const std::string& name, std::size_t n) {
 }
 
 // The goal moved by a placement (what a user would hand in: the same design built elsewhere, turned).
-Configuration moved(const Configuration& c, const mrs::graph::Placement& p) { return planning::apply_placement(c, p); }
+Configuration moved(const Configuration& c, const mrs::graph::Pose& p) { return planning::apply_placement(c, p); }
 
 TEST(Labelled, ASenseModuleTravelsToTheSenseCellAndAPlainOneDoesNotTakeIt) {
   // A row of four; the goal wants the sense function at the other end. Unlabelled, nothing would move.
@@ -89,7 +89,7 @@ TEST(Labelled, PlaceBestPlansARotatedAndTranslatedCopyInZeroMoves) {
   for (const std::string kind : {"chair", "table", "cane", "stroller", "wheel"}) {
     const Configuration start = shape(kind, 40);
     for (std::size_t k : {5U, 13U, 22U}) {
-      const mrs::graph::Placement turn{mrs::graph::lattice_rotations()[k], Cell{7, -3, 11}};
+      const mrs::graph::Pose turn{mrs::graph::lattice_rotations()[k], Cell{7, -3, 11}};
       const Configuration goal = moved(start, turn);
       planning::PlanParams p;
       p.placement = planning::Placement::best;
@@ -135,7 +135,7 @@ TEST(Labelled, TheEmbeddingAssignmentKeepsMatchingModulesInPlace) {
 TEST(Labelled, AGoalThatDoesNotTouchTheStartIsReachedOverABridge) {
   // 50 modules: up to 40 the greedy's weighted A* fallback may reach such a goal by itself (it did at 30).
   const Configuration start = shape("table", 50);
-  const Configuration goal = moved(start, mrs::graph::Placement{mrs::graph::Rotation{}, Cell{20, 0, 0}});
+  const Configuration goal = moved(start, mrs::graph::Pose{mrs::graph::Rotation{}, Cell{20, 0, 0}});
   const auto r = planning::plan(start, goal);  // as given: 20 cells away, no contact
   ASSERT_EQ(r.status, planning::Status::solved) << r.note;
   EXPECT_EQ(r.plan.lower_bound, 1000U);  // 50 modules, 20 cells each
@@ -147,7 +147,7 @@ TEST(Labelled, AGoalFartherThanHalfTheModulesCanBridgeIsReachedByMarchingTheShap
   if (mrs::testing::kSanitized) GTEST_SKIP() << "a march of 50-module legs; the release run checks it";
   // 40 cells away: a bridge would take 39 of the 50 modules (more than half), so the shape marches in legs.
   const Configuration start = shape("table", 50);
-  const Configuration goal = moved(start, mrs::graph::Placement{mrs::graph::Rotation{}, Cell{40, 0, 0}});
+  const Configuration goal = moved(start, mrs::graph::Pose{mrs::graph::Rotation{}, Cell{40, 0, 0}});
   const auto r = planning::plan(start, goal);
   ASSERT_EQ(r.status, planning::Status::solved) << r.note;
   EXPECT_EQ(r.plan.lower_bound, 2000U);
@@ -211,7 +211,7 @@ TEST(Labelled, WheelIntoSnakeAtOneHundredModulesAsGivenIsBridged) {
   if (mrs::testing::kSanitized) GTEST_SKIP() << "a dozen 100-module plans; the release run checks it";
   const auto r = wheel_into_snake(planning::Placement::as_given, true, 2);
   EXPECT_EQ(r.answered_by.rfind("bridge", 0), 0U) << r.answered_by;
-  EXPECT_EQ(r.plan.placement, mrs::graph::Placement{});
+  EXPECT_EQ(r.plan.placement, mrs::graph::Pose{});
 }
 
 // Wheel into snake at 50 modules as given: the march answered 3964 moves (6.7 times the bound of 588) in about

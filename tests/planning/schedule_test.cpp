@@ -271,7 +271,7 @@ RC_GTEST_PROP(BottleneckBound, AgreesWithEveryPermutationOnSmallInstances, ()) {
   const auto grippers = *rc::gen::inRange<std::size_t>(0, n + 1);
   const auto dx = *rc::gen::inRange(-4, 5);
   const Configuration start = with_grippers(polycube(n, seed), grippers);
-  mrs::graph::Placement shift;
+  mrs::graph::Pose shift;
   shift.translation = {dx, 0, 0};
   const Configuration goal = with_grippers(planning::apply_placement(polycube(n, seed + 31), shift), grippers);
   const auto bound = planning::bottleneck_bound(start, goal);

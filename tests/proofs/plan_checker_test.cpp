@@ -186,7 +186,7 @@ TEST(PlanChecker, LabelledAcceptsTheSenseModuleOnTheSenseCell) {
   const auto start = labelled(kL, {{"sense"}, {}, {}});
   const auto goal = labelled({{0, 1, 0}, {1, 0, 0}, {1, 1, 0}}, {{"sense"}, {}, {}});
   const std::vector<PlanStep> steps{{ModuleId{0}, {0, 0, 0}, {0, 1, 0}, StepKind::slide}};
-  const auto r = check_plan(start, goal, mrs::graph::Placement{}, {ModuleId{0}, ModuleId{1}, ModuleId{2}}, steps,
+  const auto r = check_plan(start, goal, mrs::graph::Pose{}, {ModuleId{0}, ModuleId{1}, ModuleId{2}}, steps,
                             std::vector<std::size_t>{1, 0, 0});
   EXPECT_TRUE(r.ok) << r.reason;
 }
@@ -197,14 +197,14 @@ TEST(PlanChecker, LabelledRejectsAPlainModuleEndingOnASenseCell) {
   const auto goal = labelled({{0, 1, 0}, {1, 0, 0}, {1, 1, 0}}, {{"sense"}, {}, {}});
   const std::vector<PlanStep> steps{{ModuleId{0}, {0, 0, 0}, {0, 1, 0}, StepKind::slide}};
   // The honest assignment (goal 0 <- module 0) fails the function check.
-  const auto r = check_plan(start, goal, mrs::graph::Placement{}, {ModuleId{0}, ModuleId{1}, ModuleId{2}}, steps);
+  const auto r = check_plan(start, goal, mrs::graph::Pose{}, {ModuleId{0}, ModuleId{1}, ModuleId{2}}, steps);
   EXPECT_FALSE(r.ok);
   EXPECT_FALSE(r.failed_step.has_value());
   EXPECT_NE(r.reason.find("goal module 0 needs functions [sense] but module 0 with [] ends on its cell"),
             std::string::npos)
       << r.reason;
   // Claiming the sense module took the sense cell fails the cell check: module 2 ends on (1,1,0).
-  const auto lie = check_plan(start, goal, mrs::graph::Placement{}, {ModuleId{2}, ModuleId{1}, ModuleId{0}}, steps);
+  const auto lie = check_plan(start, goal, mrs::graph::Pose{}, {ModuleId{2}, ModuleId{1}, ModuleId{0}}, steps);
   EXPECT_FALSE(lie.ok);
   EXPECT_NE(lie.reason.find("is assigned module 2, which ends on (1, 1, 0)"), std::string::npos) << lie.reason;
   // The unlabelled check cannot see either problem.
@@ -214,7 +214,7 @@ TEST(PlanChecker, LabelledRejectsAPlainModuleEndingOnASenseCell) {
 TEST(PlanChecker, LabelledChecksThePlacementAndTheAssignment) {
   const auto start = labelled(kL, {{"sense"}, {}, {}});
   // The goal as designed sits elsewhere, rotated by a quarter turn about z and translated back onto the start.
-  mrs::graph::Placement quarter;
+  mrs::graph::Pose quarter;
   quarter.rotation.m = {{{0, -1, 0}, {1, 0, 0}, {0, 0, 1}}};
   quarter.translation = {0, 0, 0};
   // Goal cells g with quarter.apply(g) = the start's cells: (0,0,0) <- (0,0,0), (1,0,0) <- (0,-1,0),
@@ -222,8 +222,8 @@ TEST(PlanChecker, LabelledChecksThePlacementAndTheAssignment) {
   const auto goal = labelled({{0, 0, 0}, {0, -1, 0}, {1, -1, 0}}, {{"sense"}, {}, {}});
   const std::vector<ModuleId> same{ModuleId{0}, ModuleId{1}, ModuleId{2}};
   EXPECT_TRUE(check_plan(start, goal, quarter, same, {}).ok);
-  EXPECT_FALSE(check_plan(start, goal, mrs::graph::Placement{}, same, {}).ok);  // not placed: cells differ
-  mrs::graph::Placement mirror;
+  EXPECT_FALSE(check_plan(start, goal, mrs::graph::Pose{}, same, {}).ok);  // not placed: cells differ
+  mrs::graph::Pose mirror;
   mirror.rotation.m = {{{-1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};  // determinant -1: not a rotation
   EXPECT_NE(check_plan(start, goal, mirror, same, {}).reason.find("not a proper lattice rotation"), std::string::npos);
   EXPECT_NE(

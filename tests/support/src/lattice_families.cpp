@@ -53,7 +53,7 @@ std::vector<ModuleId> random_piece(const Design& shape, std::size_t k, std::mt19
 
 /// The piece as a lattice design: cells moved by `placement`, functions a random subset of the super module's,
 /// ids shuffled (so that no solver is helped by the order of the super's ids).
-Design piece_design(const Design& super, std::vector<ModuleId> piece, const graph::Placement& placement,
+Design piece_design(const Design& super, std::vector<ModuleId> piece, const graph::Pose& placement,
                     std::mt19937_64& rng) {
   mrs::shuffle(piece.begin(), piece.end(), rng);
   std::vector<graph::Module> modules;
@@ -71,7 +71,7 @@ Design piece_design(const Design& super, std::vector<ModuleId> piece, const grap
   return Design::with_face_links("piece", std::move(modules));
 }
 
-graph::Placement random_placement(std::mt19937_64& rng) {
+graph::Pose random_placement(std::mt19937_64& rng) {
   const auto rotations = graph::lattice_rotations();
   const std::size_t span = 50;
   const auto offset = [&] { return static_cast<int>(mrs::uniform_index(rng, span)) - static_cast<int>(span / 2); };
@@ -79,7 +79,7 @@ graph::Placement random_placement(std::mt19937_64& rng) {
   const int x = offset();
   const int y = offset();
   const int z = offset();
-  return graph::Placement{rotation, Cell{x, y, z}};
+  return graph::Pose{rotation, Cell{x, y, z}};
 }
 
 std::size_t piece_size(std::size_t n, std::mt19937_64& rng) {
@@ -93,7 +93,7 @@ std::vector<LatticePair> planted(std::size_t n, bool rotated) {
     std::mt19937_64 rng(seed);
     Design super = planted_super(n, seed);
     const auto piece = random_piece(super, piece_size(n, rng), rng);
-    const graph::Placement placement = rotated ? random_placement(rng) : graph::Placement{};
+    const graph::Pose placement = rotated ? random_placement(rng) : graph::Pose{};
     Design sub = piece_design(super, piece, placement, rng);
     pairs.push_back({"", "seed " + std::to_string(seed), std::move(sub), std::move(super), "yes"});
   }
@@ -142,7 +142,7 @@ std::vector<LatticePair> no_degree(std::size_t n) {
     Design super = planted_super(n, seed);
     std::size_t max_degree = 0;
     for (const ModuleId m : super.ids()) max_degree = std::max(max_degree, super.degree(m));
-    const Design base = piece_design(super, random_piece(super, piece_size(n, rng), rng), graph::Placement{}, rng);
+    const Design base = piece_design(super, random_piece(super, piece_size(n, rng), rng), graph::Pose{}, rng);
     ModuleId hub{0};
     for (const ModuleId m : base.ids()) {
       if (base.degree(m) > base.degree(hub)) hub = m;

@@ -28,13 +28,14 @@ struct Rotation {
 /// The 24 proper lattice rotations, the identity first, in a fixed order (the same on every platform).
 [[nodiscard]] std::span<const Rotation, 24> lattice_rotations();
 
-/// A rigid placement of the lattice: cell c goes to rotation·c + translation.
-struct Placement {
+/// A pose of a shape on the lattice, a rigid motion: cell c goes to rotation·c + translation. (How planning places
+/// a goal, as given, by overlap or best, is planning::Placement; the pose it chooses is one of these.)
+struct Pose {
   Rotation rotation;
   Cell translation;
 
   [[nodiscard]] constexpr Cell apply(Cell c) const { return rotation.apply(c) + translation; }
-  friend constexpr bool operator==(const Placement&, const Placement&) = default;
+  friend constexpr bool operator==(const Pose&, const Pose&) = default;
 };
 
 }  // namespace mrs::graph

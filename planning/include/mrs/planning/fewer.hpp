@@ -35,7 +35,7 @@ struct FewerResult {
   PlanResult plan;
   /// Where the target is built: target cell c is at placement.apply(c). The identity when the target was found
   /// already embedded (then the embedding is topological, not rigid: see `witness`).
-  graph::Placement placement;
+  graph::Pose placement;
   /// Per target module id: the robot module that plays it at the end (its cell is the placed target cell, unless
   /// `already_embedded`).
   std::vector<graph::ModuleId> target_assignment;

@@ -43,7 +43,7 @@ struct Plan {
   /// A true lower bound on the number of moves of any plan: the minimum-cost function-compatible assignment.
   std::size_t lower_bound = 0;
   /// Where the goal is built: goal cell c is placed at placement.apply(c) (identity when the goal is as given).
-  graph::Placement placement;
+  graph::Pose placement;
   /// Per goal module id: the start module id that ends on its placed cell (functions subsume the goal's).
   std::vector<graph::ModuleId> assignment;
   /// True when proofs::check_plan accepted the plan.
@@ -278,10 +278,10 @@ inline constexpr std::size_t kExactAssignmentLimit = 4000;
 /// the best-overlap translation for overlap (O(n² log n)); for best, each of the 24 rotations with its few
 /// best-overlap translations and the translation matching the centroids are scored by the exact compatible
 /// lower bound, and the smallest bound wins (ties: more overlap, then the rotation order).
-[[nodiscard]] graph::Placement choose_placement(const graph::Configuration& start, const graph::Configuration& goal,
+[[nodiscard]] graph::Pose choose_placement(const graph::Configuration& start, const graph::Configuration& goal,
                                                 Placement placement);
 /// The goal with every cell c moved to placement.apply(c) (links kept).
-[[nodiscard]] graph::Configuration apply_placement(const graph::Configuration& goal, const graph::Placement& placement);
+[[nodiscard]] graph::Configuration apply_placement(const graph::Configuration& goal, const graph::Pose& placement);
 /// apply_placement(goal, choose_placement(start, goal, placement)).
 [[nodiscard]] graph::Configuration place_goal(const graph::Configuration& start, const graph::Configuration& goal,
                                               Placement placement);

@@ -57,7 +57,7 @@ struct ScheduleResult {
 /// from max(Σ-free row/column minima), each probe a Hopcroft–Karp matching: O(log D · n² ) worst case.
 [[nodiscard]] std::optional<std::size_t> bottleneck_bound(const graph::Configuration& start,
                                                           const graph::Configuration& goal,
-                                                          const graph::Placement& placement = {});
+                                                          const graph::Pose& placement = {});
 
 /// How plan_fronts() steers its modules.
 struct FrontParams {
@@ -84,7 +84,7 @@ struct FrontPlan {
 /// not checked here: plan_parallel() checks it. O(makespan · (volume of the box + n)) with nearest holes, times the
 /// number of holes with assigned targets.
 [[nodiscard]] std::optional<FrontPlan> plan_fronts(const graph::Configuration& start, const graph::Configuration& goal,
-                                                   const graph::Placement& placement,
+                                                   const graph::Pose& placement,
                                                    const mrs::Deadline& deadline = {}, std::size_t max_steps = SIZE_MAX,
                                                    const FrontParams& params = {});
 
