@@ -125,7 +125,11 @@ SearchOutcome Greedy::run(const StopFn& stop) {
   std::size_t fewest_off = off_goal();
   std::size_t fewest_at = 0;  // moves made when fewest_off was first reached
   std::size_t fewest_round = 0;
+  std::uint64_t fewest_expansions = 0;
   const std::size_t stall_limit = kStallRounds + pos_.size() / 16;
+  // Likewise for the cells its searches expand since then: near a dead end the rounds' searches fail after long
+  // expansions (a labelled 1000-module run spent 5.8 M past its fewest, 12 s, in 60 rounds, none below it).
+  const std::uint64_t stall_expansions = kStallExpansionsPerModule * std::uint64_t{pos_.size()} + kStallExpansions;
   const auto dead_end = [&] {
     if (fewest_at > 0) moves.resize(fewest_at);  // (a run that never got below the start keeps its moves)
     return std::move(moves);
@@ -138,10 +142,12 @@ SearchOutcome Greedy::run(const StopFn& stop) {
       fewest_off = off;
       fewest_at = moves.size();
       fewest_round = rounds;
+      fewest_expansions = expansions_;
     }
-    if (rounds - fewest_round > stall_limit) {
+    if (rounds - fewest_round > stall_limit || expansions_ - fewest_expansions > stall_expansions) {
       out.note = "greedy: stuck with " + std::to_string(fewest_off) + " modules off the goal after " +
-                 std::to_string(rounds) + " rounds, none of the last " + std::to_string(stall_limit) + " below that";
+                 std::to_string(rounds) + " rounds, none of the last " + std::to_string(rounds - fewest_round) + " (" +
+                 std::to_string(expansions_ - fewest_expansions) + " search expansions) below that";
       out.expanded = searches_;
       out.partial = dead_end();
       return out;

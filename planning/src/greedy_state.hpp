@@ -336,7 +336,9 @@ class Greedy {
   static constexpr std::size_t kRepriceMinimum = 8;
   static constexpr std::size_t kRepriceModules = 2000;
   static constexpr std::size_t kRepriceFrom = 200;
-  static constexpr std::size_t kStallRounds = 64;  // plus n / 16: run()'s stall limit
+  static constexpr std::size_t kStallRounds = 64;                   // plus n / 16: run()'s stall limit
+  static constexpr std::uint64_t kStallExpansionsPerModule = 1000;  // plus kStallExpansions: its expansions' limit
+  static constexpr std::uint64_t kStallExpansions = 500'000;
   static constexpr int kUnreachedEstimate = 1 << 20;
   static constexpr std::size_t kUnreachedBudget = 512;
   static constexpr std::size_t kMaxEvictions = 4;  // per module, over the whole run
