@@ -512,32 +512,40 @@ SearchOutcome finish_by_digging(const std::vector<Cell>& cells, const std::vecto
   SearchOutcome out;
   const bool labelled = !colours.start.empty();
   // Labelled: first with misplaced modules walked into the holes of their colour (each walk saves a later
-  // transposition), then, if that finds no way, without (the walks change which modules are left to fill the
-  // holes they leave: on the labelled 4000-module dead end, a dangling arm of three off-goal modules that could
-  // not reach the last plain holes).
-  for (const bool walks : {labelled, false}) {
+  // transposition); if that finds no way, the holes filled without walks and the colours put right with them
+  // (the walks change which modules are left to fill the holes they leave: on a labelled 4000-module dead end, a
+  // dangling arm of three off-goal modules that could not reach the last plain holes; transpositions alone then
+  // cost 97 × 74 moves there); then without walks at all.
+  struct Variant {
+    bool fill_walks;
+    bool colour_walks;
+  };
+  std::vector<Variant> variants{{false, false}};
+  if (labelled) variants = {{true, true}, {false, true}, {false, false}};
+  for (const Variant v : variants) {
+    if (stop && stop()) break;
     Reshaper board = board_for(cells, goal);
     Repair repair(board, goal, labelled ? colours.start : std::vector<std::int32_t>(cells.size(), 0),
                   labelled ? colours.goal : std::vector<std::int32_t>(goal.size(), 0));
-    repair.walk_tokens(walks);
+    repair.walk_tokens(v.fill_walks);
     if (!repair.fill_holes(stop)) {
       out.note = "digging: an empty goal cell found no module and no channel";
-    } else {
-      const std::size_t filling = board.moves().size();
-      if (!repair.put_colours_right(stop)) {
-        out.note =
-            "digging: a transposition found no legal route (" + std::to_string(repair.transpositions()) + " made)";
-      } else {
-        out.note =
-            "the holes filled in " + std::to_string(filling) + " moves" +
-            (walks ? " (" + std::to_string(repair.walks()) + " modules walked into holes of their colour)" : "") +
-            ", the colours put right by " + std::to_string(repair.transpositions()) + " transpositions (" +
-            std::to_string(board.moves().size() - filling) + " moves)";
-        out.moves = board.moves();
-        return out;
-      }
+      continue;
     }
-    if (!walks || (stop && stop())) break;
+    const std::size_t filling = board.moves().size();
+    const std::size_t walked = repair.walks();
+    repair.walk_tokens(v.colour_walks);
+    if (!repair.put_colours_right(stop)) {
+      out.note = "digging: a transposition found no legal route (" + std::to_string(repair.transpositions()) + " made)";
+      continue;
+    }
+    out.note = "the holes filled in " + std::to_string(filling) + " moves" +
+               (v.fill_walks ? " (" + std::to_string(walked) + " modules walked into holes of their colour)" : "") +
+               ", the colours put right by " + std::to_string(repair.transpositions()) + " transpositions" +
+               (v.colour_walks ? " and " + std::to_string(repair.walks() - walked) + " walks" : "") + " (" +
+               std::to_string(board.moves().size() - filling) + " moves)";
+    out.moves = board.moves();
+    return out;
   }
   return out;
 }
