@@ -350,6 +350,14 @@ class Topological : SearchPair {
     std::sort(out.begin(), out.end(), [](const Candidate& a, const Candidate& b) { return a.key < b.key; });
   }
 
+  // The path found by a search from its start: `to`, reached from `x`, back along parent_ to the start, in order.
+  std::vector<int> path_through(int x, int to) const {
+    std::vector<int> path{to};
+    for (int p = x; p >= 0; p = parent_[static_cast<std::size_t>(p)]) path.push_back(p);
+    std::reverse(path.begin(), path.end());
+    return path;
+  }
+
   // A shortest path from `from` to `to` through free modules (both ends taken), or empty.
   std::vector<int> shortest_path(int from, int to) {
     for (const int w : adj2_[static_cast<std::size_t>(from)]) {
@@ -364,12 +372,7 @@ class Topological : SearchPair {
       for (const int w : adj2_[static_cast<std::size_t>(x)]) {
         const auto wi = static_cast<std::size_t>(w);
         if (stamp_[wi] == generation_) continue;
-        if (w == to && x != from) {
-          std::vector<int> path{to};
-          for (int p = x; p >= 0; p = parent_[static_cast<std::size_t>(p)]) path.push_back(p);
-          std::reverse(path.begin(), path.end());
-          return path;
-        }
+        if (w == to && x != from) return path_through(x, to);
         if (owner_[wi] != kFree) continue;
         stamp_[wi] = generation_;
         parent_[wi] = x;
@@ -404,12 +407,7 @@ class Topological : SearchPair {
       if (c != cost_of(x)) continue;
       for (const int w : adj2_[static_cast<std::size_t>(x)]) {
         const auto wi = static_cast<std::size_t>(w);
-        if (w == to && x != from) {
-          std::vector<int> path{to};
-          for (int p = x; p >= 0; p = parent_[static_cast<std::size_t>(p)]) path.push_back(p);
-          std::reverse(path.begin(), path.end());
-          return path;
-        }
+        if (w == to && x != from) return path_through(x, to);
         if (owner_[wi] != kFree) continue;
         const int next = c + (plain_chain2_[wi] ? 1 : kBranchStep);
         if (next >= cost_of(w)) continue;

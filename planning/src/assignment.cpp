@@ -411,16 +411,14 @@ graph::Configuration apply_placement(const graph::Configuration& goal, const gra
       graph::Design::with_links(goal.design().name(), std::move(modules), std::move(links)));
 }
 
-graph::Pose choose_placement(const graph::Configuration& start, const graph::Configuration& goal,
-                                  Placement placement) {
+graph::Pose choose_placement(const graph::Configuration& start, const graph::Configuration& goal, Placement placement) {
   return *detail::choose_placement_until(start, goal, placement, {});
 }
 
 namespace detail {
 
-std::optional<graph::Pose> choose_placement_until(const graph::Configuration& start,
-                                                       const graph::Configuration& goal, Placement placement,
-                                                       const StopFn& stop) {
+std::optional<graph::Pose> choose_placement_until(const graph::Configuration& start, const graph::Configuration& goal,
+                                                  Placement placement, const StopFn& stop) {
   if (placement == Placement::as_given || start.module_count() == 0 || goal.module_count() == 0) {
     return graph::Pose{};
   }
@@ -485,7 +483,7 @@ std::optional<graph::Pose> choose_placement_until(const graph::Configuration& st
 }
 
 std::vector<graph::Pose> overlap_placements(const graph::Configuration& start, const graph::Configuration& goal,
-                                                 std::size_t count, const StopFn& stop) {
+                                            std::size_t count, const StopFn& stop) {
   std::vector<graph::Pose> out;
   for (const auto& [t, votes] : best_translations(start.cells(), goal.cells(), count, stop)) {
     out.push_back(graph::Pose{graph::Rotation{}, t});

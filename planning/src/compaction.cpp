@@ -228,6 +228,23 @@ class Gatherer {
   std::vector<CellMove> moves_;
 };
 
+// One step of a gathering, counted: the highest module's single move (with `falls_first`, one that lowers it before
+// any level move), else a chain move, else a route; false when no step lowers the potential.
+bool take_step(Gatherer& g, GatherCounts& count, bool falls_first) {
+  const std::vector<std::size_t> order = g.order();
+  const std::vector<char> ap = g.articulation();
+  if ((falls_first && g.single(order, ap, true)) || g.single(order, ap)) {
+    ++count.single;
+  } else if (g.chain(order, ap)) {
+    ++count.chain;
+  } else if (g.route(order, ap)) {
+    ++count.routed;
+  } else {
+    return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 SearchOutcome compact_gather(const std::vector<Cell>& cells, const StopFn& stop, GatherCounts* counts) {
@@ -250,17 +267,7 @@ SearchOutcome compact_gather(const std::vector<Cell>& cells, const StopFn& stop,
       out.note = "compaction: time limit reached";
       return out;
     }
-    const std::vector<std::size_t> order = g.order();
-    const std::vector<char> ap = g.articulation();
-    if (g.single(order, ap)) {
-      ++count.single;
-    } else if (g.chain(order, ap)) {
-      ++count.chain;
-    } else if (g.route(order, ap)) {
-      ++count.routed;
-    } else {
-      break;
-    }
+    if (!take_step(g, count, false)) break;
   }
   std::vector<CellMove> moves = g.moves();
   if (!g.monotone()) {
@@ -357,17 +364,7 @@ SearchOutcome gather_into(const std::vector<Cell>& cells, const std::vector<Cell
       out.note = "gather: time limit reached";
       return out;
     }
-    const std::vector<std::size_t> order = g.order();
-    const std::vector<char> ap = g.articulation();
-    if (g.single(order, ap, true) || g.single(order, ap)) {
-      ++count.single;
-    } else if (g.chain(order, ap)) {
-      ++count.chain;
-    } else if (g.route(order, ap)) {
-      ++count.routed;
-    } else {
-      break;
-    }
+    if (!take_step(g, count, true)) break;
   }
   out.note = std::to_string(count.single) + " single moves, " + std::to_string(count.chain) + " chain moves, " +
              std::to_string(count.routed) + " routes";

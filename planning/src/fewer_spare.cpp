@@ -188,8 +188,7 @@ void settle_spare_count(const CellSet& t_cells, CellSet& kept, std::size_t spare
 // `grow`: the second way, every leaving module's cell given up where the robot stays connected, and the modules
 // displaced from T each given the nearest free cell beside the structure instead (a cell next to it, usually).
 graph::Configuration full_goal_of(const graph::Configuration& robot, const graph::Configuration& target,
-                                  const graph::Pose& placement, const std::vector<ModuleId>& holder,
-                                  SpareRule rule) {
+                                  const graph::Pose& placement, const std::vector<ModuleId>& holder, SpareRule rule) {
   const bool grow = rule == SpareRule::grow;
   const std::size_t nb = target.module_count(), np = robot.module_count();
   CellSet t_cells;

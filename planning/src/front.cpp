@@ -361,8 +361,8 @@ std::optional<Fronts> open_fronts(const graph::Configuration& start, const graph
 }  // namespace
 
 std::optional<FrontPlan> plan_fronts(const graph::Configuration& start, const graph::Configuration& goal,
-                                     const graph::Pose& placement, const mrs::Deadline& deadline,
-                                     std::size_t max_steps, const FrontParams& params) {
+                                     const graph::Pose& placement, const mrs::Deadline& deadline, std::size_t max_steps,
+                                     const FrontParams& params) {
   const std::size_t n = start.module_count();
   if (n < 2 || n != goal.module_count()) return std::nullopt;
   detail::FunctionKinds kinds;

@@ -56,8 +56,7 @@ FrontPlan reversed(const FrontPlan& b, const graph::Pose& placement, std::size_t
 }  // namespace
 
 std::optional<FrontPlan> best_fronts(const graph::Configuration& start, const graph::Configuration& goal,
-                                     const graph::Pose& placement, const mrs::Deadline& deadline,
-                                     std::size_t cap) {
+                                     const graph::Pose& placement, const mrs::Deadline& deadline, std::size_t cap) {
   struct Variant {
     FrontParams params;
     bool backwards = false;

@@ -20,6 +20,23 @@ struct Potentials {
   std::vector<std::int64_t> row;
   std::vector<std::int64_t> column;
 };
+
+// The end of both Hungarian forms below: each row's column, read off the columns' rows p (1-based, 0 for a free
+// column), and with `potentials` the optimal dual u, v (1-based too).
+template <class T>
+inline std::vector<std::size_t> matching_of(const std::vector<std::size_t>& p, std::size_t k, const std::vector<T>& u,
+                                            const std::vector<T>& v, Potentials* potentials) {
+  std::vector<std::size_t> row_to_col(k);
+  for (std::size_t j = 1; j < p.size(); ++j) {
+    if (p[j] != 0) row_to_col[p[j] - 1] = j - 1;
+  }
+  if (potentials) {
+    potentials->row.assign(u.begin() + 1, u.end());
+    potentials->column.assign(v.begin() + 1, v.end());
+  }
+  return row_to_col;
+}
+
 // Rectangular: k rows and m >= k columns (every row matched to its own column, m - k columns left over), O(k²·m);
 // the goal assignment is the square case.
 template <class Cost, class Stop>
@@ -103,15 +120,7 @@ inline std::optional<std::vector<std::size_t>> rectangular_hungarian_until(std::
       j0 = j1;
     } while (j0 != 0);
   }
-  std::vector<std::size_t> row_to_col(k);
-  for (std::size_t j = 1; j <= m; ++j) {
-    if (p[j] != 0) row_to_col[p[j] - 1] = j - 1;
-  }
-  if (potentials) {
-    potentials->row.assign(u.begin() + 1, u.end());
-    potentials->column.assign(v.begin() + 1, v.end());
-  }
-  return row_to_col;
+  return matching_of(p, k, u, v, potentials);
 }
 
 // One step of an augmenting search over columns 1..m (dense_hungarian_until below): every unscanned column whose
@@ -229,15 +238,7 @@ inline std::optional<std::vector<std::size_t>> dense_hungarian_until(std::size_t
       j0 = j1;
     } while (j0 != 0);
   }
-  std::vector<std::size_t> row_to_col(k);
-  for (std::size_t j = 1; j <= m; ++j) {
-    if (p[j] != 0) row_to_col[p[j] - 1] = j - 1;
-  }
-  if (potentials) {
-    potentials->row.assign(u.begin() + 1, u.end());
-    potentials->column.assign(v.begin() + 1, v.end());
-  }
-  return row_to_col;
+  return matching_of(p, k, u, v, potentials);
 }
 
 template <class Cost, class Stop>

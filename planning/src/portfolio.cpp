@@ -379,8 +379,7 @@ std::optional<PlanResult> march(const graph::Configuration& start, const graph::
   };
   const auto leg = [&](Legs& run, const graph::Configuration& target, Cell shift) {
     if (out_of_time()) return false;
-    run.last =
-        detail::plan_placed(run.current, target, params, graph::Pose{graph::Rotation{}, shift}, t0, nullptr);
+    run.last = detail::plan_placed(run.current, target, params, graph::Pose{graph::Rotation{}, shift}, t0, nullptr);
     if (run.last.status != Status::solved) return false;
     run.moves.insert(run.moves.end(), run.last.plan.moves.begin(), run.last.plan.moves.end());
     run.current = run.last.final_configuration;
@@ -532,7 +531,7 @@ void refuse_explicit_links(const graph::Configuration& c, const std::string& whi
           "subset of them: drop the links (face adjacency) or plan another way");
 }
 
-void check_inputs(const graph::Configuration& start, const graph::Configuration& goal, const PlanParams& params) {
+void check_inputs(const graph::Configuration& start, const graph::Configuration& goal) {
   if (start.module_count() != goal.module_count()) {
     throw InputError("plan", "",
                      "start has " + std::to_string(start.module_count()) + " modules but goal has " +
@@ -570,7 +569,7 @@ PlanResult plan(const graph::Configuration& start, const graph::Configuration& g
   // With a time limit, steps 1 and 2 get kHeuristicShare of it and the complete fallback keeps the rest.
   PlanParams heuristics = params;
   if (params.planner == Planner::automatic) heuristics.deadline = params.deadline.share(kHeuristicShare);
-  check_inputs(start, goal_as_given, params);
+  check_inputs(start, goal_as_given);
   std::vector<PlanAttempt> log;
   const auto answer = [&](PlanResult r) {
     detail::shorten_result(start, goal_as_given, r, params.deadline, &log);  // the post-pass, shorten.hpp
@@ -617,8 +616,7 @@ PlanResult plan(const graph::Configuration& start, const graph::Configuration& g
   } else {
     const std::size_t retries = start.module_count() > kLargeInstance ? kLargeRetryPlacements : kRetryPlacements;
     std::size_t tried = 0;
-    for (const graph::Pose& other :
-         detail::overlap_placements(start, goal_as_given, retries + 1, heuristics_stop)) {
+    for (const graph::Pose& other : detail::overlap_placements(start, goal_as_given, retries + 1, heuristics_stop)) {
       if (other == placement) continue;
       if (tried++ == retries || (heuristics_stop && heuristics_stop())) break;
       std::vector<PlanAttempt> sub;

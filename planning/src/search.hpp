@@ -43,7 +43,7 @@ using StopFn = std::function<bool()>;
 // The `count` best-overlap translations of the goal onto the start (identity rotation), best first; none once
 // stop() says so (polled per start cell of the vote count: O(n²) votes, 16 M at 4000 modules).
 std::vector<graph::Pose> overlap_placements(const graph::Configuration& start, const graph::Configuration& goal,
-                                                 std::size_t count, const StopFn& stop = {});
+                                            std::size_t count, const StopFn& stop = {});
 
 // The optimal assignment's dual prices: per start module (index) u >= 0, per goal module (index) v <= 0, with
 // u[i] + v[j] <= move_distance(start i, goal j) for every compatible pair and equality on the matched pairs
@@ -60,9 +60,8 @@ AssignmentResult min_cost_assignment_until(const graph::Configuration& start, co
                                            std::size_t exact_limit, const StopFn& stop, Prices* prices = nullptr);
 
 // choose_placement, nothing when stop() said to give up (polled per rotation and inside each assignment).
-std::optional<graph::Pose> choose_placement_until(const graph::Configuration& start,
-                                                       const graph::Configuration& goal, Placement placement,
-                                                       const StopFn& stop);
+std::optional<graph::Pose> choose_placement_until(const graph::Configuration& start, const graph::Configuration& goal,
+                                                  Placement placement, const StopFn& stop);
 
 struct SearchOutcome {
   std::optional<std::vector<CellMove>> moves;  // none: failed

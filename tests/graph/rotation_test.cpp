@@ -43,9 +43,9 @@ TEST(LatticeRotations, AreClosedUnderComposition) {
     }
 }
 
-TEST(Placement, RotatesThenTranslates) {
+TEST(Pose, RotatesThenTranslates) {
   const Rotation quarter_turn_about_z{{{{0, -1, 0}, {1, 0, 0}, {0, 0, 1}}}};
-  const Placement p{quarter_turn_about_z, {10, 0, 0}};
+  const Pose p{quarter_turn_about_z, {10, 0, 0}};
   EXPECT_EQ(p.apply({1, 0, 0}), (Cell{10, 1, 0}));
   EXPECT_EQ(p.apply({0, 1, 5}), (Cell{9, 0, 5}));
 }

@@ -279,7 +279,7 @@ inline constexpr std::size_t kExactAssignmentLimit = 4000;
 /// best-overlap translations and the translation matching the centroids are scored by the exact compatible
 /// lower bound, and the smallest bound wins (ties: more overlap, then the rotation order).
 [[nodiscard]] graph::Pose choose_placement(const graph::Configuration& start, const graph::Configuration& goal,
-                                                Placement placement);
+                                           Placement placement);
 /// The goal with every cell c moved to placement.apply(c) (links kept).
 [[nodiscard]] graph::Configuration apply_placement(const graph::Configuration& goal, const graph::Pose& placement);
 /// apply_placement(goal, choose_placement(start, goal, placement)).

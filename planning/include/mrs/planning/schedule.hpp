@@ -84,9 +84,8 @@ struct FrontPlan {
 /// not checked here: plan_parallel() checks it. O(makespan · (volume of the box + n)) with nearest holes, times the
 /// number of holes with assigned targets.
 [[nodiscard]] std::optional<FrontPlan> plan_fronts(const graph::Configuration& start, const graph::Configuration& goal,
-                                                   const graph::Pose& placement,
-                                                   const mrs::Deadline& deadline = {}, std::size_t max_steps = SIZE_MAX,
-                                                   const FrontParams& params = {});
+                                                   const graph::Pose& placement, const mrs::Deadline& deadline = {},
+                                                   std::size_t max_steps = SIZE_MAX, const FrontParams& params = {});
 
 /// plan(), then schedule() on a solved plan and plan_fronts() on its placement (up to 300 modules 16 variants, up to
 /// 150 24, forwards and backwards from the placed goal, the best kept; up to 1000 one), keeping the checked one with

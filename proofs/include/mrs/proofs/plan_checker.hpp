@@ -66,16 +66,14 @@ struct PlanCheckResult {
 ///   functions subsume the goal module's (functions are hardware: a plain module on a `sense` cell is rejected).
 /// The step checks are those of the unlabelled check. Complexity O(n + steps · n).
 [[nodiscard]] PlanCheckResult check_plan(const graph::Configuration& start, const graph::Configuration& goal,
-                                         const graph::Pose& placement,
-                                         const std::vector<graph::ModuleId>& assignment,
+                                         const graph::Pose& placement, const std::vector<graph::ModuleId>& assignment,
                                          const std::vector<PlanStep>& steps,
                                          const std::optional<std::vector<std::size_t>>& stated_actions = std::nullopt);
 
 /// The labelled check, giving up once `deadline` expires (polled every few hundred steps): then ok is false and
 /// `stopped` is set. A check that finishes in time is the same as above.
 [[nodiscard]] PlanCheckResult check_plan(const graph::Configuration& start, const graph::Configuration& goal,
-                                         const graph::Pose& placement,
-                                         const std::vector<graph::ModuleId>& assignment,
+                                         const graph::Pose& placement, const std::vector<graph::ModuleId>& assignment,
                                          const std::vector<PlanStep>& steps,
                                          const std::optional<std::vector<std::size_t>>& stated_actions,
                                          const mrs::Deadline& deadline);
