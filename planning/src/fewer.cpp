@@ -182,7 +182,8 @@ struct Scored {
 };
 
 Scored score_placement(const graph::Configuration& robot, const graph::Configuration& target, const Kinds& kinds,
-                       const std::vector<char>& cut, const graph::Pose& placement, const std::function<bool()>& stop) {
+                       const std::vector<char>& cut, const graph::Pose& placement,
+                       const std::function<bool()>& stop) {
   Scored s;
   const std::size_t nb = target.module_count(), np = robot.module_count();
   std::vector<Cell> placed(nb);
@@ -383,10 +384,6 @@ std::vector<Choice> score_choices(const graph::Configuration& robot, const graph
   return choices;
 }
 
-// Up to this many robot modules, the further full goals of a fewer-module plan without a time limit get plan()'s
-// whole portfolio (a few seconds each at 500 modules); above it the greedy alone.
-constexpr std::size_t kFurtherPortfolioModules = 500;
-
 // The planner's moves exceed a full goal's bound by a margin that differs from goal to goal: the few cheapest
 // full goals are planned and the shortest plan kept in out.plan (the first always; the others while time is
 // left). Returns the index of the choice planned, or nullopt with the last failure's note.
@@ -399,9 +396,8 @@ std::optional<std::size_t> plan_cheapest(const graph::Configuration& robot, cons
   // The first full goal is planned under the caller's limit (none: plan()'s portfolio ends with its complete
   // fallback). With a time limit each further one runs inside half of it. Without one the work is bounded by
   // counts, not by the clock, so that the answer does not depend on the machine's load: each further goal gets the
-  // whole portfolio up to kFurtherPortfolioModules modules (its attempts bounded by their node limits), above that
-  // the greedy alone (its own node limits, no complete fallback), above 1000 modules one at most, and once the best
-  // plan is within twice the bound two more up to 1000 modules, none above (three more at most).
+  // greedy alone (its own node limits, no complete fallback), above 1000 modules one at most, and once the best plan
+  // is within twice the bound two more up to 1000 modules, none above (three more at most).
   const std::size_t further_when_good = np > 1000 ? 0 : 2;
   std::optional<std::size_t> planned_at;
   std::size_t further = 0;
@@ -418,7 +414,7 @@ std::optional<std::size_t> plan_cheapest(const graph::Configuration& robot, cons
       if (params.deadline.timed()) {
         pp.deadline = half_of_limit;
         if (pp.deadline.seconds_left(0.0) < 0.05 || pp.deadline.expired()) break;
-      } else if (np > kFurtherPortfolioModules) {
+      } else {
         pp.planner = Planner::greedy;
       }
     }
