@@ -182,8 +182,7 @@ struct Scored {
 };
 
 Scored score_placement(const graph::Configuration& robot, const graph::Configuration& target, const Kinds& kinds,
-                       const std::vector<char>& cut, const graph::Pose& placement,
-                       const std::function<bool()>& stop) {
+                       const std::vector<char>& cut, const graph::Pose& placement, const std::function<bool()>& stop) {
   Scored s;
   const std::size_t nb = target.module_count(), np = robot.module_count();
   std::vector<Cell> placed(nb);
