@@ -130,6 +130,11 @@ void expect_dense_matches_scalar(std::size_t k, std::size_t m, const std::vector
     EXPECT_TRUE(overflow);  // the caller then runs the 64-bit form
     return;
   }
+  // With forbidden pairs the searches' path lengths (the potentials' bound) may pass 2^28 even when the forbidden
+  // cost fits (a seed found k = 40 searches through pairs of cost 2^20): the 32-bit form then says so and the
+  // caller runs the 64-bit one. Without forbidden pairs (entries below 100 000, k <= 43) it must fit.
+  const bool any_forbidden = std::find(matrix.begin(), matrix.end(), -1) != matrix.end();
+  if (overflow && any_forbidden) return;
   ASSERT_FALSE(overflow);
   ASSERT_TRUE(in32.has_value());
   EXPECT_EQ(*in32, *expected);
