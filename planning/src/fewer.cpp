@@ -45,6 +45,7 @@
 #include "fewer_spare.hpp"
 #include "function_kinds.hpp"
 #include "hungarian.hpp"
+#include "search.hpp"
 
 namespace mrs::planning {
 namespace {
@@ -383,60 +384,24 @@ std::vector<Choice> score_choices(const graph::Configuration& robot, const graph
   return choices;
 }
 
-// The planner's moves exceed a full goal's bound by a margin that differs from goal to goal: the few cheapest
-// full goals are planned and the shortest plan kept in out.plan (the first always; the others while time is
-// left). Returns the index of the choice planned, or nullopt with the last failure's note.
-std::optional<std::size_t> plan_cheapest(const graph::Configuration& robot, const PlanParams& params,
-                                         const std::vector<Choice>& choices, std::size_t least,
-                                         const mrs::Deadline& half_of_limit, FewerResult& out,
-                                         std::string& last_failure) {
-  const std::size_t np = robot.module_count();
-  const std::size_t planned_max = np > 1000 ? 2 : 4;
-  // The first full goal is planned under the caller's limit (none: plan()'s portfolio ends with its complete
-  // fallback). With a time limit each further one runs inside half of it. Without one the work is bounded by
-  // counts, not by the clock, so that the answer does not depend on the machine's load: each further goal gets the
-  // greedy alone (its own node limits, no complete fallback), above 1000 modules one at most, and once the best plan
-  // is within twice the bound two more up to 1000 modules, none above (three more at most).
-  const std::size_t further_when_good = np > 1000 ? 0 : 2;
-  std::optional<std::size_t> planned_at;
-  std::size_t further = 0;
-  for (std::size_t c = 0; c < choices.size() && c < planned_max; ++c) {
-    PlanParams pp = params;
-    pp.placement = Placement::as_given;
-    pp.assignment = Assignment::mincost;
-    pp.witness.reset();
-    if (planned_at) {
-      if (out.plan.plan.moves.size() <= least) break;  // optimal already
-      const bool good = out.plan.plan.moves.size() <= 2 * least;
-      if (good && further >= further_when_good) break;
-      ++further;
-      if (params.deadline.timed()) {
-        pp.deadline = half_of_limit;
-        if (pp.deadline.seconds_left(0.0) < 0.05 || pp.deadline.expired()) break;
-      } else {
-        pp.planner = Planner::greedy;
-      }
-    }
-    PlanResult pr = plan(robot, choices[c].full_goal, pp);
-    if (pr.status != Status::solved) {
-      last_failure = pr.note;
-      continue;
-    }
-    if (!planned_at || pr.plan.moves.size() < out.plan.plan.moves.size()) {
-      out.plan = std::move(pr);
-      planned_at = c;
-    }
-  }
-  return planned_at;
-}
+// A plan that forms the target: the choice it planned, the plan (ended once formed) and the full goal it reached.
+struct Planned {
+  std::size_t choice = 0;
+  PlanResult plan;
+  graph::Configuration full_goal;
+  std::size_t cut = 0;  // moves after the target was formed, dropped
+};
 
 // The plan to the full goal may move spare modules after the target is formed: the first prefix after which every
 // placed target cell holds a module with its functions ends there (the robot is connected after every move, and the
 // spare modules may end anywhere). The full goal becomes the configuration actually reached (target cells first,
 // then the spare modules' cells), with its assignment and its own bound, and the cut plan is checked by the
-// independent checker against it; on any failure the plan stays whole. Returns the moves cut.
-std::size_t cut_at_formed(const graph::Configuration& robot, const graph::Configuration& target,
-                          const graph::Pose& placement, graph::Configuration& full_goal, PlanResult& pr) {
+// independent checker against it; on any failure the plan stays whole. Returns the moves cut. With `must_form` (moves
+// that may stop short of the full goal: a greedy run's dead end) the plan is rewritten even when the target forms
+// only at its last move, and nullopt says it never formed or the check failed; without, such cases return 0.
+std::optional<std::size_t> cut_at_formed(const graph::Configuration& robot, const graph::Configuration& target,
+                                         const graph::Pose& placement, graph::Configuration& full_goal, PlanResult& pr,
+                                         bool must_form = false) {
   const std::size_t nb = target.module_count(), np = robot.module_count();
   std::vector<Move>& moves = pr.plan.moves;
   std::unordered_map<Cell, std::size_t, graph::CellHash> target_at;
@@ -466,7 +431,8 @@ std::size_t cut_at_formed(const graph::Configuration& robot, const graph::Config
     for (const Cell c : {m.from, m.to}) held += fits(c) ? 1 : 0;
     if (held == nb) formed = i + 1;
   }
-  if (formed + 1 >= moves.size()) return 0;  // formed only by the last move (or never): nothing to cut
+  if (formed == moves.size() && held != nb) return must_form ? std::nullopt : std::optional<std::size_t>{0};
+  if (formed + 1 >= moves.size() && !must_form) return 0;  // formed only by the last move: nothing to cut
   std::vector<Cell> where = robot.cells();
   for (std::size_t i = 0; i < formed; ++i) where[moves[i].module.index()] = moves[i].to;
   // The reached configuration as a full goal: the target modules on their placed cells, then the spare cells.
@@ -500,11 +466,14 @@ std::size_t cut_at_formed(const graph::Configuration& robot, const graph::Config
   for (const Move& m : cut.moves) ++cut.actions[m.module.index()];
   cut.assignment = assignment;
   cut.placement = {};
-  if (!proofs::check_plan(robot, reached, cut.placement, cut.assignment, to_steps(cut), cut.actions).ok) return 0;
+  const std::optional<std::size_t> unchanged = must_form ? std::nullopt : std::optional<std::size_t>{0};
+  if (!proofs::check_plan(robot, reached, cut.placement, cut.assignment, to_steps(cut), cut.actions).ok)
+    return unchanged;
   const AssignmentResult bound = min_cost_assignment(robot, reached);
-  if (bound.shortage || bound.stopped) return 0;
+  if (bound.shortage || bound.stopped) return unchanged;
   const std::size_t removed = moves.size() - formed;
   cut.lower_bound = bound.lower_bound;
+  cut.verified = true;
   pr.plan = std::move(cut);
   pr.lower_bound = bound.lower_bound;
   std::vector<graph::Module> final_modules(robot.design().modules().begin(), robot.design().modules().end());
@@ -513,6 +482,91 @@ std::size_t cut_at_formed(const graph::Configuration& robot, const graph::Config
       graph::Design::with_face_links(pr.final_configuration.design().name(), std::move(final_modules)));
   full_goal = std::move(reached);
   return removed;
+}
+
+// A greedy run toward a full goal may dead-end with only spare cells empty, or pass through a configuration that
+// holds the target long before its end; its moves up to the target's forming are then a plan as good as any (the
+// spare modules may end anywhere). plan() keeps only runs that reach the full goal, so the two base orders run here
+// too (seed 1, unpriced, pair travel as plan() has it), their dead ends included: two greedy runs, bounded by the
+// greedy's own node limits. The shorter plan that forms the target, ended there and checked, or nullopt.
+std::optional<Planned> formed_by_greedy(const graph::Configuration& robot, const graph::Configuration& target,
+                                        const graph::Pose& placement, const graph::Configuration& full_goal,
+                                        const detail::StopFn& stop) {
+  const std::vector<Cell> s = robot.cells(), g = full_goal.cells();
+  const detail::Colours colours = detail::colours_of(robot, full_goal);
+  std::optional<Planned> best;
+  for (const bool farthest : {true, false}) {
+    detail::GreedyOptions options;
+    options.farthest_first = farthest;
+    options.pairs = s.size() <= detail::kPairTravelLimit;
+    const detail::SearchOutcome run = detail::greedy_search(s, g, colours, 1, stop, options);
+    const std::vector<detail::CellMove>& cell_moves = run.moves ? *run.moves : run.partial;
+    if (cell_moves.empty()) continue;
+    Planned p{0, {}, full_goal};
+    p.plan.status = Status::solved;
+    p.plan.planner = Planner::greedy;
+    p.plan.answered_by = std::string("greedy ") + (farthest ? "farthest-first" : "nearest-first") +
+                         (run.moves ? "" : ", its dead end") + " (target formed)";
+    p.plan.plan.moves = detail::label_moves(robot, cell_moves);
+    if (!cut_at_formed(robot, target, placement, p.full_goal, p.plan, true)) continue;
+    if (!best || p.plan.plan.moves.size() < best->plan.plan.moves.size()) best = std::move(p);
+  }
+  return best;
+}
+
+// The planner's moves exceed a full goal's bound by a margin that differs from goal to goal: the few cheapest
+// full goals are planned, each plan ended once the target is formed, beside the greedy's runs that form the target
+// on the way (formed_by_greedy), and the shortest plan kept (the first goal always; the others while the counts or
+// the time allow). Returns it, or nullopt with the last failure's note.
+std::optional<Planned> plan_cheapest(const graph::Configuration& robot, const graph::Configuration& target,
+                                     const PlanParams& params, const std::vector<Candidate>& ranked,
+                                     const std::vector<Choice>& choices, std::size_t least,
+                                     const mrs::Deadline& half_of_limit, std::string& last_failure) {
+  const std::size_t np = robot.module_count();
+  const std::size_t planned_max = np > 1000 ? 2 : 4;
+  // The first full goal is planned under the caller's limit (none: plan()'s portfolio ends with its complete
+  // fallback). With a time limit each further one runs inside half of it. Without one the work is bounded by
+  // counts, not by the clock, so that the answer does not depend on the machine's load: each further goal gets the
+  // greedy alone (its own node limits, no complete fallback), above 1000 modules one at most, and once the best plan
+  // is within twice the bound two more up to 1000 modules, none above (three more at most).
+  const std::size_t further_when_good = np > 1000 ? 0 : 2;
+  std::optional<Planned> best;
+  const auto keep = [&](Planned p) {
+    if (!best || p.plan.plan.moves.size() < best->plan.plan.moves.size()) best = std::move(p);
+  };
+  const detail::StopFn stop = [&] { return params.deadline.expired(); };
+  std::size_t further = 0;
+  for (std::size_t c = 0; c < choices.size() && c < planned_max; ++c) {
+    PlanParams pp = params;
+    pp.placement = Placement::as_given;
+    pp.assignment = Assignment::mincost;
+    pp.witness.reset();
+    if (best) {
+      if (best->plan.plan.moves.size() <= least) break;  // optimal already
+      const bool good = best->plan.plan.moves.size() <= 2 * least;
+      if (good && further >= further_when_good) break;
+      ++further;
+      if (params.deadline.timed()) {
+        pp.deadline = half_of_limit;
+        if (pp.deadline.seconds_left(0.0) < 0.05 || pp.deadline.expired()) break;
+      } else {
+        pp.planner = Planner::greedy;
+      }
+    }
+    const graph::Pose& placement = ranked[choices[c].at].placement;
+    if (std::optional<Planned> formed = formed_by_greedy(robot, target, placement, choices[c].full_goal, stop)) {
+      formed->choice = c;
+      keep(std::move(*formed));
+    }
+    Planned p{c, plan(robot, choices[c].full_goal, pp), choices[c].full_goal};
+    if (p.plan.status != Status::solved) {
+      last_failure = p.plan.note;
+      continue;
+    }
+    p.cut = cut_at_formed(robot, target, placement, p.full_goal, p.plan).value_or(0);
+    keep(std::move(p));
+  }
+  return best;
 }
 
 }  // namespace
@@ -556,22 +610,23 @@ FewerResult plan_fewer(const graph::Configuration& robot, const graph::Configura
   });
 
   std::string last_failure;
-  const std::optional<std::size_t> planned_at =
-      plan_cheapest(robot, params, choices, *least, half_of_limit, out, last_failure);
-  if (!planned_at) {
+  std::optional<Planned> planned =
+      plan_cheapest(robot, target, params, ranked, choices, *least, half_of_limit, last_failure);
+  if (!planned) {
     note("the plan to the full goal: " + last_failure);
     return finish(Status::failed);
   }
-  const Choice& chosen = choices[*planned_at];
+  const Choice& chosen = choices[planned->choice];
   out.placement = ranked[chosen.at].placement;
-  out.full_goal = chosen.full_goal;
+  out.plan = std::move(planned->plan);
+  out.full_goal = std::move(planned->full_goal);
   note("placement " + std::to_string(chosen.at + 1) + " of " + std::to_string(out.placements_tried) +
        " scored (compatible overlap " + std::to_string(ranked[chosen.at].overlap) + " of " + std::to_string(nb) +
        " cells, target bound " + std::to_string(chosen.bound) + "), least target bound " + std::to_string(*least) +
        "; its full goal (spare cells included) needs at least " + std::to_string(chosen.full_cost) +
        " moves, planned in " + std::to_string(out.plan.plan.moves.size()));
-  if (const std::size_t cut = cut_at_formed(robot, target, out.placement, out.full_goal, out.plan); cut > 0) {
-    note("the target was formed " + std::to_string(cut) + " moves before the full goal: the plan ends there");
+  if (planned->cut > 0) {
+    note("the target was formed " + std::to_string(planned->cut) + " moves before the full goal: the plan ends there");
   }
   out.final_configuration = out.plan.final_configuration;
   out.target_assignment.assign(out.plan.plan.assignment.begin(), out.plan.plan.assignment.begin() + nb);
