@@ -46,6 +46,7 @@
 #include "function_kinds.hpp"
 #include "hungarian.hpp"
 #include "search.hpp"
+#include "shorten.hpp"
 
 namespace mrs::planning {
 namespace {
@@ -55,6 +56,10 @@ using graph::ModuleId;
 using Clock = std::chrono::steady_clock;
 using detail::full_goal_of;
 using detail::SpareRule;
+
+// Up to this many robot modules, every full goal scored gets the greedy's base orders while the best plan is above
+// twice the bound (plan_cheapest).
+constexpr std::size_t kEveryGoalModules = 200;
 
 constexpr std::int64_t kForbidden = std::int64_t{1} << 40;  // an incompatible pair: never in a finite optimum
 
@@ -484,6 +489,21 @@ std::optional<std::size_t> cut_at_formed(const graph::Configuration& robot, cons
   return removed;
 }
 
+// The plan's detours cut (shorten.hpp): every module ends where it did, so the full goal and the assignment stand; the
+// shorter plan is checked again by the independent checker and kept only when accepted.
+void shorten_formed(const graph::Configuration& robot, Planned& p, const detail::StopFn& stop) {
+  if (p.plan.status != Status::solved || p.plan.plan.moves.size() < 2) return;
+  Plan shorter = p.plan.plan;
+  shorter.moves = detail::shorten_moves(robot, p.plan.plan.moves, stop);
+  if (shorter.moves.size() >= p.plan.plan.moves.size()) return;
+  shorter.actions.assign(robot.module_count(), 0);
+  for (const Move& m : shorter.moves) ++shorter.actions[m.module.index()];
+  if (!proofs::check_plan(robot, p.full_goal, shorter.placement, shorter.assignment, to_steps(shorter), shorter.actions)
+           .ok)
+    return;
+  p.plan.plan = std::move(shorter);
+}
+
 // A greedy run toward a full goal may dead-end with only spare cells empty, or pass through a configuration that
 // holds the target long before its end; its moves up to the target's forming are then a plan as good as any (the
 // spare modules may end anywhere). plan() keeps only runs that reach the full goal, so the two base orders run here
@@ -531,10 +551,10 @@ std::optional<Planned> plan_cheapest(const graph::Configuration& robot, const gr
   // is within twice the bound two more up to 1000 modules, none above (three more at most).
   const std::size_t further_when_good = np > 1000 ? 0 : 2;
   std::optional<Planned> best;
+  const detail::StopFn stop = [&] { return params.deadline.expired(); };
   const auto keep = [&](Planned p) {
     if (!best || p.plan.plan.moves.size() < best->plan.plan.moves.size()) best = std::move(p);
   };
-  const detail::StopFn stop = [&] { return params.deadline.expired(); };
   std::size_t further = 0;
   for (std::size_t c = 0; c < choices.size() && c < planned_max; ++c) {
     PlanParams pp = params;
@@ -566,6 +586,18 @@ std::optional<Planned> plan_cheapest(const graph::Configuration& robot, const gr
     p.cut = cut_at_formed(robot, target, placement, p.full_goal, p.plan).value_or(0);
     keep(std::move(p));
   }
+  // Small robots, still above twice the bound: the greedy's base orders on every other full goal scored (up to 4 per
+  // placement), since which goal the greedy reaches cheaply is not the order of their bounds (table 100 -> cane 30:
+  // the best plan comes from a full goal whose bound is 99, against 61 for the cheapest).
+  for (std::size_t c = planned_max; c < choices.size() && np <= kEveryGoalModules; ++c) {
+    if (best && best->plan.plan.moves.size() <= 2 * least) break;
+    if (std::optional<Planned> formed =
+            formed_by_greedy(robot, target, ranked[choices[c].at].placement, choices[c].full_goal, stop)) {
+      formed->choice = c;
+      keep(std::move(*formed));
+    }
+  }
+  if (best) shorten_formed(robot, *best, stop);
   return best;
 }
 
