@@ -42,6 +42,7 @@
 #include "mrs/proofs/embedding_witness.hpp"
 #include "mrs/proofs/plan_checker.hpp"
 
+#include "fewer_finish.hpp"
 #include "fewer_spare.hpp"
 #include "function_kinds.hpp"
 #include "hungarian.hpp"
@@ -50,6 +51,12 @@
 
 namespace mrs::planning {
 namespace {
+
+using detail::cut_at_formed;
+using detail::formed_by_greedy;
+using detail::formed_directly;
+using detail::Planned;
+using detail::shorten_formed;
 
 using graph::Cell;
 using graph::ModuleId;
@@ -60,6 +67,8 @@ using detail::SpareRule;
 // Up to this many robot modules, every full goal scored gets the greedy's base orders while the best plan is above
 // twice the bound (plan_cheapest).
 constexpr std::size_t kEveryGoalModules = 200;
+// Up to this many robot modules every plan found is shortened before the shortest is kept; above, only that one.
+constexpr std::size_t kShortenEachModules = 1000;
 
 constexpr std::int64_t kForbidden = std::int64_t{1} << 40;  // an incompatible pair: never in a finite optimum
 
@@ -334,6 +343,7 @@ struct Choice {
   std::size_t bound = 0;
   std::size_t full_cost = 0;
   graph::Configuration full_goal;
+  std::vector<ModuleId> holder;  // the robot module the placement's assignment gave each target module
 };
 
 // Each scored placement gets its full goal; the one whose full goal is cheapest to reach (plan()'s own bound,
@@ -382,156 +392,11 @@ std::vector<Choice> score_choices(const graph::Configuration& robot, const graph
         break;
       }
       if (a.shortage) continue;
-      choices.push_back({c, s.bound, a.cost, std::move(full)});
+      choices.push_back({c, s.bound, a.cost, std::move(full), *holder});
     }
     if (stopped) break;
   }
   return choices;
-}
-
-// A plan that forms the target: the choice it planned, the plan (ended once formed) and the full goal it reached.
-struct Planned {
-  std::size_t choice = 0;
-  PlanResult plan;
-  graph::Configuration full_goal;
-  std::size_t cut = 0;  // moves after the target was formed, dropped
-};
-
-// The plan to the full goal may move spare modules after the target is formed: the first prefix after which every
-// placed target cell holds a module with its functions ends there (the robot is connected after every move, and the
-// spare modules may end anywhere). The full goal becomes the configuration actually reached (target cells first,
-// then the spare modules' cells), with its assignment and its own bound, and the cut plan is checked by the
-// independent checker against it; on any failure the plan stays whole. Returns the moves cut. With `must_form` (moves
-// that may stop short of the full goal: a greedy run's dead end) the plan is rewritten even when the target forms
-// only at its last move, and nullopt says it never formed or the check failed; without, such cases return 0.
-std::optional<std::size_t> cut_at_formed(const graph::Configuration& robot, const graph::Configuration& target,
-                                         const graph::Pose& placement, graph::Configuration& full_goal, PlanResult& pr,
-                                         bool must_form = false) {
-  const std::size_t nb = target.module_count(), np = robot.module_count();
-  std::vector<Move>& moves = pr.plan.moves;
-  std::unordered_map<Cell, std::size_t, graph::CellHash> target_at;
-  std::vector<Cell> placed;
-  for (std::size_t i = 0; i < nb; ++i) {
-    placed.push_back(placement.apply(target.cell(ModuleId{static_cast<std::uint32_t>(i)})));
-    target_at.emplace(placed.back(), i);
-  }
-  std::unordered_map<Cell, std::uint32_t, graph::CellHash> at;
-  for (std::uint32_t j = 0; j < np; ++j) at.emplace(robot.cell(ModuleId{j}), j);
-  const auto fits = [&](Cell c) {
-    const auto t = target_at.find(c);
-    const auto h = at.find(c);
-    return t != target_at.end() && h != at.end() &&
-           target.design()
-               .module(ModuleId{static_cast<std::uint32_t>(t->second)})
-               .functions.subset_of(robot.design().module(ModuleId{h->second}).functions);
-  };
-  std::size_t held = 0;
-  for (const Cell c : placed) held += fits(c) ? 1 : 0;
-  std::size_t formed = held == nb ? 0 : moves.size();
-  for (std::size_t i = 0; i < moves.size() && formed == moves.size(); ++i) {
-    const Move& m = moves[i];
-    for (const Cell c : {m.from, m.to}) held -= fits(c) ? 1 : 0;
-    at.erase(m.from);
-    at[m.to] = static_cast<std::uint32_t>(m.module.index());
-    for (const Cell c : {m.from, m.to}) held += fits(c) ? 1 : 0;
-    if (held == nb) formed = i + 1;
-  }
-  if (formed == moves.size() && held != nb) return must_form ? std::nullopt : std::optional<std::size_t>{0};
-  if (formed + 1 >= moves.size() && !must_form) return 0;  // formed only by the last move: nothing to cut
-  std::vector<Cell> where = robot.cells();
-  for (std::size_t i = 0; i < formed; ++i) where[moves[i].module.index()] = moves[i].to;
-  // The reached configuration as a full goal: the target modules on their placed cells, then the spare cells.
-  std::vector<graph::Module> modules;
-  std::vector<ModuleId> assignment;
-  std::vector<char> holds(np, 0);
-  std::unordered_map<Cell, std::uint32_t, graph::CellHash> holder;
-  for (std::uint32_t j = 0; j < np; ++j) holder.emplace(where[j], j);
-  for (std::size_t i = 0; i < nb; ++i) {
-    graph::Module m = target.design().module(ModuleId{static_cast<std::uint32_t>(i)});
-    m.label = graph::ModuleLabel(static_cast<std::uint64_t>(i));
-    m.cell = placed[i];
-    m.energy.reset();
-    modules.push_back(std::move(m));
-    assignment.push_back(ModuleId{holder.at(placed[i])});
-    holds[assignment.back().index()] = 1;
-  }
-  for (std::uint32_t j = 0; j < np; ++j) {
-    if (holds[j]) continue;
-    graph::Module m;
-    m.label = graph::ModuleLabel(static_cast<std::uint64_t>(modules.size()));
-    m.cell = where[j];
-    modules.push_back(std::move(m));
-    assignment.push_back(ModuleId{j});
-  }
-  graph::Configuration reached =
-      graph::Configuration::from_design(graph::Design::with_face_links(full_goal.design().name(), std::move(modules)));
-  Plan cut = pr.plan;
-  cut.moves.resize(formed);
-  cut.actions.assign(np, 0);
-  for (const Move& m : cut.moves) ++cut.actions[m.module.index()];
-  cut.assignment = assignment;
-  cut.placement = {};
-  const std::optional<std::size_t> unchanged = must_form ? std::nullopt : std::optional<std::size_t>{0};
-  if (!proofs::check_plan(robot, reached, cut.placement, cut.assignment, to_steps(cut), cut.actions).ok)
-    return unchanged;
-  const AssignmentResult bound = min_cost_assignment(robot, reached);
-  if (bound.shortage || bound.stopped) return unchanged;
-  const std::size_t removed = moves.size() - formed;
-  cut.lower_bound = bound.lower_bound;
-  cut.verified = true;
-  pr.plan = std::move(cut);
-  pr.lower_bound = bound.lower_bound;
-  std::vector<graph::Module> final_modules(robot.design().modules().begin(), robot.design().modules().end());
-  for (std::size_t j = 0; j < np; ++j) final_modules[j].cell = where[j];
-  pr.final_configuration = graph::Configuration::from_design(
-      graph::Design::with_face_links(pr.final_configuration.design().name(), std::move(final_modules)));
-  full_goal = std::move(reached);
-  return removed;
-}
-
-// The plan's detours cut (shorten.hpp): every module ends where it did, so the full goal and the assignment stand; the
-// shorter plan is checked again by the independent checker and kept only when accepted.
-void shorten_formed(const graph::Configuration& robot, Planned& p, const detail::StopFn& stop) {
-  if (p.plan.status != Status::solved || p.plan.plan.moves.size() < 2) return;
-  Plan shorter = p.plan.plan;
-  shorter.moves = detail::shorten_moves(robot, p.plan.plan.moves, stop);
-  if (shorter.moves.size() >= p.plan.plan.moves.size()) return;
-  shorter.actions.assign(robot.module_count(), 0);
-  for (const Move& m : shorter.moves) ++shorter.actions[m.module.index()];
-  if (!proofs::check_plan(robot, p.full_goal, shorter.placement, shorter.assignment, to_steps(shorter), shorter.actions)
-           .ok)
-    return;
-  p.plan.plan = std::move(shorter);
-}
-
-// A greedy run toward a full goal may dead-end with only spare cells empty, or pass through a configuration that
-// holds the target long before its end; its moves up to the target's forming are then a plan as good as any (the
-// spare modules may end anywhere). plan() keeps only runs that reach the full goal, so the two base orders run here
-// too (seed 1, unpriced, pair travel as plan() has it), their dead ends included: two greedy runs, bounded by the
-// greedy's own node limits. The shorter plan that forms the target, ended there and checked, or nullopt.
-std::optional<Planned> formed_by_greedy(const graph::Configuration& robot, const graph::Configuration& target,
-                                        const graph::Pose& placement, const graph::Configuration& full_goal,
-                                        const detail::StopFn& stop) {
-  const std::vector<Cell> s = robot.cells(), g = full_goal.cells();
-  const detail::Colours colours = detail::colours_of(robot, full_goal);
-  std::optional<Planned> best;
-  for (const bool farthest : {true, false}) {
-    detail::GreedyOptions options;
-    options.farthest_first = farthest;
-    options.pairs = s.size() <= detail::kPairTravelLimit;
-    const detail::SearchOutcome run = detail::greedy_search(s, g, colours, 1, stop, options);
-    const std::vector<detail::CellMove>& cell_moves = run.moves ? *run.moves : run.partial;
-    if (cell_moves.empty()) continue;
-    Planned p{0, {}, full_goal};
-    p.plan.status = Status::solved;
-    p.plan.planner = Planner::greedy;
-    p.plan.answered_by = std::string("greedy ") + (farthest ? "farthest-first" : "nearest-first") +
-                         (run.moves ? "" : ", its dead end") + " (target formed)";
-    p.plan.plan.moves = detail::label_moves(robot, cell_moves);
-    if (!cut_at_formed(robot, target, placement, p.full_goal, p.plan, true)) continue;
-    if (!best || p.plan.plan.moves.size() < best->plan.plan.moves.size()) best = std::move(p);
-  }
-  return best;
 }
 
 // The planner's moves exceed a full goal's bound by a margin that differs from goal to goal: the few cheapest
@@ -553,17 +418,28 @@ std::optional<Planned> plan_cheapest(const graph::Configuration& robot, const gr
   std::optional<Planned> best;
   const detail::StopFn stop = [&] { return params.deadline.expired(); };
   const auto keep = [&](Planned p) {
+    if (np <= kShortenEachModules) shorten_formed(robot, p, stop);
     if (!best || p.plan.plan.moves.size() < best->plan.plan.moves.size()) best = std::move(p);
   };
   std::size_t further = 0;
+  // The target filled directly, once per placement and assignment (the full goals of one placement share them).
+  for (std::size_t c = 0; c < choices.size(); ++c) {
+    const auto same = [&](const Choice& o) { return o.at == choices[c].at && o.holder == choices[c].holder; };
+    if (std::any_of(choices.begin(), choices.begin() + static_cast<std::ptrdiff_t>(c), same)) continue;
+    if (std::optional<Planned> direct =
+            formed_directly(robot, target, ranked[choices[c].at].placement, choices[c].holder, choices[c].full_goal)) {
+      direct->choice = c;
+      keep(std::move(*direct));
+    }
+  }
   for (std::size_t c = 0; c < choices.size() && c < planned_max; ++c) {
+    if (best && best->plan.plan.moves.size() <= least) break;  // optimal already
     PlanParams pp = params;
     pp.placement = Placement::as_given;
     pp.assignment = Assignment::mincost;
     pp.witness.reset();
-    if (best) {
-      if (best->plan.plan.moves.size() <= least) break;  // optimal already
-      const bool good = best->plan.plan.moves.size() <= 2 * least;
+    if (c > 0) {
+      const bool good = best && best->plan.plan.moves.size() <= 2 * least;
       if (good && further >= further_when_good) break;
       ++further;
       if (params.deadline.timed()) {
@@ -587,8 +463,9 @@ std::optional<Planned> plan_cheapest(const graph::Configuration& robot, const gr
     keep(std::move(p));
   }
   // Small robots, still above twice the bound: the greedy's base orders on every other full goal scored (up to 4 per
-  // placement), since which goal the greedy reaches cheaply is not the order of their bounds (table 100 -> cane 30:
-  // the best plan comes from a full goal whose bound is 99, against 61 for the cheapest).
+  // placement), since which goal the greedy reaches cheaply is not the order of their bounds (table 100 -> cane 30,
+  // before dead ends were finished as targets: 124 moves from a full goal whose bound is 99, where every run toward
+  // the cheapest, 61, stopped 2 modules short).
   for (std::size_t c = planned_max; c < choices.size() && np <= kEveryGoalModules; ++c) {
     if (best && best->plan.plan.moves.size() <= 2 * least) break;
     if (std::optional<Planned> formed =
@@ -597,7 +474,7 @@ std::optional<Planned> plan_cheapest(const graph::Configuration& robot, const gr
       keep(std::move(*formed));
     }
   }
-  if (best) shorten_formed(robot, *best, stop);
+  if (best && np > kShortenEachModules) shorten_formed(robot, *best, stop);
   return best;
 }
 
