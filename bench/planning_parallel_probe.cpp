@@ -6,6 +6,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <vector>
+#include <array>
+#include <deque>
+#include <unordered_map>
+#include <unordered_set>
+#include <algorithm>
 
 #include "mrs/graph/catalogue.hpp"
 #include "mrs/graph/generators.hpp"
@@ -58,5 +64,57 @@ int main(int argc, char** argv) {
               f->complete ? "complete" : "walled in", f->plan.steps->size(), f->plan.moves.size(), f->unsettled,
               bound.value_or(0), bound && *bound ? double(f->plan.steps->size()) / double(*bound) : 0.0,
               st.ok ? "ok" : st.reason.c_str(), plan_ok ? "ok" : "-", secs);
+  if (std::getenv("MRS_PROBE_TRACE") != nullptr) {
+    // Moves per step, and per step the modules making their last move (when the plan's modules finish).
+    std::vector<std::size_t> last(start.module_count(), 0), per_step;
+    for (std::size_t k = 0; k < f->plan.steps->size(); ++k) {
+      per_step.push_back((*f->plan.steps)[k].size());
+      for (const std::size_t i : (*f->plan.steps)[k]) last[f->plan.moves[i].module.index()] = k + 1;
+    }
+    std::vector<std::size_t> finishing(f->plan.steps->size() + 1, 0);
+    for (const std::size_t l : last) ++finishing[l];
+    for (std::size_t k = 0; k < per_step.size(); ++k)
+      std::printf("step %zu: %zu moves, %zu modules finish\n", k + 1, per_step[k], finishing[k + 1]);
+    // The goal's depth in layers: breadth-first over the placed goal's face neighbours from the cells the start
+    // already holds (a hole can be filled only once a neighbour is held, scaffolds aside).
+    const Configuration placed = planning::apply_placement(goal, placement);
+    std::unordered_map<mrs::graph::Cell, int, mrs::graph::CellHash> depth;
+    std::unordered_set<mrs::graph::Cell, mrs::graph::CellHash> held(start.cells().begin(), start.cells().end());
+    std::deque<mrs::graph::Cell> queue;
+    for (const auto c : placed.cells()) depth.emplace(c, -1);
+    for (const auto c : placed.cells()) {
+      if (held.contains(c)) {
+        depth[c] = 0;
+        queue.push_back(c);
+      }
+    }
+    int deepest = 0;
+    std::size_t holes = 0;
+    while (!queue.empty()) {
+      const auto c = queue.front();
+      queue.pop_front();
+      for (const auto d :
+           std::array<mrs::graph::Cell, 6>{{{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}}}) {
+        const auto it = depth.find(c + d);
+        if (it == depth.end() || it->second >= 0) continue;
+        it->second = depth[c] + 1;
+        deepest = std::max(deepest, it->second);
+        ++holes;
+        queue.push_back(c + d);
+      }
+    }
+    std::printf("holes %zu, deepest layer %d\n", holes, deepest);
+    std::size_t most = 0;
+    for (const auto a : f->plan.actions) most = std::max<std::size_t>(most, a);
+    std::printf("most moves of one module: %zu\n", most);
+  }
+  if (f->complete) {
+    const Configuration from = back ? planning::apply_placement(goal, placement) : start;
+    const auto t1 = Clock::now();
+    const planning::ScheduleResult s = planning::schedule(from, f->plan);
+    std::printf("re-packed: makespan %zu, chain %zu, restarts %zu%s, %.2f s\n", s.plan.steps->size(), s.critical_path,
+                s.restarts, s.sequential ? " (one a step)" : "",
+                std::chrono::duration<double>(Clock::now() - t1).count());
+  }
   return 0;
 }

@@ -22,6 +22,8 @@ constexpr std::size_t kPortfolioModules = 300;
 // Up to this many modules, eight more backward runs at power 3 with other tie seeds (a front run costs a tenth of a
 // second or two there, and the makespan varies by tens of per cent with the seed).
 constexpr std::size_t kMoreSeedsModules = 150;
+// A complete variant may plan up to steps / kRetimedSlack more steps than the best re-timed plan so far.
+constexpr std::size_t kRetimedSlack = 4;
 
 // The complete backward plan `b` (goal modules, from the placed goal into the start) as a forward plan of the
 // start's modules: start module s plays the goal module that ends the backward plan on s's cell.
@@ -51,6 +53,17 @@ FrontPlan reversed(const FrontPlan& b, const graph::Pose& placement, std::size_t
   }
   p.assignment = std::move(start_of);
   return out;
+}
+
+// A complete front plan re-packed by schedule(): the same moves, each as early as the cells it uses and leans on
+// allow. A front step moves a module only down its field and only if no other move of the step took its cells, so a
+// module held up one step delays every move of its route; re-timed, those moves run as soon as their cells are
+// free (table -> cane: 92 steps as planned, 75 re-timed). Kept when it has fewer steps.
+void retime(const graph::Configuration& start, const mrs::Deadline& deadline, FrontPlan& f) {
+  ScheduleParams sp;
+  sp.deadline = deadline;
+  ScheduleResult s = schedule(start, f.plan, sp);
+  if (!s.sequential && s.plan.steps->size() < f.plan.steps->size()) f.plan = std::move(s.plan);
 }
 
 }  // namespace
@@ -102,13 +115,16 @@ std::optional<FrontPlan> best_fronts(const graph::Configuration& start, const gr
       f = plan_fronts(start, goal, placement, deadline, cap, v.params);
     }
     if (!f) continue;
+    if (f->complete) retime(start, deadline, *f);
     const bool better =
         !best || (f->complete && !best->complete) ||
         (f->complete == best->complete &&
          (f->complete ? f->plan.steps->size() < best->plan.steps->size() : f->unsettled < best->unsettled));
     if (!better) continue;
     const bool done = f->complete && f->plan.steps->empty();  // nothing to move: no variant does better
-    if (f->complete && !done) cap = f->plan.steps->size() - 1;
+    // A variant's own steps may be up to a quarter more than its re-timed ones (measured: 92 -> 75), so the cap on
+    // the planned steps leaves that much room.
+    if (f->complete && !done) cap = std::min(cap, f->plan.steps->size() + f->plan.steps->size() / kRetimedSlack);
     best = std::move(f);
     if (done) break;
   }
