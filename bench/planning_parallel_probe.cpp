@@ -37,10 +37,17 @@ int main(int argc, char** argv) {
       Configuration::from_design(random ? mrs::graph::random_polycube(n, 2) : mrs::graph::make_design(argv[2], n));
   mrs::graph::Pose placement;
   if (!random) placement = planning::choose_placement(start, goal, planning::Placement::overlap);
+  if (const char* e = std::getenv("MRS_PROBE_SHIFT")) {
+    // The placement moved by "dx,dy,dz" (to see how the placement's depth in layers sets the makespan).
+    int dx = 0, dy = 0, dz = 0;
+    if (std::sscanf(e, "%d,%d,%d", &dx, &dy, &dz) == 3)
+      placement.translation = placement.translation + mrs::graph::Cell{dx, dy, dz};
+  }
   const int power = argc > (random ? 3 : 4) ? std::atoi(argv[random ? 3 : 4]) : 3;
   planning::FrontParams fp;
   fp.power = power;
   if (const char* e = std::getenv("MRS_PROBE_SEED")) fp.seed = std::strtoull(e, nullptr, 10);
+  fp.through_holes = std::getenv("MRS_PROBE_THROUGH_HOLES") != nullptr;
   if (power == 0) fp.targets = planning::FrontParams::Targets::nearest;
   const auto t0 = Clock::now();
   const bool back = std::getenv("MRS_PROBE_BACKWARDS") != nullptr;
@@ -79,7 +86,8 @@ int main(int argc, char** argv) {
     // already holds (a hole can be filled only once a neighbour is held, scaffolds aside).
     const Configuration placed = planning::apply_placement(goal, placement);
     std::unordered_map<mrs::graph::Cell, int, mrs::graph::CellHash> depth;
-    std::unordered_set<mrs::graph::Cell, mrs::graph::CellHash> held(start.cells().begin(), start.cells().end());
+    const std::vector<mrs::graph::Cell> start_cells = start.cells();
+    std::unordered_set<mrs::graph::Cell, mrs::graph::CellHash> held(start_cells.begin(), start_cells.end());
     std::deque<mrs::graph::Cell> queue;
     for (const auto c : placed.cells()) depth.emplace(c, -1);
     for (const auto c : placed.cells()) {
@@ -104,6 +112,14 @@ int main(int argc, char** argv) {
       }
     }
     std::printf("holes %zu, deepest layer %d\n", holes, deepest);
+    if (const char* e = std::getenv("MRS_PROBE_FILLS"); e != nullptr && !back) {
+      // The step at which each goal cell last receives a module, as "cell:step" for the holes.
+      std::unordered_map<mrs::graph::Cell, std::size_t, mrs::graph::CellHash> filled_at;
+      for (std::size_t k = 0; k < f->plan.steps->size(); ++k)
+        for (const std::size_t i : (*f->plan.steps)[k]) filled_at[f->plan.moves[i].to] = k + 1;
+      for (const auto c : placed.cells())
+        if (!held.contains(c)) std::printf("(%d,%d,%d) depth %d filled %zu\n", c.x, c.y, c.z, depth[c], filled_at[c]);
+    }
     std::size_t most = 0;
     for (const auto a : f->plan.actions) most = std::max<std::size_t>(most, a);
     std::printf("most moves of one module: %zu\n", most);

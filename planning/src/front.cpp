@@ -115,44 +115,74 @@ struct Fronts {
   [[nodiscard]] bool occupied(Cell c) const { return lat.at.get(c) != Holders::kEmpty; }
 };
 
-// A distance field: the fewest legal moves from a cell to one of `sources` (empty cells) with the robot as it
-// stands (a reverse breadth-first search).
-void fill_field_from(const Fronts& fr, const std::vector<Cell>& sources, std::vector<std::int32_t>& f) {
+// A distance field: the fewest legal moves from a cell to one of the sources (empty cells) with the robot as it
+// stands, plus that source's head start (a reverse breadth-first search, level by level, a source entering at the
+// level of its head start).
+void fill_field_from(const Fronts& fr, std::vector<std::pair<Cell, std::int32_t>> sources,
+                     std::vector<std::int32_t>& f) {
   const Box& box = fr.box;
   const auto occupied = [&](Cell c) { return fr.occupied(c); };
   f.assign(box.volume(), -1);
-  std::deque<Cell> queue;
-  for (const Cell c : sources) {
-    f[static_cast<std::size_t>(box.index(c))] = 0;
-    queue.push_back(c);
-  }
-  while (!queue.empty()) {
-    const Cell t = queue.front();
-    queue.pop_front();
-    const std::int32_t dt = f[static_cast<std::size_t>(box.index(t))];
+  std::sort(sources.begin(), sources.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
+  std::size_t next_source = 0;
+  std::vector<Cell> level, following;
+  for (std::int32_t dt = 0; next_source < sources.size() || !level.empty(); ++dt) {
+    for (; next_source < sources.size() && sources[next_source].second <= dt; ++next_source) {
+      const std::size_t i = static_cast<std::size_t>(box.index(sources[next_source].first));
+      if (f[i] >= 0) continue;
+      f[i] = dt;
+      level.push_back(sources[next_source].first);
+    }
+    following.clear();
     const auto reach = [&](Cell c) {
       const std::int64_t i = box.index(c);
       if (i < 0 || f[static_cast<std::size_t>(i)] >= 0) return;
       f[static_cast<std::size_t>(i)] = dt + 1;
-      if (!occupied(c)) queue.push_back(c);
+      if (!occupied(c)) following.push_back(c);
     };
-    for (const Cell d : kUnitSteps) {
-      // Slides c -> t = c + d.
-      const Cell c = t - d;
-      for (const Cell nrm : kUnitSteps) {
-        if (perpendicular(d, nrm) && occupied(c + nrm) && occupied(t + nrm)) {
-          reach(c);
-          break;
+    for (const Cell t : level) {
+      for (const Cell d : kUnitSteps) {
+        // Slides c -> t = c + d.
+        const Cell c = t - d;
+        for (const Cell nrm : kUnitSteps) {
+          if (perpendicular(d, nrm) && occupied(c + nrm) && occupied(t + nrm)) {
+            reach(c);
+            break;
+          }
+        }
+        // Convex c -> t = c + d + m with pivot c + m and corner c + d.
+        for (const Cell m : kUnitSteps) {
+          if (!perpendicular(d, m)) continue;
+          const Cell cc = t - d - m;
+          if (occupied(cc + m) && !occupied(cc + d)) reach(cc);
         }
       }
-      // Convex c -> t = c + d + m with pivot c + m and corner c + d.
-      for (const Cell m : kUnitSteps) {
-        if (!perpendicular(d, m)) continue;
-        const Cell cc = t - d - m;
-        if (occupied(cc + m) && !occupied(cc + d)) reach(cc);
-      }
+    }
+    level.swap(following);
+  }
+}
+
+// The way to hole h through the holes: every empty goal cell of h's kind, with its distance to h through empty goal
+// cells as its head start (h itself 0). A hole in mid-air cannot be reached until a neighbour is filled; a module
+// heading for it goes to the fillable hole of its kind nearest it along the goal, and filling that hole brings h
+// one layer nearer.
+std::vector<std::pair<Cell, std::int32_t>> way_to(const Fronts& fr, std::size_t h) {
+  std::vector<std::pair<Cell, std::int32_t>> sources{{fr.placed[h], 0}};
+  std::unordered_map<std::size_t, std::int32_t> dist{{h, 0}};
+  std::deque<std::size_t> queue{h};
+  while (!queue.empty()) {
+    const std::size_t g = queue.front();
+    queue.pop_front();
+    for (const Cell d : kUnitSteps) {
+      const auto it = fr.goal_at.find(fr.placed[g] + d);
+      if (it == fr.goal_at.end() || fr.occupied(fr.placed[it->second]) || dist.contains(it->second)) continue;
+      const std::int32_t dg = dist[g] + 1;
+      dist.emplace(it->second, dg);
+      queue.push_back(it->second);
+      if (fr.goal_kind[it->second] == fr.goal_kind[h]) sources.emplace_back(fr.placed[it->second], dg);
     }
   }
+  return sources;
 }
 
 // Kind k's distance field: to the nearest open hole of kind k.
@@ -161,7 +191,9 @@ void fill_field(const Fronts& fr, std::size_t k, std::vector<std::int32_t>& f) {
   for (std::size_t g = 0; g < fr.placed.size(); ++g) {
     if (!fr.filled[g] && fr.goal_kind[g] == k && !fr.occupied(fr.placed[g])) sources.push_back(fr.placed[g]);
   }
-  fill_field_from(fr, sources, f);
+  std::vector<std::pair<Cell, std::int32_t>> at_once;
+  for (const Cell c : sources) at_once.emplace_back(c, 0);
+  fill_field_from(fr, std::move(at_once), f);
 }
 
 // Per kind, the unsettled modules matched one for one with the open holes by the Hungarian algorithm on
@@ -185,7 +217,9 @@ void assign_targets(const Fronts& fr, const std::vector<std::uint32_t>& unsettle
       if (fr.occupied(fr.placed[g])) {
         hole_fields[g].clear();
       } else {
-        fill_field_from(fr, {fr.placed[g]}, hole_fields[g]);
+        fill_field_from(
+            fr, params.through_holes ? way_to(fr, g) : std::vector<std::pair<Cell, std::int32_t>>{{fr.placed[g], 0}},
+            hole_fields[g]);
       }
     }
     if (holes.size() < movers.size()) continue;  // never: counts match one for one

@@ -95,6 +95,16 @@ std::optional<FrontPlan> best_fronts(const graph::Configuration& start, const gr
       p.seed = seed;
       variants.push_back({p, true});
     }
+    // Fields through the holes (a mid-air hole approached through the holes that lead to it): table -> cane 75 ->
+    // 68 steps, cane -> chair 50 -> 39; twice the time of a plain run, and chaotic too.
+    for (const bool backwards : {false, true}) {
+      for (const int power : {3, 6, 1, 2}) {
+        FrontParams p;
+        p.power = power;
+        p.through_holes = true;
+        variants.push_back({p, backwards});
+      }
+    }
   }
   // Above kPortfolioModules one run, nearest holes: one field per hole and step costs too much there.
   if (start.module_count() > kPortfolioModules) {

@@ -68,6 +68,10 @@ struct FrontParams {
   int power = 3;  ///< the matching's cost is distance^power + distance (clamped to 1..6)
   /// Ties among modules as far from their holes: by id (0), else by a hash of the id and this seed.
   std::uint64_t seed = 0;
+  /// With assigned targets: a hole's field also starts from the other empty goal cells of its kind, each with its
+  /// distance to the hole through empty goal cells as a head start, so that a module whose hole is in mid-air (not
+  /// reachable until a neighbour is filled) heads for the fillable hole that leads to it, and fills it.
+  bool through_holes = false;
 };
 struct FrontPlan {
   Plan plan;                  ///< the moves and steps made (all of them when `complete`)
