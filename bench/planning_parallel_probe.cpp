@@ -120,6 +120,23 @@ int main(int argc, char** argv) {
       for (const auto c : placed.cells())
         if (!held.contains(c)) std::printf("(%d,%d,%d) depth %d filled %zu\n", c.x, c.y, c.z, depth[c], filled_at[c]);
     }
+    if (std::getenv("MRS_PROBE_LATE") != nullptr) {
+      // The modules still moving in the last tenth of the steps: where they started, when they first moved, and how
+      // many moves they made.
+      std::vector<std::size_t> first(start.module_count(), 0);
+      for (std::size_t k = f->plan.steps->size(); k-- > 0;)
+        for (const std::size_t i : (*f->plan.steps)[k]) first[f->plan.moves[i].module.index()] = k + 1;
+      for (std::size_t m = 0; m < start.module_count(); ++m) {
+        if (10 * last[m] < 9 * f->plan.steps->size()) continue;
+        const auto c = start.cells()[m];
+        std::size_t end_step = last[m];
+        mrs::graph::Cell end{};
+        for (const auto& mv : f->plan.moves)
+          if (mv.module.index() == m) end = mv.to;
+        std::printf("late module %zu from (%d,%d,%d) to (%d,%d,%d): moves %u, first %zu, last %zu\n", m, c.x, c.y, c.z,
+                    end.x, end.y, end.z, f->plan.actions[m], first[m], end_step);
+      }
+    }
     std::size_t most = 0;
     for (const auto a : f->plan.actions) most = std::max<std::size_t>(most, a);
     std::printf("most moves of one module: %zu\n", most);

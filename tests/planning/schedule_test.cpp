@@ -148,6 +148,7 @@ RC_GTEST_PROP(Fronts, EveryStepTheFrontPlannerMakesPassesTheStepChecker, ()) {
   planning::FrontParams fp;
   fp.targets = *rc::gen::element(planning::FrontParams::Targets::nearest, planning::FrontParams::Targets::assigned);
   fp.power = *rc::gen::inRange(1, 7);
+  fp.through_holes = *rc::gen::arbitrary<bool>();
   const auto f = planning::plan_fronts(start, goal, {}, {}, SIZE_MAX, fp);
   if (!f) {
     RC_TAG("past its step cap");  // modules chasing one another: plan_parallel then keeps the packed plan
@@ -194,6 +195,42 @@ TEST(Fronts, FormsATableFromAChairInFewerStepsThanThePackedSequentialPlan) {
   EXPECT_LT(f->plan.steps->size(), packed.plan.steps->size());
 }
 
+// A front step moves a module only down its field and only when no other move of the step took its cells, so one
+// module held up delays its whole route: the same moves re-packed by schedule() run as soon as their cells are free.
+TEST(Fronts, ReTimedByTheSchedulerAFrontPlanTakesFewerSteps) {
+  const auto [start, goal, params] = catalogue_pair("table", "cane");
+  const auto placement = planning::choose_placement(start, goal, params.placement);
+  const auto f = planning::plan_fronts(start, goal, placement);
+  ASSERT_TRUE(f.has_value());
+  ASSERT_TRUE(f->complete) << f->unsettled << " modules left";
+  const auto s = planning::schedule(start, f->plan);
+  ASSERT_FALSE(s.sequential) << s.note;
+  const auto moves = planning::to_steps(s.plan);
+  EXPECT_TRUE(mrs::proofs::check_steps(start, moves, *s.plan.steps).ok);
+  EXPECT_TRUE(mrs::proofs::check_plan(start, goal, s.plan.placement, s.plan.assignment, moves, s.plan.actions).ok);
+  // Measured: 92 steps as planned, 75 re-timed (the dependency chain 74).
+  EXPECT_LT(s.plan.steps->size(), f->plan.steps->size());
+  EXPECT_LE(s.critical_path, f->plan.steps->size());
+}
+
+// cane -> chair: with fields through the holes a module whose hole is in mid-air heads for the fillable hole that
+// leads to it; the plan is checked, and shorter than with fields to the holes alone.
+TEST(Fronts, ThroughTheHolesFormsAChairFromACaneInFewerSteps) {
+  const auto [start, goal, params] = catalogue_pair("cane", "chair");
+  const auto placement = planning::choose_placement(start, goal, params.placement);
+  planning::FrontParams through;
+  through.through_holes = true;
+  const auto plain = planning::plan_fronts(start, goal, placement);
+  const auto f = planning::plan_fronts(start, goal, placement, {}, SIZE_MAX, through);
+  ASSERT_TRUE(plain.has_value() && f.has_value());
+  ASSERT_TRUE(plain->complete && f->complete) << f->unsettled << " modules left";
+  const auto moves = planning::to_steps(f->plan);
+  EXPECT_TRUE(mrs::proofs::check_steps(start, moves, *f->plan.steps).ok);
+  EXPECT_TRUE(mrs::proofs::check_plan(start, goal, f->plan.placement, f->plan.assignment, moves, f->plan.actions).ok);
+  // Measured: 39 steps through the holes, 51 without.
+  EXPECT_LT(f->plan.steps->size(), plain->plan.steps->size());
+}
+
 // table -> chair: the forward fronts wall themselves in; the fronts planned from the placed chair into the table and
 // played backwards are a checked plan, and plan_parallel keeps them.
 TEST(Fronts, PlanParallelKeepsTheFrontsPlayedBackwards) {
@@ -202,7 +239,7 @@ TEST(Fronts, PlanParallelKeepsTheFrontsPlayedBackwards) {
   ASSERT_EQ(r.status, planning::Status::solved);
   ASSERT_TRUE(r.plan.steps.has_value());
   EXPECT_FALSE(planning::verify_labelled(start, goal, r.plan).has_value());
-  // Measured: 51 steps (the packed sequential plan 107, the nearest-hole fronts forwards 70).
+  // Measured: 47 steps (the packed sequential plan 107, the nearest-hole fronts forwards 70).
   EXPECT_LE(r.plan.steps->size(), 60U) << r.note;
 }
 
