@@ -133,8 +133,8 @@ int main(int argc, char** argv) {
         mrs::graph::Cell end{};
         for (const auto& mv : f->plan.moves)
           if (mv.module.index() == m) end = mv.to;
-        std::printf("late module %zu from (%d,%d,%d) to (%d,%d,%d): moves %u, first %zu, last %zu\n", m, c.x, c.y, c.z,
-                    end.x, end.y, end.z, f->plan.actions[m], first[m], end_step);
+        std::printf("late module %zu from (%d,%d,%d) to (%d,%d,%d): moves %zu, first %zu, last %zu\n", m, c.x, c.y, c.z,
+                    end.x, end.y, end.z, static_cast<std::size_t>(f->plan.actions[m]), first[m], end_step);
       }
     }
     std::size_t most = 0;

@@ -7,6 +7,8 @@
 // stay, the same cells are used, the configurations are the same in reverse order. The fronts planned from the
 // placed goal into the start, each step and each move reversed and the modules renamed by where they end, are a plan
 // of the start into the goal. Taking a shape apart front by front is sometimes faster than building it.
+//
+// Re-timing: each complete variant's moves are re-packed by schedule() and kept so when that has fewer steps.
 #include "front_portfolio.hpp"
 
 #include <algorithm>

@@ -334,10 +334,14 @@ ScheduleResult schedule(const graph::Configuration& start, const Plan& plan, con
 namespace {
 
 // The fronts' steps and the rest's packed steps re-packed as one plan: the rest's first moves need not wait for the
-// fronts' last step where their cells are free earlier. Kept when it has fewer steps.
-void retime_whole(const graph::Configuration& start, const ScheduleParams& sp, Plan& joined) {
+// fronts' last step where their cells are free earlier. Kept when it has fewer steps; says so for the note.
+std::string retime_whole(const graph::Configuration& start, const ScheduleParams& sp, Plan& joined) {
   ScheduleResult s = schedule(start, joined, sp);
-  if (!s.sequential && s.plan.steps->size() < joined.steps->size()) joined = std::move(s.plan);
+  if (s.sequential || s.plan.steps->size() >= joined.steps->size()) return "";
+  const std::string said =
+      ", re-packed whole " + std::to_string(joined.steps->size()) + " -> " + std::to_string(s.plan.steps->size());
+  joined = std::move(s.plan);
+  return said;
 }
 
 }  // namespace
@@ -418,10 +422,7 @@ PlanResult plan_parallel(const graph::Configuration& start, const graph::Configu
                 std::to_string(offset == 0 ? 0 : fronts->steps->size() - rs.plan.steps->size()) + " steps with " +
                 std::to_string(f->unsettled) + " modules to go, finished by " + rr.answered_by + " in " +
                 std::to_string(rs.plan.steps->size()) + " steps";
-        const std::size_t joined = fronts->steps->size();
-        retime_whole(start, sp, *fronts);
-        if (fronts->steps->size() < joined)
-          note += ", re-timed " + std::to_string(joined) + " -> " + std::to_string(fronts->steps->size());
+        note += retime_whole(start, sp, *fronts);
       } else {
         fronts.reset();
         note += "; fronts walled in, the rest unplanned";
