@@ -98,9 +98,9 @@ std::optional<FrontPlan> best_fronts(const graph::Configuration& start, const gr
       variants.push_back({p, true});
     }
     // Fields through the holes (a mid-air hole approached through the holes that lead to it): table -> cane 75 ->
-    // 68 steps, cane -> chair 50 -> 39; twice the time of a plain run, and chaotic too.
+    // 68 steps, cane -> chair 50 -> 39; twice the time of a plain run, and chaotic too (powers 1 and 2 won nowhere).
     for (const bool backwards : {false, true}) {
-      for (const int power : {3, 6, 1, 2}) {
+      for (const int power : {3, 6}) {
         FrontParams p;
         p.power = power;
         p.through_holes = true;

@@ -92,7 +92,7 @@ struct FrontPlan {
                                                    std::size_t max_steps = SIZE_MAX, const FrontParams& params = {});
 
 /// plan(), then schedule() on a solved plan and plan_fronts() on its placement (up to 300 modules 16 variants, up to
-/// 150 32, forwards and backwards from the placed goal, each complete one re-packed by schedule() when that takes
+/// 150 28, forwards and backwards from the placed goal, each complete one re-packed by schedule() when that takes
 /// fewer steps, the best kept; up to 1000 one; a walled-in one finished by plan() and re-packed whole), keeping the
 /// checked one with fewer steps (ties: fewer moves), and the bottleneck bound of its placement: the result's plan
 /// carries `steps` and `makespan_lower_bound` (re-checked: verify_labelled() checks the steps too).
