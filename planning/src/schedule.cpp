@@ -331,6 +331,21 @@ ScheduleResult schedule(const graph::Configuration& start, const Plan& plan, con
   return finish(std::move(out), false, "");
 }
 
+namespace {
+
+// The fronts' steps and the rest's packed steps re-packed as one plan: the rest's first moves need not wait for the
+// fronts' last step where their cells are free earlier. Kept when it has fewer steps; says so for the note.
+std::string retime_whole(const graph::Configuration& start, const ScheduleParams& sp, Plan& joined) {
+  ScheduleResult s = schedule(start, joined, sp);
+  if (s.sequential || s.plan.steps->size() >= joined.steps->size()) return "";
+  const std::string said =
+      ", re-packed whole " + std::to_string(joined.steps->size()) + " -> " + std::to_string(s.plan.steps->size());
+  joined = std::move(s.plan);
+  return said;
+}
+
+}  // namespace
+
 PlanResult plan_parallel(const graph::Configuration& start, const graph::Configuration& goal,
                          const PlanParams& params) {
   const auto t0 = Clock::now();
@@ -407,6 +422,7 @@ PlanResult plan_parallel(const graph::Configuration& start, const graph::Configu
                 std::to_string(offset == 0 ? 0 : fronts->steps->size() - rs.plan.steps->size()) + " steps with " +
                 std::to_string(f->unsettled) + " modules to go, finished by " + rr.answered_by + " in " +
                 std::to_string(rs.plan.steps->size()) + " steps";
+        note += retime_whole(start, sp, *fronts);
       } else {
         fronts.reset();
         note += "; fronts walled in, the rest unplanned";

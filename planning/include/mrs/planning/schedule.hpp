@@ -68,6 +68,10 @@ struct FrontParams {
   int power = 3;  ///< the matching's cost is distance^power + distance (clamped to 1..6)
   /// Ties among modules as far from their holes: by id (0), else by a hash of the id and this seed.
   std::uint64_t seed = 0;
+  /// With assigned targets: a hole's field also starts from the other empty goal cells of its kind, each with its
+  /// distance to the hole through empty goal cells as a head start, so that a module whose hole is in mid-air (not
+  /// reachable until a neighbour is filled) heads for the fillable hole that leads to it, and fills it.
+  bool through_holes = false;
 };
 struct FrontPlan {
   Plan plan;                  ///< the moves and steps made (all of them when `complete`)
@@ -88,9 +92,10 @@ struct FrontPlan {
                                                    std::size_t max_steps = SIZE_MAX, const FrontParams& params = {});
 
 /// plan(), then schedule() on a solved plan and plan_fronts() on its placement (up to 300 modules 16 variants, up to
-/// 150 24, forwards and backwards from the placed goal, the best kept; up to 1000 one), keeping the checked one with
-/// fewer steps (ties: fewer moves), and the bottleneck bound of its placement: the result's plan carries `steps` and
-/// `makespan_lower_bound` (re-checked: verify_labelled() checks the steps too).
+/// 150 28, forwards and backwards from the placed goal, each complete one re-packed by schedule() when that takes
+/// fewer steps, the best kept; up to 1000 one; a walled-in one finished by plan() and re-packed whole), keeping the
+/// checked one with fewer steps (ties: fewer moves), and the bottleneck bound of its placement: the result's plan
+/// carries `steps` and `makespan_lower_bound` (re-checked: verify_labelled() checks the steps too).
 [[nodiscard]] PlanResult plan_parallel(const graph::Configuration& start, const graph::Configuration& goal,
                                        const PlanParams& params = {});
 
