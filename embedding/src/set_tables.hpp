@@ -187,177 +187,11 @@ class SetTables {
     return witness;
   }
 
-  /// The certificate of a no (docs/design/embedding.md, "tree-table"): R(refuted, w | ⊥) is false for every w. A
-  /// depth-first walk from that claim over what each false value depends on (a false D on R and the D further out; a
-  /// false R on the D its Hall set excludes), read from the filled tables, emits the false R values that the checker
-  /// cannot re-derive by a local rule (functions, more children than branches), each with the Hall set of children that
-  /// refutes its matching, in dependency order. Precondition: the rows of `refuted` and of every module below it are
-  /// filled, and R(refuted, · | ⊥) is false everywhere. O(states visited · d²).
-  proofs::TreeTableCertificate refutation(std::uint32_t refuted) {
-    proofs::TreeTableCertificate cert;
-    cert.root = graph::ModuleId{s1_.root};
-    cert.refuted = graph::ModuleId{refuted};
-    const std::uint64_t r_cols = std::uint64_t{s2_.off[s2_.n]} + s2_.n;
-    const std::uint64_t d_cols = s2_.off[s2_.n];
-    const auto r_key = [&](std::uint32_t u, std::size_t bit) { return u * (r_cols + d_cols) + bit; };
-    const auto d_key = [&](std::uint32_t c, std::uint32_t e) { return c * (r_cols + d_cols) + r_cols + e; };
-    // Frames: a state not yet expanded (entry == kNoEntry), or expanded with its entry waiting in `pool` until
-    // every dependency above it on the stack is emitted. `emitted` is one bit per state, as the tables are.
-    constexpr std::size_t kNoEntry = SIZE_MAX;
-    constexpr std::size_t kDerived = SIZE_MAX - 1;  // the checker derives it: nothing to emit
-    struct Frame {
-      std::uint64_t key;
-      std::size_t entry;
-    };
-    std::vector<Frame> stack;
-    std::vector<std::uint64_t> emitted((sub_tree().parent.size() * (r_cols + d_cols) + 63) / 64, 0);
-    const auto is_emitted = [&](std::uint64_t k) { return ((emitted[k / 64] >> (k % 64)) & 1U) != 0; };
-    std::vector<proofs::TreeTableEntry> pool;
-    for (std::uint32_t w = s2_.n; w-- > 0;) stack.push_back({r_key(refuted, s2_.base(w)), kNoEntry});
-    std::vector<std::uint64_t> deps;
-    while (!stack.empty()) {
-      const Frame top = stack.back();
-      if (is_emitted(top.key)) {
-        stack.pop_back();
-        continue;
-      }
-      if (top.entry != kNoEntry) {
-        stack.pop_back();
-        if (top.entry != kDerived) cert.entries.push_back(std::move(pool[top.entry]));
-        emitted[top.key / 64] |= std::uint64_t{1} << (top.key % 64);
-        continue;
-      }
-      deps.clear();
-      const std::uint32_t u = static_cast<std::uint32_t>(top.key / (r_cols + d_cols));
-      const std::uint64_t bit = top.key % (r_cols + d_cols);
-      if (bit >= r_cols) {
-        false_d_dependencies(u, static_cast<std::uint32_t>(bit - r_cols), r_key, d_key, deps);
-        stack.back().entry = kDerived;
-      } else if (std::optional<proofs::TreeTableEntry> e =
-                     false_r_entry(u, static_cast<std::size_t>(bit), d_key, deps)) {
-        stack.back().entry = pool.size();
-        pool.push_back(std::move(*e));
-      } else {
-        stack.back().entry = kDerived;
-      }
-      for (const std::uint64_t k : deps) {
-        if (!is_emitted(k)) stack.push_back({k, kNoEntry});
-      }
-    }
-    return cert;
-  }
+  /// Bit `bit` of R's row u (base(w) + slot) and bit e of D's row c (the directed link e), for the refutation.
+  [[nodiscard]] bool r_bit(std::uint32_t u, std::size_t bit) const { return r_.get(u, bit); }
+  [[nodiscard]] bool d_bit(std::uint32_t c, std::size_t e) const { return d_.get(c, e); }
 
  private:
-  // The module w whose R bits include `bit`, and the slot (0 for ⊥, 1 + j for x = nbr_j(w)).
-  [[nodiscard]] std::pair<std::uint32_t, std::uint32_t> r_state(std::size_t bit) const {
-    // base(w) = off[w] + w is increasing in w: the last w with base(w) ≤ bit.
-    std::uint32_t lo = 0;
-    std::uint32_t hi = s2_.n - 1;
-    while (lo < hi) {
-      const std::uint32_t mid = lo + (hi - lo + 1) / 2;
-      if (s2_.base(mid) <= bit) {
-        lo = mid;
-      } else {
-        hi = mid - 1;
-      }
-    }
-    return {lo, static_cast<std::uint32_t>(bit - s2_.base(lo))};
-  }
-
-  // A false R(u, w | x): nothing when a local rule refutes it (functions, more children than branches), else
-  // the entry with its Hall set; pushes the keys of the false D values the Hall set needs.
-  template <class DKey>
-  std::optional<proofs::TreeTableEntry> false_r_entry(std::uint32_t u, std::size_t bit, const DKey& d_key,
-                                                      std::vector<std::uint64_t>& deps) {
-    MRS_ASSERT(!r_.get(u, bit), "a tree-table certificate may only claim false R entries");
-    // Plain variables, not a structured binding: clang 14 cannot capture those in the lambda below.
-    const std::pair<std::uint32_t, std::uint32_t> state = r_state(bit);
-    const std::uint32_t w = state.first;
-    const std::uint32_t x_j = state.second == 0 ? kNone : state.second - 1;
-    const auto kids = s1_.children(u);
-    const std::uint32_t deg = s2_.degree(w);
-    if (!compat_.ok(u, w) || kids.size() + (x_j == kNone ? 0U : 1U) > deg) return std::nullopt;
-    MRS_ASSERT(!kids.empty(), "a compatible leaf holds in every state");
-    proofs::TreeTableEntry e;
-    e.sub = graph::ModuleId{u};
-    e.at = graph::ModuleId{w};
-    if (x_j != kNone) e.from = graph::ModuleId{s2_.nbr[s2_.off[w] + x_j]};
-    const auto open = [&](std::uint32_t c, std::uint32_t j) { return j != x_j && d_.get(c, s2_.off[w] + j); };
-    // Maximum matching of children into branches, then the children reachable by alternating paths from an
-    // unmatched one: their open branches are all matched to them, one fewer than they are (König).
-    std::vector<std::uint32_t> match_kid(kids.size(), kNone);
-    std::vector<std::uint32_t> match_branch(deg, kNone);
-    std::vector<char> seen;
-    const auto augment = [&](auto&& self, std::uint32_t i) -> bool {
-      for (std::uint32_t j = 0; j < deg; ++j) {
-        if (!open(kids[i], j) || seen[j] != 0) continue;
-        seen[j] = 1;
-        if (match_branch[j] == kNone || self(self, match_branch[j])) {
-          match_kid[i] = j;
-          match_branch[j] = i;
-          return true;
-        }
-      }
-      return false;
-    };
-    std::uint32_t unmatched = kNone;
-    for (std::uint32_t i = 0; i < kids.size(); ++i) {
-      seen.assign(deg, 0);
-      if (!augment(augment, i)) {
-        unmatched = i;
-        break;
-      }
-    }
-    MRS_ASSERT(unmatched != kNone, "a false R entry with fitting functions has no matching of its children");
-    std::vector<char> in_hall(kids.size(), 0);
-    std::vector<char> in_reach(deg, 0);
-    std::vector<std::uint32_t> queue{unmatched};
-    in_hall[unmatched] = 1;
-    for (std::size_t head = 0; head < queue.size(); ++head) {
-      for (std::uint32_t j = 0; j < deg; ++j) {
-        if (!open(kids[queue[head]], j) || in_reach[j] != 0) continue;
-        in_reach[j] = 1;
-        const std::uint32_t partner = match_branch[j];
-        if (partner != kNone && in_hall[partner] == 0) {
-          in_hall[partner] = 1;
-          queue.push_back(partner);
-        }
-      }
-    }
-    // Closed: every child whose open branches all lie in the reach joins (the checker requires it).
-    for (std::uint32_t i = 0; i < kids.size(); ++i) {
-      bool inside = true;
-      for (std::uint32_t j = 0; j < deg && inside; ++j) inside = !open(kids[i], j) || in_reach[j] != 0;
-      if (inside) in_hall[i] = 1;
-    }
-    for (std::uint32_t i = 0; i < kids.size(); ++i) {
-      if (in_hall[i] == 0) continue;
-      e.hall.push_back(graph::ModuleId{kids[i]});
-      for (std::uint32_t j = 0; j < deg; ++j) {
-        if (j != x_j && in_reach[j] == 0) deps.push_back(d_key(kids[i], s2_.off[w] + j));
-      }
-    }
-    for (std::uint32_t j = 0; j < deg; ++j) {
-      if (in_reach[j] != 0) e.reach.push_back(graph::ModuleId{s2_.nbr[s2_.off[w] + j]});
-    }
-    return e;
-  }
-
-  // A false D(c, y | w) for the directed link e: w → y (the checker derives it); pushes R(c, y | w) and
-  // D(c, z | y) for z ≠ w.
-  template <class RKey, class DKey>
-  void false_d_dependencies(std::uint32_t c, std::uint32_t e, const RKey& r_key, const DKey& d_key,
-                            std::vector<std::uint64_t>& deps) {
-    MRS_ASSERT(!d_.get(c, e), "a tree-table certificate may only claim false D entries");
-    const std::uint32_t y = s2_.nbr[e];
-    const std::uint32_t back = s2_.rev[e];  // y → w
-    const std::uint32_t back_j = back - s2_.off[y];
-    deps.push_back(r_key(c, s2_.base(y) + 1 + back_j));
-    for (std::uint32_t j = 0; j < s2_.degree(y); ++j) {
-      if (j != back_j) deps.push_back(d_key(c, s2_.off[y] + j));
-    }
-  }
-
   // D(c, y | p) for p = nbr_{parent_j}(y): c maps to y with p excluded, or lies beyond a child of y.
   void down_message(std::uint32_t c, std::uint32_t y, std::uint32_t parent_j) {
     bool value = r_.get(c, s2_.base(y) + 1 + parent_j);
@@ -395,6 +229,11 @@ class SetTables {
   std::vector<char> avoidable_;
   std::uint64_t messages_ = 0;
 };
+
+/// The certificate of a no (docs/design/embedding.md, "tree-table"; tree_refutation.cpp): R(refuted, w | ⊥) is false
+/// for every w. Precondition: the rows of `refuted` and of every module below it are filled, and R(refuted, · | ⊥) is
+/// false everywhere.
+proofs::TreeTableCertificate tree_refutation(const SetTables& t, std::uint32_t refuted);
 
 /// The root of S1 for the ranked variant: highest degree (strongest filter on h(r1)), then most functions.
 std::uint32_t ranked_sub_root(const graph::Design& sub);

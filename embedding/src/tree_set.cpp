@@ -194,7 +194,7 @@ StageOutcome set_two_pass(const graph::Design& sub, const graph::Design& super, 
       out.note = "the subtree of module " + sub.module(graph::ModuleId{u}).label.to_string() +
                  " embeds nowhere in the super-design";
       out.stats.messages = t.messages();
-      out.certificate = proofs::NoCertificate{t.refutation(u)};
+      out.certificate = proofs::NoCertificate{tree_refutation(t, u)};
       return out;
     }
     t.fill_d_both_directions(u, rooting);
@@ -210,7 +210,7 @@ StageOutcome set_two_pass(const graph::Design& sub, const graph::Design& super, 
   }
   out.answer = Answer::no;
   out.note = "R(r1, w | ⊥) is false for every module w of the super-design";
-  out.certificate = proofs::NoCertificate{t.refutation(r1)};
+  out.certificate = proofs::NoCertificate{tree_refutation(t, r1)};
   return out;
 }
 

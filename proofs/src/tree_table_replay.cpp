@@ -56,6 +56,18 @@ class TreeTableReplay {
     d_true_.assign(sub_.module_count(), {});
     for (std::size_t i = order.size(); i-- > 0;) {
       const ModuleId u = order[i];
+      // D(u, ·) is read only by the Hall sets of its parent's entries: without them u's tables are never consulted,
+      // and only its ⊥ states matter (to the rule that nothing below the refuted module is refuted everywhere).
+      const bool d_needed = u != c.refuted && !listed[parent_of_[u.index()].index()].empty();
+      if (!listed[u.index()].empty() && u != c.refuted && !d_needed) {
+        return fail("tree-table: the entries of " + name(sub_, u) +
+                    " are used by nothing (its parent has no entry whose Hall set needs them)");
+      }
+      if (listed[u.index()].empty() && !d_needed) {
+        if (CheckResult r = claim_by_local_rules(u, u == c.refuted); !r.ok) return r;
+        for (const ModuleId k : children_[u.index()]) std::vector<char>().swap(d_true_[k.index()]);
+        continue;
+      }
       r_false_.assign(r_states_, 0);
       for (const std::size_t k : listed[u.index()]) {
         if (CheckResult r = listed_entry(c.entries[k]); !r.ok) {
@@ -74,7 +86,7 @@ class TreeTableReplay {
       if (u != c.refuted && everywhere) {
         return fail("tree-table: " + name(sub_, u) + ", below the refuted module, is already refuted everywhere");
       }
-      derive_d(u);
+      if (d_needed) derive_d(u);
       for (const ModuleId k : children_[u.index()]) std::vector<char>().swap(d_true_[k.index()]);  // no longer needed
     }
     return pass();
@@ -83,7 +95,25 @@ class TreeTableReplay {
  private:
   static ModuleId id(std::size_t i) { return ModuleId{static_cast<std::uint32_t>(i)}; }
 
+  /// The claim about u's ⊥ states when only the local rules refute them (u has no entries): the refuted module must
+  /// be refuted everywhere, any other module of its subtree must not be.
+  CheckResult claim_by_local_rules(ModuleId u, bool is_refuted) const {
+    const std::size_t kids = children_[u.index()].size();
+    const bool plain = sub_.module(u).functions.empty();
+    bool everywhere = true;
+    for (std::size_t w = 0; w < super_.module_count() && everywhere; ++w) {
+      everywhere = kids > link_[w + 1] - link_[w] ||
+                   (!plain && !sub_.module(u).functions.subset_of(super_.module(id(w)).functions));
+    }
+    if (is_refuted && !everywhere) return fail("tree-table: R(" + name(sub_, u) + ", · | ⊥) is not refuted everywhere");
+    if (!is_refuted && everywhere) {
+      return fail("tree-table: " + name(sub_, u) + ", below the refuted module, is already refuted everywhere");
+    }
+    return pass();
+  }
+
   void root_sub(ModuleId r) {
+    parent_of_.assign(sub_.module_count(), r);
     children_.assign(sub_.module_count(), {});
     std::vector<char> seen(sub_.module_count(), 0);
     std::vector<ModuleId> queue{r};
@@ -93,6 +123,7 @@ class TreeTableReplay {
         if (seen[n.index()] == 0) {
           seen[n.index()] = 1;
           children_[queue[head].index()].push_back(n);
+          parent_of_[n.index()] = queue[head];
           queue.push_back(n);
         }
       }
@@ -152,14 +183,16 @@ class TreeTableReplay {
   }
 
   /// The branches y ≠ x of w through which child c may still go (D(c, y | w) not derived false).
-  std::vector<ModuleId> open_branches(ModuleId c, ModuleId w, std::optional<ModuleId> x) const {
-    std::vector<ModuleId> open;
+  /// Reuses one buffer (a certificate has up to a few hundred thousand Hall members): valid until the next call.
+  const std::vector<ModuleId>& open_branches(ModuleId c, ModuleId w, std::optional<ModuleId> x) {
+    open_.clear();
     const std::vector<char>& d = d_true_[c.index()];
-    for (const ModuleId y : super_.neighbours(w)) {
-      if (x && y == *x) continue;
-      if (d[link(w, y)] != 0) open.push_back(y);
+    const auto nbrs = super_.neighbours(w);
+    for (std::size_t j = 0; j < nbrs.size(); ++j) {
+      if (x && nbrs[j] == *x) continue;
+      if (d[link_[w.index()] + j] != 0) open_.push_back(nbrs[j]);
     }
-    return open;
+    return open_;
   }
 
   std::string state(const TreeTableEntry& e) const {
@@ -185,7 +218,8 @@ class TreeTableReplay {
       if (!super_.has_link(e.at, y) || (e.from && y == *e.from))
         return fail(state(e) + ": reach member " + name(super_, y) + " is no branch");
     }
-    std::vector<ModuleId> reached;
+    std::vector<ModuleId>& reached = reached_;
+    reached.clear();
     for (const ModuleId c : e.hall) {
       for (const ModuleId y : open_branches(c, e.at, e.from)) {
         if (!contains(e.reach, y)) {
@@ -201,7 +235,7 @@ class TreeTableReplay {
     }
     for (const ModuleId c : kids) {
       if (contains(e.hall, c)) continue;
-      const std::vector<ModuleId> open = open_branches(c, e.at, e.from);
+      const std::vector<ModuleId>& open = open_branches(c, e.at, e.from);
       if (std::all_of(open.begin(), open.end(), [&](ModuleId y) { return contains(e.reach, y); })) {
         return fail(state(e) + ": child " + name(sub_, c) + " reaches only the reach but is not in the Hall set");
       }
@@ -264,6 +298,7 @@ class TreeTableReplay {
   const Design& sub_;
   const Design& super_;
   std::vector<std::vector<ModuleId>> children_;
+  std::vector<ModuleId> parent_of_;  // in S1 rooted at the certificate's root (the root's is itself)
   std::vector<std::size_t> base_;
   std::vector<std::size_t> link_;
   std::size_t r_states_ = 0;
@@ -272,6 +307,8 @@ class TreeTableReplay {
   std::vector<std::size_t> up_link_;  // each module's link to its BFS parent (none at the root)
   std::vector<ModuleId> bfs_;
   std::vector<std::optional<ModuleId>> parent_;
+  std::vector<ModuleId> open_;             // open_branches' result
+  std::vector<ModuleId> reached_;          // listed_entry's branches open to its Hall set
   std::vector<char> r_false_;              // the current sub module's R states
   std::vector<std::vector<char>> d_true_;  // per sub module whose parent is not done yet, per directed link
 };

@@ -16,6 +16,7 @@
 #include "mrs/proofs/embedding_witness.hpp"
 #include "mrs/test_support/design_generators.hpp"
 #include "set_test_helpers.hpp"
+#include "tree_shapes.hpp"
 
 namespace mrs::embedding {
 namespace {
@@ -203,6 +204,33 @@ RC_GTEST_PROP(SetAgreement, ATreeMinorOfATreeAlwaysEmbeds, ()) {
   const EmbedResult r = testing::run(sub, super, Algorithm::set, true, seed);
   if (r.answer != Answer::yes)
     RC_FAIL("a minor by construction was refused: " + r.note + "; " + show(sub, super, seed));
+}
+
+TEST(SetAgreement, TheTablesAreFilledInAHeavyFirstPostOrder) {
+  // The passes stop at the first module whose subtree embeds nowhere; the order must be a post-order (every row
+  // filled after its children's) that finishes a larger child's subtree before a smaller sibling's starts.
+  std::mt19937_64 rng(2207);
+  for (int i = 0; i < 200; ++i) {
+    const graph::Design sub = test_support::random_tree_design(rng, 1 + static_cast<std::size_t>(i));
+    const auto root = static_cast<std::uint32_t>(static_cast<std::size_t>(i) * 31 % sub.module_count());
+    const detail::tree_tables::RootedSub s = detail::tree_tables::root_sub(sub, root);
+    ASSERT_EQ(s.post_order.size(), sub.module_count());
+    std::vector<std::size_t> at(sub.module_count(), SIZE_MAX);
+    for (std::size_t k = 0; k < s.post_order.size(); ++k) at[s.post_order[k]] = k;
+    ASSERT_EQ(s.post_order.back(), root);
+    for (std::uint32_t v = 0; v < sub.module_count(); ++v) {
+      ASSERT_NE(at[v], SIZE_MAX);
+      const auto kids = s.children(v);
+      for (const std::uint32_t c : kids) {
+        ASSERT_LT(at[c], at[v]);
+        // inside v's block of positions (at[v] − size(v), at[v]]: by induction every subtree is one block
+        ASSERT_GE(at[c] + s.subtree_size[v], at[v] + 1);
+        for (const std::uint32_t d : kids) {
+          if (s.subtree_size[c] > s.subtree_size[d]) ASSERT_LT(at[c], at[d] + 1 - s.subtree_size[d]) << i;
+        }
+      }
+    }
+  }
 }
 
 }  // namespace

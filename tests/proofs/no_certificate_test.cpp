@@ -85,6 +85,12 @@ TEST(NoCertificateChecker, ReplaysATreeTableAndRejectsItWithAnEntryMissingOrABra
   TreeTableCertificate needless = path_into_spider();
   needless.entries.push_back({m(0), m(1), std::nullopt, {m(1), m(2)}, {}});  // a leaf of the spider: local rule
   EXPECT_FALSE(check_no_embedding(path5(), spider(), {needless}).ok);
+  // An entry below a module without entries is read by nothing (only a parent's Hall sets read a module's D).
+  TreeTableCertificate unused = path_into_spider();
+  unused.entries.insert(unused.entries.begin(), {m(3), m(0), std::nullopt, {}, {}});
+  const CheckResult u = check_no_embedding(path5(), spider(), {unused});
+  EXPECT_FALSE(u.ok);
+  EXPECT_NE(u.reason.find("used by nothing"), std::string::npos) << u.reason;
   // The same table says nothing about a super-design with a cycle.
   EXPECT_FALSE(check_no_embedding(path5(), ts::cycle_design(5), {path_into_spider()}).ok);
 }
