@@ -221,7 +221,7 @@ class Refuter {
   const RootedSub& s1_;
   const SuperTree& s2_;
   std::size_t r_cols_;
-  RowBits need_r_;              // the current module's needed R states
+  RowBits need_r_;               // the current module's needed R states
   std::vector<RowBits> need_d_;  // per sub module, its D links needed by its parent's entries (empty: none yet)
   std::vector<std::uint32_t> work_;
   std::vector<char> open_;

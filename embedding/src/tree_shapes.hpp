@@ -260,14 +260,14 @@ class SmallMatcher {
   void reset(std::uint32_t left, std::uint32_t right) {
     left_ = left;
     right_ = right;
-    adj_.assign(std::size_t{left} * right, 0);
+    fill_prefix(adj_, std::size_t{left} * right, char{0});
   }
   void add(std::uint32_t i, std::uint32_t j) { adj_[std::size_t{i} * right_ + j] = 1; }
 
   /// Size of a maximum matching; match_left()[i] is the right partner of i or kNone.
   std::uint32_t solve() {
-    match_left_.assign(left_, kNone);
-    match_right_.assign(right_, kNone);
+    fill_prefix(match_left_, left_, kNone);
+    fill_prefix(match_right_, right_, kNone);
     std::uint32_t size = 0;
     for (std::uint32_t i = 0; i < left_; ++i) {  // greedy start
       for (std::uint32_t j = 0; j < right_; ++j) {
@@ -281,7 +281,7 @@ class SmallMatcher {
     }
     for (std::uint32_t i = 0; i < left_; ++i) {
       if (match_left_[i] != kNone) continue;
-      visited_.assign(right_, 0);
+      fill_prefix(visited_, right_, char{0});
       if (augment(i)) {
         ++size;
       } else {
@@ -294,7 +294,7 @@ class SmallMatcher {
   /// After solve() matched every left vertex: avoidable[j] = 1 iff some matching of all left vertices leaves
   /// right vertex j unused, i.e. j is free or reaches a free right vertex by an even alternating path.
   void avoidable(std::vector<char>& out) {
-    out.assign(right_, 0);
+    fill_prefix(out, right_, char{0});
     queue_.clear();
     for (std::uint32_t j = 0; j < right_; ++j) {
       if (match_right_[j] == kNone) {
@@ -315,9 +315,18 @@ class SmallMatcher {
     }
   }
 
+  /// The right partner of every left vertex (only the first `left` entries are meaningful).
   [[nodiscard]] const std::vector<std::uint32_t>& match_left() const { return match_left_; }
 
  private:
+  /// The first n entries of v set to `value`; v only grows. Millions of instances of a few vertices each: a plain
+  /// loop the compiler inlines, where vector::assign was an out-of-line call costing 6 % of a (2000, 4000) yes.
+  template <class T>
+  static void fill_prefix(std::vector<T>& v, std::size_t n, T value) {
+    if (v.size() < n) v.resize(n);
+    std::fill_n(v.begin(), n, value);
+  }
+
   bool augment(std::uint32_t i) {
     for (std::uint32_t j = 0; j < right_; ++j) {
       if (adj_[std::size_t{i} * right_ + j] == 0 || visited_[j] != 0) continue;
