@@ -30,6 +30,7 @@
 
 #include "mrs/embedding/embed.hpp"
 #include "mrs/graph/catalogue.hpp"
+#include "mrs/graph/io.hpp"
 #include "mrs/proofs/no_certificate.hpp"
 #include "mrs/test_support/lattice_families.hpp"
 #include "mrs/test_support/vf2_peer.hpp"
@@ -130,6 +131,17 @@ std::vector<ts::LatticePair> bench_family(const std::string& name) {
   return pairs;
 }
 
+/// MRS_DUMP_DIR=DIR writes each pair as DIR/<family>-<name>-{sub,super}.json (spaces as '-'), so that one pair can be
+/// run alone with `mrs embed` (the subdivisions exist only here).
+void dump_pair(const ts::LatticePair& p) {
+  const char* dir = std::getenv("MRS_DUMP_DIR");
+  if (dir == nullptr || *dir == 0) return;
+  std::string stem = p.family + "-" + p.name;
+  std::replace(stem.begin(), stem.end(), ' ', '-');
+  mrs::graph::write_design(p.sub, std::string(dir) + "/" + stem + "-sub.json");
+  mrs::graph::write_design(p.super, std::string(dir) + "/" + stem + "-super.json");
+}
+
 std::vector<std::string> family_names() {
   std::vector<std::string> names = ts::lattice_family_names();
   for (const char* own : {"cross-300", "subdivided", "subdivided-extra"}) names.emplace_back(own);
@@ -216,6 +228,7 @@ void Family(benchmark::State& state, const std::string& name) {
     std::vector<double> ours;
     std::vector<double> theirs;
     for (const auto& p : pairs) {
+      dump_pair(p);
       mrs::embedding::EmbedParams params;
       params.deadline = mrs::Deadline::after(limit);
       params.algorithm = *algorithm;

@@ -384,39 +384,45 @@ class Topological : SearchPair {
 
   // On abstract designs: a path from `from` to `to` through free modules that is cheapest when a plain module of
   // degree 2 costs 1 and any other module kBranchStep (Dijkstra): it runs along subdivided chains and leaves the
-  // modules that could hold a branch module of the sub free; or empty.
+  // modules that could hold a branch module of the sub free; or empty. The costs are small integers, so the queue is
+  // a ring of kBranchStep + 1 buckets (Dial's algorithm): a step adds 1 or kBranchStep, never landing in the bucket
+  // being drained. It replaced a binary heap whose operations were a third of the search's time on the subdivisions.
   std::vector<int> chain_path(int from, int to) {
     for (const int w : adj2_[static_cast<std::size_t>(from)]) {
       if (w == to) return {from, to};
     }
-    // Costs live in dist_ where stamp_ holds this call's generation; the heap is a member so that no call allocates.
+    // Costs live in dist_ where stamp_ holds this call's generation; the buckets are members so no call allocates.
     ++generation_;
     const auto cost_of = [&](int v) {
       const auto vi = static_cast<std::size_t>(v);
       return stamp_[vi] == generation_ ? dist_[vi] : kUnreached;
     };
-    heap_.clear();
+    for (auto& bucket : buckets_) bucket.clear();
     stamp_[static_cast<std::size_t>(from)] = generation_;
     dist_[static_cast<std::size_t>(from)] = 0;
     parent_[static_cast<std::size_t>(from)] = -1;
-    heap_.emplace_back(0, from);
-    while (!heap_.empty()) {
-      std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
-      const auto [c, x] = heap_.back();
-      heap_.pop_back();
-      if (c != cost_of(x)) continue;
-      for (const int w : adj2_[static_cast<std::size_t>(x)]) {
-        const auto wi = static_cast<std::size_t>(w);
-        if (w == to && x != from) return path_through(x, to);
-        if (owner_[wi] != kFree) continue;
-        const int next = c + (plain_chain2_[wi] ? 1 : kBranchStep);
-        if (next >= cost_of(w)) continue;
-        stamp_[wi] = generation_;
-        dist_[wi] = next;
-        parent_[wi] = x;
-        heap_.emplace_back(next, w);
-        std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
+    buckets_[0].push_back(from);
+    std::size_t queued = 1;
+    for (int c = 0; queued > 0; ++c) {
+      std::vector<int>& bucket = buckets_[static_cast<std::size_t>(c) % buckets_.size()];
+      for (std::size_t i = 0; i < bucket.size(); ++i) {
+        const int x = bucket[i];
+        if (cost_of(x) != c) continue;  // reached more cheaply since it was queued
+        for (const int w : adj2_[static_cast<std::size_t>(x)]) {
+          const auto wi = static_cast<std::size_t>(w);
+          if (w == to && x != from) return path_through(x, to);
+          if (owner_[wi] != kFree) continue;
+          const int next = c + (plain_chain2_[wi] ? 1 : kBranchStep);
+          if (next >= cost_of(w)) continue;
+          stamp_[wi] = generation_;
+          dist_[wi] = next;
+          parent_[wi] = x;
+          buckets_[static_cast<std::size_t>(next) % buckets_.size()].push_back(w);
+          ++queued;
+        }
       }
+      queued -= bucket.size();
+      bucket.clear();
     }
     return {};
   }
@@ -624,9 +630,9 @@ class Topological : SearchPair {
   std::vector<Arc> arcs_;
   std::vector<std::vector<std::pair<int, int>>> arcs_of_;  // per branch module: (other end, arc)
   bool geometric_ = false;
-  static constexpr int kBranchStep = 4;    // chain_path: the cost of a step through a module that is not plain degree 2
-  std::vector<char> plain_chain2_;         // per super module: 1 when plain with degree 2 (chain_distances)
-  std::vector<std::pair<int, int>> heap_;  // chain_path's (cost, module) heap
+  static constexpr int kBranchStep = 4;  // chain_path: the cost of a step through a module that is not plain degree 2
+  std::vector<char> plain_chain2_;       // per super module: 1 when plain with degree 2 (chain_distances)
+  std::array<std::vector<int>, kBranchStep + 1> buckets_;  // chain_path's ring of buckets, by cost mod its size
   std::vector<graph::Cell> cell1_;
   std::vector<graph::Cell> cell2_;
   static constexpr long kTargetWeight = 2;      // per lattice step off target; a free-distance step counts 4
