@@ -39,20 +39,7 @@ class TreeTableReplay {
       }
     }
     std::vector<std::vector<std::size_t>> listed(sub_.module_count());
-    for (std::size_t i = 0; i < c.entries.size(); ++i) {
-      const TreeTableEntry& e = c.entries[i];
-      if (!valid(sub_, e.sub) || !valid(super_, e.at) || (e.from && !valid(super_, *e.from))) {
-        return fail("tree-table entry " + std::to_string(i) + ": a module is not in its design");
-      }
-      if (e.from && !super_.has_link(e.at, *e.from)) {
-        return fail("tree-table entry " + std::to_string(i) + ": 'from' is not a neighbour of 'at'");
-      }
-      if (inside[e.sub.index()] == 0) {
-        return fail("tree-table entry " + std::to_string(i) + ": " + name(sub_, e.sub) +
-                    " is outside the refuted subtree, so the entry is used by nothing");
-      }
-      listed[e.sub.index()].push_back(i);
-    }
+    if (CheckResult r = group_entries(c, inside, listed); !r.ok) return r;
     d_true_.assign(sub_.module_count(), {});
     for (std::size_t i = order.size(); i-- > 0;) {
       const ModuleId u = order[i];
@@ -94,6 +81,27 @@ class TreeTableReplay {
 
  private:
   static ModuleId id(std::size_t i) { return ModuleId{static_cast<std::uint32_t>(i)}; }
+
+  /// The entries' indices per sub module, after checking that each names modules of its designs, a real link and a
+  /// module of the refuted subtree (`inside`).
+  CheckResult group_entries(const TreeTableCertificate& c, const std::vector<char>& inside,
+                            std::vector<std::vector<std::size_t>>& listed) const {
+    for (std::size_t i = 0; i < c.entries.size(); ++i) {
+      const TreeTableEntry& e = c.entries[i];
+      if (!valid(sub_, e.sub) || !valid(super_, e.at) || (e.from && !valid(super_, *e.from))) {
+        return fail("tree-table entry " + std::to_string(i) + ": a module is not in its design");
+      }
+      if (e.from && !super_.has_link(e.at, *e.from)) {
+        return fail("tree-table entry " + std::to_string(i) + ": 'from' is not a neighbour of 'at'");
+      }
+      if (inside[e.sub.index()] == 0) {
+        return fail("tree-table entry " + std::to_string(i) + ": " + name(sub_, e.sub) +
+                    " is outside the refuted subtree, so the entry is used by nothing");
+      }
+      listed[e.sub.index()].push_back(i);
+    }
+    return pass();
+  }
 
   /// The claim about u's ⊥ states when only the local rules refute them (u has no entries): the refuted module must
   /// be refuted everywhere, any other module of its subtree must not be.
