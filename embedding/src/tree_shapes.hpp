@@ -78,6 +78,35 @@ struct RootedSub {
   }
 };
 
+/// A depth-first post-order (children before their parent) that enters the larger subtrees first (ties to the
+/// earlier child). Any post-order fills the tables correctly; this one lets a no stop early: the passes stop at the
+/// first module whose subtree embeds nowhere, and a failing subtree is more often a large one, which this order
+/// finishes before it touches the rest (the tree no pair at (2000, 4000): 769 rows instead of the 1 990 of reverse
+/// breadth-first order, which reaches any module near the root only after every deeper one).
+inline std::vector<std::uint32_t> heavy_first_post_order(const RootedSub& s, std::uint32_t n) {
+  std::vector<std::uint32_t> post;
+  if (n == 0) return post;
+  post.reserve(n);
+  std::vector<std::uint32_t> sorted(s.child_list);
+  for (std::uint32_t v = 0; v < n; ++v) {
+    std::stable_sort(sorted.begin() + s.child_off[v], sorted.begin() + s.child_off[v + 1],
+                     [&](std::uint32_t a, std::uint32_t b) { return s.subtree_size[a] > s.subtree_size[b]; });
+  }
+  // Frames (module, next child index); a module is emitted once all its children are.
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> stack{{s.root, s.child_off[s.root]}};
+  while (!stack.empty()) {
+    auto& [v, next] = stack.back();
+    if (next == s.child_off[v + 1]) {
+      post.push_back(v);
+      stack.pop_back();
+      continue;
+    }
+    const std::uint32_t c = sorted[next++];
+    stack.emplace_back(c, s.child_off[c]);
+  }
+  return post;
+}
+
 inline RootedSub root_sub(const graph::Design& sub, std::uint32_t r1) {
   const auto n = static_cast<std::uint32_t>(sub.module_count());
   RootedSub s;
@@ -106,11 +135,9 @@ inline RootedSub root_sub(const graph::Design& sub, std::uint32_t r1) {
   for (const std::uint32_t v : order) {  // BFS order keeps children sorted by discovery
     if (s.parent[v] != kNone) s.child_list[fill[s.parent[v]]++] = v;
   }
-  s.post_order.assign(order.rbegin(), order.rend());
   s.subtree_size.assign(n, 1);
-  for (const std::uint32_t v : s.post_order) {
-    if (s.parent[v] != kNone) s.subtree_size[s.parent[v]] += s.subtree_size[v];
-  }
+  for (std::size_t i = order.size(); i-- > 1;) s.subtree_size[s.parent[order[i]]] += s.subtree_size[order[i]];
+  s.post_order = heavy_first_post_order(s, n);
   return s;
 }
 
@@ -233,14 +260,14 @@ class SmallMatcher {
   void reset(std::uint32_t left, std::uint32_t right) {
     left_ = left;
     right_ = right;
-    adj_.assign(std::size_t{left} * right, 0);
+    fill_prefix(adj_, std::size_t{left} * right, char{0});
   }
   void add(std::uint32_t i, std::uint32_t j) { adj_[std::size_t{i} * right_ + j] = 1; }
 
   /// Size of a maximum matching; match_left()[i] is the right partner of i or kNone.
   std::uint32_t solve() {
-    match_left_.assign(left_, kNone);
-    match_right_.assign(right_, kNone);
+    fill_prefix(match_left_, left_, kNone);
+    fill_prefix(match_right_, right_, kNone);
     std::uint32_t size = 0;
     for (std::uint32_t i = 0; i < left_; ++i) {  // greedy start
       for (std::uint32_t j = 0; j < right_; ++j) {
@@ -254,7 +281,7 @@ class SmallMatcher {
     }
     for (std::uint32_t i = 0; i < left_; ++i) {
       if (match_left_[i] != kNone) continue;
-      visited_.assign(right_, 0);
+      fill_prefix(visited_, right_, char{0});
       if (augment(i)) {
         ++size;
       } else {
@@ -267,7 +294,7 @@ class SmallMatcher {
   /// After solve() matched every left vertex: avoidable[j] = 1 iff some matching of all left vertices leaves
   /// right vertex j unused, i.e. j is free or reaches a free right vertex by an even alternating path.
   void avoidable(std::vector<char>& out) {
-    out.assign(right_, 0);
+    fill_prefix(out, right_, char{0});
     queue_.clear();
     for (std::uint32_t j = 0; j < right_; ++j) {
       if (match_right_[j] == kNone) {
@@ -288,9 +315,18 @@ class SmallMatcher {
     }
   }
 
+  /// The right partner of every left vertex (only the first `left` entries are meaningful).
   [[nodiscard]] const std::vector<std::uint32_t>& match_left() const { return match_left_; }
 
  private:
+  /// The first n entries of v set to `value`; v only grows. Millions of instances of a few vertices each: a plain
+  /// loop the compiler inlines, where vector::assign was an out-of-line call costing 6 % of a (2000, 4000) yes.
+  template <class T>
+  static void fill_prefix(std::vector<T>& v, std::size_t n, T value) {
+    if (v.size() < n) v.resize(n);
+    std::fill_n(v.begin(), n, value);
+  }
+
   bool augment(std::uint32_t i) {
     for (std::uint32_t j = 0; j < right_; ++j) {
       if (adj_[std::size_t{i} * right_ + j] == 0 || visited_[j] != 0) continue;
