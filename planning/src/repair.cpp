@@ -57,6 +57,24 @@ bool Repair::all_right() const {
   return true;
 }
 
+bool Repair::counted(Way way, std::size_t moves_before) {
+  ++way_count_[way];
+  way_moves_[way] += r_.moves().size() - moves_before;
+  return true;
+}
+
+std::string Repair::ways() const {
+  static constexpr std::array<const char*, kWays> kNames{
+      "routed", "walked", "wrong colour", "shifted", "shifted, colours moved", "dug", "opened and walked", "swapped", "as three", "bridged"};
+  std::string text;
+  for (std::size_t w = 0; w < kWays; ++w) {
+    if (way_count_[w] == 0) continue;
+    text += (text.empty() ? "" : ", ") + std::string(kNames[w]) + " " + std::to_string(way_count_[w]) + " (" +
+            std::to_string(way_moves_[w]) + " moves)";
+  }
+  return text;
+}
+
 // ---- holes ------------------------------------------------------------------------------------------------
 
 bool Repair::fill_holes(const StopFn& stop) {
@@ -92,34 +110,54 @@ bool Repair::fill_hole(std::size_t k) {
     if (r_.rest_connected_without(movers[i].second)) movers[kept++] = movers[i];
   }
   movers.resize(kept);
+  const std::size_t moves_before = r_.moves().size();
   for (const auto& [score, m] : movers) {
-    if (colour_[m] == wanted_[k] && r_.route_to(m, e)) return true;
+    if (colour_[m] == wanted_[k] && r_.route_to(m, e)) return counted(routed, moves_before);
   }
-  if (walk_tokens_ && walk_token_into(k, kFillReach, false)) {
-    ++walks_;
-    return true;
+  for (const Way way : {walked, wrong_colour, shifted, shifted_any, channelled}) {
+    if (fill_by(way, k, movers)) return counted(way, moves_before);
   }
-  for (const auto& [score, m] : movers) {
-    if (colour_[m] != wanted_[k] && r_.route_to(m, e)) return true;
+  return false;
+}
+
+// One of fill_hole's ways to fill the empty target cell k from `movers` (off the targets, nearest first).
+bool Repair::fill_by(Way way, std::size_t k, const std::vector<std::pair<int, std::size_t>>& movers) {
+  const Cell e = cells_[k];
+  switch (way) {
+    case walked:
+      if (!walk_tokens_ || !walk_token_into(k, kFillReach, false)) return false;
+      ++walks_;
+      return true;
+    case wrong_colour:
+      return std::any_of(movers.begin(), movers.end(),
+                         [&](const auto& mover) { return colour_[mover.second] != wanted_[k] && r_.route_to(mover.second, e); });
+    case shifted:
+    case shifted_any:
+      return std::any_of(movers.begin(), movers.end(),
+                         [&](const auto& mover) { return shift_towards(e, mover.second, way == shifted); });
+    default:
+      break;
   }
-  for (const bool keep_colours : {true, false}) {
-    for (const auto& [score, m] : movers) {
-      if (shift_towards(e, m, keep_colours)) return true;
-    }
-  }
-  std::vector<Dug> dug;
-  return dig(e, {e}, dug, false, [&] {
+  std::vector<Dug> channel;
+  return dig(e, {e}, channel, false, [&] {
     for (const auto& [score, m] : movers) {
       const Reshaper::Snapshot before = r_.snapshot();
       if (!r_.route_to(m, e)) continue;
       std::vector<Cell> to_fill;
-      for (std::size_t i = dug.size(); i-- > 0;) to_fill.push_back(dug[i].cell);
-      if (refill(to_fill, dug, std::nullopt)) return true;
+      for (std::size_t i = channel.size(); i-- > 0;) to_fill.push_back(channel[i].cell);
+      if (refill(to_fill, channel, std::nullopt)) return true;
       r_.restore(before);
     }
     return false;
   });
 }
+
+std::size_t Repair::misplaced() const {
+  std::size_t n = 0;
+  for (std::size_t k = 0; k < cells_.size(); ++k) n += r_.at(cells_[k]) >= 0 && colour_at(k) != wanted_[k] ? 1 : 0;
+  return n;
+}
+
 
 // The modules on a path of target cells from the hole to a cell next to m each step one cell towards the hole,
 // and m steps into the path's last cell. With keep_colours, only through cells holding and wanting the colour the
@@ -197,10 +235,6 @@ void Repair::transposition_pass(const StopFn& stop) {
   for (std::size_t k = 0; k < n; ++k) {
     if (colour_at(k) == wanted_[k]) continue;
     if (stop && stop()) return;
-    if (walk_tokens_ && walk_into_opened(k)) {
-      ++walks_;
-      continue;
-    }
     std::vector<std::pair<int, std::size_t>> candidates;
     for (std::size_t j = 0; j < n; ++j) {
       if (j == k || colour_at(j) != wanted_[k] || colour_at(j) == wanted_[j]) continue;
@@ -208,18 +242,57 @@ void Repair::transposition_pass(const StopFn& stop) {
     }
     std::sort(candidates.begin(), candidates.end());
     if (candidates.size() > kCandidates) candidates.resize(kCandidates);
-    for (const auto& [score, j] : candidates) {
-      if (exchange(j, k)) break;
+    // The ways to put k right: a walk into k opened for it (option -1), or an exchange with a candidate.
+    const auto put_right = [&](std::ptrdiff_t option) {
+      const std::size_t moves_before = r_.moves().size();
+      if (option < 0) {
+        if (!walk_tokens_ || !walk_into_opened(k)) return false;
+        ++walks_;
+        return counted(opened, moves_before);
+      }
+      return exchange(candidates[static_cast<std::size_t>(option)].second, k);
+    };
+    if (!cheapest_) {
+      for (std::ptrdiff_t option = -1; option < static_cast<std::ptrdiff_t>(candidates.size()); ++option) {
+        if (put_right(option)) break;
+      }
+      continue;
     }
+    // Each from the same state, the one of fewest moves per cell it puts right replayed.
+    const Reshaper::Snapshot before = r_.snapshot();
+    const Tally tally = tally_now();
+    const std::size_t wrong = misplaced();
+    std::optional<std::pair<double, std::ptrdiff_t>> best;
+    for (std::ptrdiff_t option = -1; option < static_cast<std::ptrdiff_t>(candidates.size()); ++option) {
+      if (!put_right(option)) continue;
+      const std::size_t now = misplaced();
+      if (now < wrong) {
+        const double cost = static_cast<double>(r_.moves().size() - before.moves) / static_cast<double>(wrong - now);
+        if (!best || cost < best->first) best = std::pair{cost, option};
+      }
+      r_.restore(before);
+      restore_tally(tally);
+    }
+    if (best) put_right(best->second);
   }
+}
+
+Repair::Tally Repair::tally_now() const { return {way_count_, way_moves_, transpositions_, walks_}; }
+
+void Repair::restore_tally(const Tally& t) {
+  way_count_ = t.count;
+  way_moves_ = t.moves;
+  transpositions_ = t.transpositions;
+  walks_ = t.walks;
 }
 
 // A transposition, directly or as three through a third cell c when the direct one finds no route (j and k
 // both next to a corner: their two holes would cut the corner off; c = that corner works): (j c)(k c)(j c) = (j k).
 bool Repair::exchange(std::size_t j, std::size_t k) {
+  const std::size_t moves_before = r_.moves().size();
   if (transpose(j, k)) {
     ++transpositions_;
-    return true;
+    return counted(swapped, moves_before);
   }
   std::vector<std::size_t> thirds;
   for (std::size_t c = 0; c < cells_.size(); ++c) {
@@ -236,11 +309,11 @@ bool Repair::exchange(std::size_t j, std::size_t k) {
     const Reshaper::Snapshot before = r_.snapshot();
     if (transpose(j, c) && transpose(k, c) && transpose(j, c)) {
       transpositions_ += 3;
-      return true;
+      return counted(as_three, moves_before);
     }
     r_.restore(before);
   }
-  return bridged_exchange(j, k);
+  return bridged_exchange(j, k) && counted(bridged, moves_before);
 }
 
 // Through the surface: the module x on k is parked on a free cell it can reach, y travels from j to k, x to j.
@@ -496,7 +569,7 @@ SearchOutcome repair_colours(const std::vector<Cell>& cells, const std::vector<C
     repair.walk_tokens(walks);
     if (repair.put_colours_right(stop)) {
       out.note = std::to_string(repair.transpositions()) + " transpositions" +
-                 (walks ? " and " + std::to_string(repair.walks()) + " walks" : "");
+                 (walks ? " and " + std::to_string(repair.walks()) + " walks" : "") + " (" + repair.ways() + ")";
       out.moves = board.moves();
       return out;
     }
@@ -507,47 +580,77 @@ SearchOutcome repair_colours(const std::vector<Cell>& cells, const std::vector<C
   return out;
 }
 
+namespace {
+
+// One way of finishing by digging (finish_by_digging): whether misplaced modules walk into holes while the holes
+// are filled and while the colours are put right, and whether put_colours_right takes each cell's cheapest way.
+struct DiggingVariant {
+  bool fill_walks;
+  bool colour_walks;
+  bool cheapest;
+};
+
+SearchOutcome dig_with(const std::vector<Cell>& cells, const std::vector<Cell>& goal, const Colours& colours,
+                       const StopFn& stop, DiggingVariant v) {
+  SearchOutcome out;
+  const bool labelled = !colours.start.empty();
+  Reshaper board = board_for(cells, goal);
+  Repair repair(board, goal, labelled ? colours.start : std::vector<std::int32_t>(cells.size(), 0),
+                labelled ? colours.goal : std::vector<std::int32_t>(goal.size(), 0));
+  repair.walk_tokens(v.fill_walks);
+  if (!repair.fill_holes(stop)) {
+    out.note = "digging: an empty goal cell found no module and no channel";
+    return out;
+  }
+  const std::size_t filling = board.moves().size();
+  const std::size_t walked = repair.walks();
+  repair.walk_tokens(v.colour_walks);
+  repair.cheapest_ways(v.cheapest);
+  if (!repair.put_colours_right(stop)) {
+    out.note = "digging: a transposition found no legal route (" + std::to_string(repair.transpositions()) + " made)";
+    return out;
+  }
+  out.note = "the holes filled in " + std::to_string(filling) + " moves" +
+             (v.fill_walks ? " (" + std::to_string(walked) + " modules walked into holes of their colour)" : "") +
+             ", the colours put right by " + std::to_string(repair.transpositions()) + " transpositions" +
+             (v.colour_walks ? " and " + std::to_string(repair.walks() - walked) + " walks" : "") + " (" +
+             std::to_string(board.moves().size() - filling) + " moves; " + repair.ways() + ")";
+  out.moves = board.moves();
+  return out;
+}
+
+}  // namespace
+
 SearchOutcome finish_by_digging(const std::vector<Cell>& cells, const std::vector<Cell>& goal, const Colours& colours,
                                 const StopFn& stop) {
-  SearchOutcome out;
   const bool labelled = !colours.start.empty();
   // Labelled: first with misplaced modules walked into the holes of their colour (each walk saves a later
   // transposition); if that finds no way, the holes filled without walks and the colours put right with them
   // (the walks change which modules are left to fill the holes they leave: on a labelled 4000-module dead end, a
   // dangling arm of three off-goal modules that could not reach the last plain holes; transpositions alone then
   // cost 97 × 74 moves there); then without walks at all.
-  struct Variant {
-    bool fill_walks;
-    bool colour_walks;
-  };
-  std::vector<Variant> variants{{false, false}};
-  if (labelled) variants = {{true, true}, {false, true}, {false, false}};
-  for (const Variant v : variants) {
-    if (stop && stop()) break;
-    Reshaper board = board_for(cells, goal);
-    Repair repair(board, goal, labelled ? colours.start : std::vector<std::int32_t>(cells.size(), 0),
-                  labelled ? colours.goal : std::vector<std::int32_t>(goal.size(), 0));
-    repair.walk_tokens(v.fill_walks);
-    if (!repair.fill_holes(stop)) {
-      out.note = "digging: an empty goal cell found no module and no channel";
-      continue;
-    }
-    const std::size_t filling = board.moves().size();
-    const std::size_t walked = repair.walks();
-    repair.walk_tokens(v.colour_walks);
-    if (!repair.put_colours_right(stop)) {
-      out.note = "digging: a transposition found no legal route (" + std::to_string(repair.transpositions()) + " made)";
-      continue;
-    }
-    out.note = "the holes filled in " + std::to_string(filling) + " moves" +
-               (v.fill_walks ? " (" + std::to_string(walked) + " modules walked into holes of their colour)" : "") +
-               ", the colours put right by " + std::to_string(repair.transpositions()) + " transpositions" +
-               (v.colour_walks ? " and " + std::to_string(repair.walks() - walked) + " walks" : "") + " (" +
-               std::to_string(board.moves().size() - filling) + " moves)";
-    out.moves = board.moves();
-    return out;
+  std::vector<DiggingVariant> variants{{false, false, false}};
+  if (labelled) {
+    variants = {{true, true, true}, {true, true, false}, {false, true, true}, {false, true, false}, {false, false, false}};
   }
-  return out;
+  std::size_t holes = 0;
+  for (const Cell c : goal) holes += std::find(cells.begin(), cells.end(), c) == cells.end() ? 1 : 0;
+  const bool compare = labelled && holes <= kCompareHoles;
+  SearchOutcome best;
+  std::string tried;
+  for (const DiggingVariant v : variants) {
+    if (stop && stop()) break;
+    SearchOutcome next = dig_with(cells, goal, colours, stop, v);
+    tried += (tried.empty() ? "" : " / ") + (next.moves ? std::to_string(next.moves->size()) : std::string("-"));
+    if (next.moves && (!best.moves || next.moves->size() < best.moves->size())) {
+      best = std::move(next);
+      if (!compare) break;
+    } else if (!best.moves) {
+      best.note = next.note;
+    }
+  }
+  if (compare && best.moves) best.note += "; variants " + tried;
+  return best;
 }
 
 }  // namespace mrs::planning::detail

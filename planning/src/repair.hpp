@@ -6,10 +6,12 @@
 // the portfolio's endgame after a greedy run that dead-ended. Every step is a legal move of the token model
 // (reshaper.hpp); every attempt is all or nothing (a failed one is dropped from the plan, moves and all).
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <optional>
+#include <string>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -39,6 +41,12 @@ class Repair {
   // by default: the complete fallback keeps its transpositions, whose success in a slab its tests rely on).
   void walk_tokens(bool on) { walk_tokens_ = on; }
   [[nodiscard]] std::size_t walks() const { return walks_; }
+  // Whether put_colours_right compares its ways on each cell (a walk into the cell opened for it, an exchange with
+  // each candidate) and takes the one of fewest moves per cell put right, instead of the first that works (off by
+  // default, as walk_tokens).
+  void cheapest_ways(bool on) { cheapest_ = on; }
+  // What each way of repairing cost, for the notes: "direct 12 (80 moves), dug 2 (130 moves), ...".
+  [[nodiscard]] std::string ways() const;
 
  private:
   // channel_to's marks of the empty cells joined to the box's corner, for the token model's state
@@ -48,6 +56,22 @@ class Repair {
   static constexpr std::size_t kCandidates = 6;        // modules of the wanted colour (or movers) tried per cell
   static constexpr std::size_t kKeptShiftLength = 36;  // longest walk of a hole through cells of its colour
   static constexpr int kFillReach = 14;  // farthest misplaced module walked into a hole of its colour (Manhattan)
+
+  // The ways a hole is filled or a colour put right, counted with their moves (ways()).
+  enum Way : std::size_t { routed, walked, wrong_colour, shifted, shifted_any, channelled, opened, swapped, as_three, bridged, kWays };
+  std::array<std::size_t, kWays> way_count_{};
+  std::array<std::size_t, kWays> way_moves_{};
+  // The counters, to undo an attempt's (transposition_pass compares attempts).
+  struct Tally {
+    std::array<std::size_t, kWays> count;
+    std::array<std::size_t, kWays> moves;
+    std::size_t transpositions;
+    std::size_t walks;
+  };
+  [[nodiscard]] Tally tally_now() const;
+  void restore_tally(const Tally& t);
+  // Counts a way that succeeded, its moves since `moves_before`; returns true.
+  bool counted(Way way, std::size_t moves_before);
 
   struct Dug {
     graph::Cell cell;
@@ -59,6 +83,8 @@ class Repair {
   [[nodiscard]] bool all_right() const;
 
   bool fill_hole(std::size_t k);
+  bool fill_by(Way way, std::size_t k, const std::vector<std::pair<int, std::size_t>>& movers);
+  [[nodiscard]] std::size_t misplaced() const;
   bool shift_towards(graph::Cell hole, std::size_t m, bool keep_colours);
   bool walk_token_into(std::size_t k, int reach, bool own_colour);
   bool walk_into_opened(std::size_t k);
@@ -89,6 +115,7 @@ class Repair {
   std::unordered_map<graph::Cell, std::size_t, graph::CellHash> index_of_;
   std::size_t transpositions_ = 0;
   bool walk_tokens_ = false;
+  bool cheapest_ = false;
   std::size_t walks_ = 0;
 };
 
@@ -101,6 +128,9 @@ SearchOutcome repair_colours(const std::vector<graph::Cell>& cells, const std::v
 // The endgame of a greedy run that dead-ended (portfolio.cpp, "greedy, then digging"): the empty goal cells are
 // filled (Repair::fill_holes), then the colours put right. Unlabelled when colours.start is empty. Fails (no
 // moves) when a hole or a transposition finds no legal route.
+// Labelled dead ends of at most kCompareHoles modules off the goal: every variant of the endgame is made and the
+// shortest kept (one of them costs well under a second at 1000 modules); above, the first that works.
+inline constexpr std::size_t kCompareHoles = 40;
 SearchOutcome finish_by_digging(const std::vector<graph::Cell>& cells, const std::vector<graph::Cell>& goal,
                                 const Colours& colours, const StopFn& stop);
 

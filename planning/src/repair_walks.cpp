@@ -210,8 +210,12 @@ bool Repair::walk_token(std::size_t k, std::size_t j, bool own_colour) {
 // cells' walks when the two are near each other inside the shape. All or nothing.
 bool Repair::walk_into_opened(std::size_t k) {
   const Reshaper::Snapshot before = r_.snapshot();
+  // The holes' fills below are part of this way (the caller counts it), not ways of their own.
+  const std::array<std::size_t, kWays> count_before = way_count_, moves_before = way_moves_;
   const auto undo = [&] {
     r_.restore(before);
+    way_count_ = count_before;
+    way_moves_ = moves_before;
     return false;
   };
   if (!open_hole_at(k) || !(walk_token_into(k, kOpenedReach, false) || walk_token_into(k, kOpenedReach, true))) {
@@ -221,6 +225,8 @@ bool Repair::walk_into_opened(std::size_t k) {
     if (r_.at(cells_[h]) >= 0) continue;
     if (!fill_hole(h) || colour_at(h) != wanted_[h]) return undo();
   }
+  way_count_ = count_before;
+  way_moves_ = moves_before;
   return true;
 }
 
