@@ -80,7 +80,8 @@ std::string Repair::ways() const {
 bool Repair::fill_holes(const StopFn& stop) {
   for (std::size_t pass = 0; pass < kPasses; ++pass) {
     bool filled_one = false, holes = false;
-    for (std::size_t k = 0; k < cells_.size(); ++k) {
+    for (std::size_t i = 0; i < cells_.size(); ++i) {
+      const std::size_t k = in_order(i);
       if (r_.at(cells_[k]) >= 0) continue;
       if (stop && stop()) return false;
       const bool filled = fill_hole(k);
@@ -232,7 +233,8 @@ bool Repair::put_colours_right(const StopFn& stop) {
 // wants k's colour first (a 2-cycle), then by distance; the first exchange that succeeds.
 void Repair::transposition_pass(const StopFn& stop) {
   const std::size_t n = cells_.size();
-  for (std::size_t k = 0; k < n; ++k) {
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t k = in_order(i);
     if (colour_at(k) == wanted_[k]) continue;
     if (stop && stop()) return;
     std::vector<std::pair<int, std::size_t>> candidates;
@@ -588,6 +590,7 @@ struct DiggingVariant {
   bool fill_walks;
   bool colour_walks;
   bool cheapest;
+  bool reversed;
 };
 
 SearchOutcome dig_with(const std::vector<Cell>& cells, const std::vector<Cell>& goal, const Colours& colours,
@@ -598,6 +601,7 @@ SearchOutcome dig_with(const std::vector<Cell>& cells, const std::vector<Cell>& 
   Repair repair(board, goal, labelled ? colours.start : std::vector<std::int32_t>(cells.size(), 0),
                 labelled ? colours.goal : std::vector<std::int32_t>(goal.size(), 0));
   repair.walk_tokens(v.fill_walks);
+  repair.reverse_order(v.reversed);
   if (!repair.fill_holes(stop)) {
     out.note = "digging: an empty goal cell found no module and no channel";
     return out;
@@ -629,13 +633,15 @@ SearchOutcome finish_by_digging(const std::vector<Cell>& cells, const std::vecto
   // (the walks change which modules are left to fill the holes they leave: on a labelled 4000-module dead end, a
   // dangling arm of three off-goal modules that could not reach the last plain holes; transpositions alone then
   // cost 97 × 74 moves there); then without walks at all.
-  std::vector<DiggingVariant> variants{{false, false, false}};
-  if (labelled) {
-    variants = {{true, true, true}, {true, true, false}, {false, true, true}, {false, true, false}, {false, false, false}};
-  }
+  std::vector<DiggingVariant> variants{{false, false, false, false}};
+  if (labelled) variants = {{true, true, false, false}, {false, true, false, false}, {false, false, false, false}};
   std::size_t holes = 0;
   for (const Cell c : goal) holes += std::find(cells.begin(), cells.end(), c) == cells.end() ? 1 : 0;
   const bool compare = labelled && holes <= kCompareHoles;
+  if (compare) {
+    // More ways to the same end, cheap on few holes: each cell's cheapest way to its colour, the cells in reverse.
+    variants.insert(variants.begin() + 1, {{true, true, true, false}, {true, true, false, true}, {true, true, true, true}});
+  }
   SearchOutcome best;
   std::string tried;
   for (const DiggingVariant v : variants) {

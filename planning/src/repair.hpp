@@ -45,6 +45,8 @@ class Repair {
   // each candidate) and takes the one of fewest moves per cell put right, instead of the first that works (off by
   // default, as walk_tokens).
   void cheapest_ways(bool on) { cheapest_ = on; }
+  // Whether the cells are taken last first (another order of the same repairs: a variant).
+  void reverse_order(bool on) { reversed_ = on; }
   // What each way of repairing cost, for the notes: "direct 12 (80 moves), dug 2 (130 moves), ...".
   [[nodiscard]] std::string ways() const;
 
@@ -81,6 +83,7 @@ class Repair {
   [[nodiscard]] std::int32_t colour_at(std::size_t k) const;
   [[nodiscard]] bool is_target(graph::Cell c) const { return index_of_.count(c) != 0; }
   [[nodiscard]] bool all_right() const;
+  [[nodiscard]] std::size_t in_order(std::size_t i) const { return reversed_ ? cells_.size() - 1 - i : i; }
 
   bool fill_hole(std::size_t k);
   bool fill_by(Way way, std::size_t k, const std::vector<std::pair<int, std::size_t>>& movers);
@@ -116,6 +119,7 @@ class Repair {
   std::size_t transpositions_ = 0;
   bool walk_tokens_ = false;
   bool cheapest_ = false;
+  bool reversed_ = false;
   std::size_t walks_ = 0;
 };
 
