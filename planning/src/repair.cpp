@@ -36,6 +36,7 @@ constexpr std::size_t kChannels = 12;     // channels tried per dig (of each kin
 constexpr std::size_t kRelays = 8;        // relay modules tried per refilled cell
 constexpr std::size_t kShiftLength = 12;  // longest walk of a hole towards a module (Manhattan), colours shifted
 constexpr std::size_t kPasses = 16;       // passes over the cells (a cycle of colours closes on a later pass)
+constexpr int kLoneFix = 4;               // a transposition that puts one cell right, not two: its extra price
 constexpr std::size_t kThirds = 8;        // third cells tried for a transposition as three
 
 bool listed(const std::vector<Cell>& list, Cell c) { return std::find(list.begin(), list.end(), c) != list.end(); }
@@ -240,7 +241,10 @@ void Repair::transposition_pass(const StopFn& stop) {
     std::vector<std::pair<int, std::size_t>> candidates;
     for (std::size_t j = 0; j < n; ++j) {
       if (j == k || colour_at(j) != wanted_[k] || colour_at(j) == wanted_[j]) continue;
-      candidates.emplace_back(manhattan(cells_[j], cells_[k]) + (wanted_[j] == colour_at(k) ? 0 : 1'000'000), j);
+      const int d = manhattan(cells_[j], cells_[k]);
+      candidates.emplace_back(walk_tokens_ ? (wanted_[j] == colour_at(k) ? d : 2 * d + kLoneFix)
+                                           : d + (wanted_[j] == colour_at(k) ? 0 : 1'000'000),
+                              j);
     }
     std::sort(candidates.begin(), candidates.end());
     if (candidates.size() > kCandidates) candidates.resize(kCandidates);
@@ -255,8 +259,15 @@ void Repair::transposition_pass(const StopFn& stop) {
       return exchange(candidates[static_cast<std::size_t>(option)].second, k);
     };
     if (!cheapest_) {
-      for (std::ptrdiff_t option = -1; option < static_cast<std::ptrdiff_t>(candidates.size()); ++option) {
-        if (put_right(option)) break;
+      if (put_right(-1)) continue;
+      if (walk_tokens_) {
+        // The labelled endgame: a direct transposition with any candidate before one as three (190 moves each on
+        // the labelled 4000-module pair, against 85-94 for a direct one) or bridged.
+        (void)in_stages(candidates, k);
+        continue;
+      }
+      for (std::size_t c = 0; c < candidates.size(); ++c) {
+        if (put_right(static_cast<std::ptrdiff_t>(c))) break;
       }
       continue;
     }
@@ -279,6 +290,16 @@ void Repair::transposition_pass(const StopFn& stop) {
   }
 }
 
+// Each way of exchange (direct, as three, bridged) with every candidate before the next way.
+bool Repair::in_stages(const std::vector<std::pair<int, std::size_t>>& candidates, std::size_t k) {
+  for (const Way way : {swapped, as_three, bridged}) {
+    for (const auto& [score, j] : candidates) {
+      if (exchange(j, k, way, way)) return true;
+    }
+  }
+  return false;
+}
+
 Repair::Tally Repair::tally_now() const { return {way_count_, way_moves_, transpositions_, walks_}; }
 
 void Repair::restore_tally(const Tally& t) {
@@ -290,32 +311,34 @@ void Repair::restore_tally(const Tally& t) {
 
 // A transposition, directly or as three through a third cell c when the direct one finds no route (j and k
 // both next to a corner: their two holes would cut the corner off; c = that corner works): (j c)(k c)(j c) = (j k).
-bool Repair::exchange(std::size_t j, std::size_t k) {
+bool Repair::exchange(std::size_t j, std::size_t k, Way first, Way last) {
   const std::size_t moves_before = r_.moves().size();
-  if (transpose(j, k)) {
+  if (first <= swapped && swapped <= last && transpose(j, k)) {
     ++transpositions_;
     return counted(swapped, moves_before);
   }
-  std::vector<std::size_t> thirds;
-  for (std::size_t c = 0; c < cells_.size(); ++c) {
-    if (c != j && c != k) thirds.push_back(c);
-  }
-  const Cell mid = cells_[j] + cells_[k];
-  const auto off_mid = [&](std::size_t c) { return manhattan(cells_[c] + cells_[c], mid); };
-  const std::size_t tried = std::min(kThirds, thirds.size());
-  std::partial_sort(
-      thirds.begin(), thirds.begin() + static_cast<std::ptrdiff_t>(tried), thirds.end(),
-      [&](std::size_t a, std::size_t b) { return off_mid(a) != off_mid(b) ? off_mid(a) < off_mid(b) : a < b; });
-  thirds.resize(tried);
-  for (const std::size_t c : thirds) {
-    const Reshaper::Snapshot before = r_.snapshot();
-    if (transpose(j, c) && transpose(k, c) && transpose(j, c)) {
-      transpositions_ += 3;
-      return counted(as_three, moves_before);
+  if (first <= as_three && as_three <= last) {
+    std::vector<std::size_t> thirds;
+    for (std::size_t c = 0; c < cells_.size(); ++c) {
+      if (c != j && c != k) thirds.push_back(c);
     }
-    r_.restore(before);
+    const Cell mid = cells_[j] + cells_[k];
+    const auto off_mid = [&](std::size_t c) { return manhattan(cells_[c] + cells_[c], mid); };
+    const std::size_t tried = std::min(kThirds, thirds.size());
+    std::partial_sort(
+        thirds.begin(), thirds.begin() + static_cast<std::ptrdiff_t>(tried), thirds.end(),
+        [&](std::size_t a, std::size_t b) { return off_mid(a) != off_mid(b) ? off_mid(a) < off_mid(b) : a < b; });
+    thirds.resize(tried);
+    for (const std::size_t c : thirds) {
+      const Reshaper::Snapshot before = r_.snapshot();
+      if (transpose(j, c) && transpose(k, c) && transpose(j, c)) {
+        transpositions_ += 3;
+        return counted(as_three, moves_before);
+      }
+      r_.restore(before);
+    }
   }
-  return bridged_exchange(j, k) && counted(bridged, moves_before);
+  return first <= bridged && bridged <= last && bridged_exchange(j, k) && counted(bridged, moves_before);
 }
 
 // Through the surface: the module x on k is parked on a free cell it can reach, y travels from j to k, x to j.

@@ -94,7 +94,9 @@ class Repair {
   bool open_hole_at(std::size_t k);
   bool walk_token(std::size_t k, std::size_t j, bool own_colour);
   void transposition_pass(const StopFn& stop);
-  bool exchange(std::size_t j, std::size_t k);
+  // A transposition of j and k by the ways from `first` to `last` (swapped, as_three, bridged), in that order.
+  bool exchange(std::size_t j, std::size_t k, Way first = swapped, Way last = bridged);
+  bool in_stages(const std::vector<std::pair<int, std::size_t>>& candidates, std::size_t k);
   bool bridged_exchange(std::size_t j, std::size_t k);
   bool bridge_around(std::size_t m, const std::vector<graph::Cell>& avoid,
                      std::vector<std::pair<std::size_t, graph::Cell>>& borrowed);
