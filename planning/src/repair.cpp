@@ -662,18 +662,20 @@ SearchOutcome finish_by_digging(const std::vector<Cell>& cells, const std::vecto
   for (const Cell c : goal) holes += std::find(cells.begin(), cells.end(), c) == cells.end() ? 1 : 0;
   const bool compare = labelled && holes <= kCompareHoles;
   if (compare) {
-    // More ways to the same end, cheap on few holes: each cell's cheapest way to its colour, the cells in reverse.
-    variants.insert(variants.begin() + 1, {{true, true, true, false}, {true, true, false, true}, {true, true, true, true}});
+    // Other orders of the first, cheap on few holes, the shortest kept: each cell's cheapest way to its colour
+    // (labelled 1000 seed 5 -> 6: 514 -> 509 moves), the cells in reverse (seed 1 -> 2: 125 -> 97; 3 -> 4: 169 ->
+    // 149). Both together never won on the four pairs, and the fallbacks without walks only when these fail.
+    variants.insert(variants.begin() + 1, {{true, true, true, false}, {true, true, false, true}});
   }
+  const std::size_t first_group = compare ? 3 : 1;
   SearchOutcome best;
   std::string tried;
-  for (const DiggingVariant v : variants) {
-    if (stop && stop()) break;
-    SearchOutcome next = dig_with(cells, goal, colours, stop, v);
+  for (std::size_t i = 0; i < variants.size(); ++i) {
+    if ((stop && stop()) || (best.moves && i >= first_group)) break;
+    SearchOutcome next = dig_with(cells, goal, colours, stop, variants[i]);
     tried += (tried.empty() ? "" : " / ") + (next.moves ? std::to_string(next.moves->size()) : std::string("-"));
     if (next.moves && (!best.moves || next.moves->size() < best.moves->size())) {
       best = std::move(next);
-      if (!compare) break;
     } else if (!best.moves) {
       best.note = next.note;
     }
