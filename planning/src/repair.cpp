@@ -66,7 +66,8 @@ bool Repair::counted(Way way, std::size_t moves_before) {
 
 std::string Repair::ways() const {
   static constexpr std::array<const char*, kWays> kNames{
-      "routed", "walked", "wrong colour", "shifted", "shifted, colours moved", "dug", "opened and walked", "swapped", "as three", "bridged"};
+      "routed",  "walked",   "wrong colour", "shifted", "shifted, colours moved", "dug", "opened and walked",
+      "swapped", "as three", "bridged"};
   std::string text;
   for (std::size_t w = 0; w < kWays; ++w) {
     if (way_count_[w] == 0) continue;
@@ -131,8 +132,9 @@ bool Repair::fill_by(Way way, std::size_t k, const std::vector<std::pair<int, st
       ++walks_;
       return true;
     case wrong_colour:
-      return std::any_of(movers.begin(), movers.end(),
-                         [&](const auto& mover) { return colour_[mover.second] != wanted_[k] && r_.route_to(mover.second, e); });
+      return std::any_of(movers.begin(), movers.end(), [&](const auto& mover) {
+        return colour_[mover.second] != wanted_[k] && r_.route_to(mover.second, e);
+      });
     case shifted:
     case shifted_any:
       return std::any_of(movers.begin(), movers.end(),
@@ -159,7 +161,6 @@ std::size_t Repair::misplaced() const {
   for (std::size_t k = 0; k < cells_.size(); ++k) n += r_.at(cells_[k]) >= 0 && colour_at(k) != wanted_[k] ? 1 : 0;
   return n;
 }
-
 
 // The modules on a path of target cells from the hole to a cell next to m each step one cell towards the hole,
 // and m steps into the path's last cell. With keep_colours, only through cells holding and wanting the colour the
@@ -231,14 +232,15 @@ bool Repair::put_colours_right(const StopFn& stop) {
 }
 
 // For every cell k of the wrong colour: the modules of the wanted colour that are misplaced too, those whose cell
-// wants k's colour first (a 2-cycle), then by distance; the first exchange that succeeds.
+// wants k's colour first (a 2-cycle), then by distance; a walk into k opened for it, else the first exchange that
+// succeeds (or, with cheapest_ways, the cheapest of them all: put_right_cheapest).
 void Repair::transposition_pass(const StopFn& stop) {
   const std::size_t n = cells_.size();
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t k = in_order(i);
     if (colour_at(k) == wanted_[k]) continue;
     if (stop && stop()) return;
-    std::vector<std::pair<int, std::size_t>> candidates;
+    Candidates candidates;
     for (std::size_t j = 0; j < n; ++j) {
       if (j == k || colour_at(j) != wanted_[k] || colour_at(j) == wanted_[j]) continue;
       const int d = manhattan(cells_[j], cells_[k]);
@@ -248,50 +250,54 @@ void Repair::transposition_pass(const StopFn& stop) {
     }
     std::sort(candidates.begin(), candidates.end());
     if (candidates.size() > kCandidates) candidates.resize(kCandidates);
-    // The ways to put k right: a walk into k opened for it (option -1), or an exchange with a candidate.
-    const auto put_right = [&](std::ptrdiff_t option) {
-      const std::size_t moves_before = r_.moves().size();
-      if (option < 0) {
-        if (!walk_tokens_ || !walk_into_opened(k)) return false;
-        ++walks_;
-        return counted(opened, moves_before);
-      }
-      return exchange(candidates[static_cast<std::size_t>(option)].second, k);
-    };
-    if (!cheapest_) {
-      if (put_right(-1)) continue;
-      if (walk_tokens_) {
-        // The labelled endgame: a direct transposition with any candidate before one as three (190 moves each on
-        // the labelled 4000-module pair, against 85-94 for a direct one) or bridged.
-        (void)in_stages(candidates, k);
-        continue;
-      }
-      for (std::size_t c = 0; c < candidates.size(); ++c) {
-        if (put_right(static_cast<std::ptrdiff_t>(c))) break;
-      }
+    if (cheapest_) {
+      put_right_cheapest(k, candidates);
+    } else if (put_right(k, candidates, -1)) {
       continue;
-    }
-    // Each from the same state, the one of fewest moves per cell it puts right replayed.
-    const Reshaper::Snapshot before = r_.snapshot();
-    const Tally tally = tally_now();
-    const std::size_t wrong = misplaced();
-    std::optional<std::pair<double, std::ptrdiff_t>> best;
-    for (std::ptrdiff_t option = -1; option < static_cast<std::ptrdiff_t>(candidates.size()); ++option) {
-      if (!put_right(option)) continue;
-      const std::size_t now = misplaced();
-      if (now < wrong) {
-        const double cost = static_cast<double>(r_.moves().size() - before.moves) / static_cast<double>(wrong - now);
-        if (!best || cost < best->first) best = std::pair{cost, option};
+    } else if (walk_tokens_) {
+      // The labelled endgame: a direct transposition with any candidate before one as three (190 moves each on
+      // the labelled 4000-module pair, against 85-96 for a direct one) or bridged.
+      (void)in_stages(candidates, k);
+    } else {
+      for (std::size_t c = 0; c < candidates.size(); ++c) {
+        if (put_right(k, candidates, static_cast<std::ptrdiff_t>(c))) break;
       }
-      r_.restore(before);
-      restore_tally(tally);
     }
-    if (best) put_right(best->second);
   }
 }
 
+// One way to put k right: a walk into k opened for it (option -1), or an exchange with candidates[option].
+bool Repair::put_right(std::size_t k, const Candidates& candidates, std::ptrdiff_t option) {
+  const std::size_t moves_before = r_.moves().size();
+  if (option < 0) {
+    if (!walk_tokens_ || !walk_into_opened(k)) return false;
+    ++walks_;
+    return counted(opened, moves_before);
+  }
+  return exchange(candidates[static_cast<std::size_t>(option)].second, k);
+}
+
+// Every way of put_right from the same state; the one of fewest moves per cell it puts right is replayed.
+void Repair::put_right_cheapest(std::size_t k, const Candidates& candidates) {
+  const Reshaper::Snapshot before = r_.snapshot();
+  const Tally tally = tally_now();
+  const std::size_t wrong = misplaced();
+  std::optional<std::pair<double, std::ptrdiff_t>> best;
+  for (std::ptrdiff_t option = -1; option < static_cast<std::ptrdiff_t>(candidates.size()); ++option) {
+    if (!put_right(k, candidates, option)) continue;
+    const std::size_t now = misplaced();
+    if (now < wrong) {
+      const double cost = static_cast<double>(r_.moves().size() - before.moves) / static_cast<double>(wrong - now);
+      if (!best || cost < best->first) best = std::pair{cost, option};
+    }
+    r_.restore(before);
+    restore_tally(tally);
+  }
+  if (best) (void)put_right(k, candidates, best->second);
+}
+
 // Each way of exchange (direct, as three, bridged) with every candidate before the next way.
-bool Repair::in_stages(const std::vector<std::pair<int, std::size_t>>& candidates, std::size_t k) {
+bool Repair::in_stages(const Candidates& candidates, std::size_t k) {
   for (const Way way : {swapped, as_three, bridged}) {
     for (const auto& [score, j] : candidates) {
       if (exchange(j, k, way, way)) return true;

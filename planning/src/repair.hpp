@@ -60,7 +60,19 @@ class Repair {
   static constexpr int kFillReach = 14;  // farthest misplaced module walked into a hole of its colour (Manhattan)
 
   // The ways a hole is filled or a colour put right, counted with their moves (ways()).
-  enum Way : std::size_t { routed, walked, wrong_colour, shifted, shifted_any, channelled, opened, swapped, as_three, bridged, kWays };
+  enum Way : std::size_t {
+    routed,
+    walked,
+    wrong_colour,
+    shifted,
+    shifted_any,
+    channelled,
+    opened,
+    swapped,
+    as_three,
+    bridged,
+    kWays
+  };
   std::array<std::size_t, kWays> way_count_{};
   std::array<std::size_t, kWays> way_moves_{};
   // The counters, to undo an attempt's (transposition_pass compares attempts).
@@ -93,10 +105,13 @@ class Repair {
   bool walk_into_opened(std::size_t k);
   bool open_hole_at(std::size_t k);
   bool walk_token(std::size_t k, std::size_t j, bool own_colour);
+  using Candidates = std::vector<std::pair<int, std::size_t>>;  // (rank, target cell) of exchange partners
   void transposition_pass(const StopFn& stop);
+  bool put_right(std::size_t k, const Candidates& candidates, std::ptrdiff_t option);
+  void put_right_cheapest(std::size_t k, const Candidates& candidates);
   // A transposition of j and k by the ways from `first` to `last` (swapped, as_three, bridged), in that order.
   bool exchange(std::size_t j, std::size_t k, Way first = swapped, Way last = bridged);
-  bool in_stages(const std::vector<std::pair<int, std::size_t>>& candidates, std::size_t k);
+  bool in_stages(const Candidates& candidates, std::size_t k);
   bool bridged_exchange(std::size_t j, std::size_t k);
   bool bridge_around(std::size_t m, const std::vector<graph::Cell>& avoid,
                      std::vector<std::pair<std::size_t, graph::Cell>>& borrowed);
