@@ -20,7 +20,6 @@ namespace {
 using graph::Cell;
 using graph::ModuleId;
 
-
 // The searches' limits: each route stops after node_limit cells, and after kFinishFailures failed routes the whole
 // finishing gives up, so that its work is at most (kFinishFailures + the routes that succeed) · node_limit cells.
 struct Budget {

@@ -226,7 +226,9 @@ TEST(SetAgreement, TheTablesAreFilledInAHeavyFirstPostOrder) {
         // inside v's block of positions (at[v] − size(v), at[v]]: by induction every subtree is one block
         ASSERT_GE(at[c] + s.subtree_size[v], at[v] + 1);
         for (const std::uint32_t d : kids) {
-          if (s.subtree_size[c] > s.subtree_size[d]) ASSERT_LT(at[c], at[d] + 1 - s.subtree_size[d]) << i;
+          if (s.subtree_size[c] > s.subtree_size[d]) {
+            ASSERT_LT(at[c], at[d] + 1 - s.subtree_size[d]) << i;
+          }
         }
       }
     }

@@ -60,7 +60,8 @@ std::string finish_error(const std::vector<Cell>& cells, const std::vector<Funct
   for (const auto& t : target) {
     const auto it = at.find(t.cell);
     if (it == at.end()) return "a target cell ends empty";
-    if (!t.functions.subset_of(functions[it->second])) return "a target cell ends held by a module without its functions";
+    if (!t.functions.subset_of(functions[it->second]))
+      return "a target cell ends held by a module without its functions";
   }
   return "";
 }
