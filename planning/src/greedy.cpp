@@ -24,8 +24,6 @@ Greedy::Greedy(const std::vector<Cell>& start, const std::vector<Cell>& goal, co
   const Cell margin{3, 3, 3};
   grid_ = Grid(low - margin, high + margin);
   goal_ = Grid(low - margin, high + margin);
-  route_ = ScratchGrid(low - margin, high + margin);
-  cost_ = ScratchGrid(low - margin, high + margin);
   box_low_ = low - margin;
   box_high_ = high + margin;
   if (pairs_) free_ = ScratchGrid(box_low_, box_high_);
@@ -45,13 +43,20 @@ Greedy::Greedy(const std::vector<Cell>& start, const std::vector<Cell>& goal, co
   // One flood per colour (a module's trip is to the empty goal cells of its own colour), made on demand.
   std::size_t colours_used = colour_count_.size();
   for (const Cell c : goal) colours_used = std::max(colours_used, static_cast<std::size_t>(goal_.at(c)) + 1);
-  dists_.assign(colours_used, ScratchGrid(low - margin, high + margin));
+  index_box();
+  // With indexed_, the searches' grids share padded_'s box and so its indices.
+  const Cell pad = indexed_ ? Cell{kPad, kPad, kPad} : Cell{0, 0, 0};
+  route_ = ScratchGrid(box_low_ - pad, box_high_ + pad);
+  cost_ = ScratchGrid(box_low_ - pad, box_high_ + pad);
+  dists_.assign(colours_used, ScratchGrid(box_low_ - pad, box_high_ + pad));
   empty_goals_.assign(colours_used, {});
   empty_slot_ = Grid(low - margin, high + margin);
   for (const Cell c : goal) {
     if (!grid_.occupied(c)) add_empty_goal(c);
   }
   flood_states_.assign(colours_used, std::nullopt);
+  spare_dists_ = dists_;
+  spare_states_ = flood_states_;
   for (const Cell c : goal) {
     centre_[0] += c.x;
     centre_[1] += c.y;
@@ -74,9 +79,42 @@ Greedy::Greedy(const std::vector<Cell>& start, const std::vector<Cell>& goal, co
       module_price_[m] = static_cast<int>(std::clamp<std::int64_t>(options.prices->module[m], 0, 1 << 20));
     }
   }
+  on_goal_.assign(pos_.size(), 0);
+  off_goal_count_ = pos_.size();
+  for (std::size_t m = 0; m < pos_.size(); ++m) set_on_goal(m);
   std::mt19937_64 rng(seed);
   tie_.resize(pos_.size());
   for (auto& t : tie_) t = rng();
+}
+
+void Greedy::index_box() {
+  const Cell pad{kPad, kPad, kPad};
+  Grid padded(box_low_ - pad, box_high_ + pad);
+  indexed_ = padded.dense();
+  if (!indexed_) return;
+  const auto in_box = [this](Cell c) {
+    return c.x >= box_low_.x && c.y >= box_low_.y && c.z >= box_low_.z && c.x <= box_high_.x && c.y <= box_high_.y &&
+           c.z <= box_high_.z;
+  };
+  for (int z = box_low_.z - kPad; z <= box_high_.z + kPad; ++z)
+    for (int y = box_low_.y - kPad; y <= box_high_.y + kPad; ++y)
+      for (int x = box_low_.x - kPad; x <= box_high_.x + kPad; ++x) {
+        if (!in_box({x, y, z})) padded.set({x, y, z}, kOutside);
+      }
+  for (std::size_t m = 0; m < pos_.size(); ++m) padded.set(pos_[m], static_cast<std::int32_t>(m));
+  padded_ = std::move(padded);
+  pos_index_.resize(pos_.size());
+  for (std::size_t m = 0; m < pos_.size(); ++m) pos_index_[m] = padded_.index(pos_[m]);
+  const moves::Table& t = moves::kTable;
+  for (std::size_t k = 0; k < t.cell.size(); ++k) gather_step_[k] = padded_.step_of(t.cell[k]);
+  for (std::size_t i = 0; i < kUnit.size(); ++i) {
+    face_step_[i] = padded_.step_of(kUnit[i]);
+    for (std::size_t j = 0; j < 4; ++j) edge_step_[i][j] = padded_.step_of(t.perpendicular[i][j].step);
+  }
+  std::size_t b = 0;
+  for (int dz = -1; dz <= 1; ++dz)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) block_step_[b++] = padded_.step_of({dx, dy, dz});
 }
 
 void Greedy::reprice() {
@@ -110,6 +148,7 @@ void Greedy::reprice() {
     }
   }
   for (auto& f : flood_states_) f.reset();  // the floods are seeded at the prices
+  for (auto& f : spare_states_) f.reset();
   next_round_.reset();
 }
 

@@ -28,6 +28,11 @@ const std::vector<char>& Greedy::articulation() {
 }
 
 std::vector<char> Greedy::compute_articulation() const {
+  if (indexed_) {
+    return articulation_points(pos_.size(), [this](std::size_t v, std::size_t k) -> std::int64_t {
+      return padded_.at_index(pos_index_[v] + face_step_[k]);
+    });
+  }
   return articulation_points(
       pos_.size(), [this](std::size_t v, std::size_t k) -> std::int64_t { return grid_.at(pos_[v] + kUnit[k]); });
 }
@@ -44,46 +49,64 @@ std::deque<Cell> Greedy::seed_empty_goals(ScratchGrid& dist) const {
 }
 
 const ScratchGrid& Greedy::flood(std::int32_t colour) {
-  ScratchGrid& dist_ = dists_[static_cast<std::size_t>(colour)];
-  std::optional<std::uint64_t>& flood_state_ = flood_states_[static_cast<std::size_t>(colour)];
-  if (flood_state_ && *flood_state_ == state_) return dist_;
-  flood_state_ = state_;
+  const auto k = static_cast<std::size_t>(colour);
+  ScratchGrid& dist = dists_[k];
+  std::optional<std::uint64_t>& flood_state = flood_states_[k];
+  if (flood_state && *flood_state == state_) return dist;
+  // The flood before is kept as the spare: a trial move and its undo (unlock(), pair_round()) come back to it.
+  std::swap(dist, spare_dists_[k]);
+  std::swap(flood_state, spare_states_[k]);
+  if (flood_state && *flood_state == state_) return dist;
+  flood_state = state_;
+  dist.clear();
+  if (indexed_) {
+    flood_by(IndexWalk{*this}, dist, index_levels_, colour);
+  } else {
+    flood_by(CellWalk{*this}, dist, levels_, colour);
+  }
+  return dist;
+}
+
+template <class Walk>
+void Greedy::flood_by(const Walk& walk, ScratchGrid& dist, std::vector<std::vector<typename Walk::Key>>& levels,
+                      std::int32_t colour) {
+  using Key = typename Walk::Key;
   // Levels in a bucket queue: with prices the seeds start at different levels.
-  dist_.clear();
-  for (auto& level : levels_) level.clear();
-  const auto push = [&](Cell c, int d) {
-    if (levels_.size() <= static_cast<std::size_t>(d)) levels_.resize(static_cast<std::size_t>(d) + 1);
-    levels_[static_cast<std::size_t>(d)].push_back(c);
+  for (auto& level : levels) level.clear();
+  const auto push = [&](Key c, int d) {
+    if (levels.size() <= static_cast<std::size_t>(d)) levels.resize(static_cast<std::size_t>(d) + 1);
+    levels[static_cast<std::size_t>(d)].push_back(c);
   };
   for (const Cell c : empty_goals_[static_cast<std::size_t>(colour)]) {
-    dist_.set(c, offset_of(c));
-    push(c, offset_of(c));
+    Walk::write(dist, walk.key(c), offset_of(c));
+    push(walk.key(c), offset_of(c));
   }
-  const auto occ = [&](Cell c) { return grid_.occupied(c); };
   const bool truncate = !farthest_first_;
   if (truncate && seen_near_.size() != pos_.size()) seen_near_.assign(pos_.size(), 0);
   ++near_stamp_;
   std::size_t near = 0;
   int last_level = kUnreached;
   // Levels up to last_level (set once kFloodCandidates off-goal modules have been passed), lowest first.
-  for (std::size_t level = 0; level < levels_.size() && static_cast<int>(level) <= last_level; ++level) {
-    for (std::size_t qi = 0; qi < levels_[level].size(); ++qi) {
-      const Cell c = levels_[level][qi];
-      const int d = dist_.at(c);
+  for (std::size_t level = 0; level < levels.size() && static_cast<int>(level) <= last_level; ++level) {
+    for (std::size_t qi = 0; qi < levels[level].size(); ++qi) {
+      const Key c = levels[level][qi];
+      const int d = Walk::read(dist, c);
       if (d != static_cast<int>(level)) continue;  // reached at a lower level since it was queued
-      for_each_move(c, occ, [&](Cell to, MoveKind) {
-        if (!dist_.inside(to)) return;
-        const int known = dist_.at(to);
+      for_each_move_of_mask(walk.mask(c, -1), [&](std::size_t i, int j) {
+        const Key to = walk.target(c, i, j);
+        if (!walk.usable(to)) return;
+        const int known = Walk::read(dist, to);
         if (known >= 0 && known <= d + 1) return;
-        dist_.set(to, d + 1);
+        Walk::write(dist, to, d + 1);
         push(to, d + 1);
       });
       if (!truncate || last_level != kUnreached) continue;
       // The modules that could step onto c (a move spans at most one cell per coordinate).
+      std::size_t b = 0;
       for (int dz = -1; dz <= 1; ++dz)
         for (int dy = -1; dy <= 1; ++dy)
           for (int dx = -1; dx <= 1; ++dx) {
-            const std::int32_t w = grid_.at(c + Cell{dx, dy, dz});
+            const std::int32_t w = walk.module_in_block(c, dx, dy, dz, b++);
             const auto mw = static_cast<std::size_t>(w);
             if (w < 0 || seen_near_[mw] == near_stamp_ || on_goal(mw) || colour_[mw] != colour) {
               continue;
@@ -94,27 +117,29 @@ const ScratchGrid& Greedy::flood(std::int32_t colour) {
       if (near >= kFloodCandidates) last_level = d + kFloodSlack;
     }
   }
-  return dist_;
 }
 
 int Greedy::score(std::size_t m) {
-  const ScratchGrid& dist_ = flood(colour_[m]);
-  const Cell a = pos_[m];
+  const ScratchGrid& dist = flood(colour_[m]);
+  if (indexed_) return score_by(IndexWalk{*this}, dist, m);
+  return score_by(CellWalk{*this}, dist, m);
+}
+
+template <class Walk>
+int Greedy::score_by(const Walk& walk, const ScratchGrid& dist, std::size_t m) const {
+  using Key = typename Walk::Key;
+  const Key a = walk.key(pos_[m]);
   // Every move's target is a face or edge cell of the 3x3x3 block around a: when the flood reached none of them
   // (most modules, the flood stopping near the nearest candidates), the score is unreached without generating the
   // moves.
   bool near = false;
-  for (const Cell o : moves::kTable.cell) {
-    if (dist_.at(a + o) >= 0) {
-      near = true;
-      break;
-    }
-  }
+  for (std::size_t k = 0; k < moves::kTable.cell.size() && !near; ++k)
+    near = Walk::read(dist, walk.gathered(a, k)) >= 0;
   if (!near) return kUnreached;
-  const auto occ = [&](Cell c) { return c != a && grid_.occupied(c); };
+  // (The mask never holds a itself, so the mover reads as absent.)
   int best = kUnreached;
-  for_each_move(a, occ, [&](Cell to, MoveKind) {
-    const int d = dist_.at(to);
+  for_each_move_of_mask(walk.mask(a, -1), [&](std::size_t i, int j) {
+    const int d = Walk::read(dist, walk.target(a, i, j));
     if (d >= 0) best = std::min(best, d + 1);
   });
   return best;

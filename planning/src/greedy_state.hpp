@@ -54,11 +54,7 @@ class Greedy {
   Greedy(const std::vector<Cell>& start, const std::vector<Cell>& goal, const Colours& colours, std::uint64_t seed,
          const GreedyOptions& options);
 
-  [[nodiscard]] std::size_t off_goal() const {
-    std::size_t count = 0;
-    for (std::size_t m = 0; m < pos_.size(); ++m) count += on_goal(m) ? 0 : 1;
-    return count;
-  }
+  [[nodiscard]] std::size_t off_goal() const { return off_goal_count_; }
 
   SearchOutcome run(const StopFn& stop);
 
@@ -69,11 +65,23 @@ class Greedy {
   void place(std::size_t m, Cell to) {
     state_ ^= position_hash(m, pos_[m]);
     grid_.set(pos_[m], -1);
+    if (indexed_) padded_.set(pos_[m], -1);
     if (goal_.occupied(pos_[m])) add_empty_goal(pos_[m]);
     grid_.set(to, static_cast<std::int32_t>(m));
+    if (indexed_) {
+      padded_.set(to, static_cast<std::int32_t>(m));
+      pos_index_[m] = padded_.index(to);
+    }
     if (goal_.occupied(to)) remove_empty_goal(to);
     pos_[m] = to;
     state_ ^= position_hash(m, to);
+    set_on_goal(m);
+  }
+  // Keeps on_goal_ and off_goal_count_ current for module m (place() and the constructor).
+  void set_on_goal(std::size_t m) {
+    const char now = goal_.at(pos_[m]) == colour_[m] ? 1 : 0;
+    off_goal_count_ += static_cast<std::size_t>(on_goal_[m] - now);
+    on_goal_[m] = now;
   }
   // The empty goal cells of each colour (the floods' seeds; their order does not matter: a flood's distances are
   // the same whatever order its seeds come in), kept by place(); empty_slot_ is each one's index in its list.
@@ -98,7 +106,7 @@ class Greedy {
   }
 
   // Module m stands on a goal cell of its own colour.
-  bool on_goal(std::size_t m) const { return goal_.at(pos_[m]) == colour_[m]; }
+  bool on_goal(std::size_t m) const { return on_goal_[m] != 0; }
   // c is an empty goal cell that a module of `colour` may take.
   bool empty_goal_for(Cell c, std::int32_t colour) const { return goal_.at(c) == colour && !grid_.occupied(c); }
 
@@ -132,6 +140,22 @@ class Greedy {
   // plain hole, and its guided search to a cell of its own colour expanded the whole region nearer than that
   // (the labelled 4000-module pair ran into the expansion limit after 2121 rounds).
   const ScratchGrid& flood(std::int32_t colour);
+
+  // flood() and score() walk the box by cell (CellWalk, any box) or, when the box is dense, by box index over
+  // padded_ (IndexWalk: no coordinate arithmetic nor bounds tests in the inner loops, which were most of the
+  // greedy's time at 4000 modules); the same function of the state either way (greedy_rounds.cpp).
+  struct CellWalk;
+  struct IndexWalk;
+  // Sets up padded_ and the index steps (the constructor), when the grown box is dense.
+  void index_box();
+  template <class Walk>
+  void flood_by(const Walk& walk, ScratchGrid& dist, std::vector<std::vector<typename Walk::Key>>& levels,
+                std::int32_t colour);
+  template <class Walk, class Target>
+  std::optional<std::vector<CellMove>> guided_route_by(const Walk& walk, const ScratchGrid& dist, std::size_t m,
+                                                       const Target& target);
+  template <class Walk>
+  int score_by(const Walk& walk, const ScratchGrid& dist, std::size_t m) const;
 
   // Among equally near candidates the one farthest (L1) from the goal's centre goes first, so that the outskirts
   // of the start are pulled in while the modules near the goal still have short trips left; then seeded order.
@@ -178,55 +202,7 @@ class Greedy {
   // a way, which shows within a few cells of it: after kUnreachedBudget expansions that never met a flooded
   // cell the search gives up (the round takes another candidate or unlocks a hole).
   template <class Target>
-  std::optional<std::vector<CellMove>> guided_route(std::size_t m, const Target& target) {
-    ++searches_;
-    const ScratchGrid& dist_ = flood(colour_[m]);
-    const Cell a = pos_[m];
-    const auto occ = [&](Cell c) { return c != a && grid_.occupied(c); };
-    const auto h = [&](Cell c) {
-      const int d = dist_.at(c);
-      return d >= 0 ? d : kUnreachedEstimate;
-    };
-    route_.clear();
-    cost_.clear();
-    route_.set(a, kRouteRoot);
-    cost_.set(a, 0);
-    struct Open {
-      int f;
-      int g;
-      Cell c;
-      bool arrived;  // with prices: at target c, its price paid (f = g + offset)
-      bool operator>(const Open& o) const { return f != o.f ? f > o.f : g < o.g; }
-    };
-    std::priority_queue<Open, std::vector<Open>, std::greater<>> open;
-    open.push({h(a), 0, a, false});
-    std::size_t unflooded = 0;
-    while (!open.empty()) {
-      const Open top = open.top();
-      open.pop();
-      if (cost_.at(top.c) != top.g) continue;  // a stale entry
-      const Cell c = top.c;
-      if (top.arrived) return path_to(a, c);
-      ++expansions_;
-      if (top.f >= kUnreachedEstimate && ++unflooded > kUnreachedBudget) break;
-      if (c != a && target(c)) {
-        // Without prices the nearest target; with them the one of least distance plus price: arriving costs the
-        // target's offset, which the flood heuristic (at most the offset on a target) never overestimates.
-        if (!priced_ || offset_of(c) == 0) return path_to(a, c);
-        open.push({top.g + offset_of(c), top.g, c, true});  // and on through it: a pricier-to-stop cell
-      }
-      for_each_move(c, occ, [&](Cell to, MoveKind kind) {
-        if (!grid_.inside(to)) return;
-        const int g = top.g + 1;
-        const std::int32_t known = cost_.at(to);
-        if (known >= 0 && known <= g) return;
-        cost_.set(to, g);
-        route_.set(to, encode_step(to - c) * 2 + (kind == MoveKind::slide ? 0 : 1));
-        open.push({g + h(to), g, to, false});
-      });
-    }
-    return std::nullopt;
-  }
+  std::optional<std::vector<CellMove>> guided_route(std::size_t m, const Target& target);
 
   // The moves from a to c along route_'s search tree.
   std::vector<CellMove> path_to(Cell a, Cell c) const {
@@ -380,7 +356,22 @@ class Greedy {
   Grid empty_slot_;                             // per empty goal cell: its index in empty_goals_
   Grid grid_;
   Grid goal_;
-  std::vector<ScratchGrid> dists_;  // per colour: flood(colour)'s distances
+  std::vector<ScratchGrid> dists_;  // per colour: flood(colour)'s distances (over padded_'s box when indexed_)
+  // The occupancy again over the box grown by kPad, the cells outside the box marked kOutside, so that a walk by
+  // index from any cell of the box reads its 3x3x3 block and the blocks of its move targets without bounds tests
+  // (only when that box is dense: indexed_). The index steps of the block's cells (IndexWalk).
+  static constexpr int kPad = 2;
+  static constexpr std::int32_t kOutside = -2;
+  bool indexed_ = false;
+  Grid padded_;
+  std::array<std::int64_t, 18> gather_step_{};              // moves::kTable.cell
+  std::array<std::int64_t, 6> face_step_{};                 // kUnit
+  std::array<std::array<std::int64_t, 4>, 6> edge_step_{};  // moves::kTable.perpendicular[i][j].step
+  std::array<std::int64_t, 27> block_step_{};               // the 3x3x3 block, z slowest, x fastest
+  std::vector<std::vector<std::int64_t>> index_levels_;     // flood()'s bucket queue by index
+  std::vector<std::int64_t> pos_index_;                     // per module: its cell's index in padded_
+  std::vector<char> on_goal_;                               // per module: on_goal(m), kept by place()
+  std::size_t off_goal_count_ = 0;
   std::vector<std::uint64_t> tie_;
   bool outskirts_first_ = true;
   bool pairs_ = false;
@@ -390,6 +381,8 @@ class Greedy {
   ScratchGrid cost_;                                        // guided_route()'s path costs
   std::uint64_t state_ = 0;                                 // XOR of position_hash over all modules
   std::vector<std::optional<std::uint64_t>> flood_states_;  // per colour: the state its flood belongs to
+  std::vector<ScratchGrid> spare_dists_;                    // per colour: the flood before (flood())
+  std::vector<std::optional<std::uint64_t>> spare_states_;  // and its state
   std::optional<std::uint64_t> articulation_state_;         // the state articulation_ belongs to
   std::vector<char> articulation_;
   std::optional<std::pair<std::uint64_t, Found>> next_round_;  // a round found by unlock(), for its state
@@ -414,5 +407,125 @@ class Greedy {
   std::vector<std::uint32_t> seen_near_;  // flood(): modules off the goal passed, by stamp
   std::uint32_t near_stamp_ = 0;
 };
+
+// The greedy's walks (flood(), score(), guided_route()): by cell, any box.
+struct Greedy::CellWalk {
+  using Key = Cell;
+  const Greedy& greedy;
+
+  [[nodiscard]] Key key(Cell c) const { return c; }
+  // The cells a move reads that hold a module other than `except` (-1: none), as occupied_mask().
+  [[nodiscard]] std::uint32_t mask(Key c, std::int32_t except) const {
+    return occupied_mask(c, [this, except](Cell x) {
+      const std::int32_t w = greedy.grid_.at(x);
+      return w >= 0 && w != except;
+    });
+  }
+  // The target of for_each_move_of_mask()'s move (i, j) from c.
+  [[nodiscard]] static Key target(Key c, std::size_t i, int j) { return c + step(i, j); }
+  [[nodiscard]] static Cell step(std::size_t i, int j) {
+    return j < 0 ? kUnit[i] : moves::kTable.perpendicular[i][static_cast<std::size_t>(j)].step;
+  }
+  [[nodiscard]] bool usable(Key to) const { return greedy.grid_.inside(to); }
+  // Cell k of moves::kTable.cell around c, and cell b (z slowest, x fastest) of the 3x3x3 block, d its offset.
+  [[nodiscard]] static Key gathered(Key c, std::size_t k) { return c + moves::kTable.cell[k]; }
+  [[nodiscard]] std::int32_t module_in_block(Key c, int dx, int dy, int dz, std::size_t /*b*/) const {
+    return greedy.grid_.at(c + Cell{dx, dy, dz});
+  }
+  [[nodiscard]] static std::int32_t read(const ScratchGrid& g, Key c) { return g.at(c); }
+  static void write(ScratchGrid& g, Key c, std::int32_t v) { g.set(c, v); }
+};
+
+// By box index over padded_ (dense boxes): every cell a walk reaches lies in the box (each target is checked
+// against kOutside), so its block, and the blocks of its targets, lie in padded_'s box.
+struct Greedy::IndexWalk {
+  using Key = std::int64_t;
+  const Greedy& greedy;
+
+  [[nodiscard]] Key key(Cell c) const { return greedy.padded_.index(c); }
+  [[nodiscard, gnu::always_inline]] std::uint32_t mask(Key c, std::int32_t except) const {
+    const moves::Table& t = moves::kTable;
+    std::uint32_t m = 0;
+    for (std::size_t k = 0; k < t.cell.size(); ++k) {
+      const std::int32_t w = greedy.padded_.at_index(c + greedy.gather_step_[k]);
+      if (w >= 0 && w != except) m |= std::uint32_t{1} << t.bit[k];
+    }
+    return m;
+  }
+  [[nodiscard]] Key target(Key c, std::size_t i, int j) const {
+    return j < 0 ? c + greedy.face_step_[i] : c + greedy.edge_step_[i][static_cast<std::size_t>(j)];
+  }
+  [[nodiscard]] static Cell step(std::size_t i, int j) { return CellWalk::step(i, j); }
+  [[nodiscard]] bool usable(Key to) const { return greedy.padded_.at_index(to) != kOutside; }
+  [[nodiscard]] Key gathered(Key c, std::size_t k) const { return c + greedy.gather_step_[k]; }
+  [[nodiscard]] std::int32_t module_in_block(Key c, int, int, int, std::size_t b) const {
+    return greedy.padded_.at_index(c + greedy.block_step_[b]);
+  }
+  [[nodiscard]] static std::int32_t read(const ScratchGrid& g, Key i) { return g.at_index(i); }
+  static void write(ScratchGrid& g, Key i, std::int32_t v) { g.set_index(i, v); }
+};
+
+template <class Target>
+std::optional<std::vector<CellMove>> Greedy::guided_route(std::size_t m, const Target& target) {
+  ++searches_;
+  const ScratchGrid& dist = flood(colour_[m]);
+  if (indexed_) return guided_route_by(IndexWalk{*this}, dist, m, target);
+  return guided_route_by(CellWalk{*this}, dist, m, target);
+}
+
+template <class Walk, class Target>
+std::optional<std::vector<CellMove>> Greedy::guided_route_by(const Walk& walk, const ScratchGrid& dist, std::size_t m,
+                                                             const Target& target) {
+  using Key = typename Walk::Key;
+  const Cell a = pos_[m];
+  const Key ak = walk.key(a);
+  const auto h = [&](Key c) {
+    const int d = Walk::read(dist, c);
+    return d >= 0 ? d : kUnreachedEstimate;
+  };
+  route_.clear();
+  cost_.clear();
+  Walk::write(route_, ak, kRouteRoot);
+  Walk::write(cost_, ak, 0);
+  struct Open {
+    int f;
+    int g;
+    Cell c;
+    Key key;
+    bool arrived;  // with prices: at target c, its price paid (f = g + offset)
+    bool operator>(const Open& o) const { return f != o.f ? f > o.f : g < o.g; }
+  };
+  std::priority_queue<Open, std::vector<Open>, std::greater<>> open;
+  open.push({h(ak), 0, a, ak, false});
+  std::size_t unflooded = 0;
+  const auto mover = static_cast<std::int32_t>(m);  // reads as absent
+  while (!open.empty()) {
+    const Open top = open.top();
+    open.pop();
+    if (Walk::read(cost_, top.key) != top.g) continue;  // a stale entry
+    const Cell c = top.c;
+    if (top.arrived) return path_to(a, c);
+    ++expansions_;
+    if (top.f >= kUnreachedEstimate && ++unflooded > kUnreachedBudget) break;
+    if (c != a && target(c)) {
+      // Without prices the nearest target; with them the one of least distance plus price: arriving costs the
+      // target's offset, which the flood heuristic (at most the offset on a target) never overestimates.
+      if (!priced_ || offset_of(c) == 0) return path_to(a, c);
+      open.push({top.g + offset_of(c), top.g, c, top.key, true});  // and on through it: a pricier-to-stop cell
+    }
+    for_each_move_of_mask(walk.mask(top.key, mover), [&](std::size_t i, int j) {
+      const Key to = walk.target(top.key, i, j);
+      if (!walk.usable(to)) return;
+      const int g = top.g + 1;
+      const std::int32_t known = Walk::read(cost_, to);
+      if (known >= 0 && known <= g) return;
+      Walk::write(cost_, to, g);
+      const Cell step = Walk::step(i, j);
+      Walk::write(route_, to, encode_step(step) * 2 + (j < 0 ? 0 : 1));
+      open.push({g + h(to), g, c + step, to, false});
+    });
+  }
+  return std::nullopt;
+}
 
 }  // namespace mrs::planning::detail

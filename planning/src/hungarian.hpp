@@ -143,6 +143,24 @@ inline T relax_columns(std::size_t m, const std::int32_t* __restrict row, T barr
   }
   return best;
 }
+// The first column j in 1..m with minv[j] == best that is not scanned (used[j] == 0), 0 if none: blocks of
+// kMinimumBlock columns are tested branch-free (vectorised), and only the block that holds it column by column
+// (a scan that stopped at the first match was as long as the relaxation itself at 4000 modules).
+template <class T>
+inline std::size_t first_at_minimum(std::size_t m, T best, const T* __restrict mv, const T* __restrict us) {
+  constexpr std::size_t kMinimumBlock = 32;
+  for (std::size_t from = 1; from <= m; from += kMinimumBlock) {
+    const std::size_t to = std::min(m + 1, from + kMinimumBlock);
+    T any = 0;
+    for (std::size_t j = from; j < to; ++j) any |= -static_cast<T>(mv[j] == best) & ~us[j];
+    if (any == 0) continue;
+    for (std::size_t j = from; j < to; ++j) {
+      if (us[j] == 0 && mv[j] == best) return j;
+    }
+  }
+  return 0;
+}
+
 // The 32-bit form, compiled for AVX2 too and chosen at load time on processors that have it (hungarian.cpp).
 std::int32_t relax_columns_int32(std::size_t m, const std::int32_t* row, std::int32_t barred, std::int32_t shift,
                                  std::int32_t step, std::int32_t* mv, std::int32_t* wy, const std::int32_t* vv,
@@ -212,13 +230,8 @@ inline std::optional<std::vector<std::size_t>> dense_hungarian_until(std::size_t
       } else {
         best = relax_columns(m, row, barred, shift, static_cast<T>(j0), minv.data(), way.data(), v.data(), used.data());
       }
-      std::size_t j1 = 0;  // the first unscanned column at the minimum, as the scalar form's strict comparison
-      for (std::size_t j = 1; j <= m; ++j) {
-        if (used[j] == 0 && minv[j] == best) {
-          j1 = j;
-          break;
-        }
-      }
+      // The first unscanned column at the minimum, as the scalar form's strict comparison.
+      const std::size_t j1 = first_at_minimum(m, best, minv.data(), used.data());
       total = best;
       j0 = j1;
       if (j0 == 0 || total >= kLimit - bound) {  // (j0 == 0, every column scanned, cannot happen for m >= k)

@@ -57,6 +57,14 @@ class Grid {
     }
   }
   [[nodiscard]] bool inside(Cell c) const { return !dense_ || index(c) >= 0; }
+  [[nodiscard]] bool dense() const { return dense_; }
+  // Dense boxes only: the value at a box index (index() of a cell inside the box), and the index steps of one
+  // cell along y and z (x steps by 1), for searches that walk the box by index instead of by cell.
+  [[nodiscard, gnu::always_inline]] std::int32_t at_index(std::int64_t i) const {
+    return cells_[static_cast<std::size_t>(i)];
+  }
+  void set_index(std::int64_t i, std::int32_t value) { cells_[static_cast<std::size_t>(i)] = value; }
+  [[nodiscard]] std::int64_t step_of(Cell d) const { return (d.z * sy_ + d.y) * sx_ + d.x; }
   /// The cell's index in the box (x fastest), -1 outside it; dense or not.
   [[nodiscard, gnu::always_inline]] std::int64_t index(Cell c) const {
     const std::int64_t x = static_cast<std::int64_t>(c.x) - low_.x;
@@ -87,17 +95,31 @@ class ScratchGrid {
   [[nodiscard]] bool inside(Cell c) const { return grid_.inside(c); }
   [[nodiscard]] std::int64_t index(Cell c) const { return grid_.index(c); }
   void set(Cell c, std::int32_t value) {
-    grid_.set(c, value);
-    written_.push_back(c);
+    if (!grid_.dense()) {
+      grid_.set(c, value);
+      written_.push_back(c);
+      return;
+    }
+    const std::int64_t i = grid_.index(c);
+    if (i >= 0) set_index(i, value);
+  }
+  // Dense boxes only (Grid::at_index).
+  [[nodiscard, gnu::always_inline]] std::int32_t at_index(std::int64_t i) const { return grid_.at_index(i); }
+  void set_index(std::int64_t i, std::int32_t value) {
+    grid_.set_index(i, value);
+    written_index_.push_back(i);
   }
   void clear() {
     for (const Cell c : written_) grid_.set(c, -1);
+    for (const std::int64_t i : written_index_) grid_.set_index(i, -1);
     written_.clear();
+    written_index_.clear();
   }
 
  private:
   Grid grid_;
-  std::vector<Cell> written_;
+  std::vector<Cell> written_;                // sparse boxes
+  std::vector<std::int64_t> written_index_;  // dense boxes
 };
 
 // The 18 cells of the 3x3x3 block around a cell that a move can read (6 faces, 12 edges; no corner), as bits of a
@@ -145,31 +167,55 @@ constexpr Table make_table() {
 inline constexpr Table kTable = make_table();
 }  // namespace moves
 
+// The cells of the 3x3x3 block around `from` that a move reads (moves::kTable.cell), as a mask of block bits:
+// occupied(c) says whether c holds another module.
+template <class Occupied>
+[[nodiscard, gnu::always_inline]] inline std::uint32_t occupied_mask(Cell from, const Occupied& occupied) {
+  const moves::Table& t = moves::kTable;
+  std::uint32_t mask = 0;
+  for (std::size_t k = 0; k < t.cell.size(); ++k) {
+    if (occupied(from + t.cell[k])) mask |= std::uint32_t{1} << t.bit[k];
+  }
+  return mask;
+}
+
+// The legal moves of a module whose neighbourhood is `mask` (occupied_mask): f(i, -1) for the slide along
+// kUnit[i], f(i, j) for the convex transition to kTable.perpendicular[i][j].step; slides first, by i, then the
+// convex transitions by i, then j. A convex target a + d + n has two corners (d then n, or n then d), but their
+// conditions exclude each other (one needs a + n occupied and a + d empty, the other the reverse), so every
+// target is reported once.
+template <class F>
+[[gnu::always_inline]] inline void for_each_move_of_mask(std::uint32_t mask, F&& f) {
+  const moves::Table& t = moves::kTable;
+  const auto held = [mask](int bit) { return ((mask >> bit) & 1U) != 0; };
+  for (std::size_t i = 0; i < 6; ++i) {
+    if (held(t.face[i])) continue;
+    bool slide = false;
+    for (const moves::Pair& p : t.perpendicular[i]) slide = slide || (held(p.n) && held(p.edge));
+    if (slide) f(i, -1);
+  }
+  for (std::size_t i = 0; i < 6; ++i) {
+    if (held(t.face[i])) continue;
+    for (std::size_t j = 0; j < 4; ++j) {
+      const moves::Pair& p = t.perpendicular[i][j];
+      if (held(p.n) && !held(p.edge)) f(i, static_cast<int>(j));
+    }
+  }
+}
+
 // Calls f(to, kind) for every legal move of a module at `from`, where `occupied(c)` says whether c holds
 // another module (the caller makes the mover itself read as empty). Targets are distinct. Order: the slides by
 // kUnit's d, then the convex transitions by d, then n.
 template <class Occupied, class F>
 void for_each_move(Cell from, const Occupied& occupied, F&& f) {
   const moves::Table& t = moves::kTable;
-  std::uint32_t mask = 0;
-  for (std::size_t k = 0; k < t.cell.size(); ++k) {
-    if (occupied(from + t.cell[k])) mask |= std::uint32_t{1} << t.bit[k];
-  }
-  const auto held = [mask](int bit) { return ((mask >> bit) & 1U) != 0; };
-  for (std::size_t i = 0; i < 6; ++i) {
-    if (held(t.face[i])) continue;
-    bool slide = false;
-    for (const moves::Pair& p : t.perpendicular[i]) slide = slide || (held(p.n) && held(p.edge));
-    if (slide) f(from + kUnit[i], MoveKind::slide);
-  }
-  // A convex target a + d + n has two corners (d then n, or n then d), but their conditions exclude each other
-  // (one needs a + n occupied and a + d empty, the other the reverse), so every target is reported once.
-  for (std::size_t i = 0; i < 6; ++i) {
-    if (held(t.face[i])) continue;
-    for (const moves::Pair& p : t.perpendicular[i]) {
-      if (held(p.n) && !held(p.edge)) f(from + p.step, MoveKind::convex);
+  for_each_move_of_mask(occupied_mask(from, occupied), [&](std::size_t i, int j) {
+    if (j < 0) {
+      f(from + kUnit[i], MoveKind::slide);
+    } else {
+      f(from + t.perpendicular[i][static_cast<std::size_t>(j)].step, MoveKind::convex);
     }
-  }
+  });
 }
 
 // True when the occupied face neighbours of v are joined by occupied cells of the 3x3x3 block around v, v
