@@ -115,6 +115,8 @@ void Greedy::index_box() {
   for (int dz = -1; dz <= 1; ++dz)
     for (int dy = -1; dy <= 1; ++dy)
       for (int dx = -1; dx <= 1; ++dx) block_step_[b++] = padded_.step_of({dx, dy, dz});
+  masks_.assign(static_cast<std::size_t>(padded_.volume()), 0);
+  for (const std::int64_t x : pos_index_) mark_in_masks(x, true);
 }
 
 void Greedy::reprice() {

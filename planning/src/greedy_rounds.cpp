@@ -92,7 +92,7 @@ void Greedy::flood_by(const Walk& walk, ScratchGrid& dist, std::vector<std::vect
       const Key c = levels[level][qi];
       const int d = Walk::read(dist, c);
       if (d != static_cast<int>(level)) continue;  // reached at a lower level since it was queued
-      for_each_move_of_mask(walk.mask(c, -1), [&](std::size_t i, int j) {
+      for_each_move_of_mask(walk.mask(c), [&](std::size_t i, int j) {
         const Key to = walk.target(c, i, j);
         if (!walk.usable(to)) return;
         const int known = Walk::read(dist, to);
@@ -138,7 +138,7 @@ int Greedy::score_by(const Walk& walk, const ScratchGrid& dist, std::size_t m) c
   if (!near) return kUnreached;
   // (The mask never holds a itself, so the mover reads as absent.)
   int best = kUnreached;
-  for_each_move_of_mask(walk.mask(a, -1), [&](std::size_t i, int j) {
+  for_each_move_of_mask(walk.mask(a), [&](std::size_t i, int j) {
     const int d = Walk::read(dist, walk.target(a, i, j));
     if (d >= 0) best = std::min(best, d + 1);
   });
@@ -177,7 +177,7 @@ std::optional<Found> Greedy::find_round(bool from_goal) {
   });
   std::size_t tried_reached = 0;
   std::size_t tried_unreached = 0;
-  std::size_t searches = 0;
+  std::size_t work = 0;  // movable()'s connectivity searches this round
   // The tries are counted per class: functional modules whose cells are still out of reach (a snake's far end)
   // must not use up the round before a plain module is tried.
   int klass_now = candidates.empty() ? 0 : candidates.front().klass;
@@ -188,18 +188,21 @@ std::optional<Found> Greedy::find_round(bool from_goal) {
       tried_unreached = 0;
     }
     if (c.score == kUnreached ? tried_unreached >= kUnreachedTries : tried_reached >= kReachedTries) continue;
-    if (!movable(c.module, searches)) continue;
+    if (!movable(c.module, work)) continue;
     ++(c.score == kUnreached ? tried_unreached : tried_reached);
     if (auto path = route(c.module)) return Found{c.module, std::move(*path)};
   }
   return std::nullopt;
 }
 
-bool Greedy::movable(std::size_t m, std::size_t& searches) {
+bool Greedy::movable(std::size_t m, std::size_t& work) {
   if (articulation_state_ && *articulation_state_ == state_) return articulation_[m] == 0;
   if (neighbours_joined_locally(pos_[m])) return true;
-  if (++searches > kLocalSearches) return articulation()[m] == 0;
-  return others_connected_without(m);
+  if (work > pos_.size()) return articulation()[m] == 0;
+  const std::uint64_t before = connectivity_cells_;
+  const bool connected = others_connected_without(m);
+  work += static_cast<std::size_t>(connectivity_cells_ - before) + 1;
+  return connected;
 }
 
 bool Greedy::others_connected_without(std::size_t m) {
@@ -240,6 +243,7 @@ bool Greedy::others_connected_without(std::size_t m) {
         continue;
       }
       const std::size_t x = queue[q][head[q]++];
+      ++connectivity_cells_;
       for (const Cell d : kUnit) {
         const std::int32_t w = grid_.at(pos_[x] + d);
         if (w < 0) continue;

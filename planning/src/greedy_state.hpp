@@ -70,7 +70,9 @@ class Greedy {
     grid_.set(to, static_cast<std::int32_t>(m));
     if (indexed_) {
       padded_.set(to, static_cast<std::int32_t>(m));
+      mark_in_masks(pos_index_[m], false);
       pos_index_[m] = padded_.index(to);
+      mark_in_masks(pos_index_[m], true);
     }
     if (goal_.occupied(to)) remove_empty_goal(to);
     pos_[m] = to;
@@ -251,8 +253,11 @@ class Greedy {
   // Module m is not an articulation point. Decided from the articulation pass when it is current; else locally:
   // when m's face neighbours are joined by modules inside the 3x3x3 block around m (not through m), the others
   // stay connected without it (every component of the rest holds a neighbour of m); else by a breadth-first
-  // search without m, and after kLocalSearches of those in one round by the full pass. Exact either way.
-  bool movable(std::size_t m, std::size_t& searches);
+  // search without m; once those searches have expanded more modules than there are in one round (`work`, zero
+  // at the round's start), by the full pass, O(n). Exact either way, so the rule moves time only: after a fixed 8
+  // searches, the passes were a tenth of the 4000-module pair's time, most rounds' searches stopping after a
+  // few modules each.
+  bool movable(std::size_t m, std::size_t& work);
 
   bool neighbours_joined_locally(Cell v) const {
     return detail::neighbours_joined_locally(v, [this](Cell c) { return grid_.occupied(c); });
@@ -336,7 +341,6 @@ class Greedy {
   static constexpr std::size_t kUnreachedBudget = 512;
   static constexpr std::size_t kMaxEvictions = 4;  // per module, over the whole run
   static constexpr std::size_t kReachedTries = 8;
-  static constexpr std::size_t kLocalSearches = 8;
   static constexpr std::size_t kFloodCandidates = 64;
   static constexpr int kFloodSlack = 2;  // per round, before the full articulation pass
   static constexpr std::size_t kUnreachedTries = 2;
@@ -370,7 +374,19 @@ class Greedy {
   std::array<std::int64_t, 27> block_step_{};               // the 3x3x3 block, z slowest, x fastest
   std::vector<std::vector<std::int64_t>> index_levels_;     // flood()'s bucket queue by index
   std::vector<std::int64_t> pos_index_;                     // per module: its cell's index in padded_
-  std::vector<char> on_goal_;                               // per module: on_goal(m), kept by place()
+  // Per cell of padded_'s box: occupied_mask() of the cell, kept by place() (one read instead of 18 per cell that
+  // a flood, a score or a route expands).
+  std::vector<std::uint32_t> masks_;
+  // The module at box index x came (`held`) or left: the bit of x in the masks of the cells that read it.
+  void mark_in_masks(std::int64_t x, bool held) {
+    const moves::Table& t = moves::kTable;
+    for (std::size_t k = 0; k < t.cell.size(); ++k) {
+      std::uint32_t& mask = masks_[static_cast<std::size_t>(x - gather_step_[k])];
+      const std::uint32_t bit = std::uint32_t{1} << t.bit[k];
+      mask = held ? mask | bit : mask & ~bit;
+    }
+  }
+  std::vector<char> on_goal_;  // per module: on_goal(m), kept by place()
   std::size_t off_goal_count_ = 0;
   std::vector<std::uint64_t> tie_;
   bool outskirts_first_ = true;
@@ -399,7 +415,8 @@ class Greedy {
   Cell box_high_;
   std::array<double, 3> centre_{0.0, 0.0, 0.0};
   std::uint64_t searches_ = 0;
-  std::uint64_t expansions_ = 0;  // cells expanded by the single-module searches, over the run
+  std::uint64_t expansions_ = 0;          // cells expanded by the single-module searches, over the run
+  std::uint64_t connectivity_cells_ = 0;  // modules expanded by others_connected_without(), over the run
   std::size_t evictions_ = 0;
   std::vector<std::uint32_t> label_;  // others_connected_without(): search per module, by stamp
   std::uint32_t label_stamp_ = 0;
@@ -414,12 +431,9 @@ struct Greedy::CellWalk {
   const Greedy& greedy;
 
   [[nodiscard]] Key key(Cell c) const { return c; }
-  // The cells a move reads that hold a module other than `except` (-1: none), as occupied_mask().
-  [[nodiscard]] std::uint32_t mask(Key c, std::int32_t except) const {
-    return occupied_mask(c, [this, except](Cell x) {
-      const std::int32_t w = greedy.grid_.at(x);
-      return w >= 0 && w != except;
-    });
+  // The cells a move from c reads that hold a module, as occupied_mask().
+  [[nodiscard]] std::uint32_t mask(Key c) const {
+    return occupied_mask(c, [this](Cell x) { return greedy.grid_.occupied(x); });
   }
   // The target of for_each_move_of_mask()'s move (i, j) from c.
   [[nodiscard]] static Key target(Key c, std::size_t i, int j) { return c + step(i, j); }
@@ -443,15 +457,7 @@ struct Greedy::IndexWalk {
   const Greedy& greedy;
 
   [[nodiscard]] Key key(Cell c) const { return greedy.padded_.index(c); }
-  [[nodiscard, gnu::always_inline]] std::uint32_t mask(Key c, std::int32_t except) const {
-    const moves::Table& t = moves::kTable;
-    std::uint32_t m = 0;
-    for (std::size_t k = 0; k < t.cell.size(); ++k) {
-      const std::int32_t w = greedy.padded_.at_index(c + greedy.gather_step_[k]);
-      if (w >= 0 && w != except) m |= std::uint32_t{1} << t.bit[k];
-    }
-    return m;
-  }
+  [[nodiscard]] std::uint32_t mask(Key c) const { return greedy.masks_[static_cast<std::size_t>(c)]; }
   [[nodiscard]] Key target(Key c, std::size_t i, int j) const {
     return j < 0 ? c + greedy.face_step_[i] : c + greedy.edge_step_[i][static_cast<std::size_t>(j)];
   }
@@ -498,7 +504,6 @@ std::optional<std::vector<CellMove>> Greedy::guided_route_by(const Walk& walk, c
   std::priority_queue<Open, std::vector<Open>, std::greater<>> open;
   open.push({h(ak), 0, a, ak, false});
   std::size_t unflooded = 0;
-  const auto mover = static_cast<std::int32_t>(m);  // reads as absent
   while (!open.empty()) {
     const Open top = open.top();
     open.pop();
@@ -513,7 +518,11 @@ std::optional<std::vector<CellMove>> Greedy::guided_route_by(const Walk& walk, c
       if (!priced_ || offset_of(c) == 0) return path_to(a, c);
       open.push({top.g + offset_of(c), top.g, c, top.key, true});  // and on through it: a pricier-to-stop cell
     }
-    for_each_move_of_mask(walk.mask(top.key, mover), [&](std::size_t i, int j) {
+    // The mover reads as absent: its cell's bit cleared when it is in the block around c.
+    const Cell o = a - c;
+    const bool beside = std::max({std::abs(o.x), std::abs(o.y), std::abs(o.z)}) <= 1;
+    const std::uint32_t mover_bit = beside ? std::uint32_t{1} << moves::block_bit(o) : 0;
+    for_each_move_of_mask(walk.mask(top.key) & ~mover_bit, [&](std::size_t i, int j) {
       const Key to = walk.target(top.key, i, j);
       if (!walk.usable(to)) return;
       const int g = top.g + 1;

@@ -58,6 +58,7 @@ class Grid {
   }
   [[nodiscard]] bool inside(Cell c) const { return !dense_ || index(c) >= 0; }
   [[nodiscard]] bool dense() const { return dense_; }
+  [[nodiscard]] std::int64_t volume() const { return sx_ * sy_ * sz_; }
   // Dense boxes only: the value at a box index (index() of a cell inside the box), and the index steps of one
   // cell along y and z (x steps by 1), for searches that walk the box by index instead of by cell.
   [[nodiscard, gnu::always_inline]] std::int32_t at_index(std::int64_t i) const {
