@@ -132,6 +132,14 @@ void classify(Unmatched& u, std::span<const graph::Module> smods, std::span<cons
   u.forbidden = static_cast<std::int64_t>(k + 1) * (1 << 22);
 }
 
+// The matrix in 16 bits when every entry fits (-1, forbidden, stays -1), else nothing.
+std::optional<std::vector<std::int16_t>> narrow_costs(const std::int32_t* matrix, std::size_t size) {
+  std::int32_t largest = 0;
+  for (std::size_t i = 0; i < size; ++i) largest = std::max(largest, matrix[i]);
+  if (largest > std::numeric_limits<std::int16_t>::max()) return std::nullopt;
+  return std::vector<std::int16_t>(matrix, matrix + size);
+}
+
 // The exact optimum of the unmatched modules by the Hungarian method (and its prices when asked).
 AssignmentResult assign_exactly(const graph::Configuration& start, const graph::Configuration& goal, const Unmatched& u,
                                 AssignmentResult result, const detail::StopFn& stop, detail::Prices* prices) {
@@ -169,8 +177,16 @@ AssignmentResult assign_exactly(const graph::Configuration& start, const graph::
   detail::Potentials potentials;
   const auto stopped = [&] { return stop && stop(); };
   bool overflow = false;
-  std::optional<std::vector<std::size_t>> solved = detail::dense_hungarian_until<std::int32_t>(
-      k, k, matrix.get(), barred, stopped, prices ? &potentials : nullptr, &overflow);
+  // In 16-bit entries when they fit (every distance of a box under 32767 cells across): each step of the
+  // searches reads a row of the matrix, and at 4000 modules the 32-bit matrix (11 MB) did not stay in the cache.
+  std::optional<std::vector<std::size_t>> solved;
+  if (const auto narrow = narrow_costs(matrix.get(), k * k)) {
+    solved = detail::dense_hungarian_until<std::int32_t>(k, k, narrow->data(), barred, stopped,
+                                                         prices ? &potentials : nullptr, &overflow);
+  } else {
+    solved = detail::dense_hungarian_until<std::int32_t>(k, k, matrix.get(), barred, stopped,
+                                                         prices ? &potentials : nullptr, &overflow);
+  }
   if (overflow) {
     solved = detail::dense_hungarian_until<std::int64_t>(k, k, matrix.get(), barred, stopped,
                                                          prices ? &potentials : nullptr, &overflow);

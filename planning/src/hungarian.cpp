@@ -15,4 +15,13 @@ relax_columns_int32(std::size_t m, const std::int32_t* row, std::int32_t barred,
   return relax_columns<std::int32_t>(m, row, barred, shift, step, mv, wy, vv, us);
 }
 
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+std::int32_t
+relax_columns_int32(std::size_t m, const std::int16_t* row, std::int32_t barred, std::int32_t shift, std::int32_t step,
+                    std::int32_t* mv, std::int32_t* wy, const std::int32_t* vv, const std::int32_t* us) {
+  return relax_columns<std::int32_t>(m, row, barred, shift, step, mv, wy, vv, us);
+}
+
 }  // namespace mrs::planning::detail

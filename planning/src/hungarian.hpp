@@ -126,8 +126,8 @@ inline std::optional<std::vector<std::size_t>> rectangular_hungarian_until(std::
 // One step of an augmenting search over columns 1..m (dense_hungarian_until below): every unscanned column whose
 // path through the row just scanned is shorter takes it (minv, way); returns the least minv over the unscanned
 // columns. Branch-free over flat arrays, which the compiler vectorises. `used` is 0 or -1 (a mask).
-template <class T>
-inline T relax_columns(std::size_t m, const std::int32_t* __restrict row, T barred, T shift, T step, T* __restrict mv,
+template <class T, class R>
+inline T relax_columns(std::size_t m, const R* __restrict row, T barred, T shift, T step, T* __restrict mv,
                        T* __restrict wy, const T* __restrict vv, const T* __restrict us) {
   constexpr T kInf = std::is_same_v<T, std::int32_t> ? T{1} << 30 : std::numeric_limits<T>::max() / 4;
   T best = kInf;
@@ -165,6 +165,10 @@ inline std::size_t first_at_minimum(std::size_t m, T best, const T* __restrict m
 std::int32_t relax_columns_int32(std::size_t m, const std::int32_t* row, std::int32_t barred, std::int32_t shift,
                                  std::int32_t step, std::int32_t* mv, std::int32_t* wy, const std::int32_t* vv,
                                  const std::int32_t* us);
+// The same on a matrix of 16-bit entries (narrow_costs()): half the memory that each step reads.
+std::int32_t relax_columns_int32(std::size_t m, const std::int16_t* row, std::int32_t barred, std::int32_t shift,
+                                 std::int32_t step, std::int32_t* mv, std::int32_t* wy, const std::int32_t* vv,
+                                 const std::int32_t* us);
 
 // The same algorithm on a dense row-major k×m matrix of entries in [0, 2^28), -1 marking a pair that costs
 // `forbidden`, computed in T (std::int32_t or std::int64_t): the same comparisons in the same order, so the same
@@ -173,11 +177,10 @@ std::int32_t relax_columns_int32(std::size_t m, const std::int32_t* row, std::in
 // 64-bit arithmetic were the 4000-module assignment's time). With T = std::int32_t the potentials must stay well
 // inside its range: the search gives up (std::nullopt, `overflow` set) when `forbidden` does not fit or the sum of
 // the searches' path lengths, which bounds every potential, passes 2^28; the caller then runs the 64-bit form.
-template <class T, class Stop>
-inline std::optional<std::vector<std::size_t>> dense_hungarian_until(std::size_t k, std::size_t m,
-                                                                     const std::int32_t* matrix, std::int64_t forbidden,
-                                                                     const Stop& stop, Potentials* potentials,
-                                                                     bool* overflow) {
+template <class T, class R, class Stop>
+inline std::optional<std::vector<std::size_t>> dense_hungarian_until(std::size_t k, std::size_t m, const R* matrix,
+                                                                     std::int64_t forbidden, const Stop& stop,
+                                                                     Potentials* potentials, bool* overflow) {
   constexpr bool narrow = std::is_same_v<T, std::int32_t>;
   constexpr T kInf = narrow ? T{1} << 30 : std::numeric_limits<T>::max() / 4;
   constexpr T kLimit = narrow ? T{1} << 28 : kInf;
@@ -190,7 +193,7 @@ inline std::optional<std::vector<std::size_t>> dense_hungarian_until(std::size_t
   std::vector<char> matched(k + 1, 0);
   for (std::size_t i = 1; i <= k; ++i) {
     if (stop()) return std::nullopt;
-    const std::int32_t* row = matrix + (i - 1) * m;
+    const R* row = matrix + (i - 1) * m;
     T low = kInf;
     for (std::size_t j = 0; j < m; ++j) low = std::min(low, row[j] < 0 ? barred : T{row[j]});
     u[i] = low;
@@ -221,8 +224,8 @@ inline std::optional<std::vector<std::size_t>> dense_hungarian_until(std::size_t
       used[j0] = T{-1};
       since[j0] = total;
       scanned.push_back(j0);
-      const std::int32_t* row = matrix + (p[j0] - 1) * m - 1;  // row[j], j = 1..m
-      const T shift = total - u[p[j0]];  // row p[j0]'s potential is current: its column was scanned just now
+      const R* row = matrix + (p[j0] - 1) * m - 1;  // row[j], j = 1..m
+      const T shift = total - u[p[j0]];             // row p[j0]'s potential is current: its column was scanned just now
       T best;
       if constexpr (narrow) {
         best = relax_columns_int32(m, row, barred, shift, static_cast<T>(j0), minv.data(), way.data(), v.data(),

@@ -6,6 +6,7 @@
 #include <rapidcheck/gtest.h>
 
 #include <algorithm>
+#include <limits>
 #include <cstdint>
 #include <numeric>
 #include <vector>
@@ -140,6 +141,16 @@ void expect_dense_matches_scalar(std::size_t k, std::size_t m, const std::vector
   EXPECT_EQ(*in32, *expected);
   EXPECT_EQ(narrow.row, scalar.row);
   EXPECT_EQ(narrow.column, scalar.column);
+  // The same matrix in 16-bit entries (the goal assignment's form when they fit).
+  if (*std::max_element(matrix.begin(), matrix.end()) > std::numeric_limits<std::int16_t>::max()) return;
+  const std::vector<std::int16_t> halves(matrix.begin(), matrix.end());
+  Potentials half;
+  const auto in16 = dense_hungarian_until<std::int32_t>(k, m, halves.data(), forbidden, never, &half, &overflow);
+  ASSERT_FALSE(overflow);
+  ASSERT_TRUE(in16.has_value());
+  EXPECT_EQ(*in16, *expected);
+  EXPECT_EQ(half.row, scalar.row);
+  EXPECT_EQ(half.column, scalar.column);
 }
 
 }  // namespace
