@@ -246,6 +246,7 @@ PlanResult plan_placed(const graph::Configuration& start, const graph::Configura
   // params.planner through its row of MRS_PLANNING_PLANNERS (planner_runs.hpp); `used` becomes the one that answered.
   PlannerRun run{s, g, colours, params, stop, params.rounds == Rounds::priced ? &prices : nullptr, log, params.planner,
                  {}};
+  run.bound = mincost.lower_bound;
   const detail::SearchOutcome outcome = run_planner(run);
   note(run.note);
   const Planner used = run.used;

@@ -8,7 +8,7 @@ namespace mrs::planning::detail {
 SearchOutcome run_greedy(PlannerRun& run) {
   run.used = Planner::greedy;
   return greedy_with_restarts(run.start, run.goal, run.colours, run.params.seed, run.stop, run.priced, run.log,
-                              run.params.placement == Placement::as_given);
+                              run.params.placement == Placement::as_given, run.bound);
 }
 
 // A* when the instance is small (params.astar_max_modules), the greedy when it is not or when A* gave up.

@@ -26,6 +26,7 @@ struct PlannerRun {
   std::vector<PlanAttempt>* log = nullptr;  // every attempt is recorded here (may be null)
   Planner used;                             // the planner that answered (auto: the one it chose); preset to asked
   std::string note;                         // how the planner was routed (auto's fall-back), before its outcome's note
+  std::size_t bound = 0;                    // the plan's lower bound (the min-cost assignment), 0 when unknown
 
   // Runs `search` as the attempt named `by`: its outcome says so and the attempt is recorded in `log`.
   template <class Search>

@@ -34,14 +34,15 @@ namespace {
 // runs kGreedyRestarts times over seeds seed, seed + 1, cycling through four orders: farthest trip first and
 // nearest first, each with and without the optimal assignment's prices (priced: movers ranked by reduced cost,
 // trips to the target of least distance plus price); it keeps the plan with the fewest moves. Above, it runs
-// once, nearest first and priced (or unpriced without prices). Farthest first helps the
-// catalogue's furniture shapes, where long trips cross flat faces; prices help where nearest-first fills the
-// near holes with the wrong modules (random polycubes: 1.78x -> 1.60x the bound at 4000 modules). Up to
-// kPairTravelLimit modules neighbouring modules may travel as pairs. If no run succeeds, the same seeds are tried
-// nearest first with random ties (which can avoid a dead end; kFallbackRuns of them up to kGreedyRestartLimit
-// modules, kLargeFallbackRuns above: on labelled 300-1000-module pairs they dead-ended as the first run did, at
-// 13 s each for 1000), then the problem backwards, then (up to kSearchFallbackModules modules) weighted A* with a
-// node limit. A first run that dead-ends is first finished by digging (greedy_then_endgame).
+// once, nearest first and priced (or unpriced without prices), and for labelled goals up to
+// kLabelledTwoOrdersLimit modules once more unpriced (both dead ends finished, the shorter kept). Farthest first helps
+// the catalogue's furniture shapes, where long trips cross flat faces; prices help where nearest-first fills the near
+// holes with the wrong modules (random polycubes: 1.78x -> 1.60x the bound at 4000 modules). Up to kPairTravelLimit
+// modules neighbouring modules may travel as pairs. If no run succeeds, the same seeds are tried nearest first with
+// random ties (which can avoid a dead end; kFallbackRuns of them up to kGreedyRestartLimit modules, kLargeFallbackRuns
+// above: on labelled 300-1000-module pairs they dead-ended as the first run did, at 13 s each for 1000), then the
+// problem backwards, then (up to kSearchFallbackModules modules) weighted A* with a node limit. A first run that
+// dead-ends is first finished by digging (greedy_then_endgame).
 constexpr std::size_t kGreedyRestarts = 8;
 constexpr std::size_t kGreedyRestartLimit = 200;
 constexpr std::size_t kFallbackRuns = 8;
@@ -49,6 +50,14 @@ constexpr std::size_t kLargeFallbackRuns = 0;
 constexpr std::size_t kSearchFallbackModules = 40;
 constexpr std::uint64_t kSearchFallbackNodes = 200'000;
 constexpr std::size_t kEndgames = 3;
+// Labelled pairs above kGreedyRestartLimit and up to this many modules get a second forward run, nearest first
+// without prices, and the shorter of the two finished dead ends is kept: neither order wins everywhere (labelled
+// 1000-module random pairs, 5 % wheel and 5 % sense, seeds 1 / 3 / 5 / 7: priced 1.829 / 1.775 / 1.879 / 1.830x the
+// bound, unpriced 1.777 / 1.790 / 1.757 / 1.896x), and each run costs 2-6 s there. The second runs only when the
+// first, finished by the endgame, is above kSecondOrderAbove percent of the bound: the shortening after takes 1.5-4 %
+// off such plans, so a plan finished within 1.82x ends within about 1.8x, and seed 3 is spared 5 s.
+constexpr std::size_t kLabelledTwoOrdersLimit = 1000;
+constexpr std::size_t kSecondOrderAbove = 182;
 // A nudge (nudged_search below) up to this many modules: six one-cell translations, each then 2 x 2 runs.
 constexpr std::size_t kNudgeLimit = 200;
 constexpr std::uint64_t kNudgeSeeds = 2;
@@ -220,8 +229,10 @@ SearchOutcome gather_then_greedy(const std::vector<Cell>& s, const std::vector<C
 
 SearchOutcome greedy_with_restarts(const std::vector<Cell>& s, const std::vector<Cell>& g, const Colours& colours,
                                    std::uint64_t seed, const StopFn& stop, const Prices* prices,
-                                   std::vector<PlanAttempt>* log, bool nudge) {
-  const std::size_t runs = s.size() <= kGreedyRestartLimit ? kGreedyRestarts : 1;
+                                   std::vector<PlanAttempt>* log, bool nudge, std::size_t bound) {
+  const bool small = s.size() <= kGreedyRestartLimit;
+  const bool two_orders = !small && !colours.start.empty() && s.size() <= kLabelledTwoOrdersLimit;
+  const std::size_t runs = small ? kGreedyRestarts : (two_orders ? 2 : 1);
   GreedyOptions options;
   options.pairs = s.size() <= kPairTravelLimit;
   SearchOutcome best;
@@ -242,10 +253,41 @@ SearchOutcome greedy_with_restarts(const std::vector<Cell>& s, const std::vector
     next.expanded += best.expanded;
     return next;
   };
+  // The endgame on the first dead end: straight after the first runs on large instances (where every further
+  // run costs seconds), after every other attempt on small ones (where weighted A* and the random-tie runs find
+  // shorter plans: 60 moves against the endgame's 207 on a 10-module dead end in tests/planning/labelled_test.cpp).
+  // The dead ends with the fewest modules off the goal first, kEndgames of them. A labelled pair's two orders (above
+  // 200 modules) have each dead end finished and the shorter plan kept.
+  const auto endgame = [&] {
+    std::stable_sort(dead_ends.begin(), dead_ends.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (std::size_t i = 0;
+         i < std::min(kEndgames, dead_ends.size()) && (!best.moves || two_orders) && !(stop && stop()); ++i) {
+      const auto since = Clock::now();
+      SearchOutcome finished = greedy_then_endgame(s, g, colours, dead_ends[i].second, seed, stop);
+      record_attempt(log, finished.by, finished, since);
+      finished.expanded += best.expanded;
+      if (finished.moves && (!best.moves || finished.moves->size() < best.moves->size())) {
+        best = std::move(finished);
+      } else {
+        best.expanded = finished.expanded;
+      }
+    }
+    dead_ends.clear();  // each finished once
+  };
+  // Whether a labelled pair's first finished plan is good enough that its second order is not needed: within
+  // kSecondOrderAbove percent of the bound.
+  const auto good_enough = [&] {
+    return best.moves && bound > 0 && best.moves->size() * 100 <= bound * kSecondOrderAbove;
+  };
   for (std::size_t k = 0; k < runs && !(stop && stop()); ++k) {
+    if (two_orders && k == 1) {
+      endgame();
+      if (good_enough()) break;
+    }
     // Orders: farthest first, nearest first, each with and without prices (the priced flood also changes which
     // trip is farthest).
-    const std::size_t order = runs > 1 ? k % 4 : 1;
+    const std::size_t order = small ? k % 4 : (k == 0 ? 1 : 3);
     options.farthest_first = order % 2 == 0;
     options.prices = order == 1 || order == 2 ? prices : nullptr;
     SearchOutcome next = run(seed + k / 4);
@@ -266,33 +308,14 @@ SearchOutcome greedy_with_restarts(const std::vector<Cell>& s, const std::vector
       best = std::move(gathered);
     }
   }
-  // The endgame on the first dead end: straight after the first runs on large instances (where every further
-  // run costs seconds), after every other attempt on small ones (where weighted A* and the random-tie runs find
-  // shorter plans: 60 moves against the endgame's 207 on a 10-module dead end in tests/planning/labelled_test.cpp).
-  // The dead ends with the fewest modules off the goal first, kEndgames of them.
-  const auto endgame = [&] {
-    std::stable_sort(dead_ends.begin(), dead_ends.end(),
-                     [](const auto& a, const auto& b) { return a.first < b.first; });
-    for (std::size_t i = 0; i < std::min(kEndgames, dead_ends.size()) && !best.moves && !(stop && stop()); ++i) {
-      const auto since = Clock::now();
-      SearchOutcome finished = greedy_then_endgame(s, g, colours, dead_ends[i].second, seed, stop);
-      record_attempt(log, finished.by, finished, since);
-      finished.expanded += best.expanded;
-      if (finished.moves) {
-        best = std::move(finished);
-      } else {
-        best.expanded = finished.expanded;
-      }
-    }
-  };
-  const bool large = s.size() > kGreedyRestartLimit;
+  const bool large = !small;
   if (large) {
     endgame();
     if (best.moves) return best;
   }
   options.outskirts_first = false;
   options.farthest_first = false;
-  const std::size_t fallback_runs = s.size() <= kGreedyRestartLimit ? kFallbackRuns : kLargeFallbackRuns;
+  const std::size_t fallback_runs = small ? kFallbackRuns : kLargeFallbackRuns;
   for (std::size_t k = 0; k < fallback_runs && !best.moves && !(stop && stop()); ++k) {
     options.functional_first = k % 2 == 1;
     options.prices = k / 2 % 2 == 0 ? prices : nullptr;

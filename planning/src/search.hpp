@@ -113,10 +113,11 @@ void record_attempt(std::vector<PlanAttempt>* log, std::string name, const Searc
 // The greedy as plan() runs it: several orders and seeds up to 200 modules (the fewest moves kept), random ties
 // on a dead end, then backwards, then (with `nudge`, for goals as given) the start one cell over first, then
 // weighted A* on small instances (portfolio.cpp). `prices` (may be null): the optimal assignment's, for priced
-// runs. Every run is recorded in `log` (may be null).
+// runs. Every run is recorded in `log` (may be null). `bound`: the plan's lower bound, 0 when not known (labelled goals
+// above 200 modules then always get their second order).
 SearchOutcome greedy_with_restarts(const std::vector<graph::Cell>& start, const std::vector<graph::Cell>& goal,
                                    const Colours& colours, std::uint64_t seed, const StopFn& stop, const Prices* prices,
-                                   std::vector<PlanAttempt>* log = nullptr, bool nudge = false);
+                                   std::vector<PlanAttempt>* log = nullptr, bool nudge = false, std::size_t bound = 0);
 
 using Clock = std::chrono::steady_clock;
 
