@@ -225,6 +225,47 @@ SearchOutcome gather_then_greedy(const std::vector<Cell>& s, const std::vector<C
   return gathered;
 }
 
+// After the greedy's runs found no plan: backwards, then (goals as given, up to kNudgeLimit modules) the nudge,
+// then (up to kSearchFallbackModules) weighted A*, each recorded in `log`; `best` takes the first that plans.
+void fall_back_after_dead_end(const std::vector<Cell>& s, const std::vector<Cell>& g, const Colours& colours,
+                              std::uint64_t seed, const StopFn& stop, std::vector<PlanAttempt>* log, bool nudge,
+                              bool pairs, SearchOutcome& best) {
+  // A fallback's outcome, already recorded: its expansions counted, and taken when it has moves.
+  const auto adopt = [&best](SearchOutcome next) {
+    next.expanded += best.expanded;
+    if (next.moves) {
+      best = std::move(next);
+    } else {
+      best.expanded = next.expanded;
+    }
+  };
+  if (!best.moves && !(stop && stop())) {
+    const auto since = Clock::now();
+    SearchOutcome back = backwards_search(s, g, colours, seed, stop, pairs);
+    record_attempt(log, "backwards", back, since);
+    if (back.moves) back.note = "planned backwards, goal into start, and reversed (" + best.note + " forwards)";
+    adopt(std::move(back));
+  }
+  if (!best.moves && nudge && s.size() <= kNudgeLimit && !(stop && stop())) {
+    const auto since = Clock::now();
+    SearchOutcome nudged = nudged_search(s, g, colours, seed, stop, pairs);
+    record_attempt(log, "nudge", nudged, since);
+    adopt(std::move(nudged));
+  }
+  if (!best.moves && s.size() <= kSearchFallbackModules && !(stop && stop())) {
+    // Small labelled dead ends (two functional modules each on the other's cell inside a 10-module shape, where
+    // no blocker can step aside) are what a complete search is for: weighted A* (weight 2) with a node limit.
+    const auto since = Clock::now();
+    SearchOutcome searched = astar_search(s, g, colours, 2.0, kSearchFallbackNodes, stop);
+    record_attempt(log, "weighted astar", searched, since);
+    if (searched.moves) {
+      searched.note = "weighted A* after the greedy's dead end (" + best.note + ")";
+      searched.by = "weighted astar";
+    }
+    adopt(std::move(searched));
+  }
+}
+
 }  // namespace
 
 SearchOutcome greedy_with_restarts(const std::vector<Cell>& s, const std::vector<Cell>& g, const Colours& colours,
@@ -321,40 +362,7 @@ SearchOutcome greedy_with_restarts(const std::vector<Cell>& s, const std::vector
     options.prices = k / 2 % 2 == 0 ? prices : nullptr;
     best = run(seed + k / 2);
   }
-  // A fallback's outcome, already recorded: its expansions counted, and taken when it has moves.
-  const auto adopt = [&best](SearchOutcome next) {
-    next.expanded += best.expanded;
-    if (next.moves) {
-      best = std::move(next);
-    } else {
-      best.expanded = next.expanded;
-    }
-  };
-  if (!best.moves && !(stop && stop())) {
-    const auto since = Clock::now();
-    SearchOutcome back = backwards_search(s, g, colours, seed, stop, options.pairs);
-    record_attempt(log, "backwards", back, since);
-    if (back.moves) back.note = "planned backwards, goal into start, and reversed (" + best.note + " forwards)";
-    adopt(std::move(back));
-  }
-  if (!best.moves && nudge && s.size() <= kNudgeLimit && !(stop && stop())) {
-    const auto since = Clock::now();
-    SearchOutcome nudged = nudged_search(s, g, colours, seed, stop, options.pairs);
-    record_attempt(log, "nudge", nudged, since);
-    adopt(std::move(nudged));
-  }
-  if (!best.moves && s.size() <= kSearchFallbackModules && !(stop && stop())) {
-    // Small labelled dead ends (two functional modules each on the other's cell inside a 10-module shape, where
-    // no blocker can step aside) are what a complete search is for: weighted A* (weight 2) with a node limit.
-    const auto since = Clock::now();
-    SearchOutcome searched = astar_search(s, g, colours, 2.0, kSearchFallbackNodes, stop);
-    record_attempt(log, "weighted astar", searched, since);
-    if (searched.moves) {
-      searched.note = "weighted A* after the greedy's dead end (" + best.note + ")";
-      searched.by = "weighted astar";
-    }
-    adopt(std::move(searched));
-  }
+  fall_back_after_dead_end(s, g, colours, seed, stop, log, nudge, options.pairs, best);
   if (!large) endgame();
   return best;
 }
