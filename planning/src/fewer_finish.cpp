@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <limits>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -34,16 +35,21 @@ struct Budget {
   }
 };
 
-// Routes module p (on a target cell) to the nearest empty cell off the target. When p holds the rest together, a
+// Routes module p (on a target cell) to the nearest empty cell off the target and not beside `clear` (the cells a
+// dig opens, which a module parked beside could plug). When p holds the rest together, a
 // bridge is built first: a module off the target (not p, not a cut itself; the kBridgeCandidates nearest tried) is
 // routed to an empty cell off the target two steps from p's (kBridgeCells nearest tried), after which p may leave.
 // False when no way was found (routes made on the way stay: the caller restores its snapshot).
 inline constexpr std::size_t kBridgeCandidates = 4;
 inline constexpr std::size_t kBridgeCells = 12;
-bool vacate(Reshaper& board, std::size_t p, const std::unordered_set<Cell, graph::CellHash>& on_target,
-            Budget& budget) {
+bool vacate(Reshaper& board, std::size_t p, const std::unordered_set<Cell, graph::CellHash>& on_target, Budget& budget,
+            const std::vector<Cell>& clear = {}) {
   const auto off_target = [&](Cell c) { return !on_target.contains(c) && board.in_box(c); };
-  if (board.rest_connected_without(p)) return budget.route(board, p, off_target);
+  const auto parking = [&](Cell c) {
+    return off_target(c) &&
+           std::none_of(clear.begin(), clear.end(), [c](Cell k) { return graph::manhattan(c, k) <= 1; });
+  };
+  if (board.rest_connected_without(p)) return budget.route(board, p, parking);
   const Cell here = board.where(p);
   std::vector<Cell> cells;  // empty cells off the target, two face steps from p's cell
   for (const Cell a : kUnit) {
@@ -77,43 +83,131 @@ bool vacate(Reshaper& board, std::size_t p, const std::unordered_set<Cell, graph
   return false;
 }
 
-// Fills the target cell `t` (not held): its module, if any, leaves (vacate), then a module off the target with its
-// functions comes in: `first` when it is one (a module index), then the nearest. False when no way was found (the
-// caller restores its snapshot).
-bool fill(Reshaper& board, const std::vector<graph::FunctionSet>& functions, const TargetCell& t, std::size_t first,
-          const std::unordered_map<Cell, graph::FunctionSet, graph::CellHash>& required,
-          const std::unordered_set<Cell, graph::CellHash>& on_target, Budget& budget) {
-  if (const std::int32_t p = board.at(t.cell); p >= 0) {
-    if (!vacate(board, static_cast<std::size_t>(p), on_target, budget)) return false;
+// What a fill knows of the target: the cells and the functions each needs.
+struct TargetMap {
+  std::unordered_map<Cell, graph::FunctionSet, graph::CellHash> required;
+  std::unordered_set<Cell, graph::CellHash> on_target;
+};
+
+// True when every face neighbour of c is occupied: its module has no move, and nothing can come in.
+bool enclosed(const Reshaper& board, Cell c) {
+  return std::all_of(kUnit.begin(), kUnit.end(), [&](Cell d) { return board.at(c + d) >= 0; });
+}
+
+// Vacates the target cell of module p (vacate); when p is enclosed, it digs first: a face neighbour on the target
+// whose module lacks that cell's functions (it must leave anyway) is vacated, and p leaves through its cell.
+bool vacate_or_dig(Reshaper& board, std::size_t p, const std::vector<graph::FunctionSet>& functions,
+                   const TargetMap& map, Budget& budget) {
+  const Cell here = board.where(p);
+  if (!enclosed(board, here)) return vacate(board, p, map.on_target, budget);
+  for (const Cell d : kUnit) {
+    const Cell c = here + d;
+    const std::int32_t q = board.at(c);
+    const auto need = map.required.find(c);
+    if (q < 0 || need == map.required.end() || need->second.subset_of(functions[static_cast<std::size_t>(q)])) continue;
+    const Reshaper::Snapshot before = board.snapshot();
+    if (budget.spent()) return false;
+    if (vacate(board, static_cast<std::size_t>(q), map.on_target, budget, {here, c}) &&
+        vacate(board, p, map.on_target, budget, {here, c}))
+      return true;
+    board.restore(before);
   }
-  const auto may_fill = [&](std::size_t m) {
-    return m < board.size() && !on_target.contains(board.where(m)) && t.functions.subset_of(functions[m]);
+  return false;
+}
+
+// One way to fill a target cell: a module and the moves its leaving will cost later (the refill of the target cell it
+// stood on, estimated by the distance of the nearest module that could refill it; 0 for a module off the target).
+struct FillOption {
+  std::size_t module;
+  std::size_t refill = 0;
+};
+
+// The modules that may fill `t`, the likeliest first: `first` when it stands off the target with the functions, the
+// nearest such modules, the relays (a neighbour on the target with exactly its cell's functions, which steps in and
+// leaves its cell to a later pass: how an enclosed cell is filled), and, last, modules with the functions that hold a
+// target cell needing fewer of them (a `sense` module on a plain cell). `left[m]`: the cells m left by a relay, never
+// entered again by one (no relay undoes another).
+std::vector<FillOption> fill_options(const Reshaper& board, const std::vector<graph::FunctionSet>& functions,
+                                     const TargetCell& t, std::size_t first, const TargetMap& map,
+                                     const std::vector<std::vector<Cell>>& left) {
+  const auto off_target_with = [&](const graph::FunctionSet& f, std::size_t m) {
+    return m < board.size() && !map.on_target.contains(board.where(m)) && f.subset_of(functions[m]);
   };
-  // Last resort: a module with the functions that holds a target cell needing fewer of them (a `sense` module on a
-  // plain cell); its cell is then left to a later pass.
-  const auto may_move_up = [&](std::size_t m) {
-    const auto at = required.find(board.where(m));
-    return at != required.end() && t.functions.subset_of(functions[m]) && !(functions[m] == at->second);
+  const auto refill_estimate = [&](Cell c) {
+    const graph::FunctionSet& f = map.required.at(c);
+    std::size_t best = 1;
+    if (f.empty()) return best;
+    best = std::numeric_limits<std::size_t>::max();
+    for (std::size_t m = 0; m < board.size(); ++m)
+      if (off_target_with(f, m)) best = std::min(best, static_cast<std::size_t>(graph::manhattan(board.where(m), c)));
+    return best == std::numeric_limits<std::size_t>::max() ? 4 * board.size() : best;
   };
+  const bool first_fills = off_target_with(t.functions, first);
   const auto nearest = [&](const auto& admits, std::size_t count) {
     std::vector<std::size_t> out;
     for (std::size_t m = 0; m < board.size(); ++m)
-      if (m != first && admits(m)) out.push_back(m);
+      if ((m != first || !first_fills) && admits(m)) out.push_back(m);
     std::stable_sort(out.begin(), out.end(), [&](std::size_t a, std::size_t b) {
       return graph::manhattan(board.where(a), t.cell) < graph::manhattan(board.where(b), t.cell);
     });
     if (out.size() > count) out.resize(count);
     return out;
   };
-  std::vector<std::size_t> candidates = nearest(may_fill, kFinishCandidates);
-  if (may_fill(first)) candidates.insert(candidates.begin(), first);
-  for (const std::size_t m : nearest(may_move_up, kFinishCandidates / 2)) candidates.push_back(m);
-  for (const std::size_t m : candidates) {
-    if (budget.spent()) return false;
-    if (!board.rest_connected_without(m)) continue;
-    if (budget.route(board, m, [&](Cell c) { return c == t.cell; })) return true;
+  std::vector<FillOption> options;
+  if (first_fills) options.push_back({first});
+  for (const std::size_t m : nearest([&](std::size_t m) { return off_target_with(t.functions, m); }, kFinishCandidates))
+    options.push_back({m});
+  for (const Cell d : kUnit) {
+    const Cell c = t.cell + d;
+    const std::int32_t q = board.at(c);
+    const auto need = map.required.find(c);
+    if (q < 0 || need == map.required.end() || !(functions[static_cast<std::size_t>(q)] == need->second) ||
+        !t.functions.subset_of(need->second))
+      continue;
+    const std::vector<Cell>& gone = left[static_cast<std::size_t>(q)];
+    if (std::find(gone.begin(), gone.end(), t.cell) == gone.end())
+      options.push_back({static_cast<std::size_t>(q), refill_estimate(c)});
   }
-  return false;
+  const auto moves_up = [&](std::size_t m) {
+    const auto at = map.required.find(board.where(m));
+    return at != map.required.end() && t.functions.subset_of(functions[m]) && !(functions[m] == at->second);
+  };
+  for (const std::size_t m : nearest(moves_up, kFinishCandidates / 2))
+    options.push_back({m, refill_estimate(board.where(m))});
+  return options;
+}
+
+// Fills the target cell `t` (not held): its module, if any, leaves (vacate_or_dig), then the cheapest of the first
+// kFinishTrials options that find a route comes in, by its route plus its refill estimate. False when no way was
+// found (the caller restores its snapshot).
+inline constexpr std::size_t kFinishTrials = 3;
+bool fill(Reshaper& board, const std::vector<graph::FunctionSet>& functions, const TargetCell& t, std::size_t first,
+          const TargetMap& map, std::vector<std::vector<Cell>>& left, Budget& budget) {
+  if (const std::int32_t p = board.at(t.cell); p >= 0) {
+    if (!vacate_or_dig(board, static_cast<std::size_t>(p), functions, map, budget)) return false;
+  }
+  const Reshaper::Snapshot start = board.snapshot();
+  std::optional<FillOption> best;
+  std::size_t best_cost = 0, successes = 0;
+  for (const FillOption& o : fill_options(board, functions, t, first, map, left)) {
+    if (budget.spent() || successes == kFinishTrials) break;
+    if (!board.rest_connected_without(o.module)) continue;
+    if (!budget.route(board, o.module, [&](Cell c) { return c == t.cell; })) continue;
+    ++successes;
+    const std::size_t cost = board.moves().size() - start.moves + o.refill;
+    if (!best || cost < best_cost) {
+      best = o;
+      best_cost = cost;
+    }
+    board.restore(start);
+  }
+  if (!best) return false;
+  const Cell from = board.where(best->module);
+  if (!board.route(
+          best->module, [&](Cell c) { return c == t.cell; }, budget.node_limit))
+    return false;
+  if (map.required.contains(from)) left[best->module].push_back(from);
+  return true;
 }
 
 }  // namespace
@@ -124,12 +218,11 @@ std::optional<std::vector<CellMove>> finish_target(const std::vector<Cell>& cell
                                                    const std::vector<std::size_t>& preferred) {
   if (cells.empty() || target.empty()) return std::vector<CellMove>{};
   std::vector<Cell> target_cells;
-  std::unordered_set<Cell, graph::CellHash> on_target;
-  std::unordered_map<Cell, graph::FunctionSet, graph::CellHash> required;
+  TargetMap map;
   for (const TargetCell& t : target) {
     target_cells.push_back(t.cell);
-    on_target.insert(t.cell);
-    required.emplace(t.cell, t.functions);
+    map.on_target.insert(t.cell);
+    map.required.emplace(t.cell, t.functions);
   }
   Cell low = cells.front(), high = low;
   widen(low, high, cells);
@@ -137,14 +230,18 @@ std::optional<std::vector<CellMove>> finish_target(const std::vector<Cell>& cell
   const Cell margin{2, 2, 2};
   Reshaper board(cells, low - margin, high + margin);
   Budget budget{node_limit};
+  std::vector<std::vector<Cell>> left(cells.size());
   const auto held = [&](const TargetCell& t) {
     const std::int32_t m = board.at(t.cell);
     return m >= 0 && t.functions.subset_of(functions[static_cast<std::size_t>(m)]);
   };
+  // The cells to fill, the enclosed ones first: their modules can only leave through a neighbour that must be
+  // vacated anyway (vacate_or_dig), which a neighbour filled first would seal.
   const auto unheld = [&] {
     std::vector<std::size_t> out;
     for (std::size_t i = 0; i < target.size(); ++i)
       if (!held(target[i])) out.push_back(i);
+    std::stable_partition(out.begin(), out.end(), [&](std::size_t i) { return enclosed(board, target[i].cell); });
     return out;
   };
   std::vector<std::size_t> pending = unheld();
@@ -155,14 +252,14 @@ std::optional<std::vector<CellMove>> finish_target(const std::vector<Cell>& cell
       if (held(target[i])) continue;
       const Reshaper::Snapshot before = board.snapshot();
       const std::size_t first = i < preferred.size() ? preferred[i] : board.size();
-      if (fill(board, functions, target[i], first, required, on_target, budget)) {
+      if (fill(board, functions, target[i], first, map, left, budget)) {
         ++filled;
       } else {
         board.restore(before);
       }
     }
     if (filled == 0) break;  // no progress: another pass would do the same
-    pending = unheld();      // a module moved up from a cell needing less left that cell to fill
+    pending = unheld();      // a module moved up or relayed left its cell to fill
   }
   if (!unheld().empty()) return std::nullopt;
   return board.moves();

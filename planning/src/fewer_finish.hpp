@@ -24,11 +24,14 @@ struct TargetCell {
 // From modules on `cells` (functions[i] those of module i), the moves that leave every target cell held by a module
 // whose functions contain the cell's, or nullopt. The spare modules may end anywhere, which a full goal's endgame
 // cannot use: each cell not held yet is first vacated (its module routed to the nearest empty cell off the target,
-// over a bridge when it holds the rest together), then filled by a module with its functions that stands off the
-// target: `preferred[i]` first when given (e.g. the optimal assignment's holder of target[i]), then the nearest (up
-// to kFinishCandidates tried). Cells that cannot be filled yet (nothing to lean on) are tried again after the others,
-// up to kFinishPasses passes. Each route moves one module over the fixed others, legal move by move, the others
-// connected without it; each search stops after node_limit cells, and the whole after kFinishFailures failed
+// over a bridge when it holds the rest together; an enclosed module leaves through a neighbour that must be vacated
+// anyway, dug out first), then filled by the cheapest of a few ways, by route length plus an estimate of what the
+// way leaves to refill: a module with its functions that stands off the target (`preferred[i]` first when given, e.g.
+// the optimal assignment's holder of target[i], then the nearest, up to kFinishCandidates), a relay (a neighbour on
+// the target with exactly its cell's functions steps in and its cell is filled later), or a module with the functions
+// on a target cell needing fewer. Enclosed cells go first; cells that cannot be filled yet are tried again after the
+// others, up to kFinishPasses passes. Each route moves one module over the fixed others, legal move by move, the
+// others connected without it; each search stops after node_limit cells, and the whole after kFinishFailures failed
 // searches. All or nothing: on failure nothing is returned.
 inline constexpr std::size_t kFinishCandidates = 8;
 inline constexpr std::size_t kFinishFailures = 32;

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
+#include <algorithm>
 #include <map>
 #include <random>
 #include <string>
@@ -76,6 +77,56 @@ TEST(FewerFinish, AModuleOnACellNeedingLessMovesUpAndItsCellIsRefilled) {
   ASSERT_TRUE(moves.has_value());
   EXPECT_FALSE(moves->empty());
   EXPECT_EQ(finish_error(cells, functions, target, *moves), "");
+}
+
+// A 5 x 5 x 3 slab of plain modules with grip modules on its top face off the target (columns x = 0 and 4), and
+// `top_grip` a grip module already on the top of the target's centre line; the target is the middle three columns,
+// and its centre line must be grip, bottom and top first in the list.
+struct Slab {
+  std::vector<Cell> cells;
+  std::vector<FunctionSet> functions;
+  std::vector<detail::TargetCell> target;
+};
+Slab slab_with_a_grip_line(bool top_grip) {
+  const FunctionSet plain, grip(std::vector<std::string>{"grip"});
+  Slab s;
+  for (int z = 0; z < 3; ++z)
+    for (int y = 0; y < 5; ++y)
+      for (int x = 0; x < 5; ++x) {
+        s.cells.push_back({x, y, z});
+        const bool off_target_grip = z == 2 && ((x == 0 && (y == 1 || y == 2)) || (x == 4 && y == 2));
+        const bool on_line = top_grip && z == 2 && x == 2 && y == 2;
+        s.functions.push_back(off_target_grip || on_line ? grip : plain);
+      }
+  for (int z = 0; z < 3; ++z)
+    for (int y = 0; y < 5; ++y)
+      for (int x = 1; x < 4; ++x)
+        if (!(x == 2 && y == 2)) s.target.push_back({{x, y, z}, plain});
+  for (const int z : {0, 2, 1}) s.target.push_back({{2, 2, z}, grip});
+  return s;
+}
+
+TEST(FewerFinish, AnEnclosedFunctionCellIsDugOut) {
+  // Filled in the listed order, the middle cell of the line, enclosed on all six faces, would be sealed: its plain
+  // module can only leave through the bottom cell, dug out first, and whatever parks must not plug that way in.
+  const Slab s = slab_with_a_grip_line(false);
+  const auto moves = detail::finish_target(s.cells, s.functions, s.target, 16 * (s.cells.size() + 64));
+  ASSERT_TRUE(moves.has_value());
+  EXPECT_EQ(finish_error(s.cells, s.functions, s.target, *moves), "");
+  EXPECT_LE(moves->size(), 30U);  // three grip modules round the slab's side, and three plain ones out
+}
+
+TEST(FewerFinish, AGripNeighbourStepsIntoAnEnclosedCellAndIsRefilledFromTheSurface) {
+  // The line's top already holds a grip module: it steps down into the dug-out middle (a relay), and a grip module
+  // from the top face takes its place, instead of one routed round the slab's side to come in from below.
+  const Slab s = slab_with_a_grip_line(true);
+  const auto moves = detail::finish_target(s.cells, s.functions, s.target, 16 * (s.cells.size() + 64));
+  ASSERT_TRUE(moves.has_value());
+  EXPECT_EQ(finish_error(s.cells, s.functions, s.target, *moves), "");
+  const Cell top{2, 2, 2}, middle{2, 2, 1};
+  EXPECT_TRUE(std::any_of(moves->begin(), moves->end(),
+                          [&](const detail::CellMove& m) { return m.from == top && m.to == middle; }));
+  EXPECT_LE(moves->size(), 16U);
 }
 
 TEST(FewerFinish, NothingToDoIsNoMoves) {
