@@ -12,6 +12,8 @@
 #include <unordered_map>
 #include <unordered_set>
 #include <algorithm>
+#include <map>
+#include <tuple>
 
 #include "mrs/graph/catalogue.hpp"
 #include "mrs/graph/generators.hpp"
@@ -24,11 +26,64 @@ namespace planning = mrs::planning;
 using mrs::graph::Configuration;
 using Clock = std::chrono::steady_clock;
 
+// What limits the packed sequential plan of the random pair (`seq N`): a module's own moves run one a step, so the
+// makespan is at least its move count; prints the most moves of one module, how many modules make many moves, and
+// per module of the ten busiest its moves, its move distance start -> end, and the steps of its first and last move.
+int sequential_profile(std::size_t n) {
+  const Configuration start = Configuration::from_design(mrs::graph::random_polycube(n, 1));
+  const Configuration goal = Configuration::from_design(mrs::graph::random_polycube(n, 2));
+  const planning::PlanResult r = planning::plan(start, goal);
+  if (r.status != planning::Status::solved) return 1;
+  const planning::ScheduleResult s = planning::schedule(start, r.plan);
+  const planning::Plan& p = s.plan;
+  std::vector<std::size_t> first(n, SIZE_MAX), last(n, 0);
+  std::vector<mrs::graph::Cell> end = start.cells();
+  for (std::size_t k = 0; k < p.steps->size(); ++k) {
+    for (const std::size_t i : (*p.steps)[k]) {
+      const std::size_t m = p.moves[i].module.index();
+      first[m] = std::min(first[m], k + 1);
+      last[m] = k + 1;
+      end[m] = p.moves[i].to;
+    }
+  }
+  std::vector<std::size_t> order(n);
+  for (std::size_t m = 0; m < n; ++m) order[m] = m;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return p.actions[a] > p.actions[b]; });
+  std::size_t over[5] = {0, 0, 0, 0, 0};
+  std::size_t total_d = 0, moved = 0;
+  for (std::size_t m = 0; m < n; ++m) {
+    const std::size_t a = p.actions[m];
+    for (std::size_t t = 0; t < 5; ++t) over[t] += a >= 10 * (t + 1) ? 1 : 0;
+    if (a > 0) {
+      ++moved;
+      total_d += planning::move_distance(start.cells()[m], end[m]);
+    }
+  }
+  std::printf("makespan %zu, chain %zu, moves %zu, moved modules %zu (sum of their distances %zu)\n", p.steps->size(),
+              s.critical_path, p.moves.size(), moved, total_d);
+  std::printf("modules with >=10/20/30/40/50 moves: %zu/%zu/%zu/%zu/%zu\n", over[0], over[1], over[2], over[3],
+              over[4]);
+  for (std::size_t k = 0; k < 10 && k < n; ++k) {
+    const std::size_t m = order[k];
+    std::printf("module %zu: %zu moves, distance %zu, steps %zu..%zu\n", m, static_cast<std::size_t>(p.actions[m]),
+                static_cast<std::size_t>(planning::move_distance(start.cells()[m], end[m])), first[m], last[m]);
+  }
+  // Per tenth of the steps: moves made, and modules moving.
+  const std::size_t tenth = std::max<std::size_t>(1, p.steps->size() / 10);
+  for (std::size_t k0 = 0; k0 < p.steps->size(); k0 += tenth) {
+    std::size_t mv = 0;
+    for (std::size_t k = k0; k < std::min(p.steps->size(), k0 + tenth); ++k) mv += (*p.steps)[k].size();
+    std::printf("steps %zu..%zu: %zu moves\n", k0 + 1, std::min(p.steps->size(), k0 + tenth), mv);
+  }
+  return 0;
+}
+
 int main(int argc, char** argv) {
   if (argc < 3) {
     std::fprintf(stderr, "usage: %s random N | %s FROM TO N\n", argv[0], argv[0]);
     return 2;
   }
+  if (std::string(argv[1]) == "seq") return sequential_profile(std::strtoul(argv[2], nullptr, 10));
   const bool random = std::string(argv[1]) == "random";
   const std::size_t n = std::strtoul(argv[random ? 2 : 3], nullptr, 10);
   const Configuration start =
@@ -37,6 +92,25 @@ int main(int argc, char** argv) {
       Configuration::from_design(random ? mrs::graph::random_polycube(n, 2) : mrs::graph::make_design(argv[2], n));
   mrs::graph::Pose placement;
   if (!random) placement = planning::choose_placement(start, goal, planning::Placement::overlap);
+  if (const char* e = std::getenv("MRS_PROBE_RANK"); e != nullptr && !random) {
+    // The k-th best-overlap translation (0: the overlap placement's; ties by the smallest L1, then lexicographic).
+    std::map<std::tuple<int, int, int>, std::size_t> votes;
+    for (const auto s : start.cells())
+      for (const auto g : goal.cells()) ++votes[{s.x - g.x, s.y - g.y, s.z - g.z}];
+    std::vector<std::pair<std::size_t, mrs::graph::Cell>> ranked;
+    for (const auto& [t, v] : votes) ranked.push_back({v, {std::get<0>(t), std::get<1>(t), std::get<2>(t)}});
+    std::sort(ranked.begin(), ranked.end(), [](const auto& a, const auto& b) {
+      if (a.first != b.first) return a.first > b.first;
+      const int la = std::abs(a.second.x) + std::abs(a.second.y) + std::abs(a.second.z);
+      const int lb = std::abs(b.second.x) + std::abs(b.second.y) + std::abs(b.second.z);
+      if (la != lb) return la < lb;
+      return std::tie(a.second.x, a.second.y, a.second.z) < std::tie(b.second.x, b.second.y, b.second.z);
+    });
+    const std::size_t k = std::min<std::size_t>(std::strtoul(e, nullptr, 10), ranked.size() - 1);
+    placement.translation = ranked[k].second;
+    std::printf("rank %zu: translation (%d,%d,%d), overlap %zu\n", k, ranked[k].second.x, ranked[k].second.y,
+                ranked[k].second.z, ranked[k].first);
+  }
   if (const char* e = std::getenv("MRS_PROBE_SHIFT")) {
     // The placement moved by "dx,dy,dz" (to see how the placement's depth in layers sets the makespan).
     int dx = 0, dy = 0, dz = 0;

@@ -14,8 +14,15 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <deque>
+#include <limits>
+#include <tuple>
+#include <unordered_map>
+#include <unordered_set>
 #include <utility>
 #include <vector>
+
+#include "search.hpp"
 
 namespace mrs::planning::detail {
 namespace {
@@ -68,10 +75,69 @@ void retime(const graph::Configuration& start, const mrs::Deadline& deadline, Fr
   if (!s.sequential && s.plan.steps->size() < f.plan.steps->size()) f.plan = std::move(s.plan);
 }
 
+using CellSet = std::unordered_set<graph::Cell, graph::CellHash>;
+
+// The breadth-first depth of `cells` (face neighbours) from those of them that `other` holds; SIZE_MAX when none.
+std::size_t depth_from_shared(const std::vector<graph::Cell>& cells, const CellSet& other) {
+  std::unordered_map<graph::Cell, std::size_t, graph::CellHash> depth;
+  std::deque<graph::Cell> queue;
+  for (const graph::Cell c : cells) {
+    const bool shared = other.contains(c);
+    depth.emplace(c, shared ? 0 : SIZE_MAX);
+    if (shared) queue.push_back(c);
+  }
+  if (queue.empty()) return SIZE_MAX;
+  constexpr std::array<graph::Cell, 6> kFaces{{{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}}};
+  std::size_t deepest = 0;
+  while (!queue.empty()) {
+    const graph::Cell c = queue.front();
+    queue.pop_front();
+    const std::size_t next = depth[c] + 1;
+    for (const graph::Cell d : kFaces) {
+      const auto it = depth.find(c + d);
+      if (it == depth.end() || it->second != SIZE_MAX) continue;
+      it->second = next;
+      deepest = std::max(deepest, next);
+      queue.push_back(c + d);
+    }
+  }
+  return deepest;
+}
+
 }  // namespace
 
+std::size_t layers(const graph::Configuration& start, const graph::Configuration& placed_goal) {
+  const std::vector<graph::Cell> s = start.cells();
+  const std::vector<graph::Cell> g = placed_goal.cells();
+  const CellSet start_set(s.begin(), s.end());
+  const CellSet goal_set(g.begin(), g.end());
+  const std::size_t build = depth_from_shared(g, start_set);
+  if (build == SIZE_MAX) return SIZE_MAX;
+  return std::max(build, depth_from_shared(s, goal_set));
+}
+
+std::vector<graph::Pose> shallower_placements(const graph::Configuration& start, const graph::Configuration& goal,
+                                              const graph::Pose& chosen, std::size_t pool, std::size_t count) {
+  const std::size_t chosen_layers = layers(start, apply_placement(goal, chosen));
+  // (layers, bound, overlap rank) per candidate; the overlap order is the tie-break of last resort.
+  std::vector<std::tuple<std::size_t, std::size_t, std::size_t>> ranked;
+  const std::vector<graph::Pose> candidates = overlap_placements(start, goal, pool);
+  for (std::size_t k = 0; k < candidates.size(); ++k) {
+    if (candidates[k] == chosen) continue;
+    const std::size_t l = layers(start, apply_placement(goal, candidates[k]));
+    if (l >= chosen_layers) continue;
+    const std::optional<std::size_t> bound = bottleneck_bound(start, goal, candidates[k]);
+    ranked.emplace_back(l, bound.value_or(SIZE_MAX), k);
+  }
+  std::sort(ranked.begin(), ranked.end());
+  std::vector<graph::Pose> out;
+  for (std::size_t i = 0; i < ranked.size() && i < count; ++i) out.push_back(candidates[std::get<2>(ranked[i])]);
+  return out;
+}
+
 std::optional<FrontPlan> best_fronts(const graph::Configuration& start, const graph::Configuration& goal,
-                                     const graph::Pose& placement, const mrs::Deadline& deadline, std::size_t cap) {
+                                     const graph::Pose& placement, const mrs::Deadline& deadline, std::size_t cap,
+                                     bool through_holes_only) {
   struct Variant {
     FrontParams params;
     bool backwards = false;
@@ -108,6 +174,9 @@ std::optional<FrontPlan> best_fronts(const graph::Configuration& start, const gr
       }
     }
   }
+  // The last four are those through the holes.
+  if (through_holes_only && start.module_count() <= kMoreSeedsModules)
+    variants.erase(variants.begin(), variants.end() - 4);
   // Above kPortfolioModules one run, nearest holes: one field per hole and step costs too much there.
   if (start.module_count() > kPortfolioModules) {
     const Variant only = variants[kAssigned.size()];

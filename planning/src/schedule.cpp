@@ -344,6 +344,64 @@ std::string retime_whole(const graph::Configuration& start, const ScheduleParams
   return said;
 }
 
+// The start's modules where the plan leaves them.
+graph::Configuration played(const graph::Configuration& start, const Plan& plan, const std::string& name) {
+  std::vector<graph::Module> modules(start.design().modules().begin(), start.design().modules().end());
+  for (const Move& m : plan.moves) modules[m.module.index()].cell = m.to;
+  return graph::Configuration::from_design(graph::Design::with_face_links(name, std::move(modules)));
+}
+
+// Up to this many modules, with Placement::overlap, the fronts also run at the other best-overlap translations (of
+// the first kOverlapPool) that have fewer layers than the chosen one, kOtherPlacements of them at most: the overlap
+// placement can put the goal's far parts deep in layers from the shared cells, and the fronts' makespan follows the
+// layers (chair -> table at 100: 47 steps at 13 layers, 34 steps 3 cells over, at 10 layers, the same bound 7).
+constexpr std::size_t kOtherPlacementsModules = 150;
+constexpr std::size_t kOverlapPool = 16;
+constexpr std::size_t kOtherPlacements = 2;
+
+// The fronts at shallower placements (above), each capped one step below `best`; a complete, checked plan with
+// fewer steps replaces `best`, with both bounds of its own placement (the plan ends there; the result's
+// lower_bound, final configuration and assigned cells follow). Says what it did, for the note.
+std::string fronts_elsewhere(const graph::Configuration& start, const graph::Configuration& goal,
+                             const mrs::Deadline& deadline, Plan& best, PlanResult& r) {
+  std::string said;
+  const graph::Configuration chosen_goal = apply_placement(goal, best.placement);
+  const std::size_t chosen_layers = detail::layers(start, chosen_goal);
+  for (const graph::Pose& p :
+       detail::shallower_placements(start, goal, best.placement, kOverlapPool, kOtherPlacements)) {
+    if (deadline.expired()) break;
+    std::optional<FrontPlan> f = detail::best_fronts(start, goal, p, deadline, best.steps->size() - 1, true);
+    const graph::Configuration placed = apply_placement(goal, p);
+    const std::string where = "; fronts at translation (" + std::to_string(p.translation.x) + ", " +
+                              std::to_string(p.translation.y) + ", " + std::to_string(p.translation.z) + ") (" +
+                              std::to_string(detail::layers(start, placed)) + " layers against " +
+                              std::to_string(chosen_layers) + "): ";
+    if (!f || !f->complete || f->plan.steps->size() >= best.steps->size()) {
+      said += where + "no fewer steps";
+      continue;
+    }
+    const proofs::PlanCheckResult c =
+        proofs::check_plan(start, goal, p, f->plan.assignment, to_steps(f->plan), f->plan.actions);
+    const proofs::StepCheckResult st = c.ok ? proofs::check_steps(start, to_steps(f->plan), *f->plan.steps)
+                                            : proofs::StepCheckResult{false, std::nullopt, c.reason};
+    if (!st.ok) {
+      said += where + "rejected by the checker (" + st.reason + ")";
+      continue;
+    }
+    const AssignmentResult a = min_cost_assignment(start, placed);
+    f->plan.lower_bound = a.lower_bound;
+    f->plan.makespan_lower_bound = bottleneck_bound(start, goal, p);
+    said += where + std::to_string(f->plan.steps->size()) + " steps, " + std::to_string(f->plan.moves.size()) +
+            " moves, bound " + std::to_string(f->plan.makespan_lower_bound.value_or(0)) + " (" +
+            std::to_string(best.makespan_lower_bound.value_or(0)) + " before), kept";
+    best = std::move(f->plan);
+    r.lower_bound = a.lower_bound;
+    r.assigned_cell = a.assigned_cell;
+    r.final_configuration = played(start, best, r.final_configuration.design().name());
+  }
+  return said;
+}
+
 }  // namespace
 
 PlanResult plan_parallel(const graph::Configuration& start, const graph::Configuration& goal,
@@ -446,12 +504,13 @@ PlanResult plan_parallel(const graph::Configuration& start, const graph::Configu
         fronts->makespan_lower_bound = scheduled.makespan_lower_bound;
         scheduled = std::move(*fronts);
         note += ", kept";
-        std::vector<graph::Module> modules(start.design().modules().begin(), start.design().modules().end());
-        for (const Move& m : scheduled.moves) modules[m.module.index()].cell = m.to;
-        r.final_configuration = graph::Configuration::from_design(
-            graph::Design::with_face_links(r.final_configuration.design().name(), std::move(modules)));
+        r.final_configuration = played(start, scheduled, r.final_configuration.design().name());
       }
     }
+  }
+  if (params.placement == Placement::overlap && start.module_count() <= kOtherPlacementsModules &&
+      scheduled.steps->size() > 1) {
+    note += fronts_elsewhere(start, goal, sp.deadline, scheduled, r);
   }
   scheduled.verified = true;
   r.plan = std::move(scheduled);
