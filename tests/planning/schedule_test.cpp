@@ -16,6 +16,7 @@
 #include "mrs/planning/plan.hpp"
 #include "mrs/proofs/plan_checker.hpp"
 #include "mrs/proofs/step_checker.hpp"
+#include "front_portfolio.hpp"
 
 namespace {
 
@@ -239,8 +240,44 @@ TEST(Fronts, PlanParallelKeepsTheFrontsPlayedBackwards) {
   ASSERT_EQ(r.status, planning::Status::solved);
   ASSERT_TRUE(r.plan.steps.has_value());
   EXPECT_FALSE(planning::verify_labelled(start, goal, r.plan).has_value());
-  // Measured: 47 steps (the packed sequential plan 107, the nearest-hole fronts forwards 70).
+  // Measured: 34 steps at a shallower placement (47 at the overlap placement; the packed sequential plan 107, the
+  // nearest-hole fronts forwards 70).
   EXPECT_LE(r.plan.steps->size(), 60U) << r.note;
+}
+
+// The layers: a goal sharing every cell with the start has none; a bar of three beside one shared cell has two (the
+// far end is filled after the middle), and dismantling counts as well as building.
+TEST(Fronts, TheLayersCountTheDeepestHoleOrProtrusionFromTheSharedCells) {
+  const auto line = [](int from, int to) {
+    std::vector<mrs::graph::Cell> cells;
+    for (int x = from; x <= to; ++x) cells.push_back({x, 0, 0});
+    return Configuration::from_cells("line", cells);
+  };
+  EXPECT_EQ(planning::detail::layers(line(0, 3), line(0, 3)), 0U);
+  EXPECT_EQ(planning::detail::layers(line(0, 1), line(1, 3)), 2U);  // holes 2, 3
+  EXPECT_EQ(planning::detail::layers(line(0, 3), line(3, 3)), 3U);  // protrusions 2, 1, 0
+  EXPECT_EQ(planning::detail::layers(line(0, 1), line(5, 6)), SIZE_MAX);
+}
+
+// chair -> table at 100: the overlap placement puts the table's far legs 13 layers from the shared cells; 3 cells
+// over (10 layers, the same bottleneck bound 7) the fronts take a third fewer steps. plan_parallel keeps that
+// placement and states both bounds for it.
+TEST(PlanParallel, BuildsTheTableWhereItHasFewerLayersAndStatesTheBoundsOfThatPlacement) {
+  const auto [start, goal, params] = catalogue_pair("chair", "table");
+  const auto r = planning::plan_parallel(start, goal, params);
+  ASSERT_EQ(r.status, planning::Status::solved) << r.note;
+  ASSERT_TRUE(r.plan.steps.has_value() && r.plan.makespan_lower_bound.has_value());
+  const auto overlap = planning::choose_placement(start, goal, planning::Placement::overlap);
+  EXPECT_NE(r.plan.placement, overlap) << r.note;
+  EXPECT_LT(planning::detail::layers(start, planning::apply_placement(goal, r.plan.placement)),
+            planning::detail::layers(start, planning::apply_placement(goal, overlap)));
+  EXPECT_EQ(r.plan.makespan_lower_bound, planning::bottleneck_bound(start, goal, r.plan.placement));
+  EXPECT_EQ(r.plan.lower_bound,
+            planning::min_cost_assignment(start, planning::apply_placement(goal, r.plan.placement)).lower_bound);
+  EXPECT_EQ(r.lower_bound, r.plan.lower_bound);
+  EXPECT_FALSE(planning::verify_labelled(start, goal, r.plan).has_value());
+  // Measured: 34 steps, bound 7 (4.9x; 47 steps, 6.7x, at the overlap placement).
+  EXPECT_LE(r.plan.steps->size(), 5 * *r.plan.makespan_lower_bound) << r.note;
 }
 
 TEST(Schedule, OneMoveAStepOfAVerifiedPlanIsAccepted) {
