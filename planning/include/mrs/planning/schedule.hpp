@@ -95,7 +95,10 @@ struct FrontPlan {
 /// 150 28, forwards and backwards from the placed goal, each complete one re-packed by schedule() when that takes
 /// fewer steps, the best kept; up to 1000 one; a walled-in one finished by plan() and re-packed whole), keeping the
 /// checked one with fewer steps (ties: fewer moves), and the bottleneck bound of its placement: the result's plan
-/// carries `steps` and `makespan_lower_bound` (re-checked: verify_labelled() checks the steps too).
+/// carries `steps` and `makespan_lower_bound` (re-checked: verify_labelled() checks the steps too). With
+/// Placement::overlap up to 150 modules, the fronts also run at up to 2 other best-overlap translations with fewer
+/// layers (planning/README.md, "A placement for the fronts"); a plan kept there states both bounds (`lower_bound`,
+/// `makespan_lower_bound`, and the result's `lower_bound`) for that placement.
 [[nodiscard]] PlanResult plan_parallel(const graph::Configuration& start, const graph::Configuration& goal,
                                        const PlanParams& params = {});
 
