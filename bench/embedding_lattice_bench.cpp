@@ -10,6 +10,9 @@
 //   build/release/bench/mrs_embedding_lattice_bench --benchmark_counters_tabular=true
 //   MRS_EMBED_LIMIT=1 (our time limit per pair, default 1 s), MRS_VF2_LIMIT=2,
 //   MRS_EMBED_ALGORITHM=auto (any --algorithm name: e.g. monomorphism to time that stage alone), MRS_VF2=0 (skip vf2)
+//   MRS_EMBED_NODES=N: a count limit instead of the time limit, so that the answers do not move with the load: no
+//   deadline, and N nodes each for the topological search and for the complete search after it (their
+//   EmbedParams topological_node_limit and node_limit; the other stages keep their own count limits).
 #include <benchmark/benchmark.h>
 
 #include <sys/wait.h>
@@ -213,6 +216,7 @@ void Family(benchmark::State& state, const std::string& name) {
   if (pairs.empty()) pairs = ts::lattice_family(name);
   const double limit = env_seconds("MRS_EMBED_LIMIT", 1.0);
   const double vf2_limit = env_seconds("MRS_VF2_LIMIT", 2.0);
+  const auto node_budget = static_cast<std::uint64_t>(env_seconds("MRS_EMBED_NODES", 0.0));
   const char* algorithm_name = std::getenv("MRS_EMBED_ALGORITHM");
   const auto algorithm = mrs::embedding::algorithm_from_string(algorithm_name != nullptr ? algorithm_name : "auto");
   const bool run_vf2 = env_seconds("MRS_VF2", 1.0) != 0.0;
@@ -230,7 +234,12 @@ void Family(benchmark::State& state, const std::string& name) {
     for (const auto& p : pairs) {
       dump_pair(p);
       mrs::embedding::EmbedParams params;
-      params.deadline = mrs::Deadline::after(limit);
+      if (node_budget > 0) {
+        params.topological_node_limit = node_budget;
+        params.node_limit = node_budget;
+      } else {
+        params.deadline = mrs::Deadline::after(limit);
+      }
       params.algorithm = *algorithm;
       const auto r = mrs::embedding::decide(p.sub, p.super, params);
       ours.push_back(r.stats.seconds);

@@ -83,6 +83,35 @@ class SearchPair {
     }
   }
 
+  /// A shortest path from `from` to `to` through free modules, read off `dist` (free distances from `to`, taken when
+  /// the free modules were a superset of today's): from `from`, step to a free neighbour one closer, down to `to`.
+  /// Such a path has dist[from] links, and no path through today's free modules is shorter, so it is a shortest
+  /// path; empty when a step finds no free neighbour (a module taken since), and the caller searches afresh. The
+  /// chair 30 into chair 100 probe spent 40 % of its instructions in breadth-first searches that this replaces.
+  std::vector<int> descend_path(int from, int to, const std::vector<int>& dist) const {
+    const int length = dist[static_cast<std::size_t>(from)];
+    if (length == kUnreached || length < 1) return {};
+    std::vector<int> path{from};
+    path.reserve(static_cast<std::size_t>(length) + 1);
+    for (int d = length - 1; d > 0; --d) {
+      const int x = path.back();
+      int next = -1;
+      for (const int w : adj2_[static_cast<std::size_t>(x)]) {
+        const auto wi = static_cast<std::size_t>(w);
+        if (owner_[wi] == kFree && dist[wi] == d) {
+          next = w;
+          break;
+        }
+      }
+      if (next < 0) return {};
+      path.push_back(next);
+    }
+    const auto& last = adj2_[static_cast<std::size_t>(path.back())];
+    if (std::find(last.begin(), last.end(), to) == last.end()) return {};
+    path.push_back(to);
+    return path;
+  }
+
   /// Labels the components of the subgraph the free super modules induce, 0, 1, ... into `component` (-1 for a
   /// taken module); returns their number. O(|M2| + |L2|).
   int label_free_components(std::vector<int>& component) {

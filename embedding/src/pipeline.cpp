@@ -27,12 +27,18 @@ constexpr std::size_t kTinyPair = 144;
 constexpr std::uint64_t kTinyExactNodes = 200'000;
 // The node limit of the topological probe that runs before the exit and face-order conditions.
 constexpr std::uint64_t kProbeNodes = 4'000;
+// The values of the quick stretch before that probe. The stretched copies of the catalogue are found within 30
+// values (table 30 into 100: 26, wall 40 into 120: 24) while a failing stretch takes thousands (wall 30 into wall
+// 100: 5 818, 30 % of the whole process's instructions, before the probe found it in 407 nodes); the stretch
+// that a quick one left unfinished runs in full after the probe.
+constexpr std::uint64_t kQuickStretchValues = 1'000;
 
 /// The pipeline's state: the pair, what each stage said so far (the answer's note lists it) and the work of every
 /// stage that ran (summed into the answer's).
 struct Pipeline {
   const AlgorithmRun& run;
-  bool tiny = false;  ///< |M1|·|M2| <= kTinyPair
+  bool tiny = false;                ///< |M1|·|M2| <= kTinyPair
+  bool stretch_unfinished = false;  ///< the quick stretch stopped at its value limit (the full one is still to run)
   std::string notes;
   EmbedStats work;
 
@@ -83,9 +89,25 @@ std::optional<StageOutcome> monomorphism_step(Pipeline& pipe) {
   return pipe.answer_or_go_on(std::move(mono), mono.answer != Answer::undecided, "monomorphism");
 }
 
-std::optional<StageOutcome> stretch_step(Pipeline& pipe) {
+std::optional<StageOutcome> quick_stretch_step(Pipeline& pipe) {
   const AlgorithmRun& run = pipe.run;
   if (!placement_applies(run.sub, run.super)) return std::nullopt;
+  const std::uint64_t values = std::min(run.params.stretch_node_limit, kQuickStretchValues);
+  StageOutcome stretched =
+      find_stretched_placement(run.sub, run.super, pipe.limits(run.params.deadline.share(0.5), values));
+  if (stretched.answer == Answer::yes) return stretched;
+  pipe.stretch_unfinished = stretched.stats.nodes >= values && values < run.params.stretch_node_limit;
+  // An unfinished stretch leaves only its work: the full one below starts afresh and says why it failed.
+  if (pipe.stretch_unfinished)
+    pipe.work.nodes += stretched.stats.nodes;
+  else
+    pipe.remember(stretched, "stretch");
+  return std::nullopt;
+}
+
+std::optional<StageOutcome> stretch_step(Pipeline& pipe) {
+  const AlgorithmRun& run = pipe.run;
+  if (!pipe.stretch_unfinished) return std::nullopt;
   StageOutcome stretched = find_stretched_placement(
       run.sub, run.super, pipe.limits(run.params.deadline.share(0.5), run.params.stretch_node_limit));
   return pipe.answer_or_go_on(std::move(stretched), stretched.answer == Answer::yes, "stretch");
@@ -146,9 +168,9 @@ std::optional<StageOutcome> exact_step(Pipeline& pipe) {
 
 /// The pipeline of `auto`, one row per step in the order tried; the last one always answers.
 constexpr std::array kPipeline = {
-    Step{&placement_step},         Step{&spanning_step},       Step{&monomorphism_step}, Step{&stretch_step},
-    Step{&topological_probe_step}, Step{&exit_condition_step}, Step{&face_order_step},   Step{&tiny_exact_step},
-    Step{&topological_step},       Step{&exact_step},
+    Step{&placement_step},         Step{&spanning_step},    Step{&monomorphism_step},   Step{&quick_stretch_step},
+    Step{&topological_probe_step}, Step{&stretch_step},     Step{&exit_condition_step}, Step{&face_order_step},
+    Step{&tiny_exact_step},        Step{&topological_step}, Step{&exact_step},
 };
 
 }  // namespace
@@ -157,7 +179,7 @@ StageOutcome run_automatic(const AlgorithmRun& run) {
   if (run.sub_tree && run.super_tree) {
     return with_note(exact_set(run.sub, run.super, run.limits()), "both designs are trees: exact SET");
   }
-  Pipeline pipe{run, run.sub.module_count() * run.super.module_count() <= kTinyPair, {}, {}};
+  Pipeline pipe{run, run.sub.module_count() * run.super.module_count() <= kTinyPair, false, {}, {}};
   for (const Step step : kPipeline) {
     if (std::optional<StageOutcome> answer = step(pipe)) return pipe.finish(std::move(*answer));
   }

@@ -19,6 +19,7 @@
 #include <map>
 #include <vector>
 
+#include "cell_index.hpp"
 #include "mrs/graph/algorithms.hpp"
 #include "mrs/graph/rotation.hpp"
 
@@ -28,21 +29,7 @@ namespace {
 using graph::Cell;
 using graph::ModuleId;
 
-constexpr std::int64_t kMaxGridCells = 1 << 22;  // 4 M entries (16 MB) before falling back to the hash map
-constexpr std::uint32_t kEmpty = std::numeric_limits<std::uint32_t>::max();
-
-struct Box {
-  Cell low;
-  Cell high;
-  [[nodiscard]] bool contains(Cell c) const {
-    return c.x >= low.x && c.x <= high.x && c.y >= low.y && c.y <= high.y && c.z >= low.z && c.z <= high.z;
-  }
-};
-
-Box box_of(const graph::Design& d) {
-  const auto b = graph::bounding_box(d);
-  return Box{b->low, b->high};
-}
+constexpr std::uint32_t kEmpty = kNoCell;
 
 /// The rotated box of `box` (the image of its two corners, sorted per axis).
 Box rotated(const graph::Rotation& r, const Box& box) {
@@ -51,41 +38,6 @@ Box rotated(const graph::Rotation& r, const Box& box) {
   return Box{{std::min(a.x, b.x), std::min(a.y, b.y), std::min(a.z, b.z)},
              {std::max(a.x, b.x), std::max(a.y, b.y), std::max(a.z, b.z)}};
 }
-
-/// Super modules by cell: a dense grid over the bounding box when it is small enough, else the hash map.
-class CellIndex {
- public:
-  explicit CellIndex(const graph::Design& super) : super_(super), box_(box_of(super)) {
-    const std::int64_t sx = box_.high.x - box_.low.x + 1;
-    const std::int64_t sy = box_.high.y - box_.low.y + 1;
-    const std::int64_t sz = box_.high.z - box_.low.z + 1;
-    if (sx * sy * sz <= kMaxGridCells) {
-      sx_ = sx;
-      sy_ = sy;
-      grid_.assign(static_cast<std::size_t>(sx * sy * sz), kEmpty);
-      for (const ModuleId m : super.ids()) grid_[offset(*super.module(m).cell)] = m.value;
-    }
-  }
-  [[nodiscard]] const Box& box() const { return box_; }
-  /// The module on `c`, or kEmpty.
-  [[nodiscard]] std::uint32_t at(Cell c) const {
-    if (!box_.contains(c)) return kEmpty;
-    if (!grid_.empty()) return grid_[offset(c)];
-    const auto m = super_.module_at(c);
-    return m ? m->value : kEmpty;
-  }
-
- private:
-  [[nodiscard]] std::size_t offset(Cell c) const {
-    return static_cast<std::size_t>((static_cast<std::int64_t>(c.z - box_.low.z) * sy_ + (c.y - box_.low.y)) * sx_ +
-                                    (c.x - box_.low.x));
-  }
-  const graph::Design& super_;
-  Box box_;
-  std::int64_t sx_ = 0;
-  std::int64_t sy_ = 0;
-  std::vector<std::uint32_t> grid_;
-};
 
 /// Sub modules in breadth-first order from `anchor`, then the other components in id order.
 std::vector<ModuleId> bfs_order(const graph::Design& sub, ModuleId anchor) {

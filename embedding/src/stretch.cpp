@@ -21,6 +21,7 @@
 #include <limits>
 #include <vector>
 
+#include "cell_index.hpp"
 #include "mrs/graph/algorithms.hpp"
 #include "mrs/graph/rotation.hpp"
 
@@ -31,17 +32,16 @@ using Clock = std::chrono::steady_clock;
 using graph::Cell;
 using graph::ModuleId;
 
-constexpr std::uint32_t kEmpty = std::numeric_limits<std::uint32_t>::max();
+constexpr std::uint32_t kEmpty = kNoCell;
 
 int coordinate(Cell c, int axis) { return axis == 0 ? c.x : axis == 1 ? c.y : c.z; }
 
 class Search {
  public:
   Search(const graph::Design& sub, const graph::Design& super, const mrs::Deadline& deadline, std::uint64_t node_limit)
-      : sub_(sub), super_(super), deadline_(deadline), node_limit_(node_limit) {
-    const auto box = graph::bounding_box(super);
-    low_ = box->low;
-    high_ = box->high;
+      : sub_(sub), super_(super), cells_(super), deadline_(deadline), node_limit_(node_limit) {
+    low_ = cells_.box().low;
+    high_ = cells_.box().high;
     face_links_ = super.links_are_face_adjacency();
   }
 
@@ -75,11 +75,7 @@ class Search {
     std::size_t index;
   };
 
-  std::uint32_t at(Cell c) const {
-    if (c.x < low_.x || c.x > high_.x || c.y < low_.y || c.y > high_.y || c.z < low_.z || c.z > high_.z) return kEmpty;
-    const auto m = super_.module_at(c);
-    return m ? m->value : kEmpty;
-  }
+  std::uint32_t at(Cell c) const { return cells_.at(c); }
 
   Cell image_cell(std::size_t u) const {
     const auto& [ix, iy, iz] = index_[u];
@@ -110,6 +106,11 @@ class Search {
             static_cast<std::size_t>(std::lower_bound(v.begin(), v.end(), coordinate(turned_[u], a)) - v.begin());
       }
     }
+    // Two symmetries that give every sub module the same value indices pose the same problem (the masks and the
+    // checks below depend only on the indices and the functions): a flat design meets each of its in-plane
+    // placements twice (a half turn about an in-plane axis is a mirror in the plane), so skip the repeat.
+    if (std::find(tried_.begin(), tried_.end(), index_) != tried_.end()) return false;
+    tried_.push_back(index_);
     // Unary pruning: a coordinate value that holds a sub module with functions must be a coordinate of a super
     // module with those functions (its image has all three coordinates from the maps). Necessary, so no
     // solution is lost; it cuts the values of the axes that function modules pin down before any check runs.
@@ -231,6 +232,7 @@ class Search {
 
   const graph::Design& sub_;
   const graph::Design& super_;
+  CellIndex cells_;  // the super's modules by cell (a dense grid on small boxes)
   mrs::Deadline deadline_;
   std::uint64_t node_limit_;
   Cell low_;
@@ -241,6 +243,7 @@ class Search {
   std::array<std::vector<int>, 3> map_;
   std::array<std::vector<std::vector<char>>, 3> allowed_;  // per axis, per coordinate value: super values left
   std::vector<std::array<std::size_t, 3>> index_;
+  std::vector<std::vector<std::array<std::size_t, 3>>> tried_;  // the index_ of every symmetry searched so far
   std::vector<Var> order_;
   std::vector<std::vector<std::pair<int, std::size_t>>> checks_;
   std::uint64_t nodes_ = 0;

@@ -26,9 +26,10 @@
 //  - Chains: plain degree-2 sub modules are not placed; each maximal chain between two branch modules is one arc
 //    (see build_arcs in topological_arcs.cpp), routed as one path with at least as many interior modules as the
 //    chain has.
-//  - Routing: right after u ↦ v, every arc to a placed neighbour x is routed by breadth-first search from v to
-//    h(x) through free modules (direct links first; a detour through an intermediate module when a chain needs
-//    a longer path); the interior modules are taken.
+//  - Routing: right after u ↦ v, every arc to a placed neighbour x is routed by a shortest path from v to h(x)
+//    through free modules (direct links first; a detour through an intermediate module when a chain needs a
+//    longer path), on lattice pairs read off the free distances from h(x) that ordered the values (a fresh
+//    breadth-first search only when a module on it was taken since); the interior modules are taken.
 //  - Forward checks (necessary for any completion, used here only as pruning): a placed module with p unplaced
 //    neighbours keeps p free neighbours; for every function set of the sub, the unplaced modules needing it are
 //    at most the free super modules that have it; every unplaced branch module with placed arc neighbours still
@@ -314,14 +315,23 @@ class Topological : SearchPair {
     int v;
   };
 
-  void candidates(std::size_t u, std::vector<Candidate>& out) {
+  // The free distances from the images of u's placed neighbours, computed once per search node: they order the
+  // values, and on lattice pairs route_links() follows them down instead of searching again (see descend_path).
+  struct Anchors {
+    std::vector<int> images;
+    std::vector<std::vector<int>> dists;  // per image, free distances from it (free_distances or chain_distances)
+  };
+
+  void candidates(std::size_t u, std::vector<Candidate>& out, Anchors& anchored) {
     out.clear();
-    std::vector<int> anchors;
+    std::vector<int>& anchors = anchored.images;
+    anchors.clear();
     for (const auto& [x, arc] : arcs_of_[u]) {
       (void)arc;
       if (image_[static_cast<std::size_t>(x)] >= 0) anchors.push_back(image_[static_cast<std::size_t>(x)]);
     }
-    std::vector<std::vector<int>> dists(anchors.size());
+    std::vector<std::vector<int>>& dists = anchored.dists;
+    dists.resize(anchors.size());
     for (std::size_t k = 0; k < anchors.size(); ++k) {
       if (geometric_)
         free_distances(anchors[k], dists[k]);
@@ -480,7 +490,7 @@ class Topological : SearchPair {
   }
 
   // Routes every link of u to a placed neighbour; on failure undoes what it routed.
-  bool route_links(std::size_t u, std::vector<int>& routed) {
+  bool route_links(std::size_t u, std::vector<int>& routed, const Anchors& anchored) {
     routed.clear();
     // Direct links first, so that a detour does not take a module a direct link needs.
     std::vector<std::tuple<int, std::size_t, int, int>> todo;  // (0 direct / 1 detour, interior needed, arc, end)
@@ -494,7 +504,7 @@ class Topological : SearchPair {
     std::sort(todo.begin(), todo.end());
     for (const auto& [kind, need, link, target] : todo) {
       (void)kind;
-      std::vector<int> path = geometric_ ? shortest_path(image_[u], target) : chain_path(image_[u], target);
+      std::vector<int> path = geometric_ ? lattice_path(image_[u], target, anchored) : chain_path(image_[u], target);
       if (!path.empty() && path.size() < need + 2) path = long_path(image_[u], target, need + 1);
       if (path.empty()) {
         unroute(routed);
@@ -505,6 +515,18 @@ class Topological : SearchPair {
       routed.push_back(link);
     }
     return true;
+  }
+
+  // On lattice pairs: a shortest path from `from` to the anchor image `to`, read off the node's distances when they
+  // still hold, else by a fresh breadth-first search.
+  std::vector<int> lattice_path(int from, int to, const Anchors& anchored) {
+    const auto it = std::find(anchored.images.begin(), anchored.images.end(), to);
+    if (it != anchored.images.end()) {
+      std::vector<int> path =
+          descend_path(from, to, anchored.dists[static_cast<std::size_t>(it - anchored.images.begin())]);
+      if (!path.empty()) return path;
+    }
+    return shortest_path(from, to);
   }
 
   void unroute(const std::vector<int>& routed) {
@@ -575,12 +597,13 @@ class Topological : SearchPair {
     if (next < 0) return Run::found;
     const auto u = static_cast<std::size_t>(next);
     std::vector<Candidate> values;
-    candidates(u, values);
+    Anchors anchored;
+    candidates(u, values, anchored);
     std::vector<int> routed;
     for (const Candidate& c : values) {
       if (!tick()) return Run::limit;
       assign(u, c.v);
-      if (route_links(u, routed)) {
+      if (route_links(u, routed, anchored)) {
         if (forward_ok()) {
           const Run r = search();
           if (r == Run::found) return r;
