@@ -183,14 +183,23 @@ std::vector<FillOption> fill_options(const Reshaper& board, const std::vector<gr
 inline constexpr std::size_t kFinishTrials = 3;
 bool fill(Reshaper& board, const std::vector<graph::FunctionSet>& functions, const TargetCell& t, std::size_t first,
           const TargetMap& map, std::vector<std::vector<Cell>>& left, Budget& budget) {
+  const auto has_neighbour = [&](Cell c) {
+    return std::any_of(kUnit.begin(), kUnit.end(), [&](Cell d) { return board.at(c + d) >= 0; });
+  };
+  // An empty cell with nothing beside it waits for a later pass (no module could stand there connected), and costs
+  // no search now.
+  if (board.at(t.cell) < 0 && !has_neighbour(t.cell)) return false;
   if (const std::int32_t p = board.at(t.cell); p >= 0) {
     if (!vacate_or_dig(board, static_cast<std::size_t>(p), functions, map, budget)) return false;
   }
+  // Into an enclosed empty cell only a neighbour can step.
+  const bool only_neighbours = enclosed(board, t.cell);
   const Reshaper::Snapshot start = board.snapshot();
   std::optional<FillOption> best;
   std::size_t best_cost = 0, successes = 0;
   for (const FillOption& o : fill_options(board, functions, t, first, map, left)) {
     if (budget.spent() || successes == kFinishTrials) break;
+    if (only_neighbours && graph::manhattan(board.where(o.module), t.cell) != 1) continue;
     if (!board.rest_connected_without(o.module)) continue;
     if (!budget.route(board, o.module, [&](Cell c) { return c == t.cell; })) continue;
     ++successes;
