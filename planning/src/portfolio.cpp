@@ -35,7 +35,8 @@ namespace {
 // nearest first, each with and without the optimal assignment's prices (priced: movers ranked by reduced cost,
 // trips to the target of least distance plus price); it keeps the plan with the fewest moves. Above, it runs
 // once, nearest first and priced (or unpriced without prices), and for labelled goals up to
-// kLabelledTwoOrdersLimit modules once more unpriced (both dead ends finished, the shorter kept). Farthest first helps
+// kLabelledTwoOrdersLimit modules without pairs and once more at the next seed (both dead ends finished, the shorter
+// kept). Farthest first helps
 // the catalogue's furniture shapes, where long trips cross flat faces; prices help where nearest-first fills the near
 // holes with the wrong modules (random polycubes: 1.78x -> 1.60x the bound at 4000 modules). Up to kPairTravelLimit
 // modules neighbouring modules may travel as pairs. If no run succeeds, the same seeds are tried nearest first with
@@ -50,12 +51,15 @@ constexpr std::size_t kLargeFallbackRuns = 0;
 constexpr std::size_t kSearchFallbackModules = 40;
 constexpr std::uint64_t kSearchFallbackNodes = 200'000;
 constexpr std::size_t kEndgames = 3;
-// Labelled pairs above kGreedyRestartLimit and up to this many modules get a second forward run, nearest first
-// without prices, and the shorter of the two finished dead ends is kept: neither order wins everywhere (labelled
-// 1000-module random pairs, 5 % wheel and 5 % sense, seeds 1 / 3 / 5 / 7: priced 1.829 / 1.775 / 1.879 / 1.830x the
-// bound, unpriced 1.777 / 1.790 / 1.757 / 1.896x), and each run costs 2-6 s there. The second runs only when the
-// first, finished by the endgame, is above kSecondOrderAbove percent of the bound: the shortening after takes 1.5-4 %
-// off such plans, so a plan finished within 1.82x ends within about 1.8x, and seed 3 is spared 5 s.
+// Labelled pairs above kGreedyRestartLimit and up to this many modules run without pairs (single modules only:
+// a pair's roll fills the near holes with whichever two modules travel, and its search is half a run's time; on
+// labelled 1000-module random pairs, 5 % wheel and 5 % sense, seeds 1 / 3 / 5 / 7, priced nearest first: 2824 /
+// 3625 / 3678 / 3018 moves finished by the endgame with pairs, 2680 / 3390 / 3296 / 2950 without, each run 2-3 times
+// faster), and get a second forward run, priced nearest first at the next seed (the ties), the shorter of the two
+// finished dead ends kept: seed 7 -> 8, 2950 -> 2914 (the unpriced order, the second run before, answered 3156; the
+// functional modules not first 2900; pairs 3102). The second runs only when the first, finished by the endgame, is
+// above kSecondOrderAbove percent of the bound: the shortening after takes 1.5-4 % off such plans, so a plan finished
+// within 1.82x ends within about 1.8x.
 constexpr std::size_t kLabelledTwoOrdersLimit = 1000;
 constexpr std::size_t kSecondOrderAbove = 182;
 // A nudge (nudged_search below) up to this many modules: six one-cell translations, each then 2 x 2 runs.
@@ -275,7 +279,7 @@ SearchOutcome greedy_with_restarts(const std::vector<Cell>& s, const std::vector
   const bool two_orders = !small && !colours.start.empty() && s.size() <= kLabelledTwoOrdersLimit;
   const std::size_t runs = small ? kGreedyRestarts : (two_orders ? 2 : 1);
   GreedyOptions options;
-  options.pairs = s.size() <= kPairTravelLimit;
+  options.pairs = s.size() <= kPairTravelLimit && !two_orders;  // (kLabelledTwoOrdersLimit: pairs off)
   SearchOutcome best;
   // The forward runs that dead-ended: (modules off the goal, the run's moves), for the endgame.
   std::vector<std::pair<std::size_t, std::vector<CellMove>>> dead_ends;
@@ -328,10 +332,10 @@ SearchOutcome greedy_with_restarts(const std::vector<Cell>& s, const std::vector
     }
     // Orders: farthest first, nearest first, each with and without prices (the priced flood also changes which
     // trip is farthest).
-    const std::size_t order = small ? k % 4 : (k == 0 ? 1 : 3);
+    const std::size_t order = small ? k % 4 : 1;  // above 200 modules: nearest first, priced, seed + k
     options.farthest_first = order % 2 == 0;
     options.prices = order == 1 || order == 2 ? prices : nullptr;
-    SearchOutcome next = run(seed + k / 4);
+    SearchOutcome next = run(seed + (small ? k / 4 : k));
     if (next.moves && (!best.moves || next.moves->size() < best.moves->size())) {
       best = std::move(next);
     } else {
