@@ -35,15 +35,15 @@ namespace {
 // nearest first, each with and without the optimal assignment's prices (priced: movers ranked by reduced cost,
 // trips to the target of least distance plus price); it keeps the plan with the fewest moves. Above, it runs
 // once, nearest first and priced (or unpriced without prices), and for labelled goals up to
-// kLabelledTwoOrdersLimit modules without pairs and once more at the next seed (both dead ends finished, the shorter
-// kept). Farthest first helps
-// the catalogue's furniture shapes, where long trips cross flat faces; prices help where nearest-first fills the near
-// holes with the wrong modules (random polycubes: 1.78x -> 1.60x the bound at 4000 modules). Up to kPairTravelLimit
-// modules neighbouring modules may travel as pairs. If no run succeeds, the same seeds are tried nearest first with
-// random ties (which can avoid a dead end; kFallbackRuns of them up to kGreedyRestartLimit modules, kLargeFallbackRuns
-// above: on labelled 300-1000-module pairs they dead-ended as the first run did, at 13 s each for 1000), then the
-// problem backwards, then (up to kSearchFallbackModules modules) weighted A* with a node limit. A first run that
-// dead-ends is first finished by digging (greedy_then_endgame).
+// kLabelledTwoOrdersLimit modules without pairs and once more at the next seed (goals of one colour: with pairs, once
+// more unpriced; both dead ends finished, the shorter kept). Farthest first helps the catalogue's furniture shapes,
+// where long trips cross flat faces; prices help where nearest-first fills the near holes with the wrong modules
+// (random polycubes: 1.78x -> 1.60x the bound at 4000 modules). Up to kPairTravelLimit modules neighbouring modules may
+// travel as pairs. If no run succeeds, the same seeds are tried nearest first with random ties (which can avoid a dead
+// end; kFallbackRuns of them up to kGreedyRestartLimit modules, kLargeFallbackRuns above: on labelled 300-1000-module
+// pairs they dead-ended as the first run did, at 13 s each for 1000), then the problem backwards, then (up to
+// kSearchFallbackModules modules) weighted A* with a node limit. A first run that dead-ends is first finished by
+// digging (greedy_then_endgame).
 constexpr std::size_t kGreedyRestarts = 8;
 constexpr std::size_t kGreedyRestartLimit = 200;
 constexpr std::size_t kFallbackRuns = 8;
@@ -51,11 +51,11 @@ constexpr std::size_t kLargeFallbackRuns = 0;
 constexpr std::size_t kSearchFallbackModules = 40;
 constexpr std::uint64_t kSearchFallbackNodes = 200'000;
 constexpr std::size_t kEndgames = 3;
-// Labelled pairs above kGreedyRestartLimit and up to this many modules run without pairs (single modules only:
-// a pair's roll fills the near holes with whichever two modules travel, and its search is half a run's time; on
-// labelled 1000-module random pairs, 5 % wheel and 5 % sense, seeds 1 / 3 / 5 / 7, priced nearest first: 2824 /
-// 3625 / 3678 / 3018 moves finished by the endgame with pairs, 2680 / 3390 / 3296 / 2950 without, each run 2-3 times
-// faster), and get a second forward run, priced nearest first at the next seed (the ties), the shorter of the two
+// Labelled pairs (several colours) above kGreedyRestartLimit and up to this many modules run without pairs (single
+// modules only: a pair's roll fills the near holes with whichever two modules travel, and its search is half a run's
+// time; on labelled 1000-module random pairs, 5 % wheel and 5 % sense, seeds 1 / 3 / 5 / 7, priced nearest first:
+// 2824 / 3625 / 3678 / 3018 moves finished by the endgame with pairs, 2680 / 3390 / 3296 / 2950 without, each run 2-3
+// times faster), and get a second forward run, priced nearest first at the next seed (the ties), the shorter of the two
 // finished dead ends kept: seed 7 -> 8, 2950 -> 2914 (the unpriced order, the second run before, answered 3156; the
 // functional modules not first 2900; pairs 3102). The second runs only when the first, finished by the endgame, is
 // above kSecondOrderAbove percent of the bound: the shortening after takes 1.5-4 % off such plans, so a plan finished
@@ -278,8 +278,13 @@ SearchOutcome greedy_with_restarts(const std::vector<Cell>& s, const std::vector
   const bool small = s.size() <= kGreedyRestartLimit;
   const bool two_orders = !small && !colours.start.empty() && s.size() <= kLabelledTwoOrdersLimit;
   const std::size_t runs = small ? kGreedyRestarts : (two_orders ? 2 : 1);
+  // Goals of one colour (unlabelled) keep pairs and their second run unpriced, at the same seed (their plans as
+  // before; colours.start is never empty from plan()).
+  const bool several_colours =
+      std::any_of(colours.goal.begin(), colours.goal.end(), [&](std::int32_t c) { return c != colours.goal.front(); });
+  const bool single_runs = two_orders && several_colours;
   GreedyOptions options;
-  options.pairs = s.size() <= kPairTravelLimit && !two_orders;  // (kLabelledTwoOrdersLimit: pairs off)
+  options.pairs = s.size() <= kPairTravelLimit && !single_runs;
   SearchOutcome best;
   // The forward runs that dead-ended: (modules off the goal, the run's moves), for the endgame.
   std::vector<std::pair<std::size_t, std::vector<CellMove>>> dead_ends;
@@ -332,10 +337,11 @@ SearchOutcome greedy_with_restarts(const std::vector<Cell>& s, const std::vector
     }
     // Orders: farthest first, nearest first, each with and without prices (the priced flood also changes which
     // trip is farthest).
-    const std::size_t order = small ? k % 4 : 1;  // above 200 modules: nearest first, priced, seed + k
+    // Above 200 modules: nearest first, priced; a labelled second run at the next seed, an unlabelled one unpriced.
+    const std::size_t order = small ? k % 4 : (k == 0 || single_runs ? 1 : 3);
     options.farthest_first = order % 2 == 0;
     options.prices = order == 1 || order == 2 ? prices : nullptr;
-    SearchOutcome next = run(seed + (small ? k / 4 : k));
+    SearchOutcome next = run(seed + (small || !single_runs ? k / 4 : k));
     if (next.moves && (!best.moves || next.moves->size() < best.moves->size())) {
       best = std::move(next);
     } else {

@@ -661,16 +661,19 @@ SearchOutcome finish_by_digging(const std::vector<Cell>& cells, const std::vecto
   // transposition); if that finds no way, the holes filled without walks and the colours put right with them
   // (the walks change which modules are left to fill the holes they leave: on a labelled 4000-module dead end, a
   // dangling arm of three off-goal modules that could not reach the last plain holes; transpositions alone then
-  // cost 97 × 74 moves there); then without walks at all. Above kCompareHoles holes the second comes first (below).
-  // Above kCompareHoles holes the walks while filling come second: on the labelled 4000-module pair's dead end
-  // (87 holes) they strand the last plain holes and fail after 5-8 s, and the variant without them answers (the
-  // plan's 38 -> 17 s user, the same 17427 moves).
+  // cost 97 × 74 moves there); then without walks at all. Above kCompareHoles holes the walks while filling come
+  // second: on the labelled 4000-module pair's dead end (87 holes) they strand the last plain holes and fail after
+  // 5-8 s, and the variant without them answers (the plan's 38 -> 17 s user, the same 17427 moves; the cells in
+  // reverse and each cell's cheapest way, tried there too, found no way, and digging for the wanted colour before
+  // a hole takes another colour found none either).
   std::size_t holes = 0;
   for (const Cell c : goal) holes += std::find(cells.begin(), cells.end(), c) == cells.end() ? 1 : 0;
   const bool compare = labelled && holes <= kCompareHoles;
   std::vector<DiggingVariant> variants{{false, false, false, false}};
   if (labelled) variants = {{true, true, false, false}, {false, true, false, false}, {false, false, false, false}};
-  if (labelled && !compare) std::swap(variants[0], variants[1]);
+  const bool one_colour =
+      std::all_of(colours.goal.begin(), colours.goal.end(), [&](std::int32_t c) { return c == colours.goal.front(); });
+  if (labelled && !compare && !one_colour) std::swap(variants[0], variants[1]);
   if (compare) {
     // Other orders of the first, cheap on few holes, the shortest kept: each cell's cheapest way to its colour
     // (labelled 1000 seed 5 -> 6: 514 -> 509 moves), the cells in reverse (seed 1 -> 2: 125 -> 97; 3 -> 4: 169 ->
