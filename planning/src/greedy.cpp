@@ -79,6 +79,9 @@ Greedy::Greedy(const std::vector<Cell>& start, const std::vector<Cell>& goal, co
       module_price_[m] = static_cast<int>(std::clamp<std::int64_t>(options.prices->module[m], 0, 1 << 20));
     }
   }
+  if (priced_ && colour_count_.size() == 1) {
+    flood_candidates_ = std::max(kFloodCandidates, pos_.size() / kFloodCandidatesPer);
+  }
   on_goal_.assign(pos_.size(), 0);
   off_goal_count_ = pos_.size();
   for (std::size_t m = 0; m < pos_.size(); ++m) set_on_goal(m);

@@ -86,7 +86,7 @@ void Greedy::flood_by(const Walk& walk, ScratchGrid& dist, std::vector<std::vect
   ++near_stamp_;
   std::size_t near = 0;
   int last_level = kUnreached;
-  // Levels up to last_level (set once kFloodCandidates off-goal modules have been passed), lowest first.
+  // Levels up to last_level (set once flood_candidates_ off-goal modules have been passed), lowest first.
   for (std::size_t level = 0; level < levels.size() && static_cast<int>(level) <= last_level; ++level) {
     for (std::size_t qi = 0; qi < levels[level].size(); ++qi) {
       const Key c = levels[level][qi];
@@ -114,7 +114,7 @@ void Greedy::flood_by(const Walk& walk, ScratchGrid& dist, std::vector<std::vect
             seen_near_[static_cast<std::size_t>(w)] = near_stamp_;
             ++near;
           }
-      if (near >= kFloodCandidates) last_level = d + kFloodSlack;
+      if (near >= flood_candidates_) last_level = d + kFloodSlack;
     }
   }
 }

@@ -141,6 +141,13 @@ class Greedy {
   // with a single flood from every empty goal cell, a functional module ranked by its distance to the nearest
   // plain hole, and its guided search to a cell of its own colour expanded the whole region nearer than that
   // (the labelled 4000-module pair ran into the expansion limit after 2121 rounds).
+  //
+  // Priced unlabelled runs above kFloodCandidatesPer * kFloodCandidates modules pass n / kFloodCandidatesPer candidates
+  // instead (flood_candidates_): with prices a module ranks by its reduced cost, which a module the flood did not
+  // reach does not have. On the 4000-module random pairs (polycube seeds 1/2, 3/4, 5/6) 125 candidates gave
+  // 10 273 / 10 355 / 10 391 moves against 64's 10 399 / 10 485 / 10 601, 5 % more time (250: 10 262 / 10 292 /
+  // 10 304, 29 % more); not truncating at all is worse, 10 628 on seeds 1/2. Labelled and unpriced runs keep
+  // kFloodCandidates (nearest first ranks by the distance alone, and there 125 were worse: 11 555 -> 11 943).
   const ScratchGrid& flood(std::int32_t colour);
 
   // flood() and score() walk the box by cell (CellWalk, any box) or, when the box is dense, by box index over
@@ -342,6 +349,7 @@ class Greedy {
   static constexpr std::size_t kMaxEvictions = 4;  // per module, over the whole run
   static constexpr std::size_t kReachedTries = 8;
   static constexpr std::size_t kFloodCandidates = 64;
+  static constexpr std::size_t kFloodCandidatesPer = 32;
   static constexpr int kFloodSlack = 2;  // per round, before the full articulation pass
   static constexpr std::size_t kUnreachedTries = 2;
   static constexpr std::size_t kUnlockTries = 24;
@@ -388,6 +396,7 @@ class Greedy {
   }
   std::vector<char> on_goal_;  // per module: on_goal(m), kept by place()
   std::size_t off_goal_count_ = 0;
+  std::size_t flood_candidates_ = kFloodCandidates;  // flood()'s truncation (the constructor)
   std::vector<std::uint64_t> tie_;
   bool outskirts_first_ = true;
   bool pairs_ = false;
