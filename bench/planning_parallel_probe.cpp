@@ -123,6 +123,12 @@ int main(int argc, char** argv) {
   if (const char* e = std::getenv("MRS_PROBE_SEED")) fp.seed = std::strtoull(e, nullptr, 10);
   fp.through_holes = std::getenv("MRS_PROBE_THROUGH_HOLES") != nullptr;
   if (power == 0) fp.targets = planning::FrontParams::Targets::nearest;
+  if (const char* e = std::getenv("MRS_SEARCHES")) fp.connectivity_searches = std::strtoul(e, nullptr, 10);
+  if (power < 0) {
+    // Claimed targets in -power rounds.
+    fp.targets = planning::FrontParams::Targets::claimed;
+    fp.claim_rounds = static_cast<std::size_t>(-power);
+  }
   const auto t0 = Clock::now();
   const bool back = std::getenv("MRS_PROBE_BACKWARDS") != nullptr;
   const auto f = back ? planning::plan_fronts(planning::apply_placement(goal, placement), start, {}, {}, SIZE_MAX, fp)

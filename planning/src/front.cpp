@@ -120,11 +120,13 @@ struct Fronts {
 // A distance field: the fewest legal moves from a cell to one of the sources (empty cells) with the robot as it
 // stands, plus that source's head start (a reverse breadth-first search, level by level, a source entering at the
 // level of its head start).
-void fill_field_from(const Fronts& fr, std::vector<std::pair<Cell, std::int32_t>> sources,
-                     std::vector<std::int32_t>& f) {
+// With `label`, each reached cell also gets the goal index of the source it was reached from.
+void fill_field_from(const Fronts& fr, std::vector<std::pair<Cell, std::int32_t>> sources, std::vector<std::int32_t>& f,
+                     std::vector<std::int32_t>* label = nullptr) {
   const Box& box = fr.box;
   const auto occupied = [&](Cell c) { return fr.occupied(c); };
   f.assign(box.volume(), -1);
+  if (label != nullptr) label->assign(box.volume(), -1);
   std::sort(sources.begin(), sources.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
   std::size_t next_source = 0;
   std::vector<Cell> level, following;
@@ -133,16 +135,21 @@ void fill_field_from(const Fronts& fr, std::vector<std::pair<Cell, std::int32_t>
       const std::size_t i = static_cast<std::size_t>(box.index(sources[next_source].first));
       if (f[i] >= 0) continue;
       f[i] = dt;
+      if (label != nullptr) (*label)[i] = static_cast<std::int32_t>(fr.goal_at.at(sources[next_source].first));
       level.push_back(sources[next_source].first);
     }
     following.clear();
+    Cell from_cell{};
     const auto reach = [&](Cell c) {
       const std::int64_t i = box.index(c);
       if (i < 0 || f[static_cast<std::size_t>(i)] >= 0) return;
       f[static_cast<std::size_t>(i)] = dt + 1;
+      if (label != nullptr)
+        (*label)[static_cast<std::size_t>(i)] = (*label)[static_cast<std::size_t>(box.index(from_cell))];
       if (!occupied(c)) following.push_back(c);
     };
     for (const Cell t : level) {
+      from_cell = t;
       for (const Cell d : kUnitSteps) {
         // Slides c -> t = c + d.
         const Cell c = t - d;
@@ -246,6 +253,49 @@ void assign_targets(const Fronts& fr, const std::vector<std::uint32_t>& unsettle
   }
 }
 
+// Per kind, the unsettled modules matched with the open holes greedily, nearest pair first, in rounds: each round
+// fills the field of the holes still unclaimed (labelled by the hole each cell is nearest), and every such hole is
+// claimed by the unclaimed module nearest it, which heads down that round's field (whose nearest source is that
+// hole). The modules left after `rounds` rounds follow the last round's field. Unlike the nearest holes, two modules
+// no longer chase one hole (at 4000 modules the nearest holes leave a third of the holes after 30 steps, and their
+// modules chase one another round the few left); unlike the assignment, no field per hole and no O(n^3) matching.
+void claim_targets(const Fronts& fr, const std::vector<std::uint32_t>& unsettled, std::size_t kind_count,
+                   std::size_t rounds, std::vector<std::vector<std::int32_t>>& round_fields,
+                   std::vector<const std::vector<std::int32_t>*>& field_of) {
+  round_fields.resize(kind_count * rounds);
+  std::vector<std::int32_t> label;
+  for (std::size_t k = 0; k < kind_count; ++k) {
+    std::vector<std::uint32_t> movers;
+    for (const std::uint32_t m : unsettled) {
+      if (fr.module_kind[m] == k) movers.push_back(m);
+    }
+    std::vector<std::pair<Cell, std::int32_t>> holes;
+    for (std::size_t g = 0; g < fr.placed.size(); ++g) {
+      if (!fr.filled[g] && fr.goal_kind[g] == k && !fr.occupied(fr.placed[g])) holes.emplace_back(fr.placed[g], 0);
+    }
+    for (std::size_t r = 0; r < rounds && !movers.empty() && !holes.empty(); ++r) {
+      std::vector<std::int32_t>& f = round_fields[k * rounds + r];
+      fill_field_from(fr, holes, f, &label);
+      // Per hole, its nearest module (ties: the smaller id).
+      std::unordered_map<std::int32_t, std::pair<std::int32_t, std::uint32_t>> nearest;
+      for (const std::uint32_t m : movers) {
+        const std::int64_t i = fr.box.index(fr.where[m]);
+        if (i < 0 || f[static_cast<std::size_t>(i)] <= 0) continue;
+        field_of[m] = &f;
+        const std::pair<std::int32_t, std::uint32_t> here{f[static_cast<std::size_t>(i)], m};
+        const auto [it, inserted] = nearest.emplace(label[static_cast<std::size_t>(i)], here);
+        if (!inserted && here < it->second) it->second = here;
+      }
+      if (nearest.empty()) break;
+      std::unordered_map<std::uint32_t, char> claimed;
+      for (const auto& [g, dm] : nearest) claimed.emplace(dm.second, 1);
+      std::erase_if(movers, [&](std::uint32_t m) { return claimed.contains(m); });
+      std::erase_if(holes,
+                    [&](const auto& h) { return nearest.contains(static_cast<std::int32_t>(fr.goal_at.at(h.first))); });
+    }
+  }
+}
+
 // One step's moves: every unsettled module, farthest first, takes one move down its field if the move is legal
 // against the modules that stay, uses no cell another move uses, moves no module another move leans on, and
 // leaves the modules that stay connected.
@@ -253,7 +303,7 @@ std::vector<std::pair<std::uint32_t, Option>> choose_moves(
     Fronts& fr, std::vector<std::uint32_t>& unsettled, const std::vector<const std::vector<std::int32_t>*>& field_of,
     const std::vector<const std::vector<std::int32_t>*>& fallback_of,
     std::unordered_map<Cell, char, graph::CellHash>& used, std::unordered_map<Cell, char, graph::CellHash>& leaned,
-    std::uint64_t seed) {
+    std::uint64_t seed, std::size_t search_cap) {
   const Box& box = fr.box;
   Lattice& lat = fr.lat;
   // Farthest first.
@@ -302,7 +352,7 @@ std::vector<std::pair<std::uint32_t, Option>> choose_moves(
     if (pick == nullptr && fallback_of[m] != field_of[m]) pick = down(fallback_of[m], from);
     if (pick == nullptr) continue;
     bool keeps = lat.joined_locally(from);
-    if (!keeps && searches < 16) {
+    if (!keeps && searches < search_cap) {
       ++searches;
       keeps = lat.static_connected_without(from);
     }
@@ -394,6 +444,13 @@ std::optional<Fronts> open_fronts(const graph::Configuration& start, const graph
   return out;
 }
 
+// Whether the last `window` steps settled fewer than `least` modules together (never with window 0).
+bool stalled(const std::vector<std::size_t>& unsettled_before, std::size_t unsettled, std::size_t window,
+             std::size_t least) {
+  if (window == 0 || unsettled_before.size() < window) return false;
+  return unsettled_before[unsettled_before.size() - window] - unsettled < least;
+}
+
 }  // namespace
 
 std::optional<FrontPlan> plan_fronts(const graph::Configuration& start, const graph::Configuration& goal,
@@ -417,6 +474,7 @@ std::optional<FrontPlan> plan_fronts(const graph::Configuration& start, const gr
   std::vector<const std::vector<std::int32_t>*> field_of(n, nullptr), fallback_of(n, nullptr);
   std::unordered_map<Cell, char, graph::CellHash> used;
   std::unordered_map<Cell, char, graph::CellHash> leaned;
+  std::vector<std::size_t> unsettled_before;  // per step made, the modules unsettled before it
   for (std::size_t step_no = 0;; ++step_no) {
     std::vector<std::uint32_t> unsettled;
     for (std::size_t m = 0; m < n; ++m) {
@@ -424,6 +482,10 @@ std::optional<FrontPlan> plan_fronts(const graph::Configuration& start, const gr
     }
     if (unsettled.empty()) break;
     if (step_no == max_steps || deadline.expired()) return std::nullopt;
+    if (stalled(unsettled_before, unsettled.size(), params.stall_window, params.stall_settled)) {
+      return FrontPlan{std::move(plan), false, unsettled.size()};
+    }
+    unsettled_before.push_back(unsettled.size());
     // The fields of the kinds still moving (nearest open hole), and with assigned targets each module's own.
     std::vector<char> wanted(kinds.size(), 0);
     for (const std::uint32_t m : unsettled) wanted[fr.module_kind[m]] = 1;
@@ -433,8 +495,11 @@ std::optional<FrontPlan> plan_fronts(const graph::Configuration& start, const gr
     for (const std::uint32_t m : unsettled) field_of[m] = fallback_of[m] = &fields[fr.module_kind[m]];
     if (params.targets == FrontParams::Targets::assigned) {
       assign_targets(fr, unsettled, kinds.size(), params, hole_fields, field_of);
+    } else if (params.targets == FrontParams::Targets::claimed) {
+      claim_targets(fr, unsettled, kinds.size(), params.claim_rounds, hole_fields, field_of);
     }
-    const auto chosen = choose_moves(fr, unsettled, field_of, fallback_of, used, leaned, params.seed);
+    const auto chosen =
+        choose_moves(fr, unsettled, field_of, fallback_of, used, leaned, params.seed, params.connectivity_searches);
     if (chosen.empty()) {
       return FrontPlan{std::move(plan), false, unsettled.size()};
     }

@@ -31,8 +31,25 @@ constexpr std::size_t kPortfolioModules = 300;
 // Up to this many modules, eight more backward runs at power 3 with other tie seeds (a front run costs a tenth of a
 // second or two there, and the makespan varies by tens of per cent with the seed).
 constexpr std::size_t kMoreSeedsModules = 150;
+// Above this many modules the one run claims its holes (large_fronts()).
+constexpr std::size_t kClaimedModules = 1000;
 // A complete variant may plan up to steps / kRetimedSlack more steps than the best re-timed plan so far.
 constexpr std::size_t kRetimedSlack = 4;
+
+// The one run above kClaimedModules: claimed targets in two rounds, every connectivity search made, stopped when 10
+// steps settle fewer than 30 modules. Measured on the 4000-module polycube pair (seed 1 -> 2, as given), the fronts
+// then finished by plan() and re-packed: the nearest holes with 16 searches a step 243 steps (no gain over the
+// packing); unbounded searches 206; claimed in 2 rounds 221, stopped at 10/20 177, at 10/30 164, at 20/40 197
+// (chaotic: the settings are the best of six, on that pair).
+FrontParams large_fronts() {
+  FrontParams p;
+  p.targets = FrontParams::Targets::claimed;
+  p.claim_rounds = 2;
+  p.connectivity_searches = SIZE_MAX;
+  p.stall_window = 10;
+  p.stall_settled = 30;
+  return p;
+}
 
 // The complete backward plan `b` (goal modules, from the placed goal into the start) as a forward plan of the
 // start's modules: start module s plays the goal module that ends the backward plan on s's cell.
@@ -179,7 +196,8 @@ std::optional<FrontPlan> best_fronts(const graph::Configuration& start, const gr
     variants.erase(variants.begin(), variants.end() - 4);
   // Above kPortfolioModules one run, nearest holes: one field per hole and step costs too much there.
   if (start.module_count() > kPortfolioModules) {
-    const Variant only = variants[kAssigned.size()];
+    Variant only = variants[kAssigned.size()];
+    if (start.module_count() > kClaimedModules) only.params = large_fronts();
     variants.assign(1, only);
   }
   std::optional<graph::Configuration> placed_goal;

@@ -12,7 +12,8 @@ namespace mrs::planning::detail {
 // plan_fronts() in several variants (targets, powers; forwards and, reversed, backwards from the placed goal into
 // the start), each capped one step below the best complete plan so far: the complete plan with the fewest steps,
 // else the walled-in forward one with the fewest modules to go. Up to 300 modules; above, the nearest-hole variant
-// forwards alone.
+// forwards alone; above 1000, claimed holes with every connectivity search and the stall stop (front_portfolio.cpp,
+// large_fronts).
 // With `through_holes_only`, only the four variants through the holes (powers 3 and 6, forwards and backwards): what
 // won at the shallower placements (chair <-> table), for a sixth of the portfolio's time.
 [[nodiscard]] std::optional<FrontPlan> best_fronts(const graph::Configuration& start, const graph::Configuration& goal,

@@ -272,7 +272,7 @@ Packing pack(const graph::Configuration& start, const std::vector<Move>& moves, 
   return out;
 }
 
-constexpr std::size_t kFrontsMaxModules = 1000;
+constexpr std::size_t kFrontsMaxModules = 4000;
 Plan one_move_a_step(const Plan& plan) {
   Plan out = plan;
   out.steps.emplace();
@@ -442,8 +442,8 @@ PlanResult plan_parallel(const graph::Configuration& start, const graph::Configu
   }
   // The front planner on the same placement: kept when it checks and takes fewer steps.
   const auto t4 = Clock::now();
-  // It can only win below the scheduled makespan; above 1000 modules its surface routes cost more time than they
-  // gain (measured: at 4000, 12.7 s for 373 steps against the packing's 243; at 2000, walled in for no gain).
+  // It can only win below the scheduled makespan. Above 1000 modules one run with claimed holes, stopped when it
+  // stalls and finished below (4000: 243 -> 164 steps); above 4000 none (the time grows with n times the box).
   std::optional<Plan> fronts;
   std::optional<FrontPlan> f;
   if (start.module_count() <= kFrontsMaxModules && scheduled.steps->size() > 1) {

@@ -147,9 +147,14 @@ RC_GTEST_PROP(Fronts, EveryStepTheFrontPlannerMakesPassesTheStepChecker, ()) {
   const Configuration start = polycube(n, seed);
   const Configuration goal = polycube(n, seed + 15485863);
   planning::FrontParams fp;
-  fp.targets = *rc::gen::element(planning::FrontParams::Targets::nearest, planning::FrontParams::Targets::assigned);
+  fp.targets = *rc::gen::element(planning::FrontParams::Targets::nearest, planning::FrontParams::Targets::assigned,
+                                 planning::FrontParams::Targets::claimed);
   fp.power = *rc::gen::inRange(1, 7);
   fp.through_holes = *rc::gen::arbitrary<bool>();
+  fp.claim_rounds = *rc::gen::inRange<std::size_t>(1, 5);
+  fp.connectivity_searches = *rc::gen::element<std::size_t>(0, 16, SIZE_MAX);
+  fp.stall_window = *rc::gen::inRange<std::size_t>(0, 4);
+  fp.stall_settled = *rc::gen::inRange<std::size_t>(0, 6);
   const auto f = planning::plan_fronts(start, goal, {}, {}, SIZE_MAX, fp);
   if (!f) {
     RC_TAG("past its step cap");  // modules chasing one another: plan_parallel then keeps the packed plan
@@ -194,6 +199,27 @@ TEST(Fronts, FormsATableFromAChairInFewerStepsThanThePackedSequentialPlan) {
   EXPECT_TRUE(mrs::proofs::check_plan(start, goal, f->plan.placement, f->plan.assignment, moves, f->plan.actions).ok);
   // Measured: 53 steps against 104 (82 with every module down the nearest hole's field).
   EXPECT_LT(f->plan.steps->size(), packed.plan.steps->size());
+}
+
+// Stopped when it stalls, the fronts return the steps made so far, walled in, with the modules still to go.
+TEST(Fronts, StopsWalledInWhenTooFewModulesSettle) {
+  const auto [start, goal, params] = catalogue_pair("chair", "table");
+  const auto sequential = planning::plan(start, goal, params);
+  ASSERT_EQ(sequential.status, planning::Status::solved);
+  planning::FrontParams fp;
+  fp.targets = planning::FrontParams::Targets::claimed;
+  const auto whole = planning::plan_fronts(start, goal, sequential.plan.placement, {}, SIZE_MAX, fp);
+  ASSERT_TRUE(whole.has_value());
+  ASSERT_GT(whole->plan.steps->size(), 3U);
+  // 3 steps can never settle more modules than there are: it stops after the first 3.
+  fp.stall_window = 3;
+  fp.stall_settled = start.module_count() + 1;
+  const auto stopped = planning::plan_fronts(start, goal, sequential.plan.placement, {}, SIZE_MAX, fp);
+  ASSERT_TRUE(stopped.has_value());
+  EXPECT_FALSE(stopped->complete);
+  EXPECT_EQ(stopped->plan.steps->size(), 3U);
+  EXPECT_GT(stopped->unsettled, 0U);
+  EXPECT_TRUE(mrs::proofs::check_steps(start, planning::to_steps(stopped->plan), *stopped->plan.steps).ok);
 }
 
 // A front step moves a module only down its field and only when no other move of the step took its cells, so one

@@ -63,7 +63,9 @@ struct ScheduleResult {
 struct FrontParams {
   /// nearest: every module down the field of the nearest open hole of its kind; assigned: every step, the modules
   /// matched to the holes (per kind, least sum of distance^power over surface distances), each down its own hole's.
-  enum class Targets { nearest, assigned };
+  /// claimed: every step, per kind, the holes claimed greedily by their nearest modules, in `claim_rounds` rounds of
+  /// one field each (the holes still unclaimed), each claiming module down its round's field.
+  enum class Targets { nearest, assigned, claimed };
   Targets targets = Targets::assigned;
   int power = 3;  ///< the matching's cost is distance^power + distance (clamped to 1..6)
   /// Ties among modules as far from their holes: by id (0), else by a hash of the id and this seed.
@@ -72,6 +74,17 @@ struct FrontParams {
   /// distance to the hole through empty goal cells as a head start, so that a module whose hole is in mid-air (not
   /// reachable until a neighbour is filled) heads for the fillable hole that leads to it, and fills it.
   bool through_holes = false;
+  /// When nonzero: stop (walled in, the steps made returned for plan_parallel() to finish) once the last
+  /// `stall_window` steps settled fewer than `stall_settled` modules together. The fronts settle most modules in their
+  /// first steps, then a long tail moves modules round the few holes left (4000 modules, nearest holes: 540 of 1704
+  /// left after 30 steps, 212 after 100, walled in at 121 with 192); the rest goes faster planned and packed.
+  std::size_t stall_window = 0;
+  std::size_t stall_settled = 0;
+  std::size_t claim_rounds = 4;  ///< with claimed targets
+  /// Per step, at most this many moves whose module's neighbours are not joined around it get a breadth-first
+  /// search for the connectivity of the modules that stay (the others wait a step). At 4000 modules 16 left some 300
+  /// such moves waiting every step (the fronts walled in after 301 steps with 192 modules to go); unbounded, 121.
+  std::size_t connectivity_searches = 16;
 };
 struct FrontPlan {
   Plan plan;                  ///< the moves and steps made (all of them when `complete`)
@@ -86,14 +99,16 @@ struct FrontPlan {
 /// `max_steps` steps (never more than 200 + 8n) or the deadline: nothing. Nothing when the start's and the goal's
 /// function sets do not match one for one. The plan (moves in step order, steps, actions, placement, assignment) is
 /// not checked here: plan_parallel() checks it. O(makespan · (volume of the box + n)) with nearest holes, times the
-/// number of holes with assigned targets.
+/// number of holes with assigned targets, times `claim_rounds` with claimed targets (plus the connectivity searches,
+/// O(n) each). With `stall_window`, it also stops walled in when the fronts settle too few modules.
 [[nodiscard]] std::optional<FrontPlan> plan_fronts(const graph::Configuration& start, const graph::Configuration& goal,
                                                    const graph::Pose& placement, const mrs::Deadline& deadline = {},
                                                    std::size_t max_steps = SIZE_MAX, const FrontParams& params = {});
 
 /// plan(), then schedule() on a solved plan and plan_fronts() on its placement (up to 300 modules 16 variants, up to
 /// 150 28, forwards and backwards from the placed goal, each complete one re-packed by schedule() when that takes
-/// fewer steps, the best kept; up to 1000 one; a walled-in one finished by plan() and re-packed whole), keeping the
+/// fewer steps, the best kept; up to 1000 one; up to 4000 one with claimed holes, stopped when it stalls; a walled-in
+/// one finished by plan() and re-packed whole), keeping the
 /// checked one with fewer steps (ties: fewer moves), and the bottleneck bound of its placement: the result's plan
 /// carries `steps` and `makespan_lower_bound` (re-checked: verify_labelled() checks the steps too). With
 /// Placement::overlap up to 150 modules, the fronts also run at up to 2 other best-overlap translations with fewer
