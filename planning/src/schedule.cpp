@@ -344,6 +344,10 @@ std::string retime_whole(const graph::Configuration& start, const ScheduleParams
   return said;
 }
 
+// Up to this many modules a walled-in plan finished by plan() is re-packed whole; above, the re-packing of some 20 000
+// moves cost 1.7 s of the 4000-module pair's 9.3 and gained no step there (nor at 2000).
+constexpr std::size_t kRetimeWholeModules = 1000;
+
 // The start's modules where the plan leaves them.
 graph::Configuration played(const graph::Configuration& start, const Plan& plan, const std::string& name) {
   std::vector<graph::Module> modules(start.design().modules().begin(), start.design().modules().end());
@@ -480,7 +484,7 @@ PlanResult plan_parallel(const graph::Configuration& start, const graph::Configu
                 std::to_string(offset == 0 ? 0 : fronts->steps->size() - rs.plan.steps->size()) + " steps with " +
                 std::to_string(f->unsettled) + " modules to go, finished by " + rr.answered_by + " in " +
                 std::to_string(rs.plan.steps->size()) + " steps";
-        note += retime_whole(start, sp, *fronts);
+        if (start.module_count() <= kRetimeWholeModules) note += retime_whole(start, sp, *fronts);
       } else {
         fronts.reset();
         note += "; fronts walled in, the rest unplanned";
