@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The front planner alone on one pair (development aid): `mrs_planning_parallel_probe random N` (polycube seed 1 ->
 // seed 2, as given) or `mrs_planning_parallel_probe FROM TO N` (catalogue, goal placed for overlap). Prints the
-// makespan, moves, whether it completed, the bottleneck bound, the step check and the seconds.
+// makespan, moves, whether it completed, the bottleneck bound, the step check and the seconds. Power 0: nearest holes;
+// below 0: claimed holes in -power rounds; MRS_SEARCHES=k connectivity searches a step; MRS_PROBE_STALL=w,s the stall
+// stop.
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -124,6 +126,7 @@ int main(int argc, char** argv) {
   fp.through_holes = std::getenv("MRS_PROBE_THROUGH_HOLES") != nullptr;
   if (power == 0) fp.targets = planning::FrontParams::Targets::nearest;
   if (const char* e = std::getenv("MRS_SEARCHES")) fp.connectivity_searches = std::strtoul(e, nullptr, 10);
+  if (const char* e = std::getenv("MRS_PROBE_STALL")) std::sscanf(e, "%zu,%zu", &fp.stall_window, &fp.stall_settled);
   if (power < 0) {
     // Claimed targets in -power rounds.
     fp.targets = planning::FrontParams::Targets::claimed;
