@@ -272,7 +272,7 @@ Packing pack(const graph::Configuration& start, const std::vector<Move>& moves, 
   return out;
 }
 
-constexpr std::size_t kFrontsMaxModules = 1000;
+constexpr std::size_t kFrontsMaxModules = 4000;
 Plan one_move_a_step(const Plan& plan) {
   Plan out = plan;
   out.steps.emplace();
@@ -343,6 +343,10 @@ std::string retime_whole(const graph::Configuration& start, const ScheduleParams
   joined = std::move(s.plan);
   return said;
 }
+
+// Up to this many modules a walled-in plan finished by plan() is re-packed whole; above, the re-packing of some 20 000
+// moves cost 1.7 s of the 4000-module pair's 9.3 and gained no step there (nor at 2000).
+constexpr std::size_t kRetimeWholeModules = 1000;
 
 // The start's modules where the plan leaves them.
 graph::Configuration played(const graph::Configuration& start, const Plan& plan, const std::string& name) {
@@ -442,8 +446,8 @@ PlanResult plan_parallel(const graph::Configuration& start, const graph::Configu
   }
   // The front planner on the same placement: kept when it checks and takes fewer steps.
   const auto t4 = Clock::now();
-  // It can only win below the scheduled makespan; above 1000 modules its surface routes cost more time than they
-  // gain (measured: at 4000, 12.7 s for 373 steps against the packing's 243; at 2000, walled in for no gain).
+  // It can only win below the scheduled makespan. Above 1000 modules one run with claimed holes, stopped when it
+  // stalls and finished below (4000: 243 -> 164 steps); above 4000 none (the time grows with n times the box).
   std::optional<Plan> fronts;
   std::optional<FrontPlan> f;
   if (start.module_count() <= kFrontsMaxModules && scheduled.steps->size() > 1) {
@@ -480,7 +484,7 @@ PlanResult plan_parallel(const graph::Configuration& start, const graph::Configu
                 std::to_string(offset == 0 ? 0 : fronts->steps->size() - rs.plan.steps->size()) + " steps with " +
                 std::to_string(f->unsettled) + " modules to go, finished by " + rr.answered_by + " in " +
                 std::to_string(rs.plan.steps->size()) + " steps";
-        note += retime_whole(start, sp, *fronts);
+        if (start.module_count() <= kRetimeWholeModules) note += retime_whole(start, sp, *fronts);
       } else {
         fronts.reset();
         note += "; fronts walled in, the rest unplanned";
