@@ -54,6 +54,7 @@
 #include <cmath>
 #include <deque>
 #include <map>
+#include <queue>
 #include <random>
 #include <string>
 #include <tuple>
@@ -222,6 +223,18 @@ class Topological : SearchPair {
     return true;
   }
 
+  // A free super module that a path must not run through: it has a function class whose free super modules are all
+  // needed by the class's unplaced sub modules, so taking it as a path interior leaves one of them without a place
+  // (forward_ok() would reject the node). The abstract pairs' routes and distances step around such modules: before,
+  // a cheapest path through the only free sensor of chair 50's subdivision failed the class count at every depth
+  // (718 k of the 1.4 M forward-check failures of a 2 M-node run). It may still be a value (for its own class).
+  [[nodiscard]] bool reserved(std::size_t v) const {
+    for (const int c : classes_of_super_[v]) {
+      if (unplaced_of_class_[static_cast<std::size_t>(c)] >= free_of_class_[static_cast<std::size_t>(c)]) return true;
+    }
+    return false;
+  }
+
   void take(int v, int what) {
     owner_[static_cast<std::size_t>(v)] = what;
     for (const int c : classes_of_super_[static_cast<std::size_t>(v)]) --free_of_class_[static_cast<std::size_t>(c)];
@@ -302,6 +315,7 @@ class Topological : SearchPair {
         const int cost = plain_chain2_[wi] ? 0 : 1;
         if (dx + cost >= dist[wi]) continue;
         dist[wi] = dx + cost;
+        if (reserved(wi)) continue;  // reachable as a value, never a step further
         if (cost == 0)
           work.push_front(w);
         else
@@ -383,7 +397,7 @@ class Topological : SearchPair {
         const auto wi = static_cast<std::size_t>(w);
         if (stamp_[wi] == generation_) continue;
         if (w == to && x != from) return path_through(x, to);
-        if (owner_[wi] != kFree) continue;
+        if (owner_[wi] != kFree || (!geometric_ && reserved(wi))) continue;
         stamp_[wi] = generation_;
         parent_[wi] = x;
         queue_.push_back(w);
@@ -392,11 +406,12 @@ class Topological : SearchPair {
     return {};
   }
 
-  // On abstract designs: a path from `from` to `to` through free modules that is cheapest when a plain module of
-  // degree 2 costs 1 and any other module kBranchStep (Dijkstra): it runs along subdivided chains and leaves the
-  // modules that could hold a branch module of the sub free; or empty. The costs are small integers, so the queue is
-  // a ring of kBranchStep + 1 buckets (Dial's algorithm): a step adds 1 or kBranchStep, never landing in the bucket
-  // being drained. It replaced a binary heap whose operations were a third of the search's time on the subdivisions.
+  // On abstract designs: a path from `from` to `to` through free, unreserved modules that is cheapest when a plain
+  // module of degree 2 costs 1 and any other module kBranchStep (Dijkstra): it runs
+  // along subdivided chains and leaves the modules that could hold a branch module of the sub free; or empty. The
+  // costs are small integers, so the queue is a ring of buckets one longer than the largest step (Dial's algorithm): a
+  // step never lands in the bucket being drained. It replaced a binary heap whose operations were a third of the
+  // search's time on the subdivisions.
   std::vector<int> chain_path(int from, int to) {
     for (const int w : adj2_[static_cast<std::size_t>(from)]) {
       if (w == to) return {from, to};
@@ -421,7 +436,7 @@ class Topological : SearchPair {
         for (const int w : adj2_[static_cast<std::size_t>(x)]) {
           const auto wi = static_cast<std::size_t>(w);
           if (w == to && x != from) return path_through(x, to);
-          if (owner_[wi] != kFree) continue;
+          if (owner_[wi] != kFree || reserved(wi)) continue;
           const int next = c + (plain_chain2_[wi] ? 1 : kBranchStep);
           if (next >= cost_of(w)) continue;
           stamp_[wi] = generation_;
@@ -440,6 +455,7 @@ class Topological : SearchPair {
   // A path from `from` to `to` through free modules with at least `min_edges` links: the shortest path through
   // an intermediate free module m, nearest sufficient detours first (a few tries), or empty.
   std::vector<int> long_path(int from, int to, std::size_t min_edges) {
+    if (!geometric_) return chain_long_path(from, to, min_edges);
     std::vector<int> ds;
     std::vector<int> dt;
     free_distances(from, ds);
@@ -464,6 +480,74 @@ class Topological : SearchPair {
       if (second.empty()) continue;
       first.insert(first.end(), second.begin() + 1, second.end());
       if (first.size() >= min_edges + 1) return first;
+    }
+    return {};
+  }
+
+  // Cheapest paths from `source` through free, unreserved modules at chain_path's costs: per module its cost, the
+  // number of links on that path, and its predecessor (-1 at the source and where unreached, cost kUnreached).
+  struct CostTree {
+    std::vector<int> cost;
+    std::vector<int> hops;
+    std::vector<int> parent;
+  };
+  void chain_costs(int source, CostTree& tree) {
+    tree.cost.assign(n2_, kUnreached);
+    tree.hops.assign(n2_, 0);
+    tree.parent.assign(n2_, -1);
+    using Entry = std::pair<int, int>;  // (cost, module)
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue;
+    tree.cost[static_cast<std::size_t>(source)] = 0;
+    queue.emplace(0, source);
+    while (!queue.empty()) {
+      const auto [c, x] = queue.top();
+      queue.pop();
+      if (c != tree.cost[static_cast<std::size_t>(x)]) continue;
+      for (const int w : adj2_[static_cast<std::size_t>(x)]) {
+        const auto wi = static_cast<std::size_t>(w);
+        if (owner_[wi] != kFree || reserved(wi)) continue;
+        const int next = c + (plain_chain2_[wi] ? 1 : kBranchStep);
+        if (next >= tree.cost[wi]) continue;
+        tree.cost[wi] = next;
+        tree.hops[wi] = tree.hops[static_cast<std::size_t>(x)] + 1;
+        tree.parent[wi] = x;
+        queue.emplace(next, w);
+      }
+    }
+  }
+
+  // On abstract designs, an arc whose chain needs more interior modules than its cheapest path has: the cheapest
+  // path through one intermediate free module m (cheapest halves from both ends, chain_path's costs) among those with
+  // enough links, halves disjoint, or empty. A long sub chain is a long subdivided chain of the super: its true path
+  // runs along plain modules, whereas the fewest links (the lattice pairs' rule) cut across through the extra links and
+  // the modules other arcs need (cane 50's shaft of 31 chain modules).
+  std::vector<int> chain_long_path(int from, int to, std::size_t min_edges) {
+    CostTree ts;
+    CostTree tt;
+    chain_costs(from, ts);
+    chain_costs(to, tt);
+    std::vector<std::tuple<long, long, int>> via;  // (cost, -links, m)
+    for (std::size_t m = 0; m < n2_; ++m) {
+      if (owner_[m] != kFree || ts.cost[m] == kUnreached || tt.cost[m] == kUnreached) continue;
+      const long links = static_cast<long>(ts.hops[m]) + tt.hops[m];
+      if (links >= static_cast<long>(min_edges))
+        via.emplace_back(static_cast<long>(ts.cost[m]) + tt.cost[m], -links, static_cast<int>(m));
+    }
+    std::sort(via.begin(), via.end());
+    for (std::size_t i = 0; i < via.size() && i < 6; ++i) {
+      const int m = std::get<2>(via[i]);
+      std::vector<int> first;
+      for (int x = m; x >= 0; x = ts.parent[static_cast<std::size_t>(x)]) first.push_back(x);
+      std::reverse(first.begin(), first.end());  // from .. m
+      ++generation_;
+      for (const int x : first) stamp_[static_cast<std::size_t>(x)] = generation_;
+      bool disjoint = true;
+      for (int x = tt.parent[static_cast<std::size_t>(m)]; x >= 0 && disjoint;
+           x = tt.parent[static_cast<std::size_t>(x)]) {
+        disjoint = stamp_[static_cast<std::size_t>(x)] != generation_;
+        first.push_back(x);
+      }
+      if (disjoint) return first;  // from .. m .. to
     }
     return {};
   }
