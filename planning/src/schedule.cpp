@@ -402,6 +402,8 @@ std::string fronts_elsewhere(const graph::Configuration& start, const graph::Con
     r.lower_bound = a.lower_bound;
     r.assigned_cell = a.assigned_cell;
     r.final_configuration = played(start, best, r.final_configuration.design().name());
+    r.answered_by = "fronts through the holes at another translation";
+    r.attempts.push_back({r.answered_by, Status::solved, best.moves.size(), 0.0, where.substr(2)});
   }
   return said;
 }
@@ -450,6 +452,7 @@ PlanResult plan_parallel(const graph::Configuration& start, const graph::Configu
   // stalls and finished below (4000: 243 -> 164 steps); above 4000 none (the time grows with n times the box).
   std::optional<Plan> fronts;
   std::optional<FrontPlan> f;
+  std::string rest_by;  // what planned the rest when the fronts walled themselves in
   if (start.module_count() <= kFrontsMaxModules && scheduled.steps->size() > 1) {
     f = detail::best_fronts(start, goal, scheduled.placement, sp.deadline, scheduled.steps->size() - 1);
   }
@@ -470,6 +473,7 @@ PlanResult plan_parallel(const graph::Configuration& start, const graph::Configu
       rest.placement = Placement::as_given;
       const PlanResult rr = plan(mid, apply_placement(goal, fronts->placement), rest);
       if (rr.status == Status::solved) {
+        rest_by = rr.answered_by;
         const ScheduleResult rs = schedule(mid, rr.plan, sp);
         const std::size_t offset = fronts->moves.size();
         fronts->moves.insert(fronts->moves.end(), rs.plan.moves.begin(), rs.plan.moves.end());
@@ -508,6 +512,11 @@ PlanResult plan_parallel(const graph::Configuration& start, const graph::Configu
         fronts->makespan_lower_bound = scheduled.makespan_lower_bound;
         scheduled = std::move(*fronts);
         note += ", kept";
+        // The answer is the fronts' now, not the sequential plan's: say so, as the portfolio does for its attempts.
+        r.answered_by = f->complete ? "fronts" : "fronts, walled in, the rest by " + rest_by;
+        r.attempts.push_back({"fronts", Status::solved, scheduled.moves.size(),
+                              std::chrono::duration<double>(Clock::now() - t4).count(),
+                              std::to_string(scheduled.steps->size()) + " steps"});
         r.final_configuration = played(start, scheduled, r.final_configuration.design().name());
       }
     }

@@ -271,6 +271,17 @@ TEST(Fronts, PlanParallelKeepsTheFrontsPlayedBackwards) {
   EXPECT_LE(r.plan.steps->size(), 60U) << r.note;
 }
 
+// The answer names what produced it: the fronts, not the sequential plan they beat, with an attempt of their own.
+TEST(Fronts, PlanParallelSaysTheFrontsAnsweredWhenTheirPlanIsKept) {
+  const auto [start, goal, params] = catalogue_pair("table", "chair");
+  const auto r = planning::plan_parallel(start, goal, params);
+  ASSERT_EQ(r.status, planning::Status::solved);
+  EXPECT_EQ(r.answered_by.rfind("fronts", 0), 0U) << r.answered_by;
+  ASSERT_FALSE(r.attempts.empty());
+  EXPECT_EQ(r.attempts.back().name, r.answered_by);
+  EXPECT_EQ(r.attempts.back().moves, r.plan.moves.size());
+}
+
 // The layers: a goal sharing every cell with the start has none; a bar of three beside one shared cell has two (the
 // far end is filled after the middle), and dismantling counts as well as building.
 TEST(Fronts, TheLayersCountTheDeepestHoleOrProtrusionFromTheSharedCells) {
