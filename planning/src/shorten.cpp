@@ -16,7 +16,8 @@
 //  - early cut: the candidate with the largest gain (its moves − walk length) replaces m's moves: m walks at
 //    once and waits on the target. The other modules' moves up to m's last replaced one are replayed with m
 //    there (each checked: origin, empty target, the kind's supports, the mover not a cut vertex, as proofs/
-//    checks a step); if one fails, the next candidate (kTries in all);
+//    checks a step), the walks that earlier cuts inserted right after move t first (they follow m's walk in the
+//    output and were checked with m's move t made); if one fails, the next candidate (kTries in all);
 //  - waiting cut, when no early cut holds: on the candidate of most excess moves, m stays where it is as long as
 //    the others' moves allow (up to the first that fails with it there, or the window's end), then walks in the
 //    configuration of that moment and waits on the target to the window's end (the rest of the window replayed
@@ -279,22 +280,26 @@ class Sweep {
   static constexpr std::size_t kPlayed = static_cast<std::size_t>(-1);
   static constexpr std::size_t kInsertFailed = static_cast<std::size_t>(-2);
   std::size_t replay(std::size_t from, std::size_t to, std::size_t skip) {
-    const auto play = [&](const Move& o) {
-      ++replayed_;
-      if (!state_.legal(o.module.index(), o.from, o.to, o.kind)) return false;
-      state_.move(o.module.index(), o.to);
-      undo_.push_back(o);
-      return true;
-    };
     for (std::size_t k = from + 1; k <= to; ++k) {
       if (!dropped_[k] && in_[k].module.index() != skip && !play(in_[k])) return k;
-      const auto it = inserts_.find(k);
-      if (it == inserts_.end()) continue;
-      for (const Move& w : it->second) {
-        if (!play(w)) return kInsertFailed;
-      }
+      if (!play_inserts(k)) return kInsertFailed;
     }
     return kPlayed;
+  }
+  // Plays the walks inserted after move k, each checked, on top of what undo() will take back; false at the first
+  // illegal one. A cut at move t plays those after t first: they come after its own walk (or its waiting start)
+  // in the output, and were checked with m's move t made, not with m where the cut puts it.
+  bool play_inserts(std::size_t k) {
+    const auto it = inserts_.find(k);
+    if (it == inserts_.end()) return true;
+    return std::all_of(it->second.begin(), it->second.end(), [&](const Move& w) { return play(w); });
+  }
+  bool play(const Move& o) {
+    ++replayed_;
+    if (!state_.legal(o.module.index(), o.from, o.to, o.kind)) return false;
+    state_.move(o.module.index(), o.to);
+    undo_.push_back(o);
+    return true;
   }
   void undo() {
     for (auto it = undo_.rbegin(); it != undo_.rend(); ++it) state_.move(it->module.index(), it->from);
@@ -367,7 +372,7 @@ class Sweep {
     rank(candidates_);
     for (const Candidate& c : candidates_) {
       state_.put(m, c.target);
-      const bool ok = replay(t, own_[m][c.last], m) == kPlayed;
+      const bool ok = play_inserts(t) && replay(t, own_[m][c.last], m) == kPlayed;
       undo();
       if (ok) {
         const std::vector<Move> walk = walk_to(mv.module, mv.from, c.target);
@@ -400,7 +405,7 @@ class Sweep {
                           [&](const Candidate& x, const Candidate& y) { return excess(x) < excess(y); });
     const std::size_t end = own_[m][best.last];
     undo_.clear();
-    const std::size_t failed = replay(t, end, m);
+    const std::size_t failed = play_inserts(t) ? replay(t, end, m) : kInsertFailed;
     // The walk goes after move `at` (m's own move t when the very first move failed).
     const std::size_t at = failed == kPlayed ? end : failed - 1;
     bool found = false;

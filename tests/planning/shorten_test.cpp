@@ -7,6 +7,7 @@
 #include <rapidcheck/gtest.h>
 
 #include <algorithm>
+#include <fstream>
 #include <random>
 #include <string>
 #include <vector>
@@ -181,6 +182,49 @@ TEST(Shorten, CatchingUpCutsCheck) {
   }
   RecordProperty("caught_up", static_cast<int>(caught_up));
   EXPECT_GT(caught_up, 0U);
+}
+
+// A cut must replay the walks that earlier cuts inserted right after its own move: they come after its walk in the
+// output, and were checked with the module's move made. The data: moves 726..2586 of a 2900-move plan (labelled
+// 1000-module pair seed 7, greedy then digging) from the configuration before them. Module 847's waiting cut put
+// its walk after move 1181 of the window (module 219's); 219's early cut there then moved the pivot of 847's
+// convex move away, unchecked ("no legal convex transition from (-5, 5, 1) to (-4, 4, 1)").
+TEST(Shorten, ReplaysTheWalksInsertedAfterTheCutMove) {
+  std::ifstream in(std::string(MRS_SOURCE_DIR) + "/tests/planning/data/shorten_inserts_after_cut.txt");
+  ASSERT_TRUE(in) << "tests/planning/data/shorten_inserts_after_cut.txt";
+  std::string line;
+  while (in.peek() == '#') std::getline(in, line);
+  std::size_t modules = 0, count = 0;
+  in >> modules >> count;
+  std::vector<Cell> cells(modules);
+  for (Cell& c : cells) in >> c.x >> c.y >> c.z;
+  std::vector<Move> moves(count);
+  for (Move& m : moves) {
+    std::size_t module = 0;
+    char kind = 0;
+    in >> module >> m.from.x >> m.from.y >> m.from.z >> m.to.x >> m.to.y >> m.to.z >> kind;
+    m.module = ModuleId{static_cast<std::uint32_t>(module)};
+    m.kind = kind == 's' ? MoveKind::slide : MoveKind::convex;
+  }
+  ASSERT_TRUE(in) << "truncated data";
+  const Configuration start = Configuration::from_cells("window", cells);
+  std::vector<Cell> end_cells = cells;
+  for (const Move& m : moves) end_cells[m.module.index()] = m.to;
+  const Configuration end = Configuration::from_cells("end of window", end_cells);
+  const auto problem_of = [&](const std::vector<Move>& ms) {
+    planning::Plan p;
+    p.moves = ms;
+    p.actions.assign(modules, 0);
+    for (const Move& m : ms) ++p.actions[m.module.index()];
+    const auto check = mrs::proofs::check_plan(start, end, planning::to_steps(p), p.actions);
+    return check.ok ? std::string{} : check.reason;
+  };
+  ASSERT_EQ(problem_of(moves), "");
+  planning::detail::ShortenStats stats;
+  const std::vector<Move> shorter = planning::detail::shorten_moves(start, moves, {}, &stats);
+  EXPECT_EQ(problem_of(shorter), "");
+  EXPECT_LT(shorter.size(), moves.size());
+  RecordProperty("moves_after", static_cast<int>(shorter.size()));
 }
 
 // The deadline: a stop function that is already true leaves the moves as they are.
