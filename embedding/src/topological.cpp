@@ -1,41 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The topological search of `auto`: place every sub module on a super module, link by link prefer a direct super link,
-// and fall back to a detour (a shortest path through free super modules) when no direct link is free. It is the
-// monomorphism search with links allowed to stretch, which is what the catalogue pairs need: a small chair's function
-// modules sit at other relative places than a large chair's, so a rigid or axis-stretched copy does not exist, but the
-// small chair folds into the large one with a few rows stretched.
-//
-// Why not only branch vertices. The catalogue designs are thick polycubes: most modules have degree ≥ 3, so the
-// branch vertices are nearly all the modules, and the degree-2 chains are short (legs, rims). Mapping every
-// module with a detour fallback treats a chain like any other module and costs nothing extra: a degree-2 module
-// whose two links both become paths is the same as routing its chain as one path.
-//
-// Search. State: image h(u) or none per sub module; per super module free, an image, or the interior of a path.
-//  - Variable order: the unplaced module with the most placed neighbours (closes 4-cycles of the lattice as soon
-//    as possible, so a wrong value fails early), ties to the fewest compatible super modules (rare functions
-//    first), then higher degree; a new component starts at its rarest module. Every third run places leaves
-//    last (a wheel at the end of a leg placed early takes the nearest wheel and walls off the room the rest of
-//    the shape needs: M-TRAN's chair into the wall is found only this way).
-//  - Values: free, compatible (functions ⊆, degree ≥) super modules v with enough usable exits (free neighbours
-//    plus images of the module's placed neighbours ≥ its degree), reachable through free modules from the image
-//    of every placed neighbour. Ordered by the sum of those free distances (a direct link counts 1: edge-first),
-//    then, for lattice designs, by geometric resemblance (a sub link that continues a straight line of the sub
-//    should continue the straight line of the images) and, on even runs, by the distance to a target cell (the
-//    sub turned by one of the 24 rotations and its bounding box stretched onto the super's), then by a seeded
-//    random key; odd runs add a little random noise to the distances instead, so that runs explore detours.
-//  - Chains: plain degree-2 sub modules are not placed; each maximal chain between two branch modules is one arc
-//    (see build_arcs in topological_arcs.cpp), routed as one path with at least as many interior modules as the
-//    chain has.
-//  - Routing: right after u ↦ v, every arc to a placed neighbour x is routed by a shortest path from v to h(x)
-//    through free modules (direct links first; a detour through an intermediate module when a chain needs a
-//    longer path), on lattice pairs read off the free distances from h(x) that ordered the values (a fresh
-//    breadth-first search only when a module on it was taken since); the interior modules are taken.
-//  - Forward checks (necessary for any completion, used here only as pruning): a placed module with p unplaced
-//    neighbours keeps p free neighbours; for every function set of the sub, the unplaced modules needing it are
-//    at most the free super modules that have it; every unplaced branch module with placed arc neighbours still
-//    has a free compatible super module in a free component that touches each of their images (reachable_ok).
-//  - Restarts: a run is cut after a Luby sequence of failures (× kLubyUnit); the next run draws new random keys.
-//    Runs 0, 1 (mod 4) start at the rarest module, runs 2, 3 at the next function module in turn.
+// The topological search of `auto`: the monomorphism search with links allowed to stretch. Branch modules are placed
+// on super modules; each chain of plain degree-2 modules between two of them is routed as one path through free super
+// modules (a direct link where one is free). That is what the catalogue pairs need: a small chair's function modules
+// sit elsewhere than a large chair's, so no rigid copy exists, but the small chair folds into the large one. The
+// variable order, the values, the routing, the forward checks and the restarts are described in embedding/README.md
+// ("Topological search"); each member below says why its rule is there.
 //
 // Incomplete by design (one path per link, not every path): an exhausted or cut search is not a no, so the stage
 // answers yes (a witness that decide() still sends through proofs::check_embedding) or nothing.
@@ -178,29 +147,7 @@ class Topological : SearchPair {
   void set_targets() {
     targets_.clear();
     if (!geometric_ || run_index_ % 2 == 1) return;
-    const graph::Rotation& rotation = graph::lattice_rotations()[(run_index_ / 2) % 24];
-    std::array<double, 3> lo1{1e18, 1e18, 1e18}, hi1{-1e18, -1e18, -1e18};
-    std::array<double, 3> lo2{1e18, 1e18, 1e18}, hi2{-1e18, -1e18, -1e18};
-    const auto coords = [](graph::Cell c) {
-      return std::array<double, 3>{static_cast<double>(c.x), static_cast<double>(c.y), static_cast<double>(c.z)};
-    };
-    std::vector<std::array<double, 3>> turned;
-    for (const graph::Cell c : cell1_) turned.push_back(coords(rotation.apply(c)));
-    for (const auto& t : turned)
-      for (std::size_t i = 0; i < 3; ++i) lo1[i] = std::min(lo1[i], t[i]), hi1[i] = std::max(hi1[i], t[i]);
-    for (const graph::Cell c : cell2_) {
-      const auto t = coords(c);
-      for (std::size_t i = 0; i < 3; ++i) lo2[i] = std::min(lo2[i], t[i]), hi2[i] = std::max(hi2[i], t[i]);
-    }
-    for (std::size_t u = 0; u < n1_; ++u) {
-      const auto& t = turned[u];
-      std::array<double, 3> target{};
-      for (std::size_t i = 0; i < 3; ++i) {
-        const double span1 = hi1[i] - lo1[i];
-        target[i] = span1 > 0 ? lo2[i] + (t[i] - lo1[i]) * (hi2[i] - lo2[i]) / span1 : lo2[i];
-      }
-      targets_.push_back(target);
-    }
+    targets_ = stretched_targets(cell1_, cell2_, graph::lattice_rotations()[(run_index_ / 2) % 24]);
   }
 
   long target_distance(std::size_t u, std::size_t v) const {
@@ -223,11 +170,9 @@ class Topological : SearchPair {
     return true;
   }
 
-  // A free super module that a path must not run through: it has a function class whose free super modules are all
-  // needed by the class's unplaced sub modules, so taking it as a path interior leaves one of them without a place
-  // (forward_ok() would reject the node). The abstract pairs' routes and distances step around such modules: before,
-  // a cheapest path through the only free sensor of chair 50's subdivision failed the class count at every depth
-  // (718 k of the 1.4 M forward-check failures of a 2 M-node run). It may still be a value (for its own class).
+  // A free super module that a path must not run through: every free super module of one of its function classes is
+  // needed by the class's unplaced sub modules, so a path through it fails forward_ok(). The abstract pairs' routes
+  // and distances step around it (see embedding/README.md, subdivisions); it may still be a value for its class.
   [[nodiscard]] bool reserved(std::size_t v) const {
     for (const int c : classes_of_super_[v]) {
       if (unplaced_of_class_[static_cast<std::size_t>(c)] >= free_of_class_[static_cast<std::size_t>(c)]) return true;
@@ -410,8 +355,7 @@ class Topological : SearchPair {
   // module of degree 2 costs 1 and any other module kBranchStep (Dijkstra): it runs
   // along subdivided chains and leaves the modules that could hold a branch module of the sub free; or empty. The
   // costs are small integers, so the queue is a ring of buckets one longer than the largest step (Dial's algorithm): a
-  // step never lands in the bucket being drained. It replaced a binary heap whose operations were a third of the
-  // search's time on the subdivisions.
+  // step never lands in the bucket being drained (a binary heap's operations were a third of the search's time).
   std::vector<int> chain_path(int from, int to) {
     for (const int w : adj2_[static_cast<std::size_t>(from)]) {
       if (w == to) return {from, to};
@@ -705,27 +649,7 @@ class Topological : SearchPair {
     return Run::failed;
   }
 
-  proofs::EmbeddingWitness witness() const {
-    // Chain modules take the first interior modules of their arc's path; each link gets its piece of the path.
-    std::vector<int> image = image_;
-    std::vector<std::vector<int>> pieces(sub_.links().size());
-    for (std::size_t i = 0; i < arcs_.size(); ++i) {
-      const Arc& arc = arcs_[i];
-      std::vector<int> p = paths_[i];
-      if (p.front() != image_[static_cast<std::size_t>(arc.a)]) std::reverse(p.begin(), p.end());
-      for (std::size_t k = 0; k < arc.inner.size(); ++k) image[static_cast<std::size_t>(arc.inner[k])] = p[k + 1];
-      const std::size_t k = arc.inner.size();
-      for (std::size_t j = 0; j < arc.links.size(); ++j) {
-        auto& piece = pieces[static_cast<std::size_t>(arc.links[j])];
-        if (j < k) {
-          piece = {p[j], p[j + 1]};
-        } else {
-          piece.assign(p.begin() + static_cast<std::ptrdiff_t>(k), p.end());
-        }
-      }
-    }
-    return witness_from(sub_, image, pieces);
-  }
+  proofs::EmbeddingWitness witness() const { return witness_of_arcs(sub_, image_, arcs_, paths_); }
 
   std::mt19937_64 rng_;
   std::vector<std::size_t> domain_size_;

@@ -64,4 +64,55 @@ ChainArcs build_arcs(const graph::Design& sub, const Adjacency& adj, const LinkI
   }
 }
 
+proofs::EmbeddingWitness witness_of_arcs(const graph::Design& sub, const std::vector<int>& image_of_branches,
+                                         const std::vector<ChainArc>& arcs,
+                                         const std::vector<std::vector<int>>& paths) {
+  std::vector<int> image = image_of_branches;
+  std::vector<std::vector<int>> pieces(sub.links().size());
+  for (std::size_t i = 0; i < arcs.size(); ++i) {
+    const ChainArc& arc = arcs[i];
+    std::vector<int> p = paths[i];
+    if (p.front() != image_of_branches[static_cast<std::size_t>(arc.a)]) std::reverse(p.begin(), p.end());
+    for (std::size_t k = 0; k < arc.inner.size(); ++k) image[static_cast<std::size_t>(arc.inner[k])] = p[k + 1];
+    const std::size_t k = arc.inner.size();
+    for (std::size_t j = 0; j < arc.links.size(); ++j) {
+      auto& piece = pieces[static_cast<std::size_t>(arc.links[j])];
+      if (j < k) {
+        piece = {p[j], p[j + 1]};
+      } else {
+        piece.assign(p.begin() + static_cast<std::ptrdiff_t>(k), p.end());
+      }
+    }
+  }
+  return witness_from(sub, image, pieces);
+}
+
+std::vector<std::array<double, 3>> stretched_targets(const std::vector<graph::Cell>& sub_cells,
+                                                     const std::vector<graph::Cell>& super_cells,
+                                                     const graph::Rotation& rotation) {
+  std::array<double, 3> lo1{1e18, 1e18, 1e18}, hi1{-1e18, -1e18, -1e18};
+  std::array<double, 3> lo2{1e18, 1e18, 1e18}, hi2{-1e18, -1e18, -1e18};
+  const auto coords = [](graph::Cell c) {
+    return std::array<double, 3>{static_cast<double>(c.x), static_cast<double>(c.y), static_cast<double>(c.z)};
+  };
+  std::vector<std::array<double, 3>> turned;
+  for (const graph::Cell c : sub_cells) turned.push_back(coords(rotation.apply(c)));
+  for (const auto& t : turned)
+    for (std::size_t i = 0; i < 3; ++i) lo1[i] = std::min(lo1[i], t[i]), hi1[i] = std::max(hi1[i], t[i]);
+  for (const graph::Cell c : super_cells) {
+    const auto t = coords(c);
+    for (std::size_t i = 0; i < 3; ++i) lo2[i] = std::min(lo2[i], t[i]), hi2[i] = std::max(hi2[i], t[i]);
+  }
+  std::vector<std::array<double, 3>> targets;
+  for (const auto& t : turned) {
+    std::array<double, 3> target{};
+    for (std::size_t i = 0; i < 3; ++i) {
+      const double span1 = hi1[i] - lo1[i];
+      target[i] = span1 > 0 ? lo2[i] + (t[i] - lo1[i]) * (hi2[i] - lo2[i]) / span1 : lo2[i];
+    }
+    targets.push_back(target);
+  }
+  return targets;
+}
+
 }  // namespace mrs::embedding::detail

@@ -4,11 +4,13 @@
 // maximal chain between two branch modules as one arc.
 #pragma once
 
+#include <array>
 #include <utility>
 #include <vector>
 
 #include "adjacency.hpp"
 #include "mrs/graph/design.hpp"
+#include "mrs/graph/rotation.hpp"
 
 namespace mrs::embedding::detail {
 
@@ -40,5 +42,17 @@ struct ChainArcs {
 /// two distinct branch modules. `adj` and `links` are `sub`'s (adjacency_of, link_index_of). O(|M1|·(|M1| + |L1|))
 /// in the worst case (one pass per demoted module), O(|M1| + |L1|) when nothing is demoted.
 [[nodiscard]] ChainArcs build_arcs(const graph::Design& sub, const Adjacency& adj, const LinkIndex& links);
+
+/// The witness of a found embedding: chain modules take the first interior modules of their arc's path (paths[i] for
+/// arcs[i], from either end), and each link gets its piece of the path. `image` holds the branch modules' images.
+[[nodiscard]] proofs::EmbeddingWitness witness_of_arcs(const graph::Design& sub, const std::vector<int>& image,
+                                                       const std::vector<ChainArc>& arcs,
+                                                       const std::vector<std::vector<int>>& paths);
+
+/// Per sub module a target point in the super's box: the sub's cells turned by `rotation` and their bounding box
+/// stretched onto the super's, axis by axis (the lattice runs of the topological search aim at them).
+[[nodiscard]] std::vector<std::array<double, 3>> stretched_targets(const std::vector<graph::Cell>& sub_cells,
+                                                                   const std::vector<graph::Cell>& super_cells,
+                                                                   const graph::Rotation& rotation);
 
 }  // namespace mrs::embedding::detail

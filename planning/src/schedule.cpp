@@ -363,6 +363,13 @@ constexpr std::size_t kOtherPlacementsModules = 150;
 constexpr std::size_t kOverlapPool = 16;
 constexpr std::size_t kOtherPlacements = 2;
 
+// The answer is the fronts' now, not the sequential plan's: say so, as the portfolio does for its attempts.
+void say_fronts_answered(PlanResult& r, std::string name, const Plan& kept, double seconds) {
+  r.answered_by = std::move(name);
+  r.attempts.push_back(
+      {r.answered_by, Status::solved, kept.moves.size(), seconds, std::to_string(kept.steps->size()) + " steps"});
+}
+
 // The fronts at shallower placements (above), each capped one step below `best`; a complete, checked plan with
 // fewer steps replaces `best`, with both bounds of its own placement (the plan ends there; the result's
 // lower_bound, final configuration and assigned cells follow). Says what it did, for the note.
@@ -402,8 +409,7 @@ std::string fronts_elsewhere(const graph::Configuration& start, const graph::Con
     r.lower_bound = a.lower_bound;
     r.assigned_cell = a.assigned_cell;
     r.final_configuration = played(start, best, r.final_configuration.design().name());
-    r.answered_by = "fronts through the holes at another translation";
-    r.attempts.push_back({r.answered_by, Status::solved, best.moves.size(), 0.0, where.substr(2)});
+    say_fronts_answered(r, "fronts through the holes at another translation", best, 0.0);
   }
   return said;
 }
@@ -512,11 +518,8 @@ PlanResult plan_parallel(const graph::Configuration& start, const graph::Configu
         fronts->makespan_lower_bound = scheduled.makespan_lower_bound;
         scheduled = std::move(*fronts);
         note += ", kept";
-        // The answer is the fronts' now, not the sequential plan's: say so, as the portfolio does for its attempts.
-        r.answered_by = f->complete ? "fronts" : "fronts, walled in, the rest by " + rest_by;
-        r.attempts.push_back({"fronts", Status::solved, scheduled.moves.size(),
-                              std::chrono::duration<double>(Clock::now() - t4).count(),
-                              std::to_string(scheduled.steps->size()) + " steps"});
+        say_fronts_answered(r, f->complete ? "fronts" : "fronts, walled in, the rest by " + rest_by, scheduled,
+                            std::chrono::duration<double>(Clock::now() - t4).count());
         r.final_configuration = played(start, scheduled, r.final_configuration.design().name());
       }
     }
