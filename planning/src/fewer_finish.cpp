@@ -35,6 +35,13 @@ struct Budget {
   }
 };
 
+// Orders `modules` by their distance to `cell`, the nearest first (ties keep their order).
+void sort_by_distance(const Reshaper& board, std::vector<std::size_t>& modules, Cell cell) {
+  std::stable_sort(modules.begin(), modules.end(), [&](std::size_t a, std::size_t b) {
+    return graph::manhattan(board.where(a), cell) < graph::manhattan(board.where(b), cell);
+  });
+}
+
 // Routes module p (on a target cell) to the nearest empty cell off the target and not beside `clear` (the cells a
 // dig opens, which a module parked beside could plug). When p holds the rest together, a
 // bridge is built first: a module off the target (not p, not a cut itself; the kBridgeCandidates nearest tried) is
@@ -63,9 +70,7 @@ bool vacate(Reshaper& board, std::size_t p, const std::unordered_set<Cell, graph
   std::vector<std::size_t> movers;
   for (std::size_t m = 0; m < board.size(); ++m)
     if (m != p && !on_target.contains(board.where(m))) movers.push_back(m);
-  std::stable_sort(movers.begin(), movers.end(), [&](std::size_t a, std::size_t b) {
-    return graph::manhattan(board.where(a), here) < graph::manhattan(board.where(b), here);
-  });
+  sort_by_distance(board, movers, here);
   for (const Cell e : cells) {
     std::size_t tried = 0;
     for (const std::size_t q : movers) {
@@ -147,9 +152,7 @@ std::vector<FillOption> fill_options(const Reshaper& board, const std::vector<gr
     std::vector<std::size_t> out;
     for (std::size_t m = 0; m < board.size(); ++m)
       if ((m != first || !first_fills) && admits(m)) out.push_back(m);
-    std::stable_sort(out.begin(), out.end(), [&](std::size_t a, std::size_t b) {
-      return graph::manhattan(board.where(a), t.cell) < graph::manhattan(board.where(b), t.cell);
-    });
+    sort_by_distance(board, out, t.cell);
     if (out.size() > count) out.resize(count);
     return out;
   };
