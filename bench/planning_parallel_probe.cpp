@@ -3,7 +3,7 @@
 // seed 2, as given) or `mrs_planning_parallel_probe FROM TO N` (catalogue, goal placed for overlap). Prints the
 // makespan, moves, whether it completed, the bottleneck bound, the step check and the seconds. Power 0: nearest holes;
 // below 0: claimed holes in -power rounds; MRS_SEARCHES=k connectivity searches a step; MRS_PROBE_STALL=w,s the stall
-// stop.
+// stop; MRS_PROBE_ROUTED=k routed targets, A* bounded at k cells.
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -132,6 +132,11 @@ int main(int argc, char** argv) {
     fp.targets = planning::FrontParams::Targets::claimed;
     fp.claim_rounds = static_cast<std::size_t>(-power);
   }
+  if (const char* e = std::getenv("MRS_PROBE_ROUTED")) {
+    // Routed targets, the A* search bounded at this many cells expanded.
+    fp.targets = planning::FrontParams::Targets::routed;
+    fp.route_expansions = std::strtoul(e, nullptr, 10);
+  }
   const auto t0 = Clock::now();
   const bool back = std::getenv("MRS_PROBE_BACKWARDS") != nullptr;
   const auto f = back ? planning::plan_fronts(planning::apply_placement(goal, placement), start, {}, {}, SIZE_MAX, fp)
@@ -161,10 +166,29 @@ int main(int argc, char** argv) {
       per_step.push_back((*f->plan.steps)[k].size());
       for (const std::size_t i : (*f->plan.steps)[k]) last[f->plan.moves[i].module.index()] = k + 1;
     }
-    std::vector<std::size_t> finishing(f->plan.steps->size() + 1, 0);
-    for (const std::size_t l : last) ++finishing[l];
+    // A module settles at its last move when that move ends on a goal cell (settled modules never move again).
+    const Configuration placed_goal = planning::apply_placement(goal, placement);
+    const std::vector<mrs::graph::Cell> goal_cells = placed_goal.cells();
+    const std::unordered_set<mrs::graph::Cell, mrs::graph::CellHash> goal_set(goal_cells.begin(), goal_cells.end());
+    std::vector<mrs::graph::Cell> end_cell = start.cells();
+    for (const auto& mv : f->plan.moves) end_cell[mv.module.index()] = mv.to;
+    std::vector<std::size_t> finishing(f->plan.steps->size() + 1, 0), settling(f->plan.steps->size() + 1, 0);
+    for (std::size_t m = 0; m < last.size(); ++m) {
+      ++finishing[last[m]];
+      if (last[m] > 0 && goal_set.contains(end_cell[m])) ++settling[last[m]];
+    }
+    if (std::getenv("MRS_PROBE_MODULES") != nullptr) {
+      // Per moved module: its last step, whether it settled, its moves and its move distance start -> end.
+      for (std::size_t m = 0; m < last.size(); ++m) {
+        if (last[m] == 0) continue;
+        std::printf("module %zu last %zu settled %d moves %zu distance %zu\n", m, last[m],
+                    goal_set.contains(end_cell[m]) ? 1 : 0, static_cast<std::size_t>(f->plan.actions[m]),
+                    static_cast<std::size_t>(planning::move_distance(start.cells()[m], end_cell[m])));
+      }
+    }
     for (std::size_t k = 0; k < per_step.size(); ++k)
-      std::printf("step %zu: %zu moves, %zu modules finish\n", k + 1, per_step[k], finishing[k + 1]);
+      std::printf("step %zu: %zu moves, %zu modules finish, %zu settle\n", k + 1, per_step[k], finishing[k + 1],
+                  settling[k + 1]);
     // The goal's depth in layers: breadth-first over the placed goal's face neighbours from the cells the start
     // already holds (a hole can be filled only once a neighbour is held, scaffolds aside).
     const Configuration placed = planning::apply_placement(goal, placement);

@@ -18,6 +18,8 @@
 // in) or the step cap is reached it gives up, and plan_parallel finishes or keeps the scheduled sequential plan.
 // Every plan it returns is checked by the caller.
 #include <algorithm>
+#include <array>
+#include <cstdio>
 #include <chrono>
 #include <cstdint>
 #include <cstdlib>
@@ -28,43 +30,12 @@
 #include "function_kinds.hpp"
 #include "hungarian.hpp"
 #include "mrs/planning/schedule.hpp"
+#include "front_internal.hpp"
 #include "step_lattice.hpp"
 
 namespace mrs::planning {
-namespace {
 
-using detail::Holders;
-using detail::kUnitSteps;
-using detail::Lattice;
-using graph::Cell;
-using Clock = std::chrono::steady_clock;
-
-bool perpendicular(Cell a, Cell b) { return a.x * b.x + a.y * b.y + a.z * b.z == 0; }
-
-// A dense index over a box.
-struct Box {
-  Cell low;
-  std::int64_t sx = 0, sy = 0, sz = 0;
-  [[nodiscard]] std::int64_t index(Cell c) const {
-    const std::int64_t x = static_cast<std::int64_t>(c.x) - low.x;
-    const std::int64_t y = static_cast<std::int64_t>(c.y) - low.y;
-    const std::int64_t z = static_cast<std::int64_t>(c.z) - low.z;
-    if (x < 0 || y < 0 || z < 0 || x >= sx || y >= sy || z >= sz) return -1;
-    return (z * sy + y) * sx + x;
-  }
-  [[nodiscard]] std::size_t volume() const { return static_cast<std::size_t>(sx * sy * sz); }
-};
-
-// One candidate move from `from`: target, kind, the cells it writes (target, empty corners) and leans on.
-struct Option {
-  Cell to;
-  MoveKind kind = MoveKind::slide;
-  std::array<Cell, 2> corners{};
-  std::size_t corner_count = 0;
-  std::array<Cell, 2> leans{};
-  std::size_t lean_count = 0;
-};
-
+namespace detail {
 // The legal moves from `from` with the robot as it stands (the module on `from` does not lean on itself).
 std::vector<Option> options_from(const Lattice& lat, Cell from) {
   const auto occupied = [&](Cell c) { return lat.at.get(c) != Holders::kEmpty; };
@@ -101,21 +72,20 @@ std::vector<Option> options_from(const Lattice& lat, Cell from) {
   }
   return out;
 }
+}  // namespace detail
 
-// The robot as the fronts move it: every module's kind and cell, the placed goal and which of it is filled.
-struct Fronts {
-  explicit Fronts(Holders h) : lat(std::move(h)) {}
-  std::vector<std::size_t> module_kind, goal_kind;
-  std::vector<Cell> placed;
-  std::vector<Cell> where;
-  Box box;
-  Lattice lat;
-  std::unordered_map<Cell, std::size_t, graph::CellHash> goal_at;
-  std::vector<char> settled;
-  std::vector<char> filled;
+namespace {
 
-  [[nodiscard]] bool occupied(Cell c) const { return lat.at.get(c) != Holders::kEmpty; }
-};
+using detail::Holders;
+using detail::kUnitSteps;
+using detail::Lattice;
+using detail::Box;
+using detail::Fronts;
+using detail::Option;
+using detail::options_from;
+using detail::perpendicular;
+using graph::Cell;
+using Clock = std::chrono::steady_clock;
 
 // A distance field: the fewest legal moves from a cell to one of the sources (empty cells) with the robot as it
 // stands, plus that source's head start (a reverse breadth-first search, level by level, a source entering at the
@@ -303,11 +273,13 @@ std::vector<std::pair<std::uint32_t, Option>> choose_moves(
     Fronts& fr, std::vector<std::uint32_t>& unsettled, const std::vector<const std::vector<std::int32_t>*>& field_of,
     const std::vector<const std::vector<std::int32_t>*>& fallback_of,
     std::unordered_map<Cell, char, graph::CellHash>& used, std::unordered_map<Cell, char, graph::CellHash>& leaned,
-    std::uint64_t seed, std::size_t search_cap) {
+    std::uint64_t seed, std::size_t search_cap, detail::Routes* routes, std::size_t step_no) {
   const Box& box = fr.box;
   Lattice& lat = fr.lat;
   // Farthest first.
   const auto value = [&](std::uint32_t m) {
+    if (routes != nullptr && routes->target_of[m] != detail::kUnmatched)
+      return static_cast<std::int32_t>(move_distance(fr.where[m], fr.placed[routes->target_of[m]]));
     const std::int64_t i = box.index(fr.where[m]);
     return i < 0 || field_of[m] == nullptr ? -1 : (*field_of[m])[static_cast<std::size_t>(i)];
   };
@@ -326,6 +298,14 @@ std::vector<std::pair<std::uint32_t, Option>> choose_moves(
   leaned.clear();
   std::vector<std::pair<std::uint32_t, Option>> chosen;
   std::size_t searches = 0;
+  // Whether the step allows move o: its cells unused by the step's other moves, its supports staying.
+  const auto allowed = [&](const Option& o) {
+    if (used.contains(o.to)) return false;
+    bool ok = true;
+    for (std::size_t k = 0; k < o.corner_count && ok; ++k) ok = !used.contains(o.corners[k]);
+    for (std::size_t k = 0; k < o.lean_count && ok; ++k) ok = lat.is_static(o.leans[k]);
+    return ok;
+  };
   // A move one level down field f from `from` that the step allows, if any.
   std::vector<Option> opts;
   const auto down = [&](const std::vector<std::int32_t>* f, Cell from) -> const Option* {
@@ -336,20 +316,34 @@ std::vector<std::pair<std::uint32_t, Option>> choose_moves(
     for (const Option& o : opts) {
       const std::int64_t i = box.index(o.to);
       if (i < 0 || (*f)[static_cast<std::size_t>(i)] != v - 1) continue;
-      if (used.contains(o.to)) continue;
-      bool ok = true;
-      for (std::size_t k = 0; k < o.corner_count && ok; ++k) ok = !used.contains(o.corners[k]);
-      for (std::size_t k = 0; k < o.lean_count && ok; ++k) ok = lat.is_static(o.leans[k]);
-      if (ok) return &o;
+      if (allowed(o)) return &o;
     }
     return nullptr;
   };
+  std::array<std::size_t, 5> debug_counts{};
   for (const std::uint32_t m : unsettled) {
     const Cell from = fr.where[m];
-    if (leaned.contains(from) || used.contains(from)) continue;  // another move of this step leans on it or uses it
+    if (leaned.contains(from) || used.contains(from)) {
+      ++debug_counts[4];
+      continue;
+    }  // another move of this step leans on it or uses it
     opts = options_from(lat, from);
-    const Option* pick = down(field_of[m], from);
-    if (pick == nullptr && fallback_of[m] != field_of[m]) pick = down(fallback_of[m], from);
+    const Option* pick = nullptr;
+    // Routed: the next move of m's own route when the step allows it (else m waits); no route: the fields.
+    const std::optional<Cell> next =
+        routes == nullptr ? std::nullopt : detail::next_on_route(fr, *routes, m, opts, step_no);
+    if (next) {
+      for (const Option& o : opts) {
+        if (o.to == *next && allowed(o)) {
+          pick = &o;
+          break;
+        }
+      }
+    } else {
+      pick = down(field_of[m], from);
+      if (pick == nullptr && fallback_of[m] != field_of[m]) pick = down(fallback_of[m], from);
+    }
+    if (std::getenv("MRS_DEBUG_ROUTES") != nullptr) ++debug_counts[(next ? 0 : 2) + (pick == nullptr ? 1 : 0)];
     if (pick == nullptr) continue;
     bool keeps = lat.joined_locally(from);
     if (!keeps && searches < search_cap) {
@@ -358,20 +352,52 @@ std::vector<std::pair<std::uint32_t, Option>> choose_moves(
     }
     if (!keeps) continue;
     lat.moving[m] = 1;
+    if (routes != nullptr) {
+      if (next) {
+        routes->path[m].pop_back();
+      } else {
+        routes->path[m].clear();
+      }
+    }
     used.emplace(from, 1);
     used.emplace(pick->to, 1);
     for (std::size_t k = 0; k < pick->corner_count; ++k) used.emplace(pick->corners[k], 1);
     for (std::size_t k = 0; k < pick->lean_count; ++k) leaned.emplace(pick->leans[k], 1);
     chosen.emplace_back(m, *pick);
   }
+  if (routes != nullptr && routes->bubbles)
+    detail::choose_bubbles(fr, *routes, used, leaned, chosen, step_no, searches, search_cap);
+  if (std::getenv("MRS_DEBUG_ROUTES") != nullptr && routes != nullptr && step_no % 5 == 0) {
+    std::array<std::size_t, 8> by_length{};
+    for (const std::uint32_t m : unsettled)
+      if (!routes->path[m].empty()) ++by_length[std::min<std::size_t>(7, routes->path[m].size() / 4)];
+    std::fprintf(stderr, "searches %zu invalidated %zu; ", routes->debug_searches, routes->debug_invalidated);
+    std::fprintf(stderr, "route lengths by 4:");
+    for (const auto c : by_length) std::fprintf(stderr, " %zu", c);
+    std::fprintf(stderr, "\n");
+  }
+  if (std::getenv("MRS_DEBUG_ROUTES") != nullptr)
+    std::fprintf(stderr, "step %zu: routed %zu blocked %zu, field %zu none %zu, held %zu, chosen %zu\n", step_no,
+                 debug_counts[0], debug_counts[1], debug_counts[2], debug_counts[3], debug_counts[4], chosen.size());
   return chosen;
 }
 
 // The step's moves made at once, as one parallel step of the plan; a module that reaches a hole of its kind
 // settles there.
-void make_moves(Fronts& fr, const std::vector<std::pair<std::uint32_t, Option>>& chosen, Plan& plan) {
+void make_moves(Fronts& fr, const std::vector<std::pair<std::uint32_t, Option>>& chosen, Plan& plan,
+                detail::Routes* routes) {
   std::vector<std::size_t> indices;
-  for (const auto& [m, o] : chosen) fr.lat.at.set(fr.where[m], Holders::kEmpty);
+  for (const auto& [m, o] : chosen) {
+    fr.lat.at.set(fr.where[m], Holders::kEmpty);
+    // A placed module stepping into a hole beside it (routed targets, bubbles): its goal cell becomes the hole.
+    if (fr.settled[m]) {
+      const std::size_t g = fr.goal_at.at(fr.where[m]);
+      const std::size_t h = fr.goal_at.at(o.to);
+      fr.filled[g] = 0;
+      fr.filled[h] = 1;
+      if (routes != nullptr) detail::bubble_routed(*routes, m, g, h);
+    }
+  }
   for (const auto& [m, o] : chosen) {
     indices.push_back(plan.moves.size());
     plan.moves.push_back({graph::ModuleId{m}, fr.where[m], o.to, o.kind});
@@ -380,9 +406,10 @@ void make_moves(Fronts& fr, const std::vector<std::pair<std::uint32_t, Option>>&
     fr.lat.at.set(o.to, m);
     fr.lat.moving[m] = 0;
     const auto it = fr.goal_at.find(o.to);
-    if (it != fr.goal_at.end() && !fr.filled[it->second] && fr.goal_kind[it->second] == fr.module_kind[m]) {
+    if (!fr.settled[m] && it != fr.goal_at.end() && !fr.filled[it->second] && fr.goal_kind[it->second] == fr.module_kind[m]) {
       fr.settled[m] = 1;
       fr.filled[it->second] = 1;
+      if (routes != nullptr) detail::settle_routed(*routes, m, it->second);
     }
   }
   plan.steps->push_back(std::move(indices));
@@ -475,6 +502,12 @@ std::optional<FrontPlan> plan_fronts(const graph::Configuration& start, const gr
   std::unordered_map<Cell, char, graph::CellHash> used;
   std::unordered_map<Cell, char, graph::CellHash> leaned;
   std::vector<std::size_t> unsettled_before;  // per step made, the modules unsettled before it
+  std::optional<detail::Routes> routes;
+  if (params.targets == FrontParams::Targets::routed) {
+    routes.emplace();
+    routes->expansions = params.route_expansions;
+  }
+  detail::Routes* const routed = routes ? &*routes : nullptr;
   for (std::size_t step_no = 0;; ++step_no) {
     std::vector<std::uint32_t> unsettled;
     for (std::size_t m = 0; m < n; ++m) {
@@ -482,10 +515,30 @@ std::optional<FrontPlan> plan_fronts(const graph::Configuration& start, const gr
     }
     if (unsettled.empty()) break;
     if (step_no == max_steps || deadline.expired()) return std::nullopt;
+    if (std::getenv("MRS_DEBUG_ROUTES") != nullptr && step_no % 10 == 0) {
+      std::array<std::size_t, 7> by_held{};
+      std::array<std::size_t, 7> by_held_goal{};
+      for (std::size_t g = 0; g < fr.placed.size(); ++g) {
+        if (fr.filled[g]) continue;
+        std::size_t held = 0, held_goal = 0;
+        for (const Cell d : detail::kUnitSteps) {
+          held += fr.occupied(fr.placed[g] + d) ? 1 : 0;
+          held_goal += fr.goal_at.contains(fr.placed[g] + d) ? 1 : 0;
+        }
+        ++by_held[held];
+        ++by_held_goal[held_goal];
+      }
+      std::fprintf(stderr, "holes by occupied neighbours:");
+      for (const auto c : by_held) std::fprintf(stderr, " %zu", c);
+      std::fprintf(stderr, "; by goal neighbours:");
+      for (const auto c : by_held_goal) std::fprintf(stderr, " %zu", c);
+      std::fprintf(stderr, "\n");
+    }
     if (stalled(unsettled_before, unsettled.size(), params.stall_window, params.stall_settled)) {
       return FrontPlan{std::move(plan), false, unsettled.size()};
     }
     unsettled_before.push_back(unsettled.size());
+    if (routed != nullptr && step_no % detail::kRematchEvery == 0) detail::assign_routes(fr, kinds.size(), *routed);
     // The fields of the kinds still moving (nearest open hole), and with assigned targets each module's own.
     std::vector<char> wanted(kinds.size(), 0);
     for (const std::uint32_t m : unsettled) wanted[fr.module_kind[m]] = 1;
@@ -499,11 +552,29 @@ std::optional<FrontPlan> plan_fronts(const graph::Configuration& start, const gr
       claim_targets(fr, unsettled, kinds.size(), params.claim_rounds, hole_fields, field_of);
     }
     const auto chosen =
-        choose_moves(fr, unsettled, field_of, fallback_of, used, leaned, params.seed, params.connectivity_searches);
+        choose_moves(fr, unsettled, field_of, fallback_of, used, leaned, params.seed, params.connectivity_searches,
+                     routed, step_no);
+    if (chosen.empty() && routed != nullptr && std::getenv("MRS_DEBUG_ROUTES") != nullptr) {
+      for (const std::uint32_t m : unsettled) {
+        const std::uint32_t t = routed->target_of[m];
+        const Cell w = fr.where[m];
+        std::size_t held = 0;
+        for (const Cell d : detail::kUnitSteps) held += fr.occupied(w + d) ? 1 : 0;
+        std::fprintf(stderr, "stuck %u at (%d,%d,%d): %zu options, %zu neighbours, hole %d at distance %d, hole's neighbours",
+                     m, w.x, w.y, w.z, options_from(fr.lat, w).size(), held, static_cast<int>(t),
+                     t == detail::kUnmatched ? -1 : move_distance(w, fr.placed[t]));
+        if (t != detail::kUnmatched) {
+          std::size_t hh = 0;
+          for (const Cell d : detail::kUnitSteps) hh += fr.occupied(fr.placed[t] + d) ? 1 : 0;
+          std::fprintf(stderr, " %zu", hh);
+        }
+        std::fprintf(stderr, "\n");
+      }
+    }
     if (chosen.empty()) {
       return FrontPlan{std::move(plan), false, unsettled.size()};
     }
-    make_moves(fr, chosen, plan);
+    make_moves(fr, chosen, plan, routed);
   }
   plan.assignment.assign(fr.placed.size(), graph::ModuleId{0});
   for (std::size_t g = 0; g < fr.placed.size(); ++g) {

@@ -43,11 +43,10 @@ constexpr std::size_t kRetimedSlack = 4;
 // (chaotic: the settings are the best of six, on that pair).
 FrontParams large_fronts() {
   FrontParams p;
-  p.targets = FrontParams::Targets::claimed;
-  p.claim_rounds = 2;
+  p.targets = FrontParams::Targets::routed;
   p.connectivity_searches = SIZE_MAX;
   p.stall_window = 10;
-  p.stall_settled = 30;
+  p.stall_settled = 5;
   return p;
 }
 

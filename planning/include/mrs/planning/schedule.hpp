@@ -65,7 +65,10 @@ struct FrontParams {
   /// matched to the holes (per kind, least sum of distance^power over surface distances), each down its own hole's.
   /// claimed: every step, per kind, the holes claimed greedily by their nearest modules, in `claim_rounds` rounds of
   /// one field each (the holes still unclaimed), each claiming module down its round's field.
-  enum class Targets { nearest, assigned, claimed };
+  /// routed: one matching made at the start (per kind, the least largest move distance) and kept, a module that
+  /// settles on another's hole handing its own on; each module follows its own A* route to its hole (at most
+  /// `route_expansions` cells expanded), else its kind's field.
+  enum class Targets { nearest, assigned, claimed, routed };
   Targets targets = Targets::assigned;
   int power = 3;  ///< the matching's cost is distance^power + distance (clamped to 1..6)
   /// Ties among modules as far from their holes: by id (0), else by a hash of the id and this seed.
@@ -81,6 +84,7 @@ struct FrontParams {
   std::size_t stall_window = 0;
   std::size_t stall_settled = 0;
   std::size_t claim_rounds = 4;  ///< with claimed targets
+  std::size_t route_expansions = 2000;  ///< with routed targets
   /// Per step, at most this many moves whose module's neighbours are not joined around it get a breadth-first
   /// search for the connectivity of the modules that stay (the others wait a step). At 4000 modules 16 left some 300
   /// such moves waiting every step (the fronts walled in after 301 steps with 192 modules to go); unbounded, 121.
