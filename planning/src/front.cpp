@@ -278,6 +278,8 @@ std::vector<std::pair<std::uint32_t, Option>> choose_moves(
   Lattice& lat = fr.lat;
   // Farthest first.
   const auto value = [&](std::uint32_t m) {
+    // Routed: the longest way still to go first (a route's length, else the move distance to the hole).
+    if (routes != nullptr && !routes->path[m].empty()) return static_cast<std::int32_t>(routes->path[m].size());
     if (routes != nullptr && routes->target_of[m] != detail::kUnmatched)
       return static_cast<std::int32_t>(move_distance(fr.where[m], fr.placed[routes->target_of[m]]));
     const std::int64_t i = box.index(fr.where[m]);
@@ -365,8 +367,10 @@ std::vector<std::pair<std::uint32_t, Option>> choose_moves(
     for (std::size_t k = 0; k < pick->lean_count; ++k) leaned.emplace(pick->leans[k], 1);
     chosen.emplace_back(m, *pick);
   }
+  const std::size_t before_bubbles = chosen.size();
   if (routes != nullptr && routes->bubbles)
     detail::choose_bubbles(fr, *routes, used, leaned, chosen, step_no, searches, search_cap);
+  debug_counts[4] += 1000 * (chosen.size() - before_bubbles);
   if (std::getenv("MRS_DEBUG_ROUTES") != nullptr && routes != nullptr && step_no % 5 == 0) {
     std::array<std::size_t, 8> by_length{};
     for (const std::uint32_t m : unsettled)

@@ -213,7 +213,9 @@ std::optional<FrontPlan> best_fronts(const graph::Configuration& start, const gr
       f = plan_fronts(start, goal, placement, deadline, cap, v.params);
     }
     if (!f) continue;
-    if (f->complete) retime(start, deadline, *f);
+    // Not above kClaimedModules: the routed run's own steps are its best there (4000: 69 as planned, 123 re-packed,
+    // 2 s).
+    if (f->complete && start.module_count() <= kClaimedModules) retime(start, deadline, *f);
     const bool better =
         !best || (f->complete && !best->complete) ||
         (f->complete == best->complete &&

@@ -11,6 +11,7 @@
 // held that one (the matching stays one for one). A hole with no occupied neighbour cannot be entered yet: its module
 // heads for the fillable hole of its kind nearest it through empty goal cells, fills that one, and hands its hole on.
 #include <algorithm>
+#include <cstdlib>
 #include <cstdint>
 #include <deque>
 #include <queue>
@@ -238,14 +239,19 @@ void choose_bubbles(Fronts& fr, Routes& r, std::unordered_map<Cell, char, graph:
     for (std::size_t k = 0; k < o.lean_count && ok; ++k) ok = lat.is_static(o.leans[k]);
     return ok;
   };
+  const auto l1 = [](Cell a, Cell b) { return std::abs(a.x - b.x) + std::abs(a.y - b.y) + std::abs(a.z - b.z); };
   for (std::size_t h = 0; h < fr.placed.size(); ++h) {
     const std::uint32_t o = r.owner_of[h];
-    if (fr.filled[h] || o == kUnmatched || r.retry_at[o] <= step_no || used.contains(fr.placed[h])) continue;
+    if (fr.filled[h] || o == kUnmatched || used.contains(fr.placed[h])) continue;
     const Cell hole = fr.placed[h];
     const Cell far = fr.where[o];
+    // Its module has no route, or a route longer than the L1 distance (round the surface): the hole comes to meet it
+    // through the placed modules, one cell a step, while it comes on.
+    const bool stuck = r.retry_at[o] > step_no;
+    const bool long_way = !r.path[o].empty() && static_cast<int>(r.path[o].size()) > l1(hole, far);
+    if (!stuck && !long_way) continue;
     // The placed neighbour nearest the hole's module, nearer it than the hole, whose step in the step allows. Nearer
     // by L1, not by move distance: a hole diagonal to a buried module must first come face to face with it.
-    const auto l1 = [](Cell a, Cell b) { return std::abs(a.x - b.x) + std::abs(a.y - b.y) + std::abs(a.z - b.z); };
     std::optional<std::pair<std::uint32_t, Option>> best;
     int best_distance = l1(hole, far);
     for (const Cell d : kUnitSteps) {
