@@ -3,7 +3,8 @@
 // seed 2, as given) or `mrs_planning_parallel_probe FROM TO N` (catalogue, goal placed for overlap). Prints the
 // makespan, moves, whether it completed, the bottleneck bound, the step check and the seconds. Power 0: nearest holes;
 // below 0: claimed holes in -power rounds; MRS_SEARCHES=k connectivity searches a step; MRS_PROBE_STALL=w,s the stall
-// stop; MRS_PROBE_ROUTED=k routed targets, A* bounded at k cells.
+// stop; MRS_PROBE_ROUTED=k routed targets, A* bounded at k cells;
+// MRS_PROBE_REMATCH=s re-matched every s steps.
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -137,6 +138,7 @@ int main(int argc, char** argv) {
     fp.targets = planning::FrontParams::Targets::routed;
     fp.route_expansions = std::strtoul(e, nullptr, 10);
   }
+  if (const char* e = std::getenv("MRS_PROBE_REMATCH")) fp.rematch_every = std::strtoul(e, nullptr, 10);
   const auto t0 = Clock::now();
   const bool back = std::getenv("MRS_PROBE_BACKWARDS") != nullptr;
   const auto f = back ? planning::plan_fronts(planning::apply_placement(goal, placement), start, {}, {}, SIZE_MAX, fp)

@@ -18,8 +18,6 @@
 // in) or the step cap is reached it gives up, and plan_parallel finishes or keeps the scheduled sequential plan.
 // Every plan it returns is checked by the caller.
 #include <algorithm>
-#include <array>
-#include <cstdio>
 #include <chrono>
 #include <cstdint>
 #include <cstdlib>
@@ -76,11 +74,11 @@ std::vector<Option> options_from(const Lattice& lat, Cell from) {
 
 namespace {
 
+using detail::Box;
+using detail::Fronts;
 using detail::Holders;
 using detail::kUnitSteps;
 using detail::Lattice;
-using detail::Box;
-using detail::Fronts;
 using detail::Option;
 using detail::options_from;
 using detail::perpendicular;
@@ -322,13 +320,9 @@ std::vector<std::pair<std::uint32_t, Option>> choose_moves(
     }
     return nullptr;
   };
-  std::array<std::size_t, 5> debug_counts{};
   for (const std::uint32_t m : unsettled) {
     const Cell from = fr.where[m];
-    if (leaned.contains(from) || used.contains(from)) {
-      ++debug_counts[4];
-      continue;
-    }  // another move of this step leans on it or uses it
+    if (leaned.contains(from) || used.contains(from)) continue;  // another move of this step leans on it or uses it
     opts = options_from(lat, from);
     const Option* pick = nullptr;
     // Routed: the next move of m's own route when the step allows it (else m waits); no route: the fields.
@@ -345,7 +339,6 @@ std::vector<std::pair<std::uint32_t, Option>> choose_moves(
       pick = down(field_of[m], from);
       if (pick == nullptr && fallback_of[m] != field_of[m]) pick = down(fallback_of[m], from);
     }
-    if (std::getenv("MRS_DEBUG_ROUTES") != nullptr) ++debug_counts[(next ? 0 : 2) + (pick == nullptr ? 1 : 0)];
     if (pick == nullptr) continue;
     bool keeps = lat.joined_locally(from);
     if (!keeps && searches < search_cap) {
@@ -367,22 +360,8 @@ std::vector<std::pair<std::uint32_t, Option>> choose_moves(
     for (std::size_t k = 0; k < pick->lean_count; ++k) leaned.emplace(pick->leans[k], 1);
     chosen.emplace_back(m, *pick);
   }
-  const std::size_t before_bubbles = chosen.size();
   if (routes != nullptr && routes->bubbles)
     detail::choose_bubbles(fr, *routes, used, leaned, chosen, step_no, searches, search_cap);
-  debug_counts[4] += 1000 * (chosen.size() - before_bubbles);
-  if (std::getenv("MRS_DEBUG_ROUTES") != nullptr && routes != nullptr && step_no % 5 == 0) {
-    std::array<std::size_t, 8> by_length{};
-    for (const std::uint32_t m : unsettled)
-      if (!routes->path[m].empty()) ++by_length[std::min<std::size_t>(7, routes->path[m].size() / 4)];
-    std::fprintf(stderr, "searches %zu invalidated %zu; ", routes->debug_searches, routes->debug_invalidated);
-    std::fprintf(stderr, "route lengths by 4:");
-    for (const auto c : by_length) std::fprintf(stderr, " %zu", c);
-    std::fprintf(stderr, "\n");
-  }
-  if (std::getenv("MRS_DEBUG_ROUTES") != nullptr)
-    std::fprintf(stderr, "step %zu: routed %zu blocked %zu, field %zu none %zu, held %zu, chosen %zu\n", step_no,
-                 debug_counts[0], debug_counts[1], debug_counts[2], debug_counts[3], debug_counts[4], chosen.size());
   return chosen;
 }
 
@@ -410,7 +389,8 @@ void make_moves(Fronts& fr, const std::vector<std::pair<std::uint32_t, Option>>&
     fr.lat.at.set(o.to, m);
     fr.lat.moving[m] = 0;
     const auto it = fr.goal_at.find(o.to);
-    if (!fr.settled[m] && it != fr.goal_at.end() && !fr.filled[it->second] && fr.goal_kind[it->second] == fr.module_kind[m]) {
+    if (!fr.settled[m] && it != fr.goal_at.end() && !fr.filled[it->second] &&
+        fr.goal_kind[it->second] == fr.module_kind[m]) {
       fr.settled[m] = 1;
       fr.filled[it->second] = 1;
       if (routes != nullptr) detail::settle_routed(*routes, m, it->second);
@@ -519,30 +499,13 @@ std::optional<FrontPlan> plan_fronts(const graph::Configuration& start, const gr
     }
     if (unsettled.empty()) break;
     if (step_no == max_steps || deadline.expired()) return std::nullopt;
-    if (std::getenv("MRS_DEBUG_ROUTES") != nullptr && step_no % 10 == 0) {
-      std::array<std::size_t, 7> by_held{};
-      std::array<std::size_t, 7> by_held_goal{};
-      for (std::size_t g = 0; g < fr.placed.size(); ++g) {
-        if (fr.filled[g]) continue;
-        std::size_t held = 0, held_goal = 0;
-        for (const Cell d : detail::kUnitSteps) {
-          held += fr.occupied(fr.placed[g] + d) ? 1 : 0;
-          held_goal += fr.goal_at.contains(fr.placed[g] + d) ? 1 : 0;
-        }
-        ++by_held[held];
-        ++by_held_goal[held_goal];
-      }
-      std::fprintf(stderr, "holes by occupied neighbours:");
-      for (const auto c : by_held) std::fprintf(stderr, " %zu", c);
-      std::fprintf(stderr, "; by goal neighbours:");
-      for (const auto c : by_held_goal) std::fprintf(stderr, " %zu", c);
-      std::fprintf(stderr, "\n");
-    }
     if (stalled(unsettled_before, unsettled.size(), params.stall_window, params.stall_settled)) {
       return FrontPlan{std::move(plan), false, unsettled.size()};
     }
     unsettled_before.push_back(unsettled.size());
-    if (routed != nullptr && step_no % detail::kRematchEvery == 0) detail::assign_routes(fr, kinds.size(), *routed);
+    if (routed != nullptr &&
+        (step_no == 0 || (params.rematch_every > 0 && step_no % params.rematch_every == 0)))
+      detail::assign_routes(fr, kinds.size(), *routed);
     // The fields of the kinds still moving (nearest open hole), and with assigned targets each module's own.
     std::vector<char> wanted(kinds.size(), 0);
     for (const std::uint32_t m : unsettled) wanted[fr.module_kind[m]] = 1;
@@ -555,26 +518,8 @@ std::optional<FrontPlan> plan_fronts(const graph::Configuration& start, const gr
     } else if (params.targets == FrontParams::Targets::claimed) {
       claim_targets(fr, unsettled, kinds.size(), params.claim_rounds, hole_fields, field_of);
     }
-    const auto chosen =
-        choose_moves(fr, unsettled, field_of, fallback_of, used, leaned, params.seed, params.connectivity_searches,
-                     routed, step_no);
-    if (chosen.empty() && routed != nullptr && std::getenv("MRS_DEBUG_ROUTES") != nullptr) {
-      for (const std::uint32_t m : unsettled) {
-        const std::uint32_t t = routed->target_of[m];
-        const Cell w = fr.where[m];
-        std::size_t held = 0;
-        for (const Cell d : detail::kUnitSteps) held += fr.occupied(w + d) ? 1 : 0;
-        std::fprintf(stderr, "stuck %u at (%d,%d,%d): %zu options, %zu neighbours, hole %d at distance %d, hole's neighbours",
-                     m, w.x, w.y, w.z, options_from(fr.lat, w).size(), held, static_cast<int>(t),
-                     t == detail::kUnmatched ? -1 : move_distance(w, fr.placed[t]));
-        if (t != detail::kUnmatched) {
-          std::size_t hh = 0;
-          for (const Cell d : detail::kUnitSteps) hh += fr.occupied(fr.placed[t] + d) ? 1 : 0;
-          std::fprintf(stderr, " %zu", hh);
-        }
-        std::fprintf(stderr, "\n");
-      }
-    }
+    const auto chosen = choose_moves(fr, unsettled, field_of, fallback_of, used, leaned, params.seed,
+                                     params.connectivity_searches, routed, step_no);
     if (chosen.empty()) {
       return FrontPlan{std::move(plan), false, unsettled.size()};
     }

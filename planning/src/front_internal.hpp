@@ -72,13 +72,9 @@ struct Routes {
   std::vector<std::int64_t> parent;
   std::vector<std::uint32_t> stamp;
   std::uint32_t generation = 0;
-  std::size_t debug_searches = 0, debug_invalidated = 0;
 };
 /// Steps a module whose search failed follows its kind's field before searching again.
 inline constexpr std::size_t kRetryAfter = 4;
-/// Steps between two matchings of the modules still moving with the holes still open (the hand-overs and the
-/// bubbles leave some modules far from their holes).
-inline constexpr std::size_t kRematchEvery = 8;
 /// Per kind, the unsettled modules matched with the open holes for the least largest move distance (each in turn
 /// its nearest free hole within it, then augmenting paths); a module whose hole changes forgets its route.
 void assign_routes(const Fronts& fr, std::size_t kind_count, Routes& r);

@@ -14,6 +14,8 @@
 #include <cstdlib>
 #include <cstdint>
 #include <deque>
+#include <limits>
+#include <optional>
 #include <queue>
 #include <tuple>
 #include <unordered_map>
@@ -186,12 +188,12 @@ std::optional<Cell> next_on_route(Fronts& fr, Routes& r, std::uint32_t m, const 
                                   std::size_t step_no) {
   if (r.target_of[m] == kUnmatched) return std::nullopt;
   std::vector<Cell>& path = r.path[m];
-  const auto legal = [&](Cell c) { return std::any_of(opts.begin(), opts.end(), [&](const Option& o) { return o.to == c; }); };
+  const auto legal = [&](Cell c) {
+    return std::any_of(opts.begin(), opts.end(), [&](const Option& o) { return o.to == c; });
+  };
   if (!path.empty() && legal(path.back())) return path.back();
-  if (!path.empty()) ++r.debug_invalidated;
   path.clear();
   if (step_no < r.retry_at[m]) return std::nullopt;
-  ++r.debug_searches;
   path = route(fr, r, fr.where[m], way_in(fr, r.target_of[m]));
   if (path.empty() || !legal(path.back())) {
     // No way within the search's bound: the kind's field for a few steps, then search again.

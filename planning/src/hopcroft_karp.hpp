@@ -15,7 +15,12 @@ class Matching {
  public:
   Matching(std::size_t left, std::size_t right, const std::vector<std::size_t>& start,
            const std::vector<std::uint32_t>& adj)
-      : start_(start), adj_(adj), match_left_(left, kUnmatched), match_right_(right, kUnmatched), level_(left), next_(left) {}
+      : start_(start),
+        adj_(adj),
+        match_left_(left, kUnmatched),
+        match_right_(right, kUnmatched),
+        level_(left),
+        next_(left) {}
 
   [[nodiscard]] const std::vector<std::uint32_t>& left_matches() const { return match_left_; }
 

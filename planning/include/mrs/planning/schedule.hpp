@@ -83,8 +83,11 @@ struct FrontParams {
   /// left after 30 steps, 212 after 100, walled in at 121 with 192); the rest goes faster planned and packed.
   std::size_t stall_window = 0;
   std::size_t stall_settled = 0;
-  std::size_t claim_rounds = 4;  ///< with claimed targets
+  std::size_t claim_rounds = 4;         ///< with claimed targets
   std::size_t route_expansions = 2000;  ///< with routed targets
+  /// With routed targets: steps between two matchings of the modules still moving with the holes still open (the
+  /// hand-overs and the bubbles leave some modules far from their holes); 0: one matching at the start.
+  std::size_t rematch_every = 8;
   /// Per step, at most this many moves whose module's neighbours are not joined around it get a breadth-first
   /// search for the connectivity of the modules that stay (the others wait a step). At 4000 modules 16 left some 300
   /// such moves waiting every step (the fronts walled in after 301 steps with 192 modules to go); unbounded, 121.
