@@ -503,8 +503,7 @@ std::optional<FrontPlan> plan_fronts(const graph::Configuration& start, const gr
       return FrontPlan{std::move(plan), false, unsettled.size()};
     }
     unsettled_before.push_back(unsettled.size());
-    if (routed != nullptr &&
-        (step_no == 0 || (params.rematch_every > 0 && step_no % params.rematch_every == 0)))
+    if (routed != nullptr && (step_no == 0 || (params.rematch_every > 0 && step_no % params.rematch_every == 0)))
       detail::assign_routes(fr, kinds.size(), *routed);
     // The fields of the kinds still moving (nearest open hole), and with assigned targets each module's own.
     std::vector<char> wanted(kinds.size(), 0);

@@ -31,17 +31,19 @@ constexpr std::size_t kPortfolioModules = 300;
 // Up to this many modules, eight more backward runs at power 3 with other tie seeds (a front run costs a tenth of a
 // second or two there, and the makespan varies by tens of per cent with the seed).
 constexpr std::size_t kMoreSeedsModules = 150;
-// Above this many modules the one run claims its holes (large_fronts()).
-constexpr std::size_t kClaimedModules = 1000;
+// Up to this many modules a complete plan is re-packed (above, the routed run's own steps are its best: 4000, 69 steps
+// as planned, 123 re-packed, 2 s).
+constexpr std::size_t kRetimeModules = 1000;
 // A complete variant may plan up to steps / kRetimedSlack more steps than the best re-timed plan so far.
 constexpr std::size_t kRetimedSlack = 4;
 
-// The one run above kClaimedModules: claimed targets in two rounds, every connectivity search made, stopped when 10
-// steps settle fewer than 30 modules. Measured on the 4000-module polycube pair (seed 1 -> 2, as given), the fronts
-// then finished by plan() and re-packed: the nearest holes with 16 searches a step 243 steps (no gain over the
-// packing); unbounded searches 206; claimed in 2 rounds 221, stopped at 10/20 177, at 10/30 164, at 20/40 197
-// (chaotic: the settings are the best of six, on that pair).
-FrontParams large_fronts() {
+// The one run above kPortfolioModules: routed targets (front_routes.cpp), every connectivity search made, stopped
+// when 10 steps settle fewer than 5 modules (the few left, buried, go to plan()). Measured on the polycube pairs
+// (seed 1 -> 2, as given): 4000 modules 69 steps, complete (claimed targets in 2 rounds, stopped at 10/30, then
+// plan() for the rest: 183; nearest holes: 243, no gain over the packing), 2000: 44 (97), 1000: 41 complete
+// (nearest holes: walled in after 75 with 26 to go). Chaotic: re-matched every 4, 8, 12, 16 steps or never, 70, 69,
+// 68, 67 and 77 steps at 4000, most of them walled in with 3 to 7 modules for plan().
+FrontParams routed_fronts() {
   FrontParams p;
   p.targets = FrontParams::Targets::routed;
   p.connectivity_searches = SIZE_MAX;
@@ -193,12 +195,8 @@ std::optional<FrontPlan> best_fronts(const graph::Configuration& start, const gr
   // The last four are those through the holes.
   if (through_holes_only && start.module_count() <= kMoreSeedsModules)
     variants.erase(variants.begin(), variants.end() - 4);
-  // Above kPortfolioModules one run, nearest holes: one field per hole and step costs too much there.
-  if (start.module_count() > kPortfolioModules) {
-    Variant only = variants[kAssigned.size()];
-    if (start.module_count() > kClaimedModules) only.params = large_fronts();
-    variants.assign(1, only);
-  }
+  // Above kPortfolioModules one run, routed: one field per hole and step costs too much there.
+  if (start.module_count() > kPortfolioModules) variants.assign(1, {routed_fronts(), false});
   std::optional<graph::Configuration> placed_goal;
   std::optional<FrontPlan> best;
   for (const Variant& v : variants) {
@@ -213,9 +211,7 @@ std::optional<FrontPlan> best_fronts(const graph::Configuration& start, const gr
       f = plan_fronts(start, goal, placement, deadline, cap, v.params);
     }
     if (!f) continue;
-    // Not above kClaimedModules: the routed run's own steps are its best there (4000: 69 as planned, 123 re-packed,
-    // 2 s).
-    if (f->complete && start.module_count() <= kClaimedModules) retime(start, deadline, *f);
+    if (f->complete && start.module_count() <= kRetimeModules) retime(start, deadline, *f);
     const bool better =
         !best || (f->complete && !best->complete) ||
         (f->complete == best->complete &&
