@@ -148,7 +148,9 @@ RC_GTEST_PROP(Fronts, EveryStepTheFrontPlannerMakesPassesTheStepChecker, ()) {
   const Configuration goal = polycube(n, seed + 15485863);
   planning::FrontParams fp;
   fp.targets = *rc::gen::element(planning::FrontParams::Targets::nearest, planning::FrontParams::Targets::assigned,
-                                 planning::FrontParams::Targets::claimed);
+                                 planning::FrontParams::Targets::claimed, planning::FrontParams::Targets::routed);
+  fp.route_expansions = *rc::gen::element<std::size_t>(1, 50, 2000);
+  fp.rematch_every = *rc::gen::inRange<std::size_t>(0, 10);
   fp.power = *rc::gen::inRange(1, 7);
   fp.through_holes = *rc::gen::arbitrary<bool>();
   fp.claim_rounds = *rc::gen::inRange<std::size_t>(1, 5);
@@ -169,6 +171,31 @@ RC_GTEST_PROP(Fronts, EveryStepTheFrontPlannerMakesPassesTheStepChecker, ()) {
         mrs::proofs::check_plan(start, goal, f->plan.placement, f->plan.assignment, moves, f->plan.actions);
     RC_ASSERT(whole.ok);
   }
+}
+
+// Routed targets (one matching kept across steps, each module on its own A* route, placed modules stepping into
+// the holes that come to meet far or buried modules): at 1000 modules the fronts complete where the nearest holes
+// wall themselves in, in fewer steps, and the plan passes both checkers. Placed modules do move here (the holes rise
+// through them), so `actions` exceeds one move per module that had to move.
+TEST(Fronts, RoutedTargetsCompleteTheThousandModulePairTheNearestHolesDoNot) {
+  const Configuration start = polycube(1000, 1);
+  const Configuration goal = polycube(1000, 2);
+  planning::FrontParams nearest;
+  nearest.targets = planning::FrontParams::Targets::nearest;
+  const auto walled = planning::plan_fronts(start, goal, {}, {}, SIZE_MAX, nearest);
+  ASSERT_TRUE(walled.has_value());
+  planning::FrontParams routed;
+  routed.targets = planning::FrontParams::Targets::routed;
+  routed.connectivity_searches = SIZE_MAX;
+  const auto f = planning::plan_fronts(start, goal, {}, {}, SIZE_MAX, routed);
+  ASSERT_TRUE(f.has_value());
+  ASSERT_TRUE(f->complete) << f->unsettled << " modules left";
+  const auto moves = planning::to_steps(f->plan);
+  EXPECT_TRUE(mrs::proofs::check_steps(start, moves, *f->plan.steps).ok);
+  EXPECT_TRUE(mrs::proofs::check_plan(start, goal, f->plan.placement, f->plan.assignment, moves, f->plan.actions).ok);
+  // Measured: 41 steps, complete; the nearest holes walled in after 75 steps with 26 modules to go.
+  EXPECT_FALSE(walled->complete);
+  EXPECT_LT(f->plan.steps->size(), walled->plan.steps->size());
 }
 
 // The catalogue designs at 100 modules, and the goal placed for overlap (as the README's parallel table plans them).
