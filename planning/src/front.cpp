@@ -10,13 +10,15 @@
 // matches the unsettled modules with the holes, per kind, by the Hungarian algorithm on distance^p + distance (a
 // large p approaches the bottleneck assignment, which bounds the steps); through the holes, a hole's field also
 // starts from the other empty goal cells of its kind, each with its distance to the hole through empty goal cells as
-// a head start, so that a mid-air hole is approached through the holes that lead to it. Then every unsettled module,
+// a head start, so that a mid-air hole is approached through the holes that lead to it. With routed targets
+// (front_routes.cpp) one matching is kept across steps, each module follows its own A* route, and placed modules step
+// into the holes that come to meet far or buried modules. Then every unsettled module,
 // farthest first, takes one move down its hole's field (else down its kind's) if the move is legal against the modules
 // that stay, uses no cell another move of the step uses, moves no module another move leans on, and leaves the modules
 // that stay connected (the local test, else a breadth-first search). A module that reaches a hole of its kind
-// settles there. No settled module ever moves, so this is incomplete: when a step finds no move (a front walled
-// in) or the step cap is reached it gives up, and plan_parallel finishes or keeps the scheduled sequential plan.
-// Every plan it returns is checked by the caller.
+// settles there. No settled module moves (but for the rising holes of routed targets), so this is incomplete: when a
+// step finds no move (a front walled in) or the step cap is reached it gives up, and plan_parallel finishes or keeps
+// the scheduled sequential plan. Every plan it returns is checked by the caller.
 #include <algorithm>
 #include <chrono>
 #include <cstdint>

@@ -101,13 +101,16 @@ struct FrontPlan {
 /// A native parallel planner that moves whole fronts: per step, every module not yet on a goal cell of its own
 /// functions takes one move down a distance field towards its hole (with assigned targets, the default: the hole the
 /// step's matching gives it, else the nearest unfilled goal cell of its kind), as many at once as the step rules allow
-/// (planning/README.md, "Parallel steps"). Modules already placed never move, so it can be walled in: then it
-/// returns the steps it made (`complete` false), which plan_parallel() finishes with plan() and schedule(). Past
-/// `max_steps` steps (never more than 200 + 8n) or the deadline: nothing. Nothing when the start's and the goal's
-/// function sets do not match one for one. The plan (moves in step order, steps, actions, placement, assignment) is
-/// not checked here: plan_parallel() checks it. O(makespan · (volume of the box + n)) with nearest holes, times the
-/// number of holes with assigned targets, times `claim_rounds` with claimed targets (plus the connectivity searches,
-/// O(n) each). With `stall_window`, it also stops walled in when the fronts settle too few modules.
+/// (planning/README.md, "Parallel steps"). Modules already placed never move (with routed targets, only into a hole
+/// beside them), so it can be walled in: then it returns the steps it made (`complete` false), which plan_parallel()
+/// finishes with plan() and schedule(). Past `max_steps` steps (never more than 200 + 8n) or the deadline: nothing.
+/// Nothing when the start's and the goal's function sets do not match one for one. The plan (moves in step order,
+/// steps, actions, placement, assignment) is not checked here: plan_parallel() checks it. O(makespan · (volume of the
+/// box + n)) with nearest holes, times the number of holes with assigned targets, times `claim_rounds` with claimed
+/// targets; with routed targets, plus a bottleneck matching every `rematch_every` steps (k² pairs per threshold tried
+/// for k modules to move, Hopcroft–Karp on them) and per module and step at most one A* search of `route_expansions`
+/// cells; plus the connectivity searches, O(n) each. With `stall_window`, it also stops walled in when the fronts
+/// settle too few modules.
 [[nodiscard]] std::optional<FrontPlan> plan_fronts(const graph::Configuration& start, const graph::Configuration& goal,
                                                    const graph::Pose& placement, const mrs::Deadline& deadline = {},
                                                    std::size_t max_steps = SIZE_MAX, const FrontParams& params = {});
