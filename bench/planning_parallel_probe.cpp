@@ -89,10 +89,13 @@ int main(int argc, char** argv) {
   if (std::string(argv[1]) == "seq") return sequential_profile(std::strtoul(argv[2], nullptr, 10));
   const bool random = std::string(argv[1]) == "random";
   const std::size_t n = std::strtoul(argv[random ? 2 : 3], nullptr, 10);
-  const Configuration start =
-      Configuration::from_design(random ? mrs::graph::random_polycube(n, 1) : mrs::graph::make_design(argv[1], n));
-  const Configuration goal =
-      Configuration::from_design(random ? mrs::graph::random_polycube(n, 2) : mrs::graph::make_design(argv[2], n));
+  // MRS_PROBE_SEEDS=a,b: the random pair polycube seed a -> seed b (1,2 by default).
+  unsigned long from_seed = 1, to_seed = 2;
+  if (const char* e = std::getenv("MRS_PROBE_SEEDS")) std::sscanf(e, "%lu,%lu", &from_seed, &to_seed);
+  const Configuration start = Configuration::from_design(random ? mrs::graph::random_polycube(n, from_seed)
+                                                                : mrs::graph::make_design(argv[1], n));
+  const Configuration goal = Configuration::from_design(random ? mrs::graph::random_polycube(n, to_seed)
+                                                               : mrs::graph::make_design(argv[2], n));
   mrs::graph::Pose placement;
   if (!random) placement = planning::choose_placement(start, goal, planning::Placement::overlap);
   if (const char* e = std::getenv("MRS_PROBE_RANK"); e != nullptr && !random) {
