@@ -37,9 +37,9 @@ namespace mrs::planning {
 
 namespace detail {
 // The legal moves from `from` with the robot as it stands (the module on `from` does not lean on itself).
-std::vector<Option> options_from(const Lattice& lat, Cell from) {
+void options_from(const Lattice& lat, Cell from, std::vector<Option>& out) {
   const auto occupied = [&](Cell c) { return lat.at.get(c) != Holders::kEmpty; };
-  std::vector<Option> out;
+  out.clear();
   for (const Cell d : kUnitSteps) {
     const Cell to = from + d;
     if (occupied(to)) continue;
@@ -70,7 +70,6 @@ std::vector<Option> options_from(const Lattice& lat, Cell from) {
       out.push_back(o);
     }
   }
-  return out;
 }
 }  // namespace detail
 
@@ -325,7 +324,7 @@ std::vector<std::pair<std::uint32_t, Option>> choose_moves(
   for (const std::uint32_t m : unsettled) {
     const Cell from = fr.where[m];
     if (leaned.contains(from) || used.contains(from)) continue;  // another move of this step leans on it or uses it
-    opts = options_from(lat, from);
+    options_from(lat, from, opts);
     const Option* pick = nullptr;
     // Routed: the next move of m's own route when the step allows it (else m waits); no route: the fields.
     const std::optional<Cell> next =

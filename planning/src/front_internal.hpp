@@ -40,8 +40,9 @@ struct Option {
   std::size_t lean_count = 0;
 };
 
-// The legal moves from `from` with the robot as it stands (the module on `from` does not lean on itself).
-std::vector<Option> options_from(const Lattice& lat, Cell from);
+// The legal moves from `from` with the robot as it stands (the module on `from` does not lean on itself), into `out`
+// (cleared first; a buffer the caller reuses, the A* searches make millions of these calls).
+void options_from(const Lattice& lat, Cell from, std::vector<Option>& out);
 
 // The robot as the fronts move it: every module's kind and cell, the placed goal and which of it is filled.
 struct Fronts {
@@ -72,6 +73,7 @@ struct Routes {
   std::vector<std::int64_t> parent;
   std::vector<std::uint32_t> stamp;
   std::uint32_t generation = 0;
+  std::vector<Option> options;  // options_from's buffer
 };
 /// Steps a module whose search failed follows its kind's field before searching again.
 inline constexpr std::size_t kRetryAfter = 4;

@@ -168,7 +168,8 @@ std::vector<Cell> route(Fronts& fr, Routes& r, Cell from, Cell target) {
       break;
     }
     ++expanded;
-    for (const Option& o : options_from(fr.lat, box_cell(box, i))) {
+    options_from(fr.lat, box_cell(box, i), r.options);
+    for (const Option& o : r.options) {
       const std::int64_t j = box_index(box, o.to);
       if (j < 0) continue;
       const auto ju = static_cast<std::size_t>(j);
@@ -263,7 +264,8 @@ void choose_bubbles(Fronts& fr, Routes& r, std::unordered_map<Cell, char, graph:
       if (used.contains(n) || leaned.contains(n)) continue;
       const int dn = l1(n, far);
       if (dn >= best_distance) continue;
-      for (const Option& opt : options_from(lat, n)) {
+      options_from(lat, n, r.options);
+      for (const Option& opt : r.options) {
         if (opt.to == hole && allowed(opt)) {
           best.emplace(p, opt);
           best_distance = dn;
