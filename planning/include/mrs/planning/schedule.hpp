@@ -65,9 +65,10 @@ struct FrontParams {
   /// matched to the holes (per kind, least sum of distance^power over surface distances), each down its own hole's.
   /// claimed: every step, per kind, the holes claimed greedily by their nearest modules, in `claim_rounds` rounds of
   /// one field each (the holes still unclaimed), each claiming module down its round's field.
-  /// routed: one matching made at the start (per kind, the least largest move distance) and kept, a module that
-  /// settles on another's hole handing its own on; each module follows its own A* route to its hole (at most
-  /// `route_expansions` cells expanded), else its kind's field.
+  /// routed: one matching made at the start (per kind, the least largest move distance) and kept (made again every
+  /// `rematch_every` steps), a module that settles on another's hole handing its own on; each module follows its own
+  /// A* route to its hole (at most `route_expansions` cells expanded), else its kind's field; a hole whose module has
+  /// no route, or one longer than their L1 distance, rises to meet it: a placed neighbour steps into it.
   enum class Targets { nearest, assigned, claimed, routed };
   Targets targets = Targets::assigned;
   int power = 3;  ///< the matching's cost is distance^power + distance (clamped to 1..6)
