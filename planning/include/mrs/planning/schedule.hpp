@@ -65,7 +65,11 @@ struct FrontParams {
   /// matched to the holes (per kind, least sum of distance^power over surface distances), each down its own hole's.
   /// claimed: every step, per kind, the holes claimed greedily by their nearest modules, in `claim_rounds` rounds of
   /// one field each (the holes still unclaimed), each claiming module down its round's field.
-  enum class Targets { nearest, assigned, claimed };
+  /// routed: one matching made at the start (per kind, the least largest move distance) and kept (made again every
+  /// `rematch_every` steps), a module that settles on another's hole handing its own on; each module follows its own
+  /// A* route to its hole (at most `route_expansions` cells expanded), else its kind's field; a hole whose module has
+  /// no route, or one longer than their L1 distance, rises to meet it: a placed neighbour steps into it.
+  enum class Targets { nearest, assigned, claimed, routed };
   Targets targets = Targets::assigned;
   int power = 3;  ///< the matching's cost is distance^power + distance (clamped to 1..6)
   /// Ties among modules as far from their holes: by id (0), else by a hash of the id and this seed.
@@ -80,7 +84,11 @@ struct FrontParams {
   /// left after 30 steps, 212 after 100, walled in at 121 with 192); the rest goes faster planned and packed.
   std::size_t stall_window = 0;
   std::size_t stall_settled = 0;
-  std::size_t claim_rounds = 4;  ///< with claimed targets
+  std::size_t claim_rounds = 4;         ///< with claimed targets
+  std::size_t route_expansions = 2000;  ///< with routed targets
+  /// With routed targets: steps between two matchings of the modules still moving with the holes still open (the
+  /// hand-overs and the bubbles leave some modules far from their holes); 0: one matching at the start.
+  std::size_t rematch_every = 8;
   /// Per step, at most this many moves whose module's neighbours are not joined around it get a breadth-first
   /// search for the connectivity of the modules that stay (the others wait a step). At 4000 modules 16 left some 300
   /// such moves waiting every step (the fronts walled in after 301 steps with 192 modules to go); unbounded, 121.
@@ -94,13 +102,16 @@ struct FrontPlan {
 /// A native parallel planner that moves whole fronts: per step, every module not yet on a goal cell of its own
 /// functions takes one move down a distance field towards its hole (with assigned targets, the default: the hole the
 /// step's matching gives it, else the nearest unfilled goal cell of its kind), as many at once as the step rules allow
-/// (planning/README.md, "Parallel steps"). Modules already placed never move, so it can be walled in: then it
-/// returns the steps it made (`complete` false), which plan_parallel() finishes with plan() and schedule(). Past
-/// `max_steps` steps (never more than 200 + 8n) or the deadline: nothing. Nothing when the start's and the goal's
-/// function sets do not match one for one. The plan (moves in step order, steps, actions, placement, assignment) is
-/// not checked here: plan_parallel() checks it. O(makespan · (volume of the box + n)) with nearest holes, times the
-/// number of holes with assigned targets, times `claim_rounds` with claimed targets (plus the connectivity searches,
-/// O(n) each). With `stall_window`, it also stops walled in when the fronts settle too few modules.
+/// (planning/README.md, "Parallel steps"). Modules already placed never move (with routed targets, only into a hole
+/// beside them), so it can be walled in: then it returns the steps it made (`complete` false), which plan_parallel()
+/// finishes with plan() and schedule(). Past `max_steps` steps (never more than 200 + 8n) or the deadline: nothing.
+/// Nothing when the start's and the goal's function sets do not match one for one. The plan (moves in step order,
+/// steps, actions, placement, assignment) is not checked here: plan_parallel() checks it. O(makespan · (volume of the
+/// box + n)) with nearest holes, times the number of holes with assigned targets, times `claim_rounds` with claimed
+/// targets; with routed targets, plus a bottleneck matching every `rematch_every` steps (k² pairs per threshold tried
+/// for k modules to move, Hopcroft–Karp on them) and per module and step at most one A* search of `route_expansions`
+/// cells; plus the connectivity searches, O(n) each. With `stall_window`, it also stops walled in when the fronts
+/// settle too few modules.
 [[nodiscard]] std::optional<FrontPlan> plan_fronts(const graph::Configuration& start, const graph::Configuration& goal,
                                                    const graph::Pose& placement, const mrs::Deadline& deadline = {},
                                                    std::size_t max_steps = SIZE_MAX, const FrontParams& params = {});
