@@ -21,6 +21,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdlib>
+#include <cstdio>
 #include <deque>
 #include <map>
 #include <queue>
@@ -33,6 +35,9 @@ namespace mrs::embedding::detail {
 namespace {
 
 constexpr int kInterior = -2;
+constexpr int kBlocked = -3;  // a free module kept out of routes for a moment (reroute_around)
+const bool kOracle = std::getenv("MRS_TOPO_ORACLE") != nullptr;
+const bool kDebug = std::getenv("MRS_TOPO_DEBUG") != nullptr;
 constexpr std::uint64_t kLubyUnit = 64;
 // Above this many (sub, super) pairs the stage declines (its table would be large and its searches slow).
 constexpr std::size_t kMaxPairs = 64'000'000;
@@ -123,6 +128,7 @@ class Topological : SearchPair {
     stamp_.assign(n2_, 0);
     dist_.assign(n2_, kUnreached);
     parent_.assign(n2_, -1);
+    hops_.assign(n2_, 0);
     return true;
   }
 
@@ -131,6 +137,8 @@ class Topological : SearchPair {
     owner_.assign(n2_, kFree);
     placed_neighbours_.assign(n1_, 0);
     paths_.assign(arcs_.size(), {});
+    arc_at_.assign(n2_, -1);
+    ops_.clear();
     unplaced_of_class_.assign(class_functions_.size(), 0);
     free_of_class_.assign(class_functions_.size(), 0);
     for (std::size_t u = 0; u < n1_; ++u)
@@ -256,11 +264,12 @@ class Topological : SearchPair {
       const int dx = dist[static_cast<std::size_t>(x)];
       for (const int w : adj2_[static_cast<std::size_t>(x)]) {
         const auto wi = static_cast<std::size_t>(w);
-        if (owner_[wi] != kFree) continue;
+        if (owner_[wi] != kFree && owner_[wi] != kInterior) continue;
         const int cost = plain_chain2_[wi] ? 0 : 1;
         if (dx + cost >= dist[wi]) continue;
         dist[wi] = dx + cost;
-        if (reserved(wi)) continue;  // reachable as a value, never a step further
+        // Reserved modules and other arcs' interiors (a value that rips that arc up) are reached, never passed.
+        if (owner_[wi] != kFree || reserved(wi)) continue;
         if (cost == 0)
           work.push_front(w);
         else
@@ -272,7 +281,38 @@ class Topological : SearchPair {
   struct Candidate {
     long key;
     int v;
+    std::array<int, 2> rip{-1, -1};  // abstract pairs: arcs ripped up for this value (rip_value), -1 for none
   };
+
+  // Abstract pairs: the arcs to rip up so that v can hold u — the arc through v, and when v lacks free exits for u's
+  // links the arcs through its neighbours — or false when v cannot hold u that way (more than two arcs, too few exits).
+  bool rip_value(std::size_t u, std::size_t v, const std::vector<int>& anchors, std::array<int, 2>& rip) const {
+    rip = {-1, -1};
+    std::size_t count = 0;
+    const auto add = [&](int arc) {
+      if (arc < 0 || rip[0] == arc || rip[1] == arc) return true;
+      if (count == rip.size()) return false;
+      rip[count++] = arc;
+      return true;
+    };
+    if (owner_[v] == kInterior && (geometric_ || !add(arc_at_[v]))) return false;
+    std::size_t exits = 0;
+    std::size_t blocked = 0;
+    for (const int w : adj2_[v]) {
+      const auto wi = static_cast<std::size_t>(w);
+      if (is_free(w) || std::find(anchors.begin(), anchors.end(), w) != anchors.end() ||
+          (arc_at_[wi] >= 0 && arc_at_[wi] == arc_at_[v]))
+        ++exits;
+      else if (owner_[wi] == kInterior)
+        ++blocked;
+    }
+    if (exits >= adj1_[u].size()) return true;
+    if (geometric_ || exits + blocked < adj1_[u].size()) return false;
+    for (const int w : adj2_[v]) {
+      if (owner_[static_cast<std::size_t>(w)] == kInterior && !add(arc_at_[static_cast<std::size_t>(w)])) return false;
+    }
+    return true;
+  }
 
   // The free distances from the images of u's placed neighbours, computed once per search node: they order the
   // values, and on lattice pairs route_links() follows them down instead of searching again (see descend_path).
@@ -298,8 +338,9 @@ class Topological : SearchPair {
         chain_distances(anchors[k], dists[k]);
     }
     const long noise = run_index_ % 2 == 0 ? 0 : 3;
+    std::vector<std::pair<long, int>> dbg_keys;
     for (std::size_t v = 0; v < n2_; ++v) {
-      if (owner_[v] != kFree || !compatible(u, v)) continue;
+      if ((owner_[v] != kFree && (owner_[v] != kInterior || geometric_)) || !compatible(u, v)) continue;
       long total = 0;
       bool reachable = true;
       for (std::size_t k = 0; k < anchors.size() && reachable; ++k) {
@@ -307,14 +348,27 @@ class Topological : SearchPair {
         total += dists[k][v];
       }
       if (!reachable) continue;
-      std::size_t exits = 0;
-      for (const int w : adj2_[v]) {
-        if (is_free(w) || std::find(anchors.begin(), anchors.end(), w) != anchors.end()) ++exits;
-      }
-      if (exits < adj1_[u].size()) continue;
-      long key = total * 4 - resemblance(u, v) * 2 + target_distance(u, v) * kTargetWeight;
+      std::array<int, 2> rip{};
+      if (!rip_value(u, v, anchors, rip)) continue;
+      const long ripped = (rip[0] >= 0 ? 1 : 0) + (rip[1] >= 0 ? 1 : 0);
+      long key = total * 4 - resemblance(u, v) * 2 + target_distance(u, v) * kTargetWeight + ripped * kRipValue;
       if (noise > 0) key += mrs::uniform_int(rng_, 0, noise * 4);
-      out.push_back({key * 1024 + mrs::uniform_int(rng_, 0, 1023), static_cast<int>(v)});
+      if (kDebug) dbg_keys.emplace_back(key, static_cast<int>(v));
+      if (kOracle && super_.modules()[v].label == sub_.modules()[u].label)
+        key = -1000000;
+      out.push_back({key * 1024 + mrs::uniform_int(rng_, 0, 1023), static_cast<int>(v), rip});
+    }
+    if (kDebug && run_index_ == 0) {
+      long ck = -1;
+      for (const auto& [k, v] : dbg_keys)
+        if (super_.modules()[static_cast<std::size_t>(v)].label == sub_.modules()[u].label) ck = k;
+      int less = 0, tie = 0;
+      std::string ties;
+      for (const auto& [k, v] : dbg_keys) {
+        less += k < ck; if (k < ck) ties += "<" + super_.modules()[static_cast<std::size_t>(v)].label.to_string() + "(" + std::to_string(adj2_[static_cast<std::size_t>(v)].size()) + ")k" + std::to_string(k) + " ";
+        if (k == ck) { ++tie; ties += super_.modules()[static_cast<std::size_t>(v)].label.to_string() + "(" + std::to_string(adj2_[static_cast<std::size_t>(v)].size()) + ") "; }
+      }
+      std::fprintf(stderr, "RANK %s deg %zu: copy key %ld, %d better, %d tie of %zu: %s\n", sub_.modules()[u].label.to_string().c_str(), adj1_[u].size(), ck, less, tie, dbg_keys.size(), ties.c_str());
     }
     std::sort(out.begin(), out.end(), [](const Candidate& a, const Candidate& b) { return a.key < b.key; });
   }
@@ -356,7 +410,7 @@ class Topological : SearchPair {
   // along subdivided chains and leaves the modules that could hold a branch module of the sub free; or empty. The
   // costs are small integers, so the queue is a ring of buckets one longer than the largest step (Dial's algorithm): a
   // step never lands in the bucket being drained (a binary heap's operations were a third of the search's time).
-  std::vector<int> chain_path(int from, int to) {
+  std::vector<int> chain_path(int from, int to, int penalty = 0) {
     for (const int w : adj2_[static_cast<std::size_t>(from)]) {
       if (w == to) return {from, to};
     }
@@ -370,26 +424,40 @@ class Topological : SearchPair {
     stamp_[static_cast<std::size_t>(from)] = generation_;
     dist_[static_cast<std::size_t>(from)] = 0;
     parent_[static_cast<std::size_t>(from)] = -1;
+    hops_[static_cast<std::size_t>(from)] = 0;
     buckets_[0].push_back(from);
     std::size_t queued = 1;
+    // Among paths of equal cost the one with more links, that is with fewer modules other than plain degree 2: a
+    // bucket's modules all have their final cost and links when it is drained (every step costs at least 1).
     for (int c = 0; queued > 0; ++c) {
       std::vector<int>& bucket = buckets_[static_cast<std::size_t>(c) % buckets_.size()];
+      int last = -1;  // the best module of this bucket next to `to`
       for (std::size_t i = 0; i < bucket.size(); ++i) {
         const int x = bucket[i];
+        const auto xi = static_cast<std::size_t>(x);
         if (cost_of(x) != c) continue;  // reached more cheaply since it was queued
-        for (const int w : adj2_[static_cast<std::size_t>(x)]) {
+        for (const int w : adj2_[xi]) {
           const auto wi = static_cast<std::size_t>(w);
-          if (w == to && x != from) return path_through(x, to);
-          if (owner_[wi] != kFree || reserved(wi)) continue;
-          const int next = c + (plain_chain2_[wi] ? 1 : kBranchStep);
-          if (next >= cost_of(w)) continue;
+          if (w == to && x != from) {
+            if (last < 0 || hops_[xi] > hops_[static_cast<std::size_t>(last)]) last = x;
+            continue;
+          }
+          const bool crossing = owner_[wi] == kInterior && penalty > 0;
+          if (owner_[wi] == kFree ? reserved(wi) : !crossing) continue;
+          const int next = c + (plain_chain2_[wi] ? 1 : kBranchStep) + (crossing ? penalty : 0);
+          const int cw = cost_of(w);
+          if (next > cw || (next == cw && hops_[xi] + 1 <= hops_[wi])) continue;
+          if (next < cw) {
+            buckets_[static_cast<std::size_t>(next) % buckets_.size()].push_back(w);
+            ++queued;
+          }
           stamp_[wi] = generation_;
           dist_[wi] = next;
           parent_[wi] = x;
-          buckets_[static_cast<std::size_t>(next) % buckets_.size()].push_back(w);
-          ++queued;
+          hops_[wi] = hops_[xi] + 1;
         }
       }
+      if (last >= 0) return path_through(last, to);
       queued -= bucket.size();
       bucket.clear();
     }
@@ -450,12 +518,14 @@ class Topological : SearchPair {
       for (const int w : adj2_[static_cast<std::size_t>(x)]) {
         const auto wi = static_cast<std::size_t>(w);
         if (owner_[wi] != kFree || reserved(wi)) continue;
-        const int next = c + (plain_chain2_[wi] ? 1 : kBranchStep);
-        if (next >= tree.cost[wi]) continue;
+        const int next = c + (plain_chain2_[wi] ? 1 : kLongBranchStep);
+        if (next > tree.cost[wi] ||
+            (next == tree.cost[wi] && tree.hops[static_cast<std::size_t>(x)] + 1 <= tree.hops[wi]))
+          continue;
+        if (next < tree.cost[wi]) queue.emplace(next, w);  // an equal cost with more links is queued already
         tree.cost[wi] = next;
         tree.hops[wi] = tree.hops[static_cast<std::size_t>(x)] + 1;
         tree.parent[wi] = x;
-        queue.emplace(next, w);
       }
     }
   }
@@ -492,6 +562,14 @@ class Topological : SearchPair {
         first.push_back(x);
       }
       if (disjoint) return first;  // from .. m .. to
+      // The halves meet: the second half again, as the cheapest path from m that keeps off the first.
+      first.erase(std::find(first.begin(), first.end(), m) + 1, first.end());
+      for (std::size_t k = 1; k + 1 < first.size(); ++k) owner_[static_cast<std::size_t>(first[k])] = kBlocked;
+      std::vector<int> second = chain_path(m, to);
+      for (std::size_t k = 1; k + 1 < first.size(); ++k) owner_[static_cast<std::size_t>(first[k])] = kFree;
+      if (second.empty() || first.size() + second.size() - 2 < min_edges) continue;
+      first.insert(first.end(), second.begin() + 1, second.end());
+      return first;
     }
     return {};
   }
@@ -517,9 +595,8 @@ class Topological : SearchPair {
     --placed_;
   }
 
-  // Routes every link of u to a placed neighbour; on failure undoes what it routed.
-  bool route_links(std::size_t u, std::vector<int>& routed, const Anchors& anchored) {
-    routed.clear();
+  // Routes every link of u to a placed neighbour (logged in ops_; the caller undoes them with undo_to on failure).
+  bool route_links(std::size_t u, const Anchors& anchored) {
     // Direct links first, so that a detour does not take a module a direct link needs.
     std::vector<std::tuple<int, std::size_t, int, int>> todo;  // (0 direct / 1 detour, interior needed, arc, end)
     for (const auto& [x, arc] : arcs_of_[u]) {
@@ -532,17 +609,108 @@ class Topological : SearchPair {
     std::sort(todo.begin(), todo.end());
     for (const auto& [kind, need, link, target] : todo) {
       (void)kind;
+      if (!geometric_ && route_ripping(image_[u], target, link, need)) continue;
       std::vector<int> path = geometric_ ? lattice_path(image_[u], target, anchored) : chain_path(image_[u], target);
       if (!path.empty() && path.size() < need + 2) path = long_path(image_[u], target, need + 1);
-      if (path.empty()) {
-        unroute(routed);
-        return false;
-      }
-      for (std::size_t k = 1; k + 1 < path.size(); ++k) take(path[k], kInterior);
-      paths_[static_cast<std::size_t>(link)] = std::move(path);
-      routed.push_back(link);
+      if (path.empty()) return false;
+      set_path(link, std::move(path));
     }
     return true;
+  }
+
+  // A path with at least `need` interior modules through free modules, chain costs (abstract pairs), or empty.
+  std::vector<int> free_route(int from, int to, std::size_t need) {
+    std::vector<int> path = chain_path(from, to);
+    if (!path.empty() && path.size() < need + 2) path = chain_long_path(from, to, need + 1);
+    return path;
+  }
+
+  // Rip-up and reroute (abstract pairs): the cheapest path that may cross other arcs' interiors at kRipStep more per
+  // module; when it crosses at most two arcs, those are ripped up, this arc takes the path, and each ripped arc is
+  // routed again through what is free. False (nothing changed) when the path crosses no arc or a reroute fails: the
+  // caller routes as before.
+  bool route_ripping(int from, int to, int arc, std::size_t need) {
+    std::vector<int> path = chain_path(from, to, kRipStep);
+    if (path.size() < need + 2) return false;
+    std::vector<int> blockers;
+    for (std::size_t k = 1; k + 1 < path.size(); ++k) {
+      const int b = arc_at_[static_cast<std::size_t>(path[k])];
+      if (b >= 0 && std::find(blockers.begin(), blockers.end(), b) == blockers.end()) blockers.push_back(b);
+    }
+    if (blockers.empty()) {
+      set_path(arc, std::move(path));
+      return true;
+    }
+    if (blockers.size() > 2) return false;
+    const std::size_t mark = ops_.size();
+    for (const int b : blockers) set_path(b, {});
+    set_path(arc, std::move(path));
+    for (const int b : blockers) {
+      const ChainArc& ripped = arcs_[static_cast<std::size_t>(b)];
+      std::vector<int> again = free_route(image_[static_cast<std::size_t>(ripped.a)],
+                                          image_[static_cast<std::size_t>(ripped.b)], ripped.inner.size());
+      if (again.empty()) {
+        undo_to(mark);
+        return false;
+      }
+      set_path(b, std::move(again));
+    }
+    return true;
+  }
+
+  // Routes the arcs a value ripped up again between their ends' images, off the value's free neighbours (its
+  // exits for the links still to route); false when one has no path left.
+  bool reroute_around(const Candidate& c) {
+    if (c.rip[0] < 0) return true;
+    std::vector<int> exits;
+    for (const int w : adj2_[static_cast<std::size_t>(c.v)]) {
+      if (is_free(w)) exits.push_back(w);
+    }
+    for (const int w : exits) owner_[static_cast<std::size_t>(w)] = kBlocked;
+    bool ok = true;
+    for (std::size_t i = 0; i < c.rip.size() && ok; ++i) {
+      if (c.rip[i] < 0) continue;
+      const ChainArc& a = arcs_[static_cast<std::size_t>(c.rip[i])];
+      std::vector<int> path =
+          free_route(image_[static_cast<std::size_t>(a.a)], image_[static_cast<std::size_t>(a.b)], a.inner.size());
+      ok = !path.empty();
+      if (ok) set_path(c.rip[i], std::move(path));
+    }
+    for (const int w : exits) owner_[static_cast<std::size_t>(w)] = kFree;
+    return ok;
+  }
+
+  // Sets an arc's path (empty: none), its interior taken, and logs the old one in ops_ for undo_to().
+  void set_path(int arc, std::vector<int> path) {
+    auto& current = paths_[static_cast<std::size_t>(arc)];
+    for (std::size_t k = 1; k + 1 < current.size(); ++k) {
+      release(current[k]);
+      arc_at_[static_cast<std::size_t>(current[k])] = -1;
+    }
+    ops_.push_back({arc, std::move(current)});
+    current = std::move(path);
+    for (std::size_t k = 1; k + 1 < current.size(); ++k) {
+      take(current[k], kInterior);
+      arc_at_[static_cast<std::size_t>(current[k])] = arc;
+    }
+  }
+
+  // Undoes the path changes logged since `mark`, last first.
+  void undo_to(std::size_t mark) {
+    while (ops_.size() > mark) {
+      PathOp op = std::move(ops_.back());
+      ops_.pop_back();
+      auto& current = paths_[static_cast<std::size_t>(op.arc)];
+      for (std::size_t k = 1; k + 1 < current.size(); ++k) {
+        release(current[k]);
+        arc_at_[static_cast<std::size_t>(current[k])] = -1;
+      }
+      current = std::move(op.old);
+      for (std::size_t k = 1; k + 1 < current.size(); ++k) {
+        take(current[k], kInterior);
+        arc_at_[static_cast<std::size_t>(current[k])] = op.arc;
+      }
+    }
   }
 
   // On lattice pairs: a shortest path from `from` to the anchor image `to`, read off the node's distances when they
@@ -555,14 +723,6 @@ class Topological : SearchPair {
       if (!path.empty()) return path;
     }
     return shortest_path(from, to);
-  }
-
-  void unroute(const std::vector<int>& routed) {
-    for (const int link : routed) {
-      auto& path = paths_[static_cast<std::size_t>(link)];
-      for (std::size_t k = 1; k + 1 < path.size(); ++k) release(path[k]);
-      path.clear();
-    }
   }
 
   bool forward_ok() {
@@ -627,23 +787,62 @@ class Topological : SearchPair {
     std::vector<Candidate> values;
     Anchors anchored;
     candidates(u, values, anchored);
-    std::vector<int> routed;
+    if (kDebug && run_index_ == 0) {
+      bool has = false;
+      for (const Candidate& c : values) has = has || super_.modules()[static_cast<std::size_t>(c.v)].label == sub_.modules()[u].label;
+      if (!has) {
+        for (std::size_t v = 0; v < n2_; ++v)
+          if (super_.modules()[v].label == sub_.modules()[u].label)
+            std::fprintf(stderr, "copy of %s not a value: owner %d arc %d compatible %d\n", sub_.modules()[u].label.to_string().c_str(), owner_[v], arc_at_[v], compatible(u, v) ? 1 : 0);
+      }
+    }
     for (const Candidate& c : values) {
       if (!tick()) return Run::limit;
+      const std::size_t mark = ops_.size();
+      for (const int b : c.rip) {
+        if (b >= 0) set_path(b, {});
+      }
       assign(u, c.v);
-      if (route_links(u, routed, anchored)) {
+      const bool dbg = kDebug && run_index_ == 0 &&
+                       super_.modules()[static_cast<std::size_t>(c.v)].label == sub_.modules()[u].label;
+      if (dbg) std::fprintf(stderr, "place %s (deg %zu) at copy, placed %zu\n", sub_.modules()[u].label.to_string().c_str(), adj1_[u].size(), placed_);
+      const bool routed_ok = reroute_around(c) && route_links(u, anchored);
+      if (dbg && !routed_ok) std::fprintf(stderr, "  route failed\n");
+      if (dbg && routed_ok) {
+        for (std::size_t oi = mark; oi < ops_.size(); ++oi) {
+          const int a = ops_[oi].arc;
+          std::string line;
+          for (const int x : paths_[static_cast<std::size_t>(a)]) {
+            const auto& m = super_.modules()[static_cast<std::size_t>(x)];
+            line += m.label.to_string() + (plain_chain2_[static_cast<std::size_t>(x)] ? "" : "*") + " ";
+          }
+          std::fprintf(stderr, "  arc need %zu: %s\n", arcs_[static_cast<std::size_t>(a)].inner.size(), line.c_str());
+        }
+        bool cls = true;
+        for (std::size_t k = 0; k < unplaced_of_class_.size(); ++k) cls = cls && unplaced_of_class_[k] <= free_of_class_[k];
+        bool nb = true;
+        for (std::size_t y = 0; y < n1_; ++y) {
+          if (image_[y] < 0) continue;
+          const int need = static_cast<int>(adj1_[y].size()) - placed_neighbours_[y];
+          int free = 0;
+          for (const int w : adj2_[static_cast<std::size_t>(image_[y])]) free += is_free(w) ? 1 : 0;
+          if (need > 0 && free < need) { nb = false; std::fprintf(stderr, "  exits of %zu\n", y); }
+        }
+        std::fprintf(stderr, "  class ok %d exits ok %d forward ok %d\n", cls, nb, forward_ok());
+      }
+      if (routed_ok) {
         if (forward_ok()) {
           const Run r = search();
           if (r == Run::found) return r;
           if (r != Run::failed) {
-            unroute(routed);
             unassign(u);
+            undo_to(mark);
             return r;
           }
         }
-        unroute(routed);
       }
       unassign(u);
+      undo_to(mark);
     }
     if (++failures_ > failure_limit_) return Run::restart;
     return Run::failed;
@@ -663,7 +862,10 @@ class Topological : SearchPair {
   bool geometric_ = false;
   static constexpr int kBranchStep = 4;  // chain_path: the cost of a step through a module that is not plain degree 2
   std::vector<char> plain_chain2_;       // per super module: 1 when plain with degree 2 (chain_distances)
-  std::array<std::vector<int>, kBranchStep + 1> buckets_;  // chain_path's ring of buckets, by cost mod its size
+  static constexpr int kRipStep = 8;
+  static constexpr int kLongBranchStep = 12;  // chain_costs: a long chain follows the super's chains more closely
+  static constexpr long kRipValue = 4;  // candidates(): a value that rips up an arc, in units of a quarter branch step  // chain_path's extra cost for crossing another arc's interior (rip-up)
+  std::array<std::vector<int>, kBranchStep + kRipStep + 1> buckets_;  // chain_path's ring of buckets, by cost mod its size
   std::vector<graph::Cell> cell1_;
   std::vector<graph::Cell> cell2_;
   static constexpr long kTargetWeight = 2;      // per lattice step off target; a free-distance step counts 4
@@ -671,12 +873,19 @@ class Topological : SearchPair {
   std::vector<int> image_;
   std::vector<int> placed_neighbours_;
   std::vector<std::vector<int>> paths_;  // per arc, from the later-placed end
+  std::vector<int> arc_at_;              // per super module: the arc whose path interior holds it, or -1
+  struct PathOp {
+    int arc;
+    std::vector<int> old;
+  };
+  std::vector<PathOp> ops_;  // path changes in search order (set_path), undone by undo_to
   std::vector<int> unplaced_of_class_;
   std::vector<int> free_of_class_;
   std::vector<std::uint32_t> stamp_;
   std::uint32_t generation_ = 0;
   std::vector<int> dist_;
   std::vector<int> parent_;
+  std::vector<int> hops_;  // chain_path: links from the source on the cheapest path found
   std::vector<int> component_;  // per super module, its free component (reachable_ok), -1 when taken
   // per free component: (stamp of the anchor that last touched it, (stamp of the module x, anchors touching))
   std::vector<std::pair<std::uint64_t, std::pair<std::uint64_t, int>>> touched_by_;
