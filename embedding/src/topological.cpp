@@ -16,13 +16,12 @@
 #include "mrs/core/random.hpp"
 #include "adjacency.hpp"
 #include "topological_arcs.hpp"
+#include "topological_routes.hpp"
 #include "mrs/graph/rotation.hpp"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdlib>
-#include <cstdio>
 #include <deque>
 #include <map>
 #include <queue>
@@ -34,20 +33,16 @@
 namespace mrs::embedding::detail {
 namespace {
 
-constexpr int kInterior = -2;
-constexpr int kBlocked = -3;  // a free module kept out of routes for a moment (reroute_around)
-const bool kOracle = std::getenv("MRS_TOPO_ORACLE") != nullptr;
-const bool kDebug = std::getenv("MRS_TOPO_DEBUG") != nullptr;
 constexpr std::uint64_t kLubyUnit = 64;
 // Above this many (sub, super) pairs the stage declines (its table would be large and its searches slow).
 constexpr std::size_t kMaxPairs = 64'000'000;
 
 enum class Run { found, failed, restart, limit };
 
-class Topological : SearchPair {
+class Topological : ArcRoutes {
  public:
   Topological(const graph::Design& sub, const graph::Design& super, const StageLimits& limits)
-      : SearchPair(sub, super, limits), rng_(limits.seed) {}
+      : ArcRoutes(sub, super, limits), rng_(limits.seed) {}
 
   StageOutcome run() {
     StageOutcome out;
@@ -125,10 +120,7 @@ class Topological : SearchPair {
     plain_chain2_.assign(n2_, 0);
     for (std::size_t v = 0; v < n2_; ++v)
       plain_chain2_[v] = adj2_[v].size() == 2 && super_.modules()[v].functions.empty() ? 1 : 0;
-    stamp_.assign(n2_, 0);
-    dist_.assign(n2_, kUnreached);
-    parent_.assign(n2_, -1);
-    hops_.assign(n2_, 0);
+    size_route_buffers();
     return true;
   }
 
@@ -178,24 +170,7 @@ class Topological : SearchPair {
     return true;
   }
 
-  // A free super module that a path must not run through: every free super module of one of its function classes is
-  // needed by the class's unplaced sub modules, so a path through it fails forward_ok(). The abstract pairs' routes
-  // and distances step around it (see embedding/README.md, subdivisions); it may still be a value for its class.
-  [[nodiscard]] bool reserved(std::size_t v) const {
-    for (const int c : classes_of_super_[v]) {
-      if (unplaced_of_class_[static_cast<std::size_t>(c)] >= free_of_class_[static_cast<std::size_t>(c)]) return true;
-    }
-    return false;
-  }
 
-  void take(int v, int what) {
-    owner_[static_cast<std::size_t>(v)] = what;
-    for (const int c : classes_of_super_[static_cast<std::size_t>(v)]) --free_of_class_[static_cast<std::size_t>(c)];
-  }
-  void release(int v) {
-    owner_[static_cast<std::size_t>(v)] = kFree;
-    for (const int c : classes_of_super_[static_cast<std::size_t>(v)]) ++free_of_class_[static_cast<std::size_t>(c)];
-  }
 
   // The next module to place, or -1 when all are placed.
   int choose() const {
@@ -338,7 +313,6 @@ class Topological : SearchPair {
         chain_distances(anchors[k], dists[k]);
     }
     const long noise = run_index_ % 2 == 0 ? 0 : 3;
-    std::vector<std::pair<long, int>> dbg_keys;
     for (std::size_t v = 0; v < n2_; ++v) {
       if ((owner_[v] != kFree && (owner_[v] != kInterior || geometric_)) || !compatible(u, v)) continue;
       long total = 0;
@@ -353,226 +327,22 @@ class Topological : SearchPair {
       const long ripped = (rip[0] >= 0 ? 1 : 0) + (rip[1] >= 0 ? 1 : 0);
       long key = total * 4 - resemblance(u, v) * 2 + target_distance(u, v) * kTargetWeight + ripped * kRipValue;
       if (noise > 0) key += mrs::uniform_int(rng_, 0, noise * 4);
-      if (kDebug) dbg_keys.emplace_back(key, static_cast<int>(v));
-      if (kOracle && super_.modules()[v].label == sub_.modules()[u].label)
-        key = -1000000;
       out.push_back({key * 1024 + mrs::uniform_int(rng_, 0, 1023), static_cast<int>(v), rip});
     }
-    if (kDebug && run_index_ == 0) {
-      long ck = -1;
-      for (const auto& [k, v] : dbg_keys)
-        if (super_.modules()[static_cast<std::size_t>(v)].label == sub_.modules()[u].label) ck = k;
-      int less = 0, tie = 0;
-      std::string ties;
-      for (const auto& [k, v] : dbg_keys) {
-        less += k < ck; if (k < ck) ties += "<" + super_.modules()[static_cast<std::size_t>(v)].label.to_string() + "(" + std::to_string(adj2_[static_cast<std::size_t>(v)].size()) + ")k" + std::to_string(k) + " ";
-        if (k == ck) { ++tie; ties += super_.modules()[static_cast<std::size_t>(v)].label.to_string() + "(" + std::to_string(adj2_[static_cast<std::size_t>(v)].size()) + ") "; }
-      }
-      std::fprintf(stderr, "RANK %s deg %zu: copy key %ld, %d better, %d tie of %zu: %s\n", sub_.modules()[u].label.to_string().c_str(), adj1_[u].size(), ck, less, tie, dbg_keys.size(), ties.c_str());
-    }
     std::sort(out.begin(), out.end(), [](const Candidate& a, const Candidate& b) { return a.key < b.key; });
-  }
-
-  // The path found by a search from its start: `to`, reached from `x`, back along parent_ to the start, in order.
-  std::vector<int> path_through(int x, int to) const {
-    std::vector<int> path{to};
-    for (int p = x; p >= 0; p = parent_[static_cast<std::size_t>(p)]) path.push_back(p);
-    std::reverse(path.begin(), path.end());
-    return path;
-  }
-
-  // A shortest path from `from` to `to` through free modules (both ends taken), or empty.
-  std::vector<int> shortest_path(int from, int to) {
-    for (const int w : adj2_[static_cast<std::size_t>(from)]) {
-      if (w == to) return {from, to};
-    }
-    ++generation_;
-    queue_.assign(1, from);
-    stamp_[static_cast<std::size_t>(from)] = generation_;
-    parent_[static_cast<std::size_t>(from)] = -1;
-    for (std::size_t head = 0; head < queue_.size(); ++head) {
-      const int x = queue_[head];
-      for (const int w : adj2_[static_cast<std::size_t>(x)]) {
-        const auto wi = static_cast<std::size_t>(w);
-        if (stamp_[wi] == generation_) continue;
-        if (w == to && x != from) return path_through(x, to);
-        if (owner_[wi] != kFree || (!geometric_ && reserved(wi))) continue;
-        stamp_[wi] = generation_;
-        parent_[wi] = x;
-        queue_.push_back(w);
-      }
-    }
-    return {};
-  }
-
-  // On abstract designs: a path from `from` to `to` through free, unreserved modules that is cheapest when a plain
-  // module of degree 2 costs 1 and any other module kBranchStep (Dijkstra): it runs
-  // along subdivided chains and leaves the modules that could hold a branch module of the sub free; or empty. The
-  // costs are small integers, so the queue is a ring of buckets one longer than the largest step (Dial's algorithm): a
-  // step never lands in the bucket being drained (a binary heap's operations were a third of the search's time).
-  std::vector<int> chain_path(int from, int to, int penalty = 0) {
-    for (const int w : adj2_[static_cast<std::size_t>(from)]) {
-      if (w == to) return {from, to};
-    }
-    // Costs live in dist_ where stamp_ holds this call's generation; the buckets are members so no call allocates.
-    ++generation_;
-    const auto cost_of = [&](int v) {
-      const auto vi = static_cast<std::size_t>(v);
-      return stamp_[vi] == generation_ ? dist_[vi] : kUnreached;
-    };
-    for (auto& bucket : buckets_) bucket.clear();
-    stamp_[static_cast<std::size_t>(from)] = generation_;
-    dist_[static_cast<std::size_t>(from)] = 0;
-    parent_[static_cast<std::size_t>(from)] = -1;
-    hops_[static_cast<std::size_t>(from)] = 0;
-    buckets_[0].push_back(from);
-    std::size_t queued = 1;
-    // Among paths of equal cost the one with more links, that is with fewer modules other than plain degree 2: a
-    // bucket's modules all have their final cost and links when it is drained (every step costs at least 1).
-    for (int c = 0; queued > 0; ++c) {
-      std::vector<int>& bucket = buckets_[static_cast<std::size_t>(c) % buckets_.size()];
-      int last = -1;  // the best module of this bucket next to `to`
-      for (std::size_t i = 0; i < bucket.size(); ++i) {
-        const int x = bucket[i];
-        const auto xi = static_cast<std::size_t>(x);
-        if (cost_of(x) != c) continue;  // reached more cheaply since it was queued
-        for (const int w : adj2_[xi]) {
-          const auto wi = static_cast<std::size_t>(w);
-          if (w == to && x != from) {
-            if (last < 0 || hops_[xi] > hops_[static_cast<std::size_t>(last)]) last = x;
-            continue;
-          }
-          const bool crossing = owner_[wi] == kInterior && penalty > 0;
-          if (owner_[wi] == kFree ? reserved(wi) : !crossing) continue;
-          const int next = c + (plain_chain2_[wi] ? 1 : kBranchStep) + (crossing ? penalty : 0);
-          const int cw = cost_of(w);
-          if (next > cw || (next == cw && hops_[xi] + 1 <= hops_[wi])) continue;
-          if (next < cw) {
-            buckets_[static_cast<std::size_t>(next) % buckets_.size()].push_back(w);
-            ++queued;
-          }
-          stamp_[wi] = generation_;
-          dist_[wi] = next;
-          parent_[wi] = x;
-          hops_[wi] = hops_[xi] + 1;
-        }
-      }
-      if (last >= 0) return path_through(last, to);
-      queued -= bucket.size();
-      bucket.clear();
-    }
-    return {};
-  }
-
-  // A path from `from` to `to` through free modules with at least `min_edges` links: the shortest path through
-  // an intermediate free module m, nearest sufficient detours first (a few tries), or empty.
-  std::vector<int> long_path(int from, int to, std::size_t min_edges) {
-    if (!geometric_) return chain_long_path(from, to, min_edges);
-    std::vector<int> ds;
-    std::vector<int> dt;
-    free_distances(from, ds);
-    free_distances(to, dt);
-    std::vector<std::pair<long, int>> via;
-    for (std::size_t m = 0; m < n2_; ++m) {
-      if (owner_[m] != kFree || ds[m] == kUnreached || dt[m] == kUnreached) continue;
-      const long total = static_cast<long>(ds[m]) + dt[m];
-      if (total >= static_cast<long>(min_edges)) via.emplace_back(total, static_cast<int>(m));
-    }
-    std::sort(via.begin(), via.end());
-    for (std::size_t i = 0; i < via.size() && i < 6; ++i) {
-      const int m = via[i].second;
-      owner_[static_cast<std::size_t>(m)] = kInterior;
-      std::vector<int> first = shortest_path(from, m);
-      owner_[static_cast<std::size_t>(m)] = kFree;
-      if (first.empty()) continue;
-      for (std::size_t k = 1; k < first.size(); ++k) owner_[static_cast<std::size_t>(first[k])] = kInterior;
-      owner_[static_cast<std::size_t>(m)] = kFree;
-      std::vector<int> second = shortest_path(m, to);
-      for (std::size_t k = 1; k < first.size(); ++k) owner_[static_cast<std::size_t>(first[k])] = kFree;
-      if (second.empty()) continue;
-      first.insert(first.end(), second.begin() + 1, second.end());
-      if (first.size() >= min_edges + 1) return first;
-    }
-    return {};
-  }
-
-  // Cheapest paths from `source` through free, unreserved modules at chain_path's costs: per module its cost, the
-  // number of links on that path, and its predecessor (-1 at the source and where unreached, cost kUnreached).
-  struct CostTree {
-    std::vector<int> cost;
-    std::vector<int> hops;
-    std::vector<int> parent;
-  };
-  void chain_costs(int source, CostTree& tree) {
-    tree.cost.assign(n2_, kUnreached);
-    tree.hops.assign(n2_, 0);
-    tree.parent.assign(n2_, -1);
-    using Entry = std::pair<int, int>;  // (cost, module)
-    std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue;
-    tree.cost[static_cast<std::size_t>(source)] = 0;
-    queue.emplace(0, source);
-    while (!queue.empty()) {
-      const auto [c, x] = queue.top();
-      queue.pop();
-      if (c != tree.cost[static_cast<std::size_t>(x)]) continue;
-      for (const int w : adj2_[static_cast<std::size_t>(x)]) {
-        const auto wi = static_cast<std::size_t>(w);
-        if (owner_[wi] != kFree || reserved(wi)) continue;
-        const int next = c + (plain_chain2_[wi] ? 1 : kLongBranchStep);
-        if (next > tree.cost[wi] ||
-            (next == tree.cost[wi] && tree.hops[static_cast<std::size_t>(x)] + 1 <= tree.hops[wi]))
-          continue;
-        if (next < tree.cost[wi]) queue.emplace(next, w);  // an equal cost with more links is queued already
-        tree.cost[wi] = next;
-        tree.hops[wi] = tree.hops[static_cast<std::size_t>(x)] + 1;
-        tree.parent[wi] = x;
-      }
+    if (!geometric_ && !out.empty()) {
+      // Abstract pairs try only the values within kValueMargin of the best: after a wrong placement (equally near
+      // copies of other modules) the far values only deepen a subtree that fails anyway; the restarts try others.
+      const long worst = (out.front().key / 1024 + kValueMargin) * 1024 + 1023;
+      out.erase(std::find_if(out.begin(), out.end(), [&](const Candidate& c) { return c.key > worst; }), out.end());
     }
   }
 
-  // On abstract designs, an arc whose chain needs more interior modules than its cheapest path has: the cheapest
-  // path through one intermediate free module m (cheapest halves from both ends, chain_path's costs) among those with
-  // enough links, halves disjoint, or empty. A long sub chain is a long subdivided chain of the super: its true path
-  // runs along plain modules, whereas the fewest links (the lattice pairs' rule) cut across through the extra links and
-  // the modules other arcs need (cane 50's shaft of 31 chain modules).
-  std::vector<int> chain_long_path(int from, int to, std::size_t min_edges) {
-    CostTree ts;
-    CostTree tt;
-    chain_costs(from, ts);
-    chain_costs(to, tt);
-    std::vector<std::tuple<long, long, int>> via;  // (cost, -links, m)
-    for (std::size_t m = 0; m < n2_; ++m) {
-      if (owner_[m] != kFree || ts.cost[m] == kUnreached || tt.cost[m] == kUnreached) continue;
-      const long links = static_cast<long>(ts.hops[m]) + tt.hops[m];
-      if (links >= static_cast<long>(min_edges))
-        via.emplace_back(static_cast<long>(ts.cost[m]) + tt.cost[m], -links, static_cast<int>(m));
-    }
-    std::sort(via.begin(), via.end());
-    for (std::size_t i = 0; i < via.size() && i < 6; ++i) {
-      const int m = std::get<2>(via[i]);
-      std::vector<int> first;
-      for (int x = m; x >= 0; x = ts.parent[static_cast<std::size_t>(x)]) first.push_back(x);
-      std::reverse(first.begin(), first.end());  // from .. m
-      ++generation_;
-      for (const int x : first) stamp_[static_cast<std::size_t>(x)] = generation_;
-      bool disjoint = true;
-      for (int x = tt.parent[static_cast<std::size_t>(m)]; x >= 0 && disjoint;
-           x = tt.parent[static_cast<std::size_t>(x)]) {
-        disjoint = stamp_[static_cast<std::size_t>(x)] != generation_;
-        first.push_back(x);
-      }
-      if (disjoint) return first;  // from .. m .. to
-      // The halves meet: the second half again, as the cheapest path from m that keeps off the first.
-      first.erase(std::find(first.begin(), first.end(), m) + 1, first.end());
-      for (std::size_t k = 1; k + 1 < first.size(); ++k) owner_[static_cast<std::size_t>(first[k])] = kBlocked;
-      std::vector<int> second = chain_path(m, to);
-      for (std::size_t k = 1; k + 1 < first.size(); ++k) owner_[static_cast<std::size_t>(first[k])] = kFree;
-      if (second.empty() || first.size() + second.size() - 2 < min_edges) continue;
-      first.insert(first.end(), second.begin() + 1, second.end());
-      return first;
-    }
-    return {};
-  }
+
+
+
+
+
 
   void assign(std::size_t u, int v) {
     image_[u] = v;
@@ -618,45 +388,7 @@ class Topological : SearchPair {
     return true;
   }
 
-  // A path with at least `need` interior modules through free modules, chain costs (abstract pairs), or empty.
-  std::vector<int> free_route(int from, int to, std::size_t need) {
-    std::vector<int> path = chain_path(from, to);
-    if (!path.empty() && path.size() < need + 2) path = chain_long_path(from, to, need + 1);
-    return path;
-  }
 
-  // Rip-up and reroute (abstract pairs): the cheapest path that may cross other arcs' interiors at kRipStep more per
-  // module; when it crosses at most two arcs, those are ripped up, this arc takes the path, and each ripped arc is
-  // routed again through what is free. False (nothing changed) when the path crosses no arc or a reroute fails: the
-  // caller routes as before.
-  bool route_ripping(int from, int to, int arc, std::size_t need) {
-    std::vector<int> path = chain_path(from, to, kRipStep);
-    if (path.size() < need + 2) return false;
-    std::vector<int> blockers;
-    for (std::size_t k = 1; k + 1 < path.size(); ++k) {
-      const int b = arc_at_[static_cast<std::size_t>(path[k])];
-      if (b >= 0 && std::find(blockers.begin(), blockers.end(), b) == blockers.end()) blockers.push_back(b);
-    }
-    if (blockers.empty()) {
-      set_path(arc, std::move(path));
-      return true;
-    }
-    if (blockers.size() > 2) return false;
-    const std::size_t mark = ops_.size();
-    for (const int b : blockers) set_path(b, {});
-    set_path(arc, std::move(path));
-    for (const int b : blockers) {
-      const ChainArc& ripped = arcs_[static_cast<std::size_t>(b)];
-      std::vector<int> again = free_route(image_[static_cast<std::size_t>(ripped.a)],
-                                          image_[static_cast<std::size_t>(ripped.b)], ripped.inner.size());
-      if (again.empty()) {
-        undo_to(mark);
-        return false;
-      }
-      set_path(b, std::move(again));
-    }
-    return true;
-  }
 
   // Routes the arcs a value ripped up again between their ends' images, off the value's free neighbours (its
   // exits for the links still to route); false when one has no path left.
@@ -680,38 +412,7 @@ class Topological : SearchPair {
     return ok;
   }
 
-  // Sets an arc's path (empty: none), its interior taken, and logs the old one in ops_ for undo_to().
-  void set_path(int arc, std::vector<int> path) {
-    auto& current = paths_[static_cast<std::size_t>(arc)];
-    for (std::size_t k = 1; k + 1 < current.size(); ++k) {
-      release(current[k]);
-      arc_at_[static_cast<std::size_t>(current[k])] = -1;
-    }
-    ops_.push_back({arc, std::move(current)});
-    current = std::move(path);
-    for (std::size_t k = 1; k + 1 < current.size(); ++k) {
-      take(current[k], kInterior);
-      arc_at_[static_cast<std::size_t>(current[k])] = arc;
-    }
-  }
 
-  // Undoes the path changes logged since `mark`, last first.
-  void undo_to(std::size_t mark) {
-    while (ops_.size() > mark) {
-      PathOp op = std::move(ops_.back());
-      ops_.pop_back();
-      auto& current = paths_[static_cast<std::size_t>(op.arc)];
-      for (std::size_t k = 1; k + 1 < current.size(); ++k) {
-        release(current[k]);
-        arc_at_[static_cast<std::size_t>(current[k])] = -1;
-      }
-      current = std::move(op.old);
-      for (std::size_t k = 1; k + 1 < current.size(); ++k) {
-        take(current[k], kInterior);
-        arc_at_[static_cast<std::size_t>(current[k])] = op.arc;
-      }
-    }
-  }
 
   // On lattice pairs: a shortest path from `from` to the anchor image `to`, read off the node's distances when they
   // still hold, else by a fresh breadth-first search.
@@ -787,15 +488,6 @@ class Topological : SearchPair {
     std::vector<Candidate> values;
     Anchors anchored;
     candidates(u, values, anchored);
-    if (kDebug && run_index_ == 0) {
-      bool has = false;
-      for (const Candidate& c : values) has = has || super_.modules()[static_cast<std::size_t>(c.v)].label == sub_.modules()[u].label;
-      if (!has) {
-        for (std::size_t v = 0; v < n2_; ++v)
-          if (super_.modules()[v].label == sub_.modules()[u].label)
-            std::fprintf(stderr, "copy of %s not a value: owner %d arc %d compatible %d\n", sub_.modules()[u].label.to_string().c_str(), owner_[v], arc_at_[v], compatible(u, v) ? 1 : 0);
-      }
-    }
     for (const Candidate& c : values) {
       if (!tick()) return Run::limit;
       const std::size_t mark = ops_.size();
@@ -803,33 +495,7 @@ class Topological : SearchPair {
         if (b >= 0) set_path(b, {});
       }
       assign(u, c.v);
-      const bool dbg = kDebug && run_index_ == 0 &&
-                       super_.modules()[static_cast<std::size_t>(c.v)].label == sub_.modules()[u].label;
-      if (dbg) std::fprintf(stderr, "place %s (deg %zu) at copy, placed %zu\n", sub_.modules()[u].label.to_string().c_str(), adj1_[u].size(), placed_);
       const bool routed_ok = reroute_around(c) && route_links(u, anchored);
-      if (dbg && !routed_ok) std::fprintf(stderr, "  route failed\n");
-      if (dbg && routed_ok) {
-        for (std::size_t oi = mark; oi < ops_.size(); ++oi) {
-          const int a = ops_[oi].arc;
-          std::string line;
-          for (const int x : paths_[static_cast<std::size_t>(a)]) {
-            const auto& m = super_.modules()[static_cast<std::size_t>(x)];
-            line += m.label.to_string() + (plain_chain2_[static_cast<std::size_t>(x)] ? "" : "*") + " ";
-          }
-          std::fprintf(stderr, "  arc need %zu: %s\n", arcs_[static_cast<std::size_t>(a)].inner.size(), line.c_str());
-        }
-        bool cls = true;
-        for (std::size_t k = 0; k < unplaced_of_class_.size(); ++k) cls = cls && unplaced_of_class_[k] <= free_of_class_[k];
-        bool nb = true;
-        for (std::size_t y = 0; y < n1_; ++y) {
-          if (image_[y] < 0) continue;
-          const int need = static_cast<int>(adj1_[y].size()) - placed_neighbours_[y];
-          int free = 0;
-          for (const int w : adj2_[static_cast<std::size_t>(image_[y])]) free += is_free(w) ? 1 : 0;
-          if (need > 0 && free < need) { nb = false; std::fprintf(stderr, "  exits of %zu\n", y); }
-        }
-        std::fprintf(stderr, "  class ok %d exits ok %d forward ok %d\n", cls, nb, forward_ok());
-      }
       if (routed_ok) {
         if (forward_ok()) {
           const Run r = search();
@@ -854,38 +520,15 @@ class Topological : SearchPair {
   std::vector<std::size_t> domain_size_;
   std::vector<int> class_of_;
   std::vector<const graph::FunctionSet*> class_functions_;
-  std::vector<std::vector<int>> classes_of_super_;
-  using Arc = ChainArc;
   std::vector<char> chain_;  // per sub module: 1 for a chain module (topological_arcs.hpp)
-  std::vector<Arc> arcs_;
   std::vector<std::vector<std::pair<int, int>>> arcs_of_;  // per branch module: (other end, arc)
-  bool geometric_ = false;
-  static constexpr int kBranchStep = 4;  // chain_path: the cost of a step through a module that is not plain degree 2
-  std::vector<char> plain_chain2_;       // per super module: 1 when plain with degree 2 (chain_distances)
-  static constexpr int kRipStep = 8;
-  static constexpr int kLongBranchStep = 12;  // chain_costs: a long chain follows the super's chains more closely
-  static constexpr long kRipValue = 4;  // candidates(): a value that rips up an arc, in units of a quarter branch step  // chain_path's extra cost for crossing another arc's interior (rip-up)
-  std::array<std::vector<int>, kBranchStep + kRipStep + 1> buckets_;  // chain_path's ring of buckets, by cost mod its size
+  static constexpr long kValueMargin = 32;  // candidates(), abstract pairs: 8 steps of free distance (4 each)
+  static constexpr long kRipValue = 4;  // candidates(): per arc a value rips up (a step of free distance counts 4)
   std::vector<graph::Cell> cell1_;
   std::vector<graph::Cell> cell2_;
   static constexpr long kTargetWeight = 2;      // per lattice step off target; a free-distance step counts 4
   std::vector<std::array<double, 3>> targets_;  // per sub module, this run's target cell (empty: none)
-  std::vector<int> image_;
   std::vector<int> placed_neighbours_;
-  std::vector<std::vector<int>> paths_;  // per arc, from the later-placed end
-  std::vector<int> arc_at_;              // per super module: the arc whose path interior holds it, or -1
-  struct PathOp {
-    int arc;
-    std::vector<int> old;
-  };
-  std::vector<PathOp> ops_;  // path changes in search order (set_path), undone by undo_to
-  std::vector<int> unplaced_of_class_;
-  std::vector<int> free_of_class_;
-  std::vector<std::uint32_t> stamp_;
-  std::uint32_t generation_ = 0;
-  std::vector<int> dist_;
-  std::vector<int> parent_;
-  std::vector<int> hops_;  // chain_path: links from the source on the cheapest path found
   std::vector<int> component_;  // per super module, its free component (reachable_ok), -1 when taken
   // per free component: (stamp of the anchor that last touched it, (stamp of the module x, anchors touching))
   std::vector<std::pair<std::uint64_t, std::pair<std::uint64_t, int>>> touched_by_;
