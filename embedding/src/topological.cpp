@@ -4,7 +4,8 @@
 // modules (a direct link where one is free). That is what the catalogue pairs need: a small chair's function modules
 // sit elsewhere than a large chair's, so no rigid copy exists, but the small chair folds into the large one. The
 // variable order, the values, the routing, the forward checks and the restarts are described in embedding/README.md
-// ("Topological search"); each member below says why its rule is there.
+// ("Topological search"); each member below says why its rule is there. The routes, the class counts and the undo log
+// of the paths live in topological_routes.{hpp,cpp} (ArcRoutes, the base of the search).
 //
 // Incomplete by design (one path per link, not every path): an exhausted or cut search is not a no, so the stage
 // answers yes (a witness that decide() still sends through proofs::check_embedding) or nothing.
@@ -169,8 +170,6 @@ class Topological : ArcRoutes {
     }
     return true;
   }
-
-
 
   // The next module to place, or -1 when all are placed.
   int choose() const {
@@ -338,12 +337,6 @@ class Topological : ArcRoutes {
     }
   }
 
-
-
-
-
-
-
   void assign(std::size_t u, int v) {
     image_[u] = v;
     take(v, static_cast<int>(u));
@@ -388,8 +381,6 @@ class Topological : ArcRoutes {
     return true;
   }
 
-
-
   // Routes the arcs a value ripped up again between their ends' images, off the value's free neighbours (its
   // exits for the links still to route); false when one has no path left.
   bool reroute_around(const Candidate& c) {
@@ -411,8 +402,6 @@ class Topological : ArcRoutes {
     for (const int w : exits) owner_[static_cast<std::size_t>(w)] = kFree;
     return ok;
   }
-
-
 
   // On lattice pairs: a shortest path from `from` to the anchor image `to`, read off the node's distances when they
   // still hold, else by a fresh breadth-first search.
@@ -523,7 +512,7 @@ class Topological : ArcRoutes {
   std::vector<char> chain_;  // per sub module: 1 for a chain module (topological_arcs.hpp)
   std::vector<std::vector<std::pair<int, int>>> arcs_of_;  // per branch module: (other end, arc)
   static constexpr long kValueMargin = 32;  // candidates(), abstract pairs: 8 steps of free distance (4 each)
-  static constexpr long kRipValue = 4;  // candidates(): per arc a value rips up (a step of free distance counts 4)
+  static constexpr long kRipValue = 4;      // candidates(): per arc a value rips up (a step of free distance counts 4)
   std::vector<graph::Cell> cell1_;
   std::vector<graph::Cell> cell2_;
   static constexpr long kTargetWeight = 2;      // per lattice step off target; a free-distance step counts 4

@@ -51,8 +51,10 @@ std::vector<int> ArcRoutes::shortest_path(int from, int to) {
 }
 
 // On abstract designs: a path from `from` to `to` through free, unreserved modules that is cheapest when a plain
-// module of degree 2 costs 1 and any other module kBranchStep (Dijkstra): it runs
-// along subdivided chains and leaves the modules that could hold a branch module of the sub free; or empty. The
+// module of degree 2 costs 1 and any other module kBranchStep (Dijkstra), among equal costs the one with more links
+// (fewer modules that are not plain degree 2: snake 40's chain otherwise tied with a cut through two branch copies);
+// it runs along subdivided chains and leaves the modules that could hold a branch module of the sub free; or empty.
+// With `penalty` > 0 it may also cross other arcs' interiors at that much more per module (route_ripping). The
 // costs are small integers, so the queue is a ring of buckets one longer than the largest step (Dial's algorithm): a
 // step never lands in the bucket being drained (a binary heap's operations were a third of the search's time).
 std::vector<int> ArcRoutes::chain_path(int from, int to, int penalty) {
@@ -169,10 +171,11 @@ void ArcRoutes::chain_costs(int source, CostTree& tree) {
 }
 
 // On abstract designs, an arc whose chain needs more interior modules than its cheapest path has: the cheapest
-// path through one intermediate free module m (cheapest halves from both ends, chain_path's costs) among those with
-// enough links, halves disjoint, or empty. A long sub chain is a long subdivided chain of the super: its true path
-// runs along plain modules, whereas the fewest links (the lattice pairs' rule) cut across through the extra links and
-// the modules other arcs need (cane 50's shaft of 31 chain modules).
+// path through one intermediate free module m (cheapest halves from both ends at chain_costs' costs) among those
+// with enough links; where the two halves meet, the second is searched again off the first (chain_path from m);
+// or empty. A long sub chain is a long subdivided chain of the super: its true path runs along plain modules,
+// whereas the fewest links (the lattice pairs' rule) cut across through the extra links and the modules other arcs
+// need (cane 50's shaft of 31 chain modules, whose two halves always met: its arc failed on every try).
 std::vector<int> ArcRoutes::chain_long_path(int from, int to, std::size_t min_edges) {
   CostTree ts;
   CostTree tt;

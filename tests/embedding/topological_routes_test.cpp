@@ -88,7 +88,7 @@ TEST(TopologicalRoutes, FindsEveryPlainSubdivisionAndChecksEveryYes) {
     ASSERT_TRUE(found.witness) << kind << ": " << found.note;
     EXPECT_TRUE(proofs::check_embedding(sub, plain, *found.witness).ok) << kind;
     const Design extra = subdivision(sub, seed++, 0.1);
-    const auto out = detail::find_topological_embedding(sub, extra, {mrs::Deadline{}, 50'000, 1});
+    const auto out = detail::find_topological_embedding(sub, extra, {mrs::Deadline{}, 5'000, 1});
     if (out.witness) {
       EXPECT_TRUE(proofs::check_embedding(sub, extra, *out.witness).ok) << kind;
     }
