@@ -4,7 +4,8 @@
 // modules (a direct link where one is free). That is what the catalogue pairs need: a small chair's function modules
 // sit elsewhere than a large chair's, so no rigid copy exists, but the small chair folds into the large one. The
 // variable order, the values, the routing, the forward checks and the restarts are described in embedding/README.md
-// ("Topological search"); each member below says why its rule is there.
+// ("Topological search"); each member below says why its rule is there. The routes, the class counts and the undo log
+// of the paths live in topological_routes.{hpp,cpp} (ArcRoutes, the base of the search).
 //
 // Incomplete by design (one path per link, not every path): an exhausted or cut search is not a no, so the stage
 // answers yes (a witness that decide() still sends through proofs::check_embedding) or nothing.
@@ -16,6 +17,7 @@
 #include "mrs/core/random.hpp"
 #include "adjacency.hpp"
 #include "topological_arcs.hpp"
+#include "topological_routes.hpp"
 #include "mrs/graph/rotation.hpp"
 
 #include <algorithm>
@@ -32,17 +34,16 @@
 namespace mrs::embedding::detail {
 namespace {
 
-constexpr int kInterior = -2;
 constexpr std::uint64_t kLubyUnit = 64;
 // Above this many (sub, super) pairs the stage declines (its table would be large and its searches slow).
 constexpr std::size_t kMaxPairs = 64'000'000;
 
 enum class Run { found, failed, restart, limit };
 
-class Topological : SearchPair {
+class Topological : ArcRoutes {
  public:
   Topological(const graph::Design& sub, const graph::Design& super, const StageLimits& limits)
-      : SearchPair(sub, super, limits), rng_(limits.seed) {}
+      : ArcRoutes(sub, super, limits), rng_(limits.seed) {}
 
   StageOutcome run() {
     StageOutcome out;
@@ -120,9 +121,7 @@ class Topological : SearchPair {
     plain_chain2_.assign(n2_, 0);
     for (std::size_t v = 0; v < n2_; ++v)
       plain_chain2_[v] = adj2_[v].size() == 2 && super_.modules()[v].functions.empty() ? 1 : 0;
-    stamp_.assign(n2_, 0);
-    dist_.assign(n2_, kUnreached);
-    parent_.assign(n2_, -1);
+    size_route_buffers();
     return true;
   }
 
@@ -131,6 +130,8 @@ class Topological : SearchPair {
     owner_.assign(n2_, kFree);
     placed_neighbours_.assign(n1_, 0);
     paths_.assign(arcs_.size(), {});
+    arc_at_.assign(n2_, -1);
+    ops_.clear();
     unplaced_of_class_.assign(class_functions_.size(), 0);
     free_of_class_.assign(class_functions_.size(), 0);
     for (std::size_t u = 0; u < n1_; ++u)
@@ -168,25 +169,6 @@ class Topological : SearchPair {
       return false;
     }
     return true;
-  }
-
-  // A free super module that a path must not run through: every free super module of one of its function classes is
-  // needed by the class's unplaced sub modules, so a path through it fails forward_ok(). The abstract pairs' routes
-  // and distances step around it (see embedding/README.md, subdivisions); it may still be a value for its class.
-  [[nodiscard]] bool reserved(std::size_t v) const {
-    for (const int c : classes_of_super_[v]) {
-      if (unplaced_of_class_[static_cast<std::size_t>(c)] >= free_of_class_[static_cast<std::size_t>(c)]) return true;
-    }
-    return false;
-  }
-
-  void take(int v, int what) {
-    owner_[static_cast<std::size_t>(v)] = what;
-    for (const int c : classes_of_super_[static_cast<std::size_t>(v)]) --free_of_class_[static_cast<std::size_t>(c)];
-  }
-  void release(int v) {
-    owner_[static_cast<std::size_t>(v)] = kFree;
-    for (const int c : classes_of_super_[static_cast<std::size_t>(v)]) ++free_of_class_[static_cast<std::size_t>(c)];
   }
 
   // The next module to place, or -1 when all are placed.
@@ -256,11 +238,12 @@ class Topological : SearchPair {
       const int dx = dist[static_cast<std::size_t>(x)];
       for (const int w : adj2_[static_cast<std::size_t>(x)]) {
         const auto wi = static_cast<std::size_t>(w);
-        if (owner_[wi] != kFree) continue;
+        if (owner_[wi] != kFree && owner_[wi] != kInterior) continue;
         const int cost = plain_chain2_[wi] ? 0 : 1;
         if (dx + cost >= dist[wi]) continue;
         dist[wi] = dx + cost;
-        if (reserved(wi)) continue;  // reachable as a value, never a step further
+        // Reserved modules and other arcs' interiors (a value that rips that arc up) are reached, never passed.
+        if (owner_[wi] != kFree || reserved(wi)) continue;
         if (cost == 0)
           work.push_front(w);
         else
@@ -272,7 +255,38 @@ class Topological : SearchPair {
   struct Candidate {
     long key;
     int v;
+    std::array<int, 2> rip{-1, -1};  // abstract pairs: arcs ripped up for this value (rip_value), -1 for none
   };
+
+  // Abstract pairs: the arcs to rip up so that v can hold u — the arc through v, and when v lacks free exits for u's
+  // links the arcs through its neighbours — or false when v cannot hold u that way (more than two arcs, too few exits).
+  bool rip_value(std::size_t u, std::size_t v, const std::vector<int>& anchors, std::array<int, 2>& rip) const {
+    rip = {-1, -1};
+    std::size_t count = 0;
+    const auto add = [&](int arc) {
+      if (arc < 0 || rip[0] == arc || rip[1] == arc) return true;
+      if (count == rip.size()) return false;
+      rip[count++] = arc;
+      return true;
+    };
+    if (owner_[v] == kInterior && (geometric_ || !add(arc_at_[v]))) return false;
+    std::size_t exits = 0;
+    std::size_t blocked = 0;
+    for (const int w : adj2_[v]) {
+      const auto wi = static_cast<std::size_t>(w);
+      if (is_free(w) || std::find(anchors.begin(), anchors.end(), w) != anchors.end() ||
+          (arc_at_[wi] >= 0 && arc_at_[wi] == arc_at_[v]))
+        ++exits;
+      else if (owner_[wi] == kInterior)
+        ++blocked;
+    }
+    if (exits >= adj1_[u].size()) return true;
+    if (geometric_ || exits + blocked < adj1_[u].size()) return false;
+    for (const int w : adj2_[v]) {
+      if (owner_[static_cast<std::size_t>(w)] == kInterior && !add(arc_at_[static_cast<std::size_t>(w)])) return false;
+    }
+    return true;
+  }
 
   // The free distances from the images of u's placed neighbours, computed once per search node: they order the
   // values, and on lattice pairs route_links() follows them down instead of searching again (see descend_path).
@@ -299,7 +313,7 @@ class Topological : SearchPair {
     }
     const long noise = run_index_ % 2 == 0 ? 0 : 3;
     for (std::size_t v = 0; v < n2_; ++v) {
-      if (owner_[v] != kFree || !compatible(u, v)) continue;
+      if ((owner_[v] != kFree && (owner_[v] != kInterior || geometric_)) || !compatible(u, v)) continue;
       long total = 0;
       bool reachable = true;
       for (std::size_t k = 0; k < anchors.size() && reachable; ++k) {
@@ -307,193 +321,20 @@ class Topological : SearchPair {
         total += dists[k][v];
       }
       if (!reachable) continue;
-      std::size_t exits = 0;
-      for (const int w : adj2_[v]) {
-        if (is_free(w) || std::find(anchors.begin(), anchors.end(), w) != anchors.end()) ++exits;
-      }
-      if (exits < adj1_[u].size()) continue;
-      long key = total * 4 - resemblance(u, v) * 2 + target_distance(u, v) * kTargetWeight;
+      std::array<int, 2> rip{};
+      if (!rip_value(u, v, anchors, rip)) continue;
+      const long ripped = (rip[0] >= 0 ? 1 : 0) + (rip[1] >= 0 ? 1 : 0);
+      long key = total * 4 - resemblance(u, v) * 2 + target_distance(u, v) * kTargetWeight + ripped * kRipValue;
       if (noise > 0) key += mrs::uniform_int(rng_, 0, noise * 4);
-      out.push_back({key * 1024 + mrs::uniform_int(rng_, 0, 1023), static_cast<int>(v)});
+      out.push_back({key * 1024 + mrs::uniform_int(rng_, 0, 1023), static_cast<int>(v), rip});
     }
     std::sort(out.begin(), out.end(), [](const Candidate& a, const Candidate& b) { return a.key < b.key; });
-  }
-
-  // The path found by a search from its start: `to`, reached from `x`, back along parent_ to the start, in order.
-  std::vector<int> path_through(int x, int to) const {
-    std::vector<int> path{to};
-    for (int p = x; p >= 0; p = parent_[static_cast<std::size_t>(p)]) path.push_back(p);
-    std::reverse(path.begin(), path.end());
-    return path;
-  }
-
-  // A shortest path from `from` to `to` through free modules (both ends taken), or empty.
-  std::vector<int> shortest_path(int from, int to) {
-    for (const int w : adj2_[static_cast<std::size_t>(from)]) {
-      if (w == to) return {from, to};
+    if (!geometric_ && !out.empty()) {
+      // Abstract pairs try only the values within kValueMargin of the best: after a wrong placement (equally near
+      // copies of other modules) the far values only deepen a subtree that fails anyway; the restarts try others.
+      const long worst = (out.front().key / 1024 + kValueMargin) * 1024 + 1023;
+      out.erase(std::find_if(out.begin(), out.end(), [&](const Candidate& c) { return c.key > worst; }), out.end());
     }
-    ++generation_;
-    queue_.assign(1, from);
-    stamp_[static_cast<std::size_t>(from)] = generation_;
-    parent_[static_cast<std::size_t>(from)] = -1;
-    for (std::size_t head = 0; head < queue_.size(); ++head) {
-      const int x = queue_[head];
-      for (const int w : adj2_[static_cast<std::size_t>(x)]) {
-        const auto wi = static_cast<std::size_t>(w);
-        if (stamp_[wi] == generation_) continue;
-        if (w == to && x != from) return path_through(x, to);
-        if (owner_[wi] != kFree || (!geometric_ && reserved(wi))) continue;
-        stamp_[wi] = generation_;
-        parent_[wi] = x;
-        queue_.push_back(w);
-      }
-    }
-    return {};
-  }
-
-  // On abstract designs: a path from `from` to `to` through free, unreserved modules that is cheapest when a plain
-  // module of degree 2 costs 1 and any other module kBranchStep (Dijkstra): it runs
-  // along subdivided chains and leaves the modules that could hold a branch module of the sub free; or empty. The
-  // costs are small integers, so the queue is a ring of buckets one longer than the largest step (Dial's algorithm): a
-  // step never lands in the bucket being drained (a binary heap's operations were a third of the search's time).
-  std::vector<int> chain_path(int from, int to) {
-    for (const int w : adj2_[static_cast<std::size_t>(from)]) {
-      if (w == to) return {from, to};
-    }
-    // Costs live in dist_ where stamp_ holds this call's generation; the buckets are members so no call allocates.
-    ++generation_;
-    const auto cost_of = [&](int v) {
-      const auto vi = static_cast<std::size_t>(v);
-      return stamp_[vi] == generation_ ? dist_[vi] : kUnreached;
-    };
-    for (auto& bucket : buckets_) bucket.clear();
-    stamp_[static_cast<std::size_t>(from)] = generation_;
-    dist_[static_cast<std::size_t>(from)] = 0;
-    parent_[static_cast<std::size_t>(from)] = -1;
-    buckets_[0].push_back(from);
-    std::size_t queued = 1;
-    for (int c = 0; queued > 0; ++c) {
-      std::vector<int>& bucket = buckets_[static_cast<std::size_t>(c) % buckets_.size()];
-      for (std::size_t i = 0; i < bucket.size(); ++i) {
-        const int x = bucket[i];
-        if (cost_of(x) != c) continue;  // reached more cheaply since it was queued
-        for (const int w : adj2_[static_cast<std::size_t>(x)]) {
-          const auto wi = static_cast<std::size_t>(w);
-          if (w == to && x != from) return path_through(x, to);
-          if (owner_[wi] != kFree || reserved(wi)) continue;
-          const int next = c + (plain_chain2_[wi] ? 1 : kBranchStep);
-          if (next >= cost_of(w)) continue;
-          stamp_[wi] = generation_;
-          dist_[wi] = next;
-          parent_[wi] = x;
-          buckets_[static_cast<std::size_t>(next) % buckets_.size()].push_back(w);
-          ++queued;
-        }
-      }
-      queued -= bucket.size();
-      bucket.clear();
-    }
-    return {};
-  }
-
-  // A path from `from` to `to` through free modules with at least `min_edges` links: the shortest path through
-  // an intermediate free module m, nearest sufficient detours first (a few tries), or empty.
-  std::vector<int> long_path(int from, int to, std::size_t min_edges) {
-    if (!geometric_) return chain_long_path(from, to, min_edges);
-    std::vector<int> ds;
-    std::vector<int> dt;
-    free_distances(from, ds);
-    free_distances(to, dt);
-    std::vector<std::pair<long, int>> via;
-    for (std::size_t m = 0; m < n2_; ++m) {
-      if (owner_[m] != kFree || ds[m] == kUnreached || dt[m] == kUnreached) continue;
-      const long total = static_cast<long>(ds[m]) + dt[m];
-      if (total >= static_cast<long>(min_edges)) via.emplace_back(total, static_cast<int>(m));
-    }
-    std::sort(via.begin(), via.end());
-    for (std::size_t i = 0; i < via.size() && i < 6; ++i) {
-      const int m = via[i].second;
-      owner_[static_cast<std::size_t>(m)] = kInterior;
-      std::vector<int> first = shortest_path(from, m);
-      owner_[static_cast<std::size_t>(m)] = kFree;
-      if (first.empty()) continue;
-      for (std::size_t k = 1; k < first.size(); ++k) owner_[static_cast<std::size_t>(first[k])] = kInterior;
-      owner_[static_cast<std::size_t>(m)] = kFree;
-      std::vector<int> second = shortest_path(m, to);
-      for (std::size_t k = 1; k < first.size(); ++k) owner_[static_cast<std::size_t>(first[k])] = kFree;
-      if (second.empty()) continue;
-      first.insert(first.end(), second.begin() + 1, second.end());
-      if (first.size() >= min_edges + 1) return first;
-    }
-    return {};
-  }
-
-  // Cheapest paths from `source` through free, unreserved modules at chain_path's costs: per module its cost, the
-  // number of links on that path, and its predecessor (-1 at the source and where unreached, cost kUnreached).
-  struct CostTree {
-    std::vector<int> cost;
-    std::vector<int> hops;
-    std::vector<int> parent;
-  };
-  void chain_costs(int source, CostTree& tree) {
-    tree.cost.assign(n2_, kUnreached);
-    tree.hops.assign(n2_, 0);
-    tree.parent.assign(n2_, -1);
-    using Entry = std::pair<int, int>;  // (cost, module)
-    std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue;
-    tree.cost[static_cast<std::size_t>(source)] = 0;
-    queue.emplace(0, source);
-    while (!queue.empty()) {
-      const auto [c, x] = queue.top();
-      queue.pop();
-      if (c != tree.cost[static_cast<std::size_t>(x)]) continue;
-      for (const int w : adj2_[static_cast<std::size_t>(x)]) {
-        const auto wi = static_cast<std::size_t>(w);
-        if (owner_[wi] != kFree || reserved(wi)) continue;
-        const int next = c + (plain_chain2_[wi] ? 1 : kBranchStep);
-        if (next >= tree.cost[wi]) continue;
-        tree.cost[wi] = next;
-        tree.hops[wi] = tree.hops[static_cast<std::size_t>(x)] + 1;
-        tree.parent[wi] = x;
-        queue.emplace(next, w);
-      }
-    }
-  }
-
-  // On abstract designs, an arc whose chain needs more interior modules than its cheapest path has: the cheapest
-  // path through one intermediate free module m (cheapest halves from both ends, chain_path's costs) among those with
-  // enough links, halves disjoint, or empty. A long sub chain is a long subdivided chain of the super: its true path
-  // runs along plain modules, whereas the fewest links (the lattice pairs' rule) cut across through the extra links and
-  // the modules other arcs need (cane 50's shaft of 31 chain modules).
-  std::vector<int> chain_long_path(int from, int to, std::size_t min_edges) {
-    CostTree ts;
-    CostTree tt;
-    chain_costs(from, ts);
-    chain_costs(to, tt);
-    std::vector<std::tuple<long, long, int>> via;  // (cost, -links, m)
-    for (std::size_t m = 0; m < n2_; ++m) {
-      if (owner_[m] != kFree || ts.cost[m] == kUnreached || tt.cost[m] == kUnreached) continue;
-      const long links = static_cast<long>(ts.hops[m]) + tt.hops[m];
-      if (links >= static_cast<long>(min_edges))
-        via.emplace_back(static_cast<long>(ts.cost[m]) + tt.cost[m], -links, static_cast<int>(m));
-    }
-    std::sort(via.begin(), via.end());
-    for (std::size_t i = 0; i < via.size() && i < 6; ++i) {
-      const int m = std::get<2>(via[i]);
-      std::vector<int> first;
-      for (int x = m; x >= 0; x = ts.parent[static_cast<std::size_t>(x)]) first.push_back(x);
-      std::reverse(first.begin(), first.end());  // from .. m
-      ++generation_;
-      for (const int x : first) stamp_[static_cast<std::size_t>(x)] = generation_;
-      bool disjoint = true;
-      for (int x = tt.parent[static_cast<std::size_t>(m)]; x >= 0 && disjoint;
-           x = tt.parent[static_cast<std::size_t>(x)]) {
-        disjoint = stamp_[static_cast<std::size_t>(x)] != generation_;
-        first.push_back(x);
-      }
-      if (disjoint) return first;  // from .. m .. to
-    }
-    return {};
   }
 
   void assign(std::size_t u, int v) {
@@ -517,9 +358,8 @@ class Topological : SearchPair {
     --placed_;
   }
 
-  // Routes every link of u to a placed neighbour; on failure undoes what it routed.
-  bool route_links(std::size_t u, std::vector<int>& routed, const Anchors& anchored) {
-    routed.clear();
+  // Routes every link of u to a placed neighbour (logged in ops_; the caller undoes them with undo_to on failure).
+  bool route_links(std::size_t u, const Anchors& anchored) {
     // Direct links first, so that a detour does not take a module a direct link needs.
     std::vector<std::tuple<int, std::size_t, int, int>> todo;  // (0 direct / 1 detour, interior needed, arc, end)
     for (const auto& [x, arc] : arcs_of_[u]) {
@@ -532,17 +372,35 @@ class Topological : SearchPair {
     std::sort(todo.begin(), todo.end());
     for (const auto& [kind, need, link, target] : todo) {
       (void)kind;
+      if (!geometric_ && route_ripping(image_[u], target, link, need)) continue;
       std::vector<int> path = geometric_ ? lattice_path(image_[u], target, anchored) : chain_path(image_[u], target);
       if (!path.empty() && path.size() < need + 2) path = long_path(image_[u], target, need + 1);
-      if (path.empty()) {
-        unroute(routed);
-        return false;
-      }
-      for (std::size_t k = 1; k + 1 < path.size(); ++k) take(path[k], kInterior);
-      paths_[static_cast<std::size_t>(link)] = std::move(path);
-      routed.push_back(link);
+      if (path.empty()) return false;
+      set_path(link, std::move(path));
     }
     return true;
+  }
+
+  // Routes the arcs a value ripped up again between their ends' images, off the value's free neighbours (its
+  // exits for the links still to route); false when one has no path left.
+  bool reroute_around(const Candidate& c) {
+    if (c.rip[0] < 0) return true;
+    std::vector<int> exits;
+    for (const int w : adj2_[static_cast<std::size_t>(c.v)]) {
+      if (is_free(w)) exits.push_back(w);
+    }
+    for (const int w : exits) owner_[static_cast<std::size_t>(w)] = kBlocked;
+    bool ok = true;
+    for (std::size_t i = 0; i < c.rip.size() && ok; ++i) {
+      if (c.rip[i] < 0) continue;
+      const ChainArc& a = arcs_[static_cast<std::size_t>(c.rip[i])];
+      std::vector<int> path =
+          free_route(image_[static_cast<std::size_t>(a.a)], image_[static_cast<std::size_t>(a.b)], a.inner.size());
+      ok = !path.empty();
+      if (ok) set_path(c.rip[i], std::move(path));
+    }
+    for (const int w : exits) owner_[static_cast<std::size_t>(w)] = kFree;
+    return ok;
   }
 
   // On lattice pairs: a shortest path from `from` to the anchor image `to`, read off the node's distances when they
@@ -555,14 +413,6 @@ class Topological : SearchPair {
       if (!path.empty()) return path;
     }
     return shortest_path(from, to);
-  }
-
-  void unroute(const std::vector<int>& routed) {
-    for (const int link : routed) {
-      auto& path = paths_[static_cast<std::size_t>(link)];
-      for (std::size_t k = 1; k + 1 < path.size(); ++k) release(path[k]);
-      path.clear();
-    }
   }
 
   bool forward_ok() {
@@ -627,23 +477,27 @@ class Topological : SearchPair {
     std::vector<Candidate> values;
     Anchors anchored;
     candidates(u, values, anchored);
-    std::vector<int> routed;
     for (const Candidate& c : values) {
       if (!tick()) return Run::limit;
+      const std::size_t mark = ops_.size();
+      for (const int b : c.rip) {
+        if (b >= 0) set_path(b, {});
+      }
       assign(u, c.v);
-      if (route_links(u, routed, anchored)) {
+      const bool routed_ok = reroute_around(c) && route_links(u, anchored);
+      if (routed_ok) {
         if (forward_ok()) {
           const Run r = search();
           if (r == Run::found) return r;
           if (r != Run::failed) {
-            unroute(routed);
             unassign(u);
+            undo_to(mark);
             return r;
           }
         }
-        unroute(routed);
       }
       unassign(u);
+      undo_to(mark);
     }
     if (++failures_ > failure_limit_) return Run::restart;
     return Run::failed;
@@ -655,28 +509,15 @@ class Topological : SearchPair {
   std::vector<std::size_t> domain_size_;
   std::vector<int> class_of_;
   std::vector<const graph::FunctionSet*> class_functions_;
-  std::vector<std::vector<int>> classes_of_super_;
-  using Arc = ChainArc;
   std::vector<char> chain_;  // per sub module: 1 for a chain module (topological_arcs.hpp)
-  std::vector<Arc> arcs_;
   std::vector<std::vector<std::pair<int, int>>> arcs_of_;  // per branch module: (other end, arc)
-  bool geometric_ = false;
-  static constexpr int kBranchStep = 4;  // chain_path: the cost of a step through a module that is not plain degree 2
-  std::vector<char> plain_chain2_;       // per super module: 1 when plain with degree 2 (chain_distances)
-  std::array<std::vector<int>, kBranchStep + 1> buckets_;  // chain_path's ring of buckets, by cost mod its size
+  static constexpr long kValueMargin = 32;  // candidates(), abstract pairs: 8 steps of free distance (4 each)
+  static constexpr long kRipValue = 4;      // candidates(): per arc a value rips up (a step of free distance counts 4)
   std::vector<graph::Cell> cell1_;
   std::vector<graph::Cell> cell2_;
   static constexpr long kTargetWeight = 2;      // per lattice step off target; a free-distance step counts 4
   std::vector<std::array<double, 3>> targets_;  // per sub module, this run's target cell (empty: none)
-  std::vector<int> image_;
   std::vector<int> placed_neighbours_;
-  std::vector<std::vector<int>> paths_;  // per arc, from the later-placed end
-  std::vector<int> unplaced_of_class_;
-  std::vector<int> free_of_class_;
-  std::vector<std::uint32_t> stamp_;
-  std::uint32_t generation_ = 0;
-  std::vector<int> dist_;
-  std::vector<int> parent_;
   std::vector<int> component_;  // per super module, its free component (reachable_ok), -1 when taken
   // per free component: (stamp of the anchor that last touched it, (stamp of the module x, anchors touching))
   std::vector<std::pair<std::uint64_t, std::pair<std::uint64_t, int>>> touched_by_;
