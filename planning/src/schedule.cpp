@@ -414,6 +414,34 @@ std::string fronts_elsewhere(const graph::Configuration& start, const graph::Con
   return said;
 }
 
+// Above this many modules the fronts run before the sequential plan is packed, and a complete, checked front plan
+// answers without the packing: there the fronts finish far below any packing measured (polycube pairs, 44 steps
+// against 97 at 2000 modules, 69 against 238-249 at 4000), whose 1.9-4.5 s at 4000 were spent for nothing.
+constexpr std::size_t kFrontsFirstModules = 1000;
+
+// The fronts' complete plan `f` as the answer, when both checkers accept it (else false, and nothing changed).
+bool answer_by_fronts(const graph::Configuration& start, const graph::Configuration& goal, FrontPlan& f, double seconds,
+                      PlanResult& r) {
+  Plan& p = f.plan;
+  const proofs::PlanCheckResult c = proofs::check_plan(start, goal, p.placement, p.assignment, to_steps(p), p.actions);
+  const proofs::StepCheckResult st =
+      c.ok ? proofs::check_steps(start, to_steps(p), *p.steps) : proofs::StepCheckResult{false, std::nullopt, c.reason};
+  if (!st.ok) return false;
+  p.lower_bound = r.plan.lower_bound;
+  p.makespan_lower_bound = bottleneck_bound(start, goal, p.placement);
+  p.verified = true;
+  const std::string note = "parallel: fronts, " + std::to_string(p.steps->size()) + " steps, " +
+                           std::to_string(p.moves.size()) + " moves (" + std::to_string(seconds).substr(0, 5) +
+                           " s), kept; the sequential plan (" + std::to_string(r.plan.moves.size()) +
+                           " moves) not packed: above " + std::to_string(kFrontsFirstModules) +
+                           " modules complete fronts answer first";
+  r.final_configuration = played(start, p, r.final_configuration.design().name());
+  say_fronts_answered(r, "fronts", p, seconds);
+  r.plan = std::move(p);
+  r.note = r.note.empty() ? note : r.note + "; " + note;
+  return true;
+}
+
 }  // namespace
 
 PlanResult plan_parallel(const graph::Configuration& start, const graph::Configuration& goal,
@@ -423,6 +451,16 @@ PlanResult plan_parallel(const graph::Configuration& start, const graph::Configu
   if (r.status != Status::solved) return r;
   ScheduleParams sp;
   sp.deadline = params.deadline;
+  std::optional<FrontPlan> f;
+  if (start.module_count() > kFrontsFirstModules && start.module_count() <= kFrontsMaxModules) {
+    const auto t = Clock::now();
+    f = detail::best_fronts(start, goal, r.plan.placement, sp.deadline, r.plan.moves.size());
+    if (f && f->complete &&
+        answer_by_fronts(start, goal, *f, std::chrono::duration<double>(Clock::now() - t).count(), r)) {
+      r.stats.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+      return r;
+    }
+  }
   ScheduleResult s = schedule(start, r.plan, sp);
   Plan scheduled = std::move(s.plan);
   const auto t1 = Clock::now();
@@ -457,9 +495,8 @@ PlanResult plan_parallel(const graph::Configuration& start, const graph::Configu
   // It can only win below the scheduled makespan. Above 1000 modules one run with claimed holes, stopped when it
   // stalls and finished below (4000: 243 -> 164 steps); above 4000 none (the time grows with n times the box).
   std::optional<Plan> fronts;
-  std::optional<FrontPlan> f;
   std::string rest_by;  // what planned the rest when the fronts walled themselves in
-  if (start.module_count() <= kFrontsMaxModules && scheduled.steps->size() > 1) {
+  if (!f && start.module_count() <= kFrontsMaxModules && scheduled.steps->size() > 1) {
     f = detail::best_fronts(start, goal, scheduled.placement, sp.deadline, scheduled.steps->size() - 1);
   }
   if (f && !f->complete && f->plan.steps->size() + 1 >= scheduled.steps->size()) {
