@@ -5,20 +5,6 @@
 
 namespace mrs::planning::detail {
 
-bool Greedy::seals(Cell c, std::int32_t colour) const {
-  if (!seal_guard_ || colour_count_[static_cast<std::size_t>(colour)] < majority_) return false;
-  for (const Cell d : kUnit) {
-    const Cell e = c + d;
-    const std::int32_t wanted = goal_.at(e);
-    if (wanted < 0 || wanted == colour || grid_.occupied(e)) continue;
-    if (colour_count_[static_cast<std::size_t>(wanted)] >= majority_) continue;
-    bool open = false;
-    for (const Cell d2 : kUnit) open = open || (e + d2 != c && !grid_.occupied(e + d2));
-    if (!open) return true;
-  }
-  return false;
-}
-
 const std::vector<char>& Greedy::articulation() {
   if (!articulation_state_ || *articulation_state_ != state_) {
     articulation_ = compute_articulation();
@@ -146,7 +132,7 @@ int Greedy::score_by(const Walk& walk, const ScratchGrid& dist, std::size_t m) c
 }
 
 std::optional<std::vector<CellMove>> Greedy::route(std::size_t m) {
-  const auto target = [this, m](Cell c) { return empty_goal_for(c, colour_[m]) && !seals(c, colour_[m]); };
+  const auto target = [this, m](Cell c) { return empty_goal_for(c, colour_[m]) && !seals(c, colour_[m], pos_[m]); };
   return guided_route(m, target);
 }
 

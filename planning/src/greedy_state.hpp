@@ -116,7 +116,9 @@ class Greedy {
   // of an empty goal cell of a rarer colour, which would seal that cell before its functional module arrives
   // (what dead-ended labelled random pairs at 300-1000 modules: 2-10 functional cells enclosed at the end). A
   // round that finds nothing under this rule is tried again without it, so it never stops progress.
-  bool seals(Cell c, std::int32_t colour) const;
+  // The pocket of empty cells so enclosed may hold more than the functional cell, and `vacated` (the mover's
+  // cell) counts as empty (greedy_seals.cpp).
+  bool seals(Cell c, std::int32_t colour, Cell vacated) const;
 
   // Articulation points of the module graph (face adjacency), computed once per state (a failed round and the
   // unlock that follows it, or a trial move and its undo, ask about the same state).
@@ -363,6 +365,7 @@ class Greedy {
   std::vector<std::size_t> colour_count_;  // modules per colour
   std::size_t majority_ = 0;               // the largest colour's count
   bool seal_guard_ = true;                 // seals() holds plain modules back (off for one retried round)
+  mutable std::vector<Cell> seal_pocket_;  // seals()'s scratch: a pocket's empty cells (greedy_seals.cpp)
   std::vector<Cell> goal_cells_;
   std::vector<std::vector<Cell>> empty_goals_;  // per colour: its empty goal cells (place())
   Grid empty_slot_;                             // per empty goal cell: its index in empty_goals_
