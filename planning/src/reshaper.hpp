@@ -123,9 +123,13 @@ class Reshaper {
         pos_.size(), [&](std::size_t v, std::size_t k) -> std::int64_t { return grid_.at(pos_[v] + kUnit[k]); });
   }
 
-  // True when the modules other than m are face-connected (so m may travel alone).
+  // True when the modules other than m are face-connected (so m may travel alone). The configuration is connected
+  // (every route keeps it so), so m's neighbours joined within its 3x3x3 block settle it without the search over
+  // all modules (a fifth of the labelled 4000-module plan's time, in the endgame's walks, before this test).
   [[nodiscard]] bool rest_connected_without(std::size_t m) const {
     if (pos_.size() <= 2) return true;
+    const Cell a = pos_[m];
+    if (neighbours_joined_locally(a, [&](Cell c) { return c != a && grid_.occupied(c); })) return true;
     const std::vector<char> seen = reached_without(m, m == 0 ? 1 : 0);
     return static_cast<std::size_t>(std::count(seen.begin(), seen.end(), char{1})) + 1 == pos_.size();
   }
