@@ -673,7 +673,13 @@ SearchOutcome finish_by_digging(const std::vector<Cell>& cells, const std::vecto
   if (labelled) variants = {{true, true, false, false}, {false, true, false, false}, {false, false, false, false}};
   const bool one_colour =
       std::all_of(colours.goal.begin(), colours.goal.end(), [&](std::int32_t c) { return c == colours.goal.front(); });
-  if (labelled && !compare && !one_colour) std::swap(variants[0], variants[1]);
+  if (labelled && !compare && !one_colour) {
+    // Many holes: the walks with each cell's cheapest way first, then without walks while filling, then the
+    // walks alone. The labelled 4000-module pairs' dead ends since the seal guard sees pockets (greedy_seals.cpp:
+    // 63 and 45 holes, seeds 1 and 3): without walks while filling failed, the walks answered 15971 / 15673 moves,
+    // with the cheapest ways 15615 / 15405; on the older 87-hole dead end the walks failed (above).
+    variants = {{true, true, true, false}, {false, true, false, false}, {true, true, false, false}, variants.back()};
+  }
   if (compare) {
     // Other orders of the first, cheap on few holes, the shortest kept: each cell's cheapest way to its colour
     // (labelled 1000 seed 5 -> 6: 514 -> 509 moves), the cells in reverse (seed 1 -> 2: 125 -> 97; 3 -> 4: 169 ->
