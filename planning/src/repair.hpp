@@ -146,11 +146,14 @@ class Repair {
 SearchOutcome repair_colours(const std::vector<graph::Cell>& cells, const std::vector<graph::Cell>& goal,
                              const Colours& colours, const StopFn& stop);
 
+// The token model for a repair: the goal's box and the modules', with room around them for parking.
+Reshaper board_for(const std::vector<graph::Cell>& cells, const std::vector<graph::Cell>& goal);
+
 // The endgame of a greedy run that dead-ended (portfolio.cpp, "greedy, then digging"): the empty goal cells are
-// filled (Repair::fill_holes), then the colours put right. Unlabelled when colours.start is empty. Fails (no
-// moves) when a hole or a transposition finds no legal route.
-// Labelled dead ends of at most kCompareHoles modules off the goal: every variant of the endgame is made and the
-// shortest kept (one of them costs well under a second at 1000 modules); above, the first that works.
+// filled (Repair::fill_holes), then the colours put right (repair_finish.cpp). Unlabelled when colours.start is empty.
+// Fails (no moves) when a hole or a transposition finds no legal route. Labelled dead ends of at most kCompareHoles
+// modules off the goal: every variant of the endgame is made and the shortest kept (one of them costs well under a
+// second at 1000 modules); above, the first that works.
 inline constexpr std::size_t kCompareHoles = 40;
 SearchOutcome finish_by_digging(const std::vector<graph::Cell>& cells, const std::vector<graph::Cell>& goal,
                                 const Colours& colours, const StopFn& stop);
