@@ -60,11 +60,11 @@ SearchOutcome finish_by_digging(const std::vector<Cell>& cells, const std::vecto
   // transposition); if that finds no way, the holes filled without walks and the colours put right with them
   // (the walks change which modules are left to fill the holes they leave: on a labelled 4000-module dead end, a
   // dangling arm of three off-goal modules that could not reach the last plain holes; transpositions alone then
-  // cost 97 × 74 moves there); then without walks at all. Above kCompareHoles holes the walks while filling come
-  // second: on the labelled 4000-module pair's dead end (87 holes) they strand the last plain holes and fail after
-  // 5-8 s, and the variant without them answers (the plan's 38 -> 17 s user, the same 17427 moves; the cells in
-  // reverse and each cell's cheapest way, tried there too, found no way, and digging for the wanted colour before
-  // a hole takes another colour found none either).
+  // cost 97 × 74 moves there); then without walks at all. Above kCompareHoles holes (below): on an older dead end
+  // of the labelled 4000-module pair (87 holes) the walks while filling strand the last plain holes and fail after
+  // 5-8 s, and the variant without them answers (17427 moves; the cells in reverse and each cell's cheapest way
+  // found no way there, nor did digging for the wanted colour before a hole takes another colour); on the dead ends
+  // since the seal guard sees pockets it is the other way round.
   std::size_t holes = 0;
   for (const Cell c : goal) holes += std::find(cells.begin(), cells.end(), c) == cells.end() ? 1 : 0;
   const bool compare = labelled && holes <= kCompareHoles;
@@ -75,7 +75,7 @@ SearchOutcome finish_by_digging(const std::vector<Cell>& cells, const std::vecto
   if (labelled && !compare && !one_colour) {
     // Many holes: the walks with each cell's cheapest way first, then without walks while filling, then the
     // walks alone. The labelled 4000-module pairs' dead ends since the seal guard sees pockets (greedy_seals.cpp:
-    // 63 and 45 holes, seeds 1 and 3): without walks while filling failed, the walks answered 15971 / 15673 moves,
+    // seeds 1 and 3, 63 holes on seed 1): without walks while filling failed, the walks answered 15971 / 15673 moves,
     // with the cheapest ways 15615 / 15405; on the older 87-hole dead end the walks failed (above).
     variants = {{true, true, true, false}, {false, true, false, false}, {true, true, false, false}, variants.back()};
   }
