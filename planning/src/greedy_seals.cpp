@@ -6,10 +6,11 @@
 namespace mrs::planning::detail {
 
 namespace {
-// Pockets of up to this many empty cells are seen as enclosed; a flood that passes it is taken as open. On the
-// labelled 4000-module pair (polycube seed 1 into 2, 5 % wheel, 5 % sense) 104 of the first run's 114 seals of a
-// functional cell were made by plain modules filling a plain cell, most of them closing pockets of two or more
-// cells that the one-cell rule (the functional cell's last empty face neighbour) did not see.
+// Pockets of up to this many empty cells are seen as enclosed; a flood that passes it is taken as open (8 was worse
+// on the pair below, 128 gave the same plan). On the labelled 4000-module pair (polycube seed 1 into 2, 5 % wheel,
+// 5 % sense) 104 of the first run's 114 seals of a functional cell were made by plain modules filling a plain cell,
+// many by a plain blocker stepping out of a functional cell into its only exit (the cell it vacates: the one-cell
+// rule tested the target with the mover still in place), some by closing pockets of two to eight cells.
 constexpr std::size_t kSealPocket = 32;
 }  // namespace
 
