@@ -63,12 +63,18 @@ std::vector<Cell> exact_hole_walk(const TokenBox& box, Cell s, Cell e, bool own_
   parent[start] = static_cast<std::int64_t>(start);
   std::vector<std::size_t> queue{start};
   std::optional<std::size_t> reached;
+  // Whether the neighbour on hole + kUnit[i] may step into the hole depends on the hole alone (the module walked is
+  // one of the others), so each of the box's size x 6 steps is tested once, not once per module position.
+  std::vector<signed char> legal(size * kUnit.size(), -1);
   for (std::size_t head = 0; head < queue.size() && !reached; ++head) {
     const std::size_t state = queue[head];
     const Cell token = box.cell_at(state / size), hole = box.cell_at(state % size);
-    for (const Cell d : kUnit) {
-      const Cell from = hole + d;
-      if (!can_cross(from) || !legal_step(from, hole)) continue;
+    for (std::size_t i = 0; i < kUnit.size(); ++i) {
+      const Cell from = hole + kUnit[i];
+      if (!can_cross(from)) continue;
+      signed char& known = legal[(state % size) * kUnit.size() + i];
+      if (known < 0) known = legal_step(from, hole) ? 1 : 0;
+      if (known == 0) continue;
       const Cell next_token = from == token ? hole : token;
       const std::size_t next = box.index(next_token) * size + box.index(from);
       if (parent[next] >= 0) continue;
