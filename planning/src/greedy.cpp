@@ -81,6 +81,8 @@ Greedy::Greedy(const std::vector<Cell>& start, const std::vector<Cell>& goal, co
   }
   if (priced_ && colour_count_.size() == 1) {
     flood_candidates_ = std::max(kFloodCandidates, pos_.size() / kFloodCandidatesPer);
+    long_pairs_ = !pairs_ && pos_.size() > kLongPairsFrom;
+    if (long_pairs_) free_ = ScratchGrid(box_low_, box_high_);
   }
   on_goal_.assign(pos_.size(), 0);
   off_goal_count_ = pos_.size();
@@ -88,6 +90,12 @@ Greedy::Greedy(const std::vector<Cell>& start, const std::vector<Cell>& goal, co
   std::mt19937_64 rng(seed);
   tie_.resize(pos_.size());
   for (auto& t : tie_) t = rng();
+}
+
+bool Greedy::long_trip(const Found& f) const {
+  if (f.path.size() < kLongTrip || on_goal(f.module)) return false;
+  const Cell o = f.path.back().to - pos_[f.module];
+  return (o.x != 0) + (o.y != 0) + (o.z != 0) >= 2;
 }
 
 void Greedy::index_box() {
@@ -255,7 +263,7 @@ SearchOutcome Greedy::run(const StopFn& stop) {
       out.partial = dead_end();
       return out;
     }
-    if (pairs_) {
+    if (pairs_ || (long_pairs_ && long_trip(*found))) {
       if (auto pair = pair_round(*found)) {
         moves.insert(moves.end(), pair->begin(), pair->end());
         continue;

@@ -46,13 +46,13 @@ int Greedy::free_distance(Cell c, Cell from, std::size_t budget) {
     free_budget_ = budget;
     in_reach_.clear();
     for (const Cell e : near_goals_) {
-      if (static_cast<std::size_t>(move_distance(from, e)) <= budget + 1) in_reach_.push_back(e);
+      if (static_cast<std::size_t>(move_distance(from, e) + pair_price(e)) <= budget + 1) in_reach_.push_back(e);
     }
   }
   const int known = free_.at(c);
   if (known >= 0) return known;
   int best = kFar;
-  for (const Cell e : in_reach_) best = std::min(best, move_distance(c, e));
+  for (const Cell e : in_reach_) best = std::min(best, move_distance(c, e) + pair_price(e));
   free_.set(c, best);
   return best;
 }
@@ -80,13 +80,14 @@ std::optional<std::vector<CellMove>> Greedy::pair_route(std::size_t a, std::size
     int f;
     int g;
     std::uint64_t key;
+    bool arrived;  // long pairs: both on empty goal cells, their prices paid (f = g + prices)
     bool operator>(const Open& o) const { return f != o.f ? f > o.f : g < o.g; }
   };
   std::unordered_map<std::uint64_t, Node> nodes;
   std::priority_queue<Open, std::vector<Open>, std::greater<>> open;
   const std::uint64_t root = pair_key(a0, b0);
   nodes.emplace(root, Node{root, CellMove{a0, a0, MoveKind::slide}, 0, a0, b0});
-  open.push({h(a0) + h(b0), 0, root});
+  open.push({h(a0) + h(b0), 0, root, false});
   std::size_t expanded = 0;
   while (!open.empty()) {
     const Open top = open.top();
@@ -94,7 +95,13 @@ std::optional<std::vector<CellMove>> Greedy::pair_route(std::size_t a, std::size
     if (static_cast<std::size_t>(top.f) >= budget) return std::nullopt;
     const Node node = nodes.at(top.key);
     if (node.g != top.g) continue;  // a stale entry
-    if (node.a != node.b && empty_goal_for(node.a, colour_[a]) && empty_goal_for(node.b, colour_[b])) {
+    const bool at_goal = node.a != node.b && empty_goal_for(node.a, colour_[a]) && empty_goal_for(node.b, colour_[b]);
+    const int prices = at_goal ? pair_price(node.a) + pair_price(node.b) : 0;
+    if (at_goal && prices > 0 && !top.arrived) {
+      // Arriving costs the two cells' prices (as a priced single trip's A*): and on through them.
+      open.push({top.g + prices, top.g, top.key, true});
+    }
+    if (at_goal && (prices == 0 || top.arrived)) {
       std::vector<CellMove> path;
       for (std::uint64_t k = top.key; k != root;) {
         const Node& n = nodes.at(k);
@@ -104,7 +111,8 @@ std::optional<std::vector<CellMove>> Greedy::pair_route(std::size_t a, std::size
       std::reverse(path.begin(), path.end());
       return path;
     }
-    if (++expanded > kPairExpansions) return std::nullopt;
+    if (top.arrived) continue;  // its node was expanded when it was first popped
+    if (++expanded > (long_pairs_ ? kLongPairExpansions : kPairExpansions)) return std::nullopt;
     for (int which = 0; which < 2; ++which) {
       const Cell x = which == 0 ? node.a : node.b;
       const Cell y = which == 0 ? node.b : node.a;
@@ -122,7 +130,7 @@ std::optional<std::vector<CellMove>> Greedy::pair_route(std::size_t a, std::size
         const auto it = nodes.find(key);
         if (it != nodes.end() && it->second.g <= g) return;
         nodes.insert_or_assign(key, Node{top.key, CellMove{x, to, kind}, g, na, nb});
-        open.push({g + h(na) + h(nb), g, key});
+        open.push({g + h(na) + h(nb), g, key, false});
       });
     }
   }
@@ -150,7 +158,7 @@ std::optional<std::vector<CellMove>> Greedy::pair_round(const Found& single) {
   bool flooded = false;
   std::size_t tried = 0;
   for (const auto& [ignored, b] : partners) {
-    if (tried >= kPairPartners) break;
+    if (tried >= (long_pairs_ ? kLongPairPartners : kPairPartners)) break;
     if (!connected_without(a, b)) continue;
     ++tried;
     // The two single trips: a's, then b's with a in place (b must then be movable).
@@ -159,7 +167,10 @@ std::optional<std::vector<CellMove>> Greedy::pair_round(const Found& single) {
     std::optional<std::vector<CellMove>> second;
     if (!articulation()[b]) second = route(b);
     undo(single, from);
-    const std::size_t budget = single.path.size() + (second ? second->size() : single.path.size() * 2 + 8);
+    const std::size_t single_cost = single.path.size() + static_cast<std::size_t>(pair_price(single.path.back().to));
+    const std::size_t budget =
+        single_cost + (second ? second->size() + static_cast<std::size_t>(pair_price(second->back().to))
+                              : single.path.size() * 2 + 8);
     if (!flooded) {
       free_flood();
       flooded = true;

@@ -355,6 +355,19 @@ class Greedy {
   static constexpr std::size_t kUnlockTries = 24;
   static constexpr std::size_t kHoleExits = 16;
   static constexpr std::size_t kHoleSearch = 4096;
+  // Long pairs (priced unlabelled runs above kLongPairsFrom modules, where pair travel is otherwise off): pair travel
+  // is tried only after a round whose off-goal mover's trip has at least kLongTrip moves and ends off its start
+  // cell along two or three axes (a lone module crossing a flat face pays two moves per diagonal step,
+  // planning/README.md "Priced rounds"), with its best-ranked partner only and kLongPairExpansions nodes. The
+  // pair's search pays the two cells' prices on arrival, as a priced single trip does, and is compared with the
+  // two single trips' moves plus prices: unpriced, the pairs filled the near holes the optimum leaves to the
+  // modules beside them (the 4000-module pair 10273 -> 10687 moves at kLongTrip 6; priced 10220).
+  [[nodiscard]] bool long_trip(const Found& f) const;
+  [[nodiscard]] int pair_price(Cell c) const { return long_pairs_ ? offset_of(c) : 0; }
+  static constexpr std::size_t kLongPairsFrom = 2048;
+  static constexpr std::size_t kLongTrip = 3;
+  static constexpr std::size_t kLongPairPartners = 1;
+  static constexpr std::size_t kLongPairExpansions = 1000;
   static constexpr std::size_t kPairPartners = 4;
   static constexpr std::size_t kPairExpansions = 50'000;
 
@@ -400,6 +413,7 @@ class Greedy {
   std::vector<std::uint64_t> tie_;
   bool outskirts_first_ = true;
   bool pairs_ = false;
+  bool long_pairs_ = false;  // pair travel on long trips only (long_trip())
   bool farthest_first_ = false;
   bool functional_first_ = true;
   ScratchGrid route_;                                       // route()'s search tree
