@@ -272,7 +272,7 @@ Packing pack(const graph::Configuration& start, const std::vector<Move>& moves, 
   return out;
 }
 
-constexpr std::size_t kFrontsMaxModules = 1000;
+constexpr std::size_t kFrontsMaxModules = 4000;
 Plan one_move_a_step(const Plan& plan) {
   Plan out = plan;
   out.steps.emplace();
@@ -344,6 +344,10 @@ std::string retime_whole(const graph::Configuration& start, const ScheduleParams
   return said;
 }
 
+// Up to this many modules a walled-in plan finished by plan() is re-packed whole; above, the re-packing of some 20 000
+// moves cost 1.7 s of the 4000-module pair's 9.3 and gained no step there (nor at 2000).
+constexpr std::size_t kRetimeWholeModules = 1000;
+
 // The start's modules where the plan leaves them.
 graph::Configuration played(const graph::Configuration& start, const Plan& plan, const std::string& name) {
   std::vector<graph::Module> modules(start.design().modules().begin(), start.design().modules().end());
@@ -358,6 +362,13 @@ graph::Configuration played(const graph::Configuration& start, const Plan& plan,
 constexpr std::size_t kOtherPlacementsModules = 150;
 constexpr std::size_t kOverlapPool = 16;
 constexpr std::size_t kOtherPlacements = 2;
+
+// The answer is the fronts' now, not the sequential plan's: say so, as the portfolio does for its attempts.
+void say_fronts_answered(PlanResult& r, std::string name, const Plan& kept, double seconds) {
+  r.answered_by = std::move(name);
+  r.attempts.push_back(
+      {r.answered_by, Status::solved, kept.moves.size(), seconds, std::to_string(kept.steps->size()) + " steps"});
+}
 
 // The fronts at shallower placements (above), each capped one step below `best`; a complete, checked plan with
 // fewer steps replaces `best`, with both bounds of its own placement (the plan ends there; the result's
@@ -398,6 +409,7 @@ std::string fronts_elsewhere(const graph::Configuration& start, const graph::Con
     r.lower_bound = a.lower_bound;
     r.assigned_cell = a.assigned_cell;
     r.final_configuration = played(start, best, r.final_configuration.design().name());
+    say_fronts_answered(r, "fronts through the holes at another translation", best, 0.0);
   }
   return said;
 }
@@ -442,10 +454,11 @@ PlanResult plan_parallel(const graph::Configuration& start, const graph::Configu
   }
   // The front planner on the same placement: kept when it checks and takes fewer steps.
   const auto t4 = Clock::now();
-  // It can only win below the scheduled makespan; above 1000 modules its surface routes cost more time than they
-  // gain (measured: at 4000, 12.7 s for 373 steps against the packing's 243; at 2000, walled in for no gain).
+  // It can only win below the scheduled makespan. Above 1000 modules one run with claimed holes, stopped when it
+  // stalls and finished below (4000: 243 -> 164 steps); above 4000 none (the time grows with n times the box).
   std::optional<Plan> fronts;
   std::optional<FrontPlan> f;
+  std::string rest_by;  // what planned the rest when the fronts walled themselves in
   if (start.module_count() <= kFrontsMaxModules && scheduled.steps->size() > 1) {
     f = detail::best_fronts(start, goal, scheduled.placement, sp.deadline, scheduled.steps->size() - 1);
   }
@@ -466,6 +479,7 @@ PlanResult plan_parallel(const graph::Configuration& start, const graph::Configu
       rest.placement = Placement::as_given;
       const PlanResult rr = plan(mid, apply_placement(goal, fronts->placement), rest);
       if (rr.status == Status::solved) {
+        rest_by = rr.answered_by;
         const ScheduleResult rs = schedule(mid, rr.plan, sp);
         const std::size_t offset = fronts->moves.size();
         fronts->moves.insert(fronts->moves.end(), rs.plan.moves.begin(), rs.plan.moves.end());
@@ -480,7 +494,7 @@ PlanResult plan_parallel(const graph::Configuration& start, const graph::Configu
                 std::to_string(offset == 0 ? 0 : fronts->steps->size() - rs.plan.steps->size()) + " steps with " +
                 std::to_string(f->unsettled) + " modules to go, finished by " + rr.answered_by + " in " +
                 std::to_string(rs.plan.steps->size()) + " steps";
-        note += retime_whole(start, sp, *fronts);
+        if (start.module_count() <= kRetimeWholeModules) note += retime_whole(start, sp, *fronts);
       } else {
         fronts.reset();
         note += "; fronts walled in, the rest unplanned";
@@ -504,6 +518,8 @@ PlanResult plan_parallel(const graph::Configuration& start, const graph::Configu
         fronts->makespan_lower_bound = scheduled.makespan_lower_bound;
         scheduled = std::move(*fronts);
         note += ", kept";
+        say_fronts_answered(r, f->complete ? "fronts" : "fronts, walled in, the rest by " + rest_by, scheduled,
+                            std::chrono::duration<double>(Clock::now() - t4).count());
         r.final_configuration = played(start, scheduled, r.final_configuration.design().name());
       }
     }
