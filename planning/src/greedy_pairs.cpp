@@ -5,38 +5,10 @@
 
 namespace mrs::planning::detail {
 
-bool Greedy::connected_without(std::size_t a, std::size_t b) const {
-  std::size_t first = pos_.size();
-  for (std::size_t m = 0; m < pos_.size() && first == pos_.size(); ++m) {
-    if (m != a && m != b) first = m;
-  }
-  if (first == pos_.size()) return false;
-  std::vector<char> seen(pos_.size(), 0);
-  std::vector<std::size_t> stack{first};
-  seen[first] = 1;
-  std::size_t count = 1;
-  while (!stack.empty()) {
-    const Cell c = pos_[stack.back()];
-    stack.pop_back();
-    for (const Cell d : kUnit) {
-      const std::int32_t w = grid_.at(c + d);
-      if (w < 0) continue;
-      const auto wi = static_cast<std::size_t>(w);
-      if (wi == a || wi == b || seen[wi]) continue;
-      seen[wi] = 1;
-      ++count;
-      stack.push_back(wi);
-    }
-  }
-  return count + 2 == pos_.size();
-}
-
 void Greedy::free_flood() {
   free_budget_ = std::numeric_limits<std::size_t>::max();  // free_distance()'s memo is stale
   near_goals_.clear();
-  for (const Cell c : goal_cells_) {
-    if (!grid_.occupied(c)) near_goals_.push_back(c);
-  }
+  for (const std::vector<Cell>& cells : empty_goals_) near_goals_.insert(near_goals_.end(), cells.begin(), cells.end());
 }
 
 int Greedy::free_distance(Cell c, Cell from, std::size_t budget) {
@@ -46,13 +18,22 @@ int Greedy::free_distance(Cell c, Cell from, std::size_t budget) {
     free_budget_ = budget;
     in_reach_.clear();
     for (const Cell e : near_goals_) {
-      if (static_cast<std::size_t>(move_distance(from, e) + pair_price(e)) <= budget + 1) in_reach_.push_back(e);
+      const int key = move_distance(from, e) + pair_price(e);
+      if (static_cast<std::size_t>(key) <= budget + 1) in_reach_.emplace_back(key, e);
     }
+    std::sort(in_reach_.begin(), in_reach_.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
   }
   const int known = free_.at(c);
   if (known >= 0) return known;
+  // move_distance is a metric: from c, e's estimate is at least its key (from `from`) less r, so the goals in key
+  // order stop mattering once that reaches the best (the same least value as a pass over all of them, which was
+  // 9 % of the 4000-module pair's time).
+  const int r = move_distance(from, c);
   int best = kFar;
-  for (const Cell e : in_reach_) best = std::min(best, move_distance(c, e) + pair_price(e));
+  for (const auto& [key, e] : in_reach_) {
+    if (key - r >= best) break;
+    best = std::min(best, move_distance(c, e) + pair_price(e));
+  }
   free_.set(c, best);
   return best;
 }
@@ -159,13 +140,14 @@ std::optional<std::vector<CellMove>> Greedy::pair_round(const Found& single) {
   std::size_t tried = 0;
   for (const auto& [ignored, b] : partners) {
     if (tried >= (long_pairs_ ? kLongPairPartners : kPairPartners)) break;
-    if (!connected_without(a, b)) continue;
+    if (!others_connected_without(a, b)) continue;
     ++tried;
     // The two single trips: a's, then b's with a in place (b must then be movable).
     const Cell from = pos_[a];
     apply(single);
     std::optional<std::vector<CellMove>> second;
-    if (!articulation()[b]) second = route(b);
+    // (b movable: by the local search, not the full articulation pass, 7 % of the 4000-module pair's time.)
+    if (others_connected_without(b)) second = route(b);
     undo(single, from);
     const std::size_t single_cost = single.path.size() + static_cast<std::size_t>(pair_price(single.path.back().to));
     const std::size_t budget =

@@ -205,28 +205,36 @@ bool Greedy::movable(std::size_t m, std::size_t& work) {
   return connected;
 }
 
-bool Greedy::others_connected_without(std::size_t m) {
-  std::array<std::size_t, 6> group{};  // union-find over the searches
-  std::array<std::vector<std::size_t>, 6>& queue = bfs_queues_;
-  std::array<std::size_t, 6> head{};
+bool Greedy::others_connected_without(std::size_t m, std::size_t also) {
+  // Up to 12 searches (the face neighbours of m and of `also`), their index in a label's low 4 bits; kRemoved
+  // marks m and `also`.
+  constexpr std::uint32_t kRemoved = 15;
+  std::array<std::size_t, 12> group{};  // union-find over the searches
+  std::array<std::vector<std::size_t>, 12>& queue = bfs_queues_;
+  std::array<std::size_t, 12> head{};
   std::size_t k = 0;
   if (label_.size() != pos_.size()) label_.assign(pos_.size(), 0);
-  if (++label_stamp_ >= (std::numeric_limits<std::uint32_t>::max() >> 3)) {
+  if (++label_stamp_ >= (std::numeric_limits<std::uint32_t>::max() >> 4)) {
     std::fill(label_.begin(), label_.end(), 0);
     label_stamp_ = 1;
   }
-  const std::uint32_t base = label_stamp_ << 3;
-  label_[m] = base | 7;
-  for (const Cell d : kUnit) {
-    const std::int32_t w = grid_.at(pos_[m] + d);
-    if (w < 0) continue;
-    queue[k].clear();
-    queue[k].push_back(static_cast<std::size_t>(w));
-    label_[static_cast<std::size_t>(w)] = base | static_cast<std::uint32_t>(k);
-    group[k] = k;
-    ++k;
+  const std::uint32_t base = label_stamp_ << 4;
+  const bool pair = also < pos_.size();
+  label_[m] = base | kRemoved;
+  if (pair) label_[also] = base | kRemoved;
+  for (const std::size_t r : {m, also}) {
+    if (r >= pos_.size()) continue;
+    for (const Cell d : kUnit) {
+      const std::int32_t w = grid_.at(pos_[r] + d);
+      if (w < 0 || label_[static_cast<std::size_t>(w)] >> 4 == label_stamp_) continue;
+      queue[k].clear();
+      queue[k].push_back(static_cast<std::size_t>(w));
+      label_[static_cast<std::size_t>(w)] = base | static_cast<std::uint32_t>(k);
+      group[k] = k;
+      ++k;
+    }
   }
-  if (k == 0) return pos_.size() == 1;
+  if (k == 0) return !pair && pos_.size() == 1;  // (a pair's rest must not be empty)
   const auto find = [&](std::size_t x) {
     while (group[x] != x) x = group[x] = group[group[x]];
     return x;
@@ -249,12 +257,12 @@ bool Greedy::others_connected_without(std::size_t m) {
         if (w < 0) continue;
         const auto wi = static_cast<std::size_t>(w);
         const std::uint32_t l = label_[wi];
-        if ((l >> 3) != label_stamp_) {
+        if ((l >> 4) != label_stamp_) {
           label_[wi] = base | static_cast<std::uint32_t>(q);
           queue[q].push_back(wi);
-        } else if ((l & 7) != 7) {
+        } else if ((l & 15) != kRemoved) {
           const std::size_t a = find(q);
-          const std::size_t b = find(l & 7);
+          const std::size_t b = find(l & 15);
           if (a != b) {
             group[a] = b;
             --groups;

@@ -274,8 +274,11 @@ class Greedy {
   // m, so one breadth-first search per neighbour runs, interleaved one expansion at a time: searches that meet
   // join; the answer is yes when all have joined, no when a joined group runs out of cells first. Each search
   // stops at the smaller side: a dangling branch is exhausted after its own size, and neighbours joined by a
-  // short cycle meet after a few cells, instead of a pass over all modules per question.
-  bool others_connected_without(std::size_t m);
+  // short cycle meet after a few cells, instead of a pass over all modules per question. With `also` (pair
+  // travel): the modules other than m and `also`, from the face neighbours of both (every component of that rest
+  // holds one); false when that rest is empty (a full pass per pair tried was 7 % of the 4000-module pair's time).
+  bool others_connected_without(std::size_t m, std::size_t also = kNone);
+  static constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
 
   // A module on a goal cell moves into an empty goal cell, if a normal round is possible afterwards.
   std::optional<Found> unlock();
@@ -297,9 +300,6 @@ class Greedy {
                                                   bool need_round);
 
   // --- Pair travel -------------------------------------------------------------------------------------------
-
-  // Is the configuration without modules a and b connected (and not empty)?
-  bool connected_without(std::size_t a, std::size_t b) const;
 
   // Free-space move distance (6 slides and 12 diagonal steps, obstacles ignored, i.e. move_distance) to the nearest
   // empty goal cell: an admissible, consistent heuristic for each module of a pair. free_flood() lists the empty
@@ -427,7 +427,7 @@ class Greedy {
   std::optional<std::pair<std::uint64_t, Found>> next_round_;  // a round found by unlock(), for its state
   ScratchGrid free_;                                           // free_distance()'s memo (pair travel only)
   std::vector<Cell> near_goals_;                               // free_flood(): the empty goal cells
-  std::vector<Cell> in_reach_;                                 // those within the budget of free_from_
+  std::vector<std::pair<int, Cell>> in_reach_;  // those within the budget of free_from_, by their estimate from it
   Cell free_from_{0, 0, 0};
   std::size_t free_budget_ = 0;
   std::vector<std::vector<Cell>> levels_;  // flood()'s bucket queue
@@ -443,7 +443,7 @@ class Greedy {
   std::size_t evictions_ = 0;
   std::vector<std::uint32_t> label_;  // others_connected_without(): search per module, by stamp
   std::uint32_t label_stamp_ = 0;
-  std::array<std::vector<std::size_t>, 6> bfs_queues_;
+  std::array<std::vector<std::size_t>, 12> bfs_queues_;
   std::vector<std::uint32_t> seen_near_;  // flood(): modules off the goal passed, by stamp
   std::uint32_t near_stamp_ = 0;
 };
