@@ -82,7 +82,13 @@ Greedy::Greedy(const std::vector<Cell>& start, const std::vector<Cell>& goal, co
   if (priced_ && colour_count_.size() == 1) {
     flood_candidates_ = std::max(kFloodCandidates, pos_.size() / kFloodCandidatesPer);
     long_pairs_ = !pairs_ && pos_.size() > kLongPairsFrom;
-    if (long_pairs_) free_ = ScratchGrid(box_low_, box_high_);
+    if (long_pairs_) {
+      free_ = ScratchGrid(box_low_, box_high_);
+      // The start's column potentials scaled to the trips' cost: kTripScale * move_distance is at most that cost,
+      // so they are feasible for it (solve_trip_prices()'s warm start).
+      trip_dual_ = Grid(low - margin, high + margin);
+      for (const Cell c : goal) trip_dual_.set(c, kTripScale * offset_.at(c));
+    }
   }
   on_goal_.assign(pos_.size(), 0);
   off_goal_count_ = pos_.size();
@@ -149,20 +155,57 @@ void Greedy::reprice() {
     const std::vector<Cell>& col = columns[k];
     if (r.empty() || r.size() != col.size()) continue;
     Potentials potentials;
-    const auto cost = [&](std::size_t i, std::size_t j) { return move_distance(pos_[r[i]], col[j]); };
-    if (!rectangular_hungarian_until(
-            r.size(), col.size(), cost, [] { return false; }, &potentials))
-      continue;
+    std::int64_t scale = 1;
+    if (long_pairs_) {
+      if (!solve_trip_prices(r, col, potentials)) continue;
+      scale = kTripScale;
+    } else {
+      const auto cost = [&](std::size_t i, std::size_t j) { return move_distance(pos_[r[i]], col[j]); };
+      if (!rectangular_hungarian_until(
+              r.size(), col.size(), cost, [] { return false; }, &potentials))
+        continue;
+    }
     for (std::size_t i = 0; i < r.size(); ++i) {
-      module_price_[r[i]] = static_cast<int>(std::clamp<std::int64_t>(potentials.row[i], 0, 1 << 20));
+      module_price_[r[i]] = static_cast<int>(std::clamp<std::int64_t>(potentials.row[i] / scale, 0, 1 << 20));
     }
     for (std::size_t j = 0; j < col.size(); ++j) {
-      offset_.set(col[j], static_cast<std::int32_t>(std::clamp<std::int64_t>(-potentials.column[j], 0, 1 << 20)));
+      offset_.set(col[j],
+                  static_cast<std::int32_t>(std::clamp<std::int64_t>(-potentials.column[j] / scale, 0, 1 << 20)));
     }
   }
   for (auto& f : flood_states_) f.reset();  // the floods are seeded at the prices
   for (auto& f : spare_states_) f.reset();
   next_round_.reset();
+}
+
+bool Greedy::solve_trip_prices(const std::vector<std::size_t>& r, const std::vector<Cell>& col,
+                               Potentials& potentials) {
+  const std::size_t m = col.size();
+  std::vector<std::int16_t> matrix(r.size() * m);  // (entries below 4 * 3 * the box's side)
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    const Cell a = pos_[r[i]];
+    for (std::size_t j = 0; j < m; ++j) {
+      const Cell d = col[j] - a;
+      const int dx = std::abs(d.x);
+      const int dy = std::abs(d.y);
+      const int dz = std::abs(d.z);
+      const int l1 = dx + dy + dz;
+      const int md = std::max({dx, dy, dz, (l1 + 1) / 2});  // move_distance
+      matrix[i * m + j] = static_cast<std::int16_t>(kTripMd * md + kTripL1 * l1);
+    }
+  }
+  // Warm: from the column potentials of the last solve (the start's, scaled, the first time), which still fit the
+  // cells left (the modules still off the goal mostly stand where they stood).
+  std::vector<std::int64_t> start(m);
+  for (std::size_t j = 0; j < m; ++j) start[j] = -std::int64_t{trip_dual_.at(col[j])};
+  bool overflow = false;
+  if (!dense_hungarian_until<std::int32_t>(
+          r.size(), m, matrix.data(), 0, [] { return false; }, &potentials, &overflow, &start))
+    return false;
+  for (std::size_t j = 0; j < m; ++j) {
+    trip_dual_.set(col[j], static_cast<std::int32_t>(std::clamp<std::int64_t>(-potentials.column[j], 0, 1 << 28)));
+  }
+  return true;
 }
 
 SearchOutcome Greedy::run(const StopFn& stop) {
@@ -191,9 +234,12 @@ SearchOutcome Greedy::run(const StopFn& stop) {
     if (fewest_at > 0) moves.resize(fewest_at);  // (a run that never got below the start keeps its moves)
     return std::move(moves);
   };
-  const bool repricing =
-      priced_ && colour_count_.size() > 1 && pos_.size() > kRepriceFrom && pos_.size() <= kRepriceModules;
-  std::size_t reprice_at = repricing ? off_goal() * kRepriceShare / 8 : 0;
+  const bool repricing = long_pairs_ || (priced_ && colour_count_.size() > 1 && pos_.size() > kRepriceFrom &&
+                                         pos_.size() <= kRepriceModules);
+  const std::size_t share = long_pairs_ ? kLongRepriceShare : kRepriceShare;
+  std::size_t reprices_left = long_pairs_ ? kLongReprices : std::numeric_limits<std::size_t>::max();
+  if (long_pairs_) reprice();  // the trips' prices (reprice()) from the start
+  std::size_t reprice_at = repricing ? off_goal() * share / 8 : 0;
   while (off_goal() > 0) {
     if (const std::size_t off = off_goal(); off < fewest_off) {
       fewest_off = off;
@@ -209,9 +255,10 @@ SearchOutcome Greedy::run(const StopFn& stop) {
       out.partial = dead_end();
       return out;
     }
-    if (repricing && off_goal() <= reprice_at && off_goal() >= kRepriceMinimum) {
+    if (repricing && reprices_left > 0 && off_goal() <= reprice_at && off_goal() >= kRepriceMinimum) {
       reprice();
-      reprice_at = off_goal() * kRepriceShare / 8;
+      --reprices_left;
+      reprice_at = off_goal() * share / 8;
     }
     if (++rounds > round_limit || expansions_ > expansion_limit) {
       out.note = "greedy: stuck with " + std::to_string(off_goal()) + " modules off the goal after " +

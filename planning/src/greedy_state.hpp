@@ -37,6 +37,7 @@
 #include <queue>
 #include <random>
 #include <unordered_map>
+#include "hungarian.hpp"
 #include "lattice.hpp"
 #include "search.hpp"
 
@@ -336,7 +337,23 @@ class Greedy {
   // start's prices go stale as the structure changes under the rounds (planning/README.md, "Priced rounds"). Up to
   // kRepriceFrom modules the portfolio runs eight orders instead, and there it dead-ended the priced runs of the
   // overlapped 100-module wheel into snake (tests/planning/labelled_test.cpp).
+  //
+  // Priced unlabelled runs above kLongPairsFrom modules (long_pairs_) re-solve too, from the start and then at each
+  // kLongRepriceShare / 8 of the modules off the goal, kLongReprices times, under the trips' cost (kTripMd *
+  // move_distance + kTripL1 * L1) / kTripScale instead of move_distance alone (solve_trip_prices()): a lone module
+  // on a flat face pays two moves per diagonal step, so a trip costs between its move distance and its L1
+  // distance, and priced by move distance alone the rounds sent the modules on the long diagonal trips that the
+  // optimum's pairing prefers (planning/README.md, "Priced rounds"). On the 4000-module pairs (seeds 1/2, 3/4,
+  // 5/6), with kLongPairExpansions 3000: 10 106 / 10 119 / 10 151 -> see planning/README.md.
   void reprice();
+  // The Hungarian algorithm on the trips' cost (dense, 16-bit, hungarian.hpp), warm from trip_dual_; keeps its
+  // column potentials there (at kTripScale).
+  bool solve_trip_prices(const std::vector<std::size_t>& r, const std::vector<Cell>& col, Potentials& potentials);
+  static constexpr int kTripMd = 3;
+  static constexpr int kTripL1 = 1;
+  static constexpr int kTripScale = kTripMd + kTripL1;
+  static constexpr std::size_t kLongRepriceShare = 6;
+  static constexpr std::size_t kLongReprices = 8;
   static constexpr std::size_t kRepriceShare = 6;
   static constexpr std::size_t kRepriceMinimum = 8;
   static constexpr std::size_t kRepriceModules = 2000;
@@ -367,7 +384,7 @@ class Greedy {
   static constexpr std::size_t kLongPairsFrom = 2048;
   static constexpr std::size_t kLongTrip = 3;
   static constexpr std::size_t kLongPairPartners = 1;
-  static constexpr std::size_t kLongPairExpansions = 1000;
+  static constexpr std::size_t kLongPairExpansions = 3000;
   static constexpr std::size_t kPairPartners = 4;
   static constexpr std::size_t kPairExpansions = 50'000;
 
@@ -433,6 +450,7 @@ class Greedy {
   std::vector<std::vector<Cell>> levels_;  // flood()'s bucket queue
   bool priced_ = false;                    // the optimal assignment's prices guide the rounds
   Grid offset_;                            // per goal cell: -v, its price as a flood offset
+  Grid trip_dual_;                         // per goal cell: -v of the last solve_trip_prices() (at kTripScale)
   std::vector<int> module_price_;          // per module: u
   Cell box_low_;
   Cell box_high_;

@@ -177,17 +177,31 @@ std::int32_t relax_columns_int32(std::size_t m, const std::int16_t* row, std::in
 // 64-bit arithmetic were the 4000-module assignment's time). With T = std::int32_t the potentials must stay well
 // inside its range: the search gives up (std::nullopt, `overflow` set) when `forbidden` does not fit or the sum of
 // the searches' path lengths, which bounds every potential, passes 2^28; the caller then runs the 64-bit form.
+//
+// With `start` (m column potentials, 0-based, e.g. an earlier solve's on a similar problem): a warm start. The rows'
+// potentials start at u[i] = min over j of cost(i, j) - start[j], which makes every pair feasible whatever `start`
+// is, and each row is matched greedily to a free column where that minimum is met; the closer `start` is to this
+// problem's optimal dual, the more rows match there and the fewer augmenting searches are left (re-solving what
+// is left of an assignment after some of its rows and columns are gone).
 template <class T, class R, class Stop>
 inline std::optional<std::vector<std::size_t>> dense_hungarian_until(std::size_t k, std::size_t m, const R* matrix,
                                                                      std::int64_t forbidden, const Stop& stop,
-                                                                     Potentials* potentials, bool* overflow) {
+                                                                     Potentials* potentials, bool* overflow,
+                                                                     const std::vector<std::int64_t>* start = nullptr) {
   constexpr bool narrow = std::is_same_v<T, std::int32_t>;
   constexpr T kInf = narrow ? T{1} << 30 : std::numeric_limits<T>::max() / 4;
   constexpr T kLimit = narrow ? T{1} << 28 : kInf;
   *overflow = forbidden >= kLimit;
+  T bound = 0;  // the largest |potential| at the start plus the searches' totals so far: bounds |u| and |v|
+  std::vector<T> u(k + 1, 0), v(m + 1, 0), minv(m + 1);
+  for (std::size_t j = 1; start && j <= m; ++j) {
+    const std::int64_t s = (*start)[j - 1];
+    *overflow = *overflow || s <= -kLimit || s >= kLimit;
+    v[j] = static_cast<T>(s);
+    bound = std::max(bound, static_cast<T>(s < 0 ? -s : s));
+  }
   if (*overflow) return std::nullopt;
   const T barred = static_cast<T>(forbidden);
-  std::vector<T> u(k + 1, 0), v(m + 1, 0), minv(m + 1);
   std::vector<T> way(m + 1, 0), used(m + 1);  // used: 0 or -1 (a mask)
   std::vector<std::size_t> p(m + 1, 0);
   std::vector<char> matched(k + 1, 0);
@@ -195,10 +209,10 @@ inline std::optional<std::vector<std::size_t>> dense_hungarian_until(std::size_t
     if (stop()) return std::nullopt;
     const R* row = matrix + (i - 1) * m;
     T low = kInf;
-    for (std::size_t j = 0; j < m; ++j) low = std::min(low, row[j] < 0 ? barred : T{row[j]});
+    for (std::size_t j = 0; j < m; ++j) low = std::min(low, (row[j] < 0 ? barred : T{row[j]}) - v[j + 1]);
     u[i] = low;
     for (std::size_t j = 1; j <= m; ++j) {
-      if (p[j] == 0 && (row[j - 1] < 0 ? barred : T{row[j - 1]}) == low) {
+      if (p[j] == 0 && (row[j - 1] < 0 ? barred : T{row[j - 1]}) - v[j] == low) {
         p[j] = i;
         matched[i] = 1;
         break;
@@ -207,8 +221,7 @@ inline std::optional<std::vector<std::size_t>> dense_hungarian_until(std::size_t
   }
   std::vector<T> since(m + 1, 0);
   std::vector<std::size_t> scanned;
-  T bound = 0;  // the largest row minimum plus the searches' totals so far: bounds |u| and |v|
-  for (std::size_t i = 1; i <= k; ++i) bound = std::max(bound, u[i]);
+  for (std::size_t i = 1; i <= k; ++i) bound = std::max(bound, u[i] < 0 ? -u[i] : u[i]);
   for (std::size_t i = 1; i <= k; ++i) {
     if (matched[i]) continue;
     if (stop()) return std::nullopt;
