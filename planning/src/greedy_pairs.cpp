@@ -43,15 +43,22 @@ std::optional<std::vector<CellMove>> Greedy::pair_route(std::size_t a, std::size
   const Cell a0 = pos_[a];
   const Cell b0 = pos_[b];
   const auto in_rest = [&](Cell c) { return c != a0 && c != b0 && grid_.occupied(c); };
-  const auto touches_rest = [&](Cell c) {
-    for (const Cell d : kUnit) {
-      if (in_rest(c + d)) return true;
-    }
-    return false;
+  // The block bit of offset o, when o is one of the 26 around a cell.
+  const auto near_bit = [](Cell o) {
+    const bool near = std::max({std::abs(o.x), std::abs(o.y), std::abs(o.z)}) <= 1;
+    return near ? std::uint32_t{1} << moves::block_bit(o) : std::uint32_t{0};
   };
+  // The others R around c as occupied_mask() reads them: from masks_ (one read; a and b cleared) when indexed_.
+  const auto rest_mask = [&](Cell c) {
+    if (!indexed_) return occupied_mask(c, in_rest);
+    return masks_[static_cast<std::size_t>(padded_.index(c))] & ~near_bit(a0 - c) & ~near_bit(b0 - c);
+  };
+  std::uint32_t face_bits = 0;
+  for (const int bit : moves::kTable.face) face_bits |= std::uint32_t{1} << bit;
+  const auto touches_rest = [&](Cell c) { return (rest_mask(c) & face_bits) != 0; };
   const auto h = [&](Cell c) { return free_distance(c, a0, budget); };
   struct Node {
-    std::uint64_t parent;
+    std::int32_t parent;  // index in nodes
     CellMove move;
     int g;
     Cell a;
@@ -60,32 +67,33 @@ std::optional<std::vector<CellMove>> Greedy::pair_route(std::size_t a, std::size
   struct Open {
     int f;
     int g;
-    std::uint64_t key;
+    std::int32_t node;
     bool arrived;  // long pairs: both on empty goal cells, their prices paid (f = g + prices)
     bool operator>(const Open& o) const { return f != o.f ? f > o.f : g < o.g; }
   };
-  std::unordered_map<std::uint64_t, Node> nodes;
+  std::vector<Node> nodes;
+  pair_index_.clear();
   std::priority_queue<Open, std::vector<Open>, std::greater<>> open;
-  const std::uint64_t root = pair_key(a0, b0);
-  nodes.emplace(root, Node{root, CellMove{a0, a0, MoveKind::slide}, 0, a0, b0});
-  open.push({h(a0) + h(b0), 0, root, false});
+  nodes.push_back(Node{-1, CellMove{a0, a0, MoveKind::slide}, 0, a0, b0});
+  pair_index_.set(pair_key(a0, b0), 0);
+  open.push({h(a0) + h(b0), 0, 0, false});
   std::size_t expanded = 0;
   while (!open.empty()) {
     const Open top = open.top();
     open.pop();
     if (static_cast<std::size_t>(top.f) >= budget) return std::nullopt;
-    const Node node = nodes.at(top.key);
+    const Node node = nodes[static_cast<std::size_t>(top.node)];
     if (node.g != top.g) continue;  // a stale entry
     const bool at_goal = node.a != node.b && empty_goal_for(node.a, colour_[a]) && empty_goal_for(node.b, colour_[b]);
     const int prices = at_goal ? pair_price(node.a) + pair_price(node.b) : 0;
     if (at_goal && prices > 0 && !top.arrived) {
       // Arriving costs the two cells' prices (as a priced single trip's A*): and on through them.
-      open.push({top.g + prices, top.g, top.key, true});
+      open.push({top.g + prices, top.g, top.node, true});
     }
     if (at_goal && (prices == 0 || top.arrived)) {
       std::vector<CellMove> path;
-      for (std::uint64_t k = top.key; k != root;) {
-        const Node& n = nodes.at(k);
+      for (std::int32_t k = top.node; k != 0;) {
+        const Node& n = nodes[static_cast<std::size_t>(k)];
         path.push_back(n.move);
         k = n.parent;
       }
@@ -98,8 +106,10 @@ std::optional<std::vector<CellMove>> Greedy::pair_route(std::size_t a, std::size
       const Cell x = which == 0 ? node.a : node.b;
       const Cell y = which == 0 ? node.b : node.a;
       if (!touches_rest(y)) continue;
-      const auto occ = [&](Cell c) { return c == y || in_rest(c); };
-      for_each_move(x, occ, [&](Cell to, MoveKind kind) {
+      // (As for_each_move() with R and y occupied, in the same order.)
+      for_each_move_of_mask(rest_mask(x) | near_bit(y - x), [&](std::size_t i, int j) {
+        const Cell to = j < 0 ? x + kUnit[i] : x + moves::kTable.perpendicular[i][static_cast<std::size_t>(j)].step;
+        const MoveKind kind = j < 0 ? MoveKind::slide : MoveKind::convex;
         if (grid_.index(to) < 0) return;
         const Cell o = to - y;
         if (std::max({std::abs(o.x), std::abs(o.y), std::abs(o.z)}) > 1) return;
@@ -108,10 +118,17 @@ std::optional<std::vector<CellMove>> Greedy::pair_route(std::size_t a, std::size
         const Cell nb = which == 0 ? node.b : to;
         const std::uint64_t key = pair_key(na, nb);
         const int g = node.g + 1;
-        const auto it = nodes.find(key);
-        if (it != nodes.end() && it->second.g <= g) return;
-        nodes.insert_or_assign(key, Node{top.key, CellMove{x, to, kind}, g, na, nb});
-        open.push({g + h(na) + h(nb), g, key, false});
+        std::int32_t at = pair_index_.find(key);
+        if (at >= 0 && nodes[static_cast<std::size_t>(at)].g <= g) return;
+        const Node reached{top.node, CellMove{x, to, kind}, g, na, nb};
+        if (at >= 0) {
+          nodes[static_cast<std::size_t>(at)] = reached;
+        } else {
+          at = static_cast<std::int32_t>(nodes.size());
+          nodes.push_back(reached);
+          pair_index_.set(key, at);
+        }
+        open.push({g + h(na) + h(nb), g, at, false});
       });
     }
   }

@@ -45,6 +45,57 @@ namespace mrs::planning::detail {
 
 inline constexpr int kUnreached = std::numeric_limits<int>::max();
 
+// 64-bit keys (never ~0) to 32-bit values: open addressing, linear probing, cleared in the time of its entries
+// (pair_route()'s nodes: the search's std::unordered_map, its allocations and lookups, were a third of its time).
+class FlatIndex {
+ public:
+  void clear() {
+    for (const std::size_t s : used_) keys_[s] = kEmpty;
+    used_.clear();
+  }
+  // The value of `key`, or -1.
+  [[nodiscard]] std::int32_t find(std::uint64_t key) const {
+    if (keys_.empty()) return -1;
+    for (std::size_t s = slot(key);; s = (s + 1) & mask_) {
+      if (keys_[s] == key) return values_[s];
+      if (keys_[s] == kEmpty) return -1;
+    }
+  }
+  void set(std::uint64_t key, std::int32_t value) {
+    if ((used_.size() + 1) * 2 > keys_.size()) grow();
+    std::size_t s = slot(key);
+    while (keys_[s] != kEmpty && keys_[s] != key) s = (s + 1) & mask_;
+    if (keys_[s] == kEmpty) {
+      keys_[s] = key;
+      used_.push_back(s);
+    }
+    values_[s] = value;
+  }
+
+ private:
+  static constexpr std::uint64_t kEmpty = ~std::uint64_t{0};
+  [[nodiscard]] std::size_t slot(std::uint64_t key) const {
+    return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ULL) >> shift_);
+  }
+  void grow() {
+    std::vector<std::pair<std::uint64_t, std::int32_t>> entries;
+    for (const std::size_t s : used_) entries.emplace_back(keys_[s], values_[s]);
+    const std::size_t size = std::max<std::size_t>(std::size_t{1} << 12, keys_.size() * 2);
+    keys_.assign(size, kEmpty);
+    values_.assign(size, -1);
+    used_.clear();
+    mask_ = size - 1;
+    shift_ = 64;
+    for (std::size_t k = size; k > 1; k >>= 1) --shift_;
+    for (const auto& [key, value] : entries) set(key, value);
+  }
+  std::vector<std::uint64_t> keys_;
+  std::vector<std::int32_t> values_;
+  std::vector<std::size_t> used_;
+  std::size_t mask_ = 0;
+  int shift_ = 64;
+};
+
 struct Found {
   std::size_t module = 0;
   std::vector<CellMove> path;
@@ -443,6 +494,7 @@ class Greedy {
   std::vector<char> articulation_;
   std::optional<std::pair<std::uint64_t, Found>> next_round_;  // a round found by unlock(), for its state
   ScratchGrid free_;                                           // free_distance()'s memo (pair travel only)
+  FlatIndex pair_index_;                                       // pair_route(): node index by pair_key
   std::vector<Cell> near_goals_;                               // free_flood(): the empty goal cells
   std::vector<std::pair<int, Cell>> in_reach_;  // those within the budget of free_from_, by their estimate from it
   Cell free_from_{0, 0, 0};
