@@ -63,6 +63,8 @@ std::optional<std::vector<CellMove>> Greedy::pair_route(std::size_t a, std::size
     int g;
     Cell a;
     Cell b;
+    int ha;  // h(a), h(b)
+    int hb;
   };
   struct Open {
     int f;
@@ -74,9 +76,9 @@ std::optional<std::vector<CellMove>> Greedy::pair_route(std::size_t a, std::size
   std::vector<Node> nodes;
   pair_index_.clear();
   std::priority_queue<Open, std::vector<Open>, std::greater<>> open;
-  nodes.push_back(Node{-1, CellMove{a0, a0, MoveKind::slide}, 0, a0, b0});
+  nodes.push_back(Node{-1, CellMove{a0, a0, MoveKind::slide}, 0, a0, b0, h(a0), h(b0)});
   pair_index_.set(pair_key(a0, b0), 0);
-  open.push({h(a0) + h(b0), 0, 0, false});
+  open.push({nodes[0].ha + nodes[0].hb, 0, 0, false});
   std::size_t expanded = 0;
   while (!open.empty()) {
     const Open top = open.top();
@@ -120,7 +122,9 @@ std::optional<std::vector<CellMove>> Greedy::pair_route(std::size_t a, std::size
         const int g = node.g + 1;
         std::int32_t at = pair_index_.find(key);
         if (at >= 0 && nodes[static_cast<std::size_t>(at)].g <= g) return;
-        const Node reached{top.node, CellMove{x, to, kind}, g, na, nb};
+        const int h_to = h(to);  // (the partner's stays)
+        const Node reached{
+            top.node, CellMove{x, to, kind}, g, na, nb, which == 0 ? h_to : node.ha, which == 0 ? node.hb : h_to};
         if (at >= 0) {
           nodes[static_cast<std::size_t>(at)] = reached;
         } else {
@@ -128,7 +132,7 @@ std::optional<std::vector<CellMove>> Greedy::pair_route(std::size_t a, std::size
           nodes.push_back(reached);
           pair_index_.set(key, at);
         }
-        open.push({g + h(na) + h(nb), g, at, false});
+        open.push({g + reached.ha + reached.hb, g, at, false});
       });
     }
   }
