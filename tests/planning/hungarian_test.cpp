@@ -181,3 +181,27 @@ TEST(Hungarian, TheDenseFormMatchesOnALargeTiedMatrix) {
   expect_dense_matches_scalar(k, k, matrix, std::int64_t{301} << 22);
   expect_dense_matches_scalar(k, k, matrix, 0);
 }
+
+// The warm start (planning/src/greedy.cpp's trip prices re-solve from the last solve's column potentials): whatever
+// the start, the matching is a minimum (brute force) and the potentials a feasible dual, tight on the matching, so
+// its prices are an optimum's.
+RC_GTEST_PROP(Hungarian, TheWarmDenseFormIsOptimalFromAnyStart, ()) {
+  const auto k = static_cast<std::size_t>(*rc::gen::inRange(1, 7));
+  std::vector<std::int32_t> matrix(k * k);
+  for (auto& x : matrix) x = *rc::gen::inRange<std::int32_t>(0, 40);
+  std::vector<std::int64_t> start(k);
+  for (auto& s : start) s = -*rc::gen::inRange<std::int64_t>(0, 60);
+  mrs::planning::detail::Potentials p;
+  bool overflow = false;
+  const auto warm = mrs::planning::detail::dense_hungarian_until<std::int32_t>(
+      k, k, matrix.data(), 0, [] { return false; }, &p, &overflow, &start);
+  RC_ASSERT(warm.has_value());
+  Matrix c(k, std::vector<std::int64_t>(k));
+  for (std::size_t i = 0; i < k; ++i)
+    for (std::size_t j = 0; j < k; ++j) c[i][j] = matrix[i * k + j];
+  RC_ASSERT(cost_of(c, *warm) == brute_force_minimum(c));
+  for (std::size_t i = 0; i < k; ++i) {
+    for (std::size_t j = 0; j < k; ++j) RC_ASSERT(p.row[i] + p.column[j] <= c[i][j]);
+    RC_ASSERT(p.row[i] + p.column[(*warm)[i]] == c[i][(*warm)[i]]);
+  }
+}
