@@ -181,7 +181,11 @@ void Greedy::reprice() {
 bool Greedy::solve_trip_prices(const std::vector<std::size_t>& r, const std::vector<Cell>& col,
                                Potentials& potentials) {
   const std::size_t m = col.size();
-  std::vector<std::int16_t> matrix(r.size() * m);  // (entries below 4 * 3 * the box's side)
+  // Entries of at most (3 + 3) times the box's longest side: 16 bits hold them below 5461 cells across (else the
+  // prices stay as they are).
+  const Cell side = box_high_ - box_low_;
+  if (std::max({side.x, side.y, side.z}) >= 5461) return false;
+  std::vector<std::int16_t> matrix(r.size() * m);
   for (std::size_t i = 0; i < r.size(); ++i) {
     const Cell a = pos_[r[i]];
     for (std::size_t j = 0; j < m; ++j) {
