@@ -81,6 +81,14 @@ Greedy::Greedy(const std::vector<Cell>& start, const std::vector<Cell>& goal, co
   }
   if (priced_ && colour_count_.size() == 1) {
     flood_candidates_ = std::max(kFloodCandidates, pos_.size() / kFloodCandidatesPer);
+    long_pairs_ = !pairs_ && pos_.size() > kLongPairsFrom;
+    if (long_pairs_) {
+      free_ = ScratchGrid(box_low_, box_high_);
+      // The start's column potentials scaled to the trips' cost: kTripScale * move_distance is at most that cost,
+      // so they are feasible for it (solve_trip_prices()'s warm start).
+      trip_dual_ = Grid(low - margin, high + margin);
+      for (const Cell c : goal) trip_dual_.set(c, kTripScale * offset_.at(c));
+    }
   }
   on_goal_.assign(pos_.size(), 0);
   off_goal_count_ = pos_.size();
@@ -88,6 +96,12 @@ Greedy::Greedy(const std::vector<Cell>& start, const std::vector<Cell>& goal, co
   std::mt19937_64 rng(seed);
   tie_.resize(pos_.size());
   for (auto& t : tie_) t = rng();
+}
+
+bool Greedy::long_trip(const Found& f) const {
+  if (f.path.size() < kLongTrip || on_goal(f.module)) return false;
+  const Cell o = f.path.back().to - pos_[f.module];
+  return (o.x != 0) + (o.y != 0) + (o.z != 0) >= 2;
 }
 
 void Greedy::index_box() {
@@ -141,20 +155,61 @@ void Greedy::reprice() {
     const std::vector<Cell>& col = columns[k];
     if (r.empty() || r.size() != col.size()) continue;
     Potentials potentials;
-    const auto cost = [&](std::size_t i, std::size_t j) { return move_distance(pos_[r[i]], col[j]); };
-    if (!rectangular_hungarian_until(
-            r.size(), col.size(), cost, [] { return false; }, &potentials))
-      continue;
+    std::int64_t scale = 1;
+    if (long_pairs_) {
+      if (!solve_trip_prices(r, col, potentials)) continue;
+      scale = kTripScale;
+    } else {
+      const auto cost = [&](std::size_t i, std::size_t j) { return move_distance(pos_[r[i]], col[j]); };
+      if (!rectangular_hungarian_until(
+              r.size(), col.size(), cost, [] { return false; }, &potentials))
+        continue;
+    }
     for (std::size_t i = 0; i < r.size(); ++i) {
-      module_price_[r[i]] = static_cast<int>(std::clamp<std::int64_t>(potentials.row[i], 0, 1 << 20));
+      module_price_[r[i]] = static_cast<int>(std::clamp<std::int64_t>(potentials.row[i] / scale, 0, 1 << 20));
     }
     for (std::size_t j = 0; j < col.size(); ++j) {
-      offset_.set(col[j], static_cast<std::int32_t>(std::clamp<std::int64_t>(-potentials.column[j], 0, 1 << 20)));
+      offset_.set(col[j],
+                  static_cast<std::int32_t>(std::clamp<std::int64_t>(-potentials.column[j] / scale, 0, 1 << 20)));
     }
   }
   for (auto& f : flood_states_) f.reset();  // the floods are seeded at the prices
   for (auto& f : spare_states_) f.reset();
   next_round_.reset();
+}
+
+bool Greedy::solve_trip_prices(const std::vector<std::size_t>& r, const std::vector<Cell>& col,
+                               Potentials& potentials) {
+  const std::size_t m = col.size();
+  // Entries of at most (3 + 3) times the box's longest side: 16 bits hold them below 5461 cells across (else the
+  // prices stay as they are).
+  const Cell side = box_high_ - box_low_;
+  if (std::max({side.x, side.y, side.z}) >= 5461) return false;
+  std::vector<std::int16_t> matrix(r.size() * m);
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    const Cell a = pos_[r[i]];
+    for (std::size_t j = 0; j < m; ++j) {
+      const Cell d = col[j] - a;
+      const int dx = std::abs(d.x);
+      const int dy = std::abs(d.y);
+      const int dz = std::abs(d.z);
+      const int l1 = dx + dy + dz;
+      const int md = std::max({dx, dy, dz, (l1 + 1) / 2});  // move_distance
+      matrix[i * m + j] = static_cast<std::int16_t>(kTripMd * md + kTripL1 * l1);
+    }
+  }
+  // Warm: from the column potentials of the last solve (the start's, scaled, the first time), which still fit the
+  // cells left (the modules still off the goal mostly stand where they stood).
+  std::vector<std::int64_t> start(m);
+  for (std::size_t j = 0; j < m; ++j) start[j] = -std::int64_t{trip_dual_.at(col[j])};
+  bool overflow = false;
+  if (!dense_hungarian_until<std::int32_t>(
+          r.size(), m, matrix.data(), 0, [] { return false; }, &potentials, &overflow, &start))
+    return false;
+  for (std::size_t j = 0; j < m; ++j) {
+    trip_dual_.set(col[j], static_cast<std::int32_t>(std::clamp<std::int64_t>(-potentials.column[j], 0, 1 << 28)));
+  }
+  return true;
 }
 
 SearchOutcome Greedy::run(const StopFn& stop) {
@@ -183,9 +238,12 @@ SearchOutcome Greedy::run(const StopFn& stop) {
     if (fewest_at > 0) moves.resize(fewest_at);  // (a run that never got below the start keeps its moves)
     return std::move(moves);
   };
-  const bool repricing =
-      priced_ && colour_count_.size() > 1 && pos_.size() > kRepriceFrom && pos_.size() <= kRepriceModules;
-  std::size_t reprice_at = repricing ? off_goal() * kRepriceShare / 8 : 0;
+  const bool repricing = long_pairs_ || (priced_ && colour_count_.size() > 1 && pos_.size() > kRepriceFrom &&
+                                         pos_.size() <= kRepriceModules);
+  const std::size_t share = long_pairs_ ? kLongRepriceShare : kRepriceShare;
+  std::size_t reprices_left = long_pairs_ ? kLongReprices : std::numeric_limits<std::size_t>::max();
+  if (long_pairs_) reprice();  // the trips' prices (reprice()) from the start
+  std::size_t reprice_at = repricing ? off_goal() * share / 8 : 0;
   while (off_goal() > 0) {
     if (const std::size_t off = off_goal(); off < fewest_off) {
       fewest_off = off;
@@ -201,9 +259,10 @@ SearchOutcome Greedy::run(const StopFn& stop) {
       out.partial = dead_end();
       return out;
     }
-    if (repricing && off_goal() <= reprice_at && off_goal() >= kRepriceMinimum) {
+    if (repricing && reprices_left > 0 && off_goal() <= reprice_at && off_goal() >= kRepriceMinimum) {
       reprice();
-      reprice_at = off_goal() * kRepriceShare / 8;
+      --reprices_left;
+      reprice_at = off_goal() * share / 8;
     }
     if (++rounds > round_limit || expansions_ > expansion_limit) {
       out.note = "greedy: stuck with " + std::to_string(off_goal()) + " modules off the goal after " +
@@ -255,7 +314,7 @@ SearchOutcome Greedy::run(const StopFn& stop) {
       out.partial = dead_end();
       return out;
     }
-    if (pairs_) {
+    if (pairs_ || (long_pairs_ && long_trip(*found))) {
       if (auto pair = pair_round(*found)) {
         moves.insert(moves.end(), pair->begin(), pair->end());
         continue;

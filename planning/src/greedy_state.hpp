@@ -37,12 +37,64 @@
 #include <queue>
 #include <random>
 #include <unordered_map>
+#include "hungarian.hpp"
 #include "lattice.hpp"
 #include "search.hpp"
 
 namespace mrs::planning::detail {
 
 inline constexpr int kUnreached = std::numeric_limits<int>::max();
+
+// 64-bit keys (never ~0) to 32-bit values: open addressing, linear probing, cleared in the time of its entries
+// (pair_route()'s nodes: the search's std::unordered_map, its allocations and lookups, were a third of its time).
+class FlatIndex {
+ public:
+  void clear() {
+    for (const std::size_t s : used_) keys_[s] = kEmpty;
+    used_.clear();
+  }
+  // The value of `key`, or -1.
+  [[nodiscard]] std::int32_t find(std::uint64_t key) const {
+    if (keys_.empty()) return -1;
+    for (std::size_t s = slot(key);; s = (s + 1) & mask_) {
+      if (keys_[s] == key) return values_[s];
+      if (keys_[s] == kEmpty) return -1;
+    }
+  }
+  void set(std::uint64_t key, std::int32_t value) {
+    if ((used_.size() + 1) * 2 > keys_.size()) grow();
+    std::size_t s = slot(key);
+    while (keys_[s] != kEmpty && keys_[s] != key) s = (s + 1) & mask_;
+    if (keys_[s] == kEmpty) {
+      keys_[s] = key;
+      used_.push_back(s);
+    }
+    values_[s] = value;
+  }
+
+ private:
+  static constexpr std::uint64_t kEmpty = ~std::uint64_t{0};
+  [[nodiscard]] std::size_t slot(std::uint64_t key) const {
+    return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ULL) >> shift_);
+  }
+  void grow() {
+    std::vector<std::pair<std::uint64_t, std::int32_t>> entries;
+    for (const std::size_t s : used_) entries.emplace_back(keys_[s], values_[s]);
+    const std::size_t size = std::max<std::size_t>(std::size_t{1} << 12, keys_.size() * 2);
+    keys_.assign(size, kEmpty);
+    values_.assign(size, -1);
+    used_.clear();
+    mask_ = size - 1;
+    shift_ = 64;
+    for (std::size_t k = size; k > 1; k >>= 1) --shift_;
+    for (const auto& [key, value] : entries) set(key, value);
+  }
+  std::vector<std::uint64_t> keys_;
+  std::vector<std::int32_t> values_;
+  std::vector<std::size_t> used_;
+  std::size_t mask_ = 0;
+  int shift_ = 64;
+};
 
 struct Found {
   std::size_t module = 0;
@@ -276,8 +328,11 @@ class Greedy {
   // m, so one breadth-first search per neighbour runs, interleaved one expansion at a time: searches that meet
   // join; the answer is yes when all have joined, no when a joined group runs out of cells first. Each search
   // stops at the smaller side: a dangling branch is exhausted after its own size, and neighbours joined by a
-  // short cycle meet after a few cells, instead of a pass over all modules per question.
-  bool others_connected_without(std::size_t m);
+  // short cycle meet after a few cells, instead of a pass over all modules per question. With `also` (pair
+  // travel): the modules other than m and `also`, from the face neighbours of both (every component of that rest
+  // holds one); false when that rest is empty (a full pass per pair tried was 7 % of the 4000-module pair's time).
+  bool others_connected_without(std::size_t m, std::size_t also = kNone);
+  static constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
 
   // A module on a goal cell moves into an empty goal cell, if a normal round is possible afterwards.
   std::optional<Found> unlock();
@@ -299,9 +354,6 @@ class Greedy {
                                                   bool need_round);
 
   // --- Pair travel -------------------------------------------------------------------------------------------
-
-  // Is the configuration without modules a and b connected (and not empty)?
-  bool connected_without(std::size_t a, std::size_t b) const;
 
   // Free-space move distance (6 slides and 12 diagonal steps, obstacles ignored, i.e. move_distance) to the nearest
   // empty goal cell: an admissible, consistent heuristic for each module of a pair. free_flood() lists the empty
@@ -338,7 +390,23 @@ class Greedy {
   // start's prices go stale as the structure changes under the rounds (planning/README.md, "Priced rounds"). Up to
   // kRepriceFrom modules the portfolio runs eight orders instead, and there it dead-ended the priced runs of the
   // overlapped 100-module wheel into snake (tests/planning/labelled_test.cpp).
+  //
+  // Priced unlabelled runs above kLongPairsFrom modules (long_pairs_) re-solve too, from the start and then at each
+  // kLongRepriceShare / 8 of the modules off the goal, kLongReprices times, under the trips' cost (kTripMd *
+  // move_distance + kTripL1 * L1) / kTripScale instead of move_distance alone (solve_trip_prices()): a lone module
+  // on a flat face pays two moves per diagonal step, so a trip costs between its move distance and its L1
+  // distance, and priced by move distance alone the rounds sent the modules on the long diagonal trips that the
+  // optimum's pairing prefers (planning/README.md, "Priced rounds"). On the 4000-module pairs (seeds 1/2, 3/4,
+  // 5/6), with kLongPairExpansions 3000: 10 106 / 10 119 / 10 151 -> see planning/README.md.
   void reprice();
+  // The Hungarian algorithm on the trips' cost (dense, 16-bit, hungarian.hpp), warm from trip_dual_; keeps its
+  // column potentials there (at kTripScale).
+  bool solve_trip_prices(const std::vector<std::size_t>& r, const std::vector<Cell>& col, Potentials& potentials);
+  static constexpr int kTripMd = 3;
+  static constexpr int kTripL1 = 1;
+  static constexpr int kTripScale = kTripMd + kTripL1;
+  static constexpr std::size_t kLongRepriceShare = 6;
+  static constexpr std::size_t kLongReprices = 8;
   static constexpr std::size_t kRepriceShare = 6;
   static constexpr std::size_t kRepriceMinimum = 8;
   static constexpr std::size_t kRepriceModules = 2000;
@@ -357,6 +425,19 @@ class Greedy {
   static constexpr std::size_t kUnlockTries = 24;
   static constexpr std::size_t kHoleExits = 16;
   static constexpr std::size_t kHoleSearch = 4096;
+  // Long pairs (priced unlabelled runs above kLongPairsFrom modules, where pair travel is otherwise off): pair travel
+  // is tried only after a round whose off-goal mover's trip has at least kLongTrip moves and ends off its start
+  // cell along two or three axes (a lone module crossing a flat face pays two moves per diagonal step,
+  // planning/README.md "Priced rounds"), with its best-ranked partner only and kLongPairExpansions nodes. The
+  // pair's search pays the two cells' prices on arrival, as a priced single trip does, and is compared with the
+  // two single trips' moves plus prices: unpriced, the pairs filled the near holes the optimum leaves to the
+  // modules beside them (the 4000-module pair 10273 -> 10687 moves at kLongTrip 6; priced 10220).
+  [[nodiscard]] bool long_trip(const Found& f) const;
+  [[nodiscard]] int pair_price(Cell c) const { return long_pairs_ ? offset_of(c) : 0; }
+  static constexpr std::size_t kLongPairsFrom = 2048;
+  static constexpr std::size_t kLongTrip = 3;
+  static constexpr std::size_t kLongPairPartners = 1;
+  static constexpr std::size_t kLongPairExpansions = 3000;
   static constexpr std::size_t kPairPartners = 4;
   static constexpr std::size_t kPairExpansions = 50'000;
 
@@ -403,6 +484,7 @@ class Greedy {
   std::vector<std::uint64_t> tie_;
   bool outskirts_first_ = true;
   bool pairs_ = false;
+  bool long_pairs_ = false;  // pair travel on long trips only (long_trip())
   bool farthest_first_ = false;
   bool functional_first_ = true;
   ScratchGrid route_;                                       // route()'s search tree
@@ -415,13 +497,15 @@ class Greedy {
   std::vector<char> articulation_;
   std::optional<std::pair<std::uint64_t, Found>> next_round_;  // a round found by unlock(), for its state
   ScratchGrid free_;                                           // free_distance()'s memo (pair travel only)
+  FlatIndex pair_index_;                                       // pair_route(): node index by pair_key
   std::vector<Cell> near_goals_;                               // free_flood(): the empty goal cells
-  std::vector<Cell> in_reach_;                                 // those within the budget of free_from_
+  std::vector<std::pair<int, Cell>> in_reach_;  // those within the budget of free_from_, by their estimate from it
   Cell free_from_{0, 0, 0};
   std::size_t free_budget_ = 0;
   std::vector<std::vector<Cell>> levels_;  // flood()'s bucket queue
   bool priced_ = false;                    // the optimal assignment's prices guide the rounds
   Grid offset_;                            // per goal cell: -v, its price as a flood offset
+  Grid trip_dual_;                         // per goal cell: -v of the last solve_trip_prices() (at kTripScale)
   std::vector<int> module_price_;          // per module: u
   Cell box_low_;
   Cell box_high_;
@@ -432,7 +516,7 @@ class Greedy {
   std::size_t evictions_ = 0;
   std::vector<std::uint32_t> label_;  // others_connected_without(): search per module, by stamp
   std::uint32_t label_stamp_ = 0;
-  std::array<std::vector<std::size_t>, 6> bfs_queues_;
+  std::array<std::vector<std::size_t>, 12> bfs_queues_;
   std::vector<std::uint32_t> seen_near_;  // flood(): modules off the goal passed, by stamp
   std::uint32_t near_stamp_ = 0;
 };
