@@ -414,6 +414,37 @@ std::string fronts_elsewhere(const graph::Configuration& start, const graph::Con
   return said;
 }
 
+// Walled in: plans the rest from where the fronts stopped, schedules it and appends its steps to `fronts`; false
+// when the rest is not planned. Says what it did in `note`, and names the rest's planner in `rest_by`.
+bool append_rest(const graph::Configuration& start, const graph::Configuration& goal, const PlanParams& params,
+                 const ScheduleParams& sp, std::size_t unsettled, Plan& fronts, std::string& note,
+                 std::string& rest_by) {
+  const graph::Configuration mid = played(start, fronts, start.design().name());
+  PlanParams rest = params;
+  rest.placement = Placement::as_given;
+  const PlanResult rr = plan(mid, apply_placement(goal, fronts.placement), rest);
+  if (rr.status != Status::solved) {
+    note += "; fronts walled in, the rest unplanned";
+    return false;
+  }
+  rest_by = rr.answered_by;
+  const ScheduleResult rs = schedule(mid, rr.plan, sp);
+  const std::size_t offset = fronts.moves.size();
+  fronts.moves.insert(fronts.moves.end(), rs.plan.moves.begin(), rs.plan.moves.end());
+  for (const std::vector<std::size_t>& step : *rs.plan.steps) {
+    std::vector<std::size_t> shifted;
+    for (const std::size_t i : step) shifted.push_back(i + offset);
+    fronts.steps->push_back(std::move(shifted));
+  }
+  for (std::size_t m = 0; m < fronts.actions.size(); ++m) fronts.actions[m] += rs.plan.actions[m];
+  fronts.assignment = rr.plan.assignment;
+  note += "; fronts walled in after " + std::to_string(offset == 0 ? 0 : fronts.steps->size() - rs.plan.steps->size()) +
+          " steps with " + std::to_string(unsettled) + " modules to go, finished by " + rr.answered_by + " in " +
+          std::to_string(rs.plan.steps->size()) + " steps";
+  if (start.module_count() <= kRetimeWholeModules) note += retime_whole(start, sp, fronts);
+  return true;
+}
+
 // Above this many modules the fronts run before the sequential plan is packed, and a complete, checked front plan
 // answers without the packing: there the fronts finish far below any packing measured (polycube pairs, 44 steps
 // against 97 at 2000 modules, 69 against 238-249 at 4000), whose 1.9-4.5 s at 4000 were spent for nothing.
@@ -506,37 +537,7 @@ PlanResult plan_parallel(const graph::Configuration& start, const graph::Configu
   }
   if (f && (f->complete || f->plan.steps->size() + 1 < scheduled.steps->size())) {
     fronts = std::move(f->plan);
-    if (!f->complete) {
-      // Walled in: plan the rest from where the fronts stopped, schedule it, and append its steps.
-      std::vector<graph::Module> modules(start.design().modules().begin(), start.design().modules().end());
-      for (const Move& m : fronts->moves) modules[m.module.index()].cell = m.to;
-      const graph::Configuration mid =
-          graph::Configuration::from_design(graph::Design::with_face_links(start.design().name(), std::move(modules)));
-      PlanParams rest = params;
-      rest.placement = Placement::as_given;
-      const PlanResult rr = plan(mid, apply_placement(goal, fronts->placement), rest);
-      if (rr.status == Status::solved) {
-        rest_by = rr.answered_by;
-        const ScheduleResult rs = schedule(mid, rr.plan, sp);
-        const std::size_t offset = fronts->moves.size();
-        fronts->moves.insert(fronts->moves.end(), rs.plan.moves.begin(), rs.plan.moves.end());
-        for (const std::vector<std::size_t>& step : *rs.plan.steps) {
-          std::vector<std::size_t> shifted;
-          for (const std::size_t i : step) shifted.push_back(i + offset);
-          fronts->steps->push_back(std::move(shifted));
-        }
-        for (std::size_t m = 0; m < fronts->actions.size(); ++m) fronts->actions[m] += rs.plan.actions[m];
-        fronts->assignment = rr.plan.assignment;
-        note += "; fronts walled in after " +
-                std::to_string(offset == 0 ? 0 : fronts->steps->size() - rs.plan.steps->size()) + " steps with " +
-                std::to_string(f->unsettled) + " modules to go, finished by " + rr.answered_by + " in " +
-                std::to_string(rs.plan.steps->size()) + " steps";
-        if (start.module_count() <= kRetimeWholeModules) note += retime_whole(start, sp, *fronts);
-      } else {
-        fronts.reset();
-        note += "; fronts walled in, the rest unplanned";
-      }
-    }
+    if (!f->complete && !append_rest(start, goal, params, sp, f->unsettled, *fronts, note, rest_by)) fronts.reset();
   }
   if (fronts) {
     const proofs::PlanCheckResult c =
