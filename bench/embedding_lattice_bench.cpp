@@ -56,50 +56,6 @@ double median(std::vector<double> v) {
   return v.size() % 2 == 1 ? v[v.size() / 2] : (v[v.size() / 2 - 1] + v[v.size() / 2]) / 2;
 }
 
-/// `design` with each link replaced by a path of 1-3 new plain modules (seeded), ids shuffled, plus `extra` of the
-/// link count as new links between random non-adjacent modules; no cells (an abstract design). The design embeds
-/// in it: each module on its copy, each link along its path.
-Design subdivision(const Design& design, std::uint64_t seed, double extra) {
-  std::mt19937_64 rng(seed);
-  std::vector<mrs::graph::Module> modules;
-  for (const auto& m : design.modules()) modules.push_back({m.label, m.functions, std::nullopt, std::nullopt});
-  std::vector<std::pair<std::size_t, std::size_t>> links;
-  for (const auto& link : design.links()) {
-    std::size_t previous = link.a.index();
-    const std::size_t inner = 1 + rng() % 3;
-    for (std::size_t k = 0; k < inner; ++k) {
-      mrs::graph::Module m;
-      m.label = mrs::graph::ModuleLabel("s" + std::to_string(modules.size()));
-      links.emplace_back(previous, modules.size());
-      previous = modules.size();
-      modules.push_back(std::move(m));
-    }
-    links.emplace_back(previous, link.b.index());
-  }
-  std::set<std::pair<std::size_t, std::size_t>> present;
-  for (const auto& [a, b] : links) present.insert({std::min(a, b), std::max(a, b)});
-  const auto wanted = static_cast<std::size_t>(extra * static_cast<double>(links.size()));
-  for (std::size_t added = 0, tries = 0; added < wanted && tries < 100 * (wanted + 1); ++tries) {
-    const std::size_t a = rng() % modules.size(), b = rng() % modules.size();
-    if (a == b || !present.insert({std::min(a, b), std::max(a, b)}).second) continue;
-    links.emplace_back(a, b);
-    ++added;
-  }
-  std::vector<std::size_t> order(modules.size());
-  std::iota(order.begin(), order.end(), std::size_t{0});
-  std::shuffle(order.begin(), order.end(), rng);  // order[new id] = old id
-  std::vector<std::size_t> new_id(modules.size());
-  for (std::size_t i = 0; i < order.size(); ++i) new_id[order[i]] = i;
-  std::vector<mrs::graph::Module> shuffled;
-  for (const std::size_t old : order) shuffled.push_back(modules[old]);
-  std::vector<mrs::graph::Link> out;
-  for (const auto& [a, b] : links) {
-    out.push_back({mrs::graph::ModuleId{static_cast<std::uint32_t>(new_id[a])},
-                   mrs::graph::ModuleId{static_cast<std::uint32_t>(new_id[b])}});
-  }
-  return Design::with_links(design.name() + "-subdivided", std::move(shuffled), std::move(out));
-}
-
 const std::vector<std::vector<const char*>>& scenario_kinds() {
   static const std::vector<std::vector<const char*>> kinds{
       {"chair", "table", "cane"}, {"mtran-chair", "wall", "stroller"}, {"boat", "wheel", "snake"}};
@@ -125,7 +81,7 @@ std::vector<ts::LatticePair> bench_family(const std::string& name) {
       for (const char* kind : kinds) {
         for (const std::size_t n : {40, 50}) {
           const Design sub = mrs::graph::make_design(kind, n);
-          Design super = subdivision(sub, seed++, extra);
+          Design super = mrs::test_support::subdivision(sub, seed++, extra);
           pairs.push_back({name, std::string(kind) + " " + std::to_string(n), sub, std::move(super), "yes"});
         }
       }

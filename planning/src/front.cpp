@@ -300,13 +300,7 @@ std::vector<std::pair<std::uint32_t, Option>> choose_moves(
   std::vector<std::pair<std::uint32_t, Option>> chosen;
   std::size_t searches = 0;
   // Whether the step allows move o: its cells unused by the step's other moves, its supports staying.
-  const auto allowed = [&](const Option& o) {
-    if (used.contains(o.to)) return false;
-    bool ok = true;
-    for (std::size_t k = 0; k < o.corner_count && ok; ++k) ok = !used.contains(o.corners[k]);
-    for (std::size_t k = 0; k < o.lean_count && ok; ++k) ok = lat.is_static(o.leans[k]);
-    return ok;
-  };
+  const auto allowed = [&](const Option& o) { return step_allows(o, used, lat); };
   // A move one level down field f from `from` that the step allows, if any.
   std::vector<Option> opts;
   const auto down = [&](const std::vector<std::int32_t>* f, Cell from) -> const Option* {

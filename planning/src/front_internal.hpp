@@ -44,6 +44,18 @@ struct Option {
 // (cleared first; a buffer the caller reuses, the A* searches make millions of these calls).
 void options_from(const Lattice& lat, Cell from, std::vector<Option>& out);
 
+// Whether a step whose moves so far use the cells in `used` allows move o: its target and corners unused, every
+// module it leans on staying in this step.
+[[nodiscard]] inline bool step_allows(const Option& o, const std::unordered_map<Cell, char, graph::CellHash>& used,
+                                      const Lattice& lat) {
+  if (used.contains(o.to)) return false;
+  for (std::size_t k = 0; k < o.corner_count; ++k)
+    if (used.contains(o.corners[k])) return false;
+  for (std::size_t k = 0; k < o.lean_count; ++k)
+    if (!lat.is_static(o.leans[k])) return false;
+  return true;
+}
+
 // The robot as the fronts move it: every module's kind and cell, the placed goal and which of it is filled.
 struct Fronts {
   explicit Fronts(Holders h) : lat(std::move(h)) {}

@@ -235,13 +235,7 @@ void choose_bubbles(Fronts& fr, Routes& r, std::unordered_map<Cell, char, graph:
                     std::vector<std::pair<std::uint32_t, Option>>& chosen, std::size_t step_no, std::size_t& searches,
                     std::size_t search_cap) {
   Lattice& lat = fr.lat;
-  const auto allowed = [&](const Option& o) {
-    if (used.contains(o.to)) return false;
-    bool ok = true;
-    for (std::size_t k = 0; k < o.corner_count && ok; ++k) ok = !used.contains(o.corners[k]);
-    for (std::size_t k = 0; k < o.lean_count && ok; ++k) ok = lat.is_static(o.leans[k]);
-    return ok;
-  };
+  const auto allowed = [&](const Option& o) { return step_allows(o, used, lat); };
   const auto l1 = [](Cell a, Cell b) { return std::abs(a.x - b.x) + std::abs(a.y - b.y) + std::abs(a.z - b.z); };
   for (std::size_t h = 0; h < fr.placed.size(); ++h) {
     const std::uint32_t o = r.owner_of[h];

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <map>
+#include <numeric>
 #include <random>
 #include <set>
 #include <stdexcept>
@@ -210,6 +211,47 @@ std::vector<LatticePair> lattice_family(const std::string& name) {
   }
   for (auto& p : pairs) p.family = name;
   return pairs;
+}
+
+graph::Design subdivision(const graph::Design& design, std::uint64_t seed, double extra) {
+  std::mt19937_64 rng(seed);
+  std::vector<graph::Module> modules;
+  for (const auto& m : design.modules()) modules.push_back({m.label, m.functions, std::nullopt, std::nullopt});
+  std::vector<std::pair<std::size_t, std::size_t>> links;
+  for (const auto& link : design.links()) {
+    std::size_t previous = link.a.index();
+    const std::size_t inner = 1 + rng() % 3;
+    for (std::size_t k = 0; k < inner; ++k) {
+      graph::Module m;
+      m.label = graph::ModuleLabel("s" + std::to_string(modules.size()));
+      links.emplace_back(previous, modules.size());
+      previous = modules.size();
+      modules.push_back(std::move(m));
+    }
+    links.emplace_back(previous, link.b.index());
+  }
+  std::set<std::pair<std::size_t, std::size_t>> present;
+  for (const auto& [a, b] : links) present.insert({std::min(a, b), std::max(a, b)});
+  const auto wanted = static_cast<std::size_t>(extra * static_cast<double>(links.size()));
+  for (std::size_t added = 0, tries = 0; added < wanted && tries < 100 * (wanted + 1); ++tries) {
+    const std::size_t a = rng() % modules.size(), b = rng() % modules.size();
+    if (a == b || !present.insert({std::min(a, b), std::max(a, b)}).second) continue;
+    links.emplace_back(a, b);
+    ++added;
+  }
+  std::vector<std::size_t> order(modules.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::shuffle(order.begin(), order.end(), rng);  // order[new id] = old id
+  std::vector<std::size_t> new_id(modules.size());
+  for (std::size_t i = 0; i < order.size(); ++i) new_id[order[i]] = i;
+  std::vector<graph::Module> shuffled;
+  for (const std::size_t old : order) shuffled.push_back(modules[old]);
+  std::vector<graph::Link> out;
+  for (const auto& [a, b] : links) {
+    out.push_back({graph::ModuleId{static_cast<std::uint32_t>(new_id[a])},
+                   graph::ModuleId{static_cast<std::uint32_t>(new_id[b])}});
+  }
+  return graph::Design::with_links(design.name() + "-subdivided", std::move(shuffled), std::move(out));
 }
 
 }  // namespace mrs::test_support

@@ -38,4 +38,10 @@ struct LatticePair {
 /// The pairs of one family (see the table above). Deterministic; throws std::invalid_argument for an unknown name.
 [[nodiscard]] std::vector<LatticePair> lattice_family(const std::string& name);
 
+/// `design` with each link replaced by a path of 1-3 new plain modules (seeded), ids shuffled, plus `extra` of the
+/// link count as new links between random non-adjacent modules; no cells (an abstract design). The design embeds in
+/// it: each module on its copy, each link along its path. The bench's `subdivided` (extra 0) and `subdivided-extra`
+/// (extra 0.1) families, and the tests that rebuild their pairs by seed.
+[[nodiscard]] graph::Design subdivision(const graph::Design& design, std::uint64_t seed, double extra);
+
 }  // namespace mrs::test_support
