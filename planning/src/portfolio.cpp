@@ -654,7 +654,9 @@ PlanResult plan(const graph::Configuration& start, const graph::Configuration& g
       marched->answered_by = "march";
       return answer(std::move(*marched));
     }
-  } else {
+  } else if (params.placement != Placement::as_given) {
+    // As given means that placement and no other (SPEC §5): above the march's size an as-given goal goes straight
+    // to the complete fallback instead of being moved.
     const std::size_t retries = start.module_count() > kLargeInstance ? kLargeRetryPlacements : kRetryPlacements;
     std::size_t tried = 0;
     for (const graph::Pose& other : detail::overlap_placements(start, goal_as_given, retries + 1, heuristics_stop)) {
