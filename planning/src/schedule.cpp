@@ -422,6 +422,9 @@ bool append_rest(const graph::Configuration& start, const graph::Configuration& 
   const graph::Configuration mid = played(start, fronts, start.design().name());
   PlanParams rest = params;
   rest.placement = Placement::as_given;
+  // The heuristics only: the complete fallback's plan of a few modules left is a whole-robot reshaping (3 modules
+  // on polycube 3 -> 4000: 11927 steps, 72 s), far worse than the packed sequential plan the caller falls back on.
+  if (rest.planner == Planner::automatic) rest.planner = Planner::greedy;
   const PlanResult rr = plan(mid, apply_placement(goal, fronts.placement), rest);
   if (rr.status != Status::solved) {
     note += "; fronts walled in, the rest unplanned";
