@@ -98,11 +98,7 @@ Greedy::Greedy(const std::vector<Cell>& start, const std::vector<Cell>& goal, co
   for (auto& t : tie_) t = rng();
 }
 
-bool Greedy::long_trip(const Found& f) const {
-  if (f.path.size() < kLongTrip || on_goal(f.module)) return false;
-  const Cell o = f.path.back().to - pos_[f.module];
-  return (o.x != 0) + (o.y != 0) + (o.z != 0) >= 2;
-}
+bool Greedy::long_trip(const Found& f) const { return f.path.size() >= kLongTrip && !on_goal(f.module); }
 
 void Greedy::index_box() {
   const Cell pad{kPad, kPad, kPad};

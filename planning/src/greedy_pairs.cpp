@@ -150,6 +150,11 @@ std::optional<std::vector<CellMove>> Greedy::pair_round(const Found& single) {
         if (w < 0 || static_cast<std::size_t>(w) == a) continue;
         const auto b = static_cast<std::size_t>(w);
         if (on_goal(b)) continue;
+        if (long_pairs_) {
+          // Long pairs: the neighbour nearest the first's target, which the two can travel towards together.
+          partners.emplace_back(move_distance(pos_[b], single.path.back().to), b);
+          continue;
+        }
         const int d = flood(colour_[b]).at(pos_[b]);
         partners.emplace_back(d < 0 ? kUnreached : d, b);
       }

@@ -426,17 +426,21 @@ class Greedy {
   static constexpr std::size_t kHoleExits = 16;
   static constexpr std::size_t kHoleSearch = 4096;
   // Long pairs (priced unlabelled runs above kLongPairsFrom modules, where pair travel is otherwise off): pair travel
-  // is tried only after a round whose off-goal mover's trip has at least kLongTrip moves and ends off its start
-  // cell along two or three axes (a lone module crossing a flat face pays two moves per diagonal step,
-  // planning/README.md "Priced rounds"), with its best-ranked partner only and kLongPairExpansions nodes. The
+  // is tried only after a round whose off-goal mover's trip has at least kLongTrip moves (a lone module crossing a
+  // flat face pays two moves per diagonal step, planning/README.md "Priced rounds"), with its kLongPairPartners
+  // off-goal neighbours nearest (move_distance) to the mover's target, kLongPairExpansions nodes each. The
   // pair's search pays the two cells' prices on arrival, as a priced single trip does, and is compared with the
   // two single trips' moves plus prices: unpriced, the pairs filled the near holes the optimum leaves to the
-  // modules beside them (the 4000-module pair 10273 -> 10687 moves at kLongTrip 6; priced 10220).
+  // modules beside them (the 4000-module pair 10273 -> 10687 moves at kLongTrip 6; priced 10220). Ranked by the
+  // flood (the partner's own nearest hole plus price), one partner, trips ending off the mover's cell along two or
+  // three axes only: 9898 / 9648 / 9667 moves on the pairs (seeds 1/2, 3/4, 5/6); as now 9727 / 9598 / 9654
+  // (a partner near the target travels the same way: under the old ranking, 466 of the 590 failed pair searches on
+  // seeds 1/2 stopped at the budget, not cheaper than the two single trips, the other 124 at the node limit).
   [[nodiscard]] bool long_trip(const Found& f) const;
   [[nodiscard]] int pair_price(Cell c) const { return long_pairs_ ? offset_of(c) : 0; }
   static constexpr std::size_t kLongPairsFrom = 2048;
   static constexpr std::size_t kLongTrip = 3;
-  static constexpr std::size_t kLongPairPartners = 1;
+  static constexpr std::size_t kLongPairPartners = 2;
   static constexpr std::size_t kLongPairExpansions = 3000;
   static constexpr std::size_t kPairPartners = 4;
   static constexpr std::size_t kPairExpansions = 50'000;
