@@ -18,12 +18,12 @@
 #include "adjacency.hpp"
 #include "topological_arcs.hpp"
 #include "topological_routes.hpp"
+#include "topological_signature.hpp"
 #include "mrs/graph/rotation.hpp"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <deque>
 #include <map>
 #include <queue>
 #include <random>
@@ -122,6 +122,10 @@ class Topological : ArcRoutes {
     for (std::size_t v = 0; v < n2_; ++v)
       plain_chain2_[v] = adj2_[v].size() == 2 && super_.modules()[v].functions.empty() ? 1 : 0;
     size_route_buffers();
+    if (!geometric_) {
+      signature_ = signature_mismatch(adj1_, adj2_, chain_, plain_chain2_, class_of_, classes_of_super_,
+                                      class_functions_.size(), kMaxSignaturePairs);
+    }
     return true;
   }
 
@@ -226,29 +230,37 @@ class Topological : ArcRoutes {
   }
 
   // On abstract designs: free distances from `source` counted in super branch modules only (a step onto a plain
-  // module of degree 2 costs nothing, 0-1 breadth-first search), so that an arc along one subdivided chain costs 1
-  // however many modules the chain has. Unreached as in free_distances().
+  // module of degree 2 costs nothing), so that an arc along one subdivided chain costs 1 however many modules the
+  // chain has. Another arc's interior is passed at kRipDistance more per module: a value whose route crosses an arc
+  // rips it up (route_ripping), so it is that much dearer, not out of reach (table 50: the arc 17-18 took the one exit
+  // of 49's copy, and 48's copy came eighth of fourteen values). Dial's queue (steps cost 0 to 1 + kRipDistance).
+  // Unreached as in free_distances().
   void chain_distances(int source, std::vector<int>& dist) {
     dist.assign(n2_, kUnreached);
     dist[static_cast<std::size_t>(source)] = 0;
-    std::deque<int> work{source};
-    while (!work.empty()) {
-      const int x = work.front();
-      work.pop_front();
-      const int dx = dist[static_cast<std::size_t>(x)];
-      for (const int w : adj2_[static_cast<std::size_t>(x)]) {
-        const auto wi = static_cast<std::size_t>(w);
-        if (owner_[wi] != kFree && owner_[wi] != kInterior) continue;
-        const int cost = plain_chain2_[wi] ? 0 : 1;
-        if (dx + cost >= dist[wi]) continue;
-        dist[wi] = dx + cost;
-        // Reserved modules and other arcs' interiors (a value that rips that arc up) are reached, never passed.
-        if (owner_[wi] != kFree || reserved(wi)) continue;
-        if (cost == 0)
-          work.push_front(w);
-        else
-          work.push_back(w);
+    for (auto& bucket : distance_buckets_) bucket.clear();
+    distance_buckets_[0].push_back(source);
+    std::size_t queued = 1;
+    for (int d = 0; queued > 0; ++d) {
+      std::vector<int>& bucket = distance_buckets_[static_cast<std::size_t>(d) % distance_buckets_.size()];
+      for (std::size_t i = 0; i < bucket.size(); ++i) {  // a step of cost 0 lands in this bucket: by index
+        const int x = bucket[i];
+        --queued;
+        if (dist[static_cast<std::size_t>(x)] != d) continue;  // reached again more cheaply since
+        const int leave = owner_[static_cast<std::size_t>(x)] == kInterior ? kRipDistance : 0;
+        for (const int w : adj2_[static_cast<std::size_t>(x)]) {
+          const auto wi = static_cast<std::size_t>(w);
+          if (owner_[wi] != kFree && owner_[wi] != kInterior) continue;
+          const int to = d + leave + (plain_chain2_[wi] ? 0 : 1);
+          if (to >= dist[wi]) continue;
+          dist[wi] = to;
+          // Reserved modules are reached, never passed (a path through one fails the class count).
+          if (owner_[wi] == kFree && reserved(wi)) continue;
+          distance_buckets_[static_cast<std::size_t>(to) % distance_buckets_.size()].push_back(w);
+          ++queued;
+        }
       }
+      bucket.clear();
     }
   }
 
@@ -326,13 +338,17 @@ class Topological : ArcRoutes {
       const long ripped = (rip[0] >= 0 ? 1 : 0) + (rip[1] >= 0 ? 1 : 0);
       long key = total * 4 - resemblance(u, v) * 2 + target_distance(u, v) * kTargetWeight + ripped * kRipValue;
       if (noise > 0) key += mrs::uniform_int(rng_, 0, noise * 4);
-      out.push_back({key * 1024 + mrs::uniform_int(rng_, 0, 1023), static_cast<int>(v), rip});
+      // Equal keys: on abstract pairs the lower signature mismatch first (topological_signature.hpp), then random.
+      const long signature = signature_.empty() ? 0 : signature_[u * n2_ + v];
+      out.push_back(
+          {(key * kSignatureSpan + signature) * 1024 + mrs::uniform_int(rng_, 0, 1023), static_cast<int>(v), rip});
     }
     std::sort(out.begin(), out.end(), [](const Candidate& a, const Candidate& b) { return a.key < b.key; });
     if (!geometric_ && !out.empty()) {
       // Abstract pairs try only the values within kValueMargin of the best: after a wrong placement (equally near
       // copies of other modules) the far values only deepen a subtree that fails anyway; the restarts try others.
-      const long worst = (out.front().key / 1024 + kValueMargin) * 1024 + 1023;
+      constexpr long kPerKey = kSignatureSpan * 1024;
+      const long worst = (out.front().key / kPerKey + kValueMargin + 1) * kPerKey - 1;
       out.erase(std::find_if(out.begin(), out.end(), [&](const Candidate& c) { return c.key > worst; }), out.end());
     }
   }
@@ -511,8 +527,13 @@ class Topological : ArcRoutes {
   std::vector<const graph::FunctionSet*> class_functions_;
   std::vector<char> chain_;  // per sub module: 1 for a chain module (topological_arcs.hpp)
   std::vector<std::vector<std::pair<int, int>>> arcs_of_;  // per branch module: (other end, arc)
-  static constexpr long kValueMargin = 32;  // candidates(), abstract pairs: 8 steps of free distance (4 each)
-  static constexpr long kRipValue = 4;      // candidates(): per arc a value rips up (a step of free distance counts 4)
+  static constexpr long kValueMargin = 32;     // candidates(), abstract pairs: 8 steps of free distance (4 each)
+  static constexpr long kSignatureSpan = 256;  // candidates(): signature_mismatch values, 0..255, under one key
+  static constexpr std::size_t kMaxSignaturePairs = 4'000'000;  // above, no signature (its tables grow as |M1|·|M2|)
+  std::vector<std::uint8_t> signature_;   // abstract pairs: per (u, v), signature_mismatch (empty: none)
+  static constexpr int kRipDistance = 2;  // chain_distances: per interior module of another arc passed (rip-up)
+  std::array<std::vector<int>, kRipDistance + 2> distance_buckets_;  // chain_distances' ring, distance mod size
+  static constexpr long kRipValue = 4;  // candidates(): per arc a value rips up (a step of free distance counts 4)
   std::vector<graph::Cell> cell1_;
   std::vector<graph::Cell> cell2_;
   static constexpr long kTargetWeight = 2;      // per lattice step off target; a free-distance step counts 4

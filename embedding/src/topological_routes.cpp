@@ -75,23 +75,32 @@ std::vector<int> ArcRoutes::chain_path(int from, int to, int penalty) {
   buckets_[0].push_back(from);
   std::size_t queued = 1;
   // Among paths of equal cost the one with more links, that is with fewer modules other than plain degree 2: a
-  // bucket's modules all have their final cost and links when it is drained (every step costs at least 1).
-  for (int c = 0; queued > 0; ++c) {
+  // bucket's modules all have their final cost and links when it is drained (every step costs at least 1). The path
+  // ends at `to` from the module x with the cheapest end, its cost plus what x strands (stranded()).
+  int best_end = -1;
+  int best_end_cost = kUnreached;
+  for (int c = 0; queued > 0 && c < best_end_cost; ++c) {
     std::vector<int>& bucket = buckets_[static_cast<std::size_t>(c) % buckets_.size()];
-    int last = -1;  // the best module of this bucket next to `to`
     for (std::size_t i = 0; i < bucket.size(); ++i) {
       const int x = bucket[i];
       const auto xi = static_cast<std::size_t>(x);
       if (cost_of(x) != c) continue;  // reached more cheaply since it was queued
+      const int strand = x == from ? 0 : stranded(x, -1);
       for (const int w : adj2_[xi]) {
         const auto wi = static_cast<std::size_t>(w);
         if (w == to && x != from) {
-          if (last < 0 || hops_[xi] > hops_[static_cast<std::size_t>(last)]) last = x;
+          const int end = c + kStrandStep * std::min(strand, kStrandCap);
+          if (end < best_end_cost || (end == best_end_cost && hops_[xi] > hops_[static_cast<std::size_t>(best_end)])) {
+            best_end = x;
+            best_end_cost = end;
+          }
           continue;
         }
         const bool crossing = owner_[wi] == kInterior && penalty > 0;
         if (owner_[wi] == kFree ? reserved(wi) : !crossing) continue;
-        const int next = c + (plain_chain2_[wi] ? 1 : kBranchStep) + (crossing ? penalty : 0);
+        // A step on from x into a module x strands is no stranding: the path goes on through it.
+        const int left = x == from ? 0 : std::min(strand - (strands(x, w) ? 1 : 0), kStrandCap);
+        const int next = c + (plain_chain2_[wi] ? 1 : kBranchStep) + (crossing ? penalty : 0) + kStrandStep * left;
         const int cw = cost_of(w);
         if (next > cw || (next == cw && hops_[xi] + 1 <= hops_[wi])) continue;
         if (next < cw) {
@@ -104,11 +113,29 @@ std::vector<int> ArcRoutes::chain_path(int from, int to, int penalty) {
         hops_[wi] = hops_[xi] + 1;
       }
     }
-    if (last >= 0) return path_through(last, to);
     queued -= bucket.size();
     bucket.clear();
   }
+  if (best_end >= 0) return path_through(best_end, to);
   return {};
+}
+
+// Taking the free module x into a path (entered from parent_[x]) strands z when z is a free plain module of degree 2
+// whose other neighbour is free too: z is left with one free exit, so it can no longer be a path's interior.
+bool ArcRoutes::strands(int x, int z) const {
+  const auto zi = static_cast<std::size_t>(z);
+  if (z == parent_[static_cast<std::size_t>(x)] || !plain_chain2_[zi] || owner_[zi] != kFree) return false;
+  for (const int y : adj2_[zi]) {
+    if (y != x && owner_[static_cast<std::size_t>(y)] != kFree) return false;
+  }
+  return true;
+}
+
+// How many free neighbours of x other than `except` taking x strands (strands()).
+int ArcRoutes::stranded(int x, int except) const {
+  int count = 0;
+  for (const int z : adj2_[static_cast<std::size_t>(x)]) count += z != except && strands(x, z) ? 1 : 0;
+  return count;
 }
 
 // A path from `from` to `to` through free modules with at least `min_edges` links: the shortest path through

@@ -78,6 +78,13 @@ class ArcRoutes : protected SearchPair {
 
   void chain_costs(int source, CostTree& tree);
 
+  // chain_path's look-ahead (abstract pairs): whether taking the free module x (entered from parent_[x]) leaves the
+  // free plain degree-2 module z with one free exit, and how many neighbours of x other than `except` it strands. A
+  // stranded module can no longer be a path's interior: table 50's arc 17-18 ran through the one module beside 49's
+  // copy that 49's chain needs (cost 4) instead of along its own chain (cost 5).
+  [[nodiscard]] bool strands(int x, int z) const;
+  [[nodiscard]] int stranded(int x, int except) const;
+
   // On abstract designs, an arc whose chain needs more interior modules than its cheapest path has: the cheapest
   // path through one intermediate free module m (cheapest halves from both ends at chain_costs' costs) among those
   // with enough links; where the two halves meet, the second is searched again off the first (chain_path from m);
@@ -120,7 +127,10 @@ class ArcRoutes : protected SearchPair {
   static constexpr int kBranchStep = 4;       // chain_path: the cost of a step through a module not plain degree 2
   static constexpr int kRipStep = 8;          // chain_path's extra cost for crossing another arc's interior (rip-up)
   static constexpr int kLongBranchStep = 12;  // chain_costs: a long chain follows the super's chains more closely
-  std::array<std::vector<int>, kBranchStep + kRipStep + 1> buckets_;  // chain_path's ring of buckets, cost mod size
+  static constexpr int kStrandStep = 2;       // chain_path: per module a step strands (strands()), at most kStrandCap
+  static constexpr int kStrandCap = 2;
+  std::array<std::vector<int>, kBranchStep + kRipStep + kStrandStep * kStrandCap + 1>
+      buckets_;  // chain_path's ring of buckets, cost mod size
   std::vector<std::uint32_t> stamp_;
   std::uint32_t generation_ = 0;
   std::vector<int> dist_;
