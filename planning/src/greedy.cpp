@@ -40,6 +40,13 @@ Greedy::Greedy(const std::vector<Cell>& start, const std::vector<Cell>& goal, co
     ++colour_count_[static_cast<std::size_t>(c)];
   }
   for (const std::size_t k : colour_count_) majority_ = std::max(majority_, k);
+  if (colour_count_.size() > 1 && functional_first_) {  // labelled: excavate()'s candidates
+    for (std::size_t m = 0; m < pos_.size(); ++m) {
+      if (colour_count_[static_cast<std::size_t>(colour_[m])] < majority_) rare_.push_back(m);
+    }
+    dig_tries_.assign(rare_.size(), 0);
+    dig_after_.assign(rare_.size(), 0);
+  }
   // One flood per colour (a module's trip is to the empty goal cells of its own colour), made on demand.
   std::size_t colours_used = colour_count_.size();
   for (const Cell c : goal) colours_used = std::max(colours_used, static_cast<std::size_t>(goal_.at(c)) + 1);
@@ -276,6 +283,12 @@ SearchOutcome Greedy::run(const StopFn& stop) {
       out.note = "greedy: time limit reached with " + std::to_string(off_goal()) + " modules off the goal";
       out.expanded = searches_;
       return out;
+    }
+    if (!rare_.empty()) {
+      if (auto dug = excavate(rounds)) {
+        moves.insert(moves.end(), dug->begin(), dug->end());
+        continue;
+      }
     }
     std::optional<Found> found;
     if (next_round_ && next_round_->first == state_) found = std::move(next_round_->second);

@@ -246,6 +246,31 @@ class Greedy {
   // module waiting.
   std::optional<Found> evict();
 
+  // Labelled runs: a functional module off the goal with no empty face neighbour, buried among modules on their
+  // own cells (which no round moves), stays there to the dead end, where the endgame's walks put it right at
+  // about 25 moves a hole (planning/README.md, "Buried functional modules"). Dug out early instead: a face
+  // neighbour steps out (at most kDigSteps moves, to an empty cell off the goal or an empty goal cell of its
+  // colour) and the buried module takes its route to a cell of its colour through the opened face; kept only
+  // when that route exists. Each buried module is tried kDigTries times, kDigRetry rounds apart
+  // (greedy_unlock.cpp).
+  std::optional<std::vector<CellMove>> excavate(std::size_t round);
+  bool buried(std::size_t m) const {
+    for (const Cell d : kUnit) {
+      if (!grid_.occupied(pos_[m] + d)) return false;
+    }
+    return true;
+  }
+  // Module m's shortest route (breadth-first, the others fixed) to a cell with target(c), of at most `steps`
+  // moves.
+  template <class Target>
+  std::optional<std::vector<CellMove>> short_route(std::size_t m, const Target& target, std::size_t steps);
+  static constexpr std::size_t kDigSteps = 3;
+  static constexpr std::uint8_t kDigTries = 8;
+  static constexpr std::size_t kDigRetry = 128;
+  std::vector<std::size_t> rare_;        // the modules of the rarer colours (labelled runs with digging)
+  std::vector<std::uint8_t> dig_tries_;  // per module of rare_: excavate()'s tries
+  std::vector<std::size_t> dig_after_;   // and the round before which it is not tried again
+
   // A blocker that is an articulation point cannot step aside. Another movable module steps off the goal to a
   // cell touching some third module, when that makes a blocker movable (kept applied; the caller records it).
   std::optional<Found> rescue();

@@ -27,6 +27,68 @@ std::optional<Found> Greedy::evict() {
   return std::nullopt;
 }
 
+template <class Target>
+std::optional<std::vector<CellMove>> Greedy::short_route(std::size_t m, const Target& target, std::size_t steps) {
+  ++searches_;
+  const Cell a = pos_[m];
+  const auto occ = [&](Cell c) { return c != a && grid_.occupied(c); };
+  route_.clear();
+  route_.set(a, kRouteRoot);
+  std::vector<Cell> level{a};
+  std::vector<Cell> next;
+  for (std::size_t depth = 0; depth < steps && !level.empty(); ++depth) {
+    next.clear();
+    for (const Cell c : level) {
+      ++expansions_;
+      std::optional<Cell> hit;
+      for_each_move(c, occ, [&](Cell to, MoveKind kind) {
+        if (hit || !grid_.inside(to) || route_.at(to) >= 0) return;
+        route_.set(to, encode_step(to - c) * 2 + (kind == MoveKind::slide ? 0 : 1));
+        if (target(to)) hit = to;
+        next.push_back(to);
+      });
+      if (hit) return path_to(a, *hit);
+    }
+    std::swap(level, next);
+  }
+  return std::nullopt;
+}
+
+std::optional<std::vector<CellMove>> Greedy::excavate(std::size_t round) {
+  for (std::size_t k = 0; k < rare_.size(); ++k) {
+    const std::size_t w = rare_[k];
+    if (on_goal(w) || dig_tries_[k] >= kDigTries || dig_after_[k] > round || !buried(w)) continue;
+    ++dig_tries_[k];
+    dig_after_[k] = round + kDigRetry;
+    std::size_t work = 0;
+    for (const Cell d : kUnit) {
+      const auto p = static_cast<std::size_t>(grid_.at(pos_[w] + d));
+      if (colour_count_[static_cast<std::size_t>(colour_[p])] < majority_ || !movable(p, work)) continue;
+      const std::int32_t colour = colour_[p];
+      const Cell from = pos_[p];
+      const auto target = [&](Cell c) {
+        if (grid_.occupied(c)) return false;
+        return !goal_.occupied(c) || (goal_.at(c) == colour && !seals(c, colour, from));
+      };
+      auto step_out = short_route(p, target, kDigSteps);
+      if (!step_out) continue;
+      const Found out{p, std::move(*step_out)};
+      apply(out);
+      std::size_t work_after = 0;
+      if (movable(w, work_after)) {
+        if (auto trip = route(w)) {
+          std::vector<CellMove> moves = out.path;
+          moves.insert(moves.end(), trip->begin(), trip->end());
+          apply(Found{w, std::move(*trip)});
+          return moves;
+        }
+      }
+      undo(out, from);
+    }
+  }
+  return std::nullopt;
+}
+
 std::optional<Found> Greedy::rescue() {
   std::vector<char> ap = articulation();
   std::vector<std::size_t> blockers;
