@@ -284,11 +284,9 @@ SearchOutcome Greedy::run(const StopFn& stop) {
       out.expanded = searches_;
       return out;
     }
-    if (!rare_.empty()) {
-      if (auto dug = excavate(rounds)) {
-        moves.insert(moves.end(), dug->begin(), dug->end());
-        continue;
-      }
+    if (auto dug = excavate(rounds)) {  // (labelled runs only: rare_ is empty otherwise)
+      moves.insert(moves.end(), dug->begin(), dug->end());
+      continue;
     }
     std::optional<Found> found;
     if (next_round_ && next_round_->first == state_) found = std::move(next_round_->second);
