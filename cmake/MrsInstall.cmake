@@ -11,5 +11,5 @@ configure_package_config_file(${CMAKE_CURRENT_LIST_DIR}/mrsConfig.cmake.in ${PRO
                               INSTALL_DESTINATION ${MRS_CMAKE_INSTALL_DIR})
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/mrsConfigVersion.cmake COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/mrsConfig.cmake ${PROJECT_BINARY_DIR}/mrsConfigVersion.cmake
-        DESTINATION ${MRS_CMAKE_INSTALL_DIR})
+              ${CMAKE_CURRENT_LIST_DIR}/FindCaDiCaL.cmake DESTINATION ${MRS_CMAKE_INSTALL_DIR})
 install(FILES ${PROJECT_SOURCE_DIR}/LICENSE DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/mrs)

@@ -9,6 +9,7 @@ packages=(
   clang-14 libfuzzer-14-dev libclang-rt-14-dev clang-format-14  # clang-format-14: scripts/format_check.sh (CI)
   libboost-graph-dev libboost-filesystem-dev libboost-serialization-dev libboost-system-dev
   libompl-dev libode-dev libeigen3-dev
+  libcadical-dev  # the embedding `sat` stage (cmake/FindCaDiCaL.cmake)
   nlohmann-json3-dev libcli11-dev libfmt-dev
   libgtest-dev libgmock-dev librapidcheck-dev libbenchmark-dev
   gnuplot-nox ccache time

@@ -16,6 +16,7 @@
 #include "mrs/graph/algorithms.hpp"
 #include "necessary.hpp"
 #include "placement.hpp"
+#include "sat_stage.hpp"
 #include "stretch.hpp"
 #include "topological.hpp"
 
@@ -32,6 +33,12 @@ constexpr std::uint64_t kProbeNodes = 4'000;
 // 100: 5 818, 30 % of the whole process's instructions, before the probe found it in 407 nodes); the stretch
 // that a quick one left unfinished runs in full after the probe.
 constexpr std::uint64_t kQuickStretchValues = 1'000;
+
+// The SAT stage's conflict limit (its deterministic unit of work) and the largest encoding it builds (step
+// variables, 2 |L1| |L2| at most): the cross-kind pairs of 30-40 modules into 100 that it decides take 0.9-11 s of
+// CPU (embedding/README.md); the pairs of 100 into 300 (290-360 k steps) are not decided and are left to the search.
+constexpr std::uint64_t kSatConflicts = 400'000;
+constexpr std::uint64_t kSatSteps = 120'000;
 
 /// The pipeline's state: the pair, what each stage said so far (the answer's note lists it) and the work of every
 /// stage that ran (summed into the answer's).
@@ -153,6 +160,16 @@ std::optional<StageOutcome> tiny_exact_step(Pipeline& pipe) {
   return std::nullopt;
 }
 
+std::optional<StageOutcome> sat_step(Pipeline& pipe) {
+  const AlgorithmRun& run = pipe.run;
+  if (pipe.tiny) return std::nullopt;
+  // Before the topological search, which cannot say no: the CNF of every embedding, refuted with a DRAT proof
+  // or satisfied by a model; a yes here is checked like any other.
+  StageOutcome sat =
+      sat_stage(run.sub, run.super, pipe.limits(run.params.deadline.share(0.6), 0), kSatConflicts, kSatSteps);
+  return pipe.answer_or_go_on(std::move(sat), sat.answer != Answer::undecided, "sat");
+}
+
 std::optional<StageOutcome> topological_step(Pipeline& pipe) {
   const AlgorithmRun& run = pipe.run;
   // Nine tenths of the time left: the complete search after it mainly refutes small pairs quickly.
@@ -168,9 +185,9 @@ std::optional<StageOutcome> exact_step(Pipeline& pipe) {
 
 /// The pipeline of `auto`, one row per step in the order tried; the last one always answers.
 constexpr std::array kPipeline = {
-    Step{&placement_step},         Step{&spanning_step},    Step{&monomorphism_step},   Step{&quick_stretch_step},
-    Step{&topological_probe_step}, Step{&stretch_step},     Step{&exit_condition_step}, Step{&face_order_step},
-    Step{&tiny_exact_step},        Step{&topological_step}, Step{&exact_step},
+    Step{&placement_step},         Step{&spanning_step}, Step{&monomorphism_step},   Step{&quick_stretch_step},
+    Step{&topological_probe_step}, Step{&stretch_step},  Step{&exit_condition_step}, Step{&face_order_step},
+    Step{&tiny_exact_step},        Step{&sat_step},      Step{&topological_step},    Step{&exact_step},
 };
 
 }  // namespace

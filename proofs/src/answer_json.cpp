@@ -4,6 +4,11 @@
 
 #include "mrs/proofs/answer_json.hpp"
 
+#include <algorithm>
+#include <cstdint>
+#include <optional>
+#include <string_view>
+
 #include "mrs/graph/json.hpp"
 
 namespace mrs::proofs {
@@ -183,6 +188,44 @@ EmbeddingWitness witness_from_json(const JsonCursor& mapping, const JsonCursor& 
   return w;
 }
 
+constexpr std::string_view kBase64 = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+
+/// The clausal certificate's binary proof as base64 (RFC 4648, padded), so that it fits a JSON string.
+std::string base64_encode(const std::string& bytes) {
+  std::string out;
+  out.reserve((bytes.size() + 2) / 3 * 4);
+  for (std::size_t i = 0; i < bytes.size(); i += 3) {
+    const std::size_t n = std::min<std::size_t>(3, bytes.size() - i);
+    std::uint32_t group = 0;
+    for (std::size_t k = 0; k < 3; ++k) group = (group << 8U) | (k < n ? static_cast<unsigned char>(bytes[i + k]) : 0U);
+    for (std::size_t k = 0; k < 4; ++k) out.push_back(k <= n ? kBase64[(group >> (18 - 6 * k)) & 63U] : '=');
+  }
+  return out;
+}
+
+/// The bytes of padded base64, or nothing if `text` is not that.
+std::optional<std::string> base64_decode(const std::string& text) {
+  if (text.size() % 4 != 0) return std::nullopt;
+  std::string out;
+  out.reserve(text.size() / 4 * 3);
+  for (std::size_t i = 0; i < text.size(); i += 4) {
+    std::uint32_t group = 0;
+    std::size_t pad = 0;
+    for (std::size_t k = 0; k < 4; ++k) {
+      const char ch = text[i + k];
+      std::size_t digit = 0;
+      if (ch == '=' && i + 4 == text.size() && k >= 2) {
+        ++pad;
+      } else if (pad > 0 || (digit = kBase64.find(ch)) == std::string_view::npos) {
+        return std::nullopt;
+      }
+      group = (group << 6U) | static_cast<std::uint32_t>(digit);
+    }
+    for (std::size_t k = 0; k + pad < 3; ++k) out.push_back(static_cast<char>((group >> (16 - 8 * k)) & 255U));
+  }
+  return out;
+}
+
 }  // namespace
 
 ordered_json to_json(const Design& sub, const Design& super, const NoCertificate& certificate) {
@@ -210,10 +253,11 @@ ordered_json to_json(const Design& sub, const Design& super, const NoCertificate
     ordered_json steps = ordered_json::array();
     for (const SearchStep& s : l->steps) steps.push_back(search_step_json(sub, super, s));
     out["steps"] = std::move(steps);
+  } else if (const auto* f = std::get_if<FaceOrderCertificate>(&certificate.argument)) {
+    out["walk"] = labels(super, f->walk);
+    out["cases"] = f->cases;
   } else {
-    const auto& f = std::get<FaceOrderCertificate>(certificate.argument);
-    out["walk"] = labels(super, f.walk);
-    out["cases"] = f.cases;
+    out["proof"] = base64_encode(std::get<ClausalCertificate>(certificate.argument).proof);
   }
   return out;
 }
@@ -274,7 +318,15 @@ NoCertificate certificate_from_json(const JsonCursor& cursor, const Design& sub,
     f.cases = count_at(cursor.at("cases"));
     return {f};
   }
-  cursor.at("kind").fail("expected a certificate kind: counting, hall, tree-table, exit, search or face-order");
+  if (kind == "clausal") {
+    cursor.expect_object({"kind", "proof"});
+    const JsonCursor proof = cursor.at("proof");
+    std::optional<std::string> bytes = base64_decode(proof.as_string());
+    if (!bytes) proof.fail("expected base64 (A-Z a-z 0-9 + /, padded with =)");
+    return {ClausalCertificate{std::move(*bytes)}};
+  }
+  cursor.at("kind").fail(
+      "expected a certificate kind: counting, hall, tree-table, exit, search, face-order or clausal");
 }
 
 SavedAnswer saved_answer_from_json(const JsonCursor& cursor, const Design& sub, const Design& super) {

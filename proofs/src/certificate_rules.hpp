@@ -105,5 +105,15 @@ inline bool contains(const std::vector<ModuleId>& ids, ModuleId m) {
 [[nodiscard]] CheckResult replay_search_log(const Design& sub, const Design& super, const SearchCertificate& c);
 /// The face-order argument re-run on the certificate's face walk (face_order_replay.cpp).
 [[nodiscard]] CheckResult replay_face_order(const Design& sub, const Design& super, const FaceOrderCertificate& c);
+/// The clausal certificate: the CNF rebuilt (clausal_encoding.cpp) and the DRAT proof checked (clausal_check.cpp).
+[[nodiscard]] CheckResult check_clausal(const Design& sub, const Design& super, const ClausalCertificate& c);
+
+/// The embedding CNF of ClausalCertificate, built from the two designs by proofs/ alone: its variable count and
+/// its clauses, each ended by 0.
+struct ClausalFormula {
+  int variables = 0;
+  std::vector<int> literals;
+};
+[[nodiscard]] ClausalFormula embedding_formula(const Design& sub, const Design& super);
 
 }  // namespace mrs::proofs::detail

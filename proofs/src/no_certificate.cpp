@@ -137,8 +137,10 @@ std::string kind_name(const NoCertificate& certificate) {
       return "exit";
     case 4:
       return "search";
-    default:
+    case 5:
       return "face-order";
+    default:
+      return "clausal";
   }
 }
 
@@ -149,7 +151,9 @@ CheckResult check_no_embedding(const Design& sub, const Design& super, const NoC
     return replay_tree_table(sub, super, *c);
   if (const auto* c = std::get_if<ExitCertificate>(&certificate.argument)) return replay_exit_log(sub, super, *c);
   if (const auto* c = std::get_if<SearchCertificate>(&certificate.argument)) return replay_search_log(sub, super, *c);
-  return replay_face_order(sub, super, std::get<FaceOrderCertificate>(certificate.argument));
+  if (const auto* c = std::get_if<FaceOrderCertificate>(&certificate.argument))
+    return replay_face_order(sub, super, *c);
+  return check_clausal(sub, super, std::get<ClausalCertificate>(certificate.argument));
 }
 
 }  // namespace mrs::proofs

@@ -93,6 +93,7 @@ inline constexpr auto kAlgorithms = std::to_array<NameRow<Algorithm>>({
   X(topological, "topological",                                                                          \
     "the topological search: every module placed, links direct where possible, else detours", automatic) \
   X(exact, "exact", "the complete topological search", exact)                                            \
+  X(sat, "sat", "the embedding CNF solved by CaDiCaL (yes: a model; no: a DRAT proof)", automatic)       \
   /* a new stage: one row above this line */
 
 /// The stage of a decision that gave the answer (one enumerator per row of MRS_EMBEDDING_STAGES).

@@ -16,7 +16,9 @@
 /// - `{"kind": "search", "steps": [...]}`, each step `["place", u]`, `["to", v]`, `["finish", link index]`,
 ///   `["route", link index]`, `["via", w]`, `["done"]`, `["fail-empty", u]`, `["fail-exits", u]` or
 ///   `["fail-count"]` (a link index counts the sub-design's links in file order, from 0);
-/// - `{"kind": "face-order", "walk": [super labels], "cases": n}`.
+/// - `{"kind": "face-order", "walk": [super labels], "cases": n};
+/// - `{"kind": "clausal", "proof": "base64"}`: the binary DRAT proof (no_certificate.hpp, ClausalCertificate) as
+///   padded base64 (RFC 4648), about 4/3 of the proof's bytes.
 
 #include <optional>
 #include <string>

@@ -161,15 +161,27 @@ struct FaceOrderCertificate {
   friend bool operator==(const FaceOrderCertificate&, const FaceOrderCertificate&) = default;
 };
 
+/// The SAT stage's refutation (docs/design/embedding.md, `clausal`): a DRAT proof, in the binary format of
+/// drat-trim and CaDiCaL (`a` lemma / `d` deletion, each literal 2·var + sign in 7-bit groups, 0 ends a clause),
+/// that the embedding CNF of the two designs is unsatisfiable. The checker builds that CNF itself from the designs
+/// (variables: x(u, v) for compatible pairs; per sub link p(a, v) inside its path and e(a, v, v') its steps; the
+/// counters of the at-most-one constraints: clausal_encoding.cpp states the numbering), then checks every lemma
+/// by reverse unit propagation, honouring deletions, and requires the empty clause. A model of the CNF would be an
+/// embedding, so its unsatisfiability is a complete no.
+struct ClausalCertificate {
+  std::string proof;  ///< binary DRAT bytes
+  friend bool operator==(const ClausalCertificate&, const ClausalCertificate&) = default;
+};
+
 /// A certificate of no: one of the kinds above.
 struct NoCertificate {
   std::variant<CountingCertificate, HallCertificate, TreeTableCertificate, ExitCertificate, SearchCertificate,
-               FaceOrderCertificate>
+               FaceOrderCertificate, ClausalCertificate>
       argument;
   friend bool operator==(const NoCertificate&, const NoCertificate&) = default;
 };
 
-/// The kind's name in JSON: "counting", "hall", "tree-table", "exit", "search" or "face-order".
+/// The kind's name in JSON: "counting", "hall", "tree-table", "exit", "search", "face-order" or "clausal".
 [[nodiscard]] std::string kind_name(const NoCertificate& certificate);
 /// The name of a counted class in kCountedClasses.
 [[nodiscard]] std::string to_string(CountedClass counted);
@@ -177,7 +189,8 @@ struct NoCertificate {
 /// Verifies that `certificate` proves that `sub` does not embed in `super` (thesis Def. 3), from the two designs
 /// alone; ok, or the first failed step in words. Time: counting O(|M| + |L|); hall O(|M1| + |M2|) per class pair;
 /// tree-table O(|M1|·|M2|·d + entries · d²); exit O(steps · (|M2| + |L2| + |M1|·d·|M2|)); search
-/// O(steps · (|M1| + |M2| + |L2|) · d); face-order O(cases · (|M1| + |L1|)) plus one planarity test of S2.
+/// O(steps · (|M1| + |M2| + |L2|) · d); face-order O(cases · (|M1| + |L1|)) plus one planarity test of S2;
+/// clausal O(|M1| |M2| + |L1| |L2|) for the CNF plus one unit propagation per lemma.
 [[nodiscard]] CheckResult check_no_embedding(const graph::Design& sub, const graph::Design& super,
                                              const NoCertificate& certificate);
 
