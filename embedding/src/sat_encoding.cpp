@@ -121,8 +121,7 @@ SatEncoding encode_embedding(const Design& sub, const Design& super) {
   for (std::size_t a = 0; a < sub.link_count(); ++a) {
     const graph::Link link = sub.links()[a];
     SatEncoding::Arc arc{link.a.index() < link.b.index() ? link.a : link.b,
-                         link.a.index() < link.b.index() ? link.b : link.a,
-                         std::vector<int>(cnf.offset[n2], 0)};
+                         link.a.index() < link.b.index() ? link.b : link.a, std::vector<int>(cnf.offset[n2], 0)};
     for (std::size_t v = 0; v < n2; ++v)
       if (super.degree(id(v)) >= 2) p[a][v] = b.fresh();
     for (std::size_t v = 0; v < n2; ++v) {

@@ -61,7 +61,8 @@ proofs::EmbeddingWitness decode(const graph::Design& sub, const graph::Design& s
   w.image.assign(cnf.sub_modules, ModuleId{0});
   for (std::size_t u = 0; u < cnf.sub_modules; ++u)
     for (std::size_t v = 0; v < n2; ++v)
-      if (const int x = cnf.x[u * n2 + v]; x != 0 && solver.val(x) > 0) w.image[u] = ModuleId{static_cast<std::uint32_t>(v)};
+      if (const int x = cnf.x[u * n2 + v]; x != 0 && solver.val(x) > 0)
+        w.image[u] = ModuleId{static_cast<std::uint32_t>(v)};
   for (const SatEncoding::Arc& arc : cnf.arcs) {
     proofs::LinkPath path{arc.s, arc.t, {w.image[arc.s.index()]}};
     // Each step leaves the module it reaches; at most |M2| steps on a simple path.

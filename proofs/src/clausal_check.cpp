@@ -22,7 +22,8 @@ inline Lit code(int lit) { return lit > 0 ? 2U * static_cast<Lit>(lit) : 2U * st
 
 class Propagator {
  public:
-  explicit Propagator(int variables) : value_(2 * static_cast<std::size_t>(variables) + 2, 0), watches_(value_.size()) {}
+  explicit Propagator(int variables)
+      : value_(2 * static_cast<std::size_t>(variables) + 2, 0), watches_(value_.size()) {}
 
   /// Adds a clause (codes); returns false if it has a literal beyond the variables.
   bool add(std::vector<Lit> lits) {
@@ -202,6 +203,9 @@ CheckResult check_clausal(const Design& sub, const Design& super, const ClausalC
     (void)db.add(lits);
     lits.clear();
   }
+  // An empty clause in the formula (a sub module without a compatible image) or a conflict of unit propagation on
+  // it alone needs no lemma; CaDiCaL then writes an empty proof.
+  if (db.top_conflict()) return pass();
   std::size_t at = 0;
   std::size_t lemma = 0;
   while (at < c.proof.size()) {
