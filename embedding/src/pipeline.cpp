@@ -16,6 +16,7 @@
 #include "mrs/graph/algorithms.hpp"
 #include "necessary.hpp"
 #include "placement.hpp"
+#include "sat_encoding.hpp"
 #include "sat_stage.hpp"
 #include "stretch.hpp"
 #include "topological.hpp"
@@ -39,6 +40,10 @@ constexpr std::uint64_t kQuickStretchValues = 1'000;
 // CPU (embedding/README.md); the pairs of 100 into 300 (290-360 k steps) are not decided and are left to the search.
 constexpr std::uint64_t kSatConflicts = 400'000;
 constexpr std::uint64_t kSatSteps = 120'000;
+// The topological search's nodes before the SAT stage: the catalogue's yes pairs that need the search take up to
+// 0.8 M (mtran-chair 40 into wall 120: 0.81 M, boat 40 into boat 120: 0.52 M), and a SAT stage before them would
+// cost them its whole conflict limit (0.6 s became 3.6 s, 0.5 s became 6.2 s).
+constexpr std::uint64_t kTopologicalBeforeSat = 1'500'000;
 
 /// The pipeline's state: the pair, what each stage said so far (the answer's note lists it) and the work of every
 /// stage that ran (summed into the answer's).
@@ -160,10 +165,21 @@ std::optional<StageOutcome> tiny_exact_step(Pipeline& pipe) {
   return std::nullopt;
 }
 
+std::optional<StageOutcome> topological_before_sat_step(Pipeline& pipe) {
+  const AlgorithmRun& run = pipe.run;
+  if (pipe.tiny || sat_step_bound(run.sub, run.super) > kSatSteps) return std::nullopt;
+  StageOutcome topo = find_topological_embedding(
+      run.sub, run.super,
+      pipe.limits(run.params.deadline.share(0.3), std::min(run.params.topological_node_limit, kTopologicalBeforeSat)));
+  if (topo.answer == Answer::yes) return topo;
+  pipe.work.nodes += topo.stats.nodes;  // the full search below starts afresh
+  return std::nullopt;
+}
+
 std::optional<StageOutcome> sat_step(Pipeline& pipe) {
   const AlgorithmRun& run = pipe.run;
-  if (pipe.tiny) return std::nullopt;
-  // Before the topological search, which cannot say no: the CNF of every embedding, refuted with a DRAT proof
+  if (pipe.tiny || sat_step_bound(run.sub, run.super) > kSatSteps) return std::nullopt;
+  // Before the full topological search, which cannot say no: the CNF of every embedding, refuted with a DRAT proof
   // or satisfied by a model; a yes here is checked like any other.
   StageOutcome sat =
       sat_stage(run.sub, run.super, pipe.limits(run.params.deadline.share(0.6), 0), kSatConflicts, kSatSteps);
@@ -185,9 +201,19 @@ std::optional<StageOutcome> exact_step(Pipeline& pipe) {
 
 /// The pipeline of `auto`, one row per step in the order tried; the last one always answers.
 constexpr std::array kPipeline = {
-    Step{&placement_step},         Step{&spanning_step}, Step{&monomorphism_step},   Step{&quick_stretch_step},
-    Step{&topological_probe_step}, Step{&stretch_step},  Step{&exit_condition_step}, Step{&face_order_step},
-    Step{&tiny_exact_step},        Step{&sat_step},      Step{&topological_step},    Step{&exact_step},
+    Step{&placement_step},
+    Step{&spanning_step},
+    Step{&monomorphism_step},
+    Step{&quick_stretch_step},
+    Step{&topological_probe_step},
+    Step{&stretch_step},
+    Step{&exit_condition_step},
+    Step{&face_order_step},
+    Step{&tiny_exact_step},
+    Step{&topological_before_sat_step},
+    Step{&sat_step},
+    Step{&topological_step},
+    Step{&exact_step},
 };
 
 }  // namespace
