@@ -4,6 +4,7 @@
 #include "sat_encoding.hpp"
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace mrs::embedding::detail {
@@ -11,6 +12,9 @@ namespace {
 
 using graph::Design;
 using graph::ModuleId;
+
+// Super modules up to this degree get the used-link counts (E): C(6, 3) = 20 clauses per count at most.
+constexpr std::size_t kMaxCountedDegree = 6;
 
 ModuleId id(std::size_t i) { return ModuleId{static_cast<std::uint32_t>(i)}; }
 
@@ -27,6 +31,13 @@ struct Builder {
     ++cnf.clause_count;
   }
   void clause2(int a, int b) { clause({a, b}); }
+  /// lhs → one of rhs.
+  void clause_implies(int lhs, const std::vector<int>& rhs) {
+    cnf.clauses.push_back(-lhs);
+    cnf.clauses.insert(cnf.clauses.end(), rhs.begin(), rhs.end());
+    cnf.clauses.push_back(0);
+    ++cnf.clause_count;
+  }
   /// At most one of `lits`: pairwise up to 5 literals, else a sequential counter (Sinz 2005) of |lits| − 1
   /// new variables.
   void at_most_one(const std::vector<int>& lits) {
@@ -100,6 +111,84 @@ void flow_clauses(Builder& b, const Design& super, const SatEncoding::Arc& arc, 
   }
 }
 
+/// The step variable e(a, from → to), 0 if none.
+int step_of(const Design& super, const SatEncoding& cnf, const SatEncoding::Arc& arc, std::size_t from,
+            std::size_t to) {
+  const auto nb = super.neighbours(id(from));
+  for (std::size_t k = 0; k < nb.size(); ++k)
+    if (nb[k].index() == to) return arc.step[cnf.offset[from] + k];
+  return 0;
+}
+
+/// Calls f on every subset of `lits` of size k (in lexicographic order of positions).
+template <typename F>
+void each_subset(const std::vector<int>& lits, std::size_t k, std::vector<int>& chosen, std::size_t from, F&& f) {
+  if (chosen.size() == k) {
+    f(chosen);
+    return;
+  }
+  for (std::size_t i = from; i + (k - chosen.size()) <= lits.size(); ++i) {
+    chosen.push_back(lits[i]);
+    each_subset(lits, k, chosen, i + 1, f);
+    chosen.pop_back();
+  }
+}
+
+/// (D) and (E) of sat_encoding.hpp: the link-usage variables and the counts of used links per super module.
+void link_usage_clauses(Builder& b, const Design& sub, const Design& super, const std::vector<std::vector<int>>& p) {
+  SatEncoding& cnf = b.cnf;
+  const std::size_t n2 = cnf.super_modules;
+  std::vector<int> used(cnf.offset[n2], 0);  // used[offset(v) + k]: the link from v to its k-th neighbour
+  std::vector<int> es, clause;
+  for (std::size_t v = 0; v < n2; ++v) {
+    const auto nb = super.neighbours(id(v));
+    for (std::size_t k = 0; k < nb.size(); ++k) {
+      const std::size_t w = nb[k].index();
+      if (w <= v) continue;
+      es.clear();
+      for (const SatEncoding::Arc& arc : cnf.arcs)
+        if (const int e = arc.step[cnf.offset[v] + k]; e != 0) es.push_back(e);
+      for (const SatEncoding::Arc& arc : cnf.arcs)
+        if (const int e = step_of(super, cnf, arc, w, v); e != 0) es.push_back(e);
+      const int l = b.fresh();
+      used[cnf.offset[v] + k] = l;
+      const auto wn = super.neighbours(nb[k]);
+      for (std::size_t j = 0; j < wn.size(); ++j)
+        if (wn[j].index() == v) used[cnf.offset[w] + j] = l;
+      for (const int e : es) b.clause2(-e, l);
+      b.clause_implies(l, es);
+      b.at_most_one(es);
+    }
+  }
+  std::vector<int> links, chosen;
+  for (std::size_t v = 0; v < n2; ++v) {
+    if (super.degree(id(v)) > kMaxCountedDegree) continue;
+    links.assign(used.begin() + static_cast<std::ptrdiff_t>(cnf.offset[v]),
+                 used.begin() + static_cast<std::ptrdiff_t>(cnf.offset[v + 1]));
+    std::vector<std::pair<int, std::size_t>> things;
+    for (std::size_t u = 0; u < cnf.sub_modules; ++u)
+      if (cnf.x[u * n2 + v] != 0) things.emplace_back(cnf.x[u * n2 + v], sub.degree(id(u)));
+    for (std::size_t a = 0; a < p.size(); ++a)
+      if (p[a][v] != 0) things.emplace_back(p[a][v], 2);
+    for (const auto& [lit, k] : things) {
+      if (k <= links.size()) {
+        each_subset(links, links.size() - k + 1, chosen, 0,
+                    [&](const std::vector<int>& set) { b.clause_implies(lit, set); });
+      }
+      if (k < links.size()) {
+        each_subset(links, k + 1, chosen, 0, [&](const std::vector<int>& set) {
+          clause.assign(1, -lit);
+          for (const int q : set) clause.push_back(-q);
+          b.clause(clause);
+        });
+      }
+    }
+    std::vector<int> holders;
+    for (const auto& thing : things) holders.push_back(thing.first);
+    for (const int q : links) b.clause_implies(q, holders);
+  }
+}
+
 }  // namespace
 
 std::size_t sat_step_bound(const Design& sub, const Design& super) { return 2 * sub.link_count() * super.link_count(); }
@@ -151,6 +240,7 @@ SatEncoding encode_embedding(const Design& sub, const Design& super) {
     b.at_most_one(lits);
   }
   for (std::size_t a = 0; a < sub.link_count(); ++a) flow_clauses(b, super, cnf.arcs[a], p[a]);
+  link_usage_clauses(b, sub, super, p);
   return cnf;
 }
 

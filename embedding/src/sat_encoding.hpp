@@ -14,6 +14,14 @@
 // flow: the steps out of v are exactly one when x(s, v) or p(a, v), else none; the steps into v exactly one when
 // x(t, v) or p(a, v), else none. A model's steps form a path from h(s) to h(t) plus perhaps cycles of p modules,
 // which hold nothing else and are dropped, so every model is an embedding and every embedding a model.
+// Then the link usage: (D) per super link {v, w} (v < w ascending, w in v's neighbour order) a variable l(v, w),
+// created with its clauses: l true iff some step of some sub link crosses it either way, and at most one step does
+// (steps from v to w for each link ascending, then from w to v); (E) per super module v of degree at most 6: if
+// x(u, v), exactly deg(u) of v's links are used; if p(a, v), exactly 2; a used link needs an image or a path
+// inside at v. (E) follows from the clauses above in every model without two-step cycles, and (D)'s at-most-one
+// forbids only those cycles, which no embedding has: the models are still exactly the embeddings, and the counts
+// let unit propagation see a full neighbourhood (wheel 30 into wheel 100: 17 s of CaDiCaL without them, 6.4 s
+// with them).
 #pragma once
 
 #include <cstddef>

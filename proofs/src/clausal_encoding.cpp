@@ -13,8 +13,17 @@
 //      (C) per link a, per v ascending: e out of v → x(s, v) ∨ p(a, v); e into v → x(t, v) ∨ p(a, v); the converse
 //          implications (x(s, v) → some step out, p(a, v) → some step out, x(t, v) → some step in, p(a, v) → some
 //          step in); at most one step out, then at most one step in (steps listed in neighbour order).
+//      (D) per super link {v, w}, v ascending, w among v's neighbours ascending with w > v: a new variable l(v, w),
+//          then e → l for each step crossing it (e(a, v, w) for a ascending, then e(a, w, v) for a ascending),
+//          l → one of those steps, and at most one of them (its counters numbered here);
+//      (E) per super module v of degree at most 6, its links L in neighbour order: for x(u, v) (u ascending) with
+//          k = deg(u), then p(a, v) (a ascending) with k = 2: every subset of |L| − k + 1 links holds a used one,
+//          and (k < |L|) no k + 1 links are all used; then each used link of v → one of those x and p literals.
 // The order of clauses does not matter to the check; the order of counter variables does.
 #include <cstdint>
+#include <functional>
+#include <map>
+#include <utility>
 #include <vector>
 
 #include "certificate_rules.hpp"
@@ -58,6 +67,77 @@ struct Formula {
 
 ModuleId mid(std::size_t i) { return ModuleId{static_cast<std::uint32_t>(i)}; }
 
+struct StepVar {
+  std::size_t tail;
+  std::size_t head;
+  int var;
+};
+
+/// Every choice of `size` members of `pool`, passed to `emit` (positions increasing).
+void choose(const std::vector<int>& pool, std::size_t size, std::size_t first, std::vector<int>& picked,
+            const std::function<void(const std::vector<int>&)>& emit) {
+  if (picked.size() == size) {
+    emit(picked);
+    return;
+  }
+  for (std::size_t i = first; i < pool.size() && pool.size() - i >= size - picked.size(); ++i) {
+    picked.push_back(pool[i]);
+    choose(pool, size, i + 1, picked, emit);
+    picked.pop_back();
+  }
+}
+
+/// (D) and (E) above.
+void link_counts(Formula& cnf, const Design& sub, const Design& super, const std::vector<std::vector<int>>& x,
+                 const std::vector<std::vector<int>>& p, const std::vector<std::vector<StepVar>>& steps) {
+  const std::size_t n2 = super.module_count();
+  std::vector<std::map<std::pair<std::size_t, std::size_t>, int>> step_at(steps.size());
+  for (std::size_t a = 0; a < steps.size(); ++a)
+    for (const StepVar& st : steps[a]) step_at[a][{st.tail, st.head}] = st.var;
+  std::map<std::pair<std::size_t, std::size_t>, int> used;  // (min, max) -> l
+  for (std::size_t v = 0; v < n2; ++v) {
+    for (const ModuleId wid : super.neighbours(mid(v))) {
+      const std::size_t w = wid.index();
+      if (w <= v) continue;
+      std::vector<int> crossing;
+      for (const auto& at : step_at)
+        if (const auto it = at.find({v, w}); it != at.end()) crossing.push_back(it->second);
+      for (const auto& at : step_at)
+        if (const auto it = at.find({w, v}); it != at.end()) crossing.push_back(it->second);
+      const int l = ++cnf.f.variables;
+      used[{v, w}] = l;
+      for (const int e : crossing) cnf.add({-e, l});
+      cnf.implies_some(l, crossing);
+      cnf.at_most_one(crossing);
+    }
+  }
+  std::vector<int> picked;
+  for (std::size_t v = 0; v < n2; ++v) {
+    if (super.degree(mid(v)) > 6) continue;
+    std::vector<int> links;
+    for (const ModuleId wid : super.neighbours(mid(v)))
+      links.push_back(used.at({std::min(v, wid.index()), std::max(v, wid.index())}));
+    std::vector<std::pair<int, std::size_t>> holders;
+    for (std::size_t u = 0; u < x.size(); ++u)
+      if (x[u][v] != 0) holders.emplace_back(x[u][v], sub.degree(mid(u)));
+    for (std::size_t a = 0; a < p.size(); ++a)
+      if (p[a][v] != 0) holders.emplace_back(p[a][v], 2);
+    std::vector<int> holder_lits;
+    for (const auto& [lit, k] : holders) {
+      holder_lits.push_back(lit);
+      if (k <= links.size())
+        choose(links, links.size() - k + 1, 0, picked, [&](const std::vector<int>& s) { cnf.implies_some(lit, s); });
+      if (k < links.size())
+        choose(links, k + 1, 0, picked, [&](const std::vector<int>& s) {
+          std::vector<int> c{-lit};
+          for (const int q : s) c.push_back(-q);
+          cnf.add(c);
+        });
+    }
+    for (const int q : links) cnf.implies_some(q, holder_lits);
+  }
+}
+
 }  // namespace
 
 ClausalFormula embedding_formula(const Design& sub, const Design& super) {
@@ -72,11 +152,6 @@ ClausalFormula embedding_formula(const Design& sub, const Design& super) {
     for (std::size_t v = 0; v < n2; ++v)
       if (compatible(sub, mid(u), super, mid(v))) x[u][v] = ++out.variables;
   // p[a][v], and the steps as (tail, head, variable) triples per link.
-  struct StepVar {
-    std::size_t tail;
-    std::size_t head;
-    int var;
-  };
   std::vector<std::vector<int>> p(links, std::vector<int>(n2, 0));
   std::vector<std::vector<StepVar>> steps(links);
   std::vector<std::size_t> s_end(links), t_end(links);
@@ -133,6 +208,7 @@ ClausalFormula embedding_formula(const Design& sub, const Design& super) {
       cnf.at_most_one(into[v]);
     }
   }
+  link_counts(cnf, sub, super, x, p, steps);
   return out;
 }
 
