@@ -36,8 +36,9 @@ constexpr std::uint64_t kProbeNodes = 4'000;
 constexpr std::uint64_t kQuickStretchValues = 1'000;
 
 // The SAT stage's conflict limit (its deterministic unit of work) and the largest encoding it builds (step
-// variables, 2 |L1| |L2| at most): the cross-kind pairs of 30-40 modules into 100 that it decides take 0.9-11 s of
-// CPU (embedding/README.md); the pairs of 100 into 300 (290-360 k steps) are not decided and are left to the search.
+// variables, 2 |L1| |L2| at most): the cross-kind pairs of 30-40 modules into 100 that it decides take 2-4 s of
+// CPU in all (embedding/README.md); four of the five cross-kind pairs of 100 into 300 have 176-224 k steps and are
+// left to the search (snake 100 into boat 300, 99 k, is encoded and not decided).
 constexpr std::uint64_t kSatConflicts = 400'000;
 constexpr std::uint64_t kSatSteps = 120'000;
 // The topological search's nodes before the SAT stage: the catalogue's yes pairs that need the search take up to

@@ -170,19 +170,21 @@ NoCertificate clausal(std::string proof) { return {ClausalCertificate{std::move(
 TEST(ClausalChecker, AcceptsAnEmptyProofOnlyWhereTheFormulaRefutesItself) {
   // A hub of degree 3 has no image in a path: its exactly-one clause is empty, so no lemma is needed.
   EXPECT_TRUE(check_no_embedding(ts::star_design(3), ts::path_design(5), clausal("")).ok);
-  // A triangle does not embed in a path either, but unit propagation alone does not show it.
-  const CheckResult empty = check_no_embedding(ts::cycle_design(3), ts::path_design(5), clausal(""));
+  // A 5-cycle does not fit in a 4-cycle either (five modules), but unit propagation alone does not show it: a
+  // pigeonhole. (A triangle into a path it does show, through the counts of used links.)
+  EXPECT_TRUE(check_no_embedding(ts::cycle_design(3), ts::path_design(5), clausal("")).ok);
+  const CheckResult empty = check_no_embedding(ts::cycle_design(5), ts::cycle_design(4), clausal(""));
   EXPECT_FALSE(empty.ok);
   EXPECT_NE(empty.reason.find("without the empty clause"), std::string::npos) << empty.reason;
 }
 
 TEST(ClausalChecker, RejectsTheBareEmptyClauseMalformedBytesAndAnyProofForAPairThatEmbeds) {
   const std::string bare_empty("a\0", 2);
-  const CheckResult bare = check_no_embedding(ts::cycle_design(3), ts::path_design(5), clausal(bare_empty));
+  const CheckResult bare = check_no_embedding(ts::cycle_design(5), ts::cycle_design(4), clausal(bare_empty));
   EXPECT_FALSE(bare.ok);
   EXPECT_NE(bare.reason.find("unit propagation"), std::string::npos) << bare.reason;
-  EXPECT_FALSE(check_no_embedding(ts::cycle_design(3), ts::path_design(5), clausal("x")).ok);
-  EXPECT_FALSE(check_no_embedding(ts::cycle_design(3), ts::path_design(5), clausal("a\x02")).ok);  // unterminated
+  EXPECT_FALSE(check_no_embedding(ts::cycle_design(5), ts::cycle_design(4), clausal("x")).ok);
+  EXPECT_FALSE(check_no_embedding(ts::cycle_design(5), ts::cycle_design(4), clausal("a\x02")).ok);  // unterminated
   // A path of two embeds in a path of five: its CNF has a model, so the empty clause never follows.
   EXPECT_FALSE(check_no_embedding(ts::path_design(2), ts::path_design(5), clausal(bare_empty)).ok);
   // A unit lemma on a variable the formula does not have.
