@@ -655,8 +655,8 @@ PlanResult plan(const graph::Configuration& start, const graph::Configuration& g
       return answer(std::move(*marched));
     }
   } else if (params.placement != Placement::as_given) {
-    // As given means that placement and no other (SPEC §5): above the march's size an as-given goal goes straight
-    // to the complete fallback instead of being moved.
+    // As given means that placement and no other (docs/design/planning.md, "Placement and assignment"): above the
+    // march's size an as-given goal goes straight to the complete fallback instead of being moved.
     const std::size_t retries = start.module_count() > kLargeInstance ? kLargeRetryPlacements : kRetryPlacements;
     std::size_t tried = 0;
     for (const graph::Pose& other : detail::overlap_placements(start, goal_as_given, retries + 1, heuristics_stop)) {
