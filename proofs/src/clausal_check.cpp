@@ -175,6 +175,15 @@ class Propagator {
           ws[keep++] = w;
           continue;
         }
+        if (clauses_[w.id].size == 2) {  // the blocker is the other literal: no need to read the clause
+          ws[keep++] = w;
+          if (value_[w.blocker] == -1) {
+            ok = false;
+          } else {
+            assign(w.blocker);
+          }
+          continue;
+        }
         ok = visit(w, falsified, ws, keep);
       }
       ws.resize(keep);
