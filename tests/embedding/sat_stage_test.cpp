@@ -149,6 +149,20 @@ TEST(SatStage, Table30IntoChair100IsAClausalNoThatResistsTampering) {
   for (const Record& rec : recs)
     if (!(rec.lemma && rec.literal_begins.size() == 1)) no_units += proof.substr(rec.begin, rec.end - rec.begin);
   EXPECT_FALSE(accepted(sub, super, no_units));
+  // Every non-unit lemma of the first half deleted again at the half: the second half needs them, so a checker
+  // that ignored deletions would accept this.
+  std::vector<std::size_t> lemmas;
+  for (std::size_t i = 0; i < recs.size(); ++i)
+    if (recs[i].lemma) lemmas.push_back(i);
+  const std::size_t half = lemmas[lemmas.size() / 2];
+  std::string forgetful = proof.substr(0, recs[half].begin);
+  for (std::size_t i = 0; i < half; ++i) {
+    if (!recs[i].lemma || recs[i].literal_begins.size() < 2) continue;
+    forgetful += 'd';
+    forgetful += proof.substr(recs[i].begin + 1, recs[i].end - recs[i].begin - 1);
+  }
+  forgetful += proof.substr(recs[half].begin);
+  EXPECT_FALSE(accepted(sub, super, forgetful));
 }
 
 TEST(SatStage, TheAutomaticPipelineAnswersTable30IntoChair100WithACheckedClausalNo) {
