@@ -170,7 +170,10 @@ void link_usage_clauses(Builder& b, const Design& sub, const Design& super, cons
       if (cnf.x[u * n2 + v] != 0) things.emplace_back(cnf.x[u * n2 + v], sub.degree(id(u)));
     for (std::size_t a = 0; a < p.size(); ++a)
       if (p[a][v] != 0) things.emplace_back(p[a][v], 2);
-    for (const auto& [lit, k] : things) {
+    for (const auto& held : things) {
+      // Named copies, not a structured binding: clang 14 (the fuzz build) cannot capture bindings in lambdas.
+      const int lit = held.first;
+      const std::size_t k = held.second;
       if (k <= links.size()) {
         each_subset(links, links.size() - k + 1, chosen, 0,
                     [&](const std::vector<int>& set) { b.clause_implies(lit, set); });

@@ -123,7 +123,10 @@ void link_counts(Formula& cnf, const Design& sub, const Design& super, const std
     for (std::size_t a = 0; a < p.size(); ++a)
       if (p[a][v] != 0) holders.emplace_back(p[a][v], 2);
     std::vector<int> holder_lits;
-    for (const auto& [lit, k] : holders) {
+    for (const auto& held : holders) {
+      // Named copies, not a structured binding: clang 14 (the fuzz build) cannot capture bindings in lambdas.
+      const int lit = held.first;
+      const std::size_t k = held.second;
       holder_lits.push_back(lit);
       if (k <= links.size())
         choose(links, links.size() - k + 1, 0, picked, [&](const std::vector<int>& s) { cnf.implies_some(lit, s); });
