@@ -71,7 +71,7 @@ void either(std::vector<int>& out, int x, int p) {
 void flow_clauses(Builder& b, const Design& super, const SatEncoding::Arc& arc, const std::vector<int>& p) {
   const SatEncoding& cnf = b.cnf;
   const std::size_t n2 = cnf.super_modules;
-  std::vector<int> src, dst, outs, ins, clause;
+  std::vector<int> src, dst, outs, ins;
   for (std::size_t v = 0; v < n2; ++v) {
     either(src, cnf.x[arc.s.index() * n2 + v], p[v]);
     either(dst, cnf.x[arc.t.index() * n2 + v], p[v]);
@@ -86,26 +86,10 @@ void flow_clauses(Builder& b, const Design& super, const SatEncoding::Arc& arc, 
         if (wn[j].index() == v && arc.step[cnf.offset[w] + j] != 0) ins.push_back(arc.step[cnf.offset[w] + j]);
       }
     }
-    for (const int o : outs) {
-      clause.assign(1, -o);
-      clause.insert(clause.end(), src.begin(), src.end());
-      b.clause(clause);
-    }
-    for (const int i : ins) {
-      clause.assign(1, -i);
-      clause.insert(clause.end(), dst.begin(), dst.end());
-      b.clause(clause);
-    }
-    for (const int s : src) {
-      clause.assign(1, -s);
-      clause.insert(clause.end(), outs.begin(), outs.end());
-      b.clause(clause);
-    }
-    for (const int d : dst) {
-      clause.assign(1, -d);
-      clause.insert(clause.end(), ins.begin(), ins.end());
-      b.clause(clause);
-    }
+    for (const int o : outs) b.clause_implies(o, src);
+    for (const int i : ins) b.clause_implies(i, dst);
+    for (const int s : src) b.clause_implies(s, outs);
+    for (const int d : dst) b.clause_implies(d, ins);
     b.at_most_one(outs);
     b.at_most_one(ins);
   }
