@@ -260,10 +260,6 @@ class Greedy {
     }
     return true;
   }
-  // Module m's shortest route (breadth-first, the others fixed) to a cell with target(c), of at most `steps`
-  // moves.
-  template <class Target>
-  std::optional<std::vector<CellMove>> short_route(std::size_t m, const Target& target, std::size_t steps);
   static constexpr std::size_t kDigSteps = 3;
   static constexpr std::uint8_t kDigTries = 8;
   static constexpr std::size_t kDigRetry = 128;
@@ -304,9 +300,10 @@ class Greedy {
     std::reverse(path.begin(), path.end());
     return path;
   }
-  // The same to the nearest cell with target(c).
+  // The same to the nearest cell with target(c), at most `steps` moves away.
   template <class Target>
-  std::optional<std::vector<CellMove>> route(std::size_t m, const Target& target) {
+  std::optional<std::vector<CellMove>> route(std::size_t m, const Target& target,
+                                             std::size_t steps = std::numeric_limits<std::size_t>::max()) {
     ++searches_;
     const Cell a = pos_[m];
     const auto occ = [&](Cell c) { return c != a && grid_.occupied(c); };
@@ -314,16 +311,23 @@ class Greedy {
     route_.clear();
     route_.set(a, kRouteRoot);
     std::deque<Cell> queue{a};
+    std::size_t depth = 0, left_at_depth = 1;  // the queue holds the cells of `depth`, then those one move further
     while (!queue.empty()) {
       const Cell c = queue.front();
       queue.pop_front();
       ++expansions_;
       if (c != a && target(c)) return path_to(a, c);
-      for_each_move(c, occ, [&](Cell to, MoveKind kind) {
-        if (!grid_.inside(to) || route_.at(to) >= 0) return;
-        route_.set(to, encode_step(to - c) * 2 + (kind == MoveKind::slide ? 0 : 1));
-        queue.push_back(to);
-      });
+      if (depth < steps) {
+        for_each_move(c, occ, [&](Cell to, MoveKind kind) {
+          if (!grid_.inside(to) || route_.at(to) >= 0) return;
+          route_.set(to, encode_step(to - c) * 2 + (kind == MoveKind::slide ? 0 : 1));
+          queue.push_back(to);
+        });
+      }
+      if (--left_at_depth == 0) {
+        ++depth;
+        left_at_depth = queue.size();
+      }
     }
     return std::nullopt;
   }

@@ -27,33 +27,6 @@ std::optional<Found> Greedy::evict() {
   return std::nullopt;
 }
 
-template <class Target>
-std::optional<std::vector<CellMove>> Greedy::short_route(std::size_t m, const Target& target, std::size_t steps) {
-  ++searches_;
-  const Cell a = pos_[m];
-  const auto occ = [&](Cell c) { return c != a && grid_.occupied(c); };
-  route_.clear();
-  route_.set(a, kRouteRoot);
-  std::vector<Cell> level{a};
-  std::vector<Cell> next;
-  for (std::size_t depth = 0; depth < steps && !level.empty(); ++depth) {
-    next.clear();
-    for (const Cell c : level) {
-      ++expansions_;
-      std::optional<Cell> hit;
-      for_each_move(c, occ, [&](Cell to, MoveKind kind) {
-        if (hit || !grid_.inside(to) || route_.at(to) >= 0) return;
-        route_.set(to, encode_step(to - c) * 2 + (kind == MoveKind::slide ? 0 : 1));
-        if (target(to)) hit = to;
-        next.push_back(to);
-      });
-      if (hit) return path_to(a, *hit);
-    }
-    std::swap(level, next);
-  }
-  return std::nullopt;
-}
-
 std::optional<std::vector<CellMove>> Greedy::excavate(std::size_t round) {
   for (std::size_t k = 0; k < rare_.size(); ++k) {
     const std::size_t w = rare_[k];
@@ -70,7 +43,7 @@ std::optional<std::vector<CellMove>> Greedy::excavate(std::size_t round) {
         if (grid_.occupied(c)) return false;
         return !goal_.occupied(c) || (goal_.at(c) == colour && !seals(c, colour, from));
       };
-      auto step_out = short_route(p, target, kDigSteps);
+      auto step_out = route(p, target, kDigSteps);
       if (!step_out) continue;
       const Found out{p, std::move(*step_out)};
       apply(out);
